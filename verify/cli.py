@@ -1,0 +1,197 @@
+"""``python -m verify``: the command line.
+
+    python -m verify solve [--backend reference] [--dps D] [--tol T] PROBLEMS.json
+    python -m verify instances --n N --kind KIND [--seed S] [--count C] [--digits D]
+    python -m verify run [--dps D] [--random R] [--n 3 4 5 6]
+
+Errors in the input are reported as one line ``error: ...`` on stderr naming
+the problem's index, with exit status 2; a run whose results disagree with
+the expectations exits with status 1.
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+import time
+from collections import OrderedDict
+
+from mpmath import mp
+
+from . import instances as inst_mod
+from .compare import truth_error
+from .jsonio import instance_to_json, load_problems, result_to_json
+from .problem import ProblemError, parse_problem
+from .reference import GUARD_DIGITS, default_tol
+from .reference import solve as reference_solve
+from .result import FamilyError
+
+#: Backends of ``solve``.  Each takes the list of problem dicts and the
+#: options and yields one JSON-ready result per problem.  Code generation adds
+#: "c" and "python" here.
+
+
+def _reference_backend(problems, dps, tol):
+    # validate everything before solving anything: a bad problem k is
+    # reported before any output is written
+    with mp.workdps(dps + GUARD_DIGITS):
+        parsed = []
+        for k, pr in enumerate(problems):
+            try:
+                parsed.append(parse_problem(pr["x"], pr["y"]))
+            except ProblemError as e:
+                raise e.at(k) from None
+    for pr in parsed:
+        yield result_to_json(reference_solve(pr.x, pr.y, dps=dps, tol=tol))
+
+
+BACKENDS = {"reference": _reference_backend}
+
+
+def _cmd_solve(args) -> int:
+    if args.problems == "-":
+        text, source = sys.stdin.read(), "standard input"
+    else:
+        try:
+            with open(args.problems, encoding="utf-8") as fh:
+                text = fh.read()
+        except OSError as e:
+            raise ProblemError(f"cannot read {args.problems}: {e.strerror}") from None
+        except UnicodeDecodeError:
+            raise ProblemError(f"{args.problems} is not UTF-8 text") from None
+        source = args.problems
+    problems = load_problems(text, source)
+    tol = None
+    if args.tol is not None:
+        try:
+            tol = mp.mpf(args.tol)
+        except (ValueError, TypeError):
+            raise ProblemError(f"--tol must be a number, got {args.tol!r}") from None
+    for res in BACKENDS[args.backend](problems, args.dps, tol):
+        sys.stdout.write(json.dumps(res) + "\n")
+    return 0
+
+
+def _cmd_instances(args) -> int:
+    try:
+        params = {"t_rel": args.t_rel} if args.t_rel is not None else {}
+        if params and args.kind != "small_translation":
+            raise ValueError("--t-rel applies only to --kind small_translation")
+        out = [instance_to_json(inst_mod.make(args.n, args.kind, s, args.digits, **params))
+               for s in range(args.seed, args.seed + args.count)]
+    except ValueError as e:
+        raise ProblemError(str(e)) from None
+    json.dump(out, sys.stdout, indent=1)
+    sys.stdout.write("\n")
+    return 0
+
+
+def _fmt(v):
+    return "-" if v is None else mp.nstr(v, 2)
+
+
+def run_table(ns=(3, 4, 5, 6), random_per_n=25, dps=60, out=sys.stdout) -> bool:
+    """Solve the built-in set with the reference and print, per (n, kind): how
+    many instances got the expected case and reason, the solution counts, how
+    often the ground truth was found, and the worst residuals.  Returns True
+    when everything agrees."""
+    gate = mp.mpf(10) ** (-(dps // 2))
+    t0 = time.perf_counter()
+    rows = OrderedDict()
+    with mp.workdps(dps + GUARD_DIGITS):
+        for inst in inst_mod.builtin_set(ns, random_per_n):
+            r = reference_solve(inst.x, inst.y, dps=dps)
+            row = rows.setdefault((inst.n, inst.kind), dict(
+                count=0, agreed=0, expected=inst.expected_reason or inst.expected_case,
+                found=0, nsol={}, err=None, res=None, cases=set()))
+            row["count"] += 1
+            ok = (r.case == inst.expected_case and r.reason == inst.expected_reason
+                  and r.candidate_case == inst.expected_candidate_case)
+            row["agreed"] += ok
+            row["cases"].add(r.case if r.case != "none" else f"none:{r.reason}")
+            key = "family" if r.family is not None and r.case != "none" else str(len(r.solutions))
+            row["nsol"][key] = row["nsol"].get(key, 0) + 1
+            sols = list(r.solutions)
+            if r.family is not None and r.family.canonical is not None:
+                sols.append(r.family.canonical)
+            for s in sols:
+                worst = max(s.residuals.values())
+                row["res"] = worst if row["res"] is None else max(row["res"], worst)
+            if inst.truth is not None:
+                e, _ = truth_error(r, inst.truth)
+                row["found"] += e <= gate
+                row["err"] = e if row["err"] is None else max(row["err"], e)
+    hdr = (f"{'n':>2} {'kind':<34}{'inst':>5} {'expected':<24}{'agreed':>7} {'solutions':<14}"
+           f"{'truth':>6} {'max truth err':>14} {'max residual':>13}")
+    print(f"snmotion reference solver: mpmath at {dps}+{GUARD_DIGITS} digits, tol = "
+          f"{mp.nstr(default_tol(dps), 2)}, truth gate = 1e-{dps // 2}", file=out)
+    print(hdr, file=out)
+    print("-" * len(hdr), file=out)
+    all_ok = True
+    for (n, kind), row in rows.items():
+        nsol = " ".join(f"{k}:{v}" for k, v in sorted(row["nsol"].items()))
+        truth = f"{row['found']}/{row['count']}" if row["err"] is not None else "-"
+        ok = row["agreed"] == row["count"] and (row["err"] is None or row["found"] == row["count"])
+        all_ok &= ok
+        print(f"{n:>2} {kind:<34}{row['count']:>5} {row['expected']:<24}"
+              f"{str(row['agreed']) + '/' + str(row['count']):>7} {nsol:<14}{truth:>6} "
+              f"{_fmt(row['err']):>14} {_fmt(row['res']):>13}{'' if ok else '   <-- MISMATCH'}",
+              file=out)
+    print(f"{sum(r['count'] for r in rows.values())} instances in "
+          f"{time.perf_counter() - t0:.1f} s; {'all agree' if all_ok else 'MISMATCHES'}", file=out)
+    return all_ok
+
+
+def _cmd_run(args) -> int:
+    return 0 if run_table(tuple(args.n), args.random, args.dps) else 1
+
+
+def _positive_int(lo):
+    def conv(s):
+        try:
+            v = int(s)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"expected an integer, got {s!r}") from None
+        if v < lo:
+            raise argparse.ArgumentTypeError(f"expected an integer >= {lo}, got {v}")
+        return v
+    return conv
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(prog="python -m verify", description=__doc__.split("\n\n")[0])
+    sub = ap.add_subparsers(dest="cmd", required=True)
+
+    s = sub.add_parser("solve", help="solve the problems in a JSON file; one JSON result per line")
+    s.add_argument("problems", help="JSON file with a list of problems, or - for standard input")
+    s.add_argument("--backend", choices=sorted(BACKENDS), default="reference")
+    s.add_argument("--dps", type=_positive_int(15), default=60, help="decimal digits (default 60)")
+    s.add_argument("--tol", default=None,
+                   help="scale-free tolerance for equalities and residuals (default 10^(-dps/2))")
+    s.set_defaults(func=_cmd_solve)
+
+    i = sub.add_parser("instances", help="write seeded instances as a JSON list of problems")
+    i.add_argument("--n", type=_positive_int(3), required=True)
+    i.add_argument("--kind", choices=list(inst_mod.KINDS), default="generic")
+    i.add_argument("--seed", type=_positive_int(0), default=0)
+    i.add_argument("--count", type=_positive_int(1), default=1)
+    i.add_argument("--digits", type=_positive_int(20), default=80,
+                   help="significant digits of the written data (default 80)")
+    i.add_argument("--t-rel", dest="t_rel", default=None,
+                   help="small_translation only: |t| relative to the plane's distance (default 1e-8)")
+    i.set_defaults(func=_cmd_instances)
+
+    r = sub.add_parser("run", help="solve the built-in instance set and print the table")
+    r.add_argument("--n", type=_positive_int(3), nargs="+", default=[3, 4, 5, 6])
+    r.add_argument("--random", type=_positive_int(0), default=25, help="random instances per n")
+    r.add_argument("--dps", type=_positive_int(15), default=60)
+    r.set_defaults(func=_cmd_run)
+
+    args = ap.parse_args(argv)
+    try:
+        return args.func(args)
+    except (ProblemError, FamilyError) as e:
+        print(f"error: {e}", file=sys.stderr)
+        return 2
+    except BrokenPipeError:  # pragma: no cover - e.g. piped into head
+        return 0
