@@ -8,6 +8,7 @@ from __future__ import annotations
 from mpmath import mp
 
 from . import linalg as la
+from .reference import GUARD_DIGITS
 from .result import FamilyError, Result, Solution
 
 __all__ = ["solution_error", "truth_error"]
@@ -43,7 +44,12 @@ def truth_error(result: Result, truth):
     For a finite list: the best-matching solution.  For a family: the member
     with the truth's parameter (p for pure rotation, u for case III), which
     must exist (a FamilyError means the truth is not in the family: +inf).
-    Returns (error, details or None)."""
+    Returns (error, details or None).  Works at the result's precision."""
+    with mp.workdps(result.dps + GUARD_DIGITS):
+        return _truth_error(result, truth)
+
+
+def _truth_error(result: Result, truth):
     if result.family is not None:
         param = truth.p if result.family.parameter == "p" else truth.u
         try:

@@ -229,7 +229,7 @@ def _pure_rotation(problem: Problem, L, tol) -> Family:
                      "(an open polyhedral cone); alpha_i = 1/(p^T x_i), beta_i = alpha_i |L x_i|/|y_i|"),
         parameter="p",
         U=L, constraint_normals=[problem.x[:, i] for i in range(n + 1)],
-        constraint_sign=+1, empty=q is None, _member=member)
+        constraint_sign=+1, empty=q is None, _member=member, prec=mp.prec)
     if q is not None:
         fam.canonical = member(q)
     return fam
@@ -274,7 +274,7 @@ def _case_III(problem: Problem, L, tol) -> Family:
                      "U = L (I - 2 u u^T), t = U u = -L u, p = -2u, |t| = 1"),
         parameter="u",
         U=None, constraint_normals=[problem.x[:, i] for i in range(n + 1)],
-        constraint_sign=-1, empty=q is None, _member=member)
+        constraint_sign=-1, empty=q is None, _member=member, prec=mp.prec)
     if q is not None:
         fam.canonical = member(-q)
     return fam

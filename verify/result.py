@@ -91,8 +91,11 @@ class Family:
     _member: Callable = field(repr=False, default=None)
     canonical: "Solution | None" = None
 
+    prec: int = 0                     # binary precision the family was solved at
+
     def member(self, param=None) -> Solution:
-        return self._member(param)
+        with mp.workprec(self.prec):
+            return self._member(param)
 
 
 @dataclass
