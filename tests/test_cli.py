@@ -60,3 +60,17 @@ def test_run_table_prints_every_kind():
     assert "all agree" in out
     for kind in ("generic", "pure_rotation", "case_III", "no_positive_depths"):
         assert kind in out
+
+
+def test_output_is_the_same_with_and_without_gmpy(tmp_path):
+    """mpmath's gmpy2 backend only makes it faster: the digits are identical."""
+    import os
+    probs = _cli("instances", "--n", "4", "--kind", "eps_minus", "--count", "2")
+    f = tmp_path / "p.json"
+    f.write_text(probs)
+    outs = []
+    for env in ({}, {"MPMATH_NOGMPY": "1"}):
+        r = subprocess.run([sys.executable, "-m", "verify", "solve", str(f)], capture_output=True,
+                           text=True, env=dict(os.environ, **env), check=True)
+        outs.append(r.stdout)
+    assert outs[0] == outs[1]

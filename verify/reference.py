@@ -325,7 +325,8 @@ def _solve(problem: Problem, dps: int, tol) -> Result:
 
     # (2), (7)
     L = projective_map(problem)
-    assert la.sign(la.det(L)) == eps, "det L = eps must follow from (5) and mu_i > 0"
+    if la.sign(la.det(L)) != eps:  # pragma: no cover - a theorem, checked as an internal invariant
+        raise RuntimeError("internal error: det L = eps must follow from (5) and mu_i > 0")
 
     # (15): L^T L = V^T D V, eigenvalues ascending; sigma_k = delta_k > 0
     evals, Q = la.sorted_eigsy(L.T * L)

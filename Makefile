@@ -1,0 +1,27 @@
+# snmotion: two commands on a fresh machine with Python 3.11 and a C compiler.
+#   make run    set up .venv if needed and run the main job
+#   make test   set up .venv if needed and run the whole test suite
+
+PYTHON ?= $(shell command -v python3.11 || command -v python3)
+VENV   := .venv
+PY     := $(VENV)/bin/python
+STAMP  := $(VENV)/.snmotion-installed
+
+.PHONY: run test setup clean
+
+$(STAMP): pyproject.toml
+	@test -x $(PY) || $(PYTHON) -m venv $(VENV)
+	$(PY) -m pip install --quiet --upgrade pip
+	$(PY) -m pip install --quiet -e '.[dev]'
+	@touch $(STAMP)
+
+setup: $(STAMP)
+
+run: $(STAMP)
+	$(PY) -m verify run
+
+test: $(STAMP)
+	$(PY) -m pytest -n 2
+
+clean:
+	rm -rf $(VENV) build *.egg-info .pytest_cache
