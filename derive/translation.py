@@ -1,0 +1,388 @@
+"""Section "The case of non-zero translation": (17)-(35).
+
+The 2-dimensional algebra uses the scalar symbols below, with n a symbolic
+positive integer: every identity here holds for all n at once.  epsilon is
++-1; identities that need epsilon^2 = 1 are checked for both values.
+"""
+from __future__ import annotations
+
+import sympy as sp
+from mpmath import mp
+
+from . import data as D
+from .algebra import Gram
+from .reformulation import Dm, I, a, b, eps, lam, n, t, u, V, _zero
+from .registry import register
+
+SECTION = "17-35: non-zero translation"
+
+delta, delta1, delta2 = sp.symbols("delta delta_1 delta_2", positive=True)
+w1, w2, v1, v2 = sp.symbols("w_1 w_2 v_1 v_2", real=True)
+psi = sp.Symbol("psi")
+EPS = (1, -1)
+
+# -- the registered expressions that the closed form (derive.chain) is built from --
+#: (24) Dtilde = diag(delta_1^2, delta_2^2) / delta^2
+DTILDE = sp.diag(delta1 ** 2, delta2 ** 2) / delta ** 2
+#: (31) v = (eps delta^n Dtilde - I) w, as the two factors on w_1, w_2
+V_OF_W = ((eps * delta ** n * DTILDE - sp.eye(2)) * sp.Matrix([w1, w2]))
+G1 = eps * delta ** (n - 2) * delta1 ** 2 - 1
+G2 = eps * delta ** (n - 2) * delta2 ** 2 - 1
+#: (22) delta_2 in terms of delta, delta_1
+DELTA2_OF = delta ** (2 - n) / delta1
+#: (33) the paper's alpha_1^2, alpha_2^2 (kappa here: alpha_i are depths)
+KAPPA1 = delta ** 2 / delta2 ** 2
+KAPPA2 = delta ** 2 / delta1 ** 2
+KAPPA1_PRINTED = delta ** (2 * n - 2) * delta1 ** 2
+KAPPA2_PRINTED = delta ** (2 * n - 2) * delta2 ** 2
+k1, k2 = sp.symbols("kappa_1 kappa_2", positive=True)
+#: (35)
+CIRCLE = w1 ** 2 + w2 ** 2 - 1
+ELLIPSE = k1 * w1 ** 2 + k2 * w2 ** 2 - 1
+
+
+def _mpdata(kinds=("generic", "eps_minus")):
+    return D.consistent(kinds=kinds)
+
+
+@register("eq_17", "equation", "|t| = 1, equivalently |b| = 1", SECTION, sp.Eq((b.T * b)[0, 0], 1),
+          derived_from=("claim_only_trivial_solution_b0",), methods=("symbolic general n",))
+def check_eq_17():
+    """|b|^2 - |t|^2 = 0 for every n (b = V U^T t, U and V orthogonal), so |t| = 1 iff |b| = 1."""
+    U = sp.MatrixSymbol("U", n, n)
+    bb = (V * U.T * t).T * (V * U.T * t)
+    assert _zero(bb - t.T * t, (V.T * V, I), (U * U.T, I))
+    return "|b| = |t| [symbolic general n]"
+
+
+@register("eq_18", "equation", "lambda^2 D c = c for every c in [a, b]^perp", SECTION,
+          sp.Eq(lam ** 2 * Dm * sp.MatrixSymbol("c", n, 1), sp.MatrixSymbol("c", n, 1)),
+          derived_from=("eq_11",), methods=("symbolic general n",))
+def check_eq_18():
+    """(I + a b^T)(I + b a^T) c = c when a.c = b.c = 0, in the rank-one algebra
+    (every n); and the hypothesis matters: with a.c != 0 it fails."""
+    g = Gram(["a", "b", "c"], {("a", "c"): 0, ("b", "c"): 0})
+    A, B, C = g.vec("a"), g.vec("b"), g.vec("c")
+    M = (g.eye() + g.outer(A, B)) * (g.eye() + g.outer(B, A))
+    assert (M * C - C).is_zero()
+    g2 = Gram(["a", "b", "c"], {("b", "c"): 0})
+    A, B, C = g2.vec("a"), g2.vec("b"), g2.vec("c")
+    M2 = (g2.eye() + g2.outer(A, B)) * (g2.eye() + g2.outer(B, A))
+    assert not (M2 * C - C).is_zero()
+    return "M c - c = 0 given a.c = b.c = 0 [rank-one algebra, every n]; nonzero without a.c = 0"
+
+
+@register("eq_19", "equation", "lambda^2 D = diag(lambda^2 delta_1^2, lambda^2 delta_2^2, 1, ..., 1)", SECTION,
+          sp.Eq(lam ** 2 * Dm, sp.Symbol(r"\operatorname{diag}(\lambda^2\delta_1^2, \lambda^2\delta_2^2, 1, \dots, 1)")),
+          derived_from=("eq_18",), methods=("mpmath 60 digits",))
+def check_eq_19():
+    """On instances: the singular values sigma_2..sigma_{n-1} of L all equal
+    1/lambda (multiplicity >= n-2 of the eigenvalue 1 of lambda^2 D), and
+    sigma_1 <= 1/lambda <= sigma_n (see erratum_19_which_delta)."""
+    ds = _mpdata(("generic", "eps_minus", "case_I", "case_II"))
+    with mp.workdps(D.WORK):
+        for d in ds:
+            for s in d.sigma[1:d.n - 1]:
+                assert D.small(s * d.lam - 1)
+            assert d.sigma[0] * d.lam <= 1 + D.TOL and d.sigma[-1] * d.lam >= 1 - D.TOL
+    return f"sigma_2..sigma_(n-1) = 1/lambda on {D.describe(ds)}"
+
+
+@register("eq_20", "equation", "det L^T L = 1 = det D = delta_1^2 delta_2^2 (delta^2)^(n-2)", SECTION,
+          sp.Eq(delta1 ** 2 * delta2 ** 2 * (delta ** 2) ** (n - 2), 1), derived_from=("eq_7", "eq_19"),
+          methods=("symbolic", "mpmath 60 digits"))
+def check_eq_20():
+    """det L^T L = (det L)^2 = eps^2 = 1 for both eps; and on instances the
+    product of the squared singular values is 1."""
+    for e in EPS:
+        assert sp.Integer(e) ** 2 == 1
+    ds = _mpdata()
+    with mp.workdps(D.WORK):
+        for d in ds:
+            assert D.small(mp.fprod(s ** 2 for s in d.sigma) - 1)
+    return f"(det L)^2 = eps^2 = 1; det D = 1 on {D.describe(ds)}"
+
+
+@register("eq_21", "equation", "delta = delta_3 = ... = delta_n = 1/lambda", SECTION,
+          sp.Eq(delta, 1 / lam), derived_from=("eq_19",), methods=("symbolic", "mpmath 60 digits"))
+def check_eq_21():
+    """lambda^2 delta^2 = 1 has the single positive root delta = 1/lambda."""
+    assert sp.solve(sp.Eq(lam ** 2 * delta ** 2, 1), delta) == [1 / lam]
+    ds = _mpdata()
+    with mp.workdps(D.WORK):
+        for d in ds:
+            assert D.small(d.sigma[1] - 1 / d.lam)
+    return f"positive root of lambda^2 delta^2 = 1 is 1/lambda; sigma_2 = 1/lambda on {D.describe(ds)}"
+
+
+@register("eq_22", "equation", "delta_1 delta_2 = delta^(2-n)", SECTION, sp.Eq(delta1 * delta2, delta ** (2 - n)),
+          derived_from=("eq_20", "eq_21"), methods=("symbolic",))
+def check_eq_22():
+    """delta_1 = delta^(2-n)/delta_2 solves (20) for every n, and it is the only
+    positive root ((20) is increasing in delta_1 > 0)."""
+    lhs = delta1 ** 2 * delta2 ** 2 * (delta ** 2) ** (n - 2)
+    assert sp.simplify(sp.powsimp(lhs.subs(delta1, delta ** (2 - n) / delta2), force=True) - 1) == 0
+    assert sp.diff(lhs, delta1).is_positive
+    return "substitution into (20) gives 1; d(20)/d delta_1 > 0 [symbolic, every n]"
+
+
+@register("claim_19_two_dimensional", "claim", "(19) implies that the problem is really 2-dimensional", SECTION,
+          sp.Symbol(r"[a, b] = [e_1, e_2]"), derived_from=("eq_18", "eq_19"), methods=("mpmath 60 digits",))
+def check_two_dimensional():
+    """[a, b]^perp lies in the eigenspace of 1, so a and b lie in the span of
+    the eigenvectors of delta_1, delta_2: on instances the components of a, b
+    along the middle eigenvectors vanish, and a, b are independent."""
+    ds = _mpdata()
+    with mp.workdps(D.WORK):
+        for d in ds:
+            for k in range(1, d.n - 1):
+                assert D.small(d.a[k]) and D.small(d.b[k])
+            g = mp.matrix([[d.a[0], d.b[0]], [d.a[d.n - 1], d.b[d.n - 1]]])
+            assert abs(mp.det(g)) > mp.mpf("1e-6")
+    return f"a, b in span(e_1, e_n) and independent on {D.describe(ds)}"
+
+
+@register("claim_n_gt_3_not_generic", "claim",
+          "for n > 3 problem (1) has no solution in the generic case (n-2 equal eigenvalues is non-generic)",
+          SECTION, sp.Symbol(r"n > 3"), derived_from=("eq_19",), methods=("mpmath 60 digits",))
+def check_not_generic():
+    """Sign-consistent random data y_i = r_i L x_i with a random L (n = 4..6):
+    the middle singular values are never equal (smallest relative gap > 1e-6),
+    so (19) fails; the consistent instances, by contrast, satisfy (19)."""
+    from verify import instances
+    gaps = []
+    with mp.workdps(D.WORK):
+        for k in (4, 5, 6):
+            for s in range(5):
+                inst = instances.make(k, "multiplicity_fails", s)
+                from .projective import projective_map
+                Lr = projective_map(inst.x, inst.y)
+                E = sorted(mp.eigsy(Lr.T * Lr)[0])
+                gap = min(abs(E[j + 1] - E[j]) / E[j + 1] for j in range(1, k - 2))
+                assert gap > mp.mpf("1e-6")
+                gaps.append(gap)
+    return f"15 random sign-consistent inputs, smallest relative gap {mp.nstr(min(gaps), 3)}"
+
+
+@register("eq_23", "equation", "in a suitable basis a = (a_1, a_2, 0, ..., 0), b = (b_1, b_2, 0, ..., 0)", SECTION,
+          (sp.Eq(a, sp.Matrix([sp.Symbol("a_1"), sp.Symbol("a_2"), 0])),
+           sp.Eq(b, sp.Matrix([sp.Symbol("b_1"), sp.Symbol("b_2"), 0]))),
+          derived_from=("claim_19_two_dimensional",), methods=("mpmath 60 digits",))
+def check_eq_23():
+    """Renumbering the eigenvectors so that delta_1, delta_2 come first puts
+    the non-zero components of a, b in places 1, 2 (on instances)."""
+    ds = _mpdata()
+    with mp.workdps(D.WORK):
+        for d in ds:
+            order = [0, d.n - 1] + list(range(1, d.n - 1))
+            a2 = [d.a[k] for k in order]
+            assert all(D.small(x) for x in a2[2:])
+    return f"after renumbering, a and b vanish beyond place 2 on {D.describe(ds)}"
+
+
+@register("eq_24", "equation", "v = (a_1, a_2), w = (b_1, b_2), Dtilde = diag(delta_1^2, delta_2^2)/delta^2", SECTION,
+          sp.Eq(sp.Symbol(r"\tilde D"), DTILDE), derived_from=("eq_19", "eq_21", "eq_23"), methods=("symbolic",))
+def check_eq_24():
+    """With lambda = 1/delta (21), the 2x2 block of lambda^2 D is Dtilde, and
+    lambda^n eps = eps delta^(-n)."""
+    block = sp.diag(delta1 ** 2, delta2 ** 2) * (1 / delta) ** 2
+    assert sp.simplify(block - DTILDE) == sp.zeros(2, 2)
+    assert sp.simplify((1 / delta) ** n * eps - eps * delta ** (-n)) == 0
+    return "lambda^2 diag(delta_1^2, delta_2^2) = Dtilde and lambda^n = delta^-n at lambda = 1/delta"
+
+
+@register("eq_25", "equation", "|w| = 1", SECTION, sp.Eq(w1 ** 2 + w2 ** 2, 1), derived_from=("eq_17", "eq_23"),
+          methods=("symbolic n = 2..6",))
+def check_eq_25():
+    for k in range(3, 7):
+        bvec = sp.Matrix([w1, w2] + [0] * (k - 2))
+        assert (bvec.T * bvec)[0] == w1 ** 2 + w2 ** 2
+    return "b = (w_1, w_2, 0..0) has |b|^2 = w_1^2 + w_2^2 [n = 3..6]"
+
+
+@register("eq_26", "equation", "(I + v w^T)(I + w v^T) = Dtilde, 1 + v^T w = eps delta^(-n), |w| = 1", SECTION,
+          (sp.Eq(sp.Symbol(r"(I + v w^T)(I + w v^T)"), sp.Symbol(r"\tilde D")),
+           sp.Eq(1 + v1 * w1 + v2 * w2, eps * delta ** (-n)), sp.Eq(w1 ** 2 + w2 ** 2, 1)),
+          derived_from=("eq_14", "eq_23", "eq_24", "eq_25"), methods=("symbolic n = 2..6",))
+def check_eq_26():
+    """For n = 3..6 with a = (v, 0), b = (w, 0) and lambda^2 D =
+    diag(Dtilde, 1, ..., 1): (I + a b^T)(I + b a^T) - lambda^2 D is
+    block-diag((I + v w^T)(I + w v^T) - Dtilde, 0) identically, and
+    1 + a^T b = 1 + v^T w: so (14) with (23) is exactly (26)."""
+    for k in range(3, 7):
+        av = sp.Matrix([v1, v2] + [0] * (k - 2))
+        bv = sp.Matrix([w1, w2] + [0] * (k - 2))
+        lD = sp.diag(*([DTILDE[0, 0], DTILDE[1, 1]] + [1] * (k - 2)))
+        M = (sp.eye(k) + av * bv.T) * (sp.eye(k) + bv * av.T) - lD
+        vv, ww = sp.Matrix([v1, v2]), sp.Matrix([w1, w2])
+        top = (sp.eye(2) + vv * ww.T) * (sp.eye(2) + ww * vv.T) - DTILDE
+        for r in range(k):
+            for c in range(k):
+                want = top[r, c] if r < 2 and c < 2 else 0
+                assert sp.expand(M[r, c] - want) == 0
+        assert sp.expand((av.T * bv)[0] - (vv.T * ww)[0]) == 0
+    return "(14) restricted to (23) is (26) for n = 3..6"
+
+
+@register("eq_27", "equation", "Sherman-Morrison: (I + v w^T)^(-1) = I - v w^T / (1 + v^T w)", SECTION,
+          sp.Eq(sp.Symbol(r"(I + v w^T)^{-1}"), sp.Symbol(r"I - \frac{v w^T}{1 + v^T w}")),
+          methods=("symbolic general n", "symbolic n = 2..6"))
+def check_eq_27():
+    g = Gram(["v", "w"])
+    Vv, Ww = g.vec("v"), g.vec("w")
+    s = 1 + g.dot("v", "w")
+    prod = (g.eye() + g.outer(Vv, Ww)) * (g.eye() - g.outer(Vv, Ww).scale(1 / s))
+    assert (prod - g.eye()).is_zero()
+    prod2 = (g.eye() - g.outer(Vv, Ww).scale(1 / s)) * (g.eye() + g.outer(Vv, Ww))
+    assert (prod2 - g.eye()).is_zero()
+    for k in range(2, 7):
+        vv = sp.Matrix(sp.symbols(f"v1:{k + 1}"))
+        ww = sp.Matrix(sp.symbols(f"w1:{k + 1}"))
+        sk = 1 + (vv.T * ww)[0]
+        P = (sp.eye(k) + vv * ww.T) * (sp.eye(k) - vv * ww.T / sk)
+        assert (P - sp.eye(k)).applyfunc(sp.cancel) == sp.zeros(k, k)
+    return "both one-sided inverses in the rank-one algebra [every n]; explicit [n = 2..6]"
+
+
+@register("eq_28", "equation", "(I + v w^T)^(-1) = I - eps delta^n v w^T", SECTION,
+          sp.Eq(sp.Symbol(r"(I + v w^T)^{-1}"), sp.Symbol(r"I - \varepsilon\delta^n v w^T")),
+          derived_from=("eq_26", "eq_27"), methods=("symbolic general n",))
+def check_eq_28():
+    """With v.w = eps delta^-n - 1, for eps = +1 and -1."""
+    for e in EPS:
+        g = Gram(["v", "w"], {("v", "w"): e * delta ** (-n) - 1})
+        Vv, Ww = g.vec("v"), g.vec("w")
+        prod = (g.eye() + g.outer(Vv, Ww)) * (g.eye() - g.outer(Vv, Ww).scale(e * delta ** n))
+        assert (prod - g.eye()).is_zero()
+    return "(I + v w^T)(I - eps delta^n v w^T) = I given (26)(ii), eps = +-1 [every n]"
+
+
+def _gram26(e):
+    g = Gram(["v", "w"], {("w", "w"): 1, ("v", "w"): e * delta ** (-n) - 1})
+    Vv, Ww = g.vec("v"), g.vec("w")
+    Dt = (g.eye() + g.outer(Vv, Ww)) * (g.eye() + g.outer(Ww, Vv))     # (26)(i) as a definition
+    return g, Vv, Ww, Dt
+
+
+@register("eq_29", "equation", "w^T + v^T = (w^T - eps delta^n w^T v w^T) Dtilde", SECTION,
+          sp.Eq(sp.Symbol("w^T + v^T"), sp.Symbol(r"(w^T - \varepsilon\delta^n w^T v w^T)\tilde D")),
+          derived_from=("eq_26", "eq_28"), methods=("symbolic general n",))
+def check_eq_29():
+    """Multiplying (26)(i) on the left by w^T (I + v w^T)^{-1} (see
+    erratum_29_inverse for the printed (I - v w^T)^{-1}): the right side,
+    with Dtilde replaced by (I + v w^T)(I + w v^T) and (26)(ii),(iii), reduces
+    to w^T + v^T, for eps = +-1."""
+    for e in EPS:
+        g, Vv, Ww, Dt = _gram26(e)
+        row = (g.eye() - g.outer(Vv, Ww).scale(e * delta ** n)) * Dt     # M = (I - k v w^T) Dtilde
+        assert (row.T * Ww - (Ww + Vv)).is_zero()                         # w^T M = (M^T w)^T
+    return "w^T (I - eps delta^n v w^T) Dtilde = w^T + v^T given (26) [rank-one algebra, every n]"
+
+
+@register("eq_30", "equation", "w + v = eps delta^n Dtilde w", SECTION,
+          sp.Eq(sp.Symbol("w + v"), sp.Symbol(r"\varepsilon\delta^n\tilde D w")),
+          derived_from=("eq_29",), methods=("symbolic general n", "symbolic"))
+def check_eq_30():
+    """Transposing (29) and 1 - eps delta^n v^T w = eps delta^n; checked
+    directly: eps delta^n Dtilde w - w - v = 0 given (26)."""
+    for e in EPS:
+        g, Vv, Ww, Dt = _gram26(e)
+        assert ((Dt * Ww) * (e * delta ** n) - Ww - Vv).is_zero()
+        assert sp.simplify(1 - e * delta ** n * (e * delta ** (-n) - 1) - e * delta ** n) == 0
+    return "eps delta^n Dtilde w = w + v given (26) [every n]; the scalar identity"
+
+
+@register("eq_31", "equation", "v = (eps delta^n Dtilde - I) w", SECTION,
+          sp.Eq(sp.Matrix([v1, v2]), V_OF_W), derived_from=("eq_30",), methods=("symbolic", "mpmath 60 digits"))
+def check_eq_31():
+    """(31) is (30) solved for v; and on instances the truth's v, w satisfy it."""
+    ww = sp.Matrix([w1, w2])
+    vv = sp.Matrix([v1, v2])
+    thirty = ww + vv - eps * delta ** n * DTILDE * ww
+    assert sp.expand(thirty + (V_OF_W - vv)) == sp.zeros(2, 1)
+    ds = _mpdata()
+    with mp.workdps(D.WORK):
+        for d in ds:
+            dl = d.sigma[1]
+            ww_ = [d.b[0], d.b[d.n - 1]]
+            vv_ = [d.a[0], d.a[d.n - 1]]
+            for k_, s in ((0, d.sigma[0]), (1, d.sigma[-1])):
+                assert D.small(vv_[k_] - (d.eps * dl ** (d.n - 2) * s ** 2 - 1) * ww_[k_])
+    return f"(30) rearranged; (31) on {D.describe(ds)}"
+
+
+@register("eq_32", "equation", "w^T delta^(2n) Dtilde w = 1", SECTION,
+          sp.Eq(delta ** (2 * n) * (DTILDE[0, 0] * w1 ** 2 + DTILDE[1, 1] * w2 ** 2), 1),
+          derived_from=("eq_31", "eq_26"), methods=("symbolic",))
+def check_eq_32():
+    """With v from (31) and w_1^2 + w_2^2 = 1:
+    (1 + v^T w) - eps delta^-n = eps delta^n (w^T Dtilde w - delta^(-2n)),
+    so (26)(ii) holds iff (32) does (eps delta^n != 0)."""
+    for e in EPS:
+        vv = V_OF_W.subs(eps, e)
+        lhs = 1 + w1 * vv[0] + w2 * vv[1] - e * delta ** (-n)
+        rhs = e * delta ** n * (DTILDE[0, 0] * w1 ** 2 + DTILDE[1, 1] * w2 ** 2 - delta ** (-2 * n))
+        diff = sp.expand(lhs - rhs).subs(w2 ** 2, 1 - w1 ** 2)
+        assert sp.simplify(sp.expand(diff)) == 0
+    return "(26)(ii) with (31) equals eps delta^n ((32) - 1) on the circle, eps = +-1"
+
+
+@register("eq_33", "equation", "alpha_1^2 = delta^(2n-2) delta_1^2 = delta^2/delta_2^2, "
+          "alpha_2^2 = delta^(2n-2) delta_2^2 = delta^2/delta_1^2", SECTION,
+          (sp.Eq(KAPPA1_PRINTED, KAPPA1), sp.Eq(KAPPA2_PRINTED, KAPPA2)),
+          derived_from=("eq_22", "eq_32"), methods=("symbolic",))
+def check_eq_33():
+    """Both forms agree under (22), for every n."""
+    for printed, ratio in ((KAPPA1_PRINTED, KAPPA1), (KAPPA2_PRINTED, KAPPA2)):
+        dd = (printed - ratio).subs(delta2, DELTA2_OF) if printed.has(delta1) else (printed - ratio).subs(delta1, delta ** (2 - n) / delta2)
+        assert sp.simplify(sp.powsimp(sp.expand(dd), force=True)) == 0
+    return "delta^(2n-2) delta_1^2 = delta^2/delta_2^2 etc. under delta_1 delta_2 = delta^(2-n)"
+
+
+@register("eq_34", "equation", "w^T diag(alpha_1^2, alpha_2^2) w = 1", SECTION,
+          sp.Eq(k1 * w1 ** 2 + k2 * w2 ** 2, 1), derived_from=("eq_32", "eq_33"), methods=("symbolic",))
+def check_eq_34():
+    """delta^(2n) Dtilde = diag(delta^(2n-2) delta_1^2, delta^(2n-2) delta_2^2)."""
+    assert sp.simplify(delta ** (2 * n) * DTILDE - sp.diag(KAPPA1_PRINTED, KAPPA2_PRINTED)) == sp.zeros(2, 2)
+    return "delta^(2n) Dtilde = diag of (33)"
+
+
+def _reduce_on_35(expr, e):
+    """Reduce a polynomial in w_1, w_2 modulo w_i^2 = the (49) values, with
+    delta_2 eliminated by (22)."""
+    s1 = (k2 - 1) / (k2 - k1)
+    s2 = (1 - k1) / (k2 - k1)
+    sub = {k1: KAPPA1, k2: KAPPA2}
+    s1, s2 = s1.subs(sub), s2.subs(sub)
+    ex = sp.expand(expr)
+    r = sp.reduced(ex, [w1 ** 2 - s1, w2 ** 2 - s2], w1, w2)[1]
+    return sp.simplify(sp.powsimp(sp.expand(r.subs(delta2, DELTA2_OF)), force=True))
+
+
+@register("eq_35", "equation", "the circle-ellipse system: alpha_1^2 w_1^2 + alpha_2^2 w_2^2 = 1, "
+          "w_1^2 + w_2^2 = 1", SECTION, (sp.Eq(k1 * w1 ** 2 + k2 * w2 ** 2, 1), sp.Eq(w1 ** 2 + w2 ** 2, 1)),
+          derived_from=("eq_26", "eq_31", "eq_34"), methods=("symbolic general n", "symbolic"))
+def check_eq_35():
+    """Both directions, for every n and eps = +-1.
+    (26) => (31) and (35): (26) gives (30) (rank-one algebra, every n), which
+    is (31); with (31), (26)(ii) is (32) = (34), and (26)(iii) is the circle.
+    (35) + (31) => (26): with w on the circle and the ellipse (w_i^2 as in
+    (49)) and v from (31), every entry of (I + v w^T)(I + w v^T) - Dtilde and
+    1 + v^T w - eps delta^-n reduces to 0 under (22); the off-diagonal entry
+    needs (22) (kappa_1 kappa_2 = 1 in the form eps delta^n Dtilde)."""
+    out = []
+    for e in EPS:
+        g, Vv, Ww, Dt = _gram26(e)
+        assert ((Dt * Ww) * (e * delta ** n) - Ww - Vv).is_zero()      # forward: (26) => (30)/(31)
+        vv = V_OF_W.subs(eps, e)
+        ww = sp.Matrix([w1, w2])
+        ii = 1 + (vv.T * ww)[0] - e * delta ** (-n)
+        ell = sp.expand(ii - e * delta ** n * (sp.expand(delta ** (2 * n) * (DTILDE[0, 0] * w1 ** 2 + DTILDE[1, 1] * w2 ** 2)) - 1) * delta ** (-2 * n))
+        assert sp.simplify(ell.subs(w2 ** 2, 1 - w1 ** 2)) == 0       # forward: (26)(ii) <=> ellipse
+        E = (sp.eye(2) + vv * ww.T) * (sp.eye(2) + ww * vv.T) - DTILDE
+        for r in range(2):
+            for c in range(2):
+                assert _reduce_on_35(E[r, c], e) == 0, (e, r, c)        # backward: (26)(i)
+        assert _reduce_on_35(ii, e) == 0                                # backward: (26)(ii)
+        out.append(f"eps={e:+d}")
+    return "forward and backward for " + ", ".join(out)
