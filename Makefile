@@ -1,13 +1,14 @@
 # snmotion: two commands on a fresh machine with Python 3.11 and a C compiler.
 #   make run    set up .venv if needed and run the main job
 #   make test   set up .venv if needed and run the whole test suite
+#   make bench  benchmarks (timings live here, never in tests)
 
 PYTHON ?= $(shell command -v python3.11 || command -v python3)
 VENV   := .venv
 PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.snmotion-installed
 
-.PHONY: run test setup clean
+.PHONY: run test bench setup clean
 
 $(STAMP): pyproject.toml
 	@test -x $(PY) || $(PYTHON) -m venv $(VENV)
@@ -18,7 +19,12 @@ $(STAMP): pyproject.toml
 setup: $(STAMP)
 
 run: $(STAMP)
+	$(PY) -m derive report
 	$(PY) -m verify run
+
+bench: $(STAMP)
+	$(PY) bench/bench_derive_report.py 3
+	$(PY) bench/bench_reference.py
 
 test: $(STAMP)
 	$(PY) -m pytest -n 2

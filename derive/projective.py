@@ -22,7 +22,7 @@ import sympy as sp
 from mpmath import mp
 
 from . import data as D
-from .registry import register
+from .registry import Tex, register
 
 SECTION = "1-3: problem, projective map, lemma"
 
@@ -119,9 +119,7 @@ def check_eq_1():
 
 @register("claim_general_position_preserved", "claim",
           "the new points beta_i y_i are in general position when the old ones are",
-          SECTION, sp.Eq(sp.Symbol(r"\det Y_{\hat i}"),
-                         sp.Symbol(r"\det(U + t p^T)") * sp.Symbol(r"\det X_{\hat i}")
-                         * sp.Symbol(r"\prod_{j \ne i} \alpha_j / \beta_j")),
+          SECTION, Tex(r"\det Y_{\hat i} = \det(U + t p^T)\,\det X_{\hat i} \prod_{j \ne i} \alpha_j / \beta_j"),
           derived_from=("eq_1", "eq_12"), methods=("mpmath 60 digits",))
 def check_general_position_preserved():
     """Y_i D_beta = (U + t p^T) X_i D_alpha, so det Y_i = det(U + t p^T) det X_i

@@ -8,7 +8,7 @@ from mpmath import mp
 
 from . import data as D
 from .projective import L, U, _rational_vec, lam, n, p, t
-from .registry import register
+from .registry import Tex, register
 
 SECTION = "4-15: reformulation"
 
@@ -38,7 +38,7 @@ def _minor(M, i):
 
 
 @register("eq_4", "equation", "eps_i = sgn(det(x_1..^x_i..x_{n+1}) det(y_1..^y_i..y_{n+1}))", SECTION,
-          sp.Eq(sp.Symbol("epsilon_i"), sp.sign(sp.Symbol(r"\det X_{\hat i}") * sp.Symbol(r"\det Y_{\hat i}"))),
+          Tex(r"\varepsilon_i = \operatorname{sgn}\left(\det X_{\hat i}\,\det Y_{\hat i}\right)"),
           derived_from=("eq_1",), methods=("exact rational",))
 def check_eq_4():
     """eps_i is what fixes the signs of the ratios of (2): with x_{n+1} = X c,

@@ -17,7 +17,7 @@ from typing import Callable
 
 import sympy as sp
 
-__all__ = ["Entry", "Erratum", "register", "erratum", "REGISTRY", "METHODS", "KINDS", "run_check",
+__all__ = ["Tex", "Entry", "Erratum", "register", "erratum", "REGISTRY", "METHODS", "KINDS", "run_check",
            "CheckResult"]
 
 METHODS = {
@@ -30,6 +30,17 @@ METHODS = {
 KINDS = ("equation", "lemma", "case", "claim", "erratum")
 
 REGISTRY: dict[str, "Entry"] = {}
+
+
+class Tex(str):
+    """A statement given directly as LaTeX, for steps that are not a single
+    SymPy expression (rendered as is)."""
+
+
+def to_latex(obj) -> str:
+    if isinstance(obj, (tuple, list)):
+        return r",\quad ".join(to_latex(s) for s in obj)
+    return str(obj) if isinstance(obj, str) else sp.latex(obj)
 
 
 @dataclass
@@ -46,10 +57,7 @@ class Entry:
 
     @property
     def latex(self) -> str:
-        st = self.statement
-        if isinstance(st, (tuple, list)):
-            return r",\quad ".join(sp.latex(s) for s in st)
-        return sp.latex(st) if not isinstance(st, str) else st
+        return to_latex(self.statement)
 
     @property
     def method(self) -> str:

@@ -12,7 +12,7 @@ from mpmath import mp
 from . import data as D
 from .algebra import Gram
 from .reformulation import Dm, I, a, b, eps, lam, n, t, u, V, _zero
-from .registry import register
+from .registry import Tex, register
 
 SECTION = "17-35: non-zero translation"
 
@@ -73,7 +73,7 @@ def check_eq_18():
 
 
 @register("eq_19", "equation", "lambda^2 D = diag(lambda^2 delta_1^2, lambda^2 delta_2^2, 1, ..., 1)", SECTION,
-          sp.Eq(lam ** 2 * Dm, sp.Symbol(r"\operatorname{diag}(\lambda^2\delta_1^2, \lambda^2\delta_2^2, 1, \dots, 1)")),
+          Tex(r"\lambda^2 D = \operatorname{diag}(\lambda^2\delta_1^2, \lambda^2\delta_2^2, 1, \dots, 1)"),
           derived_from=("eq_18",), methods=("mpmath 60 digits",))
 def check_eq_19():
     """On instances: the singular values sigma_2..sigma_{n-1} of L all equal
@@ -127,7 +127,7 @@ def check_eq_22():
 
 
 @register("claim_19_two_dimensional", "claim", "(19) implies that the problem is really 2-dimensional", SECTION,
-          sp.Symbol(r"[a, b] = [e_1, e_2]"), derived_from=("eq_18", "eq_19"), methods=("mpmath 60 digits",))
+          Tex(r"[a, b] = [e_1, e_2]"), derived_from=("eq_18", "eq_19"), methods=("mpmath 60 digits",))
 def check_two_dimensional():
     """[a, b]^perp lies in the eigenspace of 1, so a and b lie in the span of
     the eigenvectors of delta_1, delta_2: on instances the components of a, b
@@ -144,7 +144,7 @@ def check_two_dimensional():
 
 @register("claim_n_gt_3_not_generic", "claim",
           "for n > 3 problem (1) has no solution in the generic case (n-2 equal eigenvalues is non-generic)",
-          SECTION, sp.Symbol(r"n > 3"), derived_from=("eq_19",), methods=("mpmath 60 digits",))
+          SECTION, Tex(r"n > 3:\ \text{(19) fails for generic data}"), derived_from=("eq_19",), methods=("mpmath 60 digits",))
 def check_not_generic():
     """Sign-consistent random data y_i = r_i L x_i with a random L (n = 4..6):
     the middle singular values are never equal (smallest relative gap > 1e-6),
@@ -181,7 +181,7 @@ def check_eq_23():
 
 
 @register("eq_24", "equation", "v = (a_1, a_2), w = (b_1, b_2), Dtilde = diag(delta_1^2, delta_2^2)/delta^2", SECTION,
-          sp.Eq(sp.Symbol(r"\tilde D"), DTILDE), derived_from=("eq_19", "eq_21", "eq_23"), methods=("symbolic",))
+          sp.Eq(sp.MatrixSymbol(r"\tilde{D}", 2, 2), DTILDE, evaluate=False), derived_from=("eq_19", "eq_21", "eq_23"), methods=("symbolic",))
 def check_eq_24():
     """With lambda = 1/delta (21), the 2x2 block of lambda^2 D is Dtilde, and
     lambda^n eps = eps delta^(-n)."""
@@ -201,7 +201,7 @@ def check_eq_25():
 
 
 @register("eq_26", "equation", "(I + v w^T)(I + w v^T) = Dtilde, 1 + v^T w = eps delta^(-n), |w| = 1", SECTION,
-          (sp.Eq(sp.Symbol(r"(I + v w^T)(I + w v^T)"), sp.Symbol(r"\tilde D")),
+          (Tex(r"(I + v w^T)(I + w v^T) = \tilde D"),
            sp.Eq(1 + v1 * w1 + v2 * w2, eps * delta ** (-n)), sp.Eq(w1 ** 2 + w2 ** 2, 1)),
           derived_from=("eq_14", "eq_23", "eq_24", "eq_25"), methods=("symbolic n = 2..6",))
 def check_eq_26():
@@ -225,7 +225,7 @@ def check_eq_26():
 
 
 @register("eq_27", "equation", "Sherman-Morrison: (I + v w^T)^(-1) = I - v w^T / (1 + v^T w)", SECTION,
-          sp.Eq(sp.Symbol(r"(I + v w^T)^{-1}"), sp.Symbol(r"I - \frac{v w^T}{1 + v^T w}")),
+          Tex(r"(I + v w^T)^{-1} = I - \frac{v w^T}{1 + v^T w}"),
           methods=("symbolic general n", "symbolic n = 2..6"))
 def check_eq_27():
     g = Gram(["v", "w"])
@@ -245,7 +245,7 @@ def check_eq_27():
 
 
 @register("eq_28", "equation", "(I + v w^T)^(-1) = I - eps delta^n v w^T", SECTION,
-          sp.Eq(sp.Symbol(r"(I + v w^T)^{-1}"), sp.Symbol(r"I - \varepsilon\delta^n v w^T")),
+          Tex(r"(I + v w^T)^{-1} = I - \varepsilon\delta^n v w^T"),
           derived_from=("eq_26", "eq_27"), methods=("symbolic general n",))
 def check_eq_28():
     """With v.w = eps delta^-n - 1, for eps = +1 and -1."""
@@ -265,7 +265,7 @@ def _gram26(e):
 
 
 @register("eq_29", "equation", "w^T + v^T = (w^T - eps delta^n w^T v w^T) Dtilde", SECTION,
-          sp.Eq(sp.Symbol("w^T + v^T"), sp.Symbol(r"(w^T - \varepsilon\delta^n w^T v w^T)\tilde D")),
+          Tex(r"w^T + v^T = (w^T - \varepsilon\delta^n w^T v w^T)\tilde D"),
           derived_from=("eq_26", "eq_28"), methods=("symbolic general n",))
 def check_eq_29():
     """Multiplying (26)(i) on the left by w^T (I + v w^T)^{-1} (see
@@ -280,7 +280,7 @@ def check_eq_29():
 
 
 @register("eq_30", "equation", "w + v = eps delta^n Dtilde w", SECTION,
-          sp.Eq(sp.Symbol("w + v"), sp.Symbol(r"\varepsilon\delta^n\tilde D w")),
+          Tex(r"w + v = \varepsilon\delta^n\tilde D w"),
           derived_from=("eq_29",), methods=("symbolic general n", "symbolic"))
 def check_eq_30():
     """Transposing (29) and 1 - eps delta^n v^T w = eps delta^n; checked

@@ -1,0 +1,419 @@
+"""Section "Classifying solutions": (36)-(51) and the cases I-VI.
+
+Cases are stated with the paper's alpha_1^2, alpha_2^2 of (33), named
+kappa_1, kappa_2 in the code (alpha_i are the depths of (1)).
+"""
+from __future__ import annotations
+
+import itertools
+
+import sympy as sp
+from mpmath import mp
+
+from . import data as D
+from .algebra import Gram
+from .reformulation import I, L
+from .reformulation import a, b, eps, lam, n, u, V, _zero
+from .registry import Tex, register
+from .translation import (CIRCLE, DELTA2_OF, DTILDE, ELLIPSE, EPS, G1, G2, KAPPA1, KAPPA2, V_OF_W, delta,
+                          delta1, delta2, k1, k2, w1, w2)
+
+SECTION = "36-51: classification"
+
+U = sp.MatrixSymbol("U", n, n)
+p = sp.MatrixSymbol("p", n, 1)
+
+#: (49)
+W1_SQ = (k2 - 1) / (k2 - k1)
+W2_SQ = (1 - k1) / (k2 - k1)
+#: (21)
+LAMBDA_OF_DELTA = 1 / delta
+#: (50)
+SIGNS = ((1, 1), (1, -1), (-1, 1), (-1, -1))
+#: (37)
+U_FORMULA = lam * L * (I - u * p.T / (lam ** n * eps))
+
+
+def _chain_on(kind, ns=(3, 4, 5, 6), seeds=(0, 1)):
+    from .chain import run
+    out = []
+    with mp.workdps(D.WORK):
+        for k in ns:
+            for s in seeds:
+                d = D.instance_data(k, kind, s)
+                out.append((d, run(d.X, d.Y)))
+    return out
+
+
+def _is_truth(c, d):
+    with mp.workdps(D.WORK):
+        return _is_truth_at(c, d)
+
+
+def _is_truth_at(c, d):
+    return D.small(D.maxabs(c.U - d.U)) and D.small(D.maxabs(c.t - d.t)) and \
+        D.small(D.maxabs(c.p - d.p) / max(1, D.maxabs(d.p)))
+
+
+@register("eq_36", "equation", "U = lambda L (I + u p^T)^(-1) = lambda L (I - u p^T / (lambda^n eps))", SECTION,
+          sp.Eq(U, U_FORMULA), derived_from=("eq_15", "eq_27", "eq_13"),
+          methods=("symbolic general n",))
+def check_eq_36():
+    """(I + u p^T)(I - u p^T/(1 + p.u)) = I in the rank-one algebra; p^T u =
+    a^T V V^T b = a^T b (V orthogonal); and 1 + a^T b = lambda^n eps by (13)."""
+    g = Gram(["u", "p"])
+    Uu, Pp = g.vec("u"), g.vec("p")
+    prod = (g.eye() + g.outer(Uu, Pp)) * (g.eye() - g.outer(Uu, Pp).scale(1 / (1 + g.dot("p", "u"))))
+    assert (prod - g.eye()).is_zero()
+    assert _zero((V.T * a).T * (V.T * b) - a.T * b, (V * V.T, I))
+    return "Sherman-Morrison for I + u p^T [every n]; p^T u = a^T b"
+
+
+@register("eq_37", "equation", "p = V^T a, u = V^T b, U = lambda L (I - u p^T / (lambda^n eps)), t = U u", SECTION,
+          (sp.Eq(p, V.T * a), sp.Eq(u, V.T * b), sp.Eq(U, U_FORMULA)),
+          derived_from=("eq_36",), methods=("mpmath 60 digits",))
+def check_eq_37():
+    """Given only the truth's (a, b) and the data's L, V, lambda, eps, (37)
+    gives back the truth's p, U and t."""
+    ds = D.consistent(kinds=("generic", "eps_minus", "case_I", "case_II"))
+    with mp.workdps(D.WORK):
+        for d in ds:
+            pp, uu = d.V.T * d.a, d.V.T * d.b
+            UU = d.L * d.lam * (mp.eye(d.n) - uu * pp.T / (d.lam ** d.n * d.eps))
+            assert D.small(D.maxabs(UU - d.U)) and D.small(D.maxabs(UU * uu - d.t))
+            assert D.small(D.maxabs(pp - d.p) / D.maxabs(d.p))
+    return f"(37) reproduces U, t, p on {D.describe(ds)}"
+
+
+def _solve35(kk1, kk2):
+    return sp.solve([ELLIPSE.subs({k1: kk1, k2: kk2}), CIRCLE], [w1, w2], dict=True)
+
+
+@register("case_I", "case", "case I (alpha_1^2 = 1, alpha_2^2 != 1): w = psi (1, 0), one solution after (40)",
+          SECTION, sp.Eq(sp.Matrix([w1, w2]), sp.Matrix([sp.Symbol("psi"), 0])),
+          derived_from=("eq_35", "eq_31", "eq_40"), methods=("symbolic", "mpmath 60 digits"))
+def check_case_I():
+    """(35) with kappa_1 = 1 != kappa_2 has exactly the solutions (+-1, 0);
+    (31) gives v = psi (eps delta^(n-2) delta_1^2 - 1, 0) = psi (eps delta^-n kappa_1 - 1, 0).
+    On case-I instances the chain finds case I and exactly one candidate with
+    all depths positive, the truth."""
+    kk2 = sp.Symbol("kappa_2", positive=True)
+    sols = sp.solve([ELLIPSE.subs({k1: 1, k2: kk2}), CIRCLE], [w1, w2], dict=True)
+    sols = [s for s in sols if sp.simplify(kk2 - 1) != 0]
+    got = {(s[w1], s[w2]) for s in sols}
+    assert got == {(1, 0), (-1, 0)}, got
+    # the identity delta^(n-2) delta_1^2 = delta^-n kappa_1 with kappa_1 = delta^(2n-2) delta_1^2 (33)
+    assert sp.simplify(delta ** (n - 2) * delta1 ** 2 - delta ** (-n) * delta ** (2 * n - 2) * delta1 ** 2) == 0
+    res = _chain_on("case_I")
+    for d, ch in res:
+        assert ch.case == "I", ch.case
+        ok = [c for c in ch.candidates if c.alpha_signs_ok]
+        assert len(ok) == 1 and _is_truth(ok[0], d)
+    return f"(35) gives w = (+-1, 0); chain: case I, one solution = truth on {len(res)} instances (n = 3..6)"
+
+
+@register("eq_38", "equation", "a = psi (eps delta^-n - 1)(1, 0, ..., 0), b = psi (1, 0, ..., 0)", SECTION,
+          (sp.Eq(a, sp.Symbol("psi") * (eps * delta ** (-n) - 1) * sp.Matrix([1, 0, 0])),
+           sp.Eq(b, sp.Symbol("psi") * sp.Matrix([1, 0, 0]))),
+          derived_from=("case_I", "eq_23", "eq_24"), methods=("symbolic",))
+def check_eq_38():
+    """In case I, kappa_1 = 1 means delta_2 = delta, so delta_1 = delta^(1-n) by
+    (22) and g_1 = eps delta^(n-2) delta_1^2 - 1 = eps delta^-n - 1."""
+    g1 = G1.subs(delta1, DELTA2_OF.subs(delta1, delta)).subs(delta2, delta)
+    assert sp.simplify(sp.powsimp(sp.expand(g1 - (eps * delta ** (-n) - 1)), force=True)) == 0
+    assert sp.simplify(KAPPA1.subs(delta2, delta) - 1) == 0
+    return "g_1 = eps delta^-n - 1 when delta_2 = delta (every n)"
+
+
+@register("eq_39", "equation", "p = V^T a", SECTION, sp.Eq(p, V.T * a), derived_from=("eq_15", "eq_38"),
+          methods=("mpmath 60 digits",))
+def check_eq_39():
+    """On case-I instances the truth's p is V^T a for a of (38) with one psi."""
+    with mp.workdps(D.WORK):
+        for k in (3, 4, 5, 6):
+            for s in (0, 1):
+                d = D.instance_data(k, "case_I", s)
+                dl = d.sigma[-1]
+                e1 = d.V[0, :].T
+                hits = [psi for psi in (1, -1)
+                        if D.small(D.maxabs(e1 * (psi * (d.eps * dl ** (-k) - 1)) - d.p) / D.maxabs(d.p))]
+                assert len(hits) == 1
+    return "truth p = V^T a(psi) for exactly one psi on 8 case-I instances"
+
+
+@register("eq_40", "equation", "p^T x_1 > 0", SECTION, Tex(r"p^T x_1 > 0"),
+          derived_from=("eq_1", "eq_39"), methods=("symbolic", "mpmath 60 digits"))
+def check_eq_40():
+    """(1)(ii) gives p^T x_1 = 1/alpha_1 > 0; since the two psi give p and -p,
+    exactly one passes (on case-I instances)."""
+    al = sp.Symbol("alpha_1", positive=True)
+    assert (1 / al).is_positive
+    for d, ch in _chain_on("case_I"):
+        assert sum(c.passes_x1 for c in ch.candidates) == 1
+    return "p^T x_1 = 1/alpha_1 > 0; exactly one psi passes on 8 case-I instances"
+
+
+@register("case_II", "case", "case II (alpha_1^2 != 1, alpha_2^2 = 1): indices 1 and 2 interchanged", SECTION,
+          sp.Eq(sp.Matrix([w1, w2]), sp.Matrix([0, sp.Symbol("psi")])),
+          derived_from=("case_I",), methods=("symbolic", "mpmath 60 digits"))
+def check_case_II():
+    kk1 = sp.Symbol("kappa_1", positive=True)
+    sols = sp.solve([ELLIPSE.subs({k1: kk1, k2: 1}), CIRCLE], [w1, w2], dict=True)
+    assert {(s[w1], s[w2]) for s in sols} == {(0, 1), (0, -1)}
+    res = _chain_on("case_II")
+    for d, ch in res:
+        assert ch.case == "II"
+        ok = [c for c in ch.candidates if c.alpha_signs_ok]
+        assert len(ok) == 1 and _is_truth(ok[0], d)
+    return f"(35) gives w = (0, +-1); chain: case II, one solution = truth on {len(res)} instances"
+
+
+@register("eq_41", "equation", "delta_1 = delta_2 = delta", SECTION, sp.Eq(delta1, delta2),
+          derived_from=("eq_33",), methods=("symbolic",))
+def check_eq_41():
+    assert sp.solve(sp.Eq(KAPPA1, 1), delta2) == [delta] and sp.solve(sp.Eq(KAPPA2, 1), delta1) == [delta]
+    return "kappa_1 = 1 iff delta_2 = delta; kappa_2 = 1 iff delta_1 = delta (positive roots)"
+
+
+@register("eq_42", "equation", "v = (eps delta^n - 1) w, hence delta = 1", SECTION,
+          sp.Eq(sp.Matrix([sp.Symbol("v_1"), sp.Symbol("v_2")]), (eps * delta ** n - 1) * sp.Matrix([w1, w2])),
+          derived_from=("eq_31", "eq_41", "eq_26"), methods=("symbolic",))
+def check_eq_42():
+    """(31) with Dtilde = I; then 1 + v^T w = eps delta^n must equal eps delta^-n,
+    whose only positive root is delta = 1."""
+    vv = V_OF_W.subs({delta1: delta, delta2: delta})
+    assert sp.simplify(vv - (eps * delta ** n - 1) * sp.Matrix([w1, w2])) == sp.zeros(2, 1)
+    for k in (3, 4, 5, 6):
+        for e in EPS:
+            assert sp.solve(sp.Eq(e * delta ** k, e * delta ** (-k)), delta) == [1]
+    return "v = (eps delta^n - 1) w; eps delta^n = eps delta^-n only at delta = 1 (n = 3..6)"
+
+
+@register("eq_43", "equation", "a = (eps - 1) b, b = (w_1, w_2, 0, ..., 0), |w| = 1", SECTION,
+          sp.Eq(a, (eps - 1) * b), derived_from=("eq_42", "eq_23"), methods=("symbolic",))
+def check_eq_43():
+    assert sp.simplify((eps * delta ** n - 1).subs(delta, 1) - (eps - 1)) == 0
+    return "eps delta^n - 1 = eps - 1 at delta = 1"
+
+
+@register("eq_44", "equation", "p = V^T a = (eps - 1) V^T b", SECTION, sp.Eq(p, (eps - 1) * V.T * b),
+          derived_from=("eq_43", "eq_15"), methods=("symbolic general n",))
+def check_eq_44():
+    assert _zero(V.T * ((eps - 1) * b) - (eps - 1) * V.T * b)
+    return "V^T (eps - 1) b = (eps - 1) V^T b"
+
+
+@register("eq_45", "equation", "eps = -1", SECTION, sp.Eq(eps, -1), derived_from=("eq_44", "eq_1"),
+          methods=("symbolic",))
+def check_eq_45():
+    """eps is +-1; eps = 1 gives p = 0, impossible by (1)(ii)."""
+    allowed = [e for e in EPS if (sp.Integer(e) - 1) != 0]
+    assert allowed == [-1]
+    return "eps = 1 makes p = (eps - 1) V^T b = 0"
+
+
+@register("eq_46", "equation", "lambda L = U V^T (I - 2 b b^T) V", SECTION,
+          sp.Eq(lam * L, U * V.T * (I - 2 * b * b.T) * V), derived_from=("eq_8", "eq_45"),
+          methods=("symbolic general n",))
+def check_eq_46():
+    lhs = U * (I + (V.T * b) * (-2 * V.T * b).T)
+    rhs = U * V.T * (I - 2 * b * b.T) * V
+    assert _zero(lhs - rhs, (V.T * V, I))
+    return "U (I + u p^T) with u = V^T b, p = -2 V^T b equals U V^T (I - 2 b b^T) V [every n]"
+
+
+@register("eq_47", "equation", "U = lambda L V^T (I - 2 b b^T) V", SECTION,
+          sp.Eq(U, lam * L * V.T * (I - 2 * b * b.T) * V), derived_from=("eq_46", "eq_17"),
+          methods=("symbolic general n",))
+def check_eq_47():
+    """(I - 2 b b^T)^2 = I when |b| = 1 (rank-one algebra, every n), and then
+    (V^T (I - 2bb^T) V)^2 = I."""
+    g = Gram(["b"], {("b", "b"): 1})
+    B = g.vec("b")
+    R = g.eye() - g.outer(B, B).scale(2)
+    assert (R * R - g.eye()).is_zero()
+    g2 = Gram(["b"])
+    B2 = g2.vec("b")
+    R2 = g2.eye() - g2.outer(B2, B2).scale(2)
+    assert not (R2 * R2 - g2.eye()).is_zero()       # the hypothesis |b| = 1 is needed
+    return "(I - 2 b b^T)^2 = I iff |b| = 1 [every n]"
+
+
+@register("eq_48", "equation", "lambda = 1 and L is orthogonal with det L = -1 (a priori condition of case III)",
+          SECTION, (sp.Eq(lam, 1), sp.Eq(L.T * L, I), sp.Eq(sp.Determinant(L), -1)),
+          derived_from=("eq_47", "eq_7", "eq_45"), methods=("symbolic", "mpmath 60 digits"))
+def check_eq_48():
+    """U and V^T (I - 2bb^T) V orthogonal make lambda L orthogonal; with
+    |det L| = 1, lambda^(2n) = 1, so lambda = 1.  On case-III instances L is
+    orthogonal with det -1."""
+    for k in (3, 4, 5, 6):
+        assert sp.solve(sp.Eq(lam ** (2 * k), 1), lam) == [1]
+    from verify import instances
+    from .projective import projective_map
+    with mp.workdps(D.WORK):
+        for k in (3, 4, 5, 6):
+            inst = instances.make(k, "case_III", 0)
+            Lr = projective_map(inst.x, inst.y)
+            assert D.small(D.maxabs(Lr.T * Lr - mp.eye(k))) and D.small(mp.det(Lr) + 1)
+    return "lambda^(2n) = 1 has the positive root 1 only; L orthogonal, det -1 on 4 case-III instances"
+
+
+@register("case_III", "case", "case III (alpha_1^2 = alpha_2^2 = 1): a family, eps = -1, L orthogonal, det L = -1",
+          SECTION, sp.Eq(k1, k2), derived_from=("eq_41", "eq_42", "eq_43", "eq_44", "eq_45", "eq_46", "eq_47", "eq_48"),
+          methods=("symbolic", "mpmath 60 digits"))
+def check_case_III():
+    """(35) with kappa_1 = kappa_2 = 1 is the circle alone; the chain reports
+    case III on case-III instances (the family is checked in
+    erratum_43_case_III_family)."""
+    assert sp.simplify(ELLIPSE.subs({k1: 1, k2: 1}) - CIRCLE) == 0
+    from verify import instances
+    from .chain import run
+    with mp.workdps(D.WORK):
+        for k in (3, 4, 5, 6):
+            inst = instances.make(k, "case_III", 1)
+            assert run(inst.x, inst.y).case == "III"
+    return "ellipse = circle; chain: case III on 4 instances"
+
+
+def _no_real_point(kk1, kk2):
+    """(49) as the only candidates: w_1^2 w_2^2 < 0, or for kappa_1 = kappa_2
+    the difference ellipse - circle = (kappa - 1) is non-zero."""
+    prod = (W1_SQ * W2_SQ).subs({k1: kk1, k2: kk2})
+    return sp.simplify(prod).is_negative
+
+
+@register("case_IV", "case", "case IV (alpha_1^2 > 1, alpha_2^2 > 1): no solution", SECTION,
+          (sp.Gt(k1, 1), sp.Gt(k2, 1)), derived_from=("eq_35",), methods=("symbolic",))
+def check_case_IV():
+    """Eliminating w_2^2 from (35) leaves w_1^2 = (kappa_2 - 1)/(kappa_2 - kappa_1),
+    w_2^2 = (1 - kappa_1)/(kappa_2 - kappa_1): with kappa_i = 1 + s_i, s_i > 0,
+    their product is -s_1 s_2/(s_2 - s_1)^2 < 0, so no real w; for kappa_1 =
+    kappa_2 = kappa > 1, ellipse - kappa circle = kappa - 1 != 0."""
+    s1, s2 = sp.symbols("s_1 s_2", positive=True)
+    assert sp.simplify(sp.expand(ELLIPSE - k1 * CIRCLE - ((k2 - k1) * w2 ** 2 - 1 + k1))) == 0
+    assert _no_real_point(1 + s1, 1 + s1 + s2)
+    kk = sp.Symbol("kappa", positive=True)
+    assert sp.simplify(ELLIPSE.subs({k1: 1 + kk, k2: 1 + kk}) - (1 + kk) * CIRCLE - kk) == 0
+    return "w_1^2 w_2^2 < 0 for kappa_1, kappa_2 > 1; equal kappa: ellipse - kappa circle = kappa - 1"
+
+
+@register("case_V", "case", "case V (corrected: alpha_1^2 < 1, alpha_2^2 < 1): no solution", SECTION,
+          (sp.Lt(k1, 1), sp.Lt(k2, 1)), derived_from=("eq_35",), methods=("symbolic",))
+def check_case_V():
+    """kappa_i = 1 - s_i with 0 < s_i < 1: the product w_1^2 w_2^2 is again
+    negative; see erratum_case_V_condition for the printed condition."""
+    s1, s2 = sp.symbols("s_1 s_2", positive=True)
+    prod = sp.simplify((W1_SQ * W2_SQ).subs({k1: 1 - s1 - s2, k2: 1 - s1}))
+    assert prod.is_negative
+    kk = sp.Symbol("kappa", positive=True)
+    assert sp.simplify(ELLIPSE.subs({k1: 1 - kk, k2: 1 - kk}) - (1 - kk) * CIRCLE + kk) == 0
+    return "w_1^2 w_2^2 < 0 for kappa_1, kappa_2 < 1; equal kappa: ellipse - kappa circle = -kappa"
+
+
+@register("eq_49", "equation", "w_1 = +-sqrt((alpha_2^2 - 1)/(alpha_2^2 - alpha_1^2)), "
+          "w_2 = +-sqrt((1 - alpha_1^2)/(alpha_2^2 - alpha_1^2))", SECTION,
+          (sp.Eq(w1 ** 2, W1_SQ), sp.Eq(w2 ** 2, W2_SQ)), derived_from=("eq_35",), methods=("symbolic",))
+def check_eq_49():
+    """(49) solves (35), and they are the only solutions (linear in w_1^2, w_2^2
+    with determinant kappa_2 - kappa_1 != 0)."""
+    sub = {w1: sp.sqrt(W1_SQ), w2: sp.sqrt(W2_SQ)}
+    assert sp.simplify(CIRCLE.subs(sub)) == 0 and sp.simplify(ELLIPSE.subs(sub)) == 0
+    X1, X2 = sp.symbols("X_1 X_2")
+    lin = sp.solve([k1 * X1 + k2 * X2 - 1, X1 + X2 - 1], [X1, X2], dict=True)
+    assert len(lin) == 1 and sp.simplify(lin[0][X1] - W1_SQ) == 0 and sp.simplify(lin[0][X2] - W2_SQ) == 0
+    return "(49) on the circle and the ellipse; unique in (w_1^2, w_2^2)"
+
+
+@register("case_VI", "case", "case VI (alpha_1^2 < 1 < alpha_2^2): four candidates for w", SECTION,
+          sp.And(sp.Lt(k1, 1), sp.Lt(1, k2)), derived_from=("eq_49", "eq_50", "eq_51", "eq_37", "eq_40"),
+          methods=("symbolic", "mpmath 60 digits"))
+def check_case_VI():
+    """For kappa_1 < 1 < kappa_2 both w_1^2 and w_2^2 lie in (0, 1): four
+    distinct real w.  On generic instances the chain finds case VI and the
+    truth among the candidates with all depths positive."""
+    s1, s2 = sp.symbols("s_1 s_2", positive=True)
+    sub = {k1: 1 - s1 / (1 + s1), k2: 1 + s2}        # kappa_1 in (0, 1), kappa_2 > 1
+    for wsq in (W1_SQ, W2_SQ):
+        val = sp.simplify(wsq.subs(sub))
+        assert val.is_positive and sp.simplify(1 - val).is_positive
+    res = _chain_on("generic") + _chain_on("eps_minus")
+    for d, ch in res:
+        assert ch.case == "VI" and len(ch.candidates) == 4
+        assert sum(_is_truth(c, d) and c.alpha_signs_ok for c in ch.candidates) == 1
+    return f"0 < w_i^2 < 1; chain: case VI with the truth among the valid candidates on {len(res)} instances"
+
+
+@register("eq_50", "equation", "the sign matrices S = diag(+-1, +-1) map solutions of (26) to solutions", SECTION,
+          Tex(r"S \in \{\operatorname{diag}(\pm 1, \pm 1)\}"), derived_from=("eq_26",), methods=("symbolic",))
+def check_eq_50():
+    vv = sp.Matrix([sp.Symbol("v_1"), sp.Symbol("v_2")])
+    ww = sp.Matrix([w1, w2])
+    for s in SIGNS:
+        S = sp.diag(*s)
+        lhs = (sp.eye(2) + S * vv * (S * ww).T) * (sp.eye(2) + S * ww * (S * vv).T)
+        rhs = S * (sp.eye(2) + vv * ww.T) * (sp.eye(2) + ww * vv.T) * S
+        assert sp.expand(lhs - rhs) == sp.zeros(2, 2)
+        assert S * DTILDE * S == DTILDE
+        assert sp.expand((S * vv).T * (S * ww) - vv.T * ww) == sp.zeros(1, 1)
+        assert sp.expand((S * ww).T * (S * ww) - ww.T * ww) == sp.zeros(1, 1)
+    return "for all four S: (26)(i)-(iii) are invariant"
+
+
+@register("eq_51", "equation", "a = (v, 0), b = (w, 0), S extended by the identity: all solutions of (14) are S a, S b",
+          SECTION, Tex(r"S \leftarrow \operatorname{diag}(S, 1, \dots, 1)"), derived_from=("eq_50", "eq_26"),
+          methods=("symbolic n = 2..6",))
+def check_eq_51():
+    for k in range(3, 7):
+        av = sp.Matrix([sp.Symbol("v_1"), sp.Symbol("v_2")] + [0] * (k - 2))
+        bv = sp.Matrix([w1, w2] + [0] * (k - 2))
+        lD = sp.diag(*([sp.Symbol("d_1"), sp.Symbol("d_2")] + [1] * (k - 2)))
+        for s in SIGNS:
+            S = sp.diag(*(list(s) + [1] * (k - 2)))
+            lhs = (sp.eye(k) + S * av * (S * bv).T) * (sp.eye(k) + S * bv * (S * av).T)
+            rhs = S * (sp.eye(k) + av * bv.T) * (sp.eye(k) + bv * av.T) * S
+            assert sp.expand(lhs - rhs) == sp.zeros(k, k) and S * lD * S == lD
+    return "the extended S preserve (14) for n = 3..6"
+
+
+@register("claim_cases_disjoint_complete", "claim",
+          "with delta_1 <= delta_2 (so alpha_1^2 <= alpha_2^2) the six cases, V corrected, are disjoint and complete",
+          SECTION, Tex(r"\{\mathrm{I}, \mathrm{II}, \mathrm{III}, \mathrm{IV}, \mathrm{V}, \mathrm{VI}\}\ \text{disjoint and complete}"), derived_from=("case_I", "case_II", "case_III",
+                                                                          "case_IV", "case_V", "case_VI"),
+          methods=("symbolic",))
+def check_cases_complete():
+    """Each of the 9 sign patterns of (kappa_1 - 1, kappa_2 - 1) compatible
+    with kappa_1 <= kappa_2 falls in exactly one case; the 3 others are
+    excluded by the ordering."""
+    cases = {
+        "I": lambda s1, s2: s1 == 0 and s2 != 0,
+        "II": lambda s1, s2: s1 != 0 and s2 == 0,
+        "III": lambda s1, s2: s1 == 0 and s2 == 0,
+        "IV": lambda s1, s2: s1 > 0 and s2 > 0,
+        "V": lambda s1, s2: s1 < 0 and s2 < 0,
+        "VI": lambda s1, s2: s1 < 0 < s2,
+    }
+    covered = 0
+    for s1, s2 in itertools.product((-1, 0, 1), repeat=2):
+        hits = [c for c, f in cases.items() if f(s1, s2)]
+        if s1 > s2:                       # kappa_1 > kappa_2: excluded by the ordering
+            assert hits in ([], ["I"], ["II"]) and not (s1 > 0 > s2 and hits)
+            continue
+        assert len(hits) == 1, (s1, s2, hits)
+        covered += 1
+    assert covered == 6
+    # the ordering is automatic: sorting the singular values ascending gives kappa_1 <= kappa_2
+    assert sp.simplify(KAPPA2 - KAPPA1 - delta ** 2 * (delta2 ** 2 - delta1 ** 2) / (delta1 ** 2 * delta2 ** 2)) == 0
+    return "6 ordered patterns, one case each; kappa_2 - kappa_1 has the sign of delta_2 - delta_1"
+
+
+@register("claim_pairwise_negations", "claim",
+          "the four candidates are pairwise negations (p, u) -> (-p, -u); U is unchanged, t and p change sign",
+          SECTION, sp.Eq(U_FORMULA.subs({u: -u, p: -p}), U_FORMULA), derived_from=("eq_37", "eq_50"),
+          methods=("symbolic general n",))
+def check_pairwise_negations():
+    Um = lam * L * (I - (-u) * (-p).T / (lam ** n * eps))
+    assert _zero(Um - U_FORMULA)
+    for s in SIGNS:
+        neg = (-s[0], -s[1])
+        assert neg in SIGNS
+    return "U(-u, -p) = U(u, p) [every n]; S and -S pair up the four candidates"
