@@ -20,7 +20,8 @@ def run_all():
     return [(e, run_check(e)) for e in entries()]
 
 
-def text_table(rows, out=sys.stdout):
+def text_table(rows, out=None):
+    out = out or sys.stdout
     w_id = max(len(e.id) for e, _ in rows)
     print(f"{'entry':<{w_id}}  {'kind':<8}  {'statement':<60}  {'derived from':<28}  {'method':<44}  "
           f"{'status':<6}  {'s':>5}", file=out)

@@ -90,11 +90,12 @@ def _fmt(v):
     return "-" if v is None else mp.nstr(v, 2)
 
 
-def run_table(ns=(3, 4, 5, 6), random_per_n=25, dps=60, out=sys.stdout) -> bool:
+def run_table(ns=(3, 4, 5, 6), random_per_n=25, dps=60, out=None) -> bool:
     """Solve the built-in set with the reference and print, per (n, kind): how
     many instances got the expected case and reason, the solution counts, how
     often the ground truth was found, and the worst residuals.  Returns True
     when everything agrees."""
+    out = out or sys.stdout
     gate = mp.mpf(10) ** (-(dps // 2))
     t0 = time.perf_counter()
     rows = OrderedDict()
