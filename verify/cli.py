@@ -45,7 +45,29 @@ def _reference_backend(problems, dps, tol):
         yield result_to_json(reference_solve(pr.x, pr.y, dps=dps, tol=tol))
 
 
-BACKENDS = {"reference": _reference_backend}
+def _c_backend(problems, dps, tol):
+    """The generated C solver (float64): inputs are validated exactly as for
+    the reference, then rounded to double."""
+    from . import cbackend
+    parsed = []
+    with mp.workdps(dps + GUARD_DIGITS):
+        for k, pr in enumerate(problems):
+            try:
+                p = parse_problem(pr["x"], pr["y"])
+            except ProblemError as e:
+                raise e.at(k) from None
+            parsed.append(([[float(p.x[r, c]) for c in range(p.x.cols)] for r in range(p.n)],
+                           [[float(p.y[r, c]) for c in range(p.y.cols)] for r in range(p.n)]))
+    for k, (x, y) in enumerate(parsed):
+        if not all(abs(v) < float("inf") for row in x + y for v in row):
+            raise ProblemError("an entry overflows double precision", k)
+        try:
+            yield cbackend.solve_json(x, y)
+        except cbackend.CBackendError as e:
+            raise ProblemError(str(e), k) from None
+
+
+BACKENDS = {"reference": _reference_backend, "c": _c_backend}
 
 
 def _cmd_solve(args) -> int:

@@ -1,0 +1,602 @@
+"""``python -m derive codegen``: C99 solvers of problem (1) for fixed n, generated
+from the registered SymPy expressions of derive/.
+
+What is generated from SymPy (with common subexpressions eliminated across
+all outputs of a block, integer powers expanded by SymPy's C printer):
+
+* block (21)/(31)/(33)/(49): from delta, delta_1, delta_2, eps to lambda,
+  lambda^n eps, kappa_1, kappa_2, w_1^2, w_2^2, g_1, g_2
+  (derive.translation.KAPPA1/KAPPA2/G1/G2, derive.classification.W1_SQ/W2_SQ,
+  LAMBDA_OF_DELTA);
+* block (37): U = lambda L (I - u p^T / (lambda^n eps)) and t = U u for
+  symbolic L, u, p (derive.classification.U_FORMULA).
+
+The linear-algebra kernels the method needs (determinants and solves by LU
+with partial pivoting, one-sided Jacobi SVD for (15)) are emitted from the
+fixed-size templates below, with the loop bounds fixed by n.
+
+The output is deterministic: no timestamps, no hash-ordered iteration; the
+header names the SymPy version, because a different version may print a
+different (equally correct) expression.
+"""
+from __future__ import annotations
+
+import argparse
+import os
+import sys
+
+import sympy as sp
+from sympy.printing.c import C99CodePrinter
+
+from . import classification as C
+from . import translation as T
+from .reformulation import L as Lsym, eps as eps_sym, lam as lam_sym, n as n_sym, p as p_sym, u as u_sym
+
+DEFAULT_OUT = "generated"
+
+TOLERANCES = {
+    "SNM_TOL_GP": ("1e-10", "general position: every n x n minor of x and of y must have "
+                            "|det| / prod |columns| (Hadamard ratio, scale-free) above this"),
+    "SNM_TOL_EQ": ("1e-10", "equal singular values and kappa = 1 (cases I, II, III, pure rotation, "
+                            "the multiplicity (19)): relative difference at most this"),
+    "SNM_TOL_DEPTH": ("1e-12", "a depth counts as positive when p^T x_i > tol |p| |x_i|"),
+    "SNM_TOL_RES": ("1e-8", "a candidate is rejected when a residual of (1) exceeds this "
+                             "(relative); it only guards against non-solutions, the accuracy "
+                             "is measured by python -m verify check"),
+}
+
+
+class _Printer(C99CodePrinter):
+    """C99 printer that expands small integer powers into products."""
+
+    def _print_Pow(self, expr):
+        b, e = expr.base, expr.exp
+        if e.is_Integer and 1 < abs(int(e)) <= 8:
+            base = self.parenthesize(b, 100)
+            prod = "*".join([base] * abs(int(e)))
+            return f"({prod})" if e > 0 else f"(1.0/({prod}))"
+        if e == -1:
+            return f"(1.0/{self.parenthesize(b, 100)})"
+        return super()._print_Pow(expr)
+
+
+def _c(expr) -> str:
+    return _Printer().doprint(expr)
+
+
+def _ops(exprs) -> int:
+    return int(sum(sp.count_ops(e) for e in exprs))
+
+
+def _cse_block(outputs, names, indent="    "):
+    """C statements for the outputs (a list of SymPy expressions), with
+    common subexpressions shared across all of them.  Returns (code, ops)."""
+    syms = sp.numbered_symbols("x", start=0)
+    repl, reduced = sp.cse(outputs, symbols=syms, optimizations="basic", order="canonical")
+    lines = []
+    for s, e in repl:
+        lines.append(f"{indent}const double {s} = {_c(e)};")
+    for name, e in zip(names, reduced):
+        lines.append(f"{indent}{name} = {_c(e)};")
+    return "\n".join(lines), _ops([e for _, e in repl] + list(reduced))
+
+
+def scalar_block(n: int):
+    """(21), (31), (33), (49) for fixed n, from the registered expressions."""
+    d, d1, d2 = sp.symbols("delta delta1 delta2", positive=True)
+    e = sp.Symbol("eps", real=True, nonzero=True)
+    sub = {T.delta: d, T.delta1: d1, T.delta2: d2, T.eps: e, T.n: n}
+    k1 = T.KAPPA1.subs(sub)
+    k2 = T.KAPPA2.subs(sub)
+    w1sq = C.W1_SQ.subs({T.k1: T.KAPPA1, T.k2: T.KAPPA2}).subs(sub)
+    w2sq = C.W2_SQ.subs({T.k1: T.KAPPA1, T.k2: T.KAPPA2}).subs(sub)
+    g1 = T.G1.subs(sub)
+    g2 = T.G2.subs(sub)
+    lam = C.LAMBDA_OF_DELTA.subs(sub)
+    lamn_eps = (lam_sym ** n_sym * eps_sym).subs({lam_sym: lam, n_sym: n, eps_sym: e})
+    outs = [lam, lamn_eps, k1, k2, w1sq, w2sq, g1, g2]
+    names = ["out[0]", "out[1]", "out[2]", "out[3]", "out[4]", "out[5]", "out[6]", "out[7]"]
+    code, ops = _cse_block(outs, names)
+    code = code.replace("delta1", "d1").replace("delta2", "d2")
+    return code, ops
+
+
+def motion_block(n: int):
+    """(37) for fixed n: U = lambda L (I - u p^T/(lambda^n eps)), t = U u."""
+    Ls = sp.Matrix(n, n, lambda r, c: sp.Symbol(f"L[{r * n + c}]"))
+    us = sp.Matrix(n, 1, lambda r, c: sp.Symbol(f"u[{r}]"))
+    ps = sp.Matrix(n, 1, lambda r, c: sp.Symbol(f"p[{r}]"))
+    lam, lne = sp.symbols("lam lamn_eps")
+    expr = C.U_FORMULA.subs({n_sym: n})
+    U = expr.subs({lam_sym ** n * eps_sym: lne}).subs({Lsym: Ls, u_sym: us, p_sym: ps, lam_sym: lam})
+    U = sp.Matrix(sp.ImmutableMatrix(U.doit()).subs(lam ** n * eps_sym, lne))
+    Ulist = [U[r, c] for r in range(n) for c in range(n)]
+    tlist = [sum(U[r, c] * us[c] for c in range(n)) for r in range(n)]
+    names = [f"U[{k}]" for k in range(n * n)] + [f"t[{k}]" for k in range(n)]
+    code, ops = _cse_block(Ulist + tlist, names)
+    return code, ops
+
+
+HEADER = """/* GENERATED FILE - DO NOT EDIT.
+ * {what}
+ * Generated by `python -m derive codegen` from derive/classification.py and
+ * derive/translation.py (Svensson & Naeve 1987, equations cited below) with
+ * SymPy {sympy}.  Operation counts (SymPy count_ops after CSE): {ops}.
+ * Tolerances (scale-free):
+{tols}
+ */
+"""
+
+
+def _tol_comment():
+    return "\n".join(f" *   {k} = {v}: {doc}" for k, (v, doc) in TOLERANCES.items())
+
+
+H_TEMPLATE = """#ifndef SNM_N{n}_H
+#define SNM_N{n}_H
+
+/* Problem (1) for n = {n}: directions x, y are {n} x {m} row-major arrays
+ * (x[r * {m} + i] is coordinate r of point i).  Matrices in the result are
+ * {n} x {n} row-major. */
+
+#define SNM_N{n}_MAXSOL 2
+
+/* negative return values */
+#define SNM_NULL_ARGUMENT        (-1)
+#define SNM_NONFINITE_INPUT      (-2)
+#define SNM_NOT_GENERAL_POSITION (-3)
+#define SNM_INCONSISTENT_SIGNS   (-4)
+#define SNM_MULTIPLICITY_FAILS   (-5)
+#define SNM_NO_REAL_INTERSECTION (-6)
+#define SNM_NO_POSITIVE_DEPTHS   (-7)
+
+/* cases */
+#define SNM_CASE_NONE          0
+#define SNM_CASE_PURE_ROTATION 1
+#define SNM_CASE_I             2
+#define SNM_CASE_II            3
+#define SNM_CASE_III           4
+#define SNM_CASE_VI            6
+
+typedef struct {{
+    double U[{nn}];
+    double t[{n}];
+    double p[{n}];
+    double alpha[{m}];
+    double beta[{m}];
+}} snm_solution_n{n};
+
+typedef struct {{
+    int status;              /* the return value */
+    int kase;                /* SNM_CASE_*; for SNM_NO_POSITIVE_DEPTHS the case whose candidates failed */
+    int eps;                 /* epsilon of (4)-(5), or 0 */
+    int family;              /* 1: kase is PURE_ROTATION or III and sol[0] is one member */
+    int nsol;
+    double L[{nn}];           /* the map of (2) with the sign rule, |det L| = 1 */
+    double sigma[{n}];        /* singular values of L, ascending */
+    snm_solution_n{n} sol[SNM_N{n}_MAXSOL];
+}} snm_result_n{n};
+
+/* Returns the number of solutions (1 or 2; 1 for a family, whose member is
+ * sol[0] and family = 1), or a negative SNM_* status.  Never writes NaN or
+ * infinity into a solution it returns. */
+int snm_solve_n{n}(const double x[{nm}], const double y[{nm}], snm_result_n{n} *out);
+
+/* A member of a family result: pure rotation takes param = p (any vector with
+ * p^T x_i > 0), case III param = u (non-zero, u^T x_i < 0 after
+ * normalising).  Returns 1 and fills *sol, or SNM_NO_POSITIVE_DEPTHS. */
+int snm_family_member_n{n}(const snm_result_n{n} *res, const double x[{nm}], const double y[{nm}],
+                          const double param[{n}], snm_solution_n{n} *sol);
+
+#endif
+"""
+
+C_TEMPLATE = r"""#include "snm_n{n}.h"
+#include <math.h>
+#include <string.h>
+
+#define N {n}
+#define M {m}
+#define SNM_TOL_GP {tol_gp}
+#define SNM_TOL_EQ {tol_eq}
+#define SNM_TOL_DEPTH {tol_depth}
+#define SNM_TOL_RES {tol_res}
+
+/* determinant of an N x N matrix (row-major copy destroyed), LU with partial pivoting */
+static double det_lu(double a[N * N])
+{{
+    double d = 1.0;
+    int k, r, c;
+    for (k = 0; k < N; ++k) {{
+        int piv = k;
+        double best = fabs(a[k * N + k]);
+        for (r = k + 1; r < N; ++r)
+            if (fabs(a[r * N + k]) > best) {{ best = fabs(a[r * N + k]); piv = r; }}
+        if (best == 0.0) return 0.0;
+        if (piv != k) {{
+            for (c = 0; c < N; ++c) {{ double s = a[k * N + c]; a[k * N + c] = a[piv * N + c]; a[piv * N + c] = s; }}
+            d = -d;
+        }}
+        d *= a[k * N + k];
+        for (r = k + 1; r < N; ++r) {{
+            double f = a[r * N + k] / a[k * N + k];
+            for (c = k + 1; c < N; ++c) a[r * N + c] -= f * a[k * N + c];
+        }}
+    }}
+    return d;
+}}
+
+/* solve A z = b for NRHS right-hand sides (b is N x NRHS row-major, overwritten by z) */
+static int lu_solve(double a[N * N], double *b, int nrhs)
+{{
+    int k, r, c, j;
+    for (k = 0; k < N; ++k) {{
+        int piv = k;
+        double best = fabs(a[k * N + k]);
+        for (r = k + 1; r < N; ++r)
+            if (fabs(a[r * N + k]) > best) {{ best = fabs(a[r * N + k]); piv = r; }}
+        if (best == 0.0) return 0;
+        if (piv != k) {{
+            for (c = 0; c < N; ++c) {{ double s = a[k * N + c]; a[k * N + c] = a[piv * N + c]; a[piv * N + c] = s; }}
+            for (j = 0; j < nrhs; ++j) {{ double s = b[k * nrhs + j]; b[k * nrhs + j] = b[piv * nrhs + j]; b[piv * nrhs + j] = s; }}
+        }}
+        for (r = k + 1; r < N; ++r) {{
+            double f = a[r * N + k] / a[k * N + k];
+            for (c = k + 1; c < N; ++c) a[r * N + c] -= f * a[k * N + c];
+            for (j = 0; j < nrhs; ++j) b[r * nrhs + j] -= f * b[k * nrhs + j];
+        }}
+    }}
+    for (k = N - 1; k >= 0; --k)
+        for (j = 0; j < nrhs; ++j) {{
+            double s = b[k * nrhs + j];
+            for (c = k + 1; c < N; ++c) s -= a[k * N + c] * b[c * nrhs + j];
+            b[k * nrhs + j] = s / a[k * N + k];
+        }}
+    return 1;
+}}
+
+/* columns of an N x M array without column `skip`, as an N x N row-major matrix */
+static void minor_of(const double *v, int skip, double out[N * N])
+{{
+    int r, i, c;
+    for (r = 0; r < N; ++r)
+        for (i = 0, c = 0; i < M; ++i)
+            if (i != skip) out[r * N + c++] = v[r * M + i];
+}}
+
+static double col_norm(const double *v, int i)
+{{
+    double s = 0.0;
+    int r;
+    for (r = 0; r < N; ++r) s += v[r * M + i] * v[r * M + i];
+    return sqrt(s);
+}}
+
+/* (15): one-sided Jacobi SVD of L: L V = W diag(sigma); V's columns are the
+ * eigenvectors of L^T L = V diag(sigma^2) V^T, sorted so that sigma ascends.
+ * At most 60 sweeps (each a full cycle of plane rotations). */
+static void svd_jacobi(const double L[N * N], double sigma[N], double V[N * N])
+{{
+    double A[N * N];
+    int sweep, i, j, r, k;
+    memcpy(A, L, sizeof A);
+    for (r = 0; r < N * N; ++r) V[r] = 0.0;
+    for (r = 0; r < N; ++r) V[r * N + r] = 1.0;
+    for (sweep = 0; sweep < 60; ++sweep) {{
+        int rotated = 0;
+        for (i = 0; i < N - 1; ++i)
+            for (j = i + 1; j < N; ++j) {{
+                double a = 0.0, b = 0.0, g = 0.0, zeta, tt, cs, sn;
+                for (r = 0; r < N; ++r) {{
+                    a += A[r * N + i] * A[r * N + i];
+                    b += A[r * N + j] * A[r * N + j];
+                    g += A[r * N + i] * A[r * N + j];
+                }}
+                if (g == 0.0 || fabs(g) <= 1e-17 * sqrt(a * b)) continue;
+                rotated = 1;
+                zeta = (b - a) / (2.0 * g);
+                tt = (zeta >= 0.0 ? 1.0 : -1.0) / (fabs(zeta) + sqrt(1.0 + zeta * zeta));
+                cs = 1.0 / sqrt(1.0 + tt * tt);
+                sn = cs * tt;
+                for (r = 0; r < N; ++r) {{
+                    double ai = A[r * N + i], aj = A[r * N + j];
+                    A[r * N + i] = cs * ai - sn * aj;
+                    A[r * N + j] = sn * ai + cs * aj;
+                    ai = V[r * N + i]; aj = V[r * N + j];
+                    V[r * N + i] = cs * ai - sn * aj;
+                    V[r * N + j] = sn * ai + cs * aj;
+                }}
+            }}
+        if (!rotated) break;
+    }}
+    for (k = 0; k < N; ++k) {{
+        double s = 0.0;
+        for (r = 0; r < N; ++r) s += A[r * N + k] * A[r * N + k];
+        sigma[k] = sqrt(s);
+    }}
+    /* selection sort by sigma, ascending, moving V's columns along */
+    for (i = 0; i < N - 1; ++i) {{
+        int best = i;
+        for (j = i + 1; j < N; ++j) if (sigma[j] < sigma[best]) best = j;
+        if (best != i) {{
+            double s = sigma[i]; sigma[i] = sigma[best]; sigma[best] = s;
+            for (r = 0; r < N; ++r) {{ s = V[r * N + i]; V[r * N + i] = V[r * N + best]; V[r * N + best] = s; }}
+        }}
+    }}
+}}
+
+/* (21), (31), (33), (49): out = lambda, lambda^n eps, kappa_1, kappa_2, w_1^2, w_2^2, g_1, g_2 */
+static void closed_form_scalars(double delta, double d1, double d2, double eps, double out[8])
+{{
+{scalar_code}
+}}
+
+/* (37): U = lambda L (I - u p^T / (lambda^n eps)), t = U u */
+static void motion(const double L[N * N], double lam, double lamn_eps, const double u[N], const double p[N],
+                   double U[N * N], double t[N])
+{{
+{motion_code}
+}}
+
+/* (40) on every x_i, then every condition of (1); 1 if (U, t, p) is a solution */
+static int accept(const double *x, const double *y, const double U[N * N], const double t[N], const double p[N],
+                  snm_solution_n{n} *s)
+{{
+    double pn = 0.0, worst = 0.0;
+    int i, r, c;
+    for (r = 0; r < N; ++r) pn += p[r] * p[r];
+    pn = sqrt(pn);
+    for (i = 0; i < M; ++i) {{
+        double px = 0.0, img[N], yy = 0.0, yi = 0.0, res = 0.0, sz = 0.0, a, b;
+        for (r = 0; r < N; ++r) px += p[r] * x[r * M + i];
+        if (!(px > SNM_TOL_DEPTH * pn * col_norm(x, i))) return 0;
+        a = 1.0 / px;
+        for (r = 0; r < N; ++r) {{
+            double s = t[r];
+            for (c = 0; c < N; ++c) s += U[r * N + c] * x[c * M + i] * a;
+            img[r] = s;
+            yy += y[r * M + i] * y[r * M + i];
+            yi += y[r * M + i] * s;
+        }}
+        b = yi / yy;
+        if (!(b > 0.0)) return 0;
+        for (r = 0; r < N; ++r) {{
+            double e = img[r] - b * y[r * M + i];
+            res += e * e;
+            sz += img[r] * img[r];
+        }}
+        res = sqrt(res) / (sqrt(sz) > 1.0 ? sqrt(sz) : 1.0);
+        if (res > worst) worst = res;
+        s->alpha[i] = a;
+        s->beta[i] = b;
+    }}
+    for (r = 0; r < N; ++r)
+        for (c = 0; c < N; ++c) {{
+            double g = 0.0;
+            int k;
+            for (k = 0; k < N; ++k) g += U[k * N + r] * U[k * N + c];
+            g -= (r == c) ? 1.0 : 0.0;
+            if (fabs(g) > worst) worst = fabs(g);
+        }}
+    if (!(worst <= SNM_TOL_RES)) return 0;   /* also rejects NaN */
+    for (r = 0; r < N * N; ++r) if (!isfinite(U[r])) return 0;
+    for (r = 0; r < N; ++r) if (!isfinite(t[r]) || !isfinite(p[r])) return 0;
+    for (i = 0; i < M; ++i) if (!isfinite(s->alpha[i]) || !isfinite(s->beta[i])) return 0;
+    memcpy(s->U, U, sizeof s->U);
+    memcpy(s->t, t, sizeof s->t);
+    memcpy(s->p, p, sizeof s->p);
+    return 1;
+}}
+
+static int fail(snm_result_n{n} *out, int status)
+{{
+    out->status = status;
+    out->nsol = 0;
+    return status;
+}}
+
+/* a q with q^T x_i > 0 for every i, or 0 if none (the cone of (16) is empty) */
+static int cone_point(const double *x, double q[N])
+{{
+    double X[N * N], c[N], w[N], s = 0.0;
+    int j, r, k = 0;
+    for (r = 0; r < N; ++r) for (j = 0; j < N; ++j) X[r * N + j] = x[r * M + j];
+    for (r = 0; r < N; ++r) c[r] = x[r * M + N];
+    if (!lu_solve(X, c, 1)) return 0;
+    for (j = 1; j < N; ++j) if (c[j] > c[k]) k = j;
+    if (!(c[k] > 0.0)) return 0;
+    for (j = 0; j < N; ++j) if (j != k) s += fabs(c[j]);
+    for (j = 0; j < N; ++j) w[j] = (j == k) ? (1.0 + s) / c[k] : 1.0;
+    /* q = X^{{-T}} w */
+    for (r = 0; r < N; ++r) for (j = 0; j < N; ++j) X[j * N + r] = x[r * M + j];
+    memcpy(q, w, sizeof w);
+    return lu_solve(X, q, 1);
+}}
+
+int snm_family_member_n{n}(const snm_result_n{n} *res, const double x[{nm}], const double y[{nm}],
+                          const double param[N], snm_solution_n{n} *sol)
+{{
+    double U[N * N], t[N], p[N], u[N], nu = 0.0;
+    int r, c;
+    if (!res || !x || !y || !param || !sol || !res->family) return SNM_NULL_ARGUMENT;
+    if (res->kase == SNM_CASE_PURE_ROTATION) {{
+        memcpy(U, res->L, sizeof U);
+        for (r = 0; r < N; ++r) {{ t[r] = 0.0; p[r] = param[r]; }}
+    }} else {{
+        for (r = 0; r < N; ++r) nu += param[r] * param[r];
+        nu = sqrt(nu);
+        if (!(nu > 0.0) || !isfinite(nu)) return SNM_NO_POSITIVE_DEPTHS;
+        for (r = 0; r < N; ++r) u[r] = param[r] / nu;
+        for (r = 0; r < N; ++r)          /* (47): U = L (I - 2 u u^T), t = U u = -L u, p = -2u */
+            for (c = 0; c < N; ++c) {{
+                double s = 0.0;
+                int k;
+                for (k = 0; k < N; ++k) s += res->L[r * N + k] * ((k == c ? 1.0 : 0.0) - 2.0 * u[k] * u[c]);
+                U[r * N + c] = s;
+            }}
+        for (r = 0; r < N; ++r) {{
+            double s = 0.0;
+            for (c = 0; c < N; ++c) s += U[r * N + c] * u[c];
+            t[r] = s;
+            p[r] = -2.0 * u[r];
+        }}
+    }}
+    return accept(x, y, U, t, p, sol) ? 1 : SNM_NO_POSITIVE_DEPTHS;
+}}
+
+int snm_solve_n{n}(const double x[{nm}], const double y[{nm}], snm_result_n{n} *out)
+{{
+    double mnr[N * N], dx[M], dy[M], L[N * N], V[N * N], sc[8];
+    double c[N], d[N], Z[N * N], det, scale, delta, d1, d2, q[N];
+    int i, r, k, eps = 0, ncand = 0;
+    double wv[4][2];
+    if (!x || !y || !out) return SNM_NULL_ARGUMENT;
+    memset(out, 0, sizeof *out);
+    for (i = 0; i < N * M; ++i)
+        if (!isfinite(x[i]) || !isfinite(y[i])) return fail(out, SNM_NONFINITE_INPUT);
+    /* (1): general position, scale-free */
+    for (i = 0; i < M; ++i) {{
+        double hx = 1.0, hy = 1.0, nxi, nyi;
+        for (k = 0; k < M; ++k) {{
+            if (k == i) continue;
+            nxi = col_norm(x, k);
+            nyi = col_norm(y, k);
+            if (!(nxi > 0.0) || !(nyi > 0.0)) return fail(out, SNM_NOT_GENERAL_POSITION);
+            hx *= nxi;
+            hy *= nyi;
+        }}
+        minor_of(x, i, mnr);
+        dx[i] = det_lu(mnr);
+        minor_of(y, i, mnr);
+        dy[i] = det_lu(mnr);
+        if (!(fabs(dx[i]) > SNM_TOL_GP * hx) || !(fabs(dy[i]) > SNM_TOL_GP * hy))
+            return fail(out, SNM_NOT_GENERAL_POSITION);
+    }}
+    /* (4)-(5) */
+    for (i = 0; i < M; ++i) {{
+        int e = (dx[i] > 0.0) == (dy[i] > 0.0) ? 1 : -1;
+        if (i == 0) eps = e;
+        else if (e != eps) return fail(out, SNM_INCONSISTENT_SIGNS);
+    }}
+    out->eps = eps;
+    /* (2) with the sign rule: L = Y diag(d/c) X^{{-1}}, scaled by |det|^(-1/n) > 0 */
+    for (r = 0; r < N; ++r) for (k = 0; k < N; ++k) mnr[r * N + k] = x[r * M + k];
+    for (r = 0; r < N; ++r) c[r] = x[r * M + N];
+    if (!lu_solve(mnr, c, 1)) return fail(out, SNM_NOT_GENERAL_POSITION);
+    for (r = 0; r < N; ++r) for (k = 0; k < N; ++k) mnr[r * N + k] = y[r * M + k];
+    for (r = 0; r < N; ++r) d[r] = y[r * M + N];
+    if (!lu_solve(mnr, d, 1)) return fail(out, SNM_NOT_GENERAL_POSITION);
+    /* L^T = X^{{-T}} (Y diag(d/c))^T: solve X^T Z = (Y diag(d/c))^T */
+    for (r = 0; r < N; ++r) for (k = 0; k < N; ++k) mnr[r * N + k] = x[k * M + r];
+    for (k = 0; k < N; ++k) for (r = 0; r < N; ++r) Z[k * N + r] = y[r * M + k] * d[k] / c[k];
+    if (!lu_solve(mnr, Z, N)) return fail(out, SNM_NOT_GENERAL_POSITION);
+    for (r = 0; r < N; ++r) for (k = 0; k < N; ++k) L[r * N + k] = Z[k * N + r];
+    memcpy(mnr, L, sizeof mnr);
+    det = det_lu(mnr);
+    if (!(det != 0.0) || !isfinite(det)) return fail(out, SNM_NOT_GENERAL_POSITION);
+    scale = pow(fabs(det), -1.0 / N);
+    for (r = 0; r < N * N; ++r) L[r] *= scale;
+    memcpy(out->L, L, sizeof L);
+    /* (15) */
+    svd_jacobi(L, out->sigma, V);
+    /* (16), (48): all singular values equal */
+    if (out->sigma[N - 1] - out->sigma[0] <= SNM_TOL_EQ * out->sigma[N - 1]) {{
+        out->kase = eps == 1 ? SNM_CASE_PURE_ROTATION : SNM_CASE_III;
+        out->family = 1;
+        if (!cone_point(x, q)) return fail(out, SNM_NO_POSITIVE_DEPTHS);
+        if (eps == -1) for (r = 0; r < N; ++r) q[r] = -q[r];
+        if (snm_family_member_n{n}(out, x, y, q, &out->sol[0]) != 1) return fail(out, SNM_NO_POSITIVE_DEPTHS);
+        out->nsol = 1;
+        out->status = 1;
+        return 1;
+    }}
+    /* (19): the n-2 middle singular values equal (erratum_19_which_delta) */
+    if (out->sigma[N - 2] - out->sigma[1] > SNM_TOL_EQ * out->sigma[N - 2]) {{
+        if (out->sigma[N - 3] - out->sigma[0] <= SNM_TOL_EQ * out->sigma[N - 3] ||
+            out->sigma[N - 1] - out->sigma[2] <= SNM_TOL_EQ * out->sigma[N - 1])
+            return fail(out, SNM_NO_REAL_INTERSECTION);
+        return fail(out, SNM_MULTIPLICITY_FAILS);
+    }}
+    {{
+        double lg = 0.0;
+        for (k = 1; k < N - 1; ++k) lg += log(out->sigma[k]);
+        delta = exp(lg / (N - 2));
+    }}
+    d1 = out->sigma[0];
+    d2 = out->sigma[N - 1];
+    closed_form_scalars(delta, d1, d2, (double)eps, sc);
+    if (fabs(sc[2] - 1.0) <= SNM_TOL_EQ) {{                 /* case I (38) */
+        out->kase = SNM_CASE_I;
+        wv[0][0] = 1.0; wv[0][1] = 0.0; wv[1][0] = -1.0; wv[1][1] = 0.0; ncand = 2;
+    }} else if (fabs(sc[3] - 1.0) <= SNM_TOL_EQ) {{          /* case II */
+        out->kase = SNM_CASE_II;
+        wv[0][0] = 0.0; wv[0][1] = 1.0; wv[1][0] = 0.0; wv[1][1] = -1.0; ncand = 2;
+    }} else {{                                               /* case VI (49), (50) */
+        double w1 = sqrt(sc[4] > 0.0 ? sc[4] : 0.0), w2 = sqrt(sc[5] > 0.0 ? sc[5] : 0.0);
+        out->kase = SNM_CASE_VI;
+        wv[0][0] = w1; wv[0][1] = w2; wv[1][0] = w1; wv[1][1] = -w2;
+        wv[2][0] = -w1; wv[2][1] = w2; wv[3][0] = -w1; wv[3][1] = -w2; ncand = 4;
+    }}
+    for (k = 0; k < ncand; ++k) {{
+        double u[N], p[N], U[N * N], t[N];
+        snm_solution_n{n} s;
+        /* (31), (51), (37): a = (g1 w1, g2 w2, 0..), b = (w1, w2, 0..), p = V^T a, u = V^T b */
+        for (r = 0; r < N; ++r) {{
+            u[r] = V[r * N + 0] * wv[k][0] + V[r * N + N - 1] * wv[k][1];
+            p[r] = V[r * N + 0] * sc[6] * wv[k][0] + V[r * N + N - 1] * sc[7] * wv[k][1];
+        }}
+        motion(L, sc[0], sc[1], u, p, U, t);
+        if (accept(x, y, U, t, p, &s) && out->nsol < SNM_N{n}_MAXSOL) out->sol[out->nsol++] = s;
+    }}
+    if (out->nsol == 0) return fail(out, SNM_NO_POSITIVE_DEPTHS);
+    out->status = out->nsol;
+    return out->nsol;
+}}
+"""
+
+
+def generate(n: int, sympy_version: str | None = None) -> dict[str, str]:
+    """The files for one n: {"snm_n3.h": ..., "snm_n3.c": ...}."""
+    if not isinstance(n, int) or n < 3:
+        raise ValueError(f"n must be an integer >= 3, got {n!r}")
+    ver = sympy_version or sp.__version__
+    scal, ops_s = scalar_block(n)
+    mot, ops_m = motion_block(n)
+    m = n + 1
+    tol = {k: v for k, (v, _) in TOLERANCES.items()}
+    ops = f"block (21)(31)(33)(49) {ops_s}, block (37) {ops_m}"
+    h = HEADER.format(what=f"Header of the n = {n} solver.", sympy=ver, ops=ops, tols=_tol_comment()) + \
+        H_TEMPLATE.format(n=n, m=m, nn=n * n, nm=n * m)
+    c = HEADER.format(what=f"The n = {n} solver of problem (1), C99, libm only, no allocation.", sympy=ver,
+                      ops=ops, tols=_tol_comment()) + \
+        C_TEMPLATE.format(n=n, m=m, nm=n * m, scalar_code=scal, motion_code=mot,
+                          tol_gp=tol["SNM_TOL_GP"], tol_eq=tol["SNM_TOL_EQ"], tol_depth=tol["SNM_TOL_DEPTH"],
+                          tol_res=tol["SNM_TOL_RES"])
+    return {f"snm_n{n}.h": h, f"snm_n{n}.c": c}
+
+
+def write(out_dir: str, ns=(3, 4, 5, 6)) -> list[str]:
+    cdir = os.path.join(out_dir, "c")
+    os.makedirs(cdir, exist_ok=True)
+    written = []
+    for n in ns:
+        for name, text in generate(n).items():
+            path = os.path.join(cdir, name)
+            with open(path, "w", encoding="utf-8", newline="\n") as fh:
+                fh.write(text)
+            written.append(path)
+    return written
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(prog="python -m derive codegen")
+    ap.add_argument("--out", default=DEFAULT_OUT, help="output folder (default: generated)")
+    ap.add_argument("--n", type=int, nargs="+", default=[3, 4, 5, 6])
+    args = ap.parse_args(argv)
+    bad = [k for k in args.n if k < 3]
+    if bad:
+        print(f"error: n must be >= 3, got {bad}", file=sys.stderr)
+        return 2
+    for path in write(args.out, args.n):
+        print(path)
+    return 0

@@ -1,0 +1,128 @@
+"""The generated C solvers (generated/c/snm_n<n>.c), compiled on first use and
+called through ctypes.
+
+The shared library is built with the system C compiler (``$CC``, default
+``cc``) into ``build/c-cache/`` next to the sources, named by the SHA-256 of
+the source, so an edited or regenerated source is rebuilt and a stale one is
+never loaded.
+"""
+from __future__ import annotations
+
+import ctypes
+import hashlib
+import os
+import subprocess
+from functools import lru_cache
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+SRC = ROOT / "generated" / "c"
+CACHE = ROOT / "build" / "c-cache"
+
+STATUS = {
+    -1: "null_argument",
+    -2: "non_finite_input",
+    -3: "not_in_general_position",
+    -4: "inconsistent_signs",
+    -5: "multiplicity_fails",
+    -6: "no_real_intersection",
+    -7: "no_positive_depths",
+}
+CASES = {0: "none", 1: "pure_rotation", 2: "I", 3: "II", 4: "III", 6: "VI"}
+
+
+class CBackendError(RuntimeError):
+    pass
+
+
+def _structs(n):
+    m = n + 1
+
+    class Sol(ctypes.Structure):
+        _fields_ = [("U", ctypes.c_double * (n * n)), ("t", ctypes.c_double * n), ("p", ctypes.c_double * n),
+                    ("alpha", ctypes.c_double * m), ("beta", ctypes.c_double * m)]
+
+    class Res(ctypes.Structure):
+        _fields_ = [("status", ctypes.c_int), ("kase", ctypes.c_int), ("eps", ctypes.c_int),
+                    ("family", ctypes.c_int), ("nsol", ctypes.c_int), ("L", ctypes.c_double * (n * n)),
+                    ("sigma", ctypes.c_double * n), ("sol", Sol * 2)]
+    return Sol, Res
+
+
+@lru_cache(maxsize=None)
+def library(n: int, flags: tuple = ("-O2",)):
+    src = SRC / f"snm_n{n}.c"
+    if not src.exists():
+        raise CBackendError(f"no generated C solver for n = {n} ({src}); run  python -m derive codegen --n {n}")
+    text = src.read_bytes() + (SRC / f"snm_n{n}.h").read_bytes() + " ".join(flags).encode()
+    digest = hashlib.sha256(text).hexdigest()[:16]
+    CACHE.mkdir(parents=True, exist_ok=True)
+    so = CACHE / f"libsnm_n{n}_{digest}.so"
+    if not so.exists():
+        cc = os.environ.get("CC", "cc")
+        tmp = so.with_suffix(f".{os.getpid()}.tmp")
+        cmd = [cc, "-std=c99", *flags, "-shared", "-fPIC", str(src), "-o", str(tmp), "-lm"]
+        r = subprocess.run(cmd, capture_output=True, text=True)
+        if r.returncode != 0:
+            raise CBackendError(f"compiling {src.name} failed:\n{r.stderr}")
+        os.replace(tmp, so)
+    lib = ctypes.CDLL(str(so))
+    Sol, Res = _structs(n)
+    f = getattr(lib, f"snm_solve_n{n}")
+    f.restype = ctypes.c_int
+    f.argtypes = [ctypes.POINTER(ctypes.c_double), ctypes.POINTER(ctypes.c_double), ctypes.POINTER(Res)]
+    return lib, f, Sol, Res
+
+
+def solve_floats(x, y):
+    """x, y: n x (n+1) nested lists of floats.  Returns (return value, Res)."""
+    n = len(x)
+    _, f, _, Res = library(n)
+    m = n + 1
+    X = (ctypes.c_double * (n * m))(*[float(x[r][c]) for r in range(n) for c in range(m)])
+    Y = (ctypes.c_double * (n * m))(*[float(y[r][c]) for r in range(n) for c in range(m)])
+    res = Res()
+    rv = f(X, Y, ctypes.byref(res))
+    return rv, res
+
+
+def _num(v: float) -> str:
+    return repr(float(v))
+
+
+def result_json(rv, res, n) -> dict:
+    """The C result in the JSON layout of ``python -m verify solve``."""
+    m = n + 1
+
+    def mat(a):
+        return [[_num(a[r * n + c]) for c in range(n)] for r in range(n)]
+
+    sols = []
+    for k in range(res.nsol if rv > 0 else 0):
+        s = res.sol[k]
+        sols.append({"U": mat(s.U), "t": [_num(v) for v in s.t], "p": [_num(v) for v in s.p],
+                     "alpha": [_num(v) for v in s.alpha], "beta": [_num(v) for v in s.beta]})
+    family = None
+    case = CASES.get(res.kase, "none") if rv > 0 else "none"
+    if rv > 0 and res.family:
+        family = {"kind": case, "parameter": "p" if case == "pure_rotation" else "u",
+                  "U": mat(res.L) if case == "pure_rotation" else None, "member": sols[0]}
+        sols = []
+    return {
+        "n": n,
+        "case": case,
+        "reason": STATUS.get(rv) if rv <= 0 else None,
+        "candidate_case": (CASES.get(res.kase) if rv == -7 and res.kase else None),
+        "solutions": sols,
+        "family": family,
+        "eps": res.eps or None,
+        "L": mat(res.L) if rv > 0 or rv in (-5, -6, -7) else None,
+        "sigma": [_num(v) for v in res.sigma] if rv > 0 or rv in (-5, -6, -7) else None,
+        "status": rv,
+    }
+
+
+def solve_json(x, y) -> dict:
+    n = len(x)
+    rv, res = solve_floats(x, y)
+    return result_json(rv, res, n)
