@@ -12,10 +12,10 @@ import sys
 from pathlib import Path
 
 import pytest
-from mpmath import mp
 
 from derive import codegen
-from verify import cbackend, instances, solve
+from verify import instances
+from verify.check import compare
 
 ROOT = Path(__file__).resolve().parent.parent
 GEN = ROOT / "generated" / "c"
@@ -115,64 +115,22 @@ def test_c_under_address_and_undefined_sanitizers(n, tmp_path):
     assert r.stdout.decode().strip() == f"checked {len(problems)}"
 
 
-def _floats(m):
-    return [[float(m[r, c]) for c in range(m.cols)] for r in range(m.rows)]
-
-
-def _cond(L):
-    s = mp.svd_r(L, compute_uv=False)
-    return max(s) / min(s)
-
-
-def _agree(inst, tol):
-    n = inst.n
-    ref = solve(inst.x, inst.y, dps=30)
-    rv, res = cbackend.solve_floats(_floats(inst.x), _floats(inst.y))
-    j = cbackend.result_json(rv, res, n)
-    assert j["case"] == ref.case, (inst.kind, inst.seed, ref.case, ref.reason, j["case"], j["reason"])
-    if ref.case == "none":
-        assert j["reason"] == ref.reason, (inst.kind, inst.seed, ref.reason, j["reason"])
-        return 0.0
-    if ref.family is not None:
-        assert res.family == 1
-        return 0.0
-    assert res.nsol == len(ref.solutions), (inst.kind, inst.seed)
-    worst = 0.0
-    with mp.workdps(30):
-        for sr in ref.solutions:
-            errs = []
-            for k in range(res.nsol):
-                sc = res.sol[k]
-                e = max(max(abs(float(sr.U[r, c]) - sc.U[r * n + c]) for r in range(n) for c in range(n)),
-                        max(abs(float(sr.t[r]) - sc.t[r]) for r in range(n)),
-                        max(abs(float(sr.p[r] - sc.p[r])) for r in range(n)) / float(mp.norm(sr.p)),
-                        max(abs(float(sr.alpha[i] - sc.alpha[i]) / float(sr.alpha[i])) for i in range(n + 1)),
-                        max(abs(float(sr.beta[i] - sc.beta[i]) / float(sr.beta[i])) for i in range(n + 1)))
-                errs.append(e)
-            worst = max(worst, min(errs))
-    if _cond(ref.L) < 1e3 and _depth_cond(inst, ref) < 1e2:
-        assert worst <= tol, (inst.kind, inst.seed, worst)
-    return worst
-
-
-def _depth_cond(inst, ref):
-    """max over solutions and points of |p| |x_i| / (p^T x_i): the condition
-    number of alpha_i = 1/(p^T x_i); a point near the horizon of a candidate
-    plane has a large one and its depth is correspondingly less accurate."""
-    worst = 0.0
-    with mp.workdps(30):
-        for s in ref.solutions:
-            for i in range(inst.n + 1):
-                xi = inst.x[:, i]
-                worst = max(worst, float(mp.norm(s.p) * mp.norm(xi) * s.alpha[i]))
+def _agree(inst, gate):
+    """verify.check.compare (the comparison the `verify check` command prints):
+    case and count must agree; values within `gate` on well-conditioned instances."""
+    c = compare(inst, "c")
+    assert c.case_agrees and c.count_agrees, (inst.kind, inst.seed, c.detail)
+    worst = max(c.errors.values()) if c.errors else 0.0
+    if c.well_conditioned:
+        assert worst <= gate, (inst.kind, inst.seed, c.errors)
     return worst
 
 
 @pytest.mark.parametrize("n", NS)
 def test_c_agrees_with_the_reference(n):
-    """Cases and solution counts agree everywhere; values to 1e-12 on
-    well-conditioned instances (cond L < 1e3 and every depth's condition
-    |p| |x_i| / p^T x_i < 1e2) of the generic and special kinds."""
+    """Cases and solution counts agree everywhere; values to 1e-12 on the
+    well-conditioned instances (verify.check.well_conditioned) of the generic
+    and special kinds."""
     worst = 0.0
     for s in range(100):
         worst = max(worst, _agree(instances.make(n, "generic", s), 1e-12))
@@ -186,9 +144,9 @@ def test_c_agrees_with_the_reference(n):
 
 @pytest.mark.parametrize("n", NS)
 def test_c_small_translation_agrees_in_case_and_count(n):
-    """|t| down to 1e-8: same case and count; the error grows like 1e-16/|t|
-    (reported, not gated at 1e-12)."""
+    """|t| down to 1e-8: same case and count; the error grows like 1e-14 d/|t|
+    (bounded here by 1e-11 d/|t|, not gated at 1e-12)."""
     for t_rel in ("1e-2", "1e-5", "1e-8"):
         for s in range(3):
             e = _agree(instances.make(n, "small_translation", s, t_rel=t_rel), 1.0)
-            assert e < 1e-14 / float(t_rel) * 1e3
+            assert e < 1e-11 / float(t_rel)

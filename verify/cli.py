@@ -3,6 +3,7 @@
     python -m verify solve [--backend reference] [--dps D] [--tol T] PROBLEMS.json
     python -m verify instances --n N --kind KIND [--seed S] [--count C] [--digits D]
     python -m verify run [--dps D] [--random R] [--n 3 4 5 6]
+    python -m verify check [--n 3 4 5 6] [--trials N] [--backend c]
 
 Errors in the input are reported as one line ``error: ...`` on stderr naming
 the problem's index, with exit status 2; a run whose results disagree with
@@ -169,6 +170,11 @@ def _cmd_run(args) -> int:
     return 0 if run_table(tuple(args.n), args.random, args.dps) else 1
 
 
+def _cmd_check(args) -> int:
+    from .check import run
+    return 0 if run(tuple(args.n), args.trials, tuple(args.backend), progress=not args.no_progress) else 1
+
+
 def _positive_int(lo):
     def conv(s):
         try:
@@ -209,6 +215,13 @@ def main(argv=None) -> int:
     r.add_argument("--random", type=_positive_int(0), default=25, help="random instances per n")
     r.add_argument("--dps", type=_positive_int(15), default=60)
     r.set_defaults(func=_cmd_run)
+
+    c = sub.add_parser("check", help="check the generated backends against the reference")
+    c.add_argument("--n", type=_positive_int(3), nargs="+", default=[3, 4, 5, 6])
+    c.add_argument("--trials", type=_positive_int(0), default=100, help="random instances per n")
+    c.add_argument("--backend", nargs="+", choices=["c"], default=["c"])
+    c.add_argument("--no-progress", action="store_true", help="no progress bar")
+    c.set_defaults(func=_cmd_check)
 
     args = ap.parse_args(argv)
     try:
