@@ -20,11 +20,15 @@ setup: $(STAMP)
 
 run: $(STAMP)
 	$(PY) -m derive report
+	$(PY) -m derive codegen
+	@git diff --quiet -- generated 2>/dev/null || echo "note: generated/ differs from the committed files (see git diff generated)"
 	$(PY) -m verify run
+	$(PY) -m verify check --trials 300
 
 bench: $(STAMP)
 	$(PY) bench/bench_derive_report.py 3
 	$(PY) bench/bench_reference.py
+	$(PY) bench/bench_c.py
 
 test: $(STAMP)
 	$(PY) -m pytest -n 2

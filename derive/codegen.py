@@ -292,7 +292,7 @@ static void svd_jacobi(const double L[N * N], double sigma[N], double V[N * N])
                     b += A[r * N + j] * A[r * N + j];
                     g += A[r * N + i] * A[r * N + j];
                 }}
-                if (g == 0.0 || fabs(g) <= 1e-17 * sqrt(a * b)) continue;
+                if (g == 0.0 || fabs(g) <= 4e-16 * sqrt(a * b)) continue;
                 rotated = 1;
                 zeta = (b - a) / (2.0 * g);
                 tt = (zeta >= 0.0 ? 1.0 : -1.0) / (fabs(zeta) + sqrt(1.0 + zeta * zeta));
@@ -575,16 +575,43 @@ def generate(n: int, sympy_version: str | None = None) -> dict[str, str]:
     return {f"snm_n{n}.h": h, f"snm_n{n}.c": c}
 
 
+MAKEFILE = """# GENERATED FILE - DO NOT EDIT (python -m derive codegen).
+# Build the generated solvers as they are: one static library per n.
+#   make            -> libsnm_n3.a ... libsnm_n6.a
+#   make CC=clang CFLAGS='-O3 -march=native'
+# Each solver is one .c and one .h, C99, libm only; compile it into your own
+# build instead if you prefer (cc -std=c99 -O2 -c snm_n3.c).
+CC     ?= cc
+CFLAGS ?= -O2
+NS     := 3 4 5 6
+
+all: $(foreach n,$(NS),libsnm_n$(n).a)
+
+libsnm_n%.a: snm_n%.o
+	$(AR) rcs $@ $<
+
+snm_n%.o: snm_n%.c snm_n%.h
+	$(CC) -std=c99 $(CFLAGS) -c $< -o $@
+
+clean:
+	rm -f *.o *.a
+
+.PHONY: all clean
+"""
+
+
 def write(out_dir: str, ns=(3, 4, 5, 6)) -> list[str]:
     cdir = os.path.join(out_dir, "c")
     os.makedirs(cdir, exist_ok=True)
     written = []
+    files = [("Makefile", MAKEFILE)]
     for n in ns:
-        for name, text in generate(n).items():
-            path = os.path.join(cdir, name)
-            with open(path, "w", encoding="utf-8", newline="\n") as fh:
-                fh.write(text)
-            written.append(path)
+        files += list(generate(n).items())
+    for name, text in files:
+        path = os.path.join(cdir, name)
+        with open(path, "w", encoding="utf-8", newline="\n") as fh:
+            fh.write(text)
+        written.append(path)
     return written
 
 

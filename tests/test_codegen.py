@@ -36,6 +36,10 @@ def test_generated_c_is_current(n):
                                    + _diff(committed, text, name)[:4000])
 
 
+def test_generated_makefile_is_current():
+    assert (GEN / "Makefile").read_text() == codegen.MAKEFILE
+
+
 def test_codegen_is_byte_identical_across_hash_seeds(tmp_path):
     outs = []
     for h in ("0", "4242"):

@@ -110,7 +110,7 @@ static void svd_jacobi(const double L[N * N], double sigma[N], double V[N * N])
                     b += A[r * N + j] * A[r * N + j];
                     g += A[r * N + i] * A[r * N + j];
                 }
-                if (g == 0.0 || fabs(g) <= 1e-17 * sqrt(a * b)) continue;
+                if (g == 0.0 || fabs(g) <= 4e-16 * sqrt(a * b)) continue;
                 rotated = 1;
                 zeta = (b - a) / (2.0 * g);
                 tt = (zeta >= 0.0 ? 1.0 : -1.0) / (fabs(zeta) + sqrt(1.0 + zeta * zeta));
