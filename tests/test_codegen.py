@@ -36,6 +36,14 @@ def test_generated_c_is_current(n):
                                    + _diff(committed, text, name)[:4000])
 
 
+@pytest.mark.parametrize("n", NS)
+def test_generated_python_is_current(n):
+    committed = (ROOT / "generated" / "python" / f"snm_n{n}.py").read_text()
+    text = codegen.generate_python(n)
+    assert committed == text, ("generated code is stale; run  python -m derive codegen\n"
+                               + _diff(committed, text, f"snm_n{n}.py")[:4000])
+
+
 def test_generated_makefile_is_current():
     assert (GEN / "Makefile").read_text() == codegen.MAKEFILE
 
@@ -119,10 +127,10 @@ def test_c_under_address_and_undefined_sanitizers(n, tmp_path):
     assert r.stdout.decode().strip() == f"checked {len(problems)}"
 
 
-def _agree(inst, gate):
+def _agree(inst, gate, backend="c"):
     """verify.check.compare (the comparison the `verify check` command prints):
     case and count must agree; values within `gate` on well-conditioned instances."""
-    c = compare(inst, "c")
+    c = compare(inst, backend)
     assert c.case_agrees and c.count_agrees, (inst.kind, inst.seed, c.detail)
     worst = max(c.errors.values()) if c.errors else 0.0
     if c.well_conditioned:
@@ -130,27 +138,71 @@ def _agree(inst, gate):
     return worst
 
 
+@pytest.mark.parametrize("backend", ["c", "python"])
 @pytest.mark.parametrize("n", NS)
-def test_c_agrees_with_the_reference(n):
+def test_backend_agrees_with_the_reference(n, backend):
     """Cases and solution counts agree everywhere; values to 1e-12 on the
     well-conditioned instances (verify.check.well_conditioned) of the generic
     and special kinds."""
     worst = 0.0
     for s in range(100):
-        worst = max(worst, _agree(instances.make(n, "generic", s), 1e-12))
+        worst = max(worst, _agree(instances.make(n, "generic", s), 1e-12, backend))
     for kind in instances.kinds_for(n):
         for s in range(4):
             if kind == "small_translation":
                 continue
-            worst = max(worst, _agree(instances.make(n, kind, s), 1e-12))
+            worst = max(worst, _agree(instances.make(n, kind, s), 1e-12, backend))
     print(f"n={n}: worst relative error {worst:.2e}")
 
 
+@pytest.mark.parametrize("backend", ["c", "python"])
 @pytest.mark.parametrize("n", NS)
-def test_c_small_translation_agrees_in_case_and_count(n):
+def test_small_translation_agrees_in_case_and_count(n, backend):
     """|t| down to 1e-8: same case and count; the error grows like 1e-14 d/|t|
     (bounded here by 1e-11 d/|t|, not gated at 1e-12)."""
     for t_rel in ("1e-2", "1e-5", "1e-8"):
         for s in range(3):
-            e = _agree(instances.make(n, "small_translation", s, t_rel=t_rel), 1.0)
+            e = _agree(instances.make(n, "small_translation", s, t_rel=t_rel), 1.0, backend)
             assert e < 1e-11 / float(t_rel)
+
+
+def _arrays(insts):
+    import numpy as np
+    f = [[[float(i.x[r, c]) for c in range(i.n + 1)] for r in range(i.n)] for i in insts]
+    g = [[[float(i.y[r, c]) for c in range(i.n + 1)] for r in range(i.n)] for i in insts]
+    return np.array(f), np.array(g)
+
+
+@pytest.mark.parametrize("n", NS)
+def test_python_batch_equals_one_by_one_and_has_no_nan(n):
+    """A mixed batch (every kind, plus garbage rows) gives row for row what
+    each problem gives alone, and valid rows hold only finite numbers."""
+    import numpy as np
+    from verify import pybackend
+    insts = [instances.make(n, k, s, digits=25) for k in instances.kinds_for(n) for s in range(2)]
+    x, y = _arrays(insts)
+    rng = np.random.default_rng(n)
+    junk = rng.standard_normal((6,) + x.shape[1:])
+    junk[0, 0, 0] = np.nan
+    junk[1, 1, 1] = np.inf
+    junk[2] = 0.0
+    junk[3] *= 1e300
+    x = np.concatenate([x, junk])
+    y = np.concatenate([y, rng.standard_normal(junk.shape)])
+    r = pybackend.solve_batch(x, y)
+    assert r["status"][len(insts)] == -2 and r["status"][len(insts) + 1] == -2 and r["status"][len(insts) + 2] == -3
+    for k in range(len(x)):
+        one = pybackend.solve_batch(x[k:k + 1], y[k:k + 1])
+        assert one["status"][0] == r["status"][k]
+        assert np.array_equal(one["U"][0], r["U"][k]) and np.array_equal(one["alpha"][0], r["alpha"][k])
+        for key in ("U", "t", "p", "alpha", "beta"):
+            assert np.isfinite(r[key][k, :r["nsol"][k]]).all()
+        if r["status"][k] > 0:
+            assert (r["alpha"][k, :r["nsol"][k]] > 0).all() and (r["beta"][k, :r["nsol"][k]] > 0).all()
+
+
+def test_python_backend_rejects_bad_shapes():
+    from verify import pybackend
+    mod = pybackend.module(3)
+    with pytest.raises(ValueError, match=r"shape \(batch, 3, 4\)"):
+        mod.solve([[1, 2, 3]], [[1, 2, 3]])

@@ -64,6 +64,14 @@ def backend_result(backend: str, inst):
                  "alpha": list(res.sol[k].alpha), "beta": list(res.sol[k].beta)}
                 for k in range(res.nsol)] if rv > 0 and not res.family else []
         return j["case"], j["reason"], bool(res.family and rv > 0), sols
+    if backend == "python":
+        from . import pybackend
+        r = pybackend.solve_batch([_floats(inst.x)], [_floats(inst.y)])
+        j = pybackend.result_json(r, 0, n)
+        sols = [{"U": list(r["U"][0, k].reshape(-1)), "t": list(r["t"][0, k]), "p": list(r["p"][0, k]),
+                 "alpha": list(r["alpha"][0, k]), "beta": list(r["beta"][0, k])}
+                for k in range(int(r["nsol"][0]))] if j["status"] > 0 and not r["family"][0] else []
+        return j["case"], j["reason"], bool(r["family"][0] and j["status"] > 0), sols
     raise ValueError(f"unknown backend {backend!r}")
 
 

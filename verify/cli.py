@@ -3,7 +3,7 @@
     python -m verify solve [--backend reference] [--dps D] [--tol T] PROBLEMS.json
     python -m verify instances --n N --kind KIND [--seed S] [--count C] [--digits D]
     python -m verify run [--dps D] [--random R] [--n 3 4 5 6]
-    python -m verify check [--n 3 4 5 6] [--trials N] [--backend c]
+    python -m verify check [--n 3 4 5 6] [--trials N] [--backend c python]
 
 Errors in the input are reported as one line ``error: ...`` on stderr naming
 the problem's index, with exit status 2; a run whose results disagree with
@@ -46,10 +46,8 @@ def _reference_backend(problems, dps, tol):
         yield result_to_json(reference_solve(pr.x, pr.y, dps=dps, tol=tol))
 
 
-def _c_backend(problems, dps, tol):
-    """The generated C solver (float64): inputs are validated exactly as for
-    the reference, then rounded to double."""
-    from . import cbackend
+def _float_problems(problems, dps):
+    """Validate as for the reference, then round to double."""
     parsed = []
     with mp.workdps(dps + GUARD_DIGITS):
         for k, pr in enumerate(problems):
@@ -62,13 +60,33 @@ def _c_backend(problems, dps, tol):
     for k, (x, y) in enumerate(parsed):
         if not all(abs(v) < float("inf") for row in x + y for v in row):
             raise ProblemError("an entry overflows double precision", k)
+    return parsed
+
+
+def _c_backend(problems, dps, tol):
+    """The generated C solver (float64)."""
+    from . import cbackend
+    for k, (x, y) in enumerate(_float_problems(problems, dps)):
         try:
             yield cbackend.solve_json(x, y)
         except cbackend.CBackendError as e:
             raise ProblemError(str(e), k) from None
 
 
-BACKENDS = {"reference": _reference_backend, "c": _c_backend}
+def _python_backend(problems, dps, tol):
+    """The generated numpy solver, one batch per n."""
+    from . import pybackend
+    floats = list(_float_problems(problems, dps))
+    out = [None] * len(floats)
+    for n in sorted({len(x) for x, _ in floats}):
+        idx = [k for k, (x, _) in enumerate(floats) if len(x) == n]
+        r = pybackend.solve_batch([floats[k][0] for k in idx], [floats[k][1] for k in idx])
+        for j, k in enumerate(idx):
+            out[k] = pybackend.result_json(r, j, n)
+    yield from out
+
+
+BACKENDS = {"reference": _reference_backend, "c": _c_backend, "python": _python_backend}
 
 
 def _cmd_solve(args) -> int:
@@ -219,7 +237,7 @@ def main(argv=None) -> int:
     c = sub.add_parser("check", help="check the generated backends against the reference")
     c.add_argument("--n", type=_positive_int(3), nargs="+", default=[3, 4, 5, 6])
     c.add_argument("--trials", type=_positive_int(0), default=100, help="random instances per n")
-    c.add_argument("--backend", nargs="+", choices=["c"], default=["c"])
+    c.add_argument("--backend", nargs="+", choices=["c", "python"], default=["c", "python"])
     c.add_argument("--no-progress", action="store_true", help="no progress bar")
     c.set_defaults(func=_cmd_check)
 
