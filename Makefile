@@ -21,6 +21,7 @@ setup: $(STAMP)
 run: $(STAMP)
 	$(PY) -m derive report
 	$(PY) -m derive codegen
+	$(PY) -m verify vectors
 	@git diff --quiet -- generated 2>/dev/null || echo "note: generated/ differs from the committed files (see git diff generated)"
 	$(PY) -m verify run
 	$(PY) -m verify check --trials 300

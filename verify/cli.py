@@ -3,6 +3,7 @@
     python -m verify solve [--backend reference] [--dps D] [--tol T] PROBLEMS.json
     python -m verify instances --n N --kind KIND [--seed S] [--count C] [--digits D]
     python -m verify run [--dps D] [--random R] [--n 3 4 5 6]
+    python -m verify vectors [--out generated/vectors] [--n 3 4 5 6]
     python -m verify check [--n 3 4 5 6] [--trials N] [--backend c python]
 
 Errors in the input are reported as one line ``error: ...`` on stderr naming
@@ -188,6 +189,13 @@ def _cmd_run(args) -> int:
     return 0 if run_table(tuple(args.n), args.random, args.dps) else 1
 
 
+def _cmd_vectors(args) -> int:
+    from .vectors import write
+    for path in write(args.out, tuple(args.n)):
+        print(path)
+    return 0
+
+
 def _cmd_check(args) -> int:
     from .check import run
     return 0 if run(tuple(args.n), args.trials, tuple(args.backend), progress=not args.no_progress) else 1
@@ -233,6 +241,11 @@ def main(argv=None) -> int:
     r.add_argument("--random", type=_positive_int(0), default=25, help="random instances per n")
     r.add_argument("--dps", type=_positive_int(15), default=60)
     r.set_defaults(func=_cmd_run)
+
+    v = sub.add_parser("vectors", help="write the test vectors for ports, one JSON file per n")
+    v.add_argument("--out", default="generated/vectors")
+    v.add_argument("--n", type=_positive_int(3), nargs="+", default=[3, 4, 5, 6])
+    v.set_defaults(func=_cmd_vectors)
 
     c = sub.add_parser("check", help="check the generated backends against the reference")
     c.add_argument("--n", type=_positive_int(3), nargs="+", default=[3, 4, 5, 6])
