@@ -30,6 +30,7 @@ bench: $(STAMP)
 	$(PY) bench/bench_derive_report.py 3
 	$(PY) bench/bench_reference.py
 	$(PY) bench/bench_c.py
+	$(PY) bench/bench_python.py
 
 test: $(STAMP)
 	$(PY) -m pytest -n 2
