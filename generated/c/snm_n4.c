@@ -20,34 +20,12 @@
 #define SNM_TOL_DEPTH 1e-12
 #define SNM_TOL_RES 1e-8
 
-/* determinant of an N x N matrix (row-major copy destroyed), LU with partial pivoting */
-static double det_lu(double a[N * N])
-{
-    double d = 1.0;
-    int k, r, c;
-    for (k = 0; k < N; ++k) {
-        int piv = k;
-        double best = fabs(a[k * N + k]);
-        for (r = k + 1; r < N; ++r)
-            if (fabs(a[r * N + k]) > best) { best = fabs(a[r * N + k]); piv = r; }
-        if (best == 0.0) return 0.0;
-        if (piv != k) {
-            for (c = 0; c < N; ++c) { double s = a[k * N + c]; a[k * N + c] = a[piv * N + c]; a[piv * N + c] = s; }
-            d = -d;
-        }
-        d *= a[k * N + k];
-        for (r = k + 1; r < N; ++r) {
-            double f = a[r * N + k] / a[k * N + k];
-            for (c = k + 1; c < N; ++c) a[r * N + c] -= f * a[k * N + c];
-        }
-    }
-    return d;
-}
-
-/* solve A z = b for NRHS right-hand sides (b is N x NRHS row-major, overwritten by z) */
-static int lu_solve(double a[N * N], double *b, int nrhs)
+/* solve A z = b for NRHS right-hand sides (b is N x NRHS row-major, overwritten by z);
+ * *det (if not NULL) receives det A */
+static int lu_solve(double a[N * N], double *b, int nrhs, double *det)
 {
     int k, r, c, j;
+    double dd = 1.0;
     for (k = 0; k < N; ++k) {
         int piv = k;
         double best = fabs(a[k * N + k]);
@@ -55,6 +33,7 @@ static int lu_solve(double a[N * N], double *b, int nrhs)
             if (fabs(a[r * N + k]) > best) { best = fabs(a[r * N + k]); piv = r; }
         if (best == 0.0) return 0;
         if (piv != k) {
+            dd = -dd;
             for (c = 0; c < N; ++c) { double s = a[k * N + c]; a[k * N + c] = a[piv * N + c]; a[piv * N + c] = s; }
             for (j = 0; j < nrhs; ++j) { double s = b[k * nrhs + j]; b[k * nrhs + j] = b[piv * nrhs + j]; b[piv * nrhs + j] = s; }
         }
@@ -63,7 +42,9 @@ static int lu_solve(double a[N * N], double *b, int nrhs)
             for (c = k + 1; c < N; ++c) a[r * N + c] -= f * a[k * N + c];
             for (j = 0; j < nrhs; ++j) b[r * nrhs + j] -= f * b[k * nrhs + j];
         }
+        dd *= a[k * N + k];
     }
+    if (det) *det = dd;
     for (k = N - 1; k >= 0; --k)
         for (j = 0; j < nrhs; ++j) {
             double s = b[k * nrhs + j];
@@ -71,15 +52,6 @@ static int lu_solve(double a[N * N], double *b, int nrhs)
             b[k * nrhs + j] = s / a[k * N + k];
         }
     return 1;
-}
-
-/* columns of an N x M array without column `skip`, as an N x N row-major matrix */
-static void minor_of(const double *v, int skip, double out[N * N])
-{
-    int r, i, c;
-    for (r = 0; r < N; ++r)
-        for (i = 0, c = 0; i < M; ++i)
-            if (i != skip) out[r * N + c++] = v[r * M + i];
 }
 
 static double col_norm(const double *v, int i)
@@ -212,25 +184,29 @@ static void motion(const double L[N * N], double lam, double lamn_eps, const dou
     t[3] = lam*(u[0]*x17 + u[1]*x18 + u[2]*x19 + u[3]*x20);
 }
 
-/* (40) on every x_i, then every condition of (1); 1 if (U, t, p) is a solution */
-static int accept(const double *x, const double *y, const double U[N * N], const double t[N], const double p[N],
-                  snm_solution_n4 *s)
+/* (40) on every x_i first (cheap), then every condition of (1); 1 if (U, t, p)
+ * is a solution.  nx: the column norms of x. */
+static int accept(const double *x, const double *y, const double nx[M], const double U[N * N], const double t[N],
+                  const double p[N], snm_solution_n4 *s)
 {
-    double pn = 0.0, worst = 0.0;
+    double pn = 0.0, worst = 0.0, px[M];
     int i, r, c;
     for (r = 0; r < N; ++r) pn += p[r] * p[r];
     pn = sqrt(pn);
     for (i = 0; i < M; ++i) {
-        double px = 0.0, img[N], yy = 0.0, yi = 0.0, res = 0.0, sz = 0.0, a, b;
-        for (r = 0; r < N; ++r) px += p[r] * x[r * M + i];
-        if (!(px > SNM_TOL_DEPTH * pn * col_norm(x, i))) return 0;
-        a = 1.0 / px;
+        double v = 0.0;
+        for (r = 0; r < N; ++r) v += p[r] * x[r * M + i];
+        if (!(v > SNM_TOL_DEPTH * pn * nx[i])) return 0;
+        px[i] = v;
+    }
+    for (i = 0; i < M; ++i) {
+        double img[N], yy = 0.0, yi = 0.0, res = 0.0, sz = 0.0, a = 1.0 / px[i], b;
         for (r = 0; r < N; ++r) {
-            double s = t[r];
-            for (c = 0; c < N; ++c) s += U[r * N + c] * x[c * M + i] * a;
-            img[r] = s;
+            double v = t[r];
+            for (c = 0; c < N; ++c) v += U[r * N + c] * x[c * M + i] * a;
+            img[r] = v;
             yy += y[r * M + i] * y[r * M + i];
-            yi += y[r * M + i] * s;
+            yi += y[r * M + i] * v;
         }
         b = yi / yy;
         if (!(b > 0.0)) return 0;
@@ -245,7 +221,7 @@ static int accept(const double *x, const double *y, const double U[N * N], const
         s->beta[i] = b;
     }
     for (r = 0; r < N; ++r)
-        for (c = 0; c < N; ++c) {
+        for (c = r; c < N; ++c) {
             double g = 0.0;
             int k;
             for (k = 0; k < N; ++k) g += U[k * N + r] * U[k * N + c];
@@ -276,7 +252,7 @@ static int cone_point(const double *x, double q[N])
     int j, r, k = 0;
     for (r = 0; r < N; ++r) for (j = 0; j < N; ++j) X[r * N + j] = x[r * M + j];
     for (r = 0; r < N; ++r) c[r] = x[r * M + N];
-    if (!lu_solve(X, c, 1)) return 0;
+    if (!lu_solve(X, c, 1, NULL)) return 0;
     for (j = 1; j < N; ++j) if (c[j] > c[k]) k = j;
     if (!(c[k] > 0.0)) return 0;
     for (j = 0; j < N; ++j) if (j != k) s += fabs(c[j]);
@@ -284,15 +260,16 @@ static int cone_point(const double *x, double q[N])
     /* q = X^{-T} w */
     for (r = 0; r < N; ++r) for (j = 0; j < N; ++j) X[j * N + r] = x[r * M + j];
     memcpy(q, w, sizeof w);
-    return lu_solve(X, q, 1);
+    return lu_solve(X, q, 1, NULL);
 }
 
 int snm_family_member_n4(const snm_result_n4 *res, const double x[20], const double y[20],
                           const double param[N], snm_solution_n4 *sol)
 {
-    double U[N * N], t[N], p[N], u[N], nu = 0.0;
+    double U[N * N], t[N], p[N], u[N], nx[M], nu = 0.0;
     int r, c;
     if (!res || !x || !y || !param || !sol || !res->family) return SNM_NULL_ARGUMENT;
+    for (r = 0; r < M; ++r) nx[r] = col_norm(x, r);
     if (res->kase == SNM_CASE_PURE_ROTATION) {
         memcpy(U, res->L, sizeof U);
         for (r = 0; r < N; ++r) { t[r] = 0.0; p[r] = param[r]; }
@@ -315,61 +292,62 @@ int snm_family_member_n4(const snm_result_n4 *res, const double x[20], const dou
             p[r] = -2.0 * u[r];
         }
     }
-    return accept(x, y, U, t, p, sol) ? 1 : SNM_NO_POSITIVE_DEPTHS;
+    return accept(x, y, nx, U, t, p, sol) ? 1 : SNM_NO_POSITIVE_DEPTHS;
 }
 
 int snm_solve_n4(const double x[20], const double y[20], snm_result_n4 *out)
 {
-    double mnr[N * N], dx[M], dy[M], L[N * N], V[N * N], sc[8];
-    double c[N], d[N], Z[N * N], det, scale, delta, d1, d2, q[N];
+    double mnr[N * N], dx[M], dy[M], nx[M], ny[M], L[N * N], V[N * N], sc[8];
+    double c[N], d[N], Z[N * N], det, detx, dety, scale, delta, d1, d2, q[N];
     int i, r, k, eps = 0, ncand = 0;
     double wv[4][2];
     if (!x || !y || !out) return SNM_NULL_ARGUMENT;
     memset(out, 0, sizeof *out);
     for (i = 0; i < N * M; ++i)
         if (!isfinite(x[i]) || !isfinite(y[i])) return fail(out, SNM_NONFINITE_INPUT);
-    /* (1): general position, scale-free */
+    /* (1), (4): all 2(n+1) minors from the two LU solves x_{n+1} = X c, y_{n+1} = Y d
+     * (Cramer: det X_j^ = (-1)^(n-1-j) c_j det X for j < n, and det X_(n+1)^ = det X;
+     * derive eq_4), tested by the scale-free Hadamard ratio |det| / prod |columns| */
     for (i = 0; i < M; ++i) {
-        double hx = 1.0, hy = 1.0, nxi, nyi;
-        for (k = 0; k < M; ++k) {
-            if (k == i) continue;
-            nxi = col_norm(x, k);
-            nyi = col_norm(y, k);
-            if (!(nxi > 0.0) || !(nyi > 0.0)) return fail(out, SNM_NOT_GENERAL_POSITION);
-            hx *= nxi;
-            hy *= nyi;
-        }
-        minor_of(x, i, mnr);
-        dx[i] = det_lu(mnr);
-        minor_of(y, i, mnr);
-        dy[i] = det_lu(mnr);
-        if (!(fabs(dx[i]) > SNM_TOL_GP * hx) || !(fabs(dy[i]) > SNM_TOL_GP * hy))
-            return fail(out, SNM_NOT_GENERAL_POSITION);
+        nx[i] = col_norm(x, i);
+        ny[i] = col_norm(y, i);
+        if (!(nx[i] > 0.0) || !(ny[i] > 0.0)) return fail(out, SNM_NOT_GENERAL_POSITION);
     }
-    /* (4)-(5) */
+    for (r = 0; r < N; ++r) for (k = 0; k < N; ++k) mnr[r * N + k] = x[r * M + k];
+    for (r = 0; r < N; ++r) c[r] = x[r * M + N];
+    if (!lu_solve(mnr, c, 1, &detx)) return fail(out, SNM_NOT_GENERAL_POSITION);
+    for (r = 0; r < N; ++r) for (k = 0; k < N; ++k) mnr[r * N + k] = y[r * M + k];
+    for (r = 0; r < N; ++r) d[r] = y[r * M + N];
+    if (!lu_solve(mnr, d, 1, &dety)) return fail(out, SNM_NOT_GENERAL_POSITION);
+    {
+        double px = 1.0, py = 1.0;
+        for (i = 0; i < M; ++i) { px *= nx[i]; py *= ny[i]; }
+        for (i = 0; i < M; ++i) {
+            double sg = (i < N && (N - 1 - i) % 2) ? -1.0 : 1.0;
+            dx[i] = i < N ? sg * c[i] * detx : detx;
+            dy[i] = i < N ? sg * d[i] * dety : dety;
+            if (!(fabs(dx[i]) > SNM_TOL_GP * (px / nx[i])) || !(fabs(dy[i]) > SNM_TOL_GP * (py / ny[i])))
+                return fail(out, SNM_NOT_GENERAL_POSITION);
+        }
+    }
+    /* (5) */
     for (i = 0; i < M; ++i) {
         int e = (dx[i] > 0.0) == (dy[i] > 0.0) ? 1 : -1;
         if (i == 0) eps = e;
         else if (e != eps) return fail(out, SNM_INCONSISTENT_SIGNS);
     }
     out->eps = eps;
-    /* (2) with the sign rule: L = Y diag(d/c) X^{-1}, scaled by |det|^(-1/n) > 0 */
-    for (r = 0; r < N; ++r) for (k = 0; k < N; ++k) mnr[r * N + k] = x[r * M + k];
-    for (r = 0; r < N; ++r) c[r] = x[r * M + N];
-    if (!lu_solve(mnr, c, 1)) return fail(out, SNM_NOT_GENERAL_POSITION);
-    for (r = 0; r < N; ++r) for (k = 0; k < N; ++k) mnr[r * N + k] = y[r * M + k];
-    for (r = 0; r < N; ++r) d[r] = y[r * M + N];
-    if (!lu_solve(mnr, d, 1)) return fail(out, SNM_NOT_GENERAL_POSITION);
+    /* (2) with the sign rule: L = Y diag(d/c) X^{-1}, scaled by |det|^(-1/n) > 0,
+     * det(Y diag(d/c) X^{-1}) = det Y prod(d/c) / det X */
+    det = dety / detx;
+    for (k = 0; k < N; ++k) det *= d[k] / c[k];
     /* L^T = X^{-T} (Y diag(d/c))^T: solve X^T Z = (Y diag(d/c))^T */
     for (r = 0; r < N; ++r) for (k = 0; k < N; ++k) mnr[r * N + k] = x[k * M + r];
     for (k = 0; k < N; ++k) for (r = 0; r < N; ++r) Z[k * N + r] = y[r * M + k] * d[k] / c[k];
-    if (!lu_solve(mnr, Z, N)) return fail(out, SNM_NOT_GENERAL_POSITION);
-    for (r = 0; r < N; ++r) for (k = 0; k < N; ++k) L[r * N + k] = Z[k * N + r];
-    memcpy(mnr, L, sizeof mnr);
-    det = det_lu(mnr);
+    if (!lu_solve(mnr, Z, N, NULL)) return fail(out, SNM_NOT_GENERAL_POSITION);
     if (!(det != 0.0) || !isfinite(det)) return fail(out, SNM_NOT_GENERAL_POSITION);
     scale = pow(fabs(det), -1.0 / N);
-    for (r = 0; r < N * N; ++r) L[r] *= scale;
+    for (r = 0; r < N; ++r) for (k = 0; k < N; ++k) L[r * N + k] = Z[k * N + r] * scale;
     memcpy(out->L, L, sizeof L);
     /* (15) */
     svd_jacobi(L, out->sigma, V);
@@ -420,7 +398,7 @@ int snm_solve_n4(const double x[20], const double y[20], snm_result_n4 *out)
             p[r] = V[r * N + 0] * sc[6] * wv[k][0] + V[r * N + N - 1] * sc[7] * wv[k][1];
         }
         motion(L, sc[0], sc[1], u, p, U, t);
-        if (accept(x, y, U, t, p, &s) && out->nsol < SNM_N4_MAXSOL) out->sol[out->nsol++] = s;
+        if (accept(x, y, nx, U, t, p, &s) && out->nsol < SNM_N4_MAXSOL) out->sol[out->nsol++] = s;
     }
     if (out->nsol == 0) return fail(out, SNM_NO_POSITIVE_DEPTHS);
     out->status = out->nsol;
