@@ -37,14 +37,17 @@ from .reformulation import L as Lsym, eps as eps_sym, lam as lam_sym, n as n_sym
 DEFAULT_OUT = "generated"
 
 TOLERANCES = {
-    "SNM_TOL_GP": ("1e-10", "general position: every n x n minor of x and of y must have "
-                            "|det| / prod |columns| (Hadamard ratio, scale-free) above this"),
+    "SNM_TOL_GP": ("1e-8", "general position: every n x n minor of x and of y must have "
+                           "|det| / prod |columns| (Hadamard ratio h, scale-free) above this; "
+                           "closer to degenerate, float64 leaves fewer than about 7 digits"),
     "SNM_TOL_EQ": ("1e-10", "equal singular values and kappa = 1 (cases I, II, III, pure rotation, "
-                            "the multiplicity (19)): relative difference at most this"),
+                            "the multiplicity (19)): relative difference at most "
+                            "tol_eq = max(SNM_TOL_EQ, 64 DBL_EPSILON / h_min), widened by the "
+                            "smallest Hadamard ratio h_min because L inherits the data's conditioning"),
     "SNM_TOL_DEPTH": ("1e-12", "a depth counts as positive when p^T x_i > tol |p| |x_i|"),
-    "SNM_TOL_RES": ("1e-8", "a candidate is rejected when a residual of (1) exceeds this "
-                             "(relative); it only guards against non-solutions, the accuracy "
-                             "is measured by python -m verify check"),
+    "SNM_TOL_RES": ("1e-8", "a candidate is rejected when a residual of (1) exceeds "
+                             "max(SNM_TOL_RES, 100 tol_eq) (relative); it only guards against "
+                             "non-solutions, the accuracy is measured by python -m verify check"),
 }
 
 
@@ -210,6 +213,7 @@ typedef struct {{
     int nsol;
     double L[{nn}];           /* the map of (2) with the sign rule, |det L| = 1 */
     double sigma[{n}];        /* singular values of L, ascending */
+    double tol_eq;           /* the equality tolerance used (see SNM_TOL_EQ) */
     snm_solution_n{n} sol[SNM_N{n}_MAXSOL];
 }} snm_result_n{n};
 
@@ -228,6 +232,7 @@ int snm_family_member_n{n}(const snm_result_n{n} *res, const double x[{nm}], con
 """
 
 C_TEMPLATE = r"""#include "snm_n{n}.h"
+#include <float.h>
 #include <math.h>
 #include <string.h>
 
@@ -349,7 +354,7 @@ static void motion(const double L[N * N], double lam, double lamn_eps, const dou
 /* (40) on every x_i first (cheap), then every condition of (1); 1 if (U, t, p)
  * is a solution.  nx: the column norms of x. */
 static int accept(const double *x, const double *y, const double nx[M], const double U[N * N], const double t[N],
-                  const double p[N], snm_solution_n{n} *s)
+                  const double p[N], double tol_eq, snm_solution_n{n} *s)
 {{
     double pn = 0.0, worst = 0.0, px[M];
     int i, r, c;
@@ -390,7 +395,7 @@ static int accept(const double *x, const double *y, const double nx[M], const do
             g -= (r == c) ? 1.0 : 0.0;
             if (fabs(g) > worst) worst = fabs(g);
         }}
-    if (!(worst <= SNM_TOL_RES)) return 0;   /* also rejects NaN */
+    if (!(worst <= fmax(SNM_TOL_RES, 100.0 * tol_eq))) return 0;   /* also rejects NaN */
     for (r = 0; r < N * N; ++r) if (!isfinite(U[r])) return 0;
     for (r = 0; r < N; ++r) if (!isfinite(t[r]) || !isfinite(p[r])) return 0;
     for (i = 0; i < M; ++i) if (!isfinite(s->alpha[i]) || !isfinite(s->beta[i])) return 0;
@@ -454,13 +459,13 @@ int snm_family_member_n{n}(const snm_result_n{n} *res, const double x[{nm}], con
             p[r] = -2.0 * u[r];
         }}
     }}
-    return accept(x, y, nx, U, t, p, sol) ? 1 : SNM_NO_POSITIVE_DEPTHS;
+    return accept(x, y, nx, U, t, p, res->tol_eq, sol) ? 1 : SNM_NO_POSITIVE_DEPTHS;
 }}
 
 int snm_solve_n{n}(const double x[{nm}], const double y[{nm}], snm_result_n{n} *out)
 {{
     double mnr[N * N], dx[M], dy[M], nx[M], ny[M], L[N * N], V[N * N], sc[8];
-    double c[N], d[N], Z[N * N], det, detx, dety, scale, delta, d1, d2, q[N];
+    double c[N], d[N], Z[N * N], det, detx, dety, scale, delta, d1, d2, q[N], tol_eq;
     int i, r, k, eps = 0, ncand = 0;
     double wv[4][2];
     if (!x || !y || !out) return SNM_NULL_ARGUMENT;
@@ -482,15 +487,19 @@ int snm_solve_n{n}(const double x[{nm}], const double y[{nm}], snm_result_n{n} *
     for (r = 0; r < N; ++r) d[r] = y[r * M + N];
     if (!lu_solve(mnr, d, 1, &dety)) return fail(out, SNM_NOT_GENERAL_POSITION);
     {{
-        double px = 1.0, py = 1.0;
+        double px = 1.0, py = 1.0, hmin = 1.0;
         for (i = 0; i < M; ++i) {{ px *= nx[i]; py *= ny[i]; }}
         for (i = 0; i < M; ++i) {{
-            double sg = (i < N && (N - 1 - i) % 2) ? -1.0 : 1.0;
+            double sg = (i < N && (N - 1 - i) % 2) ? -1.0 : 1.0, hx, hy;
             dx[i] = i < N ? sg * c[i] * detx : detx;
             dy[i] = i < N ? sg * d[i] * dety : dety;
-            if (!(fabs(dx[i]) > SNM_TOL_GP * (px / nx[i])) || !(fabs(dy[i]) > SNM_TOL_GP * (py / ny[i])))
-                return fail(out, SNM_NOT_GENERAL_POSITION);
+            hx = fabs(dx[i]) / (px / nx[i]);
+            hy = fabs(dy[i]) / (py / ny[i]);
+            if (!(hx > SNM_TOL_GP) || !(hy > SNM_TOL_GP)) return fail(out, SNM_NOT_GENERAL_POSITION);
+            hmin = fmin(hmin, fmin(hx, hy));
         }}
+        tol_eq = fmax(SNM_TOL_EQ, 64.0 * DBL_EPSILON / hmin);
+        out->tol_eq = tol_eq;
     }}
     /* (5) */
     for (i = 0; i < M; ++i) {{
@@ -514,7 +523,7 @@ int snm_solve_n{n}(const double x[{nm}], const double y[{nm}], snm_result_n{n} *
     /* (15) */
     svd_jacobi(L, out->sigma, V);
     /* (16), (48): all singular values equal */
-    if (out->sigma[N - 1] - out->sigma[0] <= SNM_TOL_EQ * out->sigma[N - 1]) {{
+    if (out->sigma[N - 1] - out->sigma[0] <= tol_eq * out->sigma[N - 1]) {{
         out->kase = eps == 1 ? SNM_CASE_PURE_ROTATION : SNM_CASE_III;
         out->family = 1;
         if (!cone_point(x, q)) return fail(out, SNM_NO_POSITIVE_DEPTHS);
@@ -525,9 +534,9 @@ int snm_solve_n{n}(const double x[{nm}], const double y[{nm}], snm_result_n{n} *
         return 1;
     }}
     /* (19): the n-2 middle singular values equal (erratum_19_which_delta) */
-    if (out->sigma[N - 2] - out->sigma[1] > SNM_TOL_EQ * out->sigma[N - 2]) {{
-        if (out->sigma[N - 3] - out->sigma[0] <= SNM_TOL_EQ * out->sigma[N - 3] ||
-            out->sigma[N - 1] - out->sigma[2] <= SNM_TOL_EQ * out->sigma[N - 1])
+    if (out->sigma[N - 2] - out->sigma[1] > tol_eq * out->sigma[N - 2]) {{
+        if (out->sigma[N - 3] - out->sigma[0] <= tol_eq * out->sigma[N - 3] ||
+            out->sigma[N - 1] - out->sigma[2] <= tol_eq * out->sigma[N - 1])
             return fail(out, SNM_NO_REAL_INTERSECTION);
         return fail(out, SNM_MULTIPLICITY_FAILS);
     }}
@@ -539,10 +548,10 @@ int snm_solve_n{n}(const double x[{nm}], const double y[{nm}], snm_result_n{n} *
     d1 = out->sigma[0];
     d2 = out->sigma[N - 1];
     closed_form_scalars(delta, d1, d2, (double)eps, sc);
-    if (fabs(sc[2] - 1.0) <= SNM_TOL_EQ) {{                 /* case I (38) */
+    if (fabs(sc[2] - 1.0) <= tol_eq) {{                 /* case I (38) */
         out->kase = SNM_CASE_I;
         wv[0][0] = 1.0; wv[0][1] = 0.0; wv[1][0] = -1.0; wv[1][1] = 0.0; ncand = 2;
-    }} else if (fabs(sc[3] - 1.0) <= SNM_TOL_EQ) {{          /* case II */
+    }} else if (fabs(sc[3] - 1.0) <= tol_eq) {{          /* case II */
         out->kase = SNM_CASE_II;
         wv[0][0] = 0.0; wv[0][1] = 1.0; wv[1][0] = 0.0; wv[1][1] = -1.0; ncand = 2;
     }} else {{                                               /* case VI (49), (50) */
@@ -560,7 +569,7 @@ int snm_solve_n{n}(const double x[{nm}], const double y[{nm}], snm_result_n{n} *
             p[r] = V[r * N + 0] * sc[6] * wv[k][0] + V[r * N + N - 1] * sc[7] * wv[k][1];
         }}
         motion(L, sc[0], sc[1], u, p, U, t);
-        if (accept(x, y, nx, U, t, p, &s) && out->nsol < SNM_N{n}_MAXSOL) out->sol[out->nsol++] = s;
+        if (accept(x, y, nx, U, t, p, tol_eq, &s) && out->nsol < SNM_N{n}_MAXSOL) out->sol[out->nsol++] = s;
     }}
     if (out->nsol == 0) return fail(out, SNM_NO_POSITIVE_DEPTHS);
     out->status = out->nsol;
@@ -580,7 +589,7 @@ PY_TEMPLATE = '''# GENERATED FILE - DO NOT EDIT.
 (batch, @N@, @M@) (or one (@N@, @M@) problem); column i is point i.  Returns a
 dict of arrays with a leading batch axis: status (number of solutions, or a
 negative code as in C), case (0 none, 1 pure rotation, 2 I, 3 II, 4 III,
-6 VI), eps, family, nsol, L, sigma (ascending), and U, t, p, alpha, beta for
+6 VI), eps, family, nsol, L, sigma (ascending), tol_eq, and U, t, p, alpha, beta for
 up to two solutions (zeros where there is none)."""
 import numpy as np
 
@@ -613,7 +622,7 @@ def _motion(L, lam, lamn_eps, u, p):
     return U.reshape(-1, N, N), t
 
 
-def _accept(x, y, U, t, p):
+def _accept(x, y, U, t, p, tol_eq):
     """(40) on every x_i, then every condition of (1): (ok, alpha, beta)."""
     px = np.einsum("bn,bnm->bm", p, x)
     pn = np.linalg.norm(p, axis=1)
@@ -624,7 +633,7 @@ def _accept(x, y, U, t, p):
     ok &= (b > 0).all(axis=1)
     res = np.linalg.norm(img - b[:, None, :] * y, axis=1) / np.maximum(1.0, np.linalg.norm(img, axis=1))
     orth = np.abs(np.einsum("bki,bkj->bij", U, U) - np.eye(N)).max(axis=(1, 2))
-    ok &= np.maximum(res.max(axis=1), orth) <= TOL_RES
+    ok &= np.maximum(res.max(axis=1), orth) <= np.maximum(TOL_RES, 100.0 * tol_eq)
     ok &= np.isfinite(U).all(axis=(1, 2)) & np.isfinite(t).all(axis=1) & np.isfinite(p).all(axis=1)
     ok &= np.isfinite(a).all(axis=1) & np.isfinite(b).all(axis=1)
     return ok, a, b
@@ -644,7 +653,7 @@ def _cone_point(x):
     return q, exists
 
 
-def family_member(L, case, x, y, param):
+def family_member(L, case, x, y, param, tol_eq=TOL_EQ):
     """Members of family results: case 1 (pure rotation) takes p, case 4 (III)
     takes u (non-zero); returns (ok, U, t, p, alpha, beta)."""
     L = np.asarray(L, float)
@@ -659,7 +668,7 @@ def family_member(L, case, x, y, param):
     t = np.where(iii[:, None], np.einsum("bij,bj->bi", U, u), 0.0)
     p = np.where(iii[:, None], -2.0 * u, param)
     with np.errstate(all="ignore"):
-        ok, a, b = _accept(np.asarray(x, float), np.asarray(y, float), U, t, p)
+        ok, a, b = _accept(np.asarray(x, float), np.asarray(y, float), U, t, p, tol_eq)
     ok &= ~iii | (nu > 0)
     return ok, U, t, p, a, b
 
@@ -700,7 +709,9 @@ def solve(x, y):
         ny = np.linalg.norm(ys, axis=1)
         hx = np.prod(nx[:, _MINORS], axis=2)
         hy = np.prod(ny[:, _MINORS], axis=2)
-        gp = ((np.abs(dx) > TOL_GP * hx) & (np.abs(dy) > TOL_GP * hy)).all(axis=1)
+        hr = np.minimum(np.abs(dx) / hx, np.abs(dy) / hy)
+        gp = (hr > TOL_GP).all(axis=1)
+        tol_eq = np.maximum(TOL_EQ, 64.0 * np.finfo(float).eps / np.where(gp, hr.min(axis=1), 1.0))
         gp &= (nx > 0).all(axis=1) & (ny > 0).all(axis=1)
         settle(~gp, NOT_GENERAL_POSITION)
         # (4)-(5)
@@ -723,12 +734,12 @@ def solve(x, y):
         L_out[pending] = L[pending]
         sigma_out[pending] = sigma[pending]
         # (16), (48): families
-        fam = pending & (sigma[:, -1] - sigma[:, 0] <= TOL_EQ * sigma[:, -1])
+        fam = pending & (sigma[:, -1] - sigma[:, 0] <= tol_eq * sigma[:, -1])
         if fam.any():
             q, exists = _cone_point(xs)
             fcase = np.where(eps == 1, CASE_PURE_ROTATION, CASE_III)
             param = np.where((eps == 1)[:, None], q, -q)
-            ok, U, t, p, a, b = family_member(L, fcase, xs, ys, param)
+            ok, U, t, p, a, b = family_member(L, fcase, xs, ys, param, tol_eq)
             ok &= exists
             kase[fam] = fcase[fam]
             family[fam] = 1
@@ -740,17 +751,17 @@ def solve(x, y):
             settle(fam & ~ok, NO_POSITIVE_DEPTHS)
             pending[fam] = False
         # (19): the n-2 middle singular values equal
-        bad19 = pending & (sigma[:, N - 2] - sigma[:, 1] > TOL_EQ * sigma[:, N - 2])
+        bad19 = pending & (sigma[:, N - 2] - sigma[:, 1] > tol_eq * sigma[:, N - 2])
         if N > 3:
-            edge = (sigma[:, N - 3] - sigma[:, 0] <= TOL_EQ * sigma[:, N - 3]) | \\
-                   (sigma[:, N - 1] - sigma[:, 2] <= TOL_EQ * sigma[:, N - 1])
+            edge = (sigma[:, N - 3] - sigma[:, 0] <= tol_eq * sigma[:, N - 3]) | \\
+                   (sigma[:, N - 1] - sigma[:, 2] <= tol_eq * sigma[:, N - 1])
             settle(bad19 & edge, NO_REAL_INTERSECTION)
         settle(bad19, MULTIPLICITY_FAILS)
         # (21)-(22), (33), (49), (31)
         delta = np.exp(np.log(sigma[:, 1:N - 1]).mean(axis=1))
         sc = _scalars(delta, sigma[:, 0], sigma[:, -1], eps.astype(float))
-        c1 = np.abs(sc[:, 2] - 1.0) <= TOL_EQ
-        c2 = ~c1 & (np.abs(sc[:, 3] - 1.0) <= TOL_EQ)
+        c1 = np.abs(sc[:, 2] - 1.0) <= tol_eq
+        c2 = ~c1 & (np.abs(sc[:, 3] - 1.0) <= tol_eq)
         kase[pending] = np.where(c1, CASE_I, np.where(c2, CASE_II, CASE_VI))[pending]
         w1 = np.sqrt(np.maximum(sc[:, 4], 0.0))
         w2 = np.sqrt(np.maximum(sc[:, 5], 0.0))
@@ -768,14 +779,15 @@ def solve(x, y):
             u = V[:, :, 0] * wa[:, None] + V[:, :, N - 1] * wb[:, None]
             p = V[:, :, 0] * (sc[:, 6] * wa)[:, None] + V[:, :, N - 1] * (sc[:, 7] * wb)[:, None]
             U, t = _motion(Lf, sc[:, 0], sc[:, 1], u, p)
-            ok, a, b = _accept(xs, ys, U, t, p)
+            ok, a, b = _accept(xs, ys, U, t, p, tol_eq)
             take = valid & ok & (nsol < 2)
             slot = nsol[take]
             for key, v in (("U", U), ("t", t), ("p", p), ("alpha", a), ("beta", b)):
                 sol[key][take, slot] = v[take]
             nsol[take] += 1
         status[pending] = np.where(nsol[pending] > 0, nsol[pending], NO_POSITIVE_DEPTHS)
-    return dict(status=status, case=kase, eps=eps_out, family=family, nsol=nsol, L=L_out, sigma=sigma_out, **sol)
+    return dict(status=status, case=kase, eps=eps_out, family=family, nsol=nsol, L=L_out, sigma=sigma_out,
+                tol_eq=np.where(status != NONFINITE_INPUT, tol_eq, 0.0), **sol)
 '''
 
 

@@ -239,6 +239,45 @@ def _along_normal(n, seed, digits, rng, case):
                   {"tau_over_d": rel})
 
 
+def _near_normal(n, seed, digits, rng, angle="1e-6"):
+    """Case I's boundary: u at the given angle from the normal (|1 + p^T u| < 1);
+    exactly case VI, with kappa_1 - 1 of the order of angle^2."""
+    ang = mp.mpf(angle)
+    rel = -rng.uniform(0.1, 0.9)
+
+    def choose_u(nhat, d):
+        g = _direction_off_normal(rng, nhat, "0.999")
+        g = g - nhat * la.dot(g, nhat)
+        g = g / la.norm(g)
+        return (nhat * mp.cos(ang) + g * mp.sin(ang)) * (rel * d)
+    return _scene(rng, n, choose_u, "VI", "near_normal", seed, digits, {"angle": ang})
+
+
+def _near_degenerate(n, seed, digits, rng, eta="1e-8"):
+    """General position's boundary: P_n moved to eta (times the scene size)
+    from the midpoint of P_1 P_2, within the plane; exactly in general position."""
+    inst = _generic(n, seed, digits, rng, kind="near_degenerate")
+    t = inst.truth
+    P = [inst.x[:, i] * t.alpha[i] for i in range(n + 1)]          # the points (|t| = 1 units)
+    Q = [inst.y[:, i] * t.beta[i] for i in range(n + 1)]
+    nrm = t.p / la.norm(t.p)
+    e = rng.gvec(n)
+    e = e - nrm * la.dot(e, nrm)                                    # a random direction in the plane
+    scale = la.norm(P[1] - P[0])
+    newP = (P[0] + P[1]) / 2 + e / la.norm(e) * (mp.mpf(eta) * scale)
+    newQ = t.U * newP + t.t
+    x, y = inst.x.copy(), inst.y.copy()
+    x[:, n - 1] = newP
+    y[:, n - 1] = newQ
+    alpha = list(t.alpha)
+    beta = list(t.beta)
+    alpha[n - 1] = mp.one
+    beta[n - 1] = mp.one
+    truth = Truth(t.U, t.t, t.p, alpha, beta, t.u)
+    return Instance(n, "near_degenerate", seed, x, y, "VI", truth=truth, eps=inst.eps,
+                    params=dict(inst.params, eta=mp.mpf(eta)), digits=digits)
+
+
 def _case_III(n, seed, digits, rng):
     """u = -2 d nhat: the eye moves to its mirror image in the plane; L is
     orthogonal with det L = -1 (48)."""
@@ -370,6 +409,8 @@ KINDS = {
     "case_I": lambda n, s, d, r: _along_normal(n, s, d, r, "I"),
     "case_II": lambda n, s, d, r: _along_normal(n, s, d, r, "II"),
     "case_III": _case_III,
+    "near_normal": _near_normal,
+    "near_degenerate": _near_degenerate,
     "not_in_general_position": _not_general_position,
     "inconsistent_signs": _inconsistent_signs,
     "multiplicity_fails": _multiplicity_fails,
@@ -381,14 +422,17 @@ KINDS = {
 }
 
 SOLVABLE_KINDS = ("generic", "eps_plus", "eps_minus", "small_translation", "pure_rotation",
-                  "case_I", "case_II", "case_III")
+                  "case_I", "case_II", "case_III", "near_normal", "near_degenerate")
+BOUNDARY_KINDS = ("near_normal", "near_degenerate")
 UNSOLVABLE_KINDS = tuple(k for k in KINDS if k not in SOLVABLE_KINDS)
 N_ONLY_ABOVE_3 = ("multiplicity_fails", "case_IV", "case_V")
 
 
 def make(n: int, kind: str = "generic", seed: int = 0, digits: int = 80, **params) -> Instance:
-    """One instance of the given kind; ``params`` go to the kind (only
-    small_translation takes one: ``t_rel``, |t| relative to the plane's distance)."""
+    """One instance of the given kind; ``params`` go to the kind:
+    small_translation takes ``t_rel`` (|t| relative to the plane's distance),
+    near_normal ``angle`` (radians from the normal), near_degenerate ``eta``
+    (distance from collinearity relative to the scene)."""
     if kind not in KINDS:
         raise ValueError(f"unknown kind {kind!r}; known kinds: {', '.join(KINDS)}")
     if not isinstance(n, int) or n < 3:
@@ -399,8 +443,9 @@ def make(n: int, kind: str = "generic", seed: int = 0, digits: int = 80, **param
         return KINDS[kind](n, seed, digits, _Rng(kind, n, seed), **params)
 
 
-def kinds_for(n: int):
-    return [k for k in KINDS if n > 3 or k not in N_ONLY_ABOVE_3]
+def kinds_for(n: int, boundary: bool = False):
+    """The kinds that exist for n; the boundary kinds only when asked for."""
+    return [k for k in KINDS if (n > 3 or k not in N_ONLY_ABOVE_3) and (boundary or k not in BOUNDARY_KINDS)]
 
 
 def builtin_set(ns=(3, 4, 5, 6), random_per_n=25, digits=80):

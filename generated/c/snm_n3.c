@@ -4,18 +4,19 @@
  * derive/translation.py (Svensson & Naeve 1987, equations cited below) with
  * SymPy 1.14.0.  Operation counts (SymPy count_ops after CSE): block (21)(31)(33)(49) 23, block (37) 64.
  * Tolerances (scale-free):
- *   SNM_TOL_GP = 1e-10: general position: every n x n minor of x and of y must have |det| / prod |columns| (Hadamard ratio, scale-free) above this
- *   SNM_TOL_EQ = 1e-10: equal singular values and kappa = 1 (cases I, II, III, pure rotation, the multiplicity (19)): relative difference at most this
+ *   SNM_TOL_GP = 1e-8: general position: every n x n minor of x and of y must have |det| / prod |columns| (Hadamard ratio h, scale-free) above this; closer to degenerate, float64 leaves fewer than about 7 digits
+ *   SNM_TOL_EQ = 1e-10: equal singular values and kappa = 1 (cases I, II, III, pure rotation, the multiplicity (19)): relative difference at most tol_eq = max(SNM_TOL_EQ, 64 DBL_EPSILON / h_min), widened by the smallest Hadamard ratio h_min because L inherits the data's conditioning
  *   SNM_TOL_DEPTH = 1e-12: a depth counts as positive when p^T x_i > tol |p| |x_i|
- *   SNM_TOL_RES = 1e-8: a candidate is rejected when a residual of (1) exceeds this (relative); it only guards against non-solutions, the accuracy is measured by python -m verify check
+ *   SNM_TOL_RES = 1e-8: a candidate is rejected when a residual of (1) exceeds max(SNM_TOL_RES, 100 tol_eq) (relative); it only guards against non-solutions, the accuracy is measured by python -m verify check
  */
 #include "snm_n3.h"
+#include <float.h>
 #include <math.h>
 #include <string.h>
 
 #define N 3
 #define M 4
-#define SNM_TOL_GP 1e-10
+#define SNM_TOL_GP 1e-8
 #define SNM_TOL_EQ 1e-10
 #define SNM_TOL_DEPTH 1e-12
 #define SNM_TOL_RES 1e-8
@@ -171,7 +172,7 @@ static void motion(const double L[N * N], double lam, double lamn_eps, const dou
 /* (40) on every x_i first (cheap), then every condition of (1); 1 if (U, t, p)
  * is a solution.  nx: the column norms of x. */
 static int accept(const double *x, const double *y, const double nx[M], const double U[N * N], const double t[N],
-                  const double p[N], snm_solution_n3 *s)
+                  const double p[N], double tol_eq, snm_solution_n3 *s)
 {
     double pn = 0.0, worst = 0.0, px[M];
     int i, r, c;
@@ -212,7 +213,7 @@ static int accept(const double *x, const double *y, const double nx[M], const do
             g -= (r == c) ? 1.0 : 0.0;
             if (fabs(g) > worst) worst = fabs(g);
         }
-    if (!(worst <= SNM_TOL_RES)) return 0;   /* also rejects NaN */
+    if (!(worst <= fmax(SNM_TOL_RES, 100.0 * tol_eq))) return 0;   /* also rejects NaN */
     for (r = 0; r < N * N; ++r) if (!isfinite(U[r])) return 0;
     for (r = 0; r < N; ++r) if (!isfinite(t[r]) || !isfinite(p[r])) return 0;
     for (i = 0; i < M; ++i) if (!isfinite(s->alpha[i]) || !isfinite(s->beta[i])) return 0;
@@ -276,13 +277,13 @@ int snm_family_member_n3(const snm_result_n3 *res, const double x[12], const dou
             p[r] = -2.0 * u[r];
         }
     }
-    return accept(x, y, nx, U, t, p, sol) ? 1 : SNM_NO_POSITIVE_DEPTHS;
+    return accept(x, y, nx, U, t, p, res->tol_eq, sol) ? 1 : SNM_NO_POSITIVE_DEPTHS;
 }
 
 int snm_solve_n3(const double x[12], const double y[12], snm_result_n3 *out)
 {
     double mnr[N * N], dx[M], dy[M], nx[M], ny[M], L[N * N], V[N * N], sc[8];
-    double c[N], d[N], Z[N * N], det, detx, dety, scale, delta, d1, d2, q[N];
+    double c[N], d[N], Z[N * N], det, detx, dety, scale, delta, d1, d2, q[N], tol_eq;
     int i, r, k, eps = 0, ncand = 0;
     double wv[4][2];
     if (!x || !y || !out) return SNM_NULL_ARGUMENT;
@@ -304,15 +305,19 @@ int snm_solve_n3(const double x[12], const double y[12], snm_result_n3 *out)
     for (r = 0; r < N; ++r) d[r] = y[r * M + N];
     if (!lu_solve(mnr, d, 1, &dety)) return fail(out, SNM_NOT_GENERAL_POSITION);
     {
-        double px = 1.0, py = 1.0;
+        double px = 1.0, py = 1.0, hmin = 1.0;
         for (i = 0; i < M; ++i) { px *= nx[i]; py *= ny[i]; }
         for (i = 0; i < M; ++i) {
-            double sg = (i < N && (N - 1 - i) % 2) ? -1.0 : 1.0;
+            double sg = (i < N && (N - 1 - i) % 2) ? -1.0 : 1.0, hx, hy;
             dx[i] = i < N ? sg * c[i] * detx : detx;
             dy[i] = i < N ? sg * d[i] * dety : dety;
-            if (!(fabs(dx[i]) > SNM_TOL_GP * (px / nx[i])) || !(fabs(dy[i]) > SNM_TOL_GP * (py / ny[i])))
-                return fail(out, SNM_NOT_GENERAL_POSITION);
+            hx = fabs(dx[i]) / (px / nx[i]);
+            hy = fabs(dy[i]) / (py / ny[i]);
+            if (!(hx > SNM_TOL_GP) || !(hy > SNM_TOL_GP)) return fail(out, SNM_NOT_GENERAL_POSITION);
+            hmin = fmin(hmin, fmin(hx, hy));
         }
+        tol_eq = fmax(SNM_TOL_EQ, 64.0 * DBL_EPSILON / hmin);
+        out->tol_eq = tol_eq;
     }
     /* (5) */
     for (i = 0; i < M; ++i) {
@@ -336,7 +341,7 @@ int snm_solve_n3(const double x[12], const double y[12], snm_result_n3 *out)
     /* (15) */
     svd_jacobi(L, out->sigma, V);
     /* (16), (48): all singular values equal */
-    if (out->sigma[N - 1] - out->sigma[0] <= SNM_TOL_EQ * out->sigma[N - 1]) {
+    if (out->sigma[N - 1] - out->sigma[0] <= tol_eq * out->sigma[N - 1]) {
         out->kase = eps == 1 ? SNM_CASE_PURE_ROTATION : SNM_CASE_III;
         out->family = 1;
         if (!cone_point(x, q)) return fail(out, SNM_NO_POSITIVE_DEPTHS);
@@ -347,9 +352,9 @@ int snm_solve_n3(const double x[12], const double y[12], snm_result_n3 *out)
         return 1;
     }
     /* (19): the n-2 middle singular values equal (erratum_19_which_delta) */
-    if (out->sigma[N - 2] - out->sigma[1] > SNM_TOL_EQ * out->sigma[N - 2]) {
-        if (out->sigma[N - 3] - out->sigma[0] <= SNM_TOL_EQ * out->sigma[N - 3] ||
-            out->sigma[N - 1] - out->sigma[2] <= SNM_TOL_EQ * out->sigma[N - 1])
+    if (out->sigma[N - 2] - out->sigma[1] > tol_eq * out->sigma[N - 2]) {
+        if (out->sigma[N - 3] - out->sigma[0] <= tol_eq * out->sigma[N - 3] ||
+            out->sigma[N - 1] - out->sigma[2] <= tol_eq * out->sigma[N - 1])
             return fail(out, SNM_NO_REAL_INTERSECTION);
         return fail(out, SNM_MULTIPLICITY_FAILS);
     }
@@ -361,10 +366,10 @@ int snm_solve_n3(const double x[12], const double y[12], snm_result_n3 *out)
     d1 = out->sigma[0];
     d2 = out->sigma[N - 1];
     closed_form_scalars(delta, d1, d2, (double)eps, sc);
-    if (fabs(sc[2] - 1.0) <= SNM_TOL_EQ) {                 /* case I (38) */
+    if (fabs(sc[2] - 1.0) <= tol_eq) {                 /* case I (38) */
         out->kase = SNM_CASE_I;
         wv[0][0] = 1.0; wv[0][1] = 0.0; wv[1][0] = -1.0; wv[1][1] = 0.0; ncand = 2;
-    } else if (fabs(sc[3] - 1.0) <= SNM_TOL_EQ) {          /* case II */
+    } else if (fabs(sc[3] - 1.0) <= tol_eq) {          /* case II */
         out->kase = SNM_CASE_II;
         wv[0][0] = 0.0; wv[0][1] = 1.0; wv[1][0] = 0.0; wv[1][1] = -1.0; ncand = 2;
     } else {                                               /* case VI (49), (50) */
@@ -382,7 +387,7 @@ int snm_solve_n3(const double x[12], const double y[12], snm_result_n3 *out)
             p[r] = V[r * N + 0] * sc[6] * wv[k][0] + V[r * N + N - 1] * sc[7] * wv[k][1];
         }
         motion(L, sc[0], sc[1], u, p, U, t);
-        if (accept(x, y, nx, U, t, p, &s) && out->nsol < SNM_N3_MAXSOL) out->sol[out->nsol++] = s;
+        if (accept(x, y, nx, U, t, p, tol_eq, &s) && out->nsol < SNM_N3_MAXSOL) out->sol[out->nsol++] = s;
     }
     if (out->nsol == 0) return fail(out, SNM_NO_POSITIVE_DEPTHS);
     out->status = out->nsol;

@@ -4,10 +4,10 @@
  * derive/translation.py (Svensson & Naeve 1987, equations cited below) with
  * SymPy 1.14.0.  Operation counts (SymPy count_ops after CSE): block (21)(31)(33)(49) 23, block (37) 113.
  * Tolerances (scale-free):
- *   SNM_TOL_GP = 1e-10: general position: every n x n minor of x and of y must have |det| / prod |columns| (Hadamard ratio, scale-free) above this
- *   SNM_TOL_EQ = 1e-10: equal singular values and kappa = 1 (cases I, II, III, pure rotation, the multiplicity (19)): relative difference at most this
+ *   SNM_TOL_GP = 1e-8: general position: every n x n minor of x and of y must have |det| / prod |columns| (Hadamard ratio h, scale-free) above this; closer to degenerate, float64 leaves fewer than about 7 digits
+ *   SNM_TOL_EQ = 1e-10: equal singular values and kappa = 1 (cases I, II, III, pure rotation, the multiplicity (19)): relative difference at most tol_eq = max(SNM_TOL_EQ, 64 DBL_EPSILON / h_min), widened by the smallest Hadamard ratio h_min because L inherits the data's conditioning
  *   SNM_TOL_DEPTH = 1e-12: a depth counts as positive when p^T x_i > tol |p| |x_i|
- *   SNM_TOL_RES = 1e-8: a candidate is rejected when a residual of (1) exceeds this (relative); it only guards against non-solutions, the accuracy is measured by python -m verify check
+ *   SNM_TOL_RES = 1e-8: a candidate is rejected when a residual of (1) exceeds max(SNM_TOL_RES, 100 tol_eq) (relative); it only guards against non-solutions, the accuracy is measured by python -m verify check
  */
 #ifndef SNM_N4_H
 #define SNM_N4_H
@@ -51,6 +51,7 @@ typedef struct {
     int nsol;
     double L[16];           /* the map of (2) with the sign rule, |det L| = 1 */
     double sigma[4];        /* singular values of L, ascending */
+    double tol_eq;           /* the equality tolerance used (see SNM_TOL_EQ) */
     snm_solution_n4 sol[SNM_N4_MAXSOL];
 } snm_result_n4;
 

@@ -4,21 +4,21 @@
 # derive/translation.py (Svensson & Naeve 1987) with SymPy 1.14.0.
 # Operation counts (SymPy count_ops after CSE): block (21)(31)(33)(49) 23, block (37) 113.
 # Tolerances (scale-free), the same as the C backend:
-#   TOL_GP = 1e-10: general position: every n x n minor of x and of y must have |det| / prod |columns| (Hadamard ratio, scale-free) above this
-#   TOL_EQ = 1e-10: equal singular values and kappa = 1 (cases I, II, III, pure rotation, the multiplicity (19)): relative difference at most this
+#   TOL_GP = 1e-8: general position: every n x n minor of x and of y must have |det| / prod |columns| (Hadamard ratio h, scale-free) above this; closer to degenerate, float64 leaves fewer than about 7 digits
+#   TOL_EQ = 1e-10: equal singular values and kappa = 1 (cases I, II, III, pure rotation, the multiplicity (19)): relative difference at most tol_eq = max(SNM_TOL_EQ, 64 DBL_EPSILON / h_min), widened by the smallest Hadamard ratio h_min because L inherits the data's conditioning
 #   TOL_DEPTH = 1e-12: a depth counts as positive when p^T x_i > tol |p| |x_i|
-#   TOL_RES = 1e-8: a candidate is rejected when a residual of (1) exceeds this (relative); it only guards against non-solutions, the accuracy is measured by python -m verify check
+#   TOL_RES = 1e-8: a candidate is rejected when a residual of (1) exceeds max(SNM_TOL_RES, 100 tol_eq) (relative); it only guards against non-solutions, the accuracy is measured by python -m verify check
 """Problem (1) for n = 4 on a batch: solve(x, y) with x, y of shape
 (batch, 4, 5) (or one (4, 5) problem); column i is point i.  Returns a
 dict of arrays with a leading batch axis: status (number of solutions, or a
 negative code as in C), case (0 none, 1 pure rotation, 2 I, 3 II, 4 III,
-6 VI), eps, family, nsol, L, sigma (ascending), and U, t, p, alpha, beta for
+6 VI), eps, family, nsol, L, sigma (ascending), tol_eq, and U, t, p, alpha, beta for
 up to two solutions (zeros where there is none)."""
 import numpy as np
 
 N = 4
 M = N + 1
-TOL_GP = 1e-10
+TOL_GP = 1e-8
 TOL_EQ = 1e-10
 TOL_DEPTH = 1e-12
 TOL_RES = 1e-8
@@ -101,7 +101,7 @@ def _motion(L, lam, lamn_eps, u, p):
     return U.reshape(-1, N, N), t
 
 
-def _accept(x, y, U, t, p):
+def _accept(x, y, U, t, p, tol_eq):
     """(40) on every x_i, then every condition of (1): (ok, alpha, beta)."""
     px = np.einsum("bn,bnm->bm", p, x)
     pn = np.linalg.norm(p, axis=1)
@@ -112,7 +112,7 @@ def _accept(x, y, U, t, p):
     ok &= (b > 0).all(axis=1)
     res = np.linalg.norm(img - b[:, None, :] * y, axis=1) / np.maximum(1.0, np.linalg.norm(img, axis=1))
     orth = np.abs(np.einsum("bki,bkj->bij", U, U) - np.eye(N)).max(axis=(1, 2))
-    ok &= np.maximum(res.max(axis=1), orth) <= TOL_RES
+    ok &= np.maximum(res.max(axis=1), orth) <= np.maximum(TOL_RES, 100.0 * tol_eq)
     ok &= np.isfinite(U).all(axis=(1, 2)) & np.isfinite(t).all(axis=1) & np.isfinite(p).all(axis=1)
     ok &= np.isfinite(a).all(axis=1) & np.isfinite(b).all(axis=1)
     return ok, a, b
@@ -132,7 +132,7 @@ def _cone_point(x):
     return q, exists
 
 
-def family_member(L, case, x, y, param):
+def family_member(L, case, x, y, param, tol_eq=TOL_EQ):
     """Members of family results: case 1 (pure rotation) takes p, case 4 (III)
     takes u (non-zero); returns (ok, U, t, p, alpha, beta)."""
     L = np.asarray(L, float)
@@ -147,7 +147,7 @@ def family_member(L, case, x, y, param):
     t = np.where(iii[:, None], np.einsum("bij,bj->bi", U, u), 0.0)
     p = np.where(iii[:, None], -2.0 * u, param)
     with np.errstate(all="ignore"):
-        ok, a, b = _accept(np.asarray(x, float), np.asarray(y, float), U, t, p)
+        ok, a, b = _accept(np.asarray(x, float), np.asarray(y, float), U, t, p, tol_eq)
     ok &= ~iii | (nu > 0)
     return ok, U, t, p, a, b
 
@@ -188,7 +188,9 @@ def solve(x, y):
         ny = np.linalg.norm(ys, axis=1)
         hx = np.prod(nx[:, _MINORS], axis=2)
         hy = np.prod(ny[:, _MINORS], axis=2)
-        gp = ((np.abs(dx) > TOL_GP * hx) & (np.abs(dy) > TOL_GP * hy)).all(axis=1)
+        hr = np.minimum(np.abs(dx) / hx, np.abs(dy) / hy)
+        gp = (hr > TOL_GP).all(axis=1)
+        tol_eq = np.maximum(TOL_EQ, 64.0 * np.finfo(float).eps / np.where(gp, hr.min(axis=1), 1.0))
         gp &= (nx > 0).all(axis=1) & (ny > 0).all(axis=1)
         settle(~gp, NOT_GENERAL_POSITION)
         # (4)-(5)
@@ -211,12 +213,12 @@ def solve(x, y):
         L_out[pending] = L[pending]
         sigma_out[pending] = sigma[pending]
         # (16), (48): families
-        fam = pending & (sigma[:, -1] - sigma[:, 0] <= TOL_EQ * sigma[:, -1])
+        fam = pending & (sigma[:, -1] - sigma[:, 0] <= tol_eq * sigma[:, -1])
         if fam.any():
             q, exists = _cone_point(xs)
             fcase = np.where(eps == 1, CASE_PURE_ROTATION, CASE_III)
             param = np.where((eps == 1)[:, None], q, -q)
-            ok, U, t, p, a, b = family_member(L, fcase, xs, ys, param)
+            ok, U, t, p, a, b = family_member(L, fcase, xs, ys, param, tol_eq)
             ok &= exists
             kase[fam] = fcase[fam]
             family[fam] = 1
@@ -228,17 +230,17 @@ def solve(x, y):
             settle(fam & ~ok, NO_POSITIVE_DEPTHS)
             pending[fam] = False
         # (19): the n-2 middle singular values equal
-        bad19 = pending & (sigma[:, N - 2] - sigma[:, 1] > TOL_EQ * sigma[:, N - 2])
+        bad19 = pending & (sigma[:, N - 2] - sigma[:, 1] > tol_eq * sigma[:, N - 2])
         if N > 3:
-            edge = (sigma[:, N - 3] - sigma[:, 0] <= TOL_EQ * sigma[:, N - 3]) | \
-                   (sigma[:, N - 1] - sigma[:, 2] <= TOL_EQ * sigma[:, N - 1])
+            edge = (sigma[:, N - 3] - sigma[:, 0] <= tol_eq * sigma[:, N - 3]) | \
+                   (sigma[:, N - 1] - sigma[:, 2] <= tol_eq * sigma[:, N - 1])
             settle(bad19 & edge, NO_REAL_INTERSECTION)
         settle(bad19, MULTIPLICITY_FAILS)
         # (21)-(22), (33), (49), (31)
         delta = np.exp(np.log(sigma[:, 1:N - 1]).mean(axis=1))
         sc = _scalars(delta, sigma[:, 0], sigma[:, -1], eps.astype(float))
-        c1 = np.abs(sc[:, 2] - 1.0) <= TOL_EQ
-        c2 = ~c1 & (np.abs(sc[:, 3] - 1.0) <= TOL_EQ)
+        c1 = np.abs(sc[:, 2] - 1.0) <= tol_eq
+        c2 = ~c1 & (np.abs(sc[:, 3] - 1.0) <= tol_eq)
         kase[pending] = np.where(c1, CASE_I, np.where(c2, CASE_II, CASE_VI))[pending]
         w1 = np.sqrt(np.maximum(sc[:, 4], 0.0))
         w2 = np.sqrt(np.maximum(sc[:, 5], 0.0))
@@ -256,11 +258,12 @@ def solve(x, y):
             u = V[:, :, 0] * wa[:, None] + V[:, :, N - 1] * wb[:, None]
             p = V[:, :, 0] * (sc[:, 6] * wa)[:, None] + V[:, :, N - 1] * (sc[:, 7] * wb)[:, None]
             U, t = _motion(Lf, sc[:, 0], sc[:, 1], u, p)
-            ok, a, b = _accept(xs, ys, U, t, p)
+            ok, a, b = _accept(xs, ys, U, t, p, tol_eq)
             take = valid & ok & (nsol < 2)
             slot = nsol[take]
             for key, v in (("U", U), ("t", t), ("p", p), ("alpha", a), ("beta", b)):
                 sol[key][take, slot] = v[take]
             nsol[take] += 1
         status[pending] = np.where(nsol[pending] > 0, nsol[pending], NO_POSITIVE_DEPTHS)
-    return dict(status=status, case=kase, eps=eps_out, family=family, nsol=nsol, L=L_out, sigma=sigma_out, **sol)
+    return dict(status=status, case=kase, eps=eps_out, family=family, nsol=nsol, L=L_out, sigma=sigma_out,
+                tol_eq=np.where(status != NONFINITE_INPUT, tol_eq, 0.0), **sol)
