@@ -206,3 +206,33 @@ def test_python_backend_rejects_bad_shapes():
     mod = pybackend.module(3)
     with pytest.raises(ValueError, match=r"shape \(batch, 3, 4\)"):
         mod.solve([[1, 2, 3]], [[1, 2, 3]])
+
+
+def test_codegen_on_request_for_n_7(tmp_path):
+    """Any n >= 3 on request: n = 7 generates, compiles as strict C99, and its
+    numpy module agrees with the reference in case and count."""
+    import importlib.util
+
+    import numpy as np
+    from verify import solve
+    subprocess.run([sys.executable, "-m", "derive", "codegen", "--out", str(tmp_path), "--n", "7"], check=True,
+                   capture_output=True)
+    r = subprocess.run([CC, "-std=c99", "-Wall", "-Wextra", "-Werror", "-pedantic", "-O2", "-c",
+                        str(tmp_path / "c" / "snm_n7.c"), "-o", str(tmp_path / "a.o")], capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    spec = importlib.util.spec_from_file_location("snm_n7", tmp_path / "python" / "snm_n7.py")
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    for kind in ("generic", "case_II", "multiplicity_fails"):
+        inst = instances.make(7, kind, 0, digits=40)
+        ref = solve(inst.x, inst.y, dps=30)
+        x = np.array([[float(inst.x[a, b]) for b in range(8)] for a in range(7)])
+        y = np.array([[float(inst.y[a, b]) for b in range(8)] for a in range(7)])
+        out = mod.solve(x, y)
+        want = len(ref.solutions) if ref.case != "none" else {"multiplicity_fails": -5}[ref.reason]
+        assert out["status"][0] == want, (kind, out["status"][0], ref.case, ref.reason)
+
+
+def test_codegen_rejects_n_below_3():
+    r = subprocess.run([sys.executable, "-m", "derive", "codegen", "--n", "2"], capture_output=True, text=True)
+    assert r.returncode == 2 and "n must be >= 3" in r.stderr
