@@ -51,18 +51,22 @@ TOLERANCES = {
 }
 
 
+def _expanded_pow(printer, expr):
+    """Small integer powers as products, x**-1 as a division; None otherwise."""
+    b, e = expr.base, expr.exp
+    if e.is_Integer and 1 < abs(int(e)) <= 8:
+        prod = "*".join([printer.parenthesize(b, 100)] * abs(int(e)))
+        return f"({prod})" if e > 0 else f"(1.0/({prod}))"
+    if e == -1:
+        return f"(1.0/{printer.parenthesize(b, 100)})"
+    return None
+
+
 class _Printer(C99CodePrinter):
     """C99 printer that expands small integer powers into products."""
 
     def _print_Pow(self, expr):
-        b, e = expr.base, expr.exp
-        if e.is_Integer and 1 < abs(int(e)) <= 8:
-            base = self.parenthesize(b, 100)
-            prod = "*".join([base] * abs(int(e)))
-            return f"({prod})" if e > 0 else f"(1.0/({prod}))"
-        if e == -1:
-            return f"(1.0/{self.parenthesize(b, 100)})"
-        return super()._print_Pow(expr)
+        return _expanded_pow(self, expr) or super()._print_Pow(expr)
 
 
 def _c(expr) -> str:
@@ -73,14 +77,7 @@ class _PyPrinter(PythonCodePrinter):
     """Python printer (for numpy arrays) that expands small integer powers."""
 
     def _print_Pow(self, expr, rational=False):
-        b, e = expr.base, expr.exp
-        if e.is_Integer and 1 < abs(int(e)) <= 8:
-            base = self.parenthesize(b, 100)
-            prod = "*".join([base] * abs(int(e)))
-            return f"({prod})" if e > 0 else f"(1.0/({prod}))"
-        if e == -1:
-            return f"(1.0/{self.parenthesize(b, 100)})"
-        return super()._print_Pow(expr, rational=rational)
+        return _expanded_pow(self, expr) or super()._print_Pow(expr, rational=rational)
 
 
 def _py(expr) -> str:
