@@ -129,3 +129,13 @@ def test_no_nan_in_any_result_of_a_degenerate_input():
     assert r.case != "none" or r.reason
     for s in r.solutions:
         assert all(math.isfinite(float(v)) for v in s.alpha + s.beta)
+
+
+def test_cli_backends_without_generated_code_say_so(tmp_path):
+    probs = _cli(["instances", "--n", "7"]).stdout
+    f = tmp_path / "p7.json"
+    f.write_text(probs)
+    for backend in ("c", "python"):
+        r = _cli(["solve", "--backend", backend, str(f)])
+        assert r.returncode == 2 and "run  python -m derive codegen --n 7" in r.stderr
+        assert "Traceback" not in r.stderr

@@ -260,5 +260,12 @@ def main(argv=None) -> int:
     except (ProblemError, FamilyError) as e:
         print(f"error: {e}", file=sys.stderr)
         return 2
+    except RuntimeError as e:          # a backend that cannot be built or loaded
+        from .cbackend import CBackendError
+        from .pybackend import PyBackendError
+        if not isinstance(e, (CBackendError, PyBackendError)):
+            raise
+        print(f"error: {e}", file=sys.stderr)
+        return 2
     except BrokenPipeError:  # pragma: no cover - e.g. piped into head
         return 0
