@@ -2,18 +2,19 @@
 #   make run    set up .venv if needed and run the main job
 #   make test   set up .venv if needed and run the whole test suite
 #   make bench  benchmarks (timings live here, never in tests)
+#   make notebooks  execute the paper-proof notebooks into HTML (build/notebooks)
 
 PYTHON ?= $(shell command -v python3.11 || command -v python3)
 VENV   := .venv
 PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.snmotion-installed
 
-.PHONY: run test bench setup clean
+.PHONY: run test bench notebooks setup clean
 
 $(STAMP): pyproject.toml
 	@test -x $(PY) || $(PYTHON) -m venv $(VENV)
 	$(PY) -m pip install --quiet --upgrade pip
-	$(PY) -m pip install --quiet -e '.[dev]'
+	$(PY) -m pip install --quiet -e '.[dev,notebooks]'
 	@touch $(STAMP)
 
 setup: $(STAMP)
@@ -34,6 +35,14 @@ bench: $(STAMP)
 
 test: $(STAMP)
 	$(PY) -m pytest -n 2
+
+notebooks: $(STAMP)
+	@mkdir -p build/notebooks
+	for f in notebooks/*.py; do \
+	  $(PY) -m jupytext --to ipynb --output build/notebooks/$$(basename $$f .py).ipynb $$f && \
+	  $(PY) -m jupyter nbconvert --execute --to html --output-dir build/notebooks build/notebooks/$$(basename $$f .py).ipynb || exit 1; \
+	done
+	@echo "HTML in build/notebooks/"
 
 clean:
 	rm -rf $(VENV) build *.egg-info .pytest_cache
