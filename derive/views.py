@@ -67,3 +67,91 @@ def plot_circle_ellipse(ax, geom, title=""):
         ax.plot(a, b, "o", mfc="k" if ok else "w", mec="k")
     ax.set_aspect("equal")
     ax.set_title(title or f"case {geom['case']}: $\\alpha_1^2$ = {k1:.3g}, $\\alpha_2^2$ = {k2:.3g}", fontsize=9)
+
+
+def count_vs_spread(n=3, spreads=("0.1", "0.3", "1", "3"), seeds=30, dps=30):
+    """For generic scenes whose points spread over `spread` times the plane's
+    distance: how many instances have 1 and 2 solutions (the count the paper
+    puts at two)."""
+    from collections import Counter
+    from verify import instances, solve
+    out = {}
+    for sp in spreads:
+        c = Counter()
+        for s in range(seeds):
+            inst = instances.make(n, "generic", s, spread=sp)
+            c[len(solve(inst.x, inst.y, dps=dps).solutions)] += 1
+        out[sp] = dict(sorted(c.items()))
+    return out
+
+
+def backend_errors(n, trials=30, backends=("c", "python")):
+    """Worst error (over U, t, p, alpha, beta) of each generated backend
+    against the reference on `trials` generic instances: {backend: [errors]}."""
+    from verify import instances
+    from verify.check import compare
+    out = {}
+    for b in backends:
+        errs = []
+        for s in range(trials):
+            c = compare(instances.make(n, "generic", s), b)
+            if c.errors:
+                errs.append(max(c.errors.values()))
+        out[b] = errs
+    return out
+
+
+def plot_solutions_3d(ax, inst, result):
+    """n = 3: the points in the first frame, the truth's plane, and each
+    solution's plane and second eye position (-U^T t in the first frame)."""
+    import numpy as np
+    with mp.workdps(30):
+        X = np.array([[float(inst.x[r, i] * inst.truth.alpha[i]) for r in range(3)] for i in range(4)])
+        ax.scatter(*X.T, c="k", s=20, label="points")
+        ax.scatter([0], [0], [0], c="r", marker="^", s=40, label="eye 1")
+        colors = ["tab:blue", "tab:orange"]
+        for k, s in enumerate(result.solutions):
+            U = np.array([[float(s.U[r, c]) for c in range(3)] for r in range(3)])
+            t = np.array([float(v) for v in s.t])
+            p = np.array([float(v) for v in s.p])
+            P = np.array([[float(inst.x[r, i] * s.alpha[i]) for r in range(3)] for i in range(4)])
+            eye2 = -U.T @ t
+            ax.scatter(*P.T, c=colors[k], s=12, alpha=0.7)
+            ax.scatter(*eye2, c=colors[k], marker="^", s=40, label=f"solution {k + 1}: eye 2")
+            c0 = P.mean(axis=0)
+            e1 = np.cross(p, [1.0, 0.3, 0.1])
+            e1 /= np.linalg.norm(e1)
+            e2 = np.cross(p / np.linalg.norm(p), e1)
+            r = 1.2 * np.abs(P - c0).max()
+            g = np.linspace(-r, r, 2)
+            A, B = np.meshgrid(g, g)
+            S = c0[None, None, :] + A[..., None] * e1 + B[..., None] * e2
+            ax.plot_surface(S[..., 0], S[..., 1], S[..., 2], color=colors[k], alpha=0.15)
+    ax.legend(fontsize=7)
+
+
+def two_solution_instance(n=3, spread="0.3", limit=50):
+    """The first seeded generic instance with two solutions, and its result."""
+    from verify import instances, solve
+    for s in range(limit):
+        inst = instances.make(n, "generic", s, spread=spread)
+        res = solve(inst.x, inst.y)
+        if len(res.solutions) == 2:
+            return inst, res
+    raise LookupError(f"no two-solution instance among {limit} seeds")
+
+
+def plot_count_vs_spread(ax, table):
+    """Bars: fraction of instances with 1 and with 2 solutions per spread."""
+    import numpy as np
+    sps = list(table)
+    tot = [sum(table[s].values()) for s in sps]
+    one = np.array([table[s].get(1, 0) for s in sps]) / np.array(tot)
+    two = np.array([table[s].get(2, 0) for s in sps]) / np.array(tot)
+    xs = np.arange(len(sps))
+    ax.bar(xs - 0.2, one, 0.4, label="1 solution")
+    ax.bar(xs + 0.2, two, 0.4, label="2 solutions")
+    ax.set_xticks(xs, [f"{s}" for s in sps])
+    ax.set_xlabel("spread of the points on the plane / plane distance")
+    ax.set_ylabel("fraction of instances")
+    ax.legend(fontsize=8)

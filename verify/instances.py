@@ -199,9 +199,10 @@ def _direction_off_normal(rng: _Rng, nhat, min_sin="0.1"):
 # Kinds with a solution
 # --------------------------------------------------------------------------
 
-def _generic(n, seed, digits, rng, kind="generic", eps=None, t_rel=None):
+def _generic(n, seed, digits, rng, kind="generic", eps=None, t_rel=None, spread=1):
     """Generic motion (case VI).  eps = +1/-1 forces the side of the plane the
-    moved eye is on (p^T u > -1 or < -1); t_rel = |t|/d forces a small translation."""
+    moved eye is on (p^T u > -1 or < -1); t_rel = |t|/d forces a small
+    translation; spread scales the points' spread on the plane (relative to d)."""
     def choose_u(nhat, d):
         if t_rel is not None:
             return _direction_off_normal(rng, nhat) * (mp.mpf(t_rel) * d)
@@ -216,7 +217,9 @@ def _generic(n, seed, digits, rng, kind="generic", eps=None, t_rel=None):
     params = {} if t_rel is None else {"t_rel": mp.mpf(t_rel)}
     if eps is not None:
         params["eps"] = eps
-    return _scene(rng, n, choose_u, "VI", kind, seed, digits, params)
+    if spread != 1:
+        params["spread"] = mp.mpf(spread)
+    return _scene(rng, n, choose_u, "VI", kind, seed, digits, params, spread=mp.mpf(spread))
 
 
 def _pure_rotation(n, seed, digits, rng):
@@ -400,7 +403,7 @@ def _no_positive_depths(n, seed, digits, rng, which):
 # --------------------------------------------------------------------------
 
 KINDS = {
-    "generic": lambda n, s, d, r: _generic(n, s, d, r),
+    "generic": lambda n, s, d, r, spread=1: _generic(n, s, d, r, spread=spread),
     "eps_plus": lambda n, s, d, r: _generic(n, s, d, r, kind="eps_plus", eps=1),
     "eps_minus": lambda n, s, d, r: _generic(n, s, d, r, kind="eps_minus", eps=-1),
     "small_translation": lambda n, s, d, r, t_rel="1e-8": _generic(
@@ -432,7 +435,8 @@ def make(n: int, kind: str = "generic", seed: int = 0, digits: int = 80, **param
     """One instance of the given kind; ``params`` go to the kind:
     small_translation takes ``t_rel`` (|t| relative to the plane's distance),
     near_normal ``angle`` (radians from the normal), near_degenerate ``eta``
-    (distance from collinearity relative to the scene)."""
+    (distance from collinearity relative to the scene), generic ``spread``
+    (the points' spread on the plane relative to its distance, default 1)."""
     if kind not in KINDS:
         raise ValueError(f"unknown kind {kind!r}; known kinds: {', '.join(KINDS)}")
     if not isinstance(n, int) or n < 3:
