@@ -71,3 +71,19 @@ def test_unknown_kind_and_bad_n():
 def test_small_translation_goes_down_to_1e_8():
     inst = instances.make(3, "small_translation", 0, t_rel="1e-8")
     assert abs(inst.params["t_norm"] / inst.params["distance"] - mp.mpf("1e-8")) < mp.mpf(10) ** -60
+
+
+def test_generic_spread_parameter_scales_the_points():
+    from verify import instances as I
+    tight = I.make(3, "generic", 0, spread="0.1")
+    wide = I.make(3, "generic", 0, spread="3")
+    assert tight.params["spread"] == mp.mpf("0.1") and "spread" not in I.make(3, "generic", 0).params
+
+    def extent(inst):
+        with mp.workdps(40):
+            pts = [inst.x[:, i] * inst.truth.alpha[i] for i in range(4)]
+            return max(la.norm(a - b) for a in pts for b in pts) / (1 / la.norm(inst.truth.p))
+    assert extent(tight) < 1 < extent(wide)
+    with mp.workdps(90):
+        t = wide.truth
+        assert not violations(wide.x, wide.y, t.U, t.t, t.p, t.alpha, t.beta, mp.mpf(10) ** -70)
