@@ -77,7 +77,9 @@ def test_generic_spread_parameter_scales_the_points():
     from verify import instances as I
     tight = I.make(3, "generic", 0, spread="0.1")
     wide = I.make(3, "generic", 0, spread="3")
-    assert tight.params["spread"] == mp.mpf("0.1") and "spread" not in I.make(3, "generic", 0).params
+    with mp.workdps(60):
+        assert abs(tight.params["spread"] - mp.mpf("0.1")) < mp.mpf(10) ** -50
+    assert "spread" not in I.make(3, "generic", 0).params
 
     def extent(inst):
         with mp.workdps(40):
