@@ -19,16 +19,7 @@ ROOT = Path(__file__).resolve().parent.parent
 SRC = ROOT / "generated" / "c"
 CACHE = ROOT / "build" / "c-cache"
 
-STATUS = {
-    -1: "null_argument",
-    -2: "non_finite_input",
-    -3: "not_in_general_position",
-    -4: "inconsistent_signs",
-    -5: "multiplicity_fails",
-    -6: "no_real_intersection",
-    -7: "no_positive_depths",
-}
-CASES = {0: "none", 1: "pure_rotation", 2: "I", 3: "II", 4: "III", 6: "VI"}
+from .backend_json import CASES, STATUS, to_json  # noqa: F401  (re-exported)
 
 
 class CBackendError(RuntimeError):
@@ -86,40 +77,18 @@ def solve_floats(x, y):
     return rv, res
 
 
-def _num(v: float) -> str:
-    return repr(float(v))
+def raw_result(rv, res, n) -> dict:
+    """The C result as plain Python numbers (see verify.backend_json)."""
+    k = res.nsol if rv > 0 else 0
+    return {"status": rv, "case": res.kase, "family": res.family, "eps": res.eps, "L": list(res.L),
+            "sigma": list(res.sigma),
+            "solutions": [{"U": list(res.sol[j].U), "t": list(res.sol[j].t), "p": list(res.sol[j].p),
+                           "alpha": list(res.sol[j].alpha), "beta": list(res.sol[j].beta)} for j in range(k)]}
 
 
 def result_json(rv, res, n) -> dict:
     """The C result in the JSON layout of ``python -m verify solve``."""
-    m = n + 1
-
-    def mat(a):
-        return [[_num(a[r * n + c]) for c in range(n)] for r in range(n)]
-
-    sols = []
-    for k in range(res.nsol if rv > 0 else 0):
-        s = res.sol[k]
-        sols.append({"U": mat(s.U), "t": [_num(v) for v in s.t], "p": [_num(v) for v in s.p],
-                     "alpha": [_num(v) for v in s.alpha], "beta": [_num(v) for v in s.beta]})
-    family = None
-    case = CASES.get(res.kase, "none") if rv > 0 else "none"
-    if rv > 0 and res.family:
-        family = {"kind": case, "parameter": "p" if case == "pure_rotation" else "u",
-                  "U": mat(res.L) if case == "pure_rotation" else None, "member": sols[0]}
-        sols = []
-    return {
-        "n": n,
-        "case": case,
-        "reason": STATUS.get(rv) if rv <= 0 else None,
-        "candidate_case": (CASES.get(res.kase) if rv == -7 and res.kase else None),
-        "solutions": sols,
-        "family": family,
-        "eps": res.eps or None,
-        "L": mat(res.L) if rv > 0 or rv in (-5, -6, -7) else None,
-        "sigma": [_num(v) for v in res.sigma] if rv > 0 or rv in (-5, -6, -7) else None,
-        "status": rv,
-    }
+    return to_json(n, raw_result(rv, res, n))
 
 
 def solve_json(x, y) -> dict:

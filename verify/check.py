@@ -24,6 +24,7 @@ from dataclasses import dataclass, field
 from mpmath import mp
 
 from . import instances
+from .backend_json import to_json
 from .reference import solve as reference_solve
 
 GATE = 1e-12
@@ -58,21 +59,15 @@ def backend_result(backend: str, inst):
     n = inst.n
     if backend == "c":
         from . import cbackend
-        rv, res = cbackend.solve_floats(_floats(inst.x), _floats(inst.y))
-        j = cbackend.result_json(rv, res, n)
-        sols = [{"U": [res.sol[k].U[i] for i in range(n * n)], "t": list(res.sol[k].t), "p": list(res.sol[k].p),
-                 "alpha": list(res.sol[k].alpha), "beta": list(res.sol[k].beta)}
-                for k in range(res.nsol)] if rv > 0 and not res.family else []
-        return j["case"], j["reason"], bool(res.family and rv > 0), sols
-    if backend == "python":
+        raw = cbackend.raw_result(*cbackend.solve_floats(_floats(inst.x), _floats(inst.y)), n)
+    elif backend == "python":
         from . import pybackend
-        r = pybackend.solve_batch([_floats(inst.x)], [_floats(inst.y)])
-        j = pybackend.result_json(r, 0, n)
-        sols = [{"U": list(r["U"][0, k].reshape(-1)), "t": list(r["t"][0, k]), "p": list(r["p"][0, k]),
-                 "alpha": list(r["alpha"][0, k]), "beta": list(r["beta"][0, k])}
-                for k in range(int(r["nsol"][0]))] if j["status"] > 0 and not r["family"][0] else []
-        return j["case"], j["reason"], bool(r["family"][0] and j["status"] > 0), sols
-    raise ValueError(f"unknown backend {backend!r}")
+        raw = pybackend.raw_result(pybackend.solve_batch([_floats(inst.x)], [_floats(inst.y)]), 0, n)
+    else:
+        raise ValueError(f"unknown backend {backend!r}")
+    j = to_json(n, raw)
+    fam = bool(raw["family"] and raw["status"] > 0)
+    return j["case"], j["reason"], fam, [] if fam else raw["solutions"]
 
 
 def compare(inst, backend: str = "c", dps: int = 30) -> Comparison:

@@ -8,7 +8,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .cbackend import CASES, STATUS
+from .backend_json import to_json
 
 SRC = Path(__file__).resolve().parent.parent / "generated" / "python"
 
@@ -33,29 +33,17 @@ def solve_batch(x, y):
     return module(x.shape[-2]).solve(x, y)
 
 
-def _num(v) -> str:
-    return repr(float(v))
+def raw_result(r, k: int, n: int) -> dict:
+    """Batch entry k as plain Python numbers (see verify.backend_json)."""
+    ns = int(r["nsol"][k]) if int(r["status"][k]) > 0 else 0
+    return {"status": int(r["status"][k]), "case": int(r["case"][k]), "family": int(r["family"][k]),
+            "eps": int(r["eps"][k]), "L": [float(v) for v in r["L"][k].reshape(-1)],
+            "sigma": [float(v) for v in r["sigma"][k]],
+            "solutions": [{"U": [float(v) for v in r["U"][k, j].reshape(-1)],
+                           **{q: [float(v) for v in r[q][k, j]] for q in ("t", "p", "alpha", "beta")}}
+                          for j in range(ns)]}
 
 
 def result_json(r, k: int, n: int) -> dict:
     """Batch entry k in the JSON layout of ``python -m verify solve``."""
-    rv = int(r["status"][k])
-
-    def mat(a):
-        return [[_num(a[i, j]) for j in range(n)] for i in range(n)]
-
-    sols = [{"U": mat(r["U"][k, j]), "t": [_num(v) for v in r["t"][k, j]], "p": [_num(v) for v in r["p"][k, j]],
-             "alpha": [_num(v) for v in r["alpha"][k, j]], "beta": [_num(v) for v in r["beta"][k, j]]}
-            for j in range(int(r["nsol"][k]))] if rv > 0 else []
-    case = CASES.get(int(r["case"][k]), "none") if rv > 0 else "none"
-    family = None
-    if rv > 0 and r["family"][k]:
-        family = {"kind": case, "parameter": "p" if case == "pure_rotation" else "u",
-                  "U": mat(r["L"][k]) if case == "pure_rotation" else None, "member": sols[0]}
-        sols = []
-    has_L = rv > 0 or rv in (-5, -6, -7)
-    return {"n": n, "case": case, "reason": STATUS.get(rv) if rv <= 0 else None,
-            "candidate_case": CASES.get(int(r["case"][k])) if rv == -7 and r["case"][k] else None,
-            "solutions": sols, "family": family, "eps": int(r["eps"][k]) or None,
-            "L": mat(r["L"][k]) if has_L else None,
-            "sigma": [_num(v) for v in r["sigma"][k]] if has_L else None, "status": rv}
+    return to_json(n, raw_result(r, k, n))
