@@ -58,15 +58,9 @@ def dlt_map(x, y):
 
 
 def _check(x, y, U, t, p, tol):
-    """(1) checked from scratch: depths from (ii) and (i), then every condition."""
+    """(1) checked from scratch: depths from (ii) and (i), then every
+    condition, by `violations` below."""
     n = x.rows
-    for r in range(n):
-        for c in range(n):
-            e = mp.fsum(U[k, r] * U[k, c] for k in range(n)) - (1 if r == c else 0)
-            if abs(e) > tol:
-                return None
-    if abs(mp.det(U) - 1) > tol:
-        return None
     alpha, beta = [], []
     for i in range(n + 1):
         xi, yi = _vec(x, i), _vec(y, i)
@@ -75,14 +69,10 @@ def _check(x, y, U, t, p, tol):
             return None
         a = 1 / s
         img = [mp.fsum(U[r, k] * xi[k] for k in range(n)) * a + t[r] for r in range(n)]
-        b = _dot(img, yi) / _dot(yi, yi)
-        if not b > 0:
-            return None
-        res = mp.sqrt(mp.fsum((img[r] - b * yi[r]) ** 2 for r in range(n)))
-        if res > tol * max(1, mp.sqrt(_dot(img, img))):
-            return None
         alpha.append(a)
-        beta.append(b)
+        beta.append(_dot(img, yi) / _dot(yi, yi))
+    if violations(x, y, U, t, p, alpha, beta, tol):
+        return None
     return dict(U=U, t=t, p=p, alpha=alpha, beta=beta)
 
 
