@@ -40,10 +40,15 @@ TOLERANCES = {
     "SNM_TOL_GP": ("1e-8", "general position: every n x n minor of x and of y must have "
                            "|det| / prod |columns| (Hadamard ratio h, scale-free) above this; "
                            "closer to degenerate, float64 leaves fewer than about 7 digits"),
-    "SNM_TOL_EQ": ("1e-10", "equal singular values and kappa = 1 (cases I, II, III, pure rotation, "
+    "SNM_TOL_EQ": ("1e-10", "equal singular values (cases III, pure rotation, "
                             "the multiplicity (19)): relative difference at most "
                             "tol_eq = max(SNM_TOL_EQ, 64 DBL_EPSILON / h_min), widened by the "
                             "smallest Hadamard ratio h_min because L inherits the data's conditioning"),
+    "SNM_TOL_KAPPA": ("64", "kappa = 1 (cases I, II): |kappa - 1| <= tol_kappa = SNM_TOL_KAPPA "
+                             "DBL_EPSILON / h_min, with no floor: inside it the two case VI solutions "
+                             "lie about sqrt(|kappa - 1|) apart and the one reported is that far from "
+                             "each, so the band is kept at kappa's rounding level (case I/II data "
+                             "rounded to float64 showed at most 9.3 DBL_EPSILON / h_min)"),
     "SNM_TOL_DEPTH": ("1e-12", "a depth counts as positive when p^T x_i > tol |p| |x_i|"),
     "SNM_TOL_RES": ("1e-8", "a candidate is rejected when a residual of (1) exceeds "
                              "max(SNM_TOL_RES, 100 tol_eq) (relative); it only guards against "
@@ -211,6 +216,7 @@ typedef struct {{
     double L[{nn}];           /* the map of (2) with the sign rule, |det L| = 1 */
     double sigma[{n}];        /* singular values of L, ascending */
     double tol_eq;           /* the equality tolerance used (see SNM_TOL_EQ) */
+    double tol_kappa;        /* the kappa = 1 tolerance used (see SNM_TOL_KAPPA) */
     snm_solution_n{n} sol[SNM_N{n}_MAXSOL];
 }} snm_result_n{n};
 
@@ -237,6 +243,7 @@ C_TEMPLATE = r"""#include "snm_n{n}.h"
 #define M {m}
 #define SNM_TOL_GP {tol_gp}
 #define SNM_TOL_EQ {tol_eq}
+#define SNM_TOL_KAPPA {tol_kappa}
 #define SNM_TOL_DEPTH {tol_depth}
 #define SNM_TOL_RES {tol_res}
 
@@ -462,7 +469,7 @@ int snm_family_member_n{n}(const snm_result_n{n} *res, const double x[{nm}], con
 int snm_solve_n{n}(const double x[{nm}], const double y[{nm}], snm_result_n{n} *out)
 {{
     double mnr[N * N], dx[M], dy[M], nx[M], ny[M], L[N * N], V[N * N], sc[8];
-    double c[N], d[N], Z[N * N], det, detx, dety, scale, delta, d1, d2, q[N], tol_eq;
+    double c[N], d[N], Z[N * N], det, detx, dety, scale, delta, d1, d2, q[N], tol_eq, tol_kappa;
     int i, r, k, eps = 0, ncand = 0;
     double wv[4][2];
     if (!x || !y || !out) return SNM_NULL_ARGUMENT;
@@ -497,6 +504,8 @@ int snm_solve_n{n}(const double x[{nm}], const double y[{nm}], snm_result_n{n} *
         }}
         tol_eq = fmax(SNM_TOL_EQ, 64.0 * DBL_EPSILON / hmin);
         out->tol_eq = tol_eq;
+        tol_kappa = SNM_TOL_KAPPA * DBL_EPSILON / hmin;
+        out->tol_kappa = tol_kappa;
     }}
     /* (5) */
     for (i = 0; i < M; ++i) {{
@@ -545,10 +554,10 @@ int snm_solve_n{n}(const double x[{nm}], const double y[{nm}], snm_result_n{n} *
     d1 = out->sigma[0];
     d2 = out->sigma[N - 1];
     closed_form_scalars(delta, d1, d2, (double)eps, sc);
-    if (fabs(sc[2] - 1.0) <= tol_eq) {{                 /* case I (38) */
+    if (fabs(sc[2] - 1.0) <= tol_kappa) {{              /* case I (38) */
         out->kase = SNM_CASE_I;
         wv[0][0] = 1.0; wv[0][1] = 0.0; wv[1][0] = -1.0; wv[1][1] = 0.0; ncand = 2;
-    }} else if (fabs(sc[3] - 1.0) <= tol_eq) {{          /* case II */
+    }} else if (fabs(sc[3] - 1.0) <= tol_kappa) {{       /* case II */
         out->kase = SNM_CASE_II;
         wv[0][0] = 0.0; wv[0][1] = 1.0; wv[1][0] = 0.0; wv[1][1] = -1.0; ncand = 2;
     }} else {{                                               /* case VI (49), (50) */
@@ -594,6 +603,7 @@ N = @N@
 M = N + 1
 TOL_GP = @TOL_GP@
 TOL_EQ = @TOL_EQ@
+TOL_KAPPA = @TOL_KAPPA@
 TOL_DEPTH = @TOL_DEPTH@
 TOL_RES = @TOL_RES@
 
@@ -708,6 +718,7 @@ def solve(x, y):
         hy = np.prod(ny[:, _MINORS], axis=2)
         hr = np.minimum(np.abs(dx) / hx, np.abs(dy) / hy)
         gp = (hr > TOL_GP).all(axis=1)
+        tol_kappa = TOL_KAPPA * np.finfo(float).eps / np.where(gp, hr.min(axis=1), 1.0)
         tol_eq = np.maximum(TOL_EQ, 64.0 * np.finfo(float).eps / np.where(gp, hr.min(axis=1), 1.0))
         gp &= (nx > 0).all(axis=1) & (ny > 0).all(axis=1)
         settle(~gp, NOT_GENERAL_POSITION)
@@ -757,8 +768,8 @@ def solve(x, y):
         # (21)-(22), (33), (49), (31)
         delta = np.exp(np.log(sigma[:, 1:N - 1]).mean(axis=1))
         sc = _scalars(delta, sigma[:, 0], sigma[:, -1], eps.astype(float))
-        c1 = np.abs(sc[:, 2] - 1.0) <= tol_eq
-        c2 = ~c1 & (np.abs(sc[:, 3] - 1.0) <= tol_eq)
+        c1 = np.abs(sc[:, 2] - 1.0) <= tol_kappa
+        c2 = ~c1 & (np.abs(sc[:, 3] - 1.0) <= tol_kappa)
         kase[pending] = np.where(c1, CASE_I, np.where(c2, CASE_II, CASE_VI))[pending]
         w1 = np.sqrt(np.maximum(sc[:, 4], 0.0))
         w2 = np.sqrt(np.maximum(sc[:, 5], 0.0))
@@ -784,7 +795,8 @@ def solve(x, y):
             nsol[take] += 1
         status[pending] = np.where(nsol[pending] > 0, nsol[pending], NO_POSITIVE_DEPTHS)
     return dict(status=status, case=kase, eps=eps_out, family=family, nsol=nsol, L=L_out, sigma=sigma_out,
-                tol_eq=np.where(status != NONFINITE_INPUT, tol_eq, 0.0), **sol)
+                tol_eq=np.where(status != NONFINITE_INPUT, tol_eq, 0.0),
+                tol_kappa=np.where(status != NONFINITE_INPUT, tol_kappa, 0.0), **sol)
 '''
 
 
@@ -797,6 +809,7 @@ def generate_python(n: int, sympy_version: str | None = None) -> str:
            "@OPS@": f"block (21)(31)(33)(49) {ops_s}, block (37) {ops_m}", "@TOLS@": tols,
            "@SCALAR_CODE@": scal, "@MOTION_CODE@": mot,
            "@TOL_GP@": TOLERANCES["SNM_TOL_GP"][0], "@TOL_EQ@": TOLERANCES["SNM_TOL_EQ"][0],
+           "@TOL_KAPPA@": TOLERANCES["SNM_TOL_KAPPA"][0],
            "@TOL_DEPTH@": TOLERANCES["SNM_TOL_DEPTH"][0], "@TOL_RES@": TOLERANCES["SNM_TOL_RES"][0]}
     out = PY_TEMPLATE
     for k, v in rep.items():
@@ -819,7 +832,8 @@ def generate(n: int, sympy_version: str | None = None) -> dict[str, str]:
     c = HEADER.format(what=f"The n = {n} solver of problem (1), C99, libm only, no allocation.", sympy=ver,
                       ops=ops, tols=_tol_comment()) + \
         C_TEMPLATE.format(n=n, m=m, nm=n * m, scalar_code=scal, motion_code=mot,
-                          tol_gp=tol["SNM_TOL_GP"], tol_eq=tol["SNM_TOL_EQ"], tol_depth=tol["SNM_TOL_DEPTH"],
+                          tol_gp=tol["SNM_TOL_GP"], tol_eq=tol["SNM_TOL_EQ"], tol_kappa=tol["SNM_TOL_KAPPA"],
+                          tol_depth=tol["SNM_TOL_DEPTH"],
                           tol_res=tol["SNM_TOL_RES"])
     return {f"snm_n{n}.h": h, f"snm_n{n}.c": c}
 

@@ -48,28 +48,33 @@ def test_near_degenerate_points_below_the_threshold_are_refused(n):
 
 @pytest.mark.parametrize("n", NS)
 def test_near_case_I_outside_the_tolerance_agrees(n):
-    for angle in ("1e-2", "1e-3"):
+    """Angles down to 1e-5 (|kappa_1 - 1| ~ 1e-11, above tol_kappa =
+    64 eps / h_min ~ 1e-13): case VI with both solutions, as exactly; the
+    error grows like eps / angle (the square root in w_2 of (49))."""
+    for angle in ("1e-2", "1e-3", "1e-5"):
         for s in range(2):
             inst = instances.make(n, "near_normal", s, angle=angle)
             _both(inst)
             cmp = compare(inst, "c")
             assert cmp.case_agrees and cmp.count_agrees, (angle, s, cmp.detail)
-            assert max(cmp.errors.values()) < 1e-15 / float(angle) ** 2, (angle, s, cmp.errors)
+            assert max(cmp.errors.values()) < 1e-13 / float(angle), (angle, s, cmp.errors)
 
 
 @pytest.mark.parametrize("n", NS)
 def test_near_case_I_inside_the_tolerance_is_case_I_close_to_every_exact_solution(n):
-    """|kappa_1 - 1| ~ 1e-13 < tol_eq: exactly it is case VI with two
-    solutions a distance of order the angle apart; float64 reports case I
-    with one solution, which lies that close to each of them."""
+    """Angle 1e-8: |kappa_1 - 1| ~ 1e-17 < tol_kappa.  Exactly it is case VI
+    with two solutions about the angle apart; float64 reports case I with one
+    solution, which lies within about the angle of each of them (the band is
+    kept at kappa's rounding level, SNM_TOL_KAPPA, so that this distance stays
+    near sqrt(64 eps / h_min), not sqrt(1e-10))."""
     for s in range(2):
-        inst = instances.make(n, "near_normal", s, angle="1e-6")
-        ref = solve(inst.x, inst.y, dps=30)
+        inst = instances.make(n, "near_normal", s, angle="1e-8")
+        ref = solve(inst.x, inst.y, dps=60)
         assert ref.case == "VI" and len(ref.solutions) == 2
         got = _both(inst)
         assert got["case"] == "I" and len(got["solutions"]) == 1
         g = got["solutions"][0]
-        with mp.workdps(30):
+        with mp.workdps(60):
             for sr in ref.solutions:
                 err = max(abs(float(sr.t[r]) - float(g["t"][r])) for r in range(n))
-                assert err < 1e-4, err
+                assert 1e-10 < err < 1e-7, err

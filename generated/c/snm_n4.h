@@ -5,7 +5,8 @@
  * SymPy 1.14.0.  Operation counts (SymPy count_ops after CSE): block (21)(31)(33)(49) 23, block (37) 113.
  * Tolerances (scale-free):
  *   SNM_TOL_GP = 1e-8: general position: every n x n minor of x and of y must have |det| / prod |columns| (Hadamard ratio h, scale-free) above this; closer to degenerate, float64 leaves fewer than about 7 digits
- *   SNM_TOL_EQ = 1e-10: equal singular values and kappa = 1 (cases I, II, III, pure rotation, the multiplicity (19)): relative difference at most tol_eq = max(SNM_TOL_EQ, 64 DBL_EPSILON / h_min), widened by the smallest Hadamard ratio h_min because L inherits the data's conditioning
+ *   SNM_TOL_EQ = 1e-10: equal singular values (cases III, pure rotation, the multiplicity (19)): relative difference at most tol_eq = max(SNM_TOL_EQ, 64 DBL_EPSILON / h_min), widened by the smallest Hadamard ratio h_min because L inherits the data's conditioning
+ *   SNM_TOL_KAPPA = 64: kappa = 1 (cases I, II): |kappa - 1| <= tol_kappa = SNM_TOL_KAPPA DBL_EPSILON / h_min, with no floor: inside it the two case VI solutions lie about sqrt(|kappa - 1|) apart and the one reported is that far from each, so the band is kept at kappa's rounding level (case I/II data rounded to float64 showed at most 9.3 DBL_EPSILON / h_min)
  *   SNM_TOL_DEPTH = 1e-12: a depth counts as positive when p^T x_i > tol |p| |x_i|
  *   SNM_TOL_RES = 1e-8: a candidate is rejected when a residual of (1) exceeds max(SNM_TOL_RES, 100 tol_eq) (relative); it only guards against non-solutions, the accuracy is measured by python -m verify check
  */
@@ -52,6 +53,7 @@ typedef struct {
     double L[16];           /* the map of (2) with the sign rule, |det L| = 1 */
     double sigma[4];        /* singular values of L, ascending */
     double tol_eq;           /* the equality tolerance used (see SNM_TOL_EQ) */
+    double tol_kappa;        /* the kappa = 1 tolerance used (see SNM_TOL_KAPPA) */
     snm_solution_n4 sol[SNM_N4_MAXSOL];
 } snm_result_n4;
 

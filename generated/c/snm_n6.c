@@ -5,7 +5,8 @@
  * SymPy 1.14.0.  Operation counts (SymPy count_ops after CSE): block (21)(31)(33)(49) 24, block (37) 253.
  * Tolerances (scale-free):
  *   SNM_TOL_GP = 1e-8: general position: every n x n minor of x and of y must have |det| / prod |columns| (Hadamard ratio h, scale-free) above this; closer to degenerate, float64 leaves fewer than about 7 digits
- *   SNM_TOL_EQ = 1e-10: equal singular values and kappa = 1 (cases I, II, III, pure rotation, the multiplicity (19)): relative difference at most tol_eq = max(SNM_TOL_EQ, 64 DBL_EPSILON / h_min), widened by the smallest Hadamard ratio h_min because L inherits the data's conditioning
+ *   SNM_TOL_EQ = 1e-10: equal singular values (cases III, pure rotation, the multiplicity (19)): relative difference at most tol_eq = max(SNM_TOL_EQ, 64 DBL_EPSILON / h_min), widened by the smallest Hadamard ratio h_min because L inherits the data's conditioning
+ *   SNM_TOL_KAPPA = 64: kappa = 1 (cases I, II): |kappa - 1| <= tol_kappa = SNM_TOL_KAPPA DBL_EPSILON / h_min, with no floor: inside it the two case VI solutions lie about sqrt(|kappa - 1|) apart and the one reported is that far from each, so the band is kept at kappa's rounding level (case I/II data rounded to float64 showed at most 9.3 DBL_EPSILON / h_min)
  *   SNM_TOL_DEPTH = 1e-12: a depth counts as positive when p^T x_i > tol |p| |x_i|
  *   SNM_TOL_RES = 1e-8: a candidate is rejected when a residual of (1) exceeds max(SNM_TOL_RES, 100 tol_eq) (relative); it only guards against non-solutions, the accuracy is measured by python -m verify check
  */
@@ -18,6 +19,7 @@
 #define M 7
 #define SNM_TOL_GP 1e-8
 #define SNM_TOL_EQ 1e-10
+#define SNM_TOL_KAPPA 64
 #define SNM_TOL_DEPTH 1e-12
 #define SNM_TOL_RES 1e-8
 
@@ -343,7 +345,7 @@ int snm_family_member_n6(const snm_result_n6 *res, const double x[42], const dou
 int snm_solve_n6(const double x[42], const double y[42], snm_result_n6 *out)
 {
     double mnr[N * N], dx[M], dy[M], nx[M], ny[M], L[N * N], V[N * N], sc[8];
-    double c[N], d[N], Z[N * N], det, detx, dety, scale, delta, d1, d2, q[N], tol_eq;
+    double c[N], d[N], Z[N * N], det, detx, dety, scale, delta, d1, d2, q[N], tol_eq, tol_kappa;
     int i, r, k, eps = 0, ncand = 0;
     double wv[4][2];
     if (!x || !y || !out) return SNM_NULL_ARGUMENT;
@@ -378,6 +380,8 @@ int snm_solve_n6(const double x[42], const double y[42], snm_result_n6 *out)
         }
         tol_eq = fmax(SNM_TOL_EQ, 64.0 * DBL_EPSILON / hmin);
         out->tol_eq = tol_eq;
+        tol_kappa = SNM_TOL_KAPPA * DBL_EPSILON / hmin;
+        out->tol_kappa = tol_kappa;
     }
     /* (5) */
     for (i = 0; i < M; ++i) {
@@ -426,10 +430,10 @@ int snm_solve_n6(const double x[42], const double y[42], snm_result_n6 *out)
     d1 = out->sigma[0];
     d2 = out->sigma[N - 1];
     closed_form_scalars(delta, d1, d2, (double)eps, sc);
-    if (fabs(sc[2] - 1.0) <= tol_eq) {                 /* case I (38) */
+    if (fabs(sc[2] - 1.0) <= tol_kappa) {              /* case I (38) */
         out->kase = SNM_CASE_I;
         wv[0][0] = 1.0; wv[0][1] = 0.0; wv[1][0] = -1.0; wv[1][1] = 0.0; ncand = 2;
-    } else if (fabs(sc[3] - 1.0) <= tol_eq) {          /* case II */
+    } else if (fabs(sc[3] - 1.0) <= tol_kappa) {       /* case II */
         out->kase = SNM_CASE_II;
         wv[0][0] = 0.0; wv[0][1] = 1.0; wv[1][0] = 0.0; wv[1][1] = -1.0; ncand = 2;
     } else {                                               /* case VI (49), (50) */

@@ -5,7 +5,8 @@
 # Operation counts (SymPy count_ops after CSE): block (21)(31)(33)(49) 24, block (37) 176.
 # Tolerances (scale-free), the same as the C backend:
 #   TOL_GP = 1e-8: general position: every n x n minor of x and of y must have |det| / prod |columns| (Hadamard ratio h, scale-free) above this; closer to degenerate, float64 leaves fewer than about 7 digits
-#   TOL_EQ = 1e-10: equal singular values and kappa = 1 (cases I, II, III, pure rotation, the multiplicity (19)): relative difference at most tol_eq = max(SNM_TOL_EQ, 64 DBL_EPSILON / h_min), widened by the smallest Hadamard ratio h_min because L inherits the data's conditioning
+#   TOL_EQ = 1e-10: equal singular values (cases III, pure rotation, the multiplicity (19)): relative difference at most tol_eq = max(SNM_TOL_EQ, 64 DBL_EPSILON / h_min), widened by the smallest Hadamard ratio h_min because L inherits the data's conditioning
+#   TOL_KAPPA = 64: kappa = 1 (cases I, II): |kappa - 1| <= tol_kappa = SNM_TOL_KAPPA DBL_EPSILON / h_min, with no floor: inside it the two case VI solutions lie about sqrt(|kappa - 1|) apart and the one reported is that far from each, so the band is kept at kappa's rounding level (case I/II data rounded to float64 showed at most 9.3 DBL_EPSILON / h_min)
 #   TOL_DEPTH = 1e-12: a depth counts as positive when p^T x_i > tol |p| |x_i|
 #   TOL_RES = 1e-8: a candidate is rejected when a residual of (1) exceeds max(SNM_TOL_RES, 100 tol_eq) (relative); it only guards against non-solutions, the accuracy is measured by python -m verify check
 """Problem (1) for n = 5 on a batch: solve(x, y) with x, y of shape
@@ -20,6 +21,7 @@ N = 5
 M = N + 1
 TOL_GP = 1e-8
 TOL_EQ = 1e-10
+TOL_KAPPA = 64
 TOL_DEPTH = 1e-12
 TOL_RES = 1e-8
 
@@ -210,6 +212,7 @@ def solve(x, y):
         hy = np.prod(ny[:, _MINORS], axis=2)
         hr = np.minimum(np.abs(dx) / hx, np.abs(dy) / hy)
         gp = (hr > TOL_GP).all(axis=1)
+        tol_kappa = TOL_KAPPA * np.finfo(float).eps / np.where(gp, hr.min(axis=1), 1.0)
         tol_eq = np.maximum(TOL_EQ, 64.0 * np.finfo(float).eps / np.where(gp, hr.min(axis=1), 1.0))
         gp &= (nx > 0).all(axis=1) & (ny > 0).all(axis=1)
         settle(~gp, NOT_GENERAL_POSITION)
@@ -259,8 +262,8 @@ def solve(x, y):
         # (21)-(22), (33), (49), (31)
         delta = np.exp(np.log(sigma[:, 1:N - 1]).mean(axis=1))
         sc = _scalars(delta, sigma[:, 0], sigma[:, -1], eps.astype(float))
-        c1 = np.abs(sc[:, 2] - 1.0) <= tol_eq
-        c2 = ~c1 & (np.abs(sc[:, 3] - 1.0) <= tol_eq)
+        c1 = np.abs(sc[:, 2] - 1.0) <= tol_kappa
+        c2 = ~c1 & (np.abs(sc[:, 3] - 1.0) <= tol_kappa)
         kase[pending] = np.where(c1, CASE_I, np.where(c2, CASE_II, CASE_VI))[pending]
         w1 = np.sqrt(np.maximum(sc[:, 4], 0.0))
         w2 = np.sqrt(np.maximum(sc[:, 5], 0.0))
@@ -286,4 +289,5 @@ def solve(x, y):
             nsol[take] += 1
         status[pending] = np.where(nsol[pending] > 0, nsol[pending], NO_POSITIVE_DEPTHS)
     return dict(status=status, case=kase, eps=eps_out, family=family, nsol=nsol, L=L_out, sigma=sigma_out,
-                tol_eq=np.where(status != NONFINITE_INPUT, tol_eq, 0.0), **sol)
+                tol_eq=np.where(status != NONFINITE_INPUT, tol_eq, 0.0),
+                tol_kappa=np.where(status != NONFINITE_INPUT, tol_kappa, 0.0), **sol)

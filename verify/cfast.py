@@ -1,0 +1,129 @@
+"""A low-overhead Python binding of the generated C solvers: cffi in API mode
+(a compiled CPython extension), for callers that solve one problem per call.
+
+``verify.cbackend`` (ctypes) is the simple, dependency-free binding the checks
+use; this one exists because per-call overhead, not the solver, dominates a
+Python caller's time (ctypes: ~15 us per call, most of it argument
+marshalling).  Both load the same committed sources in generated/c.
+
+    from verify import cfast
+    solve = cfast.solver(3)
+    status, sols = solve(x, y)      # x, y: float64 arrays of shape (3, 4)
+
+``status`` is the C return value (number of solutions, or a negative SNM_*
+status, see ``verify.backend_json.STATUS``); ``sols`` is a list of
+``(U, t, p)`` numpy arrays, one per solution (empty on failure).  For the full
+result (case, family, depths) use ``solver(n, full=True)``, which returns the
+cffi struct itself.
+
+The extension is compiled on first use into ``build/cffi-cache/<sha256>/``,
+keyed by the C sources and the flags, like ``verify.cbackend``.
+"""
+from __future__ import annotations
+
+import hashlib
+import importlib.util
+import os
+import sys
+from functools import lru_cache
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parent.parent
+SRC = ROOT / "generated" / "c"
+CACHE = ROOT / "build" / "cffi-cache"
+
+
+class CFastError(RuntimeError):
+    pass
+
+
+def _cdef(n: int) -> str:
+    """The declarations cffi needs, taken from the generated header."""
+    m = n + 1
+    return f"""
+typedef struct {{ double U[{n * n}]; double t[{n}]; double p[{n}]; double alpha[{m}]; double beta[{m}]; }} snm_solution_n{n};
+typedef struct {{ int status; int kase; int eps; int family; int nsol; double L[{n * n}]; double sigma[{n}];
+                 double tol_eq; double tol_kappa; snm_solution_n{n} sol[2]; }} snm_result_n{n};
+int snm_solve_n{n}(const double x[{n * m}], const double y[{n * m}], snm_result_n{n} *out);
+"""
+
+
+@lru_cache(maxsize=None)
+def module(n: int, flags: tuple = ("-O2",)):
+    """The compiled cffi extension for n (its ``ffi`` and ``lib``)."""
+    try:
+        import cffi
+    except ImportError as e:            # pragma: no cover - cffi is a dependency
+        raise CFastError("verify.cfast needs cffi (pip install cffi)") from e
+    src, hdr = SRC / f"snm_n{n}.c", SRC / f"snm_n{n}.h"
+    if not src.exists():
+        raise CFastError(f"no generated C solver for n = {n} ({src}); run  python -m derive codegen --n {n}")
+    digest = hashlib.sha256(src.read_bytes() + hdr.read_bytes() + _cdef(n).encode()
+                            + " ".join(flags).encode() + cffi.__version__.encode()
+                            + sys.version.encode()).hexdigest()[:16]
+    name = f"_snm_n{n}_cffi"
+    out = CACHE / digest
+    so = next(out.glob(f"{name}*.so"), None) if out.exists() else None
+    if so is None:
+        tmp = CACHE / f"{digest}.{os.getpid()}.tmp"
+        tmp.mkdir(parents=True, exist_ok=True)
+        ffib = cffi.FFI()
+        ffib.cdef(_cdef(n))
+        ffib.set_source(name, f'#include "snm_n{n}.h"', sources=[str(src)], include_dirs=[str(SRC)],
+                        extra_compile_args=["-std=c99", *flags], libraries=["m"])
+        try:
+            built = ffib.compile(tmpdir=str(tmp), verbose=False)
+        except Exception as e:          # a compiler error, reported with its text
+            raise CFastError(f"building the cffi extension for n = {n} failed: {e}") from e
+        try:
+            os.replace(tmp, out)
+        except OSError:                 # another process won the race
+            pass
+        so = next(out.glob(f"{name}*.so"))
+        del built
+    spec = importlib.util.spec_from_file_location(name, so)
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    return mod
+
+
+def solver(n: int, full: bool = False):
+    """A function (x, y) -> (status, U, t, p) for n x (n+1) float64 arrays,
+    where U, t, p are arrays of shape (k, n, n), (k, n), (k, n) holding the
+    k = max(status, 0) solutions (views into one fresh buffer per call).  With
+    ``full=True`` (x, y) -> (status, result struct) (the cffi struct, with the
+    case, family flag, depths, L and singular values)."""
+    mod = module(n)
+    ffi, lib = mod.ffi, mod.lib
+    f = getattr(lib, f"snm_solve_n{n}")
+    shape = (n, n + 1)
+    rtype = f"snm_result_n{n} *"
+    size = ffi.sizeof(f"snm_result_n{n}")
+    off = ffi.offsetof(f"snm_result_n{n}", "sol") // 8
+    width = ffi.sizeof(f"snm_solution_n{n}") // 8
+    if size % 8 or ffi.offsetof(f"snm_result_n{n}", "sol") % 8 or ffi.sizeof(f"snm_solution_n{n}") % 8:
+        raise CFastError("unexpected padding in the result struct")   # pragma: no cover
+    nn = n * n
+    buf, empty, ndarray, f8 = ffi.from_buffer, np.empty, np.ndarray, np.dtype(np.float64)
+
+    def _arg(a, what):
+        if type(a) is not ndarray or a.dtype != f8 or not a.flags.c_contiguous:
+            a = np.ascontiguousarray(a, dtype=np.float64)
+        if a.shape != shape:
+            raise ValueError(f"{what} must have shape {shape}, got {a.shape}")
+        return buf("double[]", a)
+
+    if full:
+        def solve_full(x, y):
+            res = ffi.new(rtype)
+            return f(_arg(x, "x"), _arg(y, "y"), res), res
+        return solve_full
+
+    def solve(x, y):
+        raw = empty(size // 8)
+        k = f(_arg(x, "x"), _arg(y, "y"), buf(rtype, raw))
+        sol = raw[off:off + 2 * width].reshape(2, width)[:k if k > 0 else 0]
+        return k, sol[:, :nn].reshape(-1, n, n), sol[:, nn:nn + n], sol[:, nn + n:nn + 2 * n]
+    return solve
