@@ -2,6 +2,7 @@
 #   make run    set up .venv if needed and run the main job
 #   make test   set up .venv if needed and run the whole test suite
 #   make bench  benchmarks (timings live here, never in tests)
+#   make bench-peers  n = 3 against OpenCV, PoseLib, COLMAP (installs the extra `bench`)
 #   make notebooks  execute the paper-proof notebooks into HTML (build/notebooks)
 
 PYTHON ?= $(shell command -v python3.11 || command -v python3)
@@ -9,7 +10,7 @@ VENV   := .venv
 PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.snmotion-installed
 
-.PHONY: run test bench notebooks setup clean
+.PHONY: run test bench bench-peers notebooks setup clean
 
 $(STAMP): pyproject.toml
 	@test -x $(PY) || $(PYTHON) -m venv $(VENV)
@@ -32,6 +33,15 @@ bench: $(STAMP)
 	$(PY) bench/bench_reference.py
 	$(PY) bench/bench_c.py
 	$(PY) bench/bench_python.py
+
+BENCH_STAMP := $(VENV)/.snmotion-bench-installed
+
+$(BENCH_STAMP): $(STAMP) pyproject.toml
+	$(PY) -m pip install --quiet -e '.[dev,notebooks,bench]'
+	@touch $(BENCH_STAMP)
+
+bench-peers: $(BENCH_STAMP)
+	$(PY) bench/bench_peers.py --count 2000 --update-readme README.md
 
 test: $(STAMP)
 	$(PY) -m pytest -n 2

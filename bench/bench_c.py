@@ -24,25 +24,30 @@ def floats(m):
     return [[float(m[r, c]) for c in range(m.cols)] for r in range(m.rows)]
 
 
+def c_loop_ns(n, xs, ys, flags=("-O2",), reps=20):
+    """ns per solve of the C batch loop (bench_c.c.in) over the problems xs, ys
+    (sequences of n x (n+1) float arrays or nested lists)."""
+    blob = struct.pack("<i", len(xs)) + b"".join(
+        struct.pack(f"<{2 * n * (n + 1)}d", *[float(v) for row in x for v in row], *[float(v) for row in y for v in row])
+        for x, y in zip(xs, ys))
+    with tempfile.TemporaryDirectory() as td:
+        src = Path(td) / "bench.c"
+        src.write_text((ROOT / "bench" / "bench_c.c.in").read_text().replace("@N@", str(n)))
+        exe = Path(td) / "bench"
+        subprocess.run([CC, "-std=c99", *flags, "-I", str(GEN), str(src), str(GEN / f"snm_n{n}.c"),
+                        "-o", str(exe), "-lm"], check=True)
+        r = subprocess.run([str(exe), str(reps)], input=blob, capture_output=True, check=True)
+        return float(r.stdout)
+
+
 def main():
     count = 1000
     print(f"{'n':>2} {'C loop -O2 ns':>14} {'C loop -O3 native ns':>21} {'ctypes call ns':>15}")
     for n in (3, 4, 5, 6):
         probs = [instances.make(n, "generic", s, digits=25) for s in range(count)]
         flat = [(floats(p.x), floats(p.y)) for p in probs]
-        blob = struct.pack("<i", count) + b"".join(
-            struct.pack(f"<{2 * n * (n + 1)}d", *[v for row in x for v in row], *[v for row in y for v in row])
-            for x, y in flat)
-        out = []
-        with tempfile.TemporaryDirectory() as td:
-            src = Path(td) / "bench.c"
-            src.write_text((ROOT / "bench" / "bench_c.c.in").read_text().replace("@N@", str(n)))
-            for flags in (["-O2"], ["-O3", "-march=native"]):
-                exe = Path(td) / "bench"
-                subprocess.run([CC, "-std=c99", *flags, "-I", str(GEN), str(src), str(GEN / f"snm_n{n}.c"),
-                                "-o", str(exe), "-lm"], check=True)
-                r = subprocess.run([str(exe), "20"], input=blob, capture_output=True, check=True)
-                out.append(float(r.stdout))
+        out = [c_loop_ns(n, [x for x, _ in flat], [y for _, y in flat], flags)
+               for flags in (["-O2"], ["-O3", "-march=native"])]
         cbackend.library(n)
         ts = []
         for _ in range(5):

@@ -208,9 +208,11 @@ def truth_error(sc: Scene, U, t, p) -> float:
     """max(|U - U*|, |t - t*|, |p - p*| / |p*|) (max norms) for one candidate
     in our convention (|t| = 1)."""
     U, t, p = np.asarray(U, float), np.asarray(t, float), np.asarray(p, float)
-    e = max(np.max(np.abs(U - sc.U)), np.max(np.abs(t - sc.t)),
-            np.max(np.abs(p - sc.p)) / np.linalg.norm(sc.p))
-    return float(e) if math.isfinite(e) else math.inf
+    if not (np.isfinite(U).all() and np.isfinite(t).all() and np.isfinite(p).all()):
+        return math.inf                 # (Python's max would drop a NaN silently)
+    e = max(float(np.max(np.abs(U - sc.U))), float(np.max(np.abs(t - sc.t))),
+            float(np.max(np.abs(p - sc.p)) / np.linalg.norm(sc.p)))
+    return e if math.isfinite(e) else math.inf
 
 
 def from_peer(R, tn, normal):

@@ -1,0 +1,75 @@
+"""verify/cfast.py, the cffi per-call binding of the generated C: its answers
+match the mpmath reference (not the C itself through another binding), its
+status codes name bad input, and bad shapes raise ValueError."""
+import numpy as np
+import pytest
+
+from verify import cfast, instances, solve
+from verify.backend_json import STATUS
+
+
+def _f(m):
+    return np.array([[float(m[r, c]) for c in range(m.cols)] for r in range(m.rows)])
+
+
+@pytest.mark.parametrize("n", [3, 4, 5, 6])
+def test_cfast_matches_the_reference(n):
+    f = cfast.solver(n)
+    for kind in ("generic", "eps_minus", "case_I", "case_II"):
+        for seed in range(3):
+            inst = instances.make(n, kind, seed, digits=30)
+            ref = solve(inst.x, inst.y, dps=30)
+            k, U, t, p = f(_f(inst.x), _f(inst.y))
+            assert k == len(ref.solutions) and U.shape == (k, n, n) and t.shape == p.shape == (k, n)
+            for s in ref.solutions:
+                Ur = np.array(s.U.tolist(), float)
+                tr = np.array(s.t.tolist(), float).ravel()
+                pr = np.array(s.p.tolist(), float).ravel()
+                err = min(max(np.abs(U[j] - Ur).max(), np.abs(t[j] - tr).max(),
+                              np.abs(p[j] - pr).max() / max(1.0, np.abs(pr).max())) for j in range(k))
+                assert err < 1e-10, (kind, seed, err)
+
+
+def test_cfast_full_result_has_the_case_and_depths():
+    inst = instances.make(3, "case_II", 0, digits=30)
+    k, res = cfast.solver(3, full=True)(_f(inst.x), _f(inst.y))
+    assert k == 1 and res.kase == 3 and res.nsol == 1 and res.eps == 1
+    assert all(res.sol[0].alpha[i] > 0 and res.sol[0].beta[i] > 0 for i in range(4))
+
+
+CODE = {name: code for code, name in STATUS.items()}
+
+
+def test_cfast_bad_input_gets_a_status_not_a_value():
+    f = cfast.solver(3)
+    inst = instances.make(3, "generic", 0, digits=30)
+    x, y = _f(inst.x), _f(inst.y)
+    bad = x.copy()
+    bad[1, 2] = np.nan
+    assert f(bad, y)[0] == CODE["non_finite_input"]
+    bad = x.copy()
+    bad[:, 3] = bad[:, 0] + bad[:, 1]
+    assert f(bad, y)[0] == CODE["not_in_general_position"]
+    bad = y.copy()
+    bad[:, 0] = -bad[:, 0]
+    k, U, t, p = f(x, bad)
+    assert k == CODE["inconsistent_signs"] and U.shape == (0, 3, 3) and t.shape == p.shape == (0, 3)
+
+
+def test_cfast_shapes_and_types():
+    f = cfast.solver(3)
+    with pytest.raises(ValueError, match=r"x must have shape \(3, 4\), got \(4, 3\)"):
+        f(np.zeros((4, 3)), np.zeros((3, 4)))
+    with pytest.raises(ValueError, match="y must have shape"):
+        f(np.zeros((3, 4)), np.zeros(12))
+    inst = instances.make(3, "generic", 1, digits=30)
+    x, y = _f(inst.x), _f(inst.y)
+    # lists, float32 and non-contiguous views are converted, with the same answer
+    k, U, _, _ = f(x, y)
+    k2, U2, _, _ = f(x.tolist(), np.asfortranarray(y))
+    assert k == k2 and np.array_equal(U, U2)
+
+
+def test_cfast_missing_n_is_named():
+    with pytest.raises(cfast.CFastError, match="no generated C solver for n = 9"):
+        cfast.module(9)
