@@ -61,9 +61,9 @@ CACHE = ROOT / "build" / "bench-peers"
 SETS = [
     ("generic", "front", {}),
     ("two sides (eps = -1)", "opposite", {}),
-    ("|t|/d = 1e-3", "small_translation", {"t_rel": "1e-3"}),
-    ("|t|/d = 1e-5", "small_translation", {"t_rel": "1e-5"}),
-    ("|t|/d = 1e-7", "small_translation", {"t_rel": "1e-7"}),
+    ("t/d = 1e-3", "small_translation", {"t_rel": "1e-3"}),
+    ("t/d = 1e-5", "small_translation", {"t_rel": "1e-5"}),
+    ("t/d = 1e-7", "small_translation", {"t_rel": "1e-7"}),
     ("near case I", "near_I", {}),
     ("near case II", "near_II", {}),
     ("points anywhere", "anywhere", {}),
