@@ -190,6 +190,9 @@ H_TEMPLATE = """#ifndef SNM_N{n}_H
 #define SNM_MULTIPLICITY_FAILS   (-5)
 #define SNM_NO_REAL_INTERSECTION (-6)
 #define SNM_NO_POSITIVE_DEPTHS   (-7)
+#define SNM_SINGULAR_MAP         (-8)   /* snm_decompose: L not finite-invertible (Hadamard ratio <= SNM_TOL_GP) */
+#define SNM_BAD_COUNT            (-9)   /* snm_decompose: m < 1 */
+#define SNM_FAMILY_MEMBER_NOT_FOUND (-10) /* a family (kase, family = 1) whose member search failed: pass your own */
 
 /* cases */
 #define SNM_CASE_NONE          0
@@ -213,6 +216,7 @@ typedef struct {{
     int eps;                 /* epsilon of (4)-(5), or 0 */
     int family;              /* 1: kase is PURE_ROTATION or III and sol[0] is one member */
     int nsol;
+    int from_map;            /* 1: from snm_decompose (depth checks only against y) */
     double L[{nn}];           /* the map of (2) with the sign rule, |det L| = 1 */
     double sigma[{n}];        /* singular values of L, ascending */
     double tol_eq;           /* the equality tolerance used (see SNM_TOL_EQ) */
@@ -230,6 +234,21 @@ int snm_solve_n{n}(const double x[{nm}], const double y[{nm}], snm_result_n{n} *
  * normalising).  Returns 1 and fills *sol, or SNM_NO_POSITIVE_DEPTHS. */
 int snm_family_member_n{n}(const snm_result_n{n} *res, const double x[{nm}], const double y[{nm}],
                           const double param[{n}], snm_solution_n{n} *sol);
+
+/* Decompose a given map: L ({n} x {n} row-major, any non-zero scale, either
+ * sign), directions x ({n} x m row-major, x[r * m + i]), m >= 1, and their
+ * matches y (same layout) or NULL.  y fixes the sign of L (every y_i^T L x_i
+ * of one sign, else SNM_INCONSISTENT_SIGNS); without y, L is taken to map
+ * x_i to positive multiples of y_i.  The result is what snm_solve_n{n} gives
+ * for points with that map: the case, the solutions with every depth
+ * positive on all m points (alpha, beta hold the first min(m, {m})), or a
+ * negative status (also SNM_SINGULAR_MAP, SNM_BAD_COUNT,
+ * SNM_FAMILY_MEMBER_NOT_FOUND). */
+int snm_decompose_n{n}(const double L[{nn}], const double *x, const double *y, int m, snm_result_n{n} *out);
+
+/* A member of a family result of snm_decompose_n{n} for its m points. */
+int snm_map_family_member_n{n}(const snm_result_n{n} *res, const double *x, const double *y, int m,
+                              const double param[{n}], snm_solution_n{n} *sol);
 
 #endif
 """
@@ -356,41 +375,55 @@ static void motion(const double L[N * N], double lam, double lamn_eps, const dou
 }}
 
 /* (40) on every x_i first (cheap), then every condition of (1); 1 if (U, t, p)
- * is a solution.  nx: the column norms of x. */
-static int accept(const double *x, const double *y, const double nx[M], const double U[N * N], const double t[N],
-                  const double p[N], double tol_eq, snm_solution_n{n} *s)
+ * is a solution.  x, y: N x m row-major (stride m).  y == NULL (the map entry
+ * point without y): y_i is taken as Lm x_i.  from_map: the candidate comes from
+ * a given map, so y_i only has to see a positive depth b_i (no residual
+ * against y_i, which may be noisy); the depths of the first min(m, M) points
+ * are stored. */
+static int accept(const double *x, const double *y, int m, const double *Lm, int from_map,
+                  const double U[N * N], const double t[N], const double p[N], double tol_eq,
+                  snm_solution_n{n} *s)
 {{
-    double pn = 0.0, worst = 0.0, px[M];
+    double pn = 0.0, worst = 0.0;
     int i, r, c;
     for (r = 0; r < N; ++r) pn += p[r] * p[r];
-    pn = sqrt(pn);
-    for (i = 0; i < M; ++i) {{
-        double v = 0.0;
-        for (r = 0; r < N; ++r) v += p[r] * x[r * M + i];
-        if (!(v > SNM_TOL_DEPTH * pn * nx[i])) return 0;
-        px[i] = v;
+    for (i = 0; i < m; ++i) {{         /* p^T x_i > tol |p| |x_i|, squared (no sqrt) */
+        double v = 0.0, nx = 0.0;
+        for (r = 0; r < N; ++r) {{ v += p[r] * x[r * m + i]; nx += x[r * m + i] * x[r * m + i]; }}
+        if (!(v > 0.0 && v * v > SNM_TOL_DEPTH * SNM_TOL_DEPTH * pn * nx)) return 0;
     }}
-    for (i = 0; i < M; ++i) {{
-        double img[N], yy = 0.0, yi = 0.0, res = 0.0, sz = 0.0, a = 1.0 / px[i], b;
+    for (i = 0; i < m; ++i) {{
+        double img[N], yv[N], yy = 0.0, yi = 0.0, res = 0.0, sz = 0.0, px = 0.0, a, b;
+        for (r = 0; r < N; ++r) px += p[r] * x[r * m + i];
+        a = 1.0 / px;
         for (r = 0; r < N; ++r) {{
-            double v = t[r];
-            for (c = 0; c < N; ++c) v += U[r * N + c] * x[c * M + i] * a;
+            double v = t[r], w = 0.0;
+            for (c = 0; c < N; ++c) {{
+                v += U[r * N + c] * x[c * m + i] * a;
+                if (!y) w += Lm[r * N + c] * x[c * m + i];
+            }}
             img[r] = v;
-            yy += y[r * M + i] * y[r * M + i];
-            yi += y[r * M + i] * v;
+            yv[r] = y ? y[r * m + i] : w;
+            yy += yv[r] * yv[r];
+            yi += yv[r] * v;
         }}
         b = yi / yy;
         if (!(b > 0.0)) return 0;
-        for (r = 0; r < N; ++r) {{
-            double e = img[r] - b * y[r * M + i];
-            res += e * e;
-            sz += img[r] * img[r];
+        if (!from_map) {{
+            for (r = 0; r < N; ++r) {{
+                double e = img[r] - b * yv[r];
+                res += e * e;
+                sz += img[r] * img[r];
+            }}
+            res = sqrt(res) / (sqrt(sz) > 1.0 ? sqrt(sz) : 1.0);
+            if (res > worst) worst = res;
         }}
-        res = sqrt(res) / (sqrt(sz) > 1.0 ? sqrt(sz) : 1.0);
-        if (res > worst) worst = res;
-        s->alpha[i] = a;
-        s->beta[i] = b;
+        if (i < M) {{
+            s->alpha[i] = a;
+            s->beta[i] = b;
+        }}
     }}
+    for (i = m; i < M; ++i) s->alpha[i] = s->beta[i] = 0.0;
     for (r = 0; r < N; ++r)
         for (c = r; c < N; ++c) {{
             double g = 0.0;
@@ -402,7 +435,7 @@ static int accept(const double *x, const double *y, const double nx[M], const do
     if (!(worst <= fmax(SNM_TOL_RES, 100.0 * tol_eq))) return 0;   /* also rejects NaN */
     for (r = 0; r < N * N; ++r) if (!isfinite(U[r])) return 0;
     for (r = 0; r < N; ++r) if (!isfinite(t[r]) || !isfinite(p[r])) return 0;
-    for (i = 0; i < M; ++i) if (!isfinite(s->alpha[i]) || !isfinite(s->beta[i])) return 0;
+    for (i = 0; i < M && i < m; ++i) if (!isfinite(s->alpha[i]) || !isfinite(s->beta[i])) return 0;
     memcpy(s->U, U, sizeof s->U);
     memcpy(s->t, t, sizeof s->t);
     memcpy(s->p, p, sizeof s->p);
@@ -416,31 +449,75 @@ static int fail(snm_result_n{n} *out, int status)
     return status;
 }}
 
-/* a q with q^T x_i > 0 for every i, or 0 if none (the cone of (16) is empty) */
-static int cone_point(const double *x, double q[N])
+static int in_cone(const double *x, int m, const double q[N])
 {{
-    double X[N * N], c[N], w[N], s = 0.0;
-    int j, r, k = 0;
-    for (r = 0; r < N; ++r) for (j = 0; j < N; ++j) X[r * N + j] = x[r * M + j];
-    for (r = 0; r < N; ++r) c[r] = x[r * M + N];
-    if (!lu_solve(X, c, 1, NULL)) return 0;
-    for (j = 1; j < N; ++j) if (c[j] > c[k]) k = j;
-    if (!(c[k] > 0.0)) return 0;
-    for (j = 0; j < N; ++j) if (j != k) s += fabs(c[j]);
-    for (j = 0; j < N; ++j) w[j] = (j == k) ? (1.0 + s) / c[k] : 1.0;
-    /* q = X^{{-T}} w */
-    for (r = 0; r < N; ++r) for (j = 0; j < N; ++j) X[j * N + r] = x[r * M + j];
-    memcpy(q, w, sizeof w);
-    return lu_solve(X, q, 1, NULL);
+    int i, r;
+    double nq = 0.0;
+    for (r = 0; r < N; ++r) nq += q[r] * q[r];
+    if (!(nq > 0.0) || !isfinite(nq)) return 0;
+    for (i = 0; i < m; ++i) {{
+        double v = 0.0, nx = 0.0;
+        for (r = 0; r < N; ++r) {{ v += q[r] * x[r * m + i]; nx += x[r * m + i] * x[r * m + i]; }}
+        if (!(v > 0.0 && v * v > SNM_TOL_DEPTH * SNM_TOL_DEPTH * nq * nx)) return 0;
+    }}
+    return 1;
 }}
 
-int snm_family_member_n{n}(const snm_result_n{n} *res, const double x[{nm}], const double y[{nm}],
-                          const double param[N], snm_solution_n{n} *sol)
+/* A q with q^T x_i > 0 for every i (the cone of (16)): returns 1 with such
+ * a q (verified), 0 when the cone is proved empty (the first n+1 points, in
+ * general position, already positively span R^n), -1 when the bounded search
+ * found none (possible only for m != n+1 or points not in general position:
+ * the first n+1 points' cone point, then perceptron steps from the sum of
+ * the unit x_i, at most 64 (m + n) of them). */
+static int cone_point(const double *x, int m, double q[N])
 {{
-    double U[N * N], t[N], p[N], u[N], nx[M], nu = 0.0;
+    double X[N * N], c[N], w[N], s = 0.0;
+    int i, j, r, k = 0, it;
+    if (m >= M) {{
+        for (r = 0; r < N; ++r) for (j = 0; j < N; ++j) X[r * N + j] = x[r * m + j];
+        for (r = 0; r < N; ++r) c[r] = x[r * m + N];
+        if (lu_solve(X, c, 1, NULL)) {{
+            for (j = 1; j < N; ++j) if (c[j] > c[k]) k = j;
+            if (!(c[k] > 0.0)) return 0;
+            for (j = 0; j < N; ++j) if (j != k) s += fabs(c[j]);
+            for (j = 0; j < N; ++j) w[j] = (j == k) ? (1.0 + s) / c[k] : 1.0;
+            for (r = 0; r < N; ++r) for (j = 0; j < N; ++j) X[j * N + r] = x[r * m + j];
+            memcpy(q, w, sizeof w);
+            if (lu_solve(X, q, 1, NULL) && in_cone(x, m, q)) return 1;
+            if (m == M) return -1;          /* rounding at the cone's edge */
+        }}
+    }}
+    for (r = 0; r < N; ++r) q[r] = 0.0;
+    for (i = 0; i < m; ++i) {{
+        double nx = 0.0;
+        for (r = 0; r < N; ++r) nx += x[r * m + i] * x[r * m + i];
+        if (!(nx > 0.0)) return -1;
+        nx = sqrt(nx);
+        for (r = 0; r < N; ++r) q[r] += x[r * m + i] / nx;
+    }}
+    for (it = 0; it < 64 * (m + N); ++it) {{
+        int bad = -1;
+        double nq = 0.0, nb = 0.0;
+        for (r = 0; r < N; ++r) nq += q[r] * q[r];
+        nq = sqrt(nq);
+        for (i = 0; i < m && bad < 0; ++i) {{
+            double v = 0.0, nx = 0.0;
+            for (r = 0; r < N; ++r) {{ v += q[r] * x[r * m + i]; nx += x[r * m + i] * x[r * m + i]; }}
+            if (!(v > 0.0 && v * v > SNM_TOL_DEPTH * SNM_TOL_DEPTH * nq * nq * nx)) bad = i;
+        }}
+        if (bad < 0) return nq > 0.0 ? 1 : -1;
+        for (r = 0; r < N; ++r) nb += x[r * m + bad] * x[r * m + bad];
+        nb = sqrt(nb);
+        for (r = 0; r < N; ++r) q[r] = q[r] / (nq > 0.0 ? nq : 1.0) + x[r * m + bad] / nb;
+    }}
+    return -1;
+}}
+
+static int member(const snm_result_n{n} *res, const double *x, const double *y, int m, const double param[N],
+                  snm_solution_n{n} *sol)
+{{
+    double U[N * N], t[N], p[N], u[N], nu = 0.0;
     int r, c;
-    if (!res || !x || !y || !param || !sol || !res->family) return SNM_NULL_ARGUMENT;
-    for (r = 0; r < M; ++r) nx[r] = col_norm(x, r);
     if (res->kase == SNM_CASE_PURE_ROTATION) {{
         memcpy(U, res->L, sizeof U);
         for (r = 0; r < N; ++r) {{ t[r] = 0.0; p[r] = param[r]; }}
@@ -463,78 +540,42 @@ int snm_family_member_n{n}(const snm_result_n{n} *res, const double x[{nm}], con
             p[r] = -2.0 * u[r];
         }}
     }}
-    return accept(x, y, nx, U, t, p, res->tol_eq, sol) ? 1 : SNM_NO_POSITIVE_DEPTHS;
+    return accept(x, y, m, res->L, res->from_map, U, t, p, res->tol_eq, sol) ? 1 : SNM_NO_POSITIVE_DEPTHS;
 }}
 
-int snm_solve_n{n}(const double x[{nm}], const double y[{nm}], snm_result_n{n} *out)
+int snm_family_member_n{n}(const snm_result_n{n} *res, const double x[{nm}], const double y[{nm}],
+                          const double param[N], snm_solution_n{n} *sol)
 {{
-    double mnr[N * N], dx[M], dy[M], nx[M], ny[M], L[N * N], V[N * N], sc[8];
-    double c[N], d[N], Z[N * N], det, detx, dety, scale, delta, d1, d2, q[N], tol_eq, tol_kappa;
-    int i, r, k, eps = 0, ncand = 0;
-    double wv[4][2];
-    if (!x || !y || !out) return SNM_NULL_ARGUMENT;
-    memset(out, 0, sizeof *out);
-    for (i = 0; i < N * M; ++i)
-        if (!isfinite(x[i]) || !isfinite(y[i])) return fail(out, SNM_NONFINITE_INPUT);
-    /* (1), (4): all 2(n+1) minors from the two LU solves x_{{n+1}} = X c, y_{{n+1}} = Y d
-     * (Cramer: det X_j^ = (-1)^(n-1-j) c_j det X for j < n, and det X_(n+1)^ = det X;
-     * derive eq_4), tested by the scale-free Hadamard ratio |det| / prod |columns| */
-    for (i = 0; i < M; ++i) {{
-        nx[i] = col_norm(x, i);
-        ny[i] = col_norm(y, i);
-        if (!(nx[i] > 0.0) || !(ny[i] > 0.0)) return fail(out, SNM_NOT_GENERAL_POSITION);
-    }}
-    for (r = 0; r < N; ++r) for (k = 0; k < N; ++k) mnr[r * N + k] = x[r * M + k];
-    for (r = 0; r < N; ++r) c[r] = x[r * M + N];
-    if (!lu_solve(mnr, c, 1, &detx)) return fail(out, SNM_NOT_GENERAL_POSITION);
-    for (r = 0; r < N; ++r) for (k = 0; k < N; ++k) mnr[r * N + k] = y[r * M + k];
-    for (r = 0; r < N; ++r) d[r] = y[r * M + N];
-    if (!lu_solve(mnr, d, 1, &dety)) return fail(out, SNM_NOT_GENERAL_POSITION);
-    {{
-        double px = 1.0, py = 1.0, hmin = 1.0;
-        for (i = 0; i < M; ++i) {{ px *= nx[i]; py *= ny[i]; }}
-        for (i = 0; i < M; ++i) {{
-            double sg = (i < N && (N - 1 - i) % 2) ? -1.0 : 1.0, hx, hy;
-            dx[i] = i < N ? sg * c[i] * detx : detx;
-            dy[i] = i < N ? sg * d[i] * dety : dety;
-            hx = fabs(dx[i]) / (px / nx[i]);
-            hy = fabs(dy[i]) / (py / ny[i]);
-            if (!(hx > SNM_TOL_GP) || !(hy > SNM_TOL_GP)) return fail(out, SNM_NOT_GENERAL_POSITION);
-            hmin = fmin(hmin, fmin(hx, hy));
-        }}
-        tol_eq = fmax(SNM_TOL_EQ, 64.0 * DBL_EPSILON / hmin);
-        out->tol_eq = tol_eq;
-        tol_kappa = SNM_TOL_KAPPA * DBL_EPSILON / hmin;
-        out->tol_kappa = tol_kappa;
-    }}
-    /* (5) */
-    for (i = 0; i < M; ++i) {{
-        int e = (dx[i] > 0.0) == (dy[i] > 0.0) ? 1 : -1;
-        if (i == 0) eps = e;
-        else if (e != eps) return fail(out, SNM_INCONSISTENT_SIGNS);
-    }}
-    out->eps = eps;
-    /* (2) with the sign rule: L = Y diag(d/c) X^{{-1}}, scaled by |det|^(-1/n) > 0,
-     * det(Y diag(d/c) X^{{-1}}) = det Y prod(d/c) / det X */
-    det = dety / detx;
-    for (k = 0; k < N; ++k) det *= d[k] / c[k];
-    /* L^T = X^{{-T}} (Y diag(d/c))^T: solve X^T Z = (Y diag(d/c))^T */
-    for (r = 0; r < N; ++r) for (k = 0; k < N; ++k) mnr[r * N + k] = x[k * M + r];
-    for (k = 0; k < N; ++k) for (r = 0; r < N; ++r) Z[k * N + r] = y[r * M + k] * d[k] / c[k];
-    if (!lu_solve(mnr, Z, N, NULL)) return fail(out, SNM_NOT_GENERAL_POSITION);
-    if (!(det != 0.0) || !isfinite(det)) return fail(out, SNM_NOT_GENERAL_POSITION);
-    scale = pow(fabs(det), -1.0 / N);
-    for (r = 0; r < N; ++r) for (k = 0; k < N; ++k) L[r * N + k] = Z[k * N + r] * scale;
-    memcpy(out->L, L, sizeof L);
+    if (!res || !x || !y || !param || !sol || !res->family) return SNM_NULL_ARGUMENT;
+    return member(res, x, y, M, param, sol);
+}}
+
+int snm_map_family_member_n{n}(const snm_result_n{n} *res, const double *x, const double *y, int m,
+                              const double param[N], snm_solution_n{n} *sol)
+{{
+    if (!res || !x || !param || !sol || !res->family) return SNM_NULL_ARGUMENT;
+    if (m < 1) return SNM_BAD_COUNT;
+    return member(res, x, y, m, param, sol);
+}}
+
+/* From the map L (|det L| = 1, L x_i a positive multiple of y_i) on: (15)
+ * to (51).  out->L, eps, tol_eq, tol_kappa, from_map are set. */
+static int from_L(const double *x, const double *y, int m, snm_result_n{n} *out)
+{{
+    double V[N * N], sc[8], delta, d1, d2, q[N], wv[4][2];
+    const double *L = out->L;
+    int k, r, ncand = 0, eps = out->eps;
+    double tol_eq = out->tol_eq, tol_kappa = out->tol_kappa;
     /* (15) */
     svd_jacobi(L, out->sigma, V);
     /* (16), (48): all singular values equal */
     if (out->sigma[N - 1] - out->sigma[0] <= tol_eq * out->sigma[N - 1]) {{
         out->kase = eps == 1 ? SNM_CASE_PURE_ROTATION : SNM_CASE_III;
         out->family = 1;
-        if (!cone_point(x, q)) return fail(out, SNM_NO_POSITIVE_DEPTHS);
+        k = cone_point(x, m, q);
+        if (k != 1) return fail(out, k == 0 ? SNM_NO_POSITIVE_DEPTHS : SNM_FAMILY_MEMBER_NOT_FOUND);
         if (eps == -1) for (r = 0; r < N; ++r) q[r] = -q[r];
-        if (snm_family_member_n{n}(out, x, y, q, &out->sol[0]) != 1) return fail(out, SNM_NO_POSITIVE_DEPTHS);
+        if (member(out, x, y, m, q, &out->sol[0]) != 1) return fail(out, SNM_NO_POSITIVE_DEPTHS);
         out->nsol = 1;
         out->status = 1;
         return 1;
@@ -575,11 +616,131 @@ int snm_solve_n{n}(const double x[{nm}], const double y[{nm}], snm_result_n{n} *
             p[r] = V[r * N + 0] * sc[6] * wv[k][0] + V[r * N + N - 1] * sc[7] * wv[k][1];
         }}
         motion(L, sc[0], sc[1], u, p, U, t);
-        if (accept(x, y, nx, U, t, p, tol_eq, &s) && out->nsol < SNM_N{n}_MAXSOL) out->sol[out->nsol++] = s;
+        if (accept(x, y, m, L, out->from_map, U, t, p, tol_eq, &s) && out->nsol < SNM_N{n}_MAXSOL)
+            out->sol[out->nsol++] = s;
     }}
     if (out->nsol == 0) return fail(out, SNM_NO_POSITIVE_DEPTHS);
     out->status = out->nsol;
     return out->nsol;
+}}
+
+int snm_solve_n{n}(const double x[{nm}], const double y[{nm}], snm_result_n{n} *out)
+{{
+    double mnr[N * N], dx[M], dy[M], nx[M], ny[M], L[N * N];
+    double c[N], d[N], Z[N * N], det, detx, dety, scale, tol_eq;
+    int i, r, k, eps = 0;
+    if (!x || !y || !out) return SNM_NULL_ARGUMENT;
+    memset(out, 0, sizeof *out);
+    for (i = 0; i < N * M; ++i)
+        if (!isfinite(x[i]) || !isfinite(y[i])) return fail(out, SNM_NONFINITE_INPUT);
+    /* (1), (4): all 2(n+1) minors from the two LU solves x_{{n+1}} = X c, y_{{n+1}} = Y d
+     * (Cramer: det X_j^ = (-1)^(n-1-j) c_j det X for j < n, and det X_(n+1)^ = det X;
+     * derive eq_4), tested by the scale-free Hadamard ratio |det| / prod |columns| */
+    for (i = 0; i < M; ++i) {{
+        nx[i] = col_norm(x, i);
+        ny[i] = col_norm(y, i);
+        if (!(nx[i] > 0.0) || !(ny[i] > 0.0)) return fail(out, SNM_NOT_GENERAL_POSITION);
+    }}
+    for (r = 0; r < N; ++r) for (k = 0; k < N; ++k) mnr[r * N + k] = x[r * M + k];
+    for (r = 0; r < N; ++r) c[r] = x[r * M + N];
+    if (!lu_solve(mnr, c, 1, &detx)) return fail(out, SNM_NOT_GENERAL_POSITION);
+    for (r = 0; r < N; ++r) for (k = 0; k < N; ++k) mnr[r * N + k] = y[r * M + k];
+    for (r = 0; r < N; ++r) d[r] = y[r * M + N];
+    if (!lu_solve(mnr, d, 1, &dety)) return fail(out, SNM_NOT_GENERAL_POSITION);
+    {{
+        double px = 1.0, py = 1.0, hmin = 1.0;
+        for (i = 0; i < M; ++i) {{ px *= nx[i]; py *= ny[i]; }}
+        for (i = 0; i < M; ++i) {{
+            double sg = (i < N && (N - 1 - i) % 2) ? -1.0 : 1.0, hx, hy;
+            dx[i] = i < N ? sg * c[i] * detx : detx;
+            dy[i] = i < N ? sg * d[i] * dety : dety;
+            hx = fabs(dx[i]) / (px / nx[i]);
+            hy = fabs(dy[i]) / (py / ny[i]);
+            if (!(hx > SNM_TOL_GP) || !(hy > SNM_TOL_GP)) return fail(out, SNM_NOT_GENERAL_POSITION);
+            hmin = fmin(hmin, fmin(hx, hy));
+        }}
+        tol_eq = fmax(SNM_TOL_EQ, 64.0 * DBL_EPSILON / hmin);
+        out->tol_eq = tol_eq;
+        out->tol_kappa = SNM_TOL_KAPPA * DBL_EPSILON / hmin;
+    }}
+    /* (5) */
+    for (i = 0; i < M; ++i) {{
+        int e = (dx[i] > 0.0) == (dy[i] > 0.0) ? 1 : -1;
+        if (i == 0) eps = e;
+        else if (e != eps) return fail(out, SNM_INCONSISTENT_SIGNS);
+    }}
+    out->eps = eps;
+    /* (2) with the sign rule: L = Y diag(d/c) X^{{-1}}, scaled by |det|^(-1/n) > 0,
+     * det(Y diag(d/c) X^{{-1}}) = det Y prod(d/c) / det X */
+    det = dety / detx;
+    for (k = 0; k < N; ++k) det *= d[k] / c[k];
+    /* L^T = X^{{-T}} (Y diag(d/c))^T: solve X^T Z = (Y diag(d/c))^T */
+    for (r = 0; r < N; ++r) for (k = 0; k < N; ++k) mnr[r * N + k] = x[k * M + r];
+    for (k = 0; k < N; ++k) for (r = 0; r < N; ++r) Z[k * N + r] = y[r * M + k] * d[k] / c[k];
+    if (!lu_solve(mnr, Z, N, NULL)) return fail(out, SNM_NOT_GENERAL_POSITION);
+    if (!(det != 0.0) || !isfinite(det)) return fail(out, SNM_NOT_GENERAL_POSITION);
+    scale = pow(fabs(det), -1.0 / N);
+    for (r = 0; r < N; ++r) for (k = 0; k < N; ++k) L[r * N + k] = Z[k * N + r] * scale;
+    memcpy(out->L, L, sizeof L);
+    return from_L(x, y, M, out);
+}}
+
+/* The map entry point: L given (any non-zero scale, either sign), the
+ * directions x_i (N x m, row-major with stride m, m >= 1) and optionally
+ * their matches y_i (same layout; NULL: y_i is L x_i).  The sign of L is
+ * fixed by y (every y_i^T L x_i of one sign), L is scaled to |det L| = 1,
+ * eps = sgn det of the result, and (15)-(51) run as for points, with the
+ * depth checks of (40) and b_i > 0 on all m points; y_i is not required to
+ * be parallel to L x_i (a noisy match), only on the positive side. */
+int snm_decompose_n{n}(const double Lin[N * N], const double *x, const double *y, int m, snm_result_n{n} *out)
+{{
+    double A[N * N], det, h, prod = 1.0, s = 0.0, scale;
+    int i, r, c;
+    if (!Lin || !x || !out) return SNM_NULL_ARGUMENT;
+    memset(out, 0, sizeof *out);
+    out->from_map = 1;
+    if (m < 1) return fail(out, SNM_BAD_COUNT);
+    for (i = 0; i < N * N; ++i) if (!isfinite(Lin[i])) return fail(out, SNM_NONFINITE_INPUT);
+    for (i = 0; i < N * m; ++i)
+        if (!isfinite(x[i]) || (y && !isfinite(y[i]))) return fail(out, SNM_NONFINITE_INPUT);
+    /* L non-singular by a scale-free margin: Hadamard ratio of its columns */
+    memcpy(A, Lin, sizeof A);
+    for (c = 0; c < N; ++c) {{
+        double nc = 0.0;
+        for (r = 0; r < N; ++r) nc += Lin[r * N + c] * Lin[r * N + c];
+        prod *= sqrt(nc);
+    }}
+    {{
+        double z[N] = {{0}};
+        if (!(prod > 0.0) || !isfinite(prod) || !lu_solve(A, z, 1, &det)) return fail(out, SNM_SINGULAR_MAP);
+    }}
+    h = fabs(det) / prod;
+    if (!(h > SNM_TOL_GP) || !isfinite(det)) return fail(out, SNM_SINGULAR_MAP);
+    /* every x_i (and y_i) non-zero; the sign of L from y */
+    for (i = 0; i < m; ++i) {{
+        double nx = 0.0, ny = 0.0, v = 0.0, nl = 0.0;
+        for (r = 0; r < N; ++r) {{
+            double w = 0.0;
+            for (c = 0; c < N; ++c) w += Lin[r * N + c] * x[c * m + i];
+            nx += x[r * m + i] * x[r * m + i];
+            nl += w * w;
+            if (y) {{ ny += y[r * m + i] * y[r * m + i]; v += y[r * m + i] * w; }}
+        }}
+        if (!(nx > 0.0) || (y && !(ny > 0.0))) return fail(out, SNM_NOT_GENERAL_POSITION);
+        if (y) {{
+            double e = v > SNM_TOL_DEPTH * sqrt(nl * ny) ? 1.0 : (v < -SNM_TOL_DEPTH * sqrt(nl * ny) ? -1.0 : 0.0);
+            if (e == 0.0 || (i > 0 && e != s)) return fail(out, SNM_INCONSISTENT_SIGNS);
+            s = e;
+        }}
+    }}
+    if (!y) s = 1.0;
+    scale = s * pow(fabs(det), -1.0 / N);
+    for (i = 0; i < N * N; ++i) out->L[i] = Lin[i] * scale;
+    /* det(s L / |det L|^(1/n)) = s^n sgn det L */
+    out->eps = ((N % 2 == 1 && s < 0) != (det < 0)) ? -1 : 1;
+    out->tol_eq = fmax(SNM_TOL_EQ, 64.0 * DBL_EPSILON / h);
+    out->tol_kappa = SNM_TOL_KAPPA * DBL_EPSILON / h;
+    return from_L(x, y, m, out);
 }}
 """
 
@@ -609,6 +770,7 @@ TOL_RES = @TOL_RES@
 
 NULL_ARGUMENT, NONFINITE_INPUT, NOT_GENERAL_POSITION, INCONSISTENT_SIGNS = -1, -2, -3, -4
 MULTIPLICITY_FAILS, NO_REAL_INTERSECTION, NO_POSITIVE_DEPTHS = -5, -6, -7
+SINGULAR_MAP, BAD_COUNT, FAMILY_MEMBER_NOT_FOUND = -8, -9, -10
 CASE_NONE, CASE_PURE_ROTATION, CASE_I, CASE_II, CASE_III, CASE_VI = 0, 1, 2, 3, 4, 6
 _MINORS = [[j for j in range(M) if j != i] for i in range(M)]
 _DUMMY = np.hstack([np.eye(N), np.ones((N, 1))])
@@ -629,8 +791,10 @@ def _motion(L, lam, lamn_eps, u, p):
     return U.reshape(-1, N, N), t
 
 
-def _accept(x, y, U, t, p, tol_eq):
-    """(40) on every x_i, then every condition of (1): (ok, alpha, beta)."""
+def _accept(x, y, U, t, p, tol_eq, from_map=False):
+    """(40) on every x_i, then every condition of (1): (ok, alpha, beta).
+    from_map: the candidate comes from a given map, so y_i only has to see a
+    positive depth (no residual against a possibly noisy y_i)."""
     px = np.einsum("bn,bnm->bm", p, x)
     pn = np.linalg.norm(p, axis=1)
     ok = (px > TOL_DEPTH * pn[:, None] * np.linalg.norm(x, axis=1)).all(axis=1)
@@ -640,27 +804,14 @@ def _accept(x, y, U, t, p, tol_eq):
     ok &= (b > 0).all(axis=1)
     res = np.linalg.norm(img - b[:, None, :] * y, axis=1) / np.maximum(1.0, np.linalg.norm(img, axis=1))
     orth = np.abs(np.einsum("bki,bkj->bij", U, U) - np.eye(N)).max(axis=(1, 2))
-    ok &= np.maximum(res.max(axis=1), orth) <= np.maximum(TOL_RES, 100.0 * tol_eq)
+    worst = orth if from_map else np.maximum(res.max(axis=1), orth)
+    ok &= worst <= np.maximum(TOL_RES, 100.0 * tol_eq)
     ok &= np.isfinite(U).all(axis=(1, 2)) & np.isfinite(t).all(axis=1) & np.isfinite(p).all(axis=1)
     ok &= np.isfinite(a).all(axis=1) & np.isfinite(b).all(axis=1)
     return ok, a, b
 
 
-def _cone_point(x):
-    """A q with q^T x_i > 0 for all i, and whether one exists (see the C solver)."""
-    X = x[:, :, :N]
-    c = np.linalg.solve(X, x[:, :, N:])[..., 0]
-    k = np.argmax(c, axis=1)
-    ck = np.take_along_axis(c, k[:, None], axis=1)[:, 0]
-    exists = ck > 0
-    s = np.abs(c).sum(axis=1) - np.abs(ck)
-    w = np.ones_like(c)
-    np.put_along_axis(w, k[:, None], ((1.0 + s) / np.where(exists, ck, 1.0))[:, None], axis=1)
-    q = np.linalg.solve(np.swapaxes(X, 1, 2), w[..., None])[..., 0]
-    return q, exists
-
-
-def family_member(L, case, x, y, param, tol_eq=TOL_EQ):
+def family_member(L, case, x, y, param, tol_eq=TOL_EQ, from_map=False):
     """Members of family results: case 1 (pure rotation) takes p, case 4 (III)
     takes u (non-zero); returns (ok, U, t, p, alpha, beta)."""
     L = np.asarray(L, float)
@@ -675,12 +826,154 @@ def family_member(L, case, x, y, param, tol_eq=TOL_EQ):
     t = np.where(iii[:, None], np.einsum("bij,bj->bi", U, u), 0.0)
     p = np.where(iii[:, None], -2.0 * u, param)
     with np.errstate(all="ignore"):
-        ok, a, b = _accept(np.asarray(x, float), np.asarray(y, float), U, t, p, tol_eq)
+        ok, a, b = _accept(np.asarray(x, float), np.asarray(y, float), U, t, p, tol_eq, from_map)
     ok &= ~iii | (nu > 0)
     return ok, U, t, p, a, b
 
 
+class _State:
+    """The per-row outputs of solve / decompose while rows settle."""
+
+    def __init__(self, B, m):
+        self.status = np.zeros(B, dtype=np.int64)
+        self.kase = np.zeros(B, dtype=np.int64)
+        self.eps = np.zeros(B, dtype=np.int64)
+        self.family = np.zeros(B, dtype=np.int64)
+        self.nsol = np.zeros(B, dtype=np.int64)
+        self.sol = {"U": np.zeros((B, 2, N, N)), "t": np.zeros((B, 2, N)), "p": np.zeros((B, 2, N)),
+                    "alpha": np.zeros((B, 2, m)), "beta": np.zeros((B, 2, m))}
+        self.L = np.zeros((B, N, N))
+        self.sigma = np.zeros((B, N))
+        self.tol_eq = np.zeros(B)
+        self.tol_kappa = np.zeros(B)
+        self.pending = np.ones(B, dtype=bool)
+
+    def settle(self, mask, code):
+        self.status[mask & self.pending] = code
+        self.pending[mask] = False
+
+    def result(self):
+        return dict(status=self.status, case=self.kase, eps=self.eps, family=self.family, nsol=self.nsol,
+                    L=self.L, sigma=self.sigma, tol_eq=self.tol_eq, tol_kappa=self.tol_kappa, **self.sol)
+
+
+def _cone_point_row(x):
+    """One row of the C solver's cone_point: (1, q) with q^T x_i > 0 verified,
+    (0, None) when the first n+1 points prove the cone empty, (-1, None) when
+    the bounded search found none."""
+    m = x.shape[1]
+    nx = np.linalg.norm(x, axis=0)
+
+    def inside(q):
+        nq = np.linalg.norm(q)
+        return nq > 0 and np.isfinite(nq) and bool(((q @ x) > TOL_DEPTH * nq * nx).all())
+
+    if m >= M:
+        X = x[:, :N]
+        try:
+            c = np.linalg.solve(X, x[:, N])
+        except np.linalg.LinAlgError:
+            c = None
+        if c is not None:
+            k = int(np.argmax(c))
+            if not c[k] > 0:
+                return 0, None
+            w = np.ones(N)
+            w[k] = (1.0 + np.abs(c).sum() - abs(c[k])) / c[k]
+            q = np.linalg.solve(X.T, w)
+            if inside(q):
+                return 1, q
+            if m == M:
+                return -1, None
+    if not (nx > 0).all():
+        return -1, None
+    q = (x / nx).sum(axis=1)
+    for _ in range(64 * (m + N)):
+        nq = np.linalg.norm(q)
+        bad = np.nonzero(~((q @ x) > TOL_DEPTH * nq * nx))[0]
+        if len(bad) == 0:
+            return (1, q) if nq > 0 else (-1, None)
+        i = bad[0]
+        q = q / (nq if nq > 0 else 1.0) + x[:, i] / nx[i]
+    return -1, None
+
+
+def _from_L(st, L, eps, xs, ys, from_map):
+    """(15)-(51) for the pending rows, from the map L (|det L| = 1, L x_i a
+    positive multiple of y_i); xs, ys: (batch, N, m)."""
+    B = L.shape[0]
+    pending = st.pending
+    st.eps[pending] = eps[pending]
+    # (15): singular values ascending, V's columns the eigenvectors of L^T L
+    _, s, Vh = np.linalg.svd(L)
+    sigma = s[:, ::-1]
+    V = np.swapaxes(Vh[:, ::-1, :], 1, 2)
+    st.L[pending] = L[pending]
+    st.sigma[pending] = sigma[pending]
+    tol_eq, tol_kappa = st.tol_eq, st.tol_kappa
+    # (16), (48): families
+    fam = pending & (sigma[:, -1] - sigma[:, 0] <= tol_eq * sigma[:, -1])
+    if fam.any():
+        fcase = np.where(eps == 1, CASE_PURE_ROTATION, CASE_III)
+        st.kase[fam] = fcase[fam]
+        st.family[fam] = 1
+        param = np.zeros((B, N))
+        found = np.zeros(B, dtype=bool)
+        for k in np.nonzero(fam)[0]:
+            code, q = _cone_point_row(xs[k])
+            if code == 1:
+                param[k] = q if eps[k] == 1 else -q
+                found[k] = True
+            else:
+                st.settle(np.arange(B) == k, NO_POSITIVE_DEPTHS if code == 0 else FAMILY_MEMBER_NOT_FOUND)
+        ok, U, t, p, a, b = family_member(L, fcase, xs, ys, param, tol_eq, from_map)
+        good = fam & found & ok
+        for key, v in (("U", U), ("t", t), ("p", p), ("alpha", a), ("beta", b)):
+            st.sol[key][good, 0] = v[good]
+        st.nsol[good] = 1
+        st.status[good] = 1
+        st.settle(fam & found & ~ok, NO_POSITIVE_DEPTHS)
+        pending[fam] = False
+    # (19): the n-2 middle singular values equal
+    bad19 = pending & (sigma[:, N - 2] - sigma[:, 1] > tol_eq * sigma[:, N - 2])
+    if N > 3:
+        edge = (sigma[:, N - 3] - sigma[:, 0] <= tol_eq * sigma[:, N - 3]) | \\
+               (sigma[:, N - 1] - sigma[:, 2] <= tol_eq * sigma[:, N - 1])
+        st.settle(bad19 & edge, NO_REAL_INTERSECTION)
+    st.settle(bad19, MULTIPLICITY_FAILS)
+    # (21)-(22), (33), (49), (31)
+    delta = np.exp(np.log(sigma[:, 1:N - 1]).mean(axis=1))
+    sc = _scalars(delta, sigma[:, 0], sigma[:, -1], eps.astype(float))
+    c1 = np.abs(sc[:, 2] - 1.0) <= tol_kappa
+    c2 = ~c1 & (np.abs(sc[:, 3] - 1.0) <= tol_kappa)
+    st.kase[pending] = np.where(c1, CASE_I, np.where(c2, CASE_II, CASE_VI))[pending]
+    w1 = np.sqrt(np.maximum(sc[:, 4], 0.0))
+    w2 = np.sqrt(np.maximum(sc[:, 5], 0.0))
+    Lf = L.reshape(B, N * N)
+    for k, (s1, s2) in enumerate(((1, 1), (1, -1), (-1, 1), (-1, -1))):
+        # (38) in cases I, II (two candidates), (49)-(50) in case VI
+        if k < 2:
+            wa = np.where(c1, 1.0 - 2 * k, np.where(c2, 0.0, s1 * w1))
+            wb = np.where(c1, 0.0, np.where(c2, 1.0 - 2 * k, s2 * w2))
+            valid = pending
+        else:
+            wa, wb = s1 * w1, s2 * w2
+            valid = pending & ~c1 & ~c2
+        # (31), (51), (37): p = V^T a, u = V^T b
+        u = V[:, :, 0] * wa[:, None] + V[:, :, N - 1] * wb[:, None]
+        p = V[:, :, 0] * (sc[:, 6] * wa)[:, None] + V[:, :, N - 1] * (sc[:, 7] * wb)[:, None]
+        U, t = _motion(Lf, sc[:, 0], sc[:, 1], u, p)
+        ok, a, b = _accept(xs, ys, U, t, p, tol_eq, from_map)
+        take = valid & ok & (st.nsol < 2)
+        slot = st.nsol[take]
+        for key, v in (("U", U), ("t", t), ("p", p), ("alpha", a), ("beta", b)):
+            st.sol[key][take, slot] = v[take]
+        st.nsol[take] += 1
+    st.status[pending] = np.where(st.nsol[pending] > 0, st.nsol[pending], NO_POSITIVE_DEPTHS)
+
+
 def solve(x, y):
+    """Problem (1) for a batch: x, y of shape (batch, N, M) (or (N, M))."""
     x = np.asarray(x, dtype=float)
     y = np.asarray(y, dtype=float)
     if x.ndim == 2:
@@ -688,26 +981,14 @@ def solve(x, y):
     if x.ndim != 3 or x.shape[1:] != (N, M) or y.shape != x.shape:
         raise ValueError(f"x and y must both have shape (batch, {N}, {M}); got {x.shape} and {y.shape}")
     B = x.shape[0]
-    status = np.zeros(B, dtype=np.int64)
-    kase = np.zeros(B, dtype=np.int64)
-    eps_out = np.zeros(B, dtype=np.int64)
-    family = np.zeros(B, dtype=np.int64)
-    nsol = np.zeros(B, dtype=np.int64)
-    sol = {"U": np.zeros((B, 2, N, N)), "t": np.zeros((B, 2, N)), "p": np.zeros((B, 2, N)),
-           "alpha": np.zeros((B, 2, M)), "beta": np.zeros((B, 2, M))}
-    L_out = np.zeros((B, N, N))
-    sigma_out = np.zeros((B, N))
-    pending = np.ones(B, dtype=bool)
-
-    def settle(mask, code):
-        status[mask & pending] = code
-        pending[mask] = False
+    st = _State(B, M)
+    st.settle(~(np.isfinite(x).all(axis=(1, 2)) & np.isfinite(y).all(axis=(1, 2))), NONFINITE_INPUT)
+    finite = st.pending.copy()
 
     def safe(a):
-        return np.where(pending[:, None, None], a, _DUMMY)
+        return np.where(st.pending[:, None, None], a, _DUMMY)
 
     with np.errstate(all="ignore"):
-        settle(~(np.isfinite(x).all(axis=(1, 2)) & np.isfinite(y).all(axis=(1, 2))), NONFINITE_INPUT)
         xs, ys = safe(x), safe(y)
         # (1): general position, scale-free
         dx = np.linalg.det(np.moveaxis(xs[:, :, _MINORS], 2, 1))
@@ -718,15 +999,16 @@ def solve(x, y):
         hy = np.prod(ny[:, _MINORS], axis=2)
         hr = np.minimum(np.abs(dx) / hx, np.abs(dy) / hy)
         gp = (hr > TOL_GP).all(axis=1)
-        tol_kappa = TOL_KAPPA * np.finfo(float).eps / np.where(gp, hr.min(axis=1), 1.0)
-        tol_eq = np.maximum(TOL_EQ, 64.0 * np.finfo(float).eps / np.where(gp, hr.min(axis=1), 1.0))
+        hmin = np.where(gp, hr.min(axis=1), 1.0)
+        st.tol_kappa[finite] = (TOL_KAPPA * np.finfo(float).eps / hmin)[finite]
+        st.tol_eq[finite] = np.maximum(TOL_EQ, 64.0 * np.finfo(float).eps / hmin)[finite]
         gp &= (nx > 0).all(axis=1) & (ny > 0).all(axis=1)
-        settle(~gp, NOT_GENERAL_POSITION)
+        st.settle(~gp, NOT_GENERAL_POSITION)
         # (4)-(5)
         e_i = np.where((dx > 0) == (dy > 0), 1, -1)
-        settle(~(e_i == e_i[:, :1]).all(axis=1), INCONSISTENT_SIGNS)
+        st.settle(~(e_i == e_i[:, :1]).all(axis=1), INCONSISTENT_SIGNS)
         eps = e_i[:, 0]
-        eps_out[pending] = eps[pending]
+        st.eps[st.pending] = eps[st.pending]
         xs, ys = safe(x), safe(y)
         # (2) with the sign rule: L = Y diag(d/c) X^{-1}, scaled by |det L|^(-1/n) > 0
         X, Y = xs[:, :, :N], ys[:, :, :N]
@@ -735,68 +1017,67 @@ def solve(x, y):
         YD = Y * (d / c)[:, None, :]
         L = np.swapaxes(np.linalg.solve(np.swapaxes(X, 1, 2), np.swapaxes(YD, 1, 2)), 1, 2)
         L = L * (np.abs(np.linalg.det(L)) ** (-1.0 / N))[:, None, None]
-        # (15): singular values ascending, V's columns the eigenvectors of L^T L
-        _, s, Vh = np.linalg.svd(L)
-        sigma = s[:, ::-1]
-        V = np.swapaxes(Vh[:, ::-1, :], 1, 2)
-        L_out[pending] = L[pending]
-        sigma_out[pending] = sigma[pending]
-        # (16), (48): families
-        fam = pending & (sigma[:, -1] - sigma[:, 0] <= tol_eq * sigma[:, -1])
-        if fam.any():
-            q, exists = _cone_point(xs)
-            fcase = np.where(eps == 1, CASE_PURE_ROTATION, CASE_III)
-            param = np.where((eps == 1)[:, None], q, -q)
-            ok, U, t, p, a, b = family_member(L, fcase, xs, ys, param, tol_eq)
-            ok &= exists
-            kase[fam] = fcase[fam]
-            family[fam] = 1
-            good = fam & ok
-            for k, v in (("U", U), ("t", t), ("p", p), ("alpha", a), ("beta", b)):
-                sol[k][good, 0] = v[good]
-            nsol[good] = 1
-            status[good] = 1
-            settle(fam & ~ok, NO_POSITIVE_DEPTHS)
-            pending[fam] = False
-        # (19): the n-2 middle singular values equal
-        bad19 = pending & (sigma[:, N - 2] - sigma[:, 1] > tol_eq * sigma[:, N - 2])
-        if N > 3:
-            edge = (sigma[:, N - 3] - sigma[:, 0] <= tol_eq * sigma[:, N - 3]) | \\
-                   (sigma[:, N - 1] - sigma[:, 2] <= tol_eq * sigma[:, N - 1])
-            settle(bad19 & edge, NO_REAL_INTERSECTION)
-        settle(bad19, MULTIPLICITY_FAILS)
-        # (21)-(22), (33), (49), (31)
-        delta = np.exp(np.log(sigma[:, 1:N - 1]).mean(axis=1))
-        sc = _scalars(delta, sigma[:, 0], sigma[:, -1], eps.astype(float))
-        c1 = np.abs(sc[:, 2] - 1.0) <= tol_kappa
-        c2 = ~c1 & (np.abs(sc[:, 3] - 1.0) <= tol_kappa)
-        kase[pending] = np.where(c1, CASE_I, np.where(c2, CASE_II, CASE_VI))[pending]
-        w1 = np.sqrt(np.maximum(sc[:, 4], 0.0))
-        w2 = np.sqrt(np.maximum(sc[:, 5], 0.0))
-        Lf = L.reshape(B, N * N)
-        for k, (s1, s2) in enumerate(((1, 1), (1, -1), (-1, 1), (-1, -1))):
-            # (38) in cases I, II (two candidates), (49)-(50) in case VI
-            if k < 2:
-                wa = np.where(c1, 1.0 - 2 * k, np.where(c2, 0.0, s1 * w1))
-                wb = np.where(c1, 0.0, np.where(c2, 1.0 - 2 * k, s2 * w2))
-                valid = pending
-            else:
-                wa, wb = s1 * w1, s2 * w2
-                valid = pending & ~c1 & ~c2
-            # (31), (51), (37): p = V^T a, u = V^T b
-            u = V[:, :, 0] * wa[:, None] + V[:, :, N - 1] * wb[:, None]
-            p = V[:, :, 0] * (sc[:, 6] * wa)[:, None] + V[:, :, N - 1] * (sc[:, 7] * wb)[:, None]
-            U, t = _motion(Lf, sc[:, 0], sc[:, 1], u, p)
-            ok, a, b = _accept(xs, ys, U, t, p, tol_eq)
-            take = valid & ok & (nsol < 2)
-            slot = nsol[take]
-            for key, v in (("U", U), ("t", t), ("p", p), ("alpha", a), ("beta", b)):
-                sol[key][take, slot] = v[take]
-            nsol[take] += 1
-        status[pending] = np.where(nsol[pending] > 0, nsol[pending], NO_POSITIVE_DEPTHS)
-    return dict(status=status, case=kase, eps=eps_out, family=family, nsol=nsol, L=L_out, sigma=sigma_out,
-                tol_eq=np.where(status != NONFINITE_INPUT, tol_eq, 0.0),
-                tol_kappa=np.where(status != NONFINITE_INPUT, tol_kappa, 0.0), **sol)
+        _from_L(st, L, eps, xs, ys, False)
+    return st.result()
+
+
+def decompose(L, x, y=None):
+    """Decompose given maps (the C solver's snm_decompose): L of shape
+    (batch, N, N) (any non-zero scale, either sign), directions x of shape
+    (batch, N, m) with m >= 1, and optionally their matches y (same shape);
+    y fixes the sign of L, without y L is taken to map x_i to positive
+    multiples of y_i.  Returns the arrays of solve(); alpha and beta hold all
+    m depths."""
+    L = np.asarray(L, dtype=float)
+    x = np.asarray(x, dtype=float)
+    if L.ndim == 2:
+        L, x = L[None], x[None]
+        y = None if y is None else np.asarray(y, dtype=float)[None]
+    elif y is not None:
+        y = np.asarray(y, dtype=float)
+    if L.ndim != 3 or L.shape[1:] != (N, N):
+        raise ValueError(f"L must have shape (batch, {N}, {N}); got {L.shape}")
+    if x.ndim != 3 or x.shape[0] != L.shape[0] or x.shape[1] != N:
+        raise ValueError(f"x must have shape (batch, {N}, m) with the batch of L; got {x.shape} for L {L.shape}")
+    if y is not None and y.shape != x.shape:
+        raise ValueError(f"y must have the shape of x {x.shape}; got {y.shape}")
+    B, m = L.shape[0], x.shape[2]
+    st = _State(B, max(m, 1))
+    if m < 1:
+        st.settle(np.ones(B, dtype=bool), BAD_COUNT)
+        return st.result()
+    fin = np.isfinite(L).all(axis=(1, 2)) & np.isfinite(x).all(axis=(1, 2))
+    if y is not None:
+        fin &= np.isfinite(y).all(axis=(1, 2))
+    st.settle(~fin, NONFINITE_INPUT)
+    with np.errstate(all="ignore"):
+        Ls = np.where(st.pending[:, None, None], L, np.eye(N))
+        xs = np.where(st.pending[:, None, None], x, 1.0)
+        det = np.linalg.det(Ls)
+        h = np.abs(det) / np.prod(np.linalg.norm(Ls, axis=1), axis=1)
+        st.settle(~(h > TOL_GP) | ~np.isfinite(det), SINGULAR_MAP)
+        hs = np.where(st.pending, h, 1.0)
+        st.tol_eq[st.pending] = np.maximum(TOL_EQ, 64.0 * np.finfo(float).eps / hs)[st.pending]
+        st.tol_kappa[st.pending] = (TOL_KAPPA * np.finfo(float).eps / hs)[st.pending]
+        Lx = np.einsum("bij,bjm->bim", Ls, xs)
+        zero = ~(np.linalg.norm(xs, axis=1) > 0).all(axis=1)
+        if y is not None:
+            ys0 = np.where(st.pending[:, None, None], y, 1.0)
+            zero |= ~(np.linalg.norm(ys0, axis=1) > 0).all(axis=1)
+        st.settle(zero, NOT_GENERAL_POSITION)
+        if y is not None:
+            v = (ys0 * Lx).sum(axis=1)
+            lim = TOL_DEPTH * np.linalg.norm(ys0, axis=1) * np.linalg.norm(Lx, axis=1)
+            e = np.where(v > lim, 1, np.where(v < -lim, -1, 0))
+            st.settle(~((e == e[:, :1]).all(axis=1) & (e[:, 0] != 0)), INCONSISTENT_SIGNS)
+            s = np.where(st.pending, e[:, 0], 1).astype(float)
+        else:
+            s = np.ones(B)
+        Ln = Ls * (s * np.abs(np.where(st.pending, det, 1.0)) ** (-1.0 / N))[:, None, None]
+        eps = np.where(np.linalg.det(Ln) > 0, 1, -1)
+        ys = np.where(st.pending[:, None, None], ys0, 1.0) if y is not None else np.einsum("bij,bjm->bim", Ln, xs)
+        _from_L(st, Ln, eps, xs, ys, True)
+    return st.result()
 '''
 
 

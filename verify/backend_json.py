@@ -15,6 +15,9 @@ STATUS = {
     -5: "multiplicity_fails",
     -6: "no_real_intersection",
     -7: "no_positive_depths",
+    -8: "singular_map",
+    -9: "bad_count",
+    -10: "family_member_not_found",
 }
 CASES = {0: "none", 1: "pure_rotation", 2: "I", 3: "II", 4: "III", 6: "VI"}
 

@@ -35,7 +35,7 @@ def _structs(n):
 
     class Res(ctypes.Structure):
         _fields_ = [("status", ctypes.c_int), ("kase", ctypes.c_int), ("eps", ctypes.c_int),
-                    ("family", ctypes.c_int), ("nsol", ctypes.c_int), ("L", ctypes.c_double * (n * n)),
+                    ("family", ctypes.c_int), ("nsol", ctypes.c_int), ("from_map", ctypes.c_int), ("L", ctypes.c_double * (n * n)),
                     ("sigma", ctypes.c_double * n), ("tol_eq", ctypes.c_double),
                     ("tol_kappa", ctypes.c_double), ("sol", Sol * 2)]
     return Sol, Res

@@ -188,41 +188,55 @@ static void motion(const double L[N * N], double lam, double lamn_eps, const dou
 }
 
 /* (40) on every x_i first (cheap), then every condition of (1); 1 if (U, t, p)
- * is a solution.  nx: the column norms of x. */
-static int accept(const double *x, const double *y, const double nx[M], const double U[N * N], const double t[N],
-                  const double p[N], double tol_eq, snm_solution_n4 *s)
+ * is a solution.  x, y: N x m row-major (stride m).  y == NULL (the map entry
+ * point without y): y_i is taken as Lm x_i.  from_map: the candidate comes from
+ * a given map, so y_i only has to see a positive depth b_i (no residual
+ * against y_i, which may be noisy); the depths of the first min(m, M) points
+ * are stored. */
+static int accept(const double *x, const double *y, int m, const double *Lm, int from_map,
+                  const double U[N * N], const double t[N], const double p[N], double tol_eq,
+                  snm_solution_n4 *s)
 {
-    double pn = 0.0, worst = 0.0, px[M];
+    double pn = 0.0, worst = 0.0;
     int i, r, c;
     for (r = 0; r < N; ++r) pn += p[r] * p[r];
-    pn = sqrt(pn);
-    for (i = 0; i < M; ++i) {
-        double v = 0.0;
-        for (r = 0; r < N; ++r) v += p[r] * x[r * M + i];
-        if (!(v > SNM_TOL_DEPTH * pn * nx[i])) return 0;
-        px[i] = v;
+    for (i = 0; i < m; ++i) {         /* p^T x_i > tol |p| |x_i|, squared (no sqrt) */
+        double v = 0.0, nx = 0.0;
+        for (r = 0; r < N; ++r) { v += p[r] * x[r * m + i]; nx += x[r * m + i] * x[r * m + i]; }
+        if (!(v > 0.0 && v * v > SNM_TOL_DEPTH * SNM_TOL_DEPTH * pn * nx)) return 0;
     }
-    for (i = 0; i < M; ++i) {
-        double img[N], yy = 0.0, yi = 0.0, res = 0.0, sz = 0.0, a = 1.0 / px[i], b;
+    for (i = 0; i < m; ++i) {
+        double img[N], yv[N], yy = 0.0, yi = 0.0, res = 0.0, sz = 0.0, px = 0.0, a, b;
+        for (r = 0; r < N; ++r) px += p[r] * x[r * m + i];
+        a = 1.0 / px;
         for (r = 0; r < N; ++r) {
-            double v = t[r];
-            for (c = 0; c < N; ++c) v += U[r * N + c] * x[c * M + i] * a;
+            double v = t[r], w = 0.0;
+            for (c = 0; c < N; ++c) {
+                v += U[r * N + c] * x[c * m + i] * a;
+                if (!y) w += Lm[r * N + c] * x[c * m + i];
+            }
             img[r] = v;
-            yy += y[r * M + i] * y[r * M + i];
-            yi += y[r * M + i] * v;
+            yv[r] = y ? y[r * m + i] : w;
+            yy += yv[r] * yv[r];
+            yi += yv[r] * v;
         }
         b = yi / yy;
         if (!(b > 0.0)) return 0;
-        for (r = 0; r < N; ++r) {
-            double e = img[r] - b * y[r * M + i];
-            res += e * e;
-            sz += img[r] * img[r];
+        if (!from_map) {
+            for (r = 0; r < N; ++r) {
+                double e = img[r] - b * yv[r];
+                res += e * e;
+                sz += img[r] * img[r];
+            }
+            res = sqrt(res) / (sqrt(sz) > 1.0 ? sqrt(sz) : 1.0);
+            if (res > worst) worst = res;
         }
-        res = sqrt(res) / (sqrt(sz) > 1.0 ? sqrt(sz) : 1.0);
-        if (res > worst) worst = res;
-        s->alpha[i] = a;
-        s->beta[i] = b;
+        if (i < M) {
+            s->alpha[i] = a;
+            s->beta[i] = b;
+        }
     }
+    for (i = m; i < M; ++i) s->alpha[i] = s->beta[i] = 0.0;
     for (r = 0; r < N; ++r)
         for (c = r; c < N; ++c) {
             double g = 0.0;
@@ -234,7 +248,7 @@ static int accept(const double *x, const double *y, const double nx[M], const do
     if (!(worst <= fmax(SNM_TOL_RES, 100.0 * tol_eq))) return 0;   /* also rejects NaN */
     for (r = 0; r < N * N; ++r) if (!isfinite(U[r])) return 0;
     for (r = 0; r < N; ++r) if (!isfinite(t[r]) || !isfinite(p[r])) return 0;
-    for (i = 0; i < M; ++i) if (!isfinite(s->alpha[i]) || !isfinite(s->beta[i])) return 0;
+    for (i = 0; i < M && i < m; ++i) if (!isfinite(s->alpha[i]) || !isfinite(s->beta[i])) return 0;
     memcpy(s->U, U, sizeof s->U);
     memcpy(s->t, t, sizeof s->t);
     memcpy(s->p, p, sizeof s->p);
@@ -248,31 +262,75 @@ static int fail(snm_result_n4 *out, int status)
     return status;
 }
 
-/* a q with q^T x_i > 0 for every i, or 0 if none (the cone of (16) is empty) */
-static int cone_point(const double *x, double q[N])
+static int in_cone(const double *x, int m, const double q[N])
 {
-    double X[N * N], c[N], w[N], s = 0.0;
-    int j, r, k = 0;
-    for (r = 0; r < N; ++r) for (j = 0; j < N; ++j) X[r * N + j] = x[r * M + j];
-    for (r = 0; r < N; ++r) c[r] = x[r * M + N];
-    if (!lu_solve(X, c, 1, NULL)) return 0;
-    for (j = 1; j < N; ++j) if (c[j] > c[k]) k = j;
-    if (!(c[k] > 0.0)) return 0;
-    for (j = 0; j < N; ++j) if (j != k) s += fabs(c[j]);
-    for (j = 0; j < N; ++j) w[j] = (j == k) ? (1.0 + s) / c[k] : 1.0;
-    /* q = X^{-T} w */
-    for (r = 0; r < N; ++r) for (j = 0; j < N; ++j) X[j * N + r] = x[r * M + j];
-    memcpy(q, w, sizeof w);
-    return lu_solve(X, q, 1, NULL);
+    int i, r;
+    double nq = 0.0;
+    for (r = 0; r < N; ++r) nq += q[r] * q[r];
+    if (!(nq > 0.0) || !isfinite(nq)) return 0;
+    for (i = 0; i < m; ++i) {
+        double v = 0.0, nx = 0.0;
+        for (r = 0; r < N; ++r) { v += q[r] * x[r * m + i]; nx += x[r * m + i] * x[r * m + i]; }
+        if (!(v > 0.0 && v * v > SNM_TOL_DEPTH * SNM_TOL_DEPTH * nq * nx)) return 0;
+    }
+    return 1;
 }
 
-int snm_family_member_n4(const snm_result_n4 *res, const double x[20], const double y[20],
-                          const double param[N], snm_solution_n4 *sol)
+/* A q with q^T x_i > 0 for every i (the cone of (16)): returns 1 with such
+ * a q (verified), 0 when the cone is proved empty (the first n+1 points, in
+ * general position, already positively span R^n), -1 when the bounded search
+ * found none (possible only for m != n+1 or points not in general position:
+ * the first n+1 points' cone point, then perceptron steps from the sum of
+ * the unit x_i, at most 64 (m + n) of them). */
+static int cone_point(const double *x, int m, double q[N])
 {
-    double U[N * N], t[N], p[N], u[N], nx[M], nu = 0.0;
+    double X[N * N], c[N], w[N], s = 0.0;
+    int i, j, r, k = 0, it;
+    if (m >= M) {
+        for (r = 0; r < N; ++r) for (j = 0; j < N; ++j) X[r * N + j] = x[r * m + j];
+        for (r = 0; r < N; ++r) c[r] = x[r * m + N];
+        if (lu_solve(X, c, 1, NULL)) {
+            for (j = 1; j < N; ++j) if (c[j] > c[k]) k = j;
+            if (!(c[k] > 0.0)) return 0;
+            for (j = 0; j < N; ++j) if (j != k) s += fabs(c[j]);
+            for (j = 0; j < N; ++j) w[j] = (j == k) ? (1.0 + s) / c[k] : 1.0;
+            for (r = 0; r < N; ++r) for (j = 0; j < N; ++j) X[j * N + r] = x[r * m + j];
+            memcpy(q, w, sizeof w);
+            if (lu_solve(X, q, 1, NULL) && in_cone(x, m, q)) return 1;
+            if (m == M) return -1;          /* rounding at the cone's edge */
+        }
+    }
+    for (r = 0; r < N; ++r) q[r] = 0.0;
+    for (i = 0; i < m; ++i) {
+        double nx = 0.0;
+        for (r = 0; r < N; ++r) nx += x[r * m + i] * x[r * m + i];
+        if (!(nx > 0.0)) return -1;
+        nx = sqrt(nx);
+        for (r = 0; r < N; ++r) q[r] += x[r * m + i] / nx;
+    }
+    for (it = 0; it < 64 * (m + N); ++it) {
+        int bad = -1;
+        double nq = 0.0, nb = 0.0;
+        for (r = 0; r < N; ++r) nq += q[r] * q[r];
+        nq = sqrt(nq);
+        for (i = 0; i < m && bad < 0; ++i) {
+            double v = 0.0, nx = 0.0;
+            for (r = 0; r < N; ++r) { v += q[r] * x[r * m + i]; nx += x[r * m + i] * x[r * m + i]; }
+            if (!(v > 0.0 && v * v > SNM_TOL_DEPTH * SNM_TOL_DEPTH * nq * nq * nx)) bad = i;
+        }
+        if (bad < 0) return nq > 0.0 ? 1 : -1;
+        for (r = 0; r < N; ++r) nb += x[r * m + bad] * x[r * m + bad];
+        nb = sqrt(nb);
+        for (r = 0; r < N; ++r) q[r] = q[r] / (nq > 0.0 ? nq : 1.0) + x[r * m + bad] / nb;
+    }
+    return -1;
+}
+
+static int member(const snm_result_n4 *res, const double *x, const double *y, int m, const double param[N],
+                  snm_solution_n4 *sol)
+{
+    double U[N * N], t[N], p[N], u[N], nu = 0.0;
     int r, c;
-    if (!res || !x || !y || !param || !sol || !res->family) return SNM_NULL_ARGUMENT;
-    for (r = 0; r < M; ++r) nx[r] = col_norm(x, r);
     if (res->kase == SNM_CASE_PURE_ROTATION) {
         memcpy(U, res->L, sizeof U);
         for (r = 0; r < N; ++r) { t[r] = 0.0; p[r] = param[r]; }
@@ -295,78 +353,42 @@ int snm_family_member_n4(const snm_result_n4 *res, const double x[20], const dou
             p[r] = -2.0 * u[r];
         }
     }
-    return accept(x, y, nx, U, t, p, res->tol_eq, sol) ? 1 : SNM_NO_POSITIVE_DEPTHS;
+    return accept(x, y, m, res->L, res->from_map, U, t, p, res->tol_eq, sol) ? 1 : SNM_NO_POSITIVE_DEPTHS;
 }
 
-int snm_solve_n4(const double x[20], const double y[20], snm_result_n4 *out)
+int snm_family_member_n4(const snm_result_n4 *res, const double x[20], const double y[20],
+                          const double param[N], snm_solution_n4 *sol)
 {
-    double mnr[N * N], dx[M], dy[M], nx[M], ny[M], L[N * N], V[N * N], sc[8];
-    double c[N], d[N], Z[N * N], det, detx, dety, scale, delta, d1, d2, q[N], tol_eq, tol_kappa;
-    int i, r, k, eps = 0, ncand = 0;
-    double wv[4][2];
-    if (!x || !y || !out) return SNM_NULL_ARGUMENT;
-    memset(out, 0, sizeof *out);
-    for (i = 0; i < N * M; ++i)
-        if (!isfinite(x[i]) || !isfinite(y[i])) return fail(out, SNM_NONFINITE_INPUT);
-    /* (1), (4): all 2(n+1) minors from the two LU solves x_{n+1} = X c, y_{n+1} = Y d
-     * (Cramer: det X_j^ = (-1)^(n-1-j) c_j det X for j < n, and det X_(n+1)^ = det X;
-     * derive eq_4), tested by the scale-free Hadamard ratio |det| / prod |columns| */
-    for (i = 0; i < M; ++i) {
-        nx[i] = col_norm(x, i);
-        ny[i] = col_norm(y, i);
-        if (!(nx[i] > 0.0) || !(ny[i] > 0.0)) return fail(out, SNM_NOT_GENERAL_POSITION);
-    }
-    for (r = 0; r < N; ++r) for (k = 0; k < N; ++k) mnr[r * N + k] = x[r * M + k];
-    for (r = 0; r < N; ++r) c[r] = x[r * M + N];
-    if (!lu_solve(mnr, c, 1, &detx)) return fail(out, SNM_NOT_GENERAL_POSITION);
-    for (r = 0; r < N; ++r) for (k = 0; k < N; ++k) mnr[r * N + k] = y[r * M + k];
-    for (r = 0; r < N; ++r) d[r] = y[r * M + N];
-    if (!lu_solve(mnr, d, 1, &dety)) return fail(out, SNM_NOT_GENERAL_POSITION);
-    {
-        double px = 1.0, py = 1.0, hmin = 1.0;
-        for (i = 0; i < M; ++i) { px *= nx[i]; py *= ny[i]; }
-        for (i = 0; i < M; ++i) {
-            double sg = (i < N && (N - 1 - i) % 2) ? -1.0 : 1.0, hx, hy;
-            dx[i] = i < N ? sg * c[i] * detx : detx;
-            dy[i] = i < N ? sg * d[i] * dety : dety;
-            hx = fabs(dx[i]) / (px / nx[i]);
-            hy = fabs(dy[i]) / (py / ny[i]);
-            if (!(hx > SNM_TOL_GP) || !(hy > SNM_TOL_GP)) return fail(out, SNM_NOT_GENERAL_POSITION);
-            hmin = fmin(hmin, fmin(hx, hy));
-        }
-        tol_eq = fmax(SNM_TOL_EQ, 64.0 * DBL_EPSILON / hmin);
-        out->tol_eq = tol_eq;
-        tol_kappa = SNM_TOL_KAPPA * DBL_EPSILON / hmin;
-        out->tol_kappa = tol_kappa;
-    }
-    /* (5) */
-    for (i = 0; i < M; ++i) {
-        int e = (dx[i] > 0.0) == (dy[i] > 0.0) ? 1 : -1;
-        if (i == 0) eps = e;
-        else if (e != eps) return fail(out, SNM_INCONSISTENT_SIGNS);
-    }
-    out->eps = eps;
-    /* (2) with the sign rule: L = Y diag(d/c) X^{-1}, scaled by |det|^(-1/n) > 0,
-     * det(Y diag(d/c) X^{-1}) = det Y prod(d/c) / det X */
-    det = dety / detx;
-    for (k = 0; k < N; ++k) det *= d[k] / c[k];
-    /* L^T = X^{-T} (Y diag(d/c))^T: solve X^T Z = (Y diag(d/c))^T */
-    for (r = 0; r < N; ++r) for (k = 0; k < N; ++k) mnr[r * N + k] = x[k * M + r];
-    for (k = 0; k < N; ++k) for (r = 0; r < N; ++r) Z[k * N + r] = y[r * M + k] * d[k] / c[k];
-    if (!lu_solve(mnr, Z, N, NULL)) return fail(out, SNM_NOT_GENERAL_POSITION);
-    if (!(det != 0.0) || !isfinite(det)) return fail(out, SNM_NOT_GENERAL_POSITION);
-    scale = pow(fabs(det), -1.0 / N);
-    for (r = 0; r < N; ++r) for (k = 0; k < N; ++k) L[r * N + k] = Z[k * N + r] * scale;
-    memcpy(out->L, L, sizeof L);
+    if (!res || !x || !y || !param || !sol || !res->family) return SNM_NULL_ARGUMENT;
+    return member(res, x, y, M, param, sol);
+}
+
+int snm_map_family_member_n4(const snm_result_n4 *res, const double *x, const double *y, int m,
+                              const double param[N], snm_solution_n4 *sol)
+{
+    if (!res || !x || !param || !sol || !res->family) return SNM_NULL_ARGUMENT;
+    if (m < 1) return SNM_BAD_COUNT;
+    return member(res, x, y, m, param, sol);
+}
+
+/* From the map L (|det L| = 1, L x_i a positive multiple of y_i) on: (15)
+ * to (51).  out->L, eps, tol_eq, tol_kappa, from_map are set. */
+static int from_L(const double *x, const double *y, int m, snm_result_n4 *out)
+{
+    double V[N * N], sc[8], delta, d1, d2, q[N], wv[4][2];
+    const double *L = out->L;
+    int k, r, ncand = 0, eps = out->eps;
+    double tol_eq = out->tol_eq, tol_kappa = out->tol_kappa;
     /* (15) */
     svd_jacobi(L, out->sigma, V);
     /* (16), (48): all singular values equal */
     if (out->sigma[N - 1] - out->sigma[0] <= tol_eq * out->sigma[N - 1]) {
         out->kase = eps == 1 ? SNM_CASE_PURE_ROTATION : SNM_CASE_III;
         out->family = 1;
-        if (!cone_point(x, q)) return fail(out, SNM_NO_POSITIVE_DEPTHS);
+        k = cone_point(x, m, q);
+        if (k != 1) return fail(out, k == 0 ? SNM_NO_POSITIVE_DEPTHS : SNM_FAMILY_MEMBER_NOT_FOUND);
         if (eps == -1) for (r = 0; r < N; ++r) q[r] = -q[r];
-        if (snm_family_member_n4(out, x, y, q, &out->sol[0]) != 1) return fail(out, SNM_NO_POSITIVE_DEPTHS);
+        if (member(out, x, y, m, q, &out->sol[0]) != 1) return fail(out, SNM_NO_POSITIVE_DEPTHS);
         out->nsol = 1;
         out->status = 1;
         return 1;
@@ -407,9 +429,129 @@ int snm_solve_n4(const double x[20], const double y[20], snm_result_n4 *out)
             p[r] = V[r * N + 0] * sc[6] * wv[k][0] + V[r * N + N - 1] * sc[7] * wv[k][1];
         }
         motion(L, sc[0], sc[1], u, p, U, t);
-        if (accept(x, y, nx, U, t, p, tol_eq, &s) && out->nsol < SNM_N4_MAXSOL) out->sol[out->nsol++] = s;
+        if (accept(x, y, m, L, out->from_map, U, t, p, tol_eq, &s) && out->nsol < SNM_N4_MAXSOL)
+            out->sol[out->nsol++] = s;
     }
     if (out->nsol == 0) return fail(out, SNM_NO_POSITIVE_DEPTHS);
     out->status = out->nsol;
     return out->nsol;
+}
+
+int snm_solve_n4(const double x[20], const double y[20], snm_result_n4 *out)
+{
+    double mnr[N * N], dx[M], dy[M], nx[M], ny[M], L[N * N];
+    double c[N], d[N], Z[N * N], det, detx, dety, scale, tol_eq;
+    int i, r, k, eps = 0;
+    if (!x || !y || !out) return SNM_NULL_ARGUMENT;
+    memset(out, 0, sizeof *out);
+    for (i = 0; i < N * M; ++i)
+        if (!isfinite(x[i]) || !isfinite(y[i])) return fail(out, SNM_NONFINITE_INPUT);
+    /* (1), (4): all 2(n+1) minors from the two LU solves x_{n+1} = X c, y_{n+1} = Y d
+     * (Cramer: det X_j^ = (-1)^(n-1-j) c_j det X for j < n, and det X_(n+1)^ = det X;
+     * derive eq_4), tested by the scale-free Hadamard ratio |det| / prod |columns| */
+    for (i = 0; i < M; ++i) {
+        nx[i] = col_norm(x, i);
+        ny[i] = col_norm(y, i);
+        if (!(nx[i] > 0.0) || !(ny[i] > 0.0)) return fail(out, SNM_NOT_GENERAL_POSITION);
+    }
+    for (r = 0; r < N; ++r) for (k = 0; k < N; ++k) mnr[r * N + k] = x[r * M + k];
+    for (r = 0; r < N; ++r) c[r] = x[r * M + N];
+    if (!lu_solve(mnr, c, 1, &detx)) return fail(out, SNM_NOT_GENERAL_POSITION);
+    for (r = 0; r < N; ++r) for (k = 0; k < N; ++k) mnr[r * N + k] = y[r * M + k];
+    for (r = 0; r < N; ++r) d[r] = y[r * M + N];
+    if (!lu_solve(mnr, d, 1, &dety)) return fail(out, SNM_NOT_GENERAL_POSITION);
+    {
+        double px = 1.0, py = 1.0, hmin = 1.0;
+        for (i = 0; i < M; ++i) { px *= nx[i]; py *= ny[i]; }
+        for (i = 0; i < M; ++i) {
+            double sg = (i < N && (N - 1 - i) % 2) ? -1.0 : 1.0, hx, hy;
+            dx[i] = i < N ? sg * c[i] * detx : detx;
+            dy[i] = i < N ? sg * d[i] * dety : dety;
+            hx = fabs(dx[i]) / (px / nx[i]);
+            hy = fabs(dy[i]) / (py / ny[i]);
+            if (!(hx > SNM_TOL_GP) || !(hy > SNM_TOL_GP)) return fail(out, SNM_NOT_GENERAL_POSITION);
+            hmin = fmin(hmin, fmin(hx, hy));
+        }
+        tol_eq = fmax(SNM_TOL_EQ, 64.0 * DBL_EPSILON / hmin);
+        out->tol_eq = tol_eq;
+        out->tol_kappa = SNM_TOL_KAPPA * DBL_EPSILON / hmin;
+    }
+    /* (5) */
+    for (i = 0; i < M; ++i) {
+        int e = (dx[i] > 0.0) == (dy[i] > 0.0) ? 1 : -1;
+        if (i == 0) eps = e;
+        else if (e != eps) return fail(out, SNM_INCONSISTENT_SIGNS);
+    }
+    out->eps = eps;
+    /* (2) with the sign rule: L = Y diag(d/c) X^{-1}, scaled by |det|^(-1/n) > 0,
+     * det(Y diag(d/c) X^{-1}) = det Y prod(d/c) / det X */
+    det = dety / detx;
+    for (k = 0; k < N; ++k) det *= d[k] / c[k];
+    /* L^T = X^{-T} (Y diag(d/c))^T: solve X^T Z = (Y diag(d/c))^T */
+    for (r = 0; r < N; ++r) for (k = 0; k < N; ++k) mnr[r * N + k] = x[k * M + r];
+    for (k = 0; k < N; ++k) for (r = 0; r < N; ++r) Z[k * N + r] = y[r * M + k] * d[k] / c[k];
+    if (!lu_solve(mnr, Z, N, NULL)) return fail(out, SNM_NOT_GENERAL_POSITION);
+    if (!(det != 0.0) || !isfinite(det)) return fail(out, SNM_NOT_GENERAL_POSITION);
+    scale = pow(fabs(det), -1.0 / N);
+    for (r = 0; r < N; ++r) for (k = 0; k < N; ++k) L[r * N + k] = Z[k * N + r] * scale;
+    memcpy(out->L, L, sizeof L);
+    return from_L(x, y, M, out);
+}
+
+/* The map entry point: L given (any non-zero scale, either sign), the
+ * directions x_i (N x m, row-major with stride m, m >= 1) and optionally
+ * their matches y_i (same layout; NULL: y_i is L x_i).  The sign of L is
+ * fixed by y (every y_i^T L x_i of one sign), L is scaled to |det L| = 1,
+ * eps = sgn det of the result, and (15)-(51) run as for points, with the
+ * depth checks of (40) and b_i > 0 on all m points; y_i is not required to
+ * be parallel to L x_i (a noisy match), only on the positive side. */
+int snm_decompose_n4(const double Lin[N * N], const double *x, const double *y, int m, snm_result_n4 *out)
+{
+    double A[N * N], det, h, prod = 1.0, s = 0.0, scale;
+    int i, r, c;
+    if (!Lin || !x || !out) return SNM_NULL_ARGUMENT;
+    memset(out, 0, sizeof *out);
+    out->from_map = 1;
+    if (m < 1) return fail(out, SNM_BAD_COUNT);
+    for (i = 0; i < N * N; ++i) if (!isfinite(Lin[i])) return fail(out, SNM_NONFINITE_INPUT);
+    for (i = 0; i < N * m; ++i)
+        if (!isfinite(x[i]) || (y && !isfinite(y[i]))) return fail(out, SNM_NONFINITE_INPUT);
+    /* L non-singular by a scale-free margin: Hadamard ratio of its columns */
+    memcpy(A, Lin, sizeof A);
+    for (c = 0; c < N; ++c) {
+        double nc = 0.0;
+        for (r = 0; r < N; ++r) nc += Lin[r * N + c] * Lin[r * N + c];
+        prod *= sqrt(nc);
+    }
+    {
+        double z[N] = {0};
+        if (!(prod > 0.0) || !isfinite(prod) || !lu_solve(A, z, 1, &det)) return fail(out, SNM_SINGULAR_MAP);
+    }
+    h = fabs(det) / prod;
+    if (!(h > SNM_TOL_GP) || !isfinite(det)) return fail(out, SNM_SINGULAR_MAP);
+    /* every x_i (and y_i) non-zero; the sign of L from y */
+    for (i = 0; i < m; ++i) {
+        double nx = 0.0, ny = 0.0, v = 0.0, nl = 0.0;
+        for (r = 0; r < N; ++r) {
+            double w = 0.0;
+            for (c = 0; c < N; ++c) w += Lin[r * N + c] * x[c * m + i];
+            nx += x[r * m + i] * x[r * m + i];
+            nl += w * w;
+            if (y) { ny += y[r * m + i] * y[r * m + i]; v += y[r * m + i] * w; }
+        }
+        if (!(nx > 0.0) || (y && !(ny > 0.0))) return fail(out, SNM_NOT_GENERAL_POSITION);
+        if (y) {
+            double e = v > SNM_TOL_DEPTH * sqrt(nl * ny) ? 1.0 : (v < -SNM_TOL_DEPTH * sqrt(nl * ny) ? -1.0 : 0.0);
+            if (e == 0.0 || (i > 0 && e != s)) return fail(out, SNM_INCONSISTENT_SIGNS);
+            s = e;
+        }
+    }
+    if (!y) s = 1.0;
+    scale = s * pow(fabs(det), -1.0 / N);
+    for (i = 0; i < N * N; ++i) out->L[i] = Lin[i] * scale;
+    /* det(s L / |det L|^(1/n)) = s^n sgn det L */
+    out->eps = ((N % 2 == 1 && s < 0) != (det < 0)) ? -1 : 1;
+    out->tol_eq = fmax(SNM_TOL_EQ, 64.0 * DBL_EPSILON / h);
+    out->tol_kappa = SNM_TOL_KAPPA * DBL_EPSILON / h;
+    return from_L(x, y, m, out);
 }

@@ -27,6 +27,9 @@
 #define SNM_MULTIPLICITY_FAILS   (-5)
 #define SNM_NO_REAL_INTERSECTION (-6)
 #define SNM_NO_POSITIVE_DEPTHS   (-7)
+#define SNM_SINGULAR_MAP         (-8)   /* snm_decompose: L not finite-invertible (Hadamard ratio <= SNM_TOL_GP) */
+#define SNM_BAD_COUNT            (-9)   /* snm_decompose: m < 1 */
+#define SNM_FAMILY_MEMBER_NOT_FOUND (-10) /* a family (kase, family = 1) whose member search failed: pass your own */
 
 /* cases */
 #define SNM_CASE_NONE          0
@@ -50,6 +53,7 @@ typedef struct {
     int eps;                 /* epsilon of (4)-(5), or 0 */
     int family;              /* 1: kase is PURE_ROTATION or III and sol[0] is one member */
     int nsol;
+    int from_map;            /* 1: from snm_decompose (depth checks only against y) */
     double L[25];           /* the map of (2) with the sign rule, |det L| = 1 */
     double sigma[5];        /* singular values of L, ascending */
     double tol_eq;           /* the equality tolerance used (see SNM_TOL_EQ) */
@@ -67,5 +71,20 @@ int snm_solve_n5(const double x[30], const double y[30], snm_result_n5 *out);
  * normalising).  Returns 1 and fills *sol, or SNM_NO_POSITIVE_DEPTHS. */
 int snm_family_member_n5(const snm_result_n5 *res, const double x[30], const double y[30],
                           const double param[5], snm_solution_n5 *sol);
+
+/* Decompose a given map: L (5 x 5 row-major, any non-zero scale, either
+ * sign), directions x (5 x m row-major, x[r * m + i]), m >= 1, and their
+ * matches y (same layout) or NULL.  y fixes the sign of L (every y_i^T L x_i
+ * of one sign, else SNM_INCONSISTENT_SIGNS); without y, L is taken to map
+ * x_i to positive multiples of y_i.  The result is what snm_solve_n5 gives
+ * for points with that map: the case, the solutions with every depth
+ * positive on all m points (alpha, beta hold the first min(m, 6)), or a
+ * negative status (also SNM_SINGULAR_MAP, SNM_BAD_COUNT,
+ * SNM_FAMILY_MEMBER_NOT_FOUND). */
+int snm_decompose_n5(const double L[25], const double *x, const double *y, int m, snm_result_n5 *out);
+
+/* A member of a family result of snm_decompose_n5 for its m points. */
+int snm_map_family_member_n5(const snm_result_n5 *res, const double *x, const double *y, int m,
+                              const double param[5], snm_solution_n5 *sol);
 
 #endif

@@ -27,6 +27,7 @@ TOL_RES = 1e-8
 
 NULL_ARGUMENT, NONFINITE_INPUT, NOT_GENERAL_POSITION, INCONSISTENT_SIGNS = -1, -2, -3, -4
 MULTIPLICITY_FAILS, NO_REAL_INTERSECTION, NO_POSITIVE_DEPTHS = -5, -6, -7
+SINGULAR_MAP, BAD_COUNT, FAMILY_MEMBER_NOT_FOUND = -8, -9, -10
 CASE_NONE, CASE_PURE_ROTATION, CASE_I, CASE_II, CASE_III, CASE_VI = 0, 1, 2, 3, 4, 6
 _MINORS = [[j for j in range(M) if j != i] for i in range(M)]
 _DUMMY = np.hstack([np.eye(N), np.ones((N, 1))])
@@ -87,8 +88,10 @@ def _motion(L, lam, lamn_eps, u, p):
     return U.reshape(-1, N, N), t
 
 
-def _accept(x, y, U, t, p, tol_eq):
-    """(40) on every x_i, then every condition of (1): (ok, alpha, beta)."""
+def _accept(x, y, U, t, p, tol_eq, from_map=False):
+    """(40) on every x_i, then every condition of (1): (ok, alpha, beta).
+    from_map: the candidate comes from a given map, so y_i only has to see a
+    positive depth (no residual against a possibly noisy y_i)."""
     px = np.einsum("bn,bnm->bm", p, x)
     pn = np.linalg.norm(p, axis=1)
     ok = (px > TOL_DEPTH * pn[:, None] * np.linalg.norm(x, axis=1)).all(axis=1)
@@ -98,27 +101,14 @@ def _accept(x, y, U, t, p, tol_eq):
     ok &= (b > 0).all(axis=1)
     res = np.linalg.norm(img - b[:, None, :] * y, axis=1) / np.maximum(1.0, np.linalg.norm(img, axis=1))
     orth = np.abs(np.einsum("bki,bkj->bij", U, U) - np.eye(N)).max(axis=(1, 2))
-    ok &= np.maximum(res.max(axis=1), orth) <= np.maximum(TOL_RES, 100.0 * tol_eq)
+    worst = orth if from_map else np.maximum(res.max(axis=1), orth)
+    ok &= worst <= np.maximum(TOL_RES, 100.0 * tol_eq)
     ok &= np.isfinite(U).all(axis=(1, 2)) & np.isfinite(t).all(axis=1) & np.isfinite(p).all(axis=1)
     ok &= np.isfinite(a).all(axis=1) & np.isfinite(b).all(axis=1)
     return ok, a, b
 
 
-def _cone_point(x):
-    """A q with q^T x_i > 0 for all i, and whether one exists (see the C solver)."""
-    X = x[:, :, :N]
-    c = np.linalg.solve(X, x[:, :, N:])[..., 0]
-    k = np.argmax(c, axis=1)
-    ck = np.take_along_axis(c, k[:, None], axis=1)[:, 0]
-    exists = ck > 0
-    s = np.abs(c).sum(axis=1) - np.abs(ck)
-    w = np.ones_like(c)
-    np.put_along_axis(w, k[:, None], ((1.0 + s) / np.where(exists, ck, 1.0))[:, None], axis=1)
-    q = np.linalg.solve(np.swapaxes(X, 1, 2), w[..., None])[..., 0]
-    return q, exists
-
-
-def family_member(L, case, x, y, param, tol_eq=TOL_EQ):
+def family_member(L, case, x, y, param, tol_eq=TOL_EQ, from_map=False):
     """Members of family results: case 1 (pure rotation) takes p, case 4 (III)
     takes u (non-zero); returns (ok, U, t, p, alpha, beta)."""
     L = np.asarray(L, float)
@@ -133,12 +123,154 @@ def family_member(L, case, x, y, param, tol_eq=TOL_EQ):
     t = np.where(iii[:, None], np.einsum("bij,bj->bi", U, u), 0.0)
     p = np.where(iii[:, None], -2.0 * u, param)
     with np.errstate(all="ignore"):
-        ok, a, b = _accept(np.asarray(x, float), np.asarray(y, float), U, t, p, tol_eq)
+        ok, a, b = _accept(np.asarray(x, float), np.asarray(y, float), U, t, p, tol_eq, from_map)
     ok &= ~iii | (nu > 0)
     return ok, U, t, p, a, b
 
 
+class _State:
+    """The per-row outputs of solve / decompose while rows settle."""
+
+    def __init__(self, B, m):
+        self.status = np.zeros(B, dtype=np.int64)
+        self.kase = np.zeros(B, dtype=np.int64)
+        self.eps = np.zeros(B, dtype=np.int64)
+        self.family = np.zeros(B, dtype=np.int64)
+        self.nsol = np.zeros(B, dtype=np.int64)
+        self.sol = {"U": np.zeros((B, 2, N, N)), "t": np.zeros((B, 2, N)), "p": np.zeros((B, 2, N)),
+                    "alpha": np.zeros((B, 2, m)), "beta": np.zeros((B, 2, m))}
+        self.L = np.zeros((B, N, N))
+        self.sigma = np.zeros((B, N))
+        self.tol_eq = np.zeros(B)
+        self.tol_kappa = np.zeros(B)
+        self.pending = np.ones(B, dtype=bool)
+
+    def settle(self, mask, code):
+        self.status[mask & self.pending] = code
+        self.pending[mask] = False
+
+    def result(self):
+        return dict(status=self.status, case=self.kase, eps=self.eps, family=self.family, nsol=self.nsol,
+                    L=self.L, sigma=self.sigma, tol_eq=self.tol_eq, tol_kappa=self.tol_kappa, **self.sol)
+
+
+def _cone_point_row(x):
+    """One row of the C solver's cone_point: (1, q) with q^T x_i > 0 verified,
+    (0, None) when the first n+1 points prove the cone empty, (-1, None) when
+    the bounded search found none."""
+    m = x.shape[1]
+    nx = np.linalg.norm(x, axis=0)
+
+    def inside(q):
+        nq = np.linalg.norm(q)
+        return nq > 0 and np.isfinite(nq) and bool(((q @ x) > TOL_DEPTH * nq * nx).all())
+
+    if m >= M:
+        X = x[:, :N]
+        try:
+            c = np.linalg.solve(X, x[:, N])
+        except np.linalg.LinAlgError:
+            c = None
+        if c is not None:
+            k = int(np.argmax(c))
+            if not c[k] > 0:
+                return 0, None
+            w = np.ones(N)
+            w[k] = (1.0 + np.abs(c).sum() - abs(c[k])) / c[k]
+            q = np.linalg.solve(X.T, w)
+            if inside(q):
+                return 1, q
+            if m == M:
+                return -1, None
+    if not (nx > 0).all():
+        return -1, None
+    q = (x / nx).sum(axis=1)
+    for _ in range(64 * (m + N)):
+        nq = np.linalg.norm(q)
+        bad = np.nonzero(~((q @ x) > TOL_DEPTH * nq * nx))[0]
+        if len(bad) == 0:
+            return (1, q) if nq > 0 else (-1, None)
+        i = bad[0]
+        q = q / (nq if nq > 0 else 1.0) + x[:, i] / nx[i]
+    return -1, None
+
+
+def _from_L(st, L, eps, xs, ys, from_map):
+    """(15)-(51) for the pending rows, from the map L (|det L| = 1, L x_i a
+    positive multiple of y_i); xs, ys: (batch, N, m)."""
+    B = L.shape[0]
+    pending = st.pending
+    st.eps[pending] = eps[pending]
+    # (15): singular values ascending, V's columns the eigenvectors of L^T L
+    _, s, Vh = np.linalg.svd(L)
+    sigma = s[:, ::-1]
+    V = np.swapaxes(Vh[:, ::-1, :], 1, 2)
+    st.L[pending] = L[pending]
+    st.sigma[pending] = sigma[pending]
+    tol_eq, tol_kappa = st.tol_eq, st.tol_kappa
+    # (16), (48): families
+    fam = pending & (sigma[:, -1] - sigma[:, 0] <= tol_eq * sigma[:, -1])
+    if fam.any():
+        fcase = np.where(eps == 1, CASE_PURE_ROTATION, CASE_III)
+        st.kase[fam] = fcase[fam]
+        st.family[fam] = 1
+        param = np.zeros((B, N))
+        found = np.zeros(B, dtype=bool)
+        for k in np.nonzero(fam)[0]:
+            code, q = _cone_point_row(xs[k])
+            if code == 1:
+                param[k] = q if eps[k] == 1 else -q
+                found[k] = True
+            else:
+                st.settle(np.arange(B) == k, NO_POSITIVE_DEPTHS if code == 0 else FAMILY_MEMBER_NOT_FOUND)
+        ok, U, t, p, a, b = family_member(L, fcase, xs, ys, param, tol_eq, from_map)
+        good = fam & found & ok
+        for key, v in (("U", U), ("t", t), ("p", p), ("alpha", a), ("beta", b)):
+            st.sol[key][good, 0] = v[good]
+        st.nsol[good] = 1
+        st.status[good] = 1
+        st.settle(fam & found & ~ok, NO_POSITIVE_DEPTHS)
+        pending[fam] = False
+    # (19): the n-2 middle singular values equal
+    bad19 = pending & (sigma[:, N - 2] - sigma[:, 1] > tol_eq * sigma[:, N - 2])
+    if N > 3:
+        edge = (sigma[:, N - 3] - sigma[:, 0] <= tol_eq * sigma[:, N - 3]) | \
+               (sigma[:, N - 1] - sigma[:, 2] <= tol_eq * sigma[:, N - 1])
+        st.settle(bad19 & edge, NO_REAL_INTERSECTION)
+    st.settle(bad19, MULTIPLICITY_FAILS)
+    # (21)-(22), (33), (49), (31)
+    delta = np.exp(np.log(sigma[:, 1:N - 1]).mean(axis=1))
+    sc = _scalars(delta, sigma[:, 0], sigma[:, -1], eps.astype(float))
+    c1 = np.abs(sc[:, 2] - 1.0) <= tol_kappa
+    c2 = ~c1 & (np.abs(sc[:, 3] - 1.0) <= tol_kappa)
+    st.kase[pending] = np.where(c1, CASE_I, np.where(c2, CASE_II, CASE_VI))[pending]
+    w1 = np.sqrt(np.maximum(sc[:, 4], 0.0))
+    w2 = np.sqrt(np.maximum(sc[:, 5], 0.0))
+    Lf = L.reshape(B, N * N)
+    for k, (s1, s2) in enumerate(((1, 1), (1, -1), (-1, 1), (-1, -1))):
+        # (38) in cases I, II (two candidates), (49)-(50) in case VI
+        if k < 2:
+            wa = np.where(c1, 1.0 - 2 * k, np.where(c2, 0.0, s1 * w1))
+            wb = np.where(c1, 0.0, np.where(c2, 1.0 - 2 * k, s2 * w2))
+            valid = pending
+        else:
+            wa, wb = s1 * w1, s2 * w2
+            valid = pending & ~c1 & ~c2
+        # (31), (51), (37): p = V^T a, u = V^T b
+        u = V[:, :, 0] * wa[:, None] + V[:, :, N - 1] * wb[:, None]
+        p = V[:, :, 0] * (sc[:, 6] * wa)[:, None] + V[:, :, N - 1] * (sc[:, 7] * wb)[:, None]
+        U, t = _motion(Lf, sc[:, 0], sc[:, 1], u, p)
+        ok, a, b = _accept(xs, ys, U, t, p, tol_eq, from_map)
+        take = valid & ok & (st.nsol < 2)
+        slot = st.nsol[take]
+        for key, v in (("U", U), ("t", t), ("p", p), ("alpha", a), ("beta", b)):
+            st.sol[key][take, slot] = v[take]
+        st.nsol[take] += 1
+    st.status[pending] = np.where(st.nsol[pending] > 0, st.nsol[pending], NO_POSITIVE_DEPTHS)
+
+
 def solve(x, y):
+    """Problem (1) for a batch: x, y of shape (batch, N, M) (or (N, M))."""
     x = np.asarray(x, dtype=float)
     y = np.asarray(y, dtype=float)
     if x.ndim == 2:
@@ -146,26 +278,14 @@ def solve(x, y):
     if x.ndim != 3 or x.shape[1:] != (N, M) or y.shape != x.shape:
         raise ValueError(f"x and y must both have shape (batch, {N}, {M}); got {x.shape} and {y.shape}")
     B = x.shape[0]
-    status = np.zeros(B, dtype=np.int64)
-    kase = np.zeros(B, dtype=np.int64)
-    eps_out = np.zeros(B, dtype=np.int64)
-    family = np.zeros(B, dtype=np.int64)
-    nsol = np.zeros(B, dtype=np.int64)
-    sol = {"U": np.zeros((B, 2, N, N)), "t": np.zeros((B, 2, N)), "p": np.zeros((B, 2, N)),
-           "alpha": np.zeros((B, 2, M)), "beta": np.zeros((B, 2, M))}
-    L_out = np.zeros((B, N, N))
-    sigma_out = np.zeros((B, N))
-    pending = np.ones(B, dtype=bool)
-
-    def settle(mask, code):
-        status[mask & pending] = code
-        pending[mask] = False
+    st = _State(B, M)
+    st.settle(~(np.isfinite(x).all(axis=(1, 2)) & np.isfinite(y).all(axis=(1, 2))), NONFINITE_INPUT)
+    finite = st.pending.copy()
 
     def safe(a):
-        return np.where(pending[:, None, None], a, _DUMMY)
+        return np.where(st.pending[:, None, None], a, _DUMMY)
 
     with np.errstate(all="ignore"):
-        settle(~(np.isfinite(x).all(axis=(1, 2)) & np.isfinite(y).all(axis=(1, 2))), NONFINITE_INPUT)
         xs, ys = safe(x), safe(y)
         # (1): general position, scale-free
         dx = np.linalg.det(np.moveaxis(xs[:, :, _MINORS], 2, 1))
@@ -176,15 +296,16 @@ def solve(x, y):
         hy = np.prod(ny[:, _MINORS], axis=2)
         hr = np.minimum(np.abs(dx) / hx, np.abs(dy) / hy)
         gp = (hr > TOL_GP).all(axis=1)
-        tol_kappa = TOL_KAPPA * np.finfo(float).eps / np.where(gp, hr.min(axis=1), 1.0)
-        tol_eq = np.maximum(TOL_EQ, 64.0 * np.finfo(float).eps / np.where(gp, hr.min(axis=1), 1.0))
+        hmin = np.where(gp, hr.min(axis=1), 1.0)
+        st.tol_kappa[finite] = (TOL_KAPPA * np.finfo(float).eps / hmin)[finite]
+        st.tol_eq[finite] = np.maximum(TOL_EQ, 64.0 * np.finfo(float).eps / hmin)[finite]
         gp &= (nx > 0).all(axis=1) & (ny > 0).all(axis=1)
-        settle(~gp, NOT_GENERAL_POSITION)
+        st.settle(~gp, NOT_GENERAL_POSITION)
         # (4)-(5)
         e_i = np.where((dx > 0) == (dy > 0), 1, -1)
-        settle(~(e_i == e_i[:, :1]).all(axis=1), INCONSISTENT_SIGNS)
+        st.settle(~(e_i == e_i[:, :1]).all(axis=1), INCONSISTENT_SIGNS)
         eps = e_i[:, 0]
-        eps_out[pending] = eps[pending]
+        st.eps[st.pending] = eps[st.pending]
         xs, ys = safe(x), safe(y)
         # (2) with the sign rule: L = Y diag(d/c) X^{-1}, scaled by |det L|^(-1/n) > 0
         X, Y = xs[:, :, :N], ys[:, :, :N]
@@ -193,65 +314,64 @@ def solve(x, y):
         YD = Y * (d / c)[:, None, :]
         L = np.swapaxes(np.linalg.solve(np.swapaxes(X, 1, 2), np.swapaxes(YD, 1, 2)), 1, 2)
         L = L * (np.abs(np.linalg.det(L)) ** (-1.0 / N))[:, None, None]
-        # (15): singular values ascending, V's columns the eigenvectors of L^T L
-        _, s, Vh = np.linalg.svd(L)
-        sigma = s[:, ::-1]
-        V = np.swapaxes(Vh[:, ::-1, :], 1, 2)
-        L_out[pending] = L[pending]
-        sigma_out[pending] = sigma[pending]
-        # (16), (48): families
-        fam = pending & (sigma[:, -1] - sigma[:, 0] <= tol_eq * sigma[:, -1])
-        if fam.any():
-            q, exists = _cone_point(xs)
-            fcase = np.where(eps == 1, CASE_PURE_ROTATION, CASE_III)
-            param = np.where((eps == 1)[:, None], q, -q)
-            ok, U, t, p, a, b = family_member(L, fcase, xs, ys, param, tol_eq)
-            ok &= exists
-            kase[fam] = fcase[fam]
-            family[fam] = 1
-            good = fam & ok
-            for k, v in (("U", U), ("t", t), ("p", p), ("alpha", a), ("beta", b)):
-                sol[k][good, 0] = v[good]
-            nsol[good] = 1
-            status[good] = 1
-            settle(fam & ~ok, NO_POSITIVE_DEPTHS)
-            pending[fam] = False
-        # (19): the n-2 middle singular values equal
-        bad19 = pending & (sigma[:, N - 2] - sigma[:, 1] > tol_eq * sigma[:, N - 2])
-        if N > 3:
-            edge = (sigma[:, N - 3] - sigma[:, 0] <= tol_eq * sigma[:, N - 3]) | \
-                   (sigma[:, N - 1] - sigma[:, 2] <= tol_eq * sigma[:, N - 1])
-            settle(bad19 & edge, NO_REAL_INTERSECTION)
-        settle(bad19, MULTIPLICITY_FAILS)
-        # (21)-(22), (33), (49), (31)
-        delta = np.exp(np.log(sigma[:, 1:N - 1]).mean(axis=1))
-        sc = _scalars(delta, sigma[:, 0], sigma[:, -1], eps.astype(float))
-        c1 = np.abs(sc[:, 2] - 1.0) <= tol_kappa
-        c2 = ~c1 & (np.abs(sc[:, 3] - 1.0) <= tol_kappa)
-        kase[pending] = np.where(c1, CASE_I, np.where(c2, CASE_II, CASE_VI))[pending]
-        w1 = np.sqrt(np.maximum(sc[:, 4], 0.0))
-        w2 = np.sqrt(np.maximum(sc[:, 5], 0.0))
-        Lf = L.reshape(B, N * N)
-        for k, (s1, s2) in enumerate(((1, 1), (1, -1), (-1, 1), (-1, -1))):
-            # (38) in cases I, II (two candidates), (49)-(50) in case VI
-            if k < 2:
-                wa = np.where(c1, 1.0 - 2 * k, np.where(c2, 0.0, s1 * w1))
-                wb = np.where(c1, 0.0, np.where(c2, 1.0 - 2 * k, s2 * w2))
-                valid = pending
-            else:
-                wa, wb = s1 * w1, s2 * w2
-                valid = pending & ~c1 & ~c2
-            # (31), (51), (37): p = V^T a, u = V^T b
-            u = V[:, :, 0] * wa[:, None] + V[:, :, N - 1] * wb[:, None]
-            p = V[:, :, 0] * (sc[:, 6] * wa)[:, None] + V[:, :, N - 1] * (sc[:, 7] * wb)[:, None]
-            U, t = _motion(Lf, sc[:, 0], sc[:, 1], u, p)
-            ok, a, b = _accept(xs, ys, U, t, p, tol_eq)
-            take = valid & ok & (nsol < 2)
-            slot = nsol[take]
-            for key, v in (("U", U), ("t", t), ("p", p), ("alpha", a), ("beta", b)):
-                sol[key][take, slot] = v[take]
-            nsol[take] += 1
-        status[pending] = np.where(nsol[pending] > 0, nsol[pending], NO_POSITIVE_DEPTHS)
-    return dict(status=status, case=kase, eps=eps_out, family=family, nsol=nsol, L=L_out, sigma=sigma_out,
-                tol_eq=np.where(status != NONFINITE_INPUT, tol_eq, 0.0),
-                tol_kappa=np.where(status != NONFINITE_INPUT, tol_kappa, 0.0), **sol)
+        _from_L(st, L, eps, xs, ys, False)
+    return st.result()
+
+
+def decompose(L, x, y=None):
+    """Decompose given maps (the C solver's snm_decompose): L of shape
+    (batch, N, N) (any non-zero scale, either sign), directions x of shape
+    (batch, N, m) with m >= 1, and optionally their matches y (same shape);
+    y fixes the sign of L, without y L is taken to map x_i to positive
+    multiples of y_i.  Returns the arrays of solve(); alpha and beta hold all
+    m depths."""
+    L = np.asarray(L, dtype=float)
+    x = np.asarray(x, dtype=float)
+    if L.ndim == 2:
+        L, x = L[None], x[None]
+        y = None if y is None else np.asarray(y, dtype=float)[None]
+    elif y is not None:
+        y = np.asarray(y, dtype=float)
+    if L.ndim != 3 or L.shape[1:] != (N, N):
+        raise ValueError(f"L must have shape (batch, {N}, {N}); got {L.shape}")
+    if x.ndim != 3 or x.shape[0] != L.shape[0] or x.shape[1] != N:
+        raise ValueError(f"x must have shape (batch, {N}, m) with the batch of L; got {x.shape} for L {L.shape}")
+    if y is not None and y.shape != x.shape:
+        raise ValueError(f"y must have the shape of x {x.shape}; got {y.shape}")
+    B, m = L.shape[0], x.shape[2]
+    st = _State(B, max(m, 1))
+    if m < 1:
+        st.settle(np.ones(B, dtype=bool), BAD_COUNT)
+        return st.result()
+    fin = np.isfinite(L).all(axis=(1, 2)) & np.isfinite(x).all(axis=(1, 2))
+    if y is not None:
+        fin &= np.isfinite(y).all(axis=(1, 2))
+    st.settle(~fin, NONFINITE_INPUT)
+    with np.errstate(all="ignore"):
+        Ls = np.where(st.pending[:, None, None], L, np.eye(N))
+        xs = np.where(st.pending[:, None, None], x, 1.0)
+        det = np.linalg.det(Ls)
+        h = np.abs(det) / np.prod(np.linalg.norm(Ls, axis=1), axis=1)
+        st.settle(~(h > TOL_GP) | ~np.isfinite(det), SINGULAR_MAP)
+        hs = np.where(st.pending, h, 1.0)
+        st.tol_eq[st.pending] = np.maximum(TOL_EQ, 64.0 * np.finfo(float).eps / hs)[st.pending]
+        st.tol_kappa[st.pending] = (TOL_KAPPA * np.finfo(float).eps / hs)[st.pending]
+        Lx = np.einsum("bij,bjm->bim", Ls, xs)
+        zero = ~(np.linalg.norm(xs, axis=1) > 0).all(axis=1)
+        if y is not None:
+            ys0 = np.where(st.pending[:, None, None], y, 1.0)
+            zero |= ~(np.linalg.norm(ys0, axis=1) > 0).all(axis=1)
+        st.settle(zero, NOT_GENERAL_POSITION)
+        if y is not None:
+            v = (ys0 * Lx).sum(axis=1)
+            lim = TOL_DEPTH * np.linalg.norm(ys0, axis=1) * np.linalg.norm(Lx, axis=1)
+            e = np.where(v > lim, 1, np.where(v < -lim, -1, 0))
+            st.settle(~((e == e[:, :1]).all(axis=1) & (e[:, 0] != 0)), INCONSISTENT_SIGNS)
+            s = np.where(st.pending, e[:, 0], 1).astype(float)
+        else:
+            s = np.ones(B)
+        Ln = Ls * (s * np.abs(np.where(st.pending, det, 1.0)) ** (-1.0 / N))[:, None, None]
+        eps = np.where(np.linalg.det(Ln) > 0, 1, -1)
+        ys = np.where(st.pending[:, None, None], ys0, 1.0) if y is not None else np.einsum("bij,bjm->bim", Ln, xs)
+        _from_L(st, Ln, eps, xs, ys, True)
+    return st.result()
