@@ -63,7 +63,38 @@ def library(n: int, flags: tuple = ("-O2",)):
     f = getattr(lib, f"snm_solve_n{n}")
     f.restype = ctypes.c_int
     f.argtypes = [ctypes.POINTER(ctypes.c_double), ctypes.POINTER(ctypes.c_double), ctypes.POINTER(Res)]
+    g = getattr(lib, f"snm_decompose_n{n}")
+    g.restype = ctypes.c_int
+    g.argtypes = [ctypes.POINTER(ctypes.c_double), ctypes.POINTER(ctypes.c_double),
+                  ctypes.POINTER(ctypes.c_double), ctypes.c_int, ctypes.POINTER(Res)]
     return lib, f, Sol, Res
+
+
+def decompose_floats(L, x, y=None):
+    """The map entry point snm_decompose_n: L n x n, x (and y) n x m nested
+    lists (or arrays) of floats.  Returns (return value, Res)."""
+    n = len(L)
+    lib = library(n)[0]
+    Res = library(n)[3]
+    g = getattr(lib, f"snm_decompose_n{n}")
+    m = len(x[0]) if len(x) else 0
+    if len(x) != n or any(len(row) != m for row in x) or any(len(row) != n for row in L):
+        raise ValueError(f"L must be {n} x {n} and x {n} x m")
+    if y is not None and (len(y) != n or any(len(row) != m for row in y)):
+        raise ValueError(f"y must have the shape of x ({n} x {m})")
+    A = (ctypes.c_double * (n * n))(*[float(L[r][c]) for r in range(n) for c in range(n)])
+    X = (ctypes.c_double * max(n * m, 1))(*[float(x[r][c]) for r in range(n) for c in range(m)])
+    Y = None if y is None else (ctypes.c_double * max(n * m, 1))(
+        *[float(y[r][c]) for r in range(n) for c in range(m)])
+    res = Res()
+    rv = g(A, X, Y, m, ctypes.byref(res))
+    return rv, res
+
+
+def decompose_json(L, x, y=None) -> dict:
+    n = len(L)
+    rv, res = decompose_floats(L, x, y)
+    return result_json(rv, res, n)
 
 
 def solve_floats(x, y):

@@ -47,6 +47,7 @@ typedef struct {{ double U[{n * n}]; double t[{n}]; double p[{n}]; double alpha[
 typedef struct {{ int status; int kase; int eps; int family; int nsol; int from_map; double L[{n * n}]; double sigma[{n}];
                  double tol_eq; double tol_kappa; snm_solution_n{n} sol[2]; }} snm_result_n{n};
 int snm_solve_n{n}(const double x[{n * m}], const double y[{n * m}], snm_result_n{n} *out);
+int snm_decompose_n{n}(const double L[{n * n}], const double *x, const double *y, int m, snm_result_n{n} *out);
 """
 
 
@@ -127,3 +128,39 @@ def solver(n: int, full: bool = False):
         sol = raw[off:off + 2 * width].reshape(2, width)[:k if k > 0 else 0]
         return k, sol[:, :nn].reshape(-1, n, n), sol[:, nn:nn + n], sol[:, nn + n:nn + 2 * n]
     return solve
+
+
+def decomposer(n: int):
+    """A function (L, x, y=None) -> (status, U, t, p) for the map entry point
+    (snm_decompose): L n x n, x and y n x m float64 arrays."""
+    mod = module(n)
+    ffi, lib = mod.ffi, mod.lib
+    g = getattr(lib, f"snm_decompose_n{n}")
+    rtype = f"snm_result_n{n} *"
+    size = ffi.sizeof(f"snm_result_n{n}")
+    off = ffi.offsetof(f"snm_result_n{n}", "sol") // 8
+    width = ffi.sizeof(f"snm_solution_n{n}") // 8
+    nn = n * n
+    buf, empty, ndarray, f8, NULL = ffi.from_buffer, np.empty, np.ndarray, np.dtype(np.float64), ffi.NULL
+
+    def _arr(a, what):
+        if type(a) is not ndarray or a.dtype != f8 or not a.flags.c_contiguous:
+            a = np.ascontiguousarray(a, dtype=np.float64)
+        return a
+
+    def decompose(L, x, y=None):
+        L, x = _arr(L, "L"), _arr(x, "x")
+        if L.shape != (n, n):
+            raise ValueError(f"L must have shape {(n, n)}, got {L.shape}")
+        if x.ndim != 2 or x.shape[0] != n:
+            raise ValueError(f"x must have shape ({n}, m), got {x.shape}")
+        if y is not None:
+            y = _arr(y, "y")
+            if y.shape != x.shape:
+                raise ValueError(f"y must have the shape of x {x.shape}, got {y.shape}")
+        raw = empty(size // 8)
+        k = g(buf("double[]", L), buf("double[]", x) if x.size else NULL,
+              NULL if y is None else (buf("double[]", y) if y.size else NULL), x.shape[1], buf(rtype, raw))
+        sol = raw[off:off + 2 * width].reshape(2, width)[:k if k > 0 else 0]
+        return k, sol[:, :nn].reshape(-1, n, n), sol[:, nn:nn + n], sol[:, nn + n:nn + 2 * n]
+    return decompose

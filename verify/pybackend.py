@@ -33,6 +33,11 @@ def solve_batch(x, y):
     return module(x.shape[-2]).solve(x, y)
 
 
+def decompose_batch(L, x, y=None):
+    L = np.asarray(L, dtype=float)
+    return module(L.shape[-1]).decompose(L, x, y)
+
+
 def raw_result(r, k: int, n: int) -> dict:
     """Batch entry k as plain Python numbers (see verify.backend_json)."""
     ns = int(r["nsol"][k]) if int(r["status"][k]) > 0 else 0

@@ -39,7 +39,7 @@ from . import linalg as la
 from .problem import Problem, ProblemError, parse_problem
 from .result import Candidate, Family, FamilyError, Result, Solution, check_solution
 
-__all__ = ["solve", "GUARD_DIGITS", "default_tol", "projective_map", "epsilons"]
+__all__ = ["solve", "decompose", "GUARD_DIGITS", "default_tol", "projective_map", "epsilons"]
 
 GUARD_DIGITS = 20
 
@@ -120,7 +120,7 @@ def _depths(problem: Problem, U, t, p, tol):
     general one of the two remaining candidates fails that.  So the check is
     made for every i, and the count of solutions is 1 or 2, not 2."""
     alpha, beta, why = [], [], []
-    for i in range(problem.n + 1):
+    for i in range(problem.x.cols):
         xi, yi = problem.x[:, i], problem.y[:, i]
         s = la.dot(p, xi)
         if not s > tol * la.norm(p) * la.norm(xi):
@@ -160,6 +160,63 @@ def _from_ab(problem, L, lam, eps, e1, e2, a, b, n):
 # --------------------------------------------------------------------------
 
 def _cone_point(problem: Problem):
+    """A q with q^T x_i > 0 for every column x_i of problem.x, or None if
+    there is none: n+1 columns by (16)'s construction below, any other number
+    by ``_cone_point_any``."""
+    if problem.x.cols != problem.n + 1:
+        return _cone_point_any(problem.x)
+    return _cone_point_n1(problem)
+
+
+def _cone_point_any(x):
+    """A q with q^T x_i > 0 for all columns x_i, or None: exact for any m.
+
+    Work in an orthonormal basis B of span{x_i} (rank r); q outside the span
+    changes nothing.  The closed cone K = {z : z^T z_i >= 0} in R^r is pointed
+    (the z_i span R^r), so it is the conic hull of its extreme rays, each
+    orthogonal to r-1 linearly independent z_i; the open cone is non-empty
+    iff K has interior, and then the sum of the unit extreme rays lies in it.
+    The extreme rays are found by enumerating the (r-1)-subsets (O(m^r))."""
+    from itertools import combinations
+    n, m = x.rows, x.cols
+    cols = [x[:, i] / la.norm(x[:, i]) for i in range(m)]
+    if any(not mp.isfinite(la.norm(c)) for c in cols):
+        return None
+    small = mp.mpf(10) ** (-(mp.dps * 2 // 3))
+    basis = []
+    for c in cols:
+        w = c
+        for b in basis:
+            w = w - b * la.dot(b, w)
+        if la.norm(w) > small:
+            basis.append(w / la.norm(w))
+    r = len(basis)
+    z = [la.vec([la.dot(b, c) for b in basis]) for c in cols]
+    rays = []
+    if r == 1:
+        rays = [la.vec([1]), la.vec([-1])]
+    else:
+        for S in combinations(range(m), r - 1):
+            A = la.cols([z[j] for j in S])           # r x (r-1)
+            # generalised cross product: v_k = (-1)^k det(A without row k)
+            v = la.vec([(-1) ** k * la.det(mp.matrix([[A[i, j] for j in range(r - 1)]
+                                                      for i in range(r) if i != k]))
+                        for k in range(r)])
+            nv = la.norm(v)
+            if nv <= small:
+                continue
+            v = v / nv
+            rays += [v, -v]
+    good = [v for v in rays if all(la.dot(v, zi) >= -small for zi in z)]
+    if not good:
+        return None
+    q = sum(good[1:], good[0])
+    if not all(la.dot(q, zi) > small for zi in z):
+        return None
+    return sum((basis[k] * q[k] for k in range(1, r)), basis[0] * q[0])
+
+
+def _cone_point_n1(problem: Problem):
     """A q with q^T x_i > 0 for all i = 1..n+1, or None if there is none.
 
     With X = (x_1..x_n) and x_{n+1} = X c, put q = X^{-T} w; then q^T x_j = w_j
@@ -228,7 +285,7 @@ def _pure_rotation(problem: Problem, L, tol) -> Family:
         description=("U = L, t = 0; p is any vector with p^T x_i > 0 for i = 1..n+1 "
                      "(an open polyhedral cone); alpha_i = 1/(p^T x_i), beta_i = alpha_i |L x_i|/|y_i|"),
         parameter="p",
-        U=L, constraint_normals=[problem.x[:, i] for i in range(n + 1)],
+        U=L, constraint_normals=[problem.x[:, i] for i in range(problem.x.cols)],
         constraint_sign=+1, empty=q is None, _member=member, prec=mp.prec)
     if q is not None:
         fam.canonical = member(q)
@@ -273,7 +330,7 @@ def _case_III(problem: Problem, L, tol) -> Family:
         description=("u is any unit vector with u^T x_i < 0 for i = 1..n+1; "
                      "U = L (I - 2 u u^T), t = U u = -L u, p = -2u, |t| = 1"),
         parameter="u",
-        U=None, constraint_normals=[problem.x[:, i] for i in range(n + 1)],
+        U=None, constraint_normals=[problem.x[:, i] for i in range(problem.x.cols)],
         constraint_sign=-1, empty=q is None, _member=member, prec=mp.prec)
     if q is not None:
         fam.canonical = member(-q)
@@ -328,6 +385,13 @@ def _solve(problem: Problem, dps: int, tol) -> Result:
     if la.sign(la.det(L)) != eps:  # pragma: no cover - a theorem, checked as an internal invariant
         raise RuntimeError("internal error: det L = eps must follow from (5) and mu_i > 0")
 
+    return _from_L(problem, L, eps, dps, tol)
+
+
+def _from_L(problem: Problem, L, eps: int, dps: int, tol) -> Result:
+    """(15)-(51) from the map L (|det L| = 1, L x_i a positive multiple of
+    y_i, det L of sign eps) and the problem's directions (any number)."""
+    n = problem.n
     # (15): L^T L = V^T D V, eigenvalues ascending; sigma_k = delta_k > 0
     evals, Q = la.sorted_eigsy(L.T * L)
     sigma = [mp.sqrt(e) for e in evals]
@@ -407,3 +471,97 @@ def _solve(problem: Problem, dps: int, tol) -> Result:
                      dps, tol, candidate_case=case, candidates=cands, **info)
     return Result(n, case, None, f"{len(sols)} of {len(cands)} candidates pass (40) and (1)",
                   sols, candidates=cands, dps=dps, tol=tol, **info)
+
+
+# --------------------------------------------------------------------------
+# The map entry point
+# --------------------------------------------------------------------------
+
+def _parse_matrix(a, name, rows=None, cols=None):
+    from .problem import _entry, _rows
+    rs = _rows(a, name)
+    if len(rs) == 0:
+        raise ProblemError(f"{name} is empty")
+    widths = {len(r) for r in rs}
+    if len(widths) != 1:
+        raise ProblemError(f"{name} is ragged: its rows have lengths {sorted(widths)}")
+    nr, nc = len(rs), widths.pop()
+    if rows is not None and nr != rows:
+        raise ProblemError(f"{name} has {nr} rows; expected {rows}")
+    if cols is not None and nc != cols:
+        raise ProblemError(f"{name} has {nc} columns; expected {cols}")
+    m = mpmath.matrix(nr, nc)
+    for r in range(nr):
+        for c in range(nc):
+            m[r, c] = _entry(rs[r][c], name, r, c)
+    return m
+
+
+def decompose(L, x, y=None, dps: int = 60, tol=None) -> Result:
+    """Decompose a given map: L (n x n, n >= 3, any non-zero scale, either
+    sign, as a homography estimator returns it), the directions x (n x m,
+    m >= 1, column i = x_i) and optionally their matches y (n x m).
+
+    The sign of L is fixed by y: every y_i^T L x_i must have one sign (else
+    reason inconsistent_signs); without y, L is taken to map each x_i to a
+    positive multiple of y_i.  L is scaled to |det L| = 1, eps = sgn det, and
+    (15)-(51) run as in ``solve`` with y_i replaced by L x_i (exactly parallel
+    to the solutions' images): the depth checks of (40) and beta_i > 0 are made
+    on all m points; beta_i is the projection of the image on y_i (on L x_i
+    without y).  The answer is the one
+    ``solve`` gives for n+1 points whose map is L.  Malformed input raises
+    ProblemError; a singular L gives case none with reason singular_map."""
+    if not isinstance(dps, int) or isinstance(dps, bool) or dps < 15:
+        raise ProblemError(f"dps must be an integer >= 15, got {dps!r}")
+    with mp.workdps(dps + GUARD_DIGITS):
+        Lm = _parse_matrix(L, "L")
+        n = Lm.rows
+        if Lm.cols != n:
+            raise ProblemError(f"L is {n} x {Lm.cols}; it must be square")
+        if n < 3:
+            raise ProblemError(f"L is {n} x {n}: n = {n}, but problem (1) needs n >= 3")
+        from .problem import _rows
+        xr = _rows(x, "x")
+        if len(xr) == n and all(len(r) == 0 for r in xr):
+            return Result(n, "none", "bad_count", "x has no columns: at least one direction is needed", [],
+                          dps=dps, tol=default_tol(dps) if tol is None else mp.mpf(tol))
+        xm = _parse_matrix(x, "x", rows=n)
+        ym = None if y is None else _parse_matrix(y, "y", rows=n, cols=xm.cols)
+        tol = default_tol(dps) if tol is None else mp.mpf(tol)
+        if not (tol > 0 and tol < 1):
+            raise ProblemError(f"tol must be in (0, 1), got {tol}")
+        m = xm.cols
+        dummy = Problem(xm, xm)
+        h = la.hadamard_ratio(Lm)
+        if not h > tol:
+            return _none(dummy, "singular_map", f"Hadamard ratio of L's columns {mp.nstr(h, 3)} <= tol",
+                         dps, tol)
+        for name, mat_ in (("x", xm), ("y", ym)):
+            if mat_ is None:
+                continue
+            for i in range(m):
+                if la.norm(mat_[:, i]) == 0:
+                    return _none(dummy, "not_in_general_position", f"{name}_{i + 1} is the zero vector",
+                                 dps, tol)
+        s = 1
+        if ym is not None:
+            signs = []
+            for i in range(m):
+                Lx = Lm * xm[:, i]
+                v = la.dot(ym[:, i], Lx)
+                signs.append(0 if abs(v) <= tol * la.norm(Lx) * la.norm(ym[:, i]) else la.sign(v))
+            if 0 in signs or len(set(signs)) != 1:
+                return _none(dummy, "inconsistent_signs",
+                             f"sgn y_i^T L x_i = {signs}: the matches do not fix one sign of L", dps, tol)
+            s = signs[0]
+        d = la.det(Lm)
+        Ln = Lm * (s / abs(d) ** (mp.mpf(1) / n))
+        eps = la.sign(la.det(Ln))
+        # y_i replaced by L x_i, scaled by y_i^T y_i / y_i^T L x_i > 0 when y is
+        # given: then beta_i is the projection of the image on y_i, as in the
+        # float backends, and equals solve's beta_i for exact data
+        yv = Ln * xm
+        if ym is not None:
+            for i in range(m):
+                yv[:, i] = yv[:, i] * (la.dot(ym[:, i], ym[:, i]) / la.dot(ym[:, i], yv[:, i]))
+        return _from_L(Problem(xm, yv), Ln, eps, dps, tol)

@@ -41,6 +41,12 @@ REASONS = {
         "the circle and ellipse of (35) do not meet (cases IV and V)",
     "no_positive_depths":
         "no candidate (or no member of the family) has alpha_i > 0 and beta_i > 0 for all i",
+    "singular_map":
+        "decompose: the given map L is singular (Hadamard ratio of its columns <= tol)",
+    "bad_count":
+        "decompose: at least one direction x_i is needed",
+    "family_member_not_found":
+        "float backends only: a family whose bounded search for a member failed; pass a parameter",
 }
 
 
@@ -131,7 +137,7 @@ def check_solution(problem: Problem, U, t, p, alpha, beta, tol) -> tuple[dict, l
     fails = []
     res_i = mp.zero
     res_ii = mp.zero
-    for i in range(n + 1):
+    for i in range(problem.x.cols):
         xi, yi = problem.x[:, i], problem.y[:, i]
         a_i, b_i = alpha[i], beta[i]
         lhs = U * (xi * a_i) + t

@@ -529,10 +529,11 @@ int snm_decompose_n5(const double Lin[N * N], const double *x, const double *y, 
 {
     double A[N * N], det, h, prod = 1.0, s = 0.0, scale;
     int i, r, c;
-    if (!Lin || !x || !out) return SNM_NULL_ARGUMENT;
+    if (!Lin || !out) return SNM_NULL_ARGUMENT;
     memset(out, 0, sizeof *out);
     out->from_map = 1;
     if (m < 1) return fail(out, SNM_BAD_COUNT);
+    if (!x) return fail(out, SNM_NULL_ARGUMENT);
     for (i = 0; i < N * N; ++i) if (!isfinite(Lin[i])) return fail(out, SNM_NONFINITE_INPUT);
     for (i = 0; i < N * m; ++i)
         if (!isfinite(x[i]) || (y && !isfinite(y[i]))) return fail(out, SNM_NONFINITE_INPUT);
