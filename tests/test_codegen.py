@@ -82,16 +82,16 @@ def _garbage_inputs(n, rng):
     size = n * m
     out = []
     specials = [float("nan"), float("inf"), -float("inf"), 1e308, -1e308, 5e-324, 0.0, -0.0, 1e-300, 1e300]
-    for _ in range(150):                       # random bit patterns
+    for _ in range(1000):                      # random bit patterns
         out.append([struct.unpack("<d", struct.pack("<Q", rng.getrandbits(64)))[0] for _ in range(2 * size)])
-    for _ in range(150):                       # random entries with specials sprinkled in
+    for _ in range(1000):                      # random entries with specials sprinkled in
         v = [rng.gauss(0, 1) for _ in range(2 * size)]
         for _ in range(rng.randint(0, 3)):
             v[rng.randrange(2 * size)] = rng.choice(specials)
         out.append(v)
     for s in specials:                         # constant arrays
         out.append([s] * (2 * size))
-    for _ in range(100):                       # huge and tiny scales
+    for _ in range(500):                       # huge and tiny scales
         sc = 10.0 ** rng.randint(-300, 300)
         out.append([rng.gauss(0, 1) * sc for _ in range(2 * size)])
     return out
@@ -114,7 +114,7 @@ def test_c_under_address_and_undefined_sanitizers(n, tmp_path):
     (tmp_path / "driver.c").write_text(driver)
     exe = tmp_path / "driver"
     r = subprocess.run([CC, "-std=c99", "-g", "-O1", "-fsanitize=address,undefined", "-fno-sanitize-recover=all",
-                        "-I", str(GEN), str(tmp_path / "driver.c"), str(GEN / f"snm_n{n}.c"), "-o", str(exe), "-lm"],
+                        "-I", str(GEN), "-I", str(ROOT / "tests" / "c"), str(tmp_path / "driver.c"), str(GEN / f"snm_n{n}.c"), "-o", str(exe), "-lm"],
                        capture_output=True, text=True)
     assert r.returncode == 0, r.stderr
     rng = random.Random(f"sanitize:{n}")
