@@ -236,3 +236,27 @@ def test_codegen_on_request_for_n_7(tmp_path):
 def test_codegen_rejects_n_below_3():
     r = subprocess.run([sys.executable, "-m", "derive", "codegen", "--n", "2"], capture_output=True, text=True)
     assert r.returncode == 2 and "n must be >= 3" in r.stderr
+
+
+@pytest.mark.skipif(shutil.which(CC) is None, reason="no C compiler")
+@pytest.mark.parametrize("n", NS)
+def test_fuzz_target_replays_seeds_and_regression_inputs(n, tmp_path):
+    """The libFuzzer target (tests/c/fuzz.c.in) built with the system compiler
+    and a replay main, under ASan/UBSan: the seed corpus of every instance
+    kind and every input in tests/c/crashes/n<n>/ (crashes the fuzzer found,
+    kept as regression tests) run without a violated invariant."""
+    (tmp_path / "fuzz.c").write_text((ROOT / "tests" / "c" / "fuzz.c.in").read_text().replace("@N@", str(n)))
+    exe = tmp_path / "replay"
+    r = subprocess.run([CC, "-std=c99", "-g", "-O1", "-fsanitize=address,undefined", "-fno-sanitize-recover=all",
+                        "-I", str(GEN), "-I", str(ROOT / "tests" / "c"), str(tmp_path / "fuzz.c"),
+                        str(ROOT / "tests" / "c" / "replay_main.c"), str(GEN / f"snm_n{n}.c"), "-o", str(exe), "-lm"],
+                       capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    seeds = tmp_path / "seeds"
+    subprocess.run([sys.executable, str(ROOT / "tests" / "c" / "fuzz_seed.py"), str(n), str(seeds)], check=True)
+    files = sorted(seeds.iterdir()) + sorted(p for p in (ROOT / "tests" / "c" / "crashes" / f"n{n}").glob("*") if p.name != ".keep")
+    r = subprocess.run([str(exe), *map(str, files)], capture_output=True)
+    err = r.stderr.decode(errors="replace")
+    assert r.returncode == 0, err[-3000:]
+    assert "runtime error" not in err and "AddressSanitizer" not in err
+    assert r.stdout.decode().strip() == f"replayed {len(files)}"
