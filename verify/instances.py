@@ -447,6 +447,38 @@ def make(n: int, kind: str = "generic", seed: int = 0, digits: int = 80, **param
         return KINDS[kind](n, seed, digits, _Rng(kind, n, seed), **params)
 
 
+def with_more_points(inst: Instance, extra: int, seed: int = 0, noise=0, convex: bool = False):
+    """The instance's directions plus ``extra`` more points on the same plane
+    seen by the same motion (x = P, y = U P + t for affine combinations P of
+    the plane points, so every depth is 1 > 0; with convex=True convex
+    combinations only, which stay in every candidate's cone), and, if noise > 0, Gaussian
+    noise of that relative size added to every direction.  Returns (x, y) as
+    mpmath matrices n x (n + 1 + extra)."""
+    if inst.truth is None:
+        raise ValueError(f"instance kind {inst.kind!r} has no ground truth to extend")
+    n = inst.n
+    rng = random.Random(f"snmotion:more:{inst.kind}:{n}:{inst.seed}:{seed}")
+    with mp.workdps(inst.digits + 10):
+        tr = inst.truth
+        P = [inst.x[:, i] * tr.alpha[i] for i in range(n + 1)]
+        xs = [inst.x[:, i] for i in range(n + 1)]
+        ys = [inst.y[:, i] for i in range(n + 1)]
+        for _ in range(extra):
+            w = [mp.mpf(rng.expovariate(1.0) if convex else rng.gauss(0, 1)) for _ in range(n + 1)]
+            tot = sum(w)
+            if abs(tot) < mp.mpf("0.1"):
+                w[0] += 1
+                tot += 1
+            Q = sum((P[i] * (w[i] / tot) for i in range(1, n + 1)), P[0] * (w[0] / tot))
+            xs.append(Q)
+            ys.append(tr.U * Q + tr.t)
+        if noise:
+            nz = mp.mpf(noise)
+            xs = [v + la.vec([mp.mpf(rng.gauss(0, 1)) for _ in range(n)]) * (nz * la.norm(v)) for v in xs]
+            ys = [v + la.vec([mp.mpf(rng.gauss(0, 1)) for _ in range(n)]) * (nz * la.norm(v)) for v in ys]
+        return la.cols(xs), la.cols(ys)
+
+
 def kinds_for(n: int, boundary: bool = False):
     """The kinds that exist for n; the boundary kinds only when asked for."""
     return [k for k in KINDS if (n > 3 or k not in N_ONLY_ABOVE_3) and (boundary or k not in BOUNDARY_KINDS)]
