@@ -31,7 +31,7 @@ def _structs(n):
 
     class Sol(ctypes.Structure):
         _fields_ = [("U", ctypes.c_double * (n * n)), ("t", ctypes.c_double * n), ("p", ctypes.c_double * n),
-                    ("alpha", ctypes.c_double * m), ("beta", ctypes.c_double * m)]
+                    ("alpha", ctypes.c_double * m), ("beta", ctypes.c_double * m), ("residual", ctypes.c_double)]
 
     class Res(ctypes.Structure):
         _fields_ = [("status", ctypes.c_int), ("kase", ctypes.c_int), ("eps", ctypes.c_int),

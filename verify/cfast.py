@@ -43,7 +43,7 @@ def _cdef(n: int) -> str:
     """The declarations cffi needs, taken from the generated header."""
     m = n + 1
     return f"""
-typedef struct {{ double U[{n * n}]; double t[{n}]; double p[{n}]; double alpha[{m}]; double beta[{m}]; }} snm_solution_n{n};
+typedef struct {{ double U[{n * n}]; double t[{n}]; double p[{n}]; double alpha[{m}]; double beta[{m}]; double residual; }} snm_solution_n{n};
 typedef struct {{ int status; int kase; int eps; int family; int nsol; int from_map; double L[{n * n}]; double sigma[{n}];
                  double tol_eq; double tol_kappa; snm_solution_n{n} sol[2]; }} snm_result_n{n};
 int snm_solve_n{n}(const double x[{n * m}], const double y[{n * m}], snm_result_n{n} *out);

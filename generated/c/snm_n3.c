@@ -230,6 +230,7 @@ static int accept(const double *x, const double *y, int m, const double *Lm, int
             if (fabs(g) > worst) worst = fabs(g);
         }
     if (!(worst <= fmax(SNM_TOL_RES, 100.0 * tol_eq))) return 0;   /* also rejects NaN */
+    s->residual = worst;
     for (r = 0; r < N * N; ++r) if (!isfinite(U[r])) return 0;
     for (r = 0; r < N; ++r) if (!isfinite(t[r]) || !isfinite(p[r])) return 0;
     for (i = 0; i < M && i < m; ++i) if (!isfinite(s->alpha[i]) || !isfinite(s->beta[i])) return 0;

@@ -45,6 +45,8 @@ typedef struct {
     double p[3];
     double alpha[4];
     double beta[4];
+    double residual;         /* the largest residual of (1) and of U^T U = I (relative), at most
+                                max(SNM_TOL_RES, 100 tol_eq): an accuracy indicator */
 } snm_solution_n3;
 
 typedef struct {

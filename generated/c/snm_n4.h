@@ -45,6 +45,8 @@ typedef struct {
     double p[4];
     double alpha[5];
     double beta[5];
+    double residual;         /* the largest residual of (1) and of U^T U = I (relative), at most
+                                max(SNM_TOL_RES, 100 tol_eq): an accuracy indicator */
 } snm_solution_n4;
 
 typedef struct {

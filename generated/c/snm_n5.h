@@ -45,6 +45,8 @@ typedef struct {
     double p[5];
     double alpha[6];
     double beta[6];
+    double residual;         /* the largest residual of (1) and of U^T U = I (relative), at most
+                                max(SNM_TOL_RES, 100 tol_eq): an accuracy indicator */
 } snm_solution_n5;
 
 typedef struct {

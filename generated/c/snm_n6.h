@@ -45,6 +45,8 @@ typedef struct {
     double p[6];
     double alpha[7];
     double beta[7];
+    double residual;         /* the largest residual of (1) and of U^T U = I (relative), at most
+                                max(SNM_TOL_RES, 100 tol_eq): an accuracy indicator */
 } snm_solution_n6;
 
 typedef struct {

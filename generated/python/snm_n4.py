@@ -105,7 +105,7 @@ def _motion(L, lam, lamn_eps, u, p):
 
 
 def _accept(x, y, U, t, p, tol_eq, from_map=False):
-    """(40) on every x_i, then every condition of (1): (ok, alpha, beta).
+    """(40) on every x_i, then every condition of (1): (ok, alpha, beta, residual).
     from_map: the candidate comes from a given map, so y_i only has to see a
     positive depth (no residual against a possibly noisy y_i)."""
     px = np.einsum("bn,bnm->bm", p, x)
@@ -121,7 +121,7 @@ def _accept(x, y, U, t, p, tol_eq, from_map=False):
     ok &= worst <= np.maximum(TOL_RES, 100.0 * tol_eq)
     ok &= np.isfinite(U).all(axis=(1, 2)) & np.isfinite(t).all(axis=1) & np.isfinite(p).all(axis=1)
     ok &= np.isfinite(a).all(axis=1) & np.isfinite(b).all(axis=1)
-    return ok, a, b
+    return ok, a, b, worst
 
 
 def family_member(L, case, x, y, param, tol_eq=TOL_EQ, from_map=False):
@@ -139,9 +139,9 @@ def family_member(L, case, x, y, param, tol_eq=TOL_EQ, from_map=False):
     t = np.where(iii[:, None], np.einsum("bij,bj->bi", U, u), 0.0)
     p = np.where(iii[:, None], -2.0 * u, param)
     with np.errstate(all="ignore"):
-        ok, a, b = _accept(np.asarray(x, float), np.asarray(y, float), U, t, p, tol_eq, from_map)
+        ok, a, b, res = _accept(np.asarray(x, float), np.asarray(y, float), U, t, p, tol_eq, from_map)
     ok &= ~iii | (nu > 0)
-    return ok, U, t, p, a, b
+    return ok, U, t, p, a, b, res
 
 
 class _State:
@@ -154,7 +154,7 @@ class _State:
         self.family = np.zeros(B, dtype=np.int64)
         self.nsol = np.zeros(B, dtype=np.int64)
         self.sol = {"U": np.zeros((B, 2, N, N)), "t": np.zeros((B, 2, N)), "p": np.zeros((B, 2, N)),
-                    "alpha": np.zeros((B, 2, m)), "beta": np.zeros((B, 2, m))}
+                    "alpha": np.zeros((B, 2, m)), "beta": np.zeros((B, 2, m)), "residual": np.zeros((B, 2))}
         self.L = np.zeros((B, N, N))
         self.sigma = np.zeros((B, N))
         self.tol_eq = np.zeros(B)
@@ -239,9 +239,9 @@ def _from_L(st, L, eps, xs, ys, from_map):
                 found[k] = True
             else:
                 st.settle(np.arange(B) == k, NO_POSITIVE_DEPTHS if code == 0 else FAMILY_MEMBER_NOT_FOUND)
-        ok, U, t, p, a, b = family_member(L, fcase, xs, ys, param, tol_eq, from_map)
+        ok, U, t, p, a, b, res = family_member(L, fcase, xs, ys, param, tol_eq, from_map)
         good = fam & found & ok
-        for key, v in (("U", U), ("t", t), ("p", p), ("alpha", a), ("beta", b)):
+        for key, v in (("U", U), ("t", t), ("p", p), ("alpha", a), ("beta", b), ("residual", res)):
             st.sol[key][good, 0] = v[good]
         st.nsol[good] = 1
         st.status[good] = 1
@@ -276,10 +276,10 @@ def _from_L(st, L, eps, xs, ys, from_map):
         u = V[:, :, 0] * wa[:, None] + V[:, :, N - 1] * wb[:, None]
         p = V[:, :, 0] * (sc[:, 6] * wa)[:, None] + V[:, :, N - 1] * (sc[:, 7] * wb)[:, None]
         U, t = _motion(Lf, sc[:, 0], sc[:, 1], u, p)
-        ok, a, b = _accept(xs, ys, U, t, p, tol_eq, from_map)
+        ok, a, b, res = _accept(xs, ys, U, t, p, tol_eq, from_map)
         take = valid & ok & (st.nsol < 2)
         slot = st.nsol[take]
-        for key, v in (("U", U), ("t", t), ("p", p), ("alpha", a), ("beta", b)):
+        for key, v in (("U", U), ("t", t), ("p", p), ("alpha", a), ("beta", b), ("residual", res)):
             st.sol[key][take, slot] = v[take]
         st.nsol[take] += 1
     st.status[pending] = np.where(st.nsol[pending] > 0, st.nsol[pending], NO_POSITIVE_DEPTHS)

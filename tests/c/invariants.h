@@ -17,20 +17,24 @@ static const char *check_result(const SNM_RES *res, int rv, int m)
     if (res->family && rv != 1) return "a family with more than one member";
     for (j = 0; j < res->nsol; ++j) {
         const SNM_SOL *s = &res->sol[j];
-        double tn = 0.0;
+        double tn = 0.0, lim;
         for (i = 0; i < N * N; ++i) if (!isfinite(s->U[i])) return "U not finite";
         for (i = 0; i < N; ++i) if (!isfinite(s->t[i]) || !isfinite(s->p[i])) return "t or p not finite";
         for (i = 0; i < M && i < m; ++i)
             if (!(s->alpha[i] > 0.0) || !(s->beta[i] > 0.0) || !isfinite(s->alpha[i]) || !isfinite(s->beta[i]))
                 return "a depth not positive and finite";
+        /* the documented guard: every residual of (1) and of U^T U = I at most
+         * max(1e-8, 100 tol_eq), and reported in s->residual */
+        lim = fmax(1e-8, 100.0 * res->tol_eq) * (1.0 + 1e-12) + 1e-15;
+        if (!(s->residual <= lim) || !(s->residual >= 0.0)) return "residual above the documented guard";
         for (i = 0; i < N; ++i) tn += s->t[i] * s->t[i];
-        if (!(res->family && res->kase == 1) && fabs(sqrt(tn) - 1.0) > 1e-6) return "|t| is not 1";
+        if (!(res->family && res->kase == 1) && fabs(sqrt(tn) - 1.0) > 4.0 * lim) return "|t| is not 1";
         for (i = 0; i < N; ++i)
             for (k = 0; k < N; ++k) {
                 double g = 0.0;
                 int r;
                 for (r = 0; r < N; ++r) g += s->U[r * N + i] * s->U[r * N + k];
-                if (fabs(g - (i == k)) > 1e-6) return "U is not orthogonal";
+                if (fabs(g - (i == k)) > lim) return "U is not orthogonal beyond the guard";
             }
     }
     return 0;
