@@ -10,7 +10,8 @@ coordinate (normalised coordinates: sigma = 1e-3 is about 1 px for a 1000 px
 focal length).  Minimal (m = 4): ours solves the four noisy points directly
 (the paper's problem); each peer estimates H from them with its own
 estimator and decomposes it with its filter.  m = 20: ours fits L by the
-normalised DLT and decomposes it with all 20 points in the depth checks
+normalised DLT, decomposes it with all 20 points in the depth checks and
+refines each survivor by Levenberg-Marquardt on the image angles
 (verify/fit.py); the peers estimate H from all 20 (OpenCV: findHomography
 method 0; PoseLib and COLMAP: their RANSAC estimators with a threshold of
 5 sigma, all points inliers) and decompose it.  Reported: the median and the
@@ -95,8 +96,7 @@ def run(count, m, sigma):
         else:
             try:
                 out = fit.solve_many(x, y, "c")
-                mine = [(np.array(q["U"], float), np.array(q["t"], float), np.array(q["p"], float))
-                        for q in out.result["solutions"]]
+                mine = [(U, t, p) for U, t, p, _ in out.refined]
             except fit.FitError:
                 mine = []
         results = {"ours, C": mine}

@@ -109,3 +109,25 @@ def test_fit_bad_input():
         fit.fit_map(flat, x)
     with pytest.raises(fit.FitError, match="unknown backend"):
         fit.solve_many(x, x, "fortran")
+
+
+@pytest.mark.parametrize("n", [3, 4, 6])
+def test_refinement_reaches_a_consistent_configuration_nearer_the_data(n):
+    """LM over (U, t, p): exact data stays exact; on noisy data the refined
+    motion is a motion (U orthogonal, |t| = 1), its RMS image angle is at most
+    the unrefined solution's, and it lies near the truth."""
+    inst = instances.make(n, "generic", 4, digits=30)
+    X, Y = instances.with_more_points(inst, 30, seed=5)
+    out = fit.solve_many(_f(X), _f(Y), "c")
+    assert out.refined and min(float(np.abs(t - _f(inst.truth.t).ravel()).max())
+                               for _, t, _, _ in out.refined) < 1e-10
+    X, Y = instances.with_more_points(inst, 30, seed=5, noise="1e-6")
+    x, y = _f(X), _f(Y)
+    out = fit.solve_many(x, y, "c")
+    assert out.refined
+    for (U, t, p, rms), s in zip(out.refined, out.result["solutions"]):
+        assert np.abs(U.T @ U - np.eye(n)).max() < 1e-12 and abs(np.linalg.norm(t) - 1) < 1e-12
+        U0, t0, p0 = (np.array(s[k], float) for k in ("U", "t", "p"))
+        rms0 = np.sqrt(np.mean(np.sum(fit._angles(U0 + np.outer(t0, p0), x, y).reshape(-1, n) ** 2, axis=1)))
+        assert rms <= rms0 * (1 + 1e-9)
+    assert min(float(np.abs(t - _f(inst.truth.t).ravel()).max()) for _, t, _, _ in out.refined) < 1e-3

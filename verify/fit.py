@@ -32,8 +32,17 @@ points, or with noise, we:
    reference, each candidate of the closed form and the first point that
    rejects it.
 
+4. **Refine** (``refine=True``, the default): each surviving solution is the
+   start of a Levenberg-Marquardt minimisation of the sum of squared sines of
+   the angles between y_i and (U + t p^T) x_i over the motion and the plane
+   themselves (U by a Cayley parametrisation, t, p; |t| = 1 restored at the
+   end): the nearest consistent configuration in the image-angle sense, for
+   every n (for n >= 4 this is a genuinely smaller manifold than the maps).
+   A refined solution is kept only if its depths stay positive on all points.
+
 ``residual`` is the fit's geometric residual: the largest angle (radians)
-between y_i and L x_i (taken with the sign of L fixed by y).
+between y_i and L x_i (taken with the sign of L fixed by y); ``refined``
+holds the refined solutions and their RMS angle.
 """
 from __future__ import annotations
 
@@ -41,7 +50,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-__all__ = ["fit_map", "make_consistent", "solve_many", "explain", "FitError", "ManyResult"]
+__all__ = ["fit_map", "make_consistent", "refine", "solve_many", "explain", "FitError", "ManyResult"]
 
 
 class FitError(ValueError):
@@ -137,6 +146,72 @@ def make_consistent(L):
     return Lc, consistency
 
 
+def _skew(w, n):
+    S = np.zeros((n, n))
+    iu = np.triu_indices(n, 1)
+    S[iu] = w
+    return S - S.T
+
+
+def _angles(H, x, y):
+    """sin of the angle between y_i and H x_i, as the n-vector rejection."""
+    hx = H @ x
+    hx = hx / np.linalg.norm(hx, axis=0)
+    yu = y / np.linalg.norm(y, axis=0)
+    return (hx - yu * (yu * hx).sum(axis=0)).ravel(order="F")
+
+
+def refine(x, y, U, t, p, iterations: int = 30):
+    """Levenberg-Marquardt on the image angles over (U, t, p) (see the module
+    docstring, step 4).  Returns (U, t, p, rms_angle) with |t| = 1."""
+    x = np.asarray(x, float)
+    y = np.asarray(y, float)
+    n = x.shape[0]
+    k = n * (n - 1) // 2
+    I = np.eye(n)
+
+    def model(th, U0, t0, p0):
+        S = _skew(th[:k], n) / 2
+        R = np.linalg.solve(I - S, I + S)             # Cayley: a rotation for skew S
+        return U0 @ R, t0 + th[k:k + n], p0 + th[k + n:]
+
+    def resid(th, U0, t0, p0):
+        Ui, ti, pi = model(th, U0, t0, p0)
+        return _angles(Ui + np.outer(ti, pi), x, y)
+
+    U0, t0, p0 = np.array(U, float), np.array(t, float), np.array(p, float)
+    lam = 1e-3
+    r = resid(np.zeros(k + 2 * n), U0, t0, p0)
+    cost = r @ r
+    for _ in range(iterations):
+        th0 = np.zeros(k + 2 * n)
+        J = np.empty((r.size, th0.size))
+        for j in range(th0.size):
+            h = 1e-7 * max(1.0, abs(np.concatenate([np.zeros(k), t0, p0])[j]))
+            e = th0.copy()
+            e[j] = h
+            J[:, j] = (resid(e, U0, t0, p0) - resid(-e, U0, t0, p0)) / (2 * h)
+        g = J.T @ r
+        A = J.T @ J
+        improved = False
+        for _ in range(10):
+            step = -np.linalg.solve(A + lam * np.diag(np.diag(A) + 1e-12), g)
+            Ui, ti, pi = model(step, U0, t0, p0)
+            ri = _angles(Ui + np.outer(ti, pi), x, y)
+            if ri @ ri < cost:
+                U0, t0, p0, r, cost = Ui, ti, pi, ri, ri @ ri
+                lam = max(lam / 10, 1e-12)
+                improved = True
+                break
+            lam *= 10
+        if not improved or np.linalg.norm(step) < 1e-15:
+            break
+    s = np.linalg.norm(t0)
+    W, _, Vt = np.linalg.svd(U0)                       # re-orthonormalise the accumulated rotation
+    U0 = W @ Vt
+    return U0, t0 / s, p0 * s, float(np.sqrt(cost / x.shape[1]))
+
+
 @dataclass
 class ManyResult:
     L: np.ndarray                 # the fitted (and, n >= 4, projected) map, |det| = 1
@@ -144,9 +219,10 @@ class ManyResult:
     consistency: float            # relative spread of the middle singular values (0 for n = 3)
     result: dict                  # the backend's decompose result (JSON layout of `verify solve`)
     survivors: int                # solutions with every one of the m points in front in both views
+    refined: list | None = None   # [(U, t, p, rms angle)] per survivor that stays valid (refine=True)
 
 
-def solve_many(x, y, backend: str = "c") -> ManyResult:
+def solve_many(x, y, backend: str = "c", refine_solutions: bool = True) -> ManyResult:
     """Fit, project, decompose with every point (see the module docstring).
     backend: "c" (verify.cbackend), "python" (the numpy backend) or
     "reference" (mpmath at 30 digits, on the float L)."""
@@ -166,7 +242,17 @@ def solve_many(x, y, backend: str = "c") -> ManyResult:
         res = result_to_json(decompose(Lc, x, y, dps=30))
     else:
         raise FitError(f"unknown backend {backend!r}; use c, python or reference")
-    return ManyResult(Lc, residual, consistency, res, len(res["solutions"]))
+    refined = None
+    if refine_solutions:
+        refined = []
+        for sol in res["solutions"]:
+            U, t, p, rms = refine(x, y, np.array(sol["U"], float), np.array(sol["t"], float),
+                                  np.array(sol["p"], float))
+            a = 1.0 / (p @ x)
+            b = ((U @ (x * a) + t[:, None]) * y).sum(axis=0)
+            if (a > 0).all() and (b > 0).all() and np.isfinite(U).all():
+                refined.append((U, t, p, rms))
+    return ManyResult(Lc, residual, consistency, res, len(res["solutions"]), refined)
 
 
 def explain(L, x, y=None, dps: int = 30) -> list[str]:
