@@ -42,6 +42,7 @@ $(BENCH_STAMP): $(STAMP) pyproject.toml
 
 bench-peers: $(BENCH_STAMP)
 	$(PY) bench/bench_peers.py --count 2000 --update-readme README.md
+	$(PY) bench/bench_noise.py --count 500 --update-readme README.md
 
 test: $(STAMP)
 	$(PY) -m pytest -n 2
