@@ -312,7 +312,8 @@ static double col_norm(const double *v, int i)
 
 /* (15): one-sided Jacobi SVD of L: L V = W diag(sigma); V's columns are the
  * eigenvectors of L^T L = V diag(sigma^2) V^T, sorted so that sigma ascends.
- * At most 60 sweeps (each a full cycle of plane rotations). */
+ * At most 60 sweeps (each a full cycle of plane rotations); stops after a sweep
+ * with no rotation or only rotations with |tan| < 1e-8. */
 static void svd_jacobi(const double L[N * N], double sigma[N], double V[N * N])
 {{
     double A[N * N];
@@ -322,6 +323,7 @@ static void svd_jacobi(const double L[N * N], double sigma[N], double V[N * N])
     for (r = 0; r < N; ++r) V[r * N + r] = 1.0;
     for (sweep = 0; sweep < 60; ++sweep) {{
         int rotated = 0;
+        double maxtt = 0.0;
         for (i = 0; i < N - 1; ++i)
             for (j = i + 1; j < N; ++j) {{
                 double a = 0.0, b = 0.0, g = 0.0, zeta, tt, cs, sn;
@@ -336,6 +338,7 @@ static void svd_jacobi(const double L[N * N], double sigma[N], double V[N * N])
                 tt = (zeta >= 0.0 ? 1.0 : -1.0) / (fabs(zeta) + sqrt(1.0 + zeta * zeta));
                 cs = 1.0 / sqrt(1.0 + tt * tt);
                 sn = cs * tt;
+                if (fabs(tt) > maxtt) maxtt = fabs(tt);
                 for (r = 0; r < N; ++r) {{
                     double ai = A[r * N + i], aj = A[r * N + j];
                     A[r * N + i] = cs * ai - sn * aj;
@@ -345,7 +348,9 @@ static void svd_jacobi(const double L[N * N], double sigma[N], double V[N * N])
                     V[r * N + j] = sn * ai + cs * aj;
                 }}
             }}
-        if (!rotated) break;
+        /* convergence is quadratic: after a sweep whose rotations all had
+         * |tan| < 1e-8 the next one would rotate by about 1e-16 */
+        if (!rotated || maxtt < 1e-8) break;
     }}
     for (k = 0; k < N; ++k) {{
         double s = 0.0;
@@ -590,11 +595,7 @@ static int from_L(const double *x, const double *y, int m, snm_result_n{n} *out)
             return fail(out, SNM_NO_REAL_INTERSECTION);
         return fail(out, SNM_MULTIPLICITY_FAILS);
     }}
-    {{
-        double lg = 0.0;
-        for (k = 1; k < N - 1; ++k) lg += log(out->sigma[k]);
-        delta = exp(lg / (N - 2));
-    }}
+{delta_code}
     d1 = out->sigma[0];
     d2 = out->sigma[N - 1];
     closed_form_scalars(delta, d1, d2, (double)eps, sc);
@@ -682,7 +683,7 @@ int snm_solve_n{n}(const double x[{nm}], const double y[{nm}], snm_result_n{n} *
     for (k = 0; k < N; ++k) for (r = 0; r < N; ++r) Z[k * N + r] = y[r * M + k] * d[k] / c[k];
     if (!lu_solve(mnr, Z, N, NULL)) return fail(out, SNM_NOT_GENERAL_POSITION);
     if (!(det != 0.0) || !isfinite(det)) return fail(out, SNM_NOT_GENERAL_POSITION);
-    scale = pow(fabs(det), -1.0 / N);
+{scale_code}
     for (r = 0; r < N; ++r) for (k = 0; k < N; ++k) L[r * N + k] = Z[k * N + r] * scale;
     memcpy(out->L, L, sizeof L);
     return from_L(x, y, M, out);
@@ -1119,6 +1120,13 @@ def generate(n: int, sympy_version: str | None = None) -> dict[str, str]:
         C_TEMPLATE.format(n=n, m=m, nm=n * m, scalar_code=scal, motion_code=mot,
                           tol_gp=tol["SNM_TOL_GP"], tol_eq=tol["SNM_TOL_EQ"], tol_kappa=tol["SNM_TOL_KAPPA"],
                           tol_depth=tol["SNM_TOL_DEPTH"],
+                          delta_code=("    delta = out->sigma[1];                      /* (21): n - 2 = 1 */"
+                                      if n == 3 else
+                                      "    {\n        double lg = 0.0;\n"
+                                      "        for (k = 1; k < N - 1; ++k) lg += log(out->sigma[k]);\n"
+                                      "        delta = exp(lg / (N - 2));            /* (21): geometric mean */\n    }"),
+                          scale_code=("    scale = 1.0 / cbrt(fabs(det));" if n == 3 else
+                                      "    scale = pow(fabs(det), -1.0 / N);"),
                           tol_res=tol["SNM_TOL_RES"])
     return {f"snm_n{n}.h": h, f"snm_n{n}.c": c}
 

@@ -67,7 +67,8 @@ static double col_norm(const double *v, int i)
 
 /* (15): one-sided Jacobi SVD of L: L V = W diag(sigma); V's columns are the
  * eigenvectors of L^T L = V diag(sigma^2) V^T, sorted so that sigma ascends.
- * At most 60 sweeps (each a full cycle of plane rotations). */
+ * At most 60 sweeps (each a full cycle of plane rotations); stops after a sweep
+ * with no rotation or only rotations with |tan| < 1e-8. */
 static void svd_jacobi(const double L[N * N], double sigma[N], double V[N * N])
 {
     double A[N * N];
@@ -77,6 +78,7 @@ static void svd_jacobi(const double L[N * N], double sigma[N], double V[N * N])
     for (r = 0; r < N; ++r) V[r * N + r] = 1.0;
     for (sweep = 0; sweep < 60; ++sweep) {
         int rotated = 0;
+        double maxtt = 0.0;
         for (i = 0; i < N - 1; ++i)
             for (j = i + 1; j < N; ++j) {
                 double a = 0.0, b = 0.0, g = 0.0, zeta, tt, cs, sn;
@@ -91,6 +93,7 @@ static void svd_jacobi(const double L[N * N], double sigma[N], double V[N * N])
                 tt = (zeta >= 0.0 ? 1.0 : -1.0) / (fabs(zeta) + sqrt(1.0 + zeta * zeta));
                 cs = 1.0 / sqrt(1.0 + tt * tt);
                 sn = cs * tt;
+                if (fabs(tt) > maxtt) maxtt = fabs(tt);
                 for (r = 0; r < N; ++r) {
                     double ai = A[r * N + i], aj = A[r * N + j];
                     A[r * N + i] = cs * ai - sn * aj;
@@ -100,7 +103,9 @@ static void svd_jacobi(const double L[N * N], double sigma[N], double V[N * N])
                     V[r * N + j] = sn * ai + cs * aj;
                 }
             }
-        if (!rotated) break;
+        /* convergence is quadratic: after a sweep whose rotations all had
+         * |tan| < 1e-8 the next one would rotate by about 1e-16 */
+        if (!rotated || maxtt < 1e-8) break;
     }
     for (k = 0; k < N; ++k) {
         double s = 0.0;
@@ -448,7 +453,7 @@ static int from_L(const double *x, const double *y, int m, snm_result_n6 *out)
     {
         double lg = 0.0;
         for (k = 1; k < N - 1; ++k) lg += log(out->sigma[k]);
-        delta = exp(lg / (N - 2));
+        delta = exp(lg / (N - 2));            /* (21): geometric mean */
     }
     d1 = out->sigma[0];
     d2 = out->sigma[N - 1];
