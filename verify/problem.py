@@ -104,6 +104,40 @@ class Problem:
         return m[:, i]
 
 
+def _shape(a, name: str, empty: str = ""):
+    """(rows, number of rows, number of columns) of a rectangular array, or
+    ProblemError for an empty or ragged one."""
+    rs = _rows(a, name)
+    if len(rs) == 0:
+        raise ProblemError(f"{name} is empty{empty}")
+    widths = {len(r) for r in rs}
+    if len(widths) != 1:
+        raise ProblemError(f"{name} is ragged: its rows have lengths {sorted(widths)}")
+    return rs, len(rs), widths.pop()
+
+
+def _fill(rs, name: str, nr: int, nc: int) -> mpmath.matrix:
+    m = mpmath.matrix(nr, nc)
+    for r in range(nr):
+        for c in range(nc):
+            m[r, c] = _entry(rs[r][c], name, r, c)
+    return m
+
+
+def parse_matrix(a, name: str, rows: int | None = None, cols: int | None = None) -> mpmath.matrix:
+    """A rectangular array (at least one column) as an mpmath matrix at the
+    current precision, or ProblemError naming what is wrong (empty, ragged, a
+    row or column count other than ``rows``/``cols`` when given, a bad entry)."""
+    rs, nr, nc = _shape(a, name)
+    if rows is not None and nr != rows:
+        raise ProblemError(f"{name} has {nr} rows; expected {rows}")
+    if cols is not None and nc != cols:
+        raise ProblemError(f"{name} has {nc} columns; expected {cols}")
+    if nc == 0:
+        raise ProblemError(f"{name} has no columns")
+    return _fill(rs, name, nr, nc)
+
+
 def parse_problem(x, y) -> Problem:
     """Validate shapes and entries and convert to mpmath at the current precision.
 
@@ -115,23 +149,14 @@ def parse_problem(x, y) -> Problem:
     for name, a in (("x", x), ("y", y)):
         if a is None:
             raise ProblemError(f"{name} is missing")
-        rows = _rows(a, name)
-        if len(rows) == 0:
-            raise ProblemError(f"{name} is empty; expected n rows and n+1 columns with n >= 3")
-        widths = {len(r) for r in rows}
-        if len(widths) != 1:
-            raise ProblemError(f"{name} is ragged: its rows have lengths {sorted(widths)}")
-        nr, nc = len(rows), widths.pop()
+        rows, nr, nc = _shape(a, name, "; expected n rows and n+1 columns with n >= 3")
         if nc != nr + 1:
             raise ProblemError(
                 f"{name} has {nr} rows and {nc} columns; expected n rows and n+1 columns "
                 "(column i is the direction of point i)")
         if nr < 3:
             raise ProblemError(f"{name} is {nr} x {nc}: n = {nr}, but problem (1) needs n >= 3")
-        m = mpmath.matrix(nr, nc)
-        for r in range(nr):
-            for c in range(nc):
-                m[r, c] = _entry(rows[r][c], name, r, c)
+        m = _fill(rows, name, nr, nc)
         mats[name] = m
     if mats["x"].rows != mats["y"].rows:
         raise ProblemError(

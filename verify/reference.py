@@ -36,7 +36,7 @@ import mpmath
 from mpmath import mp
 
 from . import linalg as la
-from .problem import Problem, ProblemError, parse_problem
+from .problem import Problem, ProblemError, parse_matrix, parse_problem
 from .result import Candidate, Family, FamilyError, Result, Solution, check_solution
 
 __all__ = ["solve", "decompose", "GUARD_DIGITS", "default_tol", "projective_map", "epsilons"]
@@ -477,26 +477,6 @@ def _from_L(problem: Problem, L, eps: int, dps: int, tol) -> Result:
 # The map entry point
 # --------------------------------------------------------------------------
 
-def _parse_matrix(a, name, rows=None, cols=None):
-    from .problem import _entry, _rows
-    rs = _rows(a, name)
-    if len(rs) == 0:
-        raise ProblemError(f"{name} is empty")
-    widths = {len(r) for r in rs}
-    if len(widths) != 1:
-        raise ProblemError(f"{name} is ragged: its rows have lengths {sorted(widths)}")
-    nr, nc = len(rs), widths.pop()
-    if rows is not None and nr != rows:
-        raise ProblemError(f"{name} has {nr} rows; expected {rows}")
-    if cols is not None and nc != cols:
-        raise ProblemError(f"{name} has {nc} columns; expected {cols}")
-    m = mpmath.matrix(nr, nc)
-    for r in range(nr):
-        for c in range(nc):
-            m[r, c] = _entry(rs[r][c], name, r, c)
-    return m
-
-
 def decompose(L, x, y=None, dps: int = 60, tol=None) -> Result:
     """Decompose a given map: L (n x n, n >= 3, any non-zero scale, either
     sign, as a homography estimator returns it), the directions x (n x m,
@@ -514,7 +494,7 @@ def decompose(L, x, y=None, dps: int = 60, tol=None) -> Result:
     if not isinstance(dps, int) or isinstance(dps, bool) or dps < 15:
         raise ProblemError(f"dps must be an integer >= 15, got {dps!r}")
     with mp.workdps(dps + GUARD_DIGITS):
-        Lm = _parse_matrix(L, "L")
+        Lm = parse_matrix(L, "L")
         n = Lm.rows
         if Lm.cols != n:
             raise ProblemError(f"L is {n} x {Lm.cols}; it must be square")
@@ -525,8 +505,8 @@ def decompose(L, x, y=None, dps: int = 60, tol=None) -> Result:
         if len(xr) == n and all(len(r) == 0 for r in xr):
             return Result(n, "none", "bad_count", "x has no columns: at least one direction is needed", [],
                           dps=dps, tol=default_tol(dps) if tol is None else mp.mpf(tol))
-        xm = _parse_matrix(x, "x", rows=n)
-        ym = None if y is None else _parse_matrix(y, "y", rows=n, cols=xm.cols)
+        xm = parse_matrix(x, "x", rows=n)
+        ym = None if y is None else parse_matrix(y, "y", rows=n, cols=xm.cols)
         tol = default_tol(dps) if tol is None else mp.mpf(tol)
         if not (tol > 0 and tol < 1):
             raise ProblemError(f"tol must be in (0, 1), got {tol}")
