@@ -2,7 +2,8 @@
 
 * ns per solve in a C batch loop over 1000 generic instances (cc -O2, the
   flags the ctypes backend uses; and -O3 -march=native for reference);
-* ns per call through Python (ctypes, including the list -> double[] copies).
+* ns per call through Python: ctypes (including the list -> double[] copies)
+  and verify.cfast (cffi extension, float64 arrays in, (status, U, t, p) out).
 """
 import os
 import statistics
@@ -42,7 +43,9 @@ def c_loop_ns(n, xs, ys, flags=("-O2",), reps=20):
 
 def main():
     count = 1000
-    print(f"{'n':>2} {'C loop -O2 ns':>14} {'C loop -O3 native ns':>21} {'ctypes call ns':>15}")
+    import numpy as np
+    from verify import cfast
+    print(f"{'n':>2} {'C loop -O2 ns':>14} {'C loop -O3 native ns':>21} {'ctypes call ns':>15} {'cffi call ns':>13}")
     for n in (3, 4, 5, 6):
         probs = [instances.make(n, "generic", s, digits=25) for s in range(count)]
         flat = [(floats(p.x), floats(p.y)) for p in probs]
@@ -55,7 +58,15 @@ def main():
             for x, y in flat:
                 cbackend.solve_floats(x, y)
             ts.append((time.perf_counter() - t0) / count * 1e9)
-        print(f"{n:>2} {out[0]:>14.0f} {out[1]:>21.0f} {statistics.median(ts):>15.0f}")
+        solve = cfast.solver(n)
+        arrs = [(np.array(x), np.array(y)) for x, y in flat]
+        tf = []
+        for _ in range(5):
+            t0 = time.perf_counter()
+            for x, y in arrs:
+                solve(x, y)
+            tf.append((time.perf_counter() - t0) / count * 1e9)
+        print(f"{n:>2} {out[0]:>14.0f} {out[1]:>21.0f} {statistics.median(ts):>15.0f} {statistics.median(tf):>13.0f}")
 
 
 if __name__ == "__main__":
