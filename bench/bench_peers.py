@@ -322,6 +322,9 @@ def main(argv=None):
     prepared = [(sc.x, sc.y, sc.H, _float32_points(sc.img1), _float32_points(sc.img2),
                  sc.x.T.copy(), sc.y.T.copy()) for sc in generic]
     full = cfast.solver(3, full=True)
+    from verify import fastcall
+    solve_into, width = fastcall.solver(3)
+    outbuf = np.empty((2, width))
 
     def t_opencv(a):
         _, Rs, Ts, Ns = cv2.decomposeHomographyMat(a[2], K)
@@ -330,6 +333,8 @@ def main(argv=None):
     timing = {
         "ours:ours, C via cffi (points -> U, t, p arrays)": time_per_call(lambda a: solve(a[0], a[1]), prepared),
         "ours:ours, C via cffi (points -> result struct)": time_per_call(lambda a: full(a[0], a[1]), prepared),
+        "ours:ours, C via verify.fastcall (points -> caller's buffer)": time_per_call(
+            lambda a: solve_into(a[0], a[1], outbuf), prepared),
         "peer:OpenCV (exact H -> decompose + filter)": time_per_call(t_opencv, prepared),
         "peer:PoseLib (exact H -> motion_from_homography)": time_per_call(
             lambda a: poselib.motion_from_homography(a[2]), prepared),

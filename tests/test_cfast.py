@@ -73,3 +73,31 @@ def test_cfast_shapes_and_types():
 def test_cfast_missing_n_is_named():
     with pytest.raises(cfast.CFastError, match="no generated C solver for n = 9"):
         cfast.module(9)
+
+
+@pytest.mark.parametrize("n", [3, 6])
+def test_fastcall_extension_matches_the_reference(n):
+    """verify.fastcall (a CPython extension writing into a caller's buffer):
+    the same answers as the reference, and its errors named."""
+    from verify import fastcall
+    solve_into, width = fastcall.solver(n)
+    out = np.empty((2, width))
+    for kind in ("generic", "eps_minus", "case_II"):
+        for seed in range(3):
+            inst = instances.make(n, kind, seed, digits=30)
+            ref = solve(inst.x, inst.y, dps=30)
+            k = solve_into(_f(inst.x), _f(inst.y), out)
+            assert k == len(ref.solutions)
+            for s in ref.solutions:
+                tr = np.array(s.t.tolist(), float).ravel()
+                assert min(np.abs(out[j, n * n:n * n + n] - tr).max() for j in range(k)) < 1e-10
+    x = _f(instances.make(n, "generic", 0, digits=30).x)
+    bad = x.copy()
+    bad[0, 0] = np.inf
+    assert solve_into(bad, x, out) == CODE["non_finite_input"]
+    with pytest.raises(ValueError, match="x must be a C-contiguous float64 buffer"):
+        solve_into(x.astype(np.float32), x, out)
+    with pytest.raises(ValueError, match="out must be a C-contiguous float64 buffer of at least"):
+        solve_into(x, x, np.empty(3))
+    with pytest.raises(TypeError, match="exactly 3 arguments"):
+        solve_into(x, x)

@@ -1,0 +1,65 @@
+"""The lowest-overhead Python call of the generated C solver: a small CPython
+extension (verify/ext/snm_fastcall.c.in, METH_FASTCALL and the buffer
+protocol, no numpy C API), compiled on first use into build/ext-cache/ by
+the system compiler against the committed generated/c sources.
+
+    from verify import fastcall
+    solve_into, width = fastcall.solver(3)
+    out = numpy.empty((2, width))
+    k = solve_into(x, y, out)       # x, y: C-contiguous float64 (3, 4)
+    # rows 0..k-1 of out: U (row-major), t, p, alpha, beta, residual
+
+It writes into a buffer the caller owns (no allocation per call), the
+pattern of numpy's ``out=``; ``verify.cfast`` returns fresh arrays instead.
+"""
+from __future__ import annotations
+
+import hashlib
+import importlib.util
+import os
+import subprocess
+import sys
+import sysconfig
+from functools import lru_cache
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+GEN = ROOT / "generated" / "c"
+CACHE = ROOT / "build" / "ext-cache"
+
+
+class FastCallError(RuntimeError):
+    pass
+
+
+@lru_cache(maxsize=None)
+def solver(n: int, flags: tuple = ("-O2",)):
+    """(solve_into, width) for n; width = doubles per solution row."""
+    m = n + 1
+    width = n * n + 2 * n + 2 * m + 1
+    src, hdr = GEN / f"snm_n{n}.c", GEN / f"snm_n{n}.h"
+    if not src.exists():
+        raise FastCallError(f"no generated C solver for n = {n} ({src}); run  python -m derive codegen --n {n}")
+    text = (ROOT / "verify" / "ext" / "snm_fastcall.c.in").read_text()
+    text = text.replace("@NM@", str(n * m)).replace("@N@", str(n)).replace("@M@", str(m)).replace("@W@", str(width))
+    inc = sysconfig.get_paths()["include"]
+    suffix = sysconfig.get_config_var("EXT_SUFFIX") or ".so"
+    digest = hashlib.sha256(text.encode() + src.read_bytes() + hdr.read_bytes() + " ".join(flags).encode()
+                            + sys.version.encode()).hexdigest()[:16]
+    name = f"_snm_fast_n{n}"
+    so = CACHE / digest / f"{name}{suffix}"
+    if not so.exists():
+        so.parent.mkdir(parents=True, exist_ok=True)
+        c = so.parent / f"{name}.c"
+        c.write_text(text)
+        tmp = so.with_suffix(f".{os.getpid()}.tmp")
+        cc = os.environ.get("CC", "cc")
+        r = subprocess.run([cc, "-std=c99", *flags, "-shared", "-fPIC", "-I", inc, "-I", str(GEN), str(c), str(src),
+                            "-o", str(tmp), "-lm"], capture_output=True, text=True)
+        if r.returncode != 0:
+            raise FastCallError(f"building the extension for n = {n} failed:\n{r.stderr}")
+        os.replace(tmp, so)
+    spec = importlib.util.spec_from_file_location(name, so)
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    return mod.solve_into, width
