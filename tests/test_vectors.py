@@ -48,6 +48,20 @@ def test_backend_passes_the_vectors(n, backend):
     assert vectors.check_backend(solver, _load(n)) == []
 
 
+@pytest.mark.parametrize("n", NS)
+@pytest.mark.parametrize("backend", ["c", "python"])
+def test_backend_map_entry_point_passes_the_vectors(n, backend):
+    d = _load(n)
+    assert sum("map" in v for v in d["vectors"]) >= 30
+    if backend == "c":
+        dec = cbackend.decompose_json
+    else:
+        import numpy as np
+        dec = lambda L, x, y: pybackend.result_json(  # noqa: E731
+            pybackend.decompose_batch(np.array([L]), np.array([x]), np.array([y])), 0, n)
+    assert vectors.check_map_backend(dec, d) == []
+
+
 def test_vector_check_catches_a_wrong_answer():
     d = copy.deepcopy(_load(3))
     v = next(v for v in d["vectors"] if v["expected"]["case"] == "VI")

@@ -10,7 +10,12 @@ One JSON file per n (``snm_n<n>.json``) with this layout::
                   "value_tol": 1e-10}, ...]}
 
 ``expected`` is the output of ``python -m verify solve --dps 40`` for the
-40-digit data (see README, "JSON interface").  A float64 port rounds x, y to
+40-digit data (see README, "JSON interface").  Vectors whose data defines a
+map (every case except not_in_general_position and inconsistent_signs) also
+carry ``"map": {"L": [[...]], "scale": s}``: the reference's L (|det L| = 1)
+times s (alternately 3e2 and -2.5, so both signs and a non-unit scale), for
+the map entry point (snm_decompose with the same x and y): its expected
+answer is the same ``expected`` (checked when the file is built).  A float64 port rounds x, y to
 double, solves, and must match: the case (and for "none" the reason)
 exactly, the number of solutions exactly, and each expected solution by one
 of its own within ``value_tol`` in every entry of U, t (absolute), p
@@ -31,7 +36,8 @@ from mpmath import mp
 
 from . import instances
 from .jsonio import instance_to_json, result_to_json
-from .reference import solve
+from .jsonio import mat
+from .reference import decompose, solve
 
 DIGITS = 40
 FORMAT = "snmotion-vectors-1"
@@ -66,9 +72,19 @@ def build(n: int) -> dict:
         pj = instance_to_json(inst, DIGITS)
         res = solve(pj["x"], pj["y"], dps=DIGITS)      # the answer for exactly the data in the file
         label = inst.kind + (f"/t_rel={mp.nstr(inst.params['t_rel'], 1)}" if "t_rel" in inst.params else "")
-        vecs.append({"id": f"{label}/seed={inst.seed}", "kind": inst.kind, "seed": inst.seed,
-                     "x": pj["x"], "y": pj["y"], "expected": result_to_json(res),
-                     "value_tol": value_tol(inst, res)})
+        vec = {"id": f"{label}/seed={inst.seed}", "kind": inst.kind, "seed": inst.seed,
+               "x": pj["x"], "y": pj["y"], "expected": result_to_json(res),
+               "value_tol": value_tol(inst, res)}
+        if res.L is not None:
+            scale = "3e2" if len(vecs) % 2 == 0 else "-2.5"
+            with mp.workdps(DIGITS + 10):
+                Lj = mat(res.L * mp.mpf(scale), DIGITS)
+            d = decompose(Lj, pj["x"], pj["y"], dps=DIGITS)
+            if (d.case, d.reason, len(d.solutions)) != (res.case, res.reason, len(res.solutions)):
+                raise RuntimeError(f"{vec['id']}: decompose gives {d.case}/{d.reason}/{len(d.solutions)}, "
+                                   f"solve {res.case}/{res.reason}/{len(res.solutions)}")
+            vec["map"] = {"L": Lj, "scale": scale}
+        vecs.append(vec)
     return {
         "format": FORMAT,
         "n": n,
@@ -101,12 +117,27 @@ def write(out_dir: str, ns=(3, 4, 5, 6)) -> list[str]:
 def check_backend(backend_solve, data: dict) -> list[str]:
     """Compare a backend to one vectors file.  backend_solve(x, y) takes float
     lists and returns a dict in the JSON layout.  Returns the failures."""
+    return _check(lambda v, x, y: backend_solve(x, y), data, lambda v: True)
+
+
+def check_map_backend(backend_decompose, data: dict) -> list[str]:
+    """The same for the map entry point: backend_decompose(L, x, y) on every
+    vector with a "map" entry."""
+    def run(v, x, y):
+        L = [[float(a) for a in row] for row in v["map"]["L"]]
+        return backend_decompose(L, x, y)
+    return _check(run, data, lambda v: "map" in v)
+
+
+def _check(run, data, use) -> list[str]:
     n = data["n"]
     fails = []
     for v in data["vectors"]:
+        if not use(v):
+            continue
         x = [[float(a) for a in row] for row in v["x"]]
         y = [[float(a) for a in row] for row in v["y"]]
-        got = backend_solve(x, y)
+        got = run(v, x, y)
         exp = v["expected"]
         if got["case"] != exp["case"] or (exp["case"] == "none" and got["reason"] != exp["reason"]):
             fails.append(f"{v['id']}: case {got['case']}/{got['reason']}, expected {exp['case']}/{exp['reason']}")
