@@ -74,3 +74,37 @@ def test_output_is_the_same_with_and_without_gmpy(tmp_path):
                            text=True, env=dict(os.environ, **env), check=True)
         outs.append(r.stdout)
     assert outs[0] == outs[1]
+
+
+def test_solve_takes_map_problems_in_every_backend(tmp_path):
+    """A problem with "L" goes to the map entry point (decompose); every
+    backend gives the answer the points give."""
+    import json as _json
+
+    from verify import instances as _inst
+    from verify import solve as _solve
+    from verify.jsonio import instance_to_json, mat
+    probs, expect = [], []
+    for kind, seed in (("generic", 0), ("eps_minus", 1), ("case_II", 0)):
+        inst = _inst.make(3, kind, seed, digits=30)
+        ref = _solve(inst.x, inst.y, dps=30)
+        pj = instance_to_json(inst, 30)
+        with mp.workdps(50):
+            probs.append({"L": mat(ref.L * -4, 30), "x": pj["x"], "y": pj["y"]})
+        expect.append((ref.case, len(ref.solutions)))
+    def _run(*args):
+        return subprocess.run([sys.executable, "-m", "verify", *args], capture_output=True, text=True)
+
+    path = tmp_path / "maps.json"
+    path.write_text(_json.dumps(probs))
+    for backend in ("reference", "c", "python"):
+        r = _run("solve", "--backend", backend, "--dps", "30", str(path))
+        assert r.returncode == 0, r.stderr
+        got = [_json.loads(line) for line in r.stdout.splitlines()]
+        assert [(g["case"], len(g["solutions"])) for g in got] == expect, backend
+    path.write_text(_json.dumps([probs[0], {"L": [[1, 2], [3, 4]], "x": [[1], [2]]}]))
+    r = _run("solve", str(path))
+    assert r.returncode == 2 and "problem 1: L is 2 x 2" in r.stderr and "Traceback" not in r.stderr
+    path.write_text(_json.dumps([{"L": probs[0]["L"], "y": probs[0]["y"]}]))
+    r = _run("solve", str(path))
+    assert r.returncode == 2 and "problem 0: missing key 'x'" in r.stderr

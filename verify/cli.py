@@ -1,6 +1,7 @@
 """``python -m verify``: the command line.
 
     python -m verify solve [--backend reference] [--dps D] [--tol T] PROBLEMS.json
+        (a problem with "L" is a map problem: decompose(L, x, y))
     python -m verify instances --n N --kind KIND [--seed S] [--count C] [--digits D]
     python -m verify run [--dps D] [--random R] [--n 3 4 5 6]
     python -m verify vectors [--out generated/vectors] [--n 3 4 5 6]
@@ -33,57 +34,83 @@ from .result import FamilyError
 #: "c" and "python" here.
 
 
+def _parse_map(pr):
+    """Validate a map problem {"L", "x", optional "y"} (mpmath matrices)."""
+    from .problem import parse_matrix
+    L = parse_matrix(pr["L"], "L")
+    if L.rows != L.cols or L.rows < 3:
+        raise ProblemError(f"L is {L.rows} x {L.cols}; it must be n x n with n >= 3")
+    x = parse_matrix(pr["x"], "x", rows=L.rows)
+    y = None if pr.get("y") is None else parse_matrix(pr["y"], "y", rows=L.rows, cols=x.cols)
+    return L, x, y
+
+
+def _parse_all(problems):
+    parsed = []
+    for k, pr in enumerate(problems):
+        try:
+            parsed.append(("map", _parse_map(pr)) if "L" in pr else ("points", parse_problem(pr["x"], pr["y"])))
+        except ProblemError as e:
+            raise e.at(k) from None
+    return parsed
+
+
 def _reference_backend(problems, dps, tol):
     # validate everything before solving anything: a bad problem k is
     # reported before any output is written
+    from .reference import decompose
     with mp.workdps(dps + GUARD_DIGITS):
-        parsed = []
-        for k, pr in enumerate(problems):
-            try:
-                parsed.append(parse_problem(pr["x"], pr["y"]))
-            except ProblemError as e:
-                raise e.at(k) from None
-    for pr in parsed:
-        yield result_to_json(reference_solve(pr.x, pr.y, dps=dps, tol=tol))
+        parsed = _parse_all(problems)
+    for what, pr in parsed:
+        if what == "map":
+            yield result_to_json(decompose(*pr, dps=dps, tol=tol))
+        else:
+            yield result_to_json(reference_solve(pr.x, pr.y, dps=dps, tol=tol))
+
+
+def _floats(m):
+    return None if m is None else [[float(m[r, c]) for c in range(m.cols)] for r in range(m.rows)]
 
 
 def _float_problems(problems, dps):
-    """Validate as for the reference, then round to double."""
-    parsed = []
+    """Validate as for the reference, then round to double: ("points", (x, y))
+    or ("map", (L, x, y))."""
     with mp.workdps(dps + GUARD_DIGITS):
-        for k, pr in enumerate(problems):
-            try:
-                p = parse_problem(pr["x"], pr["y"])
-            except ProblemError as e:
-                raise e.at(k) from None
-            parsed.append(([[float(p.x[r, c]) for c in range(p.x.cols)] for r in range(p.n)],
-                           [[float(p.y[r, c]) for c in range(p.y.cols)] for r in range(p.n)]))
-    for k, (x, y) in enumerate(parsed):
-        if not all(abs(v) < float("inf") for row in x + y for v in row):
+        parsed = _parse_all(problems)
+    out = []
+    for k, (what, pr) in enumerate(parsed):
+        arrays = tuple(_floats(a) for a in pr) if what == "map" else (_floats(pr.x), _floats(pr.y))
+        if not all(abs(v) < float("inf") for a in arrays if a is not None for row in a for v in row):
             raise ProblemError("an entry overflows double precision", k)
-    return parsed
+        out.append((what, arrays))
+    return out
 
 
 def _c_backend(problems, dps, tol):
     """The generated C solver (float64)."""
     from . import cbackend
-    for k, (x, y) in enumerate(_float_problems(problems, dps)):
+    for k, (what, arrays) in enumerate(_float_problems(problems, dps)):
         try:
-            yield cbackend.solve_json(x, y)
+            yield cbackend.decompose_json(*arrays) if what == "map" else cbackend.solve_json(*arrays)
         except cbackend.CBackendError as e:
             raise ProblemError(str(e), k) from None
 
 
 def _python_backend(problems, dps, tol):
-    """The generated numpy solver, one batch per n."""
+    """The generated numpy solver, one batch per n for point problems."""
+    import numpy as np
     from . import pybackend
     floats = list(_float_problems(problems, dps))
     out = [None] * len(floats)
-    for n in sorted({len(x) for x, _ in floats}):
-        idx = [k for k, (x, _) in enumerate(floats) if len(x) == n]
-        r = pybackend.solve_batch([floats[k][0] for k in idx], [floats[k][1] for k in idx])
+    pts = [k for k, (what, _) in enumerate(floats) if what == "points"]
+    for n in sorted({len(floats[k][1][0]) for k in pts}):
+        idx = [k for k in pts if len(floats[k][1][0]) == n]
+        r = pybackend.solve_batch([floats[k][1][0] for k in idx], [floats[k][1][1] for k in idx])
         for j, k in enumerate(idx):
             out[k] = pybackend.result_json(r, j, n)
+    for k, (what, (L, x, y)) in ((k, f) for k, f in enumerate(floats) if f[0] == "map"):
+        r = pybackend.decompose_batch(np.array([L]), np.array([x]), None if y is None else np.array([y]))
+        out[k] = pybackend.result_json(r, 0, len(L))
     yield from out
 
 

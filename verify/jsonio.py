@@ -1,7 +1,9 @@
 """The JSON interface: problems in, results out, as decimal strings.
 
 Problem file: a JSON list of objects ``{"x": [[...]...], "y": [[...]...]}``,
-n rows and n+1 columns each, entries numbers or decimal strings.  Other keys
+n rows and n+1 columns each, entries numbers or decimal strings; or, for the
+map entry point (decompose), ``{"L": [[...]...], "x": [[...]...]}`` with L
+n x n, x n x m (m >= 1) and an optional "y" of x's shape.  Other keys
 (``kind``, ``seed``, ``expected``, ``truth`` as written by ``python -m verify
 instances``) are carried along and ignored by the solvers.
 
@@ -117,7 +119,7 @@ def load_problems(text: str, source: str = "input") -> list[dict]:
     for k, item in enumerate(data):
         if not isinstance(item, dict):
             raise ProblemError(f"expected an object with keys x and y, got a JSON {type(item).__name__}", k)
-        for key in ("x", "y"):
+        for key in (("x",) if "L" in item else ("x", "y")):
             if key not in item:
                 raise ProblemError(f"missing key {key!r}", k)
     return data
