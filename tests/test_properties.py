@@ -149,3 +149,35 @@ def test_swapping_the_views_gives_the_inverse_motion(backend, prob):
     # ones exchanged, so the inverse is a solution for either epsilon
     got = _solve(backend, y, x)
     _match(got, want)
+
+
+def _decompose(backend, L, x, y):
+    """decompose in a backend: [(U, t, p)] as float arrays."""
+    n = x.shape[0]
+    if backend == "reference":
+        from verify import decompose
+        r = decompose(mpmath.matrix(L.tolist()), mpmath.matrix(x.tolist()), mpmath.matrix(y.tolist()),
+                      dps=30, tol="1e-10")
+        return [(_f(s.U), _f(s.t).ravel(), _f(s.p).ravel()) for s in r.solutions]
+    if backend == "c":
+        rv, res = cbackend.decompose_floats(L.tolist(), x.tolist(), y.tolist())
+        return [(np.array(res.sol[j].U).reshape(n, n), np.array(res.sol[j].t), np.array(res.sol[j].p))
+                for j in range(max(rv, 0))]
+    r = pybackend.decompose_batch(L[None], x[None], y[None])
+    k = int(r["nsol"][0]) if r["status"][0] > 0 else 0
+    return [(r["U"][0, j], r["t"][0, j], r["p"][0, j]) for j in range(k)]
+
+
+@pytest.mark.parametrize("backend", BACKENDS)
+@SETTINGS
+@given(problem, st.floats(-6, 6), st.booleans())
+def test_decompose_accepts_any_scale_and_sign_of_the_map(backend, prob, logc, negative):
+    """The map entry point: c L for any c != 0 (either sign, so either
+    determinant sign for odd n) gives the solutions of the points."""
+    n, k, _ = prob
+    x, y = _base(n, k)
+    L = np.array(_f(solve(mpmath.matrix(x.tolist()), mpmath.matrix(y.tolist()), dps=30, tol="1e-10").L))
+    c = (-1.0 if negative else 1.0) * 10.0 ** logc
+    want = [(U, t, p, np.ones(1), np.ones(1)) for U, t, p, _, _ in _solve(backend, x, y)]
+    got = [(U, t, p, np.ones(1), np.ones(1)) for U, t, p in _decompose(backend, c * L, x, y)]
+    _match(got, want)
