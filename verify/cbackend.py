@@ -41,23 +41,38 @@ def _structs(n):
     return Sol, Res
 
 
-@lru_cache(maxsize=None)
-def library(n: int, flags: tuple = ("-O2",)):
+def generated_source(n: int) -> Path:
+    """generated/c/snm_n<n>.c, or CBackendError saying how to make it."""
     src = SRC / f"snm_n{n}.c"
     if not src.exists():
         raise CBackendError(f"no generated C solver for n = {n} ({src}); run  python -m derive codegen --n {n}")
-    text = src.read_bytes() + (SRC / f"snm_n{n}.h").read_bytes() + " ".join(flags).encode()
-    digest = hashlib.sha256(text).hexdigest()[:16]
-    CACHE.mkdir(parents=True, exist_ok=True)
-    so = CACHE / f"libsnm_n{n}_{digest}.so"
+    return src
+
+
+def compile_shared(so: Path, sources, include_dirs=(), flags=("-O2",)) -> Path:
+    """Compile C99 sources into the shared object so (unless it exists),
+    atomically, with $CC (default cc); the caller names so by a digest of
+    everything that goes into it.  CBackendError carries the compiler's
+    message."""
     if not so.exists():
+        so.parent.mkdir(parents=True, exist_ok=True)
         cc = os.environ.get("CC", "cc")
         tmp = so.with_suffix(f".{os.getpid()}.tmp")
-        cmd = [cc, "-std=c99", *flags, "-shared", "-fPIC", str(src), "-o", str(tmp), "-lm"]
+        cmd = [cc, "-std=c99", *flags, "-shared", "-fPIC", *[f"-I{d}" for d in include_dirs],
+               *map(str, sources), "-o", str(tmp), "-lm"]
         r = subprocess.run(cmd, capture_output=True, text=True)
         if r.returncode != 0:
-            raise CBackendError(f"compiling {src.name} failed:\n{r.stderr}")
+            raise CBackendError(f"compiling {', '.join(Path(s).name for s in sources)} failed:\n{r.stderr}")
         os.replace(tmp, so)
+    return so
+
+
+@lru_cache(maxsize=None)
+def library(n: int, flags: tuple = ("-O2",)):
+    src = generated_source(n)
+    text = src.read_bytes() + (SRC / f"snm_n{n}.h").read_bytes() + " ".join(flags).encode()
+    digest = hashlib.sha256(text).hexdigest()[:16]
+    so = compile_shared(CACHE / f"libsnm_n{n}_{digest}.so", [src], flags=flags)
     lib = ctypes.CDLL(str(so))
     Sol, Res = _structs(n)
     f = getattr(lib, f"snm_solve_n{n}")
@@ -74,8 +89,7 @@ def decompose_floats(L, x, y=None):
     """The map entry point snm_decompose_n: L n x n, x (and y) n x m nested
     lists (or arrays) of floats.  Returns (return value, Res)."""
     n = len(L)
-    lib = library(n)[0]
-    Res = library(n)[3]
+    lib, _, _, Res = library(n)
     g = getattr(lib, f"snm_decompose_n{n}")
     m = len(x[0]) if len(x) else 0
     if len(x) != n or any(len(row) != m for row in x) or any(len(row) != n for row in L):

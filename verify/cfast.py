@@ -90,6 +90,40 @@ def module(n: int, flags: tuple = ("-O2",)):
     return mod
 
 
+def _layout(mod, n: int):
+    """(result pointer type, result size and offset of sol[] in doubles,
+    doubles per solution) of the result struct."""
+    ffi = mod.ffi
+    res, sol = f"snm_result_n{n}", f"snm_solution_n{n}"
+    size, off, width = ffi.sizeof(res), ffi.offsetof(res, "sol"), ffi.sizeof(sol)
+    if size % 8 or off % 8 or width % 8:
+        raise CFastError("unexpected padding in the result struct")   # pragma: no cover
+    return f"{res} *", size // 8, off // 8, width // 8
+
+
+def _f64(a):
+    """a as a C-contiguous float64 array, without a copy when it is one."""
+    if type(a) is not np.ndarray or a.dtype != np.float64 or not a.flags.c_contiguous:
+        a = np.ascontiguousarray(a, dtype=np.float64)
+    return a
+
+
+def _unpacker(mod, n: int):
+    """(new raw result buffer, raw -> (status, U, t, p) views) for n."""
+    rtype, size, off, width = _layout(mod, n)
+    nn = n * n
+    buf = mod.ffi.from_buffer
+
+    def new():
+        raw = np.empty(size)
+        return raw, buf(rtype, raw)
+
+    def views(raw, k):
+        sol = raw[off:off + 2 * width].reshape(2, width)[:k if k > 0 else 0]
+        return k, sol[:, :nn].reshape(-1, n, n), sol[:, nn:nn + n], sol[:, nn + n:nn + 2 * n]
+    return new, views
+
+
 def solver(n: int, full: bool = False):
     """A function (x, y) -> (status, U, t, p) for n x (n+1) float64 arrays,
     where U, t, p are arrays of shape (k, n, n), (k, n), (k, n) holding the
@@ -100,18 +134,12 @@ def solver(n: int, full: bool = False):
     ffi, lib = mod.ffi, mod.lib
     f = getattr(lib, f"snm_solve_n{n}")
     shape = (n, n + 1)
-    rtype = f"snm_result_n{n} *"
-    size = ffi.sizeof(f"snm_result_n{n}")
-    off = ffi.offsetof(f"snm_result_n{n}", "sol") // 8
-    width = ffi.sizeof(f"snm_solution_n{n}") // 8
-    if size % 8 or ffi.offsetof(f"snm_result_n{n}", "sol") % 8 or ffi.sizeof(f"snm_solution_n{n}") % 8:
-        raise CFastError("unexpected padding in the result struct")   # pragma: no cover
-    nn = n * n
-    buf, empty, ndarray, f8 = ffi.from_buffer, np.empty, np.ndarray, np.dtype(np.float64)
+    rtype = _layout(mod, n)[0]
+    new, views = _unpacker(mod, n)
+    buf = ffi.from_buffer
 
     def _arg(a, what):
-        if type(a) is not ndarray or a.dtype != f8 or not a.flags.c_contiguous:
-            a = np.ascontiguousarray(a, dtype=np.float64)
+        a = _f64(a)
         if a.shape != shape:
             raise ValueError(f"{what} must have shape {shape}, got {a.shape}")
         return buf("double[]", a)
@@ -123,10 +151,8 @@ def solver(n: int, full: bool = False):
         return solve_full
 
     def solve(x, y):
-        raw = empty(size // 8)
-        k = f(_arg(x, "x"), _arg(y, "y"), buf(rtype, raw))
-        sol = raw[off:off + 2 * width].reshape(2, width)[:k if k > 0 else 0]
-        return k, sol[:, :nn].reshape(-1, n, n), sol[:, nn:nn + n], sol[:, nn + n:nn + 2 * n]
+        raw, out = new()
+        return views(raw, f(_arg(x, "x"), _arg(y, "y"), out))
     return solve
 
 
@@ -136,31 +162,21 @@ def decomposer(n: int):
     mod = module(n)
     ffi, lib = mod.ffi, mod.lib
     g = getattr(lib, f"snm_decompose_n{n}")
-    rtype = f"snm_result_n{n} *"
-    size = ffi.sizeof(f"snm_result_n{n}")
-    off = ffi.offsetof(f"snm_result_n{n}", "sol") // 8
-    width = ffi.sizeof(f"snm_solution_n{n}") // 8
-    nn = n * n
-    buf, empty, ndarray, f8, NULL = ffi.from_buffer, np.empty, np.ndarray, np.dtype(np.float64), ffi.NULL
-
-    def _arr(a, what):
-        if type(a) is not ndarray or a.dtype != f8 or not a.flags.c_contiguous:
-            a = np.ascontiguousarray(a, dtype=np.float64)
-        return a
+    new, views = _unpacker(mod, n)
+    buf, NULL = ffi.from_buffer, ffi.NULL
 
     def decompose(L, x, y=None):
-        L, x = _arr(L, "L"), _arr(x, "x")
+        L, x = _f64(L), _f64(x)
         if L.shape != (n, n):
             raise ValueError(f"L must have shape {(n, n)}, got {L.shape}")
         if x.ndim != 2 or x.shape[0] != n:
             raise ValueError(f"x must have shape ({n}, m), got {x.shape}")
         if y is not None:
-            y = _arr(y, "y")
+            y = _f64(y)
             if y.shape != x.shape:
                 raise ValueError(f"y must have the shape of x {x.shape}, got {y.shape}")
-        raw = empty(size // 8)
+        raw, out = new()
         k = g(buf("double[]", L), buf("double[]", x) if x.size else NULL,
-              NULL if y is None else (buf("double[]", y) if y.size else NULL), x.shape[1], buf(rtype, raw))
-        sol = raw[off:off + 2 * width].reshape(2, width)[:k if k > 0 else 0]
-        return k, sol[:, :nn].reshape(-1, n, n), sol[:, nn:nn + n], sol[:, nn + n:nn + 2 * n]
+              NULL if y is None else (buf("double[]", y) if y.size else NULL), x.shape[1], out)
+        return views(raw, k)
     return decompose

@@ -16,8 +16,6 @@ from __future__ import annotations
 
 import hashlib
 import importlib.util
-import os
-import subprocess
 import sys
 import sysconfig
 from functools import lru_cache
@@ -35,30 +33,28 @@ class FastCallError(RuntimeError):
 @lru_cache(maxsize=None)
 def solver(n: int, flags: tuple = ("-O2",)):
     """(solve_into, width) for n; width = doubles per solution row."""
+    from .cbackend import CBackendError, compile_shared, generated_source
     m = n + 1
     width = n * n + 2 * n + 2 * m + 1
-    src, hdr = GEN / f"snm_n{n}.c", GEN / f"snm_n{n}.h"
-    if not src.exists():
-        raise FastCallError(f"no generated C solver for n = {n} ({src}); run  python -m derive codegen --n {n}")
+    try:
+        src = generated_source(n)
+    except CBackendError as e:
+        raise FastCallError(str(e)) from None
     text = (ROOT / "verify" / "ext" / "snm_fastcall.c.in").read_text()
     text = text.replace("@NM@", str(n * m)).replace("@N@", str(n)).replace("@M@", str(m)).replace("@W@", str(width))
-    inc = sysconfig.get_paths()["include"]
     suffix = sysconfig.get_config_var("EXT_SUFFIX") or ".so"
-    digest = hashlib.sha256(text.encode() + src.read_bytes() + hdr.read_bytes() + " ".join(flags).encode()
-                            + sys.version.encode()).hexdigest()[:16]
+    digest = hashlib.sha256(text.encode() + src.read_bytes() + (GEN / f"snm_n{n}.h").read_bytes()
+                            + " ".join(flags).encode() + sys.version.encode()).hexdigest()[:16]
     name = f"_snm_fast_n{n}"
     so = CACHE / digest / f"{name}{suffix}"
     if not so.exists():
-        so.parent.mkdir(parents=True, exist_ok=True)
         c = so.parent / f"{name}.c"
+        c.parent.mkdir(parents=True, exist_ok=True)
         c.write_text(text)
-        tmp = so.with_suffix(f".{os.getpid()}.tmp")
-        cc = os.environ.get("CC", "cc")
-        r = subprocess.run([cc, "-std=c99", *flags, "-shared", "-fPIC", "-I", inc, "-I", str(GEN), str(c), str(src),
-                            "-o", str(tmp), "-lm"], capture_output=True, text=True)
-        if r.returncode != 0:
-            raise FastCallError(f"building the extension for n = {n} failed:\n{r.stderr}")
-        os.replace(tmp, so)
+        try:
+            compile_shared(so, [c, src], include_dirs=(sysconfig.get_paths()["include"], GEN), flags=flags)
+        except CBackendError as e:
+            raise FastCallError(f"building the extension for n = {n} failed: {e}") from None
     spec = importlib.util.spec_from_file_location(name, so)
     mod = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(mod)
