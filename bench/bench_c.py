@@ -15,14 +15,14 @@ import time
 from pathlib import Path
 
 from verify import cbackend, instances
+from verify.linalg import to_floats
 
 ROOT = Path(__file__).resolve().parent.parent
 GEN = ROOT / "generated" / "c"
 CC = os.environ.get("CC", "cc")
 
 
-def floats(m):
-    return [[float(m[r, c]) for c in range(m.cols)] for r in range(m.rows)]
+floats = to_floats
 
 
 def c_loop_ns(n, xs, ys, flags=("-O2",), reps=20):

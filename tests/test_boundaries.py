@@ -8,12 +8,12 @@ from mpmath import mp
 
 from verify import cbackend, instances, pybackend, solve
 from verify.check import compare
+from verify.linalg import to_floats
 
 NS = [3, 4, 5, 6]
 
 
-def _floats(m):
-    return [[float(m[r, c]) for c in range(m.cols)] for r in range(m.rows)]
+_floats = to_floats
 
 
 def _both(inst):

@@ -6,10 +6,11 @@ import pytest
 
 from verify import cfast, instances, solve
 from verify.backend_json import STATUS
+from verify.linalg import to_floats
 
 
 def _f(m):
-    return np.array([[float(m[r, c]) for c in range(m.cols)] for r in range(m.rows)])
+    return np.array(to_floats(m))
 
 
 @pytest.mark.parametrize("n", [3, 4, 5, 6])

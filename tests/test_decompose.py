@@ -7,13 +7,13 @@ import pytest
 from mpmath import mp
 
 from verify import cbackend, decompose, instances, pybackend, solve
+from verify.linalg import to_floats
 
 NS = [3, 4, 5, 6]
 KINDS = ["generic", "eps_minus", "case_I", "case_II", "pure_rotation", "case_III"]
 
 
-def _f(m):
-    return [[float(m[r, c]) for c in range(m.cols)] for r in range(m.rows)]
+_f = to_floats
 
 
 def _key(sols):

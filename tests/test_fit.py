@@ -7,12 +7,13 @@ import pytest
 from mpmath import mp
 
 from verify import fit, instances, solve
+from verify.linalg import to_floats
 
 NS = [3, 4, 5, 6]
 
 
 def _f(m):
-    return np.array([[float(m[r, c]) for c in range(m.cols)] for r in range(m.rows)])
+    return np.array(to_floats(m))
 
 
 def _terr(sol, tr):

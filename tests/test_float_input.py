@@ -3,10 +3,10 @@ from mpmath import mp
 
 from verify import instances, solve
 from verify.compare import truth_error
+from verify.linalg import to_floats
 
 
-def _floats(m):
-    return [[float(m[r, c]) for c in range(m.cols)] for r in range(m.rows)]
+_floats = to_floats
 
 
 def test_n3_float_data_is_an_exact_instance_of_a_nearby_motion():

@@ -22,6 +22,7 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from verify import cbackend, instances, pybackend, solve
+from verify.linalg import to_floats
 
 BACKENDS = ["reference", "c", "python"]
 SETTINGS = settings(max_examples=12, deadline=None, derandomize=True,
@@ -30,7 +31,7 @@ TOL = 1e-8
 
 
 def _f(m):
-    return np.array([[float(m[r, c]) for c in range(m.cols)] for r in range(m.rows)])
+    return np.array(to_floats(m))
 
 
 @lru_cache(maxsize=None)

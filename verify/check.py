@@ -25,6 +25,7 @@ from mpmath import mp
 
 from . import instances
 from .backend_json import to_json
+from .linalg import to_floats
 from .reference import solve as reference_solve
 
 GATE = 1e-12
@@ -50,19 +51,15 @@ def well_conditioned(cond_L: float, depth_cond: float, spread: float) -> bool:
     return cond_L < 1e3 and depth_cond < 1e2 and spread > 5e-2
 
 
-def _floats(m):
-    return [[float(m[r, c]) for c in range(m.cols)] for r in range(m.rows)]
-
-
 def backend_result(backend: str, inst):
     """(case, reason, family flag, list of solutions as dicts of float lists)."""
     n = inst.n
     if backend == "c":
         from . import cbackend
-        raw = cbackend.raw_result(*cbackend.solve_floats(_floats(inst.x), _floats(inst.y)), n)
+        raw = cbackend.raw_result(*cbackend.solve_floats(to_floats(inst.x), to_floats(inst.y)), n)
     elif backend == "python":
         from . import pybackend
-        raw = pybackend.raw_result(pybackend.solve_batch([_floats(inst.x)], [_floats(inst.y)]), 0, n)
+        raw = pybackend.raw_result(pybackend.solve_batch([to_floats(inst.x)], [to_floats(inst.y)]), 0, n)
     else:
         raise ValueError(f"unknown backend {backend!r}")
     j = to_json(n, raw)

@@ -24,6 +24,7 @@ from mpmath import mp
 from . import instances as inst_mod
 from .compare import truth_error
 from .jsonio import instance_to_json, load_problems, result_to_json
+from .linalg import to_floats
 from .problem import ProblemError, parse_problem
 from .reference import GUARD_DIGITS, default_tol
 from .reference import solve as reference_solve
@@ -69,7 +70,7 @@ def _reference_backend(problems, dps, tol):
 
 
 def _floats(m):
-    return None if m is None else [[float(m[r, c]) for c in range(m.cols)] for r in range(m.rows)]
+    return None if m is None else to_floats(m)
 
 
 def _float_problems(problems, dps):

@@ -10,8 +10,13 @@ from mpmath import mp
 
 __all__ = [
     "col", "cols", "drop_col", "dot", "norm", "outer", "eye", "hadamard_ratio",
-    "sorted_eigsy", "max_abs", "vec", "sign", "det",
+    "sorted_eigsy", "max_abs", "vec", "sign", "det", "to_floats",
 ]
+
+
+def to_floats(m: mpmath.matrix) -> list[list[float]]:
+    """The matrix rounded to float64, as nested lists (rows)."""
+    return [[float(m[r, c]) for c in range(m.cols)] for r in range(m.rows)]
 
 
 def col(m: mpmath.matrix, j: int) -> mpmath.matrix:
