@@ -54,32 +54,12 @@ def noisy(sc, m, sigma, rng):
     return x, y
 
 
-def _img(a):
-    return np.ascontiguousarray((a[:2] / a[2]).T)
-
-
-def peer_H(name, x, y, sigma):
-    import cv2
-    import poselib
-    import pycolmap
-    p1, p2 = _img(x), _img(y)
-    thr = max(5 * sigma, 1e-9)
-    if name == "OpenCV":
-        H, _ = cv2.findHomography(p1, p2, 0)
-    elif name == "PoseLib":
-        H, _ = poselib.estimate_homography(p1, p2, {"max_reproj_error": thr}, {})
-    else:
-        r = pycolmap.estimate_homography_matrix(p1, p2, pycolmap.RANSACOptions(max_error=thr))
-        H = None if r is None else r["H"]
-    return None if H is None else np.asarray(H, float)
-
-
 class _Sc:
     """The view of a scene the peers' filters use: the (noisy) image points."""
 
     def __init__(self, x, y):
         self.x, self.y = x, y
-        self.img1, self.img2 = _img(x), _img(y)
+        self.img1, self.img2 = scenes.image_points(x), scenes.image_points(y)
 
 
 def run(count, m, sigma):
@@ -101,9 +81,10 @@ def run(count, m, sigma):
                 mine = []
         results = {"ours, C": mine}
         view = _Sc(x, y)
-        for name, from_H, _ in bp.PEERS:
+        for name, from_H, estimate in bp.PEERS:
             try:
-                H = peer_H(name, x, y, sigma)
+                H = estimate(view.img1, view.img2, max(5 * sigma, 1e-9))
+                H = None if H is None else np.asarray(H, float)
                 results[name] = [] if H is None or not np.isfinite(H).all() else from_H(H, view)
             except Exception:
                 results[name] = []

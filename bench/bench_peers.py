@@ -125,21 +125,27 @@ def colmap_from_H(H, sc):
     return [scenes.from_peer(T.rotation.matrix(), T.translation, -np.asarray(r["normal"]))]
 
 
-def opencv_H(sc):
+# each peer's estimator from m >= 4 image point pairs (m x 2); thr: the
+# RANSAC inlier threshold (None: PoseLib 1e-3, COLMAP its default)
+
+def opencv_H(p1, p2, thr=None):
     import cv2
-    H, _ = cv2.findHomography(sc.img1, sc.img2, 0)
+    H, _ = cv2.findHomography(p1, p2, 0)         # least squares on all points, no threshold
     return H
 
 
-def poselib_H(sc):
+def poselib_H(p1, p2, thr=None):
     import poselib
-    H, _ = poselib.estimate_homography(sc.img1, sc.img2, {"max_reproj_error": 1e-3}, {})
+    H, _ = poselib.estimate_homography(p1, p2, {"max_reproj_error": 1e-3 if thr is None else thr}, {})
     return H
 
 
-def colmap_H(sc):
+def colmap_H(p1, p2, thr=None):
     import pycolmap
-    r = pycolmap.estimate_homography_matrix(sc.img1, sc.img2)
+    if thr is None:
+        r = pycolmap.estimate_homography_matrix(p1, p2)
+    else:
+        r = pycolmap.estimate_homography_matrix(p1, p2, pycolmap.RANSACOptions(max_error=thr))
     return None if r is None else r["H"]
 
 
@@ -306,7 +312,7 @@ def main(argv=None):
                 name, lambda sc: opencv_from_H(sc.H, sc, with_filter=False), sets_data)
 
         def via_estimator(sc, f=from_H, e=est):
-            H = e(sc)
+            H = e(sc.img1, sc.img2)
             if H is None or not np.all(np.isfinite(H)):
                 return []
             return f(np.asarray(H, dtype=float), sc)

@@ -61,19 +61,25 @@ class Scene:
     @property
     def img1(self) -> np.ndarray:
         """4 x 2 image points of view 1 (x_i divided by its z)."""
-        return (self.x[:2] / self.x[2]).T.copy()
+        return image_points(self.x)
 
     @property
     def img2(self) -> np.ndarray:
-        return (self.y[:2] / self.y[2]).T.copy()
+        return image_points(self.y)
+
+
+def image_points(a) -> np.ndarray:
+    """m x 2 C-contiguous image points of the directions a (3 x m): each
+    divided by its z, as a pinhole camera (and a homography estimator) sees it."""
+    return np.ascontiguousarray((a[:2] / a[2]).T)
 
 
 def _f(m) -> np.ndarray:
-    return np.array([[float(m[r, c]) for c in range(m.cols)] for r in range(m.rows)])
+    return np.array(la.to_floats(m))
 
 
 def _v(m) -> np.ndarray:
-    return np.array([float(m[r]) for r in range(m.rows)])
+    return _f(m).ravel()
 
 
 class _R:
