@@ -90,7 +90,11 @@ def fit_map(x, y):
     """The normalised DLT estimate of L (x_i -> y_i up to scale), any n and
     m >= n+1; returns (L, residual) with |det L| = 1, the sign of L such that
     most y_i^T L x_i > 0, and residual the largest angle between y_i and L x_i."""
-    x, y = _check(x, y)
+    return _fit(*_check(x, y))
+
+
+def _fit(x, y):
+    """fit_map for checked float arrays."""
     n, m = x.shape
     xn = x / np.linalg.norm(x, axis=0)
     yn = y / np.linalg.norm(y, axis=0)
@@ -186,8 +190,9 @@ def refine(x, y, U, t, p, iterations: int = 30):
     for _ in range(iterations):
         th0 = np.zeros(k + 2 * n)
         J = np.empty((r.size, th0.size))
+        hs = 1e-7 * np.maximum(1.0, np.abs(np.concatenate([np.zeros(k), t0, p0])))
         for j in range(th0.size):
-            h = 1e-7 * max(1.0, abs(np.concatenate([np.zeros(k), t0, p0])[j]))
+            h = hs[j]
             e = th0.copy()
             e[j] = h
             J[:, j] = (resid(e, U0, t0, p0) - resid(-e, U0, t0, p0)) / (2 * h)
@@ -228,7 +233,7 @@ def solve_many(x, y, backend: str = "c", refine_solutions: bool = True) -> ManyR
     "reference" (mpmath at 30 digits, on the float L)."""
     x, y = _check(x, y)
     n = x.shape[0]
-    L, residual = fit_map(x, y)
+    L, residual = _fit(x, y)
     Lc, consistency = make_consistent(L)
     if backend == "c":
         from . import cbackend
