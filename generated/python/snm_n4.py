@@ -387,7 +387,8 @@ def decompose(L, x, y=None):
         else:
             s = np.ones(B)
         Ln = Ls * (s * np.abs(np.where(st.pending, det, 1.0)) ** (-1.0 / N))[:, None, None]
-        eps = np.where(np.linalg.det(Ln) > 0, 1, -1)
+        # det(s L / |det L|^(1/n)) = s^n sgn det L
+        eps = np.where(((N % 2 == 1) & (s < 0)) != (det < 0), -1, 1)
         ys = np.where(st.pending[:, None, None], ys0, 1.0) if y is not None else np.einsum("bij,bjm->bim", Ln, xs)
         _from_L(st, Ln, eps, xs, ys, True)
     return st.result()
