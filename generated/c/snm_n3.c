@@ -57,12 +57,65 @@ static int lu_solve(double a[N * N], double *b, int nrhs, double *det)
     return 1;
 }
 
-static double col_norm(const double *v, int i)
+/* eigenvector of the symmetric S (6 entries s00 s01 s02 s11 s12 s22) for lam:
+ * the longest cross product of two rows of S - lam I; 0 if all vanish */
+static int eigvec3(const double s[6], double lam, double v[3])
 {
-    double s = 0.0;
-    int r;
-    for (r = 0; r < N; ++r) s += v[r * M + i] * v[r * M + i];
-    return sqrt(s);
+    double r0[3] = {s[0] - lam, s[1], s[2]}, r1[3] = {s[1], s[3] - lam, s[4]}, r2[3] = {s[2], s[4], s[5] - lam};
+    double c[3][3], nb = 0.0, nn;
+    int k, b = 0;
+    c[0][0] = r0[1] * r1[2] - r0[2] * r1[1]; c[0][1] = r0[2] * r1[0] - r0[0] * r1[2]; c[0][2] = r0[0] * r1[1] - r0[1] * r1[0];
+    c[1][0] = r0[1] * r2[2] - r0[2] * r2[1]; c[1][1] = r0[2] * r2[0] - r0[0] * r2[2]; c[1][2] = r0[0] * r2[1] - r0[1] * r2[0];
+    c[2][0] = r1[1] * r2[2] - r1[2] * r2[1]; c[2][1] = r1[2] * r2[0] - r1[0] * r2[2]; c[2][2] = r1[0] * r2[1] - r1[1] * r2[0];
+    for (k = 0; k < 3; ++k) {
+        nn = c[k][0] * c[k][0] + c[k][1] * c[k][1] + c[k][2] * c[k][2];
+        if (nn > nb) { nb = nn; b = k; }
+    }
+    if (!(nb > 0.0) || !isfinite(nb)) return 0;
+    nn = 1.0 / sqrt(nb);
+    for (k = 0; k < 3; ++k) v[k] = c[b][k] * nn;
+    return 1;
+}
+
+/* A start for the Jacobi iteration (n = 3 only; any orthogonal start is
+ * correct, a good one saves sweeps): the eigenvectors of L^T L from its
+ * eigenvalues in closed form (trigonometric solution of the characteristic
+ * cubic), orthonormalised; the identity when that fails. */
+static void start_n3(const double L[9], double V[9])
+{
+    double s[6], q, p1, p2, pp, r, phi, c, sn, l1, l3, v1[3], v3[3], d, nn;
+    int i, j, k = 0;
+    for (i = 0; i < 3; ++i)
+        for (j = i; j < 3; ++j)
+            s[k++] = L[i] * L[j] + L[3 + i] * L[3 + j] + L[6 + i] * L[6 + j];
+    q = (s[0] + s[3] + s[5]) / 3.0;
+    p1 = s[1] * s[1] + s[2] * s[2] + s[4] * s[4];
+    p2 = (s[0] - q) * (s[0] - q) + (s[3] - q) * (s[3] - q) + (s[5] - q) * (s[5] - q) + 2.0 * p1;
+    for (k = 0; k < 9; ++k) V[k] = (k % 4 == 0) ? 1.0 : 0.0;
+    if (!(p2 > 0.0) || !isfinite(p2)) return;
+    pp = sqrt(p2 / 6.0);
+    {
+        double b00 = (s[0] - q) / pp, b11 = (s[3] - q) / pp, b22 = (s[5] - q) / pp;
+        double b01 = s[1] / pp, b02 = s[2] / pp, b12 = s[4] / pp;
+        r = 0.5 * (b00 * (b11 * b22 - b12 * b12) - b01 * (b01 * b22 - b12 * b02) + b02 * (b01 * b12 - b11 * b02));
+    }
+    r = r < -1.0 ? -1.0 : (r > 1.0 ? 1.0 : r);
+    phi = acos(r) / 3.0;
+    c = cos(phi);
+    sn = sin(phi);
+    l3 = q + 2.0 * pp * c;
+    l1 = q + pp * (-c - 1.7320508075688772 * sn);       /* 2 cos(phi + 2 pi / 3) */
+    if (!eigvec3(s, l3, v3) || !eigvec3(s, l1, v1)) return;
+    d = v1[0] * v3[0] + v1[1] * v3[1] + v1[2] * v3[2];
+    for (k = 0; k < 3; ++k) v1[k] -= d * v3[k];
+    nn = v1[0] * v1[0] + v1[1] * v1[1] + v1[2] * v1[2];
+    if (!(nn > 0.25)) return;
+    nn = 1.0 / sqrt(nn);
+    for (k = 0; k < 3; ++k) v1[k] *= nn;
+    for (k = 0; k < 3; ++k) { V[k * 3 + 0] = v1[k]; V[k * 3 + 2] = v3[k]; }
+    V[0 * 3 + 1] = v3[1] * v1[2] - v3[2] * v1[1];
+    V[1 * 3 + 1] = v3[2] * v1[0] - v3[0] * v1[2];
+    V[2 * 3 + 1] = v3[0] * v1[1] - v3[1] * v1[0];
 }
 
 /* (15): one-sided Jacobi SVD of L: L V = W diag(sigma); V's columns are the
@@ -73,9 +126,10 @@ static void svd_jacobi(const double L[N * N], double sigma[N], double V[N * N])
 {
     double A[N * N];
     int sweep, i, j, r, k;
-    memcpy(A, L, sizeof A);
-    for (r = 0; r < N * N; ++r) V[r] = 0.0;
-    for (r = 0; r < N; ++r) V[r * N + r] = 1.0;
+    start_n3(L, V);
+    for (r = 0; r < N; ++r)
+        for (k = 0; k < N; ++k)
+            A[r * N + k] = L[r * N + 0] * V[0 * N + k] + L[r * N + 1] * V[1 * N + k] + L[r * N + 2] * V[2 * N + k];
     for (sweep = 0; sweep < 60; ++sweep) {
         int rotated = 0;
         double maxtt = 0.0;
@@ -186,59 +240,60 @@ static int accept(const double *x, const double *y, int m, const double *Lm, int
                   const double U[N * N], const double t[N], const double p[N], double tol_eq,
                   snm_solution_n3 *s)
 {
-    double pn = 0.0, worst = 0.0;
+    const double tol = fmax(SNM_TOL_RES, 100.0 * tol_eq);
+    double pn = 0.0, worst2 = 0.0, worst = 0.0, fin = 0.0;
     int i, r, c;
     for (r = 0; r < N; ++r) pn += p[r] * p[r];
-    for (i = 0; i < m; ++i) {         /* p^T x_i > tol |p| |x_i|, squared (no sqrt) */
-        double v = 0.0, nx = 0.0;
-        for (r = 0; r < N; ++r) { v += p[r] * x[r * m + i]; nx += x[r * m + i] * x[r * m + i]; }
-        if (!(v > 0.0 && v * v > SNM_TOL_DEPTH * SNM_TOL_DEPTH * pn * nx)) return 0;
-    }
     for (i = 0; i < m; ++i) {
-        double img[N], yv[N], yy = 0.0, yi = 0.0, res = 0.0, sz = 0.0, px = 0.0, a, b;
-        for (r = 0; r < N; ++r) px += p[r] * x[r * m + i];
+        double xi[N], img[N], yv[N], px = 0.0, nx = 0.0, yy = 0.0, yi = 0.0, a, b;
+        for (r = 0; r < N; ++r) { xi[r] = x[r * m + i]; px += p[r] * xi[r]; nx += xi[r] * xi[r]; }
+        /* (40): p^T x_i > tol |p| |x_i|, squared (no sqrt) */
+        if (!(px > 0.0 && px * px > SNM_TOL_DEPTH * SNM_TOL_DEPTH * pn * nx)) return 0;
         a = 1.0 / px;
         for (r = 0; r < N; ++r) {
-            double v = t[r], w = 0.0;
-            for (c = 0; c < N; ++c) {
-                v += U[r * N + c] * x[c * m + i] * a;
-                if (!y) w += Lm[r * N + c] * x[c * m + i];
+            double v = 0.0, w = 0.0;
+            for (c = 0; c < N; ++c) v += U[r * N + c] * xi[c];
+            img[r] = t[r] + a * v;
+            if (y) yv[r] = y[r * m + i];
+            else {
+                for (c = 0; c < N; ++c) w += Lm[r * N + c] * xi[c];
+                yv[r] = w;
             }
-            img[r] = v;
-            yv[r] = y ? y[r * m + i] : w;
             yy += yv[r] * yv[r];
-            yi += yv[r] * v;
+            yi += yv[r] * img[r];
         }
         b = yi / yy;
         if (!(b > 0.0)) return 0;
         if (!from_map) {
+            double e2 = 0.0, sz = 0.0;
             for (r = 0; r < N; ++r) {
                 double e = img[r] - b * yv[r];
-                res += e * e;
+                e2 += e * e;
                 sz += img[r] * img[r];
             }
-            res = sqrt(res) / (sqrt(sz) > 1.0 ? sqrt(sz) : 1.0);
-            if (res > worst) worst = res;
+            e2 /= sz > 1.0 ? sz : 1.0;
+            if (!(e2 <= worst2)) worst2 = e2;   /* NaN propagates */
         }
         if (i < M) {
             s->alpha[i] = a;
             s->beta[i] = b;
+            fin += a * 0.0 + b * 0.0;
         }
     }
     for (i = m; i < M; ++i) s->alpha[i] = s->beta[i] = 0.0;
     for (r = 0; r < N; ++r)
         for (c = r; c < N; ++c) {
-            double g = 0.0;
+            double g = (r == c) ? -1.0 : 0.0;
             int k;
             for (k = 0; k < N; ++k) g += U[k * N + r] * U[k * N + c];
-            g -= (r == c) ? 1.0 : 0.0;
-            if (fabs(g) > worst) worst = fabs(g);
+            if (!(fabs(g) <= worst)) worst = fabs(g);
         }
-    if (!(worst <= fmax(SNM_TOL_RES, 100.0 * tol_eq))) return 0;   /* also rejects NaN */
+    worst = fmax(worst, sqrt(worst2));
+    if (!(worst <= tol)) return 0;   /* also rejects NaN */
+    for (r = 0; r < N * N; ++r) fin += U[r] * 0.0;
+    for (r = 0; r < N; ++r) fin += t[r] * 0.0 + p[r] * 0.0;
+    if (fin != 0.0) return 0;       /* NaN iff a value is not finite */
     s->residual = worst;
-    for (r = 0; r < N * N; ++r) if (!isfinite(U[r])) return 0;
-    for (r = 0; r < N; ++r) if (!isfinite(t[r]) || !isfinite(p[r])) return 0;
-    for (i = 0; i < M && i < m; ++i) if (!isfinite(s->alpha[i]) || !isfinite(s->beta[i])) return 0;
     memcpy(s->U, U, sizeof s->U);
     memcpy(s->t, t, sizeof s->t);
     memcpy(s->p, p, sizeof s->p);
@@ -406,17 +461,31 @@ static int from_L(const double *x, const double *y, int m, snm_result_n3 *out)
         wv[0][0] = w1; wv[0][1] = w2; wv[1][0] = w1; wv[1][1] = -w2;
         wv[2][0] = -w1; wv[2][1] = w2; wv[3][0] = -w1; wv[3][1] = -w2; ncand = 4;
     }
-    for (k = 0; k < ncand; ++k) {
-        double u[N], p[N], U[N * N], t[N];
-        snm_solution_n3 s;
-        /* (31), (51), (37): a = (g1 w1, g2 w2, 0..), b = (w1, w2, 0..), p = V^T a, u = V^T b */
-        for (r = 0; r < N; ++r) {
-            u[r] = V[r * N + 0] * wv[k][0] + V[r * N + N - 1] * wv[k][1];
-            p[r] = V[r * N + 0] * sc[6] * wv[k][0] + V[r * N + N - 1] * sc[7] * wv[k][1];
+    /* candidate ncand-1-k is candidate k negated in (w_1, w_2), hence (-u, -p):
+     * the sign of p^T x_0 decides which of the two can pass (40) */
+    {
+        int keep[4], nkeep = 0, j;
+        for (k = 0; k < ncand / 2; ++k) {
+            double v = 0.0;
+            for (r = 0; r < N; ++r) v += (V[r * N + 0] * sc[6] * wv[k][0] + V[r * N + N - 1] * sc[7] * wv[k][1]) * x[r * m];
+            keep[k] = v > 0.0 ? k : (v < 0.0 ? ncand - 1 - k : -1);
         }
-        motion(L, sc[0], sc[1], u, p, U, t);
-        if (accept(x, y, m, L, out->from_map, U, t, p, tol_eq, &s) && out->nsol < SNM_N3_MAXSOL)
-            out->sol[out->nsol++] = s;
+        for (j = 0; j < ncand; ++j)          /* the kept ones, in candidate order */
+            for (k = 0; k < ncand / 2; ++k) if (keep[k] == j) keep[ncand / 2 + nkeep++] = j;
+        for (j = 0; j < nkeep; ++j) {
+            double u[N], p[N], U[N * N], t[N];
+            k = keep[ncand / 2 + j];
+            /* (31), (51), (37): a = (g1 w1, g2 w2, 0..), b = (w1, w2, 0..), p = V^T a, u = V^T b */
+            for (r = 0; r < N; ++r) {
+                u[r] = V[r * N + 0] * wv[k][0] + V[r * N + N - 1] * wv[k][1];
+                p[r] = V[r * N + 0] * sc[6] * wv[k][0] + V[r * N + N - 1] * sc[7] * wv[k][1];
+            }
+            motion(L, sc[0], sc[1], u, p, U, t);
+            if (out->nsol < SNM_N3_MAXSOL) {
+                if (accept(x, y, m, L, out->from_map, U, t, p, tol_eq, &out->sol[out->nsol])) out->nsol++;
+                else memset(&out->sol[out->nsol], 0, sizeof out->sol[0]);
+            }
+        }
     }
     if (out->nsol == 0) return fail(out, SNM_NO_POSITIVE_DEPTHS);
     out->status = out->nsol;
@@ -425,62 +494,71 @@ static int from_L(const double *x, const double *y, int m, snm_result_n3 *out)
 
 int snm_solve_n3(const double x[12], const double y[12], snm_result_n3 *out)
 {
-    double mnr[N * N], dx[M], dy[M], nx[M], ny[M], L[N * N];
-    double c[N], d[N], Z[N * N], det, detx, dety, scale, tol_eq;
-    int i, r, k, eps = 0;
+    double xv[M][N], yv[M][N], ix[M], iy[M], cx[N][N], cy[N][N], dx[M], dy[M], kk[N];
+    double z = 0.0, hmin = 1.0, det, scale;
+    int i, r, eps = 0;
     if (!x || !y || !out) return SNM_NULL_ARGUMENT;
     memset(out, 0, sizeof *out);
-    for (i = 0; i < N * M; ++i)
-        if (!isfinite(x[i]) || !isfinite(y[i])) return fail(out, SNM_NONFINITE_INPUT);
-    /* (1), (4): all 2(n+1) minors from the two LU solves x_{n+1} = X c, y_{n+1} = Y d
-     * (Cramer: det X_j^ = (-1)^(n-1-j) c_j det X for j < n, and det X_(n+1)^ = det X;
-     * derive eq_4), tested by the scale-free Hadamard ratio |det| / prod |columns| */
+    for (i = 0; i < N * M; ++i) z += x[i] * 0.0 + y[i] * 0.0;      /* NaN iff an entry is not finite */
+    if (z != 0.0) return fail(out, SNM_NONFINITE_INPUT);
     for (i = 0; i < M; ++i) {
-        nx[i] = col_norm(x, i);
-        ny[i] = col_norm(y, i);
-        if (!(nx[i] > 0.0) || !(ny[i] > 0.0)) return fail(out, SNM_NOT_GENERAL_POSITION);
-    }
-    for (r = 0; r < N; ++r) for (k = 0; k < N; ++k) mnr[r * N + k] = x[r * M + k];
-    for (r = 0; r < N; ++r) c[r] = x[r * M + N];
-    if (!lu_solve(mnr, c, 1, &detx)) return fail(out, SNM_NOT_GENERAL_POSITION);
-    for (r = 0; r < N; ++r) for (k = 0; k < N; ++k) mnr[r * N + k] = y[r * M + k];
-    for (r = 0; r < N; ++r) d[r] = y[r * M + N];
-    if (!lu_solve(mnr, d, 1, &dety)) return fail(out, SNM_NOT_GENERAL_POSITION);
-    {
-        double px = 1.0, py = 1.0, hmin = 1.0;
-        for (i = 0; i < M; ++i) { px *= nx[i]; py *= ny[i]; }
-        for (i = 0; i < M; ++i) {
-            double sg = (i < N && (N - 1 - i) % 2) ? -1.0 : 1.0, hx, hy;
-            dx[i] = i < N ? sg * c[i] * detx : detx;
-            dy[i] = i < N ? sg * d[i] * dety : dety;
-            hx = fabs(dx[i]) / (px / nx[i]);
-            hy = fabs(dy[i]) / (py / ny[i]);
-            if (!(hx > SNM_TOL_GP) || !(hy > SNM_TOL_GP)) return fail(out, SNM_NOT_GENERAL_POSITION);
-            hmin = fmin(hmin, fmin(hx, hy));
+        double a = 0.0, b = 0.0;
+        for (r = 0; r < N; ++r) {
+            xv[i][r] = x[r * M + i];
+            yv[i][r] = y[r * M + i];
+            a += xv[i][r] * xv[i][r];
+            b += yv[i][r] * yv[i][r];
         }
-        tol_eq = fmax(SNM_TOL_EQ, 64.0 * DBL_EPSILON / hmin);
-        out->tol_eq = tol_eq;
-        out->tol_kappa = SNM_TOL_KAPPA * DBL_EPSILON / hmin;
+        if (!(a > 0.0) || !(b > 0.0) || !(a < HUGE_VAL) || !(b < HUGE_VAL)) return fail(out, SNM_NOT_GENERAL_POSITION);
+        ix[i] = 1.0 / sqrt(a);
+        iy[i] = 1.0 / sqrt(b);
     }
-    /* (5) */
+    /* (4): the rows of adj X are x_1 x x_2, x_2 x x_0, x_0 x x_1, so the
+     * minors det X_j^ (column j left out, derive eq_4) are c_0, -c_1, c_2 and
+     * det X, with c_j = (adj X)_j x_3 = det X (X^-1 x_3)_j; the Hadamard ratio
+     * of a minor is |minor| / prod |columns| (from the data as given: scaling
+     * the columns to unit length would round their directions once more) */
+#define SNM_CROSS(o, a, b) ((o)[0] = (a)[1] * (b)[2] - (a)[2] * (b)[1], \
+                            (o)[1] = (a)[2] * (b)[0] - (a)[0] * (b)[2], \
+                            (o)[2] = (a)[0] * (b)[1] - (a)[1] * (b)[0])
+#define SNM_DOT(a, b) ((a)[0] * (b)[0] + (a)[1] * (b)[1] + (a)[2] * (b)[2])
+    SNM_CROSS(cx[0], xv[1], xv[2]); SNM_CROSS(cx[1], xv[2], xv[0]); SNM_CROSS(cx[2], xv[0], xv[1]);
+    SNM_CROSS(cy[0], yv[1], yv[2]); SNM_CROSS(cy[1], yv[2], yv[0]); SNM_CROSS(cy[2], yv[0], yv[1]);
+    dx[0] = SNM_DOT(cx[0], xv[3]); dx[1] = -SNM_DOT(cx[1], xv[3]); dx[2] = SNM_DOT(cx[2], xv[3]);
+    dx[3] = SNM_DOT(cx[0], xv[0]);
+    dy[0] = SNM_DOT(cy[0], yv[3]); dy[1] = -SNM_DOT(cy[1], yv[3]); dy[2] = SNM_DOT(cy[2], yv[3]);
+    dy[3] = SNM_DOT(cy[0], yv[0]);
     for (i = 0; i < M; ++i) {
-        int e = (dx[i] > 0.0) == (dy[i] > 0.0) ? 1 : -1;
+        double px = 1.0, py = 1.0, hx, hy;
+        int j, e = (dx[i] > 0.0) == (dy[i] > 0.0) ? 1 : -1;
+        for (j = 0; j < M; ++j) if (j != i) { px *= ix[j]; py *= iy[j]; }
+        hx = fabs(dx[i]) * px;
+        hy = fabs(dy[i]) * py;
+        if (!(hx > SNM_TOL_GP) || !(hy > SNM_TOL_GP)) return fail(out, SNM_NOT_GENERAL_POSITION);
+        hmin = hx < hmin ? hx : hmin;
+        hmin = hy < hmin ? hy : hmin;
         if (i == 0) eps = e;
-        else if (e != eps) return fail(out, SNM_INCONSISTENT_SIGNS);
+        else if (e != eps) eps = 0;
     }
+    out->tol_eq = 64.0 * DBL_EPSILON / hmin > SNM_TOL_EQ ? 64.0 * DBL_EPSILON / hmin : SNM_TOL_EQ;
+    out->tol_kappa = SNM_TOL_KAPPA * DBL_EPSILON / hmin;
+    /* (5) */
+    if (eps == 0) return fail(out, SNM_INCONSISTENT_SIGNS);
     out->eps = eps;
-    /* (2) with the sign rule: L = Y diag(d/c) X^{-1}, scaled by |det|^(-1/n) > 0,
-     * det(Y diag(d/c) X^{-1}) = det Y prod(d/c) / det X */
-    det = dety / detx;
-    for (k = 0; k < N; ++k) det *= d[k] / c[k];
-    /* L^T = X^{-T} (Y diag(d/c))^T: solve X^T Z = (Y diag(d/c))^T */
-    for (r = 0; r < N; ++r) for (k = 0; k < N; ++k) mnr[r * N + k] = x[k * M + r];
-    for (k = 0; k < N; ++k) for (r = 0; r < N; ++r) Z[k * N + r] = y[r * M + k] * d[k] / c[k];
-    if (!lu_solve(mnr, Z, N, NULL)) return fail(out, SNM_NOT_GENERAL_POSITION);
-    if (!(det != 0.0) || !isfinite(det)) return fail(out, SNM_NOT_GENERAL_POSITION);
-    scale = 1.0 / cbrt(fabs(det));
-    for (r = 0; r < N; ++r) for (k = 0; k < N; ++k) L[r * N + k] = Z[k * N + r] * scale;
-    memcpy(out->L, L, sizeof L);
+    /* (2) with the sign rule: L = Y diag(d/c) X^-1 = sum_j (c^y_j / c^x_j) y_j (adj X)_j / det Y,
+     * and det of the sum = det Y det X^2 prod_j (c^y_j / c^x_j); scaled to |det L| = 1 */
+    kk[0] = dy[0] / dx[0];
+    kk[1] = dy[1] / dx[1];
+    kk[2] = dy[2] / dx[2];
+    det = dy[3] * dx[3] * dx[3] * kk[0] * kk[1] * kk[2];
+    if (!(det != 0.0) || !(fabs(det) < HUGE_VAL)) return fail(out, SNM_NOT_GENERAL_POSITION);
+    scale = (dy[3] > 0.0 ? 1.0 : -1.0) / cbrt(fabs(det));
+    for (i = 0; i < N; ++i) kk[i] *= scale;
+    for (r = 0; r < N; ++r)
+        for (i = 0; i < N; ++i)
+            out->L[r * N + i] = kk[0] * yv[0][r] * cx[0][i] + kk[1] * yv[1][r] * cx[1][i] + kk[2] * yv[2][r] * cx[2][i];
+#undef SNM_CROSS
+#undef SNM_DOT
     return from_L(x, y, M, out);
 }
 

@@ -202,59 +202,60 @@ static int accept(const double *x, const double *y, int m, const double *Lm, int
                   const double U[N * N], const double t[N], const double p[N], double tol_eq,
                   snm_solution_n4 *s)
 {
-    double pn = 0.0, worst = 0.0;
+    const double tol = fmax(SNM_TOL_RES, 100.0 * tol_eq);
+    double pn = 0.0, worst2 = 0.0, worst = 0.0, fin = 0.0;
     int i, r, c;
     for (r = 0; r < N; ++r) pn += p[r] * p[r];
-    for (i = 0; i < m; ++i) {         /* p^T x_i > tol |p| |x_i|, squared (no sqrt) */
-        double v = 0.0, nx = 0.0;
-        for (r = 0; r < N; ++r) { v += p[r] * x[r * m + i]; nx += x[r * m + i] * x[r * m + i]; }
-        if (!(v > 0.0 && v * v > SNM_TOL_DEPTH * SNM_TOL_DEPTH * pn * nx)) return 0;
-    }
     for (i = 0; i < m; ++i) {
-        double img[N], yv[N], yy = 0.0, yi = 0.0, res = 0.0, sz = 0.0, px = 0.0, a, b;
-        for (r = 0; r < N; ++r) px += p[r] * x[r * m + i];
+        double xi[N], img[N], yv[N], px = 0.0, nx = 0.0, yy = 0.0, yi = 0.0, a, b;
+        for (r = 0; r < N; ++r) { xi[r] = x[r * m + i]; px += p[r] * xi[r]; nx += xi[r] * xi[r]; }
+        /* (40): p^T x_i > tol |p| |x_i|, squared (no sqrt) */
+        if (!(px > 0.0 && px * px > SNM_TOL_DEPTH * SNM_TOL_DEPTH * pn * nx)) return 0;
         a = 1.0 / px;
         for (r = 0; r < N; ++r) {
-            double v = t[r], w = 0.0;
-            for (c = 0; c < N; ++c) {
-                v += U[r * N + c] * x[c * m + i] * a;
-                if (!y) w += Lm[r * N + c] * x[c * m + i];
+            double v = 0.0, w = 0.0;
+            for (c = 0; c < N; ++c) v += U[r * N + c] * xi[c];
+            img[r] = t[r] + a * v;
+            if (y) yv[r] = y[r * m + i];
+            else {
+                for (c = 0; c < N; ++c) w += Lm[r * N + c] * xi[c];
+                yv[r] = w;
             }
-            img[r] = v;
-            yv[r] = y ? y[r * m + i] : w;
             yy += yv[r] * yv[r];
-            yi += yv[r] * v;
+            yi += yv[r] * img[r];
         }
         b = yi / yy;
         if (!(b > 0.0)) return 0;
         if (!from_map) {
+            double e2 = 0.0, sz = 0.0;
             for (r = 0; r < N; ++r) {
                 double e = img[r] - b * yv[r];
-                res += e * e;
+                e2 += e * e;
                 sz += img[r] * img[r];
             }
-            res = sqrt(res) / (sqrt(sz) > 1.0 ? sqrt(sz) : 1.0);
-            if (res > worst) worst = res;
+            e2 /= sz > 1.0 ? sz : 1.0;
+            if (!(e2 <= worst2)) worst2 = e2;   /* NaN propagates */
         }
         if (i < M) {
             s->alpha[i] = a;
             s->beta[i] = b;
+            fin += a * 0.0 + b * 0.0;
         }
     }
     for (i = m; i < M; ++i) s->alpha[i] = s->beta[i] = 0.0;
     for (r = 0; r < N; ++r)
         for (c = r; c < N; ++c) {
-            double g = 0.0;
+            double g = (r == c) ? -1.0 : 0.0;
             int k;
             for (k = 0; k < N; ++k) g += U[k * N + r] * U[k * N + c];
-            g -= (r == c) ? 1.0 : 0.0;
-            if (fabs(g) > worst) worst = fabs(g);
+            if (!(fabs(g) <= worst)) worst = fabs(g);
         }
-    if (!(worst <= fmax(SNM_TOL_RES, 100.0 * tol_eq))) return 0;   /* also rejects NaN */
+    worst = fmax(worst, sqrt(worst2));
+    if (!(worst <= tol)) return 0;   /* also rejects NaN */
+    for (r = 0; r < N * N; ++r) fin += U[r] * 0.0;
+    for (r = 0; r < N; ++r) fin += t[r] * 0.0 + p[r] * 0.0;
+    if (fin != 0.0) return 0;       /* NaN iff a value is not finite */
     s->residual = worst;
-    for (r = 0; r < N * N; ++r) if (!isfinite(U[r])) return 0;
-    for (r = 0; r < N; ++r) if (!isfinite(t[r]) || !isfinite(p[r])) return 0;
-    for (i = 0; i < M && i < m; ++i) if (!isfinite(s->alpha[i]) || !isfinite(s->beta[i])) return 0;
     memcpy(s->U, U, sizeof s->U);
     memcpy(s->t, t, sizeof s->t);
     memcpy(s->p, p, sizeof s->p);
@@ -426,17 +427,31 @@ static int from_L(const double *x, const double *y, int m, snm_result_n4 *out)
         wv[0][0] = w1; wv[0][1] = w2; wv[1][0] = w1; wv[1][1] = -w2;
         wv[2][0] = -w1; wv[2][1] = w2; wv[3][0] = -w1; wv[3][1] = -w2; ncand = 4;
     }
-    for (k = 0; k < ncand; ++k) {
-        double u[N], p[N], U[N * N], t[N];
-        snm_solution_n4 s;
-        /* (31), (51), (37): a = (g1 w1, g2 w2, 0..), b = (w1, w2, 0..), p = V^T a, u = V^T b */
-        for (r = 0; r < N; ++r) {
-            u[r] = V[r * N + 0] * wv[k][0] + V[r * N + N - 1] * wv[k][1];
-            p[r] = V[r * N + 0] * sc[6] * wv[k][0] + V[r * N + N - 1] * sc[7] * wv[k][1];
+    /* candidate ncand-1-k is candidate k negated in (w_1, w_2), hence (-u, -p):
+     * the sign of p^T x_0 decides which of the two can pass (40) */
+    {
+        int keep[4], nkeep = 0, j;
+        for (k = 0; k < ncand / 2; ++k) {
+            double v = 0.0;
+            for (r = 0; r < N; ++r) v += (V[r * N + 0] * sc[6] * wv[k][0] + V[r * N + N - 1] * sc[7] * wv[k][1]) * x[r * m];
+            keep[k] = v > 0.0 ? k : (v < 0.0 ? ncand - 1 - k : -1);
         }
-        motion(L, sc[0], sc[1], u, p, U, t);
-        if (accept(x, y, m, L, out->from_map, U, t, p, tol_eq, &s) && out->nsol < SNM_N4_MAXSOL)
-            out->sol[out->nsol++] = s;
+        for (j = 0; j < ncand; ++j)          /* the kept ones, in candidate order */
+            for (k = 0; k < ncand / 2; ++k) if (keep[k] == j) keep[ncand / 2 + nkeep++] = j;
+        for (j = 0; j < nkeep; ++j) {
+            double u[N], p[N], U[N * N], t[N];
+            k = keep[ncand / 2 + j];
+            /* (31), (51), (37): a = (g1 w1, g2 w2, 0..), b = (w1, w2, 0..), p = V^T a, u = V^T b */
+            for (r = 0; r < N; ++r) {
+                u[r] = V[r * N + 0] * wv[k][0] + V[r * N + N - 1] * wv[k][1];
+                p[r] = V[r * N + 0] * sc[6] * wv[k][0] + V[r * N + N - 1] * sc[7] * wv[k][1];
+            }
+            motion(L, sc[0], sc[1], u, p, U, t);
+            if (out->nsol < SNM_N4_MAXSOL) {
+                if (accept(x, y, m, L, out->from_map, U, t, p, tol_eq, &out->sol[out->nsol])) out->nsol++;
+                else memset(&out->sol[out->nsol], 0, sizeof out->sol[0]);
+            }
+        }
     }
     if (out->nsol == 0) return fail(out, SNM_NO_POSITIVE_DEPTHS);
     out->status = out->nsol;
