@@ -94,10 +94,10 @@ static void start_n3(const double L[9], double V[9])
     for (k = 0; k < 9; ++k) V[k] = (k % 4 == 0) ? 1.0 : 0.0;
     if (!(p2 > 0.0) || !isfinite(p2)) return;
     pp = sqrt(p2 / 6.0);
-    {
-        double b00 = (s[0] - q) / pp, b11 = (s[3] - q) / pp, b22 = (s[5] - q) / pp;
-        double b01 = s[1] / pp, b02 = s[2] / pp, b12 = s[4] / pp;
-        r = 0.5 * (b00 * (b11 * b22 - b12 * b12) - b01 * (b01 * b22 - b12 * b02) + b02 * (b01 * b12 - b11 * b02));
+    {   /* r = det((S - q I) / pp) / 2 */
+        double b00 = s[0] - q, b11 = s[3] - q, b22 = s[5] - q, b01 = s[1], b02 = s[2], b12 = s[4];
+        r = (b00 * (b11 * b22 - b12 * b12) - b01 * (b01 * b22 - b12 * b02) + b02 * (b01 * b12 - b11 * b02)) /
+            (2.0 * pp * pp * pp);
     }
     r = r < -1.0 ? -1.0 : (r > 1.0 ? 1.0 : r);
     phi = acos(r) / 3.0;
@@ -141,7 +141,7 @@ static void svd_jacobi(const double L[N * N], double sigma[N], double V[N * N])
                     b += A[r * N + j] * A[r * N + j];
                     g += A[r * N + i] * A[r * N + j];
                 }
-                if (g == 0.0 || fabs(g) <= 4e-16 * sqrt(a * b)) continue;
+                if (g * g <= 1.6e-31 * a * b) continue;      /* |g| <= 4e-16 sqrt(a b) */
                 rotated = 1;
                 zeta = (b - a) / (2.0 * g);
                 tt = (zeta >= 0.0 ? 1.0 : -1.0) / (fabs(zeta) + sqrt(1.0 + zeta * zeta));
@@ -241,7 +241,7 @@ static int accept(const double *x, const double *y, int m, const double *Lm, int
                   snm_solution_n3 *s)
 {
     const double tol = fmax(SNM_TOL_RES, 100.0 * tol_eq);
-    double pn = 0.0, worst2 = 0.0, worst = 0.0, fin = 0.0;
+    double pn = 0.0, wn = 0.0, wd = 1.0, worst = 0.0, fin = 0.0;   /* worst residual^2 = wn / wd */
     int i, r, c;
     for (r = 0; r < N; ++r) pn += p[r] * p[r];
     for (i = 0; i < m; ++i) {
@@ -271,8 +271,8 @@ static int accept(const double *x, const double *y, int m, const double *Lm, int
                 e2 += e * e;
                 sz += img[r] * img[r];
             }
-            e2 /= sz > 1.0 ? sz : 1.0;
-            if (!(e2 <= worst2)) worst2 = e2;   /* NaN propagates */
+            sz = sz > 1.0 ? sz : 1.0;
+            if (!(e2 * wd <= wn * sz)) { wn = e2; wd = sz; }   /* NaN propagates */
         }
         if (i < M) {
             s->alpha[i] = a;
@@ -288,7 +288,8 @@ static int accept(const double *x, const double *y, int m, const double *Lm, int
             for (k = 0; k < N; ++k) g += U[k * N + r] * U[k * N + c];
             if (!(fabs(g) <= worst)) worst = fabs(g);
         }
-    worst = fmax(worst, sqrt(worst2));
+    wn = sqrt(wn / wd);
+    worst = wn > worst || wn != wn ? wn : worst;
     if (!(worst <= tol)) return 0;   /* also rejects NaN */
     for (r = 0; r < N * N; ++r) fin += U[r] * 0.0;
     for (r = 0; r < N; ++r) fin += t[r] * 0.0 + p[r] * 0.0;
@@ -495,12 +496,10 @@ static int from_L(const double *x, const double *y, int m, snm_result_n3 *out)
 int snm_solve_n3(const double x[12], const double y[12], snm_result_n3 *out)
 {
     double xv[M][N], yv[M][N], ix[M], iy[M], cx[N][N], cy[N][N], dx[M], dy[M], kk[N];
-    double z = 0.0, hmin = 1.0, det, scale;
+    double hmin = 1.0, det, scale;
     int i, r, eps = 0;
     if (!x || !y || !out) return SNM_NULL_ARGUMENT;
     memset(out, 0, sizeof *out);
-    for (i = 0; i < N * M; ++i) z += x[i] * 0.0 + y[i] * 0.0;      /* NaN iff an entry is not finite */
-    if (z != 0.0) return fail(out, SNM_NONFINITE_INPUT);
     for (i = 0; i < M; ++i) {
         double a = 0.0, b = 0.0;
         for (r = 0; r < N; ++r) {
@@ -509,7 +508,11 @@ int snm_solve_n3(const double x[12], const double y[12], snm_result_n3 *out)
             a += xv[i][r] * xv[i][r];
             b += yv[i][r] * yv[i][r];
         }
-        if (!(a > 0.0) || !(b > 0.0) || !(a < HUGE_VAL) || !(b < HUGE_VAL)) return fail(out, SNM_NOT_GENERAL_POSITION);
+        if (!(a > 0.0 && b > 0.0 && a < HUGE_VAL && b < HUGE_VAL)) {   /* zero, or inf or NaN somewhere */
+            for (i = 0; i < N * M; ++i)
+                if (!isfinite(x[i]) || !isfinite(y[i])) return fail(out, SNM_NONFINITE_INPUT);
+            return fail(out, SNM_NOT_GENERAL_POSITION);
+        }
         ix[i] = 1.0 / sqrt(a);
         iy[i] = 1.0 / sqrt(b);
     }

@@ -87,7 +87,7 @@ static void svd_jacobi(const double L[N * N], double sigma[N], double V[N * N])
                     b += A[r * N + j] * A[r * N + j];
                     g += A[r * N + i] * A[r * N + j];
                 }
-                if (g == 0.0 || fabs(g) <= 4e-16 * sqrt(a * b)) continue;
+                if (g * g <= 1.6e-31 * a * b) continue;      /* |g| <= 4e-16 sqrt(a b) */
                 rotated = 1;
                 zeta = (b - a) / (2.0 * g);
                 tt = (zeta >= 0.0 ? 1.0 : -1.0) / (fabs(zeta) + sqrt(1.0 + zeta * zeta));
@@ -203,7 +203,7 @@ static int accept(const double *x, const double *y, int m, const double *Lm, int
                   snm_solution_n4 *s)
 {
     const double tol = fmax(SNM_TOL_RES, 100.0 * tol_eq);
-    double pn = 0.0, worst2 = 0.0, worst = 0.0, fin = 0.0;
+    double pn = 0.0, wn = 0.0, wd = 1.0, worst = 0.0, fin = 0.0;   /* worst residual^2 = wn / wd */
     int i, r, c;
     for (r = 0; r < N; ++r) pn += p[r] * p[r];
     for (i = 0; i < m; ++i) {
@@ -233,8 +233,8 @@ static int accept(const double *x, const double *y, int m, const double *Lm, int
                 e2 += e * e;
                 sz += img[r] * img[r];
             }
-            e2 /= sz > 1.0 ? sz : 1.0;
-            if (!(e2 <= worst2)) worst2 = e2;   /* NaN propagates */
+            sz = sz > 1.0 ? sz : 1.0;
+            if (!(e2 * wd <= wn * sz)) { wn = e2; wd = sz; }   /* NaN propagates */
         }
         if (i < M) {
             s->alpha[i] = a;
@@ -250,7 +250,8 @@ static int accept(const double *x, const double *y, int m, const double *Lm, int
             for (k = 0; k < N; ++k) g += U[k * N + r] * U[k * N + c];
             if (!(fabs(g) <= worst)) worst = fabs(g);
         }
-    worst = fmax(worst, sqrt(worst2));
+    wn = sqrt(wn / wd);
+    worst = wn > worst || wn != wn ? wn : worst;
     if (!(worst <= tol)) return 0;   /* also rejects NaN */
     for (r = 0; r < N * N; ++r) fin += U[r] * 0.0;
     for (r = 0; r < N; ++r) fin += t[r] * 0.0 + p[r] * 0.0;
