@@ -1,7 +1,8 @@
 """Benchmark of the generated C backend for n = 3..6 (one run, medians):
 
 * ns per solve in a C batch loop over 1000 generic instances (cc -O2, the
-  flags the ctypes backend uses; and -O3 -march=native for reference);
+  flags the ctypes backend uses; -O3, which unrolls the fixed-size loops; and
+  -O3 -march=native, which on this machine's AVX-512 CPU is the slowest);
 * ns per call through Python: ctypes (including the list -> double[] copies)
   and verify.cfast (cffi extension, float64 arrays in, (status, U, t, p) out).
 """
@@ -45,12 +46,13 @@ def main():
     count = 1000
     import numpy as np
     from verify import cfast
-    print(f"{'n':>2} {'C loop -O2 ns':>14} {'C loop -O3 native ns':>21} {'ctypes call ns':>15} {'cffi call ns':>13}")
+    print(f"{'n':>2} {'C loop -O2 ns':>14} {'C loop -O3 ns':>14} {'C loop -O3 native ns':>21} "
+          f"{'ctypes call ns':>15} {'cffi call ns':>13}")
     for n in (3, 4, 5, 6):
         probs = [instances.make(n, "generic", s, digits=25) for s in range(count)]
         flat = [(floats(p.x), floats(p.y)) for p in probs]
         out = [c_loop_ns(n, [x for x, _ in flat], [y for _, y in flat], flags)
-               for flags in (["-O2"], ["-O3", "-march=native"])]
+               for flags in (["-O2"], ["-O3"], ["-O3", "-march=native"])]
         cbackend.library(n)
         ts = []
         for _ in range(5):
@@ -66,7 +68,8 @@ def main():
             for x, y in arrs:
                 solve(x, y)
             tf.append((time.perf_counter() - t0) / count * 1e9)
-        print(f"{n:>2} {out[0]:>14.0f} {out[1]:>21.0f} {statistics.median(ts):>15.0f} {statistics.median(tf):>13.0f}")
+        print(f"{n:>2} {out[0]:>14.0f} {out[1]:>14.0f} {out[2]:>21.0f} {statistics.median(ts):>15.0f} "
+              f"{statistics.median(tf):>13.0f}")
 
 
 if __name__ == "__main__":
