@@ -158,6 +158,179 @@ def motion_block(n: int, lang: str = "c"):
     return code, ops
 
 
+def _sum(terms):
+    return " + ".join(terms)
+
+
+def accept_code(n: int) -> str:
+    """C for accept(): (40) and every condition of (1) for one candidate,
+    unrolled over the coordinates (the loop over the m points stays)."""
+    N = range(n)
+    xs = [f"x{r}" for r in N]
+    pt = lambda r: f"{r} * m + i" if r > 1 else ("m + i" if r == 1 else "i")
+    L = []
+    w = L.append
+    w("/* (40) and every condition of (1); 1 if (U, t, p) is a solution, with its")
+    w(" * depths and residual in *s.  x, y: N x m row-major (stride m).  y == NULL")
+    w(" * (the map entry point without y): y_i is taken as Lm x_i.  from_map: the")
+    w(" * candidate comes from a given map, so y_i only has to see a positive depth")
+    w(" * b_i (no residual against y_i, which may be noisy); the depths of the first")
+    w(" * min(m, M) points are stored.  Unrolled over the coordinates. */")
+    w(f"static int accept(const double *x, const double *y, int m, const double *Lm, int from_map,")
+    w(f"                  const double U[N * N], const double t[N], const double p[N], double tol_eq,")
+    w(f"                  snm_solution_n{n} *s)")
+    w("{")
+    w("    const double tol = 100.0 * tol_eq > SNM_TOL_RES ? 100.0 * tol_eq : SNM_TOL_RES;")
+    w(f"    const double dt2 = SNM_TOL_DEPTH * SNM_TOL_DEPTH * ({_sum(f'p[{r}] * p[{r}]' for r in N)});")
+    w("    double wn = 0.0, wd = 1.0, worst = 0.0, g, fin = 0.0;   /* worst residual^2 of (1) = wn / wd */")
+    w("    int i;")
+    w("    for (i = 0; i < m; ++i) {")
+    w("        const double " + ", ".join(f"x{r} = x[{pt(r)}]" for r in N) + ";")
+    w(f"        const double px = {_sum(f'p[{r}] * x{r}' for r in N)};")
+    w("        double a, b, yy, yi, " + ", ".join(f"q{r}, y{r}" for r in N) + ";")
+    w("        /* (40): p^T x_i > tol |p| |x_i|, squared */")
+    w(f"        if (!(px > 0.0 && px * px > dt2 * ({_sum(f'x{r} * x{r}' for r in N)}))) return 0;")
+    w("        a = 1.0 / px;")
+    for r in N:
+        w(f"        q{r} = t[{r}] + a * ({_sum(f'U[{r * n + c}] * x{c}' for c in N)});")
+    w("        if (y) {")
+    w("            " + " ".join(f"y{r} = y[{pt(r)}];" for r in N))
+    w("        } else {")
+    for r in N:
+        w(f"            y{r} = {_sum(f'Lm[{r * n + c}] * x{c}' for c in N)};")
+    w("        }")
+    w(f"        yy = {_sum(f'y{r} * y{r}' for r in N)};")
+    w(f"        yi = {_sum(f'y{r} * q{r}' for r in N)};")
+    w("        b = yi / yy;")
+    w("        if (!(b > 0.0)) return 0;")
+    w("        if (!from_map) {   /* |U a_i x_i + t - b_i y_i| / max(1, |U a_i x_i + t|) */")
+    w("            const double " + ", ".join(f"e{r} = q{r} - b * y{r}" for r in N) + ";")
+    w(f"            const double ee = {_sum(f'e{r} * e{r}' for r in N)}, sz = {_sum(f'q{r} * q{r}' for r in N)};")
+    w("            const double den = sz > 1.0 ? sz : 1.0;")
+    w("            if (!(ee * wd <= wn * den)) { wn = ee; wd = den; }   /* NaN propagates */")
+    w("        }")
+    w("        if (i < M) {")
+    w("            s->alpha[i] = a;")
+    w("            s->beta[i] = b;")
+    w("            fin += a * 0.0 + b * 0.0;")
+    w("        }")
+    w("    }")
+    w("    for (i = m; i < M; ++i) s->alpha[i] = s->beta[i] = 0.0;")
+    w("    /* U^T U = I */")
+    for r in N:
+        for c in range(r, n):
+            d = " - 1.0" if r == c else ""
+            w(f"    g = fabs({_sum(f'U[{k * n + r}] * U[{k * n + c}]' for k in N)}{d});")
+            w("    if (!(g <= worst)) worst = g;")
+    w("    wn = sqrt(wn / wd);")
+    w("    if (!(wn <= worst)) worst = wn;")
+    w("    if (!(worst <= tol)) return 0;   /* also rejects NaN */")
+    w(f"    fin += {_sum(f'U[{k}] * 0.0' for k in range(n * n))};")
+    w(f"    fin += {_sum(f't[{k}] * 0.0 + p[{k}] * 0.0' for k in N)};")
+    w("    if (fin != 0.0) return 0;       /* NaN iff a value is not finite */")
+    w("    s->residual = worst;")
+    w("    memcpy(s->U, U, sizeof s->U);")
+    w("    memcpy(s->t, t, sizeof s->t);")
+    w("    memcpy(s->p, p, sizeof s->p);")
+    w("    return 1;")
+    w("}")
+    return "\n".join(L) + "\n"
+
+
+def jacobi_code(n: int) -> str:
+    """C for svd_jacobi() (15): the one-sided Jacobi iteration with its inner
+    loops over the n coordinates unrolled (the loops over sweeps and column
+    pairs stay).  n = 3 starts from start_n3(), n >= 4 from the identity."""
+    R = range(n)
+    L = []
+    w = L.append
+    w("static void svd_jacobi(const double L[N * N], double sigma[N], double V[N * N])")
+    w("{")
+    w("    double A[N * N];")
+    w("    int sweep, i, j, r;")
+    if n == 3:
+        w("    start_n3(L, V);")
+        w("    for (r = 0; r < N; ++r) {   /* A = L V */")
+        for k in R:
+            w(f"        A[r * N + {k}] = {_sum(f'L[r * N + {c}] * V[{c * n + k}]' for c in R)};")
+        w("    }")
+    else:
+        w("    memcpy(A, L, sizeof A);")
+        w("    for (r = 0; r < N * N; ++r) V[r] = 0.0;")
+        w("    for (r = 0; r < N; ++r) V[r * N + r] = 1.0;")
+    w("    for (sweep = 0; sweep < 60; ++sweep) {")
+    w("        int rotated = 0;")
+    w("        double maxtt = 0.0;")
+    w("        for (i = 0; i < N - 1; ++i)")
+    w("            for (j = i + 1; j < N; ++j) {")
+    w(f"                const double a = {_sum(f'A[{r * n} + i] * A[{r * n} + i]' for r in R)};")
+    w(f"                const double b = {_sum(f'A[{r * n} + j] * A[{r * n} + j]' for r in R)};")
+    w(f"                const double g = {_sum(f'A[{r * n} + i] * A[{r * n} + j]' for r in R)};")
+    w("                double zeta, tt, cs, sn, s0, s1;")
+    w("                if (g * g <= 1.6e-31 * a * b) continue;      /* |g| <= 4e-16 sqrt(a b) */")
+    w("                rotated = 1;")
+    w("                zeta = (b - a) / (2.0 * g);")
+    w("                tt = (zeta >= 0.0 ? 1.0 : -1.0) / (fabs(zeta) + sqrt(1.0 + zeta * zeta));")
+    w("                cs = 1.0 / sqrt(1.0 + tt * tt);")
+    w("                sn = cs * tt;")
+    w("                if (fabs(tt) > maxtt) maxtt = fabs(tt);")
+    for M_ in ("A", "V"):
+        for r in R:
+            w(f"                s0 = {M_}[{r * n} + i]; s1 = {M_}[{r * n} + j]; "
+              f"{M_}[{r * n} + i] = cs * s0 - sn * s1; {M_}[{r * n} + j] = sn * s0 + cs * s1;")
+    w("            }")
+    w("        /* convergence is quadratic: after a sweep whose rotations all had")
+    w("         * |tan| < 1e-8 the next one would rotate by about 1e-16 */")
+    w("        if (!rotated || maxtt < 1e-8) break;")
+    w("    }")
+    for k in R:
+        w(f"    sigma[{k}] = sqrt({_sum(f'A[{r * n + k}] * A[{r * n + k}]' for r in R)});")
+    w("    /* selection sort by sigma, ascending, moving V's columns along */")
+    w("    for (i = 0; i < N - 1; ++i) {")
+    w("        int best = i;")
+    w("        for (j = i + 1; j < N; ++j) if (sigma[j] < sigma[best]) best = j;")
+    w("        if (best != i) {")
+    w("            double s = sigma[i]; sigma[i] = sigma[best]; sigma[best] = s;")
+    w("            for (r = 0; r < N; ++r) { s = V[r * N + i]; V[r * N + i] = V[r * N + best]; V[r * N + best] = s; }")
+    w("        }")
+    w("    }")
+    w("}")
+    return "\n".join(L) + "\n"
+
+
+def candidates_code(n: int) -> str:
+    """C for the candidates of (49)-(51) in from_L(), unrolled over the n
+    coordinates: wv[k] = (w_1, w_2) of candidate k; candidate ncand-1-k is
+    candidate k negated, i.e. (-u, -p) with the same U, so the sign of
+    p^T x_0 picks the one of each pair that can pass (40)."""
+    R = range(n)
+    pt = lambda r: "x[0]" if r == 0 else ("x[m]" if r == 1 else f"x[{r} * m]")
+    L = []
+    w = L.append
+    w("    /* candidate ncand-1-k is candidate k negated in (w_1, w_2), hence (-u, -p)")
+    w("     * with the same U: the sign of p^T x_0 decides which of the two can pass (40) */")
+    w("    {")
+    w("        int keep[2], nkeep = 0, j;")
+    w("        for (k = 0; k < ncand / 2; ++k) {")
+    w("            const double pa = sc[6] * wv[k][0], pb = sc[7] * wv[k][1];")
+    w(f"            const double v = {_sum(f'(V[{r * n}] * pa + V[{r * n + n - 1}] * pb) * {pt(r)}' for r in R)};")
+    w("            if (v > 0.0) keep[nkeep++] = k;")
+    w("            else if (v < 0.0) keep[nkeep++] = ncand - 1 - k;")
+    w("        }")
+    w("        if (nkeep == 2 && keep[0] > keep[1]) { j = keep[0]; keep[0] = keep[1]; keep[1] = j; }   /* candidate order */")
+    w("        for (j = 0; j < nkeep && out->nsol < SNM_N%d_MAXSOL; ++j) {" % n)
+    w("            double u[N], p[N], U[N * N], t[N];")
+    w("            const double ua = wv[keep[j]][0], ub = wv[keep[j]][1], pa = sc[6] * ua, pb = sc[7] * ub;")
+    w("            /* (31), (51), (37): a = (g1 w1, g2 w2, 0..), b = (w1, w2, 0..), p = V^T a, u = V^T b */")
+    for r in R:
+        w(f"            u[{r}] = V[{r * n}] * ua + V[{r * n + n - 1}] * ub; p[{r}] = V[{r * n}] * pa + V[{r * n + n - 1}] * pb;")
+    w("            motion(L, sc[0], sc[1], u, p, U, t);")
+    w("            if (accept(x, y, m, L, out->from_map, U, t, p, tol_eq, &out->sol[out->nsol])) out->nsol++;")
+    w("        }")
+    w("    }")
+    return "\n".join(L) + "\n"
+
+
 HEADER = """/* GENERATED FILE - DO NOT EDIT.
  * {what}
  * Generated by `python -m derive codegen` from derive/classification.py and
@@ -258,6 +431,7 @@ int snm_map_family_member_n{n}(const snm_result_n{n} *res, const double *x, cons
 C_TEMPLATE = r"""#include "snm_n{n}.h"
 #include <float.h>
 #include <math.h>
+#include <stddef.h>
 #include <string.h>
 
 #define N {n}
@@ -306,57 +480,7 @@ static int lu_solve(double a[N * N], double *b, int nrhs, double *det)
  * eigenvectors of L^T L = V diag(sigma^2) V^T, sorted so that sigma ascends.
  * At most 60 sweeps (each a full cycle of plane rotations); stops after a sweep
  * with no rotation or only rotations with |tan| < 1e-8. */
-static void svd_jacobi(const double L[N * N], double sigma[N], double V[N * N])
-{{
-    double A[N * N];
-    int sweep, i, j, r, k;
-{jacobi_start}    for (sweep = 0; sweep < 60; ++sweep) {{
-        int rotated = 0;
-        double maxtt = 0.0;
-        for (i = 0; i < N - 1; ++i)
-            for (j = i + 1; j < N; ++j) {{
-                double a = 0.0, b = 0.0, g = 0.0, zeta, tt, cs, sn;
-                for (r = 0; r < N; ++r) {{
-                    a += A[r * N + i] * A[r * N + i];
-                    b += A[r * N + j] * A[r * N + j];
-                    g += A[r * N + i] * A[r * N + j];
-                }}
-                if (g * g <= 1.6e-31 * a * b) continue;      /* |g| <= 4e-16 sqrt(a b) */
-                rotated = 1;
-                zeta = (b - a) / (2.0 * g);
-                tt = (zeta >= 0.0 ? 1.0 : -1.0) / (fabs(zeta) + sqrt(1.0 + zeta * zeta));
-                cs = 1.0 / sqrt(1.0 + tt * tt);
-                sn = cs * tt;
-                if (fabs(tt) > maxtt) maxtt = fabs(tt);
-                for (r = 0; r < N; ++r) {{
-                    double ai = A[r * N + i], aj = A[r * N + j];
-                    A[r * N + i] = cs * ai - sn * aj;
-                    A[r * N + j] = sn * ai + cs * aj;
-                    ai = V[r * N + i]; aj = V[r * N + j];
-                    V[r * N + i] = cs * ai - sn * aj;
-                    V[r * N + j] = sn * ai + cs * aj;
-                }}
-            }}
-        /* convergence is quadratic: after a sweep whose rotations all had
-         * |tan| < 1e-8 the next one would rotate by about 1e-16 */
-        if (!rotated || maxtt < 1e-8) break;
-    }}
-    for (k = 0; k < N; ++k) {{
-        double s = 0.0;
-        for (r = 0; r < N; ++r) s += A[r * N + k] * A[r * N + k];
-        sigma[k] = sqrt(s);
-    }}
-    /* selection sort by sigma, ascending, moving V's columns along */
-    for (i = 0; i < N - 1; ++i) {{
-        int best = i;
-        for (j = i + 1; j < N; ++j) if (sigma[j] < sigma[best]) best = j;
-        if (best != i) {{
-            double s = sigma[i]; sigma[i] = sigma[best]; sigma[best] = s;
-            for (r = 0; r < N; ++r) {{ s = V[r * N + i]; V[r * N + i] = V[r * N + best]; V[r * N + best] = s; }}
-        }}
-    }}
-}}
-
+{jacobi_code}
 /* (21), (31), (33), (49): out = lambda, lambda^n eps, kappa_1, kappa_2, w_1^2, w_2^2, g_1, g_2 */
 static void closed_form_scalars(double delta, double d1, double d2, double eps, double out[8])
 {{
@@ -370,81 +494,18 @@ static void motion(const double L[N * N], double lam, double lamn_eps, const dou
 {motion_code}
 }}
 
-/* (40) on every x_i first (cheap), then every condition of (1); 1 if (U, t, p)
- * is a solution.  x, y: N x m row-major (stride m).  y == NULL (the map entry
- * point without y): y_i is taken as Lm x_i.  from_map: the candidate comes from
- * a given map, so y_i only has to see a positive depth b_i (no residual
- * against y_i, which may be noisy); the depths of the first min(m, M) points
- * are stored. */
-static int accept(const double *x, const double *y, int m, const double *Lm, int from_map,
-                  const double U[N * N], const double t[N], const double p[N], double tol_eq,
-                  snm_solution_n{n} *s)
+{accept_code}
+/* zero the solution slots k.. (the result never holds stale or partial solutions) */
+static void clear_from(snm_result_n{n} *out, int k)
 {{
-    const double tol = fmax(SNM_TOL_RES, 100.0 * tol_eq);
-    double pn = 0.0, wn = 0.0, wd = 1.0, worst = 0.0, fin = 0.0;   /* worst residual^2 = wn / wd */
-    int i, r, c;
-    for (r = 0; r < N; ++r) pn += p[r] * p[r];
-    for (i = 0; i < m; ++i) {{
-        double xi[N], img[N], yv[N], px = 0.0, nx = 0.0, yy = 0.0, yi = 0.0, a, b;
-        for (r = 0; r < N; ++r) {{ xi[r] = x[r * m + i]; px += p[r] * xi[r]; nx += xi[r] * xi[r]; }}
-        /* (40): p^T x_i > tol |p| |x_i|, squared (no sqrt) */
-        if (!(px > 0.0 && px * px > SNM_TOL_DEPTH * SNM_TOL_DEPTH * pn * nx)) return 0;
-        a = 1.0 / px;
-        for (r = 0; r < N; ++r) {{
-            double v = 0.0, w = 0.0;
-            for (c = 0; c < N; ++c) v += U[r * N + c] * xi[c];
-            img[r] = t[r] + a * v;
-            if (y) yv[r] = y[r * m + i];
-            else {{
-                for (c = 0; c < N; ++c) w += Lm[r * N + c] * xi[c];
-                yv[r] = w;
-            }}
-            yy += yv[r] * yv[r];
-            yi += yv[r] * img[r];
-        }}
-        b = yi / yy;
-        if (!(b > 0.0)) return 0;
-        if (!from_map) {{
-            double e2 = 0.0, sz = 0.0;
-            for (r = 0; r < N; ++r) {{
-                double e = img[r] - b * yv[r];
-                e2 += e * e;
-                sz += img[r] * img[r];
-            }}
-            sz = sz > 1.0 ? sz : 1.0;
-            if (!(e2 * wd <= wn * sz)) {{ wn = e2; wd = sz; }}   /* NaN propagates */
-        }}
-        if (i < M) {{
-            s->alpha[i] = a;
-            s->beta[i] = b;
-            fin += a * 0.0 + b * 0.0;
-        }}
-    }}
-    for (i = m; i < M; ++i) s->alpha[i] = s->beta[i] = 0.0;
-    for (r = 0; r < N; ++r)
-        for (c = r; c < N; ++c) {{
-            double g = (r == c) ? -1.0 : 0.0;
-            int k;
-            for (k = 0; k < N; ++k) g += U[k * N + r] * U[k * N + c];
-            if (!(fabs(g) <= worst)) worst = fabs(g);
-        }}
-    wn = sqrt(wn / wd);
-    worst = wn > worst || wn != wn ? wn : worst;
-    if (!(worst <= tol)) return 0;   /* also rejects NaN */
-    for (r = 0; r < N * N; ++r) fin += U[r] * 0.0;
-    for (r = 0; r < N; ++r) fin += t[r] * 0.0 + p[r] * 0.0;
-    if (fin != 0.0) return 0;       /* NaN iff a value is not finite */
-    s->residual = worst;
-    memcpy(s->U, U, sizeof s->U);
-    memcpy(s->t, t, sizeof s->t);
-    memcpy(s->p, p, sizeof s->p);
-    return 1;
+    if (k < SNM_N{n}_MAXSOL) memset(&out->sol[k], 0, (size_t)(SNM_N{n}_MAXSOL - k) * sizeof out->sol[0]);
 }}
 
 static int fail(snm_result_n{n} *out, int status)
 {{
     out->status = status;
     out->nsol = 0;
+    clear_from(out, 0);
     return status;
 }}
 
@@ -577,6 +638,7 @@ static int from_L(const double *x, const double *y, int m, snm_result_n{n} *out)
         if (member(out, x, y, m, q, &out->sol[0]) != 1) return fail(out, SNM_NO_POSITIVE_DEPTHS);
         out->nsol = 1;
         out->status = 1;
+        clear_from(out, 1);
         return 1;
     }}
     /* (19): the n-2 middle singular values equal (erratum_19_which_delta) */
@@ -602,34 +664,9 @@ static int from_L(const double *x, const double *y, int m, snm_result_n{n} *out)
         wv[0][0] = w1; wv[0][1] = w2; wv[1][0] = w1; wv[1][1] = -w2;
         wv[2][0] = -w1; wv[2][1] = w2; wv[3][0] = -w1; wv[3][1] = -w2; ncand = 4;
     }}
-    /* candidate ncand-1-k is candidate k negated in (w_1, w_2), hence (-u, -p):
-     * the sign of p^T x_0 decides which of the two can pass (40) */
-    {{
-        int keep[4], nkeep = 0, j;
-        for (k = 0; k < ncand / 2; ++k) {{
-            double v = 0.0;
-            for (r = 0; r < N; ++r) v += (V[r * N + 0] * sc[6] * wv[k][0] + V[r * N + N - 1] * sc[7] * wv[k][1]) * x[r * m];
-            keep[k] = v > 0.0 ? k : (v < 0.0 ? ncand - 1 - k : -1);
-        }}
-        for (j = 0; j < ncand; ++j)          /* the kept ones, in candidate order */
-            for (k = 0; k < ncand / 2; ++k) if (keep[k] == j) keep[ncand / 2 + nkeep++] = j;
-        for (j = 0; j < nkeep; ++j) {{
-            double u[N], p[N], U[N * N], t[N];
-            k = keep[ncand / 2 + j];
-            /* (31), (51), (37): a = (g1 w1, g2 w2, 0..), b = (w1, w2, 0..), p = V^T a, u = V^T b */
-            for (r = 0; r < N; ++r) {{
-                u[r] = V[r * N + 0] * wv[k][0] + V[r * N + N - 1] * wv[k][1];
-                p[r] = V[r * N + 0] * sc[6] * wv[k][0] + V[r * N + N - 1] * sc[7] * wv[k][1];
-            }}
-            motion(L, sc[0], sc[1], u, p, U, t);
-            if (out->nsol < SNM_N{n}_MAXSOL) {{
-                if (accept(x, y, m, L, out->from_map, U, t, p, tol_eq, &out->sol[out->nsol])) out->nsol++;
-                else memset(&out->sol[out->nsol], 0, sizeof out->sol[0]);
-            }}
-        }}
-    }}
-    if (out->nsol == 0) return fail(out, SNM_NO_POSITIVE_DEPTHS);
+{candidates_code}    if (out->nsol == 0) return fail(out, SNM_NO_POSITIVE_DEPTHS);
     out->status = out->nsol;
+    clear_from(out, out->nsol);
     return out->nsol;
 }}
 
@@ -771,95 +808,98 @@ SOLVE_LU_C = r"""int snm_solve_n{n}(const double x[{nm}], const double y[{nm}], 
 
 """
 
-JACOBI_START_C = r"""    memcpy(A, L, sizeof A);
-    for (r = 0; r < N * N; ++r) V[r] = 0.0;
-    for (r = 0; r < N; ++r) V[r * N + r] = 1.0;
-"""
-
-JACOBI_START_N3_C = r"""    start_n3(L, V);
+START_N3_C = r"""    start_n3(L, V);
     for (r = 0; r < N; ++r)
         for (k = 0; k < N; ++k)
             A[r * N + k] = L[r * N + 0] * V[0 * N + k] + L[r * N + 1] * V[1 * N + k] + L[r * N + 2] * V[2 * N + k];
 """
 
-START_N3_C = r"""/* eigenvector of the symmetric S (6 entries s00 s01 s02 s11 s12 s22) for lam:
- * the longest cross product of two rows of S - lam I; 0 if all vanish */
+START_N3_C = r"""/* eigenvector of the symmetric S (s00 s01 s02 s11 s12 s22) for lam: the
+ * longest cross product of two rows of S - lam I; 0 if all vanish */
 static int eigvec3(const double s[6], double lam, double v[3])
 {
-    double r0[3] = {s[0] - lam, s[1], s[2]}, r1[3] = {s[1], s[3] - lam, s[4]}, r2[3] = {s[2], s[4], s[5] - lam};
-    double c[3][3], nb = 0.0, nn;
-    int k, b = 0;
-    c[0][0] = r0[1] * r1[2] - r0[2] * r1[1]; c[0][1] = r0[2] * r1[0] - r0[0] * r1[2]; c[0][2] = r0[0] * r1[1] - r0[1] * r1[0];
-    c[1][0] = r0[1] * r2[2] - r0[2] * r2[1]; c[1][1] = r0[2] * r2[0] - r0[0] * r2[2]; c[1][2] = r0[0] * r2[1] - r0[1] * r2[0];
-    c[2][0] = r1[1] * r2[2] - r1[2] * r2[1]; c[2][1] = r1[2] * r2[0] - r1[0] * r2[2]; c[2][2] = r1[0] * r2[1] - r1[1] * r2[0];
-    for (k = 0; k < 3; ++k) {
-        nn = c[k][0] * c[k][0] + c[k][1] * c[k][1] + c[k][2] * c[k][2];
-        if (nn > nb) { nb = nn; b = k; }
-    }
-    if (!(nb > 0.0) || !isfinite(nb)) return 0;
-    nn = 1.0 / sqrt(nb);
-    for (k = 0; k < 3; ++k) v[k] = c[b][k] * nn;
+    const double a0 = s[0] - lam, a1 = s[1], a2 = s[2], b1 = s[3] - lam, b2 = s[4], c2 = s[5] - lam;
+    /* rows (a0 a1 a2), (a1 b1 b2), (a2 b2 c2) */
+    const double u0 = a1 * b2 - a2 * b1, u1 = a2 * a1 - a0 * b2, u2 = a0 * b1 - a1 * a1;
+    const double v0 = a1 * c2 - a2 * b2, v1 = a2 * a2 - a0 * c2, v2 = a0 * b2 - a1 * a2;
+    const double w0 = b1 * c2 - b2 * b2, w1 = b2 * a2 - a1 * c2, w2 = a1 * b2 - b1 * a2;
+    const double nu = u0 * u0 + u1 * u1 + u2 * u2, nv = v0 * v0 + v1 * v1 + v2 * v2, nw = w0 * w0 + w1 * w1 + w2 * w2;
+    double f;
+    if (nu >= nv && nu >= nw) { f = nu; v[0] = u0; v[1] = u1; v[2] = u2; }
+    else if (nv >= nw) { f = nv; v[0] = v0; v[1] = v1; v[2] = v2; }
+    else { f = nw; v[0] = w0; v[1] = w1; v[2] = w2; }
+    if (!(f > 0.0) || !(f < HUGE_VAL)) return 0;
+    f = 1.0 / sqrt(f);
+    v[0] *= f; v[1] *= f; v[2] *= f;
     return 1;
 }
 
-/* A start for the Jacobi iteration (n = 3 only; any orthogonal start is
- * correct, a good one saves sweeps): the eigenvectors of L^T L from its
- * eigenvalues in closed form (trigonometric solution of the characteristic
- * cubic), orthonormalised; the identity when that fails. */
+/* A start for the Jacobi iteration of (15) (n = 3 only; any orthogonal start
+ * gives the same result, a good one saves sweeps): the eigenvectors of
+ * S = L^T L for its largest and smallest eigenvalues in closed form
+ * (trigonometric roots of the characteristic cubic), orthonormalised, as the
+ * columns 2 and 0 of V; the identity when that fails. */
 static void start_n3(const double L[9], double V[9])
 {
-    double s[6], q, p1, p2, pp, r, phi, c, sn, l1, l3, v1[3], v3[3], d, nn;
-    int i, j, k = 0;
-    for (i = 0; i < 3; ++i)
-        for (j = i; j < 3; ++j)
-            s[k++] = L[i] * L[j] + L[3 + i] * L[3 + j] + L[6 + i] * L[6 + j];
-    q = (s[0] + s[3] + s[5]) / 3.0;
-    p1 = s[1] * s[1] + s[2] * s[2] + s[4] * s[4];
-    p2 = (s[0] - q) * (s[0] - q) + (s[3] - q) * (s[3] - q) + (s[5] - q) * (s[5] - q) + 2.0 * p1;
-    for (k = 0; k < 9; ++k) V[k] = (k % 4 == 0) ? 1.0 : 0.0;
-    if (!(p2 > 0.0) || !isfinite(p2)) return;
-    pp = sqrt(p2 / 6.0);
-    {   /* r = det((S - q I) / pp) / 2 */
-        double b00 = s[0] - q, b11 = s[3] - q, b22 = s[5] - q, b01 = s[1], b02 = s[2], b12 = s[4];
+    double s[6], q, p2, pp, r, phi, c, sn, v1[3], v3[3], d;
+    s[0] = L[0] * L[0] + L[3] * L[3] + L[6] * L[6];
+    s[1] = L[0] * L[1] + L[3] * L[4] + L[6] * L[7];
+    s[2] = L[0] * L[2] + L[3] * L[5] + L[6] * L[8];
+    s[3] = L[1] * L[1] + L[4] * L[4] + L[7] * L[7];
+    s[4] = L[1] * L[2] + L[4] * L[5] + L[7] * L[8];
+    s[5] = L[2] * L[2] + L[5] * L[5] + L[8] * L[8];
+    q = (s[0] + s[3] + s[5]) * (1.0 / 3.0);
+    {
+        const double b00 = s[0] - q, b11 = s[3] - q, b22 = s[5] - q, b01 = s[1], b02 = s[2], b12 = s[4];
+        p2 = b00 * b00 + b11 * b11 + b22 * b22 + 2.0 * (b01 * b01 + b02 * b02 + b12 * b12);
+        if (!(p2 > 0.0) || !(p2 < HUGE_VAL)) goto identity;
+        pp = sqrt(p2 * (1.0 / 6.0));
+        /* r = det((S - q I) / pp) / 2 */
         r = (b00 * (b11 * b22 - b12 * b12) - b01 * (b01 * b22 - b12 * b02) + b02 * (b01 * b12 - b11 * b02)) /
             (2.0 * pp * pp * pp);
     }
     r = r < -1.0 ? -1.0 : (r > 1.0 ? 1.0 : r);
-    phi = acos(r) / 3.0;
+    phi = acos(r) * (1.0 / 3.0);
     c = cos(phi);
     sn = sin(phi);
-    l3 = q + 2.0 * pp * c;
-    l1 = q + pp * (-c - 1.7320508075688772 * sn);       /* 2 cos(phi + 2 pi / 3) */
-    if (!eigvec3(s, l3, v3) || !eigvec3(s, l1, v1)) return;
+    /* largest q + 2 pp cos(phi), smallest q + 2 pp cos(phi + 2 pi / 3) */
+    if (!eigvec3(s, q + 2.0 * pp * c, v3) || !eigvec3(s, q - pp * (c + 1.7320508075688772 * sn), v1))
+        goto identity;
     d = v1[0] * v3[0] + v1[1] * v3[1] + v1[2] * v3[2];
-    for (k = 0; k < 3; ++k) v1[k] -= d * v3[k];
-    nn = v1[0] * v1[0] + v1[1] * v1[1] + v1[2] * v1[2];
-    if (!(nn > 0.25)) return;
-    nn = 1.0 / sqrt(nn);
-    for (k = 0; k < 3; ++k) v1[k] *= nn;
-    for (k = 0; k < 3; ++k) { V[k * 3 + 0] = v1[k]; V[k * 3 + 2] = v3[k]; }
-    V[0 * 3 + 1] = v3[1] * v1[2] - v3[2] * v1[1];
-    V[1 * 3 + 1] = v3[2] * v1[0] - v3[0] * v1[2];
-    V[2 * 3 + 1] = v3[0] * v1[1] - v3[1] * v1[0];
+    v1[0] -= d * v3[0]; v1[1] -= d * v3[1]; v1[2] -= d * v3[2];
+    d = v1[0] * v1[0] + v1[1] * v1[1] + v1[2] * v1[2];
+    if (!(d > 0.25)) goto identity;
+    d = 1.0 / sqrt(d);
+    V[0] = v1[0] * d; V[3] = v1[1] * d; V[6] = v1[2] * d;
+    V[2] = v3[0]; V[5] = v3[1]; V[8] = v3[2];
+    V[1] = V[5] * V[6] - V[8] * V[3];      /* column 1 = column 2 x column 0 */
+    V[4] = V[8] * V[0] - V[2] * V[6];
+    V[7] = V[2] * V[3] - V[5] * V[0];
+    return;
+identity:
+    V[0] = V[4] = V[8] = 1.0;
+    V[1] = V[2] = V[3] = V[5] = V[6] = V[7] = 0.0;
 }
 
 """
 
-SOLVE_N3_C = r"""int snm_solve_n3(const double x[12], const double y[12], snm_result_n3 *out)
+SOLVE_N3_C = r"""#define SNM_CROSS(o, a, b) ((o)[0] = (a)[1] * (b)[2] - (a)[2] * (b)[1], \
+                            (o)[1] = (a)[2] * (b)[0] - (a)[0] * (b)[2], \
+                            (o)[2] = (a)[0] * (b)[1] - (a)[1] * (b)[0])
+#define SNM_DOT(a, b) ((a)[0] * (b)[0] + (a)[1] * (b)[1] + (a)[2] * (b)[2])
+int snm_solve_n3(const double x[12], const double y[12], snm_result_n3 *out)
 {
-    double xv[M][N], yv[M][N], ix[M], iy[M], cx[N][N], cy[N][N], dx[M], dy[M], kk[N];
+    double xv[M][N], yv[M][N], ix[M], iy[M], px[M], py[M], cx[N][N], cy[N][N], dx[M], dy[M], kk[N];
     double hmin = 1.0, det, scale;
-    int i, r, eps = 0;
+    int i, eps = 0;
     if (!x || !y || !out) return SNM_NULL_ARGUMENT;
-    memset(out, 0, sizeof *out);
+    memset(out, 0, offsetof(snm_result_n3, sol));   /* the slots: from_L or fail */
     for (i = 0; i < M; ++i) {
-        double a = 0.0, b = 0.0;
-        for (r = 0; r < N; ++r) {
-            xv[i][r] = x[r * M + i];
-            yv[i][r] = y[r * M + i];
-            a += xv[i][r] * xv[i][r];
-            b += yv[i][r] * yv[i][r];
-        }
+        double a, b;
+        xv[i][0] = x[i]; xv[i][1] = x[M + i]; xv[i][2] = x[2 * M + i];
+        yv[i][0] = y[i]; yv[i][1] = y[M + i]; yv[i][2] = y[2 * M + i];
+        a = SNM_DOT(xv[i], xv[i]);
+        b = SNM_DOT(yv[i], yv[i]);
         if (!(a > 0.0 && b > 0.0 && a < HUGE_VAL && b < HUGE_VAL)) {   /* zero, or inf or NaN somewhere */
             for (i = 0; i < N * M; ++i)
                 if (!isfinite(x[i]) || !isfinite(y[i])) return fail(out, SNM_NONFINITE_INPUT);
@@ -873,22 +913,20 @@ SOLVE_N3_C = r"""int snm_solve_n3(const double x[12], const double y[12], snm_re
      * det X, with c_j = (adj X)_j x_3 = det X (X^-1 x_3)_j; the Hadamard ratio
      * of a minor is |minor| / prod |columns| (from the data as given: scaling
      * the columns to unit length would round their directions once more) */
-#define SNM_CROSS(o, a, b) ((o)[0] = (a)[1] * (b)[2] - (a)[2] * (b)[1], \
-                            (o)[1] = (a)[2] * (b)[0] - (a)[0] * (b)[2], \
-                            (o)[2] = (a)[0] * (b)[1] - (a)[1] * (b)[0])
-#define SNM_DOT(a, b) ((a)[0] * (b)[0] + (a)[1] * (b)[1] + (a)[2] * (b)[2])
     SNM_CROSS(cx[0], xv[1], xv[2]); SNM_CROSS(cx[1], xv[2], xv[0]); SNM_CROSS(cx[2], xv[0], xv[1]);
     SNM_CROSS(cy[0], yv[1], yv[2]); SNM_CROSS(cy[1], yv[2], yv[0]); SNM_CROSS(cy[2], yv[0], yv[1]);
     dx[0] = SNM_DOT(cx[0], xv[3]); dx[1] = -SNM_DOT(cx[1], xv[3]); dx[2] = SNM_DOT(cx[2], xv[3]);
     dx[3] = SNM_DOT(cx[0], xv[0]);
     dy[0] = SNM_DOT(cy[0], yv[3]); dy[1] = -SNM_DOT(cy[1], yv[3]); dy[2] = SNM_DOT(cy[2], yv[3]);
     dy[3] = SNM_DOT(cy[0], yv[0]);
+    {   /* prod_{j != i} 1 / |x_j| */
+        const double x01 = ix[0] * ix[1], x23 = ix[2] * ix[3], y01 = iy[0] * iy[1], y23 = iy[2] * iy[3];
+        px[0] = ix[1] * x23; px[1] = ix[0] * x23; px[2] = x01 * ix[3]; px[3] = x01 * ix[2];
+        py[0] = iy[1] * y23; py[1] = iy[0] * y23; py[2] = y01 * iy[3]; py[3] = y01 * iy[2];
+    }
     for (i = 0; i < M; ++i) {
-        double px = 1.0, py = 1.0, hx, hy;
-        int j, e = (dx[i] > 0.0) == (dy[i] > 0.0) ? 1 : -1;
-        for (j = 0; j < M; ++j) if (j != i) { px *= ix[j]; py *= iy[j]; }
-        hx = fabs(dx[i]) * px;
-        hy = fabs(dy[i]) * py;
+        const double hx = fabs(dx[i]) * px[i], hy = fabs(dy[i]) * py[i];
+        const int e = (dx[i] > 0.0) == (dy[i] > 0.0) ? 1 : -1;
         if (!(hx > SNM_TOL_GP) || !(hy > SNM_TOL_GP)) return fail(out, SNM_NOT_GENERAL_POSITION);
         hmin = hx < hmin ? hx : hmin;
         hmin = hy < hmin ? hy : hmin;
@@ -908,14 +946,16 @@ SOLVE_N3_C = r"""int snm_solve_n3(const double x[12], const double y[12], snm_re
     det = dy[3] * dx[3] * dx[3] * kk[0] * kk[1] * kk[2];
     if (!(det != 0.0) || !(fabs(det) < HUGE_VAL)) return fail(out, SNM_NOT_GENERAL_POSITION);
     scale = (dy[3] > 0.0 ? 1.0 : -1.0) / cbrt(fabs(det));
-    for (i = 0; i < N; ++i) kk[i] *= scale;
-    for (r = 0; r < N; ++r)
-        for (i = 0; i < N; ++i)
-            out->L[r * N + i] = kk[0] * yv[0][r] * cx[0][i] + kk[1] * yv[1][r] * cx[1][i] + kk[2] * yv[2][r] * cx[2][i];
-#undef SNM_CROSS
-#undef SNM_DOT
+    for (i = 0; i < N; ++i) {   /* row i of L: sum_j (kk_j y_j[i]) (adj X)_j */
+        const double k0 = kk[0] * scale * yv[0][i], k1 = kk[1] * scale * yv[1][i], k2 = kk[2] * scale * yv[2][i];
+        out->L[i * N + 0] = k0 * cx[0][0] + k1 * cx[1][0] + k2 * cx[2][0];
+        out->L[i * N + 1] = k0 * cx[0][1] + k1 * cx[1][1] + k2 * cx[2][1];
+        out->L[i * N + 2] = k0 * cx[0][2] + k1 * cx[1][2] + k2 * cx[2][2];
+    }
     return from_L(x, y, M, out);
 }
+#undef SNM_CROSS
+#undef SNM_DOT
 
 """
 
@@ -1297,8 +1337,10 @@ def generate(n: int, sympy_version: str | None = None) -> dict[str, str]:
                                       "        for (k = 1; k < N - 1; ++k) lg += log(out->sigma[k]);\n"
                                       "        delta = exp(lg / (N - 2));            /* (21): geometric mean */\n    }"),
                           col_norm_code="" if n == 3 else COL_NORM_C,
+                          accept_code=accept_code(n),
                           start_code=START_N3_C if n == 3 else "",
-                          jacobi_start=JACOBI_START_N3_C if n == 3 else JACOBI_START_C,
+                          jacobi_code=jacobi_code(n),
+                          candidates_code=candidates_code(n),
                           solve_code=SOLVE_N3_C if n == 3 else
                           SOLVE_LU_C.format(n=n, nm=n * m, scale_code="    scale = pow(fabs(det), -1.0 / N);"),
                           tol_res=tol["SNM_TOL_RES"])

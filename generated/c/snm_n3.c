@@ -13,6 +13,7 @@
 #include "snm_n3.h"
 #include <float.h>
 #include <math.h>
+#include <stddef.h>
 #include <string.h>
 
 #define N 3
@@ -57,65 +58,71 @@ static int lu_solve(double a[N * N], double *b, int nrhs, double *det)
     return 1;
 }
 
-/* eigenvector of the symmetric S (6 entries s00 s01 s02 s11 s12 s22) for lam:
- * the longest cross product of two rows of S - lam I; 0 if all vanish */
+/* eigenvector of the symmetric S (s00 s01 s02 s11 s12 s22) for lam: the
+ * longest cross product of two rows of S - lam I; 0 if all vanish */
 static int eigvec3(const double s[6], double lam, double v[3])
 {
-    double r0[3] = {s[0] - lam, s[1], s[2]}, r1[3] = {s[1], s[3] - lam, s[4]}, r2[3] = {s[2], s[4], s[5] - lam};
-    double c[3][3], nb = 0.0, nn;
-    int k, b = 0;
-    c[0][0] = r0[1] * r1[2] - r0[2] * r1[1]; c[0][1] = r0[2] * r1[0] - r0[0] * r1[2]; c[0][2] = r0[0] * r1[1] - r0[1] * r1[0];
-    c[1][0] = r0[1] * r2[2] - r0[2] * r2[1]; c[1][1] = r0[2] * r2[0] - r0[0] * r2[2]; c[1][2] = r0[0] * r2[1] - r0[1] * r2[0];
-    c[2][0] = r1[1] * r2[2] - r1[2] * r2[1]; c[2][1] = r1[2] * r2[0] - r1[0] * r2[2]; c[2][2] = r1[0] * r2[1] - r1[1] * r2[0];
-    for (k = 0; k < 3; ++k) {
-        nn = c[k][0] * c[k][0] + c[k][1] * c[k][1] + c[k][2] * c[k][2];
-        if (nn > nb) { nb = nn; b = k; }
-    }
-    if (!(nb > 0.0) || !isfinite(nb)) return 0;
-    nn = 1.0 / sqrt(nb);
-    for (k = 0; k < 3; ++k) v[k] = c[b][k] * nn;
+    const double a0 = s[0] - lam, a1 = s[1], a2 = s[2], b1 = s[3] - lam, b2 = s[4], c2 = s[5] - lam;
+    /* rows (a0 a1 a2), (a1 b1 b2), (a2 b2 c2) */
+    const double u0 = a1 * b2 - a2 * b1, u1 = a2 * a1 - a0 * b2, u2 = a0 * b1 - a1 * a1;
+    const double v0 = a1 * c2 - a2 * b2, v1 = a2 * a2 - a0 * c2, v2 = a0 * b2 - a1 * a2;
+    const double w0 = b1 * c2 - b2 * b2, w1 = b2 * a2 - a1 * c2, w2 = a1 * b2 - b1 * a2;
+    const double nu = u0 * u0 + u1 * u1 + u2 * u2, nv = v0 * v0 + v1 * v1 + v2 * v2, nw = w0 * w0 + w1 * w1 + w2 * w2;
+    double f;
+    if (nu >= nv && nu >= nw) { f = nu; v[0] = u0; v[1] = u1; v[2] = u2; }
+    else if (nv >= nw) { f = nv; v[0] = v0; v[1] = v1; v[2] = v2; }
+    else { f = nw; v[0] = w0; v[1] = w1; v[2] = w2; }
+    if (!(f > 0.0) || !(f < HUGE_VAL)) return 0;
+    f = 1.0 / sqrt(f);
+    v[0] *= f; v[1] *= f; v[2] *= f;
     return 1;
 }
 
-/* A start for the Jacobi iteration (n = 3 only; any orthogonal start is
- * correct, a good one saves sweeps): the eigenvectors of L^T L from its
- * eigenvalues in closed form (trigonometric solution of the characteristic
- * cubic), orthonormalised; the identity when that fails. */
+/* A start for the Jacobi iteration of (15) (n = 3 only; any orthogonal start
+ * gives the same result, a good one saves sweeps): the eigenvectors of
+ * S = L^T L for its largest and smallest eigenvalues in closed form
+ * (trigonometric roots of the characteristic cubic), orthonormalised, as the
+ * columns 2 and 0 of V; the identity when that fails. */
 static void start_n3(const double L[9], double V[9])
 {
-    double s[6], q, p1, p2, pp, r, phi, c, sn, l1, l3, v1[3], v3[3], d, nn;
-    int i, j, k = 0;
-    for (i = 0; i < 3; ++i)
-        for (j = i; j < 3; ++j)
-            s[k++] = L[i] * L[j] + L[3 + i] * L[3 + j] + L[6 + i] * L[6 + j];
-    q = (s[0] + s[3] + s[5]) / 3.0;
-    p1 = s[1] * s[1] + s[2] * s[2] + s[4] * s[4];
-    p2 = (s[0] - q) * (s[0] - q) + (s[3] - q) * (s[3] - q) + (s[5] - q) * (s[5] - q) + 2.0 * p1;
-    for (k = 0; k < 9; ++k) V[k] = (k % 4 == 0) ? 1.0 : 0.0;
-    if (!(p2 > 0.0) || !isfinite(p2)) return;
-    pp = sqrt(p2 / 6.0);
-    {   /* r = det((S - q I) / pp) / 2 */
-        double b00 = s[0] - q, b11 = s[3] - q, b22 = s[5] - q, b01 = s[1], b02 = s[2], b12 = s[4];
+    double s[6], q, p2, pp, r, phi, c, sn, v1[3], v3[3], d;
+    s[0] = L[0] * L[0] + L[3] * L[3] + L[6] * L[6];
+    s[1] = L[0] * L[1] + L[3] * L[4] + L[6] * L[7];
+    s[2] = L[0] * L[2] + L[3] * L[5] + L[6] * L[8];
+    s[3] = L[1] * L[1] + L[4] * L[4] + L[7] * L[7];
+    s[4] = L[1] * L[2] + L[4] * L[5] + L[7] * L[8];
+    s[5] = L[2] * L[2] + L[5] * L[5] + L[8] * L[8];
+    q = (s[0] + s[3] + s[5]) * (1.0 / 3.0);
+    {
+        const double b00 = s[0] - q, b11 = s[3] - q, b22 = s[5] - q, b01 = s[1], b02 = s[2], b12 = s[4];
+        p2 = b00 * b00 + b11 * b11 + b22 * b22 + 2.0 * (b01 * b01 + b02 * b02 + b12 * b12);
+        if (!(p2 > 0.0) || !(p2 < HUGE_VAL)) goto identity;
+        pp = sqrt(p2 * (1.0 / 6.0));
+        /* r = det((S - q I) / pp) / 2 */
         r = (b00 * (b11 * b22 - b12 * b12) - b01 * (b01 * b22 - b12 * b02) + b02 * (b01 * b12 - b11 * b02)) /
             (2.0 * pp * pp * pp);
     }
     r = r < -1.0 ? -1.0 : (r > 1.0 ? 1.0 : r);
-    phi = acos(r) / 3.0;
+    phi = acos(r) * (1.0 / 3.0);
     c = cos(phi);
     sn = sin(phi);
-    l3 = q + 2.0 * pp * c;
-    l1 = q + pp * (-c - 1.7320508075688772 * sn);       /* 2 cos(phi + 2 pi / 3) */
-    if (!eigvec3(s, l3, v3) || !eigvec3(s, l1, v1)) return;
+    /* largest q + 2 pp cos(phi), smallest q + 2 pp cos(phi + 2 pi / 3) */
+    if (!eigvec3(s, q + 2.0 * pp * c, v3) || !eigvec3(s, q - pp * (c + 1.7320508075688772 * sn), v1))
+        goto identity;
     d = v1[0] * v3[0] + v1[1] * v3[1] + v1[2] * v3[2];
-    for (k = 0; k < 3; ++k) v1[k] -= d * v3[k];
-    nn = v1[0] * v1[0] + v1[1] * v1[1] + v1[2] * v1[2];
-    if (!(nn > 0.25)) return;
-    nn = 1.0 / sqrt(nn);
-    for (k = 0; k < 3; ++k) v1[k] *= nn;
-    for (k = 0; k < 3; ++k) { V[k * 3 + 0] = v1[k]; V[k * 3 + 2] = v3[k]; }
-    V[0 * 3 + 1] = v3[1] * v1[2] - v3[2] * v1[1];
-    V[1 * 3 + 1] = v3[2] * v1[0] - v3[0] * v1[2];
-    V[2 * 3 + 1] = v3[0] * v1[1] - v3[1] * v1[0];
+    v1[0] -= d * v3[0]; v1[1] -= d * v3[1]; v1[2] -= d * v3[2];
+    d = v1[0] * v1[0] + v1[1] * v1[1] + v1[2] * v1[2];
+    if (!(d > 0.25)) goto identity;
+    d = 1.0 / sqrt(d);
+    V[0] = v1[0] * d; V[3] = v1[1] * d; V[6] = v1[2] * d;
+    V[2] = v3[0]; V[5] = v3[1]; V[8] = v3[2];
+    V[1] = V[5] * V[6] - V[8] * V[3];      /* column 1 = column 2 x column 0 */
+    V[4] = V[8] * V[0] - V[2] * V[6];
+    V[7] = V[2] * V[3] - V[5] * V[0];
+    return;
+identity:
+    V[0] = V[4] = V[8] = 1.0;
+    V[1] = V[2] = V[3] = V[5] = V[6] = V[7] = 0.0;
 }
 
 /* (15): one-sided Jacobi SVD of L: L V = W diag(sigma); V's columns are the
@@ -125,22 +132,22 @@ static void start_n3(const double L[9], double V[9])
 static void svd_jacobi(const double L[N * N], double sigma[N], double V[N * N])
 {
     double A[N * N];
-    int sweep, i, j, r, k;
+    int sweep, i, j, r;
     start_n3(L, V);
-    for (r = 0; r < N; ++r)
-        for (k = 0; k < N; ++k)
-            A[r * N + k] = L[r * N + 0] * V[0 * N + k] + L[r * N + 1] * V[1 * N + k] + L[r * N + 2] * V[2 * N + k];
+    for (r = 0; r < N; ++r) {   /* A = L V */
+        A[r * N + 0] = L[r * N + 0] * V[0] + L[r * N + 1] * V[3] + L[r * N + 2] * V[6];
+        A[r * N + 1] = L[r * N + 0] * V[1] + L[r * N + 1] * V[4] + L[r * N + 2] * V[7];
+        A[r * N + 2] = L[r * N + 0] * V[2] + L[r * N + 1] * V[5] + L[r * N + 2] * V[8];
+    }
     for (sweep = 0; sweep < 60; ++sweep) {
         int rotated = 0;
         double maxtt = 0.0;
         for (i = 0; i < N - 1; ++i)
             for (j = i + 1; j < N; ++j) {
-                double a = 0.0, b = 0.0, g = 0.0, zeta, tt, cs, sn;
-                for (r = 0; r < N; ++r) {
-                    a += A[r * N + i] * A[r * N + i];
-                    b += A[r * N + j] * A[r * N + j];
-                    g += A[r * N + i] * A[r * N + j];
-                }
+                const double a = A[0 + i] * A[0 + i] + A[3 + i] * A[3 + i] + A[6 + i] * A[6 + i];
+                const double b = A[0 + j] * A[0 + j] + A[3 + j] * A[3 + j] + A[6 + j] * A[6 + j];
+                const double g = A[0 + i] * A[0 + j] + A[3 + i] * A[3 + j] + A[6 + i] * A[6 + j];
+                double zeta, tt, cs, sn, s0, s1;
                 if (g * g <= 1.6e-31 * a * b) continue;      /* |g| <= 4e-16 sqrt(a b) */
                 rotated = 1;
                 zeta = (b - a) / (2.0 * g);
@@ -148,24 +155,20 @@ static void svd_jacobi(const double L[N * N], double sigma[N], double V[N * N])
                 cs = 1.0 / sqrt(1.0 + tt * tt);
                 sn = cs * tt;
                 if (fabs(tt) > maxtt) maxtt = fabs(tt);
-                for (r = 0; r < N; ++r) {
-                    double ai = A[r * N + i], aj = A[r * N + j];
-                    A[r * N + i] = cs * ai - sn * aj;
-                    A[r * N + j] = sn * ai + cs * aj;
-                    ai = V[r * N + i]; aj = V[r * N + j];
-                    V[r * N + i] = cs * ai - sn * aj;
-                    V[r * N + j] = sn * ai + cs * aj;
-                }
+                s0 = A[0 + i]; s1 = A[0 + j]; A[0 + i] = cs * s0 - sn * s1; A[0 + j] = sn * s0 + cs * s1;
+                s0 = A[3 + i]; s1 = A[3 + j]; A[3 + i] = cs * s0 - sn * s1; A[3 + j] = sn * s0 + cs * s1;
+                s0 = A[6 + i]; s1 = A[6 + j]; A[6 + i] = cs * s0 - sn * s1; A[6 + j] = sn * s0 + cs * s1;
+                s0 = V[0 + i]; s1 = V[0 + j]; V[0 + i] = cs * s0 - sn * s1; V[0 + j] = sn * s0 + cs * s1;
+                s0 = V[3 + i]; s1 = V[3 + j]; V[3 + i] = cs * s0 - sn * s1; V[3 + j] = sn * s0 + cs * s1;
+                s0 = V[6 + i]; s1 = V[6 + j]; V[6 + i] = cs * s0 - sn * s1; V[6 + j] = sn * s0 + cs * s1;
             }
         /* convergence is quadratic: after a sweep whose rotations all had
          * |tan| < 1e-8 the next one would rotate by about 1e-16 */
         if (!rotated || maxtt < 1e-8) break;
     }
-    for (k = 0; k < N; ++k) {
-        double s = 0.0;
-        for (r = 0; r < N; ++r) s += A[r * N + k] * A[r * N + k];
-        sigma[k] = sqrt(s);
-    }
+    sigma[0] = sqrt(A[0] * A[0] + A[3] * A[3] + A[6] * A[6]);
+    sigma[1] = sqrt(A[1] * A[1] + A[4] * A[4] + A[7] * A[7]);
+    sigma[2] = sqrt(A[2] * A[2] + A[5] * A[5] + A[8] * A[8]);
     /* selection sort by sigma, ascending, moving V's columns along */
     for (i = 0; i < N - 1; ++i) {
         int best = i;
@@ -230,49 +233,46 @@ static void motion(const double L[N * N], double lam, double lamn_eps, const dou
     t[2] = lam*(u[0]*x10 + u[1]*x11 + u[2]*x12);
 }
 
-/* (40) on every x_i first (cheap), then every condition of (1); 1 if (U, t, p)
- * is a solution.  x, y: N x m row-major (stride m).  y == NULL (the map entry
- * point without y): y_i is taken as Lm x_i.  from_map: the candidate comes from
- * a given map, so y_i only has to see a positive depth b_i (no residual
- * against y_i, which may be noisy); the depths of the first min(m, M) points
- * are stored. */
+/* (40) and every condition of (1); 1 if (U, t, p) is a solution, with its
+ * depths and residual in *s.  x, y: N x m row-major (stride m).  y == NULL
+ * (the map entry point without y): y_i is taken as Lm x_i.  from_map: the
+ * candidate comes from a given map, so y_i only has to see a positive depth
+ * b_i (no residual against y_i, which may be noisy); the depths of the first
+ * min(m, M) points are stored.  Unrolled over the coordinates. */
 static int accept(const double *x, const double *y, int m, const double *Lm, int from_map,
                   const double U[N * N], const double t[N], const double p[N], double tol_eq,
                   snm_solution_n3 *s)
 {
-    const double tol = fmax(SNM_TOL_RES, 100.0 * tol_eq);
-    double pn = 0.0, wn = 0.0, wd = 1.0, worst = 0.0, fin = 0.0;   /* worst residual^2 = wn / wd */
-    int i, r, c;
-    for (r = 0; r < N; ++r) pn += p[r] * p[r];
+    const double tol = 100.0 * tol_eq > SNM_TOL_RES ? 100.0 * tol_eq : SNM_TOL_RES;
+    const double dt2 = SNM_TOL_DEPTH * SNM_TOL_DEPTH * (p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
+    double wn = 0.0, wd = 1.0, worst = 0.0, g, fin = 0.0;   /* worst residual^2 of (1) = wn / wd */
+    int i;
     for (i = 0; i < m; ++i) {
-        double xi[N], img[N], yv[N], px = 0.0, nx = 0.0, yy = 0.0, yi = 0.0, a, b;
-        for (r = 0; r < N; ++r) { xi[r] = x[r * m + i]; px += p[r] * xi[r]; nx += xi[r] * xi[r]; }
-        /* (40): p^T x_i > tol |p| |x_i|, squared (no sqrt) */
-        if (!(px > 0.0 && px * px > SNM_TOL_DEPTH * SNM_TOL_DEPTH * pn * nx)) return 0;
+        const double x0 = x[i], x1 = x[m + i], x2 = x[2 * m + i];
+        const double px = p[0] * x0 + p[1] * x1 + p[2] * x2;
+        double a, b, yy, yi, q0, y0, q1, y1, q2, y2;
+        /* (40): p^T x_i > tol |p| |x_i|, squared */
+        if (!(px > 0.0 && px * px > dt2 * (x0 * x0 + x1 * x1 + x2 * x2))) return 0;
         a = 1.0 / px;
-        for (r = 0; r < N; ++r) {
-            double v = 0.0, w = 0.0;
-            for (c = 0; c < N; ++c) v += U[r * N + c] * xi[c];
-            img[r] = t[r] + a * v;
-            if (y) yv[r] = y[r * m + i];
-            else {
-                for (c = 0; c < N; ++c) w += Lm[r * N + c] * xi[c];
-                yv[r] = w;
-            }
-            yy += yv[r] * yv[r];
-            yi += yv[r] * img[r];
+        q0 = t[0] + a * (U[0] * x0 + U[1] * x1 + U[2] * x2);
+        q1 = t[1] + a * (U[3] * x0 + U[4] * x1 + U[5] * x2);
+        q2 = t[2] + a * (U[6] * x0 + U[7] * x1 + U[8] * x2);
+        if (y) {
+            y0 = y[i]; y1 = y[m + i]; y2 = y[2 * m + i];
+        } else {
+            y0 = Lm[0] * x0 + Lm[1] * x1 + Lm[2] * x2;
+            y1 = Lm[3] * x0 + Lm[4] * x1 + Lm[5] * x2;
+            y2 = Lm[6] * x0 + Lm[7] * x1 + Lm[8] * x2;
         }
+        yy = y0 * y0 + y1 * y1 + y2 * y2;
+        yi = y0 * q0 + y1 * q1 + y2 * q2;
         b = yi / yy;
         if (!(b > 0.0)) return 0;
-        if (!from_map) {
-            double e2 = 0.0, sz = 0.0;
-            for (r = 0; r < N; ++r) {
-                double e = img[r] - b * yv[r];
-                e2 += e * e;
-                sz += img[r] * img[r];
-            }
-            sz = sz > 1.0 ? sz : 1.0;
-            if (!(e2 * wd <= wn * sz)) { wn = e2; wd = sz; }   /* NaN propagates */
+        if (!from_map) {   /* |U a_i x_i + t - b_i y_i| / max(1, |U a_i x_i + t|) */
+            const double e0 = q0 - b * y0, e1 = q1 - b * y1, e2 = q2 - b * y2;
+            const double ee = e0 * e0 + e1 * e1 + e2 * e2, sz = q0 * q0 + q1 * q1 + q2 * q2;
+            const double den = sz > 1.0 ? sz : 1.0;
+            if (!(ee * wd <= wn * den)) { wn = ee; wd = den; }   /* NaN propagates */
         }
         if (i < M) {
             s->alpha[i] = a;
@@ -281,18 +281,24 @@ static int accept(const double *x, const double *y, int m, const double *Lm, int
         }
     }
     for (i = m; i < M; ++i) s->alpha[i] = s->beta[i] = 0.0;
-    for (r = 0; r < N; ++r)
-        for (c = r; c < N; ++c) {
-            double g = (r == c) ? -1.0 : 0.0;
-            int k;
-            for (k = 0; k < N; ++k) g += U[k * N + r] * U[k * N + c];
-            if (!(fabs(g) <= worst)) worst = fabs(g);
-        }
+    /* U^T U = I */
+    g = fabs(U[0] * U[0] + U[3] * U[3] + U[6] * U[6] - 1.0);
+    if (!(g <= worst)) worst = g;
+    g = fabs(U[0] * U[1] + U[3] * U[4] + U[6] * U[7]);
+    if (!(g <= worst)) worst = g;
+    g = fabs(U[0] * U[2] + U[3] * U[5] + U[6] * U[8]);
+    if (!(g <= worst)) worst = g;
+    g = fabs(U[1] * U[1] + U[4] * U[4] + U[7] * U[7] - 1.0);
+    if (!(g <= worst)) worst = g;
+    g = fabs(U[1] * U[2] + U[4] * U[5] + U[7] * U[8]);
+    if (!(g <= worst)) worst = g;
+    g = fabs(U[2] * U[2] + U[5] * U[5] + U[8] * U[8] - 1.0);
+    if (!(g <= worst)) worst = g;
     wn = sqrt(wn / wd);
-    worst = wn > worst || wn != wn ? wn : worst;
+    if (!(wn <= worst)) worst = wn;
     if (!(worst <= tol)) return 0;   /* also rejects NaN */
-    for (r = 0; r < N * N; ++r) fin += U[r] * 0.0;
-    for (r = 0; r < N; ++r) fin += t[r] * 0.0 + p[r] * 0.0;
+    fin += U[0] * 0.0 + U[1] * 0.0 + U[2] * 0.0 + U[3] * 0.0 + U[4] * 0.0 + U[5] * 0.0 + U[6] * 0.0 + U[7] * 0.0 + U[8] * 0.0;
+    fin += t[0] * 0.0 + p[0] * 0.0 + t[1] * 0.0 + p[1] * 0.0 + t[2] * 0.0 + p[2] * 0.0;
     if (fin != 0.0) return 0;       /* NaN iff a value is not finite */
     s->residual = worst;
     memcpy(s->U, U, sizeof s->U);
@@ -301,10 +307,17 @@ static int accept(const double *x, const double *y, int m, const double *Lm, int
     return 1;
 }
 
+/* zero the solution slots k.. (the result never holds stale or partial solutions) */
+static void clear_from(snm_result_n3 *out, int k)
+{
+    if (k < SNM_N3_MAXSOL) memset(&out->sol[k], 0, (size_t)(SNM_N3_MAXSOL - k) * sizeof out->sol[0]);
+}
+
 static int fail(snm_result_n3 *out, int status)
 {
     out->status = status;
     out->nsol = 0;
+    clear_from(out, 0);
     return status;
 }
 
@@ -437,6 +450,7 @@ static int from_L(const double *x, const double *y, int m, snm_result_n3 *out)
         if (member(out, x, y, m, q, &out->sol[0]) != 1) return fail(out, SNM_NO_POSITIVE_DEPTHS);
         out->nsol = 1;
         out->status = 1;
+        clear_from(out, 1);
         return 1;
     }
     /* (19): the n-2 middle singular values equal (erratum_19_which_delta) */
@@ -462,52 +476,51 @@ static int from_L(const double *x, const double *y, int m, snm_result_n3 *out)
         wv[0][0] = w1; wv[0][1] = w2; wv[1][0] = w1; wv[1][1] = -w2;
         wv[2][0] = -w1; wv[2][1] = w2; wv[3][0] = -w1; wv[3][1] = -w2; ncand = 4;
     }
-    /* candidate ncand-1-k is candidate k negated in (w_1, w_2), hence (-u, -p):
-     * the sign of p^T x_0 decides which of the two can pass (40) */
+    /* candidate ncand-1-k is candidate k negated in (w_1, w_2), hence (-u, -p)
+     * with the same U: the sign of p^T x_0 decides which of the two can pass (40) */
     {
-        int keep[4], nkeep = 0, j;
+        int keep[2], nkeep = 0, j;
         for (k = 0; k < ncand / 2; ++k) {
-            double v = 0.0;
-            for (r = 0; r < N; ++r) v += (V[r * N + 0] * sc[6] * wv[k][0] + V[r * N + N - 1] * sc[7] * wv[k][1]) * x[r * m];
-            keep[k] = v > 0.0 ? k : (v < 0.0 ? ncand - 1 - k : -1);
+            const double pa = sc[6] * wv[k][0], pb = sc[7] * wv[k][1];
+            const double v = (V[0] * pa + V[2] * pb) * x[0] + (V[3] * pa + V[5] * pb) * x[m] + (V[6] * pa + V[8] * pb) * x[2 * m];
+            if (v > 0.0) keep[nkeep++] = k;
+            else if (v < 0.0) keep[nkeep++] = ncand - 1 - k;
         }
-        for (j = 0; j < ncand; ++j)          /* the kept ones, in candidate order */
-            for (k = 0; k < ncand / 2; ++k) if (keep[k] == j) keep[ncand / 2 + nkeep++] = j;
-        for (j = 0; j < nkeep; ++j) {
+        if (nkeep == 2 && keep[0] > keep[1]) { j = keep[0]; keep[0] = keep[1]; keep[1] = j; }   /* candidate order */
+        for (j = 0; j < nkeep && out->nsol < SNM_N3_MAXSOL; ++j) {
             double u[N], p[N], U[N * N], t[N];
-            k = keep[ncand / 2 + j];
+            const double ua = wv[keep[j]][0], ub = wv[keep[j]][1], pa = sc[6] * ua, pb = sc[7] * ub;
             /* (31), (51), (37): a = (g1 w1, g2 w2, 0..), b = (w1, w2, 0..), p = V^T a, u = V^T b */
-            for (r = 0; r < N; ++r) {
-                u[r] = V[r * N + 0] * wv[k][0] + V[r * N + N - 1] * wv[k][1];
-                p[r] = V[r * N + 0] * sc[6] * wv[k][0] + V[r * N + N - 1] * sc[7] * wv[k][1];
-            }
+            u[0] = V[0] * ua + V[2] * ub; p[0] = V[0] * pa + V[2] * pb;
+            u[1] = V[3] * ua + V[5] * ub; p[1] = V[3] * pa + V[5] * pb;
+            u[2] = V[6] * ua + V[8] * ub; p[2] = V[6] * pa + V[8] * pb;
             motion(L, sc[0], sc[1], u, p, U, t);
-            if (out->nsol < SNM_N3_MAXSOL) {
-                if (accept(x, y, m, L, out->from_map, U, t, p, tol_eq, &out->sol[out->nsol])) out->nsol++;
-                else memset(&out->sol[out->nsol], 0, sizeof out->sol[0]);
-            }
+            if (accept(x, y, m, L, out->from_map, U, t, p, tol_eq, &out->sol[out->nsol])) out->nsol++;
         }
     }
     if (out->nsol == 0) return fail(out, SNM_NO_POSITIVE_DEPTHS);
     out->status = out->nsol;
+    clear_from(out, out->nsol);
     return out->nsol;
 }
 
+#define SNM_CROSS(o, a, b) ((o)[0] = (a)[1] * (b)[2] - (a)[2] * (b)[1], \
+                            (o)[1] = (a)[2] * (b)[0] - (a)[0] * (b)[2], \
+                            (o)[2] = (a)[0] * (b)[1] - (a)[1] * (b)[0])
+#define SNM_DOT(a, b) ((a)[0] * (b)[0] + (a)[1] * (b)[1] + (a)[2] * (b)[2])
 int snm_solve_n3(const double x[12], const double y[12], snm_result_n3 *out)
 {
-    double xv[M][N], yv[M][N], ix[M], iy[M], cx[N][N], cy[N][N], dx[M], dy[M], kk[N];
+    double xv[M][N], yv[M][N], ix[M], iy[M], px[M], py[M], cx[N][N], cy[N][N], dx[M], dy[M], kk[N];
     double hmin = 1.0, det, scale;
-    int i, r, eps = 0;
+    int i, eps = 0;
     if (!x || !y || !out) return SNM_NULL_ARGUMENT;
-    memset(out, 0, sizeof *out);
+    memset(out, 0, offsetof(snm_result_n3, sol));   /* the slots: from_L or fail */
     for (i = 0; i < M; ++i) {
-        double a = 0.0, b = 0.0;
-        for (r = 0; r < N; ++r) {
-            xv[i][r] = x[r * M + i];
-            yv[i][r] = y[r * M + i];
-            a += xv[i][r] * xv[i][r];
-            b += yv[i][r] * yv[i][r];
-        }
+        double a, b;
+        xv[i][0] = x[i]; xv[i][1] = x[M + i]; xv[i][2] = x[2 * M + i];
+        yv[i][0] = y[i]; yv[i][1] = y[M + i]; yv[i][2] = y[2 * M + i];
+        a = SNM_DOT(xv[i], xv[i]);
+        b = SNM_DOT(yv[i], yv[i]);
         if (!(a > 0.0 && b > 0.0 && a < HUGE_VAL && b < HUGE_VAL)) {   /* zero, or inf or NaN somewhere */
             for (i = 0; i < N * M; ++i)
                 if (!isfinite(x[i]) || !isfinite(y[i])) return fail(out, SNM_NONFINITE_INPUT);
@@ -521,22 +534,20 @@ int snm_solve_n3(const double x[12], const double y[12], snm_result_n3 *out)
      * det X, with c_j = (adj X)_j x_3 = det X (X^-1 x_3)_j; the Hadamard ratio
      * of a minor is |minor| / prod |columns| (from the data as given: scaling
      * the columns to unit length would round their directions once more) */
-#define SNM_CROSS(o, a, b) ((o)[0] = (a)[1] * (b)[2] - (a)[2] * (b)[1], \
-                            (o)[1] = (a)[2] * (b)[0] - (a)[0] * (b)[2], \
-                            (o)[2] = (a)[0] * (b)[1] - (a)[1] * (b)[0])
-#define SNM_DOT(a, b) ((a)[0] * (b)[0] + (a)[1] * (b)[1] + (a)[2] * (b)[2])
     SNM_CROSS(cx[0], xv[1], xv[2]); SNM_CROSS(cx[1], xv[2], xv[0]); SNM_CROSS(cx[2], xv[0], xv[1]);
     SNM_CROSS(cy[0], yv[1], yv[2]); SNM_CROSS(cy[1], yv[2], yv[0]); SNM_CROSS(cy[2], yv[0], yv[1]);
     dx[0] = SNM_DOT(cx[0], xv[3]); dx[1] = -SNM_DOT(cx[1], xv[3]); dx[2] = SNM_DOT(cx[2], xv[3]);
     dx[3] = SNM_DOT(cx[0], xv[0]);
     dy[0] = SNM_DOT(cy[0], yv[3]); dy[1] = -SNM_DOT(cy[1], yv[3]); dy[2] = SNM_DOT(cy[2], yv[3]);
     dy[3] = SNM_DOT(cy[0], yv[0]);
+    {   /* prod_{j != i} 1 / |x_j| */
+        const double x01 = ix[0] * ix[1], x23 = ix[2] * ix[3], y01 = iy[0] * iy[1], y23 = iy[2] * iy[3];
+        px[0] = ix[1] * x23; px[1] = ix[0] * x23; px[2] = x01 * ix[3]; px[3] = x01 * ix[2];
+        py[0] = iy[1] * y23; py[1] = iy[0] * y23; py[2] = y01 * iy[3]; py[3] = y01 * iy[2];
+    }
     for (i = 0; i < M; ++i) {
-        double px = 1.0, py = 1.0, hx, hy;
-        int j, e = (dx[i] > 0.0) == (dy[i] > 0.0) ? 1 : -1;
-        for (j = 0; j < M; ++j) if (j != i) { px *= ix[j]; py *= iy[j]; }
-        hx = fabs(dx[i]) * px;
-        hy = fabs(dy[i]) * py;
+        const double hx = fabs(dx[i]) * px[i], hy = fabs(dy[i]) * py[i];
+        const int e = (dx[i] > 0.0) == (dy[i] > 0.0) ? 1 : -1;
         if (!(hx > SNM_TOL_GP) || !(hy > SNM_TOL_GP)) return fail(out, SNM_NOT_GENERAL_POSITION);
         hmin = hx < hmin ? hx : hmin;
         hmin = hy < hmin ? hy : hmin;
@@ -556,14 +567,16 @@ int snm_solve_n3(const double x[12], const double y[12], snm_result_n3 *out)
     det = dy[3] * dx[3] * dx[3] * kk[0] * kk[1] * kk[2];
     if (!(det != 0.0) || !(fabs(det) < HUGE_VAL)) return fail(out, SNM_NOT_GENERAL_POSITION);
     scale = (dy[3] > 0.0 ? 1.0 : -1.0) / cbrt(fabs(det));
-    for (i = 0; i < N; ++i) kk[i] *= scale;
-    for (r = 0; r < N; ++r)
-        for (i = 0; i < N; ++i)
-            out->L[r * N + i] = kk[0] * yv[0][r] * cx[0][i] + kk[1] * yv[1][r] * cx[1][i] + kk[2] * yv[2][r] * cx[2][i];
-#undef SNM_CROSS
-#undef SNM_DOT
+    for (i = 0; i < N; ++i) {   /* row i of L: sum_j (kk_j y_j[i]) (adj X)_j */
+        const double k0 = kk[0] * scale * yv[0][i], k1 = kk[1] * scale * yv[1][i], k2 = kk[2] * scale * yv[2][i];
+        out->L[i * N + 0] = k0 * cx[0][0] + k1 * cx[1][0] + k2 * cx[2][0];
+        out->L[i * N + 1] = k0 * cx[0][1] + k1 * cx[1][1] + k2 * cx[2][1];
+        out->L[i * N + 2] = k0 * cx[0][2] + k1 * cx[1][2] + k2 * cx[2][2];
+    }
     return from_L(x, y, M, out);
 }
+#undef SNM_CROSS
+#undef SNM_DOT
 
 /* The map entry point: L given (any non-zero scale, either sign), the
  * directions x_i (N x m, row-major with stride m, m >= 1) and optionally

@@ -13,6 +13,7 @@
 #include "snm_n4.h"
 #include <float.h>
 #include <math.h>
+#include <stddef.h>
 #include <string.h>
 
 #define N 4
@@ -72,7 +73,7 @@ static double col_norm(const double *v, int i)
 static void svd_jacobi(const double L[N * N], double sigma[N], double V[N * N])
 {
     double A[N * N];
-    int sweep, i, j, r, k;
+    int sweep, i, j, r;
     memcpy(A, L, sizeof A);
     for (r = 0; r < N * N; ++r) V[r] = 0.0;
     for (r = 0; r < N; ++r) V[r * N + r] = 1.0;
@@ -81,12 +82,10 @@ static void svd_jacobi(const double L[N * N], double sigma[N], double V[N * N])
         double maxtt = 0.0;
         for (i = 0; i < N - 1; ++i)
             for (j = i + 1; j < N; ++j) {
-                double a = 0.0, b = 0.0, g = 0.0, zeta, tt, cs, sn;
-                for (r = 0; r < N; ++r) {
-                    a += A[r * N + i] * A[r * N + i];
-                    b += A[r * N + j] * A[r * N + j];
-                    g += A[r * N + i] * A[r * N + j];
-                }
+                const double a = A[0 + i] * A[0 + i] + A[4 + i] * A[4 + i] + A[8 + i] * A[8 + i] + A[12 + i] * A[12 + i];
+                const double b = A[0 + j] * A[0 + j] + A[4 + j] * A[4 + j] + A[8 + j] * A[8 + j] + A[12 + j] * A[12 + j];
+                const double g = A[0 + i] * A[0 + j] + A[4 + i] * A[4 + j] + A[8 + i] * A[8 + j] + A[12 + i] * A[12 + j];
+                double zeta, tt, cs, sn, s0, s1;
                 if (g * g <= 1.6e-31 * a * b) continue;      /* |g| <= 4e-16 sqrt(a b) */
                 rotated = 1;
                 zeta = (b - a) / (2.0 * g);
@@ -94,24 +93,23 @@ static void svd_jacobi(const double L[N * N], double sigma[N], double V[N * N])
                 cs = 1.0 / sqrt(1.0 + tt * tt);
                 sn = cs * tt;
                 if (fabs(tt) > maxtt) maxtt = fabs(tt);
-                for (r = 0; r < N; ++r) {
-                    double ai = A[r * N + i], aj = A[r * N + j];
-                    A[r * N + i] = cs * ai - sn * aj;
-                    A[r * N + j] = sn * ai + cs * aj;
-                    ai = V[r * N + i]; aj = V[r * N + j];
-                    V[r * N + i] = cs * ai - sn * aj;
-                    V[r * N + j] = sn * ai + cs * aj;
-                }
+                s0 = A[0 + i]; s1 = A[0 + j]; A[0 + i] = cs * s0 - sn * s1; A[0 + j] = sn * s0 + cs * s1;
+                s0 = A[4 + i]; s1 = A[4 + j]; A[4 + i] = cs * s0 - sn * s1; A[4 + j] = sn * s0 + cs * s1;
+                s0 = A[8 + i]; s1 = A[8 + j]; A[8 + i] = cs * s0 - sn * s1; A[8 + j] = sn * s0 + cs * s1;
+                s0 = A[12 + i]; s1 = A[12 + j]; A[12 + i] = cs * s0 - sn * s1; A[12 + j] = sn * s0 + cs * s1;
+                s0 = V[0 + i]; s1 = V[0 + j]; V[0 + i] = cs * s0 - sn * s1; V[0 + j] = sn * s0 + cs * s1;
+                s0 = V[4 + i]; s1 = V[4 + j]; V[4 + i] = cs * s0 - sn * s1; V[4 + j] = sn * s0 + cs * s1;
+                s0 = V[8 + i]; s1 = V[8 + j]; V[8 + i] = cs * s0 - sn * s1; V[8 + j] = sn * s0 + cs * s1;
+                s0 = V[12 + i]; s1 = V[12 + j]; V[12 + i] = cs * s0 - sn * s1; V[12 + j] = sn * s0 + cs * s1;
             }
         /* convergence is quadratic: after a sweep whose rotations all had
          * |tan| < 1e-8 the next one would rotate by about 1e-16 */
         if (!rotated || maxtt < 1e-8) break;
     }
-    for (k = 0; k < N; ++k) {
-        double s = 0.0;
-        for (r = 0; r < N; ++r) s += A[r * N + k] * A[r * N + k];
-        sigma[k] = sqrt(s);
-    }
+    sigma[0] = sqrt(A[0] * A[0] + A[4] * A[4] + A[8] * A[8] + A[12] * A[12]);
+    sigma[1] = sqrt(A[1] * A[1] + A[5] * A[5] + A[9] * A[9] + A[13] * A[13]);
+    sigma[2] = sqrt(A[2] * A[2] + A[6] * A[6] + A[10] * A[10] + A[14] * A[14]);
+    sigma[3] = sqrt(A[3] * A[3] + A[7] * A[7] + A[11] * A[11] + A[15] * A[15]);
     /* selection sort by sigma, ascending, moving V's columns along */
     for (i = 0; i < N - 1; ++i) {
         int best = i;
@@ -192,49 +190,48 @@ static void motion(const double L[N * N], double lam, double lamn_eps, const dou
     t[3] = lam*(u[0]*x17 + u[1]*x18 + u[2]*x19 + u[3]*x20);
 }
 
-/* (40) on every x_i first (cheap), then every condition of (1); 1 if (U, t, p)
- * is a solution.  x, y: N x m row-major (stride m).  y == NULL (the map entry
- * point without y): y_i is taken as Lm x_i.  from_map: the candidate comes from
- * a given map, so y_i only has to see a positive depth b_i (no residual
- * against y_i, which may be noisy); the depths of the first min(m, M) points
- * are stored. */
+/* (40) and every condition of (1); 1 if (U, t, p) is a solution, with its
+ * depths and residual in *s.  x, y: N x m row-major (stride m).  y == NULL
+ * (the map entry point without y): y_i is taken as Lm x_i.  from_map: the
+ * candidate comes from a given map, so y_i only has to see a positive depth
+ * b_i (no residual against y_i, which may be noisy); the depths of the first
+ * min(m, M) points are stored.  Unrolled over the coordinates. */
 static int accept(const double *x, const double *y, int m, const double *Lm, int from_map,
                   const double U[N * N], const double t[N], const double p[N], double tol_eq,
                   snm_solution_n4 *s)
 {
-    const double tol = fmax(SNM_TOL_RES, 100.0 * tol_eq);
-    double pn = 0.0, wn = 0.0, wd = 1.0, worst = 0.0, fin = 0.0;   /* worst residual^2 = wn / wd */
-    int i, r, c;
-    for (r = 0; r < N; ++r) pn += p[r] * p[r];
+    const double tol = 100.0 * tol_eq > SNM_TOL_RES ? 100.0 * tol_eq : SNM_TOL_RES;
+    const double dt2 = SNM_TOL_DEPTH * SNM_TOL_DEPTH * (p[0] * p[0] + p[1] * p[1] + p[2] * p[2] + p[3] * p[3]);
+    double wn = 0.0, wd = 1.0, worst = 0.0, g, fin = 0.0;   /* worst residual^2 of (1) = wn / wd */
+    int i;
     for (i = 0; i < m; ++i) {
-        double xi[N], img[N], yv[N], px = 0.0, nx = 0.0, yy = 0.0, yi = 0.0, a, b;
-        for (r = 0; r < N; ++r) { xi[r] = x[r * m + i]; px += p[r] * xi[r]; nx += xi[r] * xi[r]; }
-        /* (40): p^T x_i > tol |p| |x_i|, squared (no sqrt) */
-        if (!(px > 0.0 && px * px > SNM_TOL_DEPTH * SNM_TOL_DEPTH * pn * nx)) return 0;
+        const double x0 = x[i], x1 = x[m + i], x2 = x[2 * m + i], x3 = x[3 * m + i];
+        const double px = p[0] * x0 + p[1] * x1 + p[2] * x2 + p[3] * x3;
+        double a, b, yy, yi, q0, y0, q1, y1, q2, y2, q3, y3;
+        /* (40): p^T x_i > tol |p| |x_i|, squared */
+        if (!(px > 0.0 && px * px > dt2 * (x0 * x0 + x1 * x1 + x2 * x2 + x3 * x3))) return 0;
         a = 1.0 / px;
-        for (r = 0; r < N; ++r) {
-            double v = 0.0, w = 0.0;
-            for (c = 0; c < N; ++c) v += U[r * N + c] * xi[c];
-            img[r] = t[r] + a * v;
-            if (y) yv[r] = y[r * m + i];
-            else {
-                for (c = 0; c < N; ++c) w += Lm[r * N + c] * xi[c];
-                yv[r] = w;
-            }
-            yy += yv[r] * yv[r];
-            yi += yv[r] * img[r];
+        q0 = t[0] + a * (U[0] * x0 + U[1] * x1 + U[2] * x2 + U[3] * x3);
+        q1 = t[1] + a * (U[4] * x0 + U[5] * x1 + U[6] * x2 + U[7] * x3);
+        q2 = t[2] + a * (U[8] * x0 + U[9] * x1 + U[10] * x2 + U[11] * x3);
+        q3 = t[3] + a * (U[12] * x0 + U[13] * x1 + U[14] * x2 + U[15] * x3);
+        if (y) {
+            y0 = y[i]; y1 = y[m + i]; y2 = y[2 * m + i]; y3 = y[3 * m + i];
+        } else {
+            y0 = Lm[0] * x0 + Lm[1] * x1 + Lm[2] * x2 + Lm[3] * x3;
+            y1 = Lm[4] * x0 + Lm[5] * x1 + Lm[6] * x2 + Lm[7] * x3;
+            y2 = Lm[8] * x0 + Lm[9] * x1 + Lm[10] * x2 + Lm[11] * x3;
+            y3 = Lm[12] * x0 + Lm[13] * x1 + Lm[14] * x2 + Lm[15] * x3;
         }
+        yy = y0 * y0 + y1 * y1 + y2 * y2 + y3 * y3;
+        yi = y0 * q0 + y1 * q1 + y2 * q2 + y3 * q3;
         b = yi / yy;
         if (!(b > 0.0)) return 0;
-        if (!from_map) {
-            double e2 = 0.0, sz = 0.0;
-            for (r = 0; r < N; ++r) {
-                double e = img[r] - b * yv[r];
-                e2 += e * e;
-                sz += img[r] * img[r];
-            }
-            sz = sz > 1.0 ? sz : 1.0;
-            if (!(e2 * wd <= wn * sz)) { wn = e2; wd = sz; }   /* NaN propagates */
+        if (!from_map) {   /* |U a_i x_i + t - b_i y_i| / max(1, |U a_i x_i + t|) */
+            const double e0 = q0 - b * y0, e1 = q1 - b * y1, e2 = q2 - b * y2, e3 = q3 - b * y3;
+            const double ee = e0 * e0 + e1 * e1 + e2 * e2 + e3 * e3, sz = q0 * q0 + q1 * q1 + q2 * q2 + q3 * q3;
+            const double den = sz > 1.0 ? sz : 1.0;
+            if (!(ee * wd <= wn * den)) { wn = ee; wd = den; }   /* NaN propagates */
         }
         if (i < M) {
             s->alpha[i] = a;
@@ -243,18 +240,32 @@ static int accept(const double *x, const double *y, int m, const double *Lm, int
         }
     }
     for (i = m; i < M; ++i) s->alpha[i] = s->beta[i] = 0.0;
-    for (r = 0; r < N; ++r)
-        for (c = r; c < N; ++c) {
-            double g = (r == c) ? -1.0 : 0.0;
-            int k;
-            for (k = 0; k < N; ++k) g += U[k * N + r] * U[k * N + c];
-            if (!(fabs(g) <= worst)) worst = fabs(g);
-        }
+    /* U^T U = I */
+    g = fabs(U[0] * U[0] + U[4] * U[4] + U[8] * U[8] + U[12] * U[12] - 1.0);
+    if (!(g <= worst)) worst = g;
+    g = fabs(U[0] * U[1] + U[4] * U[5] + U[8] * U[9] + U[12] * U[13]);
+    if (!(g <= worst)) worst = g;
+    g = fabs(U[0] * U[2] + U[4] * U[6] + U[8] * U[10] + U[12] * U[14]);
+    if (!(g <= worst)) worst = g;
+    g = fabs(U[0] * U[3] + U[4] * U[7] + U[8] * U[11] + U[12] * U[15]);
+    if (!(g <= worst)) worst = g;
+    g = fabs(U[1] * U[1] + U[5] * U[5] + U[9] * U[9] + U[13] * U[13] - 1.0);
+    if (!(g <= worst)) worst = g;
+    g = fabs(U[1] * U[2] + U[5] * U[6] + U[9] * U[10] + U[13] * U[14]);
+    if (!(g <= worst)) worst = g;
+    g = fabs(U[1] * U[3] + U[5] * U[7] + U[9] * U[11] + U[13] * U[15]);
+    if (!(g <= worst)) worst = g;
+    g = fabs(U[2] * U[2] + U[6] * U[6] + U[10] * U[10] + U[14] * U[14] - 1.0);
+    if (!(g <= worst)) worst = g;
+    g = fabs(U[2] * U[3] + U[6] * U[7] + U[10] * U[11] + U[14] * U[15]);
+    if (!(g <= worst)) worst = g;
+    g = fabs(U[3] * U[3] + U[7] * U[7] + U[11] * U[11] + U[15] * U[15] - 1.0);
+    if (!(g <= worst)) worst = g;
     wn = sqrt(wn / wd);
-    worst = wn > worst || wn != wn ? wn : worst;
+    if (!(wn <= worst)) worst = wn;
     if (!(worst <= tol)) return 0;   /* also rejects NaN */
-    for (r = 0; r < N * N; ++r) fin += U[r] * 0.0;
-    for (r = 0; r < N; ++r) fin += t[r] * 0.0 + p[r] * 0.0;
+    fin += U[0] * 0.0 + U[1] * 0.0 + U[2] * 0.0 + U[3] * 0.0 + U[4] * 0.0 + U[5] * 0.0 + U[6] * 0.0 + U[7] * 0.0 + U[8] * 0.0 + U[9] * 0.0 + U[10] * 0.0 + U[11] * 0.0 + U[12] * 0.0 + U[13] * 0.0 + U[14] * 0.0 + U[15] * 0.0;
+    fin += t[0] * 0.0 + p[0] * 0.0 + t[1] * 0.0 + p[1] * 0.0 + t[2] * 0.0 + p[2] * 0.0 + t[3] * 0.0 + p[3] * 0.0;
     if (fin != 0.0) return 0;       /* NaN iff a value is not finite */
     s->residual = worst;
     memcpy(s->U, U, sizeof s->U);
@@ -263,10 +274,17 @@ static int accept(const double *x, const double *y, int m, const double *Lm, int
     return 1;
 }
 
+/* zero the solution slots k.. (the result never holds stale or partial solutions) */
+static void clear_from(snm_result_n4 *out, int k)
+{
+    if (k < SNM_N4_MAXSOL) memset(&out->sol[k], 0, (size_t)(SNM_N4_MAXSOL - k) * sizeof out->sol[0]);
+}
+
 static int fail(snm_result_n4 *out, int status)
 {
     out->status = status;
     out->nsol = 0;
+    clear_from(out, 0);
     return status;
 }
 
@@ -399,6 +417,7 @@ static int from_L(const double *x, const double *y, int m, snm_result_n4 *out)
         if (member(out, x, y, m, q, &out->sol[0]) != 1) return fail(out, SNM_NO_POSITIVE_DEPTHS);
         out->nsol = 1;
         out->status = 1;
+        clear_from(out, 1);
         return 1;
     }
     /* (19): the n-2 middle singular values equal (erratum_19_which_delta) */
@@ -428,34 +447,32 @@ static int from_L(const double *x, const double *y, int m, snm_result_n4 *out)
         wv[0][0] = w1; wv[0][1] = w2; wv[1][0] = w1; wv[1][1] = -w2;
         wv[2][0] = -w1; wv[2][1] = w2; wv[3][0] = -w1; wv[3][1] = -w2; ncand = 4;
     }
-    /* candidate ncand-1-k is candidate k negated in (w_1, w_2), hence (-u, -p):
-     * the sign of p^T x_0 decides which of the two can pass (40) */
+    /* candidate ncand-1-k is candidate k negated in (w_1, w_2), hence (-u, -p)
+     * with the same U: the sign of p^T x_0 decides which of the two can pass (40) */
     {
-        int keep[4], nkeep = 0, j;
+        int keep[2], nkeep = 0, j;
         for (k = 0; k < ncand / 2; ++k) {
-            double v = 0.0;
-            for (r = 0; r < N; ++r) v += (V[r * N + 0] * sc[6] * wv[k][0] + V[r * N + N - 1] * sc[7] * wv[k][1]) * x[r * m];
-            keep[k] = v > 0.0 ? k : (v < 0.0 ? ncand - 1 - k : -1);
+            const double pa = sc[6] * wv[k][0], pb = sc[7] * wv[k][1];
+            const double v = (V[0] * pa + V[3] * pb) * x[0] + (V[4] * pa + V[7] * pb) * x[m] + (V[8] * pa + V[11] * pb) * x[2 * m] + (V[12] * pa + V[15] * pb) * x[3 * m];
+            if (v > 0.0) keep[nkeep++] = k;
+            else if (v < 0.0) keep[nkeep++] = ncand - 1 - k;
         }
-        for (j = 0; j < ncand; ++j)          /* the kept ones, in candidate order */
-            for (k = 0; k < ncand / 2; ++k) if (keep[k] == j) keep[ncand / 2 + nkeep++] = j;
-        for (j = 0; j < nkeep; ++j) {
+        if (nkeep == 2 && keep[0] > keep[1]) { j = keep[0]; keep[0] = keep[1]; keep[1] = j; }   /* candidate order */
+        for (j = 0; j < nkeep && out->nsol < SNM_N4_MAXSOL; ++j) {
             double u[N], p[N], U[N * N], t[N];
-            k = keep[ncand / 2 + j];
+            const double ua = wv[keep[j]][0], ub = wv[keep[j]][1], pa = sc[6] * ua, pb = sc[7] * ub;
             /* (31), (51), (37): a = (g1 w1, g2 w2, 0..), b = (w1, w2, 0..), p = V^T a, u = V^T b */
-            for (r = 0; r < N; ++r) {
-                u[r] = V[r * N + 0] * wv[k][0] + V[r * N + N - 1] * wv[k][1];
-                p[r] = V[r * N + 0] * sc[6] * wv[k][0] + V[r * N + N - 1] * sc[7] * wv[k][1];
-            }
+            u[0] = V[0] * ua + V[3] * ub; p[0] = V[0] * pa + V[3] * pb;
+            u[1] = V[4] * ua + V[7] * ub; p[1] = V[4] * pa + V[7] * pb;
+            u[2] = V[8] * ua + V[11] * ub; p[2] = V[8] * pa + V[11] * pb;
+            u[3] = V[12] * ua + V[15] * ub; p[3] = V[12] * pa + V[15] * pb;
             motion(L, sc[0], sc[1], u, p, U, t);
-            if (out->nsol < SNM_N4_MAXSOL) {
-                if (accept(x, y, m, L, out->from_map, U, t, p, tol_eq, &out->sol[out->nsol])) out->nsol++;
-                else memset(&out->sol[out->nsol], 0, sizeof out->sol[0]);
-            }
+            if (accept(x, y, m, L, out->from_map, U, t, p, tol_eq, &out->sol[out->nsol])) out->nsol++;
         }
     }
     if (out->nsol == 0) return fail(out, SNM_NO_POSITIVE_DEPTHS);
     out->status = out->nsol;
+    clear_from(out, out->nsol);
     return out->nsol;
 }
 
