@@ -182,7 +182,7 @@ def accept_code(n: int) -> str:
     w("{")
     w("    const double tol = 100.0 * tol_eq > SNM_TOL_RES ? 100.0 * tol_eq : SNM_TOL_RES;")
     w(f"    const double dt2 = SNM_TOL_DEPTH * SNM_TOL_DEPTH * ({_sum(f'p[{r}] * p[{r}]' for r in N)});")
-    w("    double wn = 0.0, wd = 1.0, worst = 0.0, g, fin = 0.0;   /* worst residual^2 of (1) = wn / wd */")
+    w("    double res2 = 0.0, worst = 0.0, g, fin = 0.0;   /* res2: the worst residual of (1), squared */")
     w("    int i;")
     w("    for (i = 0; i < m; ++i) {")
     w("        const double " + ", ".join(f"x{r} = x[{pt(r)}]" for r in N) + ";")
@@ -206,8 +206,9 @@ def accept_code(n: int) -> str:
     w("        if (!from_map) {   /* |U a_i x_i + t - b_i y_i| / max(1, |U a_i x_i + t|) */")
     w("            const double " + ", ".join(f"e{r} = q{r} - b * y{r}" for r in N) + ";")
     w(f"            const double ee = {_sum(f'e{r} * e{r}' for r in N)}, sz = {_sum(f'q{r} * q{r}' for r in N)};")
-    w("            const double den = sz > 1.0 ? sz : 1.0;")
-    w("            if (!(ee * wd <= wn * den)) { wn = ee; wd = den; }   /* NaN propagates */")
+    w("            const double rr = ee / (sz > 1.0 ? sz : 1.0);")
+    w("            res2 = rr > res2 ? rr : res2;   /* no branch; a NaN is caught by fin */")
+    w("            fin += rr * 0.0;")
     w("        }")
     w("        if (i < M) {")
     w("            s->alpha[i] = a;")
@@ -222,8 +223,8 @@ def accept_code(n: int) -> str:
             d = " - 1.0" if r == c else ""
             w(f"    g = fabs({_sum(f'U[{k * n + r}] * U[{k * n + c}]' for k in N)}{d});")
             w("    if (!(g <= worst)) worst = g;")
-    w("    wn = sqrt(wn / wd);")
-    w("    if (!(wn <= worst)) worst = wn;")
+    w("    res2 = sqrt(res2);")
+    w("    worst = res2 > worst ? res2 : worst;")
     w("    if (!(worst <= tol)) return 0;   /* also rejects NaN */")
     w(f"    fin += {_sum(f'U[{k}] * 0.0' for k in range(n * n))};")
     w(f"    fin += {_sum(f't[{k}] * 0.0 + p[{k}] * 0.0' for k in N)};")
@@ -254,6 +255,26 @@ def jacobi_code(n: int) -> str:
         for k in R:
             w(f"        A[r * N + {k}] = {_sum(f'L[r * N + {c}] * V[{c * n + k}]' for c in R)};")
         w("    }")
+        w("    {   /* after the start, the rotations of a sweep are as a rule all tiny (|tan| < 1e-9);")
+        w("         * then they are applied at once to first order, A (I + T) and V (I + T) with T")
+        w("         * skew of the tangents g / (b - a) (dropped: O(tan^2) < 1e-18, below rounding),")
+        w("         * which ends the iteration as the stopping rule of the sweeps below would */")
+        for i, j in ((0, 1), (0, 2), (1, 2)):
+            w(f"        const double g{i}{j} = {_sum(f'A[{r * n + i}] * A[{r * n + j}]' for r in R)};")
+        for i in R:
+            w(f"        const double a{i} = {_sum(f'A[{r * n + i}] * A[{r * n + i}]' for r in R)};")
+        w("        if (fabs(g01) < 1e-9 * fabs(a1 - a0) && fabs(g02) < 1e-9 * fabs(a2 - a0) &&")
+        w("            fabs(g12) < 1e-9 * fabs(a2 - a1)) {")
+        w("            const double t01 = g01 / (a1 - a0), t02 = g02 / (a2 - a0), t12 = g12 / (a2 - a1);")
+        for M_ in ("A", "V"):
+            for r in R:
+                b0, b1, b2 = (f"{M_}[{r * n + c}]" for c in R)
+                w(f"            {{ const double s0 = {b0}, s1 = {b1}, s2 = {b2};")
+                w(f"              {b0} = s0 - t01 * s1 - t02 * s2; {b1} = s1 + t01 * s0 - t12 * s2; "
+                  f"{b2} = s2 + t02 * s0 + t12 * s1; }}")
+        w("            goto converged;")
+        w("        }")
+        w("    }")
     else:
         w("    memcpy(A, L, sizeof A);")
         w("    for (r = 0; r < N * N; ++r) V[r] = 0.0;")
@@ -269,10 +290,16 @@ def jacobi_code(n: int) -> str:
     w("                double zeta, tt, cs, sn, s0, s1;")
     w("                if (g * g <= 1.6e-31 * a * b) continue;      /* |g| <= 4e-16 sqrt(a b) */")
     w("                rotated = 1;")
-    w("                zeta = (b - a) / (2.0 * g);")
-    w("                tt = (zeta >= 0.0 ? 1.0 : -1.0) / (fabs(zeta) + sqrt(1.0 + zeta * zeta));")
-    w("                cs = 1.0 / sqrt(1.0 + tt * tt);")
-    w("                sn = cs * tt;")
+    w("                if (fabs(g) < 1e-9 * fabs(b - a)) {   /* |tan| < 1e-9: tan = g / (b - a) (1 + O(tan^2)), cos = 1 */")
+    w("                    tt = g / (b - a);")
+    w("                    cs = 1.0;")
+    w("                    sn = tt;")
+    w("                } else {")
+    w("                    zeta = (b - a) / (2.0 * g);")
+    w("                    tt = (zeta >= 0.0 ? 1.0 : -1.0) / (fabs(zeta) + sqrt(1.0 + zeta * zeta));")
+    w("                    cs = 1.0 / sqrt(1.0 + tt * tt);")
+    w("                    sn = cs * tt;")
+    w("                }")
     w("                if (fabs(tt) > maxtt) maxtt = fabs(tt);")
     for M_ in ("A", "V"):
         for r in R:
@@ -283,6 +310,8 @@ def jacobi_code(n: int) -> str:
     w("         * |tan| < 1e-8 the next one would rotate by about 1e-16 */")
     w("        if (!rotated || maxtt < 1e-8) break;")
     w("    }")
+    if n == 3:
+        w("converged:")
     for k in R:
         w(f"    sigma[{k}] = sqrt({_sum(f'A[{r * n + k}] * A[{r * n + k}]' for r in R)});")
     w("    /* selection sort by sigma, ascending, moving V's columns along */")
@@ -314,10 +343,14 @@ def candidates_code(n: int) -> str:
     w("        for (k = 0; k < ncand / 2; ++k) {")
     w("            const double pa = sc[6] * wv[k][0], pb = sc[7] * wv[k][1];")
     w(f"            const double v = {_sum(f'(V[{r * n}] * pa + V[{r * n + n - 1}] * pb) * {pt(r)}' for r in R)};")
-    w("            if (v > 0.0) keep[nkeep++] = k;")
-    w("            else if (v < 0.0) keep[nkeep++] = ncand - 1 - k;")
+    w("            keep[nkeep] = v > 0.0 ? k : ncand - 1 - k;   /* (no branches: the sign is random) */")
+    w("            nkeep += v != 0.0;")
     w("        }")
-    w("        if (nkeep == 2 && keep[0] > keep[1]) { j = keep[0]; keep[0] = keep[1]; keep[1] = j; }   /* candidate order */")
+    w("        if (nkeep == 2) {   /* candidate order */")
+    w("            const int k0 = keep[0], k1 = keep[1];")
+    w("            keep[0] = k0 < k1 ? k0 : k1;")
+    w("            keep[1] = k0 < k1 ? k1 : k0;")
+    w("        }")
     w("        for (j = 0; j < nkeep && out->nsol < SNM_N%d_MAXSOL; ++j) {" % n)
     w("            double u[N], p[N], U[N * N], t[N];")
     w("            const double ua = wv[keep[j]][0], ub = wv[keep[j]][1], pa = sc[6] * ua, pb = sc[7] * ub;")
@@ -824,13 +857,14 @@ static int eigvec3(const double s[6], double lam, double v[3])
     const double v0 = a1 * c2 - a2 * b2, v1 = a2 * a2 - a0 * c2, v2 = a0 * b2 - a1 * a2;
     const double w0 = b1 * c2 - b2 * b2, w1 = b2 * a2 - a1 * c2, w2 = a1 * b2 - b1 * a2;
     const double nu = u0 * u0 + u1 * u1 + u2 * u2, nv = v0 * v0 + v1 * v1 + v2 * v2, nw = w0 * w0 + w1 * w1 + w2 * w2;
-    double f;
-    if (nu >= nv && nu >= nw) { f = nu; v[0] = u0; v[1] = u1; v[2] = u2; }
-    else if (nv >= nw) { f = nv; v[0] = v0; v[1] = v1; v[2] = v2; }
-    else { f = nw; v[0] = w0; v[1] = w1; v[2] = w2; }
+    /* selects without branches (which one is longest is data, not a pattern) */
+    const int bu = nu >= nv && nu >= nw, bv = !bu && nv >= nw;
+    double f = bu ? nu : (bv ? nv : nw);
     if (!(f > 0.0) || !(f < HUGE_VAL)) return 0;
     f = 1.0 / sqrt(f);
-    v[0] *= f; v[1] *= f; v[2] *= f;
+    v[0] = f * (bu ? u0 : (bv ? v0 : w0));
+    v[1] = f * (bu ? u1 : (bv ? v1 : w1));
+    v[2] = f * (bu ? u2 : (bv ? v2 : w2));
     return 1;
 }
 

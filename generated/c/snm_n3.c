@@ -68,13 +68,14 @@ static int eigvec3(const double s[6], double lam, double v[3])
     const double v0 = a1 * c2 - a2 * b2, v1 = a2 * a2 - a0 * c2, v2 = a0 * b2 - a1 * a2;
     const double w0 = b1 * c2 - b2 * b2, w1 = b2 * a2 - a1 * c2, w2 = a1 * b2 - b1 * a2;
     const double nu = u0 * u0 + u1 * u1 + u2 * u2, nv = v0 * v0 + v1 * v1 + v2 * v2, nw = w0 * w0 + w1 * w1 + w2 * w2;
-    double f;
-    if (nu >= nv && nu >= nw) { f = nu; v[0] = u0; v[1] = u1; v[2] = u2; }
-    else if (nv >= nw) { f = nv; v[0] = v0; v[1] = v1; v[2] = v2; }
-    else { f = nw; v[0] = w0; v[1] = w1; v[2] = w2; }
+    /* selects without branches (which one is longest is data, not a pattern) */
+    const int bu = nu >= nv && nu >= nw, bv = !bu && nv >= nw;
+    double f = bu ? nu : (bv ? nv : nw);
     if (!(f > 0.0) || !(f < HUGE_VAL)) return 0;
     f = 1.0 / sqrt(f);
-    v[0] *= f; v[1] *= f; v[2] *= f;
+    v[0] = f * (bu ? u0 : (bv ? v0 : w0));
+    v[1] = f * (bu ? u1 : (bv ? v1 : w1));
+    v[2] = f * (bu ? u2 : (bv ? v2 : w2));
     return 1;
 }
 
@@ -139,6 +140,34 @@ static void svd_jacobi(const double L[N * N], double sigma[N], double V[N * N])
         A[r * N + 1] = L[r * N + 0] * V[1] + L[r * N + 1] * V[4] + L[r * N + 2] * V[7];
         A[r * N + 2] = L[r * N + 0] * V[2] + L[r * N + 1] * V[5] + L[r * N + 2] * V[8];
     }
+    {   /* after the start, the rotations of a sweep are as a rule all tiny (|tan| < 1e-9);
+         * then they are applied at once to first order, A (I + T) and V (I + T) with T
+         * skew of the tangents g / (b - a) (dropped: O(tan^2) < 1e-18, below rounding),
+         * which ends the iteration as the stopping rule of the sweeps below would */
+        const double g01 = A[0] * A[1] + A[3] * A[4] + A[6] * A[7];
+        const double g02 = A[0] * A[2] + A[3] * A[5] + A[6] * A[8];
+        const double g12 = A[1] * A[2] + A[4] * A[5] + A[7] * A[8];
+        const double a0 = A[0] * A[0] + A[3] * A[3] + A[6] * A[6];
+        const double a1 = A[1] * A[1] + A[4] * A[4] + A[7] * A[7];
+        const double a2 = A[2] * A[2] + A[5] * A[5] + A[8] * A[8];
+        if (fabs(g01) < 1e-9 * fabs(a1 - a0) && fabs(g02) < 1e-9 * fabs(a2 - a0) &&
+            fabs(g12) < 1e-9 * fabs(a2 - a1)) {
+            const double t01 = g01 / (a1 - a0), t02 = g02 / (a2 - a0), t12 = g12 / (a2 - a1);
+            { const double s0 = A[0], s1 = A[1], s2 = A[2];
+              A[0] = s0 - t01 * s1 - t02 * s2; A[1] = s1 + t01 * s0 - t12 * s2; A[2] = s2 + t02 * s0 + t12 * s1; }
+            { const double s0 = A[3], s1 = A[4], s2 = A[5];
+              A[3] = s0 - t01 * s1 - t02 * s2; A[4] = s1 + t01 * s0 - t12 * s2; A[5] = s2 + t02 * s0 + t12 * s1; }
+            { const double s0 = A[6], s1 = A[7], s2 = A[8];
+              A[6] = s0 - t01 * s1 - t02 * s2; A[7] = s1 + t01 * s0 - t12 * s2; A[8] = s2 + t02 * s0 + t12 * s1; }
+            { const double s0 = V[0], s1 = V[1], s2 = V[2];
+              V[0] = s0 - t01 * s1 - t02 * s2; V[1] = s1 + t01 * s0 - t12 * s2; V[2] = s2 + t02 * s0 + t12 * s1; }
+            { const double s0 = V[3], s1 = V[4], s2 = V[5];
+              V[3] = s0 - t01 * s1 - t02 * s2; V[4] = s1 + t01 * s0 - t12 * s2; V[5] = s2 + t02 * s0 + t12 * s1; }
+            { const double s0 = V[6], s1 = V[7], s2 = V[8];
+              V[6] = s0 - t01 * s1 - t02 * s2; V[7] = s1 + t01 * s0 - t12 * s2; V[8] = s2 + t02 * s0 + t12 * s1; }
+            goto converged;
+        }
+    }
     for (sweep = 0; sweep < 60; ++sweep) {
         int rotated = 0;
         double maxtt = 0.0;
@@ -150,10 +179,16 @@ static void svd_jacobi(const double L[N * N], double sigma[N], double V[N * N])
                 double zeta, tt, cs, sn, s0, s1;
                 if (g * g <= 1.6e-31 * a * b) continue;      /* |g| <= 4e-16 sqrt(a b) */
                 rotated = 1;
-                zeta = (b - a) / (2.0 * g);
-                tt = (zeta >= 0.0 ? 1.0 : -1.0) / (fabs(zeta) + sqrt(1.0 + zeta * zeta));
-                cs = 1.0 / sqrt(1.0 + tt * tt);
-                sn = cs * tt;
+                if (fabs(g) < 1e-9 * fabs(b - a)) {   /* |tan| < 1e-9: tan = g / (b - a) (1 + O(tan^2)), cos = 1 */
+                    tt = g / (b - a);
+                    cs = 1.0;
+                    sn = tt;
+                } else {
+                    zeta = (b - a) / (2.0 * g);
+                    tt = (zeta >= 0.0 ? 1.0 : -1.0) / (fabs(zeta) + sqrt(1.0 + zeta * zeta));
+                    cs = 1.0 / sqrt(1.0 + tt * tt);
+                    sn = cs * tt;
+                }
                 if (fabs(tt) > maxtt) maxtt = fabs(tt);
                 s0 = A[0 + i]; s1 = A[0 + j]; A[0 + i] = cs * s0 - sn * s1; A[0 + j] = sn * s0 + cs * s1;
                 s0 = A[3 + i]; s1 = A[3 + j]; A[3 + i] = cs * s0 - sn * s1; A[3 + j] = sn * s0 + cs * s1;
@@ -166,6 +201,7 @@ static void svd_jacobi(const double L[N * N], double sigma[N], double V[N * N])
          * |tan| < 1e-8 the next one would rotate by about 1e-16 */
         if (!rotated || maxtt < 1e-8) break;
     }
+converged:
     sigma[0] = sqrt(A[0] * A[0] + A[3] * A[3] + A[6] * A[6]);
     sigma[1] = sqrt(A[1] * A[1] + A[4] * A[4] + A[7] * A[7]);
     sigma[2] = sqrt(A[2] * A[2] + A[5] * A[5] + A[8] * A[8]);
@@ -245,7 +281,7 @@ static int accept(const double *x, const double *y, int m, const double *Lm, int
 {
     const double tol = 100.0 * tol_eq > SNM_TOL_RES ? 100.0 * tol_eq : SNM_TOL_RES;
     const double dt2 = SNM_TOL_DEPTH * SNM_TOL_DEPTH * (p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
-    double wn = 0.0, wd = 1.0, worst = 0.0, g, fin = 0.0;   /* worst residual^2 of (1) = wn / wd */
+    double res2 = 0.0, worst = 0.0, g, fin = 0.0;   /* res2: the worst residual of (1), squared */
     int i;
     for (i = 0; i < m; ++i) {
         const double x0 = x[i], x1 = x[m + i], x2 = x[2 * m + i];
@@ -271,8 +307,9 @@ static int accept(const double *x, const double *y, int m, const double *Lm, int
         if (!from_map) {   /* |U a_i x_i + t - b_i y_i| / max(1, |U a_i x_i + t|) */
             const double e0 = q0 - b * y0, e1 = q1 - b * y1, e2 = q2 - b * y2;
             const double ee = e0 * e0 + e1 * e1 + e2 * e2, sz = q0 * q0 + q1 * q1 + q2 * q2;
-            const double den = sz > 1.0 ? sz : 1.0;
-            if (!(ee * wd <= wn * den)) { wn = ee; wd = den; }   /* NaN propagates */
+            const double rr = ee / (sz > 1.0 ? sz : 1.0);
+            res2 = rr > res2 ? rr : res2;   /* no branch; a NaN is caught by fin */
+            fin += rr * 0.0;
         }
         if (i < M) {
             s->alpha[i] = a;
@@ -294,8 +331,8 @@ static int accept(const double *x, const double *y, int m, const double *Lm, int
     if (!(g <= worst)) worst = g;
     g = fabs(U[2] * U[2] + U[5] * U[5] + U[8] * U[8] - 1.0);
     if (!(g <= worst)) worst = g;
-    wn = sqrt(wn / wd);
-    if (!(wn <= worst)) worst = wn;
+    res2 = sqrt(res2);
+    worst = res2 > worst ? res2 : worst;
     if (!(worst <= tol)) return 0;   /* also rejects NaN */
     fin += U[0] * 0.0 + U[1] * 0.0 + U[2] * 0.0 + U[3] * 0.0 + U[4] * 0.0 + U[5] * 0.0 + U[6] * 0.0 + U[7] * 0.0 + U[8] * 0.0;
     fin += t[0] * 0.0 + p[0] * 0.0 + t[1] * 0.0 + p[1] * 0.0 + t[2] * 0.0 + p[2] * 0.0;
@@ -483,10 +520,14 @@ static int from_L(const double *x, const double *y, int m, snm_result_n3 *out)
         for (k = 0; k < ncand / 2; ++k) {
             const double pa = sc[6] * wv[k][0], pb = sc[7] * wv[k][1];
             const double v = (V[0] * pa + V[2] * pb) * x[0] + (V[3] * pa + V[5] * pb) * x[m] + (V[6] * pa + V[8] * pb) * x[2 * m];
-            if (v > 0.0) keep[nkeep++] = k;
-            else if (v < 0.0) keep[nkeep++] = ncand - 1 - k;
+            keep[nkeep] = v > 0.0 ? k : ncand - 1 - k;   /* (no branches: the sign is random) */
+            nkeep += v != 0.0;
         }
-        if (nkeep == 2 && keep[0] > keep[1]) { j = keep[0]; keep[0] = keep[1]; keep[1] = j; }   /* candidate order */
+        if (nkeep == 2) {   /* candidate order */
+            const int k0 = keep[0], k1 = keep[1];
+            keep[0] = k0 < k1 ? k0 : k1;
+            keep[1] = k0 < k1 ? k1 : k0;
+        }
         for (j = 0; j < nkeep && out->nsol < SNM_N3_MAXSOL; ++j) {
             double u[N], p[N], U[N * N], t[N];
             const double ua = wv[keep[j]][0], ub = wv[keep[j]][1], pa = sc[6] * ua, pb = sc[7] * ub;

@@ -88,10 +88,16 @@ static void svd_jacobi(const double L[N * N], double sigma[N], double V[N * N])
                 double zeta, tt, cs, sn, s0, s1;
                 if (g * g <= 1.6e-31 * a * b) continue;      /* |g| <= 4e-16 sqrt(a b) */
                 rotated = 1;
-                zeta = (b - a) / (2.0 * g);
-                tt = (zeta >= 0.0 ? 1.0 : -1.0) / (fabs(zeta) + sqrt(1.0 + zeta * zeta));
-                cs = 1.0 / sqrt(1.0 + tt * tt);
-                sn = cs * tt;
+                if (fabs(g) < 1e-9 * fabs(b - a)) {   /* |tan| < 1e-9: tan = g / (b - a) (1 + O(tan^2)), cos = 1 */
+                    tt = g / (b - a);
+                    cs = 1.0;
+                    sn = tt;
+                } else {
+                    zeta = (b - a) / (2.0 * g);
+                    tt = (zeta >= 0.0 ? 1.0 : -1.0) / (fabs(zeta) + sqrt(1.0 + zeta * zeta));
+                    cs = 1.0 / sqrt(1.0 + tt * tt);
+                    sn = cs * tt;
+                }
                 if (fabs(tt) > maxtt) maxtt = fabs(tt);
                 s0 = A[0 + i]; s1 = A[0 + j]; A[0 + i] = cs * s0 - sn * s1; A[0 + j] = sn * s0 + cs * s1;
                 s0 = A[6 + i]; s1 = A[6 + j]; A[6 + i] = cs * s0 - sn * s1; A[6 + j] = sn * s0 + cs * s1;
@@ -252,7 +258,7 @@ static int accept(const double *x, const double *y, int m, const double *Lm, int
 {
     const double tol = 100.0 * tol_eq > SNM_TOL_RES ? 100.0 * tol_eq : SNM_TOL_RES;
     const double dt2 = SNM_TOL_DEPTH * SNM_TOL_DEPTH * (p[0] * p[0] + p[1] * p[1] + p[2] * p[2] + p[3] * p[3] + p[4] * p[4] + p[5] * p[5]);
-    double wn = 0.0, wd = 1.0, worst = 0.0, g, fin = 0.0;   /* worst residual^2 of (1) = wn / wd */
+    double res2 = 0.0, worst = 0.0, g, fin = 0.0;   /* res2: the worst residual of (1), squared */
     int i;
     for (i = 0; i < m; ++i) {
         const double x0 = x[i], x1 = x[m + i], x2 = x[2 * m + i], x3 = x[3 * m + i], x4 = x[4 * m + i], x5 = x[5 * m + i];
@@ -284,8 +290,9 @@ static int accept(const double *x, const double *y, int m, const double *Lm, int
         if (!from_map) {   /* |U a_i x_i + t - b_i y_i| / max(1, |U a_i x_i + t|) */
             const double e0 = q0 - b * y0, e1 = q1 - b * y1, e2 = q2 - b * y2, e3 = q3 - b * y3, e4 = q4 - b * y4, e5 = q5 - b * y5;
             const double ee = e0 * e0 + e1 * e1 + e2 * e2 + e3 * e3 + e4 * e4 + e5 * e5, sz = q0 * q0 + q1 * q1 + q2 * q2 + q3 * q3 + q4 * q4 + q5 * q5;
-            const double den = sz > 1.0 ? sz : 1.0;
-            if (!(ee * wd <= wn * den)) { wn = ee; wd = den; }   /* NaN propagates */
+            const double rr = ee / (sz > 1.0 ? sz : 1.0);
+            res2 = rr > res2 ? rr : res2;   /* no branch; a NaN is caught by fin */
+            fin += rr * 0.0;
         }
         if (i < M) {
             s->alpha[i] = a;
@@ -337,8 +344,8 @@ static int accept(const double *x, const double *y, int m, const double *Lm, int
     if (!(g <= worst)) worst = g;
     g = fabs(U[5] * U[5] + U[11] * U[11] + U[17] * U[17] + U[23] * U[23] + U[29] * U[29] + U[35] * U[35] - 1.0);
     if (!(g <= worst)) worst = g;
-    wn = sqrt(wn / wd);
-    if (!(wn <= worst)) worst = wn;
+    res2 = sqrt(res2);
+    worst = res2 > worst ? res2 : worst;
     if (!(worst <= tol)) return 0;   /* also rejects NaN */
     fin += U[0] * 0.0 + U[1] * 0.0 + U[2] * 0.0 + U[3] * 0.0 + U[4] * 0.0 + U[5] * 0.0 + U[6] * 0.0 + U[7] * 0.0 + U[8] * 0.0 + U[9] * 0.0 + U[10] * 0.0 + U[11] * 0.0 + U[12] * 0.0 + U[13] * 0.0 + U[14] * 0.0 + U[15] * 0.0 + U[16] * 0.0 + U[17] * 0.0 + U[18] * 0.0 + U[19] * 0.0 + U[20] * 0.0 + U[21] * 0.0 + U[22] * 0.0 + U[23] * 0.0 + U[24] * 0.0 + U[25] * 0.0 + U[26] * 0.0 + U[27] * 0.0 + U[28] * 0.0 + U[29] * 0.0 + U[30] * 0.0 + U[31] * 0.0 + U[32] * 0.0 + U[33] * 0.0 + U[34] * 0.0 + U[35] * 0.0;
     fin += t[0] * 0.0 + p[0] * 0.0 + t[1] * 0.0 + p[1] * 0.0 + t[2] * 0.0 + p[2] * 0.0 + t[3] * 0.0 + p[3] * 0.0 + t[4] * 0.0 + p[4] * 0.0 + t[5] * 0.0 + p[5] * 0.0;
@@ -530,10 +537,14 @@ static int from_L(const double *x, const double *y, int m, snm_result_n6 *out)
         for (k = 0; k < ncand / 2; ++k) {
             const double pa = sc[6] * wv[k][0], pb = sc[7] * wv[k][1];
             const double v = (V[0] * pa + V[5] * pb) * x[0] + (V[6] * pa + V[11] * pb) * x[m] + (V[12] * pa + V[17] * pb) * x[2 * m] + (V[18] * pa + V[23] * pb) * x[3 * m] + (V[24] * pa + V[29] * pb) * x[4 * m] + (V[30] * pa + V[35] * pb) * x[5 * m];
-            if (v > 0.0) keep[nkeep++] = k;
-            else if (v < 0.0) keep[nkeep++] = ncand - 1 - k;
+            keep[nkeep] = v > 0.0 ? k : ncand - 1 - k;   /* (no branches: the sign is random) */
+            nkeep += v != 0.0;
         }
-        if (nkeep == 2 && keep[0] > keep[1]) { j = keep[0]; keep[0] = keep[1]; keep[1] = j; }   /* candidate order */
+        if (nkeep == 2) {   /* candidate order */
+            const int k0 = keep[0], k1 = keep[1];
+            keep[0] = k0 < k1 ? k0 : k1;
+            keep[1] = k0 < k1 ? k1 : k0;
+        }
         for (j = 0; j < nkeep && out->nsol < SNM_N6_MAXSOL; ++j) {
             double u[N], p[N], U[N * N], t[N];
             const double ua = wv[keep[j]][0], ub = wv[keep[j]][1], pa = sc[6] * ua, pb = sc[7] * ub;
