@@ -170,8 +170,22 @@ def accept_code(n: int) -> str:
     pt = lambda r: f"{r} * m + i" if r > 1 else ("m + i" if r == 1 else "i")
     L = []
     w = L.append
-    w("/* (40) and every condition of (1); 1 if (U, t, p) is a solution, with its")
-    w(" * depths and residual in *s.  x, y: N x m row-major (stride m).  y == NULL")
+    w("/* (40): p^T x_i > tol |p| |x_i| for every point (squared, no sqrt) */")
+    w("static int depths_ok(const double *x, int m, const double p[N])")
+    w("{")
+    w(f"    const double dt2 = SNM_TOL_DEPTH * SNM_TOL_DEPTH * ({_sum(f'p[{r}] * p[{r}]' for r in N)});")
+    w("    int i;")
+    w("    for (i = 0; i < m; ++i) {")
+    w("        const double " + ", ".join(f"x{r} = x[{pt(r)}]" for r in N) + ";")
+    w(f"        const double px = {_sum(f'p[{r}] * x{r}' for r in N)};")
+    w(f"        if (!(px > 0.0 && px * px > dt2 * ({_sum(f'x{r} * x{r}' for r in N)}))) return 0;")
+    w("    }")
+    w("    return 1;")
+    w("}")
+    w("")
+    w("/* Every condition of (1) but (40), which the caller has checked (depths_ok);")
+    w(" * 1 if (U, t, p) is a solution, with its depths and residual in *s.")
+    w(" * x, y: N x m row-major (stride m).  y == NULL")
     w(" * (the map entry point without y): y_i is taken as Lm x_i.  from_map: the")
     w(" * candidate comes from a given map, so y_i only has to see a positive depth")
     w(" * b_i (no residual against y_i, which may be noisy); the depths of the first")
@@ -181,15 +195,12 @@ def accept_code(n: int) -> str:
     w(f"                  snm_solution_n{n} *s)")
     w("{")
     w("    const double tol = 100.0 * tol_eq > SNM_TOL_RES ? 100.0 * tol_eq : SNM_TOL_RES;")
-    w(f"    const double dt2 = SNM_TOL_DEPTH * SNM_TOL_DEPTH * ({_sum(f'p[{r}] * p[{r}]' for r in N)});")
     w("    double res2 = 0.0, worst = 0.0, g, fin = 0.0;   /* res2: the worst residual of (1), squared */")
     w("    int i;")
     w("    for (i = 0; i < m; ++i) {")
     w("        const double " + ", ".join(f"x{r} = x[{pt(r)}]" for r in N) + ";")
     w(f"        const double px = {_sum(f'p[{r}] * x{r}' for r in N)};")
     w("        double a, b, yy, yi, " + ", ".join(f"q{r}, y{r}" for r in N) + ";")
-    w("        /* (40): p^T x_i > tol |p| |x_i|, squared */")
-    w(f"        if (!(px > 0.0 && px * px > dt2 * ({_sum(f'x{r} * x{r}' for r in N)}))) return 0;")
     w("        a = 1.0 / px;")
     for r in N:
         w(f"        q{r} = t[{r}] + a * ({_sum(f'U[{r * n + c}] * x{c}' for c in N)});")
@@ -357,6 +368,7 @@ def candidates_code(n: int) -> str:
     w("            /* (31), (51), (37): a = (g1 w1, g2 w2, 0..), b = (w1, w2, 0..), p = V^T a, u = V^T b */")
     for r in R:
         w(f"            u[{r}] = V[{r * n}] * ua + V[{r * n + n - 1}] * ub; p[{r}] = V[{r * n}] * pa + V[{r * n + n - 1}] * pb;")
+    w("            if (!depths_ok(x, m, p)) continue;   /* (40) first: p alone decides it, before U and t */")
     w("            motion(L, sc[0], sc[1], u, p, U, t);")
     w("            if (accept(x, y, m, L, out->from_map, U, t, p, tol_eq, &out->sol[out->nsol])) out->nsol++;")
     w("        }")
@@ -633,7 +645,8 @@ static int member(const snm_result_n{n} *res, const double *x, const double *y, 
             p[r] = -2.0 * u[r];
         }}
     }}
-    return accept(x, y, m, res->L, res->from_map, U, t, p, res->tol_eq, sol) ? 1 : SNM_NO_POSITIVE_DEPTHS;
+    return depths_ok(x, m, p) && accept(x, y, m, res->L, res->from_map, U, t, p, res->tol_eq, sol)
+           ? 1 : SNM_NO_POSITIVE_DEPTHS;
 }}
 
 int snm_family_member_n{n}(const snm_result_n{n} *res, const double x[{nm}], const double y[{nm}],

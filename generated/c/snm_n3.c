@@ -269,8 +269,22 @@ static void motion(const double L[N * N], double lam, double lamn_eps, const dou
     t[2] = lam*(u[0]*x10 + u[1]*x11 + u[2]*x12);
 }
 
-/* (40) and every condition of (1); 1 if (U, t, p) is a solution, with its
- * depths and residual in *s.  x, y: N x m row-major (stride m).  y == NULL
+/* (40): p^T x_i > tol |p| |x_i| for every point (squared, no sqrt) */
+static int depths_ok(const double *x, int m, const double p[N])
+{
+    const double dt2 = SNM_TOL_DEPTH * SNM_TOL_DEPTH * (p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
+    int i;
+    for (i = 0; i < m; ++i) {
+        const double x0 = x[i], x1 = x[m + i], x2 = x[2 * m + i];
+        const double px = p[0] * x0 + p[1] * x1 + p[2] * x2;
+        if (!(px > 0.0 && px * px > dt2 * (x0 * x0 + x1 * x1 + x2 * x2))) return 0;
+    }
+    return 1;
+}
+
+/* Every condition of (1) but (40), which the caller has checked (depths_ok);
+ * 1 if (U, t, p) is a solution, with its depths and residual in *s.
+ * x, y: N x m row-major (stride m).  y == NULL
  * (the map entry point without y): y_i is taken as Lm x_i.  from_map: the
  * candidate comes from a given map, so y_i only has to see a positive depth
  * b_i (no residual against y_i, which may be noisy); the depths of the first
@@ -280,15 +294,12 @@ static int accept(const double *x, const double *y, int m, const double *Lm, int
                   snm_solution_n3 *s)
 {
     const double tol = 100.0 * tol_eq > SNM_TOL_RES ? 100.0 * tol_eq : SNM_TOL_RES;
-    const double dt2 = SNM_TOL_DEPTH * SNM_TOL_DEPTH * (p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
     double res2 = 0.0, worst = 0.0, g, fin = 0.0;   /* res2: the worst residual of (1), squared */
     int i;
     for (i = 0; i < m; ++i) {
         const double x0 = x[i], x1 = x[m + i], x2 = x[2 * m + i];
         const double px = p[0] * x0 + p[1] * x1 + p[2] * x2;
         double a, b, yy, yi, q0, y0, q1, y1, q2, y2;
-        /* (40): p^T x_i > tol |p| |x_i|, squared */
-        if (!(px > 0.0 && px * px > dt2 * (x0 * x0 + x1 * x1 + x2 * x2))) return 0;
         a = 1.0 / px;
         q0 = t[0] + a * (U[0] * x0 + U[1] * x1 + U[2] * x2);
         q1 = t[1] + a * (U[3] * x0 + U[4] * x1 + U[5] * x2);
@@ -449,7 +460,8 @@ static int member(const snm_result_n3 *res, const double *x, const double *y, in
             p[r] = -2.0 * u[r];
         }
     }
-    return accept(x, y, m, res->L, res->from_map, U, t, p, res->tol_eq, sol) ? 1 : SNM_NO_POSITIVE_DEPTHS;
+    return depths_ok(x, m, p) && accept(x, y, m, res->L, res->from_map, U, t, p, res->tol_eq, sol)
+           ? 1 : SNM_NO_POSITIVE_DEPTHS;
 }
 
 int snm_family_member_n3(const snm_result_n3 *res, const double x[12], const double y[12],
@@ -535,6 +547,7 @@ static int from_L(const double *x, const double *y, int m, snm_result_n3 *out)
             u[0] = V[0] * ua + V[2] * ub; p[0] = V[0] * pa + V[2] * pb;
             u[1] = V[3] * ua + V[5] * ub; p[1] = V[3] * pa + V[5] * pb;
             u[2] = V[6] * ua + V[8] * ub; p[2] = V[6] * pa + V[8] * pb;
+            if (!depths_ok(x, m, p)) continue;   /* (40) first: p alone decides it, before U and t */
             motion(L, sc[0], sc[1], u, p, U, t);
             if (accept(x, y, m, L, out->from_map, U, t, p, tol_eq, &out->sol[out->nsol])) out->nsol++;
         }

@@ -246,8 +246,22 @@ static void motion(const double L[N * N], double lam, double lamn_eps, const dou
     t[5] = lam*(u[0]*x37 + u[1]*x38 + u[2]*x39 + u[3]*x40 + u[4]*x41 + u[5]*x42);
 }
 
-/* (40) and every condition of (1); 1 if (U, t, p) is a solution, with its
- * depths and residual in *s.  x, y: N x m row-major (stride m).  y == NULL
+/* (40): p^T x_i > tol |p| |x_i| for every point (squared, no sqrt) */
+static int depths_ok(const double *x, int m, const double p[N])
+{
+    const double dt2 = SNM_TOL_DEPTH * SNM_TOL_DEPTH * (p[0] * p[0] + p[1] * p[1] + p[2] * p[2] + p[3] * p[3] + p[4] * p[4] + p[5] * p[5]);
+    int i;
+    for (i = 0; i < m; ++i) {
+        const double x0 = x[i], x1 = x[m + i], x2 = x[2 * m + i], x3 = x[3 * m + i], x4 = x[4 * m + i], x5 = x[5 * m + i];
+        const double px = p[0] * x0 + p[1] * x1 + p[2] * x2 + p[3] * x3 + p[4] * x4 + p[5] * x5;
+        if (!(px > 0.0 && px * px > dt2 * (x0 * x0 + x1 * x1 + x2 * x2 + x3 * x3 + x4 * x4 + x5 * x5))) return 0;
+    }
+    return 1;
+}
+
+/* Every condition of (1) but (40), which the caller has checked (depths_ok);
+ * 1 if (U, t, p) is a solution, with its depths and residual in *s.
+ * x, y: N x m row-major (stride m).  y == NULL
  * (the map entry point without y): y_i is taken as Lm x_i.  from_map: the
  * candidate comes from a given map, so y_i only has to see a positive depth
  * b_i (no residual against y_i, which may be noisy); the depths of the first
@@ -257,15 +271,12 @@ static int accept(const double *x, const double *y, int m, const double *Lm, int
                   snm_solution_n6 *s)
 {
     const double tol = 100.0 * tol_eq > SNM_TOL_RES ? 100.0 * tol_eq : SNM_TOL_RES;
-    const double dt2 = SNM_TOL_DEPTH * SNM_TOL_DEPTH * (p[0] * p[0] + p[1] * p[1] + p[2] * p[2] + p[3] * p[3] + p[4] * p[4] + p[5] * p[5]);
     double res2 = 0.0, worst = 0.0, g, fin = 0.0;   /* res2: the worst residual of (1), squared */
     int i;
     for (i = 0; i < m; ++i) {
         const double x0 = x[i], x1 = x[m + i], x2 = x[2 * m + i], x3 = x[3 * m + i], x4 = x[4 * m + i], x5 = x[5 * m + i];
         const double px = p[0] * x0 + p[1] * x1 + p[2] * x2 + p[3] * x3 + p[4] * x4 + p[5] * x5;
         double a, b, yy, yi, q0, y0, q1, y1, q2, y2, q3, y3, q4, y4, q5, y5;
-        /* (40): p^T x_i > tol |p| |x_i|, squared */
-        if (!(px > 0.0 && px * px > dt2 * (x0 * x0 + x1 * x1 + x2 * x2 + x3 * x3 + x4 * x4 + x5 * x5))) return 0;
         a = 1.0 / px;
         q0 = t[0] + a * (U[0] * x0 + U[1] * x1 + U[2] * x2 + U[3] * x3 + U[4] * x4 + U[5] * x5);
         q1 = t[1] + a * (U[6] * x0 + U[7] * x1 + U[8] * x2 + U[9] * x3 + U[10] * x4 + U[11] * x5);
@@ -462,7 +473,8 @@ static int member(const snm_result_n6 *res, const double *x, const double *y, in
             p[r] = -2.0 * u[r];
         }
     }
-    return accept(x, y, m, res->L, res->from_map, U, t, p, res->tol_eq, sol) ? 1 : SNM_NO_POSITIVE_DEPTHS;
+    return depths_ok(x, m, p) && accept(x, y, m, res->L, res->from_map, U, t, p, res->tol_eq, sol)
+           ? 1 : SNM_NO_POSITIVE_DEPTHS;
 }
 
 int snm_family_member_n6(const snm_result_n6 *res, const double x[42], const double y[42],
@@ -555,6 +567,7 @@ static int from_L(const double *x, const double *y, int m, snm_result_n6 *out)
             u[3] = V[18] * ua + V[23] * ub; p[3] = V[18] * pa + V[23] * pb;
             u[4] = V[24] * ua + V[29] * ub; p[4] = V[24] * pa + V[29] * pb;
             u[5] = V[30] * ua + V[35] * ub; p[5] = V[30] * pa + V[35] * pb;
+            if (!depths_ok(x, m, p)) continue;   /* (40) first: p alone decides it, before U and t */
             motion(L, sc[0], sc[1], u, p, U, t);
             if (accept(x, y, m, L, out->from_map, U, t, p, tol_eq, &out->sol[out->nsol])) out->nsol++;
         }
