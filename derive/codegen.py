@@ -486,6 +486,7 @@ C_TEMPLATE = r"""#include "snm_n{n}.h"
 #define SNM_TOL_KAPPA {tol_kappa}
 #define SNM_TOL_DEPTH {tol_depth}
 #define SNM_TOL_RES {tol_res}
+#define SNM_RESCALE (-100)   /* internal: solve_core asks snm_solve_n{n} to rescale */
 
 /* solve A z = b for NRHS right-hand sides (b is N x NRHS row-major, overwritten by z);
  * *det (if not NULL) receives det A */
@@ -716,7 +717,58 @@ static int from_L(const double *x, const double *y, int m, snm_result_n{n} *out)
     return out->nsol;
 }}
 
-{solve_code}/* The map entry point: L given (any non-zero scale, either sign), the
+{solve_code}/* Scale each column of v (N x M) by a power of 2 (exact: directions and all
+ * digits are kept) to a largest entry in [1/2, 1): vs = v 2^-e_i.  0 if a
+ * column is zero. */
+static int rescale(const double *v, double *vs, int e[M])
+{{
+    int i, r;
+    for (i = 0; i < M; ++i) {{
+        double mx = 0.0;
+        for (r = 0; r < N; ++r) mx = fabs(v[r * M + i]) > mx ? fabs(v[r * M + i]) : mx;
+        if (!(mx > 0.0)) return 0;
+        (void)frexp(mx, &e[i]);
+        for (r = 0; r < N; ++r) vs[r * M + i] = ldexp(v[r * M + i], -e[i]);
+    }}
+    return 1;
+}}
+
+/* Any finite data: columns whose squared lengths leave [1e-75, 1e75] (where
+ * products of minors could overflow or underflow) are solved as the exactly
+ * rescaled columns x_i 2^-e_i, y_i 2^-f_i, whose solutions are the same U, t,
+ * p with alpha_i 2^-e_i, beta_i 2^-f_i (a solution whose depths overflow
+ * double is dropped). */
+int snm_solve_n{n}(const double x[{nm}], const double y[{nm}], snm_result_n{n} *out)
+{{
+    double xs[N * M], ys[N * M];
+    int ex[M], ey[M], k, i, rv;
+    if (!x || !y || !out) return SNM_NULL_ARGUMENT;
+    rv = solve_core(x, y, out);
+    if (rv != SNM_RESCALE) return rv;
+    if (!rescale(x, xs, ex) || !rescale(y, ys, ey)) return fail(out, SNM_NOT_GENERAL_POSITION);   /* a zero column */
+    rv = solve_core(xs, ys, out);
+    if (rv <= 0) return rv == SNM_RESCALE ? fail(out, SNM_NOT_GENERAL_POSITION) : rv;
+    for (k = 0; k < out->nsol; ++k) {{
+        snm_solution_n{n} *s = &out->sol[k];
+        int finite = 1;
+        for (i = 0; i < M; ++i) {{
+            s->alpha[i] = ldexp(s->alpha[i], -ex[i]);
+            s->beta[i] = ldexp(s->beta[i], -ey[i]);
+            finite &= isfinite(s->alpha[i]) && isfinite(s->beta[i]) && s->alpha[i] > 0.0 && s->beta[i] > 0.0;
+        }}
+        if (!finite) {{
+            for (i = k + 1; i < out->nsol; ++i) out->sol[i - 1] = out->sol[i];
+            --out->nsol;
+            clear_from(out, out->nsol);
+            --k;
+        }}
+    }}
+    if (out->nsol == 0) return fail(out, SNM_NO_POSITIVE_DEPTHS);
+    out->status = out->nsol;
+    return out->nsol;
+}}
+
+/* The map entry point: L given (any non-zero scale, either sign), the
  * directions x_i (N x m, row-major with stride m, m >= 1) and optionally
  * their matches y_i (same layout; NULL: y_i is L x_i).  The sign of L is
  * fixed by y (every y_i^T L x_i of one sign), L is scaled to |det L| = 1,
@@ -791,12 +843,11 @@ COL_NORM_C = r"""static double col_norm(const double *v, int i)
 
 """
 
-SOLVE_LU_C = r"""int snm_solve_n{n}(const double x[{nm}], const double y[{nm}], snm_result_n{n} *out)
+SOLVE_LU_C = r"""static int solve_core(const double x[{nm}], const double y[{nm}], snm_result_n{n} *out)
 {{
     double mnr[N * N], dx[M], dy[M], nx[M], ny[M], L[N * N];
     double c[N], d[N], Z[N * N], det, detx, dety, scale, tol_eq;
     int i, r, k, eps = 0;
-    if (!x || !y || !out) return SNM_NULL_ARGUMENT;
     memset(out, 0, sizeof *out);
     for (i = 0; i < N * M; ++i)
         if (!isfinite(x[i]) || !isfinite(y[i])) return fail(out, SNM_NONFINITE_INPUT);
@@ -806,7 +857,8 @@ SOLVE_LU_C = r"""int snm_solve_n{n}(const double x[{nm}], const double y[{nm}], 
     for (i = 0; i < M; ++i) {{
         nx[i] = col_norm(x, i);
         ny[i] = col_norm(y, i);
-        if (!(nx[i] > 0.0) || !(ny[i] > 0.0)) return fail(out, SNM_NOT_GENERAL_POSITION);
+        /* also a zero column: the rescaling finds it */
+        if (!(nx[i] > 1e-37 && nx[i] < 1e37 && ny[i] > 1e-37 && ny[i] < 1e37)) return SNM_RESCALE;
     }}
     for (r = 0; r < N; ++r) for (k = 0; k < N; ++k) mnr[r * N + k] = x[r * M + k];
     for (r = 0; r < N; ++r) c[r] = x[r * M + N];
@@ -934,12 +986,11 @@ SOLVE_N3_C = r"""#define SNM_CROSS(o, a, b) ((o)[0] = (a)[1] * (b)[2] - (a)[2] *
                             (o)[1] = (a)[2] * (b)[0] - (a)[0] * (b)[2], \
                             (o)[2] = (a)[0] * (b)[1] - (a)[1] * (b)[0])
 #define SNM_DOT(a, b) ((a)[0] * (b)[0] + (a)[1] * (b)[1] + (a)[2] * (b)[2])
-int snm_solve_n3(const double x[12], const double y[12], snm_result_n3 *out)
+static int solve_core(const double x[12], const double y[12], snm_result_n3 *out)
 {
-    double xv[M][N], yv[M][N], ix[M], iy[M], px[M], py[M], cx[N][N], cy[N][N], dx[M], dy[M], kk[N];
-    double hmin = 1.0, det, scale;
-    int i, eps = 0;
-    if (!x || !y || !out) return SNM_NULL_ARGUMENT;
+    double xv[M][N], yv[M][N], na[M], nb[M], hx[M], hy[M], cx[N][N], cy[N][N], dx[M], dy[M], kk[N];
+    double h2 = 1.0, hmin, det, scale;
+    int i, eps = 0, moderate = 1;
     memset(out, 0, offsetof(snm_result_n3, sol));   /* the slots: from_L or fail */
     for (i = 0; i < M; ++i) {
         double a, b;
@@ -947,14 +998,16 @@ int snm_solve_n3(const double x[12], const double y[12], snm_result_n3 *out)
         yv[i][0] = y[i]; yv[i][1] = y[M + i]; yv[i][2] = y[2 * M + i];
         a = SNM_DOT(xv[i], xv[i]);
         b = SNM_DOT(yv[i], yv[i]);
-        if (!(a > 0.0 && b > 0.0 && a < HUGE_VAL && b < HUGE_VAL)) {   /* zero, or inf or NaN somewhere */
-            for (i = 0; i < N * M; ++i)
-                if (!isfinite(x[i]) || !isfinite(y[i])) return fail(out, SNM_NONFINITE_INPUT);
-            return fail(out, SNM_NOT_GENERAL_POSITION);
+        if (!(a < HUGE_VAL && b < HUGE_VAL)) {   /* inf or NaN somewhere, or an overflow */
+            int k;
+            for (k = 0; k < N * M; ++k)
+                if (!isfinite(x[k]) || !isfinite(y[k])) return fail(out, SNM_NONFINITE_INPUT);
         }
-        ix[i] = 1.0 / sqrt(a);
-        iy[i] = 1.0 / sqrt(b);
+        na[i] = a;
+        nb[i] = b;
+        moderate &= a > 1e-75 && a < 1e75 && b > 1e-75 && b < 1e75;
     }
+    if (!moderate) return SNM_RESCALE;   /* some |x_i|^2 outside [1e-75, 1e75]: see snm_solve_n3 */
     /* (4): the rows of adj X are x_1 x x_2, x_2 x x_0, x_0 x x_1, so the
      * minors det X_j^ (column j left out, derive eq_4) are c_0, -c_1, c_2 and
      * det X, with c_j = (adj X)_j x_3 = det X (X^-1 x_3)_j; the Hadamard ratio
@@ -966,20 +1019,25 @@ int snm_solve_n3(const double x[12], const double y[12], snm_result_n3 *out)
     dx[3] = SNM_DOT(cx[0], xv[0]);
     dy[0] = SNM_DOT(cy[0], yv[3]); dy[1] = -SNM_DOT(cy[1], yv[3]); dy[2] = SNM_DOT(cy[2], yv[3]);
     dy[3] = SNM_DOT(cy[0], yv[0]);
-    {   /* prod_{j != i} 1 / |x_j| */
-        const double x01 = ix[0] * ix[1], x23 = ix[2] * ix[3], y01 = iy[0] * iy[1], y23 = iy[2] * iy[3];
-        px[0] = ix[1] * x23; px[1] = ix[0] * x23; px[2] = x01 * ix[3]; px[3] = x01 * ix[2];
-        py[0] = iy[1] * y23; py[1] = iy[0] * y23; py[2] = y01 * iy[3]; py[3] = y01 * iy[2];
+    /* the squared Hadamard ratios h_i^2 = minor_i^2 |x_i|^2 / prod_j |x_j|^2: two
+     * divisions, no square roots (every |x_j|^2 in [1e-75, 1e75]: no overflow) */
+    {
+        const double ia = 1.0 / (na[0] * na[1] * na[2] * na[3]), ib = 1.0 / (nb[0] * nb[1] * nb[2] * nb[3]);
+        for (i = 0; i < M; ++i) {
+            hx[i] = dx[i] * dx[i] * na[i] * ia;
+            hy[i] = dy[i] * dy[i] * nb[i] * ib;
+        }
     }
     for (i = 0; i < M; ++i) {
-        const double hx = fabs(dx[i]) * px[i], hy = fabs(dy[i]) * py[i];
         const int e = (dx[i] > 0.0) == (dy[i] > 0.0) ? 1 : -1;
-        if (!(hx > SNM_TOL_GP) || !(hy > SNM_TOL_GP)) return fail(out, SNM_NOT_GENERAL_POSITION);
-        hmin = hx < hmin ? hx : hmin;
-        hmin = hy < hmin ? hy : hmin;
+        if (!(hx[i] > SNM_TOL_GP * SNM_TOL_GP) || !(hy[i] > SNM_TOL_GP * SNM_TOL_GP))
+            return fail(out, SNM_NOT_GENERAL_POSITION);
+        h2 = hx[i] < h2 ? hx[i] : h2;
+        h2 = hy[i] < h2 ? hy[i] : h2;
         if (i == 0) eps = e;
         else if (e != eps) eps = 0;
     }
+    hmin = sqrt(h2);
     out->tol_eq = 64.0 * DBL_EPSILON / hmin > SNM_TOL_EQ ? 64.0 * DBL_EPSILON / hmin : SNM_TOL_EQ;
     out->tol_kappa = SNM_TOL_KAPPA * DBL_EPSILON / hmin;
     /* (5) */
@@ -1246,6 +1304,11 @@ def solve(x, y):
     st = _State(B, M)
     st.settle(~(np.isfinite(x).all(axis=(1, 2)) & np.isfinite(y).all(axis=(1, 2))), NONFINITE_INPUT)
     finite = st.pending.copy()
+    # any finite magnitude: each column scaled exactly by a power of 2 (largest
+    # entry in [1/2, 1)), x_i 2^-e_i, y_i 2^-f_i; U, t, p are those of the data,
+    # alpha_i, beta_i are scaled back at the end
+    ex, ey = _exponents(x), _exponents(y)
+    x, y = np.ldexp(x, -ex[:, None, :]), np.ldexp(y, -ey[:, None, :])
 
     def safe(a):
         return np.where(st.pending[:, None, None], a, _DUMMY)
@@ -1280,6 +1343,35 @@ def solve(x, y):
         L = np.swapaxes(np.linalg.solve(np.swapaxes(X, 1, 2), np.swapaxes(YD, 1, 2)), 1, 2)
         L = L * (np.abs(np.linalg.det(L)) ** (-1.0 / N))[:, None, None]
         _from_L(st, L, eps, xs, ys, False)
+    return _unscale(st, ex, ey)
+
+
+def _exponents(v):
+    """e with max_r |v[:, r, i]| = f 2^e, f in [1/2, 1) (0 for a zero or non-finite column)."""
+    with np.errstate(all="ignore"):
+        mx = np.abs(np.where(np.isfinite(v), v, 0.0)).max(axis=1)
+    return np.frexp(mx)[1]
+
+
+def _unscale(st, ex, ey):
+    """The depths of the data from those of the rescaled columns; a solution
+    whose depths overflow double is dropped (as in C)."""
+    sol = st.sol
+    with np.errstate(all="ignore"):
+        sol["alpha"] = np.ldexp(sol["alpha"], -ex[:, None, :])
+        sol["beta"] = np.ldexp(sol["beta"], -ey[:, None, :])
+    used = np.arange(2)[None, :] < st.nsol[:, None]
+    bad = used & ~(np.isfinite(sol["alpha"]).all(axis=2) & np.isfinite(sol["beta"]).all(axis=2))
+    for b in np.flatnonzero(bad.any(axis=1)):
+        keep = [k for k in range(st.nsol[b]) if not bad[b, k]]
+        for key, arr in sol.items():
+            rows = arr[b, keep].copy()
+            arr[b] = 0.0
+            arr[b, :len(keep)] = rows
+        st.nsol[b] = len(keep)
+        st.status[b] = len(keep) if keep else NO_POSITIVE_DEPTHS
+        if not keep:
+            st.family[b] = 0
     return st.result()
 
 

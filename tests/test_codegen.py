@@ -260,3 +260,38 @@ def test_fuzz_target_replays_seeds_and_regression_inputs(n, tmp_path):
     assert r.returncode == 0, err[-3000:]
     assert "runtime error" not in err and "AddressSanitizer" not in err
     assert r.stdout.decode().strip() == f"replayed {len(files)}"
+
+
+def _solve_any(backend, x, y):
+    if backend == "c":
+        from verify import cbackend
+        rv, res = cbackend.solve_floats(x.tolist(), y.tolist())
+        return cbackend.raw_result(rv, res, x.shape[0])
+    from verify import pybackend
+    return pybackend.raw_result(pybackend.solve_batch([x.tolist()], [y.tolist()]), 0, x.shape[0])
+
+
+@pytest.mark.parametrize("backend", ["c", "python"])
+@pytest.mark.parametrize("n", NS)
+def test_any_finite_magnitude_gives_the_same_motion(n, backend):
+    """Columns scaled by 1e-200 .. 1e150 (squared lengths far outside what
+    products of minors survive): the same status, case, U, t, p, with alpha_i
+    and beta_i divided by the column's scale (both backends rescale columns
+    exactly by powers of 2)."""
+    import numpy as np
+    from verify.linalg import to_floats
+    for s in range(8):
+        inst = instances.make(n, "generic", s, digits=25)
+        x, y = np.array(to_floats(inst.x)), np.array(to_floats(inst.y))
+        want = _solve_any(backend, x, y)
+        assert want["status"] > 0
+        rng = np.random.default_rng(s)
+        for sx, sy in ((1e40, 1e-40), (1e-100, 1e100), (1e150, 1.0), (1e-150, 1e-150), (1e-200, 1.0)):
+            ex, ey = rng.uniform(0.5, 2, n + 1) * sx, rng.uniform(0.5, 2, n + 1) * sy
+            got = _solve_any(backend, x * ex, y * ey)
+            assert (got["status"], got["case"]) == (want["status"], want["case"]), (s, sx, sy)
+            for a in want["solutions"]:
+                errs = [max(np.abs(np.subtract(a[k], b[k])).max() for k in ("U", "t", "p")) +
+                        np.abs(np.array(b["alpha"]) * ex / a["alpha"] - 1).max() +
+                        np.abs(np.array(b["beta"]) * ey / a["beta"] - 1).max() for b in got["solutions"]]
+                assert min(errs) < 1e-11, (s, sx, sy, errs)

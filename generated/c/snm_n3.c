@@ -23,6 +23,7 @@
 #define SNM_TOL_KAPPA 64
 #define SNM_TOL_DEPTH 1e-12
 #define SNM_TOL_RES 1e-8
+#define SNM_RESCALE (-100)   /* internal: solve_core asks snm_solve_n3 to rescale */
 
 /* solve A z = b for NRHS right-hand sides (b is N x NRHS row-major, overwritten by z);
  * *det (if not NULL) receives det A */
@@ -562,12 +563,11 @@ static int from_L(const double *x, const double *y, int m, snm_result_n3 *out)
                             (o)[1] = (a)[2] * (b)[0] - (a)[0] * (b)[2], \
                             (o)[2] = (a)[0] * (b)[1] - (a)[1] * (b)[0])
 #define SNM_DOT(a, b) ((a)[0] * (b)[0] + (a)[1] * (b)[1] + (a)[2] * (b)[2])
-int snm_solve_n3(const double x[12], const double y[12], snm_result_n3 *out)
+static int solve_core(const double x[12], const double y[12], snm_result_n3 *out)
 {
-    double xv[M][N], yv[M][N], ix[M], iy[M], px[M], py[M], cx[N][N], cy[N][N], dx[M], dy[M], kk[N];
-    double hmin = 1.0, det, scale;
-    int i, eps = 0;
-    if (!x || !y || !out) return SNM_NULL_ARGUMENT;
+    double xv[M][N], yv[M][N], na[M], nb[M], hx[M], hy[M], cx[N][N], cy[N][N], dx[M], dy[M], kk[N];
+    double h2 = 1.0, hmin, det, scale;
+    int i, eps = 0, moderate = 1;
     memset(out, 0, offsetof(snm_result_n3, sol));   /* the slots: from_L or fail */
     for (i = 0; i < M; ++i) {
         double a, b;
@@ -575,14 +575,16 @@ int snm_solve_n3(const double x[12], const double y[12], snm_result_n3 *out)
         yv[i][0] = y[i]; yv[i][1] = y[M + i]; yv[i][2] = y[2 * M + i];
         a = SNM_DOT(xv[i], xv[i]);
         b = SNM_DOT(yv[i], yv[i]);
-        if (!(a > 0.0 && b > 0.0 && a < HUGE_VAL && b < HUGE_VAL)) {   /* zero, or inf or NaN somewhere */
-            for (i = 0; i < N * M; ++i)
-                if (!isfinite(x[i]) || !isfinite(y[i])) return fail(out, SNM_NONFINITE_INPUT);
-            return fail(out, SNM_NOT_GENERAL_POSITION);
+        if (!(a < HUGE_VAL && b < HUGE_VAL)) {   /* inf or NaN somewhere, or an overflow */
+            int k;
+            for (k = 0; k < N * M; ++k)
+                if (!isfinite(x[k]) || !isfinite(y[k])) return fail(out, SNM_NONFINITE_INPUT);
         }
-        ix[i] = 1.0 / sqrt(a);
-        iy[i] = 1.0 / sqrt(b);
+        na[i] = a;
+        nb[i] = b;
+        moderate &= a > 1e-75 && a < 1e75 && b > 1e-75 && b < 1e75;
     }
+    if (!moderate) return SNM_RESCALE;   /* some |x_i|^2 outside [1e-75, 1e75]: see snm_solve_n3 */
     /* (4): the rows of adj X are x_1 x x_2, x_2 x x_0, x_0 x x_1, so the
      * minors det X_j^ (column j left out, derive eq_4) are c_0, -c_1, c_2 and
      * det X, with c_j = (adj X)_j x_3 = det X (X^-1 x_3)_j; the Hadamard ratio
@@ -594,20 +596,25 @@ int snm_solve_n3(const double x[12], const double y[12], snm_result_n3 *out)
     dx[3] = SNM_DOT(cx[0], xv[0]);
     dy[0] = SNM_DOT(cy[0], yv[3]); dy[1] = -SNM_DOT(cy[1], yv[3]); dy[2] = SNM_DOT(cy[2], yv[3]);
     dy[3] = SNM_DOT(cy[0], yv[0]);
-    {   /* prod_{j != i} 1 / |x_j| */
-        const double x01 = ix[0] * ix[1], x23 = ix[2] * ix[3], y01 = iy[0] * iy[1], y23 = iy[2] * iy[3];
-        px[0] = ix[1] * x23; px[1] = ix[0] * x23; px[2] = x01 * ix[3]; px[3] = x01 * ix[2];
-        py[0] = iy[1] * y23; py[1] = iy[0] * y23; py[2] = y01 * iy[3]; py[3] = y01 * iy[2];
+    /* the squared Hadamard ratios h_i^2 = minor_i^2 |x_i|^2 / prod_j |x_j|^2: two
+     * divisions, no square roots (every |x_j|^2 in [1e-75, 1e75]: no overflow) */
+    {
+        const double ia = 1.0 / (na[0] * na[1] * na[2] * na[3]), ib = 1.0 / (nb[0] * nb[1] * nb[2] * nb[3]);
+        for (i = 0; i < M; ++i) {
+            hx[i] = dx[i] * dx[i] * na[i] * ia;
+            hy[i] = dy[i] * dy[i] * nb[i] * ib;
+        }
     }
     for (i = 0; i < M; ++i) {
-        const double hx = fabs(dx[i]) * px[i], hy = fabs(dy[i]) * py[i];
         const int e = (dx[i] > 0.0) == (dy[i] > 0.0) ? 1 : -1;
-        if (!(hx > SNM_TOL_GP) || !(hy > SNM_TOL_GP)) return fail(out, SNM_NOT_GENERAL_POSITION);
-        hmin = hx < hmin ? hx : hmin;
-        hmin = hy < hmin ? hy : hmin;
+        if (!(hx[i] > SNM_TOL_GP * SNM_TOL_GP) || !(hy[i] > SNM_TOL_GP * SNM_TOL_GP))
+            return fail(out, SNM_NOT_GENERAL_POSITION);
+        h2 = hx[i] < h2 ? hx[i] : h2;
+        h2 = hy[i] < h2 ? hy[i] : h2;
         if (i == 0) eps = e;
         else if (e != eps) eps = 0;
     }
+    hmin = sqrt(h2);
     out->tol_eq = 64.0 * DBL_EPSILON / hmin > SNM_TOL_EQ ? 64.0 * DBL_EPSILON / hmin : SNM_TOL_EQ;
     out->tol_kappa = SNM_TOL_KAPPA * DBL_EPSILON / hmin;
     /* (5) */
@@ -631,6 +638,57 @@ int snm_solve_n3(const double x[12], const double y[12], snm_result_n3 *out)
 }
 #undef SNM_CROSS
 #undef SNM_DOT
+
+/* Scale each column of v (N x M) by a power of 2 (exact: directions and all
+ * digits are kept) to a largest entry in [1/2, 1): vs = v 2^-e_i.  0 if a
+ * column is zero. */
+static int rescale(const double *v, double *vs, int e[M])
+{
+    int i, r;
+    for (i = 0; i < M; ++i) {
+        double mx = 0.0;
+        for (r = 0; r < N; ++r) mx = fabs(v[r * M + i]) > mx ? fabs(v[r * M + i]) : mx;
+        if (!(mx > 0.0)) return 0;
+        (void)frexp(mx, &e[i]);
+        for (r = 0; r < N; ++r) vs[r * M + i] = ldexp(v[r * M + i], -e[i]);
+    }
+    return 1;
+}
+
+/* Any finite data: columns whose squared lengths leave [1e-75, 1e75] (where
+ * products of minors could overflow or underflow) are solved as the exactly
+ * rescaled columns x_i 2^-e_i, y_i 2^-f_i, whose solutions are the same U, t,
+ * p with alpha_i 2^-e_i, beta_i 2^-f_i (a solution whose depths overflow
+ * double is dropped). */
+int snm_solve_n3(const double x[12], const double y[12], snm_result_n3 *out)
+{
+    double xs[N * M], ys[N * M];
+    int ex[M], ey[M], k, i, rv;
+    if (!x || !y || !out) return SNM_NULL_ARGUMENT;
+    rv = solve_core(x, y, out);
+    if (rv != SNM_RESCALE) return rv;
+    if (!rescale(x, xs, ex) || !rescale(y, ys, ey)) return fail(out, SNM_NOT_GENERAL_POSITION);   /* a zero column */
+    rv = solve_core(xs, ys, out);
+    if (rv <= 0) return rv == SNM_RESCALE ? fail(out, SNM_NOT_GENERAL_POSITION) : rv;
+    for (k = 0; k < out->nsol; ++k) {
+        snm_solution_n3 *s = &out->sol[k];
+        int finite = 1;
+        for (i = 0; i < M; ++i) {
+            s->alpha[i] = ldexp(s->alpha[i], -ex[i]);
+            s->beta[i] = ldexp(s->beta[i], -ey[i]);
+            finite &= isfinite(s->alpha[i]) && isfinite(s->beta[i]) && s->alpha[i] > 0.0 && s->beta[i] > 0.0;
+        }
+        if (!finite) {
+            for (i = k + 1; i < out->nsol; ++i) out->sol[i - 1] = out->sol[i];
+            --out->nsol;
+            clear_from(out, out->nsol);
+            --k;
+        }
+    }
+    if (out->nsol == 0) return fail(out, SNM_NO_POSITIVE_DEPTHS);
+    out->status = out->nsol;
+    return out->nsol;
+}
 
 /* The map entry point: L given (any non-zero scale, either sign), the
  * directions x_i (N x m, row-major with stride m, m >= 1) and optionally

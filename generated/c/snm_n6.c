@@ -23,6 +23,7 @@
 #define SNM_TOL_KAPPA 64
 #define SNM_TOL_DEPTH 1e-12
 #define SNM_TOL_RES 1e-8
+#define SNM_RESCALE (-100)   /* internal: solve_core asks snm_solve_n6 to rescale */
 
 /* solve A z = b for NRHS right-hand sides (b is N x NRHS row-major, overwritten by z);
  * *det (if not NULL) receives det A */
@@ -578,12 +579,11 @@ static int from_L(const double *x, const double *y, int m, snm_result_n6 *out)
     return out->nsol;
 }
 
-int snm_solve_n6(const double x[42], const double y[42], snm_result_n6 *out)
+static int solve_core(const double x[42], const double y[42], snm_result_n6 *out)
 {
     double mnr[N * N], dx[M], dy[M], nx[M], ny[M], L[N * N];
     double c[N], d[N], Z[N * N], det, detx, dety, scale, tol_eq;
     int i, r, k, eps = 0;
-    if (!x || !y || !out) return SNM_NULL_ARGUMENT;
     memset(out, 0, sizeof *out);
     for (i = 0; i < N * M; ++i)
         if (!isfinite(x[i]) || !isfinite(y[i])) return fail(out, SNM_NONFINITE_INPUT);
@@ -593,7 +593,8 @@ int snm_solve_n6(const double x[42], const double y[42], snm_result_n6 *out)
     for (i = 0; i < M; ++i) {
         nx[i] = col_norm(x, i);
         ny[i] = col_norm(y, i);
-        if (!(nx[i] > 0.0) || !(ny[i] > 0.0)) return fail(out, SNM_NOT_GENERAL_POSITION);
+        /* also a zero column: the rescaling finds it */
+        if (!(nx[i] > 1e-37 && nx[i] < 1e37 && ny[i] > 1e-37 && ny[i] < 1e37)) return SNM_RESCALE;
     }
     for (r = 0; r < N; ++r) for (k = 0; k < N; ++k) mnr[r * N + k] = x[r * M + k];
     for (r = 0; r < N; ++r) c[r] = x[r * M + N];
@@ -637,6 +638,57 @@ int snm_solve_n6(const double x[42], const double y[42], snm_result_n6 *out)
     for (r = 0; r < N; ++r) for (k = 0; k < N; ++k) L[r * N + k] = Z[k * N + r] * scale;
     memcpy(out->L, L, sizeof L);
     return from_L(x, y, M, out);
+}
+
+/* Scale each column of v (N x M) by a power of 2 (exact: directions and all
+ * digits are kept) to a largest entry in [1/2, 1): vs = v 2^-e_i.  0 if a
+ * column is zero. */
+static int rescale(const double *v, double *vs, int e[M])
+{
+    int i, r;
+    for (i = 0; i < M; ++i) {
+        double mx = 0.0;
+        for (r = 0; r < N; ++r) mx = fabs(v[r * M + i]) > mx ? fabs(v[r * M + i]) : mx;
+        if (!(mx > 0.0)) return 0;
+        (void)frexp(mx, &e[i]);
+        for (r = 0; r < N; ++r) vs[r * M + i] = ldexp(v[r * M + i], -e[i]);
+    }
+    return 1;
+}
+
+/* Any finite data: columns whose squared lengths leave [1e-75, 1e75] (where
+ * products of minors could overflow or underflow) are solved as the exactly
+ * rescaled columns x_i 2^-e_i, y_i 2^-f_i, whose solutions are the same U, t,
+ * p with alpha_i 2^-e_i, beta_i 2^-f_i (a solution whose depths overflow
+ * double is dropped). */
+int snm_solve_n6(const double x[42], const double y[42], snm_result_n6 *out)
+{
+    double xs[N * M], ys[N * M];
+    int ex[M], ey[M], k, i, rv;
+    if (!x || !y || !out) return SNM_NULL_ARGUMENT;
+    rv = solve_core(x, y, out);
+    if (rv != SNM_RESCALE) return rv;
+    if (!rescale(x, xs, ex) || !rescale(y, ys, ey)) return fail(out, SNM_NOT_GENERAL_POSITION);   /* a zero column */
+    rv = solve_core(xs, ys, out);
+    if (rv <= 0) return rv == SNM_RESCALE ? fail(out, SNM_NOT_GENERAL_POSITION) : rv;
+    for (k = 0; k < out->nsol; ++k) {
+        snm_solution_n6 *s = &out->sol[k];
+        int finite = 1;
+        for (i = 0; i < M; ++i) {
+            s->alpha[i] = ldexp(s->alpha[i], -ex[i]);
+            s->beta[i] = ldexp(s->beta[i], -ey[i]);
+            finite &= isfinite(s->alpha[i]) && isfinite(s->beta[i]) && s->alpha[i] > 0.0 && s->beta[i] > 0.0;
+        }
+        if (!finite) {
+            for (i = k + 1; i < out->nsol; ++i) out->sol[i - 1] = out->sol[i];
+            --out->nsol;
+            clear_from(out, out->nsol);
+            --k;
+        }
+    }
+    if (out->nsol == 0) return fail(out, SNM_NO_POSITIVE_DEPTHS);
+    out->status = out->nsol;
+    return out->nsol;
 }
 
 /* The map entry point: L given (any non-zero scale, either sign), the

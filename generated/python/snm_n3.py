@@ -281,6 +281,11 @@ def solve(x, y):
     st = _State(B, M)
     st.settle(~(np.isfinite(x).all(axis=(1, 2)) & np.isfinite(y).all(axis=(1, 2))), NONFINITE_INPUT)
     finite = st.pending.copy()
+    # any finite magnitude: each column scaled exactly by a power of 2 (largest
+    # entry in [1/2, 1)), x_i 2^-e_i, y_i 2^-f_i; U, t, p are those of the data,
+    # alpha_i, beta_i are scaled back at the end
+    ex, ey = _exponents(x), _exponents(y)
+    x, y = np.ldexp(x, -ex[:, None, :]), np.ldexp(y, -ey[:, None, :])
 
     def safe(a):
         return np.where(st.pending[:, None, None], a, _DUMMY)
@@ -315,6 +320,35 @@ def solve(x, y):
         L = np.swapaxes(np.linalg.solve(np.swapaxes(X, 1, 2), np.swapaxes(YD, 1, 2)), 1, 2)
         L = L * (np.abs(np.linalg.det(L)) ** (-1.0 / N))[:, None, None]
         _from_L(st, L, eps, xs, ys, False)
+    return _unscale(st, ex, ey)
+
+
+def _exponents(v):
+    """e with max_r |v[:, r, i]| = f 2^e, f in [1/2, 1) (0 for a zero or non-finite column)."""
+    with np.errstate(all="ignore"):
+        mx = np.abs(np.where(np.isfinite(v), v, 0.0)).max(axis=1)
+    return np.frexp(mx)[1]
+
+
+def _unscale(st, ex, ey):
+    """The depths of the data from those of the rescaled columns; a solution
+    whose depths overflow double is dropped (as in C)."""
+    sol = st.sol
+    with np.errstate(all="ignore"):
+        sol["alpha"] = np.ldexp(sol["alpha"], -ex[:, None, :])
+        sol["beta"] = np.ldexp(sol["beta"], -ey[:, None, :])
+    used = np.arange(2)[None, :] < st.nsol[:, None]
+    bad = used & ~(np.isfinite(sol["alpha"]).all(axis=2) & np.isfinite(sol["beta"]).all(axis=2))
+    for b in np.flatnonzero(bad.any(axis=1)):
+        keep = [k for k in range(st.nsol[b]) if not bad[b, k]]
+        for key, arr in sol.items():
+            rows = arr[b, keep].copy()
+            arr[b] = 0.0
+            arr[b, :len(keep)] = rows
+        st.nsol[b] = len(keep)
+        st.status[b] = len(keep) if keep else NO_POSITIVE_DEPTHS
+        if not keep:
+            st.family[b] = 0
     return st.result()
 
 
