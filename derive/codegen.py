@@ -667,14 +667,17 @@ int snm_map_family_member_n{n}(const snm_result_n{n} *res, const double *x, cons
 
 /* From the map L (|det L| = 1, L x_i a positive multiple of y_i) on: (15)
  * to (51).  out->L, eps, tol_eq, tol_kappa, from_map are set. */
-static int from_L(const double *x, const double *y, int m, snm_result_n{n} *out)
+static int from_L(const double *x, const double *y, int m, snm_result_n{n} *out,
+                  const double L0[N * N], double scale)
 {{
     double V[N * N], sc[8], delta, d1, d2, q[N], wv[4][2];
     const double *L = out->L;
     int k, r, ncand = 0, eps = out->eps;
     double tol_eq = out->tol_eq, tol_kappa = out->tol_kappa;
-    /* (15) */
-    svd_jacobi(L, out->sigma, V);
+    /* (15) on L0 = L / scale, scale = |det L0|^(-1/n) > 0 (the SVD need not wait for it) */
+    svd_jacobi(L0, out->sigma, V);
+    for (k = 0; k < N; ++k) out->sigma[k] *= scale;
+    for (k = 0; k < N * N; ++k) out->L[k] = L0[k] * scale;
     /* (16), (48): all singular values equal */
     if (out->sigma[N - 1] - out->sigma[0] <= tol_eq * out->sigma[N - 1]) {{
         out->kase = eps == 1 ? SNM_CASE_PURE_ROTATION : SNM_CASE_III;
@@ -818,13 +821,13 @@ int snm_decompose_n{n}(const double Lin[N * N], const double *x, const double *y
         }}
     }}
     if (!y) s = 1.0;
-    scale = s * pow(fabs(det), -1.0 / N);
-    for (i = 0; i < N * N; ++i) out->L[i] = Lin[i] * scale;
+    for (i = 0; i < N * N; ++i) A[i] = Lin[i] * s;
+    scale = pow(fabs(det), -1.0 / N);
     /* det(s L / |det L|^(1/n)) = s^n sgn det L */
     out->eps = ((N % 2 == 1 && s < 0) != (det < 0)) ? -1 : 1;
     out->tol_eq = fmax(SNM_TOL_EQ, 64.0 * DBL_EPSILON / h);
     out->tol_kappa = SNM_TOL_KAPPA * DBL_EPSILON / h;
-    return from_L(x, y, m, out);
+    return from_L(x, y, m, out, A, scale);
 }}
 """
 
@@ -899,9 +902,8 @@ SOLVE_LU_C = r"""static int solve_core(const double x[{nm}], const double y[{nm}
     if (!lu_solve(mnr, Z, N, NULL)) return fail(out, SNM_NOT_GENERAL_POSITION);
     if (!(det != 0.0) || !isfinite(det)) return fail(out, SNM_NOT_GENERAL_POSITION);
 {scale_code}
-    for (r = 0; r < N; ++r) for (k = 0; k < N; ++k) L[r * N + k] = Z[k * N + r] * scale;
-    memcpy(out->L, L, sizeof L);
-    return from_L(x, y, M, out);
+    for (r = 0; r < N; ++r) for (k = 0; k < N; ++k) L[r * N + k] = Z[k * N + r];
+    return from_L(x, y, M, out, L, scale);
 }}
 
 """
@@ -989,7 +991,7 @@ SOLVE_N3_C = r"""#define SNM_CROSS(o, a, b) ((o)[0] = (a)[1] * (b)[2] - (a)[2] *
 static int solve_core(const double x[12], const double y[12], snm_result_n3 *out)
 {
     double xv[M][N], yv[M][N], na[M], nb[M], hx[M], hy[M], cx[N][N], cy[N][N], dx[M], dy[M], kk[N];
-    double h2 = 1.0, hmin, det, scale;
+    double h2 = 1.0, hmin, det, L0[N * N];
     int i, eps = 0, moderate = 1;
     memset(out, 0, offsetof(snm_result_n3, sol));   /* the slots: from_L or fail */
     for (i = 0; i < M; ++i) {
@@ -1050,14 +1052,14 @@ static int solve_core(const double x[12], const double y[12], snm_result_n3 *out
     kk[2] = dy[2] / dx[2];
     det = dy[3] * dx[3] * dx[3] * kk[0] * kk[1] * kk[2];
     if (!(det != 0.0) || !(fabs(det) < HUGE_VAL)) return fail(out, SNM_NOT_GENERAL_POSITION);
-    scale = (dy[3] > 0.0 ? 1.0 : -1.0) / cbrt(fabs(det));
-    for (i = 0; i < N; ++i) {   /* row i of L: sum_j (kk_j y_j[i]) (adj X)_j */
-        const double k0 = kk[0] * scale * yv[0][i], k1 = kk[1] * scale * yv[1][i], k2 = kk[2] * scale * yv[2][i];
-        out->L[i * N + 0] = k0 * cx[0][0] + k1 * cx[1][0] + k2 * cx[2][0];
-        out->L[i * N + 1] = k0 * cx[0][1] + k1 * cx[1][1] + k2 * cx[2][1];
-        out->L[i * N + 2] = k0 * cx[0][2] + k1 * cx[1][2] + k2 * cx[2][2];
+    if (dy[3] < 0.0) for (i = 0; i < N; ++i) kk[i] = -kk[i];
+    for (i = 0; i < N; ++i) {   /* row i of L / scale: sum_j (kk_j y_j[i]) (adj X)_j */
+        const double k0 = kk[0] * yv[0][i], k1 = kk[1] * yv[1][i], k2 = kk[2] * yv[2][i];
+        L0[i * N + 0] = k0 * cx[0][0] + k1 * cx[1][0] + k2 * cx[2][0];
+        L0[i * N + 1] = k0 * cx[0][1] + k1 * cx[1][1] + k2 * cx[2][1];
+        L0[i * N + 2] = k0 * cx[0][2] + k1 * cx[1][2] + k2 * cx[2][2];
     }
-    return from_L(x, y, M, out);
+    return from_L(x, y, M, out, L0, 1.0 / cbrt(fabs(det)));
 }
 #undef SNM_CROSS
 #undef SNM_DOT

@@ -419,14 +419,17 @@ int snm_map_family_member_n4(const snm_result_n4 *res, const double *x, const do
 
 /* From the map L (|det L| = 1, L x_i a positive multiple of y_i) on: (15)
  * to (51).  out->L, eps, tol_eq, tol_kappa, from_map are set. */
-static int from_L(const double *x, const double *y, int m, snm_result_n4 *out)
+static int from_L(const double *x, const double *y, int m, snm_result_n4 *out,
+                  const double L0[N * N], double scale)
 {
     double V[N * N], sc[8], delta, d1, d2, q[N], wv[4][2];
     const double *L = out->L;
     int k, r, ncand = 0, eps = out->eps;
     double tol_eq = out->tol_eq, tol_kappa = out->tol_kappa;
-    /* (15) */
-    svd_jacobi(L, out->sigma, V);
+    /* (15) on L0 = L / scale, scale = |det L0|^(-1/n) > 0 (the SVD need not wait for it) */
+    svd_jacobi(L0, out->sigma, V);
+    for (k = 0; k < N; ++k) out->sigma[k] *= scale;
+    for (k = 0; k < N * N; ++k) out->L[k] = L0[k] * scale;
     /* (16), (48): all singular values equal */
     if (out->sigma[N - 1] - out->sigma[0] <= tol_eq * out->sigma[N - 1]) {
         out->kase = eps == 1 ? SNM_CASE_PURE_ROTATION : SNM_CASE_III;
@@ -557,9 +560,8 @@ static int solve_core(const double x[20], const double y[20], snm_result_n4 *out
     if (!lu_solve(mnr, Z, N, NULL)) return fail(out, SNM_NOT_GENERAL_POSITION);
     if (!(det != 0.0) || !isfinite(det)) return fail(out, SNM_NOT_GENERAL_POSITION);
     scale = pow(fabs(det), -1.0 / N);
-    for (r = 0; r < N; ++r) for (k = 0; k < N; ++k) L[r * N + k] = Z[k * N + r] * scale;
-    memcpy(out->L, L, sizeof L);
-    return from_L(x, y, M, out);
+    for (r = 0; r < N; ++r) for (k = 0; k < N; ++k) L[r * N + k] = Z[k * N + r];
+    return from_L(x, y, M, out, L, scale);
 }
 
 /* Scale each column of v (N x M) by a power of 2 (exact: directions and all
@@ -663,11 +665,11 @@ int snm_decompose_n4(const double Lin[N * N], const double *x, const double *y, 
         }
     }
     if (!y) s = 1.0;
-    scale = s * pow(fabs(det), -1.0 / N);
-    for (i = 0; i < N * N; ++i) out->L[i] = Lin[i] * scale;
+    for (i = 0; i < N * N; ++i) A[i] = Lin[i] * s;
+    scale = pow(fabs(det), -1.0 / N);
     /* det(s L / |det L|^(1/n)) = s^n sgn det L */
     out->eps = ((N % 2 == 1 && s < 0) != (det < 0)) ? -1 : 1;
     out->tol_eq = fmax(SNM_TOL_EQ, 64.0 * DBL_EPSILON / h);
     out->tol_kappa = SNM_TOL_KAPPA * DBL_EPSILON / h;
-    return from_L(x, y, m, out);
+    return from_L(x, y, m, out, A, scale);
 }
