@@ -113,9 +113,13 @@ static void start_n3(const double L[9], double V[9])
         goto identity;
     d = v1[0] * v3[0] + v1[1] * v3[1] + v1[2] * v3[2];
     v1[0] -= d * v3[0]; v1[1] -= d * v3[1]; v1[2] -= d * v3[2];
-    d = v1[0] * v1[0] + v1[1] * v1[1] + v1[2] * v1[2];
-    if (!(d > 0.25)) goto identity;
-    d = 1.0 / sqrt(d);
+    /* |v1 - d v3|^2 = 1 - d^2 for unit v1, v3: 1 / sqrt(1 - d^2) = 1 + d^2 / 2 + O(d^4) */
+    if (fabs(d) < 1e-5) d = 1.0 + 0.5 * d * d;
+    else {
+        d = v1[0] * v1[0] + v1[1] * v1[1] + v1[2] * v1[2];
+        if (!(d > 0.25)) goto identity;
+        d = 1.0 / sqrt(d);
+    }
     V[0] = v1[0] * d; V[3] = v1[1] * d; V[6] = v1[2] * d;
     V[2] = v3[0]; V[5] = v3[1]; V[8] = v3[2];
     V[1] = V[5] * V[6] - V[8] * V[3];      /* column 1 = column 2 x column 0 */
