@@ -446,7 +446,9 @@ typedef struct {{
 
 /* Returns the number of solutions (1 or 2; 1 for a family, whose member is
  * sol[0] and family = 1), or a negative SNM_* status.  Never writes NaN or
- * infinity into a solution it returns. */
+ * infinity into a solution it returns.  Columns of any finite, non-zero
+ * length are accepted (lengths far from 1 are handled by exact power-of-2
+ * rescaling; a solution whose depths overflow double is dropped). */
 int snm_solve_n{n}(const double x[{nm}], const double y[{nm}], snm_result_n{n} *out);
 
 /* A member of a family result: pure rotation takes param = p (any vector with
@@ -1043,9 +1045,9 @@ static int solve_core(const double x[12], const double y[12], snm_result_n3 *out
         if (i == 0) eps = e;
         else if (e != eps) eps = 0;
     }
-    hmin = sqrt(h2);
-    out->tol_eq = 64.0 * DBL_EPSILON / hmin > SNM_TOL_EQ ? 64.0 * DBL_EPSILON / hmin : SNM_TOL_EQ;
-    out->tol_kappa = SNM_TOL_KAPPA * DBL_EPSILON / hmin;
+    hmin = 1.0 / sqrt(h2);   /* 1 / h_min */
+    out->tol_eq = 64.0 * DBL_EPSILON * hmin > SNM_TOL_EQ ? 64.0 * DBL_EPSILON * hmin : SNM_TOL_EQ;
+    out->tol_kappa = SNM_TOL_KAPPA * DBL_EPSILON * hmin;
     /* (5) */
     if (eps == 0) return fail(out, SNM_INCONSISTENT_SIGNS);
     out->eps = eps;

@@ -621,9 +621,9 @@ static int solve_core(const double x[12], const double y[12], snm_result_n3 *out
         if (i == 0) eps = e;
         else if (e != eps) eps = 0;
     }
-    hmin = sqrt(h2);
-    out->tol_eq = 64.0 * DBL_EPSILON / hmin > SNM_TOL_EQ ? 64.0 * DBL_EPSILON / hmin : SNM_TOL_EQ;
-    out->tol_kappa = SNM_TOL_KAPPA * DBL_EPSILON / hmin;
+    hmin = 1.0 / sqrt(h2);   /* 1 / h_min */
+    out->tol_eq = 64.0 * DBL_EPSILON * hmin > SNM_TOL_EQ ? 64.0 * DBL_EPSILON * hmin : SNM_TOL_EQ;
+    out->tol_kappa = SNM_TOL_KAPPA * DBL_EPSILON * hmin;
     /* (5) */
     if (eps == 0) return fail(out, SNM_INCONSISTENT_SIGNS);
     out->eps = eps;

@@ -65,7 +65,9 @@ typedef struct {
 
 /* Returns the number of solutions (1 or 2; 1 for a family, whose member is
  * sol[0] and family = 1), or a negative SNM_* status.  Never writes NaN or
- * infinity into a solution it returns. */
+ * infinity into a solution it returns.  Columns of any finite, non-zero
+ * length are accepted (lengths far from 1 are handled by exact power-of-2
+ * rescaling; a solution whose depths overflow double is dropped). */
 int snm_solve_n5(const double x[30], const double y[30], snm_result_n5 *out);
 
 /* A member of a family result: pure rotation takes param = p (any vector with
