@@ -170,82 +170,134 @@ def accept_code(n: int) -> str:
     pt = lambda r: f"{r} * m + i" if r > 1 else ("m + i" if r == 1 else "i")
     L = []
     w = L.append
-    w("/* (40): p^T x_i > tol |p| |x_i| for every point (squared, no sqrt) */")
-    w("static int depths_ok(const double *x, int m, const double p[N])")
+    w("/* Point i of v (N x m, stride m) into w, scaled exactly by 2^-e when |v_i|^2 leaves")
+    w(" * [1e-75, 1e75] (returns e, else 0): the tests below are scale-free, and a depth")
+    w(" * computed from w is 2^e times that of v_i.  Lets snm_decompose take directions")
+    w(" * of any finite length (snm_solve has rescaled its columns already). */")
+    w("static int scale_point(double w[N])")
     w("{")
-    w(f"    const double dt2 = SNM_TOL_DEPTH * SNM_TOL_DEPTH * ({_sum(f'p[{r}] * p[{r}]' for r in N)});")
-    w("    int i;")
-    w("    for (i = 0; i < m; ++i) {")
-    w("        const double " + ", ".join(f"x{r} = x[{pt(r)}]" for r in N) + ";")
-    w(f"        const double px = {_sum(f'p[{r}] * x{r}' for r in N)};")
-    w(f"        if (!(px > 0.0 && px * px > dt2 * ({_sum(f'x{r} * x{r}' for r in N)}))) return 0;")
+    w("    double mx = 0.0;")
+    w("    int r, e = 0;")
+    w("    for (r = 0; r < N; ++r) mx = fabs(w[r]) > mx ? fabs(w[r]) : mx;")
+    w("    if (mx > 0.0 && mx < HUGE_VAL) {   /* a zero vector stays zero */")
+    w("        (void)frexp(mx, &e);")
+    w("        for (r = 0; r < N; ++r) w[r] = ldexp(w[r], -e);")
     w("    }")
-    w("    return 1;")
+    w("    return e;")
     w("}")
     w("")
-    w("/* Every condition of (1) but (40), which the caller has checked (depths_ok);")
-    w(" * 1 if (U, t, p) is a solution, with its depths and residual in *s.")
-    w(" * x, y: N x m row-major (stride m).  y == NULL")
-    w(" * (the map entry point without y): y_i is taken as Lm x_i.  from_map: the")
-    w(" * candidate comes from a given map, so y_i only has to see a positive depth")
-    w(" * b_i (no residual against y_i, which may be noisy); the depths of the first")
-    w(" * min(m, M) points are stored.  Unrolled over the coordinates. */")
-    w(f"static int accept(const double *x, const double *y, int m, const double *Lm, int from_map,")
-    w(f"                  const double U[N * N], const double t[N], const double p[N], double tol_eq,")
-    w(f"                  snm_solution_n{n} *s)")
+    w("static int load_point(const double *v, int m, int i, double w[N])")
     w("{")
-    w("    const double tol = 100.0 * tol_eq > SNM_TOL_RES ? 100.0 * tol_eq : SNM_TOL_RES;")
-    w("    double res2 = 0.0, worst = 0.0, g, fin = 0.0;   /* res2: the worst residual of (1), squared */")
-    w("    int i;")
-    w("    for (i = 0; i < m; ++i) {")
-    w("        const double " + ", ".join(f"x{r} = x[{pt(r)}]" for r in N) + ";")
-    w(f"        const double px = {_sum(f'p[{r}] * x{r}' for r in N)};")
-    w("        double a, b, yy, yi, " + ", ".join(f"q{r}, y{r}" for r in N) + ";")
-    w("        a = 1.0 / px;")
-    for r in N:
-        w(f"        q{r} = t[{r}] + a * ({_sum(f'U[{r * n + c}] * x{c}' for c in N)});")
-    w("        if (y) {")
-    w("            " + " ".join(f"y{r} = y[{pt(r)}];" for r in N))
-    w("        } else {")
-    for r in N:
-        w(f"            y{r} = {_sum(f'Lm[{r * n + c}] * x{c}' for c in N)};")
-    w("        }")
-    w(f"        yy = {_sum(f'y{r} * y{r}' for r in N)};")
-    w(f"        yi = {_sum(f'y{r} * q{r}' for r in N)};")
-    w("        b = yi / yy;")
-    w("        if (!(b > 0.0)) return 0;")
-    w("        if (!from_map) {   /* |U a_i x_i + t - b_i y_i| / max(1, |U a_i x_i + t|) */")
-    w("            const double " + ", ".join(f"e{r} = q{r} - b * y{r}" for r in N) + ";")
-    w(f"            const double ee = {_sum(f'e{r} * e{r}' for r in N)}, sz = {_sum(f'q{r} * q{r}' for r in N)};")
-    w("            const double rr = ee / (sz > 1.0 ? sz : 1.0);")
-    w("            res2 = rr > res2 ? rr : res2;   /* no branch; a NaN is caught by fin */")
-    w("            fin += rr * 0.0;")
-    w("        }")
-    w("        if (i < M) {")
-    w("            s->alpha[i] = a;")
-    w("            s->beta[i] = b;")
-    w("            fin += a * 0.0 + b * 0.0;")
-    w("        }")
-    w("    }")
-    w("    for (i = m; i < M; ++i) s->alpha[i] = s->beta[i] = 0.0;")
-    w("    /* U^T U = I */")
-    for r in N:
-        for c in range(r, n):
-            d = " - 1.0" if r == c else ""
-            w(f"    g = fabs({_sum(f'U[{k * n + r}] * U[{k * n + c}]' for k in N)}{d});")
-            w("    if (!(g <= worst)) worst = g;")
-    w("    res2 = sqrt(res2);")
-    w("    worst = res2 > worst ? res2 : worst;")
-    w("    if (!(worst <= tol)) return 0;   /* also rejects NaN */")
-    w(f"    fin += {_sum(f'U[{k}] * 0.0' for k in range(n * n))};")
-    w(f"    fin += {_sum(f't[{k}] * 0.0 + p[{k}] * 0.0' for k in N)};")
-    w("    if (fin != 0.0) return 0;       /* NaN iff a value is not finite */")
-    w("    s->residual = worst;")
-    w("    memcpy(s->U, U, sizeof s->U);")
-    w("    memcpy(s->t, t, sizeof s->t);")
-    w("    memcpy(s->p, p, sizeof s->p);")
-    w("    return 1;")
+    w("    " + " ".join(f"w[{r}] = v[{pt(r)}];" for r in N))
+    w(f"    {{ const double s = {_sum(f'w[{r}] * w[{r}]' for r in N)};")
+    w("      return s > 1e-75 && s < 1e75 ? 0 : scale_point(w); }")
     w("}")
+    w("")
+    for careful in (False, True):
+        sfx = "_careful" if careful else ""
+        if careful:
+            w("/* The same checks for points of any length: each x_i, y_i whose squared length")
+            w(" * leaves [1e-75, 1e75] is scaled exactly (scale_point) and its depths back. */")
+        else:
+            w("/* (40): p^T x_i > tol |p| |x_i| for every point (squared, no sqrt) */")
+        w(f"static int depths_ok{sfx}(const double *x, int m, const double p[N])")
+        w("{")
+        w(f"    const double dt2 = SNM_TOL_DEPTH * SNM_TOL_DEPTH * ({_sum(f'p[{r}] * p[{r}]' for r in N)});")
+        w("    int i;")
+        w("    for (i = 0; i < m; ++i) {")
+        w("        double xi[N], px, nx;")
+        w("        " + " ".join(f"xi[{r}] = x[{pt(r)}];" for r in N))
+        w(f"        nx = {_sum(f'xi[{r}] * xi[{r}]' for r in N)};")
+        if careful:
+            w("        if (!(nx > 1e-75 && nx < 1e75)) {")
+            w("            (void)scale_point(xi);")
+            w(f"            nx = {_sum(f'xi[{r}] * xi[{r}]' for r in N)};")
+            w("        }")
+        w(f"        px = {_sum(f'p[{r}] * xi[{r}]' for r in N)};")
+        w("        if (!(px > 0.0 && px * px > dt2 * nx)) return 0;")
+        w("    }")
+        w("    return 1;")
+        w("}")
+        w("")
+    for careful in (False, True):
+        sfx = "_careful" if careful else ""
+        if not careful:
+            w("/* Every condition of (1) but (40), which the caller has checked (depths_ok);")
+            w(" * 1 if (U, t, p) is a solution, with its depths and residual in *s.")
+            w(" * x, y: N x m row-major (stride m).  y == NULL")
+            w(" * (the map entry point without y): y_i is taken as Lm x_i.  from_map: the")
+            w(" * candidate comes from a given map, so y_i only has to see a positive depth")
+            w(" * b_i (no residual against y_i, which may be noisy); the depths of the first")
+            w(" * min(m, M) points are stored.  Unrolled over the coordinates. */")
+        else:
+            w("/* accept() for points of any length (see depths_ok_careful) */")
+        w(f"static int accept{sfx}(const double *x, const double *y, int m, const double *Lm, int from_map,")
+        w(f"                  const double U[N * N], const double t[N], const double p[N], double tol_eq,")
+        w(f"                  snm_solution_n{n} *s)")
+        w("{")
+        w("    const double tol = 100.0 * tol_eq > SNM_TOL_RES ? 100.0 * tol_eq : SNM_TOL_RES;")
+        w("    double res2 = 0.0, worst = 0.0, g, fin = 0.0;   /* res2: the worst residual of (1), squared */")
+        w("    int i;")
+        w("    for (i = 0; i < m; ++i) {")
+        if careful:
+            w("        double xi[N], yv[N];")
+            w("        const int ex = load_point(x, m, i, xi), ey = y ? load_point(y, m, i, yv) : ex;")
+            w("        const double " + ", ".join(f"x{r} = xi[{r}]" for r in N) + ";")
+        else:
+            w("        const double " + ", ".join(f"x{r} = x[{pt(r)}]" for r in N) + ";")
+        w(f"        const double px = {_sum(f'p[{r}] * x{r}' for r in N)};")
+        w("        double a, b, yy, yi, " + ", ".join(f"q{r}, y{r}" for r in N) + ";")
+        w("        a = 1.0 / px;")
+        for r in N:
+            w(f"        q{r} = t[{r}] + a * ({_sum(f'U[{r * n + c}] * x{c}' for c in N)});")
+        w("        if (y) {")
+        w("            " + " ".join((f"y{r} = yv[{r}];" if careful else f"y{r} = y[{pt(r)}];") for r in N))
+        w("        } else {")
+        for r in N:
+            w(f"            y{r} = {_sum(f'Lm[{r * n + c}] * x{c}' for c in N)};")
+        w("        }")
+        w(f"        yy = {_sum(f'y{r} * y{r}' for r in N)};")
+        w(f"        yi = {_sum(f'y{r} * q{r}' for r in N)};")
+        w("        b = yi / yy;")
+        w("        if (!(b > 0.0)) return 0;")
+        w("        if (!from_map) {   /* |U a_i x_i + t - b_i y_i| / max(1, |U a_i x_i + t|) */")
+        w("            const double " + ", ".join(f"e{r} = q{r} - b * y{r}" for r in N) + ";")
+        w(f"            const double ee = {_sum(f'e{r} * e{r}' for r in N)}, sz = {_sum(f'q{r} * q{r}' for r in N)};")
+        w("            const double rr = ee / (sz > 1.0 ? sz : 1.0);")
+        w("            res2 = rr > res2 ? rr : res2;   /* no branch; a NaN is caught by fin */")
+        w("            fin += rr * 0.0;")
+        w("        }")
+        if careful:
+            w("        if (ex | ey) {   /* depths of the scaled point back to the given one */")
+            w("            a = ldexp(a, -ex);")
+            w("            b = ldexp(b, -ey);")
+            w("            if (!(a > 0.0 && b > 0.0 && a < HUGE_VAL && b < HUGE_VAL)) return 0;   /* not representable */")
+            w("        }")
+        w("        if (i < M) {")
+        w("            s->alpha[i] = a;")
+        w("            s->beta[i] = b;")
+        w("            fin += a * 0.0 + b * 0.0;")
+        w("        }")
+        w("    }")
+        w("    for (i = m; i < M; ++i) s->alpha[i] = s->beta[i] = 0.0;")
+        w("    /* U^T U = I */")
+        for r in N:
+            for c in range(r, n):
+                d = " - 1.0" if r == c else ""
+                w(f"    g = fabs({_sum(f'U[{k * n + r}] * U[{k * n + c}]' for k in N)}{d});")
+                w("    if (!(g <= worst)) worst = g;")
+        w("    res2 = sqrt(res2);")
+        w("    worst = res2 > worst ? res2 : worst;")
+        w("    if (!(worst <= tol)) return 0;   /* also rejects NaN */")
+        w(f"    fin += {_sum(f'U[{k}] * 0.0' for k in range(n * n))};")
+        w(f"    fin += {_sum(f't[{k}] * 0.0 + p[{k}] * 0.0' for k in N)};")
+        w("    if (fin != 0.0) return 0;       /* NaN iff a value is not finite */")
+        w("    s->residual = worst;")
+        w("    memcpy(s->U, U, sizeof s->U);")
+        w("    memcpy(s->t, t, sizeof s->t);")
+        w("    memcpy(s->p, p, sizeof s->p);")
+        w("    return 1;")
+        w("}")
     return "\n".join(L) + "\n"
 
 
@@ -368,9 +420,10 @@ def candidates_code(n: int) -> str:
     w("            /* (31), (51), (37): a = (g1 w1, g2 w2, 0..), b = (w1, w2, 0..), p = V^T a, u = V^T b */")
     for r in R:
         w(f"            u[{r}] = V[{r * n}] * ua + V[{r * n + n - 1}] * ub; p[{r}] = V[{r * n}] * pa + V[{r * n + n - 1}] * pb;")
-    w("            if (!depths_ok(x, m, p)) continue;   /* (40) first: p alone decides it, before U and t */")
+    w("            if (!(careful ? depths_ok_careful(x, m, p) : depths_ok(x, m, p))) continue;   /* (40) first: p alone, before U and t */")
     w("            motion(L, sc[0], sc[1], u, p, U, t);")
-    w("            if (accept(x, y, m, L, out->from_map, U, t, p, tol_eq, &out->sol[out->nsol])) out->nsol++;")
+    w("            if ((careful ? accept_careful : accept)(x, y, m, L, out->from_map, U, t, p, tol_eq, &out->sol[out->nsol]))")
+    w("                out->nsol++;")
     w("        }")
     w("    }")
     return "\n".join(L) + "\n"
@@ -564,8 +617,9 @@ static int in_cone(const double *x, int m, const double q[N])
     for (r = 0; r < N; ++r) nq += q[r] * q[r];
     if (!(nq > 0.0) || !isfinite(nq)) return 0;
     for (i = 0; i < m; ++i) {{
-        double v = 0.0, nx = 0.0;
-        for (r = 0; r < N; ++r) {{ v += q[r] * x[r * m + i]; nx += x[r * m + i] * x[r * m + i]; }}
+        double w[N], v = 0.0, nx = 0.0;
+        (void)load_point(x, m, i, w);
+        for (r = 0; r < N; ++r) {{ v += q[r] * w[r]; nx += w[r] * w[r]; }}
         if (!(v > 0.0 && v * v > SNM_TOL_DEPTH * SNM_TOL_DEPTH * nq * nx)) return 0;
     }}
     return 1;
@@ -597,26 +651,30 @@ static int cone_point(const double *x, int m, double q[N])
     }}
     for (r = 0; r < N; ++r) q[r] = 0.0;
     for (i = 0; i < m; ++i) {{
-        double nx = 0.0;
-        for (r = 0; r < N; ++r) nx += x[r * m + i] * x[r * m + i];
+        double w[N], nx = 0.0;
+        (void)load_point(x, m, i, w);
+        for (r = 0; r < N; ++r) nx += w[r] * w[r];
         if (!(nx > 0.0)) return -1;
         nx = sqrt(nx);
-        for (r = 0; r < N; ++r) q[r] += x[r * m + i] / nx;
+        for (r = 0; r < N; ++r) q[r] += w[r] / nx;
     }}
     for (it = 0; it < 64 * (m + N); ++it) {{
         int bad = -1;
         double nq = 0.0, nb = 0.0;
         for (r = 0; r < N; ++r) nq += q[r] * q[r];
         nq = sqrt(nq);
+        double w[N];
         for (i = 0; i < m && bad < 0; ++i) {{
             double v = 0.0, nx = 0.0;
-            for (r = 0; r < N; ++r) {{ v += q[r] * x[r * m + i]; nx += x[r * m + i] * x[r * m + i]; }}
+            (void)load_point(x, m, i, w);
+            for (r = 0; r < N; ++r) {{ v += q[r] * w[r]; nx += w[r] * w[r]; }}
             if (!(v > 0.0 && v * v > SNM_TOL_DEPTH * SNM_TOL_DEPTH * nq * nq * nx)) bad = i;
         }}
         if (bad < 0) return nq > 0.0 ? 1 : -1;
-        for (r = 0; r < N; ++r) nb += x[r * m + bad] * x[r * m + bad];
+        (void)load_point(x, m, bad, w);
+        for (r = 0; r < N; ++r) nb += w[r] * w[r];
         nb = sqrt(nb);
-        for (r = 0; r < N; ++r) q[r] = q[r] / (nq > 0.0 ? nq : 1.0) + x[r * m + bad] / nb;
+        for (r = 0; r < N; ++r) q[r] = q[r] / (nq > 0.0 ? nq : 1.0) + w[r] / nb;
     }}
     return -1;
 }}
@@ -648,7 +706,7 @@ static int member(const snm_result_n{n} *res, const double *x, const double *y, 
             p[r] = -2.0 * u[r];
         }}
     }}
-    return depths_ok(x, m, p) && accept(x, y, m, res->L, res->from_map, U, t, p, res->tol_eq, sol)
+    return depths_ok_careful(x, m, p) && accept_careful(x, y, m, res->L, res->from_map, U, t, p, res->tol_eq, sol)
            ? 1 : SNM_NO_POSITIVE_DEPTHS;
 }}
 
@@ -669,8 +727,10 @@ int snm_map_family_member_n{n}(const snm_result_n{n} *res, const double *x, cons
 
 /* From the map L (|det L| = 1, L x_i a positive multiple of y_i) on: (15)
  * to (51).  out->L, eps, tol_eq, tol_kappa, from_map are set. */
+/* careful: some x_i or y_i has a squared length outside [1e-75, 1e75] (decompose
+ * only; solve rescales its columns), so the depth checks scale such points exactly */
 static int from_L(const double *x, const double *y, int m, snm_result_n{n} *out,
-                  const double L0[N * N], double scale)
+                  const double L0[N * N], double scale, int careful)
 {{
     double V[N * N], sc[8], delta, d1, d2, q[N], wv[4][2];
     const double *L = out->L;
@@ -783,7 +843,7 @@ int snm_solve_n{n}(const double x[{nm}], const double y[{nm}], snm_result_n{n} *
 int snm_decompose_n{n}(const double Lin[N * N], const double *x, const double *y, int m, snm_result_n{n} *out)
 {{
     double A[N * N], det, h, prod = 1.0, s = 0.0, scale;
-    int i, r, c;
+    int i, r, c, careful = 0;
     if (!Lin || !out) return SNM_NULL_ARGUMENT;
     memset(out, 0, sizeof *out);
     out->from_map = 1;
@@ -807,13 +867,15 @@ int snm_decompose_n{n}(const double Lin[N * N], const double *x, const double *y
     if (!(h > SNM_TOL_GP) || !isfinite(det)) return fail(out, SNM_SINGULAR_MAP);
     /* every x_i (and y_i) non-zero; the sign of L from y */
     for (i = 0; i < m; ++i) {{
-        double nx = 0.0, ny = 0.0, v = 0.0, nl = 0.0;
+        double xi[N], yi[N], nx = 0.0, ny = 0.0, v = 0.0, nl = 0.0;
+        careful |= load_point(x, m, i, xi) != 0;          /* the tests are scale-free */
+        if (y) careful |= load_point(y, m, i, yi) != 0;
         for (r = 0; r < N; ++r) {{
             double w = 0.0;
-            for (c = 0; c < N; ++c) w += Lin[r * N + c] * x[c * m + i];
-            nx += x[r * m + i] * x[r * m + i];
+            for (c = 0; c < N; ++c) w += Lin[r * N + c] * xi[c];
+            nx += xi[r] * xi[r];
             nl += w * w;
-            if (y) {{ ny += y[r * m + i] * y[r * m + i]; v += y[r * m + i] * w; }}
+            if (y) {{ ny += yi[r] * yi[r]; v += yi[r] * w; }}
         }}
         if (!(nx > 0.0) || (y && !(ny > 0.0))) return fail(out, SNM_NOT_GENERAL_POSITION);
         if (y) {{
@@ -829,7 +891,7 @@ int snm_decompose_n{n}(const double Lin[N * N], const double *x, const double *y
     out->eps = ((N % 2 == 1 && s < 0) != (det < 0)) ? -1 : 1;
     out->tol_eq = fmax(SNM_TOL_EQ, 64.0 * DBL_EPSILON / h);
     out->tol_kappa = SNM_TOL_KAPPA * DBL_EPSILON / h;
-    return from_L(x, y, m, out, A, scale);
+    return from_L(x, y, m, out, A, scale, careful);
 }}
 """
 
@@ -905,7 +967,7 @@ SOLVE_LU_C = r"""static int solve_core(const double x[{nm}], const double y[{nm}
     if (!(det != 0.0) || !isfinite(det)) return fail(out, SNM_NOT_GENERAL_POSITION);
 {scale_code}
     for (r = 0; r < N; ++r) for (k = 0; k < N; ++k) L[r * N + k] = Z[k * N + r];
-    return from_L(x, y, M, out, L, scale);
+    return from_L(x, y, M, out, L, scale, 0);
 }}
 
 """
@@ -1065,7 +1127,7 @@ static int solve_core(const double x[12], const double y[12], snm_result_n3 *out
         L0[i * N + 1] = k0 * cx[0][1] + k1 * cx[1][1] + k2 * cx[2][1];
         L0[i * N + 2] = k0 * cx[0][2] + k1 * cx[1][2] + k2 * cx[2][2];
     }
-    return from_L(x, y, M, out, L0, 1.0 / cbrt(fabs(det)));
+    return from_L(x, y, M, out, L0, 1.0 / cbrt(fabs(det)), 0);
 }
 #undef SNM_CROSS
 #undef SNM_DOT
@@ -1412,6 +1474,14 @@ def decompose(L, x, y=None):
     if y is not None:
         fin &= np.isfinite(y).all(axis=(1, 2))
     st.settle(~fin, NONFINITE_INPUT)
+    # directions of any finite length: exact power-of-2 scaling, depths scaled back
+    ex = _exponents(x)
+    x = np.ldexp(x, -ex[:, None, :])
+    if y is not None:
+        ey = _exponents(y)
+        y = np.ldexp(y, -ey[:, None, :])
+    else:
+        ey = ex
     with np.errstate(all="ignore"):
         Ls = np.where(st.pending[:, None, None], L, np.eye(N))
         xs = np.where(st.pending[:, None, None], x, 1.0)
@@ -1440,7 +1510,7 @@ def decompose(L, x, y=None):
         eps = np.where(((N % 2 == 1) & (s < 0)) != (det < 0), -1, 1)
         ys = np.where(st.pending[:, None, None], ys0, 1.0) if y is not None else np.einsum("bij,bjm->bim", Ln, xs)
         _from_L(st, Ln, eps, xs, ys, True)
-    return st.result()
+    return _unscale(st, ex, ey)
 '''
 
 

@@ -160,3 +160,39 @@ def test_decompose_bad_input(n):
             assert r.case == "none" and r.reason == reason, (reason, r.reason)
     with pytest.raises(ValueError, match="L must have shape"):
         pybackend.module(n).decompose(np.zeros((1, n, n + 1)), x[None])
+
+
+@pytest.mark.parametrize("n", [3, 4, 5, 6])
+def test_float_backends_decompose_directions_of_any_finite_length(n):
+    """Directions scaled by 1e-200 .. 1e250 (their squared lengths overflow or
+    underflow double): the same case and U, t, p, depths divided by the scale,
+    with and without y, in C and numpy (before: C said inconsistent_signs at
+    1e100, numpy not_in_general_position at 1e-200)."""
+    for s in range(4):
+        inst = instances.make(n, "generic", s, digits=25)
+        x, y = np.array(to_floats(inst.x)), np.array(to_floats(inst.y))
+        L = np.array(to_floats(solve(inst.x, inst.y, dps=30).L))
+        rng = np.random.default_rng(s)
+        for scale in (1e-200, 1e100, 1e250):
+            ex, ey = rng.uniform(0.5, 2, n + 1) * scale, rng.uniform(0.5, 2, n + 1) / scale
+            for with_y in (True, False):
+                yy, yys = (y, y * ey) if with_y else (None, None)
+                want_c = cbackend.decompose_json(L.tolist(), x.tolist(), None if yy is None else yy.tolist())
+                got_c = cbackend.decompose_json(L.tolist(), (x * ex).tolist(), None if yys is None else yys.tolist())
+                want_p = pybackend.module(n).decompose(L[None], x[None], None if yy is None else yy[None])
+                got_p = pybackend.module(n).decompose(L[None], (x * ex)[None], None if yys is None else yys[None])
+                assert got_c["case"] == want_c["case"] and len(got_c["solutions"]) == len(want_c["solutions"]) > 0
+                assert got_p["status"][0] == want_p["status"][0] > 0 and got_p["case"][0] == want_p["case"][0]
+                fy = ey if with_y else ex
+                for a in want_c["solutions"]:
+                    errs = [max(np.abs(np.subtract(np.array(a[k], float), np.array(b[k], float))).max() for k in ("U", "t", "p"))
+                            + np.abs(np.array(b["alpha"], float) * ex / np.array(a["alpha"], float) - 1).max()
+                            + np.abs(np.array(b["beta"], float) * fy / np.array(a["beta"], float) - 1).max()
+                            for b in got_c["solutions"]]
+                    assert min(errs) < 1e-11, (scale, with_y, errs)
+                k = want_p["nsol"][0]
+                for j in range(k):
+                    errs = [np.abs(got_p["U"][0, jj] - want_p["U"][0, j]).max()
+                            + np.abs(got_p["alpha"][0, jj] * ex / want_p["alpha"][0, j] - 1).max()
+                            + np.abs(got_p["beta"][0, jj] * fy / want_p["beta"][0, j] - 1).max() for jj in range(k)]
+                    assert min(errs) < 1e-11, (scale, with_y, errs)

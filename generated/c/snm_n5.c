@@ -220,15 +220,60 @@ static void motion(const double L[N * N], double lam, double lamn_eps, const dou
     t[4] = lam*(u[0]*x26 + u[1]*x27 + u[2]*x28 + u[3]*x29 + u[4]*x30);
 }
 
+/* Point i of v (N x m, stride m) into w, scaled exactly by 2^-e when |v_i|^2 leaves
+ * [1e-75, 1e75] (returns e, else 0): the tests below are scale-free, and a depth
+ * computed from w is 2^e times that of v_i.  Lets snm_decompose take directions
+ * of any finite length (snm_solve has rescaled its columns already). */
+static int scale_point(double w[N])
+{
+    double mx = 0.0;
+    int r, e = 0;
+    for (r = 0; r < N; ++r) mx = fabs(w[r]) > mx ? fabs(w[r]) : mx;
+    if (mx > 0.0 && mx < HUGE_VAL) {   /* a zero vector stays zero */
+        (void)frexp(mx, &e);
+        for (r = 0; r < N; ++r) w[r] = ldexp(w[r], -e);
+    }
+    return e;
+}
+
+static int load_point(const double *v, int m, int i, double w[N])
+{
+    w[0] = v[i]; w[1] = v[m + i]; w[2] = v[2 * m + i]; w[3] = v[3 * m + i]; w[4] = v[4 * m + i];
+    { const double s = w[0] * w[0] + w[1] * w[1] + w[2] * w[2] + w[3] * w[3] + w[4] * w[4];
+      return s > 1e-75 && s < 1e75 ? 0 : scale_point(w); }
+}
+
 /* (40): p^T x_i > tol |p| |x_i| for every point (squared, no sqrt) */
 static int depths_ok(const double *x, int m, const double p[N])
 {
     const double dt2 = SNM_TOL_DEPTH * SNM_TOL_DEPTH * (p[0] * p[0] + p[1] * p[1] + p[2] * p[2] + p[3] * p[3] + p[4] * p[4]);
     int i;
     for (i = 0; i < m; ++i) {
-        const double x0 = x[i], x1 = x[m + i], x2 = x[2 * m + i], x3 = x[3 * m + i], x4 = x[4 * m + i];
-        const double px = p[0] * x0 + p[1] * x1 + p[2] * x2 + p[3] * x3 + p[4] * x4;
-        if (!(px > 0.0 && px * px > dt2 * (x0 * x0 + x1 * x1 + x2 * x2 + x3 * x3 + x4 * x4))) return 0;
+        double xi[N], px, nx;
+        xi[0] = x[i]; xi[1] = x[m + i]; xi[2] = x[2 * m + i]; xi[3] = x[3 * m + i]; xi[4] = x[4 * m + i];
+        nx = xi[0] * xi[0] + xi[1] * xi[1] + xi[2] * xi[2] + xi[3] * xi[3] + xi[4] * xi[4];
+        px = p[0] * xi[0] + p[1] * xi[1] + p[2] * xi[2] + p[3] * xi[3] + p[4] * xi[4];
+        if (!(px > 0.0 && px * px > dt2 * nx)) return 0;
+    }
+    return 1;
+}
+
+/* The same checks for points of any length: each x_i, y_i whose squared length
+ * leaves [1e-75, 1e75] is scaled exactly (scale_point) and its depths back. */
+static int depths_ok_careful(const double *x, int m, const double p[N])
+{
+    const double dt2 = SNM_TOL_DEPTH * SNM_TOL_DEPTH * (p[0] * p[0] + p[1] * p[1] + p[2] * p[2] + p[3] * p[3] + p[4] * p[4]);
+    int i;
+    for (i = 0; i < m; ++i) {
+        double xi[N], px, nx;
+        xi[0] = x[i]; xi[1] = x[m + i]; xi[2] = x[2 * m + i]; xi[3] = x[3 * m + i]; xi[4] = x[4 * m + i];
+        nx = xi[0] * xi[0] + xi[1] * xi[1] + xi[2] * xi[2] + xi[3] * xi[3] + xi[4] * xi[4];
+        if (!(nx > 1e-75 && nx < 1e75)) {
+            (void)scale_point(xi);
+            nx = xi[0] * xi[0] + xi[1] * xi[1] + xi[2] * xi[2] + xi[3] * xi[3] + xi[4] * xi[4];
+        }
+        px = p[0] * xi[0] + p[1] * xi[1] + p[2] * xi[2] + p[3] * xi[3] + p[4] * xi[4];
+        if (!(px > 0.0 && px * px > dt2 * nx)) return 0;
     }
     return 1;
 }
@@ -327,6 +372,101 @@ static int accept(const double *x, const double *y, int m, const double *Lm, int
     memcpy(s->p, p, sizeof s->p);
     return 1;
 }
+/* accept() for points of any length (see depths_ok_careful) */
+static int accept_careful(const double *x, const double *y, int m, const double *Lm, int from_map,
+                  const double U[N * N], const double t[N], const double p[N], double tol_eq,
+                  snm_solution_n5 *s)
+{
+    const double tol = 100.0 * tol_eq > SNM_TOL_RES ? 100.0 * tol_eq : SNM_TOL_RES;
+    double res2 = 0.0, worst = 0.0, g, fin = 0.0;   /* res2: the worst residual of (1), squared */
+    int i;
+    for (i = 0; i < m; ++i) {
+        double xi[N], yv[N];
+        const int ex = load_point(x, m, i, xi), ey = y ? load_point(y, m, i, yv) : ex;
+        const double x0 = xi[0], x1 = xi[1], x2 = xi[2], x3 = xi[3], x4 = xi[4];
+        const double px = p[0] * x0 + p[1] * x1 + p[2] * x2 + p[3] * x3 + p[4] * x4;
+        double a, b, yy, yi, q0, y0, q1, y1, q2, y2, q3, y3, q4, y4;
+        a = 1.0 / px;
+        q0 = t[0] + a * (U[0] * x0 + U[1] * x1 + U[2] * x2 + U[3] * x3 + U[4] * x4);
+        q1 = t[1] + a * (U[5] * x0 + U[6] * x1 + U[7] * x2 + U[8] * x3 + U[9] * x4);
+        q2 = t[2] + a * (U[10] * x0 + U[11] * x1 + U[12] * x2 + U[13] * x3 + U[14] * x4);
+        q3 = t[3] + a * (U[15] * x0 + U[16] * x1 + U[17] * x2 + U[18] * x3 + U[19] * x4);
+        q4 = t[4] + a * (U[20] * x0 + U[21] * x1 + U[22] * x2 + U[23] * x3 + U[24] * x4);
+        if (y) {
+            y0 = yv[0]; y1 = yv[1]; y2 = yv[2]; y3 = yv[3]; y4 = yv[4];
+        } else {
+            y0 = Lm[0] * x0 + Lm[1] * x1 + Lm[2] * x2 + Lm[3] * x3 + Lm[4] * x4;
+            y1 = Lm[5] * x0 + Lm[6] * x1 + Lm[7] * x2 + Lm[8] * x3 + Lm[9] * x4;
+            y2 = Lm[10] * x0 + Lm[11] * x1 + Lm[12] * x2 + Lm[13] * x3 + Lm[14] * x4;
+            y3 = Lm[15] * x0 + Lm[16] * x1 + Lm[17] * x2 + Lm[18] * x3 + Lm[19] * x4;
+            y4 = Lm[20] * x0 + Lm[21] * x1 + Lm[22] * x2 + Lm[23] * x3 + Lm[24] * x4;
+        }
+        yy = y0 * y0 + y1 * y1 + y2 * y2 + y3 * y3 + y4 * y4;
+        yi = y0 * q0 + y1 * q1 + y2 * q2 + y3 * q3 + y4 * q4;
+        b = yi / yy;
+        if (!(b > 0.0)) return 0;
+        if (!from_map) {   /* |U a_i x_i + t - b_i y_i| / max(1, |U a_i x_i + t|) */
+            const double e0 = q0 - b * y0, e1 = q1 - b * y1, e2 = q2 - b * y2, e3 = q3 - b * y3, e4 = q4 - b * y4;
+            const double ee = e0 * e0 + e1 * e1 + e2 * e2 + e3 * e3 + e4 * e4, sz = q0 * q0 + q1 * q1 + q2 * q2 + q3 * q3 + q4 * q4;
+            const double rr = ee / (sz > 1.0 ? sz : 1.0);
+            res2 = rr > res2 ? rr : res2;   /* no branch; a NaN is caught by fin */
+            fin += rr * 0.0;
+        }
+        if (ex | ey) {   /* depths of the scaled point back to the given one */
+            a = ldexp(a, -ex);
+            b = ldexp(b, -ey);
+            if (!(a > 0.0 && b > 0.0 && a < HUGE_VAL && b < HUGE_VAL)) return 0;   /* not representable */
+        }
+        if (i < M) {
+            s->alpha[i] = a;
+            s->beta[i] = b;
+            fin += a * 0.0 + b * 0.0;
+        }
+    }
+    for (i = m; i < M; ++i) s->alpha[i] = s->beta[i] = 0.0;
+    /* U^T U = I */
+    g = fabs(U[0] * U[0] + U[5] * U[5] + U[10] * U[10] + U[15] * U[15] + U[20] * U[20] - 1.0);
+    if (!(g <= worst)) worst = g;
+    g = fabs(U[0] * U[1] + U[5] * U[6] + U[10] * U[11] + U[15] * U[16] + U[20] * U[21]);
+    if (!(g <= worst)) worst = g;
+    g = fabs(U[0] * U[2] + U[5] * U[7] + U[10] * U[12] + U[15] * U[17] + U[20] * U[22]);
+    if (!(g <= worst)) worst = g;
+    g = fabs(U[0] * U[3] + U[5] * U[8] + U[10] * U[13] + U[15] * U[18] + U[20] * U[23]);
+    if (!(g <= worst)) worst = g;
+    g = fabs(U[0] * U[4] + U[5] * U[9] + U[10] * U[14] + U[15] * U[19] + U[20] * U[24]);
+    if (!(g <= worst)) worst = g;
+    g = fabs(U[1] * U[1] + U[6] * U[6] + U[11] * U[11] + U[16] * U[16] + U[21] * U[21] - 1.0);
+    if (!(g <= worst)) worst = g;
+    g = fabs(U[1] * U[2] + U[6] * U[7] + U[11] * U[12] + U[16] * U[17] + U[21] * U[22]);
+    if (!(g <= worst)) worst = g;
+    g = fabs(U[1] * U[3] + U[6] * U[8] + U[11] * U[13] + U[16] * U[18] + U[21] * U[23]);
+    if (!(g <= worst)) worst = g;
+    g = fabs(U[1] * U[4] + U[6] * U[9] + U[11] * U[14] + U[16] * U[19] + U[21] * U[24]);
+    if (!(g <= worst)) worst = g;
+    g = fabs(U[2] * U[2] + U[7] * U[7] + U[12] * U[12] + U[17] * U[17] + U[22] * U[22] - 1.0);
+    if (!(g <= worst)) worst = g;
+    g = fabs(U[2] * U[3] + U[7] * U[8] + U[12] * U[13] + U[17] * U[18] + U[22] * U[23]);
+    if (!(g <= worst)) worst = g;
+    g = fabs(U[2] * U[4] + U[7] * U[9] + U[12] * U[14] + U[17] * U[19] + U[22] * U[24]);
+    if (!(g <= worst)) worst = g;
+    g = fabs(U[3] * U[3] + U[8] * U[8] + U[13] * U[13] + U[18] * U[18] + U[23] * U[23] - 1.0);
+    if (!(g <= worst)) worst = g;
+    g = fabs(U[3] * U[4] + U[8] * U[9] + U[13] * U[14] + U[18] * U[19] + U[23] * U[24]);
+    if (!(g <= worst)) worst = g;
+    g = fabs(U[4] * U[4] + U[9] * U[9] + U[14] * U[14] + U[19] * U[19] + U[24] * U[24] - 1.0);
+    if (!(g <= worst)) worst = g;
+    res2 = sqrt(res2);
+    worst = res2 > worst ? res2 : worst;
+    if (!(worst <= tol)) return 0;   /* also rejects NaN */
+    fin += U[0] * 0.0 + U[1] * 0.0 + U[2] * 0.0 + U[3] * 0.0 + U[4] * 0.0 + U[5] * 0.0 + U[6] * 0.0 + U[7] * 0.0 + U[8] * 0.0 + U[9] * 0.0 + U[10] * 0.0 + U[11] * 0.0 + U[12] * 0.0 + U[13] * 0.0 + U[14] * 0.0 + U[15] * 0.0 + U[16] * 0.0 + U[17] * 0.0 + U[18] * 0.0 + U[19] * 0.0 + U[20] * 0.0 + U[21] * 0.0 + U[22] * 0.0 + U[23] * 0.0 + U[24] * 0.0;
+    fin += t[0] * 0.0 + p[0] * 0.0 + t[1] * 0.0 + p[1] * 0.0 + t[2] * 0.0 + p[2] * 0.0 + t[3] * 0.0 + p[3] * 0.0 + t[4] * 0.0 + p[4] * 0.0;
+    if (fin != 0.0) return 0;       /* NaN iff a value is not finite */
+    s->residual = worst;
+    memcpy(s->U, U, sizeof s->U);
+    memcpy(s->t, t, sizeof s->t);
+    memcpy(s->p, p, sizeof s->p);
+    return 1;
+}
 
 /* zero the solution slots k.. (the result never holds stale or partial solutions) */
 static void clear_from(snm_result_n5 *out, int k)
@@ -349,8 +489,9 @@ static int in_cone(const double *x, int m, const double q[N])
     for (r = 0; r < N; ++r) nq += q[r] * q[r];
     if (!(nq > 0.0) || !isfinite(nq)) return 0;
     for (i = 0; i < m; ++i) {
-        double v = 0.0, nx = 0.0;
-        for (r = 0; r < N; ++r) { v += q[r] * x[r * m + i]; nx += x[r * m + i] * x[r * m + i]; }
+        double w[N], v = 0.0, nx = 0.0;
+        (void)load_point(x, m, i, w);
+        for (r = 0; r < N; ++r) { v += q[r] * w[r]; nx += w[r] * w[r]; }
         if (!(v > 0.0 && v * v > SNM_TOL_DEPTH * SNM_TOL_DEPTH * nq * nx)) return 0;
     }
     return 1;
@@ -382,26 +523,30 @@ static int cone_point(const double *x, int m, double q[N])
     }
     for (r = 0; r < N; ++r) q[r] = 0.0;
     for (i = 0; i < m; ++i) {
-        double nx = 0.0;
-        for (r = 0; r < N; ++r) nx += x[r * m + i] * x[r * m + i];
+        double w[N], nx = 0.0;
+        (void)load_point(x, m, i, w);
+        for (r = 0; r < N; ++r) nx += w[r] * w[r];
         if (!(nx > 0.0)) return -1;
         nx = sqrt(nx);
-        for (r = 0; r < N; ++r) q[r] += x[r * m + i] / nx;
+        for (r = 0; r < N; ++r) q[r] += w[r] / nx;
     }
     for (it = 0; it < 64 * (m + N); ++it) {
         int bad = -1;
         double nq = 0.0, nb = 0.0;
         for (r = 0; r < N; ++r) nq += q[r] * q[r];
         nq = sqrt(nq);
+        double w[N];
         for (i = 0; i < m && bad < 0; ++i) {
             double v = 0.0, nx = 0.0;
-            for (r = 0; r < N; ++r) { v += q[r] * x[r * m + i]; nx += x[r * m + i] * x[r * m + i]; }
+            (void)load_point(x, m, i, w);
+            for (r = 0; r < N; ++r) { v += q[r] * w[r]; nx += w[r] * w[r]; }
             if (!(v > 0.0 && v * v > SNM_TOL_DEPTH * SNM_TOL_DEPTH * nq * nq * nx)) bad = i;
         }
         if (bad < 0) return nq > 0.0 ? 1 : -1;
-        for (r = 0; r < N; ++r) nb += x[r * m + bad] * x[r * m + bad];
+        (void)load_point(x, m, bad, w);
+        for (r = 0; r < N; ++r) nb += w[r] * w[r];
         nb = sqrt(nb);
-        for (r = 0; r < N; ++r) q[r] = q[r] / (nq > 0.0 ? nq : 1.0) + x[r * m + bad] / nb;
+        for (r = 0; r < N; ++r) q[r] = q[r] / (nq > 0.0 ? nq : 1.0) + w[r] / nb;
     }
     return -1;
 }
@@ -433,7 +578,7 @@ static int member(const snm_result_n5 *res, const double *x, const double *y, in
             p[r] = -2.0 * u[r];
         }
     }
-    return depths_ok(x, m, p) && accept(x, y, m, res->L, res->from_map, U, t, p, res->tol_eq, sol)
+    return depths_ok_careful(x, m, p) && accept_careful(x, y, m, res->L, res->from_map, U, t, p, res->tol_eq, sol)
            ? 1 : SNM_NO_POSITIVE_DEPTHS;
 }
 
@@ -454,8 +599,10 @@ int snm_map_family_member_n5(const snm_result_n5 *res, const double *x, const do
 
 /* From the map L (|det L| = 1, L x_i a positive multiple of y_i) on: (15)
  * to (51).  out->L, eps, tol_eq, tol_kappa, from_map are set. */
+/* careful: some x_i or y_i has a squared length outside [1e-75, 1e75] (decompose
+ * only; solve rescales its columns), so the depth checks scale such points exactly */
 static int from_L(const double *x, const double *y, int m, snm_result_n5 *out,
-                  const double L0[N * N], double scale)
+                  const double L0[N * N], double scale, int careful)
 {
     double V[N * N], sc[8], delta, d1, d2, q[N], wv[4][2];
     const double *L = out->L;
@@ -529,9 +676,10 @@ static int from_L(const double *x, const double *y, int m, snm_result_n5 *out,
             u[2] = V[10] * ua + V[14] * ub; p[2] = V[10] * pa + V[14] * pb;
             u[3] = V[15] * ua + V[19] * ub; p[3] = V[15] * pa + V[19] * pb;
             u[4] = V[20] * ua + V[24] * ub; p[4] = V[20] * pa + V[24] * pb;
-            if (!depths_ok(x, m, p)) continue;   /* (40) first: p alone decides it, before U and t */
+            if (!(careful ? depths_ok_careful(x, m, p) : depths_ok(x, m, p))) continue;   /* (40) first: p alone, before U and t */
             motion(L, sc[0], sc[1], u, p, U, t);
-            if (accept(x, y, m, L, out->from_map, U, t, p, tol_eq, &out->sol[out->nsol])) out->nsol++;
+            if ((careful ? accept_careful : accept)(x, y, m, L, out->from_map, U, t, p, tol_eq, &out->sol[out->nsol]))
+                out->nsol++;
         }
     }
     if (out->nsol == 0) return fail(out, SNM_NO_POSITIVE_DEPTHS);
@@ -597,7 +745,7 @@ static int solve_core(const double x[30], const double y[30], snm_result_n5 *out
     if (!(det != 0.0) || !isfinite(det)) return fail(out, SNM_NOT_GENERAL_POSITION);
     scale = pow(fabs(det), -1.0 / N);
     for (r = 0; r < N; ++r) for (k = 0; k < N; ++k) L[r * N + k] = Z[k * N + r];
-    return from_L(x, y, M, out, L, scale);
+    return from_L(x, y, M, out, L, scale, 0);
 }
 
 /* Scale each column of v (N x M) by a power of 2 (exact: directions and all
@@ -661,7 +809,7 @@ int snm_solve_n5(const double x[30], const double y[30], snm_result_n5 *out)
 int snm_decompose_n5(const double Lin[N * N], const double *x, const double *y, int m, snm_result_n5 *out)
 {
     double A[N * N], det, h, prod = 1.0, s = 0.0, scale;
-    int i, r, c;
+    int i, r, c, careful = 0;
     if (!Lin || !out) return SNM_NULL_ARGUMENT;
     memset(out, 0, sizeof *out);
     out->from_map = 1;
@@ -685,13 +833,15 @@ int snm_decompose_n5(const double Lin[N * N], const double *x, const double *y, 
     if (!(h > SNM_TOL_GP) || !isfinite(det)) return fail(out, SNM_SINGULAR_MAP);
     /* every x_i (and y_i) non-zero; the sign of L from y */
     for (i = 0; i < m; ++i) {
-        double nx = 0.0, ny = 0.0, v = 0.0, nl = 0.0;
+        double xi[N], yi[N], nx = 0.0, ny = 0.0, v = 0.0, nl = 0.0;
+        careful |= load_point(x, m, i, xi) != 0;          /* the tests are scale-free */
+        if (y) careful |= load_point(y, m, i, yi) != 0;
         for (r = 0; r < N; ++r) {
             double w = 0.0;
-            for (c = 0; c < N; ++c) w += Lin[r * N + c] * x[c * m + i];
-            nx += x[r * m + i] * x[r * m + i];
+            for (c = 0; c < N; ++c) w += Lin[r * N + c] * xi[c];
+            nx += xi[r] * xi[r];
             nl += w * w;
-            if (y) { ny += y[r * m + i] * y[r * m + i]; v += y[r * m + i] * w; }
+            if (y) { ny += yi[r] * yi[r]; v += yi[r] * w; }
         }
         if (!(nx > 0.0) || (y && !(ny > 0.0))) return fail(out, SNM_NOT_GENERAL_POSITION);
         if (y) {
@@ -707,5 +857,5 @@ int snm_decompose_n5(const double Lin[N * N], const double *x, const double *y, 
     out->eps = ((N % 2 == 1 && s < 0) != (det < 0)) ? -1 : 1;
     out->tol_eq = fmax(SNM_TOL_EQ, 64.0 * DBL_EPSILON / h);
     out->tol_kappa = SNM_TOL_KAPPA * DBL_EPSILON / h;
-    return from_L(x, y, m, out, A, scale);
+    return from_L(x, y, m, out, A, scale, careful);
 }

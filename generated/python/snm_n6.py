@@ -441,6 +441,14 @@ def decompose(L, x, y=None):
     if y is not None:
         fin &= np.isfinite(y).all(axis=(1, 2))
     st.settle(~fin, NONFINITE_INPUT)
+    # directions of any finite length: exact power-of-2 scaling, depths scaled back
+    ex = _exponents(x)
+    x = np.ldexp(x, -ex[:, None, :])
+    if y is not None:
+        ey = _exponents(y)
+        y = np.ldexp(y, -ey[:, None, :])
+    else:
+        ey = ex
     with np.errstate(all="ignore"):
         Ls = np.where(st.pending[:, None, None], L, np.eye(N))
         xs = np.where(st.pending[:, None, None], x, 1.0)
@@ -469,4 +477,4 @@ def decompose(L, x, y=None):
         eps = np.where(((N % 2 == 1) & (s < 0)) != (det < 0), -1, 1)
         ys = np.where(st.pending[:, None, None], ys0, 1.0) if y is not None else np.einsum("bij,bjm->bim", Ln, xs)
         _from_L(st, Ln, eps, xs, ys, True)
-    return st.result()
+    return _unscale(st, ex, ey)
