@@ -518,7 +518,8 @@ int snm_family_member_n{n}(const snm_result_n{n} *res, const double x[{nm}], con
  * for points with that map: the case, the solutions with every depth
  * positive on all m points (alpha, beta hold the first min(m, {m})), or a
  * negative status (also SNM_SINGULAR_MAP, SNM_BAD_COUNT,
- * SNM_FAMILY_MEMBER_NOT_FOUND). */
+ * SNM_FAMILY_MEMBER_NOT_FOUND).  Directions of any finite, non-zero length
+ * (points far from unit length are scaled exactly by powers of 2 in the checks). */
 int snm_decompose_n{n}(const double L[{nn}], const double *x, const double *y, int m, snm_result_n{n} *out);
 
 /* A member of a family result of snm_decompose_n{n} for its m points. */
