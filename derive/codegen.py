@@ -170,10 +170,8 @@ def accept_code(n: int) -> str:
     pt = lambda r: f"{r} * m + i" if r > 1 else ("m + i" if r == 1 else "i")
     L = []
     w = L.append
-    w("/* Point i of v (N x m, stride m) into w, scaled exactly by 2^-e when |v_i|^2 leaves")
-    w(" * [1e-75, 1e75] (returns e, else 0): the tests below are scale-free, and a depth")
-    w(" * computed from w is 2^e times that of v_i.  Lets snm_decompose take directions")
-    w(" * of any finite length (snm_solve has rescaled its columns already). */")
+    w("/* w scaled exactly by 2^-e to a largest entry in [1/2, 1); returns e (0 for a")
+    w(" * zero vector, which stays zero) */")
     w("static int scale_point(double w[N])")
     w("{")
     w("    double mx = 0.0;")
@@ -186,18 +184,22 @@ def accept_code(n: int) -> str:
     w("    return e;")
     w("}")
     w("")
+    w("/* Point i of v (N x m, stride m) into w, scaled exactly by 2^-e when |v_i|^2 is not")
+    w(" * SNM_MODERATE (returns e, else 0): the tests below are scale-free, and a depth")
+    w(" * computed from w is 2^e times that of v_i.  Lets snm_decompose take directions")
+    w(" * of any finite length (snm_solve has rescaled its columns already). */")
     w("static int load_point(const double *v, int m, int i, double w[N])")
     w("{")
     w("    " + " ".join(f"w[{r}] = v[{pt(r)}];" for r in N))
     w(f"    {{ const double s = {_sum(f'w[{r}] * w[{r}]' for r in N)};")
-    w("      return s > 1e-75 && s < 1e75 ? 0 : scale_point(w); }")
+    w("      return SNM_MODERATE(s) ? 0 : scale_point(w); }")
     w("}")
     w("")
     for careful in (False, True):
         sfx = "_careful" if careful else ""
         if careful:
             w("/* The same checks for points of any length: each x_i, y_i whose squared length")
-            w(" * leaves [1e-75, 1e75] is scaled exactly (scale_point) and its depths back. */")
+            w(" * is not SNM_MODERATE is scaled exactly (scale_point) and its depths back. */")
         else:
             w("/* (40): p^T x_i > tol |p| |x_i| for every point (squared, no sqrt) */")
         w(f"static int depths_ok{sfx}(const double *x, int m, const double p[N])")
@@ -209,7 +211,7 @@ def accept_code(n: int) -> str:
         w("        " + " ".join(f"xi[{r}] = x[{pt(r)}];" for r in N))
         w(f"        nx = {_sum(f'xi[{r}] * xi[{r}]' for r in N)};")
         if careful:
-            w("        if (!(nx > 1e-75 && nx < 1e75)) {")
+            w("        if (!SNM_MODERATE(nx)) {")
             w("            (void)scale_point(xi);")
             w(f"            nx = {_sum(f'xi[{r}] * xi[{r}]' for r in N)};")
             w("        }")
@@ -543,6 +545,9 @@ C_TEMPLATE = r"""#include "snm_n{n}.h"
 #define SNM_TOL_DEPTH {tol_depth}
 #define SNM_TOL_RES {tol_res}
 #define SNM_RESCALE (-100)   /* internal: solve_core asks snm_solve_n{n} to rescale */
+/* a squared length for which products of minors and depths can neither overflow
+ * nor underflow; outside, a vector is scaled exactly by a power of 2 first */
+#define SNM_MODERATE(s) ((s) > 1e-75 && (s) < 1e75)
 
 /* solve A z = b for NRHS right-hand sides (b is N x NRHS row-major, overwritten by z);
  * *det (if not NULL) receives det A */
@@ -726,10 +731,10 @@ int snm_map_family_member_n{n}(const snm_result_n{n} *res, const double *x, cons
     return member(res, x, y, m, param, sol);
 }}
 
-/* From the map L (|det L| = 1, L x_i a positive multiple of y_i) on: (15)
- * to (51).  out->L, eps, tol_eq, tol_kappa, from_map are set. */
-/* careful: some x_i or y_i has a squared length outside [1e-75, 1e75] (decompose
- * only; solve rescales its columns), so the depth checks scale such points exactly */
+/* From the map L = L0 scale (|det L| = 1, L x_i a positive multiple of y_i) on:
+ * (15) to (51).  out->eps, tol_eq, tol_kappa, from_map are set.  careful: some
+ * x_i or y_i has a squared length that is not SNM_MODERATE (decompose only;
+ * solve rescales its columns), so the depth checks scale such points exactly. */
 static int from_L(const double *x, const double *y, int m, snm_result_n{n} *out,
                   const double L0[N * N], double scale, int careful)
 {{
@@ -790,16 +795,16 @@ static int rescale(const double *v, double *vs, int e[M])
 {{
     int i, r;
     for (i = 0; i < M; ++i) {{
-        double mx = 0.0;
-        for (r = 0; r < N; ++r) mx = fabs(v[r * M + i]) > mx ? fabs(v[r * M + i]) : mx;
-        if (!(mx > 0.0)) return 0;
-        (void)frexp(mx, &e[i]);
-        for (r = 0; r < N; ++r) vs[r * M + i] = ldexp(v[r * M + i], -e[i]);
+        double w[N], s = 0.0;
+        for (r = 0; r < N; ++r) w[r] = v[r * M + i];
+        e[i] = scale_point(w);
+        for (r = 0; r < N; ++r) {{ vs[r * M + i] = w[r]; s += w[r] * w[r]; }}
+        if (!(s > 0.0)) return 0;
     }}
     return 1;
 }}
 
-/* Any finite data: columns whose squared lengths leave [1e-75, 1e75] (where
+/* Any finite data: columns whose squared lengths are not SNM_MODERATE (where
  * products of minors could overflow or underflow) are solved as the exactly
  * rescaled columns x_i 2^-e_i, y_i 2^-f_i, whose solutions are the same U, t,
  * p with alpha_i 2^-e_i, beta_i 2^-f_i (a solution whose depths overflow
@@ -926,7 +931,7 @@ SOLVE_LU_C = r"""static int solve_core(const double x[{nm}], const double y[{nm}
         nx[i] = col_norm(x, i);
         ny[i] = col_norm(y, i);
         /* also a zero column: the rescaling finds it */
-        if (!(nx[i] > 1e-37 && nx[i] < 1e37 && ny[i] > 1e-37 && ny[i] < 1e37)) return SNM_RESCALE;
+        if (!SNM_MODERATE(nx[i] * nx[i]) || !SNM_MODERATE(ny[i] * ny[i])) return SNM_RESCALE;
     }}
     for (r = 0; r < N; ++r) for (k = 0; k < N; ++k) mnr[r * N + k] = x[r * M + k];
     for (r = 0; r < N; ++r) c[r] = x[r * M + N];
@@ -1060,7 +1065,7 @@ SOLVE_N3_C = r"""#define SNM_CROSS(o, a, b) ((o)[0] = (a)[1] * (b)[2] - (a)[2] *
 static int solve_core(const double x[12], const double y[12], snm_result_n3 *out)
 {
     double xv[M][N], yv[M][N], na[M], nb[M], hx[M], hy[M], cx[N][N], cy[N][N], dx[M], dy[M], kk[N];
-    double h2 = 1.0, hmin, det, L0[N * N];
+    double h2 = 1.0, inv_hmin, det, L0[N * N];
     int i, eps = 0, moderate = 1;
     memset(out, 0, offsetof(snm_result_n3, sol));   /* the slots: from_L or fail */
     for (i = 0; i < M; ++i) {
@@ -1076,9 +1081,9 @@ static int solve_core(const double x[12], const double y[12], snm_result_n3 *out
         }
         na[i] = a;
         nb[i] = b;
-        moderate &= a > 1e-75 && a < 1e75 && b > 1e-75 && b < 1e75;
+        moderate &= SNM_MODERATE(a) && SNM_MODERATE(b);
     }
-    if (!moderate) return SNM_RESCALE;   /* some |x_i|^2 outside [1e-75, 1e75]: see snm_solve_n3 */
+    if (!moderate) return SNM_RESCALE;   /* see snm_solve_n3 */
     /* (4): the rows of adj X are x_1 x x_2, x_2 x x_0, x_0 x x_1, so the
      * minors det X_j^ (column j left out, derive eq_4) are c_0, -c_1, c_2 and
      * det X, with c_j = (adj X)_j x_3 = det X (X^-1 x_3)_j; the Hadamard ratio
@@ -1091,7 +1096,7 @@ static int solve_core(const double x[12], const double y[12], snm_result_n3 *out
     dy[0] = SNM_DOT(cy[0], yv[3]); dy[1] = -SNM_DOT(cy[1], yv[3]); dy[2] = SNM_DOT(cy[2], yv[3]);
     dy[3] = SNM_DOT(cy[0], yv[0]);
     /* the squared Hadamard ratios h_i^2 = minor_i^2 |x_i|^2 / prod_j |x_j|^2: two
-     * divisions, no square roots (every |x_j|^2 in [1e-75, 1e75]: no overflow) */
+     * divisions, no square roots (every |x_j|^2 SNM_MODERATE: no overflow) */
     {
         const double ia = 1.0 / (na[0] * na[1] * na[2] * na[3]), ib = 1.0 / (nb[0] * nb[1] * nb[2] * nb[3]);
         for (i = 0; i < M; ++i) {
@@ -1108,9 +1113,9 @@ static int solve_core(const double x[12], const double y[12], snm_result_n3 *out
         if (i == 0) eps = e;
         else if (e != eps) eps = 0;
     }
-    hmin = 1.0 / sqrt(h2);   /* 1 / h_min */
-    out->tol_eq = 64.0 * DBL_EPSILON * hmin > SNM_TOL_EQ ? 64.0 * DBL_EPSILON * hmin : SNM_TOL_EQ;
-    out->tol_kappa = SNM_TOL_KAPPA * DBL_EPSILON * hmin;
+    inv_hmin = 1.0 / sqrt(h2);
+    out->tol_eq = 64.0 * DBL_EPSILON * inv_hmin > SNM_TOL_EQ ? 64.0 * DBL_EPSILON * inv_hmin : SNM_TOL_EQ;
+    out->tol_kappa = SNM_TOL_KAPPA * DBL_EPSILON * inv_hmin;
     /* (5) */
     if (eps == 0) return fail(out, SNM_INCONSISTENT_SIGNS);
     out->eps = eps;

@@ -24,6 +24,9 @@
 #define SNM_TOL_DEPTH 1e-12
 #define SNM_TOL_RES 1e-8
 #define SNM_RESCALE (-100)   /* internal: solve_core asks snm_solve_n6 to rescale */
+/* a squared length for which products of minors and depths can neither overflow
+ * nor underflow; outside, a vector is scaled exactly by a power of 2 first */
+#define SNM_MODERATE(s) ((s) > 1e-75 && (s) < 1e75)
 
 /* solve A z = b for NRHS right-hand sides (b is N x NRHS row-major, overwritten by z);
  * *det (if not NULL) receives det A */
@@ -247,10 +250,8 @@ static void motion(const double L[N * N], double lam, double lamn_eps, const dou
     t[5] = lam*(u[0]*x37 + u[1]*x38 + u[2]*x39 + u[3]*x40 + u[4]*x41 + u[5]*x42);
 }
 
-/* Point i of v (N x m, stride m) into w, scaled exactly by 2^-e when |v_i|^2 leaves
- * [1e-75, 1e75] (returns e, else 0): the tests below are scale-free, and a depth
- * computed from w is 2^e times that of v_i.  Lets snm_decompose take directions
- * of any finite length (snm_solve has rescaled its columns already). */
+/* w scaled exactly by 2^-e to a largest entry in [1/2, 1); returns e (0 for a
+ * zero vector, which stays zero) */
 static int scale_point(double w[N])
 {
     double mx = 0.0;
@@ -263,11 +264,15 @@ static int scale_point(double w[N])
     return e;
 }
 
+/* Point i of v (N x m, stride m) into w, scaled exactly by 2^-e when |v_i|^2 is not
+ * SNM_MODERATE (returns e, else 0): the tests below are scale-free, and a depth
+ * computed from w is 2^e times that of v_i.  Lets snm_decompose take directions
+ * of any finite length (snm_solve has rescaled its columns already). */
 static int load_point(const double *v, int m, int i, double w[N])
 {
     w[0] = v[i]; w[1] = v[m + i]; w[2] = v[2 * m + i]; w[3] = v[3 * m + i]; w[4] = v[4 * m + i]; w[5] = v[5 * m + i];
     { const double s = w[0] * w[0] + w[1] * w[1] + w[2] * w[2] + w[3] * w[3] + w[4] * w[4] + w[5] * w[5];
-      return s > 1e-75 && s < 1e75 ? 0 : scale_point(w); }
+      return SNM_MODERATE(s) ? 0 : scale_point(w); }
 }
 
 /* (40): p^T x_i > tol |p| |x_i| for every point (squared, no sqrt) */
@@ -286,7 +291,7 @@ static int depths_ok(const double *x, int m, const double p[N])
 }
 
 /* The same checks for points of any length: each x_i, y_i whose squared length
- * leaves [1e-75, 1e75] is scaled exactly (scale_point) and its depths back. */
+ * is not SNM_MODERATE is scaled exactly (scale_point) and its depths back. */
 static int depths_ok_careful(const double *x, int m, const double p[N])
 {
     const double dt2 = SNM_TOL_DEPTH * SNM_TOL_DEPTH * (p[0] * p[0] + p[1] * p[1] + p[2] * p[2] + p[3] * p[3] + p[4] * p[4] + p[5] * p[5]);
@@ -295,7 +300,7 @@ static int depths_ok_careful(const double *x, int m, const double p[N])
         double xi[N], px, nx;
         xi[0] = x[i]; xi[1] = x[m + i]; xi[2] = x[2 * m + i]; xi[3] = x[3 * m + i]; xi[4] = x[4 * m + i]; xi[5] = x[5 * m + i];
         nx = xi[0] * xi[0] + xi[1] * xi[1] + xi[2] * xi[2] + xi[3] * xi[3] + xi[4] * xi[4] + xi[5] * xi[5];
-        if (!(nx > 1e-75 && nx < 1e75)) {
+        if (!SNM_MODERATE(nx)) {
             (void)scale_point(xi);
             nx = xi[0] * xi[0] + xi[1] * xi[1] + xi[2] * xi[2] + xi[3] * xi[3] + xi[4] * xi[4] + xi[5] * xi[5];
         }
@@ -652,10 +657,10 @@ int snm_map_family_member_n6(const snm_result_n6 *res, const double *x, const do
     return member(res, x, y, m, param, sol);
 }
 
-/* From the map L (|det L| = 1, L x_i a positive multiple of y_i) on: (15)
- * to (51).  out->L, eps, tol_eq, tol_kappa, from_map are set. */
-/* careful: some x_i or y_i has a squared length outside [1e-75, 1e75] (decompose
- * only; solve rescales its columns), so the depth checks scale such points exactly */
+/* From the map L = L0 scale (|det L| = 1, L x_i a positive multiple of y_i) on:
+ * (15) to (51).  out->eps, tol_eq, tol_kappa, from_map are set.  careful: some
+ * x_i or y_i has a squared length that is not SNM_MODERATE (decompose only;
+ * solve rescales its columns), so the depth checks scale such points exactly. */
 static int from_L(const double *x, const double *y, int m, snm_result_n6 *out,
                   const double L0[N * N], double scale, int careful)
 {
@@ -759,7 +764,7 @@ static int solve_core(const double x[42], const double y[42], snm_result_n6 *out
         nx[i] = col_norm(x, i);
         ny[i] = col_norm(y, i);
         /* also a zero column: the rescaling finds it */
-        if (!(nx[i] > 1e-37 && nx[i] < 1e37 && ny[i] > 1e-37 && ny[i] < 1e37)) return SNM_RESCALE;
+        if (!SNM_MODERATE(nx[i] * nx[i]) || !SNM_MODERATE(ny[i] * ny[i])) return SNM_RESCALE;
     }
     for (r = 0; r < N; ++r) for (k = 0; k < N; ++k) mnr[r * N + k] = x[r * M + k];
     for (r = 0; r < N; ++r) c[r] = x[r * M + N];
@@ -811,16 +816,16 @@ static int rescale(const double *v, double *vs, int e[M])
 {
     int i, r;
     for (i = 0; i < M; ++i) {
-        double mx = 0.0;
-        for (r = 0; r < N; ++r) mx = fabs(v[r * M + i]) > mx ? fabs(v[r * M + i]) : mx;
-        if (!(mx > 0.0)) return 0;
-        (void)frexp(mx, &e[i]);
-        for (r = 0; r < N; ++r) vs[r * M + i] = ldexp(v[r * M + i], -e[i]);
+        double w[N], s = 0.0;
+        for (r = 0; r < N; ++r) w[r] = v[r * M + i];
+        e[i] = scale_point(w);
+        for (r = 0; r < N; ++r) { vs[r * M + i] = w[r]; s += w[r] * w[r]; }
+        if (!(s > 0.0)) return 0;
     }
     return 1;
 }
 
-/* Any finite data: columns whose squared lengths leave [1e-75, 1e75] (where
+/* Any finite data: columns whose squared lengths are not SNM_MODERATE (where
  * products of minors could overflow or underflow) are solved as the exactly
  * rescaled columns x_i 2^-e_i, y_i 2^-f_i, whose solutions are the same U, t,
  * p with alpha_i 2^-e_i, beta_i 2^-f_i (a solution whose depths overflow
