@@ -300,6 +300,58 @@ def accept_code(n: int) -> str:
         w("    memcpy(s->p, p, sizeof s->p);")
         w("    return 1;")
         w("}")
+    sq = lambda v, r: f"{v}[{pt_m(r)}] * {v}[{pt_m(r)}]"
+    pt_m = lambda r: f"{r} * M + i" if r > 1 else ("M + i" if r == 1 else "i")
+    w("")
+    w("/* The solve path (m = M, y given, not from a map): (40), (37) and every")
+    w(" * condition of (1) for the candidate (u, p), as depths_ok, motion and accept")
+    w(" * do, with nx[i] = |x_i|^2 and iyy[i] = 1 / |y_i|^2 from the front; 1 and *s")
+    w(" * filled if it is a solution.  The loops over the points run along the rows")
+    w(" * of x and y; the main one has no branch (a compiler may vectorise it). */")
+    w("static int solve_candidate(const double x[N * M], const double y[N * M], const double nx[M],")
+    w("                           const double iyy[M], const double L[N * N], double lam, double lamn_eps,")
+    w(f"                           const double u[N], const double p[N], double tol, snm_solution_n{n} *s)")
+    w("{")
+    w(f"    const double dt2 = SNM_TOL_DEPTH * SNM_TOL_DEPTH * ({_sum(f'p[{r}] * p[{r}]' for r in N)}), tol2 = tol * tol;")
+    w("    double px[M], a[M], b[M], ee[M], sz[M], U[N * N], t[N], res2 = 0.0, g, w;")
+    w("    int i;")
+    w(f"    for (i = 0; i < M; ++i) px[i] = {_sum(f'p[{r}] * x[{pt_m(r)}]' for r in N)};")
+    w("    for (i = 0; i < M; ++i) if (!(px[i] > 0.0) || !(px[i] * px[i] > dt2 * nx[i])) return 0;   /* (40) */")
+    w("    motion(L, lam, lamn_eps, u, p, U, t);")
+    w("    for (i = 0; i < M; ++i) {   /* q = U a_i x_i + t, b_i = y_i^T q / |y_i|^2, e = q - b_i y_i */")
+    w("        const double " + ", ".join(f"x{r} = x[{pt_m(r)}]" for r in N) + ";")
+    w("        const double " + ", ".join(f"y{r} = y[{pt_m(r)}]" for r in N) + ";")
+    w("        const double ai = 1.0 / px[i];")
+    for r in N:
+        w(f"        const double q{r} = t[{r}] + ai * ({_sum(f'U[{r * n + c}] * x{c}' for c in N)});")
+    w(f"        const double bi = ({_sum(f'y{r} * q{r}' for r in N)}) * iyy[i];")
+    w("        const double " + ", ".join(f"e{r} = q{r} - bi * y{r}" for r in N) + ";")
+    w("        a[i] = ai;")
+    w("        b[i] = bi;")
+    w(f"        ee[i] = {_sum(f'e{r} * e{r}' for r in N)};")
+    w(f"        sz[i] = {_sum(f'q{r} * q{r}' for r in N)};")
+    w("    }")
+    w("    for (i = 0; i < M; ++i) {   /* |e| / max(1, |q|); a non-finite a, b, t or q makes rr NaN or infinite */")
+    w("        const double rr = ee[i] / (sz[i] > 1.0 ? sz[i] : 1.0);")
+    w("        if (!(b[i] > 0.0) || !(rr <= tol2)) return 0;")
+    w("        res2 = rr > res2 ? rr : res2;")
+    w("    }")
+    w("    /* U^T U = I (a non-finite entry of U makes its column's g NaN or infinite) */")
+    w("    w = sqrt(res2);")
+    for r in N:
+        for c in range(r, n):
+            d = " - 1.0" if r == c else ""
+            w(f"    g = fabs({_sum(f'U[{k * n + r}] * U[{k * n + c}]' for k in N)}{d});")
+            w("    if (!(g <= tol)) return 0;")
+            w("    w = g > w ? g : w;")
+    w("    memcpy(s->U, U, sizeof U);")
+    w("    memcpy(s->t, t, sizeof t);")
+    w("    memcpy(s->p, p, sizeof s->p);")
+    w("    memcpy(s->alpha, a, sizeof a);")
+    w("    memcpy(s->beta, b, sizeof b);")
+    w("    s->residual = w;")
+    w("    return 1;")
+    w("}")
     return "\n".join(L) + "\n"
 
 
@@ -321,9 +373,9 @@ def jacobi_code(n: int) -> str:
             w(f"        A[r * N + {k}] = {_sum(f'L[r * N + {c}] * V[{c * n + k}]' for c in R)};")
         w("    }")
         w("    {   /* after the start, the rotations of a sweep are as a rule all tiny (|tan| < 1e-9);")
-        w("         * then they are applied at once to first order, A (I + T) and V (I + T) with T")
-        w("         * skew of the tangents g / (b - a) (dropped: O(tan^2) < 1e-18, below rounding),")
-        w("         * which ends the iteration as the stopping rule of the sweeps below would */")
+        w("         * then they are applied at once to first order, V (I + T) with T skew of the")
+        w("         * tangents g / (b - a) (dropped: O(tan^2) < 1e-18, below rounding), which ends")
+        w("         * the iteration as the stopping rule of the sweeps below would */")
         for i, j in ((0, 1), (0, 2), (1, 2)):
             w(f"        const double g{i}{j} = {_sum(f'A[{r * n + i}] * A[{r * n + j}]' for r in R)};")
         for i in R:
@@ -331,13 +383,18 @@ def jacobi_code(n: int) -> str:
         w("        if (fabs(g01) < 1e-9 * fabs(a1 - a0) && fabs(g02) < 1e-9 * fabs(a2 - a0) &&")
         w("            fabs(g12) < 1e-9 * fabs(a2 - a1)) {")
         w("            const double t01 = g01 / (a1 - a0), t02 = g02 / (a2 - a0), t12 = g12 / (a2 - a1);")
-        for M_ in ("A", "V"):
-            for r in R:
-                b0, b1, b2 = (f"{M_}[{r * n + c}]" for c in R)
-                w(f"            {{ const double s0 = {b0}, s1 = {b1}, s2 = {b2};")
-                w(f"              {b0} = s0 - t01 * s1 - t02 * s2; {b1} = s1 + t01 * s0 - t12 * s2; "
-                  f"{b2} = s2 + t02 * s0 + t12 * s1; }}")
-        w("            goto converged;")
+        for r in R:
+            b0, b1, b2 = (f"V[{r * n + c}]" for c in R)
+            w(f"            {{ const double s0 = {b0}, s1 = {b1}, s2 = {b2};")
+            w(f"              {b0} = s0 - t01 * s1 - t02 * s2; {b1} = s1 + t01 * s0 - t12 * s2; "
+              f"{b2} = s2 + t02 * s0 + t12 * s1; }}")
+        w("            /* sigma^2 = |column of A (I + T)|^2 without forming it: the rotation of")
+        w("             * columns i < j by tan = g / (b - a) moves g tan = g^2 / (b - a) from")
+        w("             * column i to column j (error O(tan^2) of that, below rounding) */")
+        w("            sigma[0] = sqrt(a0 - t01 * g01 - t02 * g02);")
+        w("            sigma[1] = sqrt(a1 + t01 * g01 - t12 * g12);")
+        w("            sigma[2] = sqrt(a2 + t02 * g02 + t12 * g12);")
+        w("            goto sort;")
         w("        }")
         w("    }")
     else:
@@ -375,10 +432,10 @@ def jacobi_code(n: int) -> str:
     w("         * |tan| < 1e-8 the next one would rotate by about 1e-16 */")
     w("        if (!rotated || maxtt < 1e-8) break;")
     w("    }")
-    if n == 3:
-        w("converged:")
     for k in R:
         w(f"    sigma[{k}] = sqrt({_sum(f'A[{r * n + k}] * A[{r * n + k}]' for r in R)});")
+    if n == 3:
+        w("sort:")
     w("    /* selection sort by sigma, ascending, moving V's columns along */")
     w("    for (i = 0; i < N - 1; ++i) {")
     w("        int best = i;")
@@ -404,7 +461,8 @@ def candidates_code(n: int) -> str:
     w("    /* candidate ncand-1-k is candidate k negated in (w_1, w_2), hence (-u, -p)")
     w("     * with the same U: the sign of p^T x_0 decides which of the two can pass (40) */")
     w("    {")
-    w("        int keep[2], nkeep = 0, j;")
+    w("        int keep[2], nkeep = 0, j, acc[2] = {0, 0};")
+    w("        const double tol_res = 100.0 * tol_eq > SNM_TOL_RES ? 100.0 * tol_eq : SNM_TOL_RES;")
     w("        for (k = 0; k < ncand / 2; ++k) {")
     w("            const double pa = sc[6] * wv[k][0], pb = sc[7] * wv[k][1];")
     w(f"            const double v = {_sum(f'(V[{r * n}] * pa + V[{r * n + n - 1}] * pb) * {pt(r)}' for r in R)};")
@@ -422,10 +480,18 @@ def candidates_code(n: int) -> str:
     w("            /* (31), (51), (37): a = (g1 w1, g2 w2, 0..), b = (w1, w2, 0..), p = V^T a, u = V^T b */")
     for r in R:
         w(f"            u[{r}] = V[{r * n}] * ua + V[{r * n + n - 1}] * ub; p[{r}] = V[{r * n}] * pa + V[{r * n + n - 1}] * pb;")
+    w("            if (pts) {   /* the solve path: candidate j into slot j (no store waits for the other) */")
+    w("                acc[j] = solve_candidate(x, y, pts, pts + M, L, sc[0], sc[1], u, p, tol_res, &out->sol[j]);")
+    w("                continue;")
+    w("            }")
     w("            if (!(careful ? depths_ok_careful(x, m, p) : depths_ok(x, m, p))) continue;   /* (40) first: p alone, before U and t */")
     w("            motion(L, sc[0], sc[1], u, p, U, t);")
     w("            if ((careful ? accept_careful : accept)(x, y, m, L, out->from_map, U, t, p, tol_eq, &out->sol[out->nsol]))")
     w("                out->nsol++;")
+    w("        }")
+    w("        if (pts) {")
+    w("            if (!acc[0] && acc[1]) out->sol[0] = out->sol[1];")
+    w("            out->nsol = acc[0] + acc[1];")
     w("        }")
     w("    }")
     return "\n".join(L) + "\n"
@@ -734,9 +800,10 @@ int snm_map_family_member_n{n}(const snm_result_n{n} *res, const double *x, cons
 /* From the map L = L0 scale (|det L| = 1, L x_i a positive multiple of y_i) on:
  * (15) to (51).  out->eps, tol_eq, tol_kappa, from_map are set.  careful: some
  * x_i or y_i has a squared length that is not SNM_MODERATE (decompose only;
- * solve rescales its columns), so the depth checks scale such points exactly. */
+ * solve rescales its columns), so the depth checks scale such points exactly.
+ * pts (solve only, m = M): |x_i|^2 in pts[0..M-1], 1 / |y_i|^2 in pts[M..2M-1]. */
 static int from_L(const double *x, const double *y, int m, snm_result_n{n} *out,
-                  const double L0[N * N], double scale, int careful)
+                  const double L0[N * N], double scale, int careful, const double *pts)
 {{
     double V[N * N], sc[8], delta, d1, d2, q[N], wv[4][2];
     const double *L = out->L;
@@ -897,7 +964,7 @@ int snm_decompose_n{n}(const double Lin[N * N], const double *x, const double *y
     out->eps = ((N % 2 == 1 && s < 0) != (det < 0)) ? -1 : 1;
     out->tol_eq = fmax(SNM_TOL_EQ, 64.0 * DBL_EPSILON / h);
     out->tol_kappa = SNM_TOL_KAPPA * DBL_EPSILON / h;
-    return from_L(x, y, m, out, A, scale, careful);
+    return from_L(x, y, m, out, A, scale, careful, NULL);
 }}
 """
 
@@ -906,19 +973,20 @@ int snm_decompose_n{n}(const double Lin[N * N], const double *x, const double *y
 # through str.format).  n >= 4: the minors from LU solves, the Jacobi
 # iteration from the identity.  n = 3: the minors as triple products of unit
 # columns, the Jacobi iteration from a closed-form start.
-COL_NORM_C = r"""static double col_norm(const double *v, int i)
+COL_NORM_C = r"""/* |v_i|^2 of column i of v (N x M) */
+static double col_norm2(const double *v, int i)
 {
     double s = 0.0;
     int r;
     for (r = 0; r < N; ++r) s += v[r * M + i] * v[r * M + i];
-    return sqrt(s);
+    return s;
 }
 
 """
 
 SOLVE_LU_C = r"""static int solve_core(const double x[{nm}], const double y[{nm}], snm_result_n{n} *out)
 {{
-    double mnr[N * N], dx[M], dy[M], nx[M], ny[M], L[N * N];
+    double mnr[N * N], dx[M], dy[M], nx[M], ny[M], L[N * N], pts[2 * M];
     double c[N], d[N], Z[N * N], det, detx, dety, scale, tol_eq;
     int i, r, k, eps = 0;
     memset(out, 0, sizeof *out);
@@ -928,10 +996,13 @@ SOLVE_LU_C = r"""static int solve_core(const double x[{nm}], const double y[{nm}
      * (Cramer: det X_j^ = (-1)^(n-1-j) c_j det X for j < n, and det X_(n+1)^ = det X;
      * derive eq_4), tested by the scale-free Hadamard ratio |det| / prod |columns| */
     for (i = 0; i < M; ++i) {{
-        nx[i] = col_norm(x, i);
-        ny[i] = col_norm(y, i);
+        const double sx = col_norm2(x, i), sy = col_norm2(y, i);
         /* also a zero column: the rescaling finds it */
-        if (!SNM_MODERATE(nx[i] * nx[i]) || !SNM_MODERATE(ny[i] * ny[i])) return SNM_RESCALE;
+        if (!SNM_MODERATE(sx) || !SNM_MODERATE(sy)) return SNM_RESCALE;
+        nx[i] = sqrt(sx);
+        ny[i] = sqrt(sy);
+        pts[i] = sx;             /* for solve_candidate */
+        pts[M + i] = 1.0 / sy;
     }}
     for (r = 0; r < N; ++r) for (k = 0; k < N; ++k) mnr[r * N + k] = x[r * M + k];
     for (r = 0; r < N; ++r) c[r] = x[r * M + N];
@@ -973,20 +1044,97 @@ SOLVE_LU_C = r"""static int solve_core(const double x[{nm}], const double y[{nm}
     if (!(det != 0.0) || !isfinite(det)) return fail(out, SNM_NOT_GENERAL_POSITION);
 {scale_code}
     for (r = 0; r < N; ++r) for (k = 0; k < N; ++k) L[r * N + k] = Z[k * N + r];
-    return from_L(x, y, M, out, L, scale, 0);
+    return from_L(x, y, M, out, L, scale, 0, pts);
 }}
 
 """
 
-START_N3_C = r"""    start_n3(L, V);
-    for (r = 0; r < N; ++r)
-        for (k = 0; k < N; ++k)
-            A[r * N + k] = L[r * N + 0] * V[0 * N + k] + L[r * N + 1] * V[1 * N + k] + L[r * N + 2] * V[2 * N + k];
-"""
+def trig_fits():
+    """The start's cos(phi), sin(phi), phi = acos(r) / 3, as polynomials: with
+    z = sqrt((1 + r) / 2) = cos(3 phi / 2) in [0, 1] and t = 2 z - 1,
+    cos(phi) = F(t) and sin(phi) = G(t) sqrt((1 - r) / 2), where
+    F(z) = cos(2/3 acos z) and G(z) = sin(2/3 acos z) / sqrt(1 - z^2) are
+    analytic on [0, 1] (their nearest singularity is the branch point z = -1),
+    so Chebyshev fits converge geometrically.  Fitted by mpmath at 50 digits,
+    degrees 16 and 18; returns (F, max error of F, G, max error of G), the
+    coefficients as float64 from t^0 up."""
+    import mpmath as mp
 
-START_N3_C = r"""/* eigenvector of the symmetric S (s00 s01 s02 s11 s12 s22) for lam: the
+    with mp.workdps(50):
+        third2 = mp.mpf(2) / 3
+
+        def f(t):
+            return mp.cos(third2 * mp.acos((t + 1) / 2))
+
+        def g(t):
+            z = (t + 1) / 2
+            return third2 if z == 1 else mp.sin(third2 * mp.acos(z)) / mp.sqrt(1 - z * z)
+
+        pf, ef = mp.chebyfit(f, [-1, 1], 17, error=True)
+        pg, eg = mp.chebyfit(g, [-1, 1], 19, error=True)
+        return ([float(c) for c in reversed(pf)], float(ef), [float(c) for c in reversed(pg)], float(eg))
+
+
+def estrin_eval(c, t):
+    """Python float twin of the C estrin() below (same operation order), for the tests."""
+    t2 = t * t
+    t4 = t2 * t2
+    t8 = t4 * t4
+    q0 = (c[0] + c[1] * t) + (c[2] + c[3] * t) * t2
+    q1 = (c[4] + c[5] * t) + (c[6] + c[7] * t) * t2
+    q2 = (c[8] + c[9] * t) + (c[10] + c[11] * t) * t2
+    q3 = (c[12] + c[13] * t) + (c[14] + c[15] * t) * t2
+    hi = c[16] if len(c) == 17 else c[16] + c[17] * t + c[18] * t2
+    return (q0 + q1 * t4) + (q2 + q3 * t4) * t8 + hi * (t8 * t8)
+
+
+def start_n3_code() -> str:
+    F, ef, G, eg = trig_fits()
+    tables = (f"/* cos(phi) = F(t), sin(phi) = G(t) sqrt((1 - r) / 2) for phi = acos(r) / 3,\n"
+              f" * t = 2 sqrt((1 + r) / 2) - 1 (derive.codegen.trig_fits: Chebyshev fits of\n"
+              f" * cos(2/3 acos z) and sin(2/3 acos z) / sqrt(1 - z^2) on z in [0, 1], mpmath,\n"
+              f" * 50 digits; max error {ef:.1e} and {eg:.1e}): the start needs about 1e-13, and\n"
+              f" * these take no branch, unlike libm's acos, cos and sin */\n"
+              f"static const double SNM_F[{len(F)}] = {{\n    " + _wrap([repr(c) for c in F]) + "};\n"
+              f"static const double SNM_G[{len(G)}] = {{\n    " + _wrap([repr(c) for c in G]) + "};\n")
+    return START_N3_C.replace("@TABLES@", tables)
+
+
+def _wrap(items, width=96):
+    lines, cur = [], ""
+    for it in items:
+        piece = it + ", "
+        if cur and len(cur) + len(piece) > width:
+            lines.append(cur.rstrip())
+            cur = ""
+        cur += piece
+    lines.append(cur.rstrip().rstrip(","))
+    return "\n    ".join(lines) + "\n"
+
+
+START_N3_C = r"""/* eigvec3 is inlined: with two calls (the caller's registers saved and
+ * restored around them, on the critical path) the n = 3 solve took 6% longer */
+#if defined(__GNUC__) || defined(__clang__)
+#define SNM_INLINE static inline __attribute__((always_inline))
+#else
+#define SNM_INLINE static inline
+#endif
+
+@TABLES@
+/* the polynomial c[0] + c[1] t + ... of degree 16 (17 coefficients) or 18 (19), by
+ * Estrin's scheme (a short dependency chain) */
+static double estrin(const double *c, int ncoef, double t)
+{
+    const double t2 = t * t, t4 = t2 * t2, t8 = t4 * t4;
+    const double q0 = (c[0] + c[1] * t) + (c[2] + c[3] * t) * t2, q1 = (c[4] + c[5] * t) + (c[6] + c[7] * t) * t2;
+    const double q2 = (c[8] + c[9] * t) + (c[10] + c[11] * t) * t2, q3 = (c[12] + c[13] * t) + (c[14] + c[15] * t) * t2;
+    const double hi = ncoef == 17 ? c[16] : c[16] + c[17] * t + c[18] * t2;
+    return (q0 + q1 * t4) + (q2 + q3 * t4) * t8 + hi * (t8 * t8);
+}
+
+/* eigenvector of the symmetric S (s00 s01 s02 s11 s12 s22) for lam: the
  * longest cross product of two rows of S - lam I; 0 if all vanish */
-static int eigvec3(const double s[6], double lam, double v[3])
+SNM_INLINE int eigvec3(const double s[6], double lam, double v[3])
 {
     const double a0 = s[0] - lam, a1 = s[1], a2 = s[2], b1 = s[3] - lam, b2 = s[4], c2 = s[5] - lam;
     /* rows (a0 a1 a2), (a1 b1 b2), (a2 b2 c2) */
@@ -994,8 +1142,7 @@ static int eigvec3(const double s[6], double lam, double v[3])
     const double v0 = a1 * c2 - a2 * b2, v1 = a2 * a2 - a0 * c2, v2 = a0 * b2 - a1 * a2;
     const double w0 = b1 * c2 - b2 * b2, w1 = b2 * a2 - a1 * c2, w2 = a1 * b2 - b1 * a2;
     const double nu = u0 * u0 + u1 * u1 + u2 * u2, nv = v0 * v0 + v1 * v1 + v2 * v2, nw = w0 * w0 + w1 * w1 + w2 * w2;
-    /* selects without branches (which one is longest is data, not a pattern) */
-    const int bu = nu >= nv && nu >= nw, bv = !bu && nv >= nw;
+    const int bu = (nu >= nv) & (nu >= nw), bv = !bu & (nv >= nw);
     double f = bu ? nu : (bv ? nv : nw);
     if (!(f > 0.0) || !(f < HUGE_VAL)) return 0;
     f = 1.0 / sqrt(f);
@@ -1008,11 +1155,12 @@ static int eigvec3(const double s[6], double lam, double v[3])
 /* A start for the Jacobi iteration of (15) (n = 3 only; any orthogonal start
  * gives the same result, a good one saves sweeps): the eigenvectors of
  * S = L^T L for its largest and smallest eigenvalues in closed form
- * (trigonometric roots of the characteristic cubic), orthonormalised, as the
- * columns 2 and 0 of V; the identity when that fails. */
+ * (trigonometric roots of the characteristic cubic, the trigonometry by
+ * SNM_F, SNM_G), orthonormalised, as the columns 2 and 0 of V; the identity
+ * when that fails. */
 static void start_n3(const double L[9], double V[9])
 {
-    double s[6], q, p2, pp, r, phi, c, sn, v1[3], v3[3], d;
+    double s[6], q, p2, pp, r, c, sn, v1[3], v3[3], d;
     s[0] = L[0] * L[0] + L[3] * L[3] + L[6] * L[6];
     s[1] = L[0] * L[1] + L[3] * L[4] + L[6] * L[7];
     s[2] = L[0] * L[2] + L[3] * L[5] + L[6] * L[8];
@@ -1030,9 +1178,11 @@ static void start_n3(const double L[9], double V[9])
             (2.0 * pp * pp * pp);
     }
     r = r < -1.0 ? -1.0 : (r > 1.0 ? 1.0 : r);
-    phi = acos(r) * (1.0 / 3.0);
-    c = cos(phi);
-    sn = sin(phi);
+    {   /* c = cos(phi), sn = sin(phi), phi = acos(r) / 3 */
+        const double z = sqrt(0.5 + 0.5 * r);
+        c = estrin(SNM_F, 17, 2.0 * z - 1.0);
+        sn = estrin(SNM_G, 19, 2.0 * z - 1.0) * sqrt(0.5 - 0.5 * r);
+    }
     /* largest q + 2 pp cos(phi), smallest q + 2 pp cos(phi + 2 pi / 3) */
     if (!eigvec3(s, q + 2.0 * pp * c, v3) || !eigvec3(s, q - pp * (c + 1.7320508075688772 * sn), v1))
         goto identity;
@@ -1065,25 +1215,29 @@ SOLVE_N3_C = r"""#define SNM_CROSS(o, a, b) ((o)[0] = (a)[1] * (b)[2] - (a)[2] *
 static int solve_core(const double x[12], const double y[12], snm_result_n3 *out)
 {
     double xv[M][N], yv[M][N], na[M], nb[M], hx[M], hy[M], cx[N][N], cy[N][N], dx[M], dy[M], kk[N];
-    double h2 = 1.0, inv_hmin, det, L0[N * N];
-    int i, eps = 0, moderate = 1;
+    double h2, inv_hmin, det, L0[N * N], lo, hi, sum = 0.0;
+    int i, npos = 0;
     memset(out, 0, offsetof(snm_result_n3, sol));   /* the slots: from_L or fail */
+    for (i = 0; i < M; ++i) {   /* squared lengths (the rows of x, y run over the points) */
+        na[i] = x[i] * x[i] + x[M + i] * x[M + i] + x[2 * M + i] * x[2 * M + i];
+        nb[i] = y[i] * y[i] + y[M + i] * y[M + i] + y[2 * M + i] * y[2 * M + i];
+    }
+    for (i = 0; i < M; ++i) sum += na[i] + nb[i];
+    if (!(sum < HUGE_VAL)) {   /* inf or NaN somewhere, or an overflow */
+        for (i = 0; i < N * M; ++i)
+            if (!isfinite(x[i]) || !isfinite(y[i])) return fail(out, SNM_NONFINITE_INPUT);
+        return SNM_RESCALE;
+    }
+    lo = hi = na[0];
     for (i = 0; i < M; ++i) {
-        double a, b;
+        lo = na[i] < lo ? na[i] : lo; hi = na[i] > hi ? na[i] : hi;
+        lo = nb[i] < lo ? nb[i] : lo; hi = nb[i] > hi ? nb[i] : hi;
+    }
+    if (!SNM_MODERATE(lo) || !SNM_MODERATE(hi)) return SNM_RESCALE;   /* see snm_solve_n3 */
+    for (i = 0; i < M; ++i) {
         xv[i][0] = x[i]; xv[i][1] = x[M + i]; xv[i][2] = x[2 * M + i];
         yv[i][0] = y[i]; yv[i][1] = y[M + i]; yv[i][2] = y[2 * M + i];
-        a = SNM_DOT(xv[i], xv[i]);
-        b = SNM_DOT(yv[i], yv[i]);
-        if (!(a < HUGE_VAL && b < HUGE_VAL)) {   /* inf or NaN somewhere, or an overflow */
-            int k;
-            for (k = 0; k < N * M; ++k)
-                if (!isfinite(x[k]) || !isfinite(y[k])) return fail(out, SNM_NONFINITE_INPUT);
-        }
-        na[i] = a;
-        nb[i] = b;
-        moderate &= SNM_MODERATE(a) && SNM_MODERATE(b);
     }
-    if (!moderate) return SNM_RESCALE;   /* see snm_solve_n3 */
     /* (4): the rows of adj X are x_1 x x_2, x_2 x x_0, x_0 x x_1, so the
      * minors det X_j^ (column j left out, derive eq_4) are c_0, -c_1, c_2 and
      * det X, with c_j = (adj X)_j x_3 = det X (X^-1 x_3)_j; the Hadamard ratio
@@ -1104,21 +1258,19 @@ static int solve_core(const double x[12], const double y[12], snm_result_n3 *out
             hy[i] = dy[i] * dy[i] * nb[i] * ib;
         }
     }
+    h2 = hx[0];
     for (i = 0; i < M; ++i) {
-        const int e = (dx[i] > 0.0) == (dy[i] > 0.0) ? 1 : -1;
-        if (!(hx[i] > SNM_TOL_GP * SNM_TOL_GP) || !(hy[i] > SNM_TOL_GP * SNM_TOL_GP))
-            return fail(out, SNM_NOT_GENERAL_POSITION);
         h2 = hx[i] < h2 ? hx[i] : h2;
         h2 = hy[i] < h2 ? hy[i] : h2;
-        if (i == 0) eps = e;
-        else if (e != eps) eps = 0;
+        npos += dx[i] * dy[i] > 0.0;
     }
-    inv_hmin = 1.0 / sqrt(h2);
+    if (!(h2 > SNM_TOL_GP * SNM_TOL_GP)) return fail(out, SNM_NOT_GENERAL_POSITION);
+    inv_hmin = 1.0 / sqrt(h2 < 1.0 ? h2 : 1.0);
     out->tol_eq = 64.0 * DBL_EPSILON * inv_hmin > SNM_TOL_EQ ? 64.0 * DBL_EPSILON * inv_hmin : SNM_TOL_EQ;
     out->tol_kappa = SNM_TOL_KAPPA * DBL_EPSILON * inv_hmin;
-    /* (5) */
-    if (eps == 0) return fail(out, SNM_INCONSISTENT_SIGNS);
-    out->eps = eps;
+    /* (5): every minor pair of one sign (no minor is zero here) */
+    if (npos != 0 && npos != M) return fail(out, SNM_INCONSISTENT_SIGNS);
+    out->eps = npos == M ? 1 : -1;
     /* (2) with the sign rule: L = Y diag(d/c) X^-1 = sum_j (c^y_j / c^x_j) y_j (adj X)_j / det Y,
      * and det of the sum = det Y det X^2 prod_j (c^y_j / c^x_j); scaled to |det L| = 1 */
     kk[0] = dy[0] / dx[0];
@@ -1126,14 +1278,18 @@ static int solve_core(const double x[12], const double y[12], snm_result_n3 *out
     kk[2] = dy[2] / dx[2];
     det = dy[3] * dx[3] * dx[3] * kk[0] * kk[1] * kk[2];
     if (!(det != 0.0) || !(fabs(det) < HUGE_VAL)) return fail(out, SNM_NOT_GENERAL_POSITION);
-    if (dy[3] < 0.0) for (i = 0; i < N; ++i) kk[i] = -kk[i];
+    { const double sg = dy[3] < 0.0 ? -1.0 : 1.0; kk[0] *= sg; kk[1] *= sg; kk[2] *= sg; }
     for (i = 0; i < N; ++i) {   /* row i of L / scale: sum_j (kk_j y_j[i]) (adj X)_j */
         const double k0 = kk[0] * yv[0][i], k1 = kk[1] * yv[1][i], k2 = kk[2] * yv[2][i];
         L0[i * N + 0] = k0 * cx[0][0] + k1 * cx[1][0] + k2 * cx[2][0];
         L0[i * N + 1] = k0 * cx[0][1] + k1 * cx[1][1] + k2 * cx[2][1];
         L0[i * N + 2] = k0 * cx[0][2] + k1 * cx[1][2] + k2 * cx[2][2];
     }
-    return from_L(x, y, M, out, L0, 1.0 / cbrt(fabs(det)), 0);
+    {   /* for solve_candidate */
+        double pts[2 * M];
+        for (i = 0; i < M; ++i) { pts[i] = na[i]; pts[M + i] = 1.0 / nb[i]; }
+        return from_L(x, y, M, out, L0, 1.0 / cbrt(fabs(det)), 0, pts);
+    }
 }
 #undef SNM_CROSS
 #undef SNM_DOT
@@ -1561,7 +1717,7 @@ def generate(n: int, sympy_version: str | None = None) -> dict[str, str]:
                                       "        delta = exp(lg / (N - 2));            /* (21): geometric mean */\n    }"),
                           col_norm_code="" if n == 3 else COL_NORM_C,
                           accept_code=accept_code(n),
-                          start_code=START_N3_C if n == 3 else "",
+                          start_code=start_n3_code() if n == 3 else "",
                           jacobi_code=jacobi_code(n),
                           candidates_code=candidates_code(n),
                           solve_code=SOLVE_N3_C if n == 3 else

@@ -295,3 +295,30 @@ def test_any_finite_magnitude_gives_the_same_motion(n, backend):
                         np.abs(np.array(b["alpha"]) * ex / a["alpha"] - 1).max() +
                         np.abs(np.array(b["beta"]) * ey / a["beta"] - 1).max() for b in got["solutions"]]
                 assert min(errs) < 1e-11, (s, sx, sy, errs)
+
+
+def test_start_trigonometry_polynomials_match_mpmath():
+    """The n = 3 start's cos(phi), sin(phi), phi = acos(r) / 3, from the fitted
+    polynomials SNM_F, SNM_G (evaluated in float64 in the C's operation order)
+    against mpmath at 30 digits on 4001 points of [-1, 1], endpoints included:
+    within 2e-15 (the start needs about 1e-13; the fits' own error is ~1e-15)."""
+    import math
+
+    import mpmath as mp
+
+    F, ef, G, eg = codegen.trig_fits()
+    assert len(F) == 17 and len(G) == 19 and ef < 2e-15 and eg < 2e-15
+    worst = 0.0
+    with mp.workdps(30):
+        for k in range(4001):
+            r = -1.0 + 2.0 * k / 4000
+            z = math.sqrt(0.5 + 0.5 * r)
+            c = codegen.estrin_eval(F, 2.0 * z - 1.0)
+            s = codegen.estrin_eval(G, 2.0 * z - 1.0) * math.sqrt(0.5 - 0.5 * r)
+            phi = mp.acos(mp.mpf(r)) / 3
+            worst = max(worst, float(abs(c - mp.cos(phi))), float(abs(s - mp.sin(phi))))
+    assert worst < 2e-15, worst
+    import re
+
+    code = re.sub(r"/\*.*?\*/", "", (GEN / "snm_n3.c").read_text(), flags=re.S)   # without comments
+    assert not re.search(r"\b(acos|cos|sin)\(", code) and "SNM_F[17]" in code and "SNM_G[19]" in code

@@ -62,9 +62,48 @@ static int lu_solve(double a[N * N], double *b, int nrhs, double *det)
     return 1;
 }
 
+/* eigvec3 is inlined: with two calls (the caller's registers saved and
+ * restored around them, on the critical path) the n = 3 solve took 6% longer */
+#if defined(__GNUC__) || defined(__clang__)
+#define SNM_INLINE static inline __attribute__((always_inline))
+#else
+#define SNM_INLINE static inline
+#endif
+
+/* cos(phi) = F(t), sin(phi) = G(t) sqrt((1 - r) / 2) for phi = acos(r) / 3,
+ * t = 2 sqrt((1 + r) / 2) - 1 (derive.codegen.trig_fits: Chebyshev fits of
+ * cos(2/3 acos z) and sin(2/3 acos z) / sqrt(1 - z^2) on z in [0, 1], mpmath,
+ * 50 digits; max error 1.1e-15 and 5.3e-16): the start needs about 1e-13, and
+ * these take no branch, unlike libm's acos, cos and sin */
+static const double SNM_F[17] = {
+    0.766044443118978, 0.24740906632284043, -0.015509188436481955, 0.002466352815691789,
+    -0.0005041246913301313, 0.00011642544451832467, -2.891993360699116e-05, 7.54113105182103e-06,
+    -2.035886681257262e-06, 5.639788836689093e-07, -1.5948649112929443e-07, 4.617777441564896e-08,
+    -1.3456397963049525e-08, 3.6028213343971334e-09, -1.0683273724516248e-09,
+    5.264174066673318e-10, -1.5966098420242849e-10
+};
+static const double SNM_G[19] = {
+    0.7422271989685592, -0.09305513061892179, 0.022197175335781697, -0.0060494962933267775,
+    0.001746381794123395, -0.0005205588586119194, 0.00015836265055383514, -4.886083679061937e-05,
+    1.5232079891527746e-05, -4.786428237421888e-06, 1.5133851621803578e-06, -4.802902255826032e-07,
+    1.5326052401535489e-07, -5.005482345030241e-08, 1.608035864949835e-08, -4.284941598493146e-09,
+    1.3808933875564768e-09, -8.930064338876322e-10, 2.8970468437409686e-10
+};
+
+/* the polynomial c[0] + c[1] t + ... of degree 16 (17 coefficients) or 18 (19), by
+ * Estrin's scheme (a short dependency chain) */
+static double estrin(const double *c, int ncoef, double t)
+{
+    const double t2 = t * t, t4 = t2 * t2, t8 = t4 * t4;
+    const double q0 = (c[0] + c[1] * t) + (c[2] + c[3] * t) * t2, q1 = (c[4] + c[5] * t) + (c[6] + c[7] * t) * t2;
+    const double q2 = (c[8] + c[9] * t) + (c[10] + c[11] * t) * t2, q3 = (c[12] + c[13] * t) + (c[14] + c[15] * t) * t2;
+    const double hi = ncoef == 17 ? c[16] : c[16] + c[17] * t + c[18] * t2;
+    return (q0 + q1 * t4) + (q2 + q3 * t4) * t8 + hi * (t8 * t8);
+}
+
 /* eigenvector of the symmetric S (s00 s01 s02 s11 s12 s22) for lam: the
  * longest cross product of two rows of S - lam I; 0 if all vanish */
-static int eigvec3(const double s[6], double lam, double v[3])
+SNM_INLINE int eigvec3(const double s[6], double lam, double v[3])
 {
     const double a0 = s[0] - lam, a1 = s[1], a2 = s[2], b1 = s[3] - lam, b2 = s[4], c2 = s[5] - lam;
     /* rows (a0 a1 a2), (a1 b1 b2), (a2 b2 c2) */
@@ -72,8 +111,7 @@ static int eigvec3(const double s[6], double lam, double v[3])
     const double v0 = a1 * c2 - a2 * b2, v1 = a2 * a2 - a0 * c2, v2 = a0 * b2 - a1 * a2;
     const double w0 = b1 * c2 - b2 * b2, w1 = b2 * a2 - a1 * c2, w2 = a1 * b2 - b1 * a2;
     const double nu = u0 * u0 + u1 * u1 + u2 * u2, nv = v0 * v0 + v1 * v1 + v2 * v2, nw = w0 * w0 + w1 * w1 + w2 * w2;
-    /* selects without branches (which one is longest is data, not a pattern) */
-    const int bu = nu >= nv && nu >= nw, bv = !bu && nv >= nw;
+    const int bu = (nu >= nv) & (nu >= nw), bv = !bu & (nv >= nw);
     double f = bu ? nu : (bv ? nv : nw);
     if (!(f > 0.0) || !(f < HUGE_VAL)) return 0;
     f = 1.0 / sqrt(f);
@@ -86,11 +124,12 @@ static int eigvec3(const double s[6], double lam, double v[3])
 /* A start for the Jacobi iteration of (15) (n = 3 only; any orthogonal start
  * gives the same result, a good one saves sweeps): the eigenvectors of
  * S = L^T L for its largest and smallest eigenvalues in closed form
- * (trigonometric roots of the characteristic cubic), orthonormalised, as the
- * columns 2 and 0 of V; the identity when that fails. */
+ * (trigonometric roots of the characteristic cubic, the trigonometry by
+ * SNM_F, SNM_G), orthonormalised, as the columns 2 and 0 of V; the identity
+ * when that fails. */
 static void start_n3(const double L[9], double V[9])
 {
-    double s[6], q, p2, pp, r, phi, c, sn, v1[3], v3[3], d;
+    double s[6], q, p2, pp, r, c, sn, v1[3], v3[3], d;
     s[0] = L[0] * L[0] + L[3] * L[3] + L[6] * L[6];
     s[1] = L[0] * L[1] + L[3] * L[4] + L[6] * L[7];
     s[2] = L[0] * L[2] + L[3] * L[5] + L[6] * L[8];
@@ -108,9 +147,11 @@ static void start_n3(const double L[9], double V[9])
             (2.0 * pp * pp * pp);
     }
     r = r < -1.0 ? -1.0 : (r > 1.0 ? 1.0 : r);
-    phi = acos(r) * (1.0 / 3.0);
-    c = cos(phi);
-    sn = sin(phi);
+    {   /* c = cos(phi), sn = sin(phi), phi = acos(r) / 3 */
+        const double z = sqrt(0.5 + 0.5 * r);
+        c = estrin(SNM_F, 17, 2.0 * z - 1.0);
+        sn = estrin(SNM_G, 19, 2.0 * z - 1.0) * sqrt(0.5 - 0.5 * r);
+    }
     /* largest q + 2 pp cos(phi), smallest q + 2 pp cos(phi + 2 pi / 3) */
     if (!eigvec3(s, q + 2.0 * pp * c, v3) || !eigvec3(s, q - pp * (c + 1.7320508075688772 * sn), v1))
         goto identity;
@@ -149,9 +190,9 @@ static void svd_jacobi(const double L[N * N], double sigma[N], double V[N * N])
         A[r * N + 2] = L[r * N + 0] * V[2] + L[r * N + 1] * V[5] + L[r * N + 2] * V[8];
     }
     {   /* after the start, the rotations of a sweep are as a rule all tiny (|tan| < 1e-9);
-         * then they are applied at once to first order, A (I + T) and V (I + T) with T
-         * skew of the tangents g / (b - a) (dropped: O(tan^2) < 1e-18, below rounding),
-         * which ends the iteration as the stopping rule of the sweeps below would */
+         * then they are applied at once to first order, V (I + T) with T skew of the
+         * tangents g / (b - a) (dropped: O(tan^2) < 1e-18, below rounding), which ends
+         * the iteration as the stopping rule of the sweeps below would */
         const double g01 = A[0] * A[1] + A[3] * A[4] + A[6] * A[7];
         const double g02 = A[0] * A[2] + A[3] * A[5] + A[6] * A[8];
         const double g12 = A[1] * A[2] + A[4] * A[5] + A[7] * A[8];
@@ -161,19 +202,19 @@ static void svd_jacobi(const double L[N * N], double sigma[N], double V[N * N])
         if (fabs(g01) < 1e-9 * fabs(a1 - a0) && fabs(g02) < 1e-9 * fabs(a2 - a0) &&
             fabs(g12) < 1e-9 * fabs(a2 - a1)) {
             const double t01 = g01 / (a1 - a0), t02 = g02 / (a2 - a0), t12 = g12 / (a2 - a1);
-            { const double s0 = A[0], s1 = A[1], s2 = A[2];
-              A[0] = s0 - t01 * s1 - t02 * s2; A[1] = s1 + t01 * s0 - t12 * s2; A[2] = s2 + t02 * s0 + t12 * s1; }
-            { const double s0 = A[3], s1 = A[4], s2 = A[5];
-              A[3] = s0 - t01 * s1 - t02 * s2; A[4] = s1 + t01 * s0 - t12 * s2; A[5] = s2 + t02 * s0 + t12 * s1; }
-            { const double s0 = A[6], s1 = A[7], s2 = A[8];
-              A[6] = s0 - t01 * s1 - t02 * s2; A[7] = s1 + t01 * s0 - t12 * s2; A[8] = s2 + t02 * s0 + t12 * s1; }
             { const double s0 = V[0], s1 = V[1], s2 = V[2];
               V[0] = s0 - t01 * s1 - t02 * s2; V[1] = s1 + t01 * s0 - t12 * s2; V[2] = s2 + t02 * s0 + t12 * s1; }
             { const double s0 = V[3], s1 = V[4], s2 = V[5];
               V[3] = s0 - t01 * s1 - t02 * s2; V[4] = s1 + t01 * s0 - t12 * s2; V[5] = s2 + t02 * s0 + t12 * s1; }
             { const double s0 = V[6], s1 = V[7], s2 = V[8];
               V[6] = s0 - t01 * s1 - t02 * s2; V[7] = s1 + t01 * s0 - t12 * s2; V[8] = s2 + t02 * s0 + t12 * s1; }
-            goto converged;
+            /* sigma^2 = |column of A (I + T)|^2 without forming it: the rotation of
+             * columns i < j by tan = g / (b - a) moves g tan = g^2 / (b - a) from
+             * column i to column j (error O(tan^2) of that, below rounding) */
+            sigma[0] = sqrt(a0 - t01 * g01 - t02 * g02);
+            sigma[1] = sqrt(a1 + t01 * g01 - t12 * g12);
+            sigma[2] = sqrt(a2 + t02 * g02 + t12 * g12);
+            goto sort;
         }
     }
     for (sweep = 0; sweep < 60; ++sweep) {
@@ -209,10 +250,10 @@ static void svd_jacobi(const double L[N * N], double sigma[N], double V[N * N])
          * |tan| < 1e-8 the next one would rotate by about 1e-16 */
         if (!rotated || maxtt < 1e-8) break;
     }
-converged:
     sigma[0] = sqrt(A[0] * A[0] + A[3] * A[3] + A[6] * A[6]);
     sigma[1] = sqrt(A[1] * A[1] + A[4] * A[4] + A[7] * A[7]);
     sigma[2] = sqrt(A[2] * A[2] + A[5] * A[5] + A[8] * A[8]);
+sort:
     /* selection sort by sigma, ascending, moving V's columns along */
     for (i = 0; i < N - 1; ++i) {
         int best = i;
@@ -483,6 +524,69 @@ static int accept_careful(const double *x, const double *y, int m, const double 
     return 1;
 }
 
+/* The solve path (m = M, y given, not from a map): (40), (37) and every
+ * condition of (1) for the candidate (u, p), as depths_ok, motion and accept
+ * do, with nx[i] = |x_i|^2 and iyy[i] = 1 / |y_i|^2 from the front; 1 and *s
+ * filled if it is a solution.  The loops over the points run along the rows
+ * of x and y; the main one has no branch (a compiler may vectorise it). */
+static int solve_candidate(const double x[N * M], const double y[N * M], const double nx[M],
+                           const double iyy[M], const double L[N * N], double lam, double lamn_eps,
+                           const double u[N], const double p[N], double tol, snm_solution_n3 *s)
+{
+    const double dt2 = SNM_TOL_DEPTH * SNM_TOL_DEPTH * (p[0] * p[0] + p[1] * p[1] + p[2] * p[2]), tol2 = tol * tol;
+    double px[M], a[M], b[M], ee[M], sz[M], U[N * N], t[N], res2 = 0.0, g, w;
+    int i;
+    for (i = 0; i < M; ++i) px[i] = p[0] * x[i] + p[1] * x[M + i] + p[2] * x[2 * M + i];
+    for (i = 0; i < M; ++i) if (!(px[i] > 0.0) || !(px[i] * px[i] > dt2 * nx[i])) return 0;   /* (40) */
+    motion(L, lam, lamn_eps, u, p, U, t);
+    for (i = 0; i < M; ++i) {   /* q = U a_i x_i + t, b_i = y_i^T q / |y_i|^2, e = q - b_i y_i */
+        const double x0 = x[i], x1 = x[M + i], x2 = x[2 * M + i];
+        const double y0 = y[i], y1 = y[M + i], y2 = y[2 * M + i];
+        const double ai = 1.0 / px[i];
+        const double q0 = t[0] + ai * (U[0] * x0 + U[1] * x1 + U[2] * x2);
+        const double q1 = t[1] + ai * (U[3] * x0 + U[4] * x1 + U[5] * x2);
+        const double q2 = t[2] + ai * (U[6] * x0 + U[7] * x1 + U[8] * x2);
+        const double bi = (y0 * q0 + y1 * q1 + y2 * q2) * iyy[i];
+        const double e0 = q0 - bi * y0, e1 = q1 - bi * y1, e2 = q2 - bi * y2;
+        a[i] = ai;
+        b[i] = bi;
+        ee[i] = e0 * e0 + e1 * e1 + e2 * e2;
+        sz[i] = q0 * q0 + q1 * q1 + q2 * q2;
+    }
+    for (i = 0; i < M; ++i) {   /* |e| / max(1, |q|); a non-finite a, b, t or q makes rr NaN or infinite */
+        const double rr = ee[i] / (sz[i] > 1.0 ? sz[i] : 1.0);
+        if (!(b[i] > 0.0) || !(rr <= tol2)) return 0;
+        res2 = rr > res2 ? rr : res2;
+    }
+    /* U^T U = I (a non-finite entry of U makes its column's g NaN or infinite) */
+    w = sqrt(res2);
+    g = fabs(U[0] * U[0] + U[3] * U[3] + U[6] * U[6] - 1.0);
+    if (!(g <= tol)) return 0;
+    w = g > w ? g : w;
+    g = fabs(U[0] * U[1] + U[3] * U[4] + U[6] * U[7]);
+    if (!(g <= tol)) return 0;
+    w = g > w ? g : w;
+    g = fabs(U[0] * U[2] + U[3] * U[5] + U[6] * U[8]);
+    if (!(g <= tol)) return 0;
+    w = g > w ? g : w;
+    g = fabs(U[1] * U[1] + U[4] * U[4] + U[7] * U[7] - 1.0);
+    if (!(g <= tol)) return 0;
+    w = g > w ? g : w;
+    g = fabs(U[1] * U[2] + U[4] * U[5] + U[7] * U[8]);
+    if (!(g <= tol)) return 0;
+    w = g > w ? g : w;
+    g = fabs(U[2] * U[2] + U[5] * U[5] + U[8] * U[8] - 1.0);
+    if (!(g <= tol)) return 0;
+    w = g > w ? g : w;
+    memcpy(s->U, U, sizeof U);
+    memcpy(s->t, t, sizeof t);
+    memcpy(s->p, p, sizeof s->p);
+    memcpy(s->alpha, a, sizeof a);
+    memcpy(s->beta, b, sizeof b);
+    s->residual = w;
+    return 1;
+}
+
 /* zero the solution slots k.. (the result never holds stale or partial solutions) */
 static void clear_from(snm_result_n3 *out, int k)
 {
@@ -615,9 +719,10 @@ int snm_map_family_member_n3(const snm_result_n3 *res, const double *x, const do
 /* From the map L = L0 scale (|det L| = 1, L x_i a positive multiple of y_i) on:
  * (15) to (51).  out->eps, tol_eq, tol_kappa, from_map are set.  careful: some
  * x_i or y_i has a squared length that is not SNM_MODERATE (decompose only;
- * solve rescales its columns), so the depth checks scale such points exactly. */
+ * solve rescales its columns), so the depth checks scale such points exactly.
+ * pts (solve only, m = M): |x_i|^2 in pts[0..M-1], 1 / |y_i|^2 in pts[M..2M-1]. */
 static int from_L(const double *x, const double *y, int m, snm_result_n3 *out,
-                  const double L0[N * N], double scale, int careful)
+                  const double L0[N * N], double scale, int careful, const double *pts)
 {
     double V[N * N], sc[8], delta, d1, d2, q[N], wv[4][2];
     const double *L = out->L;
@@ -666,7 +771,8 @@ static int from_L(const double *x, const double *y, int m, snm_result_n3 *out,
     /* candidate ncand-1-k is candidate k negated in (w_1, w_2), hence (-u, -p)
      * with the same U: the sign of p^T x_0 decides which of the two can pass (40) */
     {
-        int keep[2], nkeep = 0, j;
+        int keep[2], nkeep = 0, j, acc[2] = {0, 0};
+        const double tol_res = 100.0 * tol_eq > SNM_TOL_RES ? 100.0 * tol_eq : SNM_TOL_RES;
         for (k = 0; k < ncand / 2; ++k) {
             const double pa = sc[6] * wv[k][0], pb = sc[7] * wv[k][1];
             const double v = (V[0] * pa + V[2] * pb) * x[0] + (V[3] * pa + V[5] * pb) * x[m] + (V[6] * pa + V[8] * pb) * x[2 * m];
@@ -685,10 +791,18 @@ static int from_L(const double *x, const double *y, int m, snm_result_n3 *out,
             u[0] = V[0] * ua + V[2] * ub; p[0] = V[0] * pa + V[2] * pb;
             u[1] = V[3] * ua + V[5] * ub; p[1] = V[3] * pa + V[5] * pb;
             u[2] = V[6] * ua + V[8] * ub; p[2] = V[6] * pa + V[8] * pb;
+            if (pts) {   /* the solve path: candidate j into slot j (no store waits for the other) */
+                acc[j] = solve_candidate(x, y, pts, pts + M, L, sc[0], sc[1], u, p, tol_res, &out->sol[j]);
+                continue;
+            }
             if (!(careful ? depths_ok_careful(x, m, p) : depths_ok(x, m, p))) continue;   /* (40) first: p alone, before U and t */
             motion(L, sc[0], sc[1], u, p, U, t);
             if ((careful ? accept_careful : accept)(x, y, m, L, out->from_map, U, t, p, tol_eq, &out->sol[out->nsol]))
                 out->nsol++;
+        }
+        if (pts) {
+            if (!acc[0] && acc[1]) out->sol[0] = out->sol[1];
+            out->nsol = acc[0] + acc[1];
         }
     }
     if (out->nsol == 0) return fail(out, SNM_NO_POSITIVE_DEPTHS);
@@ -704,25 +818,29 @@ static int from_L(const double *x, const double *y, int m, snm_result_n3 *out,
 static int solve_core(const double x[12], const double y[12], snm_result_n3 *out)
 {
     double xv[M][N], yv[M][N], na[M], nb[M], hx[M], hy[M], cx[N][N], cy[N][N], dx[M], dy[M], kk[N];
-    double h2 = 1.0, inv_hmin, det, L0[N * N];
-    int i, eps = 0, moderate = 1;
+    double h2, inv_hmin, det, L0[N * N], lo, hi, sum = 0.0;
+    int i, npos = 0;
     memset(out, 0, offsetof(snm_result_n3, sol));   /* the slots: from_L or fail */
+    for (i = 0; i < M; ++i) {   /* squared lengths (the rows of x, y run over the points) */
+        na[i] = x[i] * x[i] + x[M + i] * x[M + i] + x[2 * M + i] * x[2 * M + i];
+        nb[i] = y[i] * y[i] + y[M + i] * y[M + i] + y[2 * M + i] * y[2 * M + i];
+    }
+    for (i = 0; i < M; ++i) sum += na[i] + nb[i];
+    if (!(sum < HUGE_VAL)) {   /* inf or NaN somewhere, or an overflow */
+        for (i = 0; i < N * M; ++i)
+            if (!isfinite(x[i]) || !isfinite(y[i])) return fail(out, SNM_NONFINITE_INPUT);
+        return SNM_RESCALE;
+    }
+    lo = hi = na[0];
     for (i = 0; i < M; ++i) {
-        double a, b;
+        lo = na[i] < lo ? na[i] : lo; hi = na[i] > hi ? na[i] : hi;
+        lo = nb[i] < lo ? nb[i] : lo; hi = nb[i] > hi ? nb[i] : hi;
+    }
+    if (!SNM_MODERATE(lo) || !SNM_MODERATE(hi)) return SNM_RESCALE;   /* see snm_solve_n3 */
+    for (i = 0; i < M; ++i) {
         xv[i][0] = x[i]; xv[i][1] = x[M + i]; xv[i][2] = x[2 * M + i];
         yv[i][0] = y[i]; yv[i][1] = y[M + i]; yv[i][2] = y[2 * M + i];
-        a = SNM_DOT(xv[i], xv[i]);
-        b = SNM_DOT(yv[i], yv[i]);
-        if (!(a < HUGE_VAL && b < HUGE_VAL)) {   /* inf or NaN somewhere, or an overflow */
-            int k;
-            for (k = 0; k < N * M; ++k)
-                if (!isfinite(x[k]) || !isfinite(y[k])) return fail(out, SNM_NONFINITE_INPUT);
-        }
-        na[i] = a;
-        nb[i] = b;
-        moderate &= SNM_MODERATE(a) && SNM_MODERATE(b);
     }
-    if (!moderate) return SNM_RESCALE;   /* see snm_solve_n3 */
     /* (4): the rows of adj X are x_1 x x_2, x_2 x x_0, x_0 x x_1, so the
      * minors det X_j^ (column j left out, derive eq_4) are c_0, -c_1, c_2 and
      * det X, with c_j = (adj X)_j x_3 = det X (X^-1 x_3)_j; the Hadamard ratio
@@ -743,21 +861,19 @@ static int solve_core(const double x[12], const double y[12], snm_result_n3 *out
             hy[i] = dy[i] * dy[i] * nb[i] * ib;
         }
     }
+    h2 = hx[0];
     for (i = 0; i < M; ++i) {
-        const int e = (dx[i] > 0.0) == (dy[i] > 0.0) ? 1 : -1;
-        if (!(hx[i] > SNM_TOL_GP * SNM_TOL_GP) || !(hy[i] > SNM_TOL_GP * SNM_TOL_GP))
-            return fail(out, SNM_NOT_GENERAL_POSITION);
         h2 = hx[i] < h2 ? hx[i] : h2;
         h2 = hy[i] < h2 ? hy[i] : h2;
-        if (i == 0) eps = e;
-        else if (e != eps) eps = 0;
+        npos += dx[i] * dy[i] > 0.0;
     }
-    inv_hmin = 1.0 / sqrt(h2);
+    if (!(h2 > SNM_TOL_GP * SNM_TOL_GP)) return fail(out, SNM_NOT_GENERAL_POSITION);
+    inv_hmin = 1.0 / sqrt(h2 < 1.0 ? h2 : 1.0);
     out->tol_eq = 64.0 * DBL_EPSILON * inv_hmin > SNM_TOL_EQ ? 64.0 * DBL_EPSILON * inv_hmin : SNM_TOL_EQ;
     out->tol_kappa = SNM_TOL_KAPPA * DBL_EPSILON * inv_hmin;
-    /* (5) */
-    if (eps == 0) return fail(out, SNM_INCONSISTENT_SIGNS);
-    out->eps = eps;
+    /* (5): every minor pair of one sign (no minor is zero here) */
+    if (npos != 0 && npos != M) return fail(out, SNM_INCONSISTENT_SIGNS);
+    out->eps = npos == M ? 1 : -1;
     /* (2) with the sign rule: L = Y diag(d/c) X^-1 = sum_j (c^y_j / c^x_j) y_j (adj X)_j / det Y,
      * and det of the sum = det Y det X^2 prod_j (c^y_j / c^x_j); scaled to |det L| = 1 */
     kk[0] = dy[0] / dx[0];
@@ -765,14 +881,18 @@ static int solve_core(const double x[12], const double y[12], snm_result_n3 *out
     kk[2] = dy[2] / dx[2];
     det = dy[3] * dx[3] * dx[3] * kk[0] * kk[1] * kk[2];
     if (!(det != 0.0) || !(fabs(det) < HUGE_VAL)) return fail(out, SNM_NOT_GENERAL_POSITION);
-    if (dy[3] < 0.0) for (i = 0; i < N; ++i) kk[i] = -kk[i];
+    { const double sg = dy[3] < 0.0 ? -1.0 : 1.0; kk[0] *= sg; kk[1] *= sg; kk[2] *= sg; }
     for (i = 0; i < N; ++i) {   /* row i of L / scale: sum_j (kk_j y_j[i]) (adj X)_j */
         const double k0 = kk[0] * yv[0][i], k1 = kk[1] * yv[1][i], k2 = kk[2] * yv[2][i];
         L0[i * N + 0] = k0 * cx[0][0] + k1 * cx[1][0] + k2 * cx[2][0];
         L0[i * N + 1] = k0 * cx[0][1] + k1 * cx[1][1] + k2 * cx[2][1];
         L0[i * N + 2] = k0 * cx[0][2] + k1 * cx[1][2] + k2 * cx[2][2];
     }
-    return from_L(x, y, M, out, L0, 1.0 / cbrt(fabs(det)), 0);
+    {   /* for solve_candidate */
+        double pts[2 * M];
+        for (i = 0; i < M; ++i) { pts[i] = na[i]; pts[M + i] = 1.0 / nb[i]; }
+        return from_L(x, y, M, out, L0, 1.0 / cbrt(fabs(det)), 0, pts);
+    }
 }
 #undef SNM_CROSS
 #undef SNM_DOT
@@ -886,5 +1006,5 @@ int snm_decompose_n3(const double Lin[N * N], const double *x, const double *y, 
     out->eps = ((N % 2 == 1 && s < 0) != (det < 0)) ? -1 : 1;
     out->tol_eq = fmax(SNM_TOL_EQ, 64.0 * DBL_EPSILON / h);
     out->tol_kappa = SNM_TOL_KAPPA * DBL_EPSILON / h;
-    return from_L(x, y, m, out, A, scale, careful);
+    return from_L(x, y, m, out, A, scale, careful, NULL);
 }

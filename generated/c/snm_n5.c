@@ -62,12 +62,13 @@ static int lu_solve(double a[N * N], double *b, int nrhs, double *det)
     return 1;
 }
 
-static double col_norm(const double *v, int i)
+/* |v_i|^2 of column i of v (N x M) */
+static double col_norm2(const double *v, int i)
 {
     double s = 0.0;
     int r;
     for (r = 0; r < N; ++r) s += v[r * M + i] * v[r * M + i];
-    return sqrt(s);
+    return s;
 }
 
 /* (15): one-sided Jacobi SVD of L: L V = W diag(sigma); V's columns are the
@@ -473,6 +474,98 @@ static int accept_careful(const double *x, const double *y, int m, const double 
     return 1;
 }
 
+/* The solve path (m = M, y given, not from a map): (40), (37) and every
+ * condition of (1) for the candidate (u, p), as depths_ok, motion and accept
+ * do, with nx[i] = |x_i|^2 and iyy[i] = 1 / |y_i|^2 from the front; 1 and *s
+ * filled if it is a solution.  The loops over the points run along the rows
+ * of x and y; the main one has no branch (a compiler may vectorise it). */
+static int solve_candidate(const double x[N * M], const double y[N * M], const double nx[M],
+                           const double iyy[M], const double L[N * N], double lam, double lamn_eps,
+                           const double u[N], const double p[N], double tol, snm_solution_n5 *s)
+{
+    const double dt2 = SNM_TOL_DEPTH * SNM_TOL_DEPTH * (p[0] * p[0] + p[1] * p[1] + p[2] * p[2] + p[3] * p[3] + p[4] * p[4]), tol2 = tol * tol;
+    double px[M], a[M], b[M], ee[M], sz[M], U[N * N], t[N], res2 = 0.0, g, w;
+    int i;
+    for (i = 0; i < M; ++i) px[i] = p[0] * x[i] + p[1] * x[M + i] + p[2] * x[2 * M + i] + p[3] * x[3 * M + i] + p[4] * x[4 * M + i];
+    for (i = 0; i < M; ++i) if (!(px[i] > 0.0) || !(px[i] * px[i] > dt2 * nx[i])) return 0;   /* (40) */
+    motion(L, lam, lamn_eps, u, p, U, t);
+    for (i = 0; i < M; ++i) {   /* q = U a_i x_i + t, b_i = y_i^T q / |y_i|^2, e = q - b_i y_i */
+        const double x0 = x[i], x1 = x[M + i], x2 = x[2 * M + i], x3 = x[3 * M + i], x4 = x[4 * M + i];
+        const double y0 = y[i], y1 = y[M + i], y2 = y[2 * M + i], y3 = y[3 * M + i], y4 = y[4 * M + i];
+        const double ai = 1.0 / px[i];
+        const double q0 = t[0] + ai * (U[0] * x0 + U[1] * x1 + U[2] * x2 + U[3] * x3 + U[4] * x4);
+        const double q1 = t[1] + ai * (U[5] * x0 + U[6] * x1 + U[7] * x2 + U[8] * x3 + U[9] * x4);
+        const double q2 = t[2] + ai * (U[10] * x0 + U[11] * x1 + U[12] * x2 + U[13] * x3 + U[14] * x4);
+        const double q3 = t[3] + ai * (U[15] * x0 + U[16] * x1 + U[17] * x2 + U[18] * x3 + U[19] * x4);
+        const double q4 = t[4] + ai * (U[20] * x0 + U[21] * x1 + U[22] * x2 + U[23] * x3 + U[24] * x4);
+        const double bi = (y0 * q0 + y1 * q1 + y2 * q2 + y3 * q3 + y4 * q4) * iyy[i];
+        const double e0 = q0 - bi * y0, e1 = q1 - bi * y1, e2 = q2 - bi * y2, e3 = q3 - bi * y3, e4 = q4 - bi * y4;
+        a[i] = ai;
+        b[i] = bi;
+        ee[i] = e0 * e0 + e1 * e1 + e2 * e2 + e3 * e3 + e4 * e4;
+        sz[i] = q0 * q0 + q1 * q1 + q2 * q2 + q3 * q3 + q4 * q4;
+    }
+    for (i = 0; i < M; ++i) {   /* |e| / max(1, |q|); a non-finite a, b, t or q makes rr NaN or infinite */
+        const double rr = ee[i] / (sz[i] > 1.0 ? sz[i] : 1.0);
+        if (!(b[i] > 0.0) || !(rr <= tol2)) return 0;
+        res2 = rr > res2 ? rr : res2;
+    }
+    /* U^T U = I (a non-finite entry of U makes its column's g NaN or infinite) */
+    w = sqrt(res2);
+    g = fabs(U[0] * U[0] + U[5] * U[5] + U[10] * U[10] + U[15] * U[15] + U[20] * U[20] - 1.0);
+    if (!(g <= tol)) return 0;
+    w = g > w ? g : w;
+    g = fabs(U[0] * U[1] + U[5] * U[6] + U[10] * U[11] + U[15] * U[16] + U[20] * U[21]);
+    if (!(g <= tol)) return 0;
+    w = g > w ? g : w;
+    g = fabs(U[0] * U[2] + U[5] * U[7] + U[10] * U[12] + U[15] * U[17] + U[20] * U[22]);
+    if (!(g <= tol)) return 0;
+    w = g > w ? g : w;
+    g = fabs(U[0] * U[3] + U[5] * U[8] + U[10] * U[13] + U[15] * U[18] + U[20] * U[23]);
+    if (!(g <= tol)) return 0;
+    w = g > w ? g : w;
+    g = fabs(U[0] * U[4] + U[5] * U[9] + U[10] * U[14] + U[15] * U[19] + U[20] * U[24]);
+    if (!(g <= tol)) return 0;
+    w = g > w ? g : w;
+    g = fabs(U[1] * U[1] + U[6] * U[6] + U[11] * U[11] + U[16] * U[16] + U[21] * U[21] - 1.0);
+    if (!(g <= tol)) return 0;
+    w = g > w ? g : w;
+    g = fabs(U[1] * U[2] + U[6] * U[7] + U[11] * U[12] + U[16] * U[17] + U[21] * U[22]);
+    if (!(g <= tol)) return 0;
+    w = g > w ? g : w;
+    g = fabs(U[1] * U[3] + U[6] * U[8] + U[11] * U[13] + U[16] * U[18] + U[21] * U[23]);
+    if (!(g <= tol)) return 0;
+    w = g > w ? g : w;
+    g = fabs(U[1] * U[4] + U[6] * U[9] + U[11] * U[14] + U[16] * U[19] + U[21] * U[24]);
+    if (!(g <= tol)) return 0;
+    w = g > w ? g : w;
+    g = fabs(U[2] * U[2] + U[7] * U[7] + U[12] * U[12] + U[17] * U[17] + U[22] * U[22] - 1.0);
+    if (!(g <= tol)) return 0;
+    w = g > w ? g : w;
+    g = fabs(U[2] * U[3] + U[7] * U[8] + U[12] * U[13] + U[17] * U[18] + U[22] * U[23]);
+    if (!(g <= tol)) return 0;
+    w = g > w ? g : w;
+    g = fabs(U[2] * U[4] + U[7] * U[9] + U[12] * U[14] + U[17] * U[19] + U[22] * U[24]);
+    if (!(g <= tol)) return 0;
+    w = g > w ? g : w;
+    g = fabs(U[3] * U[3] + U[8] * U[8] + U[13] * U[13] + U[18] * U[18] + U[23] * U[23] - 1.0);
+    if (!(g <= tol)) return 0;
+    w = g > w ? g : w;
+    g = fabs(U[3] * U[4] + U[8] * U[9] + U[13] * U[14] + U[18] * U[19] + U[23] * U[24]);
+    if (!(g <= tol)) return 0;
+    w = g > w ? g : w;
+    g = fabs(U[4] * U[4] + U[9] * U[9] + U[14] * U[14] + U[19] * U[19] + U[24] * U[24] - 1.0);
+    if (!(g <= tol)) return 0;
+    w = g > w ? g : w;
+    memcpy(s->U, U, sizeof U);
+    memcpy(s->t, t, sizeof t);
+    memcpy(s->p, p, sizeof s->p);
+    memcpy(s->alpha, a, sizeof a);
+    memcpy(s->beta, b, sizeof b);
+    s->residual = w;
+    return 1;
+}
+
 /* zero the solution slots k.. (the result never holds stale or partial solutions) */
 static void clear_from(snm_result_n5 *out, int k)
 {
@@ -605,9 +698,10 @@ int snm_map_family_member_n5(const snm_result_n5 *res, const double *x, const do
 /* From the map L = L0 scale (|det L| = 1, L x_i a positive multiple of y_i) on:
  * (15) to (51).  out->eps, tol_eq, tol_kappa, from_map are set.  careful: some
  * x_i or y_i has a squared length that is not SNM_MODERATE (decompose only;
- * solve rescales its columns), so the depth checks scale such points exactly. */
+ * solve rescales its columns), so the depth checks scale such points exactly.
+ * pts (solve only, m = M): |x_i|^2 in pts[0..M-1], 1 / |y_i|^2 in pts[M..2M-1]. */
 static int from_L(const double *x, const double *y, int m, snm_result_n5 *out,
-                  const double L0[N * N], double scale, int careful)
+                  const double L0[N * N], double scale, int careful, const double *pts)
 {
     double V[N * N], sc[8], delta, d1, d2, q[N], wv[4][2];
     const double *L = out->L;
@@ -660,7 +754,8 @@ static int from_L(const double *x, const double *y, int m, snm_result_n5 *out,
     /* candidate ncand-1-k is candidate k negated in (w_1, w_2), hence (-u, -p)
      * with the same U: the sign of p^T x_0 decides which of the two can pass (40) */
     {
-        int keep[2], nkeep = 0, j;
+        int keep[2], nkeep = 0, j, acc[2] = {0, 0};
+        const double tol_res = 100.0 * tol_eq > SNM_TOL_RES ? 100.0 * tol_eq : SNM_TOL_RES;
         for (k = 0; k < ncand / 2; ++k) {
             const double pa = sc[6] * wv[k][0], pb = sc[7] * wv[k][1];
             const double v = (V[0] * pa + V[4] * pb) * x[0] + (V[5] * pa + V[9] * pb) * x[m] + (V[10] * pa + V[14] * pb) * x[2 * m] + (V[15] * pa + V[19] * pb) * x[3 * m] + (V[20] * pa + V[24] * pb) * x[4 * m];
@@ -681,10 +776,18 @@ static int from_L(const double *x, const double *y, int m, snm_result_n5 *out,
             u[2] = V[10] * ua + V[14] * ub; p[2] = V[10] * pa + V[14] * pb;
             u[3] = V[15] * ua + V[19] * ub; p[3] = V[15] * pa + V[19] * pb;
             u[4] = V[20] * ua + V[24] * ub; p[4] = V[20] * pa + V[24] * pb;
+            if (pts) {   /* the solve path: candidate j into slot j (no store waits for the other) */
+                acc[j] = solve_candidate(x, y, pts, pts + M, L, sc[0], sc[1], u, p, tol_res, &out->sol[j]);
+                continue;
+            }
             if (!(careful ? depths_ok_careful(x, m, p) : depths_ok(x, m, p))) continue;   /* (40) first: p alone, before U and t */
             motion(L, sc[0], sc[1], u, p, U, t);
             if ((careful ? accept_careful : accept)(x, y, m, L, out->from_map, U, t, p, tol_eq, &out->sol[out->nsol]))
                 out->nsol++;
+        }
+        if (pts) {
+            if (!acc[0] && acc[1]) out->sol[0] = out->sol[1];
+            out->nsol = acc[0] + acc[1];
         }
     }
     if (out->nsol == 0) return fail(out, SNM_NO_POSITIVE_DEPTHS);
@@ -695,7 +798,7 @@ static int from_L(const double *x, const double *y, int m, snm_result_n5 *out,
 
 static int solve_core(const double x[30], const double y[30], snm_result_n5 *out)
 {
-    double mnr[N * N], dx[M], dy[M], nx[M], ny[M], L[N * N];
+    double mnr[N * N], dx[M], dy[M], nx[M], ny[M], L[N * N], pts[2 * M];
     double c[N], d[N], Z[N * N], det, detx, dety, scale, tol_eq;
     int i, r, k, eps = 0;
     memset(out, 0, sizeof *out);
@@ -705,10 +808,13 @@ static int solve_core(const double x[30], const double y[30], snm_result_n5 *out
      * (Cramer: det X_j^ = (-1)^(n-1-j) c_j det X for j < n, and det X_(n+1)^ = det X;
      * derive eq_4), tested by the scale-free Hadamard ratio |det| / prod |columns| */
     for (i = 0; i < M; ++i) {
-        nx[i] = col_norm(x, i);
-        ny[i] = col_norm(y, i);
+        const double sx = col_norm2(x, i), sy = col_norm2(y, i);
         /* also a zero column: the rescaling finds it */
-        if (!SNM_MODERATE(nx[i] * nx[i]) || !SNM_MODERATE(ny[i] * ny[i])) return SNM_RESCALE;
+        if (!SNM_MODERATE(sx) || !SNM_MODERATE(sy)) return SNM_RESCALE;
+        nx[i] = sqrt(sx);
+        ny[i] = sqrt(sy);
+        pts[i] = sx;             /* for solve_candidate */
+        pts[M + i] = 1.0 / sy;
     }
     for (r = 0; r < N; ++r) for (k = 0; k < N; ++k) mnr[r * N + k] = x[r * M + k];
     for (r = 0; r < N; ++r) c[r] = x[r * M + N];
@@ -750,7 +856,7 @@ static int solve_core(const double x[30], const double y[30], snm_result_n5 *out
     if (!(det != 0.0) || !isfinite(det)) return fail(out, SNM_NOT_GENERAL_POSITION);
     scale = pow(fabs(det), -1.0 / N);
     for (r = 0; r < N; ++r) for (k = 0; k < N; ++k) L[r * N + k] = Z[k * N + r];
-    return from_L(x, y, M, out, L, scale, 0);
+    return from_L(x, y, M, out, L, scale, 0, pts);
 }
 
 /* Scale each column of v (N x M) by a power of 2 (exact: directions and all
@@ -862,5 +968,5 @@ int snm_decompose_n5(const double Lin[N * N], const double *x, const double *y, 
     out->eps = ((N % 2 == 1 && s < 0) != (det < 0)) ? -1 : 1;
     out->tol_eq = fmax(SNM_TOL_EQ, 64.0 * DBL_EPSILON / h);
     out->tol_kappa = SNM_TOL_KAPPA * DBL_EPSILON / h;
-    return from_L(x, y, m, out, A, scale, careful);
+    return from_L(x, y, m, out, A, scale, careful, NULL);
 }
