@@ -316,7 +316,8 @@ def accept_code(n: int) -> str:
     w("    double px[M], a[M], b[M], ee[M], sz[M], U[N * N], t[N], res2 = 0.0, g, w;")
     w("    int i;")
     w(f"    for (i = 0; i < M; ++i) px[i] = {_sum(f'p[{r}] * x[{pt_m(r)}]' for r in N)};")
-    w("    for (i = 0; i < M; ++i) if (!(px[i] > 0.0) || !(px[i] * px[i] > dt2 * nx[i])) return 0;   /* (40) */")
+    w("    /* (40): p^T x_i > tol |p| |x_i| (> 0 follows: dt2 nx >= 0); false for NaN */")
+    w("    for (i = 0; i < M; ++i) if (!(px[i] * fabs(px[i]) > dt2 * nx[i])) return 0;")
     w("    motion(L, lam, lamn_eps, u, p, U, t);")
     w("    for (i = 0; i < M; ++i) {   /* q = U a_i x_i + t, b_i = y_i^T q / |y_i|^2, e = q - b_i y_i */")
     w("        const double " + ", ".join(f"x{r} = x[{pt_m(r)}]" for r in N) + ";")
@@ -436,6 +437,16 @@ def jacobi_code(n: int) -> str:
         w(f"    sigma[{k}] = sqrt({_sum(f'A[{r * n + k}] * A[{r * n + k}]' for r in R)});")
     if n == 3:
         w("sort:")
+    if n == 3:
+        w("    /* sort by sigma, ascending, moving V's columns along: compare-swap (0, 1), (1, 2), (0, 1) */")
+        for i, j in ((0, 1), (1, 2), (0, 1)):
+            w(f"    if (sigma[{j}] < sigma[{i}]) {{")
+            w(f"        double s = sigma[{i}]; sigma[{i}] = sigma[{j}]; sigma[{j}] = s;")
+            for r in R:
+                w(f"        s = V[{r * n + i}]; V[{r * n + i}] = V[{r * n + j}]; V[{r * n + j}] = s;")
+            w("    }")
+        w("}")
+        return "\n".join(L) + "\n"
     w("    /* selection sort by sigma, ascending, moving V's columns along */")
     w("    for (i = 0; i < N - 1; ++i) {")
     w("        int best = i;")
@@ -671,7 +682,8 @@ static void motion(const double L[N * N], double lam, double lamn_eps, const dou
 /* zero the solution slots k.. (the result never holds stale or partial solutions) */
 static void clear_from(snm_result_n{n} *out, int k)
 {{
-    if (k < SNM_N{n}_MAXSOL) memset(&out->sol[k], 0, (size_t)(SNM_N{n}_MAXSOL - k) * sizeof out->sol[0]);
+    if (k <= 0) memset(out->sol, 0, sizeof out->sol);   /* constant sizes: inlined stores */
+    else if (k == 1) memset(&out->sol[1], 0, sizeof out->sol[1]);
 }}
 
 static int fail(snm_result_n{n} *out, int status)
@@ -812,7 +824,7 @@ static int from_L(const double *x, const double *y, int m, snm_result_n{n} *out,
     /* (15) on L0 = L / scale, scale = |det L0|^(-1/n) > 0 (the SVD need not wait for it) */
     svd_jacobi(L0, out->sigma, V);
     for (k = 0; k < N; ++k) out->sigma[k] *= scale;
-    for (k = 0; k < N * N; ++k) out->L[k] = L0[k] * scale;
+{scale_L_code}
     /* (16), (48): all singular values equal */
     if (out->sigma[N - 1] - out->sigma[0] <= tol_eq * out->sigma[N - 1]) {{
         out->kase = eps == 1 ? SNM_CASE_PURE_ROTATION : SNM_CASE_III;
@@ -1718,6 +1730,7 @@ def generate(n: int, sympy_version: str | None = None) -> dict[str, str]:
                           col_norm_code="" if n == 3 else COL_NORM_C,
                           accept_code=accept_code(n),
                           start_code=start_n3_code() if n == 3 else "",
+                          scale_L_code="\n".join(f"    out->L[{k}] = L0[{k}] * scale;" for k in range(n * n)),
                           jacobi_code=jacobi_code(n),
                           candidates_code=candidates_code(n),
                           solve_code=SOLVE_N3_C if n == 3 else

@@ -254,14 +254,24 @@ static void svd_jacobi(const double L[N * N], double sigma[N], double V[N * N])
     sigma[1] = sqrt(A[1] * A[1] + A[4] * A[4] + A[7] * A[7]);
     sigma[2] = sqrt(A[2] * A[2] + A[5] * A[5] + A[8] * A[8]);
 sort:
-    /* selection sort by sigma, ascending, moving V's columns along */
-    for (i = 0; i < N - 1; ++i) {
-        int best = i;
-        for (j = i + 1; j < N; ++j) if (sigma[j] < sigma[best]) best = j;
-        if (best != i) {
-            double s = sigma[i]; sigma[i] = sigma[best]; sigma[best] = s;
-            for (r = 0; r < N; ++r) { s = V[r * N + i]; V[r * N + i] = V[r * N + best]; V[r * N + best] = s; }
-        }
+    /* sort by sigma, ascending, moving V's columns along: compare-swap (0, 1), (1, 2), (0, 1) */
+    if (sigma[1] < sigma[0]) {
+        double s = sigma[0]; sigma[0] = sigma[1]; sigma[1] = s;
+        s = V[0]; V[0] = V[1]; V[1] = s;
+        s = V[3]; V[3] = V[4]; V[4] = s;
+        s = V[6]; V[6] = V[7]; V[7] = s;
+    }
+    if (sigma[2] < sigma[1]) {
+        double s = sigma[1]; sigma[1] = sigma[2]; sigma[2] = s;
+        s = V[1]; V[1] = V[2]; V[2] = s;
+        s = V[4]; V[4] = V[5]; V[5] = s;
+        s = V[7]; V[7] = V[8]; V[8] = s;
+    }
+    if (sigma[1] < sigma[0]) {
+        double s = sigma[0]; sigma[0] = sigma[1]; sigma[1] = s;
+        s = V[0]; V[0] = V[1]; V[1] = s;
+        s = V[3]; V[3] = V[4]; V[4] = s;
+        s = V[6]; V[6] = V[7]; V[7] = s;
     }
 }
 
@@ -537,7 +547,8 @@ static int solve_candidate(const double x[N * M], const double y[N * M], const d
     double px[M], a[M], b[M], ee[M], sz[M], U[N * N], t[N], res2 = 0.0, g, w;
     int i;
     for (i = 0; i < M; ++i) px[i] = p[0] * x[i] + p[1] * x[M + i] + p[2] * x[2 * M + i];
-    for (i = 0; i < M; ++i) if (!(px[i] > 0.0) || !(px[i] * px[i] > dt2 * nx[i])) return 0;   /* (40) */
+    /* (40): p^T x_i > tol |p| |x_i| (> 0 follows: dt2 nx >= 0); false for NaN */
+    for (i = 0; i < M; ++i) if (!(px[i] * fabs(px[i]) > dt2 * nx[i])) return 0;
     motion(L, lam, lamn_eps, u, p, U, t);
     for (i = 0; i < M; ++i) {   /* q = U a_i x_i + t, b_i = y_i^T q / |y_i|^2, e = q - b_i y_i */
         const double x0 = x[i], x1 = x[M + i], x2 = x[2 * M + i];
@@ -590,7 +601,8 @@ static int solve_candidate(const double x[N * M], const double y[N * M], const d
 /* zero the solution slots k.. (the result never holds stale or partial solutions) */
 static void clear_from(snm_result_n3 *out, int k)
 {
-    if (k < SNM_N3_MAXSOL) memset(&out->sol[k], 0, (size_t)(SNM_N3_MAXSOL - k) * sizeof out->sol[0]);
+    if (k <= 0) memset(out->sol, 0, sizeof out->sol);   /* constant sizes: inlined stores */
+    else if (k == 1) memset(&out->sol[1], 0, sizeof out->sol[1]);
 }
 
 static int fail(snm_result_n3 *out, int status)
@@ -731,7 +743,15 @@ static int from_L(const double *x, const double *y, int m, snm_result_n3 *out,
     /* (15) on L0 = L / scale, scale = |det L0|^(-1/n) > 0 (the SVD need not wait for it) */
     svd_jacobi(L0, out->sigma, V);
     for (k = 0; k < N; ++k) out->sigma[k] *= scale;
-    for (k = 0; k < N * N; ++k) out->L[k] = L0[k] * scale;
+    out->L[0] = L0[0] * scale;
+    out->L[1] = L0[1] * scale;
+    out->L[2] = L0[2] * scale;
+    out->L[3] = L0[3] * scale;
+    out->L[4] = L0[4] * scale;
+    out->L[5] = L0[5] * scale;
+    out->L[6] = L0[6] * scale;
+    out->L[7] = L0[7] * scale;
+    out->L[8] = L0[8] * scale;
     /* (16), (48): all singular values equal */
     if (out->sigma[N - 1] - out->sigma[0] <= tol_eq * out->sigma[N - 1]) {
         out->kase = eps == 1 ? SNM_CASE_PURE_ROTATION : SNM_CASE_III;

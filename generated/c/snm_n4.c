@@ -440,7 +440,8 @@ static int solve_candidate(const double x[N * M], const double y[N * M], const d
     double px[M], a[M], b[M], ee[M], sz[M], U[N * N], t[N], res2 = 0.0, g, w;
     int i;
     for (i = 0; i < M; ++i) px[i] = p[0] * x[i] + p[1] * x[M + i] + p[2] * x[2 * M + i] + p[3] * x[3 * M + i];
-    for (i = 0; i < M; ++i) if (!(px[i] > 0.0) || !(px[i] * px[i] > dt2 * nx[i])) return 0;   /* (40) */
+    /* (40): p^T x_i > tol |p| |x_i| (> 0 follows: dt2 nx >= 0); false for NaN */
+    for (i = 0; i < M; ++i) if (!(px[i] * fabs(px[i]) > dt2 * nx[i])) return 0;
     motion(L, lam, lamn_eps, u, p, U, t);
     for (i = 0; i < M; ++i) {   /* q = U a_i x_i + t, b_i = y_i^T q / |y_i|^2, e = q - b_i y_i */
         const double x0 = x[i], x1 = x[M + i], x2 = x[2 * M + i], x3 = x[3 * M + i];
@@ -506,7 +507,8 @@ static int solve_candidate(const double x[N * M], const double y[N * M], const d
 /* zero the solution slots k.. (the result never holds stale or partial solutions) */
 static void clear_from(snm_result_n4 *out, int k)
 {
-    if (k < SNM_N4_MAXSOL) memset(&out->sol[k], 0, (size_t)(SNM_N4_MAXSOL - k) * sizeof out->sol[0]);
+    if (k <= 0) memset(out->sol, 0, sizeof out->sol);   /* constant sizes: inlined stores */
+    else if (k == 1) memset(&out->sol[1], 0, sizeof out->sol[1]);
 }
 
 static int fail(snm_result_n4 *out, int status)
@@ -647,7 +649,22 @@ static int from_L(const double *x, const double *y, int m, snm_result_n4 *out,
     /* (15) on L0 = L / scale, scale = |det L0|^(-1/n) > 0 (the SVD need not wait for it) */
     svd_jacobi(L0, out->sigma, V);
     for (k = 0; k < N; ++k) out->sigma[k] *= scale;
-    for (k = 0; k < N * N; ++k) out->L[k] = L0[k] * scale;
+    out->L[0] = L0[0] * scale;
+    out->L[1] = L0[1] * scale;
+    out->L[2] = L0[2] * scale;
+    out->L[3] = L0[3] * scale;
+    out->L[4] = L0[4] * scale;
+    out->L[5] = L0[5] * scale;
+    out->L[6] = L0[6] * scale;
+    out->L[7] = L0[7] * scale;
+    out->L[8] = L0[8] * scale;
+    out->L[9] = L0[9] * scale;
+    out->L[10] = L0[10] * scale;
+    out->L[11] = L0[11] * scale;
+    out->L[12] = L0[12] * scale;
+    out->L[13] = L0[13] * scale;
+    out->L[14] = L0[14] * scale;
+    out->L[15] = L0[15] * scale;
     /* (16), (48): all singular values equal */
     if (out->sigma[N - 1] - out->sigma[0] <= tol_eq * out->sigma[N - 1]) {
         out->kase = eps == 1 ? SNM_CASE_PURE_ROTATION : SNM_CASE_III;
