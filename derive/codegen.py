@@ -300,7 +300,6 @@ def accept_code(n: int) -> str:
         w("    memcpy(s->p, p, sizeof s->p);")
         w("    return 1;")
         w("}")
-    sq = lambda v, r: f"{v}[{pt_m(r)}] * {v}[{pt_m(r)}]"
     pt_m = lambda r: f"{r} * M + i" if r > 1 else ("M + i" if r == 1 else "i")
     w("")
     w("/* The solve path (m = M, y given, not from a map): (40), (37) and every")
@@ -437,7 +436,6 @@ def jacobi_code(n: int) -> str:
         w(f"    sigma[{k}] = sqrt({_sum(f'A[{r * n + k}] * A[{r * n + k}]' for r in R)});")
     if n == 3:
         w("sort:")
-    if n == 3:
         w("    /* sort by sigma, ascending, moving V's columns along: compare-swap (0, 1), (1, 2), (0, 1) */")
         for i, j in ((0, 1), (1, 2), (0, 1)):
             w(f"    if (sigma[{j}] < sigma[{i}]) {{")
