@@ -307,17 +307,32 @@ def accept_code(n: int) -> str:
     w(" * do, with nx[i] = |x_i|^2 and iyy[i] = 1 / |y_i|^2 from the front; 1 and *s")
     w(" * filled if it is a solution.  The loops over the points run along the rows")
     w(" * of x and y; the main one has no branch (a compiler may vectorise it). */")
-    w("static int solve_candidate(const double x[N * M], const double y[N * M], const double nx[M],")
-    w("                           const double iyy[M], const double L[N * N], double lam, double lamn_eps,")
-    w(f"                           const double u[N], const double p[N], double tol, snm_solution_n{n} *s)")
+    w("typedef struct {")
+    w("    double px[M], U[N * N], t[N];")
+    w("} snm_cstate;")
+    w("")
+    w("/* solve_candidate in two phases (snm_solve_batch_n3 interleaves them across")
+    w(" * problems): (40) with px[i] = p^T x_i, then (37) */")
+    w("static int cand_depths(const double x[N * M], const double nx[M], const double L[N * N], double lam,")
+    w("                       double lamn_eps, const double u[N], const double p[N], snm_cstate *cs)")
     w("{")
-    w(f"    const double dt2 = SNM_TOL_DEPTH * SNM_TOL_DEPTH * ({_sum(f'p[{r}] * p[{r}]' for r in N)}), tol2 = tol * tol;")
-    w("    double px[M], a[M], b[M], ee[M], sz[M], U[N * N], t[N], res2 = 0.0, g, w;")
+    w(f"    const double dt2 = SNM_TOL_DEPTH * SNM_TOL_DEPTH * ({_sum(f'p[{r}] * p[{r}]' for r in N)});")
+    w("    double *px = cs->px;")
     w("    int i;")
     w(f"    for (i = 0; i < M; ++i) px[i] = {_sum(f'p[{r}] * x[{pt_m(r)}]' for r in N)};")
     w("    /* (40): p^T x_i > tol |p| |x_i| (> 0 follows: dt2 nx >= 0); false for NaN */")
     w("    for (i = 0; i < M; ++i) if (!(px[i] * fabs(px[i]) > dt2 * nx[i])) return 0;")
-    w("    motion(L, lam, lamn_eps, u, p, U, t);")
+    w("    motion(L, lam, lamn_eps, u, p, cs->U, cs->t);")
+    w("    return 1;")
+    w("}")
+    w("")
+    w("/* the second phase: every condition of (1) for (U, t, p) of cand_depths */")
+    w("static int cand_check(const double x[N * M], const double y[N * M], const double iyy[M], const double p[N],")
+    w(f"                      double tol, const snm_cstate *cs, snm_solution_n{n} *s)")
+    w("{")
+    w("    const double tol2 = tol * tol, *px = cs->px, *U = cs->U, *t = cs->t;")
+    w("    double a[M], b[M], ee[M], sz[M], res2 = 0.0, g, w;")
+    w("    int i;")
     w("    for (i = 0; i < M; ++i) {   /* q = U a_i x_i + t, b_i = y_i^T q / |y_i|^2, e = q - b_i y_i */")
     w("        const double " + ", ".join(f"x{r} = x[{pt_m(r)}]" for r in N) + ";")
     w("        const double " + ", ".join(f"y{r} = y[{pt_m(r)}]" for r in N) + ";")
@@ -344,13 +359,21 @@ def accept_code(n: int) -> str:
             w(f"    g = fabs({_sum(f'U[{k * n + r}] * U[{k * n + c}]' for k in N)}{d});")
             w("    if (!(g <= tol)) return 0;")
             w("    w = g > w ? g : w;")
-    w("    memcpy(s->U, U, sizeof U);")
-    w("    memcpy(s->t, t, sizeof t);")
+    w("    memcpy(s->U, U, sizeof s->U);")
+    w("    memcpy(s->t, t, sizeof s->t);")
     w("    memcpy(s->p, p, sizeof s->p);")
     w("    memcpy(s->alpha, a, sizeof a);")
     w("    memcpy(s->beta, b, sizeof b);")
     w("    s->residual = w;")
     w("    return 1;")
+    w("}")
+    w("")
+    w("static int solve_candidate(const double x[N * M], const double y[N * M], const double nx[M],")
+    w("                           const double iyy[M], const double L[N * N], double lam, double lamn_eps,")
+    w(f"                           const double u[N], const double p[N], double tol, snm_solution_n{n} *s)")
+    w("{")
+    w("    snm_cstate cs;")
+    w("    return cand_depths(x, nx, L, lam, lamn_eps, u, p, &cs) && cand_check(x, y, iyy, p, tol, &cs, s);")
     w("}")
     return "\n".join(L) + "\n"
 
@@ -362,20 +385,20 @@ def jacobi_code(n: int) -> str:
     R = range(n)
     L = []
     w = L.append
-    w("static void svd_jacobi(const double L[N * N], double sigma[N], double V[N * N])")
-    w("{")
-    w("    double A[N * N];")
-    w("    int sweep, i, j, r;")
     if n == 3:
-        w("    start_n3(L, V);")
+        w("/* After start_n3, the rotations of a sweep are as a rule all tiny (|tan| < 1e-9):")
+        w(" * then they are applied at once to first order, V (I + T) with T skew of the")
+        w(" * tangents g / (b - a) (dropped: O(tan^2) < 1e-18, below rounding), which ends")
+        w(" * the iteration as the stopping rule of the sweeps in svd_jacobi would.  1 if so")
+        w(" * (V, sigma set), else 0 with A = L V for the sweeps. */")
+        w("SNM_INLINE int oneshot_n3(const double L[N * N], double V[N * N], double A[N * N], double sigma[N])")
+        w("{")
+        w("    int r;")
         w("    for (r = 0; r < N; ++r) {   /* A = L V */")
         for k in R:
             w(f"        A[r * N + {k}] = {_sum(f'L[r * N + {c}] * V[{c * n + k}]' for c in R)};")
         w("    }")
-        w("    {   /* after the start, the rotations of a sweep are as a rule all tiny (|tan| < 1e-9);")
-        w("         * then they are applied at once to first order, V (I + T) with T skew of the")
-        w("         * tangents g / (b - a) (dropped: O(tan^2) < 1e-18, below rounding), which ends")
-        w("         * the iteration as the stopping rule of the sweeps below would */")
+        w("    {")
         for i, j in ((0, 1), (0, 2), (1, 2)):
             w(f"        const double g{i}{j} = {_sum(f'A[{r * n + i}] * A[{r * n + j}]' for r in R)};")
         for i in R:
@@ -394,13 +417,27 @@ def jacobi_code(n: int) -> str:
         w("            sigma[0] = sqrt(a0 - t01 * g01 - t02 * g02);")
         w("            sigma[1] = sqrt(a1 + t01 * g01 - t12 * g12);")
         w("            sigma[2] = sqrt(a2 + t02 * g02 + t12 * g12);")
-        w("            goto sort;")
+        w("            return 1;")
         w("        }")
         w("    }")
-    else:
-        w("    memcpy(A, L, sizeof A);")
-        w("    for (r = 0; r < N * N; ++r) V[r] = 0.0;")
-        w("    for (r = 0; r < N; ++r) V[r * N + r] = 1.0;")
+        w("    return 0;")
+        w("}")
+        w("")
+        w("/* sort by sigma, ascending, moving V's columns along: compare-swap (0, 1), (1, 2), (0, 1) */")
+        w("SNM_INLINE void sort3(double sigma[N], double V[N * N])")
+        w("{")
+        for i, j in ((0, 1), (1, 2), (0, 1)):
+            w(f"    if (sigma[{j}] < sigma[{i}]) {{")
+            w(f"        double s = sigma[{i}]; sigma[{i}] = sigma[{j}]; sigma[{j}] = s;")
+            for r in R:
+                w(f"        s = V[{r * n + i}]; V[{r * n + i}] = V[{r * n + j}]; V[{r * n + j}] = s;")
+            w("    }")
+        w("}")
+        w("")
+    w("/* the sweeps on A = L V (V the start), then sigma = the column norms of A */")
+    w("static void jacobi_sweeps(double A[N * N], double V[N * N], double sigma[N])")
+    w("{")
+    w("    int sweep, i, j;")
     w("    for (sweep = 0; sweep < 60; ++sweep) {")
     w("        int rotated = 0;")
     w("        double maxtt = 0.0;")
@@ -434,17 +471,22 @@ def jacobi_code(n: int) -> str:
     w("    }")
     for k in R:
         w(f"    sigma[{k}] = sqrt({_sum(f'A[{r * n + k}] * A[{r * n + k}]' for r in R)});")
+    w("}")
+    w("")
+    w("static void svd_jacobi(const double L[N * N], double sigma[N], double V[N * N])")
+    w("{")
+    w("    double A[N * N];")
     if n == 3:
-        w("sort:")
-        w("    /* sort by sigma, ascending, moving V's columns along: compare-swap (0, 1), (1, 2), (0, 1) */")
-        for i, j in ((0, 1), (1, 2), (0, 1)):
-            w(f"    if (sigma[{j}] < sigma[{i}]) {{")
-            w(f"        double s = sigma[{i}]; sigma[{i}] = sigma[{j}]; sigma[{j}] = s;")
-            for r in R:
-                w(f"        s = V[{r * n + i}]; V[{r * n + i}] = V[{r * n + j}]; V[{r * n + j}] = s;")
-            w("    }")
+        w("    start_n3(L, V);")
+        w("    if (!oneshot_n3(L, V, A, sigma)) jacobi_sweeps(A, V, sigma);")
+        w("    sort3(sigma, V);")
         w("}")
         return "\n".join(L) + "\n"
+    w("    int i, j, r;")
+    w("    memcpy(A, L, sizeof A);")
+    w("    for (r = 0; r < N * N; ++r) V[r] = 0.0;")
+    w("    for (r = 0; r < N; ++r) V[r * N + r] = 1.0;")
+    w("    jacobi_sweeps(A, V, sigma);")
     w("    /* selection sort by sigma, ascending, moving V's columns along */")
     w("    for (i = 0; i < N - 1; ++i) {")
     w("        int best = i;")
@@ -470,8 +512,7 @@ def candidates_code(n: int) -> str:
     w("    /* candidate ncand-1-k is candidate k negated in (w_1, w_2), hence (-u, -p)")
     w("     * with the same U: the sign of p^T x_0 decides which of the two can pass (40) */")
     w("    {")
-    w("        int keep[2], nkeep = 0, j, acc[2] = {0, 0};")
-    w("        const double tol_res = 100.0 * tol_eq > SNM_TOL_RES ? 100.0 * tol_eq : SNM_TOL_RES;")
+    w("        int keep[2], nkeep = 0, j;")
     w("        for (k = 0; k < ncand / 2; ++k) {")
     w("            const double pa = sc[6] * wv[k][0], pb = sc[7] * wv[k][1];")
     w(f"            const double v = {_sum(f'(V[{r * n}] * pa + V[{r * n + n - 1}] * pb) * {pt(r)}' for r in R)};")
@@ -483,24 +524,12 @@ def candidates_code(n: int) -> str:
     w("            keep[0] = k0 < k1 ? k0 : k1;")
     w("            keep[1] = k0 < k1 ? k1 : k0;")
     w("        }")
-    w("        for (j = 0; j < nkeep && out->nsol < SNM_N%d_MAXSOL; ++j) {" % n)
-    w("            double u[N], p[N], U[N * N], t[N];")
+    w("        cd->n = nkeep;")
+    w("        for (j = 0; j < nkeep; ++j) {")
     w("            const double ua = wv[keep[j]][0], ub = wv[keep[j]][1], pa = sc[6] * ua, pb = sc[7] * ub;")
     w("            /* (31), (51), (37): a = (g1 w1, g2 w2, 0..), b = (w1, w2, 0..), p = V^T a, u = V^T b */")
     for r in R:
-        w(f"            u[{r}] = V[{r * n}] * ua + V[{r * n + n - 1}] * ub; p[{r}] = V[{r * n}] * pa + V[{r * n + n - 1}] * pb;")
-    w("            if (pts) {   /* the solve path: candidate j into slot j (no store waits for the other) */")
-    w("                acc[j] = solve_candidate(x, y, pts, pts + M, L, sc[0], sc[1], u, p, tol_res, &out->sol[j]);")
-    w("                continue;")
-    w("            }")
-    w("            if (!(careful ? depths_ok_careful(x, m, p) : depths_ok(x, m, p))) continue;   /* (40) first: p alone, before U and t */")
-    w("            motion(L, sc[0], sc[1], u, p, U, t);")
-    w("            if ((careful ? accept_careful : accept)(x, y, m, L, out->from_map, U, t, p, tol_eq, &out->sol[out->nsol]))")
-    w("                out->nsol++;")
-    w("        }")
-    w("        if (pts) {")
-    w("            if (!acc[0] && acc[1]) out->sol[0] = out->sol[1];")
-    w("            out->nsol = acc[0] + acc[1];")
+        w(f"            cd->u[j][{r}] = V[{r * n}] * ua + V[{r * n + n - 1}] * ub; cd->p[j][{r}] = V[{r * n}] * pa + V[{r * n + n - 1}] * pb;")
     w("        }")
     w("    }")
     return "\n".join(L) + "\n"
@@ -580,6 +609,13 @@ typedef struct {{
  * length are accepted (lengths far from 1 are handled by exact power-of-2
  * rescaling; a solution whose depths overflow double is dropped). */
 int snm_solve_n{n}(const double x[{nm}], const double y[{nm}], snm_result_n{n} *out);
+
+/* count problems in one call: problem k is x + k * {nm}, y + k * {nm} (the
+ * layout above), its result out[k], which is bitwise what snm_solve_n{n}
+ * writes for it (out[k].status is its return value).  Returns 0, or
+ * SNM_NULL_ARGUMENT (a NULL pointer with count > 0), SNM_BAD_COUNT
+ * (count < 0) before touching out.  {batch_note} */
+int snm_solve_batch_n{n}(int count, const double *x, const double *y, snm_result_n{n} *out);
 
 /* A member of a family result: pure rotation takes param = p (any vector with
  * p^T x_i > 0), case III param = u (non-zero, u^T x_i < 0 after
@@ -807,20 +843,21 @@ int snm_map_family_member_n{n}(const snm_result_n{n} *res, const double *x, cons
     return member(res, x, y, m, param, sol);
 }}
 
-/* From the map L = L0 scale (|det L| = 1, L x_i a positive multiple of y_i) on:
- * (15) to (51).  out->eps, tol_eq, tol_kappa, from_map are set.  careful: some
- * x_i or y_i has a squared length that is not SNM_MODERATE (decompose only;
- * solve rescales its columns), so the depth checks scale such points exactly.
- * pts (solve only, m = M): |x_i|^2 in pts[0..M-1], 1 / |y_i|^2 in pts[M..2M-1]. */
-static int from_L(const double *x, const double *y, int m, snm_result_n{n} *out,
-                  const double L0[N * N], double scale, int careful, const double *pts)
+/* the candidates of (49)-(51) left for the checks: at most two, (u, p) each */
+typedef struct {{
+    int n;
+    double u[2][N], p[2][N], lam, lamn_eps, tol_res;
+}} snm_cands_n{n};
+
+/* From the SVD of L0 = L / scale (sigma in out->sigma, V) to the candidates:
+ * (16)-(51) but the candidates' checks.  0 with *cd filled, or the final
+ * return value (a family, a status). */
+static int decide(const double *x, const double *y, int m, snm_result_n{n} *out,
+                  const double L0[N * N], double scale, const double V[N * N], snm_cands_n{n} *cd)
 {{
-    double V[N * N], sc[8], delta, d1, d2, q[N], wv[4][2];
-    const double *L = out->L;
+    double sc[8], delta, d1, d2, q[N], wv[4][2];
     int k, r, ncand = 0, eps = out->eps;
     double tol_eq = out->tol_eq, tol_kappa = out->tol_kappa;
-    /* (15) on L0 = L / scale, scale = |det L0|^(-1/n) > 0 (the SVD need not wait for it) */
-    svd_jacobi(L0, out->sigma, V);
     for (k = 0; k < N; ++k) out->sigma[k] *= scale;
 {scale_L_code}
     /* (16), (48): all singular values equal */
@@ -847,6 +884,9 @@ static int from_L(const double *x, const double *y, int m, snm_result_n{n} *out,
     d1 = out->sigma[0];
     d2 = out->sigma[N - 1];
     closed_form_scalars(delta, d1, d2, (double)eps, sc);
+    cd->lam = sc[0];
+    cd->lamn_eps = sc[1];
+    cd->tol_res = 100.0 * tol_eq > SNM_TOL_RES ? 100.0 * tol_eq : SNM_TOL_RES;
     if (fabs(sc[2] - 1.0) <= tol_kappa) {{              /* case I (38) */
         out->kase = SNM_CASE_I;
         wv[0][0] = 1.0; wv[0][1] = 0.0; wv[1][0] = -1.0; wv[1][1] = 0.0; ncand = 2;
@@ -859,10 +899,55 @@ static int from_L(const double *x, const double *y, int m, snm_result_n{n} *out,
         wv[0][0] = w1; wv[0][1] = w2; wv[1][0] = w1; wv[1][1] = -w2;
         wv[2][0] = -w1; wv[2][1] = w2; wv[3][0] = -w1; wv[3][1] = -w2; ncand = 4;
     }}
-{candidates_code}    if (out->nsol == 0) return fail(out, SNM_NO_POSITIVE_DEPTHS);
+{candidates_code}    return 0;
+}}
+
+/* After the candidates' checks: the solve path (pts) has checked candidate j
+ * into slot j (acc[j] = 1 if it is a solution); decompose's candidates are
+ * checked here, on all m points, into the next free slot.  The final status. */
+static int finish(const double *x, const double *y, int m, snm_result_n{n} *out, int careful,
+                  const snm_cands_n{n} *cd, const int acc[2], const double *pts)
+{{
+    int j;
+    if (pts) {{
+        if (!acc[0] && acc[1]) out->sol[0] = out->sol[1];
+        out->nsol = acc[0] + acc[1];
+    }} else
+        for (j = 0; j < cd->n && out->nsol < SNM_N{n}_MAXSOL; ++j) {{
+            double U[N * N], t[N];
+            /* (40) first: p alone, before U and t */
+            if (!(careful ? depths_ok_careful(x, m, cd->p[j]) : depths_ok(x, m, cd->p[j]))) continue;
+            motion(out->L, cd->lam, cd->lamn_eps, cd->u[j], cd->p[j], U, t);
+            if ((careful ? accept_careful : accept)(x, y, m, out->L, out->from_map, U, t, cd->p[j], out->tol_eq,
+                                                    &out->sol[out->nsol]))
+                out->nsol++;
+        }}
+    if (out->nsol == 0) return fail(out, SNM_NO_POSITIVE_DEPTHS);
     out->status = out->nsol;
     clear_from(out, out->nsol);
     return out->nsol;
+}}
+
+/* From the map L = L0 scale (|det L| = 1, L x_i a positive multiple of y_i) on:
+ * (15) to (51).  out->eps, tol_eq, tol_kappa, from_map are set.  careful: some
+ * x_i or y_i has a squared length that is not SNM_MODERATE (decompose only;
+ * solve rescales its columns), so the depth checks scale such points exactly.
+ * pts (solve only, m = M): |x_i|^2 in pts[0..M-1], 1 / |y_i|^2 in pts[M..2M-1]. */
+static int from_L(const double *x, const double *y, int m, snm_result_n{n} *out,
+                  const double L0[N * N], double scale, int careful, const double *pts)
+{{
+    double V[N * N];
+    snm_cands_n{n} cd;
+    int j, rv, acc[2] = {{0, 0}};
+    /* (15) on L0 = L / scale, scale = |det L0|^(-1/n) > 0 (the SVD need not wait for it) */
+    svd_jacobi(L0, out->sigma, V);
+    rv = decide(x, y, m, out, L0, scale, V, &cd);
+    if (rv != 0) return rv;
+    if (pts)   /* the solve path: candidate j into slot j (no store waits for the other) */
+        for (j = 0; j < cd.n; ++j)
+            acc[j] = solve_candidate(x, y, pts, pts + M, out->L, cd.lam, cd.lamn_eps, cd.u[j], cd.p[j], cd.tol_res,
+                                     &out->sol[j]);
+    return finish(x, y, m, out, careful, &cd, acc, pts);
 }}
 
 {solve_code}/* Scale each column of v (N x M) by a power of 2 (exact: directions and all
@@ -916,6 +1001,7 @@ int snm_solve_n{n}(const double x[{nm}], const double y[{nm}], snm_result_n{n} *
     return out->nsol;
 }}
 
+{batch_code}
 /* The map entry point: L given (any non-zero scale, either sign), the
  * directions x_i (N x m, row-major with stride m, m >= 1) and optionally
  * their matches y_i (same layout; NULL: y_i is L x_i).  The sign of L is
@@ -1059,6 +1145,79 @@ SOLVE_LU_C = r"""static int solve_core(const double x[{nm}], const double y[{nm}
 
 """
 
+BATCH_LOOP_C = r"""/* the batch entry point: one problem after the other */
+int snm_solve_batch_n{n}(int count, const double *x, const double *y, snm_result_n{n} *out)
+{{
+    int k;
+    if (count < 0) return SNM_BAD_COUNT;
+    if (count > 0 && (!x || !y || !out)) return SNM_NULL_ARGUMENT;
+    for (k = 0; k < count; ++k) (void)snm_solve_n{n}(x + (size_t)k * N * M, y + (size_t)k * N * M, out + k);
+    return 0;
+}}
+"""
+
+BATCH_N3_C = r"""/* Two problems in lockstep: each step of the solve (the same functions as
+ * snm_solve_n3 calls, in the same order, so bitwise the same results) runs for
+ * both before the next, and their independent dependency chains overlap.  A
+ * problem whose columns need rescaling is solved again by snm_solve_n3; a
+ * final status from the front or from decide() is already in its result. */
+static void solve_pair(const double *x0, const double *y0, snm_result_n3 *out0,
+                       const double *x1, const double *y1, snm_result_n3 *out1)
+{
+    const double *x[2], *y[2];
+    snm_result_n3 *out[2];
+    double L0[2][N * N], pts[2][2 * M], scale[2], V[2][N * N], A[2][N * N];
+    snm_start3 st[2];
+    snm_cands_n3 cd[2];
+    snm_cstate cs[2][2];
+    int l, j, go[2], again[2], acc[2][2] = {{0, 0}, {0, 0}};
+    x[0] = x0; x[1] = x1; y[0] = y0; y[1] = y1; out[0] = out0; out[1] = out1;
+    for (l = 0; l < 2; ++l) {
+        const int rv = front_n3(x[l], y[l], out[l], L0[l], pts[l], &scale[l]);
+        go[l] = rv == 0;
+        again[l] = rv == SNM_RESCALE;
+    }
+    for (l = 0; l < 2; ++l) if (go[l]) start_cubic(L0[l], &st[l]);
+    for (l = 0; l < 2; ++l) if (go[l] && st[l].ok) start_trig(&st[l]);
+    for (l = 0; l < 2; ++l) if (go[l] && st[l].ok) start_vecs(&st[l]);
+    for (l = 0; l < 2; ++l) if (go[l]) start_orth(&st[l], V[l]);
+    for (l = 0; l < 2; ++l)   /* as a rule one shot; else this problem's sweeps, the other waits */
+        if (go[l] && !oneshot_n3(L0[l], V[l], A[l], out[l]->sigma)) jacobi_sweeps(A[l], V[l], out[l]->sigma);
+    for (l = 0; l < 2; ++l)
+        if (go[l]) {
+            sort3(out[l]->sigma, V[l]);
+            go[l] = decide(x[l], y[l], M, out[l], L0[l], scale[l], V[l], &cd[l]) == 0;
+        }
+    for (j = 0; j < 2; ++j)   /* solve_candidate's two phases, each for all (up to four) candidates */
+        for (l = 0; l < 2; ++l)
+            if (go[l] && j < cd[l].n)
+                acc[l][j] = cand_depths(x[l], pts[l], out[l]->L, cd[l].lam, cd[l].lamn_eps, cd[l].u[j], cd[l].p[j],
+                                        &cs[l][j]);
+    for (j = 0; j < 2; ++j)
+        for (l = 0; l < 2; ++l)
+            if (acc[l][j])
+                acc[l][j] = cand_check(x[l], y[l], pts[l] + M, cd[l].p[j], cd[l].tol_res, &cs[l][j], &out[l]->sol[j]);
+    for (l = 0; l < 2; ++l) {
+        if (go[l]) (void)finish(x[l], y[l], M, out[l], 0, &cd[l], acc[l], pts[l]);
+        if (again[l]) (void)snm_solve_n3(x[l], y[l], out[l]);
+    }
+}
+
+/* the batch entry point: two problems at a time (solve_pair) */
+int snm_solve_batch_n3(int count, const double *x, const double *y, snm_result_n3 *out)
+{
+    int k;
+    if (count < 0) return SNM_BAD_COUNT;
+    if (count > 0 && (!x || !y || !out)) return SNM_NULL_ARGUMENT;
+    for (k = 0; k + 1 < count; k += 2)
+        solve_pair(x + (size_t)k * N * M, y + (size_t)k * N * M, out + k,
+                   x + (size_t)(k + 1) * N * M, y + (size_t)(k + 1) * N * M, out + k + 1);
+    if (k < count) (void)snm_solve_n3(x + (size_t)k * N * M, y + (size_t)k * N * M, out + k);
+    return 0;
+}
+"""
+
+
 def trig_fits():
     """The start's cos(phi), sin(phi), phi = acos(r) / 3, as polynomials: with
     z = sqrt((1 + r) / 2) = cos(3 phi / 2) in [0, 1] and t = 2 z - 1,
@@ -1167,35 +1326,58 @@ SNM_INLINE int eigvec3(const double s[6], double lam, double v[3])
  * S = L^T L for its largest and smallest eigenvalues in closed form
  * (trigonometric roots of the characteristic cubic, the trigonometry by
  * SNM_F, SNM_G), orthonormalised, as the columns 2 and 0 of V; the identity
- * when that fails. */
-static void start_n3(const double L[9], double V[9])
+ * when that fails.  In four steps on a state, so that snm_solve_batch_n3 can
+ * run them for two problems side by side: start_n3 is the four in a row. */
+typedef struct {
+    double s[6], q, pp, r, c, sn, v1[3], v3[3];
+    int ok;
+} snm_start3;
+
+/* S, its mean eigenvalue q, pp = sqrt(|S - q I|_F^2 / 6), r = det((S - q I) / pp) / 2 */
+SNM_INLINE void start_cubic(const double L[9], snm_start3 *st)
 {
-    double s[6], q, p2, pp, r, c, sn, v1[3], v3[3], d;
+    double *s = st->s, p2;
     s[0] = L[0] * L[0] + L[3] * L[3] + L[6] * L[6];
     s[1] = L[0] * L[1] + L[3] * L[4] + L[6] * L[7];
     s[2] = L[0] * L[2] + L[3] * L[5] + L[6] * L[8];
     s[3] = L[1] * L[1] + L[4] * L[4] + L[7] * L[7];
     s[4] = L[1] * L[2] + L[4] * L[5] + L[7] * L[8];
     s[5] = L[2] * L[2] + L[5] * L[5] + L[8] * L[8];
-    q = (s[0] + s[3] + s[5]) * (1.0 / 3.0);
+    st->q = (s[0] + s[3] + s[5]) * (1.0 / 3.0);
     {
-        const double b00 = s[0] - q, b11 = s[3] - q, b22 = s[5] - q, b01 = s[1], b02 = s[2], b12 = s[4];
+        const double q = st->q, b00 = s[0] - q, b11 = s[3] - q, b22 = s[5] - q, b01 = s[1], b02 = s[2], b12 = s[4];
+        double pp, r;
         p2 = b00 * b00 + b11 * b11 + b22 * b22 + 2.0 * (b01 * b01 + b02 * b02 + b12 * b12);
-        if (!(p2 > 0.0) || !(p2 < HUGE_VAL)) goto identity;
+        st->ok = p2 > 0.0 && p2 < HUGE_VAL;
+        if (!st->ok) return;
         pp = sqrt(p2 * (1.0 / 6.0));
-        /* r = det((S - q I) / pp) / 2 */
         r = (b00 * (b11 * b22 - b12 * b12) - b01 * (b01 * b22 - b12 * b02) + b02 * (b01 * b12 - b11 * b02)) /
             (2.0 * pp * pp * pp);
+        st->pp = pp;
+        st->r = r < -1.0 ? -1.0 : (r > 1.0 ? 1.0 : r);
     }
-    r = r < -1.0 ? -1.0 : (r > 1.0 ? 1.0 : r);
-    {   /* c = cos(phi), sn = sin(phi), phi = acos(r) / 3 */
-        const double z = sqrt(0.5 + 0.5 * r);
-        c = estrin(SNM_F, 17, 2.0 * z - 1.0);
-        sn = estrin(SNM_G, 19, 2.0 * z - 1.0) * sqrt(0.5 - 0.5 * r);
-    }
-    /* largest q + 2 pp cos(phi), smallest q + 2 pp cos(phi + 2 pi / 3) */
-    if (!eigvec3(s, q + 2.0 * pp * c, v3) || !eigvec3(s, q - pp * (c + 1.7320508075688772 * sn), v1))
-        goto identity;
+}
+
+/* c = cos(phi), sn = sin(phi), phi = acos(r) / 3 */
+SNM_INLINE void start_trig(snm_start3 *st)
+{
+    const double z = sqrt(0.5 + 0.5 * st->r);
+    st->c = estrin(SNM_F, 17, 2.0 * z - 1.0);
+    st->sn = estrin(SNM_G, 19, 2.0 * z - 1.0) * sqrt(0.5 - 0.5 * st->r);
+}
+
+/* the eigenvectors for the largest eigenvalue q + 2 pp cos(phi) and the smallest q + 2 pp cos(phi + 2 pi / 3) */
+SNM_INLINE void start_vecs(snm_start3 *st)
+{
+    st->ok = eigvec3(st->s, st->q + 2.0 * st->pp * st->c, st->v3) &&
+             eigvec3(st->s, st->q - st->pp * (st->c + 1.7320508075688772 * st->sn), st->v1);
+}
+
+/* V from v1, v3 (orthonormalised; column 1 = column 2 x column 0), or the identity */
+SNM_INLINE void start_orth(snm_start3 *st, double V[9])
+{
+    double *v1 = st->v1, *v3 = st->v3, d;
+    if (!st->ok) goto identity;
     d = v1[0] * v3[0] + v1[1] * v3[1] + v1[2] * v3[2];
     v1[0] -= d * v3[0]; v1[1] -= d * v3[1]; v1[2] -= d * v3[2];
     /* |v1 - d v3|^2 = 1 - d^2 for unit v1, v3: 1 / sqrt(1 - d^2) = 1 + d^2 / 2 + O(d^4) */
@@ -1207,7 +1389,7 @@ static void start_n3(const double L[9], double V[9])
     }
     V[0] = v1[0] * d; V[3] = v1[1] * d; V[6] = v1[2] * d;
     V[2] = v3[0]; V[5] = v3[1]; V[8] = v3[2];
-    V[1] = V[5] * V[6] - V[8] * V[3];      /* column 1 = column 2 x column 0 */
+    V[1] = V[5] * V[6] - V[8] * V[3];
     V[4] = V[8] * V[0] - V[2] * V[6];
     V[7] = V[2] * V[3] - V[5] * V[0];
     return;
@@ -1216,16 +1398,31 @@ identity:
     V[1] = V[2] = V[3] = V[5] = V[6] = V[7] = 0.0;
 }
 
+static void start_n3(const double L[9], double V[9])
+{
+    snm_start3 st;
+    start_cubic(L, &st);
+    if (st.ok) {
+        start_trig(&st);
+        start_vecs(&st);
+    }
+    start_orth(&st, V);
+}
+
 """
 
 SOLVE_N3_C = r"""#define SNM_CROSS(o, a, b) ((o)[0] = (a)[1] * (b)[2] - (a)[2] * (b)[1], \
                             (o)[1] = (a)[2] * (b)[0] - (a)[0] * (b)[2], \
                             (o)[2] = (a)[0] * (b)[1] - (a)[1] * (b)[0])
 #define SNM_DOT(a, b) ((a)[0] * (b)[0] + (a)[1] * (b)[1] + (a)[2] * (b)[2])
-static int solve_core(const double x[12], const double y[12], snm_result_n3 *out)
+/* (1)-(5), (2): from the points to L0 = L / scale, with pts (|x_i|^2, then
+ * 1 / |y_i|^2) for solve_candidate; 0 to go on, else the final return value
+ * (or SNM_RESCALE) */
+static int front_n3(const double x[12], const double y[12], snm_result_n3 *out, double L0[N * N],
+                    double pts[2 * M], double *scale)
 {
     double xv[M][N], yv[M][N], na[M], nb[M], hx[M], hy[M], cx[N][N], cy[N][N], dx[M], dy[M], kk[N];
-    double h2, inv_hmin, det, L0[N * N], lo, hi, sum = 0.0;
+    double h2, inv_hmin, det, lo, hi, sum = 0.0;
     int i, npos = 0;
     memset(out, 0, offsetof(snm_result_n3, sol));   /* the slots: from_L or fail */
     for (i = 0; i < M; ++i) {   /* squared lengths (the rows of x, y run over the points) */
@@ -1295,11 +1492,16 @@ static int solve_core(const double x[12], const double y[12], snm_result_n3 *out
         L0[i * N + 1] = k0 * cx[0][1] + k1 * cx[1][1] + k2 * cx[2][1];
         L0[i * N + 2] = k0 * cx[0][2] + k1 * cx[1][2] + k2 * cx[2][2];
     }
-    {   /* for solve_candidate */
-        double pts[2 * M];
-        for (i = 0; i < M; ++i) { pts[i] = na[i]; pts[M + i] = 1.0 / nb[i]; }
-        return from_L(x, y, M, out, L0, 1.0 / cbrt(fabs(det)), 0, pts);
-    }
+    for (i = 0; i < M; ++i) { pts[i] = na[i]; pts[M + i] = 1.0 / nb[i]; }
+    *scale = 1.0 / cbrt(fabs(det));
+    return 0;
+}
+
+static int solve_core(const double x[12], const double y[12], snm_result_n3 *out)
+{
+    double L0[N * N], pts[2 * M], scale;
+    const int rv = front_n3(x, y, out, L0, pts, &scale);
+    return rv != 0 ? rv : from_L(x, y, M, out, L0, scale, 0, pts);
 }
 #undef SNM_CROSS
 #undef SNM_DOT
@@ -1714,7 +1916,10 @@ def generate(n: int, sympy_version: str | None = None) -> dict[str, str]:
     tol = {k: v for k, (v, _) in TOLERANCES.items()}
     ops = f"block (21)(31)(33)(49) {ops_s}, block (37) {ops_m}"
     h = HEADER.format(what=f"Header of the n = {n} solver.", sympy=ver, ops=ops, tols=_tol_comment()) + \
-        H_TEMPLATE.format(n=n, m=m, nn=n * n, nm=n * m)
+        H_TEMPLATE.format(n=n, m=m, nn=n * n, nm=n * m,
+                          batch_note="Two problems at a time in lockstep: their dependency\n"
+                                     " * chains overlap, so this is faster per problem than a loop over snm_solve_n3." if n == 3
+                                     else "A loop over snm_solve_n%d (n = 3 has a faster one)." % n)
     c = HEADER.format(what=f"The n = {n} solver of problem (1), C99, libm only, no allocation.", sympy=ver,
                       ops=ops, tols=_tol_comment()) + \
         C_TEMPLATE.format(n=n, m=m, nm=n * m, scalar_code=scal, motion_code=mot,
@@ -1733,6 +1938,7 @@ def generate(n: int, sympy_version: str | None = None) -> dict[str, str]:
                           candidates_code=candidates_code(n),
                           solve_code=SOLVE_N3_C if n == 3 else
                           SOLVE_LU_C.format(n=n, nm=n * m, scale_code="    scale = pow(fabs(det), -1.0 / N);"),
+                          batch_code=BATCH_N3_C if n == 3 else BATCH_LOOP_C.format(n=n),
                           tol_res=tol["SNM_TOL_RES"])
     return {f"snm_n{n}.h": h, f"snm_n{n}.c": c}
 

@@ -126,35 +126,58 @@ SNM_INLINE int eigvec3(const double s[6], double lam, double v[3])
  * S = L^T L for its largest and smallest eigenvalues in closed form
  * (trigonometric roots of the characteristic cubic, the trigonometry by
  * SNM_F, SNM_G), orthonormalised, as the columns 2 and 0 of V; the identity
- * when that fails. */
-static void start_n3(const double L[9], double V[9])
+ * when that fails.  In four steps on a state, so that snm_solve_batch_n3 can
+ * run them for two problems side by side: start_n3 is the four in a row. */
+typedef struct {
+    double s[6], q, pp, r, c, sn, v1[3], v3[3];
+    int ok;
+} snm_start3;
+
+/* S, its mean eigenvalue q, pp = sqrt(|S - q I|_F^2 / 6), r = det((S - q I) / pp) / 2 */
+SNM_INLINE void start_cubic(const double L[9], snm_start3 *st)
 {
-    double s[6], q, p2, pp, r, c, sn, v1[3], v3[3], d;
+    double *s = st->s, p2;
     s[0] = L[0] * L[0] + L[3] * L[3] + L[6] * L[6];
     s[1] = L[0] * L[1] + L[3] * L[4] + L[6] * L[7];
     s[2] = L[0] * L[2] + L[3] * L[5] + L[6] * L[8];
     s[3] = L[1] * L[1] + L[4] * L[4] + L[7] * L[7];
     s[4] = L[1] * L[2] + L[4] * L[5] + L[7] * L[8];
     s[5] = L[2] * L[2] + L[5] * L[5] + L[8] * L[8];
-    q = (s[0] + s[3] + s[5]) * (1.0 / 3.0);
+    st->q = (s[0] + s[3] + s[5]) * (1.0 / 3.0);
     {
-        const double b00 = s[0] - q, b11 = s[3] - q, b22 = s[5] - q, b01 = s[1], b02 = s[2], b12 = s[4];
+        const double q = st->q, b00 = s[0] - q, b11 = s[3] - q, b22 = s[5] - q, b01 = s[1], b02 = s[2], b12 = s[4];
+        double pp, r;
         p2 = b00 * b00 + b11 * b11 + b22 * b22 + 2.0 * (b01 * b01 + b02 * b02 + b12 * b12);
-        if (!(p2 > 0.0) || !(p2 < HUGE_VAL)) goto identity;
+        st->ok = p2 > 0.0 && p2 < HUGE_VAL;
+        if (!st->ok) return;
         pp = sqrt(p2 * (1.0 / 6.0));
-        /* r = det((S - q I) / pp) / 2 */
         r = (b00 * (b11 * b22 - b12 * b12) - b01 * (b01 * b22 - b12 * b02) + b02 * (b01 * b12 - b11 * b02)) /
             (2.0 * pp * pp * pp);
+        st->pp = pp;
+        st->r = r < -1.0 ? -1.0 : (r > 1.0 ? 1.0 : r);
     }
-    r = r < -1.0 ? -1.0 : (r > 1.0 ? 1.0 : r);
-    {   /* c = cos(phi), sn = sin(phi), phi = acos(r) / 3 */
-        const double z = sqrt(0.5 + 0.5 * r);
-        c = estrin(SNM_F, 17, 2.0 * z - 1.0);
-        sn = estrin(SNM_G, 19, 2.0 * z - 1.0) * sqrt(0.5 - 0.5 * r);
-    }
-    /* largest q + 2 pp cos(phi), smallest q + 2 pp cos(phi + 2 pi / 3) */
-    if (!eigvec3(s, q + 2.0 * pp * c, v3) || !eigvec3(s, q - pp * (c + 1.7320508075688772 * sn), v1))
-        goto identity;
+}
+
+/* c = cos(phi), sn = sin(phi), phi = acos(r) / 3 */
+SNM_INLINE void start_trig(snm_start3 *st)
+{
+    const double z = sqrt(0.5 + 0.5 * st->r);
+    st->c = estrin(SNM_F, 17, 2.0 * z - 1.0);
+    st->sn = estrin(SNM_G, 19, 2.0 * z - 1.0) * sqrt(0.5 - 0.5 * st->r);
+}
+
+/* the eigenvectors for the largest eigenvalue q + 2 pp cos(phi) and the smallest q + 2 pp cos(phi + 2 pi / 3) */
+SNM_INLINE void start_vecs(snm_start3 *st)
+{
+    st->ok = eigvec3(st->s, st->q + 2.0 * st->pp * st->c, st->v3) &&
+             eigvec3(st->s, st->q - st->pp * (st->c + 1.7320508075688772 * st->sn), st->v1);
+}
+
+/* V from v1, v3 (orthonormalised; column 1 = column 2 x column 0), or the identity */
+SNM_INLINE void start_orth(snm_start3 *st, double V[9])
+{
+    double *v1 = st->v1, *v3 = st->v3, d;
+    if (!st->ok) goto identity;
     d = v1[0] * v3[0] + v1[1] * v3[1] + v1[2] * v3[2];
     v1[0] -= d * v3[0]; v1[1] -= d * v3[1]; v1[2] -= d * v3[2];
     /* |v1 - d v3|^2 = 1 - d^2 for unit v1, v3: 1 / sqrt(1 - d^2) = 1 + d^2 / 2 + O(d^4) */
@@ -166,7 +189,7 @@ static void start_n3(const double L[9], double V[9])
     }
     V[0] = v1[0] * d; V[3] = v1[1] * d; V[6] = v1[2] * d;
     V[2] = v3[0]; V[5] = v3[1]; V[8] = v3[2];
-    V[1] = V[5] * V[6] - V[8] * V[3];      /* column 1 = column 2 x column 0 */
+    V[1] = V[5] * V[6] - V[8] * V[3];
     V[4] = V[8] * V[0] - V[2] * V[6];
     V[7] = V[2] * V[3] - V[5] * V[0];
     return;
@@ -175,24 +198,35 @@ identity:
     V[1] = V[2] = V[3] = V[5] = V[6] = V[7] = 0.0;
 }
 
+static void start_n3(const double L[9], double V[9])
+{
+    snm_start3 st;
+    start_cubic(L, &st);
+    if (st.ok) {
+        start_trig(&st);
+        start_vecs(&st);
+    }
+    start_orth(&st, V);
+}
+
 /* (15): one-sided Jacobi SVD of L: L V = W diag(sigma); V's columns are the
  * eigenvectors of L^T L = V diag(sigma^2) V^T, sorted so that sigma ascends.
  * At most 60 sweeps (each a full cycle of plane rotations); stops after a sweep
  * with no rotation or only rotations with |tan| < 1e-8. */
-static void svd_jacobi(const double L[N * N], double sigma[N], double V[N * N])
+/* After start_n3, the rotations of a sweep are as a rule all tiny (|tan| < 1e-9):
+ * then they are applied at once to first order, V (I + T) with T skew of the
+ * tangents g / (b - a) (dropped: O(tan^2) < 1e-18, below rounding), which ends
+ * the iteration as the stopping rule of the sweeps in svd_jacobi would.  1 if so
+ * (V, sigma set), else 0 with A = L V for the sweeps. */
+SNM_INLINE int oneshot_n3(const double L[N * N], double V[N * N], double A[N * N], double sigma[N])
 {
-    double A[N * N];
-    int sweep, i, j, r;
-    start_n3(L, V);
+    int r;
     for (r = 0; r < N; ++r) {   /* A = L V */
         A[r * N + 0] = L[r * N + 0] * V[0] + L[r * N + 1] * V[3] + L[r * N + 2] * V[6];
         A[r * N + 1] = L[r * N + 0] * V[1] + L[r * N + 1] * V[4] + L[r * N + 2] * V[7];
         A[r * N + 2] = L[r * N + 0] * V[2] + L[r * N + 1] * V[5] + L[r * N + 2] * V[8];
     }
-    {   /* after the start, the rotations of a sweep are as a rule all tiny (|tan| < 1e-9);
-         * then they are applied at once to first order, V (I + T) with T skew of the
-         * tangents g / (b - a) (dropped: O(tan^2) < 1e-18, below rounding), which ends
-         * the iteration as the stopping rule of the sweeps below would */
+    {
         const double g01 = A[0] * A[1] + A[3] * A[4] + A[6] * A[7];
         const double g02 = A[0] * A[2] + A[3] * A[5] + A[6] * A[8];
         const double g12 = A[1] * A[2] + A[4] * A[5] + A[7] * A[8];
@@ -214,9 +248,39 @@ static void svd_jacobi(const double L[N * N], double sigma[N], double V[N * N])
             sigma[0] = sqrt(a0 - t01 * g01 - t02 * g02);
             sigma[1] = sqrt(a1 + t01 * g01 - t12 * g12);
             sigma[2] = sqrt(a2 + t02 * g02 + t12 * g12);
-            goto sort;
+            return 1;
         }
     }
+    return 0;
+}
+
+/* sort by sigma, ascending, moving V's columns along: compare-swap (0, 1), (1, 2), (0, 1) */
+SNM_INLINE void sort3(double sigma[N], double V[N * N])
+{
+    if (sigma[1] < sigma[0]) {
+        double s = sigma[0]; sigma[0] = sigma[1]; sigma[1] = s;
+        s = V[0]; V[0] = V[1]; V[1] = s;
+        s = V[3]; V[3] = V[4]; V[4] = s;
+        s = V[6]; V[6] = V[7]; V[7] = s;
+    }
+    if (sigma[2] < sigma[1]) {
+        double s = sigma[1]; sigma[1] = sigma[2]; sigma[2] = s;
+        s = V[1]; V[1] = V[2]; V[2] = s;
+        s = V[4]; V[4] = V[5]; V[5] = s;
+        s = V[7]; V[7] = V[8]; V[8] = s;
+    }
+    if (sigma[1] < sigma[0]) {
+        double s = sigma[0]; sigma[0] = sigma[1]; sigma[1] = s;
+        s = V[0]; V[0] = V[1]; V[1] = s;
+        s = V[3]; V[3] = V[4]; V[4] = s;
+        s = V[6]; V[6] = V[7]; V[7] = s;
+    }
+}
+
+/* the sweeps on A = L V (V the start), then sigma = the column norms of A */
+static void jacobi_sweeps(double A[N * N], double V[N * N], double sigma[N])
+{
+    int sweep, i, j;
     for (sweep = 0; sweep < 60; ++sweep) {
         int rotated = 0;
         double maxtt = 0.0;
@@ -253,26 +317,14 @@ static void svd_jacobi(const double L[N * N], double sigma[N], double V[N * N])
     sigma[0] = sqrt(A[0] * A[0] + A[3] * A[3] + A[6] * A[6]);
     sigma[1] = sqrt(A[1] * A[1] + A[4] * A[4] + A[7] * A[7]);
     sigma[2] = sqrt(A[2] * A[2] + A[5] * A[5] + A[8] * A[8]);
-sort:
-    /* sort by sigma, ascending, moving V's columns along: compare-swap (0, 1), (1, 2), (0, 1) */
-    if (sigma[1] < sigma[0]) {
-        double s = sigma[0]; sigma[0] = sigma[1]; sigma[1] = s;
-        s = V[0]; V[0] = V[1]; V[1] = s;
-        s = V[3]; V[3] = V[4]; V[4] = s;
-        s = V[6]; V[6] = V[7]; V[7] = s;
-    }
-    if (sigma[2] < sigma[1]) {
-        double s = sigma[1]; sigma[1] = sigma[2]; sigma[2] = s;
-        s = V[1]; V[1] = V[2]; V[2] = s;
-        s = V[4]; V[4] = V[5]; V[5] = s;
-        s = V[7]; V[7] = V[8]; V[8] = s;
-    }
-    if (sigma[1] < sigma[0]) {
-        double s = sigma[0]; sigma[0] = sigma[1]; sigma[1] = s;
-        s = V[0]; V[0] = V[1]; V[1] = s;
-        s = V[3]; V[3] = V[4]; V[4] = s;
-        s = V[6]; V[6] = V[7]; V[7] = s;
-    }
+}
+
+static void svd_jacobi(const double L[N * N], double sigma[N], double V[N * N])
+{
+    double A[N * N];
+    start_n3(L, V);
+    if (!oneshot_n3(L, V, A, sigma)) jacobi_sweeps(A, V, sigma);
+    sort3(sigma, V);
 }
 
 /* (21), (31), (33), (49): out = lambda, lambda^n eps, kappa_1, kappa_2, w_1^2, w_2^2, g_1, g_2 */
@@ -539,17 +591,32 @@ static int accept_careful(const double *x, const double *y, int m, const double 
  * do, with nx[i] = |x_i|^2 and iyy[i] = 1 / |y_i|^2 from the front; 1 and *s
  * filled if it is a solution.  The loops over the points run along the rows
  * of x and y; the main one has no branch (a compiler may vectorise it). */
-static int solve_candidate(const double x[N * M], const double y[N * M], const double nx[M],
-                           const double iyy[M], const double L[N * N], double lam, double lamn_eps,
-                           const double u[N], const double p[N], double tol, snm_solution_n3 *s)
+typedef struct {
+    double px[M], U[N * N], t[N];
+} snm_cstate;
+
+/* solve_candidate in two phases (snm_solve_batch_n3 interleaves them across
+ * problems): (40) with px[i] = p^T x_i, then (37) */
+static int cand_depths(const double x[N * M], const double nx[M], const double L[N * N], double lam,
+                       double lamn_eps, const double u[N], const double p[N], snm_cstate *cs)
 {
-    const double dt2 = SNM_TOL_DEPTH * SNM_TOL_DEPTH * (p[0] * p[0] + p[1] * p[1] + p[2] * p[2]), tol2 = tol * tol;
-    double px[M], a[M], b[M], ee[M], sz[M], U[N * N], t[N], res2 = 0.0, g, w;
+    const double dt2 = SNM_TOL_DEPTH * SNM_TOL_DEPTH * (p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
+    double *px = cs->px;
     int i;
     for (i = 0; i < M; ++i) px[i] = p[0] * x[i] + p[1] * x[M + i] + p[2] * x[2 * M + i];
     /* (40): p^T x_i > tol |p| |x_i| (> 0 follows: dt2 nx >= 0); false for NaN */
     for (i = 0; i < M; ++i) if (!(px[i] * fabs(px[i]) > dt2 * nx[i])) return 0;
-    motion(L, lam, lamn_eps, u, p, U, t);
+    motion(L, lam, lamn_eps, u, p, cs->U, cs->t);
+    return 1;
+}
+
+/* the second phase: every condition of (1) for (U, t, p) of cand_depths */
+static int cand_check(const double x[N * M], const double y[N * M], const double iyy[M], const double p[N],
+                      double tol, const snm_cstate *cs, snm_solution_n3 *s)
+{
+    const double tol2 = tol * tol, *px = cs->px, *U = cs->U, *t = cs->t;
+    double a[M], b[M], ee[M], sz[M], res2 = 0.0, g, w;
+    int i;
     for (i = 0; i < M; ++i) {   /* q = U a_i x_i + t, b_i = y_i^T q / |y_i|^2, e = q - b_i y_i */
         const double x0 = x[i], x1 = x[M + i], x2 = x[2 * M + i];
         const double y0 = y[i], y1 = y[M + i], y2 = y[2 * M + i];
@@ -589,13 +656,21 @@ static int solve_candidate(const double x[N * M], const double y[N * M], const d
     g = fabs(U[2] * U[2] + U[5] * U[5] + U[8] * U[8] - 1.0);
     if (!(g <= tol)) return 0;
     w = g > w ? g : w;
-    memcpy(s->U, U, sizeof U);
-    memcpy(s->t, t, sizeof t);
+    memcpy(s->U, U, sizeof s->U);
+    memcpy(s->t, t, sizeof s->t);
     memcpy(s->p, p, sizeof s->p);
     memcpy(s->alpha, a, sizeof a);
     memcpy(s->beta, b, sizeof b);
     s->residual = w;
     return 1;
+}
+
+static int solve_candidate(const double x[N * M], const double y[N * M], const double nx[M],
+                           const double iyy[M], const double L[N * N], double lam, double lamn_eps,
+                           const double u[N], const double p[N], double tol, snm_solution_n3 *s)
+{
+    snm_cstate cs;
+    return cand_depths(x, nx, L, lam, lamn_eps, u, p, &cs) && cand_check(x, y, iyy, p, tol, &cs, s);
 }
 
 /* zero the solution slots k.. (the result never holds stale or partial solutions) */
@@ -728,20 +803,21 @@ int snm_map_family_member_n3(const snm_result_n3 *res, const double *x, const do
     return member(res, x, y, m, param, sol);
 }
 
-/* From the map L = L0 scale (|det L| = 1, L x_i a positive multiple of y_i) on:
- * (15) to (51).  out->eps, tol_eq, tol_kappa, from_map are set.  careful: some
- * x_i or y_i has a squared length that is not SNM_MODERATE (decompose only;
- * solve rescales its columns), so the depth checks scale such points exactly.
- * pts (solve only, m = M): |x_i|^2 in pts[0..M-1], 1 / |y_i|^2 in pts[M..2M-1]. */
-static int from_L(const double *x, const double *y, int m, snm_result_n3 *out,
-                  const double L0[N * N], double scale, int careful, const double *pts)
+/* the candidates of (49)-(51) left for the checks: at most two, (u, p) each */
+typedef struct {
+    int n;
+    double u[2][N], p[2][N], lam, lamn_eps, tol_res;
+} snm_cands_n3;
+
+/* From the SVD of L0 = L / scale (sigma in out->sigma, V) to the candidates:
+ * (16)-(51) but the candidates' checks.  0 with *cd filled, or the final
+ * return value (a family, a status). */
+static int decide(const double *x, const double *y, int m, snm_result_n3 *out,
+                  const double L0[N * N], double scale, const double V[N * N], snm_cands_n3 *cd)
 {
-    double V[N * N], sc[8], delta, d1, d2, q[N], wv[4][2];
-    const double *L = out->L;
+    double sc[8], delta, d1, d2, q[N], wv[4][2];
     int k, r, ncand = 0, eps = out->eps;
     double tol_eq = out->tol_eq, tol_kappa = out->tol_kappa;
-    /* (15) on L0 = L / scale, scale = |det L0|^(-1/n) > 0 (the SVD need not wait for it) */
-    svd_jacobi(L0, out->sigma, V);
     for (k = 0; k < N; ++k) out->sigma[k] *= scale;
     out->L[0] = L0[0] * scale;
     out->L[1] = L0[1] * scale;
@@ -776,6 +852,9 @@ static int from_L(const double *x, const double *y, int m, snm_result_n3 *out,
     d1 = out->sigma[0];
     d2 = out->sigma[N - 1];
     closed_form_scalars(delta, d1, d2, (double)eps, sc);
+    cd->lam = sc[0];
+    cd->lamn_eps = sc[1];
+    cd->tol_res = 100.0 * tol_eq > SNM_TOL_RES ? 100.0 * tol_eq : SNM_TOL_RES;
     if (fabs(sc[2] - 1.0) <= tol_kappa) {              /* case I (38) */
         out->kase = SNM_CASE_I;
         wv[0][0] = 1.0; wv[0][1] = 0.0; wv[1][0] = -1.0; wv[1][1] = 0.0; ncand = 2;
@@ -791,8 +870,7 @@ static int from_L(const double *x, const double *y, int m, snm_result_n3 *out,
     /* candidate ncand-1-k is candidate k negated in (w_1, w_2), hence (-u, -p)
      * with the same U: the sign of p^T x_0 decides which of the two can pass (40) */
     {
-        int keep[2], nkeep = 0, j, acc[2] = {0, 0};
-        const double tol_res = 100.0 * tol_eq > SNM_TOL_RES ? 100.0 * tol_eq : SNM_TOL_RES;
+        int keep[2], nkeep = 0, j;
         for (k = 0; k < ncand / 2; ++k) {
             const double pa = sc[6] * wv[k][0], pb = sc[7] * wv[k][1];
             const double v = (V[0] * pa + V[2] * pb) * x[0] + (V[3] * pa + V[5] * pb) * x[m] + (V[6] * pa + V[8] * pb) * x[2 * m];
@@ -804,41 +882,78 @@ static int from_L(const double *x, const double *y, int m, snm_result_n3 *out,
             keep[0] = k0 < k1 ? k0 : k1;
             keep[1] = k0 < k1 ? k1 : k0;
         }
-        for (j = 0; j < nkeep && out->nsol < SNM_N3_MAXSOL; ++j) {
-            double u[N], p[N], U[N * N], t[N];
+        cd->n = nkeep;
+        for (j = 0; j < nkeep; ++j) {
             const double ua = wv[keep[j]][0], ub = wv[keep[j]][1], pa = sc[6] * ua, pb = sc[7] * ub;
             /* (31), (51), (37): a = (g1 w1, g2 w2, 0..), b = (w1, w2, 0..), p = V^T a, u = V^T b */
-            u[0] = V[0] * ua + V[2] * ub; p[0] = V[0] * pa + V[2] * pb;
-            u[1] = V[3] * ua + V[5] * ub; p[1] = V[3] * pa + V[5] * pb;
-            u[2] = V[6] * ua + V[8] * ub; p[2] = V[6] * pa + V[8] * pb;
-            if (pts) {   /* the solve path: candidate j into slot j (no store waits for the other) */
-                acc[j] = solve_candidate(x, y, pts, pts + M, L, sc[0], sc[1], u, p, tol_res, &out->sol[j]);
-                continue;
-            }
-            if (!(careful ? depths_ok_careful(x, m, p) : depths_ok(x, m, p))) continue;   /* (40) first: p alone, before U and t */
-            motion(L, sc[0], sc[1], u, p, U, t);
-            if ((careful ? accept_careful : accept)(x, y, m, L, out->from_map, U, t, p, tol_eq, &out->sol[out->nsol]))
-                out->nsol++;
-        }
-        if (pts) {
-            if (!acc[0] && acc[1]) out->sol[0] = out->sol[1];
-            out->nsol = acc[0] + acc[1];
+            cd->u[j][0] = V[0] * ua + V[2] * ub; cd->p[j][0] = V[0] * pa + V[2] * pb;
+            cd->u[j][1] = V[3] * ua + V[5] * ub; cd->p[j][1] = V[3] * pa + V[5] * pb;
+            cd->u[j][2] = V[6] * ua + V[8] * ub; cd->p[j][2] = V[6] * pa + V[8] * pb;
         }
     }
+    return 0;
+}
+
+/* After the candidates' checks: the solve path (pts) has checked candidate j
+ * into slot j (acc[j] = 1 if it is a solution); decompose's candidates are
+ * checked here, on all m points, into the next free slot.  The final status. */
+static int finish(const double *x, const double *y, int m, snm_result_n3 *out, int careful,
+                  const snm_cands_n3 *cd, const int acc[2], const double *pts)
+{
+    int j;
+    if (pts) {
+        if (!acc[0] && acc[1]) out->sol[0] = out->sol[1];
+        out->nsol = acc[0] + acc[1];
+    } else
+        for (j = 0; j < cd->n && out->nsol < SNM_N3_MAXSOL; ++j) {
+            double U[N * N], t[N];
+            /* (40) first: p alone, before U and t */
+            if (!(careful ? depths_ok_careful(x, m, cd->p[j]) : depths_ok(x, m, cd->p[j]))) continue;
+            motion(out->L, cd->lam, cd->lamn_eps, cd->u[j], cd->p[j], U, t);
+            if ((careful ? accept_careful : accept)(x, y, m, out->L, out->from_map, U, t, cd->p[j], out->tol_eq,
+                                                    &out->sol[out->nsol]))
+                out->nsol++;
+        }
     if (out->nsol == 0) return fail(out, SNM_NO_POSITIVE_DEPTHS);
     out->status = out->nsol;
     clear_from(out, out->nsol);
     return out->nsol;
 }
 
+/* From the map L = L0 scale (|det L| = 1, L x_i a positive multiple of y_i) on:
+ * (15) to (51).  out->eps, tol_eq, tol_kappa, from_map are set.  careful: some
+ * x_i or y_i has a squared length that is not SNM_MODERATE (decompose only;
+ * solve rescales its columns), so the depth checks scale such points exactly.
+ * pts (solve only, m = M): |x_i|^2 in pts[0..M-1], 1 / |y_i|^2 in pts[M..2M-1]. */
+static int from_L(const double *x, const double *y, int m, snm_result_n3 *out,
+                  const double L0[N * N], double scale, int careful, const double *pts)
+{
+    double V[N * N];
+    snm_cands_n3 cd;
+    int j, rv, acc[2] = {0, 0};
+    /* (15) on L0 = L / scale, scale = |det L0|^(-1/n) > 0 (the SVD need not wait for it) */
+    svd_jacobi(L0, out->sigma, V);
+    rv = decide(x, y, m, out, L0, scale, V, &cd);
+    if (rv != 0) return rv;
+    if (pts)   /* the solve path: candidate j into slot j (no store waits for the other) */
+        for (j = 0; j < cd.n; ++j)
+            acc[j] = solve_candidate(x, y, pts, pts + M, out->L, cd.lam, cd.lamn_eps, cd.u[j], cd.p[j], cd.tol_res,
+                                     &out->sol[j]);
+    return finish(x, y, m, out, careful, &cd, acc, pts);
+}
+
 #define SNM_CROSS(o, a, b) ((o)[0] = (a)[1] * (b)[2] - (a)[2] * (b)[1], \
                             (o)[1] = (a)[2] * (b)[0] - (a)[0] * (b)[2], \
                             (o)[2] = (a)[0] * (b)[1] - (a)[1] * (b)[0])
 #define SNM_DOT(a, b) ((a)[0] * (b)[0] + (a)[1] * (b)[1] + (a)[2] * (b)[2])
-static int solve_core(const double x[12], const double y[12], snm_result_n3 *out)
+/* (1)-(5), (2): from the points to L0 = L / scale, with pts (|x_i|^2, then
+ * 1 / |y_i|^2) for solve_candidate; 0 to go on, else the final return value
+ * (or SNM_RESCALE) */
+static int front_n3(const double x[12], const double y[12], snm_result_n3 *out, double L0[N * N],
+                    double pts[2 * M], double *scale)
 {
     double xv[M][N], yv[M][N], na[M], nb[M], hx[M], hy[M], cx[N][N], cy[N][N], dx[M], dy[M], kk[N];
-    double h2, inv_hmin, det, L0[N * N], lo, hi, sum = 0.0;
+    double h2, inv_hmin, det, lo, hi, sum = 0.0;
     int i, npos = 0;
     memset(out, 0, offsetof(snm_result_n3, sol));   /* the slots: from_L or fail */
     for (i = 0; i < M; ++i) {   /* squared lengths (the rows of x, y run over the points) */
@@ -908,11 +1023,16 @@ static int solve_core(const double x[12], const double y[12], snm_result_n3 *out
         L0[i * N + 1] = k0 * cx[0][1] + k1 * cx[1][1] + k2 * cx[2][1];
         L0[i * N + 2] = k0 * cx[0][2] + k1 * cx[1][2] + k2 * cx[2][2];
     }
-    {   /* for solve_candidate */
-        double pts[2 * M];
-        for (i = 0; i < M; ++i) { pts[i] = na[i]; pts[M + i] = 1.0 / nb[i]; }
-        return from_L(x, y, M, out, L0, 1.0 / cbrt(fabs(det)), 0, pts);
-    }
+    for (i = 0; i < M; ++i) { pts[i] = na[i]; pts[M + i] = 1.0 / nb[i]; }
+    *scale = 1.0 / cbrt(fabs(det));
+    return 0;
+}
+
+static int solve_core(const double x[12], const double y[12], snm_result_n3 *out)
+{
+    double L0[N * N], pts[2 * M], scale;
+    const int rv = front_n3(x, y, out, L0, pts, &scale);
+    return rv != 0 ? rv : from_L(x, y, M, out, L0, scale, 0, pts);
 }
 #undef SNM_CROSS
 #undef SNM_DOT
@@ -966,6 +1086,66 @@ int snm_solve_n3(const double x[12], const double y[12], snm_result_n3 *out)
     if (out->nsol == 0) return fail(out, SNM_NO_POSITIVE_DEPTHS);
     out->status = out->nsol;
     return out->nsol;
+}
+
+/* Two problems in lockstep: each step of the solve (the same functions as
+ * snm_solve_n3 calls, in the same order, so bitwise the same results) runs for
+ * both before the next, and their independent dependency chains overlap.  A
+ * problem whose columns need rescaling is solved again by snm_solve_n3; a
+ * final status from the front or from decide() is already in its result. */
+static void solve_pair(const double *x0, const double *y0, snm_result_n3 *out0,
+                       const double *x1, const double *y1, snm_result_n3 *out1)
+{
+    const double *x[2], *y[2];
+    snm_result_n3 *out[2];
+    double L0[2][N * N], pts[2][2 * M], scale[2], V[2][N * N], A[2][N * N];
+    snm_start3 st[2];
+    snm_cands_n3 cd[2];
+    snm_cstate cs[2][2];
+    int l, j, go[2], again[2], acc[2][2] = {{0, 0}, {0, 0}};
+    x[0] = x0; x[1] = x1; y[0] = y0; y[1] = y1; out[0] = out0; out[1] = out1;
+    for (l = 0; l < 2; ++l) {
+        const int rv = front_n3(x[l], y[l], out[l], L0[l], pts[l], &scale[l]);
+        go[l] = rv == 0;
+        again[l] = rv == SNM_RESCALE;
+    }
+    for (l = 0; l < 2; ++l) if (go[l]) start_cubic(L0[l], &st[l]);
+    for (l = 0; l < 2; ++l) if (go[l] && st[l].ok) start_trig(&st[l]);
+    for (l = 0; l < 2; ++l) if (go[l] && st[l].ok) start_vecs(&st[l]);
+    for (l = 0; l < 2; ++l) if (go[l]) start_orth(&st[l], V[l]);
+    for (l = 0; l < 2; ++l)   /* as a rule one shot; else this problem's sweeps, the other waits */
+        if (go[l] && !oneshot_n3(L0[l], V[l], A[l], out[l]->sigma)) jacobi_sweeps(A[l], V[l], out[l]->sigma);
+    for (l = 0; l < 2; ++l)
+        if (go[l]) {
+            sort3(out[l]->sigma, V[l]);
+            go[l] = decide(x[l], y[l], M, out[l], L0[l], scale[l], V[l], &cd[l]) == 0;
+        }
+    for (j = 0; j < 2; ++j)   /* solve_candidate's two phases, each for all (up to four) candidates */
+        for (l = 0; l < 2; ++l)
+            if (go[l] && j < cd[l].n)
+                acc[l][j] = cand_depths(x[l], pts[l], out[l]->L, cd[l].lam, cd[l].lamn_eps, cd[l].u[j], cd[l].p[j],
+                                        &cs[l][j]);
+    for (j = 0; j < 2; ++j)
+        for (l = 0; l < 2; ++l)
+            if (acc[l][j])
+                acc[l][j] = cand_check(x[l], y[l], pts[l] + M, cd[l].p[j], cd[l].tol_res, &cs[l][j], &out[l]->sol[j]);
+    for (l = 0; l < 2; ++l) {
+        if (go[l]) (void)finish(x[l], y[l], M, out[l], 0, &cd[l], acc[l], pts[l]);
+        if (again[l]) (void)snm_solve_n3(x[l], y[l], out[l]);
+    }
+}
+
+/* the batch entry point: two problems at a time (solve_pair) */
+int snm_solve_batch_n3(int count, const double *x, const double *y, snm_result_n3 *out)
+{
+    int k;
+    if (count < 0) return SNM_BAD_COUNT;
+    if (count > 0 && (!x || !y || !out)) return SNM_NULL_ARGUMENT;
+    for (k = 0; k + 1 < count; k += 2)
+        solve_pair(x + (size_t)k * N * M, y + (size_t)k * N * M, out + k,
+                   x + (size_t)(k + 1) * N * M, y + (size_t)(k + 1) * N * M, out + k + 1);
+    if (k < count) (void)snm_solve_n3(x + (size_t)k * N * M, y + (size_t)k * N * M, out + k);
+    return 0;
 }
 
 /* The map entry point: L given (any non-zero scale, either sign), the

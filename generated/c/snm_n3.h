@@ -70,6 +70,14 @@ typedef struct {
  * rescaling; a solution whose depths overflow double is dropped). */
 int snm_solve_n3(const double x[12], const double y[12], snm_result_n3 *out);
 
+/* count problems in one call: problem k is x + k * 12, y + k * 12 (the
+ * layout above), its result out[k], which is bitwise what snm_solve_n3
+ * writes for it (out[k].status is its return value).  Returns 0, or
+ * SNM_NULL_ARGUMENT (a NULL pointer with count > 0), SNM_BAD_COUNT
+ * (count < 0) before touching out.  Two problems at a time in lockstep: their dependency
+ * chains overlap, so this is faster per problem than a loop over snm_solve_n3. */
+int snm_solve_batch_n3(int count, const double *x, const double *y, snm_result_n3 *out);
+
 /* A member of a family result: pure rotation takes param = p (any vector with
  * p^T x_i > 0), case III param = u (non-zero, u^T x_i < 0 after
  * normalising).  Returns 1 and fills *sol, or SNM_NO_POSITIVE_DEPTHS. */

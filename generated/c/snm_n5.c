@@ -75,13 +75,10 @@ static double col_norm2(const double *v, int i)
  * eigenvectors of L^T L = V diag(sigma^2) V^T, sorted so that sigma ascends.
  * At most 60 sweeps (each a full cycle of plane rotations); stops after a sweep
  * with no rotation or only rotations with |tan| < 1e-8. */
-static void svd_jacobi(const double L[N * N], double sigma[N], double V[N * N])
+/* the sweeps on A = L V (V the start), then sigma = the column norms of A */
+static void jacobi_sweeps(double A[N * N], double V[N * N], double sigma[N])
 {
-    double A[N * N];
-    int sweep, i, j, r;
-    memcpy(A, L, sizeof A);
-    for (r = 0; r < N * N; ++r) V[r] = 0.0;
-    for (r = 0; r < N; ++r) V[r * N + r] = 1.0;
+    int sweep, i, j;
     for (sweep = 0; sweep < 60; ++sweep) {
         int rotated = 0;
         double maxtt = 0.0;
@@ -124,6 +121,16 @@ static void svd_jacobi(const double L[N * N], double sigma[N], double V[N * N])
     sigma[2] = sqrt(A[2] * A[2] + A[7] * A[7] + A[12] * A[12] + A[17] * A[17] + A[22] * A[22]);
     sigma[3] = sqrt(A[3] * A[3] + A[8] * A[8] + A[13] * A[13] + A[18] * A[18] + A[23] * A[23]);
     sigma[4] = sqrt(A[4] * A[4] + A[9] * A[9] + A[14] * A[14] + A[19] * A[19] + A[24] * A[24]);
+}
+
+static void svd_jacobi(const double L[N * N], double sigma[N], double V[N * N])
+{
+    double A[N * N];
+    int i, j, r;
+    memcpy(A, L, sizeof A);
+    for (r = 0; r < N * N; ++r) V[r] = 0.0;
+    for (r = 0; r < N; ++r) V[r * N + r] = 1.0;
+    jacobi_sweeps(A, V, sigma);
     /* selection sort by sigma, ascending, moving V's columns along */
     for (i = 0; i < N - 1; ++i) {
         int best = i;
@@ -479,17 +486,32 @@ static int accept_careful(const double *x, const double *y, int m, const double 
  * do, with nx[i] = |x_i|^2 and iyy[i] = 1 / |y_i|^2 from the front; 1 and *s
  * filled if it is a solution.  The loops over the points run along the rows
  * of x and y; the main one has no branch (a compiler may vectorise it). */
-static int solve_candidate(const double x[N * M], const double y[N * M], const double nx[M],
-                           const double iyy[M], const double L[N * N], double lam, double lamn_eps,
-                           const double u[N], const double p[N], double tol, snm_solution_n5 *s)
+typedef struct {
+    double px[M], U[N * N], t[N];
+} snm_cstate;
+
+/* solve_candidate in two phases (snm_solve_batch_n3 interleaves them across
+ * problems): (40) with px[i] = p^T x_i, then (37) */
+static int cand_depths(const double x[N * M], const double nx[M], const double L[N * N], double lam,
+                       double lamn_eps, const double u[N], const double p[N], snm_cstate *cs)
 {
-    const double dt2 = SNM_TOL_DEPTH * SNM_TOL_DEPTH * (p[0] * p[0] + p[1] * p[1] + p[2] * p[2] + p[3] * p[3] + p[4] * p[4]), tol2 = tol * tol;
-    double px[M], a[M], b[M], ee[M], sz[M], U[N * N], t[N], res2 = 0.0, g, w;
+    const double dt2 = SNM_TOL_DEPTH * SNM_TOL_DEPTH * (p[0] * p[0] + p[1] * p[1] + p[2] * p[2] + p[3] * p[3] + p[4] * p[4]);
+    double *px = cs->px;
     int i;
     for (i = 0; i < M; ++i) px[i] = p[0] * x[i] + p[1] * x[M + i] + p[2] * x[2 * M + i] + p[3] * x[3 * M + i] + p[4] * x[4 * M + i];
     /* (40): p^T x_i > tol |p| |x_i| (> 0 follows: dt2 nx >= 0); false for NaN */
     for (i = 0; i < M; ++i) if (!(px[i] * fabs(px[i]) > dt2 * nx[i])) return 0;
-    motion(L, lam, lamn_eps, u, p, U, t);
+    motion(L, lam, lamn_eps, u, p, cs->U, cs->t);
+    return 1;
+}
+
+/* the second phase: every condition of (1) for (U, t, p) of cand_depths */
+static int cand_check(const double x[N * M], const double y[N * M], const double iyy[M], const double p[N],
+                      double tol, const snm_cstate *cs, snm_solution_n5 *s)
+{
+    const double tol2 = tol * tol, *px = cs->px, *U = cs->U, *t = cs->t;
+    double a[M], b[M], ee[M], sz[M], res2 = 0.0, g, w;
+    int i;
     for (i = 0; i < M; ++i) {   /* q = U a_i x_i + t, b_i = y_i^T q / |y_i|^2, e = q - b_i y_i */
         const double x0 = x[i], x1 = x[M + i], x2 = x[2 * M + i], x3 = x[3 * M + i], x4 = x[4 * M + i];
         const double y0 = y[i], y1 = y[M + i], y2 = y[2 * M + i], y3 = y[3 * M + i], y4 = y[4 * M + i];
@@ -558,13 +580,21 @@ static int solve_candidate(const double x[N * M], const double y[N * M], const d
     g = fabs(U[4] * U[4] + U[9] * U[9] + U[14] * U[14] + U[19] * U[19] + U[24] * U[24] - 1.0);
     if (!(g <= tol)) return 0;
     w = g > w ? g : w;
-    memcpy(s->U, U, sizeof U);
-    memcpy(s->t, t, sizeof t);
+    memcpy(s->U, U, sizeof s->U);
+    memcpy(s->t, t, sizeof s->t);
     memcpy(s->p, p, sizeof s->p);
     memcpy(s->alpha, a, sizeof a);
     memcpy(s->beta, b, sizeof b);
     s->residual = w;
     return 1;
+}
+
+static int solve_candidate(const double x[N * M], const double y[N * M], const double nx[M],
+                           const double iyy[M], const double L[N * N], double lam, double lamn_eps,
+                           const double u[N], const double p[N], double tol, snm_solution_n5 *s)
+{
+    snm_cstate cs;
+    return cand_depths(x, nx, L, lam, lamn_eps, u, p, &cs) && cand_check(x, y, iyy, p, tol, &cs, s);
 }
 
 /* zero the solution slots k.. (the result never holds stale or partial solutions) */
@@ -697,20 +727,21 @@ int snm_map_family_member_n5(const snm_result_n5 *res, const double *x, const do
     return member(res, x, y, m, param, sol);
 }
 
-/* From the map L = L0 scale (|det L| = 1, L x_i a positive multiple of y_i) on:
- * (15) to (51).  out->eps, tol_eq, tol_kappa, from_map are set.  careful: some
- * x_i or y_i has a squared length that is not SNM_MODERATE (decompose only;
- * solve rescales its columns), so the depth checks scale such points exactly.
- * pts (solve only, m = M): |x_i|^2 in pts[0..M-1], 1 / |y_i|^2 in pts[M..2M-1]. */
-static int from_L(const double *x, const double *y, int m, snm_result_n5 *out,
-                  const double L0[N * N], double scale, int careful, const double *pts)
+/* the candidates of (49)-(51) left for the checks: at most two, (u, p) each */
+typedef struct {
+    int n;
+    double u[2][N], p[2][N], lam, lamn_eps, tol_res;
+} snm_cands_n5;
+
+/* From the SVD of L0 = L / scale (sigma in out->sigma, V) to the candidates:
+ * (16)-(51) but the candidates' checks.  0 with *cd filled, or the final
+ * return value (a family, a status). */
+static int decide(const double *x, const double *y, int m, snm_result_n5 *out,
+                  const double L0[N * N], double scale, const double V[N * N], snm_cands_n5 *cd)
 {
-    double V[N * N], sc[8], delta, d1, d2, q[N], wv[4][2];
-    const double *L = out->L;
+    double sc[8], delta, d1, d2, q[N], wv[4][2];
     int k, r, ncand = 0, eps = out->eps;
     double tol_eq = out->tol_eq, tol_kappa = out->tol_kappa;
-    /* (15) on L0 = L / scale, scale = |det L0|^(-1/n) > 0 (the SVD need not wait for it) */
-    svd_jacobi(L0, out->sigma, V);
     for (k = 0; k < N; ++k) out->sigma[k] *= scale;
     out->L[0] = L0[0] * scale;
     out->L[1] = L0[1] * scale;
@@ -765,6 +796,9 @@ static int from_L(const double *x, const double *y, int m, snm_result_n5 *out,
     d1 = out->sigma[0];
     d2 = out->sigma[N - 1];
     closed_form_scalars(delta, d1, d2, (double)eps, sc);
+    cd->lam = sc[0];
+    cd->lamn_eps = sc[1];
+    cd->tol_res = 100.0 * tol_eq > SNM_TOL_RES ? 100.0 * tol_eq : SNM_TOL_RES;
     if (fabs(sc[2] - 1.0) <= tol_kappa) {              /* case I (38) */
         out->kase = SNM_CASE_I;
         wv[0][0] = 1.0; wv[0][1] = 0.0; wv[1][0] = -1.0; wv[1][1] = 0.0; ncand = 2;
@@ -780,8 +814,7 @@ static int from_L(const double *x, const double *y, int m, snm_result_n5 *out,
     /* candidate ncand-1-k is candidate k negated in (w_1, w_2), hence (-u, -p)
      * with the same U: the sign of p^T x_0 decides which of the two can pass (40) */
     {
-        int keep[2], nkeep = 0, j, acc[2] = {0, 0};
-        const double tol_res = 100.0 * tol_eq > SNM_TOL_RES ? 100.0 * tol_eq : SNM_TOL_RES;
+        int keep[2], nkeep = 0, j;
         for (k = 0; k < ncand / 2; ++k) {
             const double pa = sc[6] * wv[k][0], pb = sc[7] * wv[k][1];
             const double v = (V[0] * pa + V[4] * pb) * x[0] + (V[5] * pa + V[9] * pb) * x[m] + (V[10] * pa + V[14] * pb) * x[2 * m] + (V[15] * pa + V[19] * pb) * x[3 * m] + (V[20] * pa + V[24] * pb) * x[4 * m];
@@ -793,33 +826,66 @@ static int from_L(const double *x, const double *y, int m, snm_result_n5 *out,
             keep[0] = k0 < k1 ? k0 : k1;
             keep[1] = k0 < k1 ? k1 : k0;
         }
-        for (j = 0; j < nkeep && out->nsol < SNM_N5_MAXSOL; ++j) {
-            double u[N], p[N], U[N * N], t[N];
+        cd->n = nkeep;
+        for (j = 0; j < nkeep; ++j) {
             const double ua = wv[keep[j]][0], ub = wv[keep[j]][1], pa = sc[6] * ua, pb = sc[7] * ub;
             /* (31), (51), (37): a = (g1 w1, g2 w2, 0..), b = (w1, w2, 0..), p = V^T a, u = V^T b */
-            u[0] = V[0] * ua + V[4] * ub; p[0] = V[0] * pa + V[4] * pb;
-            u[1] = V[5] * ua + V[9] * ub; p[1] = V[5] * pa + V[9] * pb;
-            u[2] = V[10] * ua + V[14] * ub; p[2] = V[10] * pa + V[14] * pb;
-            u[3] = V[15] * ua + V[19] * ub; p[3] = V[15] * pa + V[19] * pb;
-            u[4] = V[20] * ua + V[24] * ub; p[4] = V[20] * pa + V[24] * pb;
-            if (pts) {   /* the solve path: candidate j into slot j (no store waits for the other) */
-                acc[j] = solve_candidate(x, y, pts, pts + M, L, sc[0], sc[1], u, p, tol_res, &out->sol[j]);
-                continue;
-            }
-            if (!(careful ? depths_ok_careful(x, m, p) : depths_ok(x, m, p))) continue;   /* (40) first: p alone, before U and t */
-            motion(L, sc[0], sc[1], u, p, U, t);
-            if ((careful ? accept_careful : accept)(x, y, m, L, out->from_map, U, t, p, tol_eq, &out->sol[out->nsol]))
-                out->nsol++;
-        }
-        if (pts) {
-            if (!acc[0] && acc[1]) out->sol[0] = out->sol[1];
-            out->nsol = acc[0] + acc[1];
+            cd->u[j][0] = V[0] * ua + V[4] * ub; cd->p[j][0] = V[0] * pa + V[4] * pb;
+            cd->u[j][1] = V[5] * ua + V[9] * ub; cd->p[j][1] = V[5] * pa + V[9] * pb;
+            cd->u[j][2] = V[10] * ua + V[14] * ub; cd->p[j][2] = V[10] * pa + V[14] * pb;
+            cd->u[j][3] = V[15] * ua + V[19] * ub; cd->p[j][3] = V[15] * pa + V[19] * pb;
+            cd->u[j][4] = V[20] * ua + V[24] * ub; cd->p[j][4] = V[20] * pa + V[24] * pb;
         }
     }
+    return 0;
+}
+
+/* After the candidates' checks: the solve path (pts) has checked candidate j
+ * into slot j (acc[j] = 1 if it is a solution); decompose's candidates are
+ * checked here, on all m points, into the next free slot.  The final status. */
+static int finish(const double *x, const double *y, int m, snm_result_n5 *out, int careful,
+                  const snm_cands_n5 *cd, const int acc[2], const double *pts)
+{
+    int j;
+    if (pts) {
+        if (!acc[0] && acc[1]) out->sol[0] = out->sol[1];
+        out->nsol = acc[0] + acc[1];
+    } else
+        for (j = 0; j < cd->n && out->nsol < SNM_N5_MAXSOL; ++j) {
+            double U[N * N], t[N];
+            /* (40) first: p alone, before U and t */
+            if (!(careful ? depths_ok_careful(x, m, cd->p[j]) : depths_ok(x, m, cd->p[j]))) continue;
+            motion(out->L, cd->lam, cd->lamn_eps, cd->u[j], cd->p[j], U, t);
+            if ((careful ? accept_careful : accept)(x, y, m, out->L, out->from_map, U, t, cd->p[j], out->tol_eq,
+                                                    &out->sol[out->nsol]))
+                out->nsol++;
+        }
     if (out->nsol == 0) return fail(out, SNM_NO_POSITIVE_DEPTHS);
     out->status = out->nsol;
     clear_from(out, out->nsol);
     return out->nsol;
+}
+
+/* From the map L = L0 scale (|det L| = 1, L x_i a positive multiple of y_i) on:
+ * (15) to (51).  out->eps, tol_eq, tol_kappa, from_map are set.  careful: some
+ * x_i or y_i has a squared length that is not SNM_MODERATE (decompose only;
+ * solve rescales its columns), so the depth checks scale such points exactly.
+ * pts (solve only, m = M): |x_i|^2 in pts[0..M-1], 1 / |y_i|^2 in pts[M..2M-1]. */
+static int from_L(const double *x, const double *y, int m, snm_result_n5 *out,
+                  const double L0[N * N], double scale, int careful, const double *pts)
+{
+    double V[N * N];
+    snm_cands_n5 cd;
+    int j, rv, acc[2] = {0, 0};
+    /* (15) on L0 = L / scale, scale = |det L0|^(-1/n) > 0 (the SVD need not wait for it) */
+    svd_jacobi(L0, out->sigma, V);
+    rv = decide(x, y, m, out, L0, scale, V, &cd);
+    if (rv != 0) return rv;
+    if (pts)   /* the solve path: candidate j into slot j (no store waits for the other) */
+        for (j = 0; j < cd.n; ++j)
+            acc[j] = solve_candidate(x, y, pts, pts + M, out->L, cd.lam, cd.lamn_eps, cd.u[j], cd.p[j], cd.tol_res,
+                                     &out->sol[j]);
+    return finish(x, y, m, out, careful, &cd, acc, pts);
 }
 
 static int solve_core(const double x[30], const double y[30], snm_result_n5 *out)
@@ -934,6 +1000,16 @@ int snm_solve_n5(const double x[30], const double y[30], snm_result_n5 *out)
     if (out->nsol == 0) return fail(out, SNM_NO_POSITIVE_DEPTHS);
     out->status = out->nsol;
     return out->nsol;
+}
+
+/* the batch entry point: one problem after the other */
+int snm_solve_batch_n5(int count, const double *x, const double *y, snm_result_n5 *out)
+{
+    int k;
+    if (count < 0) return SNM_BAD_COUNT;
+    if (count > 0 && (!x || !y || !out)) return SNM_NULL_ARGUMENT;
+    for (k = 0; k < count; ++k) (void)snm_solve_n5(x + (size_t)k * N * M, y + (size_t)k * N * M, out + k);
+    return 0;
 }
 
 /* The map entry point: L given (any non-zero scale, either sign), the

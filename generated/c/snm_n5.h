@@ -70,6 +70,13 @@ typedef struct {
  * rescaling; a solution whose depths overflow double is dropped). */
 int snm_solve_n5(const double x[30], const double y[30], snm_result_n5 *out);
 
+/* count problems in one call: problem k is x + k * 30, y + k * 30 (the
+ * layout above), its result out[k], which is bitwise what snm_solve_n5
+ * writes for it (out[k].status is its return value).  Returns 0, or
+ * SNM_NULL_ARGUMENT (a NULL pointer with count > 0), SNM_BAD_COUNT
+ * (count < 0) before touching out.  A loop over snm_solve_n5 (n = 3 has a faster one). */
+int snm_solve_batch_n5(int count, const double *x, const double *y, snm_result_n5 *out);
+
 /* A member of a family result: pure rotation takes param = p (any vector with
  * p^T x_i > 0), case III param = u (non-zero, u^T x_i < 0 after
  * normalising).  Returns 1 and fills *sol, or SNM_NO_POSITIVE_DEPTHS. */
