@@ -334,3 +334,28 @@ def test_lockstep_experiment_still_matches_the_generated_start(tmp_path):
                     "-o", str(exe), "-lm"], check=True)
     out = subprocess.run([str(exe)], capture_output=True, text=True, check=True).stdout
     assert "pair vs single: max diff 0.00e+00," in out, out
+
+
+@pytest.mark.parametrize("n", NS)
+def test_batch_entry_point_is_bitwise_the_single_solve(n, tmp_path):
+    """snm_solve_batch_n<n> (for n = 3 two problems in lockstep) writes for every
+    problem bitwise what snm_solve_n<n> writes, for the instances of every kind
+    and the garbage of the sanitizer test (NaN, inf, zeros, huge and tiny
+    scales, random bits), in two different pairings; NULL pointers and count < 0
+    get their status; all under ASan/UBSan."""
+    driver = (ROOT / "tests" / "c" / "batch.c.in").read_text().replace("@N@", str(n))
+    (tmp_path / "batch.c").write_text(driver)
+    exe = tmp_path / "batch"
+    r = subprocess.run([CC, "-std=c99", "-g", "-O1", "-fsanitize=address,undefined", "-fno-sanitize-recover=all",
+                        "-I", str(GEN), str(tmp_path / "batch.c"), str(GEN / f"snm_n{n}.c"), "-o", str(exe), "-lm"],
+                       capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    rng = random.Random(f"batch:{n}")
+    problems = _instance_inputs(n) + _garbage_inputs(n, rng)
+    rng.shuffle(problems)
+    blob = struct.pack("<i", len(problems)) + b"".join(struct.pack(f"<{len(p)}d", *p) for p in problems)
+    r = subprocess.run([str(exe)], input=blob, capture_output=True)
+    err = r.stderr.decode(errors="replace")
+    assert r.returncode == 0, r.stdout.decode() + err[-3000:]
+    assert "runtime error" not in err and "AddressSanitizer" not in err
+    assert r.stdout.decode().strip() == f"batch ok {len(problems)}"
