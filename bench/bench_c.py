@@ -2,7 +2,9 @@
 
 * ns per solve in a C batch loop over 1000 generic instances (cc -O2, the
   flags the ctypes backend uses; -O3, which unrolls the fixed-size loops; and
-  -O3 -march=native, which on this machine's AVX-512 CPU is the slowest);
+  -O3 -march=native, which on this machine's AVX-512 CPU is the slowest), and
+  ns per problem of one snm_solve_batch_n call on the same 1000 (-O2; for
+  n = 3 two problems in lockstep), timed in rounds alternating with the loop;
 * ns per call through Python: ctypes (including the list -> double[] copies)
   and verify.cfast (cffi extension, float64 arrays in, (status, U, t, p) out).
 """
@@ -26,9 +28,10 @@ CC = os.environ.get("CC", "cc")
 floats = to_floats
 
 
-def c_loop_ns(n, xs, ys, flags=("-O2",), reps=20):
+def c_loop_ns(n, xs, ys, flags=("-O2",), reps=20, both=False):
     """ns per solve of the C batch loop (bench_c.c.in) over the problems xs, ys
-    (sequences of n x (n+1) float arrays or nested lists)."""
+    (sequences of n x (n+1) float arrays or nested lists); both: (loop, one
+    snm_solve_batch call), timed in alternating rounds."""
     blob = struct.pack("<i", len(xs)) + b"".join(
         struct.pack(f"<{2 * n * (n + 1)}d", *[float(v) for row in x for v in row], *[float(v) for row in y for v in row])
         for x, y in zip(xs, ys))
@@ -39,20 +42,22 @@ def c_loop_ns(n, xs, ys, flags=("-O2",), reps=20):
         subprocess.run([CC, "-std=c99", *flags, "-I", str(GEN), str(src), str(GEN / f"snm_n{n}.c"),
                         "-o", str(exe), "-lm"], check=True)
         r = subprocess.run([str(exe), str(reps)], input=blob, capture_output=True, check=True)
-        return float(r.stdout)
+        loop, batch = (float(v) for v in r.stdout.split())
+        return (loop, batch) if both else loop
 
 
 def main():
     count = 1000
     import numpy as np
     from verify import cfast
-    print(f"{'n':>2} {'C loop -O2 ns':>14} {'C loop -O3 ns':>14} {'C loop -O3 native ns':>21} "
+    print(f"{'n':>2} {'C loop -O2 ns':>14} {'C batch -O2 ns':>15} {'C loop -O3 ns':>14} {'C loop -O3 native ns':>21} "
           f"{'ctypes call ns':>15} {'cffi call ns':>13}")
     for n in (3, 4, 5, 6):
         probs = [instances.make(n, "generic", s, digits=25) for s in range(count)]
         flat = [(floats(p.x), floats(p.y)) for p in probs]
-        out = [c_loop_ns(n, [x for x, _ in flat], [y for _, y in flat], flags)
-               for flags in (["-O2"], ["-O3"], ["-O3", "-march=native"])]
+        xs, ys = [x for x, _ in flat], [y for _, y in flat]
+        loop2, batch2 = c_loop_ns(n, xs, ys, ["-O2"], both=True)
+        out = [loop2] + [c_loop_ns(n, xs, ys, flags) for flags in (["-O3"], ["-O3", "-march=native"])]
         cbackend.library(n)
         ts = []
         for _ in range(5):
@@ -68,7 +73,7 @@ def main():
             for x, y in arrs:
                 solve(x, y)
             tf.append((time.perf_counter() - t0) / count * 1e9)
-        print(f"{n:>2} {out[0]:>14.0f} {out[1]:>14.0f} {out[2]:>21.0f} {statistics.median(ts):>15.0f} "
+        print(f"{n:>2} {out[0]:>14.0f} {batch2:>15.0f} {out[1]:>14.0f} {out[2]:>21.0f} {statistics.median(ts):>15.0f} "
               f"{statistics.median(tf):>13.0f}")
 
 

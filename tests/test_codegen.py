@@ -324,18 +324,6 @@ def test_start_trigonometry_polynomials_match_mpmath():
     assert not re.search(r"\b(acos|cos|sin)\(", code) and "SNM_F[17]" in code and "SNM_G[19]" in code
 
 
-def test_lockstep_experiment_still_matches_the_generated_start(tmp_path):
-    """bench/lockstep_n3.c (the two-problem lockstep start of the n = 3 SVD, an
-    experiment for a batch entry point) includes the generated snm_n3.c: it
-    must still compile against it and give bitwise the generated sigma and V
-    (its timing line is printed, not tested)."""
-    exe = tmp_path / "lockstep"
-    subprocess.run([CC, "-std=c99", "-O2", "-Wall", "-I", str(GEN), str(ROOT / "bench" / "lockstep_n3.c"),
-                    "-o", str(exe), "-lm"], check=True)
-    out = subprocess.run([str(exe)], capture_output=True, text=True, check=True).stdout
-    assert "pair vs single: max diff 0.00e+00," in out, out
-
-
 @pytest.mark.parametrize("n", NS)
 def test_batch_entry_point_is_bitwise_the_single_solve(n, tmp_path):
     """snm_solve_batch_n<n> (for n = 3 two problems in lockstep) writes for every
