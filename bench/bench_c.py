@@ -6,7 +6,9 @@
   ns per problem of one snm_solve_batch_n call on the same 1000 (-O2; for
   n = 3 two problems in lockstep), timed in rounds alternating with the loop;
 * ns per call through Python: ctypes (including the list -> double[] copies)
-  and verify.cfast (cffi extension, float64 arrays in, (status, U, t, p) out).
+  and verify.cfast (cffi extension, float64 arrays in, (status, U, t, p) out),
+  and ns per problem of verify.cfast.batch_solver on a (1e5, n, n+1) batch
+  (one C call).
 """
 import os
 import statistics
@@ -51,7 +53,7 @@ def main():
     import numpy as np
     from verify import cfast
     print(f"{'n':>2} {'C loop -O2 ns':>14} {'C batch -O2 ns':>15} {'C loop -O3 ns':>14} {'C loop -O3 native ns':>21} "
-          f"{'ctypes call ns':>15} {'cffi call ns':>13}")
+          f"{'ctypes call ns':>15} {'cffi call ns':>13} {'cffi batch ns':>14}")
     for n in (3, 4, 5, 6):
         probs = [instances.make(n, "generic", s, digits=25) for s in range(count)]
         flat = [(floats(p.x), floats(p.y)) for p in probs]
@@ -73,8 +75,16 @@ def main():
             for x, y in arrs:
                 solve(x, y)
             tf.append((time.perf_counter() - t0) / count * 1e9)
+        X = np.tile(np.array([a for a, _ in arrs]), (100, 1, 1))
+        Y = np.tile(np.array([b for _, b in arrs]), (100, 1, 1))
+        fb = cfast.batch_solver(n)
+        tb = []
+        for _ in range(5):
+            t0 = time.perf_counter()
+            fb(X, Y)
+            tb.append((time.perf_counter() - t0) / len(X) * 1e9)
         print(f"{n:>2} {out[0]:>14.0f} {batch2:>15.0f} {out[1]:>14.0f} {out[2]:>21.0f} {statistics.median(ts):>15.0f} "
-              f"{statistics.median(tf):>13.0f}")
+              f"{statistics.median(tf):>13.0f} {statistics.median(tb):>14.0f}")
 
 
 if __name__ == "__main__":

@@ -102,3 +102,39 @@ def test_fastcall_extension_matches_the_reference(n):
         solve_into(x, x, np.empty(3))
     with pytest.raises(TypeError, match="exactly 3 arguments"):
         solve_into(x, x)
+
+
+@pytest.mark.parametrize("n", [3, 4])
+def test_cfast_batch_matches_the_reference_and_names_bad_rows(n):
+    """batch_solver: one C call for B problems; every row's status and
+    solutions match the mpmath reference (the generic and special kinds), a
+    garbage row gets its status without touching its neighbours, zero rows are
+    fine, and bad shapes raise ValueError."""
+    f = cfast.batch_solver(n)
+    insts = [instances.make(n, kind, seed, digits=30)
+             for kind in ("generic", "eps_minus", "case_I", "not_in_general_position") for seed in range(3)]
+    X = np.array([_f(i.x) for i in insts])
+    Y = np.array([_f(i.y) for i in insts])
+    X[5, 0, 1] = np.inf                       # one garbage row in the middle
+    status, U, t, p = f(X, Y)
+    assert status.shape == (len(insts),) and U.shape == (len(insts), 2, n, n) and t.shape == p.shape == (len(insts), 2, n)
+    assert status[5] == CODE["non_finite_input"]
+    for b, inst in enumerate(insts):
+        if b == 5:
+            continue
+        ref = solve(inst.x, inst.y, dps=30)
+        if not ref.solutions:
+            assert status[b] == CODE[ref.reason], (inst.kind, inst.seed, status[b], ref.reason)
+            continue
+        assert status[b] == len(ref.solutions), (inst.kind, inst.seed)
+        for s in ref.solutions:
+            Ur = np.array(s.U.tolist(), float)
+            tr = np.array(s.t.tolist(), float).ravel()
+            err = min(max(np.abs(U[b, j] - Ur).max(), np.abs(t[b, j] - tr).max()) for j in range(status[b]))
+            assert err < 1e-10, (inst.kind, inst.seed, err)
+        assert not U[b, status[b]:].any()     # the unused slot is zero
+    assert f(np.zeros((0, n, n + 1)), np.zeros((0, n, n + 1)))[0].shape == (0,)
+    with pytest.raises(ValueError, match=rf"x must have shape \(B, {n}, {n + 1}\)"):
+        f(np.zeros((n, n + 1)), np.zeros((n, n + 1)))
+    with pytest.raises(ValueError, match="y must have the shape of x"):
+        f(X, Y[:-1])

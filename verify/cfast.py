@@ -14,7 +14,10 @@ marshalling).  Both load the same committed sources in generated/c.
 status, see ``verify.backend_json.STATUS``); ``sols`` is a list of
 ``(U, t, p)`` numpy arrays, one per solution (empty on failure).  For the full
 result (case, family, depths) use ``solver(n, full=True)``, which returns the
-cffi struct itself.
+cffi struct itself.  Many problems in one call (snm_solve_batch_n, for
+n = 3 two at a time in lockstep):
+
+    status, U, t, p = cfast.batch_solver(3)(X, Y)   # X, Y: shape (B, 3, 4)
 
 The extension is compiled on first use into ``build/cffi-cache/<sha256>/``,
 keyed by the C sources and the flags, like ``verify.cbackend``.
@@ -48,6 +51,7 @@ typedef struct {{ int status; int kase; int eps; int family; int nsol; int from_
                  double tol_eq; double tol_kappa; snm_solution_n{n} sol[2]; }} snm_result_n{n};
 int snm_solve_n{n}(const double x[{n * m}], const double y[{n * m}], snm_result_n{n} *out);
 int snm_decompose_n{n}(const double L[{n * n}], const double *x, const double *y, int m, snm_result_n{n} *out);
+int snm_solve_batch_n{n}(int count, const double *x, const double *y, snm_result_n{n} *out);
 """
 
 
@@ -180,3 +184,37 @@ def decomposer(n: int):
               NULL if y is None else (buf("double[]", y) if y.size else NULL), x.shape[1], out)
         return views(raw, k)
     return decompose
+
+
+def batch_solver(n: int):
+    """A function (x, y) -> (status, U, t, p) for float64 arrays of shape
+    (B, n, n+1), solved by one snm_solve_batch_n call: status (B,) int32, the
+    return value snm_solve_n gives for each problem; U (B, 2, n, n), t and p
+    (B, 2, n), of which row b holds max(status[b], 0) solutions (the other
+    slots are zero).  The arrays are views into one buffer of the C results."""
+    mod = module(n)
+    ffi, lib = mod.ffi, mod.lib
+    f = getattr(lib, f"snm_solve_batch_n{n}")
+    rtype, size, off, width = _layout(mod, n)
+    nn = n * n
+    shape = (n, n + 1)
+    buf = ffi.from_buffer
+
+    def solve_batch(x, y):
+        x, y = _f64(x), _f64(y)
+        if x.ndim != 3 or x.shape[1:] != shape:
+            raise ValueError(f"x must have shape (B, {n}, {n + 1}), got {x.shape}")
+        if y.shape != x.shape:
+            raise ValueError(f"y must have the shape of x {x.shape}, got {y.shape}")
+        count = x.shape[0]
+        if count >= 2 ** 31:
+            raise ValueError(f"at most 2**31 - 1 problems per call, got {count}")
+        raw = np.empty((count, size))
+        if count:
+            rv = f(count, buf("double[]", x), buf("double[]", y), buf(rtype, raw))
+            if rv != 0:                 # pragma: no cover - the arguments are checked above
+                raise CFastError(f"snm_solve_batch_n{n} returned {rv}")
+        status = raw.view(np.int32)[:, 0]
+        sol = raw[:, off:off + 2 * width].reshape(count, 2, width)
+        return status, sol[:, :, :nn].reshape(count, 2, n, n), sol[:, :, nn:nn + n], sol[:, :, nn + n:nn + 2 * n]
+    return solve_batch
