@@ -3,8 +3,8 @@
 * ns per solve in a C batch loop over 1000 generic instances (cc -O2, the
   flags the ctypes backend uses; -O3, which unrolls the fixed-size loops; and
   -O3 -march=native, which on this machine's AVX-512 CPU is the slowest), and
-  ns per problem of one snm_solve_batch_n call on the same 1000 (-O2; for
-  n = 3 two problems in lockstep), timed in rounds alternating with the loop;
+  ns per problem of one snm_solve_batch_n call on the same 1000 (-O2 and -O3;
+  for n = 3 two problems in lockstep), timed in rounds alternating with the loop;
 * ns per call through Python: ctypes (including the list -> double[] copies)
   and verify.cfast (cffi extension, float64 arrays in, (status, U, t, p) out),
   and ns per problem of verify.cfast.batch_solver on a (1e5, n, n+1) batch
@@ -52,14 +52,15 @@ def main():
     count = 1000
     import numpy as np
     from verify import cfast
-    print(f"{'n':>2} {'C loop -O2 ns':>14} {'C batch -O2 ns':>15} {'C loop -O3 ns':>14} {'C loop -O3 native ns':>21} "
+    print(f"{'n':>2} {'C loop -O2 ns':>14} {'C batch -O2 ns':>15} {'C loop -O3 ns':>14} {'C batch -O3 ns':>15} {'C loop -O3 native ns':>21} "
           f"{'ctypes call ns':>15} {'cffi call ns':>13} {'cffi batch ns':>14}")
     for n in (3, 4, 5, 6):
         probs = [instances.make(n, "generic", s, digits=25) for s in range(count)]
         flat = [(floats(p.x), floats(p.y)) for p in probs]
         xs, ys = [x for x, _ in flat], [y for _, y in flat]
         loop2, batch2 = c_loop_ns(n, xs, ys, ["-O2"], both=True)
-        out = [loop2] + [c_loop_ns(n, xs, ys, flags) for flags in (["-O3"], ["-O3", "-march=native"])]
+        loop3, batch3 = c_loop_ns(n, xs, ys, ["-O3"], both=True)
+        out = [loop2, loop3, c_loop_ns(n, xs, ys, ["-O3", "-march=native"])]
         cbackend.library(n)
         ts = []
         for _ in range(5):
@@ -83,7 +84,7 @@ def main():
             t0 = time.perf_counter()
             fb(X, Y)
             tb.append((time.perf_counter() - t0) / len(X) * 1e9)
-        print(f"{n:>2} {out[0]:>14.0f} {batch2:>15.0f} {out[1]:>14.0f} {out[2]:>21.0f} {statistics.median(ts):>15.0f} "
+        print(f"{n:>2} {out[0]:>14.0f} {batch2:>15.0f} {out[1]:>14.0f} {batch3:>15.0f} {out[2]:>21.0f} {statistics.median(ts):>15.0f} "
               f"{statistics.median(tf):>13.0f} {statistics.median(tb):>14.0f}")
 
 
