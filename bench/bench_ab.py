@@ -11,12 +11,13 @@ REV defaults to HEAD (the last commit); the printout is ns per solve of REV
 """
 import argparse
 import os
-import struct
+import re
 import subprocess
 import sys
 import tempfile
 from pathlib import Path
 
+from bench_c import problem_blob
 from verify import instances
 from verify.linalg import to_floats
 
@@ -27,13 +28,15 @@ CC = os.environ.get("CC", "cc")
 
 def _blob(n, count):
     probs = [instances.make(n, "generic", s, digits=25) for s in range(count)]
-    return struct.pack("<i", count) + b"".join(
-        struct.pack(f"<{2 * n * (n + 1)}d", *[v for row in to_floats(p.x) for v in row],
-                    *[v for row in to_floats(p.y) for v in row]) for p in probs)
+    return problem_blob(n, [to_floats(p.x) for p in probs], [to_floats(p.y) for p in probs])
 
 
 def ab(n, rev, flags, count=1000):
-    names = [f"snm_solve_n{n}", f"snm_decompose_n{n}", f"snm_family_member_n{n}", f"snm_map_family_member_n{n}"]
+    # every public function of the header is renamed per build (A_..., B_...),
+    # so the two objects link side by side; snm_solve_n is A_solve / B_solve
+    names = sorted(set(re.findall(rf"\bint (snm_\w+_n{n})\(", (GEN / f"snm_n{n}.h").read_text())))
+    names.remove(f"snm_solve_n{n}")
+    names.insert(0, f"snm_solve_n{n}")
     with tempfile.TemporaryDirectory() as td:
         td = Path(td)
         old = subprocess.run(["git", "show", f"{rev}:generated/c/snm_n{n}.c"], cwd=ROOT, capture_output=True,

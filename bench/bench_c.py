@@ -30,13 +30,19 @@ CC = os.environ.get("CC", "cc")
 floats = to_floats
 
 
+def problem_blob(n, xs, ys):
+    """The problems as the C drivers read them: an int count, then per problem
+    x then y, n x (n+1) doubles each, row-major."""
+    return struct.pack("<i", len(xs)) + b"".join(
+        struct.pack(f"<{2 * n * (n + 1)}d", *[float(v) for row in x for v in row], *[float(v) for row in y for v in row])
+        for x, y in zip(xs, ys))
+
+
 def c_loop_ns(n, xs, ys, flags=("-O2",), reps=20, both=False):
     """ns per solve of the C batch loop (bench_c.c.in) over the problems xs, ys
     (sequences of n x (n+1) float arrays or nested lists); both: (loop, one
     snm_solve_batch call), timed in alternating rounds."""
-    blob = struct.pack("<i", len(xs)) + b"".join(
-        struct.pack(f"<{2 * n * (n + 1)}d", *[float(v) for row in x for v in row], *[float(v) for row in y for v in row])
-        for x, y in zip(xs, ys))
+    blob = problem_blob(n, xs, ys)
     with tempfile.TemporaryDirectory() as td:
         src = Path(td) / "bench.c"
         src.write_text((ROOT / "bench" / "bench_c.c.in").read_text().replace("@N@", str(n)))

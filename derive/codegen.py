@@ -162,12 +162,22 @@ def _sum(terms):
     return " + ".join(terms)
 
 
+def _pt(r, m="m"):
+    """Index of coordinate r of point i in an N x m row-major array (stride m)."""
+    return f"{r} * {m} + i" if r > 1 else (f"{m} + i" if r == 1 else "i")
+
+
+def _orth_exprs(n):
+    """The entries of U^T U - I on and above the diagonal, as C expressions (abs not taken)."""
+    return [_sum(f"U[{k * n + r}] * U[{k * n + c}]" for k in range(n)) + (" - 1.0" if r == c else "")
+            for r in range(n) for c in range(r, n)]
+
+
 def accept_code(n: int) -> str:
     """C for accept(): (40) and every condition of (1) for one candidate,
     unrolled over the coordinates (the loop over the m points stays)."""
     N = range(n)
-    xs = [f"x{r}" for r in N]
-    pt = lambda r: f"{r} * m + i" if r > 1 else ("m + i" if r == 1 else "i")
+    pt = _pt
     L = []
     w = L.append
     w("/* w scaled exactly by 2^-e to a largest entry in [1/2, 1); returns e (0 for a")
@@ -283,11 +293,9 @@ def accept_code(n: int) -> str:
         w("    }")
         w("    for (i = m; i < M; ++i) s->alpha[i] = s->beta[i] = 0.0;")
         w("    /* U^T U = I */")
-        for r in N:
-            for c in range(r, n):
-                d = " - 1.0" if r == c else ""
-                w(f"    g = fabs({_sum(f'U[{k * n + r}] * U[{k * n + c}]' for k in N)}{d});")
-                w("    if (!(g <= worst)) worst = g;")
+        for e in _orth_exprs(n):
+            w(f"    g = fabs({e});")
+            w("    if (!(g <= worst)) worst = g;")
         w("    res2 = sqrt(res2);")
         w("    worst = res2 > worst ? res2 : worst;")
         w("    if (!(worst <= tol)) return 0;   /* also rejects NaN */")
@@ -300,13 +308,8 @@ def accept_code(n: int) -> str:
         w("    memcpy(s->p, p, sizeof s->p);")
         w("    return 1;")
         w("}")
-    pt_m = lambda r: f"{r} * M + i" if r > 1 else ("M + i" if r == 1 else "i")
+    pt_m = lambda r: _pt(r, "M")
     w("")
-    w("/* The solve path (m = M, y given, not from a map): (40), (37) and every")
-    w(" * condition of (1) for the candidate (u, p), as depths_ok, motion and accept")
-    w(" * do, with nx[i] = |x_i|^2 and iyy[i] = 1 / |y_i|^2 from the front; 1 and *s")
-    w(" * filled if it is a solution.  The loops over the points run along the rows")
-    w(" * of x and y; the main one has no branch (a compiler may vectorise it). */")
     w("typedef struct {")
     w("    double px[M], U[N * N], t[N];")
     w("} snm_cstate;")
@@ -353,12 +356,10 @@ def accept_code(n: int) -> str:
     w("    }")
     w("    /* U^T U = I (a non-finite entry of U makes its column's g NaN or infinite) */")
     w("    w = sqrt(res2);")
-    for r in N:
-        for c in range(r, n):
-            d = " - 1.0" if r == c else ""
-            w(f"    g = fabs({_sum(f'U[{k * n + r}] * U[{k * n + c}]' for k in N)}{d});")
-            w("    if (!(g <= tol)) return 0;")
-            w("    w = g > w ? g : w;")
+    for e in _orth_exprs(n):
+        w(f"    g = fabs({e});")
+        w("    if (!(g <= tol)) return 0;")
+        w("    w = g > w ? g : w;")
     w("    memcpy(s->U, U, sizeof s->U);")
     w("    memcpy(s->t, t, sizeof s->t);")
     w("    memcpy(s->p, p, sizeof s->p);")
@@ -368,6 +369,11 @@ def accept_code(n: int) -> str:
     w("    return 1;")
     w("}")
     w("")
+    w("/* The solve path (m = M, y given, not from a map): (40), (37) and every")
+    w(" * condition of (1) for the candidate (u, p), as depths_ok, motion and accept")
+    w(" * do, with nx[i] = |x_i|^2 and iyy[i] = 1 / |y_i|^2 from the front; 1 and *s")
+    w(" * filled if it is a solution.  The loops over the points run along the rows")
+    w(" * of x and y; cand_check's main one has no branch (a compiler may vectorise it). */")
     w("static int solve_candidate(const double x[N * M], const double y[N * M], const double nx[M],")
     w("                           const double iyy[M], const double L[N * N], double lam, double lamn_eps,")
     w(f"                           const double u[N], const double p[N], double tol, snm_solution_n{n} *s)")
@@ -1244,17 +1250,32 @@ def trig_fits():
         return ([float(c) for c in reversed(pf)], float(ef), [float(c) for c in reversed(pg)], float(eg))
 
 
+# Estrin's scheme for c[0] + c[1] t + ... of degree 16 (17 coefficients) or 18
+# (19): (name, expression) in evaluation order, the expressions valid C and
+# Python alike; "hi" has one form per degree.  The C estrin() is emitted from
+# these, and estrin_eval runs the same statements.
+_ESTRIN = [("t2", "t * t"), ("t4", "t2 * t2"), ("t8", "t4 * t4"),
+           ("q0", "(c[0] + c[1] * t) + (c[2] + c[3] * t) * t2"), ("q1", "(c[4] + c[5] * t) + (c[6] + c[7] * t) * t2"),
+           ("q2", "(c[8] + c[9] * t) + (c[10] + c[11] * t) * t2"), ("q3", "(c[12] + c[13] * t) + (c[14] + c[15] * t) * t2")]
+_ESTRIN_HI = {17: "c[16]", 19: "c[16] + c[17] * t + c[18] * t2"}
+_ESTRIN_OUT = "(q0 + q1 * t4) + (q2 + q3 * t4) * t8 + hi * (t8 * t8)"
+
+
 def estrin_eval(c, t):
-    """Python float twin of the C estrin() below (same operation order), for the tests."""
-    t2 = t * t
-    t4 = t2 * t2
-    t8 = t4 * t4
-    q0 = (c[0] + c[1] * t) + (c[2] + c[3] * t) * t2
-    q1 = (c[4] + c[5] * t) + (c[6] + c[7] * t) * t2
-    q2 = (c[8] + c[9] * t) + (c[10] + c[11] * t) * t2
-    q3 = (c[12] + c[13] * t) + (c[14] + c[15] * t) * t2
-    hi = c[16] if len(c) == 17 else c[16] + c[17] * t + c[18] * t2
-    return (q0 + q1 * t4) + (q2 + q3 * t4) * t8 + hi * (t8 * t8)
+    """Python float twin of the C estrin() (the same statements, _ESTRIN), for the tests."""
+    env = {"c": list(c), "t": t}
+    for name, expr in _ESTRIN + [("hi", _ESTRIN_HI[len(c)])]:
+        env[name] = eval(expr, {}, env)
+    return eval(_ESTRIN_OUT, {}, env)
+
+
+def _estrin_c() -> str:
+    body = "".join(f"    const double {name} = {expr};\n" for name, expr in _ESTRIN)
+    return ("/* the polynomial c[0] + c[1] t + ... of degree 16 (17 coefficients) or 18 (19), by\n"
+            " * Estrin's scheme (a short dependency chain; codegen._ESTRIN) */\n"
+            "static double estrin(const double *c, int ncoef, double t)\n{\n" + body +
+            f"    const double hi = ncoef == 17 ? {_ESTRIN_HI[17]} : {_ESTRIN_HI[19]};\n"
+            f"    return {_ESTRIN_OUT};\n}}\n")
 
 
 def start_n3_code() -> str:
@@ -1266,7 +1287,7 @@ def start_n3_code() -> str:
               f" * these take no branch, unlike libm's acos, cos and sin */\n"
               f"static const double SNM_F[{len(F)}] = {{\n    " + _wrap([repr(c) for c in F]) + "};\n"
               f"static const double SNM_G[{len(G)}] = {{\n    " + _wrap([repr(c) for c in G]) + "};\n")
-    return START_N3_C.replace("@TABLES@", tables)
+    return START_N3_C.replace("@TABLES@", tables).replace("@ESTRIN@\n", _estrin_c())
 
 
 def _wrap(items, width=96):
@@ -1290,16 +1311,7 @@ START_N3_C = r"""/* eigvec3 is inlined: with two calls (the caller's registers s
 #endif
 
 @TABLES@
-/* the polynomial c[0] + c[1] t + ... of degree 16 (17 coefficients) or 18 (19), by
- * Estrin's scheme (a short dependency chain) */
-static double estrin(const double *c, int ncoef, double t)
-{
-    const double t2 = t * t, t4 = t2 * t2, t8 = t4 * t4;
-    const double q0 = (c[0] + c[1] * t) + (c[2] + c[3] * t) * t2, q1 = (c[4] + c[5] * t) + (c[6] + c[7] * t) * t2;
-    const double q2 = (c[8] + c[9] * t) + (c[10] + c[11] * t) * t2, q3 = (c[12] + c[13] * t) + (c[14] + c[15] * t) * t2;
-    const double hi = ncoef == 17 ? c[16] : c[16] + c[17] * t + c[18] * t2;
-    return (q0 + q1 * t4) + (q2 + q3 * t4) * t8 + hi * (t8 * t8);
-}
+@ESTRIN@
 
 /* eigenvector of the symmetric S (s00 s01 s02 s11 s12 s22) for lam: the
  * longest cross product of two rows of S - lam I; 0 if all vanish */

@@ -107,24 +107,31 @@ def _instance_inputs(n):
     return out
 
 
-@pytest.mark.skipif(shutil.which(CC) is None, reason="no C compiler")
-@pytest.mark.parametrize("n", NS)
-def test_c_under_address_and_undefined_sanitizers(n, tmp_path):
-    driver = (ROOT / "tests" / "c" / "driver.c.in").read_text().replace("@N@", str(n))
-    (tmp_path / "driver.c").write_text(driver)
-    exe = tmp_path / "driver"
+def _sanitized_driver(name, n, tmp_path, problems):
+    """Build tests/c/<name>.c.in for n under ASan/UBSan, feed it the problems
+    (an int count, then each problem's doubles) on stdin, require a clean exit
+    with no sanitizer report, and return its stdout."""
+    (tmp_path / f"{name}.c").write_text((ROOT / "tests" / "c" / f"{name}.c.in").read_text().replace("@N@", str(n)))
+    exe = tmp_path / name
     r = subprocess.run([CC, "-std=c99", "-g", "-O1", "-fsanitize=address,undefined", "-fno-sanitize-recover=all",
-                        "-I", str(GEN), "-I", str(ROOT / "tests" / "c"), str(tmp_path / "driver.c"), str(GEN / f"snm_n{n}.c"), "-o", str(exe), "-lm"],
+                        "-I", str(GEN), "-I", str(ROOT / "tests" / "c"), str(tmp_path / f"{name}.c"), str(GEN / f"snm_n{n}.c"),
+                        "-o", str(exe), "-lm"],
                        capture_output=True, text=True)
     assert r.returncode == 0, r.stderr
-    rng = random.Random(f"sanitize:{n}")
-    problems = _instance_inputs(n) + _garbage_inputs(n, rng)
     blob = struct.pack("<i", len(problems)) + b"".join(struct.pack(f"<{len(p)}d", *p) for p in problems)
     r = subprocess.run([str(exe)], input=blob, capture_output=True)
     err = r.stderr.decode(errors="replace")
     assert r.returncode == 0, r.stdout.decode() + err[-3000:]
     assert "runtime error" not in err and "AddressSanitizer" not in err
-    assert r.stdout.decode().strip() == f"checked {len(problems)}"
+    return r.stdout.decode().strip()
+
+
+@pytest.mark.skipif(shutil.which(CC) is None, reason="no C compiler")
+@pytest.mark.parametrize("n", NS)
+def test_c_under_address_and_undefined_sanitizers(n, tmp_path):
+    rng = random.Random(f"sanitize:{n}")
+    problems = _instance_inputs(n) + _garbage_inputs(n, rng)
+    assert _sanitized_driver("driver", n, tmp_path, problems) == f"checked {len(problems)}"
 
 
 def _agree(inst, gate, backend="c"):
@@ -324,6 +331,7 @@ def test_start_trigonometry_polynomials_match_mpmath():
     assert not re.search(r"\b(acos|cos|sin)\(", code) and "SNM_F[17]" in code and "SNM_G[19]" in code
 
 
+@pytest.mark.skipif(shutil.which(CC) is None, reason="no C compiler")
 @pytest.mark.parametrize("n", NS)
 def test_batch_entry_point_is_bitwise_the_single_solve(n, tmp_path):
     """snm_solve_batch_n<n> (for n = 3 two problems in lockstep) writes for every
@@ -331,19 +339,7 @@ def test_batch_entry_point_is_bitwise_the_single_solve(n, tmp_path):
     and the garbage of the sanitizer test (NaN, inf, zeros, huge and tiny
     scales, random bits), in two different pairings; NULL pointers and count < 0
     get their status; all under ASan/UBSan."""
-    driver = (ROOT / "tests" / "c" / "batch.c.in").read_text().replace("@N@", str(n))
-    (tmp_path / "batch.c").write_text(driver)
-    exe = tmp_path / "batch"
-    r = subprocess.run([CC, "-std=c99", "-g", "-O1", "-fsanitize=address,undefined", "-fno-sanitize-recover=all",
-                        "-I", str(GEN), str(tmp_path / "batch.c"), str(GEN / f"snm_n{n}.c"), "-o", str(exe), "-lm"],
-                       capture_output=True, text=True)
-    assert r.returncode == 0, r.stderr
     rng = random.Random(f"batch:{n}")
     problems = _instance_inputs(n) + _garbage_inputs(n, rng)
     rng.shuffle(problems)
-    blob = struct.pack("<i", len(problems)) + b"".join(struct.pack(f"<{len(p)}d", *p) for p in problems)
-    r = subprocess.run([str(exe)], input=blob, capture_output=True)
-    err = r.stderr.decode(errors="replace")
-    assert r.returncode == 0, r.stdout.decode() + err[-3000:]
-    assert "runtime error" not in err and "AddressSanitizer" not in err
-    assert r.stdout.decode().strip() == f"batch ok {len(problems)}"
+    assert _sanitized_driver("batch", n, tmp_path, problems) == f"batch ok {len(problems)}"

@@ -91,12 +91,16 @@ static const double SNM_G[19] = {
 };
 
 /* the polynomial c[0] + c[1] t + ... of degree 16 (17 coefficients) or 18 (19), by
- * Estrin's scheme (a short dependency chain) */
+ * Estrin's scheme (a short dependency chain; codegen._ESTRIN) */
 static double estrin(const double *c, int ncoef, double t)
 {
-    const double t2 = t * t, t4 = t2 * t2, t8 = t4 * t4;
-    const double q0 = (c[0] + c[1] * t) + (c[2] + c[3] * t) * t2, q1 = (c[4] + c[5] * t) + (c[6] + c[7] * t) * t2;
-    const double q2 = (c[8] + c[9] * t) + (c[10] + c[11] * t) * t2, q3 = (c[12] + c[13] * t) + (c[14] + c[15] * t) * t2;
+    const double t2 = t * t;
+    const double t4 = t2 * t2;
+    const double t8 = t4 * t4;
+    const double q0 = (c[0] + c[1] * t) + (c[2] + c[3] * t) * t2;
+    const double q1 = (c[4] + c[5] * t) + (c[6] + c[7] * t) * t2;
+    const double q2 = (c[8] + c[9] * t) + (c[10] + c[11] * t) * t2;
+    const double q3 = (c[12] + c[13] * t) + (c[14] + c[15] * t) * t2;
     const double hi = ncoef == 17 ? c[16] : c[16] + c[17] * t + c[18] * t2;
     return (q0 + q1 * t4) + (q2 + q3 * t4) * t8 + hi * (t8 * t8);
 }
@@ -586,11 +590,6 @@ static int accept_careful(const double *x, const double *y, int m, const double 
     return 1;
 }
 
-/* The solve path (m = M, y given, not from a map): (40), (37) and every
- * condition of (1) for the candidate (u, p), as depths_ok, motion and accept
- * do, with nx[i] = |x_i|^2 and iyy[i] = 1 / |y_i|^2 from the front; 1 and *s
- * filled if it is a solution.  The loops over the points run along the rows
- * of x and y; the main one has no branch (a compiler may vectorise it). */
 typedef struct {
     double px[M], U[N * N], t[N];
 } snm_cstate;
@@ -665,6 +664,11 @@ static int cand_check(const double x[N * M], const double y[N * M], const double
     return 1;
 }
 
+/* The solve path (m = M, y given, not from a map): (40), (37) and every
+ * condition of (1) for the candidate (u, p), as depths_ok, motion and accept
+ * do, with nx[i] = |x_i|^2 and iyy[i] = 1 / |y_i|^2 from the front; 1 and *s
+ * filled if it is a solution.  The loops over the points run along the rows
+ * of x and y; cand_check's main one has no branch (a compiler may vectorise it). */
 static int solve_candidate(const double x[N * M], const double y[N * M], const double nx[M],
                            const double iyy[M], const double L[N * N], double lam, double lamn_eps,
                            const double u[N], const double p[N], double tol, snm_solution_n3 *s)

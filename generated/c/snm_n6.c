@@ -536,11 +536,6 @@ static int accept_careful(const double *x, const double *y, int m, const double 
     return 1;
 }
 
-/* The solve path (m = M, y given, not from a map): (40), (37) and every
- * condition of (1) for the candidate (u, p), as depths_ok, motion and accept
- * do, with nx[i] = |x_i|^2 and iyy[i] = 1 / |y_i|^2 from the front; 1 and *s
- * filled if it is a solution.  The loops over the points run along the rows
- * of x and y; the main one has no branch (a compiler may vectorise it). */
 typedef struct {
     double px[M], U[N * N], t[N];
 } snm_cstate;
@@ -663,6 +658,11 @@ static int cand_check(const double x[N * M], const double y[N * M], const double
     return 1;
 }
 
+/* The solve path (m = M, y given, not from a map): (40), (37) and every
+ * condition of (1) for the candidate (u, p), as depths_ok, motion and accept
+ * do, with nx[i] = |x_i|^2 and iyy[i] = 1 / |y_i|^2 from the front; 1 and *s
+ * filled if it is a solution.  The loops over the points run along the rows
+ * of x and y; cand_check's main one has no branch (a compiler may vectorise it). */
 static int solve_candidate(const double x[N * M], const double y[N * M], const double nx[M],
                            const double iyy[M], const double L[N * N], double lam, double lamn_eps,
                            const double u[N], const double p[N], double tol, snm_solution_n6 *s)
