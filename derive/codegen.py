@@ -30,6 +30,7 @@ import sympy as sp
 from sympy.printing.c import C99CodePrinter
 from sympy.printing.pycode import PythonCodePrinter
 
+from .codegen_v2 import pair_code
 from . import classification as C
 from . import translation as T
 from .reformulation import L as Lsym, eps as eps_sym, lam as lam_sym, n as n_sym, p as p_sym, u as u_sym
@@ -314,8 +315,7 @@ def accept_code(n: int) -> str:
     w("    double px[M], U[N * N], t[N];")
     w("} snm_cstate;")
     w("")
-    w("/* solve_candidate in two phases (snm_solve_batch_n3 interleaves them across")
-    w(" * problems): (40) with px[i] = p^T x_i, then (37) */")
+    w("/* solve_candidate's first phase: (40) with px[i] = p^T x_i, then (37) */")
     w("static int cand_depths(const double x[N * M], const double nx[M], const double L[N * N], double lam,")
     w("                       double lamn_eps, const double u[N], const double p[N], snm_cstate *cs)")
     w("{")
@@ -1162,67 +1162,6 @@ int snm_solve_batch_n{n}(int count, const double *x, const double *y, snm_result
 }}
 """
 
-BATCH_N3_C = r"""/* Two problems in lockstep: each step of the solve (the same functions as
- * snm_solve_n3 calls, in the same order, so bitwise the same results) runs for
- * both before the next, and their independent dependency chains overlap.  A
- * problem whose columns need rescaling is solved again by snm_solve_n3; a
- * final status from the front or from decide() is already in its result. */
-static void solve_pair(const double *x0, const double *y0, snm_result_n3 *out0,
-                       const double *x1, const double *y1, snm_result_n3 *out1)
-{
-    const double *x[2], *y[2];
-    snm_result_n3 *out[2];
-    double L0[2][N * N], pts[2][2 * M], scale[2], V[2][N * N], A[2][N * N];
-    snm_start3 st[2];
-    snm_cands_n3 cd[2];
-    snm_cstate cs[2][2];
-    int l, j, go[2], again[2], acc[2][2] = {{0, 0}, {0, 0}};
-    x[0] = x0; x[1] = x1; y[0] = y0; y[1] = y1; out[0] = out0; out[1] = out1;
-    for (l = 0; l < 2; ++l) {
-        const int rv = front_n3(x[l], y[l], out[l], L0[l], pts[l], &scale[l]);
-        go[l] = rv == 0;
-        again[l] = rv == SNM_RESCALE;
-    }
-    for (l = 0; l < 2; ++l) if (go[l]) start_cubic(L0[l], &st[l]);
-    for (l = 0; l < 2; ++l) if (go[l] && st[l].ok) start_trig(&st[l]);
-    for (l = 0; l < 2; ++l) if (go[l] && st[l].ok) start_vecs(&st[l]);
-    for (l = 0; l < 2; ++l) if (go[l]) start_orth(&st[l], V[l]);
-    for (l = 0; l < 2; ++l)   /* as a rule one shot; else this problem's sweeps, the other waits */
-        if (go[l] && !oneshot_n3(L0[l], V[l], A[l], out[l]->sigma)) jacobi_sweeps(A[l], V[l], out[l]->sigma);
-    for (l = 0; l < 2; ++l)
-        if (go[l]) {
-            sort3(out[l]->sigma, V[l]);
-            go[l] = decide(x[l], y[l], M, out[l], L0[l], scale[l], V[l], &cd[l]) == 0;
-        }
-    for (j = 0; j < 2; ++j)   /* solve_candidate's two phases, each for all (up to four) candidates */
-        for (l = 0; l < 2; ++l)
-            if (go[l] && j < cd[l].n)
-                acc[l][j] = cand_depths(x[l], pts[l], out[l]->L, cd[l].lam, cd[l].lamn_eps, cd[l].u[j], cd[l].p[j],
-                                        &cs[l][j]);
-    for (j = 0; j < 2; ++j)
-        for (l = 0; l < 2; ++l)
-            if (acc[l][j])
-                acc[l][j] = cand_check(x[l], y[l], pts[l] + M, cd[l].p[j], cd[l].tol_res, &cs[l][j], &out[l]->sol[j]);
-    for (l = 0; l < 2; ++l) {
-        if (go[l]) (void)finish(x[l], y[l], M, out[l], 0, &cd[l], acc[l], pts[l]);
-        if (again[l]) (void)snm_solve_n3(x[l], y[l], out[l]);
-    }
-}
-
-/* the batch entry point: two problems at a time (solve_pair) */
-int snm_solve_batch_n3(int count, const double *x, const double *y, snm_result_n3 *out)
-{
-    int k;
-    if (count < 0) return SNM_BAD_COUNT;
-    if (count > 0 && (!x || !y || !out)) return SNM_NULL_ARGUMENT;
-    for (k = 0; k + 1 < count; k += 2)
-        solve_pair(x + (size_t)k * N * M, y + (size_t)k * N * M, out + k,
-                   x + (size_t)(k + 1) * N * M, y + (size_t)(k + 1) * N * M, out + k + 1);
-    if (k < count) (void)snm_solve_n3(x + (size_t)k * N * M, y + (size_t)k * N * M, out + k);
-    return 0;
-}
-"""
-
 
 def trig_fits():
     """The start's cos(phi), sin(phi), phi = acos(r) / 3, as polynomials: with
@@ -1338,8 +1277,8 @@ SNM_INLINE int eigvec3(const double s[6], double lam, double v[3])
  * S = L^T L for its largest and smallest eigenvalues in closed form
  * (trigonometric roots of the characteristic cubic, the trigonometry by
  * SNM_F, SNM_G), orthonormalised, as the columns 2 and 0 of V; the identity
- * when that fails.  In four steps on a state, so that snm_solve_batch_n3 can
- * run them for two problems side by side: start_n3 is the four in a row. */
+ * when that fails.  In four steps on a state (start_n3 is the four in a row;
+ * solve_pair_v of snm_solve_batch_n3 repeats them on vectors). */
 typedef struct {
     double s[6], q, pp, r, c, sn, v1[3], v3[3];
     int ok;
@@ -1929,8 +1868,8 @@ def generate(n: int, sympy_version: str | None = None) -> dict[str, str]:
     ops = f"block (21)(31)(33)(49) {ops_s}, block (37) {ops_m}"
     h = HEADER.format(what=f"Header of the n = {n} solver.", sympy=ver, ops=ops, tols=_tol_comment()) + \
         H_TEMPLATE.format(n=n, m=m, nn=n * n, nm=n * m,
-                          batch_note="Two problems at a time in lockstep: their dependency\n"
-                                     " * chains overlap, so this is faster per problem than a loop over snm_solve_n3." if n == 3
+                          batch_note="With GCC or Clang, two problems at a time in the two lanes of a\n"
+                                     " * vector (bitwise the same results), so faster per problem than a loop over snm_solve_n3." if n == 3
                                      else "A loop over snm_solve_n%d (n = 3 has a faster one)." % n)
     c = HEADER.format(what=f"The n = {n} solver of problem (1), C99, libm only, no allocation.", sympy=ver,
                       ops=ops, tols=_tol_comment()) + \
@@ -1950,7 +1889,7 @@ def generate(n: int, sympy_version: str | None = None) -> dict[str, str]:
                           candidates_code=candidates_code(n),
                           solve_code=SOLVE_N3_C if n == 3 else
                           SOLVE_LU_C.format(n=n, nm=n * m, scale_code="    scale = pow(fabs(det), -1.0 / N);"),
-                          batch_code=BATCH_N3_C if n == 3 else BATCH_LOOP_C.format(n=n),
+                          batch_code=pair_code(scal, mot, _ESTRIN, _ESTRIN_HI, _ESTRIN_OUT) if n == 3 else BATCH_LOOP_C.format(n=n),
                           tol_res=tol["SNM_TOL_RES"])
     return {f"snm_n{n}.h": h, f"snm_n{n}.c": c}
 

@@ -107,14 +107,14 @@ def _instance_inputs(n):
     return out
 
 
-def _sanitized_driver(name, n, tmp_path, problems):
-    """Build tests/c/<name>.c.in for n under ASan/UBSan, feed it the problems
-    (an int count, then each problem's doubles) on stdin, require a clean exit
-    with no sanitizer report, and return its stdout."""
+def _sanitized_driver(name, n, tmp_path, problems, flags=()):
+    """Build tests/c/<name>.c.in for n under ASan/UBSan (and the extra compiler
+    flags), feed it the problems (an int count, then each problem's doubles) on
+    stdin, require a clean exit with no sanitizer report, and return its stdout."""
     (tmp_path / f"{name}.c").write_text((ROOT / "tests" / "c" / f"{name}.c.in").read_text().replace("@N@", str(n)))
     exe = tmp_path / name
     r = subprocess.run([CC, "-std=c99", "-g", "-O1", "-fsanitize=address,undefined", "-fno-sanitize-recover=all",
-                        "-I", str(GEN), "-I", str(ROOT / "tests" / "c"), str(tmp_path / f"{name}.c"), str(GEN / f"snm_n{n}.c"),
+                        *flags, "-I", str(GEN), "-I", str(ROOT / "tests" / "c"), str(tmp_path / f"{name}.c"), str(GEN / f"snm_n{n}.c"),
                         "-o", str(exe), "-lm"],
                        capture_output=True, text=True)
     assert r.returncode == 0, r.stderr
@@ -334,12 +334,28 @@ def test_start_trigonometry_polynomials_match_mpmath():
 @pytest.mark.skipif(shutil.which(CC) is None, reason="no C compiler")
 @pytest.mark.parametrize("n", NS)
 def test_batch_entry_point_is_bitwise_the_single_solve(n, tmp_path):
-    """snm_solve_batch_n<n> (for n = 3 two problems in lockstep) writes for every
-    problem bitwise what snm_solve_n<n> writes, for the instances of every kind
-    and the garbage of the sanitizer test (NaN, inf, zeros, huge and tiny
-    scales, random bits), in two different pairings; NULL pointers and count < 0
-    get their status; all under ASan/UBSan."""
+    """snm_solve_batch_n<n> (for n = 3 two problems in the lanes of a vector,
+    solve_pair_v) writes for every problem bitwise what snm_solve_n<n> writes,
+    for the instances of every kind and the garbage of the sanitizer test (NaN,
+    inf, zeros, huge and tiny scales, random bits), in two different pairings;
+    NULL pointers and count < 0 get their status; all under ASan/UBSan.  For
+    n = 3 also: the special kinds and the garbage do leave the vector path
+    (counted by the SNM_TEST_HOOKS build), 60 generic problems never do, and
+    the plain loop of an SNM_NO_VECTOR build is bitwise the same too."""
     rng = random.Random(f"batch:{n}")
     problems = _instance_inputs(n) + _garbage_inputs(n, rng)
     rng.shuffle(problems)
-    assert _sanitized_driver("batch", n, tmp_path, problems) == f"batch ok {len(problems)}"
+    out = _sanitized_driver("batch", n, tmp_path, problems, ["-DSNM_TEST_HOOKS"])
+    assert out.startswith(f"batch ok {len(problems)}")
+    if n == 3:   # the garbage and the special kinds leave the vector path (solve_pair_v) ...
+        assert int(out.split("fallbacks ")[1]) > 0
+        # ... generic problems stay on it: every pair of both batches there
+        generic = []
+        for s in range(60):
+            inst = instances.make(n, "generic", s, digits=25)
+            generic.append([float(inst.x[r, c]) for r in range(n) for c in range(n + 1)]
+                           + [float(inst.y[r, c]) for r in range(n) for c in range(n + 1)])
+        assert _sanitized_driver("batch", n, tmp_path, generic, ["-DSNM_TEST_HOOKS"]) == \
+            f"batch ok {len(generic)} fallbacks 0"
+        # the plain loop for compilers without GCC/Clang vectors
+        assert _sanitized_driver("batch", n, tmp_path, problems, ["-DSNM_NO_VECTOR"]) == f"batch ok {len(problems)}"

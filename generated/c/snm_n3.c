@@ -130,8 +130,8 @@ SNM_INLINE int eigvec3(const double s[6], double lam, double v[3])
  * S = L^T L for its largest and smallest eigenvalues in closed form
  * (trigonometric roots of the characteristic cubic, the trigonometry by
  * SNM_F, SNM_G), orthonormalised, as the columns 2 and 0 of V; the identity
- * when that fails.  In four steps on a state, so that snm_solve_batch_n3 can
- * run them for two problems side by side: start_n3 is the four in a row. */
+ * when that fails.  In four steps on a state (start_n3 is the four in a row;
+ * solve_pair_v of snm_solve_batch_n3 repeats them on vectors). */
 typedef struct {
     double s[6], q, pp, r, c, sn, v1[3], v3[3];
     int ok;
@@ -594,8 +594,7 @@ typedef struct {
     double px[M], U[N * N], t[N];
 } snm_cstate;
 
-/* solve_candidate in two phases (snm_solve_batch_n3 interleaves them across
- * problems): (40) with px[i] = p^T x_i, then (37) */
+/* solve_candidate's first phase: (40) with px[i] = p^T x_i, then (37) */
 static int cand_depths(const double x[N * M], const double nx[M], const double L[N * N], double lam,
                        double lamn_eps, const double u[N], const double p[N], snm_cstate *cs)
 {
@@ -1092,65 +1091,605 @@ int snm_solve_n3(const double x[12], const double y[12], snm_result_n3 *out)
     return out->nsol;
 }
 
-/* Two problems in lockstep: each step of the solve (the same functions as
- * snm_solve_n3 calls, in the same order, so bitwise the same results) runs for
- * both before the next, and their independent dependency chains overlap.  A
- * problem whose columns need rescaling is solved again by snm_solve_n3; a
- * final status from the front or from decide() is already in its result. */
-static void solve_pair(const double *x0, const double *y0, snm_result_n3 *out0,
-                       const double *x1, const double *y1, snm_result_n3 *out1)
+#if defined(__GNUC__) && !defined(SNM_NO_VECTOR)
+/* snm_solve_batch_n3 with GCC/Clang vectors (derive/codegen_v2.py): solve_pair_v
+ * runs two problems in the two lanes of a vector of doubles, every operation
+ * the scalar one of snm_solve_n3 in the same order, lane by lane (IEEE
+ * arithmetic is exact per lane: bitwise the same results), so one instruction
+ * stream carries both dependency chains.  It follows the common path only:
+ * where a lane could branch off (a status, a rescaling, the identity start,
+ * Jacobi sweeps, a sort, a family, case I or II, p^T x_0 = 0) both problems
+ * are solved by snm_solve_n3 instead.  Define SNM_NO_VECTOR (or use another
+ * compiler) for a plain loop over snm_solve_n3. */
+typedef double snm_v2 __attribute__((vector_size(16)));
+typedef long long snm_m2 __attribute__((vector_size(16)));   /* lane masks: 0 or -1 */
+#define SNM_V2C(c) ((snm_v2){(c), (c)})
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#define SNM_V2_SQRT(a) ((snm_v2)_mm_sqrt_pd((__m128d)(a)))   /* IEEE sqrt of each lane */
+#else
+#define SNM_V2_SQRT(a) ((snm_v2){sqrt((a)[0]), sqrt((a)[1])})
+#endif
+SNM_INLINE snm_v2 v_sel(snm_m2 m, snm_v2 a, snm_v2 b) { return (snm_v2)(((snm_m2)a & m) | ((snm_m2)b & ~m)); }
+SNM_INLINE snm_v2 v_sqrt(snm_v2 a) { return SNM_V2_SQRT(a); }
+SNM_INLINE snm_v2 v_fabs(snm_v2 a)
 {
-    const double *x[2], *y[2];
-    snm_result_n3 *out[2];
-    double L0[2][N * N], pts[2][2 * M], scale[2], V[2][N * N], A[2][N * N];
-    snm_start3 st[2];
-    snm_cands_n3 cd[2];
-    snm_cstate cs[2][2];
-    int l, j, go[2], again[2], acc[2][2] = {{0, 0}, {0, 0}};
-    x[0] = x0; x[1] = x1; y[0] = y0; y[1] = y1; out[0] = out0; out[1] = out1;
-    for (l = 0; l < 2; ++l) {
-        const int rv = front_n3(x[l], y[l], out[l], L0[l], pts[l], &scale[l]);
-        go[l] = rv == 0;
-        again[l] = rv == SNM_RESCALE;
-    }
-    for (l = 0; l < 2; ++l) if (go[l]) start_cubic(L0[l], &st[l]);
-    for (l = 0; l < 2; ++l) if (go[l] && st[l].ok) start_trig(&st[l]);
-    for (l = 0; l < 2; ++l) if (go[l] && st[l].ok) start_vecs(&st[l]);
-    for (l = 0; l < 2; ++l) if (go[l]) start_orth(&st[l], V[l]);
-    for (l = 0; l < 2; ++l)   /* as a rule one shot; else this problem's sweeps, the other waits */
-        if (go[l] && !oneshot_n3(L0[l], V[l], A[l], out[l]->sigma)) jacobi_sweeps(A[l], V[l], out[l]->sigma);
-    for (l = 0; l < 2; ++l)
-        if (go[l]) {
-            sort3(out[l]->sigma, V[l]);
-            go[l] = decide(x[l], y[l], M, out[l], L0[l], scale[l], V[l], &cd[l]) == 0;
-        }
-    for (j = 0; j < 2; ++j)   /* solve_candidate's two phases, each for all (up to four) candidates */
-        for (l = 0; l < 2; ++l)
-            if (go[l] && j < cd[l].n)
-                acc[l][j] = cand_depths(x[l], pts[l], out[l]->L, cd[l].lam, cd[l].lamn_eps, cd[l].u[j], cd[l].p[j],
-                                        &cs[l][j]);
-    for (j = 0; j < 2; ++j)
-        for (l = 0; l < 2; ++l)
-            if (acc[l][j])
-                acc[l][j] = cand_check(x[l], y[l], pts[l] + M, cd[l].p[j], cd[l].tol_res, &cs[l][j], &out[l]->sol[j]);
-    for (l = 0; l < 2; ++l) {
-        if (go[l]) (void)finish(x[l], y[l], M, out[l], 0, &cd[l], acc[l], pts[l]);
-        if (again[l]) (void)snm_solve_n3(x[l], y[l], out[l]);
-    }
+    const snm_m2 k = {0x7fffffffffffffffLL, 0x7fffffffffffffffLL};
+    return (snm_v2)((snm_m2)a & k);
+}
+SNM_INLINE int v_any(snm_m2 m) { return (m[0] | m[1]) != 0; }
+#ifdef SNM_TEST_HOOKS   /* test builds only (tests/test_codegen.py): pairs handed to snm_solve_n3 */
+long snm_test_pair_fallbacks_n3;
+#define SNM_PAIR_FALLBACK() (++snm_test_pair_fallbacks_n3)
+#else
+#define SNM_PAIR_FALLBACK() ((void)0)
+#endif
+
+/* estrin on both lanes (the statements of codegen._ESTRIN) */
+SNM_INLINE snm_v2 v_estrin(const double *c, int ncoef, snm_v2 t)
+{
+    const snm_v2 t2 = t * t;
+    const snm_v2 t4 = t2 * t2;
+    const snm_v2 t8 = t4 * t4;
+    const snm_v2 q0 = (c[0] + c[1] * t) + (c[2] + c[3] * t) * t2;
+    const snm_v2 q1 = (c[4] + c[5] * t) + (c[6] + c[7] * t) * t2;
+    const snm_v2 q2 = (c[8] + c[9] * t) + (c[10] + c[11] * t) * t2;
+    const snm_v2 q3 = (c[12] + c[13] * t) + (c[14] + c[15] * t) * t2;
+    const snm_v2 hi = ncoef == 17 ? SNM_V2C(c[16]) : c[16] + c[17] * t + c[18] * t2;
+    return (q0 + q1 * t4) + (q2 + q3 * t4) * t8 + hi * (t8 * t8);
 }
 
-/* the batch entry point: two problems at a time (solve_pair) */
+/* eigvec3 on both lanes; *bad gets the lanes where eigvec3 returns 0 */
+SNM_INLINE void v_eigvec3(const snm_v2 s[6], snm_v2 lam, snm_v2 v[3], snm_m2 *bad)
+{
+    const snm_v2 a0 = s[0] - lam, a1 = s[1], a2 = s[2], b1 = s[3] - lam, b2 = s[4], c2 = s[5] - lam;
+    const snm_v2 u0 = a1 * b2 - a2 * b1, u1 = a2 * a1 - a0 * b2, u2 = a0 * b1 - a1 * a1;
+    const snm_v2 v0 = a1 * c2 - a2 * b2, v1 = a2 * a2 - a0 * c2, v2 = a0 * b2 - a1 * a2;
+    const snm_v2 w0 = b1 * c2 - b2 * b2, w1 = b2 * a2 - a1 * c2, w2 = a1 * b2 - b1 * a2;
+    const snm_v2 nu = u0 * u0 + u1 * u1 + u2 * u2, nv = v0 * v0 + v1 * v1 + v2 * v2, nw = w0 * w0 + w1 * w1 + w2 * w2;
+    const snm_m2 bu = (nu >= nv) & (nu >= nw), bv = ~bu & (nv >= nw);
+    snm_v2 f = v_sel(bu, nu, v_sel(bv, nv, nw));
+    *bad |= ~((f > 0.0) & (f < HUGE_VAL));
+    f = 1.0 / v_sqrt(f);
+    v[0] = f * v_sel(bu, u0, v_sel(bv, v0, w0));
+    v[1] = f * v_sel(bu, u1, v_sel(bv, v1, w1));
+    v[2] = f * v_sel(bu, u2, v_sel(bv, v2, w2));
+}
+
+static void solve_pair_v(const double *x0, const double *y0, snm_result_n3 *out0,
+                         const double *x1, const double *y1, snm_result_n3 *out1)
+{
+    snm_v2 X0, X1, X2, X3, X4, X5, X6, X7, X8, X9, X10, X11;
+    snm_v2 Y0, Y1, Y2, Y3, Y4, Y5, Y6, Y7, Y8, Y9, Y10, Y11;
+    snm_v2 na[M], nb[M], cx[N][N], cy[N][N], dx[M], dy[M], kk[N], h2, inv_hmin, tol_eq, tol_kappa, det, sg;
+    snm_v2 L0[N * N], inb[M], scale, ev, s[6], q, pp, r, c, sn, v1[3], v3[3], d, V[N * N], A[N * N], sigma[N];
+    snm_v2 L[N * N], sc[8], tol_res, w1, w2, kv[2], uj[2][N], pj[2][N], Uj[2][N * N], tj[2][N], aj[2][M], bj[2][M], wj[2];
+    snm_m2 bad = {0, 0}, allpos, allneg, acc[2];
+    snm_result_n3 *out[2];
+    int l, j, nsol;
+    out[0] = out0; out[1] = out1;
+    X0 = (snm_v2){x0[0], x1[0]}; Y0 = (snm_v2){y0[0], y1[0]};
+    X1 = (snm_v2){x0[1], x1[1]}; Y1 = (snm_v2){y0[1], y1[1]};
+    X2 = (snm_v2){x0[2], x1[2]}; Y2 = (snm_v2){y0[2], y1[2]};
+    X3 = (snm_v2){x0[3], x1[3]}; Y3 = (snm_v2){y0[3], y1[3]};
+    X4 = (snm_v2){x0[4], x1[4]}; Y4 = (snm_v2){y0[4], y1[4]};
+    X5 = (snm_v2){x0[5], x1[5]}; Y5 = (snm_v2){y0[5], y1[5]};
+    X6 = (snm_v2){x0[6], x1[6]}; Y6 = (snm_v2){y0[6], y1[6]};
+    X7 = (snm_v2){x0[7], x1[7]}; Y7 = (snm_v2){y0[7], y1[7]};
+    X8 = (snm_v2){x0[8], x1[8]}; Y8 = (snm_v2){y0[8], y1[8]};
+    X9 = (snm_v2){x0[9], x1[9]}; Y9 = (snm_v2){y0[9], y1[9]};
+    X10 = (snm_v2){x0[10], x1[10]}; Y10 = (snm_v2){y0[10], y1[10]};
+    X11 = (snm_v2){x0[11], x1[11]}; Y11 = (snm_v2){y0[11], y1[11]};
+    /* front_n3: the squared lengths, moderate (else a rescaling), (4), the Hadamard ratios, (5), (2) */
+    na[0] = X0 * X0 + X4 * X4 + X8 * X8;
+    nb[0] = Y0 * Y0 + Y4 * Y4 + Y8 * Y8;
+    na[1] = X1 * X1 + X5 * X5 + X9 * X9;
+    nb[1] = Y1 * Y1 + Y5 * Y5 + Y9 * Y9;
+    na[2] = X2 * X2 + X6 * X6 + X10 * X10;
+    nb[2] = Y2 * Y2 + Y6 * Y6 + Y10 * Y10;
+    na[3] = X3 * X3 + X7 * X7 + X11 * X11;
+    nb[3] = Y3 * Y3 + Y7 * Y7 + Y11 * Y11;
+    {
+        const snm_v2 sum = (na[0] + nb[0]) + (na[1] + nb[1]) + (na[2] + nb[2]) + (na[3] + nb[3]);
+        snm_v2 lo = na[0], hi = na[0];
+        if (v_any(~(sum < HUGE_VAL))) goto scalar;
+        lo = v_sel(na[0] < lo, na[0], lo); hi = v_sel(na[0] > hi, na[0], hi);
+        lo = v_sel(nb[0] < lo, nb[0], lo); hi = v_sel(nb[0] > hi, nb[0], hi);
+        lo = v_sel(na[1] < lo, na[1], lo); hi = v_sel(na[1] > hi, na[1], hi);
+        lo = v_sel(nb[1] < lo, nb[1], lo); hi = v_sel(nb[1] > hi, nb[1], hi);
+        lo = v_sel(na[2] < lo, na[2], lo); hi = v_sel(na[2] > hi, na[2], hi);
+        lo = v_sel(nb[2] < lo, nb[2], lo); hi = v_sel(nb[2] > hi, nb[2], hi);
+        lo = v_sel(na[3] < lo, na[3], lo); hi = v_sel(na[3] > hi, na[3], hi);
+        lo = v_sel(nb[3] < lo, nb[3], lo); hi = v_sel(nb[3] > hi, nb[3], hi);
+        if (v_any(~((lo > 1e-75) & (lo < 1e75) & (hi > 1e-75) & (hi < 1e75)))) goto scalar;
+    }
+    cx[0][0] = X5 * X10 - X9 * X6; cx[0][1] = X9 * X2 - X1 * X10; cx[0][2] = X1 * X6 - X5 * X2;
+    cx[1][0] = X6 * X8 - X10 * X4; cx[1][1] = X10 * X0 - X2 * X8; cx[1][2] = X2 * X4 - X6 * X0;
+    cx[2][0] = X4 * X9 - X8 * X5; cx[2][1] = X8 * X1 - X0 * X9; cx[2][2] = X0 * X5 - X4 * X1;
+    cy[0][0] = Y5 * Y10 - Y9 * Y6; cy[0][1] = Y9 * Y2 - Y1 * Y10; cy[0][2] = Y1 * Y6 - Y5 * Y2;
+    cy[1][0] = Y6 * Y8 - Y10 * Y4; cy[1][1] = Y10 * Y0 - Y2 * Y8; cy[1][2] = Y2 * Y4 - Y6 * Y0;
+    cy[2][0] = Y4 * Y9 - Y8 * Y5; cy[2][1] = Y8 * Y1 - Y0 * Y9; cy[2][2] = Y0 * Y5 - Y4 * Y1;
+    dx[0] = (cx[0][0] * X3 + cx[0][1] * X7 + cx[0][2] * X11); dx[1] = -(cx[1][0] * X3 + cx[1][1] * X7 + cx[1][2] * X11);
+    dx[2] = (cx[2][0] * X3 + cx[2][1] * X7 + cx[2][2] * X11); dx[3] = (cx[0][0] * X0 + cx[0][1] * X4 + cx[0][2] * X8);
+    dy[0] = (cy[0][0] * Y3 + cy[0][1] * Y7 + cy[0][2] * Y11); dy[1] = -(cy[1][0] * Y3 + cy[1][1] * Y7 + cy[1][2] * Y11);
+    dy[2] = (cy[2][0] * Y3 + cy[2][1] * Y7 + cy[2][2] * Y11); dy[3] = (cy[0][0] * Y0 + cy[0][1] * Y4 + cy[0][2] * Y8);
+    {
+        const snm_v2 ia = 1.0 / (na[0] * na[1] * na[2] * na[3]), ib = 1.0 / (nb[0] * nb[1] * nb[2] * nb[3]);
+        const snm_v2 hx0 = dx[0] * dx[0] * na[0] * ia, hy0 = dy[0] * dy[0] * nb[0] * ib;
+        const snm_v2 hx1 = dx[1] * dx[1] * na[1] * ia, hy1 = dy[1] * dy[1] * nb[1] * ib;
+        const snm_v2 hx2 = dx[2] * dx[2] * na[2] * ia, hy2 = dy[2] * dy[2] * nb[2] * ib;
+        const snm_v2 hx3 = dx[3] * dx[3] * na[3] * ia, hy3 = dy[3] * dy[3] * nb[3] * ib;
+        const snm_m2 pos0 = dx[0] * dy[0] > 0.0;
+        const snm_m2 pos1 = dx[1] * dy[1] > 0.0;
+        const snm_m2 pos2 = dx[2] * dy[2] > 0.0;
+        const snm_m2 pos3 = dx[3] * dy[3] > 0.0;
+        h2 = hx0;
+        h2 = v_sel(hx0 < h2, hx0, h2); h2 = v_sel(hy0 < h2, hy0, h2);
+        h2 = v_sel(hx1 < h2, hx1, h2); h2 = v_sel(hy1 < h2, hy1, h2);
+        h2 = v_sel(hx2 < h2, hx2, h2); h2 = v_sel(hy2 < h2, hy2, h2);
+        h2 = v_sel(hx3 < h2, hx3, h2); h2 = v_sel(hy3 < h2, hy3, h2);
+        allpos = pos0 & pos1 & pos2 & pos3;
+        allneg = ~pos0 & ~pos1 & ~pos2 & ~pos3;
+    }
+    if (v_any(~(h2 > SNM_TOL_GP * SNM_TOL_GP) | ~(allpos | allneg))) goto scalar;
+    inv_hmin = 1.0 / v_sqrt(v_sel(h2 < 1.0, h2, SNM_V2C(1.0)));
+    tol_eq = 64.0 * DBL_EPSILON * inv_hmin;
+    tol_eq = v_sel(tol_eq > SNM_TOL_EQ, tol_eq, SNM_V2C(SNM_TOL_EQ));
+    tol_kappa = SNM_TOL_KAPPA * DBL_EPSILON * inv_hmin;
+    ev = v_sel(allpos, SNM_V2C(1.0), SNM_V2C(-1.0));
+    kk[0] = dy[0] / dx[0];
+    kk[1] = dy[1] / dx[1];
+    kk[2] = dy[2] / dx[2];
+    det = dy[3] * dx[3] * dx[3] * kk[0] * kk[1] * kk[2];
+    if (v_any(~(det != 0.0) | ~(v_fabs(det) < HUGE_VAL))) goto scalar;
+    sg = v_sel(dy[3] < 0.0, SNM_V2C(-1.0), SNM_V2C(1.0));
+    kk[0] *= sg; kk[1] *= sg; kk[2] *= sg;
+    {
+        const snm_v2 k0 = kk[0] * Y0, k1 = kk[1] * Y1, k2 = kk[2] * Y2;
+        L0[0] = k0 * cx[0][0] + k1 * cx[1][0] + k2 * cx[2][0];
+        L0[1] = k0 * cx[0][1] + k1 * cx[1][1] + k2 * cx[2][1];
+        L0[2] = k0 * cx[0][2] + k1 * cx[1][2] + k2 * cx[2][2];
+    }
+    {
+        const snm_v2 k0 = kk[0] * Y4, k1 = kk[1] * Y5, k2 = kk[2] * Y6;
+        L0[3] = k0 * cx[0][0] + k1 * cx[1][0] + k2 * cx[2][0];
+        L0[4] = k0 * cx[0][1] + k1 * cx[1][1] + k2 * cx[2][1];
+        L0[5] = k0 * cx[0][2] + k1 * cx[1][2] + k2 * cx[2][2];
+    }
+    {
+        const snm_v2 k0 = kk[0] * Y8, k1 = kk[1] * Y9, k2 = kk[2] * Y10;
+        L0[6] = k0 * cx[0][0] + k1 * cx[1][0] + k2 * cx[2][0];
+        L0[7] = k0 * cx[0][1] + k1 * cx[1][1] + k2 * cx[2][1];
+        L0[8] = k0 * cx[0][2] + k1 * cx[1][2] + k2 * cx[2][2];
+    }
+    inb[0] = 1.0 / nb[0];
+    inb[1] = 1.0 / nb[1];
+    inb[2] = 1.0 / nb[2];
+    inb[3] = 1.0 / nb[3];
+    scale = (snm_v2){1.0 / cbrt(fabs(det[0])), 1.0 / cbrt(fabs(det[1]))};
+    /* start_cubic */
+    s[0] = L0[0] * L0[0] + L0[3] * L0[3] + L0[6] * L0[6];
+    s[1] = L0[0] * L0[1] + L0[3] * L0[4] + L0[6] * L0[7];
+    s[2] = L0[0] * L0[2] + L0[3] * L0[5] + L0[6] * L0[8];
+    s[3] = L0[1] * L0[1] + L0[4] * L0[4] + L0[7] * L0[7];
+    s[4] = L0[1] * L0[2] + L0[4] * L0[5] + L0[7] * L0[8];
+    s[5] = L0[2] * L0[2] + L0[5] * L0[5] + L0[8] * L0[8];
+    q = (s[0] + s[3] + s[5]) * (1.0 / 3.0);
+    {
+        const snm_v2 b00 = s[0] - q, b11 = s[3] - q, b22 = s[5] - q, b01 = s[1], b02 = s[2], b12 = s[4];
+        const snm_v2 p2 = b00 * b00 + b11 * b11 + b22 * b22 + 2.0 * (b01 * b01 + b02 * b02 + b12 * b12);
+        if (v_any(~((p2 > 0.0) & (p2 < HUGE_VAL)))) goto scalar;
+        pp = v_sqrt(p2 * (1.0 / 6.0));
+        r = (b00 * (b11 * b22 - b12 * b12) - b01 * (b01 * b22 - b12 * b02) + b02 * (b01 * b12 - b11 * b02)) /
+            (2.0 * pp * pp * pp);
+        r = v_sel(r < -1.0, SNM_V2C(-1.0), v_sel(r > 1.0, SNM_V2C(1.0), r));
+    }
+    /* start_trig, start_vecs */
+    {
+        const snm_v2 z = v_sqrt(0.5 + 0.5 * r);
+        c = v_estrin(SNM_F, 17, 2.0 * z - 1.0);
+        sn = v_estrin(SNM_G, 19, 2.0 * z - 1.0) * v_sqrt(0.5 - 0.5 * r);
+    }
+    v_eigvec3(s, q + 2.0 * pp * c, v3, &bad);
+    v_eigvec3(s, q - pp * (c + 1.7320508075688772 * sn), v1, &bad);
+    if (v_any(bad)) goto scalar;
+    /* start_orth */
+    d = v1[0] * v3[0] + v1[1] * v3[1] + v1[2] * v3[2];
+    v1[0] -= d * v3[0]; v1[1] -= d * v3[1]; v1[2] -= d * v3[2];
+    {
+        const snm_m2 small = v_fabs(d) < 1e-5;
+        const snm_v2 n1 = v1[0] * v1[0] + v1[1] * v1[1] + v1[2] * v1[2];
+        if (v_any(~small & ~(n1 > 0.25))) goto scalar;
+        d = v_sel(small, 1.0 + 0.5 * d * d, 1.0 / v_sqrt(n1));
+    }
+    V[0] = v1[0] * d; V[3] = v1[1] * d; V[6] = v1[2] * d;
+    V[2] = v3[0]; V[5] = v3[1]; V[8] = v3[2];
+    V[1] = V[5] * V[6] - V[8] * V[3];
+    V[4] = V[8] * V[0] - V[2] * V[6];
+    V[7] = V[2] * V[3] - V[5] * V[0];
+    /* oneshot_n3 (else the sweeps), sort3 (else a swap) */
+    A[0] = L0[0] * V[0] + L0[1] * V[3] + L0[2] * V[6];
+    A[1] = L0[0] * V[1] + L0[1] * V[4] + L0[2] * V[7];
+    A[2] = L0[0] * V[2] + L0[1] * V[5] + L0[2] * V[8];
+    A[3] = L0[3] * V[0] + L0[4] * V[3] + L0[5] * V[6];
+    A[4] = L0[3] * V[1] + L0[4] * V[4] + L0[5] * V[7];
+    A[5] = L0[3] * V[2] + L0[4] * V[5] + L0[5] * V[8];
+    A[6] = L0[6] * V[0] + L0[7] * V[3] + L0[8] * V[6];
+    A[7] = L0[6] * V[1] + L0[7] * V[4] + L0[8] * V[7];
+    A[8] = L0[6] * V[2] + L0[7] * V[5] + L0[8] * V[8];
+    {
+        const snm_v2 g01 = A[0] * A[1] + A[3] * A[4] + A[6] * A[7];
+        const snm_v2 g02 = A[0] * A[2] + A[3] * A[5] + A[6] * A[8];
+        const snm_v2 g12 = A[1] * A[2] + A[4] * A[5] + A[7] * A[8];
+        const snm_v2 a0 = A[0] * A[0] + A[3] * A[3] + A[6] * A[6];
+        const snm_v2 a1 = A[1] * A[1] + A[4] * A[4] + A[7] * A[7];
+        const snm_v2 a2 = A[2] * A[2] + A[5] * A[5] + A[8] * A[8];
+        snm_v2 t01, t02, t12;
+        if (v_any(~((v_fabs(g01) < 1e-9 * v_fabs(a1 - a0)) & (v_fabs(g02) < 1e-9 * v_fabs(a2 - a0)) &
+                    (v_fabs(g12) < 1e-9 * v_fabs(a2 - a1)))))
+            goto scalar;
+        t01 = g01 / (a1 - a0); t02 = g02 / (a2 - a0); t12 = g12 / (a2 - a1);
+        {
+            const snm_v2 s0 = V[0], s1 = V[1], s2 = V[2];
+            V[0] = s0 - t01 * s1 - t02 * s2; V[1] = s1 + t01 * s0 - t12 * s2; V[2] = s2 + t02 * s0 + t12 * s1;
+        }
+        {
+            const snm_v2 s0 = V[3], s1 = V[4], s2 = V[5];
+            V[3] = s0 - t01 * s1 - t02 * s2; V[4] = s1 + t01 * s0 - t12 * s2; V[5] = s2 + t02 * s0 + t12 * s1;
+        }
+        {
+            const snm_v2 s0 = V[6], s1 = V[7], s2 = V[8];
+            V[6] = s0 - t01 * s1 - t02 * s2; V[7] = s1 + t01 * s0 - t12 * s2; V[8] = s2 + t02 * s0 + t12 * s1;
+        }
+        sigma[0] = v_sqrt(a0 - t01 * g01 - t02 * g02);
+        sigma[1] = v_sqrt(a1 + t01 * g01 - t12 * g12);
+        sigma[2] = v_sqrt(a2 + t02 * g02 + t12 * g12);
+    }
+    if (v_any((sigma[1] < sigma[0]) | (sigma[2] < sigma[1]))) goto scalar;
+    /* decide: (16), (48), (19), (21), (31), (33), (49), (50), (51) */
+    sigma[0] *= scale;
+    sigma[1] *= scale;
+    sigma[2] *= scale;
+    L[0] = L0[0] * scale;
+    L[1] = L0[1] * scale;
+    L[2] = L0[2] * scale;
+    L[3] = L0[3] * scale;
+    L[4] = L0[4] * scale;
+    L[5] = L0[5] * scale;
+    L[6] = L0[6] * scale;
+    L[7] = L0[7] * scale;
+    L[8] = L0[8] * scale;
+    if (v_any((sigma[2] - sigma[0] <= tol_eq * sigma[2]) | (sigma[1] - sigma[1] > tol_eq * sigma[1]))) goto scalar;
+    {
+        const snm_v2 delta = sigma[1], d1 = sigma[0], d2 = sigma[2], eps = ev;
+        snm_v2 *const out = sc;
+        const snm_v2 x0 = (delta*delta);
+        const snm_v2 x1 = (d2*d2);
+        const snm_v2 x2 = (1.0/x1);
+        const snm_v2 x3 = x0*x2;
+        const snm_v2 x4 = (d1*d1);
+        const snm_v2 x5 = (1.0/x4);
+        const snm_v2 x6 = x0*x5;
+        const snm_v2 x7 = 1/(x0*(x2 - x5));
+        const snm_v2 x8 = delta*eps;
+        out[0] = (1.0/delta);
+        out[1] = eps/(delta*delta*delta);
+        out[2] = x3;
+        out[3] = x6;
+        out[4] = -x7*(x6 - 1);
+        out[5] = x7*(x3 - 1);
+        out[6] = x4*x8 - 1;
+        out[7] = x1*x8 - 1;
+    }
+    tol_res = v_sel(100.0 * tol_eq > SNM_TOL_RES, 100.0 * tol_eq, SNM_V2C(SNM_TOL_RES));
+    if (v_any((v_fabs(sc[2] - 1.0) <= tol_kappa) | (v_fabs(sc[3] - 1.0) <= tol_kappa))) goto scalar;
+    w1 = v_sqrt(v_sel(sc[4] > 0.0, sc[4], SNM_V2C(0.0)));
+    w2 = v_sqrt(v_sel(sc[5] > 0.0, sc[5], SNM_V2C(0.0)));
+    {   /* candidates 0 = (w1, w2) and 1 = (w1, -w2); 3, 2 their negatives: the sign of p^T x_0 */
+        const snm_v2 pa0 = sc[6] * w1, pb0 = sc[7] * (w2);
+        kv[0] = (V[0] * pa0 + V[2] * pb0) * X0 + (V[3] * pa0 + V[5] * pb0) * X4 + (V[6] * pa0 + V[8] * pb0) * X8;
+        const snm_v2 pa1 = sc[6] * w1, pb1 = sc[7] * (-w2);
+        kv[1] = (V[0] * pa1 + V[2] * pb1) * X0 + (V[3] * pa1 + V[5] * pb1) * X4 + (V[6] * pa1 + V[8] * pb1) * X8;
+    }
+    if (v_any((kv[0] == 0.0) | (kv[1] == 0.0))) goto scalar;
+    {   /* kept, in order: kv0 > 0: 0 and (kv1 > 0 ? 1 : 2); else (kv1 > 0 ? 1 : 2) and 3 */
+        const snm_m2 m0 = kv[0] > 0.0, m1 = kv[1] > 0.0;
+        const snm_v2 ua0 = v_sel(m0 | m1, w1, -w1), ub0 = v_sel(m0 | ~m1, w2, -w2);
+        const snm_v2 ua1 = v_sel(m0 & m1, w1, -w1), ub1 = v_sel(m0 & ~m1, w2, -w2);
+        const snm_v2 pa0 = sc[6] * ua0, pb0 = sc[7] * ub0;
+        uj[0][0] = V[0] * ua0 + V[2] * ub0; pj[0][0] = V[0] * pa0 + V[2] * pb0;
+        uj[0][1] = V[3] * ua0 + V[5] * ub0; pj[0][1] = V[3] * pa0 + V[5] * pb0;
+        uj[0][2] = V[6] * ua0 + V[8] * ub0; pj[0][2] = V[6] * pa0 + V[8] * pb0;
+        const snm_v2 pa1 = sc[6] * ua1, pb1 = sc[7] * ub1;
+        uj[1][0] = V[0] * ua1 + V[2] * ub1; pj[1][0] = V[0] * pa1 + V[2] * pb1;
+        uj[1][1] = V[3] * ua1 + V[5] * ub1; pj[1][1] = V[3] * pa1 + V[5] * pb1;
+        uj[1][2] = V[6] * ua1 + V[8] * ub1; pj[1][2] = V[6] * pa1 + V[8] * pb1;
+    }
+    {   /* solve_candidate 0: (40), (37), every condition of (1) */
+        const snm_v2 *const p = pj[0], *const u = uj[0], lam = sc[0], lamn_eps = sc[1];
+        snm_v2 *const U = Uj[0], *const t = tj[0];
+        const snm_v2 dt2 = SNM_TOL_DEPTH * SNM_TOL_DEPTH * (p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
+        const snm_v2 tol = tol_res, tol2 = tol * tol;
+        snm_v2 res2 = SNM_V2C(0.0), g, ww;
+        snm_m2 ok;
+        const snm_v2 px0 = p[0] * X0 + p[1] * X4 + p[2] * X8;
+        const snm_v2 px1 = p[0] * X1 + p[1] * X5 + p[2] * X9;
+        const snm_v2 px2 = p[0] * X2 + p[1] * X6 + p[2] * X10;
+        const snm_v2 px3 = p[0] * X3 + p[1] * X7 + p[2] * X11;
+        ok = (px0 * v_fabs(px0) > dt2 * na[0]) & (px1 * v_fabs(px1) > dt2 * na[1]) & (px2 * v_fabs(px2) > dt2 * na[2]) & (px3 * v_fabs(px3) > dt2 * na[3]);
+        {
+        const snm_v2 x0 = (1.0/lamn_eps);
+        const snm_v2 x1 = x0*(L[0]*u[0] + L[1]*u[1] + L[2]*u[2]);
+        const snm_v2 x2 = -x1*p[0] + L[0];
+        const snm_v2 x3 = -x1*p[1] + L[1];
+        const snm_v2 x4 = -x1*p[2] + L[2];
+        const snm_v2 x5 = x0*(L[3]*u[0] + L[4]*u[1] + L[5]*u[2]);
+        const snm_v2 x6 = -x5*p[0] + L[3];
+        const snm_v2 x7 = -x5*p[1] + L[4];
+        const snm_v2 x8 = -x5*p[2] + L[5];
+        const snm_v2 x9 = x0*(L[6]*u[0] + L[7]*u[1] + L[8]*u[2]);
+        const snm_v2 x10 = -x9*p[0] + L[6];
+        const snm_v2 x11 = -x9*p[1] + L[7];
+        const snm_v2 x12 = -x9*p[2] + L[8];
+        U[0] = lam*x2;
+        U[1] = lam*x3;
+        U[2] = lam*x4;
+        U[3] = lam*x6;
+        U[4] = lam*x7;
+        U[5] = lam*x8;
+        U[6] = lam*x10;
+        U[7] = lam*x11;
+        U[8] = lam*x12;
+        t[0] = lam*(u[0]*x2 + u[1]*x3 + u[2]*x4);
+        t[1] = lam*(u[0]*x6 + u[1]*x7 + u[2]*x8);
+        t[2] = lam*(u[0]*x10 + u[1]*x11 + u[2]*x12);
+        }
+        {
+            const snm_v2 ai = 1.0 / px0;
+            const snm_v2 q0 = t[0] + ai * (U[0] * X0 + U[1] * X4 + U[2] * X8);
+            const snm_v2 q1 = t[1] + ai * (U[3] * X0 + U[4] * X4 + U[5] * X8);
+            const snm_v2 q2 = t[2] + ai * (U[6] * X0 + U[7] * X4 + U[8] * X8);
+            const snm_v2 bi = (Y0 * q0 + Y4 * q1 + Y8 * q2) * inb[0];
+            const snm_v2 e0 = q0 - bi * Y0, e1 = q1 - bi * Y4, e2 = q2 - bi * Y8;
+            const snm_v2 ee = e0 * e0 + e1 * e1 + e2 * e2, sz = q0 * q0 + q1 * q1 + q2 * q2;
+            const snm_v2 rr = ee / v_sel(sz > 1.0, sz, SNM_V2C(1.0));
+            aj[0][0] = ai;
+            bj[0][0] = bi;
+            ok &= (bi > 0.0) & (rr <= tol2);
+            res2 = v_sel(rr > res2, rr, res2);
+        }
+        {
+            const snm_v2 ai = 1.0 / px1;
+            const snm_v2 q0 = t[0] + ai * (U[0] * X1 + U[1] * X5 + U[2] * X9);
+            const snm_v2 q1 = t[1] + ai * (U[3] * X1 + U[4] * X5 + U[5] * X9);
+            const snm_v2 q2 = t[2] + ai * (U[6] * X1 + U[7] * X5 + U[8] * X9);
+            const snm_v2 bi = (Y1 * q0 + Y5 * q1 + Y9 * q2) * inb[1];
+            const snm_v2 e0 = q0 - bi * Y1, e1 = q1 - bi * Y5, e2 = q2 - bi * Y9;
+            const snm_v2 ee = e0 * e0 + e1 * e1 + e2 * e2, sz = q0 * q0 + q1 * q1 + q2 * q2;
+            const snm_v2 rr = ee / v_sel(sz > 1.0, sz, SNM_V2C(1.0));
+            aj[0][1] = ai;
+            bj[0][1] = bi;
+            ok &= (bi > 0.0) & (rr <= tol2);
+            res2 = v_sel(rr > res2, rr, res2);
+        }
+        {
+            const snm_v2 ai = 1.0 / px2;
+            const snm_v2 q0 = t[0] + ai * (U[0] * X2 + U[1] * X6 + U[2] * X10);
+            const snm_v2 q1 = t[1] + ai * (U[3] * X2 + U[4] * X6 + U[5] * X10);
+            const snm_v2 q2 = t[2] + ai * (U[6] * X2 + U[7] * X6 + U[8] * X10);
+            const snm_v2 bi = (Y2 * q0 + Y6 * q1 + Y10 * q2) * inb[2];
+            const snm_v2 e0 = q0 - bi * Y2, e1 = q1 - bi * Y6, e2 = q2 - bi * Y10;
+            const snm_v2 ee = e0 * e0 + e1 * e1 + e2 * e2, sz = q0 * q0 + q1 * q1 + q2 * q2;
+            const snm_v2 rr = ee / v_sel(sz > 1.0, sz, SNM_V2C(1.0));
+            aj[0][2] = ai;
+            bj[0][2] = bi;
+            ok &= (bi > 0.0) & (rr <= tol2);
+            res2 = v_sel(rr > res2, rr, res2);
+        }
+        {
+            const snm_v2 ai = 1.0 / px3;
+            const snm_v2 q0 = t[0] + ai * (U[0] * X3 + U[1] * X7 + U[2] * X11);
+            const snm_v2 q1 = t[1] + ai * (U[3] * X3 + U[4] * X7 + U[5] * X11);
+            const snm_v2 q2 = t[2] + ai * (U[6] * X3 + U[7] * X7 + U[8] * X11);
+            const snm_v2 bi = (Y3 * q0 + Y7 * q1 + Y11 * q2) * inb[3];
+            const snm_v2 e0 = q0 - bi * Y3, e1 = q1 - bi * Y7, e2 = q2 - bi * Y11;
+            const snm_v2 ee = e0 * e0 + e1 * e1 + e2 * e2, sz = q0 * q0 + q1 * q1 + q2 * q2;
+            const snm_v2 rr = ee / v_sel(sz > 1.0, sz, SNM_V2C(1.0));
+            aj[0][3] = ai;
+            bj[0][3] = bi;
+            ok &= (bi > 0.0) & (rr <= tol2);
+            res2 = v_sel(rr > res2, rr, res2);
+        }
+        ww = v_sqrt(res2);
+        g = v_fabs(U[0] * U[0] + U[3] * U[3] + U[6] * U[6] - 1.0); ok &= g <= tol; ww = v_sel(g > ww, g, ww);
+        g = v_fabs(U[0] * U[1] + U[3] * U[4] + U[6] * U[7]); ok &= g <= tol; ww = v_sel(g > ww, g, ww);
+        g = v_fabs(U[0] * U[2] + U[3] * U[5] + U[6] * U[8]); ok &= g <= tol; ww = v_sel(g > ww, g, ww);
+        g = v_fabs(U[1] * U[1] + U[4] * U[4] + U[7] * U[7] - 1.0); ok &= g <= tol; ww = v_sel(g > ww, g, ww);
+        g = v_fabs(U[1] * U[2] + U[4] * U[5] + U[7] * U[8]); ok &= g <= tol; ww = v_sel(g > ww, g, ww);
+        g = v_fabs(U[2] * U[2] + U[5] * U[5] + U[8] * U[8] - 1.0); ok &= g <= tol; ww = v_sel(g > ww, g, ww);
+        wj[0] = ww;
+        acc[0] = ok;
+    }
+    {   /* solve_candidate 1: (40), (37), every condition of (1) */
+        const snm_v2 *const p = pj[1], *const u = uj[1], lam = sc[0], lamn_eps = sc[1];
+        snm_v2 *const U = Uj[1], *const t = tj[1];
+        const snm_v2 dt2 = SNM_TOL_DEPTH * SNM_TOL_DEPTH * (p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
+        const snm_v2 tol = tol_res, tol2 = tol * tol;
+        snm_v2 res2 = SNM_V2C(0.0), g, ww;
+        snm_m2 ok;
+        const snm_v2 px0 = p[0] * X0 + p[1] * X4 + p[2] * X8;
+        const snm_v2 px1 = p[0] * X1 + p[1] * X5 + p[2] * X9;
+        const snm_v2 px2 = p[0] * X2 + p[1] * X6 + p[2] * X10;
+        const snm_v2 px3 = p[0] * X3 + p[1] * X7 + p[2] * X11;
+        ok = (px0 * v_fabs(px0) > dt2 * na[0]) & (px1 * v_fabs(px1) > dt2 * na[1]) & (px2 * v_fabs(px2) > dt2 * na[2]) & (px3 * v_fabs(px3) > dt2 * na[3]);
+        {
+        const snm_v2 x0 = (1.0/lamn_eps);
+        const snm_v2 x1 = x0*(L[0]*u[0] + L[1]*u[1] + L[2]*u[2]);
+        const snm_v2 x2 = -x1*p[0] + L[0];
+        const snm_v2 x3 = -x1*p[1] + L[1];
+        const snm_v2 x4 = -x1*p[2] + L[2];
+        const snm_v2 x5 = x0*(L[3]*u[0] + L[4]*u[1] + L[5]*u[2]);
+        const snm_v2 x6 = -x5*p[0] + L[3];
+        const snm_v2 x7 = -x5*p[1] + L[4];
+        const snm_v2 x8 = -x5*p[2] + L[5];
+        const snm_v2 x9 = x0*(L[6]*u[0] + L[7]*u[1] + L[8]*u[2]);
+        const snm_v2 x10 = -x9*p[0] + L[6];
+        const snm_v2 x11 = -x9*p[1] + L[7];
+        const snm_v2 x12 = -x9*p[2] + L[8];
+        U[0] = lam*x2;
+        U[1] = lam*x3;
+        U[2] = lam*x4;
+        U[3] = lam*x6;
+        U[4] = lam*x7;
+        U[5] = lam*x8;
+        U[6] = lam*x10;
+        U[7] = lam*x11;
+        U[8] = lam*x12;
+        t[0] = lam*(u[0]*x2 + u[1]*x3 + u[2]*x4);
+        t[1] = lam*(u[0]*x6 + u[1]*x7 + u[2]*x8);
+        t[2] = lam*(u[0]*x10 + u[1]*x11 + u[2]*x12);
+        }
+        {
+            const snm_v2 ai = 1.0 / px0;
+            const snm_v2 q0 = t[0] + ai * (U[0] * X0 + U[1] * X4 + U[2] * X8);
+            const snm_v2 q1 = t[1] + ai * (U[3] * X0 + U[4] * X4 + U[5] * X8);
+            const snm_v2 q2 = t[2] + ai * (U[6] * X0 + U[7] * X4 + U[8] * X8);
+            const snm_v2 bi = (Y0 * q0 + Y4 * q1 + Y8 * q2) * inb[0];
+            const snm_v2 e0 = q0 - bi * Y0, e1 = q1 - bi * Y4, e2 = q2 - bi * Y8;
+            const snm_v2 ee = e0 * e0 + e1 * e1 + e2 * e2, sz = q0 * q0 + q1 * q1 + q2 * q2;
+            const snm_v2 rr = ee / v_sel(sz > 1.0, sz, SNM_V2C(1.0));
+            aj[1][0] = ai;
+            bj[1][0] = bi;
+            ok &= (bi > 0.0) & (rr <= tol2);
+            res2 = v_sel(rr > res2, rr, res2);
+        }
+        {
+            const snm_v2 ai = 1.0 / px1;
+            const snm_v2 q0 = t[0] + ai * (U[0] * X1 + U[1] * X5 + U[2] * X9);
+            const snm_v2 q1 = t[1] + ai * (U[3] * X1 + U[4] * X5 + U[5] * X9);
+            const snm_v2 q2 = t[2] + ai * (U[6] * X1 + U[7] * X5 + U[8] * X9);
+            const snm_v2 bi = (Y1 * q0 + Y5 * q1 + Y9 * q2) * inb[1];
+            const snm_v2 e0 = q0 - bi * Y1, e1 = q1 - bi * Y5, e2 = q2 - bi * Y9;
+            const snm_v2 ee = e0 * e0 + e1 * e1 + e2 * e2, sz = q0 * q0 + q1 * q1 + q2 * q2;
+            const snm_v2 rr = ee / v_sel(sz > 1.0, sz, SNM_V2C(1.0));
+            aj[1][1] = ai;
+            bj[1][1] = bi;
+            ok &= (bi > 0.0) & (rr <= tol2);
+            res2 = v_sel(rr > res2, rr, res2);
+        }
+        {
+            const snm_v2 ai = 1.0 / px2;
+            const snm_v2 q0 = t[0] + ai * (U[0] * X2 + U[1] * X6 + U[2] * X10);
+            const snm_v2 q1 = t[1] + ai * (U[3] * X2 + U[4] * X6 + U[5] * X10);
+            const snm_v2 q2 = t[2] + ai * (U[6] * X2 + U[7] * X6 + U[8] * X10);
+            const snm_v2 bi = (Y2 * q0 + Y6 * q1 + Y10 * q2) * inb[2];
+            const snm_v2 e0 = q0 - bi * Y2, e1 = q1 - bi * Y6, e2 = q2 - bi * Y10;
+            const snm_v2 ee = e0 * e0 + e1 * e1 + e2 * e2, sz = q0 * q0 + q1 * q1 + q2 * q2;
+            const snm_v2 rr = ee / v_sel(sz > 1.0, sz, SNM_V2C(1.0));
+            aj[1][2] = ai;
+            bj[1][2] = bi;
+            ok &= (bi > 0.0) & (rr <= tol2);
+            res2 = v_sel(rr > res2, rr, res2);
+        }
+        {
+            const snm_v2 ai = 1.0 / px3;
+            const snm_v2 q0 = t[0] + ai * (U[0] * X3 + U[1] * X7 + U[2] * X11);
+            const snm_v2 q1 = t[1] + ai * (U[3] * X3 + U[4] * X7 + U[5] * X11);
+            const snm_v2 q2 = t[2] + ai * (U[6] * X3 + U[7] * X7 + U[8] * X11);
+            const snm_v2 bi = (Y3 * q0 + Y7 * q1 + Y11 * q2) * inb[3];
+            const snm_v2 e0 = q0 - bi * Y3, e1 = q1 - bi * Y7, e2 = q2 - bi * Y11;
+            const snm_v2 ee = e0 * e0 + e1 * e1 + e2 * e2, sz = q0 * q0 + q1 * q1 + q2 * q2;
+            const snm_v2 rr = ee / v_sel(sz > 1.0, sz, SNM_V2C(1.0));
+            aj[1][3] = ai;
+            bj[1][3] = bi;
+            ok &= (bi > 0.0) & (rr <= tol2);
+            res2 = v_sel(rr > res2, rr, res2);
+        }
+        ww = v_sqrt(res2);
+        g = v_fabs(U[0] * U[0] + U[3] * U[3] + U[6] * U[6] - 1.0); ok &= g <= tol; ww = v_sel(g > ww, g, ww);
+        g = v_fabs(U[0] * U[1] + U[3] * U[4] + U[6] * U[7]); ok &= g <= tol; ww = v_sel(g > ww, g, ww);
+        g = v_fabs(U[0] * U[2] + U[3] * U[5] + U[6] * U[8]); ok &= g <= tol; ww = v_sel(g > ww, g, ww);
+        g = v_fabs(U[1] * U[1] + U[4] * U[4] + U[7] * U[7] - 1.0); ok &= g <= tol; ww = v_sel(g > ww, g, ww);
+        g = v_fabs(U[1] * U[2] + U[4] * U[5] + U[7] * U[8]); ok &= g <= tol; ww = v_sel(g > ww, g, ww);
+        g = v_fabs(U[2] * U[2] + U[5] * U[5] + U[8] * U[8] - 1.0); ok &= g <= tol; ww = v_sel(g > ww, g, ww);
+        wj[1] = ww;
+        acc[1] = ok;
+    }
+    for (l = 0; l < 2; ++l) {   /* the results as front_n3, decide, cand_check and finish leave them */
+        snm_result_n3 *const o = out[l];
+        memset(o, 0, offsetof(snm_result_n3, sol));
+        o->eps = allpos[l] ? 1 : -1;
+        o->kase = SNM_CASE_VI;
+        o->tol_eq = tol_eq[l];
+        o->tol_kappa = tol_kappa[l];
+        o->sigma[0] = sigma[0][l];
+        o->sigma[1] = sigma[1][l];
+        o->sigma[2] = sigma[2][l];
+        o->L[0] = L[0][l];
+        o->L[1] = L[1][l];
+        o->L[2] = L[2][l];
+        o->L[3] = L[3][l];
+        o->L[4] = L[4][l];
+        o->L[5] = L[5][l];
+        o->L[6] = L[6][l];
+        o->L[7] = L[7][l];
+        o->L[8] = L[8][l];
+        nsol = 0;
+        for (j = 0; j < 2; ++j)
+            if (acc[j][l]) {
+                snm_solution_n3 *const so = &o->sol[nsol++];
+                so->U[0] = Uj[j][0][l];
+                so->U[1] = Uj[j][1][l];
+                so->U[2] = Uj[j][2][l];
+                so->U[3] = Uj[j][3][l];
+                so->U[4] = Uj[j][4][l];
+                so->U[5] = Uj[j][5][l];
+                so->U[6] = Uj[j][6][l];
+                so->U[7] = Uj[j][7][l];
+                so->U[8] = Uj[j][8][l];
+                so->t[0] = tj[j][0][l]; so->p[0] = pj[j][0][l];
+                so->t[1] = tj[j][1][l]; so->p[1] = pj[j][1][l];
+                so->t[2] = tj[j][2][l]; so->p[2] = pj[j][2][l];
+                so->alpha[0] = aj[j][0][l]; so->beta[0] = bj[j][0][l];
+                so->alpha[1] = aj[j][1][l]; so->beta[1] = bj[j][1][l];
+                so->alpha[2] = aj[j][2][l]; so->beta[2] = bj[j][2][l];
+                so->alpha[3] = aj[j][3][l]; so->beta[3] = bj[j][3][l];
+                so->residual = wj[j][l];
+            }
+        clear_from(o, nsol);
+        o->nsol = nsol;
+        o->status = nsol > 0 ? nsol : SNM_NO_POSITIVE_DEPTHS;
+    }
+    return;
+scalar:
+    SNM_PAIR_FALLBACK();
+    (void)snm_solve_n3(x0, y0, out0);
+    (void)snm_solve_n3(x1, y1, out1);
+}
+
+/* the batch entry point: two problems at a time (solve_pair_v) */
 int snm_solve_batch_n3(int count, const double *x, const double *y, snm_result_n3 *out)
 {
     int k;
     if (count < 0) return SNM_BAD_COUNT;
     if (count > 0 && (!x || !y || !out)) return SNM_NULL_ARGUMENT;
     for (k = 0; k + 1 < count; k += 2)
-        solve_pair(x + (size_t)k * N * M, y + (size_t)k * N * M, out + k,
-                   x + (size_t)(k + 1) * N * M, y + (size_t)(k + 1) * N * M, out + k + 1);
+        solve_pair_v(x + (size_t)k * N * M, y + (size_t)k * N * M, out + k,
+                     x + (size_t)(k + 1) * N * M, y + (size_t)(k + 1) * N * M, out + k + 1);
     if (k < count) (void)snm_solve_n3(x + (size_t)k * N * M, y + (size_t)k * N * M, out + k);
     return 0;
 }
+#else
+/* the batch entry point without GCC/Clang vectors: one problem after the other */
+int snm_solve_batch_n3(int count, const double *x, const double *y, snm_result_n3 *out)
+{
+    int k;
+    if (count < 0) return SNM_BAD_COUNT;
+    if (count > 0 && (!x || !y || !out)) return SNM_NULL_ARGUMENT;
+    for (k = 0; k < count; ++k) (void)snm_solve_n3(x + (size_t)k * N * M, y + (size_t)k * N * M, out + k);
+    return 0;
+}
+#endif
 
 /* The map entry point: L given (any non-zero scale, either sign), the
  * directions x_i (N x m, row-major with stride m, m >= 1) and optionally

@@ -74,8 +74,8 @@ int snm_solve_n3(const double x[12], const double y[12], snm_result_n3 *out);
  * layout above), its result out[k], which is bitwise what snm_solve_n3
  * writes for it (out[k].status is its return value).  Returns 0, or
  * SNM_NULL_ARGUMENT (a NULL pointer with count > 0), SNM_BAD_COUNT
- * (count < 0) before touching out.  Two problems at a time in lockstep: their dependency
- * chains overlap, so this is faster per problem than a loop over snm_solve_n3. */
+ * (count < 0) before touching out.  With GCC or Clang, two problems at a time in the two lanes of a
+ * vector (bitwise the same results), so faster per problem than a loop over snm_solve_n3. */
 int snm_solve_batch_n3(int count, const double *x, const double *y, snm_result_n3 *out);
 
 /* A member of a family result: pure rotation takes param = p (any vector with

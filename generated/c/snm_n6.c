@@ -540,8 +540,7 @@ typedef struct {
     double px[M], U[N * N], t[N];
 } snm_cstate;
 
-/* solve_candidate in two phases (snm_solve_batch_n3 interleaves them across
- * problems): (40) with px[i] = p^T x_i, then (37) */
+/* solve_candidate's first phase: (40) with px[i] = p^T x_i, then (37) */
 static int cand_depths(const double x[N * M], const double nx[M], const double L[N * N], double lam,
                        double lamn_eps, const double u[N], const double p[N], snm_cstate *cs)
 {
