@@ -653,6 +653,7 @@ C_TEMPLATE = r"""#include "snm_n{n}.h"
 #include <math.h>
 #include <stddef.h>
 #include <string.h>
+#include <stdint.h>
 
 #define N {n}
 #define M {m}
@@ -1229,6 +1230,65 @@ def start_n3_code() -> str:
     return START_N3_C.replace("@TABLES@", tables).replace("@ESTRIN@\n", _estrin_c())
 
 
+def rcbrt_fit():
+    """The start of rcbrt: f^(-1/3) on [1, 2] as a polynomial of degree 4
+    (mpmath Chebyshev fit at 50 digits, coefficients rounded to double), and
+    its max relative error; two Newton steps take it to rounding level."""
+    import mpmath
+    with mpmath.workdps(50):
+        poly, err = mpmath.chebyfit(lambda f: f ** (mpmath.mpf(-1) / 3), [1, 2], 5, error=True)
+        coef = [float(c) for c in reversed(poly)]          # c0 + c1 f + ...
+        worst = max(abs(sum(mpmath.mpf(c) * f ** k for k, c in enumerate(coef)) * mpmath.cbrt(f) - 1)
+                    for f in mpmath.linspace(1, 2, 401))
+    return coef, float(worst)
+
+
+def rcbrt_code() -> str:
+    coef, err = rcbrt_fit()
+    poly = " + f * (".join(f"c[{k}]" for k in range(len(coef))) + ")" * (len(coef) - 1)
+    import mpmath
+    with mpmath.workdps(50):   # not Python's pow: the artifact must not depend on the machine's libm
+        thirds = [repr(float(mpmath.mpf(2) ** (-mpmath.mpf(j) / 3))) for j in range(3)]
+    return (RCBRT_C.replace("@COEF@", ", ".join(repr(c) for c in coef)).replace("@ERR@", f"{err:.1e}")
+            .replace("@POLY@", poly).replace("@THIRDS@", ", ".join(thirds)).replace("@NC@", str(len(coef))))
+
+
+RCBRT_C = r"""/* a^(-1/3) for finite a > 0, the scale |det L0|^(-1/3) of (2) (n = 3: no libm
+ * cbrt, whose frexp and ldexp calls cost more than this): a = f 2^j 2^(3k) with
+ * f in [1, 2), j in {0, 1, 2}; y = P(f) 2^(-j/3) (P: derive.codegen.rcbrt_fit,
+ * relative error @ERR@), then two Newton steps y <- y (4 - m y^3) / 3 on
+ * m = f 2^j (the error e becomes -2 e^2), times 2^-k.  Within 3 ulp of the
+ * exact value (2.2 seen over all binades; tests/test_codegen.py, mpmath). */
+static double rcbrt(double a)
+{
+    static const double c[@NC@] = {@COEF@};
+    static const double third[3] = {@THIRDS@};
+    uint64_t b;
+    int e, k, j, sub = 0;
+    double f, m, y, s;
+    memcpy(&b, &a, sizeof b);
+    if ((b >> 52) == 0) {   /* subnormal: times 2^54 exactly, the result times 2^18 */
+        a *= 18014398509481984.0;
+        memcpy(&b, &a, sizeof b);
+        sub = 18;
+    }
+    e = (int)(b >> 52) - 1023;
+    k = (e + 3 * 1024) / 3 - 1024;          /* floor(e / 3) */
+    j = e - 3 * k;
+    b = (b & 0x000fffffffffffffULL) | ((uint64_t)1023 << 52);
+    memcpy(&f, &b, sizeof f);
+    m = f * (double)(1 << j);
+    y = (@POLY@) * third[j];
+    y = y * (4.0 - m * (y * y * y)) * (1.0 / 3.0);
+    y = y * (4.0 - m * (y * y * y)) * (1.0 / 3.0);
+    b = (uint64_t)(1023 - k + sub) << 52;
+    memcpy(&s, &b, sizeof s);
+    return y * s;
+}
+
+"""
+
+
 def _wrap(items, width=96):
     lines, cur = [], ""
     for it in items:
@@ -1444,7 +1504,7 @@ static int front_n3(const double x[12], const double y[12], snm_result_n3 *out, 
         L0[i * N + 2] = k0 * cx[0][2] + k1 * cx[1][2] + k2 * cx[2][2];
     }
     for (i = 0; i < M; ++i) { pts[i] = na[i]; pts[M + i] = 1.0 / nb[i]; }
-    *scale = 1.0 / cbrt(fabs(det));
+    *scale = rcbrt(fabs(det));
     return 0;
 }
 
@@ -1887,7 +1947,7 @@ def generate(n: int, sympy_version: str | None = None) -> dict[str, str]:
                           scale_L_code="\n".join(f"    out->L[{k}] = L0[{k}] * scale;" for k in range(n * n)),
                           jacobi_code=jacobi_code(n),
                           candidates_code=candidates_code(n),
-                          solve_code=SOLVE_N3_C if n == 3 else
+                          solve_code=rcbrt_code() + SOLVE_N3_C if n == 3 else
                           SOLVE_LU_C.format(n=n, nm=n * m, scale_code="    scale = pow(fabs(det), -1.0 / N);"),
                           batch_code=pair_code(scal, mot, _ESTRIN, _ESTRIN_HI, _ESTRIN_OUT) if n == 3 else BATCH_LOOP_C.format(n=n),
                           tol_res=tol["SNM_TOL_RES"])

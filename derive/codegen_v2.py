@@ -111,9 +111,7 @@ def pair_code(scalar_code: str, motion_code: str, estrin: list, estrin_hi: dict,
     w("    snm_v2 L0[N * N], inb[M], scale, ev, s[6], q, pp, r, c, sn, v1[3], v3[3], d, V[N * N], A[N * N], sigma[N];")
     w("    snm_v2 L[N * N], sc[8], tol_res, w1, w2, kv[2], uj[2][N], pj[2][N], Uj[2][N * N], tj[2][N], aj[2][M], bj[2][M], wj[2];")
     w("    snm_m2 bad = {0, 0}, allpos, allneg, acc[2];")
-    w("    snm_result_n3 *out[2];")
-    w("    int l, j, nsol;")
-    w("    out[0] = out0; out[1] = out1;")
+    w("    int nsol;")
     for k in range(N * M):
         w(f"    X{k} = (snm_v2){{x0[{k}], x1[{k}]}}; Y{k} = (snm_v2){{y0[{k}], y1[{k}]}};")
     w("    /* front_n3: the squared lengths, moderate (else a rescaling), (4), the Hadamard ratios, (5), (2) */")
@@ -178,7 +176,7 @@ def pair_code(scalar_code: str, motion_code: str, estrin: list, estrin_hi: dict,
         w("    }")
     for i in range(M):
         w(f"    inb[{i}] = 1.0 / nb[{i}];")
-    w("    scale = (snm_v2){1.0 / cbrt(fabs(det[0])), 1.0 / cbrt(fabs(det[1]))};")
+    w("    scale = (snm_v2){rcbrt(fabs(det[0])), rcbrt(fabs(det[1]))};")
     w("    /* start_cubic */")
     for k, (a, b) in enumerate(((0, 0), (0, 1), (0, 2), (1, 1), (1, 2), (2, 2))):
         w(f"    s[{k}] = " + " + ".join(f"L0[{r * N + a}] * L0[{r * N + b}]" for r in range(N)) + ";")
@@ -318,32 +316,32 @@ def pair_code(scalar_code: str, motion_code: str, estrin: list, estrin_hi: dict,
         w(f"        wj[{j}] = ww;")
         w(f"        acc[{j}] = ok;")
         w("    }")
-    w("    for (l = 0; l < 2; ++l) {   /* the results as front_n3, decide, cand_check and finish leave them */")
-    w("        snm_result_n3 *const o = out[l];")
-    w("        memset(o, 0, offsetof(snm_result_n3, sol));")
-    w("        o->eps = allpos[l] ? 1 : -1;")
-    w("        o->kase = SNM_CASE_VI;")
-    w("        o->tol_eq = tol_eq[l];")
-    w("        o->tol_kappa = tol_kappa[l];")
-    for k in range(N):
-        w(f"        o->sigma[{k}] = sigma[{k}][l];")
-    for k in range(N * N):
-        w(f"        o->L[{k}] = L[{k}][l];")
-    w("        nsol = 0;")
-    w("        for (j = 0; j < 2; ++j)")
-    w("            if (acc[j][l]) {")
-    w("                snm_solution_n3 *const so = &o->sol[nsol++];")
-    for k in range(N * N):
-        w(f"                so->U[{k}] = Uj[j][{k}][l];")
-    for k in range(N):
-        w(f"                so->t[{k}] = tj[j][{k}][l]; so->p[{k}] = pj[j][{k}][l];")
-    for k in range(M):
-        w(f"                so->alpha[{k}] = aj[j][{k}][l]; so->beta[{k}] = bj[j][{k}][l];")
-    w("                so->residual = wj[j][l];")
-    w("            }")
-    w("        clear_from(o, nsol);")
-    w("        o->nsol = nsol;")
-    w("        o->status = nsol > 0 ? nsol : SNM_NO_POSITIVE_DEPTHS;")
+    w("    {   /* the results as front_n3, decide, cand_check and finish leave them */")
+    w("        snm_result_n3 *const o0 = out0, *const o1 = out1;")
+    for l in range(2):
+        w(f"        nsol = (int)(acc[0][{l}] & 1) + (int)(acc[1][{l}] & 1);")
+        w(f"        o{l}->status = nsol > 0 ? nsol : SNM_NO_POSITIVE_DEPTHS;")
+        w(f"        o{l}->kase = SNM_CASE_VI;")
+        w(f"        o{l}->eps = allpos[{l}] ? 1 : -1;")
+        w(f"        o{l}->family = 0;")
+        w(f"        o{l}->nsol = nsol;")
+        w(f"        o{l}->from_map = 0;")
+    fields = ([("L[%d]" % k, "L[%d]" % k) for k in range(N * N)] + [("sigma[%d]" % k, "sigma[%d]" % k) for k in range(N)]
+              + [("tol_eq", "tol_eq"), ("tol_kappa", "tol_kappa")])
+    for dst, src in fields:
+        w(f"        o0->{dst} = {src}[0]; o1->{dst} = {src}[1];")
+    sol = ([("U[%d]" % k, "Uj[%%d][%d]" % k) for k in range(N * N)] + [("t[%d]" % k, "tj[%%d][%d]" % k) for k in range(N)]
+           + [("p[%d]" % k, "pj[%%d][%d]" % k) for k in range(N)] + [("alpha[%d]" % k, "aj[%%d][%d]" % k) for k in range(M)]
+           + [("beta[%d]" % k, "bj[%%d][%d]" % k) for k in range(M)] + [("residual", "wj[%d]")])
+    for l in range(2):
+        w(f"        nsol = 0;")
+        for j in range(2):
+            w(f"        if (acc[{j}][{l}]) {{")
+            w(f"            snm_solution_n3 *const so = &o{l}->sol[nsol++];")
+            for dst, src in sol:
+                w(f"            so->{dst} = {src % j}[{l}];")
+            w("        }")
+        w(f"        clear_from(o{l}, nsol);")
     w("    }")
     w("    return;")
     w("scalar:")

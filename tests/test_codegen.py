@@ -332,6 +332,41 @@ def test_start_trigonometry_polynomials_match_mpmath():
 
 
 @pytest.mark.skipif(shutil.which(CC) is None, reason="no C compiler")
+def test_n3_inverse_cube_root_matches_mpmath(tmp_path):
+    """rcbrt, the n = 3 scale |det L0|^(-1/3) (no libm cbrt), compiled from the
+    generated file, against mpmath at 40 digits: every binade from the least
+    subnormal to the largest double (a random mantissa each), 20000 random
+    points of [1/2, 8] and the extremes; within 3 ulp (2.2 seen; libm's
+    1 / cbrt(a) is two roundings too).  Its start polynomial's error is the
+    one the comment states."""
+    import math
+
+    import mpmath as mp
+
+    coef, err = codegen.rcbrt_fit()
+    assert len(coef) == 5 and err < 1e-4 and f"relative error {err:.1e}" in (GEN / "snm_n3.c").read_text()
+    (tmp_path / "rc.c").write_text(f'#include "{GEN / "snm_n3.c"}"\n#include <stdio.h>\n'
+                                   'int main(void) { double a; while (scanf("%la", &a) == 1) printf("%a\\n", rcbrt(a));'
+                                   ' return 0; }\n')
+    r = subprocess.run([CC, "-std=c99", "-O2", "-I", str(GEN), str(tmp_path / "rc.c"), "-o", str(tmp_path / "rc"), "-lm"],
+                       capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    rng = random.Random("rcbrt")
+    xs = [math.ldexp(rng.uniform(1, 2), e) for e in range(-1074, 1024)] + [rng.uniform(0.5, 8) for _ in range(20000)]
+    xs = [v for v in xs if 0 < v < math.inf] + [5e-324, 2.2250738585072014e-308, 1.7976931348623157e308, 1.0, 8.0, 0.125]
+    out = subprocess.run([str(tmp_path / "rc")], input="\n".join(v.hex() for v in xs), capture_output=True,
+                         text=True).stdout.split()
+    assert len(out) == len(xs)
+    worst = 0.0
+    with mp.workdps(40):
+        for v, o in zip(xs, out):
+            exact = mp.mpf(v) ** (mp.mpf(-1) / 3)
+            worst = max(worst, float(abs(mp.mpf(float.fromhex(o)) - exact)) / math.ulp(float(exact)))
+    assert worst <= 3.0, worst
+    assert worst > 0.5   # not a tautology: the fit and the two Newton steps leave some error
+
+
+@pytest.mark.skipif(shutil.which(CC) is None, reason="no C compiler")
 @pytest.mark.parametrize("n", NS)
 def test_batch_entry_point_is_bitwise_the_single_solve(n, tmp_path):
     """snm_solve_batch_n<n> (for n = 3 two problems in the lanes of a vector,

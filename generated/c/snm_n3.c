@@ -15,6 +15,7 @@
 #include <math.h>
 #include <stddef.h>
 #include <string.h>
+#include <stdint.h>
 
 #define N 3
 #define M 4
@@ -945,6 +946,39 @@ static int from_L(const double *x, const double *y, int m, snm_result_n3 *out,
     return finish(x, y, m, out, careful, &cd, acc, pts);
 }
 
+/* a^(-1/3) for finite a > 0, the scale |det L0|^(-1/3) of (2) (n = 3: no libm
+ * cbrt, whose frexp and ldexp calls cost more than this): a = f 2^j 2^(3k) with
+ * f in [1, 2), j in {0, 1, 2}; y = P(f) 2^(-j/3) (P: derive.codegen.rcbrt_fit,
+ * relative error 4.5e-05), then two Newton steps y <- y (4 - m y^3) / 3 on
+ * m = f 2^j (the error e becomes -2 e^2), times 2^-k.  Within 3 ulp of the
+ * exact value (2.2 seen over all binades; tests/test_codegen.py, mpmath). */
+static double rcbrt(double a)
+{
+    static const double c[5] = {1.6662787377309156, -1.1623973573078166, 0.6846527077322325, -0.21636185469244387, 0.02778280101858424};
+    static const double third[3] = {1.0, 0.7937005259840998, 0.6299605249474366};
+    uint64_t b;
+    int e, k, j, sub = 0;
+    double f, m, y, s;
+    memcpy(&b, &a, sizeof b);
+    if ((b >> 52) == 0) {   /* subnormal: times 2^54 exactly, the result times 2^18 */
+        a *= 18014398509481984.0;
+        memcpy(&b, &a, sizeof b);
+        sub = 18;
+    }
+    e = (int)(b >> 52) - 1023;
+    k = (e + 3 * 1024) / 3 - 1024;          /* floor(e / 3) */
+    j = e - 3 * k;
+    b = (b & 0x000fffffffffffffULL) | ((uint64_t)1023 << 52);
+    memcpy(&f, &b, sizeof f);
+    m = f * (double)(1 << j);
+    y = (c[0] + f * (c[1] + f * (c[2] + f * (c[3] + f * (c[4]))))) * third[j];
+    y = y * (4.0 - m * (y * y * y)) * (1.0 / 3.0);
+    y = y * (4.0 - m * (y * y * y)) * (1.0 / 3.0);
+    b = (uint64_t)(1023 - k + sub) << 52;
+    memcpy(&s, &b, sizeof s);
+    return y * s;
+}
+
 #define SNM_CROSS(o, a, b) ((o)[0] = (a)[1] * (b)[2] - (a)[2] * (b)[1], \
                             (o)[1] = (a)[2] * (b)[0] - (a)[0] * (b)[2], \
                             (o)[2] = (a)[0] * (b)[1] - (a)[1] * (b)[0])
@@ -1027,7 +1061,7 @@ static int front_n3(const double x[12], const double y[12], snm_result_n3 *out, 
         L0[i * N + 2] = k0 * cx[0][2] + k1 * cx[1][2] + k2 * cx[2][2];
     }
     for (i = 0; i < M; ++i) { pts[i] = na[i]; pts[M + i] = 1.0 / nb[i]; }
-    *scale = 1.0 / cbrt(fabs(det));
+    *scale = rcbrt(fabs(det));
     return 0;
 }
 
@@ -1165,9 +1199,7 @@ static void solve_pair_v(const double *x0, const double *y0, snm_result_n3 *out0
     snm_v2 L0[N * N], inb[M], scale, ev, s[6], q, pp, r, c, sn, v1[3], v3[3], d, V[N * N], A[N * N], sigma[N];
     snm_v2 L[N * N], sc[8], tol_res, w1, w2, kv[2], uj[2][N], pj[2][N], Uj[2][N * N], tj[2][N], aj[2][M], bj[2][M], wj[2];
     snm_m2 bad = {0, 0}, allpos, allneg, acc[2];
-    snm_result_n3 *out[2];
-    int l, j, nsol;
-    out[0] = out0; out[1] = out1;
+    int nsol;
     X0 = (snm_v2){x0[0], x1[0]}; Y0 = (snm_v2){y0[0], y1[0]};
     X1 = (snm_v2){x0[1], x1[1]}; Y1 = (snm_v2){y0[1], y1[1]};
     X2 = (snm_v2){x0[2], x1[2]}; Y2 = (snm_v2){y0[2], y1[2]};
@@ -1266,7 +1298,7 @@ static void solve_pair_v(const double *x0, const double *y0, snm_result_n3 *out0
     inb[1] = 1.0 / nb[1];
     inb[2] = 1.0 / nb[2];
     inb[3] = 1.0 / nb[3];
-    scale = (snm_v2){1.0 / cbrt(fabs(det[0])), 1.0 / cbrt(fabs(det[1]))};
+    scale = (snm_v2){rcbrt(fabs(det[0])), rcbrt(fabs(det[1]))};
     /* start_cubic */
     s[0] = L0[0] * L0[0] + L0[3] * L0[3] + L0[6] * L0[6];
     s[1] = L0[0] * L0[1] + L0[3] * L0[4] + L0[6] * L0[7];
@@ -1615,50 +1647,148 @@ static void solve_pair_v(const double *x0, const double *y0, snm_result_n3 *out0
         wj[1] = ww;
         acc[1] = ok;
     }
-    for (l = 0; l < 2; ++l) {   /* the results as front_n3, decide, cand_check and finish leave them */
-        snm_result_n3 *const o = out[l];
-        memset(o, 0, offsetof(snm_result_n3, sol));
-        o->eps = allpos[l] ? 1 : -1;
-        o->kase = SNM_CASE_VI;
-        o->tol_eq = tol_eq[l];
-        o->tol_kappa = tol_kappa[l];
-        o->sigma[0] = sigma[0][l];
-        o->sigma[1] = sigma[1][l];
-        o->sigma[2] = sigma[2][l];
-        o->L[0] = L[0][l];
-        o->L[1] = L[1][l];
-        o->L[2] = L[2][l];
-        o->L[3] = L[3][l];
-        o->L[4] = L[4][l];
-        o->L[5] = L[5][l];
-        o->L[6] = L[6][l];
-        o->L[7] = L[7][l];
-        o->L[8] = L[8][l];
+    {   /* the results as front_n3, decide, cand_check and finish leave them */
+        snm_result_n3 *const o0 = out0, *const o1 = out1;
+        nsol = (int)(acc[0][0] & 1) + (int)(acc[1][0] & 1);
+        o0->status = nsol > 0 ? nsol : SNM_NO_POSITIVE_DEPTHS;
+        o0->kase = SNM_CASE_VI;
+        o0->eps = allpos[0] ? 1 : -1;
+        o0->family = 0;
+        o0->nsol = nsol;
+        o0->from_map = 0;
+        nsol = (int)(acc[0][1] & 1) + (int)(acc[1][1] & 1);
+        o1->status = nsol > 0 ? nsol : SNM_NO_POSITIVE_DEPTHS;
+        o1->kase = SNM_CASE_VI;
+        o1->eps = allpos[1] ? 1 : -1;
+        o1->family = 0;
+        o1->nsol = nsol;
+        o1->from_map = 0;
+        o0->L[0] = L[0][0]; o1->L[0] = L[0][1];
+        o0->L[1] = L[1][0]; o1->L[1] = L[1][1];
+        o0->L[2] = L[2][0]; o1->L[2] = L[2][1];
+        o0->L[3] = L[3][0]; o1->L[3] = L[3][1];
+        o0->L[4] = L[4][0]; o1->L[4] = L[4][1];
+        o0->L[5] = L[5][0]; o1->L[5] = L[5][1];
+        o0->L[6] = L[6][0]; o1->L[6] = L[6][1];
+        o0->L[7] = L[7][0]; o1->L[7] = L[7][1];
+        o0->L[8] = L[8][0]; o1->L[8] = L[8][1];
+        o0->sigma[0] = sigma[0][0]; o1->sigma[0] = sigma[0][1];
+        o0->sigma[1] = sigma[1][0]; o1->sigma[1] = sigma[1][1];
+        o0->sigma[2] = sigma[2][0]; o1->sigma[2] = sigma[2][1];
+        o0->tol_eq = tol_eq[0]; o1->tol_eq = tol_eq[1];
+        o0->tol_kappa = tol_kappa[0]; o1->tol_kappa = tol_kappa[1];
         nsol = 0;
-        for (j = 0; j < 2; ++j)
-            if (acc[j][l]) {
-                snm_solution_n3 *const so = &o->sol[nsol++];
-                so->U[0] = Uj[j][0][l];
-                so->U[1] = Uj[j][1][l];
-                so->U[2] = Uj[j][2][l];
-                so->U[3] = Uj[j][3][l];
-                so->U[4] = Uj[j][4][l];
-                so->U[5] = Uj[j][5][l];
-                so->U[6] = Uj[j][6][l];
-                so->U[7] = Uj[j][7][l];
-                so->U[8] = Uj[j][8][l];
-                so->t[0] = tj[j][0][l]; so->p[0] = pj[j][0][l];
-                so->t[1] = tj[j][1][l]; so->p[1] = pj[j][1][l];
-                so->t[2] = tj[j][2][l]; so->p[2] = pj[j][2][l];
-                so->alpha[0] = aj[j][0][l]; so->beta[0] = bj[j][0][l];
-                so->alpha[1] = aj[j][1][l]; so->beta[1] = bj[j][1][l];
-                so->alpha[2] = aj[j][2][l]; so->beta[2] = bj[j][2][l];
-                so->alpha[3] = aj[j][3][l]; so->beta[3] = bj[j][3][l];
-                so->residual = wj[j][l];
-            }
-        clear_from(o, nsol);
-        o->nsol = nsol;
-        o->status = nsol > 0 ? nsol : SNM_NO_POSITIVE_DEPTHS;
+        if (acc[0][0]) {
+            snm_solution_n3 *const so = &o0->sol[nsol++];
+            so->U[0] = Uj[0][0][0];
+            so->U[1] = Uj[0][1][0];
+            so->U[2] = Uj[0][2][0];
+            so->U[3] = Uj[0][3][0];
+            so->U[4] = Uj[0][4][0];
+            so->U[5] = Uj[0][5][0];
+            so->U[6] = Uj[0][6][0];
+            so->U[7] = Uj[0][7][0];
+            so->U[8] = Uj[0][8][0];
+            so->t[0] = tj[0][0][0];
+            so->t[1] = tj[0][1][0];
+            so->t[2] = tj[0][2][0];
+            so->p[0] = pj[0][0][0];
+            so->p[1] = pj[0][1][0];
+            so->p[2] = pj[0][2][0];
+            so->alpha[0] = aj[0][0][0];
+            so->alpha[1] = aj[0][1][0];
+            so->alpha[2] = aj[0][2][0];
+            so->alpha[3] = aj[0][3][0];
+            so->beta[0] = bj[0][0][0];
+            so->beta[1] = bj[0][1][0];
+            so->beta[2] = bj[0][2][0];
+            so->beta[3] = bj[0][3][0];
+            so->residual = wj[0][0];
+        }
+        if (acc[1][0]) {
+            snm_solution_n3 *const so = &o0->sol[nsol++];
+            so->U[0] = Uj[1][0][0];
+            so->U[1] = Uj[1][1][0];
+            so->U[2] = Uj[1][2][0];
+            so->U[3] = Uj[1][3][0];
+            so->U[4] = Uj[1][4][0];
+            so->U[5] = Uj[1][5][0];
+            so->U[6] = Uj[1][6][0];
+            so->U[7] = Uj[1][7][0];
+            so->U[8] = Uj[1][8][0];
+            so->t[0] = tj[1][0][0];
+            so->t[1] = tj[1][1][0];
+            so->t[2] = tj[1][2][0];
+            so->p[0] = pj[1][0][0];
+            so->p[1] = pj[1][1][0];
+            so->p[2] = pj[1][2][0];
+            so->alpha[0] = aj[1][0][0];
+            so->alpha[1] = aj[1][1][0];
+            so->alpha[2] = aj[1][2][0];
+            so->alpha[3] = aj[1][3][0];
+            so->beta[0] = bj[1][0][0];
+            so->beta[1] = bj[1][1][0];
+            so->beta[2] = bj[1][2][0];
+            so->beta[3] = bj[1][3][0];
+            so->residual = wj[1][0];
+        }
+        clear_from(o0, nsol);
+        nsol = 0;
+        if (acc[0][1]) {
+            snm_solution_n3 *const so = &o1->sol[nsol++];
+            so->U[0] = Uj[0][0][1];
+            so->U[1] = Uj[0][1][1];
+            so->U[2] = Uj[0][2][1];
+            so->U[3] = Uj[0][3][1];
+            so->U[4] = Uj[0][4][1];
+            so->U[5] = Uj[0][5][1];
+            so->U[6] = Uj[0][6][1];
+            so->U[7] = Uj[0][7][1];
+            so->U[8] = Uj[0][8][1];
+            so->t[0] = tj[0][0][1];
+            so->t[1] = tj[0][1][1];
+            so->t[2] = tj[0][2][1];
+            so->p[0] = pj[0][0][1];
+            so->p[1] = pj[0][1][1];
+            so->p[2] = pj[0][2][1];
+            so->alpha[0] = aj[0][0][1];
+            so->alpha[1] = aj[0][1][1];
+            so->alpha[2] = aj[0][2][1];
+            so->alpha[3] = aj[0][3][1];
+            so->beta[0] = bj[0][0][1];
+            so->beta[1] = bj[0][1][1];
+            so->beta[2] = bj[0][2][1];
+            so->beta[3] = bj[0][3][1];
+            so->residual = wj[0][1];
+        }
+        if (acc[1][1]) {
+            snm_solution_n3 *const so = &o1->sol[nsol++];
+            so->U[0] = Uj[1][0][1];
+            so->U[1] = Uj[1][1][1];
+            so->U[2] = Uj[1][2][1];
+            so->U[3] = Uj[1][3][1];
+            so->U[4] = Uj[1][4][1];
+            so->U[5] = Uj[1][5][1];
+            so->U[6] = Uj[1][6][1];
+            so->U[7] = Uj[1][7][1];
+            so->U[8] = Uj[1][8][1];
+            so->t[0] = tj[1][0][1];
+            so->t[1] = tj[1][1][1];
+            so->t[2] = tj[1][2][1];
+            so->p[0] = pj[1][0][1];
+            so->p[1] = pj[1][1][1];
+            so->p[2] = pj[1][2][1];
+            so->alpha[0] = aj[1][0][1];
+            so->alpha[1] = aj[1][1][1];
+            so->alpha[2] = aj[1][2][1];
+            so->alpha[3] = aj[1][3][1];
+            so->beta[0] = bj[1][0][1];
+            so->beta[1] = bj[1][1][1];
+            so->beta[2] = bj[1][2][1];
+            so->beta[3] = bj[1][3][1];
+            so->residual = wj[1][1];
+        }
+        clear_from(o1, nsol);
     }
     return;
 scalar:
