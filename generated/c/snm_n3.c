@@ -1151,7 +1151,11 @@ SNM_INLINE snm_v2 v_fabs(snm_v2 a)
     const snm_m2 k = {0x7fffffffffffffffLL, 0x7fffffffffffffffLL};
     return (snm_v2)((snm_m2)a & k);
 }
+#if defined(__SSE2__)
+SNM_INLINE int v_any(snm_m2 m) { return _mm_movemask_pd((__m128d)m) != 0; }   /* some lane set */
+#else
 SNM_INLINE int v_any(snm_m2 m) { return (m[0] | m[1]) != 0; }
+#endif
 #ifdef SNM_TEST_HOOKS   /* test builds only (tests/test_codegen.py): pairs handed to snm_solve_n3 */
 long snm_test_pair_fallbacks_n3;
 #define SNM_PAIR_FALLBACK() (++snm_test_pair_fallbacks_n3)
@@ -1190,7 +1194,26 @@ SNM_INLINE void v_eigvec3(const snm_v2 s[6], snm_v2 lam, snm_v2 v[3], snm_m2 *ba
     v[2] = f * v_sel(bu, u2, v_sel(bv, v2, w2));
 }
 
-static void solve_pair_v(const double *x0, const double *y0, snm_result_n3 *out0,
+/* lane l of solve_pair_v dropped after the front: the rest of snm_solve_n3
+ * (from_L) from the lane's front values, as solve_core would go on */
+static void resume_lane(const double *x, const double *y, snm_result_n3 *out, const snm_v2 L0[N * N],
+                        const snm_v2 na[M], const snm_v2 inb[M], snm_v2 scale, snm_v2 tol_eq, snm_v2 tol_kappa,
+                        int eps, int l)
+{
+    double L0s[N * N], pts[2 * M];
+    int k;
+    memset(out, 0, offsetof(snm_result_n3, sol));
+    out->tol_eq = tol_eq[l];
+    out->tol_kappa = tol_kappa[l];
+    out->eps = eps;
+    for (k = 0; k < N * N; ++k) L0s[k] = L0[k][l];
+    for (k = 0; k < M; ++k) { pts[k] = na[k][l]; pts[M + k] = inb[k][l]; }
+    (void)from_L(x, y, M, out, L0s, scale[l], 0, pts);
+}
+
+/* 0 when both problems are solved; else bit l set for lane l, handed back unsolved
+ * because the other lane left the common path (that one is solved by snm_solve_n3) */
+static int solve_pair_v(const double *x0, const double *y0, snm_result_n3 *out0,
                          const double *x1, const double *y1, snm_result_n3 *out1)
 {
     snm_v2 X0, X1, X2, X3, X4, X5, X6, X7, X8, X9, X10, X11;
@@ -1198,8 +1221,12 @@ static void solve_pair_v(const double *x0, const double *y0, snm_result_n3 *out0
     snm_v2 na[M], nb[M], cx[N][N], cy[N][N], dx[M], dy[M], kk[N], h2, inv_hmin, tol_eq, tol_kappa, det, sg;
     snm_v2 L0[N * N], inb[M], scale, ev, s[6], q, pp, r, c, sn, v1[3], v3[3], d, V[N * N], A[N * N], sigma[N];
     snm_v2 L[N * N], sc[8], tol_res, w1, w2, kv[2], uj[2][N], pj[2][N], Uj[2][N * N], tj[2][N], aj[2][M], bj[2][M], wj[2];
-    snm_m2 bad = {0, 0}, allpos, allneg, acc[2];
+    snm_m2 bad = {0, 0}, allpos, allneg, acc[2], left, live = {-1, -1};
     int nsol;
+    /* in the front a lane leaving the path is solved alone and its partner handed back
+     * (SNM_LEAVE); after it, the other lane goes on by itself (SNM_DROP: live) */
+#define SNM_LEAVE(lanes) do { left = (lanes); if (v_any(left)) goto scalar; } while (0)
+#define SNM_DROP(lanes) do { live &= ~(lanes); if (!v_any(live)) goto alone; } while (0)
     X0 = (snm_v2){x0[0], x1[0]}; Y0 = (snm_v2){y0[0], y1[0]};
     X1 = (snm_v2){x0[1], x1[1]}; Y1 = (snm_v2){y0[1], y1[1]};
     X2 = (snm_v2){x0[2], x1[2]}; Y2 = (snm_v2){y0[2], y1[2]};
@@ -1224,7 +1251,7 @@ static void solve_pair_v(const double *x0, const double *y0, snm_result_n3 *out0
     {
         const snm_v2 sum = (na[0] + nb[0]) + (na[1] + nb[1]) + (na[2] + nb[2]) + (na[3] + nb[3]);
         snm_v2 lo = na[0], hi = na[0];
-        if (v_any(~(sum < HUGE_VAL))) goto scalar;
+        SNM_LEAVE(~(sum < HUGE_VAL));
         lo = v_sel(na[0] < lo, na[0], lo); hi = v_sel(na[0] > hi, na[0], hi);
         lo = v_sel(nb[0] < lo, nb[0], lo); hi = v_sel(nb[0] > hi, nb[0], hi);
         lo = v_sel(na[1] < lo, na[1], lo); hi = v_sel(na[1] > hi, na[1], hi);
@@ -1233,7 +1260,7 @@ static void solve_pair_v(const double *x0, const double *y0, snm_result_n3 *out0
         lo = v_sel(nb[2] < lo, nb[2], lo); hi = v_sel(nb[2] > hi, nb[2], hi);
         lo = v_sel(na[3] < lo, na[3], lo); hi = v_sel(na[3] > hi, na[3], hi);
         lo = v_sel(nb[3] < lo, nb[3], lo); hi = v_sel(nb[3] > hi, nb[3], hi);
-        if (v_any(~((lo > 1e-75) & (lo < 1e75) & (hi > 1e-75) & (hi < 1e75)))) goto scalar;
+        SNM_LEAVE(~((lo > 1e-75) & (lo < 1e75) & (hi > 1e-75) & (hi < 1e75)));
     }
     cx[0][0] = X5 * X10 - X9 * X6; cx[0][1] = X9 * X2 - X1 * X10; cx[0][2] = X1 * X6 - X5 * X2;
     cx[1][0] = X6 * X8 - X10 * X4; cx[1][1] = X10 * X0 - X2 * X8; cx[1][2] = X2 * X4 - X6 * X0;
@@ -1263,7 +1290,7 @@ static void solve_pair_v(const double *x0, const double *y0, snm_result_n3 *out0
         allpos = pos0 & pos1 & pos2 & pos3;
         allneg = ~pos0 & ~pos1 & ~pos2 & ~pos3;
     }
-    if (v_any(~(h2 > SNM_TOL_GP * SNM_TOL_GP) | ~(allpos | allneg))) goto scalar;
+    SNM_LEAVE(~(h2 > SNM_TOL_GP * SNM_TOL_GP) | ~(allpos | allneg));
     inv_hmin = 1.0 / v_sqrt(v_sel(h2 < 1.0, h2, SNM_V2C(1.0)));
     tol_eq = 64.0 * DBL_EPSILON * inv_hmin;
     tol_eq = v_sel(tol_eq > SNM_TOL_EQ, tol_eq, SNM_V2C(SNM_TOL_EQ));
@@ -1273,7 +1300,7 @@ static void solve_pair_v(const double *x0, const double *y0, snm_result_n3 *out0
     kk[1] = dy[1] / dx[1];
     kk[2] = dy[2] / dx[2];
     det = dy[3] * dx[3] * dx[3] * kk[0] * kk[1] * kk[2];
-    if (v_any(~(det != 0.0) | ~(v_fabs(det) < HUGE_VAL))) goto scalar;
+    SNM_LEAVE(~(det != 0.0) | ~(v_fabs(det) < HUGE_VAL));
     sg = v_sel(dy[3] < 0.0, SNM_V2C(-1.0), SNM_V2C(1.0));
     kk[0] *= sg; kk[1] *= sg; kk[2] *= sg;
     {
@@ -1310,7 +1337,7 @@ static void solve_pair_v(const double *x0, const double *y0, snm_result_n3 *out0
     {
         const snm_v2 b00 = s[0] - q, b11 = s[3] - q, b22 = s[5] - q, b01 = s[1], b02 = s[2], b12 = s[4];
         const snm_v2 p2 = b00 * b00 + b11 * b11 + b22 * b22 + 2.0 * (b01 * b01 + b02 * b02 + b12 * b12);
-        if (v_any(~((p2 > 0.0) & (p2 < HUGE_VAL)))) goto scalar;
+        SNM_DROP(~((p2 > 0.0) & (p2 < HUGE_VAL)));
         pp = v_sqrt(p2 * (1.0 / 6.0));
         r = (b00 * (b11 * b22 - b12 * b12) - b01 * (b01 * b22 - b12 * b02) + b02 * (b01 * b12 - b11 * b02)) /
             (2.0 * pp * pp * pp);
@@ -1324,14 +1351,14 @@ static void solve_pair_v(const double *x0, const double *y0, snm_result_n3 *out0
     }
     v_eigvec3(s, q + 2.0 * pp * c, v3, &bad);
     v_eigvec3(s, q - pp * (c + 1.7320508075688772 * sn), v1, &bad);
-    if (v_any(bad)) goto scalar;
+    SNM_DROP(bad);
     /* start_orth */
     d = v1[0] * v3[0] + v1[1] * v3[1] + v1[2] * v3[2];
     v1[0] -= d * v3[0]; v1[1] -= d * v3[1]; v1[2] -= d * v3[2];
     {
         const snm_m2 small = v_fabs(d) < 1e-5;
         const snm_v2 n1 = v1[0] * v1[0] + v1[1] * v1[1] + v1[2] * v1[2];
-        if (v_any(~small & ~(n1 > 0.25))) goto scalar;
+        SNM_DROP(~small & ~(n1 > 0.25));
         d = v_sel(small, 1.0 + 0.5 * d * d, 1.0 / v_sqrt(n1));
     }
     V[0] = v1[0] * d; V[3] = v1[1] * d; V[6] = v1[2] * d;
@@ -1357,9 +1384,8 @@ static void solve_pair_v(const double *x0, const double *y0, snm_result_n3 *out0
         const snm_v2 a1 = A[1] * A[1] + A[4] * A[4] + A[7] * A[7];
         const snm_v2 a2 = A[2] * A[2] + A[5] * A[5] + A[8] * A[8];
         snm_v2 t01, t02, t12;
-        if (v_any(~((v_fabs(g01) < 1e-9 * v_fabs(a1 - a0)) & (v_fabs(g02) < 1e-9 * v_fabs(a2 - a0)) &
-                    (v_fabs(g12) < 1e-9 * v_fabs(a2 - a1)))))
-            goto scalar;
+        SNM_DROP(~((v_fabs(g01) < 1e-9 * v_fabs(a1 - a0)) & (v_fabs(g02) < 1e-9 * v_fabs(a2 - a0)) &
+                    (v_fabs(g12) < 1e-9 * v_fabs(a2 - a1))));
         t01 = g01 / (a1 - a0); t02 = g02 / (a2 - a0); t12 = g12 / (a2 - a1);
         {
             const snm_v2 s0 = V[0], s1 = V[1], s2 = V[2];
@@ -1377,7 +1403,7 @@ static void solve_pair_v(const double *x0, const double *y0, snm_result_n3 *out0
         sigma[1] = v_sqrt(a1 + t01 * g01 - t12 * g12);
         sigma[2] = v_sqrt(a2 + t02 * g02 + t12 * g12);
     }
-    if (v_any((sigma[1] < sigma[0]) | (sigma[2] < sigma[1]))) goto scalar;
+    SNM_DROP((sigma[1] < sigma[0]) | (sigma[2] < sigma[1]));
     /* decide: (16), (48), (19), (21), (31), (33), (49), (50), (51) */
     sigma[0] *= scale;
     sigma[1] *= scale;
@@ -1391,7 +1417,7 @@ static void solve_pair_v(const double *x0, const double *y0, snm_result_n3 *out0
     L[6] = L0[6] * scale;
     L[7] = L0[7] * scale;
     L[8] = L0[8] * scale;
-    if (v_any((sigma[2] - sigma[0] <= tol_eq * sigma[2]) | (sigma[1] - sigma[1] > tol_eq * sigma[1]))) goto scalar;
+    SNM_DROP((sigma[2] - sigma[0] <= tol_eq * sigma[2]) | (sigma[1] - sigma[1] > tol_eq * sigma[1]));
     {
         const snm_v2 delta = sigma[1], d1 = sigma[0], d2 = sigma[2], eps = ev;
         snm_v2 *const out = sc;
@@ -1414,7 +1440,7 @@ static void solve_pair_v(const double *x0, const double *y0, snm_result_n3 *out0
         out[7] = x1*x8 - 1;
     }
     tol_res = v_sel(100.0 * tol_eq > SNM_TOL_RES, 100.0 * tol_eq, SNM_V2C(SNM_TOL_RES));
-    if (v_any((v_fabs(sc[2] - 1.0) <= tol_kappa) | (v_fabs(sc[3] - 1.0) <= tol_kappa))) goto scalar;
+    SNM_DROP((v_fabs(sc[2] - 1.0) <= tol_kappa) | (v_fabs(sc[3] - 1.0) <= tol_kappa));
     w1 = v_sqrt(v_sel(sc[4] > 0.0, sc[4], SNM_V2C(0.0)));
     w2 = v_sqrt(v_sel(sc[5] > 0.0, sc[5], SNM_V2C(0.0)));
     {   /* candidates 0 = (w1, w2) and 1 = (w1, -w2); 3, 2 their negatives: the sign of p^T x_0 */
@@ -1423,7 +1449,7 @@ static void solve_pair_v(const double *x0, const double *y0, snm_result_n3 *out0
         const snm_v2 pa1 = sc[6] * w1, pb1 = sc[7] * (-w2);
         kv[1] = (V[0] * pa1 + V[2] * pb1) * X0 + (V[3] * pa1 + V[5] * pb1) * X4 + (V[6] * pa1 + V[8] * pb1) * X8;
     }
-    if (v_any((kv[0] == 0.0) | (kv[1] == 0.0))) goto scalar;
+    SNM_DROP((kv[0] == 0.0) | (kv[1] == 0.0));
     {   /* kept, in order: kv0 > 0: 0 and (kv1 > 0 ? 1 : 2); else (kv1 > 0 ? 1 : 2) and 3 */
         const snm_m2 m0 = kv[0] > 0.0, m1 = kv[1] > 0.0;
         const snm_v2 ua0 = v_sel(m0 | m1, w1, -w1), ub0 = v_sel(m0 | ~m1, w2, -w2);
@@ -1647,39 +1673,34 @@ static void solve_pair_v(const double *x0, const double *y0, snm_result_n3 *out0
         wj[1] = ww;
         acc[1] = ok;
     }
-    {   /* the results as front_n3, decide, cand_check and finish leave them */
-        snm_result_n3 *const o0 = out0, *const o1 = out1;
+    /* the results as front_n3, decide, cand_check and finish leave them; a lane
+     * dropped on the way is solved alone */
+    if (live[0]) {
+        snm_result_n3 *const o = out0;
         nsol = (int)(acc[0][0] & 1) + (int)(acc[1][0] & 1);
-        o0->status = nsol > 0 ? nsol : SNM_NO_POSITIVE_DEPTHS;
-        o0->kase = SNM_CASE_VI;
-        o0->eps = allpos[0] ? 1 : -1;
-        o0->family = 0;
-        o0->nsol = nsol;
-        o0->from_map = 0;
-        nsol = (int)(acc[0][1] & 1) + (int)(acc[1][1] & 1);
-        o1->status = nsol > 0 ? nsol : SNM_NO_POSITIVE_DEPTHS;
-        o1->kase = SNM_CASE_VI;
-        o1->eps = allpos[1] ? 1 : -1;
-        o1->family = 0;
-        o1->nsol = nsol;
-        o1->from_map = 0;
-        o0->L[0] = L[0][0]; o1->L[0] = L[0][1];
-        o0->L[1] = L[1][0]; o1->L[1] = L[1][1];
-        o0->L[2] = L[2][0]; o1->L[2] = L[2][1];
-        o0->L[3] = L[3][0]; o1->L[3] = L[3][1];
-        o0->L[4] = L[4][0]; o1->L[4] = L[4][1];
-        o0->L[5] = L[5][0]; o1->L[5] = L[5][1];
-        o0->L[6] = L[6][0]; o1->L[6] = L[6][1];
-        o0->L[7] = L[7][0]; o1->L[7] = L[7][1];
-        o0->L[8] = L[8][0]; o1->L[8] = L[8][1];
-        o0->sigma[0] = sigma[0][0]; o1->sigma[0] = sigma[0][1];
-        o0->sigma[1] = sigma[1][0]; o1->sigma[1] = sigma[1][1];
-        o0->sigma[2] = sigma[2][0]; o1->sigma[2] = sigma[2][1];
-        o0->tol_eq = tol_eq[0]; o1->tol_eq = tol_eq[1];
-        o0->tol_kappa = tol_kappa[0]; o1->tol_kappa = tol_kappa[1];
+        o->status = nsol > 0 ? nsol : SNM_NO_POSITIVE_DEPTHS;
+        o->kase = SNM_CASE_VI;
+        o->eps = allpos[0] ? 1 : -1;
+        o->family = 0;
+        o->nsol = nsol;
+        o->from_map = 0;
+        o->L[0] = L[0][0];
+        o->L[1] = L[1][0];
+        o->L[2] = L[2][0];
+        o->L[3] = L[3][0];
+        o->L[4] = L[4][0];
+        o->L[5] = L[5][0];
+        o->L[6] = L[6][0];
+        o->L[7] = L[7][0];
+        o->L[8] = L[8][0];
+        o->sigma[0] = sigma[0][0];
+        o->sigma[1] = sigma[1][0];
+        o->sigma[2] = sigma[2][0];
+        o->tol_eq = tol_eq[0];
+        o->tol_kappa = tol_kappa[0];
         nsol = 0;
         if (acc[0][0]) {
-            snm_solution_n3 *const so = &o0->sol[nsol++];
+            snm_solution_n3 *const so = &o->sol[nsol++];
             so->U[0] = Uj[0][0][0];
             so->U[1] = Uj[0][1][0];
             so->U[2] = Uj[0][2][0];
@@ -1706,7 +1727,7 @@ static void solve_pair_v(const double *x0, const double *y0, snm_result_n3 *out0
             so->residual = wj[0][0];
         }
         if (acc[1][0]) {
-            snm_solution_n3 *const so = &o0->sol[nsol++];
+            snm_solution_n3 *const so = &o->sol[nsol++];
             so->U[0] = Uj[1][0][0];
             so->U[1] = Uj[1][1][0];
             so->U[2] = Uj[1][2][0];
@@ -1732,10 +1753,37 @@ static void solve_pair_v(const double *x0, const double *y0, snm_result_n3 *out0
             so->beta[3] = bj[1][3][0];
             so->residual = wj[1][0];
         }
-        clear_from(o0, nsol);
+        clear_from(o, nsol);
+    } else {
+        SNM_PAIR_FALLBACK();
+        resume_lane(x0, y0, out0, L0, na, inb, scale, tol_eq, tol_kappa, allpos[0] ? 1 : -1, 0);
+    }
+    if (live[1]) {
+        snm_result_n3 *const o = out1;
+        nsol = (int)(acc[0][1] & 1) + (int)(acc[1][1] & 1);
+        o->status = nsol > 0 ? nsol : SNM_NO_POSITIVE_DEPTHS;
+        o->kase = SNM_CASE_VI;
+        o->eps = allpos[1] ? 1 : -1;
+        o->family = 0;
+        o->nsol = nsol;
+        o->from_map = 0;
+        o->L[0] = L[0][1];
+        o->L[1] = L[1][1];
+        o->L[2] = L[2][1];
+        o->L[3] = L[3][1];
+        o->L[4] = L[4][1];
+        o->L[5] = L[5][1];
+        o->L[6] = L[6][1];
+        o->L[7] = L[7][1];
+        o->L[8] = L[8][1];
+        o->sigma[0] = sigma[0][1];
+        o->sigma[1] = sigma[1][1];
+        o->sigma[2] = sigma[2][1];
+        o->tol_eq = tol_eq[1];
+        o->tol_kappa = tol_kappa[1];
         nsol = 0;
         if (acc[0][1]) {
-            snm_solution_n3 *const so = &o1->sol[nsol++];
+            snm_solution_n3 *const so = &o->sol[nsol++];
             so->U[0] = Uj[0][0][1];
             so->U[1] = Uj[0][1][1];
             so->U[2] = Uj[0][2][1];
@@ -1762,7 +1810,7 @@ static void solve_pair_v(const double *x0, const double *y0, snm_result_n3 *out0
             so->residual = wj[0][1];
         }
         if (acc[1][1]) {
-            snm_solution_n3 *const so = &o1->sol[nsol++];
+            snm_solution_n3 *const so = &o->sol[nsol++];
             so->U[0] = Uj[1][0][1];
             so->U[1] = Uj[1][1][1];
             so->U[2] = Uj[1][2][1];
@@ -1788,25 +1836,41 @@ static void solve_pair_v(const double *x0, const double *y0, snm_result_n3 *out0
             so->beta[3] = bj[1][3][1];
             so->residual = wj[1][1];
         }
-        clear_from(o1, nsol);
+        clear_from(o, nsol);
+    } else {
+        SNM_PAIR_FALLBACK();
+        resume_lane(x1, y1, out1, L0, na, inb, scale, tol_eq, tol_kappa, allpos[1] ? 1 : -1, 1);
     }
-    return;
-scalar:
+    return 0;
+alone:   /* both lanes dropped */
     SNM_PAIR_FALLBACK();
-    (void)snm_solve_n3(x0, y0, out0);
-    (void)snm_solve_n3(x1, y1, out1);
+    resume_lane(x0, y0, out0, L0, na, inb, scale, tol_eq, tol_kappa, allpos[0] ? 1 : -1, 0);
+    resume_lane(x1, y1, out1, L0, na, inb, scale, tol_eq, tol_kappa, allpos[1] ? 1 : -1, 1);
+    return 0;
+scalar:   /* in the front: the lanes in `left` are solved alone, the others handed back */
+    SNM_PAIR_FALLBACK();
+    if (left[0]) (void)snm_solve_n3(x0, y0, out0);
+    if (left[1]) (void)snm_solve_n3(x1, y1, out1);
+    return (left[0] ? 0 : 1) | (left[1] ? 0 : 2);
+#undef SNM_DROP
+#undef SNM_LEAVE
 }
 
-/* the batch entry point: two problems at a time (solve_pair_v) */
+/* the batch entry point: two problems at a time (solve_pair_v); a problem handed
+ * back (its partner left the common path, say a sign failure) waits for the next */
 int snm_solve_batch_n3(int count, const double *x, const double *y, snm_result_n3 *out)
 {
-    int k;
+    int k, wait = -1;
     if (count < 0) return SNM_BAD_COUNT;
     if (count > 0 && (!x || !y || !out)) return SNM_NULL_ARGUMENT;
-    for (k = 0; k + 1 < count; k += 2)
-        solve_pair_v(x + (size_t)k * N * M, y + (size_t)k * N * M, out + k,
-                     x + (size_t)(k + 1) * N * M, y + (size_t)(k + 1) * N * M, out + k + 1);
-    if (k < count) (void)snm_solve_n3(x + (size_t)k * N * M, y + (size_t)k * N * M, out + k);
+    for (k = 0; k < count; ++k) {
+        int back;
+        if (wait < 0) { wait = k; continue; }
+        back = solve_pair_v(x + (size_t)wait * N * M, y + (size_t)wait * N * M, out + wait,
+                            x + (size_t)k * N * M, y + (size_t)k * N * M, out + k);
+        wait = back & 1 ? wait : (back & 2 ? k : -1);
+    }
+    if (wait >= 0) (void)snm_solve_n3(x + (size_t)wait * N * M, y + (size_t)wait * N * M, out + wait);
     return 0;
 }
 #else
