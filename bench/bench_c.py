@@ -4,7 +4,13 @@
   flags the ctypes backend uses; -O3, which unrolls the fixed-size loops; and
   -O3 -march=native, which on this machine's AVX-512 CPU is the slowest), and
   ns per problem of one snm_solve_batch_n call on the same 1000 (-O2 and -O3;
-  for n = 3 two problems in lockstep), timed in rounds alternating with the loop;
+  for n = 3 two problems in the lanes of a vector), timed in rounds
+  alternating with the loop;
+* for n = 3, the loop against the batch call on three sets: the generic 1000,
+  a RANSAC-like set (the same with one y_i of every second problem replaced by
+  a random direction: many inconsistent signs, some no-positive-depth
+  failures) and every instance kind (13 kinds x 40 seeds, about half exact
+  degenerate cases that leave the batch's vector path);
 * ns per call through Python: ctypes (including the list -> double[] copies)
   and verify.cfast (cffi extension, float64 arrays in, (status, U, t, p) out),
   and ns per problem of verify.cfast.batch_solver on a (1e5, n, n+1) batch
@@ -92,6 +98,33 @@ def main():
             tb.append((time.perf_counter() - t0) / len(X) * 1e9)
         print(f"{n:>2} {out[0]:>14.0f} {batch2:>15.0f} {out[1]:>14.0f} {batch3:>15.0f} {out[2]:>21.0f} {statistics.median(ts):>15.0f} "
               f"{statistics.median(tf):>13.0f} {statistics.median(tb):>14.0f}")
+
+    mixed_sets()
+
+
+def mixed_sets(count=1000):
+    """n = 3: loop and batch (-O2, alternating rounds) on the generic set, a
+    RANSAC-like set and every instance kind; the set's statuses counted."""
+    import random
+    n = 3
+    gen = [instances.make(n, "generic", s, digits=25) for s in range(count)]
+    generic = [(floats(p.x), floats(p.y)) for p in gen]
+    rng = random.Random("bench:ransac")
+    ransac = []
+    for x, y in generic:
+        y = [list(row) for row in y]
+        if rng.random() < 0.5:
+            i = rng.randrange(n + 1)
+            for r in range(n):
+                y[r][i] = rng.uniform(-1, 1) if r < n - 1 else rng.uniform(0.5, 1.5)
+        ransac.append((x, y))
+    kinds = [(floats(p.x), floats(p.y)) for kind in instances.kinds_for(n)
+             for p in (instances.make(n, kind, s, digits=25) for s in range(40))]
+    random.Random("bench:kinds").shuffle(kinds)
+    print(f"\nn = 3, cc -O2: {'set':<28} {'problems':>8} {'loop ns':>8} {'batch ns':>9} {'batch / loop':>13}")
+    for name, probs in (("generic", generic), ("RANSAC-like (1 outlier in 1/2)", ransac), ("every instance kind", kinds)):
+        loop, batch = c_loop_ns(n, [x for x, _ in probs], [y for _, y in probs], ["-O2"], both=True)
+        print(f"{'':15}{name:<28} {len(probs):>8} {loop:>8.0f} {batch:>9.0f} {batch / loop:>13.2f}")
 
 
 if __name__ == "__main__":

@@ -1929,7 +1929,9 @@ def generate(n: int, sympy_version: str | None = None) -> dict[str, str]:
     h = HEADER.format(what=f"Header of the n = {n} solver.", sympy=ver, ops=ops, tols=_tol_comment()) + \
         H_TEMPLATE.format(n=n, m=m, nn=n * n, nm=n * m,
                           batch_note="With GCC or Clang, two problems at a time in the two lanes of a\n"
-                                     " * vector (bitwise the same results), so faster per problem than a loop over snm_solve_n3." if n == 3
+                                     " * vector, so faster per problem than a loop over snm_solve_n3; bitwise the same\n"
+                                     " * results as that loop unless the compiler contracts a * b + c to FMA (GCC\n"
+                                     " * -ffp-contract=fast, the default of -std=gnu*, on FMA hardware)." if n == 3
                                      else "A loop over snm_solve_n%d (n = 3 has a faster one)." % n)
     c = HEADER.format(what=f"The n = {n} solver of problem (1), C99, libm only, no allocation.", sympy=ver,
                       ops=ops, tols=_tol_comment()) + \

@@ -75,7 +75,9 @@ int snm_solve_n3(const double x[12], const double y[12], snm_result_n3 *out);
  * writes for it (out[k].status is its return value).  Returns 0, or
  * SNM_NULL_ARGUMENT (a NULL pointer with count > 0), SNM_BAD_COUNT
  * (count < 0) before touching out.  With GCC or Clang, two problems at a time in the two lanes of a
- * vector (bitwise the same results), so faster per problem than a loop over snm_solve_n3. */
+ * vector, so faster per problem than a loop over snm_solve_n3; bitwise the same
+ * results as that loop unless the compiler contracts a * b + c to FMA (GCC
+ * -ffp-contract=fast, the default of -std=gnu*, on FMA hardware). */
 int snm_solve_batch_n3(int count, const double *x, const double *y, snm_result_n3 *out);
 
 /* A member of a family result: pure rotation takes param = p (any vector with
