@@ -10,10 +10,14 @@ of square roots and divisions, which a second problem in the other lane fills.
 
 It follows the common path of the solve only (a generic problem: case VI, two
 kept candidates, the one-shot Jacobi cleanup, no rescaling).  At each point
-where the scalar solve could branch off (a status, a rescaling, the identity
-start, Jacobi sweeps, a sort, a family, case I or II, p^T x_0 = 0) the lanes
-are tested, and if either leaves the path both problems are solved by
-`snm_solve_n3` instead.  Branches inside the path (which root of an
+where the scalar solve could branch off the lanes are tested.  In the front
+(a status such as inconsistent signs, a rescaling) a lane that leaves is
+solved alone by `snm_solve_n3` and its partner is handed back to the batch
+loop, which pairs it with the next problem (`SNM_LEAVE`); after the front (the
+identity start, Jacobi sweeps, a sort, a family, case I or II, p^T x_0 = 0)
+the other lane goes on alone and the one that left is finished by `from_L`
+from its own front values (`SNM_DROP`, `resume_lane`), as `snm_solve_n3`
+would go on.  Branches inside the path (which cross product makes an
 eigenvector, the small-d series, the kept candidates, the depth and residual
 checks) become lane selects; a candidate is computed in full and its
 acceptance is a lane mask, as the scalar checks would decide it.
@@ -38,6 +42,9 @@ def _vec_block(code: str) -> str:
 
 
 def pair_code(scalar_code: str, motion_code: str, estrin: list, estrin_hi: dict, estrin_out: str) -> str:
+    """The C from the vector type to snm_solve_batch_n3 (the end of the n = 3
+    file): scalar_code, motion_code are codegen's SymPy blocks, estrin* its
+    polynomial statements; with a plain loop for compilers without vectors."""
     L = []
     w = L.append
     w("#if defined(__GNUC__) && !defined(SNM_NO_VECTOR)")
@@ -53,7 +60,7 @@ def pair_code(scalar_code: str, motion_code: str, estrin: list, estrin_hi: dict,
     w("typedef double snm_v2 __attribute__((vector_size(16)));")
     w("typedef long long snm_m2 __attribute__((vector_size(16)));   /* lane masks: 0 or -1 */")
     w("#define SNM_V2C(c) ((snm_v2){(c), (c)})")
-    w("#if defined(__SSE2__)")
+    w("#if defined(__SSE2__) && !defined(SNM_GENERIC_VECTOR)   /* SNM_GENERIC_VECTOR: the portable forms (tested) */")
     w("#include <emmintrin.h>")
     w("#define SNM_V2_SQRT(a) ((snm_v2)_mm_sqrt_pd((__m128d)(a)))   /* IEEE sqrt of each lane */")
     w("#else")
@@ -66,12 +73,12 @@ def pair_code(scalar_code: str, motion_code: str, estrin: list, estrin_hi: dict,
     w("    const snm_m2 k = {0x7fffffffffffffffLL, 0x7fffffffffffffffLL};")
     w("    return (snm_v2)((snm_m2)a & k);")
     w("}")
-    w("#if defined(__SSE2__)")
+    w("#if defined(__SSE2__) && !defined(SNM_GENERIC_VECTOR)")
     w("SNM_INLINE int v_any(snm_m2 m) { return _mm_movemask_pd((__m128d)m) != 0; }   /* some lane set */")
     w("#else")
     w("SNM_INLINE int v_any(snm_m2 m) { return (m[0] | m[1]) != 0; }")
     w("#endif")
-    w("#ifdef SNM_TEST_HOOKS   /* test builds only (tests/test_codegen.py): pairs handed to snm_solve_n3 */")
+    w("#ifdef SNM_TEST_HOOKS   /* test builds only (tests/test_codegen.py): times a lane left the vector path */")
     w("long snm_test_pair_fallbacks_n3;")
     w("#define SNM_PAIR_FALLBACK() (++snm_test_pair_fallbacks_n3)")
     w("#else")

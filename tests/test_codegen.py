@@ -376,7 +376,8 @@ def test_batch_entry_point_is_bitwise_the_single_solve(n, tmp_path):
     NULL pointers and count < 0 get their status; all under ASan/UBSan.  For
     n = 3 also: the special kinds and the garbage do leave the vector path
     (counted by the SNM_TEST_HOOKS build), 60 generic problems never do, and
-    the plain loop of an SNM_NO_VECTOR build is bitwise the same too."""
+    the plain loop of an SNM_NO_VECTOR build and the portable vector forms of
+    an SNM_GENERIC_VECTOR build are bitwise the same too."""
     rng = random.Random(f"batch:{n}")
     problems = _instance_inputs(n) + _garbage_inputs(n, rng)
     rng.shuffle(problems)
@@ -392,5 +393,8 @@ def test_batch_entry_point_is_bitwise_the_single_solve(n, tmp_path):
                            + [float(inst.y[r, c]) for r in range(n) for c in range(n + 1)])
         assert _sanitized_driver("batch", n, tmp_path, generic, ["-DSNM_TEST_HOOKS"]) == \
             f"batch ok {len(generic)} fallbacks 0"
-        # the plain loop for compilers without GCC/Clang vectors
+        # the plain loop for compilers without GCC/Clang vectors, and the portable
+        # vector forms (no SSE2 sqrt, movemask) that other targets such as ARM compile
         assert _sanitized_driver("batch", n, tmp_path, problems, ["-DSNM_NO_VECTOR"]) == f"batch ok {len(problems)}"
+        assert _sanitized_driver("batch", n, tmp_path, problems + generic, ["-DSNM_GENERIC_VECTOR"]) == \
+            f"batch ok {len(problems) + len(generic)}"

@@ -1138,7 +1138,7 @@ int snm_solve_n3(const double x[12], const double y[12], snm_result_n3 *out)
 typedef double snm_v2 __attribute__((vector_size(16)));
 typedef long long snm_m2 __attribute__((vector_size(16)));   /* lane masks: 0 or -1 */
 #define SNM_V2C(c) ((snm_v2){(c), (c)})
-#if defined(__SSE2__)
+#if defined(__SSE2__) && !defined(SNM_GENERIC_VECTOR)   /* SNM_GENERIC_VECTOR: the portable forms (tested) */
 #include <emmintrin.h>
 #define SNM_V2_SQRT(a) ((snm_v2)_mm_sqrt_pd((__m128d)(a)))   /* IEEE sqrt of each lane */
 #else
@@ -1151,12 +1151,12 @@ SNM_INLINE snm_v2 v_fabs(snm_v2 a)
     const snm_m2 k = {0x7fffffffffffffffLL, 0x7fffffffffffffffLL};
     return (snm_v2)((snm_m2)a & k);
 }
-#if defined(__SSE2__)
+#if defined(__SSE2__) && !defined(SNM_GENERIC_VECTOR)
 SNM_INLINE int v_any(snm_m2 m) { return _mm_movemask_pd((__m128d)m) != 0; }   /* some lane set */
 #else
 SNM_INLINE int v_any(snm_m2 m) { return (m[0] | m[1]) != 0; }
 #endif
-#ifdef SNM_TEST_HOOKS   /* test builds only (tests/test_codegen.py): pairs handed to snm_solve_n3 */
+#ifdef SNM_TEST_HOOKS   /* test builds only (tests/test_codegen.py): times a lane left the vector path */
 long snm_test_pair_fallbacks_n3;
 #define SNM_PAIR_FALLBACK() (++snm_test_pair_fallbacks_n3)
 #else
