@@ -653,8 +653,7 @@ C_TEMPLATE = r"""#include "snm_n{n}.h"
 #include <math.h>
 #include <stddef.h>
 #include <string.h>
-#include <stdint.h>
-
+{extra_includes}
 #define N {n}
 #define M {m}
 #define SNM_TOL_GP {tol_gp}
@@ -1218,6 +1217,15 @@ def _estrin_c() -> str:
             f"    return {_ESTRIN_OUT};\n}}\n")
 
 
+# eigvec3's arithmetic, once: emitted into the scalar eigvec3 and (as vectors)
+# into solve_pair_v's v_eigvec3, whose results must be bitwise the same
+_EIGVEC3 = ["a0 = s[0] - lam, a1 = s[1], a2 = s[2], b1 = s[3] - lam, b2 = s[4], c2 = s[5] - lam",
+            "u0 = a1 * b2 - a2 * b1, u1 = a2 * a1 - a0 * b2, u2 = a0 * b1 - a1 * a1",
+            "v0 = a1 * c2 - a2 * b2, v1 = a2 * a2 - a0 * c2, v2 = a0 * b2 - a1 * a2",
+            "w0 = b1 * c2 - b2 * b2, w1 = b2 * a2 - a1 * c2, w2 = a1 * b2 - b1 * a2",
+            "nu = u0 * u0 + u1 * u1 + u2 * u2, nv = v0 * v0 + v1 * v1 + v2 * v2, nw = w0 * w0 + w1 * w1 + w2 * w2"]
+
+
 def start_n3_code() -> str:
     F, ef, G, eg = trig_fits()
     tables = (f"/* cos(phi) = F(t), sin(phi) = G(t) sqrt((1 - r) / 2) for phi = acos(r) / 3,\n"
@@ -1227,7 +1235,8 @@ def start_n3_code() -> str:
               f" * these take no branch, unlike libm's acos, cos and sin */\n"
               f"static const double SNM_F[{len(F)}] = {{\n    " + _wrap([repr(c) for c in F]) + "};\n"
               f"static const double SNM_G[{len(G)}] = {{\n    " + _wrap([repr(c) for c in G]) + "};\n")
-    return START_N3_C.replace("@TABLES@", tables).replace("@ESTRIN@\n", _estrin_c())
+    eig = "".join(f"    const double {line};\n" for line in _EIGVEC3)
+    return START_N3_C.replace("@TABLES@", tables).replace("@ESTRIN@\n", _estrin_c()).replace("@EIGVEC3@\n", eig)
 
 
 def rcbrt_fit():
@@ -1316,12 +1325,8 @@ START_N3_C = r"""/* eigvec3 is inlined: with two calls (the caller's registers s
  * longest cross product of two rows of S - lam I; 0 if all vanish */
 SNM_INLINE int eigvec3(const double s[6], double lam, double v[3])
 {
-    const double a0 = s[0] - lam, a1 = s[1], a2 = s[2], b1 = s[3] - lam, b2 = s[4], c2 = s[5] - lam;
-    /* rows (a0 a1 a2), (a1 b1 b2), (a2 b2 c2) */
-    const double u0 = a1 * b2 - a2 * b1, u1 = a2 * a1 - a0 * b2, u2 = a0 * b1 - a1 * a1;
-    const double v0 = a1 * c2 - a2 * b2, v1 = a2 * a2 - a0 * c2, v2 = a0 * b2 - a1 * a2;
-    const double w0 = b1 * c2 - b2 * b2, w1 = b2 * a2 - a1 * c2, w2 = a1 * b2 - b1 * a2;
-    const double nu = u0 * u0 + u1 * u1 + u2 * u2, nv = v0 * v0 + v1 * v1 + v2 * v2, nw = w0 * w0 + w1 * w1 + w2 * w2;
+    /* rows (a0 a1 a2), (a1 b1 b2), (a2 b2 c2); their cross products u, v, w (codegen._EIGVEC3) */
+@EIGVEC3@
     const int bu = (nu >= nv) & (nu >= nw), bv = !bu & (nv >= nw);
     double f = bu ? nu : (bv ? nv : nw);
     if (!(f > 0.0) || !(f < HUGE_VAL)) return 0;
@@ -1946,12 +1951,13 @@ def generate(n: int, sympy_version: str | None = None) -> dict[str, str]:
                           col_norm_code="" if n == 3 else COL_NORM_C,
                           accept_code=accept_code(n),
                           start_code=start_n3_code() if n == 3 else "",
+                          extra_includes="#include <stdint.h>   /* rcbrt */\n" if n == 3 else "",
                           scale_L_code="\n".join(f"    out->L[{k}] = L0[{k}] * scale;" for k in range(n * n)),
                           jacobi_code=jacobi_code(n),
                           candidates_code=candidates_code(n),
                           solve_code=rcbrt_code() + SOLVE_N3_C if n == 3 else
                           SOLVE_LU_C.format(n=n, nm=n * m, scale_code="    scale = pow(fabs(det), -1.0 / N);"),
-                          batch_code=pair_code(scal, mot, _ESTRIN, _ESTRIN_HI, _ESTRIN_OUT) if n == 3 else BATCH_LOOP_C.format(n=n),
+                          batch_code=pair_code(scal, mot, _ESTRIN, _ESTRIN_HI, _ESTRIN_OUT, _EIGVEC3) if n == 3 else BATCH_LOOP_C.format(n=n),
                           tol_res=tol["SNM_TOL_RES"])
     return {f"snm_n{n}.h": h, f"snm_n{n}.c": c}
 

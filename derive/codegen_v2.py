@@ -41,10 +41,12 @@ def _vec_block(code: str) -> str:
     return code.replace("const double ", "const snm_v2 ")
 
 
-def pair_code(scalar_code: str, motion_code: str, estrin: list, estrin_hi: dict, estrin_out: str) -> str:
+def pair_code(scalar_code: str, motion_code: str, estrin: list, estrin_hi: dict, estrin_out: str,
+              eigvec3: list) -> str:
     """The C from the vector type to snm_solve_batch_n3 (the end of the n = 3
     file): scalar_code, motion_code are codegen's SymPy blocks, estrin* its
-    polynomial statements; with a plain loop for compilers without vectors."""
+    polynomial statements, eigvec3 the arithmetic of its eigvec3; with a plain
+    loop for compilers without vectors."""
     L = []
     w = L.append
     w("#if defined(__GNUC__) && !defined(SNM_NO_VECTOR)")
@@ -52,11 +54,12 @@ def pair_code(scalar_code: str, motion_code: str, estrin: list, estrin_hi: dict,
     w(" * runs two problems in the two lanes of a vector of doubles, every operation")
     w(" * the scalar one of snm_solve_n3 in the same order, lane by lane (IEEE")
     w(" * arithmetic is exact per lane: bitwise the same results), so one instruction")
-    w(" * stream carries both dependency chains.  It follows the common path only:")
-    w(" * where a lane could branch off (a status, a rescaling, the identity start,")
-    w(" * Jacobi sweeps, a sort, a family, case I or II, p^T x_0 = 0) both problems")
-    w(" * are solved by snm_solve_n3 instead.  Define SNM_NO_VECTOR (or use another")
-    w(" * compiler) for a plain loop over snm_solve_n3. */")
+    w(" * stream carries both dependency chains.  It follows the common path only: a")
+    w(" * lane leaving it in the front (a status, a rescaling) is solved alone and its")
+    w(" * partner paired with the next problem; one leaving it later (the identity")
+    w(" * start, Jacobi sweeps, a sort, a family, case I or II, p^T x_0 = 0) is")
+    w(" * finished alone from its front values while the other lane goes on.  Define")
+    w(" * SNM_NO_VECTOR (or use another compiler) for a plain loop over snm_solve_n3. */")
     w("typedef double snm_v2 __attribute__((vector_size(16)));")
     w("typedef long long snm_m2 __attribute__((vector_size(16)));   /* lane masks: 0 or -1 */")
     w("#define SNM_V2C(c) ((snm_v2){(c), (c)})")
@@ -98,11 +101,8 @@ def pair_code(scalar_code: str, motion_code: str, estrin: list, estrin_hi: dict,
     w("/* eigvec3 on both lanes; *bad gets the lanes where eigvec3 returns 0 */")
     w("SNM_INLINE void v_eigvec3(const snm_v2 s[6], snm_v2 lam, snm_v2 v[3], snm_m2 *bad)")
     w("{")
-    w("    const snm_v2 a0 = s[0] - lam, a1 = s[1], a2 = s[2], b1 = s[3] - lam, b2 = s[4], c2 = s[5] - lam;")
-    w("    const snm_v2 u0 = a1 * b2 - a2 * b1, u1 = a2 * a1 - a0 * b2, u2 = a0 * b1 - a1 * a1;")
-    w("    const snm_v2 v0 = a1 * c2 - a2 * b2, v1 = a2 * a2 - a0 * c2, v2 = a0 * b2 - a1 * a2;")
-    w("    const snm_v2 w0 = b1 * c2 - b2 * b2, w1 = b2 * a2 - a1 * c2, w2 = a1 * b2 - b1 * a2;")
-    w("    const snm_v2 nu = u0 * u0 + u1 * u1 + u2 * u2, nv = v0 * v0 + v1 * v1 + v2 * v2, nw = w0 * w0 + w1 * w1 + w2 * w2;")
+    for line in eigvec3:
+        w(f"    const snm_v2 {line};")
     w("    const snm_m2 bu = (nu >= nv) & (nu >= nw), bv = ~bu & (nv >= nw);")
     w("    snm_v2 f = v_sel(bu, nu, v_sel(bv, nv, nw));")
     w("    *bad |= ~((f > 0.0) & (f < HUGE_VAL));")

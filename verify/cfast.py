@@ -15,7 +15,7 @@ status, see ``verify.backend_json.STATUS``); ``sols`` is a list of
 ``(U, t, p)`` numpy arrays, one per solution (empty on failure).  For the full
 result (case, family, depths) use ``solver(n, full=True)``, which returns the
 cffi struct itself.  Many problems in one call (snm_solve_batch_n, for
-n = 3 two at a time in lockstep):
+n = 3 two at a time in the lanes of a vector):
 
     status, U, t, p = cfast.batch_solver(3)(X, Y)   # X, Y: shape (B, 3, 4)
 

@@ -15,7 +15,7 @@
 #include <math.h>
 #include <stddef.h>
 #include <string.h>
-#include <stdint.h>
+#include <stdint.h>   /* rcbrt */
 
 #define N 3
 #define M 4
@@ -110,8 +110,8 @@ static double estrin(const double *c, int ncoef, double t)
  * longest cross product of two rows of S - lam I; 0 if all vanish */
 SNM_INLINE int eigvec3(const double s[6], double lam, double v[3])
 {
+    /* rows (a0 a1 a2), (a1 b1 b2), (a2 b2 c2); their cross products u, v, w (codegen._EIGVEC3) */
     const double a0 = s[0] - lam, a1 = s[1], a2 = s[2], b1 = s[3] - lam, b2 = s[4], c2 = s[5] - lam;
-    /* rows (a0 a1 a2), (a1 b1 b2), (a2 b2 c2) */
     const double u0 = a1 * b2 - a2 * b1, u1 = a2 * a1 - a0 * b2, u2 = a0 * b1 - a1 * a1;
     const double v0 = a1 * c2 - a2 * b2, v1 = a2 * a2 - a0 * c2, v2 = a0 * b2 - a1 * a2;
     const double w0 = b1 * c2 - b2 * b2, w1 = b2 * a2 - a1 * c2, w2 = a1 * b2 - b1 * a2;
@@ -1130,11 +1130,12 @@ int snm_solve_n3(const double x[12], const double y[12], snm_result_n3 *out)
  * runs two problems in the two lanes of a vector of doubles, every operation
  * the scalar one of snm_solve_n3 in the same order, lane by lane (IEEE
  * arithmetic is exact per lane: bitwise the same results), so one instruction
- * stream carries both dependency chains.  It follows the common path only:
- * where a lane could branch off (a status, a rescaling, the identity start,
- * Jacobi sweeps, a sort, a family, case I or II, p^T x_0 = 0) both problems
- * are solved by snm_solve_n3 instead.  Define SNM_NO_VECTOR (or use another
- * compiler) for a plain loop over snm_solve_n3. */
+ * stream carries both dependency chains.  It follows the common path only: a
+ * lane leaving it in the front (a status, a rescaling) is solved alone and its
+ * partner paired with the next problem; one leaving it later (the identity
+ * start, Jacobi sweeps, a sort, a family, case I or II, p^T x_0 = 0) is
+ * finished alone from its front values while the other lane goes on.  Define
+ * SNM_NO_VECTOR (or use another compiler) for a plain loop over snm_solve_n3. */
 typedef double snm_v2 __attribute__((vector_size(16)));
 typedef long long snm_m2 __attribute__((vector_size(16)));   /* lane masks: 0 or -1 */
 #define SNM_V2C(c) ((snm_v2){(c), (c)})

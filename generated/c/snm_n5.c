@@ -15,7 +15,6 @@
 #include <math.h>
 #include <stddef.h>
 #include <string.h>
-#include <stdint.h>
 
 #define N 5
 #define M 6

@@ -15,7 +15,6 @@
 #include <math.h>
 #include <stddef.h>
 #include <string.h>
-#include <stdint.h>
 
 #define N 6
 #define M 7
