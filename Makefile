@@ -12,7 +12,7 @@ STAMP  := $(VENV)/.snmotion-installed
 
 .PHONY: run test bench bench-peers notebooks setup clean
 
-$(STAMP): pyproject.toml
+$(STAMP): pyproject.toml setup.py snmotion/_native.c $(wildcard generated/c/*.c generated/c/*.h)
 	@test -x $(PY) || $(PYTHON) -m venv $(VENV)
 	$(PY) -m pip install --quiet --upgrade pip
 	$(PY) -m pip install --quiet -e '.[dev,notebooks]'
@@ -21,12 +21,12 @@ $(STAMP): pyproject.toml
 setup: $(STAMP)
 
 run: $(STAMP)
-	$(PY) -m derive report
-	$(PY) -m derive codegen
-	$(PY) -m verify vectors
+	$(PY) -m snmotion report
+	$(PY) -m snmotion codegen
+	$(PY) -m snmotion vectors
 	@git diff --quiet -- generated 2>/dev/null || echo "note: generated/ differs from the committed files (see git diff generated)"
-	$(PY) -m verify run
-	$(PY) -m verify check --trials 300
+	$(PY) -m snmotion run
+	$(PY) -m snmotion check --trials 300
 
 bench: $(STAMP)
 	$(PY) bench/bench_derive_report.py 3

@@ -19,8 +19,8 @@ import tempfile
 from pathlib import Path
 
 from bench_c import problem_blob
-from verify import instances
-from verify.linalg import to_floats
+from snmotion.verify import instances
+from snmotion.verify.linalg import to_floats
 
 ROOT = Path(__file__).resolve().parent.parent
 GEN = ROOT / "generated" / "c"

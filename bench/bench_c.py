@@ -25,8 +25,8 @@ import tempfile
 import time
 from pathlib import Path
 
-from verify import cbackend, instances
-from verify.linalg import to_floats
+from snmotion.verify import cbackend, instances
+from snmotion.verify.linalg import to_floats
 
 ROOT = Path(__file__).resolve().parent.parent
 GEN = ROOT / "generated" / "c"
@@ -63,7 +63,7 @@ def c_loop_ns(n, xs, ys, flags=("-O2",), reps=20, both=False):
 def main():
     count = 1000
     import numpy as np
-    from verify import cfast
+    from snmotion.verify import cfast
     print(f"{'n':>2} {'C loop -O2 ns':>14} {'C batch -O2 ns':>15} {'C loop -O3 ns':>14} {'C batch -O3 ns':>15} {'C loop -O3 native ns':>21} "
           f"{'ctypes call ns':>15} {'cffi call ns':>13} {'cffi batch ns':>14}")
     for n in (3, 4, 5, 6):

@@ -33,7 +33,7 @@ ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 sys.path.insert(0, str(ROOT / "bench"))
 
-from verify import cfast, fit, scenes  # noqa: E402
+from snmotion.verify import cfast, fit, scenes  # noqa: E402
 
 import bench_peers as bp  # noqa: E402
 

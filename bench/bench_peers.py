@@ -53,7 +53,7 @@ ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 sys.path.insert(0, str(ROOT / "bench"))
 
-from verify import cfast, pybackend, scenes  # noqa: E402
+from snmotion.verify import cfast, pybackend, scenes  # noqa: E402
 
 TOL = 1e-6
 K = np.eye(3)
@@ -328,7 +328,7 @@ def main(argv=None):
     prepared = [(sc.x, sc.y, sc.H, _float32_points(sc.img1), _float32_points(sc.img2),
                  sc.x.T.copy(), sc.y.T.copy()) for sc in generic]
     full = cfast.solver(3, full=True)
-    from verify import fastcall
+    from snmotion.verify import fastcall
     solve_into, width = fastcall.solver(3)
     outbuf = np.empty((2, width))
 

@@ -5,7 +5,7 @@ import time
 
 import numpy as np
 
-from verify import instances, pybackend
+from snmotion.verify import instances, pybackend
 
 for n in (3, 4, 5, 6):
     insts = [instances.make(n, "generic", s, digits=25) for s in range(1000)]

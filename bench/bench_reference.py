@@ -3,7 +3,7 @@ on generic instances at the default 60 digits."""
 import statistics
 import time
 
-from verify import instances, solve
+from snmotion.verify import instances, solve
 
 for n in (3, 4, 5, 6):
     insts = [instances.make(n, "generic", s) for s in range(20)]

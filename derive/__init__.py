@@ -2,7 +2,7 @@
 
 One module per section of the paper; importing this package registers every
 entry (equation, lemma, case, claim, erratum) in ``derive.registry.REGISTRY``.
-``python -m derive report`` runs every check.
+``snmotion report`` runs every check.
 
     projective       (1)-(3)   problem, projective map, lemma (3) with its proof
     reformulation    (4)-(15)

@@ -248,7 +248,7 @@ def check_eq_48():
     orthogonal with det -1."""
     for k in (3, 4, 5, 6):
         assert sp.solve(sp.Eq(lam ** (2 * k), 1), lam) == [1]
-    from verify import instances
+    from ..verify import instances
     from .projective import projective_map
     with mp.workdps(D.WORK):
         for k in (3, 4, 5, 6):
@@ -266,7 +266,7 @@ def check_case_III():
     case III on case-III instances (the family is checked in
     erratum_43_case_III_family)."""
     assert sp.simplify(ELLIPSE.subs({k1: 1, k2: 1}) - CIRCLE) == 0
-    from verify import instances
+    from ..verify import instances
     from .chain import run
     with mp.workdps(D.WORK):
         for k in (3, 4, 5, 6):

@@ -13,7 +13,7 @@ from functools import lru_cache
 import mpmath
 from mpmath import mp
 
-from verify import instances
+from ..verify import instances
 
 DPS = 60
 WORK = DPS + 20

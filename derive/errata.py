@@ -21,8 +21,8 @@ lam_, d_i = sp.symbols("lambda delta_i", positive=True)
 def _satisfies_1(X, Y, U, t, p):
     """Every condition of (1) for a candidate, via verify.result.check_solution
     (the one definition of (1) in the project; not the solver)."""
-    from verify.problem import parse_problem
-    from verify.result import check_solution
+    from ..verify.problem import parse_problem
+    from ..verify.result import check_solution
     al, be = depths(X, Y, U, t, p)
     if not all(a > 0 for a in al):
         return False
@@ -71,7 +71,7 @@ def check_erratum_16_lambda():
          effect="pure rotation has no solution at all when the x_i positively span R^n",
          derived_from=("eq_16", "eq_1"), methods=("mpmath 60 digits",))
 def check_erratum_16_p():
-    from verify import instances
+    from ..verify import instances
     from .projective import projective_map
     with mp.workdps(D.WORK):
         for k in (3, 4, 5, 6):
@@ -177,7 +177,7 @@ def _family_member(X, Y, L, u):
                 "dimension n-1",
          derived_from=("case_III", "eq_43"), methods=("mpmath 60 digits",))
 def check_erratum_43():
-    from verify import instances
+    from ..verify import instances
     from .projective import projective_map
     with mp.workdps(D.WORK):
         for k in (3, 4):
@@ -205,7 +205,7 @@ def check_erratum_43():
          effect="half of the sphere (or more) gives negative depths; the family can be empty",
          derived_from=("case_III", "eq_40"), methods=("mpmath 60 digits",))
 def check_erratum_III_sign():
-    from verify import instances
+    from ..verify import instances
     from .projective import projective_map
     with mp.workdps(D.WORK):
         for k in (3, 4, 5, 6):

@@ -41,7 +41,7 @@ def check_eq_16():
     sol = sp.solve(coef, g2.dot("b", "b"))
     assert sol == [-2 / kk] and sp.simplify(1 + kk * sol[0]) == -1
     with mp.workdps(D.WORK):
-        from verify import instances
+        from ..verify import instances
         from .projective import projective_map
         for k in (3, 4, 5, 6):
             for seed in (0, 1):

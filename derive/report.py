@@ -1,4 +1,4 @@
-"""``python -m derive report``: run every registered check and print a table."""
+"""``snmotion report``: run every registered check and print a table."""
 from __future__ import annotations
 
 import json
@@ -77,9 +77,9 @@ def update_readme(path, md):
         fh.write(new)
 
 
-def main(argv=None) -> int:
+def main(argv=None, prog: str = "snmotion report") -> int:
     import argparse
-    ap = argparse.ArgumentParser(prog="python -m derive report")
+    ap = argparse.ArgumentParser(prog=prog, description=__doc__.split("\n\n")[0])
     ap.add_argument("--json", metavar="PATH", help="also write the results as JSON")
     ap.add_argument("--markdown", metavar="PATH", help="also write the markdown table")
     ap.add_argument("--update-readme", metavar="README", help="replace the report section of README")

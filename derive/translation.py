@@ -149,7 +149,7 @@ def check_not_generic():
     """Sign-consistent random data y_i = r_i L x_i with a random L (n = 4..6):
     the middle singular values are never equal (smallest relative gap > 1e-6),
     so (19) fails; the consistent instances, by contrast, satisfy (19)."""
-    from verify import instances
+    from ..verify import instances
     gaps = []
     with mp.workdps(D.WORK):
         for k in (4, 5, 6):

@@ -74,7 +74,7 @@ def count_vs_spread(n=3, spreads=("0.1", "0.3", "1", "3"), seeds=30, dps=30):
     distance: how many instances have 1 and 2 solutions (the count the paper
     puts at two)."""
     from collections import Counter
-    from verify import instances, solve
+    from ..verify import instances, solve
     out = {}
     for sp in spreads:
         c = Counter()
@@ -88,8 +88,8 @@ def count_vs_spread(n=3, spreads=("0.1", "0.3", "1", "3"), seeds=30, dps=30):
 def backend_errors(n, trials=30, backends=("c", "python")):
     """Worst error (over U, t, p, alpha, beta) of each generated backend
     against the reference on `trials` generic instances: {backend: [errors]}."""
-    from verify import instances
-    from verify.check import compare
+    from ..verify import instances
+    from ..verify.check import compare
     out = {}
     for b in backends:
         errs = []
@@ -132,7 +132,7 @@ def plot_solutions_3d(ax, inst, result):
 
 def two_solution_instance(n=3, spread="0.3", limit=50):
     """The first seeded generic instance with two solutions, and its result."""
-    from verify import instances, solve
+    from ..verify import instances, solve
     for s in range(limit):
         inst = instances.make(n, "generic", s, spread=spread)
         res = solve(inst.x, inst.y)

@@ -22,8 +22,8 @@
 # %%
 from IPython.display import Markdown, display
 
-from derive import views
-from derive.projective import LEMMA_STEPS
+from snmotion.derive import views
+from snmotion.derive.projective import LEMMA_STEPS
 
 for e, r in views.checked("1-3"):
     display(Markdown(views.entry_markdown(e, r)))
@@ -41,7 +41,7 @@ for step in LEMMA_STEPS:
 # (epsilon = -1), solved by the reference; the lemma's lambda is 1/delta.
 
 # %%
-from verify import instances, solve
+from snmotion.verify import instances, solve
 
 inst = instances.make(3, "eps_minus", 0)
 res = solve(inst.x, inst.y)

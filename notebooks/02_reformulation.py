@@ -21,7 +21,7 @@
 # %%
 from IPython.display import Markdown, display
 
-from derive import views
+from snmotion.derive import views
 
 for e, r in views.checked("4-15"):
     display(Markdown(views.entry_markdown(e, r)))

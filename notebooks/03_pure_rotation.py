@@ -21,13 +21,13 @@
 # %%
 from IPython.display import Markdown, display
 
-from derive import views
+from snmotion.derive import views
 
 for e, r in views.checked("16"):
     display(Markdown(views.entry_markdown(e, r)))
 
 # %%
-from verify import FamilyError, instances, solve
+from snmotion.verify import FamilyError, instances, solve
 
 inst = instances.make(3, "pure_rotation", 0)
 fam = solve(inst.x, inst.y).family

@@ -22,7 +22,7 @@
 # %%
 from IPython.display import Markdown, display
 
-from derive import views
+from snmotion.derive import views
 
 for e, r in views.checked("17-35"):
     display(Markdown(views.entry_markdown(e, r)))
@@ -31,7 +31,7 @@ for e, r in views.checked("17-35"):
 # %matplotlib inline
 import matplotlib.pyplot as plt
 
-from verify import instances
+from snmotion.verify import instances
 
 fig, axes = plt.subplots(1, 4, figsize=(13, 3.4))
 for ax, angle in zip(axes, ("0.8", "0.3", "0.1", "1e-40")):

@@ -22,7 +22,7 @@
 # %%
 from IPython.display import Markdown, display
 
-from derive import views
+from snmotion.derive import views
 
 for e, r in views.checked("36-51"):
     display(Markdown(views.entry_markdown(e, r)))

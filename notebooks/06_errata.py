@@ -21,8 +21,8 @@
 # %%
 from IPython.display import Markdown, display
 
-from derive import views
-from derive.registry import REGISTRY, Erratum, run_check
+from snmotion.derive import views
+from snmotion.derive.registry import REGISTRY, Erratum, run_check
 
 for e in REGISTRY.values():
     if isinstance(e, Erratum):
@@ -35,7 +35,7 @@ for e in REGISTRY.values():
 # %%
 from collections import Counter
 
-from verify import instances, solve
+from snmotion.verify import instances, solve
 
 for n in (3, 4):
     c = Counter(len(solve(*(lambda i: (i.x, i.y))(instances.make(n, "generic", s)), dps=30).solutions)

@@ -15,16 +15,16 @@
 # # The generated solvers on random instances
 #
 # The C and numpy code generated from the registered expressions
-# (`python -m derive codegen`), against the mpmath reference: the error of
+# (`snmotion codegen`), against the mpmath reference: the error of
 # each on random generic instances for n = 3..6 (the full comparison is
-# `python -m verify check`).
+# `snmotion check`).
 
 # %%
 # %matplotlib inline
 import matplotlib.pyplot as plt
 import numpy as np
 
-from derive import views
+from snmotion.derive import views
 
 fig, axes = plt.subplots(1, 4, figsize=(13, 3), sharey=True)
 for ax, n in zip(axes, (3, 4, 5, 6)):

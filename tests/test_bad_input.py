@@ -7,8 +7,8 @@ import sys
 
 import pytest
 
-from verify import ProblemError, instances, solve
-from verify.jsonio import instance_to_json
+from snmotion.verify import ProblemError, instances, solve
+from snmotion.verify.jsonio import instance_to_json
 
 GOOD = instance_to_json(instances.make(3, "generic", 0), 30)
 
@@ -61,7 +61,7 @@ def test_option_errors(kw, message):
 
 
 def _cli(args, stdin=None):
-    return subprocess.run([sys.executable, "-m", "verify", *args], input=stdin,
+    return subprocess.run([sys.executable, "-m", "snmotion", *args], input=stdin,
                           capture_output=True, text=True)
 
 
@@ -137,5 +137,5 @@ def test_cli_backends_without_generated_code_say_so(tmp_path):
     f.write_text(probs)
     for backend in ("c", "python"):
         r = _cli(["solve", "--backend", backend, str(f)])
-        assert r.returncode == 2 and "run  python -m derive codegen --n 7" in r.stderr
+        assert r.returncode == 2 and "run  snmotion codegen --n 7" in r.stderr
         assert "Traceback" not in r.stderr

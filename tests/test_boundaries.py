@@ -6,9 +6,9 @@ decision, both the same one."""
 import pytest
 from mpmath import mp
 
-from verify import cbackend, instances, pybackend, solve
-from verify.check import compare
-from verify.linalg import to_floats
+from snmotion.verify import cbackend, instances, pybackend, solve
+from snmotion.verify.check import compare
+from snmotion.verify.linalg import to_floats
 
 NS = [3, 4, 5, 6]
 

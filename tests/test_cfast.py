@@ -4,9 +4,9 @@ status codes name bad input, and bad shapes raise ValueError."""
 import numpy as np
 import pytest
 
-from verify import cfast, instances, solve
-from verify.backend_json import STATUS
-from verify.linalg import to_floats
+from snmotion.verify import cfast, instances, solve
+from snmotion.verify.backend_json import STATUS
+from snmotion.verify.linalg import to_floats
 
 
 def _f(m):
@@ -80,7 +80,7 @@ def test_cfast_missing_n_is_named():
 def test_fastcall_extension_matches_the_reference(n):
     """verify.fastcall (a CPython extension writing into a caller's buffer):
     the same answers as the reference, and its errors named."""
-    from verify import fastcall
+    from snmotion.verify import fastcall
     solve_into, width = fastcall.solver(n)
     out = np.empty((2, width))
     for kind in ("generic", "eps_minus", "case_II"):

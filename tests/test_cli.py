@@ -8,7 +8,7 @@ from mpmath import mp
 
 
 def _cli(*args, stdin=None):
-    r = subprocess.run([sys.executable, "-m", "verify", *args], input=stdin, capture_output=True,
+    r = subprocess.run([sys.executable, "-m", "snmotion", *args], input=stdin, capture_output=True,
                        text=True)
     assert r.returncode == 0, r.stderr
     return r.stdout
@@ -70,7 +70,7 @@ def test_output_is_the_same_with_and_without_gmpy(tmp_path):
     f.write_text(probs)
     outs = []
     for env in ({}, {"MPMATH_NOGMPY": "1"}):
-        r = subprocess.run([sys.executable, "-m", "verify", "solve", str(f)], capture_output=True,
+        r = subprocess.run([sys.executable, "-m", "snmotion", "solve", str(f)], capture_output=True,
                            text=True, env=dict(os.environ, **env), check=True)
         outs.append(r.stdout)
     assert outs[0] == outs[1]
@@ -81,9 +81,9 @@ def test_solve_takes_map_problems_in_every_backend(tmp_path):
     backend gives the answer the points give."""
     import json as _json
 
-    from verify import instances as _inst
-    from verify import solve as _solve
-    from verify.jsonio import instance_to_json, mat
+    from snmotion.verify import instances as _inst
+    from snmotion.verify import solve as _solve
+    from snmotion.verify.jsonio import instance_to_json, mat
     probs, expect = [], []
     for kind, seed in (("generic", 0), ("eps_minus", 1), ("case_II", 0)):
         inst = _inst.make(3, kind, seed, digits=30)
@@ -93,7 +93,7 @@ def test_solve_takes_map_problems_in_every_backend(tmp_path):
             probs.append({"L": mat(ref.L * -4, 30), "x": pj["x"], "y": pj["y"]})
         expect.append((ref.case, len(ref.solutions)))
     def _run(*args):
-        return subprocess.run([sys.executable, "-m", "verify", *args], capture_output=True, text=True)
+        return subprocess.run([sys.executable, "-m", "snmotion", *args], capture_output=True, text=True)
 
     path = tmp_path / "maps.json"
     path.write_text(_json.dumps(probs))

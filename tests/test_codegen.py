@@ -13,9 +13,9 @@ from pathlib import Path
 
 import pytest
 
-from derive import codegen
-from verify import instances
-from verify.check import compare
+from snmotion.derive import codegen
+from snmotion.verify import instances
+from snmotion.verify.check import compare
 
 ROOT = Path(__file__).resolve().parent.parent
 GEN = ROOT / "generated" / "c"
@@ -32,7 +32,7 @@ def _diff(old: str, new: str, name: str) -> str:
 def test_generated_c_is_current(n):
     for name, text in codegen.generate(n).items():
         committed = (GEN / name).read_text()
-        assert committed == text, ("generated code is stale; run  python -m derive codegen\n"
+        assert committed == text, ("generated code is stale; run  snmotion codegen\n"
                                    + _diff(committed, text, name)[:4000])
 
 
@@ -40,7 +40,7 @@ def test_generated_c_is_current(n):
 def test_generated_python_is_current(n):
     committed = (ROOT / "generated" / "python" / f"snm_n{n}.py").read_text()
     text = codegen.generate_python(n)
-    assert committed == text, ("generated code is stale; run  python -m derive codegen\n"
+    assert committed == text, ("generated code is stale; run  snmotion codegen\n"
                                + _diff(committed, text, f"snm_n{n}.py")[:4000])
 
 
@@ -53,7 +53,7 @@ def test_codegen_is_byte_identical_across_hash_seeds(tmp_path):
     for h in ("0", "4242"):
         d = tmp_path / h
         env = dict(os.environ, PYTHONHASHSEED=h)
-        subprocess.run([sys.executable, "-m", "derive", "codegen", "--out", str(d), "--n", "3", "6"],
+        subprocess.run([sys.executable, "-m", "snmotion", "codegen", "--out", str(d), "--n", "3", "6"],
                        check=True, env=env, capture_output=True)
         outs.append({p.name: p.read_bytes() for p in sorted((d / "c").iterdir())})
     assert outs[0] == outs[1]
@@ -185,7 +185,7 @@ def test_python_batch_equals_one_by_one_and_has_no_nan(n):
     """A mixed batch (every kind, plus garbage rows) gives row for row what
     each problem gives alone, and valid rows hold only finite numbers."""
     import numpy as np
-    from verify import pybackend
+    from snmotion.verify import pybackend
     insts = [instances.make(n, k, s, digits=25) for k in instances.kinds_for(n) for s in range(2)]
     x, y = _arrays(insts)
     rng = np.random.default_rng(n)
@@ -209,7 +209,7 @@ def test_python_batch_equals_one_by_one_and_has_no_nan(n):
 
 
 def test_python_backend_rejects_bad_shapes():
-    from verify import pybackend
+    from snmotion.verify import pybackend
     mod = pybackend.module(3)
     with pytest.raises(ValueError, match=r"shape \(batch, 3, 4\)"):
         mod.solve([[1, 2, 3]], [[1, 2, 3]])
@@ -221,8 +221,8 @@ def test_codegen_on_request_for_n_7(tmp_path):
     import importlib.util
 
     import numpy as np
-    from verify import solve
-    subprocess.run([sys.executable, "-m", "derive", "codegen", "--out", str(tmp_path), "--n", "7"], check=True,
+    from snmotion.verify import solve
+    subprocess.run([sys.executable, "-m", "snmotion", "codegen", "--out", str(tmp_path), "--n", "7"], check=True,
                    capture_output=True)
     r = subprocess.run([CC, "-std=c99", "-Wall", "-Wextra", "-Werror", "-pedantic", "-O2", "-c",
                         str(tmp_path / "c" / "snm_n7.c"), "-o", str(tmp_path / "a.o")], capture_output=True, text=True)
@@ -241,7 +241,7 @@ def test_codegen_on_request_for_n_7(tmp_path):
 
 
 def test_codegen_rejects_n_below_3():
-    r = subprocess.run([sys.executable, "-m", "derive", "codegen", "--n", "2"], capture_output=True, text=True)
+    r = subprocess.run([sys.executable, "-m", "snmotion", "codegen", "--n", "2"], capture_output=True, text=True)
     assert r.returncode == 2 and "n must be >= 3" in r.stderr
 
 
@@ -271,10 +271,10 @@ def test_fuzz_target_replays_seeds_and_regression_inputs(n, tmp_path):
 
 def _solve_any(backend, x, y):
     if backend == "c":
-        from verify import cbackend
+        from snmotion.verify import cbackend
         rv, res = cbackend.solve_floats(x.tolist(), y.tolist())
         return cbackend.raw_result(rv, res, x.shape[0])
-    from verify import pybackend
+    from snmotion.verify import pybackend
     return pybackend.raw_result(pybackend.solve_batch([x.tolist()], [y.tolist()]), 0, x.shape[0])
 
 
@@ -286,7 +286,7 @@ def test_any_finite_magnitude_gives_the_same_motion(n, backend):
     and beta_i divided by the column's scale (both backends rescale columns
     exactly by powers of 2)."""
     import numpy as np
-    from verify.linalg import to_floats
+    from snmotion.verify.linalg import to_floats
     for s in range(8):
         inst = instances.make(n, "generic", s, digits=25)
         x, y = np.array(to_floats(inst.x)), np.array(to_floats(inst.y))

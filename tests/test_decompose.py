@@ -6,8 +6,8 @@ import numpy as np
 import pytest
 from mpmath import mp
 
-from verify import cbackend, decompose, instances, pybackend, solve
-from verify.linalg import to_floats
+from snmotion.verify import cbackend, decompose, instances, pybackend, solve
+from snmotion.verify.linalg import to_floats
 
 NS = [3, 4, 5, 6]
 KINDS = ["generic", "eps_minus", "case_I", "case_II", "pure_rotation", "case_III"]

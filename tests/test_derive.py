@@ -6,9 +6,9 @@ import re
 
 import pytest
 
-import derive
-from derive.registry import REGISTRY, CheckResult, Erratum, run_check
-from derive.report import markdown
+import snmotion.derive as derive
+from snmotion.derive.registry import REGISTRY, CheckResult, Erratum, run_check
+from snmotion.derive.report import markdown
 
 
 def _make(entry_id):
@@ -55,4 +55,4 @@ def test_readme_report_table_is_current():
     md = markdown(rows)
     text = open("README.md", encoding="utf-8").read()
     section = text.split("<!-- derive-report:begin -->\n", 1)[1].split("<!-- derive-report:end -->", 1)[0]
-    assert section == md, "README report table is stale: run  python -m derive report --update-readme README.md"
+    assert section == md, "README report table is stale: run  snmotion report --update-readme README.md"

@@ -1,9 +1,9 @@
 """The proof machinery must be able to say no: false identities are rejected."""
 import sympy as sp
 
-from derive.algebra import Gram
-from derive.reformulation import I, _zero, n, p, t, U
-from derive import translation as T
+from snmotion.derive.algebra import Gram
+from snmotion.derive.reformulation import I, _zero, n, p, t, U
+from snmotion.derive import translation as T
 
 
 def test_rank_one_algebra_rejects_a_wrong_sherman_morrison():

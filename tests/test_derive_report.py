@@ -1,16 +1,16 @@
-"""`python -m derive report`: JSON fields, exit status, unknown entries."""
+"""`snmotion report`: JSON fields, exit status, unknown entries."""
 import json
 import subprocess
 import sys
 
-import derive
-from derive import report
-from derive.registry import REGISTRY
+import snmotion.derive as derive
+from snmotion.derive import report
+from snmotion.derive.registry import REGISTRY
 
 
 def test_report_json_has_the_fields_and_exits_zero(tmp_path):
     out = tmp_path / "r.json"
-    r = subprocess.run([sys.executable, "-m", "derive", "report", "--only", "eq_12", "erratum_29_inverse",
+    r = subprocess.run([sys.executable, "-m", "snmotion", "report", "--only", "eq_12", "erratum_29_inverse",
                         "--json", str(out)], capture_output=True, text=True)
     assert r.returncode == 0, r.stderr
     data = json.loads(out.read_text())
@@ -33,8 +33,8 @@ def test_report_exits_non_zero_when_a_check_fails(monkeypatch, capsys):
 
 
 def test_report_rejects_unknown_entries():
-    r = subprocess.run([sys.executable, "-m", "derive", "report", "--only", "eq_99"], capture_output=True,
+    r = subprocess.run([sys.executable, "-m", "snmotion", "report", "--only", "eq_99"], capture_output=True,
                        text=True)
     assert r.returncode == 2 and "unknown entries: eq_99" in r.stderr and "Traceback" not in r.stderr
-    r = subprocess.run([sys.executable, "-m", "derive", "frobnicate"], capture_output=True, text=True)
+    r = subprocess.run([sys.executable, "-m", "snmotion", "frobnicate"], capture_output=True, text=True)
     assert r.returncode == 2 and "unknown command" in r.stderr

@@ -6,8 +6,8 @@ import numpy as np
 import pytest
 from mpmath import mp
 
-from verify import fit, instances, solve
-from verify.linalg import to_floats
+from snmotion.verify import fit, instances, solve
+from snmotion.verify.linalg import to_floats
 
 NS = [3, 4, 5, 6]
 

@@ -1,9 +1,9 @@
 """Float input: the reference solves the data it is given, exactly."""
 from mpmath import mp
 
-from verify import instances, solve
-from verify.compare import truth_error
-from verify.linalg import to_floats
+from snmotion.verify import instances, solve
+from snmotion.verify.compare import truth_error
+from snmotion.verify.linalg import to_floats
 
 
 _floats = to_floats

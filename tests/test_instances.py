@@ -9,9 +9,9 @@ import pytest
 from mpmath import mp
 
 from independent import violations
-from verify import instances
-from verify import linalg as la
-from verify.jsonio import instance_to_json
+from snmotion.verify import instances
+from snmotion.verify import linalg as la
+from snmotion.verify.jsonio import instance_to_json
 
 
 @pytest.mark.parametrize("n", [3, 4, 5, 6])
@@ -52,7 +52,7 @@ def test_instances_are_byte_identical_across_hash_seeds():
     outs = set()
     for h in ("0", "1", "12345"):
         env = dict(os.environ, PYTHONHASHSEED=h)
-        r = subprocess.run([sys.executable, "-m", "verify", "instances", "--n", "4", "--kind",
+        r = subprocess.run([sys.executable, "-m", "snmotion", "instances", "--n", "4", "--kind",
                             "generic", "--seed", "3", "--count", "2"],
                            capture_output=True, text=True, env=env, check=True)
         outs.add(r.stdout)
@@ -74,7 +74,7 @@ def test_small_translation_goes_down_to_1e_8():
 
 
 def test_generic_spread_parameter_scales_the_points():
-    from verify import instances as I
+    from snmotion.verify import instances as I
     tight = I.make(3, "generic", 0, spread="0.1")
     wide = I.make(3, "generic", 0, spread="3")
     with mp.workdps(60):

@@ -6,7 +6,7 @@ import random
 import pytest
 from mpmath import mp
 
-from verify import instances, solve
+from snmotion.verify import instances, solve
 
 KINDS = ["generic", "eps_minus", "case_I", "case_II"]
 

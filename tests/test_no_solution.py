@@ -1,8 +1,8 @@
 """Issue 2: inputs without a solution get case "none" with the right reason."""
 import pytest
 
-from verify import instances, solve
-from verify.result import REASONS
+from snmotion.verify import instances, solve
+from snmotion.verify.result import REASONS
 
 
 @pytest.mark.parametrize("n", [3, 4, 5, 6])

@@ -21,8 +21,8 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from verify import cbackend, instances, pybackend, solve
-from verify.linalg import to_floats
+from snmotion.verify import cbackend, instances, pybackend, solve
+from snmotion.verify.linalg import to_floats
 
 BACKENDS = ["reference", "c", "python"]
 SETTINGS = settings(max_examples=12, deadline=None, derandomize=True,
@@ -156,7 +156,7 @@ def _decompose(backend, L, x, y):
     """decompose in a backend: [(U, t, p)] as float arrays."""
     n = x.shape[0]
     if backend == "reference":
-        from verify import decompose
+        from snmotion.verify import decompose
         r = decompose(mpmath.matrix(L.tolist()), mpmath.matrix(x.tolist()), mpmath.matrix(y.tolist()),
                       dps=30, tol="1e-10")
         return [(_f(s.U), _f(s.t).ravel(), _f(s.p).ravel()) for s in r.solutions]

@@ -5,8 +5,8 @@ import pytest
 from mpmath import mp
 
 from conftest import DPS, GATE, assert_all_satisfy_1
-from verify import instances, solve
-from verify.compare import truth_error
+from snmotion.verify import instances, solve
+from snmotion.verify.compare import truth_error
 
 N_RANDOM = 200
 

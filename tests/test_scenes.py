@@ -7,7 +7,7 @@ import mpmath
 import numpy as np
 import pytest
 
-from verify import scenes, solve
+from snmotion.verify import scenes, solve
 
 KINDS = [("front", {}), ("opposite", {}), ("small_translation", {"t_rel": "1e-3"}),
          ("small_translation", {"t_rel": "1e-7"}), ("near_I", {}), ("near_II", {}), ("anywhere", {})]

@@ -7,7 +7,7 @@ import pytest
 from mpmath import mp
 
 from independent import enumerate_solutions
-from verify import instances, solve
+from snmotion.verify import instances, solve
 
 CASES = [(3, 40), (4, 12), (5, 4), (6, 2)]
 KINDS = ["generic", "eps_minus", "case_I", "case_II", "small_translation", "no_positive_depths"]

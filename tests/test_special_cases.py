@@ -5,8 +5,8 @@ import pytest
 from mpmath import mp
 
 from conftest import DPS, GATE, assert_all_satisfy_1
-from verify import FamilyError, instances, solve
-from verify.compare import solution_error, truth_error
+from snmotion.verify import FamilyError, instances, solve
+from snmotion.verify.compare import solution_error, truth_error
 
 NS = [3, 4, 5, 6]
 SEEDS = range(6)

@@ -6,7 +6,7 @@ from pathlib import Path
 
 import pytest
 
-from verify import cbackend, instances, pybackend, vectors
+from snmotion.verify import cbackend, instances, pybackend, vectors
 
 VEC = Path(__file__).resolve().parent.parent / "generated" / "vectors"
 NS = [3, 4, 5, 6]
@@ -19,7 +19,7 @@ def _load(n):
 @pytest.mark.parametrize("n", NS)
 def test_vectors_are_current(n):
     assert _load(n) == json.loads(json.dumps(vectors.build(n))), \
-        "vectors are stale; run  python -m verify vectors"
+        "vectors are stale; run  snmotion vectors"
 
 
 @pytest.mark.parametrize("n", NS)

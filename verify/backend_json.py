@@ -1,5 +1,5 @@
 """The one conversion from a generated backend's raw result to the JSON
-layout of ``python -m verify solve``, shared by the C and numpy backends.
+layout of ``snmotion solve``, shared by the C and numpy backends.
 
 A raw result is a dict of Python floats and ints: status (the return value),
 case (the SNM_CASE_* code), family (0/1), eps, L (n*n, row-major), sigma, and

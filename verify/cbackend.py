@@ -1,19 +1,28 @@
-"""The generated C solvers (generated/c/snm_n<n>.c), compiled on first use and
-called through ctypes.
+"""The generated C solvers (generated/c/snm_n<n>.c) as the checks call them.
 
-The shared library is built with the system C compiler (``$CC``, default
-``cc``) into ``build/c-cache/`` next to the sources, named by the SHA-256 of
-the source, so an edited or regenerated source is rebuilt and a stale one is
-never loaded.
+:func:`solve_floats`, :func:`decompose_floats` and the JSON forms call the
+solvers compiled into the package (``snmotion._native``, built with the
+wheel), so nothing here needs a compiler at run time.
+
+:func:`library` is a development convenience of a clone: it compiles a
+generated source with the system C compiler (``$CC``, default ``cc``) and
+given flags into ``build/c-cache/`` and loads it through ctypes (the speed
+benchmarks use it to compare compilers and flags).  The shared library is
+named by the SHA-256 of the source, so an edited or regenerated source is
+rebuilt and a stale one is never loaded.
 """
 from __future__ import annotations
 
 import ctypes
 import hashlib
 import os
+import shutil
 import subprocess
+from types import SimpleNamespace
 from functools import lru_cache
 from pathlib import Path
+
+import numpy as np
 
 ROOT = Path(__file__).resolve().parent.parent
 SRC = ROOT / "generated" / "c"
@@ -24,6 +33,12 @@ from .backend_json import CASES, STATUS, to_json  # noqa: F401  (re-exported)
 
 class CBackendError(RuntimeError):
     pass
+
+
+def _in_clone() -> None:
+    if not (ROOT / "pyproject.toml").exists():
+        raise CBackendError("compiling the generated C at run time is a development convenience of a source "
+                            "checkout; an installed snmotion uses its compiled snmotion._native")
 
 
 def _structs(n):
@@ -45,7 +60,7 @@ def generated_source(n: int) -> Path:
     """generated/c/snm_n<n>.c, or CBackendError saying how to make it."""
     src = SRC / f"snm_n{n}.c"
     if not src.exists():
-        raise CBackendError(f"no generated C solver for n = {n} ({src}); run  python -m derive codegen --n {n}")
+        raise CBackendError(f"no generated C solver for n = {n} ({src}); run  snmotion codegen --n {n}")
     return src
 
 
@@ -55,8 +70,11 @@ def compile_shared(so: Path, sources, include_dirs=(), flags=("-O2",)) -> Path:
     everything that goes into it.  CBackendError carries the compiler's
     message."""
     if not so.exists():
+        _in_clone()
         so.parent.mkdir(parents=True, exist_ok=True)
         cc = os.environ.get("CC", "cc")
+        if shutil.which(cc) is None:
+            raise CBackendError(f"no C compiler {cc!r} on PATH (set $CC)")
         tmp = so.with_suffix(f".{os.getpid()}.tmp")
         cmd = [cc, "-std=c99", *flags, "-shared", "-fPIC", *[f"-I{d}" for d in include_dirs],
                *map(str, sources), "-o", str(tmp), "-lm"]
@@ -85,24 +103,42 @@ def library(n: int, flags: tuple = ("-O2",)):
     return lib, f, Sol, Res
 
 
+def _record(n: int, buf) -> SimpleNamespace:
+    """A C result buffer as attributes (res.kase, res.sol[j].U, ...)."""
+    from ..api import _c_arrays, _c_layout
+    a = _c_arrays(np.frombuffer(buf, dtype=_c_layout(n)[1]))
+    head = {("kase" if q == "case" else q): int(a[q][0]) for q in ("status", "case", "eps", "family", "nsol")}
+    sols = [SimpleNamespace(**{q: a[q][0, j].reshape(-1).tolist() for q in ("U", "t", "p", "alpha", "beta")},
+                            residual=float(a["residual"][0, j])) for j in range(2)]
+    return SimpleNamespace(**head, L=a["L"][0].tolist(), sigma=a["sigma"][0].tolist(), sol=sols)
+
+
+def _native(n: int):
+    from ..api import InputError, _c_layout, _native as nat
+    if n not in (3, 4, 5, 6):
+        raise CBackendError(f"no generated C solver for n = {n}: the C backend covers n = 3..6; "
+                            f"run  snmotion codegen --n {n}  for the source")
+    try:
+        return nat(), bytearray(_c_layout(n)[0])
+    except InputError as e:
+        raise CBackendError(str(e)) from None
+
+
 def decompose_floats(L, x, y=None):
     """The map entry point snm_decompose_n: L n x n, x (and y) n x m nested
-    lists (or arrays) of floats.  Returns (return value, Res)."""
+    lists (or arrays) of floats.  Returns (return value, result)."""
     n = len(L)
-    lib, _, _, Res = library(n)
-    g = getattr(lib, f"snm_decompose_n{n}")
-    m = len(x[0]) if len(x) else 0
-    if len(x) != n or any(len(row) != m for row in x) or any(len(row) != n for row in L):
+    L = np.ascontiguousarray(L, dtype=float)
+    x = np.ascontiguousarray(x, dtype=float)
+    if L.shape != (n, n) or x.ndim != 2 or x.shape[0] != n:
         raise ValueError(f"L must be {n} x {n} and x {n} x m")
-    if y is not None and (len(y) != n or any(len(row) != m for row in y)):
-        raise ValueError(f"y must have the shape of x ({n} x {m})")
-    A = (ctypes.c_double * (n * n))(*[float(L[r][c]) for r in range(n) for c in range(n)])
-    X = (ctypes.c_double * max(n * m, 1))(*[float(x[r][c]) for r in range(n) for c in range(m)])
-    Y = None if y is None else (ctypes.c_double * max(n * m, 1))(
-        *[float(y[r][c]) for r in range(n) for c in range(m)])
-    res = Res()
-    rv = g(A, X, Y, m, ctypes.byref(res))
-    return rv, res
+    if y is not None:
+        y = np.ascontiguousarray(y, dtype=float)
+        if y.shape != x.shape:
+            raise ValueError(f"y must have the shape of x ({n} x {x.shape[1]})")
+    nat, buf = _native(n)
+    rv = nat.decompose(n, L, x, y, x.shape[1], buf)
+    return rv, _record(n, buf)
 
 
 def decompose_json(L, x, y=None) -> dict:
@@ -112,15 +148,13 @@ def decompose_json(L, x, y=None) -> dict:
 
 
 def solve_floats(x, y):
-    """x, y: n x (n+1) nested lists of floats.  Returns (return value, Res)."""
-    n = len(x)
-    _, f, _, Res = library(n)
-    m = n + 1
-    X = (ctypes.c_double * (n * m))(*[float(x[r][c]) for r in range(n) for c in range(m)])
-    Y = (ctypes.c_double * (n * m))(*[float(y[r][c]) for r in range(n) for c in range(m)])
-    res = Res()
-    rv = f(X, Y, ctypes.byref(res))
-    return rv, res
+    """x, y: n x (n+1) nested lists (or arrays) of floats.  Returns (return value, result)."""
+    x = np.ascontiguousarray(x, dtype=float)
+    y = np.ascontiguousarray(y, dtype=float)
+    n = x.shape[0]
+    nat, buf = _native(n)
+    rv = nat.solve(n, x, y, buf)
+    return rv, _record(n, buf)
 
 
 def raw_result(rv, res, n) -> dict:
@@ -133,7 +167,7 @@ def raw_result(rv, res, n) -> dict:
 
 
 def result_json(rv, res, n) -> dict:
-    """The C result in the JSON layout of ``python -m verify solve``."""
+    """The C result in the JSON layout of ``snmotion solve``."""
     return to_json(n, raw_result(rv, res, n))
 
 

@@ -6,7 +6,7 @@ use; this one exists because per-call overhead, not the solver, dominates a
 Python caller's time (ctypes: ~15 us per call, most of it argument
 marshalling).  Both load the same committed sources in generated/c.
 
-    from verify import cfast
+    from snmotion.verify import cfast
     solve = cfast.solver(3)
     status, sols = solve(x, y)      # x, y: float64 arrays of shape (3, 4)
 
@@ -64,7 +64,7 @@ def module(n: int, flags: tuple = ("-O2",)):
         raise CFastError("verify.cfast needs cffi (pip install cffi)") from e
     src, hdr = SRC / f"snm_n{n}.c", SRC / f"snm_n{n}.h"
     if not src.exists():
-        raise CFastError(f"no generated C solver for n = {n} ({src}); run  python -m derive codegen --n {n}")
+        raise CFastError(f"no generated C solver for n = {n} ({src}); run  snmotion codegen --n {n}")
     digest = hashlib.sha256(src.read_bytes() + hdr.read_bytes() + _cdef(n).encode()
                             + " ".join(flags).encode() + cffi.__version__.encode()
                             + sys.version.encode()).hexdigest()[:16]

@@ -1,4 +1,4 @@
-"""``python -m verify check``: the generated backends against the mpmath reference.
+"""``snmotion check``: the generated backends against the mpmath reference.
 
 For each n: N random generic instances plus every special case and every
 no-solution kind (three seeds each, small translations at 1e-2, 1e-5, 1e-8).

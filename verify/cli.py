@@ -1,11 +1,11 @@
-"""``python -m verify``: the command line.
+"""``snmotion``: the command line.
 
-    python -m verify solve [--backend reference] [--dps D] [--tol T] PROBLEMS.json
+    snmotion solve [--backend reference] [--dps D] [--tol T] PROBLEMS.json
         (a problem with "L" is a map problem: decompose(L, x, y))
-    python -m verify instances --n N --kind KIND [--seed S] [--count C] [--digits D]
-    python -m verify run [--dps D] [--random R] [--n 3 4 5 6]
-    python -m verify vectors [--out generated/vectors] [--n 3 4 5 6]
-    python -m verify check [--n 3 4 5 6] [--trials N] [--backend c python]
+    snmotion instances --n N --kind KIND [--seed S] [--count C] [--digits D]
+    snmotion run [--dps D] [--random R] [--n 3 4 5 6]
+    snmotion vectors [--out generated/vectors] [--n 3 4 5 6]
+    snmotion check [--n 3 4 5 6] [--trials N] [--backend c python]
 
 Errors in the input are reported as one line ``error: ...`` on stderr naming
 the problem's index, with exit status 2; a run whose results disagree with
@@ -115,7 +115,7 @@ def _python_backend(problems, dps, tol):
     yield from out
 
 
-BACKENDS = {"reference": _reference_backend, "c": _c_backend, "python": _python_backend}
+BACKENDS = {"reference": _reference_backend, "c": _c_backend, "numpy": _python_backend, "python": _python_backend}
 
 
 def _cmd_solve(args) -> int:
@@ -229,6 +229,15 @@ def _cmd_check(args) -> int:
     return 0 if run(tuple(args.n), args.trials, tuple(args.backend), progress=not args.no_progress) else 1
 
 
+def _solve_parser(s):
+    s.add_argument("problems", help="JSON file with a list of problems, or - for standard input")
+    s.add_argument("--backend", choices=sorted(BACKENDS), default="reference")
+    s.add_argument("--dps", type=_positive_int(15), default=60, help="decimal digits (default 60)")
+    s.add_argument("--tol", default=None,
+                   help="scale-free tolerance for equalities and residuals (default 10^(-dps/2))")
+    s.set_defaults(func=_cmd_solve)
+
+
 def _positive_int(lo):
     def conv(s):
         try:
@@ -241,19 +250,24 @@ def _positive_int(lo):
     return conv
 
 
+#: The subcommands, each with the one line its --help starts with.
+COMMANDS = {
+    "solve": "solve the problems in a JSON file (points or maps); one JSON result per line",
+    "decompose": "the same as solve, for map problems {\"L\", \"x\", \"y\"}",
+    "instances": "write seeded instances as a JSON list of problems",
+    "run": "solve the built-in instance set with the reference and print the table",
+    "vectors": "write the test vectors for ports, one JSON file per n",
+    "check": "check the generated backends against the reference",
+}
+
+
 def main(argv=None) -> int:
-    ap = argparse.ArgumentParser(prog="python -m verify", description=__doc__.split("\n\n")[0])
+    ap = argparse.ArgumentParser(prog="snmotion", description=__doc__.split("\n\n")[0])
     sub = ap.add_subparsers(dest="cmd", required=True)
 
-    s = sub.add_parser("solve", help="solve the problems in a JSON file; one JSON result per line")
-    s.add_argument("problems", help="JSON file with a list of problems, or - for standard input")
-    s.add_argument("--backend", choices=sorted(BACKENDS), default="reference")
-    s.add_argument("--dps", type=_positive_int(15), default=60, help="decimal digits (default 60)")
-    s.add_argument("--tol", default=None,
-                   help="scale-free tolerance for equalities and residuals (default 10^(-dps/2))")
-    s.set_defaults(func=_cmd_solve)
-
-    i = sub.add_parser("instances", help="write seeded instances as a JSON list of problems")
+    for name in ("solve", "decompose"):
+        _solve_parser(sub.add_parser(name, help=COMMANDS[name], description=COMMANDS[name]))
+    i = sub.add_parser("instances", help=COMMANDS["instances"], description=COMMANDS["instances"])
     i.add_argument("--n", type=_positive_int(3), required=True)
     i.add_argument("--kind", choices=list(inst_mod.KINDS), default="generic")
     i.add_argument("--seed", type=_positive_int(0), default=0)
@@ -264,18 +278,18 @@ def main(argv=None) -> int:
                    help="small_translation only: |t| relative to the plane's distance (default 1e-8)")
     i.set_defaults(func=_cmd_instances)
 
-    r = sub.add_parser("run", help="solve the built-in instance set and print the table")
+    r = sub.add_parser("run", help=COMMANDS["run"], description=COMMANDS["run"])
     r.add_argument("--n", type=_positive_int(3), nargs="+", default=[3, 4, 5, 6])
     r.add_argument("--random", type=_positive_int(0), default=25, help="random instances per n")
     r.add_argument("--dps", type=_positive_int(15), default=60)
     r.set_defaults(func=_cmd_run)
 
-    v = sub.add_parser("vectors", help="write the test vectors for ports, one JSON file per n")
+    v = sub.add_parser("vectors", help=COMMANDS["vectors"], description=COMMANDS["vectors"])
     v.add_argument("--out", default="generated/vectors")
     v.add_argument("--n", type=_positive_int(3), nargs="+", default=[3, 4, 5, 6])
     v.set_defaults(func=_cmd_vectors)
 
-    c = sub.add_parser("check", help="check the generated backends against the reference")
+    c = sub.add_parser("check", help=COMMANDS["check"], description=COMMANDS["check"])
     c.add_argument("--n", type=_positive_int(3), nargs="+", default=[3, 4, 5, 6])
     c.add_argument("--trials", type=_positive_int(0), default=100, help="random instances per n")
     c.add_argument("--backend", nargs="+", choices=["c", "python"], default=["c", "python"])

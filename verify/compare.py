@@ -1,6 +1,6 @@
 """Distances between solutions, and whether a ground truth was found.
 
-Used by the tests and by ``python -m verify run``; it compares two answers,
+Used by the tests and by ``snmotion run``; it compares two answers,
 it never produces one.
 """
 from __future__ import annotations

@@ -3,7 +3,7 @@ extension (verify/ext/snm_fastcall.c.in, METH_FASTCALL and the buffer
 protocol, no numpy C API), compiled on first use into build/ext-cache/ by
 the system compiler against the committed generated/c sources.
 
-    from verify import fastcall
+    from snmotion.verify import fastcall
     solve_into, width = fastcall.solver(3)
     out = numpy.empty((2, width))
     k = solve_into(x, y, out)       # x, y: C-contiguous float64 (3, 4)

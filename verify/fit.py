@@ -1,6 +1,6 @@
 """Beyond the minimal case (issue 7): many and noisy correspondences.
 
-    from verify import fit
+    from snmotion.verify import fit
     out = fit.solve_many(x, y)             # x, y: n x m float arrays, m >= n+1
     out.L, out.result, out.survivors, out.residual, out.consistency
 

@@ -4,7 +4,7 @@ Problem file: a JSON list of objects ``{"x": [[...]...], "y": [[...]...]}``,
 n rows and n+1 columns each, entries numbers or decimal strings; or, for the
 map entry point (decompose), ``{"L": [[...]...], "x": [[...]...]}`` with L
 n x n, x n x m (m >= 1) and an optional "y" of x's shape.  Other keys
-(``kind``, ``seed``, ``expected``, ``truth`` as written by ``python -m verify
+(``kind``, ``seed``, ``expected``, ``truth`` as written by ``snmotion
 instances``) are carried along and ignored by the solvers.
 
 Result: one JSON object per problem (see README, "JSON interface").

@@ -21,7 +21,7 @@ class PyBackendError(RuntimeError):
 def module(n: int):
     path = SRC / f"snm_n{n}.py"
     if not path.exists():
-        raise PyBackendError(f"no generated Python solver for n = {n} ({path}); run  python -m derive codegen --n {n}")
+        raise PyBackendError(f"no generated Python solver for n = {n} ({path}); run  snmotion codegen --n {n}")
     spec = importlib.util.spec_from_file_location(f"snmotion_generated_n{n}", path)
     mod = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(mod)
@@ -50,5 +50,5 @@ def raw_result(r, k: int, n: int) -> dict:
 
 
 def result_json(r, k: int, n: int) -> dict:
-    """Batch entry k in the JSON layout of ``python -m verify solve``."""
+    """Batch entry k in the JSON layout of ``snmotion solve``."""
     return to_json(n, raw_result(r, k, n))

@@ -1,4 +1,4 @@
-"""``python -m verify vectors --out DIR``: test vectors for ports.
+"""``snmotion vectors --out DIR``: test vectors for ports.
 
 One JSON file per n (``snm_n<n>.json``) with this layout::
 
@@ -9,7 +9,7 @@ One JSON file per n (``snm_n<n>.json``) with this layout::
                   "expected": {...},                   # the reference result, 40 digits
                   "value_tol": 1e-10}, ...]}
 
-``expected`` is the output of ``python -m verify solve --dps 40`` for the
+``expected`` is the output of ``snmotion solve --dps 40`` for the
 40-digit data (see README, "JSON interface").  Vectors whose data defines a
 map (every case except not_in_general_position and inconsistent_signs) also
 carry ``"map": {"L": [[...]], "scale": s}``: the reference's L (|det L| = 1)

@@ -1,4 +1,4 @@
-# GENERATED FILE - DO NOT EDIT (python -m derive codegen).
+# GENERATED FILE - DO NOT EDIT (snmotion codegen).
 # Build the generated solvers as they are: one static library per n.
 #   make            -> libsnm_n3.a ... libsnm_n6.a
 #   make CC=clang CFLAGS='-O3 -march=native'

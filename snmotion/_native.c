@@ -1,0 +1,314 @@
+/* snmotion._native: the generated C solvers (generated/c/snm_n3.c .. snm_n6.c)
+ * called from Python, compiled once when the package is built.
+ *
+ * Every function takes the problem as C-contiguous float64 buffers (numpy
+ * arrays) and writes the solver's result struct into a writable buffer the
+ * caller owns (the pattern of numpy's ``out=``); it returns the C return
+ * value.  No numpy C API: the buffer protocol only, so the module does not
+ * depend on the numpy version it was built against.  Argument errors that
+ * the Python layer (snmotion/api.py) already rules out raise ValueError or
+ * TypeError here too, so a direct caller cannot corrupt memory.
+ *
+ *   solve(n, x, y, out) -> rv                  snm_solve_n<n>
+ *   solve_batch(n, count, x, y, out) -> rv     snm_solve_batch_n<n>
+ *   decompose(n, L, x, y_or_None, m, out) -> rv
+ *   family_member(n, res, x, y, param, sol) -> rv
+ *   map_family_member(n, res, x, y_or_None, m, param, sol) -> rv
+ *   layout(n) -> (result size, solution size, result fields, solution fields)
+ *       each field (name, offset in bytes, 'i' or 'd', count): the struct
+ *       layout as this compiler laid it out, read by snmotion/api.py, so the
+ *       header stays the one definition of the layout.
+ */
+#define PY_SSIZE_T_CLEAN
+#include <Python.h>
+#include <stddef.h>
+#include <string.h>
+
+#include "snm_n3.h"
+#include "snm_n4.h"
+#include "snm_n5.h"
+#include "snm_n6.h"
+
+typedef int (*solve_fn)(const double *, const double *, void *);
+typedef int (*batch_fn)(int, const double *, const double *, void *);
+typedef int (*decompose_fn)(const double *, const double *, const double *, int, void *);
+typedef int (*member_fn)(const void *, const double *, const double *, const double *, void *);
+typedef int (*map_member_fn)(const void *, const double *, const double *, int, const double *, void *);
+
+typedef struct {
+    solve_fn solve;
+    batch_fn batch;
+    decompose_fn decompose;
+    member_fn member;
+    map_member_fn map_member;
+    Py_ssize_t res_size, sol_size;
+} solver;
+
+#define SOLVER(N)                                                                       \
+    {(solve_fn)snm_solve_n##N, (batch_fn)snm_solve_batch_n##N,                          \
+     (decompose_fn)snm_decompose_n##N, (member_fn)snm_family_member_n##N,               \
+     (map_member_fn)snm_map_family_member_n##N, sizeof(snm_result_n##N), sizeof(snm_solution_n##N)}
+
+static const solver SOLVERS[4] = {SOLVER(3), SOLVER(4), SOLVER(5), SOLVER(6)};
+
+static const solver *get_solver(PyObject *o, int *n)
+{
+    long v = PyLong_AsLong(o);
+    if (v == -1 && PyErr_Occurred()) return NULL;
+    if (v < 3 || v > 6) {
+        PyErr_Format(PyExc_ValueError, "n must be 3, 4, 5 or 6, got %ld", v);
+        return NULL;
+    }
+    *n = (int)v;
+    return &SOLVERS[v - 3];
+}
+
+/* A C-contiguous buffer of exactly `doubles` float64 values (or, for out
+ * buffers, at least `bytes` writable bytes). */
+static int get_in(PyObject *o, Py_buffer *b, Py_ssize_t doubles, const char *name)
+{
+    if (PyObject_GetBuffer(o, b, PyBUF_C_CONTIGUOUS | PyBUF_FORMAT) < 0) return -1;
+    if (b->itemsize != 8 || !b->format || strcmp(b->format, "d") != 0 || b->len != doubles * 8) {
+        PyErr_Format(PyExc_ValueError, "%s must be a C-contiguous float64 buffer of %zd values", name, doubles);
+        PyBuffer_Release(b);
+        return -1;
+    }
+    return 0;
+}
+
+static int get_out(PyObject *o, Py_buffer *b, Py_ssize_t bytes, const char *name)
+{
+    if (PyObject_GetBuffer(o, b, PyBUF_WRITABLE | PyBUF_C_CONTIGUOUS) < 0) return -1;
+    if (b->len < bytes) {
+        PyErr_Format(PyExc_ValueError, "%s must be a writable buffer of at least %zd bytes", name, bytes);
+        PyBuffer_Release(b);
+        return -1;
+    }
+    return 0;
+}
+
+static int get_int(PyObject *o, long lo, long hi, const char *name, int *out)
+{
+    long v = PyLong_AsLong(o);
+    if (v == -1 && PyErr_Occurred()) return -1;
+    if (v < lo || v > hi) {
+        PyErr_Format(PyExc_ValueError, "%s must be in [%ld, %ld], got %ld", name, lo, hi, v);
+        return -1;
+    }
+    *out = (int)v;
+    return 0;
+}
+
+static int check_nargs(Py_ssize_t nargs, Py_ssize_t want, const char *sig)
+{
+    if (nargs == want) return 0;
+    PyErr_Format(PyExc_TypeError, "%s takes exactly %zd arguments (%zd given)", sig, want, nargs);
+    return -1;
+}
+
+static PyObject *py_solve(PyObject *self, PyObject *const *args, Py_ssize_t nargs)
+{
+    Py_buffer bx, by, bo;
+    const solver *s;
+    int n, rv;
+    (void)self;
+    if (check_nargs(nargs, 4, "solve(n, x, y, out)") < 0 || !(s = get_solver(args[0], &n))) return NULL;
+    if (get_in(args[1], &bx, n * (n + 1), "x") < 0) return NULL;
+    if (get_in(args[2], &by, n * (n + 1), "y") < 0) goto fail_x;
+    if (get_out(args[3], &bo, s->res_size, "out") < 0) goto fail_y;
+    rv = s->solve((const double *)bx.buf, (const double *)by.buf, bo.buf);
+    PyBuffer_Release(&bo);
+    PyBuffer_Release(&by);
+    PyBuffer_Release(&bx);
+    return PyLong_FromLong(rv);
+fail_y:
+    PyBuffer_Release(&by);
+fail_x:
+    PyBuffer_Release(&bx);
+    return NULL;
+}
+
+static PyObject *py_solve_batch(PyObject *self, PyObject *const *args, Py_ssize_t nargs)
+{
+    Py_buffer bx, by, bo;
+    const solver *s;
+    int n, count, rv;
+    (void)self;
+    if (check_nargs(nargs, 5, "solve_batch(n, count, x, y, out)") < 0 || !(s = get_solver(args[0], &n)))
+        return NULL;
+    if (get_int(args[1], 0, 0x7fffffffL, "count", &count) < 0) return NULL;
+    if (get_in(args[2], &bx, (Py_ssize_t)count * n * (n + 1), "x") < 0) return NULL;
+    if (get_in(args[3], &by, (Py_ssize_t)count * n * (n + 1), "y") < 0) goto fail_x;
+    if (get_out(args[4], &bo, (Py_ssize_t)count * s->res_size, "out") < 0) goto fail_y;
+    Py_BEGIN_ALLOW_THREADS
+    rv = s->batch(count, (const double *)bx.buf, (const double *)by.buf, bo.buf);
+    Py_END_ALLOW_THREADS
+    PyBuffer_Release(&bo);
+    PyBuffer_Release(&by);
+    PyBuffer_Release(&bx);
+    return PyLong_FromLong(rv);
+fail_y:
+    PyBuffer_Release(&by);
+fail_x:
+    PyBuffer_Release(&bx);
+    return NULL;
+}
+
+static PyObject *py_decompose(PyObject *self, PyObject *const *args, Py_ssize_t nargs)
+{
+    Py_buffer bL, bx, by, bo;
+    const solver *s;
+    int n, m, rv, has_y;
+    (void)self;
+    if (check_nargs(nargs, 6, "decompose(n, L, x, y, m, out)") < 0 || !(s = get_solver(args[0], &n)))
+        return NULL;
+    if (get_int(args[4], 0, 0x7fffffffL / 6, "m", &m) < 0) return NULL;   /* m = 0: SNM_BAD_COUNT */
+    has_y = args[3] != Py_None;
+    if (get_in(args[1], &bL, n * n, "L") < 0) return NULL;
+    if (get_in(args[2], &bx, (Py_ssize_t)n * m, "x") < 0) goto fail_L;
+    if (has_y && get_in(args[3], &by, (Py_ssize_t)n * m, "y") < 0) goto fail_x;
+    if (get_out(args[5], &bo, s->res_size, "out") < 0) goto fail_y;
+    rv = s->decompose((const double *)bL.buf, (const double *)bx.buf, has_y ? (const double *)by.buf : NULL,
+                      m, bo.buf);
+    PyBuffer_Release(&bo);
+    if (has_y) PyBuffer_Release(&by);
+    PyBuffer_Release(&bx);
+    PyBuffer_Release(&bL);
+    return PyLong_FromLong(rv);
+fail_y:
+    if (has_y) PyBuffer_Release(&by);
+fail_x:
+    PyBuffer_Release(&bx);
+fail_L:
+    PyBuffer_Release(&bL);
+    return NULL;
+}
+
+/* res: a result buffer written by solve or decompose (at least res_size bytes). */
+static int get_res(PyObject *o, Py_buffer *b, const solver *s)
+{
+    if (PyObject_GetBuffer(o, b, PyBUF_C_CONTIGUOUS) < 0) return -1;
+    if (b->len < s->res_size) {
+        PyErr_Format(PyExc_ValueError, "res must be a result buffer of %zd bytes", s->res_size);
+        PyBuffer_Release(b);
+        return -1;
+    }
+    return 0;
+}
+
+static PyObject *py_family_member(PyObject *self, PyObject *const *args, Py_ssize_t nargs)
+{
+    Py_buffer br, bx, by, bp, bo;
+    const solver *s;
+    int n, rv;
+    (void)self;
+    if (check_nargs(nargs, 6, "family_member(n, res, x, y, param, sol)") < 0 || !(s = get_solver(args[0], &n)))
+        return NULL;
+    if (get_res(args[1], &br, s) < 0) return NULL;
+    if (get_in(args[2], &bx, n * (n + 1), "x") < 0) goto f1;
+    if (get_in(args[3], &by, n * (n + 1), "y") < 0) goto f2;
+    if (get_in(args[4], &bp, n, "param") < 0) goto f3;
+    if (get_out(args[5], &bo, s->sol_size, "sol") < 0) goto f4;
+    rv = s->member(br.buf, (const double *)bx.buf, (const double *)by.buf, (const double *)bp.buf, bo.buf);
+    PyBuffer_Release(&bo);
+    PyBuffer_Release(&bp);
+    PyBuffer_Release(&by);
+    PyBuffer_Release(&bx);
+    PyBuffer_Release(&br);
+    return PyLong_FromLong(rv);
+f4:
+    PyBuffer_Release(&bp);
+f3:
+    PyBuffer_Release(&by);
+f2:
+    PyBuffer_Release(&bx);
+f1:
+    PyBuffer_Release(&br);
+    return NULL;
+}
+
+static PyObject *py_map_family_member(PyObject *self, PyObject *const *args, Py_ssize_t nargs)
+{
+    Py_buffer br, bx, by, bp, bo;
+    const solver *s;
+    int n, m, rv, has_y;
+    (void)self;
+    if (check_nargs(nargs, 7, "map_family_member(n, res, x, y, m, param, sol)") < 0
+        || !(s = get_solver(args[0], &n)))
+        return NULL;
+    if (get_int(args[4], 1, 0x7fffffffL / 6, "m", &m) < 0) return NULL;
+    has_y = args[3] != Py_None;
+    if (get_res(args[1], &br, s) < 0) return NULL;
+    if (get_in(args[2], &bx, (Py_ssize_t)n * m, "x") < 0) goto f1;
+    if (has_y && get_in(args[3], &by, (Py_ssize_t)n * m, "y") < 0) goto f2;
+    if (get_in(args[5], &bp, n, "param") < 0) goto f3;
+    if (get_out(args[6], &bo, s->sol_size, "sol") < 0) goto f4;
+    rv = s->map_member(br.buf, (const double *)bx.buf, has_y ? (const double *)by.buf : NULL, m,
+                       (const double *)bp.buf, bo.buf);
+    PyBuffer_Release(&bo);
+    PyBuffer_Release(&bp);
+    if (has_y) PyBuffer_Release(&by);
+    PyBuffer_Release(&bx);
+    PyBuffer_Release(&br);
+    return PyLong_FromLong(rv);
+f4:
+    PyBuffer_Release(&bp);
+f3:
+    if (has_y) PyBuffer_Release(&by);
+f2:
+    PyBuffer_Release(&bx);
+f1:
+    PyBuffer_Release(&br);
+    return NULL;
+}
+
+/* The fields of the result and solution structs, by name, as the compiler laid them out. */
+#define FIELD(T, f, kind) \
+    Py_BuildValue("(snsn)", #f, (Py_ssize_t)offsetof(T, f), kind, (Py_ssize_t)(sizeof(((T *)0)->f) / (kind[0] == 'i' ? sizeof(int) : sizeof(double))))
+
+#define LAYOUT(N)                                                                                           \
+    Py_BuildValue("(nn[NNNNNNNNNNN][NNNNNN])", (Py_ssize_t)sizeof(snm_result_n##N),                          \
+                  (Py_ssize_t)sizeof(snm_solution_n##N),                                                   \
+                  FIELD(snm_result_n##N, status, "i"), FIELD(snm_result_n##N, kase, "i"),                   \
+                  FIELD(snm_result_n##N, eps, "i"), FIELD(snm_result_n##N, family, "i"),                    \
+                  FIELD(snm_result_n##N, nsol, "i"), FIELD(snm_result_n##N, from_map, "i"),                 \
+                  FIELD(snm_result_n##N, L, "d"), FIELD(snm_result_n##N, sigma, "d"),                       \
+                  FIELD(snm_result_n##N, tol_eq, "d"), FIELD(snm_result_n##N, tol_kappa, "d"),              \
+                  FIELD(snm_result_n##N, sol, "s"),                                                         \
+                  FIELD(snm_solution_n##N, U, "d"), FIELD(snm_solution_n##N, t, "d"),                       \
+                  FIELD(snm_solution_n##N, p, "d"), FIELD(snm_solution_n##N, alpha, "d"),                   \
+                  FIELD(snm_solution_n##N, beta, "d"), FIELD(snm_solution_n##N, residual, "d"))
+
+static PyObject *py_layout(PyObject *self, PyObject *arg)
+{
+    int n;
+    (void)self;
+    if (!get_solver(arg, &n)) return NULL;
+    switch (n) {
+    case 3: return LAYOUT(3);
+    case 4: return LAYOUT(4);
+    case 5: return LAYOUT(5);
+    default: return LAYOUT(6);
+    }
+}
+
+static PyMethodDef methods[] = {
+    {"solve", (PyCFunction)(void (*)(void))py_solve, METH_FASTCALL,
+     "solve(n, x, y, out) -> C return value; the result struct written into out"},
+    {"solve_batch", (PyCFunction)(void (*)(void))py_solve_batch, METH_FASTCALL,
+     "solve_batch(n, count, x, y, out) -> 0 or a negative status; count result structs written into out"},
+    {"decompose", (PyCFunction)(void (*)(void))py_decompose, METH_FASTCALL,
+     "decompose(n, L, x, y_or_None, m, out) -> C return value"},
+    {"family_member", (PyCFunction)(void (*)(void))py_family_member, METH_FASTCALL,
+     "family_member(n, res, x, y, param, sol) -> C return value"},
+    {"map_family_member", (PyCFunction)(void (*)(void))py_map_family_member, METH_FASTCALL,
+     "map_family_member(n, res, x, y_or_None, m, param, sol) -> C return value"},
+    {"layout", py_layout, METH_O,
+     "layout(n) -> (result size, solution size, result fields, solution fields); fields (name, offset, kind, count)"},
+    {NULL, NULL, 0, NULL}};
+
+static struct PyModuleDef module = {PyModuleDef_HEAD_INIT, "snmotion._native",
+                                    "The generated C solvers for n = 3..6, compiled with the package.", -1,
+                                    methods, NULL, NULL, NULL, NULL};
+
+PyMODINIT_FUNC PyInit__native(void) { return PyModule_Create(&module); }

@@ -1,0 +1,496 @@
+"""The public solver API: :func:`solve` and :func:`decompose` with one result
+type for every backend.
+
+Backends:
+
+* ``"c"`` (default): the generated C solvers, compiled into
+  ``snmotion._native`` when the package is built (n = 3..6);
+* ``"numpy"``: the generated numpy solvers (generated/python, n = 3..6),
+  batch-vectorised;
+* ``"reference"``: the mpmath reference solver at 60 digits (any n >= 3), an
+  independent implementation of the paper; exact for exact input and slow.
+
+Conventions are the paper's: x, y of shape (n, n+1), column i the direction
+x_i (resp. y_i) of point i; the solution satisfies U alpha_i x_i + t =
+beta_i y_i and p^T alpha_i x_i = 1 with alpha_i, beta_i > 0, |t| = 1 unless
+the motion is a pure rotation (t = 0).
+"""
+from __future__ import annotations
+
+import enum
+import struct
+from dataclasses import dataclass
+from functools import lru_cache
+from typing import Any
+
+import numpy as np
+
+from .verify.backend_json import CASES, STATUS
+
+__all__ = ["solve", "decompose", "Result", "BatchResult", "Solution", "Status", "Case", "InputError",
+           "BACKENDS", "FLOAT_NS"]
+
+#: Backends of :func:`solve` and :func:`decompose`.
+BACKENDS = ("c", "numpy", "reference")
+#: The n the float backends (c, numpy) are generated for.
+FLOAT_NS = (3, 4, 5, 6)
+_F64 = np.dtype(np.float64)
+
+
+class InputError(ValueError):
+    """Input that is not a problem the solver can be asked: the message names
+    the argument and what is wrong with it."""
+
+
+# The status and case codes: one table (verify/backend_json.py, the C
+# header's SNM_* values), read here into enums.  SOLVED (0) stands for every
+# positive return value of the C (the number of solutions).
+Status = enum.IntEnum("Status", {"SOLVED": 0, **{name.upper(): code for code, name in sorted(STATUS.items(),
+                                                                                            reverse=True)}},
+                      module=__name__)
+Status.__doc__ = ("Outcome of a solve: SOLVED, or the reason there is no solution (the C solvers' negative "
+                  "SNM_* return values, named alike).")
+Case = enum.IntEnum("Case", {name.upper(): code for code, name in CASES.items()}, module=__name__)
+Case.__doc__ = "The case of the paper's classification (pure rotation (16), I, II, III, VI), or NONE."
+
+_STATUS_OF = {code: Status(code) for code in STATUS}
+_CASE_OF = {code: Case(code) for code in CASES}
+_REASON_STATUS = {name: Status(code) for code, name in STATUS.items()}
+_CASE_NAME = {name: Case(code) for code, name in CASES.items()}
+
+
+@dataclass(frozen=True)
+class Solution:
+    """One solution of (1): rotation U (n x n), translation t (|t| = 1, or 0
+    for a pure rotation), plane p (p^T alpha_i x_i = 1), the depths alpha,
+    beta (one per point), and the largest relative residual of (1) and of
+    U^T U = I in float64 (0 for the reference, which checks at 60 digits)."""
+
+    U: np.ndarray
+    t: np.ndarray
+    p: np.ndarray
+    alpha: np.ndarray
+    beta: np.ndarray
+    residual: float
+
+
+# ---------------------------------------------------------------------------
+# input validation
+
+
+def _array(a: Any, name: str) -> np.ndarray:
+    """a as a float64 array (a copy if it is not one), or InputError."""
+    if isinstance(a, np.ndarray) and a.dtype == _F64:
+        arr = a
+    else:
+        try:
+            arr = np.asarray(a)
+        except Exception as e:          # ragged nested sequences and the like
+            raise InputError(f"{name} is not a numeric array: {e}") from None
+        if arr.dtype.kind not in "biuf":
+            raise InputError(f"{name} must be a real numeric array, got dtype {arr.dtype}")
+        arr = arr.astype(np.float64)
+    return arr
+
+
+def _finite(arr: np.ndarray, name: str) -> None:
+    if not np.isfinite(arr).all():
+        bad = tuple(int(i) for i in np.argwhere(~np.isfinite(arr))[0])
+        raise InputError(f"{name} has a non-finite entry {arr[bad]!r} at index {bad}")
+
+
+def _backend(backend: str, n: int | None) -> str:
+    if backend == "python":
+        backend = "numpy"
+    if backend not in BACKENDS:
+        raise InputError(f"backend must be one of {', '.join(BACKENDS)}, got {backend!r}")
+    if n is not None and backend != "reference" and n not in FLOAT_NS:
+        raise InputError(f"n = {n}: the {backend} backend is generated for n = 3..6; use backend='reference' "
+                         f"for other n")
+    return backend
+
+
+def _points(x: Any, y: Any) -> tuple[np.ndarray, np.ndarray, bool]:
+    """(x, y, batched) for solve: shapes (n, n+1) or (B, n, n+1)."""
+    x, y = _array(x, "x"), _array(y, "y")
+    if x.ndim not in (2, 3) or x.shape[-1] != x.shape[-2] + 1:
+        raise InputError(f"x must have shape (n, n+1) or (B, n, n+1) (columns are the n+1 points), got {x.shape}")
+    if x.shape[-2] < 3:
+        raise InputError(f"n must be at least 3 (x has shape {x.shape})")
+    if y.shape != x.shape:
+        raise InputError(f"y must have the shape of x {x.shape}, got {y.shape}")
+    _finite(x, "x")
+    _finite(y, "y")
+    return np.ascontiguousarray(x), np.ascontiguousarray(y), x.ndim == 3
+
+
+# ---------------------------------------------------------------------------
+# the result types
+
+
+class Result:
+    """The answer for one problem.
+
+    ``status`` (:class:`Status`) and ``case`` (:class:`Case`); ``solutions``,
+    a tuple of :class:`Solution` (two in the generic case VI, one in cases
+    I, II; for a family one member); ``family``: True for the pure-rotation
+    (16) and case III families, whose members :meth:`member` draws; ``eps``
+    (epsilon of (4)-(5), 0 where not computed), ``L`` (the map (2) with the
+    sign rule, |det L| = 1) and ``sigma`` (its singular values, ascending),
+    None where the solver stopped before them.  ``bool(result)`` is True
+    when solved."""
+
+    __slots__ = ("n", "status", "case", "family", "eps", "backend", "_arrays", "_k", "_solutions", "_member",
+                 "_L", "_sigma")
+
+    def __init__(self, n, status, case, family, eps, backend, arrays=None, k=0, solutions=None, member=None,
+                 L=None, sigma=None):
+        self.n, self.status, self.case, self.family, self.eps, self.backend = n, status, case, family, eps, backend
+        self._arrays, self._k, self._solutions, self._member = arrays, k, solutions, member
+        self._L, self._sigma = L, sigma
+
+    def _field(self, name):
+        a = self._arrays
+        if callable(a):                  # a C result buffer, viewed on first use
+            a = self._arrays = a()
+        return a[name][self._k]
+
+    @property
+    def solutions(self) -> tuple[Solution, ...]:
+        if self._solutions is None:
+            k = int(self._field("nsol")) if self.status == Status.SOLVED else 0
+            self._solutions = tuple(
+                Solution(*(np.array(self._field(q)[j]) for q in ("U", "t", "p", "alpha", "beta")),
+                         float(self._field("residual")[j])) for j in range(k))
+        return self._solutions
+
+    @property
+    def L(self) -> np.ndarray | None:
+        if self._L is None and self._arrays is not None and self._has_L():
+            self._L = np.array(self._field("L")).reshape(self.n, self.n)
+        return self._L
+
+    @property
+    def sigma(self) -> np.ndarray | None:
+        if self._sigma is None and self._arrays is not None and self._has_L():
+            self._sigma = np.array(self._field("sigma"))
+        return self._sigma
+
+    def _has_L(self) -> bool:
+        return self.status in (Status.SOLVED, Status.MULTIPLICITY_FAILS, Status.NO_REAL_INTERSECTION,
+                               Status.NO_POSITIVE_DEPTHS)
+
+    def member(self, param: Any) -> Solution:
+        """The member of a family for a parameter: for a pure rotation p (any
+        plane with p^T x_i > 0 for every point), for case III u (non-zero,
+        u^T x_i < 0 for every point after normalising).  InputError if this
+        result is not a family or the parameter gives no member."""
+        if not self.family or self._member is None:
+            raise InputError(f"member(): this result is not a family (case {self.case.name}, "
+                             f"status {self.status.name})")
+        q = _array(param, "param").reshape(-1)
+        if q.shape != (self.n,):
+            raise InputError(f"param must have {self.n} entries, got shape {np.shape(param)}")
+        _finite(q, "param")
+        return self._member(np.ascontiguousarray(q))
+
+    def __bool__(self) -> bool:
+        return self.status == Status.SOLVED
+
+    def __repr__(self) -> str:
+        what = f"{len(self.solutions)} solution(s)" if self.status == Status.SOLVED else self.status.name
+        fam = ", family" if self.family else ""
+        return f"<snmotion.Result n={self.n} case={self.case.name} {what}{fam} backend={self.backend}>"
+
+
+class BatchResult:
+    """The answers for B problems as arrays: ``status`` (B,) of Status codes
+    (0 = SOLVED), ``case`` (B,) of Case codes, ``nsol`` (B,), ``family`` (B,)
+    bool, ``eps``, and ``U`` (B, 2, n, n), ``t``, ``p`` (B, 2, n), ``alpha``,
+    ``beta`` (B, 2, n+1), ``residual`` (B, 2), of which problem b holds
+    ``nsol[b]`` solutions (the other slots are zero).  ``result[b]`` is the
+    :class:`Result` of problem b; ``len(result)`` is B."""
+
+    def __init__(self, n: int, arrays: dict, backend: str, member_of=None):
+        self.n, self.backend, self._arrays, self._member_of = n, backend, arrays, member_of
+        rv = arrays["status"]
+        self.status = np.where(rv > 0, 0, rv).astype(np.int32)
+        self.nsol = np.where(rv > 0, arrays["nsol"], 0).astype(np.int32)
+        self.case = np.where(rv > 0, arrays["case"], 0).astype(np.int32)
+        self.family = (rv > 0) & (arrays["family"] != 0)
+        self.eps = np.asarray(arrays["eps"], dtype=np.int32)
+        for q in ("U", "t", "p", "alpha", "beta", "residual"):
+            setattr(self, q, arrays[q])
+
+    def __len__(self) -> int:
+        return len(self.status)
+
+    def __getitem__(self, b: int) -> Result:
+        B = len(self)
+        if not isinstance(b, (int, np.integer)) or not -B <= b < B:
+            raise IndexError(f"problem index {b!r} out of range for a batch of {B}")
+        b = int(b) % B
+        return _result_from_arrays(self.n, self._arrays, b, self.backend,
+                                   None if self._member_of is None else self._member_of(b))
+
+
+def _result_from_arrays(n, arrays, k, backend, member=None) -> Result:
+    rv = int(arrays["status"][k])
+    status = Status.SOLVED if rv > 0 else _STATUS_OF[rv]
+    case = _CASE_OF.get(int(arrays["case"][k]), Case.NONE) if rv > 0 else Case.NONE
+    return Result(n, status, case, bool(rv > 0 and arrays["family"][k]), int(arrays["eps"][k]), backend,
+                  arrays=arrays, k=k, member=member)
+
+
+# ---------------------------------------------------------------------------
+# the C backend (snmotion._native)
+
+
+def _native():
+    try:
+        from . import _native
+    except ImportError as e:             # a source checkout that was never built
+        raise InputError("the compiled solvers (snmotion._native) are not built: install the package "
+                         "(pip install snmotion, or pip install -e . in a clone), or use backend='numpy' "
+                         f"or 'reference' ({e})") from None
+    return _native
+
+
+@lru_cache(maxsize=None)
+def _c_layout(n: int):
+    """(result size, result dtype, solution dtype): numpy views of the C
+    structs, built from the offsets the compiled extension reports."""
+    size, sol_size, rfields, sfields = _native().layout(n)
+    base = {"i": np.int32, "d": np.float64}
+    shapes = {"U": (n, n)}
+    sdt = np.dtype({"names": [f[0] for f in sfields],
+                    "formats": [(base[f[2]], shapes.get(f[0], (f[3],))) if f[3] > 1 else base[f[2]]
+                                for f in sfields],
+                    "offsets": [f[1] for f in sfields], "itemsize": sol_size})
+    names, formats, offsets = [], [], []
+    for name, off, kind, count in rfields:
+        names.append("case" if name == "kase" else name)
+        offsets.append(off)
+        if kind == "s":
+            formats.append((sdt, (count * 8 // sol_size,)))
+        else:
+            formats.append((base[kind], (count,)) if count > 1 else base[kind])
+    return size, np.dtype({"names": names, "formats": formats, "offsets": offsets, "itemsize": size}), sdt
+
+
+_HEAD = struct.Struct("=6i")       # status, kase, eps, family, nsol, from_map: the struct's first fields
+
+
+def _c_arrays(rec: np.ndarray) -> dict:
+    """Field views of C result records (a structured array of shape (B,)):
+    the dict layout the numpy backend returns."""
+    sol = rec["sol"]
+    out = {q: rec[q] for q in ("status", "case", "eps", "family", "nsol", "L", "sigma")}
+    out.update({q: sol[q] for q in ("U", "t", "p", "alpha", "beta", "residual")})
+    return out
+
+
+def _c_solution(n: int, buf) -> Solution:
+    s = np.frombuffer(buf, dtype=_c_layout(n)[2], count=1)[0]
+    return Solution(*(np.array(s[q]) for q in ("U", "t", "p", "alpha", "beta")), float(s["residual"]))
+
+
+def _c_member(n, res_buf, x, y, m=None):
+    """member(param) of a C family result: snm_family_member (solve) or
+    snm_map_family_member (decompose, m points)."""
+    nat = _native()
+
+    def member(param):
+        out = bytearray(_c_layout(n)[2].itemsize)
+        if m is None:
+            rv = nat.family_member(n, res_buf, x, y, param, out)
+        else:
+            rv = nat.map_family_member(n, res_buf, x, y, m, param, out)
+        if rv < 0:
+            raise InputError(f"param {param.tolist()} gives no member of the family ({_STATUS_OF[rv].name})")
+        return _c_solution(n, out)
+    return member
+
+
+def _c_single(n, rv, buf, member) -> Result:
+    head = _HEAD.unpack_from(buf)
+    status = Status.SOLVED if rv > 0 else _STATUS_OF[rv]
+    case = _CASE_OF.get(head[1], Case.NONE) if rv > 0 else Case.NONE
+    family = rv > 0 and head[3] != 0
+    return Result(n, status, case, family, head[2], "c",
+                  arrays=lambda: _c_arrays(np.frombuffer(buf, dtype=_c_layout(n)[1])), k=0,
+                  member=member if family else None)
+
+
+def _c_solve(x, y, n):
+    nat = _native()
+    buf = bytearray(_c_layout(n)[0])
+    rv = nat.solve(n, x, y, buf)
+    return _c_single(n, rv, buf, _c_member(n, buf, x, y))
+
+
+def _c_solve_batch(x, y, n) -> BatchResult:
+    nat = _native()
+    B = x.shape[0]
+    if B >= 2 ** 31:
+        raise InputError(f"at most 2**31 - 1 problems per call, got {B}")
+    raw = np.zeros(B, dtype=_c_layout(n)[1])
+    if B:
+        nat.solve_batch(n, B, x, y, raw)
+    return BatchResult(n, _c_arrays(raw), "c", member_of=lambda b: _c_member(n, raw[b:b + 1], x[b], y[b]))
+
+
+# ---------------------------------------------------------------------------
+# the numpy backend (generated/python)
+
+
+def _np_module(n):
+    from .verify import pybackend
+    return pybackend.module(n)
+
+
+def _np_member(n, arrays, k, x, y, from_map):
+    mod = _np_module(n)
+
+    def member(param):
+        L = np.asarray(arrays["L"][k]).reshape(1, n, n)
+        yy = L[0] @ x if y is None else y          # without y, L x_i are the matches (L has its sign)
+        ok, U, t, p, a, b, res = mod.family_member(L, np.asarray(arrays["case"][k])[None], x[None],
+                                                   yy[None], param[None],
+                                                   float(arrays["tol_eq"][k]), from_map=from_map)
+        if not ok[0]:
+            raise InputError(f"param {param.tolist()} gives no member of the family")
+        return Solution(U[0], t[0], p[0], a[0], b[0], float(res[0]))
+    return member
+
+
+# ---------------------------------------------------------------------------
+# the reference backend (verify/reference.py, mpmath)
+
+
+def _ref_solution(s) -> Solution:
+    from mpmath import mp
+    n = s.U.rows
+    f = float
+    return Solution(np.array([[f(s.U[r, c]) for c in range(n)] for r in range(n)]),
+                    np.array([f(v) for v in s.t]), np.array([f(v) for v in s.p]),
+                    np.array([f(v) for v in s.alpha]), np.array([f(v) for v in s.beta]),
+                    f(max(s.residuals.values())) if s.residuals else 0.0) if isinstance(s.U, mp.matrix) else s
+
+
+def _ref_result(r) -> Result:
+    from .verify.result import FamilyError
+    if r.case == "none":
+        status, case = _REASON_STATUS[r.reason], Case.NONE
+    else:
+        status, case = Status.SOLVED, _CASE_NAME[r.case]
+    fam = r.family is not None and status == Status.SOLVED
+    sols = [r.family.canonical] if fam and r.family.canonical is not None else ([] if fam else r.solutions)
+    member = None
+    if fam:
+        def member(param, _f=r.family):
+            try:
+                return _ref_solution(_f.member([float(v) for v in param]))
+            except FamilyError as e:
+                raise InputError(f"param {param.tolist()} gives no member of the family: {e}") from None
+    n = r.n
+    L = None if r.L is None else np.array([[float(r.L[i, j]) for j in range(n)] for i in range(n)])
+    sigma = None if r.sigma is None else np.array([float(v) for v in r.sigma])
+    return Result(n, status, case, fam, int(r.eps or 0), "reference",
+                  solutions=tuple(_ref_solution(s) for s in sols), member=member, L=L, sigma=sigma)
+
+
+# ---------------------------------------------------------------------------
+# public entry points
+
+
+def solve(x: Any, y: Any, *, backend: str = "c") -> Result | BatchResult:
+    """Every solution of problem (1) for the n+1 matched directions.
+
+    x, y: arrays of shape (n, n+1) (column i is point i), or (B, n, n+1) for
+    B problems at once (one C call, no Python loop per problem), in which case
+    a :class:`BatchResult` of arrays comes back.  Integer, float32 and
+    non-contiguous arrays are converted.  Raises :class:`InputError` for
+    input that is not a problem (shapes, NaN or infinity, non-numeric data);
+    a problem with no solution is not an error, its ``status`` says why.
+
+    >>> import numpy as np, snmotion
+    >>> x = np.array([[0., 1, 0, 1], [0, 0, 1, 1], [1, 1, 1, 1]])       # four points on z = 1
+    >>> R = np.array([[0.8, -0.6, 0], [0.6, 0.8, 0], [0, 0, 1]])
+    >>> X2 = R @ x + np.array([[0.1], [0.2], [0.5]])                   # moved: U = R, t = (0.1, 0.2, 0.5)
+    >>> r = snmotion.solve(x, X2 / X2[2])                              # the second view's image points
+    >>> r.status, r.case, len(r.solutions)
+    (<Status.SOLVED: 0>, <Case.VI: 6>, 2)
+    >>> any(np.allclose(s.U, R) for s in r.solutions)
+    True
+    """
+    x, y, batched = _points(x, y)
+    n = x.shape[-2]
+    backend = _backend(backend, n)
+    if backend == "c":
+        return _c_solve_batch(x, y, n) if batched else _c_solve(x, y, n)
+    if backend == "numpy":
+        arrays = _np_module(n).solve(x if batched else x[None], y if batched else y[None])
+        def member_of(b):
+            return _np_member(n, arrays, b, (x if batched else x[None])[b], (y if batched else y[None])[b], False)
+        br = BatchResult(n, arrays, "numpy", member_of)
+        return br if batched else br[0]
+    from .verify.reference import solve as ref_solve
+    if batched:
+        raise InputError("the reference backend solves one problem per call: pass x, y of shape (n, n+1)")
+    return _ref_result(ref_solve(x, y))
+
+
+def decompose(L: Any, x: Any, y: Any = None, *, backend: str = "c") -> Result:
+    """The solutions for a given map L (x_i -> y_i up to scale, the map (2)):
+    L of shape (n, n) (any non-zero scale, either sign), the directions x of
+    shape (n, m), m >= 1, whose depths must all be positive, and optionally
+    their matches y (same shape), which fix the sign of L; without y, L is
+    taken to map x_i to positive multiples of y_i.  Returns a :class:`Result`
+    whose solutions have every depth positive on all m points (alpha and beta
+    hold the first min(m, n+1) of them for the C backend, all m otherwise).
+
+    >>> import numpy as np, snmotion
+    >>> R = np.array([[0.8, -0.6, 0], [0.6, 0.8, 0], [0, 0, 1]])
+    >>> t, p = np.array([0.1, 0.2, 0.5]), np.array([0., 0, 1])          # the plane z = 1
+    >>> x = np.array([[0., 1, 0, 1, .5], [0, 0, 1, 1, .5], [1, 1, 1, 1, 1]])
+    >>> r = snmotion.decompose(R + np.outer(t, p), x)
+    >>> len(r.solutions), sum(np.allclose(s.U, R) for s in r.solutions)      # two planes fit these points
+    (2, 1)
+    """
+    L = _array(L, "L")
+    x = _array(x, "x")
+    if L.ndim != 2 or L.shape[0] != L.shape[1]:
+        raise InputError(f"L must be a square matrix (n, n), got shape {L.shape}")
+    n = L.shape[0]
+    if n < 3:
+        raise InputError(f"n must be at least 3 (L has shape {L.shape})")
+    if x.ndim == 1 and x.shape == (n,):
+        x = x[:, None]
+    if x.ndim != 2 or x.shape[0] != n:
+        raise InputError(f"x must have shape ({n}, m): one column per point, got {x.shape}")
+    if x.shape[1] < 1:
+        raise InputError("x must hold at least one point (shape (n, m) with m >= 1)")
+    if y is not None:
+        y = _array(y, "y")
+        if y.ndim == 1 and y.shape == (n,):
+            y = y[:, None]
+        if y.shape != x.shape:
+            raise InputError(f"y must have the shape of x {x.shape}, got {y.shape}")
+        _finite(y, "y")
+        y = np.ascontiguousarray(y)
+    _finite(L, "L")
+    _finite(x, "x")
+    L, x = np.ascontiguousarray(L), np.ascontiguousarray(x)
+    backend = _backend(backend, n)
+    m = x.shape[1]
+    if backend == "c":
+        nat = _native()
+        buf = bytearray(_c_layout(n)[0])
+        rv = nat.decompose(n, L, x, y, m, buf)
+        return _c_single(n, rv, buf, _c_member(n, buf, x, y, m))
+    if backend == "numpy":
+        arrays = _np_module(n).decompose(L[None], x[None], None if y is None else y[None])
+        return _result_from_arrays(n, arrays, 0, "numpy", _np_member(n, arrays, 0, x, y, True))
+    from .verify.reference import decompose as ref_decompose
+    return _ref_result(ref_decompose(L, x, y))

@@ -1,0 +1,211 @@
+"""Planar homographies with pinhole cameras: the n = 3 problem in the
+conventions of OpenCV, PoseLib and COLMAP.
+
+A homography H maps pixels of view 1 to view 2, x2 ~ H x1 (homogeneous, up
+to scale and sign); K1, K2 are the 3 x 3 upper-triangular intrinsics; pixel
+points are (N, 2) arrays.  A point X1 in camera 1's frame is X2 = R X1 + t
+in camera 2's frame, and the plane is normal^T X1 = d with d > 0 (the
+orientation OpenCV's decomposeHomographyMat returns), so that the Euclidean
+homography is K2^-1 H K1 ~ R + (t/d) normal^T.
+
+The paper's unknowns are the same motion with another normalisation: U = R,
+|t| = 1 and the plane p^T X1 = 1 in the reconstruction of that scale, so
+p = normal / d' with d' the plane's distance in units of |t|; OpenCV's
+translation is ``t_over_d`` = t |p|.  :func:`to_paper` and :func:`from_paper`
+convert.
+
+Image points are rays in front of their camera: x = K^-1 (u, v, 1) has
+positive depth, which is what fixes the sign of H and gives the depth tests
+of (1) their meaning.  Every pose returned has every given point in front of
+both cameras; unlike the peers this includes the second camera on the other
+side of the plane (det(K2^-1 H K1) < 0).
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+from .api import InputError, Result, Solution, _array, _finite, decompose as _decompose, solve as _solve
+
+__all__ = ["Pose", "decompose", "from_points", "to_paper", "from_paper"]
+
+
+@dataclass(frozen=True)
+class Pose:
+    """One motion of the camera and the plane.
+
+    ``R`` (3 x 3 rotation, X2 = R X1 + t), ``t`` (unit translation; zero for
+    a pure rotation), ``normal`` (unit, normal^T X1 = d > 0 in camera 1; None
+    for a pure rotation, where the plane is undetermined), ``t_over_d``
+    (OpenCV's translation, t / d), and the paper's ``U`` (= R), ``p``
+    (normal / d in units of |t|; None for a pure rotation), ``solution``
+    (the :class:`snmotion.Solution`, with the depths)."""
+
+    R: np.ndarray
+    t: np.ndarray
+    normal: np.ndarray | None
+    t_over_d: np.ndarray
+    U: np.ndarray
+    p: np.ndarray | None
+    solution: Solution
+
+
+def to_paper(R: Any, t_over_d: Any, normal: Any) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(U, t, p) of the paper from OpenCV's (R, t/d, n) (H ~ R + (t/d) n^T):
+    U = R, t = (t/d) / |t/d|, p = n |t/d|.  InputError for a zero
+    translation (a pure rotation has no plane to convert)."""
+    R = _mat(R, "R", (3, 3))
+    tn = _mat(t_over_d, "t_over_d", (3,))
+    nn = _mat(normal, "normal", (3,))
+    s = float(np.linalg.norm(tn))
+    if not s > 0:
+        raise InputError("t_over_d is zero: a pure rotation leaves the plane undetermined")
+    return R, tn / s, nn / float(np.linalg.norm(nn)) * s
+
+
+def from_paper(U: Any, t: Any, p: Any) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """OpenCV's (R, t/d, n) from the paper's (U, t, p): R = U, n = p / |p|,
+    t/d = t |p| (so that U + t p^T = R + (t/d) n^T)."""
+    U = _mat(U, "U", (3, 3))
+    t = _mat(t, "t", (3,))
+    p = _mat(p, "p", (3,))
+    s = float(np.linalg.norm(p))
+    if not s > 0:
+        raise InputError("p is zero: not a plane")
+    return U, t * s, p / s
+
+
+def _mat(a, name, shape):
+    a = _array(a, name)
+    if a.size != int(np.prod(shape)):
+        raise InputError(f"{name} must have shape {shape}, got {a.shape}")
+    a = a.reshape(shape)
+    _finite(a, name)
+    return a
+
+
+def _intrinsics(K, name) -> np.ndarray:
+    K = _mat(K, name, (3, 3))
+    if K[1, 0] != 0 or K[2, 0] != 0 or K[2, 1] != 0:
+        raise InputError(f"{name} must be upper triangular (a camera's intrinsics), got {K.tolist()}")
+    if K[2, 2] == 0 or not abs(K[0, 0] * K[1, 1]) > 0:
+        raise InputError(f"{name} is singular: {K.tolist()}")
+    return K / K[2, 2]
+
+
+def _pixels(pts, name) -> np.ndarray:
+    a = _array(pts, name)
+    if a.ndim == 3 and a.shape[1] == 1 and a.shape[2] == 2:      # OpenCV's (N, 1, 2)
+        a = a[:, 0, :]
+    if a.ndim != 2 or a.shape[1] != 2:
+        raise InputError(f"{name} must be an (N, 2) array of pixel coordinates, got shape {a.shape}")
+    if a.shape[0] < 1:
+        raise InputError(f"{name} is empty: at least one point is needed")
+    _finite(a, name)
+    return a
+
+
+def _rays(K, pts) -> np.ndarray:
+    """K^-1 (u, v, 1) for each pixel, as the columns of a 3 x N array (positive depth)."""
+    h = np.vstack([pts.T, np.ones(len(pts))])
+    return np.linalg.solve(K, h)
+
+
+def _poses(r: Result) -> list[Pose]:
+    out = []
+    for s in r.solutions:
+        if r.family and r.case.name == "PURE_ROTATION":
+            out.append(Pose(s.U, np.zeros(3), None, np.zeros(3), s.U, None, s))
+            continue
+        _, tn, nn = from_paper(s.U, s.t, s.p)
+        out.append(Pose(s.U, s.t, nn, tn, s.U, s.p, s))
+    return out
+
+
+def decompose(H: Any, K1: Any, K2: Any = None, points1: Any = None, points2: Any = None,
+              *, backend: str = "c") -> list[Pose]:
+    """Every pose (R, t, plane) with x2 ~ H x1 and the points in front of both cameras.
+
+    H: 3 x 3, pixels of view 1 to view 2 (any scale and sign); K1, K2: the
+    intrinsics (K2 = K1 if not given).  points1, points2: (N, 2) pixel
+    arrays of the same length, the matches whose depths must all be
+    positive; with points1 only, points2 are H's images of points1; with no
+    points, the one point checked is the principal point of view 1 (the
+    optical axis must meet the plane in front of both cameras).  Returns 0,
+    1 or 2 poses (2 where the points cannot tell the two solutions of the
+    paper's generic case apart).  A pure rotation (H ~ K2 R K1^-1) gives one
+    pose with t = 0 and normal None.
+
+    >>> import numpy as np
+    >>> from snmotion import homography
+    >>> K = np.array([[500., 0, 320], [0, 500, 240], [0, 0, 1]])
+    >>> R = np.array([[0.8, -0.6, 0], [0.6, 0.8, 0], [0, 0, 1]])
+    >>> t, normal, d = np.array([0.1, 0.2, 0.5]), np.array([0., 0, 1]), 2.0    # the plane z = 2
+    >>> H = K @ (R + np.outer(t / d, normal)) @ np.linalg.inv(K)
+    >>> pts = np.array([[100., 100], [500, 120], [300, 400], [50, 300]])
+    >>> poses = homography.decompose(H, K, points1=pts)
+    >>> len(poses), sum(np.allclose(q.R, R) and np.allclose(q.t_over_d, t / d) for q in poses)
+    (2, 1)
+    """
+    H = _mat(H, "H", (3, 3))
+    if not abs(np.linalg.det(H)) > 0 or np.linalg.cond(H) > 1e15:
+        raise InputError(f"H is singular: {H.tolist()}")
+    K1 = _intrinsics(K1, "K1")
+    K2 = K1 if K2 is None else _intrinsics(K2, "K2")
+    if points1 is None:
+        if points2 is not None:
+            raise InputError("points2 given without points1")
+        points1 = K1[:2, 2][None]                      # the principal point
+    p1 = _pixels(points1, "points1")
+    if points2 is None:
+        h = H @ np.vstack([p1.T, np.ones(len(p1))])
+        if not (np.abs(h[2]) > 1e-12 * np.abs(h).max(axis=0)).all():
+            raise InputError("H maps a point of points1 to infinity in view 2: pass points2")
+        p2 = (h[:2] / h[2]).T
+    else:
+        p2 = _pixels(points2, "points2")
+        if len(p2) != len(p1):
+            raise InputError(f"points1 and points2 must have the same length, got {len(p1)} and {len(p2)}")
+    x, y = _rays(K1, p1), _rays(K2, p2)
+    L = np.linalg.solve(K2, H) @ K1
+    return _poses(_decompose(L, x, y, backend=backend))
+
+
+def from_points(points1: Any, points2: Any, K1: Any, K2: Any = None, *, backend: str = "c") -> list[Pose]:
+    """The poses from N >= 4 pixel matches of points on a plane.
+
+    Exactly 4 matches: the paper's minimal solve (every solution, up to 2).
+    More: the map is fitted to all matches (the normalised DLT of
+    :mod:`snmotion.verify.fit`), decomposed with every point in the depth
+    checks and refined (Levenberg-Marquardt on the image angles); the
+    refined poses are returned.  No outlier rejection: every match is taken
+    to be correct.
+    """
+    p1 = _pixels(points1, "points1")
+    p2 = _pixels(points2, "points2")
+    if len(p1) != len(p2):
+        raise InputError(f"points1 and points2 must have the same length, got {len(p1)} and {len(p2)}")
+    if len(p1) < 4:
+        raise InputError(f"at least 4 matches are needed, got {len(p1)}")
+    K1 = _intrinsics(K1, "K1")
+    K2 = K1 if K2 is None else _intrinsics(K2, "K2")
+    x, y = _rays(K1, p1), _rays(K2, p2)
+    if len(p1) == 4:
+        return _poses(_solve(x, y, backend=backend))
+    from .verify.fit import FitError, solve_many
+    try:
+        many = solve_many(x, y, backend="python" if backend == "numpy" else backend)
+    except FitError as e:
+        raise InputError(str(e)) from None
+    found = many.refined or [(np.array(s["U"], float), np.array(s["t"], float), np.array(s["p"], float),
+                              float(many.residual)) for s in many.result["solutions"]]
+    out = []
+    for U, t, p, rms in found:
+        a = 1.0 / (p @ x)
+        b = ((U @ (x * a) + t[:, None]) * y).sum(axis=0) / (y * y).sum(axis=0)
+        _, tn, nn = from_paper(U, t, p)
+        out.append(Pose(U, t, nn, tn, U, p, Solution(U, t, p, a, b, float(rms))))
+    return out
+
