@@ -2004,11 +2004,26 @@ clean:
 """
 
 
+BUILD_TEMPLATES = ("CMakeLists.txt", "snmotionConfig.cmake.in", "snmotion.pc.in")
+
+
+def build_files() -> dict:
+    """The CMake and pkg-config files beside the generated C, from
+    derive/templates (the package version filled in)."""
+    from .._version import __version__
+    tdir = os.path.join(os.path.dirname(os.path.abspath(__file__)), "templates")
+    out = {}
+    for name in BUILD_TEMPLATES:
+        with open(os.path.join(tdir, name), encoding="utf-8") as fh:
+            out[name] = fh.read().replace("@VERSION@", __version__)
+    return out
+
+
 def write(out_dir: str, ns=(3, 4, 5, 6)) -> list[str]:
     cdir = os.path.join(out_dir, "c")
     os.makedirs(cdir, exist_ok=True)
     written = []
-    files = [("Makefile", MAKEFILE)]
+    files = [("Makefile", MAKEFILE), *build_files().items()]
     for n in ns:
         files += list(generate(n).items())
     pdir = os.path.join(out_dir, "python")

@@ -48,6 +48,11 @@ def test_generated_makefile_is_current():
     assert (GEN / "Makefile").read_text() == codegen.MAKEFILE
 
 
+def test_generated_build_files_are_current():
+    for name, text in codegen.build_files().items():
+        assert (GEN / name).read_text() == text, f"generated/c/{name} is stale; run  snmotion codegen"
+
+
 def test_codegen_is_byte_identical_across_hash_seeds(tmp_path):
     outs = []
     for h in ("0", "4242"):
