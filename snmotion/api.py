@@ -96,7 +96,7 @@ def _array(a: Any, name: str) -> np.ndarray:
 def _finite(arr: np.ndarray, name: str) -> None:
     if not np.isfinite(arr).all():
         bad = tuple(int(i) for i in np.argwhere(~np.isfinite(arr))[0])
-        raise InputError(f"{name} has a non-finite entry {arr[bad]!r} at index {bad}")
+        raise InputError(f"{name} has a non-finite entry {float(arr[bad])} at index {bad}")
 
 
 def _backend(backend: str, n: int | None) -> str:
