@@ -118,7 +118,38 @@ def _python_backend(problems, dps, tol):
 BACKENDS = {"reference": _reference_backend, "c": _c_backend, "numpy": _python_backend, "python": _python_backend}
 
 
+def _cmd_solve_jsonl(args, tol) -> int:
+    """One problem object per input line, one result per output line, each
+    line solved before the next is read (memory bounded by one problem)."""
+    fh = sys.stdin if args.problems == "-" else open(args.problems, encoding="utf-8")
+    try:
+        for k, line in enumerate(fh):
+            if not line.strip():
+                continue
+            try:
+                problems = load_problems(f"[{line}]", f"line {k + 1}")
+                for res in BACKENDS[args.backend](problems, args.dps, tol):
+                    sys.stdout.write(json.dumps(res) + "\n")
+            except ProblemError as e:
+                raise e.at(k) from None
+    finally:
+        if fh is not sys.stdin:
+            fh.close()
+    return 0
+
+
 def _cmd_solve(args) -> int:
+    tol = None
+    if args.tol is not None:
+        try:
+            tol = mp.mpf(args.tol)
+        except (ValueError, TypeError):
+            raise ProblemError(f"--tol must be a number, got {args.tol!r}") from None
+    if args.jsonl:
+        try:
+            return _cmd_solve_jsonl(args, tol)
+        except OSError as e:
+            raise ProblemError(f"cannot read {args.problems}: {e.strerror}") from None
     if args.problems == "-":
         text, source = sys.stdin.read(), "standard input"
     else:
@@ -131,12 +162,6 @@ def _cmd_solve(args) -> int:
             raise ProblemError(f"{args.problems} is not UTF-8 text") from None
         source = args.problems
     problems = load_problems(text, source)
-    tol = None
-    if args.tol is not None:
-        try:
-            tol = mp.mpf(args.tol)
-        except (ValueError, TypeError):
-            raise ProblemError(f"--tol must be a number, got {args.tol!r}") from None
     for res in BACKENDS[args.backend](problems, args.dps, tol):
         sys.stdout.write(json.dumps(res) + "\n")
     return 0
@@ -235,6 +260,9 @@ def _solve_parser(s):
     s.add_argument("--dps", type=_positive_int(15), default=60, help="decimal digits (default 60)")
     s.add_argument("--tol", default=None,
                    help="scale-free tolerance for equalities and residuals (default 10^(-dps/2))")
+    s.add_argument("--jsonl", action="store_true",
+                   help="JSON lines: one problem object per input line, one result per output line, streamed "
+                        "(an error names the line, counted from 0, and stops the run)")
     s.set_defaults(func=_cmd_solve)
 
 
