@@ -17,15 +17,13 @@ the motion is a pure rotation (t = 0).
 """
 from __future__ import annotations
 
-import enum
 import struct
-from dataclasses import dataclass
 from functools import lru_cache
-from typing import Any
+from typing import Any, NamedTuple
 
 import numpy as np
 
-from .verify.backend_json import CASES, STATUS
+from .verify.backend_json import CASES, STATUS, Case, Status
 
 __all__ = ["solve", "decompose", "Result", "BatchResult", "Solution", "Status", "Case", "InputError",
            "BACKENDS", "FLOAT_NS"]
@@ -42,25 +40,13 @@ class InputError(ValueError):
     the argument and what is wrong with it."""
 
 
-# The status and case codes: one table (verify/backend_json.py, the C
-# header's SNM_* values), read here into enums.  SOLVED (0) stands for every
-# positive return value of the C (the number of solutions).
-Status = enum.IntEnum("Status", {"SOLVED": 0, **{name.upper(): code for code, name in sorted(STATUS.items(),
-                                                                                            reverse=True)}},
-                      module=__name__)
-Status.__doc__ = ("Outcome of a solve: SOLVED, or the reason there is no solution (the C solvers' negative "
-                  "SNM_* return values, named alike).")
-Case = enum.IntEnum("Case", {name.upper(): code for code, name in CASES.items()}, module=__name__)
-Case.__doc__ = "The case of the paper's classification (pure rotation (16), I, II, III, VI), or NONE."
-
 _STATUS_OF = {code: Status(code) for code in STATUS}
 _CASE_OF = {code: Case(code) for code in CASES}
 _REASON_STATUS = {name: Status(code) for code, name in STATUS.items()}
 _CASE_NAME = {name: Case(code) for code, name in CASES.items()}
 
 
-@dataclass(frozen=True)
-class Solution:
+class Solution(NamedTuple):
     """One solution of (1): rotation U (n x n), translation t (|t| = 1, or 0
     for a pure rotation), plane p (p^T alpha_i x_i = 1), the depths alpha,
     beta (one per point), and the largest relative residual of (1) and of
@@ -140,45 +126,61 @@ class Result:
     None where the solver stopped before them.  ``bool(result)`` is True
     when solved."""
 
-    __slots__ = ("n", "status", "case", "family", "eps", "backend", "_arrays", "_k", "_solutions", "_member",
-                 "_L", "_sigma")
+    __slots__ = ("n", "status", "case", "family", "eps", "backend", "_src", "_member", "_solutions", "_L",
+                 "_sigma")
 
-    def __init__(self, n, status, case, family, eps, backend, arrays=None, k=0, solutions=None, member=None,
-                 L=None, sigma=None):
+    def __init__(self, n, status, case, family, eps, backend, src, member=None):
+        # src: a C result buffer, or (arrays, k) of a batch, or (solutions, L, sigma) as they are
         self.n, self.status, self.case, self.family, self.eps, self.backend = n, status, case, family, eps, backend
-        self._arrays, self._k, self._solutions, self._member = arrays, k, solutions, member
-        self._L, self._sigma = L, sigma
+        self._src, self._member = src, member
 
     def _field(self, name):
-        a = self._arrays
-        if callable(a):                  # a C result buffer, viewed on first use
-            a = self._arrays = a()
-        return a[name][self._k]
+        src = self._src
+        if not isinstance(src, tuple):   # a C result buffer, viewed on first use
+            src = self._src = (_c_arrays(np.frombuffer(src, dtype=_c_layout(self.n)[1])), 0)
+        arrays, k = src
+        return arrays[name][k]
 
     @property
     def solutions(self) -> tuple[Solution, ...]:
-        if self._solutions is None:
-            k = int(self._field("nsol")) if self.status == Status.SOLVED else 0
-            self._solutions = tuple(
-                Solution(*(np.array(self._field(q)[j]) for q in ("U", "t", "p", "alpha", "beta")),
-                         float(self._field("residual")[j])) for j in range(k))
-        return self._solutions
+        try:
+            return self._solutions
+        except AttributeError:
+            pass
+        if isinstance(self._src, tuple) and len(self._src) == 3:
+            sols = self._src[0]
+        elif self.status != Status.SOLVED:
+            sols = ()
+        elif not isinstance(self._src, tuple):
+            sols = _c_solutions(self.n, self._src)
+        else:
+            sols = tuple(Solution(*(np.array(self._field(q)[j]) for q in ("U", "t", "p", "alpha", "beta")),
+                                  float(self._field("residual")[j])) for j in range(int(self._field("nsol"))))
+        self._solutions = sols
+        return sols
+
+    def _map_field(self, name, shape):
+        if isinstance(self._src, tuple) and len(self._src) == 3:
+            return self._src[1 if name == "L" else 2]
+        if self.status not in _HAS_L:
+            return None
+        return np.array(self._field(name)).reshape(shape)
 
     @property
     def L(self) -> np.ndarray | None:
-        if self._L is None and self._arrays is not None and self._has_L():
-            self._L = np.array(self._field("L")).reshape(self.n, self.n)
-        return self._L
+        try:
+            return self._L
+        except AttributeError:
+            self._L = self._map_field("L", (self.n, self.n))
+            return self._L
 
     @property
     def sigma(self) -> np.ndarray | None:
-        if self._sigma is None and self._arrays is not None and self._has_L():
-            self._sigma = np.array(self._field("sigma"))
-        return self._sigma
-
-    def _has_L(self) -> bool:
-        return self.status in (Status.SOLVED, Status.MULTIPLICITY_FAILS, Status.NO_REAL_INTERSECTION,
-                               Status.NO_POSITIVE_DEPTHS)
+        try:
+            return self._sigma
+        except AttributeError:
+            self._sigma = self._map_field("sigma", (self.n,))
+            return self._sigma
 
     def member(self, param: Any) -> Solution:
         """The member of a family for a parameter: for a pure rotation p (any
@@ -201,6 +203,9 @@ class Result:
         what = f"{len(self.solutions)} solution(s)" if self.status == Status.SOLVED else self.status.name
         fam = ", family" if self.family else ""
         return f"<snmotion.Result n={self.n} case={self.case.name} {what}{fam} backend={self.backend}>"
+
+
+_HAS_L = (Status.SOLVED, Status.MULTIPLICITY_FAILS, Status.NO_REAL_INTERSECTION, Status.NO_POSITIVE_DEPTHS)
 
 
 class BatchResult:
@@ -238,8 +243,8 @@ def _result_from_arrays(n, arrays, k, backend, member=None) -> Result:
     rv = int(arrays["status"][k])
     status = Status.SOLVED if rv > 0 else _STATUS_OF[rv]
     case = _CASE_OF.get(int(arrays["case"][k]), Case.NONE) if rv > 0 else Case.NONE
-    return Result(n, status, case, bool(rv > 0 and arrays["family"][k]), int(arrays["eps"][k]), backend,
-                  arrays=arrays, k=k, member=member)
+    family = bool(rv > 0 and arrays["family"][k])
+    return Result(n, status, case, family, int(arrays["eps"][k]), backend, (arrays, k), member if family else None)
 
 
 # ---------------------------------------------------------------------------
@@ -275,10 +280,14 @@ def _c_layout(n: int):
             formats.append((sdt, (count * 8 // sol_size,)))
         else:
             formats.append((base[kind], (count,)) if count > 1 else base[kind])
+    if [f[:3] for f in rfields[:5]] != [(q, 4 * i, "i") for i, q in enumerate(("status", "kase", "eps", "family",
+                                                                                "nsol"))]:
+        raise ImportError("snmotion._native: unexpected layout of the result struct")   # pragma: no cover
     return size, np.dtype({"names": names, "formats": formats, "offsets": offsets, "itemsize": size}), sdt
 
 
-_HEAD = struct.Struct("=6i")       # status, kase, eps, family, nsol, from_map: the struct's first fields
+_HEAD4 = struct.Struct("=4i")      # status, kase, eps, family: the struct's first fields (checked by _c_layout)
+_HEADN = struct.Struct("=16xi")    # nsol, the fifth field
 
 
 def _c_arrays(rec: np.ndarray) -> dict:
@@ -288,6 +297,15 @@ def _c_arrays(rec: np.ndarray) -> dict:
     out = {q: rec[q] for q in ("status", "case", "eps", "family", "nsol", "L", "sigma")}
     out.update({q: sol[q] for q in ("U", "t", "p", "alpha", "beta", "residual")})
     return out
+
+
+def _c_solutions(n: int, buf) -> tuple[Solution, ...]:
+    """The solutions of one C result buffer (views into a copy of it)."""
+    k = _HEADN.unpack_from(buf)[0]
+    _, rdt, sdt = _c_layout(n)
+    rec = np.frombuffer(bytes(buf), dtype=sdt, count=k, offset=rdt.fields["sol"][1])
+    U, t, p, a, b, r = rec["U"], rec["t"], rec["p"], rec["alpha"], rec["beta"], rec["residual"].tolist()
+    return tuple(Solution(U[j], t[j], p[j], a[j], b[j], r[j]) for j in range(k))
 
 
 def _c_solution(n: int, buf) -> Solution:
@@ -312,21 +330,39 @@ def _c_member(n, res_buf, x, y, m=None):
     return member
 
 
-def _c_single(n, rv, buf, member) -> Result:
-    head = _HEAD.unpack_from(buf)
-    status = Status.SOLVED if rv > 0 else _STATUS_OF[rv]
-    case = _CASE_OF.get(head[1], Case.NONE) if rv > 0 else Case.NONE
-    family = rv > 0 and head[3] != 0
-    return Result(n, status, case, family, head[2], "c",
-                  arrays=lambda: _c_arrays(np.frombuffer(buf, dtype=_c_layout(n)[1])), k=0,
-                  member=member if family else None)
+_SOLVED_CASE = {code: (Status.SOLVED, case) for code, case in _CASE_OF.items()}
+_FAILED = {code: (status, Case.NONE) for code, status in _STATUS_OF.items()}
+
+
+def _c_single(n, rv, buf, member_args) -> Result:
+    """The Result of one C call; member_args (x, y[, m]) are copied for a
+    family, whose member() calls the C again."""
+    status, kase, eps, family = _HEAD4.unpack_from(buf)
+    if rv > 0:
+        status, case = _SOLVED_CASE.get(kase, (Status.SOLVED, Case.NONE))
+    else:
+        status, case = _FAILED[rv]
+        family = 0
+    r = Result(n, status, case, family != 0, eps, "c", buf)
+    if family:
+        r._member = _c_member(n, bytes(buf), *(a if a is None or isinstance(a, int) else a.copy()
+                                              for a in member_args))
+    return r
+
+
+_NAT = None
 
 
 def _c_solve(x, y, n):
-    nat = _native()
+    global _NAT
+    if _NAT is None:
+        _NAT = _native()
     buf = bytearray(_c_layout(n)[0])
-    rv = nat.solve(n, x, y, buf)
-    return _c_single(n, rv, buf, _c_member(n, buf, x, y))
+    rv = _NAT.solve(n, x, y, buf)
+    if rv == -2:                         # non-finite input: name it
+        _finite(x, "x")
+        _finite(y, "y")
+    return _c_single(n, rv, buf, (x, y))
 
 
 def _c_solve_batch(x, y, n) -> BatchResult:
@@ -397,7 +433,7 @@ def _ref_result(r) -> Result:
     L = None if r.L is None else np.array([[float(r.L[i, j]) for j in range(n)] for i in range(n)])
     sigma = None if r.sigma is None else np.array([float(v) for v in r.sigma])
     return Result(n, status, case, fam, int(r.eps or 0), "reference",
-                  solutions=tuple(_ref_solution(s) for s in sols), member=member, L=L, sigma=sigma)
+                  (tuple(_ref_solution(s) for s in sols), L, sigma), member)
 
 
 # ---------------------------------------------------------------------------
@@ -424,6 +460,13 @@ def solve(x: Any, y: Any, *, backend: str = "c") -> Result | BatchResult:
     >>> any(np.allclose(s.U, R) for s in r.solutions)
     True
     """
+    if backend == "c" and type(x) is np.ndarray and type(y) is np.ndarray and x.ndim == 2:
+        n = x.shape[0]
+        if x.shape == y.shape and x.shape[1] == n + 1 and 3 <= n <= 6:
+            try:                         # the common call: dtype and layout checked by the C module
+                return _c_solve(x, y, n)
+            except (ValueError, BufferError):
+                pass                     # not C-contiguous float64: converted below
     x, y, batched = _points(x, y)
     n = x.shape[-2]
     backend = _backend(backend, n)
@@ -488,7 +531,7 @@ def decompose(L: Any, x: Any, y: Any = None, *, backend: str = "c") -> Result:
         nat = _native()
         buf = bytearray(_c_layout(n)[0])
         rv = nat.decompose(n, L, x, y, m, buf)
-        return _c_single(n, rv, buf, _c_member(n, buf, x, y, m))
+        return _c_single(n, rv, buf, (x, y, m))
     if backend == "numpy":
         arrays = _np_module(n).decompose(L[None], x[None], None if y is None else y[None])
         return _result_from_arrays(n, arrays, 0, "numpy", _np_member(n, arrays, 0, x, y, True))

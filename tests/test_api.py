@@ -282,3 +282,14 @@ def test_homography_bad_input():
         homography.from_points(p1[:3], p2[:3], K1)
     with pytest.raises(InputError, match="zero"):
         homography.to_paper(np.eye(3), np.zeros(3), np.array([0, 0, 1.0]))
+
+
+def test_status_and_case_codes_are_the_c_headers():
+    import re
+    from pathlib import Path
+    for n in (3, 4, 5, 6):
+        h = (Path(__file__).resolve().parent.parent / "generated" / "c" / f"snm_n{n}.h").read_text()
+        codes = {m[0]: int(m[1]) for m in re.findall(r"#define SNM_([A-Z_]+)\s+\((-\d+)\)", h)}
+        assert codes == {s.name: s.value for s in Status if s < 0}
+        cases = {m[0]: int(m[1]) for m in re.findall(r"#define SNM_CASE_([A-Z_]+)\s+(\d+)", h)}
+        assert cases == {c.name: c.value for c in Case}

@@ -1,0 +1,57 @@
+"""What a user of the installed package pays: one snmotion.solve call (n = 3,
+c backend), one batch call per problem at B = 1e5, snmotion.homography.decompose,
+and, in the same run, PoseLib's motion_from_homography Python call (if
+poselib is installed: the `bench` extra).  Medians of 15 rounds.
+
+    python bench/bench_package.py
+"""
+from __future__ import annotations
+
+import statistics
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
+
+import snmotion  # noqa: E402
+from snmotion import homography  # noqa: E402
+from snmotion.verify import instances, scenes  # noqa: E402
+from snmotion.verify.linalg import to_floats  # noqa: E402
+
+
+def per_call(fn, reps, rounds=15):
+    out = []
+    for _ in range(rounds):
+        t0 = time.perf_counter()
+        for _ in range(reps):
+            fn()
+        out.append((time.perf_counter() - t0) / reps)
+    return statistics.median(out)
+
+
+def main():
+    inst = instances.make(3, "generic", 0)
+    x, y = np.array(to_floats(inst.x)), np.array(to_floats(inst.y))
+    rows = [("snmotion.solve(x, y), n = 3, c", per_call(lambda: snmotion.solve(x, y), 20000))]
+    rows.append(("  the same and reading its solutions", per_call(lambda: snmotion.solve(x, y).solutions, 5000)))
+    B = 100_000
+    X, Y = np.repeat(x[None], B, 0).copy(), np.repeat(y[None], B, 0).copy()
+    rows.append((f"snmotion.solve(X, Y), B = {B}, per problem", per_call(lambda: snmotion.solve(X, Y), 1, 7) / B))
+    sc = scenes.make("front", 0)
+    rows.append(("homography.decompose(H, K, points1=4 points)",
+                 per_call(lambda: homography.decompose(sc.H, np.eye(3), None, sc.x[:2].T.copy()), 2000)))
+    try:
+        import poselib
+        H = sc.H.copy()
+        rows.append(("poselib.motion_from_homography(H)", per_call(lambda: poselib.motion_from_homography(H), 20000)))
+    except ImportError:
+        rows.append(("poselib.motion_from_homography(H)", float("nan")))
+    for name, t in rows:
+        print(f"{name:<48} {t * 1e9:10.0f} ns")
+
+
+if __name__ == "__main__":
+    main()
