@@ -68,3 +68,41 @@ def test_float_backends_reject_an_entry_that_overflows_double(backend):
         assert r.returncode == 2, r.stdout
         assert "problem 1" in r.stderr and "overflows double precision" in r.stderr, r.stderr
     assert _snm("solve", "--backend", "reference", "-", stdin=json.dumps(p)).returncode == 0
+
+
+def _solve_json(backend, probs):
+    r = _snm("solve", "--backend", backend, "-", stdin=json.dumps(probs))
+    assert r.returncode == 0, r.stderr
+    return [json.loads(line) for line in r.stdout.splitlines()]
+
+
+def test_every_backend_writes_the_same_keys_in_the_same_order_and_solutions_alike():
+    from snmotion.verify.backend_json import RESULT_KEYS, SOLUTION_KEYS
+    probs = _problems(3)
+    inst = instances.make(3, "pure_rotation", 0)
+    probs.append({"x": to_floats(inst.x), "y": to_floats(inst.y)})
+    out = {b: _solve_json(b, probs) for b in ("c", "numpy", "reference")}
+    for k in range(len(probs)):
+        for b, res in out.items():
+            assert tuple(res[k]) == RESULT_KEYS, b
+            for s in res[k]["solutions"]:
+                assert tuple(s) == SOLUTION_KEYS
+        c, ref = out["c"][k], out["reference"][k]
+        assert len(c["solutions"]) == len(ref["solutions"])
+        for sc, sr in zip(c["solutions"], ref["solutions"]):       # the same solution in the same place
+            assert max(abs(float(a) - float(b)) for a, b in zip(sc["t"] + sc["p"], sr["t"] + sr["p"])) < 1e-9
+
+
+def test_reference_prints_float_input_answers_correctly_rounded_to_double():
+    probs = _problems(2)                          # JSON numbers: float64 input
+    from decimal import Decimal                   # the same doubles as exact decimal strings
+    as_text = [{k: [[str(Decimal(v)) for v in row] for row in p[k]] for k in p} for p in probs]
+    floats, exact = _solve_json("reference", probs), _solve_json("reference", as_text)
+    for f, e in zip(floats, exact):
+        for sf, se in zip(f["solutions"], e["solutions"]):
+            for q in ("U", "t", "p", "alpha", "beta"):
+                vf = [v for row in sf[q] for v in (row if isinstance(row, list) else [row])]
+                ve = [v for row in se[q] for v in (row if isinstance(row, list) else [row])]
+                assert all(repr(float(a)) == a for a in vf)          # shortest round-trip strings
+                assert [float(a) for a in vf] == [float(b) for b in ve]   # the double nearest the exact answer
+                assert max(len(b.replace("-", "").replace(".", "")) for b in ve) > 40

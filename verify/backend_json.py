@@ -59,6 +59,45 @@ STATUS = {s.value: s.reason for s in Status if s < 0}
 CASES = {c.value: c.label for c in Case}
 
 
+#: The keys of every backend's JSON result (``snmotion solve``), in this order;
+#: a backend that does not compute one writes null.
+RESULT_KEYS = ("n", "status", "case", "reason", "reason_text", "candidate_case", "detail", "solutions", "family",
+               "eps", "L", "sigma", "lambda", "kappa", "dps", "tol")
+SOLUTION_KEYS = ("U", "t", "p", "alpha", "beta", "residual")
+FAMILY_KEYS = ("kind", "parameter", "description", "U", "constraint", "empty", "member")
+
+
+def _solution_order(a: dict, b: dict) -> int:
+    """The documented order of solutions: by t, then p, compared component by
+    component; components that differ by at most 1e-9 of the vector's largest
+    entry count as equal, so that rounding does not reorder them."""
+    for q in ("t", "p"):
+        u, v = [float(e) for e in a[q]], [float(e) for e in b[q]]
+        tol = 1e-9 * max(max(map(abs, u)), max(map(abs, v)), 1e-300)
+        for e, f in zip(u, v):
+            if abs(e - f) > tol:
+                return -1 if e < f else 1
+    return 0
+
+
+def ordered(result: dict) -> dict:
+    """A JSON result with RESULT_KEYS in order (null where missing), each
+    solution and family member with SOLUTION_KEYS, the family with
+    FAMILY_KEYS, and the solutions in the documented order."""
+    import functools
+
+    def sol(d):
+        return None if d is None else {k: d.get(k) for k in SOLUTION_KEYS}
+    out = {k: result.get(k) for k in RESULT_KEYS}
+    out["solutions"] = sorted((sol(d) for d in result.get("solutions") or []),
+                              key=functools.cmp_to_key(_solution_order))
+    if out["family"] is not None:
+        fam = {k: out["family"].get(k) for k in FAMILY_KEYS}
+        fam["member"] = sol(fam["member"])
+        out["family"] = fam
+    return out
+
+
 def _num(v) -> str:
     return repr(float(v))
 
@@ -70,19 +109,22 @@ def to_json(n: int, raw: dict) -> dict:
         return [[_num(a[r * n + c]) for c in range(n)] for r in range(n)]
 
     sols = [{"U": mat(s["U"]), "t": [_num(v) for v in s["t"]], "p": [_num(v) for v in s["p"]],
-             "alpha": [_num(v) for v in s["alpha"]], "beta": [_num(v) for v in s["beta"]]}
+             "alpha": [_num(v) for v in s["alpha"]], "beta": [_num(v) for v in s["beta"]],
+             "residual": _num(s["residual"]) if "residual" in s else None}
             for s in raw["solutions"]] if rv > 0 else []
     case = CASES.get(raw["case"], "none") if rv > 0 else "none"
     family = None
     if rv > 0 and raw["family"]:
         family = {"kind": case, "parameter": "p" if case == "pure_rotation" else "u",
-                  "U": mat(raw["L"]) if case == "pure_rotation" else None, "member": sols[0]}
+                  "U": mat(raw["L"]) if case == "pure_rotation" else None, "empty": False, "member": sols[0]}
         sols = []
     has_L = rv > 0 or rv in (-5, -6, -7)
-    return {
+    from .result import REASONS
+    return ordered({
         "n": n,
         "case": case,
         "reason": STATUS.get(rv) if rv <= 0 else None,
+        "reason_text": REASONS.get(STATUS.get(rv)) if rv <= 0 else None,
         "candidate_case": CASES.get(raw["case"]) if rv == -7 and raw["case"] else None,
         "solutions": sols,
         "family": family,
@@ -90,4 +132,4 @@ def to_json(n: int, raw: dict) -> dict:
         "L": mat(raw["L"]) if has_L else None,
         "sigma": [_num(v) for v in raw["sigma"]] if has_L else None,
         "status": rv,
-    }
+    })

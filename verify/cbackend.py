@@ -163,7 +163,8 @@ def raw_result(rv, res, n) -> dict:
     return {"status": rv, "case": res.kase, "family": res.family, "eps": res.eps, "L": list(res.L),
             "sigma": list(res.sigma),
             "solutions": [{"U": list(res.sol[j].U), "t": list(res.sol[j].t), "p": list(res.sol[j].p),
-                           "alpha": list(res.sol[j].alpha), "beta": list(res.sol[j].beta)} for j in range(k)]}
+                           "alpha": list(res.sol[j].alpha), "beta": list(res.sol[j].beta),
+                           "residual": res.sol[j].residual} for j in range(k)]}
 
 
 def result_json(rv, res, n) -> dict:

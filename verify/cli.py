@@ -62,11 +62,40 @@ def _reference_backend(problems, dps, tol):
     from .reference import decompose
     with mp.workdps(dps + GUARD_DIGITS):
         parsed = _parse_all(problems)
-    for what, pr in parsed:
+    for problem, (what, pr) in zip(problems, parsed):
         if what == "map":
-            yield result_to_json(decompose(*pr, dps=dps, tol=tol))
+            res = result_to_json(decompose(*pr, dps=dps, tol=tol))
         else:
-            yield result_to_json(reference_solve(pr.x, pr.y, dps=dps, tol=tol))
+            res = result_to_json(reference_solve(pr.x, pr.y, dps=dps, tol=tol))
+        yield _rounded_to_double(res) if _float_input(problem) else res
+
+
+#: the fields of a JSON result that hold the answer's numbers
+_VALUE_KEYS = ("U", "t", "p", "alpha", "beta", "L", "sigma", "lambda", "kappa", "normals")
+
+
+def _float_input(problem: dict) -> bool:
+    """True when every entry of the problem is a JSON number (a float64 value),
+    none a string (an exact decimal)."""
+    def numbers(a):
+        return all(numbers(e) for e in a) if isinstance(a, list) else isinstance(a, (int, float))
+    return all(numbers(problem[k]) for k in ("x", "y", "L") if problem.get(k) is not None)
+
+
+def _rounded_to_double(res):
+    """The reference's answer for float input, each value of the answer
+    printed as the shortest decimal of the double nearest to it (correctly
+    rounded from the working precision): no digits beyond what a float64
+    answer can carry."""
+    def conv(v, key=None):
+        if isinstance(v, dict):
+            return {k: conv(e, k) for k, e in v.items()}
+        if isinstance(v, list):
+            return [conv(e, key) for e in v]
+        if isinstance(v, str) and key in _VALUE_KEYS:
+            return repr(float(v))
+        return v
+    return conv(res)
 
 
 def _floats(m):

@@ -36,11 +36,9 @@ def vecj(v, dps: int) -> list:
 
 
 def solution_to_json(s: Solution, dps: int) -> dict:
-    out = {"U": mat(s.U, dps), "t": vecj(s.t, dps), "p": vecj(s.p, dps),
-           "alpha": vecj(s.alpha, dps), "beta": vecj(s.beta, dps)}
-    if s.residuals:
-        out["residuals"] = {k: mp.nstr(v, 3) for k, v in s.residuals.items()}
-    return out
+    return {"U": mat(s.U, dps), "t": vecj(s.t, dps), "p": vecj(s.p, dps),
+            "alpha": vecj(s.alpha, dps), "beta": vecj(s.beta, dps),
+            "residual": mp.nstr(max(s.residuals.values()), 3) if s.residuals else None}
 
 
 def family_to_json(f: Family, dps: int) -> dict:
@@ -57,9 +55,16 @@ def family_to_json(f: Family, dps: int) -> dict:
 
 
 def result_to_json(r: Result) -> dict:
+    """The reference's result in the JSON layout every backend writes
+    (verify.backend_json.RESULT_KEYS, solutions in the documented order)."""
+    from .backend_json import Status, ordered
     dps = r.dps
-    return {
+    fam = r.family is not None and r.case != "none"
+    status = (1 if fam else len(r.solutions)) if r.case != "none" else \
+        next(s.value for s in Status if s.reason == r.reason)
+    return ordered({
         "n": r.n,
+        "status": status,
         "case": r.case,
         "reason": r.reason,
         "reason_text": REASONS.get(r.reason) if r.reason else None,
@@ -74,7 +79,7 @@ def result_to_json(r: Result) -> dict:
         "kappa": vecj(r.kappa, dps) if r.kappa is not None else None,
         "dps": dps,
         "tol": mp.nstr(r.tol, 3),
-    }
+    })
 
 
 def instance_to_json(inst, digits: int | None = None) -> dict:

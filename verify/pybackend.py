@@ -45,7 +45,8 @@ def raw_result(r, k: int, n: int) -> dict:
             "eps": int(r["eps"][k]), "L": [float(v) for v in r["L"][k].reshape(-1)],
             "sigma": [float(v) for v in r["sigma"][k]],
             "solutions": [{"U": [float(v) for v in r["U"][k, j].reshape(-1)],
-                           **{q: [float(v) for v in r[q][k, j]] for q in ("t", "p", "alpha", "beta")}}
+                           **{q: [float(v) for v in r[q][k, j]] for q in ("t", "p", "alpha", "beta")},
+                           "residual": float(r["residual"][k, j])}
                           for j in range(ns)]}
 
 
