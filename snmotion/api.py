@@ -370,7 +370,7 @@ def _c_solve_batch(x, y, n) -> BatchResult:
     B = x.shape[0]
     if B >= 2 ** 31:
         raise InputError(f"at most 2**31 - 1 problems per call, got {B}")
-    raw = np.zeros(B, dtype=_c_layout(n)[1])
+    raw = np.empty(B, dtype=_c_layout(n)[1])     # the C writes every byte of each result
     if B:
         nat.solve_batch(n, B, x, y, raw)
     return BatchResult(n, _c_arrays(raw), "c", member_of=lambda b: _c_member(n, raw[b:b + 1], x[b], y[b]))

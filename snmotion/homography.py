@@ -22,12 +22,13 @@ side of the plane (det(K2^-1 H K1) < 0).
 """
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
 
-from .api import InputError, Result, Solution, _array, _finite, decompose as _decompose, solve as _solve
+from .api import InputError, Result, Solution, Status, _array, _finite, decompose as _decompose, solve as _solve
 
 __all__ = ["Pose", "decompose", "from_points", "to_paper", "from_paper"]
 
@@ -71,7 +72,11 @@ def from_paper(U: Any, t: Any, p: Any) -> tuple[np.ndarray, np.ndarray, np.ndarr
     U = _mat(U, "U", (3, 3))
     t = _mat(t, "t", (3,))
     p = _mat(p, "p", (3,))
-    s = float(np.linalg.norm(p))
+    return _from_paper(U, t, p)
+
+
+def _from_paper(U, t, p):
+    s = math.sqrt(p @ p)
     if not s > 0:
         raise InputError("p is zero: not a plane")
     return U, t * s, p / s
@@ -79,20 +84,25 @@ def from_paper(U: Any, t: Any, p: Any) -> tuple[np.ndarray, np.ndarray, np.ndarr
 
 def _mat(a, name, shape):
     a = _array(a, name)
-    if a.size != int(np.prod(shape)):
+    if a.size != math.prod(shape):
         raise InputError(f"{name} must have shape {shape}, got {a.shape}")
     a = a.reshape(shape)
     _finite(a, name)
     return a
 
 
-def _intrinsics(K, name) -> np.ndarray:
+def _intrinsics(K, name) -> tuple[np.ndarray, np.ndarray]:
+    """(K normalised to K[2, 2] = 1, its inverse), or InputError."""
     K = _mat(K, name, (3, 3))
     if K[1, 0] != 0 or K[2, 0] != 0 or K[2, 1] != 0:
         raise InputError(f"{name} must be upper triangular (a camera's intrinsics), got {K.tolist()}")
     if K[2, 2] == 0 or not abs(K[0, 0] * K[1, 1]) > 0:
         raise InputError(f"{name} is singular: {K.tolist()}")
-    return K / K[2, 2]
+    K = K / K[2, 2]
+    (fx, s, cx), (_, fy, cy) = K[0], K[1]
+    Kinv = np.array([[1 / fx, -s / (fx * fy), (s * cy - cx * fy) / (fx * fy)], [0.0, 1 / fy, -cy / fy],
+                     [0.0, 0.0, 1.0]])
+    return K, Kinv
 
 
 def _pixels(pts, name) -> np.ndarray:
@@ -107,10 +117,9 @@ def _pixels(pts, name) -> np.ndarray:
     return a
 
 
-def _rays(K, pts) -> np.ndarray:
+def _rays(Kinv, pts) -> np.ndarray:
     """K^-1 (u, v, 1) for each pixel, as the columns of a 3 x N array (positive depth)."""
-    h = np.vstack([pts.T, np.ones(len(pts))])
-    return np.linalg.solve(K, h)
+    return Kinv[:, :2] @ pts.T + Kinv[:, 2:]
 
 
 def _poses(r: Result) -> list[Pose]:
@@ -119,7 +128,7 @@ def _poses(r: Result) -> list[Pose]:
         if r.family and r.case.name == "PURE_ROTATION":
             out.append(Pose(s.U, np.zeros(3), None, np.zeros(3), s.U, None, s))
             continue
-        _, tn, nn = from_paper(s.U, s.t, s.p)
+        _, tn, nn = _from_paper(s.U, s.t, s.p)
         out.append(Pose(s.U, s.t, nn, tn, s.U, s.p, s))
     return out
 
@@ -150,10 +159,10 @@ def decompose(H: Any, K1: Any, K2: Any = None, points1: Any = None, points2: Any
     (2, 1)
     """
     H = _mat(H, "H", (3, 3))
-    if not abs(np.linalg.det(H)) > 0 or np.linalg.cond(H) > 1e15:
+    if not np.linalg.det(H) != 0:
         raise InputError(f"H is singular: {H.tolist()}")
-    K1 = _intrinsics(K1, "K1")
-    K2 = K1 if K2 is None else _intrinsics(K2, "K2")
+    K1, K1inv = _intrinsics(K1, "K1")
+    K2, K2inv = (K1, K1inv) if K2 is None else _intrinsics(K2, "K2")
     if points1 is None:
         if points2 is not None:
             raise InputError("points2 given without points1")
@@ -168,9 +177,11 @@ def decompose(H: Any, K1: Any, K2: Any = None, points1: Any = None, points2: Any
         p2 = _pixels(points2, "points2")
         if len(p2) != len(p1):
             raise InputError(f"points1 and points2 must have the same length, got {len(p1)} and {len(p2)}")
-    x, y = _rays(K1, p1), _rays(K2, p2)
-    L = np.linalg.solve(K2, H) @ K1
-    return _poses(_decompose(L, x, y, backend=backend))
+    x, y = _rays(K1inv, p1), _rays(K2inv, p2)
+    r = _decompose(K2inv @ H @ K1, x, y, backend=backend)
+    if r.status == Status.SINGULAR_MAP:
+        raise InputError(f"H is singular (to working precision): {H.tolist()}")
+    return _poses(r)
 
 
 def from_points(points1: Any, points2: Any, K1: Any, K2: Any = None, *, backend: str = "c") -> list[Pose]:
@@ -189,9 +200,9 @@ def from_points(points1: Any, points2: Any, K1: Any, K2: Any = None, *, backend:
         raise InputError(f"points1 and points2 must have the same length, got {len(p1)} and {len(p2)}")
     if len(p1) < 4:
         raise InputError(f"at least 4 matches are needed, got {len(p1)}")
-    K1 = _intrinsics(K1, "K1")
-    K2 = K1 if K2 is None else _intrinsics(K2, "K2")
-    x, y = _rays(K1, p1), _rays(K2, p2)
+    K1inv = _intrinsics(K1, "K1")[1]
+    K2inv = K1inv if K2 is None else _intrinsics(K2, "K2")[1]
+    x, y = _rays(K1inv, p1), _rays(K2inv, p2)
     if len(p1) == 4:
         return _poses(_solve(x, y, backend=backend))
     from .verify.fit import FitError, solve_many
@@ -205,7 +216,7 @@ def from_points(points1: Any, points2: Any, K1: Any, K2: Any = None, *, backend:
     for U, t, p, rms in found:
         a = 1.0 / (p @ x)
         b = ((U @ (x * a) + t[:, None]) * y).sum(axis=0) / (y * y).sum(axis=0)
-        _, tn, nn = from_paper(U, t, p)
+        _, tn, nn = _from_paper(U, t, p)
         out.append(Pose(U, t, nn, tn, U, p, Solution(U, t, p, a, b, float(rms))))
     return out
 

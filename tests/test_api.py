@@ -109,6 +109,23 @@ def test_batch_is_one_call_with_the_single_answers():
     assert len(empty) == 0
 
 
+@pytest.mark.parametrize("n", [3, 4, 5, 6])
+def test_the_c_batch_writes_every_byte_of_its_results(n):
+    """BatchResult hands out an uninitialised buffer to the C: every byte of
+    every result must be written, whatever the buffer held before."""
+    from snmotion import _native
+    from snmotion.api import _c_layout
+    xs, ys = zip(*(_data(n, kind, seed=k) for k, kind in enumerate(KINDS * 2)))
+    X, Y = np.ascontiguousarray(xs), np.ascontiguousarray(ys)
+    size = _c_layout(n)[0]
+    outs = []
+    for fill in (0x00, 0xAB, 0xFF):
+        raw = np.full(len(X) * size, fill, dtype=np.uint8)
+        assert _native.solve_batch(n, len(X), X, Y, raw) == 0
+        outs.append(raw.tobytes())
+    assert outs[0] == outs[1] == outs[2]
+
+
 @pytest.mark.parametrize("backend", ["c", "numpy", "reference"])
 def test_decompose_with_points_agrees_with_solve(backend):
     n = 3 if backend == "reference" else 4      # the reference is exact: (19) fails on rounded n = 4 data
@@ -190,7 +207,7 @@ def test_bad_input_to_decompose():
 # homography: pixels, intrinsics, OpenCV's conventions
 
 K1 = np.array([[800.0, 0.0, 320.0], [0.0, 780.0, 240.0], [0.0, 0.0, 1.0]])
-K2 = np.array([[650.0, 0.0, 300.0], [0.0, 660.0, 250.0], [0.0, 0.0, 1.0]])
+K2 = np.array([[650.0, 2.5, 300.0], [0.0, 660.0, 250.0], [0.0, 0.0, 1.0]])   # with a skew
 
 
 def _pixels_of(sc, K1, K2):
