@@ -1,5 +1,6 @@
-"""A low-overhead Python binding of the generated C solvers: cffi in API mode
-(a compiled CPython extension), for callers that solve one problem per call.
+"""A cffi binding of the generated C solvers, compiled at run time: a
+development convenience of a source checkout (the installed package calls
+the solvers through its compiled ``snmotion._native``; see snmotion/api.py).
 
 ``verify.cbackend`` (ctypes) is the simple, dependency-free binding the checks
 use; this one exists because per-call overhead, not the solver, dominates a
@@ -72,6 +73,11 @@ def module(n: int, flags: tuple = ("-O2",)):
     out = CACHE / digest
     so = next(out.glob(f"{name}*.so"), None) if out.exists() else None
     if so is None:
+        from .cbackend import CBackendError, _in_clone
+        try:
+            _in_clone()
+        except CBackendError as e:
+            raise CFastError(str(e)) from None
         tmp = CACHE / f"{digest}.{os.getpid()}.tmp"
         tmp.mkdir(parents=True, exist_ok=True)
         ffib = cffi.FFI()

@@ -1,7 +1,9 @@
-"""The lowest-overhead Python call of the generated C solver: a small CPython
-extension (verify/ext/snm_fastcall.c.in, METH_FASTCALL and the buffer
-protocol, no numpy C API), compiled on first use into build/ext-cache/ by
-the system compiler against the committed generated/c sources.
+"""A minimal CPython extension of one generated C solver (verify/ext/
+snm_fastcall.c.in, METH_FASTCALL and the buffer protocol, no numpy C API),
+compiled on first use into build/ext-cache/ by the system compiler against
+the committed generated/c sources: a development convenience of a source
+checkout, which the peer benchmark times against the other bindings (the
+installed package has snmotion._native, built with the wheel).
 
     from snmotion.verify import fastcall
     solve_into, width = fastcall.solver(3)
