@@ -14,8 +14,8 @@ From the data (x, y) to the candidates of (1), in the order of the paper:
     check    (40)       p^T x_i > 0 for every i (erratum_40_all_points)
 
 ``EXPRESSIONS`` names every SymPy expression used; the numeric functions below
-are ``sympy.lambdify`` of exactly those expressions (mpmath here; the code
-generation issue compiles the same objects to C and numpy).  Families (pure
+are ``sympy.lambdify`` of exactly those expressions (mpmath here; code
+generation compiles the same objects to C and numpy).  Families (pure
 rotation, case III) are reported, not enumerated.
 """
 from __future__ import annotations
@@ -72,11 +72,15 @@ class Chain:
 def run(X, Y, tol=mp.mpf(10) ** -30) -> Chain:
     """The chain on mpmath data at the current precision (the data must be
     sign-consistent and in general position; the checks only feed it such)."""
-    k = X.rows
     e = epsilon_i(X, Y)
     assert len(set(e)) == 1, "inconsistent signs"
-    eps = e[0]
-    L = projective_map(X, Y)
+    return run_from_L(X, Y, projective_map(X, Y), e[0], tol)
+
+
+def run_from_L(X, Y, L, eps, tol=mp.mpf(10) ** -30) -> Chain:
+    """The chain from a given map L with |det L| = 1 and det L of sign eps
+    (run passes the L of (2) with the sign rule; a check may pass -L)."""
+    k = X.rows
     E, Q = mp.eigsy(L.T * L)
     order = sorted(range(k), key=lambda j: E[j])
     sigma = [mp.sqrt(E[j]) for j in order]
@@ -107,6 +111,7 @@ def run(X, Y, tol=mp.mpf(10) ** -30) -> Chain:
         s = [(p.T * X[:, i])[0] for i in range(k + 1)]
         cands.append(Candidate(f"w = ({mp.nstr(w[0], 4)}, {mp.nstr(w[1], 4)})", U, t, p,
                                all(si > 0 for si in s), s[0] > 0))
+        cands[-1].u = u
     return Chain(case, eps, L, sigma, cands)
 
 

@@ -13,7 +13,7 @@ from mpmath import mp
 from . import data as D
 from .algebra import Gram
 from .reformulation import I, L
-from .reformulation import a, b, eps, lam, n, u, V, _zero
+from .reformulation import a, b, eps, lam, n, t, u, V, _zero
 from .registry import Tex, register
 from .translation import (CIRCLE, DELTA2_OF, DTILDE, ELLIPSE, EPS, G1, G2, KAPPA1, KAPPA2, V_OF_W, delta,
                           delta1, delta2, k1, k2, w1, w2)
@@ -70,11 +70,17 @@ def check_eq_36():
 
 
 @register("eq_37", "equation", "p = V^T a, u = V^T b, U = lambda L (I - u p^T / (lambda^n eps)), t = U u", SECTION,
-          (sp.Eq(p, V.T * a), sp.Eq(u, V.T * b), sp.Eq(U, U_FORMULA)),
-          derived_from=("eq_36",), methods=("mpmath 60 digits",))
+          (sp.Eq(p, V.T * a), sp.Eq(u, V.T * b), sp.Eq(U, U_FORMULA), sp.Eq(t, U * u)),
+          derived_from=("eq_15", "eq_36"), methods=("symbolic general n", "mpmath 60 digits"))
 def check_eq_37():
-    """Given only the truth's (a, b) and the data's L, V, lambda, eps, (37)
-    gives back the truth's p, U and t."""
+    """(37) inverts the substitutions (15): V^T (V p) = p and V^T (V u) = u with
+    V^T V = I; U (U^T t) = t with U U^T = I; U is (36).  Every n, matrix
+    symbols.  Second witness: given only the truth's (a, b) and the data's
+    L, V, lambda, eps, (37) gives back the truth's p, U and t."""
+    assert _zero(V.T * (V * p) - p, (V.T * V, I))
+    assert _zero(V.T * (V * u) - u, (V.T * V, I))
+    assert _zero(U * (U.T * t) - t, (U * U.T, I))
+    assert not _zero(V.T * (V * p) - p)                      # needs V orthogonal
     ds = D.consistent(kinds=("generic", "eps_minus", "case_I", "case_II"))
     with mp.workdps(D.WORK):
         for d in ds:
@@ -82,7 +88,7 @@ def check_eq_37():
             UU = d.L * d.lam * (mp.eye(d.n) - uu * pp.T / (d.lam ** d.n * d.eps))
             assert D.small(D.maxabs(UU - d.U)) and D.small(D.maxabs(UU * uu - d.t))
             assert D.small(D.maxabs(pp - d.p) / D.maxabs(d.p))
-    return f"(37) reproduces U, t, p on {D.describe(ds)}"
+    return f"p = V^T V p, u = V^T V u, t = U U^T t [symbolic general n]; (37) reproduces U, t, p on {D.describe(ds)}"
 
 
 def _solve35(kk1, kk2):
@@ -113,8 +119,9 @@ def check_case_I():
 
 
 @register("eq_38", "equation", "a = psi (eps delta^-n - 1)(1, 0, ..., 0), b = psi (1, 0, ..., 0)", SECTION,
-          (sp.Eq(a, sp.Symbol("psi") * (eps * delta ** (-n) - 1) * sp.Matrix([1, 0, 0])),
-           sp.Eq(b, sp.Symbol("psi") * sp.Matrix([1, 0, 0]))),
+          (sp.Eq(a, sp.Symbol("psi") * (eps * delta ** (-n) - 1) * sp.Matrix([1, 0, sp.Symbol(r"\vdots"), 0]),
+                 evaluate=False),
+           sp.Eq(b, sp.Symbol("psi") * sp.Matrix([1, 0, sp.Symbol(r"\vdots"), 0]), evaluate=False)),
           derived_from=("case_I", "eq_23", "eq_24"), methods=("symbolic",))
 def check_eq_38():
     """In case I, kappa_1 = 1 means delta_2 = delta, so delta_1 = delta^(1-n) by
@@ -126,9 +133,17 @@ def check_eq_38():
 
 
 @register("eq_39", "equation", "p = V^T a", SECTION, sp.Eq(p, V.T * a), derived_from=("eq_15", "eq_38"),
-          methods=("mpmath 60 digits",))
+          methods=("symbolic general n", "mpmath 60 digits"))
 def check_eq_39():
-    """On case-I instances the truth's p is V^T a for a of (38) with one psi."""
+    """a = V p gives p = V^T a (V^T V = I, every n), and with (38)
+    p = psi (eps delta^-n - 1) V^T e_1: the two psi give p and -p.  Second
+    witness: on case-I instances the truth's p is V^T a for a of (38) with
+    exactly one psi."""
+    assert _zero(V.T * (V * p) - p, (V.T * V, I))
+    ps = sp.Symbol("psi")
+    e1 = sp.MatrixSymbol("e_1", n, 1)
+    pa = V.T * (ps * (eps * delta ** (-n) - 1) * e1)
+    assert _zero(pa.subs(ps, -1) + pa.subs(ps, 1))
     with mp.workdps(D.WORK):
         for k in (3, 4, 5, 6):
             for s in (0, 1):
@@ -138,7 +153,7 @@ def check_eq_39():
                 hits = [psi for psi in (1, -1)
                         if D.small(D.maxabs(e1 * (psi * (d.eps * dl ** (-k) - 1)) - d.p) / D.maxabs(d.p))]
                 assert len(hits) == 1
-    return "truth p = V^T a(psi) for exactly one psi on 8 case-I instances"
+    return "p = V^T V p; p(-psi) = -p(psi) [symbolic general n]; truth p = V^T a(psi) for exactly one psi on 8 case-I instances"
 
 
 @register("eq_40", "equation", "p^T x_1 > 0", SECTION, Tex(r"p^T x_1 > 0"),
@@ -408,7 +423,9 @@ def check_cases_complete():
 
 @register("claim_pairwise_negations", "claim",
           "the four candidates are pairwise negations (p, u) -> (-p, -u); U is unchanged, t and p change sign",
-          SECTION, sp.Eq(U_FORMULA.subs({u: -u, p: -p}), U_FORMULA), derived_from=("eq_37", "eq_50"),
+          SECTION, Tex(r"\lambda L\left(I - \frac{(-u)(-p)^T}{\lambda^n\varepsilon}\right) = "
+                       r"\lambda L\left(I - \frac{u p^T}{\lambda^n\varepsilon}\right)"),
+          derived_from=("eq_37", "eq_50"),
           methods=("symbolic general n",))
 def check_pairwise_negations():
     Um = lam * L * (I - (-u) * (-p).T / (lam ** n * eps))
@@ -417,3 +434,89 @@ def check_pairwise_negations():
         neg = (-s[0], -s[1])
         assert neg in SIGNS
     return "U(-u, -p) = U(u, p) [every n]; S and -S pair up the four candidates"
+
+
+@register("claim_37_converse", "claim",
+          "the exact converse the solver relies on: a solution (a, b) of (14), through (37), solves (1) iff "
+          "p^T x_i > 0 for every i; U in SO(n), (1)(ii) with alpha_i = 1/p^T x_i and (1)(i) with "
+          "beta_i = lambda alpha_i mu_i > 0 then follow (L x_i = mu_i y_i, mu_i > 0)", SECTION,
+          Tex(r"(14) \wedge (37) \implies \left[(1) \iff p^T x_i > 0\ \forall i\right]"),
+          derived_from=("eq_10", "eq_12", "eq_14", "eq_36", "eq_37", "lemma_3"),
+          methods=("symbolic general n",))
+def check_37_converse():
+    """Every n.  N = I + u p^T, N^-1 = I - u p^T/(1 + p.u) (rank-one algebra).
+    (14)(i) through V is lambda^2 L^T L = N^T N (eq_10), so U = lambda L N^-1
+    has U^T U = N^-T N^T N N^-1 = I (matrix symbols with these
+    substitutions).  det U = lambda^n det L / (1 + p.u) = lambda^n eps /
+    (lambda^n eps) = 1 by (14)(ii) (det lemma).  With alpha = 1/p^T x:
+    p^T alpha x = 1, and U alpha x + t - lambda L alpha x = U u (1 - p^T alpha x)
+    = 0 (t = U u, U N = lambda L), so beta = lambda alpha mu, positive iff alpha
+    is.  Conversely a solution of (1) has alpha_i = 1/p^T x_i > 0."""
+    g = Gram(["u", "p"])
+    Uu, Pp = g.vec("u"), g.vec("p")
+    s_ = 1 + g.dot("p", "u")
+    Nm = g.eye() + g.outer(Uu, Pp)
+    Ni = g.eye() - g.outer(Uu, Pp).scale(1 / s_)
+    assert (Nm * Ni - g.eye()).is_zero() and (Ni * Nm - g.eye()).is_zero()
+    Ns, Nis = sp.MatrixSymbol("N", n, n), sp.MatrixSymbol("N_inv", n, n)
+    Um = lam * L * Nis
+    e = sp.expand(Um.T * Um).subs(L.T * L, Ns.T * Ns / lam ** 2)
+    e = sp.expand(e).subs(Ns * Nis, I)
+    e = sp.expand(e).subs(Nis.T * Ns.T, I)
+    assert e == I, e                                                     # U^T U = I
+    pu, dL = sp.Symbol("p^T u", real=True), sp.Symbol("det_L", real=True)
+    det_Ni = 1 - pu / (1 + pu)                                           # det(I + a b^T) = 1 + b^T a
+    assert sp.simplify(det_Ni - 1 / (1 + pu)) == 0
+    detU = (lam ** n * dL * det_Ni).subs(dL, eps).subs(pu, lam ** n * eps - 1)   # det L = eps, (14)(ii)
+    assert sp.simplify(detU) == 1
+    xx = sp.MatrixSymbol("x", n, 1)
+    al = sp.Symbol("alpha", real=True, nonzero=True)
+    Us = sp.MatrixSymbol("U", n, n)
+    resid = Us * xx * al + Us * u - Us * (I + u * p.T) * xx * al         # U alpha x + t - U N alpha x
+    assert sp.expand(resid - Us * u * (sp.Identity(1) - al * p.T * xx)) == sp.ZeroMatrix(n, 1)
+    mu = sp.Symbol("mu", positive=True)
+    alp = sp.Symbol("alpha", positive=True)
+    assert (lam * alp * mu).is_positive and (lam * (-alp) * mu).is_negative
+    return ("N N^-1 = I; U^T U = I; det U = 1; U alpha x + t = lambda L alpha x when p^T alpha x = 1; "
+            "beta = lambda alpha mu > 0 iff alpha > 0 [symbolic general n]")
+
+
+@register("claim_eigenbasis_choice", "claim",
+          "the eigenbasis V of (15), (19), (23) is not unique whenever eigenvalues repeat; the candidates of "
+          "cases I, II, VI do not depend on the choice (delta_1, delta_2 simple there, their sign absorbed by "
+          "psi and S); only in case III (and pure rotation) does the choice matter", SECTION,
+          Tex(r"u = w_1 e_1 + w_2 e_2,\ p = g_1 w_1 e_1 + g_2 w_2 e_2:\ "
+              r"e_1 \mapsto -e_1 \equiv S = \operatorname{diag}(-1, 1)"),
+          derived_from=("eq_23", "eq_37", "eq_50", "case_I", "case_VI", "erratum_43_case_III_family"),
+          methods=("symbolic general n",))
+def check_eigenbasis_choice():
+    """Every n.  The candidates are u = w_1 e_1 + w_2 e_2, p = g_1 w_1 e_1 +
+    g_2 w_2 e_2 (e_k = V^T e_k) and U, t of (37), functions of (u, p) only.
+    The eigenvectors of the middle eigenvalue never enter (eq_23).  In case
+    VI, kappa_1 < 1 < kappa_2 means delta_1 < delta < delta_2: delta_1,
+    delta_2 are simple, e_1, e_2 unique up to sign, and e_1 -> -e_1 gives the
+    candidate of S = diag(-1, 1) w (likewise e_2), so the set of four is the
+    same.  In case I kappa_1 = 1 < kappa_2 gives delta_1 < delta = delta_2:
+    e_1 is unique up to the sign psi, and e_2 (any unit vector of the
+    (n-1)-dimensional eigenspace) has coefficient w_2 = 0.  In case III every
+    V diagonalises (erratum_43_case_III_family)."""
+    g1_, g2_ = sp.symbols("g_1 g_2", real=True)
+    W1, W2 = sp.symbols("w_1 w_2", real=True)
+    g = Gram(["e1", "e2"], {("e1", "e1"): 1, ("e2", "e2"): 1, ("e1", "e2"): 0})
+    E1, E2 = g.vec("e1"), g.vec("e2")
+
+    def cand(w_1, w_2, f1, f2):
+        return f1 * w_1 + f2 * w_2, f1 * (g1_ * w_1) + f2 * (g2_ * w_2)
+    for flip in ((-1, 1), (1, -1)):
+        u1, p1 = cand(W1, W2, E1 * flip[0], E2 * flip[1])
+        u2, p2 = cand(flip[0] * W1, flip[1] * W2, E1, E2)
+        assert (u1 - u2).is_zero() and (p1 - p2).is_zero()
+    uI, pI = cand(sp.Symbol("psi"), 0, E1, E2 * sp.Symbol("c"))     # case I: any e_2 in its eigenspace
+    assert "e2" not in uI.simplified() and "e2" not in pI.simplified()
+    assert set(sp.solve(sp.Eq(KAPPA1, 1), delta2)) == {delta}             # kappa_1 = 1 iff delta_2 = delta
+    # kappa_1 - 1 has the sign of delta - delta_2, kappa_2 - 1 that of delta - delta_1 (positive factors)
+    for kap, dk in ((KAPPA1, delta2), (KAPPA2, delta1)):
+        assert sp.simplify(kap - 1 - (delta - dk) * ((delta + dk) / dk ** 2)) == 0
+        assert ((delta + dk) / dk ** 2).is_positive
+    return ("e_k -> -e_k is the sign matrix S; in case I e_2 has coefficient 0; kappa_1 < 1 < kappa_2 makes "
+            "delta_1, delta_2 simple [symbolic general n]")

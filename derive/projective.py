@@ -6,12 +6,19 @@ proof here is:
 
   step 1  (U + t p^T)(alpha_i x_i) = U alpha_i x_i + t = beta_i y_i      [(1)(i),(ii)]
   step 2  M = U + t p^T = U (I + u p^T) has det M = 1 + p^T u            [(12)]
-  step 3  M is non-singular: otherwise every beta_i y_i = M alpha_i x_i
-          lies in the hyperplane im M, and no n of the y_i span R^n,
-          against (1)
+  step 3  M is non-singular: Y_i D_beta = M X_i D_alpha (the columns
+          beta_j y_j = M alpha_j x_j, j != i) gives det Y_i prod beta_j =
+          det M det X_i prod alpha_j, so det M = 0 would make every n of the
+          y_i dependent, against (1)
   step 4  so M is a non-singular map with M x_i in [y_i]; by the
           uniqueness in (2), M = lambda L, and lambda is unique since
-          L x_1 != 0.  Hence lambda L alpha_i x_i = beta_i y_i.
+          L x_1 != 0; with L x_i = mu_i y_i, mu_i > 0 (the sign rule),
+          lambda mu_i alpha_i = beta_i gives lambda > 0.
+          Hence lambda L alpha_i x_i = beta_i y_i.
+
+``columns_det_identity`` is the determinant identity behind step 3, (5),
+(6) and the general position of the new points, proved for every n with
+matrix symbols (det is multiplicative, det(c A) = c^n det A).
 """
 from __future__ import annotations
 
@@ -95,13 +102,39 @@ def _map_system(xs, ys):
     return sp.Matrix(rows)
 
 
+def columns_det_identity():
+    """For every n: if Y D_beta = M X D_alpha (columns beta_j y_j = M alpha_j x_j)
+    with D_alpha, D_beta diagonal and positive, then
+        det X det Y = det M (det X)^2 det D_alpha / det D_beta,
+    whose sign is sgn det M whenever det X != 0.  Returns the simplified
+    sign (a SymPy expression in the symbol det M)."""
+    X = sp.MatrixSymbol("X", n, n)
+    M = sp.MatrixSymbol("M", n, n)
+    Da = sp.MatrixSymbol("D_alpha", n, n)
+    Db = sp.MatrixSymbol("D_beta", n, n)
+    Ymat = M * X * Da * Db.I
+    dA, dB = sp.symbols("det_D_alpha det_D_beta", positive=True)
+    dX = sp.Symbol("det_X", real=True, nonzero=True)
+    dM = sp.Symbol("det_M", real=True)
+    sub = {sp.det(Da): dA, sp.Determinant(Db.I): 1 / dB, sp.det(Db.I): 1 / dB, sp.det(X): dX, sp.det(M): dM}
+    dY = sp.det(Ymat).subs(sub)
+    assert sp.simplify(dY - dM * dX * dA / dB) == 0, dY
+    prod = sp.expand(dX * dY)
+    assert sp.simplify(prod - dM * dX ** 2 * dA / dB) == 0
+    sgn = sp.simplify(sp.sign(prod))
+    assert sgn == sp.sign(dM), sgn
+    return dM, dY, sgn
+
+
 # --------------------------------------------------------------------------
 # (1)
 # --------------------------------------------------------------------------
 
 @register("eq_1", "equation", "problem (1): U a_i x_i + t = b_i y_i, p^T a_i x_i = 1, a_i, b_i > 0, U in SO(n)",
           SECTION, (sp.Eq(U * x_i * alpha_i + t, beta_i * y_i), sp.Eq((p.T * x_i * alpha_i)[0, 0], 1)),
-          methods=("mpmath 60 digits",))
+          methods=("mpmath 60 digits",),
+          numeric_why="(1) is the definition of the problem; the data check only confirms that the seeded "
+                      "scenes every data check uses are instances of it")
 def check_eq_1():
     """The seeded scenes used by every data check satisfy (1) (they are built
     from a motion, not from a solver), with x_i and y_i in general position."""
@@ -117,14 +150,51 @@ def check_eq_1():
     return f"(1) holds for the ground truth of {D.describe(ds)}"
 
 
+@register("claim_isometry_proper", "claim",
+          "(1) asks det U = 1 although the paper moves the plane by an 'isometry': no loss, since an improper "
+          "isometry agrees on pi_x with a proper one (compose with the reflection in pi_x)", SECTION,
+          Tex(r"R z = z - 2\,\frac{p^T z - 1}{p^T p}\,p:\ R|_{\pi_x} = \mathrm{id},\ "
+              r"\det\left(I - 2\frac{p p^T}{p^T p}\right) = -1"),
+          derived_from=("eq_1", "eq_12"), methods=("symbolic general n",))
+def check_isometry_proper():
+    """The reflection R in pi_x = {p^T z = 1} fixes every point of pi_x (rank-one
+    algebra, every n) and its linear part I - 2 p p^T/|p|^2 has determinant
+    1 - 2 = -1 (eq_12); so for an isometry S = (U', t') with det U' = -1,
+    S o R has linear part U' (I - 2 p p^T/|p|^2) of determinant 1 and moves
+    every point of the plane as S does."""
+    from .algebra import Gram
+    g = Gram(["p", "z"], {("p", "z"): 1})
+    P, Z = g.vec("p"), g.vec("z")
+    Rz = Z - P * (2 * (g.dot("p", "z") - 1) / g.dot("p", "p"))
+    assert (Rz - Z).is_zero()
+    g2 = Gram(["p", "z"])
+    P2, Z2 = g2.vec("p"), g2.vec("z")
+    assert not (Z2 - P2 * (2 * (g2.dot("p", "z") - 1) / g2.dot("p", "p")) - Z2).is_zero()   # off the plane it moves
+    pp = sp.Symbol("pp", positive=True)
+    assert sp.simplify(1 + (-2 / pp) * pp) == -1                       # det(I + a b^T) = 1 + b^T a, a = -2p/|p|^2
+    assert (-1) * (-1) == 1
+    return "R fixes pi_x, det of its linear part -1, det U'(I - 2pp^T/|p|^2) = 1 [symbolic general n]"
+
+
 @register("claim_general_position_preserved", "claim",
           "the new points beta_i y_i are in general position when the old ones are",
           SECTION, Tex(r"\det Y_{\hat i} = \det(U + t p^T)\,\det X_{\hat i} \prod_{j \ne i} \alpha_j / \beta_j"),
-          derived_from=("eq_1", "eq_12"), methods=("mpmath 60 digits",))
+          derived_from=("eq_1", "eq_12"), methods=("symbolic general n", "mpmath 60 digits"))
 def check_general_position_preserved():
     """Y_i D_beta = (U + t p^T) X_i D_alpha, so det Y_i = det(U + t p^T) det X_i
-    prod alpha_j / beta_j, and det(U + t p^T) = 1 + p^T u != 0 (the moved eye
-    is not on the plane)."""
+    prod alpha_j / beta_j (columns_det_identity, every n), and
+    det(U + t p^T) = 1 + p^T u (eq_12) is non-zero because pi_y does not
+    contain the origin: z = U x + t with p^T x = 1 satisfies
+    (U p)^T z = 1 + p^T u (U^T U = I), so 0 in pi_y iff 1 + p^T u = 0.
+    Second witness: the identity on seeded instances."""
+    dM, dY, _ = columns_det_identity()
+    assert dY.has(dM) and sp.diff(dY, dM) != 0              # det Y_i = 0 iff det M = 0 (det X_i != 0)
+    xx = sp.MatrixSymbol("x", n, 1)
+    z = U * xx + t
+    lhs = sp.expand((U * p).T * z)
+    want = sp.expand(p.T * xx + p.T * U.T * t)
+    assert sp.simplify(sp.expand(lhs.subs(U.T * U, sp.Identity(n))) - want) == sp.ZeroMatrix(1, 1) or \
+        sp.expand(lhs.subs(U.T * U, sp.Identity(n)) - want) == sp.ZeroMatrix(1, 1)
     ds = D.consistent()
     with mp.workdps(D.WORK):
         for d in ds:
@@ -137,7 +207,8 @@ def check_general_position_preserved():
                 Yi = mp.matrix([[d.Y[r, j] for j in keep] for r in range(d.n)])
                 ratio = mp.fprod(d.alpha[j] / d.beta[j] for j in keep)
                 assert D.small((mp.det(Yi) - dM * mp.det(Xi) * ratio) / mp.det(Yi))
-    return f"det identity and det(U + t p^T) = 1 + p^T u != 0 on {D.describe(ds)}"
+    return ("det Y_i = det M det X_i prod alpha/beta [symbolic general n]; (Up)^T (Ux + t) = p^T x + p^T u, "
+            f"so 0 not in pi_y iff 1 + p^T u != 0; numeric witness on {D.describe(ds)}")
 
 
 # --------------------------------------------------------------------------
@@ -150,7 +221,10 @@ def check_general_position_preserved():
           SECTION, sp.Eq(L, sp.Symbol("mu") * sp.MatrixSymbol("Y", n, n)
                          * sp.MatrixSymbol(r"\operatorname{diag}(d_j/c_j)", n, n)
                          * sp.MatrixSymbol("X", n, n) ** -1),
-          derived_from=("eq_1",), methods=("exact rational",))
+          derived_from=("eq_1",), methods=("exact rational",),
+          numeric_why="(2) is the fundamental theorem of projective geometry (cited by the paper, [1]), an "
+                      "existence and uniqueness statement; the exact null-space dimensions on random "
+                      "rational data are a witness of it, not a proof")
 def check_eq_2():
     """On random rational data in general position, for n = 3..6: the
     linear system L x_i = mu_i y_i (i = 1..n+1) has a 1-dimensional null
@@ -207,8 +281,12 @@ def lemma_step_2():
 
 
 def lemma_step_3():
-    """If 1 + p^T u = 0 the map M = U (I + u p^T) is singular and every n of
-    the images y_i = M x_i are dependent: exact rational check, n = 3..6."""
+    """If det M = 0 every n of the y_i are dependent: det Y_i prod beta_j =
+    det M det X_i prod alpha_j (columns_det_identity, every n).  Second
+    witness: with 1 + p^T u = 0 (exact rationals, n = 3..6) every n x n minor
+    of the images vanishes."""
+    dM, dY, _ = columns_det_identity()
+    assert sp.simplify(dY.subs(dM, 0)) == 0
     rng = random.Random("derive:lemma_3")
     for k in (3, 4, 5, 6):
         Ur = _rational_rotation(rng, k)
@@ -225,12 +303,20 @@ def lemma_step_3():
         ys = [M * _rational_vec(rng, k) for _ in range(k + 1)]
         for i in range(k + 1):
             assert sp.Matrix.hstack(*[ys[j] for j in range(k + 1) if j != i]).det() == 0
-    return "step 3: det M = 0 forces every n x n minor of the y_i to vanish [exact rational n = 3..6]"
+    return ("step 3: det Y_i = det M det X_i prod alpha/beta, so det M = 0 forces every n x n minor of the y_i "
+            "to vanish [symbolic general n; exact rational n = 3..6]")
 
 
 def lemma_step_4():
-    """M = U + t p^T equals lambda L with lambda > 0 for the L of (2) with the
-    sign rule, on consistent instances (uniqueness in (2))."""
+    """By the uniqueness in (2), M = lambda L; then M alpha_i x_i = beta_i y_i and
+    L x_i = mu_i y_i (mu_i > 0, the sign rule) give lambda mu_i alpha_i = beta_i,
+    so lambda = beta_i / (mu_i alpha_i) > 0 (symbolic, positive symbols).
+    Second witness: on consistent instances M = lambda L with lambda > 0."""
+    mu = sp.Symbol("mu_i", positive=True)
+    lam_sol = sp.solve(sp.Eq(lam * mu * alpha_i, beta_i), lam)
+    assert len(lam_sol) == 1 and lam_sol[0].is_positive
+    lam_free = sp.Symbol("lambda", real=True)
+    assert sp.solve(sp.Eq(lam_free * mu * alpha_i, beta_i), lam_free)[0].is_positive
     ds = D.consistent()
     with mp.workdps(D.WORK):
         for d in ds:
@@ -239,7 +325,8 @@ def lemma_step_4():
             for i in range(d.n + 1):
                 xi, yi = d.X[:, i], d.Y[:, i]
                 assert D.small(D.maxabs(d.L * xi * (d.lam * d.alpha[i]) - yi * d.beta[i]))
-    return f"step 4: U + t p^T = lambda L, lambda > 0, lambda L alpha_i x_i = beta_i y_i [mpmath, {D.describe(ds)}]"
+    return ("step 4: lambda mu_i alpha_i = beta_i forces lambda > 0 [symbolic]; U + t p^T = lambda L, "
+            f"lambda L alpha_i x_i = beta_i y_i [mpmath, {D.describe(ds)}]")
 
 
 LEMMA_STEPS = (lemma_step_1, lemma_step_2, lemma_step_3, lemma_step_4)

@@ -7,7 +7,7 @@ import sympy as sp
 from mpmath import mp
 
 from . import data as D
-from .projective import L, U, _rational_vec, lam, n, p, t
+from .projective import L, U, _rational_vec, columns_det_identity, lam, n, p, t
 from .registry import Tex, register
 
 SECTION = "4-15: reformulation"
@@ -39,7 +39,9 @@ def _minor(M, i):
 
 @register("eq_4", "equation", "eps_i = sgn(det(x_1..^x_i..x_{n+1}) det(y_1..^y_i..y_{n+1}))", SECTION,
           Tex(r"\varepsilon_i = \operatorname{sgn}\left(\det X_{\hat i}\,\det Y_{\hat i}\right)"),
-          derived_from=("eq_1",), methods=("exact rational",))
+          derived_from=("eq_1",), methods=("exact rational",),
+          numeric_why="(4) defines eps_i; the check is a witness of the Cramer's-rule sign relation that "
+                      "makes the definition useful, sgn(d_j/c_j) = eps_j eps_(n+1)")
 def check_eq_4():
     """eps_i is what fixes the signs of the ratios of (2): with x_{n+1} = X c,
     y_{n+1} = Y d, Cramer's rule gives sgn(d_j / c_j) = eps_j eps_{n+1}.
@@ -63,12 +65,17 @@ def check_eq_4():
 
 @register("eq_5", "equation", "necessary condition: eps_i = eps for all i", SECTION,
           sp.Eq(sp.Symbol("epsilon_i"), eps), derived_from=("eq_4", "lemma_3"),
-          methods=("exact rational", "mpmath 60 digits"))
+          methods=("symbolic general n", "mpmath 60 digits"))
 def check_eq_5():
-    """Necessity: by eq_4, (5) is equivalent to all mu_i of (2) having one
-    sign, which lemma (3) with alpha_i, beta_i, lambda > 0 requires.  On
-    consistent instances eps_i is constant; negating one y_i (a data set with
-    no solution) breaks it."""
+    """Necessity, for every n: by the lemma the columns satisfy
+    Y_i D_beta = (lambda L) X_i D_alpha with D_alpha, D_beta positive diagonal
+    (j != i), so det X_i det Y_i = det(lambda L) (det X_i)^2 prod alpha_j/beta_j
+    and eps_i = sgn det(lambda L) for every i (columns_det_identity): the
+    right side does not depend on i.  Second witness: eps_i constant on
+    consistent instances; negating one y_i (a data set with no solution)
+    breaks it."""
+    dM, dY, sgn = columns_det_identity()
+    assert not sgn.free_symbols - {dM}                          # nothing in it depends on i
     ds = D.consistent()
     from .projective import epsilon_i
     with mp.workdps(D.WORK):
@@ -78,14 +85,20 @@ def check_eq_5():
             Y2 = d.Y.copy()
             Y2[:, 0] = -Y2[:, 0]
             assert len(set(epsilon_i(d.X, Y2))) == 2
-    return f"eps_i constant on {D.describe(ds)}, and not after negating y_1"
+    return (f"eps_i = sgn det(lambda L) for every i [symbolic general n]; eps_i constant on {D.describe(ds)}, "
+            "and not after negating y_1")
 
 
 @register("eq_6", "equation", "sgn(det lambda L) = eps", SECTION,
           sp.Eq(sp.sign(sp.Determinant(lam * L)), eps), derived_from=("lemma_3", "eq_4", "eq_5"),
-          methods=("mpmath 60 digits",))
+          methods=("symbolic general n", "mpmath 60 digits"))
 def check_eq_6():
-    """lambda L X_i D_alpha = Y_i D_beta gives sgn det(lambda L) sgn det X_i = sgn det Y_i."""
+    """lambda L X_i D_alpha = Y_i D_beta gives eps_i = sgn det(lambda L)
+    (columns_det_identity, every n) and eps_i = eps by (5); det(lambda L) =
+    lambda^n det L (SymPy, every n).  Second witness: on instances."""
+    dM, _, sgn = columns_det_identity()
+    assert sgn == sp.sign(dM)
+    assert sp.simplify(sp.det(lam * L) - lam ** n * sp.det(L)) == 0
     ds = D.consistent()
     with mp.workdps(D.WORK):
         for d in ds:
@@ -93,21 +106,39 @@ def check_eq_6():
             for i in range(d.n + 1):
                 assert s * mp.sign(mp.det(_minor(d.X, i))) == mp.sign(mp.det(_minor(d.Y, i)))
             assert s == d.eps
-    return f"sgn det(lambda L) = eps on {D.describe(ds)}"
+    return (f"sgn(det X_i det Y_i) = sgn det(lambda L), det(lambda L) = lambda^n det L [symbolic general n]; "
+            f"sgn det(lambda L) = eps on {D.describe(ds)}")
 
 
 @register("eq_7", "equation", "without loss of generality lambda > 0 and det L = eps", SECTION,
-          (sp.Gt(lam, 0), sp.Eq(sp.Determinant(L), eps)), derived_from=("eq_6",),
-          methods=("mpmath 60 digits",))
+          (sp.Gt(lam, 0, evaluate=False), sp.Eq(sp.Determinant(L), eps)), derived_from=("eq_6", "lemma_3"),
+          methods=("symbolic", "mpmath 60 digits"))
 def check_eq_7():
-    """With the sign rule of erratum_7_sign_of_L (L x_i a positive multiple
-    of y_i), lambda > 0 and det L = eps on every consistent instance, for odd
-    and even n."""
+    """(2) leaves the pair +-L; the lemma's lambda for -L is -lambda
+    ((-lambda)(-L) = lambda L) and lambda != 0 (lambda L = U + t p^T is
+    non-singular), so exactly one sign of L has lambda > 0.  For it, (6) reads
+    sgn(lambda^n det L) = sgn det L = eps, and |det L| = 1 leaves det L = eps
+    (symbolic, every n).  Which sign that is cannot be read from lambda,
+    unknown at (7): see erratum_7_sign_of_L.  Second witness: with the sign
+    rule, lambda > 0 and det L = eps on every consistent instance, odd and
+    even n."""
+    lr = sp.Symbol("lambda", real=True, nonzero=True)
+    Lm = sp.MatrixSymbol("L", n, n)
+    assert sp.expand((-lr) * (-Lm) - lr * Lm) == sp.ZeroMatrix(n, n) or sp.simplify((-lr) * (-Lm) - lr * Lm) == 0
+    assert sum(1 for cand in (lr, -lr) if cand.subs(lr, 2).is_positive) == 1 and \
+        sum(1 for cand in (lr, -lr) if cand.subs(lr, -3).is_positive) == 1
+    dL = sp.Symbol("det_L", real=True)
+    lp = sp.Symbol("lambda", positive=True)
+    assert sp.sign(lp ** n * dL) == sp.sign(dL)
+    assert set(sp.solve(sp.Eq(sp.Abs(dL), 1), dL)) == {-1, 1}
+    for e in (1, -1):
+        assert [v for v in (-1, 1) if sp.sign(v) == e] == [e]        # det L in {+-1} with sgn det L = eps
     ds = D.consistent()
     with mp.workdps(D.WORK):
         for d in ds:
             assert d.lam > 0 and D.small(mp.det(d.L) - d.eps)
-    return f"lambda > 0 and det L = eps on {D.describe(ds)}"
+    return (f"one sign of +-L has lambda > 0; then sgn det L = eps and |det L| = 1 give det L = eps [symbolic]; "
+            f"lambda > 0 and det L = eps on {D.describe(ds)}")
 
 
 @register("eq_8", "equation", "lambda L = U + t p^T = U (I + u p^T), u = U^T t", SECTION,
@@ -142,8 +173,13 @@ def check_eq_10():
     return "substitution p = V^T a, u = V^T b into (9), V orthogonal"
 
 
+EQ11 = sp.Eq(lam ** 2 * Dm, (I + a * b.T) * (I + b * a.T))
+EQ13 = sp.Eq(lam ** n * eps, 1 + (a.T * b)[0, 0])
+EQ14 = (sp.Eq((I + a * b.T) * (I + b * a.T), lam ** 2 * Dm), sp.Eq(1 + (a.T * b)[0, 0], lam ** n * eps))
+
+
 @register("eq_11", "equation", "lambda^2 D = (I + a b^T)(I + b a^T)", SECTION,
-          sp.Eq(lam ** 2 * Dm, (I + a * b.T) * (I + b * a.T)), derived_from=("eq_10",),
+          EQ11, derived_from=("eq_10",),
           methods=("symbolic general n", "mpmath 60 digits"))
 def check_eq_11():
     """V (V^T M V) V^T = M for every n; and on instances the truth's a, b
@@ -193,7 +229,7 @@ def check_eq_12():
 
 
 @register("eq_13", "equation", "lambda^n eps = 1 + a^T b", SECTION,
-          sp.Eq(lam ** n * eps, 1 + (a.T * b)[0, 0]), derived_from=("eq_7", "eq_8", "eq_12"),
+          EQ13, derived_from=("eq_7", "eq_8", "eq_12"),
           methods=("symbolic n = 2..6", "mpmath 60 digits"))
 def check_eq_13():
     """det(lambda L) = lambda^n eps by (7), and det(U V^T (I + b a^T) V) =
@@ -214,23 +250,31 @@ def check_eq_13():
 
 
 @register("eq_14", "equation", "the system (I + a b^T)(I + b a^T) = lambda^2 D, 1 + a^T b = lambda^n eps", SECTION,
-          (sp.Eq((I + a * b.T) * (I + b * a.T), lam ** 2 * Dm), sp.Eq(1 + (a.T * b)[0, 0], lam ** n * eps)),
-          derived_from=("eq_11", "eq_13"), methods=("mpmath 60 digits",))
+          EQ14, derived_from=("eq_11", "eq_13"), methods=("symbolic general n", "mpmath 60 digits"))
 def check_eq_14():
-    """Every solution of (1) solves (14): the truth's (a, b) of each instance does."""
+    """Every solution of (1) solves (14): (14)(i) is (11) and (14)(ii) is (13),
+    each with its sides exchanged (the two sides compared as SymPy matrix and
+    scalar expressions, every n), so (14) follows from the entries proved
+    before.  Second witness: the truth's (a, b) of each instance solves it."""
+    for e14, prior in zip(EQ14, (EQ11, EQ13)):
+        for x, y in ((e14.lhs, prior.rhs), (e14.rhs, prior.lhs)):
+            diff = sp.expand(x - y)
+            assert x.dummy_eq(y) or diff == 0 or diff == sp.ZeroMatrix(*getattr(x, "shape", (1, 1))), (x, y)
     ds = D.consistent(kinds=("generic", "eps_minus", "case_I", "case_II"))
     with mp.workdps(D.WORK):
         for d in ds:
             Dd = mp.diag([s ** 2 for s in d.sigma])
             assert D.small(D.maxabs((mp.eye(d.n) + d.a * d.b.T) * (mp.eye(d.n) + d.b * d.a.T) - Dd * d.lam ** 2))
             assert D.small(1 + (d.a.T * d.b)[0] - d.lam ** d.n * d.eps)
-    return f"(14) on {D.describe(ds)}"
+    return f"(14) = (11) and (13) with sides exchanged [symbolic general n]; (14) on {D.describe(ds)}"
 
 
 @register("eq_15", "equation", "the substitutions: lambda L = U(I + u p^T), eps of (4), det L = eps, "
           "L^T L = V^T D V, a = V p, b = V u", SECTION,
           (sp.Eq(lam * L, U * (I + u * p.T)), sp.Eq(L.T * L, V.T * Dm * V), sp.Eq(a, V * p), sp.Eq(b, V * u)),
-          derived_from=("eq_4", "eq_7", "eq_8", "eq_10"), methods=("mpmath 60 digits",))
+          derived_from=("eq_4", "eq_7", "eq_8", "eq_10"), methods=("mpmath 60 digits",),
+          numeric_why="(15) collects the definitions of the substitutions (each proved where it is made: eq_4, "
+                      "eq_7, eq_8, eq_10); the check confirms them together on data")
 def check_eq_15():
     """All substitutions at once, and back: p = V^T a, u = V^T b, t = U u."""
     ds = D.consistent()

@@ -8,6 +8,17 @@ check itself: a function that returns a line of evidence or raises
 AssertionError with what failed.  Checks prove: symbolic identities wherever
 SymPy carries them, otherwise exact rationals or mpmath at 60 digits on
 consistent instances from ``verify.instances``.
+
+A statement is a relation, never a truth value: an ``Eq`` that SymPy would
+evaluate to ``True``/``False`` must be built with ``evaluate=False`` (or given
+as :class:`Tex`); registering a bare boolean is an error.  An entry whose
+check rests on numbers alone (``NUMERIC_METHODS``) says why in ``numeric_why``.
+
+An erratum's check is built from a function ``prop(form)`` that asserts the
+paper's statement in the given form (``"corrected"`` or ``"printed"``) on the
+counterexample data: the registered check requires the corrected form to pass
+and the printed form to fail (``Erratum.prop`` is kept, so tests can feed the
+printed form directly).
 """
 from __future__ import annotations
 
@@ -18,7 +29,7 @@ from typing import Callable
 import sympy as sp
 
 __all__ = ["Tex", "Entry", "Erratum", "register", "erratum", "REGISTRY", "METHODS", "KINDS", "run_check",
-           "CheckResult"]
+           "CheckResult", "NUMERIC_METHODS", "is_bare_boolean", "refute"]
 
 METHODS = {
     "symbolic general n": "a SymPy identity valid for every n (matrix symbols or the rank-one algebra)",
@@ -27,6 +38,7 @@ METHODS = {
     "exact rational": "exact rational arithmetic on seeded instances",
     "mpmath 60 digits": "mpmath at 60 digits on seeded consistent instances for n = 3..6",
 }
+NUMERIC_METHODS = ("exact rational", "mpmath 60 digits")
 KINDS = ("equation", "lemma", "case", "claim", "erratum")
 
 REGISTRY: dict[str, "Entry"] = {}
@@ -54,6 +66,7 @@ class Entry:
     methods: tuple                    # the METHODS the check uses
     check: Callable[[], str] = field(repr=False)
     summary: str = ""
+    numeric_why: str = ""             # why the check rests on numbers alone, if it does
 
     @property
     def latex(self) -> str:
@@ -63,15 +76,32 @@ class Entry:
     def method(self) -> str:
         return " + ".join(self.methods)
 
+    @property
+    def numeric_only(self) -> bool:
+        return all(m in NUMERIC_METHODS for m in self.methods)
+
 
 @dataclass
 class Erratum(Entry):
     printed: object = None
     corrected: object = None
     effect: str = ""
+    prop: Callable[[str], str] = field(default=None, repr=False)
+
+
+def is_bare_boolean(obj) -> bool:
+    """True for a statement SymPy has evaluated to a truth value."""
+    if isinstance(obj, (tuple, list)):
+        return any(is_bare_boolean(s) for s in obj)
+    return isinstance(obj, (bool, sp.logic.boolalg.BooleanAtom))
 
 
 def _add(e: Entry):
+    if is_bare_boolean(e.statement) or (isinstance(e, Erratum) and
+                                        (is_bare_boolean(e.printed) or is_bare_boolean(e.corrected))):
+        raise ValueError(f"{e.id}: a statement evaluated to a bare boolean; build it unevaluated")
+    if e.kind != "erratum" and e.numeric_only and not e.numeric_why:
+        raise ValueError(f"{e.id}: rests on numbers alone and does not say why")
     if e.id in REGISTRY:
         raise ValueError(f"duplicate entry {e.id}")
     for m in e.methods:
@@ -83,22 +113,41 @@ def _add(e: Entry):
     return e
 
 
-def register(id, kind, label, section, statement, derived_from=(), methods=("symbolic",), summary=""):
+def register(id, kind, label, section, statement, derived_from=(), methods=("symbolic",), summary="",
+             numeric_why=""):
     """Decorator: register the decorated check function as entry ``id``."""
     def deco(fn):
         _add(Entry(id, kind, label, section, statement, tuple(derived_from), tuple(methods), fn,
-                   summary or label))
+                   summary or label, numeric_why))
         return fn
     return deco
 
 
-def erratum(id, label, section, printed, corrected, effect, derived_from=(), methods=("symbolic",)):
-    """Decorator for an erratum: the check must show the printed form false (a
-    counterexample) and the corrected form true."""
-    def deco(fn):
-        _add(Erratum(id, "erratum", label, section, corrected, tuple(derived_from), tuple(methods), fn,
-                     label, printed=printed, corrected=corrected, effect=effect))
-        return fn
+def refute(prop, form="printed") -> str:
+    """Run ``prop(form)`` and return its failure message; raise AssertionError
+    if it passes (the form was not refuted)."""
+    try:
+        prop(form)
+    except AssertionError as ex:
+        return str(ex) or "assertion failed"
+    raise AssertionError(f"the {form} form passes the check: no counterexample")
+
+
+def erratum(id, label, section, printed, corrected, effect, derived_from=(), methods=("symbolic",),
+            numeric_why=""):
+    """Decorator for an erratum: the decorated ``prop(form)`` asserts the
+    statement in the given form on the erratum's data and returns evidence.
+    The registered check requires ``prop("corrected")`` to pass and
+    ``prop("printed")`` to fail (the counterexample)."""
+    def deco(prop):
+        def check():
+            ev = prop("corrected")
+            return f"{ev}; printed form refuted: {refute(prop)}"
+        check.__doc__ = prop.__doc__
+        check.__name__ = prop.__name__
+        _add(Erratum(id, "erratum", label, section, corrected, tuple(derived_from), tuple(methods), check,
+                     label, numeric_why, printed=printed, corrected=corrected, effect=effect, prop=prop))
+        return prop
     return deco
 
 

@@ -12,6 +12,7 @@ from mpmath import mp
 from . import data as D
 from .algebra import Gram
 from .reformulation import Dm, I, a, b, eps, lam, n, t, u, V, _zero
+from .projective import p
 from .registry import Tex, register
 
 SECTION = "17-35: non-zero translation"
@@ -45,6 +46,90 @@ def _mpdata(kinds=("generic", "eps_minus")):
     return D.consistent(kinds=kinds)
 
 
+def a_perp_isotropic():
+    """For every n: z^T ((I + a b^T)(I + b a^T) - I) z = 0 whenever a^T z = 0,
+    i.e. the hyperplane a^perp (p^perp before the change of basis V) is
+    isotropic for the symmetric form lambda^2 D - I of (11)."""
+    g = Gram(["a", "b", "z"], {("a", "z"): 0})
+    A, B, Z = g.vec("a"), g.vec("b"), g.vec("z")
+    N = (g.eye() + g.outer(A, B)) * (g.eye() + g.outer(B, A)) - g.eye()
+    q = Z.dot(N * Z)
+    assert sp.simplify(sp.expand(q)) == 0, q
+    g2 = Gram(["a", "b", "z"])                      # without a^T z = 0 the form does not vanish
+    A, B, Z = g2.vec("a"), g2.vec("b"), g2.vec("z")
+    N2 = (g2.eye() + g2.outer(A, B)) * (g2.eye() + g2.outer(B, A)) - g2.eye()
+    assert sp.simplify(sp.expand(Z.dot(N2 * Z))) != 0
+    return "z^T (lambda^2 D - I) z = 0 for a^T z = 0 [rank-one algebra, every n]"
+
+
+def index_bound():
+    """A symmetric form with an isotropic hyperplane a^perp has at most one
+    positive and at most one negative eigenvalue: if m_1, m_2 had the same
+    strict sign, with orthonormal eigenvectors e_1, e_2 and pi_k = a^T e_k, the
+    vector z = pi_2 e_1 - pi_1 e_2 (or e_1 when pi_1 = pi_2 = 0) lies in a^perp
+    and has z^T N z = m_1 pi_2^2 + m_2 pi_1^2 (resp. m_1) of that strict sign,
+    not 0.  Symbolic, every n (the argument lives in span(e_1, e_2))."""
+    p1, p2 = sp.symbols("pi_1 pi_2", real=True)
+    r = sp.Symbol("r", nonzero=True, real=True)
+    for sign in (1, -1):
+        m1, m2 = (sign * sp.Symbol(f"mu_{k}", positive=True) for k in (1, 2))
+        g = Gram(["e1", "e2", "a"], {("e1", "e1"): 1, ("e2", "e2"): 1, ("e1", "e2"): 0,
+                                       ("e1", "a"): p1, ("e2", "a"): p2})
+        E1, E2, A = g.vec("e1"), g.vec("e2"), g.vec("a")
+        z = E1 * p2 - E2 * p1
+        assert sp.expand(A.dot(z)) == 0                                   # z in a^perp
+        Nz = E1 * (m1 * p2) - E2 * (m2 * p1)                              # N e_k = m_k e_k
+        q = sp.expand(z.dot(Nz))
+        assert sp.expand(q - (m1 * p2 ** 2 + m2 * p1 ** 2)) == 0
+        for branch in ({p1: r}, {p1: 0, p2: r}):
+            v = sp.expand((sign * q).subs(branch))
+            assert v.is_positive, (sign, branch, v)                       # strictly of one sign: not isotropic
+        assert (sign * m1).is_positive                                    # pi_1 = pi_2 = 0: z = e_1, z^T N z = m_1
+    return "two eigenvalues of one strict sign give a non-isotropic z in a^perp [symbolic, every n]"
+
+
+def middle_forced(ns=(3, 4, 5, 6)):
+    """Eigenvalues lambda^2 sigma_k^2 - 1 in ascending order (as sigma) with at
+    most one < 0 and at most one > 0: every sign pattern shows
+    sigma_2 = .. = sigma_(n-1) = 1/lambda and sigma_1 <= 1/lambda <= sigma_n
+    (all non-decreasing patterns enumerated for each n)."""
+    import itertools
+    for k in ns:
+        for pat in itertools.product((-1, 0, 1), repeat=k):
+            if list(pat) != sorted(pat) or pat.count(-1) > 1 or pat.count(1) > 1:
+                continue
+            assert all(s == 0 for s in pat[1:k - 1]) and pat[0] <= 0 <= pat[-1]
+    return f"the middle eigenvalues vanish for every admissible sign pattern, n = {ns[0]}..{ns[-1]}"
+
+
+def zero_components():
+    """(23) for every n: N = (I + a b^T)(I + b a^T) - I is diagonal (= lambda^2 D
+    - I), so N e = 0 for a basis vector e with lambda^2 delta_e^2 = 1;
+    N e = (b.e + |b|^2 a.e) a + (a.e) b.  For a, b independent this forces
+    a.e = b.e = 0.  For a = c b it is (2c + c^2 |b|^2)(b.e) b: b.e = 0 unless
+    N = 0, i.e. lambda^2 D = I, when every orthonormal V diagonalises and V
+    can be chosen with b along its first row."""
+    al, be = sp.symbols("a_e b_e", real=True)
+    g = Gram(["a", "b", "e"], {("a", "e"): al, ("b", "e"): be})
+    A, B, E = g.vec("a"), g.vec("b"), g.vec("e")
+    N = (g.eye() + g.outer(A, B)) * (g.eye() + g.outer(B, A)) - g.eye()
+    coef = (N * E).simplified()
+    assert set(coef) == {"a", "b"}
+    sol = sp.solve([coef["a"], coef["b"]], [al, be], dict=True)
+    assert sol == [{al: 0, be: 0}], sol
+    c = sp.Symbol("c", nonzero=True, real=True)
+    g2 = Gram(["b", "e"], {("b", "e"): be})
+    B2, E2 = g2.vec("b"), g2.vec("e")
+    A2 = B2 * c
+    N2 = (g2.eye() + g2.outer(A2, B2)) * (g2.eye() + g2.outer(B2, A2)) - g2.eye()
+    coef2 = (N2 * E2).simplified()
+    assert sp.factor(coef2["b"] - (2 * c + c ** 2 * g2.dot("b", "b")) * be) == 0
+    _, t2 = N2.simplified()
+    assert sp.factor(t2[("b", "b")] - c * (2 + c * g2.dot("b", "b"))) == 0   # N = (2c + c^2|b|^2) b b^T
+    return ("N e = 0 forces a.e = b.e = 0 (a, b independent); a = c b: b.e = 0 unless N = 0 "
+            "[rank-one algebra, every n]")
+
+
 @register("eq_17", "equation", "|t| = 1, equivalently |b| = 1", SECTION, sp.Eq((b.T * b)[0, 0], 1),
           derived_from=("claim_only_trivial_solution_b0",), methods=("symbolic general n",))
 def check_eq_17():
@@ -53,6 +138,27 @@ def check_eq_17():
     bb = (V * U.T * t).T * (V * U.T * t)
     assert _zero(bb - t.T * t, (V.T * V, I), (U * U.T, I))
     return "|b| = |t| [symbolic general n]"
+
+
+@register("claim_scale_invariance", "claim",
+          "|t| = 1 is no loss of generality: (alpha, beta, U, t, p) solves (1) iff (k alpha, k beta, U, k t, p/k) "
+          "does, for every k > 0", SECTION,
+          Tex(r"(\alpha_i, \beta_i, U, t, p) \mapsto (k\alpha_i, k\beta_i, U, kt, p/k),\ k > 0"),
+          derived_from=("eq_1",), methods=("symbolic general n",))
+def check_scale_invariance():
+    """U (k alpha x) + k t - k beta y = k (U alpha x + t - beta y) and
+    (p/k)^T (k alpha x) = p^T alpha x, for every n; k alpha, k beta > 0; and
+    k = 1/|t| gives |k t| = 1 when t != 0."""
+    Um = sp.MatrixSymbol("U", n, n)
+    xx, yy = sp.MatrixSymbol("x", n, 1), sp.MatrixSymbol("y", n, 1)
+    al, be, k = sp.symbols("alpha beta k", positive=True)
+    lhs = Um * xx * (k * al) + k * t - yy * (k * be)
+    assert sp.expand(lhs - k * (Um * xx * al + t - yy * be)) == sp.ZeroMatrix(n, 1)
+    assert sp.expand(((p / k).T * xx * (k * al)) - p.T * xx * al) == sp.ZeroMatrix(1, 1)
+    assert (k * al).is_positive and (k * be).is_positive
+    tn = sp.Symbol("|t|", positive=True)
+    assert sp.simplify(tn / tn - 1) == 0
+    return "(1)(i) scales by k, (1)(ii) is unchanged, depths stay positive [symbolic general n]"
 
 
 @register("eq_18", "equation", "lambda^2 D c = c for every c in [a, b]^perp", SECTION,
@@ -74,18 +180,21 @@ def check_eq_18():
 
 @register("eq_19", "equation", "lambda^2 D = diag(lambda^2 delta_1^2, lambda^2 delta_2^2, 1, ..., 1)", SECTION,
           Tex(r"\lambda^2 D = \operatorname{diag}(\lambda^2\delta_1^2, \lambda^2\delta_2^2, 1, \dots, 1)"),
-          derived_from=("eq_18",), methods=("mpmath 60 digits",))
+          derived_from=("eq_18", "claim_p_perp_isotropic"), methods=("symbolic general n", "mpmath 60 digits"))
 def check_eq_19():
-    """On instances: the singular values sigma_2..sigma_{n-1} of L all equal
-    1/lambda (multiplicity >= n-2 of the eigenvalue 1 of lambda^2 D), and
-    sigma_1 <= 1/lambda <= sigma_n (see erratum_19_which_delta)."""
+    """lambda^2 D - I has at most one positive and one negative eigenvalue
+    (claim_p_perp_isotropic), so at least n - 2 of the lambda^2 delta_k^2
+    equal 1, and they are the middle ones: renumbering gives (19), with
+    sigma_1 <= 1/lambda <= sigma_n.  Second witness: on instances
+    sigma_2..sigma_(n-1) = 1/lambda."""
+    ev = "; ".join((a_perp_isotropic(), index_bound(), middle_forced()))
     ds = _mpdata(("generic", "eps_minus", "case_I", "case_II"))
     with mp.workdps(D.WORK):
         for d in ds:
             for s in d.sigma[1:d.n - 1]:
                 assert D.small(s * d.lam - 1)
             assert d.sigma[0] * d.lam <= 1 + D.TOL and d.sigma[-1] * d.lam >= 1 - D.TOL
-    return f"sigma_2..sigma_(n-1) = 1/lambda on {D.describe(ds)}"
+    return f"{ev}; sigma_2..sigma_(n-1) = 1/lambda on {D.describe(ds)}"
 
 
 @register("eq_20", "equation", "det L^T L = 1 = det D = delta_1^2 delta_2^2 (delta^2)^(n-2)", SECTION,
@@ -126,58 +235,157 @@ def check_eq_22():
     return "substitution into (20) gives 1; d(20)/d delta_1 > 0 [symbolic, every n]"
 
 
-@register("claim_19_two_dimensional", "claim", "(19) implies that the problem is really 2-dimensional", SECTION,
-          Tex(r"[a, b] = [e_1, e_2]"), derived_from=("eq_18", "eq_19"), methods=("mpmath 60 digits",))
-def check_two_dimensional():
-    """[a, b]^perp lies in the eigenspace of 1, so a and b lie in the span of
-    the eigenvectors of delta_1, delta_2: on instances the components of a, b
-    along the middle eigenvectors vanish, and a, b are independent."""
+@register("claim_11_lambda_unknown", "claim",
+          "(11) calls lambda known; it is an unknown of (11)-(14) (lambda^n eps = 1 + a^T b depends on a, b) "
+          "that (14) determines: lambda = 1/delta, delta the middle singular value, when t != 0; lambda = 1 "
+          "when t = 0", SECTION,
+          Tex(r"\lambda = 1/\sigma_2 = \dots = 1/\sigma_{n-1}\ (t \ne 0),\quad \lambda = 1\ (t = 0)"),
+          derived_from=("eq_13", "eq_16", "eq_19", "eq_21"), methods=("symbolic", "mpmath 60 digits"))
+def check_lambda_unknown():
+    """Before (14) is solved nothing determines lambda: (13) ties lambda^n eps
+    to 1 + a^T b, which depends on the unknown a, b, and the normalisation
+    |det L| = 1 only fixes L.  By eq_19 every solution with t != 0 has
+    lambda^2 sigma_k^2 = 1 for the middle k, whose one positive root is
+    lambda = 1/sigma_k; with t = 0, lambda = 1 (eq_16).  Second witness: on
+    generic instances the lemma's lambda is not 1 (the data's normalisation
+    does not give it) and equals 1/sigma_2."""
+    ab = sp.Symbol("a^T b", real=True)
+    sol = sp.solve(sp.Eq(lam ** 3 * eps, 1 + ab), lam)
+    assert sol and all(s_.has(ab) for s_ in sol)                          # (13): lambda depends on a^T b
+    sg = sp.Symbol("sigma", positive=True)
+    assert sp.solve(sp.Eq(lam ** 2 * sg ** 2, 1), lam) == [1 / sg]
     ds = _mpdata()
     with mp.workdps(D.WORK):
         for d in ds:
+            assert not D.small(d.lam - 1) and D.small(d.lam * d.sigma[1] - 1)
+    return (f"lambda^n eps = 1 + a^T b depends on a, b; lambda^2 sigma^2 = 1 has the one positive root 1/sigma "
+            f"[symbolic]; lambda != 1, lambda = 1/sigma_2 on {D.describe(ds)}")
+
+
+@register("claim_p_perp_isotropic", "claim",
+          "p^perp is isotropic for lambda^2 L^T L - I, so lambda^2 D - I has at most one positive and at most "
+          "one negative eigenvalue", SECTION,
+          Tex(r"z^T(\lambda^2 L^T L - I)z = 0\ \forall z \perp p \implies "
+              r"\#\{k: \lambda\sigma_k > 1\} \le 1,\ \#\{k: \lambda\sigma_k < 1\} \le 1"),
+          derived_from=("eq_9", "eq_11"), methods=("symbolic general n",))
+def check_p_perp_isotropic():
+    """lambda^2 L^T L - I = V^T (lambda^2 D - I) V with p = V^T a (eq_10), so
+    the form's isotropic hyperplane p^perp is V^T a^perp; the proof is in
+    a_perp_isotropic and index_bound."""
+    return a_perp_isotropic() + "; " + index_bound()
+
+
+@register("claim_19_two_dimensional", "claim",
+          "(19) makes the problem 2-dimensional: a, b lie in [e_1, e_2], the eigenvectors of the eigenvalues "
+          "!= 1; [a, b] = [e_1, e_2] iff a, b are independent (case VI), a, b in [e_1] in case I, [e_2] in "
+          "case II; in case III lambda^2 D = I and V can be chosen so", SECTION,
+          Tex(r"a, b \in [e_1, e_2];\quad [a, b] = [e_1, e_2] \iff a, b\ \text{independent}"),
+          derived_from=("eq_18", "eq_19"), methods=("symbolic general n", "mpmath 60 digits"))
+def check_two_dimensional():
+    """zero_components (every n): a and b have no component along an
+    eigenvector of the eigenvalue 1 (or, when lambda^2 D = I, V can be chosen
+    so).  Independent a, b then span the 2-plane of the other two; a = c b
+    lies in the one line left (or anywhere, when lambda^2 D = I).  Second
+    witness, in each case (sorted V: e_1 the smallest singular value, e_n the
+    largest): VI a, b in [e_1, e_n] and independent; I a, b in [e_1]; II a, b
+    in [e_n]; III all singular values 1, so every V diagonalises."""
+    ev = zero_components()
+    with mp.workdps(D.WORK):
+        count = 0
+        for d in _mpdata():
             for k in range(1, d.n - 1):
                 assert D.small(d.a[k]) and D.small(d.b[k])
             g = mp.matrix([[d.a[0], d.b[0]], [d.a[d.n - 1], d.b[d.n - 1]]])
             assert abs(mp.det(g)) > mp.mpf("1e-6")
-    return f"a, b in span(e_1, e_n) and independent on {D.describe(ds)}"
+            count += 1
+        for kind, keep in (("case_I", 0), ("case_II", -1)):
+            for k in (3, 4, 5, 6):
+                for seed in (0, 1):
+                    d = D.instance_data(k, kind, seed)
+                    j = keep % k
+                    for c in range(k):
+                        if c != j:
+                            assert D.small(d.a[c]) and D.small(d.b[c]), (kind, k, c)
+                    assert not D.small(d.b[j])
+                    count += 1
+        from verify import instances
+        from .projective import projective_map
+        for k in (3, 4, 5, 6):
+            inst = instances.make(k, "case_III", 0)
+            Lr = projective_map(inst.x, inst.y)
+            assert D.small(D.maxabs(Lr.T * Lr - mp.eye(k)))
+            count += 1
+    return f"{ev}; cases VI, I, II, III on {count} instances, n = 3..6"
 
 
 @register("claim_n_gt_3_not_generic", "claim",
           "for n > 3 problem (1) has no solution in the generic case (n-2 equal eigenvalues is non-generic)",
-          SECTION, Tex(r"n > 3:\ \text{(19) fails for generic data}"), derived_from=("eq_19",), methods=("mpmath 60 digits",))
+          SECTION, Tex(r"n > 3:\ \operatorname{disc}\,\chi_{L^T L} = 0\ \text{for every solvable data set}"),
+          derived_from=("eq_16", "eq_19", "eq_48"), methods=("symbolic n = 2..6", "exact rational", "mpmath 60 digits"))
 def check_not_generic():
-    """Sign-consistent random data y_i = r_i L x_i with a random L (n = 4..6):
-    the middle singular values are never equal (smallest relative gap > 1e-6),
-    so (19) fails; the consistent instances, by contrast, satisfy (19)."""
+    """Every solvable data set has a repeated eigenvalue of L^T L: t != 0 gives
+    sigma_2 = .. = sigma_(n-1) (eq_19), n - 2 >= 2 of them for n >= 4; t = 0
+    and case III give L^T L = I.  A polynomial with a double root has
+    discriminant 0 (symbolic, the characteristic polynomial of degree n =
+    4, 5, 6 with a double root r and free other coefficients).  The
+    discriminant of chi_{L^T L} is a polynomial in the entries of L, and L a
+    rational function of the data (formula of (2)); it is not identically
+    zero: exact rational data (x_i = e_i, x_(n+1) = (1..1), y_i = L_0 x_i) give
+    a non-zero value.  So the solvable data lie in the zero set of a non-zero
+    rational function: a closed set of measure zero.  Second witness: 15
+    random sign-consistent inputs, none with equal middle singular values."""
+    x, r = sp.symbols("x r")
+    for k in (4, 5, 6):
+        cs = sp.symbols(f"c0:{k - 2}")
+        q = x ** (k - 2) + sum(c * x ** i for i, c in enumerate(cs))
+        assert sp.expand(sp.discriminant(sp.expand((x - r) ** 2 * q), x)) == 0
+    witnesses = []
+    for k in (4, 5, 6):
+        L0 = sp.Matrix(k, k, lambda i, j: sp.Integer(i + 2) if i == j else (sp.Rational(1, i + j + 2) if j > i else 0))
+        xs = [sp.eye(k)[:, j] for j in range(k)] + [sp.ones(k, 1)]
+        ys = [L0 * v for v in xs]
+        Xn = sp.Matrix.hstack(*xs[:k])
+        Yn = sp.Matrix.hstack(*ys[:k])
+        c = Xn.LUsolve(xs[k])
+        dd = Yn.LUsolve(ys[k])
+        Lf = Yn * sp.diag(*[dd[j] / c[j] for j in range(k)]) * Xn.inv()       # the formula of (2), exact
+        disc = sp.discriminant((Lf.T * Lf).charpoly(x).as_expr(), x)
+        assert disc != 0
+        witnesses.append(k)
     from verify import instances
+    from .projective import projective_map
     gaps = []
     with mp.workdps(D.WORK):
         for k in (4, 5, 6):
             for s in range(5):
                 inst = instances.make(k, "multiplicity_fails", s)
-                from .projective import projective_map
                 Lr = projective_map(inst.x, inst.y)
                 E = sorted(mp.eigsy(Lr.T * Lr)[0])
                 gap = min(abs(E[j + 1] - E[j]) / E[j + 1] for j in range(1, k - 2))
                 assert gap > mp.mpf("1e-6")
                 gaps.append(gap)
-    return f"15 random sign-consistent inputs, smallest relative gap {mp.nstr(min(gaps), 3)}"
+    return ("double root => discriminant 0 [symbolic n = 4..6]; discriminant of chi_{L^T L} non-zero at exact "
+            f"data for n = {', '.join(map(str, witnesses))}; 15 random sign-consistent inputs, smallest relative "
+            f"gap {mp.nstr(min(gaps), 3)}")
 
 
 @register("eq_23", "equation", "in a suitable basis a = (a_1, a_2, 0, ..., 0), b = (b_1, b_2, 0, ..., 0)", SECTION,
-          (sp.Eq(a, sp.Matrix([sp.Symbol("a_1"), sp.Symbol("a_2"), 0])),
-           sp.Eq(b, sp.Matrix([sp.Symbol("b_1"), sp.Symbol("b_2"), 0]))),
-          derived_from=("claim_19_two_dimensional",), methods=("mpmath 60 digits",))
+          (sp.Eq(a, sp.Matrix([sp.Symbol("a_1"), sp.Symbol("a_2"), 0, sp.Symbol(r"\vdots"), 0]), evaluate=False),
+           sp.Eq(b, sp.Matrix([sp.Symbol("b_1"), sp.Symbol("b_2"), 0, sp.Symbol(r"\vdots"), 0]), evaluate=False)),
+          derived_from=("claim_19_two_dimensional",), methods=("symbolic general n", "mpmath 60 digits"))
 def check_eq_23():
-    """Renumbering the eigenvectors so that delta_1, delta_2 come first puts
-    the non-zero components of a, b in places 1, 2 (on instances)."""
+    """With the renumbering of (19), places 3..n are those with
+    lambda^2 delta_k^2 = 1, where a and b vanish (zero_components, every n;
+    with lambda^2 D = I by the choice of V).  Second witness: after
+    renumbering, a and b vanish beyond place 2 on instances."""
+    ev = zero_components()
     ds = _mpdata()
     with mp.workdps(D.WORK):
         for d in ds:
             order = [0, d.n - 1] + list(range(1, d.n - 1))
-            a2 = [d.a[k] for k in order]
-            assert all(D.small(x) for x in a2[2:])
-    return f"after renumbering, a and b vanish beyond place 2 on {D.describe(ds)}"
+            for vec in (d.a, d.b):
+                assert all(D.small(vec[k]) for k in order[2:])
+    return f"{ev}; after renumbering, a and b vanish beyond place 2 on {D.describe(ds)}"
 
 
 @register("eq_24", "equation", "v = (a_1, a_2), w = (b_1, b_2), Dtilde = diag(delta_1^2, delta_2^2)/delta^2", SECTION,
@@ -363,26 +571,43 @@ def _reduce_on_35(expr, e):
           "w_1^2 + w_2^2 = 1", SECTION, (sp.Eq(k1 * w1 ** 2 + k2 * w2 ** 2, 1), sp.Eq(w1 ** 2 + w2 ** 2, 1)),
           derived_from=("eq_26", "eq_31", "eq_34"), methods=("symbolic general n", "symbolic"))
 def check_eq_35():
-    """Both directions, for every n and eps = +-1.
-    (26) => (31) and (35): (26) gives (30) (rank-one algebra, every n), which
-    is (31); with (31), (26)(ii) is (32) = (34), and (26)(iii) is the circle.
-    (35) + (31) => (26): with w on the circle and the ellipse (w_i^2 as in
-    (49)) and v from (31), every entry of (I + v w^T)(I + w v^T) - Dtilde and
-    1 + v^T w - eps delta^-n reduces to 0 under (22); the off-diagonal entry
-    needs (22) (kappa_1 kappa_2 = 1 in the form eps delta^n Dtilde)."""
+    """(26) => (31) and (35), for every n and eps = +-1: (26) gives (30)
+    (rank-one algebra, every n), which is (31); with (31), (26)(ii) is (32) =
+    (34), and (26)(iii) is the circle.  The converse is claim_35_converse."""
     out = []
     for e in EPS:
         g, Vv, Ww, Dt = _gram26(e)
-        assert ((Dt * Ww) * (e * delta ** n) - Ww - Vv).is_zero()      # forward: (26) => (30)/(31)
+        assert ((Dt * Ww) * (e * delta ** n) - Ww - Vv).is_zero()      # (26) => (30)/(31)
         vv = V_OF_W.subs(eps, e)
         ww = sp.Matrix([w1, w2])
         ii = 1 + (vv.T * ww)[0] - e * delta ** (-n)
         ell = sp.expand(ii - e * delta ** n * (sp.expand(delta ** (2 * n) * (DTILDE[0, 0] * w1 ** 2 + DTILDE[1, 1] * w2 ** 2)) - 1) * delta ** (-2 * n))
-        assert sp.simplify(ell.subs(w2 ** 2, 1 - w1 ** 2)) == 0       # forward: (26)(ii) <=> ellipse
+        assert sp.simplify(ell.subs(w2 ** 2, 1 - w1 ** 2)) == 0       # (26)(ii) <=> ellipse on the circle
+        out.append(f"eps={e:+d}")
+    return "(26) => (31), (35) for " + ", ".join(out)
+
+
+@register("claim_35_converse", "claim",
+          "the converse the paper uses at (35) without stating it: every real solution w of (35), with v from "
+          "(31), solves (26) (needs (22))", SECTION,
+          Tex(r"(35) \wedge v = (\varepsilon\delta^n\tilde D - I)w \implies (26)"),
+          derived_from=("eq_22", "eq_31", "eq_35"), methods=("symbolic",))
+def check_35_converse():
+    """With w on the circle and the ellipse (w_i^2 as in (49)) and v from
+    (31), every entry of (I + v w^T)(I + w v^T) - Dtilde and 1 + v^T w -
+    eps delta^-n reduces to 0 under (22), for every n and eps = +-1; the
+    off-diagonal entry needs (22) (kappa_1 kappa_2 = 1 in the form
+    eps delta^n Dtilde).  The paper's S-argument at (50) only maps a solution
+    of (26) to others: it presupposes this."""
+    out = []
+    for e in EPS:
+        vv = V_OF_W.subs(eps, e)
+        ww = sp.Matrix([w1, w2])
+        ii = 1 + (vv.T * ww)[0] - e * delta ** (-n)
         E = (sp.eye(2) + vv * ww.T) * (sp.eye(2) + ww * vv.T) - DTILDE
         for r in range(2):
             for c in range(2):
-                assert _reduce_on_35(E[r, c], e) == 0, (e, r, c)        # backward: (26)(i)
-        assert _reduce_on_35(ii, e) == 0                                # backward: (26)(ii)
+                assert _reduce_on_35(E[r, c], e) == 0, (e, r, c)        # (26)(i)
+        assert _reduce_on_35(ii, e) == 0                                # (26)(ii)
         out.append(f"eps={e:+d}")
-    return "forward and backward for " + ", ".join(out)
+    return "(35) + (31) => (26)(i), (ii) under (22) for " + ", ".join(out) + " [symbolic, every n]"
