@@ -225,7 +225,7 @@ def check_erratum_29(form="corrected"):
          "camera only if x_i, y_i are oriented rays; a pinhole camera's image point gives its ray only up to "
          "sign, and the sign tests (4)-(5) and alpha_i, beta_i > 0 then presuppose every point in front of "
          "both cameras", "1-3: problem, projective map, lemma",
-         printed=Tex(r"x_i, y_i:\ \text{the image points, e.g. } (u_i, v_i, 1)"),
+         printed=Tex(r"\text{removes the restriction that all points be in front of the image plane}"),
          corrected=Tex(r"x_i, y_i \text{ oriented: } \alpha_i x_i, \beta_i y_i \text{ are the points}; "
                        r"(u_i, v_i, 1) \text{ negated for a point behind the camera}"),
          effect="with pinhole representatives a scene with a point behind a camera fails the sign test (5) or "
@@ -233,35 +233,39 @@ def check_erratum_29(form="corrected"):
                 "removes returns unless the ray orientation is known by other means",
          derived_from=("eq_1", "eq_4", "eq_5"), methods=("mpmath 60 digits",))
 def check_erratum_rays(form="corrected"):
-    """On consistent n = 3 scenes with a point behind a camera (negative
-    third coordinate of x_i or y_i), the data written in the form's way must
-    pass (5) and the chain must find the true motion among the solutions.
-    Printed: the pinhole representatives (u, v, 1) = x_i / x_i[3]."""
+    """On consistent n = 3 scenes seen by cameras looking along e_3 with one
+    point behind a camera (negative third coordinate of one x_i or one y_i,
+    the others in front), the data written in the form's way must pass (5)
+    and the chain must find the true motion among the solutions.  Printed:
+    the data as an image plane gives them, the pinhole representatives
+    (u, v, 1) = x_i / x_i[3]."""
     from .projective import epsilon_i
     printed = _form(form)
     used = []
     with mp.workdps(D.WORK):
         for s in range(40):
             d = D.instance_data(3, "generic", s)
-            behind = [i for i in range(4) if d.X[2, i] < 0 or d.Y[2, i] < 0]
-            if not behind:
+            bx = [i for i in range(4) if d.X[2, i] < 0]
+            by = [i for i in range(4) if d.Y[2, i] < 0]
+            if len(bx) + len(by) != 1:
                 continue
+            behind = bx + by
             X, Y = d.X.copy(), d.Y.copy()
             if printed:
                 for i in range(4):
                     X[:, i] = X[:, i] / X[2, i]
                     Y[:, i] = Y[:, i] / Y[2, i]
             e = epsilon_i(X, Y)
-            assert len(set(e)) == 1, f"seed {s}: points {behind} behind a camera, eps_i = {e}: (5) fails"
+            assert len(set(e)) == 1, f"seed {s}: point {behind[0] + 1} behind a camera, eps_i = {e}: (5) fails"
             ch = run(X, Y)
             found = [c for c in ch.candidates if c.alpha_signs_ok and _satisfies_1(X, Y, c.U, c.t, c.p)
                      and D.small(D.maxabs(c.U - d.U)) and D.small(D.maxabs(c.t - d.t))]
-            assert found, f"seed {s}: points {behind} behind a camera, the true motion is not found"
+            assert found, f"seed {s}: point {behind[0] + 1} behind a camera, the true motion is not found"
             used.append(s)
             if len(used) == 3:
                 break
     assert len(used) == 3
-    return f"oriented rays: the true motion found on seeds {used} (n = 3), each with a point behind a camera"
+    return f"oriented rays: the true motion found on seeds {used} (n = 3), each with one point behind a camera"
 
 
 @erratum("erratum_50_D_tilde", "(50): 'S D S = D S S = D' must read S Dtilde S = Dtilde S S = Dtilde; D is the "
@@ -292,7 +296,7 @@ def check_erratum_50(form="corrected"):
 # --------------------------------------------------------------------------
 
 @erratum("erratum_33_alpha_two_meanings", "(33): alpha_1^2, alpha_2^2 name new quantities although alpha_i are "
-         "the depths of (1), used again in (40) in the same section; read as depths the case conditions are "
+         "the depths of (1), on which (40) rests in the same section; read as depths the case conditions are "
          "wrong", "36-51: classification",
          printed=Tex(r"\alpha_1^2 = 1\ \text{(case I)},\ \alpha_1 \text{ the depth of (1)}"),
          corrected=Tex(r"\kappa_1 = \delta^2/\delta_2^2 = 1\ \text{(case I)}"),

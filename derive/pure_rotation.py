@@ -71,7 +71,7 @@ def check_eq_16():
 
 @register("claim_16_converse", "claim",
           "the converse at (16): if L^T L = I and det L = 1, no solution has t != 0 (the paper says it "
-          "'follows from (15)'; it needs (18) and n >= 3)", SECTION,
+          "'follows from (15)'; the proof uses (18), which needs n >= 3)", SECTION,
           Tex(r"L^T L = I,\ \det L = 1 \implies b = 0"), derived_from=("eq_14", "eq_18"),
           methods=("symbolic general n",))
 def check_claim_16_converse():

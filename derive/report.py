@@ -5,7 +5,7 @@ import json
 import sys
 import time
 
-from .registry import REGISTRY, Erratum, run_check, to_latex
+from .registry import KINDS, METHODS, REGISTRY, Erratum, run_check, to_latex
 
 BEGIN = "<!-- derive-report:begin -->"
 END = "<!-- derive-report:end -->"
@@ -35,9 +35,39 @@ def text_table(rows, out=None):
             print(f"    {r.evidence}", file=out)
 
 
+def summary(entries_):
+    """Counts by kind and by method, and the entries whose check rests on
+    numbers alone (with why).  An entry counts once under each method it uses."""
+    entries_ = list(entries_)
+    by_kind = {k: sum(1 for e in entries_ if e.kind == k) for k in KINDS}
+    by_method = {m: sum(1 for e in entries_ if m in e.methods) for m in METHODS}
+    numeric = [(e.id, e.numeric_why) for e in entries_ if e.kind != "erratum" and e.numeric_only]
+    errata_numeric = [e.id for e in entries_ if e.kind == "erratum" and set(e.methods) == {"mpmath 60 digits"}]
+    return dict(total=len(entries_), by_kind=by_kind, by_method=by_method, numeric_only=numeric,
+                errata_on_data=errata_numeric)
+
+
+def summary_lines(sm, md=False):
+    kinds = ", ".join(f"{v} {k}{'' if v == 1 else ('a' if k == 'erratum' else 's')}".replace("erratuma", "errata")
+                      for k, v in sm["by_kind"].items())
+    methods = ", ".join(f"{m}: {v}" for m, v in sm["by_method"].items())
+    b = "* " if md else ""
+    out = [f"{b}{sm['total']} entries: {kinds}.",
+           f"{b}By method (an entry counts under each method it uses): {methods}.",
+           f"{b}Entries that rest on numbers alone ({len(sm['numeric_only'])}; definitions and the cited theorem "
+           f"(2), no derivation step):"]
+    for i, why in sm["numeric_only"]:
+        out.append(f"{'  * ' if md else '    '}{'`' + i + '`' if md else i}: {why}")
+    out.append(f"{b}Errata whose counterexample is seeded 60-digit data ({len(sm['errata_on_data'])} of "
+               f"{sm['by_kind']['erratum']}; the others' are exact or symbolic): "
+               + ", ".join(f"`{i}`" if md else i for i in sm["errata_on_data"]) + ".")
+    return out
+
+
 def markdown(rows) -> str:
-    lines = ["| entry | kind | statement | derived from | method | status |",
-             "|---|---|---|---|---|---|"]
+    lines = ["Summary:", ""] + summary_lines(summary(e for e, _ in rows), md=True) + [""]
+    lines += ["| entry | kind | statement | derived from | method | status |",
+              "|---|---|---|---|---|---|"]
     for e, r in rows:
         st = e.summary.replace("|", "\\|")
         lines.append(f"| `{e.id}` | {e.kind} | {st} | {', '.join(e.derived_from)} | {e.method} | "
@@ -102,6 +132,8 @@ def main(argv=None) -> int:
         kinds[e.kind] = kinds.get(e.kind, 0) + 1
     print(f"{len(rows)} entries ({', '.join(f'{v} {k}' for k, v in kinds.items())}); "
           f"{len(rows) - len(fails)} pass, {len(fails)} fail; {total:.1f} s")
+    for line in summary_lines(summary(e for e, _ in rows))[1:]:
+        print(line)
     if args.json:
         with open(args.json, "w", encoding="utf-8") as fh:
             json.dump(as_json(rows), fh, indent=1)
