@@ -155,3 +155,10 @@ def plot_count_vs_spread(ax, table):
     ax.set_xlabel("spread of the points on the plane / plane distance")
     ax.set_ylabel("fraction of instances")
     ax.legend(fontsize=8)
+
+
+def summary_markdown() -> str:
+    """The report's summary: counts by kind and by method, and the entries
+    that rest on numbers alone, as markdown."""
+    from .report import summary, summary_lines
+    return "\n".join(summary_lines(summary(REGISTRY.values()), md=True))

@@ -17,12 +17,16 @@
 # Where the printed paper is wrong or leaves a gap: the printed form, the
 # corrected form, what it changes, and the check that shows a counterexample
 # to the printed form and confirms the correction (`derive/errata.py`).
+# First the report's summary: entries by kind and by method, and the few
+# that rest on numbers alone.
 
 # %%
 from IPython.display import Markdown, display
 
 from derive import views
 from derive.registry import REGISTRY, Erratum, run_check
+
+display(Markdown(views.summary_markdown()))
 
 for e in REGISTRY.values():
     if isinstance(e, Erratum):
