@@ -119,9 +119,9 @@ def check_case_I():
 
 
 @register("eq_38", "equation", "a = psi (eps delta^-n - 1)(1, 0, ..., 0), b = psi (1, 0, ..., 0)", SECTION,
-          (sp.Eq(a, sp.Symbol("psi") * (eps * delta ** (-n) - 1) * sp.Matrix([1, 0, sp.Symbol(r"\vdots"), 0]),
+          (sp.Eq(a, sp.Matrix([sp.Symbol("psi") * (eps * delta ** (-n) - 1), 0, sp.Symbol(r"\vdots"), 0]),
                  evaluate=False),
-           sp.Eq(b, sp.Symbol("psi") * sp.Matrix([1, 0, sp.Symbol(r"\vdots"), 0]), evaluate=False)),
+           sp.Eq(b, sp.Matrix([sp.Symbol("psi"), 0, sp.Symbol(r"\vdots"), 0]), evaluate=False)),
           derived_from=("case_I", "eq_23", "eq_24"), methods=("symbolic",))
 def check_eq_38():
     """In case I, kappa_1 = 1 means delta_2 = delta, so delta_1 = delta^(1-n) by

@@ -80,8 +80,8 @@ def check_erratum_7(form="corrected"):
     return "n = 3, 4, 6: y_i^T L x_i > 0 selects the L with lambda > 0"
 
 
-@erratum("erratum_15_delta_positive", "(9), (15): 'delta_i != 0' must be delta_i > 0 (singular values); the "
-         "paper uses delta > 0 in case III and delta = 1/lambda in (21)", "4-15: reformulation",
+@erratum("erratum_15_delta_positive", "after (9) and in (15): 'delta_i != 0' must be delta_i > 0 (singular "
+         "values); the paper uses delta > 0 in case III and delta = 1/lambda in (21)", "4-15: reformulation",
          printed=Tex(r"\delta_i \ne 0"), corrected=Tex(r"\delta_i > 0"),
          effect="with delta_i != 0 only, lambda^2 delta^2 = 1 also has the root delta = -1/lambda, (20) no "
                 "longer gives (22) (delta = 1, delta_1 = -2, delta_2 = 1/2 for n = 3), and case III's "
@@ -269,7 +269,8 @@ def check_erratum_rays(form="corrected"):
 
 
 @erratum("erratum_50_D_tilde", "(50): 'S D S = D S S = D' must read S Dtilde S = Dtilde S S = Dtilde; D is the "
-         "n x n matrix of (15), S 2 x 2 (and S, named before the isometry, is reused for the sign matrices)",
+         "n x n matrix of (15), S 2 x 2 (and S, the problem's name for the isometry, is reused for the sign "
+         "matrices)",
          "36-51: classification",
          printed=Tex(r"S D S = D S S = D"), corrected=Tex(r"S \tilde D S = \tilde D S S = \tilde D"),
          effect="a misprint; the invariance of (26)(i) under S holds with Dtilde",
@@ -355,8 +356,8 @@ def check_erratum_case_V(form="corrected"):
          "(alpha_1^2 <= alpha_2^2), which the paper does not state", "36-51: classification",
          printed=Tex(r"\text{cases I--VI for any } \alpha_1^2, \alpha_2^2"),
          corrected=Tex(r"\delta_1 \le \delta_2\ (\alpha_1^2 \le \alpha_2^2)"),
-         effect="alpha_1^2 > 1 > alpha_2^2 fits no printed case but has four real solutions; sorting the "
-                "singular values removes it",
+         effect="alpha_1^2 > 1 > alpha_2^2 fits no printed case but (35) has four real points there; sorting "
+                "the singular values removes it",
          derived_from=("claim_cases_disjoint_complete",), methods=("symbolic",))
 def check_erratum_ordering(form="corrected"):
     """Every (kappa_1, kappa_2) the form admits must fall in one of the
@@ -536,3 +537,41 @@ def check_erratum_beta(form="corrected"):
             ch2 = run(d.X, d.Y)
             assert any(c.alpha_signs_ok and _satisfies_1(d.X, d.Y, c.U, c.t, c.p) for c in ch2.candidates)
     return f"from -L (n = 4, 6) no candidate has every beta_i > 0 ({accepted} accepted); from L the truth is found"
+
+
+@erratum("erratum_case_I_unique", "case I: '(38) into (37) gives the unique solution' holds only when a "
+         "solution exists; there is at most one, none when the candidate with p^T x_1 > 0 fails p^T x_i > 0 "
+         "for another i", "36-51: classification",
+         printed=Tex(r"\text{case I: exactly one solution}"),
+         corrected=Tex(r"\text{case I: at most one; one iff } p^T x_i > 0\ \forall i \text{ for the } "
+                       r"\psi \text{ with } p^T x_1 > 0"),
+         effect="case-I data that pass (5) can have no solution: negating x_2 and y_2 of a consistent case-I "
+                "instance (the same images for a pinhole camera) keeps L, eps and the case, and leaves no "
+                "candidate with every depth positive",
+         derived_from=("case_I", "eq_40", "erratum_40_all_points", "claim_37_converse"),
+         methods=("mpmath 60 digits",))
+def check_erratum_case_I(form="corrected"):
+    """On case-I instances (n = 3, 4) and on the same data with (x_2, y_2)
+    negated (still in general position, (5) holds, the chain finds case I):
+    the number of solutions must be what the form says."""
+    from .projective import epsilon_i
+    printed = _form(form)
+    seen = []
+    with mp.workdps(D.WORK):
+        for k in (3, 4):
+            for s in (0, 1):
+                d = D.instance_data(k, "case_I", s)
+                X2, Y2 = d.X.copy(), d.Y.copy()
+                X2[:, 1], Y2[:, 1] = -X2[:, 1], -Y2[:, 1]
+                for X, Y in ((d.X, d.Y), (X2, Y2)):
+                    assert len(set(epsilon_i(X, Y))) == 1
+                    ch = run(X, Y)
+                    assert ch.case == "I"
+                    sols = [c for c in ch.candidates if c.alpha_signs_ok and _satisfies_1(X, Y, c.U, c.t, c.p)]
+                    first = [c for c in ch.candidates if c.passes_x1]
+                    if printed:
+                        assert len(sols) == 1, f"case I, n = {k}, seed {s}: {len(sols)} solutions"
+                    else:
+                        assert len(first) == 1 and len(sols) == (1 if first[0].alpha_signs_ok else 0)
+                    seen.append(len(sols))
+    return f"case-I data (n = 3, 4): solution counts {seen}, one exactly when the sign check passes on every x_i"
