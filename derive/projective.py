@@ -171,8 +171,10 @@ def check_isometry_proper():
     P2, Z2 = g2.vec("p"), g2.vec("z")
     assert not (Z2 - P2 * (2 * (g2.dot("p", "z") - 1) / g2.dot("p", "p")) - Z2).is_zero()   # off the plane it moves
     pp = sp.Symbol("pp", positive=True)
-    assert sp.simplify(1 + (-2 / pp) * pp) == -1                       # det(I + a b^T) = 1 + b^T a, a = -2p/|p|^2
-    assert (-1) * (-1) == 1
+    det_R = sp.simplify(1 + (-2 / pp) * pp)                           # det(I + a b^T) = 1 + b^T a, a = -2p/|p|^2
+    assert det_R == -1
+    det_U_improper = sp.Integer(-1)
+    assert det_U_improper * det_R == 1                                # S o R is proper
     return "R fixes pi_x, det of its linear part -1, det U'(I - 2pp^T/|p|^2) = 1 [symbolic general n]"
 
 
@@ -188,7 +190,7 @@ def check_general_position_preserved():
     (U p)^T z = 1 + p^T u (U^T U = I), so 0 in pi_y iff 1 + p^T u = 0.
     Second witness: the identity on seeded instances."""
     dM, dY, _ = columns_det_identity()
-    assert dY.has(dM) and sp.diff(dY, dM) != 0              # det Y_i = 0 iff det M = 0 (det X_i != 0)
+    assert sp.simplify(dY / dM).is_nonzero                  # det Y_i = 0 iff det M = 0 (det X_i != 0)
     xx = sp.MatrixSymbol("x", n, 1)
     z = U * xx + t
     lhs = sp.expand((U * p).T * z)

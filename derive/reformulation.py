@@ -125,8 +125,9 @@ def check_eq_7():
     lr = sp.Symbol("lambda", real=True, nonzero=True)
     Lm = sp.MatrixSymbol("L", n, n)
     assert sp.expand((-lr) * (-Lm) - lr * Lm) == sp.ZeroMatrix(n, n) or sp.simplify((-lr) * (-Lm) - lr * Lm) == 0
-    assert sum(1 for cand in (lr, -lr) if cand.subs(lr, 2).is_positive) == 1 and \
-        sum(1 for cand in (lr, -lr) if cand.subs(lr, -3).is_positive) == 1
+    m = sp.Symbol("m", positive=True)
+    for sgn in (1, -1):                               # every real lambda != 0 is sgn m with m > 0
+        assert [c for c in (sgn * m, -sgn * m) if c.is_positive] == [m]   # exactly one of lambda, -lambda > 0
     dL = sp.Symbol("det_L", real=True)
     lp = sp.Symbol("lambda", positive=True)
     assert sp.sign(lp ** n * dL) == sp.sign(dL)

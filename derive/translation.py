@@ -157,7 +157,7 @@ def check_scale_invariance():
     assert sp.expand(((p / k).T * xx * (k * al)) - p.T * xx * al) == sp.ZeroMatrix(1, 1)
     assert (k * al).is_positive and (k * be).is_positive
     tn = sp.Symbol("|t|", positive=True)
-    assert sp.simplify(tn / tn - 1) == 0
+    assert sp.simplify(sp.Abs(k * tn).subs(k, 1 / tn)) == 1                 # |k t| = k |t| = 1 at k = 1/|t|
     return "(1)(i) scales by k, (1)(ii) is unchanged, depths stay positive [symbolic general n]"
 
 
