@@ -5,9 +5,12 @@ An entry has an id (``eq_12``, ``lemma_3``, ``case_VI``, ``claim_...``,
 ``erratum_...``), its statement as a SymPy object (rendered to LaTeX), the
 entries it is derived from, how its check proves it (``METHODS``), and the
 check itself: a function that returns a line of evidence or raises
-AssertionError with what failed.  Checks prove: symbolic identities wherever
-SymPy carries them, otherwise exact rationals or mpmath at 60 digits on
-consistent instances from ``verify.instances``.
+AssertionError with what failed.  Checks prove: every derivation step by a
+symbolic identity or implication (matrix symbols, the rank-one algebra,
+scalar symbols, or fully symbolic entries for n = 2..6), with exact
+rationals or mpmath at 60 digits on consistent instances from
+``verify.instances`` as a second witness; only definitions and the cited
+theorem (2) rest on data alone.
 
 A statement is a relation, never a truth value: an ``Eq`` that SymPy would
 evaluate to ``True``/``False`` must be built with ``evaluate=False`` (or given
