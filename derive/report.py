@@ -90,6 +90,8 @@ def as_json(rows):
         d = {"id": e.id, "kind": e.kind, "label": e.label, "section": e.section, "statement_latex": e.latex,
              "derived_from": list(e.derived_from), "method": e.method, "methods": list(e.methods),
              "status": "pass" if r.ok else "fail", "evidence": r.evidence, "seconds": round(r.seconds, 3)}
+        if e.numeric_why:
+            d["numeric_why"] = e.numeric_why
         if isinstance(e, Erratum):
             d.update(printed_latex=_tex(e.printed), corrected_latex=_tex(e.corrected), effect=e.effect)
         out.append(d)
