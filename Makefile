@@ -33,6 +33,7 @@ bench: $(STAMP)
 	$(PY) bench/bench_reference.py
 	$(PY) bench/bench_c.py
 	$(PY) bench/bench_python.py
+	$(PY) bench/bench_package.py
 
 BENCH_STAMP := $(VENV)/.snmotion-bench-installed
 

@@ -1,7 +1,8 @@
 """What a user of the installed package pays: one snmotion.solve call (n = 3,
 c backend), one batch call per problem at B = 1e5, snmotion.homography.decompose,
 and, in the same run, PoseLib's motion_from_homography Python call (if
-poselib is installed: the `bench` extra).  Medians of 15 rounds.
+poselib is installed: the `bench` extra).  Medians of 15 rounds (7 for the
+batch, on 1000 generic problems repeated to B = 1e5).
 
     python bench/bench_package.py
 """
@@ -37,8 +38,10 @@ def main():
     x, y = np.array(to_floats(inst.x)), np.array(to_floats(inst.y))
     rows = [("snmotion.solve(x, y), n = 3, c", per_call(lambda: snmotion.solve(x, y), 20000))]
     rows.append(("  the same and reading its solutions", per_call(lambda: snmotion.solve(x, y).solutions, 5000)))
-    B = 100_000
-    X, Y = np.repeat(x[None], B, 0).copy(), np.repeat(y[None], B, 0).copy()
+    B = 100_000                          # 1000 generic problems, each 100 times
+    pairs = [instances.make(3, "generic", s, digits=20) for s in range(1000)]
+    X = np.array([to_floats(p.x) for p in pairs] * (B // 1000))
+    Y = np.array([to_floats(p.y) for p in pairs] * (B // 1000))
     rows.append((f"snmotion.solve(X, Y), B = {B}, per problem", per_call(lambda: snmotion.solve(X, Y), 1, 7) / B))
     sc = scenes.make("front", 0)
     rows.append(("homography.decompose(H, K, points1=4 points)",
