@@ -1,4 +1,4 @@
-"""How the n = 3 solutions degrade with image noise (issue 7), for our C
+"""How the n = 3 solutions degrade with image noise, for our C
 backend and the peers of bench_peers.py, on the same noisy data.
 
     python bench/bench_noise.py [--count 500] [--update-readme README.md]

@@ -1,4 +1,4 @@
-"""Peer benchmark (issue 6): our n = 3 solvers against the homography
+"""Peer benchmark: our n = 3 solvers against the homography
 decompositions people use today, on the same instances.
 
     make bench-peers            (installs the optional extra `bench`)

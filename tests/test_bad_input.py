@@ -1,4 +1,4 @@
-"""Issue 2, bad input: each kind of malformed input gets one clear error naming
+"""Bad input: each kind of malformed input gets one clear error naming
 the problem (and its index), never a traceback and never an answer."""
 import json
 import math

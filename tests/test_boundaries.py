@@ -1,4 +1,4 @@
-"""Issue 4: the float64 backends' tolerance decisions, tested near each
+"""The float64 backends' tolerance decisions, tested near each
 boundary (general position, kappa = 1 i.e. case I, and pure rotation, whose
 small-translation tests are in test_codegen.py).  Away from the tolerance
 the backends agree with the reference; inside it they make the documented

@@ -1,4 +1,4 @@
-"""Issue 4 (code generation), the parts built so far: the generated C is
+"""Code generation: the generated C is
 committed and regenerates byte for byte, compiles warning-free as strict C99,
 survives random, degenerate and garbage input under ASan/UBSan, and agrees
 with the mpmath reference (cases, solution counts, values)."""

@@ -1,4 +1,4 @@
-"""Issue 7: the map entry point (decompose) in every backend.  A homography
+"""The map entry point (decompose) in every backend.  A homography
 estimator's L comes at any scale and either sign; given it and the
 directions x_i (and their matches y_i when the caller has them), every
 backend returns what the point entry point returns for the same problem."""

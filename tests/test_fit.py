@@ -1,4 +1,4 @@
-"""Issue 7: many and noisy correspondences (verify/fit.py): the normalised
+"""Many and noisy correspondences (verify/fit.py): the normalised
 DLT fit is exact on exact data, extra points resolve the two-fold ambiguity
 exactly when they can, noise shows in the consistency residual at the noise
 level and a wrong model far above it, and bad input is named."""

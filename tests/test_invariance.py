@@ -1,4 +1,4 @@
-"""Issue 2: scaling any x_i or y_i by a positive factor, or relabelling the
+"""Scaling any x_i or y_i by a positive factor, or relabelling the
 points, does not change the solutions (U, t, p); the depths change exactly by
 the inverse factor / the permutation."""
 import random

@@ -1,4 +1,4 @@
-"""Issue 2: inputs without a solution get case "none" with the right reason."""
+"""Inputs without a solution get case "none" with the right reason."""
 import pytest
 
 from snmotion.verify import instances, solve

@@ -1,4 +1,4 @@
-"""Issue 5 (started): every notebook's jupytext source executes without error."""
+"""Every notebook's jupytext source executes without error."""
 from pathlib import Path
 
 import pytest

@@ -1,4 +1,4 @@
-"""Issue 7: property-based tests (hypothesis) on every backend.  Each
+"""Property-based tests (hypothesis) on every backend.  Each
 transformation of the data changes the solutions exactly as the mathematics
 says:
 

@@ -1,4 +1,4 @@
-"""Issue 2: at least 200 random instances for each n = 3..6: the ground truth is
+"""At least 200 random instances for each n = 3..6: the ground truth is
 among the returned solutions to within 10^(-dps/2), and every returned
 solution satisfies (1)."""
 import pytest

@@ -1,5 +1,5 @@
 """verify/scenes.py: the pinhole scenes of the peer benchmark are what they
-claim (issue 6): every truth satisfies (1) for the rounded inputs, every
+claim: every truth satisfies (1) for the rounded inputs, every
 point is in front of both cameras and inside both images, the side of the
 plane is as labelled, the homography is exact, and the reference solver (an
 independent implementation) finds the truth from the float64 inputs."""

@@ -1,4 +1,4 @@
-"""Issue 2: every special case of the paper (pure rotation (16), I, II, III,
+"""Every special case of the paper (pure rotation (16), I, II, III,
 both signs of epsilon, small translations): the expected case, the ground
 truth among the solutions or in the family, and every solution satisfying (1)."""
 import pytest

@@ -1,4 +1,4 @@
-"""Issue 4, test vectors for ports: committed, current, covering every case
+"""Test vectors for ports: committed, current, covering every case
 and every no-solution kind, and passed by every generated backend."""
 import copy
 import json

@@ -1,4 +1,4 @@
-"""Beyond the minimal case (issue 7): many and noisy correspondences.
+"""Beyond the minimal case: many and noisy correspondences.
 
     from snmotion.verify import fit
     out = fit.solve_many(x, y)             # x, y: n x m float arrays, m >= n+1
