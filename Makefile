@@ -4,13 +4,14 @@
 #   make bench  benchmarks (timings live here, never in tests)
 #   make bench-peers  n = 3 against OpenCV, PoseLib, COLMAP (installs the extra `bench`)
 #   make notebooks  execute the paper-proof notebooks into HTML (build/notebooks)
+#   make docs   build the documentation site, strictly (build/site)
 
 PYTHON ?= $(shell command -v python3.11 || command -v python3)
 VENV   := .venv
 PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.snmotion-installed
 
-.PHONY: run test bench bench-peers notebooks setup clean
+.PHONY: run test bench bench-peers notebooks docs setup clean
 
 $(STAMP): pyproject.toml setup.py snmotion/_native.c $(wildcard generated/c/*.c generated/c/*.h)
 	@test -x $(PY) || $(PYTHON) -m venv $(VENV)
@@ -42,11 +43,14 @@ $(BENCH_STAMP): $(STAMP) pyproject.toml
 	@touch $(BENCH_STAMP)
 
 bench-peers: $(BENCH_STAMP)
-	$(PY) bench/bench_peers.py --count 2000 --update-readme README.md
-	$(PY) bench/bench_noise.py --count 500 --update-readme README.md
+	$(PY) bench/bench_peers.py --count 2000 --update-doc docs/peers.md
+	$(PY) bench/bench_noise.py --count 500 --update-doc docs/many-points.md
 
 test: $(STAMP)
 	$(PY) -m pytest -n 2
+
+docs: $(STAMP)
+	NO_MKDOCS_2_WARNING=1 $(PY) -m mkdocs build --strict
 
 notebooks: $(STAMP)
 	@mkdir -p build/notebooks

@@ -1,7 +1,7 @@
 """How the n = 3 solutions degrade with image noise, for our C
 backend and the peers of bench_peers.py, on the same noisy data.
 
-    python bench/bench_noise.py [--count 500] [--update-readme README.md]
+    python bench/bench_noise.py [--count 500] [--update-doc docs/many-points.md]
 
 Scenes: verify.scenes "front" (generic pinhole scenes); m - 4 extra points
 are convex combinations of the four plane points (so in view in both
@@ -102,7 +102,7 @@ def _q(v, q):
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--count", type=int, default=500)
-    ap.add_argument("--update-readme", metavar="README")
+    ap.add_argument("--update-doc", metavar="PAGE")
     args = ap.parse_args(argv)
     lines = [f"Error of the best candidate against image noise sigma (normalised coordinates), "
              f"{args.count} generic scenes per cell, median / 90th percentile (mean candidates returned):", ""]
@@ -118,8 +118,8 @@ def main(argv=None):
         lines.append("")
     text = "\n".join(lines)
     print(text)
-    if args.update_readme:
-        p = Path(args.update_readme)
+    if args.update_doc:
+        p = Path(args.update_doc)
         s = p.read_text()
         a, b = s.index(BEGIN) + len(BEGIN), s.index(END)
         p.write_text(s[:a] + "\n" + text + s[b:])

@@ -2,7 +2,7 @@
 decompositions people use today, on the same instances.
 
     make bench-peers            (installs the optional extra `bench`)
-    python bench/bench_peers.py [--count 2000] [--update-readme README.md]
+    python bench/bench_peers.py [--count 2000] [--update-doc docs/peers.md]
 
 Instance sets (verify/scenes.py, seeded; each --count instances): generic
 pinhole scenes (both cameras on one side of the plane), the two sides of the
@@ -266,7 +266,7 @@ def markdown(results, timing, count, meta):
     return "\n".join(lines) + "\n"
 
 
-def update_readme(path, text):
+def update_doc(path, text):
     p = Path(path)
     s = p.read_text()
     if README_BEGIN not in s or README_END not in s:
@@ -279,7 +279,7 @@ def update_readme(path, text):
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--count", type=int, default=2000)
-    ap.add_argument("--update-readme", metavar="README")
+    ap.add_argument("--update-doc", metavar="PAGE")
     ap.add_argument("--json", metavar="FILE", default=str(CACHE / "results.json"))
     args = ap.parse_args(argv)
     try:
@@ -382,9 +382,9 @@ def main(argv=None):
     md = markdown(results, timing, args.count, meta)
     Path(args.json).parent.mkdir(parents=True, exist_ok=True)
     Path(args.json).write_text(json.dumps({"meta": meta, "results": results, "timing": timing}, indent=1))
-    if args.update_readme:
-        update_readme(args.update_readme, md)
-        print(f"\nwrote the table into {args.update_readme}", file=sys.stderr)
+    if args.update_doc:
+        update_doc(args.update_doc, md)
+        print(f"\nwrote the table into {args.update_doc}", file=sys.stderr)
     print(f"total {time.time() - t0:.0f} s", file=sys.stderr)
     return 0
 

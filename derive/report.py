@@ -98,7 +98,7 @@ def as_json(rows):
     return out
 
 
-def update_readme(path, md):
+def update_doc(path, md):
     text = open(path, encoding="utf-8").read()
     if BEGIN not in text or END not in text:
         raise SystemExit(f"error: {path} has no {BEGIN} ... {END} section")
@@ -114,7 +114,7 @@ def main(argv=None, prog: str = "snmotion report") -> int:
     ap = argparse.ArgumentParser(prog=prog, description=__doc__.split("\n\n")[0])
     ap.add_argument("--json", metavar="PATH", help="also write the results as JSON")
     ap.add_argument("--markdown", metavar="PATH", help="also write the markdown table")
-    ap.add_argument("--update-readme", metavar="README", help="replace the report section of README")
+    ap.add_argument("--update-doc", metavar="PAGE", help="replace the report section of a docs page (docs/paper.md)")
     ap.add_argument("--only", nargs="+", metavar="ID", help="run only these entries")
     args = ap.parse_args(argv)
     t0 = time.perf_counter()
@@ -143,6 +143,6 @@ def main(argv=None, prog: str = "snmotion report") -> int:
     if args.markdown:
         with open(args.markdown, "w", encoding="utf-8") as fh:
             fh.write(md)
-    if args.update_readme:
-        update_readme(args.update_readme, md)
+    if args.update_doc:
+        update_doc(args.update_doc, md)
     return 1 if fails else 0

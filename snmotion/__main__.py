@@ -1,5 +1,7 @@
+"""``python -m snmotion``: the command line (snmotion/cli.py)."""
 import sys
 
 from .cli import main
 
-sys.exit(main())
+if __name__ == "__main__":
+    sys.exit(main())

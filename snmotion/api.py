@@ -23,7 +23,7 @@ from typing import Any, NamedTuple
 
 import numpy as np
 
-from .verify.backend_json import CASES, STATUS, Case, Status
+from .codes import CASES, STATUS, Case, Status
 
 __all__ = ["solve", "decompose", "Result", "BatchResult", "Solution", "Status", "Case", "InputError",
            "BACKENDS", "FLOAT_NS"]

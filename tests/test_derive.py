@@ -95,11 +95,11 @@ def test_summary_counts_kinds_methods_and_numeric_entries():
     assert [i for i, _ in sm["numeric_only"]] == ["eq_1", "eq_2", "eq_4", "eq_15"]
 
 
-def test_readme_report_table_is_current():
-    """The README's table is the report's markdown (statuses are checked by
+def test_docs_report_table_is_current():
+    """The annotated paper's table (docs/paper.md) is the report's markdown (statuses are checked by
     the per-entry tests above)."""
     rows = [(e, CheckResult(e.id, True, "", 0.0)) for e in REGISTRY.values()]
     md = markdown(rows)
-    text = open("README.md", encoding="utf-8").read()
+    text = open("docs/paper.md", encoding="utf-8").read()
     section = text.split("<!-- derive-report:begin -->\n", 1)[1].split("<!-- derive-report:end -->", 1)[0]
-    assert section == md, "README report table is stale: run  snmotion report --update-readme README.md"
+    assert section == md, "docs/paper.md's report table is stale: run  snmotion report --update-doc docs/paper.md"

@@ -1,0 +1,74 @@
+"""The front door and the documentation: the README's size, its links and
+those of docs/ resolve, every Python example in README.md and docs/ runs,
+the site builds in strict mode, and the project's text speaks of the
+project, not of its development."""
+from __future__ import annotations
+
+import os
+import re
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parent.parent
+PAGES = [ROOT / "README.md", *sorted((ROOT / "docs").glob("*.md"))]
+
+
+def test_readme_is_a_front_door():
+    text = (ROOT / "README.md").read_text()
+    assert len(text.splitlines()) <= 200
+    for must in ("make run", "make test", "pip install", "snmotion.solve", "homography.decompose", "snm_solve_n3"):
+        assert must in text, must
+    assert "../shared" not in text, "the README cites the paper, it does not link outside the repository"
+
+
+@pytest.mark.parametrize("page", PAGES, ids=lambda p: p.name)
+def test_links_resolve(page):
+    text = page.read_text()
+    for target in re.findall(r"\]\(([^)#\s]+)(?:#[^)]*)?\)", text):
+        if re.match(r"[a-z]+:", target):
+            continue                      # an external address
+        assert (page.parent / target).exists(), f"{page.name}: broken link {target}"
+
+
+@pytest.mark.parametrize("page", [p for p in PAGES if "```python" in p.read_text()], ids=lambda p: p.name)
+def test_python_examples_run(page, tmp_path, monkeypatch):
+    """The page's python blocks, in order, in one namespace (as a reader runs them)."""
+    monkeypatch.chdir(tmp_path)
+    ns: dict = {}
+    for block in re.findall(r"```python\n(.*?)```", page.read_text(), re.S):
+        exec(compile(block, f"{page.name}", "exec"), ns)
+
+
+def test_site_builds_strictly(tmp_path):
+    pytest.importorskip("mkdocs")
+    r = subprocess.run([sys.executable, "-m", "mkdocs", "build", "--strict", "--site-dir", str(tmp_path / "site")],
+                       cwd=ROOT, capture_output=True, text=True, env=dict(os.environ, NO_MKDOCS_2_WARNING="1"))
+    assert r.returncode == 0, r.stdout + r.stderr
+    api = (tmp_path / "site" / "api" / "index.html").read_text()
+    for name in ("solve", "decompose", "BatchResult", "InputError", "from_points"):
+        assert name in api, name
+
+
+# words of the development process, assembled so that this file does not match itself
+_WORDS = re.compile(r"\b" + r"session" + r"s?\b|\bissue" + r" #?\d+|\bthis " + r"run\b|tried and " + r"not kept",
+                    re.I)
+
+
+def test_the_project_text_does_not_speak_of_its_development():
+    files = subprocess.run(["git", "ls-files"], cwd=ROOT, capture_output=True, text=True).stdout.split()
+    hits = []
+    for f in files:
+        if re.match(r"generated/(c|python|vectors)/|\.ci/", f) or f.endswith((".json", ".png", ".svg", ".ipynb")):
+            continue
+        p = ROOT / f
+        try:
+            text = p.read_text()
+        except (UnicodeDecodeError, FileNotFoundError):
+            continue
+        for k, line in enumerate(text.splitlines(), 1):
+            if _WORDS.search(line):
+                hits.append(f"{f}:{k}: {line.strip()[:100]}")
+    assert not hits, "\n".join(hits[:20])
