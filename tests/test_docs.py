@@ -52,9 +52,8 @@ def test_site_builds_strictly(tmp_path):
         assert name in api, name
 
 
-# words of the development process, assembled so that this file does not match itself
-_WORDS = re.compile(r"\b" + r"session" + r"s?\b|\bissue" + r" #?\d+|\bthis " + r"run\b|tried and " + r"not kept",
-                    re.I)
+# words of the development process (a bracket in each, so that this file does not match itself)
+_WORDS = re.compile(r"\bsess[i]ons?\b|\biss[u]es? #?\d+|\bthis r[u]n\b|tried and n[o]t kept", re.I)
 
 
 def test_the_project_text_does_not_speak_of_its_development():
