@@ -159,6 +159,8 @@ def test_converted_inputs_are_not_misread():
 BAD_SOLVE = [
     (lambda x, y: (x[:, :3], y[:, :3]), "shape"),
     (lambda x, y: (x, y[:, :3]), "y must have the shape of x"),
+    (lambda x, y: (x, np.ascontiguousarray(y.T)), "y must have the shape of x"),     # as many entries, misread
+    (lambda x, y: (np.ascontiguousarray(x.T), np.ascontiguousarray(y.T)), "shape"),
     (lambda x, y: (x[:2, :3], y[:2, :3]), "n must be at least 3"),
     (lambda x, y: (np.where(np.eye(3, 4) > 0, np.nan, x), y), r"x has a non-finite entry nan at index \(0, 0\)"),
     (lambda x, y: (x, np.where(np.eye(3, 4) > 0, np.inf, y)), "y has a non-finite entry inf"),
