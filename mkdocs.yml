@@ -38,6 +38,7 @@ nav:
   - Bad input: bad-input.md
   - Performance: performance.md
   - Against OpenCV, PoseLib, COLMAP: peers.md
+  - Porting: porting.md
   - Notebooks: notebooks.md
   - Architecture: architecture.md
   - Dependencies: dependencies.md

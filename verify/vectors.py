@@ -92,7 +92,7 @@ def build(n: int) -> dict:
             "arrays": "x, y: n rows, n+1 columns, column i is the direction of point i; U row-major n x n",
             "solutions": "|t| = 1 for non-zero translation; alpha_i = 1/(p^T x_i), beta_i > 0",
             "cases": "pure_rotation, I, II, III, VI, none (cases IV and V are none/no_real_intersection)",
-            "order": "the order of solutions is not specified; match each expected solution to any returned one",
+            "order": "solutions by t, then p, component by component (components within 1e-9 of the largest entry equal); a port may match each expected solution to any returned one",
         },
         "tolerances": {
             "case_and_count": "exact",
