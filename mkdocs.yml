@@ -7,6 +7,8 @@ strict: true
 theme:
   name: material
   features: [navigation.sections, content.code.copy]
+exclude_docs: |
+  hooks.py
 markdown_extensions:
   - tables
   - admonition
@@ -15,6 +17,11 @@ markdown_extensions:
   - pymdownx.superfences
 plugins:
   - search
+  - mkdocs-jupyter:
+      include: ["notebooks/*.py"]
+      execute: true
+      allow_errors: false
+      include_source: true
   - mkdocstrings:
       handlers:
         python:
@@ -26,6 +33,10 @@ plugins:
             members_order: source
             show_root_heading: true
             heading_level: 2
+hooks:
+  - docs/hooks.py
+extra_javascript:
+  - assets/mathjax/MathJax.js?config=TeX-AMS_CHTML-full
 nav:
   - Getting started: index.md
   - Python API: api.md
@@ -39,6 +50,14 @@ nav:
   - Performance: performance.md
   - Against OpenCV, PoseLib, COLMAP: peers.md
   - Porting: porting.md
-  - Notebooks: notebooks.md
+  - Notebooks:
+      - notebooks.md
+      - The problem and the lemma: notebooks/01_problem_and_lemma.py
+      - Reformulation: notebooks/02_reformulation.py
+      - Pure rotation: notebooks/03_pure_rotation.py
+      - Translation, circle and ellipse: notebooks/04_translation_circle_ellipse.py
+      - Classification: notebooks/05_classification.py
+      - Errata: notebooks/06_errata.py
+      - The generated solvers: notebooks/07_generated_solvers.py
   - Architecture: architecture.md
   - Dependencies: dependencies.md

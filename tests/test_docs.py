@@ -47,9 +47,20 @@ def test_site_builds_strictly(tmp_path):
     r = subprocess.run([sys.executable, "-m", "mkdocs", "build", "--strict", "--site-dir", str(tmp_path / "site")],
                        cwd=ROOT, capture_output=True, text=True, env=dict(os.environ, NO_MKDOCS_2_WARNING="1"))
     assert r.returncode == 0, r.stdout + r.stderr
-    api = (tmp_path / "site" / "api" / "index.html").read_text()
+    site = tmp_path / "site"
+    api = (site / "api" / "index.html").read_text()
     for name in ("solve", "decompose", "BatchResult", "InputError", "from_points"):
         assert name in api, name
+    # the notebooks, executed at build time, with their figures; the math by a MathJax the site carries
+    nb = sorted((ROOT / "notebooks").glob("0*.py"))
+    assert nb
+    for f in nb:
+        html = (site / "notebooks" / f.stem / "index.html").read_text()
+        assert "jp-OutputArea" in html or "output_area" in html, f.stem
+        assert re.search(r'<script src="[./]*assets/mathjax/MathJax.js', html), f.stem
+        assert not re.search(r'<script[^>]+src="https?://', html), f"{f.stem} loads a script from the network"
+    assert (site / "assets" / "mathjax" / "MathJax.js").exists()
+    assert "<img" in (site / "notebooks" / "04_translation_circle_ellipse" / "index.html").read_text()
 
 
 # words of the development process (a bracket in each, so that this file does not match itself)

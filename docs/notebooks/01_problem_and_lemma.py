@@ -1,0 +1,1 @@
+../../notebooks/01_problem_and_lemma.py

@@ -1,0 +1,1 @@
+../../notebooks/03_pure_rotation.py

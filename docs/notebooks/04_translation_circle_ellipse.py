@@ -1,0 +1,1 @@
+../../notebooks/04_translation_circle_ellipse.py
