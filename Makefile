@@ -5,13 +5,14 @@
 #   make bench-peers  n = 3 against OpenCV, PoseLib, COLMAP (installs the extra `bench`)
 #   make notebooks  execute the paper-proof notebooks into HTML (build/notebooks)
 #   make docs   build the documentation site, strictly (build/site)
+#   make docs-check  look at the built site in headless chromium (installs Debian's chromium; not in CI)
 
 PYTHON ?= $(shell command -v python3.11 || command -v python3)
 VENV   := .venv
 PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.snmotion-installed
 
-.PHONY: run test bench bench-peers notebooks docs setup clean
+.PHONY: run test bench bench-peers notebooks docs docs-check setup clean
 
 $(STAMP): pyproject.toml setup.py snmotion/_native.c $(wildcard generated/c/*.c generated/c/*.h)
 	@test -x $(PY) || $(PYTHON) -m venv $(VENV)
@@ -51,6 +52,10 @@ test: $(STAMP)
 
 docs: $(STAMP)
 	NO_MKDOCS_2_WARNING=1 $(PY) -m mkdocs build --strict
+
+docs-check: docs
+	@command -v chromium >/dev/null || (apt-get install -y -q chromium || sudo apt-get install -y -q chromium)
+	$(PY) docs/check_site.py
 
 notebooks: $(STAMP)
 	@mkdir -p build/notebooks

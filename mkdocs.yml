@@ -9,6 +9,7 @@ theme:
   features: [navigation.sections, content.code.copy]
 exclude_docs: |
   hooks.py
+  check_site.py
 markdown_extensions:
   - tables
   - admonition
@@ -31,12 +32,13 @@ plugins:
             force_inspection: true
             docstring_style: sphinx
             members_order: source
+            filters: ["!^_"]
             show_root_heading: true
             heading_level: 2
 hooks:
   - docs/hooks.py
 extra_javascript:
-  - assets/mathjax/MathJax.js?config=TeX-AMS_CHTML-full
+  - assets/mathjax/MathJax.js?config=TeX-AMS-MML_HTMLorMML-full
 nav:
   - Getting started: index.md
   - Python API: api.md

@@ -1,4 +1,4 @@
-"""The public solver API: :func:`solve` and :func:`decompose` with one result
+"""The public solver API: `solve` and `decompose` with one result
 type for every backend.
 
 Backends:
@@ -28,7 +28,7 @@ from .codes import CASES, STATUS, Case, Status
 __all__ = ["solve", "decompose", "Result", "BatchResult", "Solution", "Status", "Case", "InputError",
            "BACKENDS", "FLOAT_NS"]
 
-#: Backends of :func:`solve` and :func:`decompose`.
+#: Backends of `solve` and `decompose`.
 BACKENDS = ("c", "numpy", "reference")
 #: The n the float backends (c, numpy) are generated for.
 FLOAT_NS = (3, 4, 5, 6)
@@ -117,10 +117,10 @@ def _points(x: Any, y: Any) -> tuple[np.ndarray, np.ndarray, bool]:
 class Result:
     """The answer for one problem.
 
-    ``status`` (:class:`Status`) and ``case`` (:class:`Case`); ``solutions``,
-    a tuple of :class:`Solution` (two in the generic case VI, one in cases
+    ``status`` (`Status`) and ``case`` (`Case`); ``solutions``,
+    a tuple of `Solution` (two in the generic case VI, one in cases
     I, II; for a family one member); ``family``: True for the pure-rotation
-    (16) and case III families, whose members :meth:`member` draws; ``eps``
+    (16) and case III families, whose members `member()` draws; ``eps``
     (epsilon of (4)-(5), 0 where not computed), ``L`` (the map (2) with the
     sign rule, |det L| = 1) and ``sigma`` (its singular values, ascending),
     None where the solver stopped before them.  ``bool(result)`` is True
@@ -214,7 +214,7 @@ class BatchResult:
     bool, ``eps``, and ``U`` (B, 2, n, n), ``t``, ``p`` (B, 2, n), ``alpha``,
     ``beta`` (B, 2, n+1), ``residual`` (B, 2), of which problem b holds
     ``nsol[b]`` solutions (the other slots are zero).  ``result[b]`` is the
-    :class:`Result` of problem b; ``len(result)`` is B."""
+    `Result` of problem b; ``len(result)`` is B."""
 
     def __init__(self, n: int, arrays: dict, backend: str, member_of=None):
         self.n, self.backend, self._arrays, self._member_of = n, backend, arrays, member_of
@@ -445,11 +445,12 @@ def solve(x: Any, y: Any, *, backend: str = "c") -> Result | BatchResult:
 
     x, y: arrays of shape (n, n+1) (column i is point i), or (B, n, n+1) for
     B problems at once (one C call, no Python loop per problem), in which case
-    a :class:`BatchResult` of arrays comes back.  Integer, float32 and
-    non-contiguous arrays are converted.  Raises :class:`InputError` for
+    a `BatchResult` of arrays comes back.  Integer, float32 and
+    non-contiguous arrays are converted.  Raises `InputError` for
     input that is not a problem (shapes, NaN or infinity, non-numeric data);
     a problem with no solution is not an error, its ``status`` says why.
 
+    ```pycon
     >>> import numpy as np, snmotion
     >>> x = np.array([[0., 1, 0, 1], [0, 0, 1, 1], [1, 1, 1, 1]])       # four points on z = 1
     >>> R = np.array([[0.8, -0.6, 0], [0.6, 0.8, 0], [0, 0, 1]])
@@ -459,6 +460,8 @@ def solve(x: Any, y: Any, *, backend: str = "c") -> Result | BatchResult:
     (<Status.SOLVED: 0>, <Case.VI: 6>, 2)
     >>> any(np.allclose(s.U, R) for s in r.solutions)
     True
+
+    ```
     """
     if backend == "c" and type(x) is np.ndarray and type(y) is np.ndarray and x.ndim == 2:
         n = x.shape[0]
@@ -489,10 +492,11 @@ def decompose(L: Any, x: Any, y: Any = None, *, backend: str = "c") -> Result:
     L of shape (n, n) (any non-zero scale, either sign), the directions x of
     shape (n, m), m >= 1, whose depths must all be positive, and optionally
     their matches y (same shape), which fix the sign of L; without y, L is
-    taken to map x_i to positive multiples of y_i.  Returns a :class:`Result`
+    taken to map x_i to positive multiples of y_i.  Returns a `Result`
     whose solutions have every depth positive on all m points (alpha and beta
     hold the first min(m, n+1) of them for the C backend, all m otherwise).
 
+    ```pycon
     >>> import numpy as np, snmotion
     >>> R = np.array([[0.8, -0.6, 0], [0.6, 0.8, 0], [0, 0, 1]])
     >>> t, p = np.array([0.1, 0.2, 0.5]), np.array([0., 0, 1])          # the plane z = 1
@@ -500,6 +504,8 @@ def decompose(L: Any, x: Any, y: Any = None, *, backend: str = "c") -> Result:
     >>> r = snmotion.decompose(R + np.outer(t, p), x)
     >>> len(r.solutions), sum(np.allclose(s.U, R) for s in r.solutions)      # two planes fit these points
     (2, 1)
+
+    ```
     """
     L = _array(L, "L")
     x = _array(x, "x")

@@ -11,7 +11,7 @@ homography is K2^-1 H K1 ~ R + (t/d) normal^T.
 The paper's unknowns are the same motion with another normalisation: U = R,
 |t| = 1 and the plane p^T X1 = 1 in the reconstruction of that scale, so
 p = normal / d' with d' the plane's distance in units of |t|; OpenCV's
-translation is ``t_over_d`` = t |p|.  :func:`to_paper` and :func:`from_paper`
+translation is ``t_over_d`` = t |p|.  `to_paper` and `from_paper`
 convert.
 
 Image points are rays in front of their camera: x = K^-1 (u, v, 1) has
@@ -42,7 +42,7 @@ class Pose:
     for a pure rotation, where the plane is undetermined), ``t_over_d``
     (OpenCV's translation, t / d), and the paper's ``U`` (= R), ``p``
     (normal / d in units of |t|; None for a pure rotation), ``solution``
-    (the :class:`snmotion.Solution`, with the depths)."""
+    (the `snmotion.Solution`, with the depths)."""
 
     R: np.ndarray
     t: np.ndarray
@@ -147,6 +147,7 @@ def decompose(H: Any, K1: Any, K2: Any = None, points1: Any = None, points2: Any
     paper's generic case apart).  A pure rotation (H ~ K2 R K1^-1) gives one
     pose with t = 0 and normal None.
 
+    ```pycon
     >>> import numpy as np
     >>> from snmotion import homography
     >>> K = np.array([[500., 0, 320], [0, 500, 240], [0, 0, 1]])
@@ -157,6 +158,8 @@ def decompose(H: Any, K1: Any, K2: Any = None, points1: Any = None, points2: Any
     >>> poses = homography.decompose(H, K, points1=pts)
     >>> len(poses), sum(np.allclose(q.R, R) and np.allclose(q.t_over_d, t / d) for q in poses)
     (2, 1)
+
+    ```
     """
     H = _mat(H, "H", (3, 3))
     if not np.linalg.det(H) != 0:
@@ -189,7 +192,7 @@ def from_points(points1: Any, points2: Any, K1: Any, K2: Any = None, *, backend:
 
     Exactly 4 matches: the paper's minimal solve (every solution, up to 2).
     More: the map is fitted to all matches (the normalised DLT of
-    :mod:`snmotion.verify.fit`), decomposed with every point in the depth
+    `snmotion.verify.fit`), decomposed with every point in the depth
     checks and refined (Levenberg-Marquardt on the image angles); the
     refined poses are returned.  No outlier rejection: every match is taken
     to be correct.

@@ -82,3 +82,11 @@ def test_the_project_text_does_not_speak_of_its_development():
             if _WORDS.search(line):
                 hits.append(f"{f}:{k}: {line.strip()[:100]}")
     assert not hits, "\n".join(hits[:20])
+
+
+@pytest.mark.parametrize("module", ["snmotion.api", "snmotion.homography"])
+def test_docstring_examples_run(module):
+    import doctest
+    import importlib
+    res = doctest.testmod(importlib.import_module(module))
+    assert res.attempted > 0 and res.failed == 0
