@@ -55,7 +55,7 @@ def main() -> int:
         sys.exit("build the site first: make docs")
     OUT.mkdir(parents=True, exist_ok=True)
     chrome = _browser()
-    pages = [SITE / "index.html", SITE / "api" / "index.html",
+    pages = [SITE / "index.html", SITE / "api" / "index.html", SITE / "paper" / "index.html",
              *sorted((SITE / "notebooks").glob("0*/index.html"))]
     bad = []
     for page in pages:
@@ -69,7 +69,7 @@ def main() -> int:
         p = _Text()
         p.feed(dom)
         text = "".join(p.text)
-        if "notebooks" in page.parts:
+        if "notebooks" in page.parts or page.parent.name == "paper":
             if re.search(r"\$\$|\\\(|\\\[", text):
                 bad.append(f"{name}: raw TeX left in the rendered text")
             src = _Text()
