@@ -35,7 +35,7 @@ bench: $(STAMP)
 	$(PY) bench/bench_reference.py
 	$(PY) bench/bench_c.py
 	$(PY) bench/bench_python.py
-	$(PY) bench/bench_package.py
+	$(PY) bench/bench_package.py --update-doc docs/performance.md
 
 BENCH_STAMP := $(VENV)/.snmotion-bench-installed
 

@@ -33,12 +33,12 @@ ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 sys.path.insert(0, str(ROOT / "bench"))
 
+from docpage import stamp, update_section  # noqa: E402
 from snmotion.verify import cfast, fit, scenes  # noqa: E402
 
 import bench_peers as bp  # noqa: E402
 
 LEVELS = [0.0, 1e-8, 1e-6, 1e-4, 1e-3, 1e-2]
-BEGIN, END = "<!-- bench-noise:begin -->", "<!-- bench-noise:end -->"
 
 
 def noisy(sc, m, sigma, rng):
@@ -104,7 +104,8 @@ def main(argv=None):
     ap.add_argument("--count", type=int, default=500)
     ap.add_argument("--update-doc", metavar="PAGE")
     args = ap.parse_args(argv)
-    lines = [f"Error of the best candidate against image noise sigma (normalised coordinates), "
+    lines = [f"Measured by `make bench-peers` on {stamp()}.", "",
+             f"Error of the best candidate against image noise sigma (normalised coordinates), "
              f"{args.count} generic scenes per cell, median / 90th percentile (mean candidates returned):", ""]
     for m in (4, 20):
         head = f"| sigma (m = {m}) | ours, C | OpenCV | PoseLib | COLMAP |"
@@ -119,10 +120,7 @@ def main(argv=None):
     text = "\n".join(lines)
     print(text)
     if args.update_doc:
-        p = Path(args.update_doc)
-        s = p.read_text()
-        a, b = s.index(BEGIN) + len(BEGIN), s.index(END)
-        p.write_text(s[:a] + "\n" + text + s[b:])
+        update_section(args.update_doc, "bench-noise", text)
     return 0
 
 

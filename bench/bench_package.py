@@ -4,10 +4,11 @@ and, in the same run, PoseLib's motion_from_homography Python call (if
 poselib is installed: the `bench` extra).  Medians of 15 rounds (7 for the
 batch, on 1000 generic problems repeated to B = 1e5).
 
-    python bench/bench_package.py
+    python bench/bench_package.py [--update-doc docs/performance.md]
 """
 from __future__ import annotations
 
+import argparse
 import statistics
 import sys
 import time
@@ -16,11 +17,13 @@ from pathlib import Path
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
+sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 import snmotion  # noqa: E402
 from snmotion import homography  # noqa: E402
 from snmotion.verify import instances, scenes  # noqa: E402
 from snmotion.verify.linalg import to_floats  # noqa: E402
+from docpage import stamp, update_section  # noqa: E402
 
 
 def per_call(fn, reps, rounds=15):
@@ -33,7 +36,10 @@ def per_call(fn, reps, rounds=15):
     return statistics.median(out)
 
 
-def main():
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--update-doc", metavar="PAGE", help="write the table into the page's bench-package section")
+    args = ap.parse_args(argv)
     inst = instances.make(3, "generic", 0)
     x, y = np.array(to_floats(inst.x)), np.array(to_floats(inst.y))
     rows = [("snmotion.solve(x, y), n = 3, c", per_call(lambda: snmotion.solve(x, y), 20000))]
@@ -52,8 +58,12 @@ def main():
         rows.append(("poselib.motion_from_homography(H)", per_call(lambda: poselib.motion_from_homography(H), 20000)))
     except ImportError:
         rows.append(("poselib.motion_from_homography(H)", float("nan")))
-    for name, t in rows:
-        print(f"{name:<48} {t * 1e9:10.0f} ns")
+    lines = [f"Measured by `make bench` on {stamp()} (medians):", "", "| call | ns |", "|---|---|"]
+    lines += [f"| {name.strip()} | {t * 1e9:.0f} |" for name, t in rows]
+    text = "\n".join(lines) + "\n"
+    print(text)
+    if args.update_doc:
+        update_section(args.update_doc, "bench-package", text)
 
 
 if __name__ == "__main__":

@@ -53,6 +53,7 @@ ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 sys.path.insert(0, str(ROOT / "bench"))
 
+from docpage import machine, stamp, update_section  # noqa: E402
 from snmotion.verify import cfast, pybackend, scenes  # noqa: E402
 
 TOL = 1e-6
@@ -68,7 +69,6 @@ SETS = [
     ("near case II", "near_II", {}),
     ("points anywhere", "anywhere", {}),
 ]
-README_BEGIN, README_END = "<!-- bench-peers:begin -->", "<!-- bench-peers:end -->"
 
 
 # ---------------------------------------------------------------- instances
@@ -223,20 +223,8 @@ def versions():
             "python": platform.python_version()}
 
 
-def machine():
-    model = ""
-    try:
-        for line in Path("/proc/cpuinfo").read_text().splitlines():
-            if line.startswith("model name"):
-                model = line.split(":", 1)[1].strip()
-                break
-    except OSError:
-        pass
-    return f"{model or platform.processor()}, {os.cpu_count()} cores, {platform.system()} {platform.release()}"
-
-
 def markdown(results, timing, count, meta):
-    lines = [f"Measured by `make bench-peers` ({count} instances per set; {meta['machine']}; "
+    lines = [f"Measured by `make bench-peers` on {stamp()} ({count} instances per set; "
              + ", ".join(f"{k} {v}" for k, v in meta["versions"].items()) + ").",
              "",
              "Ground truth found (max error <= 1e-6), out of each set:",
@@ -264,16 +252,6 @@ def markdown(results, timing, count, meta):
     for k, v in timing.items():
         lines.append(f"| {k.split(':', 1)[1]} | {v:.0f} | {v / fastest:.2f} |")
     return "\n".join(lines) + "\n"
-
-
-def update_doc(path, text):
-    p = Path(path)
-    s = p.read_text()
-    if README_BEGIN not in s or README_END not in s:
-        raise SystemExit(f"{path} has no {README_BEGIN} ... {README_END} section")
-    a = s.index(README_BEGIN) + len(README_BEGIN)
-    b = s.index(README_END)
-    p.write_text(s[:a] + "\n" + text + s[b:])
 
 
 def main(argv=None):
@@ -383,7 +361,7 @@ def main(argv=None):
     Path(args.json).parent.mkdir(parents=True, exist_ok=True)
     Path(args.json).write_text(json.dumps({"meta": meta, "results": results, "timing": timing}, indent=1))
     if args.update_doc:
-        update_doc(args.update_doc, md)
+        update_section(args.update_doc, "bench-peers", md)
         print(f"\nwrote the table into {args.update_doc}", file=sys.stderr)
     print(f"total {time.time() - t0:.0f} s", file=sys.stderr)
     return 0
