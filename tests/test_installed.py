@@ -60,6 +60,9 @@ SCRIPT = textwrap.dedent(r'''
         poses = homography.decompose(H, K, K, pix(sc.x), pix(sc.y))
         assert sum(scenes.truth_error(sc, q.U, q.t, q.p) < 1e-6 for q in poses) == 1, kind
         assert len(homography.from_points(pix(sc.x), pix(sc.y), K)) >= 1
+        q = poses[0]
+        R, tn, nn = homography.from_paper(q.U, q.t, q.p)
+        assert all(np.allclose(a, b) for a, b in zip(homography.to_paper(R, tn, nn), (q.U, q.t, q.p)))
     try:
         snmotion.solve(np.full((3, 4), np.nan), np.ones((3, 4)))
     except InputError as e:
@@ -74,6 +77,13 @@ SCRIPT = textwrap.dedent(r'''
                            text=True)
         assert p.returncode == 0, p.stderr
         assert json.loads(p.stdout)["case"] == "VI"
+    p = subprocess.run(["snmotion", "instances", "--n", "4", "--kind", "case_III"], capture_output=True, text=True)
+    assert p.returncode == 0 and json.loads(p.stdout)[0]["expected"]["case"] == "III", p.stderr
+    mp_ = json.dumps([{"L": [[1.0, 0.1, 0.0], [0.0, 1.0, 0.2], [0.1, 0.0, 1.0]], "x": [[0.1, 0.2], [0.0, 0.1], [1.0, 1.0]]}])
+    for backend in ("c", "reference"):
+        p = subprocess.run(["snmotion", "decompose", "--backend", backend, "-"], input=mp_, capture_output=True,
+                           text=True)
+        assert p.returncode == 0 and json.loads(p.stdout)["n"] == 3, p.stderr
     p = subprocess.run(["snmotion", "check", "--n", "3", "6", "--trials", "3", "--no-progress"],
                        capture_output=True, text=True)
     assert p.returncode == 0, p.stdout + p.stderr
@@ -122,4 +132,13 @@ def test_wheel_from_sdist_installs_and_runs_without_a_compiler(tmp_path):
     out = _run([str(py), "script.py"], cwd=work, env=env)
     assert '"version"' in out
     assert _tree(site / "snmotion") == before, "files were written into site-packages"
-    assert sdist.stat().st_size > 0
+    # the sdist installs too (it compiles, so with the normal PATH), and gives the same package
+    venv2 = tmp_path / "venv-sdist"
+    _run([sys.executable, "-m", "venv", str(venv2)])
+    _run([str(venv2 / "bin" / "python"), "-m", "pip", "install", "--quiet", str(sdist)])
+    out2 = _run([str(venv2 / "bin" / "python"), "-c",
+                 "import snmotion, numpy as np; from snmotion.verify import instances;"
+                 "from snmotion.verify.linalg import to_floats; i = instances.make(3, 'generic', 0);"
+                 "r = snmotion.solve(np.array(to_floats(i.x)), np.array(to_floats(i.y)));"
+                 "print(snmotion.__version__, r.status.name, len(r.solutions))"], cwd=work)
+    assert out2.split()[1:] == ["SOLVED", "2"], out2
