@@ -29,8 +29,9 @@ from typing import Any
 import numpy as np
 
 from .api import InputError, Result, Solution, Status, _array, _finite, decompose as _decompose, solve as _solve
+from .robust import DEFAULT_MAX_ITERATIONS, Estimate
 
-__all__ = ["Pose", "decompose", "from_points", "to_paper", "from_paper"]
+__all__ = ["Pose", "decompose", "from_points", "estimate", "to_paper", "from_paper"]
 
 
 @dataclass(frozen=True)
@@ -220,3 +221,73 @@ def from_points(points1: Any, points2: Any, K1: Any, K2: Any = None, *, backend:
         out.append(Pose(U, t, nn, tn, U, p, Solution(U, t, p, a, b, float(rms))))
     return out
 
+
+
+def estimate(points1: Any, points2: Any, K1: Any, K2: Any = None, *, threshold: float, confidence: float = 0.9999,
+             max_iterations: int = DEFAULT_MAX_ITERATIONS, min_iterations: int = 0, seed: int = 0,
+             refine: bool = True) -> Estimate:
+    """The pose from N >= 4 pixel matches of points on a plane, with outliers (RANSAC).
+
+    points1, points2: (N, 2) pixel arrays (or OpenCV's (N, 1, 2)), match i
+    is points1[i] <-> points2[i]; K1, K2: the intrinsics (K2 = K1 if not
+    given).  ``threshold``: the largest transfer error in pixels for an
+    inlier, |pi(H p1_i) - p2_i| in image 2 (OpenCV's ransacReprojThreshold,
+    PoseLib's max_reproj_error).  ``confidence``, ``max_iterations`` (the
+    hard cap), ``min_iterations``, ``seed``: as :func:`snmotion.estimate`
+    (same seed, same answer).  The loop is RANSAC on the paper's minimal
+    four-point solver in C; the map is then refined on the inliers
+    (Levenberg-Marquardt on the pixel transfer error, inliers recomputed
+    while the score improves) and decomposed with every inlier in front of
+    both cameras; the second camera may be on the other side of the plane.
+
+    Returns an :class:`snmotion.robust.Estimate`: ``poses`` (:class:`Pose`,
+    best first; two when the inliers cannot tell the two solutions apart,
+    ``ambiguous``), ``inliers`` (boolean mask), ``score`` (MSAC, squared
+    pixels), ``iterations``, ``H`` (pixels, H[2, 2] = 1 where it is not 0),
+    or no poses and a ``reason``.  Raises :class:`snmotion.InputError` for
+    input that is not a problem (shapes, lengths, fewer than 4 matches, NaN,
+    intrinsics, threshold <= 0).
+
+    >>> import numpy as np
+    >>> from snmotion import homography
+    >>> rng = np.random.default_rng(0)
+    >>> K = np.array([[1000., 0, 640], [0, 1000, 480], [0, 0, 1]])
+    >>> R = np.array([[0.8, -0.6, 0], [0.6, 0.8, 0], [0, 0, 1]]); t = np.array([0.1, 0.2, 0.5])
+    >>> X = np.vstack([rng.uniform(-1, 1, (2, 100)), np.full((1, 100), 2.0)])   # the plane z = 2
+    >>> Y = R @ X + t[:, None]
+    >>> p1 = (K @ (X / X[2]))[:2].T; p2 = (K @ (Y / Y[2]))[:2].T
+    >>> p2[:30] = rng.uniform(0, 1000, (30, 2))                                   # 30 outliers
+    >>> est = homography.estimate(p1, p2, K, threshold=1.0, seed=0)
+    >>> est.num_inliers, bool(est.inliers[:30].any())
+    (70, False)
+    >>> any(np.allclose(q.R, R) and np.allclose(q.t_over_d, t / 2) for q in est.poses)
+    True
+    """
+    from .robust import _check_options, _run
+    import dataclasses
+    p1 = _pixels(points1, "points1")
+    p2 = _pixels(points2, "points2")
+    if len(p1) != len(p2):
+        raise InputError(f"points1 and points2 must have the same length, got {len(p1)} and {len(p2)}")
+    if len(p1) < 4:
+        raise InputError(f"at least 4 matches are needed, got {len(p1)}")
+    K1, K1inv = _intrinsics(K1, "K1")
+    K2, K2inv = (K1, K1inv) if K2 is None else _intrinsics(K2, "K2")
+    thr, conf, max_it, min_it, seed = _check_options(threshold, confidence, max_iterations, min_iterations, seed,
+                                                     angle=False)
+    x, y = np.ascontiguousarray(_rays(K1inv, p1)), np.ascontiguousarray(_rays(K2inv, p2))
+    A = np.array([K2[0, 0], K2[0, 1], K2[1, 1]])
+    est = _run(x, y, A, thr, thr * thr, conf, max_it, min_it, seed, refine)
+    if not est:
+        return est
+    poses = []
+    for s in est.poses:
+        if not np.any(s.t):
+            poses.append(Pose(s.U, np.zeros(3), None, np.zeros(3), s.U, None, s))
+            continue
+        _, tn, nn = _from_paper(s.U, s.t, s.p)
+        poses.append(Pose(s.U, s.t, nn, tn, s.U, s.p, s))
+    H = K2 @ est.L @ K1inv
+    if H[2, 2] != 0:
+        H = H / H[2, 2]
+    return dataclasses.replace(est, poses=tuple(poses), H=H)

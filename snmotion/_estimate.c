@@ -1,0 +1,766 @@
+/* snmotion._estimate: robust estimation (RANSAC) over the generated minimal
+ * solvers generated/c/snm_n3.c .. snm_n6.c, written by hand.
+ *
+ * The loop (ransac):
+ *   - seeded: a splitmix64 stream from the caller's 64-bit seed; the same
+ *     seed and data give the same samples, the same model and the same
+ *     iteration count on every run (no global state, no time, no threads);
+ *   - minimal samples of n+1 distinct matches, drawn SNM_BATCH at a time and
+ *     solved by one snm_solve_batch_n<n> call (for n = 3 two problems per
+ *     vector instruction).  The solver is the early rejection: the sign test
+ *     (5) refuses a sample before any SVD (SNM_INCONSISTENT_SIGNS), the depth
+ *     checks (40) and beta > 0 refuse one whose every candidate puts a sample
+ *     point behind a camera (SNM_NO_POSITIVE_DEPTHS), degenerate samples
+ *     (duplicated or collinear points) are SNM_NOT_GENERAL_POSITION; the
+ *     counts per status are reported;
+ *   - scoring: the up to two poses of a sample share one map H = U + t p^T
+ *     (lemma (3)), so the image error of every match is computed once; a
+ *     match is an inlier of pose j when its error is below the threshold,
+ *     it is in front of camera 2 (y_i^T H x_i > 0, i.e. beta_i > 0) and in
+ *     front of pose j's plane (p_j^T x_i > 0, i.e. alpha_i > 0; not checked
+ *     for a pure rotation, whose plane is free).  MSAC score: the sum over
+ *     all matches of min(e_i, thr^2), e_i the squared error (thr^2 for a
+ *     match that fails a depth check); lower is better.  A model stops being
+ *     scored once its partial score exceeds the best one (it cannot win);
+ *   - errors: "pixel" (n = 3): the distance in pixels in image 2 between the
+ *     match and the transfer of x_i, |A (pi(H x_i) - pi(y_i))| with A the
+ *     upper-left 2 x 2 of K2 and pi the division by z (the error OpenCV's
+ *     findHomography and PoseLib threshold); "angle" (any n): the sine of
+ *     the angle between y_i and H x_i, e_i = sin^2, thresholded at
+ *     sin(threshold)^2;
+ *   - adaptive stopping: after a new best pose with k inliers out of N, the
+ *     loop needs log(1 - confidence) / log(1 - (k/N)^(n+1)) samples; it stops
+ *     at the larger of that and min_iterations, and always at
+ *     max_iterations (the hard cap: every iteration costs one solve and at
+ *     most one pass over the matches, so the call ends).
+ *
+ * refine: Levenberg-Marquardt on the n^2 entries of the map over the inlier
+ * matches, minimising the sum of squared errors of the same kind (pixel
+ * residual vectors, or the rejection of unit y_i from the unit H x_i, whose
+ * length is the sine of the angle); H is kept at unit Frobenius norm (the
+ * scale is the one direction the errors do not see; the damping fixes it).
+ *
+ * residuals: the squared error e_i of every match under a map (-1 for a
+ * match behind camera 2).
+ *
+ * Python interface (buffer protocol only, as snmotion._native):
+ *   ransac(n, x, y, A_or_None, thr, confidence, max_iter, min_iter, seed, mask_out, H_out, P_out)
+ *       -> (found, iterations, num_inliers, score, pose, nsol, family, rejected, sample)
+ *   refine(n, x, y, A_or_None, mask, H_inout, max_iter) -> (cost, iterations)
+ *   residuals(n, x, y, A_or_None, H, e_out) -> None
+ * x, y: C-contiguous float64 n x N (row-major: x[r * N + i]); A: 3 float64
+ * (a00, a01, a11) for the pixel error, None for the angle; mask: N bytes.
+ */
+#define PY_SSIZE_T_CLEAN
+#include <Python.h>
+#include <math.h>
+#include <stdint.h>
+#include <string.h>
+
+#include "snm_n3.h"
+#include "snm_n4.h"
+#include "snm_n5.h"
+#include "snm_n6.h"
+
+#define NMAX 6
+#define SNM_BATCH 8
+#define NSTATUS 11      /* statuses 0 (solved) .. -10 */
+
+typedef int (*batch_fn)(int, const double *, const double *, void *);
+
+/* what the loop needs of one solver result */
+typedef struct {
+    int status, nsol, family;
+    double U[2][NMAX * NMAX], t[2][NMAX], p[2][NMAX];
+} cand_t;
+
+typedef void (*extract_fn)(const void *, cand_t *);
+
+#define EXTRACT(N)                                                                    \
+    static void extract_n##N(const void *res, cand_t *c)                              \
+    {                                                                                 \
+        const snm_result_n##N *r = (const snm_result_n##N *)res;                     \
+        int j;                                                                        \
+        c->status = r->status;                                                        \
+        c->family = r->status > 0 && r->family;                                       \
+        c->nsol = r->status > 0 ? (r->nsol < 2 ? r->nsol : 2) : 0;                   \
+        for (j = 0; j < c->nsol; j++) {                                               \
+            memcpy(c->U[j], r->sol[j].U, sizeof r->sol[j].U);                        \
+            memcpy(c->t[j], r->sol[j].t, sizeof r->sol[j].t);                        \
+            memcpy(c->p[j], r->sol[j].p, sizeof r->sol[j].p);                        \
+        }                                                                             \
+    }
+EXTRACT(3)
+EXTRACT(4)
+EXTRACT(5)
+EXTRACT(6)
+
+typedef struct {
+    batch_fn batch;
+    extract_fn extract;
+    size_t res_size;
+} solver_t;
+
+static const solver_t SOLVERS[4] = {
+    {(batch_fn)snm_solve_batch_n3, extract_n3, sizeof(snm_result_n3)},
+    {(batch_fn)snm_solve_batch_n4, extract_n4, sizeof(snm_result_n4)},
+    {(batch_fn)snm_solve_batch_n5, extract_n5, sizeof(snm_result_n5)},
+    {(batch_fn)snm_solve_batch_n6, extract_n6, sizeof(snm_result_n6)},
+};
+
+/* ------------------------------------------------------------------ random */
+
+static uint64_t splitmix64(uint64_t *s)
+{
+    uint64_t z = (*s += 0x9E3779B97F4A7C15ULL);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+    return z ^ (z >> 31);
+}
+
+/* uniform in [0, m), m >= 1, without modulo bias */
+static uint64_t below(uint64_t *s, uint64_t m)
+{
+    uint64_t lim = UINT64_MAX - UINT64_MAX % m, v;
+    do v = splitmix64(s); while (v >= lim);
+    return v % m;
+}
+
+/* ------------------------------------------------------------------ data */
+
+typedef struct {
+    int n, N, pixel;
+    double a00, a01, a11;       /* pixel: A of the error */
+    const double *x, *y;        /* caller's n x N row-major */
+    double *xp;                 /* point-major rays x_i: xp[i * n + r] */
+    double *yp;                 /* point-major: unit y_i (angle) or (u, v) = pi(y_i) (pixel, 2 per point) */
+} data_t;
+
+static int data_init(data_t *d, int n, int N, const double *x, const double *y, const double *A)
+{
+    int i, r;
+    d->n = n;
+    d->N = N;
+    d->x = x;
+    d->y = y;
+    d->pixel = A != NULL;
+    if (A) {
+        d->a00 = A[0];
+        d->a01 = A[1];
+        d->a11 = A[2];
+    }
+    d->xp = PyMem_Malloc(sizeof(double) * (size_t)N * (size_t)n);
+    d->yp = PyMem_Malloc(sizeof(double) * (size_t)N * (size_t)n);
+    if (!d->xp || !d->yp) {
+        PyMem_Free(d->xp);
+        PyMem_Free(d->yp);
+        return -1;
+    }
+    for (i = 0; i < N; i++) {
+        for (r = 0; r < n; r++) d->xp[i * n + r] = x[(size_t)r * N + i];
+        if (d->pixel) {
+            d->yp[i * n] = y[i] / y[2 * (size_t)N + i];
+            d->yp[i * n + 1] = y[(size_t)N + i] / y[2 * (size_t)N + i];
+        } else {
+            double s = 0;
+            for (r = 0; r < n; r++) s += y[(size_t)r * N + i] * y[(size_t)r * N + i];
+            s = s > 0 ? 1.0 / sqrt(s) : 0.0;
+            for (r = 0; r < n; r++) d->yp[i * n + r] = y[(size_t)r * N + i] * s;
+        }
+    }
+    return 0;
+}
+
+static void data_free(data_t *d)
+{
+    PyMem_Free(d->xp);
+    PyMem_Free(d->yp);
+}
+
+/* squared error of match i under H (n x n row-major); -1 when behind camera 2 */
+static double err2(const data_t *d, const double *H, int i)
+{
+    int n = d->n, r, c;
+    const double *xi = d->xp + (size_t)i * n, *yi = d->yp + (size_t)i * n;
+    double h[NMAX];
+    for (r = 0; r < n; r++) {
+        double s = 0;
+        for (c = 0; c < n; c++) s += H[r * n + c] * xi[c];
+        h[r] = s;
+    }
+    if (d->pixel) {
+        double a, b, r0, r1;
+        if (!(h[2] > 0)) return -1.0;
+        a = h[0] / h[2] - yi[0];
+        b = h[1] / h[2] - yi[1];
+        r0 = d->a00 * a + d->a01 * b;
+        r1 = d->a11 * b;
+        return r0 * r0 + r1 * r1;
+    } else {
+        double cy = 0, hh = 0, e = 0;
+        for (r = 0; r < n; r++) {
+            cy += h[r] * yi[r];
+            hh += h[r] * h[r];
+        }
+        if (!(cy > 0) || !(hh > 0)) return -1.0;
+        for (r = 0; r < n; r++) {
+            double q = h[r] - cy * yi[r];
+            e += q * q;
+        }
+        return e / hh;              /* sin^2 of the angle, without the cancellation of 1 - cos^2 */
+    }
+}
+
+static double dotn(const double *a, const double *b, int n)
+{
+    double s = 0;
+    int r;
+    for (r = 0; r < n; r++) s += a[r] * b[r];
+    return s;
+}
+
+/* MSAC scores of the np poses sharing H; returns 0 when stopped early
+ * because every partial score exceeded `best` */
+static int score_poses(const data_t *d, const double *H, int np, const double (*P)[NMAX], int check_p, double thr2,
+                       double best, double *score, int *count)
+{
+    int i, j, n = d->n;
+    for (j = 0; j < np; j++) {
+        score[j] = 0;
+        count[j] = 0;
+    }
+    for (i = 0; i < d->N; i++) {
+        double e = err2(d, H, i);
+        int geo = e >= 0 && e < thr2;
+        for (j = 0; j < np; j++) {
+            int ok = geo && (!check_p || dotn(P[j], d->xp + (size_t)i * n, n) > 0);
+            score[j] += ok ? e : thr2;
+            count[j] += ok;
+        }
+        if ((i & 63) == 63) {
+            double lo = score[0];
+            for (j = 1; j < np; j++) lo = score[j] < lo ? score[j] : lo;
+            if (lo > best) return 0;
+        }
+    }
+    return 1;
+}
+
+/* ------------------------------------------------------------------ the loop */
+
+typedef struct {
+    int found, iterations, num_inliers, pose, nsol, family;
+    double score;
+    long rejected[NSTATUS];
+    int sample[NMAX + 1];
+} ransac_out;
+
+static double needed_iterations(int k, int N, int n, double confidence)
+{
+    double w = (double)k / N, q;
+    if (k >= N) return 0;
+    q = pow(w, n + 1);
+    if (!(q > 0)) return INFINITY;
+    if (q >= 1) return 0;
+    return log(1 - confidence) / log1p(-q);
+}
+
+static int run_ransac(int n, const data_t *d, double thr2, double confidence, long max_iter, long min_iter,
+                      uint64_t seed, unsigned char *mask, double *H_out, double *P_out, ransac_out *o)
+{
+    const solver_t *sv = &SOLVERS[n - 3];
+    int N = d->N, m = n + 1, nn = n * (n + 1), b, k, r, i, j;
+    double *xs, *ys, best = INFINITY, need = INFINITY;
+    double bestH[NMAX * NMAX], bestP[2][NMAX];
+    int best_sample[NMAX + 1], idx[SNM_BATCH][NMAX + 1], check_p, best_check_p = 1;
+    unsigned char *res;
+    cand_t c;
+    uint64_t st = seed;
+    long it = 0;
+
+    memset(o, 0, sizeof *o);
+    o->pose = -1;
+    if (N == m && max_iter > 1) max_iter = 1;        /* one sample is all there is */
+    xs = PyMem_Malloc(sizeof(double) * SNM_BATCH * nn);
+    ys = PyMem_Malloc(sizeof(double) * SNM_BATCH * nn);
+    res = PyMem_Malloc(sv->res_size * SNM_BATCH);
+    if (!xs || !ys || !res) {
+        PyMem_Free(xs);
+        PyMem_Free(ys);
+        PyMem_Free(res);
+        return -1;
+    }
+    while (it < max_iter && !(it >= min_iter && it >= need)) {
+        int cnt = (int)((max_iter - it) < SNM_BATCH ? (max_iter - it) : SNM_BATCH);
+        for (b = 0; b < cnt; b++) {
+            for (k = 0; k < m; k++) {             /* n+1 distinct indices */
+                int v, dup;
+                do {
+                    v = (int)below(&st, (uint64_t)N);
+                    dup = 0;
+                    for (j = 0; j < k; j++) dup |= idx[b][j] == v;
+                } while (dup);
+                idx[b][k] = v;
+                for (r = 0; r < n; r++) {
+                    xs[b * nn + r * m + k] = d->x[(size_t)r * N + v];
+                    ys[b * nn + r * m + k] = d->y[(size_t)r * N + v];
+                }
+            }
+        }
+        sv->batch(cnt, xs, ys, res);
+        for (b = 0; b < cnt && !(it >= min_iter && it >= need); b++) {
+            double H[NMAX * NMAX], sc[2];
+            int ct[2];
+            it++;
+            sv->extract(res + sv->res_size * b, &c);
+            if (c.status <= 0) {
+                int s = -c.status;
+                o->rejected[s < NSTATUS ? s : NSTATUS - 1]++;
+                continue;
+            }
+            o->rejected[0]++;
+            for (r = 0; r < n; r++)
+                for (k = 0; k < n; k++) H[r * n + k] = c.U[0][r * n + k] + c.t[0][r] * c.p[0][k];
+            check_p = 1;                      /* a pure rotation (t = 0) leaves the plane free */
+            if (c.family) {
+                check_p = 0;
+                for (r = 0; r < n; r++) check_p |= c.t[0][r] != 0;
+            }
+            if (!score_poses(d, H, c.nsol, (const double (*)[NMAX])c.p, check_p, thr2, best, sc, ct))
+                continue;
+            for (j = 0; j < c.nsol; j++) {
+                /* a better score, or the same score with more inliers; the first found wins ties */
+                if (sc[j] < best || (sc[j] == best && ct[j] > o->num_inliers)) {
+                    best = sc[j];
+                    o->found = 1;
+                    o->num_inliers = ct[j];
+                    o->nsol = c.nsol;
+                    o->pose = j;
+                    o->family = c.family;
+                    memcpy(bestH, H, sizeof(double) * n * n);
+                    memcpy(bestP, c.p, sizeof bestP);
+                    memcpy(best_sample, idx[b], sizeof(int) * m);
+                    best_check_p = check_p;
+                    need = needed_iterations(ct[j], N, n, confidence);
+                }
+            }
+        }
+    }
+    o->iterations = (int)it;
+    o->score = best;
+    if (o->found) {
+        memcpy(H_out, bestH, sizeof(double) * n * n);
+        memcpy(P_out, bestP, sizeof(double) * 2 * NMAX);
+        memcpy(o->sample, best_sample, sizeof(int) * m);
+        for (i = 0; i < N; i++) {
+            double e = err2(d, bestH, i);
+            mask[i] = e >= 0 && e < thr2 && (!best_check_p || dotn(bestP[o->pose], d->xp + (size_t)i * n, n) > 0);
+        }
+    } else {
+        memset(mask, 0, (size_t)N);
+    }
+    PyMem_Free(xs);
+    PyMem_Free(ys);
+    PyMem_Free(res);
+    return 0;
+}
+
+/* ------------------------------------------------------------------ refinement */
+
+/* residual vector of match i (2 for pixel, n for angle) and its Jacobian
+ * with respect to vec(H) (row-major, rdim x n^2); returns 0 when behind */
+static int resid_jac(const data_t *d, const double *H, int i, double *rv, double *J)
+{
+    int n = d->n, r, c, q;
+    const double *xi = d->xp + (size_t)i * n, *yi = d->yp + (size_t)i * n;
+    double h[NMAX];
+    for (r = 0; r < n; r++) {
+        double s = 0;
+        for (c = 0; c < n; c++) s += H[r * n + c] * xi[c];
+        h[r] = s;
+    }
+    if (d->pixel) {
+        double a, b, iz;
+        if (!(h[2] > 0)) return 0;
+        iz = 1.0 / h[2];
+        a = h[0] * iz;
+        b = h[1] * iz;
+        rv[0] = d->a00 * (a - yi[0]) + d->a01 * (b - yi[1]);
+        rv[1] = d->a11 * (b - yi[1]);
+        if (J) {
+            /* da/dH[0,c] = x_c/z, da/dH[2,c] = -a x_c/z; db/dH[1,c] = x_c/z, db/dH[2,c] = -b x_c/z */
+            memset(J, 0, sizeof(double) * 2 * 9);
+            for (c = 0; c < 3; c++) {
+                double u = xi[c] * iz;
+                J[0 * 9 + 0 * 3 + c] = d->a00 * u;
+                J[0 * 9 + 1 * 3 + c] = d->a01 * u;
+                J[0 * 9 + 2 * 3 + c] = -(d->a00 * a + d->a01 * b) * u;
+                J[1 * 9 + 1 * 3 + c] = d->a11 * u;
+                J[1 * 9 + 2 * 3 + c] = -d->a11 * b * u;
+            }
+        }
+        return 1;
+    } else {
+        double hh = 0, cu = 0, u[NMAX], nh, P[NMAX * NMAX];
+        for (r = 0; r < n; r++) hh += h[r] * h[r];
+        if (!(hh > 0)) return 0;
+        nh = sqrt(hh);
+        for (r = 0; r < n; r++) {
+            u[r] = h[r] / nh;
+            cu += u[r] * yi[r];
+        }
+        if (!(cu > 0)) return 0;
+        for (r = 0; r < n; r++) rv[r] = u[r] - cu * yi[r];
+        if (J) {
+            /* r = (I - y y^T) u, u = h / |h|: dr/dh = (I - y y^T)(I - u u^T) / |h| = P; dh/dH[q,c] = e_q x_c */
+            for (r = 0; r < n; r++)
+                for (q = 0; q < n; q++) {
+                    double s = 0;
+                    int k;
+                    for (k = 0; k < n; k++) {
+                        double m1 = (r == k) - yi[r] * yi[k], m2 = (k == q) - u[k] * u[q];
+                        s += m1 * m2;
+                    }
+                    P[r * n + q] = s / nh;
+                }
+            for (r = 0; r < n; r++)
+                for (q = 0; q < n; q++)
+                    for (c = 0; c < n; c++) J[r * n * n + q * n + c] = P[r * n + q] * xi[c];
+        }
+        return 1;
+    }
+}
+
+static double cost_of(const data_t *d, const double *H, const unsigned char *mask)
+{
+    int i, r, rd = d->pixel ? 2 : d->n;
+    double s = 0, rv[NMAX];
+    for (i = 0; i < d->N; i++) {
+        if (!mask[i]) continue;
+        if (!resid_jac(d, H, i, rv, NULL)) return INFINITY;
+        for (r = 0; r < rd; r++) s += rv[r] * rv[r];
+    }
+    return s;
+}
+
+static void normalise(double *H, int m)
+{
+    double s = 0;
+    int k;
+    for (k = 0; k < m; k++) s += H[k] * H[k];
+    s = 1.0 / sqrt(s);
+    for (k = 0; k < m; k++) H[k] *= s;
+}
+
+/* solve the SPD system A z = g (m x m) by Cholesky; 0 if not positive definite */
+static int cholesky_solve(double *A, double *g, int m)
+{
+    int i, j, k;
+    for (j = 0; j < m; j++) {
+        double s = A[j * m + j];
+        for (k = 0; k < j; k++) s -= A[j * m + k] * A[j * m + k];
+        if (!(s > 0)) return 0;
+        A[j * m + j] = sqrt(s);
+        for (i = j + 1; i < m; i++) {
+            double t = A[i * m + j];
+            for (k = 0; k < j; k++) t -= A[i * m + k] * A[j * m + k];
+            A[i * m + j] = t / A[j * m + j];
+        }
+    }
+    for (i = 0; i < m; i++) {
+        double s = g[i];
+        for (k = 0; k < i; k++) s -= A[i * m + k] * g[k];
+        g[i] = s / A[i * m + i];
+    }
+    for (i = m - 1; i >= 0; i--) {
+        double s = g[i];
+        for (k = i + 1; k < m; k++) s -= A[k * m + i] * g[k];
+        g[i] = s / A[i * m + i];
+    }
+    return 1;
+}
+
+static int run_refine(const data_t *d, const unsigned char *mask, double *H, int max_iter, double *cost_out)
+{
+    int n = d->n, m = n * n, rd = d->pixel ? 2 : n, it, i, a, b, r;
+    double A[36 * 36], g[36], Ad[36 * 36], z[36], Hn[36], J[NMAX * 36], rv[NMAX], lam = 1e-3;
+    double cost;
+    normalise(H, m);
+    cost = cost_of(d, H, mask);
+    for (it = 0; it < max_iter && cost > 0 && isfinite(cost); it++) {
+        int improved = 0, tries;
+        memset(A, 0, sizeof(double) * m * m);
+        memset(g, 0, sizeof(double) * m);
+        for (i = 0; i < d->N; i++) {
+            if (!mask[i] || !resid_jac(d, H, i, rv, J)) continue;
+            for (r = 0; r < rd; r++) {
+                const double *Jr = J + r * m;
+                for (a = 0; a < m; a++) {
+                    if (Jr[a] == 0) continue;
+                    g[a] += Jr[a] * rv[r];
+                    for (b = a; b < m; b++) A[a * m + b] += Jr[a] * Jr[b];
+                }
+            }
+        }
+        for (a = 0; a < m; a++)
+            for (b = 0; b < a; b++) A[a * m + b] = A[b * m + a];
+        for (tries = 0; tries < 10; tries++) {
+            double c2, dmax = 0;
+            memcpy(Ad, A, sizeof(double) * m * m);
+            for (a = 0; a < m; a++) dmax = A[a * m + a] > dmax ? A[a * m + a] : dmax;
+            for (a = 0; a < m; a++) {
+                Ad[a * m + a] += lam * (A[a * m + a] + 1e-12 * dmax) + 1e-300;
+                z[a] = -g[a];
+            }
+            if (!cholesky_solve(Ad, z, m)) {
+                lam *= 10;
+                continue;
+            }
+            for (a = 0; a < m; a++) Hn[a] = H[a] + z[a];
+            normalise(Hn, m);
+            c2 = cost_of(d, Hn, mask);
+            if (c2 < cost) {
+                double step = 0;
+                for (a = 0; a < m; a++) step += (Hn[a] - H[a]) * (Hn[a] - H[a]);
+                memcpy(H, Hn, sizeof(double) * m);
+                improved = (cost - c2) > 1e-15 * cost && step > 1e-30;
+                cost = c2;
+                lam = lam / 10 > 1e-12 ? lam / 10 : 1e-12;
+                break;
+            }
+            lam *= 10;
+        }
+        if (!improved) {
+            it++;
+            break;
+        }
+    }
+    *cost_out = cost;
+    return it;
+}
+
+/* ------------------------------------------------------------------ Python glue */
+
+static int get_n(PyObject *o, int *n)
+{
+    long v = PyLong_AsLong(o);
+    if (v == -1 && PyErr_Occurred()) return -1;
+    if (v < 3 || v > 6) {
+        PyErr_Format(PyExc_ValueError, "n must be 3, 4, 5 or 6, got %ld", v);
+        return -1;
+    }
+    *n = (int)v;
+    return 0;
+}
+
+static int get_doubles(PyObject *o, Py_buffer *b, const char *name, int writable)
+{
+    if (PyObject_GetBuffer(o, b, PyBUF_C_CONTIGUOUS | PyBUF_FORMAT | (writable ? PyBUF_WRITABLE : 0)) < 0)
+        return -1;
+    if (b->itemsize != 8 || !b->format || strcmp(b->format, "d") != 0) {
+        PyErr_Format(PyExc_ValueError, "%s must be a C-contiguous float64 buffer", name);
+        PyBuffer_Release(b);
+        return -1;
+    }
+    return 0;
+}
+
+/* x, y (n x N), optional A (3 values): fills d; N from the length of x */
+static int get_data(int n, PyObject *ox, PyObject *oy, PyObject *oA, Py_buffer *bx, Py_buffer *by, data_t *d)
+{
+    Py_buffer bA;
+    double A[3];
+    int have_A = oA != Py_None;
+    Py_ssize_t N;
+    if (get_doubles(ox, bx, "x", 0) < 0) return -1;
+    if (get_doubles(oy, by, "y", 0) < 0) goto fail_x;
+    N = bx->len / 8 / n;
+    if (bx->len != (Py_ssize_t)8 * n * N || by->len != bx->len || N < n + 1 || N > INT32_MAX / 8) {
+        PyErr_Format(PyExc_ValueError, "x and y must both hold n x N values with n+1 <= N < 2**28");
+        goto fail_y;
+    }
+    if (have_A) {
+        if (n != 3) {
+            PyErr_SetString(PyExc_ValueError, "the pixel error is for n = 3");
+            goto fail_y;
+        }
+        if (get_doubles(oA, &bA, "A", 0) < 0) goto fail_y;
+        if (bA.len != 24) {
+            PyErr_SetString(PyExc_ValueError, "A must hold 3 values (a00, a01, a11)");
+            PyBuffer_Release(&bA);
+            goto fail_y;
+        }
+        memcpy(A, bA.buf, sizeof A);
+        PyBuffer_Release(&bA);
+    }
+    if (data_init(d, n, (int)N, bx->buf, by->buf, have_A ? A : NULL) < 0) {
+        PyErr_NoMemory();
+        goto fail_y;
+    }
+    return 0;
+fail_y:
+    PyBuffer_Release(by);
+fail_x:
+    PyBuffer_Release(bx);
+    return -1;
+}
+
+static PyObject *py_ransac(PyObject *self, PyObject *args)
+{
+    PyObject *on, *ox, *oy, *oA, *omask, *oH, *oP, *rej, *smp;
+    double thr2, conf;
+    long max_iter, min_iter;
+    unsigned long long seed;
+    Py_buffer bx, by, bm, bH, bP;
+    data_t d;
+    ransac_out o;
+    int n, rc, k;
+    (void)self;
+    if (!PyArg_ParseTuple(args, "OOOOddllKOOO", &on, &ox, &oy, &oA, &thr2, &conf, &max_iter, &min_iter, &seed,
+                          &omask, &oH, &oP))
+        return NULL;
+    if (get_n(on, &n) < 0) return NULL;
+    if (!(thr2 > 0) || !(conf > 0 && conf < 1) || max_iter < 1 || min_iter < 0) {
+        PyErr_SetString(PyExc_ValueError, "need thr2 > 0, 0 < confidence < 1, max_iter >= 1, min_iter >= 0");
+        return NULL;
+    }
+    if (get_data(n, ox, oy, oA, &bx, &by, &d) < 0) return NULL;
+    if (PyObject_GetBuffer(omask, &bm, PyBUF_WRITABLE | PyBUF_C_CONTIGUOUS) < 0) goto fail;
+    if (bm.len != d.N) {
+        PyErr_SetString(PyExc_ValueError, "mask must be a writable buffer of N bytes");
+        goto fail_m;
+    }
+    if (get_doubles(oH, &bH, "H", 1) < 0) goto fail_m;
+    if (bH.len != 8 * n * n) {
+        PyErr_SetString(PyExc_ValueError, "H must hold n * n float64");
+        goto fail_H;
+    }
+    if (get_doubles(oP, &bP, "P", 1) < 0) goto fail_H;
+    if (bP.len != 8 * 2 * NMAX) {
+        PyErr_SetString(PyExc_ValueError, "P must hold 12 float64");
+        goto fail_P;
+    }
+    Py_BEGIN_ALLOW_THREADS
+    rc = run_ransac(n, &d, thr2, conf, max_iter, min_iter, (uint64_t)seed, bm.buf, bH.buf, bP.buf, &o);
+    Py_END_ALLOW_THREADS
+    PyBuffer_Release(&bP);
+    PyBuffer_Release(&bH);
+    PyBuffer_Release(&bm);
+    PyBuffer_Release(&by);
+    PyBuffer_Release(&bx);
+    data_free(&d);
+    if (rc < 0) return PyErr_NoMemory();
+    rej = PyTuple_New(NSTATUS);
+    smp = PyTuple_New(o.found ? n + 1 : 0);
+    if (!rej || !smp) {
+        Py_XDECREF(rej);
+        Py_XDECREF(smp);
+        return NULL;
+    }
+    for (k = 0; k < NSTATUS; k++) PyTuple_SET_ITEM(rej, k, PyLong_FromLong(o.rejected[k]));
+    for (k = 0; o.found && k <= n; k++) PyTuple_SET_ITEM(smp, k, PyLong_FromLong(o.sample[k]));
+    return Py_BuildValue("(iiidiiiNN)", o.found, o.iterations, o.num_inliers, o.score, o.pose, o.nsol, o.family,
+                         rej, smp);
+fail_P:
+    PyBuffer_Release(&bP);
+fail_H:
+    PyBuffer_Release(&bH);
+fail_m:
+    PyBuffer_Release(&bm);
+fail:
+    PyBuffer_Release(&by);
+    PyBuffer_Release(&bx);
+    data_free(&d);
+    return NULL;
+}
+
+static PyObject *py_refine(PyObject *self, PyObject *args)
+{
+    PyObject *on, *ox, *oy, *oA, *omask, *oH;
+    int n, max_iter, it = 0;
+    Py_buffer bx, by, bm, bH;
+    data_t d;
+    double cost = 0;
+    (void)self;
+    if (!PyArg_ParseTuple(args, "OOOOOOi", &on, &ox, &oy, &oA, &omask, &oH, &max_iter)) return NULL;
+    if (get_n(on, &n) < 0) return NULL;
+    if (get_data(n, ox, oy, oA, &bx, &by, &d) < 0) return NULL;
+    if (PyObject_GetBuffer(omask, &bm, PyBUF_C_CONTIGUOUS) < 0) goto fail;
+    if (bm.len != d.N) {
+        PyErr_SetString(PyExc_ValueError, "mask must hold N bytes");
+        PyBuffer_Release(&bm);
+        goto fail;
+    }
+    if (get_doubles(oH, &bH, "H", 1) < 0) {
+        PyBuffer_Release(&bm);
+        goto fail;
+    }
+    if (bH.len != 8 * n * n) {
+        PyErr_SetString(PyExc_ValueError, "H must hold n * n float64");
+        PyBuffer_Release(&bH);
+        PyBuffer_Release(&bm);
+        goto fail;
+    }
+    Py_BEGIN_ALLOW_THREADS
+    it = run_refine(&d, bm.buf, bH.buf, max_iter, &cost);
+    Py_END_ALLOW_THREADS
+    PyBuffer_Release(&bH);
+    PyBuffer_Release(&bm);
+    PyBuffer_Release(&by);
+    PyBuffer_Release(&bx);
+    data_free(&d);
+    return Py_BuildValue("(di)", cost, it);
+fail:
+    PyBuffer_Release(&by);
+    PyBuffer_Release(&bx);
+    data_free(&d);
+    return NULL;
+}
+
+static PyObject *py_residuals(PyObject *self, PyObject *args)
+{
+    PyObject *on, *ox, *oy, *oA, *oH, *oe;
+    int n, i;
+    Py_buffer bx, by, bH, be;
+    data_t d;
+    (void)self;
+    if (!PyArg_ParseTuple(args, "OOOOOO", &on, &ox, &oy, &oA, &oH, &oe)) return NULL;
+    if (get_n(on, &n) < 0) return NULL;
+    if (get_data(n, ox, oy, oA, &bx, &by, &d) < 0) return NULL;
+    if (get_doubles(oH, &bH, "H", 0) < 0) goto fail;
+    if (get_doubles(oe, &be, "e", 1) < 0) {
+        PyBuffer_Release(&bH);
+        goto fail;
+    }
+    if (bH.len != 8 * n * n || be.len != 8 * (Py_ssize_t)d.N) {
+        PyErr_SetString(PyExc_ValueError, "H must hold n * n and e N float64");
+        PyBuffer_Release(&be);
+        PyBuffer_Release(&bH);
+        goto fail;
+    }
+    for (i = 0; i < d.N; i++) ((double *)be.buf)[i] = err2(&d, bH.buf, i);
+    PyBuffer_Release(&be);
+    PyBuffer_Release(&bH);
+    PyBuffer_Release(&by);
+    PyBuffer_Release(&bx);
+    data_free(&d);
+    Py_RETURN_NONE;
+fail:
+    PyBuffer_Release(&by);
+    PyBuffer_Release(&bx);
+    data_free(&d);
+    return NULL;
+}
+
+static PyMethodDef methods[] = {
+    {"ransac", py_ransac, METH_VARARGS, "RANSAC over the minimal solver (see the module source)."},
+    {"refine", py_refine, METH_VARARGS, "Levenberg-Marquardt on the map over the inliers."},
+    {"residuals", py_residuals, METH_VARARGS, "Squared image error of every match under a map."},
+    {NULL, NULL, 0, NULL},
+};
+
+static struct PyModuleDef module = {PyModuleDef_HEAD_INIT, "snmotion._estimate",
+                                    "RANSAC over the generated minimal solvers (hand-written C).", -1, methods,
+                                    NULL, NULL, NULL, NULL};
+
+PyMODINIT_FUNC PyInit__estimate(void) { return PyModule_Create(&module); }
