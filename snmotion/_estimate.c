@@ -22,12 +22,16 @@
  *     all matches of min(e_i, thr^2), e_i the squared error (thr^2 for a
  *     match that fails a depth check); lower is better.  A model stops being
  *     scored once its partial score exceeds the best one (it cannot win);
- *   - errors: "pixel" (n = 3): the distance in pixels in image 2 between the
- *     match and the transfer of x_i, |A (pi(H x_i) - pi(y_i))| with A the
- *     upper-left 2 x 2 of K2 and pi the division by z (the error OpenCV's
- *     findHomography and PoseLib threshold); "angle" (any n): the sine of
- *     the angle between y_i and H x_i, e_i = sin^2, thresholded at
- *     sin(threshold)^2;
+ *   - errors: "pixel" (n = 3): the Sampson error in pixels, the first-order
+ *     distance of the match (p1_i, p2_i), a point of R^4, to the set of
+ *     matches the homography allows, with the pixel noise of both images
+ *     (K1 and K2 map it to normalised coordinates); under Gaussian noise of
+ *     sigma pixels on every coordinate its square is about sigma^2 chi^2(2),
+ *     whatever the homography magnifies, so a threshold of 3 sigma keeps
+ *     about 99% of the inliers (the transfer error into image 2, which
+ *     OpenCV and PoseLib threshold, also carries image 1's noise magnified
+ *     by H); "angle" (any n): the sine of the angle between y_i and H x_i,
+ *     e_i = sin^2, thresholded at sin(threshold)^2;
  *   - adaptive stopping: after a new best pose with k inliers out of N, the
  *     loop needs log(1 - confidence) / log(1 - (k/N)^(n+1)) samples; it stops
  *     at the larger of that and min_iterations, and always at
@@ -35,9 +39,9 @@
  *     most one pass over the matches, so the call ends).
  *
  * refine: Levenberg-Marquardt on the n^2 entries of the map over the inlier
- * matches, minimising the sum of squared errors of the same kind (pixel
- * residual vectors, or the rejection of unit y_i from the unit H x_i, whose
- * length is the sine of the angle); H is kept at unit Frobenius norm (the
+ * matches, on the same error: pixel mode the Sampson error; angle mode the
+ * rejection of unit y_i from the unit H x_i, whose length is the sine of
+ * the angle.  H is kept at unit Frobenius norm (the
  * scale is the one direction the errors do not see; the damping fixes it).
  *
  * residuals: the squared error e_i of every match under a map (-1 for a
@@ -48,8 +52,9 @@
  *       -> (found, iterations, num_inliers, score, pose, nsol, family, rejected, sample)
  *   refine(n, x, y, A_or_None, mask, H_inout, max_iter) -> (cost, iterations)
  *   residuals(n, x, y, A_or_None, H, e_out) -> None
- * x, y: C-contiguous float64 n x N (row-major: x[r * N + i]); A: 3 float64
- * (a00, a01, a11) for the pixel error, None for the angle; mask: N bytes.
+ * x, y: C-contiguous float64 n x N (row-major: x[r * N + i]); A: 6 float64,
+ * (K[0][0], K[0][1], K[1][1]) of K1 then of K2, for the pixel error, None
+ * for the angle; mask: N bytes.
  */
 #define PY_SSIZE_T_CLEAN
 #include <Python.h>
@@ -130,7 +135,8 @@ static uint64_t below(uint64_t *s, uint64_t m)
 
 typedef struct {
     int n, N, pixel;
-    double a00, a01, a11;       /* pixel: A of the error */
+    double s1[3], s2[3];        /* pixel: covariances (xx, xy, yy) of the normalised coordinates of views 1, 2
+                                   for unit pixel noise, A^-1 A^-T of each view's A (the Sampson error) */
     const double *x, *y;        /* caller's n x N row-major */
     double *xp;                 /* point-major rays x_i: xp[i * n + r] */
     double *yp;                 /* point-major: unit y_i (angle) or (u, v) = pi(y_i) (pixel, 2 per point) */
@@ -145,9 +151,15 @@ static int data_init(data_t *d, int n, int N, const double *x, const double *y, 
     d->y = y;
     d->pixel = A != NULL;
     if (A) {
-        d->a00 = A[0];
-        d->a01 = A[1];
-        d->a11 = A[2];
+        int v;
+        for (v = 0; v < 2; v++) {
+            /* A = [[f, s], [0, g]]: A^-1 = [[1/f, -s/(f g)], [0, 1/g]], covariance A^-1 A^-T */
+            double f = A[3 * v], sk = A[3 * v + 1], g = A[3 * v + 2], i00 = 1 / f, i01 = -sk / (f * g), i11 = 1 / g;
+            double *S = v ? d->s2 : d->s1;
+            S[0] = i00 * i00 + i01 * i01;
+            S[1] = i01 * i11;
+            S[2] = i11 * i11;
+        }
     }
     d->xp = PyMem_Malloc(sizeof(double) * (size_t)N * (size_t)n);
     d->yp = PyMem_Malloc(sizeof(double) * (size_t)N * (size_t)n);
@@ -177,26 +189,25 @@ static void data_free(data_t *d)
     PyMem_Free(d->yp);
 }
 
+static int resid_jac(const data_t *d, const double *H, int i, double *rv, double *J);
+
 /* squared error of match i under H (n x n row-major); -1 when behind camera 2 */
 static double err2(const data_t *d, const double *H, int i)
 {
     int n = d->n, r, c;
     const double *xi = d->xp + (size_t)i * n, *yi = d->yp + (size_t)i * n;
     double h[NMAX];
+    if (d->pixel) {
+        double rv[2];
+        if (!resid_jac(d, H, i, rv, NULL)) return -1.0;
+        return rv[0] * rv[0] + rv[1] * rv[1];
+    }
     for (r = 0; r < n; r++) {
         double s = 0;
         for (c = 0; c < n; c++) s += H[r * n + c] * xi[c];
         h[r] = s;
     }
-    if (d->pixel) {
-        double a, b, r0, r1;
-        if (!(h[2] > 0)) return -1.0;
-        a = h[0] / h[2] - yi[0];
-        b = h[1] / h[2] - yi[1];
-        r0 = d->a00 * a + d->a01 * b;
-        r1 = d->a11 * b;
-        return r0 * r0 + r1 * r1;
-    } else {
+    {
         double cy = 0, hh = 0, e = 0;
         for (r = 0; r < n; r++) {
             cy += h[r] * yi[r];
@@ -380,23 +391,52 @@ static int resid_jac(const data_t *d, const double *H, int i, double *rv, double
         h[r] = s;
     }
     if (d->pixel) {
-        double a, b, iz;
+        /* Sampson: e = the first two rows of pi(y) x H x (algebraic), whitened by S = J Sigma J^T with J its
+         * derivative in the four image coordinates; r = W e, W^T W = S^-1, so |r|^2 is the Sampson error in
+         * pixels^2.  The Jacobian holds W fixed (Gauss-Newton on the whitened residual); the cost is exact. */
+        double a0 = xi[0] / xi[2], a1 = xi[1] / xi[2], b0 = yi[0], b1 = yi[1], e1, e2, j[2][2], S0, S1, S2;
+        double l11, l21, l22, w00, w10, w11, h0 = h[0] / xi[2], h1 = h[1] / xi[2], h2 = h[2] / xi[2];
         if (!(h[2] > 0)) return 0;
-        iz = 1.0 / h[2];
-        a = h[0] * iz;
-        b = h[1] * iz;
-        rv[0] = d->a00 * (a - yi[0]) + d->a01 * (b - yi[1]);
-        rv[1] = d->a11 * (b - yi[1]);
+        e1 = b1 * h2 - h1;
+        e2 = h0 - b0 * h2;
+        for (c = 0; c < 2; c++) {
+            j[0][c] = b1 * H[6 + c] - H[3 + c];
+            j[1][c] = H[c] - b0 * H[6 + c];
+        }
+        /* S = Ja S1 Ja^T + Jb S2 Jb^T, Jb = [[0, h2], [-h2, 0]] */
+        {
+            const double *C = d->s1, *D = d->s2;
+            double q00 = j[0][0] * C[0] + j[0][1] * C[1], q01 = j[0][0] * C[1] + j[0][1] * C[2];
+            double q10 = j[1][0] * C[0] + j[1][1] * C[1], q11 = j[1][0] * C[1] + j[1][1] * C[2];
+            S0 = q00 * j[0][0] + q01 * j[0][1] + h2 * h2 * D[2];
+            S1 = q00 * j[1][0] + q01 * j[1][1] - h2 * h2 * D[1];
+            S2 = q10 * j[1][0] + q11 * j[1][1] + h2 * h2 * D[0];
+        }
+        if (!(S0 > 0)) return 0;
+        l11 = sqrt(S0);
+        l21 = S1 / l11;
+        l22 = S2 - l21 * l21;
+        if (!(l22 > 0)) return 0;
+        l22 = sqrt(l22);
+        w00 = 1 / l11;
+        w10 = -l21 / (l11 * l22);
+        w11 = 1 / l22;
+        rv[0] = w00 * e1;
+        rv[1] = w10 * e1 + w11 * e2;
         if (J) {
-            /* da/dH[0,c] = x_c/z, da/dH[2,c] = -a x_c/z; db/dH[1,c] = x_c/z, db/dH[2,c] = -b x_c/z */
+            /* de1/dH[2,c] = b1 a_c, de1/dH[1,c] = -a_c; de2/dH[0,c] = a_c, de2/dH[2,c] = -b0 a_c */
+            double av[3];
+            av[0] = a0;
+            av[1] = a1;
+            av[2] = 1;
             memset(J, 0, sizeof(double) * 2 * 9);
             for (c = 0; c < 3; c++) {
-                double u = xi[c] * iz;
-                J[0 * 9 + 0 * 3 + c] = d->a00 * u;
-                J[0 * 9 + 1 * 3 + c] = d->a01 * u;
-                J[0 * 9 + 2 * 3 + c] = -(d->a00 * a + d->a01 * b) * u;
-                J[1 * 9 + 1 * 3 + c] = d->a11 * u;
-                J[1 * 9 + 2 * 3 + c] = -d->a11 * b * u;
+                double d1_1 = -av[c], d1_2 = b1 * av[c], d2_0 = av[c], d2_2 = -b0 * av[c];
+                J[0 * 9 + 3 + c] = w00 * d1_1;
+                J[0 * 9 + 6 + c] = w00 * d1_2;
+                J[1 * 9 + 0 + c] = w11 * d2_0;
+                J[1 * 9 + 3 + c] = w10 * d1_1;
+                J[1 * 9 + 6 + c] = w10 * d1_2 + w11 * d2_2;
             }
         }
         return 1;
@@ -569,7 +609,7 @@ static int get_doubles(PyObject *o, Py_buffer *b, const char *name, int writable
 static int get_data(int n, PyObject *ox, PyObject *oy, PyObject *oA, Py_buffer *bx, Py_buffer *by, data_t *d)
 {
     Py_buffer bA;
-    double A[3];
+    double A[6];
     int have_A = oA != Py_None;
     Py_ssize_t N;
     if (get_doubles(ox, bx, "x", 0) < 0) return -1;
@@ -585,8 +625,8 @@ static int get_data(int n, PyObject *ox, PyObject *oy, PyObject *oA, Py_buffer *
             goto fail_y;
         }
         if (get_doubles(oA, &bA, "A", 0) < 0) goto fail_y;
-        if (bA.len != 24) {
-            PyErr_SetString(PyExc_ValueError, "A must hold 3 values (a00, a01, a11)");
+        if (bA.len != 48) {
+            PyErr_SetString(PyExc_ValueError, "A must hold 6 values (K1's and K2's f, s, g)");
             PyBuffer_Release(&bA);
             goto fail_y;
         }

@@ -276,7 +276,7 @@ def estimate(points1: Any, points2: Any, K1: Any, K2: Any = None, *, threshold: 
     thr, conf, max_it, min_it, seed = _check_options(threshold, confidence, max_iterations, min_iterations, seed,
                                                      angle=False)
     x, y = np.ascontiguousarray(_rays(K1inv, p1)), np.ascontiguousarray(_rays(K2inv, p2))
-    A = np.array([K2[0, 0], K2[0, 1], K2[1, 1]])
+    A = np.array([K1[0, 0], K1[0, 1], K1[1, 1], K2[0, 0], K2[0, 1], K2[1, 1]])
     est = _run(x, y, A, thr, thr * thr, conf, max_it, min_it, seed, refine)
     if not est:
         return est
