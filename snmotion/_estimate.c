@@ -38,8 +38,9 @@
  *     max_iterations (the hard cap: every iteration costs one solve and at
  *     most one pass over the matches, so the call ends).
  *
- * refine: Levenberg-Marquardt on the n^2 entries of the map over the inlier
- * matches, on the same error: pixel mode the Sampson error; angle mode the
+ * refine: Levenberg-Marquardt on the n^2 entries of the map minimising the
+ * weighted sum of squared errors (weights from the caller, 0 for a match
+ * left out), on the same error: pixel mode the Sampson error; angle mode the
  * rejection of unit y_i from the unit H x_i, whose length is the sine of
  * the angle.  H is kept at unit Frobenius norm (the
  * scale is the one direction the errors do not see; the damping fixes it).
@@ -50,7 +51,7 @@
  * Python interface (buffer protocol only, as snmotion._native):
  *   ransac(n, x, y, A_or_None, thr, confidence, max_iter, min_iter, seed, mask_out, H_out, P_out)
  *       -> (found, iterations, num_inliers, score, pose, nsol, family, rejected, sample)
- *   refine(n, x, y, A_or_None, mask, H_inout, max_iter) -> (cost, iterations)
+ *   refine(n, x, y, A_or_None, w, H_inout, max_iter) -> (cost, iterations)   w: N float64 weights
  *   residuals(n, x, y, A_or_None, H, e_out) -> None
  * x, y: C-contiguous float64 n x N (row-major: x[r * N + i]); A: 6 float64,
  * (K[0][0], K[0][1], K[1][1]) of K1 then of K2, for the pixel error, None
@@ -471,14 +472,14 @@ static int resid_jac(const data_t *d, const double *H, int i, double *rv, double
     }
 }
 
-static double cost_of(const data_t *d, const double *H, const unsigned char *mask)
+static double cost_of(const data_t *d, const double *H, const double *w)
 {
     int i, r, rd = d->pixel ? 2 : d->n;
     double s = 0, rv[NMAX];
     for (i = 0; i < d->N; i++) {
-        if (!mask[i]) continue;
+        if (!(w[i] > 0)) continue;
         if (!resid_jac(d, H, i, rv, NULL)) return INFINITY;
-        for (r = 0; r < rd; r++) s += rv[r] * rv[r];
+        for (r = 0; r < rd; r++) s += w[i] * rv[r] * rv[r];
     }
     return s;
 }
@@ -520,25 +521,26 @@ static int cholesky_solve(double *A, double *g, int m)
     return 1;
 }
 
-static int run_refine(const data_t *d, const unsigned char *mask, double *H, int max_iter, double *cost_out)
+static int run_refine(const data_t *d, const double *w, double *H, int max_iter, double *cost_out)
 {
     int n = d->n, m = n * n, rd = d->pixel ? 2 : n, it, i, a, b, r;
     double A[36 * 36], g[36], Ad[36 * 36], z[36], Hn[36], J[NMAX * 36], rv[NMAX], lam = 1e-3;
     double cost;
     normalise(H, m);
-    cost = cost_of(d, H, mask);
+    cost = cost_of(d, H, w);
     for (it = 0; it < max_iter && cost > 0 && isfinite(cost); it++) {
         int improved = 0, tries;
         memset(A, 0, sizeof(double) * m * m);
         memset(g, 0, sizeof(double) * m);
         for (i = 0; i < d->N; i++) {
-            if (!mask[i] || !resid_jac(d, H, i, rv, J)) continue;
+            if (!(w[i] > 0) || !resid_jac(d, H, i, rv, J)) continue;
             for (r = 0; r < rd; r++) {
                 const double *Jr = J + r * m;
                 for (a = 0; a < m; a++) {
-                    if (Jr[a] == 0) continue;
-                    g[a] += Jr[a] * rv[r];
-                    for (b = a; b < m; b++) A[a * m + b] += Jr[a] * Jr[b];
+                    double wa = w[i] * Jr[a];
+                    if (wa == 0) continue;
+                    g[a] += wa * rv[r];
+                    for (b = a; b < m; b++) A[a * m + b] += wa * Jr[b];
                 }
             }
         }
@@ -558,7 +560,7 @@ static int run_refine(const data_t *d, const unsigned char *mask, double *H, int
             }
             for (a = 0; a < m; a++) Hn[a] = H[a] + z[a];
             normalise(Hn, m);
-            c2 = cost_of(d, Hn, mask);
+            c2 = cost_of(d, Hn, w);
             if (c2 < cost) {
                 double step = 0;
                 for (a = 0; a < m; a++) step += (Hn[a] - H[a]) * (Hn[a] - H[a]);
@@ -716,36 +718,36 @@ fail:
 
 static PyObject *py_refine(PyObject *self, PyObject *args)
 {
-    PyObject *on, *ox, *oy, *oA, *omask, *oH;
+    PyObject *on, *ox, *oy, *oA, *ow, *oH;
     int n, max_iter, it = 0;
-    Py_buffer bx, by, bm, bH;
+    Py_buffer bx, by, bw, bH;
     data_t d;
     double cost = 0;
     (void)self;
-    if (!PyArg_ParseTuple(args, "OOOOOOi", &on, &ox, &oy, &oA, &omask, &oH, &max_iter)) return NULL;
+    if (!PyArg_ParseTuple(args, "OOOOOOi", &on, &ox, &oy, &oA, &ow, &oH, &max_iter)) return NULL;
     if (get_n(on, &n) < 0) return NULL;
     if (get_data(n, ox, oy, oA, &bx, &by, &d) < 0) return NULL;
-    if (PyObject_GetBuffer(omask, &bm, PyBUF_C_CONTIGUOUS) < 0) goto fail;
-    if (bm.len != d.N) {
-        PyErr_SetString(PyExc_ValueError, "mask must hold N bytes");
-        PyBuffer_Release(&bm);
+    if (get_doubles(ow, &bw, "w", 0) < 0) goto fail;
+    if (bw.len != 8 * (Py_ssize_t)d.N) {
+        PyErr_SetString(PyExc_ValueError, "w must hold N float64 weights");
+        PyBuffer_Release(&bw);
         goto fail;
     }
     if (get_doubles(oH, &bH, "H", 1) < 0) {
-        PyBuffer_Release(&bm);
+        PyBuffer_Release(&bw);
         goto fail;
     }
     if (bH.len != 8 * n * n) {
         PyErr_SetString(PyExc_ValueError, "H must hold n * n float64");
         PyBuffer_Release(&bH);
-        PyBuffer_Release(&bm);
+        PyBuffer_Release(&bw);
         goto fail;
     }
     Py_BEGIN_ALLOW_THREADS
-    it = run_refine(&d, bm.buf, bH.buf, max_iter, &cost);
+    it = run_refine(&d, bw.buf, bH.buf, max_iter, &cost);
     Py_END_ALLOW_THREADS
     PyBuffer_Release(&bH);
-    PyBuffer_Release(&bm);
+    PyBuffer_Release(&bw);
     PyBuffer_Release(&by);
     PyBuffer_Release(&bx);
     data_free(&d);

@@ -230,14 +230,15 @@ def estimate(points1: Any, points2: Any, K1: Any, K2: Any = None, *, threshold: 
 
     points1, points2: (N, 2) pixel arrays (or OpenCV's (N, 1, 2)), match i
     is points1[i] <-> points2[i]; K1, K2: the intrinsics (K2 = K1 if not
-    given).  ``threshold``: the largest transfer error in pixels for an
-    inlier, |pi(H p1_i) - p2_i| in image 2 (OpenCV's ransacReprojThreshold,
-    PoseLib's max_reproj_error).  ``confidence``, ``max_iterations`` (the
+    given).  ``threshold``: the largest Sampson error in pixels for an
+    inlier (the first-order distance of the match, both images' pixels, to
+    the matches H allows; 3 sigma for pixel noise sigma keeps about 99% of
+    the inliers; see :mod:`snmotion.robust`).  ``confidence``, ``max_iterations`` (the
     hard cap), ``min_iterations``, ``seed``: as :func:`snmotion.estimate`
     (same seed, same answer).  The loop is RANSAC on the paper's minimal
     four-point solver in C; the map is then refined on the inliers
-    (Levenberg-Marquardt on the pixel transfer error, inliers recomputed
-    while the score improves) and decomposed with every inlier in front of
+    (Levenberg-Marquardt on the Sampson error with robust weights, inliers
+    recomputed while the score improves) and decomposed with every inlier in front of
     both cameras; the second camera may be on the other side of the plane.
 
     Returns an :class:`snmotion.robust.Estimate`: ``poses`` (:class:`Pose`,

@@ -17,9 +17,12 @@ of ``max_iterations`` samples.  The same data and seed give the same answer
 on every run.
 
 After the loop (local optimisation on the inliers, here in Python calling the
-C): the map is refined by Levenberg-Marquardt on the image error of the
-inliers, the inliers are recomputed under the refined map and the refinement
-is repeated while the MSAC score improves; for n >= 4 the map is projected on
+C): the map is refined by Levenberg-Marquardt on the image error with robust
+weights (1 for a match within the threshold, Huber's threshold / error up to
+twice the threshold, 0 beyond: a true inlier that the minimal model put just
+outside is pulled back in rather than lost), the inliers are recomputed under
+the refined map and the refinement is repeated while the MSAC score
+improves; for n >= 4 the map is projected on
 the consistent maps ((19), :func:`snmotion.verify.fit.make_consistent`);
 then it is decomposed (:func:`snmotion.decompose`) with every inlier in the
 depth checks, and for n >= 4 each pose is refined on the motion and the plane
@@ -27,9 +30,15 @@ themselves (:func:`snmotion.verify.fit.refine`).
 
 The image error (the ``threshold`` is in its unit):
 
-* ``homography.estimate`` (n = 3, pixels): the distance in pixels in image 2
-  between the match and the transfer H x_i of the point of image 1, the
-  error OpenCV's findHomography and PoseLib threshold;
+* ``homography.estimate`` (n = 3, pixels): the Sampson error, the
+  first-order distance in pixels of the match (a point of R^4, both images'
+  pixels) to the matches the homography allows, with the noise of both
+  images.  Under Gaussian noise of sigma pixels per coordinate its square
+  is about sigma^2 chi^2(2) whatever H magnifies, so 3 sigma keeps about
+  99% of the inliers.  (OpenCV's findHomography and PoseLib threshold the
+  transfer error in image 2, which also carries image 1's noise magnified
+  by H: for the same number the Sampson threshold is the more permissive
+  one, by sqrt(2) for H near the identity.);
 * ``snmotion.estimate`` (any n, directions): the angle in radians between
   y_i and L x_i (below pi/2; a match with y_i^T L x_i <= 0 is behind the
   second view and never an inlier).
@@ -215,6 +224,14 @@ def _msac(e, thr2, front=None):
     return float(np.where(ok, e, thr2).sum()), ok
 
 
+def _weights(e, thr2):
+    """Robust weights: 1 within the threshold, thr / err (Huber) up to twice it, 0 beyond or behind."""
+    w = np.zeros(len(e))
+    ok = (e >= 0) & (e < 4 * thr2)
+    w[ok] = np.minimum(1.0, np.sqrt(thr2 / np.maximum(e[ok], 1e-300)))
+    return np.ascontiguousarray(w)
+
+
 def _no_model(N, iterations, reason, rejected=None) -> Estimate:
     return Estimate((), np.zeros(N, dtype=bool), math.inf, iterations, 0, 0.0, False, reason, 0,
                     rejected or {}, None, None)
@@ -244,25 +261,32 @@ def _run(x, y, A, thr, thr2, conf, max_iterations, min_iterations, seed, refine=
             return _no_model(N, iterations, f"the best model has {k} inliers, {k - n - 1} beyond its sample: "
                                             f"not more than chance (expected {lam:.2g} random inliers; "
                                             f"{c} needed)", rejected)
-    # local optimisation: refine the map on the inliers, recompute them, repeat while the score improves
+    # local optimisation: refine the map with robust weights (1 within the threshold, Huber's thr/err up to
+    # twice it, 0 beyond), recompute the inliers, repeat while the MSAC score improves
     e = np.empty(N)
-    best_score, cur, rounds = score, inl.copy(), 0
+    ext.residuals(n, x, y, A, L, e)
+    best_score = _msac(e, thr2)[0]
+    rounds = 0
     if refine:
         for _ in range(_REFINE_ROUNDS):
+            w = _weights(e, thr2)
+            if w.sum() < n + 1:
+                break
             Lr = L.copy()
-            ext.refine(n, x, y, A, np.ascontiguousarray(cur, dtype=np.uint8), Lr, _LM_ITERATIONS)
+            ext.refine(n, x, y, A, w, Lr, _LM_ITERATIONS)
             if not np.isfinite(Lr).all():
                 break
-            ext.residuals(n, x, y, A, Lr, e)
-            s, ok = _msac(e, thr2)
+            e2 = np.empty(N)
+            ext.residuals(n, x, y, A, Lr, e2)
+            s, ok = _msac(e2, thr2)
             if not s < best_score or ok.sum() < n + 1:
                 break
-            L, best_score, rounds = Lr, s, rounds + 1
-            if (ok == cur).all():
+            converged = s > best_score * (1 - 1e-9)
+            L, best_score, e, rounds = Lr, s, e2, rounds + 1
+            if converged:
                 break
-            cur = ok
         if rounds:
-            inl = cur
+            inl = (e >= 0) & (e < thr2)
     poses, inl, ambiguous = _poses(n, L, x, y, inl, sample, refine)
     if not poses:
         return _no_model(N, iterations, "the refined map has no pose with the inliers in front of both cameras",
