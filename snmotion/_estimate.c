@@ -12,7 +12,11 @@
  *     checks (40) and beta > 0 refuse one whose every candidate puts a sample
  *     point behind a camera (SNM_NO_POSITIVE_DEPTHS), degenerate samples
  *     (duplicated or collinear points) are SNM_NOT_GENERAL_POSITION; the
- *     counts per status are reported;
+ *     counts per status are reported.  For n >= 4 a noisy sample has no
+ *     exact solution (its map lacks the n-2 equal singular values of (19):
+ *     SNM_MULTIPLICITY_FAILS, or SNM_NO_REAL_INTERSECTION); its map is then
+ *     scored as it is, without the plane's depth check, and the caller
+ *     projects the final map on the consistent ones before decomposing it;
  *   - scoring: the up to two poses of a sample share one map H = U + t p^T
  *     (lemma (3)), so the image error of every match is computed once; a
  *     match is an inlier of pose j when its error is below the threshold,
@@ -78,6 +82,7 @@ typedef int (*batch_fn)(int, const double *, const double *, void *);
 typedef struct {
     int status, nsol, family;
     double U[2][NMAX * NMAX], t[2][NMAX], p[2][NMAX];
+    double L[NMAX * NMAX];          /* the map (2), for the statuses that compute it */
 } cand_t;
 
 typedef void (*extract_fn)(const void *, cand_t *);
@@ -90,6 +95,8 @@ typedef void (*extract_fn)(const void *, cand_t *);
         c->status = r->status;                                                        \
         c->family = r->status > 0 && r->family;                                       \
         c->nsol = r->status > 0 ? (r->nsol < 2 ? r->nsol : 2) : 0;                   \
+        if (r->status == SNM_MULTIPLICITY_FAILS || r->status == SNM_NO_REAL_INTERSECTION) \
+            memcpy(c->L, r->L, sizeof r->L);                                          \
         for (j = 0; j < c->nsol; j++) {                                               \
             memcpy(c->U[j], r->sol[j].U, sizeof r->sol[j].U);                        \
             memcpy(c->t[j], r->sol[j].t, sizeof r->sol[j].t);                        \
@@ -325,18 +332,29 @@ static int run_ransac(int n, const data_t *d, double thr2, double confidence, lo
             int ct[2];
             it++;
             sv->extract(res + sv->res_size * b, &c);
-            if (c.status <= 0) {
+            if (c.status == SNM_MULTIPLICITY_FAILS || c.status == SNM_NO_REAL_INTERSECTION) {
+                /* n >= 4: noise breaks the n-2 equal singular values (19) that an exact sample has;
+                 * the sample's map is still scored (the image error needs only the map), with the
+                 * second camera's depth check and without the plane's; the caller projects the
+                 * refined map on the consistent ones and decomposes it */
+                o->rejected[-c.status]++;
+                memcpy(H, c.L, sizeof(double) * n * n);
+                c.nsol = 1;
+                c.family = 0;
+                check_p = 0;
+            } else if (c.status <= 0) {
                 int s = -c.status;
                 o->rejected[s < NSTATUS ? s : NSTATUS - 1]++;
                 continue;
-            }
-            o->rejected[0]++;
-            for (r = 0; r < n; r++)
-                for (k = 0; k < n; k++) H[r * n + k] = c.U[0][r * n + k] + c.t[0][r] * c.p[0][k];
-            check_p = 1;                      /* a pure rotation (t = 0) leaves the plane free */
-            if (c.family) {
-                check_p = 0;
-                for (r = 0; r < n; r++) check_p |= c.t[0][r] != 0;
+            } else {
+                o->rejected[0]++;
+                for (r = 0; r < n; r++)
+                    for (k = 0; k < n; k++) H[r * n + k] = c.U[0][r * n + k] + c.t[0][r] * c.p[0][k];
+                check_p = 1;                  /* a pure rotation (t = 0) leaves the plane free */
+                if (c.family) {
+                    check_p = 0;
+                    for (r = 0; r < n; r++) check_p |= c.t[0][r] != 0;
+                }
             }
             if (!score_poses(d, H, c.nsol, (const double (*)[NMAX])c.p, check_p, thr2, best, sc, ct))
                 continue;

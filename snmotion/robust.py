@@ -58,8 +58,14 @@ gave a pose (every sample degenerate or rejected), when fewer than n+1
 distinct matches exist, or when the best model's support is what chance
 gives: its inliers beyond its own n+1 sample points are not more than a
 Poisson bound on the number of random pairs that fall within the threshold
-of a model (the chance rate measured on the model itself with the matches
-shuffled), at a 1% level over all the samples tried.
+of a model, at a 1% level over all the samples tried.  The chance rate is
+measured on the model itself with the matches shuffled (up to 3 random
+pairings, at least 300 pairs), and for pixels it is at least twice the share
+of image 2 (the bounding box of the matches there) that a disc of the
+threshold's radius covers, since a few hundred pairs cannot resolve a rate
+of 1e-6.  With N matches and k true inliers a model needs k - n - 1 above
+that bound: a handful of matches for any N (two for 400 random pixels in a
+2000 px image at a 2 px threshold).
 """
 from __future__ import annotations
 
@@ -69,7 +75,8 @@ from typing import Any
 
 import numpy as np
 
-from .api import FLOAT_NS, InputError, Solution, Status, _array, _finite, decompose
+from .api import FLOAT_NS, InputError, Solution, _array, _finite, decompose
+from .verify.backend_json import STATUS
 
 __all__ = ["Estimate", "estimate", "DEFAULT_MAX_ITERATIONS"]
 
@@ -77,7 +84,7 @@ __all__ = ["Estimate", "estimate", "DEFAULT_MAX_ITERATIONS"]
 DEFAULT_MAX_ITERATIONS = 10000
 _REFINE_ROUNDS = 4
 _LM_ITERATIONS = 30
-_STATUS_NAMES = ["solved"] + [Status(-k).name.lower() for k in range(1, 11)]
+_STATUS_NAMES = ["solved"] + [STATUS[-k] for k in range(1, 11)]
 
 
 @dataclass(frozen=True)
@@ -203,13 +210,20 @@ def _chance_extra(ext, n, x, y, A, L, thr2, iterations, seed) -> tuple[int, floa
     rng = np.random.default_rng([seed, N, 0x5EED])
     hits, pairs = 0, 0
     e = np.empty(N)
-    for _ in range(3):
+    for _ in range(min(3, -(-300 // N))):
         perm = rng.permutation(N)
         ext.residuals(n, x, np.ascontiguousarray(y[:, perm]), A, L, e)
         keep = perm != np.arange(N)
         hits += int(((e >= 0) & (e < thr2) & keep).sum())
         pairs += int(keep.sum())
     q = hits / max(pairs, 1)
+    if A is not None:
+        # too few pairs resolve a small rate: at least twice the share of image 2 (the bounding box of
+        # the matches there) that a disc of the threshold's radius covers
+        u, v = y[0] / y[2], y[1] / y[2]
+        area = float(np.ptp(u) * np.ptp(v)) * abs(A[3] * A[5])
+        if area > 0:
+            q = max(q, min(1.0, 2 * math.pi * thr2 / area))
     lam = (N - n - 1) * q
     c = 1
     while c < N and max(iterations, 1) * _poisson_tail(lam, c) > 0.01:
@@ -241,10 +255,6 @@ def _run(x, y, A, thr, thr2, conf, max_iterations, min_iterations, seed, refine=
     """The estimate for checked rays; returns (Estimate with Solution poses, x, y)."""
     ext = _ext()
     n, N = x.shape
-    distinct = len(np.unique(np.vstack([x / np.linalg.norm(x, axis=0), y / np.linalg.norm(y, axis=0)]).T.round(12),
-                             axis=0))
-    if distinct < n + 1:
-        return _no_model(N, 0, f"fewer than n + 1 = {n + 1} distinct matches ({distinct})")
     mask = bytearray(N)
     L = np.zeros((n, n))
     P = np.zeros((2, 6))
@@ -252,6 +262,11 @@ def _run(x, y, A, thr, thr2, conf, max_iterations, min_iterations, seed, refine=
         n, x, y, A, thr2, conf, max_iterations, min_iterations, seed, mask, L, P)
     rejected = {name: int(v) for name, v in zip(_STATUS_NAMES, rej) if v}
     if not found:
+        distinct = len(np.unique(np.vstack([x / np.linalg.norm(x, axis=0), y / np.linalg.norm(y, axis=0)]).T,
+                                 axis=0))
+        if distinct < n + 1:
+            return _no_model(N, iterations, f"fewer than n + 1 = {n + 1} distinct matches ({distinct} of {N})",
+                             rejected)
         return _no_model(N, iterations, f"no sample of {n + 1} matches gave a pose with any support "
                                         f"in {iterations} iterations (solver statuses: {rejected})", rejected)
     inl = np.frombuffer(bytes(mask), dtype=np.uint8).astype(bool)
