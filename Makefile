@@ -2,7 +2,7 @@
 #   make run    set up .venv if needed and run the main job
 #   make test   set up .venv if needed and run the whole test suite
 #   make bench  benchmarks (timings live here, never in tests)
-#   make bench-peers  n = 3 against OpenCV, PoseLib, COLMAP (installs the extra `bench`)
+#   make bench-peers  n = 3 against OpenCV, PoseLib, COLMAP (installs the extra `bench`), robust estimation too
 #   make notebooks  execute the paper-proof notebooks into HTML (build/notebooks)
 
 PYTHON ?= $(shell command -v python3.11 || command -v python3)
@@ -12,7 +12,7 @@ STAMP  := $(VENV)/.snmotion-installed
 
 .PHONY: run test bench bench-peers notebooks setup clean
 
-$(STAMP): pyproject.toml setup.py snmotion/_native.c $(wildcard generated/c/*.c generated/c/*.h)
+$(STAMP): pyproject.toml setup.py snmotion/_native.c snmotion/_estimate.c $(wildcard generated/c/*.c generated/c/*.h)
 	@test -x $(PY) || $(PYTHON) -m venv $(VENV)
 	$(PY) -m pip install --quiet --upgrade pip
 	$(PY) -m pip install --quiet -e '.[dev,notebooks]'
@@ -43,6 +43,8 @@ $(BENCH_STAMP): $(STAMP) pyproject.toml
 bench-peers: $(BENCH_STAMP)
 	$(PY) bench/bench_peers.py --count 2000 --update-readme README.md
 	$(PY) bench/bench_noise.py --count 500 --update-readme README.md
+	@mkdir -p build
+	$(PY) bench/bench_robust.py --count 30 --markdown build/bench_robust.md
 
 test: $(STAMP)
 	$(PY) -m pytest -n 2

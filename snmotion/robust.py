@@ -56,16 +56,16 @@ preference.
 No model: ``bool(result)`` is False and ``reason`` says why, when no sample
 gave a pose (every sample degenerate or rejected), when fewer than n+1
 distinct matches exist, or when the best model's support is what chance
-gives: its inliers beyond its own n+1 sample points are not more than a
-Poisson bound on the number of random pairs that fall within the threshold
-of a model, at a 1% level over all the samples tried.  The chance rate is
-measured on the model itself with the matches shuffled (up to 3 random
-pairings, at least 300 pairs), and for pixels it is at least twice the share
-of image 2 (the bounding box of the matches there) that a disc of the
-threshold's radius covers, since a few hundred pairs cannot resolve a rate
-of 1e-6.  With N matches and k true inliers a model needs k - n - 1 above
-that bound: a handful of matches for any N (two for 400 random pixels in a
-2000 px image at a 2 px threshold).
+gives: the probability that random matches give some model of the run its
+support beyond its own n+1 sample points, j matches within the j-th
+smallest of their errors, is above 1% (a Poisson tail for each j, the least
+over j, times the number of models scored).  The chance rate within the
+threshold is measured on the model itself with the matches shuffled (up to
+3 random pairings, at least 300 pairs), and for pixels it is at least twice
+the share of image 2 (the bounding box of the matches there) that a disc of
+the threshold's radius covers, since a few hundred pairs cannot resolve a
+rate of 1e-6.  So one extra match within a small fraction of the threshold
+is evidence enough (exact data), while noisy data need a few.
 """
 from __future__ import annotations
 
@@ -84,6 +84,8 @@ __all__ = ["Estimate", "estimate", "DEFAULT_MAX_ITERATIONS"]
 DEFAULT_MAX_ITERATIONS = 10000
 _REFINE_ROUNDS = 4
 _LM_ITERATIONS = 30
+_ALPHA = 0.01
+_SCORED = ("solved", "multiplicity_fails", "no_real_intersection")
 _STATUS_NAMES = ["solved"] + [STATUS[-k] for k in range(1, 11)]
 
 
@@ -203,9 +205,16 @@ def _tail_ratio(lam, c):
     return s
 
 
-def _chance_extra(ext, n, x, y, A, L, thr2, iterations, seed) -> tuple[int, float]:
-    """(c, lam): the support beyond the sample a model needs to be more than chance,
-    and the expected number of chance inliers among the other matches."""
+def _chance(ext, n, x, y, A, L, thr2, inl, sample, scored, seed) -> tuple[float, float]:
+    """(p, lam): the probability that chance gives some model the support this one has
+    beyond its sample, and the expected number of chance inliers among the other matches.
+
+    Under chance a match other than the sample's falls within a squared error e of the
+    model's prediction with probability about q e / thr^2 (q: the chance rate within the
+    threshold, measured on the model with the matches shuffled; a disc's share of image 2
+    as a floor for pixels), so j of them within e_(j) (the j-th smallest error of the
+    model's extra inliers) has probability PoissonTail(lam e_(j) / thr^2, j); the least of
+    these over j, times the number of models scored (a union bound over the run)."""
     N = x.shape[1]
     rng = np.random.default_rng([seed, N, 0x5EED])
     hits, pairs = 0, 0
@@ -218,17 +227,21 @@ def _chance_extra(ext, n, x, y, A, L, thr2, iterations, seed) -> tuple[int, floa
         pairs += int(keep.sum())
     q = hits / max(pairs, 1)
     if A is not None:
-        # too few pairs resolve a small rate: at least twice the share of image 2 (the bounding box of
-        # the matches there) that a disc of the threshold's radius covers
         u, v = y[0] / y[2], y[1] / y[2]
         area = float(np.ptp(u) * np.ptp(v)) * abs(A[3] * A[5])
         if area > 0:
             q = max(q, min(1.0, 2 * math.pi * thr2 / area))
     lam = (N - n - 1) * q
-    c = 1
-    while c < N and max(iterations, 1) * _poisson_tail(lam, c) > 0.01:
-        c += 1
-    return c, lam
+    ext.residuals(n, x, y, A, L, e)
+    extra = inl.copy()
+    sx, sy = x[:, list(sample)], y[:, list(sample)]
+    for j in range(n + 1):          # the sample's points, and exact copies of them, are no evidence
+        extra &= ~((x == sx[:, j:j + 1]).all(axis=0) & (y == sy[:, j:j + 1]).all(axis=0))
+    es = np.sort(e[extra])[:64] / thr2
+    if not len(es):
+        return 1.0, lam
+    p = min(_poisson_tail(lam * float(max(v, 0.0)), j + 1) for j, v in enumerate(es))
+    return min(1.0, max(scored, 1) * p), lam
 
 
 def _msac(e, thr2, front=None):
@@ -271,11 +284,12 @@ def _run(x, y, A, thr, thr2, conf, max_iterations, min_iterations, seed, refine=
                                         f"in {iterations} iterations (solver statuses: {rejected})", rejected)
     inl = np.frombuffer(bytes(mask), dtype=np.uint8).astype(bool)
     if N > n + 1:
-        c, lam = _chance_extra(ext, n, x, y, A, L, thr2, iterations, seed)
-        if k - (n + 1) < c:
+        scored = sum(v for k2, v in rejected.items() if k2 in _SCORED)
+        pv, lam = _chance(ext, n, x, y, A, L, thr2, inl, sample, scored, seed)
+        if pv > _ALPHA:
             return _no_model(N, iterations, f"the best model has {k} inliers, {k - n - 1} beyond its sample: "
-                                            f"not more than chance (expected {lam:.2g} random inliers; "
-                                            f"{c} needed)", rejected)
+                                            f"no more than chance gives (expected {lam:.2g} random inliers; "
+                                            f"probability {pv:.2g} over {scored} models scored)", rejected)
     # local optimisation: refine the map with robust weights (1 within the threshold, Huber's thr/err up to
     # twice it, 0 beyond), recompute the inliers, repeat while the MSAC score improves
     e = np.empty(N)
