@@ -148,11 +148,16 @@ typedef struct {
     const double *x, *y;        /* caller's n x N row-major */
     double *xp;                 /* point-major rays x_i: xp[i * n + r] */
     double *yp;                 /* point-major: unit y_i (angle) or (u, v) = pi(y_i) (pixel, 2 per point) */
+    int *order;                 /* stored point k is the caller's match order[k] (NULL: the same order) */
 } data_t;
 
-static int data_init(data_t *d, int n, int N, const double *x, const double *y, const double *A)
+/* shuffle: nonzero to store the points in a seeded random order (the loop scores them in that order, so
+ * that its early exits see a fair prefix of the matches whatever their order in the caller's arrays) */
+static int data_init(data_t *d, int n, int N, const double *x, const double *y, const double *A, int shuffle,
+                     uint64_t seed)
 {
     int i, r;
+    d->order = NULL;
     d->n = n;
     d->N = N;
     d->x = x;
@@ -171,21 +176,36 @@ static int data_init(data_t *d, int n, int N, const double *x, const double *y, 
     }
     d->xp = PyMem_Malloc(sizeof(double) * (size_t)N * (size_t)n);
     d->yp = PyMem_Malloc(sizeof(double) * (size_t)N * (size_t)n);
-    if (!d->xp || !d->yp) {
+    if (shuffle) d->order = PyMem_Malloc(sizeof(int) * (size_t)N);
+    if (!d->xp || !d->yp || (shuffle && !d->order)) {
         PyMem_Free(d->xp);
         PyMem_Free(d->yp);
+        PyMem_Free(d->order);
         return -1;
     }
+    if (shuffle) {                      /* Fisher-Yates from the seed's own stream */
+        uint64_t st = seed ^ 0x6A09E667F3BCC909ULL;
+        for (i = 0; i < N; i++) d->order[i] = i;
+        for (i = N - 1; i > 0; i--) {
+            int j = (int)below(&st, (uint64_t)i + 1), t = d->order[i];
+            d->order[i] = d->order[j];
+            d->order[j] = t;
+        }
+    }
     for (i = 0; i < N; i++) {
-        for (r = 0; r < n; r++) d->xp[i * n + r] = x[(size_t)r * N + i];
+        size_t o = (size_t)(shuffle ? d->order[i] : i);
+        for (r = 0; r < n; r++) d->xp[i * n + r] = x[(size_t)r * N + o];
         if (d->pixel) {
-            d->yp[i * n] = y[i] / y[2 * (size_t)N + i];
-            d->yp[i * n + 1] = y[(size_t)N + i] / y[2 * (size_t)N + i];
+            double z = d->xp[i * n + 2];
+            if (z > 0)                  /* pixel rays (u, v, 1): the homogeneous point of image 1 */
+                for (r = 0; r < 3; r++) d->xp[i * n + r] /= z;
+            d->yp[i * n] = y[o] / y[2 * (size_t)N + o];
+            d->yp[i * n + 1] = y[(size_t)N + o] / y[2 * (size_t)N + o];
         } else {
             double s = 0;
-            for (r = 0; r < n; r++) s += y[(size_t)r * N + i] * y[(size_t)r * N + i];
+            for (r = 0; r < n; r++) s += y[(size_t)r * N + o] * y[(size_t)r * N + o];
             s = s > 0 ? 1.0 / sqrt(s) : 0.0;
-            for (r = 0; r < n; r++) d->yp[i * n + r] = y[(size_t)r * N + i] * s;
+            for (r = 0; r < n; r++) d->yp[i * n + r] = y[(size_t)r * N + o] * s;
         }
     }
     return 0;
@@ -195,6 +215,7 @@ static void data_free(data_t *d)
 {
     PyMem_Free(d->xp);
     PyMem_Free(d->yp);
+    PyMem_Free(d->order);
 }
 
 static int resid_jac(const data_t *d, const double *H, int i, double *rv, double *J);
@@ -206,9 +227,26 @@ static double err2(const data_t *d, const double *H, int i)
     const double *xi = d->xp + (size_t)i * n, *yi = d->yp + (size_t)i * n;
     double h[NMAX];
     if (d->pixel) {
-        double rv[2];
-        if (!resid_jac(d, H, i, rv, NULL)) return -1.0;
-        return rv[0] * rv[0] + rv[1] * rv[1];
+        /* the Sampson error of resid_jac, e^T S^-1 e, without its square roots */
+        double b0 = yi[0], b1 = yi[1], e1, e2, j00, j01, j10, j11, S0, S1, S2, det;
+        const double *C = d->s1, *D = d->s2;
+        for (r = 0; r < 3; r++) h[r] = H[r * 3] * xi[0] + H[r * 3 + 1] * xi[1] + H[r * 3 + 2] * xi[2];
+        if (!(h[2] > 0)) return -1.0;
+        h[0] /= xi[2];
+        h[1] /= xi[2];
+        h[2] /= xi[2];
+        e1 = b1 * h[2] - h[1];
+        e2 = h[0] - b0 * h[2];
+        j00 = b1 * H[6] - H[3];
+        j01 = b1 * H[7] - H[4];
+        j10 = H[0] - b0 * H[6];
+        j11 = H[1] - b0 * H[7];
+        S0 = (j00 * C[0] + j01 * C[1]) * j00 + (j00 * C[1] + j01 * C[2]) * j01 + h[2] * h[2] * D[2];
+        S1 = (j00 * C[0] + j01 * C[1]) * j10 + (j00 * C[1] + j01 * C[2]) * j11 - h[2] * h[2] * D[1];
+        S2 = (j10 * C[0] + j11 * C[1]) * j10 + (j10 * C[1] + j11 * C[2]) * j11 + h[2] * h[2] * D[0];
+        det = S0 * S2 - S1 * S1;
+        if (!(det > 0)) return -1.0;
+        return (S2 * e1 * e1 - 2 * S1 * e1 * e2 + S0 * e2 * e2) / det;
     }
     for (r = 0; r < n; r++) {
         double s = 0;
@@ -241,7 +279,7 @@ static double dotn(const double *a, const double *b, int n)
 /* MSAC scores of the np poses sharing H; returns 0 when stopped early
  * because every partial score exceeded `best` */
 static int score_poses(const data_t *d, const double *H, int np, const double (*P)[NMAX], int check_p, double thr2,
-                       double best, double *score, int *count)
+                       double best, int best_count, double *score, int *count)
 {
     int i, j, n = d->n;
     for (j = 0; j < np; j++) {
@@ -257,9 +295,18 @@ static int score_poses(const data_t *d, const double *H, int np, const double (*
             count[j] += ok;
         }
         if ((i & 63) == 63) {
+            /* stop when no pose can beat the best score any more, or when every pose has so far found
+             * fewer than half the inliers the best one has per match (in the shuffled order, a model as
+             * good as the best falls that far behind after 64 matches with a probability of about 1%
+             * at an inlier ratio of 0.25, less at higher ratios and later checks) */
             double lo = score[0];
-            for (j = 1; j < np; j++) lo = score[j] < lo ? score[j] : lo;
+            int hi = count[0];
+            for (j = 1; j < np; j++) {
+                lo = score[j] < lo ? score[j] : lo;
+                hi = count[j] > hi ? count[j] : hi;
+            }
             if (lo > best) return 0;
+            if (best_count > 0 && 2.0 * hi * d->N < (double)best_count * (i + 1)) return 0;
         }
     }
     return 1;
@@ -356,7 +403,8 @@ static int run_ransac(int n, const data_t *d, double thr2, double confidence, lo
                     for (r = 0; r < n; r++) check_p |= c.t[0][r] != 0;
                 }
             }
-            if (!score_poses(d, H, c.nsol, (const double (*)[NMAX])c.p, check_p, thr2, best, sc, ct))
+            if (!score_poses(d, H, c.nsol, (const double (*)[NMAX])c.p, check_p, thr2, best, o->num_inliers, sc,
+                             ct))
                 continue;
             for (j = 0; j < c.nsol; j++) {
                 /* a better score, or the same score with more inliers; the first found wins ties */
@@ -384,7 +432,8 @@ static int run_ransac(int n, const data_t *d, double thr2, double confidence, lo
         memcpy(o->sample, best_sample, sizeof(int) * m);
         for (i = 0; i < N; i++) {
             double e = err2(d, bestH, i);
-            mask[i] = e >= 0 && e < thr2 && (!best_check_p || dotn(bestP[o->pose], d->xp + (size_t)i * n, n) > 0);
+            mask[d->order ? d->order[i] : i] =
+                e >= 0 && e < thr2 && (!best_check_p || dotn(bestP[o->pose], d->xp + (size_t)i * n, n) > 0);
         }
     } else {
         memset(mask, 0, (size_t)N);
@@ -415,6 +464,7 @@ static int resid_jac(const data_t *d, const double *H, int i, double *rv, double
          * pixels^2.  The Jacobian holds W fixed (Gauss-Newton on the whitened residual); the cost is exact. */
         double a0 = xi[0] / xi[2], a1 = xi[1] / xi[2], b0 = yi[0], b1 = yi[1], e1, e2, j[2][2], S0, S1, S2;
         double l11, l21, l22, w00, w10, w11, h0 = h[0] / xi[2], h1 = h[1] / xi[2], h2 = h[2] / xi[2];
+        /* (xi is stored with z = 1 for pixel rays, so the divisions are by 1 there) */
         if (!(h[2] > 0)) return 0;
         e1 = b1 * h2 - h1;
         e2 = h0 - b0 * h2;
@@ -626,7 +676,8 @@ static int get_doubles(PyObject *o, Py_buffer *b, const char *name, int writable
 }
 
 /* x, y (n x N), optional A (3 values): fills d; N from the length of x */
-static int get_data(int n, PyObject *ox, PyObject *oy, PyObject *oA, Py_buffer *bx, Py_buffer *by, data_t *d)
+static int get_data(int n, PyObject *ox, PyObject *oy, PyObject *oA, Py_buffer *bx, Py_buffer *by, data_t *d,
+                    int shuffle, uint64_t seed)
 {
     Py_buffer bA;
     double A[6];
@@ -653,7 +704,7 @@ static int get_data(int n, PyObject *ox, PyObject *oy, PyObject *oA, Py_buffer *
         memcpy(A, bA.buf, sizeof A);
         PyBuffer_Release(&bA);
     }
-    if (data_init(d, n, (int)N, bx->buf, by->buf, have_A ? A : NULL) < 0) {
+    if (data_init(d, n, (int)N, bx->buf, by->buf, have_A ? A : NULL, shuffle, seed) < 0) {
         PyErr_NoMemory();
         goto fail_y;
     }
@@ -684,7 +735,7 @@ static PyObject *py_ransac(PyObject *self, PyObject *args)
         PyErr_SetString(PyExc_ValueError, "need thr2 > 0, 0 < confidence < 1, max_iter >= 1, min_iter >= 0");
         return NULL;
     }
-    if (get_data(n, ox, oy, oA, &bx, &by, &d) < 0) return NULL;
+    if (get_data(n, ox, oy, oA, &bx, &by, &d, 1, (uint64_t)seed) < 0) return NULL;
     if (PyObject_GetBuffer(omask, &bm, PyBUF_WRITABLE | PyBUF_C_CONTIGUOUS) < 0) goto fail;
     if (bm.len != d.N) {
         PyErr_SetString(PyExc_ValueError, "mask must be a writable buffer of N bytes");
@@ -744,7 +795,7 @@ static PyObject *py_refine(PyObject *self, PyObject *args)
     (void)self;
     if (!PyArg_ParseTuple(args, "OOOOOOi", &on, &ox, &oy, &oA, &ow, &oH, &max_iter)) return NULL;
     if (get_n(on, &n) < 0) return NULL;
-    if (get_data(n, ox, oy, oA, &bx, &by, &d) < 0) return NULL;
+    if (get_data(n, ox, oy, oA, &bx, &by, &d, 0, 0) < 0) return NULL;
     if (get_doubles(ow, &bw, "w", 0) < 0) goto fail;
     if (bw.len != 8 * (Py_ssize_t)d.N) {
         PyErr_SetString(PyExc_ValueError, "w must hold N float64 weights");
@@ -786,7 +837,7 @@ static PyObject *py_residuals(PyObject *self, PyObject *args)
     (void)self;
     if (!PyArg_ParseTuple(args, "OOOOOO", &on, &ox, &oy, &oA, &oH, &oe)) return NULL;
     if (get_n(on, &n) < 0) return NULL;
-    if (get_data(n, ox, oy, oA, &bx, &by, &d) < 0) return NULL;
+    if (get_data(n, ox, oy, oA, &bx, &by, &d, 0, 0) < 0) return NULL;
     if (get_doubles(oH, &bH, "H", 0) < 0) goto fail;
     if (get_doubles(oe, &be, "e", 1) < 0) {
         PyBuffer_Release(&bH);
