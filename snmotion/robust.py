@@ -60,8 +60,9 @@ gives: the probability that random matches give some model of the run its
 support beyond its own n+1 sample points, j matches within the j-th
 smallest of their errors, is above 1% (a Poisson tail for each j, the least
 over j, times the number of models scored).  The chance rate within the
-threshold is measured on the model itself with the matches shuffled (up to
-3 random pairings, at least 300 pairs), and for pixels it is at least twice
+threshold is measured on the model itself with every match's first point
+paired with other matches' second points (up to three cyclic shifts, at
+least 300 pairs where N allows), and for pixels it is at least twice
 the share of image 2 (the bounding box of the matches there) that a disc of
 the threshold's radius covers, since a few hundred pairs cannot resolve a
 rate of 1e-6.  So one extra match within a small fraction of the threshold
@@ -205,26 +206,25 @@ def _tail_ratio(lam, c):
     return s
 
 
-def _chance(ext, n, x, y, A, L, thr2, inl, sample, scored, seed) -> tuple[float, float]:
+def _chance(ext, n, x, y, A, L, thr2, inl, sample, scored) -> tuple[float, float]:
     """(p, lam): the probability that chance gives some model the support this one has
     beyond its sample, and the expected number of chance inliers among the other matches.
 
     Under chance a match other than the sample's falls within a squared error e of the
     model's prediction with probability about q e / thr^2 (q: the chance rate within the
-    threshold, measured on the model with the matches shuffled; a disc's share of image 2
+    threshold, measured on the model with the matches paired with others (up to three cyclic
+    shifts, at least 300 pairs where N allows); a disc's share of image 2
     as a floor for pixels), so j of them within e_(j) (the j-th smallest error of the
     model's extra inliers) has probability PoissonTail(lam e_(j) / thr^2, j); the least of
     these over j, times the number of models scored (a union bound over the run)."""
     N = x.shape[1]
-    rng = np.random.default_rng([seed, N, 0x5EED])
     hits, pairs = 0, 0
     e = np.empty(N)
-    for _ in range(min(3, -(-300 // N))):
-        perm = rng.permutation(N)
-        ext.residuals(n, x, np.ascontiguousarray(y[:, perm]), A, L, e)
-        keep = perm != np.arange(N)
-        hits += int(((e >= 0) & (e < thr2) & keep).sum())
-        pairs += int(keep.sum())
+    k = min(3, -(-300 // N), N - 1)
+    for s in sorted({1 + j * ((N - 1) // k) for j in range(k)}):    # match i paired with y of match i + s
+        ext.residuals(n, x, np.ascontiguousarray(np.roll(y, -s, axis=1)), A, L, e)
+        hits += int(((e >= 0) & (e < thr2)).sum())
+        pairs += N
     q = hits / max(pairs, 1)
     if A is not None:
         u, v = y[0] / y[2], y[1] / y[2]
@@ -285,7 +285,7 @@ def _run(x, y, A, thr, thr2, conf, max_iterations, min_iterations, seed, refine=
     inl = np.frombuffer(bytes(mask), dtype=np.uint8).astype(bool)
     if N > n + 1:
         scored = sum(v for k2, v in rejected.items() if k2 in _SCORED)
-        pv, lam = _chance(ext, n, x, y, A, L, thr2, inl, sample, scored, seed)
+        pv, lam = _chance(ext, n, x, y, A, L, thr2, inl, sample, scored)
         if pv > _ALPHA:
             return _no_model(N, iterations, f"the best model has {k} inliers, {k - n - 1} beyond its sample: "
                                             f"no more than chance gives (expected {lam:.2g} random inliers; "
