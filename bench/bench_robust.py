@@ -192,8 +192,44 @@ def fmt_t(s):
     return f"{s * 1e6:.0f} us" if s < 1e-3 else f"{s * 1e3:.2f} ms"
 
 
+def _parse(lines):
+    """{(kind, N, outliers, noise): {method: (success %, med, p90, time s)}} from the table's rows
+    (med, p90: the larger of the rotation and translation errors, degrees)."""
+    cells = {}
+    for line in lines:
+        if not line.startswith("| front") and not line.startswith("| opposite"):
+            continue
+        c = [v.strip() for v in line.strip().strip("|").split("|")]
+        rm, r9 = (float(v) for v in c[6].split("/"))
+        tm, t9 = (float(v) for v in c[7].split("/"))
+        t = c[9].split()
+        tv = float(t[0]) * (1e-6 if t[1] == "us" else 1e-3)
+        first = c[5].split("(")[1].rstrip("%)") if "(" in c[5] else None
+        cells.setdefault(tuple(c[:4]), {})[c[4]] = (float(c[5].split("%")[0]), max(rm, tm), max(r9, t9), tv, first)
+    return cells
+
+
+def compare(lines):
+    """Markdown: per cell, ours against the best peer (success, errors) and against PoseLib (time)."""
+    out = ["| scene | N | outliers | noise px | success ours (first pose) / best peer | error deg med ours / best peer "
+           "| error deg 90% ours / best peer | time ours / PoseLib | goals missed |",
+           "|---|---|---|---|---|---|---|---|---|"]
+    for key, r in _parse(lines).items():
+        o = r["ours"]
+        peers = {k: v for k, v in r.items() if k != "ours"}
+        bs = max(v[0] for v in peers.values())
+        bm = min(v[1] for v in peers.values())
+        b9 = min(v[2] for v in peers.values())
+        miss = [w for w, bad in (("success", o[0] < bs), ("median", o[1] > bm * 1.0000001 + 1e-12),
+                                 ("90%", o[2] > b9 * 1.0000001 + 1e-12), ("time", o[3] > peers["PoseLib"][3])) if bad]
+        out.append(f"| {' | '.join(key)} | {o[0]:.0f}% ({o[4]}%) / {bs:.0f}% | {o[1]:.2g} / {bm:.2g} | "
+                   f"{o[2]:.2g} / {b9:.2g} | {fmt_t(o[3])} / {fmt_t(peers['PoseLib'][3])} | {', '.join(miss) or '-'} |")
+    return out
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--compare", metavar="TABLE", help="print the per-cell comparison of a table this script wrote")
     ap.add_argument("--count", type=int, default=50)
     ap.add_argument("--matches", type=int, nargs="+", default=[8, 20, 100, 1000])
     ap.add_argument("--outliers", type=float, nargs="+", default=[0.0, 0.25, 0.5, 0.75])
@@ -201,6 +237,9 @@ def main(argv=None):
     ap.add_argument("--kinds", nargs="+", default=list(rs.KINDS))
     ap.add_argument("--markdown", metavar="PATH", help="write the tables there")
     args = ap.parse_args(argv)
+    if args.compare:
+        print("\n".join(compare(Path(args.compare).read_text().splitlines())))
+        return 0
     head = (f"Measured by `bench/bench_robust.py --count {args.count}` on {datetime.now(timezone.utc):%Y-%m-%d %H:%M} "
             f"UTC ({machine()}; " + ", ".join(f"{k} {v}" for k, v in versions().items()) + ").")
     lines = [head, "", "| scene | N | outliers | noise px | method | success (first) | rot. error deg med / 90% | "
@@ -236,8 +275,10 @@ def main(argv=None):
             f"peer's {goal['median']}; 90th percentile no worse {goal['p90']}; time no more than PoseLib's "
             f"(defaults) {goal['time_vs_poselib']}."]
     print("\n".join(tail))
+    comp = compare(lines)
+    print("\n".join(comp))
     if args.markdown:
-        Path(args.markdown).write_text("\n".join(lines + tail) + "\n")
+        Path(args.markdown).write_text("\n".join(lines + tail + ["", "Per cell:", ""] + comp) + "\n")
     return 0
 
 

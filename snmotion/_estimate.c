@@ -633,7 +633,7 @@ static int run_refine(const data_t *d, const double *w, double *H, int max_iter,
                 double step = 0;
                 for (a = 0; a < m; a++) step += (Hn[a] - H[a]) * (Hn[a] - H[a]);
                 memcpy(H, Hn, sizeof(double) * m);
-                improved = (cost - c2) > 1e-15 * cost && step > 1e-30;
+                improved = (cost - c2) > 1e-10 * cost && step > 1e-30;   /* stop below a relative gain of 1e-10 */
                 cost = c2;
                 lam = lam / 10 > 1e-12 ? lam / 10 : 1e-12;
                 break;

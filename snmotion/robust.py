@@ -84,7 +84,7 @@ __all__ = ["Estimate", "estimate", "DEFAULT_MAX_ITERATIONS"]
 #: The default hard cap on the number of minimal samples.
 DEFAULT_MAX_ITERATIONS = 10000
 _REFINE_ROUNDS = 4
-_LM_ITERATIONS = 30
+_LM_ITERATIONS = 20
 _ALPHA = 0.01
 _SCORED = ("solved", "multiplicity_fails", "no_real_intersection")
 _STATUS_NAMES = ["solved"] + [STATUS[-k] for k in range(1, 11)]
@@ -240,8 +240,12 @@ def _chance(ext, n, x, y, A, L, thr2, inl, sample, scored) -> tuple[float, float
     es = np.sort(e[extra])[:64] / thr2
     if not len(es):
         return 1.0, lam
-    p = min(_poisson_tail(lam * float(max(v, 0.0)), j + 1) for j, v in enumerate(es))
-    return min(1.0, max(scored, 1) * p), lam
+    S, p = max(scored, 1), 1.0
+    for j, v in enumerate(es):
+        p = min(p, _poisson_tail(lam * float(max(v, 0.0)), j + 1))
+        if S * p < 1e-3 * _ALPHA:     # decided: the least over the rest cannot matter
+            break
+    return min(1.0, S * p), lam
 
 
 def _msac(e, thr2, front=None):
@@ -310,7 +314,7 @@ def _run(x, y, A, thr, thr2, conf, max_iterations, min_iterations, seed, refine=
             s, ok = _msac(e2, thr2)
             if not s < best_score or ok.sum() < n + 1:
                 break
-            converged = s > best_score * (1 - 1e-9)
+            converged = s > best_score * (1 - 1e-4)     # another round would change little
             L, best_score, e, rounds = Lr, s, e2, rounds + 1
             if converged:
                 break
