@@ -200,6 +200,8 @@ def _parse(lines):
         if not line.startswith("| front") and not line.startswith("| opposite"):
             continue
         c = [v.strip() for v in line.strip().strip("|").split("|")]
+        if len(c) != 10:            # a row of the comparison table
+            continue
         rm, r9 = (float(v) for v in c[6].split("/"))
         tm, t9 = (float(v) for v in c[7].split("/"))
         t = c[9].split()
