@@ -50,6 +50,7 @@ nav:
   - The reference solver and instances: reference.md
   - JSON and the command line: json.md
   - Many and noisy points: many-points.md
+  - Robust estimation (RANSAC): robust.md
   - Bad input: bad-input.md
   - Performance: performance.md
   - Against OpenCV, PoseLib, COLMAP: peers.md
