@@ -193,7 +193,8 @@ show("eq_32", "eq_33", "eq_34", "eq_35", "claim_35_converse")
 # and $\kappa_1, \kappa_2$ of (33). The true $w = (b_1, b_2)$, taken from the
 # ground truth in the renumbered eigenbasis, lies on both curves, and the
 # true $v$ is $(\varepsilon\delta^n\tilde D - I)w$, with the registered
-# expressions of (31) and (35) evaluated at 60 digits.
+# expressions of (31) and (35) evaluated at 60 digits. (The figures label
+# $\kappa_1, \kappa_2$ with the paper's names $\alpha_1^2, \alpha_2^2$.)
 
 # %%
 # %matplotlib inline

@@ -83,7 +83,7 @@ for n, b, k, med, mx in summary:
 
 # %% [markdown]
 # The medians are a few tens of units of double-precision roundoff
-# ($1.1 \times 10^{-16}$) and the worst instances stay near $10^{-13}$, for
+# ($1.1 \times 10^{-16}$) and the worst instances stay below $10^{-12}$, for
 # both backends and every $n$ (the table gives the figures). How the code is
 # generated, and its accuracy and speed on more data, are described on the
 # pages "C API and generated code", "Performance" and "Against OpenCV,
