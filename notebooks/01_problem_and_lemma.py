@@ -79,8 +79,9 @@ def show(*ids):
 #
 # Nothing says the data come from a real motion: (1) may have no
 # solution, and finding out when is part of the answer. The scale is never
-# recoverable (multiplying depths, $t$ and $1/p$ by the same $k > 0$ gives
-# another solution; see `claim_scale_invariance` in notebook 04).
+# recoverable (multiplying the depths and $t$ by some $k > 0$ and dividing
+# $p$ by it gives another solution; see `claim_scale_invariance` in
+# notebook 04).
 #
 # The check of `eq_1` confirms that the seeded scenes every numeric check
 # uses are instances of (1). Two statements the paper makes in passing are

@@ -21,7 +21,7 @@
 #
 # when the translation is not zero ($b \ne 0$). The key observation is
 # that the problem is really two-dimensional: on the vectors orthogonal to
-# both $a$ and $b$ the left side is the identity, so $n-2$ of the
+# both $a$ and $b$ the left side is the identity, so at least $n-2$ of the
 # eigenvalues of $\lambda^2D$ must be 1. That fixes the unknown scale
 # $\lambda$ from the singular values of $L$, and confines $a$ and $b$ to a
 # plane, where (14) becomes a $2 \times 2$ system (26). The Sherman-Morrison

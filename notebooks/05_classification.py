@@ -171,12 +171,12 @@ show("case_IV", "case_V")
 #
 # The four candidates pair up: $S$ and $-S$ give $(p, u)$ and $(-p, -u)$,
 # with the same $U$ and opposite $t$. Since $p$ and $-p$ cannot both have
-# $p^Tx_1 > 0$, the sign check removes one of each pair, and the paper
+# $p^Tx_1 > 0$, the sign check removes at least one of each pair, and the paper
 # concludes: two solutions. But the check must hold on *every* point
 # (`erratum_40_all_points`), and the survivor of a pair can fail it
 # elsewhere: the count is 1 or 2, depending on where the points lie. The
 # choice of the eigenbasis $V$ does not matter here (its sign changes are
-# the $S$), only in case III.
+# the $S$), only in case III and in the pure rotation.
 
 # %%
 show("eq_49", "case_VI", "eq_50", "erratum_50_D_tilde", "eq_51", "claim_pairwise_negations",

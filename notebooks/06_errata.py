@@ -14,8 +14,8 @@
 # %% [markdown]
 # # The errata
 #
-# **What this notebook collects.** The argument of Svensson & Naeve is
-# sound in its structure, and every equation of it is checked in notebooks
+# **What this notebook collects.** The structure of the argument of
+# Svensson & Naeve holds up: every equation of it is checked in notebooks
 # 01-05. But the printed text has misprints, leaves out conditions the
 # argument needs, omits sign checks, and states some conclusions about the
 # solutions too strongly. The project registers each such place as an
