@@ -1,0 +1,390 @@
+"""The float backends judged by the rounding of their input (``python -m verify.accuracy``).
+
+For every instance the float64 data is the input: the reference solves it
+(the exact values of the doubles), and solves K copies with every entry moved
+by one ulp in a random direction.  The rounding error R of the instance is
+the largest distance between the reference's answer on a copy and on the
+data (what rounding the input alone can do to the answer; floored at
+DBL_EPSILON, the rounding of the answer itself).  A backend's error E is its
+distance from the reference's answer on the data; its multiple is E / R.
+Distance between two solutions: the largest of |U - U'|_max, |t - t'|_max
+(both unit-sized) and |p - p'|_max / |p|; between two answers: each
+reference solution against the nearest backend solution.
+
+A backend *refuses* an instance when it returns a status where the reference
+has solutions, and *misses* one when it returns fewer solutions.  Where the
+reference's count differs between the data and a perturbed copy the answer is
+not determined by the data to rounding (two solutions closer than rounding
+can separate, near kappa = 1); such instances are counted as ``ambiguous``
+and judged against the nearest reference solution only.
+
+Families (``FAMILIES``), all from random generic scenes (seeded):
+
+    view_scale    x or y times one factor from 1e-300 to 1e300 and the
+                  extremes 2^-1021, 2^1021 relative to the largest entry
+    column_scale  every column of x and y times its own 10^u, u in [-300, 300]
+    clustered     the n+1 points spread over 1% of the plane's distance
+    map_scale     the map entry point on c L (L the reference's map rounded
+                  to double), |c| from 1e-300 to 1e300, either sign, with y
+                  and without
+    near_kappa    translations at angles 1e-3 .. 1e-7 from the plane normal,
+                  towards the plane (case I side) and away (case II side)
+
+For n >= 4 float data is consistent only to rounding, so the reference runs
+with tol = 1e-9 on it (see verify.reference).
+"""
+from __future__ import annotations
+
+import math
+import statistics
+import sys
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from . import reference
+
+FAMILIES = ("view_scale", "column_scale", "clustered", "map_scale", "near_kappa")
+BACKENDS = ("c", "c_batch", "python")
+DPS = 40
+K = 3
+EPS = 2.0 ** -52
+
+
+# --------------------------------------------------------------------------
+# scenes (float64, seeded)
+# --------------------------------------------------------------------------
+
+def _rotation(rng, n):
+    q, r = np.linalg.qr(rng.standard_normal((n, n)))
+    q = q * np.sign(np.diag(r))
+    if np.linalg.det(q) < 0:
+        q[:, 0] = -q[:, 0]
+    return q
+
+
+def scene(n, rng, spread=1.0, u=None):
+    """x, y (n x (n+1) float64) of a random motion of a plane; u, if given,
+    a function (rng, nhat, d) -> translation."""
+    nhat = rng.standard_normal(n)
+    nhat /= np.linalg.norm(nhat)
+    d = rng.uniform(0.5, 2.0)
+    f = np.linalg.svd(np.eye(n) - np.outer(nhat, nhat))[0][:, :n - 1]
+    for _ in range(100):
+        P = np.array([nhat * d + f @ (rng.standard_normal(n - 1) * spread * d) for _ in range(n + 1)]).T
+        hmin = min(_hadamard(np.delete(P, i, axis=1)) for i in range(n + 1))
+        if hmin > 1e-3 * spread ** (n - 1):
+            break
+    U = _rotation(rng, n)
+    if u is None:
+        t = rng.standard_normal(n)
+        t *= rng.uniform(0.2, 1.0) * d / np.linalg.norm(t)
+    else:
+        t = u(rng, nhat, d)
+    t = U @ t
+    s = rng.uniform(0.5, 2.0, n + 1)
+    r = rng.uniform(0.5, 2.0, n + 1)
+    x = P * s
+    y = (U @ P + t[:, None]) * r
+    return x, y
+
+
+def _hadamard(A):
+    return abs(np.linalg.det(A)) / np.prod(np.linalg.norm(A, axis=0))
+
+
+VIEW_FACTORS = [10.0 ** k for k in (-300, -200, -100, -40, -20, -10, 10, 20, 40, 100, 200, 300)] + ["tiny", "huge"]
+MAP_FACTORS = [10.0 ** k for k in (-300, -200, -150, -100, -80, -40, 40, 80, 100, 150, 200, 300)]
+KAPPA_ANGLES = (1e-3, 1e-4, 1e-5, 1e-6, 1e-7)
+
+
+def _scale_to(v, which):
+    m = float(np.max(np.abs(v)))
+    return v * (2.0 ** -1021 / m if which == "tiny" else 2.0 ** 1021 / m)
+
+
+@dataclass
+class Problem:
+    family: str
+    n: int
+    seed: int
+    x: np.ndarray
+    y: np.ndarray
+    L: np.ndarray | None = None        # the map entry point
+    y_given: bool = True
+    label: str = ""
+
+
+def _near_normal_u(angle, side):
+    def u(rng, nhat, d):
+        w = rng.standard_normal(len(nhat))
+        w -= (w @ nhat) * nhat
+        w /= np.linalg.norm(w)
+        direction = math.cos(angle) * nhat + math.sin(angle) * w
+        # towards the plane (the eye moves closer: case I side) or away (case II side)
+        mag = d * rng.uniform(0.2, 0.6)
+        return (mag if side == "I" else -mag) * direction
+    return u
+
+
+def problems(family, n, count, seed0=0):
+    out = []
+    for s in range(seed0, seed0 + count):
+        rng = np.random.default_rng([n, FAMILIES.index(family), s])
+        if family == "view_scale":
+            x, y = scene(n, rng)
+            fct = VIEW_FACTORS[s % len(VIEW_FACTORS)]
+            view = "x" if (s // len(VIEW_FACTORS)) % 2 else "y"
+            if view == "x":
+                x = _scale_to(x, fct) if isinstance(fct, str) else x * fct
+            else:
+                y = _scale_to(y, fct) if isinstance(fct, str) else y * fct
+            out.append(Problem(family, n, s, x, y, label=f"{view} * {fct if isinstance(fct, str) else f'{fct:.0e}'}"))
+        elif family == "column_scale":
+            x, y = scene(n, rng)
+            x = x * 10.0 ** rng.uniform(-300, 300, n + 1)
+            y = y * 10.0 ** rng.uniform(-300, 300, n + 1)
+            out.append(Problem(family, n, s, x, y))
+        elif family == "clustered":
+            x, y = scene(n, rng, spread=0.01)
+            out.append(Problem(family, n, s, x, y))
+        elif family == "map_scale":
+            x, y = scene(n, rng)
+            c = MAP_FACTORS[s % len(MAP_FACTORS)] * (-1.0 if (s // len(MAP_FACTORS)) % 2 else 1.0)
+            Lr = reference.solve(x, y, dps=DPS, tol=None if n == 3 else 1e-9).L
+            L = np.array([[float(Lr[i, j]) for j in range(n)] for i in range(n)]) * c
+            yg = (s // (2 * len(MAP_FACTORS))) % 2 == 0
+            out.append(Problem(family, n, s, x, y, L=L, y_given=yg, label=f"c = {c:.0e}{'' if yg else ', no y'}"))
+        elif family == "near_kappa":
+            angle = KAPPA_ANGLES[s % len(KAPPA_ANGLES)]
+            side = "I" if (s // len(KAPPA_ANGLES)) % 2 == 0 else "II"
+            x, y = scene(n, rng, u=_near_normal_u(angle, side))
+            out.append(Problem(family, n, s, x, y, label=f"angle {angle:.0e} side {side}"))
+        else:
+            raise ValueError(f"unknown family {family!r}")
+    return out
+
+
+# --------------------------------------------------------------------------
+# answers: lists of (U, t, p) float arrays, or a negative status
+# --------------------------------------------------------------------------
+
+def _pow2_columns(a):
+    """a with every column scaled exactly by a power of 2 to a largest entry in
+    [1/2, 1) (U, t, p of (1) do not depend on the columns' positive scales,
+    and mpmath's LU refuses columns of very different magnitudes)"""
+    a = np.array(a, dtype=float)
+    for i in range(a.shape[1]):
+        m = float(np.max(np.abs(a[:, i])))
+        if m > 0:
+            a[:, i] = np.ldexp(a[:, i], -math.frexp(m)[1])
+    return a
+
+
+def _ref_answer(prob, x, y, L=None):
+    tol = None if prob.n == 3 else 1e-9
+    x, y = _pow2_columns(x), _pow2_columns(y)
+    if L is not None:
+        L = np.ldexp(L, -math.frexp(float(np.max(np.abs(L))))[1])
+    if prob.L is None:
+        r = reference.solve(x, y, dps=DPS, tol=tol)
+    else:
+        r = reference.decompose(L, x, y if prob.y_given else None, dps=DPS, tol=tol)
+    if r.family is not None and r.case != "none":
+        return "family", []
+    return r.case, [(np.array([[float(r_.U[i, j]) for j in range(prob.n)] for i in range(prob.n)]),
+                     np.array([float(v) for v in r_.t]), np.array([float(v) for v in r_.p]))
+                    for r_ in r.solutions]
+
+
+def _perturb(a, rng):
+    up = rng.integers(0, 2, a.shape).astype(bool)
+    return np.where(up, np.nextafter(a, np.inf), np.nextafter(a, -np.inf))
+
+
+def distance(s, t):
+    U, tt, p = s
+    U2, t2, p2 = t
+    return max(float(np.max(np.abs(U - U2))), float(np.max(np.abs(tt - t2))),
+               float(np.max(np.abs(p - p2))) / float(np.linalg.norm(p)))
+
+
+def answer_distance(ref, got):
+    """each reference solution against the nearest in got (inf if got is empty)"""
+    if not ref:
+        return 0.0
+    if not got:
+        return math.inf
+    return max(min(distance(r, g) for g in got) for r in ref)
+
+
+@dataclass
+class Reference:
+    case: str
+    sols: list
+    rounding: float
+    ambiguous: bool
+
+
+def reference_for(prob) -> Reference:
+    case, sols = _ref_answer(prob, prob.x, prob.y, prob.L)
+    rng = np.random.default_rng([7, prob.n, FAMILIES.index(prob.family), prob.seed])
+    R, amb = 0.0, False
+    for _ in range(K):
+        xp, yp = _perturb(prob.x, rng), _perturb(prob.y, rng)
+        Lp = None if prob.L is None else _perturb(prob.L, rng)
+        c2, s2 = _ref_answer(prob, xp, yp, Lp)
+        if len(s2) != len(sols):
+            amb = True
+        if sols and s2:
+            R = max(R, answer_distance(sols, s2), answer_distance(s2, sols) if len(s2) == len(sols) else 0.0)
+    return Reference(case, sols, max(R, EPS), amb)
+
+
+def backend_answer(backend, prob):
+    """(status, [(U, t, p), ...]) of a float backend on prob"""
+    n = prob.n
+    if backend in ("c", "c_batch"):
+        from . import cfast
+        if prob.L is not None:
+            if backend == "c_batch":
+                return None
+            k, U, t, p = cfast.decomposer(n)(prob.L, prob.x, prob.y if prob.y_given else None)
+        elif backend == "c":
+            k, U, t, p = cfast.solver(n)(prob.x, prob.y)
+        else:
+            st, U, t, p = cfast.batch_solver(n)(prob.x[None], prob.y[None])
+            k, U, t, p = int(st[0]), U[0], t[0], p[0]
+        return k, [(U[j].copy(), t[j].copy(), p[j].copy()) for j in range(max(k, 0))]
+    from . import pybackend
+    if prob.L is not None:
+        r = pybackend.decompose_batch(prob.L[None], prob.x[None], prob.y[None] if prob.y_given else None)
+    else:
+        r = pybackend.solve_batch(prob.x[None], prob.y[None])
+    k = int(r["status"][0])
+    ns = int(r["nsol"][0]) if k > 0 else 0
+    return k, [(r["U"][0, j], r["t"][0, j], r["p"][0, j]) for j in range(ns)]
+
+
+@dataclass
+class Outcome:
+    family: str
+    n: int
+    seed: int
+    backend: str
+    ref_count: int
+    status: int
+    multiple: float | None      # E / R (None: refused or no reference solution)
+    error: float | None
+    rounding: float
+    ambiguous: bool
+    label: str = ""
+
+
+def evaluate(prob, ref, backend) -> Outcome | None:
+    got = backend_answer(backend, prob)
+    if got is None:
+        return None
+    k, sols = got
+    o = Outcome(prob.family, prob.n, prob.seed, backend, len(ref.sols), k, None, None, ref.rounding,
+                ref.ambiguous, prob.label)
+    if ref.sols and sols:
+        o.error = answer_distance(ref.sols, sols)
+        o.multiple = o.error / ref.rounding
+    return o
+
+
+def run_family(family, n, count, backends=BACKENDS, seed0=0):
+    outs = []
+    for prob in problems(family, n, count, seed0):
+        ref = reference_for(prob)
+        for b in backends:
+            o = evaluate(prob, ref, b)
+            if o is not None:
+                outs.append(o)
+    return outs
+
+
+@dataclass
+class Summary:
+    count: int = 0
+    solvable: int = 0
+    refused: int = 0
+    missed: int = 0
+    ambiguous: int = 0
+    multiples: list = field(default_factory=list)
+
+    def quantile(self, q):
+        v = sorted(self.multiples)
+        if not v:
+            return math.nan
+        return v[min(len(v) - 1, int(math.ceil(q * len(v))) - 1)]
+
+
+def summarise(outs):
+    """{(family, n, backend): Summary}"""
+    table = {}
+    for o in outs:
+        s = table.setdefault((o.family, o.n, o.backend), Summary())
+        s.count += 1
+        s.ambiguous += o.ambiguous
+        if o.ref_count:
+            s.solvable += 1
+            if o.status < 0:
+                s.refused += 1
+            elif o.status < o.ref_count and not o.ambiguous:
+                s.missed += 1
+            if o.multiple is not None:
+                s.multiples.append(o.multiple)
+    return table
+
+
+def format_table(table) -> str:
+    lines = ["| family | n | backend | solvable | refused | missed | ambiguous | median | 90th pct | worst |",
+             "|---|---|---|---|---|---|---|---|---|---|"]
+    for (fam, n, b), s in sorted(table.items(), key=lambda kv: (FAMILIES.index(kv[0][0]), kv[0][1],
+                                                                 BACKENDS.index(kv[0][2]))):
+        med = s.quantile(0.5)
+        lines.append(f"| {fam} | {n} | {b} | {s.solvable}/{s.count} | {s.refused} | {s.missed} | {s.ambiguous} | "
+                     f"{_fmt(med)} | {_fmt(s.quantile(0.9))} | {_fmt(max(s.multiples) if s.multiples else math.nan)} |")
+    return "\n".join(lines)
+
+
+def _fmt(v):
+    if v != v:
+        return "-"
+    if v == math.inf:
+        return "inf"
+    return f"{v:.3g}" if v < 1e4 else f"{v:.1e}"
+
+
+def main(argv=None):
+    import argparse
+    ap = argparse.ArgumentParser(prog="python -m verify.accuracy", description=__doc__.splitlines()[0])
+    ap.add_argument("--n", type=int, nargs="+", default=[3, 4, 5, 6])
+    ap.add_argument("--family", nargs="+", default=list(FAMILIES), choices=FAMILIES)
+    ap.add_argument("--count", type=int, default=24)
+    ap.add_argument("--backend", nargs="+", default=list(BACKENDS), choices=BACKENDS)
+    ap.add_argument("--worst", type=int, default=0, help="print the worst N outcomes per row")
+    a = ap.parse_args(argv)
+    outs = []
+    for fam in a.family:
+        for n in a.n:
+            outs += run_family(fam, n, a.count, a.backend)
+            print(f"done {fam} n={n}", file=sys.stderr, flush=True)
+    table = summarise(outs)
+    print(format_table(table))
+    if a.worst:
+        for key in sorted(table, key=lambda k: (FAMILIES.index(k[0]), k[1], BACKENDS.index(k[2]))):
+            rows = [o for o in outs if (o.family, o.n, o.backend) == key and o.ref_count
+                    and (o.status < 0 or (o.multiple or 0) > 10)]
+            rows.sort(key=lambda o: -(math.inf if o.multiple is None else o.multiple))
+            for o in rows[:a.worst]:
+                print(f"  {key}: seed {o.seed} {o.label}: status {o.status}, multiple "
+                      f"{_fmt(o.multiple) if o.multiple is not None else '-'}, error "
+                      f"{o.error if o.error is not None else '-'}, rounding {o.rounding:.2e}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
