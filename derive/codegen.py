@@ -181,14 +181,35 @@ def accept_code(n: int) -> str:
     pt = _pt
     L = []
     w = L.append
+    w("/* 2^e for -1022 <= e <= 1023 (from its bits: no libm call) */")
+    w("static double pow2i(int e)")
+    w("{")
+    w("    const uint64_t b = (uint64_t)(e + 1023) << 52;")
+    w("    double d;")
+    w("    memcpy(&d, &b, sizeof d);")
+    w("    return d;")
+    w("}")
+    w("")
+    w("/* v 2^e, as ldexp (exact unless the result leaves the normal range) */")
+    w("static double times_pow2(double v, int e)")
+    w("{")
+    w("    return e >= -1022 && e <= 1023 ? v * pow2i(e) : ldexp(v, e);")
+    w("}")
+    w("")
     w("/* w scaled exactly by 2^-e to a largest entry in [1/2, 1); returns e (0 for a")
     w(" * zero vector, which stays zero) */")
     w("static int scale_point(double w[N])")
     w("{")
     w("    double mx = 0.0;")
     w("    int r, e = 0;")
+    w("    uint64_t b;")
     w("    for (r = 0; r < N; ++r) mx = fabs(w[r]) > mx ? fabs(w[r]) : mx;")
-    w("    if (mx > 0.0 && mx < HUGE_VAL) {   /* a zero vector stays zero */")
+    w("    memcpy(&b, &mx, sizeof b);")
+    w("    if ((b >> 52) >= 1 && (b >> 52) <= 2044) {   /* normal, 2^-e too: one multiplication */")
+    w("        const double f = pow2i(1022 - (int)(b >> 52));")
+    w("        e = (int)(b >> 52) - 1022;")
+    w("        for (r = 0; r < N; ++r) w[r] *= f;")
+    w("    } else if (mx > 0.0 && mx < HUGE_VAL) {   /* subnormal or near overflow; a zero vector stays zero */")
     w("        (void)frexp(mx, &e);")
     w("        for (r = 0; r < N; ++r) w[r] = ldexp(w[r], -e);")
     w("    }")
@@ -384,6 +405,9 @@ def accept_code(n: int) -> str:
     return "\n".join(L) + "\n"
 
 
+ORTH_N3 = 'fabs(V[0] * V[2] + V[3] * V[5] + V[6] * V[8]) + fabs(V[0] * V[0] + V[3] * V[3] + V[6] * V[6] - 1.0) + fabs(V[2] * V[2] + V[5] * V[5] + V[8] * V[8] - 1.0)'
+
+
 def jacobi_code(n: int) -> str:
     """C for svd_jacobi() (15): the one-sided Jacobi iteration with its inner
     loops over the n coordinates unrolled (the loops over sweeps and column
@@ -396,10 +420,16 @@ def jacobi_code(n: int) -> str:
         w(" * then they are applied at once to first order, V (I + T) with T skew of the")
         w(" * tangents g / (b - a) (dropped: O(tan^2) < 1e-18, below rounding), which ends")
         w(" * the iteration as the stopping rule of the sweeps in svd_jacobi would.  1 if so")
-        w(" * (V, sigma set), else 0 with A = L V for the sweeps. */")
+        w(" * (V, sigma set), else 0 with A = L V for the sweeps.  The start must be")
+        w(" * orthonormal to rounding (columns 0 and 2; column 1 is their cross product):")
+        w(" * the sweeps keep V's departure from orthonormality, so else V = I. */")
         w("SNM_INLINE int oneshot_n3(const double L[N * N], double V[N * N], double A[N * N], double sigma[N])")
         w("{")
         w("    int r;")
+        w(f"    if (!({ORTH_N3} < SNM_ORTH)) {{")
+        w("        V[0] = V[4] = V[8] = 1.0;")
+        w("        V[1] = V[2] = V[3] = V[5] = V[6] = V[7] = 0.0;")
+        w("    }")
         w("    for (r = 0; r < N; ++r) {   /* A = L V */")
         for k in R:
             w(f"        A[r * N + {k}] = {_sum(f'L[r * N + {c}] * V[{c * n + k}]' for c in R)};")
@@ -648,6 +678,13 @@ int snm_map_family_member_n{n}(const snm_result_n{n} *res, const double *x, cons
 #endif
 """
 
+FAST_N3 = "/* n = 3: the solve's squared lengths in (2^-60, 2^60) (else snm_solve_n3 scales the\n * columns exactly first): then every minor lies in [h 2^-90, 2^90] for a Hadamard\n * ratio h > SNM_TOL_GP, every ratio of minors in 2^(+-207), det L in [2^-970, 2^890]\n * and every partial product of it in double's normal range */\n#define SNM_FAST_LO 0x1p-60\n#define SNM_FAST_HI 0x1p60\n#define SNM_FAST(s) ((s) > SNM_FAST_LO && (s) < SNM_FAST_HI)\n/* the Jacobi start counts as orthonormal when |v_0^T v_2| + |v_0^T v_0 - 1| +\n * |v_2^T v_2 - 1| < SNM_ORTH (about 45 ulp) */\n#define SNM_ORTH 1e-14\n"
+SCALE_LU_C = '    /* L scaled exactly by 2^-k, |det| = f 2^(n k + j) (f in [1/2, 1), 0 <= j < n), so that\n     * |det L| is in [1/2, 2^n) (what the SVD sees is scale-free) */\n    {\n        int e, kq;\n        double f;\n        (void)frexp(det, &e);\n        kq = (e + N * 1100) / N - 1100;          /* floor(e / n) */\n        f = pow2i(-kq);\n        for (k = 0; k < N * N; ++k) Z[k] *= f;\n        scale = pow(ldexp(fabs(det), -N * kq), -1.0 / N);\n    }'
+SOLVE_DOC3 = '/* Any finite data: columns whose squared lengths are not SNM_FAST (where\n * products of minors could overflow or underflow) are solved as the exactly\n * rescaled columns x_i 2^-e_i, y_i 2^-f_i, whose solutions are the same U, t,\n * p with alpha_i 2^-e_i, beta_i 2^-f_i (a solution whose depths overflow\n * double is dropped). */'
+SOLVE_DOC4 = "/* Any finite data: every column is scaled exactly by a power of 2 first\n * (x_i 2^-e_i, y_i 2^-f_i, largest entry in [1/2, 1)), so that no product of\n * minors, no map and no singular value depends on the data's scales; the\n * solutions are the same U, t, p with alpha_i 2^-e_i, beta_i 2^-f_i (a\n * solution whose depths overflow double is dropped). */"
+FIRST3 = '    rv = solve_core(x, y, out);\n    if (rv != SNM_RESCALE) return rv;\n'
+FIRST4 = '    memset(out, 0, sizeof *out);\n    for (i = 0; i < N * M; ++i)\n        if (!isfinite(x[i]) || !isfinite(y[i])) {{\n            return fail(out, SNM_NONFINITE_INPUT);\n        }}\n'
+
 C_TEMPLATE = r"""#include "snm_n{n}.h"
 #include <float.h>
 #include <math.h>
@@ -665,7 +702,7 @@ C_TEMPLATE = r"""#include "snm_n{n}.h"
 /* a squared length for which products of minors and depths can neither overflow
  * nor underflow; outside, a vector is scaled exactly by a power of 2 first */
 #define SNM_MODERATE(s) ((s) > 1e-75 && (s) < 1e75)
-
+{fast_code}
 /* solve A z = b for NRHS right-hand sides (b is N x NRHS row-major, overwritten by z);
  * *det (if not NULL) receives det A */
 static int lu_solve(double a[N * N], double *b, int nrhs, double *det)
@@ -972,27 +1009,21 @@ static int rescale(const double *v, double *vs, int e[M])
     return 1;
 }}
 
-/* Any finite data: columns whose squared lengths are not SNM_MODERATE (where
- * products of minors could overflow or underflow) are solved as the exactly
- * rescaled columns x_i 2^-e_i, y_i 2^-f_i, whose solutions are the same U, t,
- * p with alpha_i 2^-e_i, beta_i 2^-f_i (a solution whose depths overflow
- * double is dropped). */
+{solve_doc}
 int snm_solve_n{n}(const double x[{nm}], const double y[{nm}], snm_result_n{n} *out)
 {{
     double xs[N * M], ys[N * M];
     int ex[M], ey[M], k, i, rv;
     if (!x || !y || !out) return SNM_NULL_ARGUMENT;
-    rv = solve_core(x, y, out);
-    if (rv != SNM_RESCALE) return rv;
-    if (!rescale(x, xs, ex) || !rescale(y, ys, ey)) return fail(out, SNM_NOT_GENERAL_POSITION);   /* a zero column */
+{solve_first}    if (!rescale(x, xs, ex) || !rescale(y, ys, ey)) return fail(out, SNM_NOT_GENERAL_POSITION);   /* a zero column */
     rv = solve_core(xs, ys, out);
     if (rv <= 0) return rv == SNM_RESCALE ? fail(out, SNM_NOT_GENERAL_POSITION) : rv;
     for (k = 0; k < out->nsol; ++k) {{
         snm_solution_n{n} *s = &out->sol[k];
         int finite = 1;
         for (i = 0; i < M; ++i) {{
-            s->alpha[i] = ldexp(s->alpha[i], -ex[i]);
-            s->beta[i] = ldexp(s->beta[i], -ey[i]);
+            s->alpha[i] = times_pow2(s->alpha[i], -ex[i]);
+            s->beta[i] = times_pow2(s->beta[i], -ey[i]);
             finite &= isfinite(s->alpha[i]) && isfinite(s->beta[i]) && s->alpha[i] > 0.0 && s->beta[i] > 0.0;
         }}
         if (!finite) {{
@@ -1017,7 +1048,7 @@ int snm_solve_n{n}(const double x[{nm}], const double y[{nm}], snm_result_n{n} *
  * be parallel to L x_i (a noisy match), only on the positive side. */
 int snm_decompose_n{n}(const double Lin[N * N], const double *x, const double *y, int m, snm_result_n{n} *out)
 {{
-    double A[N * N], det, h, prod = 1.0, s = 0.0, scale;
+    double A[N * N], L0[N * N], det, h, prod = 1.0, s = 0.0, scale, mx = 0.0;
     int i, r, c, careful = 0;
     if (!Lin || !out) return SNM_NULL_ARGUMENT;
     memset(out, 0, sizeof *out);
@@ -1027,11 +1058,19 @@ int snm_decompose_n{n}(const double Lin[N * N], const double *x, const double *y
     for (i = 0; i < N * N; ++i) if (!isfinite(Lin[i])) return fail(out, SNM_NONFINITE_INPUT);
     for (i = 0; i < N * m; ++i)
         if (!isfinite(x[i]) || (y && !isfinite(y[i]))) return fail(out, SNM_NONFINITE_INPUT);
+    /* L0 = L 2^-e exactly, its largest entry in [1/2, 1): nothing below depends on
+     * L's scale (a zero L stays zero and is singular) */
+    for (i = 0; i < N * N; ++i) mx = fabs(Lin[i]) > mx ? fabs(Lin[i]) : mx;
+    {{
+        int e = 0;
+        if (mx > 0.0) (void)frexp(mx, &e);
+        for (i = 0; i < N * N; ++i) L0[i] = ldexp(Lin[i], -e);
+    }}
     /* L non-singular by a scale-free margin: Hadamard ratio of its columns */
-    memcpy(A, Lin, sizeof A);
+    memcpy(A, L0, sizeof A);
     for (c = 0; c < N; ++c) {{
         double nc = 0.0;
-        for (r = 0; r < N; ++r) nc += Lin[r * N + c] * Lin[r * N + c];
+        for (r = 0; r < N; ++r) nc += L0[r * N + c] * L0[r * N + c];
         prod *= sqrt(nc);
     }}
     {{
@@ -1047,7 +1086,7 @@ int snm_decompose_n{n}(const double Lin[N * N], const double *x, const double *y
         if (y) careful |= load_point(y, m, i, yi) != 0;
         for (r = 0; r < N; ++r) {{
             double w = 0.0;
-            for (c = 0; c < N; ++c) w += Lin[r * N + c] * xi[c];
+            for (c = 0; c < N; ++c) w += L0[r * N + c] * xi[c];
             nx += xi[r] * xi[r];
             nl += w * w;
             if (y) {{ ny += yi[r] * yi[r]; v += yi[r] * w; }}
@@ -1060,7 +1099,7 @@ int snm_decompose_n{n}(const double Lin[N * N], const double *x, const double *y
         }}
     }}
     if (!y) s = 1.0;
-    for (i = 0; i < N * N; ++i) A[i] = Lin[i] * s;
+    for (i = 0; i < N * N; ++i) A[i] = L0[i] * s;
     scale = pow(fabs(det), -1.0 / N);
     /* det(s L / |det L|^(1/n)) = s^n sgn det L */
     out->eps = ((N % 2 == 1 && s < 0) != (det < 0)) ? -1 : 1;
@@ -1295,6 +1334,23 @@ static double rcbrt(double a)
     return y * s;
 }
 
+/* 2^-k and (in *ip) 2^k for k = floor(e / 3), a = f 2^e normal (f in [1, 2));
+ * the front's det is normal (SNM_FAST) */
+static double pow2_third(double a, double *ip)
+{
+    uint64_t b;
+    int e, k;
+    double s;
+    memcpy(&b, &a, sizeof b);
+    e = (int)(b >> 52) - 1023;
+    k = (e + 3 * 1024) / 3 - 1024;          /* floor(e / 3) */
+    b = (uint64_t)(1023 - k) << 52;
+    memcpy(&s, &b, sizeof s);
+    b = (uint64_t)(1023 + k) << 52;
+    memcpy(ip, &b, sizeof b);
+    return s;
+}
+
 """
 
 
@@ -1456,7 +1512,7 @@ static int front_n3(const double x[12], const double y[12], snm_result_n3 *out, 
         lo = na[i] < lo ? na[i] : lo; hi = na[i] > hi ? na[i] : hi;
         lo = nb[i] < lo ? nb[i] : lo; hi = nb[i] > hi ? nb[i] : hi;
     }
-    if (!SNM_MODERATE(lo) || !SNM_MODERATE(hi)) return SNM_RESCALE;   /* see snm_solve_n3 */
+    if (!SNM_FAST(lo) || !SNM_FAST(hi)) return SNM_RESCALE;   /* see snm_solve_n3 */
     for (i = 0; i < M; ++i) {
         xv[i][0] = x[i]; xv[i][1] = x[M + i]; xv[i][2] = x[2 * M + i];
         yv[i][0] = y[i]; yv[i][1] = y[M + i]; yv[i][2] = y[2 * M + i];
@@ -1473,7 +1529,7 @@ static int front_n3(const double x[12], const double y[12], snm_result_n3 *out, 
     dy[0] = SNM_DOT(cy[0], yv[3]); dy[1] = -SNM_DOT(cy[1], yv[3]); dy[2] = SNM_DOT(cy[2], yv[3]);
     dy[3] = SNM_DOT(cy[0], yv[0]);
     /* the squared Hadamard ratios h_i^2 = minor_i^2 |x_i|^2 / prod_j |x_j|^2: two
-     * divisions, no square roots (every |x_j|^2 SNM_MODERATE: no overflow) */
+     * divisions, no square roots (every |x_j|^2 SNM_FAST: no overflow) */
     {
         const double ia = 1.0 / (na[0] * na[1] * na[2] * na[3]), ib = 1.0 / (nb[0] * nb[1] * nb[2] * nb[3]);
         for (i = 0; i < M; ++i) {
@@ -1495,13 +1551,21 @@ static int front_n3(const double x[12], const double y[12], snm_result_n3 *out, 
     if (npos != 0 && npos != M) return fail(out, SNM_INCONSISTENT_SIGNS);
     out->eps = npos == M ? 1 : -1;
     /* (2) with the sign rule: L = Y diag(d/c) X^-1 = sum_j (c^y_j / c^x_j) y_j (adj X)_j / det Y,
-     * and det of the sum = det Y det X^2 prod_j (c^y_j / c^x_j); scaled to |det L| = 1 */
+     * and det of the sum = det Y det X^2 prod_j (c^y_j / c^x_j); scaled to |det L| = 1.
+     * L0 is the sum times 2^-k, |det| = f 2^(3k + j) (f in [1, 2), j in {0, 1, 2}), so
+     * that |det L0| is in [1, 8) whatever the data's scales (exact; what the SVD sees
+     * is scale-free), and scale = |det|^(-1/3) 2^k */
     kk[0] = dy[0] / dx[0];
     kk[1] = dy[1] / dx[1];
     kk[2] = dy[2] / dx[2];
     det = dy[3] * dx[3] * dx[3] * kk[0] * kk[1] * kk[2];
     if (!(det != 0.0) || !(fabs(det) < HUGE_VAL)) return fail(out, SNM_NOT_GENERAL_POSITION);
-    { const double sg = dy[3] < 0.0 ? -1.0 : 1.0; kk[0] *= sg; kk[1] *= sg; kk[2] *= sg; }
+    {
+        double ip;
+        const double pk = pow2_third(fabs(det), &ip), sg = dy[3] < 0.0 ? -pk : pk;
+        kk[0] *= sg; kk[1] *= sg; kk[2] *= sg;
+        *scale = rcbrt(fabs(det)) * ip;
+    }
     for (i = 0; i < N; ++i) {   /* row i of L / scale: sum_j (kk_j y_j[i]) (adj X)_j */
         const double k0 = kk[0] * yv[0][i], k1 = kk[1] * yv[1][i], k2 = kk[2] * yv[2][i];
         L0[i * N + 0] = k0 * cx[0][0] + k1 * cx[1][0] + k2 * cx[2][0];
@@ -1509,7 +1573,6 @@ static int front_n3(const double x[12], const double y[12], snm_result_n3 *out, 
         L0[i * N + 2] = k0 * cx[0][2] + k1 * cx[1][2] + k2 * cx[2][2];
     }
     for (i = 0; i < M; ++i) { pts[i] = na[i]; pts[M + i] = 1.0 / nb[i]; }
-    *scale = rcbrt(fabs(det));
     return 0;
 }
 
@@ -1864,6 +1927,10 @@ def decompose(L, x, y=None):
     if y is not None:
         fin &= np.isfinite(y).all(axis=(1, 2))
     st.settle(~fin, NONFINITE_INPUT)
+    # L 2^-e exactly, its largest entry in [1/2, 1): nothing below depends on L's scale
+    with np.errstate(all="ignore"):
+        mxl = np.abs(np.where(np.isfinite(L), L, 0.0)).max(axis=(1, 2))
+    L = np.ldexp(L, -np.frexp(mxl)[1][:, None, None])
     # directions of any finite length: exact power-of-2 scaling, depths scaled back
     ex = _exponents(x)
     x = np.ldexp(x, -ex[:, None, :])
@@ -1951,14 +2018,18 @@ def generate(n: int, sympy_version: str | None = None) -> dict[str, str]:
                           col_norm_code="" if n == 3 else COL_NORM_C,
                           accept_code=accept_code(n),
                           start_code=start_n3_code() if n == 3 else "",
-                          extra_includes="#include <stdint.h>   /* rcbrt */\n" if n == 3 else "",
+                          extra_includes="#include <stdint.h>   /* rcbrt, pow2i */\n" if n == 3 else
+                          "#include <stdint.h>   /* pow2i */\n",
                           scale_L_code="\n".join(f"    out->L[{k}] = L0[{k}] * scale;" for k in range(n * n)),
                           jacobi_code=jacobi_code(n),
                           candidates_code=candidates_code(n),
                           solve_code=rcbrt_code() + SOLVE_N3_C if n == 3 else
-                          SOLVE_LU_C.format(n=n, nm=n * m, scale_code="    scale = pow(fabs(det), -1.0 / N);"),
-                          batch_code=pair_code(scal, mot, _ESTRIN, _ESTRIN_HI, _ESTRIN_OUT, _EIGVEC3) if n == 3 else BATCH_LOOP_C.format(n=n),
-                          tol_res=tol["SNM_TOL_RES"])
+                          SOLVE_LU_C.format(n=n, nm=n * m, scale_code=SCALE_LU_C),
+                          batch_code=pair_code(scal, mot, _ESTRIN, _ESTRIN_HI, _ESTRIN_OUT, _EIGVEC3, ORTH_N3) if n == 3 else BATCH_LOOP_C.format(n=n),
+                          tol_res=tol["SNM_TOL_RES"],
+                          solve_doc=SOLVE_DOC3 if n == 3 else SOLVE_DOC4,
+                          fast_code=FAST_N3 if n == 3 else "",
+                          solve_first=FIRST3 if n == 3 else FIRST4.replace("{{", "{").replace("}}", "}"))
     return {f"snm_n{n}.h": h, f"snm_n{n}.c": c}
 
 

@@ -42,11 +42,12 @@ def _vec_block(code: str) -> str:
 
 
 def pair_code(scalar_code: str, motion_code: str, estrin: list, estrin_hi: dict, estrin_out: str,
-              eigvec3: list) -> str:
+              eigvec3: list, orth: str) -> str:
     """The C from the vector type to snm_solve_batch_n3 (the end of the n = 3
     file): scalar_code, motion_code are codegen's SymPy blocks, estrin* its
-    polynomial statements, eigvec3 the arithmetic of its eigvec3; with a plain
-    loop for compilers without vectors."""
+    polynomial statements, eigvec3 the arithmetic of its eigvec3, orth its
+    test of the Jacobi start's orthonormality; with a plain loop for compilers
+    without vectors."""
     L = []
     w = L.append
     w("#if defined(__GNUC__) && !defined(SNM_NO_VECTOR)")
@@ -160,7 +161,7 @@ def pair_code(scalar_code: str, motion_code: str, estrin: list, estrin_hi: dict,
     for i in range(M):
         for v in ("na", "nb"):
             w(f"        lo = v_sel({v}[{i}] < lo, {v}[{i}], lo); hi = v_sel({v}[{i}] > hi, {v}[{i}], hi);")
-    w("        SNM_LEAVE(~((lo > 1e-75) & (lo < 1e75) & (hi > 1e-75) & (hi < 1e75)));")
+    w("        SNM_LEAVE(~((lo > SNM_FAST_LO) & (lo < SNM_FAST_HI) & (hi > SNM_FAST_LO) & (hi < SNM_FAST_HI)));")
     w("    }")
 
     def cross(o, v, a, b):
@@ -200,8 +201,13 @@ def pair_code(scalar_code: str, motion_code: str, estrin: list, estrin_hi: dict,
         w(f"    kk[{j}] = dy[{j}] / dx[{j}];")
     w("    det = dy[3] * dx[3] * dx[3] * kk[0] * kk[1] * kk[2];")
     w("    SNM_LEAVE(~(det != 0.0) | ~(v_fabs(det) < HUGE_VAL));")
-    w("    sg = v_sel(dy[3] < 0.0, SNM_V2C(-1.0), SNM_V2C(1.0));")
-    w("    kk[0] *= sg; kk[1] *= sg; kk[2] *= sg;")
+    w("    {   /* L0 times 2^-k, scale = |det|^(-1/3) 2^k (front_n3) */")
+    w("        double ip0, ip1;")
+    w("        const snm_v2 pk = (snm_v2){pow2_third(fabs(det[0]), &ip0), pow2_third(fabs(det[1]), &ip1)};")
+    w("        sg = v_sel(dy[3] < 0.0, -pk, pk);")
+    w("        kk[0] *= sg; kk[1] *= sg; kk[2] *= sg;")
+    w("        scale = (snm_v2){rcbrt(fabs(det[0])) * ip0, rcbrt(fabs(det[1])) * ip1};")
+    w("    }")
     for i in range(N):
         w("    {")
         w(f"        const snm_v2 k0 = kk[0] * {_x(0, i, 'Y')}, k1 = kk[1] * {_x(1, i, 'Y')}, k2 = kk[2] * {_x(2, i, 'Y')};")
@@ -210,7 +216,6 @@ def pair_code(scalar_code: str, motion_code: str, estrin: list, estrin_hi: dict,
         w("    }")
     for i in range(M):
         w(f"    inb[{i}] = 1.0 / nb[{i}];")
-    w("    scale = (snm_v2){rcbrt(fabs(det[0])), rcbrt(fabs(det[1]))};")
     w("    /* start_cubic */")
     for k, (a, b) in enumerate(((0, 0), (0, 1), (0, 2), (1, 1), (1, 2), (2, 2))):
         w(f"    s[{k}] = " + " + ".join(f"L0[{r * N + a}] * L0[{r * N + b}]" for r in range(N)) + ";")
@@ -247,6 +252,8 @@ def pair_code(scalar_code: str, motion_code: str, estrin: list, estrin_hi: dict,
     w("    V[1] = V[5] * V[6] - V[8] * V[3];")
     w("    V[4] = V[8] * V[0] - V[2] * V[6];")
     w("    V[7] = V[2] * V[3] - V[5] * V[0];")
+    w("    /* oneshot_n3's orthonormality of the start (else the identity and the sweeps) */")
+    w(f"    SNM_DROP(~({orth.replace('fabs', 'v_fabs')} < SNM_ORTH));")
     w("    /* oneshot_n3 (else the sweeps), sort3 (else a swap) */")
     for rr in range(N):
         for cidx in range(N):

@@ -40,6 +40,7 @@ import statistics
 import sys
 from dataclasses import dataclass, field
 
+import mpmath
 import numpy as np
 
 from . import reference
@@ -182,19 +183,36 @@ def _pow2_columns(a):
 
 
 def _ref_answer(prob, x, y, L=None):
-    tol = None if prob.n == 3 else 1e-9
+    """(case, solutions) of the reference on the float data; a solution whose
+    depths (of the data as given) leave double range is left out (a float
+    backend cannot return it).  n >= 4: float data has n-2 middle singular
+    values equal only to rounding, so the reference's tol is 1e-12, or 1e-9
+    where that reports multiplicity_fails."""
+    ex = [math.frexp(float(np.max(np.abs(x[:, i]))))[1] for i in range(x.shape[1])]
+    ey = [math.frexp(float(np.max(np.abs(y[:, i]))))[1] for i in range(y.shape[1])]
     x, y = _pow2_columns(x), _pow2_columns(y)
     if L is not None:
         L = np.ldexp(L, -math.frexp(float(np.max(np.abs(L))))[1])
-    if prob.L is None:
-        r = reference.solve(x, y, dps=DPS, tol=tol)
-    else:
-        r = reference.decompose(L, x, y if prob.y_given else None, dps=DPS, tol=tol)
+    for tol in ((None,) if prob.n == 3 else (1e-12, 1e-9)):
+        if prob.L is None:
+            r = reference.solve(x, y, dps=DPS, tol=tol)
+        else:
+            r = reference.decompose(L, x, y if prob.y_given else None, dps=DPS, tol=tol)
+        if r.reason != "multiplicity_fails":
+            break
     if r.family is not None and r.case != "none":
         return "family", []
-    return r.case, [(np.array([[float(r_.U[i, j]) for j in range(prob.n)] for i in range(prob.n)]),
-                     np.array([float(v) for v in r_.t]), np.array([float(v) for v in r_.p]))
-                    for r_ in r.solutions]
+    out = []
+    for r_ in r.solutions:
+        ok = True
+        for d, e in [(a, ex[i]) for i, a in enumerate(r_.alpha)] + \
+                    ([(b, ey[i]) for i, b in enumerate(r_.beta)] if prob.L is None or prob.y_given else []):
+            lg = float(mpmath.log(d, 2)) - e
+            ok &= -1070 < lg < 1023
+        if ok:
+            out.append((np.array([[float(r_.U[i, j]) for j in range(prob.n)] for i in range(prob.n)]),
+                        np.array([float(v) for v in r_.t]), np.array([float(v) for v in r_.p])))
+    return r.case, out
 
 
 def _perturb(a, rng):

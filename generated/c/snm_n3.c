@@ -15,7 +15,7 @@
 #include <math.h>
 #include <stddef.h>
 #include <string.h>
-#include <stdint.h>   /* rcbrt */
+#include <stdint.h>   /* rcbrt, pow2i */
 
 #define N 3
 #define M 4
@@ -28,6 +28,16 @@
 /* a squared length for which products of minors and depths can neither overflow
  * nor underflow; outside, a vector is scaled exactly by a power of 2 first */
 #define SNM_MODERATE(s) ((s) > 1e-75 && (s) < 1e75)
+/* n = 3: the solve's squared lengths in (2^-60, 2^60) (else snm_solve_n3 scales the
+ * columns exactly first): then every minor lies in [h 2^-90, 2^90] for a Hadamard
+ * ratio h > SNM_TOL_GP, every ratio of minors in 2^(+-207), det L in [2^-970, 2^890]
+ * and every partial product of it in double's normal range */
+#define SNM_FAST_LO 0x1p-60
+#define SNM_FAST_HI 0x1p60
+#define SNM_FAST(s) ((s) > SNM_FAST_LO && (s) < SNM_FAST_HI)
+/* the Jacobi start counts as orthonormal when |v_0^T v_2| + |v_0^T v_0 - 1| +
+ * |v_2^T v_2 - 1| < SNM_ORTH (about 45 ulp) */
+#define SNM_ORTH 1e-14
 
 /* solve A z = b for NRHS right-hand sides (b is N x NRHS row-major, overwritten by z);
  * *det (if not NULL) receives det A */
@@ -222,10 +232,16 @@ static void start_n3(const double L[9], double V[9])
  * then they are applied at once to first order, V (I + T) with T skew of the
  * tangents g / (b - a) (dropped: O(tan^2) < 1e-18, below rounding), which ends
  * the iteration as the stopping rule of the sweeps in svd_jacobi would.  1 if so
- * (V, sigma set), else 0 with A = L V for the sweeps. */
+ * (V, sigma set), else 0 with A = L V for the sweeps.  The start must be
+ * orthonormal to rounding (columns 0 and 2; column 1 is their cross product):
+ * the sweeps keep V's departure from orthonormality, so else V = I. */
 SNM_INLINE int oneshot_n3(const double L[N * N], double V[N * N], double A[N * N], double sigma[N])
 {
     int r;
+    if (!(fabs(V[0] * V[2] + V[3] * V[5] + V[6] * V[8]) + fabs(V[0] * V[0] + V[3] * V[3] + V[6] * V[6] - 1.0) + fabs(V[2] * V[2] + V[5] * V[5] + V[8] * V[8] - 1.0) < SNM_ORTH)) {
+        V[0] = V[4] = V[8] = 1.0;
+        V[1] = V[2] = V[3] = V[5] = V[6] = V[7] = 0.0;
+    }
     for (r = 0; r < N; ++r) {   /* A = L V */
         A[r * N + 0] = L[r * N + 0] * V[0] + L[r * N + 1] * V[3] + L[r * N + 2] * V[6];
         A[r * N + 1] = L[r * N + 0] * V[1] + L[r * N + 1] * V[4] + L[r * N + 2] * V[7];
@@ -385,14 +401,35 @@ static void motion(const double L[N * N], double lam, double lamn_eps, const dou
     t[2] = lam*(u[0]*x10 + u[1]*x11 + u[2]*x12);
 }
 
+/* 2^e for -1022 <= e <= 1023 (from its bits: no libm call) */
+static double pow2i(int e)
+{
+    const uint64_t b = (uint64_t)(e + 1023) << 52;
+    double d;
+    memcpy(&d, &b, sizeof d);
+    return d;
+}
+
+/* v 2^e, as ldexp (exact unless the result leaves the normal range) */
+static double times_pow2(double v, int e)
+{
+    return e >= -1022 && e <= 1023 ? v * pow2i(e) : ldexp(v, e);
+}
+
 /* w scaled exactly by 2^-e to a largest entry in [1/2, 1); returns e (0 for a
  * zero vector, which stays zero) */
 static int scale_point(double w[N])
 {
     double mx = 0.0;
     int r, e = 0;
+    uint64_t b;
     for (r = 0; r < N; ++r) mx = fabs(w[r]) > mx ? fabs(w[r]) : mx;
-    if (mx > 0.0 && mx < HUGE_VAL) {   /* a zero vector stays zero */
+    memcpy(&b, &mx, sizeof b);
+    if ((b >> 52) >= 1 && (b >> 52) <= 2044) {   /* normal, 2^-e too: one multiplication */
+        const double f = pow2i(1022 - (int)(b >> 52));
+        e = (int)(b >> 52) - 1022;
+        for (r = 0; r < N; ++r) w[r] *= f;
+    } else if (mx > 0.0 && mx < HUGE_VAL) {   /* subnormal or near overflow; a zero vector stays zero */
         (void)frexp(mx, &e);
         for (r = 0; r < N; ++r) w[r] = ldexp(w[r], -e);
     }
@@ -979,6 +1016,23 @@ static double rcbrt(double a)
     return y * s;
 }
 
+/* 2^-k and (in *ip) 2^k for k = floor(e / 3), a = f 2^e normal (f in [1, 2));
+ * the front's det is normal (SNM_FAST) */
+static double pow2_third(double a, double *ip)
+{
+    uint64_t b;
+    int e, k;
+    double s;
+    memcpy(&b, &a, sizeof b);
+    e = (int)(b >> 52) - 1023;
+    k = (e + 3 * 1024) / 3 - 1024;          /* floor(e / 3) */
+    b = (uint64_t)(1023 - k) << 52;
+    memcpy(&s, &b, sizeof s);
+    b = (uint64_t)(1023 + k) << 52;
+    memcpy(ip, &b, sizeof b);
+    return s;
+}
+
 #define SNM_CROSS(o, a, b) ((o)[0] = (a)[1] * (b)[2] - (a)[2] * (b)[1], \
                             (o)[1] = (a)[2] * (b)[0] - (a)[0] * (b)[2], \
                             (o)[2] = (a)[0] * (b)[1] - (a)[1] * (b)[0])
@@ -1008,7 +1062,7 @@ static int front_n3(const double x[12], const double y[12], snm_result_n3 *out, 
         lo = na[i] < lo ? na[i] : lo; hi = na[i] > hi ? na[i] : hi;
         lo = nb[i] < lo ? nb[i] : lo; hi = nb[i] > hi ? nb[i] : hi;
     }
-    if (!SNM_MODERATE(lo) || !SNM_MODERATE(hi)) return SNM_RESCALE;   /* see snm_solve_n3 */
+    if (!SNM_FAST(lo) || !SNM_FAST(hi)) return SNM_RESCALE;   /* see snm_solve_n3 */
     for (i = 0; i < M; ++i) {
         xv[i][0] = x[i]; xv[i][1] = x[M + i]; xv[i][2] = x[2 * M + i];
         yv[i][0] = y[i]; yv[i][1] = y[M + i]; yv[i][2] = y[2 * M + i];
@@ -1025,7 +1079,7 @@ static int front_n3(const double x[12], const double y[12], snm_result_n3 *out, 
     dy[0] = SNM_DOT(cy[0], yv[3]); dy[1] = -SNM_DOT(cy[1], yv[3]); dy[2] = SNM_DOT(cy[2], yv[3]);
     dy[3] = SNM_DOT(cy[0], yv[0]);
     /* the squared Hadamard ratios h_i^2 = minor_i^2 |x_i|^2 / prod_j |x_j|^2: two
-     * divisions, no square roots (every |x_j|^2 SNM_MODERATE: no overflow) */
+     * divisions, no square roots (every |x_j|^2 SNM_FAST: no overflow) */
     {
         const double ia = 1.0 / (na[0] * na[1] * na[2] * na[3]), ib = 1.0 / (nb[0] * nb[1] * nb[2] * nb[3]);
         for (i = 0; i < M; ++i) {
@@ -1047,13 +1101,21 @@ static int front_n3(const double x[12], const double y[12], snm_result_n3 *out, 
     if (npos != 0 && npos != M) return fail(out, SNM_INCONSISTENT_SIGNS);
     out->eps = npos == M ? 1 : -1;
     /* (2) with the sign rule: L = Y diag(d/c) X^-1 = sum_j (c^y_j / c^x_j) y_j (adj X)_j / det Y,
-     * and det of the sum = det Y det X^2 prod_j (c^y_j / c^x_j); scaled to |det L| = 1 */
+     * and det of the sum = det Y det X^2 prod_j (c^y_j / c^x_j); scaled to |det L| = 1.
+     * L0 is the sum times 2^-k, |det| = f 2^(3k + j) (f in [1, 2), j in {0, 1, 2}), so
+     * that |det L0| is in [1, 8) whatever the data's scales (exact; what the SVD sees
+     * is scale-free), and scale = |det|^(-1/3) 2^k */
     kk[0] = dy[0] / dx[0];
     kk[1] = dy[1] / dx[1];
     kk[2] = dy[2] / dx[2];
     det = dy[3] * dx[3] * dx[3] * kk[0] * kk[1] * kk[2];
     if (!(det != 0.0) || !(fabs(det) < HUGE_VAL)) return fail(out, SNM_NOT_GENERAL_POSITION);
-    { const double sg = dy[3] < 0.0 ? -1.0 : 1.0; kk[0] *= sg; kk[1] *= sg; kk[2] *= sg; }
+    {
+        double ip;
+        const double pk = pow2_third(fabs(det), &ip), sg = dy[3] < 0.0 ? -pk : pk;
+        kk[0] *= sg; kk[1] *= sg; kk[2] *= sg;
+        *scale = rcbrt(fabs(det)) * ip;
+    }
     for (i = 0; i < N; ++i) {   /* row i of L / scale: sum_j (kk_j y_j[i]) (adj X)_j */
         const double k0 = kk[0] * yv[0][i], k1 = kk[1] * yv[1][i], k2 = kk[2] * yv[2][i];
         L0[i * N + 0] = k0 * cx[0][0] + k1 * cx[1][0] + k2 * cx[2][0];
@@ -1061,7 +1123,6 @@ static int front_n3(const double x[12], const double y[12], snm_result_n3 *out, 
         L0[i * N + 2] = k0 * cx[0][2] + k1 * cx[1][2] + k2 * cx[2][2];
     }
     for (i = 0; i < M; ++i) { pts[i] = na[i]; pts[M + i] = 1.0 / nb[i]; }
-    *scale = rcbrt(fabs(det));
     return 0;
 }
 
@@ -1090,7 +1151,7 @@ static int rescale(const double *v, double *vs, int e[M])
     return 1;
 }
 
-/* Any finite data: columns whose squared lengths are not SNM_MODERATE (where
+/* Any finite data: columns whose squared lengths are not SNM_FAST (where
  * products of minors could overflow or underflow) are solved as the exactly
  * rescaled columns x_i 2^-e_i, y_i 2^-f_i, whose solutions are the same U, t,
  * p with alpha_i 2^-e_i, beta_i 2^-f_i (a solution whose depths overflow
@@ -1109,8 +1170,8 @@ int snm_solve_n3(const double x[12], const double y[12], snm_result_n3 *out)
         snm_solution_n3 *s = &out->sol[k];
         int finite = 1;
         for (i = 0; i < M; ++i) {
-            s->alpha[i] = ldexp(s->alpha[i], -ex[i]);
-            s->beta[i] = ldexp(s->beta[i], -ey[i]);
+            s->alpha[i] = times_pow2(s->alpha[i], -ex[i]);
+            s->beta[i] = times_pow2(s->beta[i], -ey[i]);
             finite &= isfinite(s->alpha[i]) && isfinite(s->beta[i]) && s->alpha[i] > 0.0 && s->beta[i] > 0.0;
         }
         if (!finite) {
@@ -1261,7 +1322,7 @@ static int solve_pair_v(const double *x0, const double *y0, snm_result_n3 *out0,
         lo = v_sel(nb[2] < lo, nb[2], lo); hi = v_sel(nb[2] > hi, nb[2], hi);
         lo = v_sel(na[3] < lo, na[3], lo); hi = v_sel(na[3] > hi, na[3], hi);
         lo = v_sel(nb[3] < lo, nb[3], lo); hi = v_sel(nb[3] > hi, nb[3], hi);
-        SNM_LEAVE(~((lo > 1e-75) & (lo < 1e75) & (hi > 1e-75) & (hi < 1e75)));
+        SNM_LEAVE(~((lo > SNM_FAST_LO) & (lo < SNM_FAST_HI) & (hi > SNM_FAST_LO) & (hi < SNM_FAST_HI)));
     }
     cx[0][0] = X5 * X10 - X9 * X6; cx[0][1] = X9 * X2 - X1 * X10; cx[0][2] = X1 * X6 - X5 * X2;
     cx[1][0] = X6 * X8 - X10 * X4; cx[1][1] = X10 * X0 - X2 * X8; cx[1][2] = X2 * X4 - X6 * X0;
@@ -1302,8 +1363,13 @@ static int solve_pair_v(const double *x0, const double *y0, snm_result_n3 *out0,
     kk[2] = dy[2] / dx[2];
     det = dy[3] * dx[3] * dx[3] * kk[0] * kk[1] * kk[2];
     SNM_LEAVE(~(det != 0.0) | ~(v_fabs(det) < HUGE_VAL));
-    sg = v_sel(dy[3] < 0.0, SNM_V2C(-1.0), SNM_V2C(1.0));
-    kk[0] *= sg; kk[1] *= sg; kk[2] *= sg;
+    {   /* L0 times 2^-k, scale = |det|^(-1/3) 2^k (front_n3) */
+        double ip0, ip1;
+        const snm_v2 pk = (snm_v2){pow2_third(fabs(det[0]), &ip0), pow2_third(fabs(det[1]), &ip1)};
+        sg = v_sel(dy[3] < 0.0, -pk, pk);
+        kk[0] *= sg; kk[1] *= sg; kk[2] *= sg;
+        scale = (snm_v2){rcbrt(fabs(det[0])) * ip0, rcbrt(fabs(det[1])) * ip1};
+    }
     {
         const snm_v2 k0 = kk[0] * Y0, k1 = kk[1] * Y1, k2 = kk[2] * Y2;
         L0[0] = k0 * cx[0][0] + k1 * cx[1][0] + k2 * cx[2][0];
@@ -1326,7 +1392,6 @@ static int solve_pair_v(const double *x0, const double *y0, snm_result_n3 *out0,
     inb[1] = 1.0 / nb[1];
     inb[2] = 1.0 / nb[2];
     inb[3] = 1.0 / nb[3];
-    scale = (snm_v2){rcbrt(fabs(det[0])), rcbrt(fabs(det[1]))};
     /* start_cubic */
     s[0] = L0[0] * L0[0] + L0[3] * L0[3] + L0[6] * L0[6];
     s[1] = L0[0] * L0[1] + L0[3] * L0[4] + L0[6] * L0[7];
@@ -1367,6 +1432,8 @@ static int solve_pair_v(const double *x0, const double *y0, snm_result_n3 *out0,
     V[1] = V[5] * V[6] - V[8] * V[3];
     V[4] = V[8] * V[0] - V[2] * V[6];
     V[7] = V[2] * V[3] - V[5] * V[0];
+    /* oneshot_n3's orthonormality of the start (else the identity and the sweeps) */
+    SNM_DROP(~(v_fabs(V[0] * V[2] + V[3] * V[5] + V[6] * V[8]) + v_fabs(V[0] * V[0] + V[3] * V[3] + V[6] * V[6] - 1.0) + v_fabs(V[2] * V[2] + V[5] * V[5] + V[8] * V[8] - 1.0) < SNM_ORTH));
     /* oneshot_n3 (else the sweeps), sort3 (else a swap) */
     A[0] = L0[0] * V[0] + L0[1] * V[3] + L0[2] * V[6];
     A[1] = L0[0] * V[1] + L0[1] * V[4] + L0[2] * V[7];
@@ -1895,7 +1962,7 @@ int snm_solve_batch_n3(int count, const double *x, const double *y, snm_result_n
  * be parallel to L x_i (a noisy match), only on the positive side. */
 int snm_decompose_n3(const double Lin[N * N], const double *x, const double *y, int m, snm_result_n3 *out)
 {
-    double A[N * N], det, h, prod = 1.0, s = 0.0, scale;
+    double A[N * N], L0[N * N], det, h, prod = 1.0, s = 0.0, scale, mx = 0.0;
     int i, r, c, careful = 0;
     if (!Lin || !out) return SNM_NULL_ARGUMENT;
     memset(out, 0, sizeof *out);
@@ -1905,11 +1972,19 @@ int snm_decompose_n3(const double Lin[N * N], const double *x, const double *y, 
     for (i = 0; i < N * N; ++i) if (!isfinite(Lin[i])) return fail(out, SNM_NONFINITE_INPUT);
     for (i = 0; i < N * m; ++i)
         if (!isfinite(x[i]) || (y && !isfinite(y[i]))) return fail(out, SNM_NONFINITE_INPUT);
+    /* L0 = L 2^-e exactly, its largest entry in [1/2, 1): nothing below depends on
+     * L's scale (a zero L stays zero and is singular) */
+    for (i = 0; i < N * N; ++i) mx = fabs(Lin[i]) > mx ? fabs(Lin[i]) : mx;
+    {
+        int e = 0;
+        if (mx > 0.0) (void)frexp(mx, &e);
+        for (i = 0; i < N * N; ++i) L0[i] = ldexp(Lin[i], -e);
+    }
     /* L non-singular by a scale-free margin: Hadamard ratio of its columns */
-    memcpy(A, Lin, sizeof A);
+    memcpy(A, L0, sizeof A);
     for (c = 0; c < N; ++c) {
         double nc = 0.0;
-        for (r = 0; r < N; ++r) nc += Lin[r * N + c] * Lin[r * N + c];
+        for (r = 0; r < N; ++r) nc += L0[r * N + c] * L0[r * N + c];
         prod *= sqrt(nc);
     }
     {
@@ -1925,7 +2000,7 @@ int snm_decompose_n3(const double Lin[N * N], const double *x, const double *y, 
         if (y) careful |= load_point(y, m, i, yi) != 0;
         for (r = 0; r < N; ++r) {
             double w = 0.0;
-            for (c = 0; c < N; ++c) w += Lin[r * N + c] * xi[c];
+            for (c = 0; c < N; ++c) w += L0[r * N + c] * xi[c];
             nx += xi[r] * xi[r];
             nl += w * w;
             if (y) { ny += yi[r] * yi[r]; v += yi[r] * w; }
@@ -1938,7 +2013,7 @@ int snm_decompose_n3(const double Lin[N * N], const double *x, const double *y, 
         }
     }
     if (!y) s = 1.0;
-    for (i = 0; i < N * N; ++i) A[i] = Lin[i] * s;
+    for (i = 0; i < N * N; ++i) A[i] = L0[i] * s;
     scale = pow(fabs(det), -1.0 / N);
     /* det(s L / |det L|^(1/n)) = s^n sgn det L */
     out->eps = ((N % 2 == 1 && s < 0) != (det < 0)) ? -1 : 1;

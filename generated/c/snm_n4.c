@@ -15,6 +15,7 @@
 #include <math.h>
 #include <stddef.h>
 #include <string.h>
+#include <stdint.h>   /* pow2i */
 
 #define N 4
 #define M 5
@@ -208,14 +209,35 @@ static void motion(const double L[N * N], double lam, double lamn_eps, const dou
     t[3] = lam*(u[0]*x17 + u[1]*x18 + u[2]*x19 + u[3]*x20);
 }
 
+/* 2^e for -1022 <= e <= 1023 (from its bits: no libm call) */
+static double pow2i(int e)
+{
+    const uint64_t b = (uint64_t)(e + 1023) << 52;
+    double d;
+    memcpy(&d, &b, sizeof d);
+    return d;
+}
+
+/* v 2^e, as ldexp (exact unless the result leaves the normal range) */
+static double times_pow2(double v, int e)
+{
+    return e >= -1022 && e <= 1023 ? v * pow2i(e) : ldexp(v, e);
+}
+
 /* w scaled exactly by 2^-e to a largest entry in [1/2, 1); returns e (0 for a
  * zero vector, which stays zero) */
 static int scale_point(double w[N])
 {
     double mx = 0.0;
     int r, e = 0;
+    uint64_t b;
     for (r = 0; r < N; ++r) mx = fabs(w[r]) > mx ? fabs(w[r]) : mx;
-    if (mx > 0.0 && mx < HUGE_VAL) {   /* a zero vector stays zero */
+    memcpy(&b, &mx, sizeof b);
+    if ((b >> 52) >= 1 && (b >> 52) <= 2044) {   /* normal, 2^-e too: one multiplication */
+        const double f = pow2i(1022 - (int)(b >> 52));
+        e = (int)(b >> 52) - 1022;
+        for (r = 0; r < N; ++r) w[r] *= f;
+    } else if (mx > 0.0 && mx < HUGE_VAL) {   /* subnormal or near overflow; a zero vector stays zero */
         (void)frexp(mx, &e);
         for (r = 0; r < N; ++r) w[r] = ldexp(w[r], -e);
     }
@@ -872,7 +894,17 @@ static int solve_core(const double x[20], const double y[20], snm_result_n4 *out
     for (k = 0; k < N; ++k) for (r = 0; r < N; ++r) Z[k * N + r] = y[r * M + k] * d[k] / c[k];
     if (!lu_solve(mnr, Z, N, NULL)) return fail(out, SNM_NOT_GENERAL_POSITION);
     if (!(det != 0.0) || !isfinite(det)) return fail(out, SNM_NOT_GENERAL_POSITION);
-    scale = pow(fabs(det), -1.0 / N);
+    /* L scaled exactly by 2^-k, |det| = f 2^(n k + j) (f in [1/2, 1), 0 <= j < n), so that
+     * |det L| is in [1/2, 2^n) (what the SVD sees is scale-free) */
+    {
+        int e, kq;
+        double f;
+        (void)frexp(det, &e);
+        kq = (e + N * 1100) / N - 1100;          /* floor(e / n) */
+        f = pow2i(-kq);
+        for (k = 0; k < N * N; ++k) Z[k] *= f;
+        scale = pow(ldexp(fabs(det), -N * kq), -1.0 / N);
+    }
     for (r = 0; r < N; ++r) for (k = 0; k < N; ++k) L[r * N + k] = Z[k * N + r];
     return from_L(x, y, M, out, L, scale, 0, pts);
 }
@@ -893,18 +925,21 @@ static int rescale(const double *v, double *vs, int e[M])
     return 1;
 }
 
-/* Any finite data: columns whose squared lengths are not SNM_MODERATE (where
- * products of minors could overflow or underflow) are solved as the exactly
- * rescaled columns x_i 2^-e_i, y_i 2^-f_i, whose solutions are the same U, t,
- * p with alpha_i 2^-e_i, beta_i 2^-f_i (a solution whose depths overflow
- * double is dropped). */
+/* Any finite data: every column is scaled exactly by a power of 2 first
+ * (x_i 2^-e_i, y_i 2^-f_i, largest entry in [1/2, 1)), so that no product of
+ * minors, no map and no singular value depends on the data's scales; the
+ * solutions are the same U, t, p with alpha_i 2^-e_i, beta_i 2^-f_i (a
+ * solution whose depths overflow double is dropped). */
 int snm_solve_n4(const double x[20], const double y[20], snm_result_n4 *out)
 {
     double xs[N * M], ys[N * M];
     int ex[M], ey[M], k, i, rv;
     if (!x || !y || !out) return SNM_NULL_ARGUMENT;
-    rv = solve_core(x, y, out);
-    if (rv != SNM_RESCALE) return rv;
+    memset(out, 0, sizeof *out);
+    for (i = 0; i < N * M; ++i)
+        if (!isfinite(x[i]) || !isfinite(y[i])) {
+            return fail(out, SNM_NONFINITE_INPUT);
+        }
     if (!rescale(x, xs, ex) || !rescale(y, ys, ey)) return fail(out, SNM_NOT_GENERAL_POSITION);   /* a zero column */
     rv = solve_core(xs, ys, out);
     if (rv <= 0) return rv == SNM_RESCALE ? fail(out, SNM_NOT_GENERAL_POSITION) : rv;
@@ -912,8 +947,8 @@ int snm_solve_n4(const double x[20], const double y[20], snm_result_n4 *out)
         snm_solution_n4 *s = &out->sol[k];
         int finite = 1;
         for (i = 0; i < M; ++i) {
-            s->alpha[i] = ldexp(s->alpha[i], -ex[i]);
-            s->beta[i] = ldexp(s->beta[i], -ey[i]);
+            s->alpha[i] = times_pow2(s->alpha[i], -ex[i]);
+            s->beta[i] = times_pow2(s->beta[i], -ey[i]);
             finite &= isfinite(s->alpha[i]) && isfinite(s->beta[i]) && s->alpha[i] > 0.0 && s->beta[i] > 0.0;
         }
         if (!finite) {
@@ -947,7 +982,7 @@ int snm_solve_batch_n4(int count, const double *x, const double *y, snm_result_n
  * be parallel to L x_i (a noisy match), only on the positive side. */
 int snm_decompose_n4(const double Lin[N * N], const double *x, const double *y, int m, snm_result_n4 *out)
 {
-    double A[N * N], det, h, prod = 1.0, s = 0.0, scale;
+    double A[N * N], L0[N * N], det, h, prod = 1.0, s = 0.0, scale, mx = 0.0;
     int i, r, c, careful = 0;
     if (!Lin || !out) return SNM_NULL_ARGUMENT;
     memset(out, 0, sizeof *out);
@@ -957,11 +992,19 @@ int snm_decompose_n4(const double Lin[N * N], const double *x, const double *y, 
     for (i = 0; i < N * N; ++i) if (!isfinite(Lin[i])) return fail(out, SNM_NONFINITE_INPUT);
     for (i = 0; i < N * m; ++i)
         if (!isfinite(x[i]) || (y && !isfinite(y[i]))) return fail(out, SNM_NONFINITE_INPUT);
+    /* L0 = L 2^-e exactly, its largest entry in [1/2, 1): nothing below depends on
+     * L's scale (a zero L stays zero and is singular) */
+    for (i = 0; i < N * N; ++i) mx = fabs(Lin[i]) > mx ? fabs(Lin[i]) : mx;
+    {
+        int e = 0;
+        if (mx > 0.0) (void)frexp(mx, &e);
+        for (i = 0; i < N * N; ++i) L0[i] = ldexp(Lin[i], -e);
+    }
     /* L non-singular by a scale-free margin: Hadamard ratio of its columns */
-    memcpy(A, Lin, sizeof A);
+    memcpy(A, L0, sizeof A);
     for (c = 0; c < N; ++c) {
         double nc = 0.0;
-        for (r = 0; r < N; ++r) nc += Lin[r * N + c] * Lin[r * N + c];
+        for (r = 0; r < N; ++r) nc += L0[r * N + c] * L0[r * N + c];
         prod *= sqrt(nc);
     }
     {
@@ -977,7 +1020,7 @@ int snm_decompose_n4(const double Lin[N * N], const double *x, const double *y, 
         if (y) careful |= load_point(y, m, i, yi) != 0;
         for (r = 0; r < N; ++r) {
             double w = 0.0;
-            for (c = 0; c < N; ++c) w += Lin[r * N + c] * xi[c];
+            for (c = 0; c < N; ++c) w += L0[r * N + c] * xi[c];
             nx += xi[r] * xi[r];
             nl += w * w;
             if (y) { ny += yi[r] * yi[r]; v += yi[r] * w; }
@@ -990,7 +1033,7 @@ int snm_decompose_n4(const double Lin[N * N], const double *x, const double *y, 
         }
     }
     if (!y) s = 1.0;
-    for (i = 0; i < N * N; ++i) A[i] = Lin[i] * s;
+    for (i = 0; i < N * N; ++i) A[i] = L0[i] * s;
     scale = pow(fabs(det), -1.0 / N);
     /* det(s L / |det L|^(1/n)) = s^n sgn det L */
     out->eps = ((N % 2 == 1 && s < 0) != (det < 0)) ? -1 : 1;

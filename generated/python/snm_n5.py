@@ -417,6 +417,10 @@ def decompose(L, x, y=None):
     if y is not None:
         fin &= np.isfinite(y).all(axis=(1, 2))
     st.settle(~fin, NONFINITE_INPUT)
+    # L 2^-e exactly, its largest entry in [1/2, 1): nothing below depends on L's scale
+    with np.errstate(all="ignore"):
+        mxl = np.abs(np.where(np.isfinite(L), L, 0.0)).max(axis=(1, 2))
+    L = np.ldexp(L, -np.frexp(mxl)[1][:, None, None])
     # directions of any finite length: exact power-of-2 scaling, depths scaled back
     ex = _exponents(x)
     x = np.ldexp(x, -ex[:, None, :])
