@@ -678,7 +678,7 @@ int snm_map_family_member_n{n}(const snm_result_n{n} *res, const double *x, cons
 #endif
 """
 
-FAST_N3 = "/* n = 3: the solve's squared lengths in (2^-60, 2^60) (else snm_solve_n3 scales the\n * columns exactly first): then every minor lies in [h 2^-90, 2^90] for a Hadamard\n * ratio h > SNM_TOL_GP, every ratio of minors in 2^(+-207), det L in [2^-970, 2^890]\n * and every partial product of it in double's normal range */\n#define SNM_FAST_LO 0x1p-60\n#define SNM_FAST_HI 0x1p60\n#define SNM_FAST(s) ((s) > SNM_FAST_LO && (s) < SNM_FAST_HI)\n/* the Jacobi start counts as orthonormal when |v_0^T v_2| + |v_0^T v_0 - 1| +\n * |v_2^T v_2 - 1| < SNM_ORTH (about 45 ulp) */\n#define SNM_ORTH 1e-14\n"
+FAST_N3 = "/* n = 3: the solve's squared lengths in (2^-60, 2^60) (else snm_solve_n3 scales the\n * columns exactly first): then every minor lies in [h 2^-90, 2^90] for a Hadamard\n * ratio h > SNM_TOL_GP, every ratio of minors in 2^(+-207), det L in [2^-970, 2^890]\n * and every partial product of it in double's normal range */\n#define SNM_FAST_LO 0x1p-60\n#define SNM_FAST_HI 0x1p60\n#define SNM_FAST(s) ((s) > SNM_FAST_LO && (s) < SNM_FAST_HI)\n/* the Jacobi start counts as orthonormal when |v_0^T v_2| + |v_0^T v_0 - 1| +\n * |v_2^T v_2 - 1| < SNM_ORTH (about 45 ulp) */\n#define SNM_ORTH 1e-14\n/* n = 3: below this smallest Hadamard ratio h the minors are refined before the\n * ratios of (2) (measured against LU solves of the same data: the triple products'\n * L is up to 18x less accurate at h ~ 0.1, 650x at h ~ 1e-5; refined, about the\n * same; above it the refinement would cost more than it gains) */\n#define SNM_H_REFINE 0.01\n"
 SCALE_LU_C = '    /* L scaled exactly by 2^-k, |det| = f 2^(n k + j) (f in [1/2, 1), 0 <= j < n), so that\n     * |det L| is in [1/2, 2^n) (what the SVD sees is scale-free) */\n    {\n        int e, kq;\n        double f;\n        (void)frexp(det, &e);\n        kq = (e + N * 1100) / N - 1100;          /* floor(e / n) */\n        f = pow2i(-kq);\n        for (k = 0; k < N * N; ++k) Z[k] *= f;\n        scale = pow(ldexp(fabs(det), -N * kq), -1.0 / N);\n    }'
 SOLVE_DOC3 = '/* Any finite data: columns whose squared lengths are not SNM_FAST (where\n * products of minors could overflow or underflow) are solved as the exactly\n * rescaled columns x_i 2^-e_i, y_i 2^-f_i, whose solutions are the same U, t,\n * p with alpha_i 2^-e_i, beta_i 2^-f_i (a solution whose depths overflow\n * double is dropped). */'
 SOLVE_DOC4 = "/* Any finite data: every column is scaled exactly by a power of 2 first\n * (x_i 2^-e_i, y_i 2^-f_i, largest entry in [1/2, 1)), so that no product of\n * minors, no map and no singular value depends on the data's scales; the\n * solutions are the same U, t, p with alpha_i 2^-e_i, beta_i 2^-f_i (a\n * solution whose depths overflow double is dropped). */"
@@ -1487,6 +1487,15 @@ SOLVE_N3_C = r"""#define SNM_CROSS(o, a, b) ((o)[0] = (a)[1] * (b)[2] - (a)[2] *
                             (o)[1] = (a)[2] * (b)[0] - (a)[0] * (b)[2], \
                             (o)[2] = (a)[0] * (b)[1] - (a)[1] * (b)[0])
 #define SNM_DOT(a, b) ((a)[0] * (b)[0] + (a)[1] * (b)[1] + (a)[2] * (b)[2])
+#define SNM_REFINE(d, c, v) do { \
+        const double id = 1.0 / (d)[3]; \
+        double R[N], e0, e1, e2; \
+        int r_; \
+        for (r_ = 0; r_ < N; ++r_) \
+            R[r_] = (d)[3] * (v)[3][r_] - ((v)[0][r_] * (d)[0] - (v)[1][r_] * (d)[1] + (v)[2][r_] * (d)[2]); \
+        e0 = SNM_DOT((c)[0], R); e1 = SNM_DOT((c)[1], R); e2 = SNM_DOT((c)[2], R); \
+        (d)[0] += e0 * id; (d)[1] -= e1 * id; (d)[2] += e2 * id; \
+    } while (0)
 /* (1)-(5), (2): from the points to L0 = L / scale, with pts (|x_i|^2, then
  * 1 / |y_i|^2) for solve_candidate; 0 to go on, else the final return value
  * (or SNM_RESCALE) */
@@ -1555,6 +1564,14 @@ static int front_n3(const double x[12], const double y[12], snm_result_n3 *out, 
      * L0 is the sum times 2^-k, |det| = f 2^(3k + j) (f in [1, 2), j in {0, 1, 2}), so
      * that |det L0| is in [1, 8) whatever the data's scales (exact; what the SVD sees
      * is scale-free), and scale = |det|^(-1/3) 2^k */
+    /* below h = SNM_H_REFINE one step of iterative refinement of the minors (the
+     * triple products lose digits in proportion to 1 / h; refined, L is as accurate
+     * as from LU solves): with s = (dx_0, -dx_1, dx_2), R = det X x_3 - X s is det X
+     * times the residual of Cramer's X^-1 x_3, and dx_j += +-(adj X)_j R / det X */
+    if (h2 < SNM_H_REFINE * SNM_H_REFINE) {
+        SNM_REFINE(dx, cx, xv);
+        SNM_REFINE(dy, cy, yv);
+    }
     kk[0] = dy[0] / dx[0];
     kk[1] = dy[1] / dx[1];
     kk[2] = dy[2] / dx[2];
@@ -1584,6 +1601,7 @@ static int solve_core(const double x[12], const double y[12], snm_result_n3 *out
 }
 #undef SNM_CROSS
 #undef SNM_DOT
+#undef SNM_REFINE
 
 """
 

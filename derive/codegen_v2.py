@@ -197,6 +197,21 @@ def pair_code(scalar_code: str, motion_code: str, estrin: list, estrin_hi: dict,
     w("    tol_eq = v_sel(tol_eq > SNM_TOL_EQ, tol_eq, SNM_V2C(SNM_TOL_EQ));")
     w("    tol_kappa = SNM_TOL_KAPPA * DBL_EPSILON * inv_hmin;")
     w("    ev = v_sel(allpos, SNM_V2C(1.0), SNM_V2C(-1.0));")
+    w("    /* front_n3's SNM_REFINE of the minors, in the lanes below SNM_H_REFINE */")
+    w("    if (v_any(h2 < SNM_H_REFINE * SNM_H_REFINE)) {")
+    w("        const snm_m2 rf = h2 < SNM_H_REFINE * SNM_H_REFINE;")
+    for d, c, v in (("dx", "cx", "X"), ("dy", "cy", "Y")):
+        w("        {")
+        w(f"            const snm_v2 id = 1.0 / {d}[3];")
+        for r in range(N):
+            w(f"            const snm_v2 R{r} = {d}[3] * {_x(3, r, v)} - ({_x(0, r, v)} * {d}[0] - {_x(1, r, v)} * {d}[1] + "
+              f"{_x(2, r, v)} * {d}[2]);")
+        for j in range(N):
+            w(f"            const snm_v2 e{j} = {c}[{j}][0] * R0 + {c}[{j}][1] * R1 + {c}[{j}][2] * R2;")
+        w(f"            {d}[0] = v_sel(rf, {d}[0] + e0 * id, {d}[0]); {d}[1] = v_sel(rf, {d}[1] - e1 * id, {d}[1]);")
+        w(f"            {d}[2] = v_sel(rf, {d}[2] + e2 * id, {d}[2]);")
+        w("        }")
+    w("    }")
     for j in range(N):
         w(f"    kk[{j}] = dy[{j}] / dx[{j}];")
     w("    det = dy[3] * dx[3] * dx[3] * kk[0] * kk[1] * kk[2];")

@@ -38,6 +38,11 @@
 /* the Jacobi start counts as orthonormal when |v_0^T v_2| + |v_0^T v_0 - 1| +
  * |v_2^T v_2 - 1| < SNM_ORTH (about 45 ulp) */
 #define SNM_ORTH 1e-14
+/* n = 3: below this smallest Hadamard ratio h the minors are refined before the
+ * ratios of (2) (measured against LU solves of the same data: the triple products'
+ * L is up to 18x less accurate at h ~ 0.1, 650x at h ~ 1e-5; refined, about the
+ * same; above it the refinement would cost more than it gains) */
+#define SNM_H_REFINE 0.01
 
 /* solve A z = b for NRHS right-hand sides (b is N x NRHS row-major, overwritten by z);
  * *det (if not NULL) receives det A */
@@ -1037,6 +1042,15 @@ static double pow2_third(double a, double *ip)
                             (o)[1] = (a)[2] * (b)[0] - (a)[0] * (b)[2], \
                             (o)[2] = (a)[0] * (b)[1] - (a)[1] * (b)[0])
 #define SNM_DOT(a, b) ((a)[0] * (b)[0] + (a)[1] * (b)[1] + (a)[2] * (b)[2])
+#define SNM_REFINE(d, c, v) do { \
+        const double id = 1.0 / (d)[3]; \
+        double R[N], e0, e1, e2; \
+        int r_; \
+        for (r_ = 0; r_ < N; ++r_) \
+            R[r_] = (d)[3] * (v)[3][r_] - ((v)[0][r_] * (d)[0] - (v)[1][r_] * (d)[1] + (v)[2][r_] * (d)[2]); \
+        e0 = SNM_DOT((c)[0], R); e1 = SNM_DOT((c)[1], R); e2 = SNM_DOT((c)[2], R); \
+        (d)[0] += e0 * id; (d)[1] -= e1 * id; (d)[2] += e2 * id; \
+    } while (0)
 /* (1)-(5), (2): from the points to L0 = L / scale, with pts (|x_i|^2, then
  * 1 / |y_i|^2) for solve_candidate; 0 to go on, else the final return value
  * (or SNM_RESCALE) */
@@ -1105,6 +1119,14 @@ static int front_n3(const double x[12], const double y[12], snm_result_n3 *out, 
      * L0 is the sum times 2^-k, |det| = f 2^(3k + j) (f in [1, 2), j in {0, 1, 2}), so
      * that |det L0| is in [1, 8) whatever the data's scales (exact; what the SVD sees
      * is scale-free), and scale = |det|^(-1/3) 2^k */
+    /* below h = SNM_H_REFINE one step of iterative refinement of the minors (the
+     * triple products lose digits in proportion to 1 / h; refined, L is as accurate
+     * as from LU solves): with s = (dx_0, -dx_1, dx_2), R = det X x_3 - X s is det X
+     * times the residual of Cramer's X^-1 x_3, and dx_j += +-(adj X)_j R / det X */
+    if (h2 < SNM_H_REFINE * SNM_H_REFINE) {
+        SNM_REFINE(dx, cx, xv);
+        SNM_REFINE(dy, cy, yv);
+    }
     kk[0] = dy[0] / dx[0];
     kk[1] = dy[1] / dx[1];
     kk[2] = dy[2] / dx[2];
@@ -1134,6 +1156,7 @@ static int solve_core(const double x[12], const double y[12], snm_result_n3 *out
 }
 #undef SNM_CROSS
 #undef SNM_DOT
+#undef SNM_REFINE
 
 /* Scale each column of v (N x M) by a power of 2 (exact: directions and all
  * digits are kept) to a largest entry in [1/2, 1): vs = v 2^-e_i.  0 if a
@@ -1358,6 +1381,32 @@ static int solve_pair_v(const double *x0, const double *y0, snm_result_n3 *out0,
     tol_eq = v_sel(tol_eq > SNM_TOL_EQ, tol_eq, SNM_V2C(SNM_TOL_EQ));
     tol_kappa = SNM_TOL_KAPPA * DBL_EPSILON * inv_hmin;
     ev = v_sel(allpos, SNM_V2C(1.0), SNM_V2C(-1.0));
+    /* front_n3's SNM_REFINE of the minors, in the lanes below SNM_H_REFINE */
+    if (v_any(h2 < SNM_H_REFINE * SNM_H_REFINE)) {
+        const snm_m2 rf = h2 < SNM_H_REFINE * SNM_H_REFINE;
+        {
+            const snm_v2 id = 1.0 / dx[3];
+            const snm_v2 R0 = dx[3] * X3 - (X0 * dx[0] - X1 * dx[1] + X2 * dx[2]);
+            const snm_v2 R1 = dx[3] * X7 - (X4 * dx[0] - X5 * dx[1] + X6 * dx[2]);
+            const snm_v2 R2 = dx[3] * X11 - (X8 * dx[0] - X9 * dx[1] + X10 * dx[2]);
+            const snm_v2 e0 = cx[0][0] * R0 + cx[0][1] * R1 + cx[0][2] * R2;
+            const snm_v2 e1 = cx[1][0] * R0 + cx[1][1] * R1 + cx[1][2] * R2;
+            const snm_v2 e2 = cx[2][0] * R0 + cx[2][1] * R1 + cx[2][2] * R2;
+            dx[0] = v_sel(rf, dx[0] + e0 * id, dx[0]); dx[1] = v_sel(rf, dx[1] - e1 * id, dx[1]);
+            dx[2] = v_sel(rf, dx[2] + e2 * id, dx[2]);
+        }
+        {
+            const snm_v2 id = 1.0 / dy[3];
+            const snm_v2 R0 = dy[3] * Y3 - (Y0 * dy[0] - Y1 * dy[1] + Y2 * dy[2]);
+            const snm_v2 R1 = dy[3] * Y7 - (Y4 * dy[0] - Y5 * dy[1] + Y6 * dy[2]);
+            const snm_v2 R2 = dy[3] * Y11 - (Y8 * dy[0] - Y9 * dy[1] + Y10 * dy[2]);
+            const snm_v2 e0 = cy[0][0] * R0 + cy[0][1] * R1 + cy[0][2] * R2;
+            const snm_v2 e1 = cy[1][0] * R0 + cy[1][1] * R1 + cy[1][2] * R2;
+            const snm_v2 e2 = cy[2][0] * R0 + cy[2][1] * R1 + cy[2][2] * R2;
+            dy[0] = v_sel(rf, dy[0] + e0 * id, dy[0]); dy[1] = v_sel(rf, dy[1] - e1 * id, dy[1]);
+            dy[2] = v_sel(rf, dy[2] + e2 * id, dy[2]);
+        }
+    }
     kk[0] = dy[0] / dx[0];
     kk[1] = dy[1] / dx[1];
     kk[2] = dy[2] / dx[2];
