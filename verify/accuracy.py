@@ -8,8 +8,10 @@ data (what rounding the input alone can do to the answer; floored at
 DBL_EPSILON, the rounding of the answer itself).  A backend's error E is its
 distance from the reference's answer on the data; its multiple is E / R.
 Distance between two solutions: the largest of |U - U'|_max, |t - t'|_max
-(both unit-sized) and |p - p'|_max / |p|; between two answers: each
-reference solution against the nearest backend solution.
+(both unit-sized), |p - p'|_max / |p| and the depths' relative errors
+(alpha_i, beta_i, for the point entry's C single solve and numpy; the C batch
+returns U, t, p only, and is bitwise the single solve); between two answers:
+each reference solution against the nearest backend solution.
 
 A backend *refuses* an instance when it returns a status where the reference
 has solutions, and *misses* one when it returns fewer solutions.  Where the
@@ -22,6 +24,9 @@ Families (``FAMILIES``), all from random generic scenes (seeded):
 
     view_scale    x or y times one factor from 1e-300 to 1e300 and the
                   extremes 2^-1021, 2^1021 relative to the largest entry
+    view_ratio    x times 10^-a and y times 10^a, a from 5 to 36 (the views'
+                  ratio up to 1e72 with every column of moderate length), or
+                  only the last column of each so
     column_scale  every column of x and y times its own 10^u, u in [-300, 300]
     clustered     the n+1 points spread over 1% of the plane's distance
     map_scale     the map entry point on c L (L the reference's map rounded
@@ -45,7 +50,8 @@ import numpy as np
 
 from . import reference
 
-FAMILIES = ("view_scale", "column_scale", "clustered", "map_scale", "near_kappa")
+FAMILIES = ("view_scale", "view_ratio", "column_scale", "clustered", "map_scale", "near_kappa")
+FAMILY_SEED = {"view_scale": 0, "column_scale": 1, "clustered": 2, "map_scale": 3, "near_kappa": 4, "view_ratio": 5}
 BACKENDS = ("c", "c_batch", "python")
 DPS = 40
 K = 3
@@ -95,6 +101,7 @@ def _hadamard(A):
 
 
 VIEW_FACTORS = [10.0 ** k for k in (-300, -200, -100, -40, -20, -10, 10, 20, 40, 100, 200, 300)] + ["tiny", "huge"]
+RATIO_EXPONENTS = (5, 10, 15, 20, 25, 30, 33, 36)
 MAP_FACTORS = [10.0 ** k for k in (-300, -200, -150, -100, -80, -40, 40, 80, 100, 150, 200, 300)]
 KAPPA_ANGLES = (1e-3, 1e-4, 1e-5, 1e-6, 1e-7)
 
@@ -131,7 +138,7 @@ def _near_normal_u(angle, side):
 def problems(family, n, count, seed0=0):
     out = []
     for s in range(seed0, seed0 + count):
-        rng = np.random.default_rng([n, FAMILIES.index(family), s])
+        rng = np.random.default_rng([n, FAMILY_SEED[family], s])
         if family == "view_scale":
             x, y = scene(n, rng)
             fct = VIEW_FACTORS[s % len(VIEW_FACTORS)]
@@ -141,6 +148,17 @@ def problems(family, n, count, seed0=0):
             else:
                 y = _scale_to(y, fct) if isinstance(fct, str) else y * fct
             out.append(Problem(family, n, s, x, y, label=f"{view} * {fct if isinstance(fct, str) else f'{fct:.0e}'}"))
+        elif family == "view_ratio":
+            x, y = scene(n, rng)
+            a = RATIO_EXPONENTS[s % len(RATIO_EXPONENTS)]
+            if (s // len(RATIO_EXPONENTS)) % 2:
+                x[:, n] *= 10.0 ** -a
+                y[:, n] *= 10.0 ** a
+                lab = f"x_{n} * 1e-{a}, y_{n} * 1e{a}"
+            else:
+                x, y = x * 10.0 ** -a, y * 10.0 ** a
+                lab = f"x * 1e-{a}, y * 1e{a}"
+            out.append(Problem(family, n, s, x, y, label=lab))
         elif family == "column_scale":
             x, y = scene(n, rng)
             x = x * 10.0 ** rng.uniform(-300, 300, n + 1)
@@ -209,9 +227,13 @@ def _ref_answer(prob, x, y, L=None):
                     ([(b, ey[i]) for i, b in enumerate(r_.beta)] if prob.L is None or prob.y_given else []):
             lg = float(mpmath.log(d, 2)) - e
             ok &= -1070 < lg < 1023
+        depths = None
+        if ok and prob.L is None:   # the depths of the data as given
+            depths = np.array([float(mpmath.ldexp(a, -ex[i])) for i, a in enumerate(r_.alpha)]
+                              + [float(mpmath.ldexp(b, -ey[i])) for i, b in enumerate(r_.beta)])
         if ok:
             out.append((np.array([[float(r_.U[i, j]) for j in range(prob.n)] for i in range(prob.n)]),
-                        np.array([float(v) for v in r_.t]), np.array([float(v) for v in r_.p])))
+                        np.array([float(v) for v in r_.t]), np.array([float(v) for v in r_.p]), depths))
     return r.case, out
 
 
@@ -221,10 +243,15 @@ def _perturb(a, rng):
 
 
 def distance(s, t):
-    U, tt, p = s
-    U2, t2, p2 = t
-    return max(float(np.max(np.abs(U - U2))), float(np.max(np.abs(tt - t2))),
-               float(np.max(np.abs(p - p2))) / float(np.linalg.norm(p)))
+    """the largest of |U - U'|, |t - t'| (entries), |p - p'| / |p| and, where
+    both have them, the depths' relative errors"""
+    U, tt, p, d = s
+    U2, t2, p2, d2 = t
+    e = max(float(np.max(np.abs(U - U2))), float(np.max(np.abs(tt - t2))),
+            float(np.max(np.abs(p - p2))) / float(np.linalg.norm(p)))
+    if d is not None and d2 is not None:
+        e = max(e, float(np.max(np.abs(d - d2) / np.abs(d))))
+    return e
 
 
 def answer_distance(ref, got):
@@ -246,7 +273,7 @@ class Reference:
 
 def reference_for(prob) -> Reference:
     case, sols = _ref_answer(prob, prob.x, prob.y, prob.L)
-    rng = np.random.default_rng([7, prob.n, FAMILIES.index(prob.family), prob.seed])
+    rng = np.random.default_rng([7, prob.n, FAMILY_SEED[prob.family], prob.seed])
     R, amb = 0.0, False
     for _ in range(K):
         xp, yp = _perturb(prob.x, rng), _perturb(prob.y, rng)
@@ -269,11 +296,16 @@ def backend_answer(backend, prob):
                 return None
             k, U, t, p = cfast.decomposer(n)(prob.L, prob.x, prob.y if prob.y_given else None)
         elif backend == "c":
-            k, U, t, p = cfast.solver(n)(prob.x, prob.y)
+            k, res = cfast.solver(n, full=True)(prob.x, prob.y)
+            def arr(c, m):
+                return np.array([c[i] for i in range(m)])
+            return k, [(arr(res.sol[j].U, n * n).reshape(n, n), arr(res.sol[j].t, n), arr(res.sol[j].p, n),
+                        np.concatenate([arr(res.sol[j].alpha, n + 1), arr(res.sol[j].beta, n + 1)]))
+                       for j in range(max(k, 0))]
         else:
             st, U, t, p = cfast.batch_solver(n)(prob.x[None], prob.y[None])
             k, U, t, p = int(st[0]), U[0], t[0], p[0]
-        return k, [(U[j].copy(), t[j].copy(), p[j].copy()) for j in range(max(k, 0))]
+        return k, [(U[j].copy(), t[j].copy(), p[j].copy(), None) for j in range(max(k, 0))]
     from . import pybackend
     if prob.L is not None:
         r = pybackend.decompose_batch(prob.L[None], prob.x[None], prob.y[None] if prob.y_given else None)
@@ -281,7 +313,9 @@ def backend_answer(backend, prob):
         r = pybackend.solve_batch(prob.x[None], prob.y[None])
     k = int(r["status"][0])
     ns = int(r["nsol"][0]) if k > 0 else 0
-    return k, [(r["U"][0, j], r["t"][0, j], r["p"][0, j]) for j in range(ns)]
+    return k, [(r["U"][0, j], r["t"][0, j], r["p"][0, j],
+                None if prob.L is not None else np.concatenate([r["alpha"][0, j], r["beta"][0, j]]))
+               for j in range(ns)]
 
 
 @dataclass
