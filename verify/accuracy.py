@@ -36,7 +36,7 @@ Families (``FAMILIES``), all from random generic scenes (seeded):
                   towards the plane (case I side) and away (case II side)
 
 For n >= 4 float data is consistent only to rounding, so the reference runs
-with tol = 1e-9 on it (see verify.reference).
+with a looser tol on it (1e-14, else 1e-12, else 1e-9; see _ref_answer).
 """
 from __future__ import annotations
 
@@ -204,14 +204,16 @@ def _ref_answer(prob, x, y, L=None):
     """(case, solutions) of the reference on the float data; a solution whose
     depths (of the data as given) leave double range is left out (a float
     backend cannot return it).  n >= 4: float data has n-2 middle singular
-    values equal only to rounding, so the reference's tol is 1e-12, or 1e-9
-    where that reports multiplicity_fails."""
+    values equal only to rounding, so the reference's tol is the first of
+    1e-14, 1e-12, 1e-9 that does not report multiplicity_fails (the same tol
+    decides kappa = 1: the tightest that works keeps that decision at the
+    data's own precision)."""
     ex = [math.frexp(float(np.max(np.abs(x[:, i]))))[1] for i in range(x.shape[1])]
     ey = [math.frexp(float(np.max(np.abs(y[:, i]))))[1] for i in range(y.shape[1])]
     x, y = _pow2_columns(x), _pow2_columns(y)
     if L is not None:
         L = np.ldexp(L, -math.frexp(float(np.max(np.abs(L))))[1])
-    for tol in ((None,) if prob.n == 3 else (1e-12, 1e-9)):
+    for tol in ((None,) if prob.n == 3 else (1e-14, 1e-12, 1e-9)):
         if prob.L is None:
             r = reference.solve(x, y, dps=DPS, tol=tol)
         else:
