@@ -679,11 +679,11 @@ int snm_map_family_member_n{n}(const snm_result_n{n} *res, const double *x, cons
 """
 
 FAST_N3 = "/* n = 3: the solve's squared lengths in (2^-60, 2^60) (else snm_solve_n3 scales the\n * columns exactly first): then every minor lies in [h 2^-90, 2^90] for a Hadamard\n * ratio h > SNM_TOL_GP, every ratio of minors in 2^(+-207), det L in [2^-970, 2^890]\n * and every partial product of it in double's normal range */\n#define SNM_FAST_LO 0x1p-60\n#define SNM_FAST_HI 0x1p60\n#define SNM_FAST(s) ((s) > SNM_FAST_LO && (s) < SNM_FAST_HI)\n/* the Jacobi start counts as orthonormal when |v_0^T v_2| + |v_0^T v_0 - 1| +\n * |v_2^T v_2 - 1| < SNM_ORTH (about 45 ulp) */\n#define SNM_ORTH 1e-14\n/* n = 3: below this smallest Hadamard ratio h the minors are refined before the\n * ratios of (2) (measured against LU solves of the same data: the triple products'\n * L is up to 18x less accurate at h ~ 0.1, 650x at h ~ 1e-5; refined, about the\n * same; above it the refinement would cost more than it gains) */\n#define SNM_H_REFINE 0.01\n"
-SCALE_LU_C = '    /* L scaled exactly by 2^-k, |det| = f 2^(n k + j) (f in [1/2, 1), 0 <= j < n), so that\n     * |det L| is in [1/2, 2^n) (what the SVD sees is scale-free) */\n    {\n        int e, kq;\n        double f;\n        (void)frexp(det, &e);\n        kq = (e + N * 1100) / N - 1100;          /* floor(e / n) */\n        f = pow2i(-kq);\n        for (k = 0; k < N * N; ++k) Z[k] *= f;\n        scale = pow(ldexp(fabs(det), -N * kq), -1.0 / N);\n    }'
+SCALE_LU_C = '    /* L scaled exactly by 2^-k, |det| = f 2^(n k + j) (f in [1, 2), 0 <= j < n), so that\n     * |det L| is in [1, 2^n) (what the SVD sees is scale-free); det is normal here\n     * (the columns were scaled to a largest entry in [1/2, 1)) */\n    {\n        uint64_t b;\n        int kq;\n        double f;\n        memcpy(&b, &det, sizeof b);\n        kq = ((int)((b >> 52) & 0x7ff) - 1023 + N * 1100) / N - 1100;          /* floor(log2 |det| / n) */\n        f = pow2i(-kq);\n        for (k = 0; k < N * N; ++k) Z[k] *= f;\n        scale = pow(times_pow2(fabs(det), -N * kq), -1.0 / N);\n    }'
 SOLVE_DOC3 = '/* Any finite data: columns whose squared lengths are not SNM_FAST (where\n * products of minors could overflow or underflow) are solved as the exactly\n * rescaled columns x_i 2^-e_i, y_i 2^-f_i, whose solutions are the same U, t,\n * p with alpha_i 2^-e_i, beta_i 2^-f_i (a solution whose depths overflow\n * double is dropped). */'
 SOLVE_DOC4 = "/* Any finite data: every column is scaled exactly by a power of 2 first\n * (x_i 2^-e_i, y_i 2^-f_i, largest entry in [1/2, 1)), so that no product of\n * minors, no map and no singular value depends on the data's scales; the\n * solutions are the same U, t, p with alpha_i 2^-e_i, beta_i 2^-f_i (a\n * solution whose depths overflow double is dropped). */"
 FIRST3 = '    rv = solve_core(x, y, out);\n    if (rv != SNM_RESCALE) return rv;\n'
-FIRST4 = '    memset(out, 0, sizeof *out);\n    for (i = 0; i < N * M; ++i)\n        if (!isfinite(x[i]) || !isfinite(y[i])) {{\n            return fail(out, SNM_NONFINITE_INPUT);\n        }}\n'
+FIRST4 = ''
 
 C_TEMPLATE = r"""#include "snm_n{n}.h"
 #include <float.h>
@@ -1004,7 +1004,7 @@ static int rescale(const double *v, double *vs, int e[M])
         for (r = 0; r < N; ++r) w[r] = v[r * M + i];
         e[i] = scale_point(w);
         for (r = 0; r < N; ++r) {{ vs[r * M + i] = w[r]; s += w[r] * w[r]; }}
-        if (!(s > 0.0)) return 0;
+        if (s == 0.0) return 0;   /* (NaN and inf stay, solve_core reports them) */
     }}
     return 1;
 }}
@@ -1015,7 +1015,10 @@ int snm_solve_n{n}(const double x[{nm}], const double y[{nm}], snm_result_n{n} *
     double xs[N * M], ys[N * M];
     int ex[M], ey[M], k, i, rv;
     if (!x || !y || !out) return SNM_NULL_ARGUMENT;
-{solve_first}    if (!rescale(x, xs, ex) || !rescale(y, ys, ey)) return fail(out, SNM_NOT_GENERAL_POSITION);   /* a zero column */
+{solve_first}    if (!rescale(x, xs, ex) || !rescale(y, ys, ey)) {{   /* a zero column */
+        memset(out, 0, sizeof *out);
+        return fail(out, SNM_NOT_GENERAL_POSITION);
+    }}
     rv = solve_core(xs, ys, out);
     if (rv <= 0) return rv == SNM_RESCALE ? fail(out, SNM_NOT_GENERAL_POSITION) : rv;
     for (k = 0; k < out->nsol; ++k) {{

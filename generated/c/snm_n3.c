@@ -1169,7 +1169,7 @@ static int rescale(const double *v, double *vs, int e[M])
         for (r = 0; r < N; ++r) w[r] = v[r * M + i];
         e[i] = scale_point(w);
         for (r = 0; r < N; ++r) { vs[r * M + i] = w[r]; s += w[r] * w[r]; }
-        if (!(s > 0.0)) return 0;
+        if (s == 0.0) return 0;   /* (NaN and inf stay, solve_core reports them) */
     }
     return 1;
 }
@@ -1186,7 +1186,10 @@ int snm_solve_n3(const double x[12], const double y[12], snm_result_n3 *out)
     if (!x || !y || !out) return SNM_NULL_ARGUMENT;
     rv = solve_core(x, y, out);
     if (rv != SNM_RESCALE) return rv;
-    if (!rescale(x, xs, ex) || !rescale(y, ys, ey)) return fail(out, SNM_NOT_GENERAL_POSITION);   /* a zero column */
+    if (!rescale(x, xs, ex) || !rescale(y, ys, ey)) {   /* a zero column */
+        memset(out, 0, sizeof *out);
+        return fail(out, SNM_NOT_GENERAL_POSITION);
+    }
     rv = solve_core(xs, ys, out);
     if (rv <= 0) return rv == SNM_RESCALE ? fail(out, SNM_NOT_GENERAL_POSITION) : rv;
     for (k = 0; k < out->nsol; ++k) {

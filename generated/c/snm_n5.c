@@ -967,16 +967,18 @@ static int solve_core(const double x[30], const double y[30], snm_result_n5 *out
     for (k = 0; k < N; ++k) for (r = 0; r < N; ++r) Z[k * N + r] = y[r * M + k] * d[k] / c[k];
     if (!lu_solve(mnr, Z, N, NULL)) return fail(out, SNM_NOT_GENERAL_POSITION);
     if (!(det != 0.0) || !isfinite(det)) return fail(out, SNM_NOT_GENERAL_POSITION);
-    /* L scaled exactly by 2^-k, |det| = f 2^(n k + j) (f in [1/2, 1), 0 <= j < n), so that
-     * |det L| is in [1/2, 2^n) (what the SVD sees is scale-free) */
+    /* L scaled exactly by 2^-k, |det| = f 2^(n k + j) (f in [1, 2), 0 <= j < n), so that
+     * |det L| is in [1, 2^n) (what the SVD sees is scale-free); det is normal here
+     * (the columns were scaled to a largest entry in [1/2, 1)) */
     {
-        int e, kq;
+        uint64_t b;
+        int kq;
         double f;
-        (void)frexp(det, &e);
-        kq = (e + N * 1100) / N - 1100;          /* floor(e / n) */
+        memcpy(&b, &det, sizeof b);
+        kq = ((int)((b >> 52) & 0x7ff) - 1023 + N * 1100) / N - 1100;          /* floor(log2 |det| / n) */
         f = pow2i(-kq);
         for (k = 0; k < N * N; ++k) Z[k] *= f;
-        scale = pow(ldexp(fabs(det), -N * kq), -1.0 / N);
+        scale = pow(times_pow2(fabs(det), -N * kq), -1.0 / N);
     }
     for (r = 0; r < N; ++r) for (k = 0; k < N; ++k) L[r * N + k] = Z[k * N + r];
     return from_L(x, y, M, out, L, scale, 0, pts);
@@ -993,7 +995,7 @@ static int rescale(const double *v, double *vs, int e[M])
         for (r = 0; r < N; ++r) w[r] = v[r * M + i];
         e[i] = scale_point(w);
         for (r = 0; r < N; ++r) { vs[r * M + i] = w[r]; s += w[r] * w[r]; }
-        if (!(s > 0.0)) return 0;
+        if (s == 0.0) return 0;   /* (NaN and inf stay, solve_core reports them) */
     }
     return 1;
 }
@@ -1008,12 +1010,10 @@ int snm_solve_n5(const double x[30], const double y[30], snm_result_n5 *out)
     double xs[N * M], ys[N * M];
     int ex[M], ey[M], k, i, rv;
     if (!x || !y || !out) return SNM_NULL_ARGUMENT;
-    memset(out, 0, sizeof *out);
-    for (i = 0; i < N * M; ++i)
-        if (!isfinite(x[i]) || !isfinite(y[i])) {
-            return fail(out, SNM_NONFINITE_INPUT);
-        }
-    if (!rescale(x, xs, ex) || !rescale(y, ys, ey)) return fail(out, SNM_NOT_GENERAL_POSITION);   /* a zero column */
+    if (!rescale(x, xs, ex) || !rescale(y, ys, ey)) {   /* a zero column */
+        memset(out, 0, sizeof *out);
+        return fail(out, SNM_NOT_GENERAL_POSITION);
+    }
     rv = solve_core(xs, ys, out);
     if (rv <= 0) return rv == SNM_RESCALE ? fail(out, SNM_NOT_GENERAL_POSITION) : rv;
     for (k = 0; k < out->nsol; ++k) {
