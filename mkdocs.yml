@@ -51,6 +51,7 @@ nav:
   - JSON and the command line: json.md
   - Many and noisy points: many-points.md
   - Robust estimation (RANSAC): robust.md
+  - Accuracy: accuracy.md
   - Bad input: bad-input.md
   - Performance: performance.md
   - Against OpenCV, PoseLib, COLMAP: peers.md
