@@ -33,7 +33,7 @@ run: $(STAMP)
 bench: $(STAMP)
 	$(PY) bench/bench_derive_report.py 3
 	$(PY) bench/bench_reference.py
-	$(PY) bench/bench_c.py
+	$(PY) bench/bench_c.py --update-doc docs/performance.md
 	$(PY) bench/bench_python.py
 	$(PY) bench/bench_package.py --update-doc docs/performance.md
 

@@ -11,8 +11,9 @@
   a random direction: many inconsistent signs, some no-positive-depth
   failures) and every instance kind (13 kinds x 40 seeds, about half exact
   degenerate cases that leave the batch's vector path);
-* ns per call through Python: ctypes (including the list -> double[] copies)
-  and verify.cfast (cffi extension, float64 arrays in, (status, U, t, p) out),
+* ns per call through Python: verify.cbackend (the checks' path: lists in,
+  the compiled extension, a record of Python numbers out) and verify.cfast
+  (cffi extension, float64 arrays in, (status, U, t, p) out),
   and ns per problem of verify.cfast.batch_solver on a (1e5, n, n+1) batch
   (one C call).
 """
@@ -26,6 +27,9 @@ import time
 from pathlib import Path
 
 from snmotion.verify import cbackend, instances
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from docpage import stamp, update_section  # noqa: E402
 from snmotion.verify.linalg import to_floats
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -60,12 +64,20 @@ def c_loop_ns(n, xs, ys, flags=("-O2",), reps=20, both=False):
         return (loop, batch) if both else loop
 
 
-def main():
+HEAD = ("n", "C loop -O2", "C batch -O2", "C loop -O3", "C batch -O3", "C loop -O3 -march=native",
+        "verify.cbackend call", "cffi call", "cffi batch (1e5)")
+
+
+def main(argv=None):
+    import argparse
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--update-doc", metavar="PAGE", help="write the tables into the page's bench-c section")
+    args = ap.parse_args(argv)
     count = 1000
     import numpy as np
     from snmotion.verify import cfast
-    print(f"{'n':>2} {'C loop -O2 ns':>14} {'C batch -O2 ns':>15} {'C loop -O3 ns':>14} {'C batch -O3 ns':>15} {'C loop -O3 native ns':>21} "
-          f"{'ctypes call ns':>15} {'cffi call ns':>13} {'cffi batch ns':>14}")
+    rows = []
+    print("  ".join(HEAD))
     for n in (3, 4, 5, 6):
         probs = [instances.make(n, "generic", s, digits=25) for s in range(count)]
         flat = [(floats(p.x), floats(p.y)) for p in probs]
@@ -96,10 +108,19 @@ def main():
             t0 = time.perf_counter()
             fb(X, Y)
             tb.append((time.perf_counter() - t0) / len(X) * 1e9)
-        print(f"{n:>2} {out[0]:>14.0f} {batch2:>15.0f} {out[1]:>14.0f} {batch3:>15.0f} {out[2]:>21.0f} {statistics.median(ts):>15.0f} "
-              f"{statistics.median(tf):>13.0f} {statistics.median(tb):>14.0f}")
-
-    mixed_sets()
+        rows.append((n, out[0], batch2, out[1], batch3, out[2], statistics.median(ts), statistics.median(tf),
+                     statistics.median(tb)))
+        print("  ".join(f"{v:.0f}" for v in rows[-1]))
+    sets = mixed_sets()
+    lines = [f"Measured by `make bench` on {stamp()}, `cc` = {CC}; ns per solve (medians):", "",
+             "| " + " | ".join(HEAD) + " |", "|" + "---|" * len(HEAD)]
+    lines += ["| " + " | ".join(f"{v:.0f}" for v in r) + " |" for r in rows]
+    lines += ["", "n = 3, -O2, loop against one batch call (alternating rounds):", "",
+              "| set | problems | loop ns | batch ns | batch / loop |", "|---|---|---|---|---|"]
+    lines += [f"| {name} | {k} | {loop:.0f} | {batch:.0f} | {batch / loop:.2f} |" for name, k, loop, batch in sets]
+    text = "\n".join(lines) + "\n"
+    if args.update_doc:
+        update_section(args.update_doc, "bench-c", text)
 
 
 def mixed_sets(count=1000):
@@ -122,9 +143,12 @@ def mixed_sets(count=1000):
              for p in (instances.make(n, kind, s, digits=25) for s in range(40))]
     random.Random("bench:kinds").shuffle(kinds)
     print(f"\nn = 3, cc -O2: {'set':<28} {'problems':>8} {'loop ns':>8} {'batch ns':>9} {'batch / loop':>13}")
+    out = []
     for name, probs in (("generic", generic), ("RANSAC-like (1 outlier in 1/2)", ransac), ("every instance kind", kinds)):
         loop, batch = c_loop_ns(n, [x for x, _ in probs], [y for _, y in probs], ["-O2"], both=True)
         print(f"{'':15}{name:<28} {len(probs):>8} {loop:>8.0f} {batch:>9.0f} {batch / loop:>13.2f}")
+        out.append((name, len(probs), loop, batch))
+    return out
 
 
 if __name__ == "__main__":
