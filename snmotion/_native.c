@@ -9,7 +9,7 @@
  * the Python layer (snmotion/api.py) already rules out raise ValueError or
  * TypeError here too, so a direct caller cannot corrupt memory.
  *
- *   solve(n, x, y, out) -> rv                  snm_solve_n<n>
+ *   solve(n, x, y, out) -> rv                  snm_solve_n<n> (x, y of shape (n, n+1) if shaped)
  *   solve_batch(n, count, x, y, out) -> rv     snm_solve_batch_n<n>
  *   decompose(n, L, x, y_or_None, m, out) -> rv
  *   family_member(n, res, x, y, param, sol) -> rv
@@ -106,6 +106,18 @@ static int check_nargs(Py_ssize_t nargs, Py_ssize_t want, const char *sig)
     return -1;
 }
 
+/* A problem's x or y: as get_in, and if the buffer has a shape, exactly (n, n+1). */
+static int get_problem(PyObject *o, Py_buffer *b, int n, const char *name)
+{
+    if (get_in(o, b, n * (n + 1), name) < 0) return -1;
+    if (b->shape && (b->ndim != 2 || b->shape[0] != n || b->shape[1] != n + 1)) {
+        PyErr_Format(PyExc_ValueError, "%s must have shape (%d, %d)", name, n, n + 1);
+        PyBuffer_Release(b);
+        return -1;
+    }
+    return 0;
+}
+
 static PyObject *py_solve(PyObject *self, PyObject *const *args, Py_ssize_t nargs)
 {
     Py_buffer bx, by, bo;
@@ -113,8 +125,8 @@ static PyObject *py_solve(PyObject *self, PyObject *const *args, Py_ssize_t narg
     int n, rv;
     (void)self;
     if (check_nargs(nargs, 4, "solve(n, x, y, out)") < 0 || !(s = get_solver(args[0], &n))) return NULL;
-    if (get_in(args[1], &bx, n * (n + 1), "x") < 0) return NULL;
-    if (get_in(args[2], &by, n * (n + 1), "y") < 0) goto fail_x;
+    if (get_problem(args[1], &bx, n, "x") < 0) return NULL;
+    if (get_problem(args[2], &by, n, "y") < 0) goto fail_x;
     if (get_out(args[3], &bo, s->res_size, "out") < 0) goto fail_y;
     rv = s->solve((const double *)bx.buf, (const double *)by.buf, bo.buf);
     PyBuffer_Release(&bo);

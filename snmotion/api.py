@@ -132,7 +132,7 @@ class Result:
     def __init__(self, n, status, case, family, eps, backend, src, member=None):
         # src: a C result buffer, or (arrays, k) of a batch, or (solutions, L, sigma) as they are
         self.n, self.status, self.case, self.family, self.eps, self.backend = n, status, case, family, eps, backend
-        self._src, self._member = src, member
+        self._src, self._member, self._solutions, self._L, self._sigma = src, member, None, None, None
 
     def _field(self, name):
         src = self._src
@@ -143,10 +143,8 @@ class Result:
 
     @property
     def solutions(self) -> tuple[Solution, ...]:
-        try:
+        if self._solutions is not None:
             return self._solutions
-        except AttributeError:
-            pass
         if isinstance(self._src, tuple) and len(self._src) == 3:
             sols = self._src[0]
         elif self.status != Status.SOLVED:
@@ -168,19 +166,15 @@ class Result:
 
     @property
     def L(self) -> np.ndarray | None:
-        try:
-            return self._L
-        except AttributeError:
+        if self._L is None:
             self._L = self._map_field("L", (self.n, self.n))
-            return self._L
+        return self._L
 
     @property
     def sigma(self) -> np.ndarray | None:
-        try:
-            return self._sigma
-        except AttributeError:
+        if self._sigma is None:
             self._sigma = self._map_field("sigma", (self.n,))
-            return self._sigma
+        return self._sigma
 
     def member(self, param: Any) -> Solution:
         """The member of a family for a parameter: for a pure rotation p (any
@@ -206,6 +200,40 @@ class Result:
 
 
 _HAS_L = (Status.SOLVED, Status.MULTIPLICITY_FAILS, Status.NO_REAL_INTERSECTION, Status.NO_POSITIVE_DEPTHS)
+
+
+class _CResult(Result):
+    """A Result over one C result buffer, its fields decoded on first use (a
+    single call stays cheap; the buffer is the result's own)."""
+
+    __slots__ = ("_rv", "_head", "_args")
+    backend = "c"
+
+    def __init__(self, n, rv, buf, args):
+        # args: (x, y) or (x, y, m) of the call, kept (copied) only for a family's member()
+        self.n, self._rv, self._src, self._args, self._head = n, rv, buf, args, None
+        self._solutions = self._L = self._sigma = None
+
+    def _decode(self):
+        if self._head is not None:
+            return self._head
+        rv = self._rv
+        _, kase, eps, family = _HEAD4.unpack_from(self._src)
+        if rv > 0:
+            status, case = _SOLVED_CASE.get(kase, (Status.SOLVED, Case.NONE))
+        else:
+            (status, case), family = _FAILED[rv], 0
+        self._head = (status, case, family != 0, eps)
+        return self._head
+
+    status = property(lambda self: self._decode()[0])
+    case = property(lambda self: self._decode()[1])
+    family = property(lambda self: self._decode()[2])
+    eps = property(lambda self: self._decode()[3])
+
+    @property
+    def _member(self):
+        return _c_member(self.n, bytes(self._src), *self._args) if self.family and self._args else None
 
 
 class BatchResult:
@@ -299,13 +327,26 @@ def _c_arrays(rec: np.ndarray) -> dict:
     return out
 
 
+@lru_cache(maxsize=None)
+def _c_sol_fields(n: int):
+    """(offset of sol[0], doubles per solution, [(start, stop)] of U, t, p, alpha, beta, residual) in doubles."""
+    _, rdt, sdt = _c_layout(n)
+    spans = [(sdt.fields[q][1] // 8, (sdt.fields[q][1] + sdt.fields[q][0].itemsize) // 8)
+             for q in ("U", "t", "p", "alpha", "beta", "residual")]
+    return rdt.fields["sol"][1] // 8, sdt.itemsize // 8, spans
+
+
 def _c_solutions(n: int, buf) -> tuple[Solution, ...]:
     """The solutions of one C result buffer (views into a copy of it)."""
     k = _HEADN.unpack_from(buf)[0]
-    _, rdt, sdt = _c_layout(n)
-    rec = np.frombuffer(bytes(buf), dtype=sdt, count=k, offset=rdt.fields["sol"][1])
-    U, t, p, a, b, r = rec["U"], rec["t"], rec["p"], rec["alpha"], rec["beta"], rec["residual"].tolist()
-    return tuple(Solution(U[j], t[j], p[j], a[j], b[j], r[j]) for j in range(k))
+    off, width, ((u0, u1), (t0, t1), (p0, p1), (a0, a1), (b0, b1), (r0, _)) = _c_sol_fields(n)
+    d = np.frombuffer(bytes(buf), dtype=np.float64)
+    out = []
+    for j in range(k):
+        o = off + j * width
+        out.append(Solution(d[o + u0:o + u1].reshape(n, n), d[o + t0:o + t1], d[o + p0:o + p1], d[o + a0:o + a1],
+                            d[o + b0:o + b1], float(d[o + r0])))
+    return tuple(out)
 
 
 def _c_solution(n: int, buf) -> Solution:
@@ -334,30 +375,33 @@ _SOLVED_CASE = {code: (Status.SOLVED, case) for code, case in _CASE_OF.items()}
 _FAILED = {code: (status, Case.NONE) for code, status in _STATUS_OF.items()}
 
 
-def _c_single(n, rv, buf, member_args) -> Result:
-    """The Result of one C call; member_args (x, y[, m]) are copied for a
-    family, whose member() calls the C again."""
-    status, kase, eps, family = _HEAD4.unpack_from(buf)
-    if rv > 0:
-        status, case = _SOLVED_CASE.get(kase, (Status.SOLVED, Case.NONE))
+_FAMILY = struct.Struct("=12xi")   # family, the fourth field
+
+
+def _c_single(n, rv, buf, args) -> Result:
+    """The Result of one C call (solve or decompose); args (x, y[, m]) are
+    copied for a family, whose member() calls the C again."""
+    if rv > 0 and _FAMILY.unpack_from(buf)[0]:
+        args = tuple(a if a is None or isinstance(a, int) else a.copy() for a in args)
     else:
-        status, case = _FAILED[rv]
-        family = 0
-    r = Result(n, status, case, family != 0, eps, "c", buf)
-    if family:
-        r._member = _c_member(n, bytes(buf), *(a if a is None or isinstance(a, int) else a.copy()
-                                              for a in member_args))
-    return r
+        args = None
+    return _CResult(n, rv, buf, args)
 
 
 _NAT = None
+
+
+_SIZES: dict = {}
 
 
 def _c_solve(x, y, n):
     global _NAT
     if _NAT is None:
         _NAT = _native()
-    buf = bytearray(_c_layout(n)[0])
+    try:
+        buf = bytearray(_SIZES[n])
+    except KeyError:
+        buf = bytearray(_SIZES.setdefault(n, _c_layout(n)[0]))
     rv = _NAT.solve(n, x, y, buf)
     if rv == -2:                         # non-finite input: name it
         _finite(x, "x")
@@ -463,13 +507,13 @@ def solve(x: Any, y: Any, *, backend: str = "c") -> Result | BatchResult:
 
     ```
     """
-    if backend == "c" and type(x) is np.ndarray and type(y) is np.ndarray and x.ndim == 2:
-        n = x.shape[0]
-        if x.shape == y.shape and x.shape[1] == n + 1 and 3 <= n <= 6:
-            try:                         # the common call: dtype and layout checked by the C module
+    if backend == "c" and type(x) is np.ndarray and type(y) is np.ndarray:
+        n = len(x)
+        if 3 <= n <= 6:
+            try:                         # the common call: shapes, dtype, layout checked by the C module
                 return _c_solve(x, y, n)
             except (ValueError, BufferError):
-                pass                     # not C-contiguous float64: converted below
+                pass                     # not C-contiguous float64 of shape (n, n+1): checked, converted below
     x, y, batched = _points(x, y)
     n = x.shape[-2]
     backend = _backend(backend, n)
