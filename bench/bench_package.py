@@ -48,7 +48,10 @@ def main(argv=None):
     pairs = [instances.make(3, "generic", s, digits=20) for s in range(1000)]
     X = np.array([to_floats(p.x) for p in pairs] * (B // 1000))
     Y = np.array([to_floats(p.y) for p in pairs] * (B // 1000))
-    rows.append((f"snmotion.solve(X, Y), B = {B}, per problem", per_call(lambda: snmotion.solve(X, Y), 1, 7) / B))
+    rows.append((f"snmotion.solve(X, Y), B = {B}, per problem, one thread",
+                 per_call(lambda: snmotion.solve(X, Y, threads=1), 1, 7) / B))
+    rows.append((f"snmotion.solve(X, Y), B = {B}, per problem, default threads",
+                 per_call(lambda: snmotion.solve(X, Y), 1, 7) / B))
     sc = scenes.make("front", 0)
     rows.append(("homography.decompose(H, K, points1=4 points)",
                  per_call(lambda: homography.decompose(sc.H, np.eye(3), None, sc.x[:2].T.copy()), 2000)))

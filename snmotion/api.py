@@ -17,6 +17,7 @@ the motion is a pure rotation (t = 0).
 """
 from __future__ import annotations
 
+import os
 import struct
 from functools import lru_cache
 from typing import Any, NamedTuple
@@ -409,14 +410,43 @@ def _c_solve(x, y, n):
     return _c_single(n, rv, buf, (x, y))
 
 
-def _c_solve_batch(x, y, n) -> BatchResult:
+#: below this many problems a batch runs on one thread (a thread's start costs more than it saves)
+_THREAD_MIN = 16384
+_POOL = None
+
+
+def _threads(threads, B) -> int:
+    if threads is None:
+        try:
+            cores = len(os.sched_getaffinity(0))
+        except (AttributeError, OSError):     # pragma: no cover - not Linux
+            cores = os.cpu_count() or 1
+        return max(1, min(cores, 8, B // _THREAD_MIN))
+    if isinstance(threads, bool) or not isinstance(threads, (int, np.integer)) or threads < 1:
+        raise InputError(f"threads must be a positive integer or None, got {threads!r}")
+    return max(1, min(int(threads), B))
+
+
+def _c_solve_batch(x, y, n, threads=None) -> BatchResult:
+    global _POOL
     nat = _native()
     B = x.shape[0]
     if B >= 2 ** 31:
         raise InputError(f"at most 2**31 - 1 problems per call, got {B}")
     raw = np.empty(B, dtype=_c_layout(n)[1])     # the C writes every byte of each result
-    if B:
-        nat.solve_batch(n, B, x, y, raw)
+    T = _threads(threads, B)
+    if T == 1:
+        if B:
+            nat.solve_batch(n, B, x, y, raw)
+    else:
+        # contiguous chunks, one per thread (the C releases the GIL); each problem's result is the
+        # same bitwise whatever the chunking (the batch entry point equals the single solve)
+        from concurrent.futures import ThreadPoolExecutor
+        if _POOL is None or _POOL._max_workers < T:
+            _POOL = ThreadPoolExecutor(max_workers=T, thread_name_prefix="snmotion")
+        cuts = [B * k // T for k in range(T + 1)]
+        list(_POOL.map(lambda k: nat.solve_batch(n, cuts[k + 1] - cuts[k], x[cuts[k]:cuts[k + 1]],
+                                                 y[cuts[k]:cuts[k + 1]], raw[cuts[k]:cuts[k + 1]]), range(T)))
     return BatchResult(n, _c_arrays(raw), "c", member_of=lambda b: _c_member(n, raw[b:b + 1], x[b], y[b]))
 
 
@@ -484,12 +514,15 @@ def _ref_result(r) -> Result:
 # public entry points
 
 
-def solve(x: Any, y: Any, *, backend: str = "c") -> Result | BatchResult:
+def solve(x: Any, y: Any, *, backend: str = "c", threads: int | None = None) -> Result | BatchResult:
     """Every solution of problem (1) for the n+1 matched directions.
 
     x, y: arrays of shape (n, n+1) (column i is point i), or (B, n, n+1) for
     B problems at once (one C call, no Python loop per problem), in which case
-    a `BatchResult` of arrays comes back.  Integer, float32 and
+    a `BatchResult` of arrays comes back; ``threads`` (c backend) is the
+    number of threads a batch runs on (default: one per available core, up
+    to 8, for batches of at least 16384 problems; the results are the same
+    bitwise on any number).  Integer, float32 and
     non-contiguous arrays are converted.  Raises `InputError` for
     input that is not a problem (shapes, NaN or infinity, non-numeric data);
     a problem with no solution is not an error, its ``status`` says why.
@@ -507,6 +540,8 @@ def solve(x: Any, y: Any, *, backend: str = "c") -> Result | BatchResult:
 
     ```
     """
+    if threads is not None:
+        _threads(threads, 1)                     # named if it is not a thread count
     if backend == "c" and type(x) is np.ndarray and type(y) is np.ndarray:
         n = len(x)
         if 3 <= n <= 6:
@@ -518,7 +553,7 @@ def solve(x: Any, y: Any, *, backend: str = "c") -> Result | BatchResult:
     n = x.shape[-2]
     backend = _backend(backend, n)
     if backend == "c":
-        return _c_solve_batch(x, y, n) if batched else _c_solve(x, y, n)
+        return _c_solve_batch(x, y, n, threads) if batched else _c_solve(x, y, n)
     if backend == "numpy":
         arrays = _np_module(n).solve(x if batched else x[None], y if batched else y[None])
         def member_of(b):

@@ -109,6 +109,21 @@ def test_batch_is_one_call_with_the_single_answers():
     assert len(empty) == 0
 
 
+def test_a_batch_on_threads_is_bitwise_the_batch_on_one():
+    xs, ys = zip(*(_data(3, kind, seed=k) for k, kind in enumerate(KINDS * 5)))
+    X, Y = np.ascontiguousarray(xs), np.ascontiguousarray(ys)
+    one = snmotion.solve(X, Y, threads=1)
+    for t in (2, 3, 7):
+        many = snmotion.solve(X, Y, threads=t)
+        for q in ("status", "case", "nsol", "U", "t", "p", "alpha", "beta", "residual"):
+            assert np.array_equal(getattr(one, q), getattr(many, q)), (t, q)
+    for bad in (0, -1, 1.5, "2", True):
+        with pytest.raises(InputError, match="threads must be a positive integer"):
+            snmotion.solve(X, Y, threads=bad)
+    with pytest.raises(InputError, match="threads"):
+        snmotion.solve(X[0], Y[0], threads=0)
+
+
 @pytest.mark.parametrize("n", [3, 4, 5, 6])
 def test_the_c_batch_writes_every_byte_of_its_results(n):
     """BatchResult hands out an uninitialised buffer to the C: every byte of
