@@ -35,7 +35,6 @@ from __future__ import annotations
 
 import argparse
 import math
-import os
 import platform
 import statistics
 import sys
@@ -48,6 +47,8 @@ import numpy as np
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
+sys.path.insert(0, str(ROOT / "bench"))
+from docpage import machine  # noqa: E402
 from snmotion import homography  # noqa: E402
 from snmotion.verify import robust_scenes as rs  # noqa: E402
 
@@ -174,18 +175,6 @@ def versions():
     import pycolmap
     return {"opencv-python-headless": cv2.__version__, "poselib": poselib.__version__,
             "pycolmap": pycolmap.__version__, "numpy": np.__version__, "python": platform.python_version()}
-
-
-def machine():
-    model = ""
-    try:
-        for line in Path("/proc/cpuinfo").read_text().splitlines():
-            if line.startswith("model name"):
-                model = line.split(":", 1)[1].strip()
-                break
-    except OSError:
-        pass
-    return f"{model or platform.processor()}, {os.cpu_count()} cores, {platform.system()} {platform.release()}"
 
 
 def fmt_t(s):

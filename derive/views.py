@@ -162,3 +162,26 @@ def summary_markdown() -> str:
     that rest on numbers alone, as markdown."""
     from .report import summary, summary_lines
     return "\n".join(summary_lines(summary(REGISTRY.values()), md=True))
+
+
+class Section:
+    """The registered entries of one section of the paper as a notebook
+    shows them: ``show(*ids)`` runs their checks and displays them,
+    ``rest()`` displays the section's entries not shown yet and says how many
+    were shown in all."""
+
+    def __init__(self, prefix: str):
+        self.prefix = prefix
+        self.shown: set = set()
+
+    def show(self, *ids):
+        from IPython.display import Markdown, display
+        for i in ids:
+            e = REGISTRY[i]
+            display(Markdown(entry_markdown(e, run_check(e))))
+            self.shown.add(i)
+
+    def rest(self):
+        rest = [e.id for e in entries(self.prefix) if e.id not in self.shown]
+        self.show(*rest)
+        print(f"{len(self.shown)} registered entries of this section shown, {len(rest)} of them in this last cell")

@@ -38,20 +38,12 @@
 from IPython.display import Markdown, display
 
 from snmotion.derive import views
-from snmotion.derive.registry import METHODS, REGISTRY, run_check
+from snmotion.derive.registry import METHODS
 
 display(Markdown("\n".join(f"* **{m}**: {why}" for m, why in METHODS.items())))
 
-SECTION = "1-3"
-shown = set()
-
-
-def show(*ids):
-    """Run the registered checks of these entries and display them."""
-    for i in ids:
-        e = REGISTRY[i]
-        display(Markdown(views.entry_markdown(e, run_check(e))))
-        shown.add(i)
+section = views.Section("1-3")
+show = section.show
 
 
 # %% [markdown]
@@ -234,7 +226,4 @@ res = solve(inst.x, inst.y)
 print("case", res.case, "eps", res.eps, "lambda", res.lam, "solutions", len(res.solutions))
 
 # %%
-rest = [e for e in views.entries(SECTION) if e.id not in shown]
-for e in rest:
-    show(e.id)
-print(f"{len(shown)} registered entries of this section shown, {len(rest)} of them in this last cell")
+section.rest()

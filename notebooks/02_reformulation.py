@@ -34,21 +34,10 @@
 # are listed in notebook 01).
 
 # %%
-from IPython.display import Markdown, display
-
 from snmotion.derive import views
-from snmotion.derive.registry import REGISTRY, run_check
 
-SECTION = "4-15"
-shown = set()
-
-
-def show(*ids):
-    """Run the registered checks of these entries and display them."""
-    for i in ids:
-        e = REGISTRY[i]
-        display(Markdown(views.entry_markdown(e, run_check(e))))
-        shown.add(i)
+section = views.Section("4-15")
+show = section.show
 
 
 # %% [markdown]
@@ -201,7 +190,4 @@ print("(14)(i):  max |(I + a b^T)(I + b a^T) - lambda^2 D| =", mp.nstr(r14i, 3))
 print("(14)(ii): |1 + a^T b - lambda^n eps| =", mp.nstr(r14ii, 3))
 
 # %%
-rest = [e for e in views.entries(SECTION) if e.id not in shown]
-for e in rest:
-    show(e.id)
-print(f"{len(shown)} registered entries of this section shown, {len(rest)} of them in this last cell")
+section.rest()

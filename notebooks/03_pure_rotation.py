@@ -30,21 +30,10 @@
 # `derive/errata.py` and checked as the notebook executes.
 
 # %%
-from IPython.display import Markdown, display
-
 from snmotion.derive import views
-from snmotion.derive.registry import REGISTRY, run_check
 
-SECTION = "16"
-shown = set()
-
-
-def show(*ids):
-    """Run the registered checks of these entries and display them."""
-    for i in ids:
-        e = REGISTRY[i]
-        display(Markdown(views.entry_markdown(e, run_check(e))))
-        shown.add(i)
+section = views.Section("16")
+show = section.show
 
 
 # %% [markdown]
@@ -128,7 +117,4 @@ r = solve(empty.x, empty.y)
 print("positively spanning x_i:", r.case, r.reason, "-", r.detail)
 
 # %%
-rest = [e for e in views.entries(SECTION) if e.id not in shown]
-for e in rest:
-    show(e.id)
-print(f"{len(shown)} registered entries of this section shown, {len(rest)} of them in this last cell")
+section.rest()

@@ -36,21 +36,10 @@
 # confirm the same on 60-digit data.
 
 # %%
-from IPython.display import Markdown, display
-
 from snmotion.derive import views
-from snmotion.derive.registry import REGISTRY, run_check
 
-SECTION = "17-35"
-shown = set()
-
-
-def show(*ids):
-    """Run the registered checks of these entries and display them."""
-    for i in ids:
-        e = REGISTRY[i]
-        display(Markdown(views.entry_markdown(e, run_check(e))))
-        shown.add(i)
+section = views.Section("17-35")
+show = section.show
 
 
 # %% [markdown]
@@ -261,7 +250,4 @@ plt.show()
 # case I.
 
 # %%
-rest = [e for e in views.entries(SECTION) if e.id not in shown]
-for e in rest:
-    show(e.id)
-print(f"{len(shown)} registered entries of this section shown, {len(rest)} of them in this last cell")
+section.rest()

@@ -32,21 +32,10 @@
 # form and confirms the corrected one.
 
 # %%
-from IPython.display import Markdown, display
-
 from snmotion.derive import views
-from snmotion.derive.registry import REGISTRY, run_check
 
-SECTION = "36-51"
-shown = set()
-
-
-def show(*ids):
-    """Run the registered checks of these entries and display them."""
-    for i in ids:
-        e = REGISTRY[i]
-        display(Markdown(views.entry_markdown(e, run_check(e))))
-        shown.add(i)
+section = views.Section("36-51")
+show = section.show
 
 
 # %% [markdown]
@@ -267,7 +256,4 @@ plt.show()
 # "two solutions in the general case" is the small-patch limit.
 
 # %%
-rest = [e for e in views.entries(SECTION) if e.id not in shown]
-for e in rest:
-    show(e.id)
-print(f"{len(shown)} registered entries of this section shown, {len(rest)} of them in this last cell")
+section.rest()
