@@ -63,28 +63,51 @@ static const solver *get_solver(PyObject *o, int *n)
     return &SOLVERS[v - 3];
 }
 
-/* A C-contiguous buffer of exactly `doubles` float64 values (or, for out
- * buffers, at least `bytes` writable bytes). */
-static int get_in(PyObject *o, Py_buffer *b, Py_ssize_t doubles, const char *name)
+/* The buffers one call holds: each getter below adds its buffer on success,
+ * release() gives them all back (on success and on every error path). */
+typedef struct {
+    Py_buffer b[5];
+    int k;
+} held;
+
+static void release(held *h)
 {
-    if (PyObject_GetBuffer(o, b, PyBUF_C_CONTIGUOUS | PyBUF_FORMAT) < 0) return -1;
+    while (h->k > 0) PyBuffer_Release(&h->b[--h->k]);
+}
+
+/* A C-contiguous buffer of exactly `doubles` float64 values; with a shape
+ * given (rows >= 0), exactly (rows, cols) if the buffer has a shape. */
+static const double *get_in(held *h, PyObject *o, Py_ssize_t doubles, int rows, int cols, const char *name)
+{
+    Py_buffer *b = &h->b[h->k];
+    if (PyObject_GetBuffer(o, b, PyBUF_C_CONTIGUOUS | PyBUF_FORMAT) < 0) return NULL;
     if (b->itemsize != 8 || !b->format || strcmp(b->format, "d") != 0 || b->len != doubles * 8) {
         PyErr_Format(PyExc_ValueError, "%s must be a C-contiguous float64 buffer of %zd values", name, doubles);
         PyBuffer_Release(b);
-        return -1;
+        return NULL;
     }
-    return 0;
+    if (rows >= 0 && b->shape && (b->ndim != 2 || b->shape[0] != rows || b->shape[1] != cols)) {
+        PyErr_Format(PyExc_ValueError, "%s must have shape (%d, %d)", name, rows, cols);
+        PyBuffer_Release(b);
+        return NULL;
+    }
+    h->k++;
+    return (const double *)b->buf;
 }
 
-static int get_out(PyObject *o, Py_buffer *b, Py_ssize_t bytes, const char *name)
+/* A C-contiguous buffer of at least `bytes` bytes, writable or not. */
+static void *get_bytes(held *h, PyObject *o, Py_ssize_t bytes, int writable, const char *name)
 {
-    if (PyObject_GetBuffer(o, b, PyBUF_WRITABLE | PyBUF_C_CONTIGUOUS) < 0) return -1;
+    Py_buffer *b = &h->b[h->k];
+    if (PyObject_GetBuffer(o, b, (writable ? PyBUF_WRITABLE : 0) | PyBUF_C_CONTIGUOUS) < 0) return NULL;
     if (b->len < bytes) {
-        PyErr_Format(PyExc_ValueError, "%s must be a writable buffer of at least %zd bytes", name, bytes);
+        PyErr_Format(PyExc_ValueError, "%s must be a%s buffer of at least %zd bytes", name,
+                     writable ? " writable" : "", bytes);
         PyBuffer_Release(b);
-        return -1;
+        return NULL;
     }
-    return 0;
+    h->k++;
+    return b->buf;
 }
 
 static int get_int(PyObject *o, long lo, long hi, const char *name, int *out)
@@ -106,172 +129,116 @@ static int check_nargs(Py_ssize_t nargs, Py_ssize_t want, const char *sig)
     return -1;
 }
 
-/* A problem's x or y: as get_in, and if the buffer has a shape, exactly (n, n+1). */
-static int get_problem(PyObject *o, Py_buffer *b, int n, const char *name)
-{
-    if (get_in(o, b, n * (n + 1), name) < 0) return -1;
-    if (b->shape && (b->ndim != 2 || b->shape[0] != n || b->shape[1] != n + 1)) {
-        PyErr_Format(PyExc_ValueError, "%s must have shape (%d, %d)", name, n, n + 1);
-        PyBuffer_Release(b);
-        return -1;
-    }
-    return 0;
-}
-
 static PyObject *py_solve(PyObject *self, PyObject *const *args, Py_ssize_t nargs)
 {
-    Py_buffer bx, by, bo;
+    held h = {.k = 0};
     const solver *s;
+    const double *x, *y;
+    void *out;
     int n, rv;
     (void)self;
     if (check_nargs(nargs, 4, "solve(n, x, y, out)") < 0 || !(s = get_solver(args[0], &n))) return NULL;
-    if (get_problem(args[1], &bx, n, "x") < 0) return NULL;
-    if (get_problem(args[2], &by, n, "y") < 0) goto fail_x;
-    if (get_out(args[3], &bo, s->res_size, "out") < 0) goto fail_y;
-    rv = s->solve((const double *)bx.buf, (const double *)by.buf, bo.buf);
-    PyBuffer_Release(&bo);
-    PyBuffer_Release(&by);
-    PyBuffer_Release(&bx);
+    if (!(x = get_in(&h, args[1], n * (n + 1), n, n + 1, "x")) || !(y = get_in(&h, args[2], n * (n + 1), n, n + 1, "y"))
+        || !(out = get_bytes(&h, args[3], s->res_size, 1, "out"))) {
+        release(&h);
+        return NULL;
+    }
+    rv = s->solve(x, y, out);
+    release(&h);
     return PyLong_FromLong(rv);
-fail_y:
-    PyBuffer_Release(&by);
-fail_x:
-    PyBuffer_Release(&bx);
-    return NULL;
 }
 
 static PyObject *py_solve_batch(PyObject *self, PyObject *const *args, Py_ssize_t nargs)
 {
-    Py_buffer bx, by, bo;
+    held h = {.k = 0};
     const solver *s;
+    const double *x, *y;
+    void *out;
     int n, count, rv;
     (void)self;
     if (check_nargs(nargs, 5, "solve_batch(n, count, x, y, out)") < 0 || !(s = get_solver(args[0], &n)))
         return NULL;
     if (get_int(args[1], 0, 0x7fffffffL, "count", &count) < 0) return NULL;
-    if (get_in(args[2], &bx, (Py_ssize_t)count * n * (n + 1), "x") < 0) return NULL;
-    if (get_in(args[3], &by, (Py_ssize_t)count * n * (n + 1), "y") < 0) goto fail_x;
-    if (get_out(args[4], &bo, (Py_ssize_t)count * s->res_size, "out") < 0) goto fail_y;
+    if (!(x = get_in(&h, args[2], (Py_ssize_t)count * n * (n + 1), -1, 0, "x"))
+        || !(y = get_in(&h, args[3], (Py_ssize_t)count * n * (n + 1), -1, 0, "y"))
+        || !(out = get_bytes(&h, args[4], (Py_ssize_t)count * s->res_size, 1, "out"))) {
+        release(&h);
+        return NULL;
+    }
     Py_BEGIN_ALLOW_THREADS
-    rv = s->batch(count, (const double *)bx.buf, (const double *)by.buf, bo.buf);
+    rv = s->batch(count, x, y, out);
     Py_END_ALLOW_THREADS
-    PyBuffer_Release(&bo);
-    PyBuffer_Release(&by);
-    PyBuffer_Release(&bx);
+    release(&h);
     return PyLong_FromLong(rv);
-fail_y:
-    PyBuffer_Release(&by);
-fail_x:
-    PyBuffer_Release(&bx);
-    return NULL;
 }
 
 static PyObject *py_decompose(PyObject *self, PyObject *const *args, Py_ssize_t nargs)
 {
-    Py_buffer bL, bx, by, bo;
+    held h = {.k = 0};
     const solver *s;
-    int n, m, rv, has_y;
+    const double *L, *x, *y = NULL;
+    void *out;
+    int n, m, rv;
     (void)self;
     if (check_nargs(nargs, 6, "decompose(n, L, x, y, m, out)") < 0 || !(s = get_solver(args[0], &n)))
         return NULL;
     if (get_int(args[4], 0, 0x7fffffffL / 6, "m", &m) < 0) return NULL;   /* m = 0: SNM_BAD_COUNT */
-    has_y = args[3] != Py_None;
-    if (get_in(args[1], &bL, n * n, "L") < 0) return NULL;
-    if (get_in(args[2], &bx, (Py_ssize_t)n * m, "x") < 0) goto fail_L;
-    if (has_y && get_in(args[3], &by, (Py_ssize_t)n * m, "y") < 0) goto fail_x;
-    if (get_out(args[5], &bo, s->res_size, "out") < 0) goto fail_y;
-    rv = s->decompose((const double *)bL.buf, (const double *)bx.buf, has_y ? (const double *)by.buf : NULL,
-                      m, bo.buf);
-    PyBuffer_Release(&bo);
-    if (has_y) PyBuffer_Release(&by);
-    PyBuffer_Release(&bx);
-    PyBuffer_Release(&bL);
-    return PyLong_FromLong(rv);
-fail_y:
-    if (has_y) PyBuffer_Release(&by);
-fail_x:
-    PyBuffer_Release(&bx);
-fail_L:
-    PyBuffer_Release(&bL);
-    return NULL;
-}
-
-/* res: a result buffer written by solve or decompose (at least res_size bytes). */
-static int get_res(PyObject *o, Py_buffer *b, const solver *s)
-{
-    if (PyObject_GetBuffer(o, b, PyBUF_C_CONTIGUOUS) < 0) return -1;
-    if (b->len < s->res_size) {
-        PyErr_Format(PyExc_ValueError, "res must be a result buffer of %zd bytes", s->res_size);
-        PyBuffer_Release(b);
-        return -1;
+    if (!(L = get_in(&h, args[1], n * n, -1, 0, "L")) || !(x = get_in(&h, args[2], (Py_ssize_t)n * m, -1, 0, "x"))
+        || (args[3] != Py_None && !(y = get_in(&h, args[3], (Py_ssize_t)n * m, -1, 0, "y")))
+        || !(out = get_bytes(&h, args[5], s->res_size, 1, "out"))) {
+        release(&h);
+        return NULL;
     }
-    return 0;
+    rv = s->decompose(L, x, y, m, out);
+    release(&h);
+    return PyLong_FromLong(rv);
 }
 
+/* res: a result buffer written by solve or decompose. */
 static PyObject *py_family_member(PyObject *self, PyObject *const *args, Py_ssize_t nargs)
 {
-    Py_buffer br, bx, by, bp, bo;
+    held h = {.k = 0};
     const solver *s;
+    const void *res;
+    const double *x, *y, *param;
+    void *sol;
     int n, rv;
     (void)self;
     if (check_nargs(nargs, 6, "family_member(n, res, x, y, param, sol)") < 0 || !(s = get_solver(args[0], &n)))
         return NULL;
-    if (get_res(args[1], &br, s) < 0) return NULL;
-    if (get_in(args[2], &bx, n * (n + 1), "x") < 0) goto f1;
-    if (get_in(args[3], &by, n * (n + 1), "y") < 0) goto f2;
-    if (get_in(args[4], &bp, n, "param") < 0) goto f3;
-    if (get_out(args[5], &bo, s->sol_size, "sol") < 0) goto f4;
-    rv = s->member(br.buf, (const double *)bx.buf, (const double *)by.buf, (const double *)bp.buf, bo.buf);
-    PyBuffer_Release(&bo);
-    PyBuffer_Release(&bp);
-    PyBuffer_Release(&by);
-    PyBuffer_Release(&bx);
-    PyBuffer_Release(&br);
+    if (!(res = get_bytes(&h, args[1], s->res_size, 0, "res"))
+        || !(x = get_in(&h, args[2], n * (n + 1), n, n + 1, "x")) || !(y = get_in(&h, args[3], n * (n + 1), n, n + 1, "y"))
+        || !(param = get_in(&h, args[4], n, -1, 0, "param")) || !(sol = get_bytes(&h, args[5], s->sol_size, 1, "sol"))) {
+        release(&h);
+        return NULL;
+    }
+    rv = s->member(res, x, y, param, sol);
+    release(&h);
     return PyLong_FromLong(rv);
-f4:
-    PyBuffer_Release(&bp);
-f3:
-    PyBuffer_Release(&by);
-f2:
-    PyBuffer_Release(&bx);
-f1:
-    PyBuffer_Release(&br);
-    return NULL;
 }
 
 static PyObject *py_map_family_member(PyObject *self, PyObject *const *args, Py_ssize_t nargs)
 {
-    Py_buffer br, bx, by, bp, bo;
+    held h = {.k = 0};
     const solver *s;
-    int n, m, rv, has_y;
+    const void *res;
+    const double *x, *y = NULL, *param;
+    void *sol;
+    int n, m, rv;
     (void)self;
     if (check_nargs(nargs, 7, "map_family_member(n, res, x, y, m, param, sol)") < 0
         || !(s = get_solver(args[0], &n)))
         return NULL;
     if (get_int(args[4], 1, 0x7fffffffL / 6, "m", &m) < 0) return NULL;
-    has_y = args[3] != Py_None;
-    if (get_res(args[1], &br, s) < 0) return NULL;
-    if (get_in(args[2], &bx, (Py_ssize_t)n * m, "x") < 0) goto f1;
-    if (has_y && get_in(args[3], &by, (Py_ssize_t)n * m, "y") < 0) goto f2;
-    if (get_in(args[5], &bp, n, "param") < 0) goto f3;
-    if (get_out(args[6], &bo, s->sol_size, "sol") < 0) goto f4;
-    rv = s->map_member(br.buf, (const double *)bx.buf, has_y ? (const double *)by.buf : NULL, m,
-                       (const double *)bp.buf, bo.buf);
-    PyBuffer_Release(&bo);
-    PyBuffer_Release(&bp);
-    if (has_y) PyBuffer_Release(&by);
-    PyBuffer_Release(&bx);
-    PyBuffer_Release(&br);
+    if (!(res = get_bytes(&h, args[1], s->res_size, 0, "res")) || !(x = get_in(&h, args[2], (Py_ssize_t)n * m, -1, 0, "x"))
+        || (args[3] != Py_None && !(y = get_in(&h, args[3], (Py_ssize_t)n * m, -1, 0, "y")))
+        || !(param = get_in(&h, args[5], n, -1, 0, "param")) || !(sol = get_bytes(&h, args[6], s->sol_size, 1, "sol"))) {
+        release(&h);
+        return NULL;
+    }
+    rv = s->map_member(res, x, y, m, param, sol);
+    release(&h);
     return PyLong_FromLong(rv);
-f4:
-    PyBuffer_Release(&bp);
-f3:
-    if (has_y) PyBuffer_Release(&by);
-f2:
-    PyBuffer_Release(&bx);
-f1:
-    PyBuffer_Release(&br);
-    return NULL;
 }
 
 /* The fields of the result and solution structs, by name, as the compiler laid them out. */
