@@ -128,19 +128,21 @@ class Result:
     when solved."""
 
     __slots__ = ("n", "status", "case", "family", "eps", "backend", "_src", "_member", "_solutions", "_L",
-                 "_sigma")
+                 "_sigma", "_views")
 
     def __init__(self, n, status, case, family, eps, backend, src, member=None):
         # src: a C result buffer, or (arrays, k) of a batch, or (solutions, L, sigma) as they are
         self.n, self.status, self.case, self.family, self.eps, self.backend = n, status, case, family, eps, backend
         self._src, self._member, self._solutions, self._L, self._sigma = src, member, None, None, None
+        self._views = None
 
     def _field(self, name):
         src = self._src
-        if not isinstance(src, tuple):   # a C result buffer, viewed on first use
-            src = self._src = (_c_arrays(np.frombuffer(src, dtype=_c_layout(self.n)[1])), 0)
-        arrays, k = src
-        return arrays[name][k]
+        if isinstance(src, tuple):       # (arrays, k) of a batch
+            return src[0][name][src[1]]
+        if self._views is None:          # a C result buffer, viewed on first use
+            self._views = _c_arrays(np.frombuffer(src, dtype=_c_layout(self.n)[1]))
+        return self._views[name][0]
 
     @property
     def solutions(self) -> tuple[Solution, ...]:
@@ -213,7 +215,7 @@ class _CResult(Result):
     def __init__(self, n, rv, buf, args):
         # args: (x, y) or (x, y, m) of the call, kept (copied) only for a family's member()
         self.n, self._rv, self._src, self._args, self._head = n, rv, buf, args, None
-        self._solutions = self._L = self._sigma = None
+        self._solutions = self._L = self._sigma = self._views = None
 
     def _decode(self):
         if self._head is not None:

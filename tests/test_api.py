@@ -74,6 +74,7 @@ def test_family_members_are_drawn_and_bad_parameters_named(backend):
     # the reference is exact: on the rounded data L^T L = I no longer holds, so it gets the exact data
     r = snmotion.solve(x, y, backend=backend) if backend != "reference" else _exact(3, "pure_rotation")
     assert r.family and r.case == Case.PURE_ROTATION
+    assert r.L.shape == (3, 3) and r.sigma.shape == (3,)      # reading the map first leaves member() intact
     p = r.solutions[0].p * 1.5                   # another plane in front of every point
     s = r.member(p)
     assert np.allclose(s.p, p) and np.allclose(s.alpha * (p @ x), 1.0)
