@@ -7,7 +7,7 @@ n x n, x n x m (m >= 1) and an optional "y" of x's shape.  Other keys
 (``kind``, ``seed``, ``expected``, ``truth`` as written by ``snmotion
 instances``) are carried along and ignored by the solvers.
 
-Result: one JSON object per problem (see README, "JSON interface").
+Result: one JSON object per problem (see docs/json.md).
 """
 from __future__ import annotations
 

@@ -10,7 +10,7 @@ One JSON file per n (``snm_n<n>.json``) with this layout::
                   "value_tol": 1e-10}, ...]}
 
 ``expected`` is the output of ``snmotion solve --dps 40`` for the
-40-digit data (see README, "JSON interface").  Vectors whose data defines a
+40-digit data (see docs/json.md).  Vectors whose data defines a
 map (every case except not_in_general_position and inconsistent_signs) also
 carry ``"map": {"L": [[...]], "scale": s}``: the reference's L (|det L| = 1)
 times s (alternately 3e2 and -2.5, so both signs and a non-unit scale), for
