@@ -204,6 +204,34 @@ def check_eq_42():
     return "v = (eps delta^n - 1) w; eps delta^n = eps delta^-n only at delta = 1 (n = 3..6)"
 
 
+@register("claim_42_delta_squared", "claim",
+          "(42): from eps delta^n = eps delta^-n the paper writes delta^2 = 1; the equation gives delta^(2n) = 1, "
+          "which for real delta is the same statement (t -> t^n is one-to-one on t >= 0), so with delta > 0 "
+          "(erratum_15_delta_positive) the conclusion delta = 1 is right: the line skips a step, no misprint",
+          SECTION,
+          Tex(r"\varepsilon\delta^{n} = \varepsilon\delta^{-n} \iff \delta^{2n} = 1 \iff \delta^{2} = 1 "
+              r"\iff \delta = 1 \quad (\delta > 0)"),
+          derived_from=("eq_42", "erratum_15_delta_positive"), methods=("symbolic general n",))
+def check_claim_42_delta_squared():
+    """For every n: multiplying eps delta^n = eps delta^-n by eps delta^n
+    (non-zero, eps^2 = 1) gives delta^(2n) = 1, and back; for t = delta^2 > 0,
+    t^n = 1 iff n log t = 0 iff t = 1 (n > 0), so delta^(2n) = 1, delta^2 = 1
+    and delta = 1 are one statement for delta > 0 (a real negative delta would
+    satisfy the last two forms but not delta = 1, which is why delta > 0 is
+    needed, as erratum_15_delta_positive registers)."""
+    d, t = sp.Symbol("delta", positive=True), sp.Symbol("t", positive=True)
+    k, e = sp.Symbol("n", integer=True, positive=True), sp.Symbol("epsilon")
+    lhs = sp.expand((e * d ** k - e * d ** (-k)) * e * d ** k).subs(e ** 2, 1)
+    assert sp.simplify(lhs - (d ** (2 * k) - 1)) == 0                      # the equation is delta^(2n) = 1
+    assert sp.expand_log(sp.log(t ** k)) == k * sp.log(t)
+    assert sp.solve(sp.Eq(k * sp.log(t), 0), t) == [1]                    # t^n = 1 iff t = 1 for t > 0
+    assert sp.solve(sp.Eq(d ** 2, 1), d) == [1]                           # delta^2 = 1 iff delta = 1 for delta > 0
+    r = sp.Symbol("r", real=True)
+    assert set(sp.solve(sp.Eq(r ** 2, 1), r)) == {-1, 1}                  # without delta > 0, also delta = -1
+    return ("eps delta^n = eps delta^-n iff delta^(2n) = 1; with t = delta^2 > 0, t^n = 1 iff t = 1; "
+            "delta^2 = 1 iff delta = 1 for delta > 0 [symbolic general n]")
+
+
 @register("eq_43", "equation", "a = (eps - 1) b, b = (w_1, w_2, 0, ..., 0), |w| = 1", SECTION,
           sp.Eq(a, (eps - 1) * b), derived_from=("eq_42", "eq_23"), methods=("symbolic",))
 def check_eq_43():
