@@ -123,15 +123,27 @@ def _rays(Kinv, pts) -> np.ndarray:
     return Kinv[:, :2] @ pts.T + Kinv[:, 2:]
 
 
+def _pose(s: Solution) -> Pose:
+    """The Pose of one solution; t = 0 (a pure rotation) has no plane."""
+    if not np.any(s.t):
+        return Pose(s.U, np.zeros(3), None, np.zeros(3), s.U, None, s)
+    _, tn, nn = _from_paper(s.U, s.t, s.p)
+    return Pose(s.U, s.t, nn, tn, s.U, s.p, s)
+
+
 def _poses(r: Result) -> list[Pose]:
-    out = []
-    for s in r.solutions:
-        if r.family and r.case.name == "PURE_ROTATION":
-            out.append(Pose(s.U, np.zeros(3), None, np.zeros(3), s.U, None, s))
-            continue
-        _, tn, nn = _from_paper(s.U, s.t, s.p)
-        out.append(Pose(s.U, s.t, nn, tn, s.U, s.p, s))
-    return out
+    return [_pose(s) for s in r.solutions]
+
+
+def _matches(points1, points2, at_least: int = 4) -> tuple[np.ndarray, np.ndarray]:
+    """points1, points2 as (N, 2) pixel arrays of one length N >= at_least, or InputError."""
+    p1 = _pixels(points1, "points1")
+    p2 = _pixels(points2, "points2")
+    if len(p1) != len(p2):
+        raise InputError(f"points1 and points2 must have the same length, got {len(p1)} and {len(p2)}")
+    if len(p1) < at_least:
+        raise InputError(f"at least {at_least} matches are needed, got {len(p1)}")
+    return p1, p2
 
 
 def decompose(H: Any, K1: Any, K2: Any = None, points1: Any = None, points2: Any = None,
@@ -171,16 +183,14 @@ def decompose(H: Any, K1: Any, K2: Any = None, points1: Any = None, points2: Any
         if points2 is not None:
             raise InputError("points2 given without points1")
         points1 = K1[:2, 2][None]                      # the principal point
-    p1 = _pixels(points1, "points1")
     if points2 is None:
+        p1 = _pixels(points1, "points1")
         h = H @ np.vstack([p1.T, np.ones(len(p1))])
         if not (np.abs(h[2]) > 1e-12 * np.abs(h).max(axis=0)).all():
             raise InputError("H maps a point of points1 to infinity in view 2: pass points2")
         p2 = (h[:2] / h[2]).T
     else:
-        p2 = _pixels(points2, "points2")
-        if len(p2) != len(p1):
-            raise InputError(f"points1 and points2 must have the same length, got {len(p1)} and {len(p2)}")
+        p1, p2 = _matches(points1, points2, at_least=1)
     x, y = _rays(K1inv, p1), _rays(K2inv, p2)
     r = _decompose(K2inv @ H @ K1, x, y, backend=backend)
     if r.status == Status.SINGULAR_MAP:
@@ -198,12 +208,7 @@ def from_points(points1: Any, points2: Any, K1: Any, K2: Any = None, *, backend:
     refined poses are returned.  No outlier rejection: every match is taken
     to be correct.
     """
-    p1 = _pixels(points1, "points1")
-    p2 = _pixels(points2, "points2")
-    if len(p1) != len(p2):
-        raise InputError(f"points1 and points2 must have the same length, got {len(p1)} and {len(p2)}")
-    if len(p1) < 4:
-        raise InputError(f"at least 4 matches are needed, got {len(p1)}")
+    p1, p2 = _matches(points1, points2)
     K1inv = _intrinsics(K1, "K1")[1]
     K2inv = K1inv if K2 is None else _intrinsics(K2, "K2")[1]
     x, y = _rays(K1inv, p1), _rays(K2inv, p2)
@@ -220,8 +225,7 @@ def from_points(points1: Any, points2: Any, K1: Any, K2: Any = None, *, backend:
     for U, t, p, rms in found:
         a = 1.0 / (p @ x)
         b = ((U @ (x * a) + t[:, None]) * y).sum(axis=0) / (y * y).sum(axis=0)
-        _, tn, nn = _from_paper(U, t, p)
-        out.append(Pose(U, t, nn, tn, U, p, Solution(U, t, p, a, b, float(rms))))
+        out.append(_pose(Solution(U, t, p, a, b, float(rms))))
     return out
 
 
@@ -269,12 +273,7 @@ def estimate(points1: Any, points2: Any, K1: Any, K2: Any = None, *, threshold: 
     """
     from .robust import _check_options, _run
     import dataclasses
-    p1 = _pixels(points1, "points1")
-    p2 = _pixels(points2, "points2")
-    if len(p1) != len(p2):
-        raise InputError(f"points1 and points2 must have the same length, got {len(p1)} and {len(p2)}")
-    if len(p1) < 4:
-        raise InputError(f"at least 4 matches are needed, got {len(p1)}")
+    p1, p2 = _matches(points1, points2)
     K1, K1inv = _intrinsics(K1, "K1")
     K2, K2inv = (K1, K1inv) if K2 is None else _intrinsics(K2, "K2")
     thr, conf, max_it, min_it, seed = _check_options(threshold, confidence, max_iterations, min_iterations, seed,
@@ -284,13 +283,7 @@ def estimate(points1: Any, points2: Any, K1: Any, K2: Any = None, *, threshold: 
     est = _run(x, y, A, thr, thr * thr, conf, max_it, min_it, seed, refine)
     if not est:
         return est
-    poses = []
-    for s in est.poses:
-        if not np.any(s.t):
-            poses.append(Pose(s.U, np.zeros(3), None, np.zeros(3), s.U, None, s))
-            continue
-        _, tn, nn = _from_paper(s.U, s.t, s.p)
-        poses.append(Pose(s.U, s.t, nn, tn, s.U, s.p, s))
+    poses = [_pose(s) for s in est.poses]
     H = K2 @ est.L @ K1inv
     if H[2, 2] != 0:
         H = H / H[2, 2]
