@@ -282,14 +282,21 @@ def _result_from_arrays(n, arrays, k, backend, member=None) -> Result:
 # the C backend (snmotion._native)
 
 
+_NAT = None
+
+
 def _native():
-    try:
-        from . import _native
-    except ImportError as e:             # a source checkout that was never built
-        raise InputError("the compiled solvers (snmotion._native) are not built: install the package "
-                         "(pip install snmotion, or pip install -e . in a clone), or use backend='numpy' "
-                         f"or 'reference' ({e})") from None
-    return _native
+    """The compiled extension (loaded once), or InputError saying how to build it."""
+    global _NAT
+    if _NAT is None:
+        try:
+            from . import _native as nat
+        except ImportError as e:         # a source checkout that was never built
+            raise InputError("the compiled solvers (snmotion._native) are not built: install the package "
+                             "(pip install snmotion, or pip install -e . in a clone), or use backend='numpy' "
+                             f"or 'reference' ({e})") from None
+        _NAT = nat
+    return _NAT
 
 
 @lru_cache(maxsize=None)
@@ -339,22 +346,24 @@ def _c_sol_fields(n: int):
     return rdt.fields["sol"][1] // 8, sdt.itemsize // 8, spans
 
 
+def _c_sol_at(n: int, d: np.ndarray, o: int) -> Solution:
+    """The solution struct whose doubles start at d[o] (views into d)."""
+    (u0, u1), (t0, t1), (p0, p1), (a0, a1), (b0, b1), (r0, _) = _c_sol_fields(n)[2]
+    return Solution(d[o + u0:o + u1].reshape(n, n), d[o + t0:o + t1], d[o + p0:o + p1], d[o + a0:o + a1],
+                    d[o + b0:o + b1], float(d[o + r0]))
+
+
 def _c_solutions(n: int, buf) -> tuple[Solution, ...]:
     """The solutions of one C result buffer (views into a copy of it)."""
     k = _HEADN.unpack_from(buf)[0]
-    off, width, ((u0, u1), (t0, t1), (p0, p1), (a0, a1), (b0, b1), (r0, _)) = _c_sol_fields(n)
+    off, width, _ = _c_sol_fields(n)
     d = np.frombuffer(bytes(buf), dtype=np.float64)
-    out = []
-    for j in range(k):
-        o = off + j * width
-        out.append(Solution(d[o + u0:o + u1].reshape(n, n), d[o + t0:o + t1], d[o + p0:o + p1], d[o + a0:o + a1],
-                            d[o + b0:o + b1], float(d[o + r0])))
-    return tuple(out)
+    return tuple(_c_sol_at(n, d, off + j * width) for j in range(k))
 
 
 def _c_solution(n: int, buf) -> Solution:
-    s = np.frombuffer(buf, dtype=_c_layout(n)[2], count=1)[0]
-    return Solution(*(np.array(s[q]) for q in ("U", "t", "p", "alpha", "beta")), float(s["residual"]))
+    """One solution struct written by a family member call."""
+    return _c_sol_at(n, np.frombuffer(bytes(buf), dtype=np.float64), 0)
 
 
 def _c_member(n, res_buf, x, y, m=None):
@@ -391,21 +400,16 @@ def _c_single(n, rv, buf, args) -> Result:
     return _CResult(n, rv, buf, args)
 
 
-_NAT = None
-
-
 _SIZES: dict = {}
 
 
 def _c_solve(x, y, n):
-    global _NAT
-    if _NAT is None:
-        _NAT = _native()
+    nat = _NAT or _native()
     try:
         buf = bytearray(_SIZES[n])
     except KeyError:
         buf = bytearray(_SIZES.setdefault(n, _c_layout(n)[0]))
-    rv = _NAT.solve(n, x, y, buf)
+    rv = nat.solve(n, x, y, buf)
     if rv == -2:                         # non-finite input: name it
         _finite(x, "x")
         _finite(y, "y")
