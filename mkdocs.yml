@@ -45,6 +45,7 @@ nav:
   - Getting started: index.md
   - Python API: api.md
   - C API and generated code: c-api.md
+  - Code generation: codegen.md
   - The annotated paper: paper.md
   - Errata: errata.md
   - The reference solver and instances: reference.md

@@ -12,6 +12,7 @@ from mpmath import mp
 
 from . import data as D
 from .algebra import Gram
+from .closed_form import LAMBDA_OF_DELTA, U_FORMULA, W1_SQ, W2_SQ, p
 from .reformulation import I, L
 from .reformulation import a, b, eps, lam, n, t, u, V, _zero
 from .registry import Tex, register
@@ -21,17 +22,10 @@ from .translation import (CIRCLE, DELTA2_OF, DTILDE, ELLIPSE, EPS, G1, G2, KAPPA
 SECTION = "36-51: classification"
 
 U = sp.MatrixSymbol("U", n, n)
-p = sp.MatrixSymbol("p", n, 1)
 
-#: (49)
-W1_SQ = (k2 - 1) / (k2 - k1)
-W2_SQ = (1 - k1) / (k2 - k1)
-#: (21)
-LAMBDA_OF_DELTA = 1 / delta
+#: W1_SQ, W2_SQ (49), LAMBDA_OF_DELTA (21) and U_FORMULA (37): derive.closed_form
 #: (50)
 SIGNS = ((1, 1), (1, -1), (-1, 1), (-1, -1))
-#: (37)
-U_FORMULA = lam * L * (I - u * p.T / (lam ** n * eps))
 
 
 def _chain_on(kind, ns=(3, 4, 5, 6), seeds=(0, 1)):

@@ -29,19 +29,16 @@ import sympy as sp
 from mpmath import mp
 
 from . import data as D
+from .closed_form import L, lam, n, p
 from .registry import Tex, register
 
 SECTION = "1-3: problem, projective map, lemma"
 
-n = sp.Symbol("n", integer=True, positive=True)
 U = sp.MatrixSymbol("U", n, n)
 t = sp.MatrixSymbol("t", n, 1)
-p = sp.MatrixSymbol("p", n, 1)
 x_i = sp.MatrixSymbol("x_i", n, 1)
 y_i = sp.MatrixSymbol("y_i", n, 1)
-L = sp.MatrixSymbol("L", n, n)
 alpha_i, beta_i = sp.symbols("alpha_i beta_i", positive=True)
-lam = sp.Symbol("lambda", positive=True)
 
 
 # --------------------------------------------------------------------------

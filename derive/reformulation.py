@@ -7,18 +7,16 @@ import sympy as sp
 from mpmath import mp
 
 from . import data as D
+from .closed_form import I, eps, u
 from .projective import L, U, _rational_vec, columns_det_identity, lam, n, p, t
 from .registry import Tex, register
 
 SECTION = "4-15: reformulation"
 
-I = sp.Identity(n)
-u = sp.MatrixSymbol("u", n, 1)
 a = sp.MatrixSymbol("a", n, 1)
 b = sp.MatrixSymbol("b", n, 1)
 V = sp.MatrixSymbol("V", n, n)
 Dm = sp.MatrixSymbol("D", n, n)
-eps = sp.Symbol("epsilon", nonzero=True)
 
 
 def _zero(expr, *subs):

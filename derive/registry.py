@@ -22,17 +22,27 @@ paper's statement in the given form (``"corrected"`` or ``"printed"``) on the
 counterexample data: the registered check requires the corrected form to pass
 and the printed form to fail (``Erratum.prop`` is kept, so tests can feed the
 printed form directly).
+
+The entries are registered when their section module is imported.
+``REGISTRY`` completes itself: the first read of it (``REGISTRY[id]``,
+``in``, iteration, ``len``) imports every module of ``SECTIONS`` and puts
+the entries in the order of the paper's sections, whichever modules were
+imported before; so ``snmotion report`` and every reader see all of them,
+while importing one section (or ``derive.closed_form``, as the code
+generator does) loads only what that needs.
 """
 from __future__ import annotations
 
 import time
+from collections.abc import MutableMapping
 from dataclasses import dataclass, field
+from importlib import import_module
 from typing import Callable
 
 import sympy as sp
 
 __all__ = ["Tex", "Entry", "Erratum", "register", "erratum", "REGISTRY", "METHODS", "KINDS", "run_check",
-           "CheckResult", "NUMERIC_METHODS", "is_bare_boolean", "refute"]
+           "CheckResult", "NUMERIC_METHODS", "is_bare_boolean", "refute", "SECTIONS", "load_sections"]
 
 METHODS = {
     "symbolic general n": "a SymPy identity valid for every n (matrix symbols or the rank-one algebra)",
@@ -44,7 +54,66 @@ METHODS = {
 NUMERIC_METHODS = ("exact rational", "mpmath 60 digits")
 KINDS = ("equation", "lemma", "case", "claim", "erratum")
 
-REGISTRY: dict[str, "Entry"] = {}
+#: the modules of snmotion.derive whose import registers the entries, in the order of the paper
+SECTIONS = ("projective", "reformulation", "pure_rotation", "translation", "classification", "errata")
+
+_ENTRIES: dict[str, "Entry"] = {}      # in the order of registration
+_MODULE: dict[str, str] = {}           # entry id -> the module that registered it
+_STATE = {"loaded": False, "loading": False}
+
+
+def load_sections() -> None:
+    """Import every module of SECTIONS (once), then order the entries by
+    section, each section's in the order of its file, and any others (a
+    test's probes) after them in the order they came."""
+    if _STATE["loaded"] or _STATE["loading"]:
+        return
+    _STATE["loading"] = True
+    try:
+        for name in SECTIONS:
+            import_module(f"{__package__}.{name}")
+    finally:
+        _STATE["loading"] = False
+    rank = {f"{__package__}.{name}": k for k, name in enumerate(SECTIONS)}
+    ordered = sorted(_ENTRIES.items(), key=lambda kv: rank.get(_MODULE[kv[0]], len(SECTIONS)))
+    _ENTRIES.clear()
+    _ENTRIES.update(ordered)
+    _STATE["loaded"] = True
+
+
+class _Registry(MutableMapping):
+    """The entries by id; reading it first imports the section modules
+    (``load_sections``)."""
+
+    def __getitem__(self, key):
+        load_sections()
+        return _ENTRIES[key]
+
+    def __setitem__(self, key, value):
+        _ENTRIES[key] = value
+
+    def __delitem__(self, key):
+        del _ENTRIES[key]
+        _MODULE.pop(key, None)
+
+    def __iter__(self):
+        load_sections()
+        return iter(_ENTRIES)
+
+    def __len__(self):
+        load_sections()
+        return len(_ENTRIES)
+
+    def __contains__(self, key):
+        load_sections()
+        return key in _ENTRIES
+
+    def __repr__(self):
+        load_sections()
+        return f"REGISTRY({_ENTRIES!r})"
+
+
+REGISTRY: MutableMapping[str, "Entry"] = _Registry()
 
 
 class Tex(str):
@@ -99,20 +168,21 @@ def is_bare_boolean(obj) -> bool:
     return isinstance(obj, (bool, sp.logic.boolalg.BooleanAtom))
 
 
-def _add(e: Entry):
+def _add(e: Entry, module: str):
     if is_bare_boolean(e.statement) or (isinstance(e, Erratum) and
                                         (is_bare_boolean(e.printed) or is_bare_boolean(e.corrected))):
         raise ValueError(f"{e.id}: a statement evaluated to a bare boolean; build it unevaluated")
     if e.kind != "erratum" and e.numeric_only and not e.numeric_why:
         raise ValueError(f"{e.id}: rests on numbers alone and does not say why")
-    if e.id in REGISTRY:
+    if e.id in _ENTRIES:                  # not REGISTRY: registering must not import the other sections
         raise ValueError(f"duplicate entry {e.id}")
     for m in e.methods:
         if m not in METHODS:
             raise ValueError(f"{e.id}: unknown method {m!r}")
     if e.kind not in KINDS:
         raise ValueError(f"{e.id}: unknown kind {e.kind!r}")
-    REGISTRY[e.id] = e
+    _ENTRIES[e.id] = e
+    _MODULE[e.id] = module
     return e
 
 
@@ -121,7 +191,7 @@ def register(id, kind, label, section, statement, derived_from=(), methods=("sym
     """Decorator: register the decorated check function as entry ``id``."""
     def deco(fn):
         _add(Entry(id, kind, label, section, statement, tuple(derived_from), tuple(methods), fn,
-                   summary or label, numeric_why))
+                   summary or label, numeric_why), fn.__module__)
         return fn
     return deco
 
@@ -149,7 +219,8 @@ def erratum(id, label, section, printed, corrected, effect, derived_from=(), met
         check.__doc__ = prop.__doc__
         check.__name__ = prop.__name__
         _add(Erratum(id, "erratum", label, section, corrected, tuple(derived_from), tuple(methods), check,
-                     label, numeric_why, printed=printed, corrected=corrected, effect=effect, prop=prop))
+                     label, numeric_why, printed=printed, corrected=corrected, effect=effect, prop=prop),
+             prop.__module__)
         return prop
     return deco
 

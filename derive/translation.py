@@ -11,13 +11,13 @@ from mpmath import mp
 
 from . import data as D
 from .algebra import Gram
+from .closed_form import G1, G2, KAPPA1, KAPPA2, delta, delta1, delta2, k1, k2
 from .reformulation import Dm, I, a, b, eps, lam, n, t, u, V, _zero
 from .projective import p
 from .registry import Tex, register
 
 SECTION = "17-35: non-zero translation"
 
-delta, delta1, delta2 = sp.symbols("delta delta_1 delta_2", positive=True)
 w1, w2, v1, v2 = sp.symbols("w_1 w_2 v_1 v_2", real=True)
 psi = sp.Symbol("psi")
 EPS = (1, -1)
@@ -27,16 +27,13 @@ EPS = (1, -1)
 DTILDE = sp.diag(delta1 ** 2, delta2 ** 2) / delta ** 2
 #: (31) v = (eps delta^n Dtilde - I) w, as the two factors on w_1, w_2
 V_OF_W = ((eps * delta ** n * DTILDE - sp.eye(2)) * sp.Matrix([w1, w2]))
-G1 = eps * delta ** (n - 2) * delta1 ** 2 - 1
-G2 = eps * delta ** (n - 2) * delta2 ** 2 - 1
+#: G1, G2 (31), the factors of V_OF_W: derive.closed_form
 #: (22) delta_2 in terms of delta, delta_1
 DELTA2_OF = delta ** (2 - n) / delta1
-#: (33) the paper's alpha_1^2, alpha_2^2 (kappa here: alpha_i are depths)
-KAPPA1 = delta ** 2 / delta2 ** 2
-KAPPA2 = delta ** 2 / delta1 ** 2
+#: (33) the paper's alpha_1^2, alpha_2^2 (kappa here: alpha_i are depths): KAPPA1, KAPPA2 and the
+#: symbols k1, k2 in derive.closed_form; as printed:
 KAPPA1_PRINTED = delta ** (2 * n - 2) * delta1 ** 2
 KAPPA2_PRINTED = delta ** (2 * n - 2) * delta2 ** 2
-k1, k2 = sp.symbols("kappa_1 kappa_2", positive=True)
 #: (35)
 CIRCLE = w1 ** 2 + w2 ** 2 - 1
 ELLIPSE = k1 * w1 ** 2 + k2 * w2 ** 2 - 1

@@ -85,22 +85,6 @@ def count_vs_spread(n=3, spreads=("0.1", "0.3", "1", "3"), seeds=30, dps=30):
     return out
 
 
-def backend_errors(n, trials=30, backends=("c", "python")):
-    """Worst error (over U, t, p, alpha, beta) of each generated backend
-    against the reference on `trials` generic instances: {backend: [errors]}."""
-    from ..verify import instances
-    from ..verify.check import compare
-    out = {}
-    for b in backends:
-        errs = []
-        for s in range(trials):
-            c = compare(instances.make(n, "generic", s), b)
-            if c.errors:
-                errs.append(max(c.errors.values()))
-        out[b] = errs
-    return out
-
-
 def plot_solutions_3d(ax, inst, result):
     """n = 3: the points in the first frame, the truth's plane, and each
     solution's plane and second eye position (-U^T t in the first frame)."""

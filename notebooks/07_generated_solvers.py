@@ -44,7 +44,7 @@
 # %%
 from IPython.display import Markdown, display
 
-from snmotion.derive.codegen import TOLERANCES
+from snmotion.codegen.tolerances import TOLERANCES
 
 display(Markdown("\n".join(f"* `{k}` = {v}: {why}" for k, (v, why) in TOLERANCES.items())))
 
@@ -60,12 +60,12 @@ display(Markdown("\n".join(f"* `{k}` = {v}: {why}" for k, (v, why) in TOLERANCES
 import matplotlib.pyplot as plt
 import numpy as np
 
-from snmotion.derive import views
+from snmotion.verify import check
 
 fig, axes = plt.subplots(1, 4, figsize=(13, 3), sharey=True)
 summary = []
 for ax, n in zip(axes, (3, 4, 5, 6)):
-    errs = views.backend_errors(n, trials=25)
+    errs = check.backend_errors(n, trials=25)
     bins = np.logspace(-17, -10, 29)
     for b, e in errs.items():
         ax.hist(np.maximum(e, 1e-17), bins=bins, alpha=0.6, label=b)

@@ -14,10 +14,17 @@
  *   decompose(n, L, x, y_or_None, m, out) -> rv
  *   family_member(n, res, x, y, param, sol) -> rv
  *   map_family_member(n, res, x, y_or_None, m, param, sol) -> rv
+ *   lanes([width]) -> the vector width of the n = 3 batch (2, 4 or 8); with
+ *       an argument, that width is used from then on (ValueError if this
+ *       build or CPU lacks it).  At import the widest the CPU has is chosen:
+ *       8 (AVX-512F) or 4 (AVX2) from _lanes8.c / _lanes4.c, else the
+ *       portable 2 of snm_solve_batch_n3; every width writes bitwise the
+ *       same results (tests/test_api.py).
  *   layout(n) -> (result size, solution size, result fields, solution fields)
- *       each field (name, offset in bytes, 'i' or 'd', count): the struct
- *       layout as this compiler laid it out, read by snmotion/api.py, so the
- *       header stays the one definition of the layout.
+ *       each field (name, offset in bytes, 'i', 'd' or 's', count): the
+ *       struct layout as this compiler laid it out, which snmotion/native.py
+ *       requires to be the layout of snmotion/spec.py (whose
+ *       c_declarations(n) is the header's structs and codes, byte for byte).
  */
 #define PY_SSIZE_T_CLEAN
 #include <Python.h>
@@ -49,7 +56,32 @@ typedef struct {
      (decompose_fn)snm_decompose_n##N, (member_fn)snm_family_member_n##N,               \
      (map_member_fn)snm_map_family_member_n##N, sizeof(snm_result_n##N), sizeof(snm_solution_n##N)}
 
-static const solver SOLVERS[4] = {SOLVER(3), SOLVER(4), SOLVER(5), SOLVER(6)};
+static solver SOLVERS[4] = {SOLVER(3), SOLVER(4), SOLVER(5), SOLVER(6)};
+
+/* the n = 3 batch at each width this build has (_lanes4.c, _lanes8.c: GCC on x86-64) */
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+#define SNM_WIDE_LANES 1
+int snm_l4_solve_batch_n3(int count, const double *x, const double *y, snm_result_n3 *out);
+int snm_l8_solve_batch_n3(int count, const double *x, const double *y, snm_result_n3 *out);
+#endif
+
+static int lanes_n3 = 2;
+
+/* 1 if the n = 3 batch can run on `width` lanes here (and then it does) */
+static int set_lanes(int width)
+{
+    batch_fn f = NULL;
+    if (width == 2) f = (batch_fn)snm_solve_batch_n3;
+#ifdef SNM_WIDE_LANES
+    __builtin_cpu_init();
+    if (width == 4 && __builtin_cpu_supports("avx2")) f = (batch_fn)snm_l4_solve_batch_n3;
+    if (width == 8 && __builtin_cpu_supports("avx512f")) f = (batch_fn)snm_l8_solve_batch_n3;
+#endif
+    if (!f) return 0;
+    SOLVERS[0].batch = f;
+    lanes_n3 = width;
+    return 1;
+}
 
 static const solver *get_solver(PyObject *o, int *n)
 {
@@ -165,9 +197,12 @@ static PyObject *py_solve_batch(PyObject *self, PyObject *const *args, Py_ssize_
         release(&h);
         return NULL;
     }
-    Py_BEGIN_ALLOW_THREADS
-    rv = s->batch(count, x, y, out);
-    Py_END_ALLOW_THREADS
+    {
+        const batch_fn f = s->batch;   /* read with the GIL held: lanes() may change it */
+        Py_BEGIN_ALLOW_THREADS
+        rv = f(count, x, y, out);
+        Py_END_ALLOW_THREADS
+    }
     release(&h);
     return PyLong_FromLong(rv);
 }
@@ -271,7 +306,33 @@ static PyObject *py_layout(PyObject *self, PyObject *arg)
     }
 }
 
+static PyObject *py_lanes(PyObject *self, PyObject *const *args, Py_ssize_t nargs)
+{
+    (void)self;
+    if (nargs > 1) {
+        PyErr_SetString(PyExc_TypeError, "lanes([width]) takes at most one argument");
+        return NULL;
+    }
+    if (nargs == 1) {
+        long w = PyLong_AsLong(args[0]);
+        if (w == -1 && PyErr_Occurred()) return NULL;
+        if ((w != 2 && w != 4 && w != 8) || !set_lanes((int)w)) {
+            PyErr_Format(PyExc_ValueError, "%ld lanes are not available here (this build and CPU have: %s)", w,
+#ifdef SNM_WIDE_LANES
+                         __builtin_cpu_supports("avx512f") ? "2, 4, 8" : (__builtin_cpu_supports("avx2") ? "2, 4" : "2")
+#else
+                         "2"
+#endif
+            );
+            return NULL;
+        }
+    }
+    return PyLong_FromLong(lanes_n3);
+}
+
 static PyMethodDef methods[] = {
+    {"lanes", (PyCFunction)(void (*)(void))py_lanes, METH_FASTCALL,
+     "lanes([width]) -> the vector width of the n = 3 batch; with an argument, use that width"},
     {"solve", (PyCFunction)(void (*)(void))py_solve, METH_FASTCALL,
      "solve(n, x, y, out) -> C return value; the result struct written into out"},
     {"solve_batch", (PyCFunction)(void (*)(void))py_solve_batch, METH_FASTCALL,
@@ -290,4 +351,8 @@ static struct PyModuleDef module = {PyModuleDef_HEAD_INIT, "snmotion._native",
                                     "The generated C solvers for n = 3..6, compiled with the package.", -1,
                                     methods, NULL, NULL, NULL, NULL};
 
-PyMODINIT_FUNC PyInit__native(void) { return PyModule_Create(&module); }
+PyMODINIT_FUNC PyInit__native(void)
+{
+    if (!set_lanes(8) && !set_lanes(4)) (void)set_lanes(2);   /* the widest the CPU has */
+    return PyModule_Create(&module);
+}

@@ -24,6 +24,7 @@ from typing import Any, NamedTuple
 
 import numpy as np
 
+from . import native, spec
 from .codes import CASES, STATUS, Case, Status
 
 __all__ = ["solve", "decompose", "Result", "BatchResult", "Solution", "Status", "Case", "InputError",
@@ -202,7 +203,7 @@ class Result:
         return f"<snmotion.Result n={self.n} case={self.case.name} {what}{fam} backend={self.backend}>"
 
 
-_HAS_L = (Status.SOLVED, Status.MULTIPLICITY_FAILS, Status.NO_REAL_INTERSECTION, Status.NO_POSITIVE_DEPTHS)
+_HAS_L = tuple(s for s in Status if s.has_map)
 
 
 class _CResult(Result):
@@ -255,7 +256,7 @@ class BatchResult:
         self.case = np.where(rv > 0, arrays["case"], 0).astype(np.int32)
         self.family = (rv > 0) & (arrays["family"] != 0)
         self.eps = np.asarray(arrays["eps"], dtype=np.int32)
-        for q in ("U", "t", "p", "alpha", "beta", "residual"):
+        for q in _SOL_FIELDS:
             setattr(self, q, arrays[q])
 
     def __len__(self) -> int:
@@ -286,64 +287,34 @@ _NAT = None
 
 
 def _native():
-    """The compiled extension (loaded once), or InputError saying how to build it."""
+    """The compiled extension (loaded once, by snmotion.native), or InputError saying how to build it."""
     global _NAT
     if _NAT is None:
         try:
-            from . import _native as nat
-        except ImportError as e:         # a source checkout that was never built
-            raise InputError("the compiled solvers (snmotion._native) are not built: install the package "
-                             "(pip install snmotion, or pip install -e . in a clone), or use backend='numpy' "
-                             f"or 'reference' ({e})") from None
-        _NAT = nat
+            _NAT = native.load()
+        except native.NotBuilt as e:
+            raise InputError(str(e)) from None
     return _NAT
 
 
-@lru_cache(maxsize=None)
-def _c_layout(n: int):
-    """(result size, result dtype, solution dtype): numpy views of the C
-    structs, built from the offsets the compiled extension reports."""
-    size, sol_size, rfields, sfields = _native().layout(n)
-    base = {"i": np.int32, "d": np.float64}
-    shapes = {"U": (n, n)}
-    sdt = np.dtype({"names": [f[0] for f in sfields],
-                    "formats": [(base[f[2]], shapes.get(f[0], (f[3],))) if f[3] > 1 else base[f[2]]
-                                for f in sfields],
-                    "offsets": [f[1] for f in sfields], "itemsize": sol_size})
-    names, formats, offsets = [], [], []
-    for name, off, kind, count in rfields:
-        names.append("case" if name == "kase" else name)
-        offsets.append(off)
-        if kind == "s":
-            formats.append((sdt, (count * 8 // sol_size,)))
-        else:
-            formats.append((base[kind], (count,)) if count > 1 else base[kind])
-    if [f[:3] for f in rfields[:5]] != [(q, 4 * i, "i") for i, q in enumerate(("status", "kase", "eps", "family",
-                                                                                "nsol"))]:
-        raise ImportError("snmotion._native: unexpected layout of the result struct")   # pragma: no cover
-    return size, np.dtype({"names": names, "formats": formats, "offsets": offsets, "itemsize": size}), sdt
+#: (result size, result dtype, solution dtype) of the C structs for n (snmotion.native.layout)
+_c_layout = native.layout
 
 
-_HEAD4 = struct.Struct("=4i")      # status, kase, eps, family: the struct's first fields (checked by _c_layout)
-_HEADN = struct.Struct("=16xi")    # nsol, the fifth field
-
-
-def _c_arrays(rec: np.ndarray) -> dict:
-    """Field views of C result records (a structured array of shape (B,)):
-    the dict layout the numpy backend returns."""
-    sol = rec["sol"]
-    out = {q: rec[q] for q in ("status", "case", "eps", "family", "nsol", "L", "sigma")}
-    out.update({q: sol[q] for q in ("U", "t", "p", "alpha", "beta", "residual")})
-    return out
+# the leading int fields, read without a numpy view; their offsets are the same for every n
+_HEAD4 = struct.Struct(spec.struct_format(("status", "kase", "eps", "family"), 3))
+_HEADN = struct.Struct(spec.struct_format(("nsol",), 3))
+_FAMILY = struct.Struct(spec.struct_format(("family",), 3))
+_SOL_FIELDS = native.SOL_FIELDS
+#: field views of C result records, the dict layout of the numpy backend (snmotion.native.arrays)
+_c_arrays = native.arrays
 
 
 @lru_cache(maxsize=None)
 def _c_sol_fields(n: int):
     """(offset of sol[0], doubles per solution, [(start, stop)] of U, t, p, alpha, beta, residual) in doubles."""
-    _, rdt, sdt = _c_layout(n)
-    spans = [(sdt.fields[q][1] // 8, (sdt.fields[q][1] + sdt.fields[q][0].itemsize) // 8)
-             for q in ("U", "t", "p", "alpha", "beta", "residual")]
-    return rdt.fields["sol"][1] // 8, sdt.itemsize // 8, spans
+    spans = spec.solution_spans(n)
+    return spec.offsets(n)["sol"] // 8, spec.solution_width(n), [spans[q] for q in _SOL_FIELDS]
 
 
 def _c_sol_at(n: int, d: np.ndarray, o: int) -> Solution:
@@ -385,9 +356,6 @@ def _c_member(n, res_buf, x, y, m=None):
 
 _SOLVED_CASE = {code: (Status.SOLVED, case) for code, case in _CASE_OF.items()}
 _FAILED = {code: (status, Case.NONE) for code, status in _STATUS_OF.items()}
-
-
-_FAMILY = struct.Struct("=12xi")   # family, the fourth field
 
 
 def _c_single(n, rv, buf, args) -> Result:

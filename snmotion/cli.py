@@ -45,7 +45,7 @@ def main(argv: list[str] | None = None) -> int:
         if argv[0] == "report":
             from .derive.report import main as report_main
             return report_main(argv[1:], prog="snmotion report")
-        from .derive.codegen import main as codegen_main
+        from .codegen.files import main as codegen_main
         return codegen_main(argv[1:], prog="snmotion codegen")
     from .verify.cli import COMMANDS, main as verify_main
     if argv[0] not in COMMANDS:

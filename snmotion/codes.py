@@ -1,16 +1,22 @@
-"""The status and case codes of every solver, defined once.
+"""The status and case codes of every solver, as enums.
 
-The values are the C solvers' return values and case codes (SNM_<NAME>,
-SNM_CASE_<NAME> in generated/c/snm_n<n>.h, which the tests compare with
-these); the JSON layout (``snmotion solve``) and the reference solver use
-the lower-case names (``Status.reason``, ``Case.label``).  This module
-imports nothing from the rest of the package.
+The names and values are those of snmotion.spec (``STATUSES``, ``CASES``),
+which the C solvers' SNM_<NAME>, SNM_CASE_<NAME> in generated/c/snm_n<n>.h
+reproduce (tests/test_spec.py); the JSON layout (``snmotion solve``) and
+the reference solver use the lower-case names (``Status.reason``,
+``Case.label``).  This module imports nothing from the rest of the package
+but snmotion.spec.
 """
 from __future__ import annotations
 
 import enum
 
+from . import spec
+
 __all__ = ["Status", "Case", "STATUS", "CASES"]
+
+_STATUS = {s.value: s for s in spec.STATUSES}
+_CASE = {c.value: c for c in spec.CASES}
 
 
 class Status(enum.IntEnum):
@@ -19,26 +25,19 @@ class Status(enum.IntEnum):
     the number of solutions, is SOLVED); ``reason`` is the name the JSON
     layout and the reference solver use."""
 
-    SOLVED = 0
-    NULL_ARGUMENT = -1
-    NONFINITE_INPUT = -2
-    NOT_GENERAL_POSITION = -3
-    INCONSISTENT_SIGNS = -4
-    MULTIPLICITY_FAILS = -5
-    NO_REAL_INTERSECTION = -6
-    NO_POSITIVE_DEPTHS = -7
-    SINGULAR_MAP = -8
-    BAD_COUNT = -9
-    FAMILY_MEMBER_NOT_FOUND = -10
+    _ignore_ = ["code"]
+    for code in spec.STATUSES:       # the members, from the spec (the enum HOWTO's vars() idiom)
+        vars()[code.name] = code.value
 
     @property
     def reason(self) -> str | None:
         """The JSON "reason" (None for SOLVED)."""
-        return None if self == 0 else _JSON_NAMES.get(self.name, self.name.lower())
+        return _STATUS[self.value].reason
 
-
-#: the two reasons whose JSON name is not the C name in lower case
-_JSON_NAMES = {"NONFINITE_INPUT": "non_finite_input", "NOT_GENERAL_POSITION": "not_in_general_position"}
+    @property
+    def has_map(self) -> bool:
+        """Whether a result with this status has L and sigma (the map (2))."""
+        return _STATUS[self.value].has_map
 
 
 class Case(enum.IntEnum):
@@ -46,16 +45,14 @@ class Case(enum.IntEnum):
     III, VI; NONE where there is no solution.  The values are the C solvers'
     SNM_CASE_<NAME>; ``label`` is the name in the JSON layout."""
 
-    NONE = 0
-    PURE_ROTATION = 1
-    I = 2  # noqa: E741
-    II = 3
-    III = 4
-    VI = 6
+    _ignore_ = ["code"]
+    for code in spec.CASES:
+        vars()[code.name] = code.value
 
     @property
     def label(self) -> str:
-        return self.name.lower() if self.name in ("NONE", "PURE_ROTATION") else self.name
+        """The JSON "case"."""
+        return _CASE[self.value].label
 
 
 #: JSON reason of each negative return value, and JSON case of each case code.

@@ -77,7 +77,7 @@ from typing import Any
 import numpy as np
 
 from .api import FLOAT_NS, InputError, Solution, _array, _finite, decompose
-from .verify.backend_json import STATUS
+from .codes import Status
 
 __all__ = ["Estimate", "estimate", "DEFAULT_MAX_ITERATIONS"]
 
@@ -87,7 +87,8 @@ _REFINE_ROUNDS = 4
 _LM_ITERATIONS = 20
 _ALPHA = 0.01
 _SCORED = ("solved", "multiplicity_fails", "no_real_intersection")
-_STATUS_NAMES = ["solved"] + [STATUS[-k] for k in range(1, 11)]
+#: the names of the counts ransac returns, status 0 (solved), -1, -2, ... in turn
+_STATUS_NAMES = [Status(-k).reason or "solved" for k in range(len(Status))]
 
 
 @dataclass(frozen=True)

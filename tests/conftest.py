@@ -1,5 +1,8 @@
+import hashlib
 import os
+import subprocess
 import sys
+from pathlib import Path
 
 import pytest
 from mpmath import mp
@@ -7,6 +10,30 @@ from mpmath import mp
 sys.path.insert(0, os.path.dirname(__file__))
 
 from independent import violations  # noqa: E402
+
+ROOT = Path(__file__).resolve().parent.parent
+
+
+def pytest_addoption(parser):
+    parser.addoption("--update", action="store_true",
+                     help="regenerate generated/ (C, numpy, test vectors) and the generated table of docs/paper.md "
+                          "before the tests (the compiled extension is rebuilt when the C changed)")
+
+
+def _c_digest():
+    return hashlib.sha256(b"".join(p.read_bytes() for p in sorted((ROOT / "generated" / "c").glob("*.[ch]")))).hexdigest()
+
+
+def pytest_configure(config):
+    """--update: write the goldens once, in the controlling process (not in xdist's workers)."""
+    if not config.getoption("--update") or hasattr(config, "workerinput"):
+        return
+    before = _c_digest()
+    for cmd in (["codegen"], ["vectors"], ["report", "--update-doc", "docs/paper.md"]):
+        subprocess.run([sys.executable, "-m", "snmotion", *cmd], check=True, cwd=ROOT, stdout=subprocess.DEVNULL)
+    if _c_digest() != before:
+        subprocess.run([sys.executable, "-m", "pip", "install", "--quiet", "--no-deps", "-e", str(ROOT)], check=True)
+
 
 DPS = 60
 GATE = mp.mpf(10) ** (-(DPS // 2))      # ground truth within 10^(-dps/2)

@@ -13,7 +13,7 @@ from pathlib import Path
 
 import pytest
 
-from snmotion.derive import codegen
+from snmotion.codegen import files as codegen, fits
 from snmotion.verify import instances
 from snmotion.verify.check import compare
 
@@ -45,7 +45,7 @@ def test_generated_python_is_current(n):
 
 
 def test_generated_makefile_is_current():
-    assert (GEN / "Makefile").read_text() == codegen.MAKEFILE
+    assert (GEN / "Makefile").read_text() == codegen.makefile()
 
 
 def test_generated_build_files_are_current():
@@ -245,6 +245,19 @@ def test_codegen_on_request_for_n_7(tmp_path):
         assert out["status"][0] == want, (kind, out["status"][0], ref.case, ref.reason)
 
 
+def test_codegen_for_n_9_prints_powers_above_8(tmp_path):
+    """n = 9: (21) has eps / delta^9, printed as a product (the IR has no pow);
+    the C compiles as strict C99."""
+    files = codegen.generate(9)
+    (tmp_path / "snm_n9.h").write_text(files["snm_n9.h"])
+    (tmp_path / "snm_n9.c").write_text(files["snm_n9.c"])
+    assert "pow(" not in files["snm_n9.c"].split("static void closed_form_scalars", 1)[1].split("}", 1)[0]
+    r = subprocess.run([CC, "-std=c99", "-Wall", "-Wextra", "-Werror", "-pedantic", "-O1", "-c",
+                        str(tmp_path / "snm_n9.c"), "-o", str(tmp_path / "a.o")], capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    assert "def solve" in codegen.generate_python(9)
+
+
 def test_codegen_rejects_n_below_3():
     r = subprocess.run([sys.executable, "-m", "snmotion", "codegen", "--n", "2"], capture_output=True, text=True)
     assert r.returncode == 2 and "n must be >= 3" in r.stderr
@@ -311,29 +324,31 @@ def test_any_finite_magnitude_gives_the_same_motion(n, backend):
 
 def test_start_trigonometry_polynomials_match_mpmath():
     """The n = 3 start's cos(phi), sin(phi), phi = acos(r) / 3, from the fitted
-    polynomials SNM_F, SNM_G (evaluated in float64 in the C's operation order)
+    polynomials F, G (evaluated in float64 in the C's operation order)
     against mpmath at 30 digits on 4001 points of [-1, 1], endpoints included:
     within 2e-15 (the start needs about 1e-13; the fits' own error is ~1e-15)."""
     import math
 
     import mpmath as mp
 
-    F, ef, G, eg = codegen.trig_fits()
+    F, ef, G, eg = fits.trig_fits()
     assert len(F) == 17 and len(G) == 19 and ef < 2e-15 and eg < 2e-15
     worst = 0.0
     with mp.workdps(30):
         for k in range(4001):
             r = -1.0 + 2.0 * k / 4000
             z = math.sqrt(0.5 + 0.5 * r)
-            c = codegen.estrin_eval(F, 2.0 * z - 1.0)
-            s = codegen.estrin_eval(G, 2.0 * z - 1.0) * math.sqrt(0.5 - 0.5 * r)
+            c = fits.estrin_eval(F, 2.0 * z - 1.0)
+            s = fits.estrin_eval(G, 2.0 * z - 1.0) * math.sqrt(0.5 - 0.5 * r)
             phi = mp.acos(mp.mpf(r)) / 3
             worst = max(worst, float(abs(c - mp.cos(phi))), float(abs(s - mp.sin(phi))))
     assert worst < 2e-15, worst
     import re
 
     code = re.sub(r"/\*.*?\*/", "", (GEN / "snm_n3.c").read_text(), flags=re.S)   # without comments
-    assert not re.search(r"\b(acos|cos|sin)\(", code) and "SNM_F[17]" in code and "SNM_G[19]" in code
+    assert not re.search(r"\b(acos|cos|sin)\(", code)
+    start = code.split("static void start_n3(", 1)[1].split("\n}\n", 1)[0]   # the coefficients, inline
+    assert all(repr(c) in start for c in F + G)
 
 
 @pytest.mark.skipif(shutil.which(CC) is None, reason="no C compiler")
@@ -348,7 +363,7 @@ def test_n3_inverse_cube_root_matches_mpmath(tmp_path):
 
     import mpmath as mp
 
-    coef, err = codegen.rcbrt_fit()
+    coef, err = fits.rcbrt_fit()
     assert len(coef) == 5 and err < 1e-4 and f"relative error {err:.1e}" in (GEN / "snm_n3.c").read_text()
     (tmp_path / "rc.c").write_text(f'#include "{GEN / "snm_n3.c"}"\n#include <stdio.h>\n'
                                    'int main(void) { double a; while (scanf("%la", &a) == 1) printf("%a\\n", rcbrt(a));'
@@ -375,20 +390,21 @@ def test_n3_inverse_cube_root_matches_mpmath(tmp_path):
 @pytest.mark.parametrize("n", NS)
 def test_batch_entry_point_is_bitwise_the_single_solve(n, tmp_path):
     """snm_solve_batch_n<n> (for n = 3 two problems in the lanes of a vector,
-    solve_pair_v) writes for every problem bitwise what snm_solve_n<n> writes,
+    solve_lanes) writes for every problem bitwise what snm_solve_n<n> writes,
     for the instances of every kind and the garbage of the sanitizer test (NaN,
     inf, zeros, huge and tiny scales, random bits), in two different pairings;
     NULL pointers and count < 0 get their status; all under ASan/UBSan.  For
     n = 3 also: the special kinds and the garbage do leave the vector path
     (counted by the SNM_TEST_HOOKS build), 60 generic problems never do, and
-    the plain loop of an SNM_NO_VECTOR build and the portable vector forms of
-    an SNM_GENERIC_VECTOR build are bitwise the same too."""
+    the plain loop of an SNM_NO_VECTOR build, the portable vector forms of
+    an SNM_GENERIC_VECTOR build and the four- and eight-lane builds
+    (SNM_LANES) are bitwise the same too."""
     rng = random.Random(f"batch:{n}")
     problems = _instance_inputs(n) + _garbage_inputs(n, rng)
     rng.shuffle(problems)
     out = _sanitized_driver("batch", n, tmp_path, problems, ["-DSNM_TEST_HOOKS"])
     assert out.startswith(f"batch ok {len(problems)}")
-    if n == 3:   # the garbage and the special kinds leave the vector path (solve_pair_v) ...
+    if n == 3:   # the garbage and the special kinds leave the vector path (solve_lanes) ...
         assert int(out.split("fallbacks ")[1]) > 0
         # ... generic problems stay on it: every pair of both batches there
         generic = []
@@ -403,3 +419,10 @@ def test_batch_entry_point_is_bitwise_the_single_solve(n, tmp_path):
         assert _sanitized_driver("batch", n, tmp_path, problems, ["-DSNM_NO_VECTOR"]) == f"batch ok {len(problems)}"
         assert _sanitized_driver("batch", n, tmp_path, problems + generic, ["-DSNM_GENERIC_VECTOR"]) == \
             f"batch ok {len(problems) + len(generic)}"
+        # four and eight lanes (SNM_LANES), portable, and with the instructions the CPU has
+        flags = Path("/proc/cpuinfo").read_text().split() if Path("/proc/cpuinfo").exists() else []
+        for lanes, isa in ((4, "avx2"), (8, "avx512f")):
+            builds = [[f"-DSNM_LANES={lanes}"]] + ([[f"-DSNM_LANES={lanes}", f"-m{isa}"]] if isa in flags else [])
+            for extra in builds:
+                assert _sanitized_driver("batch", n, tmp_path, problems + generic, extra) == \
+                    f"batch ok {len(problems) + len(generic)}", extra

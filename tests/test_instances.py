@@ -1,5 +1,6 @@
 """The generators: deterministic, consistent ground truth, the spread of
 configurations the issue asks for."""
+import hashlib
 import json
 import os
 import subprocess
@@ -12,6 +13,7 @@ from independent import violations
 from snmotion.verify import instances
 from snmotion.verify import linalg as la
 from snmotion.verify.jsonio import instance_to_json
+from snmotion.verify.reference import solve
 
 
 @pytest.mark.parametrize("n", [3, 4, 5, 6])
@@ -89,3 +91,53 @@ def test_generic_spread_parameter_scales_the_points():
     with mp.workdps(90):
         t = wide.truth
         assert not violations(wide.x, wide.y, t.U, t.t, t.p, t.alpha, t.beta, mp.mpf(10) ** -70)
+
+
+# sha256 of the JSON of near_normal instances on the default side (n = 3..6,
+# seeds 0 and 1, the default angle and 1e-8), as they were before the kind had
+# a side: the boundary tests and the notebooks were written against them
+NEAR_NORMAL_SIDE_I = "78ecf74f0486d753657b5da1110432175ed7fa49d4a03242f0811fba6a1ee3aa"
+
+
+def test_near_normal_default_side_is_side_I_and_unchanged():
+    kws = ({}, {"angle": "1e-8"})
+    default = [instances.make(n, "near_normal", s, **kw) for n in (3, 4, 5, 6) for s in range(2) for kw in kws]
+    side_i = [instances.make(n, "near_normal", s, side="I", **kw) for n in (3, 4, 5, 6) for s in range(2) for kw in kws]
+    assert [instance_to_json(i) for i in default] == [instance_to_json(i) for i in side_i]
+    assert all("side" not in i.params for i in default)
+    h = hashlib.sha256()
+    for inst in default:
+        h.update(json.dumps(instance_to_json(inst), sort_keys=True).encode())
+    assert h.hexdigest() == NEAR_NORMAL_SIDE_I
+    with pytest.raises(ValueError, match="side must be"):
+        instances.make(3, "near_normal", 0, side="III")
+
+
+@pytest.mark.parametrize("n", [3, 4, 5, 6])
+def test_near_normal_sides_of_the_case_I_II_boundary(n):
+    """side I: |1 + p^T u| < 1 and kappa_1 just below 1; side II:
+    |1 + p^T u| > 1 (both signs, so both eps) and kappa_2 just above 1; the
+    gap to 1 as the docstring's (|p| |u| sin angle)^2 / |1 - (1 + p^T u)^2|."""
+    angle = mp.mpf("1e-3")
+    for side in ("I", "II"):
+        eps = set()
+        for seed in range(8):
+            inst = instances.make(n, "near_normal", seed, angle="1e-3", side=side)
+            assert inst.params.get("side", "I") == side
+            eps.add(inst.eps)
+            t = inst.truth
+            ref = solve(inst.x, inst.y, dps=40)
+            assert ref.case == "VI" and len(ref.solutions) == 2
+            k1, k2 = ref.kappa
+            with mp.workdps(90):
+                assert not violations(inst.x, inst.y, t.U, t.t, t.p, t.alpha, t.beta, mp.mpf(10) ** -70)
+                q = 1 + la.dot(t.p, t.u)
+                pred = (la.norm(t.p) * la.norm(t.u) * mp.sin(angle)) ** 2 / abs(1 - q ** 2)
+                if side == "I":
+                    assert 0 < q < 1 and k2 > mp.mpf("1.1")
+                    gap = 1 - k1
+                else:
+                    assert abs(q) > 1 and k1 < mp.mpf("0.9")
+                    gap = k2 - 1
+                assert gap > 0 and abs(gap / pred - 1) < mp.mpf("1e-2"), (side, seed, gap, pred)
+        assert eps == ({1} if side == "I" else {1, -1})

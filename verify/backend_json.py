@@ -71,14 +71,14 @@ def to_json(n: int, raw: dict) -> dict:
         family = {"kind": case, "parameter": "p" if case == "pure_rotation" else "u",
                   "U": mat(raw["L"]) if case == "pure_rotation" else None, "empty": False, "member": sols[0]}
         sols = []
-    has_L = rv > 0 or rv in (-5, -6, -7)
+    has_L = rv > 0 or (rv < 0 and Status(rv).has_map)
     from .result import REASONS
     return ordered({
         "n": n,
         "case": case,
         "reason": STATUS.get(rv) if rv <= 0 else None,
         "reason_text": REASONS.get(STATUS.get(rv)) if rv <= 0 else None,
-        "candidate_case": CASES.get(raw["case"]) if rv == -7 and raw["case"] else None,
+        "candidate_case": CASES.get(raw["case"]) if rv == Status.NO_POSITIVE_DEPTHS and raw["case"] else None,
         "solutions": sols,
         "family": family,
         "eps": raw["eps"] or None,

@@ -28,6 +28,7 @@ ROOT = Path(__file__).resolve().parent.parent
 SRC = ROOT / "generated" / "c"
 CACHE = ROOT / "build" / "c-cache"
 
+from .. import native, spec
 from .backend_json import CASES, STATUS, to_json  # noqa: F401  (re-exported)
 
 
@@ -39,21 +40,6 @@ def _in_clone() -> None:
     if not (ROOT / "pyproject.toml").exists():
         raise CBackendError("compiling the generated C at run time is a development convenience of a source "
                             "checkout; an installed snmotion uses its compiled snmotion._native")
-
-
-def _structs(n):
-    m = n + 1
-
-    class Sol(ctypes.Structure):
-        _fields_ = [("U", ctypes.c_double * (n * n)), ("t", ctypes.c_double * n), ("p", ctypes.c_double * n),
-                    ("alpha", ctypes.c_double * m), ("beta", ctypes.c_double * m), ("residual", ctypes.c_double)]
-
-    class Res(ctypes.Structure):
-        _fields_ = [("status", ctypes.c_int), ("kase", ctypes.c_int), ("eps", ctypes.c_int),
-                    ("family", ctypes.c_int), ("nsol", ctypes.c_int), ("from_map", ctypes.c_int), ("L", ctypes.c_double * (n * n)),
-                    ("sigma", ctypes.c_double * n), ("tol_eq", ctypes.c_double),
-                    ("tol_kappa", ctypes.c_double), ("sol", Sol * 2)]
-    return Sol, Res
 
 
 def generated_source(n: int) -> Path:
@@ -92,7 +78,7 @@ def library(n: int, flags: tuple = ("-O2",)):
     digest = hashlib.sha256(text).hexdigest()[:16]
     so = compile_shared(CACHE / f"libsnm_n{n}_{digest}.so", [src], flags=flags)
     lib = ctypes.CDLL(str(so))
-    Sol, Res = _structs(n)
+    Sol, Res = spec.ctypes_structs(n)
     f = getattr(lib, f"snm_solve_n{n}")
     f.restype = ctypes.c_int
     f.argtypes = [ctypes.POINTER(ctypes.c_double), ctypes.POINTER(ctypes.c_double), ctypes.POINTER(Res)]
@@ -104,23 +90,25 @@ def library(n: int, flags: tuple = ("-O2",)):
 
 
 def _record(n: int, buf) -> SimpleNamespace:
-    """A C result buffer as attributes (res.kase, res.sol[j].U, ...)."""
-    from ..api import _c_arrays, _c_layout
-    a = _c_arrays(np.frombuffer(buf, dtype=_c_layout(n)[1]))
-    head = {("kase" if q == "case" else q): int(a[q][0]) for q in ("status", "case", "eps", "family", "nsol")}
-    sols = [SimpleNamespace(**{q: a[q][0, j].reshape(-1).tolist() for q in ("U", "t", "p", "alpha", "beta")},
-                            residual=float(a["residual"][0, j])) for j in range(2)]
-    return SimpleNamespace(**head, L=a["L"][0].tolist(), sigma=a["sigma"][0].tolist(), sol=sols)
+    """A C result buffer as attributes (res.kase, res.sol[j].U, ...), the
+    fields of snmotion.spec that the numpy backend's arrays have too."""
+    a = native.arrays(np.frombuffer(buf, dtype=native.layout(n)[1]))
+
+    def value(v):
+        return v.reshape(-1).tolist() if v.ndim else (int(v) if v.dtype.kind == "i" else float(v))
+    sol = set(spec.SOLUTION)
+    head = {f.name: value(a[f.array_key][0]) for f in spec.array_fields() if f not in sol}
+    sols = [SimpleNamespace(**{f.name: value(a[f.name][0, j]) for f in spec.SOLUTION}) for j in range(spec.MAXSOL)]
+    return SimpleNamespace(**head, sol=sols)
 
 
 def _native(n: int):
-    from ..api import InputError, _c_layout, _native as nat
     if n not in (3, 4, 5, 6):
         raise CBackendError(f"no generated C solver for n = {n}: the C backend covers n = 3..6; "
                             f"run  snmotion codegen --n {n}  for the source")
     try:
-        return nat(), bytearray(_c_layout(n)[0])
-    except InputError as e:
+        return native.load(), bytearray(native.layout(n)[0])
+    except native.NotBuilt as e:
         raise CBackendError(str(e)) from None
 
 

@@ -34,6 +34,8 @@ from pathlib import Path
 
 import numpy as np
 
+from .. import spec
+
 ROOT = Path(__file__).resolve().parent.parent
 SRC = ROOT / "generated" / "c"
 CACHE = ROOT / "build" / "cffi-cache"
@@ -44,12 +46,11 @@ class CFastError(RuntimeError):
 
 
 def _cdef(n: int) -> str:
-    """The declarations cffi needs, taken from the generated header."""
+    """The declarations cffi needs: the codes and structs of snmotion.spec
+    (which cffi checks against the generated header when it compiles) and
+    the entry points."""
     m = n + 1
-    return f"""
-typedef struct {{ double U[{n * n}]; double t[{n}]; double p[{n}]; double alpha[{m}]; double beta[{m}]; double residual; }} snm_solution_n{n};
-typedef struct {{ int status; int kase; int eps; int family; int nsol; int from_map; double L[{n * n}]; double sigma[{n}];
-                 double tol_eq; double tol_kappa; snm_solution_n{n} sol[2]; }} snm_result_n{n};
+    return spec.cffi_cdef(n) + f"""
 int snm_solve_n{n}(const double x[{n * m}], const double y[{n * m}], snm_result_n{n} *out);
 int snm_decompose_n{n}(const double L[{n * n}], const double *x, const double *y, int m, snm_result_n{n} *out);
 int snm_solve_batch_n{n}(int count, const double *x, const double *y, snm_result_n{n} *out);
@@ -94,21 +95,23 @@ def module(n: int, flags: tuple = ("-O2",)):
             pass
         so = next(out.glob(f"{name}*.so"))
         del built
-    spec = importlib.util.spec_from_file_location(name, so)
-    mod = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(mod)
+    found = importlib.util.spec_from_file_location(name, so)
+    mod = importlib.util.module_from_spec(found)
+    found.loader.exec_module(mod)
     return mod
 
 
 def _layout(mod, n: int):
     """(result pointer type, result size and offset of sol[] in doubles,
-    doubles per solution) of the result struct."""
+    doubles per solution) of the result struct, as snmotion.spec lays it out
+    and the compiled module confirms."""
     ffi = mod.ffi
     res, sol = f"snm_result_n{n}", f"snm_solution_n{n}"
-    size, off, width = ffi.sizeof(res), ffi.offsetof(res, "sol"), ffi.sizeof(sol)
-    if size % 8 or off % 8 or width % 8:
-        raise CFastError("unexpected padding in the result struct")   # pragma: no cover
-    return f"{res} *", size // 8, off // 8, width // 8
+    size, sol_size = spec.layout(n)[:2]
+    off = spec.offsets(n)["sol"]
+    if (ffi.sizeof(res), ffi.offsetof(res, "sol"), ffi.sizeof(sol)) != (size, off, sol_size):  # pragma: no cover
+        raise CFastError(f"the cffi module's result struct for n = {n} is not the layout of snmotion.spec")
+    return f"{res} *", size // 8, off // 8, spec.solution_width(n)
 
 
 def _f64(a):
@@ -121,7 +124,7 @@ def _f64(a):
 def _unpacker(mod, n: int):
     """(new raw result buffer, raw -> (status, U, t, p) views) for n."""
     rtype, size, off, width = _layout(mod, n)
-    nn = n * n
+    (u0, u1), (t0, t1), (p0, p1) = (spec.solution_spans(n)[q] for q in ("U", "t", "p"))
     buf = mod.ffi.from_buffer
 
     def new():
@@ -129,8 +132,8 @@ def _unpacker(mod, n: int):
         return raw, buf(rtype, raw)
 
     def views(raw, k):
-        sol = raw[off:off + 2 * width].reshape(2, width)[:k if k > 0 else 0]
-        return k, sol[:, :nn].reshape(-1, n, n), sol[:, nn:nn + n], sol[:, nn + n:nn + 2 * n]
+        sol = raw[off:off + spec.MAXSOL * width].reshape(spec.MAXSOL, width)[:k if k > 0 else 0]
+        return k, sol[:, u0:u1].reshape(-1, n, n), sol[:, t0:t1], sol[:, p0:p1]
     return new, views
 
 
@@ -202,7 +205,8 @@ def batch_solver(n: int):
     ffi, lib = mod.ffi, mod.lib
     f = getattr(lib, f"snm_solve_batch_n{n}")
     rtype, size, off, width = _layout(mod, n)
-    nn = n * n
+    (u0, u1), (t0, t1), (p0, p1) = (spec.solution_spans(n)[q] for q in ("U", "t", "p"))
+    S = spec.MAXSOL
     shape = (n, n + 1)
     buf = ffi.from_buffer
 
@@ -220,7 +224,7 @@ def batch_solver(n: int):
             rv = f(count, buf("double[]", x), buf("double[]", y), buf(rtype, raw))
             if rv != 0:                 # pragma: no cover - the arguments are checked above
                 raise CFastError(f"snm_solve_batch_n{n} returned {rv}")
-        status = raw.view(np.int32)[:, 0]
-        sol = raw[:, off:off + 2 * width].reshape(count, 2, width)
-        return status, sol[:, :, :nn].reshape(count, 2, n, n), sol[:, :, nn:nn + n], sol[:, :, nn + n:nn + 2 * n]
+        status = raw.view(np.int32)[:, spec.offsets(n)["status"] // 4]
+        sol = raw[:, off:off + S * width].reshape(count, S, width)
+        return status, sol[:, :, u0:u1].reshape(count, S, n, n), sol[:, :, t0:t1], sol[:, :, p0:p1]
     return solve_batch

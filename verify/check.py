@@ -107,6 +107,20 @@ def compare(inst, backend: str = "c", dps: int = 30) -> Comparison:
     return cmp
 
 
+def backend_errors(n, trials=30, backends=("c", "python")):
+    """Worst error (over U, t, p, alpha, beta) of each generated backend
+    against the reference on `trials` generic instances: {backend: [errors]}."""
+    out = {}
+    for b in backends:
+        errs = []
+        for s in range(trials):
+            c = compare(instances.make(n, "generic", s), b)
+            if c.errors:
+                errs.append(max(c.errors.values()))
+        out[b] = errs
+    return out
+
+
 def instance_set(n: int, trials: int):
     out = [instances.make(n, "generic", s) for s in range(trials)]
     for kind in instances.kinds_for(n):

@@ -7,9 +7,9 @@ installed package has snmotion._native, built with the wheel).
 
     from snmotion.verify import fastcall
     solve_into, width = fastcall.solver(3)
-    out = numpy.empty((2, width))
+    out = numpy.empty((2, width))   # snmotion.spec.MAXSOL rows
     k = solve_into(x, y, out)       # x, y: C-contiguous float64 (3, 4)
-    # rows 0..k-1 of out: U (row-major), t, p, alpha, beta, residual
+    # rows 0..k-1 of out: snm_solution_n3, U (row-major), t, p, alpha, beta, residual
 
 It writes into a buffer the caller owns (no allocation per call), the
 pattern of numpy's ``out=``; ``verify.cfast`` returns fresh arrays instead.
@@ -23,6 +23,8 @@ import sysconfig
 from functools import lru_cache
 from pathlib import Path
 
+from .. import spec
+
 ROOT = Path(__file__).resolve().parent.parent
 GEN = ROOT / "generated" / "c"
 CACHE = ROOT / "build" / "ext-cache"
@@ -34,16 +36,18 @@ class FastCallError(RuntimeError):
 
 @lru_cache(maxsize=None)
 def solver(n: int, flags: tuple = ("-O2",)):
-    """(solve_into, width) for n; width = doubles per solution row."""
+    """(solve_into, width) for n; width = doubles per solution row
+    (snmotion.spec.solution_width, which the extension checks on import)."""
     from .cbackend import CBackendError, compile_shared, generated_source
     m = n + 1
-    width = n * n + 2 * n + 2 * m + 1
+    width = spec.solution_width(n)
     try:
         src = generated_source(n)
     except CBackendError as e:
         raise FastCallError(str(e)) from None
     text = (ROOT / "verify" / "ext" / "snm_fastcall.c.in").read_text()
-    text = text.replace("@NM@", str(n * m)).replace("@N@", str(n)).replace("@M@", str(m)).replace("@W@", str(width))
+    text = (text.replace("@NM@", str(n * m)).replace("@N@", str(n)).replace("@M@", str(m)).replace("@W@", str(width))
+            .replace("@MAXSOL@", str(spec.MAXSOL)).replace("@ROW@", ", ".join(f.name for f in spec.SOLUTION)))
     suffix = sysconfig.get_config_var("EXT_SUFFIX") or ".so"
     digest = hashlib.sha256(text.encode() + src.read_bytes() + (GEN / f"snm_n{n}.h").read_bytes()
                             + " ".join(flags).encode() + sys.version.encode()).hexdigest()[:16]
@@ -57,7 +61,7 @@ def solver(n: int, flags: tuple = ("-O2",)):
             compile_shared(so, [c, src], include_dirs=(sysconfig.get_paths()["include"], GEN), flags=flags)
         except CBackendError as e:
             raise FastCallError(f"building the extension for n = {n} failed: {e}") from None
-    spec = importlib.util.spec_from_file_location(name, so)
-    mod = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(mod)
+    found = importlib.util.spec_from_file_location(name, so)
+    mod = importlib.util.module_from_spec(found)
+    found.loader.exec_module(mod)
     return mod.solve_into, width

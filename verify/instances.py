@@ -242,18 +242,34 @@ def _along_normal(n, seed, digits, rng, case):
                   {"tau_over_d": rel})
 
 
-def _near_normal(n, seed, digits, rng, angle="1e-6"):
-    """Case I's boundary: u at the given angle from the normal (|1 + p^T u| < 1);
-    exactly case VI, with kappa_1 - 1 of the order of angle^2."""
+def _near_normal(n, seed, digits, rng, angle="1e-6", side="I"):
+    """The boundary of case I or II: u = rel d (cos(angle) nhat + sin(angle) g)
+    with g a unit vector perpendicular to the normal nhat, so p^T u =
+    rel cos(angle); exactly case VI (kappa_1 < 1 < kappa_2), and for a small
+    angle the kappa nearer 1 is about (|p| |u| sin angle)^2 / |1 - (1 + p^T u)^2|
+    from it.
+
+    side "I" (the default): rel in (-0.9, -0.1), so |1 + p^T u| < 1 (for a
+    small angle 1 + p^T u is in (0.1, 0.9)): kappa_1 just below 1 and kappa_2
+    well above it, case I's side.  side "II": rel in (0.1, 3) or, eps = -1, in
+    (-5, -2.1), so for a small angle |1 + p^T u| > 1 (1 + p^T u in (1.1, 4)
+    or (-4, -1.1)): kappa_2 just above 1 and kappa_1 well below it, case II's
+    side."""
+    if side not in ("I", "II"):
+        raise ValueError(f"near_normal: side must be 'I' or 'II', got {side!r}")
     ang = mp.mpf(angle)
-    rel = -rng.uniform(0.1, 0.9)
+    if side == "I":
+        rel = -rng.uniform(0.1, 0.9)
+    else:
+        rel = -rng.uniform(2.1, 5.0) if rng.coin() else rng.uniform(0.1, 3.0)
 
     def choose_u(nhat, d):
         g = _direction_off_normal(rng, nhat, "0.999")
         g = g - nhat * la.dot(g, nhat)
         g = g / la.norm(g)
         return (nhat * mp.cos(ang) + g * mp.sin(ang)) * (rel * d)
-    return _scene(rng, n, choose_u, "VI", "near_normal", seed, digits, {"angle": ang})
+    params = {"angle": ang} if side == "I" else {"angle": ang, "side": side}
+    return _scene(rng, n, choose_u, "VI", "near_normal", seed, digits, params)
 
 
 def _near_degenerate(n, seed, digits, rng, eta="1e-8"):
@@ -434,7 +450,8 @@ N_ONLY_ABOVE_3 = ("multiplicity_fails", "case_IV", "case_V")
 def make(n: int, kind: str = "generic", seed: int = 0, digits: int = 80, **params) -> Instance:
     """One instance of the given kind; ``params`` go to the kind:
     small_translation takes ``t_rel`` (|t| relative to the plane's distance),
-    near_normal ``angle`` (radians from the normal), near_degenerate ``eta``
+    near_normal ``angle`` (radians from the normal) and ``side`` ("I" or
+    "II": the side of the case I/II boundary, see _near_normal), near_degenerate ``eta``
     (distance from collinearity relative to the scene), generic ``spread``
     (the points' spread on the plane relative to its distance, default 1)."""
     if kind not in KINDS:

@@ -1,0 +1,187 @@
+"""``snmotion codegen``: the C99 and numpy solvers of problem (1) for fixed n,
+printed into generated/.
+
+Each file is a template in codegen/templates (jinja2) filled in with what
+is computed here: the SymPy blocks of (21)-(51) and (37)
+(``codegen.sympy_blocks``), the fitted constants (``codegen.fits``), the
+tolerances (``codegen.tolerances``); the loops over the coordinates are
+unrolled in the templates (accept.c.j2, jacobi.c.j2, candidates.c.j2).
+
+The output is deterministic: no timestamps, no hash-ordered iteration; the
+header names the SymPy version, because a different version may print a
+different (equally correct) expression.
+"""
+from __future__ import annotations
+
+import argparse
+import functools
+import os
+import sys
+
+import jinja2
+import sympy as sp
+
+from .. import spec
+from . import fits, ir, printers, solve_n3, sympy_blocks
+from .tolerances import TOLERANCES, comment as tol_comment
+
+DEFAULT_OUT = "generated"
+TEMPLATES = os.path.join(os.path.dirname(os.path.abspath(__file__)), "templates")
+
+#: the CMake and pkg-config files copied beside the generated C (@VERSION@ filled in)
+BUILD_TEMPLATES = ("CMakeLists.txt", "snmotionConfig.cmake.in", "snmotion.pc.in")
+
+
+@functools.lru_cache(maxsize=1)
+def environment() -> jinja2.Environment:
+    """The one template environment: strict (an unknown name is an error),
+    block tags on their own lines leave no blank line, files end as written."""
+    env = jinja2.Environment(loader=jinja2.FileSystemLoader(TEMPLATES), undefined=jinja2.StrictUndefined,
+                             keep_trailing_newline=True, trim_blocks=True, lstrip_blocks=True,
+                             autoescape=False)
+    env.filters["load"] = lambda k, v: f"{v}_{k} = {v}[{k}]"   # the load of entry k of array v
+    env.globals["seq"] = lambda prefix, count: ", ".join(f"{prefix}{k}" for k in range(count))
+    env.filters["lane"] = lambda name, lane: f"{name}[{lane}]"
+    env.filters["lane_of"] = lambda lane, name: f"{name}[{lane}]"
+    env.filters["lane_call"] = lambda lane, fn, name: f"{fn}({name}[{lane}])"
+    env.filters["lane_ptr"] = lambda lane, v: f"{v} + (size_t)slot[{lane}] * N * M"
+    env.filters["lane_load"] = lambda lane, arr, k: f"{arr}l[{lane}][{k}]"
+    env.filters["lane_expr"] = lambda expr, lane: printers.lane_scalar(expr, lane)
+    return env
+
+
+def render(name: str, **context) -> str:
+    return environment().get_template(name).render(**context)
+
+
+def _tolerance_values() -> dict:
+    return {k[4:].lower(): v for k, (v, _) in TOLERANCES.items()}
+
+
+@functools.lru_cache(maxsize=None)
+def block_context(n: int) -> dict:
+    """The SymPy blocks (codegen.sympy_blocks) of closed_form_scalars and
+    motion, printed as C and numpy statements; the templates load the
+    inputs and store the outputs."""
+    sc = sympy_blocks.statements(sympy_blocks.scalar_pairs(n), {f"out[{k}]": f"o{k}" for k in range(8)}, "")
+    names = {f"L[{k}]": f"L_{k}" for k in range(n * n)}
+    names.update({f"{v}[{r}]": f"{v}_{r}" for v in ("u", "p", "t") for r in range(n)})
+    names.update({f"U[{k}]": f"U_{k}" for k in range(n * n)})
+    mo = sympy_blocks.statements(sympy_blocks.motion_pairs(n), names, "")
+    c, py = printers.CPrinter({}), printers.NumpyPrinter()
+    return {"scalar_c": "\n".join(c.block(sc)), "motion_c": "\n".join(c.block(mo)),
+            "scalar_py": "\n".join(py.block(sc)), "motion_py": "\n".join(py.block(mo)),
+            "ops": sympy_blocks.ops(n)}
+
+
+def generate_python(n: int, sympy_version: str | None = None) -> str:
+    """The numpy module for n (generated/python/snm_n<n>.py)."""
+    n3 = common_n3_context() if n == 3 else {}
+    return render("snm.py.j2", n=n, m=n + 1, nn=n * n, sympy=sympy_version or sp.__version__, spec=spec, **n3,
+                  tols=tol_comment("#   ", strip=4), **block_context(n), **_tolerance_values())
+
+
+def generate(n: int, sympy_version: str | None = None) -> dict[str, str]:
+    """The files for one n: {"snm_n3.h": ..., "snm_n3.c": ...}."""
+    if not isinstance(n, int) or n < 3:
+        raise ValueError(f"n must be an integer >= 3, got {n!r}")
+    ver = sympy_version or sp.__version__
+    m = n + 1
+    ctx = dict(n=n, m=m, nn=n * n, nm=n * m, sympy=ver, tols=tol_comment(), spec=spec, **block_context(n))
+    h = render("header_comment.j2", what=f"Header of the n = {n} solver.", **ctx) + render("snm.h.j2", **ctx)
+    n3 = dict(fits.start_context(), **fits.rcbrt_context(), **common_n3_context()) if n == 3 else {}
+    c = (render("header_comment.j2", what=f"The n = {n} solver of problem (1), C99, libm only, no allocation.", **ctx)
+         + render("snm.c.j2", orth_test=solve_n3.ORTH_TEST,
+                  **_tolerance_values(), **n3, **ctx))
+    return {f"snm_n{n}.h": h, f"snm_n{n}.c": c}
+
+
+SOLUTION_FIELDS = tuple(f.name for f in spec.SOLUTION)
+
+
+#: the vector widths of snm_solve_batch_n3 (SNM_LANES)
+LANE_WIDTHS = (2, 4, 8)
+
+
+@functools.lru_cache(maxsize=1)
+def common_n3_context() -> dict:
+    """What solve_core_n3.c.j2, lanes_n3.c.j2 and the numpy module fill in:
+    the n = 3 common path (codegen.solve_n3) printed as scalar C, as C on
+    each of LANE_WIDTHS lanes and as numpy."""
+    prog = ir.prune(solve_n3.program())
+    ir.check(prog)
+    loads = [f"{name} = {arr}[{k}]" for name, (arr, k) in prog.inputs.items()]
+    inputs = [(name, arr, k) for name, (arr, k) in prog.inputs.items()]
+
+    def scalar_body(labels):
+        return "\n".join(printers.CPrinter(labels).block(prog.body))
+    outs = [(s.field, s.expr) for s in prog.body if isinstance(s, ir.Out)]
+    consts = solve_n3.CONSTANTS
+    numpy_values = [repr(float.fromhex(consts[k]) if consts[k].startswith("0x") else float(consts[k]))
+                    for k in ("SNM_FAST_LO", "SNM_FAST_HI", "SNM_ORTH", "SNM_H_REFINE")]
+    res = prog.resume
+    start = ir.prune(solve_n3.start_program())
+    ir.check(start)
+    return {"loads": loads, "body": scalar_body,
+            "inputs": inputs,
+            "start_loads": [f"{name} = {arr}[{k}]" for name, (arr, k) in start.inputs.items()],
+            "start_body": "\n".join(printers.CPrinter({"identity": "goto identity;"}).block(start.body)),
+            "lane_bodies": {w: "\n".join(printers.LanePrinter(prog.labels, w).block(prog.body)) for w in LANE_WIDTHS},
+            "n3_constants_c": consts, "n3_constants": numpy_values,
+            "numpy_loads": [(name, f"{arr}[:, {k // 4}, {k % 4}]") for name, (arr, k) in prog.inputs.items()],
+            "numpy_body": "\n".join(printers.NumpyPrinter().block(prog.body)),
+            "outs": outs, "solutions": prog.solutions, "sol_fields": SOLUTION_FIELDS,
+            "resume": {"L0": [v for v in res if v.startswith("L0_")], "na": [v for v in res if v.startswith("na")],
+                       "inb": [v for v in res if v.startswith("inb")]}}
+
+
+def makefile() -> str:
+    return render("Makefile.j2")
+
+
+def build_files() -> dict:
+    """The CMake and pkg-config files beside the generated C, from
+    derive/templates (the package version filled in)."""
+    from .._version import __version__
+    tdir = os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))), "derive", "templates")
+    out = {}
+    for name in BUILD_TEMPLATES:
+        with open(os.path.join(tdir, name), encoding="utf-8") as fh:
+            out[name] = fh.read().replace("@VERSION@", __version__)
+    return out
+
+
+def write(out_dir: str, ns=(3, 4, 5, 6)) -> list[str]:
+    cdir = os.path.join(out_dir, "c")
+    os.makedirs(cdir, exist_ok=True)
+    written = []
+    files = [("Makefile", makefile()), *build_files().items()]
+    for n in ns:
+        files += list(generate(n).items())
+    pdir = os.path.join(out_dir, "python")
+    os.makedirs(pdir, exist_ok=True)
+    for n in ns:
+        path = os.path.join(pdir, f"snm_n{n}.py")
+        with open(path, "w", encoding="utf-8", newline="\n") as fh:
+            fh.write(generate_python(n))
+        written.append(path)
+    for name, text in files:
+        path = os.path.join(cdir, name)
+        with open(path, "w", encoding="utf-8", newline="\n") as fh:
+            fh.write(text)
+        written.append(path)
+    return written
+
+
+def main(argv=None, prog: str = "snmotion codegen") -> int:
+    ap = argparse.ArgumentParser(prog=prog, description=__doc__.split("\n\n")[0])
+    ap.add_argument("--out", default=DEFAULT_OUT, help="output folder (default: generated)")
+    ap.add_argument("--n", type=int, nargs="+", default=[3, 4, 5, 6])
+    args = ap.parse_args(argv)
+    bad = [k for k in args.n if k < 3]
+    if bad:
+        print(f"error: n must be >= 3, got {bad}", file=sys.stderr)
+        return 2
+    for path in write(args.out, args.n):
+        print(path)
+    return 0

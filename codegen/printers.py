@@ -1,0 +1,311 @@
+"""Printers of the statement IR (``codegen.ir``): one walk of a program per
+backend.  Each printer is an expression printer (precedence, names of the
+intrinsics) and a statement printer (declarations, guards, masked
+updates); what a guard's label does and how results are stored is the
+framing of the backend, which lives in its template file.
+
+    CPrinter      scalar C99: masks are ints, a guard is a branch
+    LanePrinter   C on GCC/Clang vectors of W doubles, one problem per lane
+    NumpyPrinter  numpy on (B,) arrays, the batch axis as the lanes
+"""
+from __future__ import annotations
+
+import ast
+
+from . import ir
+
+_C_BIN = {ast.Add: ("+", 12), ast.Sub: ("-", 12), ast.Mult: ("*", 13), ast.Div: ("/", 13),
+          ast.BitAnd: ("&", 8), ast.BitOr: ("|", 6)}
+_C_CMP = {ast.Lt: ("<", 10), ast.Gt: (">", 10), ast.LtE: ("<=", 10), ast.GtE: (">=", 10),
+          ast.Eq: ("==", 9), ast.NotEq: ("!=", 9)}
+_PY_BIN = {ast.Add: ("+", 10), ast.Sub: ("-", 10), ast.Mult: ("*", 11), ast.Div: ("/", 11),
+           ast.BitAnd: ("&", 8), ast.BitOr: ("|", 6)}
+_PY_CMP = {ast.Lt: ("<", 5), ast.Gt: (">", 5), ast.LtE: ("<=", 5), ast.GtE: (">=", 5),
+           ast.Eq: ("==", 5), ast.NotEq: ("!=", 5)}
+_ATOM = 100
+
+
+class _Expr:
+    """Precedence-aware printing of the expression language; subclasses name
+    the operators and calls."""
+    BIN = _C_BIN
+    CMP = _C_CMP
+    UNARY = 14
+
+    def __init__(self, masks=()):
+        self.masks = set(masks)
+
+    def expr(self, text: str) -> str:
+        return self._p(ir.parse(text))[0]
+
+    def _wrap(self, node, prec, strict=False):
+        s, p = self._p(node)
+        return f"({s})" if (p < prec or (strict and p == prec)) else s
+
+    def _logic_child(self, node, op, left=True):
+        # a comparison or another operator under & or | is parenthesised
+        # (compilers warn on the precedence otherwise); so is a right operand
+        # of the same operator, to keep the tree as written
+        s, p = self._p(node)
+        same = left and isinstance(node, ast.BinOp) and type(node.op) is type(op)
+        return s if (p == _ATOM or same or isinstance(node, ast.UnaryOp)) else f"({s})"
+
+    def _p(self, t):
+        if isinstance(t, ast.Constant):
+            return self.const(t.value), _ATOM
+        if isinstance(t, ast.Name):
+            return self.name(t.id), _ATOM
+        if isinstance(t, ast.BinOp):
+            op, prec = self.BIN[type(t.op)]
+            if isinstance(t.op, (ast.BitAnd, ast.BitOr)):
+                return f"{self._logic_child(t.left, t.op)} {op} {self._logic_child(t.right, t.op, left=False)}", prec
+            return f"{self._wrap(t.left, prec)} {op} {self._wrap(t.right, prec, strict=True)}", prec
+        if isinstance(t, ast.Compare):
+            op, prec = self.CMP[type(t.ops[0])]
+            return f"{self._wrap(t.left, prec + 1)} {op} {self._wrap(t.comparators[0], prec + 1)}", prec
+        if isinstance(t, ast.UnaryOp):
+            if isinstance(t.op, ast.Invert):
+                return self.invert(t.operand)
+            nested = isinstance(t.operand, ast.UnaryOp) and isinstance(t.operand.op, ast.USub)
+            return f"-{self._wrap(t.operand, self.UNARY, strict=nested)}", self.UNARY   # never "--"
+        if isinstance(t, ast.Call):
+            return self.call(t.func.id, t.args), _ATOM
+        raise ValueError(ast.dump(t))   # pragma: no cover (ir.parse admits nothing else)
+
+    def const(self, v):
+        return repr(v)
+
+    def name(self, n):
+        return n
+
+    def invert(self, operand):
+        return f"~{self._wrap(operand, self.UNARY)}", self.UNARY
+
+    def args(self, args):
+        return ", ".join(self._p(a)[0] for a in args)
+
+
+class CPrinter(_Expr):
+    """Scalar C99.  labels: label -> the C statement a guard runs (a return
+    or a goto of the framing)."""
+    real, mask = "double", "int"
+
+    def __init__(self, labels: dict, masks=(), out="out->"):
+        super().__init__(masks)
+        self.labels = labels
+        self.out = out
+
+    def invert(self, operand):
+        return f"!{self._wrap(operand, self.UNARY)}", self.UNARY
+
+    def call(self, fn, args):
+        if fn == "sel":
+            (m, pm), a, b = self._p(args[0]), self._p(args[1])[0], self._p(args[2])[0]
+            return f"({m} ? {a} : {b})" if pm >= self.UNARY else f"(({m}) ? {a} : {b})"
+        return f"{fn}({self.args(args)})"
+
+    # statements
+    def block(self, body, indent="    ") -> list[str]:
+        lines = []
+        for s in body:
+            lines += self.stmt(s, indent)
+        return lines
+
+    def _type(self, s_name, expr):
+        if ir.is_mask(expr, self.masks):
+            self.masks.add(s_name)
+            return self.mask
+        return self.real
+
+    def stmt(self, s, ind) -> list[str]:
+        if isinstance(s, ir.Comment):
+            return [f"{ind}/* {s.text} */"]
+        if isinstance(s, ir.Decl):
+            if s.kind == "mask":
+                self.masks |= set(s.names)
+            return [f"{ind}{self.mask if s.kind == 'mask' else self.real} {', '.join(s.names)};"]
+        if isinstance(s, ir.Let):
+            return [f"{ind}const {self._type(s.name, s.expr)} {s.name} = {self.expr(s.expr)};"]
+        if isinstance(s, ir.Set):
+            return [f"{ind}{s.name} = {self.expr(s.expr)};"]
+        if isinstance(s, ir.Out):
+            return [f"{ind}{self.out}{s.field} = {self.expr(s.expr)};"]
+        if isinstance(s, ir.Exit):
+            return [f"{ind}if ({self.expr(s.cond)}) {self.labels[s.label]}"]
+        if isinstance(s, ir.When):
+            return [f"{ind}if ({self.expr(s.cond)}) {{"] + self.block(s.body, ind + "    ") + [f"{ind}}}"]
+        if isinstance(s, ir.Scope):
+            return [f"{ind}{{"] + self.block(s.body, ind + "    ") + [f"{ind}}}"]
+        if isinstance(s, ir.Skip):
+            return self.skip(s, ind)
+        raise TypeError(s)   # pragma: no cover
+
+    def skip(self, s, ind):
+        """the kept values declared before the branch, assigned in it"""
+        keep = set(s.keep)
+        body = [ir.Set(t.name, t.expr) if isinstance(t, ir.Let) and t.name in keep else t for t in s.body]
+        for t in s.body:
+            if isinstance(t, ir.Let) and t.name in keep:
+                self._type(t.name, t.expr)
+        reals = [k for k in s.keep if k not in self.masks]
+        masks = [k for k in s.keep if k in self.masks]
+        # zero where the body is skipped (never read there; compilers cannot always tell)
+        head = ([f"{ind}{self.real} {' = 0.0, '.join(reals)} = 0.0;"] if reals else []) + \
+               ([f"{ind}{self.mask} {' = 0, '.join(masks)} = 0;"] if masks else [])
+        return head + [f"{ind}if ({self.expr(s.cond)}) {{"] + self.block(body, ind + "    ") + [f"{ind}}}"]
+
+
+class LanePrinter(CPrinter):
+    """C on vectors of `width` lanes (GCC/Clang vector extensions), one
+    problem per lane.  Guards of "leave" labels become SNM_LEAVE(mask),
+    those of "resume" labels SNM_DROP(mask) (macros of the framing); a When
+    runs when some lane needs it, its Sets as lane selects; Outs are left to
+    the framing, which stores them lane by lane."""
+
+    def __init__(self, kinds: dict, width: int = 2, masks=()):
+        super().__init__({}, masks)
+        self.kinds = kinds
+        self.width = width
+        self.real, self.mask = f"snm_v{width}", f"snm_m{width}"
+
+    def invert(self, operand):
+        return _Expr.invert(self, operand)
+
+    def _const_like(self, node):
+        return all(isinstance(n, (ast.Constant, ast.BinOp, ast.UnaryOp, ast.operator, ast.unaryop, ast.Load))
+                   or (isinstance(n, ast.Name) and ir.is_constant(n.id)) for n in ast.walk(node))
+
+    def call(self, fn, args):
+        if fn == "sel":
+            m = self._p(args[0])[0]
+            a, b = (f"SNM_V{self.width}C({self._p(x)[0]})" if self._const_like(x) else self._p(x)[0]
+                    for x in args[1:])
+            return f"v{self.width}_sel({m}, {a}, {b})"
+        if fn in ir.LANEWISE:
+            (a,) = args
+            if not isinstance(a, ast.Name):
+                raise ValueError(f"{fn} takes a name in lane code")
+            return f"({self.real}){{" + ", ".join(f"{fn}({a.id}[{k}])" for k in range(self.width)) + "}"
+        return f"v{self.width}_{fn}({self.args(args)})"
+
+    def block(self, body, indent="    ") -> list[str]:
+        lines, pending = [], []
+
+        def flush():
+            if pending:
+                conds = [self.expr(pending[0])] if len(pending) == 1 else [self._logic(c) for c in pending]
+                lines.append(f"{indent}SNM_LEAVE({' | '.join(conds)});")
+                pending.clear()
+        for s in body:
+            if isinstance(s, ir.Exit) and self.kinds[s.label] == "leave":
+                pending.append(s.cond)
+                continue
+            flush()
+            lines += self.stmt(s, indent)
+        flush()
+        return lines
+
+    def _logic(self, cond):
+        s, p = self._p(ir.parse(cond))
+        return s if p == _ATOM or p >= self.UNARY else f"({s})"
+
+    def _vec(self, expr):
+        """expr, a constant made a vector"""
+        t = ir.parse(expr)
+        return f"SNM_V{self.width}C({self.expr(expr)})" if self._const_like(t) else self.expr(expr)
+
+    def skip(self, s, ind):
+        return self.block(s.body, ind)
+
+    def stmt(self, s, ind) -> list[str]:
+        if isinstance(s, ir.Out):
+            return []
+        if isinstance(s, ir.Let) and self._const_like(ir.parse(s.expr)):
+            return [f"{ind}const {self.real} {s.name} = {self._vec(s.expr)};"]
+        if isinstance(s, ir.Set):
+            return [f"{ind}{s.name} = {self._vec(s.expr)};"]
+        if isinstance(s, ir.Exit):
+            return [f"{ind}SNM_DROP({self.expr(s.cond)});"]
+        if isinstance(s, ir.When):
+            if not ir.parse(s.cond).__class__ is ast.Name:
+                raise ValueError("When takes a mask name in lane code")
+            body = []
+            for t in s.body:
+                if isinstance(t, ir.Set):
+                    body.append(f"{ind}    {t.name} = v{self.width}_sel({s.cond}, {self._vec(t.expr)}, {t.name});")
+                else:
+                    body += self.stmt(t, ind + "    ")
+            return [f"{ind}if (v{self.width}_any({s.cond})) {{"] + body + [f"{ind}}}"]
+        return super().stmt(s, ind)
+
+
+class NumpyPrinter(_Expr):
+    """numpy on (B,) arrays: every guard adds its rows to `gone` (the
+    framing solves those again by the general code); Outs go into the dict
+    `res`."""
+    BIN = _PY_BIN
+    CMP = _PY_CMP
+    UNARY = 12
+    CONSTANTS = {"HUGE_VAL": "np.inf"}
+
+    def name(self, n):
+        if ir.is_constant(n):
+            return self.CONSTANTS.get(n, n[4:] if n.startswith("SNM_") else n)
+        return n
+
+    def const(self, v):
+        return repr(float(v)) if isinstance(v, int) else repr(v)
+
+    def call(self, fn, args):
+        if fn == "sel":
+            return f"np.where({self.args(args)})"
+        if fn == "fabs":
+            return f"np.abs({self.args(args)})"
+        if fn == "sqrt":
+            return f"np.sqrt({self.args(args)})"
+        return f"_{fn}({self.args(args)})"
+
+    def block(self, body, indent="    ") -> list[str]:
+        lines = []
+        for s in body:
+            lines += self.stmt(s, indent)
+        return lines
+
+    def stmt(self, s, ind) -> list[str]:
+        if isinstance(s, ir.Comment):
+            return [f"{ind}# {s.text}"]
+        if isinstance(s, ir.Decl):
+            return []
+        if isinstance(s, (ir.Let, ir.Set)):
+            return [f"{ind}{s.name} = {self.expr(s.expr)}"]
+        if isinstance(s, ir.Out):
+            return [f"{ind}res[{s.field!r}] = {self.expr(s.expr)}"]
+        if isinstance(s, ir.Exit):
+            return [f"{ind}gone |= {self.expr(s.cond)}"]
+        if isinstance(s, ir.When):
+            body = []
+            for t in s.body:
+                if isinstance(t, ir.Set):
+                    body.append(f"{ind}    {t.name} = np.where({self.expr(s.cond)}, {self.expr(t.expr)}, {t.name})")
+                else:
+                    body += self.stmt(t, ind + "    ")
+            return [f"{ind}if np.any({self.expr(s.cond)}):"] + body
+        if isinstance(s, (ir.Scope, ir.Skip)):
+            return self.block(s.body, ind)
+        raise TypeError(s)   # pragma: no cover
+
+
+class _LaneOf(CPrinter):
+    """Scalar C of one lane of vector values: every name v is v[lane]."""
+
+    def __init__(self, lane):
+        super().__init__({})
+        self.lane = lane
+
+    def name(self, n):
+        return n if ir.is_constant(n) else f"{n}[{self.lane}]"
+
+
+def lane_scalar(expr: str, lane: int) -> str:
+    """expr for lane `lane` of the vector values it reads, as scalar C."""
+    return _LaneOf(lane).expr(expr)
