@@ -22,7 +22,7 @@ import jinja2
 import sympy as sp
 
 from .. import spec
-from . import fits, ir, printers, solve_n3, sympy_blocks
+from . import fits, ir, printers, solve_general, solve_n3, sympy_blocks
 from .tolerances import TOLERANCES, comment as tol_comment
 
 DEFAULT_OUT = "generated"
@@ -76,7 +76,7 @@ def block_context(n: int) -> dict:
 
 def generate_python(n: int, sympy_version: str | None = None) -> str:
     """The numpy module for n (generated/python/snm_n<n>.py)."""
-    n3 = common_n3_context() if n == 3 else {}
+    n3 = common_n3_context() if n == 3 else common_general_context(n)
     return render("snm.py.j2", n=n, m=n + 1, nn=n * n, sympy=sympy_version or sp.__version__, spec=spec, **n3,
                   tols=tol_comment("#   ", strip=4), **block_context(n), **_tolerance_values())
 
@@ -89,7 +89,8 @@ def generate(n: int, sympy_version: str | None = None) -> dict[str, str]:
     m = n + 1
     ctx = dict(n=n, m=m, nn=n * n, nm=n * m, sympy=ver, tols=tol_comment(), spec=spec, **block_context(n))
     h = render("header_comment.j2", what=f"Header of the n = {n} solver.", **ctx) + render("snm.h.j2", **ctx)
-    n3 = dict(fits.start_context(), **fits.rcbrt_context(), **common_n3_context()) if n == 3 else {}
+    n3 = dict(fits.start_context(), **fits.rcbrt_context(), **common_n3_context()) if n == 3 else \
+        common_general_context(n)
     c = (render("header_comment.j2", what=f"The n = {n} solver of problem (1), C99, libm only, no allocation.", **ctx)
          + render("snm.c.j2", orth_test=solve_n3.ORTH_TEST,
                   **_tolerance_values(), **n3, **ctx))
@@ -130,9 +131,25 @@ def common_n3_context() -> dict:
             "n3_constants_c": consts, "n3_constants": numpy_values,
             "numpy_loads": [(name, f"{arr}[:, {k // 4}, {k % 4}]") for name, (arr, k) in prog.inputs.items()],
             "numpy_body": "\n".join(printers.NumpyPrinter().block(prog.body)),
+            "common_c": "solve_core", "common_ir": "solve_n3.py",
             "outs": outs, "solutions": prog.solutions, "sol_fields": SOLUTION_FIELDS,
             "resume": {"L0": [v for v in res if v.startswith("L0_")], "na": [v for v in res if v.startswith("na")],
                        "inb": [v for v in res if v.startswith("inb")]}}
+
+
+@functools.lru_cache(maxsize=None)
+def common_general_context(n: int) -> dict:
+    """What snm.c.j2 (solve_common) and the numpy module fill in for n >= 4:
+    the common path (codegen.solve_general) printed as scalar C and as numpy."""
+    prog = ir.prune(solve_general.program(n))
+    ir.check(prog)
+    m = n + 1
+    return {"loads": [f"{name} = {arr}[{k}]" for name, (arr, k) in prog.inputs.items()],
+            "body": lambda labels: "\n".join(printers.CPrinter(labels).block(prog.body)),
+            "numpy_loads": [(name, f"{arr}[:, {k // m}, {k % m}]") for name, (arr, k) in prog.inputs.items()],
+            "numpy_body": "\n".join(printers.NumpyPrinter().block(prog.body)),
+            "solutions": prog.solutions, "sol_fields": SOLUTION_FIELDS,
+            "common_c": "solve_common", "common_ir": "solve_general.py"}
 
 
 def makefile() -> str:

@@ -1,8 +1,9 @@
 """The statement IR of the generated solvers.
 
-A program is a list of statements on named real and mask values, without
-loops (loops with fixed bounds are unrolled when the program is built) and
-without branches other than guards:
+A program is a list of statements on named real and mask values; loops
+with fixed bounds are unrolled when the program is built, the one loop
+statement is an iteration with a bound and a stopping test (Repeat), and
+there are no branches other than guards:
 
     Decl(names)          declares mutable reals (or masks) for later Sets
     Let(name, expr)      a new value, constant within its scope
@@ -14,13 +15,17 @@ without branches other than guards:
     Skip(cond, body, keep)  body may be skipped where cond is false; of its
                          values only keep are read after it (and only where
                          cond holds)
+    Repeat(count, body, until)  body at most count times, for each problem
+                         until the mask until (of values of body) holds after
+                         an iteration; its Sets of names declared outside it
+                         are the only values seen after it
     Comment(text)
 
 Right-hand sides are expressions in a small language written in Python's
 syntax (parsed by ``ast``, so the order of operations is the one written):
 numbers, names, + - * /, comparisons (which give masks), & | ~ on masks,
-and the calls ``sqrt``, ``fabs``, ``sel(mask, a, b)`` (a where mask holds,
-else b) and the scalar runtime functions of ``LANEWISE``.  Names beginning
+and the calls ``sqrt``, ``fabs``, ``exp``, ``log``, ``sel(mask, a, b)`` (a
+where mask holds, else b) and the scalar runtime functions of ``LANEWISE``.  Names beginning
 with SNM_ and those of ``CONSTANTS`` are constants of the runtime.
 
 One program is printed by each printer (``codegen.printers``) with one walk:
@@ -38,9 +43,9 @@ from dataclasses import dataclass, field
 from functools import lru_cache
 
 #: calls every printer knows
-INTRINSICS = ("sqrt", "fabs", "sel")
+INTRINSICS = ("sqrt", "fabs", "sel", "exp", "log")
 #: scalar runtime functions (bit manipulation), applied lane by lane in vector code
-LANEWISE = ("rcbrt", "pow2_third", "pow2_third_inv")
+LANEWISE = ("rcbrt", "pow2_third", "pow2_third_inv", "pow2_scale", "det_shift", "det_scale")
 #: constants of C's headers that programs may read (besides the SNM_ macros)
 CONSTANTS = ("HUGE_VAL", "DBL_EPSILON")
 
@@ -96,6 +101,13 @@ class Skip:
     cond: str
     body: tuple
     keep: tuple
+
+
+@dataclass(frozen=True)
+class Repeat:
+    count: int
+    body: tuple
+    until: str
 
 
 @dataclass(frozen=True)
@@ -221,6 +233,14 @@ def check(program: Program) -> None:
                     walk(s.body, local)
             elif isinstance(s, Scope):
                 walk(s.body, local)
+            elif isinstance(s, Repeat):
+                inner = walk(s.body, local)
+                missing = names(s.until) - inner
+                if missing:
+                    raise ValueError(f"Repeat until {s.until}: {sorted(missing)} not defined")
+                for t in s.body:
+                    if isinstance(t, (Exit, Out, Skip)):
+                        raise ValueError("Repeat holds no Exit, Out or Skip")
             elif isinstance(s, Skip):
                 missing = names(s.cond) - local
                 if missing:
@@ -254,10 +274,12 @@ def prune(program: Program) -> Program:
                         reads(st.body)
                 elif isinstance(st, Out):
                     read.update(names(st.expr))
-                elif isinstance(st, (Scope, Skip)):
+                elif isinstance(st, (Scope, Skip, Repeat)):
                     reads(st.body)
                     if isinstance(st, Skip):
                         read.update(names(st.cond))
+                    if isinstance(st, Repeat):
+                        read.update(names(st.until))
         reads(body)
 
         def drop(b):
@@ -271,6 +293,8 @@ def prune(program: Program) -> Program:
                     st = Scope(tuple(drop(st.body)))
                 elif isinstance(st, Skip):
                     st = Skip(st.cond, tuple(drop(st.body)), st.keep)
+                elif isinstance(st, Repeat):
+                    st = Repeat(st.count, tuple(drop(st.body)), st.until)
                 out.append(st)
             return out
         new = drop(body)
@@ -282,5 +306,5 @@ def prune(program: Program) -> Program:
 def _flat(body):
     for st in body:
         yield st
-        if isinstance(st, (When, Scope, Skip)):
+        if isinstance(st, (When, Scope, Skip, Repeat)):
             yield from _flat(st.body)

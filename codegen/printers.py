@@ -138,7 +138,16 @@ class CPrinter(_Expr):
             return [f"{ind}{{"] + self.block(s.body, ind + "    ") + [f"{ind}}}"]
         if isinstance(s, ir.Skip):
             return self.skip(s, ind)
+        if isinstance(s, ir.Repeat):
+            return self.repeat(s, ind)
         raise TypeError(s)   # pragma: no cover
+
+    def repeat(self, s, ind):
+        """a for loop that breaks when until holds"""
+        self.loops = getattr(self, "loops", 0) + 1
+        it = f"it{self.loops}"
+        return ([f"{ind}for (int {it} = 0; {it} < {s.count}; ++{it}) {{"] + self.block(s.body, ind + "    ") +
+                [f"{ind}    if ({self.expr(s.until)}) break;", f"{ind}}}"])
 
     def skip(self, s, ind):
         """the kept values declared before the branch, assigned in it"""
@@ -217,6 +226,9 @@ class LanePrinter(CPrinter):
     def skip(self, s, ind):
         return self.block(s.body, ind)
 
+    def repeat(self, s, ind):
+        raise NotImplementedError("Repeat in lane code")
+
     def stmt(self, s, ind) -> list[str]:
         if isinstance(s, ir.Out):
             return []
@@ -242,7 +254,9 @@ class LanePrinter(CPrinter):
 class NumpyPrinter(_Expr):
     """numpy on (B,) arrays: every guard adds its rows to `gone` (the
     framing solves those again by the general code); Outs go into the dict
-    `res`."""
+    `res`.  A Repeat is a Python loop over the rows still iterating (not
+    gone, until not yet true), which ends when none is: its Sets of values
+    declared outside it change those rows only."""
     BIN = _PY_BIN
     CMP = _PY_CMP
     UNARY = 12
@@ -256,13 +270,19 @@ class NumpyPrinter(_Expr):
     def const(self, v):
         return repr(float(v)) if isinstance(v, int) else repr(v)
 
+    def __init__(self, masks=()):
+        super().__init__(masks)
+        self.loop = None      # (the mask of the rows iterating, the names declared outside the loop)
+        self.declared = set()
+        self.loops = 0
+
     def call(self, fn, args):
         if fn == "sel":
             return f"np.where({self.args(args)})"
         if fn == "fabs":
             return f"np.abs({self.args(args)})"
-        if fn == "sqrt":
-            return f"np.sqrt({self.args(args)})"
+        if fn in ("sqrt", "exp", "log"):
+            return f"np.{fn}({self.args(args)})"
         return f"_{fn}({self.args(args)})"
 
     def block(self, body, indent="    ") -> list[str]:
@@ -271,13 +291,33 @@ class NumpyPrinter(_Expr):
             lines += self.stmt(s, indent)
         return lines
 
+    def _masked(self, name, value, cond=None):
+        """the Set of name to value where cond holds and the row iterates"""
+        conds = ([cond] if cond else []) + ([self.loop[0]] if self.loop and name in self.loop[1] else [])
+        if not conds:
+            return f"{name} = {value}"
+        mask = self.expr(conds[0]) if len(conds) == 1 else self.expr(f"({conds[0]}) & {conds[1]}")
+        return f"{name} = np.where({mask}, {value}, {name})"
+
     def stmt(self, s, ind) -> list[str]:
         if isinstance(s, ir.Comment):
             return [f"{ind}# {s.text}"]
         if isinstance(s, ir.Decl):
+            self.declared |= set(s.names)
             return []
-        if isinstance(s, (ir.Let, ir.Set)):
+        if isinstance(s, ir.Let):
             return [f"{ind}{s.name} = {self.expr(s.expr)}"]
+        if isinstance(s, ir.Set):
+            return [f"{ind}{self._masked(s.name, self.expr(s.expr))}"]
+        if isinstance(s, ir.Repeat):
+            self.loops += 1
+            act = f"act{self.loops}"
+            outer, self.loop = self.loop, (act, set(self.declared))
+            body = self.block(s.body, ind + "    ")
+            self.loop = outer
+            return [f"{ind}{act} = ~gone", f"{ind}for _ in range({s.count}):"] + body + \
+                [f"{ind}    {act} = {act} & ~({self.expr(s.until)})", f"{ind}    if not {act}.any():",
+                 f"{ind}        break"]
         if isinstance(s, ir.Out):
             return [f"{ind}res[{s.field!r}] = {self.expr(s.expr)}"]
         if isinstance(s, ir.Exit):
@@ -286,7 +326,7 @@ class NumpyPrinter(_Expr):
             body = []
             for t in s.body:
                 if isinstance(t, ir.Set):
-                    body.append(f"{ind}    {t.name} = np.where({self.expr(s.cond)}, {self.expr(t.expr)}, {t.name})")
+                    body.append(f"{ind}    {self._masked(t.name, self.expr(t.expr), s.cond)}")
                 else:
                     body += self.stmt(t, ind + "    ")
             return [f"{ind}if np.any({self.expr(s.cond)}):"] + body

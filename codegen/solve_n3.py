@@ -22,8 +22,9 @@ from __future__ import annotations
 import re
 
 from . import fits
-from .ir import Comment, Decl, Exit, Let, Out, Program, Set, Skip, When
-from .sympy_blocks import motion_pairs, scalar_pairs, statements
+from .candidates import candidate, keep
+from .ir import Comment, Decl, Exit, Let, Out, Program, Set, When
+from .sympy_blocks import scalar_pairs, statements
 
 N, M = 3, 4
 
@@ -260,79 +261,16 @@ def decide():
           Exit("(fabs(sc2 - 1.0) <= tol_kappa) | (fabs(sc3 - 1.0) <= tol_kappa)", "resume"),
           Comment("case VI (49), (50)"),
           Let("w1", "sqrt(sel(sc4 > 0.0, sc4, 0.0))"),
-          Let("w2", "sqrt(sel(sc5 > 0.0, sc5, 0.0))"),
-          Comment("candidates 0 = (w1, w2) and 1 = (w1, -w2); 3, 2 their negatives (-u, -p, the same U): "
-                  "the sign of p^T x_0 keeps one of each pair")]
-    for k, wb in ((0, "w2"), (1, "-w2")):
-        b += [Let(f"pa{k}", "sc6 * w1"), Let(f"pb{k}", f"sc7 * {wb}"),
-              Let(f"kv{k}", _sum(f"(W{r * N} * pa{k} + W{r * N + 2} * pb{k}) * {X(0, r)}" for r in range(N)))]
-    b += [Exit("(kv0 == 0.0) | (kv1 == 0.0)", "resume"),
-          Comment("kept, in order: kv0 > 0: 0 and (kv1 > 0 ? 1 : 2); else (kv1 > 0 ? 1 : 2) and 3"),
-          Let("m0", "kv0 > 0.0"), Let("m1", "kv1 > 0.0"),
-          Let("ua0", "sel(m0 | m1, w1, -w1)"), Let("ub0", "sel(m0 | ~m1, w2, -w2)"),
-          Let("ua1", "sel(m0 & m1, w1, -w1)"), Let("ub1", "sel(m0 & ~m1, w2, -w2)")]
-    for j in range(2):
-        b += [Let(f"qa{j}", f"sc6 * ua{j}"), Let(f"qb{j}", f"sc7 * ub{j}")]
-        b.append(Comment(f"(31), (51), (37): candidate {j}: p = V^T (g1 w1, 0, g2 w2), u = V^T (w1, 0, w2)"))
-        for r in range(N):
-            b += [Let(f"u{j}_{r}", f"W{r * N} * ua{j} + W{r * N + 2} * ub{j}"),
-                  Let(f"p{j}_{r}", f"W{r * N} * qa{j} + W{r * N + 2} * qb{j}")]
+          Let("w2", "sqrt(sel(sc5 > 0.0, sc5, 0.0))")]
+    b += keep(N, lambda r, c: f"W{r * N + c}", X, "resume")
     return b
-
-
-def candidate(j):
-    """solve_candidate j: (40), (37) and every condition of (1); acc{j} its mask."""
-    p = lambda r: f"p{j}_{r}"
-    b = [Comment(f"candidate {j}: (40) p^T x_i > tol |p| |x_i|, (37), every condition of (1)"),
-         Let(f"dt2_{j}", f"SNM_TOL_DEPTH * SNM_TOL_DEPTH * ({_sum(f'{p(r)} * {p(r)}' for r in range(N))})")]
-    for i in range(M):
-        b.append(Let(f"px{j}_{i}", _sum(f"{p(r)} * {X(i, r)}" for r in range(N))))
-    b += [Decl((f"ok{j}", ), "mask"),
-          Set(f"ok{j}", " & ".join(f"(px{j}_{i} * fabs(px{j}_{i}) > dt2_{j} * na{i})" for i in range(M))),
-          Decl((f"ww{j}",))]
-    head, b = b, []
-    names = {f"L[{k}]": f"L_{k}" for k in range(N * N)}
-    names.update({f"u[{r}]": f"u{j}_{r}" for r in range(N)})
-    names.update({f"p[{r}]": p(r) for r in range(N)})
-    names.update({"lam": "sc0", "lamn_eps": "sc1"})
-    names.update({f"U[{k}]": f"U{j}_{k}" for k in range(N * N)})
-    names.update({f"t[{r}]": f"t{j}_{r}" for r in range(N)})
-    b += statements(motion_pairs(N), names, f"mo{j}_")
-    U = lambda r, c: f"U{j}_{r * N + c}"
-    t = lambda r: f"t{j}_{r}"
-    b += [Decl((f"res2_{j}",)), Set(f"res2_{j}", "0.0")]
-    for i in range(M):
-        x = [X(i, r) for r in range(N)]
-        y = [X(i, r, "Y") for r in range(N)]
-        pre = f"c{j}_{i}_"
-        body = [Let(f"a{j}_{i}", f"1.0 / px{j}_{i}")]
-        body += [Let(f"{pre}q{r}", f"{t(r)} + a{j}_{i} * ({_sum(f'{U(r, c)} * {x[c]}' for c in range(N))})")
-                 for r in range(N)]
-        body.append(Let(f"b{j}_{i}", f"({_sum(f'{y[r]} * {pre}q{r}' for r in range(N))}) * inb{i}"))
-        body += [Let(f"{pre}e{r}", f"{pre}q{r} - b{j}_{i} * {y[r]}") for r in range(N)]
-        body += [Let(f"{pre}ee", _sum(f"{pre}e{r} * {pre}e{r}" for r in range(N))),
-                 Let(f"{pre}sz", _sum(f"{pre}q{r} * {pre}q{r}" for r in range(N))),
-                 Let(f"{pre}rr", f"{pre}ee / sel({pre}sz > 1.0, {pre}sz, 1.0)"),
-                 Set(f"ok{j}", f"ok{j} & (b{j}_{i} > 0.0) & ({pre}rr <= tol_res * tol_res)"),
-                 Set(f"res2_{j}", f"sel({pre}rr > res2_{j}, {pre}rr, res2_{j})")]
-        b += body
-    b.append(Comment("U^T U = I"))
-    b.append(Set(f"ww{j}", f"sqrt(res2_{j})"))
-    for k, (r, c) in enumerate(((0, 0), (0, 1), (0, 2), (1, 1), (1, 2), (2, 2))):
-        e = _sum(f"{U(q, r)} * {U(q, c)}" for q in range(N)) + (" - 1.0" if r == c else "")
-        b += [Let(f"g{j}_{k}", f"fabs({e})"),
-              Set(f"ok{j}", f"ok{j} & (g{j}_{k} <= tol_res)"),
-              Set(f"ww{j}", f"sel(g{j}_{k} > ww{j}, g{j}_{k}, ww{j})")]
-    keep = [f"U{j}_{k}" for k in range(N * N)] + [f"t{j}_{r}" for r in range(N)] + \
-        [f"a{j}_{i}" for i in range(M)] + [f"b{j}_{i}" for i in range(M)]
-    return head + [Comment("(37) and (1) only for a candidate that passed (40)"), Skip(f"ok{j}", tuple(b), tuple(keep))]
 
 
 def program() -> Program:
     """The n = 3 common path (see the module's docstring)."""
     inputs = {f"X{k}": ("x", k) for k in range(N * M)}
     inputs.update({f"Y{k}": ("y", k) for k in range(N * M)})
-    body = front() + start() + oneshot() + decide() + candidate(0) + candidate(1)
+    body = front() + start() + oneshot() + decide() + candidate(0, N, X) + candidate(1, N, X)
     sols = [{"accept": f"ok{j}",
              "U": [f"U{j}_{k}" for k in range(N * N)], "t": [f"t{j}_{r}" for r in range(N)],
              "p": [f"p{j}_{r}" for r in range(N)], "alpha": [f"a{j}_{i}" for i in range(M)],

@@ -11,8 +11,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from snmotion.codegen import ir, printers, solve_n3
-from snmotion.codegen.ir import Decl, Exit, Let, Out, Program, Set, Skip, When
+from snmotion.codegen import ir, printers, solve_general, solve_n3
+from snmotion.codegen.ir import Decl, Exit, Let, Out, Program, Repeat, Set, Skip, When
 
 ROOT = Path(__file__).resolve().parent.parent
 
@@ -145,7 +145,17 @@ def _eval(t, env):
         return math.sqrt(args[0]) if args[0] >= 0.0 else math.nan
     if f == "fabs":
         return abs(args[0])
+    if f in ("exp", "log"):   # numpy's (the printed code's), which need not be libm's to the last bit
+        with np.errstate(all="ignore"):
+            return float(getattr(np, f)(np.array([args[0]]))[0])
+    n = env["__n__"]
     e = math.frexp(args[0])[1] - 1
+    if f == "pow2_scale":
+        return math.ldexp(1.0, -(e + 1))
+    if f in ("det_shift", "det_scale"):
+        k = e // n
+        return math.ldexp(1.0, -k) if f == "det_shift" else \
+            float(np.power(math.ldexp(abs(args[0]), -n * k), -1.0 / n))
     k = e // 3
     return {"rcbrt": 1.0 / float(np.cbrt(args[0])), "pow2_third": math.ldexp(1.0, -k),
             "pow2_third_inv": math.ldexp(1.0, k)}[f]
@@ -168,17 +178,26 @@ def interpret(prog, env):
             elif isinstance(s, When) and _eval(ir.parse(s.cond), env):
                 if run(s.body):
                     return "impossible"
-            elif isinstance(s, Skip) and _eval(ir.parse(s.cond), env):
-                if run(s.body):
-                    return "impossible"
+            elif isinstance(s, Skip):
+                if _eval(ir.parse(s.cond), env):
+                    if run(s.body):
+                        return "impossible"
+                else:   # kept values are read only where cond holds: NaN elsewhere must not matter
+                    env.update({k: math.nan for k in s.keep})
+            elif isinstance(s, Repeat):
+                for _ in range(s.count):
+                    if run(s.body):
+                        return "impossible"
+                    if _eval(ir.parse(s.until), env):
+                        break
             elif isinstance(s, Out):
                 outs[s.field] = _eval(ir.parse(s.expr), env)
         return None
     return run(prog.body), outs, env
 
 
-def _numpy_module():
-    spec = importlib.util.spec_from_file_location("snm_n3_ir_test", ROOT / "generated" / "python" / "snm_n3.py")
+def _numpy_module(n=3):
+    spec = importlib.util.spec_from_file_location(f"snm_n{n}_ir_test", ROOT / "generated" / "python" / f"snm_n{n}.py")
     mod = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(mod)
     return mod
@@ -190,29 +209,33 @@ def test_tolerances_of_the_interpreter_are_the_generated_ones():
         assert getattr(mod, k) == _CONST["SNM_" + k]
 
 
-def test_numpy_common_path_is_the_program():
+@pytest.mark.parametrize("n", [3, 4, 6])
+def test_numpy_common_path_is_the_program(n):
     """Every value the numpy printer's _common gives is the interpreter's, bit
-    for bit, and its rows that leave are the interpreter's exits."""
+    for bit, and its rows that leave are the interpreter's exits (the
+    programs of codegen.solve_n3 and, for n >= 4, codegen.solve_general)."""
     from snmotion.verify import instances
     from snmotion.verify.linalg import to_floats
-    prog = ir.prune(solve_n3.program())
+    prog = ir.prune(solve_n3.program() if n == 3 else solve_general.program(n))
     rng = np.random.default_rng(5)
     xs, ys = [], []
-    for kind in ("generic", "eps_minus", "small_translation", "case_I", "near_normal", "pure_rotation"):
-        for s in range(6):
-            inst = instances.make(3, kind, s, digits=25)
+    kinds = ("generic", "eps_minus", "small_translation", "case_I", "near_normal", "pure_rotation")
+    for kind in kinds:
+        for s in range(6 if n == 3 else 3):
+            inst = instances.make(n, kind, s, digits=25)
             xs.append(np.array(to_floats(inst.x)))
             ys.append(np.array(to_floats(inst.y)))
-    for _ in range(12):
-        xs.append(rng.standard_normal((3, 4)))
-        ys.append(rng.standard_normal((3, 4)))
+    for _ in range(12 if n == 3 else 4):
+        xs.append(rng.standard_normal((n, n + 1)))
+        ys.append(rng.standard_normal((n, n + 1)))
     x, y = np.array(xs), np.array(ys)
-    mod = _numpy_module()
+    mod = _numpy_module(n)
     with np.errstate(all="ignore"):
         gone, res, sols = mod._common(x, y)
     labels = []
     for b in range(len(x)):
         env = {name: float((x if arr == "x" else y)[b].reshape(-1)[k]) for name, (arr, k) in prog.inputs.items()}
+        env["__n__"] = n
         label, outs, env = interpret(prog, env)
         labels.append(label)
         assert bool(gone[b]) == (label is not None), (b, label)
@@ -227,7 +250,7 @@ def test_numpy_common_path_is_the_program():
                     assert list(fields[f][b]) == [env[v] for v in sol[f]], (b, f)
                 assert fields["residual"][b] == env[sol["residual"]]
     # both kinds of rows are exercised
-    assert labels.count(None) >= 10 and len(set(labels)) >= 3
+    assert labels.count(None) >= (10 if n == 3 else 5) and len(set(labels)) >= (3 if n == 3 else 2)
 
 
 @pytest.mark.parametrize("n", [3, 4])

@@ -456,6 +456,14 @@ static double times_pow2(double v, int e)
     return e >= -1022 && e <= 1023 ? v * pow2i(e) : ldexp(v, e);
 }
 
+/* 2^-e for mx = f 2^e, f in [1/2, 1), mx normal and below 2^1022 (2^-e normal too) */
+static double pow2_scale(double mx)
+{
+    uint64_t b;
+    memcpy(&b, &mx, sizeof b);
+    return pow2i(1022 - (int)(b >> 52));
+}
+
 /* w scaled exactly by 2^-e to a largest entry in [1/2, 1); returns e (0 for a
  * zero vector, which stays zero) */
 static int scale_point(double w[N])
@@ -466,7 +474,7 @@ static int scale_point(double w[N])
     for (r = 0; r < N; ++r) mx = fabs(w[r]) > mx ? fabs(w[r]) : mx;
     memcpy(&b, &mx, sizeof b);
     if ((b >> 52) >= 1 && (b >> 52) <= 2044) {   /* normal, 2^-e too: one multiplication */
-        const double f = pow2i(1022 - (int)(b >> 52));
+        const double f = pow2_scale(mx);
         e = (int)(b >> 52) - 1022;
         for (r = 0; r < N; ++r) w[r] *= f;
     } else if (mx > 0.0 && mx < HUGE_VAL) {   /* subnormal or near overflow; a zero vector stays zero */
@@ -1768,7 +1776,7 @@ int snm_solve_n3(const double x[12], const double y[12], snm_result_n3 *out)
     double xs[N * M], ys[N * M];
     int ex[M], ey[M], k, i, rv;
     if (!x || !y || !out) return SNM_NULL_ARGUMENT;
-    rv = solve_core(x, y, out);
+    rv = solve_core(x, y, out);   /* the common path, then the general code from its values */
     if (rv != SNM_RESCALE) return rv;
     if (!rescale(x, xs, ex) || !rescale(y, ys, ey)) {   /* a zero column */
         memset(out, 0, sizeof *out);

@@ -337,8 +337,8 @@ def _in_chunks(x, y):
     return {key: np.concatenate([p[key] for p in parts]) for key in parts[0]}
 
 
-FAST_LO, FAST_HI, ORTH, H_REFINE = 8.673617379884035e-19, 1.152921504606847e+18, 1e-14, 0.01
 DBL_EPSILON = np.finfo(float).eps
+FAST_LO, FAST_HI, ORTH, H_REFINE = 8.673617379884035e-19, 1.152921504606847e+18, 1e-14, 0.01
 
 
 def _third_exponent(a):
@@ -359,10 +359,10 @@ def _rcbrt(a):
 
 
 def _common(x, y):
-    """The common path of n = 3 (the statements of the C solve_core,
-    codegen/solve_n3.py) on every row: returns gone (the rows that left it,
-    for the general code), the result fields and the two candidates
-    (acceptance, solution fields) of the others."""
+    """The common path (the statements of the C solve_core, codegen/solve_n3.py)
+    on every row: returns gone (the rows that left it, for the general code),
+    the result fields and the two candidates (acceptance, solution fields) of
+    the others."""
     B = x.shape[0]
     X0 = x[:, 0, 0]
     X1 = x[:, 0, 1]

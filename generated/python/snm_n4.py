@@ -323,7 +323,23 @@ def solve(x, y):
         x, y = x[None], y[None]
     if x.ndim != 3 or x.shape[1:] != (N, M) or y.shape != x.shape:
         raise ValueError(f"x and y must both have shape (batch, {N}, {M}); got {x.shape} and {y.shape}")
-    return _in_chunks(x, y)
+    # the common path for the rows, _CHUNK at a time (so that its values stay in
+    # cache); the rows that leave it are solved by _solve
+    B = x.shape[0]
+    if B == 0:
+        return _solve(x, y)
+    parts, gone = [], np.zeros(B, dtype=bool)
+    with np.errstate(all="ignore"):
+        for k in range(0, B, _CHUNK):
+            g, res, sols = _common(x[k:k + _CHUNK], y[k:k + _CHUNK])
+            parts.append(_common_result(len(g), res, sols))
+            gone[k:k + len(g)] = g
+    out = parts[0] if len(parts) == 1 else {key: np.concatenate([p[key] for p in parts]) for key in parts[0]}
+    if gone.any():
+        rest = _in_chunks(x[gone], y[gone])
+        for key, arr in out.items():
+            arr[gone] = rest[key]
+    return out
 
 
 _CHUNK = 8192   # rows at a time: the values stay in cache (1.5 to 3x faster than 1e5 rows at once)
@@ -335,6 +351,1519 @@ def _in_chunks(x, y):
         return _solve(x, y)
     parts = [_solve(x[k:k + _CHUNK], y[k:k + _CHUNK]) for k in range(0, x.shape[0], _CHUNK)]
     return {key: np.concatenate([p[key] for p in parts]) for key in parts[0]}
+
+
+DBL_EPSILON = np.finfo(float).eps
+
+
+def _pow2_scale(mx):
+    """2^-e for mx = f 2^e, f in [1/2, 1): a largest entry mx scaled to [1/2, 1)."""
+    return np.ldexp(1.0, -np.frexp(mx)[1])
+
+
+def _det_k(det):
+    """k = floor(log2 |det| / n)."""
+    return np.floor_divide(np.frexp(det)[1] - 1, N)
+
+
+def _det_shift(det):
+    return np.ldexp(1.0, -_det_k(det))
+
+
+def _det_scale(det):
+    """|det 2^-k|^(-1/n) for L0 = L 2^-k."""
+    return np.power(np.ldexp(np.abs(det), -N * _det_k(det)), -1.0 / N)
+
+
+def _common(x, y):
+    """The common path (the statements of the C solve_common, codegen/solve_general.py)
+    on every row: returns gone (the rows that left it, for the general code),
+    the result fields and the two candidates (acceptance, solution fields) of
+    the others."""
+    B = x.shape[0]
+    X0 = x[:, 0, 0]
+    X1 = x[:, 0, 1]
+    X2 = x[:, 0, 2]
+    X3 = x[:, 0, 3]
+    X4 = x[:, 0, 4]
+    X5 = x[:, 1, 0]
+    X6 = x[:, 1, 1]
+    X7 = x[:, 1, 2]
+    X8 = x[:, 1, 3]
+    X9 = x[:, 1, 4]
+    X10 = x[:, 2, 0]
+    X11 = x[:, 2, 1]
+    X12 = x[:, 2, 2]
+    X13 = x[:, 2, 3]
+    X14 = x[:, 2, 4]
+    X15 = x[:, 3, 0]
+    X16 = x[:, 3, 1]
+    X17 = x[:, 3, 2]
+    X18 = x[:, 3, 3]
+    X19 = x[:, 3, 4]
+    Y0 = y[:, 0, 0]
+    Y1 = y[:, 0, 1]
+    Y2 = y[:, 0, 2]
+    Y3 = y[:, 0, 3]
+    Y4 = y[:, 0, 4]
+    Y5 = y[:, 1, 0]
+    Y6 = y[:, 1, 1]
+    Y7 = y[:, 1, 2]
+    Y8 = y[:, 1, 3]
+    Y9 = y[:, 1, 4]
+    Y10 = y[:, 2, 0]
+    Y11 = y[:, 2, 1]
+    Y12 = y[:, 2, 2]
+    Y13 = y[:, 2, 3]
+    Y14 = y[:, 2, 4]
+    Y15 = y[:, 3, 0]
+    Y16 = y[:, 3, 1]
+    Y17 = y[:, 3, 2]
+    Y18 = y[:, 3, 3]
+    Y19 = y[:, 3, 4]
+    gone = np.zeros(B, dtype=bool)
+    res = {}
+    # every entry finite (x * 0 is 0 exactly then)
+    fin = X0 * 0.0 + X1 * 0.0 + X2 * 0.0 + X3 * 0.0 + X4 * 0.0 + X5 * 0.0 + X6 * 0.0 + X7 * 0.0 + X8 * 0.0 + X9 * 0.0 + X10 * 0.0 + X11 * 0.0 + X12 * 0.0 + X13 * 0.0 + X14 * 0.0 + X15 * 0.0 + X16 * 0.0 + X17 * 0.0 + X18 * 0.0 + X19 * 0.0 + Y0 * 0.0 + Y1 * 0.0 + Y2 * 0.0 + Y3 * 0.0 + Y4 * 0.0 + Y5 * 0.0 + Y6 * 0.0 + Y7 * 0.0 + Y8 * 0.0 + Y9 * 0.0 + Y10 * 0.0 + Y11 * 0.0 + Y12 * 0.0 + Y13 * 0.0 + Y14 * 0.0 + Y15 * 0.0 + Y16 * 0.0 + Y17 * 0.0 + Y18 * 0.0 + Y19 * 0.0
+    gone |= ~(fin == 0.0)
+    # each column scaled exactly by 2^-e to a largest entry in [1/2, 1) (scale_point)
+    mxx0_0 = np.where(np.abs(X0) > 0.0, np.abs(X0), 0.0)
+    mxx0_1 = np.where(np.abs(X5) > mxx0_0, np.abs(X5), mxx0_0)
+    mxx0_2 = np.where(np.abs(X10) > mxx0_1, np.abs(X10), mxx0_1)
+    mxx0_3 = np.where(np.abs(X15) > mxx0_2, np.abs(X15), mxx0_2)
+    gone |= ~(mxx0_3 >= 2.2250738585072014e-308) | ~(mxx0_3 < 4.49423283715579e+307)
+    fx0 = _pow2_scale(mxx0_3)
+    xs0 = X0 * fx0
+    xs5 = X5 * fx0
+    xs10 = X10 * fx0
+    xs15 = X15 * fx0
+    mxx1_0 = np.where(np.abs(X1) > 0.0, np.abs(X1), 0.0)
+    mxx1_1 = np.where(np.abs(X6) > mxx1_0, np.abs(X6), mxx1_0)
+    mxx1_2 = np.where(np.abs(X11) > mxx1_1, np.abs(X11), mxx1_1)
+    mxx1_3 = np.where(np.abs(X16) > mxx1_2, np.abs(X16), mxx1_2)
+    gone |= ~(mxx1_3 >= 2.2250738585072014e-308) | ~(mxx1_3 < 4.49423283715579e+307)
+    fx1 = _pow2_scale(mxx1_3)
+    xs1 = X1 * fx1
+    xs6 = X6 * fx1
+    xs11 = X11 * fx1
+    xs16 = X16 * fx1
+    mxx2_0 = np.where(np.abs(X2) > 0.0, np.abs(X2), 0.0)
+    mxx2_1 = np.where(np.abs(X7) > mxx2_0, np.abs(X7), mxx2_0)
+    mxx2_2 = np.where(np.abs(X12) > mxx2_1, np.abs(X12), mxx2_1)
+    mxx2_3 = np.where(np.abs(X17) > mxx2_2, np.abs(X17), mxx2_2)
+    gone |= ~(mxx2_3 >= 2.2250738585072014e-308) | ~(mxx2_3 < 4.49423283715579e+307)
+    fx2 = _pow2_scale(mxx2_3)
+    xs2 = X2 * fx2
+    xs7 = X7 * fx2
+    xs12 = X12 * fx2
+    xs17 = X17 * fx2
+    mxx3_0 = np.where(np.abs(X3) > 0.0, np.abs(X3), 0.0)
+    mxx3_1 = np.where(np.abs(X8) > mxx3_0, np.abs(X8), mxx3_0)
+    mxx3_2 = np.where(np.abs(X13) > mxx3_1, np.abs(X13), mxx3_1)
+    mxx3_3 = np.where(np.abs(X18) > mxx3_2, np.abs(X18), mxx3_2)
+    gone |= ~(mxx3_3 >= 2.2250738585072014e-308) | ~(mxx3_3 < 4.49423283715579e+307)
+    fx3 = _pow2_scale(mxx3_3)
+    xs3 = X3 * fx3
+    xs8 = X8 * fx3
+    xs13 = X13 * fx3
+    xs18 = X18 * fx3
+    mxx4_0 = np.where(np.abs(X4) > 0.0, np.abs(X4), 0.0)
+    mxx4_1 = np.where(np.abs(X9) > mxx4_0, np.abs(X9), mxx4_0)
+    mxx4_2 = np.where(np.abs(X14) > mxx4_1, np.abs(X14), mxx4_1)
+    mxx4_3 = np.where(np.abs(X19) > mxx4_2, np.abs(X19), mxx4_2)
+    gone |= ~(mxx4_3 >= 2.2250738585072014e-308) | ~(mxx4_3 < 4.49423283715579e+307)
+    fx4 = _pow2_scale(mxx4_3)
+    xs4 = X4 * fx4
+    xs9 = X9 * fx4
+    xs14 = X14 * fx4
+    xs19 = X19 * fx4
+    mxy0_0 = np.where(np.abs(Y0) > 0.0, np.abs(Y0), 0.0)
+    mxy0_1 = np.where(np.abs(Y5) > mxy0_0, np.abs(Y5), mxy0_0)
+    mxy0_2 = np.where(np.abs(Y10) > mxy0_1, np.abs(Y10), mxy0_1)
+    mxy0_3 = np.where(np.abs(Y15) > mxy0_2, np.abs(Y15), mxy0_2)
+    gone |= ~(mxy0_3 >= 2.2250738585072014e-308) | ~(mxy0_3 < 4.49423283715579e+307)
+    fy0 = _pow2_scale(mxy0_3)
+    ys0 = Y0 * fy0
+    ys5 = Y5 * fy0
+    ys10 = Y10 * fy0
+    ys15 = Y15 * fy0
+    mxy1_0 = np.where(np.abs(Y1) > 0.0, np.abs(Y1), 0.0)
+    mxy1_1 = np.where(np.abs(Y6) > mxy1_0, np.abs(Y6), mxy1_0)
+    mxy1_2 = np.where(np.abs(Y11) > mxy1_1, np.abs(Y11), mxy1_1)
+    mxy1_3 = np.where(np.abs(Y16) > mxy1_2, np.abs(Y16), mxy1_2)
+    gone |= ~(mxy1_3 >= 2.2250738585072014e-308) | ~(mxy1_3 < 4.49423283715579e+307)
+    fy1 = _pow2_scale(mxy1_3)
+    ys1 = Y1 * fy1
+    ys6 = Y6 * fy1
+    ys11 = Y11 * fy1
+    ys16 = Y16 * fy1
+    mxy2_0 = np.where(np.abs(Y2) > 0.0, np.abs(Y2), 0.0)
+    mxy2_1 = np.where(np.abs(Y7) > mxy2_0, np.abs(Y7), mxy2_0)
+    mxy2_2 = np.where(np.abs(Y12) > mxy2_1, np.abs(Y12), mxy2_1)
+    mxy2_3 = np.where(np.abs(Y17) > mxy2_2, np.abs(Y17), mxy2_2)
+    gone |= ~(mxy2_3 >= 2.2250738585072014e-308) | ~(mxy2_3 < 4.49423283715579e+307)
+    fy2 = _pow2_scale(mxy2_3)
+    ys2 = Y2 * fy2
+    ys7 = Y7 * fy2
+    ys12 = Y12 * fy2
+    ys17 = Y17 * fy2
+    mxy3_0 = np.where(np.abs(Y3) > 0.0, np.abs(Y3), 0.0)
+    mxy3_1 = np.where(np.abs(Y8) > mxy3_0, np.abs(Y8), mxy3_0)
+    mxy3_2 = np.where(np.abs(Y13) > mxy3_1, np.abs(Y13), mxy3_1)
+    mxy3_3 = np.where(np.abs(Y18) > mxy3_2, np.abs(Y18), mxy3_2)
+    gone |= ~(mxy3_3 >= 2.2250738585072014e-308) | ~(mxy3_3 < 4.49423283715579e+307)
+    fy3 = _pow2_scale(mxy3_3)
+    ys3 = Y3 * fy3
+    ys8 = Y8 * fy3
+    ys13 = Y13 * fy3
+    ys18 = Y18 * fy3
+    mxy4_0 = np.where(np.abs(Y4) > 0.0, np.abs(Y4), 0.0)
+    mxy4_1 = np.where(np.abs(Y9) > mxy4_0, np.abs(Y9), mxy4_0)
+    mxy4_2 = np.where(np.abs(Y14) > mxy4_1, np.abs(Y14), mxy4_1)
+    mxy4_3 = np.where(np.abs(Y19) > mxy4_2, np.abs(Y19), mxy4_2)
+    gone |= ~(mxy4_3 >= 2.2250738585072014e-308) | ~(mxy4_3 < 4.49423283715579e+307)
+    fy4 = _pow2_scale(mxy4_3)
+    ys4 = Y4 * fy4
+    ys9 = Y9 * fy4
+    ys14 = Y14 * fy4
+    ys19 = Y19 * fy4
+    # |x_i|^2, |y_i|^2 (in [1/4, n)), |x_i|, |y_i|
+    na0 = xs0 * xs0 + xs5 * xs5 + xs10 * xs10 + xs15 * xs15
+    nb0 = ys0 * ys0 + ys5 * ys5 + ys10 * ys10 + ys15 * ys15
+    na1 = xs1 * xs1 + xs6 * xs6 + xs11 * xs11 + xs16 * xs16
+    nb1 = ys1 * ys1 + ys6 * ys6 + ys11 * ys11 + ys16 * ys16
+    na2 = xs2 * xs2 + xs7 * xs7 + xs12 * xs12 + xs17 * xs17
+    nb2 = ys2 * ys2 + ys7 * ys7 + ys12 * ys12 + ys17 * ys17
+    na3 = xs3 * xs3 + xs8 * xs8 + xs13 * xs13 + xs18 * xs18
+    nb3 = ys3 * ys3 + ys8 * ys8 + ys13 * ys13 + ys18 * ys18
+    na4 = xs4 * xs4 + xs9 * xs9 + xs14 * xs14 + xs19 * xs19
+    nb4 = ys4 * ys4 + ys9 * ys9 + ys14 * ys14 + ys19 * ys19
+    nx0 = np.sqrt(na0)
+    ny0 = np.sqrt(nb0)
+    inb0 = 1.0 / nb0
+    nx1 = np.sqrt(na1)
+    ny1 = np.sqrt(nb1)
+    inb1 = 1.0 / nb1
+    nx2 = np.sqrt(na2)
+    ny2 = np.sqrt(nb2)
+    inb2 = 1.0 / nb2
+    nx3 = np.sqrt(na3)
+    ny3 = np.sqrt(nb3)
+    inb3 = 1.0 / nb3
+    nx4 = np.sqrt(na4)
+    ny4 = np.sqrt(nb4)
+    inb4 = 1.0 / nb4
+    # (1), (4): the minors from x_{n+1} = X c, y_{n+1} = Y d (Cramer: det X_j^ = (-1)^(n-1-j) c_j det X for j < n, det X_(n+1)^ = det X)
+    lxk0_f0 = np.abs(xs0)
+    lxk0_f1 = np.abs(xs5)
+    lxk0_f2 = np.abs(xs10)
+    lxk0_f3 = np.abs(xs15)
+    lxk0_best = lxk0_f0
+    lxk0_t1 = lxk0_f1 > lxk0_best
+    lxk0_best = np.where(lxk0_t1, lxk0_f1, lxk0_best)
+    lxk0_t2 = lxk0_f2 > lxk0_best
+    lxk0_best = np.where(lxk0_t2, lxk0_f2, lxk0_best)
+    lxk0_t3 = lxk0_f3 > lxk0_best
+    lxk0_best = np.where(lxk0_t3, lxk0_f3, lxk0_best)
+    lxk0_c0 = ~lxk0_t1 & ~lxk0_t2 & ~lxk0_t3
+    lxk0_c1 = lxk0_t1 & ~lxk0_t2 & ~lxk0_t3
+    lxk0_c2 = lxk0_t2 & ~lxk0_t3
+    lxk0_c3 = lxk0_t3
+    lxk0_a0_0 = np.where(lxk0_c1, xs5, np.where(lxk0_c2, xs10, np.where(lxk0_c3, xs15, xs0)))
+    lxk0_a1_0 = np.where(lxk0_c1, xs0, xs5)
+    lxk0_a2_0 = np.where(lxk0_c2, xs0, xs10)
+    lxk0_a3_0 = np.where(lxk0_c3, xs0, xs15)
+    lxk0_a0_1 = np.where(lxk0_c1, xs6, np.where(lxk0_c2, xs11, np.where(lxk0_c3, xs16, xs1)))
+    lxk0_a1_1 = np.where(lxk0_c1, xs1, xs6)
+    lxk0_a2_1 = np.where(lxk0_c2, xs1, xs11)
+    lxk0_a3_1 = np.where(lxk0_c3, xs1, xs16)
+    lxk0_a0_2 = np.where(lxk0_c1, xs7, np.where(lxk0_c2, xs12, np.where(lxk0_c3, xs17, xs2)))
+    lxk0_a1_2 = np.where(lxk0_c1, xs2, xs7)
+    lxk0_a2_2 = np.where(lxk0_c2, xs2, xs12)
+    lxk0_a3_2 = np.where(lxk0_c3, xs2, xs17)
+    lxk0_a0_3 = np.where(lxk0_c1, xs8, np.where(lxk0_c2, xs13, np.where(lxk0_c3, xs18, xs3)))
+    lxk0_a1_3 = np.where(lxk0_c1, xs3, xs8)
+    lxk0_a2_3 = np.where(lxk0_c2, xs3, xs13)
+    lxk0_a3_3 = np.where(lxk0_c3, xs3, xs18)
+    lxk0_b0_0 = np.where(lxk0_c1, xs9, np.where(lxk0_c2, xs14, np.where(lxk0_c3, xs19, xs4)))
+    lxk0_b1_0 = np.where(lxk0_c1, xs4, xs9)
+    lxk0_b2_0 = np.where(lxk0_c2, xs4, xs14)
+    lxk0_b3_0 = np.where(lxk0_c3, xs4, xs19)
+    lxk0_m1 = lxk0_a1_0 / lxk0_a0_0
+    lxk0_e1_1 = lxk0_a1_1 - lxk0_m1 * lxk0_a0_1
+    lxk0_e1_2 = lxk0_a1_2 - lxk0_m1 * lxk0_a0_2
+    lxk0_e1_3 = lxk0_a1_3 - lxk0_m1 * lxk0_a0_3
+    lxk0_g1_0 = lxk0_b1_0 - lxk0_m1 * lxk0_b0_0
+    lxk0_m2 = lxk0_a2_0 / lxk0_a0_0
+    lxk0_e2_1 = lxk0_a2_1 - lxk0_m2 * lxk0_a0_1
+    lxk0_e2_2 = lxk0_a2_2 - lxk0_m2 * lxk0_a0_2
+    lxk0_e2_3 = lxk0_a2_3 - lxk0_m2 * lxk0_a0_3
+    lxk0_g2_0 = lxk0_b2_0 - lxk0_m2 * lxk0_b0_0
+    lxk0_m3 = lxk0_a3_0 / lxk0_a0_0
+    lxk0_e3_1 = lxk0_a3_1 - lxk0_m3 * lxk0_a0_1
+    lxk0_e3_2 = lxk0_a3_2 - lxk0_m3 * lxk0_a0_2
+    lxk0_e3_3 = lxk0_a3_3 - lxk0_m3 * lxk0_a0_3
+    lxk0_g3_0 = lxk0_b3_0 - lxk0_m3 * lxk0_b0_0
+    lxdd0 = np.where(lxk0_c0, 1.0, -1.0) * lxk0_a0_0
+    lxk1_f1 = np.abs(lxk0_e1_1)
+    lxk1_f2 = np.abs(lxk0_e2_1)
+    lxk1_f3 = np.abs(lxk0_e3_1)
+    lxk1_best = lxk1_f1
+    lxk1_t1 = lxk1_f2 > lxk1_best
+    lxk1_best = np.where(lxk1_t1, lxk1_f2, lxk1_best)
+    lxk1_t2 = lxk1_f3 > lxk1_best
+    lxk1_best = np.where(lxk1_t2, lxk1_f3, lxk1_best)
+    lxk1_c0 = ~lxk1_t1 & ~lxk1_t2
+    lxk1_c1 = lxk1_t1 & ~lxk1_t2
+    lxk1_c2 = lxk1_t2
+    lxk1_a1_1 = np.where(lxk1_c1, lxk0_e2_1, np.where(lxk1_c2, lxk0_e3_1, lxk0_e1_1))
+    lxk1_a2_1 = np.where(lxk1_c1, lxk0_e1_1, lxk0_e2_1)
+    lxk1_a3_1 = np.where(lxk1_c2, lxk0_e1_1, lxk0_e3_1)
+    lxk1_a1_2 = np.where(lxk1_c1, lxk0_e2_2, np.where(lxk1_c2, lxk0_e3_2, lxk0_e1_2))
+    lxk1_a2_2 = np.where(lxk1_c1, lxk0_e1_2, lxk0_e2_2)
+    lxk1_a3_2 = np.where(lxk1_c2, lxk0_e1_2, lxk0_e3_2)
+    lxk1_a1_3 = np.where(lxk1_c1, lxk0_e2_3, np.where(lxk1_c2, lxk0_e3_3, lxk0_e1_3))
+    lxk1_a2_3 = np.where(lxk1_c1, lxk0_e1_3, lxk0_e2_3)
+    lxk1_a3_3 = np.where(lxk1_c2, lxk0_e1_3, lxk0_e3_3)
+    lxk1_b1_0 = np.where(lxk1_c1, lxk0_g2_0, np.where(lxk1_c2, lxk0_g3_0, lxk0_g1_0))
+    lxk1_b2_0 = np.where(lxk1_c1, lxk0_g1_0, lxk0_g2_0)
+    lxk1_b3_0 = np.where(lxk1_c2, lxk0_g1_0, lxk0_g3_0)
+    lxk1_m2 = lxk1_a2_1 / lxk1_a1_1
+    lxk1_e2_2 = lxk1_a2_2 - lxk1_m2 * lxk1_a1_2
+    lxk1_e2_3 = lxk1_a2_3 - lxk1_m2 * lxk1_a1_3
+    lxk1_g2_0 = lxk1_b2_0 - lxk1_m2 * lxk1_b1_0
+    lxk1_m3 = lxk1_a3_1 / lxk1_a1_1
+    lxk1_e3_2 = lxk1_a3_2 - lxk1_m3 * lxk1_a1_2
+    lxk1_e3_3 = lxk1_a3_3 - lxk1_m3 * lxk1_a1_3
+    lxk1_g3_0 = lxk1_b3_0 - lxk1_m3 * lxk1_b1_0
+    lxdd1 = np.where(lxk1_c0, lxdd0, -lxdd0) * lxk1_a1_1
+    lxk2_f2 = np.abs(lxk1_e2_2)
+    lxk2_f3 = np.abs(lxk1_e3_2)
+    lxk2_best = lxk2_f2
+    lxk2_t1 = lxk2_f3 > lxk2_best
+    lxk2_best = np.where(lxk2_t1, lxk2_f3, lxk2_best)
+    lxk2_c0 = ~lxk2_t1
+    lxk2_c1 = lxk2_t1
+    lxk2_a2_2 = np.where(lxk2_c1, lxk1_e3_2, lxk1_e2_2)
+    lxk2_a3_2 = np.where(lxk2_c1, lxk1_e2_2, lxk1_e3_2)
+    lxk2_a2_3 = np.where(lxk2_c1, lxk1_e3_3, lxk1_e2_3)
+    lxk2_a3_3 = np.where(lxk2_c1, lxk1_e2_3, lxk1_e3_3)
+    lxk2_b2_0 = np.where(lxk2_c1, lxk1_g3_0, lxk1_g2_0)
+    lxk2_b3_0 = np.where(lxk2_c1, lxk1_g2_0, lxk1_g3_0)
+    lxk2_m3 = lxk2_a3_2 / lxk2_a2_2
+    lxk2_e3_3 = lxk2_a3_3 - lxk2_m3 * lxk2_a2_3
+    lxk2_g3_0 = lxk2_b3_0 - lxk2_m3 * lxk2_b2_0
+    lxdd2 = np.where(lxk2_c0, lxdd1, -lxdd1) * lxk2_a2_2
+    lxk3_f3 = np.abs(lxk2_e3_3)
+    lxk3_best = lxk3_f3
+    lxk3_a3_3 = lxk2_e3_3
+    lxk3_b3_0 = lxk2_g3_0
+    lxdd3 = lxdd2 * lxk3_a3_3
+    lxz3_0 = lxk3_b3_0 / lxk3_a3_3
+    lxs2_0_3 = lxk2_b2_0 - lxk2_a2_3 * lxz3_0
+    lxz2_0 = lxs2_0_3 / lxk2_a2_2
+    lxs1_0_2 = lxk1_b1_0 - lxk1_a1_2 * lxz2_0
+    lxs1_0_3 = lxs1_0_2 - lxk1_a1_3 * lxz3_0
+    lxz1_0 = lxs1_0_3 / lxk1_a1_1
+    lxs0_0_1 = lxk0_b0_0 - lxk0_a0_1 * lxz1_0
+    lxs0_0_2 = lxs0_0_1 - lxk0_a0_2 * lxz2_0
+    lxs0_0_3 = lxs0_0_2 - lxk0_a0_3 * lxz3_0
+    lxz0_0 = lxs0_0_3 / lxk0_a0_0
+    lyk0_f0 = np.abs(ys0)
+    lyk0_f1 = np.abs(ys5)
+    lyk0_f2 = np.abs(ys10)
+    lyk0_f3 = np.abs(ys15)
+    lyk0_best = lyk0_f0
+    lyk0_t1 = lyk0_f1 > lyk0_best
+    lyk0_best = np.where(lyk0_t1, lyk0_f1, lyk0_best)
+    lyk0_t2 = lyk0_f2 > lyk0_best
+    lyk0_best = np.where(lyk0_t2, lyk0_f2, lyk0_best)
+    lyk0_t3 = lyk0_f3 > lyk0_best
+    lyk0_best = np.where(lyk0_t3, lyk0_f3, lyk0_best)
+    lyk0_c0 = ~lyk0_t1 & ~lyk0_t2 & ~lyk0_t3
+    lyk0_c1 = lyk0_t1 & ~lyk0_t2 & ~lyk0_t3
+    lyk0_c2 = lyk0_t2 & ~lyk0_t3
+    lyk0_c3 = lyk0_t3
+    lyk0_a0_0 = np.where(lyk0_c1, ys5, np.where(lyk0_c2, ys10, np.where(lyk0_c3, ys15, ys0)))
+    lyk0_a1_0 = np.where(lyk0_c1, ys0, ys5)
+    lyk0_a2_0 = np.where(lyk0_c2, ys0, ys10)
+    lyk0_a3_0 = np.where(lyk0_c3, ys0, ys15)
+    lyk0_a0_1 = np.where(lyk0_c1, ys6, np.where(lyk0_c2, ys11, np.where(lyk0_c3, ys16, ys1)))
+    lyk0_a1_1 = np.where(lyk0_c1, ys1, ys6)
+    lyk0_a2_1 = np.where(lyk0_c2, ys1, ys11)
+    lyk0_a3_1 = np.where(lyk0_c3, ys1, ys16)
+    lyk0_a0_2 = np.where(lyk0_c1, ys7, np.where(lyk0_c2, ys12, np.where(lyk0_c3, ys17, ys2)))
+    lyk0_a1_2 = np.where(lyk0_c1, ys2, ys7)
+    lyk0_a2_2 = np.where(lyk0_c2, ys2, ys12)
+    lyk0_a3_2 = np.where(lyk0_c3, ys2, ys17)
+    lyk0_a0_3 = np.where(lyk0_c1, ys8, np.where(lyk0_c2, ys13, np.where(lyk0_c3, ys18, ys3)))
+    lyk0_a1_3 = np.where(lyk0_c1, ys3, ys8)
+    lyk0_a2_3 = np.where(lyk0_c2, ys3, ys13)
+    lyk0_a3_3 = np.where(lyk0_c3, ys3, ys18)
+    lyk0_b0_0 = np.where(lyk0_c1, ys9, np.where(lyk0_c2, ys14, np.where(lyk0_c3, ys19, ys4)))
+    lyk0_b1_0 = np.where(lyk0_c1, ys4, ys9)
+    lyk0_b2_0 = np.where(lyk0_c2, ys4, ys14)
+    lyk0_b3_0 = np.where(lyk0_c3, ys4, ys19)
+    lyk0_m1 = lyk0_a1_0 / lyk0_a0_0
+    lyk0_e1_1 = lyk0_a1_1 - lyk0_m1 * lyk0_a0_1
+    lyk0_e1_2 = lyk0_a1_2 - lyk0_m1 * lyk0_a0_2
+    lyk0_e1_3 = lyk0_a1_3 - lyk0_m1 * lyk0_a0_3
+    lyk0_g1_0 = lyk0_b1_0 - lyk0_m1 * lyk0_b0_0
+    lyk0_m2 = lyk0_a2_0 / lyk0_a0_0
+    lyk0_e2_1 = lyk0_a2_1 - lyk0_m2 * lyk0_a0_1
+    lyk0_e2_2 = lyk0_a2_2 - lyk0_m2 * lyk0_a0_2
+    lyk0_e2_3 = lyk0_a2_3 - lyk0_m2 * lyk0_a0_3
+    lyk0_g2_0 = lyk0_b2_0 - lyk0_m2 * lyk0_b0_0
+    lyk0_m3 = lyk0_a3_0 / lyk0_a0_0
+    lyk0_e3_1 = lyk0_a3_1 - lyk0_m3 * lyk0_a0_1
+    lyk0_e3_2 = lyk0_a3_2 - lyk0_m3 * lyk0_a0_2
+    lyk0_e3_3 = lyk0_a3_3 - lyk0_m3 * lyk0_a0_3
+    lyk0_g3_0 = lyk0_b3_0 - lyk0_m3 * lyk0_b0_0
+    lydd0 = np.where(lyk0_c0, 1.0, -1.0) * lyk0_a0_0
+    lyk1_f1 = np.abs(lyk0_e1_1)
+    lyk1_f2 = np.abs(lyk0_e2_1)
+    lyk1_f3 = np.abs(lyk0_e3_1)
+    lyk1_best = lyk1_f1
+    lyk1_t1 = lyk1_f2 > lyk1_best
+    lyk1_best = np.where(lyk1_t1, lyk1_f2, lyk1_best)
+    lyk1_t2 = lyk1_f3 > lyk1_best
+    lyk1_best = np.where(lyk1_t2, lyk1_f3, lyk1_best)
+    lyk1_c0 = ~lyk1_t1 & ~lyk1_t2
+    lyk1_c1 = lyk1_t1 & ~lyk1_t2
+    lyk1_c2 = lyk1_t2
+    lyk1_a1_1 = np.where(lyk1_c1, lyk0_e2_1, np.where(lyk1_c2, lyk0_e3_1, lyk0_e1_1))
+    lyk1_a2_1 = np.where(lyk1_c1, lyk0_e1_1, lyk0_e2_1)
+    lyk1_a3_1 = np.where(lyk1_c2, lyk0_e1_1, lyk0_e3_1)
+    lyk1_a1_2 = np.where(lyk1_c1, lyk0_e2_2, np.where(lyk1_c2, lyk0_e3_2, lyk0_e1_2))
+    lyk1_a2_2 = np.where(lyk1_c1, lyk0_e1_2, lyk0_e2_2)
+    lyk1_a3_2 = np.where(lyk1_c2, lyk0_e1_2, lyk0_e3_2)
+    lyk1_a1_3 = np.where(lyk1_c1, lyk0_e2_3, np.where(lyk1_c2, lyk0_e3_3, lyk0_e1_3))
+    lyk1_a2_3 = np.where(lyk1_c1, lyk0_e1_3, lyk0_e2_3)
+    lyk1_a3_3 = np.where(lyk1_c2, lyk0_e1_3, lyk0_e3_3)
+    lyk1_b1_0 = np.where(lyk1_c1, lyk0_g2_0, np.where(lyk1_c2, lyk0_g3_0, lyk0_g1_0))
+    lyk1_b2_0 = np.where(lyk1_c1, lyk0_g1_0, lyk0_g2_0)
+    lyk1_b3_0 = np.where(lyk1_c2, lyk0_g1_0, lyk0_g3_0)
+    lyk1_m2 = lyk1_a2_1 / lyk1_a1_1
+    lyk1_e2_2 = lyk1_a2_2 - lyk1_m2 * lyk1_a1_2
+    lyk1_e2_3 = lyk1_a2_3 - lyk1_m2 * lyk1_a1_3
+    lyk1_g2_0 = lyk1_b2_0 - lyk1_m2 * lyk1_b1_0
+    lyk1_m3 = lyk1_a3_1 / lyk1_a1_1
+    lyk1_e3_2 = lyk1_a3_2 - lyk1_m3 * lyk1_a1_2
+    lyk1_e3_3 = lyk1_a3_3 - lyk1_m3 * lyk1_a1_3
+    lyk1_g3_0 = lyk1_b3_0 - lyk1_m3 * lyk1_b1_0
+    lydd1 = np.where(lyk1_c0, lydd0, -lydd0) * lyk1_a1_1
+    lyk2_f2 = np.abs(lyk1_e2_2)
+    lyk2_f3 = np.abs(lyk1_e3_2)
+    lyk2_best = lyk2_f2
+    lyk2_t1 = lyk2_f3 > lyk2_best
+    lyk2_best = np.where(lyk2_t1, lyk2_f3, lyk2_best)
+    lyk2_c0 = ~lyk2_t1
+    lyk2_c1 = lyk2_t1
+    lyk2_a2_2 = np.where(lyk2_c1, lyk1_e3_2, lyk1_e2_2)
+    lyk2_a3_2 = np.where(lyk2_c1, lyk1_e2_2, lyk1_e3_2)
+    lyk2_a2_3 = np.where(lyk2_c1, lyk1_e3_3, lyk1_e2_3)
+    lyk2_a3_3 = np.where(lyk2_c1, lyk1_e2_3, lyk1_e3_3)
+    lyk2_b2_0 = np.where(lyk2_c1, lyk1_g3_0, lyk1_g2_0)
+    lyk2_b3_0 = np.where(lyk2_c1, lyk1_g2_0, lyk1_g3_0)
+    lyk2_m3 = lyk2_a3_2 / lyk2_a2_2
+    lyk2_e3_3 = lyk2_a3_3 - lyk2_m3 * lyk2_a2_3
+    lyk2_g3_0 = lyk2_b3_0 - lyk2_m3 * lyk2_b2_0
+    lydd2 = np.where(lyk2_c0, lydd1, -lydd1) * lyk2_a2_2
+    lyk3_f3 = np.abs(lyk2_e3_3)
+    lyk3_best = lyk3_f3
+    lyk3_a3_3 = lyk2_e3_3
+    lyk3_b3_0 = lyk2_g3_0
+    lydd3 = lydd2 * lyk3_a3_3
+    lyz3_0 = lyk3_b3_0 / lyk3_a3_3
+    lys2_0_3 = lyk2_b2_0 - lyk2_a2_3 * lyz3_0
+    lyz2_0 = lys2_0_3 / lyk2_a2_2
+    lys1_0_2 = lyk1_b1_0 - lyk1_a1_2 * lyz2_0
+    lys1_0_3 = lys1_0_2 - lyk1_a1_3 * lyz3_0
+    lyz1_0 = lys1_0_3 / lyk1_a1_1
+    lys0_0_1 = lyk0_b0_0 - lyk0_a0_1 * lyz1_0
+    lys0_0_2 = lys0_0_1 - lyk0_a0_2 * lyz2_0
+    lys0_0_3 = lys0_0_2 - lyk0_a0_3 * lyz3_0
+    lyz0_0 = lys0_0_3 / lyk0_a0_0
+    gone |= (lxk0_best == 0.0) | (lxk1_best == 0.0) | (lxk2_best == 0.0) | (lxk3_best == 0.0) | (lyk0_best == 0.0) | (lyk1_best == 0.0) | (lyk2_best == 0.0) | (lyk3_best == 0.0)
+    px = nx0 * nx1 * nx2 * nx3 * nx4
+    py = ny0 * ny1 * ny2 * ny3 * ny4
+    dx0 = -lxz0_0 * lxdd3
+    dx1 = lxz1_0 * lxdd3
+    dx2 = -lxz2_0 * lxdd3
+    dx3 = lxz3_0 * lxdd3
+    dx4 = lxdd3
+    dy0 = -lyz0_0 * lydd3
+    dy1 = lyz1_0 * lydd3
+    dy2 = -lyz2_0 * lydd3
+    dy3 = lyz3_0 * lydd3
+    dy4 = lydd3
+    # the Hadamard ratios |minor| / prod of the other columns' lengths
+    hx0 = np.abs(dx0) / (px / nx0)
+    hy0 = np.abs(dy0) / (py / ny0)
+    gone |= ~(hx0 > TOL_GP) | ~(hy0 > TOL_GP)
+    hm0 = np.where(hy0 < hx0, hy0, hx0)
+    hmin0 = np.where(hm0 < 1.0, hm0, 1.0)
+    hx1 = np.abs(dx1) / (px / nx1)
+    hy1 = np.abs(dy1) / (py / ny1)
+    gone |= ~(hx1 > TOL_GP) | ~(hy1 > TOL_GP)
+    hm1 = np.where(hy1 < hx1, hy1, hx1)
+    hmin1 = np.where(hm1 < hmin0, hm1, hmin0)
+    hx2 = np.abs(dx2) / (px / nx2)
+    hy2 = np.abs(dy2) / (py / ny2)
+    gone |= ~(hx2 > TOL_GP) | ~(hy2 > TOL_GP)
+    hm2 = np.where(hy2 < hx2, hy2, hx2)
+    hmin2 = np.where(hm2 < hmin1, hm2, hmin1)
+    hx3 = np.abs(dx3) / (px / nx3)
+    hy3 = np.abs(dy3) / (py / ny3)
+    gone |= ~(hx3 > TOL_GP) | ~(hy3 > TOL_GP)
+    hm3 = np.where(hy3 < hx3, hy3, hx3)
+    hmin3 = np.where(hm3 < hmin2, hm3, hmin2)
+    hx4 = np.abs(dx4) / (px / nx4)
+    hy4 = np.abs(dy4) / (py / ny4)
+    gone |= ~(hx4 > TOL_GP) | ~(hy4 > TOL_GP)
+    hm4 = np.where(hy4 < hx4, hy4, hx4)
+    hmin4 = np.where(hm4 < hmin3, hm4, hmin3)
+    te = 64.0 * DBL_EPSILON / hmin4
+    tol_eq = np.where(te > TOL_EQ, te, TOL_EQ)
+    tol_kappa = TOL_KAPPA * DBL_EPSILON / hmin4
+    res['tol_eq'] = tol_eq
+    res['tol_kappa'] = tol_kappa
+    # (5): every minor pair of one sign
+    ag0 = ((dx0 > 0.0) & (dy0 > 0.0)) | (~(dx0 > 0.0) & ~(dy0 > 0.0))
+    ag1 = ((dx1 > 0.0) & (dy1 > 0.0)) | (~(dx1 > 0.0) & ~(dy1 > 0.0))
+    ag2 = ((dx2 > 0.0) & (dy2 > 0.0)) | (~(dx2 > 0.0) & ~(dy2 > 0.0))
+    ag3 = ((dx3 > 0.0) & (dy3 > 0.0)) | (~(dx3 > 0.0) & ~(dy3 > 0.0))
+    ag4 = ((dx4 > 0.0) & (dy4 > 0.0)) | (~(dx4 > 0.0) & ~(dy4 > 0.0))
+    allpos = ag0 & ag1 & ag2 & ag3 & ag4
+    allneg = ~ag0 & ~ag1 & ~ag2 & ~ag3 & ~ag4
+    gone |= ~(allpos | allneg)
+    ev = np.where(allpos, 1.0, -1.0)
+    res['eps'] = np.where(allpos, 1.0, -1.0)
+    # (2) with the sign rule: L = Y diag(d/c) X^{-1}; L^T = X^{-T} (Y diag(d/c))^T, det L = det Y prod(d/c) / det X
+    dt0 = lydd3 / lxdd3 * (lyz0_0 / lxz0_0)
+    dt1 = dt0 * (lyz1_0 / lxz1_0)
+    dt2 = dt1 * (lyz2_0 / lxz2_0)
+    dt3 = dt2 * (lyz3_0 / lxz3_0)
+    det = dt3
+    lzk0_f0 = np.abs(xs0)
+    lzk0_f1 = np.abs(xs1)
+    lzk0_f2 = np.abs(xs2)
+    lzk0_f3 = np.abs(xs3)
+    lzk0_best = lzk0_f0
+    lzk0_t1 = lzk0_f1 > lzk0_best
+    lzk0_best = np.where(lzk0_t1, lzk0_f1, lzk0_best)
+    lzk0_t2 = lzk0_f2 > lzk0_best
+    lzk0_best = np.where(lzk0_t2, lzk0_f2, lzk0_best)
+    lzk0_t3 = lzk0_f3 > lzk0_best
+    lzk0_best = np.where(lzk0_t3, lzk0_f3, lzk0_best)
+    lzk0_c1 = lzk0_t1 & ~lzk0_t2 & ~lzk0_t3
+    lzk0_c2 = lzk0_t2 & ~lzk0_t3
+    lzk0_c3 = lzk0_t3
+    lzk0_a0_0 = np.where(lzk0_c1, xs1, np.where(lzk0_c2, xs2, np.where(lzk0_c3, xs3, xs0)))
+    lzk0_a1_0 = np.where(lzk0_c1, xs0, xs1)
+    lzk0_a2_0 = np.where(lzk0_c2, xs0, xs2)
+    lzk0_a3_0 = np.where(lzk0_c3, xs0, xs3)
+    lzk0_a0_1 = np.where(lzk0_c1, xs6, np.where(lzk0_c2, xs7, np.where(lzk0_c3, xs8, xs5)))
+    lzk0_a1_1 = np.where(lzk0_c1, xs5, xs6)
+    lzk0_a2_1 = np.where(lzk0_c2, xs5, xs7)
+    lzk0_a3_1 = np.where(lzk0_c3, xs5, xs8)
+    lzk0_a0_2 = np.where(lzk0_c1, xs11, np.where(lzk0_c2, xs12, np.where(lzk0_c3, xs13, xs10)))
+    lzk0_a1_2 = np.where(lzk0_c1, xs10, xs11)
+    lzk0_a2_2 = np.where(lzk0_c2, xs10, xs12)
+    lzk0_a3_2 = np.where(lzk0_c3, xs10, xs13)
+    lzk0_a0_3 = np.where(lzk0_c1, xs16, np.where(lzk0_c2, xs17, np.where(lzk0_c3, xs18, xs15)))
+    lzk0_a1_3 = np.where(lzk0_c1, xs15, xs16)
+    lzk0_a2_3 = np.where(lzk0_c2, xs15, xs17)
+    lzk0_a3_3 = np.where(lzk0_c3, xs15, xs18)
+    lzk0_b0_0 = np.where(lzk0_c1, ys1 * lyz1_0 / lxz1_0, np.where(lzk0_c2, ys2 * lyz2_0 / lxz2_0, np.where(lzk0_c3, ys3 * lyz3_0 / lxz3_0, ys0 * lyz0_0 / lxz0_0)))
+    lzk0_b1_0 = np.where(lzk0_c1, ys0 * lyz0_0 / lxz0_0, ys1 * lyz1_0 / lxz1_0)
+    lzk0_b2_0 = np.where(lzk0_c2, ys0 * lyz0_0 / lxz0_0, ys2 * lyz2_0 / lxz2_0)
+    lzk0_b3_0 = np.where(lzk0_c3, ys0 * lyz0_0 / lxz0_0, ys3 * lyz3_0 / lxz3_0)
+    lzk0_b0_1 = np.where(lzk0_c1, ys6 * lyz1_0 / lxz1_0, np.where(lzk0_c2, ys7 * lyz2_0 / lxz2_0, np.where(lzk0_c3, ys8 * lyz3_0 / lxz3_0, ys5 * lyz0_0 / lxz0_0)))
+    lzk0_b1_1 = np.where(lzk0_c1, ys5 * lyz0_0 / lxz0_0, ys6 * lyz1_0 / lxz1_0)
+    lzk0_b2_1 = np.where(lzk0_c2, ys5 * lyz0_0 / lxz0_0, ys7 * lyz2_0 / lxz2_0)
+    lzk0_b3_1 = np.where(lzk0_c3, ys5 * lyz0_0 / lxz0_0, ys8 * lyz3_0 / lxz3_0)
+    lzk0_b0_2 = np.where(lzk0_c1, ys11 * lyz1_0 / lxz1_0, np.where(lzk0_c2, ys12 * lyz2_0 / lxz2_0, np.where(lzk0_c3, ys13 * lyz3_0 / lxz3_0, ys10 * lyz0_0 / lxz0_0)))
+    lzk0_b1_2 = np.where(lzk0_c1, ys10 * lyz0_0 / lxz0_0, ys11 * lyz1_0 / lxz1_0)
+    lzk0_b2_2 = np.where(lzk0_c2, ys10 * lyz0_0 / lxz0_0, ys12 * lyz2_0 / lxz2_0)
+    lzk0_b3_2 = np.where(lzk0_c3, ys10 * lyz0_0 / lxz0_0, ys13 * lyz3_0 / lxz3_0)
+    lzk0_b0_3 = np.where(lzk0_c1, ys16 * lyz1_0 / lxz1_0, np.where(lzk0_c2, ys17 * lyz2_0 / lxz2_0, np.where(lzk0_c3, ys18 * lyz3_0 / lxz3_0, ys15 * lyz0_0 / lxz0_0)))
+    lzk0_b1_3 = np.where(lzk0_c1, ys15 * lyz0_0 / lxz0_0, ys16 * lyz1_0 / lxz1_0)
+    lzk0_b2_3 = np.where(lzk0_c2, ys15 * lyz0_0 / lxz0_0, ys17 * lyz2_0 / lxz2_0)
+    lzk0_b3_3 = np.where(lzk0_c3, ys15 * lyz0_0 / lxz0_0, ys18 * lyz3_0 / lxz3_0)
+    lzk0_m1 = lzk0_a1_0 / lzk0_a0_0
+    lzk0_e1_1 = lzk0_a1_1 - lzk0_m1 * lzk0_a0_1
+    lzk0_e1_2 = lzk0_a1_2 - lzk0_m1 * lzk0_a0_2
+    lzk0_e1_3 = lzk0_a1_3 - lzk0_m1 * lzk0_a0_3
+    lzk0_g1_0 = lzk0_b1_0 - lzk0_m1 * lzk0_b0_0
+    lzk0_g1_1 = lzk0_b1_1 - lzk0_m1 * lzk0_b0_1
+    lzk0_g1_2 = lzk0_b1_2 - lzk0_m1 * lzk0_b0_2
+    lzk0_g1_3 = lzk0_b1_3 - lzk0_m1 * lzk0_b0_3
+    lzk0_m2 = lzk0_a2_0 / lzk0_a0_0
+    lzk0_e2_1 = lzk0_a2_1 - lzk0_m2 * lzk0_a0_1
+    lzk0_e2_2 = lzk0_a2_2 - lzk0_m2 * lzk0_a0_2
+    lzk0_e2_3 = lzk0_a2_3 - lzk0_m2 * lzk0_a0_3
+    lzk0_g2_0 = lzk0_b2_0 - lzk0_m2 * lzk0_b0_0
+    lzk0_g2_1 = lzk0_b2_1 - lzk0_m2 * lzk0_b0_1
+    lzk0_g2_2 = lzk0_b2_2 - lzk0_m2 * lzk0_b0_2
+    lzk0_g2_3 = lzk0_b2_3 - lzk0_m2 * lzk0_b0_3
+    lzk0_m3 = lzk0_a3_0 / lzk0_a0_0
+    lzk0_e3_1 = lzk0_a3_1 - lzk0_m3 * lzk0_a0_1
+    lzk0_e3_2 = lzk0_a3_2 - lzk0_m3 * lzk0_a0_2
+    lzk0_e3_3 = lzk0_a3_3 - lzk0_m3 * lzk0_a0_3
+    lzk0_g3_0 = lzk0_b3_0 - lzk0_m3 * lzk0_b0_0
+    lzk0_g3_1 = lzk0_b3_1 - lzk0_m3 * lzk0_b0_1
+    lzk0_g3_2 = lzk0_b3_2 - lzk0_m3 * lzk0_b0_2
+    lzk0_g3_3 = lzk0_b3_3 - lzk0_m3 * lzk0_b0_3
+    lzk1_f1 = np.abs(lzk0_e1_1)
+    lzk1_f2 = np.abs(lzk0_e2_1)
+    lzk1_f3 = np.abs(lzk0_e3_1)
+    lzk1_best = lzk1_f1
+    lzk1_t1 = lzk1_f2 > lzk1_best
+    lzk1_best = np.where(lzk1_t1, lzk1_f2, lzk1_best)
+    lzk1_t2 = lzk1_f3 > lzk1_best
+    lzk1_best = np.where(lzk1_t2, lzk1_f3, lzk1_best)
+    lzk1_c1 = lzk1_t1 & ~lzk1_t2
+    lzk1_c2 = lzk1_t2
+    lzk1_a1_1 = np.where(lzk1_c1, lzk0_e2_1, np.where(lzk1_c2, lzk0_e3_1, lzk0_e1_1))
+    lzk1_a2_1 = np.where(lzk1_c1, lzk0_e1_1, lzk0_e2_1)
+    lzk1_a3_1 = np.where(lzk1_c2, lzk0_e1_1, lzk0_e3_1)
+    lzk1_a1_2 = np.where(lzk1_c1, lzk0_e2_2, np.where(lzk1_c2, lzk0_e3_2, lzk0_e1_2))
+    lzk1_a2_2 = np.where(lzk1_c1, lzk0_e1_2, lzk0_e2_2)
+    lzk1_a3_2 = np.where(lzk1_c2, lzk0_e1_2, lzk0_e3_2)
+    lzk1_a1_3 = np.where(lzk1_c1, lzk0_e2_3, np.where(lzk1_c2, lzk0_e3_3, lzk0_e1_3))
+    lzk1_a2_3 = np.where(lzk1_c1, lzk0_e1_3, lzk0_e2_3)
+    lzk1_a3_3 = np.where(lzk1_c2, lzk0_e1_3, lzk0_e3_3)
+    lzk1_b1_0 = np.where(lzk1_c1, lzk0_g2_0, np.where(lzk1_c2, lzk0_g3_0, lzk0_g1_0))
+    lzk1_b2_0 = np.where(lzk1_c1, lzk0_g1_0, lzk0_g2_0)
+    lzk1_b3_0 = np.where(lzk1_c2, lzk0_g1_0, lzk0_g3_0)
+    lzk1_b1_1 = np.where(lzk1_c1, lzk0_g2_1, np.where(lzk1_c2, lzk0_g3_1, lzk0_g1_1))
+    lzk1_b2_1 = np.where(lzk1_c1, lzk0_g1_1, lzk0_g2_1)
+    lzk1_b3_1 = np.where(lzk1_c2, lzk0_g1_1, lzk0_g3_1)
+    lzk1_b1_2 = np.where(lzk1_c1, lzk0_g2_2, np.where(lzk1_c2, lzk0_g3_2, lzk0_g1_2))
+    lzk1_b2_2 = np.where(lzk1_c1, lzk0_g1_2, lzk0_g2_2)
+    lzk1_b3_2 = np.where(lzk1_c2, lzk0_g1_2, lzk0_g3_2)
+    lzk1_b1_3 = np.where(lzk1_c1, lzk0_g2_3, np.where(lzk1_c2, lzk0_g3_3, lzk0_g1_3))
+    lzk1_b2_3 = np.where(lzk1_c1, lzk0_g1_3, lzk0_g2_3)
+    lzk1_b3_3 = np.where(lzk1_c2, lzk0_g1_3, lzk0_g3_3)
+    lzk1_m2 = lzk1_a2_1 / lzk1_a1_1
+    lzk1_e2_2 = lzk1_a2_2 - lzk1_m2 * lzk1_a1_2
+    lzk1_e2_3 = lzk1_a2_3 - lzk1_m2 * lzk1_a1_3
+    lzk1_g2_0 = lzk1_b2_0 - lzk1_m2 * lzk1_b1_0
+    lzk1_g2_1 = lzk1_b2_1 - lzk1_m2 * lzk1_b1_1
+    lzk1_g2_2 = lzk1_b2_2 - lzk1_m2 * lzk1_b1_2
+    lzk1_g2_3 = lzk1_b2_3 - lzk1_m2 * lzk1_b1_3
+    lzk1_m3 = lzk1_a3_1 / lzk1_a1_1
+    lzk1_e3_2 = lzk1_a3_2 - lzk1_m3 * lzk1_a1_2
+    lzk1_e3_3 = lzk1_a3_3 - lzk1_m3 * lzk1_a1_3
+    lzk1_g3_0 = lzk1_b3_0 - lzk1_m3 * lzk1_b1_0
+    lzk1_g3_1 = lzk1_b3_1 - lzk1_m3 * lzk1_b1_1
+    lzk1_g3_2 = lzk1_b3_2 - lzk1_m3 * lzk1_b1_2
+    lzk1_g3_3 = lzk1_b3_3 - lzk1_m3 * lzk1_b1_3
+    lzk2_f2 = np.abs(lzk1_e2_2)
+    lzk2_f3 = np.abs(lzk1_e3_2)
+    lzk2_best = lzk2_f2
+    lzk2_t1 = lzk2_f3 > lzk2_best
+    lzk2_best = np.where(lzk2_t1, lzk2_f3, lzk2_best)
+    lzk2_c1 = lzk2_t1
+    lzk2_a2_2 = np.where(lzk2_c1, lzk1_e3_2, lzk1_e2_2)
+    lzk2_a3_2 = np.where(lzk2_c1, lzk1_e2_2, lzk1_e3_2)
+    lzk2_a2_3 = np.where(lzk2_c1, lzk1_e3_3, lzk1_e2_3)
+    lzk2_a3_3 = np.where(lzk2_c1, lzk1_e2_3, lzk1_e3_3)
+    lzk2_b2_0 = np.where(lzk2_c1, lzk1_g3_0, lzk1_g2_0)
+    lzk2_b3_0 = np.where(lzk2_c1, lzk1_g2_0, lzk1_g3_0)
+    lzk2_b2_1 = np.where(lzk2_c1, lzk1_g3_1, lzk1_g2_1)
+    lzk2_b3_1 = np.where(lzk2_c1, lzk1_g2_1, lzk1_g3_1)
+    lzk2_b2_2 = np.where(lzk2_c1, lzk1_g3_2, lzk1_g2_2)
+    lzk2_b3_2 = np.where(lzk2_c1, lzk1_g2_2, lzk1_g3_2)
+    lzk2_b2_3 = np.where(lzk2_c1, lzk1_g3_3, lzk1_g2_3)
+    lzk2_b3_3 = np.where(lzk2_c1, lzk1_g2_3, lzk1_g3_3)
+    lzk2_m3 = lzk2_a3_2 / lzk2_a2_2
+    lzk2_e3_3 = lzk2_a3_3 - lzk2_m3 * lzk2_a2_3
+    lzk2_g3_0 = lzk2_b3_0 - lzk2_m3 * lzk2_b2_0
+    lzk2_g3_1 = lzk2_b3_1 - lzk2_m3 * lzk2_b2_1
+    lzk2_g3_2 = lzk2_b3_2 - lzk2_m3 * lzk2_b2_2
+    lzk2_g3_3 = lzk2_b3_3 - lzk2_m3 * lzk2_b2_3
+    lzk3_f3 = np.abs(lzk2_e3_3)
+    lzk3_best = lzk3_f3
+    lzk3_a3_3 = lzk2_e3_3
+    lzk3_b3_0 = lzk2_g3_0
+    lzk3_b3_1 = lzk2_g3_1
+    lzk3_b3_2 = lzk2_g3_2
+    lzk3_b3_3 = lzk2_g3_3
+    lzz3_0 = lzk3_b3_0 / lzk3_a3_3
+    lzz3_1 = lzk3_b3_1 / lzk3_a3_3
+    lzz3_2 = lzk3_b3_2 / lzk3_a3_3
+    lzz3_3 = lzk3_b3_3 / lzk3_a3_3
+    lzs2_0_3 = lzk2_b2_0 - lzk2_a2_3 * lzz3_0
+    lzz2_0 = lzs2_0_3 / lzk2_a2_2
+    lzs2_1_3 = lzk2_b2_1 - lzk2_a2_3 * lzz3_1
+    lzz2_1 = lzs2_1_3 / lzk2_a2_2
+    lzs2_2_3 = lzk2_b2_2 - lzk2_a2_3 * lzz3_2
+    lzz2_2 = lzs2_2_3 / lzk2_a2_2
+    lzs2_3_3 = lzk2_b2_3 - lzk2_a2_3 * lzz3_3
+    lzz2_3 = lzs2_3_3 / lzk2_a2_2
+    lzs1_0_2 = lzk1_b1_0 - lzk1_a1_2 * lzz2_0
+    lzs1_0_3 = lzs1_0_2 - lzk1_a1_3 * lzz3_0
+    lzz1_0 = lzs1_0_3 / lzk1_a1_1
+    lzs1_1_2 = lzk1_b1_1 - lzk1_a1_2 * lzz2_1
+    lzs1_1_3 = lzs1_1_2 - lzk1_a1_3 * lzz3_1
+    lzz1_1 = lzs1_1_3 / lzk1_a1_1
+    lzs1_2_2 = lzk1_b1_2 - lzk1_a1_2 * lzz2_2
+    lzs1_2_3 = lzs1_2_2 - lzk1_a1_3 * lzz3_2
+    lzz1_2 = lzs1_2_3 / lzk1_a1_1
+    lzs1_3_2 = lzk1_b1_3 - lzk1_a1_2 * lzz2_3
+    lzs1_3_3 = lzs1_3_2 - lzk1_a1_3 * lzz3_3
+    lzz1_3 = lzs1_3_3 / lzk1_a1_1
+    lzs0_0_1 = lzk0_b0_0 - lzk0_a0_1 * lzz1_0
+    lzs0_0_2 = lzs0_0_1 - lzk0_a0_2 * lzz2_0
+    lzs0_0_3 = lzs0_0_2 - lzk0_a0_3 * lzz3_0
+    lzz0_0 = lzs0_0_3 / lzk0_a0_0
+    lzs0_1_1 = lzk0_b0_1 - lzk0_a0_1 * lzz1_1
+    lzs0_1_2 = lzs0_1_1 - lzk0_a0_2 * lzz2_1
+    lzs0_1_3 = lzs0_1_2 - lzk0_a0_3 * lzz3_1
+    lzz0_1 = lzs0_1_3 / lzk0_a0_0
+    lzs0_2_1 = lzk0_b0_2 - lzk0_a0_1 * lzz1_2
+    lzs0_2_2 = lzs0_2_1 - lzk0_a0_2 * lzz2_2
+    lzs0_2_3 = lzs0_2_2 - lzk0_a0_3 * lzz3_2
+    lzz0_2 = lzs0_2_3 / lzk0_a0_0
+    lzs0_3_1 = lzk0_b0_3 - lzk0_a0_1 * lzz1_3
+    lzs0_3_2 = lzs0_3_1 - lzk0_a0_2 * lzz2_3
+    lzs0_3_3 = lzs0_3_2 - lzk0_a0_3 * lzz3_3
+    lzz0_3 = lzs0_3_3 / lzk0_a0_0
+    gone |= (lzk0_best == 0.0) | (lzk1_best == 0.0) | (lzk2_best == 0.0) | (lzk3_best == 0.0)
+    gone |= ~(det != 0.0) | ~(np.abs(det) < np.inf) | ~(np.abs(det) >= 2.2250738585072014e-308)
+    # L0 = L 2^-k exactly with |det L0| in [1, 2^n); scale = |det L0|^(-1/n)
+    zf = _det_shift(det)
+    scale = _det_scale(det)
+    L0_0 = lzz0_0 * zf
+    L0_1 = lzz1_0 * zf
+    L0_2 = lzz2_0 * zf
+    L0_3 = lzz3_0 * zf
+    L0_4 = lzz0_1 * zf
+    L0_5 = lzz1_1 * zf
+    L0_6 = lzz2_1 * zf
+    L0_7 = lzz3_1 * zf
+    L0_8 = lzz0_2 * zf
+    L0_9 = lzz1_2 * zf
+    L0_10 = lzz2_2 * zf
+    L0_11 = lzz3_2 * zf
+    L0_12 = lzz0_3 * zf
+    L0_13 = lzz1_3 * zf
+    L0_14 = lzz2_3 * zf
+    L0_15 = lzz3_3 * zf
+    A0 = L0_0
+    V0 = 1.0
+    A1 = L0_1
+    V1 = 0.0
+    A2 = L0_2
+    V2 = 0.0
+    A3 = L0_3
+    V3 = 0.0
+    A4 = L0_4
+    V4 = 0.0
+    A5 = L0_5
+    V5 = 1.0
+    A6 = L0_6
+    V6 = 0.0
+    A7 = L0_7
+    V7 = 0.0
+    A8 = L0_8
+    V8 = 0.0
+    A9 = L0_9
+    V9 = 0.0
+    A10 = L0_10
+    V10 = 1.0
+    A11 = L0_11
+    V11 = 0.0
+    A12 = L0_12
+    V12 = 0.0
+    A13 = L0_13
+    V13 = 0.0
+    A14 = L0_14
+    V14 = 0.0
+    A15 = L0_15
+    V15 = 1.0
+    # the sweeps; the iteration ends after a sweep whose rotations all had |tan| < 1e-8 (or that had none)
+    act1 = ~gone
+    for _ in range(60):
+        maxtt = 0.0
+        j01_a = A0 * A0 + A4 * A4 + A8 * A8 + A12 * A12
+        j01_b = A1 * A1 + A5 * A5 + A9 * A9 + A13 * A13
+        j01_g = A0 * A1 + A4 * A5 + A8 * A9 + A12 * A13
+        j01_rot = ~(j01_g * j01_g <= 1.6e-31 * j01_a * j01_b)
+        if np.any(j01_rot):
+            j01_small = np.abs(j01_g) < 1e-09 * np.abs(j01_b - j01_a)
+            j01_zeta = (j01_b - j01_a) / (2.0 * j01_g)
+            j01_tt = np.where(j01_small, j01_g / (j01_b - j01_a), np.where(j01_zeta >= 0.0, 1.0, -1.0) / (np.abs(j01_zeta) + np.sqrt(1.0 + j01_zeta * j01_zeta)))
+            j01_cs = np.where(j01_small, 1.0, 1.0 / np.sqrt(1.0 + j01_tt * j01_tt))
+            j01_sn = np.where(j01_small, j01_tt, j01_cs * j01_tt)
+            maxtt = np.where(j01_rot, np.where(np.abs(j01_tt) > maxtt, np.abs(j01_tt), maxtt), maxtt)
+            j01_oA0 = A0
+            A0 = np.where(j01_rot & act1, j01_cs * j01_oA0 - j01_sn * A1, A0)
+            A1 = np.where(j01_rot & act1, j01_sn * j01_oA0 + j01_cs * A1, A1)
+            j01_oA4 = A4
+            A4 = np.where(j01_rot & act1, j01_cs * j01_oA4 - j01_sn * A5, A4)
+            A5 = np.where(j01_rot & act1, j01_sn * j01_oA4 + j01_cs * A5, A5)
+            j01_oA8 = A8
+            A8 = np.where(j01_rot & act1, j01_cs * j01_oA8 - j01_sn * A9, A8)
+            A9 = np.where(j01_rot & act1, j01_sn * j01_oA8 + j01_cs * A9, A9)
+            j01_oA12 = A12
+            A12 = np.where(j01_rot & act1, j01_cs * j01_oA12 - j01_sn * A13, A12)
+            A13 = np.where(j01_rot & act1, j01_sn * j01_oA12 + j01_cs * A13, A13)
+            j01_oV0 = V0
+            V0 = np.where(j01_rot & act1, j01_cs * j01_oV0 - j01_sn * V1, V0)
+            V1 = np.where(j01_rot & act1, j01_sn * j01_oV0 + j01_cs * V1, V1)
+            j01_oV4 = V4
+            V4 = np.where(j01_rot & act1, j01_cs * j01_oV4 - j01_sn * V5, V4)
+            V5 = np.where(j01_rot & act1, j01_sn * j01_oV4 + j01_cs * V5, V5)
+            j01_oV8 = V8
+            V8 = np.where(j01_rot & act1, j01_cs * j01_oV8 - j01_sn * V9, V8)
+            V9 = np.where(j01_rot & act1, j01_sn * j01_oV8 + j01_cs * V9, V9)
+            j01_oV12 = V12
+            V12 = np.where(j01_rot & act1, j01_cs * j01_oV12 - j01_sn * V13, V12)
+            V13 = np.where(j01_rot & act1, j01_sn * j01_oV12 + j01_cs * V13, V13)
+        j02_a = A0 * A0 + A4 * A4 + A8 * A8 + A12 * A12
+        j02_b = A2 * A2 + A6 * A6 + A10 * A10 + A14 * A14
+        j02_g = A0 * A2 + A4 * A6 + A8 * A10 + A12 * A14
+        j02_rot = ~(j02_g * j02_g <= 1.6e-31 * j02_a * j02_b)
+        if np.any(j02_rot):
+            j02_small = np.abs(j02_g) < 1e-09 * np.abs(j02_b - j02_a)
+            j02_zeta = (j02_b - j02_a) / (2.0 * j02_g)
+            j02_tt = np.where(j02_small, j02_g / (j02_b - j02_a), np.where(j02_zeta >= 0.0, 1.0, -1.0) / (np.abs(j02_zeta) + np.sqrt(1.0 + j02_zeta * j02_zeta)))
+            j02_cs = np.where(j02_small, 1.0, 1.0 / np.sqrt(1.0 + j02_tt * j02_tt))
+            j02_sn = np.where(j02_small, j02_tt, j02_cs * j02_tt)
+            maxtt = np.where(j02_rot, np.where(np.abs(j02_tt) > maxtt, np.abs(j02_tt), maxtt), maxtt)
+            j02_oA0 = A0
+            A0 = np.where(j02_rot & act1, j02_cs * j02_oA0 - j02_sn * A2, A0)
+            A2 = np.where(j02_rot & act1, j02_sn * j02_oA0 + j02_cs * A2, A2)
+            j02_oA4 = A4
+            A4 = np.where(j02_rot & act1, j02_cs * j02_oA4 - j02_sn * A6, A4)
+            A6 = np.where(j02_rot & act1, j02_sn * j02_oA4 + j02_cs * A6, A6)
+            j02_oA8 = A8
+            A8 = np.where(j02_rot & act1, j02_cs * j02_oA8 - j02_sn * A10, A8)
+            A10 = np.where(j02_rot & act1, j02_sn * j02_oA8 + j02_cs * A10, A10)
+            j02_oA12 = A12
+            A12 = np.where(j02_rot & act1, j02_cs * j02_oA12 - j02_sn * A14, A12)
+            A14 = np.where(j02_rot & act1, j02_sn * j02_oA12 + j02_cs * A14, A14)
+            j02_oV0 = V0
+            V0 = np.where(j02_rot & act1, j02_cs * j02_oV0 - j02_sn * V2, V0)
+            V2 = np.where(j02_rot & act1, j02_sn * j02_oV0 + j02_cs * V2, V2)
+            j02_oV4 = V4
+            V4 = np.where(j02_rot & act1, j02_cs * j02_oV4 - j02_sn * V6, V4)
+            V6 = np.where(j02_rot & act1, j02_sn * j02_oV4 + j02_cs * V6, V6)
+            j02_oV8 = V8
+            V8 = np.where(j02_rot & act1, j02_cs * j02_oV8 - j02_sn * V10, V8)
+            V10 = np.where(j02_rot & act1, j02_sn * j02_oV8 + j02_cs * V10, V10)
+            j02_oV12 = V12
+            V12 = np.where(j02_rot & act1, j02_cs * j02_oV12 - j02_sn * V14, V12)
+            V14 = np.where(j02_rot & act1, j02_sn * j02_oV12 + j02_cs * V14, V14)
+        j03_a = A0 * A0 + A4 * A4 + A8 * A8 + A12 * A12
+        j03_b = A3 * A3 + A7 * A7 + A11 * A11 + A15 * A15
+        j03_g = A0 * A3 + A4 * A7 + A8 * A11 + A12 * A15
+        j03_rot = ~(j03_g * j03_g <= 1.6e-31 * j03_a * j03_b)
+        if np.any(j03_rot):
+            j03_small = np.abs(j03_g) < 1e-09 * np.abs(j03_b - j03_a)
+            j03_zeta = (j03_b - j03_a) / (2.0 * j03_g)
+            j03_tt = np.where(j03_small, j03_g / (j03_b - j03_a), np.where(j03_zeta >= 0.0, 1.0, -1.0) / (np.abs(j03_zeta) + np.sqrt(1.0 + j03_zeta * j03_zeta)))
+            j03_cs = np.where(j03_small, 1.0, 1.0 / np.sqrt(1.0 + j03_tt * j03_tt))
+            j03_sn = np.where(j03_small, j03_tt, j03_cs * j03_tt)
+            maxtt = np.where(j03_rot, np.where(np.abs(j03_tt) > maxtt, np.abs(j03_tt), maxtt), maxtt)
+            j03_oA0 = A0
+            A0 = np.where(j03_rot & act1, j03_cs * j03_oA0 - j03_sn * A3, A0)
+            A3 = np.where(j03_rot & act1, j03_sn * j03_oA0 + j03_cs * A3, A3)
+            j03_oA4 = A4
+            A4 = np.where(j03_rot & act1, j03_cs * j03_oA4 - j03_sn * A7, A4)
+            A7 = np.where(j03_rot & act1, j03_sn * j03_oA4 + j03_cs * A7, A7)
+            j03_oA8 = A8
+            A8 = np.where(j03_rot & act1, j03_cs * j03_oA8 - j03_sn * A11, A8)
+            A11 = np.where(j03_rot & act1, j03_sn * j03_oA8 + j03_cs * A11, A11)
+            j03_oA12 = A12
+            A12 = np.where(j03_rot & act1, j03_cs * j03_oA12 - j03_sn * A15, A12)
+            A15 = np.where(j03_rot & act1, j03_sn * j03_oA12 + j03_cs * A15, A15)
+            j03_oV0 = V0
+            V0 = np.where(j03_rot & act1, j03_cs * j03_oV0 - j03_sn * V3, V0)
+            V3 = np.where(j03_rot & act1, j03_sn * j03_oV0 + j03_cs * V3, V3)
+            j03_oV4 = V4
+            V4 = np.where(j03_rot & act1, j03_cs * j03_oV4 - j03_sn * V7, V4)
+            V7 = np.where(j03_rot & act1, j03_sn * j03_oV4 + j03_cs * V7, V7)
+            j03_oV8 = V8
+            V8 = np.where(j03_rot & act1, j03_cs * j03_oV8 - j03_sn * V11, V8)
+            V11 = np.where(j03_rot & act1, j03_sn * j03_oV8 + j03_cs * V11, V11)
+            j03_oV12 = V12
+            V12 = np.where(j03_rot & act1, j03_cs * j03_oV12 - j03_sn * V15, V12)
+            V15 = np.where(j03_rot & act1, j03_sn * j03_oV12 + j03_cs * V15, V15)
+        j12_a = A1 * A1 + A5 * A5 + A9 * A9 + A13 * A13
+        j12_b = A2 * A2 + A6 * A6 + A10 * A10 + A14 * A14
+        j12_g = A1 * A2 + A5 * A6 + A9 * A10 + A13 * A14
+        j12_rot = ~(j12_g * j12_g <= 1.6e-31 * j12_a * j12_b)
+        if np.any(j12_rot):
+            j12_small = np.abs(j12_g) < 1e-09 * np.abs(j12_b - j12_a)
+            j12_zeta = (j12_b - j12_a) / (2.0 * j12_g)
+            j12_tt = np.where(j12_small, j12_g / (j12_b - j12_a), np.where(j12_zeta >= 0.0, 1.0, -1.0) / (np.abs(j12_zeta) + np.sqrt(1.0 + j12_zeta * j12_zeta)))
+            j12_cs = np.where(j12_small, 1.0, 1.0 / np.sqrt(1.0 + j12_tt * j12_tt))
+            j12_sn = np.where(j12_small, j12_tt, j12_cs * j12_tt)
+            maxtt = np.where(j12_rot, np.where(np.abs(j12_tt) > maxtt, np.abs(j12_tt), maxtt), maxtt)
+            j12_oA1 = A1
+            A1 = np.where(j12_rot & act1, j12_cs * j12_oA1 - j12_sn * A2, A1)
+            A2 = np.where(j12_rot & act1, j12_sn * j12_oA1 + j12_cs * A2, A2)
+            j12_oA5 = A5
+            A5 = np.where(j12_rot & act1, j12_cs * j12_oA5 - j12_sn * A6, A5)
+            A6 = np.where(j12_rot & act1, j12_sn * j12_oA5 + j12_cs * A6, A6)
+            j12_oA9 = A9
+            A9 = np.where(j12_rot & act1, j12_cs * j12_oA9 - j12_sn * A10, A9)
+            A10 = np.where(j12_rot & act1, j12_sn * j12_oA9 + j12_cs * A10, A10)
+            j12_oA13 = A13
+            A13 = np.where(j12_rot & act1, j12_cs * j12_oA13 - j12_sn * A14, A13)
+            A14 = np.where(j12_rot & act1, j12_sn * j12_oA13 + j12_cs * A14, A14)
+            j12_oV1 = V1
+            V1 = np.where(j12_rot & act1, j12_cs * j12_oV1 - j12_sn * V2, V1)
+            V2 = np.where(j12_rot & act1, j12_sn * j12_oV1 + j12_cs * V2, V2)
+            j12_oV5 = V5
+            V5 = np.where(j12_rot & act1, j12_cs * j12_oV5 - j12_sn * V6, V5)
+            V6 = np.where(j12_rot & act1, j12_sn * j12_oV5 + j12_cs * V6, V6)
+            j12_oV9 = V9
+            V9 = np.where(j12_rot & act1, j12_cs * j12_oV9 - j12_sn * V10, V9)
+            V10 = np.where(j12_rot & act1, j12_sn * j12_oV9 + j12_cs * V10, V10)
+            j12_oV13 = V13
+            V13 = np.where(j12_rot & act1, j12_cs * j12_oV13 - j12_sn * V14, V13)
+            V14 = np.where(j12_rot & act1, j12_sn * j12_oV13 + j12_cs * V14, V14)
+        j13_a = A1 * A1 + A5 * A5 + A9 * A9 + A13 * A13
+        j13_b = A3 * A3 + A7 * A7 + A11 * A11 + A15 * A15
+        j13_g = A1 * A3 + A5 * A7 + A9 * A11 + A13 * A15
+        j13_rot = ~(j13_g * j13_g <= 1.6e-31 * j13_a * j13_b)
+        if np.any(j13_rot):
+            j13_small = np.abs(j13_g) < 1e-09 * np.abs(j13_b - j13_a)
+            j13_zeta = (j13_b - j13_a) / (2.0 * j13_g)
+            j13_tt = np.where(j13_small, j13_g / (j13_b - j13_a), np.where(j13_zeta >= 0.0, 1.0, -1.0) / (np.abs(j13_zeta) + np.sqrt(1.0 + j13_zeta * j13_zeta)))
+            j13_cs = np.where(j13_small, 1.0, 1.0 / np.sqrt(1.0 + j13_tt * j13_tt))
+            j13_sn = np.where(j13_small, j13_tt, j13_cs * j13_tt)
+            maxtt = np.where(j13_rot, np.where(np.abs(j13_tt) > maxtt, np.abs(j13_tt), maxtt), maxtt)
+            j13_oA1 = A1
+            A1 = np.where(j13_rot & act1, j13_cs * j13_oA1 - j13_sn * A3, A1)
+            A3 = np.where(j13_rot & act1, j13_sn * j13_oA1 + j13_cs * A3, A3)
+            j13_oA5 = A5
+            A5 = np.where(j13_rot & act1, j13_cs * j13_oA5 - j13_sn * A7, A5)
+            A7 = np.where(j13_rot & act1, j13_sn * j13_oA5 + j13_cs * A7, A7)
+            j13_oA9 = A9
+            A9 = np.where(j13_rot & act1, j13_cs * j13_oA9 - j13_sn * A11, A9)
+            A11 = np.where(j13_rot & act1, j13_sn * j13_oA9 + j13_cs * A11, A11)
+            j13_oA13 = A13
+            A13 = np.where(j13_rot & act1, j13_cs * j13_oA13 - j13_sn * A15, A13)
+            A15 = np.where(j13_rot & act1, j13_sn * j13_oA13 + j13_cs * A15, A15)
+            j13_oV1 = V1
+            V1 = np.where(j13_rot & act1, j13_cs * j13_oV1 - j13_sn * V3, V1)
+            V3 = np.where(j13_rot & act1, j13_sn * j13_oV1 + j13_cs * V3, V3)
+            j13_oV5 = V5
+            V5 = np.where(j13_rot & act1, j13_cs * j13_oV5 - j13_sn * V7, V5)
+            V7 = np.where(j13_rot & act1, j13_sn * j13_oV5 + j13_cs * V7, V7)
+            j13_oV9 = V9
+            V9 = np.where(j13_rot & act1, j13_cs * j13_oV9 - j13_sn * V11, V9)
+            V11 = np.where(j13_rot & act1, j13_sn * j13_oV9 + j13_cs * V11, V11)
+            j13_oV13 = V13
+            V13 = np.where(j13_rot & act1, j13_cs * j13_oV13 - j13_sn * V15, V13)
+            V15 = np.where(j13_rot & act1, j13_sn * j13_oV13 + j13_cs * V15, V15)
+        j23_a = A2 * A2 + A6 * A6 + A10 * A10 + A14 * A14
+        j23_b = A3 * A3 + A7 * A7 + A11 * A11 + A15 * A15
+        j23_g = A2 * A3 + A6 * A7 + A10 * A11 + A14 * A15
+        j23_rot = ~(j23_g * j23_g <= 1.6e-31 * j23_a * j23_b)
+        if np.any(j23_rot):
+            j23_small = np.abs(j23_g) < 1e-09 * np.abs(j23_b - j23_a)
+            j23_zeta = (j23_b - j23_a) / (2.0 * j23_g)
+            j23_tt = np.where(j23_small, j23_g / (j23_b - j23_a), np.where(j23_zeta >= 0.0, 1.0, -1.0) / (np.abs(j23_zeta) + np.sqrt(1.0 + j23_zeta * j23_zeta)))
+            j23_cs = np.where(j23_small, 1.0, 1.0 / np.sqrt(1.0 + j23_tt * j23_tt))
+            j23_sn = np.where(j23_small, j23_tt, j23_cs * j23_tt)
+            maxtt = np.where(j23_rot, np.where(np.abs(j23_tt) > maxtt, np.abs(j23_tt), maxtt), maxtt)
+            j23_oA2 = A2
+            A2 = np.where(j23_rot & act1, j23_cs * j23_oA2 - j23_sn * A3, A2)
+            A3 = np.where(j23_rot & act1, j23_sn * j23_oA2 + j23_cs * A3, A3)
+            j23_oA6 = A6
+            A6 = np.where(j23_rot & act1, j23_cs * j23_oA6 - j23_sn * A7, A6)
+            A7 = np.where(j23_rot & act1, j23_sn * j23_oA6 + j23_cs * A7, A7)
+            j23_oA10 = A10
+            A10 = np.where(j23_rot & act1, j23_cs * j23_oA10 - j23_sn * A11, A10)
+            A11 = np.where(j23_rot & act1, j23_sn * j23_oA10 + j23_cs * A11, A11)
+            j23_oA14 = A14
+            A14 = np.where(j23_rot & act1, j23_cs * j23_oA14 - j23_sn * A15, A14)
+            A15 = np.where(j23_rot & act1, j23_sn * j23_oA14 + j23_cs * A15, A15)
+            j23_oV2 = V2
+            V2 = np.where(j23_rot & act1, j23_cs * j23_oV2 - j23_sn * V3, V2)
+            V3 = np.where(j23_rot & act1, j23_sn * j23_oV2 + j23_cs * V3, V3)
+            j23_oV6 = V6
+            V6 = np.where(j23_rot & act1, j23_cs * j23_oV6 - j23_sn * V7, V6)
+            V7 = np.where(j23_rot & act1, j23_sn * j23_oV6 + j23_cs * V7, V7)
+            j23_oV10 = V10
+            V10 = np.where(j23_rot & act1, j23_cs * j23_oV10 - j23_sn * V11, V10)
+            V11 = np.where(j23_rot & act1, j23_sn * j23_oV10 + j23_cs * V11, V11)
+            j23_oV14 = V14
+            V14 = np.where(j23_rot & act1, j23_cs * j23_oV14 - j23_sn * V15, V14)
+            V15 = np.where(j23_rot & act1, j23_sn * j23_oV14 + j23_cs * V15, V15)
+        act1 = act1 & ~(maxtt < 1e-08)
+        if not act1.any():
+            break
+    sv0 = np.sqrt(A0 * A0 + A4 * A4 + A8 * A8 + A12 * A12)
+    sv1 = np.sqrt(A1 * A1 + A5 * A5 + A9 * A9 + A13 * A13)
+    sv2 = np.sqrt(A2 * A2 + A6 * A6 + A10 * A10 + A14 * A14)
+    sv3 = np.sqrt(A3 * A3 + A7 * A7 + A11 * A11 + A15 * A15)
+    # selection sort by sigma, ascending (the first least one), V's columns moved along
+    so0_best = sv0
+    so0_t1 = sv1 < so0_best
+    so0_best = np.where(so0_t1, sv1, so0_best)
+    so0_t2 = sv2 < so0_best
+    so0_best = np.where(so0_t2, sv2, so0_best)
+    so0_t3 = sv3 < so0_best
+    so0_best = np.where(so0_t3, sv3, so0_best)
+    so0_c1 = so0_t1 & ~so0_t2 & ~so0_t3
+    so0_c2 = so0_t2 & ~so0_t3
+    so0_c3 = so0_t3
+    so0_s0 = np.where(so0_c1, sv1, np.where(so0_c2, sv2, np.where(so0_c3, sv3, sv0)))
+    so0_s1 = np.where(so0_c1, sv0, sv1)
+    so0_s2 = np.where(so0_c2, sv0, sv2)
+    so0_s3 = np.where(so0_c3, sv0, sv3)
+    so0_v0_0 = np.where(so0_c1, V1, np.where(so0_c2, V2, np.where(so0_c3, V3, V0)))
+    so0_v0_1 = np.where(so0_c1, V0, V1)
+    so0_v0_2 = np.where(so0_c2, V0, V2)
+    so0_v0_3 = np.where(so0_c3, V0, V3)
+    so0_v1_0 = np.where(so0_c1, V5, np.where(so0_c2, V6, np.where(so0_c3, V7, V4)))
+    so0_v1_1 = np.where(so0_c1, V4, V5)
+    so0_v1_2 = np.where(so0_c2, V4, V6)
+    so0_v1_3 = np.where(so0_c3, V4, V7)
+    so0_v2_0 = np.where(so0_c1, V9, np.where(so0_c2, V10, np.where(so0_c3, V11, V8)))
+    so0_v2_1 = np.where(so0_c1, V8, V9)
+    so0_v2_2 = np.where(so0_c2, V8, V10)
+    so0_v2_3 = np.where(so0_c3, V8, V11)
+    so0_v3_0 = np.where(so0_c1, V13, np.where(so0_c2, V14, np.where(so0_c3, V15, V12)))
+    so0_v3_1 = np.where(so0_c1, V12, V13)
+    so0_v3_2 = np.where(so0_c2, V12, V14)
+    so0_v3_3 = np.where(so0_c3, V12, V15)
+    so1_best = so0_s1
+    so1_t1 = so0_s2 < so1_best
+    so1_best = np.where(so1_t1, so0_s2, so1_best)
+    so1_t2 = so0_s3 < so1_best
+    so1_best = np.where(so1_t2, so0_s3, so1_best)
+    so1_c1 = so1_t1 & ~so1_t2
+    so1_c2 = so1_t2
+    so1_s1 = np.where(so1_c1, so0_s2, np.where(so1_c2, so0_s3, so0_s1))
+    so1_s2 = np.where(so1_c1, so0_s1, so0_s2)
+    so1_s3 = np.where(so1_c2, so0_s1, so0_s3)
+    so1_v0_2 = np.where(so1_c1, so0_v0_1, so0_v0_2)
+    so1_v0_3 = np.where(so1_c2, so0_v0_1, so0_v0_3)
+    so1_v1_2 = np.where(so1_c1, so0_v1_1, so0_v1_2)
+    so1_v1_3 = np.where(so1_c2, so0_v1_1, so0_v1_3)
+    so1_v2_2 = np.where(so1_c1, so0_v2_1, so0_v2_2)
+    so1_v2_3 = np.where(so1_c2, so0_v2_1, so0_v2_3)
+    so1_v3_2 = np.where(so1_c1, so0_v3_1, so0_v3_2)
+    so1_v3_3 = np.where(so1_c2, so0_v3_1, so0_v3_3)
+    so2_best = so1_s2
+    so2_t1 = so1_s3 < so2_best
+    so2_best = np.where(so2_t1, so1_s3, so2_best)
+    so2_c1 = so2_t1
+    so2_s2 = np.where(so2_c1, so1_s3, so1_s2)
+    so2_s3 = np.where(so2_c1, so1_s2, so1_s3)
+    so2_v0_3 = np.where(so2_c1, so1_v0_2, so1_v0_3)
+    so2_v1_3 = np.where(so2_c1, so1_v1_2, so1_v1_3)
+    so2_v2_3 = np.where(so2_c1, so1_v2_2, so1_v2_3)
+    so2_v3_3 = np.where(so2_c1, so1_v3_2, so1_v3_3)
+    sg0 = so0_s0
+    sg1 = so1_s1
+    sg2 = so2_s2
+    sg3 = so2_s3
+    W0 = so0_v0_0
+    W4 = so0_v1_0
+    W8 = so0_v2_0
+    W12 = so0_v3_0
+    W3 = so2_v0_3
+    W7 = so2_v1_3
+    W11 = so2_v2_3
+    W15 = so2_v3_3
+    # decide: (16) pure rotation, (48) case III, (19) the middle singular values equal
+    sigma0 = sg0 * scale
+    sigma1 = sg1 * scale
+    sigma2 = sg2 * scale
+    sigma3 = sg3 * scale
+    L_0 = L0_0 * scale
+    L_1 = L0_1 * scale
+    L_2 = L0_2 * scale
+    L_3 = L0_3 * scale
+    L_4 = L0_4 * scale
+    L_5 = L0_5 * scale
+    L_6 = L0_6 * scale
+    L_7 = L0_7 * scale
+    L_8 = L0_8 * scale
+    L_9 = L0_9 * scale
+    L_10 = L0_10 * scale
+    L_11 = L0_11 * scale
+    L_12 = L0_12 * scale
+    L_13 = L0_13 * scale
+    L_14 = L0_14 * scale
+    L_15 = L0_15 * scale
+    res['L[0]'] = L_0
+    res['L[1]'] = L_1
+    res['L[2]'] = L_2
+    res['L[3]'] = L_3
+    res['L[4]'] = L_4
+    res['L[5]'] = L_5
+    res['L[6]'] = L_6
+    res['L[7]'] = L_7
+    res['L[8]'] = L_8
+    res['L[9]'] = L_9
+    res['L[10]'] = L_10
+    res['L[11]'] = L_11
+    res['L[12]'] = L_12
+    res['L[13]'] = L_13
+    res['L[14]'] = L_14
+    res['L[15]'] = L_15
+    res['sigma[0]'] = sigma0
+    res['sigma[1]'] = sigma1
+    res['sigma[2]'] = sigma2
+    res['sigma[3]'] = sigma3
+    gone |= sigma3 - sigma0 <= tol_eq * sigma3
+    gone |= sigma2 - sigma1 > tol_eq * sigma2
+    # (21): delta, the geometric mean of the middle singular values
+    lg = np.log(sigma1) + np.log(sigma2)
+    delta = np.exp(lg / 2.0)
+    # (21), (31), (33), (49): lambda, lambda^n eps, kappa_1, kappa_2, w_1^2, w_2^2, g_1, g_2
+    cs_x0 = delta * delta
+    cs_x1 = sigma3 * sigma3
+    cs_x2 = 1.0 / cs_x1
+    cs_x3 = cs_x0 * cs_x2
+    cs_x4 = sigma0 * sigma0
+    cs_x5 = 1.0 / cs_x4
+    cs_x6 = cs_x0 * cs_x5
+    cs_x7 = 1.0 / (cs_x0 * (cs_x2 - cs_x5))
+    cs_x8 = ev * cs_x0
+    sc0 = 1.0 / delta
+    sc1 = ev / (delta * delta * delta * delta)
+    sc2 = cs_x3
+    sc3 = cs_x6
+    sc4 = -cs_x7 * (cs_x6 - 1.0)
+    sc5 = cs_x7 * (cs_x3 - 1.0)
+    sc6 = cs_x4 * cs_x8 - 1.0
+    sc7 = cs_x1 * cs_x8 - 1.0
+    tol_res = np.where(100.0 * tol_eq > TOL_RES, 100.0 * tol_eq, TOL_RES)
+    # kappa = 1: cases I, II
+    gone |= (np.abs(sc2 - 1.0) <= tol_kappa) | (np.abs(sc3 - 1.0) <= tol_kappa)
+    # case VI (49), (50)
+    w1 = np.sqrt(np.where(sc4 > 0.0, sc4, 0.0))
+    w2 = np.sqrt(np.where(sc5 > 0.0, sc5, 0.0))
+    # candidates 0 = (w1, w2) and 1 = (w1, -w2); 3, 2 their negatives (-u, -p, the same U): the sign of p^T x_0 keeps one of each pair
+    pa0 = sc6 * w1
+    pb0 = sc7 * w2
+    kv0 = (W0 * pa0 + W3 * pb0) * xs0 + (W4 * pa0 + W7 * pb0) * xs5 + (W8 * pa0 + W11 * pb0) * xs10 + (W12 * pa0 + W15 * pb0) * xs15
+    pa1 = sc6 * w1
+    pb1 = sc7 * -w2
+    kv1 = (W0 * pa1 + W3 * pb1) * xs0 + (W4 * pa1 + W7 * pb1) * xs5 + (W8 * pa1 + W11 * pb1) * xs10 + (W12 * pa1 + W15 * pb1) * xs15
+    gone |= (kv0 == 0.0) | (kv1 == 0.0)
+    # kept, in order: kv0 > 0: 0 and (kv1 > 0 ? 1 : 2); else (kv1 > 0 ? 1 : 2) and 3
+    m0 = kv0 > 0.0
+    m1 = kv1 > 0.0
+    ua0 = np.where(m0 | m1, w1, -w1)
+    ub0 = np.where(m0 | ~m1, w2, -w2)
+    ua1 = np.where(m0 & m1, w1, -w1)
+    ub1 = np.where(m0 & ~m1, w2, -w2)
+    qa0 = sc6 * ua0
+    qb0 = sc7 * ub0
+    # (31), (51), (37): candidate 0: p = V^T (g1 w1, 0, g2 w2), u = V^T (w1, 0, w2)
+    u0_0 = W0 * ua0 + W3 * ub0
+    p0_0 = W0 * qa0 + W3 * qb0
+    u0_1 = W4 * ua0 + W7 * ub0
+    p0_1 = W4 * qa0 + W7 * qb0
+    u0_2 = W8 * ua0 + W11 * ub0
+    p0_2 = W8 * qa0 + W11 * qb0
+    u0_3 = W12 * ua0 + W15 * ub0
+    p0_3 = W12 * qa0 + W15 * qb0
+    qa1 = sc6 * ua1
+    qb1 = sc7 * ub1
+    # (31), (51), (37): candidate 1: p = V^T (g1 w1, 0, g2 w2), u = V^T (w1, 0, w2)
+    u1_0 = W0 * ua1 + W3 * ub1
+    p1_0 = W0 * qa1 + W3 * qb1
+    u1_1 = W4 * ua1 + W7 * ub1
+    p1_1 = W4 * qa1 + W7 * qb1
+    u1_2 = W8 * ua1 + W11 * ub1
+    p1_2 = W8 * qa1 + W11 * qb1
+    u1_3 = W12 * ua1 + W15 * ub1
+    p1_3 = W12 * qa1 + W15 * qb1
+    # candidate 0: (40) p^T x_i > tol |p| |x_i|, (37), every condition of (1)
+    dt2_0 = TOL_DEPTH * TOL_DEPTH * (p0_0 * p0_0 + p0_1 * p0_1 + p0_2 * p0_2 + p0_3 * p0_3)
+    px0_0 = p0_0 * xs0 + p0_1 * xs5 + p0_2 * xs10 + p0_3 * xs15
+    px0_1 = p0_0 * xs1 + p0_1 * xs6 + p0_2 * xs11 + p0_3 * xs16
+    px0_2 = p0_0 * xs2 + p0_1 * xs7 + p0_2 * xs12 + p0_3 * xs17
+    px0_3 = p0_0 * xs3 + p0_1 * xs8 + p0_2 * xs13 + p0_3 * xs18
+    px0_4 = p0_0 * xs4 + p0_1 * xs9 + p0_2 * xs14 + p0_3 * xs19
+    ok0 = (px0_0 * np.abs(px0_0) > dt2_0 * na0) & (px0_1 * np.abs(px0_1) > dt2_0 * na1) & (px0_2 * np.abs(px0_2) > dt2_0 * na2) & (px0_3 * np.abs(px0_3) > dt2_0 * na3) & (px0_4 * np.abs(px0_4) > dt2_0 * na4)
+    # (37) and (1) only for a candidate that passed (40)
+    mo0_x0 = 1.0 / sc1
+    mo0_x1 = mo0_x0 * (L_0 * u0_0 + L_1 * u0_1 + L_2 * u0_2 + L_3 * u0_3)
+    mo0_x2 = -mo0_x1 * p0_0 + L_0
+    mo0_x3 = -mo0_x1 * p0_1 + L_1
+    mo0_x4 = -mo0_x1 * p0_2 + L_2
+    mo0_x5 = -mo0_x1 * p0_3 + L_3
+    mo0_x6 = mo0_x0 * (L_4 * u0_0 + L_5 * u0_1 + L_6 * u0_2 + L_7 * u0_3)
+    mo0_x7 = -mo0_x6 * p0_0 + L_4
+    mo0_x8 = -mo0_x6 * p0_1 + L_5
+    mo0_x9 = -mo0_x6 * p0_2 + L_6
+    mo0_x10 = -mo0_x6 * p0_3 + L_7
+    mo0_x11 = mo0_x0 * (L_8 * u0_0 + L_9 * u0_1 + L_10 * u0_2 + L_11 * u0_3)
+    mo0_x12 = -mo0_x11 * p0_0 + L_8
+    mo0_x13 = -mo0_x11 * p0_1 + L_9
+    mo0_x14 = -mo0_x11 * p0_2 + L_10
+    mo0_x15 = -mo0_x11 * p0_3 + L_11
+    mo0_x16 = mo0_x0 * (L_12 * u0_0 + L_13 * u0_1 + L_14 * u0_2 + L_15 * u0_3)
+    mo0_x17 = -mo0_x16 * p0_0 + L_12
+    mo0_x18 = -mo0_x16 * p0_1 + L_13
+    mo0_x19 = -mo0_x16 * p0_2 + L_14
+    mo0_x20 = -mo0_x16 * p0_3 + L_15
+    U0_0 = sc0 * mo0_x2
+    U0_1 = sc0 * mo0_x3
+    U0_2 = sc0 * mo0_x4
+    U0_3 = sc0 * mo0_x5
+    U0_4 = sc0 * mo0_x7
+    U0_5 = sc0 * mo0_x8
+    U0_6 = sc0 * mo0_x9
+    U0_7 = sc0 * mo0_x10
+    U0_8 = sc0 * mo0_x12
+    U0_9 = sc0 * mo0_x13
+    U0_10 = sc0 * mo0_x14
+    U0_11 = sc0 * mo0_x15
+    U0_12 = sc0 * mo0_x17
+    U0_13 = sc0 * mo0_x18
+    U0_14 = sc0 * mo0_x19
+    U0_15 = sc0 * mo0_x20
+    t0_0 = sc0 * (u0_0 * mo0_x2 + u0_1 * mo0_x3 + u0_2 * mo0_x4 + u0_3 * mo0_x5)
+    t0_1 = sc0 * (u0_0 * mo0_x7 + u0_1 * mo0_x8 + u0_2 * mo0_x9 + u0_3 * mo0_x10)
+    t0_2 = sc0 * (u0_0 * mo0_x12 + u0_1 * mo0_x13 + u0_2 * mo0_x14 + u0_3 * mo0_x15)
+    t0_3 = sc0 * (u0_0 * mo0_x17 + u0_1 * mo0_x18 + u0_2 * mo0_x19 + u0_3 * mo0_x20)
+    res2_0 = 0.0
+    a0_0 = 1.0 / px0_0
+    c0_0_q0 = t0_0 + a0_0 * (U0_0 * xs0 + U0_1 * xs5 + U0_2 * xs10 + U0_3 * xs15)
+    c0_0_q1 = t0_1 + a0_0 * (U0_4 * xs0 + U0_5 * xs5 + U0_6 * xs10 + U0_7 * xs15)
+    c0_0_q2 = t0_2 + a0_0 * (U0_8 * xs0 + U0_9 * xs5 + U0_10 * xs10 + U0_11 * xs15)
+    c0_0_q3 = t0_3 + a0_0 * (U0_12 * xs0 + U0_13 * xs5 + U0_14 * xs10 + U0_15 * xs15)
+    b0_0 = (ys0 * c0_0_q0 + ys5 * c0_0_q1 + ys10 * c0_0_q2 + ys15 * c0_0_q3) * inb0
+    c0_0_e0 = c0_0_q0 - b0_0 * ys0
+    c0_0_e1 = c0_0_q1 - b0_0 * ys5
+    c0_0_e2 = c0_0_q2 - b0_0 * ys10
+    c0_0_e3 = c0_0_q3 - b0_0 * ys15
+    c0_0_ee = c0_0_e0 * c0_0_e0 + c0_0_e1 * c0_0_e1 + c0_0_e2 * c0_0_e2 + c0_0_e3 * c0_0_e3
+    c0_0_sz = c0_0_q0 * c0_0_q0 + c0_0_q1 * c0_0_q1 + c0_0_q2 * c0_0_q2 + c0_0_q3 * c0_0_q3
+    c0_0_rr = c0_0_ee / np.where(c0_0_sz > 1.0, c0_0_sz, 1.0)
+    ok0 = ok0 & (b0_0 > 0.0) & (c0_0_rr <= tol_res * tol_res)
+    res2_0 = np.where(c0_0_rr > res2_0, c0_0_rr, res2_0)
+    a0_1 = 1.0 / px0_1
+    c0_1_q0 = t0_0 + a0_1 * (U0_0 * xs1 + U0_1 * xs6 + U0_2 * xs11 + U0_3 * xs16)
+    c0_1_q1 = t0_1 + a0_1 * (U0_4 * xs1 + U0_5 * xs6 + U0_6 * xs11 + U0_7 * xs16)
+    c0_1_q2 = t0_2 + a0_1 * (U0_8 * xs1 + U0_9 * xs6 + U0_10 * xs11 + U0_11 * xs16)
+    c0_1_q3 = t0_3 + a0_1 * (U0_12 * xs1 + U0_13 * xs6 + U0_14 * xs11 + U0_15 * xs16)
+    b0_1 = (ys1 * c0_1_q0 + ys6 * c0_1_q1 + ys11 * c0_1_q2 + ys16 * c0_1_q3) * inb1
+    c0_1_e0 = c0_1_q0 - b0_1 * ys1
+    c0_1_e1 = c0_1_q1 - b0_1 * ys6
+    c0_1_e2 = c0_1_q2 - b0_1 * ys11
+    c0_1_e3 = c0_1_q3 - b0_1 * ys16
+    c0_1_ee = c0_1_e0 * c0_1_e0 + c0_1_e1 * c0_1_e1 + c0_1_e2 * c0_1_e2 + c0_1_e3 * c0_1_e3
+    c0_1_sz = c0_1_q0 * c0_1_q0 + c0_1_q1 * c0_1_q1 + c0_1_q2 * c0_1_q2 + c0_1_q3 * c0_1_q3
+    c0_1_rr = c0_1_ee / np.where(c0_1_sz > 1.0, c0_1_sz, 1.0)
+    ok0 = ok0 & (b0_1 > 0.0) & (c0_1_rr <= tol_res * tol_res)
+    res2_0 = np.where(c0_1_rr > res2_0, c0_1_rr, res2_0)
+    a0_2 = 1.0 / px0_2
+    c0_2_q0 = t0_0 + a0_2 * (U0_0 * xs2 + U0_1 * xs7 + U0_2 * xs12 + U0_3 * xs17)
+    c0_2_q1 = t0_1 + a0_2 * (U0_4 * xs2 + U0_5 * xs7 + U0_6 * xs12 + U0_7 * xs17)
+    c0_2_q2 = t0_2 + a0_2 * (U0_8 * xs2 + U0_9 * xs7 + U0_10 * xs12 + U0_11 * xs17)
+    c0_2_q3 = t0_3 + a0_2 * (U0_12 * xs2 + U0_13 * xs7 + U0_14 * xs12 + U0_15 * xs17)
+    b0_2 = (ys2 * c0_2_q0 + ys7 * c0_2_q1 + ys12 * c0_2_q2 + ys17 * c0_2_q3) * inb2
+    c0_2_e0 = c0_2_q0 - b0_2 * ys2
+    c0_2_e1 = c0_2_q1 - b0_2 * ys7
+    c0_2_e2 = c0_2_q2 - b0_2 * ys12
+    c0_2_e3 = c0_2_q3 - b0_2 * ys17
+    c0_2_ee = c0_2_e0 * c0_2_e0 + c0_2_e1 * c0_2_e1 + c0_2_e2 * c0_2_e2 + c0_2_e3 * c0_2_e3
+    c0_2_sz = c0_2_q0 * c0_2_q0 + c0_2_q1 * c0_2_q1 + c0_2_q2 * c0_2_q2 + c0_2_q3 * c0_2_q3
+    c0_2_rr = c0_2_ee / np.where(c0_2_sz > 1.0, c0_2_sz, 1.0)
+    ok0 = ok0 & (b0_2 > 0.0) & (c0_2_rr <= tol_res * tol_res)
+    res2_0 = np.where(c0_2_rr > res2_0, c0_2_rr, res2_0)
+    a0_3 = 1.0 / px0_3
+    c0_3_q0 = t0_0 + a0_3 * (U0_0 * xs3 + U0_1 * xs8 + U0_2 * xs13 + U0_3 * xs18)
+    c0_3_q1 = t0_1 + a0_3 * (U0_4 * xs3 + U0_5 * xs8 + U0_6 * xs13 + U0_7 * xs18)
+    c0_3_q2 = t0_2 + a0_3 * (U0_8 * xs3 + U0_9 * xs8 + U0_10 * xs13 + U0_11 * xs18)
+    c0_3_q3 = t0_3 + a0_3 * (U0_12 * xs3 + U0_13 * xs8 + U0_14 * xs13 + U0_15 * xs18)
+    b0_3 = (ys3 * c0_3_q0 + ys8 * c0_3_q1 + ys13 * c0_3_q2 + ys18 * c0_3_q3) * inb3
+    c0_3_e0 = c0_3_q0 - b0_3 * ys3
+    c0_3_e1 = c0_3_q1 - b0_3 * ys8
+    c0_3_e2 = c0_3_q2 - b0_3 * ys13
+    c0_3_e3 = c0_3_q3 - b0_3 * ys18
+    c0_3_ee = c0_3_e0 * c0_3_e0 + c0_3_e1 * c0_3_e1 + c0_3_e2 * c0_3_e2 + c0_3_e3 * c0_3_e3
+    c0_3_sz = c0_3_q0 * c0_3_q0 + c0_3_q1 * c0_3_q1 + c0_3_q2 * c0_3_q2 + c0_3_q3 * c0_3_q3
+    c0_3_rr = c0_3_ee / np.where(c0_3_sz > 1.0, c0_3_sz, 1.0)
+    ok0 = ok0 & (b0_3 > 0.0) & (c0_3_rr <= tol_res * tol_res)
+    res2_0 = np.where(c0_3_rr > res2_0, c0_3_rr, res2_0)
+    a0_4 = 1.0 / px0_4
+    c0_4_q0 = t0_0 + a0_4 * (U0_0 * xs4 + U0_1 * xs9 + U0_2 * xs14 + U0_3 * xs19)
+    c0_4_q1 = t0_1 + a0_4 * (U0_4 * xs4 + U0_5 * xs9 + U0_6 * xs14 + U0_7 * xs19)
+    c0_4_q2 = t0_2 + a0_4 * (U0_8 * xs4 + U0_9 * xs9 + U0_10 * xs14 + U0_11 * xs19)
+    c0_4_q3 = t0_3 + a0_4 * (U0_12 * xs4 + U0_13 * xs9 + U0_14 * xs14 + U0_15 * xs19)
+    b0_4 = (ys4 * c0_4_q0 + ys9 * c0_4_q1 + ys14 * c0_4_q2 + ys19 * c0_4_q3) * inb4
+    c0_4_e0 = c0_4_q0 - b0_4 * ys4
+    c0_4_e1 = c0_4_q1 - b0_4 * ys9
+    c0_4_e2 = c0_4_q2 - b0_4 * ys14
+    c0_4_e3 = c0_4_q3 - b0_4 * ys19
+    c0_4_ee = c0_4_e0 * c0_4_e0 + c0_4_e1 * c0_4_e1 + c0_4_e2 * c0_4_e2 + c0_4_e3 * c0_4_e3
+    c0_4_sz = c0_4_q0 * c0_4_q0 + c0_4_q1 * c0_4_q1 + c0_4_q2 * c0_4_q2 + c0_4_q3 * c0_4_q3
+    c0_4_rr = c0_4_ee / np.where(c0_4_sz > 1.0, c0_4_sz, 1.0)
+    ok0 = ok0 & (b0_4 > 0.0) & (c0_4_rr <= tol_res * tol_res)
+    res2_0 = np.where(c0_4_rr > res2_0, c0_4_rr, res2_0)
+    # U^T U = I
+    ww0 = np.sqrt(res2_0)
+    g0_0 = np.abs(U0_0 * U0_0 + U0_4 * U0_4 + U0_8 * U0_8 + U0_12 * U0_12 - 1.0)
+    ok0 = ok0 & (g0_0 <= tol_res)
+    ww0 = np.where(g0_0 > ww0, g0_0, ww0)
+    g0_1 = np.abs(U0_0 * U0_1 + U0_4 * U0_5 + U0_8 * U0_9 + U0_12 * U0_13)
+    ok0 = ok0 & (g0_1 <= tol_res)
+    ww0 = np.where(g0_1 > ww0, g0_1, ww0)
+    g0_2 = np.abs(U0_0 * U0_2 + U0_4 * U0_6 + U0_8 * U0_10 + U0_12 * U0_14)
+    ok0 = ok0 & (g0_2 <= tol_res)
+    ww0 = np.where(g0_2 > ww0, g0_2, ww0)
+    g0_3 = np.abs(U0_0 * U0_3 + U0_4 * U0_7 + U0_8 * U0_11 + U0_12 * U0_15)
+    ok0 = ok0 & (g0_3 <= tol_res)
+    ww0 = np.where(g0_3 > ww0, g0_3, ww0)
+    g0_4 = np.abs(U0_1 * U0_1 + U0_5 * U0_5 + U0_9 * U0_9 + U0_13 * U0_13 - 1.0)
+    ok0 = ok0 & (g0_4 <= tol_res)
+    ww0 = np.where(g0_4 > ww0, g0_4, ww0)
+    g0_5 = np.abs(U0_1 * U0_2 + U0_5 * U0_6 + U0_9 * U0_10 + U0_13 * U0_14)
+    ok0 = ok0 & (g0_5 <= tol_res)
+    ww0 = np.where(g0_5 > ww0, g0_5, ww0)
+    g0_6 = np.abs(U0_1 * U0_3 + U0_5 * U0_7 + U0_9 * U0_11 + U0_13 * U0_15)
+    ok0 = ok0 & (g0_6 <= tol_res)
+    ww0 = np.where(g0_6 > ww0, g0_6, ww0)
+    g0_7 = np.abs(U0_2 * U0_2 + U0_6 * U0_6 + U0_10 * U0_10 + U0_14 * U0_14 - 1.0)
+    ok0 = ok0 & (g0_7 <= tol_res)
+    ww0 = np.where(g0_7 > ww0, g0_7, ww0)
+    g0_8 = np.abs(U0_2 * U0_3 + U0_6 * U0_7 + U0_10 * U0_11 + U0_14 * U0_15)
+    ok0 = ok0 & (g0_8 <= tol_res)
+    ww0 = np.where(g0_8 > ww0, g0_8, ww0)
+    g0_9 = np.abs(U0_3 * U0_3 + U0_7 * U0_7 + U0_11 * U0_11 + U0_15 * U0_15 - 1.0)
+    ok0 = ok0 & (g0_9 <= tol_res)
+    ww0 = np.where(g0_9 > ww0, g0_9, ww0)
+    # candidate 1: (40) p^T x_i > tol |p| |x_i|, (37), every condition of (1)
+    dt2_1 = TOL_DEPTH * TOL_DEPTH * (p1_0 * p1_0 + p1_1 * p1_1 + p1_2 * p1_2 + p1_3 * p1_3)
+    px1_0 = p1_0 * xs0 + p1_1 * xs5 + p1_2 * xs10 + p1_3 * xs15
+    px1_1 = p1_0 * xs1 + p1_1 * xs6 + p1_2 * xs11 + p1_3 * xs16
+    px1_2 = p1_0 * xs2 + p1_1 * xs7 + p1_2 * xs12 + p1_3 * xs17
+    px1_3 = p1_0 * xs3 + p1_1 * xs8 + p1_2 * xs13 + p1_3 * xs18
+    px1_4 = p1_0 * xs4 + p1_1 * xs9 + p1_2 * xs14 + p1_3 * xs19
+    ok1 = (px1_0 * np.abs(px1_0) > dt2_1 * na0) & (px1_1 * np.abs(px1_1) > dt2_1 * na1) & (px1_2 * np.abs(px1_2) > dt2_1 * na2) & (px1_3 * np.abs(px1_3) > dt2_1 * na3) & (px1_4 * np.abs(px1_4) > dt2_1 * na4)
+    # (37) and (1) only for a candidate that passed (40)
+    mo1_x0 = 1.0 / sc1
+    mo1_x1 = mo1_x0 * (L_0 * u1_0 + L_1 * u1_1 + L_2 * u1_2 + L_3 * u1_3)
+    mo1_x2 = -mo1_x1 * p1_0 + L_0
+    mo1_x3 = -mo1_x1 * p1_1 + L_1
+    mo1_x4 = -mo1_x1 * p1_2 + L_2
+    mo1_x5 = -mo1_x1 * p1_3 + L_3
+    mo1_x6 = mo1_x0 * (L_4 * u1_0 + L_5 * u1_1 + L_6 * u1_2 + L_7 * u1_3)
+    mo1_x7 = -mo1_x6 * p1_0 + L_4
+    mo1_x8 = -mo1_x6 * p1_1 + L_5
+    mo1_x9 = -mo1_x6 * p1_2 + L_6
+    mo1_x10 = -mo1_x6 * p1_3 + L_7
+    mo1_x11 = mo1_x0 * (L_8 * u1_0 + L_9 * u1_1 + L_10 * u1_2 + L_11 * u1_3)
+    mo1_x12 = -mo1_x11 * p1_0 + L_8
+    mo1_x13 = -mo1_x11 * p1_1 + L_9
+    mo1_x14 = -mo1_x11 * p1_2 + L_10
+    mo1_x15 = -mo1_x11 * p1_3 + L_11
+    mo1_x16 = mo1_x0 * (L_12 * u1_0 + L_13 * u1_1 + L_14 * u1_2 + L_15 * u1_3)
+    mo1_x17 = -mo1_x16 * p1_0 + L_12
+    mo1_x18 = -mo1_x16 * p1_1 + L_13
+    mo1_x19 = -mo1_x16 * p1_2 + L_14
+    mo1_x20 = -mo1_x16 * p1_3 + L_15
+    U1_0 = sc0 * mo1_x2
+    U1_1 = sc0 * mo1_x3
+    U1_2 = sc0 * mo1_x4
+    U1_3 = sc0 * mo1_x5
+    U1_4 = sc0 * mo1_x7
+    U1_5 = sc0 * mo1_x8
+    U1_6 = sc0 * mo1_x9
+    U1_7 = sc0 * mo1_x10
+    U1_8 = sc0 * mo1_x12
+    U1_9 = sc0 * mo1_x13
+    U1_10 = sc0 * mo1_x14
+    U1_11 = sc0 * mo1_x15
+    U1_12 = sc0 * mo1_x17
+    U1_13 = sc0 * mo1_x18
+    U1_14 = sc0 * mo1_x19
+    U1_15 = sc0 * mo1_x20
+    t1_0 = sc0 * (u1_0 * mo1_x2 + u1_1 * mo1_x3 + u1_2 * mo1_x4 + u1_3 * mo1_x5)
+    t1_1 = sc0 * (u1_0 * mo1_x7 + u1_1 * mo1_x8 + u1_2 * mo1_x9 + u1_3 * mo1_x10)
+    t1_2 = sc0 * (u1_0 * mo1_x12 + u1_1 * mo1_x13 + u1_2 * mo1_x14 + u1_3 * mo1_x15)
+    t1_3 = sc0 * (u1_0 * mo1_x17 + u1_1 * mo1_x18 + u1_2 * mo1_x19 + u1_3 * mo1_x20)
+    res2_1 = 0.0
+    a1_0 = 1.0 / px1_0
+    c1_0_q0 = t1_0 + a1_0 * (U1_0 * xs0 + U1_1 * xs5 + U1_2 * xs10 + U1_3 * xs15)
+    c1_0_q1 = t1_1 + a1_0 * (U1_4 * xs0 + U1_5 * xs5 + U1_6 * xs10 + U1_7 * xs15)
+    c1_0_q2 = t1_2 + a1_0 * (U1_8 * xs0 + U1_9 * xs5 + U1_10 * xs10 + U1_11 * xs15)
+    c1_0_q3 = t1_3 + a1_0 * (U1_12 * xs0 + U1_13 * xs5 + U1_14 * xs10 + U1_15 * xs15)
+    b1_0 = (ys0 * c1_0_q0 + ys5 * c1_0_q1 + ys10 * c1_0_q2 + ys15 * c1_0_q3) * inb0
+    c1_0_e0 = c1_0_q0 - b1_0 * ys0
+    c1_0_e1 = c1_0_q1 - b1_0 * ys5
+    c1_0_e2 = c1_0_q2 - b1_0 * ys10
+    c1_0_e3 = c1_0_q3 - b1_0 * ys15
+    c1_0_ee = c1_0_e0 * c1_0_e0 + c1_0_e1 * c1_0_e1 + c1_0_e2 * c1_0_e2 + c1_0_e3 * c1_0_e3
+    c1_0_sz = c1_0_q0 * c1_0_q0 + c1_0_q1 * c1_0_q1 + c1_0_q2 * c1_0_q2 + c1_0_q3 * c1_0_q3
+    c1_0_rr = c1_0_ee / np.where(c1_0_sz > 1.0, c1_0_sz, 1.0)
+    ok1 = ok1 & (b1_0 > 0.0) & (c1_0_rr <= tol_res * tol_res)
+    res2_1 = np.where(c1_0_rr > res2_1, c1_0_rr, res2_1)
+    a1_1 = 1.0 / px1_1
+    c1_1_q0 = t1_0 + a1_1 * (U1_0 * xs1 + U1_1 * xs6 + U1_2 * xs11 + U1_3 * xs16)
+    c1_1_q1 = t1_1 + a1_1 * (U1_4 * xs1 + U1_5 * xs6 + U1_6 * xs11 + U1_7 * xs16)
+    c1_1_q2 = t1_2 + a1_1 * (U1_8 * xs1 + U1_9 * xs6 + U1_10 * xs11 + U1_11 * xs16)
+    c1_1_q3 = t1_3 + a1_1 * (U1_12 * xs1 + U1_13 * xs6 + U1_14 * xs11 + U1_15 * xs16)
+    b1_1 = (ys1 * c1_1_q0 + ys6 * c1_1_q1 + ys11 * c1_1_q2 + ys16 * c1_1_q3) * inb1
+    c1_1_e0 = c1_1_q0 - b1_1 * ys1
+    c1_1_e1 = c1_1_q1 - b1_1 * ys6
+    c1_1_e2 = c1_1_q2 - b1_1 * ys11
+    c1_1_e3 = c1_1_q3 - b1_1 * ys16
+    c1_1_ee = c1_1_e0 * c1_1_e0 + c1_1_e1 * c1_1_e1 + c1_1_e2 * c1_1_e2 + c1_1_e3 * c1_1_e3
+    c1_1_sz = c1_1_q0 * c1_1_q0 + c1_1_q1 * c1_1_q1 + c1_1_q2 * c1_1_q2 + c1_1_q3 * c1_1_q3
+    c1_1_rr = c1_1_ee / np.where(c1_1_sz > 1.0, c1_1_sz, 1.0)
+    ok1 = ok1 & (b1_1 > 0.0) & (c1_1_rr <= tol_res * tol_res)
+    res2_1 = np.where(c1_1_rr > res2_1, c1_1_rr, res2_1)
+    a1_2 = 1.0 / px1_2
+    c1_2_q0 = t1_0 + a1_2 * (U1_0 * xs2 + U1_1 * xs7 + U1_2 * xs12 + U1_3 * xs17)
+    c1_2_q1 = t1_1 + a1_2 * (U1_4 * xs2 + U1_5 * xs7 + U1_6 * xs12 + U1_7 * xs17)
+    c1_2_q2 = t1_2 + a1_2 * (U1_8 * xs2 + U1_9 * xs7 + U1_10 * xs12 + U1_11 * xs17)
+    c1_2_q3 = t1_3 + a1_2 * (U1_12 * xs2 + U1_13 * xs7 + U1_14 * xs12 + U1_15 * xs17)
+    b1_2 = (ys2 * c1_2_q0 + ys7 * c1_2_q1 + ys12 * c1_2_q2 + ys17 * c1_2_q3) * inb2
+    c1_2_e0 = c1_2_q0 - b1_2 * ys2
+    c1_2_e1 = c1_2_q1 - b1_2 * ys7
+    c1_2_e2 = c1_2_q2 - b1_2 * ys12
+    c1_2_e3 = c1_2_q3 - b1_2 * ys17
+    c1_2_ee = c1_2_e0 * c1_2_e0 + c1_2_e1 * c1_2_e1 + c1_2_e2 * c1_2_e2 + c1_2_e3 * c1_2_e3
+    c1_2_sz = c1_2_q0 * c1_2_q0 + c1_2_q1 * c1_2_q1 + c1_2_q2 * c1_2_q2 + c1_2_q3 * c1_2_q3
+    c1_2_rr = c1_2_ee / np.where(c1_2_sz > 1.0, c1_2_sz, 1.0)
+    ok1 = ok1 & (b1_2 > 0.0) & (c1_2_rr <= tol_res * tol_res)
+    res2_1 = np.where(c1_2_rr > res2_1, c1_2_rr, res2_1)
+    a1_3 = 1.0 / px1_3
+    c1_3_q0 = t1_0 + a1_3 * (U1_0 * xs3 + U1_1 * xs8 + U1_2 * xs13 + U1_3 * xs18)
+    c1_3_q1 = t1_1 + a1_3 * (U1_4 * xs3 + U1_5 * xs8 + U1_6 * xs13 + U1_7 * xs18)
+    c1_3_q2 = t1_2 + a1_3 * (U1_8 * xs3 + U1_9 * xs8 + U1_10 * xs13 + U1_11 * xs18)
+    c1_3_q3 = t1_3 + a1_3 * (U1_12 * xs3 + U1_13 * xs8 + U1_14 * xs13 + U1_15 * xs18)
+    b1_3 = (ys3 * c1_3_q0 + ys8 * c1_3_q1 + ys13 * c1_3_q2 + ys18 * c1_3_q3) * inb3
+    c1_3_e0 = c1_3_q0 - b1_3 * ys3
+    c1_3_e1 = c1_3_q1 - b1_3 * ys8
+    c1_3_e2 = c1_3_q2 - b1_3 * ys13
+    c1_3_e3 = c1_3_q3 - b1_3 * ys18
+    c1_3_ee = c1_3_e0 * c1_3_e0 + c1_3_e1 * c1_3_e1 + c1_3_e2 * c1_3_e2 + c1_3_e3 * c1_3_e3
+    c1_3_sz = c1_3_q0 * c1_3_q0 + c1_3_q1 * c1_3_q1 + c1_3_q2 * c1_3_q2 + c1_3_q3 * c1_3_q3
+    c1_3_rr = c1_3_ee / np.where(c1_3_sz > 1.0, c1_3_sz, 1.0)
+    ok1 = ok1 & (b1_3 > 0.0) & (c1_3_rr <= tol_res * tol_res)
+    res2_1 = np.where(c1_3_rr > res2_1, c1_3_rr, res2_1)
+    a1_4 = 1.0 / px1_4
+    c1_4_q0 = t1_0 + a1_4 * (U1_0 * xs4 + U1_1 * xs9 + U1_2 * xs14 + U1_3 * xs19)
+    c1_4_q1 = t1_1 + a1_4 * (U1_4 * xs4 + U1_5 * xs9 + U1_6 * xs14 + U1_7 * xs19)
+    c1_4_q2 = t1_2 + a1_4 * (U1_8 * xs4 + U1_9 * xs9 + U1_10 * xs14 + U1_11 * xs19)
+    c1_4_q3 = t1_3 + a1_4 * (U1_12 * xs4 + U1_13 * xs9 + U1_14 * xs14 + U1_15 * xs19)
+    b1_4 = (ys4 * c1_4_q0 + ys9 * c1_4_q1 + ys14 * c1_4_q2 + ys19 * c1_4_q3) * inb4
+    c1_4_e0 = c1_4_q0 - b1_4 * ys4
+    c1_4_e1 = c1_4_q1 - b1_4 * ys9
+    c1_4_e2 = c1_4_q2 - b1_4 * ys14
+    c1_4_e3 = c1_4_q3 - b1_4 * ys19
+    c1_4_ee = c1_4_e0 * c1_4_e0 + c1_4_e1 * c1_4_e1 + c1_4_e2 * c1_4_e2 + c1_4_e3 * c1_4_e3
+    c1_4_sz = c1_4_q0 * c1_4_q0 + c1_4_q1 * c1_4_q1 + c1_4_q2 * c1_4_q2 + c1_4_q3 * c1_4_q3
+    c1_4_rr = c1_4_ee / np.where(c1_4_sz > 1.0, c1_4_sz, 1.0)
+    ok1 = ok1 & (b1_4 > 0.0) & (c1_4_rr <= tol_res * tol_res)
+    res2_1 = np.where(c1_4_rr > res2_1, c1_4_rr, res2_1)
+    # U^T U = I
+    ww1 = np.sqrt(res2_1)
+    g1_0 = np.abs(U1_0 * U1_0 + U1_4 * U1_4 + U1_8 * U1_8 + U1_12 * U1_12 - 1.0)
+    ok1 = ok1 & (g1_0 <= tol_res)
+    ww1 = np.where(g1_0 > ww1, g1_0, ww1)
+    g1_1 = np.abs(U1_0 * U1_1 + U1_4 * U1_5 + U1_8 * U1_9 + U1_12 * U1_13)
+    ok1 = ok1 & (g1_1 <= tol_res)
+    ww1 = np.where(g1_1 > ww1, g1_1, ww1)
+    g1_2 = np.abs(U1_0 * U1_2 + U1_4 * U1_6 + U1_8 * U1_10 + U1_12 * U1_14)
+    ok1 = ok1 & (g1_2 <= tol_res)
+    ww1 = np.where(g1_2 > ww1, g1_2, ww1)
+    g1_3 = np.abs(U1_0 * U1_3 + U1_4 * U1_7 + U1_8 * U1_11 + U1_12 * U1_15)
+    ok1 = ok1 & (g1_3 <= tol_res)
+    ww1 = np.where(g1_3 > ww1, g1_3, ww1)
+    g1_4 = np.abs(U1_1 * U1_1 + U1_5 * U1_5 + U1_9 * U1_9 + U1_13 * U1_13 - 1.0)
+    ok1 = ok1 & (g1_4 <= tol_res)
+    ww1 = np.where(g1_4 > ww1, g1_4, ww1)
+    g1_5 = np.abs(U1_1 * U1_2 + U1_5 * U1_6 + U1_9 * U1_10 + U1_13 * U1_14)
+    ok1 = ok1 & (g1_5 <= tol_res)
+    ww1 = np.where(g1_5 > ww1, g1_5, ww1)
+    g1_6 = np.abs(U1_1 * U1_3 + U1_5 * U1_7 + U1_9 * U1_11 + U1_13 * U1_15)
+    ok1 = ok1 & (g1_6 <= tol_res)
+    ww1 = np.where(g1_6 > ww1, g1_6, ww1)
+    g1_7 = np.abs(U1_2 * U1_2 + U1_6 * U1_6 + U1_10 * U1_10 + U1_14 * U1_14 - 1.0)
+    ok1 = ok1 & (g1_7 <= tol_res)
+    ww1 = np.where(g1_7 > ww1, g1_7, ww1)
+    g1_8 = np.abs(U1_2 * U1_3 + U1_6 * U1_7 + U1_10 * U1_11 + U1_14 * U1_15)
+    ok1 = ok1 & (g1_8 <= tol_res)
+    ww1 = np.where(g1_8 > ww1, g1_8, ww1)
+    g1_9 = np.abs(U1_3 * U1_3 + U1_7 * U1_7 + U1_11 * U1_11 + U1_15 * U1_15 - 1.0)
+    ok1 = ok1 & (g1_9 <= tol_res)
+    ww1 = np.where(g1_9 > ww1, g1_9, ww1)
+    # the depths of the given columns: alpha_i 2^-e_i, beta_i 2^-f_i (else the general code)
+    A0_0 = a0_0 * fx0
+    B0_0 = b0_0 * fy0
+    A0_1 = a0_1 * fx1
+    B0_1 = b0_1 * fy1
+    A0_2 = a0_2 * fx2
+    B0_2 = b0_2 * fy2
+    A0_3 = a0_3 * fx3
+    B0_3 = b0_3 * fy3
+    A0_4 = a0_4 * fx4
+    B0_4 = b0_4 * fy4
+    gone |= ok0 & ~((A0_0 > 0.0) & (A0_0 < np.inf) & (B0_0 > 0.0) & (B0_0 < np.inf) & (A0_1 > 0.0) & (A0_1 < np.inf) & (B0_1 > 0.0) & (B0_1 < np.inf) & (A0_2 > 0.0) & (A0_2 < np.inf) & (B0_2 > 0.0) & (B0_2 < np.inf) & (A0_3 > 0.0) & (A0_3 < np.inf) & (B0_3 > 0.0) & (B0_3 < np.inf) & (A0_4 > 0.0) & (A0_4 < np.inf) & (B0_4 > 0.0) & (B0_4 < np.inf))
+    A1_0 = a1_0 * fx0
+    B1_0 = b1_0 * fy0
+    A1_1 = a1_1 * fx1
+    B1_1 = b1_1 * fy1
+    A1_2 = a1_2 * fx2
+    B1_2 = b1_2 * fy2
+    A1_3 = a1_3 * fx3
+    B1_3 = b1_3 * fy3
+    A1_4 = a1_4 * fx4
+    B1_4 = b1_4 * fy4
+    gone |= ok1 & ~((A1_0 > 0.0) & (A1_0 < np.inf) & (B1_0 > 0.0) & (B1_0 < np.inf) & (A1_1 > 0.0) & (A1_1 < np.inf) & (B1_1 > 0.0) & (B1_1 < np.inf) & (A1_2 > 0.0) & (A1_2 < np.inf) & (B1_2 > 0.0) & (B1_2 < np.inf) & (A1_3 > 0.0) & (A1_3 < np.inf) & (B1_3 > 0.0) & (B1_3 < np.inf) & (A1_4 > 0.0) & (A1_4 < np.inf) & (B1_4 > 0.0) & (B1_4 < np.inf))
+    return gone, res, [
+        (ok0, {
+            "U": np.stack([U0_0, U0_1, U0_2, U0_3, U0_4, U0_5, U0_6, U0_7, U0_8, U0_9, U0_10, U0_11, U0_12, U0_13, U0_14, U0_15], axis=-1),
+            "t": np.stack([t0_0, t0_1, t0_2, t0_3], axis=-1),
+            "p": np.stack([p0_0, p0_1, p0_2, p0_3], axis=-1),
+            "alpha": np.stack([A0_0, A0_1, A0_2, A0_3, A0_4], axis=-1),
+            "beta": np.stack([B0_0, B0_1, B0_2, B0_3, B0_4], axis=-1),
+            "residual": ww0,
+        }),
+        (ok1, {
+            "U": np.stack([U1_0, U1_1, U1_2, U1_3, U1_4, U1_5, U1_6, U1_7, U1_8, U1_9, U1_10, U1_11, U1_12, U1_13, U1_14, U1_15], axis=-1),
+            "t": np.stack([t1_0, t1_1, t1_2, t1_3], axis=-1),
+            "p": np.stack([p1_0, p1_1, p1_2, p1_3], axis=-1),
+            "alpha": np.stack([A1_0, A1_1, A1_2, A1_3, A1_4], axis=-1),
+            "beta": np.stack([B1_0, B1_1, B1_2, B1_3, B1_4], axis=-1),
+            "residual": ww1,
+        }),
+    ]
+
+
+def _common_result(B, res, sols):
+    """The result dict of solve from _common's values (case VI, the accepted
+    candidates in the first slots, in order)."""
+    st = _State(B, M)
+    st.kase[:] = CASE_VI
+    st.eps[:] = res["eps"]
+    st.tol_eq[:] = res["tol_eq"]
+    st.tol_kappa[:] = res["tol_kappa"]
+    st.L[:] = np.stack([res[f"L[{k}]"] for k in range(N * N)], axis=-1).reshape(B, N, N)
+    st.sigma[:] = np.stack([res[f"sigma[{k}]"] for k in range(N)], axis=-1)
+    (ok0, s0), (ok1, s1) = sols
+    ok0 = np.broadcast_to(ok0, (B,))
+    ok1 = np.broadcast_to(ok1, (B,))
+    st.nsol[:] = ok0.astype(np.int64) + ok1
+    st.status[:] = np.where(st.nsol > 0, st.nsol, NO_POSITIVE_DEPTHS)
+    for key, arr in st.sol.items():
+        a0 = s0[key].reshape((B,) + arr.shape[2:])
+        a1 = s1[key].reshape((B,) + arr.shape[2:])
+        wide = (slice(None),) + (None,) * (arr.ndim - 2)
+        arr[:, 0] = np.where(ok0[wide], a0, np.where(ok1[wide], a1, 0.0))
+        arr[:, 1] = np.where((ok0 & ok1)[wide], a1, 0.0)
+    return st.result()
 
 
 def _solve(x, y):
