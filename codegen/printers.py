@@ -254,9 +254,9 @@ class LanePrinter(CPrinter):
 class NumpyPrinter(_Expr):
     """numpy on (B,) arrays: every guard adds its rows to `gone` (the
     framing solves those again by the general code); Outs go into the dict
-    `res`.  A Repeat is a Python loop over the rows still iterating (not
-    gone, until not yet true), which ends when none is: its Sets of values
-    declared outside it change those rows only."""
+    `res`.  A Repeat is a Python loop on the rows still iterating (not gone,
+    until not yet true), which ends when none is left (the template defines
+    _rows and _at)."""
     BIN = _PY_BIN
     CMP = _PY_CMP
     UNARY = 12
@@ -272,8 +272,6 @@ class NumpyPrinter(_Expr):
 
     def __init__(self, masks=()):
         super().__init__(masks)
-        self.loop = None      # (the mask of the rows iterating, the names declared outside the loop)
-        self.declared = set()
         self.loops = 0
 
     def call(self, fn, args):
@@ -292,32 +290,20 @@ class NumpyPrinter(_Expr):
         return lines
 
     def _masked(self, name, value, cond=None):
-        """the Set of name to value where cond holds and the row iterates"""
-        conds = ([cond] if cond else []) + ([self.loop[0]] if self.loop and name in self.loop[1] else [])
-        if not conds:
-            return f"{name} = {value}"
-        mask = self.expr(conds[0]) if len(conds) == 1 else self.expr(f"({conds[0]}) & {conds[1]}")
-        return f"{name} = np.where({mask}, {value}, {name})"
+        """the Set of name to value where cond holds"""
+        return f"{name} = {value}" if cond is None else f"{name} = np.where({self.expr(cond)}, {value}, {name})"
 
     def stmt(self, s, ind) -> list[str]:
         if isinstance(s, ir.Comment):
             return [f"{ind}# {s.text}"]
         if isinstance(s, ir.Decl):
-            self.declared |= set(s.names)
             return []
         if isinstance(s, ir.Let):
             return [f"{ind}{s.name} = {self.expr(s.expr)}"]
         if isinstance(s, ir.Set):
             return [f"{ind}{self._masked(s.name, self.expr(s.expr))}"]
         if isinstance(s, ir.Repeat):
-            self.loops += 1
-            act = f"act{self.loops}"
-            outer, self.loop = self.loop, (act, set(self.declared))
-            body = self.block(s.body, ind + "    ")
-            self.loop = outer
-            return [f"{ind}{act} = ~gone", f"{ind}for _ in range({s.count}):"] + body + \
-                [f"{ind}    {act} = {act} & ~({self.expr(s.until)})", f"{ind}    if not {act}.any():",
-                 f"{ind}        break"]
+            return self.repeat(s, ind)
         if isinstance(s, ir.Out):
             return [f"{ind}res[{s.field!r}] = {self.expr(s.expr)}"]
         if isinstance(s, ir.Exit):
@@ -333,6 +319,39 @@ class NumpyPrinter(_Expr):
         if isinstance(s, (ir.Scope, ir.Skip)):
             return self.block(s.body, ind)
         raise TypeError(s)   # pragma: no cover
+
+
+    def repeat(self, s, ind):
+        """The loop on the rows still iterating only: the values it reads
+        and sets are taken at those rows (idx) before it, a row that stops
+        puts its values back, and the loop ends when no row is left."""
+        self.loops += 1
+        k = self.loops
+        inner = {t.name for t in ir._flat(s.body) if isinstance(t, ir.Let)} | \
+            {nm for t in ir._flat(s.body) if isinstance(t, ir.Decl) for nm in t.names}
+        carried = [v for v in dict.fromkeys(t.name for t in ir._flat(s.body) if isinstance(t, ir.Set))
+                   if v not in inner]
+        read = []
+        for t in ir._flat(s.body):
+            if isinstance(t, (ir.Let, ir.Set, ir.When)):
+                read += sorted(ir.names(t.cond if isinstance(t, ir.When) else t.expr))
+        read = [v for v in dict.fromkeys(read + sorted(ir.names(s.until))) if v not in inner and v not in carried]
+        idx, keep = f"idx{k}", f"keep{k}"
+        lines = [f"{ind}{idx} = np.nonzero(~gone)[0]"]
+        lines += [f"{ind}F_{v} = _rows({v}, B)" for v in carried]
+        lines += [f"{ind}F_{v} = {v}" for v in read]
+        lines += [f"{ind}{v} = _at(F_{v}, {idx})" for v in carried + read]
+        lines += [f"{ind}for _ in range({s.count}):", f"{ind}    if {idx}.size == 0:", f"{ind}        break"]
+        lines += self.block(s.body, ind + "    ")
+        lines += [f"{ind}    {keep} = np.broadcast_to(~np.asarray({self.expr(s.until)}), {idx}.shape)",
+                  f"{ind}    if not {keep}.all():"]
+        lines += [f"{ind}        F_{v}[{idx}[~{keep}]] = {v}[~{keep}]" for v in carried]
+        lines += [f"{ind}        {idx} = {idx}[{keep}]"]
+        lines += [f"{ind}        {v} = _at({v}, {keep})" for v in carried + read]
+        lines += [f"{ind}for _v, _f in (" + ", ".join(f"({v}, F_{v})" for v in carried) + ",):",
+                  f"{ind}    _f[{idx}] = _v"]
+        lines += [f"{ind}{v} = F_{v}" for v in carried + read]
+        return lines
 
 
 class _LaneOf(CPrinter):
