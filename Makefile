@@ -14,7 +14,7 @@ STAMP  := $(VENV)/.snmotion-installed
 
 .PHONY: run test bench bench-peers notebooks docs docs-check setup clean
 
-$(STAMP): pyproject.toml setup.py snmotion/_native.c snmotion/_lanes4.c snmotion/_lanes8.c snmotion/_estimate.c $(wildcard generated/c/*.c generated/c/*.h)
+$(STAMP): pyproject.toml setup.py snmotion/_native.c $(wildcard snmotion/_lanes*.c snmotion/_lanes.h) snmotion/_estimate.c $(wildcard generated/c/*.c generated/c/*.h)
 	@test -x $(PY) || $(PYTHON) -m venv $(VENV)
 	$(PY) -m pip install --quiet --upgrade pip
 	$(PY) -m pip install --quiet -e '.[dev,notebooks]'

@@ -106,7 +106,7 @@ LANE_WIDTHS = (2, 4, 8)
 
 @functools.lru_cache(maxsize=1)
 def common_n3_context() -> dict:
-    """What solve_core_n3.c.j2, lanes_n3.c.j2 and the numpy module fill in:
+    """What solve_core_n3.c.j2, lanes.c.j2 and the numpy module fill in:
     the n = 3 common path (codegen.solve_n3) printed as scalar C, as C on
     each of LANE_WIDTHS lanes and as numpy."""
     prog = ir.prune(solve_n3.program())
@@ -146,6 +146,9 @@ def common_general_context(n: int) -> dict:
     m = n + 1
     return {"loads": [f"{name} = {arr}[{k}]" for name, (arr, k) in prog.inputs.items()],
             "body": lambda labels: "\n".join(printers.CPrinter(labels).block(prog.body)),
+            "inputs": [(name, arr, k) for name, (arr, k) in prog.inputs.items()],
+            "outs": [(s.field, s.expr) for s in prog.body if isinstance(s, ir.Out)],
+            "lane_bodies": {w: "\n".join(printers.LanePrinter(prog.labels, w).block(prog.body)) for w in LANE_WIDTHS},
             "numpy_loads": [(name, f"{arr}[:, {k // m}, {k % m}]") for name, (arr, k) in prog.inputs.items()],
             "numpy_body": "\n".join(printers.NumpyPrinter().block(prog.body)),
             "solutions": prog.solutions, "sol_fields": SOLUTION_FIELDS,

@@ -190,7 +190,7 @@ class LanePrinter(CPrinter):
             a, b = (f"SNM_V{self.width}C({self._p(x)[0]})" if self._const_like(x) else self._p(x)[0]
                     for x in args[1:])
             return f"v{self.width}_sel({m}, {a}, {b})"
-        if fn in ir.LANEWISE:
+        if fn in ir.LANEWISE or fn in ("exp", "log"):
             (a,) = args
             if not isinstance(a, ast.Name):
                 raise ValueError(f"{fn} takes a name in lane code")
@@ -227,7 +227,26 @@ class LanePrinter(CPrinter):
         return self.block(s.body, ind)
 
     def repeat(self, s, ind):
-        raise NotImplementedError("Repeat in lane code")
+        """the loop while some live lane iterates: the Sets of values declared
+        outside it change the iterating lanes only (act, from the framing's
+        live lanes)"""
+        self.loops = getattr(self, "loops", 0) + 1
+        act, it = f"act{self.loops}", f"it{self.loops}"
+        inner = {t.name for t in ir._flat(s.body) if isinstance(t, ir.Let)} | \
+            {nm for t in ir._flat(s.body) if isinstance(t, ir.Decl) for nm in t.names}
+        outer, self.loop = getattr(self, "loop", None), (act, inner)
+        body = self.block(s.body, ind + "    ")
+        self.loop = outer
+        return [f"{ind}{self.mask} {act} = live;",
+                f"{ind}for (int {it} = 0; {it} < {s.count}; ++{it}) {{"] + body + \
+            [f"{ind}    {act} &= ~({self.expr(s.until)});", f"{ind}    if (!v{self.width}_any({act})) break;",
+             f"{ind}}}"]
+
+    def _lane_mask(self, name, cond=None):
+        """the lanes a Set of name changes: cond, and in a loop the iterating ones"""
+        loop = getattr(self, "loop", None)
+        masks = ([cond] if cond else []) + ([loop[0]] if loop and name not in loop[1] else [])
+        return " & ".join(masks) if masks else None
 
     def stmt(self, s, ind) -> list[str]:
         if isinstance(s, ir.Out):
@@ -235,6 +254,9 @@ class LanePrinter(CPrinter):
         if isinstance(s, ir.Let) and self._const_like(ir.parse(s.expr)):
             return [f"{ind}const {self.real} {s.name} = {self._vec(s.expr)};"]
         if isinstance(s, ir.Set):
+            m = self._lane_mask(s.name)
+            if m:
+                return [f"{ind}{s.name} = v{self.width}_sel({m}, {self._vec(s.expr)}, {s.name});"]
             return [f"{ind}{s.name} = {self._vec(s.expr)};"]
         if isinstance(s, ir.Exit):
             return [f"{ind}SNM_DROP({self.expr(s.cond)});"]
@@ -244,7 +266,8 @@ class LanePrinter(CPrinter):
             body = []
             for t in s.body:
                 if isinstance(t, ir.Set):
-                    body.append(f"{ind}    {t.name} = v{self.width}_sel({s.cond}, {self._vec(t.expr)}, {t.name});")
+                    m = self._lane_mask(t.name, s.cond)
+                    body.append(f"{ind}    {t.name} = v{self.width}_sel({m}, {self._vec(t.expr)}, {t.name});")
                 else:
                     body += self.stmt(t, ind + "    ")
             return [f"{ind}if (v{self.width}_any({s.cond})) {{"] + body + [f"{ind}}}"]

@@ -22,8 +22,10 @@ from .candidates import candidate, keep
 from .ir import Comment, Decl, Exit, Let, Out, Program, Repeat, Set, Skip, When
 from .sympy_blocks import scalar_pairs, statements
 
-#: the guards' label: every problem off the common path is solved again from the start
-LABELS = {"leave": "leave"}
+#: the guards' labels: every problem off the common path is solved again from the start; in the
+#: lane-parallel batch a lane that leaves in the front (up to the map) hands the other lanes back to
+#: the batch loop ("leave"), one that drops out later lets them go on ("drop")
+LABELS = {"leave": "leave", "drop": "drop"}
 
 #: the least normal double and 2^1022: a column's largest entry in [DBL_MIN, 2^1022) is scaled by one
 #: multiplication (scale_point's first branch)
@@ -294,22 +296,22 @@ def decide(n):
     b += [Let(f"L_{k}", f"L0_{k} * scale") for k in range(n * n)]
     b += [Out(f"L[{k}]", f"L_{k}") for k in range(n * n)]
     b += [Out(f"sigma[{k}]", f"sigma{k}") for k in range(n)]
-    b += [Exit(f"sigma{n - 1} - sigma0 <= tol_eq * sigma{n - 1}", "leave"),
-          Exit(f"sigma{n - 2} - sigma1 > tol_eq * sigma{n - 2}", "leave"),
+    b += [Exit(f"sigma{n - 1} - sigma0 <= tol_eq * sigma{n - 1}", "drop"),
+          Exit(f"sigma{n - 2} - sigma1 > tol_eq * sigma{n - 2}", "drop"),
           Comment("(21): delta, the geometric mean of the middle singular values")]
     b += [Let("lg", _sum(f"log(sigma{k})" for k in range(1, n - 1))),
-          Let("delta", f"exp(lg / {float(n - 2)!r})")]
+          Let("lgm", f"lg / {float(n - 2)!r}"), Let("delta", "exp(lgm)")]
     names = {"delta": "delta", "d1": "sigma0", "d2": f"sigma{n - 1}", "eps": "ev"}
     names.update({f"out[{k}]": f"sc{k}" for k in range(8)})
     b.append(Comment("(21), (31), (33), (49): lambda, lambda^n eps, kappa_1, kappa_2, w_1^2, w_2^2, g_1, g_2"))
     b += statements(scalar_pairs(n), names, "cs_")
     b += [Let("tol_res", "sel(100.0 * tol_eq > SNM_TOL_RES, 100.0 * tol_eq, SNM_TOL_RES)"),
           Comment("kappa = 1: cases I, II"),
-          Exit("(fabs(sc2 - 1.0) <= tol_kappa) | (fabs(sc3 - 1.0) <= tol_kappa)", "leave"),
+          Exit("(fabs(sc2 - 1.0) <= tol_kappa) | (fabs(sc3 - 1.0) <= tol_kappa)", "drop"),
           Comment("case VI (49), (50)"),
           Let("w1", "sqrt(sel(sc4 > 0.0, sc4, 0.0))"),
           Let("w2", "sqrt(sel(sc5 > 0.0, sc5, 0.0))")]
-    b += keep(n, lambda r, c: f"W{r * n + c}", lambda i, r: f"xs{r * nm.m + i}", "leave")
+    b += keep(n, lambda r, c: f"W{r * n + c}", lambda i, r: f"xs{r * nm.m + i}", "drop")
     return b
 
 
@@ -330,7 +332,7 @@ def program(n: int) -> Program:
         body.append(Skip(f"ok{j}", depths, tuple(d.name for d in depths)))
         body.append(Exit(f"ok{j} & ~(" + " & ".join(
             f"(A{j}_{i} > 0.0) & (A{j}_{i} < HUGE_VAL) & (B{j}_{i} > 0.0) & (B{j}_{i} < HUGE_VAL)"
-            for i in range(m)) + ")", "leave"))
+            for i in range(m)) + ")", "drop"))
     sols = [{"accept": f"ok{j}",
              "U": [f"U{j}_{k}" for k in range(n * n)], "t": [f"t{j}_{r}" for r in range(n)],
              "p": [f"p{j}_{r}" for r in range(n)], "alpha": [f"A{j}_{i}" for i in range(m)],

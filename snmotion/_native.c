@@ -14,12 +14,12 @@
  *   decompose(n, L, x, y_or_None, m, out) -> rv
  *   family_member(n, res, x, y, param, sol) -> rv
  *   map_family_member(n, res, x, y_or_None, m, param, sol) -> rv
- *   lanes([width]) -> the vector width of the n = 3 batch (2, 4 or 8); with
+ *   lanes([width]) -> the vector width of the batches (2, 4 or 8); with
  *       an argument, that width is used from then on (ValueError if this
  *       build or CPU lacks it).  At import the widest the CPU has is chosen:
- *       8 (AVX-512F) or 4 (AVX2) from _lanes8.c / _lanes4.c, else the
- *       portable 2 of snm_solve_batch_n3; every width writes bitwise the
- *       same results (tests/test_api.py).
+ *       8 (AVX-512F) or 4 (AVX2) from _lanes8_n<N>.c / _lanes4_n<N>.c, else
+ *       the portable 2 of snm_solve_batch_n<N>; every width writes bitwise
+ *       the same results (tests/test_api.py).
  *   layout(n) -> (result size, solution size, result fields, solution fields)
  *       each field (name, offset in bytes, 'i', 'd' or 's', count): the
  *       struct layout as this compiler laid it out, which snmotion/native.py
@@ -58,28 +58,36 @@ typedef struct {
 
 static solver SOLVERS[4] = {SOLVER(3), SOLVER(4), SOLVER(5), SOLVER(6)};
 
-/* the n = 3 batch at each width this build has (_lanes4.c, _lanes8.c: GCC on x86-64) */
+/* the batches at each width this build has (_lanes4_n<N>.c, _lanes8_n<N>.c: GCC on x86-64) */
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
 #define SNM_WIDE_LANES 1
-int snm_l4_solve_batch_n3(int count, const double *x, const double *y, snm_result_n3 *out);
-int snm_l8_solve_batch_n3(int count, const double *x, const double *y, snm_result_n3 *out);
+#define WIDE(W, N) int snm_l##W##_solve_batch_n##N(int count, const double *x, const double *y, snm_result_n##N *out);
+WIDE(4, 3) WIDE(4, 4) WIDE(4, 5) WIDE(4, 6) WIDE(8, 3) WIDE(8, 4) WIDE(8, 5) WIDE(8, 6)
+#undef WIDE
+static const batch_fn WIDE4[4] = {(batch_fn)snm_l4_solve_batch_n3, (batch_fn)snm_l4_solve_batch_n4,
+                                  (batch_fn)snm_l4_solve_batch_n5, (batch_fn)snm_l4_solve_batch_n6};
+static const batch_fn WIDE8[4] = {(batch_fn)snm_l8_solve_batch_n3, (batch_fn)snm_l8_solve_batch_n4,
+                                  (batch_fn)snm_l8_solve_batch_n5, (batch_fn)snm_l8_solve_batch_n6};
 #endif
+static const batch_fn WIDE2[4] = {(batch_fn)snm_solve_batch_n3, (batch_fn)snm_solve_batch_n4,
+                                  (batch_fn)snm_solve_batch_n5, (batch_fn)snm_solve_batch_n6};
 
-static int lanes_n3 = 2;
+static int lanes_now = 2;
 
-/* 1 if the n = 3 batch can run on `width` lanes here (and then it does) */
+/* 1 if the batches can run on `width` lanes here (and then they do) */
 static int set_lanes(int width)
 {
-    batch_fn f = NULL;
-    if (width == 2) f = (batch_fn)snm_solve_batch_n3;
+    const batch_fn *f = NULL;
+    int k;
+    if (width == 2) f = WIDE2;
 #ifdef SNM_WIDE_LANES
     __builtin_cpu_init();
-    if (width == 4 && __builtin_cpu_supports("avx2")) f = (batch_fn)snm_l4_solve_batch_n3;
-    if (width == 8 && __builtin_cpu_supports("avx512f")) f = (batch_fn)snm_l8_solve_batch_n3;
+    if (width == 4 && __builtin_cpu_supports("avx2")) f = WIDE4;
+    if (width == 8 && __builtin_cpu_supports("avx512f")) f = WIDE8;
 #endif
     if (!f) return 0;
-    SOLVERS[0].batch = f;
-    lanes_n3 = width;
+    for (k = 0; k < 4; ++k) SOLVERS[k].batch = f[k];
+    lanes_now = width;
     return 1;
 }
 
@@ -327,12 +335,12 @@ static PyObject *py_lanes(PyObject *self, PyObject *const *args, Py_ssize_t narg
             return NULL;
         }
     }
-    return PyLong_FromLong(lanes_n3);
+    return PyLong_FromLong(lanes_now);
 }
 
 static PyMethodDef methods[] = {
     {"lanes", (PyCFunction)(void (*)(void))py_lanes, METH_FASTCALL,
-     "lanes([width]) -> the vector width of the n = 3 batch; with an argument, use that width"},
+     "lanes([width]) -> the vector width of the batches; with an argument, use that width"},
     {"solve", (PyCFunction)(void (*)(void))py_solve, METH_FASTCALL,
      "solve(n, x, y, out) -> C return value; the result struct written into out"},
     {"solve_batch", (PyCFunction)(void (*)(void))py_solve_batch, METH_FASTCALL,

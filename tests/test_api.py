@@ -330,10 +330,11 @@ def test_status_and_case_codes_are_the_c_headers():
         assert cases == {c.name: c.value for c in Case}
 
 
-def test_every_lane_width_of_the_batch_is_bitwise_the_single_solve():
-    """The extension runs the n = 3 batch on the widest vectors the CPU has
+@pytest.mark.parametrize("n", [3, 4, 5, 6])
+def test_every_lane_width_of_the_batch_is_bitwise_the_single_solve(n):
+    """The extension runs the batches on the widest vectors the CPU has
     (snmotion._native.lanes(): 8 with AVX-512F, 4 with AVX2, else 2); every
-    width available here writes, byte for byte, what snm_solve_n3 writes for
+    width available here writes, byte for byte, what snm_solve_n<n> writes for
     each problem: instances of every kind, scaled, degenerate and non-finite
     data, shuffled so that lanes leave the common path next to ones that stay."""
     from snmotion import _native
@@ -342,18 +343,18 @@ def test_every_lane_width_of_the_batch_is_bitwise_the_single_solve():
     rng = np.random.default_rng(11)
     xs, ys = [], []
     for kind in instances.KINDS:
-        if kind in instances.N_ONLY_ABOVE_3:
+        if kind in instances.N_ONLY_ABOVE_3 and n == 3:
             continue
-        for s in range(8):
-            inst = instances.make(3, kind, s, digits=25)
+        for s in range(8 if n == 3 else 4):
+            inst = instances.make(n, kind, s, digits=25)
             xs.append(np.array(to_floats(inst.x)))
             ys.append(np.array(to_floats(inst.y)))
-    for k in range(600):
-        x, y = rng.standard_normal((3, 4)), rng.standard_normal((3, 4))
+    for k in range(600 if n == 3 else 150):
+        x, y = rng.standard_normal((n, n + 1)), rng.standard_normal((n, n + 1))
         if k % 5 == 1:
-            x *= 10.0 ** rng.integers(-200, 200, size=4)
+            x *= 10.0 ** rng.integers(-200, 200, size=n + 1)
         if k % 5 == 2:
-            y[rng.integers(3), rng.integers(4)] = [np.nan, np.inf, 0.0][rng.integers(3)]
+            y[rng.integers(n), rng.integers(n + 1)] = [np.nan, np.inf, 0.0][rng.integers(3)]
         if k % 5 == 3:
             y = -y
         xs.append(x)
@@ -361,11 +362,11 @@ def test_every_lane_width_of_the_batch_is_bitwise_the_single_solve():
     order = rng.permutation(len(xs))
     x = np.ascontiguousarray(np.array(xs)[order])
     y = np.ascontiguousarray(np.array(ys)[order])
-    size = _native.layout(3)[0]
+    size = _native.layout(n)[0]
     single = bytearray(size * len(x))
     for k in range(len(x)):
         one = bytearray(size)
-        _native.solve(3, x[k], y[k], one)
+        _native.solve(n, x[k], y[k], one)
         single[k * size:(k + 1) * size] = one
     chosen = _native.lanes()
     tried = []
@@ -376,7 +377,7 @@ def test_every_lane_width_of_the_batch_is_bitwise_the_single_solve():
             except ValueError:
                 continue
             out = bytearray(size * len(x))
-            assert _native.solve_batch(3, len(x), x, y, out) == 0
+            assert _native.solve_batch(n, len(x), x, y, out) == 0
             assert out == single, f"{width} lanes"
             tried.append(width)
     finally:

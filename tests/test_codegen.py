@@ -117,12 +117,13 @@ def _sanitized_driver(name, n, tmp_path, problems, flags=()):
     flags), feed it the problems (an int count, then each problem's doubles) on
     stdin, require a clean exit with no sanitizer report, and return its stdout."""
     (tmp_path / f"{name}.c").write_text((ROOT / "tests" / "c" / f"{name}.c.in").read_text().replace("@N@", str(n)))
-    exe = tmp_path / name
-    r = subprocess.run([CC, "-std=c99", "-g", "-O1", "-fsanitize=address,undefined", "-fno-sanitize-recover=all",
-                        *flags, "-I", str(GEN), "-I", str(ROOT / "tests" / "c"), str(tmp_path / f"{name}.c"), str(GEN / f"snm_n{n}.c"),
-                        "-o", str(exe), "-lm"],
-                       capture_output=True, text=True)
-    assert r.returncode == 0, r.stderr
+    exe = tmp_path / (name + "".join(flags).replace("-", "_").replace("=", "_"))   # one build per set of flags
+    if not exe.exists():
+        r = subprocess.run([CC, "-std=c99", "-g", "-O1", "-fsanitize=address,undefined", "-fno-sanitize-recover=all",
+                            *flags, "-I", str(GEN), "-I", str(ROOT / "tests" / "c"), str(tmp_path / f"{name}.c"),
+                            str(GEN / f"snm_n{n}.c"), "-o", str(exe), "-lm"],
+                           capture_output=True, text=True)
+        assert r.returncode == 0, r.stderr
     blob = struct.pack("<i", len(problems)) + b"".join(struct.pack(f"<{len(p)}d", *p) for p in problems)
     r = subprocess.run([str(exe)], input=blob, capture_output=True)
     err = r.stderr.decode(errors="replace")
@@ -429,31 +430,33 @@ def test_common_path_is_bitwise_the_general_code(n, tmp_path):
 @pytest.mark.skipif(shutil.which(CC) is None, reason="no C compiler")
 @pytest.mark.parametrize("n", NS)
 def test_batch_entry_point_is_bitwise_the_single_solve(n, tmp_path):
-    """snm_solve_batch_n<n> (for n = 3 two problems in the lanes of a vector,
+    """snm_solve_batch_n<n> (two problems in the lanes of a vector,
     solve_lanes) writes for every problem bitwise what snm_solve_n<n> writes,
     for the instances of every kind and the garbage of the sanitizer test (NaN,
     inf, zeros, huge and tiny scales, random bits), in two different pairings;
-    NULL pointers and count < 0 get their status; all under ASan/UBSan.  For
-    n = 3 also: the special kinds and the garbage do leave the vector path
-    (counted by the SNM_TEST_HOOKS build), 60 generic problems never do, and
-    the plain loop of an SNM_NO_VECTOR build, the portable vector forms of
-    an SNM_GENERIC_VECTOR build and the four- and eight-lane builds
-    (SNM_LANES) are bitwise the same too."""
+    NULL pointers and count < 0 get their status; all under ASan/UBSan.  The
+    special kinds and the garbage do leave the vector path (counted by the
+    SNM_TEST_HOOKS build), 60 generic problems never do.  For n = 3 also: the
+    plain loop of an SNM_NO_VECTOR build, the portable vector forms of an
+    SNM_GENERIC_VECTOR build and the four- and eight-lane builds (SNM_LANES)
+    are bitwise the same too (for every n the extension's four- and
+    eight-lane builds are, tests/test_api.py)."""
     rng = random.Random(f"batch:{n}")
     problems = _instance_inputs(n) + _garbage_inputs(n, rng)
     rng.shuffle(problems)
     out = _sanitized_driver("batch", n, tmp_path, problems, ["-DSNM_TEST_HOOKS"])
     assert out.startswith(f"batch ok {len(problems)}")
-    if n == 3:   # the garbage and the special kinds leave the vector path (solve_lanes) ...
-        assert int(out.split("fallbacks ")[1]) > 0
-        # ... generic problems stay on it: every pair of both batches there
-        generic = []
-        for s in range(60):
-            inst = instances.make(n, "generic", s, digits=25)
-            generic.append([float(inst.x[r, c]) for r in range(n) for c in range(n + 1)]
-                           + [float(inst.y[r, c]) for r in range(n) for c in range(n + 1)])
-        assert _sanitized_driver("batch", n, tmp_path, generic, ["-DSNM_TEST_HOOKS"]) == \
-            f"batch ok {len(generic)} fallbacks 0"
+    # the garbage and the special kinds leave the vector path (solve_lanes) ...
+    assert int(out.split("fallbacks ")[1]) > 0
+    # ... generic problems stay on it: every pair of both batches there
+    generic = []
+    for s in range(60):
+        inst = instances.make(n, "generic", s, digits=25)
+        generic.append([float(inst.x[r, c]) for r in range(n) for c in range(n + 1)]
+                       + [float(inst.y[r, c]) for r in range(n) for c in range(n + 1)])
+    assert _sanitized_driver("batch", n, tmp_path, generic, ["-DSNM_TEST_HOOKS"]) == \
+        f"batch ok {len(generic)} fallbacks 0"
+    if n == 3:
         # the plain loop for compilers without GCC/Clang vectors, and the portable
         # vector forms (no SSE2 sqrt, movemask) that other targets such as ARM compile
         assert _sanitized_driver("batch", n, tmp_path, problems, ["-DSNM_NO_VECTOR"]) == f"batch ok {len(problems)}"

@@ -2396,7 +2396,8 @@ def _common(x, y):
     gone |= sigma3 - sigma1 > tol_eq * sigma3
     # (21): delta, the geometric mean of the middle singular values
     lg = np.log(sigma1) + np.log(sigma2) + np.log(sigma3)
-    delta = np.exp(lg / 3.0)
+    lgm = lg / 3.0
+    delta = np.exp(lgm)
     # (21), (31), (33), (49): lambda, lambda^n eps, kappa_1, kappa_2, w_1^2, w_2^2, g_1, g_2
     cs_x0 = delta * delta
     cs_x1 = sigma4 * sigma4

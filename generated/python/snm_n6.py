@@ -3483,7 +3483,8 @@ def _common(x, y):
     gone |= sigma4 - sigma1 > tol_eq * sigma4
     # (21): delta, the geometric mean of the middle singular values
     lg = np.log(sigma1) + np.log(sigma2) + np.log(sigma3) + np.log(sigma4)
-    delta = np.exp(lg / 4.0)
+    lgm = lg / 4.0
+    delta = np.exp(lgm)
     # (21), (31), (33), (49): lambda, lambda^n eps, kappa_1, kappa_2, w_1^2, w_2^2, g_1, g_2
     cs_x0 = delta * delta
     cs_x1 = sigma5 * sigma5

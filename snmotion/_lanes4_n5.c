@@ -1,0 +1,10 @@
+/* snm_solve_batch_n5 on 4 lanes (avx2) for snmotion._native: see _lanes.h */
+#define SNM_LANES 4
+#define SNM_TARGET "avx2"
+#define SNM_SOURCE "snm_n5.c"
+#define snm_solve_n5 snm_l4_solve_n5
+#define snm_solve_batch_n5 snm_l4_solve_batch_n5
+#define snm_family_member_n5 snm_l4_family_member_n5
+#define snm_map_family_member_n5 snm_l4_map_family_member_n5
+#define snm_decompose_n5 snm_l4_decompose_n5
+#include "_lanes.h"
