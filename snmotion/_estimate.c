@@ -52,7 +52,17 @@
  * residuals: the squared error e_i of every match under a map (-1 for a
  * match behind camera 2).
  *
+ * estimate: the whole robust estimate in one call (the caller only checks the input and wraps the result):
+ * the loop; the chance test of its best model (a Poisson tail per number of extra inliers, union bound over
+ * the models scored; see chance()); the local optimisation (refine with robust weights, the inliers
+ * recomputed, repeated while the MSAC score improves); for n = 3 the decomposition of the refined map with
+ * every inlier in the depth checks (snm_decompose_n3), the score of the first pose and every pose's depths of
+ * the inliers.  Sums that decide or are reported (the MSAC scores, the weights' total) are taken in numpy's
+ * pairwise order, so they are the values numpy's sum gives.
+ *
  * Python interface (buffer protocol only, as snmotion._native):
+ *   estimate(n, x, y, A_or_None, thr, confidence, max_iter, min_iter, seed, refine, mask_out, out)
+ *       -> (code, iterations, loop_inliers, rejected, sample, scored, p, lam, rounds, npose, score, num_inliers)
  *   ransac(n, x, y, A_or_None, thr, confidence, max_iter, min_iter, seed, mask_out, H_out, P_out)
  *       -> (found, iterations, num_inliers, score, pose, nsol, family, rejected, sample)
  *   refine(n, x, y, A_or_None, w, H_inout, max_iter) -> (cost, iterations)   w: N float64 weights
@@ -73,6 +83,9 @@
 #include "snm_n6.h"
 
 #define NMAX 6
+#ifndef M_PI
+#define M_PI 3.14159265358979323846
+#endif
 #define SNM_BATCH 8
 #define NSTATUS 11      /* statuses 0 (solved) .. -10 */
 
@@ -149,6 +162,7 @@ typedef struct {
     double *xp;                 /* point-major rays x_i: xp[i * n + r] */
     double *yp;                 /* point-major: unit y_i (angle) or (u, v) = pi(y_i) (pixel, 2 per point) */
     int *order;                 /* stored point k is the caller's match order[k] (NULL: the same order) */
+    double A[6];                /* pixel: the caller's (f, s, g) of K1 then K2 */
 } data_t;
 
 /* shuffle: nonzero to store the points in a seeded random order (the loop scores them in that order, so
@@ -165,6 +179,7 @@ static int data_init(data_t *d, int n, int N, const double *x, const double *y, 
     d->pixel = A != NULL;
     if (A) {
         int v;
+        memcpy(d->A, A, sizeof d->A);
         for (v = 0; v < 2; v++) {
             /* A = [[f, s], [0, g]]: A^-1 = [[1/f, -s/(f g)], [0, 1/g]], covariance A^-1 A^-T */
             double f = A[3 * v], sk = A[3 * v + 1], g = A[3 * v + 2], i00 = 1 / f, i01 = -sk / (f * g), i11 = 1 / g;
@@ -220,11 +235,11 @@ static void data_free(data_t *d)
 
 static int resid_jac(const data_t *d, const double *H, int i, double *rv, double *J);
 
-/* squared error of match i under H (n x n row-major); -1 when behind camera 2 */
-static double err2(const data_t *d, const double *H, int i)
+/* squared error of the match (xi, yi) (stored points, see data_t) under H (n x n row-major); -1 when behind
+ * camera 2 */
+static double err2_of(const data_t *d, const double *H, const double *xi, const double *yi)
 {
     int n = d->n, r, c;
-    const double *xi = d->xp + (size_t)i * n, *yi = d->yp + (size_t)i * n;
     double h[NMAX];
     if (d->pixel) {
         /* the Sampson error of resid_jac, e^T S^-1 e, without its square roots */
@@ -266,6 +281,12 @@ static double err2(const data_t *d, const double *H, int i)
         }
         return e / hh;              /* sin^2 of the angle, without the cancellation of 1 - cos^2 */
     }
+}
+
+/* squared error of stored match i under H; -1 when behind camera 2 */
+static double err2(const data_t *d, const double *H, int i)
+{
+    return err2_of(d, H, d->xp + (size_t)i * d->n, d->yp + (size_t)i * d->n);
 }
 
 static double dotn(const double *a, const double *b, int n)
@@ -649,6 +670,388 @@ static int run_refine(const data_t *d, const double *w, double *H, int max_iter,
     return it;
 }
 
+/* ------------------------------------------------------------------ after the loop */
+
+#define REFINE_ROUNDS 4
+#define LM_ITERATIONS 20
+#define ALPHA 0.01              /* the level of the chance test */
+#define CHANCE_PAIRS 300        /* the least number of shifted pairs that measure the chance rate, where N allows */
+#define CHANCE_SHIFTS 3         /* at most this many cyclic shifts */
+#define CHANCE_TERMS 64         /* the smallest errors of the extra inliers that the test looks at */
+
+/* a[0] + ... + a[n-1] in numpy's pairwise order (what np.sum gives for a float64 array) */
+static double pairwise_sum(const double *a, long n)
+{
+    long i;
+    if (n < 8) {
+        double s = -0.0;
+        for (i = 0; i < n; i++) s += a[i];
+        return s;
+    }
+    if (n <= 128) {
+        double r[8], s;
+        int j;
+        for (j = 0; j < 8; j++) r[j] = a[j];
+        for (i = 8; i < n - n % 8; i += 8)
+            for (j = 0; j < 8; j++) r[j] += a[i + j];
+        s = ((r[0] + r[1]) + (r[2] + r[3])) + ((r[4] + r[5]) + (r[6] + r[7]));
+        for (; i < n; i++) s += a[i];
+        return s;
+    } else {
+        long n2 = n / 2;
+        n2 -= n2 % 8;
+        return pairwise_sum(a, n2) + pairwise_sum(a + n2, n - n2);
+    }
+}
+
+/* P(Poisson(lam) >= c) */
+static double poisson_tail(double lam, int c)
+{
+    double term, cdf = 0, s, t;
+    long k;
+    if (c <= 0) return 1.0;
+    if (lam <= 0) return 0.0;
+    term = exp(-lam);
+    for (k = 0; k < c; k++) {
+        cdf += term;
+        term *= lam / (double)(k + 1);
+    }
+    if (cdf < 0.5) return 1.0 - cdf > 0 ? 1.0 - cdf : 0.0;
+    /* P(X >= c) = P(X = c) (1 + lam/(c+1) + lam^2/((c+1)(c+2)) + ...), accurate where 1 - cdf cancels */
+    s = 1.0;
+    t = 1.0;
+    k = c;
+    while (t > 1e-17 * s && k < (long)c + 10000) {
+        k++;
+        t *= lam / (double)k;
+        s += t;
+    }
+    return term * s;
+}
+
+static int cmp_double(const void *a, const void *b)
+{
+    double u = *(const double *)a, v = *(const double *)b;
+    return (u > v) - (u < v);
+}
+
+static double dot_col(const double *p, const double *x, int n, int N, int i)
+{
+    double s = 0;
+    int r;
+    for (r = 0; r < n; r++) s += p[r] * x[(size_t)r * N + i];
+    return s;
+}
+
+/* The chance test of the loop's model H with inliers inl (caller order) and sample: the probability that
+ * chance gives some model of the run (scored models) the support this one has beyond its sample; *lam_out the
+ * expected number of chance inliers among the other matches.  Under chance a match other than the sample's
+ * falls within a squared error e of the model's prediction with probability about q e / thr^2 (q: the chance
+ * rate within the threshold, measured on the model with each match paired with another match's second point
+ * (i with i + s, up to CHANCE_SHIFTS cyclic shifts s, at least CHANCE_PAIRS pairs where N allows); for pixels
+ * at least twice the share of image 2's bounding box that a disc of the threshold covers), so j of them within
+ * e_(j) (the j-th smallest error of the extra inliers) has probability PoissonTail(lam e_(j) / thr^2, j); the
+ * least of these over j, times the number of models scored (a union bound over the run).  e, es: N doubles of
+ * scratch. */
+static double chance(const data_t *du, const double *H, double thr2, const unsigned char *inl, const int *sample,
+                     long scored, double *e, double *es, double *lam_out)
+{
+    int n = du->n, N = du->N, k, j, i, r, cnt = 0, step;
+    long hits = 0, pairs = 0;
+    double q, lam, S, p = 1.0;
+    k = (CHANCE_PAIRS + N - 1) / N;
+    k = k < CHANCE_SHIFTS ? k : CHANCE_SHIFTS;
+    k = k < N - 1 ? k : N - 1;
+    step = (N - 1) / k;
+    for (j = 0; j < k; j++) {
+        int s = 1 + j * step;
+        for (i = 0; i < N; i++) {
+            double v = err2_of(du, H, du->xp + (size_t)i * n, du->yp + (size_t)((i + s) % N) * n);
+            hits += v >= 0 && v < thr2;
+        }
+        pairs += N;
+    }
+    q = (double)hits / (double)(pairs > 1 ? pairs : 1);
+    if (du->pixel) {
+        double u0 = INFINITY, u1 = -INFINITY, v0 = INFINITY, v1 = -INFINITY, area;
+        for (i = 0; i < N; i++) {
+            double u = du->yp[(size_t)i * n], v = du->yp[(size_t)i * n + 1];
+            u0 = u < u0 ? u : u0;
+            u1 = u > u1 ? u : u1;
+            v0 = v < v0 ? v : v0;
+            v1 = v > v1 ? v : v1;
+        }
+        area = ((u1 - u0) * (v1 - v0)) * fabs(du->A[3] * du->A[5]);
+        if (area > 0) {
+            double f = 2 * M_PI * thr2 / area;
+            f = f < 1.0 ? f : 1.0;
+            q = f > q ? f : q;
+        }
+    }
+    lam = (double)(N - n - 1) * q;
+    *lam_out = lam;
+    for (i = 0; i < N; i++) e[i] = err2(du, H, i);
+    for (i = 0; i < N; i++) {
+        int copy = 0;
+        if (!inl[i]) continue;
+        for (j = 0; j <= n && !copy; j++) {     /* the sample's points, and exact copies of them, are no evidence */
+            int same = 1;
+            for (r = 0; r < n && same; r++)
+                same = du->x[(size_t)r * N + i] == du->x[(size_t)r * N + sample[j]] &&
+                       du->y[(size_t)r * N + i] == du->y[(size_t)r * N + sample[j]];
+            copy = same;
+        }
+        if (!copy) es[cnt++] = e[i];
+    }
+    if (!cnt) return 1.0;
+    qsort(es, (size_t)cnt, sizeof(double), cmp_double);
+    cnt = cnt < CHANCE_TERMS ? cnt : CHANCE_TERMS;
+    S = (double)(scored > 1 ? scored : 1);
+    for (j = 0; j < cnt; j++) {
+        double v = es[j] / thr2, t = poisson_tail(lam * (v > 0 ? v : 0.0), j + 1);
+        p = t < p ? t : p;
+        if (S * p < 1e-3 * ALPHA) break;      /* decided: the least over the rest cannot matter */
+    }
+    return S * p < 1.0 ? S * p : 1.0;
+}
+
+/* MSAC score of the squared errors e (min(e_i, thr^2); a match that fails front, where given, counts thr^2);
+ * *count the number of inliers; tmp: N doubles */
+static double msac(const double *e, int N, double thr2, const unsigned char *front, double *tmp, int *count)
+{
+    int i, c = 0;
+    for (i = 0; i < N; i++) {
+        int ok = e[i] >= 0 && e[i] < thr2 && (!front || front[i]);
+        tmp[i] = ok ? e[i] : thr2;
+        c += ok;
+    }
+    *count = c;
+    return pairwise_sum(tmp, N);
+}
+
+/* local optimisation of the map L (n x n) on the unshuffled data du: Levenberg-Marquardt with robust weights (1
+ * within the threshold, Huber's thr / err up to twice it, 0 beyond or behind), the inliers recomputed, repeated
+ * while the MSAC score improves (at most REFINE_ROUNDS; stops once a round gains less than 1e-4).  e: N doubles,
+ * the errors under the final L on return; work: 3 N doubles.  Returns the rounds accepted. */
+static int local_optimisation(const data_t *du, double *L, double thr2, double *e, double *work)
+{
+    int n = du->n, N = du->N, m = n * n, rounds = 0, it, i, count;
+    double *w = work, *e2 = work + N, *tmp = work + 2 * N, best, Lr[NMAX * NMAX], cost;
+    for (i = 0; i < N; i++) e[i] = err2(du, L, i);
+    best = msac(e, N, thr2, NULL, tmp, &count);
+    for (it = 0; it < REFINE_ROUNDS; it++) {
+        double s;
+        int finite = 1, converged, k;
+        for (i = 0; i < N; i++) {
+            double v = e[i];
+            w[i] = v >= 0 && v < 4 * thr2 ? sqrt(thr2 / (v > 1e-300 ? v : 1e-300)) : 0.0;
+            w[i] = w[i] < 1.0 ? w[i] : 1.0;
+        }
+        if (pairwise_sum(w, N) < n + 1) break;
+        memcpy(Lr, L, sizeof(double) * m);
+        run_refine(du, w, Lr, LM_ITERATIONS, &cost);
+        for (k = 0; k < m; k++) finite &= isfinite(Lr[k]) != 0;
+        if (!finite) break;
+        for (i = 0; i < N; i++) e2[i] = err2(du, Lr, i);
+        s = msac(e2, N, thr2, NULL, tmp, &count);
+        if (!(s < best) || count < n + 1) break;
+        converged = s > best * (1 - 1e-4);         /* another round would change little */
+        memcpy(L, Lr, sizeof(double) * m);
+        memcpy(e, e2, sizeof(double) * N);
+        best = s;
+        rounds++;
+        if (converged) break;
+    }
+    return rounds;
+}
+
+/* snm_decompose_n3 of L with the matches in mask (caller order) in the depth checks; gx, gy: 3 N doubles of
+ * scratch; returns the number of solutions in *res (0: none) */
+static int decompose_masked(const data_t *du, const double *L, const unsigned char *mask, double *gx, double *gy,
+                            snm_result_n3 *res)
+{
+    int N = du->N, m = 0, i, r, rv;
+    for (i = 0; i < N; i++) m += mask[i] != 0;
+    if (m < 1) return 0;
+    for (i = 0, m = 0; i < N; i++) {
+        if (!mask[i]) continue;
+        for (r = 0; r < 3; r++) {
+            gx[(size_t)r * N + m] = du->x[(size_t)r * N + i];
+            gy[(size_t)r * N + m] = du->y[(size_t)r * N + i];
+        }
+        m++;
+    }
+    /* compact the rows to the 3 x m layout */
+    for (r = 1; r < 3; r++) {
+        memmove(gx + (size_t)r * m, gx + (size_t)r * N, sizeof(double) * m);
+        memmove(gy + (size_t)r * m, gy + (size_t)r * N, sizeof(double) * m);
+    }
+    rv = snm_decompose_n3(L, gx, gy, m, res);
+    return rv > 0 ? res->nsol : 0;
+}
+
+static int nonzero(const double *v, int n)
+{
+    int r;
+    for (r = 0; r < n; r++)
+        if (v[r] != 0) return 1;
+    return 0;
+}
+
+/* the doubles of one pose in the output of estimate: U (n x n), t, p, residual */
+#define POSE_SIZE(n) ((n) * (n) + 2 * (n) + 1)
+#define OUT_POSES (NMAX * NMAX)
+#define OUT_DEPTHS(n) (OUT_POSES + 2 * POSE_SIZE(n))
+
+enum { EST_MODEL = 0, EST_MAP = 1, EST_NOT_FOUND = -1, EST_CHANCE = -2, EST_NO_POSE = -3 };
+
+typedef struct {
+    ransac_out o;
+    long scored;
+    double pv, lam, score;
+    int rounds, npose, num_inliers;
+} estimate_out;
+
+/* n = 3: the map decomposed with every inlier in the depth checks (the pose of the sample's candidates with the
+ * most inliers in front where no pose keeps them all), the MSAC score of the first pose and the inliers' depths
+ * of every pose: EST_MODEL or EST_NO_POSE.  mask: the inliers (caller order), reduced where a pose drops some;
+ * out: see py_estimate. */
+static int poses_n3(const data_t *du, const double *L, double thr2, const int *sample, unsigned char *mask,
+                    double *out, double *e, double *work, estimate_out *eo)
+{
+    int N = du->N, n = 3, i, j, r, c, k, nsol, m;
+    double *gx = work, *gy = work + 3 * (size_t)N, *tmp = work, H[9], det, scale;
+    unsigned char *front = (unsigned char *)(work + 6 * (size_t)N);
+    snm_result_n3 res;
+    nsol = decompose_masked(du, L, mask, gx, gy, &res);
+    if (!nsol) {
+        /* an inlier behind every pose's plane: keep the pose of the sample's candidates with the most inliers */
+        snm_result_n3 rs;
+        int best = -1, best_count = -1, ns;
+        for (k = 0; k <= n; k++)
+            for (r = 0; r < n; r++) {
+                gx[r * (n + 1) + k] = du->x[(size_t)r * N + sample[k]];
+                gy[r * (n + 1) + k] = du->y[(size_t)r * N + sample[k]];
+            }
+        ns = snm_decompose_n3(L, gx, gy, n + 1, &rs) > 0 ? rs.nsol : 0;
+        for (j = 0; j < ns; j++) {
+            int cnt = 0, tz = nonzero(rs.sol[j].t, n);
+            for (i = 0; i < N; i++) cnt += mask[i] && (!tz || dot_col(rs.sol[j].p, du->x, n, N, i) > 0);
+            if (best < 0 || cnt > best_count) {
+                best = j;
+                best_count = cnt;
+            }
+        }
+        if (best < 0) return EST_NO_POSE;
+        if (nonzero(rs.sol[best].t, n))
+            for (i = 0; i < N; i++) mask[i] = mask[i] && dot_col(rs.sol[best].p, du->x, n, N, i) > 0;
+        nsol = decompose_masked(du, L, mask, gx, gy, &res);
+        if (!nsol) return EST_NO_POSE;
+    }
+    eo->npose = nsol;
+    for (j = 0; j < nsol; j++) {
+        double *P = out + OUT_POSES + j * POSE_SIZE(n);
+        memcpy(P, res.sol[j].U, sizeof(double) * 9);
+        memcpy(P + 9, res.sol[j].t, sizeof(double) * 3);
+        memcpy(P + 12, res.sol[j].p, sizeof(double) * 3);
+        P[15] = res.sol[j].residual;
+    }
+    /* the score of the first pose: its map, its plane's depth check */
+    {
+        const snm_solution_n3 *s = &res.sol[0];
+        int tz = nonzero(s->t, n), cnt;
+        for (r = 0; r < 3; r++)
+            for (c = 0; c < 3; c++) H[r * 3 + c] = s->U[r * 3 + c] + s->t[r] * s->p[c];
+        for (i = 0; i < N; i++) {
+            e[i] = err2(du, H, i);
+            front[i] = !tz || dot_col(s->p, du->x, n, N, i) > 0;
+        }
+        eo->score = msac(e, N, thr2, front, tmp, &cnt);
+    }
+    /* the inliers' depths for every pose: alpha = 1 / p^T x (1 for a pure rotation), beta = y^T (U alpha x + t)
+     * / y^T y */
+    for (j = 0; j < nsol; j++) {
+        const snm_solution_n3 *s = &res.sol[j];
+        double *alpha = out + OUT_DEPTHS(n) + (size_t)(2 * j) * N, *beta = alpha + N;
+        int tz = nonzero(s->t, n);
+        for (i = 0, m = 0; i < N; i++) {
+            double a, num = 0, den = 0;
+            if (!mask[i]) continue;
+            a = tz ? 1.0 / dot_col(s->p, du->x, n, N, i) : 1.0;
+            for (r = 0; r < 3; r++) {
+                double h = s->t[r], yr = du->y[(size_t)r * N + i];
+                for (c = 0; c < 3; c++) h += s->U[r * 3 + c] * (du->x[(size_t)c * N + i] * a);
+                num += h * yr;
+                den += yr * yr;
+            }
+            alpha[m] = a;
+            beta[m] = num / den;
+            m++;
+        }
+        eo->num_inliers = m;
+    }
+    /* the map of the first pose with |det| = 1 */
+    det = H[0] * (H[4] * H[8] - H[5] * H[7]) - H[1] * (H[3] * H[8] - H[5] * H[6]) + H[2] * (H[3] * H[7] - H[4] * H[6]);
+    scale = pow(fabs(det), 1.0 / 3.0);
+    for (k = 0; k < 9; k++) out[k] = H[k] / scale;
+    return EST_MODEL;
+}
+
+/* The whole estimate: the loop, the chance test, the local optimisation and (n = 3) the poses.  x, y: the
+ * caller's n x N arrays; mask: N bytes, the inliers on return.  out: for EST_MODEL (n = 3) the map of the first
+ * pose (|det| = 1) in out[0..n*n), the npose poses (U, t, p, residual) from out[OUT_POSES], and the inliers'
+ * depths alpha, beta of pose j in out[OUT_DEPTHS + 2 j N] and the N after it; for EST_MAP (n >= 4) the refined
+ * map in out[0..n*n), for the caller to project and decompose. */
+static int run_estimate(int n, int N, const double *x, const double *y, const double *A, double thr2,
+                        double confidence, long max_iter, long min_iter, uint64_t seed, int refine,
+                        unsigned char *mask, double *out, estimate_out *eo)
+{
+    data_t d;
+    double L[NMAX * NMAX], P[2 * NMAX], *e = NULL, *work = NULL;
+    int rc, k;
+    memset(eo, 0, sizeof *eo);
+    if (data_init(&d, n, N, x, y, A, 1, seed) < 0) return -100;
+    rc = run_ransac(n, &d, thr2, confidence, max_iter, min_iter, seed, mask, L, P, &eo->o);
+    data_free(&d);
+    if (rc < 0) return -100;
+    eo->score = eo->o.score;
+    eo->num_inliers = eo->o.num_inliers;
+    for (k = 0; k < NSTATUS; k++)
+        if (k == 0 || k == -SNM_MULTIPLICITY_FAILS || k == -SNM_NO_REAL_INTERSECTION) eo->scored += eo->o.rejected[k];
+    if (!eo->o.found) return EST_NOT_FOUND;
+    if (data_init(&d, n, N, x, y, A, 0, 0) < 0) return -100;
+    e = PyMem_Malloc(sizeof(double) * (size_t)N);
+    work = PyMem_Malloc(sizeof(double) * (size_t)N * 7);
+    if (!e || !work) {
+        rc = -100;
+        goto done;
+    }
+    eo->pv = 1.0;
+    if (N > n + 1) {
+        eo->pv = chance(&d, L, thr2, mask, eo->o.sample, eo->scored, e, work, &eo->lam);
+        if (eo->pv > ALPHA) {
+            rc = EST_CHANCE;
+            goto done;
+        }
+    }
+    if (refine) {
+        eo->rounds = local_optimisation(&d, L, thr2, e, work);
+        if (eo->rounds)
+            for (k = 0; k < N; k++) mask[k] = e[k] >= 0 && e[k] < thr2;
+    }
+    if (n == 3) {
+        rc = poses_n3(&d, L, thr2, eo->o.sample, mask, out, e, work, eo);
+    } else {
+        memcpy(out, L, sizeof(double) * n * n);
+        rc = EST_MAP;
+    }
+done:
+    PyMem_Free(e);
+    PyMem_Free(work);
+    data_free(&d);
+    return rc;
+}
+
 /* ------------------------------------------------------------------ Python glue */
 
 static int get_n(PyObject *o, int *n)
@@ -675,14 +1078,14 @@ static int get_doubles(PyObject *o, Py_buffer *b, const char *name, int writable
     return 0;
 }
 
-/* x, y (n x N), optional A (3 values): fills d; N from the length of x */
-static int get_data(int n, PyObject *ox, PyObject *oy, PyObject *oA, Py_buffer *bx, Py_buffer *by, data_t *d,
-                    int shuffle, uint64_t seed)
+/* x, y (n x N), optional A (6 values, copied to A; *have_A 0 for None): the buffers of x and y, held on success;
+ * N from the length of x */
+static int get_arrays(int n, PyObject *ox, PyObject *oy, PyObject *oA, Py_buffer *bx, Py_buffer *by, double *A,
+                      int *have_A, int *N_out)
 {
     Py_buffer bA;
-    double A[6];
-    int have_A = oA != Py_None;
     Py_ssize_t N;
+    *have_A = oA != Py_None;
     if (get_doubles(ox, bx, "x", 0) < 0) return -1;
     if (get_doubles(oy, by, "y", 0) < 0) goto fail_x;
     N = bx->len / 8 / n;
@@ -690,7 +1093,7 @@ static int get_data(int n, PyObject *ox, PyObject *oy, PyObject *oA, Py_buffer *
         PyErr_Format(PyExc_ValueError, "x and y must both hold n x N values with n+1 <= N < 2**28");
         goto fail_y;
     }
-    if (have_A) {
+    if (*have_A) {
         if (n != 3) {
             PyErr_SetString(PyExc_ValueError, "the pixel error is for n = 3");
             goto fail_y;
@@ -701,19 +1104,32 @@ static int get_data(int n, PyObject *ox, PyObject *oy, PyObject *oA, Py_buffer *
             PyBuffer_Release(&bA);
             goto fail_y;
         }
-        memcpy(A, bA.buf, sizeof A);
+        memcpy(A, bA.buf, sizeof(double) * 6);
         PyBuffer_Release(&bA);
     }
-    if (data_init(d, n, (int)N, bx->buf, by->buf, have_A ? A : NULL, shuffle, seed) < 0) {
-        PyErr_NoMemory();
-        goto fail_y;
-    }
+    *N_out = (int)N;
     return 0;
 fail_y:
     PyBuffer_Release(by);
 fail_x:
     PyBuffer_Release(bx);
     return -1;
+}
+
+/* x, y (n x N), optional A (6 values): fills d; N from the length of x */
+static int get_data(int n, PyObject *ox, PyObject *oy, PyObject *oA, Py_buffer *bx, Py_buffer *by, data_t *d,
+                    int shuffle, uint64_t seed)
+{
+    double A[6];
+    int have_A, N;
+    if (get_arrays(n, ox, oy, oA, bx, by, A, &have_A, &N) < 0) return -1;
+    if (data_init(d, n, N, bx->buf, by->buf, have_A ? A : NULL, shuffle, seed) < 0) {
+        PyErr_NoMemory();
+        PyBuffer_Release(by);
+        PyBuffer_Release(bx);
+        return -1;
+    }
+    return 0;
 }
 
 static PyObject *py_ransac(PyObject *self, PyObject *args)
@@ -863,7 +1279,72 @@ fail:
     return NULL;
 }
 
+/* estimate(n, x, y, A_or_None, thr2, confidence, max_iter, min_iter, seed, refine, mask_out, out)
+ *   -> (code, iterations, loop_inliers, rejected, sample, scored, p, lam, rounds, npose, score, num_inliers)
+ * code: 0 a model (n = 3: poses and depths in out), 1 the refined map only (n >= 4), -1 no sample gave a pose,
+ * -2 the support is what chance gives, -3 no pose keeps the inliers in front (see run_estimate for out, which
+ * must hold at least OUT_DEPTHS(n) + 4 N float64). */
+static PyObject *py_estimate(PyObject *self, PyObject *args)
+{
+    PyObject *on, *ox, *oy, *oA, *omask, *oout, *rej, *smp;
+    double thr2, conf, A[6];
+    long max_iter, min_iter;
+    unsigned long long seed;
+    int refine, n, N, have_A, rc, k;
+    Py_buffer bx, by, bm, bo;
+    estimate_out eo;
+    (void)self;
+    if (!PyArg_ParseTuple(args, "OOOOddllKpOO", &on, &ox, &oy, &oA, &thr2, &conf, &max_iter, &min_iter, &seed,
+                          &refine, &omask, &oout))
+        return NULL;
+    if (get_n(on, &n) < 0) return NULL;
+    if (!(thr2 > 0) || !(conf > 0 && conf < 1) || max_iter < 1 || min_iter < 0) {
+        PyErr_SetString(PyExc_ValueError, "need thr2 > 0, 0 < confidence < 1, max_iter >= 1, min_iter >= 0");
+        return NULL;
+    }
+    if (get_arrays(n, ox, oy, oA, &bx, &by, A, &have_A, &N) < 0) return NULL;
+    if (PyObject_GetBuffer(omask, &bm, PyBUF_WRITABLE | PyBUF_C_CONTIGUOUS) < 0) goto fail;
+    if (bm.len != N) {
+        PyErr_SetString(PyExc_ValueError, "mask must be a writable buffer of N bytes");
+        goto fail_m;
+    }
+    if (get_doubles(oout, &bo, "out", 1) < 0) goto fail_m;
+    if (bo.len < (Py_ssize_t)8 * (OUT_DEPTHS(n) + 4 * (Py_ssize_t)N)) {
+        PyErr_SetString(PyExc_ValueError, "out must hold at least 68 + 4 N float64 (n = 3; more for larger n)");
+        goto fail_o;
+    }
+    Py_BEGIN_ALLOW_THREADS
+    rc = run_estimate(n, N, bx.buf, by.buf, have_A ? A : NULL, thr2, conf, max_iter, min_iter, (uint64_t)seed,
+                      refine, bm.buf, bo.buf, &eo);
+    Py_END_ALLOW_THREADS
+    PyBuffer_Release(&bo);
+    PyBuffer_Release(&bm);
+    PyBuffer_Release(&by);
+    PyBuffer_Release(&bx);
+    if (rc == -100) return PyErr_NoMemory();
+    rej = PyTuple_New(NSTATUS);
+    smp = PyTuple_New(eo.o.found ? n + 1 : 0);
+    if (!rej || !smp) {
+        Py_XDECREF(rej);
+        Py_XDECREF(smp);
+        return NULL;
+    }
+    for (k = 0; k < NSTATUS; k++) PyTuple_SET_ITEM(rej, k, PyLong_FromLong(eo.o.rejected[k]));
+    for (k = 0; eo.o.found && k <= n; k++) PyTuple_SET_ITEM(smp, k, PyLong_FromLong(eo.o.sample[k]));
+    return Py_BuildValue("(iiiNNlddiidi)", rc, eo.o.iterations, eo.o.num_inliers, rej, smp, eo.scored, eo.pv,
+                         eo.lam, eo.rounds, eo.npose, eo.score, eo.num_inliers);
+fail_o:
+    PyBuffer_Release(&bo);
+fail_m:
+    PyBuffer_Release(&bm);
+fail:
+    PyBuffer_Release(&by);
+    PyBuffer_Release(&bx);
+    return NULL;
+}
+
 static PyMethodDef methods[] = {
+    {"estimate", py_estimate, METH_VARARGS, "The whole robust estimate: loop, chance test, refinement, poses."},
     {"ransac", py_ransac, METH_VARARGS, "RANSAC over the minimal solver (see the module source)."},
     {"refine", py_refine, METH_VARARGS, "Levenberg-Marquardt on the map over the inliers."},
     {"residuals", py_residuals, METH_VARARGS, "Squared image error of every match under a map."},

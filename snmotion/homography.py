@@ -29,7 +29,7 @@ from typing import Any
 import numpy as np
 
 from .api import InputError, Result, Solution, Status, _array, _finite, decompose as _decompose, solve as _solve
-from .robust import DEFAULT_MAX_ITERATIONS, Estimate
+from .robust import DEFAULT_MAX_ITERATIONS, Estimate, _check_options, _run
 
 __all__ = ["Pose", "decompose", "from_points", "estimate", "to_paper", "from_paper"]
 
@@ -271,20 +271,16 @@ def estimate(points1: Any, points2: Any, K1: Any, K2: Any = None, *, threshold: 
     >>> any(np.allclose(q.R, R) and np.allclose(q.t_over_d, t / 2) for q in est.poses)
     True
     """
-    from .robust import _check_options, _run
-    import dataclasses
     p1, p2 = _matches(points1, points2)
     K1, K1inv = _intrinsics(K1, "K1")
     K2, K2inv = (K1, K1inv) if K2 is None else _intrinsics(K2, "K2")
     thr, conf, max_it, min_it, seed = _check_options(threshold, confidence, max_iterations, min_iterations, seed,
                                                      angle=False)
-    x, y = np.ascontiguousarray(_rays(K1inv, p1)), np.ascontiguousarray(_rays(K2inv, p2))
+    x, y = _rays(K1inv, p1), _rays(K2inv, p2)
     A = np.array([K1[0, 0], K1[0, 1], K1[1, 1], K2[0, 0], K2[0, 1], K2[1, 1]])
-    est = _run(x, y, A, thr, thr * thr, conf, max_it, min_it, seed, refine)
-    if not est:
-        return est
-    poses = [_pose(s) for s in est.poses]
-    H = K2 @ est.L @ K1inv
-    if H[2, 2] != 0:
-        H = H / H[2, 2]
-    return dataclasses.replace(est, poses=tuple(poses), H=H)
+
+    def pixel_map(L):
+        H = K2 @ L @ K1inv
+        return H / H[2, 2] if H[2, 2] != 0 else H
+
+    return _run(x, y, A, thr, thr * thr, conf, max_it, min_it, seed, refine, pose=_pose, pixel_map=pixel_map)

@@ -16,17 +16,20 @@ pose); adaptive stopping from the inlier ratio and the confidence; a hard cap
 of ``max_iterations`` samples.  The same data and seed give the same answer
 on every run.
 
-After the loop (local optimisation on the inliers, here in Python calling the
-C): the map is refined by Levenberg-Marquardt on the image error with robust
-weights (1 for a match within the threshold, Huber's threshold / error up to
-twice the threshold, 0 beyond: a true inlier that the minimal model put just
-outside is pulled back in rather than lost), the inliers are recomputed under
-the refined map and the refinement is repeated while the MSAC score
-improves; for n >= 4 the map is projected on
-the consistent maps ((19), :func:`snmotion.verify.fit.make_consistent`);
-then it is decomposed (:func:`snmotion.decompose`) with every inlier in the
-depth checks, and for n >= 4 each pose is refined on the motion and the plane
-themselves (:func:`snmotion.verify.fit.refine`).
+After the loop, in the same C call (``snmotion._estimate.estimate``): the
+chance test below; local optimisation on the inliers: the map is refined by
+Levenberg-Marquardt on the image error with robust weights (1 for a match
+within the threshold, Huber's threshold / error up to twice the threshold, 0
+beyond: a true inlier that the minimal model put just outside is pulled back
+in rather than lost), the inliers are recomputed under the refined map and
+the refinement is repeated while the MSAC score improves; for n = 3 the map
+is then decomposed (the generated ``snm_decompose_n3``, what
+:func:`snmotion.decompose` calls) with every inlier in the depth checks and
+the inliers' depths computed, so that Python only wraps the result.  For
+n >= 4 the C returns the refined map and Python projects it on the
+consistent maps ((19), :func:`snmotion.verify.fit.make_consistent`),
+decomposes it with every inlier in the depth checks and refines each pose on
+the motion and the plane themselves (:func:`snmotion.verify.fit.refine`).
 
 The image error (the ``threshold`` is in its unit):
 
@@ -83,10 +86,11 @@ __all__ = ["Estimate", "estimate", "DEFAULT_MAX_ITERATIONS"]
 
 #: The default hard cap on the number of minimal samples.
 DEFAULT_MAX_ITERATIONS = 10000
-_REFINE_ROUNDS = 4
-_LM_ITERATIONS = 20
-_ALPHA = 0.01
-_SCORED = ("solved", "multiplicity_fails", "no_real_intersection")
+#: the codes of snmotion._estimate.estimate
+_MODEL, _MAP, _NOT_FOUND, _CHANCE, _NO_POSE = 0, 1, -1, -2, -3
+#: where the output buffer of estimate holds the poses (U, t, p, residual each) and the inliers' depths, per n
+_OUT_POSES = 36
+_OUT_DEPTHS = {n: _OUT_POSES + 2 * (n * n + 2 * n + 1) for n in FLOAT_NS}
 #: the names of the counts ransac returns, status 0 (solved), -1, -2, ... in turn
 _STATUS_NAMES = [Status(-k).reason or "solved" for k in range(len(Status))]
 
@@ -129,12 +133,17 @@ class Estimate:
         return len(self.poses) > 0
 
 
+_EXT = None
+
+
 def _ext():
+    global _EXT
     try:
         from . import _estimate
     except ImportError as e:             # a source checkout that was never built
         raise InputError("the compiled estimator (snmotion._estimate) is not built: install the package "
                          f"(pip install -e . in a clone) ({e})") from None
+    _EXT = _estimate
     return _estimate
 
 
@@ -183,72 +192,6 @@ def _directions(x, y):
     return np.ascontiguousarray(x), np.ascontiguousarray(y)
 
 
-def _poisson_tail(lam: float, c: int) -> float:
-    """P(Poisson(lam) >= c)."""
-    if c <= 0:
-        return 1.0
-    if lam <= 0:
-        return 0.0
-    term = math.exp(-lam)
-    cdf = 0.0
-    for k in range(c):
-        cdf += term
-        term *= lam / (k + 1)
-    return max(0.0, 1.0 - cdf) if cdf < 0.5 else term * _tail_ratio(lam, c)
-
-
-def _tail_ratio(lam, c):
-    # P(X >= c) = P(X = c) * (1 + lam/(c+1) + lam^2/((c+1)(c+2)) + ...), accurate where 1 - cdf cancels
-    s, t, k = 1.0, 1.0, c
-    while t > 1e-17 * s and k < c + 10000:
-        k += 1
-        t *= lam / k
-        s += t
-    return s
-
-
-def _chance(ext, n, x, y, A, L, thr2, inl, sample, scored) -> tuple[float, float]:
-    """(p, lam): the probability that chance gives some model the support this one has
-    beyond its sample, and the expected number of chance inliers among the other matches.
-
-    Under chance a match other than the sample's falls within a squared error e of the
-    model's prediction with probability about q e / thr^2 (q: the chance rate within the
-    threshold, measured on the model with the matches paired with others (up to three cyclic
-    shifts, at least 300 pairs where N allows); a disc's share of image 2
-    as a floor for pixels), so j of them within e_(j) (the j-th smallest error of the
-    model's extra inliers) has probability PoissonTail(lam e_(j) / thr^2, j); the least of
-    these over j, times the number of models scored (a union bound over the run)."""
-    N = x.shape[1]
-    hits, pairs = 0, 0
-    e = np.empty(N)
-    k = min(3, -(-300 // N), N - 1)
-    for s in sorted({1 + j * ((N - 1) // k) for j in range(k)}):    # match i paired with y of match i + s
-        ext.residuals(n, x, np.ascontiguousarray(np.roll(y, -s, axis=1)), A, L, e)
-        hits += int(((e >= 0) & (e < thr2)).sum())
-        pairs += N
-    q = hits / max(pairs, 1)
-    if A is not None:
-        u, v = y[0] / y[2], y[1] / y[2]
-        area = float(np.ptp(u) * np.ptp(v)) * abs(A[3] * A[5])
-        if area > 0:
-            q = max(q, min(1.0, 2 * math.pi * thr2 / area))
-    lam = (N - n - 1) * q
-    ext.residuals(n, x, y, A, L, e)
-    extra = inl.copy()
-    sx, sy = x[:, list(sample)], y[:, list(sample)]
-    for j in range(n + 1):          # the sample's points, and exact copies of them, are no evidence
-        extra &= ~((x == sx[:, j:j + 1]).all(axis=0) & (y == sy[:, j:j + 1]).all(axis=0))
-    es = np.sort(e[extra])[:64] / thr2
-    if not len(es):
-        return 1.0, lam
-    S, p = max(scored, 1), 1.0
-    for j, v in enumerate(es):
-        p = min(p, _poisson_tail(lam * float(max(v, 0.0)), j + 1))
-        if S * p < 1e-3 * _ALPHA:     # decided: the least over the rest cannot matter
-            break
-    return min(1.0, S * p), lam
-
-
 def _msac(e, thr2, front=None):
     ok = (e >= 0) & (e < thr2)
     if front is not None:
@@ -256,77 +199,66 @@ def _msac(e, thr2, front=None):
     return float(np.where(ok, e, thr2).sum()), ok
 
 
-def _weights(e, thr2):
-    """Robust weights: 1 within the threshold, thr / err (Huber) up to twice it, 0 beyond or behind."""
-    w = np.zeros(len(e))
-    ok = (e >= 0) & (e < 4 * thr2)
-    w[ok] = np.minimum(1.0, np.sqrt(thr2 / np.maximum(e[ok], 1e-300)))
-    return np.ascontiguousarray(w)
-
-
 def _no_model(N, iterations, reason, rejected=None) -> Estimate:
     return Estimate((), np.zeros(N, dtype=bool), math.inf, iterations, 0, 0.0, False, reason, 0,
                     rejected or {}, None, None)
 
 
-def _run(x, y, A, thr, thr2, conf, max_iterations, min_iterations, seed, refine=True):
-    """The estimate for checked rays; returns (Estimate with Solution poses, x, y)."""
-    ext = _ext()
-    n, N = x.shape
-    mask = bytearray(N)
-    L = np.zeros((n, n))
-    P = np.zeros((2, 6))
-    found, iterations, k, score, pose, nsol, family, rej, sample = ext.ransac(
-        n, x, y, A, thr2, conf, max_iterations, min_iterations, seed, mask, L, P)
-    rejected = {name: int(v) for name, v in zip(_STATUS_NAMES, rej) if v}
-    if not found:
+def _no_model_reason(n, x, y, code, iterations, k, rejected, scored, pv, lam) -> str:
+    if code == _NOT_FOUND:
         distinct = len(np.unique(np.vstack([x / np.linalg.norm(x, axis=0), y / np.linalg.norm(y, axis=0)]).T,
                                  axis=0))
         if distinct < n + 1:
-            return _no_model(N, iterations, f"fewer than n + 1 = {n + 1} distinct matches ({distinct} of {N})",
-                             rejected)
-        return _no_model(N, iterations, f"no sample of {n + 1} matches gave a pose with any support "
-                                        f"in {iterations} iterations (solver statuses: {rejected})", rejected)
-    inl = np.frombuffer(bytes(mask), dtype=np.uint8).astype(bool)
-    if N > n + 1:
-        scored = sum(v for k2, v in rejected.items() if k2 in _SCORED)
-        pv, lam = _chance(ext, n, x, y, A, L, thr2, inl, sample, scored)
-        if pv > _ALPHA:
-            return _no_model(N, iterations, f"the best model has {k} inliers, {k - n - 1} beyond its sample: "
-                                            f"no more than chance gives (expected {lam:.2g} random inliers; "
-                                            f"probability {pv:.2g} over {scored} models scored)", rejected)
-    # local optimisation: refine the map with robust weights (1 within the threshold, Huber's thr/err up to
-    # twice it, 0 beyond), recompute the inliers, repeat while the MSAC score improves
-    e = np.empty(N)
-    ext.residuals(n, x, y, A, L, e)
-    best_score = _msac(e, thr2)[0]
-    rounds = 0
-    if refine:
-        for _ in range(_REFINE_ROUNDS):
-            w = _weights(e, thr2)
-            if w.sum() < n + 1:
-                break
-            Lr = L.copy()
-            ext.refine(n, x, y, A, w, Lr, _LM_ITERATIONS)
-            if not np.isfinite(Lr).all():
-                break
-            e2 = np.empty(N)
-            ext.residuals(n, x, y, A, Lr, e2)
-            s, ok = _msac(e2, thr2)
-            if not s < best_score or ok.sum() < n + 1:
-                break
-            converged = s > best_score * (1 - 1e-4)     # another round would change little
-            L, best_score, e, rounds = Lr, s, e2, rounds + 1
-            if converged:
-                break
-        if rounds:
-            inl = (e >= 0) & (e < thr2)
+            return f"fewer than n + 1 = {n + 1} distinct matches ({distinct} of {x.shape[1]})"
+        return (f"no sample of {n + 1} matches gave a pose with any support in {iterations} iterations "
+                f"(solver statuses: {rejected})")
+    if code == _CHANCE:
+        return (f"the best model has {k} inliers, {k - n - 1} beyond its sample: no more than chance gives "
+                f"(expected {lam:.2g} random inliers; probability {pv:.2g} over {scored} models scored)")
+    return "the refined map has no pose with the inliers in front of both cameras"
+
+
+def _run(x, y, A, thr, thr2, conf, max_iterations, min_iterations, seed, refine=True, pose=None, pixel_map=None):
+    """The estimate for checked rays (x, y: float64 (n, N)): an Estimate whose poses are Solutions, or
+    pose(Solution) for each where pose is given, and whose H is pixel_map(L) where that is given."""
+    x, y = np.ascontiguousarray(x), np.ascontiguousarray(y)
+    n, N = x.shape
+    ext = _EXT or _ext()
+    mask = np.zeros(N, dtype=bool)
+    out = np.empty(_OUT_DEPTHS[n] + 4 * N)
+    code, iterations, k, rej, sample, scored, pv, lam, rounds, npose, score, num = ext.estimate(
+        n, x, y, A, thr2, conf, max_iterations, min_iterations, seed, bool(refine), mask, out)
+    rejected = {name: v for name, v in zip(_STATUS_NAMES, rej) if v}
+    if code < 0:
+        return Estimate((), np.zeros(N, dtype=bool), math.inf, iterations, 0, 0.0, False,
+                        _no_model_reason(n, x, y, code, iterations, k, rejected, scored, pv, lam), 0, rejected)
+    if code == _MAP:                     # n >= 4: the projection, the decomposition and the refinement here
+        return _finish(n, out[:n * n].reshape(n, n).copy(), x, y, A, thr2, mask, sample, refine, iterations,
+                       rounds, rejected, pose, pixel_map)
+    sols = []
+    for j in range(npose):
+        o = _OUT_POSES + 16 * j
+        d = _OUT_DEPTHS[3] + 2 * j * N
+        s = Solution(out[o:o + 9].reshape(3, 3), out[o + 9:o + 12], out[o + 12:o + 15], out[d:d + num],
+                     out[d + N:d + N + num], float(out[o + 15]))
+        sols.append(s if pose is None else pose(s))
+    L = out[:9].reshape(3, 3)
+    return Estimate(tuple(sols), mask, score, iterations, num, num / N, npose > 1, "", rounds, rejected, L,
+                    None if pixel_map is None else pixel_map(L))
+
+
+def _finish(n, L, x, y, A, thr2, inl, sample, refine, iterations, rounds, rejected, pose, pixel_map):
+    """n >= 4: the refined map projected on the consistent maps, decomposed with every inlier in the depth
+    checks, each pose refined on the motion and the plane (verify.fit), scored."""
+    ext = _EXT or _ext()
+    N = x.shape[1]
     poses, inl, ambiguous = _poses(n, L, x, y, inl, sample, refine)
     if not poses:
         return _no_model(N, iterations, "the refined map has no pose with the inliers in front of both cameras",
                          rejected)
     U, t, p = poses[0][:3]
     H = U + np.outer(t, p)
+    e = np.empty(N)
     ext.residuals(n, x, y, A, np.ascontiguousarray(H), e)
     front = (p @ x > 0) if np.any(t) else None
     score, _ = _msac(e, thr2, front)
@@ -335,10 +267,12 @@ def _run(x, y, A, thr, thr2, conf, max_iterations, min_iterations, seed, refine=
         xi, yi = x[:, inl], y[:, inl]
         a = 1.0 / (p @ xi) if np.any(t) else np.ones(xi.shape[1])
         b = np.einsum("ij,ij->j", U @ (xi * a) + t[:, None], yi) / np.einsum("ij,ij->j", yi, yi)
-        sols.append(Solution(U, t, p, a, b, float(res)))
+        s = Solution(U, t, p, a, b, float(res))
+        sols.append(s if pose is None else pose(s))
     Lout = H / abs(np.linalg.det(H)) ** (1.0 / n)
     num = int(inl.sum())
-    return Estimate(tuple(sols), inl, score, iterations, num, num / N, ambiguous, "", rounds, rejected, Lout, None)
+    return Estimate(tuple(sols), inl, score, iterations, num, num / N, ambiguous, "", rounds, rejected, Lout,
+                    None if pixel_map is None else pixel_map(Lout))
 
 
 def _poses(n, L, x, y, inl, sample, refine):
