@@ -247,9 +247,11 @@ static double err2_of(const data_t *d, const double *H, const double *xi, const 
         const double *C = d->s1, *D = d->s2;
         for (r = 0; r < 3; r++) h[r] = H[r * 3] * xi[0] + H[r * 3 + 1] * xi[1] + H[r * 3 + 2] * xi[2];
         if (!(h[2] > 0)) return -1.0;
-        h[0] /= xi[2];
-        h[1] /= xi[2];
-        h[2] /= xi[2];
+        if (xi[2] != 1.0) {            /* pixel rays are stored with z = 1 (a division by 1 changes nothing) */
+            h[0] /= xi[2];
+            h[1] /= xi[2];
+            h[2] /= xi[2];
+        }
         e1 = b1 * h[2] - h[1];
         e2 = h[0] - b0 * h[2];
         j00 = b1 * H[6] - H[3];
@@ -483,9 +485,15 @@ static int resid_jac(const data_t *d, const double *H, int i, double *rv, double
         /* Sampson: e = the first two rows of pi(y) x H x (algebraic), whitened by S = J Sigma J^T with J its
          * derivative in the four image coordinates; r = W e, W^T W = S^-1, so |r|^2 is the Sampson error in
          * pixels^2.  The Jacobian holds W fixed (Gauss-Newton on the whitened residual); the cost is exact. */
-        double a0 = xi[0] / xi[2], a1 = xi[1] / xi[2], b0 = yi[0], b1 = yi[1], e1, e2, j[2][2], S0, S1, S2;
-        double l11, l21, l22, w00, w10, w11, h0 = h[0] / xi[2], h1 = h[1] / xi[2], h2 = h[2] / xi[2];
-        /* (xi is stored with z = 1 for pixel rays, so the divisions are by 1 there) */
+        double a0 = xi[0], a1 = xi[1], b0 = yi[0], b1 = yi[1], e1, e2, j[2][2], S0, S1, S2;
+        double l11, l21, l22, w00, w10, w11, h0 = h[0], h1 = h[1], h2 = h[2];
+        if (xi[2] != 1.0) {            /* pixel rays are stored with z = 1 (a division by 1 changes nothing) */
+            a0 /= xi[2];
+            a1 /= xi[2];
+            h0 /= xi[2];
+            h1 /= xi[2];
+            h2 /= xi[2];
+        }
         if (!(h[2] > 0)) return 0;
         e1 = b1 * h2 - h1;
         e2 = h0 - b0 * h2;
@@ -898,8 +906,9 @@ static int nonzero(const double *v, int n)
     return 0;
 }
 
-/* the doubles of one pose in the output of estimate: U (n x n), t, p, residual */
-#define POSE_SIZE(n) ((n) * (n) + 2 * (n) + 1)
+/* the doubles of one pose in the output of estimate: U (n x n), t, p, residual; n = 3 also 1 where t != 0 (else
+ * 0), the unit normal and t / d (so n * n + 4 n + 2 for n = 3, the size for every n) */
+#define POSE_SIZE(n) ((n) * (n) + 4 * (n) + 2)
 #define OUT_POSES (NMAX * NMAX)
 #define OUT_DEPTHS(n) (OUT_POSES + 2 * POSE_SIZE(n))
 
@@ -955,6 +964,16 @@ static int poses_n3(const data_t *du, const double *L, double thr2, const int *s
         memcpy(P + 9, res.sol[j].t, sizeof(double) * 3);
         memcpy(P + 12, res.sol[j].p, sizeof(double) * 3);
         P[15] = res.sol[j].residual;
+        /* OpenCV's convention (homography.Pose): the unit normal p / |p| and t / d = t |p|; 0 for a pure rotation */
+        P[16] = nonzero(res.sol[j].t, n);
+        {
+            const double *pj = res.sol[j].p, *tj = res.sol[j].t;
+            double pn = sqrt(pj[0] * pj[0] + pj[1] * pj[1] + pj[2] * pj[2]);
+            for (r = 0; r < 3; r++) {
+                P[17 + r] = P[16] != 0 ? pj[r] / pn : 0.0;
+                P[20 + r] = P[16] != 0 ? tj[r] * pn : 0.0;
+            }
+        }
     }
     /* the score of the first pose: its map, its plane's depth check */
     {
@@ -1310,7 +1329,7 @@ static PyObject *py_estimate(PyObject *self, PyObject *args)
     }
     if (get_doubles(oout, &bo, "out", 1) < 0) goto fail_m;
     if (bo.len < (Py_ssize_t)8 * (OUT_DEPTHS(n) + 4 * (Py_ssize_t)N)) {
-        PyErr_SetString(PyExc_ValueError, "out must hold at least 68 + 4 N float64 (n = 3; more for larger n)");
+        PyErr_SetString(PyExc_ValueError, "out must hold at least 36 + 2 (n^2 + 4 n + 2) + 4 N float64");
         goto fail_o;
     }
     Py_BEGIN_ALLOW_THREADS

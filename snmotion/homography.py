@@ -95,12 +95,13 @@ def _mat(a, name, shape):
 def _intrinsics(K, name) -> tuple[np.ndarray, np.ndarray]:
     """(K normalised to K[2, 2] = 1, its inverse), or InputError."""
     K = _mat(K, name, (3, 3))
-    if K[1, 0] != 0 or K[2, 0] != 0 or K[2, 1] != 0:
+    (k00, k01, k02), (k10, k11, k12), (k20, k21, k22) = K.tolist()      # Python floats: cheaper than numpy here
+    if k10 != 0 or k20 != 0 or k21 != 0:
         raise InputError(f"{name} must be upper triangular (a camera's intrinsics), got {K.tolist()}")
-    if K[2, 2] == 0 or not abs(K[0, 0] * K[1, 1]) > 0:
+    if k22 == 0 or not abs(k00 * k11) > 0:
         raise InputError(f"{name} is singular: {K.tolist()}")
-    K = K / K[2, 2]
-    (fx, s, cx), (_, fy, cy) = K[0], K[1]
+    fx, s, cx, fy, cy = k00 / k22, k01 / k22, k02 / k22, k11 / k22, k12 / k22
+    K = np.array([[fx, s, cx], [k10 / k22, fy, cy], [k20 / k22, k21 / k22, 1.0]])
     Kinv = np.array([[1 / fx, -s / (fx * fy), (s * cy - cx * fy) / (fx * fy)], [0.0, 1 / fy, -cy / fy],
                      [0.0, 0.0, 1.0]])
     return K, Kinv
@@ -283,4 +284,4 @@ def estimate(points1: Any, points2: Any, K1: Any, K2: Any = None, *, threshold: 
         H = K2 @ L @ K1inv
         return H / H[2, 2] if H[2, 2] != 0 else H
 
-    return _run(x, y, A, thr, thr * thr, conf, max_it, min_it, seed, refine, pose=_pose, pixel_map=pixel_map)
+    return _run(x, y, A, thr, thr * thr, conf, max_it, min_it, seed, refine, pose=Pose, pixel_map=pixel_map)

@@ -88,9 +88,11 @@ __all__ = ["Estimate", "estimate", "DEFAULT_MAX_ITERATIONS"]
 DEFAULT_MAX_ITERATIONS = 10000
 #: the codes of snmotion._estimate.estimate
 _MODEL, _MAP, _NOT_FOUND, _CHANCE, _NO_POSE = 0, 1, -1, -2, -3
-#: where the output buffer of estimate holds the poses (U, t, p, residual each) and the inliers' depths, per n
+#: where the output buffer of estimate holds the poses (U, t, p, residual, t != 0, normal, t / d each, n = 3:
+#: _POSE doubles) and the inliers' depths, per n
 _OUT_POSES = 36
-_OUT_DEPTHS = {n: _OUT_POSES + 2 * (n * n + 2 * n + 1) for n in FLOAT_NS}
+_POSE = 23
+_OUT_DEPTHS = {n: _OUT_POSES + 2 * (n * n + 4 * n + 2) for n in FLOAT_NS}
 #: the names of the counts ransac returns, status 0 (solved), -1, -2, ... in turn
 _STATUS_NAMES = [Status(-k).reason or "solved" for k in range(len(Status))]
 
@@ -219,8 +221,9 @@ def _no_model_reason(n, x, y, code, iterations, k, rejected, scored, pv, lam) ->
 
 
 def _run(x, y, A, thr, thr2, conf, max_iterations, min_iterations, seed, refine=True, pose=None, pixel_map=None):
-    """The estimate for checked rays (x, y: float64 (n, N)): an Estimate whose poses are Solutions, or
-    pose(Solution) for each where pose is given, and whose H is pixel_map(L) where that is given."""
+    """The estimate for checked rays (x, y: float64 (n, N)): an Estimate whose poses are Solutions, or where
+    pose is given pose(R, t, normal, t_over_d, U, p, solution) for each (homography.Pose), and whose H is
+    pixel_map(L) where that is given."""
     x, y = np.ascontiguousarray(x), np.ascontiguousarray(y)
     n, N = x.shape
     ext = _EXT or _ext()
@@ -237,14 +240,26 @@ def _run(x, y, A, thr, thr2, conf, max_iterations, min_iterations, seed, refine=
                        rounds, rejected, pose, pixel_map)
     sols = []
     for j in range(npose):
-        o = _OUT_POSES + 16 * j
+        o = _OUT_POSES + _POSE * j
         d = _OUT_DEPTHS[3] + 2 * j * N
-        s = Solution(out[o:o + 9].reshape(3, 3), out[o + 9:o + 12], out[o + 12:o + 15], out[d:d + num],
-                     out[d + N:d + N + num], float(out[o + 15]))
-        sols.append(s if pose is None else pose(s))
+        U = out[o:o + 9].reshape(3, 3)
+        s = Solution(U, out[o + 9:o + 12], out[o + 12:o + 15], out[d:d + num], out[d + N:d + N + num],
+                     float(out[o + 15]))
+        if pose is not None:        # homography.Pose(R, t, normal, t_over_d, U, p, solution); no plane for t = 0
+            s = (pose(U, s.t, out[o + 17:o + 20], out[o + 20:o + 23], U, s.p, s) if out[o + 16] else
+                 pose(U, s.t, None, out[o + 20:o + 23], U, None, s))
+        sols.append(s)
     L = out[:9].reshape(3, 3)
     return Estimate(tuple(sols), mask, score, iterations, num, num / N, npose > 1, "", rounds, rejected, L,
                     None if pixel_map is None else pixel_map(L))
+
+
+def _pose_fields(s):
+    """(R, t, normal, t_over_d, U, p) of homography.Pose for a Solution; t = 0 (a pure rotation) has no plane."""
+    if not np.any(s.t):
+        return s.U, s.t, None, np.zeros(len(s.t)), s.U, None
+    d = math.sqrt(s.p @ s.p)
+    return s.U, s.t, s.p / d, s.t * d, s.U, s.p
 
 
 def _finish(n, L, x, y, A, thr2, inl, sample, refine, iterations, rounds, rejected, pose, pixel_map):
@@ -268,7 +283,7 @@ def _finish(n, L, x, y, A, thr2, inl, sample, refine, iterations, rounds, reject
         a = 1.0 / (p @ xi) if np.any(t) else np.ones(xi.shape[1])
         b = np.einsum("ij,ij->j", U @ (xi * a) + t[:, None], yi) / np.einsum("ij,ij->j", yi, yi)
         s = Solution(U, t, p, a, b, float(res))
-        sols.append(s if pose is None else pose(s))
+        sols.append(s if pose is None else pose(*_pose_fields(s), s))
     Lout = H / abs(np.linalg.det(H)) ** (1.0 / n)
     num = int(inl.sum())
     return Estimate(tuple(sols), inl, score, iterations, num, num / N, ambiguous, "", rounds, rejected, Lout,

@@ -55,12 +55,30 @@ SCRIPT = textwrap.dedent('''
             pass
         else:
             raise AssertionError("a malformed call was accepted")
+    xe = np.ascontiguousarray(np.random.default_rng(0).normal(size=(3, 10)))
+    for call in (lambda: _estimate.estimate(3, xe, xe, None, 1e-6, 0.9, 10, 0, 0, True, bytearray(9), np.empty(200)),
+                 lambda: _estimate.estimate(3, xe, xe, None, 1e-6, 0.9, 10, 0, 0, True, bytearray(10), np.empty(50)),
+                 lambda: _estimate.estimate(3, xe, xe[:, :5].copy(), None, 1e-6, 0.9, 10, 0, 0, True, bytearray(10),
+                                            np.empty(200)),
+                 lambda: _estimate.estimate(4, xe, xe, np.ones(6), 1e-6, 0.9, 10, 0, 0, True, bytearray(10),
+                                            np.empty(200)),
+                 lambda: _estimate.estimate(3, xe, xe, None, -1.0, 0.9, 10, 0, 0, True, bytearray(10), np.empty(200))):
+        try:
+            call()
+        except (ValueError, TypeError, BufferError):
+            pass
+        else:
+            raise AssertionError("a malformed call was accepted")
     for kind in ("front", "opposite"):
         sc = robust_scenes.make(kind, 0, n_matches=60, outlier_ratio=0.5, noise=1.0)
         est = homography.estimate(sc.points1, sc.points2, sc.K1, sc.K2, threshold=3.0, seed=1)
         assert est and est.poses
     sc = robust_scenes.make("front", 1, n_matches=8, outlier_ratio=0.0, noise=0.0)
     homography.estimate(sc.points1, sc.points2, sc.K1, threshold=1.0)
+    rng = np.random.default_rng(1)                  # pure noise: the chance test's path
+    homography.estimate(rng.uniform(0, 2000, (30, 2)), rng.uniform(0, 2000, (30, 2)), sc.K1, threshold=2.0)
+    for n in (4, 5):                                # directions: the loop and the map back to Python
+        x = rng.normal(size=(n, 12)); snmotion.estimate(x, x + 1e-3 * rng.normal(size=x.shape), threshold=1e-2)
     print("ok")
 ''')
 
