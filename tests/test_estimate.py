@@ -269,3 +269,21 @@ def test_no_nan_in_any_result():
                 arrays += [q.R, q.t, q.normal, q.t_over_d, q.solution.alpha, q.solution.beta]
             assert all(np.isfinite(a).all() for a in arrays)
             assert est.score >= 0
+
+
+def test_random_pixels_give_at_most_the_chance_tests_level_of_false_models():
+    # 40 seeded sets of random matches for each N, 2000 px images, 2 px: the chance test is at the 1% level, so
+    # at most 1 false model in 160 runs (this draw gives one, at N = 400: 5 inliers, one beyond the sample)
+    K = np.array([[1000., 0, 1000], [0, 1000, 1000], [0, 0, 1]])
+    false = []
+    for N in (10, 20, 100, 400):
+        rng = np.random.default_rng([11, N])
+        for seed in range(40):
+            p1, p2 = rng.uniform(0, 2000, (N, 2)), rng.uniform(0, 2000, (N, 2))
+            est = homography.estimate(p1, p2, K, threshold=2.0, seed=seed)
+            if est:
+                false.append((N, seed, est.num_inliers))
+            else:
+                assert est.poses == () and not est.inliers.any() and math.isinf(est.score)
+                assert "chance" in est.reason or "no sample" in est.reason
+    assert len(false) <= 1, false
