@@ -618,31 +618,45 @@ static int cholesky_solve(double *A, double *g, int m)
     return 1;
 }
 
-static int run_refine(const data_t *d, const double *w, double *H, int max_iter, double *cost_out)
+/* the normal equations of the weighted errors at H: A = J^T W J (m x m, symmetric) and g = J^T W r; returns
+ * the cost sum w_i |r_i|^2, the value cost_of gives (INFINITY when a weighted match is behind) */
+static double normal_equations(const data_t *d, const double *H, const double *w, double *A, double *g)
 {
-    int n = d->n, m = n * n, rd = d->pixel ? 2 : n, it, i, a, b, r;
-    double A[36 * 36], g[36], Ad[36 * 36], z[36], Hn[36], J[NMAX * 36], rv[NMAX], lam = 1e-3;
-    double cost;
-    normalise(H, m);
-    cost = cost_of(d, H, w);
-    for (it = 0; it < max_iter && cost > 0 && isfinite(cost); it++) {
-        int improved = 0, tries;
-        memset(A, 0, sizeof(double) * m * m);
-        memset(g, 0, sizeof(double) * m);
-        for (i = 0; i < d->N; i++) {
-            if (!(w[i] > 0) || !resid_jac(d, H, i, rv, J)) continue;
-            for (r = 0; r < rd; r++) {
-                const double *Jr = J + r * m;
-                for (a = 0; a < m; a++) {
-                    double wa = w[i] * Jr[a];
-                    if (wa == 0) continue;
-                    g[a] += wa * rv[r];
-                    for (b = a; b < m; b++) A[a * m + b] += wa * Jr[b];
-                }
+    int n = d->n, m = n * n, rd = d->pixel ? 2 : n, i, a, b, r, behind = 0;
+    double J[NMAX * 36], rv[NMAX], s = 0;
+    memset(A, 0, sizeof(double) * m * m);
+    memset(g, 0, sizeof(double) * m);
+    for (i = 0; i < d->N; i++) {
+        if (!(w[i] > 0)) continue;
+        if (!resid_jac(d, H, i, rv, J)) {
+            behind = 1;
+            continue;
+        }
+        for (r = 0; r < rd; r++) s += w[i] * rv[r] * rv[r];
+        for (r = 0; r < rd; r++) {
+            const double *Jr = J + r * m;
+            for (a = 0; a < m; a++) {
+                double wa = w[i] * Jr[a];
+                if (wa == 0) continue;
+                g[a] += wa * rv[r];
+                for (b = a; b < m; b++) A[a * m + b] += wa * Jr[b];
             }
         }
-        for (a = 0; a < m; a++)
-            for (b = 0; b < a; b++) A[a * m + b] = A[b * m + a];
+    }
+    for (a = 0; a < m; a++)
+        for (b = 0; b < a; b++) A[a * m + b] = A[b * m + a];
+    return behind ? INFINITY : s;
+}
+
+static int run_refine(const data_t *d, const double *w, double *H, int max_iter, double *cost_out)
+{
+    int n = d->n, m = n * n, it, a;
+    double Abuf[2][36 * 36], gbuf[2][36], *A = Abuf[0], *g = gbuf[0], *An = Abuf[1], *gn = gbuf[1];
+    double Ad[36 * 36], z[36], Hn[36], lam = 1e-3, cost;
+    normalise(H, m);
+    cost = normal_equations(d, H, w, A, g);
+    for (it = 0; it < max_iter && cost > 0 && isfinite(cost); it++) {
+        int improved = 0, tries, ready = 0;
         for (tries = 0; tries < 10; tries++) {
             double c2, dmax = 0;
             memcpy(Ad, A, sizeof(double) * m * m);
@@ -657,7 +671,8 @@ static int run_refine(const data_t *d, const double *w, double *H, int max_iter,
             }
             for (a = 0; a < m; a++) Hn[a] = H[a] + z[a];
             normalise(Hn, m);
-            c2 = cost_of(d, Hn, w);
+            /* the first try, usually taken: its cost with the next iteration's normal equations in one pass */
+            c2 = tries == 0 ? normal_equations(d, Hn, w, An, gn) : cost_of(d, Hn, w);
             if (c2 < cost) {
                 double step = 0;
                 for (a = 0; a < m; a++) step += (Hn[a] - H[a]) * (Hn[a] - H[a]);
@@ -665,6 +680,15 @@ static int run_refine(const data_t *d, const double *w, double *H, int max_iter,
                 improved = (cost - c2) > 1e-10 * cost && step > 1e-30;   /* stop below a relative gain of 1e-10 */
                 cost = c2;
                 lam = lam / 10 > 1e-12 ? lam / 10 : 1e-12;
+                if (tries == 0) {
+                    double *t = A;
+                    A = An;
+                    An = t;
+                    t = g;
+                    g = gn;
+                    gn = t;
+                    ready = 1;
+                }
                 break;
             }
             lam *= 10;
@@ -673,6 +697,7 @@ static int run_refine(const data_t *d, const double *w, double *H, int max_iter,
             it++;
             break;
         }
+        if (!ready) normal_equations(d, H, w, A, g);
     }
     *cost_out = cost;
     return it;
