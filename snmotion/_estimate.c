@@ -691,6 +691,10 @@ static int run_refine(const data_t *d, const double *w, double *H, int max_iter,
                 }
                 break;
             }
+            /* a step that changes the cost by less than the gain that counts (either way) is the minimum to that
+             * precision: the more damped steps that would follow cannot gain what counts (the Jacobian holds W
+             * fixed, so near the minimum its steps tend to fail by rounding-level amounts) */
+            if (c2 - cost <= 1e-10 * cost) break;
             lam *= 10;
         }
         if (!improved) {
