@@ -189,13 +189,13 @@ static int data_init(data_t *d, int n, int N, const double *x, const double *y, 
             S[2] = i11 * i11;
         }
     }
-    d->xp = PyMem_Malloc(sizeof(double) * (size_t)N * (size_t)n);
-    d->yp = PyMem_Malloc(sizeof(double) * (size_t)N * (size_t)n);
-    if (shuffle) d->order = PyMem_Malloc(sizeof(int) * (size_t)N);
+    d->xp = PyMem_RawMalloc(sizeof(double) * (size_t)N * (size_t)n);
+    d->yp = PyMem_RawMalloc(sizeof(double) * (size_t)N * (size_t)n);
+    if (shuffle) d->order = PyMem_RawMalloc(sizeof(int) * (size_t)N);
     if (!d->xp || !d->yp || (shuffle && !d->order)) {
-        PyMem_Free(d->xp);
-        PyMem_Free(d->yp);
-        PyMem_Free(d->order);
+        PyMem_RawFree(d->xp);
+        PyMem_RawFree(d->yp);
+        PyMem_RawFree(d->order);
         return -1;
     }
     if (shuffle) {                      /* Fisher-Yates from the seed's own stream */
@@ -228,9 +228,9 @@ static int data_init(data_t *d, int n, int N, const double *x, const double *y, 
 
 static void data_free(data_t *d)
 {
-    PyMem_Free(d->xp);
-    PyMem_Free(d->yp);
-    PyMem_Free(d->order);
+    PyMem_RawFree(d->xp);
+    PyMem_RawFree(d->yp);
+    PyMem_RawFree(d->order);
 }
 
 static int resid_jac(const data_t *d, const double *H, int i, double *rv, double *J);
@@ -370,13 +370,13 @@ static int run_ransac(int n, const data_t *d, double thr2, double confidence, lo
     memset(o, 0, sizeof *o);
     o->pose = -1;
     if (N == m && max_iter > 1) max_iter = 1;        /* one sample is all there is */
-    xs = PyMem_Malloc(sizeof(double) * SNM_BATCH * nn);
-    ys = PyMem_Malloc(sizeof(double) * SNM_BATCH * nn);
-    res = PyMem_Malloc(sv->res_size * SNM_BATCH);
+    xs = PyMem_RawMalloc(sizeof(double) * SNM_BATCH * nn);
+    ys = PyMem_RawMalloc(sizeof(double) * SNM_BATCH * nn);
+    res = PyMem_RawMalloc(sv->res_size * SNM_BATCH);
     if (!xs || !ys || !res) {
-        PyMem_Free(xs);
-        PyMem_Free(ys);
-        PyMem_Free(res);
+        PyMem_RawFree(xs);
+        PyMem_RawFree(ys);
+        PyMem_RawFree(res);
         return -1;
     }
     while (it < max_iter && !(it >= min_iter && it >= need)) {
@@ -461,9 +461,9 @@ static int run_ransac(int n, const data_t *d, double thr2, double confidence, lo
     } else {
         memset(mask, 0, (size_t)N);
     }
-    PyMem_Free(xs);
-    PyMem_Free(ys);
-    PyMem_Free(res);
+    PyMem_RawFree(xs);
+    PyMem_RawFree(ys);
+    PyMem_RawFree(res);
     return 0;
 }
 
@@ -1068,8 +1068,8 @@ static int run_estimate(int n, int N, const double *x, const double *y, const do
         if (k == 0 || k == -SNM_MULTIPLICITY_FAILS || k == -SNM_NO_REAL_INTERSECTION) eo->scored += eo->o.rejected[k];
     if (!eo->o.found) return EST_NOT_FOUND;
     if (data_init(&d, n, N, x, y, A, 0, 0) < 0) return -100;
-    e = PyMem_Malloc(sizeof(double) * (size_t)N);
-    work = PyMem_Malloc(sizeof(double) * (size_t)N * 7);
+    e = PyMem_RawMalloc(sizeof(double) * (size_t)N);
+    work = PyMem_RawMalloc(sizeof(double) * (size_t)N * 7);
     if (!e || !work) {
         rc = -100;
         goto done;
@@ -1094,8 +1094,8 @@ static int run_estimate(int n, int N, const double *x, const double *y, const do
         rc = EST_MAP;
     }
 done:
-    PyMem_Free(e);
-    PyMem_Free(work);
+    PyMem_RawFree(e);
+    PyMem_RawFree(work);
     data_free(&d);
     return rc;
 }
