@@ -29,7 +29,7 @@ from typing import Any
 import numpy as np
 
 from .api import InputError, Result, Solution, Status, _array, _finite, decompose as _decompose, solve as _solve
-from .robust import DEFAULT_MAX_ITERATIONS, Estimate
+from .robust import DEFAULT_MAX_ITERATIONS, Estimate, _check_options, _run
 
 __all__ = ["Pose", "decompose", "from_points", "estimate", "to_paper", "from_paper"]
 
@@ -95,12 +95,13 @@ def _mat(a, name, shape):
 def _intrinsics(K, name) -> tuple[np.ndarray, np.ndarray]:
     """(K normalised to K[2, 2] = 1, its inverse), or InputError."""
     K = _mat(K, name, (3, 3))
-    if K[1, 0] != 0 or K[2, 0] != 0 or K[2, 1] != 0:
+    (k00, k01, k02), (k10, k11, k12), (k20, k21, k22) = K.tolist()      # Python floats: cheaper than numpy here
+    if k10 != 0 or k20 != 0 or k21 != 0:
         raise InputError(f"{name} must be upper triangular (a camera's intrinsics), got {K.tolist()}")
-    if K[2, 2] == 0 or not abs(K[0, 0] * K[1, 1]) > 0:
+    if k22 == 0 or not abs(k00 * k11) > 0:
         raise InputError(f"{name} is singular: {K.tolist()}")
-    K = K / K[2, 2]
-    (fx, s, cx), (_, fy, cy) = K[0], K[1]
+    fx, s, cx, fy, cy = k00 / k22, k01 / k22, k02 / k22, k11 / k22, k12 / k22
+    K = np.array([[fx, s, cx], [k10 / k22, fy, cy], [k20 / k22, k21 / k22, 1.0]])
     Kinv = np.array([[1 / fx, -s / (fx * fy), (s * cy - cx * fy) / (fx * fy)], [0.0, 1 / fy, -cy / fy],
                      [0.0, 0.0, 1.0]])
     return K, Kinv
@@ -271,20 +272,16 @@ def estimate(points1: Any, points2: Any, K1: Any, K2: Any = None, *, threshold: 
     >>> any(np.allclose(q.R, R) and np.allclose(q.t_over_d, t / 2) for q in est.poses)
     True
     """
-    from .robust import _check_options, _run
-    import dataclasses
     p1, p2 = _matches(points1, points2)
     K1, K1inv = _intrinsics(K1, "K1")
     K2, K2inv = (K1, K1inv) if K2 is None else _intrinsics(K2, "K2")
     thr, conf, max_it, min_it, seed = _check_options(threshold, confidence, max_iterations, min_iterations, seed,
                                                      angle=False)
-    x, y = np.ascontiguousarray(_rays(K1inv, p1)), np.ascontiguousarray(_rays(K2inv, p2))
+    x, y = _rays(K1inv, p1), _rays(K2inv, p2)
     A = np.array([K1[0, 0], K1[0, 1], K1[1, 1], K2[0, 0], K2[0, 1], K2[1, 1]])
-    est = _run(x, y, A, thr, thr * thr, conf, max_it, min_it, seed, refine)
-    if not est:
-        return est
-    poses = [_pose(s) for s in est.poses]
-    H = K2 @ est.L @ K1inv
-    if H[2, 2] != 0:
-        H = H / H[2, 2]
-    return dataclasses.replace(est, poses=tuple(poses), H=H)
+
+    def pixel_map(L):
+        H = K2 @ L @ K1inv
+        return H / H[2, 2] if H[2, 2] != 0 else H
+
+    return _run(x, y, A, thr, thr * thr, conf, max_it, min_it, seed, refine, pose=Pose, pixel_map=pixel_map)
