@@ -4,7 +4,11 @@ and snmotion._estimate (the RANSAC loop,
 snmotion/_estimate.c), each with the committed generated C solvers
 (generated/c/snm_n3.c .. snm_n6.c).  Everything else is declared in
 pyproject.toml."""
+import os
+from concurrent.futures import ThreadPoolExecutor
+
 from setuptools import Extension, setup
+from setuptools.command.build_ext import build_ext
 
 NS = (3, 4, 5, 6)
 
@@ -14,7 +18,28 @@ FLAGS = ["-std=c99", "-O2", "-ffp-contract=off"]
 SOLVERS = [f"generated/c/snm_n{n}.c" for n in NS]
 LANES = [f"snmotion/_lanes{w}_n{n}.c" for w in (4, 8) for n in NS]
 
-setup(ext_modules=[
+
+
+class ParallelBuildExt(build_ext):
+    """build_ext compiling the sources of an extension side by side, one per
+    CPU (the generated solvers are large; setuptools compiles one after the
+    other)."""
+
+    def build_extension(self, ext):
+        compiler, serial = self.compiler, self.compiler.compile
+
+        def compile(sources, *args, **kwargs):
+            with ThreadPoolExecutor(max_workers=os.cpu_count() or 1) as pool:
+                objects = pool.map(lambda source: serial([source], *args, **kwargs), sources)
+                return [o for part in objects for o in part]
+        compiler.compile = compile
+        try:
+            super().build_extension(ext)
+        finally:
+            compiler.compile = serial
+
+
+setup(cmdclass={"build_ext": ParallelBuildExt}, ext_modules=[
     # _lanes<W>_n<N>.c: the batches again on 4 and 8 lanes (AVX2, AVX-512F), chosen at import
     Extension("snmotion._native", sources=["snmotion/_native.c", *SOLVERS, *LANES],
               include_dirs=["generated/c"],

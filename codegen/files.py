@@ -139,8 +139,10 @@ def common_n3_context() -> dict:
 
 @functools.lru_cache(maxsize=None)
 def common_general_context(n: int) -> dict:
-    """What snm.c.j2 (solve_common) and the numpy module fill in for n >= 4:
-    the common path (codegen.solve_general) printed as scalar C and as numpy."""
+    """What lanes.c.j2 and the numpy module fill in for n >= 4: the common
+    path (codegen.solve_general) printed as C on each of LANE_WIDTHS lanes
+    and as numpy (the scalar snm_solve_n<n> is the template's general code,
+    whose arithmetic these statements repeat operation by operation)."""
     prog = ir.prune(solve_general.program(n))
     ir.check(prog)
     m = n + 1
@@ -152,7 +154,7 @@ def common_general_context(n: int) -> dict:
             "numpy_loads": [(name, f"{arr}[:, {k // m}, {k % m}]") for name, (arr, k) in prog.inputs.items()],
             "numpy_body": "\n".join(printers.NumpyPrinter().block(prog.body)),
             "solutions": prog.solutions, "sol_fields": SOLUTION_FIELDS,
-            "common_c": "solve_common", "common_ir": "solve_general.py"}
+            "common_c": "snm_solve_n%d" % n, "common_ir": "solve_general.py"}
 
 
 def makefile() -> str:

@@ -11,8 +11,10 @@ computes what these statements compute, operation by operation, and goes
 on where they stop (statuses, families, cases I and II, depths that leave
 double range).
 
-Printed as the scalar solve_common of snm_solve_n<n> and as the numpy
-batch's common path (codegen.printers).  The expressions of (21)-(51) and
+Printed as solve_lanes, the lane-parallel batch snm_solve_batch_n<n>, and
+as the numpy batch's common path (codegen.printers); the scalar
+snm_solve_n<n> is the template's C, so the batch test (bitwise, lane against
+scalar) compares two implementations of one arithmetic.  The expressions of (21)-(51) and
 (37) are the SymPy blocks of codegen.sympy_blocks; the candidates' checks
 are those of the n = 3 common path (codegen.solve_n3), for any n.
 """

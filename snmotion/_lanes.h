@@ -4,8 +4,9 @@
  * including file (_lanes<W>_n<N>.c) renames the public functions snm_l<W>_*,
  * so that they link beside the default build; _native.c calls
  * snm_l<W>_solve_batch_n<N> only when the CPU has the instructions
- * (__builtin_cpu_supports). */
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+ * (__builtin_cpu_supports).  -DSNM_NO_WIDE_LANES leaves them out (the sanitizer
+ * build of the tests: the same printed statements as the default two lanes). */
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(SNM_NO_WIDE_LANES)
 #pragma GCC target(SNM_TARGET)
 #pragma GCC optimize("fp-contract=off")   /* no FMA whatever the flags: bitwise the single solve */
 #include SNM_SOURCE

@@ -59,7 +59,7 @@ typedef struct {
 static solver SOLVERS[4] = {SOLVER(3), SOLVER(4), SOLVER(5), SOLVER(6)};
 
 /* the batches at each width this build has (_lanes4_n<N>.c, _lanes8_n<N>.c: GCC on x86-64) */
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(SNM_NO_WIDE_LANES)
 #define SNM_WIDE_LANES 1
 #define WIDE(W, N) int snm_l##W##_solve_batch_n##N(int count, const double *x, const double *y, snm_result_n##N *out);
 WIDE(4, 3) WIDE(4, 4) WIDE(4, 5) WIDE(4, 6) WIDE(8, 3) WIDE(8, 4) WIDE(8, 5) WIDE(8, 6)

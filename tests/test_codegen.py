@@ -388,50 +388,13 @@ def test_n3_inverse_cube_root_matches_mpmath(tmp_path):
 
 
 @pytest.mark.skipif(shutil.which(CC) is None, reason="no C compiler")
-@pytest.mark.parametrize("n", [4, 5, 6])
-def test_common_path_is_bitwise_the_general_code(n, tmp_path):
-    """For n >= 4 snm_solve_n<n> tries the common path printed from the IR
-    (codegen/solve_general.py) first; the general code of the template alone
-    (an SNM_NO_COMMON build) writes bitwise the same result for the instances
-    of every kind, perturbed and rescaled copies of them and the garbage of
-    the sanitizer test; the generic ones, and some of the others, are solved
-    on the common path (counted by the SNM_TEST_HOOKS build)."""
-    rng = random.Random(f"common:{n}")
-    base = _instance_inputs(n)
-    problems = base + _garbage_inputs(n, rng)
-    for p in base:
-        k = n * (n + 1)
-        problems.append(p[:k] + [v * (1.0 + 1e-7 * rng.gauss(0.0, 1.0)) for v in p[k:]])
-        problems.append([v * 2.0 ** rng.randint(-700, 700) for v in p])
-    generic = []
-    for s in range(40):
-        inst = instances.make(n, "generic", s, digits=25)
-        generic.append([float(inst.x[r, c]) for r in range(n) for c in range(n + 1)]
-                       + [float(inst.y[r, c]) for r in range(n) for c in range(n + 1)])
-    (tmp_path / "common.c").write_text((ROOT / "tests" / "c" / "common.c.in").read_text().replace("@N@", str(n)))
-    general = tmp_path / "general.o"
-    renames = [f"-Dsnm_{f}_n{n}=general_{f}_n{n}" for f in ("solve", "solve_batch", "decompose", "family_member",
-                                                            "map_family_member")]
-    for cmd in ([CC, "-std=c99", "-O2", "-DSNM_NO_COMMON", *renames, "-I", str(GEN), "-c", str(GEN / f"snm_n{n}.c"),
-                 "-o", str(general)],
-                [CC, "-std=c99", "-O2", "-DSNM_TEST_HOOKS", "-I", str(GEN), str(tmp_path / "common.c"),
-                 str(GEN / f"snm_n{n}.c"), str(general), "-o", str(tmp_path / "common"), "-lm"]):
-        r = subprocess.run(cmd, capture_output=True, text=True)
-        assert r.returncode == 0, r.stderr
-    for batch, least in ((problems, 1), (generic, len(generic))):
-        blob = struct.pack("<i", len(batch)) + b"".join(struct.pack(f"<{len(p)}d", *p) for p in batch)
-        r = subprocess.run([str(tmp_path / "common")], input=blob, capture_output=True)
-        out = r.stdout.decode()
-        assert r.returncode == 0, out
-        assert out.startswith(f"common ok {len(batch)} ")
-        assert int(out.split("common path ")[1]) >= least, out
-
-
-@pytest.mark.skipif(shutil.which(CC) is None, reason="no C compiler")
 @pytest.mark.parametrize("n", NS)
 def test_batch_entry_point_is_bitwise_the_single_solve(n, tmp_path):
     """snm_solve_batch_n<n> (two problems in the lanes of a vector,
-    solve_lanes) writes for every problem bitwise what snm_solve_n<n> writes,
+    solve_lanes, printed from the statements of codegen/solve_n3.py or, for
+    n >= 4, codegen/solve_general.py, whereas snm_solve_n4..6 is the template's
+    C: two implementations of one arithmetic) writes for every problem bitwise
+    what snm_solve_n<n> writes,
     for the instances of every kind and the garbage of the sanitizer test (NaN,
     inf, zeros, huge and tiny scales, random bits), in two different pairings;
     NULL pointers and count < 0 get their status; all under ASan/UBSan.  The

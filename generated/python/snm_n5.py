@@ -406,7 +406,7 @@ def _at(v, idx):
 
 
 def _common(x, y):
-    """The common path (the statements of the C solve_common, codegen/solve_general.py)
+    """The common path (the statements of the C snm_solve_n5, codegen/solve_general.py)
     on every row: returns gone (the rows that left it, for the general code),
     the result fields and the two candidates (acceptance, solution fields) of
     the others."""
