@@ -75,6 +75,63 @@ def test_small_program_numpy():
     k = v * v"""
 
 
+#: Newton's iteration for sqrt(a): a Repeat whose problems stop at different iterations
+ROOT2 = Program("root", {"a": ("x", 0)}, [
+    Decl(("r",)), Set("r", "a"),
+    Repeat(30, (Let("q", "0.5 * (r + a / r)"), Let("big", "fabs(q - r) > 1e-15 * q"),
+                When("big", (Set("r", "q"),))), "~big"),
+    Out("f[0]", "r"),
+], {})
+
+
+def test_repeat_printed_by_each_printer():
+    assert "\n".join(printers.CPrinter({}).block(ROOT2.body)) == """\
+    double r;
+    r = a;
+    for (int it1 = 0; it1 < 30; ++it1) {
+        const double q = 0.5 * (r + a / r);
+        const int big = fabs(q - r) > 1e-15 * q;
+        if (big) {
+            r = q;
+        }
+        if (!big) break;
+    }
+    out->f[0] = r;"""
+    assert "\n".join(printers.LanePrinter({}, width=2).block(ROOT2.body)) == """\
+    snm_v2 r;
+    r = a;
+    snm_m2 act1 = live;
+    for (int it1 = 0; it1 < 30; ++it1) {
+        const snm_v2 q = 0.5 * (r + a / r);
+        const snm_m2 big = v2_fabs(q - r) > 1e-15 * q;
+        if (v2_any(big)) {
+            r = v2_sel(big & act1, q, r);
+        }
+        act1 &= ~(~big);
+        if (!v2_any(act1)) break;
+    }"""
+    numpy_text = "\n".join(printers.NumpyPrinter().block(ROOT2.body))
+    assert "for _ in range(30):" in numpy_text and "idx1 = np.nonzero(~gone)[0]" in numpy_text
+
+
+def test_numpy_repeat_is_the_interpreters_row_by_row():
+    """Rows that stop at different iterations (and rows gone before the loop)
+    get what the interpreter gives each alone."""
+    body = "\n".join(printers.NumpyPrinter().block(ROOT2.body))
+    a = np.array([2.0, 1e-300, 7.0, 1e300, 0.25, 3.0])
+    gone = np.array([False, False, True, False, False, False])
+    env = {"np": np, "res": {},
+           "_rows": lambda v, B: np.array(np.broadcast_to(v, (B,))), "_at": lambda v, i: v[i] if np.ndim(v) else v}
+    exec("def f(a, gone, B):\n" + body + "\n    return res\n", env)
+    out = env["f"](a, gone, len(a))["f[0]"]
+    for k in range(len(a)):
+        if gone[k]:
+            assert out[k] == a[k]      # untouched
+            continue
+        _, outs, _ = interpret(ROOT2, {"a": float(a[k]), "__n__": 3})
+        assert out[k] == outs["f[0]"], k
+
+
 def test_precedence_is_kept():
     # the printed text keeps the tree: the right operand of - and / is parenthesised
     p = printers.CPrinter({})
