@@ -7,7 +7,10 @@
  * (__builtin_cpu_supports).  -DSNM_NO_WIDE_LANES leaves them out (the sanitizer
  * build of the tests: the same printed statements as the default two lanes). */
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(SNM_NO_WIDE_LANES)
-#pragma GCC target(SNM_TARGET)
+/* (a #pragma does not expand macros; _Pragma of a stringised argument does) */
+#define SNM_PRAGMA_STR(x) _Pragma(#x)
+#define SNM_TARGET_PRAGMA(t) SNM_PRAGMA_STR(GCC target(t))
+SNM_TARGET_PRAGMA(SNM_TARGET)
 #pragma GCC optimize("fp-contract=off")   /* no FMA whatever the flags: bitwise the single solve */
 #include SNM_SOURCE
 #else
