@@ -383,3 +383,23 @@ def test_every_lane_width_of_the_batch_is_bitwise_the_single_solve(n):
     finally:
         _native.lanes(chosen)
     assert 2 in tried and chosen == max(tried)
+
+
+def test_wide_lane_builds_use_their_instructions():
+    """The 4- and 8-lane copies of the batches in the extension are compiled
+    for AVX2 and AVX-512F (on x86-64 with GCC): their code uses the ymm and
+    zmm registers, not only SSE2's xmm (bitwise results cannot tell)."""
+    import shutil
+    import subprocess
+    from pathlib import Path
+    from snmotion import _native
+    objdump = shutil.which("objdump")
+    if not objdump or not Path("/proc/cpuinfo").exists() or "avx512f" not in Path("/proc/cpuinfo").read_text():
+        pytest.skip("needs objdump and an x86-64 CPU with AVX-512F")
+    text = subprocess.run([objdump, "-d", "--no-show-raw-insn", _native.__file__], capture_output=True,
+                          text=True).stdout
+    for w in (4, 8):
+        for n in (3, 4, 5, 6):
+            assert f"<snm_l{w}_solve_batch_n{n}>:" in text, (w, n)
+    # only those units may use the wider registers; split generic vectors would use xmm alone
+    assert text.count("%ymm") > 1000 and text.count("%zmm") > 1000
