@@ -146,9 +146,7 @@ def common_general_context(n: int) -> dict:
     prog = ir.prune(solve_general.program(n))
     ir.check(prog)
     m = n + 1
-    return {"loads": [f"{name} = {arr}[{k}]" for name, (arr, k) in prog.inputs.items()],
-            "body": lambda labels: "\n".join(printers.CPrinter(labels).block(prog.body)),
-            "inputs": [(name, arr, k) for name, (arr, k) in prog.inputs.items()],
+    return {"inputs": [(name, arr, k) for name, (arr, k) in prog.inputs.items()],
             "outs": [(s.field, s.expr) for s in prog.body if isinstance(s, ir.Out)],
             "lane_bodies": {w: "\n".join(printers.LanePrinter(prog.labels, w).block(prog.body)) for w in LANE_WIDTHS},
             "numpy_loads": [(name, f"{arr}[:, {k // m}, {k % m}]") for name, (arr, k) in prog.inputs.items()],
