@@ -104,6 +104,19 @@ SOLUTION_FIELDS = tuple(f.name for f in spec.SOLUTION)
 LANE_WIDTHS = (2, 4, 8)
 
 
+def _printed(prog: ir.Program, n: int) -> dict:
+    """What the lane framing (lanes.c.j2) and the numpy module fill in from a
+    common path: its inputs, Outs and solutions, printed as C on each of
+    LANE_WIDTHS lanes and as numpy."""
+    m = n + 1
+    return {"inputs": [(name, arr, k) for name, (arr, k) in prog.inputs.items()],
+            "outs": [(s.field, s.expr) for s in prog.body if isinstance(s, ir.Out)],
+            "lane_bodies": {w: "\n".join(printers.LanePrinter(prog.labels, w).block(prog.body)) for w in LANE_WIDTHS},
+            "numpy_loads": [(name, f"{arr}[:, {k // m}, {k % m}]") for name, (arr, k) in prog.inputs.items()],
+            "numpy_body": "\n".join(printers.NumpyPrinter().block(prog.body)),
+            "solutions": prog.solutions, "sol_fields": SOLUTION_FIELDS}
+
+
 @functools.lru_cache(maxsize=1)
 def common_n3_context() -> dict:
     """What solve_core_n3.c.j2, lanes.c.j2 and the numpy module fill in:
@@ -111,30 +124,23 @@ def common_n3_context() -> dict:
     each of LANE_WIDTHS lanes and as numpy."""
     prog = ir.prune(solve_n3.program())
     ir.check(prog)
-    loads = [f"{name} = {arr}[{k}]" for name, (arr, k) in prog.inputs.items()]
-    inputs = [(name, arr, k) for name, (arr, k) in prog.inputs.items()]
 
     def scalar_body(labels):
         return "\n".join(printers.CPrinter(labels).block(prog.body))
-    outs = [(s.field, s.expr) for s in prog.body if isinstance(s, ir.Out)]
     consts = solve_n3.CONSTANTS
     numpy_values = [repr(float.fromhex(consts[k]) if consts[k].startswith("0x") else float(consts[k]))
                     for k in ("SNM_FAST_LO", "SNM_FAST_HI", "SNM_ORTH", "SNM_H_REFINE")]
     res = prog.resume
     start = ir.prune(solve_n3.start_program())
     ir.check(start)
-    return {"loads": loads, "body": scalar_body,
-            "inputs": inputs,
-            "start_loads": [f"{name} = {arr}[{k}]" for name, (arr, k) in start.inputs.items()],
-            "start_body": "\n".join(printers.CPrinter({"identity": "goto identity;"}).block(start.body)),
-            "lane_bodies": {w: "\n".join(printers.LanePrinter(prog.labels, w).block(prog.body)) for w in LANE_WIDTHS},
-            "n3_constants_c": consts, "n3_constants": numpy_values,
-            "numpy_loads": [(name, f"{arr}[:, {k // 4}, {k % 4}]") for name, (arr, k) in prog.inputs.items()],
-            "numpy_body": "\n".join(printers.NumpyPrinter().block(prog.body)),
-            "common_c": "solve_core", "common_ir": "solve_n3.py",
-            "outs": outs, "solutions": prog.solutions, "sol_fields": SOLUTION_FIELDS,
-            "resume": {"L0": [v for v in res if v.startswith("L0_")], "na": [v for v in res if v.startswith("na")],
-                       "inb": [v for v in res if v.startswith("inb")]}}
+    return dict(_printed(prog, 3),
+                loads=[f"{name} = {arr}[{k}]" for name, (arr, k) in prog.inputs.items()], body=scalar_body,
+                start_loads=[f"{name} = {arr}[{k}]" for name, (arr, k) in start.inputs.items()],
+                start_body="\n".join(printers.CPrinter({"identity": "goto identity;"}).block(start.body)),
+                n3_constants_c=consts, n3_constants=numpy_values,
+                common_c="solve_core", common_ir="solve_n3.py",
+                resume={"L0": [v for v in res if v.startswith("L0_")], "na": [v for v in res if v.startswith("na")],
+                        "inb": [v for v in res if v.startswith("inb")]})
 
 
 @functools.lru_cache(maxsize=None)
@@ -145,14 +151,7 @@ def common_general_context(n: int) -> dict:
     whose arithmetic these statements repeat operation by operation)."""
     prog = ir.prune(solve_general.program(n))
     ir.check(prog)
-    m = n + 1
-    return {"inputs": [(name, arr, k) for name, (arr, k) in prog.inputs.items()],
-            "outs": [(s.field, s.expr) for s in prog.body if isinstance(s, ir.Out)],
-            "lane_bodies": {w: "\n".join(printers.LanePrinter(prog.labels, w).block(prog.body)) for w in LANE_WIDTHS},
-            "numpy_loads": [(name, f"{arr}[:, {k // m}, {k % m}]") for name, (arr, k) in prog.inputs.items()],
-            "numpy_body": "\n".join(printers.NumpyPrinter().block(prog.body)),
-            "solutions": prog.solutions, "sol_fields": SOLUTION_FIELDS,
-            "common_c": "snm_solve_n%d" % n, "common_ir": "solve_general.py"}
+    return dict(_printed(prog, n), common_c=f"snm_solve_n{n}", common_ir="solve_general.py")
 
 
 def makefile() -> str:

@@ -303,6 +303,13 @@ def prune(program: Program) -> Program:
         body = new
 
 
+def local_names(body) -> set:
+    """The names a body defines for itself (its Lets and Decls, nested ones
+    too): in a Repeat, what is not carried from one iteration to the next."""
+    return {t.name for t in _flat(body) if isinstance(t, Let)} | \
+        {nm for t in _flat(body) if isinstance(t, Decl) for nm in t.names}
+
+
 def _flat(body):
     for st in body:
         yield st

@@ -94,6 +94,8 @@ class CPrinter(_Expr):
         super().__init__(masks)
         self.labels = labels
         self.out = out
+        self.loops = 0        # Repeats printed so far (their loop variables' numbers)
+        self.loop = None      # in a Repeat of lane code: (the iterating lanes' mask, the loop's own names)
 
     def invert(self, operand):
         return f"!{self._wrap(operand, self.UNARY)}", self.UNARY
@@ -144,7 +146,7 @@ class CPrinter(_Expr):
 
     def repeat(self, s, ind):
         """a for loop that breaks when until holds"""
-        self.loops = getattr(self, "loops", 0) + 1
+        self.loops += 1
         it = f"it{self.loops}"
         return ([f"{ind}for (int {it} = 0; {it} < {s.count}; ++{it}) {{"] + self.block(s.body, ind + "    ") +
                 [f"{ind}    if ({self.expr(s.until)}) break;", f"{ind}}}"])
@@ -230,11 +232,9 @@ class LanePrinter(CPrinter):
         """the loop while some live lane iterates: the Sets of values declared
         outside it change the iterating lanes only (act, from the framing's
         live lanes)"""
-        self.loops = getattr(self, "loops", 0) + 1
+        self.loops += 1
         act, it = f"act{self.loops}", f"it{self.loops}"
-        inner = {t.name for t in ir._flat(s.body) if isinstance(t, ir.Let)} | \
-            {nm for t in ir._flat(s.body) if isinstance(t, ir.Decl) for nm in t.names}
-        outer, self.loop = getattr(self, "loop", None), (act, inner)
+        outer, self.loop = self.loop, (act, ir.local_names(s.body))
         body = self.block(s.body, ind + "    ")
         self.loop = outer
         return [f"{ind}{self.mask} {act} = live;",
@@ -244,7 +244,7 @@ class LanePrinter(CPrinter):
 
     def _lane_mask(self, name, cond=None):
         """the lanes a Set of name changes: cond, and in a loop the iterating ones"""
-        loop = getattr(self, "loop", None)
+        loop = self.loop
         masks = ([cond] if cond else []) + ([loop[0]] if loop and name not in loop[1] else [])
         return " & ".join(masks) if masks else None
 
@@ -312,19 +312,13 @@ class NumpyPrinter(_Expr):
             lines += self.stmt(s, indent)
         return lines
 
-    def _masked(self, name, value, cond=None):
-        """the Set of name to value where cond holds"""
-        return f"{name} = {value}" if cond is None else f"{name} = np.where({self.expr(cond)}, {value}, {name})"
-
     def stmt(self, s, ind) -> list[str]:
         if isinstance(s, ir.Comment):
             return [f"{ind}# {s.text}"]
         if isinstance(s, ir.Decl):
             return []
-        if isinstance(s, ir.Let):
+        if isinstance(s, (ir.Let, ir.Set)):
             return [f"{ind}{s.name} = {self.expr(s.expr)}"]
-        if isinstance(s, ir.Set):
-            return [f"{ind}{self._masked(s.name, self.expr(s.expr))}"]
         if isinstance(s, ir.Repeat):
             return self.repeat(s, ind)
         if isinstance(s, ir.Out):
@@ -335,7 +329,7 @@ class NumpyPrinter(_Expr):
             body = []
             for t in s.body:
                 if isinstance(t, ir.Set):
-                    body.append(f"{ind}    {self._masked(t.name, self.expr(t.expr), s.cond)}")
+                    body.append(f"{ind}    {t.name} = np.where({self.expr(s.cond)}, {self.expr(t.expr)}, {t.name})")
                 else:
                     body += self.stmt(t, ind + "    ")
             return [f"{ind}if np.any({self.expr(s.cond)}):"] + body
@@ -343,15 +337,13 @@ class NumpyPrinter(_Expr):
             return self.block(s.body, ind)
         raise TypeError(s)   # pragma: no cover
 
-
     def repeat(self, s, ind):
         """The loop on the rows still iterating only: the values it reads
         and sets are taken at those rows (idx) before it, a row that stops
         puts its values back, and the loop ends when no row is left."""
         self.loops += 1
         k = self.loops
-        inner = {t.name for t in ir._flat(s.body) if isinstance(t, ir.Let)} | \
-            {nm for t in ir._flat(s.body) if isinstance(t, ir.Decl) for nm in t.names}
+        inner = ir.local_names(s.body)
         carried = [v for v in dict.fromkeys(t.name for t in ir._flat(s.body) if isinstance(t, ir.Set))
                    if v not in inner]
         read = []
