@@ -21,6 +21,7 @@ are those of the n = 3 common path (codegen.solve_n3), for any n.
 from __future__ import annotations
 
 from .candidates import candidate, keep
+from .condition import statements as condition_statements
 from .ir import Comment, Decl, Exit, Let, Out, Program, Repeat, Set, Skip, When
 from .sympy_blocks import scalar_pairs, statements
 
@@ -105,10 +106,12 @@ def _lu(p, n, A, B, body):
         for j in range(nrhs):
             e = b[k][j]
             for idx in range(n - 1, k, -1):
-                e = f"sel({chosen[idx - k]}, {b[idx][j]}, {e})"
+                e = e if b[idx][j] == e else f"sel({chosen[idx - k]}, {b[idx][j]}, {e})"
             body.append(Let(f"{q}b{k}_{j}", e))
             nb[k][j] = f"{q}b{k}_{j}"
             for r in range(k + 1, n):
+                if b[k][j] == b[r][j]:     # the same constant: no swap to make
+                    continue
                 body.append(Let(f"{q}b{r}_{j}", f"sel({chosen[r - k]}, {b[k][j]}, {b[r][j]})"))
                 nb[r][j] = f"{q}b{r}_{j}"
         a, b = na, nb
@@ -119,6 +122,8 @@ def _lu(p, n, A, B, body):
                 body.append(Let(f"{q}e{r}_{c}", f"{a[r][c]} - {q}m{r} * {a[k][c]}"))
                 a[r][c] = f"{q}e{r}_{c}"
             for j in range(nrhs):
+                if b[k][j] == "0.0":      # b - m 0 is b exactly (m is finite: |m| <= 1)
+                    continue
                 body.append(Let(f"{q}g{r}_{j}", f"{b[r][j]} - {q}m{r} * {b[k][j]}"))
                 b[r][j] = f"{q}g{r}_{j}"
         if chosen[0] is None:     # the last row: no choice
@@ -161,20 +166,23 @@ def front(n):
                 b.append(Let(f"{lo}s{r * m + i}", f"{nm.x(i, r, v)} * f{lo}{i}"))
     xs = lambda i, r: f"xs{r * m + i}"
     ys = lambda i, r: f"ys{r * m + i}"
-    b.append(Comment("|x_i|^2, |y_i|^2 (in [1/4, n)), |x_i|, |y_i|"))
+    b.append(Comment("|x_i|^2, |y_i|^2 (in [1/4, n)), 1 / |y_i|^2"))
     for i in range(m):
         b += [Let(f"na{i}", _sum(f"{xs(i, r)} * {xs(i, r)}" for r in range(n))),
               Let(f"nb{i}", _sum(f"{ys(i, r)} * {ys(i, r)}" for r in range(n)))]
     for i in range(m):
-        b += [Let(f"nx{i}", f"sqrt(na{i})"), Let(f"ny{i}", f"sqrt(nb{i})"), Let(f"inb{i}", f"1.0 / nb{i}")]
+        b.append(Let(f"inb{i}", f"1.0 / nb{i}"))
     b.append(Comment("(1), (4): the minors from x_{n+1} = X c, y_{n+1} = Y d (Cramer: det X_j^ = "
                      "(-1)^(n-1-j) c_j det X for j < n, det X_(n+1)^ = det X)"))
-    c, detx, zx = _lu("lx", n, [[xs(k, r) for k in range(n)] for r in range(n)], [[xs(n, r)] for r in range(n)], b)
-    d, dety, zy = _lu("ly", n, [[ys(k, r) for k in range(n)] for r in range(n)], [[ys(n, r)] for r in range(n)], b)
+    eye = lambda r: ["1.0" if r == j else "0.0" for j in range(n)]
+    b.append(Comment("with X^-1 and Y^-1 for the condition estimate: the right-hand sides (x_{n+1} | I)"))
+    c, detx, zx = _lu("lx", n, [[xs(k, r) for k in range(n)] for r in range(n)], [[xs(n, r)] + eye(r) for r in range(n)], b)
+    d, dety, zy = _lu("ly", n, [[ys(k, r) for k in range(n)] for r in range(n)], [[ys(n, r)] + eye(r) for r in range(n)], b)
     b.append(Exit(f"{zx} | {zy}", "leave"))
+    xinv = [c[k][1:] for k in range(n)]
+    yinv = [d[k][1:] for k in range(n)]
     c = [c[k][0] for k in range(n)]
     d = [d[k][0] for k in range(n)]
-    b += [Let("px", " * ".join(f"nx{i}" for i in range(m))), Let("py", " * ".join(f"ny{i}" for i in range(m)))]
     for v, cc, det in (("x", c, detx), ("y", d, dety)):
         for i in range(m):
             if i < n:
@@ -182,19 +190,7 @@ def front(n):
             else:
                 e = det
             b.append(Let(f"d{v}{i}", e))
-    b.append(Comment("the Hadamard ratios |minor| / prod of the other columns' lengths"))
-    prev = "1.0"
-    for i in range(m):
-        b += [Let(f"hx{i}", f"fabs(dx{i}) / (px / nx{i})"), Let(f"hy{i}", f"fabs(dy{i}) / (py / ny{i})"),
-              Exit(f"~(hx{i} > SNM_TOL_GP) | ~(hy{i} > SNM_TOL_GP)", "leave"),
-              Let(f"hm{i}", f"sel(hy{i} < hx{i}, hy{i}, hx{i})"),
-              Let(f"hmin{i}", f"sel(hm{i} < {prev}, hm{i}, {prev})")]
-        prev = f"hmin{i}"
-    b += [Let("te", f"64.0 * DBL_EPSILON / {prev}"),
-          Let("tol_eq", "sel(te > SNM_TOL_EQ, te, SNM_TOL_EQ)"),
-          Let("tol_kappa", f"SNM_TOL_KAPPA * DBL_EPSILON / {prev}"),
-          Out("tol_eq", "tol_eq"), Out("tol_kappa", "tol_kappa"),
-          Comment("(5): every minor pair of one sign")]
+    b += [Comment("(5): every minor pair of one sign")]
     for i in range(m):
         b.append(Let(f"ag{i}", f"(dx{i} > 0.0) & (dy{i} > 0.0) | ~(dx{i} > 0.0) & ~(dy{i} > 0.0)"))
     b += [Let("allpos", " & ".join(f"ag{i}" for i in range(m))),
@@ -211,8 +207,12 @@ def front(n):
     b.append(Let("det", prev))
     rhs = [[f"{ys(k, r)} * {d[k]} / {c[k]}" for r in range(n)] for k in range(n)]
     Z, _, zz = _lu("lz", n, [[xs(r, k) for k in range(n)] for r in range(n)], rhs, b)
-    b += [Exit(f"{zz}", "leave"),
-          Exit(f"~(det != 0.0) | ~(fabs(det) < HUGE_VAL) | ~(fabs(det) >= {NORMAL_LO})", "leave"),
+    b += [Exit(f"{zz}", "leave")]
+    b += [Let(f"D{k}", f"{d[k]} / {c[k]}") for k in range(n)]
+    b += condition_statements(n, xinv, yinv, c, d, lambda i: f"na{i}", lambda i: f"nb{i}",
+                              [f"D{k} * D{k} * nb{k} * Rx{k}" for k in range(n)],
+                              [Z[k][r] for r in range(n) for k in range(n)], "leave")
+    b += [Exit(f"~(det != 0.0) | ~(fabs(det) < HUGE_VAL) | ~(fabs(det) >= {NORMAL_LO})", "leave"),
           Comment("L0 = L 2^-k exactly with |det L0| in [1, 2^n); scale = |det L0|^(-1/n)"),
           Let("zf", "det_shift(det)"), Let("scale", "det_scale(det)")]
     for r in range(n):

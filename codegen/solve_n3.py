@@ -23,6 +23,7 @@ import re
 
 from . import fits
 from .candidates import candidate, keep
+from .condition import statements as condition_statements
 from .ir import Comment, Decl, Exit, Let, Out, Program, Set, When
 from .sympy_blocks import scalar_pairs, statements
 
@@ -121,13 +122,7 @@ def front():
     b += [Let("allpos", " & ".join(f"pos{i}" for i in range(M))),
           Let("allneg", " & ".join(f"~pos{i}" for i in range(M))),
           Exit("~(h2 > SNM_TOL_GP * SNM_TOL_GP)", "not_general_position"),
-          Let("inv_hmin", "1.0 / sqrt(sel(h2 < 1.0, h2, 1.0))"),
-          Let("te", "64.0 * DBL_EPSILON * inv_hmin"),
-          Let("tol_eq", "sel(te > SNM_TOL_EQ, te, SNM_TOL_EQ)"),
-          Let("tol_kappa", "SNM_TOL_KAPPA * DBL_EPSILON * inv_hmin"),
-          Out("tol_eq", "tol_eq"), Out("tol_kappa", "tol_kappa"),
-          Comment("(5): every minor pair of one sign"),
-          Exit("~(allpos | allneg)", "inconsistent_signs"),
+          Comment("(5): every minor pair of one sign (tested after the condition estimate)"),
           Let("ev", "sel(allpos, 1.0, -1.0)"),
           Out("eps", "sel(allpos, 1, -1)"),
           Comment("below h = SNM_H_REFINE one step of iterative refinement of the minors"),
@@ -158,8 +153,28 @@ def front():
         b += [Let(f"k{i}_{j}", f"kk{j} * {X(j, i, 'Y')}") for j in range(N)]
         for c in range(N):
             b.append(Let(f"L0_{i * N + c}", _sum(f"k{i}_{j} * cx{j}_{c}" for j in range(N))))
+    b += condition()
+    b.append(Exit("~(allpos | allneg)", "inconsistent_signs"))
     b += [Let(f"inb{i}", f"1.0 / nb{i}") for i in range(M)]
     return b
+
+
+def condition():
+    """The condition estimate cond of the map (codegen.condition) from the
+    front's values: X^-1 = adj X / det X has rows c^x_k / det X, and
+    c = X^-1 x_3 = (d_0, -d_1, d_2) / det X; L0 = sum_k kk_k y_k (c^x_k)^T.
+    The data are refused above SNM_TOL_COND; the tolerances follow cond."""
+    b = [Let("ix3", "1.0 / dx3"), Let("iy3", "1.0 / dy3")]
+    inv = {}
+    for v, c in (("x", "cx"), ("y", "cy")):
+        b += [Let(f"{v}i{k}_{r}", f"{c}{k}_{r} * i{v}3") for k in range(N) for r in range(N)]
+        inv[v] = [[f"{v}i{k}_{r}" for r in range(N)] for k in range(N)]
+        b += [Let(f"{v}c0", f"d{v}0 * i{v}3"), Let(f"{v}c1", f"-d{v}1 * i{v}3"), Let(f"{v}c2", f"d{v}2 * i{v}3")]
+    b += [Let(f"qcx{k}", _sum(f"cx{k}_{r} * cx{k}_{r}" for r in range(N))) for k in range(N)]
+    return b + condition_statements(N, inv["x"], inv["y"], [f"xc{k}" for k in range(N)], [f"yc{k}" for k in range(N)],
+                                    lambda i: f"na{i}", lambda i: f"nb{i}",
+                                    [f"kk{k} * kk{k} * nb{k} * qcx{k}" for k in range(N)],
+                                    [f"L0_{k}" for k in range(N * N)], "not_general_position")
 
 
 def start(label="resume"):
@@ -276,7 +291,7 @@ def program() -> Program:
              "p": [f"p{j}_{r}" for r in range(N)], "alpha": [f"a{j}_{i}" for i in range(M)],
              "beta": [f"b{j}_{i}" for i in range(M)], "residual": f"ww{j}"} for j in range(2)]
     resume = [f"L0_{k}" for k in range(N * N)] + [f"na{i}" for i in range(M)] + [f"inb{i}" for i in range(M)] + \
-        ["scale", "tol_eq", "tol_kappa"]
+        ["scale", "tol_eq", "tol_kappa", "cond"]
     return Program("solve_n3", inputs, body, LABELS, resume=resume, solutions=sols)
 
 

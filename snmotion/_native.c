@@ -289,17 +289,19 @@ static PyObject *py_map_family_member(PyObject *self, PyObject *const *args, Py_
     Py_BuildValue("(snsn)", #f, (Py_ssize_t)offsetof(T, f), kind, (Py_ssize_t)(sizeof(((T *)0)->f) / (kind[0] == 'i' ? sizeof(int) : sizeof(double))))
 
 #define LAYOUT(N)                                                                                           \
-    Py_BuildValue("(nn[NNNNNNNNNNN][NNNNNN])", (Py_ssize_t)sizeof(snm_result_n##N),                          \
+    Py_BuildValue("(nn[NNNNNNNNNNNN][NNNNNNN])", (Py_ssize_t)sizeof(snm_result_n##N),                          \
                   (Py_ssize_t)sizeof(snm_solution_n##N),                                                   \
                   FIELD(snm_result_n##N, status, "i"), FIELD(snm_result_n##N, kase, "i"),                   \
                   FIELD(snm_result_n##N, eps, "i"), FIELD(snm_result_n##N, family, "i"),                    \
                   FIELD(snm_result_n##N, nsol, "i"), FIELD(snm_result_n##N, from_map, "i"),                 \
                   FIELD(snm_result_n##N, L, "d"), FIELD(snm_result_n##N, sigma, "d"),                       \
                   FIELD(snm_result_n##N, tol_eq, "d"), FIELD(snm_result_n##N, tol_kappa, "d"),              \
+                  FIELD(snm_result_n##N, cond, "d"),                                                        \
                   FIELD(snm_result_n##N, sol, "s"),                                                         \
                   FIELD(snm_solution_n##N, U, "d"), FIELD(snm_solution_n##N, t, "d"),                       \
                   FIELD(snm_solution_n##N, p, "d"), FIELD(snm_solution_n##N, alpha, "d"),                   \
-                  FIELD(snm_solution_n##N, beta, "d"), FIELD(snm_solution_n##N, residual, "d"))
+                  FIELD(snm_solution_n##N, beta, "d"), FIELD(snm_solution_n##N, residual, "d"),  \
+                  FIELD(snm_solution_n##N, error, "d"))
 
 static PyObject *py_layout(PyObject *self, PyObject *arg)
 {

@@ -51,8 +51,13 @@ _CASE_NAME = {name: Case(code) for code, name in CASES.items()}
 class Solution(NamedTuple):
     """One solution of (1): rotation U (n x n), translation t (|t| = 1, or 0
     for a pure rotation), plane p (p^T alpha_i x_i = 1), the depths alpha,
-    beta (one per point), and the largest relative residual of (1) and of
-    U^T U = I in float64 (0 for the reference, which checks at 60 digits)."""
+    beta (one per point), the largest relative residual of (1) and of
+    U^T U = I in float64 (0 for the reference, which checks at 60 digits),
+    and ``error``: the estimated error of U, t, p and the depths (relative)
+    that rounding the input to float64 causes (the result's ``cond``
+    carried through the solve to first order; docs/accuracy.md says how it
+    compares with the error measured; None where it is not estimated: the
+    reference, and fits to noisy matches, whose error is the noise's)."""
 
     U: np.ndarray
     t: np.ndarray
@@ -60,6 +65,7 @@ class Solution(NamedTuple):
     alpha: np.ndarray
     beta: np.ndarray
     residual: float
+    error: float | None = None
 
 
 # ---------------------------------------------------------------------------
@@ -125,8 +131,10 @@ class Result:
     (16) and case III families, whose members `member()` draws; ``eps``
     (epsilon of (4)-(5), 0 where not computed), ``L`` (the map (2) with the
     sign rule, |det L| = 1) and ``sigma`` (its singular values, ascending),
-    None where the solver stopped before them.  ``bool(result)`` is True
-    when solved."""
+    None where the solver stopped before them; ``cond`` (float backends): the
+    condition estimate, L is determined by the data to about cond times
+    DBL_EPSILON (None for the reference and before it is computed).
+    ``bool(result)`` is True when solved."""
 
     __slots__ = ("n", "status", "case", "family", "eps", "backend", "_src", "_member", "_solutions", "_L",
                  "_sigma", "_views")
@@ -157,7 +165,8 @@ class Result:
             sols = _c_solutions(self.n, self._src)
         else:
             sols = tuple(Solution(*(np.array(self._field(q)[j]) for q in ("U", "t", "p", "alpha", "beta")),
-                                  float(self._field("residual")[j])) for j in range(int(self._field("nsol"))))
+                                  float(self._field("residual")[j]), float(self._field("error")[j]))
+                         for j in range(int(self._field("nsol"))))
         self._solutions = sols
         return sols
 
@@ -173,6 +182,13 @@ class Result:
         if self._L is None:
             self._L = self._map_field("L", (self.n, self.n))
         return self._L
+
+    @property
+    def cond(self) -> float | None:
+        if isinstance(self._src, tuple) and len(self._src) == 3:
+            return None
+        c = float(self._field("cond"))
+        return c if c > 0.0 else None
 
     @property
     def sigma(self) -> np.ndarray | None:
@@ -312,16 +328,16 @@ _c_arrays = native.arrays
 
 @lru_cache(maxsize=None)
 def _c_sol_fields(n: int):
-    """(offset of sol[0], doubles per solution, [(start, stop)] of U, t, p, alpha, beta, residual) in doubles."""
+    """(offset of sol[0], doubles per solution, [(start, stop)] of U, t, p, alpha, beta, residual, error) in doubles."""
     spans = spec.solution_spans(n)
     return spec.offsets(n)["sol"] // 8, spec.solution_width(n), [spans[q] for q in _SOL_FIELDS]
 
 
 def _c_sol_at(n: int, d: np.ndarray, o: int) -> Solution:
     """The solution struct whose doubles start at d[o] (views into d)."""
-    (u0, u1), (t0, t1), (p0, p1), (a0, a1), (b0, b1), (r0, _) = _c_sol_fields(n)[2]
+    (u0, u1), (t0, t1), (p0, p1), (a0, a1), (b0, b1), (r0, _), (e0, _) = _c_sol_fields(n)[2]
     return Solution(d[o + u0:o + u1].reshape(n, n), d[o + t0:o + t1], d[o + p0:o + p1], d[o + a0:o + a1],
-                    d[o + b0:o + b1], float(d[o + r0]))
+                    d[o + b0:o + b1], float(d[o + r0]), float(d[o + e0]))
 
 
 def _c_solutions(n: int, buf) -> tuple[Solution, ...]:
@@ -444,7 +460,10 @@ def _np_member(n, arrays, k, x, y, from_map):
                                                    float(arrays["tol_eq"][k]), from_map=from_map)
         if not ok[0]:
             raise InputError(f"param {param.tolist()} gives no member of the family")
-        return Solution(U[0], t[0], p[0], a[0], b[0], float(res[0]))
+        one = {key: np.asarray(arrays[key][k])[None] for key in ("status", "cond", "sigma", "case", "family", "eps")}
+        one.update(p=np.stack([p[0], p[0]])[None], nsol=np.array([1]))
+        err = float(mod._errors(one, x[None])["error"][0, 0])
+        return Solution(U[0], t[0], p[0], a[0], b[0], float(res[0]), err)
     return member
 
 
@@ -459,7 +478,7 @@ def _ref_solution(s) -> Solution:
     return Solution(np.array([[f(s.U[r, c]) for c in range(n)] for r in range(n)]),
                     np.array([f(v) for v in s.t]), np.array([f(v) for v in s.p]),
                     np.array([f(v) for v in s.alpha]), np.array([f(v) for v in s.beta]),
-                    f(max(s.residuals.values())) if s.residuals else 0.0) if isinstance(s.U, mp.matrix) else s
+                    f(max(s.residuals.values())) if s.residuals else 0.0, None) if isinstance(s.U, mp.matrix) else s
 
 
 def _ref_result(r) -> Result:

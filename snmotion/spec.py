@@ -115,6 +115,10 @@ SOLUTION: tuple[Field, ...] = (
     Field("residual", "double", "",
           "the largest residual of (1) and of U^T U = I (relative), at most\n"
           "max(SNM_TOL_RES, 100 tol_eq): an accuracy indicator"),
+    Field("error", "double", "",
+          "estimated error of U, t, p and the depths (relative) from\n"
+          "rounding the input to double: cond DBL_EPSILON carried through\n"
+          "(15)-(51) to first order; mostly 10x to 100x the error measured"),
 )
 
 #: snm_result_n<n>, in order.
@@ -129,6 +133,8 @@ RESULT: tuple[Field, ...] = (
     Field("sigma", "double", "n", "singular values of L, ascending"),
     Field("tol_eq", "double", "", "the equality tolerance used (see SNM_TOL_EQ)"),
     Field("tol_kappa", "double", "", "the kappa = 1 tolerance used (see SNM_TOL_KAPPA)"),
+    Field("cond", "double", "", "condition estimate: L is determined by the data to\n"
+          "about cond DBL_EPSILON (relative; see SNM_TOL_COND)"),
     Field("sol", "solution", "MAXSOL"),
 )
 

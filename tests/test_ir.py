@@ -218,7 +218,7 @@ def _eval(t, env):
             "pow2_third_inv": math.ldexp(1.0, k)}[f]
 
 
-_CONST = {"SNM_TOL_GP": 1e-8, "SNM_TOL_EQ": 1e-10, "SNM_TOL_KAPPA": 64.0, "SNM_TOL_DEPTH": 1e-12, "SNM_TOL_RES": 1e-8,
+_CONST = {"SNM_TOL_GP": 1e-8, "SNM_TOL_COND": 1e-6, "SNM_TOL_EQ": 1e-10, "SNM_TOL_KAPPA": 8.0, "SNM_TOL_DEPTH": 1e-12, "SNM_TOL_RES": 1e-8,
           **{k: float.fromhex(v) if v.startswith("0x") else float(v) for k, v in solve_n3.CONSTANTS.items()}}
 
 
@@ -262,7 +262,7 @@ def _numpy_module(n=3):
 
 def test_tolerances_of_the_interpreter_are_the_generated_ones():
     mod = _numpy_module()
-    for k in ("TOL_GP", "TOL_EQ", "TOL_KAPPA", "TOL_DEPTH", "TOL_RES", "FAST_LO", "FAST_HI", "ORTH", "H_REFINE"):
+    for k in ("TOL_GP", "TOL_COND", "TOL_EQ", "TOL_KAPPA", "TOL_DEPTH", "TOL_RES", "FAST_LO", "FAST_HI", "ORTH", "H_REFINE"):
         assert getattr(mod, k) == _CONST["SNM_" + k]
 
 

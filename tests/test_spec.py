@@ -82,7 +82,7 @@ def test_views_have_the_compiled_layout(n):
     nat = pytest.importorskip("snmotion._native")
     size, sol_size, rfields, sfields = nat.layout(n)
     assert spec.layout(n) == (size, sol_size, rfields, sfields)
-    assert spec.solution_width(n) * 8 == sol_size == 8 * (n * n + 2 * n + 2 * (n + 1) + 1)
+    assert spec.solution_width(n) * 8 == sol_size == 8 * (n * n + 2 * n + 2 * (n + 1) + 2)
     assert spec.offsets(n) == {f[0]: f[1] for f in rfields}
     # ctypes
     Sol, Res = spec.ctypes_structs(n)

@@ -289,7 +289,9 @@ def reference_for(prob) -> Reference:
 
 
 def backend_answer(backend, prob):
-    """(status, [(U, t, p), ...]) of a float backend on prob"""
+    """(status, [(U, t, p, depths), ...], estimate) of a float backend on
+    prob; estimate: the largest of its solutions' error estimates (None where
+    the entry point does not return them here: the batch, the C map entry)"""
     n = prob.n
     if backend in ("c", "c_batch"):
         from . import cfast
@@ -297,17 +299,18 @@ def backend_answer(backend, prob):
             if backend == "c_batch":
                 return None
             k, U, t, p = cfast.decomposer(n)(prob.L, prob.x, prob.y if prob.y_given else None)
+            return k, [(U[j], t[j], p[j], None) for j in range(max(k, 0))], None
         elif backend == "c":
             k, res = cfast.solver(n, full=True)(prob.x, prob.y)
             def arr(c, m):
                 return np.array([c[i] for i in range(m)])
             return k, [(arr(res.sol[j].U, n * n).reshape(n, n), arr(res.sol[j].t, n), arr(res.sol[j].p, n),
                         np.concatenate([arr(res.sol[j].alpha, n + 1), arr(res.sol[j].beta, n + 1)]))
-                       for j in range(max(k, 0))]
+                       for j in range(max(k, 0))], max((res.sol[j].error for j in range(max(k, 0))), default=None)
         else:
             st, U, t, p = cfast.batch_solver(n)(prob.x[None], prob.y[None])
             k, U, t, p = int(st[0]), U[0], t[0], p[0]
-        return k, [(U[j].copy(), t[j].copy(), p[j].copy(), None) for j in range(max(k, 0))]
+        return k, [(U[j].copy(), t[j].copy(), p[j].copy(), None) for j in range(max(k, 0))], None
     from . import pybackend
     if prob.L is not None:
         r = pybackend.decompose_batch(prob.L[None], prob.x[None], prob.y[None] if prob.y_given else None)
@@ -317,7 +320,7 @@ def backend_answer(backend, prob):
     ns = int(r["nsol"][0]) if k > 0 else 0
     return k, [(r["U"][0, j], r["t"][0, j], r["p"][0, j],
                 None if prob.L is not None else np.concatenate([r["alpha"][0, j], r["beta"][0, j]]))
-               for j in range(ns)]
+               for j in range(ns)], max((float(r["error"][0, j]) for j in range(ns)), default=None)
 
 
 @dataclass
@@ -333,15 +336,16 @@ class Outcome:
     rounding: float
     ambiguous: bool
     label: str = ""
+    estimate: float | None = None   # the backend's error estimate (largest over its solutions)
 
 
 def evaluate(prob, ref, backend) -> Outcome | None:
     got = backend_answer(backend, prob)
     if got is None:
         return None
-    k, sols = got
+    k, sols, est = got
     o = Outcome(prob.family, prob.n, prob.seed, backend, len(ref.sols), k, None, None, ref.rounding,
-                ref.ambiguous, prob.label)
+                ref.ambiguous, prob.label, est)
     if ref.sols and sols:
         o.error = answer_distance(ref.sols, sols)
         o.multiple = o.error / ref.rounding
@@ -367,12 +371,11 @@ class Summary:
     missed: int = 0
     ambiguous: int = 0
     multiples: list = field(default_factory=list)
+    estimates: list = field(default_factory=list)   # the error estimate over R
+    under: int = 0                                   # estimates below the backend's own error
 
     def quantile(self, q):
-        v = sorted(self.multiples)
-        if not v:
-            return math.nan
-        return v[min(len(v) - 1, int(math.ceil(q * len(v))) - 1)]
+        return _q(self.multiples, q)
 
 
 def summarise(outs):
@@ -390,17 +393,28 @@ def summarise(outs):
                 s.missed += 1
             if o.multiple is not None:
                 s.multiples.append(o.multiple)
+                if o.estimate is not None:
+                    s.estimates.append(o.estimate / o.rounding)
+                    s.under += o.estimate < o.error
     return table
 
 
+def _q(v, q):
+    v = sorted(v)
+    return v[min(len(v) - 1, int(math.ceil(q * len(v))) - 1)] if v else math.nan
+
+
 def format_table(table) -> str:
-    lines = ["| family | n | backend | solvable | refused | missed | ambiguous | median | 90th pct | worst |",
-             "|---|---|---|---|---|---|---|---|---|---|"]
+    lines = ["| family | n | backend | solvable | refused | missed | ambiguous | median | 90th pct | worst | "
+             "estimate / R: least / median / largest | estimate < E |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for (fam, n, b), s in sorted(table.items(), key=lambda kv: (FAMILIES.index(kv[0][0]), kv[0][1],
                                                                  BACKENDS.index(kv[0][2]))):
         med = s.quantile(0.5)
         lines.append(f"| {fam} | {n} | {b} | {s.solvable}/{s.count} | {s.refused} | {s.missed} | {s.ambiguous} | "
-                     f"{_fmt(med)} | {_fmt(s.quantile(0.9))} | {_fmt(max(s.multiples) if s.multiples else math.nan)} |")
+                     f"{_fmt(med)} | {_fmt(s.quantile(0.9))} | {_fmt(max(s.multiples) if s.multiples else math.nan)} | "
+                     + (f"{_fmt(min(s.estimates))} / {_fmt(_q(s.estimates, 0.5))} / {_fmt(max(s.estimates))} | "
+                        f"{s.under} |" if s.estimates else "- | - |"))
     return "\n".join(lines)
 
 

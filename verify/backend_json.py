@@ -15,8 +15,8 @@ from ..codes import CASES, STATUS, Case, Status  # noqa: E402,F401
 #: The keys of every backend's JSON result (``snmotion solve``), in this order;
 #: a backend that does not compute one writes null.
 RESULT_KEYS = ("n", "status", "case", "reason", "reason_text", "candidate_case", "detail", "solutions", "family",
-               "eps", "L", "sigma", "lambda", "kappa", "dps", "tol")
-SOLUTION_KEYS = ("U", "t", "p", "alpha", "beta", "residual")
+               "eps", "L", "sigma", "cond", "lambda", "kappa", "dps", "tol")
+SOLUTION_KEYS = ("U", "t", "p", "alpha", "beta", "residual", "error")
 FAMILY_KEYS = ("kind", "parameter", "description", "U", "constraint", "empty", "member")
 
 
@@ -63,7 +63,8 @@ def to_json(n: int, raw: dict) -> dict:
 
     sols = [{"U": mat(s["U"]), "t": [_num(v) for v in s["t"]], "p": [_num(v) for v in s["p"]],
              "alpha": [_num(v) for v in s["alpha"]], "beta": [_num(v) for v in s["beta"]],
-             "residual": _num(s["residual"]) if "residual" in s else None}
+             "residual": _num(s["residual"]) if "residual" in s else None,
+             "error": _num(s["error"]) if "error" in s else None}
             for s in raw["solutions"]] if rv > 0 else []
     case = CASES.get(raw["case"], "none") if rv > 0 else "none"
     family = None
@@ -84,5 +85,6 @@ def to_json(n: int, raw: dict) -> dict:
         "eps": raw["eps"] or None,
         "L": mat(raw["L"]) if has_L else None,
         "sigma": [_num(v) for v in raw["sigma"]] if has_L else None,
+        "cond": _num(raw["cond"]) if raw.get("cond") else None,
         "status": rv,
     })

@@ -149,10 +149,10 @@ def raw_result(rv, res, n) -> dict:
     """The C result as plain Python numbers (see verify.backend_json)."""
     k = res.nsol if rv > 0 else 0
     return {"status": rv, "case": res.kase, "family": res.family, "eps": res.eps, "L": list(res.L),
-            "sigma": list(res.sigma),
+            "sigma": list(res.sigma), "cond": res.cond,
             "solutions": [{"U": list(res.sol[j].U), "t": list(res.sol[j].t), "p": list(res.sol[j].p),
                            "alpha": list(res.sol[j].alpha), "beta": list(res.sol[j].beta),
-                           "residual": res.sol[j].residual} for j in range(k)]}
+                           "residual": res.sol[j].residual, "error": res.sol[j].error} for j in range(k)]}
 
 
 def result_json(rv, res, n) -> dict:

@@ -43,10 +43,10 @@ def raw_result(r, k: int, n: int) -> dict:
     ns = int(r["nsol"][k]) if int(r["status"][k]) > 0 else 0
     return {"status": int(r["status"][k]), "case": int(r["case"][k]), "family": int(r["family"][k]),
             "eps": int(r["eps"][k]), "L": [float(v) for v in r["L"][k].reshape(-1)],
-            "sigma": [float(v) for v in r["sigma"][k]],
+            "sigma": [float(v) for v in r["sigma"][k]], "cond": float(r["cond"][k]),
             "solutions": [{"U": [float(v) for v in r["U"][k, j].reshape(-1)],
                            **{q: [float(v) for v in r[q][k, j]] for q in ("t", "p", "alpha", "beta")},
-                           "residual": float(r["residual"][k, j])}
+                           "residual": float(r["residual"][k, j]), "error": float(r["error"][k, j])}
                           for j in range(ns)]}
 
 

@@ -4,9 +4,10 @@
  * (Svensson & Naeve 1987, equations cited below) with
  * SymPy 1.14.0.  Operation counts (SymPy count_ops after CSE): block (21)(31)(33)(49) 23, block (37) 64.
  * Tolerances (scale-free):
- *   SNM_TOL_GP = 1e-8: general position: every n x n minor of x and of y must have |det| / prod |columns| (Hadamard ratio h, scale-free) above this; closer to degenerate, float64 leaves fewer than about 7 digits
- *   SNM_TOL_EQ = 1e-10: equal singular values (cases III, pure rotation, the multiplicity (19)): relative difference at most tol_eq = max(SNM_TOL_EQ, 64 DBL_EPSILON / h_min), widened by the smallest Hadamard ratio h_min because L inherits the data's conditioning
- *   SNM_TOL_KAPPA = 64: kappa = 1 (cases I, II): |kappa - 1| <= tol_kappa = SNM_TOL_KAPPA DBL_EPSILON / h_min, with no floor: inside it the two case VI solutions lie about sqrt(|kappa - 1|) apart and the one reported is that far from each, so the band is kept at kappa's rounding level (case I/II data rounded to float64 showed at most 9.3 DBL_EPSILON / h_min)
+ *   SNM_TOL_GP = 1e-8: n = 3 and the map entry: every 3 x 3 minor of x and of y (for the map entry, L) must have |det| / prod |columns| (Hadamard ratio h, scale-free) above this (the n = 3 solve's range analysis rests on it)
+ *   SNM_TOL_COND = 1e-6: the data determine the map L to about cond DBL_EPSILON (cond: the result's condition estimate); above this the answer has fewer than about 6 digits and the data are refused as not in general position
+ *   SNM_TOL_EQ = 1e-10: equal singular values (cases III, pure rotation, the multiplicity (19)): relative difference at most tol_eq = max(SNM_TOL_EQ, 64 DBL_EPSILON cond), widened by the condition estimate because L inherits the data's conditioning
+ *   SNM_TOL_KAPPA = 8: kappa = 1 (cases I, II): |kappa - 1| <= tol_kappa = SNM_TOL_KAPPA DBL_EPSILON cond, with no floor: inside it the two case VI solutions lie closer than their rounding error and one is reported; outside, both (kappa's own rounding error is about 2 to 4 DBL_EPSILON cond)
  *   SNM_TOL_DEPTH = 1e-12: a depth counts as positive when p^T x_i > tol |p| |x_i|
  *   SNM_TOL_RES = 1e-8: a candidate is rejected when a residual of (1) exceeds max(SNM_TOL_RES, 100 tol_eq) (relative); it only guards against non-solutions, the accuracy is measured by snmotion check
  */
@@ -29,8 +30,9 @@
 #define N 3
 #define M 4
 #define SNM_TOL_GP 1e-8
+#define SNM_TOL_COND 1e-6
 #define SNM_TOL_EQ 1e-10
-#define SNM_TOL_KAPPA 64
+#define SNM_TOL_KAPPA 8
 #define SNM_TOL_DEPTH 1e-12
 #define SNM_TOL_RES 1e-8
 #define SNM_RESCALE (-100)   /* internal: solve_core asks snm_solve_n3 to rescale */
@@ -761,6 +763,58 @@ static int solve_candidate(const double x[N * M], const double y[N * M], const d
     snm_cstate cs;
     return cand_depths(x, nx, L, lam, lamn_eps, u, p, &cs) && cand_check(x, y, iyy, p, tol, &cs, s);
 }
+/* The error estimate of one solution (the result's field sol[].error; the
+ * formula is stated in codegen/candidates.py, cond_doc): rho = cond DBL_EPSILON,
+ * the relative error of L, carried to first order through the singular values
+ * and vectors of (15), the w of (49) (near kappa = 1 the rounding of kappa
+ * moves w by about sqrt), p of (51) and the depths 1 / p^T x_i; the
+ * independent terms are added in quadrature. */
+static double solution_error(const snm_result_n3 *out, const double p[N], const double *x, int m)
+{
+    const double rho = out->cond * DBL_EPSILON, *sg = out->sigma;
+    const double pn2 = p[0] * p[0] + p[1] * p[1] + p[2] * p[2];
+    double E, df = 1.0;
+    int i, r;
+    if (out->family) E = rho;
+    else {
+        const double s1 = sg[0], s2 = sg[N - 1];
+        double d, k1, k2, dk1, dk2, D, w1, w2, dw1, dw2, v1, vn, g1, g2, Eu, Ep;
+        d = sg[1];
+        k1 = d * d / (s2 * s2);      /* kappa_1 <= 1 <= kappa_2 (33) */
+        k2 = d * d / (s1 * s1);
+        dk1 = 2.0 * rho * k1 * hypot(s2 / d, 1.0);   /* each sigma moves by about rho sigma_n */
+        dk2 = 2.0 * rho * k2 * hypot(s2 / s1, s2 / d);
+        D = hypot(dk1 * (k2 - 1.0), dk2 * (1.0 - k1)) / ((k2 - k1) * (k2 - k1));   /* of w_1^2 and w_2^2 */
+        if (out->kase == SNM_CASE_I) { w1 = 1.0; w2 = 0.0; }
+        else if (out->kase == SNM_CASE_II) { w1 = 0.0; w2 = 1.0; }
+        else {
+            const double a = (k2 - 1.0) / (k2 - k1), b = (1.0 - k1) / (k2 - k1);
+            w1 = sqrt(a > 0.0 ? a : 0.0);
+            w2 = sqrt(b > 0.0 ? b : 0.0);
+        }
+        dw1 = D / (w1 + sqrt(w1 * w1 + D));   /* D / (2 w) away from w = 0, sqrt(D) at it */
+        dw2 = D / (w2 + sqrt(w2 * w2 + D));
+        v1 = w1 > 0.0 ? rho * s2 * w1 / (d - s1) : 0.0;   /* v_1, v_n move by rho sigma_n / gap */
+        vn = w2 > 0.0 ? rho * s2 * w2 / (s2 - d) : 0.0;
+        g1 = out->eps * pow(d, N - 2) * s1 * s1 - 1.0;   /* (31) */
+        g2 = out->eps * pow(d, N - 2) * s2 * s2 - 1.0;
+        Eu = sqrt(rho * rho + dw1 * dw1 + dw2 * dw2 + v1 * v1 + vn * vn);
+        Ep = sqrt(rho * rho + (g1 * g1 * (dw1 * dw1 + v1 * v1) + g2 * g2 * (dw2 * dw2 + vn * vn)) /
+                              (g1 * g1 * w1 * w1 + g2 * g2 * w2 * w2));
+        E = Eu > Ep ? Eu : Ep;
+    }
+    /* the depths: 1 / p^T x_i moves by |dp| |x_i| / p^T x_i */
+    for (i = 0; i < m; ++i) {
+        double xi[N], px = 0.0, nx = 0.0, f;
+        (void)load_point(x, m, i, xi);
+        for (r = 0; r < N; ++r) { px += p[r] * xi[r]; nx += xi[r] * xi[r]; }
+        f = pn2 * nx / (px * px);
+        if (f > df) df = f;
+    }
+    E *= sqrt(df);
+    return E < HUGE_VAL ? E : HUGE_VAL;
+}
+
 
 /* zero the solution slots k.. (the result never holds stale or partial solutions) */
 static void clear_from(snm_result_n3 *out, int k)
@@ -873,8 +927,10 @@ static int member(const snm_result_n3 *res, const double *x, const double *y, in
             p[r] = -2.0 * u[r];
         }
     }
-    return depths_ok_careful(x, m, p) && accept_careful(x, y, m, res->L, res->from_map, U, t, p, res->tol_eq, sol)
-           ? 1 : SNM_NO_POSITIVE_DEPTHS;
+    if (!(depths_ok_careful(x, m, p) && accept_careful(x, y, m, res->L, res->from_map, U, t, p, res->tol_eq, sol)))
+        return SNM_NO_POSITIVE_DEPTHS;
+    sol->error = solution_error(res, p, x, m);
+    return 1;
 }
 
 int snm_family_member_n3(const snm_result_n3 *res, const double x[12], const double y[12],
@@ -1004,6 +1060,7 @@ static int finish(const double *x, const double *y, int m, snm_result_n3 *out, i
                 out->nsol++;
         }
     if (out->nsol == 0) return fail(out, SNM_NO_POSITIVE_DEPTHS);
+    for (j = 0; j < out->nsol; ++j) out->sol[j].error = solution_error(out, out->sol[j].p, x, m);
     out->status = out->nsol;
     clear_from(out, out->nsol);
     return out->nsol;
@@ -1185,14 +1242,7 @@ static int solve_core(const double x[12], const double y[12], snm_result_n3 *out
     const int allpos = pos0 & pos1 & pos2 & pos3;
     const int allneg = !pos0 & !pos1 & !pos2 & !pos3;
     if (!(h2 > SNM_TOL_GP * SNM_TOL_GP)) return fail(out, SNM_NOT_GENERAL_POSITION);
-    const double inv_hmin = 1.0 / sqrt(((h2 < 1.0) ? h2 : 1.0));
-    const double te = 64.0 * DBL_EPSILON * inv_hmin;
-    const double tol_eq = ((te > SNM_TOL_EQ) ? te : SNM_TOL_EQ);
-    const double tol_kappa = SNM_TOL_KAPPA * DBL_EPSILON * inv_hmin;
-    out->tol_eq = tol_eq;
-    out->tol_kappa = tol_kappa;
-    /* (5): every minor pair of one sign */
-    if (!(allpos | allneg)) return fail(out, SNM_INCONSISTENT_SIGNS);
+    /* (5): every minor pair of one sign (tested after the condition estimate) */
     const double ev = (allpos ? 1.0 : -1.0);
     out->eps = (allpos ? 1 : -1);
     /* below h = SNM_H_REFINE one step of iterative refinement of the minors */
@@ -1252,6 +1302,87 @@ static int solve_core(const double x[12], const double y[12], snm_result_n3 *out
     const double L0_6 = k2_0 * cx0_0 + k2_1 * cx1_0 + k2_2 * cx2_0;
     const double L0_7 = k2_0 * cx0_1 + k2_1 * cx1_1 + k2_2 * cx2_1;
     const double L0_8 = k2_0 * cx0_2 + k2_1 * cx1_2 + k2_2 * cx2_2;
+    const double ix3 = 1.0 / dx3;
+    const double iy3 = 1.0 / dy3;
+    const double xi0_0 = cx0_0 * ix3;
+    const double xi0_1 = cx0_1 * ix3;
+    const double xi0_2 = cx0_2 * ix3;
+    const double xi1_0 = cx1_0 * ix3;
+    const double xi1_1 = cx1_1 * ix3;
+    const double xi1_2 = cx1_2 * ix3;
+    const double xi2_0 = cx2_0 * ix3;
+    const double xi2_1 = cx2_1 * ix3;
+    const double xi2_2 = cx2_2 * ix3;
+    const double xc0 = dx0 * ix3;
+    const double xc1 = -dx1 * ix3;
+    const double xc2 = dx2 * ix3;
+    const double yi0_0 = cy0_0 * iy3;
+    const double yi0_1 = cy0_1 * iy3;
+    const double yi0_2 = cy0_2 * iy3;
+    const double yi1_0 = cy1_0 * iy3;
+    const double yi1_1 = cy1_1 * iy3;
+    const double yi1_2 = cy1_2 * iy3;
+    const double yi2_0 = cy2_0 * iy3;
+    const double yi2_1 = cy2_1 * iy3;
+    const double yi2_2 = cy2_2 * iy3;
+    const double yc0 = dy0 * iy3;
+    const double yc1 = -dy1 * iy3;
+    const double yc2 = dy2 * iy3;
+    const double qcx0 = cx0_0 * cx0_0 + cx0_1 * cx0_1 + cx0_2 * cx0_2;
+    const double qcx1 = cx1_0 * cx1_0 + cx1_1 * cx1_1 + cx1_2 * cx1_2;
+    const double qcx2 = cx2_0 * cx2_0 + cx2_1 * cx2_1 + cx2_2 * cx2_2;
+    /* the condition estimate (codegen/condition.py): cond^2 = K1 + sum_k (kx_k + ky_k) |T_k|^2 / |L|^2 */
+    const double Gx0_0 = xi0_0 * xi0_0 + xi0_1 * xi0_1 + xi0_2 * xi0_2;
+    const double Gx0_1 = xi0_0 * xi1_0 + xi0_1 * xi1_1 + xi0_2 * xi1_2;
+    const double Gx0_2 = xi0_0 * xi2_0 + xi0_1 * xi2_1 + xi0_2 * xi2_2;
+    const double Gx1_1 = xi1_0 * xi1_0 + xi1_1 * xi1_1 + xi1_2 * xi1_2;
+    const double Gx1_2 = xi1_0 * xi2_0 + xi1_1 * xi2_1 + xi1_2 * xi2_2;
+    const double Gx2_2 = xi2_0 * xi2_0 + xi2_1 * xi2_1 + xi2_2 * xi2_2;
+    const double Rx0 = Gx0_0;
+    const double Rx1 = Gx1_1;
+    const double Rx2 = Gx2_2;
+    const double Gy0_0 = yi0_0 * yi0_0 + yi0_1 * yi0_1 + yi0_2 * yi0_2;
+    const double Gy0_1 = yi0_0 * yi1_0 + yi0_1 * yi1_1 + yi0_2 * yi1_2;
+    const double Gy0_2 = yi0_0 * yi2_0 + yi0_1 * yi2_1 + yi0_2 * yi2_2;
+    const double Gy1_1 = yi1_0 * yi1_0 + yi1_1 * yi1_1 + yi1_2 * yi1_2;
+    const double Gy1_2 = yi1_0 * yi2_0 + yi1_1 * yi2_1 + yi1_2 * yi2_2;
+    const double Gy2_2 = yi2_0 * yi2_0 + yi2_1 * yi2_1 + yi2_2 * yi2_2;
+    const double Ry0 = Gy0_0;
+    const double Ry1 = Gy1_1;
+    const double Ry2 = Gy2_2;
+    const double K1x = Rx0 * na0 + Rx1 * na1 + Rx2 * na2;
+    const double kx0_1 = xc1 / xc0;
+    const double kx0_2 = xc2 / xc0;
+    const double kx0 = na3 * Rx0 / (xc0 * xc0) + na1 * (Rx1 - 2.0 * kx0_1 * Gx0_1 + kx0_1 * kx0_1 * Rx0) + na2 * (Rx2 - 2.0 * kx0_2 * Gx0_2 + kx0_2 * kx0_2 * Rx0);
+    const double kx1_0 = xc0 / xc1;
+    const double kx1_2 = xc2 / xc1;
+    const double kx1 = na3 * Rx1 / (xc1 * xc1) + na0 * (Rx0 - 2.0 * kx1_0 * Gx0_1 + kx1_0 * kx1_0 * Rx1) + na2 * (Rx2 - 2.0 * kx1_2 * Gx1_2 + kx1_2 * kx1_2 * Rx1);
+    const double kx2_0 = xc0 / xc2;
+    const double kx2_1 = xc1 / xc2;
+    const double kx2 = na3 * Rx2 / (xc2 * xc2) + na0 * (Rx0 - 2.0 * kx2_0 * Gx0_2 + kx2_0 * kx2_0 * Rx2) + na1 * (Rx1 - 2.0 * kx2_1 * Gx1_2 + kx2_1 * kx2_1 * Rx2);
+    const double ky0_1 = yc1 / yc0;
+    const double ky0_2 = yc2 / yc0;
+    const double ky0 = nb3 * Ry0 / (yc0 * yc0) + nb1 * (Ry1 - 2.0 * ky0_1 * Gy0_1 + ky0_1 * ky0_1 * Ry0) + nb2 * (Ry2 - 2.0 * ky0_2 * Gy0_2 + ky0_2 * ky0_2 * Ry0);
+    const double ky1_0 = yc0 / yc1;
+    const double ky1_2 = yc2 / yc1;
+    const double ky1 = nb3 * Ry1 / (yc1 * yc1) + nb0 * (Ry0 - 2.0 * ky1_0 * Gy0_1 + ky1_0 * ky1_0 * Ry1) + nb2 * (Ry2 - 2.0 * ky1_2 * Gy1_2 + ky1_2 * ky1_2 * Ry1);
+    const double ky2_0 = yc0 / yc2;
+    const double ky2_1 = yc1 / yc2;
+    const double ky2 = nb3 * Ry2 / (yc2 * yc2) + nb0 * (Ry0 - 2.0 * ky2_0 * Gy0_2 + ky2_0 * ky2_0 * Ry2) + nb1 * (Ry1 - 2.0 * ky2_1 * Gy1_2 + ky2_1 * ky2_1 * Ry2);
+    const double tt0 = kk0 * kk0 * nb0 * qcx0;
+    const double tt1 = kk1 * kk1 * nb1 * qcx1;
+    const double tt2 = kk2 * kk2 * nb2 * qcx2;
+    const double tsum = (kx0 + ky0) * tt0 + (kx1 + ky1) * tt1 + (kx2 + ky2) * tt2;
+    const double lf = L0_0 * L0_0 + L0_1 * L0_1 + L0_2 * L0_2 + L0_3 * L0_3 + L0_4 * L0_4 + L0_5 * L0_5 + L0_6 * L0_6 + L0_7 * L0_7 + L0_8 * L0_8;
+    const double cond = sqrt(K1x + tsum / lf);
+    out->cond = cond;
+    if (!(cond * DBL_EPSILON <= SNM_TOL_COND)) return fail(out, SNM_NOT_GENERAL_POSITION);
+    const double te = 64.0 * DBL_EPSILON * cond;
+    const double tol_eq = ((te > SNM_TOL_EQ) ? te : SNM_TOL_EQ);
+    const double tol_kappa = SNM_TOL_KAPPA * DBL_EPSILON * cond;
+    out->tol_eq = tol_eq;
+    out->tol_kappa = tol_kappa;
+    if (!(allpos | allneg)) return fail(out, SNM_INCONSISTENT_SIGNS);
     const double inb0 = 1.0 / nb0;
     const double inb1 = 1.0 / nb1;
     const double inb2 = 1.0 / nb2;
@@ -1721,6 +1852,7 @@ static int solve_core(const double x[12], const double y[12], snm_result_n3 *out
             s->alpha[0] = a0_0; s->alpha[1] = a0_1; s->alpha[2] = a0_2; s->alpha[3] = a0_3;
             s->beta[0] = b0_0; s->beta[1] = b0_1; s->beta[2] = b0_2; s->beta[3] = b0_3;
             s->residual = ww0;
+            s->error = solution_error(out, s->p, x, M);
             ++s;
         }
         if (ok1) {
@@ -1730,6 +1862,7 @@ static int solve_core(const double x[12], const double y[12], snm_result_n3 *out
             s->alpha[0] = a1_0; s->alpha[1] = a1_1; s->alpha[2] = a1_2; s->alpha[3] = a1_3;
             s->beta[0] = b1_0; s->beta[1] = b1_1; s->beta[2] = b1_2; s->beta[3] = b1_3;
             s->residual = ww1;
+            s->error = solution_error(out, s->p, x, M);
             ++s;
         }
         out->kase = SNM_CASE_VI;
@@ -1843,11 +1976,12 @@ long snm_test_lane_fallbacks_n3;
 /* a lane of solve_lanes off the common path after the front: from_L from the
  * lane's front values, as solve_core would go on */
 static void resume_lane(const double *x, const double *y, snm_result_n3 *out, const double L0[N * N],
-                        const double pts[2 * M], double scale, double tol_eq, double tol_kappa, int eps)
+                        const double pts[2 * M], double scale, double tol_eq, double tol_kappa, double cond, int eps)
 {
     memset(out, 0, offsetof(snm_result_n3, sol));
     out->tol_eq = tol_eq;
     out->tol_kappa = tol_kappa;
+    out->cond = cond;
     out->eps = eps;
     (void)from_L(x, y, M, out, L0, scale, 0, pts);
 }
@@ -1975,12 +2109,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n3 *out, con
     const snm_m2 allpos = pos0 & pos1 & pos2 & pos3;
     const snm_m2 allneg = ~pos0 & ~pos1 & ~pos2 & ~pos3;
     SNM_LEAVE(~(h2 > SNM_TOL_GP * SNM_TOL_GP));
-    const snm_v2 inv_hmin = 1.0 / v2_sqrt(v2_sel(h2 < 1.0, h2, SNM_V2C(1.0)));
-    const snm_v2 te = 64.0 * DBL_EPSILON * inv_hmin;
-    const snm_v2 tol_eq = v2_sel(te > SNM_TOL_EQ, te, SNM_V2C(SNM_TOL_EQ));
-    const snm_v2 tol_kappa = SNM_TOL_KAPPA * DBL_EPSILON * inv_hmin;
-    /* (5): every minor pair of one sign */
-    SNM_LEAVE(~(allpos | allneg));
+    /* (5): every minor pair of one sign (tested after the condition estimate) */
     const snm_v2 ev = v2_sel(allpos, SNM_V2C(1.0), SNM_V2C(-1.0));
     /* below h = SNM_H_REFINE one step of iterative refinement of the minors */
     const snm_m2 rf = h2 < SNM_H_REFINE * SNM_H_REFINE;
@@ -2039,6 +2168,84 @@ static int solve_lanes(const double *x, const double *y, snm_result_n3 *out, con
     const snm_v2 L0_6 = k2_0 * cx0_0 + k2_1 * cx1_0 + k2_2 * cx2_0;
     const snm_v2 L0_7 = k2_0 * cx0_1 + k2_1 * cx1_1 + k2_2 * cx2_1;
     const snm_v2 L0_8 = k2_0 * cx0_2 + k2_1 * cx1_2 + k2_2 * cx2_2;
+    const snm_v2 ix3 = 1.0 / dx3;
+    const snm_v2 iy3 = 1.0 / dy3;
+    const snm_v2 xi0_0 = cx0_0 * ix3;
+    const snm_v2 xi0_1 = cx0_1 * ix3;
+    const snm_v2 xi0_2 = cx0_2 * ix3;
+    const snm_v2 xi1_0 = cx1_0 * ix3;
+    const snm_v2 xi1_1 = cx1_1 * ix3;
+    const snm_v2 xi1_2 = cx1_2 * ix3;
+    const snm_v2 xi2_0 = cx2_0 * ix3;
+    const snm_v2 xi2_1 = cx2_1 * ix3;
+    const snm_v2 xi2_2 = cx2_2 * ix3;
+    const snm_v2 xc0 = dx0 * ix3;
+    const snm_v2 xc1 = -dx1 * ix3;
+    const snm_v2 xc2 = dx2 * ix3;
+    const snm_v2 yi0_0 = cy0_0 * iy3;
+    const snm_v2 yi0_1 = cy0_1 * iy3;
+    const snm_v2 yi0_2 = cy0_2 * iy3;
+    const snm_v2 yi1_0 = cy1_0 * iy3;
+    const snm_v2 yi1_1 = cy1_1 * iy3;
+    const snm_v2 yi1_2 = cy1_2 * iy3;
+    const snm_v2 yi2_0 = cy2_0 * iy3;
+    const snm_v2 yi2_1 = cy2_1 * iy3;
+    const snm_v2 yi2_2 = cy2_2 * iy3;
+    const snm_v2 yc0 = dy0 * iy3;
+    const snm_v2 yc1 = -dy1 * iy3;
+    const snm_v2 yc2 = dy2 * iy3;
+    const snm_v2 qcx0 = cx0_0 * cx0_0 + cx0_1 * cx0_1 + cx0_2 * cx0_2;
+    const snm_v2 qcx1 = cx1_0 * cx1_0 + cx1_1 * cx1_1 + cx1_2 * cx1_2;
+    const snm_v2 qcx2 = cx2_0 * cx2_0 + cx2_1 * cx2_1 + cx2_2 * cx2_2;
+    /* the condition estimate (codegen/condition.py): cond^2 = K1 + sum_k (kx_k + ky_k) |T_k|^2 / |L|^2 */
+    const snm_v2 Gx0_0 = xi0_0 * xi0_0 + xi0_1 * xi0_1 + xi0_2 * xi0_2;
+    const snm_v2 Gx0_1 = xi0_0 * xi1_0 + xi0_1 * xi1_1 + xi0_2 * xi1_2;
+    const snm_v2 Gx0_2 = xi0_0 * xi2_0 + xi0_1 * xi2_1 + xi0_2 * xi2_2;
+    const snm_v2 Gx1_1 = xi1_0 * xi1_0 + xi1_1 * xi1_1 + xi1_2 * xi1_2;
+    const snm_v2 Gx1_2 = xi1_0 * xi2_0 + xi1_1 * xi2_1 + xi1_2 * xi2_2;
+    const snm_v2 Gx2_2 = xi2_0 * xi2_0 + xi2_1 * xi2_1 + xi2_2 * xi2_2;
+    const snm_v2 Rx0 = Gx0_0;
+    const snm_v2 Rx1 = Gx1_1;
+    const snm_v2 Rx2 = Gx2_2;
+    const snm_v2 Gy0_0 = yi0_0 * yi0_0 + yi0_1 * yi0_1 + yi0_2 * yi0_2;
+    const snm_v2 Gy0_1 = yi0_0 * yi1_0 + yi0_1 * yi1_1 + yi0_2 * yi1_2;
+    const snm_v2 Gy0_2 = yi0_0 * yi2_0 + yi0_1 * yi2_1 + yi0_2 * yi2_2;
+    const snm_v2 Gy1_1 = yi1_0 * yi1_0 + yi1_1 * yi1_1 + yi1_2 * yi1_2;
+    const snm_v2 Gy1_2 = yi1_0 * yi2_0 + yi1_1 * yi2_1 + yi1_2 * yi2_2;
+    const snm_v2 Gy2_2 = yi2_0 * yi2_0 + yi2_1 * yi2_1 + yi2_2 * yi2_2;
+    const snm_v2 Ry0 = Gy0_0;
+    const snm_v2 Ry1 = Gy1_1;
+    const snm_v2 Ry2 = Gy2_2;
+    const snm_v2 K1x = Rx0 * na0 + Rx1 * na1 + Rx2 * na2;
+    const snm_v2 kx0_1 = xc1 / xc0;
+    const snm_v2 kx0_2 = xc2 / xc0;
+    const snm_v2 kx0 = na3 * Rx0 / (xc0 * xc0) + na1 * (Rx1 - 2.0 * kx0_1 * Gx0_1 + kx0_1 * kx0_1 * Rx0) + na2 * (Rx2 - 2.0 * kx0_2 * Gx0_2 + kx0_2 * kx0_2 * Rx0);
+    const snm_v2 kx1_0 = xc0 / xc1;
+    const snm_v2 kx1_2 = xc2 / xc1;
+    const snm_v2 kx1 = na3 * Rx1 / (xc1 * xc1) + na0 * (Rx0 - 2.0 * kx1_0 * Gx0_1 + kx1_0 * kx1_0 * Rx1) + na2 * (Rx2 - 2.0 * kx1_2 * Gx1_2 + kx1_2 * kx1_2 * Rx1);
+    const snm_v2 kx2_0 = xc0 / xc2;
+    const snm_v2 kx2_1 = xc1 / xc2;
+    const snm_v2 kx2 = na3 * Rx2 / (xc2 * xc2) + na0 * (Rx0 - 2.0 * kx2_0 * Gx0_2 + kx2_0 * kx2_0 * Rx2) + na1 * (Rx1 - 2.0 * kx2_1 * Gx1_2 + kx2_1 * kx2_1 * Rx2);
+    const snm_v2 ky0_1 = yc1 / yc0;
+    const snm_v2 ky0_2 = yc2 / yc0;
+    const snm_v2 ky0 = nb3 * Ry0 / (yc0 * yc0) + nb1 * (Ry1 - 2.0 * ky0_1 * Gy0_1 + ky0_1 * ky0_1 * Ry0) + nb2 * (Ry2 - 2.0 * ky0_2 * Gy0_2 + ky0_2 * ky0_2 * Ry0);
+    const snm_v2 ky1_0 = yc0 / yc1;
+    const snm_v2 ky1_2 = yc2 / yc1;
+    const snm_v2 ky1 = nb3 * Ry1 / (yc1 * yc1) + nb0 * (Ry0 - 2.0 * ky1_0 * Gy0_1 + ky1_0 * ky1_0 * Ry1) + nb2 * (Ry2 - 2.0 * ky1_2 * Gy1_2 + ky1_2 * ky1_2 * Ry1);
+    const snm_v2 ky2_0 = yc0 / yc2;
+    const snm_v2 ky2_1 = yc1 / yc2;
+    const snm_v2 ky2 = nb3 * Ry2 / (yc2 * yc2) + nb0 * (Ry0 - 2.0 * ky2_0 * Gy0_2 + ky2_0 * ky2_0 * Ry2) + nb1 * (Ry1 - 2.0 * ky2_1 * Gy1_2 + ky2_1 * ky2_1 * Ry2);
+    const snm_v2 tt0 = kk0 * kk0 * nb0 * qcx0;
+    const snm_v2 tt1 = kk1 * kk1 * nb1 * qcx1;
+    const snm_v2 tt2 = kk2 * kk2 * nb2 * qcx2;
+    const snm_v2 tsum = (kx0 + ky0) * tt0 + (kx1 + ky1) * tt1 + (kx2 + ky2) * tt2;
+    const snm_v2 lf = L0_0 * L0_0 + L0_1 * L0_1 + L0_2 * L0_2 + L0_3 * L0_3 + L0_4 * L0_4 + L0_5 * L0_5 + L0_6 * L0_6 + L0_7 * L0_7 + L0_8 * L0_8;
+    const snm_v2 cond = v2_sqrt(K1x + tsum / lf);
+    SNM_LEAVE(~(cond * DBL_EPSILON <= SNM_TOL_COND));
+    const snm_v2 te = 64.0 * DBL_EPSILON * cond;
+    const snm_v2 tol_eq = v2_sel(te > SNM_TOL_EQ, te, SNM_V2C(SNM_TOL_EQ));
+    const snm_v2 tol_kappa = SNM_TOL_KAPPA * DBL_EPSILON * cond;
+    SNM_LEAVE(~(allpos | allneg));
     const snm_v2 inb0 = 1.0 / nb0;
     const snm_v2 inb1 = 1.0 / nb1;
     const snm_v2 inb2 = 1.0 / nb2;
@@ -2486,9 +2693,10 @@ static int solve_lanes(const double *x, const double *y, snm_result_n3 *out, con
         snm_result_n3 *const o = out + slot[0];
         snm_solution_n3 *s = o->sol;
         o->status = o->kase = o->family = o->from_map = 0;
+        o->eps = (allpos[0] ? 1 : -1);
+        o->cond = cond[0];
         o->tol_eq = tol_eq[0];
         o->tol_kappa = tol_kappa[0];
-        o->eps = (allpos[0] ? 1 : -1);
         o->L[0] = L_0[0];
         o->L[1] = L_1[0];
         o->L[2] = L_2[0];
@@ -2508,6 +2716,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n3 *out, con
             s->alpha[0] = a0_0[0]; s->alpha[1] = a0_1[0]; s->alpha[2] = a0_2[0]; s->alpha[3] = a0_3[0];
             s->beta[0] = b0_0[0]; s->beta[1] = b0_1[0]; s->beta[2] = b0_2[0]; s->beta[3] = b0_3[0];
             s->residual = ww0[0];
+            s->error = solution_error(o, s->p, xl[0], M);
             ++s;
         }
         if (ok1[0]) {
@@ -2517,6 +2726,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n3 *out, con
             s->alpha[0] = a1_0[0]; s->alpha[1] = a1_1[0]; s->alpha[2] = a1_2[0]; s->alpha[3] = a1_3[0];
             s->beta[0] = b1_0[0]; s->beta[1] = b1_1[0]; s->beta[2] = b1_2[0]; s->beta[3] = b1_3[0];
             s->residual = ww1[0];
+            s->error = solution_error(o, s->p, xl[0], M);
             ++s;
         }
         nsol = (int)(s - o->sol);
@@ -2530,7 +2740,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n3 *out, con
             const double L0[N * N] = {L0_0[0], L0_1[0], L0_2[0], L0_3[0], L0_4[0], L0_5[0], L0_6[0], L0_7[0], L0_8[0]};
             const double pts[2 * M] = {na0[0], na1[0], na2[0], na3[0], inb0[0], inb1[0], inb2[0], inb3[0]};
             resume_lane(x + (size_t)slot[0] * N * M, y + (size_t)slot[0] * N * M, out + slot[0],
-                        L0, pts, scale[0], tol_eq[0], tol_kappa[0], allpos[0] ? 1 : -1);
+                        L0, pts, scale[0], tol_eq[0], tol_kappa[0], cond[0], allpos[0] ? 1 : -1);
         }
 
     }
@@ -2538,9 +2748,10 @@ static int solve_lanes(const double *x, const double *y, snm_result_n3 *out, con
         snm_result_n3 *const o = out + slot[1];
         snm_solution_n3 *s = o->sol;
         o->status = o->kase = o->family = o->from_map = 0;
+        o->eps = (allpos[1] ? 1 : -1);
+        o->cond = cond[1];
         o->tol_eq = tol_eq[1];
         o->tol_kappa = tol_kappa[1];
-        o->eps = (allpos[1] ? 1 : -1);
         o->L[0] = L_0[1];
         o->L[1] = L_1[1];
         o->L[2] = L_2[1];
@@ -2560,6 +2771,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n3 *out, con
             s->alpha[0] = a0_0[1]; s->alpha[1] = a0_1[1]; s->alpha[2] = a0_2[1]; s->alpha[3] = a0_3[1];
             s->beta[0] = b0_0[1]; s->beta[1] = b0_1[1]; s->beta[2] = b0_2[1]; s->beta[3] = b0_3[1];
             s->residual = ww0[1];
+            s->error = solution_error(o, s->p, xl[1], M);
             ++s;
         }
         if (ok1[1]) {
@@ -2569,6 +2781,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n3 *out, con
             s->alpha[0] = a1_0[1]; s->alpha[1] = a1_1[1]; s->alpha[2] = a1_2[1]; s->alpha[3] = a1_3[1];
             s->beta[0] = b1_0[1]; s->beta[1] = b1_1[1]; s->beta[2] = b1_2[1]; s->beta[3] = b1_3[1];
             s->residual = ww1[1];
+            s->error = solution_error(o, s->p, xl[1], M);
             ++s;
         }
         nsol = (int)(s - o->sol);
@@ -2582,7 +2795,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n3 *out, con
             const double L0[N * N] = {L0_0[1], L0_1[1], L0_2[1], L0_3[1], L0_4[1], L0_5[1], L0_6[1], L0_7[1], L0_8[1]};
             const double pts[2 * M] = {na0[1], na1[1], na2[1], na3[1], inb0[1], inb1[1], inb2[1], inb3[1]};
             resume_lane(x + (size_t)slot[1] * N * M, y + (size_t)slot[1] * N * M, out + slot[1],
-                        L0, pts, scale[1], tol_eq[1], tol_kappa[1], allpos[1] ? 1 : -1);
+                        L0, pts, scale[1], tol_eq[1], tol_kappa[1], cond[1], allpos[1] ? 1 : -1);
         }
 
     }
@@ -2593,14 +2806,14 @@ alone:   /* every lane dropped */
             const double L0[N * N] = {L0_0[0], L0_1[0], L0_2[0], L0_3[0], L0_4[0], L0_5[0], L0_6[0], L0_7[0], L0_8[0]};
             const double pts[2 * M] = {na0[0], na1[0], na2[0], na3[0], inb0[0], inb1[0], inb2[0], inb3[0]};
             resume_lane(x + (size_t)slot[0] * N * M, y + (size_t)slot[0] * N * M, out + slot[0],
-                        L0, pts, scale[0], tol_eq[0], tol_kappa[0], allpos[0] ? 1 : -1);
+                        L0, pts, scale[0], tol_eq[0], tol_kappa[0], cond[0], allpos[0] ? 1 : -1);
         }
 
         {
             const double L0[N * N] = {L0_0[1], L0_1[1], L0_2[1], L0_3[1], L0_4[1], L0_5[1], L0_6[1], L0_7[1], L0_8[1]};
             const double pts[2 * M] = {na0[1], na1[1], na2[1], na3[1], inb0[1], inb1[1], inb2[1], inb3[1]};
             resume_lane(x + (size_t)slot[1] * N * M, y + (size_t)slot[1] * N * M, out + slot[1],
-                        L0, pts, scale[1], tol_eq[1], tol_kappa[1], allpos[1] ? 1 : -1);
+                        L0, pts, scale[1], tol_eq[1], tol_kappa[1], cond[1], allpos[1] ? 1 : -1);
         }
 
     return 0;
@@ -2740,12 +2953,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n3 *out, con
     const snm_m4 allpos = pos0 & pos1 & pos2 & pos3;
     const snm_m4 allneg = ~pos0 & ~pos1 & ~pos2 & ~pos3;
     SNM_LEAVE(~(h2 > SNM_TOL_GP * SNM_TOL_GP));
-    const snm_v4 inv_hmin = 1.0 / v4_sqrt(v4_sel(h2 < 1.0, h2, SNM_V4C(1.0)));
-    const snm_v4 te = 64.0 * DBL_EPSILON * inv_hmin;
-    const snm_v4 tol_eq = v4_sel(te > SNM_TOL_EQ, te, SNM_V4C(SNM_TOL_EQ));
-    const snm_v4 tol_kappa = SNM_TOL_KAPPA * DBL_EPSILON * inv_hmin;
-    /* (5): every minor pair of one sign */
-    SNM_LEAVE(~(allpos | allneg));
+    /* (5): every minor pair of one sign (tested after the condition estimate) */
     const snm_v4 ev = v4_sel(allpos, SNM_V4C(1.0), SNM_V4C(-1.0));
     /* below h = SNM_H_REFINE one step of iterative refinement of the minors */
     const snm_m4 rf = h2 < SNM_H_REFINE * SNM_H_REFINE;
@@ -2804,6 +3012,84 @@ static int solve_lanes(const double *x, const double *y, snm_result_n3 *out, con
     const snm_v4 L0_6 = k2_0 * cx0_0 + k2_1 * cx1_0 + k2_2 * cx2_0;
     const snm_v4 L0_7 = k2_0 * cx0_1 + k2_1 * cx1_1 + k2_2 * cx2_1;
     const snm_v4 L0_8 = k2_0 * cx0_2 + k2_1 * cx1_2 + k2_2 * cx2_2;
+    const snm_v4 ix3 = 1.0 / dx3;
+    const snm_v4 iy3 = 1.0 / dy3;
+    const snm_v4 xi0_0 = cx0_0 * ix3;
+    const snm_v4 xi0_1 = cx0_1 * ix3;
+    const snm_v4 xi0_2 = cx0_2 * ix3;
+    const snm_v4 xi1_0 = cx1_0 * ix3;
+    const snm_v4 xi1_1 = cx1_1 * ix3;
+    const snm_v4 xi1_2 = cx1_2 * ix3;
+    const snm_v4 xi2_0 = cx2_0 * ix3;
+    const snm_v4 xi2_1 = cx2_1 * ix3;
+    const snm_v4 xi2_2 = cx2_2 * ix3;
+    const snm_v4 xc0 = dx0 * ix3;
+    const snm_v4 xc1 = -dx1 * ix3;
+    const snm_v4 xc2 = dx2 * ix3;
+    const snm_v4 yi0_0 = cy0_0 * iy3;
+    const snm_v4 yi0_1 = cy0_1 * iy3;
+    const snm_v4 yi0_2 = cy0_2 * iy3;
+    const snm_v4 yi1_0 = cy1_0 * iy3;
+    const snm_v4 yi1_1 = cy1_1 * iy3;
+    const snm_v4 yi1_2 = cy1_2 * iy3;
+    const snm_v4 yi2_0 = cy2_0 * iy3;
+    const snm_v4 yi2_1 = cy2_1 * iy3;
+    const snm_v4 yi2_2 = cy2_2 * iy3;
+    const snm_v4 yc0 = dy0 * iy3;
+    const snm_v4 yc1 = -dy1 * iy3;
+    const snm_v4 yc2 = dy2 * iy3;
+    const snm_v4 qcx0 = cx0_0 * cx0_0 + cx0_1 * cx0_1 + cx0_2 * cx0_2;
+    const snm_v4 qcx1 = cx1_0 * cx1_0 + cx1_1 * cx1_1 + cx1_2 * cx1_2;
+    const snm_v4 qcx2 = cx2_0 * cx2_0 + cx2_1 * cx2_1 + cx2_2 * cx2_2;
+    /* the condition estimate (codegen/condition.py): cond^2 = K1 + sum_k (kx_k + ky_k) |T_k|^2 / |L|^2 */
+    const snm_v4 Gx0_0 = xi0_0 * xi0_0 + xi0_1 * xi0_1 + xi0_2 * xi0_2;
+    const snm_v4 Gx0_1 = xi0_0 * xi1_0 + xi0_1 * xi1_1 + xi0_2 * xi1_2;
+    const snm_v4 Gx0_2 = xi0_0 * xi2_0 + xi0_1 * xi2_1 + xi0_2 * xi2_2;
+    const snm_v4 Gx1_1 = xi1_0 * xi1_0 + xi1_1 * xi1_1 + xi1_2 * xi1_2;
+    const snm_v4 Gx1_2 = xi1_0 * xi2_0 + xi1_1 * xi2_1 + xi1_2 * xi2_2;
+    const snm_v4 Gx2_2 = xi2_0 * xi2_0 + xi2_1 * xi2_1 + xi2_2 * xi2_2;
+    const snm_v4 Rx0 = Gx0_0;
+    const snm_v4 Rx1 = Gx1_1;
+    const snm_v4 Rx2 = Gx2_2;
+    const snm_v4 Gy0_0 = yi0_0 * yi0_0 + yi0_1 * yi0_1 + yi0_2 * yi0_2;
+    const snm_v4 Gy0_1 = yi0_0 * yi1_0 + yi0_1 * yi1_1 + yi0_2 * yi1_2;
+    const snm_v4 Gy0_2 = yi0_0 * yi2_0 + yi0_1 * yi2_1 + yi0_2 * yi2_2;
+    const snm_v4 Gy1_1 = yi1_0 * yi1_0 + yi1_1 * yi1_1 + yi1_2 * yi1_2;
+    const snm_v4 Gy1_2 = yi1_0 * yi2_0 + yi1_1 * yi2_1 + yi1_2 * yi2_2;
+    const snm_v4 Gy2_2 = yi2_0 * yi2_0 + yi2_1 * yi2_1 + yi2_2 * yi2_2;
+    const snm_v4 Ry0 = Gy0_0;
+    const snm_v4 Ry1 = Gy1_1;
+    const snm_v4 Ry2 = Gy2_2;
+    const snm_v4 K1x = Rx0 * na0 + Rx1 * na1 + Rx2 * na2;
+    const snm_v4 kx0_1 = xc1 / xc0;
+    const snm_v4 kx0_2 = xc2 / xc0;
+    const snm_v4 kx0 = na3 * Rx0 / (xc0 * xc0) + na1 * (Rx1 - 2.0 * kx0_1 * Gx0_1 + kx0_1 * kx0_1 * Rx0) + na2 * (Rx2 - 2.0 * kx0_2 * Gx0_2 + kx0_2 * kx0_2 * Rx0);
+    const snm_v4 kx1_0 = xc0 / xc1;
+    const snm_v4 kx1_2 = xc2 / xc1;
+    const snm_v4 kx1 = na3 * Rx1 / (xc1 * xc1) + na0 * (Rx0 - 2.0 * kx1_0 * Gx0_1 + kx1_0 * kx1_0 * Rx1) + na2 * (Rx2 - 2.0 * kx1_2 * Gx1_2 + kx1_2 * kx1_2 * Rx1);
+    const snm_v4 kx2_0 = xc0 / xc2;
+    const snm_v4 kx2_1 = xc1 / xc2;
+    const snm_v4 kx2 = na3 * Rx2 / (xc2 * xc2) + na0 * (Rx0 - 2.0 * kx2_0 * Gx0_2 + kx2_0 * kx2_0 * Rx2) + na1 * (Rx1 - 2.0 * kx2_1 * Gx1_2 + kx2_1 * kx2_1 * Rx2);
+    const snm_v4 ky0_1 = yc1 / yc0;
+    const snm_v4 ky0_2 = yc2 / yc0;
+    const snm_v4 ky0 = nb3 * Ry0 / (yc0 * yc0) + nb1 * (Ry1 - 2.0 * ky0_1 * Gy0_1 + ky0_1 * ky0_1 * Ry0) + nb2 * (Ry2 - 2.0 * ky0_2 * Gy0_2 + ky0_2 * ky0_2 * Ry0);
+    const snm_v4 ky1_0 = yc0 / yc1;
+    const snm_v4 ky1_2 = yc2 / yc1;
+    const snm_v4 ky1 = nb3 * Ry1 / (yc1 * yc1) + nb0 * (Ry0 - 2.0 * ky1_0 * Gy0_1 + ky1_0 * ky1_0 * Ry1) + nb2 * (Ry2 - 2.0 * ky1_2 * Gy1_2 + ky1_2 * ky1_2 * Ry1);
+    const snm_v4 ky2_0 = yc0 / yc2;
+    const snm_v4 ky2_1 = yc1 / yc2;
+    const snm_v4 ky2 = nb3 * Ry2 / (yc2 * yc2) + nb0 * (Ry0 - 2.0 * ky2_0 * Gy0_2 + ky2_0 * ky2_0 * Ry2) + nb1 * (Ry1 - 2.0 * ky2_1 * Gy1_2 + ky2_1 * ky2_1 * Ry2);
+    const snm_v4 tt0 = kk0 * kk0 * nb0 * qcx0;
+    const snm_v4 tt1 = kk1 * kk1 * nb1 * qcx1;
+    const snm_v4 tt2 = kk2 * kk2 * nb2 * qcx2;
+    const snm_v4 tsum = (kx0 + ky0) * tt0 + (kx1 + ky1) * tt1 + (kx2 + ky2) * tt2;
+    const snm_v4 lf = L0_0 * L0_0 + L0_1 * L0_1 + L0_2 * L0_2 + L0_3 * L0_3 + L0_4 * L0_4 + L0_5 * L0_5 + L0_6 * L0_6 + L0_7 * L0_7 + L0_8 * L0_8;
+    const snm_v4 cond = v4_sqrt(K1x + tsum / lf);
+    SNM_LEAVE(~(cond * DBL_EPSILON <= SNM_TOL_COND));
+    const snm_v4 te = 64.0 * DBL_EPSILON * cond;
+    const snm_v4 tol_eq = v4_sel(te > SNM_TOL_EQ, te, SNM_V4C(SNM_TOL_EQ));
+    const snm_v4 tol_kappa = SNM_TOL_KAPPA * DBL_EPSILON * cond;
+    SNM_LEAVE(~(allpos | allneg));
     const snm_v4 inb0 = 1.0 / nb0;
     const snm_v4 inb1 = 1.0 / nb1;
     const snm_v4 inb2 = 1.0 / nb2;
@@ -3251,9 +3537,10 @@ static int solve_lanes(const double *x, const double *y, snm_result_n3 *out, con
         snm_result_n3 *const o = out + slot[0];
         snm_solution_n3 *s = o->sol;
         o->status = o->kase = o->family = o->from_map = 0;
+        o->eps = (allpos[0] ? 1 : -1);
+        o->cond = cond[0];
         o->tol_eq = tol_eq[0];
         o->tol_kappa = tol_kappa[0];
-        o->eps = (allpos[0] ? 1 : -1);
         o->L[0] = L_0[0];
         o->L[1] = L_1[0];
         o->L[2] = L_2[0];
@@ -3273,6 +3560,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n3 *out, con
             s->alpha[0] = a0_0[0]; s->alpha[1] = a0_1[0]; s->alpha[2] = a0_2[0]; s->alpha[3] = a0_3[0];
             s->beta[0] = b0_0[0]; s->beta[1] = b0_1[0]; s->beta[2] = b0_2[0]; s->beta[3] = b0_3[0];
             s->residual = ww0[0];
+            s->error = solution_error(o, s->p, xl[0], M);
             ++s;
         }
         if (ok1[0]) {
@@ -3282,6 +3570,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n3 *out, con
             s->alpha[0] = a1_0[0]; s->alpha[1] = a1_1[0]; s->alpha[2] = a1_2[0]; s->alpha[3] = a1_3[0];
             s->beta[0] = b1_0[0]; s->beta[1] = b1_1[0]; s->beta[2] = b1_2[0]; s->beta[3] = b1_3[0];
             s->residual = ww1[0];
+            s->error = solution_error(o, s->p, xl[0], M);
             ++s;
         }
         nsol = (int)(s - o->sol);
@@ -3295,7 +3584,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n3 *out, con
             const double L0[N * N] = {L0_0[0], L0_1[0], L0_2[0], L0_3[0], L0_4[0], L0_5[0], L0_6[0], L0_7[0], L0_8[0]};
             const double pts[2 * M] = {na0[0], na1[0], na2[0], na3[0], inb0[0], inb1[0], inb2[0], inb3[0]};
             resume_lane(x + (size_t)slot[0] * N * M, y + (size_t)slot[0] * N * M, out + slot[0],
-                        L0, pts, scale[0], tol_eq[0], tol_kappa[0], allpos[0] ? 1 : -1);
+                        L0, pts, scale[0], tol_eq[0], tol_kappa[0], cond[0], allpos[0] ? 1 : -1);
         }
 
     }
@@ -3303,9 +3592,10 @@ static int solve_lanes(const double *x, const double *y, snm_result_n3 *out, con
         snm_result_n3 *const o = out + slot[1];
         snm_solution_n3 *s = o->sol;
         o->status = o->kase = o->family = o->from_map = 0;
+        o->eps = (allpos[1] ? 1 : -1);
+        o->cond = cond[1];
         o->tol_eq = tol_eq[1];
         o->tol_kappa = tol_kappa[1];
-        o->eps = (allpos[1] ? 1 : -1);
         o->L[0] = L_0[1];
         o->L[1] = L_1[1];
         o->L[2] = L_2[1];
@@ -3325,6 +3615,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n3 *out, con
             s->alpha[0] = a0_0[1]; s->alpha[1] = a0_1[1]; s->alpha[2] = a0_2[1]; s->alpha[3] = a0_3[1];
             s->beta[0] = b0_0[1]; s->beta[1] = b0_1[1]; s->beta[2] = b0_2[1]; s->beta[3] = b0_3[1];
             s->residual = ww0[1];
+            s->error = solution_error(o, s->p, xl[1], M);
             ++s;
         }
         if (ok1[1]) {
@@ -3334,6 +3625,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n3 *out, con
             s->alpha[0] = a1_0[1]; s->alpha[1] = a1_1[1]; s->alpha[2] = a1_2[1]; s->alpha[3] = a1_3[1];
             s->beta[0] = b1_0[1]; s->beta[1] = b1_1[1]; s->beta[2] = b1_2[1]; s->beta[3] = b1_3[1];
             s->residual = ww1[1];
+            s->error = solution_error(o, s->p, xl[1], M);
             ++s;
         }
         nsol = (int)(s - o->sol);
@@ -3347,7 +3639,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n3 *out, con
             const double L0[N * N] = {L0_0[1], L0_1[1], L0_2[1], L0_3[1], L0_4[1], L0_5[1], L0_6[1], L0_7[1], L0_8[1]};
             const double pts[2 * M] = {na0[1], na1[1], na2[1], na3[1], inb0[1], inb1[1], inb2[1], inb3[1]};
             resume_lane(x + (size_t)slot[1] * N * M, y + (size_t)slot[1] * N * M, out + slot[1],
-                        L0, pts, scale[1], tol_eq[1], tol_kappa[1], allpos[1] ? 1 : -1);
+                        L0, pts, scale[1], tol_eq[1], tol_kappa[1], cond[1], allpos[1] ? 1 : -1);
         }
 
     }
@@ -3355,9 +3647,10 @@ static int solve_lanes(const double *x, const double *y, snm_result_n3 *out, con
         snm_result_n3 *const o = out + slot[2];
         snm_solution_n3 *s = o->sol;
         o->status = o->kase = o->family = o->from_map = 0;
+        o->eps = (allpos[2] ? 1 : -1);
+        o->cond = cond[2];
         o->tol_eq = tol_eq[2];
         o->tol_kappa = tol_kappa[2];
-        o->eps = (allpos[2] ? 1 : -1);
         o->L[0] = L_0[2];
         o->L[1] = L_1[2];
         o->L[2] = L_2[2];
@@ -3377,6 +3670,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n3 *out, con
             s->alpha[0] = a0_0[2]; s->alpha[1] = a0_1[2]; s->alpha[2] = a0_2[2]; s->alpha[3] = a0_3[2];
             s->beta[0] = b0_0[2]; s->beta[1] = b0_1[2]; s->beta[2] = b0_2[2]; s->beta[3] = b0_3[2];
             s->residual = ww0[2];
+            s->error = solution_error(o, s->p, xl[2], M);
             ++s;
         }
         if (ok1[2]) {
@@ -3386,6 +3680,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n3 *out, con
             s->alpha[0] = a1_0[2]; s->alpha[1] = a1_1[2]; s->alpha[2] = a1_2[2]; s->alpha[3] = a1_3[2];
             s->beta[0] = b1_0[2]; s->beta[1] = b1_1[2]; s->beta[2] = b1_2[2]; s->beta[3] = b1_3[2];
             s->residual = ww1[2];
+            s->error = solution_error(o, s->p, xl[2], M);
             ++s;
         }
         nsol = (int)(s - o->sol);
@@ -3399,7 +3694,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n3 *out, con
             const double L0[N * N] = {L0_0[2], L0_1[2], L0_2[2], L0_3[2], L0_4[2], L0_5[2], L0_6[2], L0_7[2], L0_8[2]};
             const double pts[2 * M] = {na0[2], na1[2], na2[2], na3[2], inb0[2], inb1[2], inb2[2], inb3[2]};
             resume_lane(x + (size_t)slot[2] * N * M, y + (size_t)slot[2] * N * M, out + slot[2],
-                        L0, pts, scale[2], tol_eq[2], tol_kappa[2], allpos[2] ? 1 : -1);
+                        L0, pts, scale[2], tol_eq[2], tol_kappa[2], cond[2], allpos[2] ? 1 : -1);
         }
 
     }
@@ -3407,9 +3702,10 @@ static int solve_lanes(const double *x, const double *y, snm_result_n3 *out, con
         snm_result_n3 *const o = out + slot[3];
         snm_solution_n3 *s = o->sol;
         o->status = o->kase = o->family = o->from_map = 0;
+        o->eps = (allpos[3] ? 1 : -1);
+        o->cond = cond[3];
         o->tol_eq = tol_eq[3];
         o->tol_kappa = tol_kappa[3];
-        o->eps = (allpos[3] ? 1 : -1);
         o->L[0] = L_0[3];
         o->L[1] = L_1[3];
         o->L[2] = L_2[3];
@@ -3429,6 +3725,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n3 *out, con
             s->alpha[0] = a0_0[3]; s->alpha[1] = a0_1[3]; s->alpha[2] = a0_2[3]; s->alpha[3] = a0_3[3];
             s->beta[0] = b0_0[3]; s->beta[1] = b0_1[3]; s->beta[2] = b0_2[3]; s->beta[3] = b0_3[3];
             s->residual = ww0[3];
+            s->error = solution_error(o, s->p, xl[3], M);
             ++s;
         }
         if (ok1[3]) {
@@ -3438,6 +3735,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n3 *out, con
             s->alpha[0] = a1_0[3]; s->alpha[1] = a1_1[3]; s->alpha[2] = a1_2[3]; s->alpha[3] = a1_3[3];
             s->beta[0] = b1_0[3]; s->beta[1] = b1_1[3]; s->beta[2] = b1_2[3]; s->beta[3] = b1_3[3];
             s->residual = ww1[3];
+            s->error = solution_error(o, s->p, xl[3], M);
             ++s;
         }
         nsol = (int)(s - o->sol);
@@ -3451,7 +3749,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n3 *out, con
             const double L0[N * N] = {L0_0[3], L0_1[3], L0_2[3], L0_3[3], L0_4[3], L0_5[3], L0_6[3], L0_7[3], L0_8[3]};
             const double pts[2 * M] = {na0[3], na1[3], na2[3], na3[3], inb0[3], inb1[3], inb2[3], inb3[3]};
             resume_lane(x + (size_t)slot[3] * N * M, y + (size_t)slot[3] * N * M, out + slot[3],
-                        L0, pts, scale[3], tol_eq[3], tol_kappa[3], allpos[3] ? 1 : -1);
+                        L0, pts, scale[3], tol_eq[3], tol_kappa[3], cond[3], allpos[3] ? 1 : -1);
         }
 
     }
@@ -3462,28 +3760,28 @@ alone:   /* every lane dropped */
             const double L0[N * N] = {L0_0[0], L0_1[0], L0_2[0], L0_3[0], L0_4[0], L0_5[0], L0_6[0], L0_7[0], L0_8[0]};
             const double pts[2 * M] = {na0[0], na1[0], na2[0], na3[0], inb0[0], inb1[0], inb2[0], inb3[0]};
             resume_lane(x + (size_t)slot[0] * N * M, y + (size_t)slot[0] * N * M, out + slot[0],
-                        L0, pts, scale[0], tol_eq[0], tol_kappa[0], allpos[0] ? 1 : -1);
+                        L0, pts, scale[0], tol_eq[0], tol_kappa[0], cond[0], allpos[0] ? 1 : -1);
         }
 
         {
             const double L0[N * N] = {L0_0[1], L0_1[1], L0_2[1], L0_3[1], L0_4[1], L0_5[1], L0_6[1], L0_7[1], L0_8[1]};
             const double pts[2 * M] = {na0[1], na1[1], na2[1], na3[1], inb0[1], inb1[1], inb2[1], inb3[1]};
             resume_lane(x + (size_t)slot[1] * N * M, y + (size_t)slot[1] * N * M, out + slot[1],
-                        L0, pts, scale[1], tol_eq[1], tol_kappa[1], allpos[1] ? 1 : -1);
+                        L0, pts, scale[1], tol_eq[1], tol_kappa[1], cond[1], allpos[1] ? 1 : -1);
         }
 
         {
             const double L0[N * N] = {L0_0[2], L0_1[2], L0_2[2], L0_3[2], L0_4[2], L0_5[2], L0_6[2], L0_7[2], L0_8[2]};
             const double pts[2 * M] = {na0[2], na1[2], na2[2], na3[2], inb0[2], inb1[2], inb2[2], inb3[2]};
             resume_lane(x + (size_t)slot[2] * N * M, y + (size_t)slot[2] * N * M, out + slot[2],
-                        L0, pts, scale[2], tol_eq[2], tol_kappa[2], allpos[2] ? 1 : -1);
+                        L0, pts, scale[2], tol_eq[2], tol_kappa[2], cond[2], allpos[2] ? 1 : -1);
         }
 
         {
             const double L0[N * N] = {L0_0[3], L0_1[3], L0_2[3], L0_3[3], L0_4[3], L0_5[3], L0_6[3], L0_7[3], L0_8[3]};
             const double pts[2 * M] = {na0[3], na1[3], na2[3], na3[3], inb0[3], inb1[3], inb2[3], inb3[3]};
             resume_lane(x + (size_t)slot[3] * N * M, y + (size_t)slot[3] * N * M, out + slot[3],
-                        L0, pts, scale[3], tol_eq[3], tol_kappa[3], allpos[3] ? 1 : -1);
+                        L0, pts, scale[3], tol_eq[3], tol_kappa[3], cond[3], allpos[3] ? 1 : -1);
         }
 
     return 0;
@@ -3623,12 +3921,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n3 *out, con
     const snm_m8 allpos = pos0 & pos1 & pos2 & pos3;
     const snm_m8 allneg = ~pos0 & ~pos1 & ~pos2 & ~pos3;
     SNM_LEAVE(~(h2 > SNM_TOL_GP * SNM_TOL_GP));
-    const snm_v8 inv_hmin = 1.0 / v8_sqrt(v8_sel(h2 < 1.0, h2, SNM_V8C(1.0)));
-    const snm_v8 te = 64.0 * DBL_EPSILON * inv_hmin;
-    const snm_v8 tol_eq = v8_sel(te > SNM_TOL_EQ, te, SNM_V8C(SNM_TOL_EQ));
-    const snm_v8 tol_kappa = SNM_TOL_KAPPA * DBL_EPSILON * inv_hmin;
-    /* (5): every minor pair of one sign */
-    SNM_LEAVE(~(allpos | allneg));
+    /* (5): every minor pair of one sign (tested after the condition estimate) */
     const snm_v8 ev = v8_sel(allpos, SNM_V8C(1.0), SNM_V8C(-1.0));
     /* below h = SNM_H_REFINE one step of iterative refinement of the minors */
     const snm_m8 rf = h2 < SNM_H_REFINE * SNM_H_REFINE;
@@ -3687,6 +3980,84 @@ static int solve_lanes(const double *x, const double *y, snm_result_n3 *out, con
     const snm_v8 L0_6 = k2_0 * cx0_0 + k2_1 * cx1_0 + k2_2 * cx2_0;
     const snm_v8 L0_7 = k2_0 * cx0_1 + k2_1 * cx1_1 + k2_2 * cx2_1;
     const snm_v8 L0_8 = k2_0 * cx0_2 + k2_1 * cx1_2 + k2_2 * cx2_2;
+    const snm_v8 ix3 = 1.0 / dx3;
+    const snm_v8 iy3 = 1.0 / dy3;
+    const snm_v8 xi0_0 = cx0_0 * ix3;
+    const snm_v8 xi0_1 = cx0_1 * ix3;
+    const snm_v8 xi0_2 = cx0_2 * ix3;
+    const snm_v8 xi1_0 = cx1_0 * ix3;
+    const snm_v8 xi1_1 = cx1_1 * ix3;
+    const snm_v8 xi1_2 = cx1_2 * ix3;
+    const snm_v8 xi2_0 = cx2_0 * ix3;
+    const snm_v8 xi2_1 = cx2_1 * ix3;
+    const snm_v8 xi2_2 = cx2_2 * ix3;
+    const snm_v8 xc0 = dx0 * ix3;
+    const snm_v8 xc1 = -dx1 * ix3;
+    const snm_v8 xc2 = dx2 * ix3;
+    const snm_v8 yi0_0 = cy0_0 * iy3;
+    const snm_v8 yi0_1 = cy0_1 * iy3;
+    const snm_v8 yi0_2 = cy0_2 * iy3;
+    const snm_v8 yi1_0 = cy1_0 * iy3;
+    const snm_v8 yi1_1 = cy1_1 * iy3;
+    const snm_v8 yi1_2 = cy1_2 * iy3;
+    const snm_v8 yi2_0 = cy2_0 * iy3;
+    const snm_v8 yi2_1 = cy2_1 * iy3;
+    const snm_v8 yi2_2 = cy2_2 * iy3;
+    const snm_v8 yc0 = dy0 * iy3;
+    const snm_v8 yc1 = -dy1 * iy3;
+    const snm_v8 yc2 = dy2 * iy3;
+    const snm_v8 qcx0 = cx0_0 * cx0_0 + cx0_1 * cx0_1 + cx0_2 * cx0_2;
+    const snm_v8 qcx1 = cx1_0 * cx1_0 + cx1_1 * cx1_1 + cx1_2 * cx1_2;
+    const snm_v8 qcx2 = cx2_0 * cx2_0 + cx2_1 * cx2_1 + cx2_2 * cx2_2;
+    /* the condition estimate (codegen/condition.py): cond^2 = K1 + sum_k (kx_k + ky_k) |T_k|^2 / |L|^2 */
+    const snm_v8 Gx0_0 = xi0_0 * xi0_0 + xi0_1 * xi0_1 + xi0_2 * xi0_2;
+    const snm_v8 Gx0_1 = xi0_0 * xi1_0 + xi0_1 * xi1_1 + xi0_2 * xi1_2;
+    const snm_v8 Gx0_2 = xi0_0 * xi2_0 + xi0_1 * xi2_1 + xi0_2 * xi2_2;
+    const snm_v8 Gx1_1 = xi1_0 * xi1_0 + xi1_1 * xi1_1 + xi1_2 * xi1_2;
+    const snm_v8 Gx1_2 = xi1_0 * xi2_0 + xi1_1 * xi2_1 + xi1_2 * xi2_2;
+    const snm_v8 Gx2_2 = xi2_0 * xi2_0 + xi2_1 * xi2_1 + xi2_2 * xi2_2;
+    const snm_v8 Rx0 = Gx0_0;
+    const snm_v8 Rx1 = Gx1_1;
+    const snm_v8 Rx2 = Gx2_2;
+    const snm_v8 Gy0_0 = yi0_0 * yi0_0 + yi0_1 * yi0_1 + yi0_2 * yi0_2;
+    const snm_v8 Gy0_1 = yi0_0 * yi1_0 + yi0_1 * yi1_1 + yi0_2 * yi1_2;
+    const snm_v8 Gy0_2 = yi0_0 * yi2_0 + yi0_1 * yi2_1 + yi0_2 * yi2_2;
+    const snm_v8 Gy1_1 = yi1_0 * yi1_0 + yi1_1 * yi1_1 + yi1_2 * yi1_2;
+    const snm_v8 Gy1_2 = yi1_0 * yi2_0 + yi1_1 * yi2_1 + yi1_2 * yi2_2;
+    const snm_v8 Gy2_2 = yi2_0 * yi2_0 + yi2_1 * yi2_1 + yi2_2 * yi2_2;
+    const snm_v8 Ry0 = Gy0_0;
+    const snm_v8 Ry1 = Gy1_1;
+    const snm_v8 Ry2 = Gy2_2;
+    const snm_v8 K1x = Rx0 * na0 + Rx1 * na1 + Rx2 * na2;
+    const snm_v8 kx0_1 = xc1 / xc0;
+    const snm_v8 kx0_2 = xc2 / xc0;
+    const snm_v8 kx0 = na3 * Rx0 / (xc0 * xc0) + na1 * (Rx1 - 2.0 * kx0_1 * Gx0_1 + kx0_1 * kx0_1 * Rx0) + na2 * (Rx2 - 2.0 * kx0_2 * Gx0_2 + kx0_2 * kx0_2 * Rx0);
+    const snm_v8 kx1_0 = xc0 / xc1;
+    const snm_v8 kx1_2 = xc2 / xc1;
+    const snm_v8 kx1 = na3 * Rx1 / (xc1 * xc1) + na0 * (Rx0 - 2.0 * kx1_0 * Gx0_1 + kx1_0 * kx1_0 * Rx1) + na2 * (Rx2 - 2.0 * kx1_2 * Gx1_2 + kx1_2 * kx1_2 * Rx1);
+    const snm_v8 kx2_0 = xc0 / xc2;
+    const snm_v8 kx2_1 = xc1 / xc2;
+    const snm_v8 kx2 = na3 * Rx2 / (xc2 * xc2) + na0 * (Rx0 - 2.0 * kx2_0 * Gx0_2 + kx2_0 * kx2_0 * Rx2) + na1 * (Rx1 - 2.0 * kx2_1 * Gx1_2 + kx2_1 * kx2_1 * Rx2);
+    const snm_v8 ky0_1 = yc1 / yc0;
+    const snm_v8 ky0_2 = yc2 / yc0;
+    const snm_v8 ky0 = nb3 * Ry0 / (yc0 * yc0) + nb1 * (Ry1 - 2.0 * ky0_1 * Gy0_1 + ky0_1 * ky0_1 * Ry0) + nb2 * (Ry2 - 2.0 * ky0_2 * Gy0_2 + ky0_2 * ky0_2 * Ry0);
+    const snm_v8 ky1_0 = yc0 / yc1;
+    const snm_v8 ky1_2 = yc2 / yc1;
+    const snm_v8 ky1 = nb3 * Ry1 / (yc1 * yc1) + nb0 * (Ry0 - 2.0 * ky1_0 * Gy0_1 + ky1_0 * ky1_0 * Ry1) + nb2 * (Ry2 - 2.0 * ky1_2 * Gy1_2 + ky1_2 * ky1_2 * Ry1);
+    const snm_v8 ky2_0 = yc0 / yc2;
+    const snm_v8 ky2_1 = yc1 / yc2;
+    const snm_v8 ky2 = nb3 * Ry2 / (yc2 * yc2) + nb0 * (Ry0 - 2.0 * ky2_0 * Gy0_2 + ky2_0 * ky2_0 * Ry2) + nb1 * (Ry1 - 2.0 * ky2_1 * Gy1_2 + ky2_1 * ky2_1 * Ry2);
+    const snm_v8 tt0 = kk0 * kk0 * nb0 * qcx0;
+    const snm_v8 tt1 = kk1 * kk1 * nb1 * qcx1;
+    const snm_v8 tt2 = kk2 * kk2 * nb2 * qcx2;
+    const snm_v8 tsum = (kx0 + ky0) * tt0 + (kx1 + ky1) * tt1 + (kx2 + ky2) * tt2;
+    const snm_v8 lf = L0_0 * L0_0 + L0_1 * L0_1 + L0_2 * L0_2 + L0_3 * L0_3 + L0_4 * L0_4 + L0_5 * L0_5 + L0_6 * L0_6 + L0_7 * L0_7 + L0_8 * L0_8;
+    const snm_v8 cond = v8_sqrt(K1x + tsum / lf);
+    SNM_LEAVE(~(cond * DBL_EPSILON <= SNM_TOL_COND));
+    const snm_v8 te = 64.0 * DBL_EPSILON * cond;
+    const snm_v8 tol_eq = v8_sel(te > SNM_TOL_EQ, te, SNM_V8C(SNM_TOL_EQ));
+    const snm_v8 tol_kappa = SNM_TOL_KAPPA * DBL_EPSILON * cond;
+    SNM_LEAVE(~(allpos | allneg));
     const snm_v8 inb0 = 1.0 / nb0;
     const snm_v8 inb1 = 1.0 / nb1;
     const snm_v8 inb2 = 1.0 / nb2;
@@ -4134,9 +4505,10 @@ static int solve_lanes(const double *x, const double *y, snm_result_n3 *out, con
         snm_result_n3 *const o = out + slot[0];
         snm_solution_n3 *s = o->sol;
         o->status = o->kase = o->family = o->from_map = 0;
+        o->eps = (allpos[0] ? 1 : -1);
+        o->cond = cond[0];
         o->tol_eq = tol_eq[0];
         o->tol_kappa = tol_kappa[0];
-        o->eps = (allpos[0] ? 1 : -1);
         o->L[0] = L_0[0];
         o->L[1] = L_1[0];
         o->L[2] = L_2[0];
@@ -4156,6 +4528,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n3 *out, con
             s->alpha[0] = a0_0[0]; s->alpha[1] = a0_1[0]; s->alpha[2] = a0_2[0]; s->alpha[3] = a0_3[0];
             s->beta[0] = b0_0[0]; s->beta[1] = b0_1[0]; s->beta[2] = b0_2[0]; s->beta[3] = b0_3[0];
             s->residual = ww0[0];
+            s->error = solution_error(o, s->p, xl[0], M);
             ++s;
         }
         if (ok1[0]) {
@@ -4165,6 +4538,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n3 *out, con
             s->alpha[0] = a1_0[0]; s->alpha[1] = a1_1[0]; s->alpha[2] = a1_2[0]; s->alpha[3] = a1_3[0];
             s->beta[0] = b1_0[0]; s->beta[1] = b1_1[0]; s->beta[2] = b1_2[0]; s->beta[3] = b1_3[0];
             s->residual = ww1[0];
+            s->error = solution_error(o, s->p, xl[0], M);
             ++s;
         }
         nsol = (int)(s - o->sol);
@@ -4178,7 +4552,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n3 *out, con
             const double L0[N * N] = {L0_0[0], L0_1[0], L0_2[0], L0_3[0], L0_4[0], L0_5[0], L0_6[0], L0_7[0], L0_8[0]};
             const double pts[2 * M] = {na0[0], na1[0], na2[0], na3[0], inb0[0], inb1[0], inb2[0], inb3[0]};
             resume_lane(x + (size_t)slot[0] * N * M, y + (size_t)slot[0] * N * M, out + slot[0],
-                        L0, pts, scale[0], tol_eq[0], tol_kappa[0], allpos[0] ? 1 : -1);
+                        L0, pts, scale[0], tol_eq[0], tol_kappa[0], cond[0], allpos[0] ? 1 : -1);
         }
 
     }
@@ -4186,9 +4560,10 @@ static int solve_lanes(const double *x, const double *y, snm_result_n3 *out, con
         snm_result_n3 *const o = out + slot[1];
         snm_solution_n3 *s = o->sol;
         o->status = o->kase = o->family = o->from_map = 0;
+        o->eps = (allpos[1] ? 1 : -1);
+        o->cond = cond[1];
         o->tol_eq = tol_eq[1];
         o->tol_kappa = tol_kappa[1];
-        o->eps = (allpos[1] ? 1 : -1);
         o->L[0] = L_0[1];
         o->L[1] = L_1[1];
         o->L[2] = L_2[1];
@@ -4208,6 +4583,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n3 *out, con
             s->alpha[0] = a0_0[1]; s->alpha[1] = a0_1[1]; s->alpha[2] = a0_2[1]; s->alpha[3] = a0_3[1];
             s->beta[0] = b0_0[1]; s->beta[1] = b0_1[1]; s->beta[2] = b0_2[1]; s->beta[3] = b0_3[1];
             s->residual = ww0[1];
+            s->error = solution_error(o, s->p, xl[1], M);
             ++s;
         }
         if (ok1[1]) {
@@ -4217,6 +4593,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n3 *out, con
             s->alpha[0] = a1_0[1]; s->alpha[1] = a1_1[1]; s->alpha[2] = a1_2[1]; s->alpha[3] = a1_3[1];
             s->beta[0] = b1_0[1]; s->beta[1] = b1_1[1]; s->beta[2] = b1_2[1]; s->beta[3] = b1_3[1];
             s->residual = ww1[1];
+            s->error = solution_error(o, s->p, xl[1], M);
             ++s;
         }
         nsol = (int)(s - o->sol);
@@ -4230,7 +4607,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n3 *out, con
             const double L0[N * N] = {L0_0[1], L0_1[1], L0_2[1], L0_3[1], L0_4[1], L0_5[1], L0_6[1], L0_7[1], L0_8[1]};
             const double pts[2 * M] = {na0[1], na1[1], na2[1], na3[1], inb0[1], inb1[1], inb2[1], inb3[1]};
             resume_lane(x + (size_t)slot[1] * N * M, y + (size_t)slot[1] * N * M, out + slot[1],
-                        L0, pts, scale[1], tol_eq[1], tol_kappa[1], allpos[1] ? 1 : -1);
+                        L0, pts, scale[1], tol_eq[1], tol_kappa[1], cond[1], allpos[1] ? 1 : -1);
         }
 
     }
@@ -4238,9 +4615,10 @@ static int solve_lanes(const double *x, const double *y, snm_result_n3 *out, con
         snm_result_n3 *const o = out + slot[2];
         snm_solution_n3 *s = o->sol;
         o->status = o->kase = o->family = o->from_map = 0;
+        o->eps = (allpos[2] ? 1 : -1);
+        o->cond = cond[2];
         o->tol_eq = tol_eq[2];
         o->tol_kappa = tol_kappa[2];
-        o->eps = (allpos[2] ? 1 : -1);
         o->L[0] = L_0[2];
         o->L[1] = L_1[2];
         o->L[2] = L_2[2];
@@ -4260,6 +4638,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n3 *out, con
             s->alpha[0] = a0_0[2]; s->alpha[1] = a0_1[2]; s->alpha[2] = a0_2[2]; s->alpha[3] = a0_3[2];
             s->beta[0] = b0_0[2]; s->beta[1] = b0_1[2]; s->beta[2] = b0_2[2]; s->beta[3] = b0_3[2];
             s->residual = ww0[2];
+            s->error = solution_error(o, s->p, xl[2], M);
             ++s;
         }
         if (ok1[2]) {
@@ -4269,6 +4648,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n3 *out, con
             s->alpha[0] = a1_0[2]; s->alpha[1] = a1_1[2]; s->alpha[2] = a1_2[2]; s->alpha[3] = a1_3[2];
             s->beta[0] = b1_0[2]; s->beta[1] = b1_1[2]; s->beta[2] = b1_2[2]; s->beta[3] = b1_3[2];
             s->residual = ww1[2];
+            s->error = solution_error(o, s->p, xl[2], M);
             ++s;
         }
         nsol = (int)(s - o->sol);
@@ -4282,7 +4662,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n3 *out, con
             const double L0[N * N] = {L0_0[2], L0_1[2], L0_2[2], L0_3[2], L0_4[2], L0_5[2], L0_6[2], L0_7[2], L0_8[2]};
             const double pts[2 * M] = {na0[2], na1[2], na2[2], na3[2], inb0[2], inb1[2], inb2[2], inb3[2]};
             resume_lane(x + (size_t)slot[2] * N * M, y + (size_t)slot[2] * N * M, out + slot[2],
-                        L0, pts, scale[2], tol_eq[2], tol_kappa[2], allpos[2] ? 1 : -1);
+                        L0, pts, scale[2], tol_eq[2], tol_kappa[2], cond[2], allpos[2] ? 1 : -1);
         }
 
     }
@@ -4290,9 +4670,10 @@ static int solve_lanes(const double *x, const double *y, snm_result_n3 *out, con
         snm_result_n3 *const o = out + slot[3];
         snm_solution_n3 *s = o->sol;
         o->status = o->kase = o->family = o->from_map = 0;
+        o->eps = (allpos[3] ? 1 : -1);
+        o->cond = cond[3];
         o->tol_eq = tol_eq[3];
         o->tol_kappa = tol_kappa[3];
-        o->eps = (allpos[3] ? 1 : -1);
         o->L[0] = L_0[3];
         o->L[1] = L_1[3];
         o->L[2] = L_2[3];
@@ -4312,6 +4693,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n3 *out, con
             s->alpha[0] = a0_0[3]; s->alpha[1] = a0_1[3]; s->alpha[2] = a0_2[3]; s->alpha[3] = a0_3[3];
             s->beta[0] = b0_0[3]; s->beta[1] = b0_1[3]; s->beta[2] = b0_2[3]; s->beta[3] = b0_3[3];
             s->residual = ww0[3];
+            s->error = solution_error(o, s->p, xl[3], M);
             ++s;
         }
         if (ok1[3]) {
@@ -4321,6 +4703,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n3 *out, con
             s->alpha[0] = a1_0[3]; s->alpha[1] = a1_1[3]; s->alpha[2] = a1_2[3]; s->alpha[3] = a1_3[3];
             s->beta[0] = b1_0[3]; s->beta[1] = b1_1[3]; s->beta[2] = b1_2[3]; s->beta[3] = b1_3[3];
             s->residual = ww1[3];
+            s->error = solution_error(o, s->p, xl[3], M);
             ++s;
         }
         nsol = (int)(s - o->sol);
@@ -4334,7 +4717,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n3 *out, con
             const double L0[N * N] = {L0_0[3], L0_1[3], L0_2[3], L0_3[3], L0_4[3], L0_5[3], L0_6[3], L0_7[3], L0_8[3]};
             const double pts[2 * M] = {na0[3], na1[3], na2[3], na3[3], inb0[3], inb1[3], inb2[3], inb3[3]};
             resume_lane(x + (size_t)slot[3] * N * M, y + (size_t)slot[3] * N * M, out + slot[3],
-                        L0, pts, scale[3], tol_eq[3], tol_kappa[3], allpos[3] ? 1 : -1);
+                        L0, pts, scale[3], tol_eq[3], tol_kappa[3], cond[3], allpos[3] ? 1 : -1);
         }
 
     }
@@ -4342,9 +4725,10 @@ static int solve_lanes(const double *x, const double *y, snm_result_n3 *out, con
         snm_result_n3 *const o = out + slot[4];
         snm_solution_n3 *s = o->sol;
         o->status = o->kase = o->family = o->from_map = 0;
+        o->eps = (allpos[4] ? 1 : -1);
+        o->cond = cond[4];
         o->tol_eq = tol_eq[4];
         o->tol_kappa = tol_kappa[4];
-        o->eps = (allpos[4] ? 1 : -1);
         o->L[0] = L_0[4];
         o->L[1] = L_1[4];
         o->L[2] = L_2[4];
@@ -4364,6 +4748,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n3 *out, con
             s->alpha[0] = a0_0[4]; s->alpha[1] = a0_1[4]; s->alpha[2] = a0_2[4]; s->alpha[3] = a0_3[4];
             s->beta[0] = b0_0[4]; s->beta[1] = b0_1[4]; s->beta[2] = b0_2[4]; s->beta[3] = b0_3[4];
             s->residual = ww0[4];
+            s->error = solution_error(o, s->p, xl[4], M);
             ++s;
         }
         if (ok1[4]) {
@@ -4373,6 +4758,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n3 *out, con
             s->alpha[0] = a1_0[4]; s->alpha[1] = a1_1[4]; s->alpha[2] = a1_2[4]; s->alpha[3] = a1_3[4];
             s->beta[0] = b1_0[4]; s->beta[1] = b1_1[4]; s->beta[2] = b1_2[4]; s->beta[3] = b1_3[4];
             s->residual = ww1[4];
+            s->error = solution_error(o, s->p, xl[4], M);
             ++s;
         }
         nsol = (int)(s - o->sol);
@@ -4386,7 +4772,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n3 *out, con
             const double L0[N * N] = {L0_0[4], L0_1[4], L0_2[4], L0_3[4], L0_4[4], L0_5[4], L0_6[4], L0_7[4], L0_8[4]};
             const double pts[2 * M] = {na0[4], na1[4], na2[4], na3[4], inb0[4], inb1[4], inb2[4], inb3[4]};
             resume_lane(x + (size_t)slot[4] * N * M, y + (size_t)slot[4] * N * M, out + slot[4],
-                        L0, pts, scale[4], tol_eq[4], tol_kappa[4], allpos[4] ? 1 : -1);
+                        L0, pts, scale[4], tol_eq[4], tol_kappa[4], cond[4], allpos[4] ? 1 : -1);
         }
 
     }
@@ -4394,9 +4780,10 @@ static int solve_lanes(const double *x, const double *y, snm_result_n3 *out, con
         snm_result_n3 *const o = out + slot[5];
         snm_solution_n3 *s = o->sol;
         o->status = o->kase = o->family = o->from_map = 0;
+        o->eps = (allpos[5] ? 1 : -1);
+        o->cond = cond[5];
         o->tol_eq = tol_eq[5];
         o->tol_kappa = tol_kappa[5];
-        o->eps = (allpos[5] ? 1 : -1);
         o->L[0] = L_0[5];
         o->L[1] = L_1[5];
         o->L[2] = L_2[5];
@@ -4416,6 +4803,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n3 *out, con
             s->alpha[0] = a0_0[5]; s->alpha[1] = a0_1[5]; s->alpha[2] = a0_2[5]; s->alpha[3] = a0_3[5];
             s->beta[0] = b0_0[5]; s->beta[1] = b0_1[5]; s->beta[2] = b0_2[5]; s->beta[3] = b0_3[5];
             s->residual = ww0[5];
+            s->error = solution_error(o, s->p, xl[5], M);
             ++s;
         }
         if (ok1[5]) {
@@ -4425,6 +4813,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n3 *out, con
             s->alpha[0] = a1_0[5]; s->alpha[1] = a1_1[5]; s->alpha[2] = a1_2[5]; s->alpha[3] = a1_3[5];
             s->beta[0] = b1_0[5]; s->beta[1] = b1_1[5]; s->beta[2] = b1_2[5]; s->beta[3] = b1_3[5];
             s->residual = ww1[5];
+            s->error = solution_error(o, s->p, xl[5], M);
             ++s;
         }
         nsol = (int)(s - o->sol);
@@ -4438,7 +4827,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n3 *out, con
             const double L0[N * N] = {L0_0[5], L0_1[5], L0_2[5], L0_3[5], L0_4[5], L0_5[5], L0_6[5], L0_7[5], L0_8[5]};
             const double pts[2 * M] = {na0[5], na1[5], na2[5], na3[5], inb0[5], inb1[5], inb2[5], inb3[5]};
             resume_lane(x + (size_t)slot[5] * N * M, y + (size_t)slot[5] * N * M, out + slot[5],
-                        L0, pts, scale[5], tol_eq[5], tol_kappa[5], allpos[5] ? 1 : -1);
+                        L0, pts, scale[5], tol_eq[5], tol_kappa[5], cond[5], allpos[5] ? 1 : -1);
         }
 
     }
@@ -4446,9 +4835,10 @@ static int solve_lanes(const double *x, const double *y, snm_result_n3 *out, con
         snm_result_n3 *const o = out + slot[6];
         snm_solution_n3 *s = o->sol;
         o->status = o->kase = o->family = o->from_map = 0;
+        o->eps = (allpos[6] ? 1 : -1);
+        o->cond = cond[6];
         o->tol_eq = tol_eq[6];
         o->tol_kappa = tol_kappa[6];
-        o->eps = (allpos[6] ? 1 : -1);
         o->L[0] = L_0[6];
         o->L[1] = L_1[6];
         o->L[2] = L_2[6];
@@ -4468,6 +4858,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n3 *out, con
             s->alpha[0] = a0_0[6]; s->alpha[1] = a0_1[6]; s->alpha[2] = a0_2[6]; s->alpha[3] = a0_3[6];
             s->beta[0] = b0_0[6]; s->beta[1] = b0_1[6]; s->beta[2] = b0_2[6]; s->beta[3] = b0_3[6];
             s->residual = ww0[6];
+            s->error = solution_error(o, s->p, xl[6], M);
             ++s;
         }
         if (ok1[6]) {
@@ -4477,6 +4868,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n3 *out, con
             s->alpha[0] = a1_0[6]; s->alpha[1] = a1_1[6]; s->alpha[2] = a1_2[6]; s->alpha[3] = a1_3[6];
             s->beta[0] = b1_0[6]; s->beta[1] = b1_1[6]; s->beta[2] = b1_2[6]; s->beta[3] = b1_3[6];
             s->residual = ww1[6];
+            s->error = solution_error(o, s->p, xl[6], M);
             ++s;
         }
         nsol = (int)(s - o->sol);
@@ -4490,7 +4882,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n3 *out, con
             const double L0[N * N] = {L0_0[6], L0_1[6], L0_2[6], L0_3[6], L0_4[6], L0_5[6], L0_6[6], L0_7[6], L0_8[6]};
             const double pts[2 * M] = {na0[6], na1[6], na2[6], na3[6], inb0[6], inb1[6], inb2[6], inb3[6]};
             resume_lane(x + (size_t)slot[6] * N * M, y + (size_t)slot[6] * N * M, out + slot[6],
-                        L0, pts, scale[6], tol_eq[6], tol_kappa[6], allpos[6] ? 1 : -1);
+                        L0, pts, scale[6], tol_eq[6], tol_kappa[6], cond[6], allpos[6] ? 1 : -1);
         }
 
     }
@@ -4498,9 +4890,10 @@ static int solve_lanes(const double *x, const double *y, snm_result_n3 *out, con
         snm_result_n3 *const o = out + slot[7];
         snm_solution_n3 *s = o->sol;
         o->status = o->kase = o->family = o->from_map = 0;
+        o->eps = (allpos[7] ? 1 : -1);
+        o->cond = cond[7];
         o->tol_eq = tol_eq[7];
         o->tol_kappa = tol_kappa[7];
-        o->eps = (allpos[7] ? 1 : -1);
         o->L[0] = L_0[7];
         o->L[1] = L_1[7];
         o->L[2] = L_2[7];
@@ -4520,6 +4913,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n3 *out, con
             s->alpha[0] = a0_0[7]; s->alpha[1] = a0_1[7]; s->alpha[2] = a0_2[7]; s->alpha[3] = a0_3[7];
             s->beta[0] = b0_0[7]; s->beta[1] = b0_1[7]; s->beta[2] = b0_2[7]; s->beta[3] = b0_3[7];
             s->residual = ww0[7];
+            s->error = solution_error(o, s->p, xl[7], M);
             ++s;
         }
         if (ok1[7]) {
@@ -4529,6 +4923,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n3 *out, con
             s->alpha[0] = a1_0[7]; s->alpha[1] = a1_1[7]; s->alpha[2] = a1_2[7]; s->alpha[3] = a1_3[7];
             s->beta[0] = b1_0[7]; s->beta[1] = b1_1[7]; s->beta[2] = b1_2[7]; s->beta[3] = b1_3[7];
             s->residual = ww1[7];
+            s->error = solution_error(o, s->p, xl[7], M);
             ++s;
         }
         nsol = (int)(s - o->sol);
@@ -4542,7 +4937,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n3 *out, con
             const double L0[N * N] = {L0_0[7], L0_1[7], L0_2[7], L0_3[7], L0_4[7], L0_5[7], L0_6[7], L0_7[7], L0_8[7]};
             const double pts[2 * M] = {na0[7], na1[7], na2[7], na3[7], inb0[7], inb1[7], inb2[7], inb3[7]};
             resume_lane(x + (size_t)slot[7] * N * M, y + (size_t)slot[7] * N * M, out + slot[7],
-                        L0, pts, scale[7], tol_eq[7], tol_kappa[7], allpos[7] ? 1 : -1);
+                        L0, pts, scale[7], tol_eq[7], tol_kappa[7], cond[7], allpos[7] ? 1 : -1);
         }
 
     }
@@ -4553,56 +4948,56 @@ alone:   /* every lane dropped */
             const double L0[N * N] = {L0_0[0], L0_1[0], L0_2[0], L0_3[0], L0_4[0], L0_5[0], L0_6[0], L0_7[0], L0_8[0]};
             const double pts[2 * M] = {na0[0], na1[0], na2[0], na3[0], inb0[0], inb1[0], inb2[0], inb3[0]};
             resume_lane(x + (size_t)slot[0] * N * M, y + (size_t)slot[0] * N * M, out + slot[0],
-                        L0, pts, scale[0], tol_eq[0], tol_kappa[0], allpos[0] ? 1 : -1);
+                        L0, pts, scale[0], tol_eq[0], tol_kappa[0], cond[0], allpos[0] ? 1 : -1);
         }
 
         {
             const double L0[N * N] = {L0_0[1], L0_1[1], L0_2[1], L0_3[1], L0_4[1], L0_5[1], L0_6[1], L0_7[1], L0_8[1]};
             const double pts[2 * M] = {na0[1], na1[1], na2[1], na3[1], inb0[1], inb1[1], inb2[1], inb3[1]};
             resume_lane(x + (size_t)slot[1] * N * M, y + (size_t)slot[1] * N * M, out + slot[1],
-                        L0, pts, scale[1], tol_eq[1], tol_kappa[1], allpos[1] ? 1 : -1);
+                        L0, pts, scale[1], tol_eq[1], tol_kappa[1], cond[1], allpos[1] ? 1 : -1);
         }
 
         {
             const double L0[N * N] = {L0_0[2], L0_1[2], L0_2[2], L0_3[2], L0_4[2], L0_5[2], L0_6[2], L0_7[2], L0_8[2]};
             const double pts[2 * M] = {na0[2], na1[2], na2[2], na3[2], inb0[2], inb1[2], inb2[2], inb3[2]};
             resume_lane(x + (size_t)slot[2] * N * M, y + (size_t)slot[2] * N * M, out + slot[2],
-                        L0, pts, scale[2], tol_eq[2], tol_kappa[2], allpos[2] ? 1 : -1);
+                        L0, pts, scale[2], tol_eq[2], tol_kappa[2], cond[2], allpos[2] ? 1 : -1);
         }
 
         {
             const double L0[N * N] = {L0_0[3], L0_1[3], L0_2[3], L0_3[3], L0_4[3], L0_5[3], L0_6[3], L0_7[3], L0_8[3]};
             const double pts[2 * M] = {na0[3], na1[3], na2[3], na3[3], inb0[3], inb1[3], inb2[3], inb3[3]};
             resume_lane(x + (size_t)slot[3] * N * M, y + (size_t)slot[3] * N * M, out + slot[3],
-                        L0, pts, scale[3], tol_eq[3], tol_kappa[3], allpos[3] ? 1 : -1);
+                        L0, pts, scale[3], tol_eq[3], tol_kappa[3], cond[3], allpos[3] ? 1 : -1);
         }
 
         {
             const double L0[N * N] = {L0_0[4], L0_1[4], L0_2[4], L0_3[4], L0_4[4], L0_5[4], L0_6[4], L0_7[4], L0_8[4]};
             const double pts[2 * M] = {na0[4], na1[4], na2[4], na3[4], inb0[4], inb1[4], inb2[4], inb3[4]};
             resume_lane(x + (size_t)slot[4] * N * M, y + (size_t)slot[4] * N * M, out + slot[4],
-                        L0, pts, scale[4], tol_eq[4], tol_kappa[4], allpos[4] ? 1 : -1);
+                        L0, pts, scale[4], tol_eq[4], tol_kappa[4], cond[4], allpos[4] ? 1 : -1);
         }
 
         {
             const double L0[N * N] = {L0_0[5], L0_1[5], L0_2[5], L0_3[5], L0_4[5], L0_5[5], L0_6[5], L0_7[5], L0_8[5]};
             const double pts[2 * M] = {na0[5], na1[5], na2[5], na3[5], inb0[5], inb1[5], inb2[5], inb3[5]};
             resume_lane(x + (size_t)slot[5] * N * M, y + (size_t)slot[5] * N * M, out + slot[5],
-                        L0, pts, scale[5], tol_eq[5], tol_kappa[5], allpos[5] ? 1 : -1);
+                        L0, pts, scale[5], tol_eq[5], tol_kappa[5], cond[5], allpos[5] ? 1 : -1);
         }
 
         {
             const double L0[N * N] = {L0_0[6], L0_1[6], L0_2[6], L0_3[6], L0_4[6], L0_5[6], L0_6[6], L0_7[6], L0_8[6]};
             const double pts[2 * M] = {na0[6], na1[6], na2[6], na3[6], inb0[6], inb1[6], inb2[6], inb3[6]};
             resume_lane(x + (size_t)slot[6] * N * M, y + (size_t)slot[6] * N * M, out + slot[6],
-                        L0, pts, scale[6], tol_eq[6], tol_kappa[6], allpos[6] ? 1 : -1);
+                        L0, pts, scale[6], tol_eq[6], tol_kappa[6], cond[6], allpos[6] ? 1 : -1);
         }
 
         {
             const double L0[N * N] = {L0_0[7], L0_1[7], L0_2[7], L0_3[7], L0_4[7], L0_5[7], L0_6[7], L0_7[7], L0_8[7]};
             const double pts[2 * M] = {na0[7], na1[7], na2[7], na3[7], inb0[7], inb1[7], inb2[7], inb3[7]};
             resume_lane(x + (size_t)slot[7] * N * M, y + (size_t)slot[7] * N * M, out + slot[7],
-                        L0, pts, scale[7], tol_eq[7], tol_kappa[7], allpos[7] ? 1 : -1);
+                        L0, pts, scale[7], tol_eq[7], tol_kappa[7], cond[7], allpos[7] ? 1 : -1);
         }
 
     return 0;
@@ -4716,7 +5111,8 @@ int snm_decompose_n3(const double Lin[N * N], const double *x, const double *y, 
     scale = pow(fabs(det), -1.0 / N);
     /* det(s L / |det L|^(1/n)) = s^n sgn det L */
     out->eps = ((N % 2 == 1 && s < 0) != (det < 0)) ? -1 : 1;
-    out->tol_eq = fmax(SNM_TOL_EQ, 64.0 * DBL_EPSILON / h);
-    out->tol_kappa = SNM_TOL_KAPPA * DBL_EPSILON / h;
+    out->cond = 1.0 / h;   /* L as given: its rounding, amplified at most 1 / h by the columns' angles */
+    out->tol_eq = fmax(SNM_TOL_EQ, 64.0 * DBL_EPSILON * out->cond);
+    out->tol_kappa = SNM_TOL_KAPPA * DBL_EPSILON * out->cond;
     return from_L(x, y, m, out, A, scale, careful, NULL);
 }

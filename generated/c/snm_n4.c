@@ -4,9 +4,10 @@
  * (Svensson & Naeve 1987, equations cited below) with
  * SymPy 1.14.0.  Operation counts (SymPy count_ops after CSE): block (21)(31)(33)(49) 23, block (37) 113.
  * Tolerances (scale-free):
- *   SNM_TOL_GP = 1e-8: general position: every n x n minor of x and of y must have |det| / prod |columns| (Hadamard ratio h, scale-free) above this; closer to degenerate, float64 leaves fewer than about 7 digits
- *   SNM_TOL_EQ = 1e-10: equal singular values (cases III, pure rotation, the multiplicity (19)): relative difference at most tol_eq = max(SNM_TOL_EQ, 64 DBL_EPSILON / h_min), widened by the smallest Hadamard ratio h_min because L inherits the data's conditioning
- *   SNM_TOL_KAPPA = 64: kappa = 1 (cases I, II): |kappa - 1| <= tol_kappa = SNM_TOL_KAPPA DBL_EPSILON / h_min, with no floor: inside it the two case VI solutions lie about sqrt(|kappa - 1|) apart and the one reported is that far from each, so the band is kept at kappa's rounding level (case I/II data rounded to float64 showed at most 9.3 DBL_EPSILON / h_min)
+ *   SNM_TOL_GP = 1e-8: n = 3 and the map entry: every 3 x 3 minor of x and of y (for the map entry, L) must have |det| / prod |columns| (Hadamard ratio h, scale-free) above this (the n = 3 solve's range analysis rests on it)
+ *   SNM_TOL_COND = 1e-6: the data determine the map L to about cond DBL_EPSILON (cond: the result's condition estimate); above this the answer has fewer than about 6 digits and the data are refused as not in general position
+ *   SNM_TOL_EQ = 1e-10: equal singular values (cases III, pure rotation, the multiplicity (19)): relative difference at most tol_eq = max(SNM_TOL_EQ, 64 DBL_EPSILON cond), widened by the condition estimate because L inherits the data's conditioning
+ *   SNM_TOL_KAPPA = 8: kappa = 1 (cases I, II): |kappa - 1| <= tol_kappa = SNM_TOL_KAPPA DBL_EPSILON cond, with no floor: inside it the two case VI solutions lie closer than their rounding error and one is reported; outside, both (kappa's own rounding error is about 2 to 4 DBL_EPSILON cond)
  *   SNM_TOL_DEPTH = 1e-12: a depth counts as positive when p^T x_i > tol |p| |x_i|
  *   SNM_TOL_RES = 1e-8: a candidate is rejected when a residual of (1) exceeds max(SNM_TOL_RES, 100 tol_eq) (relative); it only guards against non-solutions, the accuracy is measured by snmotion check
  */
@@ -29,8 +30,9 @@
 #define N 4
 #define M 5
 #define SNM_TOL_GP 1e-8
+#define SNM_TOL_COND 1e-6
 #define SNM_TOL_EQ 1e-10
-#define SNM_TOL_KAPPA 64
+#define SNM_TOL_KAPPA 8
 #define SNM_TOL_DEPTH 1e-12
 #define SNM_TOL_RES 1e-8
 #define SNM_RESCALE (-100)   /* internal: solve_core asks snm_solve_n4 to rescale */
@@ -605,6 +607,60 @@ static int solve_candidate(const double x[N * M], const double y[N * M], const d
     snm_cstate cs;
     return cand_depths(x, nx, L, lam, lamn_eps, u, p, &cs) && cand_check(x, y, iyy, p, tol, &cs, s);
 }
+/* The error estimate of one solution (the result's field sol[].error; the
+ * formula is stated in codegen/candidates.py, cond_doc): rho = cond DBL_EPSILON,
+ * the relative error of L, carried to first order through the singular values
+ * and vectors of (15), the w of (49) (near kappa = 1 the rounding of kappa
+ * moves w by about sqrt), p of (51) and the depths 1 / p^T x_i; the
+ * independent terms are added in quadrature. */
+static double solution_error(const snm_result_n4 *out, const double p[N], const double *x, int m)
+{
+    const double rho = out->cond * DBL_EPSILON, *sg = out->sigma;
+    const double pn2 = p[0] * p[0] + p[1] * p[1] + p[2] * p[2] + p[3] * p[3];
+    double E, df = 1.0;
+    int i, r;
+    if (out->family) E = rho;
+    else {
+        const double s1 = sg[0], s2 = sg[N - 1];
+        double d, k1, k2, dk1, dk2, D, w1, w2, dw1, dw2, v1, vn, g1, g2, Eu, Ep;
+        double lg = 0.0;
+        for (i = 1; i < N - 1; ++i) lg += log(sg[i]);
+        d = exp(lg / (N - 2));
+        k1 = d * d / (s2 * s2);      /* kappa_1 <= 1 <= kappa_2 (33) */
+        k2 = d * d / (s1 * s1);
+        dk1 = 2.0 * rho * k1 * hypot(s2 / d, 1.0);   /* each sigma moves by about rho sigma_n */
+        dk2 = 2.0 * rho * k2 * hypot(s2 / s1, s2 / d);
+        D = hypot(dk1 * (k2 - 1.0), dk2 * (1.0 - k1)) / ((k2 - k1) * (k2 - k1));   /* of w_1^2 and w_2^2 */
+        if (out->kase == SNM_CASE_I) { w1 = 1.0; w2 = 0.0; }
+        else if (out->kase == SNM_CASE_II) { w1 = 0.0; w2 = 1.0; }
+        else {
+            const double a = (k2 - 1.0) / (k2 - k1), b = (1.0 - k1) / (k2 - k1);
+            w1 = sqrt(a > 0.0 ? a : 0.0);
+            w2 = sqrt(b > 0.0 ? b : 0.0);
+        }
+        dw1 = D / (w1 + sqrt(w1 * w1 + D));   /* D / (2 w) away from w = 0, sqrt(D) at it */
+        dw2 = D / (w2 + sqrt(w2 * w2 + D));
+        v1 = w1 > 0.0 ? rho * s2 * w1 / (d - s1) : 0.0;   /* v_1, v_n move by rho sigma_n / gap */
+        vn = w2 > 0.0 ? rho * s2 * w2 / (s2 - d) : 0.0;
+        g1 = out->eps * pow(d, N - 2) * s1 * s1 - 1.0;   /* (31) */
+        g2 = out->eps * pow(d, N - 2) * s2 * s2 - 1.0;
+        Eu = sqrt(rho * rho + dw1 * dw1 + dw2 * dw2 + v1 * v1 + vn * vn);
+        Ep = sqrt(rho * rho + (g1 * g1 * (dw1 * dw1 + v1 * v1) + g2 * g2 * (dw2 * dw2 + vn * vn)) /
+                              (g1 * g1 * w1 * w1 + g2 * g2 * w2 * w2));
+        E = Eu > Ep ? Eu : Ep;
+    }
+    /* the depths: 1 / p^T x_i moves by |dp| |x_i| / p^T x_i */
+    for (i = 0; i < m; ++i) {
+        double xi[N], px = 0.0, nx = 0.0, f;
+        (void)load_point(x, m, i, xi);
+        for (r = 0; r < N; ++r) { px += p[r] * xi[r]; nx += xi[r] * xi[r]; }
+        f = pn2 * nx / (px * px);
+        if (f > df) df = f;
+    }
+    E *= sqrt(df);
+    return E < HUGE_VAL ? E : HUGE_VAL;
+}
+
 
 /* zero the solution slots k.. (the result never holds stale or partial solutions) */
 static void clear_from(snm_result_n4 *out, int k)
@@ -717,8 +773,10 @@ static int member(const snm_result_n4 *res, const double *x, const double *y, in
             p[r] = -2.0 * u[r];
         }
     }
-    return depths_ok_careful(x, m, p) && accept_careful(x, y, m, res->L, res->from_map, U, t, p, res->tol_eq, sol)
-           ? 1 : SNM_NO_POSITIVE_DEPTHS;
+    if (!(depths_ok_careful(x, m, p) && accept_careful(x, y, m, res->L, res->from_map, U, t, p, res->tol_eq, sol)))
+        return SNM_NO_POSITIVE_DEPTHS;
+    sol->error = solution_error(res, p, x, m);
+    return 1;
 }
 
 int snm_family_member_n4(const snm_result_n4 *res, const double x[20], const double y[20],
@@ -860,6 +918,7 @@ static int finish(const double *x, const double *y, int m, snm_result_n4 *out, i
                 out->nsol++;
         }
     if (out->nsol == 0) return fail(out, SNM_NO_POSITIVE_DEPTHS);
+    for (j = 0; j < out->nsol; ++j) out->sol[j].error = solution_error(out, out->sol[j].p, x, m);
     out->status = out->nsol;
     clear_from(out, out->nsol);
     return out->nsol;
@@ -907,55 +966,79 @@ static double det_scale(double det)
     return pow(times_pow2(fabs(det), -N * det_k(det)), -1.0 / N);
 }
 
+/* The condition estimate cond of the map L = Y diag(d/c) X^-1 (codegen/condition.py):
+ * from X^-1 and Y^-1 (columns 1..N of bx, by; column 0 c and d), the squared
+ * column lengths and Z = L^T, unscaled, in the order of the operations of
+ * codegen/condition.py's statements (the lanes print those). */
+static double cond_estimate(const double bx[N * (N + 1)], const double by[N * (N + 1)], const double na[M],
+                            const double nb[M], const double Z[N * N])
+{
+    double G[2][N][N], kap[2][N], K1x = 0.0, tsum = 0.0, lf = 0.0;
+    int k, j, r, v;
+    for (v = 0; v < 2; ++v)
+        for (j = 0; j < N; ++j)
+            for (k = j; k < N; ++k) {
+                const double *b = v ? by : bx;
+                double s = 0.0;
+                for (r = 0; r < N; ++r) s += b[j * (N + 1) + 1 + r] * b[k * (N + 1) + 1 + r];
+                G[v][j][k] = G[v][k][j] = s;
+            }
+    for (k = 0; k < N; ++k) K1x += G[0][k][k] * na[k];
+    for (v = 0; v < 2; ++v) {
+        const double *b = v ? by : bx, *nn = v ? nb : na;
+        for (k = 0; k < N; ++k) {
+            const double ck = b[k * (N + 1)];
+            double s = nn[N] * G[v][k][k] / (ck * ck);
+            for (j = 0; j < N; ++j) {
+                double f;
+                if (j == k) continue;
+                f = b[j * (N + 1)] / ck;
+                s += nn[j] * (G[v][j][j] - 2.0 * f * G[v][j][k] + f * f * G[v][k][k]);
+            }
+            kap[v][k] = s;
+        }
+    }
+    for (k = 0; k < N; ++k) {
+        const double D = by[k * (N + 1)] / bx[k * (N + 1)];
+        tsum += (kap[0][k] + kap[1][k]) * (D * D * nb[k] * G[0][k][k]);
+    }
+    for (r = 0; r < N; ++r) for (k = 0; k < N; ++k) lf += Z[k * N + r] * Z[k * N + r];
+    return sqrt(K1x + tsum / lf);
+}
+
 static int solve_core(const double x[20], const double y[20], snm_result_n4 *out)
 {
-    double mnr[N * N], dx[M], dy[M], nx[M], ny[M], L[N * N], pts[2 * M];
-    double c[N], d[N], Z[N * N], det, detx, dety, scale, tol_eq;
-    int i, r, k, eps = 0;
+    double mnr[N * N], dx[M], dy[M], na[M], nb[M], L[N * N], pts[2 * M];
+    double bx[N * (N + 1)], by[N * (N + 1)], c[N], d[N], Z[N * N], det, detx, dety, scale, cond, te;
+    int i, r, k, j, eps = 0;
     memset(out, 0, sizeof *out);
     for (i = 0; i < N * M; ++i)
         if (!isfinite(x[i]) || !isfinite(y[i])) return fail(out, SNM_NONFINITE_INPUT);
     /* (1), (4): all 2(n+1) minors from the two LU solves x_{n+1} = X c, y_{n+1} = Y d
      * (Cramer: det X_j^ = (-1)^(n-1-j) c_j det X for j < n, and det X_(n+1)^ = det X;
-     * derive eq_4), tested by the scale-free Hadamard ratio |det| / prod |columns| */
+     * derive eq_4), with X^-1 and Y^-1 (the right-hand sides (x_{n+1} | I)) for the
+     * condition estimate */
     for (i = 0; i < M; ++i) {
         const double sx = col_norm2(x, i), sy = col_norm2(y, i);
         /* also a zero column: the rescaling finds it */
         if (!SNM_MODERATE(sx) || !SNM_MODERATE(sy)) return SNM_RESCALE;
-        nx[i] = sqrt(sx);
-        ny[i] = sqrt(sy);
+        na[i] = sx;
+        nb[i] = sy;
         pts[i] = sx;             /* for solve_candidate */
         pts[M + i] = 1.0 / sy;
     }
     for (r = 0; r < N; ++r) for (k = 0; k < N; ++k) mnr[r * N + k] = x[r * M + k];
-    for (r = 0; r < N; ++r) c[r] = x[r * M + N];
-    if (!lu_solve(mnr, c, 1, &detx)) return fail(out, SNM_NOT_GENERAL_POSITION);
+    for (r = 0; r < N; ++r) for (j = 0; j <= N; ++j) bx[r * (N + 1) + j] = j == 0 ? x[r * M + N] : (j - 1 == r);
+    if (!lu_solve(mnr, bx, N + 1, &detx)) return fail(out, SNM_NOT_GENERAL_POSITION);
     for (r = 0; r < N; ++r) for (k = 0; k < N; ++k) mnr[r * N + k] = y[r * M + k];
-    for (r = 0; r < N; ++r) d[r] = y[r * M + N];
-    if (!lu_solve(mnr, d, 1, &dety)) return fail(out, SNM_NOT_GENERAL_POSITION);
-    {
-        double px = 1.0, py = 1.0, hmin = 1.0;
-        for (i = 0; i < M; ++i) { px *= nx[i]; py *= ny[i]; }
-        for (i = 0; i < M; ++i) {
-            double sg = (i < N && (N - 1 - i) % 2) ? -1.0 : 1.0, hx, hy;
-            dx[i] = i < N ? sg * c[i] * detx : detx;
-            dy[i] = i < N ? sg * d[i] * dety : dety;
-            hx = fabs(dx[i]) / (px / nx[i]);
-            hy = fabs(dy[i]) / (py / ny[i]);
-            if (!(hx > SNM_TOL_GP) || !(hy > SNM_TOL_GP)) return fail(out, SNM_NOT_GENERAL_POSITION);
-            hmin = fmin(hmin, fmin(hx, hy));
-        }
-        tol_eq = fmax(SNM_TOL_EQ, 64.0 * DBL_EPSILON / hmin);
-        out->tol_eq = tol_eq;
-        out->tol_kappa = SNM_TOL_KAPPA * DBL_EPSILON / hmin;
-    }
-    /* (5) */
+    for (r = 0; r < N; ++r) for (j = 0; j <= N; ++j) by[r * (N + 1) + j] = j == 0 ? y[r * M + N] : (j - 1 == r);
+    if (!lu_solve(mnr, by, N + 1, &dety)) return fail(out, SNM_NOT_GENERAL_POSITION);
+    for (k = 0; k < N; ++k) { c[k] = bx[k * (N + 1)]; d[k] = by[k * (N + 1)]; }
     for (i = 0; i < M; ++i) {
-        int e = (dx[i] > 0.0) == (dy[i] > 0.0) ? 1 : -1;
-        if (i == 0) eps = e;
-        else if (e != eps) return fail(out, SNM_INCONSISTENT_SIGNS);
+        double sg = (i < N && (N - 1 - i) % 2) ? -1.0 : 1.0;
+        dx[i] = i < N ? sg * c[i] * detx : detx;
+        dy[i] = i < N ? sg * d[i] * dety : dety;
     }
-    out->eps = eps;
     /* (2) with the sign rule: L = Y diag(d/c) X^{-1}, scaled by |det|^(-1/n) > 0,
      * det(Y diag(d/c) X^{-1}) = det Y prod(d/c) / det X */
     det = dety / detx;
@@ -964,6 +1047,20 @@ static int solve_core(const double x[20], const double y[20], snm_result_n4 *out
     for (r = 0; r < N; ++r) for (k = 0; k < N; ++k) mnr[r * N + k] = x[k * M + r];
     for (k = 0; k < N; ++k) for (r = 0; r < N; ++r) Z[k * N + r] = y[r * M + k] * d[k] / c[k];
     if (!lu_solve(mnr, Z, N, NULL)) return fail(out, SNM_NOT_GENERAL_POSITION);
+    /* the data determine L to about cond DBL_EPSILON: refused above SNM_TOL_COND */
+    cond = cond_estimate(bx, by, na, nb, Z);
+    if (!(cond * DBL_EPSILON <= SNM_TOL_COND)) return fail(out, SNM_NOT_GENERAL_POSITION);
+    te = 64.0 * DBL_EPSILON * cond;
+    out->tol_eq = te > SNM_TOL_EQ ? te : SNM_TOL_EQ;
+    out->tol_kappa = SNM_TOL_KAPPA * DBL_EPSILON * cond;
+    out->cond = cond;
+    /* (5) */
+    for (i = 0; i < M; ++i) {
+        int e = (dx[i] > 0.0) == (dy[i] > 0.0) ? 1 : -1;
+        if (i == 0) eps = e;
+        else if (e != eps) return fail(out, SNM_INCONSISTENT_SIGNS);
+    }
+    out->eps = eps;
     if (!(det != 0.0) || !isfinite(det)) return fail(out, SNM_NOT_GENERAL_POSITION);
     /* L scaled exactly by 2^-k, |det| = f 2^(n k + j) (f in [1, 2), 0 <= j < n), so that
      * |det L| is in [1, 2^n) (what the SVD sees is scale-free); det is normal here
@@ -976,8 +1073,6 @@ static int solve_core(const double x[20], const double y[20], snm_result_n4 *out
     for (r = 0; r < N; ++r) for (k = 0; k < N; ++k) L[r * N + k] = Z[k * N + r];
     return from_L(x, y, M, out, L, scale, 0, pts);
 }
-
-
 /* Scale each column of v (N x M) by a power of 2 (exact: directions and all
  * digits are kept) to a largest entry in [1/2, 1): vs = v 2^-e_i.  0 if a
  * column is zero. */
@@ -1210,7 +1305,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n4 *out, con
     const snm_v2 ys9 = Y9 * fy4;
     const snm_v2 ys14 = Y14 * fy4;
     const snm_v2 ys19 = Y19 * fy4;
-    /* |x_i|^2, |y_i|^2 (in [1/4, n)), |x_i|, |y_i| */
+    /* |x_i|^2, |y_i|^2 (in [1/4, n)), 1 / |y_i|^2 */
     const snm_v2 na0 = xs0 * xs0 + xs5 * xs5 + xs10 * xs10 + xs15 * xs15;
     const snm_v2 nb0 = ys0 * ys0 + ys5 * ys5 + ys10 * ys10 + ys15 * ys15;
     const snm_v2 na1 = xs1 * xs1 + xs6 * xs6 + xs11 * xs11 + xs16 * xs16;
@@ -1221,22 +1316,13 @@ static int solve_lanes(const double *x, const double *y, snm_result_n4 *out, con
     const snm_v2 nb3 = ys3 * ys3 + ys8 * ys8 + ys13 * ys13 + ys18 * ys18;
     const snm_v2 na4 = xs4 * xs4 + xs9 * xs9 + xs14 * xs14 + xs19 * xs19;
     const snm_v2 nb4 = ys4 * ys4 + ys9 * ys9 + ys14 * ys14 + ys19 * ys19;
-    const snm_v2 nx0 = v2_sqrt(na0);
-    const snm_v2 ny0 = v2_sqrt(nb0);
     const snm_v2 inb0 = 1.0 / nb0;
-    const snm_v2 nx1 = v2_sqrt(na1);
-    const snm_v2 ny1 = v2_sqrt(nb1);
     const snm_v2 inb1 = 1.0 / nb1;
-    const snm_v2 nx2 = v2_sqrt(na2);
-    const snm_v2 ny2 = v2_sqrt(nb2);
     const snm_v2 inb2 = 1.0 / nb2;
-    const snm_v2 nx3 = v2_sqrt(na3);
-    const snm_v2 ny3 = v2_sqrt(nb3);
     const snm_v2 inb3 = 1.0 / nb3;
-    const snm_v2 nx4 = v2_sqrt(na4);
-    const snm_v2 ny4 = v2_sqrt(nb4);
     const snm_v2 inb4 = 1.0 / nb4;
     /* (1), (4): the minors from x_{n+1} = X c, y_{n+1} = Y d (Cramer: det X_j^ = (-1)^(n-1-j) c_j det X for j < n, det X_(n+1)^ = det X) */
+    /* with X^-1 and Y^-1 for the condition estimate: the right-hand sides (x_{n+1} | I) */
     const snm_v2 lxk0_f0 = v2_fabs(xs0);
     const snm_v2 lxk0_f1 = v2_fabs(xs5);
     const snm_v2 lxk0_f2 = v2_fabs(xs10);
@@ -1273,21 +1359,43 @@ static int solve_lanes(const double *x, const double *y, snm_result_n4 *out, con
     const snm_v2 lxk0_b1_0 = v2_sel(lxk0_c1, xs4, xs9);
     const snm_v2 lxk0_b2_0 = v2_sel(lxk0_c2, xs4, xs14);
     const snm_v2 lxk0_b3_0 = v2_sel(lxk0_c3, xs4, xs19);
+    const snm_v2 lxk0_b0_1 = v2_sel(lxk0_c1, SNM_V2C(0.0), v2_sel(lxk0_c2, SNM_V2C(0.0), v2_sel(lxk0_c3, SNM_V2C(0.0), SNM_V2C(1.0))));
+    const snm_v2 lxk0_b1_1 = v2_sel(lxk0_c1, SNM_V2C(1.0), SNM_V2C(0.0));
+    const snm_v2 lxk0_b2_1 = v2_sel(lxk0_c2, SNM_V2C(1.0), SNM_V2C(0.0));
+    const snm_v2 lxk0_b3_1 = v2_sel(lxk0_c3, SNM_V2C(1.0), SNM_V2C(0.0));
+    const snm_v2 lxk0_b0_2 = v2_sel(lxk0_c1, SNM_V2C(1.0), SNM_V2C(0.0));
+    const snm_v2 lxk0_b1_2 = v2_sel(lxk0_c1, SNM_V2C(0.0), SNM_V2C(1.0));
+    const snm_v2 lxk0_b0_3 = v2_sel(lxk0_c1, SNM_V2C(0.0), v2_sel(lxk0_c2, SNM_V2C(1.0), SNM_V2C(0.0)));
+    const snm_v2 lxk0_b2_3 = v2_sel(lxk0_c2, SNM_V2C(0.0), SNM_V2C(1.0));
+    const snm_v2 lxk0_b0_4 = v2_sel(lxk0_c1, SNM_V2C(0.0), v2_sel(lxk0_c2, SNM_V2C(0.0), v2_sel(lxk0_c3, SNM_V2C(1.0), SNM_V2C(0.0))));
+    const snm_v2 lxk0_b3_4 = v2_sel(lxk0_c3, SNM_V2C(0.0), SNM_V2C(1.0));
     const snm_v2 lxk0_m1 = lxk0_a1_0 / lxk0_a0_0;
     const snm_v2 lxk0_e1_1 = lxk0_a1_1 - lxk0_m1 * lxk0_a0_1;
     const snm_v2 lxk0_e1_2 = lxk0_a1_2 - lxk0_m1 * lxk0_a0_2;
     const snm_v2 lxk0_e1_3 = lxk0_a1_3 - lxk0_m1 * lxk0_a0_3;
     const snm_v2 lxk0_g1_0 = lxk0_b1_0 - lxk0_m1 * lxk0_b0_0;
+    const snm_v2 lxk0_g1_1 = lxk0_b1_1 - lxk0_m1 * lxk0_b0_1;
+    const snm_v2 lxk0_g1_2 = lxk0_b1_2 - lxk0_m1 * lxk0_b0_2;
+    const snm_v2 lxk0_g1_3 = 0.0 - lxk0_m1 * lxk0_b0_3;
+    const snm_v2 lxk0_g1_4 = 0.0 - lxk0_m1 * lxk0_b0_4;
     const snm_v2 lxk0_m2 = lxk0_a2_0 / lxk0_a0_0;
     const snm_v2 lxk0_e2_1 = lxk0_a2_1 - lxk0_m2 * lxk0_a0_1;
     const snm_v2 lxk0_e2_2 = lxk0_a2_2 - lxk0_m2 * lxk0_a0_2;
     const snm_v2 lxk0_e2_3 = lxk0_a2_3 - lxk0_m2 * lxk0_a0_3;
     const snm_v2 lxk0_g2_0 = lxk0_b2_0 - lxk0_m2 * lxk0_b0_0;
+    const snm_v2 lxk0_g2_1 = lxk0_b2_1 - lxk0_m2 * lxk0_b0_1;
+    const snm_v2 lxk0_g2_2 = 0.0 - lxk0_m2 * lxk0_b0_2;
+    const snm_v2 lxk0_g2_3 = lxk0_b2_3 - lxk0_m2 * lxk0_b0_3;
+    const snm_v2 lxk0_g2_4 = 0.0 - lxk0_m2 * lxk0_b0_4;
     const snm_v2 lxk0_m3 = lxk0_a3_0 / lxk0_a0_0;
     const snm_v2 lxk0_e3_1 = lxk0_a3_1 - lxk0_m3 * lxk0_a0_1;
     const snm_v2 lxk0_e3_2 = lxk0_a3_2 - lxk0_m3 * lxk0_a0_2;
     const snm_v2 lxk0_e3_3 = lxk0_a3_3 - lxk0_m3 * lxk0_a0_3;
     const snm_v2 lxk0_g3_0 = lxk0_b3_0 - lxk0_m3 * lxk0_b0_0;
+    const snm_v2 lxk0_g3_1 = lxk0_b3_1 - lxk0_m3 * lxk0_b0_1;
+    const snm_v2 lxk0_g3_2 = 0.0 - lxk0_m3 * lxk0_b0_2;
+    const snm_v2 lxk0_g3_3 = 0.0 - lxk0_m3 * lxk0_b0_3;
+    const snm_v2 lxk0_g3_4 = lxk0_b3_4 - lxk0_m3 * lxk0_b0_4;
     const snm_v2 lxdd0 = v2_sel(lxk0_c0, SNM_V2C(1.0), SNM_V2C(-1.0)) * lxk0_a0_0;
     const snm_v2 lxk1_f1 = v2_fabs(lxk0_e1_1);
     const snm_v2 lxk1_f2 = v2_fabs(lxk0_e2_1);
@@ -1313,14 +1421,34 @@ static int solve_lanes(const double *x, const double *y, snm_result_n4 *out, con
     const snm_v2 lxk1_b1_0 = v2_sel(lxk1_c1, lxk0_g2_0, v2_sel(lxk1_c2, lxk0_g3_0, lxk0_g1_0));
     const snm_v2 lxk1_b2_0 = v2_sel(lxk1_c1, lxk0_g1_0, lxk0_g2_0);
     const snm_v2 lxk1_b3_0 = v2_sel(lxk1_c2, lxk0_g1_0, lxk0_g3_0);
+    const snm_v2 lxk1_b1_1 = v2_sel(lxk1_c1, lxk0_g2_1, v2_sel(lxk1_c2, lxk0_g3_1, lxk0_g1_1));
+    const snm_v2 lxk1_b2_1 = v2_sel(lxk1_c1, lxk0_g1_1, lxk0_g2_1);
+    const snm_v2 lxk1_b3_1 = v2_sel(lxk1_c2, lxk0_g1_1, lxk0_g3_1);
+    const snm_v2 lxk1_b1_2 = v2_sel(lxk1_c1, lxk0_g2_2, v2_sel(lxk1_c2, lxk0_g3_2, lxk0_g1_2));
+    const snm_v2 lxk1_b2_2 = v2_sel(lxk1_c1, lxk0_g1_2, lxk0_g2_2);
+    const snm_v2 lxk1_b3_2 = v2_sel(lxk1_c2, lxk0_g1_2, lxk0_g3_2);
+    const snm_v2 lxk1_b1_3 = v2_sel(lxk1_c1, lxk0_g2_3, v2_sel(lxk1_c2, lxk0_g3_3, lxk0_g1_3));
+    const snm_v2 lxk1_b2_3 = v2_sel(lxk1_c1, lxk0_g1_3, lxk0_g2_3);
+    const snm_v2 lxk1_b3_3 = v2_sel(lxk1_c2, lxk0_g1_3, lxk0_g3_3);
+    const snm_v2 lxk1_b1_4 = v2_sel(lxk1_c1, lxk0_g2_4, v2_sel(lxk1_c2, lxk0_g3_4, lxk0_g1_4));
+    const snm_v2 lxk1_b2_4 = v2_sel(lxk1_c1, lxk0_g1_4, lxk0_g2_4);
+    const snm_v2 lxk1_b3_4 = v2_sel(lxk1_c2, lxk0_g1_4, lxk0_g3_4);
     const snm_v2 lxk1_m2 = lxk1_a2_1 / lxk1_a1_1;
     const snm_v2 lxk1_e2_2 = lxk1_a2_2 - lxk1_m2 * lxk1_a1_2;
     const snm_v2 lxk1_e2_3 = lxk1_a2_3 - lxk1_m2 * lxk1_a1_3;
     const snm_v2 lxk1_g2_0 = lxk1_b2_0 - lxk1_m2 * lxk1_b1_0;
+    const snm_v2 lxk1_g2_1 = lxk1_b2_1 - lxk1_m2 * lxk1_b1_1;
+    const snm_v2 lxk1_g2_2 = lxk1_b2_2 - lxk1_m2 * lxk1_b1_2;
+    const snm_v2 lxk1_g2_3 = lxk1_b2_3 - lxk1_m2 * lxk1_b1_3;
+    const snm_v2 lxk1_g2_4 = lxk1_b2_4 - lxk1_m2 * lxk1_b1_4;
     const snm_v2 lxk1_m3 = lxk1_a3_1 / lxk1_a1_1;
     const snm_v2 lxk1_e3_2 = lxk1_a3_2 - lxk1_m3 * lxk1_a1_2;
     const snm_v2 lxk1_e3_3 = lxk1_a3_3 - lxk1_m3 * lxk1_a1_3;
     const snm_v2 lxk1_g3_0 = lxk1_b3_0 - lxk1_m3 * lxk1_b1_0;
+    const snm_v2 lxk1_g3_1 = lxk1_b3_1 - lxk1_m3 * lxk1_b1_1;
+    const snm_v2 lxk1_g3_2 = lxk1_b3_2 - lxk1_m3 * lxk1_b1_2;
+    const snm_v2 lxk1_g3_3 = lxk1_b3_3 - lxk1_m3 * lxk1_b1_3;
+    const snm_v2 lxk1_g3_4 = lxk1_b3_4 - lxk1_m3 * lxk1_b1_4;
     const snm_v2 lxdd1 = v2_sel(lxk1_c0, lxdd0, -lxdd0) * lxk1_a1_1;
     const snm_v2 lxk2_f2 = v2_fabs(lxk1_e2_2);
     const snm_v2 lxk2_f3 = v2_fabs(lxk1_e3_2);
@@ -1336,26 +1464,82 @@ static int solve_lanes(const double *x, const double *y, snm_result_n4 *out, con
     const snm_v2 lxk2_a3_3 = v2_sel(lxk2_c1, lxk1_e2_3, lxk1_e3_3);
     const snm_v2 lxk2_b2_0 = v2_sel(lxk2_c1, lxk1_g3_0, lxk1_g2_0);
     const snm_v2 lxk2_b3_0 = v2_sel(lxk2_c1, lxk1_g2_0, lxk1_g3_0);
+    const snm_v2 lxk2_b2_1 = v2_sel(lxk2_c1, lxk1_g3_1, lxk1_g2_1);
+    const snm_v2 lxk2_b3_1 = v2_sel(lxk2_c1, lxk1_g2_1, lxk1_g3_1);
+    const snm_v2 lxk2_b2_2 = v2_sel(lxk2_c1, lxk1_g3_2, lxk1_g2_2);
+    const snm_v2 lxk2_b3_2 = v2_sel(lxk2_c1, lxk1_g2_2, lxk1_g3_2);
+    const snm_v2 lxk2_b2_3 = v2_sel(lxk2_c1, lxk1_g3_3, lxk1_g2_3);
+    const snm_v2 lxk2_b3_3 = v2_sel(lxk2_c1, lxk1_g2_3, lxk1_g3_3);
+    const snm_v2 lxk2_b2_4 = v2_sel(lxk2_c1, lxk1_g3_4, lxk1_g2_4);
+    const snm_v2 lxk2_b3_4 = v2_sel(lxk2_c1, lxk1_g2_4, lxk1_g3_4);
     const snm_v2 lxk2_m3 = lxk2_a3_2 / lxk2_a2_2;
     const snm_v2 lxk2_e3_3 = lxk2_a3_3 - lxk2_m3 * lxk2_a2_3;
     const snm_v2 lxk2_g3_0 = lxk2_b3_0 - lxk2_m3 * lxk2_b2_0;
+    const snm_v2 lxk2_g3_1 = lxk2_b3_1 - lxk2_m3 * lxk2_b2_1;
+    const snm_v2 lxk2_g3_2 = lxk2_b3_2 - lxk2_m3 * lxk2_b2_2;
+    const snm_v2 lxk2_g3_3 = lxk2_b3_3 - lxk2_m3 * lxk2_b2_3;
+    const snm_v2 lxk2_g3_4 = lxk2_b3_4 - lxk2_m3 * lxk2_b2_4;
     const snm_v2 lxdd2 = v2_sel(lxk2_c0, lxdd1, -lxdd1) * lxk2_a2_2;
     const snm_v2 lxk3_f3 = v2_fabs(lxk2_e3_3);
     snm_v2 lxk3_best;
     lxk3_best = lxk3_f3;
     const snm_v2 lxk3_a3_3 = lxk2_e3_3;
     const snm_v2 lxk3_b3_0 = lxk2_g3_0;
+    const snm_v2 lxk3_b3_1 = lxk2_g3_1;
+    const snm_v2 lxk3_b3_2 = lxk2_g3_2;
+    const snm_v2 lxk3_b3_3 = lxk2_g3_3;
+    const snm_v2 lxk3_b3_4 = lxk2_g3_4;
     const snm_v2 lxdd3 = lxdd2 * lxk3_a3_3;
     const snm_v2 lxz3_0 = lxk3_b3_0 / lxk3_a3_3;
+    const snm_v2 lxz3_1 = lxk3_b3_1 / lxk3_a3_3;
+    const snm_v2 lxz3_2 = lxk3_b3_2 / lxk3_a3_3;
+    const snm_v2 lxz3_3 = lxk3_b3_3 / lxk3_a3_3;
+    const snm_v2 lxz3_4 = lxk3_b3_4 / lxk3_a3_3;
     const snm_v2 lxs2_0_3 = lxk2_b2_0 - lxk2_a2_3 * lxz3_0;
     const snm_v2 lxz2_0 = lxs2_0_3 / lxk2_a2_2;
+    const snm_v2 lxs2_1_3 = lxk2_b2_1 - lxk2_a2_3 * lxz3_1;
+    const snm_v2 lxz2_1 = lxs2_1_3 / lxk2_a2_2;
+    const snm_v2 lxs2_2_3 = lxk2_b2_2 - lxk2_a2_3 * lxz3_2;
+    const snm_v2 lxz2_2 = lxs2_2_3 / lxk2_a2_2;
+    const snm_v2 lxs2_3_3 = lxk2_b2_3 - lxk2_a2_3 * lxz3_3;
+    const snm_v2 lxz2_3 = lxs2_3_3 / lxk2_a2_2;
+    const snm_v2 lxs2_4_3 = lxk2_b2_4 - lxk2_a2_3 * lxz3_4;
+    const snm_v2 lxz2_4 = lxs2_4_3 / lxk2_a2_2;
     const snm_v2 lxs1_0_2 = lxk1_b1_0 - lxk1_a1_2 * lxz2_0;
     const snm_v2 lxs1_0_3 = lxs1_0_2 - lxk1_a1_3 * lxz3_0;
     const snm_v2 lxz1_0 = lxs1_0_3 / lxk1_a1_1;
+    const snm_v2 lxs1_1_2 = lxk1_b1_1 - lxk1_a1_2 * lxz2_1;
+    const snm_v2 lxs1_1_3 = lxs1_1_2 - lxk1_a1_3 * lxz3_1;
+    const snm_v2 lxz1_1 = lxs1_1_3 / lxk1_a1_1;
+    const snm_v2 lxs1_2_2 = lxk1_b1_2 - lxk1_a1_2 * lxz2_2;
+    const snm_v2 lxs1_2_3 = lxs1_2_2 - lxk1_a1_3 * lxz3_2;
+    const snm_v2 lxz1_2 = lxs1_2_3 / lxk1_a1_1;
+    const snm_v2 lxs1_3_2 = lxk1_b1_3 - lxk1_a1_2 * lxz2_3;
+    const snm_v2 lxs1_3_3 = lxs1_3_2 - lxk1_a1_3 * lxz3_3;
+    const snm_v2 lxz1_3 = lxs1_3_3 / lxk1_a1_1;
+    const snm_v2 lxs1_4_2 = lxk1_b1_4 - lxk1_a1_2 * lxz2_4;
+    const snm_v2 lxs1_4_3 = lxs1_4_2 - lxk1_a1_3 * lxz3_4;
+    const snm_v2 lxz1_4 = lxs1_4_3 / lxk1_a1_1;
     const snm_v2 lxs0_0_1 = lxk0_b0_0 - lxk0_a0_1 * lxz1_0;
     const snm_v2 lxs0_0_2 = lxs0_0_1 - lxk0_a0_2 * lxz2_0;
     const snm_v2 lxs0_0_3 = lxs0_0_2 - lxk0_a0_3 * lxz3_0;
     const snm_v2 lxz0_0 = lxs0_0_3 / lxk0_a0_0;
+    const snm_v2 lxs0_1_1 = lxk0_b0_1 - lxk0_a0_1 * lxz1_1;
+    const snm_v2 lxs0_1_2 = lxs0_1_1 - lxk0_a0_2 * lxz2_1;
+    const snm_v2 lxs0_1_3 = lxs0_1_2 - lxk0_a0_3 * lxz3_1;
+    const snm_v2 lxz0_1 = lxs0_1_3 / lxk0_a0_0;
+    const snm_v2 lxs0_2_1 = lxk0_b0_2 - lxk0_a0_1 * lxz1_2;
+    const snm_v2 lxs0_2_2 = lxs0_2_1 - lxk0_a0_2 * lxz2_2;
+    const snm_v2 lxs0_2_3 = lxs0_2_2 - lxk0_a0_3 * lxz3_2;
+    const snm_v2 lxz0_2 = lxs0_2_3 / lxk0_a0_0;
+    const snm_v2 lxs0_3_1 = lxk0_b0_3 - lxk0_a0_1 * lxz1_3;
+    const snm_v2 lxs0_3_2 = lxs0_3_1 - lxk0_a0_2 * lxz2_3;
+    const snm_v2 lxs0_3_3 = lxs0_3_2 - lxk0_a0_3 * lxz3_3;
+    const snm_v2 lxz0_3 = lxs0_3_3 / lxk0_a0_0;
+    const snm_v2 lxs0_4_1 = lxk0_b0_4 - lxk0_a0_1 * lxz1_4;
+    const snm_v2 lxs0_4_2 = lxs0_4_1 - lxk0_a0_2 * lxz2_4;
+    const snm_v2 lxs0_4_3 = lxs0_4_2 - lxk0_a0_3 * lxz3_4;
+    const snm_v2 lxz0_4 = lxs0_4_3 / lxk0_a0_0;
     const snm_v2 lyk0_f0 = v2_fabs(ys0);
     const snm_v2 lyk0_f1 = v2_fabs(ys5);
     const snm_v2 lyk0_f2 = v2_fabs(ys10);
@@ -1392,21 +1576,43 @@ static int solve_lanes(const double *x, const double *y, snm_result_n4 *out, con
     const snm_v2 lyk0_b1_0 = v2_sel(lyk0_c1, ys4, ys9);
     const snm_v2 lyk0_b2_0 = v2_sel(lyk0_c2, ys4, ys14);
     const snm_v2 lyk0_b3_0 = v2_sel(lyk0_c3, ys4, ys19);
+    const snm_v2 lyk0_b0_1 = v2_sel(lyk0_c1, SNM_V2C(0.0), v2_sel(lyk0_c2, SNM_V2C(0.0), v2_sel(lyk0_c3, SNM_V2C(0.0), SNM_V2C(1.0))));
+    const snm_v2 lyk0_b1_1 = v2_sel(lyk0_c1, SNM_V2C(1.0), SNM_V2C(0.0));
+    const snm_v2 lyk0_b2_1 = v2_sel(lyk0_c2, SNM_V2C(1.0), SNM_V2C(0.0));
+    const snm_v2 lyk0_b3_1 = v2_sel(lyk0_c3, SNM_V2C(1.0), SNM_V2C(0.0));
+    const snm_v2 lyk0_b0_2 = v2_sel(lyk0_c1, SNM_V2C(1.0), SNM_V2C(0.0));
+    const snm_v2 lyk0_b1_2 = v2_sel(lyk0_c1, SNM_V2C(0.0), SNM_V2C(1.0));
+    const snm_v2 lyk0_b0_3 = v2_sel(lyk0_c1, SNM_V2C(0.0), v2_sel(lyk0_c2, SNM_V2C(1.0), SNM_V2C(0.0)));
+    const snm_v2 lyk0_b2_3 = v2_sel(lyk0_c2, SNM_V2C(0.0), SNM_V2C(1.0));
+    const snm_v2 lyk0_b0_4 = v2_sel(lyk0_c1, SNM_V2C(0.0), v2_sel(lyk0_c2, SNM_V2C(0.0), v2_sel(lyk0_c3, SNM_V2C(1.0), SNM_V2C(0.0))));
+    const snm_v2 lyk0_b3_4 = v2_sel(lyk0_c3, SNM_V2C(0.0), SNM_V2C(1.0));
     const snm_v2 lyk0_m1 = lyk0_a1_0 / lyk0_a0_0;
     const snm_v2 lyk0_e1_1 = lyk0_a1_1 - lyk0_m1 * lyk0_a0_1;
     const snm_v2 lyk0_e1_2 = lyk0_a1_2 - lyk0_m1 * lyk0_a0_2;
     const snm_v2 lyk0_e1_3 = lyk0_a1_3 - lyk0_m1 * lyk0_a0_3;
     const snm_v2 lyk0_g1_0 = lyk0_b1_0 - lyk0_m1 * lyk0_b0_0;
+    const snm_v2 lyk0_g1_1 = lyk0_b1_1 - lyk0_m1 * lyk0_b0_1;
+    const snm_v2 lyk0_g1_2 = lyk0_b1_2 - lyk0_m1 * lyk0_b0_2;
+    const snm_v2 lyk0_g1_3 = 0.0 - lyk0_m1 * lyk0_b0_3;
+    const snm_v2 lyk0_g1_4 = 0.0 - lyk0_m1 * lyk0_b0_4;
     const snm_v2 lyk0_m2 = lyk0_a2_0 / lyk0_a0_0;
     const snm_v2 lyk0_e2_1 = lyk0_a2_1 - lyk0_m2 * lyk0_a0_1;
     const snm_v2 lyk0_e2_2 = lyk0_a2_2 - lyk0_m2 * lyk0_a0_2;
     const snm_v2 lyk0_e2_3 = lyk0_a2_3 - lyk0_m2 * lyk0_a0_3;
     const snm_v2 lyk0_g2_0 = lyk0_b2_0 - lyk0_m2 * lyk0_b0_0;
+    const snm_v2 lyk0_g2_1 = lyk0_b2_1 - lyk0_m2 * lyk0_b0_1;
+    const snm_v2 lyk0_g2_2 = 0.0 - lyk0_m2 * lyk0_b0_2;
+    const snm_v2 lyk0_g2_3 = lyk0_b2_3 - lyk0_m2 * lyk0_b0_3;
+    const snm_v2 lyk0_g2_4 = 0.0 - lyk0_m2 * lyk0_b0_4;
     const snm_v2 lyk0_m3 = lyk0_a3_0 / lyk0_a0_0;
     const snm_v2 lyk0_e3_1 = lyk0_a3_1 - lyk0_m3 * lyk0_a0_1;
     const snm_v2 lyk0_e3_2 = lyk0_a3_2 - lyk0_m3 * lyk0_a0_2;
     const snm_v2 lyk0_e3_3 = lyk0_a3_3 - lyk0_m3 * lyk0_a0_3;
     const snm_v2 lyk0_g3_0 = lyk0_b3_0 - lyk0_m3 * lyk0_b0_0;
+    const snm_v2 lyk0_g3_1 = lyk0_b3_1 - lyk0_m3 * lyk0_b0_1;
+    const snm_v2 lyk0_g3_2 = 0.0 - lyk0_m3 * lyk0_b0_2;
+    const snm_v2 lyk0_g3_3 = 0.0 - lyk0_m3 * lyk0_b0_3;
+    const snm_v2 lyk0_g3_4 = lyk0_b3_4 - lyk0_m3 * lyk0_b0_4;
     const snm_v2 lydd0 = v2_sel(lyk0_c0, SNM_V2C(1.0), SNM_V2C(-1.0)) * lyk0_a0_0;
     const snm_v2 lyk1_f1 = v2_fabs(lyk0_e1_1);
     const snm_v2 lyk1_f2 = v2_fabs(lyk0_e2_1);
@@ -1432,14 +1638,34 @@ static int solve_lanes(const double *x, const double *y, snm_result_n4 *out, con
     const snm_v2 lyk1_b1_0 = v2_sel(lyk1_c1, lyk0_g2_0, v2_sel(lyk1_c2, lyk0_g3_0, lyk0_g1_0));
     const snm_v2 lyk1_b2_0 = v2_sel(lyk1_c1, lyk0_g1_0, lyk0_g2_0);
     const snm_v2 lyk1_b3_0 = v2_sel(lyk1_c2, lyk0_g1_0, lyk0_g3_0);
+    const snm_v2 lyk1_b1_1 = v2_sel(lyk1_c1, lyk0_g2_1, v2_sel(lyk1_c2, lyk0_g3_1, lyk0_g1_1));
+    const snm_v2 lyk1_b2_1 = v2_sel(lyk1_c1, lyk0_g1_1, lyk0_g2_1);
+    const snm_v2 lyk1_b3_1 = v2_sel(lyk1_c2, lyk0_g1_1, lyk0_g3_1);
+    const snm_v2 lyk1_b1_2 = v2_sel(lyk1_c1, lyk0_g2_2, v2_sel(lyk1_c2, lyk0_g3_2, lyk0_g1_2));
+    const snm_v2 lyk1_b2_2 = v2_sel(lyk1_c1, lyk0_g1_2, lyk0_g2_2);
+    const snm_v2 lyk1_b3_2 = v2_sel(lyk1_c2, lyk0_g1_2, lyk0_g3_2);
+    const snm_v2 lyk1_b1_3 = v2_sel(lyk1_c1, lyk0_g2_3, v2_sel(lyk1_c2, lyk0_g3_3, lyk0_g1_3));
+    const snm_v2 lyk1_b2_3 = v2_sel(lyk1_c1, lyk0_g1_3, lyk0_g2_3);
+    const snm_v2 lyk1_b3_3 = v2_sel(lyk1_c2, lyk0_g1_3, lyk0_g3_3);
+    const snm_v2 lyk1_b1_4 = v2_sel(lyk1_c1, lyk0_g2_4, v2_sel(lyk1_c2, lyk0_g3_4, lyk0_g1_4));
+    const snm_v2 lyk1_b2_4 = v2_sel(lyk1_c1, lyk0_g1_4, lyk0_g2_4);
+    const snm_v2 lyk1_b3_4 = v2_sel(lyk1_c2, lyk0_g1_4, lyk0_g3_4);
     const snm_v2 lyk1_m2 = lyk1_a2_1 / lyk1_a1_1;
     const snm_v2 lyk1_e2_2 = lyk1_a2_2 - lyk1_m2 * lyk1_a1_2;
     const snm_v2 lyk1_e2_3 = lyk1_a2_3 - lyk1_m2 * lyk1_a1_3;
     const snm_v2 lyk1_g2_0 = lyk1_b2_0 - lyk1_m2 * lyk1_b1_0;
+    const snm_v2 lyk1_g2_1 = lyk1_b2_1 - lyk1_m2 * lyk1_b1_1;
+    const snm_v2 lyk1_g2_2 = lyk1_b2_2 - lyk1_m2 * lyk1_b1_2;
+    const snm_v2 lyk1_g2_3 = lyk1_b2_3 - lyk1_m2 * lyk1_b1_3;
+    const snm_v2 lyk1_g2_4 = lyk1_b2_4 - lyk1_m2 * lyk1_b1_4;
     const snm_v2 lyk1_m3 = lyk1_a3_1 / lyk1_a1_1;
     const snm_v2 lyk1_e3_2 = lyk1_a3_2 - lyk1_m3 * lyk1_a1_2;
     const snm_v2 lyk1_e3_3 = lyk1_a3_3 - lyk1_m3 * lyk1_a1_3;
     const snm_v2 lyk1_g3_0 = lyk1_b3_0 - lyk1_m3 * lyk1_b1_0;
+    const snm_v2 lyk1_g3_1 = lyk1_b3_1 - lyk1_m3 * lyk1_b1_1;
+    const snm_v2 lyk1_g3_2 = lyk1_b3_2 - lyk1_m3 * lyk1_b1_2;
+    const snm_v2 lyk1_g3_3 = lyk1_b3_3 - lyk1_m3 * lyk1_b1_3;
+    const snm_v2 lyk1_g3_4 = lyk1_b3_4 - lyk1_m3 * lyk1_b1_4;
     const snm_v2 lydd1 = v2_sel(lyk1_c0, lydd0, -lydd0) * lyk1_a1_1;
     const snm_v2 lyk2_f2 = v2_fabs(lyk1_e2_2);
     const snm_v2 lyk2_f3 = v2_fabs(lyk1_e3_2);
@@ -1455,29 +1681,83 @@ static int solve_lanes(const double *x, const double *y, snm_result_n4 *out, con
     const snm_v2 lyk2_a3_3 = v2_sel(lyk2_c1, lyk1_e2_3, lyk1_e3_3);
     const snm_v2 lyk2_b2_0 = v2_sel(lyk2_c1, lyk1_g3_0, lyk1_g2_0);
     const snm_v2 lyk2_b3_0 = v2_sel(lyk2_c1, lyk1_g2_0, lyk1_g3_0);
+    const snm_v2 lyk2_b2_1 = v2_sel(lyk2_c1, lyk1_g3_1, lyk1_g2_1);
+    const snm_v2 lyk2_b3_1 = v2_sel(lyk2_c1, lyk1_g2_1, lyk1_g3_1);
+    const snm_v2 lyk2_b2_2 = v2_sel(lyk2_c1, lyk1_g3_2, lyk1_g2_2);
+    const snm_v2 lyk2_b3_2 = v2_sel(lyk2_c1, lyk1_g2_2, lyk1_g3_2);
+    const snm_v2 lyk2_b2_3 = v2_sel(lyk2_c1, lyk1_g3_3, lyk1_g2_3);
+    const snm_v2 lyk2_b3_3 = v2_sel(lyk2_c1, lyk1_g2_3, lyk1_g3_3);
+    const snm_v2 lyk2_b2_4 = v2_sel(lyk2_c1, lyk1_g3_4, lyk1_g2_4);
+    const snm_v2 lyk2_b3_4 = v2_sel(lyk2_c1, lyk1_g2_4, lyk1_g3_4);
     const snm_v2 lyk2_m3 = lyk2_a3_2 / lyk2_a2_2;
     const snm_v2 lyk2_e3_3 = lyk2_a3_3 - lyk2_m3 * lyk2_a2_3;
     const snm_v2 lyk2_g3_0 = lyk2_b3_0 - lyk2_m3 * lyk2_b2_0;
+    const snm_v2 lyk2_g3_1 = lyk2_b3_1 - lyk2_m3 * lyk2_b2_1;
+    const snm_v2 lyk2_g3_2 = lyk2_b3_2 - lyk2_m3 * lyk2_b2_2;
+    const snm_v2 lyk2_g3_3 = lyk2_b3_3 - lyk2_m3 * lyk2_b2_3;
+    const snm_v2 lyk2_g3_4 = lyk2_b3_4 - lyk2_m3 * lyk2_b2_4;
     const snm_v2 lydd2 = v2_sel(lyk2_c0, lydd1, -lydd1) * lyk2_a2_2;
     const snm_v2 lyk3_f3 = v2_fabs(lyk2_e3_3);
     snm_v2 lyk3_best;
     lyk3_best = lyk3_f3;
     const snm_v2 lyk3_a3_3 = lyk2_e3_3;
     const snm_v2 lyk3_b3_0 = lyk2_g3_0;
+    const snm_v2 lyk3_b3_1 = lyk2_g3_1;
+    const snm_v2 lyk3_b3_2 = lyk2_g3_2;
+    const snm_v2 lyk3_b3_3 = lyk2_g3_3;
+    const snm_v2 lyk3_b3_4 = lyk2_g3_4;
     const snm_v2 lydd3 = lydd2 * lyk3_a3_3;
     const snm_v2 lyz3_0 = lyk3_b3_0 / lyk3_a3_3;
+    const snm_v2 lyz3_1 = lyk3_b3_1 / lyk3_a3_3;
+    const snm_v2 lyz3_2 = lyk3_b3_2 / lyk3_a3_3;
+    const snm_v2 lyz3_3 = lyk3_b3_3 / lyk3_a3_3;
+    const snm_v2 lyz3_4 = lyk3_b3_4 / lyk3_a3_3;
     const snm_v2 lys2_0_3 = lyk2_b2_0 - lyk2_a2_3 * lyz3_0;
     const snm_v2 lyz2_0 = lys2_0_3 / lyk2_a2_2;
+    const snm_v2 lys2_1_3 = lyk2_b2_1 - lyk2_a2_3 * lyz3_1;
+    const snm_v2 lyz2_1 = lys2_1_3 / lyk2_a2_2;
+    const snm_v2 lys2_2_3 = lyk2_b2_2 - lyk2_a2_3 * lyz3_2;
+    const snm_v2 lyz2_2 = lys2_2_3 / lyk2_a2_2;
+    const snm_v2 lys2_3_3 = lyk2_b2_3 - lyk2_a2_3 * lyz3_3;
+    const snm_v2 lyz2_3 = lys2_3_3 / lyk2_a2_2;
+    const snm_v2 lys2_4_3 = lyk2_b2_4 - lyk2_a2_3 * lyz3_4;
+    const snm_v2 lyz2_4 = lys2_4_3 / lyk2_a2_2;
     const snm_v2 lys1_0_2 = lyk1_b1_0 - lyk1_a1_2 * lyz2_0;
     const snm_v2 lys1_0_3 = lys1_0_2 - lyk1_a1_3 * lyz3_0;
     const snm_v2 lyz1_0 = lys1_0_3 / lyk1_a1_1;
+    const snm_v2 lys1_1_2 = lyk1_b1_1 - lyk1_a1_2 * lyz2_1;
+    const snm_v2 lys1_1_3 = lys1_1_2 - lyk1_a1_3 * lyz3_1;
+    const snm_v2 lyz1_1 = lys1_1_3 / lyk1_a1_1;
+    const snm_v2 lys1_2_2 = lyk1_b1_2 - lyk1_a1_2 * lyz2_2;
+    const snm_v2 lys1_2_3 = lys1_2_2 - lyk1_a1_3 * lyz3_2;
+    const snm_v2 lyz1_2 = lys1_2_3 / lyk1_a1_1;
+    const snm_v2 lys1_3_2 = lyk1_b1_3 - lyk1_a1_2 * lyz2_3;
+    const snm_v2 lys1_3_3 = lys1_3_2 - lyk1_a1_3 * lyz3_3;
+    const snm_v2 lyz1_3 = lys1_3_3 / lyk1_a1_1;
+    const snm_v2 lys1_4_2 = lyk1_b1_4 - lyk1_a1_2 * lyz2_4;
+    const snm_v2 lys1_4_3 = lys1_4_2 - lyk1_a1_3 * lyz3_4;
+    const snm_v2 lyz1_4 = lys1_4_3 / lyk1_a1_1;
     const snm_v2 lys0_0_1 = lyk0_b0_0 - lyk0_a0_1 * lyz1_0;
     const snm_v2 lys0_0_2 = lys0_0_1 - lyk0_a0_2 * lyz2_0;
     const snm_v2 lys0_0_3 = lys0_0_2 - lyk0_a0_3 * lyz3_0;
     const snm_v2 lyz0_0 = lys0_0_3 / lyk0_a0_0;
+    const snm_v2 lys0_1_1 = lyk0_b0_1 - lyk0_a0_1 * lyz1_1;
+    const snm_v2 lys0_1_2 = lys0_1_1 - lyk0_a0_2 * lyz2_1;
+    const snm_v2 lys0_1_3 = lys0_1_2 - lyk0_a0_3 * lyz3_1;
+    const snm_v2 lyz0_1 = lys0_1_3 / lyk0_a0_0;
+    const snm_v2 lys0_2_1 = lyk0_b0_2 - lyk0_a0_1 * lyz1_2;
+    const snm_v2 lys0_2_2 = lys0_2_1 - lyk0_a0_2 * lyz2_2;
+    const snm_v2 lys0_2_3 = lys0_2_2 - lyk0_a0_3 * lyz3_2;
+    const snm_v2 lyz0_2 = lys0_2_3 / lyk0_a0_0;
+    const snm_v2 lys0_3_1 = lyk0_b0_3 - lyk0_a0_1 * lyz1_3;
+    const snm_v2 lys0_3_2 = lys0_3_1 - lyk0_a0_2 * lyz2_3;
+    const snm_v2 lys0_3_3 = lys0_3_2 - lyk0_a0_3 * lyz3_3;
+    const snm_v2 lyz0_3 = lys0_3_3 / lyk0_a0_0;
+    const snm_v2 lys0_4_1 = lyk0_b0_4 - lyk0_a0_1 * lyz1_4;
+    const snm_v2 lys0_4_2 = lys0_4_1 - lyk0_a0_2 * lyz2_4;
+    const snm_v2 lys0_4_3 = lys0_4_2 - lyk0_a0_3 * lyz3_4;
+    const snm_v2 lyz0_4 = lys0_4_3 / lyk0_a0_0;
     SNM_LEAVE((lxk0_best == 0.0) | (lxk1_best == 0.0) | (lxk2_best == 0.0) | (lxk3_best == 0.0) | (lyk0_best == 0.0) | (lyk1_best == 0.0) | (lyk2_best == 0.0) | (lyk3_best == 0.0));
-    const snm_v2 px = nx0 * nx1 * nx2 * nx3 * nx4;
-    const snm_v2 py = ny0 * ny1 * ny2 * ny3 * ny4;
     const snm_v2 dx0 = -lxz0_0 * lxdd3;
     const snm_v2 dx1 = lxz1_0 * lxdd3;
     const snm_v2 dx2 = -lxz2_0 * lxdd3;
@@ -1488,35 +1768,6 @@ static int solve_lanes(const double *x, const double *y, snm_result_n4 *out, con
     const snm_v2 dy2 = -lyz2_0 * lydd3;
     const snm_v2 dy3 = lyz3_0 * lydd3;
     const snm_v2 dy4 = lydd3;
-    /* the Hadamard ratios |minor| / prod of the other columns' lengths */
-    const snm_v2 hx0 = v2_fabs(dx0) / (px / nx0);
-    const snm_v2 hy0 = v2_fabs(dy0) / (py / ny0);
-    SNM_LEAVE(~(hx0 > SNM_TOL_GP) | ~(hy0 > SNM_TOL_GP));
-    const snm_v2 hm0 = v2_sel(hy0 < hx0, hy0, hx0);
-    const snm_v2 hmin0 = v2_sel(hm0 < 1.0, hm0, SNM_V2C(1.0));
-    const snm_v2 hx1 = v2_fabs(dx1) / (px / nx1);
-    const snm_v2 hy1 = v2_fabs(dy1) / (py / ny1);
-    SNM_LEAVE(~(hx1 > SNM_TOL_GP) | ~(hy1 > SNM_TOL_GP));
-    const snm_v2 hm1 = v2_sel(hy1 < hx1, hy1, hx1);
-    const snm_v2 hmin1 = v2_sel(hm1 < hmin0, hm1, hmin0);
-    const snm_v2 hx2 = v2_fabs(dx2) / (px / nx2);
-    const snm_v2 hy2 = v2_fabs(dy2) / (py / ny2);
-    SNM_LEAVE(~(hx2 > SNM_TOL_GP) | ~(hy2 > SNM_TOL_GP));
-    const snm_v2 hm2 = v2_sel(hy2 < hx2, hy2, hx2);
-    const snm_v2 hmin2 = v2_sel(hm2 < hmin1, hm2, hmin1);
-    const snm_v2 hx3 = v2_fabs(dx3) / (px / nx3);
-    const snm_v2 hy3 = v2_fabs(dy3) / (py / ny3);
-    SNM_LEAVE(~(hx3 > SNM_TOL_GP) | ~(hy3 > SNM_TOL_GP));
-    const snm_v2 hm3 = v2_sel(hy3 < hx3, hy3, hx3);
-    const snm_v2 hmin3 = v2_sel(hm3 < hmin2, hm3, hmin2);
-    const snm_v2 hx4 = v2_fabs(dx4) / (px / nx4);
-    const snm_v2 hy4 = v2_fabs(dy4) / (py / ny4);
-    SNM_LEAVE(~(hx4 > SNM_TOL_GP) | ~(hy4 > SNM_TOL_GP));
-    const snm_v2 hm4 = v2_sel(hy4 < hx4, hy4, hx4);
-    const snm_v2 hmin4 = v2_sel(hm4 < hmin3, hm4, hmin3);
-    const snm_v2 te = 64.0 * DBL_EPSILON / hmin4;
-    const snm_v2 tol_eq = v2_sel(te > SNM_TOL_EQ, te, SNM_V2C(SNM_TOL_EQ));
-    const snm_v2 tol_kappa = SNM_TOL_KAPPA * DBL_EPSILON / hmin4;
     /* (5): every minor pair of one sign */
     const snm_m2 ag0 = ((dx0 > 0.0) & (dy0 > 0.0)) | (~(dx0 > 0.0) & ~(dy0 > 0.0));
     const snm_m2 ag1 = ((dx1 > 0.0) & (dy1 > 0.0)) | (~(dx1 > 0.0) & ~(dy1 > 0.0));
@@ -1723,7 +1974,85 @@ static int solve_lanes(const double *x, const double *y, snm_result_n4 *out, con
     const snm_v2 lzs0_3_2 = lzs0_3_1 - lzk0_a0_2 * lzz2_3;
     const snm_v2 lzs0_3_3 = lzs0_3_2 - lzk0_a0_3 * lzz3_3;
     const snm_v2 lzz0_3 = lzs0_3_3 / lzk0_a0_0;
-    SNM_LEAVE(((lzk0_best == 0.0) | (lzk1_best == 0.0) | (lzk2_best == 0.0) | (lzk3_best == 0.0)) | (~(det != 0.0) | ~(v2_fabs(det) < HUGE_VAL) | ~(v2_fabs(det) >= 2.2250738585072014e-308)));
+    SNM_LEAVE((lzk0_best == 0.0) | (lzk1_best == 0.0) | (lzk2_best == 0.0) | (lzk3_best == 0.0));
+    const snm_v2 D0 = lyz0_0 / lxz0_0;
+    const snm_v2 D1 = lyz1_0 / lxz1_0;
+    const snm_v2 D2 = lyz2_0 / lxz2_0;
+    const snm_v2 D3 = lyz3_0 / lxz3_0;
+    /* the condition estimate (codegen/condition.py): cond^2 = K1 + sum_k (kx_k + ky_k) |T_k|^2 / |L|^2 */
+    const snm_v2 Gx0_0 = lxz0_1 * lxz0_1 + lxz0_2 * lxz0_2 + lxz0_3 * lxz0_3 + lxz0_4 * lxz0_4;
+    const snm_v2 Gx0_1 = lxz0_1 * lxz1_1 + lxz0_2 * lxz1_2 + lxz0_3 * lxz1_3 + lxz0_4 * lxz1_4;
+    const snm_v2 Gx0_2 = lxz0_1 * lxz2_1 + lxz0_2 * lxz2_2 + lxz0_3 * lxz2_3 + lxz0_4 * lxz2_4;
+    const snm_v2 Gx0_3 = lxz0_1 * lxz3_1 + lxz0_2 * lxz3_2 + lxz0_3 * lxz3_3 + lxz0_4 * lxz3_4;
+    const snm_v2 Gx1_1 = lxz1_1 * lxz1_1 + lxz1_2 * lxz1_2 + lxz1_3 * lxz1_3 + lxz1_4 * lxz1_4;
+    const snm_v2 Gx1_2 = lxz1_1 * lxz2_1 + lxz1_2 * lxz2_2 + lxz1_3 * lxz2_3 + lxz1_4 * lxz2_4;
+    const snm_v2 Gx1_3 = lxz1_1 * lxz3_1 + lxz1_2 * lxz3_2 + lxz1_3 * lxz3_3 + lxz1_4 * lxz3_4;
+    const snm_v2 Gx2_2 = lxz2_1 * lxz2_1 + lxz2_2 * lxz2_2 + lxz2_3 * lxz2_3 + lxz2_4 * lxz2_4;
+    const snm_v2 Gx2_3 = lxz2_1 * lxz3_1 + lxz2_2 * lxz3_2 + lxz2_3 * lxz3_3 + lxz2_4 * lxz3_4;
+    const snm_v2 Gx3_3 = lxz3_1 * lxz3_1 + lxz3_2 * lxz3_2 + lxz3_3 * lxz3_3 + lxz3_4 * lxz3_4;
+    const snm_v2 Rx0 = Gx0_0;
+    const snm_v2 Rx1 = Gx1_1;
+    const snm_v2 Rx2 = Gx2_2;
+    const snm_v2 Rx3 = Gx3_3;
+    const snm_v2 Gy0_0 = lyz0_1 * lyz0_1 + lyz0_2 * lyz0_2 + lyz0_3 * lyz0_3 + lyz0_4 * lyz0_4;
+    const snm_v2 Gy0_1 = lyz0_1 * lyz1_1 + lyz0_2 * lyz1_2 + lyz0_3 * lyz1_3 + lyz0_4 * lyz1_4;
+    const snm_v2 Gy0_2 = lyz0_1 * lyz2_1 + lyz0_2 * lyz2_2 + lyz0_3 * lyz2_3 + lyz0_4 * lyz2_4;
+    const snm_v2 Gy0_3 = lyz0_1 * lyz3_1 + lyz0_2 * lyz3_2 + lyz0_3 * lyz3_3 + lyz0_4 * lyz3_4;
+    const snm_v2 Gy1_1 = lyz1_1 * lyz1_1 + lyz1_2 * lyz1_2 + lyz1_3 * lyz1_3 + lyz1_4 * lyz1_4;
+    const snm_v2 Gy1_2 = lyz1_1 * lyz2_1 + lyz1_2 * lyz2_2 + lyz1_3 * lyz2_3 + lyz1_4 * lyz2_4;
+    const snm_v2 Gy1_3 = lyz1_1 * lyz3_1 + lyz1_2 * lyz3_2 + lyz1_3 * lyz3_3 + lyz1_4 * lyz3_4;
+    const snm_v2 Gy2_2 = lyz2_1 * lyz2_1 + lyz2_2 * lyz2_2 + lyz2_3 * lyz2_3 + lyz2_4 * lyz2_4;
+    const snm_v2 Gy2_3 = lyz2_1 * lyz3_1 + lyz2_2 * lyz3_2 + lyz2_3 * lyz3_3 + lyz2_4 * lyz3_4;
+    const snm_v2 Gy3_3 = lyz3_1 * lyz3_1 + lyz3_2 * lyz3_2 + lyz3_3 * lyz3_3 + lyz3_4 * lyz3_4;
+    const snm_v2 Ry0 = Gy0_0;
+    const snm_v2 Ry1 = Gy1_1;
+    const snm_v2 Ry2 = Gy2_2;
+    const snm_v2 Ry3 = Gy3_3;
+    const snm_v2 K1x = Rx0 * na0 + Rx1 * na1 + Rx2 * na2 + Rx3 * na3;
+    const snm_v2 kx0_1 = lxz1_0 / lxz0_0;
+    const snm_v2 kx0_2 = lxz2_0 / lxz0_0;
+    const snm_v2 kx0_3 = lxz3_0 / lxz0_0;
+    const snm_v2 kx0 = na4 * Rx0 / (lxz0_0 * lxz0_0) + na1 * (Rx1 - 2.0 * kx0_1 * Gx0_1 + kx0_1 * kx0_1 * Rx0) + na2 * (Rx2 - 2.0 * kx0_2 * Gx0_2 + kx0_2 * kx0_2 * Rx0) + na3 * (Rx3 - 2.0 * kx0_3 * Gx0_3 + kx0_3 * kx0_3 * Rx0);
+    const snm_v2 kx1_0 = lxz0_0 / lxz1_0;
+    const snm_v2 kx1_2 = lxz2_0 / lxz1_0;
+    const snm_v2 kx1_3 = lxz3_0 / lxz1_0;
+    const snm_v2 kx1 = na4 * Rx1 / (lxz1_0 * lxz1_0) + na0 * (Rx0 - 2.0 * kx1_0 * Gx0_1 + kx1_0 * kx1_0 * Rx1) + na2 * (Rx2 - 2.0 * kx1_2 * Gx1_2 + kx1_2 * kx1_2 * Rx1) + na3 * (Rx3 - 2.0 * kx1_3 * Gx1_3 + kx1_3 * kx1_3 * Rx1);
+    const snm_v2 kx2_0 = lxz0_0 / lxz2_0;
+    const snm_v2 kx2_1 = lxz1_0 / lxz2_0;
+    const snm_v2 kx2_3 = lxz3_0 / lxz2_0;
+    const snm_v2 kx2 = na4 * Rx2 / (lxz2_0 * lxz2_0) + na0 * (Rx0 - 2.0 * kx2_0 * Gx0_2 + kx2_0 * kx2_0 * Rx2) + na1 * (Rx1 - 2.0 * kx2_1 * Gx1_2 + kx2_1 * kx2_1 * Rx2) + na3 * (Rx3 - 2.0 * kx2_3 * Gx2_3 + kx2_3 * kx2_3 * Rx2);
+    const snm_v2 kx3_0 = lxz0_0 / lxz3_0;
+    const snm_v2 kx3_1 = lxz1_0 / lxz3_0;
+    const snm_v2 kx3_2 = lxz2_0 / lxz3_0;
+    const snm_v2 kx3 = na4 * Rx3 / (lxz3_0 * lxz3_0) + na0 * (Rx0 - 2.0 * kx3_0 * Gx0_3 + kx3_0 * kx3_0 * Rx3) + na1 * (Rx1 - 2.0 * kx3_1 * Gx1_3 + kx3_1 * kx3_1 * Rx3) + na2 * (Rx2 - 2.0 * kx3_2 * Gx2_3 + kx3_2 * kx3_2 * Rx3);
+    const snm_v2 ky0_1 = lyz1_0 / lyz0_0;
+    const snm_v2 ky0_2 = lyz2_0 / lyz0_0;
+    const snm_v2 ky0_3 = lyz3_0 / lyz0_0;
+    const snm_v2 ky0 = nb4 * Ry0 / (lyz0_0 * lyz0_0) + nb1 * (Ry1 - 2.0 * ky0_1 * Gy0_1 + ky0_1 * ky0_1 * Ry0) + nb2 * (Ry2 - 2.0 * ky0_2 * Gy0_2 + ky0_2 * ky0_2 * Ry0) + nb3 * (Ry3 - 2.0 * ky0_3 * Gy0_3 + ky0_3 * ky0_3 * Ry0);
+    const snm_v2 ky1_0 = lyz0_0 / lyz1_0;
+    const snm_v2 ky1_2 = lyz2_0 / lyz1_0;
+    const snm_v2 ky1_3 = lyz3_0 / lyz1_0;
+    const snm_v2 ky1 = nb4 * Ry1 / (lyz1_0 * lyz1_0) + nb0 * (Ry0 - 2.0 * ky1_0 * Gy0_1 + ky1_0 * ky1_0 * Ry1) + nb2 * (Ry2 - 2.0 * ky1_2 * Gy1_2 + ky1_2 * ky1_2 * Ry1) + nb3 * (Ry3 - 2.0 * ky1_3 * Gy1_3 + ky1_3 * ky1_3 * Ry1);
+    const snm_v2 ky2_0 = lyz0_0 / lyz2_0;
+    const snm_v2 ky2_1 = lyz1_0 / lyz2_0;
+    const snm_v2 ky2_3 = lyz3_0 / lyz2_0;
+    const snm_v2 ky2 = nb4 * Ry2 / (lyz2_0 * lyz2_0) + nb0 * (Ry0 - 2.0 * ky2_0 * Gy0_2 + ky2_0 * ky2_0 * Ry2) + nb1 * (Ry1 - 2.0 * ky2_1 * Gy1_2 + ky2_1 * ky2_1 * Ry2) + nb3 * (Ry3 - 2.0 * ky2_3 * Gy2_3 + ky2_3 * ky2_3 * Ry2);
+    const snm_v2 ky3_0 = lyz0_0 / lyz3_0;
+    const snm_v2 ky3_1 = lyz1_0 / lyz3_0;
+    const snm_v2 ky3_2 = lyz2_0 / lyz3_0;
+    const snm_v2 ky3 = nb4 * Ry3 / (lyz3_0 * lyz3_0) + nb0 * (Ry0 - 2.0 * ky3_0 * Gy0_3 + ky3_0 * ky3_0 * Ry3) + nb1 * (Ry1 - 2.0 * ky3_1 * Gy1_3 + ky3_1 * ky3_1 * Ry3) + nb2 * (Ry2 - 2.0 * ky3_2 * Gy2_3 + ky3_2 * ky3_2 * Ry3);
+    const snm_v2 tt0 = D0 * D0 * nb0 * Rx0;
+    const snm_v2 tt1 = D1 * D1 * nb1 * Rx1;
+    const snm_v2 tt2 = D2 * D2 * nb2 * Rx2;
+    const snm_v2 tt3 = D3 * D3 * nb3 * Rx3;
+    const snm_v2 tsum = (kx0 + ky0) * tt0 + (kx1 + ky1) * tt1 + (kx2 + ky2) * tt2 + (kx3 + ky3) * tt3;
+    const snm_v2 lf = lzz0_0 * lzz0_0 + lzz1_0 * lzz1_0 + lzz2_0 * lzz2_0 + lzz3_0 * lzz3_0 + lzz0_1 * lzz0_1 + lzz1_1 * lzz1_1 + lzz2_1 * lzz2_1 + lzz3_1 * lzz3_1 + lzz0_2 * lzz0_2 + lzz1_2 * lzz1_2 + lzz2_2 * lzz2_2 + lzz3_2 * lzz3_2 + lzz0_3 * lzz0_3 + lzz1_3 * lzz1_3 + lzz2_3 * lzz2_3 + lzz3_3 * lzz3_3;
+    const snm_v2 cond = v2_sqrt(K1x + tsum / lf);
+    SNM_LEAVE(~(cond * DBL_EPSILON <= SNM_TOL_COND));
+    const snm_v2 te = 64.0 * DBL_EPSILON * cond;
+    const snm_v2 tol_eq = v2_sel(te > SNM_TOL_EQ, te, SNM_V2C(SNM_TOL_EQ));
+    const snm_v2 tol_kappa = SNM_TOL_KAPPA * DBL_EPSILON * cond;
+    SNM_LEAVE(~(det != 0.0) | ~(v2_fabs(det) < HUGE_VAL) | ~(v2_fabs(det) >= 2.2250738585072014e-308));
     /* L0 = L 2^-k exactly with |det L0| in [1, 2^n); scale = |det L0|^(-1/n) */
     const snm_v2 zf = (snm_v2){det_shift(det[0]), det_shift(det[1])};
     const snm_v2 scale = (snm_v2){det_scale(det[0]), det_scale(det[1])};
@@ -2516,9 +2845,10 @@ static int solve_lanes(const double *x, const double *y, snm_result_n4 *out, con
         snm_result_n4 *const o = out + slot[0];
         snm_solution_n4 *s = o->sol;
         o->status = o->kase = o->family = o->from_map = 0;
+        o->eps = (allpos[0] ? 1 : -1);
+        o->cond = cond[0];
         o->tol_eq = tol_eq[0];
         o->tol_kappa = tol_kappa[0];
-        o->eps = (allpos[0] ? 1 : -1);
         o->L[0] = L_0[0];
         o->L[1] = L_1[0];
         o->L[2] = L_2[0];
@@ -2546,6 +2876,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n4 *out, con
             s->alpha[0] = A0_0[0]; s->alpha[1] = A0_1[0]; s->alpha[2] = A0_2[0]; s->alpha[3] = A0_3[0]; s->alpha[4] = A0_4[0];
             s->beta[0] = B0_0[0]; s->beta[1] = B0_1[0]; s->beta[2] = B0_2[0]; s->beta[3] = B0_3[0]; s->beta[4] = B0_4[0];
             s->residual = ww0[0];
+            s->error = solution_error(o, s->p, xl[0], M);
             ++s;
         }
         if (ok1[0]) {
@@ -2555,6 +2886,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n4 *out, con
             s->alpha[0] = A1_0[0]; s->alpha[1] = A1_1[0]; s->alpha[2] = A1_2[0]; s->alpha[3] = A1_3[0]; s->alpha[4] = A1_4[0];
             s->beta[0] = B1_0[0]; s->beta[1] = B1_1[0]; s->beta[2] = B1_2[0]; s->beta[3] = B1_3[0]; s->beta[4] = B1_4[0];
             s->residual = ww1[0];
+            s->error = solution_error(o, s->p, xl[0], M);
             ++s;
         }
         nsol = (int)(s - o->sol);
@@ -2571,9 +2903,10 @@ static int solve_lanes(const double *x, const double *y, snm_result_n4 *out, con
         snm_result_n4 *const o = out + slot[1];
         snm_solution_n4 *s = o->sol;
         o->status = o->kase = o->family = o->from_map = 0;
+        o->eps = (allpos[1] ? 1 : -1);
+        o->cond = cond[1];
         o->tol_eq = tol_eq[1];
         o->tol_kappa = tol_kappa[1];
-        o->eps = (allpos[1] ? 1 : -1);
         o->L[0] = L_0[1];
         o->L[1] = L_1[1];
         o->L[2] = L_2[1];
@@ -2601,6 +2934,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n4 *out, con
             s->alpha[0] = A0_0[1]; s->alpha[1] = A0_1[1]; s->alpha[2] = A0_2[1]; s->alpha[3] = A0_3[1]; s->alpha[4] = A0_4[1];
             s->beta[0] = B0_0[1]; s->beta[1] = B0_1[1]; s->beta[2] = B0_2[1]; s->beta[3] = B0_3[1]; s->beta[4] = B0_4[1];
             s->residual = ww0[1];
+            s->error = solution_error(o, s->p, xl[1], M);
             ++s;
         }
         if (ok1[1]) {
@@ -2610,6 +2944,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n4 *out, con
             s->alpha[0] = A1_0[1]; s->alpha[1] = A1_1[1]; s->alpha[2] = A1_2[1]; s->alpha[3] = A1_3[1]; s->alpha[4] = A1_4[1];
             s->beta[0] = B1_0[1]; s->beta[1] = B1_1[1]; s->beta[2] = B1_2[1]; s->beta[3] = B1_3[1]; s->beta[4] = B1_4[1];
             s->residual = ww1[1];
+            s->error = solution_error(o, s->p, xl[1], M);
             ++s;
         }
         nsol = (int)(s - o->sol);
@@ -2786,7 +3121,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n4 *out, con
     const snm_v4 ys9 = Y9 * fy4;
     const snm_v4 ys14 = Y14 * fy4;
     const snm_v4 ys19 = Y19 * fy4;
-    /* |x_i|^2, |y_i|^2 (in [1/4, n)), |x_i|, |y_i| */
+    /* |x_i|^2, |y_i|^2 (in [1/4, n)), 1 / |y_i|^2 */
     const snm_v4 na0 = xs0 * xs0 + xs5 * xs5 + xs10 * xs10 + xs15 * xs15;
     const snm_v4 nb0 = ys0 * ys0 + ys5 * ys5 + ys10 * ys10 + ys15 * ys15;
     const snm_v4 na1 = xs1 * xs1 + xs6 * xs6 + xs11 * xs11 + xs16 * xs16;
@@ -2797,22 +3132,13 @@ static int solve_lanes(const double *x, const double *y, snm_result_n4 *out, con
     const snm_v4 nb3 = ys3 * ys3 + ys8 * ys8 + ys13 * ys13 + ys18 * ys18;
     const snm_v4 na4 = xs4 * xs4 + xs9 * xs9 + xs14 * xs14 + xs19 * xs19;
     const snm_v4 nb4 = ys4 * ys4 + ys9 * ys9 + ys14 * ys14 + ys19 * ys19;
-    const snm_v4 nx0 = v4_sqrt(na0);
-    const snm_v4 ny0 = v4_sqrt(nb0);
     const snm_v4 inb0 = 1.0 / nb0;
-    const snm_v4 nx1 = v4_sqrt(na1);
-    const snm_v4 ny1 = v4_sqrt(nb1);
     const snm_v4 inb1 = 1.0 / nb1;
-    const snm_v4 nx2 = v4_sqrt(na2);
-    const snm_v4 ny2 = v4_sqrt(nb2);
     const snm_v4 inb2 = 1.0 / nb2;
-    const snm_v4 nx3 = v4_sqrt(na3);
-    const snm_v4 ny3 = v4_sqrt(nb3);
     const snm_v4 inb3 = 1.0 / nb3;
-    const snm_v4 nx4 = v4_sqrt(na4);
-    const snm_v4 ny4 = v4_sqrt(nb4);
     const snm_v4 inb4 = 1.0 / nb4;
     /* (1), (4): the minors from x_{n+1} = X c, y_{n+1} = Y d (Cramer: det X_j^ = (-1)^(n-1-j) c_j det X for j < n, det X_(n+1)^ = det X) */
+    /* with X^-1 and Y^-1 for the condition estimate: the right-hand sides (x_{n+1} | I) */
     const snm_v4 lxk0_f0 = v4_fabs(xs0);
     const snm_v4 lxk0_f1 = v4_fabs(xs5);
     const snm_v4 lxk0_f2 = v4_fabs(xs10);
@@ -2849,21 +3175,43 @@ static int solve_lanes(const double *x, const double *y, snm_result_n4 *out, con
     const snm_v4 lxk0_b1_0 = v4_sel(lxk0_c1, xs4, xs9);
     const snm_v4 lxk0_b2_0 = v4_sel(lxk0_c2, xs4, xs14);
     const snm_v4 lxk0_b3_0 = v4_sel(lxk0_c3, xs4, xs19);
+    const snm_v4 lxk0_b0_1 = v4_sel(lxk0_c1, SNM_V4C(0.0), v4_sel(lxk0_c2, SNM_V4C(0.0), v4_sel(lxk0_c3, SNM_V4C(0.0), SNM_V4C(1.0))));
+    const snm_v4 lxk0_b1_1 = v4_sel(lxk0_c1, SNM_V4C(1.0), SNM_V4C(0.0));
+    const snm_v4 lxk0_b2_1 = v4_sel(lxk0_c2, SNM_V4C(1.0), SNM_V4C(0.0));
+    const snm_v4 lxk0_b3_1 = v4_sel(lxk0_c3, SNM_V4C(1.0), SNM_V4C(0.0));
+    const snm_v4 lxk0_b0_2 = v4_sel(lxk0_c1, SNM_V4C(1.0), SNM_V4C(0.0));
+    const snm_v4 lxk0_b1_2 = v4_sel(lxk0_c1, SNM_V4C(0.0), SNM_V4C(1.0));
+    const snm_v4 lxk0_b0_3 = v4_sel(lxk0_c1, SNM_V4C(0.0), v4_sel(lxk0_c2, SNM_V4C(1.0), SNM_V4C(0.0)));
+    const snm_v4 lxk0_b2_3 = v4_sel(lxk0_c2, SNM_V4C(0.0), SNM_V4C(1.0));
+    const snm_v4 lxk0_b0_4 = v4_sel(lxk0_c1, SNM_V4C(0.0), v4_sel(lxk0_c2, SNM_V4C(0.0), v4_sel(lxk0_c3, SNM_V4C(1.0), SNM_V4C(0.0))));
+    const snm_v4 lxk0_b3_4 = v4_sel(lxk0_c3, SNM_V4C(0.0), SNM_V4C(1.0));
     const snm_v4 lxk0_m1 = lxk0_a1_0 / lxk0_a0_0;
     const snm_v4 lxk0_e1_1 = lxk0_a1_1 - lxk0_m1 * lxk0_a0_1;
     const snm_v4 lxk0_e1_2 = lxk0_a1_2 - lxk0_m1 * lxk0_a0_2;
     const snm_v4 lxk0_e1_3 = lxk0_a1_3 - lxk0_m1 * lxk0_a0_3;
     const snm_v4 lxk0_g1_0 = lxk0_b1_0 - lxk0_m1 * lxk0_b0_0;
+    const snm_v4 lxk0_g1_1 = lxk0_b1_1 - lxk0_m1 * lxk0_b0_1;
+    const snm_v4 lxk0_g1_2 = lxk0_b1_2 - lxk0_m1 * lxk0_b0_2;
+    const snm_v4 lxk0_g1_3 = 0.0 - lxk0_m1 * lxk0_b0_3;
+    const snm_v4 lxk0_g1_4 = 0.0 - lxk0_m1 * lxk0_b0_4;
     const snm_v4 lxk0_m2 = lxk0_a2_0 / lxk0_a0_0;
     const snm_v4 lxk0_e2_1 = lxk0_a2_1 - lxk0_m2 * lxk0_a0_1;
     const snm_v4 lxk0_e2_2 = lxk0_a2_2 - lxk0_m2 * lxk0_a0_2;
     const snm_v4 lxk0_e2_3 = lxk0_a2_3 - lxk0_m2 * lxk0_a0_3;
     const snm_v4 lxk0_g2_0 = lxk0_b2_0 - lxk0_m2 * lxk0_b0_0;
+    const snm_v4 lxk0_g2_1 = lxk0_b2_1 - lxk0_m2 * lxk0_b0_1;
+    const snm_v4 lxk0_g2_2 = 0.0 - lxk0_m2 * lxk0_b0_2;
+    const snm_v4 lxk0_g2_3 = lxk0_b2_3 - lxk0_m2 * lxk0_b0_3;
+    const snm_v4 lxk0_g2_4 = 0.0 - lxk0_m2 * lxk0_b0_4;
     const snm_v4 lxk0_m3 = lxk0_a3_0 / lxk0_a0_0;
     const snm_v4 lxk0_e3_1 = lxk0_a3_1 - lxk0_m3 * lxk0_a0_1;
     const snm_v4 lxk0_e3_2 = lxk0_a3_2 - lxk0_m3 * lxk0_a0_2;
     const snm_v4 lxk0_e3_3 = lxk0_a3_3 - lxk0_m3 * lxk0_a0_3;
     const snm_v4 lxk0_g3_0 = lxk0_b3_0 - lxk0_m3 * lxk0_b0_0;
+    const snm_v4 lxk0_g3_1 = lxk0_b3_1 - lxk0_m3 * lxk0_b0_1;
+    const snm_v4 lxk0_g3_2 = 0.0 - lxk0_m3 * lxk0_b0_2;
+    const snm_v4 lxk0_g3_3 = 0.0 - lxk0_m3 * lxk0_b0_3;
+    const snm_v4 lxk0_g3_4 = lxk0_b3_4 - lxk0_m3 * lxk0_b0_4;
     const snm_v4 lxdd0 = v4_sel(lxk0_c0, SNM_V4C(1.0), SNM_V4C(-1.0)) * lxk0_a0_0;
     const snm_v4 lxk1_f1 = v4_fabs(lxk0_e1_1);
     const snm_v4 lxk1_f2 = v4_fabs(lxk0_e2_1);
@@ -2889,14 +3237,34 @@ static int solve_lanes(const double *x, const double *y, snm_result_n4 *out, con
     const snm_v4 lxk1_b1_0 = v4_sel(lxk1_c1, lxk0_g2_0, v4_sel(lxk1_c2, lxk0_g3_0, lxk0_g1_0));
     const snm_v4 lxk1_b2_0 = v4_sel(lxk1_c1, lxk0_g1_0, lxk0_g2_0);
     const snm_v4 lxk1_b3_0 = v4_sel(lxk1_c2, lxk0_g1_0, lxk0_g3_0);
+    const snm_v4 lxk1_b1_1 = v4_sel(lxk1_c1, lxk0_g2_1, v4_sel(lxk1_c2, lxk0_g3_1, lxk0_g1_1));
+    const snm_v4 lxk1_b2_1 = v4_sel(lxk1_c1, lxk0_g1_1, lxk0_g2_1);
+    const snm_v4 lxk1_b3_1 = v4_sel(lxk1_c2, lxk0_g1_1, lxk0_g3_1);
+    const snm_v4 lxk1_b1_2 = v4_sel(lxk1_c1, lxk0_g2_2, v4_sel(lxk1_c2, lxk0_g3_2, lxk0_g1_2));
+    const snm_v4 lxk1_b2_2 = v4_sel(lxk1_c1, lxk0_g1_2, lxk0_g2_2);
+    const snm_v4 lxk1_b3_2 = v4_sel(lxk1_c2, lxk0_g1_2, lxk0_g3_2);
+    const snm_v4 lxk1_b1_3 = v4_sel(lxk1_c1, lxk0_g2_3, v4_sel(lxk1_c2, lxk0_g3_3, lxk0_g1_3));
+    const snm_v4 lxk1_b2_3 = v4_sel(lxk1_c1, lxk0_g1_3, lxk0_g2_3);
+    const snm_v4 lxk1_b3_3 = v4_sel(lxk1_c2, lxk0_g1_3, lxk0_g3_3);
+    const snm_v4 lxk1_b1_4 = v4_sel(lxk1_c1, lxk0_g2_4, v4_sel(lxk1_c2, lxk0_g3_4, lxk0_g1_4));
+    const snm_v4 lxk1_b2_4 = v4_sel(lxk1_c1, lxk0_g1_4, lxk0_g2_4);
+    const snm_v4 lxk1_b3_4 = v4_sel(lxk1_c2, lxk0_g1_4, lxk0_g3_4);
     const snm_v4 lxk1_m2 = lxk1_a2_1 / lxk1_a1_1;
     const snm_v4 lxk1_e2_2 = lxk1_a2_2 - lxk1_m2 * lxk1_a1_2;
     const snm_v4 lxk1_e2_3 = lxk1_a2_3 - lxk1_m2 * lxk1_a1_3;
     const snm_v4 lxk1_g2_0 = lxk1_b2_0 - lxk1_m2 * lxk1_b1_0;
+    const snm_v4 lxk1_g2_1 = lxk1_b2_1 - lxk1_m2 * lxk1_b1_1;
+    const snm_v4 lxk1_g2_2 = lxk1_b2_2 - lxk1_m2 * lxk1_b1_2;
+    const snm_v4 lxk1_g2_3 = lxk1_b2_3 - lxk1_m2 * lxk1_b1_3;
+    const snm_v4 lxk1_g2_4 = lxk1_b2_4 - lxk1_m2 * lxk1_b1_4;
     const snm_v4 lxk1_m3 = lxk1_a3_1 / lxk1_a1_1;
     const snm_v4 lxk1_e3_2 = lxk1_a3_2 - lxk1_m3 * lxk1_a1_2;
     const snm_v4 lxk1_e3_3 = lxk1_a3_3 - lxk1_m3 * lxk1_a1_3;
     const snm_v4 lxk1_g3_0 = lxk1_b3_0 - lxk1_m3 * lxk1_b1_0;
+    const snm_v4 lxk1_g3_1 = lxk1_b3_1 - lxk1_m3 * lxk1_b1_1;
+    const snm_v4 lxk1_g3_2 = lxk1_b3_2 - lxk1_m3 * lxk1_b1_2;
+    const snm_v4 lxk1_g3_3 = lxk1_b3_3 - lxk1_m3 * lxk1_b1_3;
+    const snm_v4 lxk1_g3_4 = lxk1_b3_4 - lxk1_m3 * lxk1_b1_4;
     const snm_v4 lxdd1 = v4_sel(lxk1_c0, lxdd0, -lxdd0) * lxk1_a1_1;
     const snm_v4 lxk2_f2 = v4_fabs(lxk1_e2_2);
     const snm_v4 lxk2_f3 = v4_fabs(lxk1_e3_2);
@@ -2912,26 +3280,82 @@ static int solve_lanes(const double *x, const double *y, snm_result_n4 *out, con
     const snm_v4 lxk2_a3_3 = v4_sel(lxk2_c1, lxk1_e2_3, lxk1_e3_3);
     const snm_v4 lxk2_b2_0 = v4_sel(lxk2_c1, lxk1_g3_0, lxk1_g2_0);
     const snm_v4 lxk2_b3_0 = v4_sel(lxk2_c1, lxk1_g2_0, lxk1_g3_0);
+    const snm_v4 lxk2_b2_1 = v4_sel(lxk2_c1, lxk1_g3_1, lxk1_g2_1);
+    const snm_v4 lxk2_b3_1 = v4_sel(lxk2_c1, lxk1_g2_1, lxk1_g3_1);
+    const snm_v4 lxk2_b2_2 = v4_sel(lxk2_c1, lxk1_g3_2, lxk1_g2_2);
+    const snm_v4 lxk2_b3_2 = v4_sel(lxk2_c1, lxk1_g2_2, lxk1_g3_2);
+    const snm_v4 lxk2_b2_3 = v4_sel(lxk2_c1, lxk1_g3_3, lxk1_g2_3);
+    const snm_v4 lxk2_b3_3 = v4_sel(lxk2_c1, lxk1_g2_3, lxk1_g3_3);
+    const snm_v4 lxk2_b2_4 = v4_sel(lxk2_c1, lxk1_g3_4, lxk1_g2_4);
+    const snm_v4 lxk2_b3_4 = v4_sel(lxk2_c1, lxk1_g2_4, lxk1_g3_4);
     const snm_v4 lxk2_m3 = lxk2_a3_2 / lxk2_a2_2;
     const snm_v4 lxk2_e3_3 = lxk2_a3_3 - lxk2_m3 * lxk2_a2_3;
     const snm_v4 lxk2_g3_0 = lxk2_b3_0 - lxk2_m3 * lxk2_b2_0;
+    const snm_v4 lxk2_g3_1 = lxk2_b3_1 - lxk2_m3 * lxk2_b2_1;
+    const snm_v4 lxk2_g3_2 = lxk2_b3_2 - lxk2_m3 * lxk2_b2_2;
+    const snm_v4 lxk2_g3_3 = lxk2_b3_3 - lxk2_m3 * lxk2_b2_3;
+    const snm_v4 lxk2_g3_4 = lxk2_b3_4 - lxk2_m3 * lxk2_b2_4;
     const snm_v4 lxdd2 = v4_sel(lxk2_c0, lxdd1, -lxdd1) * lxk2_a2_2;
     const snm_v4 lxk3_f3 = v4_fabs(lxk2_e3_3);
     snm_v4 lxk3_best;
     lxk3_best = lxk3_f3;
     const snm_v4 lxk3_a3_3 = lxk2_e3_3;
     const snm_v4 lxk3_b3_0 = lxk2_g3_0;
+    const snm_v4 lxk3_b3_1 = lxk2_g3_1;
+    const snm_v4 lxk3_b3_2 = lxk2_g3_2;
+    const snm_v4 lxk3_b3_3 = lxk2_g3_3;
+    const snm_v4 lxk3_b3_4 = lxk2_g3_4;
     const snm_v4 lxdd3 = lxdd2 * lxk3_a3_3;
     const snm_v4 lxz3_0 = lxk3_b3_0 / lxk3_a3_3;
+    const snm_v4 lxz3_1 = lxk3_b3_1 / lxk3_a3_3;
+    const snm_v4 lxz3_2 = lxk3_b3_2 / lxk3_a3_3;
+    const snm_v4 lxz3_3 = lxk3_b3_3 / lxk3_a3_3;
+    const snm_v4 lxz3_4 = lxk3_b3_4 / lxk3_a3_3;
     const snm_v4 lxs2_0_3 = lxk2_b2_0 - lxk2_a2_3 * lxz3_0;
     const snm_v4 lxz2_0 = lxs2_0_3 / lxk2_a2_2;
+    const snm_v4 lxs2_1_3 = lxk2_b2_1 - lxk2_a2_3 * lxz3_1;
+    const snm_v4 lxz2_1 = lxs2_1_3 / lxk2_a2_2;
+    const snm_v4 lxs2_2_3 = lxk2_b2_2 - lxk2_a2_3 * lxz3_2;
+    const snm_v4 lxz2_2 = lxs2_2_3 / lxk2_a2_2;
+    const snm_v4 lxs2_3_3 = lxk2_b2_3 - lxk2_a2_3 * lxz3_3;
+    const snm_v4 lxz2_3 = lxs2_3_3 / lxk2_a2_2;
+    const snm_v4 lxs2_4_3 = lxk2_b2_4 - lxk2_a2_3 * lxz3_4;
+    const snm_v4 lxz2_4 = lxs2_4_3 / lxk2_a2_2;
     const snm_v4 lxs1_0_2 = lxk1_b1_0 - lxk1_a1_2 * lxz2_0;
     const snm_v4 lxs1_0_3 = lxs1_0_2 - lxk1_a1_3 * lxz3_0;
     const snm_v4 lxz1_0 = lxs1_0_3 / lxk1_a1_1;
+    const snm_v4 lxs1_1_2 = lxk1_b1_1 - lxk1_a1_2 * lxz2_1;
+    const snm_v4 lxs1_1_3 = lxs1_1_2 - lxk1_a1_3 * lxz3_1;
+    const snm_v4 lxz1_1 = lxs1_1_3 / lxk1_a1_1;
+    const snm_v4 lxs1_2_2 = lxk1_b1_2 - lxk1_a1_2 * lxz2_2;
+    const snm_v4 lxs1_2_3 = lxs1_2_2 - lxk1_a1_3 * lxz3_2;
+    const snm_v4 lxz1_2 = lxs1_2_3 / lxk1_a1_1;
+    const snm_v4 lxs1_3_2 = lxk1_b1_3 - lxk1_a1_2 * lxz2_3;
+    const snm_v4 lxs1_3_3 = lxs1_3_2 - lxk1_a1_3 * lxz3_3;
+    const snm_v4 lxz1_3 = lxs1_3_3 / lxk1_a1_1;
+    const snm_v4 lxs1_4_2 = lxk1_b1_4 - lxk1_a1_2 * lxz2_4;
+    const snm_v4 lxs1_4_3 = lxs1_4_2 - lxk1_a1_3 * lxz3_4;
+    const snm_v4 lxz1_4 = lxs1_4_3 / lxk1_a1_1;
     const snm_v4 lxs0_0_1 = lxk0_b0_0 - lxk0_a0_1 * lxz1_0;
     const snm_v4 lxs0_0_2 = lxs0_0_1 - lxk0_a0_2 * lxz2_0;
     const snm_v4 lxs0_0_3 = lxs0_0_2 - lxk0_a0_3 * lxz3_0;
     const snm_v4 lxz0_0 = lxs0_0_3 / lxk0_a0_0;
+    const snm_v4 lxs0_1_1 = lxk0_b0_1 - lxk0_a0_1 * lxz1_1;
+    const snm_v4 lxs0_1_2 = lxs0_1_1 - lxk0_a0_2 * lxz2_1;
+    const snm_v4 lxs0_1_3 = lxs0_1_2 - lxk0_a0_3 * lxz3_1;
+    const snm_v4 lxz0_1 = lxs0_1_3 / lxk0_a0_0;
+    const snm_v4 lxs0_2_1 = lxk0_b0_2 - lxk0_a0_1 * lxz1_2;
+    const snm_v4 lxs0_2_2 = lxs0_2_1 - lxk0_a0_2 * lxz2_2;
+    const snm_v4 lxs0_2_3 = lxs0_2_2 - lxk0_a0_3 * lxz3_2;
+    const snm_v4 lxz0_2 = lxs0_2_3 / lxk0_a0_0;
+    const snm_v4 lxs0_3_1 = lxk0_b0_3 - lxk0_a0_1 * lxz1_3;
+    const snm_v4 lxs0_3_2 = lxs0_3_1 - lxk0_a0_2 * lxz2_3;
+    const snm_v4 lxs0_3_3 = lxs0_3_2 - lxk0_a0_3 * lxz3_3;
+    const snm_v4 lxz0_3 = lxs0_3_3 / lxk0_a0_0;
+    const snm_v4 lxs0_4_1 = lxk0_b0_4 - lxk0_a0_1 * lxz1_4;
+    const snm_v4 lxs0_4_2 = lxs0_4_1 - lxk0_a0_2 * lxz2_4;
+    const snm_v4 lxs0_4_3 = lxs0_4_2 - lxk0_a0_3 * lxz3_4;
+    const snm_v4 lxz0_4 = lxs0_4_3 / lxk0_a0_0;
     const snm_v4 lyk0_f0 = v4_fabs(ys0);
     const snm_v4 lyk0_f1 = v4_fabs(ys5);
     const snm_v4 lyk0_f2 = v4_fabs(ys10);
@@ -2968,21 +3392,43 @@ static int solve_lanes(const double *x, const double *y, snm_result_n4 *out, con
     const snm_v4 lyk0_b1_0 = v4_sel(lyk0_c1, ys4, ys9);
     const snm_v4 lyk0_b2_0 = v4_sel(lyk0_c2, ys4, ys14);
     const snm_v4 lyk0_b3_0 = v4_sel(lyk0_c3, ys4, ys19);
+    const snm_v4 lyk0_b0_1 = v4_sel(lyk0_c1, SNM_V4C(0.0), v4_sel(lyk0_c2, SNM_V4C(0.0), v4_sel(lyk0_c3, SNM_V4C(0.0), SNM_V4C(1.0))));
+    const snm_v4 lyk0_b1_1 = v4_sel(lyk0_c1, SNM_V4C(1.0), SNM_V4C(0.0));
+    const snm_v4 lyk0_b2_1 = v4_sel(lyk0_c2, SNM_V4C(1.0), SNM_V4C(0.0));
+    const snm_v4 lyk0_b3_1 = v4_sel(lyk0_c3, SNM_V4C(1.0), SNM_V4C(0.0));
+    const snm_v4 lyk0_b0_2 = v4_sel(lyk0_c1, SNM_V4C(1.0), SNM_V4C(0.0));
+    const snm_v4 lyk0_b1_2 = v4_sel(lyk0_c1, SNM_V4C(0.0), SNM_V4C(1.0));
+    const snm_v4 lyk0_b0_3 = v4_sel(lyk0_c1, SNM_V4C(0.0), v4_sel(lyk0_c2, SNM_V4C(1.0), SNM_V4C(0.0)));
+    const snm_v4 lyk0_b2_3 = v4_sel(lyk0_c2, SNM_V4C(0.0), SNM_V4C(1.0));
+    const snm_v4 lyk0_b0_4 = v4_sel(lyk0_c1, SNM_V4C(0.0), v4_sel(lyk0_c2, SNM_V4C(0.0), v4_sel(lyk0_c3, SNM_V4C(1.0), SNM_V4C(0.0))));
+    const snm_v4 lyk0_b3_4 = v4_sel(lyk0_c3, SNM_V4C(0.0), SNM_V4C(1.0));
     const snm_v4 lyk0_m1 = lyk0_a1_0 / lyk0_a0_0;
     const snm_v4 lyk0_e1_1 = lyk0_a1_1 - lyk0_m1 * lyk0_a0_1;
     const snm_v4 lyk0_e1_2 = lyk0_a1_2 - lyk0_m1 * lyk0_a0_2;
     const snm_v4 lyk0_e1_3 = lyk0_a1_3 - lyk0_m1 * lyk0_a0_3;
     const snm_v4 lyk0_g1_0 = lyk0_b1_0 - lyk0_m1 * lyk0_b0_0;
+    const snm_v4 lyk0_g1_1 = lyk0_b1_1 - lyk0_m1 * lyk0_b0_1;
+    const snm_v4 lyk0_g1_2 = lyk0_b1_2 - lyk0_m1 * lyk0_b0_2;
+    const snm_v4 lyk0_g1_3 = 0.0 - lyk0_m1 * lyk0_b0_3;
+    const snm_v4 lyk0_g1_4 = 0.0 - lyk0_m1 * lyk0_b0_4;
     const snm_v4 lyk0_m2 = lyk0_a2_0 / lyk0_a0_0;
     const snm_v4 lyk0_e2_1 = lyk0_a2_1 - lyk0_m2 * lyk0_a0_1;
     const snm_v4 lyk0_e2_2 = lyk0_a2_2 - lyk0_m2 * lyk0_a0_2;
     const snm_v4 lyk0_e2_3 = lyk0_a2_3 - lyk0_m2 * lyk0_a0_3;
     const snm_v4 lyk0_g2_0 = lyk0_b2_0 - lyk0_m2 * lyk0_b0_0;
+    const snm_v4 lyk0_g2_1 = lyk0_b2_1 - lyk0_m2 * lyk0_b0_1;
+    const snm_v4 lyk0_g2_2 = 0.0 - lyk0_m2 * lyk0_b0_2;
+    const snm_v4 lyk0_g2_3 = lyk0_b2_3 - lyk0_m2 * lyk0_b0_3;
+    const snm_v4 lyk0_g2_4 = 0.0 - lyk0_m2 * lyk0_b0_4;
     const snm_v4 lyk0_m3 = lyk0_a3_0 / lyk0_a0_0;
     const snm_v4 lyk0_e3_1 = lyk0_a3_1 - lyk0_m3 * lyk0_a0_1;
     const snm_v4 lyk0_e3_2 = lyk0_a3_2 - lyk0_m3 * lyk0_a0_2;
     const snm_v4 lyk0_e3_3 = lyk0_a3_3 - lyk0_m3 * lyk0_a0_3;
     const snm_v4 lyk0_g3_0 = lyk0_b3_0 - lyk0_m3 * lyk0_b0_0;
+    const snm_v4 lyk0_g3_1 = lyk0_b3_1 - lyk0_m3 * lyk0_b0_1;
+    const snm_v4 lyk0_g3_2 = 0.0 - lyk0_m3 * lyk0_b0_2;
+    const snm_v4 lyk0_g3_3 = 0.0 - lyk0_m3 * lyk0_b0_3;
+    const snm_v4 lyk0_g3_4 = lyk0_b3_4 - lyk0_m3 * lyk0_b0_4;
     const snm_v4 lydd0 = v4_sel(lyk0_c0, SNM_V4C(1.0), SNM_V4C(-1.0)) * lyk0_a0_0;
     const snm_v4 lyk1_f1 = v4_fabs(lyk0_e1_1);
     const snm_v4 lyk1_f2 = v4_fabs(lyk0_e2_1);
@@ -3008,14 +3454,34 @@ static int solve_lanes(const double *x, const double *y, snm_result_n4 *out, con
     const snm_v4 lyk1_b1_0 = v4_sel(lyk1_c1, lyk0_g2_0, v4_sel(lyk1_c2, lyk0_g3_0, lyk0_g1_0));
     const snm_v4 lyk1_b2_0 = v4_sel(lyk1_c1, lyk0_g1_0, lyk0_g2_0);
     const snm_v4 lyk1_b3_0 = v4_sel(lyk1_c2, lyk0_g1_0, lyk0_g3_0);
+    const snm_v4 lyk1_b1_1 = v4_sel(lyk1_c1, lyk0_g2_1, v4_sel(lyk1_c2, lyk0_g3_1, lyk0_g1_1));
+    const snm_v4 lyk1_b2_1 = v4_sel(lyk1_c1, lyk0_g1_1, lyk0_g2_1);
+    const snm_v4 lyk1_b3_1 = v4_sel(lyk1_c2, lyk0_g1_1, lyk0_g3_1);
+    const snm_v4 lyk1_b1_2 = v4_sel(lyk1_c1, lyk0_g2_2, v4_sel(lyk1_c2, lyk0_g3_2, lyk0_g1_2));
+    const snm_v4 lyk1_b2_2 = v4_sel(lyk1_c1, lyk0_g1_2, lyk0_g2_2);
+    const snm_v4 lyk1_b3_2 = v4_sel(lyk1_c2, lyk0_g1_2, lyk0_g3_2);
+    const snm_v4 lyk1_b1_3 = v4_sel(lyk1_c1, lyk0_g2_3, v4_sel(lyk1_c2, lyk0_g3_3, lyk0_g1_3));
+    const snm_v4 lyk1_b2_3 = v4_sel(lyk1_c1, lyk0_g1_3, lyk0_g2_3);
+    const snm_v4 lyk1_b3_3 = v4_sel(lyk1_c2, lyk0_g1_3, lyk0_g3_3);
+    const snm_v4 lyk1_b1_4 = v4_sel(lyk1_c1, lyk0_g2_4, v4_sel(lyk1_c2, lyk0_g3_4, lyk0_g1_4));
+    const snm_v4 lyk1_b2_4 = v4_sel(lyk1_c1, lyk0_g1_4, lyk0_g2_4);
+    const snm_v4 lyk1_b3_4 = v4_sel(lyk1_c2, lyk0_g1_4, lyk0_g3_4);
     const snm_v4 lyk1_m2 = lyk1_a2_1 / lyk1_a1_1;
     const snm_v4 lyk1_e2_2 = lyk1_a2_2 - lyk1_m2 * lyk1_a1_2;
     const snm_v4 lyk1_e2_3 = lyk1_a2_3 - lyk1_m2 * lyk1_a1_3;
     const snm_v4 lyk1_g2_0 = lyk1_b2_0 - lyk1_m2 * lyk1_b1_0;
+    const snm_v4 lyk1_g2_1 = lyk1_b2_1 - lyk1_m2 * lyk1_b1_1;
+    const snm_v4 lyk1_g2_2 = lyk1_b2_2 - lyk1_m2 * lyk1_b1_2;
+    const snm_v4 lyk1_g2_3 = lyk1_b2_3 - lyk1_m2 * lyk1_b1_3;
+    const snm_v4 lyk1_g2_4 = lyk1_b2_4 - lyk1_m2 * lyk1_b1_4;
     const snm_v4 lyk1_m3 = lyk1_a3_1 / lyk1_a1_1;
     const snm_v4 lyk1_e3_2 = lyk1_a3_2 - lyk1_m3 * lyk1_a1_2;
     const snm_v4 lyk1_e3_3 = lyk1_a3_3 - lyk1_m3 * lyk1_a1_3;
     const snm_v4 lyk1_g3_0 = lyk1_b3_0 - lyk1_m3 * lyk1_b1_0;
+    const snm_v4 lyk1_g3_1 = lyk1_b3_1 - lyk1_m3 * lyk1_b1_1;
+    const snm_v4 lyk1_g3_2 = lyk1_b3_2 - lyk1_m3 * lyk1_b1_2;
+    const snm_v4 lyk1_g3_3 = lyk1_b3_3 - lyk1_m3 * lyk1_b1_3;
+    const snm_v4 lyk1_g3_4 = lyk1_b3_4 - lyk1_m3 * lyk1_b1_4;
     const snm_v4 lydd1 = v4_sel(lyk1_c0, lydd0, -lydd0) * lyk1_a1_1;
     const snm_v4 lyk2_f2 = v4_fabs(lyk1_e2_2);
     const snm_v4 lyk2_f3 = v4_fabs(lyk1_e3_2);
@@ -3031,29 +3497,83 @@ static int solve_lanes(const double *x, const double *y, snm_result_n4 *out, con
     const snm_v4 lyk2_a3_3 = v4_sel(lyk2_c1, lyk1_e2_3, lyk1_e3_3);
     const snm_v4 lyk2_b2_0 = v4_sel(lyk2_c1, lyk1_g3_0, lyk1_g2_0);
     const snm_v4 lyk2_b3_0 = v4_sel(lyk2_c1, lyk1_g2_0, lyk1_g3_0);
+    const snm_v4 lyk2_b2_1 = v4_sel(lyk2_c1, lyk1_g3_1, lyk1_g2_1);
+    const snm_v4 lyk2_b3_1 = v4_sel(lyk2_c1, lyk1_g2_1, lyk1_g3_1);
+    const snm_v4 lyk2_b2_2 = v4_sel(lyk2_c1, lyk1_g3_2, lyk1_g2_2);
+    const snm_v4 lyk2_b3_2 = v4_sel(lyk2_c1, lyk1_g2_2, lyk1_g3_2);
+    const snm_v4 lyk2_b2_3 = v4_sel(lyk2_c1, lyk1_g3_3, lyk1_g2_3);
+    const snm_v4 lyk2_b3_3 = v4_sel(lyk2_c1, lyk1_g2_3, lyk1_g3_3);
+    const snm_v4 lyk2_b2_4 = v4_sel(lyk2_c1, lyk1_g3_4, lyk1_g2_4);
+    const snm_v4 lyk2_b3_4 = v4_sel(lyk2_c1, lyk1_g2_4, lyk1_g3_4);
     const snm_v4 lyk2_m3 = lyk2_a3_2 / lyk2_a2_2;
     const snm_v4 lyk2_e3_3 = lyk2_a3_3 - lyk2_m3 * lyk2_a2_3;
     const snm_v4 lyk2_g3_0 = lyk2_b3_0 - lyk2_m3 * lyk2_b2_0;
+    const snm_v4 lyk2_g3_1 = lyk2_b3_1 - lyk2_m3 * lyk2_b2_1;
+    const snm_v4 lyk2_g3_2 = lyk2_b3_2 - lyk2_m3 * lyk2_b2_2;
+    const snm_v4 lyk2_g3_3 = lyk2_b3_3 - lyk2_m3 * lyk2_b2_3;
+    const snm_v4 lyk2_g3_4 = lyk2_b3_4 - lyk2_m3 * lyk2_b2_4;
     const snm_v4 lydd2 = v4_sel(lyk2_c0, lydd1, -lydd1) * lyk2_a2_2;
     const snm_v4 lyk3_f3 = v4_fabs(lyk2_e3_3);
     snm_v4 lyk3_best;
     lyk3_best = lyk3_f3;
     const snm_v4 lyk3_a3_3 = lyk2_e3_3;
     const snm_v4 lyk3_b3_0 = lyk2_g3_0;
+    const snm_v4 lyk3_b3_1 = lyk2_g3_1;
+    const snm_v4 lyk3_b3_2 = lyk2_g3_2;
+    const snm_v4 lyk3_b3_3 = lyk2_g3_3;
+    const snm_v4 lyk3_b3_4 = lyk2_g3_4;
     const snm_v4 lydd3 = lydd2 * lyk3_a3_3;
     const snm_v4 lyz3_0 = lyk3_b3_0 / lyk3_a3_3;
+    const snm_v4 lyz3_1 = lyk3_b3_1 / lyk3_a3_3;
+    const snm_v4 lyz3_2 = lyk3_b3_2 / lyk3_a3_3;
+    const snm_v4 lyz3_3 = lyk3_b3_3 / lyk3_a3_3;
+    const snm_v4 lyz3_4 = lyk3_b3_4 / lyk3_a3_3;
     const snm_v4 lys2_0_3 = lyk2_b2_0 - lyk2_a2_3 * lyz3_0;
     const snm_v4 lyz2_0 = lys2_0_3 / lyk2_a2_2;
+    const snm_v4 lys2_1_3 = lyk2_b2_1 - lyk2_a2_3 * lyz3_1;
+    const snm_v4 lyz2_1 = lys2_1_3 / lyk2_a2_2;
+    const snm_v4 lys2_2_3 = lyk2_b2_2 - lyk2_a2_3 * lyz3_2;
+    const snm_v4 lyz2_2 = lys2_2_3 / lyk2_a2_2;
+    const snm_v4 lys2_3_3 = lyk2_b2_3 - lyk2_a2_3 * lyz3_3;
+    const snm_v4 lyz2_3 = lys2_3_3 / lyk2_a2_2;
+    const snm_v4 lys2_4_3 = lyk2_b2_4 - lyk2_a2_3 * lyz3_4;
+    const snm_v4 lyz2_4 = lys2_4_3 / lyk2_a2_2;
     const snm_v4 lys1_0_2 = lyk1_b1_0 - lyk1_a1_2 * lyz2_0;
     const snm_v4 lys1_0_3 = lys1_0_2 - lyk1_a1_3 * lyz3_0;
     const snm_v4 lyz1_0 = lys1_0_3 / lyk1_a1_1;
+    const snm_v4 lys1_1_2 = lyk1_b1_1 - lyk1_a1_2 * lyz2_1;
+    const snm_v4 lys1_1_3 = lys1_1_2 - lyk1_a1_3 * lyz3_1;
+    const snm_v4 lyz1_1 = lys1_1_3 / lyk1_a1_1;
+    const snm_v4 lys1_2_2 = lyk1_b1_2 - lyk1_a1_2 * lyz2_2;
+    const snm_v4 lys1_2_3 = lys1_2_2 - lyk1_a1_3 * lyz3_2;
+    const snm_v4 lyz1_2 = lys1_2_3 / lyk1_a1_1;
+    const snm_v4 lys1_3_2 = lyk1_b1_3 - lyk1_a1_2 * lyz2_3;
+    const snm_v4 lys1_3_3 = lys1_3_2 - lyk1_a1_3 * lyz3_3;
+    const snm_v4 lyz1_3 = lys1_3_3 / lyk1_a1_1;
+    const snm_v4 lys1_4_2 = lyk1_b1_4 - lyk1_a1_2 * lyz2_4;
+    const snm_v4 lys1_4_3 = lys1_4_2 - lyk1_a1_3 * lyz3_4;
+    const snm_v4 lyz1_4 = lys1_4_3 / lyk1_a1_1;
     const snm_v4 lys0_0_1 = lyk0_b0_0 - lyk0_a0_1 * lyz1_0;
     const snm_v4 lys0_0_2 = lys0_0_1 - lyk0_a0_2 * lyz2_0;
     const snm_v4 lys0_0_3 = lys0_0_2 - lyk0_a0_3 * lyz3_0;
     const snm_v4 lyz0_0 = lys0_0_3 / lyk0_a0_0;
+    const snm_v4 lys0_1_1 = lyk0_b0_1 - lyk0_a0_1 * lyz1_1;
+    const snm_v4 lys0_1_2 = lys0_1_1 - lyk0_a0_2 * lyz2_1;
+    const snm_v4 lys0_1_3 = lys0_1_2 - lyk0_a0_3 * lyz3_1;
+    const snm_v4 lyz0_1 = lys0_1_3 / lyk0_a0_0;
+    const snm_v4 lys0_2_1 = lyk0_b0_2 - lyk0_a0_1 * lyz1_2;
+    const snm_v4 lys0_2_2 = lys0_2_1 - lyk0_a0_2 * lyz2_2;
+    const snm_v4 lys0_2_3 = lys0_2_2 - lyk0_a0_3 * lyz3_2;
+    const snm_v4 lyz0_2 = lys0_2_3 / lyk0_a0_0;
+    const snm_v4 lys0_3_1 = lyk0_b0_3 - lyk0_a0_1 * lyz1_3;
+    const snm_v4 lys0_3_2 = lys0_3_1 - lyk0_a0_2 * lyz2_3;
+    const snm_v4 lys0_3_3 = lys0_3_2 - lyk0_a0_3 * lyz3_3;
+    const snm_v4 lyz0_3 = lys0_3_3 / lyk0_a0_0;
+    const snm_v4 lys0_4_1 = lyk0_b0_4 - lyk0_a0_1 * lyz1_4;
+    const snm_v4 lys0_4_2 = lys0_4_1 - lyk0_a0_2 * lyz2_4;
+    const snm_v4 lys0_4_3 = lys0_4_2 - lyk0_a0_3 * lyz3_4;
+    const snm_v4 lyz0_4 = lys0_4_3 / lyk0_a0_0;
     SNM_LEAVE((lxk0_best == 0.0) | (lxk1_best == 0.0) | (lxk2_best == 0.0) | (lxk3_best == 0.0) | (lyk0_best == 0.0) | (lyk1_best == 0.0) | (lyk2_best == 0.0) | (lyk3_best == 0.0));
-    const snm_v4 px = nx0 * nx1 * nx2 * nx3 * nx4;
-    const snm_v4 py = ny0 * ny1 * ny2 * ny3 * ny4;
     const snm_v4 dx0 = -lxz0_0 * lxdd3;
     const snm_v4 dx1 = lxz1_0 * lxdd3;
     const snm_v4 dx2 = -lxz2_0 * lxdd3;
@@ -3064,35 +3584,6 @@ static int solve_lanes(const double *x, const double *y, snm_result_n4 *out, con
     const snm_v4 dy2 = -lyz2_0 * lydd3;
     const snm_v4 dy3 = lyz3_0 * lydd3;
     const snm_v4 dy4 = lydd3;
-    /* the Hadamard ratios |minor| / prod of the other columns' lengths */
-    const snm_v4 hx0 = v4_fabs(dx0) / (px / nx0);
-    const snm_v4 hy0 = v4_fabs(dy0) / (py / ny0);
-    SNM_LEAVE(~(hx0 > SNM_TOL_GP) | ~(hy0 > SNM_TOL_GP));
-    const snm_v4 hm0 = v4_sel(hy0 < hx0, hy0, hx0);
-    const snm_v4 hmin0 = v4_sel(hm0 < 1.0, hm0, SNM_V4C(1.0));
-    const snm_v4 hx1 = v4_fabs(dx1) / (px / nx1);
-    const snm_v4 hy1 = v4_fabs(dy1) / (py / ny1);
-    SNM_LEAVE(~(hx1 > SNM_TOL_GP) | ~(hy1 > SNM_TOL_GP));
-    const snm_v4 hm1 = v4_sel(hy1 < hx1, hy1, hx1);
-    const snm_v4 hmin1 = v4_sel(hm1 < hmin0, hm1, hmin0);
-    const snm_v4 hx2 = v4_fabs(dx2) / (px / nx2);
-    const snm_v4 hy2 = v4_fabs(dy2) / (py / ny2);
-    SNM_LEAVE(~(hx2 > SNM_TOL_GP) | ~(hy2 > SNM_TOL_GP));
-    const snm_v4 hm2 = v4_sel(hy2 < hx2, hy2, hx2);
-    const snm_v4 hmin2 = v4_sel(hm2 < hmin1, hm2, hmin1);
-    const snm_v4 hx3 = v4_fabs(dx3) / (px / nx3);
-    const snm_v4 hy3 = v4_fabs(dy3) / (py / ny3);
-    SNM_LEAVE(~(hx3 > SNM_TOL_GP) | ~(hy3 > SNM_TOL_GP));
-    const snm_v4 hm3 = v4_sel(hy3 < hx3, hy3, hx3);
-    const snm_v4 hmin3 = v4_sel(hm3 < hmin2, hm3, hmin2);
-    const snm_v4 hx4 = v4_fabs(dx4) / (px / nx4);
-    const snm_v4 hy4 = v4_fabs(dy4) / (py / ny4);
-    SNM_LEAVE(~(hx4 > SNM_TOL_GP) | ~(hy4 > SNM_TOL_GP));
-    const snm_v4 hm4 = v4_sel(hy4 < hx4, hy4, hx4);
-    const snm_v4 hmin4 = v4_sel(hm4 < hmin3, hm4, hmin3);
-    const snm_v4 te = 64.0 * DBL_EPSILON / hmin4;
-    const snm_v4 tol_eq = v4_sel(te > SNM_TOL_EQ, te, SNM_V4C(SNM_TOL_EQ));
-    const snm_v4 tol_kappa = SNM_TOL_KAPPA * DBL_EPSILON / hmin4;
     /* (5): every minor pair of one sign */
     const snm_m4 ag0 = ((dx0 > 0.0) & (dy0 > 0.0)) | (~(dx0 > 0.0) & ~(dy0 > 0.0));
     const snm_m4 ag1 = ((dx1 > 0.0) & (dy1 > 0.0)) | (~(dx1 > 0.0) & ~(dy1 > 0.0));
@@ -3299,7 +3790,85 @@ static int solve_lanes(const double *x, const double *y, snm_result_n4 *out, con
     const snm_v4 lzs0_3_2 = lzs0_3_1 - lzk0_a0_2 * lzz2_3;
     const snm_v4 lzs0_3_3 = lzs0_3_2 - lzk0_a0_3 * lzz3_3;
     const snm_v4 lzz0_3 = lzs0_3_3 / lzk0_a0_0;
-    SNM_LEAVE(((lzk0_best == 0.0) | (lzk1_best == 0.0) | (lzk2_best == 0.0) | (lzk3_best == 0.0)) | (~(det != 0.0) | ~(v4_fabs(det) < HUGE_VAL) | ~(v4_fabs(det) >= 2.2250738585072014e-308)));
+    SNM_LEAVE((lzk0_best == 0.0) | (lzk1_best == 0.0) | (lzk2_best == 0.0) | (lzk3_best == 0.0));
+    const snm_v4 D0 = lyz0_0 / lxz0_0;
+    const snm_v4 D1 = lyz1_0 / lxz1_0;
+    const snm_v4 D2 = lyz2_0 / lxz2_0;
+    const snm_v4 D3 = lyz3_0 / lxz3_0;
+    /* the condition estimate (codegen/condition.py): cond^2 = K1 + sum_k (kx_k + ky_k) |T_k|^2 / |L|^2 */
+    const snm_v4 Gx0_0 = lxz0_1 * lxz0_1 + lxz0_2 * lxz0_2 + lxz0_3 * lxz0_3 + lxz0_4 * lxz0_4;
+    const snm_v4 Gx0_1 = lxz0_1 * lxz1_1 + lxz0_2 * lxz1_2 + lxz0_3 * lxz1_3 + lxz0_4 * lxz1_4;
+    const snm_v4 Gx0_2 = lxz0_1 * lxz2_1 + lxz0_2 * lxz2_2 + lxz0_3 * lxz2_3 + lxz0_4 * lxz2_4;
+    const snm_v4 Gx0_3 = lxz0_1 * lxz3_1 + lxz0_2 * lxz3_2 + lxz0_3 * lxz3_3 + lxz0_4 * lxz3_4;
+    const snm_v4 Gx1_1 = lxz1_1 * lxz1_1 + lxz1_2 * lxz1_2 + lxz1_3 * lxz1_3 + lxz1_4 * lxz1_4;
+    const snm_v4 Gx1_2 = lxz1_1 * lxz2_1 + lxz1_2 * lxz2_2 + lxz1_3 * lxz2_3 + lxz1_4 * lxz2_4;
+    const snm_v4 Gx1_3 = lxz1_1 * lxz3_1 + lxz1_2 * lxz3_2 + lxz1_3 * lxz3_3 + lxz1_4 * lxz3_4;
+    const snm_v4 Gx2_2 = lxz2_1 * lxz2_1 + lxz2_2 * lxz2_2 + lxz2_3 * lxz2_3 + lxz2_4 * lxz2_4;
+    const snm_v4 Gx2_3 = lxz2_1 * lxz3_1 + lxz2_2 * lxz3_2 + lxz2_3 * lxz3_3 + lxz2_4 * lxz3_4;
+    const snm_v4 Gx3_3 = lxz3_1 * lxz3_1 + lxz3_2 * lxz3_2 + lxz3_3 * lxz3_3 + lxz3_4 * lxz3_4;
+    const snm_v4 Rx0 = Gx0_0;
+    const snm_v4 Rx1 = Gx1_1;
+    const snm_v4 Rx2 = Gx2_2;
+    const snm_v4 Rx3 = Gx3_3;
+    const snm_v4 Gy0_0 = lyz0_1 * lyz0_1 + lyz0_2 * lyz0_2 + lyz0_3 * lyz0_3 + lyz0_4 * lyz0_4;
+    const snm_v4 Gy0_1 = lyz0_1 * lyz1_1 + lyz0_2 * lyz1_2 + lyz0_3 * lyz1_3 + lyz0_4 * lyz1_4;
+    const snm_v4 Gy0_2 = lyz0_1 * lyz2_1 + lyz0_2 * lyz2_2 + lyz0_3 * lyz2_3 + lyz0_4 * lyz2_4;
+    const snm_v4 Gy0_3 = lyz0_1 * lyz3_1 + lyz0_2 * lyz3_2 + lyz0_3 * lyz3_3 + lyz0_4 * lyz3_4;
+    const snm_v4 Gy1_1 = lyz1_1 * lyz1_1 + lyz1_2 * lyz1_2 + lyz1_3 * lyz1_3 + lyz1_4 * lyz1_4;
+    const snm_v4 Gy1_2 = lyz1_1 * lyz2_1 + lyz1_2 * lyz2_2 + lyz1_3 * lyz2_3 + lyz1_4 * lyz2_4;
+    const snm_v4 Gy1_3 = lyz1_1 * lyz3_1 + lyz1_2 * lyz3_2 + lyz1_3 * lyz3_3 + lyz1_4 * lyz3_4;
+    const snm_v4 Gy2_2 = lyz2_1 * lyz2_1 + lyz2_2 * lyz2_2 + lyz2_3 * lyz2_3 + lyz2_4 * lyz2_4;
+    const snm_v4 Gy2_3 = lyz2_1 * lyz3_1 + lyz2_2 * lyz3_2 + lyz2_3 * lyz3_3 + lyz2_4 * lyz3_4;
+    const snm_v4 Gy3_3 = lyz3_1 * lyz3_1 + lyz3_2 * lyz3_2 + lyz3_3 * lyz3_3 + lyz3_4 * lyz3_4;
+    const snm_v4 Ry0 = Gy0_0;
+    const snm_v4 Ry1 = Gy1_1;
+    const snm_v4 Ry2 = Gy2_2;
+    const snm_v4 Ry3 = Gy3_3;
+    const snm_v4 K1x = Rx0 * na0 + Rx1 * na1 + Rx2 * na2 + Rx3 * na3;
+    const snm_v4 kx0_1 = lxz1_0 / lxz0_0;
+    const snm_v4 kx0_2 = lxz2_0 / lxz0_0;
+    const snm_v4 kx0_3 = lxz3_0 / lxz0_0;
+    const snm_v4 kx0 = na4 * Rx0 / (lxz0_0 * lxz0_0) + na1 * (Rx1 - 2.0 * kx0_1 * Gx0_1 + kx0_1 * kx0_1 * Rx0) + na2 * (Rx2 - 2.0 * kx0_2 * Gx0_2 + kx0_2 * kx0_2 * Rx0) + na3 * (Rx3 - 2.0 * kx0_3 * Gx0_3 + kx0_3 * kx0_3 * Rx0);
+    const snm_v4 kx1_0 = lxz0_0 / lxz1_0;
+    const snm_v4 kx1_2 = lxz2_0 / lxz1_0;
+    const snm_v4 kx1_3 = lxz3_0 / lxz1_0;
+    const snm_v4 kx1 = na4 * Rx1 / (lxz1_0 * lxz1_0) + na0 * (Rx0 - 2.0 * kx1_0 * Gx0_1 + kx1_0 * kx1_0 * Rx1) + na2 * (Rx2 - 2.0 * kx1_2 * Gx1_2 + kx1_2 * kx1_2 * Rx1) + na3 * (Rx3 - 2.0 * kx1_3 * Gx1_3 + kx1_3 * kx1_3 * Rx1);
+    const snm_v4 kx2_0 = lxz0_0 / lxz2_0;
+    const snm_v4 kx2_1 = lxz1_0 / lxz2_0;
+    const snm_v4 kx2_3 = lxz3_0 / lxz2_0;
+    const snm_v4 kx2 = na4 * Rx2 / (lxz2_0 * lxz2_0) + na0 * (Rx0 - 2.0 * kx2_0 * Gx0_2 + kx2_0 * kx2_0 * Rx2) + na1 * (Rx1 - 2.0 * kx2_1 * Gx1_2 + kx2_1 * kx2_1 * Rx2) + na3 * (Rx3 - 2.0 * kx2_3 * Gx2_3 + kx2_3 * kx2_3 * Rx2);
+    const snm_v4 kx3_0 = lxz0_0 / lxz3_0;
+    const snm_v4 kx3_1 = lxz1_0 / lxz3_0;
+    const snm_v4 kx3_2 = lxz2_0 / lxz3_0;
+    const snm_v4 kx3 = na4 * Rx3 / (lxz3_0 * lxz3_0) + na0 * (Rx0 - 2.0 * kx3_0 * Gx0_3 + kx3_0 * kx3_0 * Rx3) + na1 * (Rx1 - 2.0 * kx3_1 * Gx1_3 + kx3_1 * kx3_1 * Rx3) + na2 * (Rx2 - 2.0 * kx3_2 * Gx2_3 + kx3_2 * kx3_2 * Rx3);
+    const snm_v4 ky0_1 = lyz1_0 / lyz0_0;
+    const snm_v4 ky0_2 = lyz2_0 / lyz0_0;
+    const snm_v4 ky0_3 = lyz3_0 / lyz0_0;
+    const snm_v4 ky0 = nb4 * Ry0 / (lyz0_0 * lyz0_0) + nb1 * (Ry1 - 2.0 * ky0_1 * Gy0_1 + ky0_1 * ky0_1 * Ry0) + nb2 * (Ry2 - 2.0 * ky0_2 * Gy0_2 + ky0_2 * ky0_2 * Ry0) + nb3 * (Ry3 - 2.0 * ky0_3 * Gy0_3 + ky0_3 * ky0_3 * Ry0);
+    const snm_v4 ky1_0 = lyz0_0 / lyz1_0;
+    const snm_v4 ky1_2 = lyz2_0 / lyz1_0;
+    const snm_v4 ky1_3 = lyz3_0 / lyz1_0;
+    const snm_v4 ky1 = nb4 * Ry1 / (lyz1_0 * lyz1_0) + nb0 * (Ry0 - 2.0 * ky1_0 * Gy0_1 + ky1_0 * ky1_0 * Ry1) + nb2 * (Ry2 - 2.0 * ky1_2 * Gy1_2 + ky1_2 * ky1_2 * Ry1) + nb3 * (Ry3 - 2.0 * ky1_3 * Gy1_3 + ky1_3 * ky1_3 * Ry1);
+    const snm_v4 ky2_0 = lyz0_0 / lyz2_0;
+    const snm_v4 ky2_1 = lyz1_0 / lyz2_0;
+    const snm_v4 ky2_3 = lyz3_0 / lyz2_0;
+    const snm_v4 ky2 = nb4 * Ry2 / (lyz2_0 * lyz2_0) + nb0 * (Ry0 - 2.0 * ky2_0 * Gy0_2 + ky2_0 * ky2_0 * Ry2) + nb1 * (Ry1 - 2.0 * ky2_1 * Gy1_2 + ky2_1 * ky2_1 * Ry2) + nb3 * (Ry3 - 2.0 * ky2_3 * Gy2_3 + ky2_3 * ky2_3 * Ry2);
+    const snm_v4 ky3_0 = lyz0_0 / lyz3_0;
+    const snm_v4 ky3_1 = lyz1_0 / lyz3_0;
+    const snm_v4 ky3_2 = lyz2_0 / lyz3_0;
+    const snm_v4 ky3 = nb4 * Ry3 / (lyz3_0 * lyz3_0) + nb0 * (Ry0 - 2.0 * ky3_0 * Gy0_3 + ky3_0 * ky3_0 * Ry3) + nb1 * (Ry1 - 2.0 * ky3_1 * Gy1_3 + ky3_1 * ky3_1 * Ry3) + nb2 * (Ry2 - 2.0 * ky3_2 * Gy2_3 + ky3_2 * ky3_2 * Ry3);
+    const snm_v4 tt0 = D0 * D0 * nb0 * Rx0;
+    const snm_v4 tt1 = D1 * D1 * nb1 * Rx1;
+    const snm_v4 tt2 = D2 * D2 * nb2 * Rx2;
+    const snm_v4 tt3 = D3 * D3 * nb3 * Rx3;
+    const snm_v4 tsum = (kx0 + ky0) * tt0 + (kx1 + ky1) * tt1 + (kx2 + ky2) * tt2 + (kx3 + ky3) * tt3;
+    const snm_v4 lf = lzz0_0 * lzz0_0 + lzz1_0 * lzz1_0 + lzz2_0 * lzz2_0 + lzz3_0 * lzz3_0 + lzz0_1 * lzz0_1 + lzz1_1 * lzz1_1 + lzz2_1 * lzz2_1 + lzz3_1 * lzz3_1 + lzz0_2 * lzz0_2 + lzz1_2 * lzz1_2 + lzz2_2 * lzz2_2 + lzz3_2 * lzz3_2 + lzz0_3 * lzz0_3 + lzz1_3 * lzz1_3 + lzz2_3 * lzz2_3 + lzz3_3 * lzz3_3;
+    const snm_v4 cond = v4_sqrt(K1x + tsum / lf);
+    SNM_LEAVE(~(cond * DBL_EPSILON <= SNM_TOL_COND));
+    const snm_v4 te = 64.0 * DBL_EPSILON * cond;
+    const snm_v4 tol_eq = v4_sel(te > SNM_TOL_EQ, te, SNM_V4C(SNM_TOL_EQ));
+    const snm_v4 tol_kappa = SNM_TOL_KAPPA * DBL_EPSILON * cond;
+    SNM_LEAVE(~(det != 0.0) | ~(v4_fabs(det) < HUGE_VAL) | ~(v4_fabs(det) >= 2.2250738585072014e-308));
     /* L0 = L 2^-k exactly with |det L0| in [1, 2^n); scale = |det L0|^(-1/n) */
     const snm_v4 zf = (snm_v4){det_shift(det[0]), det_shift(det[1]), det_shift(det[2]), det_shift(det[3])};
     const snm_v4 scale = (snm_v4){det_scale(det[0]), det_scale(det[1]), det_scale(det[2]), det_scale(det[3])};
@@ -4092,9 +4661,10 @@ static int solve_lanes(const double *x, const double *y, snm_result_n4 *out, con
         snm_result_n4 *const o = out + slot[0];
         snm_solution_n4 *s = o->sol;
         o->status = o->kase = o->family = o->from_map = 0;
+        o->eps = (allpos[0] ? 1 : -1);
+        o->cond = cond[0];
         o->tol_eq = tol_eq[0];
         o->tol_kappa = tol_kappa[0];
-        o->eps = (allpos[0] ? 1 : -1);
         o->L[0] = L_0[0];
         o->L[1] = L_1[0];
         o->L[2] = L_2[0];
@@ -4122,6 +4692,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n4 *out, con
             s->alpha[0] = A0_0[0]; s->alpha[1] = A0_1[0]; s->alpha[2] = A0_2[0]; s->alpha[3] = A0_3[0]; s->alpha[4] = A0_4[0];
             s->beta[0] = B0_0[0]; s->beta[1] = B0_1[0]; s->beta[2] = B0_2[0]; s->beta[3] = B0_3[0]; s->beta[4] = B0_4[0];
             s->residual = ww0[0];
+            s->error = solution_error(o, s->p, xl[0], M);
             ++s;
         }
         if (ok1[0]) {
@@ -4131,6 +4702,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n4 *out, con
             s->alpha[0] = A1_0[0]; s->alpha[1] = A1_1[0]; s->alpha[2] = A1_2[0]; s->alpha[3] = A1_3[0]; s->alpha[4] = A1_4[0];
             s->beta[0] = B1_0[0]; s->beta[1] = B1_1[0]; s->beta[2] = B1_2[0]; s->beta[3] = B1_3[0]; s->beta[4] = B1_4[0];
             s->residual = ww1[0];
+            s->error = solution_error(o, s->p, xl[0], M);
             ++s;
         }
         nsol = (int)(s - o->sol);
@@ -4147,9 +4719,10 @@ static int solve_lanes(const double *x, const double *y, snm_result_n4 *out, con
         snm_result_n4 *const o = out + slot[1];
         snm_solution_n4 *s = o->sol;
         o->status = o->kase = o->family = o->from_map = 0;
+        o->eps = (allpos[1] ? 1 : -1);
+        o->cond = cond[1];
         o->tol_eq = tol_eq[1];
         o->tol_kappa = tol_kappa[1];
-        o->eps = (allpos[1] ? 1 : -1);
         o->L[0] = L_0[1];
         o->L[1] = L_1[1];
         o->L[2] = L_2[1];
@@ -4177,6 +4750,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n4 *out, con
             s->alpha[0] = A0_0[1]; s->alpha[1] = A0_1[1]; s->alpha[2] = A0_2[1]; s->alpha[3] = A0_3[1]; s->alpha[4] = A0_4[1];
             s->beta[0] = B0_0[1]; s->beta[1] = B0_1[1]; s->beta[2] = B0_2[1]; s->beta[3] = B0_3[1]; s->beta[4] = B0_4[1];
             s->residual = ww0[1];
+            s->error = solution_error(o, s->p, xl[1], M);
             ++s;
         }
         if (ok1[1]) {
@@ -4186,6 +4760,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n4 *out, con
             s->alpha[0] = A1_0[1]; s->alpha[1] = A1_1[1]; s->alpha[2] = A1_2[1]; s->alpha[3] = A1_3[1]; s->alpha[4] = A1_4[1];
             s->beta[0] = B1_0[1]; s->beta[1] = B1_1[1]; s->beta[2] = B1_2[1]; s->beta[3] = B1_3[1]; s->beta[4] = B1_4[1];
             s->residual = ww1[1];
+            s->error = solution_error(o, s->p, xl[1], M);
             ++s;
         }
         nsol = (int)(s - o->sol);
@@ -4202,9 +4777,10 @@ static int solve_lanes(const double *x, const double *y, snm_result_n4 *out, con
         snm_result_n4 *const o = out + slot[2];
         snm_solution_n4 *s = o->sol;
         o->status = o->kase = o->family = o->from_map = 0;
+        o->eps = (allpos[2] ? 1 : -1);
+        o->cond = cond[2];
         o->tol_eq = tol_eq[2];
         o->tol_kappa = tol_kappa[2];
-        o->eps = (allpos[2] ? 1 : -1);
         o->L[0] = L_0[2];
         o->L[1] = L_1[2];
         o->L[2] = L_2[2];
@@ -4232,6 +4808,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n4 *out, con
             s->alpha[0] = A0_0[2]; s->alpha[1] = A0_1[2]; s->alpha[2] = A0_2[2]; s->alpha[3] = A0_3[2]; s->alpha[4] = A0_4[2];
             s->beta[0] = B0_0[2]; s->beta[1] = B0_1[2]; s->beta[2] = B0_2[2]; s->beta[3] = B0_3[2]; s->beta[4] = B0_4[2];
             s->residual = ww0[2];
+            s->error = solution_error(o, s->p, xl[2], M);
             ++s;
         }
         if (ok1[2]) {
@@ -4241,6 +4818,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n4 *out, con
             s->alpha[0] = A1_0[2]; s->alpha[1] = A1_1[2]; s->alpha[2] = A1_2[2]; s->alpha[3] = A1_3[2]; s->alpha[4] = A1_4[2];
             s->beta[0] = B1_0[2]; s->beta[1] = B1_1[2]; s->beta[2] = B1_2[2]; s->beta[3] = B1_3[2]; s->beta[4] = B1_4[2];
             s->residual = ww1[2];
+            s->error = solution_error(o, s->p, xl[2], M);
             ++s;
         }
         nsol = (int)(s - o->sol);
@@ -4257,9 +4835,10 @@ static int solve_lanes(const double *x, const double *y, snm_result_n4 *out, con
         snm_result_n4 *const o = out + slot[3];
         snm_solution_n4 *s = o->sol;
         o->status = o->kase = o->family = o->from_map = 0;
+        o->eps = (allpos[3] ? 1 : -1);
+        o->cond = cond[3];
         o->tol_eq = tol_eq[3];
         o->tol_kappa = tol_kappa[3];
-        o->eps = (allpos[3] ? 1 : -1);
         o->L[0] = L_0[3];
         o->L[1] = L_1[3];
         o->L[2] = L_2[3];
@@ -4287,6 +4866,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n4 *out, con
             s->alpha[0] = A0_0[3]; s->alpha[1] = A0_1[3]; s->alpha[2] = A0_2[3]; s->alpha[3] = A0_3[3]; s->alpha[4] = A0_4[3];
             s->beta[0] = B0_0[3]; s->beta[1] = B0_1[3]; s->beta[2] = B0_2[3]; s->beta[3] = B0_3[3]; s->beta[4] = B0_4[3];
             s->residual = ww0[3];
+            s->error = solution_error(o, s->p, xl[3], M);
             ++s;
         }
         if (ok1[3]) {
@@ -4296,6 +4876,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n4 *out, con
             s->alpha[0] = A1_0[3]; s->alpha[1] = A1_1[3]; s->alpha[2] = A1_2[3]; s->alpha[3] = A1_3[3]; s->alpha[4] = A1_4[3];
             s->beta[0] = B1_0[3]; s->beta[1] = B1_1[3]; s->beta[2] = B1_2[3]; s->beta[3] = B1_3[3]; s->beta[4] = B1_4[3];
             s->residual = ww1[3];
+            s->error = solution_error(o, s->p, xl[3], M);
             ++s;
         }
         nsol = (int)(s - o->sol);
@@ -4476,7 +5057,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n4 *out, con
     const snm_v8 ys9 = Y9 * fy4;
     const snm_v8 ys14 = Y14 * fy4;
     const snm_v8 ys19 = Y19 * fy4;
-    /* |x_i|^2, |y_i|^2 (in [1/4, n)), |x_i|, |y_i| */
+    /* |x_i|^2, |y_i|^2 (in [1/4, n)), 1 / |y_i|^2 */
     const snm_v8 na0 = xs0 * xs0 + xs5 * xs5 + xs10 * xs10 + xs15 * xs15;
     const snm_v8 nb0 = ys0 * ys0 + ys5 * ys5 + ys10 * ys10 + ys15 * ys15;
     const snm_v8 na1 = xs1 * xs1 + xs6 * xs6 + xs11 * xs11 + xs16 * xs16;
@@ -4487,22 +5068,13 @@ static int solve_lanes(const double *x, const double *y, snm_result_n4 *out, con
     const snm_v8 nb3 = ys3 * ys3 + ys8 * ys8 + ys13 * ys13 + ys18 * ys18;
     const snm_v8 na4 = xs4 * xs4 + xs9 * xs9 + xs14 * xs14 + xs19 * xs19;
     const snm_v8 nb4 = ys4 * ys4 + ys9 * ys9 + ys14 * ys14 + ys19 * ys19;
-    const snm_v8 nx0 = v8_sqrt(na0);
-    const snm_v8 ny0 = v8_sqrt(nb0);
     const snm_v8 inb0 = 1.0 / nb0;
-    const snm_v8 nx1 = v8_sqrt(na1);
-    const snm_v8 ny1 = v8_sqrt(nb1);
     const snm_v8 inb1 = 1.0 / nb1;
-    const snm_v8 nx2 = v8_sqrt(na2);
-    const snm_v8 ny2 = v8_sqrt(nb2);
     const snm_v8 inb2 = 1.0 / nb2;
-    const snm_v8 nx3 = v8_sqrt(na3);
-    const snm_v8 ny3 = v8_sqrt(nb3);
     const snm_v8 inb3 = 1.0 / nb3;
-    const snm_v8 nx4 = v8_sqrt(na4);
-    const snm_v8 ny4 = v8_sqrt(nb4);
     const snm_v8 inb4 = 1.0 / nb4;
     /* (1), (4): the minors from x_{n+1} = X c, y_{n+1} = Y d (Cramer: det X_j^ = (-1)^(n-1-j) c_j det X for j < n, det X_(n+1)^ = det X) */
+    /* with X^-1 and Y^-1 for the condition estimate: the right-hand sides (x_{n+1} | I) */
     const snm_v8 lxk0_f0 = v8_fabs(xs0);
     const snm_v8 lxk0_f1 = v8_fabs(xs5);
     const snm_v8 lxk0_f2 = v8_fabs(xs10);
@@ -4539,21 +5111,43 @@ static int solve_lanes(const double *x, const double *y, snm_result_n4 *out, con
     const snm_v8 lxk0_b1_0 = v8_sel(lxk0_c1, xs4, xs9);
     const snm_v8 lxk0_b2_0 = v8_sel(lxk0_c2, xs4, xs14);
     const snm_v8 lxk0_b3_0 = v8_sel(lxk0_c3, xs4, xs19);
+    const snm_v8 lxk0_b0_1 = v8_sel(lxk0_c1, SNM_V8C(0.0), v8_sel(lxk0_c2, SNM_V8C(0.0), v8_sel(lxk0_c3, SNM_V8C(0.0), SNM_V8C(1.0))));
+    const snm_v8 lxk0_b1_1 = v8_sel(lxk0_c1, SNM_V8C(1.0), SNM_V8C(0.0));
+    const snm_v8 lxk0_b2_1 = v8_sel(lxk0_c2, SNM_V8C(1.0), SNM_V8C(0.0));
+    const snm_v8 lxk0_b3_1 = v8_sel(lxk0_c3, SNM_V8C(1.0), SNM_V8C(0.0));
+    const snm_v8 lxk0_b0_2 = v8_sel(lxk0_c1, SNM_V8C(1.0), SNM_V8C(0.0));
+    const snm_v8 lxk0_b1_2 = v8_sel(lxk0_c1, SNM_V8C(0.0), SNM_V8C(1.0));
+    const snm_v8 lxk0_b0_3 = v8_sel(lxk0_c1, SNM_V8C(0.0), v8_sel(lxk0_c2, SNM_V8C(1.0), SNM_V8C(0.0)));
+    const snm_v8 lxk0_b2_3 = v8_sel(lxk0_c2, SNM_V8C(0.0), SNM_V8C(1.0));
+    const snm_v8 lxk0_b0_4 = v8_sel(lxk0_c1, SNM_V8C(0.0), v8_sel(lxk0_c2, SNM_V8C(0.0), v8_sel(lxk0_c3, SNM_V8C(1.0), SNM_V8C(0.0))));
+    const snm_v8 lxk0_b3_4 = v8_sel(lxk0_c3, SNM_V8C(0.0), SNM_V8C(1.0));
     const snm_v8 lxk0_m1 = lxk0_a1_0 / lxk0_a0_0;
     const snm_v8 lxk0_e1_1 = lxk0_a1_1 - lxk0_m1 * lxk0_a0_1;
     const snm_v8 lxk0_e1_2 = lxk0_a1_2 - lxk0_m1 * lxk0_a0_2;
     const snm_v8 lxk0_e1_3 = lxk0_a1_3 - lxk0_m1 * lxk0_a0_3;
     const snm_v8 lxk0_g1_0 = lxk0_b1_0 - lxk0_m1 * lxk0_b0_0;
+    const snm_v8 lxk0_g1_1 = lxk0_b1_1 - lxk0_m1 * lxk0_b0_1;
+    const snm_v8 lxk0_g1_2 = lxk0_b1_2 - lxk0_m1 * lxk0_b0_2;
+    const snm_v8 lxk0_g1_3 = 0.0 - lxk0_m1 * lxk0_b0_3;
+    const snm_v8 lxk0_g1_4 = 0.0 - lxk0_m1 * lxk0_b0_4;
     const snm_v8 lxk0_m2 = lxk0_a2_0 / lxk0_a0_0;
     const snm_v8 lxk0_e2_1 = lxk0_a2_1 - lxk0_m2 * lxk0_a0_1;
     const snm_v8 lxk0_e2_2 = lxk0_a2_2 - lxk0_m2 * lxk0_a0_2;
     const snm_v8 lxk0_e2_3 = lxk0_a2_3 - lxk0_m2 * lxk0_a0_3;
     const snm_v8 lxk0_g2_0 = lxk0_b2_0 - lxk0_m2 * lxk0_b0_0;
+    const snm_v8 lxk0_g2_1 = lxk0_b2_1 - lxk0_m2 * lxk0_b0_1;
+    const snm_v8 lxk0_g2_2 = 0.0 - lxk0_m2 * lxk0_b0_2;
+    const snm_v8 lxk0_g2_3 = lxk0_b2_3 - lxk0_m2 * lxk0_b0_3;
+    const snm_v8 lxk0_g2_4 = 0.0 - lxk0_m2 * lxk0_b0_4;
     const snm_v8 lxk0_m3 = lxk0_a3_0 / lxk0_a0_0;
     const snm_v8 lxk0_e3_1 = lxk0_a3_1 - lxk0_m3 * lxk0_a0_1;
     const snm_v8 lxk0_e3_2 = lxk0_a3_2 - lxk0_m3 * lxk0_a0_2;
     const snm_v8 lxk0_e3_3 = lxk0_a3_3 - lxk0_m3 * lxk0_a0_3;
     const snm_v8 lxk0_g3_0 = lxk0_b3_0 - lxk0_m3 * lxk0_b0_0;
+    const snm_v8 lxk0_g3_1 = lxk0_b3_1 - lxk0_m3 * lxk0_b0_1;
+    const snm_v8 lxk0_g3_2 = 0.0 - lxk0_m3 * lxk0_b0_2;
+    const snm_v8 lxk0_g3_3 = 0.0 - lxk0_m3 * lxk0_b0_3;
+    const snm_v8 lxk0_g3_4 = lxk0_b3_4 - lxk0_m3 * lxk0_b0_4;
     const snm_v8 lxdd0 = v8_sel(lxk0_c0, SNM_V8C(1.0), SNM_V8C(-1.0)) * lxk0_a0_0;
     const snm_v8 lxk1_f1 = v8_fabs(lxk0_e1_1);
     const snm_v8 lxk1_f2 = v8_fabs(lxk0_e2_1);
@@ -4579,14 +5173,34 @@ static int solve_lanes(const double *x, const double *y, snm_result_n4 *out, con
     const snm_v8 lxk1_b1_0 = v8_sel(lxk1_c1, lxk0_g2_0, v8_sel(lxk1_c2, lxk0_g3_0, lxk0_g1_0));
     const snm_v8 lxk1_b2_0 = v8_sel(lxk1_c1, lxk0_g1_0, lxk0_g2_0);
     const snm_v8 lxk1_b3_0 = v8_sel(lxk1_c2, lxk0_g1_0, lxk0_g3_0);
+    const snm_v8 lxk1_b1_1 = v8_sel(lxk1_c1, lxk0_g2_1, v8_sel(lxk1_c2, lxk0_g3_1, lxk0_g1_1));
+    const snm_v8 lxk1_b2_1 = v8_sel(lxk1_c1, lxk0_g1_1, lxk0_g2_1);
+    const snm_v8 lxk1_b3_1 = v8_sel(lxk1_c2, lxk0_g1_1, lxk0_g3_1);
+    const snm_v8 lxk1_b1_2 = v8_sel(lxk1_c1, lxk0_g2_2, v8_sel(lxk1_c2, lxk0_g3_2, lxk0_g1_2));
+    const snm_v8 lxk1_b2_2 = v8_sel(lxk1_c1, lxk0_g1_2, lxk0_g2_2);
+    const snm_v8 lxk1_b3_2 = v8_sel(lxk1_c2, lxk0_g1_2, lxk0_g3_2);
+    const snm_v8 lxk1_b1_3 = v8_sel(lxk1_c1, lxk0_g2_3, v8_sel(lxk1_c2, lxk0_g3_3, lxk0_g1_3));
+    const snm_v8 lxk1_b2_3 = v8_sel(lxk1_c1, lxk0_g1_3, lxk0_g2_3);
+    const snm_v8 lxk1_b3_3 = v8_sel(lxk1_c2, lxk0_g1_3, lxk0_g3_3);
+    const snm_v8 lxk1_b1_4 = v8_sel(lxk1_c1, lxk0_g2_4, v8_sel(lxk1_c2, lxk0_g3_4, lxk0_g1_4));
+    const snm_v8 lxk1_b2_4 = v8_sel(lxk1_c1, lxk0_g1_4, lxk0_g2_4);
+    const snm_v8 lxk1_b3_4 = v8_sel(lxk1_c2, lxk0_g1_4, lxk0_g3_4);
     const snm_v8 lxk1_m2 = lxk1_a2_1 / lxk1_a1_1;
     const snm_v8 lxk1_e2_2 = lxk1_a2_2 - lxk1_m2 * lxk1_a1_2;
     const snm_v8 lxk1_e2_3 = lxk1_a2_3 - lxk1_m2 * lxk1_a1_3;
     const snm_v8 lxk1_g2_0 = lxk1_b2_0 - lxk1_m2 * lxk1_b1_0;
+    const snm_v8 lxk1_g2_1 = lxk1_b2_1 - lxk1_m2 * lxk1_b1_1;
+    const snm_v8 lxk1_g2_2 = lxk1_b2_2 - lxk1_m2 * lxk1_b1_2;
+    const snm_v8 lxk1_g2_3 = lxk1_b2_3 - lxk1_m2 * lxk1_b1_3;
+    const snm_v8 lxk1_g2_4 = lxk1_b2_4 - lxk1_m2 * lxk1_b1_4;
     const snm_v8 lxk1_m3 = lxk1_a3_1 / lxk1_a1_1;
     const snm_v8 lxk1_e3_2 = lxk1_a3_2 - lxk1_m3 * lxk1_a1_2;
     const snm_v8 lxk1_e3_3 = lxk1_a3_3 - lxk1_m3 * lxk1_a1_3;
     const snm_v8 lxk1_g3_0 = lxk1_b3_0 - lxk1_m3 * lxk1_b1_0;
+    const snm_v8 lxk1_g3_1 = lxk1_b3_1 - lxk1_m3 * lxk1_b1_1;
+    const snm_v8 lxk1_g3_2 = lxk1_b3_2 - lxk1_m3 * lxk1_b1_2;
+    const snm_v8 lxk1_g3_3 = lxk1_b3_3 - lxk1_m3 * lxk1_b1_3;
+    const snm_v8 lxk1_g3_4 = lxk1_b3_4 - lxk1_m3 * lxk1_b1_4;
     const snm_v8 lxdd1 = v8_sel(lxk1_c0, lxdd0, -lxdd0) * lxk1_a1_1;
     const snm_v8 lxk2_f2 = v8_fabs(lxk1_e2_2);
     const snm_v8 lxk2_f3 = v8_fabs(lxk1_e3_2);
@@ -4602,26 +5216,82 @@ static int solve_lanes(const double *x, const double *y, snm_result_n4 *out, con
     const snm_v8 lxk2_a3_3 = v8_sel(lxk2_c1, lxk1_e2_3, lxk1_e3_3);
     const snm_v8 lxk2_b2_0 = v8_sel(lxk2_c1, lxk1_g3_0, lxk1_g2_0);
     const snm_v8 lxk2_b3_0 = v8_sel(lxk2_c1, lxk1_g2_0, lxk1_g3_0);
+    const snm_v8 lxk2_b2_1 = v8_sel(lxk2_c1, lxk1_g3_1, lxk1_g2_1);
+    const snm_v8 lxk2_b3_1 = v8_sel(lxk2_c1, lxk1_g2_1, lxk1_g3_1);
+    const snm_v8 lxk2_b2_2 = v8_sel(lxk2_c1, lxk1_g3_2, lxk1_g2_2);
+    const snm_v8 lxk2_b3_2 = v8_sel(lxk2_c1, lxk1_g2_2, lxk1_g3_2);
+    const snm_v8 lxk2_b2_3 = v8_sel(lxk2_c1, lxk1_g3_3, lxk1_g2_3);
+    const snm_v8 lxk2_b3_3 = v8_sel(lxk2_c1, lxk1_g2_3, lxk1_g3_3);
+    const snm_v8 lxk2_b2_4 = v8_sel(lxk2_c1, lxk1_g3_4, lxk1_g2_4);
+    const snm_v8 lxk2_b3_4 = v8_sel(lxk2_c1, lxk1_g2_4, lxk1_g3_4);
     const snm_v8 lxk2_m3 = lxk2_a3_2 / lxk2_a2_2;
     const snm_v8 lxk2_e3_3 = lxk2_a3_3 - lxk2_m3 * lxk2_a2_3;
     const snm_v8 lxk2_g3_0 = lxk2_b3_0 - lxk2_m3 * lxk2_b2_0;
+    const snm_v8 lxk2_g3_1 = lxk2_b3_1 - lxk2_m3 * lxk2_b2_1;
+    const snm_v8 lxk2_g3_2 = lxk2_b3_2 - lxk2_m3 * lxk2_b2_2;
+    const snm_v8 lxk2_g3_3 = lxk2_b3_3 - lxk2_m3 * lxk2_b2_3;
+    const snm_v8 lxk2_g3_4 = lxk2_b3_4 - lxk2_m3 * lxk2_b2_4;
     const snm_v8 lxdd2 = v8_sel(lxk2_c0, lxdd1, -lxdd1) * lxk2_a2_2;
     const snm_v8 lxk3_f3 = v8_fabs(lxk2_e3_3);
     snm_v8 lxk3_best;
     lxk3_best = lxk3_f3;
     const snm_v8 lxk3_a3_3 = lxk2_e3_3;
     const snm_v8 lxk3_b3_0 = lxk2_g3_0;
+    const snm_v8 lxk3_b3_1 = lxk2_g3_1;
+    const snm_v8 lxk3_b3_2 = lxk2_g3_2;
+    const snm_v8 lxk3_b3_3 = lxk2_g3_3;
+    const snm_v8 lxk3_b3_4 = lxk2_g3_4;
     const snm_v8 lxdd3 = lxdd2 * lxk3_a3_3;
     const snm_v8 lxz3_0 = lxk3_b3_0 / lxk3_a3_3;
+    const snm_v8 lxz3_1 = lxk3_b3_1 / lxk3_a3_3;
+    const snm_v8 lxz3_2 = lxk3_b3_2 / lxk3_a3_3;
+    const snm_v8 lxz3_3 = lxk3_b3_3 / lxk3_a3_3;
+    const snm_v8 lxz3_4 = lxk3_b3_4 / lxk3_a3_3;
     const snm_v8 lxs2_0_3 = lxk2_b2_0 - lxk2_a2_3 * lxz3_0;
     const snm_v8 lxz2_0 = lxs2_0_3 / lxk2_a2_2;
+    const snm_v8 lxs2_1_3 = lxk2_b2_1 - lxk2_a2_3 * lxz3_1;
+    const snm_v8 lxz2_1 = lxs2_1_3 / lxk2_a2_2;
+    const snm_v8 lxs2_2_3 = lxk2_b2_2 - lxk2_a2_3 * lxz3_2;
+    const snm_v8 lxz2_2 = lxs2_2_3 / lxk2_a2_2;
+    const snm_v8 lxs2_3_3 = lxk2_b2_3 - lxk2_a2_3 * lxz3_3;
+    const snm_v8 lxz2_3 = lxs2_3_3 / lxk2_a2_2;
+    const snm_v8 lxs2_4_3 = lxk2_b2_4 - lxk2_a2_3 * lxz3_4;
+    const snm_v8 lxz2_4 = lxs2_4_3 / lxk2_a2_2;
     const snm_v8 lxs1_0_2 = lxk1_b1_0 - lxk1_a1_2 * lxz2_0;
     const snm_v8 lxs1_0_3 = lxs1_0_2 - lxk1_a1_3 * lxz3_0;
     const snm_v8 lxz1_0 = lxs1_0_3 / lxk1_a1_1;
+    const snm_v8 lxs1_1_2 = lxk1_b1_1 - lxk1_a1_2 * lxz2_1;
+    const snm_v8 lxs1_1_3 = lxs1_1_2 - lxk1_a1_3 * lxz3_1;
+    const snm_v8 lxz1_1 = lxs1_1_3 / lxk1_a1_1;
+    const snm_v8 lxs1_2_2 = lxk1_b1_2 - lxk1_a1_2 * lxz2_2;
+    const snm_v8 lxs1_2_3 = lxs1_2_2 - lxk1_a1_3 * lxz3_2;
+    const snm_v8 lxz1_2 = lxs1_2_3 / lxk1_a1_1;
+    const snm_v8 lxs1_3_2 = lxk1_b1_3 - lxk1_a1_2 * lxz2_3;
+    const snm_v8 lxs1_3_3 = lxs1_3_2 - lxk1_a1_3 * lxz3_3;
+    const snm_v8 lxz1_3 = lxs1_3_3 / lxk1_a1_1;
+    const snm_v8 lxs1_4_2 = lxk1_b1_4 - lxk1_a1_2 * lxz2_4;
+    const snm_v8 lxs1_4_3 = lxs1_4_2 - lxk1_a1_3 * lxz3_4;
+    const snm_v8 lxz1_4 = lxs1_4_3 / lxk1_a1_1;
     const snm_v8 lxs0_0_1 = lxk0_b0_0 - lxk0_a0_1 * lxz1_0;
     const snm_v8 lxs0_0_2 = lxs0_0_1 - lxk0_a0_2 * lxz2_0;
     const snm_v8 lxs0_0_3 = lxs0_0_2 - lxk0_a0_3 * lxz3_0;
     const snm_v8 lxz0_0 = lxs0_0_3 / lxk0_a0_0;
+    const snm_v8 lxs0_1_1 = lxk0_b0_1 - lxk0_a0_1 * lxz1_1;
+    const snm_v8 lxs0_1_2 = lxs0_1_1 - lxk0_a0_2 * lxz2_1;
+    const snm_v8 lxs0_1_3 = lxs0_1_2 - lxk0_a0_3 * lxz3_1;
+    const snm_v8 lxz0_1 = lxs0_1_3 / lxk0_a0_0;
+    const snm_v8 lxs0_2_1 = lxk0_b0_2 - lxk0_a0_1 * lxz1_2;
+    const snm_v8 lxs0_2_2 = lxs0_2_1 - lxk0_a0_2 * lxz2_2;
+    const snm_v8 lxs0_2_3 = lxs0_2_2 - lxk0_a0_3 * lxz3_2;
+    const snm_v8 lxz0_2 = lxs0_2_3 / lxk0_a0_0;
+    const snm_v8 lxs0_3_1 = lxk0_b0_3 - lxk0_a0_1 * lxz1_3;
+    const snm_v8 lxs0_3_2 = lxs0_3_1 - lxk0_a0_2 * lxz2_3;
+    const snm_v8 lxs0_3_3 = lxs0_3_2 - lxk0_a0_3 * lxz3_3;
+    const snm_v8 lxz0_3 = lxs0_3_3 / lxk0_a0_0;
+    const snm_v8 lxs0_4_1 = lxk0_b0_4 - lxk0_a0_1 * lxz1_4;
+    const snm_v8 lxs0_4_2 = lxs0_4_1 - lxk0_a0_2 * lxz2_4;
+    const snm_v8 lxs0_4_3 = lxs0_4_2 - lxk0_a0_3 * lxz3_4;
+    const snm_v8 lxz0_4 = lxs0_4_3 / lxk0_a0_0;
     const snm_v8 lyk0_f0 = v8_fabs(ys0);
     const snm_v8 lyk0_f1 = v8_fabs(ys5);
     const snm_v8 lyk0_f2 = v8_fabs(ys10);
@@ -4658,21 +5328,43 @@ static int solve_lanes(const double *x, const double *y, snm_result_n4 *out, con
     const snm_v8 lyk0_b1_0 = v8_sel(lyk0_c1, ys4, ys9);
     const snm_v8 lyk0_b2_0 = v8_sel(lyk0_c2, ys4, ys14);
     const snm_v8 lyk0_b3_0 = v8_sel(lyk0_c3, ys4, ys19);
+    const snm_v8 lyk0_b0_1 = v8_sel(lyk0_c1, SNM_V8C(0.0), v8_sel(lyk0_c2, SNM_V8C(0.0), v8_sel(lyk0_c3, SNM_V8C(0.0), SNM_V8C(1.0))));
+    const snm_v8 lyk0_b1_1 = v8_sel(lyk0_c1, SNM_V8C(1.0), SNM_V8C(0.0));
+    const snm_v8 lyk0_b2_1 = v8_sel(lyk0_c2, SNM_V8C(1.0), SNM_V8C(0.0));
+    const snm_v8 lyk0_b3_1 = v8_sel(lyk0_c3, SNM_V8C(1.0), SNM_V8C(0.0));
+    const snm_v8 lyk0_b0_2 = v8_sel(lyk0_c1, SNM_V8C(1.0), SNM_V8C(0.0));
+    const snm_v8 lyk0_b1_2 = v8_sel(lyk0_c1, SNM_V8C(0.0), SNM_V8C(1.0));
+    const snm_v8 lyk0_b0_3 = v8_sel(lyk0_c1, SNM_V8C(0.0), v8_sel(lyk0_c2, SNM_V8C(1.0), SNM_V8C(0.0)));
+    const snm_v8 lyk0_b2_3 = v8_sel(lyk0_c2, SNM_V8C(0.0), SNM_V8C(1.0));
+    const snm_v8 lyk0_b0_4 = v8_sel(lyk0_c1, SNM_V8C(0.0), v8_sel(lyk0_c2, SNM_V8C(0.0), v8_sel(lyk0_c3, SNM_V8C(1.0), SNM_V8C(0.0))));
+    const snm_v8 lyk0_b3_4 = v8_sel(lyk0_c3, SNM_V8C(0.0), SNM_V8C(1.0));
     const snm_v8 lyk0_m1 = lyk0_a1_0 / lyk0_a0_0;
     const snm_v8 lyk0_e1_1 = lyk0_a1_1 - lyk0_m1 * lyk0_a0_1;
     const snm_v8 lyk0_e1_2 = lyk0_a1_2 - lyk0_m1 * lyk0_a0_2;
     const snm_v8 lyk0_e1_3 = lyk0_a1_3 - lyk0_m1 * lyk0_a0_3;
     const snm_v8 lyk0_g1_0 = lyk0_b1_0 - lyk0_m1 * lyk0_b0_0;
+    const snm_v8 lyk0_g1_1 = lyk0_b1_1 - lyk0_m1 * lyk0_b0_1;
+    const snm_v8 lyk0_g1_2 = lyk0_b1_2 - lyk0_m1 * lyk0_b0_2;
+    const snm_v8 lyk0_g1_3 = 0.0 - lyk0_m1 * lyk0_b0_3;
+    const snm_v8 lyk0_g1_4 = 0.0 - lyk0_m1 * lyk0_b0_4;
     const snm_v8 lyk0_m2 = lyk0_a2_0 / lyk0_a0_0;
     const snm_v8 lyk0_e2_1 = lyk0_a2_1 - lyk0_m2 * lyk0_a0_1;
     const snm_v8 lyk0_e2_2 = lyk0_a2_2 - lyk0_m2 * lyk0_a0_2;
     const snm_v8 lyk0_e2_3 = lyk0_a2_3 - lyk0_m2 * lyk0_a0_3;
     const snm_v8 lyk0_g2_0 = lyk0_b2_0 - lyk0_m2 * lyk0_b0_0;
+    const snm_v8 lyk0_g2_1 = lyk0_b2_1 - lyk0_m2 * lyk0_b0_1;
+    const snm_v8 lyk0_g2_2 = 0.0 - lyk0_m2 * lyk0_b0_2;
+    const snm_v8 lyk0_g2_3 = lyk0_b2_3 - lyk0_m2 * lyk0_b0_3;
+    const snm_v8 lyk0_g2_4 = 0.0 - lyk0_m2 * lyk0_b0_4;
     const snm_v8 lyk0_m3 = lyk0_a3_0 / lyk0_a0_0;
     const snm_v8 lyk0_e3_1 = lyk0_a3_1 - lyk0_m3 * lyk0_a0_1;
     const snm_v8 lyk0_e3_2 = lyk0_a3_2 - lyk0_m3 * lyk0_a0_2;
     const snm_v8 lyk0_e3_3 = lyk0_a3_3 - lyk0_m3 * lyk0_a0_3;
     const snm_v8 lyk0_g3_0 = lyk0_b3_0 - lyk0_m3 * lyk0_b0_0;
+    const snm_v8 lyk0_g3_1 = lyk0_b3_1 - lyk0_m3 * lyk0_b0_1;
+    const snm_v8 lyk0_g3_2 = 0.0 - lyk0_m3 * lyk0_b0_2;
+    const snm_v8 lyk0_g3_3 = 0.0 - lyk0_m3 * lyk0_b0_3;
+    const snm_v8 lyk0_g3_4 = lyk0_b3_4 - lyk0_m3 * lyk0_b0_4;
     const snm_v8 lydd0 = v8_sel(lyk0_c0, SNM_V8C(1.0), SNM_V8C(-1.0)) * lyk0_a0_0;
     const snm_v8 lyk1_f1 = v8_fabs(lyk0_e1_1);
     const snm_v8 lyk1_f2 = v8_fabs(lyk0_e2_1);
@@ -4698,14 +5390,34 @@ static int solve_lanes(const double *x, const double *y, snm_result_n4 *out, con
     const snm_v8 lyk1_b1_0 = v8_sel(lyk1_c1, lyk0_g2_0, v8_sel(lyk1_c2, lyk0_g3_0, lyk0_g1_0));
     const snm_v8 lyk1_b2_0 = v8_sel(lyk1_c1, lyk0_g1_0, lyk0_g2_0);
     const snm_v8 lyk1_b3_0 = v8_sel(lyk1_c2, lyk0_g1_0, lyk0_g3_0);
+    const snm_v8 lyk1_b1_1 = v8_sel(lyk1_c1, lyk0_g2_1, v8_sel(lyk1_c2, lyk0_g3_1, lyk0_g1_1));
+    const snm_v8 lyk1_b2_1 = v8_sel(lyk1_c1, lyk0_g1_1, lyk0_g2_1);
+    const snm_v8 lyk1_b3_1 = v8_sel(lyk1_c2, lyk0_g1_1, lyk0_g3_1);
+    const snm_v8 lyk1_b1_2 = v8_sel(lyk1_c1, lyk0_g2_2, v8_sel(lyk1_c2, lyk0_g3_2, lyk0_g1_2));
+    const snm_v8 lyk1_b2_2 = v8_sel(lyk1_c1, lyk0_g1_2, lyk0_g2_2);
+    const snm_v8 lyk1_b3_2 = v8_sel(lyk1_c2, lyk0_g1_2, lyk0_g3_2);
+    const snm_v8 lyk1_b1_3 = v8_sel(lyk1_c1, lyk0_g2_3, v8_sel(lyk1_c2, lyk0_g3_3, lyk0_g1_3));
+    const snm_v8 lyk1_b2_3 = v8_sel(lyk1_c1, lyk0_g1_3, lyk0_g2_3);
+    const snm_v8 lyk1_b3_3 = v8_sel(lyk1_c2, lyk0_g1_3, lyk0_g3_3);
+    const snm_v8 lyk1_b1_4 = v8_sel(lyk1_c1, lyk0_g2_4, v8_sel(lyk1_c2, lyk0_g3_4, lyk0_g1_4));
+    const snm_v8 lyk1_b2_4 = v8_sel(lyk1_c1, lyk0_g1_4, lyk0_g2_4);
+    const snm_v8 lyk1_b3_4 = v8_sel(lyk1_c2, lyk0_g1_4, lyk0_g3_4);
     const snm_v8 lyk1_m2 = lyk1_a2_1 / lyk1_a1_1;
     const snm_v8 lyk1_e2_2 = lyk1_a2_2 - lyk1_m2 * lyk1_a1_2;
     const snm_v8 lyk1_e2_3 = lyk1_a2_3 - lyk1_m2 * lyk1_a1_3;
     const snm_v8 lyk1_g2_0 = lyk1_b2_0 - lyk1_m2 * lyk1_b1_0;
+    const snm_v8 lyk1_g2_1 = lyk1_b2_1 - lyk1_m2 * lyk1_b1_1;
+    const snm_v8 lyk1_g2_2 = lyk1_b2_2 - lyk1_m2 * lyk1_b1_2;
+    const snm_v8 lyk1_g2_3 = lyk1_b2_3 - lyk1_m2 * lyk1_b1_3;
+    const snm_v8 lyk1_g2_4 = lyk1_b2_4 - lyk1_m2 * lyk1_b1_4;
     const snm_v8 lyk1_m3 = lyk1_a3_1 / lyk1_a1_1;
     const snm_v8 lyk1_e3_2 = lyk1_a3_2 - lyk1_m3 * lyk1_a1_2;
     const snm_v8 lyk1_e3_3 = lyk1_a3_3 - lyk1_m3 * lyk1_a1_3;
     const snm_v8 lyk1_g3_0 = lyk1_b3_0 - lyk1_m3 * lyk1_b1_0;
+    const snm_v8 lyk1_g3_1 = lyk1_b3_1 - lyk1_m3 * lyk1_b1_1;
+    const snm_v8 lyk1_g3_2 = lyk1_b3_2 - lyk1_m3 * lyk1_b1_2;
+    const snm_v8 lyk1_g3_3 = lyk1_b3_3 - lyk1_m3 * lyk1_b1_3;
+    const snm_v8 lyk1_g3_4 = lyk1_b3_4 - lyk1_m3 * lyk1_b1_4;
     const snm_v8 lydd1 = v8_sel(lyk1_c0, lydd0, -lydd0) * lyk1_a1_1;
     const snm_v8 lyk2_f2 = v8_fabs(lyk1_e2_2);
     const snm_v8 lyk2_f3 = v8_fabs(lyk1_e3_2);
@@ -4721,29 +5433,83 @@ static int solve_lanes(const double *x, const double *y, snm_result_n4 *out, con
     const snm_v8 lyk2_a3_3 = v8_sel(lyk2_c1, lyk1_e2_3, lyk1_e3_3);
     const snm_v8 lyk2_b2_0 = v8_sel(lyk2_c1, lyk1_g3_0, lyk1_g2_0);
     const snm_v8 lyk2_b3_0 = v8_sel(lyk2_c1, lyk1_g2_0, lyk1_g3_0);
+    const snm_v8 lyk2_b2_1 = v8_sel(lyk2_c1, lyk1_g3_1, lyk1_g2_1);
+    const snm_v8 lyk2_b3_1 = v8_sel(lyk2_c1, lyk1_g2_1, lyk1_g3_1);
+    const snm_v8 lyk2_b2_2 = v8_sel(lyk2_c1, lyk1_g3_2, lyk1_g2_2);
+    const snm_v8 lyk2_b3_2 = v8_sel(lyk2_c1, lyk1_g2_2, lyk1_g3_2);
+    const snm_v8 lyk2_b2_3 = v8_sel(lyk2_c1, lyk1_g3_3, lyk1_g2_3);
+    const snm_v8 lyk2_b3_3 = v8_sel(lyk2_c1, lyk1_g2_3, lyk1_g3_3);
+    const snm_v8 lyk2_b2_4 = v8_sel(lyk2_c1, lyk1_g3_4, lyk1_g2_4);
+    const snm_v8 lyk2_b3_4 = v8_sel(lyk2_c1, lyk1_g2_4, lyk1_g3_4);
     const snm_v8 lyk2_m3 = lyk2_a3_2 / lyk2_a2_2;
     const snm_v8 lyk2_e3_3 = lyk2_a3_3 - lyk2_m3 * lyk2_a2_3;
     const snm_v8 lyk2_g3_0 = lyk2_b3_0 - lyk2_m3 * lyk2_b2_0;
+    const snm_v8 lyk2_g3_1 = lyk2_b3_1 - lyk2_m3 * lyk2_b2_1;
+    const snm_v8 lyk2_g3_2 = lyk2_b3_2 - lyk2_m3 * lyk2_b2_2;
+    const snm_v8 lyk2_g3_3 = lyk2_b3_3 - lyk2_m3 * lyk2_b2_3;
+    const snm_v8 lyk2_g3_4 = lyk2_b3_4 - lyk2_m3 * lyk2_b2_4;
     const snm_v8 lydd2 = v8_sel(lyk2_c0, lydd1, -lydd1) * lyk2_a2_2;
     const snm_v8 lyk3_f3 = v8_fabs(lyk2_e3_3);
     snm_v8 lyk3_best;
     lyk3_best = lyk3_f3;
     const snm_v8 lyk3_a3_3 = lyk2_e3_3;
     const snm_v8 lyk3_b3_0 = lyk2_g3_0;
+    const snm_v8 lyk3_b3_1 = lyk2_g3_1;
+    const snm_v8 lyk3_b3_2 = lyk2_g3_2;
+    const snm_v8 lyk3_b3_3 = lyk2_g3_3;
+    const snm_v8 lyk3_b3_4 = lyk2_g3_4;
     const snm_v8 lydd3 = lydd2 * lyk3_a3_3;
     const snm_v8 lyz3_0 = lyk3_b3_0 / lyk3_a3_3;
+    const snm_v8 lyz3_1 = lyk3_b3_1 / lyk3_a3_3;
+    const snm_v8 lyz3_2 = lyk3_b3_2 / lyk3_a3_3;
+    const snm_v8 lyz3_3 = lyk3_b3_3 / lyk3_a3_3;
+    const snm_v8 lyz3_4 = lyk3_b3_4 / lyk3_a3_3;
     const snm_v8 lys2_0_3 = lyk2_b2_0 - lyk2_a2_3 * lyz3_0;
     const snm_v8 lyz2_0 = lys2_0_3 / lyk2_a2_2;
+    const snm_v8 lys2_1_3 = lyk2_b2_1 - lyk2_a2_3 * lyz3_1;
+    const snm_v8 lyz2_1 = lys2_1_3 / lyk2_a2_2;
+    const snm_v8 lys2_2_3 = lyk2_b2_2 - lyk2_a2_3 * lyz3_2;
+    const snm_v8 lyz2_2 = lys2_2_3 / lyk2_a2_2;
+    const snm_v8 lys2_3_3 = lyk2_b2_3 - lyk2_a2_3 * lyz3_3;
+    const snm_v8 lyz2_3 = lys2_3_3 / lyk2_a2_2;
+    const snm_v8 lys2_4_3 = lyk2_b2_4 - lyk2_a2_3 * lyz3_4;
+    const snm_v8 lyz2_4 = lys2_4_3 / lyk2_a2_2;
     const snm_v8 lys1_0_2 = lyk1_b1_0 - lyk1_a1_2 * lyz2_0;
     const snm_v8 lys1_0_3 = lys1_0_2 - lyk1_a1_3 * lyz3_0;
     const snm_v8 lyz1_0 = lys1_0_3 / lyk1_a1_1;
+    const snm_v8 lys1_1_2 = lyk1_b1_1 - lyk1_a1_2 * lyz2_1;
+    const snm_v8 lys1_1_3 = lys1_1_2 - lyk1_a1_3 * lyz3_1;
+    const snm_v8 lyz1_1 = lys1_1_3 / lyk1_a1_1;
+    const snm_v8 lys1_2_2 = lyk1_b1_2 - lyk1_a1_2 * lyz2_2;
+    const snm_v8 lys1_2_3 = lys1_2_2 - lyk1_a1_3 * lyz3_2;
+    const snm_v8 lyz1_2 = lys1_2_3 / lyk1_a1_1;
+    const snm_v8 lys1_3_2 = lyk1_b1_3 - lyk1_a1_2 * lyz2_3;
+    const snm_v8 lys1_3_3 = lys1_3_2 - lyk1_a1_3 * lyz3_3;
+    const snm_v8 lyz1_3 = lys1_3_3 / lyk1_a1_1;
+    const snm_v8 lys1_4_2 = lyk1_b1_4 - lyk1_a1_2 * lyz2_4;
+    const snm_v8 lys1_4_3 = lys1_4_2 - lyk1_a1_3 * lyz3_4;
+    const snm_v8 lyz1_4 = lys1_4_3 / lyk1_a1_1;
     const snm_v8 lys0_0_1 = lyk0_b0_0 - lyk0_a0_1 * lyz1_0;
     const snm_v8 lys0_0_2 = lys0_0_1 - lyk0_a0_2 * lyz2_0;
     const snm_v8 lys0_0_3 = lys0_0_2 - lyk0_a0_3 * lyz3_0;
     const snm_v8 lyz0_0 = lys0_0_3 / lyk0_a0_0;
+    const snm_v8 lys0_1_1 = lyk0_b0_1 - lyk0_a0_1 * lyz1_1;
+    const snm_v8 lys0_1_2 = lys0_1_1 - lyk0_a0_2 * lyz2_1;
+    const snm_v8 lys0_1_3 = lys0_1_2 - lyk0_a0_3 * lyz3_1;
+    const snm_v8 lyz0_1 = lys0_1_3 / lyk0_a0_0;
+    const snm_v8 lys0_2_1 = lyk0_b0_2 - lyk0_a0_1 * lyz1_2;
+    const snm_v8 lys0_2_2 = lys0_2_1 - lyk0_a0_2 * lyz2_2;
+    const snm_v8 lys0_2_3 = lys0_2_2 - lyk0_a0_3 * lyz3_2;
+    const snm_v8 lyz0_2 = lys0_2_3 / lyk0_a0_0;
+    const snm_v8 lys0_3_1 = lyk0_b0_3 - lyk0_a0_1 * lyz1_3;
+    const snm_v8 lys0_3_2 = lys0_3_1 - lyk0_a0_2 * lyz2_3;
+    const snm_v8 lys0_3_3 = lys0_3_2 - lyk0_a0_3 * lyz3_3;
+    const snm_v8 lyz0_3 = lys0_3_3 / lyk0_a0_0;
+    const snm_v8 lys0_4_1 = lyk0_b0_4 - lyk0_a0_1 * lyz1_4;
+    const snm_v8 lys0_4_2 = lys0_4_1 - lyk0_a0_2 * lyz2_4;
+    const snm_v8 lys0_4_3 = lys0_4_2 - lyk0_a0_3 * lyz3_4;
+    const snm_v8 lyz0_4 = lys0_4_3 / lyk0_a0_0;
     SNM_LEAVE((lxk0_best == 0.0) | (lxk1_best == 0.0) | (lxk2_best == 0.0) | (lxk3_best == 0.0) | (lyk0_best == 0.0) | (lyk1_best == 0.0) | (lyk2_best == 0.0) | (lyk3_best == 0.0));
-    const snm_v8 px = nx0 * nx1 * nx2 * nx3 * nx4;
-    const snm_v8 py = ny0 * ny1 * ny2 * ny3 * ny4;
     const snm_v8 dx0 = -lxz0_0 * lxdd3;
     const snm_v8 dx1 = lxz1_0 * lxdd3;
     const snm_v8 dx2 = -lxz2_0 * lxdd3;
@@ -4754,35 +5520,6 @@ static int solve_lanes(const double *x, const double *y, snm_result_n4 *out, con
     const snm_v8 dy2 = -lyz2_0 * lydd3;
     const snm_v8 dy3 = lyz3_0 * lydd3;
     const snm_v8 dy4 = lydd3;
-    /* the Hadamard ratios |minor| / prod of the other columns' lengths */
-    const snm_v8 hx0 = v8_fabs(dx0) / (px / nx0);
-    const snm_v8 hy0 = v8_fabs(dy0) / (py / ny0);
-    SNM_LEAVE(~(hx0 > SNM_TOL_GP) | ~(hy0 > SNM_TOL_GP));
-    const snm_v8 hm0 = v8_sel(hy0 < hx0, hy0, hx0);
-    const snm_v8 hmin0 = v8_sel(hm0 < 1.0, hm0, SNM_V8C(1.0));
-    const snm_v8 hx1 = v8_fabs(dx1) / (px / nx1);
-    const snm_v8 hy1 = v8_fabs(dy1) / (py / ny1);
-    SNM_LEAVE(~(hx1 > SNM_TOL_GP) | ~(hy1 > SNM_TOL_GP));
-    const snm_v8 hm1 = v8_sel(hy1 < hx1, hy1, hx1);
-    const snm_v8 hmin1 = v8_sel(hm1 < hmin0, hm1, hmin0);
-    const snm_v8 hx2 = v8_fabs(dx2) / (px / nx2);
-    const snm_v8 hy2 = v8_fabs(dy2) / (py / ny2);
-    SNM_LEAVE(~(hx2 > SNM_TOL_GP) | ~(hy2 > SNM_TOL_GP));
-    const snm_v8 hm2 = v8_sel(hy2 < hx2, hy2, hx2);
-    const snm_v8 hmin2 = v8_sel(hm2 < hmin1, hm2, hmin1);
-    const snm_v8 hx3 = v8_fabs(dx3) / (px / nx3);
-    const snm_v8 hy3 = v8_fabs(dy3) / (py / ny3);
-    SNM_LEAVE(~(hx3 > SNM_TOL_GP) | ~(hy3 > SNM_TOL_GP));
-    const snm_v8 hm3 = v8_sel(hy3 < hx3, hy3, hx3);
-    const snm_v8 hmin3 = v8_sel(hm3 < hmin2, hm3, hmin2);
-    const snm_v8 hx4 = v8_fabs(dx4) / (px / nx4);
-    const snm_v8 hy4 = v8_fabs(dy4) / (py / ny4);
-    SNM_LEAVE(~(hx4 > SNM_TOL_GP) | ~(hy4 > SNM_TOL_GP));
-    const snm_v8 hm4 = v8_sel(hy4 < hx4, hy4, hx4);
-    const snm_v8 hmin4 = v8_sel(hm4 < hmin3, hm4, hmin3);
-    const snm_v8 te = 64.0 * DBL_EPSILON / hmin4;
-    const snm_v8 tol_eq = v8_sel(te > SNM_TOL_EQ, te, SNM_V8C(SNM_TOL_EQ));
-    const snm_v8 tol_kappa = SNM_TOL_KAPPA * DBL_EPSILON / hmin4;
     /* (5): every minor pair of one sign */
     const snm_m8 ag0 = ((dx0 > 0.0) & (dy0 > 0.0)) | (~(dx0 > 0.0) & ~(dy0 > 0.0));
     const snm_m8 ag1 = ((dx1 > 0.0) & (dy1 > 0.0)) | (~(dx1 > 0.0) & ~(dy1 > 0.0));
@@ -4989,7 +5726,85 @@ static int solve_lanes(const double *x, const double *y, snm_result_n4 *out, con
     const snm_v8 lzs0_3_2 = lzs0_3_1 - lzk0_a0_2 * lzz2_3;
     const snm_v8 lzs0_3_3 = lzs0_3_2 - lzk0_a0_3 * lzz3_3;
     const snm_v8 lzz0_3 = lzs0_3_3 / lzk0_a0_0;
-    SNM_LEAVE(((lzk0_best == 0.0) | (lzk1_best == 0.0) | (lzk2_best == 0.0) | (lzk3_best == 0.0)) | (~(det != 0.0) | ~(v8_fabs(det) < HUGE_VAL) | ~(v8_fabs(det) >= 2.2250738585072014e-308)));
+    SNM_LEAVE((lzk0_best == 0.0) | (lzk1_best == 0.0) | (lzk2_best == 0.0) | (lzk3_best == 0.0));
+    const snm_v8 D0 = lyz0_0 / lxz0_0;
+    const snm_v8 D1 = lyz1_0 / lxz1_0;
+    const snm_v8 D2 = lyz2_0 / lxz2_0;
+    const snm_v8 D3 = lyz3_0 / lxz3_0;
+    /* the condition estimate (codegen/condition.py): cond^2 = K1 + sum_k (kx_k + ky_k) |T_k|^2 / |L|^2 */
+    const snm_v8 Gx0_0 = lxz0_1 * lxz0_1 + lxz0_2 * lxz0_2 + lxz0_3 * lxz0_3 + lxz0_4 * lxz0_4;
+    const snm_v8 Gx0_1 = lxz0_1 * lxz1_1 + lxz0_2 * lxz1_2 + lxz0_3 * lxz1_3 + lxz0_4 * lxz1_4;
+    const snm_v8 Gx0_2 = lxz0_1 * lxz2_1 + lxz0_2 * lxz2_2 + lxz0_3 * lxz2_3 + lxz0_4 * lxz2_4;
+    const snm_v8 Gx0_3 = lxz0_1 * lxz3_1 + lxz0_2 * lxz3_2 + lxz0_3 * lxz3_3 + lxz0_4 * lxz3_4;
+    const snm_v8 Gx1_1 = lxz1_1 * lxz1_1 + lxz1_2 * lxz1_2 + lxz1_3 * lxz1_3 + lxz1_4 * lxz1_4;
+    const snm_v8 Gx1_2 = lxz1_1 * lxz2_1 + lxz1_2 * lxz2_2 + lxz1_3 * lxz2_3 + lxz1_4 * lxz2_4;
+    const snm_v8 Gx1_3 = lxz1_1 * lxz3_1 + lxz1_2 * lxz3_2 + lxz1_3 * lxz3_3 + lxz1_4 * lxz3_4;
+    const snm_v8 Gx2_2 = lxz2_1 * lxz2_1 + lxz2_2 * lxz2_2 + lxz2_3 * lxz2_3 + lxz2_4 * lxz2_4;
+    const snm_v8 Gx2_3 = lxz2_1 * lxz3_1 + lxz2_2 * lxz3_2 + lxz2_3 * lxz3_3 + lxz2_4 * lxz3_4;
+    const snm_v8 Gx3_3 = lxz3_1 * lxz3_1 + lxz3_2 * lxz3_2 + lxz3_3 * lxz3_3 + lxz3_4 * lxz3_4;
+    const snm_v8 Rx0 = Gx0_0;
+    const snm_v8 Rx1 = Gx1_1;
+    const snm_v8 Rx2 = Gx2_2;
+    const snm_v8 Rx3 = Gx3_3;
+    const snm_v8 Gy0_0 = lyz0_1 * lyz0_1 + lyz0_2 * lyz0_2 + lyz0_3 * lyz0_3 + lyz0_4 * lyz0_4;
+    const snm_v8 Gy0_1 = lyz0_1 * lyz1_1 + lyz0_2 * lyz1_2 + lyz0_3 * lyz1_3 + lyz0_4 * lyz1_4;
+    const snm_v8 Gy0_2 = lyz0_1 * lyz2_1 + lyz0_2 * lyz2_2 + lyz0_3 * lyz2_3 + lyz0_4 * lyz2_4;
+    const snm_v8 Gy0_3 = lyz0_1 * lyz3_1 + lyz0_2 * lyz3_2 + lyz0_3 * lyz3_3 + lyz0_4 * lyz3_4;
+    const snm_v8 Gy1_1 = lyz1_1 * lyz1_1 + lyz1_2 * lyz1_2 + lyz1_3 * lyz1_3 + lyz1_4 * lyz1_4;
+    const snm_v8 Gy1_2 = lyz1_1 * lyz2_1 + lyz1_2 * lyz2_2 + lyz1_3 * lyz2_3 + lyz1_4 * lyz2_4;
+    const snm_v8 Gy1_3 = lyz1_1 * lyz3_1 + lyz1_2 * lyz3_2 + lyz1_3 * lyz3_3 + lyz1_4 * lyz3_4;
+    const snm_v8 Gy2_2 = lyz2_1 * lyz2_1 + lyz2_2 * lyz2_2 + lyz2_3 * lyz2_3 + lyz2_4 * lyz2_4;
+    const snm_v8 Gy2_3 = lyz2_1 * lyz3_1 + lyz2_2 * lyz3_2 + lyz2_3 * lyz3_3 + lyz2_4 * lyz3_4;
+    const snm_v8 Gy3_3 = lyz3_1 * lyz3_1 + lyz3_2 * lyz3_2 + lyz3_3 * lyz3_3 + lyz3_4 * lyz3_4;
+    const snm_v8 Ry0 = Gy0_0;
+    const snm_v8 Ry1 = Gy1_1;
+    const snm_v8 Ry2 = Gy2_2;
+    const snm_v8 Ry3 = Gy3_3;
+    const snm_v8 K1x = Rx0 * na0 + Rx1 * na1 + Rx2 * na2 + Rx3 * na3;
+    const snm_v8 kx0_1 = lxz1_0 / lxz0_0;
+    const snm_v8 kx0_2 = lxz2_0 / lxz0_0;
+    const snm_v8 kx0_3 = lxz3_0 / lxz0_0;
+    const snm_v8 kx0 = na4 * Rx0 / (lxz0_0 * lxz0_0) + na1 * (Rx1 - 2.0 * kx0_1 * Gx0_1 + kx0_1 * kx0_1 * Rx0) + na2 * (Rx2 - 2.0 * kx0_2 * Gx0_2 + kx0_2 * kx0_2 * Rx0) + na3 * (Rx3 - 2.0 * kx0_3 * Gx0_3 + kx0_3 * kx0_3 * Rx0);
+    const snm_v8 kx1_0 = lxz0_0 / lxz1_0;
+    const snm_v8 kx1_2 = lxz2_0 / lxz1_0;
+    const snm_v8 kx1_3 = lxz3_0 / lxz1_0;
+    const snm_v8 kx1 = na4 * Rx1 / (lxz1_0 * lxz1_0) + na0 * (Rx0 - 2.0 * kx1_0 * Gx0_1 + kx1_0 * kx1_0 * Rx1) + na2 * (Rx2 - 2.0 * kx1_2 * Gx1_2 + kx1_2 * kx1_2 * Rx1) + na3 * (Rx3 - 2.0 * kx1_3 * Gx1_3 + kx1_3 * kx1_3 * Rx1);
+    const snm_v8 kx2_0 = lxz0_0 / lxz2_0;
+    const snm_v8 kx2_1 = lxz1_0 / lxz2_0;
+    const snm_v8 kx2_3 = lxz3_0 / lxz2_0;
+    const snm_v8 kx2 = na4 * Rx2 / (lxz2_0 * lxz2_0) + na0 * (Rx0 - 2.0 * kx2_0 * Gx0_2 + kx2_0 * kx2_0 * Rx2) + na1 * (Rx1 - 2.0 * kx2_1 * Gx1_2 + kx2_1 * kx2_1 * Rx2) + na3 * (Rx3 - 2.0 * kx2_3 * Gx2_3 + kx2_3 * kx2_3 * Rx2);
+    const snm_v8 kx3_0 = lxz0_0 / lxz3_0;
+    const snm_v8 kx3_1 = lxz1_0 / lxz3_0;
+    const snm_v8 kx3_2 = lxz2_0 / lxz3_0;
+    const snm_v8 kx3 = na4 * Rx3 / (lxz3_0 * lxz3_0) + na0 * (Rx0 - 2.0 * kx3_0 * Gx0_3 + kx3_0 * kx3_0 * Rx3) + na1 * (Rx1 - 2.0 * kx3_1 * Gx1_3 + kx3_1 * kx3_1 * Rx3) + na2 * (Rx2 - 2.0 * kx3_2 * Gx2_3 + kx3_2 * kx3_2 * Rx3);
+    const snm_v8 ky0_1 = lyz1_0 / lyz0_0;
+    const snm_v8 ky0_2 = lyz2_0 / lyz0_0;
+    const snm_v8 ky0_3 = lyz3_0 / lyz0_0;
+    const snm_v8 ky0 = nb4 * Ry0 / (lyz0_0 * lyz0_0) + nb1 * (Ry1 - 2.0 * ky0_1 * Gy0_1 + ky0_1 * ky0_1 * Ry0) + nb2 * (Ry2 - 2.0 * ky0_2 * Gy0_2 + ky0_2 * ky0_2 * Ry0) + nb3 * (Ry3 - 2.0 * ky0_3 * Gy0_3 + ky0_3 * ky0_3 * Ry0);
+    const snm_v8 ky1_0 = lyz0_0 / lyz1_0;
+    const snm_v8 ky1_2 = lyz2_0 / lyz1_0;
+    const snm_v8 ky1_3 = lyz3_0 / lyz1_0;
+    const snm_v8 ky1 = nb4 * Ry1 / (lyz1_0 * lyz1_0) + nb0 * (Ry0 - 2.0 * ky1_0 * Gy0_1 + ky1_0 * ky1_0 * Ry1) + nb2 * (Ry2 - 2.0 * ky1_2 * Gy1_2 + ky1_2 * ky1_2 * Ry1) + nb3 * (Ry3 - 2.0 * ky1_3 * Gy1_3 + ky1_3 * ky1_3 * Ry1);
+    const snm_v8 ky2_0 = lyz0_0 / lyz2_0;
+    const snm_v8 ky2_1 = lyz1_0 / lyz2_0;
+    const snm_v8 ky2_3 = lyz3_0 / lyz2_0;
+    const snm_v8 ky2 = nb4 * Ry2 / (lyz2_0 * lyz2_0) + nb0 * (Ry0 - 2.0 * ky2_0 * Gy0_2 + ky2_0 * ky2_0 * Ry2) + nb1 * (Ry1 - 2.0 * ky2_1 * Gy1_2 + ky2_1 * ky2_1 * Ry2) + nb3 * (Ry3 - 2.0 * ky2_3 * Gy2_3 + ky2_3 * ky2_3 * Ry2);
+    const snm_v8 ky3_0 = lyz0_0 / lyz3_0;
+    const snm_v8 ky3_1 = lyz1_0 / lyz3_0;
+    const snm_v8 ky3_2 = lyz2_0 / lyz3_0;
+    const snm_v8 ky3 = nb4 * Ry3 / (lyz3_0 * lyz3_0) + nb0 * (Ry0 - 2.0 * ky3_0 * Gy0_3 + ky3_0 * ky3_0 * Ry3) + nb1 * (Ry1 - 2.0 * ky3_1 * Gy1_3 + ky3_1 * ky3_1 * Ry3) + nb2 * (Ry2 - 2.0 * ky3_2 * Gy2_3 + ky3_2 * ky3_2 * Ry3);
+    const snm_v8 tt0 = D0 * D0 * nb0 * Rx0;
+    const snm_v8 tt1 = D1 * D1 * nb1 * Rx1;
+    const snm_v8 tt2 = D2 * D2 * nb2 * Rx2;
+    const snm_v8 tt3 = D3 * D3 * nb3 * Rx3;
+    const snm_v8 tsum = (kx0 + ky0) * tt0 + (kx1 + ky1) * tt1 + (kx2 + ky2) * tt2 + (kx3 + ky3) * tt3;
+    const snm_v8 lf = lzz0_0 * lzz0_0 + lzz1_0 * lzz1_0 + lzz2_0 * lzz2_0 + lzz3_0 * lzz3_0 + lzz0_1 * lzz0_1 + lzz1_1 * lzz1_1 + lzz2_1 * lzz2_1 + lzz3_1 * lzz3_1 + lzz0_2 * lzz0_2 + lzz1_2 * lzz1_2 + lzz2_2 * lzz2_2 + lzz3_2 * lzz3_2 + lzz0_3 * lzz0_3 + lzz1_3 * lzz1_3 + lzz2_3 * lzz2_3 + lzz3_3 * lzz3_3;
+    const snm_v8 cond = v8_sqrt(K1x + tsum / lf);
+    SNM_LEAVE(~(cond * DBL_EPSILON <= SNM_TOL_COND));
+    const snm_v8 te = 64.0 * DBL_EPSILON * cond;
+    const snm_v8 tol_eq = v8_sel(te > SNM_TOL_EQ, te, SNM_V8C(SNM_TOL_EQ));
+    const snm_v8 tol_kappa = SNM_TOL_KAPPA * DBL_EPSILON * cond;
+    SNM_LEAVE(~(det != 0.0) | ~(v8_fabs(det) < HUGE_VAL) | ~(v8_fabs(det) >= 2.2250738585072014e-308));
     /* L0 = L 2^-k exactly with |det L0| in [1, 2^n); scale = |det L0|^(-1/n) */
     const snm_v8 zf = (snm_v8){det_shift(det[0]), det_shift(det[1]), det_shift(det[2]), det_shift(det[3]), det_shift(det[4]), det_shift(det[5]), det_shift(det[6]), det_shift(det[7])};
     const snm_v8 scale = (snm_v8){det_scale(det[0]), det_scale(det[1]), det_scale(det[2]), det_scale(det[3]), det_scale(det[4]), det_scale(det[5]), det_scale(det[6]), det_scale(det[7])};
@@ -5782,9 +6597,10 @@ static int solve_lanes(const double *x, const double *y, snm_result_n4 *out, con
         snm_result_n4 *const o = out + slot[0];
         snm_solution_n4 *s = o->sol;
         o->status = o->kase = o->family = o->from_map = 0;
+        o->eps = (allpos[0] ? 1 : -1);
+        o->cond = cond[0];
         o->tol_eq = tol_eq[0];
         o->tol_kappa = tol_kappa[0];
-        o->eps = (allpos[0] ? 1 : -1);
         o->L[0] = L_0[0];
         o->L[1] = L_1[0];
         o->L[2] = L_2[0];
@@ -5812,6 +6628,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n4 *out, con
             s->alpha[0] = A0_0[0]; s->alpha[1] = A0_1[0]; s->alpha[2] = A0_2[0]; s->alpha[3] = A0_3[0]; s->alpha[4] = A0_4[0];
             s->beta[0] = B0_0[0]; s->beta[1] = B0_1[0]; s->beta[2] = B0_2[0]; s->beta[3] = B0_3[0]; s->beta[4] = B0_4[0];
             s->residual = ww0[0];
+            s->error = solution_error(o, s->p, xl[0], M);
             ++s;
         }
         if (ok1[0]) {
@@ -5821,6 +6638,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n4 *out, con
             s->alpha[0] = A1_0[0]; s->alpha[1] = A1_1[0]; s->alpha[2] = A1_2[0]; s->alpha[3] = A1_3[0]; s->alpha[4] = A1_4[0];
             s->beta[0] = B1_0[0]; s->beta[1] = B1_1[0]; s->beta[2] = B1_2[0]; s->beta[3] = B1_3[0]; s->beta[4] = B1_4[0];
             s->residual = ww1[0];
+            s->error = solution_error(o, s->p, xl[0], M);
             ++s;
         }
         nsol = (int)(s - o->sol);
@@ -5837,9 +6655,10 @@ static int solve_lanes(const double *x, const double *y, snm_result_n4 *out, con
         snm_result_n4 *const o = out + slot[1];
         snm_solution_n4 *s = o->sol;
         o->status = o->kase = o->family = o->from_map = 0;
+        o->eps = (allpos[1] ? 1 : -1);
+        o->cond = cond[1];
         o->tol_eq = tol_eq[1];
         o->tol_kappa = tol_kappa[1];
-        o->eps = (allpos[1] ? 1 : -1);
         o->L[0] = L_0[1];
         o->L[1] = L_1[1];
         o->L[2] = L_2[1];
@@ -5867,6 +6686,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n4 *out, con
             s->alpha[0] = A0_0[1]; s->alpha[1] = A0_1[1]; s->alpha[2] = A0_2[1]; s->alpha[3] = A0_3[1]; s->alpha[4] = A0_4[1];
             s->beta[0] = B0_0[1]; s->beta[1] = B0_1[1]; s->beta[2] = B0_2[1]; s->beta[3] = B0_3[1]; s->beta[4] = B0_4[1];
             s->residual = ww0[1];
+            s->error = solution_error(o, s->p, xl[1], M);
             ++s;
         }
         if (ok1[1]) {
@@ -5876,6 +6696,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n4 *out, con
             s->alpha[0] = A1_0[1]; s->alpha[1] = A1_1[1]; s->alpha[2] = A1_2[1]; s->alpha[3] = A1_3[1]; s->alpha[4] = A1_4[1];
             s->beta[0] = B1_0[1]; s->beta[1] = B1_1[1]; s->beta[2] = B1_2[1]; s->beta[3] = B1_3[1]; s->beta[4] = B1_4[1];
             s->residual = ww1[1];
+            s->error = solution_error(o, s->p, xl[1], M);
             ++s;
         }
         nsol = (int)(s - o->sol);
@@ -5892,9 +6713,10 @@ static int solve_lanes(const double *x, const double *y, snm_result_n4 *out, con
         snm_result_n4 *const o = out + slot[2];
         snm_solution_n4 *s = o->sol;
         o->status = o->kase = o->family = o->from_map = 0;
+        o->eps = (allpos[2] ? 1 : -1);
+        o->cond = cond[2];
         o->tol_eq = tol_eq[2];
         o->tol_kappa = tol_kappa[2];
-        o->eps = (allpos[2] ? 1 : -1);
         o->L[0] = L_0[2];
         o->L[1] = L_1[2];
         o->L[2] = L_2[2];
@@ -5922,6 +6744,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n4 *out, con
             s->alpha[0] = A0_0[2]; s->alpha[1] = A0_1[2]; s->alpha[2] = A0_2[2]; s->alpha[3] = A0_3[2]; s->alpha[4] = A0_4[2];
             s->beta[0] = B0_0[2]; s->beta[1] = B0_1[2]; s->beta[2] = B0_2[2]; s->beta[3] = B0_3[2]; s->beta[4] = B0_4[2];
             s->residual = ww0[2];
+            s->error = solution_error(o, s->p, xl[2], M);
             ++s;
         }
         if (ok1[2]) {
@@ -5931,6 +6754,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n4 *out, con
             s->alpha[0] = A1_0[2]; s->alpha[1] = A1_1[2]; s->alpha[2] = A1_2[2]; s->alpha[3] = A1_3[2]; s->alpha[4] = A1_4[2];
             s->beta[0] = B1_0[2]; s->beta[1] = B1_1[2]; s->beta[2] = B1_2[2]; s->beta[3] = B1_3[2]; s->beta[4] = B1_4[2];
             s->residual = ww1[2];
+            s->error = solution_error(o, s->p, xl[2], M);
             ++s;
         }
         nsol = (int)(s - o->sol);
@@ -5947,9 +6771,10 @@ static int solve_lanes(const double *x, const double *y, snm_result_n4 *out, con
         snm_result_n4 *const o = out + slot[3];
         snm_solution_n4 *s = o->sol;
         o->status = o->kase = o->family = o->from_map = 0;
+        o->eps = (allpos[3] ? 1 : -1);
+        o->cond = cond[3];
         o->tol_eq = tol_eq[3];
         o->tol_kappa = tol_kappa[3];
-        o->eps = (allpos[3] ? 1 : -1);
         o->L[0] = L_0[3];
         o->L[1] = L_1[3];
         o->L[2] = L_2[3];
@@ -5977,6 +6802,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n4 *out, con
             s->alpha[0] = A0_0[3]; s->alpha[1] = A0_1[3]; s->alpha[2] = A0_2[3]; s->alpha[3] = A0_3[3]; s->alpha[4] = A0_4[3];
             s->beta[0] = B0_0[3]; s->beta[1] = B0_1[3]; s->beta[2] = B0_2[3]; s->beta[3] = B0_3[3]; s->beta[4] = B0_4[3];
             s->residual = ww0[3];
+            s->error = solution_error(o, s->p, xl[3], M);
             ++s;
         }
         if (ok1[3]) {
@@ -5986,6 +6812,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n4 *out, con
             s->alpha[0] = A1_0[3]; s->alpha[1] = A1_1[3]; s->alpha[2] = A1_2[3]; s->alpha[3] = A1_3[3]; s->alpha[4] = A1_4[3];
             s->beta[0] = B1_0[3]; s->beta[1] = B1_1[3]; s->beta[2] = B1_2[3]; s->beta[3] = B1_3[3]; s->beta[4] = B1_4[3];
             s->residual = ww1[3];
+            s->error = solution_error(o, s->p, xl[3], M);
             ++s;
         }
         nsol = (int)(s - o->sol);
@@ -6002,9 +6829,10 @@ static int solve_lanes(const double *x, const double *y, snm_result_n4 *out, con
         snm_result_n4 *const o = out + slot[4];
         snm_solution_n4 *s = o->sol;
         o->status = o->kase = o->family = o->from_map = 0;
+        o->eps = (allpos[4] ? 1 : -1);
+        o->cond = cond[4];
         o->tol_eq = tol_eq[4];
         o->tol_kappa = tol_kappa[4];
-        o->eps = (allpos[4] ? 1 : -1);
         o->L[0] = L_0[4];
         o->L[1] = L_1[4];
         o->L[2] = L_2[4];
@@ -6032,6 +6860,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n4 *out, con
             s->alpha[0] = A0_0[4]; s->alpha[1] = A0_1[4]; s->alpha[2] = A0_2[4]; s->alpha[3] = A0_3[4]; s->alpha[4] = A0_4[4];
             s->beta[0] = B0_0[4]; s->beta[1] = B0_1[4]; s->beta[2] = B0_2[4]; s->beta[3] = B0_3[4]; s->beta[4] = B0_4[4];
             s->residual = ww0[4];
+            s->error = solution_error(o, s->p, xl[4], M);
             ++s;
         }
         if (ok1[4]) {
@@ -6041,6 +6870,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n4 *out, con
             s->alpha[0] = A1_0[4]; s->alpha[1] = A1_1[4]; s->alpha[2] = A1_2[4]; s->alpha[3] = A1_3[4]; s->alpha[4] = A1_4[4];
             s->beta[0] = B1_0[4]; s->beta[1] = B1_1[4]; s->beta[2] = B1_2[4]; s->beta[3] = B1_3[4]; s->beta[4] = B1_4[4];
             s->residual = ww1[4];
+            s->error = solution_error(o, s->p, xl[4], M);
             ++s;
         }
         nsol = (int)(s - o->sol);
@@ -6057,9 +6887,10 @@ static int solve_lanes(const double *x, const double *y, snm_result_n4 *out, con
         snm_result_n4 *const o = out + slot[5];
         snm_solution_n4 *s = o->sol;
         o->status = o->kase = o->family = o->from_map = 0;
+        o->eps = (allpos[5] ? 1 : -1);
+        o->cond = cond[5];
         o->tol_eq = tol_eq[5];
         o->tol_kappa = tol_kappa[5];
-        o->eps = (allpos[5] ? 1 : -1);
         o->L[0] = L_0[5];
         o->L[1] = L_1[5];
         o->L[2] = L_2[5];
@@ -6087,6 +6918,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n4 *out, con
             s->alpha[0] = A0_0[5]; s->alpha[1] = A0_1[5]; s->alpha[2] = A0_2[5]; s->alpha[3] = A0_3[5]; s->alpha[4] = A0_4[5];
             s->beta[0] = B0_0[5]; s->beta[1] = B0_1[5]; s->beta[2] = B0_2[5]; s->beta[3] = B0_3[5]; s->beta[4] = B0_4[5];
             s->residual = ww0[5];
+            s->error = solution_error(o, s->p, xl[5], M);
             ++s;
         }
         if (ok1[5]) {
@@ -6096,6 +6928,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n4 *out, con
             s->alpha[0] = A1_0[5]; s->alpha[1] = A1_1[5]; s->alpha[2] = A1_2[5]; s->alpha[3] = A1_3[5]; s->alpha[4] = A1_4[5];
             s->beta[0] = B1_0[5]; s->beta[1] = B1_1[5]; s->beta[2] = B1_2[5]; s->beta[3] = B1_3[5]; s->beta[4] = B1_4[5];
             s->residual = ww1[5];
+            s->error = solution_error(o, s->p, xl[5], M);
             ++s;
         }
         nsol = (int)(s - o->sol);
@@ -6112,9 +6945,10 @@ static int solve_lanes(const double *x, const double *y, snm_result_n4 *out, con
         snm_result_n4 *const o = out + slot[6];
         snm_solution_n4 *s = o->sol;
         o->status = o->kase = o->family = o->from_map = 0;
+        o->eps = (allpos[6] ? 1 : -1);
+        o->cond = cond[6];
         o->tol_eq = tol_eq[6];
         o->tol_kappa = tol_kappa[6];
-        o->eps = (allpos[6] ? 1 : -1);
         o->L[0] = L_0[6];
         o->L[1] = L_1[6];
         o->L[2] = L_2[6];
@@ -6142,6 +6976,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n4 *out, con
             s->alpha[0] = A0_0[6]; s->alpha[1] = A0_1[6]; s->alpha[2] = A0_2[6]; s->alpha[3] = A0_3[6]; s->alpha[4] = A0_4[6];
             s->beta[0] = B0_0[6]; s->beta[1] = B0_1[6]; s->beta[2] = B0_2[6]; s->beta[3] = B0_3[6]; s->beta[4] = B0_4[6];
             s->residual = ww0[6];
+            s->error = solution_error(o, s->p, xl[6], M);
             ++s;
         }
         if (ok1[6]) {
@@ -6151,6 +6986,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n4 *out, con
             s->alpha[0] = A1_0[6]; s->alpha[1] = A1_1[6]; s->alpha[2] = A1_2[6]; s->alpha[3] = A1_3[6]; s->alpha[4] = A1_4[6];
             s->beta[0] = B1_0[6]; s->beta[1] = B1_1[6]; s->beta[2] = B1_2[6]; s->beta[3] = B1_3[6]; s->beta[4] = B1_4[6];
             s->residual = ww1[6];
+            s->error = solution_error(o, s->p, xl[6], M);
             ++s;
         }
         nsol = (int)(s - o->sol);
@@ -6167,9 +7003,10 @@ static int solve_lanes(const double *x, const double *y, snm_result_n4 *out, con
         snm_result_n4 *const o = out + slot[7];
         snm_solution_n4 *s = o->sol;
         o->status = o->kase = o->family = o->from_map = 0;
+        o->eps = (allpos[7] ? 1 : -1);
+        o->cond = cond[7];
         o->tol_eq = tol_eq[7];
         o->tol_kappa = tol_kappa[7];
-        o->eps = (allpos[7] ? 1 : -1);
         o->L[0] = L_0[7];
         o->L[1] = L_1[7];
         o->L[2] = L_2[7];
@@ -6197,6 +7034,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n4 *out, con
             s->alpha[0] = A0_0[7]; s->alpha[1] = A0_1[7]; s->alpha[2] = A0_2[7]; s->alpha[3] = A0_3[7]; s->alpha[4] = A0_4[7];
             s->beta[0] = B0_0[7]; s->beta[1] = B0_1[7]; s->beta[2] = B0_2[7]; s->beta[3] = B0_3[7]; s->beta[4] = B0_4[7];
             s->residual = ww0[7];
+            s->error = solution_error(o, s->p, xl[7], M);
             ++s;
         }
         if (ok1[7]) {
@@ -6206,6 +7044,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n4 *out, con
             s->alpha[0] = A1_0[7]; s->alpha[1] = A1_1[7]; s->alpha[2] = A1_2[7]; s->alpha[3] = A1_3[7]; s->alpha[4] = A1_4[7];
             s->beta[0] = B1_0[7]; s->beta[1] = B1_1[7]; s->beta[2] = B1_2[7]; s->beta[3] = B1_3[7]; s->beta[4] = B1_4[7];
             s->residual = ww1[7];
+            s->error = solution_error(o, s->p, xl[7], M);
             ++s;
         }
         nsol = (int)(s - o->sol);
@@ -6348,7 +7187,8 @@ int snm_decompose_n4(const double Lin[N * N], const double *x, const double *y, 
     scale = pow(fabs(det), -1.0 / N);
     /* det(s L / |det L|^(1/n)) = s^n sgn det L */
     out->eps = ((N % 2 == 1 && s < 0) != (det < 0)) ? -1 : 1;
-    out->tol_eq = fmax(SNM_TOL_EQ, 64.0 * DBL_EPSILON / h);
-    out->tol_kappa = SNM_TOL_KAPPA * DBL_EPSILON / h;
+    out->cond = 1.0 / h;   /* L as given: its rounding, amplified at most 1 / h by the columns' angles */
+    out->tol_eq = fmax(SNM_TOL_EQ, 64.0 * DBL_EPSILON * out->cond);
+    out->tol_kappa = SNM_TOL_KAPPA * DBL_EPSILON * out->cond;
     return from_L(x, y, m, out, A, scale, careful, NULL);
 }

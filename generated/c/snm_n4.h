@@ -4,9 +4,10 @@
  * (Svensson & Naeve 1987, equations cited below) with
  * SymPy 1.14.0.  Operation counts (SymPy count_ops after CSE): block (21)(31)(33)(49) 23, block (37) 113.
  * Tolerances (scale-free):
- *   SNM_TOL_GP = 1e-8: general position: every n x n minor of x and of y must have |det| / prod |columns| (Hadamard ratio h, scale-free) above this; closer to degenerate, float64 leaves fewer than about 7 digits
- *   SNM_TOL_EQ = 1e-10: equal singular values (cases III, pure rotation, the multiplicity (19)): relative difference at most tol_eq = max(SNM_TOL_EQ, 64 DBL_EPSILON / h_min), widened by the smallest Hadamard ratio h_min because L inherits the data's conditioning
- *   SNM_TOL_KAPPA = 64: kappa = 1 (cases I, II): |kappa - 1| <= tol_kappa = SNM_TOL_KAPPA DBL_EPSILON / h_min, with no floor: inside it the two case VI solutions lie about sqrt(|kappa - 1|) apart and the one reported is that far from each, so the band is kept at kappa's rounding level (case I/II data rounded to float64 showed at most 9.3 DBL_EPSILON / h_min)
+ *   SNM_TOL_GP = 1e-8: n = 3 and the map entry: every 3 x 3 minor of x and of y (for the map entry, L) must have |det| / prod |columns| (Hadamard ratio h, scale-free) above this (the n = 3 solve's range analysis rests on it)
+ *   SNM_TOL_COND = 1e-6: the data determine the map L to about cond DBL_EPSILON (cond: the result's condition estimate); above this the answer has fewer than about 6 digits and the data are refused as not in general position
+ *   SNM_TOL_EQ = 1e-10: equal singular values (cases III, pure rotation, the multiplicity (19)): relative difference at most tol_eq = max(SNM_TOL_EQ, 64 DBL_EPSILON cond), widened by the condition estimate because L inherits the data's conditioning
+ *   SNM_TOL_KAPPA = 8: kappa = 1 (cases I, II): |kappa - 1| <= tol_kappa = SNM_TOL_KAPPA DBL_EPSILON cond, with no floor: inside it the two case VI solutions lie closer than their rounding error and one is reported; outside, both (kappa's own rounding error is about 2 to 4 DBL_EPSILON cond)
  *   SNM_TOL_DEPTH = 1e-12: a depth counts as positive when p^T x_i > tol |p| |x_i|
  *   SNM_TOL_RES = 1e-8: a candidate is rejected when a residual of (1) exceeds max(SNM_TOL_RES, 100 tol_eq) (relative); it only guards against non-solutions, the accuracy is measured by snmotion check
  */
@@ -51,6 +52,9 @@ typedef struct {
     double beta[5];
     double residual;         /* the largest residual of (1) and of U^T U = I (relative), at most
                                 max(SNM_TOL_RES, 100 tol_eq): an accuracy indicator */
+    double error;            /* estimated error of U, t, p and the depths (relative) from
+                                rounding the input to double: cond DBL_EPSILON carried through
+                                (15)-(51) to first order; mostly 10x to 100x the error measured */
 } snm_solution_n4;
 
 typedef struct {
@@ -64,6 +68,8 @@ typedef struct {
     double sigma[4];        /* singular values of L, ascending */
     double tol_eq;           /* the equality tolerance used (see SNM_TOL_EQ) */
     double tol_kappa;        /* the kappa = 1 tolerance used (see SNM_TOL_KAPPA) */
+    double cond;             /* condition estimate: L is determined by the data to
+                                about cond DBL_EPSILON (relative; see SNM_TOL_COND) */
     snm_solution_n4 sol[SNM_N4_MAXSOL];
 } snm_result_n4;
 

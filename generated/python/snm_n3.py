@@ -4,9 +4,10 @@
 # (Svensson & Naeve 1987) with SymPy 1.14.0.
 # Operation counts (SymPy count_ops after CSE): block (21)(31)(33)(49) 23, block (37) 64.
 # Tolerances (scale-free), the same as the C backend:
-#   TOL_GP = 1e-8: general position: every n x n minor of x and of y must have |det| / prod |columns| (Hadamard ratio h, scale-free) above this; closer to degenerate, float64 leaves fewer than about 7 digits
-#   TOL_EQ = 1e-10: equal singular values (cases III, pure rotation, the multiplicity (19)): relative difference at most tol_eq = max(SNM_TOL_EQ, 64 DBL_EPSILON / h_min), widened by the smallest Hadamard ratio h_min because L inherits the data's conditioning
-#   TOL_KAPPA = 64: kappa = 1 (cases I, II): |kappa - 1| <= tol_kappa = SNM_TOL_KAPPA DBL_EPSILON / h_min, with no floor: inside it the two case VI solutions lie about sqrt(|kappa - 1|) apart and the one reported is that far from each, so the band is kept at kappa's rounding level (case I/II data rounded to float64 showed at most 9.3 DBL_EPSILON / h_min)
+#   TOL_GP = 1e-8: n = 3 and the map entry: every 3 x 3 minor of x and of y (for the map entry, L) must have |det| / prod |columns| (Hadamard ratio h, scale-free) above this (the n = 3 solve's range analysis rests on it)
+#   TOL_COND = 1e-6: the data determine the map L to about cond DBL_EPSILON (cond: the result's condition estimate); above this the answer has fewer than about 6 digits and the data are refused as not in general position
+#   TOL_EQ = 1e-10: equal singular values (cases III, pure rotation, the multiplicity (19)): relative difference at most tol_eq = max(SNM_TOL_EQ, 64 DBL_EPSILON cond), widened by the condition estimate because L inherits the data's conditioning
+#   TOL_KAPPA = 8: kappa = 1 (cases I, II): |kappa - 1| <= tol_kappa = SNM_TOL_KAPPA DBL_EPSILON cond, with no floor: inside it the two case VI solutions lie closer than their rounding error and one is reported; outside, both (kappa's own rounding error is about 2 to 4 DBL_EPSILON cond)
 #   TOL_DEPTH = 1e-12: a depth counts as positive when p^T x_i > tol |p| |x_i|
 #   TOL_RES = 1e-8: a candidate is rejected when a residual of (1) exceeds max(SNM_TOL_RES, 100 tol_eq) (relative); it only guards against non-solutions, the accuracy is measured by snmotion check
 """Problem (1) for n = 3 on a batch: solve(x, y) with x, y of shape
@@ -20,8 +21,9 @@ import numpy as np
 N = 3
 M = N + 1
 TOL_GP = 1e-8
+TOL_COND = 1e-6
 TOL_EQ = 1e-10
-TOL_KAPPA = 64
+TOL_KAPPA = 8
 TOL_DEPTH = 1e-12
 TOL_RES = 1e-8
 
@@ -156,6 +158,7 @@ class _State:
         self.sigma = np.zeros((B, N))
         self.tol_eq = np.zeros(B)
         self.tol_kappa = np.zeros(B)
+        self.cond = np.zeros(B)
         self.sol = {
             "U": np.zeros((B, 2, N, N)),
             "t": np.zeros((B, 2, N)),
@@ -163,6 +166,7 @@ class _State:
             "alpha": np.zeros((B, 2, m)),
             "beta": np.zeros((B, 2, m)),
             "residual": np.zeros((B, 2)),
+            "error": np.zeros((B, 2)),
         }
         self.pending = np.ones(B, dtype=bool)
 
@@ -181,6 +185,7 @@ class _State:
             sigma=self.sigma,
             tol_eq=self.tol_eq,
             tol_kappa=self.tol_kappa,
+            cond=self.cond,
             **self.sol)
 
 
@@ -311,7 +316,7 @@ def solve(x, y):
     # cache); the rows that leave it are solved by _solve
     B = x.shape[0]
     if B == 0:
-        return _solve(x, y)
+        return _errors(_solve(x, y), x)
     parts, gone = [], np.zeros(B, dtype=bool)
     with np.errstate(all="ignore"):
         for k in range(0, B, _CHUNK):
@@ -323,7 +328,7 @@ def solve(x, y):
         rest = _in_chunks(x[gone], y[gone])
         for key, arr in out.items():
             arr[gone] = rest[key]
-    return out
+    return _errors(out, x)
 
 
 _CHUNK = 8192   # rows at a time: the values stay in cache (1.5 to 3x faster than 1e5 rows at once)
@@ -474,14 +479,7 @@ def _common(x, y):
     allpos = pos0 & pos1 & pos2 & pos3
     allneg = ~pos0 & ~pos1 & ~pos2 & ~pos3
     gone |= ~(h2 > TOL_GP * TOL_GP)
-    inv_hmin = 1.0 / np.sqrt(np.where(h2 < 1.0, h2, 1.0))
-    te = 64.0 * DBL_EPSILON * inv_hmin
-    tol_eq = np.where(te > TOL_EQ, te, TOL_EQ)
-    tol_kappa = TOL_KAPPA * DBL_EPSILON * inv_hmin
-    res['tol_eq'] = tol_eq
-    res['tol_kappa'] = tol_kappa
-    # (5): every minor pair of one sign
-    gone |= ~(allpos | allneg)
+    # (5): every minor pair of one sign (tested after the condition estimate)
     ev = np.where(allpos, 1.0, -1.0)
     res['eps'] = np.where(allpos, 1.0, -1.0)
     # below h = SNM_H_REFINE one step of iterative refinement of the minors
@@ -539,6 +537,87 @@ def _common(x, y):
     L0_6 = k2_0 * cx0_0 + k2_1 * cx1_0 + k2_2 * cx2_0
     L0_7 = k2_0 * cx0_1 + k2_1 * cx1_1 + k2_2 * cx2_1
     L0_8 = k2_0 * cx0_2 + k2_1 * cx1_2 + k2_2 * cx2_2
+    ix3 = 1.0 / dx3
+    iy3 = 1.0 / dy3
+    xi0_0 = cx0_0 * ix3
+    xi0_1 = cx0_1 * ix3
+    xi0_2 = cx0_2 * ix3
+    xi1_0 = cx1_0 * ix3
+    xi1_1 = cx1_1 * ix3
+    xi1_2 = cx1_2 * ix3
+    xi2_0 = cx2_0 * ix3
+    xi2_1 = cx2_1 * ix3
+    xi2_2 = cx2_2 * ix3
+    xc0 = dx0 * ix3
+    xc1 = -dx1 * ix3
+    xc2 = dx2 * ix3
+    yi0_0 = cy0_0 * iy3
+    yi0_1 = cy0_1 * iy3
+    yi0_2 = cy0_2 * iy3
+    yi1_0 = cy1_0 * iy3
+    yi1_1 = cy1_1 * iy3
+    yi1_2 = cy1_2 * iy3
+    yi2_0 = cy2_0 * iy3
+    yi2_1 = cy2_1 * iy3
+    yi2_2 = cy2_2 * iy3
+    yc0 = dy0 * iy3
+    yc1 = -dy1 * iy3
+    yc2 = dy2 * iy3
+    qcx0 = cx0_0 * cx0_0 + cx0_1 * cx0_1 + cx0_2 * cx0_2
+    qcx1 = cx1_0 * cx1_0 + cx1_1 * cx1_1 + cx1_2 * cx1_2
+    qcx2 = cx2_0 * cx2_0 + cx2_1 * cx2_1 + cx2_2 * cx2_2
+    # the condition estimate (codegen/condition.py): cond^2 = K1 + sum_k (kx_k + ky_k) |T_k|^2 / |L|^2
+    Gx0_0 = xi0_0 * xi0_0 + xi0_1 * xi0_1 + xi0_2 * xi0_2
+    Gx0_1 = xi0_0 * xi1_0 + xi0_1 * xi1_1 + xi0_2 * xi1_2
+    Gx0_2 = xi0_0 * xi2_0 + xi0_1 * xi2_1 + xi0_2 * xi2_2
+    Gx1_1 = xi1_0 * xi1_0 + xi1_1 * xi1_1 + xi1_2 * xi1_2
+    Gx1_2 = xi1_0 * xi2_0 + xi1_1 * xi2_1 + xi1_2 * xi2_2
+    Gx2_2 = xi2_0 * xi2_0 + xi2_1 * xi2_1 + xi2_2 * xi2_2
+    Rx0 = Gx0_0
+    Rx1 = Gx1_1
+    Rx2 = Gx2_2
+    Gy0_0 = yi0_0 * yi0_0 + yi0_1 * yi0_1 + yi0_2 * yi0_2
+    Gy0_1 = yi0_0 * yi1_0 + yi0_1 * yi1_1 + yi0_2 * yi1_2
+    Gy0_2 = yi0_0 * yi2_0 + yi0_1 * yi2_1 + yi0_2 * yi2_2
+    Gy1_1 = yi1_0 * yi1_0 + yi1_1 * yi1_1 + yi1_2 * yi1_2
+    Gy1_2 = yi1_0 * yi2_0 + yi1_1 * yi2_1 + yi1_2 * yi2_2
+    Gy2_2 = yi2_0 * yi2_0 + yi2_1 * yi2_1 + yi2_2 * yi2_2
+    Ry0 = Gy0_0
+    Ry1 = Gy1_1
+    Ry2 = Gy2_2
+    K1x = Rx0 * na0 + Rx1 * na1 + Rx2 * na2
+    kx0_1 = xc1 / xc0
+    kx0_2 = xc2 / xc0
+    kx0 = na3 * Rx0 / (xc0 * xc0) + na1 * (Rx1 - 2.0 * kx0_1 * Gx0_1 + kx0_1 * kx0_1 * Rx0) + na2 * (Rx2 - 2.0 * kx0_2 * Gx0_2 + kx0_2 * kx0_2 * Rx0)
+    kx1_0 = xc0 / xc1
+    kx1_2 = xc2 / xc1
+    kx1 = na3 * Rx1 / (xc1 * xc1) + na0 * (Rx0 - 2.0 * kx1_0 * Gx0_1 + kx1_0 * kx1_0 * Rx1) + na2 * (Rx2 - 2.0 * kx1_2 * Gx1_2 + kx1_2 * kx1_2 * Rx1)
+    kx2_0 = xc0 / xc2
+    kx2_1 = xc1 / xc2
+    kx2 = na3 * Rx2 / (xc2 * xc2) + na0 * (Rx0 - 2.0 * kx2_0 * Gx0_2 + kx2_0 * kx2_0 * Rx2) + na1 * (Rx1 - 2.0 * kx2_1 * Gx1_2 + kx2_1 * kx2_1 * Rx2)
+    ky0_1 = yc1 / yc0
+    ky0_2 = yc2 / yc0
+    ky0 = nb3 * Ry0 / (yc0 * yc0) + nb1 * (Ry1 - 2.0 * ky0_1 * Gy0_1 + ky0_1 * ky0_1 * Ry0) + nb2 * (Ry2 - 2.0 * ky0_2 * Gy0_2 + ky0_2 * ky0_2 * Ry0)
+    ky1_0 = yc0 / yc1
+    ky1_2 = yc2 / yc1
+    ky1 = nb3 * Ry1 / (yc1 * yc1) + nb0 * (Ry0 - 2.0 * ky1_0 * Gy0_1 + ky1_0 * ky1_0 * Ry1) + nb2 * (Ry2 - 2.0 * ky1_2 * Gy1_2 + ky1_2 * ky1_2 * Ry1)
+    ky2_0 = yc0 / yc2
+    ky2_1 = yc1 / yc2
+    ky2 = nb3 * Ry2 / (yc2 * yc2) + nb0 * (Ry0 - 2.0 * ky2_0 * Gy0_2 + ky2_0 * ky2_0 * Ry2) + nb1 * (Ry1 - 2.0 * ky2_1 * Gy1_2 + ky2_1 * ky2_1 * Ry2)
+    tt0 = kk0 * kk0 * nb0 * qcx0
+    tt1 = kk1 * kk1 * nb1 * qcx1
+    tt2 = kk2 * kk2 * nb2 * qcx2
+    tsum = (kx0 + ky0) * tt0 + (kx1 + ky1) * tt1 + (kx2 + ky2) * tt2
+    lf = L0_0 * L0_0 + L0_1 * L0_1 + L0_2 * L0_2 + L0_3 * L0_3 + L0_4 * L0_4 + L0_5 * L0_5 + L0_6 * L0_6 + L0_7 * L0_7 + L0_8 * L0_8
+    cond = np.sqrt(K1x + tsum / lf)
+    res['cond'] = cond
+    gone |= ~(cond * DBL_EPSILON <= TOL_COND)
+    te = 64.0 * DBL_EPSILON * cond
+    tol_eq = np.where(te > TOL_EQ, te, TOL_EQ)
+    tol_kappa = TOL_KAPPA * DBL_EPSILON * cond
+    res['tol_eq'] = tol_eq
+    res['tol_kappa'] = tol_kappa
+    gone |= ~(allpos | allneg)
     inb0 = 1.0 / nb0
     inb1 = 1.0 / nb1
     inb2 = 1.0 / nb2
@@ -995,6 +1074,7 @@ def _common(x, y):
             "alpha": np.stack([a0_0, a0_1, a0_2, a0_3], axis=-1),
             "beta": np.stack([b0_0, b0_1, b0_2, b0_3], axis=-1),
             "residual": ww0,
+            "error": np.zeros(B),
         }),
         (ok1, {
             "U": np.stack([U1_0, U1_1, U1_2, U1_3, U1_4, U1_5, U1_6, U1_7, U1_8], axis=-1),
@@ -1003,6 +1083,7 @@ def _common(x, y):
             "alpha": np.stack([a1_0, a1_1, a1_2, a1_3], axis=-1),
             "beta": np.stack([b1_0, b1_1, b1_2, b1_3], axis=-1),
             "residual": ww1,
+            "error": np.zeros(B),
         }),
     ]
 
@@ -1015,6 +1096,7 @@ def _common_result(B, res, sols):
     st.eps[:] = res["eps"]
     st.tol_eq[:] = res["tol_eq"]
     st.tol_kappa[:] = res["tol_kappa"]
+    st.cond[:] = res["cond"]
     st.L[:] = np.stack([res[f"L[{k}]"] for k in range(N * N)], axis=-1).reshape(B, N, N)
     st.sigma[:] = np.stack([res[f"sigma[{k}]"] for k in range(N)], axis=-1)
     (ok0, s0), (ok1, s1) = sols
@@ -1056,27 +1138,95 @@ def _solve(x, y):
         hx = np.prod(nx[:, _MINORS], axis=2)
         hy = np.prod(ny[:, _MINORS], axis=2)
         hr = np.minimum(np.abs(dx) / hx, np.abs(dy) / hy)
-        gp = (hr > TOL_GP).all(axis=1)
-        hmin = np.where(gp, hr.min(axis=1), 1.0)
-        st.tol_kappa[finite] = (TOL_KAPPA * np.finfo(float).eps / hmin)[finite]
-        st.tol_eq[finite] = np.maximum(TOL_EQ, 64.0 * np.finfo(float).eps / hmin)[finite]
+        gp = (hr > TOL_GP).all(axis=1)   # the range analysis of the n = 3 solve
         gp &= (nx > 0).all(axis=1) & (ny > 0).all(axis=1)
         st.settle(~gp, NOT_GENERAL_POSITION)
+        xs, ys = safe(x), safe(y)
+        # (2) with the sign rule: L = Y diag(d/c) X^{-1}, scaled by |det L|^(-1/n) > 0
+        X, Y = xs[:, :, :N], ys[:, :, :N]
+        Xi, Yi = np.linalg.inv(X), np.linalg.inv(Y)
+        c = np.einsum("bij,bj->bi", Xi, xs[:, :, N])
+        d = np.einsum("bij,bj->bi", Yi, ys[:, :, N])
+        YD = Y * (d / c)[:, None, :]
+        L = np.einsum("bij,bjk->bik", YD, Xi)
+        # the data determine L to about cond DBL_EPSILON: refused above TOL_COND
+        cond = _cond(xs, ys, Xi, Yi, c, d, L)
+        st.settle(~(cond * DBL_EPSILON <= TOL_COND), NOT_GENERAL_POSITION)
+        pend = st.pending
+        st.cond[pend] = cond[pend]
+        st.tol_kappa[pend] = TOL_KAPPA * DBL_EPSILON * cond[pend]
+        st.tol_eq[pend] = np.maximum(TOL_EQ, 64.0 * DBL_EPSILON * cond[pend])
         # (4)-(5)
         e_i = np.where((dx > 0) == (dy > 0), 1, -1)
         st.settle(~(e_i == e_i[:, :1]).all(axis=1), INCONSISTENT_SIGNS)
         eps = e_i[:, 0]
         st.eps[st.pending] = eps[st.pending]
-        xs, ys = safe(x), safe(y)
-        # (2) with the sign rule: L = Y diag(d/c) X^{-1}, scaled by |det L|^(-1/n) > 0
-        X, Y = xs[:, :, :N], ys[:, :, :N]
-        c = np.linalg.solve(X, xs[:, :, N:])[..., 0]
-        d = np.linalg.solve(Y, ys[:, :, N:])[..., 0]
-        YD = Y * (d / c)[:, None, :]
-        L = np.swapaxes(np.linalg.solve(np.swapaxes(X, 1, 2), np.swapaxes(YD, 1, 2)), 1, 2)
+        L = np.where(pend[:, None, None], L, np.eye(N))
         L = L * (np.abs(np.linalg.det(L)) ** (-1.0 / N))[:, None, None]
         _from_L(st, L, eps, xs, ys, False)
     return _unscale(st, ex, ey)
+
+
+def _cond(xs, ys, Xi, Yi, c, d, L):
+    """The condition estimate of the map L = Y diag(d/c) X^-1 (codegen/condition.py):
+    xs, ys the columns, Xi, Yi = X^-1, Y^-1."""
+    na, nb = (xs * xs).sum(axis=1), (ys * ys).sum(axis=1)
+
+    def kap(V, v, nv):
+        R = (V * V).sum(axis=2)
+        out = nv[:, N, None] * R / (v * v)
+        for k in range(N):
+            for j in range(N):
+                if j != k:
+                    f = v[:, j] / v[:, k]
+                    g = (V[:, j] * V[:, k]).sum(axis=1)
+                    out[:, k] += nv[:, j] * (R[:, j] - 2.0 * f * g + f * f * R[:, k])
+        return R, out
+    Rx, kx = kap(Xi, c, na)
+    _, ky = kap(Yi, d, nb)
+    D = d / c
+    tsum = ((kx + ky) * (D * D * nb[:, :N] * Rx)).sum(axis=1)
+    return np.sqrt((Rx * na[:, :N]).sum(axis=1) + tsum / (L * L).sum(axis=(1, 2)))
+
+
+def _errors(r, x):
+    """The error estimate of every solution (the C's solution_error): r the
+    result's arrays, x the directions (batch, N, m) as given."""
+    B = r["status"].shape[0]
+    err = np.zeros((B, 2))
+    with np.errstate(all="ignore"):
+        rho = r["cond"] * DBL_EPSILON
+        sg = r["sigma"]
+        s1, s2 = sg[:, 0], sg[:, -1]
+        d = np.exp(np.log(sg[:, 1:N - 1]).mean(axis=1))
+        k1, k2 = d * d / (s2 * s2), d * d / (s1 * s1)
+        dk1 = 2.0 * rho * k1 * np.hypot(s2 / d, 1.0)
+        dk2 = 2.0 * rho * k2 * np.hypot(s2 / s1, s2 / d)
+        D = np.hypot(dk1 * (k2 - 1.0), dk2 * (1.0 - k1)) / ((k2 - k1) * (k2 - k1))
+        w1 = np.sqrt(np.maximum((k2 - 1.0) / (k2 - k1), 0.0))
+        w2 = np.sqrt(np.maximum((1.0 - k1) / (k2 - k1), 0.0))
+        w1 = np.where(r["case"] == CASE_I, 1.0, np.where(r["case"] == CASE_II, 0.0, w1))
+        w2 = np.where(r["case"] == CASE_I, 0.0, np.where(r["case"] == CASE_II, 1.0, w2))
+        dw1 = D / (w1 + np.sqrt(w1 * w1 + D))
+        dw2 = D / (w2 + np.sqrt(w2 * w2 + D))
+        v1 = np.where(w1 > 0.0, rho * s2 * w1 / (d - s1), 0.0)
+        vn = np.where(w2 > 0.0, rho * s2 * w2 / (s2 - d), 0.0)
+        g1 = r["eps"] * d ** (N - 2) * s1 * s1 - 1.0
+        g2 = r["eps"] * d ** (N - 2) * s2 * s2 - 1.0
+        Eu = np.sqrt(rho * rho + dw1 * dw1 + dw2 * dw2 + v1 * v1 + vn * vn)
+        Ep = np.sqrt(rho * rho + (g1 * g1 * (dw1 * dw1 + v1 * v1) + g2 * g2 * (dw2 * dw2 + vn * vn)) /
+                     (g1 * g1 * w1 * w1 + g2 * g2 * w2 * w2))
+        E = np.where(r["family"] == 1, rho, np.maximum(Eu, Ep))
+        xs = np.ldexp(x, -_exponents(x)[:, None, :])
+        nx = (xs * xs).sum(axis=1)
+        for j in range(2):
+            p = r["p"][:, j]
+            px = np.einsum("bi,bim->bm", p, xs)
+            df = np.maximum(((p * p).sum(axis=1)[:, None] * nx / (px * px)).max(axis=1), 1.0)
+            e = E * np.sqrt(df)
+            err[:, j] = np.where(j < r["nsol"], np.where(e < np.inf, e, np.inf), 0.0)
+    r["error"] = err
+    return r
 
 
 def _exponents(v):
@@ -1156,8 +1306,9 @@ def decompose(L, x, y=None):
         h = np.abs(det) / np.prod(np.linalg.norm(Ls, axis=1), axis=1)
         st.settle(~(h > TOL_GP) | ~np.isfinite(det), SINGULAR_MAP)
         hs = np.where(st.pending, h, 1.0)
-        st.tol_eq[st.pending] = np.maximum(TOL_EQ, 64.0 * np.finfo(float).eps / hs)[st.pending]
-        st.tol_kappa[st.pending] = (TOL_KAPPA * np.finfo(float).eps / hs)[st.pending]
+        st.cond[st.pending] = (1.0 / hs)[st.pending]   # L as given: its rounding, at most 1 / h amplified
+        st.tol_eq[st.pending] = np.maximum(TOL_EQ, 64.0 * DBL_EPSILON / hs)[st.pending]
+        st.tol_kappa[st.pending] = (TOL_KAPPA * DBL_EPSILON / hs)[st.pending]
         Lx = np.einsum("bij,bjm->bim", Ls, xs)
         zero = ~(np.linalg.norm(xs, axis=1) > 0).all(axis=1)
         if y is not None:
@@ -1177,4 +1328,4 @@ def decompose(L, x, y=None):
         eps = np.where(((N % 2 == 1) & (s < 0)) != (det < 0), -1, 1)
         ys = np.where(st.pending[:, None, None], ys0, 1.0) if y is not None else np.einsum("bij,bjm->bim", Ln, xs)
         _from_L(st, Ln, eps, xs, ys, True)
-    return _unscale(st, ex, ey)
+    return _errors(_unscale(st, ex, ey), x)

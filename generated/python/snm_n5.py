@@ -4,9 +4,10 @@
 # (Svensson & Naeve 1987) with SymPy 1.14.0.
 # Operation counts (SymPy count_ops after CSE): block (21)(31)(33)(49) 24, block (37) 176.
 # Tolerances (scale-free), the same as the C backend:
-#   TOL_GP = 1e-8: general position: every n x n minor of x and of y must have |det| / prod |columns| (Hadamard ratio h, scale-free) above this; closer to degenerate, float64 leaves fewer than about 7 digits
-#   TOL_EQ = 1e-10: equal singular values (cases III, pure rotation, the multiplicity (19)): relative difference at most tol_eq = max(SNM_TOL_EQ, 64 DBL_EPSILON / h_min), widened by the smallest Hadamard ratio h_min because L inherits the data's conditioning
-#   TOL_KAPPA = 64: kappa = 1 (cases I, II): |kappa - 1| <= tol_kappa = SNM_TOL_KAPPA DBL_EPSILON / h_min, with no floor: inside it the two case VI solutions lie about sqrt(|kappa - 1|) apart and the one reported is that far from each, so the band is kept at kappa's rounding level (case I/II data rounded to float64 showed at most 9.3 DBL_EPSILON / h_min)
+#   TOL_GP = 1e-8: n = 3 and the map entry: every 3 x 3 minor of x and of y (for the map entry, L) must have |det| / prod |columns| (Hadamard ratio h, scale-free) above this (the n = 3 solve's range analysis rests on it)
+#   TOL_COND = 1e-6: the data determine the map L to about cond DBL_EPSILON (cond: the result's condition estimate); above this the answer has fewer than about 6 digits and the data are refused as not in general position
+#   TOL_EQ = 1e-10: equal singular values (cases III, pure rotation, the multiplicity (19)): relative difference at most tol_eq = max(SNM_TOL_EQ, 64 DBL_EPSILON cond), widened by the condition estimate because L inherits the data's conditioning
+#   TOL_KAPPA = 8: kappa = 1 (cases I, II): |kappa - 1| <= tol_kappa = SNM_TOL_KAPPA DBL_EPSILON cond, with no floor: inside it the two case VI solutions lie closer than their rounding error and one is reported; outside, both (kappa's own rounding error is about 2 to 4 DBL_EPSILON cond)
 #   TOL_DEPTH = 1e-12: a depth counts as positive when p^T x_i > tol |p| |x_i|
 #   TOL_RES = 1e-8: a candidate is rejected when a residual of (1) exceeds max(SNM_TOL_RES, 100 tol_eq) (relative); it only guards against non-solutions, the accuracy is measured by snmotion check
 """Problem (1) for n = 5 on a batch: solve(x, y) with x, y of shape
@@ -20,8 +21,9 @@ import numpy as np
 N = 5
 M = N + 1
 TOL_GP = 1e-8
+TOL_COND = 1e-6
 TOL_EQ = 1e-10
-TOL_KAPPA = 64
+TOL_KAPPA = 8
 TOL_DEPTH = 1e-12
 TOL_RES = 1e-8
 
@@ -192,6 +194,7 @@ class _State:
         self.sigma = np.zeros((B, N))
         self.tol_eq = np.zeros(B)
         self.tol_kappa = np.zeros(B)
+        self.cond = np.zeros(B)
         self.sol = {
             "U": np.zeros((B, 2, N, N)),
             "t": np.zeros((B, 2, N)),
@@ -199,6 +202,7 @@ class _State:
             "alpha": np.zeros((B, 2, m)),
             "beta": np.zeros((B, 2, m)),
             "residual": np.zeros((B, 2)),
+            "error": np.zeros((B, 2)),
         }
         self.pending = np.ones(B, dtype=bool)
 
@@ -217,6 +221,7 @@ class _State:
             sigma=self.sigma,
             tol_eq=self.tol_eq,
             tol_kappa=self.tol_kappa,
+            cond=self.cond,
             **self.sol)
 
 
@@ -347,7 +352,7 @@ def solve(x, y):
     # cache); the rows that leave it are solved by _solve
     B = x.shape[0]
     if B == 0:
-        return _solve(x, y)
+        return _errors(_solve(x, y), x)
     parts, gone = [], np.zeros(B, dtype=bool)
     with np.errstate(all="ignore"):
         for k in range(0, B, _CHUNK):
@@ -359,7 +364,7 @@ def solve(x, y):
         rest = _in_chunks(x[gone], y[gone])
         for key, arr in out.items():
             arr[gone] = rest[key]
-    return out
+    return _errors(out, x)
 
 
 _CHUNK = 8192   # rows at a time: the values stay in cache (1.5 to 3x faster than 1e5 rows at once)
@@ -621,7 +626,7 @@ def _common(x, y):
     ys17 = Y17 * fy5
     ys23 = Y23 * fy5
     ys29 = Y29 * fy5
-    # |x_i|^2, |y_i|^2 (in [1/4, n)), |x_i|, |y_i|
+    # |x_i|^2, |y_i|^2 (in [1/4, n)), 1 / |y_i|^2
     na0 = xs0 * xs0 + xs6 * xs6 + xs12 * xs12 + xs18 * xs18 + xs24 * xs24
     nb0 = ys0 * ys0 + ys6 * ys6 + ys12 * ys12 + ys18 * ys18 + ys24 * ys24
     na1 = xs1 * xs1 + xs7 * xs7 + xs13 * xs13 + xs19 * xs19 + xs25 * xs25
@@ -634,25 +639,14 @@ def _common(x, y):
     nb4 = ys4 * ys4 + ys10 * ys10 + ys16 * ys16 + ys22 * ys22 + ys28 * ys28
     na5 = xs5 * xs5 + xs11 * xs11 + xs17 * xs17 + xs23 * xs23 + xs29 * xs29
     nb5 = ys5 * ys5 + ys11 * ys11 + ys17 * ys17 + ys23 * ys23 + ys29 * ys29
-    nx0 = np.sqrt(na0)
-    ny0 = np.sqrt(nb0)
     inb0 = 1.0 / nb0
-    nx1 = np.sqrt(na1)
-    ny1 = np.sqrt(nb1)
     inb1 = 1.0 / nb1
-    nx2 = np.sqrt(na2)
-    ny2 = np.sqrt(nb2)
     inb2 = 1.0 / nb2
-    nx3 = np.sqrt(na3)
-    ny3 = np.sqrt(nb3)
     inb3 = 1.0 / nb3
-    nx4 = np.sqrt(na4)
-    ny4 = np.sqrt(nb4)
     inb4 = 1.0 / nb4
-    nx5 = np.sqrt(na5)
-    ny5 = np.sqrt(nb5)
     inb5 = 1.0 / nb5
     # (1), (4): the minors from x_{n+1} = X c, y_{n+1} = Y d (Cramer: det X_j^ = (-1)^(n-1-j) c_j det X for j < n, det X_(n+1)^ = det X)
+    # with X^-1 and Y^-1 for the condition estimate: the right-hand sides (x_{n+1} | I)
     lxk0_f0 = np.abs(xs0)
     lxk0_f1 = np.abs(xs6)
     lxk0_f2 = np.abs(xs12)
@@ -702,30 +696,63 @@ def _common(x, y):
     lxk0_b2_0 = np.where(lxk0_c2, xs5, xs17)
     lxk0_b3_0 = np.where(lxk0_c3, xs5, xs23)
     lxk0_b4_0 = np.where(lxk0_c4, xs5, xs29)
+    lxk0_b0_1 = np.where(lxk0_c1, 0.0, np.where(lxk0_c2, 0.0, np.where(lxk0_c3, 0.0, np.where(lxk0_c4, 0.0, 1.0))))
+    lxk0_b1_1 = np.where(lxk0_c1, 1.0, 0.0)
+    lxk0_b2_1 = np.where(lxk0_c2, 1.0, 0.0)
+    lxk0_b3_1 = np.where(lxk0_c3, 1.0, 0.0)
+    lxk0_b4_1 = np.where(lxk0_c4, 1.0, 0.0)
+    lxk0_b0_2 = np.where(lxk0_c1, 1.0, 0.0)
+    lxk0_b1_2 = np.where(lxk0_c1, 0.0, 1.0)
+    lxk0_b0_3 = np.where(lxk0_c1, 0.0, np.where(lxk0_c2, 1.0, 0.0))
+    lxk0_b2_3 = np.where(lxk0_c2, 0.0, 1.0)
+    lxk0_b0_4 = np.where(lxk0_c1, 0.0, np.where(lxk0_c2, 0.0, np.where(lxk0_c3, 1.0, 0.0)))
+    lxk0_b3_4 = np.where(lxk0_c3, 0.0, 1.0)
+    lxk0_b0_5 = np.where(lxk0_c1, 0.0, np.where(lxk0_c2, 0.0, np.where(lxk0_c3, 0.0, np.where(lxk0_c4, 1.0, 0.0))))
+    lxk0_b4_5 = np.where(lxk0_c4, 0.0, 1.0)
     lxk0_m1 = lxk0_a1_0 / lxk0_a0_0
     lxk0_e1_1 = lxk0_a1_1 - lxk0_m1 * lxk0_a0_1
     lxk0_e1_2 = lxk0_a1_2 - lxk0_m1 * lxk0_a0_2
     lxk0_e1_3 = lxk0_a1_3 - lxk0_m1 * lxk0_a0_3
     lxk0_e1_4 = lxk0_a1_4 - lxk0_m1 * lxk0_a0_4
     lxk0_g1_0 = lxk0_b1_0 - lxk0_m1 * lxk0_b0_0
+    lxk0_g1_1 = lxk0_b1_1 - lxk0_m1 * lxk0_b0_1
+    lxk0_g1_2 = lxk0_b1_2 - lxk0_m1 * lxk0_b0_2
+    lxk0_g1_3 = 0.0 - lxk0_m1 * lxk0_b0_3
+    lxk0_g1_4 = 0.0 - lxk0_m1 * lxk0_b0_4
+    lxk0_g1_5 = 0.0 - lxk0_m1 * lxk0_b0_5
     lxk0_m2 = lxk0_a2_0 / lxk0_a0_0
     lxk0_e2_1 = lxk0_a2_1 - lxk0_m2 * lxk0_a0_1
     lxk0_e2_2 = lxk0_a2_2 - lxk0_m2 * lxk0_a0_2
     lxk0_e2_3 = lxk0_a2_3 - lxk0_m2 * lxk0_a0_3
     lxk0_e2_4 = lxk0_a2_4 - lxk0_m2 * lxk0_a0_4
     lxk0_g2_0 = lxk0_b2_0 - lxk0_m2 * lxk0_b0_0
+    lxk0_g2_1 = lxk0_b2_1 - lxk0_m2 * lxk0_b0_1
+    lxk0_g2_2 = 0.0 - lxk0_m2 * lxk0_b0_2
+    lxk0_g2_3 = lxk0_b2_3 - lxk0_m2 * lxk0_b0_3
+    lxk0_g2_4 = 0.0 - lxk0_m2 * lxk0_b0_4
+    lxk0_g2_5 = 0.0 - lxk0_m2 * lxk0_b0_5
     lxk0_m3 = lxk0_a3_0 / lxk0_a0_0
     lxk0_e3_1 = lxk0_a3_1 - lxk0_m3 * lxk0_a0_1
     lxk0_e3_2 = lxk0_a3_2 - lxk0_m3 * lxk0_a0_2
     lxk0_e3_3 = lxk0_a3_3 - lxk0_m3 * lxk0_a0_3
     lxk0_e3_4 = lxk0_a3_4 - lxk0_m3 * lxk0_a0_4
     lxk0_g3_0 = lxk0_b3_0 - lxk0_m3 * lxk0_b0_0
+    lxk0_g3_1 = lxk0_b3_1 - lxk0_m3 * lxk0_b0_1
+    lxk0_g3_2 = 0.0 - lxk0_m3 * lxk0_b0_2
+    lxk0_g3_3 = 0.0 - lxk0_m3 * lxk0_b0_3
+    lxk0_g3_4 = lxk0_b3_4 - lxk0_m3 * lxk0_b0_4
+    lxk0_g3_5 = 0.0 - lxk0_m3 * lxk0_b0_5
     lxk0_m4 = lxk0_a4_0 / lxk0_a0_0
     lxk0_e4_1 = lxk0_a4_1 - lxk0_m4 * lxk0_a0_1
     lxk0_e4_2 = lxk0_a4_2 - lxk0_m4 * lxk0_a0_2
     lxk0_e4_3 = lxk0_a4_3 - lxk0_m4 * lxk0_a0_3
     lxk0_e4_4 = lxk0_a4_4 - lxk0_m4 * lxk0_a0_4
     lxk0_g4_0 = lxk0_b4_0 - lxk0_m4 * lxk0_b0_0
+    lxk0_g4_1 = lxk0_b4_1 - lxk0_m4 * lxk0_b0_1
+    lxk0_g4_2 = 0.0 - lxk0_m4 * lxk0_b0_2
+    lxk0_g4_3 = 0.0 - lxk0_m4 * lxk0_b0_3
+    lxk0_g4_4 = 0.0 - lxk0_m4 * lxk0_b0_4
+    lxk0_g4_5 = lxk0_b4_5 - lxk0_m4 * lxk0_b0_5
     lxdd0 = np.where(lxk0_c0, 1.0, -1.0) * lxk0_a0_0
     lxk1_f1 = np.abs(lxk0_e1_1)
     lxk1_f2 = np.abs(lxk0_e2_1)
@@ -762,21 +789,56 @@ def _common(x, y):
     lxk1_b2_0 = np.where(lxk1_c1, lxk0_g1_0, lxk0_g2_0)
     lxk1_b3_0 = np.where(lxk1_c2, lxk0_g1_0, lxk0_g3_0)
     lxk1_b4_0 = np.where(lxk1_c3, lxk0_g1_0, lxk0_g4_0)
+    lxk1_b1_1 = np.where(lxk1_c1, lxk0_g2_1, np.where(lxk1_c2, lxk0_g3_1, np.where(lxk1_c3, lxk0_g4_1, lxk0_g1_1)))
+    lxk1_b2_1 = np.where(lxk1_c1, lxk0_g1_1, lxk0_g2_1)
+    lxk1_b3_1 = np.where(lxk1_c2, lxk0_g1_1, lxk0_g3_1)
+    lxk1_b4_1 = np.where(lxk1_c3, lxk0_g1_1, lxk0_g4_1)
+    lxk1_b1_2 = np.where(lxk1_c1, lxk0_g2_2, np.where(lxk1_c2, lxk0_g3_2, np.where(lxk1_c3, lxk0_g4_2, lxk0_g1_2)))
+    lxk1_b2_2 = np.where(lxk1_c1, lxk0_g1_2, lxk0_g2_2)
+    lxk1_b3_2 = np.where(lxk1_c2, lxk0_g1_2, lxk0_g3_2)
+    lxk1_b4_2 = np.where(lxk1_c3, lxk0_g1_2, lxk0_g4_2)
+    lxk1_b1_3 = np.where(lxk1_c1, lxk0_g2_3, np.where(lxk1_c2, lxk0_g3_3, np.where(lxk1_c3, lxk0_g4_3, lxk0_g1_3)))
+    lxk1_b2_3 = np.where(lxk1_c1, lxk0_g1_3, lxk0_g2_3)
+    lxk1_b3_3 = np.where(lxk1_c2, lxk0_g1_3, lxk0_g3_3)
+    lxk1_b4_3 = np.where(lxk1_c3, lxk0_g1_3, lxk0_g4_3)
+    lxk1_b1_4 = np.where(lxk1_c1, lxk0_g2_4, np.where(lxk1_c2, lxk0_g3_4, np.where(lxk1_c3, lxk0_g4_4, lxk0_g1_4)))
+    lxk1_b2_4 = np.where(lxk1_c1, lxk0_g1_4, lxk0_g2_4)
+    lxk1_b3_4 = np.where(lxk1_c2, lxk0_g1_4, lxk0_g3_4)
+    lxk1_b4_4 = np.where(lxk1_c3, lxk0_g1_4, lxk0_g4_4)
+    lxk1_b1_5 = np.where(lxk1_c1, lxk0_g2_5, np.where(lxk1_c2, lxk0_g3_5, np.where(lxk1_c3, lxk0_g4_5, lxk0_g1_5)))
+    lxk1_b2_5 = np.where(lxk1_c1, lxk0_g1_5, lxk0_g2_5)
+    lxk1_b3_5 = np.where(lxk1_c2, lxk0_g1_5, lxk0_g3_5)
+    lxk1_b4_5 = np.where(lxk1_c3, lxk0_g1_5, lxk0_g4_5)
     lxk1_m2 = lxk1_a2_1 / lxk1_a1_1
     lxk1_e2_2 = lxk1_a2_2 - lxk1_m2 * lxk1_a1_2
     lxk1_e2_3 = lxk1_a2_3 - lxk1_m2 * lxk1_a1_3
     lxk1_e2_4 = lxk1_a2_4 - lxk1_m2 * lxk1_a1_4
     lxk1_g2_0 = lxk1_b2_0 - lxk1_m2 * lxk1_b1_0
+    lxk1_g2_1 = lxk1_b2_1 - lxk1_m2 * lxk1_b1_1
+    lxk1_g2_2 = lxk1_b2_2 - lxk1_m2 * lxk1_b1_2
+    lxk1_g2_3 = lxk1_b2_3 - lxk1_m2 * lxk1_b1_3
+    lxk1_g2_4 = lxk1_b2_4 - lxk1_m2 * lxk1_b1_4
+    lxk1_g2_5 = lxk1_b2_5 - lxk1_m2 * lxk1_b1_5
     lxk1_m3 = lxk1_a3_1 / lxk1_a1_1
     lxk1_e3_2 = lxk1_a3_2 - lxk1_m3 * lxk1_a1_2
     lxk1_e3_3 = lxk1_a3_3 - lxk1_m3 * lxk1_a1_3
     lxk1_e3_4 = lxk1_a3_4 - lxk1_m3 * lxk1_a1_4
     lxk1_g3_0 = lxk1_b3_0 - lxk1_m3 * lxk1_b1_0
+    lxk1_g3_1 = lxk1_b3_1 - lxk1_m3 * lxk1_b1_1
+    lxk1_g3_2 = lxk1_b3_2 - lxk1_m3 * lxk1_b1_2
+    lxk1_g3_3 = lxk1_b3_3 - lxk1_m3 * lxk1_b1_3
+    lxk1_g3_4 = lxk1_b3_4 - lxk1_m3 * lxk1_b1_4
+    lxk1_g3_5 = lxk1_b3_5 - lxk1_m3 * lxk1_b1_5
     lxk1_m4 = lxk1_a4_1 / lxk1_a1_1
     lxk1_e4_2 = lxk1_a4_2 - lxk1_m4 * lxk1_a1_2
     lxk1_e4_3 = lxk1_a4_3 - lxk1_m4 * lxk1_a1_3
     lxk1_e4_4 = lxk1_a4_4 - lxk1_m4 * lxk1_a1_4
     lxk1_g4_0 = lxk1_b4_0 - lxk1_m4 * lxk1_b1_0
+    lxk1_g4_1 = lxk1_b4_1 - lxk1_m4 * lxk1_b1_1
+    lxk1_g4_2 = lxk1_b4_2 - lxk1_m4 * lxk1_b1_2
+    lxk1_g4_3 = lxk1_b4_3 - lxk1_m4 * lxk1_b1_3
+    lxk1_g4_4 = lxk1_b4_4 - lxk1_m4 * lxk1_b1_4
+    lxk1_g4_5 = lxk1_b4_5 - lxk1_m4 * lxk1_b1_5
     lxdd1 = np.where(lxk1_c0, lxdd0, -lxdd0) * lxk1_a1_1
     lxk2_f2 = np.abs(lxk1_e2_2)
     lxk2_f3 = np.abs(lxk1_e3_2)
@@ -801,14 +863,39 @@ def _common(x, y):
     lxk2_b2_0 = np.where(lxk2_c1, lxk1_g3_0, np.where(lxk2_c2, lxk1_g4_0, lxk1_g2_0))
     lxk2_b3_0 = np.where(lxk2_c1, lxk1_g2_0, lxk1_g3_0)
     lxk2_b4_0 = np.where(lxk2_c2, lxk1_g2_0, lxk1_g4_0)
+    lxk2_b2_1 = np.where(lxk2_c1, lxk1_g3_1, np.where(lxk2_c2, lxk1_g4_1, lxk1_g2_1))
+    lxk2_b3_1 = np.where(lxk2_c1, lxk1_g2_1, lxk1_g3_1)
+    lxk2_b4_1 = np.where(lxk2_c2, lxk1_g2_1, lxk1_g4_1)
+    lxk2_b2_2 = np.where(lxk2_c1, lxk1_g3_2, np.where(lxk2_c2, lxk1_g4_2, lxk1_g2_2))
+    lxk2_b3_2 = np.where(lxk2_c1, lxk1_g2_2, lxk1_g3_2)
+    lxk2_b4_2 = np.where(lxk2_c2, lxk1_g2_2, lxk1_g4_2)
+    lxk2_b2_3 = np.where(lxk2_c1, lxk1_g3_3, np.where(lxk2_c2, lxk1_g4_3, lxk1_g2_3))
+    lxk2_b3_3 = np.where(lxk2_c1, lxk1_g2_3, lxk1_g3_3)
+    lxk2_b4_3 = np.where(lxk2_c2, lxk1_g2_3, lxk1_g4_3)
+    lxk2_b2_4 = np.where(lxk2_c1, lxk1_g3_4, np.where(lxk2_c2, lxk1_g4_4, lxk1_g2_4))
+    lxk2_b3_4 = np.where(lxk2_c1, lxk1_g2_4, lxk1_g3_4)
+    lxk2_b4_4 = np.where(lxk2_c2, lxk1_g2_4, lxk1_g4_4)
+    lxk2_b2_5 = np.where(lxk2_c1, lxk1_g3_5, np.where(lxk2_c2, lxk1_g4_5, lxk1_g2_5))
+    lxk2_b3_5 = np.where(lxk2_c1, lxk1_g2_5, lxk1_g3_5)
+    lxk2_b4_5 = np.where(lxk2_c2, lxk1_g2_5, lxk1_g4_5)
     lxk2_m3 = lxk2_a3_2 / lxk2_a2_2
     lxk2_e3_3 = lxk2_a3_3 - lxk2_m3 * lxk2_a2_3
     lxk2_e3_4 = lxk2_a3_4 - lxk2_m3 * lxk2_a2_4
     lxk2_g3_0 = lxk2_b3_0 - lxk2_m3 * lxk2_b2_0
+    lxk2_g3_1 = lxk2_b3_1 - lxk2_m3 * lxk2_b2_1
+    lxk2_g3_2 = lxk2_b3_2 - lxk2_m3 * lxk2_b2_2
+    lxk2_g3_3 = lxk2_b3_3 - lxk2_m3 * lxk2_b2_3
+    lxk2_g3_4 = lxk2_b3_4 - lxk2_m3 * lxk2_b2_4
+    lxk2_g3_5 = lxk2_b3_5 - lxk2_m3 * lxk2_b2_5
     lxk2_m4 = lxk2_a4_2 / lxk2_a2_2
     lxk2_e4_3 = lxk2_a4_3 - lxk2_m4 * lxk2_a2_3
     lxk2_e4_4 = lxk2_a4_4 - lxk2_m4 * lxk2_a2_4
     lxk2_g4_0 = lxk2_b4_0 - lxk2_m4 * lxk2_b2_0
+    lxk2_g4_1 = lxk2_b4_1 - lxk2_m4 * lxk2_b2_1
+    lxk2_g4_2 = lxk2_b4_2 - lxk2_m4 * lxk2_b2_2
+    lxk2_g4_3 = lxk2_b4_3 - lxk2_m4 * lxk2_b2_3
+    lxk2_g4_4 = lxk2_b4_4 - lxk2_m4 * lxk2_b2_4
+    lxk2_g4_5 = lxk2_b4_5 - lxk2_m4 * lxk2_b2_5
     lxdd2 = np.where(lxk2_c0, lxdd1, -lxdd1) * lxk2_a2_2
     lxk3_f3 = np.abs(lxk2_e3_3)
     lxk3_f4 = np.abs(lxk2_e4_3)
@@ -823,30 +910,125 @@ def _common(x, y):
     lxk3_a4_4 = np.where(lxk3_c1, lxk2_e3_4, lxk2_e4_4)
     lxk3_b3_0 = np.where(lxk3_c1, lxk2_g4_0, lxk2_g3_0)
     lxk3_b4_0 = np.where(lxk3_c1, lxk2_g3_0, lxk2_g4_0)
+    lxk3_b3_1 = np.where(lxk3_c1, lxk2_g4_1, lxk2_g3_1)
+    lxk3_b4_1 = np.where(lxk3_c1, lxk2_g3_1, lxk2_g4_1)
+    lxk3_b3_2 = np.where(lxk3_c1, lxk2_g4_2, lxk2_g3_2)
+    lxk3_b4_2 = np.where(lxk3_c1, lxk2_g3_2, lxk2_g4_2)
+    lxk3_b3_3 = np.where(lxk3_c1, lxk2_g4_3, lxk2_g3_3)
+    lxk3_b4_3 = np.where(lxk3_c1, lxk2_g3_3, lxk2_g4_3)
+    lxk3_b3_4 = np.where(lxk3_c1, lxk2_g4_4, lxk2_g3_4)
+    lxk3_b4_4 = np.where(lxk3_c1, lxk2_g3_4, lxk2_g4_4)
+    lxk3_b3_5 = np.where(lxk3_c1, lxk2_g4_5, lxk2_g3_5)
+    lxk3_b4_5 = np.where(lxk3_c1, lxk2_g3_5, lxk2_g4_5)
     lxk3_m4 = lxk3_a4_3 / lxk3_a3_3
     lxk3_e4_4 = lxk3_a4_4 - lxk3_m4 * lxk3_a3_4
     lxk3_g4_0 = lxk3_b4_0 - lxk3_m4 * lxk3_b3_0
+    lxk3_g4_1 = lxk3_b4_1 - lxk3_m4 * lxk3_b3_1
+    lxk3_g4_2 = lxk3_b4_2 - lxk3_m4 * lxk3_b3_2
+    lxk3_g4_3 = lxk3_b4_3 - lxk3_m4 * lxk3_b3_3
+    lxk3_g4_4 = lxk3_b4_4 - lxk3_m4 * lxk3_b3_4
+    lxk3_g4_5 = lxk3_b4_5 - lxk3_m4 * lxk3_b3_5
     lxdd3 = np.where(lxk3_c0, lxdd2, -lxdd2) * lxk3_a3_3
     lxk4_f4 = np.abs(lxk3_e4_4)
     lxk4_best = lxk4_f4
     lxk4_a4_4 = lxk3_e4_4
     lxk4_b4_0 = lxk3_g4_0
+    lxk4_b4_1 = lxk3_g4_1
+    lxk4_b4_2 = lxk3_g4_2
+    lxk4_b4_3 = lxk3_g4_3
+    lxk4_b4_4 = lxk3_g4_4
+    lxk4_b4_5 = lxk3_g4_5
     lxdd4 = lxdd3 * lxk4_a4_4
     lxz4_0 = lxk4_b4_0 / lxk4_a4_4
+    lxz4_1 = lxk4_b4_1 / lxk4_a4_4
+    lxz4_2 = lxk4_b4_2 / lxk4_a4_4
+    lxz4_3 = lxk4_b4_3 / lxk4_a4_4
+    lxz4_4 = lxk4_b4_4 / lxk4_a4_4
+    lxz4_5 = lxk4_b4_5 / lxk4_a4_4
     lxs3_0_4 = lxk3_b3_0 - lxk3_a3_4 * lxz4_0
     lxz3_0 = lxs3_0_4 / lxk3_a3_3
+    lxs3_1_4 = lxk3_b3_1 - lxk3_a3_4 * lxz4_1
+    lxz3_1 = lxs3_1_4 / lxk3_a3_3
+    lxs3_2_4 = lxk3_b3_2 - lxk3_a3_4 * lxz4_2
+    lxz3_2 = lxs3_2_4 / lxk3_a3_3
+    lxs3_3_4 = lxk3_b3_3 - lxk3_a3_4 * lxz4_3
+    lxz3_3 = lxs3_3_4 / lxk3_a3_3
+    lxs3_4_4 = lxk3_b3_4 - lxk3_a3_4 * lxz4_4
+    lxz3_4 = lxs3_4_4 / lxk3_a3_3
+    lxs3_5_4 = lxk3_b3_5 - lxk3_a3_4 * lxz4_5
+    lxz3_5 = lxs3_5_4 / lxk3_a3_3
     lxs2_0_3 = lxk2_b2_0 - lxk2_a2_3 * lxz3_0
     lxs2_0_4 = lxs2_0_3 - lxk2_a2_4 * lxz4_0
     lxz2_0 = lxs2_0_4 / lxk2_a2_2
+    lxs2_1_3 = lxk2_b2_1 - lxk2_a2_3 * lxz3_1
+    lxs2_1_4 = lxs2_1_3 - lxk2_a2_4 * lxz4_1
+    lxz2_1 = lxs2_1_4 / lxk2_a2_2
+    lxs2_2_3 = lxk2_b2_2 - lxk2_a2_3 * lxz3_2
+    lxs2_2_4 = lxs2_2_3 - lxk2_a2_4 * lxz4_2
+    lxz2_2 = lxs2_2_4 / lxk2_a2_2
+    lxs2_3_3 = lxk2_b2_3 - lxk2_a2_3 * lxz3_3
+    lxs2_3_4 = lxs2_3_3 - lxk2_a2_4 * lxz4_3
+    lxz2_3 = lxs2_3_4 / lxk2_a2_2
+    lxs2_4_3 = lxk2_b2_4 - lxk2_a2_3 * lxz3_4
+    lxs2_4_4 = lxs2_4_3 - lxk2_a2_4 * lxz4_4
+    lxz2_4 = lxs2_4_4 / lxk2_a2_2
+    lxs2_5_3 = lxk2_b2_5 - lxk2_a2_3 * lxz3_5
+    lxs2_5_4 = lxs2_5_3 - lxk2_a2_4 * lxz4_5
+    lxz2_5 = lxs2_5_4 / lxk2_a2_2
     lxs1_0_2 = lxk1_b1_0 - lxk1_a1_2 * lxz2_0
     lxs1_0_3 = lxs1_0_2 - lxk1_a1_3 * lxz3_0
     lxs1_0_4 = lxs1_0_3 - lxk1_a1_4 * lxz4_0
     lxz1_0 = lxs1_0_4 / lxk1_a1_1
+    lxs1_1_2 = lxk1_b1_1 - lxk1_a1_2 * lxz2_1
+    lxs1_1_3 = lxs1_1_2 - lxk1_a1_3 * lxz3_1
+    lxs1_1_4 = lxs1_1_3 - lxk1_a1_4 * lxz4_1
+    lxz1_1 = lxs1_1_4 / lxk1_a1_1
+    lxs1_2_2 = lxk1_b1_2 - lxk1_a1_2 * lxz2_2
+    lxs1_2_3 = lxs1_2_2 - lxk1_a1_3 * lxz3_2
+    lxs1_2_4 = lxs1_2_3 - lxk1_a1_4 * lxz4_2
+    lxz1_2 = lxs1_2_4 / lxk1_a1_1
+    lxs1_3_2 = lxk1_b1_3 - lxk1_a1_2 * lxz2_3
+    lxs1_3_3 = lxs1_3_2 - lxk1_a1_3 * lxz3_3
+    lxs1_3_4 = lxs1_3_3 - lxk1_a1_4 * lxz4_3
+    lxz1_3 = lxs1_3_4 / lxk1_a1_1
+    lxs1_4_2 = lxk1_b1_4 - lxk1_a1_2 * lxz2_4
+    lxs1_4_3 = lxs1_4_2 - lxk1_a1_3 * lxz3_4
+    lxs1_4_4 = lxs1_4_3 - lxk1_a1_4 * lxz4_4
+    lxz1_4 = lxs1_4_4 / lxk1_a1_1
+    lxs1_5_2 = lxk1_b1_5 - lxk1_a1_2 * lxz2_5
+    lxs1_5_3 = lxs1_5_2 - lxk1_a1_3 * lxz3_5
+    lxs1_5_4 = lxs1_5_3 - lxk1_a1_4 * lxz4_5
+    lxz1_5 = lxs1_5_4 / lxk1_a1_1
     lxs0_0_1 = lxk0_b0_0 - lxk0_a0_1 * lxz1_0
     lxs0_0_2 = lxs0_0_1 - lxk0_a0_2 * lxz2_0
     lxs0_0_3 = lxs0_0_2 - lxk0_a0_3 * lxz3_0
     lxs0_0_4 = lxs0_0_3 - lxk0_a0_4 * lxz4_0
     lxz0_0 = lxs0_0_4 / lxk0_a0_0
+    lxs0_1_1 = lxk0_b0_1 - lxk0_a0_1 * lxz1_1
+    lxs0_1_2 = lxs0_1_1 - lxk0_a0_2 * lxz2_1
+    lxs0_1_3 = lxs0_1_2 - lxk0_a0_3 * lxz3_1
+    lxs0_1_4 = lxs0_1_3 - lxk0_a0_4 * lxz4_1
+    lxz0_1 = lxs0_1_4 / lxk0_a0_0
+    lxs0_2_1 = lxk0_b0_2 - lxk0_a0_1 * lxz1_2
+    lxs0_2_2 = lxs0_2_1 - lxk0_a0_2 * lxz2_2
+    lxs0_2_3 = lxs0_2_2 - lxk0_a0_3 * lxz3_2
+    lxs0_2_4 = lxs0_2_3 - lxk0_a0_4 * lxz4_2
+    lxz0_2 = lxs0_2_4 / lxk0_a0_0
+    lxs0_3_1 = lxk0_b0_3 - lxk0_a0_1 * lxz1_3
+    lxs0_3_2 = lxs0_3_1 - lxk0_a0_2 * lxz2_3
+    lxs0_3_3 = lxs0_3_2 - lxk0_a0_3 * lxz3_3
+    lxs0_3_4 = lxs0_3_3 - lxk0_a0_4 * lxz4_3
+    lxz0_3 = lxs0_3_4 / lxk0_a0_0
+    lxs0_4_1 = lxk0_b0_4 - lxk0_a0_1 * lxz1_4
+    lxs0_4_2 = lxs0_4_1 - lxk0_a0_2 * lxz2_4
+    lxs0_4_3 = lxs0_4_2 - lxk0_a0_3 * lxz3_4
+    lxs0_4_4 = lxs0_4_3 - lxk0_a0_4 * lxz4_4
+    lxz0_4 = lxs0_4_4 / lxk0_a0_0
+    lxs0_5_1 = lxk0_b0_5 - lxk0_a0_1 * lxz1_5
+    lxs0_5_2 = lxs0_5_1 - lxk0_a0_2 * lxz2_5
+    lxs0_5_3 = lxs0_5_2 - lxk0_a0_3 * lxz3_5
+    lxs0_5_4 = lxs0_5_3 - lxk0_a0_4 * lxz4_5
+    lxz0_5 = lxs0_5_4 / lxk0_a0_0
     lyk0_f0 = np.abs(ys0)
     lyk0_f1 = np.abs(ys6)
     lyk0_f2 = np.abs(ys12)
@@ -896,30 +1078,63 @@ def _common(x, y):
     lyk0_b2_0 = np.where(lyk0_c2, ys5, ys17)
     lyk0_b3_0 = np.where(lyk0_c3, ys5, ys23)
     lyk0_b4_0 = np.where(lyk0_c4, ys5, ys29)
+    lyk0_b0_1 = np.where(lyk0_c1, 0.0, np.where(lyk0_c2, 0.0, np.where(lyk0_c3, 0.0, np.where(lyk0_c4, 0.0, 1.0))))
+    lyk0_b1_1 = np.where(lyk0_c1, 1.0, 0.0)
+    lyk0_b2_1 = np.where(lyk0_c2, 1.0, 0.0)
+    lyk0_b3_1 = np.where(lyk0_c3, 1.0, 0.0)
+    lyk0_b4_1 = np.where(lyk0_c4, 1.0, 0.0)
+    lyk0_b0_2 = np.where(lyk0_c1, 1.0, 0.0)
+    lyk0_b1_2 = np.where(lyk0_c1, 0.0, 1.0)
+    lyk0_b0_3 = np.where(lyk0_c1, 0.0, np.where(lyk0_c2, 1.0, 0.0))
+    lyk0_b2_3 = np.where(lyk0_c2, 0.0, 1.0)
+    lyk0_b0_4 = np.where(lyk0_c1, 0.0, np.where(lyk0_c2, 0.0, np.where(lyk0_c3, 1.0, 0.0)))
+    lyk0_b3_4 = np.where(lyk0_c3, 0.0, 1.0)
+    lyk0_b0_5 = np.where(lyk0_c1, 0.0, np.where(lyk0_c2, 0.0, np.where(lyk0_c3, 0.0, np.where(lyk0_c4, 1.0, 0.0))))
+    lyk0_b4_5 = np.where(lyk0_c4, 0.0, 1.0)
     lyk0_m1 = lyk0_a1_0 / lyk0_a0_0
     lyk0_e1_1 = lyk0_a1_1 - lyk0_m1 * lyk0_a0_1
     lyk0_e1_2 = lyk0_a1_2 - lyk0_m1 * lyk0_a0_2
     lyk0_e1_3 = lyk0_a1_3 - lyk0_m1 * lyk0_a0_3
     lyk0_e1_4 = lyk0_a1_4 - lyk0_m1 * lyk0_a0_4
     lyk0_g1_0 = lyk0_b1_0 - lyk0_m1 * lyk0_b0_0
+    lyk0_g1_1 = lyk0_b1_1 - lyk0_m1 * lyk0_b0_1
+    lyk0_g1_2 = lyk0_b1_2 - lyk0_m1 * lyk0_b0_2
+    lyk0_g1_3 = 0.0 - lyk0_m1 * lyk0_b0_3
+    lyk0_g1_4 = 0.0 - lyk0_m1 * lyk0_b0_4
+    lyk0_g1_5 = 0.0 - lyk0_m1 * lyk0_b0_5
     lyk0_m2 = lyk0_a2_0 / lyk0_a0_0
     lyk0_e2_1 = lyk0_a2_1 - lyk0_m2 * lyk0_a0_1
     lyk0_e2_2 = lyk0_a2_2 - lyk0_m2 * lyk0_a0_2
     lyk0_e2_3 = lyk0_a2_3 - lyk0_m2 * lyk0_a0_3
     lyk0_e2_4 = lyk0_a2_4 - lyk0_m2 * lyk0_a0_4
     lyk0_g2_0 = lyk0_b2_0 - lyk0_m2 * lyk0_b0_0
+    lyk0_g2_1 = lyk0_b2_1 - lyk0_m2 * lyk0_b0_1
+    lyk0_g2_2 = 0.0 - lyk0_m2 * lyk0_b0_2
+    lyk0_g2_3 = lyk0_b2_3 - lyk0_m2 * lyk0_b0_3
+    lyk0_g2_4 = 0.0 - lyk0_m2 * lyk0_b0_4
+    lyk0_g2_5 = 0.0 - lyk0_m2 * lyk0_b0_5
     lyk0_m3 = lyk0_a3_0 / lyk0_a0_0
     lyk0_e3_1 = lyk0_a3_1 - lyk0_m3 * lyk0_a0_1
     lyk0_e3_2 = lyk0_a3_2 - lyk0_m3 * lyk0_a0_2
     lyk0_e3_3 = lyk0_a3_3 - lyk0_m3 * lyk0_a0_3
     lyk0_e3_4 = lyk0_a3_4 - lyk0_m3 * lyk0_a0_4
     lyk0_g3_0 = lyk0_b3_0 - lyk0_m3 * lyk0_b0_0
+    lyk0_g3_1 = lyk0_b3_1 - lyk0_m3 * lyk0_b0_1
+    lyk0_g3_2 = 0.0 - lyk0_m3 * lyk0_b0_2
+    lyk0_g3_3 = 0.0 - lyk0_m3 * lyk0_b0_3
+    lyk0_g3_4 = lyk0_b3_4 - lyk0_m3 * lyk0_b0_4
+    lyk0_g3_5 = 0.0 - lyk0_m3 * lyk0_b0_5
     lyk0_m4 = lyk0_a4_0 / lyk0_a0_0
     lyk0_e4_1 = lyk0_a4_1 - lyk0_m4 * lyk0_a0_1
     lyk0_e4_2 = lyk0_a4_2 - lyk0_m4 * lyk0_a0_2
     lyk0_e4_3 = lyk0_a4_3 - lyk0_m4 * lyk0_a0_3
     lyk0_e4_4 = lyk0_a4_4 - lyk0_m4 * lyk0_a0_4
     lyk0_g4_0 = lyk0_b4_0 - lyk0_m4 * lyk0_b0_0
+    lyk0_g4_1 = lyk0_b4_1 - lyk0_m4 * lyk0_b0_1
+    lyk0_g4_2 = 0.0 - lyk0_m4 * lyk0_b0_2
+    lyk0_g4_3 = 0.0 - lyk0_m4 * lyk0_b0_3
+    lyk0_g4_4 = 0.0 - lyk0_m4 * lyk0_b0_4
+    lyk0_g4_5 = lyk0_b4_5 - lyk0_m4 * lyk0_b0_5
     lydd0 = np.where(lyk0_c0, 1.0, -1.0) * lyk0_a0_0
     lyk1_f1 = np.abs(lyk0_e1_1)
     lyk1_f2 = np.abs(lyk0_e2_1)
@@ -956,21 +1171,56 @@ def _common(x, y):
     lyk1_b2_0 = np.where(lyk1_c1, lyk0_g1_0, lyk0_g2_0)
     lyk1_b3_0 = np.where(lyk1_c2, lyk0_g1_0, lyk0_g3_0)
     lyk1_b4_0 = np.where(lyk1_c3, lyk0_g1_0, lyk0_g4_0)
+    lyk1_b1_1 = np.where(lyk1_c1, lyk0_g2_1, np.where(lyk1_c2, lyk0_g3_1, np.where(lyk1_c3, lyk0_g4_1, lyk0_g1_1)))
+    lyk1_b2_1 = np.where(lyk1_c1, lyk0_g1_1, lyk0_g2_1)
+    lyk1_b3_1 = np.where(lyk1_c2, lyk0_g1_1, lyk0_g3_1)
+    lyk1_b4_1 = np.where(lyk1_c3, lyk0_g1_1, lyk0_g4_1)
+    lyk1_b1_2 = np.where(lyk1_c1, lyk0_g2_2, np.where(lyk1_c2, lyk0_g3_2, np.where(lyk1_c3, lyk0_g4_2, lyk0_g1_2)))
+    lyk1_b2_2 = np.where(lyk1_c1, lyk0_g1_2, lyk0_g2_2)
+    lyk1_b3_2 = np.where(lyk1_c2, lyk0_g1_2, lyk0_g3_2)
+    lyk1_b4_2 = np.where(lyk1_c3, lyk0_g1_2, lyk0_g4_2)
+    lyk1_b1_3 = np.where(lyk1_c1, lyk0_g2_3, np.where(lyk1_c2, lyk0_g3_3, np.where(lyk1_c3, lyk0_g4_3, lyk0_g1_3)))
+    lyk1_b2_3 = np.where(lyk1_c1, lyk0_g1_3, lyk0_g2_3)
+    lyk1_b3_3 = np.where(lyk1_c2, lyk0_g1_3, lyk0_g3_3)
+    lyk1_b4_3 = np.where(lyk1_c3, lyk0_g1_3, lyk0_g4_3)
+    lyk1_b1_4 = np.where(lyk1_c1, lyk0_g2_4, np.where(lyk1_c2, lyk0_g3_4, np.where(lyk1_c3, lyk0_g4_4, lyk0_g1_4)))
+    lyk1_b2_4 = np.where(lyk1_c1, lyk0_g1_4, lyk0_g2_4)
+    lyk1_b3_4 = np.where(lyk1_c2, lyk0_g1_4, lyk0_g3_4)
+    lyk1_b4_4 = np.where(lyk1_c3, lyk0_g1_4, lyk0_g4_4)
+    lyk1_b1_5 = np.where(lyk1_c1, lyk0_g2_5, np.where(lyk1_c2, lyk0_g3_5, np.where(lyk1_c3, lyk0_g4_5, lyk0_g1_5)))
+    lyk1_b2_5 = np.where(lyk1_c1, lyk0_g1_5, lyk0_g2_5)
+    lyk1_b3_5 = np.where(lyk1_c2, lyk0_g1_5, lyk0_g3_5)
+    lyk1_b4_5 = np.where(lyk1_c3, lyk0_g1_5, lyk0_g4_5)
     lyk1_m2 = lyk1_a2_1 / lyk1_a1_1
     lyk1_e2_2 = lyk1_a2_2 - lyk1_m2 * lyk1_a1_2
     lyk1_e2_3 = lyk1_a2_3 - lyk1_m2 * lyk1_a1_3
     lyk1_e2_4 = lyk1_a2_4 - lyk1_m2 * lyk1_a1_4
     lyk1_g2_0 = lyk1_b2_0 - lyk1_m2 * lyk1_b1_0
+    lyk1_g2_1 = lyk1_b2_1 - lyk1_m2 * lyk1_b1_1
+    lyk1_g2_2 = lyk1_b2_2 - lyk1_m2 * lyk1_b1_2
+    lyk1_g2_3 = lyk1_b2_3 - lyk1_m2 * lyk1_b1_3
+    lyk1_g2_4 = lyk1_b2_4 - lyk1_m2 * lyk1_b1_4
+    lyk1_g2_5 = lyk1_b2_5 - lyk1_m2 * lyk1_b1_5
     lyk1_m3 = lyk1_a3_1 / lyk1_a1_1
     lyk1_e3_2 = lyk1_a3_2 - lyk1_m3 * lyk1_a1_2
     lyk1_e3_3 = lyk1_a3_3 - lyk1_m3 * lyk1_a1_3
     lyk1_e3_4 = lyk1_a3_4 - lyk1_m3 * lyk1_a1_4
     lyk1_g3_0 = lyk1_b3_0 - lyk1_m3 * lyk1_b1_0
+    lyk1_g3_1 = lyk1_b3_1 - lyk1_m3 * lyk1_b1_1
+    lyk1_g3_2 = lyk1_b3_2 - lyk1_m3 * lyk1_b1_2
+    lyk1_g3_3 = lyk1_b3_3 - lyk1_m3 * lyk1_b1_3
+    lyk1_g3_4 = lyk1_b3_4 - lyk1_m3 * lyk1_b1_4
+    lyk1_g3_5 = lyk1_b3_5 - lyk1_m3 * lyk1_b1_5
     lyk1_m4 = lyk1_a4_1 / lyk1_a1_1
     lyk1_e4_2 = lyk1_a4_2 - lyk1_m4 * lyk1_a1_2
     lyk1_e4_3 = lyk1_a4_3 - lyk1_m4 * lyk1_a1_3
     lyk1_e4_4 = lyk1_a4_4 - lyk1_m4 * lyk1_a1_4
     lyk1_g4_0 = lyk1_b4_0 - lyk1_m4 * lyk1_b1_0
+    lyk1_g4_1 = lyk1_b4_1 - lyk1_m4 * lyk1_b1_1
+    lyk1_g4_2 = lyk1_b4_2 - lyk1_m4 * lyk1_b1_2
+    lyk1_g4_3 = lyk1_b4_3 - lyk1_m4 * lyk1_b1_3
+    lyk1_g4_4 = lyk1_b4_4 - lyk1_m4 * lyk1_b1_4
+    lyk1_g4_5 = lyk1_b4_5 - lyk1_m4 * lyk1_b1_5
     lydd1 = np.where(lyk1_c0, lydd0, -lydd0) * lyk1_a1_1
     lyk2_f2 = np.abs(lyk1_e2_2)
     lyk2_f3 = np.abs(lyk1_e3_2)
@@ -995,14 +1245,39 @@ def _common(x, y):
     lyk2_b2_0 = np.where(lyk2_c1, lyk1_g3_0, np.where(lyk2_c2, lyk1_g4_0, lyk1_g2_0))
     lyk2_b3_0 = np.where(lyk2_c1, lyk1_g2_0, lyk1_g3_0)
     lyk2_b4_0 = np.where(lyk2_c2, lyk1_g2_0, lyk1_g4_0)
+    lyk2_b2_1 = np.where(lyk2_c1, lyk1_g3_1, np.where(lyk2_c2, lyk1_g4_1, lyk1_g2_1))
+    lyk2_b3_1 = np.where(lyk2_c1, lyk1_g2_1, lyk1_g3_1)
+    lyk2_b4_1 = np.where(lyk2_c2, lyk1_g2_1, lyk1_g4_1)
+    lyk2_b2_2 = np.where(lyk2_c1, lyk1_g3_2, np.where(lyk2_c2, lyk1_g4_2, lyk1_g2_2))
+    lyk2_b3_2 = np.where(lyk2_c1, lyk1_g2_2, lyk1_g3_2)
+    lyk2_b4_2 = np.where(lyk2_c2, lyk1_g2_2, lyk1_g4_2)
+    lyk2_b2_3 = np.where(lyk2_c1, lyk1_g3_3, np.where(lyk2_c2, lyk1_g4_3, lyk1_g2_3))
+    lyk2_b3_3 = np.where(lyk2_c1, lyk1_g2_3, lyk1_g3_3)
+    lyk2_b4_3 = np.where(lyk2_c2, lyk1_g2_3, lyk1_g4_3)
+    lyk2_b2_4 = np.where(lyk2_c1, lyk1_g3_4, np.where(lyk2_c2, lyk1_g4_4, lyk1_g2_4))
+    lyk2_b3_4 = np.where(lyk2_c1, lyk1_g2_4, lyk1_g3_4)
+    lyk2_b4_4 = np.where(lyk2_c2, lyk1_g2_4, lyk1_g4_4)
+    lyk2_b2_5 = np.where(lyk2_c1, lyk1_g3_5, np.where(lyk2_c2, lyk1_g4_5, lyk1_g2_5))
+    lyk2_b3_5 = np.where(lyk2_c1, lyk1_g2_5, lyk1_g3_5)
+    lyk2_b4_5 = np.where(lyk2_c2, lyk1_g2_5, lyk1_g4_5)
     lyk2_m3 = lyk2_a3_2 / lyk2_a2_2
     lyk2_e3_3 = lyk2_a3_3 - lyk2_m3 * lyk2_a2_3
     lyk2_e3_4 = lyk2_a3_4 - lyk2_m3 * lyk2_a2_4
     lyk2_g3_0 = lyk2_b3_0 - lyk2_m3 * lyk2_b2_0
+    lyk2_g3_1 = lyk2_b3_1 - lyk2_m3 * lyk2_b2_1
+    lyk2_g3_2 = lyk2_b3_2 - lyk2_m3 * lyk2_b2_2
+    lyk2_g3_3 = lyk2_b3_3 - lyk2_m3 * lyk2_b2_3
+    lyk2_g3_4 = lyk2_b3_4 - lyk2_m3 * lyk2_b2_4
+    lyk2_g3_5 = lyk2_b3_5 - lyk2_m3 * lyk2_b2_5
     lyk2_m4 = lyk2_a4_2 / lyk2_a2_2
     lyk2_e4_3 = lyk2_a4_3 - lyk2_m4 * lyk2_a2_3
     lyk2_e4_4 = lyk2_a4_4 - lyk2_m4 * lyk2_a2_4
     lyk2_g4_0 = lyk2_b4_0 - lyk2_m4 * lyk2_b2_0
+    lyk2_g4_1 = lyk2_b4_1 - lyk2_m4 * lyk2_b2_1
+    lyk2_g4_2 = lyk2_b4_2 - lyk2_m4 * lyk2_b2_2
+    lyk2_g4_3 = lyk2_b4_3 - lyk2_m4 * lyk2_b2_3
+    lyk2_g4_4 = lyk2_b4_4 - lyk2_m4 * lyk2_b2_4
+    lyk2_g4_5 = lyk2_b4_5 - lyk2_m4 * lyk2_b2_5
     lydd2 = np.where(lyk2_c0, lydd1, -lydd1) * lyk2_a2_2
     lyk3_f3 = np.abs(lyk2_e3_3)
     lyk3_f4 = np.abs(lyk2_e4_3)
@@ -1017,33 +1292,126 @@ def _common(x, y):
     lyk3_a4_4 = np.where(lyk3_c1, lyk2_e3_4, lyk2_e4_4)
     lyk3_b3_0 = np.where(lyk3_c1, lyk2_g4_0, lyk2_g3_0)
     lyk3_b4_0 = np.where(lyk3_c1, lyk2_g3_0, lyk2_g4_0)
+    lyk3_b3_1 = np.where(lyk3_c1, lyk2_g4_1, lyk2_g3_1)
+    lyk3_b4_1 = np.where(lyk3_c1, lyk2_g3_1, lyk2_g4_1)
+    lyk3_b3_2 = np.where(lyk3_c1, lyk2_g4_2, lyk2_g3_2)
+    lyk3_b4_2 = np.where(lyk3_c1, lyk2_g3_2, lyk2_g4_2)
+    lyk3_b3_3 = np.where(lyk3_c1, lyk2_g4_3, lyk2_g3_3)
+    lyk3_b4_3 = np.where(lyk3_c1, lyk2_g3_3, lyk2_g4_3)
+    lyk3_b3_4 = np.where(lyk3_c1, lyk2_g4_4, lyk2_g3_4)
+    lyk3_b4_4 = np.where(lyk3_c1, lyk2_g3_4, lyk2_g4_4)
+    lyk3_b3_5 = np.where(lyk3_c1, lyk2_g4_5, lyk2_g3_5)
+    lyk3_b4_5 = np.where(lyk3_c1, lyk2_g3_5, lyk2_g4_5)
     lyk3_m4 = lyk3_a4_3 / lyk3_a3_3
     lyk3_e4_4 = lyk3_a4_4 - lyk3_m4 * lyk3_a3_4
     lyk3_g4_0 = lyk3_b4_0 - lyk3_m4 * lyk3_b3_0
+    lyk3_g4_1 = lyk3_b4_1 - lyk3_m4 * lyk3_b3_1
+    lyk3_g4_2 = lyk3_b4_2 - lyk3_m4 * lyk3_b3_2
+    lyk3_g4_3 = lyk3_b4_3 - lyk3_m4 * lyk3_b3_3
+    lyk3_g4_4 = lyk3_b4_4 - lyk3_m4 * lyk3_b3_4
+    lyk3_g4_5 = lyk3_b4_5 - lyk3_m4 * lyk3_b3_5
     lydd3 = np.where(lyk3_c0, lydd2, -lydd2) * lyk3_a3_3
     lyk4_f4 = np.abs(lyk3_e4_4)
     lyk4_best = lyk4_f4
     lyk4_a4_4 = lyk3_e4_4
     lyk4_b4_0 = lyk3_g4_0
+    lyk4_b4_1 = lyk3_g4_1
+    lyk4_b4_2 = lyk3_g4_2
+    lyk4_b4_3 = lyk3_g4_3
+    lyk4_b4_4 = lyk3_g4_4
+    lyk4_b4_5 = lyk3_g4_5
     lydd4 = lydd3 * lyk4_a4_4
     lyz4_0 = lyk4_b4_0 / lyk4_a4_4
+    lyz4_1 = lyk4_b4_1 / lyk4_a4_4
+    lyz4_2 = lyk4_b4_2 / lyk4_a4_4
+    lyz4_3 = lyk4_b4_3 / lyk4_a4_4
+    lyz4_4 = lyk4_b4_4 / lyk4_a4_4
+    lyz4_5 = lyk4_b4_5 / lyk4_a4_4
     lys3_0_4 = lyk3_b3_0 - lyk3_a3_4 * lyz4_0
     lyz3_0 = lys3_0_4 / lyk3_a3_3
+    lys3_1_4 = lyk3_b3_1 - lyk3_a3_4 * lyz4_1
+    lyz3_1 = lys3_1_4 / lyk3_a3_3
+    lys3_2_4 = lyk3_b3_2 - lyk3_a3_4 * lyz4_2
+    lyz3_2 = lys3_2_4 / lyk3_a3_3
+    lys3_3_4 = lyk3_b3_3 - lyk3_a3_4 * lyz4_3
+    lyz3_3 = lys3_3_4 / lyk3_a3_3
+    lys3_4_4 = lyk3_b3_4 - lyk3_a3_4 * lyz4_4
+    lyz3_4 = lys3_4_4 / lyk3_a3_3
+    lys3_5_4 = lyk3_b3_5 - lyk3_a3_4 * lyz4_5
+    lyz3_5 = lys3_5_4 / lyk3_a3_3
     lys2_0_3 = lyk2_b2_0 - lyk2_a2_3 * lyz3_0
     lys2_0_4 = lys2_0_3 - lyk2_a2_4 * lyz4_0
     lyz2_0 = lys2_0_4 / lyk2_a2_2
+    lys2_1_3 = lyk2_b2_1 - lyk2_a2_3 * lyz3_1
+    lys2_1_4 = lys2_1_3 - lyk2_a2_4 * lyz4_1
+    lyz2_1 = lys2_1_4 / lyk2_a2_2
+    lys2_2_3 = lyk2_b2_2 - lyk2_a2_3 * lyz3_2
+    lys2_2_4 = lys2_2_3 - lyk2_a2_4 * lyz4_2
+    lyz2_2 = lys2_2_4 / lyk2_a2_2
+    lys2_3_3 = lyk2_b2_3 - lyk2_a2_3 * lyz3_3
+    lys2_3_4 = lys2_3_3 - lyk2_a2_4 * lyz4_3
+    lyz2_3 = lys2_3_4 / lyk2_a2_2
+    lys2_4_3 = lyk2_b2_4 - lyk2_a2_3 * lyz3_4
+    lys2_4_4 = lys2_4_3 - lyk2_a2_4 * lyz4_4
+    lyz2_4 = lys2_4_4 / lyk2_a2_2
+    lys2_5_3 = lyk2_b2_5 - lyk2_a2_3 * lyz3_5
+    lys2_5_4 = lys2_5_3 - lyk2_a2_4 * lyz4_5
+    lyz2_5 = lys2_5_4 / lyk2_a2_2
     lys1_0_2 = lyk1_b1_0 - lyk1_a1_2 * lyz2_0
     lys1_0_3 = lys1_0_2 - lyk1_a1_3 * lyz3_0
     lys1_0_4 = lys1_0_3 - lyk1_a1_4 * lyz4_0
     lyz1_0 = lys1_0_4 / lyk1_a1_1
+    lys1_1_2 = lyk1_b1_1 - lyk1_a1_2 * lyz2_1
+    lys1_1_3 = lys1_1_2 - lyk1_a1_3 * lyz3_1
+    lys1_1_4 = lys1_1_3 - lyk1_a1_4 * lyz4_1
+    lyz1_1 = lys1_1_4 / lyk1_a1_1
+    lys1_2_2 = lyk1_b1_2 - lyk1_a1_2 * lyz2_2
+    lys1_2_3 = lys1_2_2 - lyk1_a1_3 * lyz3_2
+    lys1_2_4 = lys1_2_3 - lyk1_a1_4 * lyz4_2
+    lyz1_2 = lys1_2_4 / lyk1_a1_1
+    lys1_3_2 = lyk1_b1_3 - lyk1_a1_2 * lyz2_3
+    lys1_3_3 = lys1_3_2 - lyk1_a1_3 * lyz3_3
+    lys1_3_4 = lys1_3_3 - lyk1_a1_4 * lyz4_3
+    lyz1_3 = lys1_3_4 / lyk1_a1_1
+    lys1_4_2 = lyk1_b1_4 - lyk1_a1_2 * lyz2_4
+    lys1_4_3 = lys1_4_2 - lyk1_a1_3 * lyz3_4
+    lys1_4_4 = lys1_4_3 - lyk1_a1_4 * lyz4_4
+    lyz1_4 = lys1_4_4 / lyk1_a1_1
+    lys1_5_2 = lyk1_b1_5 - lyk1_a1_2 * lyz2_5
+    lys1_5_3 = lys1_5_2 - lyk1_a1_3 * lyz3_5
+    lys1_5_4 = lys1_5_3 - lyk1_a1_4 * lyz4_5
+    lyz1_5 = lys1_5_4 / lyk1_a1_1
     lys0_0_1 = lyk0_b0_0 - lyk0_a0_1 * lyz1_0
     lys0_0_2 = lys0_0_1 - lyk0_a0_2 * lyz2_0
     lys0_0_3 = lys0_0_2 - lyk0_a0_3 * lyz3_0
     lys0_0_4 = lys0_0_3 - lyk0_a0_4 * lyz4_0
     lyz0_0 = lys0_0_4 / lyk0_a0_0
+    lys0_1_1 = lyk0_b0_1 - lyk0_a0_1 * lyz1_1
+    lys0_1_2 = lys0_1_1 - lyk0_a0_2 * lyz2_1
+    lys0_1_3 = lys0_1_2 - lyk0_a0_3 * lyz3_1
+    lys0_1_4 = lys0_1_3 - lyk0_a0_4 * lyz4_1
+    lyz0_1 = lys0_1_4 / lyk0_a0_0
+    lys0_2_1 = lyk0_b0_2 - lyk0_a0_1 * lyz1_2
+    lys0_2_2 = lys0_2_1 - lyk0_a0_2 * lyz2_2
+    lys0_2_3 = lys0_2_2 - lyk0_a0_3 * lyz3_2
+    lys0_2_4 = lys0_2_3 - lyk0_a0_4 * lyz4_2
+    lyz0_2 = lys0_2_4 / lyk0_a0_0
+    lys0_3_1 = lyk0_b0_3 - lyk0_a0_1 * lyz1_3
+    lys0_3_2 = lys0_3_1 - lyk0_a0_2 * lyz2_3
+    lys0_3_3 = lys0_3_2 - lyk0_a0_3 * lyz3_3
+    lys0_3_4 = lys0_3_3 - lyk0_a0_4 * lyz4_3
+    lyz0_3 = lys0_3_4 / lyk0_a0_0
+    lys0_4_1 = lyk0_b0_4 - lyk0_a0_1 * lyz1_4
+    lys0_4_2 = lys0_4_1 - lyk0_a0_2 * lyz2_4
+    lys0_4_3 = lys0_4_2 - lyk0_a0_3 * lyz3_4
+    lys0_4_4 = lys0_4_3 - lyk0_a0_4 * lyz4_4
+    lyz0_4 = lys0_4_4 / lyk0_a0_0
+    lys0_5_1 = lyk0_b0_5 - lyk0_a0_1 * lyz1_5
+    lys0_5_2 = lys0_5_1 - lyk0_a0_2 * lyz2_5
+    lys0_5_3 = lys0_5_2 - lyk0_a0_3 * lyz3_5
+    lys0_5_4 = lys0_5_3 - lyk0_a0_4 * lyz4_5
+    lyz0_5 = lys0_5_4 / lyk0_a0_0
     gone |= (lxk0_best == 0.0) | (lxk1_best == 0.0) | (lxk2_best == 0.0) | (lxk3_best == 0.0) | (lxk4_best == 0.0) | (lyk0_best == 0.0) | (lyk1_best == 0.0) | (lyk2_best == 0.0) | (lyk3_best == 0.0) | (lyk4_best == 0.0)
-    px = nx0 * nx1 * nx2 * nx3 * nx4 * nx5
-    py = ny0 * ny1 * ny2 * ny3 * ny4 * ny5
     dx0 = lxz0_0 * lxdd4
     dx1 = -lxz1_0 * lxdd4
     dx2 = lxz2_0 * lxdd4
@@ -1056,42 +1424,6 @@ def _common(x, y):
     dy3 = -lyz3_0 * lydd4
     dy4 = lyz4_0 * lydd4
     dy5 = lydd4
-    # the Hadamard ratios |minor| / prod of the other columns' lengths
-    hx0 = np.abs(dx0) / (px / nx0)
-    hy0 = np.abs(dy0) / (py / ny0)
-    gone |= ~(hx0 > TOL_GP) | ~(hy0 > TOL_GP)
-    hm0 = np.where(hy0 < hx0, hy0, hx0)
-    hmin0 = np.where(hm0 < 1.0, hm0, 1.0)
-    hx1 = np.abs(dx1) / (px / nx1)
-    hy1 = np.abs(dy1) / (py / ny1)
-    gone |= ~(hx1 > TOL_GP) | ~(hy1 > TOL_GP)
-    hm1 = np.where(hy1 < hx1, hy1, hx1)
-    hmin1 = np.where(hm1 < hmin0, hm1, hmin0)
-    hx2 = np.abs(dx2) / (px / nx2)
-    hy2 = np.abs(dy2) / (py / ny2)
-    gone |= ~(hx2 > TOL_GP) | ~(hy2 > TOL_GP)
-    hm2 = np.where(hy2 < hx2, hy2, hx2)
-    hmin2 = np.where(hm2 < hmin1, hm2, hmin1)
-    hx3 = np.abs(dx3) / (px / nx3)
-    hy3 = np.abs(dy3) / (py / ny3)
-    gone |= ~(hx3 > TOL_GP) | ~(hy3 > TOL_GP)
-    hm3 = np.where(hy3 < hx3, hy3, hx3)
-    hmin3 = np.where(hm3 < hmin2, hm3, hmin2)
-    hx4 = np.abs(dx4) / (px / nx4)
-    hy4 = np.abs(dy4) / (py / ny4)
-    gone |= ~(hx4 > TOL_GP) | ~(hy4 > TOL_GP)
-    hm4 = np.where(hy4 < hx4, hy4, hx4)
-    hmin4 = np.where(hm4 < hmin3, hm4, hmin3)
-    hx5 = np.abs(dx5) / (px / nx5)
-    hy5 = np.abs(dy5) / (py / ny5)
-    gone |= ~(hx5 > TOL_GP) | ~(hy5 > TOL_GP)
-    hm5 = np.where(hy5 < hx5, hy5, hx5)
-    hmin5 = np.where(hm5 < hmin4, hm5, hmin4)
-    te = 64.0 * DBL_EPSILON / hmin5
-    tol_eq = np.where(te > TOL_EQ, te, TOL_EQ)
-    tol_kappa = TOL_KAPPA * DBL_EPSILON / hmin5
-    res['tol_eq'] = tol_eq
-    res['tol_kappa'] = tol_kappa
     # (5): every minor pair of one sign
     ag0 = ((dx0 > 0.0) & (dy0 > 0.0)) | (~(dx0 > 0.0) & ~(dy0 > 0.0))
     ag1 = ((dx1 > 0.0) & (dy1 > 0.0)) | (~(dx1 > 0.0) & ~(dy1 > 0.0))
@@ -1457,6 +1789,118 @@ def _common(x, y):
     lzs0_4_4 = lzs0_4_3 - lzk0_a0_4 * lzz4_4
     lzz0_4 = lzs0_4_4 / lzk0_a0_0
     gone |= (lzk0_best == 0.0) | (lzk1_best == 0.0) | (lzk2_best == 0.0) | (lzk3_best == 0.0) | (lzk4_best == 0.0)
+    D0 = lyz0_0 / lxz0_0
+    D1 = lyz1_0 / lxz1_0
+    D2 = lyz2_0 / lxz2_0
+    D3 = lyz3_0 / lxz3_0
+    D4 = lyz4_0 / lxz4_0
+    # the condition estimate (codegen/condition.py): cond^2 = K1 + sum_k (kx_k + ky_k) |T_k|^2 / |L|^2
+    Gx0_0 = lxz0_1 * lxz0_1 + lxz0_2 * lxz0_2 + lxz0_3 * lxz0_3 + lxz0_4 * lxz0_4 + lxz0_5 * lxz0_5
+    Gx0_1 = lxz0_1 * lxz1_1 + lxz0_2 * lxz1_2 + lxz0_3 * lxz1_3 + lxz0_4 * lxz1_4 + lxz0_5 * lxz1_5
+    Gx0_2 = lxz0_1 * lxz2_1 + lxz0_2 * lxz2_2 + lxz0_3 * lxz2_3 + lxz0_4 * lxz2_4 + lxz0_5 * lxz2_5
+    Gx0_3 = lxz0_1 * lxz3_1 + lxz0_2 * lxz3_2 + lxz0_3 * lxz3_3 + lxz0_4 * lxz3_4 + lxz0_5 * lxz3_5
+    Gx0_4 = lxz0_1 * lxz4_1 + lxz0_2 * lxz4_2 + lxz0_3 * lxz4_3 + lxz0_4 * lxz4_4 + lxz0_5 * lxz4_5
+    Gx1_1 = lxz1_1 * lxz1_1 + lxz1_2 * lxz1_2 + lxz1_3 * lxz1_3 + lxz1_4 * lxz1_4 + lxz1_5 * lxz1_5
+    Gx1_2 = lxz1_1 * lxz2_1 + lxz1_2 * lxz2_2 + lxz1_3 * lxz2_3 + lxz1_4 * lxz2_4 + lxz1_5 * lxz2_5
+    Gx1_3 = lxz1_1 * lxz3_1 + lxz1_2 * lxz3_2 + lxz1_3 * lxz3_3 + lxz1_4 * lxz3_4 + lxz1_5 * lxz3_5
+    Gx1_4 = lxz1_1 * lxz4_1 + lxz1_2 * lxz4_2 + lxz1_3 * lxz4_3 + lxz1_4 * lxz4_4 + lxz1_5 * lxz4_5
+    Gx2_2 = lxz2_1 * lxz2_1 + lxz2_2 * lxz2_2 + lxz2_3 * lxz2_3 + lxz2_4 * lxz2_4 + lxz2_5 * lxz2_5
+    Gx2_3 = lxz2_1 * lxz3_1 + lxz2_2 * lxz3_2 + lxz2_3 * lxz3_3 + lxz2_4 * lxz3_4 + lxz2_5 * lxz3_5
+    Gx2_4 = lxz2_1 * lxz4_1 + lxz2_2 * lxz4_2 + lxz2_3 * lxz4_3 + lxz2_4 * lxz4_4 + lxz2_5 * lxz4_5
+    Gx3_3 = lxz3_1 * lxz3_1 + lxz3_2 * lxz3_2 + lxz3_3 * lxz3_3 + lxz3_4 * lxz3_4 + lxz3_5 * lxz3_5
+    Gx3_4 = lxz3_1 * lxz4_1 + lxz3_2 * lxz4_2 + lxz3_3 * lxz4_3 + lxz3_4 * lxz4_4 + lxz3_5 * lxz4_5
+    Gx4_4 = lxz4_1 * lxz4_1 + lxz4_2 * lxz4_2 + lxz4_3 * lxz4_3 + lxz4_4 * lxz4_4 + lxz4_5 * lxz4_5
+    Rx0 = Gx0_0
+    Rx1 = Gx1_1
+    Rx2 = Gx2_2
+    Rx3 = Gx3_3
+    Rx4 = Gx4_4
+    Gy0_0 = lyz0_1 * lyz0_1 + lyz0_2 * lyz0_2 + lyz0_3 * lyz0_3 + lyz0_4 * lyz0_4 + lyz0_5 * lyz0_5
+    Gy0_1 = lyz0_1 * lyz1_1 + lyz0_2 * lyz1_2 + lyz0_3 * lyz1_3 + lyz0_4 * lyz1_4 + lyz0_5 * lyz1_5
+    Gy0_2 = lyz0_1 * lyz2_1 + lyz0_2 * lyz2_2 + lyz0_3 * lyz2_3 + lyz0_4 * lyz2_4 + lyz0_5 * lyz2_5
+    Gy0_3 = lyz0_1 * lyz3_1 + lyz0_2 * lyz3_2 + lyz0_3 * lyz3_3 + lyz0_4 * lyz3_4 + lyz0_5 * lyz3_5
+    Gy0_4 = lyz0_1 * lyz4_1 + lyz0_2 * lyz4_2 + lyz0_3 * lyz4_3 + lyz0_4 * lyz4_4 + lyz0_5 * lyz4_5
+    Gy1_1 = lyz1_1 * lyz1_1 + lyz1_2 * lyz1_2 + lyz1_3 * lyz1_3 + lyz1_4 * lyz1_4 + lyz1_5 * lyz1_5
+    Gy1_2 = lyz1_1 * lyz2_1 + lyz1_2 * lyz2_2 + lyz1_3 * lyz2_3 + lyz1_4 * lyz2_4 + lyz1_5 * lyz2_5
+    Gy1_3 = lyz1_1 * lyz3_1 + lyz1_2 * lyz3_2 + lyz1_3 * lyz3_3 + lyz1_4 * lyz3_4 + lyz1_5 * lyz3_5
+    Gy1_4 = lyz1_1 * lyz4_1 + lyz1_2 * lyz4_2 + lyz1_3 * lyz4_3 + lyz1_4 * lyz4_4 + lyz1_5 * lyz4_5
+    Gy2_2 = lyz2_1 * lyz2_1 + lyz2_2 * lyz2_2 + lyz2_3 * lyz2_3 + lyz2_4 * lyz2_4 + lyz2_5 * lyz2_5
+    Gy2_3 = lyz2_1 * lyz3_1 + lyz2_2 * lyz3_2 + lyz2_3 * lyz3_3 + lyz2_4 * lyz3_4 + lyz2_5 * lyz3_5
+    Gy2_4 = lyz2_1 * lyz4_1 + lyz2_2 * lyz4_2 + lyz2_3 * lyz4_3 + lyz2_4 * lyz4_4 + lyz2_5 * lyz4_5
+    Gy3_3 = lyz3_1 * lyz3_1 + lyz3_2 * lyz3_2 + lyz3_3 * lyz3_3 + lyz3_4 * lyz3_4 + lyz3_5 * lyz3_5
+    Gy3_4 = lyz3_1 * lyz4_1 + lyz3_2 * lyz4_2 + lyz3_3 * lyz4_3 + lyz3_4 * lyz4_4 + lyz3_5 * lyz4_5
+    Gy4_4 = lyz4_1 * lyz4_1 + lyz4_2 * lyz4_2 + lyz4_3 * lyz4_3 + lyz4_4 * lyz4_4 + lyz4_5 * lyz4_5
+    Ry0 = Gy0_0
+    Ry1 = Gy1_1
+    Ry2 = Gy2_2
+    Ry3 = Gy3_3
+    Ry4 = Gy4_4
+    K1x = Rx0 * na0 + Rx1 * na1 + Rx2 * na2 + Rx3 * na3 + Rx4 * na4
+    kx0_1 = lxz1_0 / lxz0_0
+    kx0_2 = lxz2_0 / lxz0_0
+    kx0_3 = lxz3_0 / lxz0_0
+    kx0_4 = lxz4_0 / lxz0_0
+    kx0 = na5 * Rx0 / (lxz0_0 * lxz0_0) + na1 * (Rx1 - 2.0 * kx0_1 * Gx0_1 + kx0_1 * kx0_1 * Rx0) + na2 * (Rx2 - 2.0 * kx0_2 * Gx0_2 + kx0_2 * kx0_2 * Rx0) + na3 * (Rx3 - 2.0 * kx0_3 * Gx0_3 + kx0_3 * kx0_3 * Rx0) + na4 * (Rx4 - 2.0 * kx0_4 * Gx0_4 + kx0_4 * kx0_4 * Rx0)
+    kx1_0 = lxz0_0 / lxz1_0
+    kx1_2 = lxz2_0 / lxz1_0
+    kx1_3 = lxz3_0 / lxz1_0
+    kx1_4 = lxz4_0 / lxz1_0
+    kx1 = na5 * Rx1 / (lxz1_0 * lxz1_0) + na0 * (Rx0 - 2.0 * kx1_0 * Gx0_1 + kx1_0 * kx1_0 * Rx1) + na2 * (Rx2 - 2.0 * kx1_2 * Gx1_2 + kx1_2 * kx1_2 * Rx1) + na3 * (Rx3 - 2.0 * kx1_3 * Gx1_3 + kx1_3 * kx1_3 * Rx1) + na4 * (Rx4 - 2.0 * kx1_4 * Gx1_4 + kx1_4 * kx1_4 * Rx1)
+    kx2_0 = lxz0_0 / lxz2_0
+    kx2_1 = lxz1_0 / lxz2_0
+    kx2_3 = lxz3_0 / lxz2_0
+    kx2_4 = lxz4_0 / lxz2_0
+    kx2 = na5 * Rx2 / (lxz2_0 * lxz2_0) + na0 * (Rx0 - 2.0 * kx2_0 * Gx0_2 + kx2_0 * kx2_0 * Rx2) + na1 * (Rx1 - 2.0 * kx2_1 * Gx1_2 + kx2_1 * kx2_1 * Rx2) + na3 * (Rx3 - 2.0 * kx2_3 * Gx2_3 + kx2_3 * kx2_3 * Rx2) + na4 * (Rx4 - 2.0 * kx2_4 * Gx2_4 + kx2_4 * kx2_4 * Rx2)
+    kx3_0 = lxz0_0 / lxz3_0
+    kx3_1 = lxz1_0 / lxz3_0
+    kx3_2 = lxz2_0 / lxz3_0
+    kx3_4 = lxz4_0 / lxz3_0
+    kx3 = na5 * Rx3 / (lxz3_0 * lxz3_0) + na0 * (Rx0 - 2.0 * kx3_0 * Gx0_3 + kx3_0 * kx3_0 * Rx3) + na1 * (Rx1 - 2.0 * kx3_1 * Gx1_3 + kx3_1 * kx3_1 * Rx3) + na2 * (Rx2 - 2.0 * kx3_2 * Gx2_3 + kx3_2 * kx3_2 * Rx3) + na4 * (Rx4 - 2.0 * kx3_4 * Gx3_4 + kx3_4 * kx3_4 * Rx3)
+    kx4_0 = lxz0_0 / lxz4_0
+    kx4_1 = lxz1_0 / lxz4_0
+    kx4_2 = lxz2_0 / lxz4_0
+    kx4_3 = lxz3_0 / lxz4_0
+    kx4 = na5 * Rx4 / (lxz4_0 * lxz4_0) + na0 * (Rx0 - 2.0 * kx4_0 * Gx0_4 + kx4_0 * kx4_0 * Rx4) + na1 * (Rx1 - 2.0 * kx4_1 * Gx1_4 + kx4_1 * kx4_1 * Rx4) + na2 * (Rx2 - 2.0 * kx4_2 * Gx2_4 + kx4_2 * kx4_2 * Rx4) + na3 * (Rx3 - 2.0 * kx4_3 * Gx3_4 + kx4_3 * kx4_3 * Rx4)
+    ky0_1 = lyz1_0 / lyz0_0
+    ky0_2 = lyz2_0 / lyz0_0
+    ky0_3 = lyz3_0 / lyz0_0
+    ky0_4 = lyz4_0 / lyz0_0
+    ky0 = nb5 * Ry0 / (lyz0_0 * lyz0_0) + nb1 * (Ry1 - 2.0 * ky0_1 * Gy0_1 + ky0_1 * ky0_1 * Ry0) + nb2 * (Ry2 - 2.0 * ky0_2 * Gy0_2 + ky0_2 * ky0_2 * Ry0) + nb3 * (Ry3 - 2.0 * ky0_3 * Gy0_3 + ky0_3 * ky0_3 * Ry0) + nb4 * (Ry4 - 2.0 * ky0_4 * Gy0_4 + ky0_4 * ky0_4 * Ry0)
+    ky1_0 = lyz0_0 / lyz1_0
+    ky1_2 = lyz2_0 / lyz1_0
+    ky1_3 = lyz3_0 / lyz1_0
+    ky1_4 = lyz4_0 / lyz1_0
+    ky1 = nb5 * Ry1 / (lyz1_0 * lyz1_0) + nb0 * (Ry0 - 2.0 * ky1_0 * Gy0_1 + ky1_0 * ky1_0 * Ry1) + nb2 * (Ry2 - 2.0 * ky1_2 * Gy1_2 + ky1_2 * ky1_2 * Ry1) + nb3 * (Ry3 - 2.0 * ky1_3 * Gy1_3 + ky1_3 * ky1_3 * Ry1) + nb4 * (Ry4 - 2.0 * ky1_4 * Gy1_4 + ky1_4 * ky1_4 * Ry1)
+    ky2_0 = lyz0_0 / lyz2_0
+    ky2_1 = lyz1_0 / lyz2_0
+    ky2_3 = lyz3_0 / lyz2_0
+    ky2_4 = lyz4_0 / lyz2_0
+    ky2 = nb5 * Ry2 / (lyz2_0 * lyz2_0) + nb0 * (Ry0 - 2.0 * ky2_0 * Gy0_2 + ky2_0 * ky2_0 * Ry2) + nb1 * (Ry1 - 2.0 * ky2_1 * Gy1_2 + ky2_1 * ky2_1 * Ry2) + nb3 * (Ry3 - 2.0 * ky2_3 * Gy2_3 + ky2_3 * ky2_3 * Ry2) + nb4 * (Ry4 - 2.0 * ky2_4 * Gy2_4 + ky2_4 * ky2_4 * Ry2)
+    ky3_0 = lyz0_0 / lyz3_0
+    ky3_1 = lyz1_0 / lyz3_0
+    ky3_2 = lyz2_0 / lyz3_0
+    ky3_4 = lyz4_0 / lyz3_0
+    ky3 = nb5 * Ry3 / (lyz3_0 * lyz3_0) + nb0 * (Ry0 - 2.0 * ky3_0 * Gy0_3 + ky3_0 * ky3_0 * Ry3) + nb1 * (Ry1 - 2.0 * ky3_1 * Gy1_3 + ky3_1 * ky3_1 * Ry3) + nb2 * (Ry2 - 2.0 * ky3_2 * Gy2_3 + ky3_2 * ky3_2 * Ry3) + nb4 * (Ry4 - 2.0 * ky3_4 * Gy3_4 + ky3_4 * ky3_4 * Ry3)
+    ky4_0 = lyz0_0 / lyz4_0
+    ky4_1 = lyz1_0 / lyz4_0
+    ky4_2 = lyz2_0 / lyz4_0
+    ky4_3 = lyz3_0 / lyz4_0
+    ky4 = nb5 * Ry4 / (lyz4_0 * lyz4_0) + nb0 * (Ry0 - 2.0 * ky4_0 * Gy0_4 + ky4_0 * ky4_0 * Ry4) + nb1 * (Ry1 - 2.0 * ky4_1 * Gy1_4 + ky4_1 * ky4_1 * Ry4) + nb2 * (Ry2 - 2.0 * ky4_2 * Gy2_4 + ky4_2 * ky4_2 * Ry4) + nb3 * (Ry3 - 2.0 * ky4_3 * Gy3_4 + ky4_3 * ky4_3 * Ry4)
+    tt0 = D0 * D0 * nb0 * Rx0
+    tt1 = D1 * D1 * nb1 * Rx1
+    tt2 = D2 * D2 * nb2 * Rx2
+    tt3 = D3 * D3 * nb3 * Rx3
+    tt4 = D4 * D4 * nb4 * Rx4
+    tsum = (kx0 + ky0) * tt0 + (kx1 + ky1) * tt1 + (kx2 + ky2) * tt2 + (kx3 + ky3) * tt3 + (kx4 + ky4) * tt4
+    lf = lzz0_0 * lzz0_0 + lzz1_0 * lzz1_0 + lzz2_0 * lzz2_0 + lzz3_0 * lzz3_0 + lzz4_0 * lzz4_0 + lzz0_1 * lzz0_1 + lzz1_1 * lzz1_1 + lzz2_1 * lzz2_1 + lzz3_1 * lzz3_1 + lzz4_1 * lzz4_1 + lzz0_2 * lzz0_2 + lzz1_2 * lzz1_2 + lzz2_2 * lzz2_2 + lzz3_2 * lzz3_2 + lzz4_2 * lzz4_2 + lzz0_3 * lzz0_3 + lzz1_3 * lzz1_3 + lzz2_3 * lzz2_3 + lzz3_3 * lzz3_3 + lzz4_3 * lzz4_3 + lzz0_4 * lzz0_4 + lzz1_4 * lzz1_4 + lzz2_4 * lzz2_4 + lzz3_4 * lzz3_4 + lzz4_4 * lzz4_4
+    cond = np.sqrt(K1x + tsum / lf)
+    res['cond'] = cond
+    gone |= ~(cond * DBL_EPSILON <= TOL_COND)
+    te = 64.0 * DBL_EPSILON * cond
+    tol_eq = np.where(te > TOL_EQ, te, TOL_EQ)
+    tol_kappa = TOL_KAPPA * DBL_EPSILON * cond
+    res['tol_eq'] = tol_eq
+    res['tol_kappa'] = tol_kappa
     gone |= ~(det != 0.0) | ~(np.abs(det) < np.inf) | ~(np.abs(det) >= 2.2250738585072014e-308)
     # L0 = L 2^-k exactly with |det L0| in [1, 2^n); scale = |det L0|^(-1/n)
     zf = _det_shift(det)
@@ -2940,6 +3384,7 @@ def _common(x, y):
             "alpha": np.stack([A0_0, A0_1, A0_2, A0_3, A0_4, A0_5], axis=-1),
             "beta": np.stack([B0_0, B0_1, B0_2, B0_3, B0_4, B0_5], axis=-1),
             "residual": ww0,
+            "error": np.zeros(B),
         }),
         (ok1, {
             "U": np.stack([U1_0, U1_1, U1_2, U1_3, U1_4, U1_5, U1_6, U1_7, U1_8, U1_9, U1_10, U1_11, U1_12, U1_13, U1_14, U1_15, U1_16, U1_17, U1_18, U1_19, U1_20, U1_21, U1_22, U1_23, U1_24], axis=-1),
@@ -2948,6 +3393,7 @@ def _common(x, y):
             "alpha": np.stack([A1_0, A1_1, A1_2, A1_3, A1_4, A1_5], axis=-1),
             "beta": np.stack([B1_0, B1_1, B1_2, B1_3, B1_4, B1_5], axis=-1),
             "residual": ww1,
+            "error": np.zeros(B),
         }),
     ]
 
@@ -2960,6 +3406,7 @@ def _common_result(B, res, sols):
     st.eps[:] = res["eps"]
     st.tol_eq[:] = res["tol_eq"]
     st.tol_kappa[:] = res["tol_kappa"]
+    st.cond[:] = res["cond"]
     st.L[:] = np.stack([res[f"L[{k}]"] for k in range(N * N)], axis=-1).reshape(B, N, N)
     st.sigma[:] = np.stack([res[f"sigma[{k}]"] for k in range(N)], axis=-1)
     (ok0, s0), (ok1, s1) = sols
@@ -3001,27 +3448,95 @@ def _solve(x, y):
         hx = np.prod(nx[:, _MINORS], axis=2)
         hy = np.prod(ny[:, _MINORS], axis=2)
         hr = np.minimum(np.abs(dx) / hx, np.abs(dy) / hy)
-        gp = (hr > TOL_GP).all(axis=1)
-        hmin = np.where(gp, hr.min(axis=1), 1.0)
-        st.tol_kappa[finite] = (TOL_KAPPA * np.finfo(float).eps / hmin)[finite]
-        st.tol_eq[finite] = np.maximum(TOL_EQ, 64.0 * np.finfo(float).eps / hmin)[finite]
+        gp = (hr > 0.0).all(axis=1)
         gp &= (nx > 0).all(axis=1) & (ny > 0).all(axis=1)
         st.settle(~gp, NOT_GENERAL_POSITION)
+        xs, ys = safe(x), safe(y)
+        # (2) with the sign rule: L = Y diag(d/c) X^{-1}, scaled by |det L|^(-1/n) > 0
+        X, Y = xs[:, :, :N], ys[:, :, :N]
+        Xi, Yi = np.linalg.inv(X), np.linalg.inv(Y)
+        c = np.einsum("bij,bj->bi", Xi, xs[:, :, N])
+        d = np.einsum("bij,bj->bi", Yi, ys[:, :, N])
+        YD = Y * (d / c)[:, None, :]
+        L = np.einsum("bij,bjk->bik", YD, Xi)
+        # the data determine L to about cond DBL_EPSILON: refused above TOL_COND
+        cond = _cond(xs, ys, Xi, Yi, c, d, L)
+        st.settle(~(cond * DBL_EPSILON <= TOL_COND), NOT_GENERAL_POSITION)
+        pend = st.pending
+        st.cond[pend] = cond[pend]
+        st.tol_kappa[pend] = TOL_KAPPA * DBL_EPSILON * cond[pend]
+        st.tol_eq[pend] = np.maximum(TOL_EQ, 64.0 * DBL_EPSILON * cond[pend])
         # (4)-(5)
         e_i = np.where((dx > 0) == (dy > 0), 1, -1)
         st.settle(~(e_i == e_i[:, :1]).all(axis=1), INCONSISTENT_SIGNS)
         eps = e_i[:, 0]
         st.eps[st.pending] = eps[st.pending]
-        xs, ys = safe(x), safe(y)
-        # (2) with the sign rule: L = Y diag(d/c) X^{-1}, scaled by |det L|^(-1/n) > 0
-        X, Y = xs[:, :, :N], ys[:, :, :N]
-        c = np.linalg.solve(X, xs[:, :, N:])[..., 0]
-        d = np.linalg.solve(Y, ys[:, :, N:])[..., 0]
-        YD = Y * (d / c)[:, None, :]
-        L = np.swapaxes(np.linalg.solve(np.swapaxes(X, 1, 2), np.swapaxes(YD, 1, 2)), 1, 2)
+        L = np.where(pend[:, None, None], L, np.eye(N))
         L = L * (np.abs(np.linalg.det(L)) ** (-1.0 / N))[:, None, None]
         _from_L(st, L, eps, xs, ys, False)
     return _unscale(st, ex, ey)
+
+
+def _cond(xs, ys, Xi, Yi, c, d, L):
+    """The condition estimate of the map L = Y diag(d/c) X^-1 (codegen/condition.py):
+    xs, ys the columns, Xi, Yi = X^-1, Y^-1."""
+    na, nb = (xs * xs).sum(axis=1), (ys * ys).sum(axis=1)
+
+    def kap(V, v, nv):
+        R = (V * V).sum(axis=2)
+        out = nv[:, N, None] * R / (v * v)
+        for k in range(N):
+            for j in range(N):
+                if j != k:
+                    f = v[:, j] / v[:, k]
+                    g = (V[:, j] * V[:, k]).sum(axis=1)
+                    out[:, k] += nv[:, j] * (R[:, j] - 2.0 * f * g + f * f * R[:, k])
+        return R, out
+    Rx, kx = kap(Xi, c, na)
+    _, ky = kap(Yi, d, nb)
+    D = d / c
+    tsum = ((kx + ky) * (D * D * nb[:, :N] * Rx)).sum(axis=1)
+    return np.sqrt((Rx * na[:, :N]).sum(axis=1) + tsum / (L * L).sum(axis=(1, 2)))
+
+
+def _errors(r, x):
+    """The error estimate of every solution (the C's solution_error): r the
+    result's arrays, x the directions (batch, N, m) as given."""
+    B = r["status"].shape[0]
+    err = np.zeros((B, 2))
+    with np.errstate(all="ignore"):
+        rho = r["cond"] * DBL_EPSILON
+        sg = r["sigma"]
+        s1, s2 = sg[:, 0], sg[:, -1]
+        d = np.exp(np.log(sg[:, 1:N - 1]).mean(axis=1))
+        k1, k2 = d * d / (s2 * s2), d * d / (s1 * s1)
+        dk1 = 2.0 * rho * k1 * np.hypot(s2 / d, 1.0)
+        dk2 = 2.0 * rho * k2 * np.hypot(s2 / s1, s2 / d)
+        D = np.hypot(dk1 * (k2 - 1.0), dk2 * (1.0 - k1)) / ((k2 - k1) * (k2 - k1))
+        w1 = np.sqrt(np.maximum((k2 - 1.0) / (k2 - k1), 0.0))
+        w2 = np.sqrt(np.maximum((1.0 - k1) / (k2 - k1), 0.0))
+        w1 = np.where(r["case"] == CASE_I, 1.0, np.where(r["case"] == CASE_II, 0.0, w1))
+        w2 = np.where(r["case"] == CASE_I, 0.0, np.where(r["case"] == CASE_II, 1.0, w2))
+        dw1 = D / (w1 + np.sqrt(w1 * w1 + D))
+        dw2 = D / (w2 + np.sqrt(w2 * w2 + D))
+        v1 = np.where(w1 > 0.0, rho * s2 * w1 / (d - s1), 0.0)
+        vn = np.where(w2 > 0.0, rho * s2 * w2 / (s2 - d), 0.0)
+        g1 = r["eps"] * d ** (N - 2) * s1 * s1 - 1.0
+        g2 = r["eps"] * d ** (N - 2) * s2 * s2 - 1.0
+        Eu = np.sqrt(rho * rho + dw1 * dw1 + dw2 * dw2 + v1 * v1 + vn * vn)
+        Ep = np.sqrt(rho * rho + (g1 * g1 * (dw1 * dw1 + v1 * v1) + g2 * g2 * (dw2 * dw2 + vn * vn)) /
+                     (g1 * g1 * w1 * w1 + g2 * g2 * w2 * w2))
+        E = np.where(r["family"] == 1, rho, np.maximum(Eu, Ep))
+        xs = np.ldexp(x, -_exponents(x)[:, None, :])
+        nx = (xs * xs).sum(axis=1)
+        for j in range(2):
+            p = r["p"][:, j]
+            px = np.einsum("bi,bim->bm", p, xs)
+            df = np.maximum(((p * p).sum(axis=1)[:, None] * nx / (px * px)).max(axis=1), 1.0)
+            e = E * np.sqrt(df)
+            err[:, j] = np.where(j < r["nsol"], np.where(e < np.inf, e, np.inf), 0.0)
+    r["error"] = err
+    return r
 
 
 def _exponents(v):
@@ -3101,8 +3616,9 @@ def decompose(L, x, y=None):
         h = np.abs(det) / np.prod(np.linalg.norm(Ls, axis=1), axis=1)
         st.settle(~(h > TOL_GP) | ~np.isfinite(det), SINGULAR_MAP)
         hs = np.where(st.pending, h, 1.0)
-        st.tol_eq[st.pending] = np.maximum(TOL_EQ, 64.0 * np.finfo(float).eps / hs)[st.pending]
-        st.tol_kappa[st.pending] = (TOL_KAPPA * np.finfo(float).eps / hs)[st.pending]
+        st.cond[st.pending] = (1.0 / hs)[st.pending]   # L as given: its rounding, at most 1 / h amplified
+        st.tol_eq[st.pending] = np.maximum(TOL_EQ, 64.0 * DBL_EPSILON / hs)[st.pending]
+        st.tol_kappa[st.pending] = (TOL_KAPPA * DBL_EPSILON / hs)[st.pending]
         Lx = np.einsum("bij,bjm->bim", Ls, xs)
         zero = ~(np.linalg.norm(xs, axis=1) > 0).all(axis=1)
         if y is not None:
@@ -3122,4 +3638,4 @@ def decompose(L, x, y=None):
         eps = np.where(((N % 2 == 1) & (s < 0)) != (det < 0), -1, 1)
         ys = np.where(st.pending[:, None, None], ys0, 1.0) if y is not None else np.einsum("bij,bjm->bim", Ln, xs)
         _from_L(st, Ln, eps, xs, ys, True)
-    return _unscale(st, ex, ey)
+    return _errors(_unscale(st, ex, ey), x)

@@ -1,0 +1,75 @@
+"""The condition estimate of the map (2), as IR statements shared by the
+common paths of n = 3 (codegen.solve_n3) and n >= 4 (codegen.solve_general).
+
+The data are the columns x_0..x_n, y_0..y_n; X = (x_0..x_{n-1}), c = X^-1 x_n
+(Cramer: c_k = det X_k / det X, X_k being X with column k replaced by x_n),
+likewise Y, d, and L = Y diag(d / c) X^-1 = sum_k T_k, T_k = (d_k / c_k) y_k
+X^-1_k (X^-1_k: row k of X^-1).  Rounding every entry by a relative
+DBL_EPSILON moves L by about cond DBL_EPSILON |L|, to first order, with the
+independent contributions added in quadrature:
+
+    cond^2 = K1 + sum_k (kx_k + ky_k) |T_k|^2 / |L|_F^2
+    K1     = sum_k |X^-1_k|^2 |x_k|^2                 (X^-1 itself)
+    kx_k   = sum_{j != k} |x_j|^2 |X^-1_j - (c_j / c_k) X^-1_k|^2
+             + |x_n|^2 |X^-1_k|^2 / c_k^2              (det X_k: the rows of X_k^-1
+                                                        by Sherman-Morrison)
+
+with |X^-1_j - f X^-1_k|^2 = R_j - 2 f G_jk + f^2 R_k from the Gram matrix G
+of the rows of X^-1 (R_k = G_kk; where the difference is small against
+its terms, the noise is small against the |x_n|^2 term of the same sum)
+
+and ky_k the same for Y.  T_k's relative error is that of det Y_k / det X_k
+(c_k and d_k share X^-1_k's and Y^-1_k's near-singularities, which cancel
+in T_k), so a minor close to zero counts once, not squared.  Every term is
+invariant under scaling any column, so cond is scale-free.
+
+The solution's error estimate (the result's sol[].error) carries rho = cond
+DBL_EPSILON through (15)-(51); it is computed after the solve from the
+result (templates/errors.c.j2, and _errors in templates/snm.py.j2).  The C
+template's general code computes cond as these statements do, operation by
+operation (cond_estimate in templates/solve_lu.c.j2, for the bitwise batch
+test); the numpy general code as _cond in templates/snm.py.j2.
+"""
+from __future__ import annotations
+
+from .ir import Comment, Exit, Let, Out
+
+
+def _sum(terms):
+    return " + ".join(terms)
+
+
+def statements(n, xinv, yinv, c, d, na, nb, term2, lsq, label):
+    """cond and the tolerances from it: xinv, yinv the rows of X^-1, Y^-1
+    (n lists of n names or expressions), c, d, na(i), nb(i) the names of c_k,
+    d_k, |x_i|^2, |y_i|^2; term2 the expressions of |T_k|^2 (in the scaling
+    of L whose entries lsq lists; they may read Rx<k> = |X^-1_k|^2); data
+    with cond DBL_EPSILON above SNM_TOL_COND exit at label."""
+    b = [Comment("the condition estimate (codegen/condition.py): cond^2 = K1 + sum_k (kx_k + ky_k) "
+                 "|T_k|^2 / |L|^2")]
+    for v, inv in (("x", xinv), ("y", yinv)):
+        b += [Let(f"G{v}{j}_{k}", _sum(f"{inv[j][r]} * {inv[k][r]}" for r in range(n)))
+              for j in range(n) for k in range(j, n)]
+        b += [Let(f"R{v}{k}", f"G{v}{k}_{k}") for k in range(n)]
+    b.append(Let("K1x", _sum(f"Rx{k} * {na(k)}" for k in range(n))))
+    for v, cc, nn in (("x", c, na), ("y", d, nb)):
+        for k in range(n):
+            parts = [f"{nn(n)} * R{v}{k} / ({cc[k]} * {cc[k]})"]
+            for j in range(n):
+                if j == k:
+                    continue
+                f, g = f"k{v}{k}_{j}", f"G{v}{min(j, k)}_{max(j, k)}"
+                b.append(Let(f, f"{cc[j]} / {cc[k]}"))
+                parts.append(f"{nn(j)} * (R{v}{j} - 2.0 * {f} * {g} + {f} * {f} * R{v}{k})")
+            b.append(Let(f"k{v}{k}", _sum(parts)))
+    b += [Let(f"tt{k}", term2[k]) for k in range(n)]
+    b += [Let("tsum", _sum(f"(kx{k} + ky{k}) * tt{k}" for k in range(n))),
+          Let("lf", _sum(f"{e} * {e}" for e in lsq)),
+          Let("cond", "sqrt(K1x + tsum / lf)"),
+          Out("cond", "cond"),
+          Exit("~(cond * DBL_EPSILON <= SNM_TOL_COND)", label),
+          Let("te", "64.0 * DBL_EPSILON * cond"),
+          Let("tol_eq", "sel(te > SNM_TOL_EQ, te, SNM_TOL_EQ)"),
+          Let("tol_kappa", "SNM_TOL_KAPPA * DBL_EPSILON * cond"),
+          Out("tol_eq", "tol_eq"), Out("tol_kappa", "tol_kappa")]
+    return b
