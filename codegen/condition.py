@@ -23,9 +23,25 @@ and ky_k the same for Y.  T_k's relative error is that of det Y_k / det X_k
 in T_k), so a minor close to zero counts once, not squared.  Every term is
 invariant under scaling any column, so cond is scale-free.
 
-The solution's error estimate (the result's sol[].error) carries rho = cond
-DBL_EPSILON through (15)-(51); it is computed after the solve from the
-result (templates/errors.c.j2, and _errors in templates/snm.py.j2).  The C
+The solution's error estimate (the result's sol[].error) carries
+rho = cond DBL_EPSILON through (15)-(51) to first order, from the result
+alone (templates/errors.c.j2 solution_error, and _errors in
+templates/snm.py.j2, the same formula): with sigma_1 < delta < sigma_n the
+singular values (delta their middle one, (21)), kappa_1 = delta^2 /
+sigma_n^2, kappa_2 = delta^2 / sigma_1^2 (33), w of (49) (cases I, II:
+(1, 0), (0, 1)) and g_1, g_2 of (31):
+
+    each sigma moves by rho sigma_n, so kappa_i by dk_1 = 2 rho kappa_1 |(sigma_n / delta, 1)|,
+    dk_2 = 2 rho kappa_2 |(sigma_n / sigma_1, sigma_n / delta)|;
+    w_i^2 by D = |(dk_1 (kappa_2 - 1), dk_2 (1 - kappa_1))| / (kappa_2 - kappa_1)^2, so
+    w_i by dw_i = D / (w_i + sqrt(w_i^2 + D))   (D / 2 w_i away from w_i = 0, sqrt(D) at it);
+    v_1, v_n by rho sigma_n / (delta - sigma_1), rho sigma_n / (sigma_n - delta), times w_i: e_1, e_n;
+    E_u = |(rho, dw_1, dw_2, e_1, e_n)|,
+    E_p = |(rho, g_1 |(dw_1, e_1)| / |p|, g_2 |(dw_2, e_n)| / |p|)|,  |p|^2 = g_1^2 w_1^2 + g_2^2 w_2^2;
+    error = max(E_u, E_p) max_i (|p| |x_i| / p^T x_i)   (the depths 1 / p^T x_i),
+
+(|(a, b, ..)| the root of the sum of squares) and, for a family member,
+rho times the depth factor.  The C
 template's general code computes cond as these statements do, operation by
 operation (cond_estimate in templates/solve_lu.c.j2, for the bitwise batch
 test); the numpy general code as _cond in templates/snm.py.j2.
@@ -66,8 +82,8 @@ def statements(n, xinv, yinv, c, d, na, nb, term2, lsq, label):
     b += [Let("tsum", _sum(f"(kx{k} + ky{k}) * tt{k}" for k in range(n))),
           Let("lf", _sum(f"{e} * {e}" for e in lsq)),
           Let("cond", "sqrt(K1x + tsum / lf)"),
-          Out("cond", "cond"),
           Exit("~(cond * DBL_EPSILON <= SNM_TOL_COND)", label),
+          Out("cond", "cond"),
           Let("te", "64.0 * DBL_EPSILON * cond"),
           Let("tol_eq", "sel(te > SNM_TOL_EQ, te, SNM_TOL_EQ)"),
           Let("tol_kappa", "SNM_TOL_KAPPA * DBL_EPSILON * cond"),

@@ -3,7 +3,7 @@ two views of n+1 of its points, machine-checked.
 
     import snmotion
     r = snmotion.solve(x, y)                  # x, y: (n, n+1), columns the points; n = 3..6
-    r.status, r.case, r.solutions             # Status.SOLVED, Case.VI, (Solution(U, t, p, alpha, beta), ...)
+    r.status, r.case, r.solutions             # Status.SOLVED, Case.VI, (Solution(U, t, p, alpha, beta, residual, error), ...)
     snmotion.solve(X, Y)                      # (B, n, n+1): one C call, a BatchResult of arrays
     snmotion.decompose(L, x, y)               # a given map (2) and m >= 1 points
     snmotion.homography.decompose(H, K1, K2, points1, points2)   # OpenCV / PoseLib conventions

@@ -259,8 +259,8 @@ class _CResult(Result):
 class BatchResult:
     """The answers for B problems as arrays: ``status`` (B,) of Status codes
     (0 = SOLVED), ``case`` (B,) of Case codes, ``nsol`` (B,), ``family`` (B,)
-    bool, ``eps``, and ``U`` (B, 2, n, n), ``t``, ``p`` (B, 2, n), ``alpha``,
-    ``beta`` (B, 2, n+1), ``residual`` (B, 2), of which problem b holds
+    bool, ``eps``, ``cond`` (B,), and ``U`` (B, 2, n, n), ``t``, ``p`` (B, 2, n),
+    ``alpha``, ``beta`` (B, 2, n+1), ``residual``, ``error`` (B, 2), of which problem b holds
     ``nsol[b]`` solutions (the other slots are zero).  ``result[b]`` is the
     `Result` of problem b; ``len(result)`` is B."""
 
@@ -272,6 +272,7 @@ class BatchResult:
         self.case = np.where(rv > 0, arrays["case"], 0).astype(np.int32)
         self.family = (rv > 0) & (arrays["family"] != 0)
         self.eps = np.asarray(arrays["eps"], dtype=np.int32)
+        self.cond = np.where(rv > 0, arrays["cond"], 0.0)
         for q in _SOL_FIELDS:
             setattr(self, q, arrays[q])
 

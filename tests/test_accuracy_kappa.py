@@ -3,7 +3,7 @@ side; away from it: case II), judged like tests/test_accuracy_scale.py
 against the reference on the float64 data (verify.accuracy, family
 near_kappa).  Outside the band |kappa - 1| <= tol_kappa both case VI
 solutions are returned to rounding; inside it one solution (case I or II),
-within about the angle of each of the two."""
+where the data cannot tell the two apart beyond their rounding error."""
 import pytest
 
 from snmotion.verify import accuracy as acc
@@ -41,3 +41,23 @@ def test_inside_the_band_one_solution_near_both():
         assert o.status == 1, f"{what}: status {o.status}"
         got = acc.backend_answer(o.backend, p)[1]
         assert acc.answer_distance(ref.sols, got) <= 1e-6, what
+
+
+@pytest.mark.parametrize("n", NS)
+def test_every_angle_within_100x_and_one_solution_only_where_two_are_not_told_apart(n):
+    """Every angle from 1e-3 to 1e-7, both sides: no refusal, errors within
+    100x the rounding error, error estimates at least the error made; where a
+    backend returns one solution (inside the band) and the reference two,
+    those two lie within 100x the rounding error of each other (measured: at
+    most 65x), and the one returned is within 100x of each."""
+    for p, ref, o in _outcomes(n, acc.KAPPA_ANGLES):
+        what = f"n={n} {o.backend} seed {p.seed} ({p.label})"
+        if not ref.sols:
+            continue
+        assert o.status > 0, f"{what}: status {o.status}"
+        assert o.multiple <= 100, f"{what}: {o.multiple:.1f} x rounding {o.rounding:.2e}"
+        if o.estimate is not None:
+            assert o.estimate >= o.error, (what, o.estimate, o.error)
+        if o.status < len(ref.sols) and not ref.ambiguous:
+            sep = acc.distance(ref.sols[0], ref.sols[1])
+            assert sep <= 100 * ref.rounding, f"{what}: two solutions {sep:.2e} apart, rounding {ref.rounding:.2e}"

@@ -20,24 +20,21 @@ COUNT = {"view_scale": 2 * len(acc.VIEW_FACTORS), "view_ratio": 2 * len(acc.RATI
 WORST = {"view_scale": 20, "view_ratio": 20, "column_scale": 20, "map_scale": 60, "clustered": 10}
 
 
-def _hmin(prob):
-    return min(acc._hadamard(np.delete(v, i, axis=1)) for v in (prob.x, prob.y) for i in range(prob.n + 1))
-
-
-def _judge(outs, worst, median=None, probs=None):
-    """probs (by seed), if given: a refusal as not_in_general_position is allowed
-    where the data's smallest Hadamard ratio is at the documented threshold 1e-8"""
+def _judge(outs, worst, median=None):
+    """no refusal, no missed solution, errors within worst x the rounding
+    error; each solution's error estimate (where the entry point returns it)
+    at least the error made and at most 1e4 x the rounding error"""
     assert outs
     mult = []
     for o in outs:
         if not o.ref_count:          # the reference has no representable solution
             continue
         what = f"{o.family} n={o.n} {o.backend} seed {o.seed} ({o.label})"
-        if probs is not None and o.status == -3 and _hmin(probs[o.seed]) < 1.01e-8:
-            continue
         assert o.status > 0, f"{what}: refused with status {o.status}, the reference solves it"
         assert o.ambiguous or o.status >= o.ref_count, f"{what}: {o.status} of {o.ref_count} solutions"
         assert o.multiple <= worst, f"{what}: error {o.error:.2e} = {o.multiple:.1f} x rounding {o.rounding:.2e}"
+        if o.estimate is not None:
+            assert o.error <= o.estimate <= 1e4 * o.rounding, (what, o.error, o.estimate, o.rounding)
         mult.append(o.multiple)
     if median is not None:
         assert float(np.median(mult)) <= median, f"median multiple {np.median(mult):.2f}"
@@ -63,15 +60,10 @@ def test_map_entry_at_any_scale(n):
 @pytest.mark.parametrize("n", NS)
 def test_clustered_points(n):
     """The n+1 points spread over 1% of the plane's distance (for n = 3 the
-    minors are refined below h = 0.01).  Refusals below the general-position
-    threshold (h <= 1e-8: most instances for n = 5, 6) are the documented rule;
-    what is solved is solved to rounding."""
-    probs = {p.seed: p for p in acc.problems("clustered", n, COUNT["clustered"])}
-    outs = acc.run_family("clustered", n, COUNT["clustered"])
-    if n <= 4:
-        _judge(outs, WORST["clustered"], median=1.0, probs=probs)
-    else:
-        _judge(outs, WORST["clustered"], probs=probs)
+    minors are refined below h = 0.01; for n = 5, 6 most Hadamard ratios are
+    below 1e-8, and the condition estimate, not h, decides): every instance
+    solved, to rounding."""
+    _judge(acc.run_family("clustered", n, COUNT["clustered"]), WORST["clustered"], median=1.0)
 
 
 def test_clustered_points_batch_is_bitwise_the_single_solve():

@@ -16,7 +16,7 @@ SIDES = ("I", "II")
 # Angles outside the kappa = 1 band.  |kappa - 1| is about
 # (|p| |u| sin angle)^2 / |1 - (1 + p^T u)^2| (instances._near_normal): for
 # these seeds 1e-11 to 7e-11 at angle 1e-5 on side I and 1e-12 to 8e-11 at
-# 3e-6 on side II (up to 9e-10 at 1e-5), above tol_kappa = 64 eps / h_min but
+# 3e-6 on side II (up to 9e-10 at 1e-5), above tol_kappa = 8 eps cond but
 # below SNM_TOL_EQ = 1e-10, where a band as wide as tol_eq would answer case
 # I or II.
 OUTSIDE = {"I": ("1e-2", "1e-3", "1e-5"), "II": ("1e-2", "1e-3", "1e-5", "3e-6")}
@@ -64,8 +64,9 @@ def test_near_degenerate_points_above_the_threshold_agree(n):
 
 @pytest.mark.parametrize("n", NS)
 def test_near_degenerate_points_below_the_threshold_are_refused(n):
-    """Hadamard ratio below SNM_TOL_GP = 1e-8: not in general position for
-    float64 (the reference, exact, still solves it)."""
+    """Points 1e-10 from collinear: the condition estimate says fewer than 6
+    digits (cond DBL_EPSILON > SNM_TOL_COND; n = 3: also h below SNM_TOL_GP):
+    not in general position for float64 (the reference, exact, still solves it)."""
     for s in range(2):
         inst = instances.make(n, "near_degenerate", s, eta="1e-10")
         assert solve(inst.x, inst.y, dps=30).case == "VI"
@@ -101,7 +102,7 @@ def test_near_kappa_1_inside_the_tolerance_is_case_I_or_II_close_to_every_exact_
     reports case I (side I) or II (side II) with one solution, from the C and
     the numpy backend alike, which lies within about the angle of each of them
     (the band is kept at kappa's rounding level, SNM_TOL_KAPPA, so that this
-    distance stays near sqrt(64 eps / h_min), not sqrt(1e-10))."""
+    distance stays near sqrt(8 eps cond), not sqrt(1e-10))."""
     for s in range(2):
         inst = instances.make(n, "near_normal", s, angle="1e-8", side=side)
         ref, gap = _kappa_gap(inst)

@@ -9,7 +9,7 @@ installed package has snmotion._native, built with the wheel).
     solve_into, width = fastcall.solver(3)
     out = numpy.empty((2, width))   # snmotion.spec.MAXSOL rows
     k = solve_into(x, y, out)       # x, y: C-contiguous float64 (3, 4)
-    # rows 0..k-1 of out: snm_solution_n3, U (row-major), t, p, alpha, beta, residual
+    # rows 0..k-1 of out: snm_solution_n3, U (row-major), t, p, alpha, beta, residual, error
 
 It writes into a buffer the caller owns (no allocation per call), the
 pattern of numpy's ``out=``; ``verify.cfast`` returns fresh arrays instead.

@@ -4,10 +4,10 @@
  * (Svensson & Naeve 1987, equations cited below) with
  * SymPy 1.14.0.  Operation counts (SymPy count_ops after CSE): block (21)(31)(33)(49) 23, block (37) 113.
  * Tolerances (scale-free):
- *   SNM_TOL_GP = 1e-8: n = 3 and the map entry: every 3 x 3 minor of x and of y (for the map entry, L) must have |det| / prod |columns| (Hadamard ratio h, scale-free) above this (the n = 3 solve's range analysis rests on it)
+ *   SNM_TOL_GP = 1e-8: the n = 3 solve: every 3 x 3 minor of x and of y, and the map entry: L, must have |det| / prod |columns| (Hadamard ratio h, scale-free) above this (the n = 3 solve's range analysis rests on it; the map entry's cond is 8 / h)
  *   SNM_TOL_COND = 1e-6: the data determine the map L to about cond DBL_EPSILON (cond: the result's condition estimate); above this the answer has fewer than about 6 digits and the data are refused as not in general position
- *   SNM_TOL_EQ = 1e-10: equal singular values (cases III, pure rotation, the multiplicity (19)): relative difference at most tol_eq = max(SNM_TOL_EQ, 64 DBL_EPSILON cond), widened by the condition estimate because L inherits the data's conditioning
- *   SNM_TOL_KAPPA = 8: kappa = 1 (cases I, II): |kappa - 1| <= tol_kappa = SNM_TOL_KAPPA DBL_EPSILON cond, with no floor: inside it the two case VI solutions lie closer than their rounding error and one is reported; outside, both (kappa's own rounding error is about 2 to 4 DBL_EPSILON cond)
+ *   SNM_TOL_EQ = 1e-10: equal singular values (cases III, pure rotation, the multiplicity (19)): relative difference at most tol_eq = max(SNM_TOL_EQ, 64 DBL_EPSILON cond) (the map entry: 64 DBL_EPSILON / h), widened by the condition estimate because L inherits the data's conditioning
+ *   SNM_TOL_KAPPA = 8: kappa = 1 (cases I, II): |kappa - 1| <= tol_kappa = SNM_TOL_KAPPA DBL_EPSILON cond, with no floor: inside, the data do not tell the two case VI solutions apart beyond their rounding (exact case I/II data rounded to double showed |kappa - 1| up to 1.73 DBL_EPSILON cond) and the one case I or II solution, between them, is reported; outside, both
  *   SNM_TOL_DEPTH = 1e-12: a depth counts as positive when p^T x_i > tol |p| |x_i|
  *   SNM_TOL_RES = 1e-8: a candidate is rejected when a residual of (1) exceeds max(SNM_TOL_RES, 100 tol_eq) (relative); it only guards against non-solutions, the accuracy is measured by snmotion check
  */
@@ -608,7 +608,7 @@ static int solve_candidate(const double x[N * M], const double y[N * M], const d
     return cand_depths(x, nx, L, lam, lamn_eps, u, p, &cs) && cand_check(x, y, iyy, p, tol, &cs, s);
 }
 /* The error estimate of one solution (the result's field sol[].error; the
- * formula is stated in codegen/candidates.py, cond_doc): rho = cond DBL_EPSILON,
+ * formula is stated in codegen/condition.py): rho = cond DBL_EPSILON,
  * the relative error of L, carried to first order through the singular values
  * and vectors of (15), the w of (49) (near kappa = 1 the rounding of kappa
  * moves w by about sqrt), p of (51) and the depths 1 / p^T x_i; the
@@ -7187,8 +7187,10 @@ int snm_decompose_n4(const double Lin[N * N], const double *x, const double *y, 
     scale = pow(fabs(det), -1.0 / N);
     /* det(s L / |det L|^(1/n)) = s^n sgn det L */
     out->eps = ((N % 2 == 1 && s < 0) != (det < 0)) ? -1 : 1;
-    out->cond = 1.0 / h;   /* L as given: its rounding, amplified at most 1 / h by the columns' angles */
-    out->tol_eq = fmax(SNM_TOL_EQ, 64.0 * DBL_EPSILON * out->cond);
+    /* L as given: its rounding, amplified at most 1 / h by its columns' angles, with a
+     * margin of 8 for the rounding of this path (the tolerances as 64 DBL_EPSILON / h) */
+    out->cond = 8.0 / h;
+    out->tol_eq = fmax(SNM_TOL_EQ, 64.0 * DBL_EPSILON / h);
     out->tol_kappa = SNM_TOL_KAPPA * DBL_EPSILON * out->cond;
     return from_L(x, y, m, out, A, scale, careful, NULL);
 }

@@ -4,10 +4,10 @@
 # (Svensson & Naeve 1987) with SymPy 1.14.0.
 # Operation counts (SymPy count_ops after CSE): block (21)(31)(33)(49) 23, block (37) 64.
 # Tolerances (scale-free), the same as the C backend:
-#   TOL_GP = 1e-8: n = 3 and the map entry: every 3 x 3 minor of x and of y (for the map entry, L) must have |det| / prod |columns| (Hadamard ratio h, scale-free) above this (the n = 3 solve's range analysis rests on it)
+#   TOL_GP = 1e-8: the n = 3 solve: every 3 x 3 minor of x and of y, and the map entry: L, must have |det| / prod |columns| (Hadamard ratio h, scale-free) above this (the n = 3 solve's range analysis rests on it; the map entry's cond is 8 / h)
 #   TOL_COND = 1e-6: the data determine the map L to about cond DBL_EPSILON (cond: the result's condition estimate); above this the answer has fewer than about 6 digits and the data are refused as not in general position
-#   TOL_EQ = 1e-10: equal singular values (cases III, pure rotation, the multiplicity (19)): relative difference at most tol_eq = max(SNM_TOL_EQ, 64 DBL_EPSILON cond), widened by the condition estimate because L inherits the data's conditioning
-#   TOL_KAPPA = 8: kappa = 1 (cases I, II): |kappa - 1| <= tol_kappa = SNM_TOL_KAPPA DBL_EPSILON cond, with no floor: inside it the two case VI solutions lie closer than their rounding error and one is reported; outside, both (kappa's own rounding error is about 2 to 4 DBL_EPSILON cond)
+#   TOL_EQ = 1e-10: equal singular values (cases III, pure rotation, the multiplicity (19)): relative difference at most tol_eq = max(SNM_TOL_EQ, 64 DBL_EPSILON cond) (the map entry: 64 DBL_EPSILON / h), widened by the condition estimate because L inherits the data's conditioning
+#   TOL_KAPPA = 8: kappa = 1 (cases I, II): |kappa - 1| <= tol_kappa = SNM_TOL_KAPPA DBL_EPSILON cond, with no floor: inside, the data do not tell the two case VI solutions apart beyond their rounding (exact case I/II data rounded to double showed |kappa - 1| up to 1.73 DBL_EPSILON cond) and the one case I or II solution, between them, is reported; outside, both
 #   TOL_DEPTH = 1e-12: a depth counts as positive when p^T x_i > tol |p| |x_i|
 #   TOL_RES = 1e-8: a candidate is rejected when a residual of (1) exceeds max(SNM_TOL_RES, 100 tol_eq) (relative); it only guards against non-solutions, the accuracy is measured by snmotion check
 """Problem (1) for n = 3 on a batch: solve(x, y) with x, y of shape
@@ -610,8 +610,8 @@ def _common(x, y):
     tsum = (kx0 + ky0) * tt0 + (kx1 + ky1) * tt1 + (kx2 + ky2) * tt2
     lf = L0_0 * L0_0 + L0_1 * L0_1 + L0_2 * L0_2 + L0_3 * L0_3 + L0_4 * L0_4 + L0_5 * L0_5 + L0_6 * L0_6 + L0_7 * L0_7 + L0_8 * L0_8
     cond = np.sqrt(K1x + tsum / lf)
-    res['cond'] = cond
     gone |= ~(cond * DBL_EPSILON <= TOL_COND)
+    res['cond'] = cond
     te = 64.0 * DBL_EPSILON * cond
     tol_eq = np.where(te > TOL_EQ, te, TOL_EQ)
     tol_kappa = TOL_KAPPA * DBL_EPSILON * cond
@@ -1306,9 +1306,10 @@ def decompose(L, x, y=None):
         h = np.abs(det) / np.prod(np.linalg.norm(Ls, axis=1), axis=1)
         st.settle(~(h > TOL_GP) | ~np.isfinite(det), SINGULAR_MAP)
         hs = np.where(st.pending, h, 1.0)
-        st.cond[st.pending] = (1.0 / hs)[st.pending]   # L as given: its rounding, at most 1 / h amplified
+        # L as given: its rounding, at most 1 / h amplified, a margin of 8 for this path (as the C)
+        st.cond[st.pending] = (8.0 / hs)[st.pending]
         st.tol_eq[st.pending] = np.maximum(TOL_EQ, 64.0 * DBL_EPSILON / hs)[st.pending]
-        st.tol_kappa[st.pending] = (TOL_KAPPA * DBL_EPSILON / hs)[st.pending]
+        st.tol_kappa[st.pending] = (TOL_KAPPA * DBL_EPSILON * 8.0 / hs)[st.pending]
         Lx = np.einsum("bij,bjm->bim", Ls, xs)
         zero = ~(np.linalg.norm(xs, axis=1) > 0).all(axis=1)
         if y is not None:

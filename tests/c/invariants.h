@@ -15,6 +15,8 @@ static const char *check_result(const SNM_RES *res, int rv, int m)
     }
     if (rv > 2 || res->nsol != rv) return "nsol differs from the return value";
     if (res->family && rv != 1) return "a family with more than one member";
+    if (!(res->cond >= 1.0 - 1e-12) || !(res->cond * 2.220446049250313e-16 <= 1e-6))
+        return "the condition estimate of a solved result not in [1, SNM_TOL_COND / DBL_EPSILON]";
     for (j = 0; j < res->nsol; ++j) {
         const SNM_SOL *s = &res->sol[j];
         double tn = 0.0, lim;
@@ -27,6 +29,9 @@ static const char *check_result(const SNM_RES *res, int rv, int m)
          * max(1e-8, 100 tol_eq), and reported in s->residual */
         lim = fmax(1e-8, 100.0 * res->tol_eq) * (1.0 + 1e-12) + 1e-15;
         if (!(s->residual <= lim) || !(s->residual >= 0.0)) return "residual above the documented guard";
+        /* the error estimate: at least the rounding of the map, never NaN */
+        if (!(s->error >= res->cond * 2.220446049250313e-16 * (1.0 - 1e-12)) || !(s->error <= HUGE_VAL))
+            return "the error estimate below cond DBL_EPSILON or NaN";
         for (i = 0; i < N; ++i) tn += s->t[i] * s->t[i];
         if (!(res->family && res->kase == 1) && fabs(sqrt(tn) - 1.0) > 4.0 * lim) return "|t| is not 1";
         for (i = 0; i < N; ++i)
