@@ -31,24 +31,25 @@ singular values (delta their middle one, (21)), kappa_1 = delta^2 /
 sigma_n^2, kappa_2 = delta^2 / sigma_1^2 (33), w of (49) (cases I, II:
 (1, 0), (0, 1)) and g_1, g_2 of (31):
 
-    each sigma moves by rho sigma_n, so kappa_i by dk_1 = 2 rho kappa_1 |(sigma_n / delta, 1)|,
-    dk_2 = 2 rho kappa_2 |(sigma_n / sigma_1, sigma_n / delta)|;
-    w_i^2 by D = |(dk_1 (kappa_2 - 1), dk_2 (1 - kappa_1))| / (kappa_2 - kappa_1)^2, so
+    each sigma moves by rho sigma_n, so kappa_i by dk_1 = 2 rho kappa_1 (sigma_n / delta + 1),
+    dk_2 = 2 rho kappa_2 (sigma_n / sigma_1 + sigma_n / delta);
+    w_i^2 by D = (dk_1 (kappa_2 - 1) + dk_2 (1 - kappa_1)) / (kappa_2 - kappa_1)^2, so
     w_i by dw_i = D / (w_i + sqrt(w_i^2 + D))   (D / 2 w_i away from w_i = 0, sqrt(D) at it);
     v_1, v_n by rho sigma_n / (delta - sigma_1), rho sigma_n / (sigma_n - delta), times w_i: e_1, e_n;
     E_u = |(rho, dw_1, dw_2, e_1, e_n)|,
     E_p = |(rho, g_1 |(dw_1, e_1)| / |p|, g_2 |(dw_2, e_n)| / |p|)|,  |p|^2 = g_1^2 w_1^2 + g_2^2 w_2^2;
     error = max(E_u, E_p) max_i (|p| |x_i| / p^T x_i)   (the depths 1 / p^T x_i),
 
-(|(a, b, ..)| the root of the sum of squares) and, for a family member,
-rho times the depth factor.  The C
+(|(a, b, ..)| the root of the sum of squares; error_base is max(E_u, E_p),
+the same for every solution of a result, depth_factor the last factor) and,
+for a family member, rho times the depth factor.  The C
 template's general code computes cond as these statements do, operation by
 operation (cond_estimate in templates/solve_lu.c.j2, for the bitwise batch
 test); the numpy general code as _cond in templates/snm.py.j2.
 """
 from __future__ import annotations
 
-from .ir import Comment, Exit, Let, Out
+from .ir import Comment, Decl, Exit, Let, Out, Set
 
 
 def _sum(terms):
@@ -69,13 +70,14 @@ def statements(n, xinv, yinv, c, d, na, nb, term2, lsq, label):
         b += [Let(f"R{v}{k}", f"G{v}{k}_{k}") for k in range(n)]
     b.append(Let("K1x", _sum(f"Rx{k} * {na(k)}" for k in range(n))))
     for v, cc, nn in (("x", c, na), ("y", d, nb)):
+        b += [Let(f"ic{v}{k}", f"1.0 / {cc[k]}") for k in range(n)]
         for k in range(n):
-            parts = [f"{nn(n)} * R{v}{k} / ({cc[k]} * {cc[k]})"]
+            parts = [f"{nn(n)} * R{v}{k} * (ic{v}{k} * ic{v}{k})"]
             for j in range(n):
                 if j == k:
                     continue
                 f, g = f"k{v}{k}_{j}", f"G{v}{min(j, k)}_{max(j, k)}"
-                b.append(Let(f, f"{cc[j]} / {cc[k]}"))
+                b.append(Let(f, f"{cc[j]} * ic{v}{k}"))
                 parts.append(f"{nn(j)} * (R{v}{j} - 2.0 * {f} * {g} + {f} * {f} * R{v}{k})")
             b.append(Let(f"k{v}{k}", _sum(parts)))
     b += [Let(f"tt{k}", term2[k]) for k in range(n)]
@@ -89,3 +91,39 @@ def statements(n, xinv, yinv, c, d, na, nb, term2, lsq, label):
           Let("tol_kappa", "SNM_TOL_KAPPA * DBL_EPSILON * cond"),
           Out("tol_eq", "tol_eq"), Out("tol_kappa", "tol_kappa")]
     return b
+
+
+def error_statements(n, sigma, w1, w2, g1, g2, delta, solutions):
+    """The error estimate of the common path's case VI solutions as IR
+    statements (the formula above; templates/errors.c.j2 computes it for the
+    general code): sigma the names of sigma_1..sigma_n, w1, w2, g1, g2 those
+    of (49) and (31), delta that of (21); solutions: for each candidate j
+    (pp, [(px_i, |x_i|^2)]) with pp = |p|^2 and px_i = p^T x_i.  Returns
+    (statements, the names of the estimates)."""
+    s1, s2 = sigma[0], sigma[-1]
+    b = [Comment("the error estimate (codegen/condition.py): rho through (15), (49), (51), the depths"),
+         Let("er_rho", "cond * DBL_EPSILON"),
+         Let("er_a", f"{s2} / {delta}"), Let("er_b", f"{s2} / {s1}"),
+         Let("er_k1", "1.0 / (er_a * er_a)"), Let("er_k2", "er_b * er_b * er_k1"),
+         Let("er_iq", "1.0 / (er_k2 - er_k1)"),
+         Let("er_D", "2.0 * er_rho * (er_k1 * (er_a + 1.0) * (er_k2 - 1.0) + er_k2 * (er_b + er_a) * (1.0 - er_k1))"
+                     " * er_iq * er_iq"),
+         Let("er_dw1", f"er_D / ({w1} + sqrt({w1} * {w1} + er_D))"),
+         Let("er_dw2", f"er_D / ({w2} + sqrt({w2} * {w2} + er_D))"),
+         Let("er_v1", f"er_rho * {s2} * {w1} / ({delta} - {s1})"),
+         Let("er_vn", f"er_rho * {s2} * {w2} / ({s2} - {delta})"),
+         Let("er_Eu", "sqrt(er_rho * er_rho + er_dw1 * er_dw1 + er_dw2 * er_dw2 + er_v1 * er_v1 + er_vn * er_vn)"),
+         Let("er_Ep", f"sqrt(er_rho * er_rho + ({g1} * {g1} * (er_dw1 * er_dw1 + er_v1 * er_v1) + "
+                      f"{g2} * {g2} * (er_dw2 * er_dw2 + er_vn * er_vn)) / "
+                      f"({g1} * {g1} * {w1} * {w1} + {g2} * {g2} * {w2} * {w2}))"),
+         Let("er_E", "sel(er_Eu > er_Ep, er_Eu, er_Ep)")]
+    names = []
+    for j, (pp, pts) in enumerate(solutions):
+        b += [Decl((f"er_df{j}",)), Set(f"er_df{j}", "1.0")]
+        for i, (px, nx) in enumerate(pts):
+            b += [Let(f"er_f{j}_{i}", f"{pp} * {nx} / ({px} * {px})"),
+                  Set(f"er_df{j}", f"sel(er_f{j}_{i} > er_df{j}, er_f{j}_{i}, er_df{j})")]
+        b += [Let(f"er_e{j}", f"er_E * sqrt(er_df{j})"),
+              Let(f"er{j}", f"sel(er_e{j} < HUGE_VAL, er_e{j}, HUGE_VAL)")]
+        names.append(f"er{j}")
+    return b, names

@@ -23,7 +23,7 @@ import re
 
 from . import fits
 from .candidates import candidate, keep
-from .condition import statements as condition_statements
+from .condition import error_statements, statements as condition_statements
 from .ir import Comment, Decl, Exit, Let, Out, Program, Set, When
 from .sympy_blocks import scalar_pairs, statements
 
@@ -286,10 +286,14 @@ def program() -> Program:
     inputs = {f"X{k}": ("x", k) for k in range(N * M)}
     inputs.update({f"Y{k}": ("y", k) for k in range(N * M)})
     body = front() + start() + oneshot() + decide() + candidate(0, N, X) + candidate(1, N, X)
+    pps = [Let(f"pp{j}", _sum(f"p{j}_{r} * p{j}_{r}" for r in range(N))) for j in range(2)]
+    err, ernames = error_statements(N, ["sigma0", "sigma1", "sigma2"], "w1", "w2", "sc6", "sc7", "sigma1",
+                                    [(f"pp{j}", [(f"px{j}_{i}", f"na{i}") for i in range(M)]) for j in range(2)])
+    body += pps + err
     sols = [{"accept": f"ok{j}",
              "U": [f"U{j}_{k}" for k in range(N * N)], "t": [f"t{j}_{r}" for r in range(N)],
              "p": [f"p{j}_{r}" for r in range(N)], "alpha": [f"a{j}_{i}" for i in range(M)],
-             "beta": [f"b{j}_{i}" for i in range(M)], "residual": f"ww{j}"} for j in range(2)]
+             "beta": [f"b{j}_{i}" for i in range(M)], "residual": f"ww{j}", "error": ernames[j]} for j in range(2)]
     resume = [f"L0_{k}" for k in range(N * N)] + [f"na{i}" for i in range(M)] + [f"inb{i}" for i in range(M)] + \
         ["scale", "tol_eq", "tol_kappa", "cond"]
     return Program("solve_n3", inputs, body, LABELS, resume=resume, solutions=sols)

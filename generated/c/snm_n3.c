@@ -763,47 +763,54 @@ static int solve_candidate(const double x[N * M], const double y[N * M], const d
     snm_cstate cs;
     return cand_depths(x, nx, L, lam, lamn_eps, u, p, &cs) && cand_check(x, y, iyy, p, tol, &cs, s);
 }
-/* The error estimate of one solution (the result's field sol[].error; the
- * formula is stated in codegen/condition.py): rho = cond DBL_EPSILON,
- * the relative error of L, carried to first order through the singular values
+/* The error estimate of a solution (the result's field sol[].error; the
+ * formula is stated in codegen/condition.py): rho = cond DBL_EPSILON, the
+ * relative error of L, carried to first order through the singular values
  * and vectors of (15), the w of (49) (near kappa = 1 the rounding of kappa
- * moves w by about sqrt), p of (51) and the depths 1 / p^T x_i; the
- * independent terms are added in quadrature. */
-static double solution_error(const snm_result_n3 *out, const double p[N], const double *x, int m)
+ * moves w by about its square root) and p of (51): error_base, the same for
+ * every solution of a result; then the depths 1 / p^T x_i: depth_factor. */
+static double error_base(const snm_result_n3 *out)
 {
-    const double rho = out->cond * DBL_EPSILON, *sg = out->sigma;
-    const double pn2 = p[0] * p[0] + p[1] * p[1] + p[2] * p[2];
-    double E, df = 1.0;
-    int i, r;
-    if (out->family) E = rho;
+    const double rho = out->cond * DBL_EPSILON, *sg = out->sigma, s1 = sg[0], s2 = sg[N - 1];
+    double d, k1, k2, a, b, D, w1, w2, dw1, dw2, v1, vn, dn, g1, g2, Eu, Ep, E, iq;
+    if (out->family) return rho;
+    /* delta (21), the geometric mean of the middle singular values (equal to tol_eq) */
+    d = sg[1];
+    a = s2 / d;
+    b = s2 / s1;
+    k1 = 1.0 / (a * a);          /* kappa_1 = delta^2 / sigma_n^2 <= 1 <= kappa_2 (33) */
+    k2 = b * b * k1;
+    iq = 1.0 / (k2 - k1);
+    /* each sigma moves by about rho sigma_n: kappa_1 by 2 rho kappa_1 (a + 1), kappa_2 by
+     * 2 rho kappa_2 (b + a); w_1^2 = (kappa_2 - 1) / (kappa_2 - kappa_1) and w_2^2 by D */
+    D = 2.0 * rho * (k1 * (a + 1.0) * (k2 - 1.0) + k2 * (b + a) * (1.0 - k1)) * iq * iq;
+    if (out->kase == SNM_CASE_I) { w1 = 1.0; w2 = 0.0; }
+    else if (out->kase == SNM_CASE_II) { w1 = 0.0; w2 = 1.0; }
     else {
-        const double s1 = sg[0], s2 = sg[N - 1];
-        double d, k1, k2, dk1, dk2, D, w1, w2, dw1, dw2, v1, vn, g1, g2, Eu, Ep;
-        d = sg[1];
-        k1 = d * d / (s2 * s2);      /* kappa_1 <= 1 <= kappa_2 (33) */
-        k2 = d * d / (s1 * s1);
-        dk1 = 2.0 * rho * k1 * hypot(s2 / d, 1.0);   /* each sigma moves by about rho sigma_n */
-        dk2 = 2.0 * rho * k2 * hypot(s2 / s1, s2 / d);
-        D = hypot(dk1 * (k2 - 1.0), dk2 * (1.0 - k1)) / ((k2 - k1) * (k2 - k1));   /* of w_1^2 and w_2^2 */
-        if (out->kase == SNM_CASE_I) { w1 = 1.0; w2 = 0.0; }
-        else if (out->kase == SNM_CASE_II) { w1 = 0.0; w2 = 1.0; }
-        else {
-            const double a = (k2 - 1.0) / (k2 - k1), b = (1.0 - k1) / (k2 - k1);
-            w1 = sqrt(a > 0.0 ? a : 0.0);
-            w2 = sqrt(b > 0.0 ? b : 0.0);
-        }
-        dw1 = D / (w1 + sqrt(w1 * w1 + D));   /* D / (2 w) away from w = 0, sqrt(D) at it */
-        dw2 = D / (w2 + sqrt(w2 * w2 + D));
-        v1 = w1 > 0.0 ? rho * s2 * w1 / (d - s1) : 0.0;   /* v_1, v_n move by rho sigma_n / gap */
-        vn = w2 > 0.0 ? rho * s2 * w2 / (s2 - d) : 0.0;
-        g1 = out->eps * pow(d, N - 2) * s1 * s1 - 1.0;   /* (31) */
-        g2 = out->eps * pow(d, N - 2) * s2 * s2 - 1.0;
-        Eu = sqrt(rho * rho + dw1 * dw1 + dw2 * dw2 + v1 * v1 + vn * vn);
-        Ep = sqrt(rho * rho + (g1 * g1 * (dw1 * dw1 + v1 * v1) + g2 * g2 * (dw2 * dw2 + vn * vn)) /
-                              (g1 * g1 * w1 * w1 + g2 * g2 * w2 * w2));
-        E = Eu > Ep ? Eu : Ep;
+        const double u1 = (k2 - 1.0) * iq, u2 = (1.0 - k1) * iq;
+        w1 = sqrt(u1 > 0.0 ? u1 : 0.0);
+        w2 = sqrt(u2 > 0.0 ? u2 : 0.0);
     }
-    /* the depths: 1 / p^T x_i moves by |dp| |x_i| / p^T x_i */
+    dw1 = D / (w1 + sqrt(w1 * w1 + D));   /* D / (2 w) away from w = 0, sqrt(D) at it */
+    dw2 = D / (w2 + sqrt(w2 * w2 + D));
+    v1 = w1 > 0.0 ? rho * s2 * w1 / (d - s1) : 0.0;   /* v_1, v_n move by rho sigma_n / gap */
+    vn = w2 > 0.0 ? rho * s2 * w2 / (s2 - d) : 0.0;
+    dn = out->eps * d;   /* (31) */
+    g1 = dn * s1 * s1 - 1.0;
+    g2 = dn * s2 * s2 - 1.0;
+    Eu = sqrt(rho * rho + dw1 * dw1 + dw2 * dw2 + v1 * v1 + vn * vn);
+    Ep = sqrt(rho * rho + (g1 * g1 * (dw1 * dw1 + v1 * v1) + g2 * g2 * (dw2 * dw2 + vn * vn)) /
+                          (g1 * g1 * w1 * w1 + g2 * g2 * w2 * w2));
+    E = Eu > Ep ? Eu : Ep;
+    return E < HUGE_VAL ? E : HUGE_VAL;
+}
+
+/* max_i |p| |x_i| / p^T x_i: how much the depths 1 / p^T x_i amplify an error of p */
+static double depth_factor(const double p[N], const double *x, int m)
+{
+    const double pn2 = p[0] * p[0] + p[1] * p[1] + p[2] * p[2];
+    double df = 1.0;
+    int i, r;
     for (i = 0; i < m; ++i) {
         double xi[N], px = 0.0, nx = 0.0, f;
         (void)load_point(x, m, i, xi);
@@ -811,8 +818,13 @@ static double solution_error(const snm_result_n3 *out, const double p[N], const 
         f = pn2 * nx / (px * px);
         if (f > df) df = f;
     }
-    E *= sqrt(df);
-    return E < HUGE_VAL ? E : HUGE_VAL;
+    return sqrt(df);
+}
+
+static double solution_error(const snm_result_n3 *out, const double p[N], const double *x, int m)
+{
+    const double e = error_base(out) * depth_factor(p, x, m);
+    return e < HUGE_VAL ? e : HUGE_VAL;
 }
 
 
@@ -1351,24 +1363,30 @@ static int solve_core(const double x[12], const double y[12], snm_result_n3 *out
     const double Ry1 = Gy1_1;
     const double Ry2 = Gy2_2;
     const double K1x = Rx0 * na0 + Rx1 * na1 + Rx2 * na2;
-    const double kx0_1 = xc1 / xc0;
-    const double kx0_2 = xc2 / xc0;
-    const double kx0 = na3 * Rx0 / (xc0 * xc0) + na1 * (Rx1 - 2.0 * kx0_1 * Gx0_1 + kx0_1 * kx0_1 * Rx0) + na2 * (Rx2 - 2.0 * kx0_2 * Gx0_2 + kx0_2 * kx0_2 * Rx0);
-    const double kx1_0 = xc0 / xc1;
-    const double kx1_2 = xc2 / xc1;
-    const double kx1 = na3 * Rx1 / (xc1 * xc1) + na0 * (Rx0 - 2.0 * kx1_0 * Gx0_1 + kx1_0 * kx1_0 * Rx1) + na2 * (Rx2 - 2.0 * kx1_2 * Gx1_2 + kx1_2 * kx1_2 * Rx1);
-    const double kx2_0 = xc0 / xc2;
-    const double kx2_1 = xc1 / xc2;
-    const double kx2 = na3 * Rx2 / (xc2 * xc2) + na0 * (Rx0 - 2.0 * kx2_0 * Gx0_2 + kx2_0 * kx2_0 * Rx2) + na1 * (Rx1 - 2.0 * kx2_1 * Gx1_2 + kx2_1 * kx2_1 * Rx2);
-    const double ky0_1 = yc1 / yc0;
-    const double ky0_2 = yc2 / yc0;
-    const double ky0 = nb3 * Ry0 / (yc0 * yc0) + nb1 * (Ry1 - 2.0 * ky0_1 * Gy0_1 + ky0_1 * ky0_1 * Ry0) + nb2 * (Ry2 - 2.0 * ky0_2 * Gy0_2 + ky0_2 * ky0_2 * Ry0);
-    const double ky1_0 = yc0 / yc1;
-    const double ky1_2 = yc2 / yc1;
-    const double ky1 = nb3 * Ry1 / (yc1 * yc1) + nb0 * (Ry0 - 2.0 * ky1_0 * Gy0_1 + ky1_0 * ky1_0 * Ry1) + nb2 * (Ry2 - 2.0 * ky1_2 * Gy1_2 + ky1_2 * ky1_2 * Ry1);
-    const double ky2_0 = yc0 / yc2;
-    const double ky2_1 = yc1 / yc2;
-    const double ky2 = nb3 * Ry2 / (yc2 * yc2) + nb0 * (Ry0 - 2.0 * ky2_0 * Gy0_2 + ky2_0 * ky2_0 * Ry2) + nb1 * (Ry1 - 2.0 * ky2_1 * Gy1_2 + ky2_1 * ky2_1 * Ry2);
+    const double icx0 = 1.0 / xc0;
+    const double icx1 = 1.0 / xc1;
+    const double icx2 = 1.0 / xc2;
+    const double kx0_1 = xc1 * icx0;
+    const double kx0_2 = xc2 * icx0;
+    const double kx0 = na3 * Rx0 * (icx0 * icx0) + na1 * (Rx1 - 2.0 * kx0_1 * Gx0_1 + kx0_1 * kx0_1 * Rx0) + na2 * (Rx2 - 2.0 * kx0_2 * Gx0_2 + kx0_2 * kx0_2 * Rx0);
+    const double kx1_0 = xc0 * icx1;
+    const double kx1_2 = xc2 * icx1;
+    const double kx1 = na3 * Rx1 * (icx1 * icx1) + na0 * (Rx0 - 2.0 * kx1_0 * Gx0_1 + kx1_0 * kx1_0 * Rx1) + na2 * (Rx2 - 2.0 * kx1_2 * Gx1_2 + kx1_2 * kx1_2 * Rx1);
+    const double kx2_0 = xc0 * icx2;
+    const double kx2_1 = xc1 * icx2;
+    const double kx2 = na3 * Rx2 * (icx2 * icx2) + na0 * (Rx0 - 2.0 * kx2_0 * Gx0_2 + kx2_0 * kx2_0 * Rx2) + na1 * (Rx1 - 2.0 * kx2_1 * Gx1_2 + kx2_1 * kx2_1 * Rx2);
+    const double icy0 = 1.0 / yc0;
+    const double icy1 = 1.0 / yc1;
+    const double icy2 = 1.0 / yc2;
+    const double ky0_1 = yc1 * icy0;
+    const double ky0_2 = yc2 * icy0;
+    const double ky0 = nb3 * Ry0 * (icy0 * icy0) + nb1 * (Ry1 - 2.0 * ky0_1 * Gy0_1 + ky0_1 * ky0_1 * Ry0) + nb2 * (Ry2 - 2.0 * ky0_2 * Gy0_2 + ky0_2 * ky0_2 * Ry0);
+    const double ky1_0 = yc0 * icy1;
+    const double ky1_2 = yc2 * icy1;
+    const double ky1 = nb3 * Ry1 * (icy1 * icy1) + nb0 * (Ry0 - 2.0 * ky1_0 * Gy0_1 + ky1_0 * ky1_0 * Ry1) + nb2 * (Ry2 - 2.0 * ky1_2 * Gy1_2 + ky1_2 * ky1_2 * Ry1);
+    const double ky2_0 = yc0 * icy2;
+    const double ky2_1 = yc1 * icy2;
+    const double ky2 = nb3 * Ry2 * (icy2 * icy2) + nb0 * (Ry0 - 2.0 * ky2_0 * Gy0_2 + ky2_0 * ky2_0 * Ry2) + nb1 * (Ry1 - 2.0 * ky2_1 * Gy1_2 + ky2_1 * ky2_1 * Ry2);
     const double tt0 = kk0 * kk0 * nb0 * qcx0;
     const double tt1 = kk1 * kk1 * nb1 * qcx1;
     const double tt2 = kk2 * kk2 * nb2 * qcx2;
@@ -1843,6 +1861,47 @@ static int solve_core(const double x[12], const double y[12], snm_result_n3 *out
         ok1 = ok1 & (g1_5 <= tol_res);
         ww1 = ((g1_5 > ww1) ? g1_5 : ww1);
     }
+    const double pp0 = p0_0 * p0_0 + p0_1 * p0_1 + p0_2 * p0_2;
+    const double pp1 = p1_0 * p1_0 + p1_1 * p1_1 + p1_2 * p1_2;
+    /* the error estimate (codegen/condition.py): rho through (15), (49), (51), the depths */
+    const double er_rho = cond * DBL_EPSILON;
+    const double er_a = sigma2 / sigma1;
+    const double er_b = sigma2 / sigma0;
+    const double er_k1 = 1.0 / (er_a * er_a);
+    const double er_k2 = er_b * er_b * er_k1;
+    const double er_iq = 1.0 / (er_k2 - er_k1);
+    const double er_D = 2.0 * er_rho * (er_k1 * (er_a + 1.0) * (er_k2 - 1.0) + er_k2 * (er_b + er_a) * (1.0 - er_k1)) * er_iq * er_iq;
+    const double er_dw1 = er_D / (w1 + sqrt(w1 * w1 + er_D));
+    const double er_dw2 = er_D / (w2 + sqrt(w2 * w2 + er_D));
+    const double er_v1 = er_rho * sigma2 * w1 / (sigma1 - sigma0);
+    const double er_vn = er_rho * sigma2 * w2 / (sigma2 - sigma1);
+    const double er_Eu = sqrt(er_rho * er_rho + er_dw1 * er_dw1 + er_dw2 * er_dw2 + er_v1 * er_v1 + er_vn * er_vn);
+    const double er_Ep = sqrt(er_rho * er_rho + (sc6 * sc6 * (er_dw1 * er_dw1 + er_v1 * er_v1) + sc7 * sc7 * (er_dw2 * er_dw2 + er_vn * er_vn)) / (sc6 * sc6 * w1 * w1 + sc7 * sc7 * w2 * w2));
+    const double er_E = ((er_Eu > er_Ep) ? er_Eu : er_Ep);
+    double er_df0;
+    er_df0 = 1.0;
+    const double er_f0_0 = pp0 * na0 / (px0_0 * px0_0);
+    er_df0 = ((er_f0_0 > er_df0) ? er_f0_0 : er_df0);
+    const double er_f0_1 = pp0 * na1 / (px0_1 * px0_1);
+    er_df0 = ((er_f0_1 > er_df0) ? er_f0_1 : er_df0);
+    const double er_f0_2 = pp0 * na2 / (px0_2 * px0_2);
+    er_df0 = ((er_f0_2 > er_df0) ? er_f0_2 : er_df0);
+    const double er_f0_3 = pp0 * na3 / (px0_3 * px0_3);
+    er_df0 = ((er_f0_3 > er_df0) ? er_f0_3 : er_df0);
+    const double er_e0 = er_E * sqrt(er_df0);
+    const double er0 = ((er_e0 < HUGE_VAL) ? er_e0 : HUGE_VAL);
+    double er_df1;
+    er_df1 = 1.0;
+    const double er_f1_0 = pp1 * na0 / (px1_0 * px1_0);
+    er_df1 = ((er_f1_0 > er_df1) ? er_f1_0 : er_df1);
+    const double er_f1_1 = pp1 * na1 / (px1_1 * px1_1);
+    er_df1 = ((er_f1_1 > er_df1) ? er_f1_1 : er_df1);
+    const double er_f1_2 = pp1 * na2 / (px1_2 * px1_2);
+    er_df1 = ((er_f1_2 > er_df1) ? er_f1_2 : er_df1);
+    const double er_f1_3 = pp1 * na3 / (px1_3 * px1_3);
+    er_df1 = ((er_f1_3 > er_df1) ? er_f1_3 : er_df1);
+    const double er_e1 = er_E * sqrt(er_df1);
+    const double er1 = ((er_e1 < HUGE_VAL) ? er_e1 : HUGE_VAL);
     {   /* the accepted candidates into the first slots, in order */
         snm_solution_n3 *s = out->sol;
         if (ok0) {
@@ -1852,7 +1911,7 @@ static int solve_core(const double x[12], const double y[12], snm_result_n3 *out
             s->alpha[0] = a0_0; s->alpha[1] = a0_1; s->alpha[2] = a0_2; s->alpha[3] = a0_3;
             s->beta[0] = b0_0; s->beta[1] = b0_1; s->beta[2] = b0_2; s->beta[3] = b0_3;
             s->residual = ww0;
-            s->error = solution_error(out, s->p, x, M);
+            s->error = er0;
             ++s;
         }
         if (ok1) {
@@ -1862,7 +1921,7 @@ static int solve_core(const double x[12], const double y[12], snm_result_n3 *out
             s->alpha[0] = a1_0; s->alpha[1] = a1_1; s->alpha[2] = a1_2; s->alpha[3] = a1_3;
             s->beta[0] = b1_0; s->beta[1] = b1_1; s->beta[2] = b1_2; s->beta[3] = b1_3;
             s->residual = ww1;
-            s->error = solution_error(out, s->p, x, M);
+            s->error = er1;
             ++s;
         }
         out->kase = SNM_CASE_VI;
@@ -2217,24 +2276,30 @@ static int solve_lanes(const double *x, const double *y, snm_result_n3 *out, con
     const snm_v2 Ry1 = Gy1_1;
     const snm_v2 Ry2 = Gy2_2;
     const snm_v2 K1x = Rx0 * na0 + Rx1 * na1 + Rx2 * na2;
-    const snm_v2 kx0_1 = xc1 / xc0;
-    const snm_v2 kx0_2 = xc2 / xc0;
-    const snm_v2 kx0 = na3 * Rx0 / (xc0 * xc0) + na1 * (Rx1 - 2.0 * kx0_1 * Gx0_1 + kx0_1 * kx0_1 * Rx0) + na2 * (Rx2 - 2.0 * kx0_2 * Gx0_2 + kx0_2 * kx0_2 * Rx0);
-    const snm_v2 kx1_0 = xc0 / xc1;
-    const snm_v2 kx1_2 = xc2 / xc1;
-    const snm_v2 kx1 = na3 * Rx1 / (xc1 * xc1) + na0 * (Rx0 - 2.0 * kx1_0 * Gx0_1 + kx1_0 * kx1_0 * Rx1) + na2 * (Rx2 - 2.0 * kx1_2 * Gx1_2 + kx1_2 * kx1_2 * Rx1);
-    const snm_v2 kx2_0 = xc0 / xc2;
-    const snm_v2 kx2_1 = xc1 / xc2;
-    const snm_v2 kx2 = na3 * Rx2 / (xc2 * xc2) + na0 * (Rx0 - 2.0 * kx2_0 * Gx0_2 + kx2_0 * kx2_0 * Rx2) + na1 * (Rx1 - 2.0 * kx2_1 * Gx1_2 + kx2_1 * kx2_1 * Rx2);
-    const snm_v2 ky0_1 = yc1 / yc0;
-    const snm_v2 ky0_2 = yc2 / yc0;
-    const snm_v2 ky0 = nb3 * Ry0 / (yc0 * yc0) + nb1 * (Ry1 - 2.0 * ky0_1 * Gy0_1 + ky0_1 * ky0_1 * Ry0) + nb2 * (Ry2 - 2.0 * ky0_2 * Gy0_2 + ky0_2 * ky0_2 * Ry0);
-    const snm_v2 ky1_0 = yc0 / yc1;
-    const snm_v2 ky1_2 = yc2 / yc1;
-    const snm_v2 ky1 = nb3 * Ry1 / (yc1 * yc1) + nb0 * (Ry0 - 2.0 * ky1_0 * Gy0_1 + ky1_0 * ky1_0 * Ry1) + nb2 * (Ry2 - 2.0 * ky1_2 * Gy1_2 + ky1_2 * ky1_2 * Ry1);
-    const snm_v2 ky2_0 = yc0 / yc2;
-    const snm_v2 ky2_1 = yc1 / yc2;
-    const snm_v2 ky2 = nb3 * Ry2 / (yc2 * yc2) + nb0 * (Ry0 - 2.0 * ky2_0 * Gy0_2 + ky2_0 * ky2_0 * Ry2) + nb1 * (Ry1 - 2.0 * ky2_1 * Gy1_2 + ky2_1 * ky2_1 * Ry2);
+    const snm_v2 icx0 = 1.0 / xc0;
+    const snm_v2 icx1 = 1.0 / xc1;
+    const snm_v2 icx2 = 1.0 / xc2;
+    const snm_v2 kx0_1 = xc1 * icx0;
+    const snm_v2 kx0_2 = xc2 * icx0;
+    const snm_v2 kx0 = na3 * Rx0 * (icx0 * icx0) + na1 * (Rx1 - 2.0 * kx0_1 * Gx0_1 + kx0_1 * kx0_1 * Rx0) + na2 * (Rx2 - 2.0 * kx0_2 * Gx0_2 + kx0_2 * kx0_2 * Rx0);
+    const snm_v2 kx1_0 = xc0 * icx1;
+    const snm_v2 kx1_2 = xc2 * icx1;
+    const snm_v2 kx1 = na3 * Rx1 * (icx1 * icx1) + na0 * (Rx0 - 2.0 * kx1_0 * Gx0_1 + kx1_0 * kx1_0 * Rx1) + na2 * (Rx2 - 2.0 * kx1_2 * Gx1_2 + kx1_2 * kx1_2 * Rx1);
+    const snm_v2 kx2_0 = xc0 * icx2;
+    const snm_v2 kx2_1 = xc1 * icx2;
+    const snm_v2 kx2 = na3 * Rx2 * (icx2 * icx2) + na0 * (Rx0 - 2.0 * kx2_0 * Gx0_2 + kx2_0 * kx2_0 * Rx2) + na1 * (Rx1 - 2.0 * kx2_1 * Gx1_2 + kx2_1 * kx2_1 * Rx2);
+    const snm_v2 icy0 = 1.0 / yc0;
+    const snm_v2 icy1 = 1.0 / yc1;
+    const snm_v2 icy2 = 1.0 / yc2;
+    const snm_v2 ky0_1 = yc1 * icy0;
+    const snm_v2 ky0_2 = yc2 * icy0;
+    const snm_v2 ky0 = nb3 * Ry0 * (icy0 * icy0) + nb1 * (Ry1 - 2.0 * ky0_1 * Gy0_1 + ky0_1 * ky0_1 * Ry0) + nb2 * (Ry2 - 2.0 * ky0_2 * Gy0_2 + ky0_2 * ky0_2 * Ry0);
+    const snm_v2 ky1_0 = yc0 * icy1;
+    const snm_v2 ky1_2 = yc2 * icy1;
+    const snm_v2 ky1 = nb3 * Ry1 * (icy1 * icy1) + nb0 * (Ry0 - 2.0 * ky1_0 * Gy0_1 + ky1_0 * ky1_0 * Ry1) + nb2 * (Ry2 - 2.0 * ky1_2 * Gy1_2 + ky1_2 * ky1_2 * Ry1);
+    const snm_v2 ky2_0 = yc0 * icy2;
+    const snm_v2 ky2_1 = yc1 * icy2;
+    const snm_v2 ky2 = nb3 * Ry2 * (icy2 * icy2) + nb0 * (Ry0 - 2.0 * ky2_0 * Gy0_2 + ky2_0 * ky2_0 * Ry2) + nb1 * (Ry1 - 2.0 * ky2_1 * Gy1_2 + ky2_1 * ky2_1 * Ry2);
     const snm_v2 tt0 = kk0 * kk0 * nb0 * qcx0;
     const snm_v2 tt1 = kk1 * kk1 * nb1 * qcx1;
     const snm_v2 tt2 = kk2 * kk2 * nb2 * qcx2;
@@ -2688,6 +2753,47 @@ static int solve_lanes(const double *x, const double *y, snm_result_n3 *out, con
     const snm_v2 g1_5 = v2_fabs(U1_2 * U1_2 + U1_5 * U1_5 + U1_8 * U1_8 - 1.0);
     ok1 = ok1 & (g1_5 <= tol_res);
     ww1 = v2_sel(g1_5 > ww1, g1_5, ww1);
+    const snm_v2 pp0 = p0_0 * p0_0 + p0_1 * p0_1 + p0_2 * p0_2;
+    const snm_v2 pp1 = p1_0 * p1_0 + p1_1 * p1_1 + p1_2 * p1_2;
+    /* the error estimate (codegen/condition.py): rho through (15), (49), (51), the depths */
+    const snm_v2 er_rho = cond * DBL_EPSILON;
+    const snm_v2 er_a = sigma2 / sigma1;
+    const snm_v2 er_b = sigma2 / sigma0;
+    const snm_v2 er_k1 = 1.0 / (er_a * er_a);
+    const snm_v2 er_k2 = er_b * er_b * er_k1;
+    const snm_v2 er_iq = 1.0 / (er_k2 - er_k1);
+    const snm_v2 er_D = 2.0 * er_rho * (er_k1 * (er_a + 1.0) * (er_k2 - 1.0) + er_k2 * (er_b + er_a) * (1.0 - er_k1)) * er_iq * er_iq;
+    const snm_v2 er_dw1 = er_D / (w1 + v2_sqrt(w1 * w1 + er_D));
+    const snm_v2 er_dw2 = er_D / (w2 + v2_sqrt(w2 * w2 + er_D));
+    const snm_v2 er_v1 = er_rho * sigma2 * w1 / (sigma1 - sigma0);
+    const snm_v2 er_vn = er_rho * sigma2 * w2 / (sigma2 - sigma1);
+    const snm_v2 er_Eu = v2_sqrt(er_rho * er_rho + er_dw1 * er_dw1 + er_dw2 * er_dw2 + er_v1 * er_v1 + er_vn * er_vn);
+    const snm_v2 er_Ep = v2_sqrt(er_rho * er_rho + (sc6 * sc6 * (er_dw1 * er_dw1 + er_v1 * er_v1) + sc7 * sc7 * (er_dw2 * er_dw2 + er_vn * er_vn)) / (sc6 * sc6 * w1 * w1 + sc7 * sc7 * w2 * w2));
+    const snm_v2 er_E = v2_sel(er_Eu > er_Ep, er_Eu, er_Ep);
+    snm_v2 er_df0;
+    er_df0 = SNM_V2C(1.0);
+    const snm_v2 er_f0_0 = pp0 * na0 / (px0_0 * px0_0);
+    er_df0 = v2_sel(er_f0_0 > er_df0, er_f0_0, er_df0);
+    const snm_v2 er_f0_1 = pp0 * na1 / (px0_1 * px0_1);
+    er_df0 = v2_sel(er_f0_1 > er_df0, er_f0_1, er_df0);
+    const snm_v2 er_f0_2 = pp0 * na2 / (px0_2 * px0_2);
+    er_df0 = v2_sel(er_f0_2 > er_df0, er_f0_2, er_df0);
+    const snm_v2 er_f0_3 = pp0 * na3 / (px0_3 * px0_3);
+    er_df0 = v2_sel(er_f0_3 > er_df0, er_f0_3, er_df0);
+    const snm_v2 er_e0 = er_E * v2_sqrt(er_df0);
+    const snm_v2 er0 = v2_sel(er_e0 < HUGE_VAL, er_e0, SNM_V2C(HUGE_VAL));
+    snm_v2 er_df1;
+    er_df1 = SNM_V2C(1.0);
+    const snm_v2 er_f1_0 = pp1 * na0 / (px1_0 * px1_0);
+    er_df1 = v2_sel(er_f1_0 > er_df1, er_f1_0, er_df1);
+    const snm_v2 er_f1_1 = pp1 * na1 / (px1_1 * px1_1);
+    er_df1 = v2_sel(er_f1_1 > er_df1, er_f1_1, er_df1);
+    const snm_v2 er_f1_2 = pp1 * na2 / (px1_2 * px1_2);
+    er_df1 = v2_sel(er_f1_2 > er_df1, er_f1_2, er_df1);
+    const snm_v2 er_f1_3 = pp1 * na3 / (px1_3 * px1_3);
+    er_df1 = v2_sel(er_f1_3 > er_df1, er_f1_3, er_df1);
+    const snm_v2 er_e1 = er_E * v2_sqrt(er_df1);
+    const snm_v2 er1 = v2_sel(er_e1 < HUGE_VAL, er_e1, SNM_V2C(HUGE_VAL));
     /* the results as solve_core leaves them; a lane dropped on the way is solved alone */
     if (live[0]) {
         snm_result_n3 *const o = out + slot[0];
@@ -2716,7 +2822,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n3 *out, con
             s->alpha[0] = a0_0[0]; s->alpha[1] = a0_1[0]; s->alpha[2] = a0_2[0]; s->alpha[3] = a0_3[0];
             s->beta[0] = b0_0[0]; s->beta[1] = b0_1[0]; s->beta[2] = b0_2[0]; s->beta[3] = b0_3[0];
             s->residual = ww0[0];
-            s->error = solution_error(o, s->p, xl[0], M);
+            s->error = er0[0];
             ++s;
         }
         if (ok1[0]) {
@@ -2726,7 +2832,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n3 *out, con
             s->alpha[0] = a1_0[0]; s->alpha[1] = a1_1[0]; s->alpha[2] = a1_2[0]; s->alpha[3] = a1_3[0];
             s->beta[0] = b1_0[0]; s->beta[1] = b1_1[0]; s->beta[2] = b1_2[0]; s->beta[3] = b1_3[0];
             s->residual = ww1[0];
-            s->error = solution_error(o, s->p, xl[0], M);
+            s->error = er1[0];
             ++s;
         }
         nsol = (int)(s - o->sol);
@@ -2771,7 +2877,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n3 *out, con
             s->alpha[0] = a0_0[1]; s->alpha[1] = a0_1[1]; s->alpha[2] = a0_2[1]; s->alpha[3] = a0_3[1];
             s->beta[0] = b0_0[1]; s->beta[1] = b0_1[1]; s->beta[2] = b0_2[1]; s->beta[3] = b0_3[1];
             s->residual = ww0[1];
-            s->error = solution_error(o, s->p, xl[1], M);
+            s->error = er0[1];
             ++s;
         }
         if (ok1[1]) {
@@ -2781,7 +2887,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n3 *out, con
             s->alpha[0] = a1_0[1]; s->alpha[1] = a1_1[1]; s->alpha[2] = a1_2[1]; s->alpha[3] = a1_3[1];
             s->beta[0] = b1_0[1]; s->beta[1] = b1_1[1]; s->beta[2] = b1_2[1]; s->beta[3] = b1_3[1];
             s->residual = ww1[1];
-            s->error = solution_error(o, s->p, xl[1], M);
+            s->error = er1[1];
             ++s;
         }
         nsol = (int)(s - o->sol);
@@ -3061,24 +3167,30 @@ static int solve_lanes(const double *x, const double *y, snm_result_n3 *out, con
     const snm_v4 Ry1 = Gy1_1;
     const snm_v4 Ry2 = Gy2_2;
     const snm_v4 K1x = Rx0 * na0 + Rx1 * na1 + Rx2 * na2;
-    const snm_v4 kx0_1 = xc1 / xc0;
-    const snm_v4 kx0_2 = xc2 / xc0;
-    const snm_v4 kx0 = na3 * Rx0 / (xc0 * xc0) + na1 * (Rx1 - 2.0 * kx0_1 * Gx0_1 + kx0_1 * kx0_1 * Rx0) + na2 * (Rx2 - 2.0 * kx0_2 * Gx0_2 + kx0_2 * kx0_2 * Rx0);
-    const snm_v4 kx1_0 = xc0 / xc1;
-    const snm_v4 kx1_2 = xc2 / xc1;
-    const snm_v4 kx1 = na3 * Rx1 / (xc1 * xc1) + na0 * (Rx0 - 2.0 * kx1_0 * Gx0_1 + kx1_0 * kx1_0 * Rx1) + na2 * (Rx2 - 2.0 * kx1_2 * Gx1_2 + kx1_2 * kx1_2 * Rx1);
-    const snm_v4 kx2_0 = xc0 / xc2;
-    const snm_v4 kx2_1 = xc1 / xc2;
-    const snm_v4 kx2 = na3 * Rx2 / (xc2 * xc2) + na0 * (Rx0 - 2.0 * kx2_0 * Gx0_2 + kx2_0 * kx2_0 * Rx2) + na1 * (Rx1 - 2.0 * kx2_1 * Gx1_2 + kx2_1 * kx2_1 * Rx2);
-    const snm_v4 ky0_1 = yc1 / yc0;
-    const snm_v4 ky0_2 = yc2 / yc0;
-    const snm_v4 ky0 = nb3 * Ry0 / (yc0 * yc0) + nb1 * (Ry1 - 2.0 * ky0_1 * Gy0_1 + ky0_1 * ky0_1 * Ry0) + nb2 * (Ry2 - 2.0 * ky0_2 * Gy0_2 + ky0_2 * ky0_2 * Ry0);
-    const snm_v4 ky1_0 = yc0 / yc1;
-    const snm_v4 ky1_2 = yc2 / yc1;
-    const snm_v4 ky1 = nb3 * Ry1 / (yc1 * yc1) + nb0 * (Ry0 - 2.0 * ky1_0 * Gy0_1 + ky1_0 * ky1_0 * Ry1) + nb2 * (Ry2 - 2.0 * ky1_2 * Gy1_2 + ky1_2 * ky1_2 * Ry1);
-    const snm_v4 ky2_0 = yc0 / yc2;
-    const snm_v4 ky2_1 = yc1 / yc2;
-    const snm_v4 ky2 = nb3 * Ry2 / (yc2 * yc2) + nb0 * (Ry0 - 2.0 * ky2_0 * Gy0_2 + ky2_0 * ky2_0 * Ry2) + nb1 * (Ry1 - 2.0 * ky2_1 * Gy1_2 + ky2_1 * ky2_1 * Ry2);
+    const snm_v4 icx0 = 1.0 / xc0;
+    const snm_v4 icx1 = 1.0 / xc1;
+    const snm_v4 icx2 = 1.0 / xc2;
+    const snm_v4 kx0_1 = xc1 * icx0;
+    const snm_v4 kx0_2 = xc2 * icx0;
+    const snm_v4 kx0 = na3 * Rx0 * (icx0 * icx0) + na1 * (Rx1 - 2.0 * kx0_1 * Gx0_1 + kx0_1 * kx0_1 * Rx0) + na2 * (Rx2 - 2.0 * kx0_2 * Gx0_2 + kx0_2 * kx0_2 * Rx0);
+    const snm_v4 kx1_0 = xc0 * icx1;
+    const snm_v4 kx1_2 = xc2 * icx1;
+    const snm_v4 kx1 = na3 * Rx1 * (icx1 * icx1) + na0 * (Rx0 - 2.0 * kx1_0 * Gx0_1 + kx1_0 * kx1_0 * Rx1) + na2 * (Rx2 - 2.0 * kx1_2 * Gx1_2 + kx1_2 * kx1_2 * Rx1);
+    const snm_v4 kx2_0 = xc0 * icx2;
+    const snm_v4 kx2_1 = xc1 * icx2;
+    const snm_v4 kx2 = na3 * Rx2 * (icx2 * icx2) + na0 * (Rx0 - 2.0 * kx2_0 * Gx0_2 + kx2_0 * kx2_0 * Rx2) + na1 * (Rx1 - 2.0 * kx2_1 * Gx1_2 + kx2_1 * kx2_1 * Rx2);
+    const snm_v4 icy0 = 1.0 / yc0;
+    const snm_v4 icy1 = 1.0 / yc1;
+    const snm_v4 icy2 = 1.0 / yc2;
+    const snm_v4 ky0_1 = yc1 * icy0;
+    const snm_v4 ky0_2 = yc2 * icy0;
+    const snm_v4 ky0 = nb3 * Ry0 * (icy0 * icy0) + nb1 * (Ry1 - 2.0 * ky0_1 * Gy0_1 + ky0_1 * ky0_1 * Ry0) + nb2 * (Ry2 - 2.0 * ky0_2 * Gy0_2 + ky0_2 * ky0_2 * Ry0);
+    const snm_v4 ky1_0 = yc0 * icy1;
+    const snm_v4 ky1_2 = yc2 * icy1;
+    const snm_v4 ky1 = nb3 * Ry1 * (icy1 * icy1) + nb0 * (Ry0 - 2.0 * ky1_0 * Gy0_1 + ky1_0 * ky1_0 * Ry1) + nb2 * (Ry2 - 2.0 * ky1_2 * Gy1_2 + ky1_2 * ky1_2 * Ry1);
+    const snm_v4 ky2_0 = yc0 * icy2;
+    const snm_v4 ky2_1 = yc1 * icy2;
+    const snm_v4 ky2 = nb3 * Ry2 * (icy2 * icy2) + nb0 * (Ry0 - 2.0 * ky2_0 * Gy0_2 + ky2_0 * ky2_0 * Ry2) + nb1 * (Ry1 - 2.0 * ky2_1 * Gy1_2 + ky2_1 * ky2_1 * Ry2);
     const snm_v4 tt0 = kk0 * kk0 * nb0 * qcx0;
     const snm_v4 tt1 = kk1 * kk1 * nb1 * qcx1;
     const snm_v4 tt2 = kk2 * kk2 * nb2 * qcx2;
@@ -3532,6 +3644,47 @@ static int solve_lanes(const double *x, const double *y, snm_result_n3 *out, con
     const snm_v4 g1_5 = v4_fabs(U1_2 * U1_2 + U1_5 * U1_5 + U1_8 * U1_8 - 1.0);
     ok1 = ok1 & (g1_5 <= tol_res);
     ww1 = v4_sel(g1_5 > ww1, g1_5, ww1);
+    const snm_v4 pp0 = p0_0 * p0_0 + p0_1 * p0_1 + p0_2 * p0_2;
+    const snm_v4 pp1 = p1_0 * p1_0 + p1_1 * p1_1 + p1_2 * p1_2;
+    /* the error estimate (codegen/condition.py): rho through (15), (49), (51), the depths */
+    const snm_v4 er_rho = cond * DBL_EPSILON;
+    const snm_v4 er_a = sigma2 / sigma1;
+    const snm_v4 er_b = sigma2 / sigma0;
+    const snm_v4 er_k1 = 1.0 / (er_a * er_a);
+    const snm_v4 er_k2 = er_b * er_b * er_k1;
+    const snm_v4 er_iq = 1.0 / (er_k2 - er_k1);
+    const snm_v4 er_D = 2.0 * er_rho * (er_k1 * (er_a + 1.0) * (er_k2 - 1.0) + er_k2 * (er_b + er_a) * (1.0 - er_k1)) * er_iq * er_iq;
+    const snm_v4 er_dw1 = er_D / (w1 + v4_sqrt(w1 * w1 + er_D));
+    const snm_v4 er_dw2 = er_D / (w2 + v4_sqrt(w2 * w2 + er_D));
+    const snm_v4 er_v1 = er_rho * sigma2 * w1 / (sigma1 - sigma0);
+    const snm_v4 er_vn = er_rho * sigma2 * w2 / (sigma2 - sigma1);
+    const snm_v4 er_Eu = v4_sqrt(er_rho * er_rho + er_dw1 * er_dw1 + er_dw2 * er_dw2 + er_v1 * er_v1 + er_vn * er_vn);
+    const snm_v4 er_Ep = v4_sqrt(er_rho * er_rho + (sc6 * sc6 * (er_dw1 * er_dw1 + er_v1 * er_v1) + sc7 * sc7 * (er_dw2 * er_dw2 + er_vn * er_vn)) / (sc6 * sc6 * w1 * w1 + sc7 * sc7 * w2 * w2));
+    const snm_v4 er_E = v4_sel(er_Eu > er_Ep, er_Eu, er_Ep);
+    snm_v4 er_df0;
+    er_df0 = SNM_V4C(1.0);
+    const snm_v4 er_f0_0 = pp0 * na0 / (px0_0 * px0_0);
+    er_df0 = v4_sel(er_f0_0 > er_df0, er_f0_0, er_df0);
+    const snm_v4 er_f0_1 = pp0 * na1 / (px0_1 * px0_1);
+    er_df0 = v4_sel(er_f0_1 > er_df0, er_f0_1, er_df0);
+    const snm_v4 er_f0_2 = pp0 * na2 / (px0_2 * px0_2);
+    er_df0 = v4_sel(er_f0_2 > er_df0, er_f0_2, er_df0);
+    const snm_v4 er_f0_3 = pp0 * na3 / (px0_3 * px0_3);
+    er_df0 = v4_sel(er_f0_3 > er_df0, er_f0_3, er_df0);
+    const snm_v4 er_e0 = er_E * v4_sqrt(er_df0);
+    const snm_v4 er0 = v4_sel(er_e0 < HUGE_VAL, er_e0, SNM_V4C(HUGE_VAL));
+    snm_v4 er_df1;
+    er_df1 = SNM_V4C(1.0);
+    const snm_v4 er_f1_0 = pp1 * na0 / (px1_0 * px1_0);
+    er_df1 = v4_sel(er_f1_0 > er_df1, er_f1_0, er_df1);
+    const snm_v4 er_f1_1 = pp1 * na1 / (px1_1 * px1_1);
+    er_df1 = v4_sel(er_f1_1 > er_df1, er_f1_1, er_df1);
+    const snm_v4 er_f1_2 = pp1 * na2 / (px1_2 * px1_2);
+    er_df1 = v4_sel(er_f1_2 > er_df1, er_f1_2, er_df1);
+    const snm_v4 er_f1_3 = pp1 * na3 / (px1_3 * px1_3);
+    er_df1 = v4_sel(er_f1_3 > er_df1, er_f1_3, er_df1);
+    const snm_v4 er_e1 = er_E * v4_sqrt(er_df1);
+    const snm_v4 er1 = v4_sel(er_e1 < HUGE_VAL, er_e1, SNM_V4C(HUGE_VAL));
     /* the results as solve_core leaves them; a lane dropped on the way is solved alone */
     if (live[0]) {
         snm_result_n3 *const o = out + slot[0];
@@ -3560,7 +3713,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n3 *out, con
             s->alpha[0] = a0_0[0]; s->alpha[1] = a0_1[0]; s->alpha[2] = a0_2[0]; s->alpha[3] = a0_3[0];
             s->beta[0] = b0_0[0]; s->beta[1] = b0_1[0]; s->beta[2] = b0_2[0]; s->beta[3] = b0_3[0];
             s->residual = ww0[0];
-            s->error = solution_error(o, s->p, xl[0], M);
+            s->error = er0[0];
             ++s;
         }
         if (ok1[0]) {
@@ -3570,7 +3723,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n3 *out, con
             s->alpha[0] = a1_0[0]; s->alpha[1] = a1_1[0]; s->alpha[2] = a1_2[0]; s->alpha[3] = a1_3[0];
             s->beta[0] = b1_0[0]; s->beta[1] = b1_1[0]; s->beta[2] = b1_2[0]; s->beta[3] = b1_3[0];
             s->residual = ww1[0];
-            s->error = solution_error(o, s->p, xl[0], M);
+            s->error = er1[0];
             ++s;
         }
         nsol = (int)(s - o->sol);
@@ -3615,7 +3768,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n3 *out, con
             s->alpha[0] = a0_0[1]; s->alpha[1] = a0_1[1]; s->alpha[2] = a0_2[1]; s->alpha[3] = a0_3[1];
             s->beta[0] = b0_0[1]; s->beta[1] = b0_1[1]; s->beta[2] = b0_2[1]; s->beta[3] = b0_3[1];
             s->residual = ww0[1];
-            s->error = solution_error(o, s->p, xl[1], M);
+            s->error = er0[1];
             ++s;
         }
         if (ok1[1]) {
@@ -3625,7 +3778,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n3 *out, con
             s->alpha[0] = a1_0[1]; s->alpha[1] = a1_1[1]; s->alpha[2] = a1_2[1]; s->alpha[3] = a1_3[1];
             s->beta[0] = b1_0[1]; s->beta[1] = b1_1[1]; s->beta[2] = b1_2[1]; s->beta[3] = b1_3[1];
             s->residual = ww1[1];
-            s->error = solution_error(o, s->p, xl[1], M);
+            s->error = er1[1];
             ++s;
         }
         nsol = (int)(s - o->sol);
@@ -3670,7 +3823,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n3 *out, con
             s->alpha[0] = a0_0[2]; s->alpha[1] = a0_1[2]; s->alpha[2] = a0_2[2]; s->alpha[3] = a0_3[2];
             s->beta[0] = b0_0[2]; s->beta[1] = b0_1[2]; s->beta[2] = b0_2[2]; s->beta[3] = b0_3[2];
             s->residual = ww0[2];
-            s->error = solution_error(o, s->p, xl[2], M);
+            s->error = er0[2];
             ++s;
         }
         if (ok1[2]) {
@@ -3680,7 +3833,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n3 *out, con
             s->alpha[0] = a1_0[2]; s->alpha[1] = a1_1[2]; s->alpha[2] = a1_2[2]; s->alpha[3] = a1_3[2];
             s->beta[0] = b1_0[2]; s->beta[1] = b1_1[2]; s->beta[2] = b1_2[2]; s->beta[3] = b1_3[2];
             s->residual = ww1[2];
-            s->error = solution_error(o, s->p, xl[2], M);
+            s->error = er1[2];
             ++s;
         }
         nsol = (int)(s - o->sol);
@@ -3725,7 +3878,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n3 *out, con
             s->alpha[0] = a0_0[3]; s->alpha[1] = a0_1[3]; s->alpha[2] = a0_2[3]; s->alpha[3] = a0_3[3];
             s->beta[0] = b0_0[3]; s->beta[1] = b0_1[3]; s->beta[2] = b0_2[3]; s->beta[3] = b0_3[3];
             s->residual = ww0[3];
-            s->error = solution_error(o, s->p, xl[3], M);
+            s->error = er0[3];
             ++s;
         }
         if (ok1[3]) {
@@ -3735,7 +3888,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n3 *out, con
             s->alpha[0] = a1_0[3]; s->alpha[1] = a1_1[3]; s->alpha[2] = a1_2[3]; s->alpha[3] = a1_3[3];
             s->beta[0] = b1_0[3]; s->beta[1] = b1_1[3]; s->beta[2] = b1_2[3]; s->beta[3] = b1_3[3];
             s->residual = ww1[3];
-            s->error = solution_error(o, s->p, xl[3], M);
+            s->error = er1[3];
             ++s;
         }
         nsol = (int)(s - o->sol);
@@ -4029,24 +4182,30 @@ static int solve_lanes(const double *x, const double *y, snm_result_n3 *out, con
     const snm_v8 Ry1 = Gy1_1;
     const snm_v8 Ry2 = Gy2_2;
     const snm_v8 K1x = Rx0 * na0 + Rx1 * na1 + Rx2 * na2;
-    const snm_v8 kx0_1 = xc1 / xc0;
-    const snm_v8 kx0_2 = xc2 / xc0;
-    const snm_v8 kx0 = na3 * Rx0 / (xc0 * xc0) + na1 * (Rx1 - 2.0 * kx0_1 * Gx0_1 + kx0_1 * kx0_1 * Rx0) + na2 * (Rx2 - 2.0 * kx0_2 * Gx0_2 + kx0_2 * kx0_2 * Rx0);
-    const snm_v8 kx1_0 = xc0 / xc1;
-    const snm_v8 kx1_2 = xc2 / xc1;
-    const snm_v8 kx1 = na3 * Rx1 / (xc1 * xc1) + na0 * (Rx0 - 2.0 * kx1_0 * Gx0_1 + kx1_0 * kx1_0 * Rx1) + na2 * (Rx2 - 2.0 * kx1_2 * Gx1_2 + kx1_2 * kx1_2 * Rx1);
-    const snm_v8 kx2_0 = xc0 / xc2;
-    const snm_v8 kx2_1 = xc1 / xc2;
-    const snm_v8 kx2 = na3 * Rx2 / (xc2 * xc2) + na0 * (Rx0 - 2.0 * kx2_0 * Gx0_2 + kx2_0 * kx2_0 * Rx2) + na1 * (Rx1 - 2.0 * kx2_1 * Gx1_2 + kx2_1 * kx2_1 * Rx2);
-    const snm_v8 ky0_1 = yc1 / yc0;
-    const snm_v8 ky0_2 = yc2 / yc0;
-    const snm_v8 ky0 = nb3 * Ry0 / (yc0 * yc0) + nb1 * (Ry1 - 2.0 * ky0_1 * Gy0_1 + ky0_1 * ky0_1 * Ry0) + nb2 * (Ry2 - 2.0 * ky0_2 * Gy0_2 + ky0_2 * ky0_2 * Ry0);
-    const snm_v8 ky1_0 = yc0 / yc1;
-    const snm_v8 ky1_2 = yc2 / yc1;
-    const snm_v8 ky1 = nb3 * Ry1 / (yc1 * yc1) + nb0 * (Ry0 - 2.0 * ky1_0 * Gy0_1 + ky1_0 * ky1_0 * Ry1) + nb2 * (Ry2 - 2.0 * ky1_2 * Gy1_2 + ky1_2 * ky1_2 * Ry1);
-    const snm_v8 ky2_0 = yc0 / yc2;
-    const snm_v8 ky2_1 = yc1 / yc2;
-    const snm_v8 ky2 = nb3 * Ry2 / (yc2 * yc2) + nb0 * (Ry0 - 2.0 * ky2_0 * Gy0_2 + ky2_0 * ky2_0 * Ry2) + nb1 * (Ry1 - 2.0 * ky2_1 * Gy1_2 + ky2_1 * ky2_1 * Ry2);
+    const snm_v8 icx0 = 1.0 / xc0;
+    const snm_v8 icx1 = 1.0 / xc1;
+    const snm_v8 icx2 = 1.0 / xc2;
+    const snm_v8 kx0_1 = xc1 * icx0;
+    const snm_v8 kx0_2 = xc2 * icx0;
+    const snm_v8 kx0 = na3 * Rx0 * (icx0 * icx0) + na1 * (Rx1 - 2.0 * kx0_1 * Gx0_1 + kx0_1 * kx0_1 * Rx0) + na2 * (Rx2 - 2.0 * kx0_2 * Gx0_2 + kx0_2 * kx0_2 * Rx0);
+    const snm_v8 kx1_0 = xc0 * icx1;
+    const snm_v8 kx1_2 = xc2 * icx1;
+    const snm_v8 kx1 = na3 * Rx1 * (icx1 * icx1) + na0 * (Rx0 - 2.0 * kx1_0 * Gx0_1 + kx1_0 * kx1_0 * Rx1) + na2 * (Rx2 - 2.0 * kx1_2 * Gx1_2 + kx1_2 * kx1_2 * Rx1);
+    const snm_v8 kx2_0 = xc0 * icx2;
+    const snm_v8 kx2_1 = xc1 * icx2;
+    const snm_v8 kx2 = na3 * Rx2 * (icx2 * icx2) + na0 * (Rx0 - 2.0 * kx2_0 * Gx0_2 + kx2_0 * kx2_0 * Rx2) + na1 * (Rx1 - 2.0 * kx2_1 * Gx1_2 + kx2_1 * kx2_1 * Rx2);
+    const snm_v8 icy0 = 1.0 / yc0;
+    const snm_v8 icy1 = 1.0 / yc1;
+    const snm_v8 icy2 = 1.0 / yc2;
+    const snm_v8 ky0_1 = yc1 * icy0;
+    const snm_v8 ky0_2 = yc2 * icy0;
+    const snm_v8 ky0 = nb3 * Ry0 * (icy0 * icy0) + nb1 * (Ry1 - 2.0 * ky0_1 * Gy0_1 + ky0_1 * ky0_1 * Ry0) + nb2 * (Ry2 - 2.0 * ky0_2 * Gy0_2 + ky0_2 * ky0_2 * Ry0);
+    const snm_v8 ky1_0 = yc0 * icy1;
+    const snm_v8 ky1_2 = yc2 * icy1;
+    const snm_v8 ky1 = nb3 * Ry1 * (icy1 * icy1) + nb0 * (Ry0 - 2.0 * ky1_0 * Gy0_1 + ky1_0 * ky1_0 * Ry1) + nb2 * (Ry2 - 2.0 * ky1_2 * Gy1_2 + ky1_2 * ky1_2 * Ry1);
+    const snm_v8 ky2_0 = yc0 * icy2;
+    const snm_v8 ky2_1 = yc1 * icy2;
+    const snm_v8 ky2 = nb3 * Ry2 * (icy2 * icy2) + nb0 * (Ry0 - 2.0 * ky2_0 * Gy0_2 + ky2_0 * ky2_0 * Ry2) + nb1 * (Ry1 - 2.0 * ky2_1 * Gy1_2 + ky2_1 * ky2_1 * Ry2);
     const snm_v8 tt0 = kk0 * kk0 * nb0 * qcx0;
     const snm_v8 tt1 = kk1 * kk1 * nb1 * qcx1;
     const snm_v8 tt2 = kk2 * kk2 * nb2 * qcx2;
@@ -4500,6 +4659,47 @@ static int solve_lanes(const double *x, const double *y, snm_result_n3 *out, con
     const snm_v8 g1_5 = v8_fabs(U1_2 * U1_2 + U1_5 * U1_5 + U1_8 * U1_8 - 1.0);
     ok1 = ok1 & (g1_5 <= tol_res);
     ww1 = v8_sel(g1_5 > ww1, g1_5, ww1);
+    const snm_v8 pp0 = p0_0 * p0_0 + p0_1 * p0_1 + p0_2 * p0_2;
+    const snm_v8 pp1 = p1_0 * p1_0 + p1_1 * p1_1 + p1_2 * p1_2;
+    /* the error estimate (codegen/condition.py): rho through (15), (49), (51), the depths */
+    const snm_v8 er_rho = cond * DBL_EPSILON;
+    const snm_v8 er_a = sigma2 / sigma1;
+    const snm_v8 er_b = sigma2 / sigma0;
+    const snm_v8 er_k1 = 1.0 / (er_a * er_a);
+    const snm_v8 er_k2 = er_b * er_b * er_k1;
+    const snm_v8 er_iq = 1.0 / (er_k2 - er_k1);
+    const snm_v8 er_D = 2.0 * er_rho * (er_k1 * (er_a + 1.0) * (er_k2 - 1.0) + er_k2 * (er_b + er_a) * (1.0 - er_k1)) * er_iq * er_iq;
+    const snm_v8 er_dw1 = er_D / (w1 + v8_sqrt(w1 * w1 + er_D));
+    const snm_v8 er_dw2 = er_D / (w2 + v8_sqrt(w2 * w2 + er_D));
+    const snm_v8 er_v1 = er_rho * sigma2 * w1 / (sigma1 - sigma0);
+    const snm_v8 er_vn = er_rho * sigma2 * w2 / (sigma2 - sigma1);
+    const snm_v8 er_Eu = v8_sqrt(er_rho * er_rho + er_dw1 * er_dw1 + er_dw2 * er_dw2 + er_v1 * er_v1 + er_vn * er_vn);
+    const snm_v8 er_Ep = v8_sqrt(er_rho * er_rho + (sc6 * sc6 * (er_dw1 * er_dw1 + er_v1 * er_v1) + sc7 * sc7 * (er_dw2 * er_dw2 + er_vn * er_vn)) / (sc6 * sc6 * w1 * w1 + sc7 * sc7 * w2 * w2));
+    const snm_v8 er_E = v8_sel(er_Eu > er_Ep, er_Eu, er_Ep);
+    snm_v8 er_df0;
+    er_df0 = SNM_V8C(1.0);
+    const snm_v8 er_f0_0 = pp0 * na0 / (px0_0 * px0_0);
+    er_df0 = v8_sel(er_f0_0 > er_df0, er_f0_0, er_df0);
+    const snm_v8 er_f0_1 = pp0 * na1 / (px0_1 * px0_1);
+    er_df0 = v8_sel(er_f0_1 > er_df0, er_f0_1, er_df0);
+    const snm_v8 er_f0_2 = pp0 * na2 / (px0_2 * px0_2);
+    er_df0 = v8_sel(er_f0_2 > er_df0, er_f0_2, er_df0);
+    const snm_v8 er_f0_3 = pp0 * na3 / (px0_3 * px0_3);
+    er_df0 = v8_sel(er_f0_3 > er_df0, er_f0_3, er_df0);
+    const snm_v8 er_e0 = er_E * v8_sqrt(er_df0);
+    const snm_v8 er0 = v8_sel(er_e0 < HUGE_VAL, er_e0, SNM_V8C(HUGE_VAL));
+    snm_v8 er_df1;
+    er_df1 = SNM_V8C(1.0);
+    const snm_v8 er_f1_0 = pp1 * na0 / (px1_0 * px1_0);
+    er_df1 = v8_sel(er_f1_0 > er_df1, er_f1_0, er_df1);
+    const snm_v8 er_f1_1 = pp1 * na1 / (px1_1 * px1_1);
+    er_df1 = v8_sel(er_f1_1 > er_df1, er_f1_1, er_df1);
+    const snm_v8 er_f1_2 = pp1 * na2 / (px1_2 * px1_2);
+    er_df1 = v8_sel(er_f1_2 > er_df1, er_f1_2, er_df1);
+    const snm_v8 er_f1_3 = pp1 * na3 / (px1_3 * px1_3);
+    er_df1 = v8_sel(er_f1_3 > er_df1, er_f1_3, er_df1);
+    const snm_v8 er_e1 = er_E * v8_sqrt(er_df1);
+    const snm_v8 er1 = v8_sel(er_e1 < HUGE_VAL, er_e1, SNM_V8C(HUGE_VAL));
     /* the results as solve_core leaves them; a lane dropped on the way is solved alone */
     if (live[0]) {
         snm_result_n3 *const o = out + slot[0];
@@ -4528,7 +4728,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n3 *out, con
             s->alpha[0] = a0_0[0]; s->alpha[1] = a0_1[0]; s->alpha[2] = a0_2[0]; s->alpha[3] = a0_3[0];
             s->beta[0] = b0_0[0]; s->beta[1] = b0_1[0]; s->beta[2] = b0_2[0]; s->beta[3] = b0_3[0];
             s->residual = ww0[0];
-            s->error = solution_error(o, s->p, xl[0], M);
+            s->error = er0[0];
             ++s;
         }
         if (ok1[0]) {
@@ -4538,7 +4738,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n3 *out, con
             s->alpha[0] = a1_0[0]; s->alpha[1] = a1_1[0]; s->alpha[2] = a1_2[0]; s->alpha[3] = a1_3[0];
             s->beta[0] = b1_0[0]; s->beta[1] = b1_1[0]; s->beta[2] = b1_2[0]; s->beta[3] = b1_3[0];
             s->residual = ww1[0];
-            s->error = solution_error(o, s->p, xl[0], M);
+            s->error = er1[0];
             ++s;
         }
         nsol = (int)(s - o->sol);
@@ -4583,7 +4783,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n3 *out, con
             s->alpha[0] = a0_0[1]; s->alpha[1] = a0_1[1]; s->alpha[2] = a0_2[1]; s->alpha[3] = a0_3[1];
             s->beta[0] = b0_0[1]; s->beta[1] = b0_1[1]; s->beta[2] = b0_2[1]; s->beta[3] = b0_3[1];
             s->residual = ww0[1];
-            s->error = solution_error(o, s->p, xl[1], M);
+            s->error = er0[1];
             ++s;
         }
         if (ok1[1]) {
@@ -4593,7 +4793,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n3 *out, con
             s->alpha[0] = a1_0[1]; s->alpha[1] = a1_1[1]; s->alpha[2] = a1_2[1]; s->alpha[3] = a1_3[1];
             s->beta[0] = b1_0[1]; s->beta[1] = b1_1[1]; s->beta[2] = b1_2[1]; s->beta[3] = b1_3[1];
             s->residual = ww1[1];
-            s->error = solution_error(o, s->p, xl[1], M);
+            s->error = er1[1];
             ++s;
         }
         nsol = (int)(s - o->sol);
@@ -4638,7 +4838,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n3 *out, con
             s->alpha[0] = a0_0[2]; s->alpha[1] = a0_1[2]; s->alpha[2] = a0_2[2]; s->alpha[3] = a0_3[2];
             s->beta[0] = b0_0[2]; s->beta[1] = b0_1[2]; s->beta[2] = b0_2[2]; s->beta[3] = b0_3[2];
             s->residual = ww0[2];
-            s->error = solution_error(o, s->p, xl[2], M);
+            s->error = er0[2];
             ++s;
         }
         if (ok1[2]) {
@@ -4648,7 +4848,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n3 *out, con
             s->alpha[0] = a1_0[2]; s->alpha[1] = a1_1[2]; s->alpha[2] = a1_2[2]; s->alpha[3] = a1_3[2];
             s->beta[0] = b1_0[2]; s->beta[1] = b1_1[2]; s->beta[2] = b1_2[2]; s->beta[3] = b1_3[2];
             s->residual = ww1[2];
-            s->error = solution_error(o, s->p, xl[2], M);
+            s->error = er1[2];
             ++s;
         }
         nsol = (int)(s - o->sol);
@@ -4693,7 +4893,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n3 *out, con
             s->alpha[0] = a0_0[3]; s->alpha[1] = a0_1[3]; s->alpha[2] = a0_2[3]; s->alpha[3] = a0_3[3];
             s->beta[0] = b0_0[3]; s->beta[1] = b0_1[3]; s->beta[2] = b0_2[3]; s->beta[3] = b0_3[3];
             s->residual = ww0[3];
-            s->error = solution_error(o, s->p, xl[3], M);
+            s->error = er0[3];
             ++s;
         }
         if (ok1[3]) {
@@ -4703,7 +4903,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n3 *out, con
             s->alpha[0] = a1_0[3]; s->alpha[1] = a1_1[3]; s->alpha[2] = a1_2[3]; s->alpha[3] = a1_3[3];
             s->beta[0] = b1_0[3]; s->beta[1] = b1_1[3]; s->beta[2] = b1_2[3]; s->beta[3] = b1_3[3];
             s->residual = ww1[3];
-            s->error = solution_error(o, s->p, xl[3], M);
+            s->error = er1[3];
             ++s;
         }
         nsol = (int)(s - o->sol);
@@ -4748,7 +4948,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n3 *out, con
             s->alpha[0] = a0_0[4]; s->alpha[1] = a0_1[4]; s->alpha[2] = a0_2[4]; s->alpha[3] = a0_3[4];
             s->beta[0] = b0_0[4]; s->beta[1] = b0_1[4]; s->beta[2] = b0_2[4]; s->beta[3] = b0_3[4];
             s->residual = ww0[4];
-            s->error = solution_error(o, s->p, xl[4], M);
+            s->error = er0[4];
             ++s;
         }
         if (ok1[4]) {
@@ -4758,7 +4958,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n3 *out, con
             s->alpha[0] = a1_0[4]; s->alpha[1] = a1_1[4]; s->alpha[2] = a1_2[4]; s->alpha[3] = a1_3[4];
             s->beta[0] = b1_0[4]; s->beta[1] = b1_1[4]; s->beta[2] = b1_2[4]; s->beta[3] = b1_3[4];
             s->residual = ww1[4];
-            s->error = solution_error(o, s->p, xl[4], M);
+            s->error = er1[4];
             ++s;
         }
         nsol = (int)(s - o->sol);
@@ -4803,7 +5003,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n3 *out, con
             s->alpha[0] = a0_0[5]; s->alpha[1] = a0_1[5]; s->alpha[2] = a0_2[5]; s->alpha[3] = a0_3[5];
             s->beta[0] = b0_0[5]; s->beta[1] = b0_1[5]; s->beta[2] = b0_2[5]; s->beta[3] = b0_3[5];
             s->residual = ww0[5];
-            s->error = solution_error(o, s->p, xl[5], M);
+            s->error = er0[5];
             ++s;
         }
         if (ok1[5]) {
@@ -4813,7 +5013,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n3 *out, con
             s->alpha[0] = a1_0[5]; s->alpha[1] = a1_1[5]; s->alpha[2] = a1_2[5]; s->alpha[3] = a1_3[5];
             s->beta[0] = b1_0[5]; s->beta[1] = b1_1[5]; s->beta[2] = b1_2[5]; s->beta[3] = b1_3[5];
             s->residual = ww1[5];
-            s->error = solution_error(o, s->p, xl[5], M);
+            s->error = er1[5];
             ++s;
         }
         nsol = (int)(s - o->sol);
@@ -4858,7 +5058,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n3 *out, con
             s->alpha[0] = a0_0[6]; s->alpha[1] = a0_1[6]; s->alpha[2] = a0_2[6]; s->alpha[3] = a0_3[6];
             s->beta[0] = b0_0[6]; s->beta[1] = b0_1[6]; s->beta[2] = b0_2[6]; s->beta[3] = b0_3[6];
             s->residual = ww0[6];
-            s->error = solution_error(o, s->p, xl[6], M);
+            s->error = er0[6];
             ++s;
         }
         if (ok1[6]) {
@@ -4868,7 +5068,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n3 *out, con
             s->alpha[0] = a1_0[6]; s->alpha[1] = a1_1[6]; s->alpha[2] = a1_2[6]; s->alpha[3] = a1_3[6];
             s->beta[0] = b1_0[6]; s->beta[1] = b1_1[6]; s->beta[2] = b1_2[6]; s->beta[3] = b1_3[6];
             s->residual = ww1[6];
-            s->error = solution_error(o, s->p, xl[6], M);
+            s->error = er1[6];
             ++s;
         }
         nsol = (int)(s - o->sol);
@@ -4913,7 +5113,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n3 *out, con
             s->alpha[0] = a0_0[7]; s->alpha[1] = a0_1[7]; s->alpha[2] = a0_2[7]; s->alpha[3] = a0_3[7];
             s->beta[0] = b0_0[7]; s->beta[1] = b0_1[7]; s->beta[2] = b0_2[7]; s->beta[3] = b0_3[7];
             s->residual = ww0[7];
-            s->error = solution_error(o, s->p, xl[7], M);
+            s->error = er0[7];
             ++s;
         }
         if (ok1[7]) {
@@ -4923,7 +5123,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n3 *out, con
             s->alpha[0] = a1_0[7]; s->alpha[1] = a1_1[7]; s->alpha[2] = a1_2[7]; s->alpha[3] = a1_3[7];
             s->beta[0] = b1_0[7]; s->beta[1] = b1_1[7]; s->beta[2] = b1_2[7]; s->beta[3] = b1_3[7];
             s->residual = ww1[7];
-            s->error = solution_error(o, s->p, xl[7], M);
+            s->error = er1[7];
             ++s;
         }
         nsol = (int)(s - o->sol);

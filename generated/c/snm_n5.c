@@ -681,49 +681,54 @@ static int solve_candidate(const double x[N * M], const double y[N * M], const d
     snm_cstate cs;
     return cand_depths(x, nx, L, lam, lamn_eps, u, p, &cs) && cand_check(x, y, iyy, p, tol, &cs, s);
 }
-/* The error estimate of one solution (the result's field sol[].error; the
- * formula is stated in codegen/condition.py): rho = cond DBL_EPSILON,
- * the relative error of L, carried to first order through the singular values
+/* The error estimate of a solution (the result's field sol[].error; the
+ * formula is stated in codegen/condition.py): rho = cond DBL_EPSILON, the
+ * relative error of L, carried to first order through the singular values
  * and vectors of (15), the w of (49) (near kappa = 1 the rounding of kappa
- * moves w by about sqrt), p of (51) and the depths 1 / p^T x_i; the
- * independent terms are added in quadrature. */
-static double solution_error(const snm_result_n5 *out, const double p[N], const double *x, int m)
+ * moves w by about its square root) and p of (51): error_base, the same for
+ * every solution of a result; then the depths 1 / p^T x_i: depth_factor. */
+static double error_base(const snm_result_n5 *out)
 {
-    const double rho = out->cond * DBL_EPSILON, *sg = out->sigma;
-    const double pn2 = p[0] * p[0] + p[1] * p[1] + p[2] * p[2] + p[3] * p[3] + p[4] * p[4];
-    double E, df = 1.0;
-    int i, r;
-    if (out->family) E = rho;
+    const double rho = out->cond * DBL_EPSILON, *sg = out->sigma, s1 = sg[0], s2 = sg[N - 1];
+    double d, k1, k2, a, b, D, w1, w2, dw1, dw2, v1, vn, dn, g1, g2, Eu, Ep, E, iq;
+    if (out->family) return rho;
+    /* delta (21), the geometric mean of the middle singular values (equal to tol_eq) */
+    d = cbrt(sg[1] * sg[2] * sg[3]);
+    a = s2 / d;
+    b = s2 / s1;
+    k1 = 1.0 / (a * a);          /* kappa_1 = delta^2 / sigma_n^2 <= 1 <= kappa_2 (33) */
+    k2 = b * b * k1;
+    iq = 1.0 / (k2 - k1);
+    /* each sigma moves by about rho sigma_n: kappa_1 by 2 rho kappa_1 (a + 1), kappa_2 by
+     * 2 rho kappa_2 (b + a); w_1^2 = (kappa_2 - 1) / (kappa_2 - kappa_1) and w_2^2 by D */
+    D = 2.0 * rho * (k1 * (a + 1.0) * (k2 - 1.0) + k2 * (b + a) * (1.0 - k1)) * iq * iq;
+    if (out->kase == SNM_CASE_I) { w1 = 1.0; w2 = 0.0; }
+    else if (out->kase == SNM_CASE_II) { w1 = 0.0; w2 = 1.0; }
     else {
-        const double s1 = sg[0], s2 = sg[N - 1];
-        double d, k1, k2, dk1, dk2, D, w1, w2, dw1, dw2, v1, vn, g1, g2, Eu, Ep;
-        double lg = 0.0;
-        for (i = 1; i < N - 1; ++i) lg += log(sg[i]);
-        d = exp(lg / (N - 2));
-        k1 = d * d / (s2 * s2);      /* kappa_1 <= 1 <= kappa_2 (33) */
-        k2 = d * d / (s1 * s1);
-        dk1 = 2.0 * rho * k1 * hypot(s2 / d, 1.0);   /* each sigma moves by about rho sigma_n */
-        dk2 = 2.0 * rho * k2 * hypot(s2 / s1, s2 / d);
-        D = hypot(dk1 * (k2 - 1.0), dk2 * (1.0 - k1)) / ((k2 - k1) * (k2 - k1));   /* of w_1^2 and w_2^2 */
-        if (out->kase == SNM_CASE_I) { w1 = 1.0; w2 = 0.0; }
-        else if (out->kase == SNM_CASE_II) { w1 = 0.0; w2 = 1.0; }
-        else {
-            const double a = (k2 - 1.0) / (k2 - k1), b = (1.0 - k1) / (k2 - k1);
-            w1 = sqrt(a > 0.0 ? a : 0.0);
-            w2 = sqrt(b > 0.0 ? b : 0.0);
-        }
-        dw1 = D / (w1 + sqrt(w1 * w1 + D));   /* D / (2 w) away from w = 0, sqrt(D) at it */
-        dw2 = D / (w2 + sqrt(w2 * w2 + D));
-        v1 = w1 > 0.0 ? rho * s2 * w1 / (d - s1) : 0.0;   /* v_1, v_n move by rho sigma_n / gap */
-        vn = w2 > 0.0 ? rho * s2 * w2 / (s2 - d) : 0.0;
-        g1 = out->eps * pow(d, N - 2) * s1 * s1 - 1.0;   /* (31) */
-        g2 = out->eps * pow(d, N - 2) * s2 * s2 - 1.0;
-        Eu = sqrt(rho * rho + dw1 * dw1 + dw2 * dw2 + v1 * v1 + vn * vn);
-        Ep = sqrt(rho * rho + (g1 * g1 * (dw1 * dw1 + v1 * v1) + g2 * g2 * (dw2 * dw2 + vn * vn)) /
-                              (g1 * g1 * w1 * w1 + g2 * g2 * w2 * w2));
-        E = Eu > Ep ? Eu : Ep;
+        const double u1 = (k2 - 1.0) * iq, u2 = (1.0 - k1) * iq;
+        w1 = sqrt(u1 > 0.0 ? u1 : 0.0);
+        w2 = sqrt(u2 > 0.0 ? u2 : 0.0);
     }
-    /* the depths: 1 / p^T x_i moves by |dp| |x_i| / p^T x_i */
+    dw1 = D / (w1 + sqrt(w1 * w1 + D));   /* D / (2 w) away from w = 0, sqrt(D) at it */
+    dw2 = D / (w2 + sqrt(w2 * w2 + D));
+    v1 = w1 > 0.0 ? rho * s2 * w1 / (d - s1) : 0.0;   /* v_1, v_n move by rho sigma_n / gap */
+    vn = w2 > 0.0 ? rho * s2 * w2 / (s2 - d) : 0.0;
+    dn = out->eps * d * d * d;   /* (31) */
+    g1 = dn * s1 * s1 - 1.0;
+    g2 = dn * s2 * s2 - 1.0;
+    Eu = sqrt(rho * rho + dw1 * dw1 + dw2 * dw2 + v1 * v1 + vn * vn);
+    Ep = sqrt(rho * rho + (g1 * g1 * (dw1 * dw1 + v1 * v1) + g2 * g2 * (dw2 * dw2 + vn * vn)) /
+                          (g1 * g1 * w1 * w1 + g2 * g2 * w2 * w2));
+    E = Eu > Ep ? Eu : Ep;
+    return E < HUGE_VAL ? E : HUGE_VAL;
+}
+
+/* max_i |p| |x_i| / p^T x_i: how much the depths 1 / p^T x_i amplify an error of p */
+static double depth_factor(const double p[N], const double *x, int m)
+{
+    const double pn2 = p[0] * p[0] + p[1] * p[1] + p[2] * p[2] + p[3] * p[3] + p[4] * p[4];
+    double df = 1.0;
+    int i, r;
     for (i = 0; i < m; ++i) {
         double xi[N], px = 0.0, nx = 0.0, f;
         (void)load_point(x, m, i, xi);
@@ -731,8 +736,13 @@ static double solution_error(const snm_result_n5 *out, const double p[N], const 
         f = pn2 * nx / (px * px);
         if (f > df) df = f;
     }
-    E *= sqrt(df);
-    return E < HUGE_VAL ? E : HUGE_VAL;
+    return sqrt(df);
+}
+
+static double solution_error(const snm_result_n5 *out, const double p[N], const double *x, int m)
+{
+    const double e = error_base(out) * depth_factor(p, x, m);
+    return e < HUGE_VAL ? e : HUGE_VAL;
 }
 
 
@@ -1071,12 +1081,12 @@ static double cond_estimate(const double bx[N * (N + 1)], const double by[N * (N
     for (v = 0; v < 2; ++v) {
         const double *b = v ? by : bx, *nn = v ? nb : na;
         for (k = 0; k < N; ++k) {
-            const double ck = b[k * (N + 1)];
-            double s = nn[N] * G[v][k][k] / (ck * ck);
+            const double ick = 1.0 / b[k * (N + 1)];
+            double s = nn[N] * G[v][k][k] * (ick * ick);
             for (j = 0; j < N; ++j) {
                 double f;
                 if (j == k) continue;
-                f = b[j * (N + 1)] / ck;
+                f = b[j * (N + 1)] * ick;
                 s += nn[j] * (G[v][j][j] - 2.0 * f * G[v][j][k] + f * f * G[v][k][k]);
             }
             kap[v][k] = s;
@@ -2662,56 +2672,66 @@ static int solve_lanes(const double *x, const double *y, snm_result_n5 *out, con
     const snm_v2 Ry3 = Gy3_3;
     const snm_v2 Ry4 = Gy4_4;
     const snm_v2 K1x = Rx0 * na0 + Rx1 * na1 + Rx2 * na2 + Rx3 * na3 + Rx4 * na4;
-    const snm_v2 kx0_1 = lxz1_0 / lxz0_0;
-    const snm_v2 kx0_2 = lxz2_0 / lxz0_0;
-    const snm_v2 kx0_3 = lxz3_0 / lxz0_0;
-    const snm_v2 kx0_4 = lxz4_0 / lxz0_0;
-    const snm_v2 kx0 = na5 * Rx0 / (lxz0_0 * lxz0_0) + na1 * (Rx1 - 2.0 * kx0_1 * Gx0_1 + kx0_1 * kx0_1 * Rx0) + na2 * (Rx2 - 2.0 * kx0_2 * Gx0_2 + kx0_2 * kx0_2 * Rx0) + na3 * (Rx3 - 2.0 * kx0_3 * Gx0_3 + kx0_3 * kx0_3 * Rx0) + na4 * (Rx4 - 2.0 * kx0_4 * Gx0_4 + kx0_4 * kx0_4 * Rx0);
-    const snm_v2 kx1_0 = lxz0_0 / lxz1_0;
-    const snm_v2 kx1_2 = lxz2_0 / lxz1_0;
-    const snm_v2 kx1_3 = lxz3_0 / lxz1_0;
-    const snm_v2 kx1_4 = lxz4_0 / lxz1_0;
-    const snm_v2 kx1 = na5 * Rx1 / (lxz1_0 * lxz1_0) + na0 * (Rx0 - 2.0 * kx1_0 * Gx0_1 + kx1_0 * kx1_0 * Rx1) + na2 * (Rx2 - 2.0 * kx1_2 * Gx1_2 + kx1_2 * kx1_2 * Rx1) + na3 * (Rx3 - 2.0 * kx1_3 * Gx1_3 + kx1_3 * kx1_3 * Rx1) + na4 * (Rx4 - 2.0 * kx1_4 * Gx1_4 + kx1_4 * kx1_4 * Rx1);
-    const snm_v2 kx2_0 = lxz0_0 / lxz2_0;
-    const snm_v2 kx2_1 = lxz1_0 / lxz2_0;
-    const snm_v2 kx2_3 = lxz3_0 / lxz2_0;
-    const snm_v2 kx2_4 = lxz4_0 / lxz2_0;
-    const snm_v2 kx2 = na5 * Rx2 / (lxz2_0 * lxz2_0) + na0 * (Rx0 - 2.0 * kx2_0 * Gx0_2 + kx2_0 * kx2_0 * Rx2) + na1 * (Rx1 - 2.0 * kx2_1 * Gx1_2 + kx2_1 * kx2_1 * Rx2) + na3 * (Rx3 - 2.0 * kx2_3 * Gx2_3 + kx2_3 * kx2_3 * Rx2) + na4 * (Rx4 - 2.0 * kx2_4 * Gx2_4 + kx2_4 * kx2_4 * Rx2);
-    const snm_v2 kx3_0 = lxz0_0 / lxz3_0;
-    const snm_v2 kx3_1 = lxz1_0 / lxz3_0;
-    const snm_v2 kx3_2 = lxz2_0 / lxz3_0;
-    const snm_v2 kx3_4 = lxz4_0 / lxz3_0;
-    const snm_v2 kx3 = na5 * Rx3 / (lxz3_0 * lxz3_0) + na0 * (Rx0 - 2.0 * kx3_0 * Gx0_3 + kx3_0 * kx3_0 * Rx3) + na1 * (Rx1 - 2.0 * kx3_1 * Gx1_3 + kx3_1 * kx3_1 * Rx3) + na2 * (Rx2 - 2.0 * kx3_2 * Gx2_3 + kx3_2 * kx3_2 * Rx3) + na4 * (Rx4 - 2.0 * kx3_4 * Gx3_4 + kx3_4 * kx3_4 * Rx3);
-    const snm_v2 kx4_0 = lxz0_0 / lxz4_0;
-    const snm_v2 kx4_1 = lxz1_0 / lxz4_0;
-    const snm_v2 kx4_2 = lxz2_0 / lxz4_0;
-    const snm_v2 kx4_3 = lxz3_0 / lxz4_0;
-    const snm_v2 kx4 = na5 * Rx4 / (lxz4_0 * lxz4_0) + na0 * (Rx0 - 2.0 * kx4_0 * Gx0_4 + kx4_0 * kx4_0 * Rx4) + na1 * (Rx1 - 2.0 * kx4_1 * Gx1_4 + kx4_1 * kx4_1 * Rx4) + na2 * (Rx2 - 2.0 * kx4_2 * Gx2_4 + kx4_2 * kx4_2 * Rx4) + na3 * (Rx3 - 2.0 * kx4_3 * Gx3_4 + kx4_3 * kx4_3 * Rx4);
-    const snm_v2 ky0_1 = lyz1_0 / lyz0_0;
-    const snm_v2 ky0_2 = lyz2_0 / lyz0_0;
-    const snm_v2 ky0_3 = lyz3_0 / lyz0_0;
-    const snm_v2 ky0_4 = lyz4_0 / lyz0_0;
-    const snm_v2 ky0 = nb5 * Ry0 / (lyz0_0 * lyz0_0) + nb1 * (Ry1 - 2.0 * ky0_1 * Gy0_1 + ky0_1 * ky0_1 * Ry0) + nb2 * (Ry2 - 2.0 * ky0_2 * Gy0_2 + ky0_2 * ky0_2 * Ry0) + nb3 * (Ry3 - 2.0 * ky0_3 * Gy0_3 + ky0_3 * ky0_3 * Ry0) + nb4 * (Ry4 - 2.0 * ky0_4 * Gy0_4 + ky0_4 * ky0_4 * Ry0);
-    const snm_v2 ky1_0 = lyz0_0 / lyz1_0;
-    const snm_v2 ky1_2 = lyz2_0 / lyz1_0;
-    const snm_v2 ky1_3 = lyz3_0 / lyz1_0;
-    const snm_v2 ky1_4 = lyz4_0 / lyz1_0;
-    const snm_v2 ky1 = nb5 * Ry1 / (lyz1_0 * lyz1_0) + nb0 * (Ry0 - 2.0 * ky1_0 * Gy0_1 + ky1_0 * ky1_0 * Ry1) + nb2 * (Ry2 - 2.0 * ky1_2 * Gy1_2 + ky1_2 * ky1_2 * Ry1) + nb3 * (Ry3 - 2.0 * ky1_3 * Gy1_3 + ky1_3 * ky1_3 * Ry1) + nb4 * (Ry4 - 2.0 * ky1_4 * Gy1_4 + ky1_4 * ky1_4 * Ry1);
-    const snm_v2 ky2_0 = lyz0_0 / lyz2_0;
-    const snm_v2 ky2_1 = lyz1_0 / lyz2_0;
-    const snm_v2 ky2_3 = lyz3_0 / lyz2_0;
-    const snm_v2 ky2_4 = lyz4_0 / lyz2_0;
-    const snm_v2 ky2 = nb5 * Ry2 / (lyz2_0 * lyz2_0) + nb0 * (Ry0 - 2.0 * ky2_0 * Gy0_2 + ky2_0 * ky2_0 * Ry2) + nb1 * (Ry1 - 2.0 * ky2_1 * Gy1_2 + ky2_1 * ky2_1 * Ry2) + nb3 * (Ry3 - 2.0 * ky2_3 * Gy2_3 + ky2_3 * ky2_3 * Ry2) + nb4 * (Ry4 - 2.0 * ky2_4 * Gy2_4 + ky2_4 * ky2_4 * Ry2);
-    const snm_v2 ky3_0 = lyz0_0 / lyz3_0;
-    const snm_v2 ky3_1 = lyz1_0 / lyz3_0;
-    const snm_v2 ky3_2 = lyz2_0 / lyz3_0;
-    const snm_v2 ky3_4 = lyz4_0 / lyz3_0;
-    const snm_v2 ky3 = nb5 * Ry3 / (lyz3_0 * lyz3_0) + nb0 * (Ry0 - 2.0 * ky3_0 * Gy0_3 + ky3_0 * ky3_0 * Ry3) + nb1 * (Ry1 - 2.0 * ky3_1 * Gy1_3 + ky3_1 * ky3_1 * Ry3) + nb2 * (Ry2 - 2.0 * ky3_2 * Gy2_3 + ky3_2 * ky3_2 * Ry3) + nb4 * (Ry4 - 2.0 * ky3_4 * Gy3_4 + ky3_4 * ky3_4 * Ry3);
-    const snm_v2 ky4_0 = lyz0_0 / lyz4_0;
-    const snm_v2 ky4_1 = lyz1_0 / lyz4_0;
-    const snm_v2 ky4_2 = lyz2_0 / lyz4_0;
-    const snm_v2 ky4_3 = lyz3_0 / lyz4_0;
-    const snm_v2 ky4 = nb5 * Ry4 / (lyz4_0 * lyz4_0) + nb0 * (Ry0 - 2.0 * ky4_0 * Gy0_4 + ky4_0 * ky4_0 * Ry4) + nb1 * (Ry1 - 2.0 * ky4_1 * Gy1_4 + ky4_1 * ky4_1 * Ry4) + nb2 * (Ry2 - 2.0 * ky4_2 * Gy2_4 + ky4_2 * ky4_2 * Ry4) + nb3 * (Ry3 - 2.0 * ky4_3 * Gy3_4 + ky4_3 * ky4_3 * Ry4);
+    const snm_v2 icx0 = 1.0 / lxz0_0;
+    const snm_v2 icx1 = 1.0 / lxz1_0;
+    const snm_v2 icx2 = 1.0 / lxz2_0;
+    const snm_v2 icx3 = 1.0 / lxz3_0;
+    const snm_v2 icx4 = 1.0 / lxz4_0;
+    const snm_v2 kx0_1 = lxz1_0 * icx0;
+    const snm_v2 kx0_2 = lxz2_0 * icx0;
+    const snm_v2 kx0_3 = lxz3_0 * icx0;
+    const snm_v2 kx0_4 = lxz4_0 * icx0;
+    const snm_v2 kx0 = na5 * Rx0 * (icx0 * icx0) + na1 * (Rx1 - 2.0 * kx0_1 * Gx0_1 + kx0_1 * kx0_1 * Rx0) + na2 * (Rx2 - 2.0 * kx0_2 * Gx0_2 + kx0_2 * kx0_2 * Rx0) + na3 * (Rx3 - 2.0 * kx0_3 * Gx0_3 + kx0_3 * kx0_3 * Rx0) + na4 * (Rx4 - 2.0 * kx0_4 * Gx0_4 + kx0_4 * kx0_4 * Rx0);
+    const snm_v2 kx1_0 = lxz0_0 * icx1;
+    const snm_v2 kx1_2 = lxz2_0 * icx1;
+    const snm_v2 kx1_3 = lxz3_0 * icx1;
+    const snm_v2 kx1_4 = lxz4_0 * icx1;
+    const snm_v2 kx1 = na5 * Rx1 * (icx1 * icx1) + na0 * (Rx0 - 2.0 * kx1_0 * Gx0_1 + kx1_0 * kx1_0 * Rx1) + na2 * (Rx2 - 2.0 * kx1_2 * Gx1_2 + kx1_2 * kx1_2 * Rx1) + na3 * (Rx3 - 2.0 * kx1_3 * Gx1_3 + kx1_3 * kx1_3 * Rx1) + na4 * (Rx4 - 2.0 * kx1_4 * Gx1_4 + kx1_4 * kx1_4 * Rx1);
+    const snm_v2 kx2_0 = lxz0_0 * icx2;
+    const snm_v2 kx2_1 = lxz1_0 * icx2;
+    const snm_v2 kx2_3 = lxz3_0 * icx2;
+    const snm_v2 kx2_4 = lxz4_0 * icx2;
+    const snm_v2 kx2 = na5 * Rx2 * (icx2 * icx2) + na0 * (Rx0 - 2.0 * kx2_0 * Gx0_2 + kx2_0 * kx2_0 * Rx2) + na1 * (Rx1 - 2.0 * kx2_1 * Gx1_2 + kx2_1 * kx2_1 * Rx2) + na3 * (Rx3 - 2.0 * kx2_3 * Gx2_3 + kx2_3 * kx2_3 * Rx2) + na4 * (Rx4 - 2.0 * kx2_4 * Gx2_4 + kx2_4 * kx2_4 * Rx2);
+    const snm_v2 kx3_0 = lxz0_0 * icx3;
+    const snm_v2 kx3_1 = lxz1_0 * icx3;
+    const snm_v2 kx3_2 = lxz2_0 * icx3;
+    const snm_v2 kx3_4 = lxz4_0 * icx3;
+    const snm_v2 kx3 = na5 * Rx3 * (icx3 * icx3) + na0 * (Rx0 - 2.0 * kx3_0 * Gx0_3 + kx3_0 * kx3_0 * Rx3) + na1 * (Rx1 - 2.0 * kx3_1 * Gx1_3 + kx3_1 * kx3_1 * Rx3) + na2 * (Rx2 - 2.0 * kx3_2 * Gx2_3 + kx3_2 * kx3_2 * Rx3) + na4 * (Rx4 - 2.0 * kx3_4 * Gx3_4 + kx3_4 * kx3_4 * Rx3);
+    const snm_v2 kx4_0 = lxz0_0 * icx4;
+    const snm_v2 kx4_1 = lxz1_0 * icx4;
+    const snm_v2 kx4_2 = lxz2_0 * icx4;
+    const snm_v2 kx4_3 = lxz3_0 * icx4;
+    const snm_v2 kx4 = na5 * Rx4 * (icx4 * icx4) + na0 * (Rx0 - 2.0 * kx4_0 * Gx0_4 + kx4_0 * kx4_0 * Rx4) + na1 * (Rx1 - 2.0 * kx4_1 * Gx1_4 + kx4_1 * kx4_1 * Rx4) + na2 * (Rx2 - 2.0 * kx4_2 * Gx2_4 + kx4_2 * kx4_2 * Rx4) + na3 * (Rx3 - 2.0 * kx4_3 * Gx3_4 + kx4_3 * kx4_3 * Rx4);
+    const snm_v2 icy0 = 1.0 / lyz0_0;
+    const snm_v2 icy1 = 1.0 / lyz1_0;
+    const snm_v2 icy2 = 1.0 / lyz2_0;
+    const snm_v2 icy3 = 1.0 / lyz3_0;
+    const snm_v2 icy4 = 1.0 / lyz4_0;
+    const snm_v2 ky0_1 = lyz1_0 * icy0;
+    const snm_v2 ky0_2 = lyz2_0 * icy0;
+    const snm_v2 ky0_3 = lyz3_0 * icy0;
+    const snm_v2 ky0_4 = lyz4_0 * icy0;
+    const snm_v2 ky0 = nb5 * Ry0 * (icy0 * icy0) + nb1 * (Ry1 - 2.0 * ky0_1 * Gy0_1 + ky0_1 * ky0_1 * Ry0) + nb2 * (Ry2 - 2.0 * ky0_2 * Gy0_2 + ky0_2 * ky0_2 * Ry0) + nb3 * (Ry3 - 2.0 * ky0_3 * Gy0_3 + ky0_3 * ky0_3 * Ry0) + nb4 * (Ry4 - 2.0 * ky0_4 * Gy0_4 + ky0_4 * ky0_4 * Ry0);
+    const snm_v2 ky1_0 = lyz0_0 * icy1;
+    const snm_v2 ky1_2 = lyz2_0 * icy1;
+    const snm_v2 ky1_3 = lyz3_0 * icy1;
+    const snm_v2 ky1_4 = lyz4_0 * icy1;
+    const snm_v2 ky1 = nb5 * Ry1 * (icy1 * icy1) + nb0 * (Ry0 - 2.0 * ky1_0 * Gy0_1 + ky1_0 * ky1_0 * Ry1) + nb2 * (Ry2 - 2.0 * ky1_2 * Gy1_2 + ky1_2 * ky1_2 * Ry1) + nb3 * (Ry3 - 2.0 * ky1_3 * Gy1_3 + ky1_3 * ky1_3 * Ry1) + nb4 * (Ry4 - 2.0 * ky1_4 * Gy1_4 + ky1_4 * ky1_4 * Ry1);
+    const snm_v2 ky2_0 = lyz0_0 * icy2;
+    const snm_v2 ky2_1 = lyz1_0 * icy2;
+    const snm_v2 ky2_3 = lyz3_0 * icy2;
+    const snm_v2 ky2_4 = lyz4_0 * icy2;
+    const snm_v2 ky2 = nb5 * Ry2 * (icy2 * icy2) + nb0 * (Ry0 - 2.0 * ky2_0 * Gy0_2 + ky2_0 * ky2_0 * Ry2) + nb1 * (Ry1 - 2.0 * ky2_1 * Gy1_2 + ky2_1 * ky2_1 * Ry2) + nb3 * (Ry3 - 2.0 * ky2_3 * Gy2_3 + ky2_3 * ky2_3 * Ry2) + nb4 * (Ry4 - 2.0 * ky2_4 * Gy2_4 + ky2_4 * ky2_4 * Ry2);
+    const snm_v2 ky3_0 = lyz0_0 * icy3;
+    const snm_v2 ky3_1 = lyz1_0 * icy3;
+    const snm_v2 ky3_2 = lyz2_0 * icy3;
+    const snm_v2 ky3_4 = lyz4_0 * icy3;
+    const snm_v2 ky3 = nb5 * Ry3 * (icy3 * icy3) + nb0 * (Ry0 - 2.0 * ky3_0 * Gy0_3 + ky3_0 * ky3_0 * Ry3) + nb1 * (Ry1 - 2.0 * ky3_1 * Gy1_3 + ky3_1 * ky3_1 * Ry3) + nb2 * (Ry2 - 2.0 * ky3_2 * Gy2_3 + ky3_2 * ky3_2 * Ry3) + nb4 * (Ry4 - 2.0 * ky3_4 * Gy3_4 + ky3_4 * ky3_4 * Ry3);
+    const snm_v2 ky4_0 = lyz0_0 * icy4;
+    const snm_v2 ky4_1 = lyz1_0 * icy4;
+    const snm_v2 ky4_2 = lyz2_0 * icy4;
+    const snm_v2 ky4_3 = lyz3_0 * icy4;
+    const snm_v2 ky4 = nb5 * Ry4 * (icy4 * icy4) + nb0 * (Ry0 - 2.0 * ky4_0 * Gy0_4 + ky4_0 * ky4_0 * Ry4) + nb1 * (Ry1 - 2.0 * ky4_1 * Gy1_4 + ky4_1 * ky4_1 * Ry4) + nb2 * (Ry2 - 2.0 * ky4_2 * Gy2_4 + ky4_2 * ky4_2 * Ry4) + nb3 * (Ry3 - 2.0 * ky4_3 * Gy3_4 + ky4_3 * ky4_3 * Ry4);
     const snm_v2 tt0 = D0 * D0 * nb0 * Rx0;
     const snm_v2 tt1 = D1 * D1 * nb1 * Rx1;
     const snm_v2 tt2 = D2 * D2 * nb2 * Rx2;
@@ -3976,6 +3996,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n5 *out, con
         o->sigma[2] = sigma2[0];
         o->sigma[3] = sigma3[0];
         o->sigma[4] = sigma4[0];
+        const double eb = error_base(o);
         if (ok0[0]) {
             s->U[0] = U0_0[0]; s->U[1] = U0_1[0]; s->U[2] = U0_2[0]; s->U[3] = U0_3[0]; s->U[4] = U0_4[0]; s->U[5] = U0_5[0]; s->U[6] = U0_6[0]; s->U[7] = U0_7[0]; s->U[8] = U0_8[0]; s->U[9] = U0_9[0]; s->U[10] = U0_10[0]; s->U[11] = U0_11[0]; s->U[12] = U0_12[0]; s->U[13] = U0_13[0]; s->U[14] = U0_14[0]; s->U[15] = U0_15[0]; s->U[16] = U0_16[0]; s->U[17] = U0_17[0]; s->U[18] = U0_18[0]; s->U[19] = U0_19[0]; s->U[20] = U0_20[0]; s->U[21] = U0_21[0]; s->U[22] = U0_22[0]; s->U[23] = U0_23[0]; s->U[24] = U0_24[0];
             s->t[0] = t0_0[0]; s->t[1] = t0_1[0]; s->t[2] = t0_2[0]; s->t[3] = t0_3[0]; s->t[4] = t0_4[0];
@@ -3983,7 +4004,8 @@ static int solve_lanes(const double *x, const double *y, snm_result_n5 *out, con
             s->alpha[0] = A0_0[0]; s->alpha[1] = A0_1[0]; s->alpha[2] = A0_2[0]; s->alpha[3] = A0_3[0]; s->alpha[4] = A0_4[0]; s->alpha[5] = A0_5[0];
             s->beta[0] = B0_0[0]; s->beta[1] = B0_1[0]; s->beta[2] = B0_2[0]; s->beta[3] = B0_3[0]; s->beta[4] = B0_4[0]; s->beta[5] = B0_5[0];
             s->residual = ww0[0];
-            s->error = solution_error(o, s->p, xl[0], M);
+            s->error = eb * depth_factor(s->p, xl[0], M);
+            if (!(s->error < HUGE_VAL)) s->error = HUGE_VAL;
             ++s;
         }
         if (ok1[0]) {
@@ -3993,7 +4015,8 @@ static int solve_lanes(const double *x, const double *y, snm_result_n5 *out, con
             s->alpha[0] = A1_0[0]; s->alpha[1] = A1_1[0]; s->alpha[2] = A1_2[0]; s->alpha[3] = A1_3[0]; s->alpha[4] = A1_4[0]; s->alpha[5] = A1_5[0];
             s->beta[0] = B1_0[0]; s->beta[1] = B1_1[0]; s->beta[2] = B1_2[0]; s->beta[3] = B1_3[0]; s->beta[4] = B1_4[0]; s->beta[5] = B1_5[0];
             s->residual = ww1[0];
-            s->error = solution_error(o, s->p, xl[0], M);
+            s->error = eb * depth_factor(s->p, xl[0], M);
+            if (!(s->error < HUGE_VAL)) s->error = HUGE_VAL;
             ++s;
         }
         nsol = (int)(s - o->sol);
@@ -4044,6 +4067,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n5 *out, con
         o->sigma[2] = sigma2[1];
         o->sigma[3] = sigma3[1];
         o->sigma[4] = sigma4[1];
+        const double eb = error_base(o);
         if (ok0[1]) {
             s->U[0] = U0_0[1]; s->U[1] = U0_1[1]; s->U[2] = U0_2[1]; s->U[3] = U0_3[1]; s->U[4] = U0_4[1]; s->U[5] = U0_5[1]; s->U[6] = U0_6[1]; s->U[7] = U0_7[1]; s->U[8] = U0_8[1]; s->U[9] = U0_9[1]; s->U[10] = U0_10[1]; s->U[11] = U0_11[1]; s->U[12] = U0_12[1]; s->U[13] = U0_13[1]; s->U[14] = U0_14[1]; s->U[15] = U0_15[1]; s->U[16] = U0_16[1]; s->U[17] = U0_17[1]; s->U[18] = U0_18[1]; s->U[19] = U0_19[1]; s->U[20] = U0_20[1]; s->U[21] = U0_21[1]; s->U[22] = U0_22[1]; s->U[23] = U0_23[1]; s->U[24] = U0_24[1];
             s->t[0] = t0_0[1]; s->t[1] = t0_1[1]; s->t[2] = t0_2[1]; s->t[3] = t0_3[1]; s->t[4] = t0_4[1];
@@ -4051,7 +4075,8 @@ static int solve_lanes(const double *x, const double *y, snm_result_n5 *out, con
             s->alpha[0] = A0_0[1]; s->alpha[1] = A0_1[1]; s->alpha[2] = A0_2[1]; s->alpha[3] = A0_3[1]; s->alpha[4] = A0_4[1]; s->alpha[5] = A0_5[1];
             s->beta[0] = B0_0[1]; s->beta[1] = B0_1[1]; s->beta[2] = B0_2[1]; s->beta[3] = B0_3[1]; s->beta[4] = B0_4[1]; s->beta[5] = B0_5[1];
             s->residual = ww0[1];
-            s->error = solution_error(o, s->p, xl[1], M);
+            s->error = eb * depth_factor(s->p, xl[1], M);
+            if (!(s->error < HUGE_VAL)) s->error = HUGE_VAL;
             ++s;
         }
         if (ok1[1]) {
@@ -4061,7 +4086,8 @@ static int solve_lanes(const double *x, const double *y, snm_result_n5 *out, con
             s->alpha[0] = A1_0[1]; s->alpha[1] = A1_1[1]; s->alpha[2] = A1_2[1]; s->alpha[3] = A1_3[1]; s->alpha[4] = A1_4[1]; s->alpha[5] = A1_5[1];
             s->beta[0] = B1_0[1]; s->beta[1] = B1_1[1]; s->beta[2] = B1_2[1]; s->beta[3] = B1_3[1]; s->beta[4] = B1_4[1]; s->beta[5] = B1_5[1];
             s->residual = ww1[1];
-            s->error = solution_error(o, s->p, xl[1], M);
+            s->error = eb * depth_factor(s->p, xl[1], M);
+            if (!(s->error < HUGE_VAL)) s->error = HUGE_VAL;
             ++s;
         }
         nsol = (int)(s - o->sol);
@@ -5511,56 +5537,66 @@ static int solve_lanes(const double *x, const double *y, snm_result_n5 *out, con
     const snm_v4 Ry3 = Gy3_3;
     const snm_v4 Ry4 = Gy4_4;
     const snm_v4 K1x = Rx0 * na0 + Rx1 * na1 + Rx2 * na2 + Rx3 * na3 + Rx4 * na4;
-    const snm_v4 kx0_1 = lxz1_0 / lxz0_0;
-    const snm_v4 kx0_2 = lxz2_0 / lxz0_0;
-    const snm_v4 kx0_3 = lxz3_0 / lxz0_0;
-    const snm_v4 kx0_4 = lxz4_0 / lxz0_0;
-    const snm_v4 kx0 = na5 * Rx0 / (lxz0_0 * lxz0_0) + na1 * (Rx1 - 2.0 * kx0_1 * Gx0_1 + kx0_1 * kx0_1 * Rx0) + na2 * (Rx2 - 2.0 * kx0_2 * Gx0_2 + kx0_2 * kx0_2 * Rx0) + na3 * (Rx3 - 2.0 * kx0_3 * Gx0_3 + kx0_3 * kx0_3 * Rx0) + na4 * (Rx4 - 2.0 * kx0_4 * Gx0_4 + kx0_4 * kx0_4 * Rx0);
-    const snm_v4 kx1_0 = lxz0_0 / lxz1_0;
-    const snm_v4 kx1_2 = lxz2_0 / lxz1_0;
-    const snm_v4 kx1_3 = lxz3_0 / lxz1_0;
-    const snm_v4 kx1_4 = lxz4_0 / lxz1_0;
-    const snm_v4 kx1 = na5 * Rx1 / (lxz1_0 * lxz1_0) + na0 * (Rx0 - 2.0 * kx1_0 * Gx0_1 + kx1_0 * kx1_0 * Rx1) + na2 * (Rx2 - 2.0 * kx1_2 * Gx1_2 + kx1_2 * kx1_2 * Rx1) + na3 * (Rx3 - 2.0 * kx1_3 * Gx1_3 + kx1_3 * kx1_3 * Rx1) + na4 * (Rx4 - 2.0 * kx1_4 * Gx1_4 + kx1_4 * kx1_4 * Rx1);
-    const snm_v4 kx2_0 = lxz0_0 / lxz2_0;
-    const snm_v4 kx2_1 = lxz1_0 / lxz2_0;
-    const snm_v4 kx2_3 = lxz3_0 / lxz2_0;
-    const snm_v4 kx2_4 = lxz4_0 / lxz2_0;
-    const snm_v4 kx2 = na5 * Rx2 / (lxz2_0 * lxz2_0) + na0 * (Rx0 - 2.0 * kx2_0 * Gx0_2 + kx2_0 * kx2_0 * Rx2) + na1 * (Rx1 - 2.0 * kx2_1 * Gx1_2 + kx2_1 * kx2_1 * Rx2) + na3 * (Rx3 - 2.0 * kx2_3 * Gx2_3 + kx2_3 * kx2_3 * Rx2) + na4 * (Rx4 - 2.0 * kx2_4 * Gx2_4 + kx2_4 * kx2_4 * Rx2);
-    const snm_v4 kx3_0 = lxz0_0 / lxz3_0;
-    const snm_v4 kx3_1 = lxz1_0 / lxz3_0;
-    const snm_v4 kx3_2 = lxz2_0 / lxz3_0;
-    const snm_v4 kx3_4 = lxz4_0 / lxz3_0;
-    const snm_v4 kx3 = na5 * Rx3 / (lxz3_0 * lxz3_0) + na0 * (Rx0 - 2.0 * kx3_0 * Gx0_3 + kx3_0 * kx3_0 * Rx3) + na1 * (Rx1 - 2.0 * kx3_1 * Gx1_3 + kx3_1 * kx3_1 * Rx3) + na2 * (Rx2 - 2.0 * kx3_2 * Gx2_3 + kx3_2 * kx3_2 * Rx3) + na4 * (Rx4 - 2.0 * kx3_4 * Gx3_4 + kx3_4 * kx3_4 * Rx3);
-    const snm_v4 kx4_0 = lxz0_0 / lxz4_0;
-    const snm_v4 kx4_1 = lxz1_0 / lxz4_0;
-    const snm_v4 kx4_2 = lxz2_0 / lxz4_0;
-    const snm_v4 kx4_3 = lxz3_0 / lxz4_0;
-    const snm_v4 kx4 = na5 * Rx4 / (lxz4_0 * lxz4_0) + na0 * (Rx0 - 2.0 * kx4_0 * Gx0_4 + kx4_0 * kx4_0 * Rx4) + na1 * (Rx1 - 2.0 * kx4_1 * Gx1_4 + kx4_1 * kx4_1 * Rx4) + na2 * (Rx2 - 2.0 * kx4_2 * Gx2_4 + kx4_2 * kx4_2 * Rx4) + na3 * (Rx3 - 2.0 * kx4_3 * Gx3_4 + kx4_3 * kx4_3 * Rx4);
-    const snm_v4 ky0_1 = lyz1_0 / lyz0_0;
-    const snm_v4 ky0_2 = lyz2_0 / lyz0_0;
-    const snm_v4 ky0_3 = lyz3_0 / lyz0_0;
-    const snm_v4 ky0_4 = lyz4_0 / lyz0_0;
-    const snm_v4 ky0 = nb5 * Ry0 / (lyz0_0 * lyz0_0) + nb1 * (Ry1 - 2.0 * ky0_1 * Gy0_1 + ky0_1 * ky0_1 * Ry0) + nb2 * (Ry2 - 2.0 * ky0_2 * Gy0_2 + ky0_2 * ky0_2 * Ry0) + nb3 * (Ry3 - 2.0 * ky0_3 * Gy0_3 + ky0_3 * ky0_3 * Ry0) + nb4 * (Ry4 - 2.0 * ky0_4 * Gy0_4 + ky0_4 * ky0_4 * Ry0);
-    const snm_v4 ky1_0 = lyz0_0 / lyz1_0;
-    const snm_v4 ky1_2 = lyz2_0 / lyz1_0;
-    const snm_v4 ky1_3 = lyz3_0 / lyz1_0;
-    const snm_v4 ky1_4 = lyz4_0 / lyz1_0;
-    const snm_v4 ky1 = nb5 * Ry1 / (lyz1_0 * lyz1_0) + nb0 * (Ry0 - 2.0 * ky1_0 * Gy0_1 + ky1_0 * ky1_0 * Ry1) + nb2 * (Ry2 - 2.0 * ky1_2 * Gy1_2 + ky1_2 * ky1_2 * Ry1) + nb3 * (Ry3 - 2.0 * ky1_3 * Gy1_3 + ky1_3 * ky1_3 * Ry1) + nb4 * (Ry4 - 2.0 * ky1_4 * Gy1_4 + ky1_4 * ky1_4 * Ry1);
-    const snm_v4 ky2_0 = lyz0_0 / lyz2_0;
-    const snm_v4 ky2_1 = lyz1_0 / lyz2_0;
-    const snm_v4 ky2_3 = lyz3_0 / lyz2_0;
-    const snm_v4 ky2_4 = lyz4_0 / lyz2_0;
-    const snm_v4 ky2 = nb5 * Ry2 / (lyz2_0 * lyz2_0) + nb0 * (Ry0 - 2.0 * ky2_0 * Gy0_2 + ky2_0 * ky2_0 * Ry2) + nb1 * (Ry1 - 2.0 * ky2_1 * Gy1_2 + ky2_1 * ky2_1 * Ry2) + nb3 * (Ry3 - 2.0 * ky2_3 * Gy2_3 + ky2_3 * ky2_3 * Ry2) + nb4 * (Ry4 - 2.0 * ky2_4 * Gy2_4 + ky2_4 * ky2_4 * Ry2);
-    const snm_v4 ky3_0 = lyz0_0 / lyz3_0;
-    const snm_v4 ky3_1 = lyz1_0 / lyz3_0;
-    const snm_v4 ky3_2 = lyz2_0 / lyz3_0;
-    const snm_v4 ky3_4 = lyz4_0 / lyz3_0;
-    const snm_v4 ky3 = nb5 * Ry3 / (lyz3_0 * lyz3_0) + nb0 * (Ry0 - 2.0 * ky3_0 * Gy0_3 + ky3_0 * ky3_0 * Ry3) + nb1 * (Ry1 - 2.0 * ky3_1 * Gy1_3 + ky3_1 * ky3_1 * Ry3) + nb2 * (Ry2 - 2.0 * ky3_2 * Gy2_3 + ky3_2 * ky3_2 * Ry3) + nb4 * (Ry4 - 2.0 * ky3_4 * Gy3_4 + ky3_4 * ky3_4 * Ry3);
-    const snm_v4 ky4_0 = lyz0_0 / lyz4_0;
-    const snm_v4 ky4_1 = lyz1_0 / lyz4_0;
-    const snm_v4 ky4_2 = lyz2_0 / lyz4_0;
-    const snm_v4 ky4_3 = lyz3_0 / lyz4_0;
-    const snm_v4 ky4 = nb5 * Ry4 / (lyz4_0 * lyz4_0) + nb0 * (Ry0 - 2.0 * ky4_0 * Gy0_4 + ky4_0 * ky4_0 * Ry4) + nb1 * (Ry1 - 2.0 * ky4_1 * Gy1_4 + ky4_1 * ky4_1 * Ry4) + nb2 * (Ry2 - 2.0 * ky4_2 * Gy2_4 + ky4_2 * ky4_2 * Ry4) + nb3 * (Ry3 - 2.0 * ky4_3 * Gy3_4 + ky4_3 * ky4_3 * Ry4);
+    const snm_v4 icx0 = 1.0 / lxz0_0;
+    const snm_v4 icx1 = 1.0 / lxz1_0;
+    const snm_v4 icx2 = 1.0 / lxz2_0;
+    const snm_v4 icx3 = 1.0 / lxz3_0;
+    const snm_v4 icx4 = 1.0 / lxz4_0;
+    const snm_v4 kx0_1 = lxz1_0 * icx0;
+    const snm_v4 kx0_2 = lxz2_0 * icx0;
+    const snm_v4 kx0_3 = lxz3_0 * icx0;
+    const snm_v4 kx0_4 = lxz4_0 * icx0;
+    const snm_v4 kx0 = na5 * Rx0 * (icx0 * icx0) + na1 * (Rx1 - 2.0 * kx0_1 * Gx0_1 + kx0_1 * kx0_1 * Rx0) + na2 * (Rx2 - 2.0 * kx0_2 * Gx0_2 + kx0_2 * kx0_2 * Rx0) + na3 * (Rx3 - 2.0 * kx0_3 * Gx0_3 + kx0_3 * kx0_3 * Rx0) + na4 * (Rx4 - 2.0 * kx0_4 * Gx0_4 + kx0_4 * kx0_4 * Rx0);
+    const snm_v4 kx1_0 = lxz0_0 * icx1;
+    const snm_v4 kx1_2 = lxz2_0 * icx1;
+    const snm_v4 kx1_3 = lxz3_0 * icx1;
+    const snm_v4 kx1_4 = lxz4_0 * icx1;
+    const snm_v4 kx1 = na5 * Rx1 * (icx1 * icx1) + na0 * (Rx0 - 2.0 * kx1_0 * Gx0_1 + kx1_0 * kx1_0 * Rx1) + na2 * (Rx2 - 2.0 * kx1_2 * Gx1_2 + kx1_2 * kx1_2 * Rx1) + na3 * (Rx3 - 2.0 * kx1_3 * Gx1_3 + kx1_3 * kx1_3 * Rx1) + na4 * (Rx4 - 2.0 * kx1_4 * Gx1_4 + kx1_4 * kx1_4 * Rx1);
+    const snm_v4 kx2_0 = lxz0_0 * icx2;
+    const snm_v4 kx2_1 = lxz1_0 * icx2;
+    const snm_v4 kx2_3 = lxz3_0 * icx2;
+    const snm_v4 kx2_4 = lxz4_0 * icx2;
+    const snm_v4 kx2 = na5 * Rx2 * (icx2 * icx2) + na0 * (Rx0 - 2.0 * kx2_0 * Gx0_2 + kx2_0 * kx2_0 * Rx2) + na1 * (Rx1 - 2.0 * kx2_1 * Gx1_2 + kx2_1 * kx2_1 * Rx2) + na3 * (Rx3 - 2.0 * kx2_3 * Gx2_3 + kx2_3 * kx2_3 * Rx2) + na4 * (Rx4 - 2.0 * kx2_4 * Gx2_4 + kx2_4 * kx2_4 * Rx2);
+    const snm_v4 kx3_0 = lxz0_0 * icx3;
+    const snm_v4 kx3_1 = lxz1_0 * icx3;
+    const snm_v4 kx3_2 = lxz2_0 * icx3;
+    const snm_v4 kx3_4 = lxz4_0 * icx3;
+    const snm_v4 kx3 = na5 * Rx3 * (icx3 * icx3) + na0 * (Rx0 - 2.0 * kx3_0 * Gx0_3 + kx3_0 * kx3_0 * Rx3) + na1 * (Rx1 - 2.0 * kx3_1 * Gx1_3 + kx3_1 * kx3_1 * Rx3) + na2 * (Rx2 - 2.0 * kx3_2 * Gx2_3 + kx3_2 * kx3_2 * Rx3) + na4 * (Rx4 - 2.0 * kx3_4 * Gx3_4 + kx3_4 * kx3_4 * Rx3);
+    const snm_v4 kx4_0 = lxz0_0 * icx4;
+    const snm_v4 kx4_1 = lxz1_0 * icx4;
+    const snm_v4 kx4_2 = lxz2_0 * icx4;
+    const snm_v4 kx4_3 = lxz3_0 * icx4;
+    const snm_v4 kx4 = na5 * Rx4 * (icx4 * icx4) + na0 * (Rx0 - 2.0 * kx4_0 * Gx0_4 + kx4_0 * kx4_0 * Rx4) + na1 * (Rx1 - 2.0 * kx4_1 * Gx1_4 + kx4_1 * kx4_1 * Rx4) + na2 * (Rx2 - 2.0 * kx4_2 * Gx2_4 + kx4_2 * kx4_2 * Rx4) + na3 * (Rx3 - 2.0 * kx4_3 * Gx3_4 + kx4_3 * kx4_3 * Rx4);
+    const snm_v4 icy0 = 1.0 / lyz0_0;
+    const snm_v4 icy1 = 1.0 / lyz1_0;
+    const snm_v4 icy2 = 1.0 / lyz2_0;
+    const snm_v4 icy3 = 1.0 / lyz3_0;
+    const snm_v4 icy4 = 1.0 / lyz4_0;
+    const snm_v4 ky0_1 = lyz1_0 * icy0;
+    const snm_v4 ky0_2 = lyz2_0 * icy0;
+    const snm_v4 ky0_3 = lyz3_0 * icy0;
+    const snm_v4 ky0_4 = lyz4_0 * icy0;
+    const snm_v4 ky0 = nb5 * Ry0 * (icy0 * icy0) + nb1 * (Ry1 - 2.0 * ky0_1 * Gy0_1 + ky0_1 * ky0_1 * Ry0) + nb2 * (Ry2 - 2.0 * ky0_2 * Gy0_2 + ky0_2 * ky0_2 * Ry0) + nb3 * (Ry3 - 2.0 * ky0_3 * Gy0_3 + ky0_3 * ky0_3 * Ry0) + nb4 * (Ry4 - 2.0 * ky0_4 * Gy0_4 + ky0_4 * ky0_4 * Ry0);
+    const snm_v4 ky1_0 = lyz0_0 * icy1;
+    const snm_v4 ky1_2 = lyz2_0 * icy1;
+    const snm_v4 ky1_3 = lyz3_0 * icy1;
+    const snm_v4 ky1_4 = lyz4_0 * icy1;
+    const snm_v4 ky1 = nb5 * Ry1 * (icy1 * icy1) + nb0 * (Ry0 - 2.0 * ky1_0 * Gy0_1 + ky1_0 * ky1_0 * Ry1) + nb2 * (Ry2 - 2.0 * ky1_2 * Gy1_2 + ky1_2 * ky1_2 * Ry1) + nb3 * (Ry3 - 2.0 * ky1_3 * Gy1_3 + ky1_3 * ky1_3 * Ry1) + nb4 * (Ry4 - 2.0 * ky1_4 * Gy1_4 + ky1_4 * ky1_4 * Ry1);
+    const snm_v4 ky2_0 = lyz0_0 * icy2;
+    const snm_v4 ky2_1 = lyz1_0 * icy2;
+    const snm_v4 ky2_3 = lyz3_0 * icy2;
+    const snm_v4 ky2_4 = lyz4_0 * icy2;
+    const snm_v4 ky2 = nb5 * Ry2 * (icy2 * icy2) + nb0 * (Ry0 - 2.0 * ky2_0 * Gy0_2 + ky2_0 * ky2_0 * Ry2) + nb1 * (Ry1 - 2.0 * ky2_1 * Gy1_2 + ky2_1 * ky2_1 * Ry2) + nb3 * (Ry3 - 2.0 * ky2_3 * Gy2_3 + ky2_3 * ky2_3 * Ry2) + nb4 * (Ry4 - 2.0 * ky2_4 * Gy2_4 + ky2_4 * ky2_4 * Ry2);
+    const snm_v4 ky3_0 = lyz0_0 * icy3;
+    const snm_v4 ky3_1 = lyz1_0 * icy3;
+    const snm_v4 ky3_2 = lyz2_0 * icy3;
+    const snm_v4 ky3_4 = lyz4_0 * icy3;
+    const snm_v4 ky3 = nb5 * Ry3 * (icy3 * icy3) + nb0 * (Ry0 - 2.0 * ky3_0 * Gy0_3 + ky3_0 * ky3_0 * Ry3) + nb1 * (Ry1 - 2.0 * ky3_1 * Gy1_3 + ky3_1 * ky3_1 * Ry3) + nb2 * (Ry2 - 2.0 * ky3_2 * Gy2_3 + ky3_2 * ky3_2 * Ry3) + nb4 * (Ry4 - 2.0 * ky3_4 * Gy3_4 + ky3_4 * ky3_4 * Ry3);
+    const snm_v4 ky4_0 = lyz0_0 * icy4;
+    const snm_v4 ky4_1 = lyz1_0 * icy4;
+    const snm_v4 ky4_2 = lyz2_0 * icy4;
+    const snm_v4 ky4_3 = lyz3_0 * icy4;
+    const snm_v4 ky4 = nb5 * Ry4 * (icy4 * icy4) + nb0 * (Ry0 - 2.0 * ky4_0 * Gy0_4 + ky4_0 * ky4_0 * Ry4) + nb1 * (Ry1 - 2.0 * ky4_1 * Gy1_4 + ky4_1 * ky4_1 * Ry4) + nb2 * (Ry2 - 2.0 * ky4_2 * Gy2_4 + ky4_2 * ky4_2 * Ry4) + nb3 * (Ry3 - 2.0 * ky4_3 * Gy3_4 + ky4_3 * ky4_3 * Ry4);
     const snm_v4 tt0 = D0 * D0 * nb0 * Rx0;
     const snm_v4 tt1 = D1 * D1 * nb1 * Rx1;
     const snm_v4 tt2 = D2 * D2 * nb2 * Rx2;
@@ -6825,6 +6861,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n5 *out, con
         o->sigma[2] = sigma2[0];
         o->sigma[3] = sigma3[0];
         o->sigma[4] = sigma4[0];
+        const double eb = error_base(o);
         if (ok0[0]) {
             s->U[0] = U0_0[0]; s->U[1] = U0_1[0]; s->U[2] = U0_2[0]; s->U[3] = U0_3[0]; s->U[4] = U0_4[0]; s->U[5] = U0_5[0]; s->U[6] = U0_6[0]; s->U[7] = U0_7[0]; s->U[8] = U0_8[0]; s->U[9] = U0_9[0]; s->U[10] = U0_10[0]; s->U[11] = U0_11[0]; s->U[12] = U0_12[0]; s->U[13] = U0_13[0]; s->U[14] = U0_14[0]; s->U[15] = U0_15[0]; s->U[16] = U0_16[0]; s->U[17] = U0_17[0]; s->U[18] = U0_18[0]; s->U[19] = U0_19[0]; s->U[20] = U0_20[0]; s->U[21] = U0_21[0]; s->U[22] = U0_22[0]; s->U[23] = U0_23[0]; s->U[24] = U0_24[0];
             s->t[0] = t0_0[0]; s->t[1] = t0_1[0]; s->t[2] = t0_2[0]; s->t[3] = t0_3[0]; s->t[4] = t0_4[0];
@@ -6832,7 +6869,8 @@ static int solve_lanes(const double *x, const double *y, snm_result_n5 *out, con
             s->alpha[0] = A0_0[0]; s->alpha[1] = A0_1[0]; s->alpha[2] = A0_2[0]; s->alpha[3] = A0_3[0]; s->alpha[4] = A0_4[0]; s->alpha[5] = A0_5[0];
             s->beta[0] = B0_0[0]; s->beta[1] = B0_1[0]; s->beta[2] = B0_2[0]; s->beta[3] = B0_3[0]; s->beta[4] = B0_4[0]; s->beta[5] = B0_5[0];
             s->residual = ww0[0];
-            s->error = solution_error(o, s->p, xl[0], M);
+            s->error = eb * depth_factor(s->p, xl[0], M);
+            if (!(s->error < HUGE_VAL)) s->error = HUGE_VAL;
             ++s;
         }
         if (ok1[0]) {
@@ -6842,7 +6880,8 @@ static int solve_lanes(const double *x, const double *y, snm_result_n5 *out, con
             s->alpha[0] = A1_0[0]; s->alpha[1] = A1_1[0]; s->alpha[2] = A1_2[0]; s->alpha[3] = A1_3[0]; s->alpha[4] = A1_4[0]; s->alpha[5] = A1_5[0];
             s->beta[0] = B1_0[0]; s->beta[1] = B1_1[0]; s->beta[2] = B1_2[0]; s->beta[3] = B1_3[0]; s->beta[4] = B1_4[0]; s->beta[5] = B1_5[0];
             s->residual = ww1[0];
-            s->error = solution_error(o, s->p, xl[0], M);
+            s->error = eb * depth_factor(s->p, xl[0], M);
+            if (!(s->error < HUGE_VAL)) s->error = HUGE_VAL;
             ++s;
         }
         nsol = (int)(s - o->sol);
@@ -6893,6 +6932,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n5 *out, con
         o->sigma[2] = sigma2[1];
         o->sigma[3] = sigma3[1];
         o->sigma[4] = sigma4[1];
+        const double eb = error_base(o);
         if (ok0[1]) {
             s->U[0] = U0_0[1]; s->U[1] = U0_1[1]; s->U[2] = U0_2[1]; s->U[3] = U0_3[1]; s->U[4] = U0_4[1]; s->U[5] = U0_5[1]; s->U[6] = U0_6[1]; s->U[7] = U0_7[1]; s->U[8] = U0_8[1]; s->U[9] = U0_9[1]; s->U[10] = U0_10[1]; s->U[11] = U0_11[1]; s->U[12] = U0_12[1]; s->U[13] = U0_13[1]; s->U[14] = U0_14[1]; s->U[15] = U0_15[1]; s->U[16] = U0_16[1]; s->U[17] = U0_17[1]; s->U[18] = U0_18[1]; s->U[19] = U0_19[1]; s->U[20] = U0_20[1]; s->U[21] = U0_21[1]; s->U[22] = U0_22[1]; s->U[23] = U0_23[1]; s->U[24] = U0_24[1];
             s->t[0] = t0_0[1]; s->t[1] = t0_1[1]; s->t[2] = t0_2[1]; s->t[3] = t0_3[1]; s->t[4] = t0_4[1];
@@ -6900,7 +6940,8 @@ static int solve_lanes(const double *x, const double *y, snm_result_n5 *out, con
             s->alpha[0] = A0_0[1]; s->alpha[1] = A0_1[1]; s->alpha[2] = A0_2[1]; s->alpha[3] = A0_3[1]; s->alpha[4] = A0_4[1]; s->alpha[5] = A0_5[1];
             s->beta[0] = B0_0[1]; s->beta[1] = B0_1[1]; s->beta[2] = B0_2[1]; s->beta[3] = B0_3[1]; s->beta[4] = B0_4[1]; s->beta[5] = B0_5[1];
             s->residual = ww0[1];
-            s->error = solution_error(o, s->p, xl[1], M);
+            s->error = eb * depth_factor(s->p, xl[1], M);
+            if (!(s->error < HUGE_VAL)) s->error = HUGE_VAL;
             ++s;
         }
         if (ok1[1]) {
@@ -6910,7 +6951,8 @@ static int solve_lanes(const double *x, const double *y, snm_result_n5 *out, con
             s->alpha[0] = A1_0[1]; s->alpha[1] = A1_1[1]; s->alpha[2] = A1_2[1]; s->alpha[3] = A1_3[1]; s->alpha[4] = A1_4[1]; s->alpha[5] = A1_5[1];
             s->beta[0] = B1_0[1]; s->beta[1] = B1_1[1]; s->beta[2] = B1_2[1]; s->beta[3] = B1_3[1]; s->beta[4] = B1_4[1]; s->beta[5] = B1_5[1];
             s->residual = ww1[1];
-            s->error = solution_error(o, s->p, xl[1], M);
+            s->error = eb * depth_factor(s->p, xl[1], M);
+            if (!(s->error < HUGE_VAL)) s->error = HUGE_VAL;
             ++s;
         }
         nsol = (int)(s - o->sol);
@@ -6961,6 +7003,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n5 *out, con
         o->sigma[2] = sigma2[2];
         o->sigma[3] = sigma3[2];
         o->sigma[4] = sigma4[2];
+        const double eb = error_base(o);
         if (ok0[2]) {
             s->U[0] = U0_0[2]; s->U[1] = U0_1[2]; s->U[2] = U0_2[2]; s->U[3] = U0_3[2]; s->U[4] = U0_4[2]; s->U[5] = U0_5[2]; s->U[6] = U0_6[2]; s->U[7] = U0_7[2]; s->U[8] = U0_8[2]; s->U[9] = U0_9[2]; s->U[10] = U0_10[2]; s->U[11] = U0_11[2]; s->U[12] = U0_12[2]; s->U[13] = U0_13[2]; s->U[14] = U0_14[2]; s->U[15] = U0_15[2]; s->U[16] = U0_16[2]; s->U[17] = U0_17[2]; s->U[18] = U0_18[2]; s->U[19] = U0_19[2]; s->U[20] = U0_20[2]; s->U[21] = U0_21[2]; s->U[22] = U0_22[2]; s->U[23] = U0_23[2]; s->U[24] = U0_24[2];
             s->t[0] = t0_0[2]; s->t[1] = t0_1[2]; s->t[2] = t0_2[2]; s->t[3] = t0_3[2]; s->t[4] = t0_4[2];
@@ -6968,7 +7011,8 @@ static int solve_lanes(const double *x, const double *y, snm_result_n5 *out, con
             s->alpha[0] = A0_0[2]; s->alpha[1] = A0_1[2]; s->alpha[2] = A0_2[2]; s->alpha[3] = A0_3[2]; s->alpha[4] = A0_4[2]; s->alpha[5] = A0_5[2];
             s->beta[0] = B0_0[2]; s->beta[1] = B0_1[2]; s->beta[2] = B0_2[2]; s->beta[3] = B0_3[2]; s->beta[4] = B0_4[2]; s->beta[5] = B0_5[2];
             s->residual = ww0[2];
-            s->error = solution_error(o, s->p, xl[2], M);
+            s->error = eb * depth_factor(s->p, xl[2], M);
+            if (!(s->error < HUGE_VAL)) s->error = HUGE_VAL;
             ++s;
         }
         if (ok1[2]) {
@@ -6978,7 +7022,8 @@ static int solve_lanes(const double *x, const double *y, snm_result_n5 *out, con
             s->alpha[0] = A1_0[2]; s->alpha[1] = A1_1[2]; s->alpha[2] = A1_2[2]; s->alpha[3] = A1_3[2]; s->alpha[4] = A1_4[2]; s->alpha[5] = A1_5[2];
             s->beta[0] = B1_0[2]; s->beta[1] = B1_1[2]; s->beta[2] = B1_2[2]; s->beta[3] = B1_3[2]; s->beta[4] = B1_4[2]; s->beta[5] = B1_5[2];
             s->residual = ww1[2];
-            s->error = solution_error(o, s->p, xl[2], M);
+            s->error = eb * depth_factor(s->p, xl[2], M);
+            if (!(s->error < HUGE_VAL)) s->error = HUGE_VAL;
             ++s;
         }
         nsol = (int)(s - o->sol);
@@ -7029,6 +7074,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n5 *out, con
         o->sigma[2] = sigma2[3];
         o->sigma[3] = sigma3[3];
         o->sigma[4] = sigma4[3];
+        const double eb = error_base(o);
         if (ok0[3]) {
             s->U[0] = U0_0[3]; s->U[1] = U0_1[3]; s->U[2] = U0_2[3]; s->U[3] = U0_3[3]; s->U[4] = U0_4[3]; s->U[5] = U0_5[3]; s->U[6] = U0_6[3]; s->U[7] = U0_7[3]; s->U[8] = U0_8[3]; s->U[9] = U0_9[3]; s->U[10] = U0_10[3]; s->U[11] = U0_11[3]; s->U[12] = U0_12[3]; s->U[13] = U0_13[3]; s->U[14] = U0_14[3]; s->U[15] = U0_15[3]; s->U[16] = U0_16[3]; s->U[17] = U0_17[3]; s->U[18] = U0_18[3]; s->U[19] = U0_19[3]; s->U[20] = U0_20[3]; s->U[21] = U0_21[3]; s->U[22] = U0_22[3]; s->U[23] = U0_23[3]; s->U[24] = U0_24[3];
             s->t[0] = t0_0[3]; s->t[1] = t0_1[3]; s->t[2] = t0_2[3]; s->t[3] = t0_3[3]; s->t[4] = t0_4[3];
@@ -7036,7 +7082,8 @@ static int solve_lanes(const double *x, const double *y, snm_result_n5 *out, con
             s->alpha[0] = A0_0[3]; s->alpha[1] = A0_1[3]; s->alpha[2] = A0_2[3]; s->alpha[3] = A0_3[3]; s->alpha[4] = A0_4[3]; s->alpha[5] = A0_5[3];
             s->beta[0] = B0_0[3]; s->beta[1] = B0_1[3]; s->beta[2] = B0_2[3]; s->beta[3] = B0_3[3]; s->beta[4] = B0_4[3]; s->beta[5] = B0_5[3];
             s->residual = ww0[3];
-            s->error = solution_error(o, s->p, xl[3], M);
+            s->error = eb * depth_factor(s->p, xl[3], M);
+            if (!(s->error < HUGE_VAL)) s->error = HUGE_VAL;
             ++s;
         }
         if (ok1[3]) {
@@ -7046,7 +7093,8 @@ static int solve_lanes(const double *x, const double *y, snm_result_n5 *out, con
             s->alpha[0] = A1_0[3]; s->alpha[1] = A1_1[3]; s->alpha[2] = A1_2[3]; s->alpha[3] = A1_3[3]; s->alpha[4] = A1_4[3]; s->alpha[5] = A1_5[3];
             s->beta[0] = B1_0[3]; s->beta[1] = B1_1[3]; s->beta[2] = B1_2[3]; s->beta[3] = B1_3[3]; s->beta[4] = B1_4[3]; s->beta[5] = B1_5[3];
             s->residual = ww1[3];
-            s->error = solution_error(o, s->p, xl[3], M);
+            s->error = eb * depth_factor(s->p, xl[3], M);
+            if (!(s->error < HUGE_VAL)) s->error = HUGE_VAL;
             ++s;
         }
         nsol = (int)(s - o->sol);
@@ -8500,56 +8548,66 @@ static int solve_lanes(const double *x, const double *y, snm_result_n5 *out, con
     const snm_v8 Ry3 = Gy3_3;
     const snm_v8 Ry4 = Gy4_4;
     const snm_v8 K1x = Rx0 * na0 + Rx1 * na1 + Rx2 * na2 + Rx3 * na3 + Rx4 * na4;
-    const snm_v8 kx0_1 = lxz1_0 / lxz0_0;
-    const snm_v8 kx0_2 = lxz2_0 / lxz0_0;
-    const snm_v8 kx0_3 = lxz3_0 / lxz0_0;
-    const snm_v8 kx0_4 = lxz4_0 / lxz0_0;
-    const snm_v8 kx0 = na5 * Rx0 / (lxz0_0 * lxz0_0) + na1 * (Rx1 - 2.0 * kx0_1 * Gx0_1 + kx0_1 * kx0_1 * Rx0) + na2 * (Rx2 - 2.0 * kx0_2 * Gx0_2 + kx0_2 * kx0_2 * Rx0) + na3 * (Rx3 - 2.0 * kx0_3 * Gx0_3 + kx0_3 * kx0_3 * Rx0) + na4 * (Rx4 - 2.0 * kx0_4 * Gx0_4 + kx0_4 * kx0_4 * Rx0);
-    const snm_v8 kx1_0 = lxz0_0 / lxz1_0;
-    const snm_v8 kx1_2 = lxz2_0 / lxz1_0;
-    const snm_v8 kx1_3 = lxz3_0 / lxz1_0;
-    const snm_v8 kx1_4 = lxz4_0 / lxz1_0;
-    const snm_v8 kx1 = na5 * Rx1 / (lxz1_0 * lxz1_0) + na0 * (Rx0 - 2.0 * kx1_0 * Gx0_1 + kx1_0 * kx1_0 * Rx1) + na2 * (Rx2 - 2.0 * kx1_2 * Gx1_2 + kx1_2 * kx1_2 * Rx1) + na3 * (Rx3 - 2.0 * kx1_3 * Gx1_3 + kx1_3 * kx1_3 * Rx1) + na4 * (Rx4 - 2.0 * kx1_4 * Gx1_4 + kx1_4 * kx1_4 * Rx1);
-    const snm_v8 kx2_0 = lxz0_0 / lxz2_0;
-    const snm_v8 kx2_1 = lxz1_0 / lxz2_0;
-    const snm_v8 kx2_3 = lxz3_0 / lxz2_0;
-    const snm_v8 kx2_4 = lxz4_0 / lxz2_0;
-    const snm_v8 kx2 = na5 * Rx2 / (lxz2_0 * lxz2_0) + na0 * (Rx0 - 2.0 * kx2_0 * Gx0_2 + kx2_0 * kx2_0 * Rx2) + na1 * (Rx1 - 2.0 * kx2_1 * Gx1_2 + kx2_1 * kx2_1 * Rx2) + na3 * (Rx3 - 2.0 * kx2_3 * Gx2_3 + kx2_3 * kx2_3 * Rx2) + na4 * (Rx4 - 2.0 * kx2_4 * Gx2_4 + kx2_4 * kx2_4 * Rx2);
-    const snm_v8 kx3_0 = lxz0_0 / lxz3_0;
-    const snm_v8 kx3_1 = lxz1_0 / lxz3_0;
-    const snm_v8 kx3_2 = lxz2_0 / lxz3_0;
-    const snm_v8 kx3_4 = lxz4_0 / lxz3_0;
-    const snm_v8 kx3 = na5 * Rx3 / (lxz3_0 * lxz3_0) + na0 * (Rx0 - 2.0 * kx3_0 * Gx0_3 + kx3_0 * kx3_0 * Rx3) + na1 * (Rx1 - 2.0 * kx3_1 * Gx1_3 + kx3_1 * kx3_1 * Rx3) + na2 * (Rx2 - 2.0 * kx3_2 * Gx2_3 + kx3_2 * kx3_2 * Rx3) + na4 * (Rx4 - 2.0 * kx3_4 * Gx3_4 + kx3_4 * kx3_4 * Rx3);
-    const snm_v8 kx4_0 = lxz0_0 / lxz4_0;
-    const snm_v8 kx4_1 = lxz1_0 / lxz4_0;
-    const snm_v8 kx4_2 = lxz2_0 / lxz4_0;
-    const snm_v8 kx4_3 = lxz3_0 / lxz4_0;
-    const snm_v8 kx4 = na5 * Rx4 / (lxz4_0 * lxz4_0) + na0 * (Rx0 - 2.0 * kx4_0 * Gx0_4 + kx4_0 * kx4_0 * Rx4) + na1 * (Rx1 - 2.0 * kx4_1 * Gx1_4 + kx4_1 * kx4_1 * Rx4) + na2 * (Rx2 - 2.0 * kx4_2 * Gx2_4 + kx4_2 * kx4_2 * Rx4) + na3 * (Rx3 - 2.0 * kx4_3 * Gx3_4 + kx4_3 * kx4_3 * Rx4);
-    const snm_v8 ky0_1 = lyz1_0 / lyz0_0;
-    const snm_v8 ky0_2 = lyz2_0 / lyz0_0;
-    const snm_v8 ky0_3 = lyz3_0 / lyz0_0;
-    const snm_v8 ky0_4 = lyz4_0 / lyz0_0;
-    const snm_v8 ky0 = nb5 * Ry0 / (lyz0_0 * lyz0_0) + nb1 * (Ry1 - 2.0 * ky0_1 * Gy0_1 + ky0_1 * ky0_1 * Ry0) + nb2 * (Ry2 - 2.0 * ky0_2 * Gy0_2 + ky0_2 * ky0_2 * Ry0) + nb3 * (Ry3 - 2.0 * ky0_3 * Gy0_3 + ky0_3 * ky0_3 * Ry0) + nb4 * (Ry4 - 2.0 * ky0_4 * Gy0_4 + ky0_4 * ky0_4 * Ry0);
-    const snm_v8 ky1_0 = lyz0_0 / lyz1_0;
-    const snm_v8 ky1_2 = lyz2_0 / lyz1_0;
-    const snm_v8 ky1_3 = lyz3_0 / lyz1_0;
-    const snm_v8 ky1_4 = lyz4_0 / lyz1_0;
-    const snm_v8 ky1 = nb5 * Ry1 / (lyz1_0 * lyz1_0) + nb0 * (Ry0 - 2.0 * ky1_0 * Gy0_1 + ky1_0 * ky1_0 * Ry1) + nb2 * (Ry2 - 2.0 * ky1_2 * Gy1_2 + ky1_2 * ky1_2 * Ry1) + nb3 * (Ry3 - 2.0 * ky1_3 * Gy1_3 + ky1_3 * ky1_3 * Ry1) + nb4 * (Ry4 - 2.0 * ky1_4 * Gy1_4 + ky1_4 * ky1_4 * Ry1);
-    const snm_v8 ky2_0 = lyz0_0 / lyz2_0;
-    const snm_v8 ky2_1 = lyz1_0 / lyz2_0;
-    const snm_v8 ky2_3 = lyz3_0 / lyz2_0;
-    const snm_v8 ky2_4 = lyz4_0 / lyz2_0;
-    const snm_v8 ky2 = nb5 * Ry2 / (lyz2_0 * lyz2_0) + nb0 * (Ry0 - 2.0 * ky2_0 * Gy0_2 + ky2_0 * ky2_0 * Ry2) + nb1 * (Ry1 - 2.0 * ky2_1 * Gy1_2 + ky2_1 * ky2_1 * Ry2) + nb3 * (Ry3 - 2.0 * ky2_3 * Gy2_3 + ky2_3 * ky2_3 * Ry2) + nb4 * (Ry4 - 2.0 * ky2_4 * Gy2_4 + ky2_4 * ky2_4 * Ry2);
-    const snm_v8 ky3_0 = lyz0_0 / lyz3_0;
-    const snm_v8 ky3_1 = lyz1_0 / lyz3_0;
-    const snm_v8 ky3_2 = lyz2_0 / lyz3_0;
-    const snm_v8 ky3_4 = lyz4_0 / lyz3_0;
-    const snm_v8 ky3 = nb5 * Ry3 / (lyz3_0 * lyz3_0) + nb0 * (Ry0 - 2.0 * ky3_0 * Gy0_3 + ky3_0 * ky3_0 * Ry3) + nb1 * (Ry1 - 2.0 * ky3_1 * Gy1_3 + ky3_1 * ky3_1 * Ry3) + nb2 * (Ry2 - 2.0 * ky3_2 * Gy2_3 + ky3_2 * ky3_2 * Ry3) + nb4 * (Ry4 - 2.0 * ky3_4 * Gy3_4 + ky3_4 * ky3_4 * Ry3);
-    const snm_v8 ky4_0 = lyz0_0 / lyz4_0;
-    const snm_v8 ky4_1 = lyz1_0 / lyz4_0;
-    const snm_v8 ky4_2 = lyz2_0 / lyz4_0;
-    const snm_v8 ky4_3 = lyz3_0 / lyz4_0;
-    const snm_v8 ky4 = nb5 * Ry4 / (lyz4_0 * lyz4_0) + nb0 * (Ry0 - 2.0 * ky4_0 * Gy0_4 + ky4_0 * ky4_0 * Ry4) + nb1 * (Ry1 - 2.0 * ky4_1 * Gy1_4 + ky4_1 * ky4_1 * Ry4) + nb2 * (Ry2 - 2.0 * ky4_2 * Gy2_4 + ky4_2 * ky4_2 * Ry4) + nb3 * (Ry3 - 2.0 * ky4_3 * Gy3_4 + ky4_3 * ky4_3 * Ry4);
+    const snm_v8 icx0 = 1.0 / lxz0_0;
+    const snm_v8 icx1 = 1.0 / lxz1_0;
+    const snm_v8 icx2 = 1.0 / lxz2_0;
+    const snm_v8 icx3 = 1.0 / lxz3_0;
+    const snm_v8 icx4 = 1.0 / lxz4_0;
+    const snm_v8 kx0_1 = lxz1_0 * icx0;
+    const snm_v8 kx0_2 = lxz2_0 * icx0;
+    const snm_v8 kx0_3 = lxz3_0 * icx0;
+    const snm_v8 kx0_4 = lxz4_0 * icx0;
+    const snm_v8 kx0 = na5 * Rx0 * (icx0 * icx0) + na1 * (Rx1 - 2.0 * kx0_1 * Gx0_1 + kx0_1 * kx0_1 * Rx0) + na2 * (Rx2 - 2.0 * kx0_2 * Gx0_2 + kx0_2 * kx0_2 * Rx0) + na3 * (Rx3 - 2.0 * kx0_3 * Gx0_3 + kx0_3 * kx0_3 * Rx0) + na4 * (Rx4 - 2.0 * kx0_4 * Gx0_4 + kx0_4 * kx0_4 * Rx0);
+    const snm_v8 kx1_0 = lxz0_0 * icx1;
+    const snm_v8 kx1_2 = lxz2_0 * icx1;
+    const snm_v8 kx1_3 = lxz3_0 * icx1;
+    const snm_v8 kx1_4 = lxz4_0 * icx1;
+    const snm_v8 kx1 = na5 * Rx1 * (icx1 * icx1) + na0 * (Rx0 - 2.0 * kx1_0 * Gx0_1 + kx1_0 * kx1_0 * Rx1) + na2 * (Rx2 - 2.0 * kx1_2 * Gx1_2 + kx1_2 * kx1_2 * Rx1) + na3 * (Rx3 - 2.0 * kx1_3 * Gx1_3 + kx1_3 * kx1_3 * Rx1) + na4 * (Rx4 - 2.0 * kx1_4 * Gx1_4 + kx1_4 * kx1_4 * Rx1);
+    const snm_v8 kx2_0 = lxz0_0 * icx2;
+    const snm_v8 kx2_1 = lxz1_0 * icx2;
+    const snm_v8 kx2_3 = lxz3_0 * icx2;
+    const snm_v8 kx2_4 = lxz4_0 * icx2;
+    const snm_v8 kx2 = na5 * Rx2 * (icx2 * icx2) + na0 * (Rx0 - 2.0 * kx2_0 * Gx0_2 + kx2_0 * kx2_0 * Rx2) + na1 * (Rx1 - 2.0 * kx2_1 * Gx1_2 + kx2_1 * kx2_1 * Rx2) + na3 * (Rx3 - 2.0 * kx2_3 * Gx2_3 + kx2_3 * kx2_3 * Rx2) + na4 * (Rx4 - 2.0 * kx2_4 * Gx2_4 + kx2_4 * kx2_4 * Rx2);
+    const snm_v8 kx3_0 = lxz0_0 * icx3;
+    const snm_v8 kx3_1 = lxz1_0 * icx3;
+    const snm_v8 kx3_2 = lxz2_0 * icx3;
+    const snm_v8 kx3_4 = lxz4_0 * icx3;
+    const snm_v8 kx3 = na5 * Rx3 * (icx3 * icx3) + na0 * (Rx0 - 2.0 * kx3_0 * Gx0_3 + kx3_0 * kx3_0 * Rx3) + na1 * (Rx1 - 2.0 * kx3_1 * Gx1_3 + kx3_1 * kx3_1 * Rx3) + na2 * (Rx2 - 2.0 * kx3_2 * Gx2_3 + kx3_2 * kx3_2 * Rx3) + na4 * (Rx4 - 2.0 * kx3_4 * Gx3_4 + kx3_4 * kx3_4 * Rx3);
+    const snm_v8 kx4_0 = lxz0_0 * icx4;
+    const snm_v8 kx4_1 = lxz1_0 * icx4;
+    const snm_v8 kx4_2 = lxz2_0 * icx4;
+    const snm_v8 kx4_3 = lxz3_0 * icx4;
+    const snm_v8 kx4 = na5 * Rx4 * (icx4 * icx4) + na0 * (Rx0 - 2.0 * kx4_0 * Gx0_4 + kx4_0 * kx4_0 * Rx4) + na1 * (Rx1 - 2.0 * kx4_1 * Gx1_4 + kx4_1 * kx4_1 * Rx4) + na2 * (Rx2 - 2.0 * kx4_2 * Gx2_4 + kx4_2 * kx4_2 * Rx4) + na3 * (Rx3 - 2.0 * kx4_3 * Gx3_4 + kx4_3 * kx4_3 * Rx4);
+    const snm_v8 icy0 = 1.0 / lyz0_0;
+    const snm_v8 icy1 = 1.0 / lyz1_0;
+    const snm_v8 icy2 = 1.0 / lyz2_0;
+    const snm_v8 icy3 = 1.0 / lyz3_0;
+    const snm_v8 icy4 = 1.0 / lyz4_0;
+    const snm_v8 ky0_1 = lyz1_0 * icy0;
+    const snm_v8 ky0_2 = lyz2_0 * icy0;
+    const snm_v8 ky0_3 = lyz3_0 * icy0;
+    const snm_v8 ky0_4 = lyz4_0 * icy0;
+    const snm_v8 ky0 = nb5 * Ry0 * (icy0 * icy0) + nb1 * (Ry1 - 2.0 * ky0_1 * Gy0_1 + ky0_1 * ky0_1 * Ry0) + nb2 * (Ry2 - 2.0 * ky0_2 * Gy0_2 + ky0_2 * ky0_2 * Ry0) + nb3 * (Ry3 - 2.0 * ky0_3 * Gy0_3 + ky0_3 * ky0_3 * Ry0) + nb4 * (Ry4 - 2.0 * ky0_4 * Gy0_4 + ky0_4 * ky0_4 * Ry0);
+    const snm_v8 ky1_0 = lyz0_0 * icy1;
+    const snm_v8 ky1_2 = lyz2_0 * icy1;
+    const snm_v8 ky1_3 = lyz3_0 * icy1;
+    const snm_v8 ky1_4 = lyz4_0 * icy1;
+    const snm_v8 ky1 = nb5 * Ry1 * (icy1 * icy1) + nb0 * (Ry0 - 2.0 * ky1_0 * Gy0_1 + ky1_0 * ky1_0 * Ry1) + nb2 * (Ry2 - 2.0 * ky1_2 * Gy1_2 + ky1_2 * ky1_2 * Ry1) + nb3 * (Ry3 - 2.0 * ky1_3 * Gy1_3 + ky1_3 * ky1_3 * Ry1) + nb4 * (Ry4 - 2.0 * ky1_4 * Gy1_4 + ky1_4 * ky1_4 * Ry1);
+    const snm_v8 ky2_0 = lyz0_0 * icy2;
+    const snm_v8 ky2_1 = lyz1_0 * icy2;
+    const snm_v8 ky2_3 = lyz3_0 * icy2;
+    const snm_v8 ky2_4 = lyz4_0 * icy2;
+    const snm_v8 ky2 = nb5 * Ry2 * (icy2 * icy2) + nb0 * (Ry0 - 2.0 * ky2_0 * Gy0_2 + ky2_0 * ky2_0 * Ry2) + nb1 * (Ry1 - 2.0 * ky2_1 * Gy1_2 + ky2_1 * ky2_1 * Ry2) + nb3 * (Ry3 - 2.0 * ky2_3 * Gy2_3 + ky2_3 * ky2_3 * Ry2) + nb4 * (Ry4 - 2.0 * ky2_4 * Gy2_4 + ky2_4 * ky2_4 * Ry2);
+    const snm_v8 ky3_0 = lyz0_0 * icy3;
+    const snm_v8 ky3_1 = lyz1_0 * icy3;
+    const snm_v8 ky3_2 = lyz2_0 * icy3;
+    const snm_v8 ky3_4 = lyz4_0 * icy3;
+    const snm_v8 ky3 = nb5 * Ry3 * (icy3 * icy3) + nb0 * (Ry0 - 2.0 * ky3_0 * Gy0_3 + ky3_0 * ky3_0 * Ry3) + nb1 * (Ry1 - 2.0 * ky3_1 * Gy1_3 + ky3_1 * ky3_1 * Ry3) + nb2 * (Ry2 - 2.0 * ky3_2 * Gy2_3 + ky3_2 * ky3_2 * Ry3) + nb4 * (Ry4 - 2.0 * ky3_4 * Gy3_4 + ky3_4 * ky3_4 * Ry3);
+    const snm_v8 ky4_0 = lyz0_0 * icy4;
+    const snm_v8 ky4_1 = lyz1_0 * icy4;
+    const snm_v8 ky4_2 = lyz2_0 * icy4;
+    const snm_v8 ky4_3 = lyz3_0 * icy4;
+    const snm_v8 ky4 = nb5 * Ry4 * (icy4 * icy4) + nb0 * (Ry0 - 2.0 * ky4_0 * Gy0_4 + ky4_0 * ky4_0 * Ry4) + nb1 * (Ry1 - 2.0 * ky4_1 * Gy1_4 + ky4_1 * ky4_1 * Ry4) + nb2 * (Ry2 - 2.0 * ky4_2 * Gy2_4 + ky4_2 * ky4_2 * Ry4) + nb3 * (Ry3 - 2.0 * ky4_3 * Gy3_4 + ky4_3 * ky4_3 * Ry4);
     const snm_v8 tt0 = D0 * D0 * nb0 * Rx0;
     const snm_v8 tt1 = D1 * D1 * nb1 * Rx1;
     const snm_v8 tt2 = D2 * D2 * nb2 * Rx2;
@@ -9814,6 +9872,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n5 *out, con
         o->sigma[2] = sigma2[0];
         o->sigma[3] = sigma3[0];
         o->sigma[4] = sigma4[0];
+        const double eb = error_base(o);
         if (ok0[0]) {
             s->U[0] = U0_0[0]; s->U[1] = U0_1[0]; s->U[2] = U0_2[0]; s->U[3] = U0_3[0]; s->U[4] = U0_4[0]; s->U[5] = U0_5[0]; s->U[6] = U0_6[0]; s->U[7] = U0_7[0]; s->U[8] = U0_8[0]; s->U[9] = U0_9[0]; s->U[10] = U0_10[0]; s->U[11] = U0_11[0]; s->U[12] = U0_12[0]; s->U[13] = U0_13[0]; s->U[14] = U0_14[0]; s->U[15] = U0_15[0]; s->U[16] = U0_16[0]; s->U[17] = U0_17[0]; s->U[18] = U0_18[0]; s->U[19] = U0_19[0]; s->U[20] = U0_20[0]; s->U[21] = U0_21[0]; s->U[22] = U0_22[0]; s->U[23] = U0_23[0]; s->U[24] = U0_24[0];
             s->t[0] = t0_0[0]; s->t[1] = t0_1[0]; s->t[2] = t0_2[0]; s->t[3] = t0_3[0]; s->t[4] = t0_4[0];
@@ -9821,7 +9880,8 @@ static int solve_lanes(const double *x, const double *y, snm_result_n5 *out, con
             s->alpha[0] = A0_0[0]; s->alpha[1] = A0_1[0]; s->alpha[2] = A0_2[0]; s->alpha[3] = A0_3[0]; s->alpha[4] = A0_4[0]; s->alpha[5] = A0_5[0];
             s->beta[0] = B0_0[0]; s->beta[1] = B0_1[0]; s->beta[2] = B0_2[0]; s->beta[3] = B0_3[0]; s->beta[4] = B0_4[0]; s->beta[5] = B0_5[0];
             s->residual = ww0[0];
-            s->error = solution_error(o, s->p, xl[0], M);
+            s->error = eb * depth_factor(s->p, xl[0], M);
+            if (!(s->error < HUGE_VAL)) s->error = HUGE_VAL;
             ++s;
         }
         if (ok1[0]) {
@@ -9831,7 +9891,8 @@ static int solve_lanes(const double *x, const double *y, snm_result_n5 *out, con
             s->alpha[0] = A1_0[0]; s->alpha[1] = A1_1[0]; s->alpha[2] = A1_2[0]; s->alpha[3] = A1_3[0]; s->alpha[4] = A1_4[0]; s->alpha[5] = A1_5[0];
             s->beta[0] = B1_0[0]; s->beta[1] = B1_1[0]; s->beta[2] = B1_2[0]; s->beta[3] = B1_3[0]; s->beta[4] = B1_4[0]; s->beta[5] = B1_5[0];
             s->residual = ww1[0];
-            s->error = solution_error(o, s->p, xl[0], M);
+            s->error = eb * depth_factor(s->p, xl[0], M);
+            if (!(s->error < HUGE_VAL)) s->error = HUGE_VAL;
             ++s;
         }
         nsol = (int)(s - o->sol);
@@ -9882,6 +9943,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n5 *out, con
         o->sigma[2] = sigma2[1];
         o->sigma[3] = sigma3[1];
         o->sigma[4] = sigma4[1];
+        const double eb = error_base(o);
         if (ok0[1]) {
             s->U[0] = U0_0[1]; s->U[1] = U0_1[1]; s->U[2] = U0_2[1]; s->U[3] = U0_3[1]; s->U[4] = U0_4[1]; s->U[5] = U0_5[1]; s->U[6] = U0_6[1]; s->U[7] = U0_7[1]; s->U[8] = U0_8[1]; s->U[9] = U0_9[1]; s->U[10] = U0_10[1]; s->U[11] = U0_11[1]; s->U[12] = U0_12[1]; s->U[13] = U0_13[1]; s->U[14] = U0_14[1]; s->U[15] = U0_15[1]; s->U[16] = U0_16[1]; s->U[17] = U0_17[1]; s->U[18] = U0_18[1]; s->U[19] = U0_19[1]; s->U[20] = U0_20[1]; s->U[21] = U0_21[1]; s->U[22] = U0_22[1]; s->U[23] = U0_23[1]; s->U[24] = U0_24[1];
             s->t[0] = t0_0[1]; s->t[1] = t0_1[1]; s->t[2] = t0_2[1]; s->t[3] = t0_3[1]; s->t[4] = t0_4[1];
@@ -9889,7 +9951,8 @@ static int solve_lanes(const double *x, const double *y, snm_result_n5 *out, con
             s->alpha[0] = A0_0[1]; s->alpha[1] = A0_1[1]; s->alpha[2] = A0_2[1]; s->alpha[3] = A0_3[1]; s->alpha[4] = A0_4[1]; s->alpha[5] = A0_5[1];
             s->beta[0] = B0_0[1]; s->beta[1] = B0_1[1]; s->beta[2] = B0_2[1]; s->beta[3] = B0_3[1]; s->beta[4] = B0_4[1]; s->beta[5] = B0_5[1];
             s->residual = ww0[1];
-            s->error = solution_error(o, s->p, xl[1], M);
+            s->error = eb * depth_factor(s->p, xl[1], M);
+            if (!(s->error < HUGE_VAL)) s->error = HUGE_VAL;
             ++s;
         }
         if (ok1[1]) {
@@ -9899,7 +9962,8 @@ static int solve_lanes(const double *x, const double *y, snm_result_n5 *out, con
             s->alpha[0] = A1_0[1]; s->alpha[1] = A1_1[1]; s->alpha[2] = A1_2[1]; s->alpha[3] = A1_3[1]; s->alpha[4] = A1_4[1]; s->alpha[5] = A1_5[1];
             s->beta[0] = B1_0[1]; s->beta[1] = B1_1[1]; s->beta[2] = B1_2[1]; s->beta[3] = B1_3[1]; s->beta[4] = B1_4[1]; s->beta[5] = B1_5[1];
             s->residual = ww1[1];
-            s->error = solution_error(o, s->p, xl[1], M);
+            s->error = eb * depth_factor(s->p, xl[1], M);
+            if (!(s->error < HUGE_VAL)) s->error = HUGE_VAL;
             ++s;
         }
         nsol = (int)(s - o->sol);
@@ -9950,6 +10014,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n5 *out, con
         o->sigma[2] = sigma2[2];
         o->sigma[3] = sigma3[2];
         o->sigma[4] = sigma4[2];
+        const double eb = error_base(o);
         if (ok0[2]) {
             s->U[0] = U0_0[2]; s->U[1] = U0_1[2]; s->U[2] = U0_2[2]; s->U[3] = U0_3[2]; s->U[4] = U0_4[2]; s->U[5] = U0_5[2]; s->U[6] = U0_6[2]; s->U[7] = U0_7[2]; s->U[8] = U0_8[2]; s->U[9] = U0_9[2]; s->U[10] = U0_10[2]; s->U[11] = U0_11[2]; s->U[12] = U0_12[2]; s->U[13] = U0_13[2]; s->U[14] = U0_14[2]; s->U[15] = U0_15[2]; s->U[16] = U0_16[2]; s->U[17] = U0_17[2]; s->U[18] = U0_18[2]; s->U[19] = U0_19[2]; s->U[20] = U0_20[2]; s->U[21] = U0_21[2]; s->U[22] = U0_22[2]; s->U[23] = U0_23[2]; s->U[24] = U0_24[2];
             s->t[0] = t0_0[2]; s->t[1] = t0_1[2]; s->t[2] = t0_2[2]; s->t[3] = t0_3[2]; s->t[4] = t0_4[2];
@@ -9957,7 +10022,8 @@ static int solve_lanes(const double *x, const double *y, snm_result_n5 *out, con
             s->alpha[0] = A0_0[2]; s->alpha[1] = A0_1[2]; s->alpha[2] = A0_2[2]; s->alpha[3] = A0_3[2]; s->alpha[4] = A0_4[2]; s->alpha[5] = A0_5[2];
             s->beta[0] = B0_0[2]; s->beta[1] = B0_1[2]; s->beta[2] = B0_2[2]; s->beta[3] = B0_3[2]; s->beta[4] = B0_4[2]; s->beta[5] = B0_5[2];
             s->residual = ww0[2];
-            s->error = solution_error(o, s->p, xl[2], M);
+            s->error = eb * depth_factor(s->p, xl[2], M);
+            if (!(s->error < HUGE_VAL)) s->error = HUGE_VAL;
             ++s;
         }
         if (ok1[2]) {
@@ -9967,7 +10033,8 @@ static int solve_lanes(const double *x, const double *y, snm_result_n5 *out, con
             s->alpha[0] = A1_0[2]; s->alpha[1] = A1_1[2]; s->alpha[2] = A1_2[2]; s->alpha[3] = A1_3[2]; s->alpha[4] = A1_4[2]; s->alpha[5] = A1_5[2];
             s->beta[0] = B1_0[2]; s->beta[1] = B1_1[2]; s->beta[2] = B1_2[2]; s->beta[3] = B1_3[2]; s->beta[4] = B1_4[2]; s->beta[5] = B1_5[2];
             s->residual = ww1[2];
-            s->error = solution_error(o, s->p, xl[2], M);
+            s->error = eb * depth_factor(s->p, xl[2], M);
+            if (!(s->error < HUGE_VAL)) s->error = HUGE_VAL;
             ++s;
         }
         nsol = (int)(s - o->sol);
@@ -10018,6 +10085,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n5 *out, con
         o->sigma[2] = sigma2[3];
         o->sigma[3] = sigma3[3];
         o->sigma[4] = sigma4[3];
+        const double eb = error_base(o);
         if (ok0[3]) {
             s->U[0] = U0_0[3]; s->U[1] = U0_1[3]; s->U[2] = U0_2[3]; s->U[3] = U0_3[3]; s->U[4] = U0_4[3]; s->U[5] = U0_5[3]; s->U[6] = U0_6[3]; s->U[7] = U0_7[3]; s->U[8] = U0_8[3]; s->U[9] = U0_9[3]; s->U[10] = U0_10[3]; s->U[11] = U0_11[3]; s->U[12] = U0_12[3]; s->U[13] = U0_13[3]; s->U[14] = U0_14[3]; s->U[15] = U0_15[3]; s->U[16] = U0_16[3]; s->U[17] = U0_17[3]; s->U[18] = U0_18[3]; s->U[19] = U0_19[3]; s->U[20] = U0_20[3]; s->U[21] = U0_21[3]; s->U[22] = U0_22[3]; s->U[23] = U0_23[3]; s->U[24] = U0_24[3];
             s->t[0] = t0_0[3]; s->t[1] = t0_1[3]; s->t[2] = t0_2[3]; s->t[3] = t0_3[3]; s->t[4] = t0_4[3];
@@ -10025,7 +10093,8 @@ static int solve_lanes(const double *x, const double *y, snm_result_n5 *out, con
             s->alpha[0] = A0_0[3]; s->alpha[1] = A0_1[3]; s->alpha[2] = A0_2[3]; s->alpha[3] = A0_3[3]; s->alpha[4] = A0_4[3]; s->alpha[5] = A0_5[3];
             s->beta[0] = B0_0[3]; s->beta[1] = B0_1[3]; s->beta[2] = B0_2[3]; s->beta[3] = B0_3[3]; s->beta[4] = B0_4[3]; s->beta[5] = B0_5[3];
             s->residual = ww0[3];
-            s->error = solution_error(o, s->p, xl[3], M);
+            s->error = eb * depth_factor(s->p, xl[3], M);
+            if (!(s->error < HUGE_VAL)) s->error = HUGE_VAL;
             ++s;
         }
         if (ok1[3]) {
@@ -10035,7 +10104,8 @@ static int solve_lanes(const double *x, const double *y, snm_result_n5 *out, con
             s->alpha[0] = A1_0[3]; s->alpha[1] = A1_1[3]; s->alpha[2] = A1_2[3]; s->alpha[3] = A1_3[3]; s->alpha[4] = A1_4[3]; s->alpha[5] = A1_5[3];
             s->beta[0] = B1_0[3]; s->beta[1] = B1_1[3]; s->beta[2] = B1_2[3]; s->beta[3] = B1_3[3]; s->beta[4] = B1_4[3]; s->beta[5] = B1_5[3];
             s->residual = ww1[3];
-            s->error = solution_error(o, s->p, xl[3], M);
+            s->error = eb * depth_factor(s->p, xl[3], M);
+            if (!(s->error < HUGE_VAL)) s->error = HUGE_VAL;
             ++s;
         }
         nsol = (int)(s - o->sol);
@@ -10086,6 +10156,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n5 *out, con
         o->sigma[2] = sigma2[4];
         o->sigma[3] = sigma3[4];
         o->sigma[4] = sigma4[4];
+        const double eb = error_base(o);
         if (ok0[4]) {
             s->U[0] = U0_0[4]; s->U[1] = U0_1[4]; s->U[2] = U0_2[4]; s->U[3] = U0_3[4]; s->U[4] = U0_4[4]; s->U[5] = U0_5[4]; s->U[6] = U0_6[4]; s->U[7] = U0_7[4]; s->U[8] = U0_8[4]; s->U[9] = U0_9[4]; s->U[10] = U0_10[4]; s->U[11] = U0_11[4]; s->U[12] = U0_12[4]; s->U[13] = U0_13[4]; s->U[14] = U0_14[4]; s->U[15] = U0_15[4]; s->U[16] = U0_16[4]; s->U[17] = U0_17[4]; s->U[18] = U0_18[4]; s->U[19] = U0_19[4]; s->U[20] = U0_20[4]; s->U[21] = U0_21[4]; s->U[22] = U0_22[4]; s->U[23] = U0_23[4]; s->U[24] = U0_24[4];
             s->t[0] = t0_0[4]; s->t[1] = t0_1[4]; s->t[2] = t0_2[4]; s->t[3] = t0_3[4]; s->t[4] = t0_4[4];
@@ -10093,7 +10164,8 @@ static int solve_lanes(const double *x, const double *y, snm_result_n5 *out, con
             s->alpha[0] = A0_0[4]; s->alpha[1] = A0_1[4]; s->alpha[2] = A0_2[4]; s->alpha[3] = A0_3[4]; s->alpha[4] = A0_4[4]; s->alpha[5] = A0_5[4];
             s->beta[0] = B0_0[4]; s->beta[1] = B0_1[4]; s->beta[2] = B0_2[4]; s->beta[3] = B0_3[4]; s->beta[4] = B0_4[4]; s->beta[5] = B0_5[4];
             s->residual = ww0[4];
-            s->error = solution_error(o, s->p, xl[4], M);
+            s->error = eb * depth_factor(s->p, xl[4], M);
+            if (!(s->error < HUGE_VAL)) s->error = HUGE_VAL;
             ++s;
         }
         if (ok1[4]) {
@@ -10103,7 +10175,8 @@ static int solve_lanes(const double *x, const double *y, snm_result_n5 *out, con
             s->alpha[0] = A1_0[4]; s->alpha[1] = A1_1[4]; s->alpha[2] = A1_2[4]; s->alpha[3] = A1_3[4]; s->alpha[4] = A1_4[4]; s->alpha[5] = A1_5[4];
             s->beta[0] = B1_0[4]; s->beta[1] = B1_1[4]; s->beta[2] = B1_2[4]; s->beta[3] = B1_3[4]; s->beta[4] = B1_4[4]; s->beta[5] = B1_5[4];
             s->residual = ww1[4];
-            s->error = solution_error(o, s->p, xl[4], M);
+            s->error = eb * depth_factor(s->p, xl[4], M);
+            if (!(s->error < HUGE_VAL)) s->error = HUGE_VAL;
             ++s;
         }
         nsol = (int)(s - o->sol);
@@ -10154,6 +10227,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n5 *out, con
         o->sigma[2] = sigma2[5];
         o->sigma[3] = sigma3[5];
         o->sigma[4] = sigma4[5];
+        const double eb = error_base(o);
         if (ok0[5]) {
             s->U[0] = U0_0[5]; s->U[1] = U0_1[5]; s->U[2] = U0_2[5]; s->U[3] = U0_3[5]; s->U[4] = U0_4[5]; s->U[5] = U0_5[5]; s->U[6] = U0_6[5]; s->U[7] = U0_7[5]; s->U[8] = U0_8[5]; s->U[9] = U0_9[5]; s->U[10] = U0_10[5]; s->U[11] = U0_11[5]; s->U[12] = U0_12[5]; s->U[13] = U0_13[5]; s->U[14] = U0_14[5]; s->U[15] = U0_15[5]; s->U[16] = U0_16[5]; s->U[17] = U0_17[5]; s->U[18] = U0_18[5]; s->U[19] = U0_19[5]; s->U[20] = U0_20[5]; s->U[21] = U0_21[5]; s->U[22] = U0_22[5]; s->U[23] = U0_23[5]; s->U[24] = U0_24[5];
             s->t[0] = t0_0[5]; s->t[1] = t0_1[5]; s->t[2] = t0_2[5]; s->t[3] = t0_3[5]; s->t[4] = t0_4[5];
@@ -10161,7 +10235,8 @@ static int solve_lanes(const double *x, const double *y, snm_result_n5 *out, con
             s->alpha[0] = A0_0[5]; s->alpha[1] = A0_1[5]; s->alpha[2] = A0_2[5]; s->alpha[3] = A0_3[5]; s->alpha[4] = A0_4[5]; s->alpha[5] = A0_5[5];
             s->beta[0] = B0_0[5]; s->beta[1] = B0_1[5]; s->beta[2] = B0_2[5]; s->beta[3] = B0_3[5]; s->beta[4] = B0_4[5]; s->beta[5] = B0_5[5];
             s->residual = ww0[5];
-            s->error = solution_error(o, s->p, xl[5], M);
+            s->error = eb * depth_factor(s->p, xl[5], M);
+            if (!(s->error < HUGE_VAL)) s->error = HUGE_VAL;
             ++s;
         }
         if (ok1[5]) {
@@ -10171,7 +10246,8 @@ static int solve_lanes(const double *x, const double *y, snm_result_n5 *out, con
             s->alpha[0] = A1_0[5]; s->alpha[1] = A1_1[5]; s->alpha[2] = A1_2[5]; s->alpha[3] = A1_3[5]; s->alpha[4] = A1_4[5]; s->alpha[5] = A1_5[5];
             s->beta[0] = B1_0[5]; s->beta[1] = B1_1[5]; s->beta[2] = B1_2[5]; s->beta[3] = B1_3[5]; s->beta[4] = B1_4[5]; s->beta[5] = B1_5[5];
             s->residual = ww1[5];
-            s->error = solution_error(o, s->p, xl[5], M);
+            s->error = eb * depth_factor(s->p, xl[5], M);
+            if (!(s->error < HUGE_VAL)) s->error = HUGE_VAL;
             ++s;
         }
         nsol = (int)(s - o->sol);
@@ -10222,6 +10298,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n5 *out, con
         o->sigma[2] = sigma2[6];
         o->sigma[3] = sigma3[6];
         o->sigma[4] = sigma4[6];
+        const double eb = error_base(o);
         if (ok0[6]) {
             s->U[0] = U0_0[6]; s->U[1] = U0_1[6]; s->U[2] = U0_2[6]; s->U[3] = U0_3[6]; s->U[4] = U0_4[6]; s->U[5] = U0_5[6]; s->U[6] = U0_6[6]; s->U[7] = U0_7[6]; s->U[8] = U0_8[6]; s->U[9] = U0_9[6]; s->U[10] = U0_10[6]; s->U[11] = U0_11[6]; s->U[12] = U0_12[6]; s->U[13] = U0_13[6]; s->U[14] = U0_14[6]; s->U[15] = U0_15[6]; s->U[16] = U0_16[6]; s->U[17] = U0_17[6]; s->U[18] = U0_18[6]; s->U[19] = U0_19[6]; s->U[20] = U0_20[6]; s->U[21] = U0_21[6]; s->U[22] = U0_22[6]; s->U[23] = U0_23[6]; s->U[24] = U0_24[6];
             s->t[0] = t0_0[6]; s->t[1] = t0_1[6]; s->t[2] = t0_2[6]; s->t[3] = t0_3[6]; s->t[4] = t0_4[6];
@@ -10229,7 +10306,8 @@ static int solve_lanes(const double *x, const double *y, snm_result_n5 *out, con
             s->alpha[0] = A0_0[6]; s->alpha[1] = A0_1[6]; s->alpha[2] = A0_2[6]; s->alpha[3] = A0_3[6]; s->alpha[4] = A0_4[6]; s->alpha[5] = A0_5[6];
             s->beta[0] = B0_0[6]; s->beta[1] = B0_1[6]; s->beta[2] = B0_2[6]; s->beta[3] = B0_3[6]; s->beta[4] = B0_4[6]; s->beta[5] = B0_5[6];
             s->residual = ww0[6];
-            s->error = solution_error(o, s->p, xl[6], M);
+            s->error = eb * depth_factor(s->p, xl[6], M);
+            if (!(s->error < HUGE_VAL)) s->error = HUGE_VAL;
             ++s;
         }
         if (ok1[6]) {
@@ -10239,7 +10317,8 @@ static int solve_lanes(const double *x, const double *y, snm_result_n5 *out, con
             s->alpha[0] = A1_0[6]; s->alpha[1] = A1_1[6]; s->alpha[2] = A1_2[6]; s->alpha[3] = A1_3[6]; s->alpha[4] = A1_4[6]; s->alpha[5] = A1_5[6];
             s->beta[0] = B1_0[6]; s->beta[1] = B1_1[6]; s->beta[2] = B1_2[6]; s->beta[3] = B1_3[6]; s->beta[4] = B1_4[6]; s->beta[5] = B1_5[6];
             s->residual = ww1[6];
-            s->error = solution_error(o, s->p, xl[6], M);
+            s->error = eb * depth_factor(s->p, xl[6], M);
+            if (!(s->error < HUGE_VAL)) s->error = HUGE_VAL;
             ++s;
         }
         nsol = (int)(s - o->sol);
@@ -10290,6 +10369,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n5 *out, con
         o->sigma[2] = sigma2[7];
         o->sigma[3] = sigma3[7];
         o->sigma[4] = sigma4[7];
+        const double eb = error_base(o);
         if (ok0[7]) {
             s->U[0] = U0_0[7]; s->U[1] = U0_1[7]; s->U[2] = U0_2[7]; s->U[3] = U0_3[7]; s->U[4] = U0_4[7]; s->U[5] = U0_5[7]; s->U[6] = U0_6[7]; s->U[7] = U0_7[7]; s->U[8] = U0_8[7]; s->U[9] = U0_9[7]; s->U[10] = U0_10[7]; s->U[11] = U0_11[7]; s->U[12] = U0_12[7]; s->U[13] = U0_13[7]; s->U[14] = U0_14[7]; s->U[15] = U0_15[7]; s->U[16] = U0_16[7]; s->U[17] = U0_17[7]; s->U[18] = U0_18[7]; s->U[19] = U0_19[7]; s->U[20] = U0_20[7]; s->U[21] = U0_21[7]; s->U[22] = U0_22[7]; s->U[23] = U0_23[7]; s->U[24] = U0_24[7];
             s->t[0] = t0_0[7]; s->t[1] = t0_1[7]; s->t[2] = t0_2[7]; s->t[3] = t0_3[7]; s->t[4] = t0_4[7];
@@ -10297,7 +10377,8 @@ static int solve_lanes(const double *x, const double *y, snm_result_n5 *out, con
             s->alpha[0] = A0_0[7]; s->alpha[1] = A0_1[7]; s->alpha[2] = A0_2[7]; s->alpha[3] = A0_3[7]; s->alpha[4] = A0_4[7]; s->alpha[5] = A0_5[7];
             s->beta[0] = B0_0[7]; s->beta[1] = B0_1[7]; s->beta[2] = B0_2[7]; s->beta[3] = B0_3[7]; s->beta[4] = B0_4[7]; s->beta[5] = B0_5[7];
             s->residual = ww0[7];
-            s->error = solution_error(o, s->p, xl[7], M);
+            s->error = eb * depth_factor(s->p, xl[7], M);
+            if (!(s->error < HUGE_VAL)) s->error = HUGE_VAL;
             ++s;
         }
         if (ok1[7]) {
@@ -10307,7 +10388,8 @@ static int solve_lanes(const double *x, const double *y, snm_result_n5 *out, con
             s->alpha[0] = A1_0[7]; s->alpha[1] = A1_1[7]; s->alpha[2] = A1_2[7]; s->alpha[3] = A1_3[7]; s->alpha[4] = A1_4[7]; s->alpha[5] = A1_5[7];
             s->beta[0] = B1_0[7]; s->beta[1] = B1_1[7]; s->beta[2] = B1_2[7]; s->beta[3] = B1_3[7]; s->beta[4] = B1_4[7]; s->beta[5] = B1_5[7];
             s->residual = ww1[7];
-            s->error = solution_error(o, s->p, xl[7], M);
+            s->error = eb * depth_factor(s->p, xl[7], M);
+            if (!(s->error < HUGE_VAL)) s->error = HUGE_VAL;
             ++s;
         }
         nsol = (int)(s - o->sol);
