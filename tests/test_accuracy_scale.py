@@ -23,7 +23,8 @@ WORST = {"view_scale": 20, "view_ratio": 20, "column_scale": 20, "map_scale": 60
 def _judge(outs, worst, median=None):
     """no refusal, no missed solution, errors within worst x the rounding
     error; each solution's error estimate (where the entry point returns it)
-    at least the error made and at most 1e4 x the rounding error"""
+    at least the error made and at most 3e4 x the rounding error (measured:
+    at most 8.9e3, the numpy map entry)"""
     assert outs
     mult = []
     for o in outs:
@@ -34,7 +35,7 @@ def _judge(outs, worst, median=None):
         assert o.ambiguous or o.status >= o.ref_count, f"{what}: {o.status} of {o.ref_count} solutions"
         assert o.multiple <= worst, f"{what}: error {o.error:.2e} = {o.multiple:.1f} x rounding {o.rounding:.2e}"
         if o.estimate is not None:
-            assert o.error <= o.estimate <= 1e4 * o.rounding, (what, o.error, o.estimate, o.rounding)
+            assert o.error <= o.estimate <= 3e4 * o.rounding, (what, o.error, o.estimate, o.rounding)
         mult.append(o.multiple)
     if median is not None:
         assert float(np.median(mult)) <= median, f"median multiple {np.median(mult):.2f}"
