@@ -44,7 +44,8 @@ def candidate(j, n, X):
     N, M = n, n + 1
     p = lambda r: f"p{j}_{r}"
     b = [Comment(f"candidate {j}: (40) p^T x_i > tol |p| |x_i|, (37), every condition of (1)"),
-         Let(f"dt2_{j}", f"SNM_TOL_DEPTH * SNM_TOL_DEPTH * ({_sum(f'{p(r)} * {p(r)}' for r in range(N))})")]
+         Let(f"pp{j}", _sum(f"{p(r)} * {p(r)}" for r in range(N))),
+         Let(f"dt2_{j}", f"SNM_TOL_DEPTH * SNM_TOL_DEPTH * pp{j}")]
     for i in range(M):
         b.append(Let(f"px{j}_{i}", _sum(f"{p(r)} * {X(i, r)}" for r in range(N))))
     b += [Decl((f"ok{j}", ), "mask"),

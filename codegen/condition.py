@@ -25,7 +25,7 @@ invariant under scaling any column, so cond is scale-free.
 
 The solution's error estimate (the result's sol[].error) carries
 rho = cond DBL_EPSILON through (15)-(51) to first order, from the result
-alone (templates/errors.c.j2 solution_error, and _errors in
+alone (templates/errors.c.j2 error_base and error_of, and _errors in
 templates/snm.py.j2, the same formula): with sigma_1 < delta < sigma_n the
 singular values (delta their middle one, (21)), kappa_1 = delta^2 /
 sigma_n^2, kappa_2 = delta^2 / sigma_1^2 (33), w of (49) (cases I, II:
@@ -98,7 +98,8 @@ def error_statements(n, sigma, w1, w2, g1, g2, delta, solutions):
     statements (the formula above; templates/errors.c.j2 computes it for the
     general code): sigma the names of sigma_1..sigma_n, w1, w2, g1, g2 those
     of (49) and (31), delta that of (21); solutions: for each candidate j
-    (pp, [(px_i, |x_i|^2)]) with pp = |p|^2 and px_i = p^T x_i.  Returns
+    (pp, [(px_i, |x_i|^2)]) with pp = |p|^2 and px_i = p^T x_i (both from
+    codegen.candidates.candidate).  Returns
     (statements, the names of the estimates)."""
     s1, s2 = sigma[0], sigma[-1]
     b = [Comment("the error estimate (codegen/condition.py): rho through (15), (49), (51), the depths"),

@@ -286,10 +286,9 @@ def program() -> Program:
     inputs = {f"X{k}": ("x", k) for k in range(N * M)}
     inputs.update({f"Y{k}": ("y", k) for k in range(N * M)})
     body = front() + start() + oneshot() + decide() + candidate(0, N, X) + candidate(1, N, X)
-    pps = [Let(f"pp{j}", _sum(f"p{j}_{r} * p{j}_{r}" for r in range(N))) for j in range(2)]
     err, ernames = error_statements(N, ["sigma0", "sigma1", "sigma2"], "w1", "w2", "sc6", "sc7", "sigma1",
                                     [(f"pp{j}", [(f"px{j}_{i}", f"na{i}") for i in range(M)]) for j in range(2)])
-    body += pps + err
+    body += err
     sols = [{"accept": f"ok{j}",
              "U": [f"U{j}_{k}" for k in range(N * N)], "t": [f"t{j}_{r}" for r in range(N)],
              "p": [f"p{j}_{r}" for r in range(N)], "alpha": [f"a{j}_{i}" for i in range(M)],

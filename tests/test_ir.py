@@ -306,6 +306,8 @@ def test_numpy_common_path_is_the_program(n):
                 for f in ("U", "t", "p", "alpha", "beta"):
                     assert list(fields[f][b]) == [env[v] for v in sol[f]], (b, f)
                 assert fields["residual"][b] == env[sol["residual"]]
+                if "error" in sol:
+                    assert fields["error"][b] == env[sol["error"]]
     # both kinds of rows are exercised
     assert labels.count(None) >= (10 if n == 3 else 5) and len(set(labels)) >= (3 if n == 3 else 2)
 

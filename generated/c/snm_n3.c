@@ -821,9 +821,10 @@ static double depth_factor(const double p[N], const double *x, int m)
     return sqrt(df);
 }
 
-static double solution_error(const snm_result_n3 *out, const double p[N], const double *x, int m)
+/* the error of a solution with p, from error_base eb of its result (never NaN) */
+static double error_of(double eb, const double p[N], const double *x, int m)
 {
-    const double e = error_base(out) * depth_factor(p, x, m);
+    const double e = eb * depth_factor(p, x, m);
     return e < HUGE_VAL ? e : HUGE_VAL;
 }
 
@@ -941,7 +942,7 @@ static int member(const snm_result_n3 *res, const double *x, const double *y, in
     }
     if (!(depths_ok_careful(x, m, p) && accept_careful(x, y, m, res->L, res->from_map, U, t, p, res->tol_eq, sol)))
         return SNM_NO_POSITIVE_DEPTHS;
-    sol->error = solution_error(res, p, x, m);
+    sol->error = error_of(error_base(res), p, x, m);
     return 1;
 }
 
@@ -1072,7 +1073,10 @@ static int finish(const double *x, const double *y, int m, snm_result_n3 *out, i
                 out->nsol++;
         }
     if (out->nsol == 0) return fail(out, SNM_NO_POSITIVE_DEPTHS);
-    for (j = 0; j < out->nsol; ++j) out->sol[j].error = solution_error(out, out->sol[j].p, x, m);
+    {
+        const double eb = error_base(out);
+        for (j = 0; j < out->nsol; ++j) out->sol[j].error = error_of(eb, out->sol[j].p, x, m);
+    }
     out->status = out->nsol;
     clear_from(out, out->nsol);
     return out->nsol;
@@ -1638,7 +1642,8 @@ static int solve_core(const double x[12], const double y[12], snm_result_n3 *out
     const double u1_2 = W6 * ua1 + W8 * ub1;
     const double p1_2 = W6 * qa1 + W8 * qb1;
     /* candidate 0: (40) p^T x_i > tol |p| |x_i|, (37), every condition of (1) */
-    const double dt2_0 = SNM_TOL_DEPTH * SNM_TOL_DEPTH * (p0_0 * p0_0 + p0_1 * p0_1 + p0_2 * p0_2);
+    const double pp0 = p0_0 * p0_0 + p0_1 * p0_1 + p0_2 * p0_2;
+    const double dt2_0 = SNM_TOL_DEPTH * SNM_TOL_DEPTH * pp0;
     const double px0_0 = p0_0 * X0 + p0_1 * X4 + p0_2 * X8;
     const double px0_1 = p0_0 * X1 + p0_1 * X5 + p0_2 * X9;
     const double px0_2 = p0_0 * X2 + p0_1 * X6 + p0_2 * X10;
@@ -1750,7 +1755,8 @@ static int solve_core(const double x[12], const double y[12], snm_result_n3 *out
         ww0 = ((g0_5 > ww0) ? g0_5 : ww0);
     }
     /* candidate 1: (40) p^T x_i > tol |p| |x_i|, (37), every condition of (1) */
-    const double dt2_1 = SNM_TOL_DEPTH * SNM_TOL_DEPTH * (p1_0 * p1_0 + p1_1 * p1_1 + p1_2 * p1_2);
+    const double pp1 = p1_0 * p1_0 + p1_1 * p1_1 + p1_2 * p1_2;
+    const double dt2_1 = SNM_TOL_DEPTH * SNM_TOL_DEPTH * pp1;
     const double px1_0 = p1_0 * X0 + p1_1 * X4 + p1_2 * X8;
     const double px1_1 = p1_0 * X1 + p1_1 * X5 + p1_2 * X9;
     const double px1_2 = p1_0 * X2 + p1_1 * X6 + p1_2 * X10;
@@ -1861,8 +1867,6 @@ static int solve_core(const double x[12], const double y[12], snm_result_n3 *out
         ok1 = ok1 & (g1_5 <= tol_res);
         ww1 = ((g1_5 > ww1) ? g1_5 : ww1);
     }
-    const double pp0 = p0_0 * p0_0 + p0_1 * p0_1 + p0_2 * p0_2;
-    const double pp1 = p1_0 * p1_0 + p1_1 * p1_1 + p1_2 * p1_2;
     /* the error estimate (codegen/condition.py): rho through (15), (49), (51), the depths */
     const double er_rho = cond * DBL_EPSILON;
     const double er_a = sigma2 / sigma1;
@@ -2536,7 +2540,8 @@ static int solve_lanes(const double *x, const double *y, snm_result_n3 *out, con
     const snm_v2 u1_2 = W6 * ua1 + W8 * ub1;
     const snm_v2 p1_2 = W6 * qa1 + W8 * qb1;
     /* candidate 0: (40) p^T x_i > tol |p| |x_i|, (37), every condition of (1) */
-    const snm_v2 dt2_0 = SNM_TOL_DEPTH * SNM_TOL_DEPTH * (p0_0 * p0_0 + p0_1 * p0_1 + p0_2 * p0_2);
+    const snm_v2 pp0 = p0_0 * p0_0 + p0_1 * p0_1 + p0_2 * p0_2;
+    const snm_v2 dt2_0 = SNM_TOL_DEPTH * SNM_TOL_DEPTH * pp0;
     const snm_v2 px0_0 = p0_0 * X0 + p0_1 * X4 + p0_2 * X8;
     const snm_v2 px0_1 = p0_0 * X1 + p0_1 * X5 + p0_2 * X9;
     const snm_v2 px0_2 = p0_0 * X2 + p0_1 * X6 + p0_2 * X10;
@@ -2645,7 +2650,8 @@ static int solve_lanes(const double *x, const double *y, snm_result_n3 *out, con
     ok0 = ok0 & (g0_5 <= tol_res);
     ww0 = v2_sel(g0_5 > ww0, g0_5, ww0);
     /* candidate 1: (40) p^T x_i > tol |p| |x_i|, (37), every condition of (1) */
-    const snm_v2 dt2_1 = SNM_TOL_DEPTH * SNM_TOL_DEPTH * (p1_0 * p1_0 + p1_1 * p1_1 + p1_2 * p1_2);
+    const snm_v2 pp1 = p1_0 * p1_0 + p1_1 * p1_1 + p1_2 * p1_2;
+    const snm_v2 dt2_1 = SNM_TOL_DEPTH * SNM_TOL_DEPTH * pp1;
     const snm_v2 px1_0 = p1_0 * X0 + p1_1 * X4 + p1_2 * X8;
     const snm_v2 px1_1 = p1_0 * X1 + p1_1 * X5 + p1_2 * X9;
     const snm_v2 px1_2 = p1_0 * X2 + p1_1 * X6 + p1_2 * X10;
@@ -2753,8 +2759,6 @@ static int solve_lanes(const double *x, const double *y, snm_result_n3 *out, con
     const snm_v2 g1_5 = v2_fabs(U1_2 * U1_2 + U1_5 * U1_5 + U1_8 * U1_8 - 1.0);
     ok1 = ok1 & (g1_5 <= tol_res);
     ww1 = v2_sel(g1_5 > ww1, g1_5, ww1);
-    const snm_v2 pp0 = p0_0 * p0_0 + p0_1 * p0_1 + p0_2 * p0_2;
-    const snm_v2 pp1 = p1_0 * p1_0 + p1_1 * p1_1 + p1_2 * p1_2;
     /* the error estimate (codegen/condition.py): rho through (15), (49), (51), the depths */
     const snm_v2 er_rho = cond * DBL_EPSILON;
     const snm_v2 er_a = sigma2 / sigma1;
@@ -3427,7 +3431,8 @@ static int solve_lanes(const double *x, const double *y, snm_result_n3 *out, con
     const snm_v4 u1_2 = W6 * ua1 + W8 * ub1;
     const snm_v4 p1_2 = W6 * qa1 + W8 * qb1;
     /* candidate 0: (40) p^T x_i > tol |p| |x_i|, (37), every condition of (1) */
-    const snm_v4 dt2_0 = SNM_TOL_DEPTH * SNM_TOL_DEPTH * (p0_0 * p0_0 + p0_1 * p0_1 + p0_2 * p0_2);
+    const snm_v4 pp0 = p0_0 * p0_0 + p0_1 * p0_1 + p0_2 * p0_2;
+    const snm_v4 dt2_0 = SNM_TOL_DEPTH * SNM_TOL_DEPTH * pp0;
     const snm_v4 px0_0 = p0_0 * X0 + p0_1 * X4 + p0_2 * X8;
     const snm_v4 px0_1 = p0_0 * X1 + p0_1 * X5 + p0_2 * X9;
     const snm_v4 px0_2 = p0_0 * X2 + p0_1 * X6 + p0_2 * X10;
@@ -3536,7 +3541,8 @@ static int solve_lanes(const double *x, const double *y, snm_result_n3 *out, con
     ok0 = ok0 & (g0_5 <= tol_res);
     ww0 = v4_sel(g0_5 > ww0, g0_5, ww0);
     /* candidate 1: (40) p^T x_i > tol |p| |x_i|, (37), every condition of (1) */
-    const snm_v4 dt2_1 = SNM_TOL_DEPTH * SNM_TOL_DEPTH * (p1_0 * p1_0 + p1_1 * p1_1 + p1_2 * p1_2);
+    const snm_v4 pp1 = p1_0 * p1_0 + p1_1 * p1_1 + p1_2 * p1_2;
+    const snm_v4 dt2_1 = SNM_TOL_DEPTH * SNM_TOL_DEPTH * pp1;
     const snm_v4 px1_0 = p1_0 * X0 + p1_1 * X4 + p1_2 * X8;
     const snm_v4 px1_1 = p1_0 * X1 + p1_1 * X5 + p1_2 * X9;
     const snm_v4 px1_2 = p1_0 * X2 + p1_1 * X6 + p1_2 * X10;
@@ -3644,8 +3650,6 @@ static int solve_lanes(const double *x, const double *y, snm_result_n3 *out, con
     const snm_v4 g1_5 = v4_fabs(U1_2 * U1_2 + U1_5 * U1_5 + U1_8 * U1_8 - 1.0);
     ok1 = ok1 & (g1_5 <= tol_res);
     ww1 = v4_sel(g1_5 > ww1, g1_5, ww1);
-    const snm_v4 pp0 = p0_0 * p0_0 + p0_1 * p0_1 + p0_2 * p0_2;
-    const snm_v4 pp1 = p1_0 * p1_0 + p1_1 * p1_1 + p1_2 * p1_2;
     /* the error estimate (codegen/condition.py): rho through (15), (49), (51), the depths */
     const snm_v4 er_rho = cond * DBL_EPSILON;
     const snm_v4 er_a = sigma2 / sigma1;
@@ -4442,7 +4446,8 @@ static int solve_lanes(const double *x, const double *y, snm_result_n3 *out, con
     const snm_v8 u1_2 = W6 * ua1 + W8 * ub1;
     const snm_v8 p1_2 = W6 * qa1 + W8 * qb1;
     /* candidate 0: (40) p^T x_i > tol |p| |x_i|, (37), every condition of (1) */
-    const snm_v8 dt2_0 = SNM_TOL_DEPTH * SNM_TOL_DEPTH * (p0_0 * p0_0 + p0_1 * p0_1 + p0_2 * p0_2);
+    const snm_v8 pp0 = p0_0 * p0_0 + p0_1 * p0_1 + p0_2 * p0_2;
+    const snm_v8 dt2_0 = SNM_TOL_DEPTH * SNM_TOL_DEPTH * pp0;
     const snm_v8 px0_0 = p0_0 * X0 + p0_1 * X4 + p0_2 * X8;
     const snm_v8 px0_1 = p0_0 * X1 + p0_1 * X5 + p0_2 * X9;
     const snm_v8 px0_2 = p0_0 * X2 + p0_1 * X6 + p0_2 * X10;
@@ -4551,7 +4556,8 @@ static int solve_lanes(const double *x, const double *y, snm_result_n3 *out, con
     ok0 = ok0 & (g0_5 <= tol_res);
     ww0 = v8_sel(g0_5 > ww0, g0_5, ww0);
     /* candidate 1: (40) p^T x_i > tol |p| |x_i|, (37), every condition of (1) */
-    const snm_v8 dt2_1 = SNM_TOL_DEPTH * SNM_TOL_DEPTH * (p1_0 * p1_0 + p1_1 * p1_1 + p1_2 * p1_2);
+    const snm_v8 pp1 = p1_0 * p1_0 + p1_1 * p1_1 + p1_2 * p1_2;
+    const snm_v8 dt2_1 = SNM_TOL_DEPTH * SNM_TOL_DEPTH * pp1;
     const snm_v8 px1_0 = p1_0 * X0 + p1_1 * X4 + p1_2 * X8;
     const snm_v8 px1_1 = p1_0 * X1 + p1_1 * X5 + p1_2 * X9;
     const snm_v8 px1_2 = p1_0 * X2 + p1_1 * X6 + p1_2 * X10;
@@ -4659,8 +4665,6 @@ static int solve_lanes(const double *x, const double *y, snm_result_n3 *out, con
     const snm_v8 g1_5 = v8_fabs(U1_2 * U1_2 + U1_5 * U1_5 + U1_8 * U1_8 - 1.0);
     ok1 = ok1 & (g1_5 <= tol_res);
     ww1 = v8_sel(g1_5 > ww1, g1_5, ww1);
-    const snm_v8 pp0 = p0_0 * p0_0 + p0_1 * p0_1 + p0_2 * p0_2;
-    const snm_v8 pp1 = p1_0 * p1_0 + p1_1 * p1_1 + p1_2 * p1_2;
     /* the error estimate (codegen/condition.py): rho through (15), (49), (51), the depths */
     const snm_v8 er_rho = cond * DBL_EPSILON;
     const snm_v8 er_a = sigma2 / sigma1;

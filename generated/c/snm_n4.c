@@ -665,9 +665,10 @@ static double depth_factor(const double p[N], const double *x, int m)
     return sqrt(df);
 }
 
-static double solution_error(const snm_result_n4 *out, const double p[N], const double *x, int m)
+/* the error of a solution with p, from error_base eb of its result (never NaN) */
+static double error_of(double eb, const double p[N], const double *x, int m)
 {
-    const double e = error_base(out) * depth_factor(p, x, m);
+    const double e = eb * depth_factor(p, x, m);
     return e < HUGE_VAL ? e : HUGE_VAL;
 }
 
@@ -785,7 +786,7 @@ static int member(const snm_result_n4 *res, const double *x, const double *y, in
     }
     if (!(depths_ok_careful(x, m, p) && accept_careful(x, y, m, res->L, res->from_map, U, t, p, res->tol_eq, sol)))
         return SNM_NO_POSITIVE_DEPTHS;
-    sol->error = solution_error(res, p, x, m);
+    sol->error = error_of(error_base(res), p, x, m);
     return 1;
 }
 
@@ -928,7 +929,10 @@ static int finish(const double *x, const double *y, int m, snm_result_n4 *out, i
                 out->nsol++;
         }
     if (out->nsol == 0) return fail(out, SNM_NO_POSITIVE_DEPTHS);
-    for (j = 0; j < out->nsol; ++j) out->sol[j].error = solution_error(out, out->sol[j].p, x, m);
+    {
+        const double eb = error_base(out);
+        for (j = 0; j < out->nsol; ++j) out->sol[j].error = error_of(eb, out->sol[j].p, x, m);
+    }
     out->status = out->nsol;
     clear_from(out, out->nsol);
     return out->nsol;
@@ -2514,7 +2518,8 @@ static int solve_lanes(const double *x, const double *y, snm_result_n4 *out, con
     const snm_v2 u1_3 = W12 * ua1 + W15 * ub1;
     const snm_v2 p1_3 = W12 * qa1 + W15 * qb1;
     /* candidate 0: (40) p^T x_i > tol |p| |x_i|, (37), every condition of (1) */
-    const snm_v2 dt2_0 = SNM_TOL_DEPTH * SNM_TOL_DEPTH * (p0_0 * p0_0 + p0_1 * p0_1 + p0_2 * p0_2 + p0_3 * p0_3);
+    const snm_v2 pp0 = p0_0 * p0_0 + p0_1 * p0_1 + p0_2 * p0_2 + p0_3 * p0_3;
+    const snm_v2 dt2_0 = SNM_TOL_DEPTH * SNM_TOL_DEPTH * pp0;
     const snm_v2 px0_0 = p0_0 * xs0 + p0_1 * xs5 + p0_2 * xs10 + p0_3 * xs15;
     const snm_v2 px0_1 = p0_0 * xs1 + p0_1 * xs6 + p0_2 * xs11 + p0_3 * xs16;
     const snm_v2 px0_2 = p0_0 * xs2 + p0_1 * xs7 + p0_2 * xs12 + p0_3 * xs17;
@@ -2675,7 +2680,8 @@ static int solve_lanes(const double *x, const double *y, snm_result_n4 *out, con
     ok0 = ok0 & (g0_9 <= tol_res);
     ww0 = v2_sel(g0_9 > ww0, g0_9, ww0);
     /* candidate 1: (40) p^T x_i > tol |p| |x_i|, (37), every condition of (1) */
-    const snm_v2 dt2_1 = SNM_TOL_DEPTH * SNM_TOL_DEPTH * (p1_0 * p1_0 + p1_1 * p1_1 + p1_2 * p1_2 + p1_3 * p1_3);
+    const snm_v2 pp1 = p1_0 * p1_0 + p1_1 * p1_1 + p1_2 * p1_2 + p1_3 * p1_3;
+    const snm_v2 dt2_1 = SNM_TOL_DEPTH * SNM_TOL_DEPTH * pp1;
     const snm_v2 px1_0 = p1_0 * xs0 + p1_1 * xs5 + p1_2 * xs10 + p1_3 * xs15;
     const snm_v2 px1_1 = p1_0 * xs1 + p1_1 * xs6 + p1_2 * xs11 + p1_3 * xs16;
     const snm_v2 px1_2 = p1_0 * xs2 + p1_1 * xs7 + p1_2 * xs12 + p1_3 * xs17;
@@ -2895,8 +2901,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n4 *out, con
             s->alpha[0] = A0_0[0]; s->alpha[1] = A0_1[0]; s->alpha[2] = A0_2[0]; s->alpha[3] = A0_3[0]; s->alpha[4] = A0_4[0];
             s->beta[0] = B0_0[0]; s->beta[1] = B0_1[0]; s->beta[2] = B0_2[0]; s->beta[3] = B0_3[0]; s->beta[4] = B0_4[0];
             s->residual = ww0[0];
-            s->error = eb * depth_factor(s->p, xl[0], M);
-            if (!(s->error < HUGE_VAL)) s->error = HUGE_VAL;
+            s->error = error_of(eb, s->p, xl[0], M);
             ++s;
         }
         if (ok1[0]) {
@@ -2906,8 +2911,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n4 *out, con
             s->alpha[0] = A1_0[0]; s->alpha[1] = A1_1[0]; s->alpha[2] = A1_2[0]; s->alpha[3] = A1_3[0]; s->alpha[4] = A1_4[0];
             s->beta[0] = B1_0[0]; s->beta[1] = B1_1[0]; s->beta[2] = B1_2[0]; s->beta[3] = B1_3[0]; s->beta[4] = B1_4[0];
             s->residual = ww1[0];
-            s->error = eb * depth_factor(s->p, xl[0], M);
-            if (!(s->error < HUGE_VAL)) s->error = HUGE_VAL;
+            s->error = error_of(eb, s->p, xl[0], M);
             ++s;
         }
         nsol = (int)(s - o->sol);
@@ -2956,8 +2960,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n4 *out, con
             s->alpha[0] = A0_0[1]; s->alpha[1] = A0_1[1]; s->alpha[2] = A0_2[1]; s->alpha[3] = A0_3[1]; s->alpha[4] = A0_4[1];
             s->beta[0] = B0_0[1]; s->beta[1] = B0_1[1]; s->beta[2] = B0_2[1]; s->beta[3] = B0_3[1]; s->beta[4] = B0_4[1];
             s->residual = ww0[1];
-            s->error = eb * depth_factor(s->p, xl[1], M);
-            if (!(s->error < HUGE_VAL)) s->error = HUGE_VAL;
+            s->error = error_of(eb, s->p, xl[1], M);
             ++s;
         }
         if (ok1[1]) {
@@ -2967,8 +2970,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n4 *out, con
             s->alpha[0] = A1_0[1]; s->alpha[1] = A1_1[1]; s->alpha[2] = A1_2[1]; s->alpha[3] = A1_3[1]; s->alpha[4] = A1_4[1];
             s->beta[0] = B1_0[1]; s->beta[1] = B1_1[1]; s->beta[2] = B1_2[1]; s->beta[3] = B1_3[1]; s->beta[4] = B1_4[1];
             s->residual = ww1[1];
-            s->error = eb * depth_factor(s->p, xl[1], M);
-            if (!(s->error < HUGE_VAL)) s->error = HUGE_VAL;
+            s->error = error_of(eb, s->p, xl[1], M);
             ++s;
         }
         nsol = (int)(s - o->sol);
@@ -4344,7 +4346,8 @@ static int solve_lanes(const double *x, const double *y, snm_result_n4 *out, con
     const snm_v4 u1_3 = W12 * ua1 + W15 * ub1;
     const snm_v4 p1_3 = W12 * qa1 + W15 * qb1;
     /* candidate 0: (40) p^T x_i > tol |p| |x_i|, (37), every condition of (1) */
-    const snm_v4 dt2_0 = SNM_TOL_DEPTH * SNM_TOL_DEPTH * (p0_0 * p0_0 + p0_1 * p0_1 + p0_2 * p0_2 + p0_3 * p0_3);
+    const snm_v4 pp0 = p0_0 * p0_0 + p0_1 * p0_1 + p0_2 * p0_2 + p0_3 * p0_3;
+    const snm_v4 dt2_0 = SNM_TOL_DEPTH * SNM_TOL_DEPTH * pp0;
     const snm_v4 px0_0 = p0_0 * xs0 + p0_1 * xs5 + p0_2 * xs10 + p0_3 * xs15;
     const snm_v4 px0_1 = p0_0 * xs1 + p0_1 * xs6 + p0_2 * xs11 + p0_3 * xs16;
     const snm_v4 px0_2 = p0_0 * xs2 + p0_1 * xs7 + p0_2 * xs12 + p0_3 * xs17;
@@ -4505,7 +4508,8 @@ static int solve_lanes(const double *x, const double *y, snm_result_n4 *out, con
     ok0 = ok0 & (g0_9 <= tol_res);
     ww0 = v4_sel(g0_9 > ww0, g0_9, ww0);
     /* candidate 1: (40) p^T x_i > tol |p| |x_i|, (37), every condition of (1) */
-    const snm_v4 dt2_1 = SNM_TOL_DEPTH * SNM_TOL_DEPTH * (p1_0 * p1_0 + p1_1 * p1_1 + p1_2 * p1_2 + p1_3 * p1_3);
+    const snm_v4 pp1 = p1_0 * p1_0 + p1_1 * p1_1 + p1_2 * p1_2 + p1_3 * p1_3;
+    const snm_v4 dt2_1 = SNM_TOL_DEPTH * SNM_TOL_DEPTH * pp1;
     const snm_v4 px1_0 = p1_0 * xs0 + p1_1 * xs5 + p1_2 * xs10 + p1_3 * xs15;
     const snm_v4 px1_1 = p1_0 * xs1 + p1_1 * xs6 + p1_2 * xs11 + p1_3 * xs16;
     const snm_v4 px1_2 = p1_0 * xs2 + p1_1 * xs7 + p1_2 * xs12 + p1_3 * xs17;
@@ -4725,8 +4729,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n4 *out, con
             s->alpha[0] = A0_0[0]; s->alpha[1] = A0_1[0]; s->alpha[2] = A0_2[0]; s->alpha[3] = A0_3[0]; s->alpha[4] = A0_4[0];
             s->beta[0] = B0_0[0]; s->beta[1] = B0_1[0]; s->beta[2] = B0_2[0]; s->beta[3] = B0_3[0]; s->beta[4] = B0_4[0];
             s->residual = ww0[0];
-            s->error = eb * depth_factor(s->p, xl[0], M);
-            if (!(s->error < HUGE_VAL)) s->error = HUGE_VAL;
+            s->error = error_of(eb, s->p, xl[0], M);
             ++s;
         }
         if (ok1[0]) {
@@ -4736,8 +4739,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n4 *out, con
             s->alpha[0] = A1_0[0]; s->alpha[1] = A1_1[0]; s->alpha[2] = A1_2[0]; s->alpha[3] = A1_3[0]; s->alpha[4] = A1_4[0];
             s->beta[0] = B1_0[0]; s->beta[1] = B1_1[0]; s->beta[2] = B1_2[0]; s->beta[3] = B1_3[0]; s->beta[4] = B1_4[0];
             s->residual = ww1[0];
-            s->error = eb * depth_factor(s->p, xl[0], M);
-            if (!(s->error < HUGE_VAL)) s->error = HUGE_VAL;
+            s->error = error_of(eb, s->p, xl[0], M);
             ++s;
         }
         nsol = (int)(s - o->sol);
@@ -4786,8 +4788,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n4 *out, con
             s->alpha[0] = A0_0[1]; s->alpha[1] = A0_1[1]; s->alpha[2] = A0_2[1]; s->alpha[3] = A0_3[1]; s->alpha[4] = A0_4[1];
             s->beta[0] = B0_0[1]; s->beta[1] = B0_1[1]; s->beta[2] = B0_2[1]; s->beta[3] = B0_3[1]; s->beta[4] = B0_4[1];
             s->residual = ww0[1];
-            s->error = eb * depth_factor(s->p, xl[1], M);
-            if (!(s->error < HUGE_VAL)) s->error = HUGE_VAL;
+            s->error = error_of(eb, s->p, xl[1], M);
             ++s;
         }
         if (ok1[1]) {
@@ -4797,8 +4798,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n4 *out, con
             s->alpha[0] = A1_0[1]; s->alpha[1] = A1_1[1]; s->alpha[2] = A1_2[1]; s->alpha[3] = A1_3[1]; s->alpha[4] = A1_4[1];
             s->beta[0] = B1_0[1]; s->beta[1] = B1_1[1]; s->beta[2] = B1_2[1]; s->beta[3] = B1_3[1]; s->beta[4] = B1_4[1];
             s->residual = ww1[1];
-            s->error = eb * depth_factor(s->p, xl[1], M);
-            if (!(s->error < HUGE_VAL)) s->error = HUGE_VAL;
+            s->error = error_of(eb, s->p, xl[1], M);
             ++s;
         }
         nsol = (int)(s - o->sol);
@@ -4847,8 +4847,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n4 *out, con
             s->alpha[0] = A0_0[2]; s->alpha[1] = A0_1[2]; s->alpha[2] = A0_2[2]; s->alpha[3] = A0_3[2]; s->alpha[4] = A0_4[2];
             s->beta[0] = B0_0[2]; s->beta[1] = B0_1[2]; s->beta[2] = B0_2[2]; s->beta[3] = B0_3[2]; s->beta[4] = B0_4[2];
             s->residual = ww0[2];
-            s->error = eb * depth_factor(s->p, xl[2], M);
-            if (!(s->error < HUGE_VAL)) s->error = HUGE_VAL;
+            s->error = error_of(eb, s->p, xl[2], M);
             ++s;
         }
         if (ok1[2]) {
@@ -4858,8 +4857,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n4 *out, con
             s->alpha[0] = A1_0[2]; s->alpha[1] = A1_1[2]; s->alpha[2] = A1_2[2]; s->alpha[3] = A1_3[2]; s->alpha[4] = A1_4[2];
             s->beta[0] = B1_0[2]; s->beta[1] = B1_1[2]; s->beta[2] = B1_2[2]; s->beta[3] = B1_3[2]; s->beta[4] = B1_4[2];
             s->residual = ww1[2];
-            s->error = eb * depth_factor(s->p, xl[2], M);
-            if (!(s->error < HUGE_VAL)) s->error = HUGE_VAL;
+            s->error = error_of(eb, s->p, xl[2], M);
             ++s;
         }
         nsol = (int)(s - o->sol);
@@ -4908,8 +4906,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n4 *out, con
             s->alpha[0] = A0_0[3]; s->alpha[1] = A0_1[3]; s->alpha[2] = A0_2[3]; s->alpha[3] = A0_3[3]; s->alpha[4] = A0_4[3];
             s->beta[0] = B0_0[3]; s->beta[1] = B0_1[3]; s->beta[2] = B0_2[3]; s->beta[3] = B0_3[3]; s->beta[4] = B0_4[3];
             s->residual = ww0[3];
-            s->error = eb * depth_factor(s->p, xl[3], M);
-            if (!(s->error < HUGE_VAL)) s->error = HUGE_VAL;
+            s->error = error_of(eb, s->p, xl[3], M);
             ++s;
         }
         if (ok1[3]) {
@@ -4919,8 +4916,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n4 *out, con
             s->alpha[0] = A1_0[3]; s->alpha[1] = A1_1[3]; s->alpha[2] = A1_2[3]; s->alpha[3] = A1_3[3]; s->alpha[4] = A1_4[3];
             s->beta[0] = B1_0[3]; s->beta[1] = B1_1[3]; s->beta[2] = B1_2[3]; s->beta[3] = B1_3[3]; s->beta[4] = B1_4[3];
             s->residual = ww1[3];
-            s->error = eb * depth_factor(s->p, xl[3], M);
-            if (!(s->error < HUGE_VAL)) s->error = HUGE_VAL;
+            s->error = error_of(eb, s->p, xl[3], M);
             ++s;
         }
         nsol = (int)(s - o->sol);
@@ -6300,7 +6296,8 @@ static int solve_lanes(const double *x, const double *y, snm_result_n4 *out, con
     const snm_v8 u1_3 = W12 * ua1 + W15 * ub1;
     const snm_v8 p1_3 = W12 * qa1 + W15 * qb1;
     /* candidate 0: (40) p^T x_i > tol |p| |x_i|, (37), every condition of (1) */
-    const snm_v8 dt2_0 = SNM_TOL_DEPTH * SNM_TOL_DEPTH * (p0_0 * p0_0 + p0_1 * p0_1 + p0_2 * p0_2 + p0_3 * p0_3);
+    const snm_v8 pp0 = p0_0 * p0_0 + p0_1 * p0_1 + p0_2 * p0_2 + p0_3 * p0_3;
+    const snm_v8 dt2_0 = SNM_TOL_DEPTH * SNM_TOL_DEPTH * pp0;
     const snm_v8 px0_0 = p0_0 * xs0 + p0_1 * xs5 + p0_2 * xs10 + p0_3 * xs15;
     const snm_v8 px0_1 = p0_0 * xs1 + p0_1 * xs6 + p0_2 * xs11 + p0_3 * xs16;
     const snm_v8 px0_2 = p0_0 * xs2 + p0_1 * xs7 + p0_2 * xs12 + p0_3 * xs17;
@@ -6461,7 +6458,8 @@ static int solve_lanes(const double *x, const double *y, snm_result_n4 *out, con
     ok0 = ok0 & (g0_9 <= tol_res);
     ww0 = v8_sel(g0_9 > ww0, g0_9, ww0);
     /* candidate 1: (40) p^T x_i > tol |p| |x_i|, (37), every condition of (1) */
-    const snm_v8 dt2_1 = SNM_TOL_DEPTH * SNM_TOL_DEPTH * (p1_0 * p1_0 + p1_1 * p1_1 + p1_2 * p1_2 + p1_3 * p1_3);
+    const snm_v8 pp1 = p1_0 * p1_0 + p1_1 * p1_1 + p1_2 * p1_2 + p1_3 * p1_3;
+    const snm_v8 dt2_1 = SNM_TOL_DEPTH * SNM_TOL_DEPTH * pp1;
     const snm_v8 px1_0 = p1_0 * xs0 + p1_1 * xs5 + p1_2 * xs10 + p1_3 * xs15;
     const snm_v8 px1_1 = p1_0 * xs1 + p1_1 * xs6 + p1_2 * xs11 + p1_3 * xs16;
     const snm_v8 px1_2 = p1_0 * xs2 + p1_1 * xs7 + p1_2 * xs12 + p1_3 * xs17;
@@ -6681,8 +6679,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n4 *out, con
             s->alpha[0] = A0_0[0]; s->alpha[1] = A0_1[0]; s->alpha[2] = A0_2[0]; s->alpha[3] = A0_3[0]; s->alpha[4] = A0_4[0];
             s->beta[0] = B0_0[0]; s->beta[1] = B0_1[0]; s->beta[2] = B0_2[0]; s->beta[3] = B0_3[0]; s->beta[4] = B0_4[0];
             s->residual = ww0[0];
-            s->error = eb * depth_factor(s->p, xl[0], M);
-            if (!(s->error < HUGE_VAL)) s->error = HUGE_VAL;
+            s->error = error_of(eb, s->p, xl[0], M);
             ++s;
         }
         if (ok1[0]) {
@@ -6692,8 +6689,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n4 *out, con
             s->alpha[0] = A1_0[0]; s->alpha[1] = A1_1[0]; s->alpha[2] = A1_2[0]; s->alpha[3] = A1_3[0]; s->alpha[4] = A1_4[0];
             s->beta[0] = B1_0[0]; s->beta[1] = B1_1[0]; s->beta[2] = B1_2[0]; s->beta[3] = B1_3[0]; s->beta[4] = B1_4[0];
             s->residual = ww1[0];
-            s->error = eb * depth_factor(s->p, xl[0], M);
-            if (!(s->error < HUGE_VAL)) s->error = HUGE_VAL;
+            s->error = error_of(eb, s->p, xl[0], M);
             ++s;
         }
         nsol = (int)(s - o->sol);
@@ -6742,8 +6738,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n4 *out, con
             s->alpha[0] = A0_0[1]; s->alpha[1] = A0_1[1]; s->alpha[2] = A0_2[1]; s->alpha[3] = A0_3[1]; s->alpha[4] = A0_4[1];
             s->beta[0] = B0_0[1]; s->beta[1] = B0_1[1]; s->beta[2] = B0_2[1]; s->beta[3] = B0_3[1]; s->beta[4] = B0_4[1];
             s->residual = ww0[1];
-            s->error = eb * depth_factor(s->p, xl[1], M);
-            if (!(s->error < HUGE_VAL)) s->error = HUGE_VAL;
+            s->error = error_of(eb, s->p, xl[1], M);
             ++s;
         }
         if (ok1[1]) {
@@ -6753,8 +6748,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n4 *out, con
             s->alpha[0] = A1_0[1]; s->alpha[1] = A1_1[1]; s->alpha[2] = A1_2[1]; s->alpha[3] = A1_3[1]; s->alpha[4] = A1_4[1];
             s->beta[0] = B1_0[1]; s->beta[1] = B1_1[1]; s->beta[2] = B1_2[1]; s->beta[3] = B1_3[1]; s->beta[4] = B1_4[1];
             s->residual = ww1[1];
-            s->error = eb * depth_factor(s->p, xl[1], M);
-            if (!(s->error < HUGE_VAL)) s->error = HUGE_VAL;
+            s->error = error_of(eb, s->p, xl[1], M);
             ++s;
         }
         nsol = (int)(s - o->sol);
@@ -6803,8 +6797,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n4 *out, con
             s->alpha[0] = A0_0[2]; s->alpha[1] = A0_1[2]; s->alpha[2] = A0_2[2]; s->alpha[3] = A0_3[2]; s->alpha[4] = A0_4[2];
             s->beta[0] = B0_0[2]; s->beta[1] = B0_1[2]; s->beta[2] = B0_2[2]; s->beta[3] = B0_3[2]; s->beta[4] = B0_4[2];
             s->residual = ww0[2];
-            s->error = eb * depth_factor(s->p, xl[2], M);
-            if (!(s->error < HUGE_VAL)) s->error = HUGE_VAL;
+            s->error = error_of(eb, s->p, xl[2], M);
             ++s;
         }
         if (ok1[2]) {
@@ -6814,8 +6807,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n4 *out, con
             s->alpha[0] = A1_0[2]; s->alpha[1] = A1_1[2]; s->alpha[2] = A1_2[2]; s->alpha[3] = A1_3[2]; s->alpha[4] = A1_4[2];
             s->beta[0] = B1_0[2]; s->beta[1] = B1_1[2]; s->beta[2] = B1_2[2]; s->beta[3] = B1_3[2]; s->beta[4] = B1_4[2];
             s->residual = ww1[2];
-            s->error = eb * depth_factor(s->p, xl[2], M);
-            if (!(s->error < HUGE_VAL)) s->error = HUGE_VAL;
+            s->error = error_of(eb, s->p, xl[2], M);
             ++s;
         }
         nsol = (int)(s - o->sol);
@@ -6864,8 +6856,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n4 *out, con
             s->alpha[0] = A0_0[3]; s->alpha[1] = A0_1[3]; s->alpha[2] = A0_2[3]; s->alpha[3] = A0_3[3]; s->alpha[4] = A0_4[3];
             s->beta[0] = B0_0[3]; s->beta[1] = B0_1[3]; s->beta[2] = B0_2[3]; s->beta[3] = B0_3[3]; s->beta[4] = B0_4[3];
             s->residual = ww0[3];
-            s->error = eb * depth_factor(s->p, xl[3], M);
-            if (!(s->error < HUGE_VAL)) s->error = HUGE_VAL;
+            s->error = error_of(eb, s->p, xl[3], M);
             ++s;
         }
         if (ok1[3]) {
@@ -6875,8 +6866,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n4 *out, con
             s->alpha[0] = A1_0[3]; s->alpha[1] = A1_1[3]; s->alpha[2] = A1_2[3]; s->alpha[3] = A1_3[3]; s->alpha[4] = A1_4[3];
             s->beta[0] = B1_0[3]; s->beta[1] = B1_1[3]; s->beta[2] = B1_2[3]; s->beta[3] = B1_3[3]; s->beta[4] = B1_4[3];
             s->residual = ww1[3];
-            s->error = eb * depth_factor(s->p, xl[3], M);
-            if (!(s->error < HUGE_VAL)) s->error = HUGE_VAL;
+            s->error = error_of(eb, s->p, xl[3], M);
             ++s;
         }
         nsol = (int)(s - o->sol);
@@ -6925,8 +6915,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n4 *out, con
             s->alpha[0] = A0_0[4]; s->alpha[1] = A0_1[4]; s->alpha[2] = A0_2[4]; s->alpha[3] = A0_3[4]; s->alpha[4] = A0_4[4];
             s->beta[0] = B0_0[4]; s->beta[1] = B0_1[4]; s->beta[2] = B0_2[4]; s->beta[3] = B0_3[4]; s->beta[4] = B0_4[4];
             s->residual = ww0[4];
-            s->error = eb * depth_factor(s->p, xl[4], M);
-            if (!(s->error < HUGE_VAL)) s->error = HUGE_VAL;
+            s->error = error_of(eb, s->p, xl[4], M);
             ++s;
         }
         if (ok1[4]) {
@@ -6936,8 +6925,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n4 *out, con
             s->alpha[0] = A1_0[4]; s->alpha[1] = A1_1[4]; s->alpha[2] = A1_2[4]; s->alpha[3] = A1_3[4]; s->alpha[4] = A1_4[4];
             s->beta[0] = B1_0[4]; s->beta[1] = B1_1[4]; s->beta[2] = B1_2[4]; s->beta[3] = B1_3[4]; s->beta[4] = B1_4[4];
             s->residual = ww1[4];
-            s->error = eb * depth_factor(s->p, xl[4], M);
-            if (!(s->error < HUGE_VAL)) s->error = HUGE_VAL;
+            s->error = error_of(eb, s->p, xl[4], M);
             ++s;
         }
         nsol = (int)(s - o->sol);
@@ -6986,8 +6974,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n4 *out, con
             s->alpha[0] = A0_0[5]; s->alpha[1] = A0_1[5]; s->alpha[2] = A0_2[5]; s->alpha[3] = A0_3[5]; s->alpha[4] = A0_4[5];
             s->beta[0] = B0_0[5]; s->beta[1] = B0_1[5]; s->beta[2] = B0_2[5]; s->beta[3] = B0_3[5]; s->beta[4] = B0_4[5];
             s->residual = ww0[5];
-            s->error = eb * depth_factor(s->p, xl[5], M);
-            if (!(s->error < HUGE_VAL)) s->error = HUGE_VAL;
+            s->error = error_of(eb, s->p, xl[5], M);
             ++s;
         }
         if (ok1[5]) {
@@ -6997,8 +6984,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n4 *out, con
             s->alpha[0] = A1_0[5]; s->alpha[1] = A1_1[5]; s->alpha[2] = A1_2[5]; s->alpha[3] = A1_3[5]; s->alpha[4] = A1_4[5];
             s->beta[0] = B1_0[5]; s->beta[1] = B1_1[5]; s->beta[2] = B1_2[5]; s->beta[3] = B1_3[5]; s->beta[4] = B1_4[5];
             s->residual = ww1[5];
-            s->error = eb * depth_factor(s->p, xl[5], M);
-            if (!(s->error < HUGE_VAL)) s->error = HUGE_VAL;
+            s->error = error_of(eb, s->p, xl[5], M);
             ++s;
         }
         nsol = (int)(s - o->sol);
@@ -7047,8 +7033,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n4 *out, con
             s->alpha[0] = A0_0[6]; s->alpha[1] = A0_1[6]; s->alpha[2] = A0_2[6]; s->alpha[3] = A0_3[6]; s->alpha[4] = A0_4[6];
             s->beta[0] = B0_0[6]; s->beta[1] = B0_1[6]; s->beta[2] = B0_2[6]; s->beta[3] = B0_3[6]; s->beta[4] = B0_4[6];
             s->residual = ww0[6];
-            s->error = eb * depth_factor(s->p, xl[6], M);
-            if (!(s->error < HUGE_VAL)) s->error = HUGE_VAL;
+            s->error = error_of(eb, s->p, xl[6], M);
             ++s;
         }
         if (ok1[6]) {
@@ -7058,8 +7043,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n4 *out, con
             s->alpha[0] = A1_0[6]; s->alpha[1] = A1_1[6]; s->alpha[2] = A1_2[6]; s->alpha[3] = A1_3[6]; s->alpha[4] = A1_4[6];
             s->beta[0] = B1_0[6]; s->beta[1] = B1_1[6]; s->beta[2] = B1_2[6]; s->beta[3] = B1_3[6]; s->beta[4] = B1_4[6];
             s->residual = ww1[6];
-            s->error = eb * depth_factor(s->p, xl[6], M);
-            if (!(s->error < HUGE_VAL)) s->error = HUGE_VAL;
+            s->error = error_of(eb, s->p, xl[6], M);
             ++s;
         }
         nsol = (int)(s - o->sol);
@@ -7108,8 +7092,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n4 *out, con
             s->alpha[0] = A0_0[7]; s->alpha[1] = A0_1[7]; s->alpha[2] = A0_2[7]; s->alpha[3] = A0_3[7]; s->alpha[4] = A0_4[7];
             s->beta[0] = B0_0[7]; s->beta[1] = B0_1[7]; s->beta[2] = B0_2[7]; s->beta[3] = B0_3[7]; s->beta[4] = B0_4[7];
             s->residual = ww0[7];
-            s->error = eb * depth_factor(s->p, xl[7], M);
-            if (!(s->error < HUGE_VAL)) s->error = HUGE_VAL;
+            s->error = error_of(eb, s->p, xl[7], M);
             ++s;
         }
         if (ok1[7]) {
@@ -7119,8 +7102,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n4 *out, con
             s->alpha[0] = A1_0[7]; s->alpha[1] = A1_1[7]; s->alpha[2] = A1_2[7]; s->alpha[3] = A1_3[7]; s->alpha[4] = A1_4[7];
             s->beta[0] = B1_0[7]; s->beta[1] = B1_1[7]; s->beta[2] = B1_2[7]; s->beta[3] = B1_3[7]; s->beta[4] = B1_4[7];
             s->residual = ww1[7];
-            s->error = eb * depth_factor(s->p, xl[7], M);
-            if (!(s->error < HUGE_VAL)) s->error = HUGE_VAL;
+            s->error = error_of(eb, s->p, xl[7], M);
             ++s;
         }
         nsol = (int)(s - o->sol);

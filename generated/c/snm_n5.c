@@ -739,9 +739,10 @@ static double depth_factor(const double p[N], const double *x, int m)
     return sqrt(df);
 }
 
-static double solution_error(const snm_result_n5 *out, const double p[N], const double *x, int m)
+/* the error of a solution with p, from error_base eb of its result (never NaN) */
+static double error_of(double eb, const double p[N], const double *x, int m)
 {
-    const double e = error_base(out) * depth_factor(p, x, m);
+    const double e = eb * depth_factor(p, x, m);
     return e < HUGE_VAL ? e : HUGE_VAL;
 }
 
@@ -859,7 +860,7 @@ static int member(const snm_result_n5 *res, const double *x, const double *y, in
     }
     if (!(depths_ok_careful(x, m, p) && accept_careful(x, y, m, res->L, res->from_map, U, t, p, res->tol_eq, sol)))
         return SNM_NO_POSITIVE_DEPTHS;
-    sol->error = solution_error(res, p, x, m);
+    sol->error = error_of(error_base(res), p, x, m);
     return 1;
 }
 
@@ -1012,7 +1013,10 @@ static int finish(const double *x, const double *y, int m, snm_result_n5 *out, i
                 out->nsol++;
         }
     if (out->nsol == 0) return fail(out, SNM_NO_POSITIVE_DEPTHS);
-    for (j = 0; j < out->nsol; ++j) out->sol[j].error = solution_error(out, out->sol[j].p, x, m);
+    {
+        const double eb = error_base(out);
+        for (j = 0; j < out->nsol; ++j) out->sol[j].error = error_of(eb, out->sol[j].p, x, m);
+    }
     out->status = out->nsol;
     clear_from(out, out->nsol);
     return out->nsol;
@@ -3483,7 +3487,8 @@ static int solve_lanes(const double *x, const double *y, snm_result_n5 *out, con
     const snm_v2 u1_4 = W20 * ua1 + W24 * ub1;
     const snm_v2 p1_4 = W20 * qa1 + W24 * qb1;
     /* candidate 0: (40) p^T x_i > tol |p| |x_i|, (37), every condition of (1) */
-    const snm_v2 dt2_0 = SNM_TOL_DEPTH * SNM_TOL_DEPTH * (p0_0 * p0_0 + p0_1 * p0_1 + p0_2 * p0_2 + p0_3 * p0_3 + p0_4 * p0_4);
+    const snm_v2 pp0 = p0_0 * p0_0 + p0_1 * p0_1 + p0_2 * p0_2 + p0_3 * p0_3 + p0_4 * p0_4;
+    const snm_v2 dt2_0 = SNM_TOL_DEPTH * SNM_TOL_DEPTH * pp0;
     const snm_v2 px0_0 = p0_0 * xs0 + p0_1 * xs6 + p0_2 * xs12 + p0_3 * xs18 + p0_4 * xs24;
     const snm_v2 px0_1 = p0_0 * xs1 + p0_1 * xs7 + p0_2 * xs13 + p0_3 * xs19 + p0_4 * xs25;
     const snm_v2 px0_2 = p0_0 * xs2 + p0_1 * xs8 + p0_2 * xs14 + p0_3 * xs20 + p0_4 * xs26;
@@ -3707,7 +3712,8 @@ static int solve_lanes(const double *x, const double *y, snm_result_n5 *out, con
     ok0 = ok0 & (g0_14 <= tol_res);
     ww0 = v2_sel(g0_14 > ww0, g0_14, ww0);
     /* candidate 1: (40) p^T x_i > tol |p| |x_i|, (37), every condition of (1) */
-    const snm_v2 dt2_1 = SNM_TOL_DEPTH * SNM_TOL_DEPTH * (p1_0 * p1_0 + p1_1 * p1_1 + p1_2 * p1_2 + p1_3 * p1_3 + p1_4 * p1_4);
+    const snm_v2 pp1 = p1_0 * p1_0 + p1_1 * p1_1 + p1_2 * p1_2 + p1_3 * p1_3 + p1_4 * p1_4;
+    const snm_v2 dt2_1 = SNM_TOL_DEPTH * SNM_TOL_DEPTH * pp1;
     const snm_v2 px1_0 = p1_0 * xs0 + p1_1 * xs6 + p1_2 * xs12 + p1_3 * xs18 + p1_4 * xs24;
     const snm_v2 px1_1 = p1_0 * xs1 + p1_1 * xs7 + p1_2 * xs13 + p1_3 * xs19 + p1_4 * xs25;
     const snm_v2 px1_2 = p1_0 * xs2 + p1_1 * xs8 + p1_2 * xs14 + p1_3 * xs20 + p1_4 * xs26;
@@ -4004,8 +4010,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n5 *out, con
             s->alpha[0] = A0_0[0]; s->alpha[1] = A0_1[0]; s->alpha[2] = A0_2[0]; s->alpha[3] = A0_3[0]; s->alpha[4] = A0_4[0]; s->alpha[5] = A0_5[0];
             s->beta[0] = B0_0[0]; s->beta[1] = B0_1[0]; s->beta[2] = B0_2[0]; s->beta[3] = B0_3[0]; s->beta[4] = B0_4[0]; s->beta[5] = B0_5[0];
             s->residual = ww0[0];
-            s->error = eb * depth_factor(s->p, xl[0], M);
-            if (!(s->error < HUGE_VAL)) s->error = HUGE_VAL;
+            s->error = error_of(eb, s->p, xl[0], M);
             ++s;
         }
         if (ok1[0]) {
@@ -4015,8 +4020,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n5 *out, con
             s->alpha[0] = A1_0[0]; s->alpha[1] = A1_1[0]; s->alpha[2] = A1_2[0]; s->alpha[3] = A1_3[0]; s->alpha[4] = A1_4[0]; s->alpha[5] = A1_5[0];
             s->beta[0] = B1_0[0]; s->beta[1] = B1_1[0]; s->beta[2] = B1_2[0]; s->beta[3] = B1_3[0]; s->beta[4] = B1_4[0]; s->beta[5] = B1_5[0];
             s->residual = ww1[0];
-            s->error = eb * depth_factor(s->p, xl[0], M);
-            if (!(s->error < HUGE_VAL)) s->error = HUGE_VAL;
+            s->error = error_of(eb, s->p, xl[0], M);
             ++s;
         }
         nsol = (int)(s - o->sol);
@@ -4075,8 +4079,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n5 *out, con
             s->alpha[0] = A0_0[1]; s->alpha[1] = A0_1[1]; s->alpha[2] = A0_2[1]; s->alpha[3] = A0_3[1]; s->alpha[4] = A0_4[1]; s->alpha[5] = A0_5[1];
             s->beta[0] = B0_0[1]; s->beta[1] = B0_1[1]; s->beta[2] = B0_2[1]; s->beta[3] = B0_3[1]; s->beta[4] = B0_4[1]; s->beta[5] = B0_5[1];
             s->residual = ww0[1];
-            s->error = eb * depth_factor(s->p, xl[1], M);
-            if (!(s->error < HUGE_VAL)) s->error = HUGE_VAL;
+            s->error = error_of(eb, s->p, xl[1], M);
             ++s;
         }
         if (ok1[1]) {
@@ -4086,8 +4089,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n5 *out, con
             s->alpha[0] = A1_0[1]; s->alpha[1] = A1_1[1]; s->alpha[2] = A1_2[1]; s->alpha[3] = A1_3[1]; s->alpha[4] = A1_4[1]; s->alpha[5] = A1_5[1];
             s->beta[0] = B1_0[1]; s->beta[1] = B1_1[1]; s->beta[2] = B1_2[1]; s->beta[3] = B1_3[1]; s->beta[4] = B1_4[1]; s->beta[5] = B1_5[1];
             s->residual = ww1[1];
-            s->error = eb * depth_factor(s->p, xl[1], M);
-            if (!(s->error < HUGE_VAL)) s->error = HUGE_VAL;
+            s->error = error_of(eb, s->p, xl[1], M);
             ++s;
         }
         nsol = (int)(s - o->sol);
@@ -6348,7 +6350,8 @@ static int solve_lanes(const double *x, const double *y, snm_result_n5 *out, con
     const snm_v4 u1_4 = W20 * ua1 + W24 * ub1;
     const snm_v4 p1_4 = W20 * qa1 + W24 * qb1;
     /* candidate 0: (40) p^T x_i > tol |p| |x_i|, (37), every condition of (1) */
-    const snm_v4 dt2_0 = SNM_TOL_DEPTH * SNM_TOL_DEPTH * (p0_0 * p0_0 + p0_1 * p0_1 + p0_2 * p0_2 + p0_3 * p0_3 + p0_4 * p0_4);
+    const snm_v4 pp0 = p0_0 * p0_0 + p0_1 * p0_1 + p0_2 * p0_2 + p0_3 * p0_3 + p0_4 * p0_4;
+    const snm_v4 dt2_0 = SNM_TOL_DEPTH * SNM_TOL_DEPTH * pp0;
     const snm_v4 px0_0 = p0_0 * xs0 + p0_1 * xs6 + p0_2 * xs12 + p0_3 * xs18 + p0_4 * xs24;
     const snm_v4 px0_1 = p0_0 * xs1 + p0_1 * xs7 + p0_2 * xs13 + p0_3 * xs19 + p0_4 * xs25;
     const snm_v4 px0_2 = p0_0 * xs2 + p0_1 * xs8 + p0_2 * xs14 + p0_3 * xs20 + p0_4 * xs26;
@@ -6572,7 +6575,8 @@ static int solve_lanes(const double *x, const double *y, snm_result_n5 *out, con
     ok0 = ok0 & (g0_14 <= tol_res);
     ww0 = v4_sel(g0_14 > ww0, g0_14, ww0);
     /* candidate 1: (40) p^T x_i > tol |p| |x_i|, (37), every condition of (1) */
-    const snm_v4 dt2_1 = SNM_TOL_DEPTH * SNM_TOL_DEPTH * (p1_0 * p1_0 + p1_1 * p1_1 + p1_2 * p1_2 + p1_3 * p1_3 + p1_4 * p1_4);
+    const snm_v4 pp1 = p1_0 * p1_0 + p1_1 * p1_1 + p1_2 * p1_2 + p1_3 * p1_3 + p1_4 * p1_4;
+    const snm_v4 dt2_1 = SNM_TOL_DEPTH * SNM_TOL_DEPTH * pp1;
     const snm_v4 px1_0 = p1_0 * xs0 + p1_1 * xs6 + p1_2 * xs12 + p1_3 * xs18 + p1_4 * xs24;
     const snm_v4 px1_1 = p1_0 * xs1 + p1_1 * xs7 + p1_2 * xs13 + p1_3 * xs19 + p1_4 * xs25;
     const snm_v4 px1_2 = p1_0 * xs2 + p1_1 * xs8 + p1_2 * xs14 + p1_3 * xs20 + p1_4 * xs26;
@@ -6869,8 +6873,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n5 *out, con
             s->alpha[0] = A0_0[0]; s->alpha[1] = A0_1[0]; s->alpha[2] = A0_2[0]; s->alpha[3] = A0_3[0]; s->alpha[4] = A0_4[0]; s->alpha[5] = A0_5[0];
             s->beta[0] = B0_0[0]; s->beta[1] = B0_1[0]; s->beta[2] = B0_2[0]; s->beta[3] = B0_3[0]; s->beta[4] = B0_4[0]; s->beta[5] = B0_5[0];
             s->residual = ww0[0];
-            s->error = eb * depth_factor(s->p, xl[0], M);
-            if (!(s->error < HUGE_VAL)) s->error = HUGE_VAL;
+            s->error = error_of(eb, s->p, xl[0], M);
             ++s;
         }
         if (ok1[0]) {
@@ -6880,8 +6883,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n5 *out, con
             s->alpha[0] = A1_0[0]; s->alpha[1] = A1_1[0]; s->alpha[2] = A1_2[0]; s->alpha[3] = A1_3[0]; s->alpha[4] = A1_4[0]; s->alpha[5] = A1_5[0];
             s->beta[0] = B1_0[0]; s->beta[1] = B1_1[0]; s->beta[2] = B1_2[0]; s->beta[3] = B1_3[0]; s->beta[4] = B1_4[0]; s->beta[5] = B1_5[0];
             s->residual = ww1[0];
-            s->error = eb * depth_factor(s->p, xl[0], M);
-            if (!(s->error < HUGE_VAL)) s->error = HUGE_VAL;
+            s->error = error_of(eb, s->p, xl[0], M);
             ++s;
         }
         nsol = (int)(s - o->sol);
@@ -6940,8 +6942,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n5 *out, con
             s->alpha[0] = A0_0[1]; s->alpha[1] = A0_1[1]; s->alpha[2] = A0_2[1]; s->alpha[3] = A0_3[1]; s->alpha[4] = A0_4[1]; s->alpha[5] = A0_5[1];
             s->beta[0] = B0_0[1]; s->beta[1] = B0_1[1]; s->beta[2] = B0_2[1]; s->beta[3] = B0_3[1]; s->beta[4] = B0_4[1]; s->beta[5] = B0_5[1];
             s->residual = ww0[1];
-            s->error = eb * depth_factor(s->p, xl[1], M);
-            if (!(s->error < HUGE_VAL)) s->error = HUGE_VAL;
+            s->error = error_of(eb, s->p, xl[1], M);
             ++s;
         }
         if (ok1[1]) {
@@ -6951,8 +6952,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n5 *out, con
             s->alpha[0] = A1_0[1]; s->alpha[1] = A1_1[1]; s->alpha[2] = A1_2[1]; s->alpha[3] = A1_3[1]; s->alpha[4] = A1_4[1]; s->alpha[5] = A1_5[1];
             s->beta[0] = B1_0[1]; s->beta[1] = B1_1[1]; s->beta[2] = B1_2[1]; s->beta[3] = B1_3[1]; s->beta[4] = B1_4[1]; s->beta[5] = B1_5[1];
             s->residual = ww1[1];
-            s->error = eb * depth_factor(s->p, xl[1], M);
-            if (!(s->error < HUGE_VAL)) s->error = HUGE_VAL;
+            s->error = error_of(eb, s->p, xl[1], M);
             ++s;
         }
         nsol = (int)(s - o->sol);
@@ -7011,8 +7011,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n5 *out, con
             s->alpha[0] = A0_0[2]; s->alpha[1] = A0_1[2]; s->alpha[2] = A0_2[2]; s->alpha[3] = A0_3[2]; s->alpha[4] = A0_4[2]; s->alpha[5] = A0_5[2];
             s->beta[0] = B0_0[2]; s->beta[1] = B0_1[2]; s->beta[2] = B0_2[2]; s->beta[3] = B0_3[2]; s->beta[4] = B0_4[2]; s->beta[5] = B0_5[2];
             s->residual = ww0[2];
-            s->error = eb * depth_factor(s->p, xl[2], M);
-            if (!(s->error < HUGE_VAL)) s->error = HUGE_VAL;
+            s->error = error_of(eb, s->p, xl[2], M);
             ++s;
         }
         if (ok1[2]) {
@@ -7022,8 +7021,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n5 *out, con
             s->alpha[0] = A1_0[2]; s->alpha[1] = A1_1[2]; s->alpha[2] = A1_2[2]; s->alpha[3] = A1_3[2]; s->alpha[4] = A1_4[2]; s->alpha[5] = A1_5[2];
             s->beta[0] = B1_0[2]; s->beta[1] = B1_1[2]; s->beta[2] = B1_2[2]; s->beta[3] = B1_3[2]; s->beta[4] = B1_4[2]; s->beta[5] = B1_5[2];
             s->residual = ww1[2];
-            s->error = eb * depth_factor(s->p, xl[2], M);
-            if (!(s->error < HUGE_VAL)) s->error = HUGE_VAL;
+            s->error = error_of(eb, s->p, xl[2], M);
             ++s;
         }
         nsol = (int)(s - o->sol);
@@ -7082,8 +7080,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n5 *out, con
             s->alpha[0] = A0_0[3]; s->alpha[1] = A0_1[3]; s->alpha[2] = A0_2[3]; s->alpha[3] = A0_3[3]; s->alpha[4] = A0_4[3]; s->alpha[5] = A0_5[3];
             s->beta[0] = B0_0[3]; s->beta[1] = B0_1[3]; s->beta[2] = B0_2[3]; s->beta[3] = B0_3[3]; s->beta[4] = B0_4[3]; s->beta[5] = B0_5[3];
             s->residual = ww0[3];
-            s->error = eb * depth_factor(s->p, xl[3], M);
-            if (!(s->error < HUGE_VAL)) s->error = HUGE_VAL;
+            s->error = error_of(eb, s->p, xl[3], M);
             ++s;
         }
         if (ok1[3]) {
@@ -7093,8 +7090,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n5 *out, con
             s->alpha[0] = A1_0[3]; s->alpha[1] = A1_1[3]; s->alpha[2] = A1_2[3]; s->alpha[3] = A1_3[3]; s->alpha[4] = A1_4[3]; s->alpha[5] = A1_5[3];
             s->beta[0] = B1_0[3]; s->beta[1] = B1_1[3]; s->beta[2] = B1_2[3]; s->beta[3] = B1_3[3]; s->beta[4] = B1_4[3]; s->beta[5] = B1_5[3];
             s->residual = ww1[3];
-            s->error = eb * depth_factor(s->p, xl[3], M);
-            if (!(s->error < HUGE_VAL)) s->error = HUGE_VAL;
+            s->error = error_of(eb, s->p, xl[3], M);
             ++s;
         }
         nsol = (int)(s - o->sol);
@@ -9359,7 +9355,8 @@ static int solve_lanes(const double *x, const double *y, snm_result_n5 *out, con
     const snm_v8 u1_4 = W20 * ua1 + W24 * ub1;
     const snm_v8 p1_4 = W20 * qa1 + W24 * qb1;
     /* candidate 0: (40) p^T x_i > tol |p| |x_i|, (37), every condition of (1) */
-    const snm_v8 dt2_0 = SNM_TOL_DEPTH * SNM_TOL_DEPTH * (p0_0 * p0_0 + p0_1 * p0_1 + p0_2 * p0_2 + p0_3 * p0_3 + p0_4 * p0_4);
+    const snm_v8 pp0 = p0_0 * p0_0 + p0_1 * p0_1 + p0_2 * p0_2 + p0_3 * p0_3 + p0_4 * p0_4;
+    const snm_v8 dt2_0 = SNM_TOL_DEPTH * SNM_TOL_DEPTH * pp0;
     const snm_v8 px0_0 = p0_0 * xs0 + p0_1 * xs6 + p0_2 * xs12 + p0_3 * xs18 + p0_4 * xs24;
     const snm_v8 px0_1 = p0_0 * xs1 + p0_1 * xs7 + p0_2 * xs13 + p0_3 * xs19 + p0_4 * xs25;
     const snm_v8 px0_2 = p0_0 * xs2 + p0_1 * xs8 + p0_2 * xs14 + p0_3 * xs20 + p0_4 * xs26;
@@ -9583,7 +9580,8 @@ static int solve_lanes(const double *x, const double *y, snm_result_n5 *out, con
     ok0 = ok0 & (g0_14 <= tol_res);
     ww0 = v8_sel(g0_14 > ww0, g0_14, ww0);
     /* candidate 1: (40) p^T x_i > tol |p| |x_i|, (37), every condition of (1) */
-    const snm_v8 dt2_1 = SNM_TOL_DEPTH * SNM_TOL_DEPTH * (p1_0 * p1_0 + p1_1 * p1_1 + p1_2 * p1_2 + p1_3 * p1_3 + p1_4 * p1_4);
+    const snm_v8 pp1 = p1_0 * p1_0 + p1_1 * p1_1 + p1_2 * p1_2 + p1_3 * p1_3 + p1_4 * p1_4;
+    const snm_v8 dt2_1 = SNM_TOL_DEPTH * SNM_TOL_DEPTH * pp1;
     const snm_v8 px1_0 = p1_0 * xs0 + p1_1 * xs6 + p1_2 * xs12 + p1_3 * xs18 + p1_4 * xs24;
     const snm_v8 px1_1 = p1_0 * xs1 + p1_1 * xs7 + p1_2 * xs13 + p1_3 * xs19 + p1_4 * xs25;
     const snm_v8 px1_2 = p1_0 * xs2 + p1_1 * xs8 + p1_2 * xs14 + p1_3 * xs20 + p1_4 * xs26;
@@ -9880,8 +9878,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n5 *out, con
             s->alpha[0] = A0_0[0]; s->alpha[1] = A0_1[0]; s->alpha[2] = A0_2[0]; s->alpha[3] = A0_3[0]; s->alpha[4] = A0_4[0]; s->alpha[5] = A0_5[0];
             s->beta[0] = B0_0[0]; s->beta[1] = B0_1[0]; s->beta[2] = B0_2[0]; s->beta[3] = B0_3[0]; s->beta[4] = B0_4[0]; s->beta[5] = B0_5[0];
             s->residual = ww0[0];
-            s->error = eb * depth_factor(s->p, xl[0], M);
-            if (!(s->error < HUGE_VAL)) s->error = HUGE_VAL;
+            s->error = error_of(eb, s->p, xl[0], M);
             ++s;
         }
         if (ok1[0]) {
@@ -9891,8 +9888,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n5 *out, con
             s->alpha[0] = A1_0[0]; s->alpha[1] = A1_1[0]; s->alpha[2] = A1_2[0]; s->alpha[3] = A1_3[0]; s->alpha[4] = A1_4[0]; s->alpha[5] = A1_5[0];
             s->beta[0] = B1_0[0]; s->beta[1] = B1_1[0]; s->beta[2] = B1_2[0]; s->beta[3] = B1_3[0]; s->beta[4] = B1_4[0]; s->beta[5] = B1_5[0];
             s->residual = ww1[0];
-            s->error = eb * depth_factor(s->p, xl[0], M);
-            if (!(s->error < HUGE_VAL)) s->error = HUGE_VAL;
+            s->error = error_of(eb, s->p, xl[0], M);
             ++s;
         }
         nsol = (int)(s - o->sol);
@@ -9951,8 +9947,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n5 *out, con
             s->alpha[0] = A0_0[1]; s->alpha[1] = A0_1[1]; s->alpha[2] = A0_2[1]; s->alpha[3] = A0_3[1]; s->alpha[4] = A0_4[1]; s->alpha[5] = A0_5[1];
             s->beta[0] = B0_0[1]; s->beta[1] = B0_1[1]; s->beta[2] = B0_2[1]; s->beta[3] = B0_3[1]; s->beta[4] = B0_4[1]; s->beta[5] = B0_5[1];
             s->residual = ww0[1];
-            s->error = eb * depth_factor(s->p, xl[1], M);
-            if (!(s->error < HUGE_VAL)) s->error = HUGE_VAL;
+            s->error = error_of(eb, s->p, xl[1], M);
             ++s;
         }
         if (ok1[1]) {
@@ -9962,8 +9957,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n5 *out, con
             s->alpha[0] = A1_0[1]; s->alpha[1] = A1_1[1]; s->alpha[2] = A1_2[1]; s->alpha[3] = A1_3[1]; s->alpha[4] = A1_4[1]; s->alpha[5] = A1_5[1];
             s->beta[0] = B1_0[1]; s->beta[1] = B1_1[1]; s->beta[2] = B1_2[1]; s->beta[3] = B1_3[1]; s->beta[4] = B1_4[1]; s->beta[5] = B1_5[1];
             s->residual = ww1[1];
-            s->error = eb * depth_factor(s->p, xl[1], M);
-            if (!(s->error < HUGE_VAL)) s->error = HUGE_VAL;
+            s->error = error_of(eb, s->p, xl[1], M);
             ++s;
         }
         nsol = (int)(s - o->sol);
@@ -10022,8 +10016,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n5 *out, con
             s->alpha[0] = A0_0[2]; s->alpha[1] = A0_1[2]; s->alpha[2] = A0_2[2]; s->alpha[3] = A0_3[2]; s->alpha[4] = A0_4[2]; s->alpha[5] = A0_5[2];
             s->beta[0] = B0_0[2]; s->beta[1] = B0_1[2]; s->beta[2] = B0_2[2]; s->beta[3] = B0_3[2]; s->beta[4] = B0_4[2]; s->beta[5] = B0_5[2];
             s->residual = ww0[2];
-            s->error = eb * depth_factor(s->p, xl[2], M);
-            if (!(s->error < HUGE_VAL)) s->error = HUGE_VAL;
+            s->error = error_of(eb, s->p, xl[2], M);
             ++s;
         }
         if (ok1[2]) {
@@ -10033,8 +10026,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n5 *out, con
             s->alpha[0] = A1_0[2]; s->alpha[1] = A1_1[2]; s->alpha[2] = A1_2[2]; s->alpha[3] = A1_3[2]; s->alpha[4] = A1_4[2]; s->alpha[5] = A1_5[2];
             s->beta[0] = B1_0[2]; s->beta[1] = B1_1[2]; s->beta[2] = B1_2[2]; s->beta[3] = B1_3[2]; s->beta[4] = B1_4[2]; s->beta[5] = B1_5[2];
             s->residual = ww1[2];
-            s->error = eb * depth_factor(s->p, xl[2], M);
-            if (!(s->error < HUGE_VAL)) s->error = HUGE_VAL;
+            s->error = error_of(eb, s->p, xl[2], M);
             ++s;
         }
         nsol = (int)(s - o->sol);
@@ -10093,8 +10085,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n5 *out, con
             s->alpha[0] = A0_0[3]; s->alpha[1] = A0_1[3]; s->alpha[2] = A0_2[3]; s->alpha[3] = A0_3[3]; s->alpha[4] = A0_4[3]; s->alpha[5] = A0_5[3];
             s->beta[0] = B0_0[3]; s->beta[1] = B0_1[3]; s->beta[2] = B0_2[3]; s->beta[3] = B0_3[3]; s->beta[4] = B0_4[3]; s->beta[5] = B0_5[3];
             s->residual = ww0[3];
-            s->error = eb * depth_factor(s->p, xl[3], M);
-            if (!(s->error < HUGE_VAL)) s->error = HUGE_VAL;
+            s->error = error_of(eb, s->p, xl[3], M);
             ++s;
         }
         if (ok1[3]) {
@@ -10104,8 +10095,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n5 *out, con
             s->alpha[0] = A1_0[3]; s->alpha[1] = A1_1[3]; s->alpha[2] = A1_2[3]; s->alpha[3] = A1_3[3]; s->alpha[4] = A1_4[3]; s->alpha[5] = A1_5[3];
             s->beta[0] = B1_0[3]; s->beta[1] = B1_1[3]; s->beta[2] = B1_2[3]; s->beta[3] = B1_3[3]; s->beta[4] = B1_4[3]; s->beta[5] = B1_5[3];
             s->residual = ww1[3];
-            s->error = eb * depth_factor(s->p, xl[3], M);
-            if (!(s->error < HUGE_VAL)) s->error = HUGE_VAL;
+            s->error = error_of(eb, s->p, xl[3], M);
             ++s;
         }
         nsol = (int)(s - o->sol);
@@ -10164,8 +10154,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n5 *out, con
             s->alpha[0] = A0_0[4]; s->alpha[1] = A0_1[4]; s->alpha[2] = A0_2[4]; s->alpha[3] = A0_3[4]; s->alpha[4] = A0_4[4]; s->alpha[5] = A0_5[4];
             s->beta[0] = B0_0[4]; s->beta[1] = B0_1[4]; s->beta[2] = B0_2[4]; s->beta[3] = B0_3[4]; s->beta[4] = B0_4[4]; s->beta[5] = B0_5[4];
             s->residual = ww0[4];
-            s->error = eb * depth_factor(s->p, xl[4], M);
-            if (!(s->error < HUGE_VAL)) s->error = HUGE_VAL;
+            s->error = error_of(eb, s->p, xl[4], M);
             ++s;
         }
         if (ok1[4]) {
@@ -10175,8 +10164,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n5 *out, con
             s->alpha[0] = A1_0[4]; s->alpha[1] = A1_1[4]; s->alpha[2] = A1_2[4]; s->alpha[3] = A1_3[4]; s->alpha[4] = A1_4[4]; s->alpha[5] = A1_5[4];
             s->beta[0] = B1_0[4]; s->beta[1] = B1_1[4]; s->beta[2] = B1_2[4]; s->beta[3] = B1_3[4]; s->beta[4] = B1_4[4]; s->beta[5] = B1_5[4];
             s->residual = ww1[4];
-            s->error = eb * depth_factor(s->p, xl[4], M);
-            if (!(s->error < HUGE_VAL)) s->error = HUGE_VAL;
+            s->error = error_of(eb, s->p, xl[4], M);
             ++s;
         }
         nsol = (int)(s - o->sol);
@@ -10235,8 +10223,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n5 *out, con
             s->alpha[0] = A0_0[5]; s->alpha[1] = A0_1[5]; s->alpha[2] = A0_2[5]; s->alpha[3] = A0_3[5]; s->alpha[4] = A0_4[5]; s->alpha[5] = A0_5[5];
             s->beta[0] = B0_0[5]; s->beta[1] = B0_1[5]; s->beta[2] = B0_2[5]; s->beta[3] = B0_3[5]; s->beta[4] = B0_4[5]; s->beta[5] = B0_5[5];
             s->residual = ww0[5];
-            s->error = eb * depth_factor(s->p, xl[5], M);
-            if (!(s->error < HUGE_VAL)) s->error = HUGE_VAL;
+            s->error = error_of(eb, s->p, xl[5], M);
             ++s;
         }
         if (ok1[5]) {
@@ -10246,8 +10233,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n5 *out, con
             s->alpha[0] = A1_0[5]; s->alpha[1] = A1_1[5]; s->alpha[2] = A1_2[5]; s->alpha[3] = A1_3[5]; s->alpha[4] = A1_4[5]; s->alpha[5] = A1_5[5];
             s->beta[0] = B1_0[5]; s->beta[1] = B1_1[5]; s->beta[2] = B1_2[5]; s->beta[3] = B1_3[5]; s->beta[4] = B1_4[5]; s->beta[5] = B1_5[5];
             s->residual = ww1[5];
-            s->error = eb * depth_factor(s->p, xl[5], M);
-            if (!(s->error < HUGE_VAL)) s->error = HUGE_VAL;
+            s->error = error_of(eb, s->p, xl[5], M);
             ++s;
         }
         nsol = (int)(s - o->sol);
@@ -10306,8 +10292,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n5 *out, con
             s->alpha[0] = A0_0[6]; s->alpha[1] = A0_1[6]; s->alpha[2] = A0_2[6]; s->alpha[3] = A0_3[6]; s->alpha[4] = A0_4[6]; s->alpha[5] = A0_5[6];
             s->beta[0] = B0_0[6]; s->beta[1] = B0_1[6]; s->beta[2] = B0_2[6]; s->beta[3] = B0_3[6]; s->beta[4] = B0_4[6]; s->beta[5] = B0_5[6];
             s->residual = ww0[6];
-            s->error = eb * depth_factor(s->p, xl[6], M);
-            if (!(s->error < HUGE_VAL)) s->error = HUGE_VAL;
+            s->error = error_of(eb, s->p, xl[6], M);
             ++s;
         }
         if (ok1[6]) {
@@ -10317,8 +10302,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n5 *out, con
             s->alpha[0] = A1_0[6]; s->alpha[1] = A1_1[6]; s->alpha[2] = A1_2[6]; s->alpha[3] = A1_3[6]; s->alpha[4] = A1_4[6]; s->alpha[5] = A1_5[6];
             s->beta[0] = B1_0[6]; s->beta[1] = B1_1[6]; s->beta[2] = B1_2[6]; s->beta[3] = B1_3[6]; s->beta[4] = B1_4[6]; s->beta[5] = B1_5[6];
             s->residual = ww1[6];
-            s->error = eb * depth_factor(s->p, xl[6], M);
-            if (!(s->error < HUGE_VAL)) s->error = HUGE_VAL;
+            s->error = error_of(eb, s->p, xl[6], M);
             ++s;
         }
         nsol = (int)(s - o->sol);
@@ -10377,8 +10361,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n5 *out, con
             s->alpha[0] = A0_0[7]; s->alpha[1] = A0_1[7]; s->alpha[2] = A0_2[7]; s->alpha[3] = A0_3[7]; s->alpha[4] = A0_4[7]; s->alpha[5] = A0_5[7];
             s->beta[0] = B0_0[7]; s->beta[1] = B0_1[7]; s->beta[2] = B0_2[7]; s->beta[3] = B0_3[7]; s->beta[4] = B0_4[7]; s->beta[5] = B0_5[7];
             s->residual = ww0[7];
-            s->error = eb * depth_factor(s->p, xl[7], M);
-            if (!(s->error < HUGE_VAL)) s->error = HUGE_VAL;
+            s->error = error_of(eb, s->p, xl[7], M);
             ++s;
         }
         if (ok1[7]) {
@@ -10388,8 +10371,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n5 *out, con
             s->alpha[0] = A1_0[7]; s->alpha[1] = A1_1[7]; s->alpha[2] = A1_2[7]; s->alpha[3] = A1_3[7]; s->alpha[4] = A1_4[7]; s->alpha[5] = A1_5[7];
             s->beta[0] = B1_0[7]; s->beta[1] = B1_1[7]; s->beta[2] = B1_2[7]; s->beta[3] = B1_3[7]; s->beta[4] = B1_4[7]; s->beta[5] = B1_5[7];
             s->residual = ww1[7];
-            s->error = eb * depth_factor(s->p, xl[7], M);
-            if (!(s->error < HUGE_VAL)) s->error = HUGE_VAL;
+            s->error = error_of(eb, s->p, xl[7], M);
             ++s;
         }
         nsol = (int)(s - o->sol);

@@ -826,9 +826,10 @@ static double depth_factor(const double p[N], const double *x, int m)
     return sqrt(df);
 }
 
-static double solution_error(const snm_result_n6 *out, const double p[N], const double *x, int m)
+/* the error of a solution with p, from error_base eb of its result (never NaN) */
+static double error_of(double eb, const double p[N], const double *x, int m)
 {
-    const double e = error_base(out) * depth_factor(p, x, m);
+    const double e = eb * depth_factor(p, x, m);
     return e < HUGE_VAL ? e : HUGE_VAL;
 }
 
@@ -946,7 +947,7 @@ static int member(const snm_result_n6 *res, const double *x, const double *y, in
     }
     if (!(depths_ok_careful(x, m, p) && accept_careful(x, y, m, res->L, res->from_map, U, t, p, res->tol_eq, sol)))
         return SNM_NO_POSITIVE_DEPTHS;
-    sol->error = solution_error(res, p, x, m);
+    sol->error = error_of(error_base(res), p, x, m);
     return 1;
 }
 
@@ -1111,7 +1112,10 @@ static int finish(const double *x, const double *y, int m, snm_result_n6 *out, i
                 out->nsol++;
         }
     if (out->nsol == 0) return fail(out, SNM_NO_POSITIVE_DEPTHS);
-    for (j = 0; j < out->nsol; ++j) out->sol[j].error = solution_error(out, out->sol[j].p, x, m);
+    {
+        const double eb = error_base(out);
+        for (j = 0; j < out->nsol; ++j) out->sol[j].error = error_of(eb, out->sol[j].p, x, m);
+    }
     out->status = out->nsol;
     clear_from(out, out->nsol);
     return out->nsol;
@@ -4819,7 +4823,8 @@ static int solve_lanes(const double *x, const double *y, snm_result_n6 *out, con
     const snm_v2 u1_5 = W30 * ua1 + W35 * ub1;
     const snm_v2 p1_5 = W30 * qa1 + W35 * qb1;
     /* candidate 0: (40) p^T x_i > tol |p| |x_i|, (37), every condition of (1) */
-    const snm_v2 dt2_0 = SNM_TOL_DEPTH * SNM_TOL_DEPTH * (p0_0 * p0_0 + p0_1 * p0_1 + p0_2 * p0_2 + p0_3 * p0_3 + p0_4 * p0_4 + p0_5 * p0_5);
+    const snm_v2 pp0 = p0_0 * p0_0 + p0_1 * p0_1 + p0_2 * p0_2 + p0_3 * p0_3 + p0_4 * p0_4 + p0_5 * p0_5;
+    const snm_v2 dt2_0 = SNM_TOL_DEPTH * SNM_TOL_DEPTH * pp0;
     const snm_v2 px0_0 = p0_0 * xs0 + p0_1 * xs7 + p0_2 * xs14 + p0_3 * xs21 + p0_4 * xs28 + p0_5 * xs35;
     const snm_v2 px0_1 = p0_0 * xs1 + p0_1 * xs8 + p0_2 * xs15 + p0_3 * xs22 + p0_4 * xs29 + p0_5 * xs36;
     const snm_v2 px0_2 = p0_0 * xs2 + p0_1 * xs9 + p0_2 * xs16 + p0_3 * xs23 + p0_4 * xs30 + p0_5 * xs37;
@@ -5117,7 +5122,8 @@ static int solve_lanes(const double *x, const double *y, snm_result_n6 *out, con
     ok0 = ok0 & (g0_20 <= tol_res);
     ww0 = v2_sel(g0_20 > ww0, g0_20, ww0);
     /* candidate 1: (40) p^T x_i > tol |p| |x_i|, (37), every condition of (1) */
-    const snm_v2 dt2_1 = SNM_TOL_DEPTH * SNM_TOL_DEPTH * (p1_0 * p1_0 + p1_1 * p1_1 + p1_2 * p1_2 + p1_3 * p1_3 + p1_4 * p1_4 + p1_5 * p1_5);
+    const snm_v2 pp1 = p1_0 * p1_0 + p1_1 * p1_1 + p1_2 * p1_2 + p1_3 * p1_3 + p1_4 * p1_4 + p1_5 * p1_5;
+    const snm_v2 dt2_1 = SNM_TOL_DEPTH * SNM_TOL_DEPTH * pp1;
     const snm_v2 px1_0 = p1_0 * xs0 + p1_1 * xs7 + p1_2 * xs14 + p1_3 * xs21 + p1_4 * xs28 + p1_5 * xs35;
     const snm_v2 px1_1 = p1_0 * xs1 + p1_1 * xs8 + p1_2 * xs15 + p1_3 * xs22 + p1_4 * xs29 + p1_5 * xs36;
     const snm_v2 px1_2 = p1_0 * xs2 + p1_1 * xs9 + p1_2 * xs16 + p1_3 * xs23 + p1_4 * xs30 + p1_5 * xs37;
@@ -5504,8 +5510,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n6 *out, con
             s->alpha[0] = A0_0[0]; s->alpha[1] = A0_1[0]; s->alpha[2] = A0_2[0]; s->alpha[3] = A0_3[0]; s->alpha[4] = A0_4[0]; s->alpha[5] = A0_5[0]; s->alpha[6] = A0_6[0];
             s->beta[0] = B0_0[0]; s->beta[1] = B0_1[0]; s->beta[2] = B0_2[0]; s->beta[3] = B0_3[0]; s->beta[4] = B0_4[0]; s->beta[5] = B0_5[0]; s->beta[6] = B0_6[0];
             s->residual = ww0[0];
-            s->error = eb * depth_factor(s->p, xl[0], M);
-            if (!(s->error < HUGE_VAL)) s->error = HUGE_VAL;
+            s->error = error_of(eb, s->p, xl[0], M);
             ++s;
         }
         if (ok1[0]) {
@@ -5515,8 +5520,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n6 *out, con
             s->alpha[0] = A1_0[0]; s->alpha[1] = A1_1[0]; s->alpha[2] = A1_2[0]; s->alpha[3] = A1_3[0]; s->alpha[4] = A1_4[0]; s->alpha[5] = A1_5[0]; s->alpha[6] = A1_6[0];
             s->beta[0] = B1_0[0]; s->beta[1] = B1_1[0]; s->beta[2] = B1_2[0]; s->beta[3] = B1_3[0]; s->beta[4] = B1_4[0]; s->beta[5] = B1_5[0]; s->beta[6] = B1_6[0];
             s->residual = ww1[0];
-            s->error = eb * depth_factor(s->p, xl[0], M);
-            if (!(s->error < HUGE_VAL)) s->error = HUGE_VAL;
+            s->error = error_of(eb, s->p, xl[0], M);
             ++s;
         }
         nsol = (int)(s - o->sol);
@@ -5587,8 +5591,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n6 *out, con
             s->alpha[0] = A0_0[1]; s->alpha[1] = A0_1[1]; s->alpha[2] = A0_2[1]; s->alpha[3] = A0_3[1]; s->alpha[4] = A0_4[1]; s->alpha[5] = A0_5[1]; s->alpha[6] = A0_6[1];
             s->beta[0] = B0_0[1]; s->beta[1] = B0_1[1]; s->beta[2] = B0_2[1]; s->beta[3] = B0_3[1]; s->beta[4] = B0_4[1]; s->beta[5] = B0_5[1]; s->beta[6] = B0_6[1];
             s->residual = ww0[1];
-            s->error = eb * depth_factor(s->p, xl[1], M);
-            if (!(s->error < HUGE_VAL)) s->error = HUGE_VAL;
+            s->error = error_of(eb, s->p, xl[1], M);
             ++s;
         }
         if (ok1[1]) {
@@ -5598,8 +5601,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n6 *out, con
             s->alpha[0] = A1_0[1]; s->alpha[1] = A1_1[1]; s->alpha[2] = A1_2[1]; s->alpha[3] = A1_3[1]; s->alpha[4] = A1_4[1]; s->alpha[5] = A1_5[1]; s->alpha[6] = A1_6[1];
             s->beta[0] = B1_0[1]; s->beta[1] = B1_1[1]; s->beta[2] = B1_2[1]; s->beta[3] = B1_3[1]; s->beta[4] = B1_4[1]; s->beta[5] = B1_5[1]; s->beta[6] = B1_6[1];
             s->residual = ww1[1];
-            s->error = eb * depth_factor(s->p, xl[1], M);
-            if (!(s->error < HUGE_VAL)) s->error = HUGE_VAL;
+            s->error = error_of(eb, s->p, xl[1], M);
             ++s;
         }
         nsol = (int)(s - o->sol);
@@ -9097,7 +9099,8 @@ static int solve_lanes(const double *x, const double *y, snm_result_n6 *out, con
     const snm_v4 u1_5 = W30 * ua1 + W35 * ub1;
     const snm_v4 p1_5 = W30 * qa1 + W35 * qb1;
     /* candidate 0: (40) p^T x_i > tol |p| |x_i|, (37), every condition of (1) */
-    const snm_v4 dt2_0 = SNM_TOL_DEPTH * SNM_TOL_DEPTH * (p0_0 * p0_0 + p0_1 * p0_1 + p0_2 * p0_2 + p0_3 * p0_3 + p0_4 * p0_4 + p0_5 * p0_5);
+    const snm_v4 pp0 = p0_0 * p0_0 + p0_1 * p0_1 + p0_2 * p0_2 + p0_3 * p0_3 + p0_4 * p0_4 + p0_5 * p0_5;
+    const snm_v4 dt2_0 = SNM_TOL_DEPTH * SNM_TOL_DEPTH * pp0;
     const snm_v4 px0_0 = p0_0 * xs0 + p0_1 * xs7 + p0_2 * xs14 + p0_3 * xs21 + p0_4 * xs28 + p0_5 * xs35;
     const snm_v4 px0_1 = p0_0 * xs1 + p0_1 * xs8 + p0_2 * xs15 + p0_3 * xs22 + p0_4 * xs29 + p0_5 * xs36;
     const snm_v4 px0_2 = p0_0 * xs2 + p0_1 * xs9 + p0_2 * xs16 + p0_3 * xs23 + p0_4 * xs30 + p0_5 * xs37;
@@ -9395,7 +9398,8 @@ static int solve_lanes(const double *x, const double *y, snm_result_n6 *out, con
     ok0 = ok0 & (g0_20 <= tol_res);
     ww0 = v4_sel(g0_20 > ww0, g0_20, ww0);
     /* candidate 1: (40) p^T x_i > tol |p| |x_i|, (37), every condition of (1) */
-    const snm_v4 dt2_1 = SNM_TOL_DEPTH * SNM_TOL_DEPTH * (p1_0 * p1_0 + p1_1 * p1_1 + p1_2 * p1_2 + p1_3 * p1_3 + p1_4 * p1_4 + p1_5 * p1_5);
+    const snm_v4 pp1 = p1_0 * p1_0 + p1_1 * p1_1 + p1_2 * p1_2 + p1_3 * p1_3 + p1_4 * p1_4 + p1_5 * p1_5;
+    const snm_v4 dt2_1 = SNM_TOL_DEPTH * SNM_TOL_DEPTH * pp1;
     const snm_v4 px1_0 = p1_0 * xs0 + p1_1 * xs7 + p1_2 * xs14 + p1_3 * xs21 + p1_4 * xs28 + p1_5 * xs35;
     const snm_v4 px1_1 = p1_0 * xs1 + p1_1 * xs8 + p1_2 * xs15 + p1_3 * xs22 + p1_4 * xs29 + p1_5 * xs36;
     const snm_v4 px1_2 = p1_0 * xs2 + p1_1 * xs9 + p1_2 * xs16 + p1_3 * xs23 + p1_4 * xs30 + p1_5 * xs37;
@@ -9782,8 +9786,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n6 *out, con
             s->alpha[0] = A0_0[0]; s->alpha[1] = A0_1[0]; s->alpha[2] = A0_2[0]; s->alpha[3] = A0_3[0]; s->alpha[4] = A0_4[0]; s->alpha[5] = A0_5[0]; s->alpha[6] = A0_6[0];
             s->beta[0] = B0_0[0]; s->beta[1] = B0_1[0]; s->beta[2] = B0_2[0]; s->beta[3] = B0_3[0]; s->beta[4] = B0_4[0]; s->beta[5] = B0_5[0]; s->beta[6] = B0_6[0];
             s->residual = ww0[0];
-            s->error = eb * depth_factor(s->p, xl[0], M);
-            if (!(s->error < HUGE_VAL)) s->error = HUGE_VAL;
+            s->error = error_of(eb, s->p, xl[0], M);
             ++s;
         }
         if (ok1[0]) {
@@ -9793,8 +9796,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n6 *out, con
             s->alpha[0] = A1_0[0]; s->alpha[1] = A1_1[0]; s->alpha[2] = A1_2[0]; s->alpha[3] = A1_3[0]; s->alpha[4] = A1_4[0]; s->alpha[5] = A1_5[0]; s->alpha[6] = A1_6[0];
             s->beta[0] = B1_0[0]; s->beta[1] = B1_1[0]; s->beta[2] = B1_2[0]; s->beta[3] = B1_3[0]; s->beta[4] = B1_4[0]; s->beta[5] = B1_5[0]; s->beta[6] = B1_6[0];
             s->residual = ww1[0];
-            s->error = eb * depth_factor(s->p, xl[0], M);
-            if (!(s->error < HUGE_VAL)) s->error = HUGE_VAL;
+            s->error = error_of(eb, s->p, xl[0], M);
             ++s;
         }
         nsol = (int)(s - o->sol);
@@ -9865,8 +9867,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n6 *out, con
             s->alpha[0] = A0_0[1]; s->alpha[1] = A0_1[1]; s->alpha[2] = A0_2[1]; s->alpha[3] = A0_3[1]; s->alpha[4] = A0_4[1]; s->alpha[5] = A0_5[1]; s->alpha[6] = A0_6[1];
             s->beta[0] = B0_0[1]; s->beta[1] = B0_1[1]; s->beta[2] = B0_2[1]; s->beta[3] = B0_3[1]; s->beta[4] = B0_4[1]; s->beta[5] = B0_5[1]; s->beta[6] = B0_6[1];
             s->residual = ww0[1];
-            s->error = eb * depth_factor(s->p, xl[1], M);
-            if (!(s->error < HUGE_VAL)) s->error = HUGE_VAL;
+            s->error = error_of(eb, s->p, xl[1], M);
             ++s;
         }
         if (ok1[1]) {
@@ -9876,8 +9877,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n6 *out, con
             s->alpha[0] = A1_0[1]; s->alpha[1] = A1_1[1]; s->alpha[2] = A1_2[1]; s->alpha[3] = A1_3[1]; s->alpha[4] = A1_4[1]; s->alpha[5] = A1_5[1]; s->alpha[6] = A1_6[1];
             s->beta[0] = B1_0[1]; s->beta[1] = B1_1[1]; s->beta[2] = B1_2[1]; s->beta[3] = B1_3[1]; s->beta[4] = B1_4[1]; s->beta[5] = B1_5[1]; s->beta[6] = B1_6[1];
             s->residual = ww1[1];
-            s->error = eb * depth_factor(s->p, xl[1], M);
-            if (!(s->error < HUGE_VAL)) s->error = HUGE_VAL;
+            s->error = error_of(eb, s->p, xl[1], M);
             ++s;
         }
         nsol = (int)(s - o->sol);
@@ -9948,8 +9948,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n6 *out, con
             s->alpha[0] = A0_0[2]; s->alpha[1] = A0_1[2]; s->alpha[2] = A0_2[2]; s->alpha[3] = A0_3[2]; s->alpha[4] = A0_4[2]; s->alpha[5] = A0_5[2]; s->alpha[6] = A0_6[2];
             s->beta[0] = B0_0[2]; s->beta[1] = B0_1[2]; s->beta[2] = B0_2[2]; s->beta[3] = B0_3[2]; s->beta[4] = B0_4[2]; s->beta[5] = B0_5[2]; s->beta[6] = B0_6[2];
             s->residual = ww0[2];
-            s->error = eb * depth_factor(s->p, xl[2], M);
-            if (!(s->error < HUGE_VAL)) s->error = HUGE_VAL;
+            s->error = error_of(eb, s->p, xl[2], M);
             ++s;
         }
         if (ok1[2]) {
@@ -9959,8 +9958,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n6 *out, con
             s->alpha[0] = A1_0[2]; s->alpha[1] = A1_1[2]; s->alpha[2] = A1_2[2]; s->alpha[3] = A1_3[2]; s->alpha[4] = A1_4[2]; s->alpha[5] = A1_5[2]; s->alpha[6] = A1_6[2];
             s->beta[0] = B1_0[2]; s->beta[1] = B1_1[2]; s->beta[2] = B1_2[2]; s->beta[3] = B1_3[2]; s->beta[4] = B1_4[2]; s->beta[5] = B1_5[2]; s->beta[6] = B1_6[2];
             s->residual = ww1[2];
-            s->error = eb * depth_factor(s->p, xl[2], M);
-            if (!(s->error < HUGE_VAL)) s->error = HUGE_VAL;
+            s->error = error_of(eb, s->p, xl[2], M);
             ++s;
         }
         nsol = (int)(s - o->sol);
@@ -10031,8 +10029,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n6 *out, con
             s->alpha[0] = A0_0[3]; s->alpha[1] = A0_1[3]; s->alpha[2] = A0_2[3]; s->alpha[3] = A0_3[3]; s->alpha[4] = A0_4[3]; s->alpha[5] = A0_5[3]; s->alpha[6] = A0_6[3];
             s->beta[0] = B0_0[3]; s->beta[1] = B0_1[3]; s->beta[2] = B0_2[3]; s->beta[3] = B0_3[3]; s->beta[4] = B0_4[3]; s->beta[5] = B0_5[3]; s->beta[6] = B0_6[3];
             s->residual = ww0[3];
-            s->error = eb * depth_factor(s->p, xl[3], M);
-            if (!(s->error < HUGE_VAL)) s->error = HUGE_VAL;
+            s->error = error_of(eb, s->p, xl[3], M);
             ++s;
         }
         if (ok1[3]) {
@@ -10042,8 +10039,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n6 *out, con
             s->alpha[0] = A1_0[3]; s->alpha[1] = A1_1[3]; s->alpha[2] = A1_2[3]; s->alpha[3] = A1_3[3]; s->alpha[4] = A1_4[3]; s->alpha[5] = A1_5[3]; s->alpha[6] = A1_6[3];
             s->beta[0] = B1_0[3]; s->beta[1] = B1_1[3]; s->beta[2] = B1_2[3]; s->beta[3] = B1_3[3]; s->beta[4] = B1_4[3]; s->beta[5] = B1_5[3]; s->beta[6] = B1_6[3];
             s->residual = ww1[3];
-            s->error = eb * depth_factor(s->p, xl[3], M);
-            if (!(s->error < HUGE_VAL)) s->error = HUGE_VAL;
+            s->error = error_of(eb, s->p, xl[3], M);
             ++s;
         }
         nsol = (int)(s - o->sol);
@@ -13545,7 +13541,8 @@ static int solve_lanes(const double *x, const double *y, snm_result_n6 *out, con
     const snm_v8 u1_5 = W30 * ua1 + W35 * ub1;
     const snm_v8 p1_5 = W30 * qa1 + W35 * qb1;
     /* candidate 0: (40) p^T x_i > tol |p| |x_i|, (37), every condition of (1) */
-    const snm_v8 dt2_0 = SNM_TOL_DEPTH * SNM_TOL_DEPTH * (p0_0 * p0_0 + p0_1 * p0_1 + p0_2 * p0_2 + p0_3 * p0_3 + p0_4 * p0_4 + p0_5 * p0_5);
+    const snm_v8 pp0 = p0_0 * p0_0 + p0_1 * p0_1 + p0_2 * p0_2 + p0_3 * p0_3 + p0_4 * p0_4 + p0_5 * p0_5;
+    const snm_v8 dt2_0 = SNM_TOL_DEPTH * SNM_TOL_DEPTH * pp0;
     const snm_v8 px0_0 = p0_0 * xs0 + p0_1 * xs7 + p0_2 * xs14 + p0_3 * xs21 + p0_4 * xs28 + p0_5 * xs35;
     const snm_v8 px0_1 = p0_0 * xs1 + p0_1 * xs8 + p0_2 * xs15 + p0_3 * xs22 + p0_4 * xs29 + p0_5 * xs36;
     const snm_v8 px0_2 = p0_0 * xs2 + p0_1 * xs9 + p0_2 * xs16 + p0_3 * xs23 + p0_4 * xs30 + p0_5 * xs37;
@@ -13843,7 +13840,8 @@ static int solve_lanes(const double *x, const double *y, snm_result_n6 *out, con
     ok0 = ok0 & (g0_20 <= tol_res);
     ww0 = v8_sel(g0_20 > ww0, g0_20, ww0);
     /* candidate 1: (40) p^T x_i > tol |p| |x_i|, (37), every condition of (1) */
-    const snm_v8 dt2_1 = SNM_TOL_DEPTH * SNM_TOL_DEPTH * (p1_0 * p1_0 + p1_1 * p1_1 + p1_2 * p1_2 + p1_3 * p1_3 + p1_4 * p1_4 + p1_5 * p1_5);
+    const snm_v8 pp1 = p1_0 * p1_0 + p1_1 * p1_1 + p1_2 * p1_2 + p1_3 * p1_3 + p1_4 * p1_4 + p1_5 * p1_5;
+    const snm_v8 dt2_1 = SNM_TOL_DEPTH * SNM_TOL_DEPTH * pp1;
     const snm_v8 px1_0 = p1_0 * xs0 + p1_1 * xs7 + p1_2 * xs14 + p1_3 * xs21 + p1_4 * xs28 + p1_5 * xs35;
     const snm_v8 px1_1 = p1_0 * xs1 + p1_1 * xs8 + p1_2 * xs15 + p1_3 * xs22 + p1_4 * xs29 + p1_5 * xs36;
     const snm_v8 px1_2 = p1_0 * xs2 + p1_1 * xs9 + p1_2 * xs16 + p1_3 * xs23 + p1_4 * xs30 + p1_5 * xs37;
@@ -14230,8 +14228,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n6 *out, con
             s->alpha[0] = A0_0[0]; s->alpha[1] = A0_1[0]; s->alpha[2] = A0_2[0]; s->alpha[3] = A0_3[0]; s->alpha[4] = A0_4[0]; s->alpha[5] = A0_5[0]; s->alpha[6] = A0_6[0];
             s->beta[0] = B0_0[0]; s->beta[1] = B0_1[0]; s->beta[2] = B0_2[0]; s->beta[3] = B0_3[0]; s->beta[4] = B0_4[0]; s->beta[5] = B0_5[0]; s->beta[6] = B0_6[0];
             s->residual = ww0[0];
-            s->error = eb * depth_factor(s->p, xl[0], M);
-            if (!(s->error < HUGE_VAL)) s->error = HUGE_VAL;
+            s->error = error_of(eb, s->p, xl[0], M);
             ++s;
         }
         if (ok1[0]) {
@@ -14241,8 +14238,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n6 *out, con
             s->alpha[0] = A1_0[0]; s->alpha[1] = A1_1[0]; s->alpha[2] = A1_2[0]; s->alpha[3] = A1_3[0]; s->alpha[4] = A1_4[0]; s->alpha[5] = A1_5[0]; s->alpha[6] = A1_6[0];
             s->beta[0] = B1_0[0]; s->beta[1] = B1_1[0]; s->beta[2] = B1_2[0]; s->beta[3] = B1_3[0]; s->beta[4] = B1_4[0]; s->beta[5] = B1_5[0]; s->beta[6] = B1_6[0];
             s->residual = ww1[0];
-            s->error = eb * depth_factor(s->p, xl[0], M);
-            if (!(s->error < HUGE_VAL)) s->error = HUGE_VAL;
+            s->error = error_of(eb, s->p, xl[0], M);
             ++s;
         }
         nsol = (int)(s - o->sol);
@@ -14313,8 +14309,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n6 *out, con
             s->alpha[0] = A0_0[1]; s->alpha[1] = A0_1[1]; s->alpha[2] = A0_2[1]; s->alpha[3] = A0_3[1]; s->alpha[4] = A0_4[1]; s->alpha[5] = A0_5[1]; s->alpha[6] = A0_6[1];
             s->beta[0] = B0_0[1]; s->beta[1] = B0_1[1]; s->beta[2] = B0_2[1]; s->beta[3] = B0_3[1]; s->beta[4] = B0_4[1]; s->beta[5] = B0_5[1]; s->beta[6] = B0_6[1];
             s->residual = ww0[1];
-            s->error = eb * depth_factor(s->p, xl[1], M);
-            if (!(s->error < HUGE_VAL)) s->error = HUGE_VAL;
+            s->error = error_of(eb, s->p, xl[1], M);
             ++s;
         }
         if (ok1[1]) {
@@ -14324,8 +14319,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n6 *out, con
             s->alpha[0] = A1_0[1]; s->alpha[1] = A1_1[1]; s->alpha[2] = A1_2[1]; s->alpha[3] = A1_3[1]; s->alpha[4] = A1_4[1]; s->alpha[5] = A1_5[1]; s->alpha[6] = A1_6[1];
             s->beta[0] = B1_0[1]; s->beta[1] = B1_1[1]; s->beta[2] = B1_2[1]; s->beta[3] = B1_3[1]; s->beta[4] = B1_4[1]; s->beta[5] = B1_5[1]; s->beta[6] = B1_6[1];
             s->residual = ww1[1];
-            s->error = eb * depth_factor(s->p, xl[1], M);
-            if (!(s->error < HUGE_VAL)) s->error = HUGE_VAL;
+            s->error = error_of(eb, s->p, xl[1], M);
             ++s;
         }
         nsol = (int)(s - o->sol);
@@ -14396,8 +14390,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n6 *out, con
             s->alpha[0] = A0_0[2]; s->alpha[1] = A0_1[2]; s->alpha[2] = A0_2[2]; s->alpha[3] = A0_3[2]; s->alpha[4] = A0_4[2]; s->alpha[5] = A0_5[2]; s->alpha[6] = A0_6[2];
             s->beta[0] = B0_0[2]; s->beta[1] = B0_1[2]; s->beta[2] = B0_2[2]; s->beta[3] = B0_3[2]; s->beta[4] = B0_4[2]; s->beta[5] = B0_5[2]; s->beta[6] = B0_6[2];
             s->residual = ww0[2];
-            s->error = eb * depth_factor(s->p, xl[2], M);
-            if (!(s->error < HUGE_VAL)) s->error = HUGE_VAL;
+            s->error = error_of(eb, s->p, xl[2], M);
             ++s;
         }
         if (ok1[2]) {
@@ -14407,8 +14400,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n6 *out, con
             s->alpha[0] = A1_0[2]; s->alpha[1] = A1_1[2]; s->alpha[2] = A1_2[2]; s->alpha[3] = A1_3[2]; s->alpha[4] = A1_4[2]; s->alpha[5] = A1_5[2]; s->alpha[6] = A1_6[2];
             s->beta[0] = B1_0[2]; s->beta[1] = B1_1[2]; s->beta[2] = B1_2[2]; s->beta[3] = B1_3[2]; s->beta[4] = B1_4[2]; s->beta[5] = B1_5[2]; s->beta[6] = B1_6[2];
             s->residual = ww1[2];
-            s->error = eb * depth_factor(s->p, xl[2], M);
-            if (!(s->error < HUGE_VAL)) s->error = HUGE_VAL;
+            s->error = error_of(eb, s->p, xl[2], M);
             ++s;
         }
         nsol = (int)(s - o->sol);
@@ -14479,8 +14471,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n6 *out, con
             s->alpha[0] = A0_0[3]; s->alpha[1] = A0_1[3]; s->alpha[2] = A0_2[3]; s->alpha[3] = A0_3[3]; s->alpha[4] = A0_4[3]; s->alpha[5] = A0_5[3]; s->alpha[6] = A0_6[3];
             s->beta[0] = B0_0[3]; s->beta[1] = B0_1[3]; s->beta[2] = B0_2[3]; s->beta[3] = B0_3[3]; s->beta[4] = B0_4[3]; s->beta[5] = B0_5[3]; s->beta[6] = B0_6[3];
             s->residual = ww0[3];
-            s->error = eb * depth_factor(s->p, xl[3], M);
-            if (!(s->error < HUGE_VAL)) s->error = HUGE_VAL;
+            s->error = error_of(eb, s->p, xl[3], M);
             ++s;
         }
         if (ok1[3]) {
@@ -14490,8 +14481,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n6 *out, con
             s->alpha[0] = A1_0[3]; s->alpha[1] = A1_1[3]; s->alpha[2] = A1_2[3]; s->alpha[3] = A1_3[3]; s->alpha[4] = A1_4[3]; s->alpha[5] = A1_5[3]; s->alpha[6] = A1_6[3];
             s->beta[0] = B1_0[3]; s->beta[1] = B1_1[3]; s->beta[2] = B1_2[3]; s->beta[3] = B1_3[3]; s->beta[4] = B1_4[3]; s->beta[5] = B1_5[3]; s->beta[6] = B1_6[3];
             s->residual = ww1[3];
-            s->error = eb * depth_factor(s->p, xl[3], M);
-            if (!(s->error < HUGE_VAL)) s->error = HUGE_VAL;
+            s->error = error_of(eb, s->p, xl[3], M);
             ++s;
         }
         nsol = (int)(s - o->sol);
@@ -14562,8 +14552,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n6 *out, con
             s->alpha[0] = A0_0[4]; s->alpha[1] = A0_1[4]; s->alpha[2] = A0_2[4]; s->alpha[3] = A0_3[4]; s->alpha[4] = A0_4[4]; s->alpha[5] = A0_5[4]; s->alpha[6] = A0_6[4];
             s->beta[0] = B0_0[4]; s->beta[1] = B0_1[4]; s->beta[2] = B0_2[4]; s->beta[3] = B0_3[4]; s->beta[4] = B0_4[4]; s->beta[5] = B0_5[4]; s->beta[6] = B0_6[4];
             s->residual = ww0[4];
-            s->error = eb * depth_factor(s->p, xl[4], M);
-            if (!(s->error < HUGE_VAL)) s->error = HUGE_VAL;
+            s->error = error_of(eb, s->p, xl[4], M);
             ++s;
         }
         if (ok1[4]) {
@@ -14573,8 +14562,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n6 *out, con
             s->alpha[0] = A1_0[4]; s->alpha[1] = A1_1[4]; s->alpha[2] = A1_2[4]; s->alpha[3] = A1_3[4]; s->alpha[4] = A1_4[4]; s->alpha[5] = A1_5[4]; s->alpha[6] = A1_6[4];
             s->beta[0] = B1_0[4]; s->beta[1] = B1_1[4]; s->beta[2] = B1_2[4]; s->beta[3] = B1_3[4]; s->beta[4] = B1_4[4]; s->beta[5] = B1_5[4]; s->beta[6] = B1_6[4];
             s->residual = ww1[4];
-            s->error = eb * depth_factor(s->p, xl[4], M);
-            if (!(s->error < HUGE_VAL)) s->error = HUGE_VAL;
+            s->error = error_of(eb, s->p, xl[4], M);
             ++s;
         }
         nsol = (int)(s - o->sol);
@@ -14645,8 +14633,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n6 *out, con
             s->alpha[0] = A0_0[5]; s->alpha[1] = A0_1[5]; s->alpha[2] = A0_2[5]; s->alpha[3] = A0_3[5]; s->alpha[4] = A0_4[5]; s->alpha[5] = A0_5[5]; s->alpha[6] = A0_6[5];
             s->beta[0] = B0_0[5]; s->beta[1] = B0_1[5]; s->beta[2] = B0_2[5]; s->beta[3] = B0_3[5]; s->beta[4] = B0_4[5]; s->beta[5] = B0_5[5]; s->beta[6] = B0_6[5];
             s->residual = ww0[5];
-            s->error = eb * depth_factor(s->p, xl[5], M);
-            if (!(s->error < HUGE_VAL)) s->error = HUGE_VAL;
+            s->error = error_of(eb, s->p, xl[5], M);
             ++s;
         }
         if (ok1[5]) {
@@ -14656,8 +14643,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n6 *out, con
             s->alpha[0] = A1_0[5]; s->alpha[1] = A1_1[5]; s->alpha[2] = A1_2[5]; s->alpha[3] = A1_3[5]; s->alpha[4] = A1_4[5]; s->alpha[5] = A1_5[5]; s->alpha[6] = A1_6[5];
             s->beta[0] = B1_0[5]; s->beta[1] = B1_1[5]; s->beta[2] = B1_2[5]; s->beta[3] = B1_3[5]; s->beta[4] = B1_4[5]; s->beta[5] = B1_5[5]; s->beta[6] = B1_6[5];
             s->residual = ww1[5];
-            s->error = eb * depth_factor(s->p, xl[5], M);
-            if (!(s->error < HUGE_VAL)) s->error = HUGE_VAL;
+            s->error = error_of(eb, s->p, xl[5], M);
             ++s;
         }
         nsol = (int)(s - o->sol);
@@ -14728,8 +14714,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n6 *out, con
             s->alpha[0] = A0_0[6]; s->alpha[1] = A0_1[6]; s->alpha[2] = A0_2[6]; s->alpha[3] = A0_3[6]; s->alpha[4] = A0_4[6]; s->alpha[5] = A0_5[6]; s->alpha[6] = A0_6[6];
             s->beta[0] = B0_0[6]; s->beta[1] = B0_1[6]; s->beta[2] = B0_2[6]; s->beta[3] = B0_3[6]; s->beta[4] = B0_4[6]; s->beta[5] = B0_5[6]; s->beta[6] = B0_6[6];
             s->residual = ww0[6];
-            s->error = eb * depth_factor(s->p, xl[6], M);
-            if (!(s->error < HUGE_VAL)) s->error = HUGE_VAL;
+            s->error = error_of(eb, s->p, xl[6], M);
             ++s;
         }
         if (ok1[6]) {
@@ -14739,8 +14724,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n6 *out, con
             s->alpha[0] = A1_0[6]; s->alpha[1] = A1_1[6]; s->alpha[2] = A1_2[6]; s->alpha[3] = A1_3[6]; s->alpha[4] = A1_4[6]; s->alpha[5] = A1_5[6]; s->alpha[6] = A1_6[6];
             s->beta[0] = B1_0[6]; s->beta[1] = B1_1[6]; s->beta[2] = B1_2[6]; s->beta[3] = B1_3[6]; s->beta[4] = B1_4[6]; s->beta[5] = B1_5[6]; s->beta[6] = B1_6[6];
             s->residual = ww1[6];
-            s->error = eb * depth_factor(s->p, xl[6], M);
-            if (!(s->error < HUGE_VAL)) s->error = HUGE_VAL;
+            s->error = error_of(eb, s->p, xl[6], M);
             ++s;
         }
         nsol = (int)(s - o->sol);
@@ -14811,8 +14795,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n6 *out, con
             s->alpha[0] = A0_0[7]; s->alpha[1] = A0_1[7]; s->alpha[2] = A0_2[7]; s->alpha[3] = A0_3[7]; s->alpha[4] = A0_4[7]; s->alpha[5] = A0_5[7]; s->alpha[6] = A0_6[7];
             s->beta[0] = B0_0[7]; s->beta[1] = B0_1[7]; s->beta[2] = B0_2[7]; s->beta[3] = B0_3[7]; s->beta[4] = B0_4[7]; s->beta[5] = B0_5[7]; s->beta[6] = B0_6[7];
             s->residual = ww0[7];
-            s->error = eb * depth_factor(s->p, xl[7], M);
-            if (!(s->error < HUGE_VAL)) s->error = HUGE_VAL;
+            s->error = error_of(eb, s->p, xl[7], M);
             ++s;
         }
         if (ok1[7]) {
@@ -14822,8 +14805,7 @@ static int solve_lanes(const double *x, const double *y, snm_result_n6 *out, con
             s->alpha[0] = A1_0[7]; s->alpha[1] = A1_1[7]; s->alpha[2] = A1_2[7]; s->alpha[3] = A1_3[7]; s->alpha[4] = A1_4[7]; s->alpha[5] = A1_5[7]; s->alpha[6] = A1_6[7];
             s->beta[0] = B1_0[7]; s->beta[1] = B1_1[7]; s->beta[2] = B1_2[7]; s->beta[3] = B1_3[7]; s->beta[4] = B1_4[7]; s->beta[5] = B1_5[7]; s->beta[6] = B1_6[7];
             s->residual = ww1[7];
-            s->error = eb * depth_factor(s->p, xl[7], M);
-            if (!(s->error < HUGE_VAL)) s->error = HUGE_VAL;
+            s->error = error_of(eb, s->p, xl[7], M);
             ++s;
         }
         nsol = (int)(s - o->sol);

@@ -325,10 +325,10 @@ def solve(x, y):
             gone[k:k + len(g)] = g
     out = parts[0] if len(parts) == 1 else {key: np.concatenate([p[key] for p in parts]) for key in parts[0]}
     if gone.any():
-        rest = _in_chunks(x[gone], y[gone])
+        rest = _errors(_in_chunks(x[gone], y[gone]), x[gone])
         for key, arr in out.items():
             arr[gone] = rest[key]
-    return _errors(out, x)
+    return out
 
 
 _CHUNK = 8192   # rows at a time: the values stay in cache (1.5 to 3x faster than 1e5 rows at once)
@@ -861,7 +861,8 @@ def _common(x, y):
     u1_2 = W6 * ua1 + W8 * ub1
     p1_2 = W6 * qa1 + W8 * qb1
     # candidate 0: (40) p^T x_i > tol |p| |x_i|, (37), every condition of (1)
-    dt2_0 = TOL_DEPTH * TOL_DEPTH * (p0_0 * p0_0 + p0_1 * p0_1 + p0_2 * p0_2)
+    pp0 = p0_0 * p0_0 + p0_1 * p0_1 + p0_2 * p0_2
+    dt2_0 = TOL_DEPTH * TOL_DEPTH * pp0
     px0_0 = p0_0 * X0 + p0_1 * X4 + p0_2 * X8
     px0_1 = p0_0 * X1 + p0_1 * X5 + p0_2 * X9
     px0_2 = p0_0 * X2 + p0_1 * X6 + p0_2 * X10
@@ -967,7 +968,8 @@ def _common(x, y):
     ok0 = ok0 & (g0_5 <= tol_res)
     ww0 = np.where(g0_5 > ww0, g0_5, ww0)
     # candidate 1: (40) p^T x_i > tol |p| |x_i|, (37), every condition of (1)
-    dt2_1 = TOL_DEPTH * TOL_DEPTH * (p1_0 * p1_0 + p1_1 * p1_1 + p1_2 * p1_2)
+    pp1 = p1_0 * p1_0 + p1_1 * p1_1 + p1_2 * p1_2
+    dt2_1 = TOL_DEPTH * TOL_DEPTH * pp1
     px1_0 = p1_0 * X0 + p1_1 * X4 + p1_2 * X8
     px1_1 = p1_0 * X1 + p1_1 * X5 + p1_2 * X9
     px1_2 = p1_0 * X2 + p1_1 * X6 + p1_2 * X10
@@ -1072,8 +1074,6 @@ def _common(x, y):
     g1_5 = np.abs(U1_2 * U1_2 + U1_5 * U1_5 + U1_8 * U1_8 - 1.0)
     ok1 = ok1 & (g1_5 <= tol_res)
     ww1 = np.where(g1_5 > ww1, g1_5, ww1)
-    pp0 = p0_0 * p0_0 + p0_1 * p0_1 + p0_2 * p0_2
-    pp1 = p1_0 * p1_0 + p1_1 * p1_1 + p1_2 * p1_2
     # the error estimate (codegen/condition.py): rho through (15), (49), (51), the depths
     er_rho = cond * DBL_EPSILON
     er_a = sigma2 / sigma1
@@ -1119,7 +1119,7 @@ def _common(x, y):
             "alpha": np.stack([a0_0, a0_1, a0_2, a0_3], axis=-1),
             "beta": np.stack([b0_0, b0_1, b0_2, b0_3], axis=-1),
             "residual": ww0,
-            "error": np.zeros(B),
+            "error": er0,
         }),
         (ok1, {
             "U": np.stack([U1_0, U1_1, U1_2, U1_3, U1_4, U1_5, U1_6, U1_7, U1_8], axis=-1),
@@ -1128,7 +1128,7 @@ def _common(x, y):
             "alpha": np.stack([a1_0, a1_1, a1_2, a1_3], axis=-1),
             "beta": np.stack([b1_0, b1_1, b1_2, b1_3], axis=-1),
             "residual": ww1,
-            "error": np.zeros(B),
+            "error": er1,
         }),
     ]
 
@@ -1235,7 +1235,7 @@ def _cond(xs, ys, Xi, Yi, c, d, L):
 
 
 def _errors(r, x):
-    """The error estimate of every solution (the C's solution_error): r the
+    """The error estimate of every solution (the C's error_base and error_of): r the
     result's arrays, x the directions (batch, N, m) as given."""
     B = r["status"].shape[0]
     err = np.zeros((B, 2))
@@ -1355,7 +1355,7 @@ def decompose(L, x, y=None):
         # L as given: its rounding, at most 1 / h amplified, a margin of 8 for this path (as the C)
         st.cond[st.pending] = (8.0 / hs)[st.pending]
         st.tol_eq[st.pending] = np.maximum(TOL_EQ, 64.0 * DBL_EPSILON / hs)[st.pending]
-        st.tol_kappa[st.pending] = (TOL_KAPPA * DBL_EPSILON * 8.0 / hs)[st.pending]
+        st.tol_kappa[st.pending] = TOL_KAPPA * DBL_EPSILON * st.cond[st.pending]
         Lx = np.einsum("bij,bjm->bim", Ls, xs)
         zero = ~(np.linalg.norm(xs, axis=1) > 0).all(axis=1)
         if y is not None:

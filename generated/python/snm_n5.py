@@ -360,11 +360,12 @@ def solve(x, y):
             parts.append(_common_result(len(g), res, sols))
             gone[k:k + len(g)] = g
     out = parts[0] if len(parts) == 1 else {key: np.concatenate([p[key] for p in parts]) for key in parts[0]}
+    out = _errors(out, x)          # (the common path's program has no error estimate)
     if gone.any():
-        rest = _in_chunks(x[gone], y[gone])
+        rest = _errors(_in_chunks(x[gone], y[gone]), x[gone])
         for key, arr in out.items():
             arr[gone] = rest[key]
-    return _errors(out, x)
+    return out
 
 
 _CHUNK = 8192   # rows at a time: the values stay in cache (1.5 to 3x faster than 1e5 rows at once)
@@ -2918,7 +2919,8 @@ def _common(x, y):
     u1_4 = W20 * ua1 + W24 * ub1
     p1_4 = W20 * qa1 + W24 * qb1
     # candidate 0: (40) p^T x_i > tol |p| |x_i|, (37), every condition of (1)
-    dt2_0 = TOL_DEPTH * TOL_DEPTH * (p0_0 * p0_0 + p0_1 * p0_1 + p0_2 * p0_2 + p0_3 * p0_3 + p0_4 * p0_4)
+    pp0 = p0_0 * p0_0 + p0_1 * p0_1 + p0_2 * p0_2 + p0_3 * p0_3 + p0_4 * p0_4
+    dt2_0 = TOL_DEPTH * TOL_DEPTH * pp0
     px0_0 = p0_0 * xs0 + p0_1 * xs6 + p0_2 * xs12 + p0_3 * xs18 + p0_4 * xs24
     px0_1 = p0_0 * xs1 + p0_1 * xs7 + p0_2 * xs13 + p0_3 * xs19 + p0_4 * xs25
     px0_2 = p0_0 * xs2 + p0_1 * xs8 + p0_2 * xs14 + p0_3 * xs20 + p0_4 * xs26
@@ -3139,7 +3141,8 @@ def _common(x, y):
     ok0 = ok0 & (g0_14 <= tol_res)
     ww0 = np.where(g0_14 > ww0, g0_14, ww0)
     # candidate 1: (40) p^T x_i > tol |p| |x_i|, (37), every condition of (1)
-    dt2_1 = TOL_DEPTH * TOL_DEPTH * (p1_0 * p1_0 + p1_1 * p1_1 + p1_2 * p1_2 + p1_3 * p1_3 + p1_4 * p1_4)
+    pp1 = p1_0 * p1_0 + p1_1 * p1_1 + p1_2 * p1_2 + p1_3 * p1_3 + p1_4 * p1_4
+    dt2_1 = TOL_DEPTH * TOL_DEPTH * pp1
     px1_0 = p1_0 * xs0 + p1_1 * xs6 + p1_2 * xs12 + p1_3 * xs18 + p1_4 * xs24
     px1_1 = p1_0 * xs1 + p1_1 * xs7 + p1_2 * xs13 + p1_3 * xs19 + p1_4 * xs25
     px1_2 = p1_0 * xs2 + p1_1 * xs8 + p1_2 * xs14 + p1_3 * xs20 + p1_4 * xs26
@@ -3510,7 +3513,7 @@ def _cond(xs, ys, Xi, Yi, c, d, L):
 
 
 def _errors(r, x):
-    """The error estimate of every solution (the C's solution_error): r the
+    """The error estimate of every solution (the C's error_base and error_of): r the
     result's arrays, x the directions (batch, N, m) as given."""
     B = r["status"].shape[0]
     err = np.zeros((B, 2))
@@ -3630,7 +3633,7 @@ def decompose(L, x, y=None):
         # L as given: its rounding, at most 1 / h amplified, a margin of 8 for this path (as the C)
         st.cond[st.pending] = (8.0 / hs)[st.pending]
         st.tol_eq[st.pending] = np.maximum(TOL_EQ, 64.0 * DBL_EPSILON / hs)[st.pending]
-        st.tol_kappa[st.pending] = (TOL_KAPPA * DBL_EPSILON * 8.0 / hs)[st.pending]
+        st.tol_kappa[st.pending] = TOL_KAPPA * DBL_EPSILON * st.cond[st.pending]
         Lx = np.einsum("bij,bjm->bim", Ls, xs)
         zero = ~(np.linalg.norm(xs, axis=1) > 0).all(axis=1)
         if y is not None:

@@ -384,11 +384,12 @@ def solve(x, y):
             parts.append(_common_result(len(g), res, sols))
             gone[k:k + len(g)] = g
     out = parts[0] if len(parts) == 1 else {key: np.concatenate([p[key] for p in parts]) for key in parts[0]}
+    out = _errors(out, x)          # (the common path's program has no error estimate)
     if gone.any():
-        rest = _in_chunks(x[gone], y[gone])
+        rest = _errors(_in_chunks(x[gone], y[gone]), x[gone])
         for key, arr in out.items():
             arr[gone] = rest[key]
-    return _errors(out, x)
+    return out
 
 
 _CHUNK = 8192   # rows at a time: the values stay in cache (1.5 to 3x faster than 1e5 rows at once)
@@ -4310,7 +4311,8 @@ def _common(x, y):
     u1_5 = W30 * ua1 + W35 * ub1
     p1_5 = W30 * qa1 + W35 * qb1
     # candidate 0: (40) p^T x_i > tol |p| |x_i|, (37), every condition of (1)
-    dt2_0 = TOL_DEPTH * TOL_DEPTH * (p0_0 * p0_0 + p0_1 * p0_1 + p0_2 * p0_2 + p0_3 * p0_3 + p0_4 * p0_4 + p0_5 * p0_5)
+    pp0 = p0_0 * p0_0 + p0_1 * p0_1 + p0_2 * p0_2 + p0_3 * p0_3 + p0_4 * p0_4 + p0_5 * p0_5
+    dt2_0 = TOL_DEPTH * TOL_DEPTH * pp0
     px0_0 = p0_0 * xs0 + p0_1 * xs7 + p0_2 * xs14 + p0_3 * xs21 + p0_4 * xs28 + p0_5 * xs35
     px0_1 = p0_0 * xs1 + p0_1 * xs8 + p0_2 * xs15 + p0_3 * xs22 + p0_4 * xs29 + p0_5 * xs36
     px0_2 = p0_0 * xs2 + p0_1 * xs9 + p0_2 * xs16 + p0_3 * xs23 + p0_4 * xs30 + p0_5 * xs37
@@ -4605,7 +4607,8 @@ def _common(x, y):
     ok0 = ok0 & (g0_20 <= tol_res)
     ww0 = np.where(g0_20 > ww0, g0_20, ww0)
     # candidate 1: (40) p^T x_i > tol |p| |x_i|, (37), every condition of (1)
-    dt2_1 = TOL_DEPTH * TOL_DEPTH * (p1_0 * p1_0 + p1_1 * p1_1 + p1_2 * p1_2 + p1_3 * p1_3 + p1_4 * p1_4 + p1_5 * p1_5)
+    pp1 = p1_0 * p1_0 + p1_1 * p1_1 + p1_2 * p1_2 + p1_3 * p1_3 + p1_4 * p1_4 + p1_5 * p1_5
+    dt2_1 = TOL_DEPTH * TOL_DEPTH * pp1
     px1_0 = p1_0 * xs0 + p1_1 * xs7 + p1_2 * xs14 + p1_3 * xs21 + p1_4 * xs28 + p1_5 * xs35
     px1_1 = p1_0 * xs1 + p1_1 * xs8 + p1_2 * xs15 + p1_3 * xs22 + p1_4 * xs29 + p1_5 * xs36
     px1_2 = p1_0 * xs2 + p1_1 * xs9 + p1_2 * xs16 + p1_3 * xs23 + p1_4 * xs30 + p1_5 * xs37
@@ -5054,7 +5057,7 @@ def _cond(xs, ys, Xi, Yi, c, d, L):
 
 
 def _errors(r, x):
-    """The error estimate of every solution (the C's solution_error): r the
+    """The error estimate of every solution (the C's error_base and error_of): r the
     result's arrays, x the directions (batch, N, m) as given."""
     B = r["status"].shape[0]
     err = np.zeros((B, 2))
@@ -5174,7 +5177,7 @@ def decompose(L, x, y=None):
         # L as given: its rounding, at most 1 / h amplified, a margin of 8 for this path (as the C)
         st.cond[st.pending] = (8.0 / hs)[st.pending]
         st.tol_eq[st.pending] = np.maximum(TOL_EQ, 64.0 * DBL_EPSILON / hs)[st.pending]
-        st.tol_kappa[st.pending] = (TOL_KAPPA * DBL_EPSILON * 8.0 / hs)[st.pending]
+        st.tol_kappa[st.pending] = TOL_KAPPA * DBL_EPSILON * st.cond[st.pending]
         Lx = np.einsum("bij,bjm->bim", Ls, xs)
         zero = ~(np.linalg.norm(xs, axis=1) > 0).all(axis=1)
         if y is not None:
