@@ -117,6 +117,17 @@ def _printed(prog: ir.Program, n: int) -> dict:
             "solutions": prog.solutions, "sol_fields": SOLUTION_FIELDS}
 
 
+def _map_load(arr: str, k: int) -> str:
+    """How snm_decompose_n3's framing (map_core_n3.c.j2) reads input k of
+    array arr of codegen.solve_n3.map_core: the map A, x_0 (x has stride m)
+    and the values of solve_n3.MAP_INPUTS."""
+    if arr == "A":
+        return f"A[{k}]"
+    if arr == "x":
+        return ("x[0]", "x[m]", f"x[{k} * m]")[min(k, 2)]
+    return {"adet": "det_a", "ev": "(double)out->eps", "tol_eq": "out->tol_eq", "tol_kappa": "out->tol_kappa"}[arr]
+
+
 @functools.lru_cache(maxsize=1)
 def common_n3_context() -> dict:
     """What solve_core_n3.c.j2, lanes.c.j2 and the numpy module fill in:
@@ -131,6 +142,10 @@ def common_n3_context() -> dict:
     numpy_values = [repr(float.fromhex(consts[k]) if consts[k].startswith("0x") else float(consts[k]))
                     for k in ("SNM_FAST_LO", "SNM_FAST_HI", "SNM_ORTH", "SNM_H_REFINE")]
     res = prog.resume
+    front = ir.prune(solve_n3.map_front())
+    core = ir.prune(solve_n3.map_core())
+    for p in (front, core):
+        ir.check(p)
     start = ir.prune(solve_n3.start_program())
     ir.check(start)
     return dict(_printed(prog, 3),
@@ -138,6 +153,13 @@ def common_n3_context() -> dict:
                 start_loads=[f"{name} = {arr}[{k}]" for name, (arr, k) in start.inputs.items()],
                 start_body="\n".join(printers.CPrinter({"identity": "goto identity;"}).block(start.body)),
                 n3_constants_c=consts, n3_constants=numpy_values,
+                map_front={"loads": [f"{name} = A[{k}]" for name, (_, k) in front.inputs.items()],
+                           "body": "\n".join(printers.CPrinter({"singular": "return 0;"}).block(front.body)),
+                           "resume": front.resume},
+                map_core={"loads": [f"{name} = {_map_load(arr, k)}" for name, (arr, k) in core.inputs.items()],
+                          "body": "\n".join(printers.CPrinter({"general": "goto general;", "resume": "goto resume;"})
+                                             .block(core.body)),
+                          "L0": [v for v in core.resume if v.startswith("L0_")]},
                 common_c="solve_core", common_ir="solve_n3.py",
                 resume={"L0": [v for v in res if v.startswith("L0_")], "na": [v for v in res if v.startswith("na")],
                         "inb": [v for v in res if v.startswith("inb")]})

@@ -258,8 +258,9 @@ ORTH_TEST = ("fabs(V[0] * V[2] + V[3] * V[5] + V[6] * V[8]) + fabs(V[0] * V[0] +
          "fabs(V[2] * V[2] + V[5] * V[5] + V[8] * V[8] - 1.0)")
 
 
-def decide():
-    """(16), (48), (19), (21), (31), (33), (49)-(51): the case and the two kept candidates."""
+def decide(x=X):
+    """(16), (48), (19), (21), (31), (33), (49)-(51): the case and the two kept candidates
+    (x(0, r): the names of coordinate r of x_0, whose side of the plane keeps them)."""
     b = [Comment("decide: (16) pure rotation, (48) case III, (21) delta = sigma_1 (n - 2 = 1)")]
     b += [Let(f"sigma{k}", f"sg{k} * scale") for k in range(N)]
     b += [Let(f"L_{k}", f"L0_{k} * scale") for k in range(N * N)]
@@ -277,7 +278,7 @@ def decide():
           Comment("case VI (49), (50)"),
           Let("w1", "sqrt(sel(sc4 > 0.0, sc4, 0.0))"),
           Let("w2", "sqrt(sel(sc5 > 0.0, sc5, 0.0))")]
-    b += keep(N, lambda r, c: f"W{r * N + c}", X, "resume")
+    b += keep(N, lambda r, c: f"W{r * N + c}", x, "resume")
     return b
 
 
@@ -296,6 +297,61 @@ def program() -> Program:
     resume = [f"L0_{k}" for k in range(N * N)] + [f"na{i}" for i in range(M)] + [f"inb{i}" for i in range(M)] + \
         ["scale", "tol_eq", "tol_kappa", "cond"]
     return Program("solve_n3", inputs, body, LABELS, resume=resume, solutions=sols)
+
+
+def map_front() -> Program:
+    """The test of a given map (snm_decompose_n3) as statements: A = L 2^-e
+    (inputs Am0..Am8, row-major, largest entry in [1/2, 1)) non-singular by a
+    scale-free margin, its Hadamard ratio h = |det A| / prod_c |a_c| above
+    SNM_TOL_GP (else the label singular); its rounding, amplified at most
+    1 / h by its columns' angles, with a margin of 8 for this path, gives
+    cond = 8 / h and the tolerances (64 DBL_EPSILON / h).  Results: det,
+    cond, tol_eq, tol_kappa."""
+    A = lambda r, c: f"Am{r * N + c}"
+    b = [Comment("the columns' lengths and det A = a_0 . (a_1 x a_2)")]
+    b += [Let(f"nc{c}", _sum(f"{A(r, c)} * {A(r, c)}" for r in range(N))) for c in range(N)]
+    b += [Let("prod", "sqrt(nc0) * sqrt(nc1) * sqrt(nc2)"),
+          Exit("~(prod > 0.0) | ~(prod < HUGE_VAL)", "singular"),
+          Let("cr0", f"{A(1, 1)} * {A(2, 2)} - {A(2, 1)} * {A(1, 2)}"),
+          Let("cr1", f"{A(2, 1)} * {A(0, 2)} - {A(0, 1)} * {A(2, 2)}"),
+          Let("cr2", f"{A(0, 1)} * {A(1, 2)} - {A(1, 1)} * {A(0, 2)}"),
+          Let("det", f"{A(0, 0)} * cr0 + {A(1, 0)} * cr1 + {A(2, 0)} * cr2"),
+          Let("h", "fabs(det) / prod"),
+          Exit("~(h > SNM_TOL_GP) | ~(fabs(det) < HUGE_VAL)", "singular"),
+          Let("cond", "8.0 / h"),
+          Let("te", "64.0 * DBL_EPSILON / h"),
+          Let("tol_eq", "sel(te > SNM_TOL_EQ, te, SNM_TOL_EQ)"),
+          Let("tol_kappa", "SNM_TOL_KAPPA * DBL_EPSILON * cond")]
+    inputs = {f"Am{k}": ("A", k) for k in range(N * N)}
+    return Program("map_front_n3", inputs, b, {"singular": "leave"}, resume=["det", "cond", "tol_eq", "tol_kappa"])
+
+
+#: map_core's inputs besides the map and x_0 (whose side of the plane keeps the candidates): |det A|,
+#: eps (as a double) and the tolerances of map_front
+MAP_INPUTS = ("adet", "ev", "tol_eq", "tol_kappa")
+
+
+def map_core() -> Program:
+    """snm_decompose_n3 on its common path from the map A = s L 2^-e on
+    (the sign s from the y_i; inputs Am0..Am8, x_0 as X0, X4, X8 and
+    MAP_INPUTS): A scaled exactly to L0 = A 2^-k with |det L0| in [1, 8),
+    scale = |det A|^(-1/3) 2^k, then the start, the one-shot sweep and
+    decide as for points, to the two kept candidates (u, p) of case VI;
+    their checks on the m points are the general code's (finish).  Labels:
+    general (|det A| subnormal: the general code from A) and resume (the
+    general code from L0 and scale)."""
+    b = [Comment("L0 = A 2^-k exactly with |det L0| in [1, 8); scale = |det A|^(-1/3) 2^k"),
+         Exit("~(adet >= 2.2250738585072014e-308)", "general"),
+         Let("pk", "pow2_third(adet)")]
+    b += [Let(f"L0_{k}", f"Am{k} * pk") for k in range(N * N)]
+    b += [Let("ip", "pow2_third_inv(adet)"), Let("scale", "rcbrt(adet) * ip")]
+    b += start() + oneshot() + decide()
+    inputs = {f"Am{k}": ("A", k) for k in range(N * N)}
+    inputs.update({X(0, r): ("x", r) for r in range(N)})
+    inputs.update({v: (v, 0) for v in MAP_INPUTS})
+    resume = [f"L0_{k}" for k in range(N * N)] + ["scale", "sc0", "sc1", "tol_res"] + \
+        [f"{v}{j}_{r}" for j in range(2) for v in "up" for r in range(N)]
+    return Program("map_core_n3", inputs, b, {"general": "leave", "resume": "resume"}, resume=resume)
 
 
 def start_program() -> Program:

@@ -490,33 +490,40 @@ static int scale_point(double w[N])
  * SNM_MODERATE (returns e, else 0): the tests below are scale-free, and a depth
  * computed from w is 2^e times that of v_i.  Lets snm_decompose take directions
  * of any finite length (snm_solve has rescaled its columns already). */
-static int load_point(const double *v, int m, int i, double w[N])
+static inline int load_point(const double *v, int m, int i, double w[N])
 {
     w[0] = v[i]; w[1] = v[m + i]; w[2] = v[2 * m + i];
     { const double s = w[0] * w[0] + w[1] * w[1] + w[2] * w[2];
       return SNM_MODERATE(s) ? 0 : scale_point(w); }
 }
 
-/* (40): p^T x_i > tol |p| |x_i| for every point (squared, no sqrt) */
-static int depths_ok(const double *x, int m, const double p[N])
+/* (40): p^T x_i > tol |p| |x_i| for every point (squared, no sqrt): 0 if not, else
+ * the square of the depth factor max(1, max_i |p| |x_i| / p^T x_i) (errors.c.j2) */
+static double depths_ok(const double *x, int m, const double p[N])
 {
-    const double dt2 = SNM_TOL_DEPTH * SNM_TOL_DEPTH * (p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
+    const double pp = p[0] * p[0] + p[1] * p[1] + p[2] * p[2], dt2 = SNM_TOL_DEPTH * SNM_TOL_DEPTH * pp;
+    double df = 1.0;
     int i;
     for (i = 0; i < m; ++i) {
         double xi[N], px, nx;
         xi[0] = x[i]; xi[1] = x[m + i]; xi[2] = x[2 * m + i];
         nx = xi[0] * xi[0] + xi[1] * xi[1] + xi[2] * xi[2];
         px = p[0] * xi[0] + p[1] * xi[1] + p[2] * xi[2];
-        if (!(px > 0.0 && px * px > dt2 * nx)) return 0;
+        if (!(px > 0.0 && px * px > dt2 * nx)) return 0.0;
+        {
+            const double f = pp * nx / (px * px);
+            if (f > df) df = f;
+        }
     }
-    return 1;
+    return df;
 }
 
 /* The same checks for points of any length: each x_i, y_i whose squared length
  * is not SNM_MODERATE is scaled exactly (scale_point) and its depths back. */
-static int depths_ok_careful(const double *x, int m, const double p[N])
+static double depths_ok_careful(const double *x, int m, const double p[N])
 {
-    const double dt2 = SNM_TOL_DEPTH * SNM_TOL_DEPTH * (p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
+    const double pp = p[0] * p[0] + p[1] * p[1] + p[2] * p[2], dt2 = SNM_TOL_DEPTH * SNM_TOL_DEPTH * pp;
+    double df = 1.0;
     int i;
     for (i = 0; i < m; ++i) {
         double xi[N], px, nx;
@@ -527,9 +534,13 @@ static int depths_ok_careful(const double *x, int m, const double p[N])
             nx = xi[0] * xi[0] + xi[1] * xi[1] + xi[2] * xi[2];
         }
         px = p[0] * xi[0] + p[1] * xi[1] + p[2] * xi[2];
-        if (!(px > 0.0 && px * px > dt2 * nx)) return 0;
+        if (!(px > 0.0 && px * px > dt2 * nx)) return 0.0;
+        {
+            const double f = pp * nx / (px * px);
+            if (f > df) df = f;
+        }
     }
-    return 1;
+    return df;
 }
 
 /* Every condition of (1) but (40), which the caller has checked (depths_ok);
@@ -1058,6 +1069,7 @@ static int decide(const double *x, const double *y, int m, snm_result_n3 *out,
 static int finish(const double *x, const double *y, int m, snm_result_n3 *out, int careful,
                   const snm_cands_n3 *cd, const int acc[2], const double *pts)
 {
+    double df[SNM_N3_MAXSOL];   /* decompose: the accepted candidates' squared depth factors */
     int j;
     if (pts) {
         if (!acc[0] && acc[1]) out->sol[0] = out->sol[1];
@@ -1066,16 +1078,25 @@ static int finish(const double *x, const double *y, int m, snm_result_n3 *out, i
         for (j = 0; j < cd->n && out->nsol < SNM_N3_MAXSOL; ++j) {
             double U[N * N], t[N];
             /* (40) first: p alone, before U and t */
-            if (!(careful ? depths_ok_careful(x, m, cd->p[j]) : depths_ok(x, m, cd->p[j]))) continue;
+            const double f = careful ? depths_ok_careful(x, m, cd->p[j]) : depths_ok(x, m, cd->p[j]);
+            if (!(f > 0.0)) continue;
             motion(out->L, cd->lam, cd->lamn_eps, cd->u[j], cd->p[j], U, t);
             if ((careful ? accept_careful : accept)(x, y, m, out->L, out->from_map, U, t, cd->p[j], out->tol_eq,
                                                     &out->sol[out->nsol]))
-                out->nsol++;
+                df[out->nsol++] = f;
         }
     if (out->nsol == 0) return fail(out, SNM_NO_POSITIVE_DEPTHS);
     {
         const double eb = error_base(out);
-        for (j = 0; j < out->nsol; ++j) out->sol[j].error = error_of(eb, out->sol[j].p, x, m);
+        for (j = 0; j < out->nsol; ++j) {
+            double e;
+            if (pts) e = error_of(eb, out->sol[j].p, x, m);
+            else {   /* error_of with the depth factor from depths_ok */
+                e = eb * sqrt(df[j]);
+                e = e < HUGE_VAL ? e : HUGE_VAL;
+            }
+            out->sol[j].error = e;
+        }
     }
     out->status = out->nsol;
     clear_from(out, out->nsol);
@@ -1943,6 +1964,321 @@ resume: {   /* off the common path after the front: from_L from the front's valu
         const double L0[N * N] = {L0_0, L0_1, L0_2, L0_3, L0_4, L0_5, L0_6, L0_7, L0_8};
         const double pts[2 * M] = {na0, na1, na2, na3, inb0, inb1, inb2, inb3};
         return from_L(x, y, M, out, L0, scale, 0, pts);
+    }
+}
+
+/* snm_decompose_n3 on its common path (codegen/solve_n3.py map_front and
+ * map_core, printed here as two functions): the test of the map, then, with
+ * the sign s of the map fixed by the y_i in between, from A = s L 2^-e to the
+ * two kept candidates of case VI, whose checks on the m points are finish()'s.
+ * Off the common path the general code goes on from the front's values
+ * (from_L), exactly as it would from the start. */
+
+/* A = L 2^-e: 0 if it is singular by the scale-free margin of map_front, else 1
+ * with fr = (det A, cond, tol_eq, tol_kappa) */
+static int map_front(const double A[N * N], double fr[4])
+{
+    const double Am0 = A[0], Am1 = A[1], Am2 = A[2];
+    const double Am3 = A[3], Am4 = A[4], Am5 = A[5];
+    const double Am6 = A[6], Am7 = A[7], Am8 = A[8];
+    /* the columns' lengths and det A = a_0 . (a_1 x a_2) */
+    const double nc0 = Am0 * Am0 + Am3 * Am3 + Am6 * Am6;
+    const double nc1 = Am1 * Am1 + Am4 * Am4 + Am7 * Am7;
+    const double nc2 = Am2 * Am2 + Am5 * Am5 + Am8 * Am8;
+    const double prod = sqrt(nc0) * sqrt(nc1) * sqrt(nc2);
+    if (!(prod > 0.0) | !(prod < HUGE_VAL)) return 0;
+    const double cr0 = Am4 * Am8 - Am7 * Am5;
+    const double cr1 = Am7 * Am2 - Am1 * Am8;
+    const double cr2 = Am1 * Am5 - Am4 * Am2;
+    const double det = Am0 * cr0 + Am3 * cr1 + Am6 * cr2;
+    const double h = fabs(det) / prod;
+    if (!(h > SNM_TOL_GP) | !(fabs(det) < HUGE_VAL)) return 0;
+    const double cond = 8.0 / h;
+    const double te = 64.0 * DBL_EPSILON / h;
+    const double tol_eq = ((te > SNM_TOL_EQ) ? te : SNM_TOL_EQ);
+    const double tol_kappa = SNM_TOL_KAPPA * DBL_EPSILON * cond;
+    fr[0] = det;
+    fr[1] = cond;
+    fr[2] = tol_eq;
+    fr[3] = tol_kappa;
+    return 1;
+}
+
+/* From A = s L 2^-e (|det A| = det_a, out->eps, tol_eq, tol_kappa set) on; careful as in from_L */
+static int map_core(const double A[N * N], const double *x, const double *y, int m, snm_result_n3 *out,
+                    double det_a, int careful)
+{
+    const double Am0 = A[0], Am1 = A[1], Am2 = A[2];
+    const double Am3 = A[3], Am4 = A[4], Am5 = A[5];
+    const double Am6 = A[6], Am7 = A[7], Am8 = A[8];
+    const double X0 = x[0], X4 = x[m], X8 = x[2 * m];
+    const double adet = det_a, ev = (double)out->eps, tol_eq = out->tol_eq;
+    const double tol_kappa = out->tol_kappa;
+    /* L0 = A 2^-k exactly with |det L0| in [1, 8); scale = |det A|^(-1/3) 2^k */
+    if (!(adet >= 2.2250738585072014e-308)) goto general;
+    const double pk = pow2_third(adet);
+    const double L0_0 = Am0 * pk;
+    const double L0_1 = Am1 * pk;
+    const double L0_2 = Am2 * pk;
+    const double L0_3 = Am3 * pk;
+    const double L0_4 = Am4 * pk;
+    const double L0_5 = Am5 * pk;
+    const double L0_6 = Am6 * pk;
+    const double L0_7 = Am7 * pk;
+    const double L0_8 = Am8 * pk;
+    const double ip = pow2_third_inv(adet);
+    const double scale = rcbrt(adet) * ip;
+    /* start_cubic: S, its mean eigenvalue q, pp = sqrt(|S - q I|_F^2 / 6), r = det((S - q I) / pp) / 2 */
+    const double s0 = L0_0 * L0_0 + L0_3 * L0_3 + L0_6 * L0_6;
+    const double s1 = L0_0 * L0_1 + L0_3 * L0_4 + L0_6 * L0_7;
+    const double s2 = L0_0 * L0_2 + L0_3 * L0_5 + L0_6 * L0_8;
+    const double s3 = L0_1 * L0_1 + L0_4 * L0_4 + L0_7 * L0_7;
+    const double s4 = L0_1 * L0_2 + L0_4 * L0_5 + L0_7 * L0_8;
+    const double s5 = L0_2 * L0_2 + L0_5 * L0_5 + L0_8 * L0_8;
+    const double q = (s0 + s3 + s5) * (1.0 / 3.0);
+    const double b00 = s0 - q;
+    const double b11 = s3 - q;
+    const double b22 = s5 - q;
+    const double p2 = b00 * b00 + b11 * b11 + b22 * b22 + 2.0 * (s1 * s1 + s2 * s2 + s4 * s4);
+    if (!((p2 > 0.0) & (p2 < HUGE_VAL))) goto resume;
+    const double pp = sqrt(p2 * (1.0 / 6.0));
+    const double r0 = (b00 * (b11 * b22 - s4 * s4) - s1 * (s1 * b22 - s4 * s2) + s2 * (s1 * s4 - b11 * s2)) / (2.0 * pp * pp * pp);
+    const double r = ((r0 < -1.0) ? -1.0 : ((r0 > 1.0) ? 1.0 : r0));
+    /* start_trig: cos(phi), sin(phi) for phi = acos(r) / 3 (fits.trig_fits) */
+    const double z = sqrt(0.5 + 0.5 * r);
+    const double tz = 2.0 * z - 1.0;
+    const double cf_t2 = tz * tz;
+    const double cf_t4 = cf_t2 * cf_t2;
+    const double cf_t8 = cf_t4 * cf_t4;
+    const double cf_q0 = 0.766044443118978 + 0.24740906632284043 * tz + (-0.015509188436481955 + 0.002466352815691789 * tz) * cf_t2;
+    const double cf_q1 = -0.0005041246913301313 + 0.00011642544451832467 * tz + (-2.891993360699116e-05 + 7.54113105182103e-06 * tz) * cf_t2;
+    const double cf_q2 = -2.035886681257262e-06 + 5.639788836689093e-07 * tz + (-1.5948649112929443e-07 + 4.617777441564896e-08 * tz) * cf_t2;
+    const double cf_q3 = -1.3456397963049525e-08 + 3.6028213343971334e-09 * tz + (-1.0683273724516248e-09 + 5.264174066673318e-10 * tz) * cf_t2;
+    const double cf_hi = -1.5966098420242849e-10;
+    const double cf_val = cf_q0 + cf_q1 * cf_t4 + (cf_q2 + cf_q3 * cf_t4) * cf_t8 + cf_hi * (cf_t8 * cf_t8);
+    const double sf_t2 = tz * tz;
+    const double sf_t4 = sf_t2 * sf_t2;
+    const double sf_t8 = sf_t4 * sf_t4;
+    const double sf_q0 = 0.7422271989685592 + -0.09305513061892179 * tz + (0.022197175335781697 + -0.0060494962933267775 * tz) * sf_t2;
+    const double sf_q1 = 0.001746381794123395 + -0.0005205588586119194 * tz + (0.00015836265055383514 + -4.886083679061937e-05 * tz) * sf_t2;
+    const double sf_q2 = 1.5232079891527746e-05 + -4.786428237421888e-06 * tz + (1.5133851621803578e-06 + -4.802902255826032e-07 * tz) * sf_t2;
+    const double sf_q3 = 1.5326052401535489e-07 + -5.005482345030241e-08 * tz + (1.608035864949835e-08 + -4.284941598493146e-09 * tz) * sf_t2;
+    const double sf_hi = 1.3808933875564768e-09 + -8.930064338876322e-10 * tz + 2.8970468437409686e-10 * sf_t2;
+    const double sf_val = sf_q0 + sf_q1 * sf_t4 + (sf_q2 + sf_q3 * sf_t4) * sf_t8 + sf_hi * (sf_t8 * sf_t8);
+    const double c = cf_val;
+    const double sn = sf_val * sqrt(0.5 - 0.5 * r);
+    /* start_vecs: eigenvectors for q + 2 pp cos(phi) and q + 2 pp cos(phi + 2 pi / 3) */
+    const double lam3 = q + 2.0 * pp * c;
+    const double lam1 = q - pp * (c + 1.7320508075688772 * sn);
+    const double e3_a0 = s0 - lam3;
+    const double e3_a1 = s1;
+    const double e3_a2 = s2;
+    const double e3_b1 = s3 - lam3;
+    const double e3_b2 = s4;
+    const double e3_c2 = s5 - lam3;
+    const double e3_u0 = e3_a1 * e3_b2 - e3_a2 * e3_b1;
+    const double e3_u1 = e3_a2 * e3_a1 - e3_a0 * e3_b2;
+    const double e3_u2 = e3_a0 * e3_b1 - e3_a1 * e3_a1;
+    const double e3_v0 = e3_a1 * e3_c2 - e3_a2 * e3_b2;
+    const double e3_v1 = e3_a2 * e3_a2 - e3_a0 * e3_c2;
+    const double e3_v2 = e3_a0 * e3_b2 - e3_a1 * e3_a2;
+    const double e3_w0 = e3_b1 * e3_c2 - e3_b2 * e3_b2;
+    const double e3_w1 = e3_b2 * e3_a2 - e3_a1 * e3_c2;
+    const double e3_w2 = e3_a1 * e3_b2 - e3_b1 * e3_a2;
+    const double e3_nu = e3_u0 * e3_u0 + e3_u1 * e3_u1 + e3_u2 * e3_u2;
+    const double e3_nv = e3_v0 * e3_v0 + e3_v1 * e3_v1 + e3_v2 * e3_v2;
+    const double e3_nw = e3_w0 * e3_w0 + e3_w1 * e3_w1 + e3_w2 * e3_w2;
+    const int e3_bu = (e3_nu >= e3_nv) & (e3_nu >= e3_nw);
+    const int e3_bv = !e3_bu & (e3_nv >= e3_nw);
+    const double e3_f0 = (e3_bu ? e3_nu : (e3_bv ? e3_nv : e3_nw));
+    const int e3_bad = !((e3_f0 > 0.0) & (e3_f0 < HUGE_VAL));
+    const double e3_f = 1.0 / sqrt(e3_f0);
+    const double e3_e0 = e3_f * (e3_bu ? e3_u0 : (e3_bv ? e3_v0 : e3_w0));
+    const double e3_e1 = e3_f * (e3_bu ? e3_u1 : (e3_bv ? e3_v1 : e3_w1));
+    const double e3_e2 = e3_f * (e3_bu ? e3_u2 : (e3_bv ? e3_v2 : e3_w2));
+    const double e1_a0 = s0 - lam1;
+    const double e1_a1 = s1;
+    const double e1_a2 = s2;
+    const double e1_b1 = s3 - lam1;
+    const double e1_b2 = s4;
+    const double e1_c2 = s5 - lam1;
+    const double e1_u0 = e1_a1 * e1_b2 - e1_a2 * e1_b1;
+    const double e1_u1 = e1_a2 * e1_a1 - e1_a0 * e1_b2;
+    const double e1_u2 = e1_a0 * e1_b1 - e1_a1 * e1_a1;
+    const double e1_v0 = e1_a1 * e1_c2 - e1_a2 * e1_b2;
+    const double e1_v1 = e1_a2 * e1_a2 - e1_a0 * e1_c2;
+    const double e1_v2 = e1_a0 * e1_b2 - e1_a1 * e1_a2;
+    const double e1_w0 = e1_b1 * e1_c2 - e1_b2 * e1_b2;
+    const double e1_w1 = e1_b2 * e1_a2 - e1_a1 * e1_c2;
+    const double e1_w2 = e1_a1 * e1_b2 - e1_b1 * e1_a2;
+    const double e1_nu = e1_u0 * e1_u0 + e1_u1 * e1_u1 + e1_u2 * e1_u2;
+    const double e1_nv = e1_v0 * e1_v0 + e1_v1 * e1_v1 + e1_v2 * e1_v2;
+    const double e1_nw = e1_w0 * e1_w0 + e1_w1 * e1_w1 + e1_w2 * e1_w2;
+    const int e1_bu = (e1_nu >= e1_nv) & (e1_nu >= e1_nw);
+    const int e1_bv = !e1_bu & (e1_nv >= e1_nw);
+    const double e1_f0 = (e1_bu ? e1_nu : (e1_bv ? e1_nv : e1_nw));
+    const int e1_bad = !((e1_f0 > 0.0) & (e1_f0 < HUGE_VAL));
+    const double e1_f = 1.0 / sqrt(e1_f0);
+    const double e1_e0 = e1_f * (e1_bu ? e1_u0 : (e1_bv ? e1_v0 : e1_w0));
+    const double e1_e1 = e1_f * (e1_bu ? e1_u1 : (e1_bv ? e1_v1 : e1_w1));
+    const double e1_e2 = e1_f * (e1_bu ? e1_u2 : (e1_bv ? e1_v2 : e1_w2));
+    if (e3_bad | e1_bad) goto resume;
+    /* start_orth: v1 orthogonalised against v3, V = (v1, v3 x v1, v3) */
+    const double d0 = e1_e0 * e3_e0 + e1_e1 * e3_e1 + e1_e2 * e3_e2;
+    const double o0 = e1_e0 - d0 * e3_e0;
+    const double o1 = e1_e1 - d0 * e3_e1;
+    const double o2 = e1_e2 - d0 * e3_e2;
+    const int small = fabs(d0) < 1e-05;
+    const double n1 = o0 * o0 + o1 * o1 + o2 * o2;
+    if (!small & !(n1 > 0.25)) goto resume;
+    /* |v1 - d v3|^2 = 1 - d^2 for unit v1, v3: 1 / sqrt(1 - d^2) = 1 + d^2 / 2 + O(d^4) */
+    const double dd = (small ? 1.0 + 0.5 * d0 * d0 : 1.0 / sqrt(n1));
+    const double V0 = o0 * dd;
+    const double V3 = o1 * dd;
+    const double V6 = o2 * dd;
+    const double V2 = e3_e0;
+    const double V5 = e3_e1;
+    const double V8 = e3_e2;
+    const double V1 = V5 * V6 - V8 * V3;
+    const double V4 = V8 * V0 - V2 * V6;
+    const double V7 = V2 * V3 - V5 * V0;
+    /* oneshot_n3: the start orthonormal to rounding, else the sweeps */
+    if (!(fabs(V0 * V2 + V3 * V5 + V6 * V8) + fabs(V0 * V0 + V3 * V3 + V6 * V6 - 1.0) + fabs(V2 * V2 + V5 * V5 + V8 * V8 - 1.0) < SNM_ORTH)) goto resume;
+    const double A0 = L0_0 * V0 + L0_1 * V3 + L0_2 * V6;
+    const double A1 = L0_0 * V1 + L0_1 * V4 + L0_2 * V7;
+    const double A2 = L0_0 * V2 + L0_1 * V5 + L0_2 * V8;
+    const double A3 = L0_3 * V0 + L0_4 * V3 + L0_5 * V6;
+    const double A4 = L0_3 * V1 + L0_4 * V4 + L0_5 * V7;
+    const double A5 = L0_3 * V2 + L0_4 * V5 + L0_5 * V8;
+    const double A6 = L0_6 * V0 + L0_7 * V3 + L0_8 * V6;
+    const double A7 = L0_6 * V1 + L0_7 * V4 + L0_8 * V7;
+    const double A8 = L0_6 * V2 + L0_7 * V5 + L0_8 * V8;
+    const double g01 = A0 * A1 + A3 * A4 + A6 * A7;
+    const double g02 = A0 * A2 + A3 * A5 + A6 * A8;
+    const double g12 = A1 * A2 + A4 * A5 + A7 * A8;
+    const double a0 = A0 * A0 + A3 * A3 + A6 * A6;
+    const double a1 = A1 * A1 + A4 * A4 + A7 * A7;
+    const double a2 = A2 * A2 + A5 * A5 + A8 * A8;
+    /* every rotation of the sweep tiny (|tan| < 1e-9): applied at once to first order, V (I + T) */
+    if (!((fabs(g01) < 1e-09 * fabs(a1 - a0)) & (fabs(g02) < 1e-09 * fabs(a2 - a0)) & (fabs(g12) < 1e-09 * fabs(a2 - a1)))) goto resume;
+    const double t01 = g01 / (a1 - a0);
+    const double t02 = g02 / (a2 - a0);
+    const double t12 = g12 / (a2 - a1);
+    const double W0 = V0 - t01 * V1 - t02 * V2;
+    const double W2 = V2 + t02 * V0 + t12 * V1;
+    const double W3 = V3 - t01 * V4 - t02 * V5;
+    const double W5 = V5 + t02 * V3 + t12 * V4;
+    const double W6 = V6 - t01 * V7 - t02 * V8;
+    const double W8 = V8 + t02 * V6 + t12 * V7;
+    /* sigma^2 = |column of A (I + T)|^2: the rotation of columns i < j by tan = g / (b - a) moves g tan from column i to column j */
+    const double sg0 = sqrt(a0 - t01 * g01 - t02 * g02);
+    const double sg1 = sqrt(a1 + t01 * g01 - t12 * g12);
+    const double sg2 = sqrt(a2 + t02 * g02 + t12 * g12);
+    /* sorted already (else sort3) */
+    if ((sg1 < sg0) | (sg2 < sg1)) goto resume;
+    /* decide: (16) pure rotation, (48) case III, (21) delta = sigma_1 (n - 2 = 1) */
+    const double sigma0 = sg0 * scale;
+    const double sigma1 = sg1 * scale;
+    const double sigma2 = sg2 * scale;
+    const double L_0 = L0_0 * scale;
+    const double L_1 = L0_1 * scale;
+    const double L_2 = L0_2 * scale;
+    const double L_3 = L0_3 * scale;
+    const double L_4 = L0_4 * scale;
+    const double L_5 = L0_5 * scale;
+    const double L_6 = L0_6 * scale;
+    const double L_7 = L0_7 * scale;
+    const double L_8 = L0_8 * scale;
+    out->L[0] = L_0;
+    out->L[1] = L_1;
+    out->L[2] = L_2;
+    out->L[3] = L_3;
+    out->L[4] = L_4;
+    out->L[5] = L_5;
+    out->L[6] = L_6;
+    out->L[7] = L_7;
+    out->L[8] = L_8;
+    out->sigma[0] = sigma0;
+    out->sigma[1] = sigma1;
+    out->sigma[2] = sigma2;
+    /* for n = 3 the multiplicity (19) of the middle singular value holds by itself */
+    if (sigma2 - sigma0 <= tol_eq * sigma2) goto resume;
+    /* (21), (31), (33), (49): lambda, lambda^n eps, kappa_1, kappa_2, w_1^2, w_2^2, g_1, g_2 */
+    const double cs_x0 = sigma1 * sigma1;
+    const double cs_x1 = sigma2 * sigma2;
+    const double cs_x2 = 1.0 / cs_x1;
+    const double cs_x3 = cs_x0 * cs_x2;
+    const double cs_x4 = sigma0 * sigma0;
+    const double cs_x5 = 1.0 / cs_x4;
+    const double cs_x6 = cs_x0 * cs_x5;
+    const double cs_x7 = 1 / (cs_x0 * (cs_x2 - cs_x5));
+    const double cs_x8 = sigma1 * ev;
+    const double sc0 = 1.0 / sigma1;
+    const double sc1 = ev / (sigma1 * sigma1 * sigma1);
+    const double sc2 = cs_x3;
+    const double sc3 = cs_x6;
+    const double sc4 = -cs_x7 * (cs_x6 - 1);
+    const double sc5 = cs_x7 * (cs_x3 - 1);
+    const double sc6 = cs_x4 * cs_x8 - 1;
+    const double sc7 = cs_x1 * cs_x8 - 1;
+    const double tol_res = ((100.0 * tol_eq > SNM_TOL_RES) ? 100.0 * tol_eq : SNM_TOL_RES);
+    /* kappa = 1: cases I, II */
+    if ((fabs(sc2 - 1.0) <= tol_kappa) | (fabs(sc3 - 1.0) <= tol_kappa)) goto resume;
+    /* case VI (49), (50) */
+    const double w1 = sqrt(((sc4 > 0.0) ? sc4 : 0.0));
+    const double w2 = sqrt(((sc5 > 0.0) ? sc5 : 0.0));
+    /* candidates 0 = (w1, w2) and 1 = (w1, -w2); 3, 2 their negatives (-u, -p, the same U): the sign of p^T x_0 keeps one of each pair */
+    const double pa0 = sc6 * w1;
+    const double pb0 = sc7 * w2;
+    const double kv0 = (W0 * pa0 + W2 * pb0) * X0 + (W3 * pa0 + W5 * pb0) * X4 + (W6 * pa0 + W8 * pb0) * X8;
+    const double pa1 = sc6 * w1;
+    const double pb1 = sc7 * -w2;
+    const double kv1 = (W0 * pa1 + W2 * pb1) * X0 + (W3 * pa1 + W5 * pb1) * X4 + (W6 * pa1 + W8 * pb1) * X8;
+    if ((kv0 == 0.0) | (kv1 == 0.0)) goto resume;
+    /* kept, in order: kv0 > 0: 0 and (kv1 > 0 ? 1 : 2); else (kv1 > 0 ? 1 : 2) and 3 */
+    const int m0 = kv0 > 0.0;
+    const int m1 = kv1 > 0.0;
+    const double ua0 = ((m0 | m1) ? w1 : -w1);
+    const double ub0 = ((m0 | !m1) ? w2 : -w2);
+    const double ua1 = ((m0 & m1) ? w1 : -w1);
+    const double ub1 = ((m0 & !m1) ? w2 : -w2);
+    const double qa0 = sc6 * ua0;
+    const double qb0 = sc7 * ub0;
+    /* (31), (51), (37): candidate 0: p = V^T (g1 w1, 0, g2 w2), u = V^T (w1, 0, w2) */
+    const double u0_0 = W0 * ua0 + W2 * ub0;
+    const double p0_0 = W0 * qa0 + W2 * qb0;
+    const double u0_1 = W3 * ua0 + W5 * ub0;
+    const double p0_1 = W3 * qa0 + W5 * qb0;
+    const double u0_2 = W6 * ua0 + W8 * ub0;
+    const double p0_2 = W6 * qa0 + W8 * qb0;
+    const double qa1 = sc6 * ua1;
+    const double qb1 = sc7 * ub1;
+    /* (31), (51), (37): candidate 1: p = V^T (g1 w1, 0, g2 w2), u = V^T (w1, 0, w2) */
+    const double u1_0 = W0 * ua1 + W2 * ub1;
+    const double p1_0 = W0 * qa1 + W2 * qb1;
+    const double u1_1 = W3 * ua1 + W5 * ub1;
+    const double p1_1 = W3 * qa1 + W5 * qb1;
+    const double u1_2 = W6 * ua1 + W8 * ub1;
+    const double p1_2 = W6 * qa1 + W8 * qb1;
+    {   /* the two kept candidates: their checks (40), (37), (1) on the m points */
+        snm_cands_n3 cd;
+        const int acc[2] = {0, 0};
+        cd.n = 2;
+        cd.lam = sc0;
+        cd.lamn_eps = sc1;
+        cd.tol_res = tol_res;
+cd.u[0][0] = u0_0; cd.u[0][1] = u0_1; cd.u[0][2] = u0_2; 
+cd.p[0][0] = p0_0; cd.p[0][1] = p0_1; cd.p[0][2] = p0_2;
+cd.u[1][0] = u1_0; cd.u[1][1] = u1_1; cd.u[1][2] = u1_2; 
+cd.p[1][0] = p1_0; cd.p[1][1] = p1_1; cd.p[1][2] = p1_2;
+        out->kase = SNM_CASE_VI;
+        return finish(x, y, m, out, careful, &cd, acc, NULL);
+    }
+general:   /* |det A| subnormal: scale = |det A|^(-1/3) by pow */
+    return from_L(x, y, m, out, A, pow(adet, -1.0 / N), careful, NULL);
+resume: {   /* off the common path after the front: from_L from the front's values */
+        const double L0[N * N] = {L0_0, L0_1, L0_2, L0_3, L0_4, L0_5, L0_6, L0_7, L0_8};
+        return from_L(x, y, m, out, L0, scale, careful, NULL);
     }
 }
 
@@ -5260,65 +5596,62 @@ int snm_solve_batch_n3(int count, const double *x, const double *y, snm_result_n
  * be parallel to L x_i (a noisy match), only on the positive side. */
 int snm_decompose_n3(const double Lin[N * N], const double *x, const double *y, int m, snm_result_n3 *out)
 {
-    double A[N * N], L0[N * N], det, h, prod = 1.0, s = 0.0, scale, mx = 0.0;
-    int i, r, c, careful = 0;
+    double A[N * N], L0[N * N], fr[4], det, s = 0.0, mx = 0.0;
+    int i, careful = 0;
+    double fin = 0.0;   /* x * 0 is 0 for finite x, NaN for inf and NaN */
     if (!Lin || !out) return SNM_NULL_ARGUMENT;
-    memset(out, 0, sizeof *out);
+    memset(out, 0, offsetof(snm_result_n3, sol));   /* the slots: below, finish or fail */
     out->from_map = 1;
     if (m < 1) return fail(out, SNM_BAD_COUNT);
     if (!x) return fail(out, SNM_NULL_ARGUMENT);
-    for (i = 0; i < N * N; ++i) if (!isfinite(Lin[i])) return fail(out, SNM_NONFINITE_INPUT);
-    for (i = 0; i < N * m; ++i)
-        if (!isfinite(x[i]) || (y && !isfinite(y[i]))) return fail(out, SNM_NONFINITE_INPUT);
-    /* L0 = L 2^-e exactly, its largest entry in [1/2, 1): nothing below depends on
-     * L's scale (a zero L stays zero and is singular) */
-    for (i = 0; i < N * N; ++i) mx = fabs(Lin[i]) > mx ? fabs(Lin[i]) : mx;
-    {
+    for (i = 0; i < N * N; ++i) {
+        fin += Lin[i] * 0.0;
+        mx = fabs(Lin[i]) > mx ? fabs(Lin[i]) : mx;
+    }
+    for (i = 0; i < N * m; ++i) fin += x[i] * 0.0;
+    if (y) for (i = 0; i < N * m; ++i) fin += y[i] * 0.0;
+    if (fin != 0.0) return fail(out, SNM_NONFINITE_INPUT);
+    /* L0 = L 2^-e exactly, its largest entry in [1/2, 1) (as scale_point): nothing below
+     * depends on L's scale (a zero L stays zero and is singular) */
+    if (mx >= 2.2250738585072014e-308 && mx < 4.49423283715579e+307) {   /* normal, 2^-e too */
+        const double f = pow2_scale(mx);
+        for (i = 0; i < N * N; ++i) L0[i] = Lin[i] * f;
+    } else {
         int e = 0;
         if (mx > 0.0) (void)frexp(mx, &e);
         for (i = 0; i < N * N; ++i) L0[i] = ldexp(Lin[i], -e);
     }
-    /* L non-singular by a scale-free margin: Hadamard ratio of its columns */
-    memcpy(A, L0, sizeof A);
-    for (c = 0; c < N; ++c) {
-        double nc = 0.0;
-        for (r = 0; r < N; ++r) nc += L0[r * N + c] * L0[r * N + c];
-        prod *= sqrt(nc);
-    }
-    {
-        double z[N] = {0};
-        if (!(prod > 0.0) || !isfinite(prod) || !lu_solve(A, z, 1, &det)) return fail(out, SNM_SINGULAR_MAP);
-    }
-    h = fabs(det) / prod;
-    if (!(h > SNM_TOL_GP) || !isfinite(det)) return fail(out, SNM_SINGULAR_MAP);
+    /* L non-singular by a scale-free margin (map_front) */
+    if (!map_front(L0, fr)) return fail(out, SNM_SINGULAR_MAP);
+    det = fr[0];
     /* every x_i (and y_i) non-zero; the sign of L from y */
     for (i = 0; i < m; ++i) {
-        double xi[N], yi[N], nx = 0.0, ny = 0.0, v = 0.0, nl = 0.0;
+        double xi[N], yi[N];
         careful |= load_point(x, m, i, xi) != 0;          /* the tests are scale-free */
-        if (y) careful |= load_point(y, m, i, yi) != 0;
-        for (r = 0; r < N; ++r) {
-            double w = 0.0;
-            for (c = 0; c < N; ++c) w += L0[r * N + c] * xi[c];
-            nx += xi[r] * xi[r];
-            nl += w * w;
-            if (y) { ny += yi[r] * yi[r]; v += yi[r] * w; }
-        }
-        if (!(nx > 0.0) || (y && !(ny > 0.0))) return fail(out, SNM_NOT_GENERAL_POSITION);
-        if (y) {
-            double e = v > SNM_TOL_DEPTH * sqrt(nl * ny) ? 1.0 : (v < -SNM_TOL_DEPTH * sqrt(nl * ny) ? -1.0 : 0.0);
-            if (e == 0.0 || (i > 0 && e != s)) return fail(out, SNM_INCONSISTENT_SIGNS);
-            s = e;
+        {
+            const double w0 = L0[0] * xi[0] + L0[1] * xi[1] + L0[2] * xi[2];
+            const double w1 = L0[3] * xi[0] + L0[4] * xi[1] + L0[5] * xi[2];
+            const double w2 = L0[6] * xi[0] + L0[7] * xi[1] + L0[8] * xi[2];
+            const double nx = xi[0] * xi[0] + xi[1] * xi[1] + xi[2] * xi[2], nl = w0 * w0 + w1 * w1 + w2 * w2;
+            if (!(nx > 0.0)) return fail(out, SNM_NOT_GENERAL_POSITION);
+            if (y) {
+                double ny, v, e;
+                careful |= load_point(y, m, i, yi) != 0;
+                ny = yi[0] * yi[0] + yi[1] * yi[1] + yi[2] * yi[2];
+                v = yi[0] * w0 + yi[1] * w1 + yi[2] * w2;
+                if (!(ny > 0.0)) return fail(out, SNM_NOT_GENERAL_POSITION);
+                e = v > SNM_TOL_DEPTH * sqrt(nl * ny) ? 1.0 : (v < -SNM_TOL_DEPTH * sqrt(nl * ny) ? -1.0 : 0.0);
+                if (e == 0.0 || (i > 0 && e != s)) return fail(out, SNM_INCONSISTENT_SIGNS);
+                s = e;
+            }
         }
     }
     if (!y) s = 1.0;
     for (i = 0; i < N * N; ++i) A[i] = L0[i] * s;
-    scale = pow(fabs(det), -1.0 / N);
     /* det(s L / |det L|^(1/n)) = s^n sgn det L */
     out->eps = ((N % 2 == 1 && s < 0) != (det < 0)) ? -1 : 1;
-    /* L as given: its rounding, amplified at most 1 / h by its columns' angles, with a
-     * margin of 8 for the rounding of this path (the tolerances as 64 DBL_EPSILON / h) */
-    out->cond = 8.0 / h;
-    out->tol_eq = fmax(SNM_TOL_EQ, 64.0 * DBL_EPSILON / h);
-    out->tol_kappa = SNM_TOL_KAPPA * DBL_EPSILON * out->cond;
-    return from_L(x, y, m, out, A, scale, careful, NULL);
+    out->cond = fr[1];
+    out->tol_eq = fr[2];
+    out->tol_kappa = fr[3];
+    return map_core(A, x, y, m, out, fabs(det), careful);
 }

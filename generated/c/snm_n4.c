@@ -301,33 +301,40 @@ static int scale_point(double w[N])
  * SNM_MODERATE (returns e, else 0): the tests below are scale-free, and a depth
  * computed from w is 2^e times that of v_i.  Lets snm_decompose take directions
  * of any finite length (snm_solve has rescaled its columns already). */
-static int load_point(const double *v, int m, int i, double w[N])
+static inline int load_point(const double *v, int m, int i, double w[N])
 {
     w[0] = v[i]; w[1] = v[m + i]; w[2] = v[2 * m + i]; w[3] = v[3 * m + i];
     { const double s = w[0] * w[0] + w[1] * w[1] + w[2] * w[2] + w[3] * w[3];
       return SNM_MODERATE(s) ? 0 : scale_point(w); }
 }
 
-/* (40): p^T x_i > tol |p| |x_i| for every point (squared, no sqrt) */
-static int depths_ok(const double *x, int m, const double p[N])
+/* (40): p^T x_i > tol |p| |x_i| for every point (squared, no sqrt): 0 if not, else
+ * the square of the depth factor max(1, max_i |p| |x_i| / p^T x_i) (errors.c.j2) */
+static double depths_ok(const double *x, int m, const double p[N])
 {
-    const double dt2 = SNM_TOL_DEPTH * SNM_TOL_DEPTH * (p[0] * p[0] + p[1] * p[1] + p[2] * p[2] + p[3] * p[3]);
+    const double pp = p[0] * p[0] + p[1] * p[1] + p[2] * p[2] + p[3] * p[3], dt2 = SNM_TOL_DEPTH * SNM_TOL_DEPTH * pp;
+    double df = 1.0;
     int i;
     for (i = 0; i < m; ++i) {
         double xi[N], px, nx;
         xi[0] = x[i]; xi[1] = x[m + i]; xi[2] = x[2 * m + i]; xi[3] = x[3 * m + i];
         nx = xi[0] * xi[0] + xi[1] * xi[1] + xi[2] * xi[2] + xi[3] * xi[3];
         px = p[0] * xi[0] + p[1] * xi[1] + p[2] * xi[2] + p[3] * xi[3];
-        if (!(px > 0.0 && px * px > dt2 * nx)) return 0;
+        if (!(px > 0.0 && px * px > dt2 * nx)) return 0.0;
+        {
+            const double f = pp * nx / (px * px);
+            if (f > df) df = f;
+        }
     }
-    return 1;
+    return df;
 }
 
 /* The same checks for points of any length: each x_i, y_i whose squared length
  * is not SNM_MODERATE is scaled exactly (scale_point) and its depths back. */
-static int depths_ok_careful(const double *x, int m, const double p[N])
+static double depths_ok_careful(const double *x, int m, const double p[N])
 {
-    const double dt2 = SNM_TOL_DEPTH * SNM_TOL_DEPTH * (p[0] * p[0] + p[1] * p[1] + p[2] * p[2] + p[3] * p[3]);
+    const double pp = p[0] * p[0] + p[1] * p[1] + p[2] * p[2] + p[3] * p[3], dt2 = SNM_TOL_DEPTH * SNM_TOL_DEPTH * pp;
+    double df = 1.0;
     int i;
     for (i = 0; i < m; ++i) {
         double xi[N], px, nx;
@@ -338,9 +345,13 @@ static int depths_ok_careful(const double *x, int m, const double p[N])
             nx = xi[0] * xi[0] + xi[1] * xi[1] + xi[2] * xi[2] + xi[3] * xi[3];
         }
         px = p[0] * xi[0] + p[1] * xi[1] + p[2] * xi[2] + p[3] * xi[3];
-        if (!(px > 0.0 && px * px > dt2 * nx)) return 0;
+        if (!(px > 0.0 && px * px > dt2 * nx)) return 0.0;
+        {
+            const double f = pp * nx / (px * px);
+            if (f > df) df = f;
+        }
     }
-    return 1;
+    return df;
 }
 
 /* Every condition of (1) but (40), which the caller has checked (depths_ok);
@@ -914,6 +925,7 @@ static int decide(const double *x, const double *y, int m, snm_result_n4 *out,
 static int finish(const double *x, const double *y, int m, snm_result_n4 *out, int careful,
                   const snm_cands_n4 *cd, const int acc[2], const double *pts)
 {
+    double df[SNM_N4_MAXSOL];   /* decompose: the accepted candidates' squared depth factors */
     int j;
     if (pts) {
         if (!acc[0] && acc[1]) out->sol[0] = out->sol[1];
@@ -922,16 +934,25 @@ static int finish(const double *x, const double *y, int m, snm_result_n4 *out, i
         for (j = 0; j < cd->n && out->nsol < SNM_N4_MAXSOL; ++j) {
             double U[N * N], t[N];
             /* (40) first: p alone, before U and t */
-            if (!(careful ? depths_ok_careful(x, m, cd->p[j]) : depths_ok(x, m, cd->p[j]))) continue;
+            const double f = careful ? depths_ok_careful(x, m, cd->p[j]) : depths_ok(x, m, cd->p[j]);
+            if (!(f > 0.0)) continue;
             motion(out->L, cd->lam, cd->lamn_eps, cd->u[j], cd->p[j], U, t);
             if ((careful ? accept_careful : accept)(x, y, m, out->L, out->from_map, U, t, cd->p[j], out->tol_eq,
                                                     &out->sol[out->nsol]))
-                out->nsol++;
+                df[out->nsol++] = f;
         }
     if (out->nsol == 0) return fail(out, SNM_NO_POSITIVE_DEPTHS);
     {
         const double eb = error_base(out);
-        for (j = 0; j < out->nsol; ++j) out->sol[j].error = error_of(eb, out->sol[j].p, x, m);
+        for (j = 0; j < out->nsol; ++j) {
+            double e;
+            if (pts) e = error_of(eb, out->sol[j].p, x, m);
+            else {   /* error_of with the depth factor from depths_ok */
+                e = eb * sqrt(df[j]);
+                e = e < HUGE_VAL ? e : HUGE_VAL;
+            }
+            out->sol[j].error = e;
+        }
     }
     out->status = out->nsol;
     clear_from(out, out->nsol);
@@ -7191,19 +7212,27 @@ int snm_solve_batch_n4(int count, const double *x, const double *y, snm_result_n
 int snm_decompose_n4(const double Lin[N * N], const double *x, const double *y, int m, snm_result_n4 *out)
 {
     double A[N * N], L0[N * N], det, h, prod = 1.0, s = 0.0, scale, mx = 0.0;
-    int i, r, c, careful = 0;
+    int i, careful = 0;
+    int r, c;
+    double fin = 0.0;   /* x * 0 is 0 for finite x, NaN for inf and NaN */
     if (!Lin || !out) return SNM_NULL_ARGUMENT;
-    memset(out, 0, sizeof *out);
+    memset(out, 0, offsetof(snm_result_n4, sol));   /* the slots: below, finish or fail */
     out->from_map = 1;
     if (m < 1) return fail(out, SNM_BAD_COUNT);
     if (!x) return fail(out, SNM_NULL_ARGUMENT);
-    for (i = 0; i < N * N; ++i) if (!isfinite(Lin[i])) return fail(out, SNM_NONFINITE_INPUT);
-    for (i = 0; i < N * m; ++i)
-        if (!isfinite(x[i]) || (y && !isfinite(y[i]))) return fail(out, SNM_NONFINITE_INPUT);
-    /* L0 = L 2^-e exactly, its largest entry in [1/2, 1): nothing below depends on
-     * L's scale (a zero L stays zero and is singular) */
-    for (i = 0; i < N * N; ++i) mx = fabs(Lin[i]) > mx ? fabs(Lin[i]) : mx;
-    {
+    for (i = 0; i < N * N; ++i) {
+        fin += Lin[i] * 0.0;
+        mx = fabs(Lin[i]) > mx ? fabs(Lin[i]) : mx;
+    }
+    for (i = 0; i < N * m; ++i) fin += x[i] * 0.0;
+    if (y) for (i = 0; i < N * m; ++i) fin += y[i] * 0.0;
+    if (fin != 0.0) return fail(out, SNM_NONFINITE_INPUT);
+    /* L0 = L 2^-e exactly, its largest entry in [1/2, 1) (as scale_point): nothing below
+     * depends on L's scale (a zero L stays zero and is singular) */
+    if (mx >= 2.2250738585072014e-308 && mx < 4.49423283715579e+307) {   /* normal, 2^-e too */
+        const double f = pow2_scale(mx);
+        for (i = 0; i < N * N; ++i) L0[i] = Lin[i] * f;
+    } else {
         int e = 0;
         if (mx > 0.0) (void)frexp(mx, &e);
         for (i = 0; i < N * N; ++i) L0[i] = ldexp(Lin[i], -e);
@@ -7223,28 +7252,32 @@ int snm_decompose_n4(const double Lin[N * N], const double *x, const double *y, 
     if (!(h > SNM_TOL_GP) || !isfinite(det)) return fail(out, SNM_SINGULAR_MAP);
     /* every x_i (and y_i) non-zero; the sign of L from y */
     for (i = 0; i < m; ++i) {
-        double xi[N], yi[N], nx = 0.0, ny = 0.0, v = 0.0, nl = 0.0;
+        double xi[N], yi[N];
         careful |= load_point(x, m, i, xi) != 0;          /* the tests are scale-free */
-        if (y) careful |= load_point(y, m, i, yi) != 0;
-        for (r = 0; r < N; ++r) {
-            double w = 0.0;
-            for (c = 0; c < N; ++c) w += L0[r * N + c] * xi[c];
-            nx += xi[r] * xi[r];
-            nl += w * w;
-            if (y) { ny += yi[r] * yi[r]; v += yi[r] * w; }
-        }
-        if (!(nx > 0.0) || (y && !(ny > 0.0))) return fail(out, SNM_NOT_GENERAL_POSITION);
-        if (y) {
-            double e = v > SNM_TOL_DEPTH * sqrt(nl * ny) ? 1.0 : (v < -SNM_TOL_DEPTH * sqrt(nl * ny) ? -1.0 : 0.0);
-            if (e == 0.0 || (i > 0 && e != s)) return fail(out, SNM_INCONSISTENT_SIGNS);
-            s = e;
+        {
+            const double w0 = L0[0] * xi[0] + L0[1] * xi[1] + L0[2] * xi[2] + L0[3] * xi[3];
+            const double w1 = L0[4] * xi[0] + L0[5] * xi[1] + L0[6] * xi[2] + L0[7] * xi[3];
+            const double w2 = L0[8] * xi[0] + L0[9] * xi[1] + L0[10] * xi[2] + L0[11] * xi[3];
+            const double w3 = L0[12] * xi[0] + L0[13] * xi[1] + L0[14] * xi[2] + L0[15] * xi[3];
+            const double nx = xi[0] * xi[0] + xi[1] * xi[1] + xi[2] * xi[2] + xi[3] * xi[3], nl = w0 * w0 + w1 * w1 + w2 * w2 + w3 * w3;
+            if (!(nx > 0.0)) return fail(out, SNM_NOT_GENERAL_POSITION);
+            if (y) {
+                double ny, v, e;
+                careful |= load_point(y, m, i, yi) != 0;
+                ny = yi[0] * yi[0] + yi[1] * yi[1] + yi[2] * yi[2] + yi[3] * yi[3];
+                v = yi[0] * w0 + yi[1] * w1 + yi[2] * w2 + yi[3] * w3;
+                if (!(ny > 0.0)) return fail(out, SNM_NOT_GENERAL_POSITION);
+                e = v > SNM_TOL_DEPTH * sqrt(nl * ny) ? 1.0 : (v < -SNM_TOL_DEPTH * sqrt(nl * ny) ? -1.0 : 0.0);
+                if (e == 0.0 || (i > 0 && e != s)) return fail(out, SNM_INCONSISTENT_SIGNS);
+                s = e;
+            }
         }
     }
     if (!y) s = 1.0;
     for (i = 0; i < N * N; ++i) A[i] = L0[i] * s;
-    scale = pow(fabs(det), -1.0 / N);
     /* det(s L / |det L|^(1/n)) = s^n sgn det L */
     out->eps = ((N % 2 == 1 && s < 0) != (det < 0)) ? -1 : 1;
+    scale = pow(fabs(det), -1.0 / N);
     /* L as given: its rounding, amplified at most 1 / h by its columns' angles, with a
      * margin of 8 for the rounding of this path (the tolerances as 64 DBL_EPSILON / h) */
     out->cond = 8.0 / h;
