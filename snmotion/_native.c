@@ -14,6 +14,8 @@
  *   decompose(n, L, x, y_or_None, m, out) -> rv
  *   family_member(n, res, x, y, param, sol) -> rv
  *   map_family_member(n, res, x, y_or_None, m, param, sol) -> rv
+ *   homography(H, K1, K2, points1, points2, count, out, poses) -> rv
+ *       snmotion.homography.decompose's fast path (see py_homography)
  *   lanes([width]) -> the vector width of the batches (2, 4 or 8); with
  *       an argument, that width is used from then on (ValueError if this
  *       build or CPU lacks it).  At import the widest the CPU has is chosen:
@@ -28,6 +30,7 @@
  */
 #define PY_SSIZE_T_CLEAN
 #include <Python.h>
+#include <math.h>
 #include <stddef.h>
 #include <string.h>
 
@@ -106,7 +109,7 @@ static const solver *get_solver(PyObject *o, int *n)
 /* The buffers one call holds: each getter below adds its buffer on success,
  * release() gives them all back (on success and on every error path). */
 typedef struct {
-    Py_buffer b[5];
+    Py_buffer b[8];
     int k;
 } held;
 
@@ -237,6 +240,122 @@ static PyObject *py_decompose(PyObject *self, PyObject *const *args, Py_ssize_t 
     return PyLong_FromLong(rv);
 }
 
+/* homography(H, K1, K2_or_None, points1_or_None, points2_or_None, count, out, poses) -> rv
+ * snmotion.homography.decompose's arithmetic for C-contiguous float64 input
+ * (H, K 3 x 3 row-major; points count x 2 pixels): K normalised to K[2][2] = 1
+ * and inverted, the rays K^-1 (u, v, 1), points2 as H's images of points1
+ * where not given (points1 absent: the principal point of view 1, count 1),
+ * snm_decompose_n3 of K2^-1 H K1 on them into out, and per solution j the
+ * plane in OpenCV's terms into poses[7 j ..]: t |p|, p / |p|, and 1 if t != 0
+ * (0 for a pure rotation, which has no plane).
+ * HOMOGRAPHY_ASK: what the Python layer must look at itself (a K not upper
+ * triangular or singular, a value not finite, a point sent to infinity);
+ * it then names the problem or solves the case as it always does. */
+#define HOMOGRAPHY_ASK (-1000)
+
+/* K (row-major) normalised to K[2][2] = 1 into Kn, its inverse into Ki; 0 if
+ * K is not upper triangular or is singular (the formulas of homography._intrinsics) */
+static int intrinsics(const double *K, double Kn[9], double Ki[9])
+{
+    const double k22 = K[8];
+    double fx, sk, cx, fy, cy;
+    if (K[3] != 0.0 || K[6] != 0.0 || K[7] != 0.0 || k22 == 0.0 || !(fabs(K[0] * K[4]) > 0.0)) return 0;
+    fx = K[0] / k22; sk = K[1] / k22; cx = K[2] / k22; fy = K[4] / k22; cy = K[5] / k22;
+    Kn[0] = fx; Kn[1] = sk; Kn[2] = cx; Kn[3] = 0.0; Kn[4] = fy; Kn[5] = cy; Kn[6] = 0.0; Kn[7] = 0.0; Kn[8] = 1.0;
+    Ki[0] = 1 / fx; Ki[1] = -sk / (fx * fy); Ki[2] = (sk * cy - cx * fy) / (fx * fy);
+    Ki[3] = 0.0; Ki[4] = 1 / fy; Ki[5] = -cy / fy; Ki[6] = 0.0; Ki[7] = 0.0; Ki[8] = 1.0;
+    return isfinite(Ki[0]) && isfinite(Ki[1]) && isfinite(Ki[2]) && isfinite(Ki[4]) && isfinite(Ki[5]);
+}
+
+static void mul3(const double *A, const double *B, double *C)
+{
+    int r, c;
+    for (r = 0; r < 3; ++r)
+        for (c = 0; c < 3; ++c) C[r * 3 + c] = A[r * 3] * B[c] + A[r * 3 + 1] * B[3 + c] + A[r * 3 + 2] * B[6 + c];
+}
+
+static PyObject *py_homography(PyObject *self, PyObject *const *args, Py_ssize_t nargs)
+{
+    held h = {.k = 0};
+    const double *H, *K1, *K2 = NULL, *p1 = NULL, *p2 = NULL;
+    double K1n[9], K1i[9], K2n[9], K2i[9], T[9], L[9], fin = 0.0, pp[2], *xy = NULL;
+    snm_result_n3 *out;
+    double *poses;
+    int count, i, j, rv;
+    (void)self;
+    if (check_nargs(nargs, 8, "homography(H, K1, K2, points1, points2, count, out, poses)") < 0) return NULL;
+    if (get_int(args[5], 1, 0x7fffffffL / 12, "count", &count) < 0) return NULL;
+    if (!(H = get_in(&h, args[0], 9, -1, 0, "H")) || !(K1 = get_in(&h, args[1], 9, -1, 0, "K1"))
+        || (args[2] != Py_None && !(K2 = get_in(&h, args[2], 9, -1, 0, "K2")))
+        || (args[3] != Py_None && !(p1 = get_in(&h, args[3], 2 * (Py_ssize_t)count, -1, 0, "points1")))
+        || (args[4] != Py_None && !(p2 = get_in(&h, args[4], 2 * (Py_ssize_t)count, -1, 0, "points2")))
+        || !(out = get_bytes(&h, args[6], sizeof(snm_result_n3), 1, "out"))
+        || !(poses = get_bytes(&h, args[7], 7 * SNM_N3_MAXSOL * sizeof(double), 1, "poses"))) {
+        release(&h);
+        return NULL;
+    }
+    if ((!p1 && (p2 || count != 1)) || !intrinsics(K1, K1n, K1i) || (K2 && !intrinsics(K2, K2n, K2i))) {
+        release(&h);
+        return PyLong_FromLong(HOMOGRAPHY_ASK);
+    }
+    if (!K2) {
+        memcpy(K2n, K1n, sizeof K2n);
+        memcpy(K2i, K1i, sizeof K2i);
+    }
+    if (!p1) {   /* the principal point */
+        pp[0] = K1n[2];
+        pp[1] = K1n[5];
+        p1 = pp;
+    }
+    for (i = 0; i < 9; ++i) fin += H[i] * 0.0 + K1[i] * 0.0 + (K2 ? K2[i] * 0.0 : 0.0);
+    for (i = 0; i < 2 * count; ++i) fin += p1[i] * 0.0 + (p2 ? p2[i] * 0.0 : 0.0);
+    if (fin != 0.0 || !(xy = PyMem_Malloc(sizeof(double) * 6 * (size_t)count))) {
+        release(&h);
+        if (fin == 0.0) return PyErr_NoMemory();
+        return PyLong_FromLong(HOMOGRAPHY_ASK);
+    }
+    for (i = 0; i < count; ++i) {
+        const double u = p1[2 * i], v = p1[2 * i + 1];
+        double u2, v2;
+        if (p2) {
+            u2 = p2[2 * i];
+            v2 = p2[2 * i + 1];
+        } else {   /* H's image of (u, v) */
+            const double h0 = H[0] * u + H[1] * v + H[2], h1 = H[3] * u + H[4] * v + H[5], h2 = H[6] * u + H[7] * v + H[8];
+            const double mx = fmax(fabs(h0), fmax(fabs(h1), fabs(h2)));
+            if (!(fabs(h2) > 1e-12 * mx)) {
+                PyMem_Free(xy);
+                release(&h);
+                return PyLong_FromLong(HOMOGRAPHY_ASK);
+            }
+            u2 = h0 / h2;
+            v2 = h1 / h2;
+        }
+        /* the rays K^-1 (u, v, 1): x (3 x count) then y */
+        xy[i] = K1i[0] * u + K1i[1] * v + K1i[2];
+        xy[count + i] = K1i[4] * v + K1i[5];
+        xy[2 * count + i] = 1.0;
+        xy[3 * count + i] = K2i[0] * u2 + K2i[1] * v2 + K2i[2];
+        xy[4 * count + i] = K2i[4] * v2 + K2i[5];
+        xy[5 * count + i] = 1.0;
+    }
+    mul3(K2i, H, T);
+    mul3(T, K1n, L);
+    rv = snm_decompose_n3(L, xy, xy + 3 * count, count, out);
+    PyMem_Free(xy);
+    for (j = 0; j < (rv > 0 ? out->nsol : 0); ++j) {
+        const snm_solution_n3 *sj = &out->sol[j];
+        const double s = sqrt(sj->p[0] * sj->p[0] + sj->p[1] * sj->p[1] + sj->p[2] * sj->p[2]);
+        for (i = 0; i < 3; ++i) {
+            poses[7 * j + i] = sj->t[i] * s;
+            poses[7 * j + 3 + i] = s > 0.0 ? sj->p[i] / s : 0.0;
+        }
+        poses[7 * j + 6] = (sj->t[0] != 0.0 || sj->t[1] != 0.0 || sj->t[2] != 0.0) ? 1.0 : 0.0;
+    }
+    release(&h);
+    return PyLong_FromLong(rv);
+}
+
 /* res: a result buffer written by solve or decompose. */
 static PyObject *py_family_member(PyObject *self, PyObject *const *args, Py_ssize_t nargs)
 {
@@ -353,6 +472,8 @@ static PyMethodDef methods[] = {
      "family_member(n, res, x, y, param, sol) -> C return value"},
     {"map_family_member", (PyCFunction)(void (*)(void))py_map_family_member, METH_FASTCALL,
      "map_family_member(n, res, x, y_or_None, m, param, sol) -> C return value"},
+    {"homography", (PyCFunction)(void (*)(void))py_homography, METH_FASTCALL,
+     "homography(H, K1, K2, points1, points2, count, out, poses) -> C return value (-1000: ask the Python layer)"},
     {"layout", py_layout, METH_O,
      "layout(n) -> (result size, solution size, result fields, solution fields); fields (name, offset, kind, count)"},
     {NULL, NULL, 0, NULL}};

@@ -28,6 +28,7 @@ from typing import Any
 
 import numpy as np
 
+from . import api as _api
 from .api import InputError, Result, Solution, Status, _array, _finite, decompose as _decompose, solve as _solve
 from .robust import DEFAULT_MAX_ITERATIONS, Estimate, _check_options, _run
 
@@ -175,6 +176,10 @@ def decompose(H: Any, K1: Any, K2: Any = None, points1: Any = None, points2: Any
 
     ```
     """
+    if backend == "c":
+        poses = _decompose_c(H, K1, K2, points1, points2)
+        if poses is not None:
+            return poses
     H = _mat(H, "H", (3, 3))
     if not np.linalg.det(H) != 0:
         raise InputError(f"H is singular: {H.tolist()}")
@@ -197,6 +202,51 @@ def decompose(H: Any, K1: Any, K2: Any = None, points1: Any = None, points2: Any
     if r.status == Status.SINGULAR_MAP:
         raise InputError(f"H is singular (to working precision): {H.tolist()}")
     return _poses(r)
+
+
+def _mat3(a) -> bool:
+    """a is a float64 numpy array of shape (3, 3)."""
+    return type(a) is np.ndarray and a.dtype == np.float64 and a.shape == (3, 3)
+
+
+def _pix(a) -> bool:
+    """a is a float64 numpy array of shape (N, 2) or OpenCV's (N, 1, 2)."""
+    return type(a) is np.ndarray and a.dtype == np.float64 and (
+        (a.ndim == 2 and a.shape[1] == 2) or (a.ndim == 3 and a.shape[1] == 1 and a.shape[2] == 2))
+
+
+#: the C return values for which the general path looks itself: the input (_native.homography's
+#: HOMOGRAPHY_ASK), a singular H (which it raises for, naming H)
+_ASK, _SINGULAR = -1000, int(Status.SINGULAR_MAP)
+
+
+def _decompose_c(H, K1, K2, points1, points2):
+    """decompose() in one C call (snmotion._native.homography, the same
+    arithmetic) for float64 arrays of the usual shapes; None where the
+    general path must look: other input, or what it reports or raises for
+    (a K not upper triangular or singular, non-finite values, a point sent
+    to infinity, a singular H)."""
+    if not (_mat3(H) and _mat3(K1) and (K2 is None or _mat3(K2)) and (points1 is None or _pix(points1))
+            and (points2 is None or _pix(points2))):
+        return None
+    count = 1 if points1 is None else len(points1)
+    if count < 1 or (points2 is not None and len(points2) != count):
+        return None
+    buf = bytearray(_api._c_layout(3)[0])
+    extra = np.empty(7 * 2)
+    rv = _api._native().homography(*(a if a is None or a.flags.c_contiguous else np.ascontiguousarray(a)
+                                      for a in (H, K1, K2, points1, points2)), count, buf, extra)
+    if rv == _ASK or rv == _SINGULAR:
+        return None
+    off, width, _ = _api._c_sol_fields(3)
+    d = np.frombuffer(buf, dtype=np.float64)          # this call's own buffer: views, no copy
+    poses = []
+    for j in range(max(rv, 0)):                       # rv > 0: the number of solutions
+        s = _api._c_sol_at(3, d, off + j * width)
+        e = extra[7 * j:7 * j + 7]
+        poses.append(Pose(s.U, s.t, e[3:6], e[0:3], s.U, s.p, s) if e[6] else
+                     Pose(s.U, np.zeros(3), None, np.zeros(3), s.U, None, s))
+    return poses
 
 
 def from_points(points1: Any, points2: Any, K1: Any, K2: Any = None, *, backend: str = "c") -> list[Pose]:

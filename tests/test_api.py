@@ -262,6 +262,50 @@ def test_homography_decompose_finds_the_truth_with_intrinsics(kind):
         assert len(_truth_found(fp, sc)) == 1
 
 
+def _same_poses(a, b, tol=1e-9):
+    assert len(a) == len(b)
+    for q, r in zip(a, b):
+        for f in ("R", "t", "t_over_d", "U"):
+            assert np.abs(getattr(q, f) - getattr(r, f)).max() <= tol, f
+        assert (q.normal is None) == (r.normal is None) and (q.p is None) == (r.p is None)
+        if q.normal is not None:
+            assert np.abs(q.normal - r.normal).max() <= tol
+            assert np.abs(q.p - r.p).max() <= tol * np.abs(r.p).max()
+        assert np.abs(q.solution.alpha - r.solution.alpha).max() <= tol * np.abs(r.solution.alpha).max()
+
+
+def test_homography_decompose_in_one_c_call_is_the_general_path():
+    """float64 arrays take one C call (homography._decompose_c); anything
+    else the general path (numpy, then snmotion.decompose): the same poses
+    to rounding, for every call form, and the pure rotation."""
+    calls = 0
+    for kind in ("front", "opposite", "small_translation"):
+        for seed in range(8):
+            sc = scenes.make(kind, seed)
+            p1, p2, H = _pixels_of(sc, K1, K2)
+            H = H * (-2.5 if seed % 2 else 1e3)
+            for args in ((H, K1, K2, p1, p2), (H, K1, K2, p1), (H, K1, K2), (H, K1, None, p1),
+                         (H, K1, K2, p1[:, None, :], p2[:, None, :])):
+                fast = homography._decompose_c(*args, *([None] * (5 - len(args))))
+                assert fast is not None
+                calls += 1
+                slow = homography.decompose(*[None if a is None else a.tolist() for a in args])
+                _same_poses(fast, slow)
+                _same_poses(homography.decompose(*args), slow)
+    assert calls == 120
+    R = scenes.make("front", 0).U
+    H = K1 @ R @ np.linalg.inv(K1)
+    fast = homography._decompose_c(H, K1, None, None, None)
+    assert len(fast) == 1 and fast[0].normal is None and not fast[0].t.any() and np.allclose(fast[0].R, R)
+    _same_poses(fast, homography.decompose(H.tolist(), K1.tolist()))
+    # what the general path must see for itself
+    p1 = _pixels_of(scenes.make("front", 1), K1, K2)[0]
+    for args in ((np.zeros((3, 3)), K1), (H, K1.T), (H, K1, np.zeros((3, 3))), (H * np.nan, K1),
+                 (H, K1, None, p1 * np.inf), (H, K1, None, np.zeros((0, 2))), (H.astype(np.float32), K1),
+                 (np.array([[1.0, 0, 0], [0, 1, 0], [1, 0, 1e-20]]), K1, None, np.array([[1e20, 0.0]]))):
+        assert homography._decompose_c(*args, *([None] * (5 - len(args)))) is None, args
+
+
 def test_second_camera_beyond_the_plane_has_negative_det():
     sc = scenes.make("opposite", 0)
     p1, p2, H = _pixels_of(sc, K1, K2)
