@@ -3,6 +3,7 @@
 #   make test   set up .venv if needed and run the whole test suite
 #   make bench  benchmarks (timings live here, never in tests)
 #   make bench-peers  n = 3 against OpenCV, PoseLib, COLMAP (installs the extra `bench`), robust estimation too
+#   make bench-native n = 3 against OpenCV's C++ library in one process (installs Debian's libopencv-dev)
 #   make notebooks  execute the paper-proof notebooks into HTML (build/notebooks)
 #   make docs   build the documentation site, strictly (build/site)
 #   make docs-check  look at the built site in headless chromium (installs Debian's chromium; not in CI)
@@ -12,7 +13,7 @@ VENV   := .venv
 PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.snmotion-installed
 
-.PHONY: run test bench bench-peers notebooks docs docs-check setup clean
+.PHONY: run test bench bench-peers bench-native notebooks docs docs-check setup clean
 
 $(STAMP): pyproject.toml setup.py snmotion/_native.c $(wildcard snmotion/_lanes*.c snmotion/_lanes.h) snmotion/_estimate.c $(wildcard generated/c/*.c generated/c/*.h)
 	@test -x $(PY) || $(PYTHON) -m venv $(VENV)
@@ -48,6 +49,11 @@ bench-peers: $(BENCH_STAMP)
 	$(PY) bench/bench_noise.py --count 500 --update-doc docs/many-points.md
 	@mkdir -p build
 	$(PY) bench/bench_robust.py --count 30 --markdown build/bench_robust.md
+
+bench-native: $(STAMP)
+	@pkg-config --exists opencv4 || apt-get install -y -q --no-install-recommends libopencv-dev pkg-config || \
+	  sudo apt-get install -y -q --no-install-recommends libopencv-dev pkg-config
+	$(PY) bench/bench_native.py --count 2000 --update-doc docs/performance.md
 
 test: $(STAMP)
 	$(PY) -m pytest -n 2
