@@ -36,11 +36,12 @@ def keep(n, W, x, label):
     return b
 
 
-def candidate(j, n, X):
+def candidate(j, n, X, valid=None):
     """solve_candidate j: (40), (37) and every condition of (1); ok{j} its
     mask.  n: the dimension (the n >= 4 common path, codegen.solve_general,
     shares these statements); X(i, r, v): the names of coordinate r of
-    point i of x (v = "X") or y ("Y")."""
+    point i of x (v = "X") or y ("Y"); valid: a mask of where candidate j
+    exists (None: everywhere)."""
     N, M = n, n + 1
     p = lambda r: f"p{j}_{r}"
     b = [Comment(f"candidate {j}: (40) p^T x_i > tol |p| |x_i|, (37), every condition of (1)"),
@@ -49,7 +50,8 @@ def candidate(j, n, X):
     for i in range(M):
         b.append(Let(f"px{j}_{i}", _sum(f"{p(r)} * {X(i, r)}" for r in range(N))))
     b += [Decl((f"ok{j}", ), "mask"),
-          Set(f"ok{j}", " & ".join(f"(px{j}_{i} * fabs(px{j}_{i}) > dt2_{j} * na{i})" for i in range(M))),
+          Set(f"ok{j}", " & ".join(([valid] if valid else []) +
+                                   [f"(px{j}_{i} * fabs(px{j}_{i}) > dt2_{j} * na{i})" for i in range(M)])),
           Decl((f"ww{j}",))]
     head, b = b, []
     names = {f"L[{k}]": f"L_{k}" for k in range(N * N)}

@@ -22,7 +22,7 @@ import jinja2
 import sympy as sp
 
 from .. import spec
-from . import fits, ir, printers, solve_general, solve_n3, sympy_blocks
+from . import complete, fits, ir, printers, solve_general, solve_n3, sympy_blocks
 from .tolerances import TOLERANCES, comment as tol_comment
 
 DEFAULT_OUT = "generated"
@@ -163,6 +163,21 @@ def common_n3_context() -> dict:
                 common_c="solve_core", common_ir="solve_n3.py",
                 resume={"L0": [v for v in res if v.startswith("L0_")], "na": [v for v in res if v.startswith("na")],
                         "inb": [v for v in res if v.startswith("inb")]})
+
+
+def complete_n3_c() -> str:
+    """The whole n = 3 solve (codegen.complete) printed as scalar C in its
+    test framing (templates/complete_n3.c.j2: snm_complete_n3 beside the
+    generated snm_n3.c, which it includes); for tests/test_complete.py, not
+    one of the generated files."""
+    prog = ir.prune(complete.program())
+    ir.check(prog)
+    labels = {"nonfinite": "goto nonfinite;", "rescale": "return SNM_RESCALE;",
+              "not_general_position": "return fail(out, SNM_NOT_GENERAL_POSITION);",
+              "inconsistent_signs": "return fail(out, SNM_INCONSISTENT_SIGNS);"}
+    return render("complete_n3.c.j2", loads=[f"{name} = {arr}[{k}]" for name, (arr, k) in prog.inputs.items()],
+                  body="\n".join(printers.CPrinter(labels).block(prog.body)), solutions=prog.solutions,
+                  sol_fields=SOLUTION_FIELDS)
 
 
 @functools.lru_cache(maxsize=None)

@@ -221,6 +221,40 @@ def front(n):
     return b
 
 
+def sweeps(n, A, V, prefix=""):
+    """The Jacobi sweeps of (15) on the declared values A(r, c) = L V and
+    V(r, c) (the template's jacobi_sweeps: at most 60 sweeps, a rotation
+    only where |g| > 4e-16 sqrt(a b), a first-order one where |tan| < 1e-9,
+    ended after a sweep whose rotations all had |tan| < 1e-8); prefix: of
+    the sweeps' own names."""
+    mt = f"{prefix}maxtt"
+    sweep = [Decl((mt,)), Set(mt, "0.0")]
+    for i in range(n - 1):
+        for j in range(i + 1, n):
+            q = f"{prefix}j{i}{j}_"
+            sweep += [Let(f"{q}a", _sum(f"{A(r, i)} * {A(r, i)}" for r in range(n))),
+                      Let(f"{q}b", _sum(f"{A(r, j)} * {A(r, j)}" for r in range(n))),
+                      Let(f"{q}g", _sum(f"{A(r, i)} * {A(r, j)}" for r in range(n))),
+                      Let(f"{q}rot", f"~({q}g * {q}g <= 1.6e-31 * {q}a * {q}b)")]
+            rot = [Let(f"{q}small", f"fabs({q}g) < 1e-9 * fabs({q}b - {q}a)"),
+                   Let(f"{q}zeta", f"({q}b - {q}a) / (2.0 * {q}g)"),
+                   Let(f"{q}tt", f"sel({q}small, {q}g / ({q}b - {q}a), sel({q}zeta >= 0.0, 1.0, -1.0) / "
+                                 f"(fabs({q}zeta) + sqrt(1.0 + {q}zeta * {q}zeta)))"),
+                   Let(f"{q}cs", f"sel({q}small, 1.0, 1.0 / sqrt(1.0 + {q}tt * {q}tt))"),
+                   Let(f"{q}sn", f"sel({q}small, {q}tt, {q}cs * {q}tt)"),
+                   Set(mt, f"sel(fabs({q}tt) > {mt}, fabs({q}tt), {mt})")]
+            for X in (A, V):
+                for r in range(n):
+                    o = f"{q}o{X(r, i)}"
+                    rot += [Let(o, X(r, i)),
+                            Set(X(r, i), f"{q}cs * {o} - {q}sn * {X(r, j)}"),
+                            Set(X(r, j), f"{q}sn * {o} + {q}cs * {X(r, j)}")]
+            sweep.append(When(f"{q}rot", tuple(rot)))
+    return [Comment("the sweeps; the iteration ends after a sweep whose rotations all had |tan| < 1e-8 "
+                    "(or that had none)"),
+            Repeat(60, tuple(sweep), f"{mt} < 1e-8")]
+
+
 def svd(n):
     """(15): the one-sided Jacobi iteration on A = L0 from V = I (the
     template's jacobi_sweeps: at most 60 sweeps, a rotation only where
@@ -233,31 +267,7 @@ def svd(n):
     for r in range(n):
         for c in range(n):
             b += [Set(A(r, c), f"L0_{r * n + c}"), Set(V(r, c), "1.0" if r == c else "0.0")]
-    sweep = [Decl(("maxtt",)), Set("maxtt", "0.0")]
-    for i in range(n - 1):
-        for j in range(i + 1, n):
-            q = f"j{i}{j}_"
-            sweep += [Let(f"{q}a", _sum(f"{A(r, i)} * {A(r, i)}" for r in range(n))),
-                      Let(f"{q}b", _sum(f"{A(r, j)} * {A(r, j)}" for r in range(n))),
-                      Let(f"{q}g", _sum(f"{A(r, i)} * {A(r, j)}" for r in range(n))),
-                      Let(f"{q}rot", f"~({q}g * {q}g <= 1.6e-31 * {q}a * {q}b)")]
-            rot = [Let(f"{q}small", f"fabs({q}g) < 1e-9 * fabs({q}b - {q}a)"),
-                   Let(f"{q}zeta", f"({q}b - {q}a) / (2.0 * {q}g)"),
-                   Let(f"{q}tt", f"sel({q}small, {q}g / ({q}b - {q}a), sel({q}zeta >= 0.0, 1.0, -1.0) / "
-                                 f"(fabs({q}zeta) + sqrt(1.0 + {q}zeta * {q}zeta)))"),
-                   Let(f"{q}cs", f"sel({q}small, 1.0, 1.0 / sqrt(1.0 + {q}tt * {q}tt))"),
-                   Let(f"{q}sn", f"sel({q}small, {q}tt, {q}cs * {q}tt)"),
-                   Set("maxtt", f"sel(fabs({q}tt) > maxtt, fabs({q}tt), maxtt)")]
-            for X in (A, V):
-                for r in range(n):
-                    o = f"{q}o{X(r, i)}"
-                    rot += [Let(o, X(r, i)),
-                            Set(X(r, i), f"{q}cs * {o} - {q}sn * {X(r, j)}"),
-                            Set(X(r, j), f"{q}sn * {o} + {q}cs * {X(r, j)}")]
-            sweep.append(When(f"{q}rot", tuple(rot)))
-    b += [Comment("the sweeps; the iteration ends after a sweep whose rotations all had |tan| < 1e-8 "
-                  "(or that had none)"),
-          Repeat(60, tuple(sweep), "maxtt < 1e-8")]
+    b += sweeps(n, A, V)
     b += [Let(f"sv{k}", f"sqrt({_sum(f'{A(r, k)} * {A(r, k)}' for r in range(n))})") for k in range(n)]
     b.append(Comment("selection sort by sigma, ascending (the first least one), V's columns moved along"))
     s = [f"sv{k}" for k in range(n)]

@@ -1,0 +1,296 @@
+"""The whole n = 3 solve of problem (1) as IR statements.
+
+codegen.solve_n3's program is the common path: where a problem leaves it,
+the template's general code (templates/snm.c.j2) goes on.  This program is
+every path of snm_solve_n3 for columns of moderate length (the front's
+SNM_FAST range; other columns are scaled exactly by a power of 2 first, by
+the caller, as snm_solve_n3 does):
+
+* the front of the common path (statuses: nonfinite, not in general
+  position, inconsistent signs; the label rescale for the caller);
+* (15): the closed-form start, the identity where it fails, the one-shot
+  first-order sweep where every rotation is tiny, else the Jacobi sweeps,
+  then the sort (the template's start_n3, oneshot_n3, jacobi_sweeps, sort3);
+* (16), (48): the families, pure rotation and case III, with a point of the
+  cone of (16) and the member (47) through it (the template's cone_point and
+  member);
+* (21)-(51): cases I and II (kappa = 1, one candidate) and VI (two), a pair of
+  candidates left undecided by x_0 (p^T x_0 = 0), the checks (40), (37), (1);
+* the statuses of every way out, and the error estimate of each solution.
+
+Guards that end the problem are Exits; the paths that the general code
+takes in branches are here masks and selects, with the family's statements
+in a Skip.  Printed as scalar code: tests/test_complete.py prints it as C
+beside the generated solver and checks it against snm_solve_n3 (statuses,
+cases and counts the same; solutions within their error estimates).  Where
+the template's arithmetic differs (the cone point from X^-1 where the
+template solves by LU, the error estimate of codegen.condition's
+statements for every case) the results differ in their last bits.
+"""
+from __future__ import annotations
+
+from . import solve_n3 as s3
+from .candidates import candidate
+from .condition import error_statements
+from .ir import Comment, Decl, Exit, Let, Out, Program, Set, Skip
+from .solve_general import _pick, sweeps
+from .sympy_blocks import scalar_pairs, statements
+
+N, M = s3.N, s3.M
+X = s3.X
+
+#: what each label of the program does: the statuses of the front, and rescale (the caller scales the
+#: columns exactly and solves again)
+LABELS = {"nonfinite": "leave", "rescale": "leave", "not_general_position": "leave", "inconsistent_signs": "leave"}
+
+
+def _sum(terms):
+    return " + ".join(terms)
+
+
+def soft(body, flag):
+    """body with its guards turned into the mask flag (where some guard would
+    have left): the statements go on everywhere, flag says where they may not
+    be used."""
+    out, conds = [], []
+    for st in body:
+        if isinstance(st, Exit):
+            conds.append(f"{flag}_{len(conds)}")
+            out.append(Let(conds[-1], st.cond))
+        else:
+            out.append(st)
+    return out + [Let(flag, " | ".join(conds))]
+
+
+def svd():
+    """(15) for every problem: the start (the identity where it fails or is not
+    orthonormal to rounding), the first-order sweep where every rotation is
+    tiny, else the sweeps; then sort3.  Results sg0..sg2, W0..W8."""
+    L = lambda r, c: f"L0_{r * N + c}"
+    b = [Comment("(15): the closed-form start, the identity where it fails")]
+    b += soft(s3.start("identity"), "sbad")
+    orth = s3.ORTH_TEST.replace("V[", "V").replace("]", "")
+    b += [Let("orth", orth),
+          Let("ident", "sbad | ~(orth < SNM_ORTH)")]
+    b += [Let(f"Vo{k}", f"sel(ident, {1.0 if k in (0, 4, 8) else 0.0}, V{k})") for k in range(N * N)]
+    for r in range(N):
+        for c in range(N):
+            b.append(Let(f"A{r * N + c}", _sum(f"{L(r, k)} * Vo{k * N + c}" for k in range(N))))
+    col = lambda p, q: _sum(f"A{r * N + p} * A{r * N + q}" for r in range(N))
+    b += [Let("g01", col(0, 1)), Let("g02", col(0, 2)), Let("g12", col(1, 2)),
+          Let("a0", col(0, 0)), Let("a1", col(1, 1)), Let("a2", col(2, 2)),
+          Comment("every rotation of the sweep tiny: applied at once to first order (oneshot_n3)"),
+          Let("tiny", "(fabs(g01) < 1e-9 * fabs(a1 - a0)) & (fabs(g02) < 1e-9 * fabs(a2 - a0)) & "
+                      "(fabs(g12) < 1e-9 * fabs(a2 - a1))"),
+          Let("t01", "g01 / (a1 - a0)"), Let("t02", "g02 / (a2 - a0)"), Let("t12", "g12 / (a2 - a1)")]
+    for k in range(0, N * N, N):
+        b += [Let(f"W1_{k}", f"Vo{k} - t01 * Vo{k + 1} - t02 * Vo{k + 2}"),
+              Let(f"W1_{k + 1}", f"Vo{k + 1} + t01 * Vo{k} - t12 * Vo{k + 2}"),
+              Let(f"W1_{k + 2}", f"Vo{k + 2} + t02 * Vo{k} + t12 * Vo{k + 1}")]
+    b += [Let("s1_0", "sqrt(a0 - t01 * g01 - t02 * g02)"),
+          Let("s1_1", "sqrt(a1 + t01 * g01 - t12 * g12)"),
+          Let("s1_2", "sqrt(a2 + t02 * g02 + t12 * g12)")]
+    # else the sweeps (jacobi_sweeps) on A = L0 Vo from Vo
+    Aj = lambda r, c: f"jA{r * N + c}"
+    Vj = lambda r, c: f"jV{r * N + c}"
+    body = [Decl(tuple(Aj(r, c) for r in range(N) for c in range(N)) + tuple(Vj(r, c) for r in range(N)
+                                                                         for c in range(N)))]
+    for k in range(N * N):
+        body += [Set(f"jA{k}", f"A{k}"), Set(f"jV{k}", f"Vo{k}")]
+    body += sweeps(N, Aj, Vj, "j")
+    body += [Let(f"s2_{k}", f"sqrt({_sum(f'{Aj(r, k)} * {Aj(r, k)}' for r in range(N))})") for k in range(N)]
+    body += [Let(f"W2_{k}", f"jV{k}") for k in range(N * N)]
+    keep = tuple([f"s2_{k}" for k in range(N)] + [f"W2_{k}" for k in range(N * N)])
+    b += [Comment("else the Jacobi sweeps"), Skip("~tiny", tuple(body), keep)]
+    s = [f"sel(tiny, s1_{k}, s2_{k})" for k in range(N)]
+    b += [Let(f"su{k}", s[k]) for k in range(N)]
+    b += [Let(f"Wu{k}", f"sel(tiny, W1_{k}, W2_{k})") for k in range(N * N)]
+    b.append(Comment("sort3: compare-swap (0, 1), (1, 2), (0, 1), V's columns moved along"))
+    sig = [f"su{k}" for k in range(N)]
+    cols = [[f"Wu{r * N + k}" for r in range(N)] for k in range(N)]
+    for step, (i, j) in enumerate(((0, 1), (1, 2), (0, 1))):
+        q = f"st{step}_"
+        b.append(Let(f"{q}sw", f"{sig[j]} < {sig[i]}"))
+        b += [Let(f"{q}s{i}", f"sel({q}sw, {sig[j]}, {sig[i]})"), Let(f"{q}s{j}", f"sel({q}sw, {sig[i]}, {sig[j]})")]
+        nc = [c[:] for c in cols]
+        for r in range(N):
+            b += [Let(f"{q}v{r}_{i}", f"sel({q}sw, {cols[j][r]}, {cols[i][r]})"),
+                  Let(f"{q}v{r}_{j}", f"sel({q}sw, {cols[i][r]}, {cols[j][r]})")]
+            nc[i][r], nc[j][r] = f"{q}v{r}_{i}", f"{q}v{r}_{j}"
+        sig[i], sig[j] = f"{q}s{i}", f"{q}s{j}"
+        cols = nc
+    b += [Let(f"sg{k}", sig[k]) for k in range(N)]
+    b += [Let(f"W{r * N + k}", cols[k][r]) for k in range(N) for r in range(N)]
+    return b
+
+
+def decide():
+    """(16), (48), (21), (31), (33), (49)-(51): the family mask, the case and
+    up to two kept candidates in the template's order (u{j}, p{j}, where
+    cv{j} holds)."""
+    W = lambda r, c: f"W{r * N + c}"
+    b = [Comment("decide: (16) pure rotation, (48) case III; for n = 3 (19) holds by itself")]
+    b += [Let(f"sigma{k}", f"sg{k} * scale") for k in range(N)]
+    b += [Let(f"L_{k}", f"L0_{k} * scale") for k in range(N * N)]
+    b += [Out(f"L[{k}]", f"L_{k}") for k in range(N * N)]
+    b += [Out(f"sigma[{k}]", f"sigma{k}") for k in range(N)]
+    b.append(Let("fam", "sigma2 - sigma0 <= tol_eq * sigma2"))
+    names = {"delta": "sigma1", "d1": "sigma0", "d2": "sigma2", "eps": "ev"}
+    names.update({f"out[{k}]": f"sc{k}" for k in range(8)})
+    b.append(Comment("(21), (31), (33), (49): lambda, lambda^n eps, kappa_1, kappa_2, w_1^2, w_2^2, g_1, g_2"))
+    b += statements(scalar_pairs(N), names, "cs_")
+    b += [Let("tol_res", "sel(100.0 * tol_eq > SNM_TOL_RES, 100.0 * tol_eq, SNM_TOL_RES)"),
+          Comment("kappa = 1: case I (38), case II; else case VI (49), (50)"),
+          Let("c1", "fabs(sc2 - 1.0) <= tol_kappa"),
+          Let("c2", "~c1 & (fabs(sc3 - 1.0) <= tol_kappa)"),
+          Let("c6", "~c1 & ~c2"),
+          Let("w1", "sqrt(sel(sc4 > 0.0, sc4, 0.0))"),
+          Let("w2", "sqrt(sel(sc5 > 0.0, sc5, 0.0))"),
+          Comment("pair 0: (1, 0) / (-1, 0) in case I, (0, 1) / (0, -1) in case II, (w1, w2) / (-w1, -w2) in VI; "
+                  "pair 1 (VI): (w1, -w2) / (-w1, w2); the sign of p^T x_0 keeps one of each"),
+          Let("a0p", "sel(c1, 1.0, sel(c2, 0.0, w1))"), Let("b0p", "sel(c1, 0.0, sel(c2, 1.0, w2))"),
+          Let("a0n", "sel(c1, -1.0, sel(c2, 0.0, -w1))"), Let("b0n", "sel(c1, 0.0, sel(c2, -1.0, -w2))"),
+          Let("nw2", "-w2")]
+    for k, (wa, wb) in enumerate((("a0p", "b0p"), ("w1", "nw2"))):
+        b += [Let(f"pa{k}", f"sc6 * {wa}"), Let(f"pb{k}", f"sc7 * {wb}"),
+              Let(f"kv{k}", _sum(f"({W(r, 0)} * pa{k} + {W(r, N - 1)} * pb{k}) * {X(0, r)}" for r in range(N)))]
+    b += [Let("m0", "kv0 > 0.0"), Let("m1", "kv1 > 0.0"),
+          Let("vA", "kv0 != 0.0"), Let("vB", "c6 & (kv1 != 0.0)"),
+          Let("Aa", "sel(m0, a0p, a0n)"), Let("Ab", "sel(m0, b0p, b0n)"),
+          Let("Ba", "sel(m1, w1, -w1)"), Let("Bb", "sel(m1, nw2, w2)"),
+          Comment("the kept candidates in the order of their numbers (0 = pair 0's first, 1, 2 pair 1's, "
+                  "3 = pair 0's second)"),
+          Let("first", "vA & (m0 | ~vB)"),
+          Let("ua0", "sel(first, Aa, Ba)"), Let("ub0", "sel(first, Ab, Bb)"),
+          Let("ua1", "sel(first, Ba, Aa)"), Let("ub1", "sel(first, Bb, Ab)"),
+          Let("cv0", "(vA | vB) & ~fam"), Let("cv1", "vA & vB & ~fam")]
+    for j in range(2):
+        b += [Let(f"qa{j}", f"sc6 * ua{j}"), Let(f"qb{j}", f"sc7 * ub{j}")]
+        for r in range(N):
+            b += [Let(f"u{j}_{r}", f"{W(r, 0)} * ua{j} + {W(r, N - 1)} * ub{j}"),
+                  Let(f"p{j}_{r}", f"{W(r, 0)} * qa{j} + {W(r, N - 1)} * qb{j}")]
+    return b
+
+
+def _check(pre, U, t, p, body):
+    """accept_careful and depths_ok of the template for (U, t, p) on the M
+    points (moderate: the caller's columns are): masks {pre}ok, the depths
+    {pre}a{i}, {pre}b{i}, the residual {pre}res, the squared depth factor
+    {pre}df."""
+    b = body
+    b += [Let(f"{pre}pp", _sum(f"{p(r)} * {p(r)}" for r in range(N))),
+          Let(f"{pre}dt2", f"SNM_TOL_DEPTH * SNM_TOL_DEPTH * {pre}pp")]
+    dok, dfs, oks = [], [], []
+    b += [Decl((f"{pre}res2",)), Set(f"{pre}res2", "0.0"), Decl((f"{pre}fin",)), Set(f"{pre}fin", "0.0")]
+    for i in range(M):
+        q = f"{pre}{i}_"
+        x = [X(i, r) for r in range(N)]
+        y = [X(i, r, "Y") for r in range(N)]
+        b += [Let(f"{q}px", _sum(f"{p(r)} * {x[r]}" for r in range(N))),
+              Let(f"{q}dok", f"({q}px > 0.0) & ({q}px * {q}px > {pre}dt2 * na{i})"),
+              Let(f"{q}df", f"{pre}pp * na{i} / ({q}px * {q}px)"),
+              Let(f"{pre}a{i}", f"1.0 / {q}px")]
+        b += [Let(f"{q}q{r}", f"{t(r)} + {pre}a{i} * ({_sum(f'{U(r, c)} * {x[c]}' for c in range(N))})")
+              for r in range(N)]
+        b += [Let(f"{q}yy", _sum(f"{y[r]} * {y[r]}" for r in range(N))),
+              Let(f"{q}yi", _sum(f"{y[r]} * {q}q{r}" for r in range(N))),
+              Let(f"{pre}b{i}", f"{q}yi / {q}yy")]
+        b += [Let(f"{q}e{r}", f"{q}q{r} - {pre}b{i} * {y[r]}") for r in range(N)]
+        b += [Let(f"{q}ee", _sum(f"{q}e{r} * {q}e{r}" for r in range(N))),
+              Let(f"{q}sz", _sum(f"{q}q{r} * {q}q{r}" for r in range(N))),
+              Let(f"{q}rr", f"{q}ee / sel({q}sz > 1.0, {q}sz, 1.0)"),
+              Set(f"{pre}res2", f"sel({q}rr > {pre}res2, {q}rr, {pre}res2)"),
+              Set(f"{pre}fin", f"{pre}fin + {q}rr * 0.0 + {pre}a{i} * 0.0 + {pre}b{i} * 0.0")]
+        dok.append(f"{q}dok")
+        oks.append(f"({pre}b{i} > 0.0)")
+        dfs.append(f"{q}df")
+    b += [Decl((f"{pre}dfm",)), Set(f"{pre}dfm", "1.0")]
+    b += [Set(f"{pre}dfm", f"sel({d} > {pre}dfm, {d}, {pre}dfm)") for d in dfs]
+    b += [Decl((f"{pre}worst",)), Set(f"{pre}worst", "0.0")]
+    for r in range(N):
+        for c in range(r, N):
+            g = f"{pre}g{r}{c}"
+            b += [Let(g, f"fabs({_sum(f'{U(k, r)} * {U(k, c)}' for k in range(N))}{' - 1.0' if r == c else ''})"),
+                  Set(f"{pre}worst", f"sel({g} <= {pre}worst, {pre}worst, {g})")]   # (a NaN is kept)
+    b += [Let(f"{pre}rs", f"sqrt({pre}res2)"),
+          Let(f"{pre}res", f"sel({pre}rs > {pre}worst, {pre}rs, {pre}worst)"),
+          Let(f"{pre}fin2", f"{pre}fin + " + _sum(f"{U(k // N, k % N)} * 0.0" for k in range(N * N)) + " + "
+              + _sum(f"{t(r)} * 0.0 + {p(r)} * 0.0" for r in range(N))),
+          Let(f"{pre}ok", " & ".join(dok + oks + [f"({pre}res <= tol_res)", f"({pre}fin2 == 0.0)"])),
+          Let(f"{pre}df", f"{pre}dfm")]
+    return b
+
+
+def family():
+    """(16), (48): the cone point q (q^T x_i > 0 for every i) of the template's
+    cone_point from c = X^-1 x_3 and X^-1 (the front's), -q for eps = -1, and
+    the member (47) through it: U = L, t = 0, p = q (pure rotation) or
+    U = L (I - 2 u u^T), t = U u, p = -2 u, u = q / |q| (case III), with every
+    condition of (1).  Masks fz (no cone: the first n+1 points positively
+    span R^n), fin_cone, fok; the solution's values f*."""
+    b = [Comment("the cone point: c = X^-1 x_3, k its first largest entry; q = X^-T w, w_k = (1 + sum_{j != k} "
+                 "|c_j|) / c_k, w_j = 1 (so q^T x_j = w_j > 0, q^T x_3 = w^T c > 0)")]
+    chosen = _pick("fk", [(0, "xc0", ">"), (1, "xc1", ">"), (2, "xc2", ">")], b)
+    k0, k1, k2 = chosen
+    b += [Let("fz", "~(fkbest > 0.0)"),
+          Let("fs", "sel(fkc0, fabs(xc1) + fabs(xc2), sel(fkc1, fabs(xc0) + fabs(xc2), fabs(xc0) + fabs(xc1)))"),
+          Let("fwk", "(1.0 + fs) / fkbest")]
+    b += [Let(f"fw{j}", f"sel({c}, fwk, 1.0)") for j, c in enumerate((k0, k1, k2))]
+    b += [Let(f"fq{r}", _sum(f"fw{j} * xi{j}_{r}" for j in range(N))) for r in range(N)]
+    b += [Let("fnq", _sum(f"fq{r} * fq{r}" for r in range(N)))]
+    cone = ["(fnq > 0.0)", "(fnq < HUGE_VAL)"]
+    for i in range(M):
+        b.append(Let(f"fv{i}", _sum(f"fq{r} * {X(i, r)}" for r in range(N))))
+        cone.append(f"(fv{i} > 0.0) & (fv{i} * fv{i} > SNM_TOL_DEPTH * SNM_TOL_DEPTH * fnq * na{i})")
+    b += [Let("fcone", " & ".join(cone)),
+          Comment("eps = -1: -q; the member (47)"),
+          Let("fpure", "ev > 0.0")]
+    b += [Let(f"fqs{r}", f"sel(fpure, fq{r}, -fq{r})") for r in range(N)]
+    b += [Let("fnu", f"sqrt({_sum(f'fqs{r} * fqs{r}' for r in range(N))})"),
+          Let("fnuok", "(fnu > 0.0) & (fnu < HUGE_VAL)")]
+    b += [Let(f"fu{r}", f"fqs{r} / fnu") for r in range(N)]
+    for r in range(N):
+        for c in range(N):
+            terms = [f"L_{r * N + k} * ({'1.0' if k == c else '0.0'} - 2.0 * fu{k} * fu{c})" for k in range(N)]
+            b.append(Let(f"fM{r * N + c}", _sum(terms)))
+    b += [Let(f"fU{k}", f"sel(fpure, L_{k}, fM{k})") for k in range(N * N)]
+    b += [Let(f"ft{r}", f"sel(fpure, 0.0, {_sum(f'fU{r * N + c} * fu{c}' for c in range(N))})") for r in range(N)]
+    b += [Let(f"fp{r}", f"sel(fpure, fqs{r}, -2.0 * fu{r})") for r in range(N)]
+    b = _check("fc", lambda r, c: f"fU{r * N + c}", lambda r: f"ft{r}", lambda r: f"fp{r}", b)
+    b += [Let("fok", "fcone & ~fz & (fpure | fnuok) & fcok"),
+          Let("fe", "cond * DBL_EPSILON * sqrt(fcdf)"),
+          Let("ferr", "sel(fe < HUGE_VAL, fe, HUGE_VAL)")]
+    return b
+
+
+def program() -> Program:
+    """The whole n = 3 solve (see the module's docstring)."""
+    inputs = {f"X{k}": ("x", k) for k in range(N * M)}
+    inputs.update({f"Y{k}": ("y", k) for k in range(N * M)})
+    body = s3.front() + svd() + decide()
+    body += candidate(0, N, X, "cv0") + candidate(1, N, X, "cv1")
+    fam = family()
+    keep = tuple([f"fU{k}" for k in range(N * N)] + [f"ft{r}" for r in range(N)] + [f"fp{r}" for r in range(N)]
+                 + [f"fca{i}" for i in range(M)] + [f"fcb{i}" for i in range(M)]
+                 + ["fcres", "ferr", "fok", "fz", "fcone"])
+    body.append(Comment("the families (16), (48): the cone point and the member (47)"))
+    body.append(Skip("fam", tuple(fam), keep))
+    body += [Let("w1c", "sel(c1, 1.0, sel(c2, 0.0, w1))"), Let("w2c", "sel(c1, 0.0, sel(c2, 1.0, w2))")]
+    err, ernames = error_statements(N, ["sigma0", "sigma1", "sigma2"], "w1c", "w2c", "sc6", "sc7", "sigma1",
+                                    [(f"pp{j}", [(f"px{j}_{i}", f"na{i}") for i in range(M)]) for j in range(2)])
+    body += err
+    body += [Out("kase", "sel(fam, sel(ev > 0.0, SNM_CASE_PURE_ROTATION, SNM_CASE_III), "
+                         "sel(c1, SNM_CASE_I, sel(c2, SNM_CASE_II, SNM_CASE_VI)))"),
+             Out("family", "sel(fam, 1, 0)"),
+             Let("fam_ok", "fam & fok"), Let("ok0c", "ok0 & ~fam"), Let("ok1c", "ok1 & ~fam"),
+             Comment("the status where no solution is left: the family's reason, else no positive depths"),
+             Let("fcode", "sel(fam & fz, SNM_NO_POSITIVE_DEPTHS, sel(fam & ~fcone, SNM_FAMILY_MEMBER_NOT_FOUND, "
+                          "SNM_NO_POSITIVE_DEPTHS))")]
+    sols = [{"accept": "fam_ok", "U": [f"fU{k}" for k in range(N * N)], "t": [f"ft{r}" for r in range(N)],
+             "p": [f"fp{r}" for r in range(N)], "alpha": [f"fca{i}" for i in range(M)],
+             "beta": [f"fcb{i}" for i in range(M)], "residual": "fcres", "error": "ferr"}]
+    sols += [{"accept": f"ok{j}c",
+              "U": [f"U{j}_{k}" for k in range(N * N)], "t": [f"t{j}_{r}" for r in range(N)],
+              "p": [f"p{j}_{r}" for r in range(N)], "alpha": [f"a{j}_{i}" for i in range(M)],
+              "beta": [f"b{j}_{i}" for i in range(M)], "residual": f"ww{j}", "error": ernames[j]} for j in range(2)]
+    return Program("complete_n3", inputs, body, LABELS, resume=["fcode"], solutions=sols)
