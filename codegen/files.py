@@ -165,17 +165,17 @@ def common_n3_context() -> dict:
                         "inb": [v for v in res if v.startswith("inb")]})
 
 
-def complete_n3_c() -> str:
-    """The whole n = 3 solve (codegen.complete) printed as scalar C in its
-    test framing (templates/complete_n3.c.j2: snm_complete_n3 beside the
-    generated snm_n3.c, which it includes); for tests/test_complete.py, not
-    one of the generated files."""
-    prog = ir.prune(complete.program())
+def complete_c(n: int) -> str:
+    """The whole solve for n (codegen.complete) printed as scalar C in its
+    test framing (templates/complete.c.j2: snm_complete_n<n> beside the
+    generated snm_n<n>.c, which it includes); for tests/test_complete.py,
+    not one of the generated files."""
+    prog = ir.prune(complete.program(n))
     ir.check(prog)
-    labels = {"nonfinite": "goto nonfinite;", "rescale": "return SNM_RESCALE;",
-              "not_general_position": "return fail(out, SNM_NOT_GENERAL_POSITION);",
-              "inconsistent_signs": "return fail(out, SNM_INCONSISTENT_SIGNS);"}
-    return render("complete_n3.c.j2", loads=[f"{name} = {arr}[{k}]" for name, (arr, k) in prog.inputs.items()],
+    labels = {"nonfinite": "goto nonfinite;", "rescale": "return SNM_RESCALE;"}
+    labels.update({k: f"return fail(out, SNM_{k.upper()});" for k in prog.labels if k not in labels})
+    return render("complete.c.j2", n=n, nm=n * (n + 1),
+                  loads=[f"{name} = {arr}[{k}]" for name, (arr, k) in prog.inputs.items()],
                   body="\n".join(printers.CPrinter(labels).block(prog.body)), solutions=prog.solutions,
                   sol_fields=SOLUTION_FIELDS)
 
