@@ -1,6 +1,7 @@
 # snmotion: two commands on a fresh machine with Python 3.11 and a C compiler.
 #   make run    set up .venv if needed and run the main job
 #   make test   set up .venv if needed and run the whole test suite
+#   make ports-test  the ports' own tests in their toolchains (generated/go; SNM_VECTORS=DIR for other vectors)
 #   make bench  benchmarks (timings live here, never in tests)
 #   make bench-peers  n = 3 against OpenCV, PoseLib, COLMAP (installs the extra `bench`), robust estimation too
 #   make bench-native n = 3 against OpenCV's C++ library in one process (installs Debian's libopencv-dev)
@@ -13,7 +14,7 @@ VENV   := .venv
 PY     := $(VENV)/bin/python
 STAMP  := $(VENV)/.snmotion-installed
 
-.PHONY: run test bench bench-peers bench-native notebooks docs docs-check setup clean
+.PHONY: run test ports-test bench bench-peers bench-native notebooks docs docs-check setup clean
 
 $(STAMP): pyproject.toml setup.py snmotion/_native.c $(wildcard snmotion/_lanes*.c snmotion/_lanes.h) snmotion/_estimate.c $(wildcard generated/c/*.c generated/c/*.h)
 	@test -x $(PY) || $(PYTHON) -m venv $(VENV)
@@ -57,6 +58,10 @@ bench-native: $(STAMP)
 
 test: $(STAMP)
 	$(PY) -m pytest -n 2
+
+# the ports' tests also run in `make test` (tests/test_ports.py); this runs them alone
+ports-test: $(STAMP)
+	$(PY) -m pytest -q tests/test_ports.py
 
 docs: $(STAMP)
 	NO_MKDOCS_2_WARNING=1 $(PY) -m mkdocs build --strict

@@ -180,6 +180,44 @@ def complete_c(n: int) -> str:
                   sol_fields=SOLUTION_FIELDS)
 
 
+def _go_name(name: str) -> str:
+    """the Go name of a result field: tol_eq -> TolEq, L -> L"""
+    return "".join(w[:1].upper() + w[1:] for w in name.split("_"))
+
+
+def _go_type(f, n: int) -> str:
+    base = {"int": "int", "double": "float64", "solution": f"SolutionN{n}"}[f.ctype]
+    return base if not f.extent else f"[{spec.extent(f, n)}]{base}"
+
+
+#: the Go port's files (generated/go): the runtime, one solver per n, the tests, the module
+GO_NS = (3, 4, 5, 6)
+
+
+def generate_go() -> dict[str, str]:
+    """The Go port (generated/go): codegen.complete's whole solve for each n
+    printed by printers.GoPrinter into templates/go, with the runtime, the
+    module file and the tests of the shared vectors."""
+    ints = {f"SNM_{s.name}" for s in spec.STATUSES} | {f"SNM_CASE_{c.name}" for c in spec.CASES}
+    out = {"go.mod": render("go/go.mod.j2"),
+           "snm.go": render("go/runtime.go.j2", spec=spec, rcbrt=fits.rcbrt_context(), tolerances=TOLERANCES,
+                            n3_constants=solve_n3.CONSTANTS),
+           "snm_test.go": render("go/snm_test.go.j2", ns=GO_NS)}
+    for n in GO_NS:
+        prog = ir.prune(complete.program(n))
+        ir.check(prog)
+        labels = {"nonfinite": f"return nonfiniteN{n}(x, y, out)", "rescale": "return snmRescale"}
+        labels.update({k: f"return failN{n}(out, SNM_{k.upper()})" for k in prog.labels if k not in labels})
+        pr = printers.GoPrinter(labels, ints=ints, field=_go_name,
+                                rename={"det_shift": f"det_shift_n{n}", "det_scale": f"det_scale_n{n}"})
+        body = "\n".join(pr.block(prog.body, read_after=prog.read_after()))
+        loads = [(name, f"{arr}[{k}]") for name, (arr, k) in prog.inputs.items()]
+        out[f"snm_n{n}.go"] = render("go/snm_n.go.j2", n=n, m=n + 1, nm=n * (n + 1), maxsol=spec.MAXSOL, spec=spec,
+                                     go_name=_go_name, go_type=lambda f, n=n: _go_type(f, n), loads=loads,
+                                     body=body, solutions=prog.solutions, sol_fields=SOLUTION_FIELDS)
+    return out
+
+
 @functools.lru_cache(maxsize=None)
 def common_general_context(n: int) -> dict:
     """What lanes.c.j2 and the numpy module fill in for n >= 4: the common
@@ -223,6 +261,13 @@ def write(out_dir: str, ns=(3, 4, 5, 6)) -> list[str]:
         written.append(path)
     for name, text in files:
         path = os.path.join(cdir, name)
+        with open(path, "w", encoding="utf-8", newline="\n") as fh:
+            fh.write(text)
+        written.append(path)
+    gdir = os.path.join(out_dir, "go")
+    os.makedirs(gdir, exist_ok=True)
+    for name, text in generate_go().items():
+        path = os.path.join(gdir, name)
         with open(path, "w", encoding="utf-8", newline="\n") as fh:
             fh.write(text)
         written.append(path)

@@ -383,3 +383,118 @@ class _LaneOf(CPrinter):
 def lane_scalar(expr: str, lane: int) -> str:
     """expr for lane `lane` of the vector values it reads, as scalar C."""
     return _LaneOf(lane).expr(expr)
+
+
+class GoPrinter(_Expr):
+    """Scalar Go: masks are bools (& and | as && and ||, a pure expression
+    either way), sel(m, a, b) the runtime's sel (or seli where both sides
+    are ints: the result's codes), a guard `if cond { label }`; names that
+    nothing reads get `_ = name` (Go refuses unused locals).  ints: the
+    names of integer constants of the runtime (status and case codes);
+    out: the Go name of the result; field(name): the Go name of a field."""
+    BIN = {ast.Add: ("+", 4), ast.Sub: ("-", 4), ast.Mult: ("*", 5), ast.Div: ("/", 5),
+           ast.BitAnd: ("&&", 2), ast.BitOr: ("||", 1)}
+    CMP = {ast.Lt: ("<", 3), ast.Gt: (">", 3), ast.LtE: ("<=", 3), ast.GtE: (">=", 3),
+           ast.Eq: ("==", 3), ast.NotEq: ("!=", 3)}
+    UNARY = 6
+    CONSTANTS = {"HUGE_VAL": "hugeVal", "DBL_EPSILON": "dblEpsilon"}
+    CALLS = {"sqrt": "math.Sqrt", "fabs": "math.Abs", "exp": "math.Exp", "log": "math.Log"}
+
+    def __init__(self, labels: dict, ints=(), out="out", field=None, rename=None, masks=()):
+        super().__init__(masks)
+        self.labels, self.ints, self.out, self.rename = labels, set(ints), out, rename or {}
+        self.field = field or (lambda f: f)
+        self.int_names: set = set()
+        self.loops = 0
+        self.read: set = set()
+
+    def name(self, n):
+        return self.CONSTANTS.get(n, n)
+
+    def invert(self, operand):
+        return f"!{self._wrap(operand, self.UNARY)}", self.UNARY
+
+    def _is_int(self, node) -> bool:
+        if isinstance(node, ast.Constant):
+            return isinstance(node.value, int) and not isinstance(node.value, bool)
+        if isinstance(node, ast.Name):
+            return node.id in self.ints or node.id in self.int_names
+        if isinstance(node, ast.UnaryOp) and isinstance(node.op, ast.USub):
+            return self._is_int(node.operand)
+        if isinstance(node, ast.Call) and node.func.id == "sel":
+            return self._is_int(node.args[1]) and self._is_int(node.args[2])
+        return False
+
+    def call(self, fn, args):
+        if fn == "sel":
+            return f"{'seli' if self._is_int(ast.Call(ast.Name('sel'), args, [])) else 'sel'}({self.args(args)})"
+        return f"{self.CALLS.get(fn, self.rename.get(fn, fn))}({self.args(args)})"
+
+    def block(self, body, indent="\t", read_after=None) -> list[str]:
+        """body's statements; read_after (at the top level): the names the
+        framing reads after it.  Each block ends with `_ = name` for the
+        values it defines that nothing reads."""
+        if read_after is not None:
+            self.read = set(read_after)
+            for t in ir._flat(body):
+                if isinstance(t, (ir.Let, ir.Set, ir.Out)):
+                    self.read |= ir.names(t.expr)
+                elif isinstance(t, (ir.Exit, ir.When, ir.Skip)):
+                    self.read |= ir.names(t.cond)
+                elif isinstance(t, ir.Repeat):
+                    self.read |= ir.names(t.until)
+        lines, defined = [], []
+        for s in body:
+            lines += self.stmt(s, indent)
+            if isinstance(s, ir.Let):
+                defined.append(s.name)
+            elif isinstance(s, ir.Decl):
+                defined += list(s.names)
+            elif isinstance(s, ir.Skip):
+                defined += list(s.keep)
+        return lines + [f"{indent}_ = {v}" for v in dict.fromkeys(defined) if v not in self.read]
+
+    def _target(self, field):
+        base, _, idx = field.partition("[")
+        return f"{self.out}.{self.field(base)}" + (f"[{idx}" if idx else "")
+
+    def stmt(self, s, ind) -> list[str]:
+        if isinstance(s, ir.Comment):
+            return [f"{ind}// {s.text}"]
+        if isinstance(s, ir.Decl):
+            if s.kind == "mask":
+                self.masks |= set(s.names)
+            return [f"{ind}var {', '.join(s.names)} {'bool' if s.kind == 'mask' else 'float64'}"]
+        if isinstance(s, ir.Let):
+            if ir.is_mask(s.expr, self.masks):
+                self.masks.add(s.name)
+            elif self._is_int(ir.parse(s.expr)):
+                self.int_names.add(s.name)
+            return [f"{ind}{s.name} := {self.expr(s.expr)}"]
+        if isinstance(s, ir.Set):
+            return [f"{ind}{s.name} = {self.expr(s.expr)}"]
+        if isinstance(s, ir.Out):
+            return [f"{ind}{self._target(s.field)} = {self.expr(s.expr)}"]
+        if isinstance(s, ir.Exit):
+            return [f"{ind}if {self.expr(s.cond)} {{", f"{ind}\t{self.labels[s.label]}", f"{ind}}}"]
+        if isinstance(s, ir.When):
+            return [f"{ind}if {self.expr(s.cond)} {{"] + self.block(s.body, ind + "\t") + [f"{ind}}}"]
+        if isinstance(s, ir.Scope):
+            return [f"{ind}{{"] + self.block(s.body, ind + "\t") + [f"{ind}}}"]
+        if isinstance(s, ir.Skip):
+            keep = set(s.keep)
+            body = [ir.Set(t.name, t.expr) if isinstance(t, ir.Let) and t.name in keep else t for t in s.body]
+            for t in s.body:
+                if isinstance(t, ir.Let) and t.name in keep and ir.is_mask(t.expr, self.masks):
+                    self.masks.add(t.name)
+            masks = [k for k in s.keep if k in self.masks]
+            reals = [k for k in s.keep if k not in self.masks]
+            head = ([f"{ind}var {', '.join(reals)} float64"] if reals else []) + \
+                   ([f"{ind}var {', '.join(masks)} bool"] if masks else [])
+            return head + [f"{ind}if {self.expr(s.cond)} {{"] + self.block(body, ind + "\t") + [f"{ind}}}"]
+        if isinstance(s, ir.Repeat):
+            self.loops += 1
+            return ([f"{ind}for it{self.loops} := 0; it{self.loops} < {s.count}; it{self.loops}++ {{"]
+                    + self.block(s.body, ind + "\t") + [f"{ind}\tif {self.expr(s.until)} {{", f"{ind}\t\tbreak",
+                                                        f"{ind}\t}}", f"{ind}}}"])
+        raise TypeError(s)   # pragma: no cover

@@ -48,6 +48,13 @@ def test_generated_makefile_is_current():
     assert (GEN / "Makefile").read_text() == codegen.makefile()
 
 
+def test_generated_go_is_current():
+    for name, text in codegen.generate_go().items():
+        committed = (GEN.parent / "go" / name).read_text()
+        assert committed == text, (f"generated/go/{name} is stale; run  snmotion codegen\n"
+                                   + _diff(committed, text, name)[:4000])
+
+
 def test_generated_build_files_are_current():
     for name, text in codegen.build_files().items():
         assert (GEN / name).read_text() == text, f"generated/c/{name} is stale; run  snmotion codegen"

@@ -1,0 +1,3 @@
+module snmotion/snm
+
+go 1.21
