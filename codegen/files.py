@@ -165,13 +165,21 @@ def common_n3_context() -> dict:
                         "inb": [v for v in res if v.startswith("inb")]})
 
 
+@functools.lru_cache(maxsize=None)
+def complete_program(n: int) -> ir.Program:
+    """codegen.complete's whole solve for n, pruned and checked."""
+    prog = ir.prune(complete.program(n))
+    ir.check(prog)
+    return prog
+
+
+@functools.lru_cache(maxsize=None)
 def complete_c(n: int) -> str:
     """The whole solve for n (codegen.complete) printed as scalar C in its
     test framing (templates/complete.c.j2: snm_complete_n<n> beside the
     generated snm_n<n>.c, which it includes); for tests/test_complete.py,
     not one of the generated files."""
-    prog = ir.prune(complete.program(n))
-    ir.check(prog)
+    prog = complete_program(n)
     labels = {"nonfinite": "goto nonfinite;", "rescale": "return SNM_RESCALE;"}
     labels.update({k: f"return fail(out, SNM_{k.upper()});" for k in prog.labels if k not in labels})
     return render("complete.c.j2", n=n, nm=n * (n + 1),
@@ -204,8 +212,7 @@ def generate_go() -> dict[str, str]:
                             n3_constants=solve_n3.CONSTANTS),
            "snm_test.go": render("go/snm_test.go.j2", ns=GO_NS)}
     for n in GO_NS:
-        prog = ir.prune(complete.program(n))
-        ir.check(prog)
+        prog = complete_program(n)
         labels = {"nonfinite": f"return nonfiniteN{n}(x, y, out)", "rescale": "return snmRescale"}
         labels.update({k: f"return failN{n}(out, SNM_{k.upper()})" for k in prog.labels if k not in labels})
         pr = printers.GoPrinter(labels, ints=ints, field=_go_name,

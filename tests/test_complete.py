@@ -29,8 +29,7 @@ NS = (3, 4, 5, 6)
 
 @pytest.mark.parametrize("n", NS)
 def test_the_program_is_well_formed_and_uses_every_label(n):
-    prog = ir.prune(complete.program(n))
-    ir.check(prog)
+    prog = files.complete_program(n)
     used = {s.label for s in prog.statements() if isinstance(s, ir.Exit)}
     assert used == set(complete.LABELS if n == 3 else complete.LABELS_GENERAL)
     # every status the solve can end in is written by the program or its framing
@@ -75,7 +74,7 @@ def test_the_whole_solve_printed_from_statements_is_snm_solve(n, tmp_path):
     drv = tmp_path / "driver.c"
     drv.write_text((ROOT / "tests" / "c" / "complete.c.in").read_text().replace("@N@", str(n)))
     exe = tmp_path / "complete"
-    r = subprocess.run([CC, "-std=c99", "-g", "-O1", "-fsanitize=address,undefined",
+    r = subprocess.run([CC, "-std=c99", "-g", "-O0", "-fsanitize=address,undefined",
                         "-fno-sanitize-recover=all", "-I", str(GEN), str(drv), str(src), "-o", str(exe), "-lm"],
                        capture_output=True, text=True)
     assert r.returncode == 0, r.stderr
