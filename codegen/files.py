@@ -225,6 +225,44 @@ def generate_go() -> dict[str, str]:
     return out
 
 
+def _ts_name(name: str) -> str:
+    """the TypeScript name of a result field: tol_eq -> tolEq, L -> L"""
+    head, *rest = name.split("_")
+    return head + "".join(w[:1].upper() + w[1:] for w in rest)
+
+
+def _ts_number(v: str) -> str:
+    """a C constant as a JavaScript number (no hex floats there)"""
+    return repr(float.fromhex(v)) if v.startswith("0x") else v
+
+
+def generate_ts() -> dict[str, str]:
+    """The TypeScript port (generated/ts): codegen.complete's whole solve
+    for each n printed by printers.TsPrinter into templates/ts, with the
+    runtime, the index, the tests of the shared vectors and the package
+    files (package.json pins the compiler; its lock file is npm's)."""
+    from .._version import __version__
+    out = {"package.json": render("ts/package.json.j2", version=__version__),
+           "tsconfig.json": render("ts/tsconfig.json.j2"),
+           "src/snm.ts": render("ts/runtime.ts.j2", spec=spec, rcbrt=fits.rcbrt_context(), tolerances=TOLERANCES,
+                                n3_constants={k: _ts_number(v) for k, v in solve_n3.CONSTANTS.items()}),
+           "src/index.ts": render("ts/index.ts.j2", ns=GO_NS),
+           "test/vectors.test.ts": render("ts/vectors.test.ts.j2", ns=GO_NS),
+           "test/bench.ts": render("ts/bench.ts.j2")}
+    for n in GO_NS:
+        prog = complete_program(n)
+        labels = {"nonfinite": "return nonfinite(x, y, out);", "rescale": "return SNM_RESCALE;"}
+        labels.update({k: f"return fail(out, SNM_{k.upper()});" for k in prog.labels if k not in labels})
+        pr = printers.TsPrinter(labels, field=_ts_name,
+                                rename={"det_shift": f"det_shift_n{n}", "det_scale": f"det_scale_n{n}"})
+        body = "\n".join(pr.block(prog.body))
+        loads = [(name, f"{arr}[{k}]") for name, (arr, k) in prog.inputs.items()]
+        out[f"src/snm_n{n}.ts"] = render("ts/snm_n.ts.j2", n=n, m=n + 1, nm=n * (n + 1), spec=spec,
+                                         ts_name=_ts_name, extent=lambda f, n=n: spec.extent(f, n), loads=loads,
+                                         body=body, solutions=prog.solutions, sol_fields=SOLUTION_FIELDS)
+    return out
+
+
 @functools.lru_cache(maxsize=None)
 def common_general_context(n: int) -> dict:
     """What lanes.c.j2 and the numpy module fill in for n >= 4: the common
@@ -271,13 +309,13 @@ def write(out_dir: str, ns=(3, 4, 5, 6)) -> list[str]:
         with open(path, "w", encoding="utf-8", newline="\n") as fh:
             fh.write(text)
         written.append(path)
-    gdir = os.path.join(out_dir, "go")
-    os.makedirs(gdir, exist_ok=True)
-    for name, text in generate_go().items():
-        path = os.path.join(gdir, name)
-        with open(path, "w", encoding="utf-8", newline="\n") as fh:
-            fh.write(text)
-        written.append(path)
+    for port, generated in (("go", generate_go()), ("ts", generate_ts())):
+        for name, text in generated.items():
+            path = os.path.join(out_dir, port, name)
+            os.makedirs(os.path.dirname(path), exist_ok=True)
+            with open(path, "w", encoding="utf-8", newline="\n") as fh:
+                fh.write(text)
+            written.append(path)
     return written
 
 

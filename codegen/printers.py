@@ -498,3 +498,88 @@ class GoPrinter(_Expr):
                     + self.block(s.body, ind + "\t") + [f"{ind}\tif {self.expr(s.until)} {{", f"{ind}\t\tbreak",
                                                         f"{ind}\t}}", f"{ind}}}"])
         raise TypeError(s)   # pragma: no cover
+
+
+class TsPrinter(_Expr):
+    """Scalar TypeScript: masks are booleans (& and | as && and ||, a pure
+    expression either way), sel(m, a, b) the conditional operator, a guard
+    `if (cond) { label }`, a Let a const; every number is a double (the
+    result's codes too).  out: the name of the result; field(name): the
+    name of a field; rename: calls under other names (per-n runtime)."""
+    BIN = {ast.Add: ("+", 11), ast.Sub: ("-", 11), ast.Mult: ("*", 12), ast.Div: ("/", 12),
+           ast.BitAnd: ("&&", 4), ast.BitOr: ("||", 3)}
+    CMP = {ast.Lt: ("<", 9), ast.Gt: (">", 9), ast.LtE: ("<=", 9), ast.GtE: (">=", 9),
+           ast.Eq: ("===", 8), ast.NotEq: ("!==", 8)}
+    UNARY = 14
+    CONSTANTS = {"HUGE_VAL": "Infinity", "DBL_EPSILON": "Number.EPSILON"}
+    CALLS = {"sqrt": "Math.sqrt", "fabs": "Math.abs", "exp": "Math.exp", "log": "Math.log"}
+
+    def __init__(self, labels: dict, out="out", field=None, rename=None, masks=()):
+        super().__init__(masks)
+        self.labels, self.out, self.rename = labels, out, rename or {}
+        self.field = field or (lambda f: f)
+        self.loops = 0
+
+    def name(self, n):
+        return self.CONSTANTS.get(n, n)
+
+    def invert(self, operand):
+        return f"!{self._wrap(operand, self.UNARY)}", self.UNARY
+
+    def call(self, fn, args):
+        if fn == "sel":
+            return f"({self._wrap(args[0], 3)} ? {self._wrap(args[1], 3)} : {self._wrap(args[2], 3)})"
+        return f"{self.CALLS.get(fn, self.rename.get(fn, fn))}({self.args(args)})"
+
+    def block(self, body, indent="  ") -> list[str]:
+        lines = []
+        for s in body:
+            lines += self.stmt(s, indent)
+        return lines
+
+    def _target(self, field):
+        base, _, idx = field.partition("[")
+        return f"{self.out}.{self.field(base)}" + (f"[{idx}" if idx else "")
+
+    def stmt(self, s, ind) -> list[str]:
+        if isinstance(s, ir.Comment):
+            return [f"{ind}// {s.text}"]
+        if isinstance(s, ir.Decl):
+            if s.kind == "mask":
+                self.masks |= set(s.names)
+            zero = "false" if s.kind == "mask" else "0"
+            return [f"{ind}let {', '.join(f'{v}: {self._ty(s.kind)} = {zero}' for v in s.names)};"]
+        if isinstance(s, ir.Let):
+            if ir.is_mask(s.expr, self.masks):
+                self.masks.add(s.name)
+            return [f"{ind}const {s.name} = {self.expr(s.expr)};"]
+        if isinstance(s, ir.Set):
+            return [f"{ind}{s.name} = {self.expr(s.expr)};"]
+        if isinstance(s, ir.Out):
+            return [f"{ind}{self._target(s.field)} = {self.expr(s.expr)};"]
+        if isinstance(s, ir.Exit):
+            return [f"{ind}if ({self.expr(s.cond)}) {{ {self.labels[s.label]} }}"]
+        if isinstance(s, ir.When):
+            return [f"{ind}if ({self.expr(s.cond)}) {{"] + self.block(s.body, ind + "  ") + [f"{ind}}}"]
+        if isinstance(s, ir.Scope):
+            return [f"{ind}{{"] + self.block(s.body, ind + "  ") + [f"{ind}}}"]
+        if isinstance(s, ir.Skip):
+            keep = set(s.keep)
+            body = [ir.Set(t.name, t.expr) if isinstance(t, ir.Let) and t.name in keep else t for t in s.body]
+            for t in s.body:
+                if isinstance(t, ir.Let) and t.name in keep and ir.is_mask(t.expr, self.masks):
+                    self.masks.add(t.name)
+            decl = ", ".join(f"{k}: {self._ty('mask' if k in self.masks else 'real')} = "
+                             f"{'false' if k in self.masks else '0'}" for k in s.keep)
+            return [f"{ind}let {decl};", f"{ind}if ({self.expr(s.cond)}) {{"] + self.block(body, ind + "  ") + \
+                [f"{ind}}}"]
+        if isinstance(s, ir.Repeat):
+            self.loops += 1
+            it = f"it{self.loops}"
+            return ([f"{ind}for (let {it} = 0; {it} < {s.count}; {it}++) {{"] + self.block(s.body, ind + "  ")
+                    + [f"{ind}  if ({self.expr(s.until)}) break;", f"{ind}}}"])
+        raise TypeError(s)   # pragma: no cover
+
+    @staticmethod
+    def _ty(kind):
+        return "boolean" if kind == "mask" else "number"

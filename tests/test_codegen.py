@@ -48,10 +48,11 @@ def test_generated_makefile_is_current():
     assert (GEN / "Makefile").read_text() == codegen.makefile()
 
 
-def test_generated_go_is_current():
-    for name, text in codegen.generate_go().items():
-        committed = (GEN.parent / "go" / name).read_text()
-        assert committed == text, (f"generated/go/{name} is stale; run  snmotion codegen\n"
+@pytest.mark.parametrize("port", ["go", "ts"])
+def test_generated_ports_are_current(port):
+    for name, text in {"go": codegen.generate_go, "ts": codegen.generate_ts}[port]().items():
+        committed = (GEN.parent / port / name).read_text()
+        assert committed == text, (f"generated/{port}/{name} is stale; run  snmotion codegen\n"
                                    + _diff(committed, text, name)[:4000])
 
 

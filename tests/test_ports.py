@@ -1,4 +1,4 @@
-"""The ports printed from the statements (generated/go): each port's own
+"""The ports printed from the statements (generated/go, generated/ts): each port's own
 tests in its own toolchain (the shared vectors of generated/vectors, or the
 folder in SNM_VECTORS, and bad input), as `make ports-test` runs them.  A
 missing toolchain skips its port with a message naming it, unless
@@ -16,45 +16,47 @@ import pytest
 
 ROOT = Path(__file__).resolve().parent.parent
 VECTORS = ROOT / "generated" / "vectors"
-#: (port, its folder, the toolchain command, the test command)
-PORTS = [("go", ROOT / "generated" / "go", "go", ["go", "test", "-count=1", "./..."])]
+#: (port, its folder, the toolchain commands, the test command)
+PORTS = [
+    ("go", ROOT / "generated" / "go", ("go",), "go test -count=1 ./..."),
+    # the compiler pinned by package.json and its lock file, installed once into generated/ts/node_modules
+    ("ts", ROOT / "generated" / "ts", ("node", "npm"),
+     "(test -d node_modules || npm ci --no-audit --no-fund --silent) && npx tsc -p . && node --test dist/test/"),
+]
 
 
-def _toolchain(cmd):
-    path = shutil.which(cmd)
-    if path is None:
-        msg = f"the {cmd} toolchain is not installed: its port's tests are skipped"
-        if os.environ.get("SNM_REQUIRE_PORTS") == "1":
-            pytest.fail(msg + " (SNM_REQUIRE_PORTS=1)")
-        pytest.skip(msg)
-    return path
+def _toolchain(cmds):
+    for cmd in cmds:
+        if shutil.which(cmd) is None:
+            msg = f"the {cmd} toolchain is not installed: its port's tests are skipped"
+            if os.environ.get("SNM_REQUIRE_PORTS") == "1":
+                pytest.fail(msg + " (SNM_REQUIRE_PORTS=1)")
+            pytest.skip(msg)
 
 
-def _run(cmd, folder, vectors=None):
-    # offline: nothing is fetched (no module proxy, no toolchain download)
-    env = dict(os.environ, GOPROXY="off", GOTOOLCHAIN="local", GOFLAGS="-mod=mod")
-    if vectors is not None:
-        env["SNM_VECTORS"] = str(vectors)
-    return subprocess.run(cmd, cwd=folder, env=env, capture_output=True, text=True, timeout=600)
+def _run(cmd, folder, vectors):
+    # offline for Go (no module proxy, no toolchain download); npm reads its registry for the pinned compiler
+    env = dict(os.environ, GOPROXY="off", GOTOOLCHAIN="local", GOFLAGS="-mod=mod", SNM_VECTORS=str(vectors))
+    return subprocess.run(["sh", "-c", cmd], cwd=folder, env=env, capture_output=True, text=True, timeout=900)
 
 
-@pytest.mark.parametrize("port, folder, tool, cmd", PORTS, ids=[p[0] for p in PORTS])
-def test_port_passes_the_vectors(port, folder, tool, cmd):
-    _toolchain(tool)
-    vectors = os.environ.get("SNM_VECTORS")
-    r = _run(cmd, folder, Path(vectors).resolve() if vectors else VECTORS)
-    assert r.returncode == 0, r.stdout[-4000:] + r.stderr[-2000:]
-
-
-@pytest.mark.parametrize("port, folder, tool, cmd", PORTS, ids=[p[0] for p in PORTS])
-def test_port_fails_on_a_wrong_vector(port, folder, tool, cmd, tmp_path):
-    _toolchain(tool)
+def _corrupted(tmp_path):
+    """the vectors with one expected value of n = 5 off by 1e-6 (far above its value_tol)"""
     for n in (3, 4, 5, 6):
         data = json.loads((VECTORS / f"snm_n{n}.json").read_text())
-        if n == 5:       # one expected value off by 1e-6 (far above its value_tol)
+        if n == 5:
             v = next(v for v in data["vectors"] if v["expected"]["solutions"])
             u = v["expected"]["solutions"][0]["U"]
             u[0][0] = repr(float(u[0][0]) + 1e-6)
         (tmp_path / f"snm_n{n}.json").write_text(json.dumps(data))
-    r = _run(cmd, folder, tmp_path)
-    assert r.returncode != 0 and "off by" in r.stdout, r.stdout[-2000:]
+    return tmp_path
+
+
+@pytest.mark.parametrize("port, folder, tools, cmd", PORTS, ids=[p[0] for p in PORTS])
+def test_port_passes_the_vectors_and_fails_a_wrong_one(port, folder, tools, cmd, tmp_path):
+    _toolchain(tools)
+    vectors = os.environ.get("SNM_VECTORS")
+    r = _run(cmd, folder, Path(vectors).resolve() if vectors else VECTORS)
+    assert r.returncode == 0, r.stdout[-4000:] + r.stderr[-2000:]
+    r = _run(cmd, folder, _corrupted(tmp_path))
+    assert r.returncode != 0 and "off by" in r.stdout, r.stdout[-2000:] + r.stderr[-1000:]
