@@ -202,11 +202,15 @@ def _go_type(f, n: int) -> str:
 GO_NS = (3, 4, 5, 6)
 
 
+#: the runtime's integer constants (status and case codes): a printer of a typed language keeps them ints
+_CODES = frozenset({f"SNM_{s.name}" for s in spec.STATUSES} | {f"SNM_CASE_{c.name}" for c in spec.CASES})
+
+
 def generate_go() -> dict[str, str]:
     """The Go port (generated/go): codegen.complete's whole solve for each n
     printed by printers.GoPrinter into templates/go, with the runtime, the
     module file and the tests of the shared vectors."""
-    ints = {f"SNM_{s.name}" for s in spec.STATUSES} | {f"SNM_CASE_{c.name}" for c in spec.CASES}
+    ints = _CODES
     out = {"go.mod": render("go/go.mod.j2"),
            "snm.go": render("go/runtime.go.j2", spec=spec, rcbrt=fits.rcbrt_context(), tolerances=TOLERANCES,
                             n3_constants=solve_n3.CONSTANTS),
@@ -263,6 +267,36 @@ def generate_ts() -> dict[str, str]:
     return out
 
 
+def _rs_type(f, n: int) -> str:
+    base = {"int": "i32", "double": "f64", "solution": f"SolutionN{n}"}[f.ctype]
+    return base if not f.extent else f"[{base}; {spec.extent(f, n)}]"
+
+
+def generate_rust() -> dict[str, str]:
+    """The Rust port (generated/rust): codegen.complete's whole solve for
+    each n printed by printers.RustPrinter into templates/rust, with the
+    runtime, the crate file and the tests of the shared vectors."""
+    from .._version import __version__
+    out = {"Cargo.toml": render("rust/Cargo.toml.j2", version=__version__),
+           "src/lib.rs": render("rust/lib.rs.j2", ns=GO_NS, spec=spec, rcbrt=fits.rcbrt_context(),
+                                tolerances=TOLERANCES,
+                                n3_constants={k: _ts_number(v) for k, v in solve_n3.CONSTANTS.items()}),
+           "tests/vectors.rs": render("rust/vectors.rs.j2", ns=GO_NS)}
+    for n in GO_NS:
+        prog = complete_program(n)
+        labels = {"nonfinite": "return nonfinite(x, y, out);", "rescale": "return SNM_RESCALE;"}
+        labels.update({k: f"return fail(out, SNM_{k.upper()});" for k in prog.labels if k not in labels})
+        pr = printers.RustPrinter(labels, ints=_CODES,
+                                  rename={"det_shift": f"det_shift_n{n}", "det_scale": f"det_scale_n{n}"})
+        body = "\n".join(pr.block(prog.body))
+        loads = [(name, f"{arr}[{k}]") for name, (arr, k) in prog.inputs.items()]
+        out[f"src/snm_n{n}.rs"] = render("rust/snm_n.rs.j2", n=n, m=n + 1, nm=n * (n + 1), maxsol=spec.MAXSOL,
+                                         spec=spec, rs_type=lambda f, n=n: _rs_type(f, n), loads=loads, body=body,
+                                         extent=lambda f, n=n: spec.extent(f, n),
+                                         solutions=prog.solutions, sol_fields=SOLUTION_FIELDS)
+    return out
+
+
 @functools.lru_cache(maxsize=None)
 def common_general_context(n: int) -> dict:
     """What lanes.c.j2 and the numpy module fill in for n >= 4: the common
@@ -309,7 +343,7 @@ def write(out_dir: str, ns=(3, 4, 5, 6)) -> list[str]:
         with open(path, "w", encoding="utf-8", newline="\n") as fh:
             fh.write(text)
         written.append(path)
-    for port, generated in (("go", generate_go()), ("ts", generate_ts())):
+    for port, generated in (("go", generate_go()), ("ts", generate_ts()), ("rust", generate_rust())):
         for name, text in generated.items():
             path = os.path.join(out_dir, port, name)
             os.makedirs(os.path.dirname(path), exist_ok=True)

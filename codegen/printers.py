@@ -583,3 +583,105 @@ class TsPrinter(_Expr):
     @staticmethod
     def _ty(kind):
         return "boolean" if kind == "mask" else "number"
+
+
+class RustPrinter(_Expr):
+    """Scalar Rust: masks are bools (& and | as && and ||, which bind looser
+    than comparisons there; a pure expression either way), sel(m, a, b) an
+    if-expression, a guard `if cond { label }`, a Let a `let`; the result's
+    codes are i32.  field(name): the name of a result field; rename: calls
+    under other names (per-n runtime)."""
+    BIN = {ast.Add: ("+", 10), ast.Sub: ("-", 10), ast.Mult: ("*", 11), ast.Div: ("/", 11),
+           ast.BitAnd: ("&&", 4), ast.BitOr: ("||", 3)}
+    CMP = {ast.Lt: ("<", 5), ast.Gt: (">", 5), ast.LtE: ("<=", 5), ast.GtE: (">=", 5),
+           ast.Eq: ("==", 5), ast.NotEq: ("!=", 5)}
+    UNARY = 13
+    CONSTANTS = {"HUGE_VAL": "f64::INFINITY", "DBL_EPSILON": "f64::EPSILON"}
+    CALLS = {"sqrt": "f64::sqrt", "fabs": "f64::abs", "exp": "f64::exp", "log": "f64::ln"}
+
+    def __init__(self, labels: dict, ints=(), out="out", field=None, rename=None, masks=()):
+        super().__init__(masks)
+        self.labels, self.ints, self.out, self.rename = labels, set(ints), out, rename or {}
+        self.field = field or (lambda f: f)
+        self.int_names: set = set()
+        self.in_int = False       # printing an integer expression (the result's codes): ints stay ints
+
+    def name(self, n):
+        return self.CONSTANTS.get(n, n)
+
+    def const(self, v):
+        # Rust has no implicit int -> float: a number is a float but in an integer expression
+        return repr(v) if self.in_int or isinstance(v, float) else repr(float(v))
+
+    _is_int = GoPrinter._is_int
+
+    def expr(self, text: str) -> str:
+        t = ir.parse(text)
+        outer, self.in_int = self.in_int, self._is_int(t)
+        try:
+            return self._p(t)[0]
+        finally:
+            self.in_int = outer
+
+    def invert(self, operand):
+        return f"!{self._wrap(operand, self.UNARY)}", self.UNARY
+
+    def _p(self, t):
+        if isinstance(t, ast.Compare):      # comparisons do not chain in Rust: parenthesise their operands
+            op, prec = self.CMP[type(t.ops[0])]
+            return f"{self._wrap(t.left, prec + 1, strict=True)} {op} " \
+                   f"{self._wrap(t.comparators[0], prec + 1, strict=True)}", prec
+        return super()._p(t)
+
+    def call(self, fn, args):
+        if fn == "sel":
+            return f"(if {self._p(args[0])[0]} {{ {self._p(args[1])[0]} }} else {{ {self._p(args[2])[0]} }})"
+        return f"{self.CALLS.get(fn, self.rename.get(fn, fn))}({self.args(args)})"
+
+    def block(self, body, indent="    ") -> list[str]:
+        lines = []
+        for s in body:
+            lines += self.stmt(s, indent)
+        return lines
+
+    def _target(self, field):
+        base, _, idx = field.partition("[")
+        return f"{self.out}.{self.field(base)}" + (f"[{idx}" if idx else "")
+
+    def stmt(self, s, ind) -> list[str]:
+        if isinstance(s, ir.Comment):
+            return [f"{ind}// {s.text}"]
+        if isinstance(s, ir.Decl):
+            if s.kind == "mask":
+                self.masks |= set(s.names)
+            ty, zero = ("bool", "false") if s.kind == "mask" else ("f64", "0.0")
+            return [f"{ind}let mut {v}: {ty} = {zero};" for v in s.names]
+        if isinstance(s, ir.Let):
+            if ir.is_mask(s.expr, self.masks):
+                self.masks.add(s.name)
+            elif self._is_int(ir.parse(s.expr)):
+                self.int_names.add(s.name)
+            return [f"{ind}let {s.name} = {self.expr(s.expr)};"]
+        if isinstance(s, ir.Set):
+            return [f"{ind}{s.name} = {self.expr(s.expr)};"]
+        if isinstance(s, ir.Out):
+            return [f"{ind}{self._target(s.field)} = {self.expr(s.expr)};"]
+        if isinstance(s, ir.Exit):
+            return [f"{ind}if {self.expr(s.cond)} {{ {self.labels[s.label]} }}"]
+        if isinstance(s, ir.When):
+            return [f"{ind}if {self.expr(s.cond)} {{"] + self.block(s.body, ind + "    ") + [f"{ind}}}"]
+        if isinstance(s, ir.Scope):
+            return [f"{ind}{{"] + self.block(s.body, ind + "    ") + [f"{ind}}}"]
+        if isinstance(s, ir.Skip):
+            keep = set(s.keep)
+            body = [ir.Set(t.name, t.expr) if isinstance(t, ir.Let) and t.name in keep else t for t in s.body]
+            for t in s.body:
+                if isinstance(t, ir.Let) and t.name in keep and ir.is_mask(t.expr, self.masks):
+                    self.masks.add(t.name)
+            head = [f"{ind}let mut {k}: {'bool' if k in self.masks else 'f64'} = "
+                    f"{'false' if k in self.masks else '0.0'};" for k in s.keep]
+            return head + [f"{ind}if {self.expr(s.cond)} {{"] + self.block(body, ind + "    ") + [f"{ind}}}"]
+        if isinstance(s, ir.Repeat):
+            return ([f"{ind}for _ in 0..{s.count} {{"] + self.block(s.body, ind + "    ")
+                    + [f"{ind}    if {self.expr(s.until)} {{ break; }}", f"{ind}}}"])
+        raise TypeError(s)   # pragma: no cover

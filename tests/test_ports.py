@@ -1,4 +1,5 @@
-"""The ports printed from the statements (generated/go, generated/ts): each port's own
+"""The ports printed from the statements (generated/go, generated/ts,
+generated/rust): each port's own
 tests in its own toolchain (the shared vectors of generated/vectors, or the
 folder in SNM_VECTORS, and bad input), as `make ports-test` runs them.  A
 missing toolchain skips its port with a message naming it, unless
@@ -22,6 +23,8 @@ PORTS = [
     # the compiler pinned by package.json and its lock file, installed once into generated/ts/node_modules
     ("ts", ROOT / "generated" / "ts", ("node", "npm"),
      "(test -d node_modules || npm ci --no-audit --no-fund --silent) && npx tsc -p . && node --test dist/test/"),
+    # no dependencies: nothing to fetch
+    ("rust", ROOT / "generated" / "rust", ("cargo",), "cargo test --offline --quiet 2>&1"),
 ]
 
 
