@@ -255,9 +255,9 @@ def generate_ts() -> dict[str, str]:
            "test/bench.ts": render("ts/bench.ts.j2")}
     for n in GO_NS:
         prog = complete_program(n)
-        labels = {"nonfinite": "return nonfinite(x, y, out);", "rescale": "return SNM_RESCALE;"}
-        labels.update({k: f"return fail(out, SNM_{k.upper()});" for k in prog.labels if k not in labels})
-        pr = printers.TsPrinter(labels, field=_ts_name,
+        labels = {"nonfinite": "return nonfinite(x, y, out)", "rescale": "return SNM_RESCALE"}
+        labels.update({k: f"return fail(out, SNM_{k.upper()})" for k in prog.labels if k not in labels})
+        pr = printers.TsPrinter(labels, ints=_CODES, field=_ts_name,
                                 rename={"det_shift": f"det_shift_n{n}", "det_scale": f"det_scale_n{n}"})
         body = "\n".join(pr.block(prog.body))
         loads = [(name, f"{arr}[{k}]") for name, (arr, k) in prog.inputs.items()]
@@ -284,8 +284,8 @@ def generate_rust() -> dict[str, str]:
            "tests/vectors.rs": render("rust/vectors.rs.j2", ns=GO_NS)}
     for n in GO_NS:
         prog = complete_program(n)
-        labels = {"nonfinite": "return nonfinite(x, y, out);", "rescale": "return SNM_RESCALE;"}
-        labels.update({k: f"return fail(out, SNM_{k.upper()});" for k in prog.labels if k not in labels})
+        labels = {"nonfinite": "return nonfinite(x, y, out)", "rescale": "return SNM_RESCALE"}
+        labels.update({k: f"return fail(out, SNM_{k.upper()})" for k in prog.labels if k not in labels})
         pr = printers.RustPrinter(labels, ints=_CODES,
                                   rename={"det_shift": f"det_shift_n{n}", "det_scale": f"det_scale_n{n}"})
         body = "\n".join(pr.block(prog.body))

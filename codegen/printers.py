@@ -385,20 +385,19 @@ def lane_scalar(expr: str, lane: int) -> str:
     return _LaneOf(lane).expr(expr)
 
 
-class GoPrinter(_Expr):
-    """Scalar Go: masks are bools (& and | as && and ||, a pure expression
-    either way), sel(m, a, b) the runtime's sel (or seli where both sides
-    are ints: the result's codes), a guard `if cond { label }`; names that
-    nothing reads get `_ = name` (Go refuses unused locals).  ints: the
-    names of integer constants of the runtime (status and case codes);
-    out: the Go name of the result; field(name): the Go name of a field."""
-    BIN = {ast.Add: ("+", 4), ast.Sub: ("-", 4), ast.Mult: ("*", 5), ast.Div: ("/", 5),
-           ast.BitAnd: ("&&", 2), ast.BitOr: ("||", 1)}
-    CMP = {ast.Lt: ("<", 3), ast.Gt: (">", 3), ast.LtE: ("<=", 3), ast.GtE: (">=", 3),
-           ast.Eq: ("==", 3), ast.NotEq: ("!=", 3)}
-    UNARY = 6
-    CONSTANTS = {"HUGE_VAL": "hugeVal", "DBL_EPSILON": "dblEpsilon"}
-    CALLS = {"sqrt": "math.Sqrt", "fabs": "math.Abs", "exp": "math.Exp", "log": "math.Log"}
+
+class _Scalar(_Expr):
+    """What the printers of the ports share (one problem per call; masks are
+    the language's booleans and & and | its && and ||: the expressions are
+    pure, so either way): the statements as the language spells them,
+    through the few forms each subclass gives.  labels: label -> the
+    statement a guard runs; ints: the runtime's integer constants (the
+    result's codes); out: the result's name; field(name): a field's name;
+    rename: calls under other names (the per-n runtime)."""
+    INDENT = "    "
+    END = ";"                  # the end of a simple statement
+    CONSTANTS: dict = {}
+    CALLS: dict = {}
 
     def __init__(self, labels: dict, ints=(), out="out", field=None, rename=None, masks=()):
         super().__init__(masks)
@@ -406,7 +405,6 @@ class GoPrinter(_Expr):
         self.field = field or (lambda f: f)
         self.int_names: set = set()
         self.loops = 0
-        self.read: set = set()
 
     def name(self, n):
         return self.CONSTANTS.get(n, n)
@@ -415,6 +413,7 @@ class GoPrinter(_Expr):
         return f"!{self._wrap(operand, self.UNARY)}", self.UNARY
 
     def _is_int(self, node) -> bool:
+        """whether an expression is an integer (an int literal, a code, a sel of them)"""
         if isinstance(node, ast.Constant):
             return isinstance(node.value, int) and not isinstance(node.value, bool)
         if isinstance(node, ast.Name):
@@ -427,13 +426,126 @@ class GoPrinter(_Expr):
 
     def call(self, fn, args):
         if fn == "sel":
-            return f"{'seli' if self._is_int(ast.Call(ast.Name('sel'), args, [])) else 'sel'}({self.args(args)})"
+            return self.select(args)
         return f"{self.CALLS.get(fn, self.rename.get(fn, fn))}({self.args(args)})"
 
-    def block(self, body, indent="\t", read_after=None) -> list[str]:
+    # the forms of the language
+    def select(self, args) -> str:
+        raise NotImplementedError
+
+    def declare(self, names, mask: bool) -> list[str]:
+        """mutable values, zero (false) until set"""
+        raise NotImplementedError
+
+    def let(self, name, expr) -> str:
+        raise NotImplementedError
+
+    def loop(self, count) -> str:
+        """the head of a loop of count iterations"""
+        raise NotImplementedError
+
+    def cond(self, expr) -> str:
+        """an if's condition as the language writes it"""
+        return self.expr(expr)
+
+    def block(self, body, indent=None) -> list[str]:
+        indent = self.INDENT if indent is None else indent
+        lines = []
+        for s in body:
+            lines += self.stmt(s, indent)
+        return lines
+
+    def _target(self, field):
+        base, _, idx = field.partition("[")
+        return f"{self.out}.{self.field(base)}" + (f"[{idx}" if idx else "")
+
+    def _if(self, cond, body, ind):
+        return [f"{ind}if {self.cond(cond)} {{"] + self.block(body, ind + self.INDENT) + [f"{ind}}}"]
+
+    def stmt(self, s, ind) -> list[str]:
+        e = self.END
+        if isinstance(s, ir.Comment):
+            return [f"{ind}// {s.text}"]
+        if isinstance(s, ir.Decl):
+            if s.kind == "mask":
+                self.masks |= set(s.names)
+            return [ind + line for line in self.declare(s.names, s.kind == "mask")]
+        if isinstance(s, ir.Let):
+            if ir.is_mask(s.expr, self.masks):
+                self.masks.add(s.name)
+            elif self._is_int(ir.parse(s.expr)):
+                self.int_names.add(s.name)
+            return [f"{ind}{self.let(s.name, s.expr)}"]
+        if isinstance(s, ir.Set):
+            return [f"{ind}{s.name} = {self.expr(s.expr)}{e}"]
+        if isinstance(s, ir.Out):
+            return [f"{ind}{self._target(s.field)} = {self.expr(s.expr)}{e}"]
+        if isinstance(s, ir.Exit):
+            return [f"{ind}if {self.cond(s.cond)} {{ {self.labels[s.label]}{e} }}"]
+        if isinstance(s, ir.When):
+            return self._if(s.cond, s.body, ind)
+        if isinstance(s, ir.Scope):
+            return [f"{ind}{{"] + self.block(s.body, ind + self.INDENT) + [f"{ind}}}"]
+        if isinstance(s, ir.Skip):
+            # the kept values declared before the branch, assigned in it
+            keep = set(s.keep)
+            body = [ir.Set(t.name, t.expr) if isinstance(t, ir.Let) and t.name in keep else t for t in s.body]
+            for t in s.body:
+                if isinstance(t, ir.Let) and t.name in keep and ir.is_mask(t.expr, self.masks):
+                    self.masks.add(t.name)
+            reals = [k for k in s.keep if k not in self.masks]
+            masks = [k for k in s.keep if k in self.masks]
+            head = (self.declare(reals, False) if reals else []) + (self.declare(masks, True) if masks else [])
+            return [ind + line for line in head] + self._if(s.cond, body, ind)
+        if isinstance(s, ir.Repeat):
+            self.loops += 1
+            return ([f"{ind}{self.loop(s.count)} {{"] + self.block(s.body, ind + self.INDENT)
+                    + [f"{ind}{self.INDENT}if {self.cond(s.until)} {{ break{e} }}", f"{ind}}}"])
+        raise TypeError(s)   # pragma: no cover
+
+
+class GoPrinter(_Scalar):
+    """Go: sel(m, a, b) the runtime's sel (seli where both sides are ints),
+    no semicolons, and `_ = name` for the values nothing reads (Go refuses
+    unused locals)."""
+    BIN = {ast.Add: ("+", 4), ast.Sub: ("-", 4), ast.Mult: ("*", 5), ast.Div: ("/", 5),
+           ast.BitAnd: ("&&", 2), ast.BitOr: ("||", 1)}
+    CMP = {ast.Lt: ("<", 3), ast.Gt: (">", 3), ast.LtE: ("<=", 3), ast.GtE: (">=", 3),
+           ast.Eq: ("==", 3), ast.NotEq: ("!=", 3)}
+    UNARY = 6
+    INDENT = "\t"
+    END = ""
+    read = frozenset()          # the names read anywhere (block's read_after sets them)
+    CONSTANTS = {"HUGE_VAL": "hugeVal", "DBL_EPSILON": "dblEpsilon"}
+    CALLS = {"sqrt": "math.Sqrt", "fabs": "math.Abs", "exp": "math.Exp", "log": "math.Log"}
+
+    def select(self, args):
+        return f"{'seli' if self._is_int(ast.Call(ast.Name('sel'), args, [])) else 'sel'}({self.args(args)})"
+
+    def declare(self, names, mask):
+        return [f"var {', '.join(names)} {'bool' if mask else 'float64'}"]
+
+    def let(self, name, expr):
+        return f"{name} := {self.expr(expr)}"
+
+    def loop(self, count):
+        it = f"it{self.loops}"
+        return f"for {it} := 0; {it} < {count}; {it}++"
+
+    def stmt(self, s, ind):
+        if isinstance(s, ir.Exit):      # gofmt's form: the statement on its own line
+            return [f"{ind}if {self.cond(s.cond)} {{", f"{ind}\t{self.labels[s.label]}", f"{ind}}}"]
+        if isinstance(s, ir.Repeat):
+            self.loops += 1
+            return ([f"{ind}{self.loop(s.count)} {{"] + self.block(s.body, ind + "\t") +
+                    [f"{ind}\tif {self.cond(s.until)} {{", f"{ind}\t\tbreak", f"{ind}\t}}", f"{ind}}}"])
+        return super().stmt(s, ind)
+
+    def block(self, body, indent=None, read_after=None) -> list[str]:
         """body's statements; read_after (at the top level): the names the
         framing reads after it.  Each block ends with `_ = name` for the
         values it defines that nothing reads."""
+        indent = self.INDENT if indent is None else indent
         if read_after is not None:
             self.read = set(read_after)
             for t in ir._flat(body):
@@ -443,154 +555,52 @@ class GoPrinter(_Expr):
                     self.read |= ir.names(t.cond)
                 elif isinstance(t, ir.Repeat):
                     self.read |= ir.names(t.until)
-        lines, defined = [], []
+        defined = []
         for s in body:
-            lines += self.stmt(s, indent)
             if isinstance(s, ir.Let):
                 defined.append(s.name)
             elif isinstance(s, ir.Decl):
                 defined += list(s.names)
             elif isinstance(s, ir.Skip):
                 defined += list(s.keep)
-        return lines + [f"{indent}_ = {v}" for v in dict.fromkeys(defined) if v not in self.read]
-
-    def _target(self, field):
-        base, _, idx = field.partition("[")
-        return f"{self.out}.{self.field(base)}" + (f"[{idx}" if idx else "")
-
-    def stmt(self, s, ind) -> list[str]:
-        if isinstance(s, ir.Comment):
-            return [f"{ind}// {s.text}"]
-        if isinstance(s, ir.Decl):
-            if s.kind == "mask":
-                self.masks |= set(s.names)
-            return [f"{ind}var {', '.join(s.names)} {'bool' if s.kind == 'mask' else 'float64'}"]
-        if isinstance(s, ir.Let):
-            if ir.is_mask(s.expr, self.masks):
-                self.masks.add(s.name)
-            elif self._is_int(ir.parse(s.expr)):
-                self.int_names.add(s.name)
-            return [f"{ind}{s.name} := {self.expr(s.expr)}"]
-        if isinstance(s, ir.Set):
-            return [f"{ind}{s.name} = {self.expr(s.expr)}"]
-        if isinstance(s, ir.Out):
-            return [f"{ind}{self._target(s.field)} = {self.expr(s.expr)}"]
-        if isinstance(s, ir.Exit):
-            return [f"{ind}if {self.expr(s.cond)} {{", f"{ind}\t{self.labels[s.label]}", f"{ind}}}"]
-        if isinstance(s, ir.When):
-            return [f"{ind}if {self.expr(s.cond)} {{"] + self.block(s.body, ind + "\t") + [f"{ind}}}"]
-        if isinstance(s, ir.Scope):
-            return [f"{ind}{{"] + self.block(s.body, ind + "\t") + [f"{ind}}}"]
-        if isinstance(s, ir.Skip):
-            keep = set(s.keep)
-            body = [ir.Set(t.name, t.expr) if isinstance(t, ir.Let) and t.name in keep else t for t in s.body]
-            for t in s.body:
-                if isinstance(t, ir.Let) and t.name in keep and ir.is_mask(t.expr, self.masks):
-                    self.masks.add(t.name)
-            masks = [k for k in s.keep if k in self.masks]
-            reals = [k for k in s.keep if k not in self.masks]
-            head = ([f"{ind}var {', '.join(reals)} float64"] if reals else []) + \
-                   ([f"{ind}var {', '.join(masks)} bool"] if masks else [])
-            return head + [f"{ind}if {self.expr(s.cond)} {{"] + self.block(body, ind + "\t") + [f"{ind}}}"]
-        if isinstance(s, ir.Repeat):
-            self.loops += 1
-            return ([f"{ind}for it{self.loops} := 0; it{self.loops} < {s.count}; it{self.loops}++ {{"]
-                    + self.block(s.body, ind + "\t") + [f"{ind}\tif {self.expr(s.until)} {{", f"{ind}\t\tbreak",
-                                                        f"{ind}\t}}", f"{ind}}}"])
-        raise TypeError(s)   # pragma: no cover
+        return super().block(body, indent) + [f"{indent}_ = {v}" for v in dict.fromkeys(defined)
+                                              if v not in self.read]
 
 
-class TsPrinter(_Expr):
-    """Scalar TypeScript: masks are booleans (& and | as && and ||, a pure
-    expression either way), sel(m, a, b) the conditional operator, a guard
-    `if (cond) { label }`, a Let a const; every number is a double (the
-    result's codes too).  out: the name of the result; field(name): the
-    name of a field; rename: calls under other names (per-n runtime)."""
+class TsPrinter(_Scalar):
+    """TypeScript: sel(m, a, b) the conditional operator, a Let a const;
+    every number is a double (the result's codes too)."""
     BIN = {ast.Add: ("+", 11), ast.Sub: ("-", 11), ast.Mult: ("*", 12), ast.Div: ("/", 12),
            ast.BitAnd: ("&&", 4), ast.BitOr: ("||", 3)}
     CMP = {ast.Lt: ("<", 9), ast.Gt: (">", 9), ast.LtE: ("<=", 9), ast.GtE: (">=", 9),
            ast.Eq: ("===", 8), ast.NotEq: ("!==", 8)}
     UNARY = 14
+    INDENT = "  "
     CONSTANTS = {"HUGE_VAL": "Infinity", "DBL_EPSILON": "Number.EPSILON"}
     CALLS = {"sqrt": "Math.sqrt", "fabs": "Math.abs", "exp": "Math.exp", "log": "Math.log"}
 
-    def __init__(self, labels: dict, out="out", field=None, rename=None, masks=()):
-        super().__init__(masks)
-        self.labels, self.out, self.rename = labels, out, rename or {}
-        self.field = field or (lambda f: f)
-        self.loops = 0
+    def select(self, args):
+        return f"({self._wrap(args[0], 3)} ? {self._wrap(args[1], 3)} : {self._wrap(args[2], 3)})"
 
-    def name(self, n):
-        return self.CONSTANTS.get(n, n)
+    def cond(self, expr):
+        return f"({self.expr(expr)})"
 
-    def invert(self, operand):
-        return f"!{self._wrap(operand, self.UNARY)}", self.UNARY
+    def declare(self, names, mask):
+        ty, zero = ("boolean", "false") if mask else ("number", "0")
+        return [f"let {', '.join(f'{v}: {ty} = {zero}' for v in names)};"]
 
-    def call(self, fn, args):
-        if fn == "sel":
-            return f"({self._wrap(args[0], 3)} ? {self._wrap(args[1], 3)} : {self._wrap(args[2], 3)})"
-        return f"{self.CALLS.get(fn, self.rename.get(fn, fn))}({self.args(args)})"
+    def let(self, name, expr):
+        return f"const {name} = {self.expr(expr)};"
 
-    def block(self, body, indent="  ") -> list[str]:
-        lines = []
-        for s in body:
-            lines += self.stmt(s, indent)
-        return lines
-
-    def _target(self, field):
-        base, _, idx = field.partition("[")
-        return f"{self.out}.{self.field(base)}" + (f"[{idx}" if idx else "")
-
-    def stmt(self, s, ind) -> list[str]:
-        if isinstance(s, ir.Comment):
-            return [f"{ind}// {s.text}"]
-        if isinstance(s, ir.Decl):
-            if s.kind == "mask":
-                self.masks |= set(s.names)
-            zero = "false" if s.kind == "mask" else "0"
-            return [f"{ind}let {', '.join(f'{v}: {self._ty(s.kind)} = {zero}' for v in s.names)};"]
-        if isinstance(s, ir.Let):
-            if ir.is_mask(s.expr, self.masks):
-                self.masks.add(s.name)
-            return [f"{ind}const {s.name} = {self.expr(s.expr)};"]
-        if isinstance(s, ir.Set):
-            return [f"{ind}{s.name} = {self.expr(s.expr)};"]
-        if isinstance(s, ir.Out):
-            return [f"{ind}{self._target(s.field)} = {self.expr(s.expr)};"]
-        if isinstance(s, ir.Exit):
-            return [f"{ind}if ({self.expr(s.cond)}) {{ {self.labels[s.label]} }}"]
-        if isinstance(s, ir.When):
-            return [f"{ind}if ({self.expr(s.cond)}) {{"] + self.block(s.body, ind + "  ") + [f"{ind}}}"]
-        if isinstance(s, ir.Scope):
-            return [f"{ind}{{"] + self.block(s.body, ind + "  ") + [f"{ind}}}"]
-        if isinstance(s, ir.Skip):
-            keep = set(s.keep)
-            body = [ir.Set(t.name, t.expr) if isinstance(t, ir.Let) and t.name in keep else t for t in s.body]
-            for t in s.body:
-                if isinstance(t, ir.Let) and t.name in keep and ir.is_mask(t.expr, self.masks):
-                    self.masks.add(t.name)
-            decl = ", ".join(f"{k}: {self._ty('mask' if k in self.masks else 'real')} = "
-                             f"{'false' if k in self.masks else '0'}" for k in s.keep)
-            return [f"{ind}let {decl};", f"{ind}if ({self.expr(s.cond)}) {{"] + self.block(body, ind + "  ") + \
-                [f"{ind}}}"]
-        if isinstance(s, ir.Repeat):
-            self.loops += 1
-            it = f"it{self.loops}"
-            return ([f"{ind}for (let {it} = 0; {it} < {s.count}; {it}++) {{"] + self.block(s.body, ind + "  ")
-                    + [f"{ind}  if ({self.expr(s.until)}) break;", f"{ind}}}"])
-        raise TypeError(s)   # pragma: no cover
-
-    @staticmethod
-    def _ty(kind):
-        return "boolean" if kind == "mask" else "number"
+    def loop(self, count):
+        it = f"it{self.loops}"
+        return f"for (let {it} = 0; {it} < {count}; {it}++)"
 
 
-class RustPrinter(_Expr):
-    """Scalar Rust: masks are bools (& and | as && and ||, which bind looser
-    than comparisons there; a pure expression either way), sel(m, a, b) an
-    if-expression, a guard `if cond { label }`, a Let a `let`; the result's
-    codes are i32.  field(name): the name of a result field; rename: calls
-    under other names (per-n runtime)."""
+class RustPrinter(_Scalar):
+    """Rust: && and || bind looser than comparisons there (as needed), which
+    do not chain; sel(m, a, b) an if-expression; a number is a float but in
+    an integer expression (no implicit int -> float)."""
     BIN = {ast.Add: ("+", 10), ast.Sub: ("-", 10), ast.Mult: ("*", 11), ast.Div: ("/", 11),
            ast.BitAnd: ("&&", 4), ast.BitOr: ("||", 3)}
     CMP = {ast.Lt: ("<", 5), ast.Gt: (">", 5), ast.LtE: ("<=", 5), ast.GtE: (">=", 5),
@@ -599,21 +609,12 @@ class RustPrinter(_Expr):
     CONSTANTS = {"HUGE_VAL": "f64::INFINITY", "DBL_EPSILON": "f64::EPSILON"}
     CALLS = {"sqrt": "f64::sqrt", "fabs": "f64::abs", "exp": "f64::exp", "log": "f64::ln"}
 
-    def __init__(self, labels: dict, ints=(), out="out", field=None, rename=None, masks=()):
-        super().__init__(masks)
-        self.labels, self.ints, self.out, self.rename = labels, set(ints), out, rename or {}
-        self.field = field or (lambda f: f)
-        self.int_names: set = set()
+    def __init__(self, *args, **kw):
+        super().__init__(*args, **kw)
         self.in_int = False       # printing an integer expression (the result's codes): ints stay ints
 
-    def name(self, n):
-        return self.CONSTANTS.get(n, n)
-
     def const(self, v):
-        # Rust has no implicit int -> float: a number is a float but in an integer expression
         return repr(v) if self.in_int or isinstance(v, float) else repr(float(v))
-
-    _is_int = GoPrinter._is_int
 
     def expr(self, text: str) -> str:
         t = ir.parse(text)
@@ -623,9 +624,6 @@ class RustPrinter(_Expr):
         finally:
             self.in_int = outer
 
-    def invert(self, operand):
-        return f"!{self._wrap(operand, self.UNARY)}", self.UNARY
-
     def _p(self, t):
         if isinstance(t, ast.Compare):      # comparisons do not chain in Rust: parenthesise their operands
             op, prec = self.CMP[type(t.ops[0])]
@@ -633,55 +631,15 @@ class RustPrinter(_Expr):
                    f"{self._wrap(t.comparators[0], prec + 1, strict=True)}", prec
         return super()._p(t)
 
-    def call(self, fn, args):
-        if fn == "sel":
-            return f"(if {self._p(args[0])[0]} {{ {self._p(args[1])[0]} }} else {{ {self._p(args[2])[0]} }})"
-        return f"{self.CALLS.get(fn, self.rename.get(fn, fn))}({self.args(args)})"
+    def select(self, args):
+        return f"(if {self._p(args[0])[0]} {{ {self._p(args[1])[0]} }} else {{ {self._p(args[2])[0]} }})"
 
-    def block(self, body, indent="    ") -> list[str]:
-        lines = []
-        for s in body:
-            lines += self.stmt(s, indent)
-        return lines
+    def declare(self, names, mask):
+        ty, zero = ("bool", "false") if mask else ("f64", "0.0")
+        return [f"let mut {v}: {ty} = {zero};" for v in names]
 
-    def _target(self, field):
-        base, _, idx = field.partition("[")
-        return f"{self.out}.{self.field(base)}" + (f"[{idx}" if idx else "")
+    def let(self, name, expr):
+        return f"let {name} = {self.expr(expr)};"
 
-    def stmt(self, s, ind) -> list[str]:
-        if isinstance(s, ir.Comment):
-            return [f"{ind}// {s.text}"]
-        if isinstance(s, ir.Decl):
-            if s.kind == "mask":
-                self.masks |= set(s.names)
-            ty, zero = ("bool", "false") if s.kind == "mask" else ("f64", "0.0")
-            return [f"{ind}let mut {v}: {ty} = {zero};" for v in s.names]
-        if isinstance(s, ir.Let):
-            if ir.is_mask(s.expr, self.masks):
-                self.masks.add(s.name)
-            elif self._is_int(ir.parse(s.expr)):
-                self.int_names.add(s.name)
-            return [f"{ind}let {s.name} = {self.expr(s.expr)};"]
-        if isinstance(s, ir.Set):
-            return [f"{ind}{s.name} = {self.expr(s.expr)};"]
-        if isinstance(s, ir.Out):
-            return [f"{ind}{self._target(s.field)} = {self.expr(s.expr)};"]
-        if isinstance(s, ir.Exit):
-            return [f"{ind}if {self.expr(s.cond)} {{ {self.labels[s.label]} }}"]
-        if isinstance(s, ir.When):
-            return [f"{ind}if {self.expr(s.cond)} {{"] + self.block(s.body, ind + "    ") + [f"{ind}}}"]
-        if isinstance(s, ir.Scope):
-            return [f"{ind}{{"] + self.block(s.body, ind + "    ") + [f"{ind}}}"]
-        if isinstance(s, ir.Skip):
-            keep = set(s.keep)
-            body = [ir.Set(t.name, t.expr) if isinstance(t, ir.Let) and t.name in keep else t for t in s.body]
-            for t in s.body:
-                if isinstance(t, ir.Let) and t.name in keep and ir.is_mask(t.expr, self.masks):
-                    self.masks.add(t.name)
-            head = [f"{ind}let mut {k}: {'bool' if k in self.masks else 'f64'} = "
-                    f"{'false' if k in self.masks else '0.0'};" for k in s.keep]
-            return head + [f"{ind}if {self.expr(s.cond)} {{"] + self.block(body, ind + "    ") + [f"{ind}}}"]
-        if isinstance(s, ir.Repeat):
-            return ([f"{ind}for _ in 0..{s.count} {{"] + self.block(s.body, ind + "    ")
-                    + [f"{ind}    if {self.expr(s.until)} {{ break; }}", f"{ind}}}"])
-        raise TypeError(s)   # pragma: no cover
+    def loop(self, count):
+        return f"for _ in 0..{count}"

@@ -331,3 +331,63 @@ def test_numpy_batches_in_chunks_are_row_for_row_the_same(n):
     for key, arr in out.items():
         assert arr.shape[0] == B
         assert np.array_equal(arr, np.tile(one[key], (reps,) + (1,) * (arr.ndim - 1))[:B], equal_nan=True), key
+
+
+def test_small_program_ports():
+    """the printers of the ports (Go, TypeScript, Rust) on the small program
+    and the Repeat, each against its golden"""
+    go = printers.GoPrinter({"out": "return -1"})
+    assert "\n".join(go.block(SMALL.body, read_after=["k"])) == """\
+\ts := a - (b - a) * 2.0
+\tm := (s > 0.0) && !(b < hugeVal)
+\tvar v float64
+\tv = sel(m, -s, 1.0)
+\tif m {
+\t\tw := math.Sqrt(math.Abs(v))
+\t\tv = v / (a * w)
+\t}
+\tif !(v < SNM_TOL_GP) || m {
+\t\treturn -1
+\t}
+\tout.f[0] = v
+\tvar k float64
+\tif m {
+\t\tk = v * v
+\t}"""
+    assert "\n".join(printers.TsPrinter({"out": "return -1"}).block(SMALL.body)) == """\
+  const s = a - (b - a) * 2.0;
+  const m = (s > 0.0) && !(b < Infinity);
+  let v: number = 0;
+  v = (m ? -s : 1.0);
+  if (m) {
+    const w = Math.sqrt(Math.abs(v));
+    v = v / (a * w);
+  }
+  if (!(v < SNM_TOL_GP) || m) { return -1; }
+  out.f[0] = v;
+  let k: number = 0;
+  if (m) {
+    k = v * v;
+  }"""
+    assert "\n".join(printers.RustPrinter({}).block(ROOT2.body)) == """\
+    let mut r: f64 = 0.0;
+    r = a;
+    for _ in 0..30 {
+        let q = 0.5 * (r + a / r);
+        let big = f64::abs(q - r) > 1e-15 * q;
+        if big {
+            r = q;
+        }
+        if !big { break; }
+    }
+    out.f[0] = r;"""
+
+
+def test_port_printers_types():
+    """Rust keeps integers only in integer expressions (the result's codes);
+    Go selects integers with seli and marks what nothing reads"""
+    body = [Let("e", "sel(m, 1, -1)"), Let("g", "1 - x / 2"), Out("eps", "e"), Let("unused", "x * 2.0")]
+    rust = "\n".join(printers.RustPrinter({}).block(body))
+    assert "let e = (if m { 1 } else { -1 });" in rust and "let g = 1.0 - x / 2.0;" in rust
+    go = "\n".join(printers.GoPrinter({}).block(body, read_after=[]))
+    assert "e := seli(m, 1, -1)" in go and "\t_ = unused" in go and "_ = e\n" not in go + "\n"

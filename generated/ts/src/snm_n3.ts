@@ -604,7 +604,7 @@ function core(x: ArrayLike<number>, y: ArrayLike<number>, out: ResultN3): number
         jV7 = jj12_cs * jj12_ojV7 - jj12_sn * jV8;
         jV8 = jj12_sn * jj12_ojV7 + jj12_cs * jV8;
       }
-      if (jmaxtt < 1e-08) break;
+      if (jmaxtt < 1e-08) { break; }
     }
     s2_0 = Math.sqrt(jA0 * jA0 + jA3 * jA3 + jA6 * jA6);
     s2_1 = Math.sqrt(jA1 * jA1 + jA4 * jA4 + jA7 * jA7);
@@ -987,7 +987,8 @@ function core(x: ArrayLike<number>, y: ArrayLike<number>, out: ResultN3): number
     ww1 = (g1_5 > ww1 ? g1_5 : ww1);
   }
   // the families (16), (48): the cone point and the member (47)
-  let fU0: number = 0, fU1: number = 0, fU2: number = 0, fU3: number = 0, fU4: number = 0, fU5: number = 0, fU6: number = 0, fU7: number = 0, fU8: number = 0, ft0: number = 0, ft1: number = 0, ft2: number = 0, fp0: number = 0, fp1: number = 0, fp2: number = 0, fca0: number = 0, fca1: number = 0, fca2: number = 0, fca3: number = 0, fcb0: number = 0, fcb1: number = 0, fcb2: number = 0, fcb3: number = 0, fcres: number = 0, ferr: number = 0, fok: boolean = false, fz: boolean = false, fcone: boolean = false;
+  let fU0: number = 0, fU1: number = 0, fU2: number = 0, fU3: number = 0, fU4: number = 0, fU5: number = 0, fU6: number = 0, fU7: number = 0, fU8: number = 0, ft0: number = 0, ft1: number = 0, ft2: number = 0, fp0: number = 0, fp1: number = 0, fp2: number = 0, fca0: number = 0, fca1: number = 0, fca2: number = 0, fca3: number = 0, fcb0: number = 0, fcb1: number = 0, fcb2: number = 0, fcb3: number = 0, fcres: number = 0, ferr: number = 0;
+  let fok: boolean = false, fz: boolean = false, fcone: boolean = false;
   if (fam) {
     // the cone point: c = X^-1 x_n, k its first largest entry; q = X^-T w, w_k = (1 + sum_{j != k} |c_j|) / c_k, w_j = 1 (so q^T x_j = w_j > 0, q^T x_n = w^T c > 0)
     let fkbest: number = 0;

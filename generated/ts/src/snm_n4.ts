@@ -1255,7 +1255,7 @@ function core(x: ArrayLike<number>, y: ArrayLike<number>, out: ResultN4): number
       V14 = j23_cs * j23_oV14 - j23_sn * V15;
       V15 = j23_sn * j23_oV14 + j23_cs * V15;
     }
-    if (maxtt < 1e-08) break;
+    if (maxtt < 1e-08) { break; }
   }
   const sv0 = Math.sqrt(A0 * A0 + A4 * A4 + A8 * A8 + A12 * A12);
   const sv1 = Math.sqrt(A1 * A1 + A5 * A5 + A9 * A9 + A13 * A13);
@@ -1790,7 +1790,8 @@ function core(x: ArrayLike<number>, y: ArrayLike<number>, out: ResultN4): number
     ww1 = (g1_9 > ww1 ? g1_9 : ww1);
   }
   // the families (16), (48): the cone point and the member (47)
-  let fU0: number = 0, fU1: number = 0, fU2: number = 0, fU3: number = 0, fU4: number = 0, fU5: number = 0, fU6: number = 0, fU7: number = 0, fU8: number = 0, fU9: number = 0, fU10: number = 0, fU11: number = 0, fU12: number = 0, fU13: number = 0, fU14: number = 0, fU15: number = 0, ft0: number = 0, ft1: number = 0, ft2: number = 0, ft3: number = 0, fp0: number = 0, fp1: number = 0, fp2: number = 0, fp3: number = 0, fca0: number = 0, fca1: number = 0, fca2: number = 0, fca3: number = 0, fca4: number = 0, fcb0: number = 0, fcb1: number = 0, fcb2: number = 0, fcb3: number = 0, fcb4: number = 0, fcres: number = 0, ferr: number = 0, fok: boolean = false, fz: boolean = false, fcone: boolean = false;
+  let fU0: number = 0, fU1: number = 0, fU2: number = 0, fU3: number = 0, fU4: number = 0, fU5: number = 0, fU6: number = 0, fU7: number = 0, fU8: number = 0, fU9: number = 0, fU10: number = 0, fU11: number = 0, fU12: number = 0, fU13: number = 0, fU14: number = 0, fU15: number = 0, ft0: number = 0, ft1: number = 0, ft2: number = 0, ft3: number = 0, fp0: number = 0, fp1: number = 0, fp2: number = 0, fp3: number = 0, fca0: number = 0, fca1: number = 0, fca2: number = 0, fca3: number = 0, fca4: number = 0, fcb0: number = 0, fcb1: number = 0, fcb2: number = 0, fcb3: number = 0, fcb4: number = 0, fcres: number = 0, ferr: number = 0;
+  let fok: boolean = false, fz: boolean = false, fcone: boolean = false;
   if (fam) {
     // the cone point: c = X^-1 x_n, k its first largest entry; q = X^-T w, w_k = (1 + sum_{j != k} |c_j|) / c_k, w_j = 1 (so q^T x_j = w_j > 0, q^T x_n = w^T c > 0)
     let fkbest: number = 0;
