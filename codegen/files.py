@@ -214,7 +214,8 @@ def generate_go() -> dict[str, str]:
     out = {"go.mod": render("go/go.mod.j2"),
            "snm.go": render("go/runtime.go.j2", spec=spec, rcbrt=fits.rcbrt_context(), tolerances=TOLERANCES,
                             n3_constants=solve_n3.CONSTANTS),
-           "snm_test.go": render("go/snm_test.go.j2", ns=GO_NS)}
+           "snm_test.go": render("go/snm_test.go.j2", ns=GO_NS),
+           "cmd/snmcheck/main.go": render("go/cmd_snmcheck.go.j2", ns=GO_NS)}
     for n in GO_NS:
         prog = complete_program(n)
         labels = {"nonfinite": f"return nonfiniteN{n}(x, y, out)", "rescale": "return snmRescale"}

@@ -5,6 +5,7 @@
     snmotion instances ...        write seeded instances
     snmotion run                  solve the built-in instance set with the reference, print the table
     snmotion check                check the generated backends against the reference
+    snmotion check-port -- CMD    check an external solver (JSON lines in and out) against the reference
     snmotion vectors              write the test vectors for ports
     snmotion report               run every check of the derivation (needs the derive extra)
     snmotion codegen              print the C and numpy solvers (needs the derive extra)

@@ -63,3 +63,27 @@ def test_port_passes_the_vectors_and_fails_a_wrong_one(port, folder, tools, cmd,
     assert r.returncode == 0, r.stdout[-4000:] + r.stderr[-2000:]
     r = _run(cmd, folder, _corrupted(tmp_path))
     assert r.returncode != 0 and "off by" in r.stdout, r.stdout[-2000:] + r.stderr[-1000:]
+
+
+def test_check_port_on_the_go_ports_command_and_on_a_wrong_one(tmp_path):
+    """snmotion check-port runs a program speaking JSON lines against the
+    reference: the Go port's snmcheck agrees on the vectors' instances and
+    fresh ones; a program that drops a problem's solutions is caught (exit 1)."""
+    _toolchain(("go",))
+    exe = tmp_path / "snmcheck"
+    r = _run(f"go build -o {exe} ./cmd/snmcheck", ROOT / "generated" / "go", VECTORS)
+    assert r.returncode == 0, r.stdout + r.stderr
+    from snmotion.cli import main
+    assert main(["check-port", "--n", "3", "6", "--count", "5", "--", str(exe)]) == 0
+    wrong = tmp_path / "wrong.py"
+    wrong.write_text(
+        "import json, subprocess, sys\n"
+        f"out = subprocess.run([{str(exe)!r}], input=sys.stdin.read(), capture_output=True, text=True).stdout\n"
+        "done = False\n"
+        "for line in out.splitlines():\n"
+        "    r = json.loads(line)\n"
+        "    if not done and r['solutions']:      # the first solved problem: its solutions dropped\n"
+        "        r['solutions'], done = [], True\n"
+        "    print(json.dumps(r))\n")
+    import sys
+    assert main(["check-port", "--n", "3", "--count", "0", "--", sys.executable, str(wrong)]) == 1

@@ -67,10 +67,23 @@ def backend_result(backend: str, inst):
     return j["case"], j["reason"], fam, [] if fam else raw["solutions"]
 
 
-def compare(inst, backend: str = "c", dps: int = 30) -> Comparison:
+def answer_of_json(n: int, j: dict):
+    """(case, reason, family flag, solutions as dicts of flat float lists) of
+    a result in the JSON layout (docs/json.md): what compare() compares."""
+    fam = bool(j.get("family")) and j.get("case") != "none"
+    sols = [] if fam else [{"U": [float(v) for row in s["U"] for v in row],
+                            **{q: [float(v) for v in s[q]] for q in ("t", "p", "alpha", "beta")}}
+                           for s in j.get("solutions") or []]
+    return j.get("case"), j.get("reason"), fam, sols
+
+
+def compare(inst, backend: str = "c", dps: int = 30, answer=None) -> Comparison:
+    """The backend's answer for inst (or the answer given: (case, reason,
+    family flag, solutions), as answer_of_json makes it) against the
+    reference's at dps digits."""
     n = inst.n
     ref = reference_solve(inst.x, inst.y, dps=dps)
-    case, reason, fam, sols = backend_result(backend, inst)
+    case, reason, fam, sols = answer if answer is not None else backend_result(backend, inst)
     cmp = Comparison(inst.kind, inst.seed, case == ref.case and (ref.case != "none" or reason == ref.reason),
                      False, t_rel=mp.nstr(inst.params["t_rel"], 1) if "t_rel" in inst.params else None)
     if ref.family is not None and ref.case != "none":

@@ -278,6 +278,19 @@ def _cmd_vectors(args) -> int:
     return 0
 
 
+def _cmd_check_port(args) -> int:
+    from .port import check
+    cmd = args.cmd[1:] if args.cmd[:1] == ["--"] else args.cmd
+    if not cmd:
+        print("error: check-port needs the program to run: snmotion check-port -- CMD ...", file=sys.stderr)
+        return 2
+    try:
+        return 0 if check(cmd, tuple(args.n), args.count, args.seed) else 1
+    except (OSError, RuntimeError, ValueError) as e:
+        print(f"error: {e}", file=sys.stderr)
+        return 2
+
+
 def _cmd_check(args) -> int:
     from .check import run
     return 0 if run(tuple(args.n), args.trials, tuple(args.backend), progress=not args.no_progress) else 1
@@ -315,6 +328,7 @@ COMMANDS = {
     "run": "solve the built-in instance set with the reference and print the table",
     "vectors": "write the test vectors for ports, one JSON file per n",
     "check": "check the generated backends against the reference",
+    "check-port": "check an external solver (JSON lines in and out) against the reference",
 }
 
 
@@ -346,6 +360,15 @@ def main(argv=None) -> int:
     v.add_argument("--n", type=_positive_int(3), nargs="+", default=[3, 4, 5, 6])
     v.set_defaults(func=_cmd_vectors)
 
+    cp = sub.add_parser("check-port", help=COMMANDS["check-port"], description=COMMANDS["check-port"],
+                        epilog="CMD reads problems as JSON lines and writes results as JSON lines "
+                               "(verify/port.py, docs/porting.md); e.g. snmotion check-port -- "
+                               "snmotion solve --backend c --jsonl -")
+    cp.add_argument("--n", type=int, nargs="+", default=[3, 4, 5, 6], choices=[3, 4, 5, 6])
+    cp.add_argument("--count", type=_positive_int(0), default=1000, help="fresh instances per n (default 1000)")
+    cp.add_argument("--seed", type=_positive_int(0), default=0)
+    cp.add_argument("cmd", nargs=argparse.REMAINDER, help="-- CMD ...: the program and its arguments")
+    cp.set_defaults(func=_cmd_check_port)
     c = sub.add_parser("check", help=COMMANDS["check"], description=COMMANDS["check"])
     c.add_argument("--n", type=_positive_int(3), nargs="+", default=[3, 4, 5, 6])
     c.add_argument("--trials", type=_positive_int(0), default=100, help="random instances per n")
