@@ -252,6 +252,7 @@ def generate_ts() -> dict[str, str]:
            "src/snm.ts": render("ts/runtime.ts.j2", spec=spec, rcbrt=fits.rcbrt_context(), tolerances=TOLERANCES,
                                 n3_constants={k: _ts_number(v) for k, v in solve_n3.CONSTANTS.items()}),
            "src/index.ts": render("ts/index.ts.j2", ns=GO_NS),
+           "src/snmcheck.ts": render("ts/snmcheck.ts.j2", ns=GO_NS),
            "test/vectors.test.ts": render("ts/vectors.test.ts.j2", ns=GO_NS),
            "test/bench.ts": render("ts/bench.ts.j2")}
     for n in GO_NS:
@@ -282,7 +283,9 @@ def generate_rust() -> dict[str, str]:
            "src/lib.rs": render("rust/lib.rs.j2", ns=GO_NS, spec=spec, rcbrt=fits.rcbrt_context(),
                                 tolerances=TOLERANCES,
                                 n3_constants={k: _ts_number(v) for k, v in solve_n3.CONSTANTS.items()}),
-           "tests/vectors.rs": render("rust/vectors.rs.j2", ns=GO_NS)}
+           "tests/vectors.rs": render("rust/vectors.rs.j2", ns=GO_NS),
+           "json/json.rs": render("rust/json.rs.j2"),
+           "src/bin/snmcheck.rs": render("rust/snmcheck.rs.j2", ns=GO_NS)}
     for n in GO_NS:
         prog = complete_program(n)
         labels = {"nonfinite": "return nonfinite(x, y, out)", "rescale": "return SNM_RESCALE"}

@@ -1,10 +1,11 @@
 """The ports printed from the statements (generated/go, generated/ts,
-generated/rust): each port's own
-tests in its own toolchain (the shared vectors of generated/vectors, or the
-folder in SNM_VECTORS, and bad input), as `make ports-test` runs them.  A
-missing toolchain skips its port with a message naming it, unless
-SNM_REQUIRE_PORTS=1 (CI), which makes it a failure.  The tests also run on
-a copy of the vectors with one expected value changed, which must fail."""
+generated/rust): each port's own tests in its own toolchain (the shared
+vectors of generated/vectors, or the folder in SNM_VECTORS, and bad
+input), as `make ports-test` runs them; the same tests on a copy of the
+vectors with one expected value changed, which must fail; and snmotion
+check-port on the port's program.  One test per port, so that a port is
+built once at a time.  A missing toolchain skips its port with a message
+naming it, unless SNM_REQUIRE_PORTS=1 (CI), which makes it a failure."""
 from __future__ import annotations
 
 import json
@@ -45,6 +46,7 @@ def _run(cmd, folder, vectors):
 
 def _corrupted(tmp_path):
     """the vectors with one expected value of n = 5 off by 1e-6 (far above its value_tol)"""
+    tmp_path.mkdir()
     for n in (3, 4, 5, 6):
         data = json.loads((VECTORS / f"snm_n{n}.json").read_text())
         if n == 5:
@@ -56,29 +58,44 @@ def _corrupted(tmp_path):
 
 
 @pytest.mark.parametrize("port, folder, tools, cmd", PORTS, ids=[p[0] for p in PORTS])
-def test_port_passes_the_vectors_and_fails_a_wrong_one(port, folder, tools, cmd, tmp_path):
+def test_port_passes_the_vectors_fails_a_wrong_one_and_passes_check_port(port, folder, tools, cmd, tmp_path):
     _toolchain(tools)
     vectors = os.environ.get("SNM_VECTORS")
     r = _run(cmd, folder, Path(vectors).resolve() if vectors else VECTORS)
     assert r.returncode == 0, r.stdout[-4000:] + r.stderr[-2000:]
-    r = _run(cmd, folder, _corrupted(tmp_path))
+    r = _run(cmd, folder, _corrupted(tmp_path / "vectors"))
     assert r.returncode != 0 and "off by" in r.stdout, r.stdout[-2000:] + r.stderr[-1000:]
+    _check_port(port, tmp_path)        # in the same test: one build of a port at a time
 
 
-def test_check_port_on_the_go_ports_command_and_on_a_wrong_one(tmp_path):
+#: each port's program for snmotion check-port: (port, the toolchain commands, its build, its command line)
+CHECK_PORT = [
+    ("go", ("go",), "go build -o {tmp}/snmcheck ./cmd/snmcheck", ["{tmp}/snmcheck"]),
+    ("ts", ("node", "npm"), "(test -d node_modules || npm ci --no-audit --no-fund --silent) && npx tsc -p .",
+     ["node", "{folder}/dist/src/snmcheck.js"]),
+    ("rust", ("cargo",), "cargo build --release --offline --quiet --bin snmcheck 2>&1",
+     ["{folder}/target/release/snmcheck"]),
+]
+
+
+def _check_port(port, tmp_path):
     """snmotion check-port runs a program speaking JSON lines against the
-    reference: the Go port's snmcheck agrees on the vectors' instances and
-    fresh ones; a program that drops a problem's solutions is caught (exit 1)."""
-    _toolchain(("go",))
-    exe = tmp_path / "snmcheck"
-    r = _run(f"go build -o {exe} ./cmd/snmcheck", ROOT / "generated" / "go", VECTORS)
+    reference: the port's program agrees on the vectors' instances and fresh
+    ones of every kind; for the Go port's, a program around it that drops a
+    problem's solutions is caught (exit 1)."""
+    _, _, build, cmd = next(c for c in CHECK_PORT if c[0] == port)
+    folder = ROOT / "generated" / port
+    r = _run(build.format(tmp=tmp_path), folder, VECTORS)
     assert r.returncode == 0, r.stdout + r.stderr
+    exe = [c.format(tmp=tmp_path, folder=folder) for c in cmd]
     from snmotion.cli import main
-    assert main(["check-port", "--n", "3", "6", "--count", "5", "--", str(exe)]) == 0
+    assert main(["check-port", "--n", "3", "6", "--count", "5", "--", *exe]) == 0
+    if port != "go":
+        return
     wrong = tmp_path / "wrong.py"
     wrong.write_text(
         "import json, subprocess, sys\n"
-        f"out = subprocess.run([{str(exe)!r}], input=sys.stdin.read(), capture_output=True, text=True).stdout\n"
+        f"out = subprocess.run({exe!r}, input=sys.stdin.read(), capture_output=True, text=True).stdout\n"
         "done = False\n"
         "for line in out.splitlines():\n"
         "    r = json.loads(line)\n"

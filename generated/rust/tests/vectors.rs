@@ -6,144 +6,17 @@
 //! kind.  The vectors are JSON; the crate has no dependencies, so this test
 //! reads them with the small parser below.
 use snmotion::*;
-use std::collections::BTreeMap;
 
-#[derive(Debug, Clone)]
-#[allow(dead_code)]
-enum Json {
-    Null,
-    Bool(bool),
-    Num(f64),
-    Str(String),
-    Arr(Vec<Json>),
-    Obj(BTreeMap<String, Json>),
-}
-
-struct Parser<'a> {
-    s: &'a [u8],
-    i: usize,
-}
-
-impl<'a> Parser<'a> {
-    fn ws(&mut self) {
-        while self.i < self.s.len() && (self.s[self.i] as char).is_ascii_whitespace() {
-            self.i += 1;
-        }
-    }
-    fn value(&mut self) -> Json {
-        self.ws();
-        match self.s[self.i] {
-            b'{' => {
-                self.i += 1;
-                let mut m = BTreeMap::new();
-                loop {
-                    self.ws();
-                    if self.s[self.i] == b'}' {
-                        self.i += 1;
-                        return Json::Obj(m);
-                    }
-                    let k = match self.value() {
-                        Json::Str(k) => k,
-                        other => panic!("a key: {:?}", other),
-                    };
-                    self.ws();
-                    assert_eq!(self.s[self.i], b':');
-                    self.i += 1;
-                    let v = self.value();
-                    m.insert(k, v);
-                    self.ws();
-                    if self.s[self.i] == b',' {
-                        self.i += 1;
-                    }
-                }
-            }
-            b'[' => {
-                self.i += 1;
-                let mut a = Vec::new();
-                loop {
-                    self.ws();
-                    if self.s[self.i] == b']' {
-                        self.i += 1;
-                        return Json::Arr(a);
-                    }
-                    a.push(self.value());
-                    self.ws();
-                    if self.s[self.i] == b',' {
-                        self.i += 1;
-                    }
-                }
-            }
-            b'"' => {
-                self.i += 1;
-                let mut out = String::new();
-                while self.s[self.i] != b'"' {
-                    if self.s[self.i] == b'\\' {
-                        self.i += 1;
-                        out.push(match self.s[self.i] {
-                            b'n' => '\n',
-                            b't' => '\t',
-                            c => c as char,
-                        });
-                    } else {
-                        out.push(self.s[self.i] as char);
-                    }
-                    self.i += 1;
-                }
-                self.i += 1;
-                Json::Str(out)
-            }
-            b't' => { self.i += 4; Json::Bool(true) }
-            b'f' => { self.i += 5; Json::Bool(false) }
-            b'n' => { self.i += 4; Json::Null }
-            _ => {
-                let start = self.i;
-                while self.i < self.s.len() && b"+-.eE0123456789".contains(&self.s[self.i]) {
-                    self.i += 1;
-                }
-                Json::Num(std::str::from_utf8(&self.s[start..self.i]).unwrap().parse().unwrap())
-            }
-        }
-    }
-}
-
-impl Json {
-    fn get(&self, k: &str) -> &Json {
-        match self {
-            Json::Obj(m) => m.get(k).unwrap_or(&Json::Null),
-            _ => &Json::Null,
-        }
-    }
-    fn arr(&self) -> &Vec<Json> {
-        match self {
-            Json::Arr(a) => a,
-            other => panic!("not an array: {:?}", other),
-        }
-    }
-    fn str(&self) -> Option<&str> {
-        match self {
-            Json::Str(s) => Some(s),
-            _ => None,
-        }
-    }
-    /// a number, or a decimal string of one (correctly rounded)
-    fn num(&self) -> f64 {
-        match self {
-            Json::Num(v) => *v,
-            Json::Str(s) => s.parse().unwrap(),
-            other => panic!("not a number: {:?}", other),
-        }
-    }
-    fn flat(&self) -> Vec<f64> {
-        self.arr().iter().flat_map(|row| row.arr().iter().map(|v| v.num()).collect::<Vec<_>>()).collect()
-    }
-}
+#[path = "../json/json.rs"]
+mod json;
+use json::Json;
 
 fn load(n: usize) -> Vec<Json> {
     let folder = std::env::var("SNM_VECTORS")
         .unwrap_or_else(|_| concat!(env!("CARGO_MANIFEST_DIR"), "/../vectors").to_string());
     let path = format!("{}/snm_n{}.json", folder, n);
     let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {}", path, e));
-    let data = Parser { s: text.as_bytes(), i: 0 }.value();
+    let data = json::parse(&text);
     assert_eq!(data.get("format").str(), Some("snmotion-vectors-1"));
     assert_eq!(data.get("n").num() as usize, n);
     let v = data.get("vectors").arr().clone();
