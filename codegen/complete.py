@@ -100,30 +100,14 @@ def svd():
     """(15) for every problem: the start (the identity where it fails or is not
     orthonormal to rounding), the first-order sweep where every rotation is
     tiny, else the sweeps; then sort3.  Results sg0..sg2, W0..W8."""
-    L = lambda r, c: f"L0_{r * N + c}"
     b = [Comment("(15): the closed-form start, the identity where it fails")]
     b += soft(s3.start("identity"), "sbad")
     orth = s3.ORTH_TEST.replace("V[", "V").replace("]", "")
     b += [Let("orth", orth),
           Let("ident", "sbad | ~(orth < SNM_ORTH)")]
     b += [Let(f"Vo{k}", f"sel(ident, {1.0 if k in (0, 4, 8) else 0.0}, V{k})") for k in range(N * N)]
-    for r in range(N):
-        for c in range(N):
-            b.append(Let(f"A{r * N + c}", _sum(f"{L(r, k)} * Vo{k * N + c}" for k in range(N))))
-    col = lambda p, q: _sum(f"A{r * N + p} * A{r * N + q}" for r in range(N))
-    b += [Let("g01", col(0, 1)), Let("g02", col(0, 2)), Let("g12", col(1, 2)),
-          Let("a0", col(0, 0)), Let("a1", col(1, 1)), Let("a2", col(2, 2)),
-          Comment("every rotation of the sweep tiny: applied at once to first order (oneshot_n3)"),
-          Let("tiny", "(fabs(g01) < 1e-9 * fabs(a1 - a0)) & (fabs(g02) < 1e-9 * fabs(a2 - a0)) & "
-                      "(fabs(g12) < 1e-9 * fabs(a2 - a1))"),
-          Let("t01", "g01 / (a1 - a0)"), Let("t02", "g02 / (a2 - a0)"), Let("t12", "g12 / (a2 - a1)")]
-    for k in range(0, N * N, N):
-        b += [Let(f"W1_{k}", f"Vo{k} - t01 * Vo{k + 1} - t02 * Vo{k + 2}"),
-              Let(f"W1_{k + 1}", f"Vo{k + 1} + t01 * Vo{k} - t12 * Vo{k + 2}"),
-              Let(f"W1_{k + 2}", f"Vo{k + 2} + t02 * Vo{k} + t12 * Vo{k + 1}")]
-    b += [Let("s1_0", "sqrt(a0 - t01 * g01 - t02 * g02)"),
-          Let("s1_1", "sqrt(a1 + t01 * g01 - t12 * g12)"),
-          Let("s1_2", "sqrt(a2 + t02 * g02 + t12 * g12)")]
+    gram, tiny, step = s3.first_order(lambda k: f"Vo{k}", lambda k: f"W1_{k}", lambda k: f"s1_{k}")
+    b += gram + [Let("tiny", tiny)] + step
     # else the sweeps (jacobi_sweeps) on A = L0 Vo from Vo
     Aj = lambda r, c: f"jA{r * N + c}"
     Vj = lambda r, c: f"jV{r * N + c}"
@@ -352,7 +336,6 @@ def program(n: int = N) -> Program:
         depth = {j: (f"D{j}_a", f"D{j}_b") for j in depth}
         okf, ok0, ok1 = "fok & Df_ok", "ok0 & D0_ok", "ok1 & D1_ok"
     else:
-        depth = {"f": ("fca", "fcb"), 0: ("a0_", "b0_"), 1: ("a1_", "b1_")}
         okf, ok0, ok1 = "fok", "ok0", "ok1"
     body += [Out("kase", "sel(fam, sel(ev > 0.0, SNM_CASE_PURE_ROTATION, SNM_CASE_III), "
                          "sel(c1, SNM_CASE_I, sel(c2, SNM_CASE_II, SNM_CASE_VI)))"),

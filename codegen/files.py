@@ -188,6 +188,33 @@ def complete_c(n: int) -> str:
                   sol_fields=SOLUTION_FIELDS)
 
 
+#: the n of the ports (generated/go, generated/ts, generated/rust)
+PORT_NS = (3, 4, 5, 6)
+
+#: the runtime's integer constants (status and case codes): a printer of a typed language keeps them ints
+_CODES = frozenset({f"SNM_{s.name}" for s in spec.STATUSES} | {f"SNM_CASE_{c.name}" for c in spec.CASES})
+
+
+def _port_solver(n: int, printer, nonfinite: str, rescale: str, fail: str, **kw) -> dict:
+    """The whole solve for n printed by a port's printer (a printers._Scalar
+    class): its labels (nonfinite, rescale, and each status as fail with the
+    code's name in {}), the per-n runtime under the names _n<n>, the inputs'
+    loads; what the port's solver template fills in."""
+    prog = complete_program(n)
+    labels = {"nonfinite": nonfinite, "rescale": rescale}
+    labels.update({k: fail.format(f"SNM_{k.upper()}") for k in prog.labels if k not in labels})
+    pr = printer(labels, ints=_CODES, rename={"det_shift": f"det_shift_n{n}", "det_scale": f"det_scale_n{n}"}, **kw)
+    body = pr.block(prog.body, read_after=prog.read_after())
+    return {"n": n, "m": n + 1, "nm": n * (n + 1), "maxsol": spec.MAXSOL, "spec": spec, "body": "\n".join(body),
+            "loads": [(name, f"{arr}[{k}]") for name, (arr, k) in prog.inputs.items()],
+            "solutions": prog.solutions, "sol_fields": SOLUTION_FIELDS, "extent": lambda f: spec.extent(f, n)}
+
+
+def _decimal(v: str) -> str:
+    """a C constant as a decimal number (JavaScript and Rust have no hex floats)"""
+    return repr(float.fromhex(v)) if v.startswith("0x") else v
+
+
 def _go_name(name: str) -> str:
     """the Go name of a result field: tol_eq -> TolEq, L -> L"""
     return "".join(w[:1].upper() + w[1:] for w in name.split("_"))
@@ -198,35 +225,19 @@ def _go_type(f, n: int) -> str:
     return base if not f.extent else f"[{spec.extent(f, n)}]{base}"
 
 
-#: the Go port's files (generated/go): the runtime, one solver per n, the tests, the module
-GO_NS = (3, 4, 5, 6)
-
-
-#: the runtime's integer constants (status and case codes): a printer of a typed language keeps them ints
-_CODES = frozenset({f"SNM_{s.name}" for s in spec.STATUSES} | {f"SNM_CASE_{c.name}" for c in spec.CASES})
-
-
 def generate_go() -> dict[str, str]:
     """The Go port (generated/go): codegen.complete's whole solve for each n
     printed by printers.GoPrinter into templates/go, with the runtime, the
     module file and the tests of the shared vectors."""
-    ints = _CODES
     out = {"go.mod": render("go/go.mod.j2"),
            "snm.go": render("go/runtime.go.j2", spec=spec, rcbrt=fits.rcbrt_context(), tolerances=TOLERANCES,
                             n3_constants=solve_n3.CONSTANTS),
-           "snm_test.go": render("go/snm_test.go.j2", ns=GO_NS),
-           "cmd/snmcheck/main.go": render("go/cmd_snmcheck.go.j2", ns=GO_NS)}
-    for n in GO_NS:
-        prog = complete_program(n)
-        labels = {"nonfinite": f"return nonfiniteN{n}(x, y, out)", "rescale": "return snmRescale"}
-        labels.update({k: f"return failN{n}(out, SNM_{k.upper()})" for k in prog.labels if k not in labels})
-        pr = printers.GoPrinter(labels, ints=ints, field=_go_name,
-                                rename={"det_shift": f"det_shift_n{n}", "det_scale": f"det_scale_n{n}"})
-        body = "\n".join(pr.block(prog.body, read_after=prog.read_after()))
-        loads = [(name, f"{arr}[{k}]") for name, (arr, k) in prog.inputs.items()]
-        out[f"snm_n{n}.go"] = render("go/snm_n.go.j2", n=n, m=n + 1, nm=n * (n + 1), maxsol=spec.MAXSOL, spec=spec,
-                                     go_name=_go_name, go_type=lambda f, n=n: _go_type(f, n), loads=loads,
-                                     body=body, solutions=prog.solutions, sol_fields=SOLUTION_FIELDS)
+           "snm_test.go": render("go/snm_test.go.j2", ns=PORT_NS),
+           "cmd/snmcheck/main.go": render("go/cmd_snmcheck.go.j2", ns=PORT_NS)}
+    for n in PORT_NS:
+        ctx = _port_solver(n, printers.GoPrinter, f"return nonfiniteN{n}(x, y, out)", "return snmRescale",
+                           f"return failN{n}(out, {{}})", field=_go_name)
+        out[f"snm_n{n}.go"] = render("go/snm_n.go.j2", go_name=_go_name, go_type=lambda f, n=n: _go_type(f, n), **ctx)
     return out
 
 
@@ -234,11 +245,6 @@ def _ts_name(name: str) -> str:
     """the TypeScript name of a result field: tol_eq -> tolEq, L -> L"""
     head, *rest = name.split("_")
     return head + "".join(w[:1].upper() + w[1:] for w in rest)
-
-
-def _ts_number(v: str) -> str:
-    """a C constant as a JavaScript number (no hex floats there)"""
-    return repr(float.fromhex(v)) if v.startswith("0x") else v
 
 
 def generate_ts() -> dict[str, str]:
@@ -250,22 +256,15 @@ def generate_ts() -> dict[str, str]:
     out = {"package.json": render("ts/package.json.j2", version=__version__),
            "tsconfig.json": render("ts/tsconfig.json.j2"),
            "src/snm.ts": render("ts/runtime.ts.j2", spec=spec, rcbrt=fits.rcbrt_context(), tolerances=TOLERANCES,
-                                n3_constants={k: _ts_number(v) for k, v in solve_n3.CONSTANTS.items()}),
-           "src/index.ts": render("ts/index.ts.j2", ns=GO_NS),
-           "src/snmcheck.ts": render("ts/snmcheck.ts.j2", ns=GO_NS),
-           "test/vectors.test.ts": render("ts/vectors.test.ts.j2", ns=GO_NS),
+                                n3_constants={k: _decimal(v) for k, v in solve_n3.CONSTANTS.items()}),
+           "src/index.ts": render("ts/index.ts.j2", ns=PORT_NS),
+           "src/snmcheck.ts": render("ts/snmcheck.ts.j2", ns=PORT_NS),
+           "test/vectors.test.ts": render("ts/vectors.test.ts.j2", ns=PORT_NS),
            "test/bench.ts": render("ts/bench.ts.j2")}
-    for n in GO_NS:
-        prog = complete_program(n)
-        labels = {"nonfinite": "return nonfinite(x, y, out)", "rescale": "return SNM_RESCALE"}
-        labels.update({k: f"return fail(out, SNM_{k.upper()})" for k in prog.labels if k not in labels})
-        pr = printers.TsPrinter(labels, ints=_CODES, field=_ts_name,
-                                rename={"det_shift": f"det_shift_n{n}", "det_scale": f"det_scale_n{n}"})
-        body = "\n".join(pr.block(prog.body))
-        loads = [(name, f"{arr}[{k}]") for name, (arr, k) in prog.inputs.items()]
-        out[f"src/snm_n{n}.ts"] = render("ts/snm_n.ts.j2", n=n, m=n + 1, nm=n * (n + 1), spec=spec,
-                                         ts_name=_ts_name, extent=lambda f, n=n: spec.extent(f, n), loads=loads,
-                                         body=body, solutions=prog.solutions, sol_fields=SOLUTION_FIELDS)
+    for n in PORT_NS:
+        ctx = _port_solver(n, printers.TsPrinter, "return nonfinite(x, y, out)", "return SNM_RESCALE",
+                           "return fail(out, {})", field=_ts_name)
+        out[f"src/snm_n{n}.ts"] = render("ts/snm_n.ts.j2", ts_name=_ts_name, **ctx)
     return out
 
 
@@ -280,24 +279,16 @@ def generate_rust() -> dict[str, str]:
     runtime, the crate file and the tests of the shared vectors."""
     from .._version import __version__
     out = {"Cargo.toml": render("rust/Cargo.toml.j2", version=__version__),
-           "src/lib.rs": render("rust/lib.rs.j2", ns=GO_NS, spec=spec, rcbrt=fits.rcbrt_context(),
+           "src/lib.rs": render("rust/lib.rs.j2", ns=PORT_NS, spec=spec, rcbrt=fits.rcbrt_context(),
                                 tolerances=TOLERANCES,
-                                n3_constants={k: _ts_number(v) for k, v in solve_n3.CONSTANTS.items()}),
-           "tests/vectors.rs": render("rust/vectors.rs.j2", ns=GO_NS),
+                                n3_constants={k: _decimal(v) for k, v in solve_n3.CONSTANTS.items()}),
+           "tests/vectors.rs": render("rust/vectors.rs.j2", ns=PORT_NS),
            "json/json.rs": render("rust/json.rs.j2"),
-           "src/bin/snmcheck.rs": render("rust/snmcheck.rs.j2", ns=GO_NS)}
-    for n in GO_NS:
-        prog = complete_program(n)
-        labels = {"nonfinite": "return nonfinite(x, y, out)", "rescale": "return SNM_RESCALE"}
-        labels.update({k: f"return fail(out, SNM_{k.upper()})" for k in prog.labels if k not in labels})
-        pr = printers.RustPrinter(labels, ints=_CODES,
-                                  rename={"det_shift": f"det_shift_n{n}", "det_scale": f"det_scale_n{n}"})
-        body = "\n".join(pr.block(prog.body))
-        loads = [(name, f"{arr}[{k}]") for name, (arr, k) in prog.inputs.items()]
-        out[f"src/snm_n{n}.rs"] = render("rust/snm_n.rs.j2", n=n, m=n + 1, nm=n * (n + 1), maxsol=spec.MAXSOL,
-                                         spec=spec, rs_type=lambda f, n=n: _rs_type(f, n), loads=loads, body=body,
-                                         extent=lambda f, n=n: spec.extent(f, n),
-                                         solutions=prog.solutions, sol_fields=SOLUTION_FIELDS)
+           "src/bin/snmcheck.rs": render("rust/snmcheck.rs.j2", ns=PORT_NS)}
+    for n in PORT_NS:
+        ctx = _port_solver(n, printers.RustPrinter, "return nonfinite(x, y, out)", "return SNM_RESCALE",
+                           "return fail(out, {})")
+        out[f"src/snm_n{n}.rs"] = render("rust/snm_n.rs.j2", rs_type=lambda f, n=n: _rs_type(f, n), **ctx)
     return out
 
 

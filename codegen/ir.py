@@ -262,25 +262,7 @@ def prune(program: Program) -> Program:
     none is left), so that no printer declares an unused value."""
     body = list(program.body)
     while True:
-        read = program.read_after()
-
-        def reads(b):
-            for st in b:
-                if isinstance(st, (Let, Set)):
-                    read.update(names(st.expr))
-                elif isinstance(st, (Exit, When)):
-                    read.update(names(st.cond))
-                    if isinstance(st, When):
-                        reads(st.body)
-                elif isinstance(st, Out):
-                    read.update(names(st.expr))
-                elif isinstance(st, (Scope, Skip, Repeat)):
-                    reads(st.body)
-                    if isinstance(st, Skip):
-                        read.update(names(st.cond))
-                    if isinstance(st, Repeat):
-                        read.update(names(st.until))
-        reads(body)
+        read = program.read_after() | read_names(body)
 
         def drop(b):
             out = []
@@ -301,6 +283,26 @@ def prune(program: Program) -> Program:
         if len(list(_flat(new))) == len(list(_flat(body))):
             return dataclasses.replace(program, body=new)
         body = new
+
+
+def read_names(body) -> set:
+    """The value names the statements of body read (nested ones too)."""
+    read = set()
+    for st in _flat(body):
+        if isinstance(st, (Let, Set, Out)):
+            read |= names(st.expr)
+        elif isinstance(st, (Exit, When, Skip)):
+            read |= names(st.cond)
+        elif isinstance(st, Repeat):
+            read |= names(st.until)
+    return read
+
+
+def kept_as_sets(skip: Skip) -> list:
+    """A Skip's body with the Lets of its kept values as Sets (a printer
+    declares those before the branch)."""
+    keep = set(skip.keep)
+    return [Set(t.name, t.expr) if isinstance(t, Let) and t.name in keep else t for t in skip.body]
 
 
 def local_names(body) -> set:

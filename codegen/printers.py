@@ -153,10 +153,9 @@ class CPrinter(_Expr):
 
     def skip(self, s, ind):
         """the kept values declared before the branch, assigned in it"""
-        keep = set(s.keep)
-        body = [ir.Set(t.name, t.expr) if isinstance(t, ir.Let) and t.name in keep else t for t in s.body]
+        body = ir.kept_as_sets(s)
         for t in s.body:
-            if isinstance(t, ir.Let) and t.name in keep:
+            if isinstance(t, ir.Let) and t.name in s.keep:
                 self._type(t.name, t.expr)
         reals = [k for k in s.keep if k not in self.masks]
         masks = [k for k in s.keep if k in self.masks]
@@ -448,7 +447,9 @@ class _Scalar(_Expr):
         """an if's condition as the language writes it"""
         return self.expr(expr)
 
-    def block(self, body, indent=None) -> list[str]:
+    def block(self, body, indent=None, read_after=None) -> list[str]:
+        """body's statements; read_after: the names the framing reads after
+        it (for a language that must know what is never read: Go)."""
         indent = self.INDENT if indent is None else indent
         lines = []
         for s in body:
@@ -481,27 +482,29 @@ class _Scalar(_Expr):
         if isinstance(s, ir.Out):
             return [f"{ind}{self._target(s.field)} = {self.expr(s.expr)}{e}"]
         if isinstance(s, ir.Exit):
-            return [f"{ind}if {self.cond(s.cond)} {{ {self.labels[s.label]}{e} }}"]
+            return self.guard(s.cond, self.labels[s.label], ind)
         if isinstance(s, ir.When):
             return self._if(s.cond, s.body, ind)
         if isinstance(s, ir.Scope):
             return [f"{ind}{{"] + self.block(s.body, ind + self.INDENT) + [f"{ind}}}"]
         if isinstance(s, ir.Skip):
             # the kept values declared before the branch, assigned in it
-            keep = set(s.keep)
-            body = [ir.Set(t.name, t.expr) if isinstance(t, ir.Let) and t.name in keep else t for t in s.body]
             for t in s.body:
-                if isinstance(t, ir.Let) and t.name in keep and ir.is_mask(t.expr, self.masks):
+                if isinstance(t, ir.Let) and t.name in s.keep and ir.is_mask(t.expr, self.masks):
                     self.masks.add(t.name)
             reals = [k for k in s.keep if k not in self.masks]
             masks = [k for k in s.keep if k in self.masks]
             head = (self.declare(reals, False) if reals else []) + (self.declare(masks, True) if masks else [])
-            return [ind + line for line in head] + self._if(s.cond, body, ind)
+            return [ind + line for line in head] + self._if(s.cond, ir.kept_as_sets(s), ind)
         if isinstance(s, ir.Repeat):
             self.loops += 1
             return ([f"{ind}{self.loop(s.count)} {{"] + self.block(s.body, ind + self.INDENT)
-                    + [f"{ind}{self.INDENT}if {self.cond(s.until)} {{ break{e} }}", f"{ind}}}"])
+                    + self.guard(s.until, "break", ind + self.INDENT) + [f"{ind}}}"])
         raise TypeError(s)   # pragma: no cover
+
+    def guard(self, cond, what, ind) -> list[str]:
+        """`if cond { what }`: a guard's statement, or a loop's break"""
+        return [f"{ind}if {self.cond(cond)} {{ {what}{self.END} }}"]
 
 
 class GoPrinter(_Scalar):
@@ -532,14 +535,8 @@ class GoPrinter(_Scalar):
         it = f"it{self.loops}"
         return f"for {it} := 0; {it} < {count}; {it}++"
 
-    def stmt(self, s, ind):
-        if isinstance(s, ir.Exit):      # gofmt's form: the statement on its own line
-            return [f"{ind}if {self.cond(s.cond)} {{", f"{ind}\t{self.labels[s.label]}", f"{ind}}}"]
-        if isinstance(s, ir.Repeat):
-            self.loops += 1
-            return ([f"{ind}{self.loop(s.count)} {{"] + self.block(s.body, ind + "\t") +
-                    [f"{ind}\tif {self.cond(s.until)} {{", f"{ind}\t\tbreak", f"{ind}\t}}", f"{ind}}}"])
-        return super().stmt(s, ind)
+    def guard(self, cond, what, ind):     # gofmt's form: the statement on its own line
+        return [f"{ind}if {self.cond(cond)} {{", f"{ind}\t{what}", f"{ind}}}"]
 
     def block(self, body, indent=None, read_after=None) -> list[str]:
         """body's statements; read_after (at the top level): the names the
@@ -547,14 +544,7 @@ class GoPrinter(_Scalar):
         values it defines that nothing reads."""
         indent = self.INDENT if indent is None else indent
         if read_after is not None:
-            self.read = set(read_after)
-            for t in ir._flat(body):
-                if isinstance(t, (ir.Let, ir.Set, ir.Out)):
-                    self.read |= ir.names(t.expr)
-                elif isinstance(t, (ir.Exit, ir.When, ir.Skip)):
-                    self.read |= ir.names(t.cond)
-                elif isinstance(t, ir.Repeat):
-                    self.read |= ir.names(t.until)
+            self.read = set(read_after) | ir.read_names(body)
         defined = []
         for s in body:
             if isinstance(s, ir.Let):

@@ -226,31 +226,41 @@ def start(label="resume"):
 def oneshot():
     """oneshot_n3: the sweep after the start, applied at once to first order
     when every rotation is tiny; V (W0..W8) and sigma (sg0..sg2) of L0."""
-    L = lambda r, c: f"L0_{r * N + c}"
     b = [Comment("oneshot_n3: the start orthonormal to rounding, else the sweeps"),
          Exit("~(" + re.sub(r"V\[(\d)\]", r"V\1", ORTH_TEST) + " < SNM_ORTH)", "resume")]
-    for r in range(N):
-        for c in range(N):
-            b.append(Let(f"A{r * N + c}", _sum(f"{L(r, k)} * V{k * N + c}" for k in range(N))))
-    col = lambda p, q: _sum(f"A{r * N + p} * A{r * N + q}" for r in range(N))
-    b += [Let("g01", col(0, 1)), Let("g02", col(0, 2)), Let("g12", col(1, 2)),
-          Let("a0", col(0, 0)), Let("a1", col(1, 1)), Let("a2", col(2, 2)),
-          Comment("every rotation of the sweep tiny (|tan| < 1e-9): applied at once to first order, V (I + T)"),
-          Exit("~((fabs(g01) < 1e-9 * fabs(a1 - a0)) & (fabs(g02) < 1e-9 * fabs(a2 - a0)) & "
-               "(fabs(g12) < 1e-9 * fabs(a2 - a1)))", "resume"),
-          Let("t01", "g01 / (a1 - a0)"), Let("t02", "g02 / (a2 - a0)"), Let("t12", "g12 / (a2 - a1)")]
-    for k in range(0, N * N, N):
-        b += [Let(f"W{k}", f"V{k} - t01 * V{k + 1} - t02 * V{k + 2}"),
-              Let(f"W{k + 1}", f"V{k + 1} + t01 * V{k} - t12 * V{k + 2}"),
-              Let(f"W{k + 2}", f"V{k + 2} + t02 * V{k} + t12 * V{k + 1}")]
-    b += [Comment("sigma^2 = |column of A (I + T)|^2: the rotation of columns i < j by tan = g / (b - a) "
-                  "moves g tan from column i to column j"),
-          Let("sg0", "sqrt(a0 - t01 * g01 - t02 * g02)"),
-          Let("sg1", "sqrt(a1 + t01 * g01 - t12 * g12)"),
-          Let("sg2", "sqrt(a2 + t02 * g02 + t12 * g12)"),
-          Comment("sorted already (else sort3)"),
+    gram, tiny, step = first_order(lambda k: f"V{k}", lambda k: f"W{k}", lambda k: f"sg{k}")
+    b += gram + [Exit(f"~({tiny})", "resume")] + step
+    b += [Comment("sorted already (else sort3)"),
           Exit("(sg1 < sg0) | (sg2 < sg1)", "resume")]
     return b
+
+
+def first_order(V, W, sg):
+    """The sweep of oneshot_n3 from the start V(k) (V0..V8, row-major):
+    (A = L0 V and the Gram entries of its columns; the mask of every
+    rotation tiny, |tan| < 1e-9; the rotations applied at once to first
+    order, W(k) of V (I + T) and sigma sg(k), unsorted)."""
+    L = lambda r, c: f"L0_{r * N + c}"
+    gram = []
+    for r in range(N):
+        for c in range(N):
+            gram.append(Let(f"A{r * N + c}", _sum(f"{L(r, k)} * {V(k * N + c)}" for k in range(N))))
+    col = lambda p, q: _sum(f"A{r * N + p} * A{r * N + q}" for r in range(N))
+    gram += [Let("g01", col(0, 1)), Let("g02", col(0, 2)), Let("g12", col(1, 2)),
+             Let("a0", col(0, 0)), Let("a1", col(1, 1)), Let("a2", col(2, 2)),
+             Comment("every rotation of the sweep tiny (|tan| < 1e-9): applied at once to first order, V (I + T)")]
+    tiny = "(fabs(g01) < 1e-9 * fabs(a1 - a0)) & (fabs(g02) < 1e-9 * fabs(a2 - a0)) & (fabs(g12) < 1e-9 * fabs(a2 - a1))"
+    step = [Let("t01", "g01 / (a1 - a0)"), Let("t02", "g02 / (a2 - a0)"), Let("t12", "g12 / (a2 - a1)")]
+    for k in range(0, N * N, N):
+        step += [Let(W(k), f"{V(k)} - t01 * {V(k + 1)} - t02 * {V(k + 2)}"),
+                 Let(W(k + 1), f"{V(k + 1)} + t01 * {V(k)} - t12 * {V(k + 2)}"),
+                 Let(W(k + 2), f"{V(k + 2)} + t02 * {V(k)} + t12 * {V(k + 1)}")]
+    step += [Comment("sigma^2 = |column of A (I + T)|^2: the rotation of columns i < j by tan = g / (b - a) "
+                     "moves g tan from column i to column j"),
+             Let(sg(0), "sqrt(a0 - t01 * g01 - t02 * g02)"),
+             Let(sg(1), "sqrt(a1 + t01 * g01 - t12 * g12)"),
+             Let(sg(2), "sqrt(a2 + t02 * g02 + t12 * g12)")]
+    return gram, tiny, step
 
 
 #: the test of the start's orthonormality (also the general code's oneshot_n3, templates/jacobi.c.j2)

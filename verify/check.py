@@ -67,7 +67,7 @@ def backend_result(backend: str, inst):
     return j["case"], j["reason"], fam, [] if fam else raw["solutions"]
 
 
-def answer_of_json(n: int, j: dict):
+def answer_of_json(j: dict):
     """(case, reason, family flag, solutions as dicts of flat float lists) of
     a result in the JSON layout (docs/json.md): what compare() compares."""
     fam = bool(j.get("family")) and j.get("case") != "none"

@@ -23,13 +23,9 @@ import subprocess
 import sys
 
 from . import instances
-from .check import answer_of_json, compare
+from .check import GATE, answer_of_json, compare
 from .linalg import to_floats
 from .vectors import vector_instances
-
-#: the error allowed on well-conditioned instances (the gate of snmotion check)
-GATE = 1e-12
-
 
 def problems(n: int, count: int, seed: int = 0):
     """the vectors' instances, then count seeded instances of every kind in turn"""
@@ -60,7 +56,7 @@ def check(cmd, ns=(3, 4, 5, 6), count=1000, seed=0, out=sys.stdout) -> bool:
         answers = run_port(cmd, insts)
         agree, wc, worst, fails = 0, 0, 0.0, []
         for inst, a in zip(insts, answers):
-            c = compare(inst, answer=answer_of_json(n, a))
+            c = compare(inst, answer=answer_of_json(a))
             good = c.case_agrees and c.count_agrees
             if good and c.well_conditioned:
                 wc += 1

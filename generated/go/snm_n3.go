@@ -451,7 +451,7 @@ func coreN3(x, y *[12]float64, out *ResultN3) int {
 	a0 := A0 * A0 + A3 * A3 + A6 * A6
 	a1 := A1 * A1 + A4 * A4 + A7 * A7
 	a2 := A2 * A2 + A5 * A5 + A8 * A8
-	// every rotation of the sweep tiny: applied at once to first order (oneshot_n3)
+	// every rotation of the sweep tiny (|tan| < 1e-9): applied at once to first order, V (I + T)
 	tiny := (math.Abs(g01) < 1e-09 * math.Abs(a1 - a0)) && (math.Abs(g02) < 1e-09 * math.Abs(a2 - a0)) && (math.Abs(g12) < 1e-09 * math.Abs(a2 - a1))
 	t01 := g01 / (a1 - a0)
 	t02 := g02 / (a2 - a0)
@@ -465,6 +465,7 @@ func coreN3(x, y *[12]float64, out *ResultN3) int {
 	W1_6 := Vo6 - t01 * Vo7 - t02 * Vo8
 	W1_7 := Vo7 + t01 * Vo6 - t12 * Vo8
 	W1_8 := Vo8 + t02 * Vo6 + t12 * Vo7
+	// sigma^2 = |column of A (I + T)|^2: the rotation of columns i < j by tan = g / (b - a) moves g tan from column i to column j
 	s1_0 := math.Sqrt(a0 - t01 * g01 - t02 * g02)
 	s1_1 := math.Sqrt(a1 + t01 * g01 - t12 * g12)
 	s1_2 := math.Sqrt(a2 + t02 * g02 + t12 * g12)

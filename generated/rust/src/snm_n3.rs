@@ -476,7 +476,7 @@ fn core(x: &[f64; 12], y: &[f64; 12], out: &mut ResultN3) -> i32 {
     let a0 = A0 * A0 + A3 * A3 + A6 * A6;
     let a1 = A1 * A1 + A4 * A4 + A7 * A7;
     let a2 = A2 * A2 + A5 * A5 + A8 * A8;
-    // every rotation of the sweep tiny: applied at once to first order (oneshot_n3)
+    // every rotation of the sweep tiny (|tan| < 1e-9): applied at once to first order, V (I + T)
     let tiny = (f64::abs(g01) < 1e-09 * f64::abs(a1 - a0)) && (f64::abs(g02) < 1e-09 * f64::abs(a2 - a0)) && (f64::abs(g12) < 1e-09 * f64::abs(a2 - a1));
     let t01 = g01 / (a1 - a0);
     let t02 = g02 / (a2 - a0);
@@ -490,6 +490,7 @@ fn core(x: &[f64; 12], y: &[f64; 12], out: &mut ResultN3) -> i32 {
     let W1_6 = Vo6 - t01 * Vo7 - t02 * Vo8;
     let W1_7 = Vo7 + t01 * Vo6 - t12 * Vo8;
     let W1_8 = Vo8 + t02 * Vo6 + t12 * Vo7;
+    // sigma^2 = |column of A (I + T)|^2: the rotation of columns i < j by tan = g / (b - a) moves g tan from column i to column j
     let s1_0 = f64::sqrt(a0 - t01 * g01 - t02 * g02);
     let s1_1 = f64::sqrt(a1 + t01 * g01 - t12 * g12);
     let s1_2 = f64::sqrt(a2 + t02 * g02 + t12 * g12);

@@ -471,7 +471,7 @@ function core(x: ArrayLike<number>, y: ArrayLike<number>, out: ResultN3): number
   const a0 = A0 * A0 + A3 * A3 + A6 * A6;
   const a1 = A1 * A1 + A4 * A4 + A7 * A7;
   const a2 = A2 * A2 + A5 * A5 + A8 * A8;
-  // every rotation of the sweep tiny: applied at once to first order (oneshot_n3)
+  // every rotation of the sweep tiny (|tan| < 1e-9): applied at once to first order, V (I + T)
   const tiny = (Math.abs(g01) < 1e-09 * Math.abs(a1 - a0)) && (Math.abs(g02) < 1e-09 * Math.abs(a2 - a0)) && (Math.abs(g12) < 1e-09 * Math.abs(a2 - a1));
   const t01 = g01 / (a1 - a0);
   const t02 = g02 / (a2 - a0);
@@ -485,6 +485,7 @@ function core(x: ArrayLike<number>, y: ArrayLike<number>, out: ResultN3): number
   const W1_6 = Vo6 - t01 * Vo7 - t02 * Vo8;
   const W1_7 = Vo7 + t01 * Vo6 - t12 * Vo8;
   const W1_8 = Vo8 + t02 * Vo6 + t12 * Vo7;
+  // sigma^2 = |column of A (I + T)|^2: the rotation of columns i < j by tan = g / (b - a) moves g tan from column i to column j
   const s1_0 = Math.sqrt(a0 - t01 * g01 - t02 * g02);
   const s1_1 = Math.sqrt(a1 + t01 * g01 - t12 * g12);
   const s1_2 = Math.sqrt(a2 + t02 * g02 + t12 * g12);
