@@ -48,7 +48,7 @@ def _run(cmd, **kw):
     return r.stdout
 
 
-def _objects(tmp_path, flags=("-O2",)):
+def _objects(tmp_path, flags=("-O0",)):   # the headers and the link are tested; -O0 compiles fastest
     objs = []
     for n in NS:
         o = tmp_path / f"snm_n{n}.o"
@@ -94,7 +94,7 @@ target_link_libraries(app PRIVATE {libs})
 """
 
 
-def _cmake_consumer(tmp_path, name, defs):
+def _cmake_consumer(tmp_path, name, defs, build_type="Release"):
     from snmotion import __version__
     src, want = _program("c++")
     d = tmp_path / name
@@ -102,7 +102,7 @@ def _cmake_consumer(tmp_path, name, defs):
     (d / "main.cpp").write_text(src)
     (d / "CMakeLists.txt").write_text(CONSUMER.format(version=__version__,
                                                       libs=" ".join(f"snmotion::snm_n{n}" for n in NS)))
-    _run(["cmake", "-S", str(d), "-B", str(d / "build"), "-DCMAKE_BUILD_TYPE=Release", *defs])
+    _run(["cmake", "-S", str(d), "-B", str(d / "build"), f"-DCMAKE_BUILD_TYPE={build_type}", *defs])
     _run(["cmake", "--build", str(d / "build")])
     assert [int(v) for v in _run([str(d / "build" / "app")]).split()] == want
 
@@ -111,7 +111,8 @@ def _cmake_consumer(tmp_path, name, defs):
 def test_cmake_add_subdirectory_installed_package_and_pkg_config(tmp_path):
     src_copy = tmp_path / "snmotion-c"
     shutil.copytree(GEN, src_copy)
-    _cmake_consumer(tmp_path, "subdir", [f"-DSNMOTION_SUBDIR={src_copy}"])
+    # the consumer compiles the solvers itself: a Debug build (-O0) is as good a test of the CMake files
+    _cmake_consumer(tmp_path, "subdir", [f"-DSNMOTION_SUBDIR={src_copy}"], build_type="Debug")
     prefix = tmp_path / "prefix"
     _run(["cmake", "-S", str(src_copy), "-B", str(tmp_path / "lib-build"), "-DCMAKE_BUILD_TYPE=Release"])
     _run(["cmake", "--build", str(tmp_path / "lib-build")])

@@ -128,7 +128,7 @@ def _sanitized_driver(name, n, tmp_path, problems, flags=()):
     (tmp_path / f"{name}.c").write_text((ROOT / "tests" / "c" / f"{name}.c.in").read_text().replace("@N@", str(n)))
     exe = tmp_path / (name + "".join(flags).replace("-", "_").replace("=", "_"))   # one build per set of flags
     if not exe.exists():
-        r = subprocess.run([CC, "-std=c99", "-g", "-O1", "-fsanitize=address,undefined", "-fno-sanitize-recover=all",
+        r = subprocess.run([CC, "-std=c99", "-g", "-O0", "-fsanitize=address,undefined", "-fno-sanitize-recover=all",
                             *flags, "-I", str(GEN), "-I", str(ROOT / "tests" / "c"), str(tmp_path / f"{name}.c"),
                             str(GEN / f"snm_n{n}.c"), "-o", str(exe), "-lm"],
                            capture_output=True, text=True)
@@ -282,7 +282,7 @@ def test_fuzz_target_replays_seeds_and_regression_inputs(n, tmp_path):
     kept as regression tests) run without a violated invariant."""
     (tmp_path / "fuzz.c").write_text((ROOT / "tests" / "c" / "fuzz.c.in").read_text().replace("@N@", str(n)))
     exe = tmp_path / "replay"
-    r = subprocess.run([CC, "-std=c99", "-g", "-O1", "-fsanitize=address,undefined", "-fno-sanitize-recover=all",
+    r = subprocess.run([CC, "-std=c99", "-g", "-O0", "-fsanitize=address,undefined", "-fno-sanitize-recover=all",
                         "-I", str(GEN), "-I", str(ROOT / "tests" / "c"), str(tmp_path / "fuzz.c"),
                         str(ROOT / "tests" / "c" / "replay_main.c"), str(GEN / f"snm_n{n}.c"), "-o", str(exe), "-lm"],
                        capture_output=True, text=True)

@@ -105,6 +105,7 @@ def _tree(d: Path) -> set:
 
 
 def test_wheel_from_sdist_installs_and_runs_without_a_compiler(tmp_path):
+    # `python -m build` builds the sdist, then the wheel from the unpacked sdist: the sdist compiles
     dist = tmp_path / "dist"
     _run([sys.executable, "-m", "build", "--outdir", str(dist), str(ROOT)])
     sdist = next(dist.glob("snmotion-*.tar.gz"))
@@ -132,13 +133,3 @@ def test_wheel_from_sdist_installs_and_runs_without_a_compiler(tmp_path):
     out = _run([str(py), "script.py"], cwd=work, env=env)
     assert '"version"' in out
     assert _tree(site / "snmotion") == before, "files were written into site-packages"
-    # the sdist installs too (it compiles, so with the normal PATH), and gives the same package
-    venv2 = tmp_path / "venv-sdist"
-    _run([sys.executable, "-m", "venv", str(venv2)])
-    _run([str(venv2 / "bin" / "python"), "-m", "pip", "install", "--quiet", str(sdist)])
-    out2 = _run([str(venv2 / "bin" / "python"), "-c",
-                 "import snmotion, numpy as np; from snmotion.verify import instances;"
-                 "from snmotion.verify.linalg import to_floats; i = instances.make(3, 'generic', 0);"
-                 "r = snmotion.solve(np.array(to_floats(i.x)), np.array(to_floats(i.y)));"
-                 "print(snmotion.__version__, r.status.name, len(r.solutions))"], cwd=work)
-    assert out2.split()[1:] == ["SOLVED", "2"], out2

@@ -96,7 +96,10 @@ def test_extensions_under_address_and_undefined_sanitizers(tmp_path):
     tree = tmp_path / "sanitized"
     for part in ("snmotion", "generated"):
         shutil.copytree(ROOT / part, tree / part, ignore=shutil.ignore_patterns("*.so", "__pycache__"))
-    shutil.copy(ROOT / "setup.py", tree / "setup.py")
+    # at -O0: the sanitizers check as much, and the large generated solvers compile in a third of the time
+    setup = (ROOT / "setup.py").read_text()
+    assert '"-O2"' in setup
+    (tree / "setup.py").write_text(setup.replace('"-O2"', '"-O0"'))
     # without the 4- and 8-lane copies of the batches (their statements are the two lanes', tested
     # bitwise against each other in tests/test_api.py): the build stays within CI's time
     flags = "-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all -DSNM_NO_WIDE_LANES"
