@@ -1,13 +1,14 @@
 """Build of the compiled part of snmotion: two CPython extensions,
 snmotion._native (snmotion/_native.c, with snmotion/_lanes4_n3.c .. _lanes8_n6.c)
-and snmotion._estimate (the RANSAC loop,
-snmotion/_estimate.c), each with the committed generated C solvers
-(generated/c/snm_n3.c .. snm_n6.c).  Everything else is declared in
+and snmotion._estimate (the RANSAC loop, snmotion/_estimate.c), both linked
+with the committed generated C solvers (generated/c/snm_n3.c .. snm_n6.c),
+compiled once into a static library.  Everything else is declared in
 pyproject.toml."""
 import os
 from concurrent.futures import ThreadPoolExecutor
 
 from setuptools import Extension, setup
+from setuptools.command.build_clib import build_clib
 from setuptools.command.build_ext import build_ext
 
 NS = (3, 4, 5, 6)
@@ -20,30 +21,49 @@ LANES = [f"snmotion/_lanes{w}_n{n}.c" for w in (4, 8) for n in NS]
 
 
 
+def _parallel(compiler):
+    """compiler.compile with the sources side by side, one per CPU (the
+    generated solvers are large; setuptools compiles one after the other);
+    returns the serial compile to put back"""
+    serial = compiler.compile
+
+    def compile(sources, *args, **kwargs):
+        with ThreadPoolExecutor(max_workers=os.cpu_count() or 1) as pool:
+            objects = pool.map(lambda source: serial([source], *args, **kwargs), sources)
+            return [o for part in objects for o in part]
+    compiler.compile = compile
+    return serial
+
+
+class ParallelBuildClib(build_clib):
+    def build_libraries(self, libraries):
+        serial = _parallel(self.compiler)
+        try:
+            super().build_libraries(libraries)
+        finally:
+            self.compiler.compile = serial
+
+
 class ParallelBuildExt(build_ext):
-    """build_ext compiling the sources of an extension side by side, one per
-    CPU (the generated solvers are large; setuptools compiles one after the
-    other)."""
+    def run(self):
+        self.run_command("build_clib")      # `build_ext --inplace` alone too: the solvers' library first
+        super().run()
 
     def build_extension(self, ext):
-        compiler, serial = self.compiler, self.compiler.compile
-
-        def compile(sources, *args, **kwargs):
-            with ThreadPoolExecutor(max_workers=os.cpu_count() or 1) as pool:
-                objects = pool.map(lambda source: serial([source], *args, **kwargs), sources)
-                return [o for part in objects for o in part]
-        compiler.compile = compile
+        serial = _parallel(self.compiler)
         try:
             super().build_extension(ext)
         finally:
-            compiler.compile = serial
+            self.compiler.compile = serial
 
 
-setup(cmdclass={"build_ext": ParallelBuildExt}, ext_modules=[
-    # _lanes<W>_n<N>.c: the batches again on 4 and 8 lanes (AVX2, AVX-512F), chosen at import
-    Extension("snmotion._native", sources=["snmotion/_native.c", *SOLVERS, *LANES],
-              include_dirs=["generated/c"],
-              extra_compile_args=FLAGS, libraries=["m"]),
-    Extension("snmotion._estimate", sources=["snmotion/_estimate.c", *SOLVERS], include_dirs=["generated/c"],
-              extra_compile_args=FLAGS, libraries=["m"]),
-])
+setup(cmdclass={"build_clib": ParallelBuildClib, "build_ext": ParallelBuildExt},
+      # the solvers once, position-independent (the compiler's flags for extensions), for both extensions
+      libraries=[("snmsolvers", {"sources": SOLVERS, "include_dirs": ["generated/c"], "cflags": FLAGS})],
+      ext_modules=[
+          # _lanes<W>_n<N>.c: the batches again on 4 and 8 lanes (AVX2, AVX-512F), chosen at import
+          Extension("snmotion._native", sources=["snmotion/_native.c", *LANES], include_dirs=["generated/c"],
+                    extra_compile_args=FLAGS, libraries=["m"]),
+          Extension("snmotion._estimate", sources=["snmotion/_estimate.c"], include_dirs=["generated/c"],
+                    extra_compile_args=FLAGS, libraries=["m"]),
+      ])

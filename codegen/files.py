@@ -195,19 +195,24 @@ PORT_NS = (3, 4, 5, 6)
 _CODES = frozenset({f"SNM_{s.name}" for s in spec.STATUSES} | {f"SNM_CASE_{c.name}" for c in spec.CASES})
 
 
-def _port_solver(n: int, printer, nonfinite: str, rescale: str, fail: str, **kw) -> dict:
+def _port_solver(n: int, printer, nonfinite: str, fail: str, **kw) -> dict:
     """The whole solve for n printed by a port's printer (a printers._Scalar
-    class): its labels (nonfinite, rescale, and each status as fail with the
-    code's name in {}), the per-n runtime under the names _n<n>, the inputs'
-    loads; what the port's solver template fills in."""
+    class): its labels (nonfinite: the statement that fails a problem with a
+    value not finite and asks for the rescaling otherwise; each status as
+    fail with the code's name in {}), the per-n runtime under the names
+    _n<n>, the inputs' loads; what the port's solver template fills in."""
     prog = complete_program(n)
-    labels = {"nonfinite": nonfinite, "rescale": rescale}
+    # a column out of range (rescale) may hold an infinity: the finiteness test decides, as in the C's solve_core
+    labels = {"nonfinite": nonfinite, "rescale": nonfinite}
     labels.update({k: fail.format(f"SNM_{k.upper()}") for k in prog.labels if k not in labels})
     pr = printer(labels, ints=_CODES, rename={"det_shift": f"det_shift_n{n}", "det_scale": f"det_scale_n{n}"}, **kw)
-    body = pr.block(prog.body, read_after=prog.read_after())
+    loads = [(name, f"{arr}[{k}]") for name, (arr, k) in prog.inputs.items()]
+    # a printer that splits the body into methods (Java) loads the inputs where they are read
+    body = pr.program(prog.body, prog.read_after(), dict(loads)) if hasattr(pr, "program") else \
+        pr.block(prog.body, read_after=prog.read_after())
     return {"n": n, "m": n + 1, "nm": n * (n + 1), "maxsol": spec.MAXSOL, "spec": spec, "body": "\n".join(body),
-            "loads": [(name, f"{arr}[{k}]") for name, (arr, k) in prog.inputs.items()],
-            "solutions": prog.solutions, "sol_fields": SOLUTION_FIELDS, "extent": lambda f: spec.extent(f, n)}
+            "loads": loads, "printer": pr, "solutions": prog.solutions, "sol_fields": SOLUTION_FIELDS,
+            "extent": lambda f: spec.extent(f, n)}
 
 
 def _decimal(v: str) -> str:
@@ -235,7 +240,7 @@ def generate_go() -> dict[str, str]:
            "snm_test.go": render("go/snm_test.go.j2", ns=PORT_NS),
            "cmd/snmcheck/main.go": render("go/cmd_snmcheck.go.j2", ns=PORT_NS)}
     for n in PORT_NS:
-        ctx = _port_solver(n, printers.GoPrinter, f"return nonfiniteN{n}(x, y, out)", "return snmRescale",
+        ctx = _port_solver(n, printers.GoPrinter, f"return nonfiniteN{n}(x, y, out)",
                            f"return failN{n}(out, {{}})", field=_go_name)
         out[f"snm_n{n}.go"] = render("go/snm_n.go.j2", go_name=_go_name, go_type=lambda f, n=n: _go_type(f, n), **ctx)
     return out
@@ -262,7 +267,7 @@ def generate_ts() -> dict[str, str]:
            "test/vectors.test.ts": render("ts/vectors.test.ts.j2", ns=PORT_NS),
            "test/bench.ts": render("ts/bench.ts.j2")}
     for n in PORT_NS:
-        ctx = _port_solver(n, printers.TsPrinter, "return nonfinite(x, y, out)", "return SNM_RESCALE",
+        ctx = _port_solver(n, printers.TsPrinter, "return nonfinite(x, y, out)",
                            "return fail(out, {})", field=_ts_name)
         out[f"src/snm_n{n}.ts"] = render("ts/snm_n.ts.j2", ts_name=_ts_name, **ctx)
     return out
@@ -286,10 +291,39 @@ def generate_rust() -> dict[str, str]:
            "json/json.rs": render("rust/json.rs.j2"),
            "src/bin/snmcheck.rs": render("rust/snmcheck.rs.j2", ns=PORT_NS)}
     for n in PORT_NS:
-        ctx = _port_solver(n, printers.RustPrinter, "return nonfinite(x, y, out)", "return SNM_RESCALE",
+        ctx = _port_solver(n, printers.RustPrinter, "return nonfinite(x, y, out)",
                            "return fail(out, {})")
         out[f"src/snm_n{n}.rs"] = render("rust/snm_n.rs.j2", rs_type=lambda f, n=n: _rs_type(f, n), **ctx)
     return out
+
+
+def generate_java() -> dict[str, str]:
+    """The Java port (generated/java, Maven's source layout, built by javac
+    alone): codegen.complete's whole solve for each n printed by
+    printers.JavaPrinter into templates/java (the core split into methods
+    the JIT compiles), with the runtime, the tests of the shared vectors,
+    the check-port program and the benchmark."""
+    out = {"src/main/java/snmotion/Snm.java": render("java/Snm.java.j2", ns=PORT_NS, spec=spec,
+                                                      rcbrt=fits.rcbrt_context(), tolerances=TOLERANCES,
+                                                      n3_constants=solve_n3.CONSTANTS),
+           "src/test/java/snmotion/Json.java": render("java/Json.java.j2"),
+           "src/test/java/snmotion/Answer.java": render("java/Answer.java.j2", ns=PORT_NS),
+           "src/test/java/snmotion/VectorsTest.java": render("java/VectorsTest.java.j2", ns=PORT_NS),
+           "src/test/java/snmotion/SnmCheck.java": render("java/SnmCheck.java.j2", ns=PORT_NS),
+           "src/test/java/snmotion/Bench.java": render("java/Bench.java.j2"),
+           "build.sh": render("java/build.sh.j2")}
+    for n in PORT_NS:
+        ctx = _port_solver(n, printers.JavaPrinter, "return nonfinite(x, y, out)",
+                           "return fail(out, {})", field=_ts_name)
+        pr = ctx["printer"]
+        out[f"src/main/java/snmotion/SolverN{n}.java"] = render(
+            "java/SolverN.java.j2", java_name=_ts_name, fields=pr.field_lines(), methods=pr.methods(),
+            params=pr.PARAMS[0], **ctx)
+    return out
+
+
+#: the ports, each printed into generated/<port> by its generator
+PORTS = {"go": generate_go, "ts": generate_ts, "rust": generate_rust, "java": generate_java}
 
 
 @functools.lru_cache(maxsize=None)
@@ -338,8 +372,8 @@ def write(out_dir: str, ns=(3, 4, 5, 6)) -> list[str]:
         with open(path, "w", encoding="utf-8", newline="\n") as fh:
             fh.write(text)
         written.append(path)
-    for port, generated in (("go", generate_go()), ("ts", generate_ts()), ("rust", generate_rust())):
-        for name, text in generated.items():
+    for port, generate_port in PORTS.items():
+        for name, text in generate_port().items():
             path = os.path.join(out_dir, port, name)
             os.makedirs(os.path.dirname(path), exist_ok=True)
             with open(path, "w", encoding="utf-8", newline="\n") as fh:

@@ -169,11 +169,13 @@ def parse(expr: str) -> ast.expr:
     return tree
 
 
-def names(expr: str) -> set:
+@lru_cache(maxsize=None)
+def names(expr: str) -> frozenset:
     """The value names an expression reads (constants excluded)."""
     tree = parse(expr)
     funcs = {id(c.func) for c in ast.walk(tree) if isinstance(c, ast.Call)}
-    return {n.id for n in ast.walk(tree) if isinstance(n, ast.Name) and not is_constant(n.id) and id(n) not in funcs}
+    return frozenset(n.id for n in ast.walk(tree)
+                     if isinstance(n, ast.Name) and not is_constant(n.id) and id(n) not in funcs)
 
 
 def is_mask(expr: str, masks) -> bool:

@@ -11,6 +11,8 @@ framing of the backend, which lives in its template file.
 from __future__ import annotations
 
 import ast
+import dataclasses
+from dataclasses import dataclass
 
 from . import ir
 
@@ -587,21 +589,13 @@ class TsPrinter(_Scalar):
         return f"for (let {it} = 0; {it} < {count}; {it}++)"
 
 
-class RustPrinter(_Scalar):
-    """Rust: && and || bind looser than comparisons there (as needed), which
-    do not chain; sel(m, a, b) an if-expression; a number is a float but in
-    an integer expression (no implicit int -> float)."""
-    BIN = {ast.Add: ("+", 10), ast.Sub: ("-", 10), ast.Mult: ("*", 11), ast.Div: ("/", 11),
-           ast.BitAnd: ("&&", 4), ast.BitOr: ("||", 3)}
-    CMP = {ast.Lt: ("<", 5), ast.Gt: (">", 5), ast.LtE: ("<=", 5), ast.GtE: (">=", 5),
-           ast.Eq: ("==", 5), ast.NotEq: ("!=", 5)}
-    UNARY = 13
-    CONSTANTS = {"HUGE_VAL": "f64::INFINITY", "DBL_EPSILON": "f64::EPSILON"}
-    CALLS = {"sqrt": "f64::sqrt", "fabs": "f64::abs", "exp": "f64::exp", "log": "f64::ln"}
+class _TypedNumbers(_Scalar):
+    """A statically typed port: a number is a float literal but in an
+    integer expression (the result's codes), which stays an int."""
 
     def __init__(self, *args, **kw):
         super().__init__(*args, **kw)
-        self.in_int = False       # printing an integer expression (the result's codes): ints stay ints
+        self.in_int = False       # printing an integer expression
 
     def const(self, v):
         return repr(v) if self.in_int or isinstance(v, float) else repr(float(v))
@@ -613,6 +607,18 @@ class RustPrinter(_Scalar):
             return self._p(t)[0]
         finally:
             self.in_int = outer
+
+
+class RustPrinter(_TypedNumbers):
+    """Rust: && and || bind looser than comparisons there (as needed), which
+    do not chain; sel(m, a, b) an if-expression; no implicit int -> float."""
+    BIN = {ast.Add: ("+", 10), ast.Sub: ("-", 10), ast.Mult: ("*", 11), ast.Div: ("/", 11),
+           ast.BitAnd: ("&&", 4), ast.BitOr: ("||", 3)}
+    CMP = {ast.Lt: ("<", 5), ast.Gt: (">", 5), ast.LtE: ("<=", 5), ast.GtE: (">=", 5),
+           ast.Eq: ("==", 5), ast.NotEq: ("!=", 5)}
+    UNARY = 13
+    CONSTANTS = {"HUGE_VAL": "f64::INFINITY", "DBL_EPSILON": "f64::EPSILON"}
+    CALLS = {"sqrt": "f64::sqrt", "fabs": "f64::abs", "exp": "f64::exp", "log": "f64::ln"}
 
     def _p(self, t):
         if isinstance(t, ast.Compare):      # comparisons do not chain in Rust: parenthesise their operands
@@ -633,3 +639,185 @@ class RustPrinter(_Scalar):
 
     def loop(self, count):
         return f"for _ in 0..{count}"
+
+
+@dataclass(frozen=True)
+class _Call:
+    """JavaPrinter: a call of the method that holds a part of a body"""
+    method: int
+
+
+class JavaPrinter(_TypedNumbers):
+    """Java: a method's bytecode is limited (64 KiB, and HotSpot compiles no
+    method above 8000 bytes), so a body is split into methods of about
+    BUDGET expression nodes each, in program order; a Skip, Repeat or When
+    too large for one is split inside.  A value that more than one method
+    sees is a field of the solver object (so a solver is one per thread),
+    the others are locals; each method loads the inputs it reads from x and
+    y.  A method that can end the problem returns its code, or GO_ON."""
+    BIN = TsPrinter.BIN
+    CMP = {**TsPrinter.CMP, ast.Eq: ("==", 8), ast.NotEq: ("!=", 8)}
+    UNARY = 14
+    CONSTANTS = {"HUGE_VAL": "Double.POSITIVE_INFINITY"}
+    CALLS = {"sqrt": "Math.sqrt", "fabs": "Math.abs", "exp": "Math.exp", "log": "Math.log"}
+    BUDGET = 2400
+    #: the framing's own names (the parameters, a part's code) and Java's keywords that could be names
+    RESERVED = frozenset({"x", "y", "out", "code", "GO_ON", "int", "double", "boolean", "final", "new", "case",
+                          "default", "char", "byte", "short", "long", "float", "this", "if", "for", "do", "goto"})
+    #: a method's parameters, as declared and as passed
+    PARAMS = ("final double[] x, final double[] y, final Result out", "x, y, out")
+
+    def __init__(self, *args, **kw):
+        super().__init__(*args, **kw)
+        self.inputs: dict = {}               # input name -> its load
+        self.parts: list = []                # the methods' bodies (statements, _Calls among them)
+        self.printed: dict = {}              # method number -> its text
+        self.fields: dict = {}               # field name -> its Java type
+        self.shared: set = set()
+
+    def select(self, args):
+        return f"({self._wrap(args[0], 3)} ? {self._wrap(args[1], 3)} : {self._wrap(args[2], 3)})"
+
+    def cond(self, expr):
+        return f"({self.expr(expr)})"
+
+    def _type(self, name, mask):
+        ty = "boolean" if mask else ("int" if name in self.int_names else "double")
+        if name in self.shared:
+            if self.fields.setdefault(name, ty) != ty:
+                raise ValueError(f"{name} is a {self.fields[name]} and a {ty}")
+        return ty
+
+    def declare(self, names, mask):
+        zero = "false" if mask else "0.0"
+        for v in names:
+            self._type(v, mask)
+        own = [v for v in names if v not in self.shared]
+        return [f"{v} = {zero};" for v in names if v in self.shared] + \
+            ([f"{'boolean' if mask else 'double'} {', '.join(f'{v} = {zero}' for v in own)};"] if own else [])
+
+    def let(self, name, expr):
+        ty = self._type(name, name in self.masks)
+        return f"{name} = {self.expr(expr)};" if name in self.shared else f"final {ty} {name} = {self.expr(expr)};"
+
+    def loop(self, count):
+        it = f"it{self.loops}"
+        return f"for (int {it} = 0; {it} < {count}; {it}++)"
+
+    # the split into methods
+    @staticmethod
+    def _cost(st) -> int:
+        """a statement's size: its expressions' nodes, and its body's"""
+        expr = getattr(st, "expr", None) or getattr(st, "cond", None) or getattr(st, "until", None)
+        own = 2 + (sum(1 for _ in ast.walk(ir.parse(expr))) if expr else 0)
+        if isinstance(st, ir.Comment):
+            return 0
+        if isinstance(st, ir.Decl):
+            return 2 * len(st.names)
+        return own + sum(JavaPrinter._cost(t) for t in getattr(st, "body", ()))
+
+    def _split(self, body) -> list:
+        """body as statements of one method: runs of statements become
+        _Calls of new methods, too large a nested body is split itself"""
+        out, run, size = [], [], 0
+
+        def flush():
+            nonlocal run, size
+            if run:
+                self.parts.append(run)
+                out.append(_Call(len(self.parts) - 1))
+            run, size = [], 0
+        for st in body:
+            c = self._cost(st)
+            if c > self.BUDGET and isinstance(st, (ir.Skip, ir.Repeat, ir.When, ir.Scope)):
+                flush()
+                out.append(dataclasses.replace(st, body=tuple(self._split(st.body))))
+                continue
+            if size + c > self.BUDGET:
+                flush()
+            run.append(st)
+            size += c
+        flush()
+        return out
+
+    def _seen(self, body) -> set:
+        """the names a method's statements define or read (not its calls')"""
+        seen = set()
+        for st in self._flat(body):
+            if isinstance(st, (ir.Let, ir.Set)):
+                seen.add(st.name)
+            elif isinstance(st, ir.Decl):
+                seen |= set(st.names)
+            elif isinstance(st, ir.Skip):
+                seen |= set(st.keep)
+            for e in (getattr(st, "expr", None), getattr(st, "cond", None), getattr(st, "until", None)):
+                seen |= ir.names(e) if e else set()
+        return seen
+
+    def _flat(self, body):
+        for st in body:
+            if isinstance(st, _Call):
+                continue
+            yield st
+            if hasattr(st, "body"):
+                yield from self._flat(st.body)
+
+    def _exits(self, body) -> bool:
+        """whether a method's statements, or those of the methods it calls, can end the problem"""
+        for st in body:
+            if isinstance(st, ir.Exit) or (isinstance(st, _Call) and self._exits(self.parts[st.method])) or (
+                    hasattr(st, "body") and self._exits(st.body)):
+                return True
+        return False
+
+    def program(self, body, read_after, inputs) -> list[str]:
+        """The lines of the solver's core for body (inputs: name -> its
+        load; the core reads read_after); the parts' methods are in
+        .methods() after it, the fields in .field_lines()."""
+        self.inputs = dict(inputs)
+        for st in ir.Program("", {}, body, {}).statements():    # the masks and ints, before the split hides them
+            if isinstance(st, ir.Decl) and st.kind == "mask":
+                self.masks |= set(st.names)
+            elif isinstance(st, ir.Let) and ir.is_mask(st.expr, self.masks):
+                self.masks.add(st.name)
+            elif isinstance(st, ir.Let) and self._is_int(ir.parse(st.expr)):
+                self.int_names.add(st.name)
+        clash = self._seen(body) & self.RESERVED
+        if clash:
+            raise ValueError(f"names the Java framing uses: {sorted(clash)}")
+        top = self._split(body)
+        seen = [self._seen(top) | set(read_after)] + [self._seen(p) for p in self.parts]
+        count: dict = {}
+        for s in seen:
+            for nm in s - set(self.inputs):
+                count[nm] = count.get(nm, 0) + 1
+        self.shared = {nm for nm, c in count.items() if c > 1}
+        return self._loads(seen[0], self.INDENT * 2) + self.block(top, self.INDENT * 2)
+
+    def _loads(self, seen, ind=None):
+        ind = self.INDENT if ind is None else ind
+        return [f"{ind}final double {nm} = {ld};" for nm, ld in self.inputs.items() if nm in seen]
+
+    def stmt(self, s, ind) -> list[str]:
+        if not isinstance(s, _Call):
+            return super().stmt(s, ind)
+        k, body = s.method, self.parts[s.method]
+        if k not in self.printed:
+            exits = self._exits(body)
+            lines = self._loads(self._seen(body)) + self.block(body)
+            head = f"private {'int' if exits else 'void'} part{k}({self.PARAMS[0]}) {{"
+            self.printed[k] = "\n".join([head] + lines + ([f"{self.INDENT}return GO_ON;"] if exits else []) + ["}"])
+        if self._exits(body):
+            return [f"{ind}{{", f"{ind}{self.INDENT}final int code = part{k}({self.PARAMS[1]});",
+                    f"{ind}{self.INDENT}if (code != GO_ON) return code;", f"{ind}}}"]
+        return [f"{ind}part{k}({self.PARAMS[1]});"]
+
+    def methods(self) -> list[str]:
+        return [self.printed[k] for k in sorted(self.printed)]
+
+    def field_lines(self) -> list[str]:
+        by_type: dict = {}
+        for nm, ty in self.fields.items():
+            by_type.setdefault(ty, []).append(nm)
+        return [f"private {ty} {', '.join(names[i:i + 12])};" for ty, names in by_type.items()
+                for i in range(0, len(names), 12)]

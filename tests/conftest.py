@@ -35,6 +35,16 @@ def pytest_configure(config):
         subprocess.run([sys.executable, "-m", "pip", "install", "--quiet", "--no-deps", "-e", str(ROOT)], check=True)
 
 
+#: the longest tests (builds in other toolchains, a wheel, sanitized extensions), started first so that
+#: the two workers of `make test` (pytest -n 2) are not left with one of them at the end
+FIRST = ("tests/test_installed.py", "tests/test_ports.py", "tests/test_sanitized_extensions.py",
+         "tests/test_c_builds.py")
+
+
+def pytest_collection_modifyitems(config, items):
+    items.sort(key=lambda item: next((k for k, f in enumerate(FIRST) if item.nodeid.startswith(f)), len(FIRST)))
+
+
 DPS = 60
 GATE = mp.mpf(10) ** (-(DPS // 2))      # ground truth within 10^(-dps/2)
 

@@ -48,10 +48,9 @@ def test_generated_makefile_is_current():
     assert (GEN / "Makefile").read_text() == codegen.makefile()
 
 
-@pytest.mark.parametrize("port", ["go", "ts", "rust"])
+@pytest.mark.parametrize("port", sorted(codegen.PORTS))
 def test_generated_ports_are_current(port):
-    generate = {"go": codegen.generate_go, "ts": codegen.generate_ts, "rust": codegen.generate_rust}[port]
-    for name, text in generate().items():
+    for name, text in codegen.PORTS[port]().items():
         committed = (GEN.parent / port / name).read_text()
         assert committed == text, (f"generated/{port}/{name} is stale; run  snmotion codegen\n"
                                    + _diff(committed, text, name)[:4000])

@@ -1,5 +1,5 @@
 """The ports printed from the statements (generated/go, generated/ts,
-generated/rust): each port's own tests in its own toolchain (the shared
+generated/rust, generated/java): each port's own tests in its own toolchain (the shared
 vectors of generated/vectors, or the folder in SNM_VECTORS, and bad
 input), as `make ports-test` runs them; the same tests on a copy of the
 vectors with one expected value changed, which must fail; and snmotion
@@ -26,6 +26,8 @@ PORTS = [
      "(test -d node_modules || npm ci --no-audit --no-fund --silent) && npx tsc -p . && node --test dist/test/"),
     # no dependencies: nothing to fetch
     ("rust", ROOT / "generated" / "rust", ("cargo",), "cargo test --offline --quiet 2>&1"),
+    # the JDK alone: javac, then the plain runner
+    ("java", ROOT / "generated" / "java", ("javac", "java"), "sh build.sh test 2>&1"),
 ]
 
 
@@ -66,6 +68,25 @@ def test_port_passes_the_vectors_fails_a_wrong_one_and_passes_check_port(port, f
     r = _run(cmd, folder, _corrupted(tmp_path / "vectors"))
     assert r.returncode != 0 and "off by" in r.stdout, r.stdout[-2000:] + r.stderr[-1000:]
     _check_port(port, tmp_path)        # in the same test: one build of a port at a time
+    if port == "java":
+        _java_methods_are_compiled(folder)
+
+
+def _java_methods_are_compiled(folder):
+    """Every method of the Java solvers within HotSpot's HugeMethodLimit
+    (8000 bytes of bytecode; above it the JIT never compiles a method), as
+    JavaPrinter's split into methods is meant to keep them."""
+    sizes = {}
+    for n in (3, 4, 5, 6):
+        out = subprocess.run(["javap", "-c", "-p", "-cp", str(folder / "build" / "main"), f"snmotion.SolverN{n}"],
+                             capture_output=True, text=True, check=True).stdout
+        method = None
+        for line in out.splitlines():
+            if line.startswith("  ") and not line.startswith("   ") and "(" in line:
+                method = f"SolverN{n}.{line.split('(')[0].split()[-1]}"
+            elif method and line.strip().split(":")[0].isdigit():
+                sizes[method] = int(line.strip().split(":")[0])     # the last instruction's offset
+    assert len(sizes) > 20 and max(sizes.values()) < 8000, sorted(sizes.items(), key=lambda kv: -kv[1])[:5]
 
 
 #: each port's program for snmotion check-port: (port, the toolchain commands, its build, its command line)
@@ -75,6 +96,8 @@ CHECK_PORT = [
      ["node", "{folder}/dist/src/snmcheck.js"]),
     ("rust", ("cargo",), "cargo build --release --offline --quiet --bin snmcheck 2>&1",
      ["{folder}/target/release/snmcheck"]),
+    ("java", ("javac", "java"), "sh build.sh 2>&1",
+     ["java", "-cp", "{folder}/build/main:{folder}/build/test", "snmotion.SnmCheck"]),
 ]
 
 

@@ -91,7 +91,7 @@ func coreN3(x, y *[12]float64, out *ResultN3) int {
 	lo = sel(nb3 < lo, nb3, lo)
 	hi = sel(nb3 > hi, nb3, hi)
 	if !((lo > SNM_FAST_LO) && (lo < SNM_FAST_HI) && (hi > SNM_FAST_LO) && (hi < SNM_FAST_HI)) {
-		return snmRescale
+		return nonfiniteN3(x, y, out)
 	}
 	// (4): the rows of adj X are x_1 x x_2, x_2 x x_0, x_0 x x_1; the minors det X_j^ are c_0, -c_1, c_2 and det X
 	cx0_0 := X5 * X10 - X9 * X6

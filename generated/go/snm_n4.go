@@ -952,7 +952,7 @@ func coreN4(x, y *[20]float64, out *ResultN4) int {
 	L0_14 := lzz2_3 * zf
 	L0_15 := lzz3_3 * zf
 	if gx1 || gx2 || gx3 || gx4 || gx5 || gx6 || gx7 || gx8 || gx9 || gx10 {
-		return snmRescale
+		return nonfiniteN4(x, y, out)
 	}
 	if gx0 {
 		return nonfiniteN4(x, y, out)

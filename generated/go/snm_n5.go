@@ -1549,7 +1549,7 @@ func coreN5(x, y *[30]float64, out *ResultN5) int {
 	L0_23 := lzz3_4 * zf
 	L0_24 := lzz4_4 * zf
 	if gx1 || gx2 || gx3 || gx4 || gx5 || gx6 || gx7 || gx8 || gx9 || gx10 || gx11 || gx12 {
-		return snmRescale
+		return nonfiniteN5(x, y, out)
 	}
 	if gx0 {
 		return nonfiniteN5(x, y, out)

@@ -2378,7 +2378,7 @@ func coreN6(x, y *[42]float64, out *ResultN6) int {
 	L0_34 := lzz4_5 * zf
 	L0_35 := lzz5_5 * zf
 	if gx1 || gx2 || gx3 || gx4 || gx5 || gx6 || gx7 || gx8 || gx9 || gx10 || gx11 || gx12 || gx13 || gx14 {
-		return snmRescale
+		return nonfiniteN6(x, y, out)
 	}
 	if gx0 {
 		return nonfiniteN6(x, y, out)

@@ -138,12 +138,26 @@ func check(t *testing.T, v vector, n, status, kase, family int, sols []got) {
 
 func TestVectorsN3(t *testing.T) {
 	f := load(t, 3)
+	nonfinite := false
 	for _, v := range f.Vectors {
 		var x, y [12]float64
 		for r := 0; r < 3; r++ {
 			for c := 0; c <= 3; c++ {
 				x[r*4+c] = num(t, v.X[r][c])
 				y[r*4+c] = num(t, v.Y[r][c])
+			}
+		}
+		if !nonfinite && len(v.ID) > 8 && v.ID[:8] == "generic/" {
+			nonfinite = true // a value not finite in x or in y of a generic problem: its status
+			for _, bad := range []float64{math.NaN(), math.Inf(1), math.Inf(-1)} {
+				x2, y2 := x, y
+				x2[1], y2[3] = bad, bad
+				if r := SolveN3(&x2, &y); r.Status != SNM_NONFINITE_INPUT || r.Nsol != 0 {
+					t.Errorf("%s with %v in x: status %d", v.ID, bad, r.Status)
+				}
+				if r := SolveN3(&x, &y2); r.Status != SNM_NONFINITE_INPUT || r.Nsol != 0 {
+					t.Errorf("%s with %v in y: status %d", v.ID, bad, r.Status)
+				}
 			}
 		}
 		res := SolveN3(&x, &y)
@@ -163,12 +177,26 @@ func TestVectorsN3(t *testing.T) {
 
 func TestVectorsN4(t *testing.T) {
 	f := load(t, 4)
+	nonfinite := false
 	for _, v := range f.Vectors {
 		var x, y [20]float64
 		for r := 0; r < 4; r++ {
 			for c := 0; c <= 4; c++ {
 				x[r*5+c] = num(t, v.X[r][c])
 				y[r*5+c] = num(t, v.Y[r][c])
+			}
+		}
+		if !nonfinite && len(v.ID) > 8 && v.ID[:8] == "generic/" {
+			nonfinite = true // a value not finite in x or in y of a generic problem: its status
+			for _, bad := range []float64{math.NaN(), math.Inf(1), math.Inf(-1)} {
+				x2, y2 := x, y
+				x2[1], y2[4] = bad, bad
+				if r := SolveN4(&x2, &y); r.Status != SNM_NONFINITE_INPUT || r.Nsol != 0 {
+					t.Errorf("%s with %v in x: status %d", v.ID, bad, r.Status)
+				}
+				if r := SolveN4(&x, &y2); r.Status != SNM_NONFINITE_INPUT || r.Nsol != 0 {
+					t.Errorf("%s with %v in y: status %d", v.ID, bad, r.Status)
+				}
 			}
 		}
 		res := SolveN4(&x, &y)
@@ -188,12 +216,26 @@ func TestVectorsN4(t *testing.T) {
 
 func TestVectorsN5(t *testing.T) {
 	f := load(t, 5)
+	nonfinite := false
 	for _, v := range f.Vectors {
 		var x, y [30]float64
 		for r := 0; r < 5; r++ {
 			for c := 0; c <= 5; c++ {
 				x[r*6+c] = num(t, v.X[r][c])
 				y[r*6+c] = num(t, v.Y[r][c])
+			}
+		}
+		if !nonfinite && len(v.ID) > 8 && v.ID[:8] == "generic/" {
+			nonfinite = true // a value not finite in x or in y of a generic problem: its status
+			for _, bad := range []float64{math.NaN(), math.Inf(1), math.Inf(-1)} {
+				x2, y2 := x, y
+				x2[1], y2[5] = bad, bad
+				if r := SolveN5(&x2, &y); r.Status != SNM_NONFINITE_INPUT || r.Nsol != 0 {
+					t.Errorf("%s with %v in x: status %d", v.ID, bad, r.Status)
+				}
+				if r := SolveN5(&x, &y2); r.Status != SNM_NONFINITE_INPUT || r.Nsol != 0 {
+					t.Errorf("%s with %v in y: status %d", v.ID, bad, r.Status)
+				}
 			}
 		}
 		res := SolveN5(&x, &y)
@@ -213,12 +255,26 @@ func TestVectorsN5(t *testing.T) {
 
 func TestVectorsN6(t *testing.T) {
 	f := load(t, 6)
+	nonfinite := false
 	for _, v := range f.Vectors {
 		var x, y [42]float64
 		for r := 0; r < 6; r++ {
 			for c := 0; c <= 6; c++ {
 				x[r*7+c] = num(t, v.X[r][c])
 				y[r*7+c] = num(t, v.Y[r][c])
+			}
+		}
+		if !nonfinite && len(v.ID) > 8 && v.ID[:8] == "generic/" {
+			nonfinite = true // a value not finite in x or in y of a generic problem: its status
+			for _, bad := range []float64{math.NaN(), math.Inf(1), math.Inf(-1)} {
+				x2, y2 := x, y
+				x2[1], y2[6] = bad, bad
+				if r := SolveN6(&x2, &y); r.Status != SNM_NONFINITE_INPUT || r.Nsol != 0 {
+					t.Errorf("%s with %v in x: status %d", v.ID, bad, r.Status)
+				}
+				if r := SolveN6(&x, &y2); r.Status != SNM_NONFINITE_INPUT || r.Nsol != 0 {
+					t.Errorf("%s with %v in y: status %d", v.ID, bad, r.Status)
+				}
 			}
 		}
 		res := SolveN6(&x, &y)

@@ -989,7 +989,7 @@ fn core(x: &[f64; 20], y: &[f64; 20], out: &mut ResultN4) -> i32 {
     let L0_13 = lzz1_3 * zf;
     let L0_14 = lzz2_3 * zf;
     let L0_15 = lzz3_3 * zf;
-    if gx1 || gx2 || gx3 || gx4 || gx5 || gx6 || gx7 || gx8 || gx9 || gx10 { return SNM_RESCALE; }
+    if gx1 || gx2 || gx3 || gx4 || gx5 || gx6 || gx7 || gx8 || gx9 || gx10 { return nonfinite(x, y, out); }
     if gx0 { return nonfinite(x, y, out); }
     if gx11 || gx13 || gx14 { return fail(out, SNM_NOT_GENERAL_POSITION); }
     out.cond = cond;

@@ -1603,7 +1603,7 @@ fn core(x: &[f64; 30], y: &[f64; 30], out: &mut ResultN5) -> i32 {
     let L0_22 = lzz2_4 * zf;
     let L0_23 = lzz3_4 * zf;
     let L0_24 = lzz4_4 * zf;
-    if gx1 || gx2 || gx3 || gx4 || gx5 || gx6 || gx7 || gx8 || gx9 || gx10 || gx11 || gx12 { return SNM_RESCALE; }
+    if gx1 || gx2 || gx3 || gx4 || gx5 || gx6 || gx7 || gx8 || gx9 || gx10 || gx11 || gx12 { return nonfinite(x, y, out); }
     if gx0 { return nonfinite(x, y, out); }
     if gx13 || gx15 || gx16 { return fail(out, SNM_NOT_GENERAL_POSITION); }
     out.cond = cond;

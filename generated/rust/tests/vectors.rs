@@ -83,11 +83,27 @@ fn check(v: &Json, n: usize, status: i32, kase: i32, family: i32, sols: &[Got], 
 #[test]
 fn vectors_n3() {
     let mut fails = Vec::new();
+    let mut nonfinite = false;
     for v in load(3) {
         let (xv, yv) = (v.get("x").flat(), v.get("y").flat());
         let (mut x, mut y) = ([0.0f64; 12], [0.0f64; 12]);
         x.copy_from_slice(&xv);
         y.copy_from_slice(&yv);
+        let id = v.get("id").str().unwrap_or("").to_string();
+        if !nonfinite && id.starts_with("generic/") {
+            nonfinite = true; // a value not finite in x or in y of a generic problem: its status
+            for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+                let (mut x2, mut y2) = (x, y);
+                x2[1] = bad;
+                y2[3] = bad;
+                for (a, b, w) in [(&x2, &y, "x"), (&x, &y2, "y")] {
+                    let s = solve_n3(a, b);
+                    if (s.status, s.nsol) != (SNM_NONFINITE_INPUT, 0) {
+                        fails.push(format!("{} with {} in {}: status {}", id, bad, w, s.status));
+                    }
+                }
+            }
+        }
         let r = solve_n3(&x, &y);
         let sols: Vec<Got> = r.sol[..r.nsol.max(0) as usize]
             .iter()
@@ -106,11 +122,27 @@ fn vectors_n3() {
 #[test]
 fn vectors_n4() {
     let mut fails = Vec::new();
+    let mut nonfinite = false;
     for v in load(4) {
         let (xv, yv) = (v.get("x").flat(), v.get("y").flat());
         let (mut x, mut y) = ([0.0f64; 20], [0.0f64; 20]);
         x.copy_from_slice(&xv);
         y.copy_from_slice(&yv);
+        let id = v.get("id").str().unwrap_or("").to_string();
+        if !nonfinite && id.starts_with("generic/") {
+            nonfinite = true; // a value not finite in x or in y of a generic problem: its status
+            for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+                let (mut x2, mut y2) = (x, y);
+                x2[1] = bad;
+                y2[4] = bad;
+                for (a, b, w) in [(&x2, &y, "x"), (&x, &y2, "y")] {
+                    let s = solve_n4(a, b);
+                    if (s.status, s.nsol) != (SNM_NONFINITE_INPUT, 0) {
+                        fails.push(format!("{} with {} in {}: status {}", id, bad, w, s.status));
+                    }
+                }
+            }
+        }
         let r = solve_n4(&x, &y);
         let sols: Vec<Got> = r.sol[..r.nsol.max(0) as usize]
             .iter()
@@ -129,11 +161,27 @@ fn vectors_n4() {
 #[test]
 fn vectors_n5() {
     let mut fails = Vec::new();
+    let mut nonfinite = false;
     for v in load(5) {
         let (xv, yv) = (v.get("x").flat(), v.get("y").flat());
         let (mut x, mut y) = ([0.0f64; 30], [0.0f64; 30]);
         x.copy_from_slice(&xv);
         y.copy_from_slice(&yv);
+        let id = v.get("id").str().unwrap_or("").to_string();
+        if !nonfinite && id.starts_with("generic/") {
+            nonfinite = true; // a value not finite in x or in y of a generic problem: its status
+            for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+                let (mut x2, mut y2) = (x, y);
+                x2[1] = bad;
+                y2[5] = bad;
+                for (a, b, w) in [(&x2, &y, "x"), (&x, &y2, "y")] {
+                    let s = solve_n5(a, b);
+                    if (s.status, s.nsol) != (SNM_NONFINITE_INPUT, 0) {
+                        fails.push(format!("{} with {} in {}: status {}", id, bad, w, s.status));
+                    }
+                }
+            }
+        }
         let r = solve_n5(&x, &y);
         let sols: Vec<Got> = r.sol[..r.nsol.max(0) as usize]
             .iter()
@@ -152,11 +200,27 @@ fn vectors_n5() {
 #[test]
 fn vectors_n6() {
     let mut fails = Vec::new();
+    let mut nonfinite = false;
     for v in load(6) {
         let (xv, yv) = (v.get("x").flat(), v.get("y").flat());
         let (mut x, mut y) = ([0.0f64; 42], [0.0f64; 42]);
         x.copy_from_slice(&xv);
         y.copy_from_slice(&yv);
+        let id = v.get("id").str().unwrap_or("").to_string();
+        if !nonfinite && id.starts_with("generic/") {
+            nonfinite = true; // a value not finite in x or in y of a generic problem: its status
+            for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+                let (mut x2, mut y2) = (x, y);
+                x2[1] = bad;
+                y2[6] = bad;
+                for (a, b, w) in [(&x2, &y, "x"), (&x, &y2, "y")] {
+                    let s = solve_n6(a, b);
+                    if (s.status, s.nsol) != (SNM_NONFINITE_INPUT, 0) {
+                        fails.push(format!("{} with {} in {}: status {}", id, bad, w, s.status));
+                    }
+                }
+            }
+        }
         let r = solve_n6(&x, &y);
         let sols: Vec<Got> = r.sol[..r.nsol.max(0) as usize]
             .iter()

@@ -120,7 +120,7 @@ function core(x: ArrayLike<number>, y: ArrayLike<number>, out: ResultN3): number
   hi = (na3 > hi ? na3 : hi);
   lo = (nb3 < lo ? nb3 : lo);
   hi = (nb3 > hi ? nb3 : hi);
-  if (!((lo > SNM_FAST_LO) && (lo < SNM_FAST_HI) && (hi > SNM_FAST_LO) && (hi < SNM_FAST_HI))) { return SNM_RESCALE; }
+  if (!((lo > SNM_FAST_LO) && (lo < SNM_FAST_HI) && (hi > SNM_FAST_LO) && (hi < SNM_FAST_HI))) { return nonfinite(x, y, out); }
   // (4): the rows of adj X are x_1 x x_2, x_2 x x_0, x_0 x x_1; the minors det X_j^ are c_0, -c_1, c_2 and det X
   const cx0_0 = X5 * X10 - X9 * X6;
   const cx0_1 = X9 * X2 - X1 * X10;

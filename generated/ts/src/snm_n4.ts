@@ -993,7 +993,7 @@ function core(x: ArrayLike<number>, y: ArrayLike<number>, out: ResultN4): number
   const L0_13 = lzz1_3 * zf;
   const L0_14 = lzz2_3 * zf;
   const L0_15 = lzz3_3 * zf;
-  if (gx1 || gx2 || gx3 || gx4 || gx5 || gx6 || gx7 || gx8 || gx9 || gx10) { return SNM_RESCALE; }
+  if (gx1 || gx2 || gx3 || gx4 || gx5 || gx6 || gx7 || gx8 || gx9 || gx10) { return nonfinite(x, y, out); }
   if (gx0) { return nonfinite(x, y, out); }
   if (gx11 || gx13 || gx14) { return fail(out, SNM_NOT_GENERAL_POSITION); }
   out.cond = cond;

@@ -1607,7 +1607,7 @@ function core(x: ArrayLike<number>, y: ArrayLike<number>, out: ResultN5): number
   const L0_22 = lzz2_4 * zf;
   const L0_23 = lzz3_4 * zf;
   const L0_24 = lzz4_4 * zf;
-  if (gx1 || gx2 || gx3 || gx4 || gx5 || gx6 || gx7 || gx8 || gx9 || gx10 || gx11 || gx12) { return SNM_RESCALE; }
+  if (gx1 || gx2 || gx3 || gx4 || gx5 || gx6 || gx7 || gx8 || gx9 || gx10 || gx11 || gx12) { return nonfinite(x, y, out); }
   if (gx0) { return nonfinite(x, y, out); }
   if (gx13 || gx15 || gx16) { return fail(out, SNM_NOT_GENERAL_POSITION); }
   out.cond = cond;

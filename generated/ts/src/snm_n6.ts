@@ -2456,7 +2456,7 @@ function core(x: ArrayLike<number>, y: ArrayLike<number>, out: ResultN6): number
   const L0_33 = lzz3_5 * zf;
   const L0_34 = lzz4_5 * zf;
   const L0_35 = lzz5_5 * zf;
-  if (gx1 || gx2 || gx3 || gx4 || gx5 || gx6 || gx7 || gx8 || gx9 || gx10 || gx11 || gx12 || gx13 || gx14) { return SNM_RESCALE; }
+  if (gx1 || gx2 || gx3 || gx4 || gx5 || gx6 || gx7 || gx8 || gx9 || gx10 || gx11 || gx12 || gx13 || gx14) { return nonfinite(x, y, out); }
   if (gx0) { return nonfinite(x, y, out); }
   if (gx15 || gx17 || gx18) { return fail(out, SNM_NOT_GENERAL_POSITION); }
   out.cond = cond;

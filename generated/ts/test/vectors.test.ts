@@ -52,8 +52,21 @@ const solvers: Record<number, (x: number[], y: number[]) => snm.ResultN3 | snm.R
 for (const n of [3, 4, 5, 6]) {
   test(`the vectors for n = ${n}`, () => {
     const fails: string[] = [];
+    let nonfinite = false;
     for (const v of load(n)) {
       const x = v.x.flat().map(Number), y = v.y.flat().map(Number);
+      if (!nonfinite && v.id.startsWith("generic/")) {
+        nonfinite = true; // a value not finite in x or in y of a generic problem: its status
+        for (const bad of [NaN, Infinity, -Infinity]) {
+          const x2 = x.slice(), y2 = y.slice();
+          x2[1] = bad;
+          y2[n] = bad;
+          for (const [a, b, where] of [[x2, y, "x"], [x, y2, "y"]] as const) {
+            const s = solvers[n](a, b);
+            if (s.status !== snm.SNM_NONFINITE_INPUT || s.nsol !== 0) fails.push(`${v.id} with ${bad} in ${where}: status ${s.status}`);
+          }
+        }
+      }
       const r = solvers[n](x, y);
       const gotCase = r.status > 0 ? snm.caseLabel(r.kase) : "none";
       const why = r.status > 0 ? "" : snm.reason(r.status);
