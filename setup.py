@@ -20,41 +20,33 @@ SOLVERS = [f"generated/c/snm_n{n}.c" for n in NS]
 LANES = [f"snmotion/_lanes{w}_n{n}.c" for w in (4, 8) for n in NS]
 
 
+def _in_parallel(method):
+    """method with the compiler's sources compiled side by side, one per CPU
+    (the generated solvers are large; setuptools compiles one after the other)"""
+    def run(self, *args):
+        serial = self.compiler.compile
 
-def _parallel(compiler):
-    """compiler.compile with the sources side by side, one per CPU (the
-    generated solvers are large; setuptools compiles one after the other);
-    returns the serial compile to put back"""
-    serial = compiler.compile
-
-    def compile(sources, *args, **kwargs):
-        with ThreadPoolExecutor(max_workers=os.cpu_count() or 1) as pool:
-            objects = pool.map(lambda source: serial([source], *args, **kwargs), sources)
-            return [o for part in objects for o in part]
-    compiler.compile = compile
-    return serial
+        def compile(sources, *a, **kw):
+            with ThreadPoolExecutor(max_workers=os.cpu_count() or 1) as pool:
+                return [o for part in pool.map(lambda source: serial([source], *a, **kw), sources) for o in part]
+        self.compiler.compile = compile
+        try:
+            return method(self, *args)
+        finally:
+            self.compiler.compile = serial
+    return run
 
 
 class ParallelBuildClib(build_clib):
-    def build_libraries(self, libraries):
-        serial = _parallel(self.compiler)
-        try:
-            super().build_libraries(libraries)
-        finally:
-            self.compiler.compile = serial
+    build_libraries = _in_parallel(build_clib.build_libraries)
 
 
 class ParallelBuildExt(build_ext):
+    build_extension = _in_parallel(build_ext.build_extension)
+
     def run(self):
         self.run_command("build_clib")      # `build_ext --inplace` alone too: the solvers' library first
         super().run()
-
-    def build_extension(self, ext):
-        serial = _parallel(self.compiler)
-        try:
-            super().build_extension(ext)
-        finally:
-            self.compiler.compile = serial
 
 
 setup(cmdclass={"build_clib": ParallelBuildClib, "build_ext": ParallelBuildExt},

@@ -391,3 +391,71 @@ def test_port_printers_types():
     assert "let e = (if m { 1 } else { -1 });" in rust and "let g = 1.0 - x / 2.0;" in rust
     go = "\n".join(printers.GoPrinter({}).block(body, read_after=[]))
     assert "e := seli(m, 1, -1)" in go and "\t_ = unused" in go and "_ = e\n" not in go + "\n"
+
+
+def test_java_printer_splits_into_methods_and_shares_values_as_fields():
+    """JavaPrinter with a budget of 12 nodes a method: each run of statements
+    is a method (the When and the Repeat split inside), the inputs are loaded
+    where read, a value seen by two methods is a field, a method with a
+    guard returns its code or GO_ON."""
+    class Tiny(printers.JavaPrinter):
+        BUDGET = 12
+    pr = Tiny({"out": "return fail(out, -1)"})
+    core = "\n".join(pr.program(SMALL.body, ["k"], {"a": "x[0]", "b": "x[1]"}))
+    assert core == """\
+        part0(x, y, out);
+        part1(x, y, out);
+        part2(x, y, out);
+        part3(x, y, out);
+        if (m) {
+            part4(x, y, out);
+            part5(x, y, out);
+        }
+        {
+            final int code = part6(x, y, out);
+            if (code != GO_ON) return code;
+        }
+        part7(x, y, out);
+        part8(x, y, out);"""
+    head = "(final double[] x, final double[] y, final Result out) {"
+    assert pr.methods()[1] == f"""\
+private void part1{head}
+    final double b = x[1];
+    m = (s > 0.0) && !(b < Double.POSITIVE_INFINITY);
+}}"""
+    assert pr.methods()[6] == f"""\
+private int part6{head}
+    if (!(v < SNM_TOL_GP) || m) {{ return fail(out, -1); }}
+    return GO_ON;
+}}"""
+    assert pr.methods()[8] == f"""\
+private void part8{head}
+    k = 0.0;
+    if (m) {{
+        k = v * v;
+    }}
+}}"""
+    assert pr.field_lines() == ["private double s, v, w, k;", "private boolean m;"]
+    # the Repeat's body split: its stopping mask a field, the loop in the caller
+    pr = Tiny({})
+    assert "\n".join(pr.program(ROOT2.body, [], {"a": "x[0]"})) == """\
+        part0(x, y, out);
+        for (int it1 = 0; it1 < 30; it1++) {
+            part1(x, y, out);
+            part2(x, y, out);
+            part3(x, y, out);
+            if (!big) { break; }
+        }
+        part4(x, y, out);"""
+    assert pr.field_lines() == ["private double r, q;", "private boolean big;"]
+    # within the budget: one method, locals only
+    pr = printers.JavaPrinter({"out": "return fail(out, -1)"})
+    assert "\n".join(pr.program(SMALL.body, ["k"], {"a": "x[0]", "b": "x[1]"})) == """\
+        {
+            final int code = part0(x, y, out);
+            if (code != GO_ON) return code;
+        }"""
+    assert pr.field_lines() == ["private double k;"]
+    assert "final double s = a - (b - a) * 2.0;" in pr.methods()[0]
+    with pytest.raises(ValueError, match="names the Java framing uses"):
+        printers.JavaPrinter({}).program([Let("out", "1.0")], [], {})
