@@ -18,13 +18,24 @@ public final class SolverN3 {
      * the residual of (1) and the estimated error.
      */
     public static final class Solution {
-        public double[] U = new double[9];
-        public double[] t = new double[3];
-        public double[] p = new double[3];
-        public double[] alpha = new double[4];
-        public double[] beta = new double[4];
+        public final double[] U = new double[9];
+        public final double[] t = new double[3];
+        public final double[] p = new double[3];
+        public final double[] alpha = new double[4];
+        public final double[] beta = new double[4];
         public double residual;
         public double error;
+
+        /** Every value zero, as a new Solution's. */
+        void clear() {
+            java.util.Arrays.fill(U, 0.0);
+            java.util.Arrays.fill(t, 0.0);
+            java.util.Arrays.fill(p, 0.0);
+            java.util.Arrays.fill(alpha, 0.0);
+            java.util.Arrays.fill(beta, 0.0);
+            residual = 0.0;
+            error = 0.0;
+        }
     }
 
     /**
@@ -40,12 +51,30 @@ public final class SolverN3 {
         public int family;
         public int nsol;
         public int fromMap;
-        public double[] L = new double[9];
-        public double[] sigma = new double[3];
+        public final double[] L = new double[9];
+        public final double[] sigma = new double[3];
         public double tolEq;
         public double tolKappa;
         public double cond;
-        public Solution[] sol = {new Solution(), new Solution()};
+        public final Solution[] sol = {new Solution(), new Solution()};
+
+        /** Every value zero, as a new Result's. */
+        void clear() {
+            status = 0;
+            kase = 0;
+            eps = 0;
+            family = 0;
+            nsol = 0;
+            fromMap = 0;
+            java.util.Arrays.fill(L, 0.0);
+            java.util.Arrays.fill(sigma, 0.0);
+            tolEq = 0.0;
+            tolKappa = 0.0;
+            cond = 0.0;
+            for (Solution s : sol) {
+                s.clear();
+            }
+        }
     }
 
     private double na0, nb0, na1, nb1, na2, nb2, na3, nb3, cx0_0, cx0_1, cx0_2, cx1_0;
@@ -76,8 +105,8 @@ public final class SolverN3 {
     private static int fail(Result out, int status) {
         out.status = status;
         out.nsol = 0;
-        for (int k = 0; k < out.sol.length; k++) {
-            out.sol[k] = new Solution();
+        for (Solution s : out.sol) {
+            s.clear();
         }
         return status;
     }
@@ -1537,39 +1566,51 @@ public final class SolverN3 {
      * @throws IllegalArgumentException where x or y does not hold 12 numbers
      */
     public Result solve(double[] x, double[] y) {
-        if (x == null || y == null) {
-            throw new NullPointerException(x == null ? "x is null" : "y is null");
+        final Result out = new Result();
+        solve(x, y, out);
+        return out;
+    }
+
+    /**
+     * {@link #solve(double[], double[])} into out, every field of which it
+     * writes (nothing is allocated); returns out.status.
+     *
+     * @throws NullPointerException where x, y or out is null
+     * @throws IllegalArgumentException where x or y does not hold 12 numbers
+     */
+    public int solve(double[] x, double[] y, Result out) {
+        if (x == null || y == null || out == null) {
+            throw new NullPointerException(x == null ? "x is null" : y == null ? "y is null" : "out is null");
         }
         if (x.length != 12 || y.length != 12) {
             throw new IllegalArgumentException("x and y must hold 12 numbers each (n x (n+1), row-major), got "
                 + x.length + " and " + y.length);
         }
-        final Result out = new Result();
+        out.clear();
         if (core(x, y, out) != SNM_RESCALE) {
-            return out;
+            return out.status;
         }
-        final double[] xs = new double[12], ys = new double[12];
-        final int[] ex = new int[4], ey = new int[4];
+        out.clear();
         for (int i = 0; i < 4; i++) {
             ex[i] = scaleColumn(x, xs, 3, 4, i);
             ey[i] = scaleColumn(y, ys, 3, 4, i);
             if (ex[i] == Integer.MIN_VALUE || ey[i] == Integer.MIN_VALUE) {
-                final Result bad = new Result();
-                fail(bad, SNM_NOT_GENERAL_POSITION);
-                return bad;
+                return fail(out, SNM_NOT_GENERAL_POSITION);
             }
         }
-        final Result scaled = new Result();
-        final int rv = core(xs, ys, scaled);
+        final int rv = core(xs, ys, out);
         if (rv == SNM_RESCALE) {
-            fail(scaled, SNM_NOT_GENERAL_POSITION);
-            return scaled;
+            return fail(out, SNM_NOT_GENERAL_POSITION);
         }
-        return rv <= 0 ? scaled : scaledBack(scaled, ex, ey);
+        return rv <= 0 ? rv : scaledBack(out);
     }
 
+    /** the columns scaled exactly, and their exponents */
+    private final double[] xs = new double[12], ys = new double[12];
+    private final int[] ex = new int[4], ey = new int[4];
+
     /** The depths of the solutions of the scaled columns scaled back; those that leave double dropped. */
-    private static Result scaledBack(Result out, int[] ex, int[] ey) {
+    private int scaledBack(Result out) {
         int kept = 0;
         for (int k = 0; k < out.nsol; k++) {
             final Solution s = out.sol[k];
@@ -1580,19 +1621,19 @@ public final class SolverN3 {
                 ok = ok && s.alpha[i] > 0.0 && s.beta[i] > 0.0 && Double.isFinite(s.alpha[i])
                     && Double.isFinite(s.beta[i]);
             }
-            if (ok) {
+            if (ok) {           // moved down to the first free slot (the objects swapped, never shared)
+                out.sol[k] = out.sol[kept];
                 out.sol[kept++] = s;
             }
         }
         for (int k = kept; k < out.sol.length; k++) {
-            out.sol[k] = new Solution();
+            out.sol[k].clear();
         }
         out.nsol = kept;
         if (kept == 0) {
-            fail(out, SNM_NO_POSITIVE_DEPTHS);
-            return out;
+            return fail(out, SNM_NO_POSITIVE_DEPTHS);
         }
         out.status = kept;
-        return out;
+        return kept;
     }
 }

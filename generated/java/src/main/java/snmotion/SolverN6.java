@@ -18,13 +18,24 @@ public final class SolverN6 {
      * the residual of (1) and the estimated error.
      */
     public static final class Solution {
-        public double[] U = new double[36];
-        public double[] t = new double[6];
-        public double[] p = new double[6];
-        public double[] alpha = new double[7];
-        public double[] beta = new double[7];
+        public final double[] U = new double[36];
+        public final double[] t = new double[6];
+        public final double[] p = new double[6];
+        public final double[] alpha = new double[7];
+        public final double[] beta = new double[7];
         public double residual;
         public double error;
+
+        /** Every value zero, as a new Solution's. */
+        void clear() {
+            java.util.Arrays.fill(U, 0.0);
+            java.util.Arrays.fill(t, 0.0);
+            java.util.Arrays.fill(p, 0.0);
+            java.util.Arrays.fill(alpha, 0.0);
+            java.util.Arrays.fill(beta, 0.0);
+            residual = 0.0;
+            error = 0.0;
+        }
     }
 
     /**
@@ -40,12 +51,30 @@ public final class SolverN6 {
         public int family;
         public int nsol;
         public int fromMap;
-        public double[] L = new double[36];
-        public double[] sigma = new double[6];
+        public final double[] L = new double[36];
+        public final double[] sigma = new double[6];
         public double tolEq;
         public double tolKappa;
         public double cond;
-        public Solution[] sol = {new Solution(), new Solution()};
+        public final Solution[] sol = {new Solution(), new Solution()};
+
+        /** Every value zero, as a new Result's. */
+        void clear() {
+            status = 0;
+            kase = 0;
+            eps = 0;
+            family = 0;
+            nsol = 0;
+            fromMap = 0;
+            java.util.Arrays.fill(L, 0.0);
+            java.util.Arrays.fill(sigma, 0.0);
+            tolEq = 0.0;
+            tolKappa = 0.0;
+            cond = 0.0;
+            for (Solution s : sol) {
+                s.clear();
+            }
+        }
     }
 
     private boolean gx0, gx1, gx2, gx3, gx4, gx5, gx6, gx7, gx8, gx9, gx10, gx11;
@@ -164,8 +193,8 @@ public final class SolverN6 {
     private static int fail(Result out, int status) {
         out.status = status;
         out.nsol = 0;
-        for (int k = 0; k < out.sol.length; k++) {
-            out.sol[k] = new Solution();
+        for (Solution s : out.sol) {
+            s.clear();
         }
         return status;
     }
@@ -5470,39 +5499,51 @@ public final class SolverN6 {
      * @throws IllegalArgumentException where x or y does not hold 42 numbers
      */
     public Result solve(double[] x, double[] y) {
-        if (x == null || y == null) {
-            throw new NullPointerException(x == null ? "x is null" : "y is null");
+        final Result out = new Result();
+        solve(x, y, out);
+        return out;
+    }
+
+    /**
+     * {@link #solve(double[], double[])} into out, every field of which it
+     * writes (nothing is allocated); returns out.status.
+     *
+     * @throws NullPointerException where x, y or out is null
+     * @throws IllegalArgumentException where x or y does not hold 42 numbers
+     */
+    public int solve(double[] x, double[] y, Result out) {
+        if (x == null || y == null || out == null) {
+            throw new NullPointerException(x == null ? "x is null" : y == null ? "y is null" : "out is null");
         }
         if (x.length != 42 || y.length != 42) {
             throw new IllegalArgumentException("x and y must hold 42 numbers each (n x (n+1), row-major), got "
                 + x.length + " and " + y.length);
         }
-        final Result out = new Result();
+        out.clear();
         if (core(x, y, out) != SNM_RESCALE) {
-            return out;
+            return out.status;
         }
-        final double[] xs = new double[42], ys = new double[42];
-        final int[] ex = new int[7], ey = new int[7];
+        out.clear();
         for (int i = 0; i < 7; i++) {
             ex[i] = scaleColumn(x, xs, 6, 7, i);
             ey[i] = scaleColumn(y, ys, 6, 7, i);
             if (ex[i] == Integer.MIN_VALUE || ey[i] == Integer.MIN_VALUE) {
-                final Result bad = new Result();
-                fail(bad, SNM_NOT_GENERAL_POSITION);
-                return bad;
+                return fail(out, SNM_NOT_GENERAL_POSITION);
             }
         }
-        final Result scaled = new Result();
-        final int rv = core(xs, ys, scaled);
+        final int rv = core(xs, ys, out);
         if (rv == SNM_RESCALE) {
-            fail(scaled, SNM_NOT_GENERAL_POSITION);
-            return scaled;
+            return fail(out, SNM_NOT_GENERAL_POSITION);
         }
-        return rv <= 0 ? scaled : scaledBack(scaled, ex, ey);
+        return rv <= 0 ? rv : scaledBack(out);
     }
 
+    /** the columns scaled exactly, and their exponents */
+    private final double[] xs = new double[42], ys = new double[42];
+    private final int[] ex = new int[7], ey = new int[7];
+
     /** The depths of the solutions of the scaled columns scaled back; those that leave double dropped. */
-    private static Result scaledBack(Result out, int[] ex, int[] ey) {
+    private int scaledBack(Result out) {
         int kept = 0;
         for (int k = 0; k < out.nsol; k++) {
             final Solution s = out.sol[k];
@@ -5513,19 +5554,19 @@ public final class SolverN6 {
                 ok = ok && s.alpha[i] > 0.0 && s.beta[i] > 0.0 && Double.isFinite(s.alpha[i])
                     && Double.isFinite(s.beta[i]);
             }
-            if (ok) {
+            if (ok) {           // moved down to the first free slot (the objects swapped, never shared)
+                out.sol[k] = out.sol[kept];
                 out.sol[kept++] = s;
             }
         }
         for (int k = kept; k < out.sol.length; k++) {
-            out.sol[k] = new Solution();
+            out.sol[k].clear();
         }
         out.nsol = kept;
         if (kept == 0) {
-            fail(out, SNM_NO_POSITIVE_DEPTHS);
-            return out;
+            return fail(out, SNM_NO_POSITIVE_DEPTHS);
         }
         out.status = kept;
-        return out;
+        return kept;
     }
 }

@@ -16,47 +16,82 @@ final class Answer {
         this.sol = sol;
     }
 
-    /** Snm.solveN&lt;n&gt;(x, y); IllegalArgumentException for an n the port does not solve. */
-    static Answer solve(int n, double[] x, double[] y) {
+    private static final SolverN3 SOLVER_N3 = new SolverN3();
+    private static final SolverN3.Result REUSED_N3 = new SolverN3.Result();
+    private static final SolverN4 SOLVER_N4 = new SolverN4();
+    private static final SolverN4.Result REUSED_N4 = new SolverN4.Result();
+    private static final SolverN5 SOLVER_N5 = new SolverN5();
+    private static final SolverN5.Result REUSED_N5 = new SolverN5.Result();
+    private static final SolverN6 SOLVER_N6 = new SolverN6();
+    private static final SolverN6.Result REUSED_N6 = new SolverN6.Result();
+
+    /**
+     * Snm.solveN&lt;n&gt;(x, y), or with reuse one solver's solve(x, y, out)
+     * into the same Result every time (its values copied);
+     * IllegalArgumentException for an n the port does not solve.
+     */
+    static Answer solve(int n, double[] x, double[] y, boolean reuse) {
         switch (n) {
             case 3: {
-                final SolverN3.Result r = Snm.solveN3(x, y);
+                final SolverN3.Result r = reuse ? REUSED_N3 : Snm.solveN3(x, y);
+                if (reuse) {
+                    SOLVER_N3.solve(x, y, r);
+                }
                 final double[][][] sol = new double[r.sol.length][][];
                 for (int k = 0; k < r.sol.length; k++) {
                     final SolverN3.Solution s = r.sol[k];
-                    sol[k] = new double[][] {s.U, s.t, s.p, s.alpha, s.beta};
+                    sol[k] = new double[][] {s.U.clone(), s.t.clone(), s.p.clone(), s.alpha.clone(), s.beta.clone()};
                 }
                 return new Answer(n, r.status, r.kase, r.family, r.nsol, sol);
             }
             case 4: {
-                final SolverN4.Result r = Snm.solveN4(x, y);
+                final SolverN4.Result r = reuse ? REUSED_N4 : Snm.solveN4(x, y);
+                if (reuse) {
+                    SOLVER_N4.solve(x, y, r);
+                }
                 final double[][][] sol = new double[r.sol.length][][];
                 for (int k = 0; k < r.sol.length; k++) {
                     final SolverN4.Solution s = r.sol[k];
-                    sol[k] = new double[][] {s.U, s.t, s.p, s.alpha, s.beta};
+                    sol[k] = new double[][] {s.U.clone(), s.t.clone(), s.p.clone(), s.alpha.clone(), s.beta.clone()};
                 }
                 return new Answer(n, r.status, r.kase, r.family, r.nsol, sol);
             }
             case 5: {
-                final SolverN5.Result r = Snm.solveN5(x, y);
+                final SolverN5.Result r = reuse ? REUSED_N5 : Snm.solveN5(x, y);
+                if (reuse) {
+                    SOLVER_N5.solve(x, y, r);
+                }
                 final double[][][] sol = new double[r.sol.length][][];
                 for (int k = 0; k < r.sol.length; k++) {
                     final SolverN5.Solution s = r.sol[k];
-                    sol[k] = new double[][] {s.U, s.t, s.p, s.alpha, s.beta};
+                    sol[k] = new double[][] {s.U.clone(), s.t.clone(), s.p.clone(), s.alpha.clone(), s.beta.clone()};
                 }
                 return new Answer(n, r.status, r.kase, r.family, r.nsol, sol);
             }
             case 6: {
-                final SolverN6.Result r = Snm.solveN6(x, y);
+                final SolverN6.Result r = reuse ? REUSED_N6 : Snm.solveN6(x, y);
+                if (reuse) {
+                    SOLVER_N6.solve(x, y, r);
+                }
                 final double[][][] sol = new double[r.sol.length][][];
                 for (int k = 0; k < r.sol.length; k++) {
                     final SolverN6.Solution s = r.sol[k];
-                    sol[k] = new double[][] {s.U, s.t, s.p, s.alpha, s.beta};
+                    sol[k] = new double[][] {s.U.clone(), s.t.clone(), s.p.clone(), s.alpha.clone(), s.beta.clone()};
                 }
                 return new Answer(n, r.status, r.kase, r.family, r.nsol, sol);
             }
             default:
                 throw new IllegalArgumentException("n = " + n + ": the port solves n = 3..6");
         }
+    }
+
+    static Answer solve(int n, double[] x, double[] y) {
+        return solve(n, x, y, false);
+    }
+
+    /** whether two answers are the same to the bit */
+    boolean same(Answer o) {
+        return n == o.n && status == o.status && kase == o.kase && family == o.family && nsol == o.nsol
+            && java.util.Arrays.deepEquals(sol, o.sol);
     }
 }

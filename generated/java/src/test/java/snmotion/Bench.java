@@ -10,9 +10,10 @@ import java.util.List;
 import java.util.Map;
 
 /**
- * java snmotion.Bench: ns per SolverN3.solve over the generic vectors, the
- * median of 21 rounds of 20000 solves (after 200000 to warm the JIT up).  A
- * plain loop on System.nanoTime, as the other ports' benchmarks.
+ * java snmotion.Bench: ns per SolverN3.solve over the generic vectors, with
+ * a new result each time and into one reused result, the medians of 21
+ * rounds of 20000 solves each (after 200000 to warm the JIT up).  A plain
+ * loop on System.nanoTime, as the other ports' benchmarks.
  */
 public final class Bench {
     private Bench() {
@@ -45,19 +46,28 @@ public final class Bench {
             }
         }
         final SolverN3 solver = new SolverN3();
+        final SolverN3.Result out = new SolverN3.Result();
         long sink = 0;
         for (int i = 0; i < 200000; i++) {
             sink += solver.solve(xs.get(i % xs.size()), ys.get(i % ys.size())).status;
+            sink += solver.solve(xs.get(i % xs.size()), ys.get(i % ys.size()), out);
         }
-        final double[] rounds = new double[21];
-        for (int r = 0; r < rounds.length; r++) {
-            final long t0 = System.nanoTime();
+        final double[] fresh = new double[21], reused = new double[21];
+        for (int r = 0; r < fresh.length; r++) {
+            long t0 = System.nanoTime();
             for (int i = 0; i < 20000; i++) {
                 sink += solver.solve(xs.get(i % xs.size()), ys.get(i % ys.size())).status;
             }
-            rounds[r] = (System.nanoTime() - t0) / 20000.0;
+            fresh[r] = (System.nanoTime() - t0) / 20000.0;
+            t0 = System.nanoTime();
+            for (int i = 0; i < 20000; i++) {
+                sink += solver.solve(xs.get(i % xs.size()), ys.get(i % ys.size()), out);
+            }
+            reused[r] = (System.nanoTime() - t0) / 20000.0;
         }
-        Arrays.sort(rounds);
-        System.out.printf("SolverN3.solve: %.0f ns per solve (median of 21 rounds; %s)%n", rounds[10], sink > 0 ? "ok" : "");
+        Arrays.sort(fresh);
+        Arrays.sort(reused);
+        System.out.printf("SolverN3.solve: %.0f ns per solve, %.0f ns into a reused result (medians of 21 rounds; %s)%n",
+                          fresh[10], reused[10], sink > 0 ? "ok" : "");
     }
 }

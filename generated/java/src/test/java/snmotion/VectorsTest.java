@@ -19,6 +19,8 @@ import java.util.Random;
  * relative), a family by its kind.  Bad input: NaN, infinities, zero
  * columns, extreme scales and random bit patterns get a status and never a
  * value that is not finite; null and a wrong length the usual exceptions.
+ * A solver's solve into one reused result gives to the bit what a new
+ * result gets, problem after problem.
  */
 public final class VectorsTest {
     private static final List<String> FAILS = new ArrayList<>();
@@ -97,6 +99,9 @@ public final class VectorsTest {
             final Map<?, ?> exp = obj(v.get("expected"));
             final String id = (String) v.get("id");
             final Answer r = Answer.solve(n, flat(v.get("x")), flat(v.get("y")));
+            if (!Answer.solve(n, flat(v.get("x")), flat(v.get("y")), true).same(r)) {
+                FAILS.add(id + ": solve into a reused result differs from a new one's");
+            }
             final String gotCase = r.status > 0 ? Snm.caseLabel(r.kase) : "none";
             final String why = r.status > 0 ? "" : Snm.reason(r.status);
             if (!gotCase.equals(exp.get("case")) || (gotCase.equals("none") && !why.equals(exp.get("reason")))) {
@@ -189,6 +194,9 @@ public final class VectorsTest {
                 }
             }
             final Answer r = Answer.solve(n, a, b);
+            if (!Answer.solve(n, a, b, true).same(r)) {
+                FAILS.add("n = " + n + ", garbage " + trial + ": solve into a reused result differs from a new one's");
+            }
             if (r.status > 0 && r.status != r.nsol || r.status == 0 || r.nsol < 0 || r.nsol > r.sol.length) {
                 FAILS.add("n = " + n + ", garbage " + trial + ": status " + r.status + " with " + r.nsol + " solutions");
             }
