@@ -6,6 +6,7 @@ import (
 	"encoding/json"
 	"fmt"
 	"math"
+	"math/rand"
 	"os"
 	"path/filepath"
 	"strconv"
@@ -311,6 +312,101 @@ func TestBadInput(t *testing.T) {
 	if r := SolveN3(&zero, &y); r.Status != SNM_NOT_GENERAL_POSITION {
 		t.Errorf("zero columns: status %d", r.Status)
 	}
+}
+
+// the garbage of the C sanitizer tests, for every n: 1000 problems of random
+// bits, 1000 of normal values with special ones (NaN, infinities, extremes,
+// zeros) at random places; a status, or solutions of finite values
+func garbage(t *testing.T, n int, solve func(x, y []float64) (int, int, []float64)) {
+	rng := rand.New(rand.NewSource(int64(n)))
+	specials := []float64{math.NaN(), math.Inf(1), math.Inf(-1), 1e308, -1e308, 5e-324, 0, math.Copysign(0, -1),
+		1e-300, 1e300}
+	nm := n * (n + 1)
+	for trial := 0; trial < 2000; trial++ {
+		x, y := make([]float64, nm), make([]float64, nm)
+		for k := 0; k < nm; k++ {
+			if trial < 1000 {
+				x[k], y[k] = math.Float64frombits(rng.Uint64()), math.Float64frombits(rng.Uint64())
+				continue
+			}
+			x[k], y[k] = rng.NormFloat64(), rng.NormFloat64()
+			if rng.Intn(4) == 0 {
+				x[k] = specials[rng.Intn(len(specials))]
+			}
+			if rng.Intn(4) == 0 {
+				y[k] = specials[rng.Intn(len(specials))]
+			}
+		}
+		status, nsol, values := solve(x, y)
+		if (status > 0 && status != nsol) || status == 0 || nsol < 0 || nsol > 2 {
+			t.Errorf("n = %d, garbage %d: status %d with %d solutions", n, trial, status, nsol)
+		}
+		for _, v := range values {
+			if math.IsNaN(v) || math.IsInf(v, 0) {
+				t.Errorf("n = %d, garbage %d: a value not finite", n, trial)
+			}
+		}
+	}
+}
+
+func TestGarbageN3(t *testing.T) {
+	garbage(t, 3, func(x, y []float64) (int, int, []float64) {
+		var xa, ya [12]float64
+		copy(xa[:], x)
+		copy(ya[:], y)
+		r := SolveN3(&xa, &ya)
+		var values []float64
+		for j := 0; j < r.Nsol && j < len(r.Sol); j++ {
+			s := r.Sol[j]
+			values = append(append(append(append(append(values, s.U[:]...), s.T[:]...), s.P[:]...), s.Alpha[:]...), s.Beta[:]...)
+		}
+		return r.Status, r.Nsol, values
+	})
+}
+
+func TestGarbageN4(t *testing.T) {
+	garbage(t, 4, func(x, y []float64) (int, int, []float64) {
+		var xa, ya [20]float64
+		copy(xa[:], x)
+		copy(ya[:], y)
+		r := SolveN4(&xa, &ya)
+		var values []float64
+		for j := 0; j < r.Nsol && j < len(r.Sol); j++ {
+			s := r.Sol[j]
+			values = append(append(append(append(append(values, s.U[:]...), s.T[:]...), s.P[:]...), s.Alpha[:]...), s.Beta[:]...)
+		}
+		return r.Status, r.Nsol, values
+	})
+}
+
+func TestGarbageN5(t *testing.T) {
+	garbage(t, 5, func(x, y []float64) (int, int, []float64) {
+		var xa, ya [30]float64
+		copy(xa[:], x)
+		copy(ya[:], y)
+		r := SolveN5(&xa, &ya)
+		var values []float64
+		for j := 0; j < r.Nsol && j < len(r.Sol); j++ {
+			s := r.Sol[j]
+			values = append(append(append(append(append(values, s.U[:]...), s.T[:]...), s.P[:]...), s.Alpha[:]...), s.Beta[:]...)
+		}
+		return r.Status, r.Nsol, values
+	})
+}
+
+func TestGarbageN6(t *testing.T) {
+	garbage(t, 6, func(x, y []float64) (int, int, []float64) {
+		var xa, ya [42]float64
+		copy(xa[:], x)
+		copy(ya[:], y)
+		r := SolveN6(&xa, &ya)
+		var values []float64
+		for j := 0; j < r.Nsol && j < len(r.Sol); j++ {
+			s := r.Sol[j]
+			values = append(append(append(append(append(values, s.U[:]...), s.T[:]...), s.P[:]...), s.Alpha[:]...), s.Beta[:]...)
+		}
+		return r.Status, r.Nsol, values
+	})
 }
 
 // BenchmarkSolveN3: one SolveN3 per iteration over the generic vectors

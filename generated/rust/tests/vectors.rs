@@ -253,6 +253,101 @@ fn bad_input_gets_its_status() {
     assert_eq!(solve_n3(&[0.0; 12], &y).status, SNM_NOT_GENERAL_POSITION);
 }
 
+/// A seeded generator (xorshift64*) of 64-bit patterns, uniforms and normal deviates.
+struct Rng(u64);
+
+impl Rng {
+    fn next(&mut self) -> u64 {
+        self.0 ^= self.0 >> 12;
+        self.0 ^= self.0 << 25;
+        self.0 ^= self.0 >> 27;
+        self.0.wrapping_mul(0x2545_f491_4f6c_dd1d)
+    }
+    fn uniform(&mut self) -> f64 {
+        (self.next() >> 11) as f64 / (1u64 << 53) as f64
+    }
+    fn normal(&mut self) -> f64 {
+        (-2.0 * (1.0 - self.uniform()).ln()).sqrt() * (2.0 * std::f64::consts::PI * self.uniform()).cos()
+    }
+}
+
+/// The garbage of the C sanitizer tests: 1000 problems of random bits, 1000
+/// of normal values with special ones at random places; a status, or
+/// solutions of finite values.
+fn garbage<const NM: usize>(n: u64, solve: impl Fn(&[f64; NM], &[f64; NM]) -> (i32, i32, Vec<f64>)) {
+    let mut rng = Rng(n.wrapping_mul(0x9e37_79b9_7f4a_7c15) | 1);
+    let specials = [f64::NAN, f64::INFINITY, f64::NEG_INFINITY, 1e308, -1e308, 5e-324, 0.0, -0.0, 1e-300, 1e300];
+    let mut fails = Vec::new();
+    for trial in 0..2000 {
+        let (mut x, mut y) = ([0.0f64; NM], [0.0f64; NM]);
+        for k in 0..NM {
+            if trial < 1000 {
+                x[k] = f64::from_bits(rng.next());
+                y[k] = f64::from_bits(rng.next());
+            } else {
+                x[k] = if rng.uniform() < 0.25 { specials[(rng.uniform() * 10.0) as usize] } else { rng.normal() };
+                y[k] = if rng.uniform() < 0.25 { specials[(rng.uniform() * 10.0) as usize] } else { rng.normal() };
+            }
+        }
+        let (status, nsol, values) = solve(&x, &y);
+        if (status > 0 && status != nsol) || status == 0 || !(0..=2).contains(&nsol) {
+            fails.push(format!("n = {}, garbage {}: status {} with {} solutions", n, trial, status, nsol));
+        }
+        if values.iter().any(|v| !v.is_finite()) {
+            fails.push(format!("n = {}, garbage {}: a value not finite", n, trial));
+        }
+    }
+    assert!(fails.is_empty(), "{}", fails.join("\n"));
+}
+
+#[test]
+fn garbage_n3() {
+    garbage::<12>(3, |x, y| {
+        let r = solve_n3(x, y);
+        let mut values = Vec::new();
+        for s in &r.sol[..(r.nsol.clamp(0, 2) as usize)] {
+            values.extend(s.U.iter().chain(&s.t).chain(&s.p).chain(&s.alpha).chain(&s.beta));
+        }
+        (r.status, r.nsol, values)
+    });
+}
+
+#[test]
+fn garbage_n4() {
+    garbage::<20>(4, |x, y| {
+        let r = solve_n4(x, y);
+        let mut values = Vec::new();
+        for s in &r.sol[..(r.nsol.clamp(0, 2) as usize)] {
+            values.extend(s.U.iter().chain(&s.t).chain(&s.p).chain(&s.alpha).chain(&s.beta));
+        }
+        (r.status, r.nsol, values)
+    });
+}
+
+#[test]
+fn garbage_n5() {
+    garbage::<30>(5, |x, y| {
+        let r = solve_n5(x, y);
+        let mut values = Vec::new();
+        for s in &r.sol[..(r.nsol.clamp(0, 2) as usize)] {
+            values.extend(s.U.iter().chain(&s.t).chain(&s.p).chain(&s.alpha).chain(&s.beta));
+        }
+        (r.status, r.nsol, values)
+    });
+}
+
+#[test]
+fn garbage_n6() {
+    garbage::<42>(6, |x, y| {
+        let r = solve_n6(x, y);
+        let mut values = Vec::new();
+        for s in &r.sol[..(r.nsol.clamp(0, 2) as usize)] {
+            values.extend(s.U.iter().chain(&s.t).chain(&s.p).chain(&s.alpha).chain(&s.beta));
+        }
+        (r.status, r.nsol, values)
+    });
+}
+
 /// cargo test --release -- --ignored --nocapture bench: ns per solve_n3 over
 /// the generic vectors (the median of 21 rounds of 20000 solves); a
 /// benchmark, not a test, so it is ignored by default.

@@ -109,3 +109,52 @@ test("bad input gets a status or a TypeError", () => {
   assert.throws(() => snm.solveN3(x.slice(0, 11), y), TypeError);
   assert.equal(snm.solveN3(null as unknown as number[], y).status, snm.SNM_NULL_ARGUMENT);
 });
+
+/** a seeded generator (xorshift64*) of 64-bit patterns and of normal deviates */
+function generator(seed: number) {
+  let s = BigInt(seed) * 0x9e3779b97f4a7c15n + 1n;
+  const bits = new DataView(new ArrayBuffer(8));
+  const next = (): bigint => {
+    s ^= s >> 12n;
+    s ^= (s << 25n) & 0xffffffffffffffffn;
+    s ^= s >> 27n;
+    return (s * 0x2545f4914f6cdd1dn) & 0xffffffffffffffffn;
+  };
+  const uniform = () => Number(next() >> 11n) / 2 ** 53;
+  return {
+    bits: () => { bits.setBigUint64(0, next()); return bits.getFloat64(0); },
+    uniform,
+    normal: () => Math.sqrt(-2 * Math.log(1 - uniform())) * Math.cos(2 * Math.PI * uniform()),
+  };
+}
+
+for (const n of [3, 4, 5, 6]) {
+  test(`the garbage of the C sanitizer tests for n = ${n}: a status, or solutions of finite values`, () => {
+    const rng = generator(n);
+    const specials = [NaN, Infinity, -Infinity, 1e308, -1e308, 5e-324, 0, -0, 1e-300, 1e300];
+    const nm = n * (n + 1);
+    const fails: string[] = [];
+    for (let trial = 0; trial < 2000; trial++) {
+      const x: number[] = [], y: number[] = [];
+      for (let k = 0; k < nm; k++) {
+        if (trial < 1000) {
+          x.push(rng.bits());
+          y.push(rng.bits());
+        } else {
+          x.push(rng.uniform() < 0.25 ? specials[Math.floor(rng.uniform() * specials.length)] : rng.normal());
+          y.push(rng.uniform() < 0.25 ? specials[Math.floor(rng.uniform() * specials.length)] : rng.normal());
+        }
+      }
+      const r = solvers[n](x, y);
+      if ((r.status > 0 && r.status !== r.nsol) || r.status === 0 || r.nsol < 0 || r.nsol > r.sol.length) {
+        fails.push(`garbage ${trial}: status ${r.status} with ${r.nsol} solutions`);
+      }
+      for (const s of r.sol.slice(0, r.nsol)) {
+        for (const a of [...s.U, ...s.t, ...s.p, ...s.alpha, ...s.beta]) {
+          if (!Number.isFinite(a)) fails.push(`garbage ${trial}: a value not finite`);
+        }
+      }
+    }
+    assert.deepEqual(fails, []);
+  });
+}
