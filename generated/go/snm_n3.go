@@ -2,7 +2,12 @@
 
 package snm
 
-import "math"
+import (
+	"fmt"
+	"math"
+	"runtime"
+	"sync"
+)
 
 // SolutionN3 is one motion of problem (1) for n = 3: U (row-major
 // n x n), t (|t| = 1, or 0 for a pure rotation), p, the depths Alpha, Beta of
@@ -1289,4 +1294,33 @@ func SolveN3(x, y *[12]float64) ResultN3 {
 	}
 	out.Status = kept
 	return out
+}
+
+// SolveBatchN3 solves the problems of x and y, stored one after the other
+// (12 numbers each, in the layout of SolveN3's arrays, as the C's
+// snm_solve_batch_n3 takes them), shared among GOMAXPROCS goroutines:
+// result k is SolveN3's for problem k.  An error where the lengths are not
+// the same multiple of 12.
+func SolveBatchN3(x, y []float64) ([]ResultN3, error) {
+	if len(x) != len(y) || len(x)%12 != 0 {
+		return nil, fmt.Errorf("SolveBatchN3: x and y must hold the same number of problems of 12 numbers, got %d and %d numbers", len(x), len(y))
+	}
+	count := len(x) / 12
+	out := make([]ResultN3, count)
+	workers := runtime.GOMAXPROCS(0)
+	if workers > count {
+		workers = count
+	}
+	var wg sync.WaitGroup
+	for w := 0; w < workers; w++ {
+		wg.Add(1)
+		go func(w int) {
+			defer wg.Done()
+			for k := w; k < count; k += workers {
+				out[k] = SolveN3((*[12]float64)(x[k*12:(k+1)*12]), (*[12]float64)(y[k*12:(k+1)*12]))
+			}
+		}(w)
+	}
+	wg.Wait()
+	return out, nil
 }

@@ -2,7 +2,12 @@
 
 package snm
 
-import "math"
+import (
+	"fmt"
+	"math"
+	"runtime"
+	"sync"
+)
 
 // SolutionN4 is one motion of problem (1) for n = 4: U (row-major
 // n x n), t (|t| = 1, or 0 for a pure rotation), p, the depths Alpha, Beta of
@@ -2174,4 +2179,33 @@ func SolveN4(x, y *[20]float64) ResultN4 {
 	}
 	out.Status = kept
 	return out
+}
+
+// SolveBatchN4 solves the problems of x and y, stored one after the other
+// (20 numbers each, in the layout of SolveN4's arrays, as the C's
+// snm_solve_batch_n4 takes them), shared among GOMAXPROCS goroutines:
+// result k is SolveN4's for problem k.  An error where the lengths are not
+// the same multiple of 20.
+func SolveBatchN4(x, y []float64) ([]ResultN4, error) {
+	if len(x) != len(y) || len(x)%20 != 0 {
+		return nil, fmt.Errorf("SolveBatchN4: x and y must hold the same number of problems of 20 numbers, got %d and %d numbers", len(x), len(y))
+	}
+	count := len(x) / 20
+	out := make([]ResultN4, count)
+	workers := runtime.GOMAXPROCS(0)
+	if workers > count {
+		workers = count
+	}
+	var wg sync.WaitGroup
+	for w := 0; w < workers; w++ {
+		wg.Add(1)
+		go func(w int) {
+			defer wg.Done()
+			for k := w; k < count; k += workers {
+				out[k] = SolveN4((*[20]float64)(x[k*20:(k+1)*20]), (*[20]float64)(y[k*20:(k+1)*20]))
+			}
+		}(w)
+	}
+	wg.Wait()
+	return out, nil
 }

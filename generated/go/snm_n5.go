@@ -2,7 +2,12 @@
 
 package snm
 
-import "math"
+import (
+	"fmt"
+	"math"
+	"runtime"
+	"sync"
+)
 
 // SolutionN5 is one motion of problem (1) for n = 5: U (row-major
 // n x n), t (|t| = 1, or 0 for a pure rotation), p, the depths Alpha, Beta of
@@ -3264,4 +3269,33 @@ func SolveN5(x, y *[30]float64) ResultN5 {
 	}
 	out.Status = kept
 	return out
+}
+
+// SolveBatchN5 solves the problems of x and y, stored one after the other
+// (30 numbers each, in the layout of SolveN5's arrays, as the C's
+// snm_solve_batch_n5 takes them), shared among GOMAXPROCS goroutines:
+// result k is SolveN5's for problem k.  An error where the lengths are not
+// the same multiple of 30.
+func SolveBatchN5(x, y []float64) ([]ResultN5, error) {
+	if len(x) != len(y) || len(x)%30 != 0 {
+		return nil, fmt.Errorf("SolveBatchN5: x and y must hold the same number of problems of 30 numbers, got %d and %d numbers", len(x), len(y))
+	}
+	count := len(x) / 30
+	out := make([]ResultN5, count)
+	workers := runtime.GOMAXPROCS(0)
+	if workers > count {
+		workers = count
+	}
+	var wg sync.WaitGroup
+	for w := 0; w < workers; w++ {
+		wg.Add(1)
+		go func(w int) {
+			defer wg.Done()
+			for k := w; k < count; k += workers {
+				out[k] = SolveN5((*[30]float64)(x[k*30:(k+1)*30]), (*[30]float64)(y[k*30:(k+1)*30]))
+			}
+		}(w)
+	}
+	wg.Wait()
+	return out, nil
 }

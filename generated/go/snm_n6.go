@@ -2,7 +2,12 @@
 
 package snm
 
-import "math"
+import (
+	"fmt"
+	"math"
+	"runtime"
+	"sync"
+)
 
 // SolutionN6 is one motion of problem (1) for n = 6: U (row-major
 // n x n), t (|t| = 1, or 0 for a pure rotation), p, the depths Alpha, Beta of
@@ -4738,4 +4743,33 @@ func SolveN6(x, y *[42]float64) ResultN6 {
 	}
 	out.Status = kept
 	return out
+}
+
+// SolveBatchN6 solves the problems of x and y, stored one after the other
+// (42 numbers each, in the layout of SolveN6's arrays, as the C's
+// snm_solve_batch_n6 takes them), shared among GOMAXPROCS goroutines:
+// result k is SolveN6's for problem k.  An error where the lengths are not
+// the same multiple of 42.
+func SolveBatchN6(x, y []float64) ([]ResultN6, error) {
+	if len(x) != len(y) || len(x)%42 != 0 {
+		return nil, fmt.Errorf("SolveBatchN6: x and y must hold the same number of problems of 42 numbers, got %d and %d numbers", len(x), len(y))
+	}
+	count := len(x) / 42
+	out := make([]ResultN6, count)
+	workers := runtime.GOMAXPROCS(0)
+	if workers > count {
+		workers = count
+	}
+	var wg sync.WaitGroup
+	for w := 0; w < workers; w++ {
+		wg.Add(1)
+		go func(w int) {
+			defer wg.Done()
+			for k := w; k < count; k += workers {
+				out[k] = SolveN6((*[42]float64)(x[k*42:(k+1)*42]), (*[42]float64)(y[k*42:(k+1)*42]))
+			}
+		}(w)
+	}
+	wg.Wait()
+	return out, nil
 }

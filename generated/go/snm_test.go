@@ -409,6 +409,143 @@ func TestGarbageN6(t *testing.T) {
 	})
 }
 
+
+// TestBatchN3: SolveBatchN3 on every vector's problem (and the garbage)
+// gives each problem what SolveN3 gives, to the bit; wrong lengths an error.
+func TestBatchN3(t *testing.T) {
+	var xs, ys []float64
+	for _, v := range load(t, 3).Vectors {
+		for r := 0; r < 3; r++ {
+			for c := 0; c <= 3; c++ {
+				xs, ys = append(xs, num(t, v.X[r][c])), append(ys, num(t, v.Y[r][c]))
+			}
+		}
+	}
+	xs = append(xs, math.NaN(), math.Inf(1))
+	ys = append(ys, 1e308, 5e-324)
+	for k := 2; k < 12; k++ {
+		xs, ys = append(xs, float64(k%3)), append(ys, float64(k%5))
+	}
+	got, err := SolveBatchN3(xs, ys)
+	if err != nil || len(got)*12 != len(xs) {
+		t.Fatalf("batch: %v, %d results", err, len(got))
+	}
+	for k := range got {
+		one := SolveN3((*[12]float64)(xs[k*12:]), (*[12]float64)(ys[k*12:]))
+		if fmt.Sprintf("%#v", got[k]) != fmt.Sprintf("%#v", one) {
+			t.Errorf("problem %d: the batch's result differs from SolveN3's", k)
+		}
+	}
+	if _, err := SolveBatchN3(xs[:len(xs)-1], ys[:len(ys)-1]); err == nil {
+		t.Errorf("a length not a multiple of 12 accepted")
+	}
+	if r, err := SolveBatchN3(nil, nil); err != nil || len(r) != 0 {
+		t.Errorf("no problems: %v, %d results", err, len(r))
+	}
+}
+
+// TestBatchN4: SolveBatchN4 on every vector's problem (and the garbage)
+// gives each problem what SolveN4 gives, to the bit; wrong lengths an error.
+func TestBatchN4(t *testing.T) {
+	var xs, ys []float64
+	for _, v := range load(t, 4).Vectors {
+		for r := 0; r < 4; r++ {
+			for c := 0; c <= 4; c++ {
+				xs, ys = append(xs, num(t, v.X[r][c])), append(ys, num(t, v.Y[r][c]))
+			}
+		}
+	}
+	xs = append(xs, math.NaN(), math.Inf(1))
+	ys = append(ys, 1e308, 5e-324)
+	for k := 2; k < 20; k++ {
+		xs, ys = append(xs, float64(k%3)), append(ys, float64(k%5))
+	}
+	got, err := SolveBatchN4(xs, ys)
+	if err != nil || len(got)*20 != len(xs) {
+		t.Fatalf("batch: %v, %d results", err, len(got))
+	}
+	for k := range got {
+		one := SolveN4((*[20]float64)(xs[k*20:]), (*[20]float64)(ys[k*20:]))
+		if fmt.Sprintf("%#v", got[k]) != fmt.Sprintf("%#v", one) {
+			t.Errorf("problem %d: the batch's result differs from SolveN4's", k)
+		}
+	}
+	if _, err := SolveBatchN4(xs[:len(xs)-1], ys[:len(ys)-1]); err == nil {
+		t.Errorf("a length not a multiple of 20 accepted")
+	}
+	if r, err := SolveBatchN4(nil, nil); err != nil || len(r) != 0 {
+		t.Errorf("no problems: %v, %d results", err, len(r))
+	}
+}
+
+// TestBatchN5: SolveBatchN5 on every vector's problem (and the garbage)
+// gives each problem what SolveN5 gives, to the bit; wrong lengths an error.
+func TestBatchN5(t *testing.T) {
+	var xs, ys []float64
+	for _, v := range load(t, 5).Vectors {
+		for r := 0; r < 5; r++ {
+			for c := 0; c <= 5; c++ {
+				xs, ys = append(xs, num(t, v.X[r][c])), append(ys, num(t, v.Y[r][c]))
+			}
+		}
+	}
+	xs = append(xs, math.NaN(), math.Inf(1))
+	ys = append(ys, 1e308, 5e-324)
+	for k := 2; k < 30; k++ {
+		xs, ys = append(xs, float64(k%3)), append(ys, float64(k%5))
+	}
+	got, err := SolveBatchN5(xs, ys)
+	if err != nil || len(got)*30 != len(xs) {
+		t.Fatalf("batch: %v, %d results", err, len(got))
+	}
+	for k := range got {
+		one := SolveN5((*[30]float64)(xs[k*30:]), (*[30]float64)(ys[k*30:]))
+		if fmt.Sprintf("%#v", got[k]) != fmt.Sprintf("%#v", one) {
+			t.Errorf("problem %d: the batch's result differs from SolveN5's", k)
+		}
+	}
+	if _, err := SolveBatchN5(xs[:len(xs)-1], ys[:len(ys)-1]); err == nil {
+		t.Errorf("a length not a multiple of 30 accepted")
+	}
+	if r, err := SolveBatchN5(nil, nil); err != nil || len(r) != 0 {
+		t.Errorf("no problems: %v, %d results", err, len(r))
+	}
+}
+
+// TestBatchN6: SolveBatchN6 on every vector's problem (and the garbage)
+// gives each problem what SolveN6 gives, to the bit; wrong lengths an error.
+func TestBatchN6(t *testing.T) {
+	var xs, ys []float64
+	for _, v := range load(t, 6).Vectors {
+		for r := 0; r < 6; r++ {
+			for c := 0; c <= 6; c++ {
+				xs, ys = append(xs, num(t, v.X[r][c])), append(ys, num(t, v.Y[r][c]))
+			}
+		}
+	}
+	xs = append(xs, math.NaN(), math.Inf(1))
+	ys = append(ys, 1e308, 5e-324)
+	for k := 2; k < 42; k++ {
+		xs, ys = append(xs, float64(k%3)), append(ys, float64(k%5))
+	}
+	got, err := SolveBatchN6(xs, ys)
+	if err != nil || len(got)*42 != len(xs) {
+		t.Fatalf("batch: %v, %d results", err, len(got))
+	}
+	for k := range got {
+		one := SolveN6((*[42]float64)(xs[k*42:]), (*[42]float64)(ys[k*42:]))
+		if fmt.Sprintf("%#v", got[k]) != fmt.Sprintf("%#v", one) {
+			t.Errorf("problem %d: the batch's result differs from SolveN6's", k)
+		}
+	}
+	if _, err := SolveBatchN6(xs[:len(xs)-1], ys[:len(ys)-1]); err == nil {
+		t.Errorf("a length not a multiple of 42 accepted")
+	}
+	if r, err := SolveBatchN6(nil, nil); err != nil || len(r) != 0 {
+		t.Errorf("no problems: %v, %d results", err, len(r))
+	}
+}
+
 // BenchmarkSolveN3: one SolveN3 per iteration over the generic vectors
 // (go test -bench SolveN3 -run '^$').
 func BenchmarkSolveN3(b *testing.B) {

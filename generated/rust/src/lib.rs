@@ -9,13 +9,13 @@
 #![allow(non_snake_case, clippy::all)]
 
 mod snm_n3;
-pub use snm_n3::{solve_n3, ResultN3, SolutionN3};
+pub use snm_n3::{solve_batch_n3, solve_n3, ResultN3, SolutionN3};
 mod snm_n4;
-pub use snm_n4::{solve_n4, ResultN4, SolutionN4};
+pub use snm_n4::{solve_batch_n4, solve_n4, ResultN4, SolutionN4};
 mod snm_n5;
-pub use snm_n5::{solve_n5, ResultN5, SolutionN5};
+pub use snm_n5::{solve_batch_n5, solve_n5, ResultN5, SolutionN5};
 mod snm_n6;
-pub use snm_n6::{solve_n6, ResultN6, SolutionN6};
+pub use snm_n6::{solve_batch_n6, solve_n6, ResultN6, SolutionN6};
 
 // The tolerances (codegen/tolerances.py).
 /// the n = 3 solve: every 3 x 3 minor of x and of y, and the map entry: L, must have |det| / prod |columns| (Hadamard ratio h, scale-free) above this (the n = 3 solve's range analysis rests on it

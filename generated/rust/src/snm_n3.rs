@@ -1402,3 +1402,18 @@ pub fn solve_n3(x: &[f64; 12], y: &[f64; 12]) -> ResultN3 {
     out.status = kept as i32;
     out
 }
+
+/// Solve the problems x[k], y[k] into out[k] (each solve_n3's result);
+/// nothing is allocated.  Panics where the three lengths differ.
+pub fn solve_batch_n3(x: &[[f64; 12]], y: &[[f64; 12]], out: &mut [ResultN3]) {
+    assert!(
+        x.len() == y.len() && y.len() == out.len(),
+        "solve_batch_n3: x, y and out must have one length, got {}, {} and {}",
+        x.len(),
+        y.len(),
+        out.len()
+    );
+    for ((a, b), r) in x.iter().zip(y).zip(out.iter_mut()) {
+        *r = solve_n3(a, b);
+    }
+}

@@ -2320,3 +2320,18 @@ pub fn solve_n4(x: &[f64; 20], y: &[f64; 20]) -> ResultN4 {
     out.status = kept as i32;
     out
 }
+
+/// Solve the problems x[k], y[k] into out[k] (each solve_n4's result);
+/// nothing is allocated.  Panics where the three lengths differ.
+pub fn solve_batch_n4(x: &[[f64; 20]], y: &[[f64; 20]], out: &mut [ResultN4]) {
+    assert!(
+        x.len() == y.len() && y.len() == out.len(),
+        "solve_batch_n4: x, y and out must have one length, got {}, {} and {}",
+        x.len(),
+        y.len(),
+        out.len()
+    );
+    for ((a, b), r) in x.iter().zip(y).zip(out.iter_mut()) {
+        *r = solve_n4(a, b);
+    }
+}

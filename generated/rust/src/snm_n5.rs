@@ -3482,3 +3482,18 @@ pub fn solve_n5(x: &[f64; 30], y: &[f64; 30]) -> ResultN5 {
     out.status = kept as i32;
     out
 }
+
+/// Solve the problems x[k], y[k] into out[k] (each solve_n5's result);
+/// nothing is allocated.  Panics where the three lengths differ.
+pub fn solve_batch_n5(x: &[[f64; 30]], y: &[[f64; 30]], out: &mut [ResultN5]) {
+    assert!(
+        x.len() == y.len() && y.len() == out.len(),
+        "solve_batch_n5: x, y and out must have one length, got {}, {} and {}",
+        x.len(),
+        y.len(),
+        out.len()
+    );
+    for ((a, b), r) in x.iter().zip(y).zip(out.iter_mut()) {
+        *r = solve_n5(a, b);
+    }
+}

@@ -5041,3 +5041,18 @@ pub fn solve_n6(x: &[f64; 42], y: &[f64; 42]) -> ResultN6 {
     out.status = kept as i32;
     out
 }
+
+/// Solve the problems x[k], y[k] into out[k] (each solve_n6's result);
+/// nothing is allocated.  Panics where the three lengths differ.
+pub fn solve_batch_n6(x: &[[f64; 42]], y: &[[f64; 42]], out: &mut [ResultN6]) {
+    assert!(
+        x.len() == y.len() && y.len() == out.len(),
+        "solve_batch_n6: x, y and out must have one length, got {}, {} and {}",
+        x.len(),
+        y.len(),
+        out.len()
+    );
+    for ((a, b), r) in x.iter().zip(y).zip(out.iter_mut()) {
+        *r = solve_n6(a, b);
+    }
+}

@@ -348,6 +348,131 @@ fn garbage_n6() {
     });
 }
 
+
+/// solve_batch_n3 on every vector's problem (and a garbage one) gives
+/// each problem what solve_n3 gives, to the bit; lengths that differ panic.
+#[test]
+fn batch_n3() {
+    let mut xs: Vec<[f64; 12]> = Vec::new();
+    let mut ys = xs.clone();
+    for v in load(3) {
+        let (mut x, mut y) = ([0.0f64; 12], [0.0f64; 12]);
+        x.copy_from_slice(&v.get("x").flat());
+        y.copy_from_slice(&v.get("y").flat());
+        xs.push(x);
+        ys.push(y);
+    }
+    let mut g = ([1.0f64; 12], [1.0f64; 12]);
+    g.0[0] = f64::NAN;
+    g.1[1] = 5e-324;
+    xs.push(g.0);
+    ys.push(g.1);
+    let mut out = vec![ResultN3::default(); xs.len()];
+    solve_batch_n3(&xs, &ys, &mut out);
+    let bits = |r: &ResultN3| format!("{:?}", r);
+    for k in 0..xs.len() {
+        assert_eq!(bits(&out[k]), bits(&solve_n3(&xs[k], &ys[k])), "problem {}", k);
+    }
+    let wrong = std::panic::catch_unwind(|| {
+        let mut short = vec![ResultN3::default(); 1];
+        solve_batch_n3(&xs, &ys, &mut short)
+    });
+    assert!(wrong.is_err(), "lengths that differ accepted");
+}
+
+/// solve_batch_n4 on every vector's problem (and a garbage one) gives
+/// each problem what solve_n4 gives, to the bit; lengths that differ panic.
+#[test]
+fn batch_n4() {
+    let mut xs: Vec<[f64; 20]> = Vec::new();
+    let mut ys = xs.clone();
+    for v in load(4) {
+        let (mut x, mut y) = ([0.0f64; 20], [0.0f64; 20]);
+        x.copy_from_slice(&v.get("x").flat());
+        y.copy_from_slice(&v.get("y").flat());
+        xs.push(x);
+        ys.push(y);
+    }
+    let mut g = ([1.0f64; 20], [1.0f64; 20]);
+    g.0[0] = f64::NAN;
+    g.1[1] = 5e-324;
+    xs.push(g.0);
+    ys.push(g.1);
+    let mut out = vec![ResultN4::default(); xs.len()];
+    solve_batch_n4(&xs, &ys, &mut out);
+    let bits = |r: &ResultN4| format!("{:?}", r);
+    for k in 0..xs.len() {
+        assert_eq!(bits(&out[k]), bits(&solve_n4(&xs[k], &ys[k])), "problem {}", k);
+    }
+    let wrong = std::panic::catch_unwind(|| {
+        let mut short = vec![ResultN4::default(); 1];
+        solve_batch_n4(&xs, &ys, &mut short)
+    });
+    assert!(wrong.is_err(), "lengths that differ accepted");
+}
+
+/// solve_batch_n5 on every vector's problem (and a garbage one) gives
+/// each problem what solve_n5 gives, to the bit; lengths that differ panic.
+#[test]
+fn batch_n5() {
+    let mut xs: Vec<[f64; 30]> = Vec::new();
+    let mut ys = xs.clone();
+    for v in load(5) {
+        let (mut x, mut y) = ([0.0f64; 30], [0.0f64; 30]);
+        x.copy_from_slice(&v.get("x").flat());
+        y.copy_from_slice(&v.get("y").flat());
+        xs.push(x);
+        ys.push(y);
+    }
+    let mut g = ([1.0f64; 30], [1.0f64; 30]);
+    g.0[0] = f64::NAN;
+    g.1[1] = 5e-324;
+    xs.push(g.0);
+    ys.push(g.1);
+    let mut out = vec![ResultN5::default(); xs.len()];
+    solve_batch_n5(&xs, &ys, &mut out);
+    let bits = |r: &ResultN5| format!("{:?}", r);
+    for k in 0..xs.len() {
+        assert_eq!(bits(&out[k]), bits(&solve_n5(&xs[k], &ys[k])), "problem {}", k);
+    }
+    let wrong = std::panic::catch_unwind(|| {
+        let mut short = vec![ResultN5::default(); 1];
+        solve_batch_n5(&xs, &ys, &mut short)
+    });
+    assert!(wrong.is_err(), "lengths that differ accepted");
+}
+
+/// solve_batch_n6 on every vector's problem (and a garbage one) gives
+/// each problem what solve_n6 gives, to the bit; lengths that differ panic.
+#[test]
+fn batch_n6() {
+    let mut xs: Vec<[f64; 42]> = Vec::new();
+    let mut ys = xs.clone();
+    for v in load(6) {
+        let (mut x, mut y) = ([0.0f64; 42], [0.0f64; 42]);
+        x.copy_from_slice(&v.get("x").flat());
+        y.copy_from_slice(&v.get("y").flat());
+        xs.push(x);
+        ys.push(y);
+    }
+    let mut g = ([1.0f64; 42], [1.0f64; 42]);
+    g.0[0] = f64::NAN;
+    g.1[1] = 5e-324;
+    xs.push(g.0);
+    ys.push(g.1);
+    let mut out = vec![ResultN6::default(); xs.len()];
+    solve_batch_n6(&xs, &ys, &mut out);
+    let bits = |r: &ResultN6| format!("{:?}", r);
+    for k in 0..xs.len() {
+        assert_eq!(bits(&out[k]), bits(&solve_n6(&xs[k], &ys[k])), "problem {}", k);
+    }
+    let wrong = std::panic::catch_unwind(|| {
+        let mut short = vec![ResultN6::default(); 1];
+        solve_batch_n6(&xs, &ys, &mut short)
+    });
+    assert!(wrong.is_err(), "lengths that differ accepted");
+}
+
 /// cargo test --release -- --ignored --nocapture bench: ns per solve_n3 over
 /// the generic vectors (the median of 21 rounds of 20000 solves); a
 /// benchmark, not a test, so it is ignored by default.

@@ -1275,3 +1275,19 @@ export function solveN3(x: ArrayLike<number>, y: ArrayLike<number>): ResultN3 {
   out.status = kept.length;
   return out;
 }
+
+/** Solve the problems of x and y, stored one after the other (12 numbers
+ * each, in the layout of solveN3's arrays, as the C's
+ * snm_solve_batch_n3 takes them): result k is solveN3's for problem
+ * k; a TypeError where the lengths are not the same multiple of 12. */
+export function solveBatchN3(x: ArrayLike<number>, y: ArrayLike<number>): ResultN3[] {
+  if (x == null || y == null || x.length !== y.length || x.length % 12 !== 0) {
+    throw new TypeError(`solveBatchN3: x and y must hold the same number of problems of 12 numbers, got ${x?.length} and ${y?.length} numbers`);
+  }
+  const out: ResultN3[] = [];
+  for (let k = 0; k < x.length / 12; k++) {
+    const part = (v: ArrayLike<number>) => Array.from({ length: 12 }, (_, i) => v[k * 12 + i]);
+    out.push(solveN3(part(x), part(y)));
+  }
+  return out;
+}

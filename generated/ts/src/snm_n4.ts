@@ -2168,3 +2168,19 @@ export function solveN4(x: ArrayLike<number>, y: ArrayLike<number>): ResultN4 {
   out.status = kept.length;
   return out;
 }
+
+/** Solve the problems of x and y, stored one after the other (20 numbers
+ * each, in the layout of solveN4's arrays, as the C's
+ * snm_solve_batch_n4 takes them): result k is solveN4's for problem
+ * k; a TypeError where the lengths are not the same multiple of 20. */
+export function solveBatchN4(x: ArrayLike<number>, y: ArrayLike<number>): ResultN4[] {
+  if (x == null || y == null || x.length !== y.length || x.length % 20 !== 0) {
+    throw new TypeError(`solveBatchN4: x and y must hold the same number of problems of 20 numbers, got ${x?.length} and ${y?.length} numbers`);
+  }
+  const out: ResultN4[] = [];
+  for (let k = 0; k < x.length / 20; k++) {
+    const part = (v: ArrayLike<number>) => Array.from({ length: 20 }, (_, i) => v[k * 20 + i]);
+    out.push(solveN4(part(x), part(y)));
+  }
+  return out;
+}

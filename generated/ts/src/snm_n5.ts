@@ -3275,3 +3275,19 @@ export function solveN5(x: ArrayLike<number>, y: ArrayLike<number>): ResultN5 {
   out.status = kept.length;
   return out;
 }
+
+/** Solve the problems of x and y, stored one after the other (30 numbers
+ * each, in the layout of solveN5's arrays, as the C's
+ * snm_solve_batch_n5 takes them): result k is solveN5's for problem
+ * k; a TypeError where the lengths are not the same multiple of 30. */
+export function solveBatchN5(x: ArrayLike<number>, y: ArrayLike<number>): ResultN5[] {
+  if (x == null || y == null || x.length !== y.length || x.length % 30 !== 0) {
+    throw new TypeError(`solveBatchN5: x and y must hold the same number of problems of 30 numbers, got ${x?.length} and ${y?.length} numbers`);
+  }
+  const out: ResultN5[] = [];
+  for (let k = 0; k < x.length / 30; k++) {
+    const part = (v: ArrayLike<number>) => Array.from({ length: 30 }, (_, i) => v[k * 30 + i]);
+    out.push(solveN5(part(x), part(y)));
+  }
+  return out;
+}

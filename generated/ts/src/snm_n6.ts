@@ -4769,3 +4769,19 @@ export function solveN6(x: ArrayLike<number>, y: ArrayLike<number>): ResultN6 {
   out.status = kept.length;
   return out;
 }
+
+/** Solve the problems of x and y, stored one after the other (42 numbers
+ * each, in the layout of solveN6's arrays, as the C's
+ * snm_solve_batch_n6 takes them): result k is solveN6's for problem
+ * k; a TypeError where the lengths are not the same multiple of 42. */
+export function solveBatchN6(x: ArrayLike<number>, y: ArrayLike<number>): ResultN6[] {
+  if (x == null || y == null || x.length !== y.length || x.length % 42 !== 0) {
+    throw new TypeError(`solveBatchN6: x and y must hold the same number of problems of 42 numbers, got ${x?.length} and ${y?.length} numbers`);
+  }
+  const out: ResultN6[] = [];
+  for (let k = 0; k < x.length / 42; k++) {
+    const part = (v: ArrayLike<number>) => Array.from({ length: 42 }, (_, i) => v[k * 42 + i]);
+    out.push(solveN6(part(x), part(y)));
+  }
+  return out;
+}

@@ -158,3 +158,38 @@ for (const n of [3, 4, 5, 6]) {
     assert.deepEqual(fails, []);
   });
 }
+
+/** whether two values are the same to the bit (numbers by Object.is, so NaN is NaN and -0 is not 0) */
+function sameBits(a: unknown, b: unknown): boolean {
+  if (typeof a === "number" || typeof b === "number") return Object.is(a, b);
+  if (Array.isArray(a) && Array.isArray(b)) return a.length === b.length && a.every((v, k) => sameBits(v, b[k]));
+  if (a && b && typeof a === "object" && typeof b === "object") {
+    const ka = Object.keys(a), kb = Object.keys(b);
+    return ka.length === kb.length && ka.every((k) => sameBits((a as Record<string, unknown>)[k], (b as Record<string, unknown>)[k]));
+  }
+  return a === b;
+}
+
+const batches: Record<number, (x: number[], y: number[]) => unknown[]> = {
+  3: snm.solveBatchN3,
+  4: snm.solveBatchN4,
+  5: snm.solveBatchN5,
+  6: snm.solveBatchN6,
+};
+
+for (const n of [3, 4, 5, 6]) {
+  test(`the batch for n = ${n}: each problem's result solveN${n}'s, to the bit; wrong lengths a TypeError`, () => {
+    const vs = load(n);
+    const x = vs.flatMap((v) => v.x.flat().map(Number)), y = vs.flatMap((v) => v.y.flat().map(Number));
+    const nm = n * (n + 1);
+    x.push(NaN, Infinity, ...Array.from({ length: nm - 2 }, (_, k) => k % 3));
+    y.push(1e308, 5e-324, ...Array.from({ length: nm - 2 }, (_, k) => k % 5));
+    const got = batches[n](x, y);
+    assert.equal(got.length, x.length / nm);
+    got.forEach((r, k) => {
+      assert.ok(sameBits(r, solvers[n](x.slice(k * nm, (k + 1) * nm), y.slice(k * nm, (k + 1) * nm))), `problem ${k}`);
+    });
+    assert.throws(() => batches[n](x.slice(1), y.slice(1)), TypeError);
+    assert.deepEqual(batches[n]([], []), []);
+  });
+}

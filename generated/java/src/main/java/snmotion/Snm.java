@@ -94,11 +94,21 @@ public final class Snm {
         return SOLVER_N3.get().solve(x, y);
     }
 
+    /** {@link SolverN3#solveBatch} with this thread's solver. */
+    public static SolverN3.Result[] solveBatchN3(double[] x, double[] y) {
+        return SOLVER_N3.get().solveBatch(x, y);
+    }
+
     private static final ThreadLocal<SolverN4> SOLVER_N4 = ThreadLocal.withInitial(SolverN4::new);
 
     /** {@link SolverN4#solve} with this thread's solver. */
     public static SolverN4.Result solveN4(double[] x, double[] y) {
         return SOLVER_N4.get().solve(x, y);
+    }
+
+    /** {@link SolverN4#solveBatch} with this thread's solver. */
+    public static SolverN4.Result[] solveBatchN4(double[] x, double[] y) {
+        return SOLVER_N4.get().solveBatch(x, y);
     }
 
     private static final ThreadLocal<SolverN5> SOLVER_N5 = ThreadLocal.withInitial(SolverN5::new);
@@ -108,11 +118,21 @@ public final class Snm {
         return SOLVER_N5.get().solve(x, y);
     }
 
+    /** {@link SolverN5#solveBatch} with this thread's solver. */
+    public static SolverN5.Result[] solveBatchN5(double[] x, double[] y) {
+        return SOLVER_N5.get().solveBatch(x, y);
+    }
+
     private static final ThreadLocal<SolverN6> SOLVER_N6 = ThreadLocal.withInitial(SolverN6::new);
 
     /** {@link SolverN6#solve} with this thread's solver. */
     public static SolverN6.Result solveN6(double[] x, double[] y) {
         return SOLVER_N6.get().solve(x, y);
+    }
+
+    /** {@link SolverN6#solveBatch} with this thread's solver. */
+    public static SolverN6.Result[] solveBatchN6(double[] x, double[] y) {
+        return SOLVER_N6.get().solveBatch(x, y);
     }
 
     /** 2^e for -1022 &lt;= e &lt;= 1023. */

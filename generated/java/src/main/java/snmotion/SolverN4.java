@@ -2562,6 +2562,33 @@ public final class SolverN4 {
         return rv <= 0 ? rv : scaledBack(out);
     }
 
+    /**
+     * Solve the problems of x and y, stored one after the other (20
+     * numbers each, in the layout of solve's arrays, as the C's
+     * snm_solve_batch_n4 takes them): result k is solve's for problem k.
+     *
+     * @throws NullPointerException where x or y is null
+     * @throws IllegalArgumentException where the lengths are not the same multiple of 20
+     */
+    public Result[] solveBatch(double[] x, double[] y) {
+        if (x == null || y == null) {
+            throw new NullPointerException(x == null ? "x is null" : "y is null");
+        }
+        if (x.length != y.length || x.length % 20 != 0) {
+            throw new IllegalArgumentException("x and y must hold the same number of problems of 20 numbers, got "
+                + x.length + " and " + y.length + " numbers");
+        }
+        final Result[] out = new Result[x.length / 20];
+        final double[] a = new double[20], b = new double[20];
+        for (int k = 0; k < out.length; k++) {
+            System.arraycopy(x, k * 20, a, 0, 20);
+            System.arraycopy(y, k * 20, b, 0, 20);
+            out[k] = new Result();
+            solve(a, b, out[k]);
+        }
+        return out;
+    }
+
     /** the columns scaled exactly, and their exponents */
     private final double[] xs = new double[20], ys = new double[20];
     private final int[] ex = new int[5], ey = new int[5];

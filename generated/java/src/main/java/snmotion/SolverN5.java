@@ -3824,6 +3824,33 @@ public final class SolverN5 {
         return rv <= 0 ? rv : scaledBack(out);
     }
 
+    /**
+     * Solve the problems of x and y, stored one after the other (30
+     * numbers each, in the layout of solve's arrays, as the C's
+     * snm_solve_batch_n5 takes them): result k is solve's for problem k.
+     *
+     * @throws NullPointerException where x or y is null
+     * @throws IllegalArgumentException where the lengths are not the same multiple of 30
+     */
+    public Result[] solveBatch(double[] x, double[] y) {
+        if (x == null || y == null) {
+            throw new NullPointerException(x == null ? "x is null" : "y is null");
+        }
+        if (x.length != y.length || x.length % 30 != 0) {
+            throw new IllegalArgumentException("x and y must hold the same number of problems of 30 numbers, got "
+                + x.length + " and " + y.length + " numbers");
+        }
+        final Result[] out = new Result[x.length / 30];
+        final double[] a = new double[30], b = new double[30];
+        for (int k = 0; k < out.length; k++) {
+            System.arraycopy(x, k * 30, a, 0, 30);
+            System.arraycopy(y, k * 30, b, 0, 30);
+            out[k] = new Result();
+            solve(a, b, out[k]);
+        }
+        return out;
+    }
+
     /** the columns scaled exactly, and their exponents */
     private final double[] xs = new double[30], ys = new double[30];
     private final int[] ex = new int[6], ey = new int[6];

@@ -89,6 +89,74 @@ final class Answer {
         return solve(n, x, y, false);
     }
 
+    private static Answer of(int n, int status, int kase, int family, int nsol, double[][][] sol) {
+        return new Answer(n, status, kase, family, nsol, sol);
+    }
+
+    /** Snm.solveBatchN&lt;n&gt;(x, y), each result as an Answer. */
+    static Answer[] batch(int n, double[] x, double[] y) {
+        switch (n) {
+            case 3: {
+                final SolverN3.Result[] rs = Snm.solveBatchN3(x, y);
+                final Answer[] out = new Answer[rs.length];
+                for (int j = 0; j < rs.length; j++) {
+                    final SolverN3.Result r = rs[j];
+                    final double[][][] sol = new double[r.sol.length][][];
+                    for (int k = 0; k < r.sol.length; k++) {
+                        final SolverN3.Solution s = r.sol[k];
+                        sol[k] = new double[][] {s.U, s.t, s.p, s.alpha, s.beta};
+                    }
+                    out[j] = of(n, r.status, r.kase, r.family, r.nsol, sol);
+                }
+                return out;
+            }
+            case 4: {
+                final SolverN4.Result[] rs = Snm.solveBatchN4(x, y);
+                final Answer[] out = new Answer[rs.length];
+                for (int j = 0; j < rs.length; j++) {
+                    final SolverN4.Result r = rs[j];
+                    final double[][][] sol = new double[r.sol.length][][];
+                    for (int k = 0; k < r.sol.length; k++) {
+                        final SolverN4.Solution s = r.sol[k];
+                        sol[k] = new double[][] {s.U, s.t, s.p, s.alpha, s.beta};
+                    }
+                    out[j] = of(n, r.status, r.kase, r.family, r.nsol, sol);
+                }
+                return out;
+            }
+            case 5: {
+                final SolverN5.Result[] rs = Snm.solveBatchN5(x, y);
+                final Answer[] out = new Answer[rs.length];
+                for (int j = 0; j < rs.length; j++) {
+                    final SolverN5.Result r = rs[j];
+                    final double[][][] sol = new double[r.sol.length][][];
+                    for (int k = 0; k < r.sol.length; k++) {
+                        final SolverN5.Solution s = r.sol[k];
+                        sol[k] = new double[][] {s.U, s.t, s.p, s.alpha, s.beta};
+                    }
+                    out[j] = of(n, r.status, r.kase, r.family, r.nsol, sol);
+                }
+                return out;
+            }
+            case 6: {
+                final SolverN6.Result[] rs = Snm.solveBatchN6(x, y);
+                final Answer[] out = new Answer[rs.length];
+                for (int j = 0; j < rs.length; j++) {
+                    final SolverN6.Result r = rs[j];
+                    final double[][][] sol = new double[r.sol.length][][];
+                    for (int k = 0; k < r.sol.length; k++) {
+                        final SolverN6.Solution s = r.sol[k];
+                        sol[k] = new double[][] {s.U, s.t, s.p, s.alpha, s.beta};
+                    }
+                    out[j] = of(n, r.status, r.kase, r.family, r.nsol, sol);
+                }
+                return out;
+            }
+            default:
+                throw new IllegalArgumentException("n = " + n + ": the port solves n = 3..6");
+        }
+    }
+
     /** whether two answers are the same to the bit */
     boolean same(Answer o) {
         return n == o.n && status == o.status && kase == o.kase && family == o.family && nsol == o.nsol

@@ -212,17 +212,53 @@ public final class VectorsTest {
         }
     }
 
+    /** the batch of every vector's problem and the garbage: each result solve's, to the bit */
+    private static void batch(Path folder, int n) throws java.io.IOException {
+        final Map<?, ?> data = obj(Json.parse(new String(Files.readAllBytes(folder.resolve("snm_n" + n + ".json")),
+                                                         StandardCharsets.UTF_8)));
+        final List<?> vs = list(data.get("vectors"));
+        final int nm = n * (n + 1);
+        final double[] x = new double[(vs.size() + 1) * nm], y = new double[x.length];
+        for (int k = 0; k < vs.size(); k++) {
+            System.arraycopy(flat(obj(vs.get(k)).get("x")), 0, x, k * nm, nm);
+            System.arraycopy(flat(obj(vs.get(k)).get("y")), 0, y, k * nm, nm);
+        }
+        x[vs.size() * nm] = Double.NaN;
+        y[vs.size() * nm + 1] = Double.MIN_VALUE;
+        final Answer[] got = Answer.batch(n, x, y);
+        if (got.length != vs.size() + 1) {
+            FAILS.add("n = " + n + ": the batch gave " + got.length + " results for " + (vs.size() + 1));
+        }
+        for (int k = 0; k < got.length; k++) {
+            final double[] a = java.util.Arrays.copyOfRange(x, k * nm, (k + 1) * nm);
+            final double[] b = java.util.Arrays.copyOfRange(y, k * nm, (k + 1) * nm);
+            if (!got[k].same(Answer.solve(n, a, b))) {
+                FAILS.add("n = " + n + ", problem " + k + ": the batch's result differs from solve's");
+            }
+        }
+        try {
+            Answer.batch(n, new double[nm + 1], new double[nm + 1]);
+            FAILS.add("n = " + n + ": a batch of " + (nm + 1) + " numbers accepted");
+        } catch (IllegalArgumentException e) {
+            // the usual error
+        }
+    }
+
     public static void main(String[] args) throws java.io.IOException {
         final String env = System.getenv("SNM_VECTORS");
         final Path folder = Paths.get(env != null ? env : "../vectors");
         vectors(folder, 3);
         badInput(3);
+        batch(folder, 3);
         vectors(folder, 4);
         badInput(4);
+        batch(folder, 4);
         vectors(folder, 5);
         badInput(5);
+        batch(folder, 5);
         vectors(folder, 6);
         badInput(6);
+        batch(folder, 6);
         for (String f : FAILS) {
             System.out.println("FAIL " + f);
         }
