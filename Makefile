@@ -57,7 +57,7 @@ bench-native: $(STAMP)
 	$(PY) bench/bench_native.py --count 2000 --update-doc docs/performance.md
 
 test: $(STAMP)
-	$(PY) -m pytest -n 2
+	$(PY) -m pytest -n 2 --durations=15
 
 # the ports' tests also run in `make test` (tests/test_ports.py); this runs them alone
 ports-test: $(STAMP)
