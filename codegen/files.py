@@ -372,7 +372,8 @@ def write(out_dir: str, ns=(3, 4, 5, 6)) -> list[str]:
         with open(path, "w", encoding="utf-8", newline="\n") as fh:
             fh.write(text)
         written.append(path)
-    for port, generate_port in PORTS.items():
+    # the ports solve n = 3..6: written where every one of those is asked for (a request for other n is not theirs)
+    for port, generate_port in (PORTS if set(PORT_NS) <= set(ns) else {}).items():
         for name, text in generate_port().items():
             path = os.path.join(out_dir, port, name)
             os.makedirs(os.path.dirname(path), exist_ok=True)

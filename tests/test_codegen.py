@@ -66,12 +66,13 @@ def test_codegen_is_byte_identical_across_hash_seeds(tmp_path):
     for h in ("0", "4242"):
         d = tmp_path / h
         env = dict(os.environ, PYTHONHASHSEED=h)
-        subprocess.run([sys.executable, "-m", "snmotion", "codegen", "--out", str(d), "--n", "3", "6"],
+        subprocess.run([sys.executable, "-m", "snmotion", "codegen", "--out", str(d)],
                        check=True, env=env, capture_output=True)
-        outs.append({p.name: p.read_bytes() for p in sorted((d / "c").iterdir())})
+        outs.append({str(p.relative_to(d)): p.read_bytes() for p in sorted(d.rglob("*")) if p.is_file()})
     assert outs[0] == outs[1]
-    for name, data in outs[0].items():
-        assert data == (GEN / name).read_bytes()
+    assert {k.split("/")[0] for k in outs[0]} == {"c", "python", *codegen.PORTS}
+    for name, data in outs[0].items():      # every file: the C, the numpy modules and the ports
+        assert data == (GEN.parent / name).read_bytes(), name
 
 
 def test_generated_headers_say_where_they_come_from():
