@@ -18,6 +18,8 @@ NS = (3, 4, 5, 6)
 FLAGS = ["-std=c99", "-O2", "-ffp-contract=off"]
 SOLVERS = [f"generated/c/snm_n{n}.c" for n in NS]
 LANES = [f"snmotion/_lanes{w}_n{n}.c" for w in (4, 8) for n in NS]
+# what the extensions are relinked after: the library's sources and the headers
+DEPENDS = SOLVERS + [f"generated/c/snm_n{n}.h" for n in NS]
 
 
 def _in_parallel(method):
@@ -55,7 +57,7 @@ setup(cmdclass={"build_clib": ParallelBuildClib, "build_ext": ParallelBuildExt},
       ext_modules=[
           # _lanes<W>_n<N>.c: the batches again on 4 and 8 lanes (AVX2, AVX-512F), chosen at import
           Extension("snmotion._native", sources=["snmotion/_native.c", *LANES], include_dirs=["generated/c"],
-                    extra_compile_args=FLAGS, libraries=["m"]),
+                    depends=DEPENDS, extra_compile_args=FLAGS, libraries=["snmsolvers", "m"]),
           Extension("snmotion._estimate", sources=["snmotion/_estimate.c"], include_dirs=["generated/c"],
-                    extra_compile_args=FLAGS, libraries=["m"]),
+                    depends=DEPENDS, extra_compile_args=FLAGS, libraries=["snmsolvers", "m"]),
       ])

@@ -661,9 +661,11 @@ class JavaPrinter(_TypedNumbers):
     CONSTANTS = {"HUGE_VAL": "Double.POSITIVE_INFINITY"}
     CALLS = {"sqrt": "Math.sqrt", "fabs": "Math.abs", "exp": "Math.exp", "log": "Math.log"}
     BUDGET = 2400
-    #: the framing's own names (the parameters, a part's code) and Java's keywords that could be names
+    #: the framing's own names (the parameters, a part's code, the loops' it<k>) and Java's keywords that could
+    #: be names; FRAMED: the core's and the solver's names, which a field or a value the core reads must not be
     RESERVED = frozenset({"x", "y", "out", "code", "GO_ON", "int", "double", "boolean", "final", "new", "case",
                           "default", "char", "byte", "short", "long", "float", "this", "if", "for", "do", "goto"})
+    FRAMED = frozenset({"s", "q", "xs", "ys", "ex", "ey", "N", "M"})
     #: a method's parameters, as declared and as passed
     PARAMS = ("final double[] x, final double[] y, final Result out", "x, y, out")
 
@@ -781,8 +783,12 @@ class JavaPrinter(_TypedNumbers):
             elif isinstance(st, ir.Let) and ir.is_mask(st.expr, self.masks):
                 self.masks.add(st.name)
             elif isinstance(st, ir.Let) and self._is_int(ir.parse(st.expr)):
+                if not any(isinstance(t, ast.Name) and t.id in self.ints for t in ast.walk(ir.parse(st.expr))):
+                    raise ValueError(f"{st.name} = {st.expr}: an integer that is not a code (Java would keep it an "
+                                     "int, and divide it as one)")
                 self.int_names.add(st.name)
-        clash = self._seen(body) & self.RESERVED
+        seen = self._seen(body)
+        clash = {nm for nm in seen if nm in self.RESERVED or (nm.startswith("it") and nm[2:].isdigit())}
         if clash:
             raise ValueError(f"names the Java framing uses: {sorted(clash)}")
         top = self._split(body)
@@ -792,6 +798,10 @@ class JavaPrinter(_TypedNumbers):
             for nm in s - set(self.inputs):
                 count[nm] = count.get(nm, 0) + 1
         self.shared = {nm for nm, c in count.items() if c > 1}
+        # the core's locals (s, q) would hide a field it reads; a field named as the solver's is declared twice
+        framed = (set(read_after) & self.FRAMED) | (self.shared & (self.FRAMED - {"s", "q"}))
+        if framed:
+            raise ValueError(f"values under the framing's names: {sorted(framed)}")
         return self._loads(seen[0], self.INDENT * 2) + self.block(top, self.INDENT * 2)
 
     def _loads(self, seen, ind=None):

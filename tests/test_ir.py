@@ -459,3 +459,9 @@ private void part8{head}
     assert "final double s = a - (b - a) * 2.0;" in pr.methods()[0]
     with pytest.raises(ValueError, match="names the Java framing uses"):
         printers.JavaPrinter({}).program([Let("out", "1.0")], [], {})
+    with pytest.raises(ValueError, match="names the Java framing uses"):
+        printers.JavaPrinter({}).program([Let("it1", "1.0")], [], {})
+    with pytest.raises(ValueError, match="under the framing's names"):
+        printers.JavaPrinter({}).program([Let("s", "1.0")], ["s"], {})
+    with pytest.raises(ValueError, match="an integer that is not a code"):
+        printers.JavaPrinter({}).program([Let("one", "1"), Let("h", "one / 2.0")], ["h"], {})

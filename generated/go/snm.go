@@ -182,3 +182,17 @@ func allFinite(v []float64) bool {
 	}
 	return true
 }
+
+// zeroColumn: whether a column of v (n x m row-major) is zero
+func zeroColumn(v []float64, n, m int) bool {
+	for i := 0; i < m; i++ {
+		zero := true
+		for r := 0; r < n; r++ {
+			zero = zero && v[r*m+i] == 0
+		}
+		if zero {
+			return true
+		}
+	}
+	return false
+}

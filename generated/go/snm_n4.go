@@ -50,6 +50,10 @@ func failN4(out *ResultN4, status int) int {
 
 // nonfiniteN4: an entry not finite, else an overflow (the caller rescales)
 func nonfiniteN4(x, y *[20]float64, out *ResultN4) int {
+	// as the C for n >= 4, whose exact scaling of the columns comes first: a zero column before the finiteness
+	if zeroColumn(x[:], 4, 5) || zeroColumn(y[:], 4, 5) {
+		return failN4(out, SNM_NOT_GENERAL_POSITION)
+	}
 	if !allFinite(x[:]) || !allFinite(y[:]) {
 		return failN4(out, SNM_NONFINITE_INPUT)
 	}

@@ -50,6 +50,10 @@ func failN5(out *ResultN5, status int) int {
 
 // nonfiniteN5: an entry not finite, else an overflow (the caller rescales)
 func nonfiniteN5(x, y *[30]float64, out *ResultN5) int {
+	// as the C for n >= 4, whose exact scaling of the columns comes first: a zero column before the finiteness
+	if zeroColumn(x[:], 5, 6) || zeroColumn(y[:], 5, 6) {
+		return failN5(out, SNM_NOT_GENERAL_POSITION)
+	}
 	if !allFinite(x[:]) || !allFinite(y[:]) {
 		return failN5(out, SNM_NONFINITE_INPUT)
 	}

@@ -50,6 +50,10 @@ func failN6(out *ResultN6, status int) int {
 
 // nonfiniteN6: an entry not finite, else an overflow (the caller rescales)
 func nonfiniteN6(x, y *[42]float64, out *ResultN6) int {
+	// as the C for n >= 4, whose exact scaling of the columns comes first: a zero column before the finiteness
+	if zeroColumn(x[:], 6, 7) || zeroColumn(y[:], 6, 7) {
+		return failN6(out, SNM_NOT_GENERAL_POSITION)
+	}
 	if !allFinite(x[:]) || !allFinite(y[:]) {
 		return failN6(out, SNM_NONFINITE_INPUT)
 	}

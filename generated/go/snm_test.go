@@ -160,6 +160,15 @@ func TestVectorsN3(t *testing.T) {
 					t.Errorf("%s with %v in y: status %d", v.ID, bad, r.Status)
 				}
 			}
+			// a zero column in x and a NaN in y: the C's status (n = 3 tests finiteness first, n >= 4 the columns)
+			x3, y3 := x, y
+			for r := 0; r < 3; r++ {
+				x3[r*4] = 0
+			}
+			y3[1] = math.NaN()
+			if r := SolveN3(&x3, &y3); r.Status != SNM_NONFINITE_INPUT || r.Nsol != 0 {
+				t.Errorf("%s with a zero column and a NaN: status %d", v.ID, r.Status)
+			}
 		}
 		res := SolveN3(&x, &y)
 		var sols []got
@@ -198,6 +207,15 @@ func TestVectorsN4(t *testing.T) {
 				if r := SolveN4(&x, &y2); r.Status != SNM_NONFINITE_INPUT || r.Nsol != 0 {
 					t.Errorf("%s with %v in y: status %d", v.ID, bad, r.Status)
 				}
+			}
+			// a zero column in x and a NaN in y: the C's status (n = 3 tests finiteness first, n >= 4 the columns)
+			x3, y3 := x, y
+			for r := 0; r < 4; r++ {
+				x3[r*5] = 0
+			}
+			y3[1] = math.NaN()
+			if r := SolveN4(&x3, &y3); r.Status != SNM_NOT_GENERAL_POSITION || r.Nsol != 0 {
+				t.Errorf("%s with a zero column and a NaN: status %d", v.ID, r.Status)
 			}
 		}
 		res := SolveN4(&x, &y)
@@ -238,6 +256,15 @@ func TestVectorsN5(t *testing.T) {
 					t.Errorf("%s with %v in y: status %d", v.ID, bad, r.Status)
 				}
 			}
+			// a zero column in x and a NaN in y: the C's status (n = 3 tests finiteness first, n >= 4 the columns)
+			x3, y3 := x, y
+			for r := 0; r < 5; r++ {
+				x3[r*6] = 0
+			}
+			y3[1] = math.NaN()
+			if r := SolveN5(&x3, &y3); r.Status != SNM_NOT_GENERAL_POSITION || r.Nsol != 0 {
+				t.Errorf("%s with a zero column and a NaN: status %d", v.ID, r.Status)
+			}
 		}
 		res := SolveN5(&x, &y)
 		var sols []got
@@ -276,6 +303,15 @@ func TestVectorsN6(t *testing.T) {
 				if r := SolveN6(&x, &y2); r.Status != SNM_NONFINITE_INPUT || r.Nsol != 0 {
 					t.Errorf("%s with %v in y: status %d", v.ID, bad, r.Status)
 				}
+			}
+			// a zero column in x and a NaN in y: the C's status (n = 3 tests finiteness first, n >= 4 the columns)
+			x3, y3 := x, y
+			for r := 0; r < 6; r++ {
+				x3[r*7] = 0
+			}
+			y3[1] = math.NaN()
+			if r := SolveN6(&x3, &y3); r.Status != SNM_NOT_GENERAL_POSITION || r.Nsol != 0 {
+				t.Errorf("%s with a zero column and a NaN: status %d", v.ID, r.Status)
 			}
 		}
 		res := SolveN6(&x, &y)
@@ -338,7 +374,7 @@ func garbage(t *testing.T, n int, solve func(x, y []float64) (int, int, []float6
 			}
 		}
 		status, nsol, values := solve(x, y)
-		if (status > 0 && status != nsol) || status == 0 || nsol < 0 || nsol > 2 {
+		if (status > 0 && status != nsol) || (status < 0 && nsol != 0) || status == 0 || nsol < 0 || nsol > 2 {
 			t.Errorf("n = %d, garbage %d: status %d with %d solutions", n, trial, status, nsol)
 		}
 		for _, v := range values {

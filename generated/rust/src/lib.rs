@@ -177,3 +177,8 @@ pub(crate) fn scale_column(v: &[f64], w: &mut [f64], n: usize, m: usize, i: usiz
     }
     (e, s != 0.0)
 }
+
+/// Whether a column of v (n x m row-major) is zero.
+pub(crate) fn zero_column(v: &[f64], n: usize, m: usize) -> bool {
+    (0..m).any(|i| (0..n).all(|r| v[r * m + i] == 0.0))
+}

@@ -56,6 +56,10 @@ fn fail(out: &mut ResultN5, status: i32) -> i32 {
 }
 
 fn nonfinite(x: &[f64; 30], y: &[f64; 30], out: &mut ResultN5) -> i32 {
+    // as the C for n >= 4, whose exact scaling of the columns comes first: a zero column before the finiteness
+    if zero_column(x, 5, 6) || zero_column(y, 5, 6) {
+        return fail(out, SNM_NOT_GENERAL_POSITION);
+    }
     if x.iter().chain(y.iter()).all(|v| v.is_finite()) { SNM_RESCALE } else { fail(out, SNM_NONFINITE_INPUT) }
 }
 

@@ -56,6 +56,10 @@ fn fail(out: &mut ResultN6, status: i32) -> i32 {
 }
 
 fn nonfinite(x: &[f64; 42], y: &[f64; 42], out: &mut ResultN6) -> i32 {
+    // as the C for n >= 4, whose exact scaling of the columns comes first: a zero column before the finiteness
+    if zero_column(x, 6, 7) || zero_column(y, 6, 7) {
+        return fail(out, SNM_NOT_GENERAL_POSITION);
+    }
     if x.iter().chain(y.iter()).all(|v| v.is_finite()) { SNM_RESCALE } else { fail(out, SNM_NONFINITE_INPUT) }
 }
 

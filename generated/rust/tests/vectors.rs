@@ -103,6 +103,16 @@ fn vectors_n3() {
                     }
                 }
             }
+            // a zero column in x and a NaN in y: the C's status (n = 3 tests finiteness first, n >= 4 the columns)
+            let (mut x3, mut y3) = (x, y);
+            for r in 0..3 {
+                x3[r * 4] = 0.0;
+            }
+            y3[1] = f64::NAN;
+            let z = solve_n3(&x3, &y3);
+            if (z.status, z.nsol) != (SNM_NONFINITE_INPUT, 0) {
+                fails.push(format!("{} with a zero column and a NaN: status {}", id, z.status));
+            }
         }
         let r = solve_n3(&x, &y);
         let sols: Vec<Got> = r.sol[..r.nsol.max(0) as usize]
@@ -141,6 +151,16 @@ fn vectors_n4() {
                         fails.push(format!("{} with {} in {}: status {}", id, bad, w, s.status));
                     }
                 }
+            }
+            // a zero column in x and a NaN in y: the C's status (n = 3 tests finiteness first, n >= 4 the columns)
+            let (mut x3, mut y3) = (x, y);
+            for r in 0..4 {
+                x3[r * 5] = 0.0;
+            }
+            y3[1] = f64::NAN;
+            let z = solve_n4(&x3, &y3);
+            if (z.status, z.nsol) != (SNM_NOT_GENERAL_POSITION, 0) {
+                fails.push(format!("{} with a zero column and a NaN: status {}", id, z.status));
             }
         }
         let r = solve_n4(&x, &y);
@@ -181,6 +201,16 @@ fn vectors_n5() {
                     }
                 }
             }
+            // a zero column in x and a NaN in y: the C's status (n = 3 tests finiteness first, n >= 4 the columns)
+            let (mut x3, mut y3) = (x, y);
+            for r in 0..5 {
+                x3[r * 6] = 0.0;
+            }
+            y3[1] = f64::NAN;
+            let z = solve_n5(&x3, &y3);
+            if (z.status, z.nsol) != (SNM_NOT_GENERAL_POSITION, 0) {
+                fails.push(format!("{} with a zero column and a NaN: status {}", id, z.status));
+            }
         }
         let r = solve_n5(&x, &y);
         let sols: Vec<Got> = r.sol[..r.nsol.max(0) as usize]
@@ -219,6 +249,16 @@ fn vectors_n6() {
                         fails.push(format!("{} with {} in {}: status {}", id, bad, w, s.status));
                     }
                 }
+            }
+            // a zero column in x and a NaN in y: the C's status (n = 3 tests finiteness first, n >= 4 the columns)
+            let (mut x3, mut y3) = (x, y);
+            for r in 0..6 {
+                x3[r * 7] = 0.0;
+            }
+            y3[1] = f64::NAN;
+            let z = solve_n6(&x3, &y3);
+            if (z.status, z.nsol) != (SNM_NOT_GENERAL_POSITION, 0) {
+                fails.push(format!("{} with a zero column and a NaN: status {}", id, z.status));
             }
         }
         let r = solve_n6(&x, &y);
@@ -290,7 +330,7 @@ fn garbage<const NM: usize>(n: u64, solve: impl Fn(&[f64; NM], &[f64; NM]) -> (i
             }
         }
         let (status, nsol, values) = solve(&x, &y);
-        if (status > 0 && status != nsol) || status == 0 || !(0..=2).contains(&nsol) {
+        if (status > 0 && status != nsol) || (status < 0 && nsol != 0) || status == 0 || !(0..=2).contains(&nsol) {
             fails.push(format!("n = {}, garbage {}: status {} with {} solutions", n, trial, status, nsol));
         }
         if values.iter().any(|v| !v.is_finite()) {

@@ -147,3 +147,13 @@ export function allFinite(v: ArrayLike<number>): boolean {
   for (let k = 0; k < v.length; k++) if (!Number.isFinite(v[k])) return false;
   return true;
 }
+
+/** Whether a column of v (n x m row-major) is zero. */
+export function zeroColumn(v: ArrayLike<number>, n: number, m: number): boolean {
+  for (let i = 0; i < m; i++) {
+    let zero = true;
+    for (let r = 0; r < n; r++) zero = zero && v[r * m + i] === 0;
+    if (zero) return true;
+  }
+  return false;
+}

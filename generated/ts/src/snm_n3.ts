@@ -5,13 +5,13 @@ import {
   SNM_NO_REAL_INTERSECTION, SNM_NO_POSITIVE_DEPTHS, SNM_FAMILY_MEMBER_NOT_FOUND, SNM_RESCALE,
   SNM_TOL_GP, SNM_TOL_COND, SNM_TOL_EQ, SNM_TOL_KAPPA, SNM_TOL_DEPTH, SNM_TOL_RES,
   SNM_FAST_LO, SNM_FAST_HI, SNM_ORTH, SNM_H_REFINE,
-  pow2i, pow2_scale, pow2_third, pow2_third_inv, rcbrt, det_k, ldexp, scaleColumn, allFinite,
+  pow2i, pow2_scale, pow2_third, pow2_third_inv, rcbrt, det_k, ldexp, scaleColumn, allFinite, zeroColumn,
 } from "./snm.js";
 
 void [SNM_CASE_NONE, SNM_TOL_GP, SNM_TOL_COND, SNM_TOL_EQ, SNM_TOL_KAPPA, SNM_TOL_DEPTH, SNM_TOL_RES, SNM_FAST_LO,
       SNM_FAST_HI, SNM_ORTH, SNM_H_REFINE, SNM_CASE_PURE_ROTATION, SNM_CASE_I, SNM_CASE_II, SNM_CASE_III,
       SNM_CASE_VI, SNM_INCONSISTENT_SIGNS, SNM_MULTIPLICITY_FAILS, SNM_NO_REAL_INTERSECTION,
-      SNM_FAMILY_MEMBER_NOT_FOUND, pow2_scale, pow2_third, pow2_third_inv, rcbrt, det_k, pow2i];
+      SNM_FAMILY_MEMBER_NOT_FOUND, pow2_scale, pow2_third, pow2_third_inv, rcbrt, det_k, pow2i, zeroColumn];
 
 /** One motion of problem (1) for n = 3: U (row-major n x n), t (|t| = 1,
  * or 0 for a pure rotation), p, the depths alpha, beta of the n+1 points, the

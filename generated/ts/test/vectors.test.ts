@@ -66,6 +66,14 @@ for (const n of [3, 4, 5, 6]) {
             if (s.status !== snm.SNM_NONFINITE_INPUT || s.nsol !== 0) fails.push(`${v.id} with ${bad} in ${where}: status ${s.status}`);
           }
         }
+        // a zero column in x and a NaN in y: the C's status (n = 3 tests finiteness first, n >= 4 the columns)
+        const x3 = x.slice(), y3 = y.slice();
+        for (let r = 0; r < n; r++) x3[r * (n + 1)] = 0;
+        y3[1] = NaN;
+        const z = solvers[n](x3, y3);
+        if (z.status !== (n === 3 ? snm.SNM_NONFINITE_INPUT : snm.SNM_NOT_GENERAL_POSITION) || z.nsol !== 0) {
+          fails.push(`${v.id} with a zero column and a NaN: status ${z.status}`);
+        }
       }
       const r = solvers[n](x, y);
       const gotCase = r.status > 0 ? snm.caseLabel(r.kase) : "none";
@@ -146,7 +154,8 @@ for (const n of [3, 4, 5, 6]) {
         }
       }
       const r = solvers[n](x, y);
-      if ((r.status > 0 && r.status !== r.nsol) || r.status === 0 || r.nsol < 0 || r.nsol > r.sol.length) {
+      if ((r.status > 0 && r.status !== r.nsol) || (r.status < 0 && r.nsol !== 0) || r.status === 0 || r.nsol < 0 ||
+          r.nsol > r.sol.length) {
         fails.push(`garbage ${trial}: status ${r.status} with ${r.nsol} solutions`);
       }
       for (const s of r.sol.slice(0, r.nsol)) {

@@ -220,6 +220,20 @@ public final class Snm {
         return s != 0.0 ? e : Integer.MIN_VALUE;
     }
 
+    /** Whether a column of v (n x m row-major) is zero. */
+    static boolean zeroColumn(double[] v, int n, int m) {
+        for (int i = 0; i < m; i++) {
+            boolean zero = true;
+            for (int r = 0; r < n; r++) {
+                zero = zero && v[r * m + i] == 0.0;
+            }
+            if (zero) {
+                return true;
+            }
+        }
+        return false;
+    }
+
     static boolean allFinite(double[] v) {
         for (double a : v) {
             if (!Double.isFinite(a)) {

@@ -131,6 +131,10 @@ public final class SolverN4 {
     }
 
     private static int nonfinite(double[] x, double[] y, Result out) {
+        // as the C for n >= 4, whose exact scaling of the columns comes first: a zero column before the finiteness
+        if (zeroColumn(x, 4, 5) || zeroColumn(y, 4, 5)) {
+            return fail(out, SNM_NOT_GENERAL_POSITION);
+        }
         return allFinite(x) && allFinite(y) ? SNM_RESCALE : fail(out, SNM_NONFINITE_INPUT);
     }
 

@@ -200,6 +200,10 @@ public final class SolverN6 {
     }
 
     private static int nonfinite(double[] x, double[] y, Result out) {
+        // as the C for n >= 4, whose exact scaling of the columns comes first: a zero column before the finiteness
+        if (zeroColumn(x, 6, 7) || zeroColumn(y, 6, 7)) {
+            return fail(out, SNM_NOT_GENERAL_POSITION);
+        }
         return allFinite(x) && allFinite(y) ? SNM_RESCALE : fail(out, SNM_NONFINITE_INPUT);
     }
 

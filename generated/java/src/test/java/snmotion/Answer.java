@@ -26,14 +26,15 @@ final class Answer {
     private static final SolverN6.Result REUSED_N6 = new SolverN6.Result();
 
     /**
-     * Snm.solveN&lt;n&gt;(x, y), or with reuse one solver's solve(x, y, out)
-     * into the same Result every time (its values copied);
+     * A new solver's solve(x, y) (no value left from another problem), or
+     * with reuse one long-lived solver's solve(x, y, out) into the same
+     * Result every time (its values copied);
      * IllegalArgumentException for an n the port does not solve.
      */
     static Answer solve(int n, double[] x, double[] y, boolean reuse) {
         switch (n) {
             case 3: {
-                final SolverN3.Result r = reuse ? REUSED_N3 : Snm.solveN3(x, y);
+                final SolverN3.Result r = reuse ? REUSED_N3 : new SolverN3().solve(x, y);
                 if (reuse) {
                     SOLVER_N3.solve(x, y, r);
                 }
@@ -45,7 +46,7 @@ final class Answer {
                 return new Answer(n, r.status, r.kase, r.family, r.nsol, sol);
             }
             case 4: {
-                final SolverN4.Result r = reuse ? REUSED_N4 : Snm.solveN4(x, y);
+                final SolverN4.Result r = reuse ? REUSED_N4 : new SolverN4().solve(x, y);
                 if (reuse) {
                     SOLVER_N4.solve(x, y, r);
                 }
@@ -57,7 +58,7 @@ final class Answer {
                 return new Answer(n, r.status, r.kase, r.family, r.nsol, sol);
             }
             case 5: {
-                final SolverN5.Result r = reuse ? REUSED_N5 : Snm.solveN5(x, y);
+                final SolverN5.Result r = reuse ? REUSED_N5 : new SolverN5().solve(x, y);
                 if (reuse) {
                     SOLVER_N5.solve(x, y, r);
                 }
@@ -69,7 +70,7 @@ final class Answer {
                 return new Answer(n, r.status, r.kase, r.family, r.nsol, sol);
             }
             case 6: {
-                final SolverN6.Result r = reuse ? REUSED_N6 : Snm.solveN6(x, y);
+                final SolverN6.Result r = reuse ? REUSED_N6 : new SolverN6().solve(x, y);
                 if (reuse) {
                     SOLVER_N6.solve(x, y, r);
                 }

@@ -168,6 +168,14 @@ public final class VectorsTest {
             expectStatus("n = " + n + ", " + bad + " in y", Answer.solve(n, y, x2), Snm.SNM_NONFINITE_INPUT);
         }
         expectStatus("n = " + n + ", zero columns", Answer.solve(n, new double[nm], y), Snm.SNM_NOT_GENERAL_POSITION);
+        // a zero column in x and a NaN in y: the C's status (n = 3 tests finiteness first, n >= 4 the columns)
+        final double[] x3 = x.clone(), y3 = y.clone();
+        for (int r = 0; r < n; r++) {
+            x3[r * (n + 1)] = 0.0;
+        }
+        y3[1] = Double.NaN;
+        expectStatus("n = " + n + ", a zero column and a NaN", Answer.solve(n, x3, y3),
+                     n == 3 ? Snm.SNM_NONFINITE_INPUT : Snm.SNM_NOT_GENERAL_POSITION);
         final double[][] wrong = {null, new double[nm - 1], new double[nm + 1]};
         for (double[] w : wrong) {
             try {
@@ -197,7 +205,8 @@ public final class VectorsTest {
             if (!Answer.solve(n, a, b, true).same(r)) {
                 FAILS.add("n = " + n + ", garbage " + trial + ": solve into a reused result differs from a new one's");
             }
-            if (r.status > 0 && r.status != r.nsol || r.status == 0 || r.nsol < 0 || r.nsol > r.sol.length) {
+            if (r.status > 0 && r.status != r.nsol || r.status < 0 && r.nsol != 0 || r.status == 0 || r.nsol < 0
+                    || r.nsol > r.sol.length) {
                 FAILS.add("n = " + n + ", garbage " + trial + ": status " + r.status + " with " + r.nsol + " solutions");
             }
             for (int k = 0; k < r.nsol; k++) {
