@@ -395,7 +395,8 @@ def _c_solve(x, y, n):
     except KeyError:
         buf = bytearray(_SIZES.setdefault(n, _c_layout(n)[0]))
     rv = nat.solve(n, x, y, buf)
-    if rv == -2:                         # non-finite input: name it
+    # non-finite input: name it (for n >= 4 the C reports a zero column first, so look there too)
+    if rv in (Status.NONFINITE_INPUT, Status.NOT_GENERAL_POSITION):
         _finite(x, "x")
         _finite(y, "y")
     return _c_single(n, rv, buf, (x, y))

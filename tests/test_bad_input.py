@@ -139,3 +139,26 @@ def test_cli_backends_without_generated_code_say_so(tmp_path):
         r = _cli(["solve", "--backend", backend, str(f)])
         assert r.returncode == 2 and "run  snmotion codegen --n 7" in r.stderr
         assert "Traceback" not in r.stderr
+
+
+@pytest.mark.parametrize("backend", ["c", "numpy"])
+@pytest.mark.parametrize("n", [3, 4, 5, 6])
+def test_a_value_not_finite_is_named_beside_a_zero_column_too(n, backend):
+    """NaN or an infinity is an InputError naming its entry on every path of
+    snmotion.solve (one problem, a batch), also where a column is zero too
+    (the C solver of n >= 4 scales the columns first and reports the zero
+    column)."""
+    import numpy as np
+    import snmotion
+    rng = np.random.default_rng(n)
+    x, y = rng.normal(size=(n, n + 1)), rng.normal(size=(n, n + 1))
+    x[:, 0] = 0.0
+    for bad in (np.nan, np.inf):
+        y2 = y.copy()
+        y2[1, 2] = bad
+        with pytest.raises(snmotion.InputError, match=r"y has a non-finite entry .* at index \(1, 2\)"):
+            snmotion.solve(x, y2, backend=backend)
+        with pytest.raises(snmotion.InputError, match=r"y has a non-finite entry .* at index \(0, 1, 2\)"):
+            snmotion.solve(x[None], y2[None], backend=backend)
+    # without the value not finite, the zero column is what the answer says
+    assert snmotion.solve(x, y, backend=backend).status == snmotion.Status.NOT_GENERAL_POSITION
