@@ -22,7 +22,7 @@ import jinja2
 import sympy as sp
 
 from .. import spec
-from . import complete, fits, ir, printers, solve_general, solve_n3, sympy_blocks
+from . import complete, fits, ir, map_entry, printers, solve_general, solve_n3, sympy_blocks
 from .tolerances import TOLERANCES, comment as tol_comment
 
 DEFAULT_OUT = "generated"
@@ -195,6 +195,28 @@ PORT_NS = (3, 4, 5, 6)
 _CODES = frozenset({f"SNM_{s.name}" for s in spec.STATUSES} | {f"SNM_CASE_{c.name}" for c in spec.CASES})
 
 
+@functools.lru_cache(maxsize=None)
+def map_program(n: int) -> ir.Program:
+    """codegen.map_entry's straight-line part of the map entry for n, pruned and checked."""
+    prog = ir.prune(map_entry.program(n))
+    ir.check(prog)
+    return prog
+
+
+def _port_map(n: int, printer, fail: str, **kw) -> dict:
+    """The map entry's straight-line part (codegen.map_entry) printed by a
+    port's printer: its body, the inputs' loads (from the arrays A and x0)
+    and the names the port's runtime reads after it (map_entry.results).
+    fail: as for _port_solver (each status is a fail with its code)."""
+    prog = map_program(n)
+    labels = {k: fail.format(f"SNM_{k.upper()}") for k in prog.labels}
+    pr = printer(labels, ints=_CODES, rename={"det_shift": f"det_shift_n{n}", "det_scale": f"det_scale_n{n}"}, **kw)
+    loads = [(name, f"{arr}[{k}]") for name, (arr, k) in prog.inputs.items()]
+    body = pr.program(prog.body, prog.read_after(), dict(loads)) if hasattr(pr, "program") else \
+        pr.block(prog.body, read_after=prog.read_after())
+    return {"map_body": "\n".join(body), "map_loads": loads, "map_printer": pr, "map_results": prog.resume}
+
+
 def _port_solver(n: int, printer, nonfinite: str, fail: str, **kw) -> dict:
     """The whole solve for n printed by a port's printer (a printers._Scalar
     class): its labels (nonfinite: the statement that fails a problem with a
@@ -242,6 +264,7 @@ def generate_go() -> dict[str, str]:
     for n in PORT_NS:
         ctx = _port_solver(n, printers.GoPrinter, f"return nonfiniteN{n}(x, y, out)",
                            f"return failN{n}(out, {{}})", field=_go_name)
+        ctx.update(_port_map(n, printers.GoPrinter, f"return failN{n}(out, {{}})", field=_go_name))
         out[f"snm_n{n}.go"] = render("go/snm_n.go.j2", go_name=_go_name, go_type=lambda f, n=n: _go_type(f, n), **ctx)
     return out
 
@@ -269,6 +292,7 @@ def generate_ts() -> dict[str, str]:
     for n in PORT_NS:
         ctx = _port_solver(n, printers.TsPrinter, "return nonfinite(x, y, out)",
                            "return fail(out, {})", field=_ts_name)
+        ctx.update(_port_map(n, printers.TsPrinter, "return fail(out, {})", field=_ts_name))
         out[f"src/snm_n{n}.ts"] = render("ts/snm_n.ts.j2", ts_name=_ts_name, **ctx)
     return out
 
@@ -293,6 +317,7 @@ def generate_rust() -> dict[str, str]:
     for n in PORT_NS:
         ctx = _port_solver(n, printers.RustPrinter, "return nonfinite(x, y, out)",
                            "return fail(out, {})")
+        ctx.update(_port_map(n, printers.RustPrinter, "return fail(out, {})"))
         out[f"src/snm_n{n}.rs"] = render("rust/snm_n.rs.j2", rs_type=lambda f, n=n: _rs_type(f, n), **ctx)
     return out
 
@@ -315,6 +340,7 @@ def generate_java() -> dict[str, str]:
     for n in PORT_NS:
         ctx = _port_solver(n, printers.JavaPrinter, "return nonfinite(x, y, out)",
                            "return fail(out, {})", field=_ts_name)
+        ctx.update(_port_map(n, printers.JavaPrinter, "return fail(out, {})", field=_ts_name))
         pr = ctx["printer"]
         out[f"src/main/java/snmotion/SolverN{n}.java"] = render(
             "java/SolverN.java.j2", java_name=_ts_name, fields=pr.field_lines(), methods=pr.methods(),
@@ -353,6 +379,18 @@ def build_files() -> dict:
     return out
 
 
+def write_port(out_dir: str, port: str) -> list[str]:
+    """One port alone into out_dir/<port> (codegen --port)."""
+    written = []
+    for name, text in PORTS[port]().items():
+        path = os.path.join(out_dir, port, name)
+        os.makedirs(os.path.dirname(path), exist_ok=True)
+        with open(path, "w", encoding="utf-8", newline="\n") as fh:
+            fh.write(text)
+        written.append(path)
+    return written
+
+
 def write(out_dir: str, ns=(3, 4, 5, 6)) -> list[str]:
     cdir = os.path.join(out_dir, "c")
     os.makedirs(cdir, exist_ok=True)
@@ -373,13 +411,8 @@ def write(out_dir: str, ns=(3, 4, 5, 6)) -> list[str]:
             fh.write(text)
         written.append(path)
     # the ports solve n = 3..6: written where every one of those is asked for (a request for other n is not theirs)
-    for port, generate_port in (PORTS if set(PORT_NS) <= set(ns) else {}).items():
-        for name, text in generate_port().items():
-            path = os.path.join(out_dir, port, name)
-            os.makedirs(os.path.dirname(path), exist_ok=True)
-            with open(path, "w", encoding="utf-8", newline="\n") as fh:
-                fh.write(text)
-            written.append(path)
+    for port in (PORTS if set(PORT_NS) <= set(ns) else {}):
+        written += write_port(out_dir, port)
     return written
 
 
@@ -387,7 +420,12 @@ def main(argv=None, prog: str = "snmotion codegen") -> int:
     ap = argparse.ArgumentParser(prog=prog, description=__doc__.split("\n\n")[0])
     ap.add_argument("--out", default=DEFAULT_OUT, help="output folder (default: generated)")
     ap.add_argument("--n", type=int, nargs="+", default=[3, 4, 5, 6])
+    ap.add_argument("--port", choices=sorted(PORTS), help="write this port alone (generated/<port>)")
     args = ap.parse_args(argv)
+    if args.port:
+        for path in write_port(args.out, args.port):
+            print(path)
+        return 0
     bad = [k for k in args.n if k < 3]
     if bad:
         print(f"error: n must be >= 3, got {bad}", file=sys.stderr)

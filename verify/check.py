@@ -77,12 +77,13 @@ def answer_of_json(j: dict):
     return j.get("case"), j.get("reason"), fam, sols
 
 
-def compare(inst, backend: str = "c", dps: int = 30, answer=None) -> Comparison:
+def compare(inst, backend: str = "c", dps: int = 30, answer=None, ref=None) -> Comparison:
     """The backend's answer for inst (or the answer given: (case, reason,
     family flag, solutions), as answer_of_json makes it) against the
-    reference's at dps digits."""
+    reference's at dps digits (ref: the reference's result for inst at dps
+    digits, where the caller has it already)."""
     n = inst.n
-    ref = reference_solve(inst.x, inst.y, dps=dps)
+    ref = reference_solve(inst.x, inst.y, dps=dps) if ref is None else ref
     case, reason, fam, sols = answer if answer is not None else backend_result(backend, inst)
     cmp = Comparison(inst.kind, inst.seed, case == ref.case and (ref.case != "none" or reason == ref.reason),
                      False, t_rel=mp.nstr(inst.params["t_rel"], 1) if "t_rel" in inst.params else None)

@@ -285,7 +285,7 @@ def _cmd_check_port(args) -> int:
         print("error: check-port needs the program to run: snmotion check-port -- CMD ...", file=sys.stderr)
         return 2
     try:
-        return 0 if check(cmd, tuple(args.n), args.count, args.seed) else 1
+        return 0 if check(cmd, tuple(args.n), args.count, args.seed, maps=not args.no_maps) else 1
     except (OSError, RuntimeError, ValueError) as e:
         print(f"error: {e}", file=sys.stderr)
         return 2
@@ -367,6 +367,8 @@ def main(argv=None) -> int:
     cp.add_argument("--n", type=int, nargs="+", default=[3, 4, 5, 6], choices=[3, 4, 5, 6])
     cp.add_argument("--count", type=_positive_int(0), default=1000, help="fresh instances per n (default 1000)")
     cp.add_argument("--seed", type=_positive_int(0), default=0)
+    cp.add_argument("--no-maps", action="store_true",
+                    help="send no problems of the map entry point (a program that only solves)")
     cp.add_argument("cmd", nargs=argparse.REMAINDER, help="-- CMD ...: the program and its arguments")
     cp.set_defaults(func=_cmd_check_port)
     c = sub.add_parser("check", help=COMMANDS["check"], description=COMMANDS["check"])

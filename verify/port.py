@@ -9,6 +9,19 @@ JSON layout of ``snmotion solve`` (docs/json.md): at least ``status``,
 null).  ``snmotion solve --backend c --jsonl -`` is such a program, and so
 is each generated port's command line (generated/go/cmd/snmcheck).
 
+A line with ``"L"`` is a problem of the map entry point,
+``{"L": [[...]], "x": [[...]], "y": [[...]] or null}`` (L n x n, x and y n
+rows and m columns): the program answers it as decompose(L, x, y) does, in
+the same layout.  With ``maps`` (the default) each instance whose reference
+has a map L is sent once more as such a problem: L rounded to double and
+scaled by 3e2 or -2.5 (both signs of the sign rule), with y (without y,
+beta_i is the depth along L x_i, not along y_i: a port's own tests compare
+that path with the path with y).  L is the instance's map rounded, so the
+answer is compared with the reference's answer for the instance's points, as the vectors' map entries
+are: a float64 program sees the rounding of L at its own tolerances, which
+the reference at 30 digits would not (exact case II data, say, whose L
+rounded to double has no longer n-2 equal singular values to 30 digits).
+
 The problems: the test vectors' instances (every case and status) and
 ``count`` fresh seeded instances per n, every kind in turn.  Each answer is
 compared with the reference's at 30 digits as ``snmotion check`` compares
@@ -22,10 +35,16 @@ import json
 import subprocess
 import sys
 
+from mpmath import mp
+
 from . import instances
 from .check import GATE, answer_of_json, compare
 from .linalg import to_floats
+from .reference import solve as reference_solve
 from .vectors import vector_instances
+
+#: the map problems' scales, in turn (the sign rule sees both signs of L)
+MAP_SCALES = (3e2, -2.5)
 
 def problems(n: int, count: int, seed: int = 0):
     """the vectors' instances, then count seeded instances of every kind in turn"""
@@ -34,41 +53,70 @@ def problems(n: int, count: int, seed: int = 0):
     return vector_instances(n) + extra
 
 
-def run_port(cmd, insts, timeout=1800):
-    """CMD's answers (JSON dicts) for the instances, one line each."""
-    lines = "".join(json.dumps({"x": [[float(v) for v in row] for row in to_floats(i.x)],
-                                "y": [[float(v) for v in row] for row in to_floats(i.y)]}) + "\n"
-                    for i in insts)
+def _floats(m):
+    return [[float(v) for v in row] for row in to_floats(m)]
+
+
+def map_problems(insts, refs, dps=30):
+    """For each instance whose reference (refs: the reference's results at
+    dps digits) has a map: (its index, the map problem)."""
+    out = []
+    for k, (inst, ref) in enumerate(zip(insts, refs)):
+        if ref.L is None:
+            continue
+        with mp.workdps(dps + 10):
+            L = _floats(ref.L * mp.mpf(MAP_SCALES[len(out) % 2]))
+        out.append((k, {"L": L, "x": _floats(inst.x), "y": _floats(inst.y)}))
+    return out
+
+
+def run_port(cmd, problems, timeout=1800):
+    """CMD's answers (JSON dicts) for the problems (instances, or problem
+    dicts as map_problems makes them), one line each."""
+    lines = "".join(json.dumps(p if isinstance(p, dict) else {"x": _floats(p.x), "y": _floats(p.y)}) + "\n"
+                    for p in problems)
     r = subprocess.run(cmd, input=lines, capture_output=True, text=True, timeout=timeout)
     if r.returncode != 0:
         raise RuntimeError(f"{' '.join(cmd)} exited with {r.returncode}: {r.stderr.strip()[-500:]}")
     out = [json.loads(line) for line in r.stdout.splitlines() if line.strip()]
-    if len(out) != len(insts):
-        raise RuntimeError(f"{' '.join(cmd)} wrote {len(out)} results for {len(insts)} problems")
+    if len(out) != len(problems):
+        raise RuntimeError(f"{' '.join(cmd)} wrote {len(out)} results for {len(problems)} problems")
     return out
 
 
-def check(cmd, ns=(3, 4, 5, 6), count=1000, seed=0, out=sys.stdout) -> bool:
+def _tally(pairs):
+    """(agree, well-conditioned, worst error, failures) of (instance, answer, reference) triples"""
+    agree, wc, worst, fails = 0, 0, 0.0, []
+    for inst, a, ref in pairs:
+        c = compare(inst, answer=answer_of_json(a), ref=ref)
+        good = c.case_agrees and c.count_agrees
+        if good and c.well_conditioned:
+            wc += 1
+            e = max(c.errors.values())
+            worst = max(worst, e)
+            good = e <= GATE
+        agree += good
+        if not good:
+            fails.append(f"  {inst.kind}/seed={inst.seed}: {c.detail or 'case ' + str(a.get('case'))}")
+    return agree, wc, worst, fails
+
+
+def check(cmd, ns=(3, 4, 5, 6), count=1000, seed=0, out=sys.stdout, maps=True) -> bool:
     ok = True
-    print(f"{'n':>2} {'problems':>9} {'agree':>7} {'well-cond.':>10} {'worst error':>12}", file=out)
+    print(f"{'n':>2} {'entry':>6} {'problems':>9} {'agree':>7} {'well-cond.':>10} {'worst error':>12}", file=out)
     for n in ns:
         insts = problems(n, count, seed)
-        answers = run_port(cmd, insts)
-        agree, wc, worst, fails = 0, 0, 0.0, []
-        for inst, a in zip(insts, answers):
-            c = compare(inst, answer=answer_of_json(a))
-            good = c.case_agrees and c.count_agrees
-            if good and c.well_conditioned:
-                wc += 1
-                e = max(c.errors.values())
-                worst = max(worst, e)
-                good = e <= GATE
-            agree += good
-            if not good:
-                fails.append(f"  {inst.kind}/seed={inst.seed}: {c.detail or 'case ' + str(a.get('case'))}")
-        print(f"{n:>2} {len(insts):>9} {agree:>7} {wc:>10} {worst:>12.2e}", file=out)
-        for f in fails[:10]:
-            print(f, file=out)
-        ok &= agree == len(insts)
+        refs = [reference_solve(i.x, i.y, dps=30) for i in insts]
+        mps = map_problems(insts, refs) if maps else []
+        answers = run_port(cmd, list(insts) + [pr for _, pr in mps])
+        rows = [("solve", list(zip(insts, answers, refs)))]
+        if maps:
+            rows.append(("map", [(insts[k], a, refs[k]) for (k, _), a in zip(mps, answers[len(insts):])]))
+        for entry, pairs in rows:
+            agree, wc, worst, fails = _tally(pairs)
+            print(f"{n:>2} {entry:>6} {len(pairs):>9} {agree:>7} {wc:>10} {worst:>12.2e}", file=out)
+            for f in fails[:10]:
+                print(f, file=out)
+            ok &= agree == len(pairs)
     print("all agree" if ok else "DISAGREEMENT", file=out)
     return ok

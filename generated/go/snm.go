@@ -196,3 +196,352 @@ func zeroColumn(v []float64, n, m int) bool {
 	}
 	return false
 }
+
+// The map entry's loops over its m points (decompose; the C's load_point,
+// depths_ok, accept, cone_point, member): n x m row-major slices, x[r*m+i].
+
+// snmModerate: a squared length the checks take without scaling
+func snmModerate(s float64) bool { return s > 1e-75 && s < 1e75 }
+
+// scalePoint scales w exactly by 2^-e to a largest entry in [1/2, 1) (a zero w stays zero)
+func scalePoint(w []float64) {
+	mx := 0.0
+	for _, a := range w {
+		mx = math.Max(mx, math.Abs(a))
+	}
+	if mx > 0 && !math.IsInf(mx, 0) {
+		_, e := math.Frexp(mx)
+		for r := range w {
+			w[r] = math.Ldexp(w[r], -e)
+		}
+	}
+}
+
+// loadPoint copies point i of v into w, scaled exactly by a power of 2 where
+// |v_i|^2 is not moderate (the checks are scale-free); whether it was scaled.
+func loadPoint(v []float64, n, m, i int, w []float64) bool {
+	s := 0.0
+	for r := 0; r < n; r++ {
+		w[r] = v[r*m+i]
+		s += w[r] * w[r]
+	}
+	if snmModerate(s) {
+		return false
+	}
+	scalePoint(w)
+	return true
+}
+
+func dot(a, b []float64) float64 {
+	s := 0.0
+	for r := range a {
+		s += a[r] * b[r]
+	}
+	return s
+}
+
+// mapDepths is (40) on the m points: p^T x_i > tol |p| |x_i| for every i; 0 if
+// not, else the squared depth factor max(1, max_i |p|^2 |x_i|^2 / (p^T x_i)^2).
+func mapDepths(x []float64, n, m int, p []float64, careful bool) float64 {
+	pp := dot(p, p)
+	dt2 := SNM_TOL_DEPTH * SNM_TOL_DEPTH * pp
+	df := 1.0
+	w := make([]float64, n)
+	for i := 0; i < m; i++ {
+		for r := 0; r < n; r++ {
+			w[r] = x[r*m+i]
+		}
+		nx := dot(w, w)
+		if careful && !snmModerate(nx) {
+			scalePoint(w)
+			nx = dot(w, w)
+		}
+		px := dot(p, w)
+		if !(px > 0 && px*px > dt2*nx) {
+			return 0
+		}
+		if f := pp * nx / (px * px); f > df {
+			df = f
+		}
+	}
+	return df
+}
+
+// mapAccept is every condition of (1) but (40) for (U, t, p) from a given map
+// on the m points: beta_i > 0 (the depth along y_i, or along Lm x_i without
+// y), U^T U = I to tol, every value finite.  Fills the depths of the first
+// len(alpha) points (zeros beyond m) and returns the residual, or ok = false.
+func mapAccept(x, y []float64, n, m int, Lm, U, t, p []float64, tolEq float64, careful bool,
+	alpha, beta []float64) (float64, bool) {
+	tol := SNM_TOL_RES
+	if 100*tolEq > SNM_TOL_RES {
+		tol = 100 * tolEq
+	}
+	fin := 0.0
+	xi, yi, q := make([]float64, n), make([]float64, n), make([]float64, n)
+	for i := 0; i < m; i++ {
+		if careful {
+			loadPoint(x, n, m, i, xi)
+		} else {
+			for r := 0; r < n; r++ {
+				xi[r] = x[r*m+i]
+			}
+		}
+		a := 1.0 / dot(p, xi)
+		for r := 0; r < n; r++ {
+			q[r] = t[r] + a*dot(U[r*n:(r+1)*n], xi)
+		}
+		if y != nil {
+			if careful {
+				loadPoint(y, n, m, i, yi)
+			} else {
+				for r := 0; r < n; r++ {
+					yi[r] = y[r*m+i]
+				}
+			}
+		} else {
+			for r := 0; r < n; r++ {
+				yi[r] = dot(Lm[r*n:(r+1)*n], xi)
+			}
+		}
+		b := dot(yi, q) / dot(yi, yi)
+		if !(b > 0) {
+			return 0, false
+		}
+		if i < len(alpha) {
+			alpha[i], beta[i] = a, b
+			fin += a*0 + b*0
+		}
+	}
+	for i := m; i < len(alpha); i++ {
+		alpha[i], beta[i] = 0, 0
+	}
+	worst := 0.0
+	for r := 0; r < n; r++ {
+		for c := r; c < n; c++ {
+			g := 0.0
+			for k := 0; k < n; k++ {
+				g += U[k*n+r] * U[k*n+c]
+			}
+			if r == c {
+				g -= 1
+			}
+			g = math.Abs(g)
+			if !(g <= worst) {
+				worst = g
+			}
+		}
+	}
+	if !(worst <= tol) {
+		return 0, false
+	}
+	for _, v := range U {
+		fin += v * 0
+	}
+	for r := 0; r < n; r++ {
+		fin += t[r]*0 + p[r]*0
+	}
+	if fin != 0 {
+		return 0, false
+	}
+	return worst, true
+}
+
+// inCone: q^T x_i > tol |q| |x_i| for every point
+func inCone(x []float64, n, m int, q []float64) bool {
+	nq := dot(q, q)
+	if !(nq > 0) || math.IsInf(nq, 0) {
+		return false
+	}
+	w := make([]float64, n)
+	for i := 0; i < m; i++ {
+		loadPoint(x, n, m, i, w)
+		v := dot(q, w)
+		if !(v > 0 && v*v > SNM_TOL_DEPTH*SNM_TOL_DEPTH*nq*dot(w, w)) {
+			return false
+		}
+	}
+	return true
+}
+
+// luSolve solves a z = b (a: n x n row-major, overwritten; b overwritten by z)
+// by Gaussian elimination with partial pivoting, as the C's lu_solve; false
+// at a zero pivot.
+func luSolve(a, b []float64, n int) bool {
+	for k := 0; k < n; k++ {
+		piv := k
+		for r := k + 1; r < n; r++ {
+			if math.Abs(a[r*n+k]) > math.Abs(a[piv*n+k]) {
+				piv = r
+			}
+		}
+		if a[piv*n+k] == 0 {
+			return false
+		}
+		if piv != k {
+			for c := 0; c < n; c++ {
+				a[k*n+c], a[piv*n+c] = a[piv*n+c], a[k*n+c]
+			}
+			b[k], b[piv] = b[piv], b[k]
+		}
+		for r := k + 1; r < n; r++ {
+			f := a[r*n+k] / a[k*n+k]
+			for c := k + 1; c < n; c++ {
+				a[r*n+c] -= f * a[k*n+c]
+			}
+			b[r] -= f * b[k]
+		}
+	}
+	for k := n - 1; k >= 0; k-- {
+		s := b[k]
+		for c := k + 1; c < n; c++ {
+			s -= a[k*n+c] * b[c]
+		}
+		b[k] = s / a[k*n+k]
+	}
+	return true
+}
+
+// conePoint finds q with q^T x_i > 0 for every point (the cone of (16)): 1 with
+// such a q (verified), 0 when the cone is proved empty (the first n+1 points
+// positively span R^n), -1 when the bounded search found none: the first n+1
+// points' cone point, then perceptron steps from the sum of the unit x_i, at
+// most 64 (m + n) of them (the C's cone_point).
+func conePoint(x []float64, n, m int, q []float64) int {
+	if m >= n+1 {
+		X, c := make([]float64, n*n), make([]float64, n)
+		for r := 0; r < n; r++ {
+			for j := 0; j < n; j++ {
+				X[r*n+j] = x[r*m+j]
+			}
+			c[r] = x[r*m+n]
+		}
+		if luSolve(X, c, n) {
+			k := 0
+			for j := 1; j < n; j++ {
+				if c[j] > c[k] {
+					k = j
+				}
+			}
+			if !(c[k] > 0) {
+				return 0
+			}
+			s := 0.0
+			for j := 0; j < n; j++ {
+				if j != k {
+					s += math.Abs(c[j])
+				}
+			}
+			for j := 0; j < n; j++ {
+				q[j] = 1
+			}
+			q[k] = (1 + s) / c[k]
+			for r := 0; r < n; r++ {
+				for j := 0; j < n; j++ {
+					X[j*n+r] = x[r*m+j]
+				}
+			}
+			if luSolve(X, q, n) && inCone(x, n, m, q) {
+				return 1
+			}
+			if m == n+1 {
+				return -1 // rounding at the cone's edge
+			}
+		}
+	}
+	w := make([]float64, n)
+	for r := range q[:n] {
+		q[r] = 0
+	}
+	for i := 0; i < m; i++ {
+		loadPoint(x, n, m, i, w)
+		nx := math.Sqrt(dot(w, w))
+		if !(nx > 0) {
+			return -1
+		}
+		for r := 0; r < n; r++ {
+			q[r] += w[r] / nx
+		}
+	}
+	for it := 0; it < 64*(m+n); it++ {
+		nq := math.Sqrt(dot(q[:n], q[:n]))
+		bad := -1
+		for i := 0; i < m && bad < 0; i++ {
+			loadPoint(x, n, m, i, w)
+			v := dot(q[:n], w)
+			if !(v > 0 && v*v > SNM_TOL_DEPTH*SNM_TOL_DEPTH*nq*nq*dot(w, w)) {
+				bad = i
+			}
+		}
+		if bad < 0 {
+			if nq > 0 {
+				return 1
+			}
+			return -1
+		}
+		loadPoint(x, n, m, bad, w)
+		nb := math.Sqrt(dot(w, w))
+		d := nq
+		if !(nq > 0) {
+			d = 1
+		}
+		for r := 0; r < n; r++ {
+			q[r] = q[r]/d + w[r]/nb
+		}
+	}
+	return -1
+}
+
+// mapMember is the member (47) of a family through param (pure rotation:
+// U = L, t = 0, p = param; case III: u = param / |param|, U = L (I - 2 u u^T),
+// t = U u, p = -2 u) into U, t, p; false where |param| is zero or not finite.
+func mapMember(L []float64, n int, pure bool, param, U, t, p []float64) bool {
+	if pure {
+		copy(U, L)
+		for r := 0; r < n; r++ {
+			t[r], p[r] = 0, param[r]
+		}
+		return true
+	}
+	nu := math.Sqrt(dot(param[:n], param[:n]))
+	if !(nu > 0) || math.IsInf(nu, 0) {
+		return false
+	}
+	u := make([]float64, n)
+	for r := 0; r < n; r++ {
+		u[r] = param[r] / nu
+	}
+	for r := 0; r < n; r++ {
+		for c := 0; c < n; c++ {
+			s := 0.0
+			for k := 0; k < n; k++ {
+				e := -2 * u[k] * u[c]
+				if k == c {
+					e = 1 - 2*u[k]*u[c]
+				}
+				s += L[r*n+k] * e
+			}
+			U[r*n+c] = s
+		}
+	}
+	for r := 0; r < n; r++ {
+		t[r] = dot(U[r*n:(r+1)*n], u)
+		p[r] = -2 * u[r]
+	}
+	return true
+}
+
+// depthFactor is max_i |p| |x_i| / p^T x_i (at least 1): how much the depths amplify an error of p
+func depthFactor(p, x []float64, n, m int) float64 {
+	pn2 := dot(p, p)
+	df := 1.0
+	w := make([]float64, n)
+	for i := 0; i < m; i++ {
+		loadPoint(x, n, m, i, w)
+		px := dot(p, w)
+		if f := pn2 * dot(w, w) / (px * px); f > df {
+			df = f
+		}
+	}
+	return math.Sqrt(df)
+}

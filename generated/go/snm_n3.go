@@ -1324,3 +1324,726 @@ func SolveBatchN3(x, y []float64) ([]ResultN3, error) {
 	wg.Wait()
 	return out, nil
 }
+
+// candsN3: what the map program leaves for the checks on the m points
+type candsN3 struct {
+	fam        bool
+	cv         [2]bool
+	tolRes, eb float64
+	U          [2][9]float64
+	t, p       [2][3]float64
+}
+
+// mapN3 is the straight-line part of the map entry (codegen/map_entry.py):
+// from A = s L 2^-e and the first point to the result's L, sigma, eps, case
+// and tolerances and the candidates; a status where the problem ends there.
+func mapN3(A *[9]float64, x0 *[3]float64, out *ResultN3, cd *candsN3) int {
+	Am0, Am1, Am2, Am3, Am4, Am5 := A[0], A[1], A[2], A[3], A[4], A[5]
+	Am6, Am7, Am8, X0, X4, X8 := A[6], A[7], A[8], x0[0], x0[1], x0[2]
+	// the columns' lengths; the map non-singular by a scale-free margin (Hadamard ratio h)
+	nc0 := Am0 * Am0 + Am3 * Am3 + Am6 * Am6
+	nc1 := Am1 * Am1 + Am4 * Am4 + Am7 * Am7
+	nc2 := Am2 * Am2 + Am5 * Am5 + Am8 * Am8
+	prod := math.Sqrt(nc0) * math.Sqrt(nc1) * math.Sqrt(nc2)
+	if !(prod > 0.0) || !(prod < hugeVal) {
+		return failN3(out, SNM_SINGULAR_MAP)
+	}
+	cr0 := Am4 * Am8 - Am7 * Am5
+	cr1 := Am7 * Am2 - Am1 * Am8
+	cr2 := Am1 * Am5 - Am4 * Am2
+	det := Am0 * cr0 + Am3 * cr1 + Am6 * cr2
+	h := math.Abs(det) / prod
+	if !(h > SNM_TOL_GP) || !(math.Abs(det) < hugeVal) {
+		return failN3(out, SNM_SINGULAR_MAP)
+	}
+	// |det A| subnormal: refused (the C goes on with pow)
+	if !(math.Abs(det) >= 2.2250738585072014e-308) {
+		return failN3(out, SNM_SINGULAR_MAP)
+	}
+	// L as given: its rounding, amplified at most 1 / h by its columns' angles, with a margin of 8 for this path (the tolerances as 64 DBL_EPSILON / h)
+	cond := 8.0 / h
+	te := 64.0 * dblEpsilon / h
+	tol_eq := sel(te > SNM_TOL_EQ, te, SNM_TOL_EQ)
+	tol_kappa := SNM_TOL_KAPPA * dblEpsilon * cond
+	out.Cond = cond
+	out.TolEq = tol_eq
+	out.TolKappa = tol_kappa
+	// eps = sgn det(s L) (the sign rule is in A)
+	ev := sel(det > 0.0, 1.0, -1.0)
+	out.Eps = seli(det > 0.0, 1, -1)
+	// L0 = A 2^-k exactly with |det L0| in [1, 8); scale = |det A|^(-1/3) 2^k
+	adet := math.Abs(det)
+	pk := pow2_third(adet)
+	ip := pow2_third_inv(adet)
+	scale := rcbrt(adet) * ip
+	L0_0 := Am0 * pk
+	L0_1 := Am1 * pk
+	L0_2 := Am2 * pk
+	L0_3 := Am3 * pk
+	L0_4 := Am4 * pk
+	L0_5 := Am5 * pk
+	L0_6 := Am6 * pk
+	L0_7 := Am7 * pk
+	L0_8 := Am8 * pk
+	// (15): the closed-form start, the identity where it fails
+	// start_cubic: S, its mean eigenvalue q, pp = sqrt(|S - q I|_F^2 / 6), r = det((S - q I) / pp) / 2
+	s0 := L0_0 * L0_0 + L0_3 * L0_3 + L0_6 * L0_6
+	s1 := L0_0 * L0_1 + L0_3 * L0_4 + L0_6 * L0_7
+	s2 := L0_0 * L0_2 + L0_3 * L0_5 + L0_6 * L0_8
+	s3 := L0_1 * L0_1 + L0_4 * L0_4 + L0_7 * L0_7
+	s4 := L0_1 * L0_2 + L0_4 * L0_5 + L0_7 * L0_8
+	s5 := L0_2 * L0_2 + L0_5 * L0_5 + L0_8 * L0_8
+	q := (s0 + s3 + s5) * (1.0 / 3.0)
+	b00 := s0 - q
+	b11 := s3 - q
+	b22 := s5 - q
+	p2 := b00 * b00 + b11 * b11 + b22 * b22 + 2.0 * (s1 * s1 + s2 * s2 + s4 * s4)
+	sbad_0 := !((p2 > 0.0) && (p2 < hugeVal))
+	pp := math.Sqrt(p2 * (1.0 / 6.0))
+	r0 := (b00 * (b11 * b22 - s4 * s4) - s1 * (s1 * b22 - s4 * s2) + s2 * (s1 * s4 - b11 * s2)) / (2.0 * pp * pp * pp)
+	r := sel(r0 < -1.0, -1.0, sel(r0 > 1.0, 1.0, r0))
+	// start_trig: cos(phi), sin(phi) for phi = acos(r) / 3 (fits.trig_fits)
+	z := math.Sqrt(0.5 + 0.5 * r)
+	tz := 2.0 * z - 1.0
+	cf_t2 := tz * tz
+	cf_t4 := cf_t2 * cf_t2
+	cf_t8 := cf_t4 * cf_t4
+	cf_q0 := 0.766044443118978 + 0.24740906632284043 * tz + (-0.015509188436481955 + 0.002466352815691789 * tz) * cf_t2
+	cf_q1 := -0.0005041246913301313 + 0.00011642544451832467 * tz + (-2.891993360699116e-05 + 7.54113105182103e-06 * tz) * cf_t2
+	cf_q2 := -2.035886681257262e-06 + 5.639788836689093e-07 * tz + (-1.5948649112929443e-07 + 4.617777441564896e-08 * tz) * cf_t2
+	cf_q3 := -1.3456397963049525e-08 + 3.6028213343971334e-09 * tz + (-1.0683273724516248e-09 + 5.264174066673318e-10 * tz) * cf_t2
+	cf_hi := -1.5966098420242849e-10
+	cf_val := cf_q0 + cf_q1 * cf_t4 + (cf_q2 + cf_q3 * cf_t4) * cf_t8 + cf_hi * (cf_t8 * cf_t8)
+	sf_t2 := tz * tz
+	sf_t4 := sf_t2 * sf_t2
+	sf_t8 := sf_t4 * sf_t4
+	sf_q0 := 0.7422271989685592 + -0.09305513061892179 * tz + (0.022197175335781697 + -0.0060494962933267775 * tz) * sf_t2
+	sf_q1 := 0.001746381794123395 + -0.0005205588586119194 * tz + (0.00015836265055383514 + -4.886083679061937e-05 * tz) * sf_t2
+	sf_q2 := 1.5232079891527746e-05 + -4.786428237421888e-06 * tz + (1.5133851621803578e-06 + -4.802902255826032e-07 * tz) * sf_t2
+	sf_q3 := 1.5326052401535489e-07 + -5.005482345030241e-08 * tz + (1.608035864949835e-08 + -4.284941598493146e-09 * tz) * sf_t2
+	sf_hi := 1.3808933875564768e-09 + -8.930064338876322e-10 * tz + 2.8970468437409686e-10 * sf_t2
+	sf_val := sf_q0 + sf_q1 * sf_t4 + (sf_q2 + sf_q3 * sf_t4) * sf_t8 + sf_hi * (sf_t8 * sf_t8)
+	c := cf_val
+	sn := sf_val * math.Sqrt(0.5 - 0.5 * r)
+	// start_vecs: eigenvectors for q + 2 pp cos(phi) and q + 2 pp cos(phi + 2 pi / 3)
+	lam3 := q + 2.0 * pp * c
+	lam1 := q - pp * (c + 1.7320508075688772 * sn)
+	e3_a0 := s0 - lam3
+	e3_a1 := s1
+	e3_a2 := s2
+	e3_b1 := s3 - lam3
+	e3_b2 := s4
+	e3_c2 := s5 - lam3
+	e3_u0 := e3_a1 * e3_b2 - e3_a2 * e3_b1
+	e3_u1 := e3_a2 * e3_a1 - e3_a0 * e3_b2
+	e3_u2 := e3_a0 * e3_b1 - e3_a1 * e3_a1
+	e3_v0 := e3_a1 * e3_c2 - e3_a2 * e3_b2
+	e3_v1 := e3_a2 * e3_a2 - e3_a0 * e3_c2
+	e3_v2 := e3_a0 * e3_b2 - e3_a1 * e3_a2
+	e3_w0 := e3_b1 * e3_c2 - e3_b2 * e3_b2
+	e3_w1 := e3_b2 * e3_a2 - e3_a1 * e3_c2
+	e3_w2 := e3_a1 * e3_b2 - e3_b1 * e3_a2
+	e3_nu := e3_u0 * e3_u0 + e3_u1 * e3_u1 + e3_u2 * e3_u2
+	e3_nv := e3_v0 * e3_v0 + e3_v1 * e3_v1 + e3_v2 * e3_v2
+	e3_nw := e3_w0 * e3_w0 + e3_w1 * e3_w1 + e3_w2 * e3_w2
+	e3_bu := (e3_nu >= e3_nv) && (e3_nu >= e3_nw)
+	e3_bv := !e3_bu && (e3_nv >= e3_nw)
+	e3_f0 := sel(e3_bu, e3_nu, sel(e3_bv, e3_nv, e3_nw))
+	e3_bad := !((e3_f0 > 0.0) && (e3_f0 < hugeVal))
+	e3_f := 1.0 / math.Sqrt(e3_f0)
+	e3_e0 := e3_f * sel(e3_bu, e3_u0, sel(e3_bv, e3_v0, e3_w0))
+	e3_e1 := e3_f * sel(e3_bu, e3_u1, sel(e3_bv, e3_v1, e3_w1))
+	e3_e2 := e3_f * sel(e3_bu, e3_u2, sel(e3_bv, e3_v2, e3_w2))
+	e1_a0 := s0 - lam1
+	e1_a1 := s1
+	e1_a2 := s2
+	e1_b1 := s3 - lam1
+	e1_b2 := s4
+	e1_c2 := s5 - lam1
+	e1_u0 := e1_a1 * e1_b2 - e1_a2 * e1_b1
+	e1_u1 := e1_a2 * e1_a1 - e1_a0 * e1_b2
+	e1_u2 := e1_a0 * e1_b1 - e1_a1 * e1_a1
+	e1_v0 := e1_a1 * e1_c2 - e1_a2 * e1_b2
+	e1_v1 := e1_a2 * e1_a2 - e1_a0 * e1_c2
+	e1_v2 := e1_a0 * e1_b2 - e1_a1 * e1_a2
+	e1_w0 := e1_b1 * e1_c2 - e1_b2 * e1_b2
+	e1_w1 := e1_b2 * e1_a2 - e1_a1 * e1_c2
+	e1_w2 := e1_a1 * e1_b2 - e1_b1 * e1_a2
+	e1_nu := e1_u0 * e1_u0 + e1_u1 * e1_u1 + e1_u2 * e1_u2
+	e1_nv := e1_v0 * e1_v0 + e1_v1 * e1_v1 + e1_v2 * e1_v2
+	e1_nw := e1_w0 * e1_w0 + e1_w1 * e1_w1 + e1_w2 * e1_w2
+	e1_bu := (e1_nu >= e1_nv) && (e1_nu >= e1_nw)
+	e1_bv := !e1_bu && (e1_nv >= e1_nw)
+	e1_f0 := sel(e1_bu, e1_nu, sel(e1_bv, e1_nv, e1_nw))
+	e1_bad := !((e1_f0 > 0.0) && (e1_f0 < hugeVal))
+	e1_f := 1.0 / math.Sqrt(e1_f0)
+	e1_e0 := e1_f * sel(e1_bu, e1_u0, sel(e1_bv, e1_v0, e1_w0))
+	e1_e1 := e1_f * sel(e1_bu, e1_u1, sel(e1_bv, e1_v1, e1_w1))
+	e1_e2 := e1_f * sel(e1_bu, e1_u2, sel(e1_bv, e1_v2, e1_w2))
+	sbad_1 := e3_bad || e1_bad
+	// start_orth: v1 orthogonalised against v3, V = (v1, v3 x v1, v3)
+	d0 := e1_e0 * e3_e0 + e1_e1 * e3_e1 + e1_e2 * e3_e2
+	o0 := e1_e0 - d0 * e3_e0
+	o1 := e1_e1 - d0 * e3_e1
+	o2 := e1_e2 - d0 * e3_e2
+	small := math.Abs(d0) < 1e-05
+	n1 := o0 * o0 + o1 * o1 + o2 * o2
+	sbad_2 := !small && !(n1 > 0.25)
+	// |v1 - d v3|^2 = 1 - d^2 for unit v1, v3: 1 / sqrt(1 - d^2) = 1 + d^2 / 2 + O(d^4)
+	dd := sel(small, 1.0 + 0.5 * d0 * d0, 1.0 / math.Sqrt(n1))
+	V0 := o0 * dd
+	V3 := o1 * dd
+	V6 := o2 * dd
+	V2 := e3_e0
+	V5 := e3_e1
+	V8 := e3_e2
+	V1 := V5 * V6 - V8 * V3
+	V4 := V8 * V0 - V2 * V6
+	V7 := V2 * V3 - V5 * V0
+	sbad := sbad_0 || sbad_1 || sbad_2
+	orth := math.Abs(V0 * V2 + V3 * V5 + V6 * V8) + math.Abs(V0 * V0 + V3 * V3 + V6 * V6 - 1.0) + math.Abs(V2 * V2 + V5 * V5 + V8 * V8 - 1.0)
+	ident := sbad || !(orth < SNM_ORTH)
+	Vo0 := sel(ident, 1.0, V0)
+	Vo1 := sel(ident, 0.0, V1)
+	Vo2 := sel(ident, 0.0, V2)
+	Vo3 := sel(ident, 0.0, V3)
+	Vo4 := sel(ident, 1.0, V4)
+	Vo5 := sel(ident, 0.0, V5)
+	Vo6 := sel(ident, 0.0, V6)
+	Vo7 := sel(ident, 0.0, V7)
+	Vo8 := sel(ident, 1.0, V8)
+	A0 := L0_0 * Vo0 + L0_1 * Vo3 + L0_2 * Vo6
+	A1 := L0_0 * Vo1 + L0_1 * Vo4 + L0_2 * Vo7
+	A2 := L0_0 * Vo2 + L0_1 * Vo5 + L0_2 * Vo8
+	A3 := L0_3 * Vo0 + L0_4 * Vo3 + L0_5 * Vo6
+	A4 := L0_3 * Vo1 + L0_4 * Vo4 + L0_5 * Vo7
+	A5 := L0_3 * Vo2 + L0_4 * Vo5 + L0_5 * Vo8
+	A6 := L0_6 * Vo0 + L0_7 * Vo3 + L0_8 * Vo6
+	A7 := L0_6 * Vo1 + L0_7 * Vo4 + L0_8 * Vo7
+	A8 := L0_6 * Vo2 + L0_7 * Vo5 + L0_8 * Vo8
+	g01 := A0 * A1 + A3 * A4 + A6 * A7
+	g02 := A0 * A2 + A3 * A5 + A6 * A8
+	g12 := A1 * A2 + A4 * A5 + A7 * A8
+	a0 := A0 * A0 + A3 * A3 + A6 * A6
+	a1 := A1 * A1 + A4 * A4 + A7 * A7
+	a2 := A2 * A2 + A5 * A5 + A8 * A8
+	// every rotation of the sweep tiny (|tan| < 1e-9): applied at once to first order, V (I + T)
+	tiny := (math.Abs(g01) < 1e-09 * math.Abs(a1 - a0)) && (math.Abs(g02) < 1e-09 * math.Abs(a2 - a0)) && (math.Abs(g12) < 1e-09 * math.Abs(a2 - a1))
+	t01 := g01 / (a1 - a0)
+	t02 := g02 / (a2 - a0)
+	t12 := g12 / (a2 - a1)
+	W1_0 := Vo0 - t01 * Vo1 - t02 * Vo2
+	W1_1 := Vo1 + t01 * Vo0 - t12 * Vo2
+	W1_2 := Vo2 + t02 * Vo0 + t12 * Vo1
+	W1_3 := Vo3 - t01 * Vo4 - t02 * Vo5
+	W1_4 := Vo4 + t01 * Vo3 - t12 * Vo5
+	W1_5 := Vo5 + t02 * Vo3 + t12 * Vo4
+	W1_6 := Vo6 - t01 * Vo7 - t02 * Vo8
+	W1_7 := Vo7 + t01 * Vo6 - t12 * Vo8
+	W1_8 := Vo8 + t02 * Vo6 + t12 * Vo7
+	// sigma^2 = |column of A (I + T)|^2: the rotation of columns i < j by tan = g / (b - a) moves g tan from column i to column j
+	s1_0 := math.Sqrt(a0 - t01 * g01 - t02 * g02)
+	s1_1 := math.Sqrt(a1 + t01 * g01 - t12 * g12)
+	s1_2 := math.Sqrt(a2 + t02 * g02 + t12 * g12)
+	// else the Jacobi sweeps
+	var s2_0, s2_1, s2_2, W2_0, W2_1, W2_2, W2_3, W2_4, W2_5, W2_6, W2_7, W2_8 float64
+	if !tiny {
+		var jA0, jA1, jA2, jA3, jA4, jA5, jA6, jA7, jA8, jV0, jV1, jV2, jV3, jV4, jV5, jV6, jV7, jV8 float64
+		jA0 = A0
+		jV0 = Vo0
+		jA1 = A1
+		jV1 = Vo1
+		jA2 = A2
+		jV2 = Vo2
+		jA3 = A3
+		jV3 = Vo3
+		jA4 = A4
+		jV4 = Vo4
+		jA5 = A5
+		jV5 = Vo5
+		jA6 = A6
+		jV6 = Vo6
+		jA7 = A7
+		jV7 = Vo7
+		jA8 = A8
+		jV8 = Vo8
+		// the sweeps; the iteration ends after a sweep whose rotations all had |tan| < 1e-8 (or that had none)
+		for it1 := 0; it1 < 60; it1++ {
+			var jmaxtt float64
+			jmaxtt = 0.0
+			jj01_a := jA0 * jA0 + jA3 * jA3 + jA6 * jA6
+			jj01_b := jA1 * jA1 + jA4 * jA4 + jA7 * jA7
+			jj01_g := jA0 * jA1 + jA3 * jA4 + jA6 * jA7
+			jj01_rot := !(jj01_g * jj01_g <= 1.6e-31 * jj01_a * jj01_b)
+			if jj01_rot {
+				jj01_small := math.Abs(jj01_g) < 1e-09 * math.Abs(jj01_b - jj01_a)
+				jj01_zeta := (jj01_b - jj01_a) / (2.0 * jj01_g)
+				jj01_tt := sel(jj01_small, jj01_g / (jj01_b - jj01_a), sel(jj01_zeta >= 0.0, 1.0, -1.0) / (math.Abs(jj01_zeta) + math.Sqrt(1.0 + jj01_zeta * jj01_zeta)))
+				jj01_cs := sel(jj01_small, 1.0, 1.0 / math.Sqrt(1.0 + jj01_tt * jj01_tt))
+				jj01_sn := sel(jj01_small, jj01_tt, jj01_cs * jj01_tt)
+				jmaxtt = sel(math.Abs(jj01_tt) > jmaxtt, math.Abs(jj01_tt), jmaxtt)
+				jj01_ojA0 := jA0
+				jA0 = jj01_cs * jj01_ojA0 - jj01_sn * jA1
+				jA1 = jj01_sn * jj01_ojA0 + jj01_cs * jA1
+				jj01_ojA3 := jA3
+				jA3 = jj01_cs * jj01_ojA3 - jj01_sn * jA4
+				jA4 = jj01_sn * jj01_ojA3 + jj01_cs * jA4
+				jj01_ojA6 := jA6
+				jA6 = jj01_cs * jj01_ojA6 - jj01_sn * jA7
+				jA7 = jj01_sn * jj01_ojA6 + jj01_cs * jA7
+				jj01_ojV0 := jV0
+				jV0 = jj01_cs * jj01_ojV0 - jj01_sn * jV1
+				jV1 = jj01_sn * jj01_ojV0 + jj01_cs * jV1
+				jj01_ojV3 := jV3
+				jV3 = jj01_cs * jj01_ojV3 - jj01_sn * jV4
+				jV4 = jj01_sn * jj01_ojV3 + jj01_cs * jV4
+				jj01_ojV6 := jV6
+				jV6 = jj01_cs * jj01_ojV6 - jj01_sn * jV7
+				jV7 = jj01_sn * jj01_ojV6 + jj01_cs * jV7
+			}
+			jj02_a := jA0 * jA0 + jA3 * jA3 + jA6 * jA6
+			jj02_b := jA2 * jA2 + jA5 * jA5 + jA8 * jA8
+			jj02_g := jA0 * jA2 + jA3 * jA5 + jA6 * jA8
+			jj02_rot := !(jj02_g * jj02_g <= 1.6e-31 * jj02_a * jj02_b)
+			if jj02_rot {
+				jj02_small := math.Abs(jj02_g) < 1e-09 * math.Abs(jj02_b - jj02_a)
+				jj02_zeta := (jj02_b - jj02_a) / (2.0 * jj02_g)
+				jj02_tt := sel(jj02_small, jj02_g / (jj02_b - jj02_a), sel(jj02_zeta >= 0.0, 1.0, -1.0) / (math.Abs(jj02_zeta) + math.Sqrt(1.0 + jj02_zeta * jj02_zeta)))
+				jj02_cs := sel(jj02_small, 1.0, 1.0 / math.Sqrt(1.0 + jj02_tt * jj02_tt))
+				jj02_sn := sel(jj02_small, jj02_tt, jj02_cs * jj02_tt)
+				jmaxtt = sel(math.Abs(jj02_tt) > jmaxtt, math.Abs(jj02_tt), jmaxtt)
+				jj02_ojA0 := jA0
+				jA0 = jj02_cs * jj02_ojA0 - jj02_sn * jA2
+				jA2 = jj02_sn * jj02_ojA0 + jj02_cs * jA2
+				jj02_ojA3 := jA3
+				jA3 = jj02_cs * jj02_ojA3 - jj02_sn * jA5
+				jA5 = jj02_sn * jj02_ojA3 + jj02_cs * jA5
+				jj02_ojA6 := jA6
+				jA6 = jj02_cs * jj02_ojA6 - jj02_sn * jA8
+				jA8 = jj02_sn * jj02_ojA6 + jj02_cs * jA8
+				jj02_ojV0 := jV0
+				jV0 = jj02_cs * jj02_ojV0 - jj02_sn * jV2
+				jV2 = jj02_sn * jj02_ojV0 + jj02_cs * jV2
+				jj02_ojV3 := jV3
+				jV3 = jj02_cs * jj02_ojV3 - jj02_sn * jV5
+				jV5 = jj02_sn * jj02_ojV3 + jj02_cs * jV5
+				jj02_ojV6 := jV6
+				jV6 = jj02_cs * jj02_ojV6 - jj02_sn * jV8
+				jV8 = jj02_sn * jj02_ojV6 + jj02_cs * jV8
+			}
+			jj12_a := jA1 * jA1 + jA4 * jA4 + jA7 * jA7
+			jj12_b := jA2 * jA2 + jA5 * jA5 + jA8 * jA8
+			jj12_g := jA1 * jA2 + jA4 * jA5 + jA7 * jA8
+			jj12_rot := !(jj12_g * jj12_g <= 1.6e-31 * jj12_a * jj12_b)
+			if jj12_rot {
+				jj12_small := math.Abs(jj12_g) < 1e-09 * math.Abs(jj12_b - jj12_a)
+				jj12_zeta := (jj12_b - jj12_a) / (2.0 * jj12_g)
+				jj12_tt := sel(jj12_small, jj12_g / (jj12_b - jj12_a), sel(jj12_zeta >= 0.0, 1.0, -1.0) / (math.Abs(jj12_zeta) + math.Sqrt(1.0 + jj12_zeta * jj12_zeta)))
+				jj12_cs := sel(jj12_small, 1.0, 1.0 / math.Sqrt(1.0 + jj12_tt * jj12_tt))
+				jj12_sn := sel(jj12_small, jj12_tt, jj12_cs * jj12_tt)
+				jmaxtt = sel(math.Abs(jj12_tt) > jmaxtt, math.Abs(jj12_tt), jmaxtt)
+				jj12_ojA1 := jA1
+				jA1 = jj12_cs * jj12_ojA1 - jj12_sn * jA2
+				jA2 = jj12_sn * jj12_ojA1 + jj12_cs * jA2
+				jj12_ojA4 := jA4
+				jA4 = jj12_cs * jj12_ojA4 - jj12_sn * jA5
+				jA5 = jj12_sn * jj12_ojA4 + jj12_cs * jA5
+				jj12_ojA7 := jA7
+				jA7 = jj12_cs * jj12_ojA7 - jj12_sn * jA8
+				jA8 = jj12_sn * jj12_ojA7 + jj12_cs * jA8
+				jj12_ojV1 := jV1
+				jV1 = jj12_cs * jj12_ojV1 - jj12_sn * jV2
+				jV2 = jj12_sn * jj12_ojV1 + jj12_cs * jV2
+				jj12_ojV4 := jV4
+				jV4 = jj12_cs * jj12_ojV4 - jj12_sn * jV5
+				jV5 = jj12_sn * jj12_ojV4 + jj12_cs * jV5
+				jj12_ojV7 := jV7
+				jV7 = jj12_cs * jj12_ojV7 - jj12_sn * jV8
+				jV8 = jj12_sn * jj12_ojV7 + jj12_cs * jV8
+			}
+			if jmaxtt < 1e-08 {
+				break
+			}
+		}
+		s2_0 = math.Sqrt(jA0 * jA0 + jA3 * jA3 + jA6 * jA6)
+		s2_1 = math.Sqrt(jA1 * jA1 + jA4 * jA4 + jA7 * jA7)
+		s2_2 = math.Sqrt(jA2 * jA2 + jA5 * jA5 + jA8 * jA8)
+		W2_0 = jV0
+		W2_1 = jV1
+		W2_2 = jV2
+		W2_3 = jV3
+		W2_4 = jV4
+		W2_5 = jV5
+		W2_6 = jV6
+		W2_7 = jV7
+		W2_8 = jV8
+	}
+	su0 := sel(tiny, s1_0, s2_0)
+	su1 := sel(tiny, s1_1, s2_1)
+	su2 := sel(tiny, s1_2, s2_2)
+	Wu0 := sel(tiny, W1_0, W2_0)
+	Wu1 := sel(tiny, W1_1, W2_1)
+	Wu2 := sel(tiny, W1_2, W2_2)
+	Wu3 := sel(tiny, W1_3, W2_3)
+	Wu4 := sel(tiny, W1_4, W2_4)
+	Wu5 := sel(tiny, W1_5, W2_5)
+	Wu6 := sel(tiny, W1_6, W2_6)
+	Wu7 := sel(tiny, W1_7, W2_7)
+	Wu8 := sel(tiny, W1_8, W2_8)
+	// sort3: compare-swap (0, 1), (1, 2), (0, 1), V's columns moved along
+	st0_sw := su1 < su0
+	st0_s0 := sel(st0_sw, su1, su0)
+	st0_s1 := sel(st0_sw, su0, su1)
+	st0_v0_0 := sel(st0_sw, Wu1, Wu0)
+	st0_v0_1 := sel(st0_sw, Wu0, Wu1)
+	st0_v1_0 := sel(st0_sw, Wu4, Wu3)
+	st0_v1_1 := sel(st0_sw, Wu3, Wu4)
+	st0_v2_0 := sel(st0_sw, Wu7, Wu6)
+	st0_v2_1 := sel(st0_sw, Wu6, Wu7)
+	st1_sw := su2 < st0_s1
+	st1_s1 := sel(st1_sw, su2, st0_s1)
+	st1_s2 := sel(st1_sw, st0_s1, su2)
+	st1_v0_1 := sel(st1_sw, Wu2, st0_v0_1)
+	st1_v0_2 := sel(st1_sw, st0_v0_1, Wu2)
+	st1_v1_1 := sel(st1_sw, Wu5, st0_v1_1)
+	st1_v1_2 := sel(st1_sw, st0_v1_1, Wu5)
+	st1_v2_1 := sel(st1_sw, Wu8, st0_v2_1)
+	st1_v2_2 := sel(st1_sw, st0_v2_1, Wu8)
+	st2_sw := st1_s1 < st0_s0
+	st2_s0 := sel(st2_sw, st1_s1, st0_s0)
+	st2_s1 := sel(st2_sw, st0_s0, st1_s1)
+	st2_v0_0 := sel(st2_sw, st1_v0_1, st0_v0_0)
+	st2_v1_0 := sel(st2_sw, st1_v1_1, st0_v1_0)
+	st2_v2_0 := sel(st2_sw, st1_v2_1, st0_v2_0)
+	sg0 := st2_s0
+	sg1 := st2_s1
+	sg2 := st1_s2
+	W0 := st2_v0_0
+	W3 := st2_v1_0
+	W6 := st2_v2_0
+	W2 := st1_v0_2
+	W5 := st1_v1_2
+	W8 := st1_v2_2
+	// decide: (16) pure rotation, (48) case III; for n = 3 (19) holds by itself
+	sigma0 := sg0 * scale
+	sigma1 := sg1 * scale
+	sigma2 := sg2 * scale
+	L_0 := L0_0 * scale
+	L_1 := L0_1 * scale
+	L_2 := L0_2 * scale
+	L_3 := L0_3 * scale
+	L_4 := L0_4 * scale
+	L_5 := L0_5 * scale
+	L_6 := L0_6 * scale
+	L_7 := L0_7 * scale
+	L_8 := L0_8 * scale
+	out.L[0] = L_0
+	out.L[1] = L_1
+	out.L[2] = L_2
+	out.L[3] = L_3
+	out.L[4] = L_4
+	out.L[5] = L_5
+	out.L[6] = L_6
+	out.L[7] = L_7
+	out.L[8] = L_8
+	out.Sigma[0] = sigma0
+	out.Sigma[1] = sigma1
+	out.Sigma[2] = sigma2
+	fam := sigma2 - sigma0 <= tol_eq * sigma2
+	// (21), (31), (33), (49): lambda, lambda^n eps, kappa_1, kappa_2, w_1^2, w_2^2, g_1, g_2
+	cs_x0 := sigma1 * sigma1
+	cs_x1 := sigma2 * sigma2
+	cs_x2 := 1.0 / cs_x1
+	cs_x3 := cs_x0 * cs_x2
+	cs_x4 := sigma0 * sigma0
+	cs_x5 := 1.0 / cs_x4
+	cs_x6 := cs_x0 * cs_x5
+	cs_x7 := 1 / (cs_x0 * (cs_x2 - cs_x5))
+	cs_x8 := sigma1 * ev
+	sc0 := 1.0 / sigma1
+	sc1 := ev / (sigma1 * sigma1 * sigma1)
+	sc2 := cs_x3
+	sc3 := cs_x6
+	sc4 := -cs_x7 * (cs_x6 - 1)
+	sc5 := cs_x7 * (cs_x3 - 1)
+	sc6 := cs_x4 * cs_x8 - 1
+	sc7 := cs_x1 * cs_x8 - 1
+	tol_res := sel(100.0 * tol_eq > SNM_TOL_RES, 100.0 * tol_eq, SNM_TOL_RES)
+	// kappa = 1: case I (38), case II; else case VI (49), (50)
+	c1 := math.Abs(sc2 - 1.0) <= tol_kappa
+	c2 := !c1 && (math.Abs(sc3 - 1.0) <= tol_kappa)
+	c6 := !c1 && !c2
+	w1 := math.Sqrt(sel(sc4 > 0.0, sc4, 0.0))
+	w2 := math.Sqrt(sel(sc5 > 0.0, sc5, 0.0))
+	// pair 0: (1, 0) / (-1, 0) in case I, (0, 1) / (0, -1) in case II, (w1, w2) / (-w1, -w2) in VI; pair 1 (VI): (w1, -w2) / (-w1, w2); the sign of p^T x_0 keeps one of each
+	a0p := sel(c1, 1.0, sel(c2, 0.0, w1))
+	b0p := sel(c1, 0.0, sel(c2, 1.0, w2))
+	a0n := sel(c1, -1.0, sel(c2, 0.0, -w1))
+	b0n := sel(c1, 0.0, sel(c2, -1.0, -w2))
+	nw2 := -w2
+	pa0 := sc6 * a0p
+	pb0 := sc7 * b0p
+	kv0 := (W0 * pa0 + W2 * pb0) * X0 + (W3 * pa0 + W5 * pb0) * X4 + (W6 * pa0 + W8 * pb0) * X8
+	pa1 := sc6 * w1
+	pb1 := sc7 * nw2
+	kv1 := (W0 * pa1 + W2 * pb1) * X0 + (W3 * pa1 + W5 * pb1) * X4 + (W6 * pa1 + W8 * pb1) * X8
+	m0 := kv0 > 0.0
+	m1 := kv1 > 0.0
+	vA := kv0 != 0.0
+	vB := c6 && (kv1 != 0.0)
+	Aa := sel(m0, a0p, a0n)
+	Ab := sel(m0, b0p, b0n)
+	Ba := sel(m1, w1, -w1)
+	Bb := sel(m1, nw2, w2)
+	// the kept candidates in the order of their numbers (0 = pair 0's first, 1, 2 pair 1's, 3 = pair 0's second)
+	first := vA && (m0 || !vB)
+	ua0 := sel(first, Aa, Ba)
+	ub0 := sel(first, Ab, Bb)
+	ua1 := sel(first, Ba, Aa)
+	ub1 := sel(first, Bb, Ab)
+	cv0 := (vA || vB) && !fam
+	cv1 := vA && vB && !fam
+	qa0 := sc6 * ua0
+	qb0 := sc7 * ub0
+	u0_0 := W0 * ua0 + W2 * ub0
+	p0_0 := W0 * qa0 + W2 * qb0
+	u0_1 := W3 * ua0 + W5 * ub0
+	p0_1 := W3 * qa0 + W5 * qb0
+	u0_2 := W6 * ua0 + W8 * ub0
+	p0_2 := W6 * qa0 + W8 * qb0
+	qa1 := sc6 * ua1
+	qb1 := sc7 * ub1
+	u1_0 := W0 * ua1 + W2 * ub1
+	p1_0 := W0 * qa1 + W2 * qb1
+	u1_1 := W3 * ua1 + W5 * ub1
+	p1_1 := W3 * qa1 + W5 * qb1
+	u1_2 := W6 * ua1 + W8 * ub1
+	p1_2 := W6 * qa1 + W8 * qb1
+	// (37): the motion of candidate 0
+	mo0_x0 := 1.0 / sc1
+	mo0_x1 := mo0_x0 * (L_0 * u0_0 + L_1 * u0_1 + L_2 * u0_2)
+	mo0_x2 := -mo0_x1 * p0_0 + L_0
+	mo0_x3 := -mo0_x1 * p0_1 + L_1
+	mo0_x4 := -mo0_x1 * p0_2 + L_2
+	mo0_x5 := mo0_x0 * (L_3 * u0_0 + L_4 * u0_1 + L_5 * u0_2)
+	mo0_x6 := -mo0_x5 * p0_0 + L_3
+	mo0_x7 := -mo0_x5 * p0_1 + L_4
+	mo0_x8 := -mo0_x5 * p0_2 + L_5
+	mo0_x9 := mo0_x0 * (L_6 * u0_0 + L_7 * u0_1 + L_8 * u0_2)
+	mo0_x10 := -mo0_x9 * p0_0 + L_6
+	mo0_x11 := -mo0_x9 * p0_1 + L_7
+	mo0_x12 := -mo0_x9 * p0_2 + L_8
+	U0_0 := sc0 * mo0_x2
+	U0_1 := sc0 * mo0_x3
+	U0_2 := sc0 * mo0_x4
+	U0_3 := sc0 * mo0_x6
+	U0_4 := sc0 * mo0_x7
+	U0_5 := sc0 * mo0_x8
+	U0_6 := sc0 * mo0_x10
+	U0_7 := sc0 * mo0_x11
+	U0_8 := sc0 * mo0_x12
+	t0_0 := sc0 * (u0_0 * mo0_x2 + u0_1 * mo0_x3 + u0_2 * mo0_x4)
+	t0_1 := sc0 * (u0_0 * mo0_x6 + u0_1 * mo0_x7 + u0_2 * mo0_x8)
+	t0_2 := sc0 * (u0_0 * mo0_x10 + u0_1 * mo0_x11 + u0_2 * mo0_x12)
+	// (37): the motion of candidate 1
+	mo1_x0 := 1.0 / sc1
+	mo1_x1 := mo1_x0 * (L_0 * u1_0 + L_1 * u1_1 + L_2 * u1_2)
+	mo1_x2 := -mo1_x1 * p1_0 + L_0
+	mo1_x3 := -mo1_x1 * p1_1 + L_1
+	mo1_x4 := -mo1_x1 * p1_2 + L_2
+	mo1_x5 := mo1_x0 * (L_3 * u1_0 + L_4 * u1_1 + L_5 * u1_2)
+	mo1_x6 := -mo1_x5 * p1_0 + L_3
+	mo1_x7 := -mo1_x5 * p1_1 + L_4
+	mo1_x8 := -mo1_x5 * p1_2 + L_5
+	mo1_x9 := mo1_x0 * (L_6 * u1_0 + L_7 * u1_1 + L_8 * u1_2)
+	mo1_x10 := -mo1_x9 * p1_0 + L_6
+	mo1_x11 := -mo1_x9 * p1_1 + L_7
+	mo1_x12 := -mo1_x9 * p1_2 + L_8
+	U1_0 := sc0 * mo1_x2
+	U1_1 := sc0 * mo1_x3
+	U1_2 := sc0 * mo1_x4
+	U1_3 := sc0 * mo1_x6
+	U1_4 := sc0 * mo1_x7
+	U1_5 := sc0 * mo1_x8
+	U1_6 := sc0 * mo1_x10
+	U1_7 := sc0 * mo1_x11
+	U1_8 := sc0 * mo1_x12
+	t1_0 := sc0 * (u1_0 * mo1_x2 + u1_1 * mo1_x3 + u1_2 * mo1_x4)
+	t1_1 := sc0 * (u1_0 * mo1_x6 + u1_1 * mo1_x7 + u1_2 * mo1_x8)
+	t1_2 := sc0 * (u1_0 * mo1_x10 + u1_1 * mo1_x11 + u1_2 * mo1_x12)
+	w1c := sel(c1, 1.0, sel(c2, 0.0, w1))
+	w2c := sel(c1, 0.0, sel(c2, 1.0, w2))
+	// the error estimate (codegen/condition.py): rho through (15), (49), (51), the depths
+	er_rho := cond * dblEpsilon
+	er_a := sigma2 / sigma1
+	er_b := sigma2 / sigma0
+	er_k1 := 1.0 / (er_a * er_a)
+	er_k2 := er_b * er_b * er_k1
+	er_iq := 1.0 / (er_k2 - er_k1)
+	er_D := 2.0 * er_rho * (er_k1 * (er_a + 1.0) * (er_k2 - 1.0) + er_k2 * (er_b + er_a) * (1.0 - er_k1)) * er_iq * er_iq
+	er_dw1 := er_D / (w1c + math.Sqrt(w1c * w1c + er_D))
+	er_dw2 := er_D / (w2c + math.Sqrt(w2c * w2c + er_D))
+	er_v1 := er_rho * sigma2 * w1c / (sigma1 - sigma0)
+	er_vn := er_rho * sigma2 * w2c / (sigma2 - sigma1)
+	er_Eu := math.Sqrt(er_rho * er_rho + er_dw1 * er_dw1 + er_dw2 * er_dw2 + er_v1 * er_v1 + er_vn * er_vn)
+	er_Ep := math.Sqrt(er_rho * er_rho + (sc6 * sc6 * (er_dw1 * er_dw1 + er_v1 * er_v1) + sc7 * sc7 * (er_dw2 * er_dw2 + er_vn * er_vn)) / (sc6 * sc6 * w1c * w1c + sc7 * sc7 * w2c * w2c))
+	er_E := sel(er_Eu > er_Ep, er_Eu, er_Ep)
+	eb := sel(fam, er_rho, er_E)
+	out.Kase = seli(fam, seli(ev > 0.0, SNM_CASE_PURE_ROTATION, SNM_CASE_III), seli(c1, SNM_CASE_I, seli(c2, SNM_CASE_II, SNM_CASE_VI)))
+	out.Family = seli(fam, 1, 0)
+	cd.fam, cd.cv, cd.tolRes, cd.eb = fam, [2]bool{cv0, cv1}, tol_res, eb
+	cd.U[0] = [9]float64{U0_0, U0_1, U0_2, U0_3, U0_4, U0_5, U0_6, U0_7, U0_8}
+	cd.t[0] = [3]float64{t0_0, t0_1, t0_2}
+	cd.p[0] = [3]float64{p0_0, p0_1, p0_2}
+	cd.U[1] = [9]float64{U1_0, U1_1, U1_2, U1_3, U1_4, U1_5, U1_6, U1_7, U1_8}
+	cd.t[1] = [3]float64{t1_0, t1_1, t1_2}
+	cd.p[1] = [3]float64{p1_0, p1_1, p1_2}
+	return 0
+}
+
+// DecomposeN3 decomposes a given map (the C's snm_decompose_n3): L
+// (3 x 3 row-major, any non-zero scale, either sign), the directions x
+// (3 x m row-major, x[r*m+i], m >= 1) and their matches y (the same
+// layout) or nil.  y fixes the sign of L (every y_i^T L x_i of one sign, else
+// SNM_INCONSISTENT_SIGNS); without y, L is taken to map x_i to positive
+// multiples of y_i, and beta_i is the depth along L x_i.  The result is what
+// SolveN3 gives for points with that map: the case, the solutions with
+// every depth positive on all m points (Alpha, Beta hold the first
+// min(m, 4)), or a status (also SNM_SINGULAR_MAP, SNM_BAD_COUNT,
+// SNM_FAMILY_MEMBER_NOT_FOUND).  Directions of any finite, non-zero length.
+// An error where L is nil or the lengths of x and y are not 3 m.
+func DecomposeN3(L *[9]float64, x, y []float64) (ResultN3, error) {
+	var out ResultN3
+	out.FromMap = 1
+	if L == nil {
+		return out, fmt.Errorf("DecomposeN3: L is nil")
+	}
+	if len(x)%3 != 0 || (y != nil && len(y) != len(x)) {
+		return out, fmt.Errorf("DecomposeN3: x and y must be 3 x m arrays of the same m, got %d and %d numbers", len(x), len(y))
+	}
+	m := len(x) / 3
+	if m < 1 {
+		failN3(&out, SNM_BAD_COUNT)
+		return out, nil
+	}
+	if !allFinite(L[:]) || !allFinite(x) || !allFinite(y) {
+		failN3(&out, SNM_NONFINITE_INPUT)
+		return out, nil
+	}
+	// L0 = L 2^-e exactly, its largest entry in [1/2, 1)
+	mx := 0.0
+	for _, a := range L {
+		mx = math.Max(mx, math.Abs(a))
+	}
+	var L0, A [9]float64
+	e := 0
+	if mx > 0 {
+		_, e = math.Frexp(mx)
+	}
+	for k := range L {
+		L0[k] = math.Ldexp(L[k], -e)
+	}
+	// every x_i (and y_i) non-zero; the sign of L from y
+	careful := false
+	s := 1.0
+	var xi, yi, w [3]float64
+	for i := 0; i < m; i++ {
+		careful = loadPoint(x, 3, m, i, xi[:]) || careful
+		for r := 0; r < 3; r++ {
+			w[r] = dot(L0[r*3:(r+1)*3], xi[:])
+		}
+		if !(dot(xi[:], xi[:]) > 0) {
+			failN3(&out, SNM_NOT_GENERAL_POSITION)
+			return out, nil
+		}
+		if y != nil {
+			careful = loadPoint(y, 3, m, i, yi[:]) || careful
+			ny := dot(yi[:], yi[:])
+			if !(ny > 0) {
+				failN3(&out, SNM_NOT_GENERAL_POSITION)
+				return out, nil
+			}
+			v, tol := dot(yi[:], w[:]), SNM_TOL_DEPTH*math.Sqrt(dot(w[:], w[:])*ny)
+			ei := 0.0
+			if v > tol {
+				ei = 1
+			} else if v < -tol {
+				ei = -1
+			}
+			if ei == 0 || (i > 0 && ei != s) {
+				failN3(&out, SNM_INCONSISTENT_SIGNS)
+				return out, nil
+			}
+			s = ei
+		}
+	}
+	for k := range L0 {
+		A[k] = L0[k] * s
+	}
+	var x0 [3]float64
+	loadPoint(x, 3, m, 0, x0[:])
+	var cd candsN3
+	if rv := mapN3(&A, &x0, &out, &cd); rv != 0 {
+		return out, nil
+	}
+	if cd.fam { // (16), (48): a point of the cone, the member (47) through it
+		var q [3]float64
+		k := conePoint(x, 3, m, q[:])
+		if k != 1 {
+			failN3(&out, seli(k == 0, SNM_NO_POSITIVE_DEPTHS, SNM_FAMILY_MEMBER_NOT_FOUND))
+			return out, nil
+		}
+		if out.Eps == -1 {
+			for r := range q {
+				q[r] = -q[r]
+			}
+		}
+		sol := &out.Sol[0]
+		ok := mapMember(out.L[:], 3, out.Kase == SNM_CASE_PURE_ROTATION, q[:], sol.U[:], sol.T[:], sol.P[:])
+		if ok {
+			ok = mapDepths(x, 3, m, sol.P[:], true) > 0
+		}
+		if ok {
+			sol.Residual, ok = mapAccept(x, y, 3, m, out.L[:], sol.U[:], sol.T[:], sol.P[:], out.TolEq, true,
+				sol.Alpha[:], sol.Beta[:])
+		}
+		if !ok {
+			failN3(&out, SNM_NO_POSITIVE_DEPTHS)
+			return out, nil
+		}
+		sol.Error = math.Min(cd.eb*depthFactor(sol.P[:], x, 3, m), hugeVal)
+		if math.IsNaN(sol.Error) {
+			sol.Error = hugeVal
+		}
+		out.Nsol, out.Status = 1, 1
+		return out, nil
+	}
+	for j := 0; j < 2 && out.Nsol < 2; j++ {
+		if !cd.cv[j] {
+			continue
+		}
+		f := mapDepths(x, 3, m, cd.p[j][:], careful) // (40) first: p alone
+		if !(f > 0) {
+			continue
+		}
+		sol := &out.Sol[out.Nsol]
+		res, ok := mapAccept(x, y, 3, m, out.L[:], cd.U[j][:], cd.t[j][:], cd.p[j][:], out.TolEq, careful,
+			sol.Alpha[:], sol.Beta[:])
+		if !ok {
+			*sol = SolutionN3{}
+			continue
+		}
+		sol.U, sol.T, sol.P, sol.Residual = cd.U[j], cd.t[j], cd.p[j], res
+		sol.Error = cd.eb * math.Sqrt(f)
+		if !(sol.Error < hugeVal) {
+			sol.Error = hugeVal
+		}
+		out.Nsol++
+	}
+	if out.Nsol == 0 {
+		failN3(&out, SNM_NO_POSITIVE_DEPTHS)
+		return out, nil
+	}
+	out.Status = out.Nsol
+	return out, nil
+}

@@ -4777,3 +4777,1873 @@ func SolveBatchN6(x, y []float64) ([]ResultN6, error) {
 	wg.Wait()
 	return out, nil
 }
+
+// candsN6: what the map program leaves for the checks on the m points
+type candsN6 struct {
+	fam        bool
+	cv         [2]bool
+	tolRes, eb float64
+	U          [2][36]float64
+	t, p       [2][6]float64
+}
+
+// mapN6 is the straight-line part of the map entry (codegen/map_entry.py):
+// from A = s L 2^-e and the first point to the result's L, sigma, eps, case
+// and tolerances and the candidates; a status where the problem ends there.
+func mapN6(A *[36]float64, x0 *[6]float64, out *ResultN6, cd *candsN6) int {
+	Am0, Am1, Am2, Am3, Am4, Am5 := A[0], A[1], A[2], A[3], A[4], A[5]
+	Am6, Am7, Am8, Am9, Am10, Am11 := A[6], A[7], A[8], A[9], A[10], A[11]
+	Am12, Am13, Am14, Am15, Am16, Am17 := A[12], A[13], A[14], A[15], A[16], A[17]
+	Am18, Am19, Am20, Am21, Am22, Am23 := A[18], A[19], A[20], A[21], A[22], A[23]
+	Am24, Am25, Am26, Am27, Am28, Am29 := A[24], A[25], A[26], A[27], A[28], A[29]
+	Am30, Am31, Am32, Am33, Am34, Am35 := A[30], A[31], A[32], A[33], A[34], A[35]
+	xs0, xs7, xs14, xs21, xs28, xs35 := x0[0], x0[1], x0[2], x0[3], x0[4], x0[5]
+	// the columns' lengths; the map non-singular by a scale-free margin (Hadamard ratio h)
+	nc0 := Am0 * Am0 + Am6 * Am6 + Am12 * Am12 + Am18 * Am18 + Am24 * Am24 + Am30 * Am30
+	nc1 := Am1 * Am1 + Am7 * Am7 + Am13 * Am13 + Am19 * Am19 + Am25 * Am25 + Am31 * Am31
+	nc2 := Am2 * Am2 + Am8 * Am8 + Am14 * Am14 + Am20 * Am20 + Am26 * Am26 + Am32 * Am32
+	nc3 := Am3 * Am3 + Am9 * Am9 + Am15 * Am15 + Am21 * Am21 + Am27 * Am27 + Am33 * Am33
+	nc4 := Am4 * Am4 + Am10 * Am10 + Am16 * Am16 + Am22 * Am22 + Am28 * Am28 + Am34 * Am34
+	nc5 := Am5 * Am5 + Am11 * Am11 + Am17 * Am17 + Am23 * Am23 + Am29 * Am29 + Am35 * Am35
+	prod := math.Sqrt(nc0) * math.Sqrt(nc1) * math.Sqrt(nc2) * math.Sqrt(nc3) * math.Sqrt(nc4) * math.Sqrt(nc5)
+	if !(prod > 0.0) || !(prod < hugeVal) {
+		return failN6(out, SNM_SINGULAR_MAP)
+	}
+	// det A by the LU of the template's lu_solve (partial pivoting)
+	lmk0_f0 := math.Abs(Am0)
+	lmk0_f1 := math.Abs(Am6)
+	lmk0_f2 := math.Abs(Am12)
+	lmk0_f3 := math.Abs(Am18)
+	lmk0_f4 := math.Abs(Am24)
+	lmk0_f5 := math.Abs(Am30)
+	var lmk0_best float64
+	lmk0_best = lmk0_f0
+	lmk0_t1 := lmk0_f1 > lmk0_best
+	lmk0_best = sel(lmk0_t1, lmk0_f1, lmk0_best)
+	lmk0_t2 := lmk0_f2 > lmk0_best
+	lmk0_best = sel(lmk0_t2, lmk0_f2, lmk0_best)
+	lmk0_t3 := lmk0_f3 > lmk0_best
+	lmk0_best = sel(lmk0_t3, lmk0_f3, lmk0_best)
+	lmk0_t4 := lmk0_f4 > lmk0_best
+	lmk0_best = sel(lmk0_t4, lmk0_f4, lmk0_best)
+	lmk0_t5 := lmk0_f5 > lmk0_best
+	lmk0_best = sel(lmk0_t5, lmk0_f5, lmk0_best)
+	lmk0_c0 := !lmk0_t1 && !lmk0_t2 && !lmk0_t3 && !lmk0_t4 && !lmk0_t5
+	lmk0_c1 := lmk0_t1 && !lmk0_t2 && !lmk0_t3 && !lmk0_t4 && !lmk0_t5
+	lmk0_c2 := lmk0_t2 && !lmk0_t3 && !lmk0_t4 && !lmk0_t5
+	lmk0_c3 := lmk0_t3 && !lmk0_t4 && !lmk0_t5
+	lmk0_c4 := lmk0_t4 && !lmk0_t5
+	lmk0_c5 := lmk0_t5
+	lmk0_a0_0 := sel(lmk0_c1, Am6, sel(lmk0_c2, Am12, sel(lmk0_c3, Am18, sel(lmk0_c4, Am24, sel(lmk0_c5, Am30, Am0)))))
+	lmk0_a1_0 := sel(lmk0_c1, Am0, Am6)
+	lmk0_a2_0 := sel(lmk0_c2, Am0, Am12)
+	lmk0_a3_0 := sel(lmk0_c3, Am0, Am18)
+	lmk0_a4_0 := sel(lmk0_c4, Am0, Am24)
+	lmk0_a5_0 := sel(lmk0_c5, Am0, Am30)
+	lmk0_a0_1 := sel(lmk0_c1, Am7, sel(lmk0_c2, Am13, sel(lmk0_c3, Am19, sel(lmk0_c4, Am25, sel(lmk0_c5, Am31, Am1)))))
+	lmk0_a1_1 := sel(lmk0_c1, Am1, Am7)
+	lmk0_a2_1 := sel(lmk0_c2, Am1, Am13)
+	lmk0_a3_1 := sel(lmk0_c3, Am1, Am19)
+	lmk0_a4_1 := sel(lmk0_c4, Am1, Am25)
+	lmk0_a5_1 := sel(lmk0_c5, Am1, Am31)
+	lmk0_a0_2 := sel(lmk0_c1, Am8, sel(lmk0_c2, Am14, sel(lmk0_c3, Am20, sel(lmk0_c4, Am26, sel(lmk0_c5, Am32, Am2)))))
+	lmk0_a1_2 := sel(lmk0_c1, Am2, Am8)
+	lmk0_a2_2 := sel(lmk0_c2, Am2, Am14)
+	lmk0_a3_2 := sel(lmk0_c3, Am2, Am20)
+	lmk0_a4_2 := sel(lmk0_c4, Am2, Am26)
+	lmk0_a5_2 := sel(lmk0_c5, Am2, Am32)
+	lmk0_a0_3 := sel(lmk0_c1, Am9, sel(lmk0_c2, Am15, sel(lmk0_c3, Am21, sel(lmk0_c4, Am27, sel(lmk0_c5, Am33, Am3)))))
+	lmk0_a1_3 := sel(lmk0_c1, Am3, Am9)
+	lmk0_a2_3 := sel(lmk0_c2, Am3, Am15)
+	lmk0_a3_3 := sel(lmk0_c3, Am3, Am21)
+	lmk0_a4_3 := sel(lmk0_c4, Am3, Am27)
+	lmk0_a5_3 := sel(lmk0_c5, Am3, Am33)
+	lmk0_a0_4 := sel(lmk0_c1, Am10, sel(lmk0_c2, Am16, sel(lmk0_c3, Am22, sel(lmk0_c4, Am28, sel(lmk0_c5, Am34, Am4)))))
+	lmk0_a1_4 := sel(lmk0_c1, Am4, Am10)
+	lmk0_a2_4 := sel(lmk0_c2, Am4, Am16)
+	lmk0_a3_4 := sel(lmk0_c3, Am4, Am22)
+	lmk0_a4_4 := sel(lmk0_c4, Am4, Am28)
+	lmk0_a5_4 := sel(lmk0_c5, Am4, Am34)
+	lmk0_a0_5 := sel(lmk0_c1, Am11, sel(lmk0_c2, Am17, sel(lmk0_c3, Am23, sel(lmk0_c4, Am29, sel(lmk0_c5, Am35, Am5)))))
+	lmk0_a1_5 := sel(lmk0_c1, Am5, Am11)
+	lmk0_a2_5 := sel(lmk0_c2, Am5, Am17)
+	lmk0_a3_5 := sel(lmk0_c3, Am5, Am23)
+	lmk0_a4_5 := sel(lmk0_c4, Am5, Am29)
+	lmk0_a5_5 := sel(lmk0_c5, Am5, Am35)
+	lmk0_m1 := lmk0_a1_0 / lmk0_a0_0
+	lmk0_e1_1 := lmk0_a1_1 - lmk0_m1 * lmk0_a0_1
+	lmk0_e1_2 := lmk0_a1_2 - lmk0_m1 * lmk0_a0_2
+	lmk0_e1_3 := lmk0_a1_3 - lmk0_m1 * lmk0_a0_3
+	lmk0_e1_4 := lmk0_a1_4 - lmk0_m1 * lmk0_a0_4
+	lmk0_e1_5 := lmk0_a1_5 - lmk0_m1 * lmk0_a0_5
+	lmk0_m2 := lmk0_a2_0 / lmk0_a0_0
+	lmk0_e2_1 := lmk0_a2_1 - lmk0_m2 * lmk0_a0_1
+	lmk0_e2_2 := lmk0_a2_2 - lmk0_m2 * lmk0_a0_2
+	lmk0_e2_3 := lmk0_a2_3 - lmk0_m2 * lmk0_a0_3
+	lmk0_e2_4 := lmk0_a2_4 - lmk0_m2 * lmk0_a0_4
+	lmk0_e2_5 := lmk0_a2_5 - lmk0_m2 * lmk0_a0_5
+	lmk0_m3 := lmk0_a3_0 / lmk0_a0_0
+	lmk0_e3_1 := lmk0_a3_1 - lmk0_m3 * lmk0_a0_1
+	lmk0_e3_2 := lmk0_a3_2 - lmk0_m3 * lmk0_a0_2
+	lmk0_e3_3 := lmk0_a3_3 - lmk0_m3 * lmk0_a0_3
+	lmk0_e3_4 := lmk0_a3_4 - lmk0_m3 * lmk0_a0_4
+	lmk0_e3_5 := lmk0_a3_5 - lmk0_m3 * lmk0_a0_5
+	lmk0_m4 := lmk0_a4_0 / lmk0_a0_0
+	lmk0_e4_1 := lmk0_a4_1 - lmk0_m4 * lmk0_a0_1
+	lmk0_e4_2 := lmk0_a4_2 - lmk0_m4 * lmk0_a0_2
+	lmk0_e4_3 := lmk0_a4_3 - lmk0_m4 * lmk0_a0_3
+	lmk0_e4_4 := lmk0_a4_4 - lmk0_m4 * lmk0_a0_4
+	lmk0_e4_5 := lmk0_a4_5 - lmk0_m4 * lmk0_a0_5
+	lmk0_m5 := lmk0_a5_0 / lmk0_a0_0
+	lmk0_e5_1 := lmk0_a5_1 - lmk0_m5 * lmk0_a0_1
+	lmk0_e5_2 := lmk0_a5_2 - lmk0_m5 * lmk0_a0_2
+	lmk0_e5_3 := lmk0_a5_3 - lmk0_m5 * lmk0_a0_3
+	lmk0_e5_4 := lmk0_a5_4 - lmk0_m5 * lmk0_a0_4
+	lmk0_e5_5 := lmk0_a5_5 - lmk0_m5 * lmk0_a0_5
+	lmdd0 := sel(lmk0_c0, 1.0, -1.0) * lmk0_a0_0
+	lmk1_f1 := math.Abs(lmk0_e1_1)
+	lmk1_f2 := math.Abs(lmk0_e2_1)
+	lmk1_f3 := math.Abs(lmk0_e3_1)
+	lmk1_f4 := math.Abs(lmk0_e4_1)
+	lmk1_f5 := math.Abs(lmk0_e5_1)
+	var lmk1_best float64
+	lmk1_best = lmk1_f1
+	lmk1_t1 := lmk1_f2 > lmk1_best
+	lmk1_best = sel(lmk1_t1, lmk1_f2, lmk1_best)
+	lmk1_t2 := lmk1_f3 > lmk1_best
+	lmk1_best = sel(lmk1_t2, lmk1_f3, lmk1_best)
+	lmk1_t3 := lmk1_f4 > lmk1_best
+	lmk1_best = sel(lmk1_t3, lmk1_f4, lmk1_best)
+	lmk1_t4 := lmk1_f5 > lmk1_best
+	lmk1_best = sel(lmk1_t4, lmk1_f5, lmk1_best)
+	lmk1_c0 := !lmk1_t1 && !lmk1_t2 && !lmk1_t3 && !lmk1_t4
+	lmk1_c1 := lmk1_t1 && !lmk1_t2 && !lmk1_t3 && !lmk1_t4
+	lmk1_c2 := lmk1_t2 && !lmk1_t3 && !lmk1_t4
+	lmk1_c3 := lmk1_t3 && !lmk1_t4
+	lmk1_c4 := lmk1_t4
+	lmk1_a1_1 := sel(lmk1_c1, lmk0_e2_1, sel(lmk1_c2, lmk0_e3_1, sel(lmk1_c3, lmk0_e4_1, sel(lmk1_c4, lmk0_e5_1, lmk0_e1_1))))
+	lmk1_a2_1 := sel(lmk1_c1, lmk0_e1_1, lmk0_e2_1)
+	lmk1_a3_1 := sel(lmk1_c2, lmk0_e1_1, lmk0_e3_1)
+	lmk1_a4_1 := sel(lmk1_c3, lmk0_e1_1, lmk0_e4_1)
+	lmk1_a5_1 := sel(lmk1_c4, lmk0_e1_1, lmk0_e5_1)
+	lmk1_a1_2 := sel(lmk1_c1, lmk0_e2_2, sel(lmk1_c2, lmk0_e3_2, sel(lmk1_c3, lmk0_e4_2, sel(lmk1_c4, lmk0_e5_2, lmk0_e1_2))))
+	lmk1_a2_2 := sel(lmk1_c1, lmk0_e1_2, lmk0_e2_2)
+	lmk1_a3_2 := sel(lmk1_c2, lmk0_e1_2, lmk0_e3_2)
+	lmk1_a4_2 := sel(lmk1_c3, lmk0_e1_2, lmk0_e4_2)
+	lmk1_a5_2 := sel(lmk1_c4, lmk0_e1_2, lmk0_e5_2)
+	lmk1_a1_3 := sel(lmk1_c1, lmk0_e2_3, sel(lmk1_c2, lmk0_e3_3, sel(lmk1_c3, lmk0_e4_3, sel(lmk1_c4, lmk0_e5_3, lmk0_e1_3))))
+	lmk1_a2_3 := sel(lmk1_c1, lmk0_e1_3, lmk0_e2_3)
+	lmk1_a3_3 := sel(lmk1_c2, lmk0_e1_3, lmk0_e3_3)
+	lmk1_a4_3 := sel(lmk1_c3, lmk0_e1_3, lmk0_e4_3)
+	lmk1_a5_3 := sel(lmk1_c4, lmk0_e1_3, lmk0_e5_3)
+	lmk1_a1_4 := sel(lmk1_c1, lmk0_e2_4, sel(lmk1_c2, lmk0_e3_4, sel(lmk1_c3, lmk0_e4_4, sel(lmk1_c4, lmk0_e5_4, lmk0_e1_4))))
+	lmk1_a2_4 := sel(lmk1_c1, lmk0_e1_4, lmk0_e2_4)
+	lmk1_a3_4 := sel(lmk1_c2, lmk0_e1_4, lmk0_e3_4)
+	lmk1_a4_4 := sel(lmk1_c3, lmk0_e1_4, lmk0_e4_4)
+	lmk1_a5_4 := sel(lmk1_c4, lmk0_e1_4, lmk0_e5_4)
+	lmk1_a1_5 := sel(lmk1_c1, lmk0_e2_5, sel(lmk1_c2, lmk0_e3_5, sel(lmk1_c3, lmk0_e4_5, sel(lmk1_c4, lmk0_e5_5, lmk0_e1_5))))
+	lmk1_a2_5 := sel(lmk1_c1, lmk0_e1_5, lmk0_e2_5)
+	lmk1_a3_5 := sel(lmk1_c2, lmk0_e1_5, lmk0_e3_5)
+	lmk1_a4_5 := sel(lmk1_c3, lmk0_e1_5, lmk0_e4_5)
+	lmk1_a5_5 := sel(lmk1_c4, lmk0_e1_5, lmk0_e5_5)
+	lmk1_m2 := lmk1_a2_1 / lmk1_a1_1
+	lmk1_e2_2 := lmk1_a2_2 - lmk1_m2 * lmk1_a1_2
+	lmk1_e2_3 := lmk1_a2_3 - lmk1_m2 * lmk1_a1_3
+	lmk1_e2_4 := lmk1_a2_4 - lmk1_m2 * lmk1_a1_4
+	lmk1_e2_5 := lmk1_a2_5 - lmk1_m2 * lmk1_a1_5
+	lmk1_m3 := lmk1_a3_1 / lmk1_a1_1
+	lmk1_e3_2 := lmk1_a3_2 - lmk1_m3 * lmk1_a1_2
+	lmk1_e3_3 := lmk1_a3_3 - lmk1_m3 * lmk1_a1_3
+	lmk1_e3_4 := lmk1_a3_4 - lmk1_m3 * lmk1_a1_4
+	lmk1_e3_5 := lmk1_a3_5 - lmk1_m3 * lmk1_a1_5
+	lmk1_m4 := lmk1_a4_1 / lmk1_a1_1
+	lmk1_e4_2 := lmk1_a4_2 - lmk1_m4 * lmk1_a1_2
+	lmk1_e4_3 := lmk1_a4_3 - lmk1_m4 * lmk1_a1_3
+	lmk1_e4_4 := lmk1_a4_4 - lmk1_m4 * lmk1_a1_4
+	lmk1_e4_5 := lmk1_a4_5 - lmk1_m4 * lmk1_a1_5
+	lmk1_m5 := lmk1_a5_1 / lmk1_a1_1
+	lmk1_e5_2 := lmk1_a5_2 - lmk1_m5 * lmk1_a1_2
+	lmk1_e5_3 := lmk1_a5_3 - lmk1_m5 * lmk1_a1_3
+	lmk1_e5_4 := lmk1_a5_4 - lmk1_m5 * lmk1_a1_4
+	lmk1_e5_5 := lmk1_a5_5 - lmk1_m5 * lmk1_a1_5
+	lmdd1 := sel(lmk1_c0, lmdd0, -lmdd0) * lmk1_a1_1
+	lmk2_f2 := math.Abs(lmk1_e2_2)
+	lmk2_f3 := math.Abs(lmk1_e3_2)
+	lmk2_f4 := math.Abs(lmk1_e4_2)
+	lmk2_f5 := math.Abs(lmk1_e5_2)
+	var lmk2_best float64
+	lmk2_best = lmk2_f2
+	lmk2_t1 := lmk2_f3 > lmk2_best
+	lmk2_best = sel(lmk2_t1, lmk2_f3, lmk2_best)
+	lmk2_t2 := lmk2_f4 > lmk2_best
+	lmk2_best = sel(lmk2_t2, lmk2_f4, lmk2_best)
+	lmk2_t3 := lmk2_f5 > lmk2_best
+	lmk2_best = sel(lmk2_t3, lmk2_f5, lmk2_best)
+	lmk2_c0 := !lmk2_t1 && !lmk2_t2 && !lmk2_t3
+	lmk2_c1 := lmk2_t1 && !lmk2_t2 && !lmk2_t3
+	lmk2_c2 := lmk2_t2 && !lmk2_t3
+	lmk2_c3 := lmk2_t3
+	lmk2_a2_2 := sel(lmk2_c1, lmk1_e3_2, sel(lmk2_c2, lmk1_e4_2, sel(lmk2_c3, lmk1_e5_2, lmk1_e2_2)))
+	lmk2_a3_2 := sel(lmk2_c1, lmk1_e2_2, lmk1_e3_2)
+	lmk2_a4_2 := sel(lmk2_c2, lmk1_e2_2, lmk1_e4_2)
+	lmk2_a5_2 := sel(lmk2_c3, lmk1_e2_2, lmk1_e5_2)
+	lmk2_a2_3 := sel(lmk2_c1, lmk1_e3_3, sel(lmk2_c2, lmk1_e4_3, sel(lmk2_c3, lmk1_e5_3, lmk1_e2_3)))
+	lmk2_a3_3 := sel(lmk2_c1, lmk1_e2_3, lmk1_e3_3)
+	lmk2_a4_3 := sel(lmk2_c2, lmk1_e2_3, lmk1_e4_3)
+	lmk2_a5_3 := sel(lmk2_c3, lmk1_e2_3, lmk1_e5_3)
+	lmk2_a2_4 := sel(lmk2_c1, lmk1_e3_4, sel(lmk2_c2, lmk1_e4_4, sel(lmk2_c3, lmk1_e5_4, lmk1_e2_4)))
+	lmk2_a3_4 := sel(lmk2_c1, lmk1_e2_4, lmk1_e3_4)
+	lmk2_a4_4 := sel(lmk2_c2, lmk1_e2_4, lmk1_e4_4)
+	lmk2_a5_4 := sel(lmk2_c3, lmk1_e2_4, lmk1_e5_4)
+	lmk2_a2_5 := sel(lmk2_c1, lmk1_e3_5, sel(lmk2_c2, lmk1_e4_5, sel(lmk2_c3, lmk1_e5_5, lmk1_e2_5)))
+	lmk2_a3_5 := sel(lmk2_c1, lmk1_e2_5, lmk1_e3_5)
+	lmk2_a4_5 := sel(lmk2_c2, lmk1_e2_5, lmk1_e4_5)
+	lmk2_a5_5 := sel(lmk2_c3, lmk1_e2_5, lmk1_e5_5)
+	lmk2_m3 := lmk2_a3_2 / lmk2_a2_2
+	lmk2_e3_3 := lmk2_a3_3 - lmk2_m3 * lmk2_a2_3
+	lmk2_e3_4 := lmk2_a3_4 - lmk2_m3 * lmk2_a2_4
+	lmk2_e3_5 := lmk2_a3_5 - lmk2_m3 * lmk2_a2_5
+	lmk2_m4 := lmk2_a4_2 / lmk2_a2_2
+	lmk2_e4_3 := lmk2_a4_3 - lmk2_m4 * lmk2_a2_3
+	lmk2_e4_4 := lmk2_a4_4 - lmk2_m4 * lmk2_a2_4
+	lmk2_e4_5 := lmk2_a4_5 - lmk2_m4 * lmk2_a2_5
+	lmk2_m5 := lmk2_a5_2 / lmk2_a2_2
+	lmk2_e5_3 := lmk2_a5_3 - lmk2_m5 * lmk2_a2_3
+	lmk2_e5_4 := lmk2_a5_4 - lmk2_m5 * lmk2_a2_4
+	lmk2_e5_5 := lmk2_a5_5 - lmk2_m5 * lmk2_a2_5
+	lmdd2 := sel(lmk2_c0, lmdd1, -lmdd1) * lmk2_a2_2
+	lmk3_f3 := math.Abs(lmk2_e3_3)
+	lmk3_f4 := math.Abs(lmk2_e4_3)
+	lmk3_f5 := math.Abs(lmk2_e5_3)
+	var lmk3_best float64
+	lmk3_best = lmk3_f3
+	lmk3_t1 := lmk3_f4 > lmk3_best
+	lmk3_best = sel(lmk3_t1, lmk3_f4, lmk3_best)
+	lmk3_t2 := lmk3_f5 > lmk3_best
+	lmk3_best = sel(lmk3_t2, lmk3_f5, lmk3_best)
+	lmk3_c0 := !lmk3_t1 && !lmk3_t2
+	lmk3_c1 := lmk3_t1 && !lmk3_t2
+	lmk3_c2 := lmk3_t2
+	lmk3_a3_3 := sel(lmk3_c1, lmk2_e4_3, sel(lmk3_c2, lmk2_e5_3, lmk2_e3_3))
+	lmk3_a4_3 := sel(lmk3_c1, lmk2_e3_3, lmk2_e4_3)
+	lmk3_a5_3 := sel(lmk3_c2, lmk2_e3_3, lmk2_e5_3)
+	lmk3_a3_4 := sel(lmk3_c1, lmk2_e4_4, sel(lmk3_c2, lmk2_e5_4, lmk2_e3_4))
+	lmk3_a4_4 := sel(lmk3_c1, lmk2_e3_4, lmk2_e4_4)
+	lmk3_a5_4 := sel(lmk3_c2, lmk2_e3_4, lmk2_e5_4)
+	lmk3_a3_5 := sel(lmk3_c1, lmk2_e4_5, sel(lmk3_c2, lmk2_e5_5, lmk2_e3_5))
+	lmk3_a4_5 := sel(lmk3_c1, lmk2_e3_5, lmk2_e4_5)
+	lmk3_a5_5 := sel(lmk3_c2, lmk2_e3_5, lmk2_e5_5)
+	lmk3_m4 := lmk3_a4_3 / lmk3_a3_3
+	lmk3_e4_4 := lmk3_a4_4 - lmk3_m4 * lmk3_a3_4
+	lmk3_e4_5 := lmk3_a4_5 - lmk3_m4 * lmk3_a3_5
+	lmk3_m5 := lmk3_a5_3 / lmk3_a3_3
+	lmk3_e5_4 := lmk3_a5_4 - lmk3_m5 * lmk3_a3_4
+	lmk3_e5_5 := lmk3_a5_5 - lmk3_m5 * lmk3_a3_5
+	lmdd3 := sel(lmk3_c0, lmdd2, -lmdd2) * lmk3_a3_3
+	lmk4_f4 := math.Abs(lmk3_e4_4)
+	lmk4_f5 := math.Abs(lmk3_e5_4)
+	var lmk4_best float64
+	lmk4_best = lmk4_f4
+	lmk4_t1 := lmk4_f5 > lmk4_best
+	lmk4_best = sel(lmk4_t1, lmk4_f5, lmk4_best)
+	lmk4_c0 := !lmk4_t1
+	lmk4_c1 := lmk4_t1
+	lmk4_a4_4 := sel(lmk4_c1, lmk3_e5_4, lmk3_e4_4)
+	lmk4_a5_4 := sel(lmk4_c1, lmk3_e4_4, lmk3_e5_4)
+	lmk4_a4_5 := sel(lmk4_c1, lmk3_e5_5, lmk3_e4_5)
+	lmk4_a5_5 := sel(lmk4_c1, lmk3_e4_5, lmk3_e5_5)
+	lmk4_m5 := lmk4_a5_4 / lmk4_a4_4
+	lmk4_e5_5 := lmk4_a5_5 - lmk4_m5 * lmk4_a4_5
+	lmdd4 := sel(lmk4_c0, lmdd3, -lmdd3) * lmk4_a4_4
+	lmk5_f5 := math.Abs(lmk4_e5_5)
+	var lmk5_best float64
+	lmk5_best = lmk5_f5
+	lmk5_a5_5 := lmk4_e5_5
+	lmdd5 := lmdd4 * lmk5_a5_5
+	if (lmk0_best == 0.0) || (lmk1_best == 0.0) || (lmk2_best == 0.0) || (lmk3_best == 0.0) || (lmk4_best == 0.0) || (lmk5_best == 0.0) {
+		return failN6(out, SNM_SINGULAR_MAP)
+	}
+	det := lmdd5
+	h := math.Abs(det) / prod
+	if !(h > SNM_TOL_GP) || !(math.Abs(det) < hugeVal) {
+		return failN6(out, SNM_SINGULAR_MAP)
+	}
+	// |det A| subnormal: refused (the C goes on with pow)
+	if !(math.Abs(det) >= 2.2250738585072014e-308) {
+		return failN6(out, SNM_SINGULAR_MAP)
+	}
+	// L as given: its rounding, amplified at most 1 / h by its columns' angles, with a margin of 8 for this path (the tolerances as 64 DBL_EPSILON / h)
+	cond := 8.0 / h
+	te := 64.0 * dblEpsilon / h
+	tol_eq := sel(te > SNM_TOL_EQ, te, SNM_TOL_EQ)
+	tol_kappa := SNM_TOL_KAPPA * dblEpsilon * cond
+	out.Cond = cond
+	out.TolEq = tol_eq
+	out.TolKappa = tol_kappa
+	// eps = sgn det(s L) (the sign rule is in A)
+	ev := sel(det > 0.0, 1.0, -1.0)
+	out.Eps = seli(det > 0.0, 1, -1)
+	// L0 = A 2^-k exactly with |det L0| in [1, 2^n); scale = |det L0|^(-1/n) 2^-k
+	zf := det_shift_n6(det)
+	scale := det_scale_n6(det)
+	L0_0 := Am0 * zf
+	L0_1 := Am1 * zf
+	L0_2 := Am2 * zf
+	L0_3 := Am3 * zf
+	L0_4 := Am4 * zf
+	L0_5 := Am5 * zf
+	L0_6 := Am6 * zf
+	L0_7 := Am7 * zf
+	L0_8 := Am8 * zf
+	L0_9 := Am9 * zf
+	L0_10 := Am10 * zf
+	L0_11 := Am11 * zf
+	L0_12 := Am12 * zf
+	L0_13 := Am13 * zf
+	L0_14 := Am14 * zf
+	L0_15 := Am15 * zf
+	L0_16 := Am16 * zf
+	L0_17 := Am17 * zf
+	L0_18 := Am18 * zf
+	L0_19 := Am19 * zf
+	L0_20 := Am20 * zf
+	L0_21 := Am21 * zf
+	L0_22 := Am22 * zf
+	L0_23 := Am23 * zf
+	L0_24 := Am24 * zf
+	L0_25 := Am25 * zf
+	L0_26 := Am26 * zf
+	L0_27 := Am27 * zf
+	L0_28 := Am28 * zf
+	L0_29 := Am29 * zf
+	L0_30 := Am30 * zf
+	L0_31 := Am31 * zf
+	L0_32 := Am32 * zf
+	L0_33 := Am33 * zf
+	L0_34 := Am34 * zf
+	L0_35 := Am35 * zf
+	var A0, A1, A2, A3, A4, A5, A6, A7, A8, A9, A10, A11, A12, A13, A14, A15, A16, A17, A18, A19, A20, A21, A22, A23, A24, A25, A26, A27, A28, A29, A30, A31, A32, A33, A34, A35, V0, V1, V2, V3, V4, V5, V6, V7, V8, V9, V10, V11, V12, V13, V14, V15, V16, V17, V18, V19, V20, V21, V22, V23, V24, V25, V26, V27, V28, V29, V30, V31, V32, V33, V34, V35 float64
+	A0 = L0_0
+	V0 = 1.0
+	A1 = L0_1
+	V1 = 0.0
+	A2 = L0_2
+	V2 = 0.0
+	A3 = L0_3
+	V3 = 0.0
+	A4 = L0_4
+	V4 = 0.0
+	A5 = L0_5
+	V5 = 0.0
+	A6 = L0_6
+	V6 = 0.0
+	A7 = L0_7
+	V7 = 1.0
+	A8 = L0_8
+	V8 = 0.0
+	A9 = L0_9
+	V9 = 0.0
+	A10 = L0_10
+	V10 = 0.0
+	A11 = L0_11
+	V11 = 0.0
+	A12 = L0_12
+	V12 = 0.0
+	A13 = L0_13
+	V13 = 0.0
+	A14 = L0_14
+	V14 = 1.0
+	A15 = L0_15
+	V15 = 0.0
+	A16 = L0_16
+	V16 = 0.0
+	A17 = L0_17
+	V17 = 0.0
+	A18 = L0_18
+	V18 = 0.0
+	A19 = L0_19
+	V19 = 0.0
+	A20 = L0_20
+	V20 = 0.0
+	A21 = L0_21
+	V21 = 1.0
+	A22 = L0_22
+	V22 = 0.0
+	A23 = L0_23
+	V23 = 0.0
+	A24 = L0_24
+	V24 = 0.0
+	A25 = L0_25
+	V25 = 0.0
+	A26 = L0_26
+	V26 = 0.0
+	A27 = L0_27
+	V27 = 0.0
+	A28 = L0_28
+	V28 = 1.0
+	A29 = L0_29
+	V29 = 0.0
+	A30 = L0_30
+	V30 = 0.0
+	A31 = L0_31
+	V31 = 0.0
+	A32 = L0_32
+	V32 = 0.0
+	A33 = L0_33
+	V33 = 0.0
+	A34 = L0_34
+	V34 = 0.0
+	A35 = L0_35
+	V35 = 1.0
+	// the sweeps; the iteration ends after a sweep whose rotations all had |tan| < 1e-8 (or that had none)
+	for it1 := 0; it1 < 60; it1++ {
+		var maxtt float64
+		maxtt = 0.0
+		j01_a := A0 * A0 + A6 * A6 + A12 * A12 + A18 * A18 + A24 * A24 + A30 * A30
+		j01_b := A1 * A1 + A7 * A7 + A13 * A13 + A19 * A19 + A25 * A25 + A31 * A31
+		j01_g := A0 * A1 + A6 * A7 + A12 * A13 + A18 * A19 + A24 * A25 + A30 * A31
+		j01_rot := !(j01_g * j01_g <= 1.6e-31 * j01_a * j01_b)
+		if j01_rot {
+			j01_small := math.Abs(j01_g) < 1e-09 * math.Abs(j01_b - j01_a)
+			j01_zeta := (j01_b - j01_a) / (2.0 * j01_g)
+			j01_tt := sel(j01_small, j01_g / (j01_b - j01_a), sel(j01_zeta >= 0.0, 1.0, -1.0) / (math.Abs(j01_zeta) + math.Sqrt(1.0 + j01_zeta * j01_zeta)))
+			j01_cs := sel(j01_small, 1.0, 1.0 / math.Sqrt(1.0 + j01_tt * j01_tt))
+			j01_sn := sel(j01_small, j01_tt, j01_cs * j01_tt)
+			maxtt = sel(math.Abs(j01_tt) > maxtt, math.Abs(j01_tt), maxtt)
+			j01_oA0 := A0
+			A0 = j01_cs * j01_oA0 - j01_sn * A1
+			A1 = j01_sn * j01_oA0 + j01_cs * A1
+			j01_oA6 := A6
+			A6 = j01_cs * j01_oA6 - j01_sn * A7
+			A7 = j01_sn * j01_oA6 + j01_cs * A7
+			j01_oA12 := A12
+			A12 = j01_cs * j01_oA12 - j01_sn * A13
+			A13 = j01_sn * j01_oA12 + j01_cs * A13
+			j01_oA18 := A18
+			A18 = j01_cs * j01_oA18 - j01_sn * A19
+			A19 = j01_sn * j01_oA18 + j01_cs * A19
+			j01_oA24 := A24
+			A24 = j01_cs * j01_oA24 - j01_sn * A25
+			A25 = j01_sn * j01_oA24 + j01_cs * A25
+			j01_oA30 := A30
+			A30 = j01_cs * j01_oA30 - j01_sn * A31
+			A31 = j01_sn * j01_oA30 + j01_cs * A31
+			j01_oV0 := V0
+			V0 = j01_cs * j01_oV0 - j01_sn * V1
+			V1 = j01_sn * j01_oV0 + j01_cs * V1
+			j01_oV6 := V6
+			V6 = j01_cs * j01_oV6 - j01_sn * V7
+			V7 = j01_sn * j01_oV6 + j01_cs * V7
+			j01_oV12 := V12
+			V12 = j01_cs * j01_oV12 - j01_sn * V13
+			V13 = j01_sn * j01_oV12 + j01_cs * V13
+			j01_oV18 := V18
+			V18 = j01_cs * j01_oV18 - j01_sn * V19
+			V19 = j01_sn * j01_oV18 + j01_cs * V19
+			j01_oV24 := V24
+			V24 = j01_cs * j01_oV24 - j01_sn * V25
+			V25 = j01_sn * j01_oV24 + j01_cs * V25
+			j01_oV30 := V30
+			V30 = j01_cs * j01_oV30 - j01_sn * V31
+			V31 = j01_sn * j01_oV30 + j01_cs * V31
+		}
+		j02_a := A0 * A0 + A6 * A6 + A12 * A12 + A18 * A18 + A24 * A24 + A30 * A30
+		j02_b := A2 * A2 + A8 * A8 + A14 * A14 + A20 * A20 + A26 * A26 + A32 * A32
+		j02_g := A0 * A2 + A6 * A8 + A12 * A14 + A18 * A20 + A24 * A26 + A30 * A32
+		j02_rot := !(j02_g * j02_g <= 1.6e-31 * j02_a * j02_b)
+		if j02_rot {
+			j02_small := math.Abs(j02_g) < 1e-09 * math.Abs(j02_b - j02_a)
+			j02_zeta := (j02_b - j02_a) / (2.0 * j02_g)
+			j02_tt := sel(j02_small, j02_g / (j02_b - j02_a), sel(j02_zeta >= 0.0, 1.0, -1.0) / (math.Abs(j02_zeta) + math.Sqrt(1.0 + j02_zeta * j02_zeta)))
+			j02_cs := sel(j02_small, 1.0, 1.0 / math.Sqrt(1.0 + j02_tt * j02_tt))
+			j02_sn := sel(j02_small, j02_tt, j02_cs * j02_tt)
+			maxtt = sel(math.Abs(j02_tt) > maxtt, math.Abs(j02_tt), maxtt)
+			j02_oA0 := A0
+			A0 = j02_cs * j02_oA0 - j02_sn * A2
+			A2 = j02_sn * j02_oA0 + j02_cs * A2
+			j02_oA6 := A6
+			A6 = j02_cs * j02_oA6 - j02_sn * A8
+			A8 = j02_sn * j02_oA6 + j02_cs * A8
+			j02_oA12 := A12
+			A12 = j02_cs * j02_oA12 - j02_sn * A14
+			A14 = j02_sn * j02_oA12 + j02_cs * A14
+			j02_oA18 := A18
+			A18 = j02_cs * j02_oA18 - j02_sn * A20
+			A20 = j02_sn * j02_oA18 + j02_cs * A20
+			j02_oA24 := A24
+			A24 = j02_cs * j02_oA24 - j02_sn * A26
+			A26 = j02_sn * j02_oA24 + j02_cs * A26
+			j02_oA30 := A30
+			A30 = j02_cs * j02_oA30 - j02_sn * A32
+			A32 = j02_sn * j02_oA30 + j02_cs * A32
+			j02_oV0 := V0
+			V0 = j02_cs * j02_oV0 - j02_sn * V2
+			V2 = j02_sn * j02_oV0 + j02_cs * V2
+			j02_oV6 := V6
+			V6 = j02_cs * j02_oV6 - j02_sn * V8
+			V8 = j02_sn * j02_oV6 + j02_cs * V8
+			j02_oV12 := V12
+			V12 = j02_cs * j02_oV12 - j02_sn * V14
+			V14 = j02_sn * j02_oV12 + j02_cs * V14
+			j02_oV18 := V18
+			V18 = j02_cs * j02_oV18 - j02_sn * V20
+			V20 = j02_sn * j02_oV18 + j02_cs * V20
+			j02_oV24 := V24
+			V24 = j02_cs * j02_oV24 - j02_sn * V26
+			V26 = j02_sn * j02_oV24 + j02_cs * V26
+			j02_oV30 := V30
+			V30 = j02_cs * j02_oV30 - j02_sn * V32
+			V32 = j02_sn * j02_oV30 + j02_cs * V32
+		}
+		j03_a := A0 * A0 + A6 * A6 + A12 * A12 + A18 * A18 + A24 * A24 + A30 * A30
+		j03_b := A3 * A3 + A9 * A9 + A15 * A15 + A21 * A21 + A27 * A27 + A33 * A33
+		j03_g := A0 * A3 + A6 * A9 + A12 * A15 + A18 * A21 + A24 * A27 + A30 * A33
+		j03_rot := !(j03_g * j03_g <= 1.6e-31 * j03_a * j03_b)
+		if j03_rot {
+			j03_small := math.Abs(j03_g) < 1e-09 * math.Abs(j03_b - j03_a)
+			j03_zeta := (j03_b - j03_a) / (2.0 * j03_g)
+			j03_tt := sel(j03_small, j03_g / (j03_b - j03_a), sel(j03_zeta >= 0.0, 1.0, -1.0) / (math.Abs(j03_zeta) + math.Sqrt(1.0 + j03_zeta * j03_zeta)))
+			j03_cs := sel(j03_small, 1.0, 1.0 / math.Sqrt(1.0 + j03_tt * j03_tt))
+			j03_sn := sel(j03_small, j03_tt, j03_cs * j03_tt)
+			maxtt = sel(math.Abs(j03_tt) > maxtt, math.Abs(j03_tt), maxtt)
+			j03_oA0 := A0
+			A0 = j03_cs * j03_oA0 - j03_sn * A3
+			A3 = j03_sn * j03_oA0 + j03_cs * A3
+			j03_oA6 := A6
+			A6 = j03_cs * j03_oA6 - j03_sn * A9
+			A9 = j03_sn * j03_oA6 + j03_cs * A9
+			j03_oA12 := A12
+			A12 = j03_cs * j03_oA12 - j03_sn * A15
+			A15 = j03_sn * j03_oA12 + j03_cs * A15
+			j03_oA18 := A18
+			A18 = j03_cs * j03_oA18 - j03_sn * A21
+			A21 = j03_sn * j03_oA18 + j03_cs * A21
+			j03_oA24 := A24
+			A24 = j03_cs * j03_oA24 - j03_sn * A27
+			A27 = j03_sn * j03_oA24 + j03_cs * A27
+			j03_oA30 := A30
+			A30 = j03_cs * j03_oA30 - j03_sn * A33
+			A33 = j03_sn * j03_oA30 + j03_cs * A33
+			j03_oV0 := V0
+			V0 = j03_cs * j03_oV0 - j03_sn * V3
+			V3 = j03_sn * j03_oV0 + j03_cs * V3
+			j03_oV6 := V6
+			V6 = j03_cs * j03_oV6 - j03_sn * V9
+			V9 = j03_sn * j03_oV6 + j03_cs * V9
+			j03_oV12 := V12
+			V12 = j03_cs * j03_oV12 - j03_sn * V15
+			V15 = j03_sn * j03_oV12 + j03_cs * V15
+			j03_oV18 := V18
+			V18 = j03_cs * j03_oV18 - j03_sn * V21
+			V21 = j03_sn * j03_oV18 + j03_cs * V21
+			j03_oV24 := V24
+			V24 = j03_cs * j03_oV24 - j03_sn * V27
+			V27 = j03_sn * j03_oV24 + j03_cs * V27
+			j03_oV30 := V30
+			V30 = j03_cs * j03_oV30 - j03_sn * V33
+			V33 = j03_sn * j03_oV30 + j03_cs * V33
+		}
+		j04_a := A0 * A0 + A6 * A6 + A12 * A12 + A18 * A18 + A24 * A24 + A30 * A30
+		j04_b := A4 * A4 + A10 * A10 + A16 * A16 + A22 * A22 + A28 * A28 + A34 * A34
+		j04_g := A0 * A4 + A6 * A10 + A12 * A16 + A18 * A22 + A24 * A28 + A30 * A34
+		j04_rot := !(j04_g * j04_g <= 1.6e-31 * j04_a * j04_b)
+		if j04_rot {
+			j04_small := math.Abs(j04_g) < 1e-09 * math.Abs(j04_b - j04_a)
+			j04_zeta := (j04_b - j04_a) / (2.0 * j04_g)
+			j04_tt := sel(j04_small, j04_g / (j04_b - j04_a), sel(j04_zeta >= 0.0, 1.0, -1.0) / (math.Abs(j04_zeta) + math.Sqrt(1.0 + j04_zeta * j04_zeta)))
+			j04_cs := sel(j04_small, 1.0, 1.0 / math.Sqrt(1.0 + j04_tt * j04_tt))
+			j04_sn := sel(j04_small, j04_tt, j04_cs * j04_tt)
+			maxtt = sel(math.Abs(j04_tt) > maxtt, math.Abs(j04_tt), maxtt)
+			j04_oA0 := A0
+			A0 = j04_cs * j04_oA0 - j04_sn * A4
+			A4 = j04_sn * j04_oA0 + j04_cs * A4
+			j04_oA6 := A6
+			A6 = j04_cs * j04_oA6 - j04_sn * A10
+			A10 = j04_sn * j04_oA6 + j04_cs * A10
+			j04_oA12 := A12
+			A12 = j04_cs * j04_oA12 - j04_sn * A16
+			A16 = j04_sn * j04_oA12 + j04_cs * A16
+			j04_oA18 := A18
+			A18 = j04_cs * j04_oA18 - j04_sn * A22
+			A22 = j04_sn * j04_oA18 + j04_cs * A22
+			j04_oA24 := A24
+			A24 = j04_cs * j04_oA24 - j04_sn * A28
+			A28 = j04_sn * j04_oA24 + j04_cs * A28
+			j04_oA30 := A30
+			A30 = j04_cs * j04_oA30 - j04_sn * A34
+			A34 = j04_sn * j04_oA30 + j04_cs * A34
+			j04_oV0 := V0
+			V0 = j04_cs * j04_oV0 - j04_sn * V4
+			V4 = j04_sn * j04_oV0 + j04_cs * V4
+			j04_oV6 := V6
+			V6 = j04_cs * j04_oV6 - j04_sn * V10
+			V10 = j04_sn * j04_oV6 + j04_cs * V10
+			j04_oV12 := V12
+			V12 = j04_cs * j04_oV12 - j04_sn * V16
+			V16 = j04_sn * j04_oV12 + j04_cs * V16
+			j04_oV18 := V18
+			V18 = j04_cs * j04_oV18 - j04_sn * V22
+			V22 = j04_sn * j04_oV18 + j04_cs * V22
+			j04_oV24 := V24
+			V24 = j04_cs * j04_oV24 - j04_sn * V28
+			V28 = j04_sn * j04_oV24 + j04_cs * V28
+			j04_oV30 := V30
+			V30 = j04_cs * j04_oV30 - j04_sn * V34
+			V34 = j04_sn * j04_oV30 + j04_cs * V34
+		}
+		j05_a := A0 * A0 + A6 * A6 + A12 * A12 + A18 * A18 + A24 * A24 + A30 * A30
+		j05_b := A5 * A5 + A11 * A11 + A17 * A17 + A23 * A23 + A29 * A29 + A35 * A35
+		j05_g := A0 * A5 + A6 * A11 + A12 * A17 + A18 * A23 + A24 * A29 + A30 * A35
+		j05_rot := !(j05_g * j05_g <= 1.6e-31 * j05_a * j05_b)
+		if j05_rot {
+			j05_small := math.Abs(j05_g) < 1e-09 * math.Abs(j05_b - j05_a)
+			j05_zeta := (j05_b - j05_a) / (2.0 * j05_g)
+			j05_tt := sel(j05_small, j05_g / (j05_b - j05_a), sel(j05_zeta >= 0.0, 1.0, -1.0) / (math.Abs(j05_zeta) + math.Sqrt(1.0 + j05_zeta * j05_zeta)))
+			j05_cs := sel(j05_small, 1.0, 1.0 / math.Sqrt(1.0 + j05_tt * j05_tt))
+			j05_sn := sel(j05_small, j05_tt, j05_cs * j05_tt)
+			maxtt = sel(math.Abs(j05_tt) > maxtt, math.Abs(j05_tt), maxtt)
+			j05_oA0 := A0
+			A0 = j05_cs * j05_oA0 - j05_sn * A5
+			A5 = j05_sn * j05_oA0 + j05_cs * A5
+			j05_oA6 := A6
+			A6 = j05_cs * j05_oA6 - j05_sn * A11
+			A11 = j05_sn * j05_oA6 + j05_cs * A11
+			j05_oA12 := A12
+			A12 = j05_cs * j05_oA12 - j05_sn * A17
+			A17 = j05_sn * j05_oA12 + j05_cs * A17
+			j05_oA18 := A18
+			A18 = j05_cs * j05_oA18 - j05_sn * A23
+			A23 = j05_sn * j05_oA18 + j05_cs * A23
+			j05_oA24 := A24
+			A24 = j05_cs * j05_oA24 - j05_sn * A29
+			A29 = j05_sn * j05_oA24 + j05_cs * A29
+			j05_oA30 := A30
+			A30 = j05_cs * j05_oA30 - j05_sn * A35
+			A35 = j05_sn * j05_oA30 + j05_cs * A35
+			j05_oV0 := V0
+			V0 = j05_cs * j05_oV0 - j05_sn * V5
+			V5 = j05_sn * j05_oV0 + j05_cs * V5
+			j05_oV6 := V6
+			V6 = j05_cs * j05_oV6 - j05_sn * V11
+			V11 = j05_sn * j05_oV6 + j05_cs * V11
+			j05_oV12 := V12
+			V12 = j05_cs * j05_oV12 - j05_sn * V17
+			V17 = j05_sn * j05_oV12 + j05_cs * V17
+			j05_oV18 := V18
+			V18 = j05_cs * j05_oV18 - j05_sn * V23
+			V23 = j05_sn * j05_oV18 + j05_cs * V23
+			j05_oV24 := V24
+			V24 = j05_cs * j05_oV24 - j05_sn * V29
+			V29 = j05_sn * j05_oV24 + j05_cs * V29
+			j05_oV30 := V30
+			V30 = j05_cs * j05_oV30 - j05_sn * V35
+			V35 = j05_sn * j05_oV30 + j05_cs * V35
+		}
+		j12_a := A1 * A1 + A7 * A7 + A13 * A13 + A19 * A19 + A25 * A25 + A31 * A31
+		j12_b := A2 * A2 + A8 * A8 + A14 * A14 + A20 * A20 + A26 * A26 + A32 * A32
+		j12_g := A1 * A2 + A7 * A8 + A13 * A14 + A19 * A20 + A25 * A26 + A31 * A32
+		j12_rot := !(j12_g * j12_g <= 1.6e-31 * j12_a * j12_b)
+		if j12_rot {
+			j12_small := math.Abs(j12_g) < 1e-09 * math.Abs(j12_b - j12_a)
+			j12_zeta := (j12_b - j12_a) / (2.0 * j12_g)
+			j12_tt := sel(j12_small, j12_g / (j12_b - j12_a), sel(j12_zeta >= 0.0, 1.0, -1.0) / (math.Abs(j12_zeta) + math.Sqrt(1.0 + j12_zeta * j12_zeta)))
+			j12_cs := sel(j12_small, 1.0, 1.0 / math.Sqrt(1.0 + j12_tt * j12_tt))
+			j12_sn := sel(j12_small, j12_tt, j12_cs * j12_tt)
+			maxtt = sel(math.Abs(j12_tt) > maxtt, math.Abs(j12_tt), maxtt)
+			j12_oA1 := A1
+			A1 = j12_cs * j12_oA1 - j12_sn * A2
+			A2 = j12_sn * j12_oA1 + j12_cs * A2
+			j12_oA7 := A7
+			A7 = j12_cs * j12_oA7 - j12_sn * A8
+			A8 = j12_sn * j12_oA7 + j12_cs * A8
+			j12_oA13 := A13
+			A13 = j12_cs * j12_oA13 - j12_sn * A14
+			A14 = j12_sn * j12_oA13 + j12_cs * A14
+			j12_oA19 := A19
+			A19 = j12_cs * j12_oA19 - j12_sn * A20
+			A20 = j12_sn * j12_oA19 + j12_cs * A20
+			j12_oA25 := A25
+			A25 = j12_cs * j12_oA25 - j12_sn * A26
+			A26 = j12_sn * j12_oA25 + j12_cs * A26
+			j12_oA31 := A31
+			A31 = j12_cs * j12_oA31 - j12_sn * A32
+			A32 = j12_sn * j12_oA31 + j12_cs * A32
+			j12_oV1 := V1
+			V1 = j12_cs * j12_oV1 - j12_sn * V2
+			V2 = j12_sn * j12_oV1 + j12_cs * V2
+			j12_oV7 := V7
+			V7 = j12_cs * j12_oV7 - j12_sn * V8
+			V8 = j12_sn * j12_oV7 + j12_cs * V8
+			j12_oV13 := V13
+			V13 = j12_cs * j12_oV13 - j12_sn * V14
+			V14 = j12_sn * j12_oV13 + j12_cs * V14
+			j12_oV19 := V19
+			V19 = j12_cs * j12_oV19 - j12_sn * V20
+			V20 = j12_sn * j12_oV19 + j12_cs * V20
+			j12_oV25 := V25
+			V25 = j12_cs * j12_oV25 - j12_sn * V26
+			V26 = j12_sn * j12_oV25 + j12_cs * V26
+			j12_oV31 := V31
+			V31 = j12_cs * j12_oV31 - j12_sn * V32
+			V32 = j12_sn * j12_oV31 + j12_cs * V32
+		}
+		j13_a := A1 * A1 + A7 * A7 + A13 * A13 + A19 * A19 + A25 * A25 + A31 * A31
+		j13_b := A3 * A3 + A9 * A9 + A15 * A15 + A21 * A21 + A27 * A27 + A33 * A33
+		j13_g := A1 * A3 + A7 * A9 + A13 * A15 + A19 * A21 + A25 * A27 + A31 * A33
+		j13_rot := !(j13_g * j13_g <= 1.6e-31 * j13_a * j13_b)
+		if j13_rot {
+			j13_small := math.Abs(j13_g) < 1e-09 * math.Abs(j13_b - j13_a)
+			j13_zeta := (j13_b - j13_a) / (2.0 * j13_g)
+			j13_tt := sel(j13_small, j13_g / (j13_b - j13_a), sel(j13_zeta >= 0.0, 1.0, -1.0) / (math.Abs(j13_zeta) + math.Sqrt(1.0 + j13_zeta * j13_zeta)))
+			j13_cs := sel(j13_small, 1.0, 1.0 / math.Sqrt(1.0 + j13_tt * j13_tt))
+			j13_sn := sel(j13_small, j13_tt, j13_cs * j13_tt)
+			maxtt = sel(math.Abs(j13_tt) > maxtt, math.Abs(j13_tt), maxtt)
+			j13_oA1 := A1
+			A1 = j13_cs * j13_oA1 - j13_sn * A3
+			A3 = j13_sn * j13_oA1 + j13_cs * A3
+			j13_oA7 := A7
+			A7 = j13_cs * j13_oA7 - j13_sn * A9
+			A9 = j13_sn * j13_oA7 + j13_cs * A9
+			j13_oA13 := A13
+			A13 = j13_cs * j13_oA13 - j13_sn * A15
+			A15 = j13_sn * j13_oA13 + j13_cs * A15
+			j13_oA19 := A19
+			A19 = j13_cs * j13_oA19 - j13_sn * A21
+			A21 = j13_sn * j13_oA19 + j13_cs * A21
+			j13_oA25 := A25
+			A25 = j13_cs * j13_oA25 - j13_sn * A27
+			A27 = j13_sn * j13_oA25 + j13_cs * A27
+			j13_oA31 := A31
+			A31 = j13_cs * j13_oA31 - j13_sn * A33
+			A33 = j13_sn * j13_oA31 + j13_cs * A33
+			j13_oV1 := V1
+			V1 = j13_cs * j13_oV1 - j13_sn * V3
+			V3 = j13_sn * j13_oV1 + j13_cs * V3
+			j13_oV7 := V7
+			V7 = j13_cs * j13_oV7 - j13_sn * V9
+			V9 = j13_sn * j13_oV7 + j13_cs * V9
+			j13_oV13 := V13
+			V13 = j13_cs * j13_oV13 - j13_sn * V15
+			V15 = j13_sn * j13_oV13 + j13_cs * V15
+			j13_oV19 := V19
+			V19 = j13_cs * j13_oV19 - j13_sn * V21
+			V21 = j13_sn * j13_oV19 + j13_cs * V21
+			j13_oV25 := V25
+			V25 = j13_cs * j13_oV25 - j13_sn * V27
+			V27 = j13_sn * j13_oV25 + j13_cs * V27
+			j13_oV31 := V31
+			V31 = j13_cs * j13_oV31 - j13_sn * V33
+			V33 = j13_sn * j13_oV31 + j13_cs * V33
+		}
+		j14_a := A1 * A1 + A7 * A7 + A13 * A13 + A19 * A19 + A25 * A25 + A31 * A31
+		j14_b := A4 * A4 + A10 * A10 + A16 * A16 + A22 * A22 + A28 * A28 + A34 * A34
+		j14_g := A1 * A4 + A7 * A10 + A13 * A16 + A19 * A22 + A25 * A28 + A31 * A34
+		j14_rot := !(j14_g * j14_g <= 1.6e-31 * j14_a * j14_b)
+		if j14_rot {
+			j14_small := math.Abs(j14_g) < 1e-09 * math.Abs(j14_b - j14_a)
+			j14_zeta := (j14_b - j14_a) / (2.0 * j14_g)
+			j14_tt := sel(j14_small, j14_g / (j14_b - j14_a), sel(j14_zeta >= 0.0, 1.0, -1.0) / (math.Abs(j14_zeta) + math.Sqrt(1.0 + j14_zeta * j14_zeta)))
+			j14_cs := sel(j14_small, 1.0, 1.0 / math.Sqrt(1.0 + j14_tt * j14_tt))
+			j14_sn := sel(j14_small, j14_tt, j14_cs * j14_tt)
+			maxtt = sel(math.Abs(j14_tt) > maxtt, math.Abs(j14_tt), maxtt)
+			j14_oA1 := A1
+			A1 = j14_cs * j14_oA1 - j14_sn * A4
+			A4 = j14_sn * j14_oA1 + j14_cs * A4
+			j14_oA7 := A7
+			A7 = j14_cs * j14_oA7 - j14_sn * A10
+			A10 = j14_sn * j14_oA7 + j14_cs * A10
+			j14_oA13 := A13
+			A13 = j14_cs * j14_oA13 - j14_sn * A16
+			A16 = j14_sn * j14_oA13 + j14_cs * A16
+			j14_oA19 := A19
+			A19 = j14_cs * j14_oA19 - j14_sn * A22
+			A22 = j14_sn * j14_oA19 + j14_cs * A22
+			j14_oA25 := A25
+			A25 = j14_cs * j14_oA25 - j14_sn * A28
+			A28 = j14_sn * j14_oA25 + j14_cs * A28
+			j14_oA31 := A31
+			A31 = j14_cs * j14_oA31 - j14_sn * A34
+			A34 = j14_sn * j14_oA31 + j14_cs * A34
+			j14_oV1 := V1
+			V1 = j14_cs * j14_oV1 - j14_sn * V4
+			V4 = j14_sn * j14_oV1 + j14_cs * V4
+			j14_oV7 := V7
+			V7 = j14_cs * j14_oV7 - j14_sn * V10
+			V10 = j14_sn * j14_oV7 + j14_cs * V10
+			j14_oV13 := V13
+			V13 = j14_cs * j14_oV13 - j14_sn * V16
+			V16 = j14_sn * j14_oV13 + j14_cs * V16
+			j14_oV19 := V19
+			V19 = j14_cs * j14_oV19 - j14_sn * V22
+			V22 = j14_sn * j14_oV19 + j14_cs * V22
+			j14_oV25 := V25
+			V25 = j14_cs * j14_oV25 - j14_sn * V28
+			V28 = j14_sn * j14_oV25 + j14_cs * V28
+			j14_oV31 := V31
+			V31 = j14_cs * j14_oV31 - j14_sn * V34
+			V34 = j14_sn * j14_oV31 + j14_cs * V34
+		}
+		j15_a := A1 * A1 + A7 * A7 + A13 * A13 + A19 * A19 + A25 * A25 + A31 * A31
+		j15_b := A5 * A5 + A11 * A11 + A17 * A17 + A23 * A23 + A29 * A29 + A35 * A35
+		j15_g := A1 * A5 + A7 * A11 + A13 * A17 + A19 * A23 + A25 * A29 + A31 * A35
+		j15_rot := !(j15_g * j15_g <= 1.6e-31 * j15_a * j15_b)
+		if j15_rot {
+			j15_small := math.Abs(j15_g) < 1e-09 * math.Abs(j15_b - j15_a)
+			j15_zeta := (j15_b - j15_a) / (2.0 * j15_g)
+			j15_tt := sel(j15_small, j15_g / (j15_b - j15_a), sel(j15_zeta >= 0.0, 1.0, -1.0) / (math.Abs(j15_zeta) + math.Sqrt(1.0 + j15_zeta * j15_zeta)))
+			j15_cs := sel(j15_small, 1.0, 1.0 / math.Sqrt(1.0 + j15_tt * j15_tt))
+			j15_sn := sel(j15_small, j15_tt, j15_cs * j15_tt)
+			maxtt = sel(math.Abs(j15_tt) > maxtt, math.Abs(j15_tt), maxtt)
+			j15_oA1 := A1
+			A1 = j15_cs * j15_oA1 - j15_sn * A5
+			A5 = j15_sn * j15_oA1 + j15_cs * A5
+			j15_oA7 := A7
+			A7 = j15_cs * j15_oA7 - j15_sn * A11
+			A11 = j15_sn * j15_oA7 + j15_cs * A11
+			j15_oA13 := A13
+			A13 = j15_cs * j15_oA13 - j15_sn * A17
+			A17 = j15_sn * j15_oA13 + j15_cs * A17
+			j15_oA19 := A19
+			A19 = j15_cs * j15_oA19 - j15_sn * A23
+			A23 = j15_sn * j15_oA19 + j15_cs * A23
+			j15_oA25 := A25
+			A25 = j15_cs * j15_oA25 - j15_sn * A29
+			A29 = j15_sn * j15_oA25 + j15_cs * A29
+			j15_oA31 := A31
+			A31 = j15_cs * j15_oA31 - j15_sn * A35
+			A35 = j15_sn * j15_oA31 + j15_cs * A35
+			j15_oV1 := V1
+			V1 = j15_cs * j15_oV1 - j15_sn * V5
+			V5 = j15_sn * j15_oV1 + j15_cs * V5
+			j15_oV7 := V7
+			V7 = j15_cs * j15_oV7 - j15_sn * V11
+			V11 = j15_sn * j15_oV7 + j15_cs * V11
+			j15_oV13 := V13
+			V13 = j15_cs * j15_oV13 - j15_sn * V17
+			V17 = j15_sn * j15_oV13 + j15_cs * V17
+			j15_oV19 := V19
+			V19 = j15_cs * j15_oV19 - j15_sn * V23
+			V23 = j15_sn * j15_oV19 + j15_cs * V23
+			j15_oV25 := V25
+			V25 = j15_cs * j15_oV25 - j15_sn * V29
+			V29 = j15_sn * j15_oV25 + j15_cs * V29
+			j15_oV31 := V31
+			V31 = j15_cs * j15_oV31 - j15_sn * V35
+			V35 = j15_sn * j15_oV31 + j15_cs * V35
+		}
+		j23_a := A2 * A2 + A8 * A8 + A14 * A14 + A20 * A20 + A26 * A26 + A32 * A32
+		j23_b := A3 * A3 + A9 * A9 + A15 * A15 + A21 * A21 + A27 * A27 + A33 * A33
+		j23_g := A2 * A3 + A8 * A9 + A14 * A15 + A20 * A21 + A26 * A27 + A32 * A33
+		j23_rot := !(j23_g * j23_g <= 1.6e-31 * j23_a * j23_b)
+		if j23_rot {
+			j23_small := math.Abs(j23_g) < 1e-09 * math.Abs(j23_b - j23_a)
+			j23_zeta := (j23_b - j23_a) / (2.0 * j23_g)
+			j23_tt := sel(j23_small, j23_g / (j23_b - j23_a), sel(j23_zeta >= 0.0, 1.0, -1.0) / (math.Abs(j23_zeta) + math.Sqrt(1.0 + j23_zeta * j23_zeta)))
+			j23_cs := sel(j23_small, 1.0, 1.0 / math.Sqrt(1.0 + j23_tt * j23_tt))
+			j23_sn := sel(j23_small, j23_tt, j23_cs * j23_tt)
+			maxtt = sel(math.Abs(j23_tt) > maxtt, math.Abs(j23_tt), maxtt)
+			j23_oA2 := A2
+			A2 = j23_cs * j23_oA2 - j23_sn * A3
+			A3 = j23_sn * j23_oA2 + j23_cs * A3
+			j23_oA8 := A8
+			A8 = j23_cs * j23_oA8 - j23_sn * A9
+			A9 = j23_sn * j23_oA8 + j23_cs * A9
+			j23_oA14 := A14
+			A14 = j23_cs * j23_oA14 - j23_sn * A15
+			A15 = j23_sn * j23_oA14 + j23_cs * A15
+			j23_oA20 := A20
+			A20 = j23_cs * j23_oA20 - j23_sn * A21
+			A21 = j23_sn * j23_oA20 + j23_cs * A21
+			j23_oA26 := A26
+			A26 = j23_cs * j23_oA26 - j23_sn * A27
+			A27 = j23_sn * j23_oA26 + j23_cs * A27
+			j23_oA32 := A32
+			A32 = j23_cs * j23_oA32 - j23_sn * A33
+			A33 = j23_sn * j23_oA32 + j23_cs * A33
+			j23_oV2 := V2
+			V2 = j23_cs * j23_oV2 - j23_sn * V3
+			V3 = j23_sn * j23_oV2 + j23_cs * V3
+			j23_oV8 := V8
+			V8 = j23_cs * j23_oV8 - j23_sn * V9
+			V9 = j23_sn * j23_oV8 + j23_cs * V9
+			j23_oV14 := V14
+			V14 = j23_cs * j23_oV14 - j23_sn * V15
+			V15 = j23_sn * j23_oV14 + j23_cs * V15
+			j23_oV20 := V20
+			V20 = j23_cs * j23_oV20 - j23_sn * V21
+			V21 = j23_sn * j23_oV20 + j23_cs * V21
+			j23_oV26 := V26
+			V26 = j23_cs * j23_oV26 - j23_sn * V27
+			V27 = j23_sn * j23_oV26 + j23_cs * V27
+			j23_oV32 := V32
+			V32 = j23_cs * j23_oV32 - j23_sn * V33
+			V33 = j23_sn * j23_oV32 + j23_cs * V33
+		}
+		j24_a := A2 * A2 + A8 * A8 + A14 * A14 + A20 * A20 + A26 * A26 + A32 * A32
+		j24_b := A4 * A4 + A10 * A10 + A16 * A16 + A22 * A22 + A28 * A28 + A34 * A34
+		j24_g := A2 * A4 + A8 * A10 + A14 * A16 + A20 * A22 + A26 * A28 + A32 * A34
+		j24_rot := !(j24_g * j24_g <= 1.6e-31 * j24_a * j24_b)
+		if j24_rot {
+			j24_small := math.Abs(j24_g) < 1e-09 * math.Abs(j24_b - j24_a)
+			j24_zeta := (j24_b - j24_a) / (2.0 * j24_g)
+			j24_tt := sel(j24_small, j24_g / (j24_b - j24_a), sel(j24_zeta >= 0.0, 1.0, -1.0) / (math.Abs(j24_zeta) + math.Sqrt(1.0 + j24_zeta * j24_zeta)))
+			j24_cs := sel(j24_small, 1.0, 1.0 / math.Sqrt(1.0 + j24_tt * j24_tt))
+			j24_sn := sel(j24_small, j24_tt, j24_cs * j24_tt)
+			maxtt = sel(math.Abs(j24_tt) > maxtt, math.Abs(j24_tt), maxtt)
+			j24_oA2 := A2
+			A2 = j24_cs * j24_oA2 - j24_sn * A4
+			A4 = j24_sn * j24_oA2 + j24_cs * A4
+			j24_oA8 := A8
+			A8 = j24_cs * j24_oA8 - j24_sn * A10
+			A10 = j24_sn * j24_oA8 + j24_cs * A10
+			j24_oA14 := A14
+			A14 = j24_cs * j24_oA14 - j24_sn * A16
+			A16 = j24_sn * j24_oA14 + j24_cs * A16
+			j24_oA20 := A20
+			A20 = j24_cs * j24_oA20 - j24_sn * A22
+			A22 = j24_sn * j24_oA20 + j24_cs * A22
+			j24_oA26 := A26
+			A26 = j24_cs * j24_oA26 - j24_sn * A28
+			A28 = j24_sn * j24_oA26 + j24_cs * A28
+			j24_oA32 := A32
+			A32 = j24_cs * j24_oA32 - j24_sn * A34
+			A34 = j24_sn * j24_oA32 + j24_cs * A34
+			j24_oV2 := V2
+			V2 = j24_cs * j24_oV2 - j24_sn * V4
+			V4 = j24_sn * j24_oV2 + j24_cs * V4
+			j24_oV8 := V8
+			V8 = j24_cs * j24_oV8 - j24_sn * V10
+			V10 = j24_sn * j24_oV8 + j24_cs * V10
+			j24_oV14 := V14
+			V14 = j24_cs * j24_oV14 - j24_sn * V16
+			V16 = j24_sn * j24_oV14 + j24_cs * V16
+			j24_oV20 := V20
+			V20 = j24_cs * j24_oV20 - j24_sn * V22
+			V22 = j24_sn * j24_oV20 + j24_cs * V22
+			j24_oV26 := V26
+			V26 = j24_cs * j24_oV26 - j24_sn * V28
+			V28 = j24_sn * j24_oV26 + j24_cs * V28
+			j24_oV32 := V32
+			V32 = j24_cs * j24_oV32 - j24_sn * V34
+			V34 = j24_sn * j24_oV32 + j24_cs * V34
+		}
+		j25_a := A2 * A2 + A8 * A8 + A14 * A14 + A20 * A20 + A26 * A26 + A32 * A32
+		j25_b := A5 * A5 + A11 * A11 + A17 * A17 + A23 * A23 + A29 * A29 + A35 * A35
+		j25_g := A2 * A5 + A8 * A11 + A14 * A17 + A20 * A23 + A26 * A29 + A32 * A35
+		j25_rot := !(j25_g * j25_g <= 1.6e-31 * j25_a * j25_b)
+		if j25_rot {
+			j25_small := math.Abs(j25_g) < 1e-09 * math.Abs(j25_b - j25_a)
+			j25_zeta := (j25_b - j25_a) / (2.0 * j25_g)
+			j25_tt := sel(j25_small, j25_g / (j25_b - j25_a), sel(j25_zeta >= 0.0, 1.0, -1.0) / (math.Abs(j25_zeta) + math.Sqrt(1.0 + j25_zeta * j25_zeta)))
+			j25_cs := sel(j25_small, 1.0, 1.0 / math.Sqrt(1.0 + j25_tt * j25_tt))
+			j25_sn := sel(j25_small, j25_tt, j25_cs * j25_tt)
+			maxtt = sel(math.Abs(j25_tt) > maxtt, math.Abs(j25_tt), maxtt)
+			j25_oA2 := A2
+			A2 = j25_cs * j25_oA2 - j25_sn * A5
+			A5 = j25_sn * j25_oA2 + j25_cs * A5
+			j25_oA8 := A8
+			A8 = j25_cs * j25_oA8 - j25_sn * A11
+			A11 = j25_sn * j25_oA8 + j25_cs * A11
+			j25_oA14 := A14
+			A14 = j25_cs * j25_oA14 - j25_sn * A17
+			A17 = j25_sn * j25_oA14 + j25_cs * A17
+			j25_oA20 := A20
+			A20 = j25_cs * j25_oA20 - j25_sn * A23
+			A23 = j25_sn * j25_oA20 + j25_cs * A23
+			j25_oA26 := A26
+			A26 = j25_cs * j25_oA26 - j25_sn * A29
+			A29 = j25_sn * j25_oA26 + j25_cs * A29
+			j25_oA32 := A32
+			A32 = j25_cs * j25_oA32 - j25_sn * A35
+			A35 = j25_sn * j25_oA32 + j25_cs * A35
+			j25_oV2 := V2
+			V2 = j25_cs * j25_oV2 - j25_sn * V5
+			V5 = j25_sn * j25_oV2 + j25_cs * V5
+			j25_oV8 := V8
+			V8 = j25_cs * j25_oV8 - j25_sn * V11
+			V11 = j25_sn * j25_oV8 + j25_cs * V11
+			j25_oV14 := V14
+			V14 = j25_cs * j25_oV14 - j25_sn * V17
+			V17 = j25_sn * j25_oV14 + j25_cs * V17
+			j25_oV20 := V20
+			V20 = j25_cs * j25_oV20 - j25_sn * V23
+			V23 = j25_sn * j25_oV20 + j25_cs * V23
+			j25_oV26 := V26
+			V26 = j25_cs * j25_oV26 - j25_sn * V29
+			V29 = j25_sn * j25_oV26 + j25_cs * V29
+			j25_oV32 := V32
+			V32 = j25_cs * j25_oV32 - j25_sn * V35
+			V35 = j25_sn * j25_oV32 + j25_cs * V35
+		}
+		j34_a := A3 * A3 + A9 * A9 + A15 * A15 + A21 * A21 + A27 * A27 + A33 * A33
+		j34_b := A4 * A4 + A10 * A10 + A16 * A16 + A22 * A22 + A28 * A28 + A34 * A34
+		j34_g := A3 * A4 + A9 * A10 + A15 * A16 + A21 * A22 + A27 * A28 + A33 * A34
+		j34_rot := !(j34_g * j34_g <= 1.6e-31 * j34_a * j34_b)
+		if j34_rot {
+			j34_small := math.Abs(j34_g) < 1e-09 * math.Abs(j34_b - j34_a)
+			j34_zeta := (j34_b - j34_a) / (2.0 * j34_g)
+			j34_tt := sel(j34_small, j34_g / (j34_b - j34_a), sel(j34_zeta >= 0.0, 1.0, -1.0) / (math.Abs(j34_zeta) + math.Sqrt(1.0 + j34_zeta * j34_zeta)))
+			j34_cs := sel(j34_small, 1.0, 1.0 / math.Sqrt(1.0 + j34_tt * j34_tt))
+			j34_sn := sel(j34_small, j34_tt, j34_cs * j34_tt)
+			maxtt = sel(math.Abs(j34_tt) > maxtt, math.Abs(j34_tt), maxtt)
+			j34_oA3 := A3
+			A3 = j34_cs * j34_oA3 - j34_sn * A4
+			A4 = j34_sn * j34_oA3 + j34_cs * A4
+			j34_oA9 := A9
+			A9 = j34_cs * j34_oA9 - j34_sn * A10
+			A10 = j34_sn * j34_oA9 + j34_cs * A10
+			j34_oA15 := A15
+			A15 = j34_cs * j34_oA15 - j34_sn * A16
+			A16 = j34_sn * j34_oA15 + j34_cs * A16
+			j34_oA21 := A21
+			A21 = j34_cs * j34_oA21 - j34_sn * A22
+			A22 = j34_sn * j34_oA21 + j34_cs * A22
+			j34_oA27 := A27
+			A27 = j34_cs * j34_oA27 - j34_sn * A28
+			A28 = j34_sn * j34_oA27 + j34_cs * A28
+			j34_oA33 := A33
+			A33 = j34_cs * j34_oA33 - j34_sn * A34
+			A34 = j34_sn * j34_oA33 + j34_cs * A34
+			j34_oV3 := V3
+			V3 = j34_cs * j34_oV3 - j34_sn * V4
+			V4 = j34_sn * j34_oV3 + j34_cs * V4
+			j34_oV9 := V9
+			V9 = j34_cs * j34_oV9 - j34_sn * V10
+			V10 = j34_sn * j34_oV9 + j34_cs * V10
+			j34_oV15 := V15
+			V15 = j34_cs * j34_oV15 - j34_sn * V16
+			V16 = j34_sn * j34_oV15 + j34_cs * V16
+			j34_oV21 := V21
+			V21 = j34_cs * j34_oV21 - j34_sn * V22
+			V22 = j34_sn * j34_oV21 + j34_cs * V22
+			j34_oV27 := V27
+			V27 = j34_cs * j34_oV27 - j34_sn * V28
+			V28 = j34_sn * j34_oV27 + j34_cs * V28
+			j34_oV33 := V33
+			V33 = j34_cs * j34_oV33 - j34_sn * V34
+			V34 = j34_sn * j34_oV33 + j34_cs * V34
+		}
+		j35_a := A3 * A3 + A9 * A9 + A15 * A15 + A21 * A21 + A27 * A27 + A33 * A33
+		j35_b := A5 * A5 + A11 * A11 + A17 * A17 + A23 * A23 + A29 * A29 + A35 * A35
+		j35_g := A3 * A5 + A9 * A11 + A15 * A17 + A21 * A23 + A27 * A29 + A33 * A35
+		j35_rot := !(j35_g * j35_g <= 1.6e-31 * j35_a * j35_b)
+		if j35_rot {
+			j35_small := math.Abs(j35_g) < 1e-09 * math.Abs(j35_b - j35_a)
+			j35_zeta := (j35_b - j35_a) / (2.0 * j35_g)
+			j35_tt := sel(j35_small, j35_g / (j35_b - j35_a), sel(j35_zeta >= 0.0, 1.0, -1.0) / (math.Abs(j35_zeta) + math.Sqrt(1.0 + j35_zeta * j35_zeta)))
+			j35_cs := sel(j35_small, 1.0, 1.0 / math.Sqrt(1.0 + j35_tt * j35_tt))
+			j35_sn := sel(j35_small, j35_tt, j35_cs * j35_tt)
+			maxtt = sel(math.Abs(j35_tt) > maxtt, math.Abs(j35_tt), maxtt)
+			j35_oA3 := A3
+			A3 = j35_cs * j35_oA3 - j35_sn * A5
+			A5 = j35_sn * j35_oA3 + j35_cs * A5
+			j35_oA9 := A9
+			A9 = j35_cs * j35_oA9 - j35_sn * A11
+			A11 = j35_sn * j35_oA9 + j35_cs * A11
+			j35_oA15 := A15
+			A15 = j35_cs * j35_oA15 - j35_sn * A17
+			A17 = j35_sn * j35_oA15 + j35_cs * A17
+			j35_oA21 := A21
+			A21 = j35_cs * j35_oA21 - j35_sn * A23
+			A23 = j35_sn * j35_oA21 + j35_cs * A23
+			j35_oA27 := A27
+			A27 = j35_cs * j35_oA27 - j35_sn * A29
+			A29 = j35_sn * j35_oA27 + j35_cs * A29
+			j35_oA33 := A33
+			A33 = j35_cs * j35_oA33 - j35_sn * A35
+			A35 = j35_sn * j35_oA33 + j35_cs * A35
+			j35_oV3 := V3
+			V3 = j35_cs * j35_oV3 - j35_sn * V5
+			V5 = j35_sn * j35_oV3 + j35_cs * V5
+			j35_oV9 := V9
+			V9 = j35_cs * j35_oV9 - j35_sn * V11
+			V11 = j35_sn * j35_oV9 + j35_cs * V11
+			j35_oV15 := V15
+			V15 = j35_cs * j35_oV15 - j35_sn * V17
+			V17 = j35_sn * j35_oV15 + j35_cs * V17
+			j35_oV21 := V21
+			V21 = j35_cs * j35_oV21 - j35_sn * V23
+			V23 = j35_sn * j35_oV21 + j35_cs * V23
+			j35_oV27 := V27
+			V27 = j35_cs * j35_oV27 - j35_sn * V29
+			V29 = j35_sn * j35_oV27 + j35_cs * V29
+			j35_oV33 := V33
+			V33 = j35_cs * j35_oV33 - j35_sn * V35
+			V35 = j35_sn * j35_oV33 + j35_cs * V35
+		}
+		j45_a := A4 * A4 + A10 * A10 + A16 * A16 + A22 * A22 + A28 * A28 + A34 * A34
+		j45_b := A5 * A5 + A11 * A11 + A17 * A17 + A23 * A23 + A29 * A29 + A35 * A35
+		j45_g := A4 * A5 + A10 * A11 + A16 * A17 + A22 * A23 + A28 * A29 + A34 * A35
+		j45_rot := !(j45_g * j45_g <= 1.6e-31 * j45_a * j45_b)
+		if j45_rot {
+			j45_small := math.Abs(j45_g) < 1e-09 * math.Abs(j45_b - j45_a)
+			j45_zeta := (j45_b - j45_a) / (2.0 * j45_g)
+			j45_tt := sel(j45_small, j45_g / (j45_b - j45_a), sel(j45_zeta >= 0.0, 1.0, -1.0) / (math.Abs(j45_zeta) + math.Sqrt(1.0 + j45_zeta * j45_zeta)))
+			j45_cs := sel(j45_small, 1.0, 1.0 / math.Sqrt(1.0 + j45_tt * j45_tt))
+			j45_sn := sel(j45_small, j45_tt, j45_cs * j45_tt)
+			maxtt = sel(math.Abs(j45_tt) > maxtt, math.Abs(j45_tt), maxtt)
+			j45_oA4 := A4
+			A4 = j45_cs * j45_oA4 - j45_sn * A5
+			A5 = j45_sn * j45_oA4 + j45_cs * A5
+			j45_oA10 := A10
+			A10 = j45_cs * j45_oA10 - j45_sn * A11
+			A11 = j45_sn * j45_oA10 + j45_cs * A11
+			j45_oA16 := A16
+			A16 = j45_cs * j45_oA16 - j45_sn * A17
+			A17 = j45_sn * j45_oA16 + j45_cs * A17
+			j45_oA22 := A22
+			A22 = j45_cs * j45_oA22 - j45_sn * A23
+			A23 = j45_sn * j45_oA22 + j45_cs * A23
+			j45_oA28 := A28
+			A28 = j45_cs * j45_oA28 - j45_sn * A29
+			A29 = j45_sn * j45_oA28 + j45_cs * A29
+			j45_oA34 := A34
+			A34 = j45_cs * j45_oA34 - j45_sn * A35
+			A35 = j45_sn * j45_oA34 + j45_cs * A35
+			j45_oV4 := V4
+			V4 = j45_cs * j45_oV4 - j45_sn * V5
+			V5 = j45_sn * j45_oV4 + j45_cs * V5
+			j45_oV10 := V10
+			V10 = j45_cs * j45_oV10 - j45_sn * V11
+			V11 = j45_sn * j45_oV10 + j45_cs * V11
+			j45_oV16 := V16
+			V16 = j45_cs * j45_oV16 - j45_sn * V17
+			V17 = j45_sn * j45_oV16 + j45_cs * V17
+			j45_oV22 := V22
+			V22 = j45_cs * j45_oV22 - j45_sn * V23
+			V23 = j45_sn * j45_oV22 + j45_cs * V23
+			j45_oV28 := V28
+			V28 = j45_cs * j45_oV28 - j45_sn * V29
+			V29 = j45_sn * j45_oV28 + j45_cs * V29
+			j45_oV34 := V34
+			V34 = j45_cs * j45_oV34 - j45_sn * V35
+			V35 = j45_sn * j45_oV34 + j45_cs * V35
+		}
+		if maxtt < 1e-08 {
+			break
+		}
+	}
+	sv0 := math.Sqrt(A0 * A0 + A6 * A6 + A12 * A12 + A18 * A18 + A24 * A24 + A30 * A30)
+	sv1 := math.Sqrt(A1 * A1 + A7 * A7 + A13 * A13 + A19 * A19 + A25 * A25 + A31 * A31)
+	sv2 := math.Sqrt(A2 * A2 + A8 * A8 + A14 * A14 + A20 * A20 + A26 * A26 + A32 * A32)
+	sv3 := math.Sqrt(A3 * A3 + A9 * A9 + A15 * A15 + A21 * A21 + A27 * A27 + A33 * A33)
+	sv4 := math.Sqrt(A4 * A4 + A10 * A10 + A16 * A16 + A22 * A22 + A28 * A28 + A34 * A34)
+	sv5 := math.Sqrt(A5 * A5 + A11 * A11 + A17 * A17 + A23 * A23 + A29 * A29 + A35 * A35)
+	// selection sort by sigma, ascending (the first least one), V's columns moved along
+	var so0_best float64
+	so0_best = sv0
+	so0_t1 := sv1 < so0_best
+	so0_best = sel(so0_t1, sv1, so0_best)
+	so0_t2 := sv2 < so0_best
+	so0_best = sel(so0_t2, sv2, so0_best)
+	so0_t3 := sv3 < so0_best
+	so0_best = sel(so0_t3, sv3, so0_best)
+	so0_t4 := sv4 < so0_best
+	so0_best = sel(so0_t4, sv4, so0_best)
+	so0_t5 := sv5 < so0_best
+	so0_best = sel(so0_t5, sv5, so0_best)
+	so0_c1 := so0_t1 && !so0_t2 && !so0_t3 && !so0_t4 && !so0_t5
+	so0_c2 := so0_t2 && !so0_t3 && !so0_t4 && !so0_t5
+	so0_c3 := so0_t3 && !so0_t4 && !so0_t5
+	so0_c4 := so0_t4 && !so0_t5
+	so0_c5 := so0_t5
+	so0_s0 := sel(so0_c1, sv1, sel(so0_c2, sv2, sel(so0_c3, sv3, sel(so0_c4, sv4, sel(so0_c5, sv5, sv0)))))
+	so0_s1 := sel(so0_c1, sv0, sv1)
+	so0_s2 := sel(so0_c2, sv0, sv2)
+	so0_s3 := sel(so0_c3, sv0, sv3)
+	so0_s4 := sel(so0_c4, sv0, sv4)
+	so0_s5 := sel(so0_c5, sv0, sv5)
+	so0_v0_0 := sel(so0_c1, V1, sel(so0_c2, V2, sel(so0_c3, V3, sel(so0_c4, V4, sel(so0_c5, V5, V0)))))
+	so0_v0_1 := sel(so0_c1, V0, V1)
+	so0_v0_2 := sel(so0_c2, V0, V2)
+	so0_v0_3 := sel(so0_c3, V0, V3)
+	so0_v0_4 := sel(so0_c4, V0, V4)
+	so0_v0_5 := sel(so0_c5, V0, V5)
+	so0_v1_0 := sel(so0_c1, V7, sel(so0_c2, V8, sel(so0_c3, V9, sel(so0_c4, V10, sel(so0_c5, V11, V6)))))
+	so0_v1_1 := sel(so0_c1, V6, V7)
+	so0_v1_2 := sel(so0_c2, V6, V8)
+	so0_v1_3 := sel(so0_c3, V6, V9)
+	so0_v1_4 := sel(so0_c4, V6, V10)
+	so0_v1_5 := sel(so0_c5, V6, V11)
+	so0_v2_0 := sel(so0_c1, V13, sel(so0_c2, V14, sel(so0_c3, V15, sel(so0_c4, V16, sel(so0_c5, V17, V12)))))
+	so0_v2_1 := sel(so0_c1, V12, V13)
+	so0_v2_2 := sel(so0_c2, V12, V14)
+	so0_v2_3 := sel(so0_c3, V12, V15)
+	so0_v2_4 := sel(so0_c4, V12, V16)
+	so0_v2_5 := sel(so0_c5, V12, V17)
+	so0_v3_0 := sel(so0_c1, V19, sel(so0_c2, V20, sel(so0_c3, V21, sel(so0_c4, V22, sel(so0_c5, V23, V18)))))
+	so0_v3_1 := sel(so0_c1, V18, V19)
+	so0_v3_2 := sel(so0_c2, V18, V20)
+	so0_v3_3 := sel(so0_c3, V18, V21)
+	so0_v3_4 := sel(so0_c4, V18, V22)
+	so0_v3_5 := sel(so0_c5, V18, V23)
+	so0_v4_0 := sel(so0_c1, V25, sel(so0_c2, V26, sel(so0_c3, V27, sel(so0_c4, V28, sel(so0_c5, V29, V24)))))
+	so0_v4_1 := sel(so0_c1, V24, V25)
+	so0_v4_2 := sel(so0_c2, V24, V26)
+	so0_v4_3 := sel(so0_c3, V24, V27)
+	so0_v4_4 := sel(so0_c4, V24, V28)
+	so0_v4_5 := sel(so0_c5, V24, V29)
+	so0_v5_0 := sel(so0_c1, V31, sel(so0_c2, V32, sel(so0_c3, V33, sel(so0_c4, V34, sel(so0_c5, V35, V30)))))
+	so0_v5_1 := sel(so0_c1, V30, V31)
+	so0_v5_2 := sel(so0_c2, V30, V32)
+	so0_v5_3 := sel(so0_c3, V30, V33)
+	so0_v5_4 := sel(so0_c4, V30, V34)
+	so0_v5_5 := sel(so0_c5, V30, V35)
+	var so1_best float64
+	so1_best = so0_s1
+	so1_t1 := so0_s2 < so1_best
+	so1_best = sel(so1_t1, so0_s2, so1_best)
+	so1_t2 := so0_s3 < so1_best
+	so1_best = sel(so1_t2, so0_s3, so1_best)
+	so1_t3 := so0_s4 < so1_best
+	so1_best = sel(so1_t3, so0_s4, so1_best)
+	so1_t4 := so0_s5 < so1_best
+	so1_best = sel(so1_t4, so0_s5, so1_best)
+	so1_c1 := so1_t1 && !so1_t2 && !so1_t3 && !so1_t4
+	so1_c2 := so1_t2 && !so1_t3 && !so1_t4
+	so1_c3 := so1_t3 && !so1_t4
+	so1_c4 := so1_t4
+	so1_s1 := sel(so1_c1, so0_s2, sel(so1_c2, so0_s3, sel(so1_c3, so0_s4, sel(so1_c4, so0_s5, so0_s1))))
+	so1_s2 := sel(so1_c1, so0_s1, so0_s2)
+	so1_s3 := sel(so1_c2, so0_s1, so0_s3)
+	so1_s4 := sel(so1_c3, so0_s1, so0_s4)
+	so1_s5 := sel(so1_c4, so0_s1, so0_s5)
+	so1_v0_2 := sel(so1_c1, so0_v0_1, so0_v0_2)
+	so1_v0_3 := sel(so1_c2, so0_v0_1, so0_v0_3)
+	so1_v0_4 := sel(so1_c3, so0_v0_1, so0_v0_4)
+	so1_v0_5 := sel(so1_c4, so0_v0_1, so0_v0_5)
+	so1_v1_2 := sel(so1_c1, so0_v1_1, so0_v1_2)
+	so1_v1_3 := sel(so1_c2, so0_v1_1, so0_v1_3)
+	so1_v1_4 := sel(so1_c3, so0_v1_1, so0_v1_4)
+	so1_v1_5 := sel(so1_c4, so0_v1_1, so0_v1_5)
+	so1_v2_2 := sel(so1_c1, so0_v2_1, so0_v2_2)
+	so1_v2_3 := sel(so1_c2, so0_v2_1, so0_v2_3)
+	so1_v2_4 := sel(so1_c3, so0_v2_1, so0_v2_4)
+	so1_v2_5 := sel(so1_c4, so0_v2_1, so0_v2_5)
+	so1_v3_2 := sel(so1_c1, so0_v3_1, so0_v3_2)
+	so1_v3_3 := sel(so1_c2, so0_v3_1, so0_v3_3)
+	so1_v3_4 := sel(so1_c3, so0_v3_1, so0_v3_4)
+	so1_v3_5 := sel(so1_c4, so0_v3_1, so0_v3_5)
+	so1_v4_2 := sel(so1_c1, so0_v4_1, so0_v4_2)
+	so1_v4_3 := sel(so1_c2, so0_v4_1, so0_v4_3)
+	so1_v4_4 := sel(so1_c3, so0_v4_1, so0_v4_4)
+	so1_v4_5 := sel(so1_c4, so0_v4_1, so0_v4_5)
+	so1_v5_2 := sel(so1_c1, so0_v5_1, so0_v5_2)
+	so1_v5_3 := sel(so1_c2, so0_v5_1, so0_v5_3)
+	so1_v5_4 := sel(so1_c3, so0_v5_1, so0_v5_4)
+	so1_v5_5 := sel(so1_c4, so0_v5_1, so0_v5_5)
+	var so2_best float64
+	so2_best = so1_s2
+	so2_t1 := so1_s3 < so2_best
+	so2_best = sel(so2_t1, so1_s3, so2_best)
+	so2_t2 := so1_s4 < so2_best
+	so2_best = sel(so2_t2, so1_s4, so2_best)
+	so2_t3 := so1_s5 < so2_best
+	so2_best = sel(so2_t3, so1_s5, so2_best)
+	so2_c1 := so2_t1 && !so2_t2 && !so2_t3
+	so2_c2 := so2_t2 && !so2_t3
+	so2_c3 := so2_t3
+	so2_s2 := sel(so2_c1, so1_s3, sel(so2_c2, so1_s4, sel(so2_c3, so1_s5, so1_s2)))
+	so2_s3 := sel(so2_c1, so1_s2, so1_s3)
+	so2_s4 := sel(so2_c2, so1_s2, so1_s4)
+	so2_s5 := sel(so2_c3, so1_s2, so1_s5)
+	so2_v0_3 := sel(so2_c1, so1_v0_2, so1_v0_3)
+	so2_v0_4 := sel(so2_c2, so1_v0_2, so1_v0_4)
+	so2_v0_5 := sel(so2_c3, so1_v0_2, so1_v0_5)
+	so2_v1_3 := sel(so2_c1, so1_v1_2, so1_v1_3)
+	so2_v1_4 := sel(so2_c2, so1_v1_2, so1_v1_4)
+	so2_v1_5 := sel(so2_c3, so1_v1_2, so1_v1_5)
+	so2_v2_3 := sel(so2_c1, so1_v2_2, so1_v2_3)
+	so2_v2_4 := sel(so2_c2, so1_v2_2, so1_v2_4)
+	so2_v2_5 := sel(so2_c3, so1_v2_2, so1_v2_5)
+	so2_v3_3 := sel(so2_c1, so1_v3_2, so1_v3_3)
+	so2_v3_4 := sel(so2_c2, so1_v3_2, so1_v3_4)
+	so2_v3_5 := sel(so2_c3, so1_v3_2, so1_v3_5)
+	so2_v4_3 := sel(so2_c1, so1_v4_2, so1_v4_3)
+	so2_v4_4 := sel(so2_c2, so1_v4_2, so1_v4_4)
+	so2_v4_5 := sel(so2_c3, so1_v4_2, so1_v4_5)
+	so2_v5_3 := sel(so2_c1, so1_v5_2, so1_v5_3)
+	so2_v5_4 := sel(so2_c2, so1_v5_2, so1_v5_4)
+	so2_v5_5 := sel(so2_c3, so1_v5_2, so1_v5_5)
+	var so3_best float64
+	so3_best = so2_s3
+	so3_t1 := so2_s4 < so3_best
+	so3_best = sel(so3_t1, so2_s4, so3_best)
+	so3_t2 := so2_s5 < so3_best
+	so3_best = sel(so3_t2, so2_s5, so3_best)
+	so3_c1 := so3_t1 && !so3_t2
+	so3_c2 := so3_t2
+	so3_s3 := sel(so3_c1, so2_s4, sel(so3_c2, so2_s5, so2_s3))
+	so3_s4 := sel(so3_c1, so2_s3, so2_s4)
+	so3_s5 := sel(so3_c2, so2_s3, so2_s5)
+	so3_v0_4 := sel(so3_c1, so2_v0_3, so2_v0_4)
+	so3_v0_5 := sel(so3_c2, so2_v0_3, so2_v0_5)
+	so3_v1_4 := sel(so3_c1, so2_v1_3, so2_v1_4)
+	so3_v1_5 := sel(so3_c2, so2_v1_3, so2_v1_5)
+	so3_v2_4 := sel(so3_c1, so2_v2_3, so2_v2_4)
+	so3_v2_5 := sel(so3_c2, so2_v2_3, so2_v2_5)
+	so3_v3_4 := sel(so3_c1, so2_v3_3, so2_v3_4)
+	so3_v3_5 := sel(so3_c2, so2_v3_3, so2_v3_5)
+	so3_v4_4 := sel(so3_c1, so2_v4_3, so2_v4_4)
+	so3_v4_5 := sel(so3_c2, so2_v4_3, so2_v4_5)
+	so3_v5_4 := sel(so3_c1, so2_v5_3, so2_v5_4)
+	so3_v5_5 := sel(so3_c2, so2_v5_3, so2_v5_5)
+	var so4_best float64
+	so4_best = so3_s4
+	so4_t1 := so3_s5 < so4_best
+	so4_best = sel(so4_t1, so3_s5, so4_best)
+	so4_c1 := so4_t1
+	so4_s4 := sel(so4_c1, so3_s5, so3_s4)
+	so4_s5 := sel(so4_c1, so3_s4, so3_s5)
+	so4_v0_5 := sel(so4_c1, so3_v0_4, so3_v0_5)
+	so4_v1_5 := sel(so4_c1, so3_v1_4, so3_v1_5)
+	so4_v2_5 := sel(so4_c1, so3_v2_4, so3_v2_5)
+	so4_v3_5 := sel(so4_c1, so3_v3_4, so3_v3_5)
+	so4_v4_5 := sel(so4_c1, so3_v4_4, so3_v4_5)
+	so4_v5_5 := sel(so4_c1, so3_v5_4, so3_v5_5)
+	sg0 := so0_s0
+	sg1 := so1_s1
+	sg2 := so2_s2
+	sg3 := so3_s3
+	sg4 := so4_s4
+	sg5 := so4_s5
+	W0 := so0_v0_0
+	W6 := so0_v1_0
+	W12 := so0_v2_0
+	W18 := so0_v3_0
+	W24 := so0_v4_0
+	W30 := so0_v5_0
+	W5 := so4_v0_5
+	W11 := so4_v1_5
+	W17 := so4_v2_5
+	W23 := so4_v3_5
+	W29 := so4_v4_5
+	W35 := so4_v5_5
+	// decide: (16) pure rotation, (48) case III
+	sigma0 := sg0 * scale
+	sigma1 := sg1 * scale
+	sigma2 := sg2 * scale
+	sigma3 := sg3 * scale
+	sigma4 := sg4 * scale
+	sigma5 := sg5 * scale
+	L_0 := L0_0 * scale
+	L_1 := L0_1 * scale
+	L_2 := L0_2 * scale
+	L_3 := L0_3 * scale
+	L_4 := L0_4 * scale
+	L_5 := L0_5 * scale
+	L_6 := L0_6 * scale
+	L_7 := L0_7 * scale
+	L_8 := L0_8 * scale
+	L_9 := L0_9 * scale
+	L_10 := L0_10 * scale
+	L_11 := L0_11 * scale
+	L_12 := L0_12 * scale
+	L_13 := L0_13 * scale
+	L_14 := L0_14 * scale
+	L_15 := L0_15 * scale
+	L_16 := L0_16 * scale
+	L_17 := L0_17 * scale
+	L_18 := L0_18 * scale
+	L_19 := L0_19 * scale
+	L_20 := L0_20 * scale
+	L_21 := L0_21 * scale
+	L_22 := L0_22 * scale
+	L_23 := L0_23 * scale
+	L_24 := L0_24 * scale
+	L_25 := L0_25 * scale
+	L_26 := L0_26 * scale
+	L_27 := L0_27 * scale
+	L_28 := L0_28 * scale
+	L_29 := L0_29 * scale
+	L_30 := L0_30 * scale
+	L_31 := L0_31 * scale
+	L_32 := L0_32 * scale
+	L_33 := L0_33 * scale
+	L_34 := L0_34 * scale
+	L_35 := L0_35 * scale
+	out.L[0] = L_0
+	out.L[1] = L_1
+	out.L[2] = L_2
+	out.L[3] = L_3
+	out.L[4] = L_4
+	out.L[5] = L_5
+	out.L[6] = L_6
+	out.L[7] = L_7
+	out.L[8] = L_8
+	out.L[9] = L_9
+	out.L[10] = L_10
+	out.L[11] = L_11
+	out.L[12] = L_12
+	out.L[13] = L_13
+	out.L[14] = L_14
+	out.L[15] = L_15
+	out.L[16] = L_16
+	out.L[17] = L_17
+	out.L[18] = L_18
+	out.L[19] = L_19
+	out.L[20] = L_20
+	out.L[21] = L_21
+	out.L[22] = L_22
+	out.L[23] = L_23
+	out.L[24] = L_24
+	out.L[25] = L_25
+	out.L[26] = L_26
+	out.L[27] = L_27
+	out.L[28] = L_28
+	out.L[29] = L_29
+	out.L[30] = L_30
+	out.L[31] = L_31
+	out.L[32] = L_32
+	out.L[33] = L_33
+	out.L[34] = L_34
+	out.L[35] = L_35
+	out.Sigma[0] = sigma0
+	out.Sigma[1] = sigma1
+	out.Sigma[2] = sigma2
+	out.Sigma[3] = sigma3
+	out.Sigma[4] = sigma4
+	out.Sigma[5] = sigma5
+	fam := sigma5 - sigma0 <= tol_eq * sigma5
+	// (19): the n-2 middle singular values equal (erratum_19_which_delta)
+	mult := sigma4 - sigma1 > tol_eq * sigma4
+	nri := (sigma3 - sigma0 <= tol_eq * sigma3) || (sigma5 - sigma2 <= tol_eq * sigma5)
+	if !fam && mult && nri {
+		return failN6(out, SNM_NO_REAL_INTERSECTION)
+	}
+	if !fam && mult {
+		return failN6(out, SNM_MULTIPLICITY_FAILS)
+	}
+	// (21): delta, the geometric mean of the middle singular values
+	lg := math.Log(sigma1) + math.Log(sigma2) + math.Log(sigma3) + math.Log(sigma4)
+	lgm := lg / 4.0
+	delta := math.Exp(lgm)
+	// (21), (31), (33), (49): lambda, lambda^n eps, kappa_1, kappa_2, w_1^2, w_2^2, g_1, g_2
+	cs_x0 := delta * delta
+	cs_x1 := sigma5 * sigma5
+	cs_x2 := 1.0 / cs_x1
+	cs_x3 := cs_x0 * cs_x2
+	cs_x4 := sigma0 * sigma0
+	cs_x5 := 1.0 / cs_x4
+	cs_x6 := cs_x0 * cs_x5
+	cs_x7 := 1 / (cs_x0 * (cs_x2 - cs_x5))
+	cs_x8 := delta * delta * delta * delta * ev
+	sc0 := 1.0 / delta
+	sc1 := ev / (delta * delta * delta * delta * delta * delta)
+	sc2 := cs_x3
+	sc3 := cs_x6
+	sc4 := -cs_x7 * (cs_x6 - 1)
+	sc5 := cs_x7 * (cs_x3 - 1)
+	sc6 := cs_x4 * cs_x8 - 1
+	sc7 := cs_x1 * cs_x8 - 1
+	tol_res := sel(100.0 * tol_eq > SNM_TOL_RES, 100.0 * tol_eq, SNM_TOL_RES)
+	// kappa = 1: case I (38), case II; else case VI (49), (50)
+	c1 := math.Abs(sc2 - 1.0) <= tol_kappa
+	c2 := !c1 && (math.Abs(sc3 - 1.0) <= tol_kappa)
+	c6 := !c1 && !c2
+	w1 := math.Sqrt(sel(sc4 > 0.0, sc4, 0.0))
+	w2 := math.Sqrt(sel(sc5 > 0.0, sc5, 0.0))
+	// pair 0: (1, 0) / (-1, 0) in case I, (0, 1) / (0, -1) in case II, (w1, w2) / (-w1, -w2) in VI; pair 1 (VI): (w1, -w2) / (-w1, w2); the sign of p^T x_0 keeps one of each
+	a0p := sel(c1, 1.0, sel(c2, 0.0, w1))
+	b0p := sel(c1, 0.0, sel(c2, 1.0, w2))
+	a0n := sel(c1, -1.0, sel(c2, 0.0, -w1))
+	b0n := sel(c1, 0.0, sel(c2, -1.0, -w2))
+	nw2 := -w2
+	pa0 := sc6 * a0p
+	pb0 := sc7 * b0p
+	kv0 := (W0 * pa0 + W5 * pb0) * xs0 + (W6 * pa0 + W11 * pb0) * xs7 + (W12 * pa0 + W17 * pb0) * xs14 + (W18 * pa0 + W23 * pb0) * xs21 + (W24 * pa0 + W29 * pb0) * xs28 + (W30 * pa0 + W35 * pb0) * xs35
+	pa1 := sc6 * w1
+	pb1 := sc7 * nw2
+	kv1 := (W0 * pa1 + W5 * pb1) * xs0 + (W6 * pa1 + W11 * pb1) * xs7 + (W12 * pa1 + W17 * pb1) * xs14 + (W18 * pa1 + W23 * pb1) * xs21 + (W24 * pa1 + W29 * pb1) * xs28 + (W30 * pa1 + W35 * pb1) * xs35
+	m0 := kv0 > 0.0
+	m1 := kv1 > 0.0
+	vA := kv0 != 0.0
+	vB := c6 && (kv1 != 0.0)
+	Aa := sel(m0, a0p, a0n)
+	Ab := sel(m0, b0p, b0n)
+	Ba := sel(m1, w1, -w1)
+	Bb := sel(m1, nw2, w2)
+	// the kept candidates in the order of their numbers (0 = pair 0's first, 1, 2 pair 1's, 3 = pair 0's second)
+	first := vA && (m0 || !vB)
+	ua0 := sel(first, Aa, Ba)
+	ub0 := sel(first, Ab, Bb)
+	ua1 := sel(first, Ba, Aa)
+	ub1 := sel(first, Bb, Ab)
+	cv0 := (vA || vB) && !fam
+	cv1 := vA && vB && !fam
+	qa0 := sc6 * ua0
+	qb0 := sc7 * ub0
+	u0_0 := W0 * ua0 + W5 * ub0
+	p0_0 := W0 * qa0 + W5 * qb0
+	u0_1 := W6 * ua0 + W11 * ub0
+	p0_1 := W6 * qa0 + W11 * qb0
+	u0_2 := W12 * ua0 + W17 * ub0
+	p0_2 := W12 * qa0 + W17 * qb0
+	u0_3 := W18 * ua0 + W23 * ub0
+	p0_3 := W18 * qa0 + W23 * qb0
+	u0_4 := W24 * ua0 + W29 * ub0
+	p0_4 := W24 * qa0 + W29 * qb0
+	u0_5 := W30 * ua0 + W35 * ub0
+	p0_5 := W30 * qa0 + W35 * qb0
+	qa1 := sc6 * ua1
+	qb1 := sc7 * ub1
+	u1_0 := W0 * ua1 + W5 * ub1
+	p1_0 := W0 * qa1 + W5 * qb1
+	u1_1 := W6 * ua1 + W11 * ub1
+	p1_1 := W6 * qa1 + W11 * qb1
+	u1_2 := W12 * ua1 + W17 * ub1
+	p1_2 := W12 * qa1 + W17 * qb1
+	u1_3 := W18 * ua1 + W23 * ub1
+	p1_3 := W18 * qa1 + W23 * qb1
+	u1_4 := W24 * ua1 + W29 * ub1
+	p1_4 := W24 * qa1 + W29 * qb1
+	u1_5 := W30 * ua1 + W35 * ub1
+	p1_5 := W30 * qa1 + W35 * qb1
+	// (37): the motion of candidate 0
+	mo0_x0 := 1.0 / sc1
+	mo0_x1 := mo0_x0 * (L_0 * u0_0 + L_1 * u0_1 + L_2 * u0_2 + L_3 * u0_3 + L_4 * u0_4 + L_5 * u0_5)
+	mo0_x2 := -mo0_x1 * p0_0 + L_0
+	mo0_x3 := -mo0_x1 * p0_1 + L_1
+	mo0_x4 := -mo0_x1 * p0_2 + L_2
+	mo0_x5 := -mo0_x1 * p0_3 + L_3
+	mo0_x6 := -mo0_x1 * p0_4 + L_4
+	mo0_x7 := -mo0_x1 * p0_5 + L_5
+	mo0_x8 := mo0_x0 * (L_6 * u0_0 + L_7 * u0_1 + L_8 * u0_2 + L_9 * u0_3 + L_10 * u0_4 + L_11 * u0_5)
+	mo0_x9 := -mo0_x8 * p0_0 + L_6
+	mo0_x10 := -mo0_x8 * p0_1 + L_7
+	mo0_x11 := -mo0_x8 * p0_2 + L_8
+	mo0_x12 := -mo0_x8 * p0_3 + L_9
+	mo0_x13 := -mo0_x8 * p0_4 + L_10
+	mo0_x14 := -mo0_x8 * p0_5 + L_11
+	mo0_x15 := mo0_x0 * (L_12 * u0_0 + L_13 * u0_1 + L_14 * u0_2 + L_15 * u0_3 + L_16 * u0_4 + L_17 * u0_5)
+	mo0_x16 := -mo0_x15 * p0_0 + L_12
+	mo0_x17 := -mo0_x15 * p0_1 + L_13
+	mo0_x18 := -mo0_x15 * p0_2 + L_14
+	mo0_x19 := -mo0_x15 * p0_3 + L_15
+	mo0_x20 := -mo0_x15 * p0_4 + L_16
+	mo0_x21 := -mo0_x15 * p0_5 + L_17
+	mo0_x22 := mo0_x0 * (L_18 * u0_0 + L_19 * u0_1 + L_20 * u0_2 + L_21 * u0_3 + L_22 * u0_4 + L_23 * u0_5)
+	mo0_x23 := -mo0_x22 * p0_0 + L_18
+	mo0_x24 := -mo0_x22 * p0_1 + L_19
+	mo0_x25 := -mo0_x22 * p0_2 + L_20
+	mo0_x26 := -mo0_x22 * p0_3 + L_21
+	mo0_x27 := -mo0_x22 * p0_4 + L_22
+	mo0_x28 := -mo0_x22 * p0_5 + L_23
+	mo0_x29 := mo0_x0 * (L_24 * u0_0 + L_25 * u0_1 + L_26 * u0_2 + L_27 * u0_3 + L_28 * u0_4 + L_29 * u0_5)
+	mo0_x30 := -mo0_x29 * p0_0 + L_24
+	mo0_x31 := -mo0_x29 * p0_1 + L_25
+	mo0_x32 := -mo0_x29 * p0_2 + L_26
+	mo0_x33 := -mo0_x29 * p0_3 + L_27
+	mo0_x34 := -mo0_x29 * p0_4 + L_28
+	mo0_x35 := -mo0_x29 * p0_5 + L_29
+	mo0_x36 := mo0_x0 * (L_30 * u0_0 + L_31 * u0_1 + L_32 * u0_2 + L_33 * u0_3 + L_34 * u0_4 + L_35 * u0_5)
+	mo0_x37 := -mo0_x36 * p0_0 + L_30
+	mo0_x38 := -mo0_x36 * p0_1 + L_31
+	mo0_x39 := -mo0_x36 * p0_2 + L_32
+	mo0_x40 := -mo0_x36 * p0_3 + L_33
+	mo0_x41 := -mo0_x36 * p0_4 + L_34
+	mo0_x42 := -mo0_x36 * p0_5 + L_35
+	U0_0 := sc0 * mo0_x2
+	U0_1 := sc0 * mo0_x3
+	U0_2 := sc0 * mo0_x4
+	U0_3 := sc0 * mo0_x5
+	U0_4 := sc0 * mo0_x6
+	U0_5 := sc0 * mo0_x7
+	U0_6 := sc0 * mo0_x9
+	U0_7 := sc0 * mo0_x10
+	U0_8 := sc0 * mo0_x11
+	U0_9 := sc0 * mo0_x12
+	U0_10 := sc0 * mo0_x13
+	U0_11 := sc0 * mo0_x14
+	U0_12 := sc0 * mo0_x16
+	U0_13 := sc0 * mo0_x17
+	U0_14 := sc0 * mo0_x18
+	U0_15 := sc0 * mo0_x19
+	U0_16 := sc0 * mo0_x20
+	U0_17 := sc0 * mo0_x21
+	U0_18 := sc0 * mo0_x23
+	U0_19 := sc0 * mo0_x24
+	U0_20 := sc0 * mo0_x25
+	U0_21 := sc0 * mo0_x26
+	U0_22 := sc0 * mo0_x27
+	U0_23 := sc0 * mo0_x28
+	U0_24 := sc0 * mo0_x30
+	U0_25 := sc0 * mo0_x31
+	U0_26 := sc0 * mo0_x32
+	U0_27 := sc0 * mo0_x33
+	U0_28 := sc0 * mo0_x34
+	U0_29 := sc0 * mo0_x35
+	U0_30 := sc0 * mo0_x37
+	U0_31 := sc0 * mo0_x38
+	U0_32 := sc0 * mo0_x39
+	U0_33 := sc0 * mo0_x40
+	U0_34 := sc0 * mo0_x41
+	U0_35 := sc0 * mo0_x42
+	t0_0 := sc0 * (u0_0 * mo0_x2 + u0_1 * mo0_x3 + u0_2 * mo0_x4 + u0_3 * mo0_x5 + u0_4 * mo0_x6 + u0_5 * mo0_x7)
+	t0_1 := sc0 * (u0_0 * mo0_x9 + u0_1 * mo0_x10 + u0_2 * mo0_x11 + u0_3 * mo0_x12 + u0_4 * mo0_x13 + u0_5 * mo0_x14)
+	t0_2 := sc0 * (u0_0 * mo0_x16 + u0_1 * mo0_x17 + u0_2 * mo0_x18 + u0_3 * mo0_x19 + u0_4 * mo0_x20 + u0_5 * mo0_x21)
+	t0_3 := sc0 * (u0_0 * mo0_x23 + u0_1 * mo0_x24 + u0_2 * mo0_x25 + u0_3 * mo0_x26 + u0_4 * mo0_x27 + u0_5 * mo0_x28)
+	t0_4 := sc0 * (u0_0 * mo0_x30 + u0_1 * mo0_x31 + u0_2 * mo0_x32 + u0_3 * mo0_x33 + u0_4 * mo0_x34 + u0_5 * mo0_x35)
+	t0_5 := sc0 * (u0_0 * mo0_x37 + u0_1 * mo0_x38 + u0_2 * mo0_x39 + u0_3 * mo0_x40 + u0_4 * mo0_x41 + u0_5 * mo0_x42)
+	// (37): the motion of candidate 1
+	mo1_x0 := 1.0 / sc1
+	mo1_x1 := mo1_x0 * (L_0 * u1_0 + L_1 * u1_1 + L_2 * u1_2 + L_3 * u1_3 + L_4 * u1_4 + L_5 * u1_5)
+	mo1_x2 := -mo1_x1 * p1_0 + L_0
+	mo1_x3 := -mo1_x1 * p1_1 + L_1
+	mo1_x4 := -mo1_x1 * p1_2 + L_2
+	mo1_x5 := -mo1_x1 * p1_3 + L_3
+	mo1_x6 := -mo1_x1 * p1_4 + L_4
+	mo1_x7 := -mo1_x1 * p1_5 + L_5
+	mo1_x8 := mo1_x0 * (L_6 * u1_0 + L_7 * u1_1 + L_8 * u1_2 + L_9 * u1_3 + L_10 * u1_4 + L_11 * u1_5)
+	mo1_x9 := -mo1_x8 * p1_0 + L_6
+	mo1_x10 := -mo1_x8 * p1_1 + L_7
+	mo1_x11 := -mo1_x8 * p1_2 + L_8
+	mo1_x12 := -mo1_x8 * p1_3 + L_9
+	mo1_x13 := -mo1_x8 * p1_4 + L_10
+	mo1_x14 := -mo1_x8 * p1_5 + L_11
+	mo1_x15 := mo1_x0 * (L_12 * u1_0 + L_13 * u1_1 + L_14 * u1_2 + L_15 * u1_3 + L_16 * u1_4 + L_17 * u1_5)
+	mo1_x16 := -mo1_x15 * p1_0 + L_12
+	mo1_x17 := -mo1_x15 * p1_1 + L_13
+	mo1_x18 := -mo1_x15 * p1_2 + L_14
+	mo1_x19 := -mo1_x15 * p1_3 + L_15
+	mo1_x20 := -mo1_x15 * p1_4 + L_16
+	mo1_x21 := -mo1_x15 * p1_5 + L_17
+	mo1_x22 := mo1_x0 * (L_18 * u1_0 + L_19 * u1_1 + L_20 * u1_2 + L_21 * u1_3 + L_22 * u1_4 + L_23 * u1_5)
+	mo1_x23 := -mo1_x22 * p1_0 + L_18
+	mo1_x24 := -mo1_x22 * p1_1 + L_19
+	mo1_x25 := -mo1_x22 * p1_2 + L_20
+	mo1_x26 := -mo1_x22 * p1_3 + L_21
+	mo1_x27 := -mo1_x22 * p1_4 + L_22
+	mo1_x28 := -mo1_x22 * p1_5 + L_23
+	mo1_x29 := mo1_x0 * (L_24 * u1_0 + L_25 * u1_1 + L_26 * u1_2 + L_27 * u1_3 + L_28 * u1_4 + L_29 * u1_5)
+	mo1_x30 := -mo1_x29 * p1_0 + L_24
+	mo1_x31 := -mo1_x29 * p1_1 + L_25
+	mo1_x32 := -mo1_x29 * p1_2 + L_26
+	mo1_x33 := -mo1_x29 * p1_3 + L_27
+	mo1_x34 := -mo1_x29 * p1_4 + L_28
+	mo1_x35 := -mo1_x29 * p1_5 + L_29
+	mo1_x36 := mo1_x0 * (L_30 * u1_0 + L_31 * u1_1 + L_32 * u1_2 + L_33 * u1_3 + L_34 * u1_4 + L_35 * u1_5)
+	mo1_x37 := -mo1_x36 * p1_0 + L_30
+	mo1_x38 := -mo1_x36 * p1_1 + L_31
+	mo1_x39 := -mo1_x36 * p1_2 + L_32
+	mo1_x40 := -mo1_x36 * p1_3 + L_33
+	mo1_x41 := -mo1_x36 * p1_4 + L_34
+	mo1_x42 := -mo1_x36 * p1_5 + L_35
+	U1_0 := sc0 * mo1_x2
+	U1_1 := sc0 * mo1_x3
+	U1_2 := sc0 * mo1_x4
+	U1_3 := sc0 * mo1_x5
+	U1_4 := sc0 * mo1_x6
+	U1_5 := sc0 * mo1_x7
+	U1_6 := sc0 * mo1_x9
+	U1_7 := sc0 * mo1_x10
+	U1_8 := sc0 * mo1_x11
+	U1_9 := sc0 * mo1_x12
+	U1_10 := sc0 * mo1_x13
+	U1_11 := sc0 * mo1_x14
+	U1_12 := sc0 * mo1_x16
+	U1_13 := sc0 * mo1_x17
+	U1_14 := sc0 * mo1_x18
+	U1_15 := sc0 * mo1_x19
+	U1_16 := sc0 * mo1_x20
+	U1_17 := sc0 * mo1_x21
+	U1_18 := sc0 * mo1_x23
+	U1_19 := sc0 * mo1_x24
+	U1_20 := sc0 * mo1_x25
+	U1_21 := sc0 * mo1_x26
+	U1_22 := sc0 * mo1_x27
+	U1_23 := sc0 * mo1_x28
+	U1_24 := sc0 * mo1_x30
+	U1_25 := sc0 * mo1_x31
+	U1_26 := sc0 * mo1_x32
+	U1_27 := sc0 * mo1_x33
+	U1_28 := sc0 * mo1_x34
+	U1_29 := sc0 * mo1_x35
+	U1_30 := sc0 * mo1_x37
+	U1_31 := sc0 * mo1_x38
+	U1_32 := sc0 * mo1_x39
+	U1_33 := sc0 * mo1_x40
+	U1_34 := sc0 * mo1_x41
+	U1_35 := sc0 * mo1_x42
+	t1_0 := sc0 * (u1_0 * mo1_x2 + u1_1 * mo1_x3 + u1_2 * mo1_x4 + u1_3 * mo1_x5 + u1_4 * mo1_x6 + u1_5 * mo1_x7)
+	t1_1 := sc0 * (u1_0 * mo1_x9 + u1_1 * mo1_x10 + u1_2 * mo1_x11 + u1_3 * mo1_x12 + u1_4 * mo1_x13 + u1_5 * mo1_x14)
+	t1_2 := sc0 * (u1_0 * mo1_x16 + u1_1 * mo1_x17 + u1_2 * mo1_x18 + u1_3 * mo1_x19 + u1_4 * mo1_x20 + u1_5 * mo1_x21)
+	t1_3 := sc0 * (u1_0 * mo1_x23 + u1_1 * mo1_x24 + u1_2 * mo1_x25 + u1_3 * mo1_x26 + u1_4 * mo1_x27 + u1_5 * mo1_x28)
+	t1_4 := sc0 * (u1_0 * mo1_x30 + u1_1 * mo1_x31 + u1_2 * mo1_x32 + u1_3 * mo1_x33 + u1_4 * mo1_x34 + u1_5 * mo1_x35)
+	t1_5 := sc0 * (u1_0 * mo1_x37 + u1_1 * mo1_x38 + u1_2 * mo1_x39 + u1_3 * mo1_x40 + u1_4 * mo1_x41 + u1_5 * mo1_x42)
+	w1c := sel(c1, 1.0, sel(c2, 0.0, w1))
+	w2c := sel(c1, 0.0, sel(c2, 1.0, w2))
+	// the error estimate (codegen/condition.py): rho through (15), (49), (51), the depths
+	er_rho := cond * dblEpsilon
+	er_a := sigma5 / delta
+	er_b := sigma5 / sigma0
+	er_k1 := 1.0 / (er_a * er_a)
+	er_k2 := er_b * er_b * er_k1
+	er_iq := 1.0 / (er_k2 - er_k1)
+	er_D := 2.0 * er_rho * (er_k1 * (er_a + 1.0) * (er_k2 - 1.0) + er_k2 * (er_b + er_a) * (1.0 - er_k1)) * er_iq * er_iq
+	er_dw1 := er_D / (w1c + math.Sqrt(w1c * w1c + er_D))
+	er_dw2 := er_D / (w2c + math.Sqrt(w2c * w2c + er_D))
+	er_v1 := er_rho * sigma5 * w1c / (delta - sigma0)
+	er_vn := er_rho * sigma5 * w2c / (sigma5 - delta)
+	er_Eu := math.Sqrt(er_rho * er_rho + er_dw1 * er_dw1 + er_dw2 * er_dw2 + er_v1 * er_v1 + er_vn * er_vn)
+	er_Ep := math.Sqrt(er_rho * er_rho + (sc6 * sc6 * (er_dw1 * er_dw1 + er_v1 * er_v1) + sc7 * sc7 * (er_dw2 * er_dw2 + er_vn * er_vn)) / (sc6 * sc6 * w1c * w1c + sc7 * sc7 * w2c * w2c))
+	er_E := sel(er_Eu > er_Ep, er_Eu, er_Ep)
+	eb := sel(fam, er_rho, er_E)
+	out.Kase = seli(fam, seli(ev > 0.0, SNM_CASE_PURE_ROTATION, SNM_CASE_III), seli(c1, SNM_CASE_I, seli(c2, SNM_CASE_II, SNM_CASE_VI)))
+	out.Family = seli(fam, 1, 0)
+	cd.fam, cd.cv, cd.tolRes, cd.eb = fam, [2]bool{cv0, cv1}, tol_res, eb
+	cd.U[0] = [36]float64{U0_0, U0_1, U0_2, U0_3, U0_4, U0_5, U0_6, U0_7, U0_8, U0_9, U0_10, U0_11, U0_12, U0_13, U0_14, U0_15, U0_16, U0_17, U0_18, U0_19, U0_20, U0_21, U0_22, U0_23, U0_24, U0_25, U0_26, U0_27, U0_28, U0_29, U0_30, U0_31, U0_32, U0_33, U0_34, U0_35}
+	cd.t[0] = [6]float64{t0_0, t0_1, t0_2, t0_3, t0_4, t0_5}
+	cd.p[0] = [6]float64{p0_0, p0_1, p0_2, p0_3, p0_4, p0_5}
+	cd.U[1] = [36]float64{U1_0, U1_1, U1_2, U1_3, U1_4, U1_5, U1_6, U1_7, U1_8, U1_9, U1_10, U1_11, U1_12, U1_13, U1_14, U1_15, U1_16, U1_17, U1_18, U1_19, U1_20, U1_21, U1_22, U1_23, U1_24, U1_25, U1_26, U1_27, U1_28, U1_29, U1_30, U1_31, U1_32, U1_33, U1_34, U1_35}
+	cd.t[1] = [6]float64{t1_0, t1_1, t1_2, t1_3, t1_4, t1_5}
+	cd.p[1] = [6]float64{p1_0, p1_1, p1_2, p1_3, p1_4, p1_5}
+	return 0
+}
+
+// DecomposeN6 decomposes a given map (the C's snm_decompose_n6): L
+// (6 x 6 row-major, any non-zero scale, either sign), the directions x
+// (6 x m row-major, x[r*m+i], m >= 1) and their matches y (the same
+// layout) or nil.  y fixes the sign of L (every y_i^T L x_i of one sign, else
+// SNM_INCONSISTENT_SIGNS); without y, L is taken to map x_i to positive
+// multiples of y_i, and beta_i is the depth along L x_i.  The result is what
+// SolveN6 gives for points with that map: the case, the solutions with
+// every depth positive on all m points (Alpha, Beta hold the first
+// min(m, 7)), or a status (also SNM_SINGULAR_MAP, SNM_BAD_COUNT,
+// SNM_FAMILY_MEMBER_NOT_FOUND).  Directions of any finite, non-zero length.
+// An error where L is nil or the lengths of x and y are not 6 m.
+func DecomposeN6(L *[36]float64, x, y []float64) (ResultN6, error) {
+	var out ResultN6
+	out.FromMap = 1
+	if L == nil {
+		return out, fmt.Errorf("DecomposeN6: L is nil")
+	}
+	if len(x)%6 != 0 || (y != nil && len(y) != len(x)) {
+		return out, fmt.Errorf("DecomposeN6: x and y must be 6 x m arrays of the same m, got %d and %d numbers", len(x), len(y))
+	}
+	m := len(x) / 6
+	if m < 1 {
+		failN6(&out, SNM_BAD_COUNT)
+		return out, nil
+	}
+	if !allFinite(L[:]) || !allFinite(x) || !allFinite(y) {
+		failN6(&out, SNM_NONFINITE_INPUT)
+		return out, nil
+	}
+	// L0 = L 2^-e exactly, its largest entry in [1/2, 1)
+	mx := 0.0
+	for _, a := range L {
+		mx = math.Max(mx, math.Abs(a))
+	}
+	var L0, A [36]float64
+	e := 0
+	if mx > 0 {
+		_, e = math.Frexp(mx)
+	}
+	for k := range L {
+		L0[k] = math.Ldexp(L[k], -e)
+	}
+	// every x_i (and y_i) non-zero; the sign of L from y
+	careful := false
+	s := 1.0
+	var xi, yi, w [6]float64
+	for i := 0; i < m; i++ {
+		careful = loadPoint(x, 6, m, i, xi[:]) || careful
+		for r := 0; r < 6; r++ {
+			w[r] = dot(L0[r*6:(r+1)*6], xi[:])
+		}
+		if !(dot(xi[:], xi[:]) > 0) {
+			failN6(&out, SNM_NOT_GENERAL_POSITION)
+			return out, nil
+		}
+		if y != nil {
+			careful = loadPoint(y, 6, m, i, yi[:]) || careful
+			ny := dot(yi[:], yi[:])
+			if !(ny > 0) {
+				failN6(&out, SNM_NOT_GENERAL_POSITION)
+				return out, nil
+			}
+			v, tol := dot(yi[:], w[:]), SNM_TOL_DEPTH*math.Sqrt(dot(w[:], w[:])*ny)
+			ei := 0.0
+			if v > tol {
+				ei = 1
+			} else if v < -tol {
+				ei = -1
+			}
+			if ei == 0 || (i > 0 && ei != s) {
+				failN6(&out, SNM_INCONSISTENT_SIGNS)
+				return out, nil
+			}
+			s = ei
+		}
+	}
+	for k := range L0 {
+		A[k] = L0[k] * s
+	}
+	var x0 [6]float64
+	loadPoint(x, 6, m, 0, x0[:])
+	var cd candsN6
+	if rv := mapN6(&A, &x0, &out, &cd); rv != 0 {
+		return out, nil
+	}
+	if cd.fam { // (16), (48): a point of the cone, the member (47) through it
+		var q [6]float64
+		k := conePoint(x, 6, m, q[:])
+		if k != 1 {
+			failN6(&out, seli(k == 0, SNM_NO_POSITIVE_DEPTHS, SNM_FAMILY_MEMBER_NOT_FOUND))
+			return out, nil
+		}
+		if out.Eps == -1 {
+			for r := range q {
+				q[r] = -q[r]
+			}
+		}
+		sol := &out.Sol[0]
+		ok := mapMember(out.L[:], 6, out.Kase == SNM_CASE_PURE_ROTATION, q[:], sol.U[:], sol.T[:], sol.P[:])
+		if ok {
+			ok = mapDepths(x, 6, m, sol.P[:], true) > 0
+		}
+		if ok {
+			sol.Residual, ok = mapAccept(x, y, 6, m, out.L[:], sol.U[:], sol.T[:], sol.P[:], out.TolEq, true,
+				sol.Alpha[:], sol.Beta[:])
+		}
+		if !ok {
+			failN6(&out, SNM_NO_POSITIVE_DEPTHS)
+			return out, nil
+		}
+		sol.Error = math.Min(cd.eb*depthFactor(sol.P[:], x, 6, m), hugeVal)
+		if math.IsNaN(sol.Error) {
+			sol.Error = hugeVal
+		}
+		out.Nsol, out.Status = 1, 1
+		return out, nil
+	}
+	for j := 0; j < 2 && out.Nsol < 2; j++ {
+		if !cd.cv[j] {
+			continue
+		}
+		f := mapDepths(x, 6, m, cd.p[j][:], careful) // (40) first: p alone
+		if !(f > 0) {
+			continue
+		}
+		sol := &out.Sol[out.Nsol]
+		res, ok := mapAccept(x, y, 6, m, out.L[:], cd.U[j][:], cd.t[j][:], cd.p[j][:], out.TolEq, careful,
+			sol.Alpha[:], sol.Beta[:])
+		if !ok {
+			*sol = SolutionN6{}
+			continue
+		}
+		sol.U, sol.T, sol.P, sol.Residual = cd.U[j], cd.t[j], cd.p[j], res
+		sol.Error = cd.eb * math.Sqrt(f)
+		if !(sol.Error < hugeVal) {
+			sol.Error = hugeVal
+		}
+		out.Nsol++
+	}
+	if out.Nsol == 0 {
+		failN6(&out, SNM_NO_POSITIVE_DEPTHS)
+		return out, nil
+	}
+	out.Status = out.Nsol
+	return out, nil
+}

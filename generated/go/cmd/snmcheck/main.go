@@ -3,7 +3,9 @@
 // Command snmcheck is the port's program for `snmotion check-port`: problems
 // as JSON lines on standard input, {"x": [[...]], "y": [[...]]} (n rows, n+1
 // columns), one result per line on standard output in the layout of
-// `snmotion solve` (status, case, reason, solutions, family).
+// `snmotion solve` (status, case, reason, solutions, family).  A line with
+// "L" is a problem of the map entry point, {"L": [[...]], "x": [[...]],
+// "y": [[...]] or null} (n x n, n x m, n x m), answered by DecomposeN<n>.
 package main
 
 import (
@@ -16,6 +18,7 @@ import (
 )
 
 type problem struct {
+	L [][]float64 `json:"L"`
 	X [][]float64 `json:"x"`
 	Y [][]float64 `json:"y"`
 }
@@ -73,7 +76,125 @@ func flat(m [][]float64, n int, out []float64) bool {
 	return true
 }
 
+// rowMajor flattens an n x m matrix (m: the length of its first row, at least 1)
+func rowMajor(a [][]float64, n int) ([]float64, bool) {
+	if len(a) != n || len(a[0]) == 0 {
+		return nil, false
+	}
+	m := len(a[0])
+	out := make([]float64, 0, n*m)
+	for _, row := range a {
+		if len(row) != m {
+			return nil, false
+		}
+		out = append(out, row...)
+	}
+	return out, true
+}
+
+func decompose(p problem) (result, error) {
+	n := len(p.L)
+	switch n {
+	case 3:
+		var L [9]float64
+		Lf, okL := rowMajor(p.L, 3)
+		x, okx := rowMajor(p.X, 3)
+		var y []float64
+		oky := true
+		if p.Y != nil {
+			y, oky = rowMajor(p.Y, 3)
+		}
+		if !okL || len(Lf) != 9 || !okx || !oky {
+			return result{}, fmt.Errorf("L must be 3 x 3, x and y 3 x m")
+		}
+		copy(L[:], Lf)
+		r, err := snm.DecomposeN3(&L, x, y)
+		if err != nil {
+			return result{}, err
+		}
+		var sols []solution
+		for j := 0; j < r.Nsol; j++ {
+			s := r.Sol[j]
+			sols = append(sols, solution{rows(s.U[:], 3), s.T[:], s.P[:], s.Alpha[:], s.Beta[:]})
+		}
+		return answer(3, r.Status, r.Kase, r.Family, sols), nil
+	case 4:
+		var L [16]float64
+		Lf, okL := rowMajor(p.L, 4)
+		x, okx := rowMajor(p.X, 4)
+		var y []float64
+		oky := true
+		if p.Y != nil {
+			y, oky = rowMajor(p.Y, 4)
+		}
+		if !okL || len(Lf) != 16 || !okx || !oky {
+			return result{}, fmt.Errorf("L must be 4 x 4, x and y 4 x m")
+		}
+		copy(L[:], Lf)
+		r, err := snm.DecomposeN4(&L, x, y)
+		if err != nil {
+			return result{}, err
+		}
+		var sols []solution
+		for j := 0; j < r.Nsol; j++ {
+			s := r.Sol[j]
+			sols = append(sols, solution{rows(s.U[:], 4), s.T[:], s.P[:], s.Alpha[:], s.Beta[:]})
+		}
+		return answer(4, r.Status, r.Kase, r.Family, sols), nil
+	case 5:
+		var L [25]float64
+		Lf, okL := rowMajor(p.L, 5)
+		x, okx := rowMajor(p.X, 5)
+		var y []float64
+		oky := true
+		if p.Y != nil {
+			y, oky = rowMajor(p.Y, 5)
+		}
+		if !okL || len(Lf) != 25 || !okx || !oky {
+			return result{}, fmt.Errorf("L must be 5 x 5, x and y 5 x m")
+		}
+		copy(L[:], Lf)
+		r, err := snm.DecomposeN5(&L, x, y)
+		if err != nil {
+			return result{}, err
+		}
+		var sols []solution
+		for j := 0; j < r.Nsol; j++ {
+			s := r.Sol[j]
+			sols = append(sols, solution{rows(s.U[:], 5), s.T[:], s.P[:], s.Alpha[:], s.Beta[:]})
+		}
+		return answer(5, r.Status, r.Kase, r.Family, sols), nil
+	case 6:
+		var L [36]float64
+		Lf, okL := rowMajor(p.L, 6)
+		x, okx := rowMajor(p.X, 6)
+		var y []float64
+		oky := true
+		if p.Y != nil {
+			y, oky = rowMajor(p.Y, 6)
+		}
+		if !okL || len(Lf) != 36 || !okx || !oky {
+			return result{}, fmt.Errorf("L must be 6 x 6, x and y 6 x m")
+		}
+		copy(L[:], Lf)
+		r, err := snm.DecomposeN6(&L, x, y)
+		if err != nil {
+			return result{}, err
+		}
+		var sols []solution
+		for j := 0; j < r.Nsol; j++ {
+			s := r.Sol[j]
+			sols = append(sols, solution{rows(s.U[:], 6), s.T[:], s.P[:], s.Alpha[:], s.Beta[:]})
+		}
+		return answer(6, r.Status, r.Kase, r.Family, sols), nil
+	}
+	return result{}, fmt.Errorf("n = %d: the port solves n = 3..6", n)
+}
+
 func solve(p problem) (result, error) {
+	if p.L != nil {
+		return decompose(p)
+	}
 	n := len(p.X)
 	switch n {
 	case 3:
