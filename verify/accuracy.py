@@ -62,10 +62,56 @@ EPS = 2.0 ** -52
 # scenes (float64, seeded)
 # --------------------------------------------------------------------------
 
+# The scenes are computed without BLAS or LAPACK: their kernels differ between
+# CPUs (AVX2, AVX-512, FMA) in the last bits, and a seeded instance must be
+# the same on every machine.  Products are numpy's (IEEE, one rounding each),
+# sums math.fsum's (correctly rounded), determinants mpmath's.
+
+def _dot(a, b) -> float:
+    return math.fsum((np.asarray(a, dtype=float) * np.asarray(b, dtype=float)).tolist())
+
+
+def _norm(v) -> float:
+    return math.sqrt(_dot(v, v))
+
+
+def _matvec(A, v):
+    return np.array([_dot(row, v) for row in np.asarray(A, dtype=float)])
+
+
+def _matmul(A, B):
+    B = np.asarray(B, dtype=float)
+    return np.array([_matvec(A, B[:, j]) for j in range(B.shape[1])]).T
+
+
+def _det(A) -> float:
+    with mpmath.workdps(30):
+        return float(mpmath.det(mpmath.matrix(np.asarray(A, dtype=float).tolist())))
+
+
+def _orthonormal(cols, k):
+    """The first k vectors of Gram-Schmidt (twice, so orthonormal to rounding)
+    on the vectors cols, skipping those dependent on the ones before."""
+    out = []
+    for v in cols:
+        w = np.array(v, dtype=float)
+        for _ in range(2):
+            for q in out:
+                w = w - _dot(q, w) * q
+        nw = _norm(w)
+        if nw > 1e-6 * _norm(v):
+            out.append(w / nw)
+        if len(out) == k:
+            break
+    return out
+
+
 def _rotation(rng, n):
-    q, r = np.linalg.qr(rng.standard_normal((n, n)))
-    q = q * np.sign(np.diag(r))
-    if np.linalg.det(q) < 0:
+    """A random rotation: Gram-Schmidt on a Gaussian matrix's columns (Q of
+    its QR with R's diagonal positive), one column negated where det < 0."""
+    a = rng.standard_normal((n, n))
+    q = np.array(_orthonormal([a[:, j] for j in range(n)], n)).T
+    if _det(q) < 0:
         q[:, 0] = -q[:, 0]
     return q
 
@@ -74,30 +120,31 @@ def scene(n, rng, spread=1.0, u=None):
     """x, y (n x (n+1) float64) of a random motion of a plane; u, if given,
     a function (rng, nhat, d) -> translation."""
     nhat = rng.standard_normal(n)
-    nhat /= np.linalg.norm(nhat)
+    nhat /= _norm(nhat)
     d = rng.uniform(0.5, 2.0)
-    f = np.linalg.svd(np.eye(n) - np.outer(nhat, nhat))[0][:, :n - 1]
+    # an orthonormal basis of the plane's directions: nhat's complement
+    f = np.array(_orthonormal([nhat] + [np.eye(n)[k] for k in range(n)], n)[1:]).T
     for _ in range(100):
-        P = np.array([nhat * d + f @ (rng.standard_normal(n - 1) * spread * d) for _ in range(n + 1)]).T
+        P = np.array([nhat * d + _matvec(f, rng.standard_normal(n - 1) * spread * d) for _ in range(n + 1)]).T
         hmin = min(_hadamard(np.delete(P, i, axis=1)) for i in range(n + 1))
         if hmin > 1e-3 * spread ** (n - 1):
             break
     U = _rotation(rng, n)
     if u is None:
         t = rng.standard_normal(n)
-        t *= rng.uniform(0.2, 1.0) * d / np.linalg.norm(t)
+        t *= rng.uniform(0.2, 1.0) * d / _norm(t)
     else:
         t = u(rng, nhat, d)
-    t = U @ t
+    t = _matvec(U, t)
     s = rng.uniform(0.5, 2.0, n + 1)
     r = rng.uniform(0.5, 2.0, n + 1)
     x = P * s
-    y = (U @ P + t[:, None]) * r
+    y = (_matmul(U, P) + t[:, None]) * r
     return x, y
 
 
 def _hadamard(A):
-    return abs(np.linalg.det(A)) / np.prod(np.linalg.norm(A, axis=0))
+    return abs(_det(A)) / math.prod(_norm(A[:, j]) for j in range(A.shape[1]))
 
 
 VIEW_FACTORS = [10.0 ** k for k in (-300, -200, -100, -40, -20, -10, 10, 20, 40, 100, 200, 300)] + ["tiny", "huge"]
@@ -126,8 +173,8 @@ class Problem:
 def _near_normal_u(angle, side):
     def u(rng, nhat, d):
         w = rng.standard_normal(len(nhat))
-        w -= (w @ nhat) * nhat
-        w /= np.linalg.norm(w)
+        w -= _dot(w, nhat) * nhat
+        w /= _norm(w)
         direction = math.cos(angle) * nhat + math.sin(angle) * w
         # towards the plane (the eye moves closer: case I side) or away (case II side)
         mag = d * rng.uniform(0.2, 0.6)
@@ -200,12 +247,19 @@ def _pow2_columns(a):
     return a
 
 
+#: the reference's tolerances for n >= 4 on float data, tightest first: up to
+#: the float backends' own widest (tol_eq = 64 DBL_EPSILON cond with cond
+#: DBL_EPSILON up to SNM_TOL_COND = 1e-6), so that the perturbed copies of an
+#: ill-conditioned instance are solved as the backends solve them
+TOL_LADDER = (1e-14, 1e-12, 1e-9, 1e-7, 1e-5)
+
+
 def _ref_answer(prob, x, y, L=None):
     """(case, solutions) of the reference on the float data; a solution whose
     depths (of the data as given) leave double range is left out (a float
     backend cannot return it).  n >= 4: float data has n-2 middle singular
     values equal only to rounding, so the reference's tol is the first of
-    1e-14, 1e-12, 1e-9 that does not report multiplicity_fails (the same tol
+    TOL_LADDER that does not report multiplicity_fails (the same tol
     decides kappa = 1: the tightest that works keeps that decision at the
     data's own precision)."""
     ex = [math.frexp(float(np.max(np.abs(x[:, i]))))[1] for i in range(x.shape[1])]
@@ -213,7 +267,7 @@ def _ref_answer(prob, x, y, L=None):
     x, y = _pow2_columns(x), _pow2_columns(y)
     if L is not None:
         L = np.ldexp(L, -math.frexp(float(np.max(np.abs(L))))[1])
-    for tol in ((None,) if prob.n == 3 else (1e-14, 1e-12, 1e-9)):
+    for tol in ((None,) if prob.n == 3 else TOL_LADDER):
         if prob.L is None:
             r = reference.solve(x, y, dps=DPS, tol=tol)
         else:
@@ -250,7 +304,7 @@ def distance(s, t):
     U, tt, p, d = s
     U2, t2, p2, d2 = t
     e = max(float(np.max(np.abs(U - U2))), float(np.max(np.abs(tt - t2))),
-            float(np.max(np.abs(p - p2))) / float(np.linalg.norm(p)))
+            float(np.max(np.abs(p - p2))) / _norm(p))
     if d is not None and d2 is not None:
         e = max(e, float(np.max(np.abs(d - d2) / np.abs(d))))
     return e
@@ -269,14 +323,14 @@ def answer_distance(ref, got):
 class Reference:
     case: str
     sols: list
-    rounding: float
+    rounding: float | None      # None: not measured (no one-ulp copy of the data solved)
     ambiguous: bool
 
 
 def reference_for(prob) -> Reference:
     case, sols = _ref_answer(prob, prob.x, prob.y, prob.L)
     rng = np.random.default_rng([7, prob.n, FAMILY_SEED[prob.family], prob.seed])
-    R, amb = 0.0, False
+    R, amb, measured = 0.0, False, not sols
     for _ in range(K):
         xp, yp = _perturb(prob.x, rng), _perturb(prob.y, rng)
         Lp = None if prob.L is None else _perturb(prob.L, rng)
@@ -284,8 +338,11 @@ def reference_for(prob) -> Reference:
         if len(s2) != len(sols):
             amb = True
         if sols and s2:
+            measured = True
             R = max(R, answer_distance(sols, s2), answer_distance(s2, sols) if len(s2) == len(sols) else 0.0)
-    return Reference(case, sols, max(R, EPS), amb)
+    # no perturbed copy solved (its n-2 middle singular values apart beyond every tol of the ladder that
+    # still finds its points in general position): the rounding error is not measured
+    return Reference(case, sols, max(R, EPS) if measured else None, amb)
 
 
 def backend_answer(backend, prob):
@@ -331,9 +388,9 @@ class Outcome:
     backend: str
     ref_count: int
     status: int
-    multiple: float | None      # E / R (None: refused or no reference solution)
+    multiple: float | None      # E / R (None: refused, no reference solution, or R not measured)
     error: float | None
-    rounding: float
+    rounding: float | None
     ambiguous: bool
     label: str = ""
     estimate: float | None = None   # the backend's error estimate (largest over its solutions)
@@ -348,7 +405,7 @@ def evaluate(prob, ref, backend) -> Outcome | None:
                 ref.ambiguous, prob.label, est)
     if ref.sols and sols:
         o.error = answer_distance(ref.sols, sols)
-        o.multiple = o.error / ref.rounding
+        o.multiple = None if ref.rounding is None else o.error / ref.rounding
     return o
 
 
@@ -450,7 +507,8 @@ def main(argv=None):
             for o in rows[:a.worst]:
                 print(f"  {key}: seed {o.seed} {o.label}: status {o.status}, multiple "
                       f"{_fmt(o.multiple) if o.multiple is not None else '-'}, error "
-                      f"{o.error if o.error is not None else '-'}, rounding {o.rounding:.2e}")
+                      f"{o.error if o.error is not None else '-'}, rounding "
+                      f"{'not measured' if o.rounding is None else f'{o.rounding:.2e}'}")
     return 0
 
 

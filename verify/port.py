@@ -14,7 +14,8 @@ A line with ``"L"`` is a problem of the map entry point,
 rows and m columns): the program answers it as decompose(L, x, y) does, in
 the same layout.  With ``maps`` (the default) each instance whose reference
 has a map L is sent once more as such a problem: L rounded to double and
-scaled by 3e2 or -2.5 (both signs of the sign rule), with y (without y,
+scaled by 3e2 or -2.5 (both signs of the sign rule), with y (and some with
+extreme lengths or a singular L: ``map_problems``; without y,
 beta_i is the depth along L x_i, not along y_i: a port's own tests compare
 that path with the path with y).  L is the instance's map rounded, so the
 answer is compared with the reference's answer for the instance's points, as the vectors' map entries
@@ -35,12 +36,15 @@ import json
 import subprocess
 import sys
 
+import dataclasses
+import math
+
 from mpmath import mp
 
 from . import instances
 from .check import GATE, answer_of_json, compare
 from .linalg import to_floats
-from .reference import solve as reference_solve
+from .reference import decompose as reference_decompose, solve as reference_solve
 from .vectors import vector_instances
 
 #: the map problems' scales, in turn (the sign rule sees both signs of L)
@@ -59,14 +63,37 @@ def _floats(m):
 
 def map_problems(insts, refs, dps=30):
     """For each instance whose reference (refs: the reference's results at
-    dps digits) has a map: (its index, the map problem)."""
-    out = []
+    dps digits) has a map: (the instance, the map problem, the reference's
+    result).  Every fourth such instance also with its points at extreme
+    lengths (x_0 times 2^600, y_1 times 2^-600, exactly: the instance so
+    scaled, and its reference's depths alpha_0, beta_1 with it); the first generic one also with a
+    singular L (two rows equal, exactly: the reference's decompose says so)."""
+    out, singular = [], False
     for k, (inst, ref) in enumerate(zip(insts, refs)):
         if ref.L is None:
             continue
         with mp.workdps(dps + 10):
             L = _floats(ref.L * mp.mpf(MAP_SCALES[len(out) % 2]))
-        out.append((k, {"L": L, "x": _floats(inst.x), "y": _floats(inst.y)}))
+        x, y = _floats(inst.x), _floats(inst.y)
+        out.append((inst, {"L": L, "x": x, "y": y}, ref))
+        if k % 4 == 0:
+            xs, ys = [r[:] for r in x], [r[:] for r in y]
+            for r in range(inst.n):
+                xs[r][0], ys[r][1] = math.ldexp(xs[r][0], 600), math.ldexp(ys[r][1], -600)
+            sc = dataclasses.replace(inst, x=mp.matrix(xs), y=mp.matrix(ys), kind=inst.kind + "/scaled")
+            # the same motions; alpha_0 times 2^-600, beta_1 times 2^600 (mpmath's LU would refuse the columns)
+            with mp.workdps(dps + 10):
+                sols = [dataclasses.replace(so, alpha=[a * (mp.mpf(2) ** -600 if i == 0 else 1) for i, a in
+                                                       enumerate(so.alpha)],
+                                            beta=[b * (mp.mpf(2) ** 600 if i == 1 else 1) for i, b in
+                                                  enumerate(so.beta)]) for so in ref.solutions]
+            out.append((sc, {"L": L, "x": xs, "y": ys}, dataclasses.replace(ref, solutions=sols)))
+        if not singular and inst.kind == "generic":
+            singular = True
+            Ls = [r[:] for r in L]
+            Ls[1] = Ls[0][:]
+            si = dataclasses.replace(inst, kind=inst.kind + "/singular_L")
+            out.append((si, {"L": Ls, "x": x, "y": y}, reference_decompose(Ls, x, y, dps=dps)))
     return out
 
 
@@ -108,10 +135,10 @@ def check(cmd, ns=(3, 4, 5, 6), count=1000, seed=0, out=sys.stdout, maps=True) -
         insts = problems(n, count, seed)
         refs = [reference_solve(i.x, i.y, dps=30) for i in insts]
         mps = map_problems(insts, refs) if maps else []
-        answers = run_port(cmd, list(insts) + [pr for _, pr in mps])
+        answers = run_port(cmd, list(insts) + [pr for _, pr, _ in mps])
         rows = [("solve", list(zip(insts, answers, refs)))]
         if maps:
-            rows.append(("map", [(insts[k], a, refs[k]) for (k, _), a in zip(mps, answers[len(insts):])]))
+            rows.append(("map", [(i, a, ref) for (i, _, ref), a in zip(mps, answers[len(insts):])]))
         for entry, pairs in rows:
             agree, wc, worst, fails = _tally(pairs)
             print(f"{n:>2} {entry:>6} {len(pairs):>9} {agree:>7} {wc:>10} {worst:>12.2e}", file=out)

@@ -883,17 +883,23 @@ static int in_cone(const double *x, int m, const double q[N])
  * the unit x_i, at most 64 (m + n) of them). */
 static int cone_point(const double *x, int m, double q[N])
 {
-    double X[N * N], c[N], w[N], s = 0.0;
+    double X[N * N], c[N], w[N], P[M][N], s = 0.0;
     int i, j, r, k = 0, it;
     if (m >= M) {
-        for (r = 0; r < N; ++r) for (j = 0; j < N; ++j) X[r * N + j] = x[r * m + j];
-        for (r = 0; r < N; ++r) c[r] = x[r * m + N];
+        /* the first n+1 points scaled exactly to a largest entry in [1/2, 1): the cone is
+         * the same, and q^T x_j = w_j below has a margin of the points' own scale */
+        for (j = 0; j < M; ++j) {
+            for (r = 0; r < N; ++r) P[j][r] = x[r * m + j];
+            (void)scale_point(P[j]);
+        }
+        for (r = 0; r < N; ++r) for (j = 0; j < N; ++j) X[r * N + j] = P[j][r];
+        for (r = 0; r < N; ++r) c[r] = P[N][r];
         if (lu_solve(X, c, 1, NULL)) {
             for (j = 1; j < N; ++j) if (c[j] > c[k]) k = j;
             if (!(c[k] > 0.0)) return 0;
             for (j = 0; j < N; ++j) if (j != k) s += fabs(c[j]);
             for (j = 0; j < N; ++j) w[j] = (j == k) ? (1.0 + s) / c[k] : 1.0;
-            for (r = 0; r < N; ++r) for (j = 0; j < N; ++j) X[j * N + r] = x[r * m + j];
+            for (r = 0; r < N; ++r) for (j = 0; j < N; ++j) X[j * N + r] = P[j][r];
             memcpy(q, w, sizeof w);
             if (lu_solve(X, q, 1, NULL) && in_cone(x, m, q)) return 1;
             if (m == M) return -1;          /* rounding at the cone's edge */

@@ -203,33 +203,36 @@ func zeroColumn(v []float64, n, m int) bool {
 // snmModerate: a squared length the checks take without scaling
 func snmModerate(s float64) bool { return s > 1e-75 && s < 1e75 }
 
-// scalePoint scales w exactly by 2^-e to a largest entry in [1/2, 1) (a zero w stays zero)
-func scalePoint(w []float64) {
+// scalePoint scales w exactly by 2^-e to a largest entry in [1/2, 1) and returns e
+// (0 for a zero w, which stays zero)
+func scalePoint(w []float64) int {
 	mx := 0.0
 	for _, a := range w {
 		mx = math.Max(mx, math.Abs(a))
 	}
+	e := 0
 	if mx > 0 && !math.IsInf(mx, 0) {
-		_, e := math.Frexp(mx)
+		_, e = math.Frexp(mx)
 		for r := range w {
 			w[r] = math.Ldexp(w[r], -e)
 		}
 	}
+	return e
 }
 
-// loadPoint copies point i of v into w, scaled exactly by a power of 2 where
-// |v_i|^2 is not moderate (the checks are scale-free); whether it was scaled.
-func loadPoint(v []float64, n, m, i int, w []float64) bool {
+// loadPoint copies point i of v into w, scaled exactly by 2^-e where |v_i|^2 is
+// not moderate (the checks are scale-free: a depth from w is 2^e times that of
+// v_i); returns e (0: not scaled).
+func loadPoint(v []float64, n, m, i int, w []float64) int {
 	s := 0.0
 	for r := 0; r < n; r++ {
 		w[r] = v[r*m+i]
 		s += w[r] * w[r]
 	}
 	if snmModerate(s) {
-		return false
+		return 0
 	}
-	scalePoint(w)
-	return true
+	return scalePoint(w)
 }
 
 func dot(a, b []float64) float64 {
@@ -280,8 +283,9 @@ func mapAccept(x, y []float64, n, m int, Lm, U, t, p []float64, tolEq float64, c
 	fin := 0.0
 	xi, yi, q := make([]float64, n), make([]float64, n), make([]float64, n)
 	for i := 0; i < m; i++ {
+		ex, ey := 0, 0
 		if careful {
-			loadPoint(x, n, m, i, xi)
+			ex = loadPoint(x, n, m, i, xi)
 		} else {
 			for r := 0; r < n; r++ {
 				xi[r] = x[r*m+i]
@@ -293,13 +297,14 @@ func mapAccept(x, y []float64, n, m int, Lm, U, t, p []float64, tolEq float64, c
 		}
 		if y != nil {
 			if careful {
-				loadPoint(y, n, m, i, yi)
+				ey = loadPoint(y, n, m, i, yi)
 			} else {
 				for r := 0; r < n; r++ {
 					yi[r] = y[r*m+i]
 				}
 			}
 		} else {
+			ey = ex
 			for r := 0; r < n; r++ {
 				yi[r] = dot(Lm[r*n:(r+1)*n], xi)
 			}
@@ -307,6 +312,12 @@ func mapAccept(x, y []float64, n, m int, Lm, U, t, p []float64, tolEq float64, c
 		b := dot(yi, q) / dot(yi, yi)
 		if !(b > 0) {
 			return 0, false
+		}
+		if ex != 0 || ey != 0 { // the depths of the scaled point back to the given one
+			a, b = math.Ldexp(a, -ex), math.Ldexp(b, -ey)
+			if !(a > 0 && b > 0 && !math.IsInf(a, 0) && !math.IsInf(b, 0)) {
+				return 0, false // not representable
+			}
 		}
 		if i < len(alpha) {
 			alpha[i], beta[i] = a, b
@@ -409,12 +420,21 @@ func luSolve(a, b []float64, n int) bool {
 // most 64 (m + n) of them (the C's cone_point).
 func conePoint(x []float64, n, m int, q []float64) int {
 	if m >= n+1 {
+		// the first n+1 points scaled exactly to a largest entry in [1/2, 1): the cone is the
+		// same, and q^T x_j = w_j below has a margin of the points' own scale
+		P := make([]float64, (n+1)*n)
+		for j := 0; j <= n; j++ {
+			for r := 0; r < n; r++ {
+				P[j*n+r] = x[r*m+j]
+			}
+			scalePoint(P[j*n : (j+1)*n])
+		}
 		X, c := make([]float64, n*n), make([]float64, n)
 		for r := 0; r < n; r++ {
 			for j := 0; j < n; j++ {
-				X[r*n+j] = x[r*m+j]
+				X[r*n+j] = P[j*n+r]
 			}
-			c[r] = x[r*m+n]
+			c[r] = P[n*n+r]
 		}
 		if luSolve(X, c, n) {
 			k := 0
@@ -438,7 +458,7 @@ func conePoint(x []float64, n, m int, q []float64) int {
 			q[k] = (1 + s) / c[k]
 			for r := 0; r < n; r++ {
 				for j := 0; j < n; j++ {
-					X[j*n+r] = x[r*m+j]
+					X[j*n+r] = P[j*n+r]
 				}
 			}
 			if luSolve(X, q, n) && inCone(x, n, m, q) {

@@ -1943,25 +1943,27 @@ func DecomposeN3(L *[9]float64, x, y []float64) (ResultN3, error) {
 	for k := range L {
 		L0[k] = math.Ldexp(L[k], -e)
 	}
-	// every x_i (and y_i) non-zero; the sign of L from y
+	// every x_i (and y_i) non-zero; the sign of L from y.  A status found here is
+	// reported after the map program's first test, that L is not singular (the C's order)
 	careful := false
 	s := 1.0
+	found := 0
 	var xi, yi, w [3]float64
-	for i := 0; i < m; i++ {
-		careful = loadPoint(x, 3, m, i, xi[:]) || careful
+	for i := 0; i < m && found == 0; i++ {
+		careful = loadPoint(x, 3, m, i, xi[:]) != 0 || careful
 		for r := 0; r < 3; r++ {
 			w[r] = dot(L0[r*3:(r+1)*3], xi[:])
 		}
 		if !(dot(xi[:], xi[:]) > 0) {
-			failN3(&out, SNM_NOT_GENERAL_POSITION)
-			return out, nil
+			found = SNM_NOT_GENERAL_POSITION
+			break
 		}
 		if y != nil {
-			careful = loadPoint(y, 3, m, i, yi[:]) || careful
+			careful = loadPoint(y, 3, m, i, yi[:]) != 0 || careful
 			ny := dot(yi[:], yi[:])
 			if !(ny > 0) {
-				failN3(&out, SNM_NOT_GENERAL_POSITION)
-				return out, nil
+				found = SNM_NOT_GENERAL_POSITION
+				break
 			}
 			v, tol := dot(yi[:], w[:]), SNM_TOL_DEPTH*math.Sqrt(dot(w[:], w[:])*ny)
 			ei := 0.0
@@ -1971,11 +1973,14 @@ func DecomposeN3(L *[9]float64, x, y []float64) (ResultN3, error) {
 				ei = -1
 			}
 			if ei == 0 || (i > 0 && ei != s) {
-				failN3(&out, SNM_INCONSISTENT_SIGNS)
-				return out, nil
+				found = SNM_INCONSISTENT_SIGNS
+				break
 			}
 			s = ei
 		}
+	}
+	if found != 0 {
+		s = 1
 	}
 	for k := range L0 {
 		A[k] = L0[k] * s
@@ -1983,7 +1988,13 @@ func DecomposeN3(L *[9]float64, x, y []float64) (ResultN3, error) {
 	var x0 [3]float64
 	loadPoint(x, 3, m, 0, x0[:])
 	var cd candsN3
-	if rv := mapN3(&A, &x0, &out, &cd); rv != 0 {
+	rv := mapN3(&A, &x0, &out, &cd)
+	if rv == SNM_SINGULAR_MAP || (rv != 0 && found == 0) {
+		return out, nil
+	}
+	if found != 0 {
+		out = ResultN3{FromMap: 1}
+		failN3(&out, found)
 		return out, nil
 	}
 	if cd.fam { // (16), (48): a point of the cone, the member (47) through it

@@ -2995,25 +2995,27 @@ func DecomposeN4(L *[16]float64, x, y []float64) (ResultN4, error) {
 	for k := range L {
 		L0[k] = math.Ldexp(L[k], -e)
 	}
-	// every x_i (and y_i) non-zero; the sign of L from y
+	// every x_i (and y_i) non-zero; the sign of L from y.  A status found here is
+	// reported after the map program's first test, that L is not singular (the C's order)
 	careful := false
 	s := 1.0
+	found := 0
 	var xi, yi, w [4]float64
-	for i := 0; i < m; i++ {
-		careful = loadPoint(x, 4, m, i, xi[:]) || careful
+	for i := 0; i < m && found == 0; i++ {
+		careful = loadPoint(x, 4, m, i, xi[:]) != 0 || careful
 		for r := 0; r < 4; r++ {
 			w[r] = dot(L0[r*4:(r+1)*4], xi[:])
 		}
 		if !(dot(xi[:], xi[:]) > 0) {
-			failN4(&out, SNM_NOT_GENERAL_POSITION)
-			return out, nil
+			found = SNM_NOT_GENERAL_POSITION
+			break
 		}
 		if y != nil {
-			careful = loadPoint(y, 4, m, i, yi[:]) || careful
+			careful = loadPoint(y, 4, m, i, yi[:]) != 0 || careful
 			ny := dot(yi[:], yi[:])
 			if !(ny > 0) {
-				failN4(&out, SNM_NOT_GENERAL_POSITION)
-				return out, nil
+				found = SNM_NOT_GENERAL_POSITION
+				break
 			}
 			v, tol := dot(yi[:], w[:]), SNM_TOL_DEPTH*math.Sqrt(dot(w[:], w[:])*ny)
 			ei := 0.0
@@ -3023,11 +3025,14 @@ func DecomposeN4(L *[16]float64, x, y []float64) (ResultN4, error) {
 				ei = -1
 			}
 			if ei == 0 || (i > 0 && ei != s) {
-				failN4(&out, SNM_INCONSISTENT_SIGNS)
-				return out, nil
+				found = SNM_INCONSISTENT_SIGNS
+				break
 			}
 			s = ei
 		}
+	}
+	if found != 0 {
+		s = 1
 	}
 	for k := range L0 {
 		A[k] = L0[k] * s
@@ -3035,7 +3040,13 @@ func DecomposeN4(L *[16]float64, x, y []float64) (ResultN4, error) {
 	var x0 [4]float64
 	loadPoint(x, 4, m, 0, x0[:])
 	var cd candsN4
-	if rv := mapN4(&A, &x0, &out, &cd); rv != 0 {
+	rv := mapN4(&A, &x0, &out, &cd)
+	if rv == SNM_SINGULAR_MAP || (rv != 0 && found == 0) {
+		return out, nil
+	}
+	if found != 0 {
+		out = ResultN4{FromMap: 1}
+		failN4(&out, found)
 		return out, nil
 	}
 	if cd.fam { // (16), (48): a point of the cone, the member (47) through it

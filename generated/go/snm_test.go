@@ -30,6 +30,10 @@ type vector struct {
 	ID       string     `json:"id"`
 	X        [][]string `json:"x"`
 	Y        [][]string `json:"y"`
+	Map      *struct {
+		L     [][]string `json:"L"`
+		Scale string     `json:"scale"`
+	} `json:"map"`
 	ValueTol float64    `json:"value_tol"`
 	Expected struct {
 		Case      string        `json:"case"`
@@ -580,6 +584,712 @@ func TestBatchN6(t *testing.T) {
 	if r, err := SolveBatchN6(nil, nil); err != nil || len(r) != 0 {
 		t.Errorf("no problems: %v, %d results", err, len(r))
 	}
+}
+
+// The map entry point: every vector's map through DecomposeN<n> (the vector's
+// expected answer), without y (the same U, t, p, alpha to the bit where the
+// map's sign is +), with the points scaled by 2^600 and 2^-600 (the same
+// answer to 1e-12), with the points twice (the same answer); its bad input.
+
+// flatMap is a vector's map, x and y as DecomposeN's arrays (n x m row-major, m = n+1)
+func flatMap(t *testing.T, v vector, n int) (L, x, y []float64) {
+	for r := 0; r < n; r++ {
+		for c := 0; c < n; c++ {
+			L = append(L, num(t, v.Map.L[r][c]))
+		}
+	}
+	for r := 0; r < n; r++ {
+		for c := 0; c <= n; c++ {
+			x, y = append(x, num(t, v.X[r][c])), append(y, num(t, v.Y[r][c]))
+		}
+	}
+	return
+}
+
+// twice: the n x m points followed by copies scaled by 2 (n x 2m)
+func twice(v []float64, n int) []float64 {
+	m := len(v) / n
+	out := make([]float64, 0, 2*len(v))
+	for r := 0; r < n; r++ {
+		out = append(out, v[r*m:(r+1)*m]...)
+		for i := 0; i < m; i++ {
+			out = append(out, 2*v[r*m+i])
+		}
+	}
+	return out
+}
+
+func sameMotion(a, b []float64, tol float64) bool {
+	for k := range a {
+		if !(math.Abs(a[k]-b[k]) <= tol*math.Max(1, math.Abs(a[k]))) {
+			return false
+		}
+	}
+	return true
+}
+
+func TestDecomposeVectorsN3(t *testing.T) {
+	maps := 0
+	for _, v := range load(t, 3).Vectors {
+		if v.Map == nil {
+			continue
+		}
+		maps++
+		Lf, x, y := flatMap(t, v, 3)
+		var L [9]float64
+		copy(L[:], Lf)
+		res, err := DecomposeN3(&L, x, y)
+		if err != nil {
+			t.Fatalf("%s: %v", v.ID, err)
+		}
+		var sols []got
+		for j := 0; j < res.Nsol; j++ {
+			s := res.Sol[j]
+			for _, a := range append(append(append(s.U[:], s.T[:]...), s.P[:]...), append(s.Alpha[:], s.Beta[:]...)...) {
+				if math.IsNaN(a) || math.IsInf(a, 0) {
+					t.Errorf("%s: a value not finite", v.ID)
+				}
+			}
+			sols = append(sols, got{s.U[:], s.T[:], s.P[:], s.Alpha[:], s.Beta[:]})
+		}
+		check(t, v, 3, res.Status, res.Kase, res.Family, sols)
+		if res.FromMap != 1 {
+			t.Errorf("%s: FromMap %d", v.ID, res.FromMap)
+		}
+		if v.Map.Scale == "3e2" { // without y: L as given maps x_i to positive multiples of y_i
+			r2, _ := DecomposeN3(&L, x, nil)
+			same := r2.Status == res.Status && r2.Kase == res.Kase && r2.Nsol == res.Nsol
+			for j := 0; same && j < res.Nsol; j++ {
+				a, b := res.Sol[j], r2.Sol[j]
+				same = a.U == b.U && a.T == b.T && a.P == b.P && a.Alpha == b.Alpha
+			}
+			if !same && res.Family == 0 {
+				t.Errorf("%s: without y, status %d, case %d, %d solutions, not with y's", v.ID, r2.Status, r2.Kase, r2.Nsol)
+			}
+		}
+		// points of any length: columns scaled by 2^600 and 2^-600
+		xs, ys := append([]float64(nil), x...), append([]float64(nil), y...)
+		for r := 0; r < 3; r++ {
+			xs[r*4] = math.Ldexp(xs[r*4], 600)
+			ys[r*4+1] = math.Ldexp(ys[r*4+1], -600)
+		}
+		r3, _ := DecomposeN3(&L, xs, ys)
+		r4, _ := DecomposeN3(&L, twice(x, 3), twice(y, 3))
+		for k, r := range []ResultN3{r3, r4} {
+			same := r.Status == res.Status && r.Kase == res.Kase && r.Nsol == res.Nsol
+			for j := 0; same && res.Family == 0 && j < res.Nsol; j++ {
+				same = sameMotion(res.Sol[j].U[:], r.Sol[j].U[:], 1e-12) && sameMotion(res.Sol[j].T[:], r.Sol[j].T[:], 1e-12) &&
+					sameMotion(res.Sol[j].P[:], r.Sol[j].P[:], 1e-12)
+			}
+			if !same {
+				t.Errorf("%s: %s: status %d, %d solutions, not the answer for the points as given", v.ID,
+					[]string{"scaled points", "the points twice"}[k], r.Status, r.Nsol)
+			}
+		}
+	}
+	if maps < 30 {
+		t.Errorf("only %d vectors with a map", maps)
+	}
+}
+
+func TestDecomposeBadInputN3(t *testing.T) {
+	var good *vector // the first generic vector's map: the good problem, changed one way at a time
+	f := load(t, 3)
+	for k := range f.Vectors {
+		if f.Vectors[k].Map != nil && len(f.Vectors[k].ID) > 8 && f.Vectors[k].ID[:8] == "generic/" {
+			good = &f.Vectors[k]
+			break
+		}
+	}
+	if good == nil {
+		t.Fatalf("no generic vector with a map")
+	}
+	Lf, x, y := flatMap(t, *good, 3)
+	var L [9]float64
+	copy(L[:], Lf)
+	status := func(L [9]float64, x, y []float64) int {
+		r, err := DecomposeN3(&L, x, y)
+		if err != nil {
+			t.Fatalf("unexpected error: %v", err)
+		}
+		if r.Status < 0 && r.Nsol != 0 {
+			t.Errorf("status %d with %d solutions", r.Status, r.Nsol)
+		}
+		return r.Status
+	}
+	if s := status(L, x, y); s <= 0 {
+		t.Fatalf("the good problem: status %d", s)
+	}
+	for _, bad := range []float64{math.NaN(), math.Inf(1), math.Inf(-1)} {
+		L2, x2, y2 := L, append([]float64(nil), x...), append([]float64(nil), y...)
+		L2[1] = bad
+		x2[2] = bad
+		y2[3] = bad
+		for k, s := range []int{status(L2, x, y), status(L, x2, y), status(L, x, y2)} {
+			if s != SNM_NONFINITE_INPUT {
+				t.Errorf("%v in %s: status %d", bad, []string{"L", "x", "y"}[k], s)
+			}
+		}
+	}
+	var zero [9]float64
+	rank := L
+	for c := 0; c < 3; c++ {
+		rank[3+c] = rank[c] // two equal rows
+	}
+	for k, s := range []int{status(zero, x, y), status(rank, x, nil)} {
+		if s != SNM_SINGULAR_MAP {
+			t.Errorf("%s L: status %d", []string{"zero", "rank-deficient"}[k], s)
+		}
+	}
+	if s := status(L, nil, nil); s != SNM_BAD_COUNT {
+		t.Errorf("no points: status %d", s)
+	}
+	x0 := append([]float64(nil), x...)
+	for r := 0; r < 3; r++ {
+		x0[r*4+1] = 0
+	}
+	if s := status(L, x0, y); s != SNM_NOT_GENERAL_POSITION {
+		t.Errorf("a zero point: status %d", s)
+	}
+	yn := append([]float64(nil), y...)
+	for r := 0; r < 3; r++ {
+		yn[r*4+2] = -yn[r*4+2]
+	}
+	if s := status(L, x, yn); s != SNM_INCONSISTENT_SIGNS {
+		t.Errorf("one y_i negated: status %d", s)
+	}
+	if _, err := DecomposeN3(nil, x, y); err == nil {
+		t.Errorf("a nil L accepted")
+	}
+	if _, err := DecomposeN3(&L, x[:len(x)-1], nil); err == nil {
+		t.Errorf("x of a length not a multiple of 3 accepted")
+	}
+	if _, err := DecomposeN3(&L, x, y[:len(y)-3]); err == nil {
+		t.Errorf("y of another length than x accepted")
+	}
+}
+
+func TestDecomposeGarbageN3(t *testing.T) {
+	garbage(t, 3, func(x, y []float64) (int, int, []float64) {
+		var L [9]float64
+		for k := range L {
+			L[k] = x[k] + y[(k+3)%len(y)]
+		}
+		var r ResultN3
+		var err error
+		if int(math.Abs(x[0])*10)%2 == 0 {
+			r, err = DecomposeN3(&L, x, y)
+		} else {
+			r, err = DecomposeN3(&L, y, nil)
+		}
+		if err != nil {
+			t.Fatalf("garbage: %v", err)
+		}
+		var values []float64
+		for j := 0; j < r.Nsol && j < len(r.Sol); j++ {
+			s := r.Sol[j]
+			values = append(append(append(append(append(values, s.U[:]...), s.T[:]...), s.P[:]...), s.Alpha[:]...), s.Beta[:]...)
+		}
+		return r.Status, r.Nsol, values
+	})
+}
+
+func TestDecomposeVectorsN4(t *testing.T) {
+	maps := 0
+	for _, v := range load(t, 4).Vectors {
+		if v.Map == nil {
+			continue
+		}
+		maps++
+		Lf, x, y := flatMap(t, v, 4)
+		var L [16]float64
+		copy(L[:], Lf)
+		res, err := DecomposeN4(&L, x, y)
+		if err != nil {
+			t.Fatalf("%s: %v", v.ID, err)
+		}
+		var sols []got
+		for j := 0; j < res.Nsol; j++ {
+			s := res.Sol[j]
+			for _, a := range append(append(append(s.U[:], s.T[:]...), s.P[:]...), append(s.Alpha[:], s.Beta[:]...)...) {
+				if math.IsNaN(a) || math.IsInf(a, 0) {
+					t.Errorf("%s: a value not finite", v.ID)
+				}
+			}
+			sols = append(sols, got{s.U[:], s.T[:], s.P[:], s.Alpha[:], s.Beta[:]})
+		}
+		check(t, v, 4, res.Status, res.Kase, res.Family, sols)
+		if res.FromMap != 1 {
+			t.Errorf("%s: FromMap %d", v.ID, res.FromMap)
+		}
+		if v.Map.Scale == "3e2" { // without y: L as given maps x_i to positive multiples of y_i
+			r2, _ := DecomposeN4(&L, x, nil)
+			same := r2.Status == res.Status && r2.Kase == res.Kase && r2.Nsol == res.Nsol
+			for j := 0; same && j < res.Nsol; j++ {
+				a, b := res.Sol[j], r2.Sol[j]
+				same = a.U == b.U && a.T == b.T && a.P == b.P && a.Alpha == b.Alpha
+			}
+			if !same && res.Family == 0 {
+				t.Errorf("%s: without y, status %d, case %d, %d solutions, not with y's", v.ID, r2.Status, r2.Kase, r2.Nsol)
+			}
+		}
+		// points of any length: columns scaled by 2^600 and 2^-600
+		xs, ys := append([]float64(nil), x...), append([]float64(nil), y...)
+		for r := 0; r < 4; r++ {
+			xs[r*5] = math.Ldexp(xs[r*5], 600)
+			ys[r*5+1] = math.Ldexp(ys[r*5+1], -600)
+		}
+		r3, _ := DecomposeN4(&L, xs, ys)
+		r4, _ := DecomposeN4(&L, twice(x, 4), twice(y, 4))
+		for k, r := range []ResultN4{r3, r4} {
+			same := r.Status == res.Status && r.Kase == res.Kase && r.Nsol == res.Nsol
+			for j := 0; same && res.Family == 0 && j < res.Nsol; j++ {
+				same = sameMotion(res.Sol[j].U[:], r.Sol[j].U[:], 1e-12) && sameMotion(res.Sol[j].T[:], r.Sol[j].T[:], 1e-12) &&
+					sameMotion(res.Sol[j].P[:], r.Sol[j].P[:], 1e-12)
+			}
+			if !same {
+				t.Errorf("%s: %s: status %d, %d solutions, not the answer for the points as given", v.ID,
+					[]string{"scaled points", "the points twice"}[k], r.Status, r.Nsol)
+			}
+		}
+	}
+	if maps < 30 {
+		t.Errorf("only %d vectors with a map", maps)
+	}
+}
+
+func TestDecomposeBadInputN4(t *testing.T) {
+	var good *vector // the first generic vector's map: the good problem, changed one way at a time
+	f := load(t, 4)
+	for k := range f.Vectors {
+		if f.Vectors[k].Map != nil && len(f.Vectors[k].ID) > 8 && f.Vectors[k].ID[:8] == "generic/" {
+			good = &f.Vectors[k]
+			break
+		}
+	}
+	if good == nil {
+		t.Fatalf("no generic vector with a map")
+	}
+	Lf, x, y := flatMap(t, *good, 4)
+	var L [16]float64
+	copy(L[:], Lf)
+	status := func(L [16]float64, x, y []float64) int {
+		r, err := DecomposeN4(&L, x, y)
+		if err != nil {
+			t.Fatalf("unexpected error: %v", err)
+		}
+		if r.Status < 0 && r.Nsol != 0 {
+			t.Errorf("status %d with %d solutions", r.Status, r.Nsol)
+		}
+		return r.Status
+	}
+	if s := status(L, x, y); s <= 0 {
+		t.Fatalf("the good problem: status %d", s)
+	}
+	for _, bad := range []float64{math.NaN(), math.Inf(1), math.Inf(-1)} {
+		L2, x2, y2 := L, append([]float64(nil), x...), append([]float64(nil), y...)
+		L2[1] = bad
+		x2[2] = bad
+		y2[3] = bad
+		for k, s := range []int{status(L2, x, y), status(L, x2, y), status(L, x, y2)} {
+			if s != SNM_NONFINITE_INPUT {
+				t.Errorf("%v in %s: status %d", bad, []string{"L", "x", "y"}[k], s)
+			}
+		}
+	}
+	var zero [16]float64
+	rank := L
+	for c := 0; c < 4; c++ {
+		rank[4+c] = rank[c] // two equal rows
+	}
+	for k, s := range []int{status(zero, x, y), status(rank, x, nil)} {
+		if s != SNM_SINGULAR_MAP {
+			t.Errorf("%s L: status %d", []string{"zero", "rank-deficient"}[k], s)
+		}
+	}
+	if s := status(L, nil, nil); s != SNM_BAD_COUNT {
+		t.Errorf("no points: status %d", s)
+	}
+	x0 := append([]float64(nil), x...)
+	for r := 0; r < 4; r++ {
+		x0[r*5+1] = 0
+	}
+	if s := status(L, x0, y); s != SNM_NOT_GENERAL_POSITION {
+		t.Errorf("a zero point: status %d", s)
+	}
+	yn := append([]float64(nil), y...)
+	for r := 0; r < 4; r++ {
+		yn[r*5+2] = -yn[r*5+2]
+	}
+	if s := status(L, x, yn); s != SNM_INCONSISTENT_SIGNS {
+		t.Errorf("one y_i negated: status %d", s)
+	}
+	if _, err := DecomposeN4(nil, x, y); err == nil {
+		t.Errorf("a nil L accepted")
+	}
+	if _, err := DecomposeN4(&L, x[:len(x)-1], nil); err == nil {
+		t.Errorf("x of a length not a multiple of 4 accepted")
+	}
+	if _, err := DecomposeN4(&L, x, y[:len(y)-4]); err == nil {
+		t.Errorf("y of another length than x accepted")
+	}
+}
+
+func TestDecomposeGarbageN4(t *testing.T) {
+	garbage(t, 4, func(x, y []float64) (int, int, []float64) {
+		var L [16]float64
+		for k := range L {
+			L[k] = x[k] + y[(k+3)%len(y)]
+		}
+		var r ResultN4
+		var err error
+		if int(math.Abs(x[0])*10)%2 == 0 {
+			r, err = DecomposeN4(&L, x, y)
+		} else {
+			r, err = DecomposeN4(&L, y, nil)
+		}
+		if err != nil {
+			t.Fatalf("garbage: %v", err)
+		}
+		var values []float64
+		for j := 0; j < r.Nsol && j < len(r.Sol); j++ {
+			s := r.Sol[j]
+			values = append(append(append(append(append(values, s.U[:]...), s.T[:]...), s.P[:]...), s.Alpha[:]...), s.Beta[:]...)
+		}
+		return r.Status, r.Nsol, values
+	})
+}
+
+func TestDecomposeVectorsN5(t *testing.T) {
+	maps := 0
+	for _, v := range load(t, 5).Vectors {
+		if v.Map == nil {
+			continue
+		}
+		maps++
+		Lf, x, y := flatMap(t, v, 5)
+		var L [25]float64
+		copy(L[:], Lf)
+		res, err := DecomposeN5(&L, x, y)
+		if err != nil {
+			t.Fatalf("%s: %v", v.ID, err)
+		}
+		var sols []got
+		for j := 0; j < res.Nsol; j++ {
+			s := res.Sol[j]
+			for _, a := range append(append(append(s.U[:], s.T[:]...), s.P[:]...), append(s.Alpha[:], s.Beta[:]...)...) {
+				if math.IsNaN(a) || math.IsInf(a, 0) {
+					t.Errorf("%s: a value not finite", v.ID)
+				}
+			}
+			sols = append(sols, got{s.U[:], s.T[:], s.P[:], s.Alpha[:], s.Beta[:]})
+		}
+		check(t, v, 5, res.Status, res.Kase, res.Family, sols)
+		if res.FromMap != 1 {
+			t.Errorf("%s: FromMap %d", v.ID, res.FromMap)
+		}
+		if v.Map.Scale == "3e2" { // without y: L as given maps x_i to positive multiples of y_i
+			r2, _ := DecomposeN5(&L, x, nil)
+			same := r2.Status == res.Status && r2.Kase == res.Kase && r2.Nsol == res.Nsol
+			for j := 0; same && j < res.Nsol; j++ {
+				a, b := res.Sol[j], r2.Sol[j]
+				same = a.U == b.U && a.T == b.T && a.P == b.P && a.Alpha == b.Alpha
+			}
+			if !same && res.Family == 0 {
+				t.Errorf("%s: without y, status %d, case %d, %d solutions, not with y's", v.ID, r2.Status, r2.Kase, r2.Nsol)
+			}
+		}
+		// points of any length: columns scaled by 2^600 and 2^-600
+		xs, ys := append([]float64(nil), x...), append([]float64(nil), y...)
+		for r := 0; r < 5; r++ {
+			xs[r*6] = math.Ldexp(xs[r*6], 600)
+			ys[r*6+1] = math.Ldexp(ys[r*6+1], -600)
+		}
+		r3, _ := DecomposeN5(&L, xs, ys)
+		r4, _ := DecomposeN5(&L, twice(x, 5), twice(y, 5))
+		for k, r := range []ResultN5{r3, r4} {
+			same := r.Status == res.Status && r.Kase == res.Kase && r.Nsol == res.Nsol
+			for j := 0; same && res.Family == 0 && j < res.Nsol; j++ {
+				same = sameMotion(res.Sol[j].U[:], r.Sol[j].U[:], 1e-12) && sameMotion(res.Sol[j].T[:], r.Sol[j].T[:], 1e-12) &&
+					sameMotion(res.Sol[j].P[:], r.Sol[j].P[:], 1e-12)
+			}
+			if !same {
+				t.Errorf("%s: %s: status %d, %d solutions, not the answer for the points as given", v.ID,
+					[]string{"scaled points", "the points twice"}[k], r.Status, r.Nsol)
+			}
+		}
+	}
+	if maps < 30 {
+		t.Errorf("only %d vectors with a map", maps)
+	}
+}
+
+func TestDecomposeBadInputN5(t *testing.T) {
+	var good *vector // the first generic vector's map: the good problem, changed one way at a time
+	f := load(t, 5)
+	for k := range f.Vectors {
+		if f.Vectors[k].Map != nil && len(f.Vectors[k].ID) > 8 && f.Vectors[k].ID[:8] == "generic/" {
+			good = &f.Vectors[k]
+			break
+		}
+	}
+	if good == nil {
+		t.Fatalf("no generic vector with a map")
+	}
+	Lf, x, y := flatMap(t, *good, 5)
+	var L [25]float64
+	copy(L[:], Lf)
+	status := func(L [25]float64, x, y []float64) int {
+		r, err := DecomposeN5(&L, x, y)
+		if err != nil {
+			t.Fatalf("unexpected error: %v", err)
+		}
+		if r.Status < 0 && r.Nsol != 0 {
+			t.Errorf("status %d with %d solutions", r.Status, r.Nsol)
+		}
+		return r.Status
+	}
+	if s := status(L, x, y); s <= 0 {
+		t.Fatalf("the good problem: status %d", s)
+	}
+	for _, bad := range []float64{math.NaN(), math.Inf(1), math.Inf(-1)} {
+		L2, x2, y2 := L, append([]float64(nil), x...), append([]float64(nil), y...)
+		L2[1] = bad
+		x2[2] = bad
+		y2[3] = bad
+		for k, s := range []int{status(L2, x, y), status(L, x2, y), status(L, x, y2)} {
+			if s != SNM_NONFINITE_INPUT {
+				t.Errorf("%v in %s: status %d", bad, []string{"L", "x", "y"}[k], s)
+			}
+		}
+	}
+	var zero [25]float64
+	rank := L
+	for c := 0; c < 5; c++ {
+		rank[5+c] = rank[c] // two equal rows
+	}
+	for k, s := range []int{status(zero, x, y), status(rank, x, nil)} {
+		if s != SNM_SINGULAR_MAP {
+			t.Errorf("%s L: status %d", []string{"zero", "rank-deficient"}[k], s)
+		}
+	}
+	if s := status(L, nil, nil); s != SNM_BAD_COUNT {
+		t.Errorf("no points: status %d", s)
+	}
+	x0 := append([]float64(nil), x...)
+	for r := 0; r < 5; r++ {
+		x0[r*6+1] = 0
+	}
+	if s := status(L, x0, y); s != SNM_NOT_GENERAL_POSITION {
+		t.Errorf("a zero point: status %d", s)
+	}
+	yn := append([]float64(nil), y...)
+	for r := 0; r < 5; r++ {
+		yn[r*6+2] = -yn[r*6+2]
+	}
+	if s := status(L, x, yn); s != SNM_INCONSISTENT_SIGNS {
+		t.Errorf("one y_i negated: status %d", s)
+	}
+	if _, err := DecomposeN5(nil, x, y); err == nil {
+		t.Errorf("a nil L accepted")
+	}
+	if _, err := DecomposeN5(&L, x[:len(x)-1], nil); err == nil {
+		t.Errorf("x of a length not a multiple of 5 accepted")
+	}
+	if _, err := DecomposeN5(&L, x, y[:len(y)-5]); err == nil {
+		t.Errorf("y of another length than x accepted")
+	}
+}
+
+func TestDecomposeGarbageN5(t *testing.T) {
+	garbage(t, 5, func(x, y []float64) (int, int, []float64) {
+		var L [25]float64
+		for k := range L {
+			L[k] = x[k] + y[(k+3)%len(y)]
+		}
+		var r ResultN5
+		var err error
+		if int(math.Abs(x[0])*10)%2 == 0 {
+			r, err = DecomposeN5(&L, x, y)
+		} else {
+			r, err = DecomposeN5(&L, y, nil)
+		}
+		if err != nil {
+			t.Fatalf("garbage: %v", err)
+		}
+		var values []float64
+		for j := 0; j < r.Nsol && j < len(r.Sol); j++ {
+			s := r.Sol[j]
+			values = append(append(append(append(append(values, s.U[:]...), s.T[:]...), s.P[:]...), s.Alpha[:]...), s.Beta[:]...)
+		}
+		return r.Status, r.Nsol, values
+	})
+}
+
+func TestDecomposeVectorsN6(t *testing.T) {
+	maps := 0
+	for _, v := range load(t, 6).Vectors {
+		if v.Map == nil {
+			continue
+		}
+		maps++
+		Lf, x, y := flatMap(t, v, 6)
+		var L [36]float64
+		copy(L[:], Lf)
+		res, err := DecomposeN6(&L, x, y)
+		if err != nil {
+			t.Fatalf("%s: %v", v.ID, err)
+		}
+		var sols []got
+		for j := 0; j < res.Nsol; j++ {
+			s := res.Sol[j]
+			for _, a := range append(append(append(s.U[:], s.T[:]...), s.P[:]...), append(s.Alpha[:], s.Beta[:]...)...) {
+				if math.IsNaN(a) || math.IsInf(a, 0) {
+					t.Errorf("%s: a value not finite", v.ID)
+				}
+			}
+			sols = append(sols, got{s.U[:], s.T[:], s.P[:], s.Alpha[:], s.Beta[:]})
+		}
+		check(t, v, 6, res.Status, res.Kase, res.Family, sols)
+		if res.FromMap != 1 {
+			t.Errorf("%s: FromMap %d", v.ID, res.FromMap)
+		}
+		if v.Map.Scale == "3e2" { // without y: L as given maps x_i to positive multiples of y_i
+			r2, _ := DecomposeN6(&L, x, nil)
+			same := r2.Status == res.Status && r2.Kase == res.Kase && r2.Nsol == res.Nsol
+			for j := 0; same && j < res.Nsol; j++ {
+				a, b := res.Sol[j], r2.Sol[j]
+				same = a.U == b.U && a.T == b.T && a.P == b.P && a.Alpha == b.Alpha
+			}
+			if !same && res.Family == 0 {
+				t.Errorf("%s: without y, status %d, case %d, %d solutions, not with y's", v.ID, r2.Status, r2.Kase, r2.Nsol)
+			}
+		}
+		// points of any length: columns scaled by 2^600 and 2^-600
+		xs, ys := append([]float64(nil), x...), append([]float64(nil), y...)
+		for r := 0; r < 6; r++ {
+			xs[r*7] = math.Ldexp(xs[r*7], 600)
+			ys[r*7+1] = math.Ldexp(ys[r*7+1], -600)
+		}
+		r3, _ := DecomposeN6(&L, xs, ys)
+		r4, _ := DecomposeN6(&L, twice(x, 6), twice(y, 6))
+		for k, r := range []ResultN6{r3, r4} {
+			same := r.Status == res.Status && r.Kase == res.Kase && r.Nsol == res.Nsol
+			for j := 0; same && res.Family == 0 && j < res.Nsol; j++ {
+				same = sameMotion(res.Sol[j].U[:], r.Sol[j].U[:], 1e-12) && sameMotion(res.Sol[j].T[:], r.Sol[j].T[:], 1e-12) &&
+					sameMotion(res.Sol[j].P[:], r.Sol[j].P[:], 1e-12)
+			}
+			if !same {
+				t.Errorf("%s: %s: status %d, %d solutions, not the answer for the points as given", v.ID,
+					[]string{"scaled points", "the points twice"}[k], r.Status, r.Nsol)
+			}
+		}
+	}
+	if maps < 30 {
+		t.Errorf("only %d vectors with a map", maps)
+	}
+}
+
+func TestDecomposeBadInputN6(t *testing.T) {
+	var good *vector // the first generic vector's map: the good problem, changed one way at a time
+	f := load(t, 6)
+	for k := range f.Vectors {
+		if f.Vectors[k].Map != nil && len(f.Vectors[k].ID) > 8 && f.Vectors[k].ID[:8] == "generic/" {
+			good = &f.Vectors[k]
+			break
+		}
+	}
+	if good == nil {
+		t.Fatalf("no generic vector with a map")
+	}
+	Lf, x, y := flatMap(t, *good, 6)
+	var L [36]float64
+	copy(L[:], Lf)
+	status := func(L [36]float64, x, y []float64) int {
+		r, err := DecomposeN6(&L, x, y)
+		if err != nil {
+			t.Fatalf("unexpected error: %v", err)
+		}
+		if r.Status < 0 && r.Nsol != 0 {
+			t.Errorf("status %d with %d solutions", r.Status, r.Nsol)
+		}
+		return r.Status
+	}
+	if s := status(L, x, y); s <= 0 {
+		t.Fatalf("the good problem: status %d", s)
+	}
+	for _, bad := range []float64{math.NaN(), math.Inf(1), math.Inf(-1)} {
+		L2, x2, y2 := L, append([]float64(nil), x...), append([]float64(nil), y...)
+		L2[1] = bad
+		x2[2] = bad
+		y2[3] = bad
+		for k, s := range []int{status(L2, x, y), status(L, x2, y), status(L, x, y2)} {
+			if s != SNM_NONFINITE_INPUT {
+				t.Errorf("%v in %s: status %d", bad, []string{"L", "x", "y"}[k], s)
+			}
+		}
+	}
+	var zero [36]float64
+	rank := L
+	for c := 0; c < 6; c++ {
+		rank[6+c] = rank[c] // two equal rows
+	}
+	for k, s := range []int{status(zero, x, y), status(rank, x, nil)} {
+		if s != SNM_SINGULAR_MAP {
+			t.Errorf("%s L: status %d", []string{"zero", "rank-deficient"}[k], s)
+		}
+	}
+	if s := status(L, nil, nil); s != SNM_BAD_COUNT {
+		t.Errorf("no points: status %d", s)
+	}
+	x0 := append([]float64(nil), x...)
+	for r := 0; r < 6; r++ {
+		x0[r*7+1] = 0
+	}
+	if s := status(L, x0, y); s != SNM_NOT_GENERAL_POSITION {
+		t.Errorf("a zero point: status %d", s)
+	}
+	yn := append([]float64(nil), y...)
+	for r := 0; r < 6; r++ {
+		yn[r*7+2] = -yn[r*7+2]
+	}
+	if s := status(L, x, yn); s != SNM_INCONSISTENT_SIGNS {
+		t.Errorf("one y_i negated: status %d", s)
+	}
+	if _, err := DecomposeN6(nil, x, y); err == nil {
+		t.Errorf("a nil L accepted")
+	}
+	if _, err := DecomposeN6(&L, x[:len(x)-1], nil); err == nil {
+		t.Errorf("x of a length not a multiple of 6 accepted")
+	}
+	if _, err := DecomposeN6(&L, x, y[:len(y)-6]); err == nil {
+		t.Errorf("y of another length than x accepted")
+	}
+}
+
+func TestDecomposeGarbageN6(t *testing.T) {
+	garbage(t, 6, func(x, y []float64) (int, int, []float64) {
+		var L [36]float64
+		for k := range L {
+			L[k] = x[k] + y[(k+3)%len(y)]
+		}
+		var r ResultN6
+		var err error
+		if int(math.Abs(x[0])*10)%2 == 0 {
+			r, err = DecomposeN6(&L, x, y)
+		} else {
+			r, err = DecomposeN6(&L, y, nil)
+		}
+		if err != nil {
+			t.Fatalf("garbage: %v", err)
+		}
+		var values []float64
+		for j := 0; j < r.Nsol && j < len(r.Sol); j++ {
+			s := r.Sol[j]
+			values = append(append(append(append(append(values, s.U[:]...), s.T[:]...), s.P[:]...), s.Alpha[:]...), s.Beta[:]...)
+		}
+		return r.Status, r.Nsol, values
+	})
 }
 
 // BenchmarkSolveN3: one SolveN3 per iteration over the generic vectors
