@@ -111,8 +111,9 @@ def error_statements(n, sigma, w1, w2, g1, g2, delta, solutions):
                      " * er_iq * er_iq"),
          Let("er_dw1", f"er_D / ({w1} + sqrt({w1} * {w1} + er_D))"),
          Let("er_dw2", f"er_D / ({w2} + sqrt({w2} * {w2} + er_D))"),
-         Let("er_v1", f"er_rho * {s2} * {w1} / ({delta} - {s1})"),
-         Let("er_vn", f"er_rho * {s2} * {w2} / ({s2} - {delta})"),
+         Comment("v_1, v_n move by rho sigma_n / gap, where w_1, w_2 is not 0 (cases I, II: a gap may be 0)"),
+         Let("er_v1", f"sel({w1} > 0.0, er_rho * {s2} * {w1} / ({delta} - {s1}), 0.0)"),
+         Let("er_vn", f"sel({w2} > 0.0, er_rho * {s2} * {w2} / ({s2} - {delta}), 0.0)"),
          Let("er_Eu", "sqrt(er_rho * er_rho + er_dw1 * er_dw1 + er_dw2 * er_dw2 + er_v1 * er_v1 + er_vn * er_vn)"),
          Let("er_Ep", f"sqrt(er_rho * er_rho + ({g1} * {g1} * (er_dw1 * er_dw1 + er_v1 * er_v1) + "
                       f"{g2} * {g2} * (er_dw2 * er_dw2 + er_vn * er_vn)) / "

@@ -878,28 +878,31 @@ static int in_cone(const double *x, int m, const double q[N])
  * the unit x_i, at most 64 (m + n) of them). */
 static int cone_point(const double *x, int m, double q[N])
 {
-    double X[N * N], c[N], w[N], P[M][N], s = 0.0;
-    int i, j, r, k = 0, it;
-    if (m >= M) {
-        /* the first n+1 points scaled exactly to a largest entry in [1/2, 1): the cone is
-         * the same, and q^T x_j = w_j below has a margin of the points' own scale */
+    double X[N * N], c[N], w[N], P[M][N], s;
+    int i, j, r, k, it, pass, tried = 0;
+    /* the first n+1 points as given, then (where that cone point fails its check) scaled exactly to a
+     * largest entry in [1/2, 1): the cone is the same, and q^T x_j = w_j has a margin of each point's
+     * own scale (a point at 2^600 beside points of length 1 has none as given) */
+    for (pass = 0; pass < 2 && m >= M; ++pass) {
         for (j = 0; j < M; ++j) {
             for (r = 0; r < N; ++r) P[j][r] = x[r * m + j];
-            (void)scale_point(P[j]);
+            if (pass) (void)scale_point(P[j]);
         }
         for (r = 0; r < N; ++r) for (j = 0; j < N; ++j) X[r * N + j] = P[j][r];
         for (r = 0; r < N; ++r) c[r] = P[N][r];
-        if (lu_solve(X, c, 1, NULL)) {
-            for (j = 1; j < N; ++j) if (c[j] > c[k]) k = j;
-            if (!(c[k] > 0.0)) return 0;
-            for (j = 0; j < N; ++j) if (j != k) s += fabs(c[j]);
-            for (j = 0; j < N; ++j) w[j] = (j == k) ? (1.0 + s) / c[k] : 1.0;
-            for (r = 0; r < N; ++r) for (j = 0; j < N; ++j) X[j * N + r] = P[j][r];
-            memcpy(q, w, sizeof w);
-            if (lu_solve(X, q, 1, NULL) && in_cone(x, m, q)) return 1;
-            if (m == M) return -1;          /* rounding at the cone's edge */
-        }
+        if (!lu_solve(X, c, 1, NULL)) break;
+        k = 0;
+        s = 0.0;
+        for (j = 1; j < N; ++j) if (c[j] > c[k]) k = j;
+        if (!(c[k] > 0.0)) return 0;
+        for (j = 0; j < N; ++j) if (j != k) s += fabs(c[j]);
+        for (j = 0; j < N; ++j) w[j] = (j == k) ? (1.0 + s) / c[k] : 1.0;
+        for (r = 0; r < N; ++r) for (j = 0; j < N; ++j) X[j * N + r] = P[j][r];
+        memcpy(q, w, sizeof w);
+        if (lu_solve(X, q, 1, NULL) && in_cone(x, m, q)) return 1;
+        tried = 1;
     }
+    if (tried && m == M) return -1;          /* rounding at the cone's edge */
     for (r = 0; r < N; ++r) q[r] = 0.0;
     for (i = 0; i < m; ++i) {
         double w[N], nx = 0.0;
@@ -1904,8 +1907,9 @@ static int solve_core(const double x[12], const double y[12], snm_result_n3 *out
     const double er_D = 2.0 * er_rho * (er_k1 * (er_a + 1.0) * (er_k2 - 1.0) + er_k2 * (er_b + er_a) * (1.0 - er_k1)) * er_iq * er_iq;
     const double er_dw1 = er_D / (w1 + sqrt(w1 * w1 + er_D));
     const double er_dw2 = er_D / (w2 + sqrt(w2 * w2 + er_D));
-    const double er_v1 = er_rho * sigma2 * w1 / (sigma1 - sigma0);
-    const double er_vn = er_rho * sigma2 * w2 / (sigma2 - sigma1);
+    /* v_1, v_n move by rho sigma_n / gap, where w_1, w_2 is not 0 (cases I, II: a gap may be 0) */
+    const double er_v1 = ((w1 > 0.0) ? er_rho * sigma2 * w1 / (sigma1 - sigma0) : 0.0);
+    const double er_vn = ((w2 > 0.0) ? er_rho * sigma2 * w2 / (sigma2 - sigma1) : 0.0);
     const double er_Eu = sqrt(er_rho * er_rho + er_dw1 * er_dw1 + er_dw2 * er_dw2 + er_v1 * er_v1 + er_vn * er_vn);
     const double er_Ep = sqrt(er_rho * er_rho + (sc6 * sc6 * (er_dw1 * er_dw1 + er_v1 * er_v1) + sc7 * sc7 * (er_dw2 * er_dw2 + er_vn * er_vn)) / (sc6 * sc6 * w1 * w1 + sc7 * sc7 * w2 * w2));
     const double er_E = ((er_Eu > er_Ep) ? er_Eu : er_Ep);
@@ -3111,8 +3115,9 @@ static int solve_lanes(const double *x, const double *y, snm_result_n3 *out, con
     const snm_v2 er_D = 2.0 * er_rho * (er_k1 * (er_a + 1.0) * (er_k2 - 1.0) + er_k2 * (er_b + er_a) * (1.0 - er_k1)) * er_iq * er_iq;
     const snm_v2 er_dw1 = er_D / (w1 + v2_sqrt(w1 * w1 + er_D));
     const snm_v2 er_dw2 = er_D / (w2 + v2_sqrt(w2 * w2 + er_D));
-    const snm_v2 er_v1 = er_rho * sigma2 * w1 / (sigma1 - sigma0);
-    const snm_v2 er_vn = er_rho * sigma2 * w2 / (sigma2 - sigma1);
+    /* v_1, v_n move by rho sigma_n / gap, where w_1, w_2 is not 0 (cases I, II: a gap may be 0) */
+    const snm_v2 er_v1 = v2_sel(w1 > 0.0, er_rho * sigma2 * w1 / (sigma1 - sigma0), SNM_V2C(0.0));
+    const snm_v2 er_vn = v2_sel(w2 > 0.0, er_rho * sigma2 * w2 / (sigma2 - sigma1), SNM_V2C(0.0));
     const snm_v2 er_Eu = v2_sqrt(er_rho * er_rho + er_dw1 * er_dw1 + er_dw2 * er_dw2 + er_v1 * er_v1 + er_vn * er_vn);
     const snm_v2 er_Ep = v2_sqrt(er_rho * er_rho + (sc6 * sc6 * (er_dw1 * er_dw1 + er_v1 * er_v1) + sc7 * sc7 * (er_dw2 * er_dw2 + er_vn * er_vn)) / (sc6 * sc6 * w1 * w1 + sc7 * sc7 * w2 * w2));
     const snm_v2 er_E = v2_sel(er_Eu > er_Ep, er_Eu, er_Ep);
@@ -4002,8 +4007,9 @@ static int solve_lanes(const double *x, const double *y, snm_result_n3 *out, con
     const snm_v4 er_D = 2.0 * er_rho * (er_k1 * (er_a + 1.0) * (er_k2 - 1.0) + er_k2 * (er_b + er_a) * (1.0 - er_k1)) * er_iq * er_iq;
     const snm_v4 er_dw1 = er_D / (w1 + v4_sqrt(w1 * w1 + er_D));
     const snm_v4 er_dw2 = er_D / (w2 + v4_sqrt(w2 * w2 + er_D));
-    const snm_v4 er_v1 = er_rho * sigma2 * w1 / (sigma1 - sigma0);
-    const snm_v4 er_vn = er_rho * sigma2 * w2 / (sigma2 - sigma1);
+    /* v_1, v_n move by rho sigma_n / gap, where w_1, w_2 is not 0 (cases I, II: a gap may be 0) */
+    const snm_v4 er_v1 = v4_sel(w1 > 0.0, er_rho * sigma2 * w1 / (sigma1 - sigma0), SNM_V4C(0.0));
+    const snm_v4 er_vn = v4_sel(w2 > 0.0, er_rho * sigma2 * w2 / (sigma2 - sigma1), SNM_V4C(0.0));
     const snm_v4 er_Eu = v4_sqrt(er_rho * er_rho + er_dw1 * er_dw1 + er_dw2 * er_dw2 + er_v1 * er_v1 + er_vn * er_vn);
     const snm_v4 er_Ep = v4_sqrt(er_rho * er_rho + (sc6 * sc6 * (er_dw1 * er_dw1 + er_v1 * er_v1) + sc7 * sc7 * (er_dw2 * er_dw2 + er_vn * er_vn)) / (sc6 * sc6 * w1 * w1 + sc7 * sc7 * w2 * w2));
     const snm_v4 er_E = v4_sel(er_Eu > er_Ep, er_Eu, er_Ep);
@@ -5017,8 +5023,9 @@ static int solve_lanes(const double *x, const double *y, snm_result_n3 *out, con
     const snm_v8 er_D = 2.0 * er_rho * (er_k1 * (er_a + 1.0) * (er_k2 - 1.0) + er_k2 * (er_b + er_a) * (1.0 - er_k1)) * er_iq * er_iq;
     const snm_v8 er_dw1 = er_D / (w1 + v8_sqrt(w1 * w1 + er_D));
     const snm_v8 er_dw2 = er_D / (w2 + v8_sqrt(w2 * w2 + er_D));
-    const snm_v8 er_v1 = er_rho * sigma2 * w1 / (sigma1 - sigma0);
-    const snm_v8 er_vn = er_rho * sigma2 * w2 / (sigma2 - sigma1);
+    /* v_1, v_n move by rho sigma_n / gap, where w_1, w_2 is not 0 (cases I, II: a gap may be 0) */
+    const snm_v8 er_v1 = v8_sel(w1 > 0.0, er_rho * sigma2 * w1 / (sigma1 - sigma0), SNM_V8C(0.0));
+    const snm_v8 er_vn = v8_sel(w2 > 0.0, er_rho * sigma2 * w2 / (sigma2 - sigma1), SNM_V8C(0.0));
     const snm_v8 er_Eu = v8_sqrt(er_rho * er_rho + er_dw1 * er_dw1 + er_dw2 * er_dw2 + er_v1 * er_v1 + er_vn * er_vn);
     const snm_v8 er_Ep = v8_sqrt(er_rho * er_rho + (sc6 * sc6 * (er_dw1 * er_dw1 + er_v1 * er_v1) + sc7 * sc7 * (er_dw2 * er_dw2 + er_vn * er_vn)) / (sc6 * sc6 * w1 * w1 + sc7 * sc7 * w2 * w2));
     const snm_v8 er_E = v8_sel(er_Eu > er_Ep, er_Eu, er_Ep);

@@ -883,28 +883,31 @@ static int in_cone(const double *x, int m, const double q[N])
  * the unit x_i, at most 64 (m + n) of them). */
 static int cone_point(const double *x, int m, double q[N])
 {
-    double X[N * N], c[N], w[N], P[M][N], s = 0.0;
-    int i, j, r, k = 0, it;
-    if (m >= M) {
-        /* the first n+1 points scaled exactly to a largest entry in [1/2, 1): the cone is
-         * the same, and q^T x_j = w_j below has a margin of the points' own scale */
+    double X[N * N], c[N], w[N], P[M][N], s;
+    int i, j, r, k, it, pass, tried = 0;
+    /* the first n+1 points as given, then (where that cone point fails its check) scaled exactly to a
+     * largest entry in [1/2, 1): the cone is the same, and q^T x_j = w_j has a margin of each point's
+     * own scale (a point at 2^600 beside points of length 1 has none as given) */
+    for (pass = 0; pass < 2 && m >= M; ++pass) {
         for (j = 0; j < M; ++j) {
             for (r = 0; r < N; ++r) P[j][r] = x[r * m + j];
-            (void)scale_point(P[j]);
+            if (pass) (void)scale_point(P[j]);
         }
         for (r = 0; r < N; ++r) for (j = 0; j < N; ++j) X[r * N + j] = P[j][r];
         for (r = 0; r < N; ++r) c[r] = P[N][r];
-        if (lu_solve(X, c, 1, NULL)) {
-            for (j = 1; j < N; ++j) if (c[j] > c[k]) k = j;
-            if (!(c[k] > 0.0)) return 0;
-            for (j = 0; j < N; ++j) if (j != k) s += fabs(c[j]);
-            for (j = 0; j < N; ++j) w[j] = (j == k) ? (1.0 + s) / c[k] : 1.0;
-            for (r = 0; r < N; ++r) for (j = 0; j < N; ++j) X[j * N + r] = P[j][r];
-            memcpy(q, w, sizeof w);
-            if (lu_solve(X, q, 1, NULL) && in_cone(x, m, q)) return 1;
-            if (m == M) return -1;          /* rounding at the cone's edge */
-        }
+        if (!lu_solve(X, c, 1, NULL)) break;
+        k = 0;
+        s = 0.0;
+        for (j = 1; j < N; ++j) if (c[j] > c[k]) k = j;
+        if (!(c[k] > 0.0)) return 0;
+        for (j = 0; j < N; ++j) if (j != k) s += fabs(c[j]);
+        for (j = 0; j < N; ++j) w[j] = (j == k) ? (1.0 + s) / c[k] : 1.0;
+        for (r = 0; r < N; ++r) for (j = 0; j < N; ++j) X[j * N + r] = P[j][r];
+        memcpy(q, w, sizeof w);
+        if (lu_solve(X, q, 1, NULL) && in_cone(x, m, q)) return 1;
+        tried = 1;
     }
+    if (tried && m == M) return -1;          /* rounding at the cone's edge */
     for (r = 0; r < N; ++r) q[r] = 0.0;
     for (i = 0; i < m; ++i) {
         double w[N], nx = 0.0;

@@ -3087,8 +3087,9 @@ func coreN5(x, y *[30]float64, out *ResultN5) int {
 	er_D := 2.0 * er_rho * (er_k1 * (er_a + 1.0) * (er_k2 - 1.0) + er_k2 * (er_b + er_a) * (1.0 - er_k1)) * er_iq * er_iq
 	er_dw1 := er_D / (w1c + math.Sqrt(w1c * w1c + er_D))
 	er_dw2 := er_D / (w2c + math.Sqrt(w2c * w2c + er_D))
-	er_v1 := er_rho * sigma4 * w1c / (delta - sigma0)
-	er_vn := er_rho * sigma4 * w2c / (sigma4 - delta)
+	// v_1, v_n move by rho sigma_n / gap, where w_1, w_2 is not 0 (cases I, II: a gap may be 0)
+	er_v1 := sel(w1c > 0.0, er_rho * sigma4 * w1c / (delta - sigma0), 0.0)
+	er_vn := sel(w2c > 0.0, er_rho * sigma4 * w2c / (sigma4 - delta), 0.0)
 	er_Eu := math.Sqrt(er_rho * er_rho + er_dw1 * er_dw1 + er_dw2 * er_dw2 + er_v1 * er_v1 + er_vn * er_vn)
 	er_Ep := math.Sqrt(er_rho * er_rho + (sc6 * sc6 * (er_dw1 * er_dw1 + er_v1 * er_v1) + sc7 * sc7 * (er_dw2 * er_dw2 + er_vn * er_vn)) / (sc6 * sc6 * w1c * w1c + sc7 * sc7 * w2c * w2c))
 	er_E := sel(er_Eu > er_Ep, er_Eu, er_Ep)
@@ -4438,8 +4439,9 @@ func mapN5(A *[25]float64, x0 *[5]float64, out *ResultN5, cd *candsN5) int {
 	er_D := 2.0 * er_rho * (er_k1 * (er_a + 1.0) * (er_k2 - 1.0) + er_k2 * (er_b + er_a) * (1.0 - er_k1)) * er_iq * er_iq
 	er_dw1 := er_D / (w1c + math.Sqrt(w1c * w1c + er_D))
 	er_dw2 := er_D / (w2c + math.Sqrt(w2c * w2c + er_D))
-	er_v1 := er_rho * sigma4 * w1c / (delta - sigma0)
-	er_vn := er_rho * sigma4 * w2c / (sigma4 - delta)
+	// v_1, v_n move by rho sigma_n / gap, where w_1, w_2 is not 0 (cases I, II: a gap may be 0)
+	er_v1 := sel(w1c > 0.0, er_rho * sigma4 * w1c / (delta - sigma0), 0.0)
+	er_vn := sel(w2c > 0.0, er_rho * sigma4 * w2c / (sigma4 - delta), 0.0)
 	er_Eu := math.Sqrt(er_rho * er_rho + er_dw1 * er_dw1 + er_dw2 * er_dw2 + er_v1 * er_v1 + er_vn * er_vn)
 	er_Ep := math.Sqrt(er_rho * er_rho + (sc6 * sc6 * (er_dw1 * er_dw1 + er_v1 * er_v1) + sc7 * sc7 * (er_dw2 * er_dw2 + er_vn * er_vn)) / (sc6 * sc6 * w1c * w1c + sc7 * sc7 * w2c * w2c))
 	er_E := sel(er_Eu > er_Ep, er_Eu, er_Ep)

@@ -650,6 +650,9 @@ func TestDecomposeVectorsN3(t *testing.T) {
 					t.Errorf("%s: a value not finite", v.ID)
 				}
 			}
+			if !(s.Error > 0 && s.Error < math.Inf(1)) { // moderate data: a finite estimate (cases I, II too)
+				t.Errorf("%s: error estimate %g", v.ID, s.Error)
+			}
 			sols = append(sols, got{s.U[:], s.T[:], s.P[:], s.Alpha[:], s.Beta[:]})
 		}
 		check(t, v, 3, res.Status, res.Kase, res.Family, sols)
@@ -815,6 +818,9 @@ func TestDecomposeVectorsN4(t *testing.T) {
 				if math.IsNaN(a) || math.IsInf(a, 0) {
 					t.Errorf("%s: a value not finite", v.ID)
 				}
+			}
+			if !(s.Error > 0 && s.Error < math.Inf(1)) { // moderate data: a finite estimate (cases I, II too)
+				t.Errorf("%s: error estimate %g", v.ID, s.Error)
 			}
 			sols = append(sols, got{s.U[:], s.T[:], s.P[:], s.Alpha[:], s.Beta[:]})
 		}
@@ -982,6 +988,9 @@ func TestDecomposeVectorsN5(t *testing.T) {
 					t.Errorf("%s: a value not finite", v.ID)
 				}
 			}
+			if !(s.Error > 0 && s.Error < math.Inf(1)) { // moderate data: a finite estimate (cases I, II too)
+				t.Errorf("%s: error estimate %g", v.ID, s.Error)
+			}
 			sols = append(sols, got{s.U[:], s.T[:], s.P[:], s.Alpha[:], s.Beta[:]})
 		}
 		check(t, v, 5, res.Status, res.Kase, res.Family, sols)
@@ -1147,6 +1156,9 @@ func TestDecomposeVectorsN6(t *testing.T) {
 				if math.IsNaN(a) || math.IsInf(a, 0) {
 					t.Errorf("%s: a value not finite", v.ID)
 				}
+			}
+			if !(s.Error > 0 && s.Error < math.Inf(1)) { // moderate data: a finite estimate (cases I, II too)
+				t.Errorf("%s: error estimate %g", v.ID, s.Error)
 			}
 			sols = append(sols, got{s.U[:], s.T[:], s.P[:], s.Alpha[:], s.Beta[:]})
 		}

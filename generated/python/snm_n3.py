@@ -1084,8 +1084,9 @@ def _common(x, y):
     er_D = 2.0 * er_rho * (er_k1 * (er_a + 1.0) * (er_k2 - 1.0) + er_k2 * (er_b + er_a) * (1.0 - er_k1)) * er_iq * er_iq
     er_dw1 = er_D / (w1 + np.sqrt(w1 * w1 + er_D))
     er_dw2 = er_D / (w2 + np.sqrt(w2 * w2 + er_D))
-    er_v1 = er_rho * sigma2 * w1 / (sigma1 - sigma0)
-    er_vn = er_rho * sigma2 * w2 / (sigma2 - sigma1)
+    # v_1, v_n move by rho sigma_n / gap, where w_1, w_2 is not 0 (cases I, II: a gap may be 0)
+    er_v1 = np.where(w1 > 0.0, er_rho * sigma2 * w1 / (sigma1 - sigma0), 0.0)
+    er_vn = np.where(w2 > 0.0, er_rho * sigma2 * w2 / (sigma2 - sigma1), 0.0)
     er_Eu = np.sqrt(er_rho * er_rho + er_dw1 * er_dw1 + er_dw2 * er_dw2 + er_v1 * er_v1 + er_vn * er_vn)
     er_Ep = np.sqrt(er_rho * er_rho + (sc6 * sc6 * (er_dw1 * er_dw1 + er_v1 * er_v1) + sc7 * sc7 * (er_dw2 * er_dw2 + er_vn * er_vn)) / (sc6 * sc6 * w1 * w1 + sc7 * sc7 * w2 * w2))
     er_E = np.where(er_Eu > er_Ep, er_Eu, er_Ep)

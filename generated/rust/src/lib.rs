@@ -5,17 +5,22 @@
 //! snmotion's code generator (codegen/complete.py), the same statements as
 //! its C and numpy solvers.  No dependencies, no `unsafe`, no allocation in
 //! a solve.
+//!
+//! Two entry points for each n: `solve_n<n>` (and `solve_batch_n<n>`) from
+//! the n+1 matched directions x_i, y_i, and `decompose_n<n>` from a given
+//! map L and m >= 1 directions x_i (optionally their matches y_i, which fix
+//! the sign of L), as the C's snm_decompose_n<n>.
 #![forbid(unsafe_code)]
 #![allow(non_snake_case, clippy::all)]
 
 mod snm_n3;
-pub use snm_n3::{solve_batch_n3, solve_n3, ResultN3, SolutionN3};
+pub use snm_n3::{decompose_n3, solve_batch_n3, solve_n3, ResultN3, SolutionN3};
 mod snm_n4;
-pub use snm_n4::{solve_batch_n4, solve_n4, ResultN4, SolutionN4};
+pub use snm_n4::{decompose_n4, solve_batch_n4, solve_n4, ResultN4, SolutionN4};
 mod snm_n5;
-pub use snm_n5::{solve_batch_n5, solve_n5, ResultN5, SolutionN5};
+pub use snm_n5::{decompose_n5, solve_batch_n5, solve_n5, ResultN5, SolutionN5};
 mod snm_n6;
-pub use snm_n6::{solve_batch_n6, solve_n6, ResultN6, SolutionN6};
+pub use snm_n6::{decompose_n6, solve_batch_n6, solve_n6, ResultN6, SolutionN6};
 
 // The tolerances (codegen/tolerances.py).
 /// the n = 3 solve: every 3 x 3 minor of x and of y, and the map entry: L, must have |det| / prod |columns| (Hadamard ratio h, scale-free) above this (the n = 3 solve's range analysis rests on it
@@ -138,22 +143,24 @@ pub(crate) fn det_k(det: f64, n: i32) -> i32 {
     (((det.to_bits() >> 52) & 0x7ff) as i32 - 1023 + n * 1100) / n - 1100
 }
 
-/// v 2^e (ldexp), exact where the result is normal.
+/// v 2^e (ldexp), rounded once as the C's: one multiplication by 2^e where
+/// 2^e is a double (normal or subnormal); beyond, exact steps of 2^1023 or
+/// 2^-1000 first (exact wherever the result is not zero or infinite anyway).
 pub(crate) fn ldexp(v: f64, e: i32) -> f64 {
     let (mut v, mut e) = (v, e);
-    while e > 1000 {
-        v *= pow2i(1000);
-        e -= 1000;
+    while e > 1023 {
+        v *= pow2i(1023);
+        e -= 1023;
     }
-    while e < -1000 {
+    while e < -1074 {
         v *= pow2i(-1000);
         e += 1000;
     }
-    v * pow2i(e)
+    if e >= -1022 { v * pow2i(e) } else { v * f64::from_bits(1u64 << (e + 1074)) }
 }
 
 /// The exponent e of v = f 2^e, f in [1/2, 1) (frexp), for finite v != 0.
-fn frexp_exponent(v: f64) -> i32 {
+pub(crate) fn frexp_exponent(v: f64) -> i32 {
     let a = v.abs();
     if a < 2.2250738585072014e-308 {
         frexp_exponent(a * 18014398509481984.0) - 54

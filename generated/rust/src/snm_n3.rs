@@ -1266,8 +1266,9 @@ fn core(x: &[f64; 12], y: &[f64; 12], out: &mut ResultN3) -> i32 {
     let er_D = 2.0 * er_rho * (er_k1 * (er_a + 1.0) * (er_k2 - 1.0) + er_k2 * (er_b + er_a) * (1.0 - er_k1)) * er_iq * er_iq;
     let er_dw1 = er_D / (w1c + f64::sqrt(w1c * w1c + er_D));
     let er_dw2 = er_D / (w2c + f64::sqrt(w2c * w2c + er_D));
-    let er_v1 = er_rho * sigma2 * w1c / (sigma1 - sigma0);
-    let er_vn = er_rho * sigma2 * w2c / (sigma2 - sigma1);
+    // v_1, v_n move by rho sigma_n / gap, where w_1, w_2 is not 0 (cases I, II: a gap may be 0)
+    let er_v1 = (if w1c > 0.0 { er_rho * sigma2 * w1c / (sigma1 - sigma0) } else { 0.0 });
+    let er_vn = (if w2c > 0.0 { er_rho * sigma2 * w2c / (sigma2 - sigma1) } else { 0.0 });
     let er_Eu = f64::sqrt(er_rho * er_rho + er_dw1 * er_dw1 + er_dw2 * er_dw2 + er_v1 * er_v1 + er_vn * er_vn);
     let er_Ep = f64::sqrt(er_rho * er_rho + (sc6 * sc6 * (er_dw1 * er_dw1 + er_v1 * er_v1) + sc7 * sc7 * (er_dw2 * er_dw2 + er_vn * er_vn)) / (sc6 * sc6 * w1c * w1c + sc7 * sc7 * w2c * w2c));
     let er_E = (if er_Eu > er_Ep { er_Eu } else { er_Ep });
@@ -1416,4 +1417,1186 @@ pub fn solve_batch_n3(x: &[[f64; 12]], y: &[[f64; 12]], out: &mut [ResultN3]) {
     for ((a, b), r) in x.iter().zip(y).zip(out.iter_mut()) {
         *r = solve_n3(a, b);
     }
+}
+
+// The map entry point (decompose_n3): its loops over the m points in
+// the C's snm_decompose_n3 order, around the straight-line part of
+// codegen/map_entry.py (map_core).
+
+const N: usize = 3;
+const M: usize = 4;
+const NN: usize = 9;
+
+/// A squared length for which products of depths can neither overflow nor
+/// underflow (the C's SNM_MODERATE); outside, a point is scaled exactly.
+fn moderate(s: f64) -> bool {
+    s > 1e-75 && s < 1e75
+}
+
+/// a[0] b[0] + a[1] b[1] + ..., from the first term (the C's unrolled sums).
+fn dot(a: &[f64; N], b: &[f64; N]) -> f64 {
+    let mut s = a[0] * b[0];
+    for r in 1..N {
+        s += a[r] * b[r];
+    }
+    s
+}
+
+/// The same from 0.0 (the C's loops), which differs only in the sign of a zero.
+fn dot0(a: &[f64; N], b: &[f64; N]) -> f64 {
+    let mut s = 0.0;
+    for r in 0..N {
+        s += a[r] * b[r];
+    }
+    s
+}
+
+/// (a v)_r, from the first term.
+fn row(a: &[f64; NN], r: usize, v: &[f64; N]) -> f64 {
+    let mut s = a[r * N] * v[0];
+    for c in 1..N {
+        s += a[r * N + c] * v[c];
+    }
+    s
+}
+
+/// Point i of v (n x m row-major, v[r m + i]) as given.
+fn point(v: &[f64], m: usize, i: usize) -> [f64; N] {
+    let mut w = [0.0; N];
+    for r in 0..N {
+        w[r] = v[r * m + i];
+    }
+    w
+}
+
+/// w scaled exactly by 2^-e to a largest entry in [1/2, 1): e (0 for a zero
+/// vector, which stays zero).
+fn scale_point(w: &mut [f64; N]) -> i32 {
+    let mut mx = 0.0f64;
+    for r in 0..N {
+        mx = if w[r].abs() > mx { w[r].abs() } else { mx };
+    }
+    let b = mx.to_bits() >> 52;
+    if (1..=2044).contains(&b) {
+        let f = pow2_scale(mx);
+        for r in 0..N {
+            w[r] *= f;
+        }
+        b as i32 - 1022
+    } else if mx > 0.0 && mx < f64::INFINITY {
+        let e = frexp_exponent(mx);
+        for r in 0..N {
+            w[r] = ldexp(w[r], -e);
+        }
+        e
+    } else {
+        0
+    }
+}
+
+/// Point i of v, scaled exactly by 2^-e when |v_i|^2 is not moderate (then
+/// e, else 0): the tests are scale-free, a depth from w is 2^e that of v_i.
+fn load_point(v: &[f64], m: usize, i: usize, w: &mut [f64; N]) -> i32 {
+    *w = point(v, m, i);
+    if moderate(dot(w, w)) { 0 } else { scale_point(w) }
+}
+
+/// Solve a z = b (b overwritten by z) by Gaussian elimination with partial
+/// pivoting: whether a is non-singular (no zero pivot), and det a.
+fn lu_solve(a: &mut [f64; NN], b: &mut [f64; N]) -> (bool, f64) {
+    let mut dd = 1.0f64;
+    for k in 0..N {
+        let mut piv = k;
+        let mut best = a[k * N + k].abs();
+        for r in k + 1..N {
+            if a[r * N + k].abs() > best {
+                best = a[r * N + k].abs();
+                piv = r;
+            }
+        }
+        if best == 0.0 {
+            return (false, 0.0);
+        }
+        if piv != k {
+            dd = -dd;
+            for c in 0..N {
+                a.swap(k * N + c, piv * N + c);
+            }
+            b.swap(k, piv);
+        }
+        for r in k + 1..N {
+            let f = a[r * N + k] / a[k * N + k];
+            for c in k + 1..N {
+                a[r * N + c] -= f * a[k * N + c];
+            }
+            b[r] -= f * b[k];
+        }
+        dd *= a[k * N + k];
+    }
+    for k in (0..N).rev() {
+        let mut s = b[k];
+        for c in k + 1..N {
+            s -= a[k * N + c] * b[c];
+        }
+        b[k] = s / a[k * N + k];
+    }
+    (true, dd)
+}
+
+/// The singular_map tests of map_core's front (the same arithmetic, on L0:
+/// A = +-L0 has the same |det| and column lengths), made before the points'
+/// tests as the C makes them.
+fn singular(l0: &[f64; NN]) -> bool {
+    let mut prod = 0.0f64;
+    for c in 0..N {
+        let mut nc = l0[c] * l0[c];
+        for r in 1..N {
+            nc += l0[r * N + c] * l0[r * N + c];
+        }
+        prod = if c == 0 { nc.sqrt() } else { prod * nc.sqrt() };
+    }
+    if !(prod > 0.0) || !(prod < f64::INFINITY) {
+        return true;
+    }
+    let cr0 = l0[4] * l0[8] - l0[7] * l0[5];
+    let cr1 = l0[7] * l0[2] - l0[1] * l0[8];
+    let cr2 = l0[1] * l0[5] - l0[4] * l0[2];
+    let det = l0[0] * cr0 + l0[3] * cr1 + l0[6] * cr2;
+    let h = det.abs() / prod;
+    !(h > SNM_TOL_GP) || !(det.abs() < f64::INFINITY) || !(det.abs() >= 2.2250738585072014e-308)
+}
+
+/// (40) for every point: p^T x_i > SNM_TOL_DEPTH |p| |x_i| (squared): 0 if
+/// not, else the square of the depth factor max(1, max_i |p| |x_i| / p^T x_i).
+/// careful: a point whose squared length is not moderate is scaled first.
+fn depths_ok(x: &[f64], m: usize, p: &[f64; N], careful: bool) -> f64 {
+    let pp = dot(p, p);
+    let dt2 = SNM_TOL_DEPTH * SNM_TOL_DEPTH * pp;
+    let mut df = 1.0f64;
+    for i in 0..m {
+        let mut xi = point(x, m, i);
+        let mut nx = dot(&xi, &xi);
+        if careful && !moderate(nx) {
+            scale_point(&mut xi);
+            nx = dot(&xi, &xi);
+        }
+        let px = dot(p, &xi);
+        if !(px > 0.0 && px * px > dt2 * nx) {
+            return 0.0;
+        }
+        let f = pp * nx / (px * px);
+        if f > df {
+            df = f;
+        }
+    }
+    df
+}
+
+/// Every condition of (1) but (40) (depths_ok first) for a candidate from the
+/// map: U^T U = I within tol, b_i > 0 for every point (no residual against
+/// y_i, which may be noisy; y absent: y_i is lm x_i), every value finite;
+/// true with the depths of the first min(m, n+1) points (zeros beyond) and
+/// the residual in s.  careful: the points are loaded by load_point and
+/// their depths scaled back.
+fn accept(x: &[f64], y: Option<&[f64]>, m: usize, lm: &[f64; NN], u: &[f64; NN], t: &[f64; N], p: &[f64; N],
+          tol: f64, careful: bool, s: &mut SolutionN3) -> bool {
+    let mut fin = true;
+    for i in 0..m {
+        let mut xi = point(x, m, i);
+        let ex = if careful { load_point(x, m, i, &mut xi) } else { 0 };
+        let mut a = 1.0 / dot(p, &xi);
+        let mut q = [0.0; N];
+        for r in 0..N {
+            q[r] = t[r] + a * row(u, r, &xi);
+        }
+        let (yv, ey) = match y {
+            Some(y) => {
+                let mut yv = point(y, m, i);
+                let ey = if careful { load_point(y, m, i, &mut yv) } else { 0 };
+                (yv, ey)
+            }
+            None => {
+                let mut yv = [0.0; N];
+                for r in 0..N {
+                    yv[r] = row(lm, r, &xi);
+                }
+                (yv, ex)
+            }
+        };
+        let mut b = dot(&yv, &q) / dot(&yv, &yv);
+        if !(b > 0.0) {
+            return false;
+        }
+        if (ex | ey) != 0 {
+            a = ldexp(a, -ex);
+            b = ldexp(b, -ey);
+            if !(a > 0.0 && b > 0.0 && a < f64::INFINITY && b < f64::INFINITY) {
+                return false;
+            }
+        }
+        if i < M {
+            s.alpha[i] = a;
+            s.beta[i] = b;
+            fin = fin && a.is_finite() && b.is_finite();
+        }
+    }
+    for i in m..M {
+        s.alpha[i] = 0.0;
+        s.beta[i] = 0.0;
+    }
+    let mut worst = 0.0f64;
+    for c1 in 0..N {
+        for c2 in c1..N {
+            let mut g = u[c1] * u[c2];
+            for r in 1..N {
+                g += u[r * N + c1] * u[r * N + c2];
+            }
+            if c1 == c2 {
+                g -= 1.0;
+            }
+            if !(g.abs() <= worst) {
+                worst = g.abs();
+            }
+        }
+    }
+    if !(worst <= tol) {
+        return false;
+    }
+    if !(fin && u.iter().chain(t).chain(p).all(|v| v.is_finite())) {
+        return false;
+    }
+    s.residual = worst;
+    s.U = *u;
+    s.t = *t;
+    s.p = *p;
+    true
+}
+
+/// max_i |p| |x_i| / p^T x_i (at least 1): how much the depths amplify an error of p.
+fn depth_factor(p: &[f64; N], x: &[f64], m: usize) -> f64 {
+    let pn2 = dot(p, p);
+    let mut df = 1.0f64;
+    for i in 0..m {
+        let mut xi = [0.0; N];
+        load_point(x, m, i, &mut xi);
+        let (px, nx) = (dot0(p, &xi), dot0(&xi, &xi));
+        let f = pn2 * nx / (px * px);
+        if f > df {
+            df = f;
+        }
+    }
+    df.sqrt()
+}
+
+/// An error estimate capped as the C caps it (HUGE_VAL): never NaN.
+fn capped(e: f64) -> f64 {
+    if e < f64::INFINITY { e } else { f64::INFINITY }
+}
+
+/// Whether q^T x_i > SNM_TOL_DEPTH |q| |x_i| for every point.
+fn in_cone(x: &[f64], m: usize, q: &[f64; N]) -> bool {
+    let nq = dot0(q, q);
+    if !(nq > 0.0) || !nq.is_finite() {
+        return false;
+    }
+    for i in 0..m {
+        let mut w = [0.0; N];
+        load_point(x, m, i, &mut w);
+        let (v, nx) = (dot0(q, &w), dot0(&w, &w));
+        if !(v > 0.0 && v * v > SNM_TOL_DEPTH * SNM_TOL_DEPTH * nq * nx) {
+            return false;
+        }
+    }
+    true
+}
+
+/// A q with q^T x_i > 0 for every point (the cone of (16)): 1 with such a q
+/// (verified), 0 when the cone is proved empty (the first n+1 points
+/// positively span R^n), -1 when the bounded search found none (the first
+/// n+1 points' cone point, then at most 64 (m + n) perceptron steps from the
+/// sum of the unit x_i).
+fn cone_point(x: &[f64], m: usize, q: &mut [f64; N]) -> i32 {
+    if m >= M {
+        // the first n+1 points scaled exactly to a largest entry in [1/2, 1): the cone
+        // is the same, and q^T x_j = w_j below has a margin of the points' own scale
+        let mut pts = [[0.0; N]; M];
+        for j in 0..M {
+            pts[j] = point(x, m, j);
+            scale_point(&mut pts[j]);
+        }
+        let (mut xm, mut c) = ([0.0; NN], [0.0; N]);
+        for r in 0..N {
+            for j in 0..N {
+                xm[r * N + j] = pts[j][r];
+            }
+            c[r] = pts[N][r];
+        }
+        if lu_solve(&mut xm, &mut c).0 {
+            let mut k = 0;
+            for j in 1..N {
+                if c[j] > c[k] {
+                    k = j;
+                }
+            }
+            if !(c[k] > 0.0) {
+                return 0;
+            }
+            let mut s = 0.0;
+            for j in 0..N {
+                if j != k {
+                    s += c[j].abs();
+                }
+            }
+            for j in 0..N {
+                q[j] = if j == k { (1.0 + s) / c[k] } else { 1.0 };
+            }
+            for r in 0..N {
+                for j in 0..N {
+                    xm[j * N + r] = pts[j][r];
+                }
+            }
+            if lu_solve(&mut xm, q).0 && in_cone(x, m, q) {
+                return 1;
+            }
+            if m == M {
+                return -1; // rounding at the cone's edge
+            }
+        }
+    }
+    *q = [0.0; N];
+    for i in 0..m {
+        let mut w = [0.0; N];
+        load_point(x, m, i, &mut w);
+        let nx = dot0(&w, &w);
+        if !(nx > 0.0) {
+            return -1;
+        }
+        let nx = nx.sqrt();
+        for r in 0..N {
+            q[r] += w[r] / nx;
+        }
+    }
+    let steps = m.saturating_add(N).saturating_mul(64);
+    for _ in 0..steps {
+        let nq = dot0(q, q).sqrt();
+        let mut w = [0.0; N];
+        let mut bad = None;
+        for i in 0..m {
+            load_point(x, m, i, &mut w);
+            let (v, nx) = (dot0(q, &w), dot0(&w, &w));
+            if !(v > 0.0 && v * v > SNM_TOL_DEPTH * SNM_TOL_DEPTH * nq * nq * nx) {
+                bad = Some(i);
+                break;
+            }
+        }
+        let bad = match bad {
+            None => return if nq > 0.0 { 1 } else { -1 },
+            Some(i) => i,
+        };
+        load_point(x, m, bad, &mut w);
+        let nb = dot0(&w, &w).sqrt();
+        for r in 0..N {
+            q[r] = q[r] / (if nq > 0.0 { nq } else { 1.0 }) + w[r] / nb;
+        }
+    }
+    -1
+}
+
+/// The member (47) of a family through param (a pure rotation: p = param),
+/// checked on every point as a solution from the map; 1 with sol filled,
+/// else SNM_NO_POSITIVE_DEPTHS.
+fn member(res: &ResultN3, x: &[f64], y: Option<&[f64]>, m: usize, param: &[f64; N], tol: f64, eb: f64,
+          sol: &mut SolutionN3) -> i32 {
+    let (mut u, mut t, mut p) = ([0.0; NN], [0.0; N], [0.0; N]);
+    if res.kase == SNM_CASE_PURE_ROTATION {
+        u = res.L;
+        p = *param;
+    } else {
+        let nu = dot0(param, param).sqrt();
+        if !(nu > 0.0) || !nu.is_finite() {
+            return SNM_NO_POSITIVE_DEPTHS;
+        }
+        let mut v = [0.0; N];
+        for r in 0..N {
+            v[r] = param[r] / nu;
+        }
+        // U = L (I - 2 v v^T), t = U v = -L v, p = -2 v
+        for r in 0..N {
+            for c in 0..N {
+                let mut s = 0.0;
+                for k in 0..N {
+                    s += res.L[r * N + k] * ((if k == c { 1.0 } else { 0.0 }) - 2.0 * v[k] * v[c]);
+                }
+                u[r * N + c] = s;
+            }
+        }
+        for r in 0..N {
+            let mut s = 0.0;
+            for c in 0..N {
+                s += u[r * N + c] * v[c];
+            }
+            t[r] = s;
+            p[r] = -2.0 * v[r];
+        }
+    }
+    if !(depths_ok(x, m, &p, true) != 0.0 && accept(x, y, m, &res.L, &u, &t, &p, tol, true, sol)) {
+        return SNM_NO_POSITIVE_DEPTHS;
+    }
+    sol.error = capped(eb * depth_factor(&p, x, m));
+    1
+}
+
+/// What map_core hands to the runtime: a family, or the candidates j where
+/// cv[j] with their motions, and the tolerance and the error base of the checks.
+struct MapCands {
+    fam: bool,
+    cv: [bool; 2],
+    tol_res: f64,
+    eb: f64,
+    u: [[f64; NN]; 2],
+    t: [[f64; N]; 2],
+    p: [[f64; N]; 2],
+}
+
+/// The straight-line part of codegen/map_entry.py on A = s L0 and the loaded
+/// x_0: the fields L, sigma, eps, cond, tol_eq, tol_kappa, kase, family of
+/// out and the candidates in cd; 0, or a status (out failed).
+fn map_core(A: &[f64; NN], x0: &[f64; N], out: &mut ResultN3, cd: &mut MapCands) -> i32 {
+    let Am0 = A[0];
+    let Am1 = A[1];
+    let Am2 = A[2];
+    let Am3 = A[3];
+    let Am4 = A[4];
+    let Am5 = A[5];
+    let Am6 = A[6];
+    let Am7 = A[7];
+    let Am8 = A[8];
+    let X0 = x0[0];
+    let X4 = x0[1];
+    let X8 = x0[2];
+    // the columns' lengths; the map non-singular by a scale-free margin (Hadamard ratio h)
+    let nc0 = Am0 * Am0 + Am3 * Am3 + Am6 * Am6;
+    let nc1 = Am1 * Am1 + Am4 * Am4 + Am7 * Am7;
+    let nc2 = Am2 * Am2 + Am5 * Am5 + Am8 * Am8;
+    let prod = f64::sqrt(nc0) * f64::sqrt(nc1) * f64::sqrt(nc2);
+    if !(prod > 0.0) || !(prod < f64::INFINITY) { return fail(out, SNM_SINGULAR_MAP); }
+    let cr0 = Am4 * Am8 - Am7 * Am5;
+    let cr1 = Am7 * Am2 - Am1 * Am8;
+    let cr2 = Am1 * Am5 - Am4 * Am2;
+    let det = Am0 * cr0 + Am3 * cr1 + Am6 * cr2;
+    let h = f64::abs(det) / prod;
+    if !(h > SNM_TOL_GP) || !(f64::abs(det) < f64::INFINITY) { return fail(out, SNM_SINGULAR_MAP); }
+    // |det A| subnormal: refused (the C goes on with pow)
+    if !(f64::abs(det) >= 2.2250738585072014e-308) { return fail(out, SNM_SINGULAR_MAP); }
+    // L as given: its rounding, amplified at most 1 / h by its columns' angles, with a margin of 8 for this path (the tolerances as 64 DBL_EPSILON / h)
+    let cond = 8.0 / h;
+    let te = 64.0 * f64::EPSILON / h;
+    let tol_eq = (if te > SNM_TOL_EQ { te } else { SNM_TOL_EQ });
+    let tol_kappa = SNM_TOL_KAPPA * f64::EPSILON * cond;
+    out.cond = cond;
+    out.tol_eq = tol_eq;
+    out.tol_kappa = tol_kappa;
+    // eps = sgn det(s L) (the sign rule is in A)
+    let ev = (if det > 0.0 { 1.0 } else { -1.0 });
+    out.eps = (if det > 0.0 { 1 } else { -1 });
+    // L0 = A 2^-k exactly with |det L0| in [1, 8); scale = |det A|^(-1/3) 2^k
+    let adet = f64::abs(det);
+    let pk = pow2_third(adet);
+    let ip = pow2_third_inv(adet);
+    let scale = rcbrt(adet) * ip;
+    let L0_0 = Am0 * pk;
+    let L0_1 = Am1 * pk;
+    let L0_2 = Am2 * pk;
+    let L0_3 = Am3 * pk;
+    let L0_4 = Am4 * pk;
+    let L0_5 = Am5 * pk;
+    let L0_6 = Am6 * pk;
+    let L0_7 = Am7 * pk;
+    let L0_8 = Am8 * pk;
+    // (15): the closed-form start, the identity where it fails
+    // start_cubic: S, its mean eigenvalue q, pp = sqrt(|S - q I|_F^2 / 6), r = det((S - q I) / pp) / 2
+    let s0 = L0_0 * L0_0 + L0_3 * L0_3 + L0_6 * L0_6;
+    let s1 = L0_0 * L0_1 + L0_3 * L0_4 + L0_6 * L0_7;
+    let s2 = L0_0 * L0_2 + L0_3 * L0_5 + L0_6 * L0_8;
+    let s3 = L0_1 * L0_1 + L0_4 * L0_4 + L0_7 * L0_7;
+    let s4 = L0_1 * L0_2 + L0_4 * L0_5 + L0_7 * L0_8;
+    let s5 = L0_2 * L0_2 + L0_5 * L0_5 + L0_8 * L0_8;
+    let q = (s0 + s3 + s5) * (1.0 / 3.0);
+    let b00 = s0 - q;
+    let b11 = s3 - q;
+    let b22 = s5 - q;
+    let p2 = b00 * b00 + b11 * b11 + b22 * b22 + 2.0 * (s1 * s1 + s2 * s2 + s4 * s4);
+    let sbad_0 = !((p2 > 0.0) && (p2 < f64::INFINITY));
+    let pp = f64::sqrt(p2 * (1.0 / 6.0));
+    let r0 = (b00 * (b11 * b22 - s4 * s4) - s1 * (s1 * b22 - s4 * s2) + s2 * (s1 * s4 - b11 * s2)) / (2.0 * pp * pp * pp);
+    let r = (if r0 < -1.0 { -1.0 } else { (if r0 > 1.0 { 1.0 } else { r0 }) });
+    // start_trig: cos(phi), sin(phi) for phi = acos(r) / 3 (fits.trig_fits)
+    let z = f64::sqrt(0.5 + 0.5 * r);
+    let tz = 2.0 * z - 1.0;
+    let cf_t2 = tz * tz;
+    let cf_t4 = cf_t2 * cf_t2;
+    let cf_t8 = cf_t4 * cf_t4;
+    let cf_q0 = 0.766044443118978 + 0.24740906632284043 * tz + (-0.015509188436481955 + 0.002466352815691789 * tz) * cf_t2;
+    let cf_q1 = -0.0005041246913301313 + 0.00011642544451832467 * tz + (-2.891993360699116e-05 + 7.54113105182103e-06 * tz) * cf_t2;
+    let cf_q2 = -2.035886681257262e-06 + 5.639788836689093e-07 * tz + (-1.5948649112929443e-07 + 4.617777441564896e-08 * tz) * cf_t2;
+    let cf_q3 = -1.3456397963049525e-08 + 3.6028213343971334e-09 * tz + (-1.0683273724516248e-09 + 5.264174066673318e-10 * tz) * cf_t2;
+    let cf_hi = -1.5966098420242849e-10;
+    let cf_val = cf_q0 + cf_q1 * cf_t4 + (cf_q2 + cf_q3 * cf_t4) * cf_t8 + cf_hi * (cf_t8 * cf_t8);
+    let sf_t2 = tz * tz;
+    let sf_t4 = sf_t2 * sf_t2;
+    let sf_t8 = sf_t4 * sf_t4;
+    let sf_q0 = 0.7422271989685592 + -0.09305513061892179 * tz + (0.022197175335781697 + -0.0060494962933267775 * tz) * sf_t2;
+    let sf_q1 = 0.001746381794123395 + -0.0005205588586119194 * tz + (0.00015836265055383514 + -4.886083679061937e-05 * tz) * sf_t2;
+    let sf_q2 = 1.5232079891527746e-05 + -4.786428237421888e-06 * tz + (1.5133851621803578e-06 + -4.802902255826032e-07 * tz) * sf_t2;
+    let sf_q3 = 1.5326052401535489e-07 + -5.005482345030241e-08 * tz + (1.608035864949835e-08 + -4.284941598493146e-09 * tz) * sf_t2;
+    let sf_hi = 1.3808933875564768e-09 + -8.930064338876322e-10 * tz + 2.8970468437409686e-10 * sf_t2;
+    let sf_val = sf_q0 + sf_q1 * sf_t4 + (sf_q2 + sf_q3 * sf_t4) * sf_t8 + sf_hi * (sf_t8 * sf_t8);
+    let c = cf_val;
+    let sn = sf_val * f64::sqrt(0.5 - 0.5 * r);
+    // start_vecs: eigenvectors for q + 2 pp cos(phi) and q + 2 pp cos(phi + 2 pi / 3)
+    let lam3 = q + 2.0 * pp * c;
+    let lam1 = q - pp * (c + 1.7320508075688772 * sn);
+    let e3_a0 = s0 - lam3;
+    let e3_a1 = s1;
+    let e3_a2 = s2;
+    let e3_b1 = s3 - lam3;
+    let e3_b2 = s4;
+    let e3_c2 = s5 - lam3;
+    let e3_u0 = e3_a1 * e3_b2 - e3_a2 * e3_b1;
+    let e3_u1 = e3_a2 * e3_a1 - e3_a0 * e3_b2;
+    let e3_u2 = e3_a0 * e3_b1 - e3_a1 * e3_a1;
+    let e3_v0 = e3_a1 * e3_c2 - e3_a2 * e3_b2;
+    let e3_v1 = e3_a2 * e3_a2 - e3_a0 * e3_c2;
+    let e3_v2 = e3_a0 * e3_b2 - e3_a1 * e3_a2;
+    let e3_w0 = e3_b1 * e3_c2 - e3_b2 * e3_b2;
+    let e3_w1 = e3_b2 * e3_a2 - e3_a1 * e3_c2;
+    let e3_w2 = e3_a1 * e3_b2 - e3_b1 * e3_a2;
+    let e3_nu = e3_u0 * e3_u0 + e3_u1 * e3_u1 + e3_u2 * e3_u2;
+    let e3_nv = e3_v0 * e3_v0 + e3_v1 * e3_v1 + e3_v2 * e3_v2;
+    let e3_nw = e3_w0 * e3_w0 + e3_w1 * e3_w1 + e3_w2 * e3_w2;
+    let e3_bu = (e3_nu >= e3_nv) && (e3_nu >= e3_nw);
+    let e3_bv = !e3_bu && (e3_nv >= e3_nw);
+    let e3_f0 = (if e3_bu { e3_nu } else { (if e3_bv { e3_nv } else { e3_nw }) });
+    let e3_bad = !((e3_f0 > 0.0) && (e3_f0 < f64::INFINITY));
+    let e3_f = 1.0 / f64::sqrt(e3_f0);
+    let e3_e0 = e3_f * (if e3_bu { e3_u0 } else { (if e3_bv { e3_v0 } else { e3_w0 }) });
+    let e3_e1 = e3_f * (if e3_bu { e3_u1 } else { (if e3_bv { e3_v1 } else { e3_w1 }) });
+    let e3_e2 = e3_f * (if e3_bu { e3_u2 } else { (if e3_bv { e3_v2 } else { e3_w2 }) });
+    let e1_a0 = s0 - lam1;
+    let e1_a1 = s1;
+    let e1_a2 = s2;
+    let e1_b1 = s3 - lam1;
+    let e1_b2 = s4;
+    let e1_c2 = s5 - lam1;
+    let e1_u0 = e1_a1 * e1_b2 - e1_a2 * e1_b1;
+    let e1_u1 = e1_a2 * e1_a1 - e1_a0 * e1_b2;
+    let e1_u2 = e1_a0 * e1_b1 - e1_a1 * e1_a1;
+    let e1_v0 = e1_a1 * e1_c2 - e1_a2 * e1_b2;
+    let e1_v1 = e1_a2 * e1_a2 - e1_a0 * e1_c2;
+    let e1_v2 = e1_a0 * e1_b2 - e1_a1 * e1_a2;
+    let e1_w0 = e1_b1 * e1_c2 - e1_b2 * e1_b2;
+    let e1_w1 = e1_b2 * e1_a2 - e1_a1 * e1_c2;
+    let e1_w2 = e1_a1 * e1_b2 - e1_b1 * e1_a2;
+    let e1_nu = e1_u0 * e1_u0 + e1_u1 * e1_u1 + e1_u2 * e1_u2;
+    let e1_nv = e1_v0 * e1_v0 + e1_v1 * e1_v1 + e1_v2 * e1_v2;
+    let e1_nw = e1_w0 * e1_w0 + e1_w1 * e1_w1 + e1_w2 * e1_w2;
+    let e1_bu = (e1_nu >= e1_nv) && (e1_nu >= e1_nw);
+    let e1_bv = !e1_bu && (e1_nv >= e1_nw);
+    let e1_f0 = (if e1_bu { e1_nu } else { (if e1_bv { e1_nv } else { e1_nw }) });
+    let e1_bad = !((e1_f0 > 0.0) && (e1_f0 < f64::INFINITY));
+    let e1_f = 1.0 / f64::sqrt(e1_f0);
+    let e1_e0 = e1_f * (if e1_bu { e1_u0 } else { (if e1_bv { e1_v0 } else { e1_w0 }) });
+    let e1_e1 = e1_f * (if e1_bu { e1_u1 } else { (if e1_bv { e1_v1 } else { e1_w1 }) });
+    let e1_e2 = e1_f * (if e1_bu { e1_u2 } else { (if e1_bv { e1_v2 } else { e1_w2 }) });
+    let sbad_1 = e3_bad || e1_bad;
+    // start_orth: v1 orthogonalised against v3, V = (v1, v3 x v1, v3)
+    let d0 = e1_e0 * e3_e0 + e1_e1 * e3_e1 + e1_e2 * e3_e2;
+    let o0 = e1_e0 - d0 * e3_e0;
+    let o1 = e1_e1 - d0 * e3_e1;
+    let o2 = e1_e2 - d0 * e3_e2;
+    let small = f64::abs(d0) < 1e-05;
+    let n1 = o0 * o0 + o1 * o1 + o2 * o2;
+    let sbad_2 = !small && !(n1 > 0.25);
+    // |v1 - d v3|^2 = 1 - d^2 for unit v1, v3: 1 / sqrt(1 - d^2) = 1 + d^2 / 2 + O(d^4)
+    let dd = (if small { 1.0 + 0.5 * d0 * d0 } else { 1.0 / f64::sqrt(n1) });
+    let V0 = o0 * dd;
+    let V3 = o1 * dd;
+    let V6 = o2 * dd;
+    let V2 = e3_e0;
+    let V5 = e3_e1;
+    let V8 = e3_e2;
+    let V1 = V5 * V6 - V8 * V3;
+    let V4 = V8 * V0 - V2 * V6;
+    let V7 = V2 * V3 - V5 * V0;
+    let sbad = sbad_0 || sbad_1 || sbad_2;
+    let orth = f64::abs(V0 * V2 + V3 * V5 + V6 * V8) + f64::abs(V0 * V0 + V3 * V3 + V6 * V6 - 1.0) + f64::abs(V2 * V2 + V5 * V5 + V8 * V8 - 1.0);
+    let ident = sbad || !(orth < SNM_ORTH);
+    let Vo0 = (if ident { 1.0 } else { V0 });
+    let Vo1 = (if ident { 0.0 } else { V1 });
+    let Vo2 = (if ident { 0.0 } else { V2 });
+    let Vo3 = (if ident { 0.0 } else { V3 });
+    let Vo4 = (if ident { 1.0 } else { V4 });
+    let Vo5 = (if ident { 0.0 } else { V5 });
+    let Vo6 = (if ident { 0.0 } else { V6 });
+    let Vo7 = (if ident { 0.0 } else { V7 });
+    let Vo8 = (if ident { 1.0 } else { V8 });
+    let A0 = L0_0 * Vo0 + L0_1 * Vo3 + L0_2 * Vo6;
+    let A1 = L0_0 * Vo1 + L0_1 * Vo4 + L0_2 * Vo7;
+    let A2 = L0_0 * Vo2 + L0_1 * Vo5 + L0_2 * Vo8;
+    let A3 = L0_3 * Vo0 + L0_4 * Vo3 + L0_5 * Vo6;
+    let A4 = L0_3 * Vo1 + L0_4 * Vo4 + L0_5 * Vo7;
+    let A5 = L0_3 * Vo2 + L0_4 * Vo5 + L0_5 * Vo8;
+    let A6 = L0_6 * Vo0 + L0_7 * Vo3 + L0_8 * Vo6;
+    let A7 = L0_6 * Vo1 + L0_7 * Vo4 + L0_8 * Vo7;
+    let A8 = L0_6 * Vo2 + L0_7 * Vo5 + L0_8 * Vo8;
+    let g01 = A0 * A1 + A3 * A4 + A6 * A7;
+    let g02 = A0 * A2 + A3 * A5 + A6 * A8;
+    let g12 = A1 * A2 + A4 * A5 + A7 * A8;
+    let a0 = A0 * A0 + A3 * A3 + A6 * A6;
+    let a1 = A1 * A1 + A4 * A4 + A7 * A7;
+    let a2 = A2 * A2 + A5 * A5 + A8 * A8;
+    // every rotation of the sweep tiny (|tan| < 1e-9): applied at once to first order, V (I + T)
+    let tiny = (f64::abs(g01) < 1e-09 * f64::abs(a1 - a0)) && (f64::abs(g02) < 1e-09 * f64::abs(a2 - a0)) && (f64::abs(g12) < 1e-09 * f64::abs(a2 - a1));
+    let t01 = g01 / (a1 - a0);
+    let t02 = g02 / (a2 - a0);
+    let t12 = g12 / (a2 - a1);
+    let W1_0 = Vo0 - t01 * Vo1 - t02 * Vo2;
+    let W1_1 = Vo1 + t01 * Vo0 - t12 * Vo2;
+    let W1_2 = Vo2 + t02 * Vo0 + t12 * Vo1;
+    let W1_3 = Vo3 - t01 * Vo4 - t02 * Vo5;
+    let W1_4 = Vo4 + t01 * Vo3 - t12 * Vo5;
+    let W1_5 = Vo5 + t02 * Vo3 + t12 * Vo4;
+    let W1_6 = Vo6 - t01 * Vo7 - t02 * Vo8;
+    let W1_7 = Vo7 + t01 * Vo6 - t12 * Vo8;
+    let W1_8 = Vo8 + t02 * Vo6 + t12 * Vo7;
+    // sigma^2 = |column of A (I + T)|^2: the rotation of columns i < j by tan = g / (b - a) moves g tan from column i to column j
+    let s1_0 = f64::sqrt(a0 - t01 * g01 - t02 * g02);
+    let s1_1 = f64::sqrt(a1 + t01 * g01 - t12 * g12);
+    let s1_2 = f64::sqrt(a2 + t02 * g02 + t12 * g12);
+    // else the Jacobi sweeps
+    let mut s2_0: f64 = 0.0;
+    let mut s2_1: f64 = 0.0;
+    let mut s2_2: f64 = 0.0;
+    let mut W2_0: f64 = 0.0;
+    let mut W2_1: f64 = 0.0;
+    let mut W2_2: f64 = 0.0;
+    let mut W2_3: f64 = 0.0;
+    let mut W2_4: f64 = 0.0;
+    let mut W2_5: f64 = 0.0;
+    let mut W2_6: f64 = 0.0;
+    let mut W2_7: f64 = 0.0;
+    let mut W2_8: f64 = 0.0;
+    if !tiny {
+        let mut jA0: f64 = 0.0;
+        let mut jA1: f64 = 0.0;
+        let mut jA2: f64 = 0.0;
+        let mut jA3: f64 = 0.0;
+        let mut jA4: f64 = 0.0;
+        let mut jA5: f64 = 0.0;
+        let mut jA6: f64 = 0.0;
+        let mut jA7: f64 = 0.0;
+        let mut jA8: f64 = 0.0;
+        let mut jV0: f64 = 0.0;
+        let mut jV1: f64 = 0.0;
+        let mut jV2: f64 = 0.0;
+        let mut jV3: f64 = 0.0;
+        let mut jV4: f64 = 0.0;
+        let mut jV5: f64 = 0.0;
+        let mut jV6: f64 = 0.0;
+        let mut jV7: f64 = 0.0;
+        let mut jV8: f64 = 0.0;
+        jA0 = A0;
+        jV0 = Vo0;
+        jA1 = A1;
+        jV1 = Vo1;
+        jA2 = A2;
+        jV2 = Vo2;
+        jA3 = A3;
+        jV3 = Vo3;
+        jA4 = A4;
+        jV4 = Vo4;
+        jA5 = A5;
+        jV5 = Vo5;
+        jA6 = A6;
+        jV6 = Vo6;
+        jA7 = A7;
+        jV7 = Vo7;
+        jA8 = A8;
+        jV8 = Vo8;
+        // the sweeps; the iteration ends after a sweep whose rotations all had |tan| < 1e-8 (or that had none)
+        for _ in 0..60 {
+            let mut jmaxtt: f64 = 0.0;
+            jmaxtt = 0.0;
+            let jj01_a = jA0 * jA0 + jA3 * jA3 + jA6 * jA6;
+            let jj01_b = jA1 * jA1 + jA4 * jA4 + jA7 * jA7;
+            let jj01_g = jA0 * jA1 + jA3 * jA4 + jA6 * jA7;
+            let jj01_rot = !(jj01_g * jj01_g <= 1.6e-31 * jj01_a * jj01_b);
+            if jj01_rot {
+                let jj01_small = f64::abs(jj01_g) < 1e-09 * f64::abs(jj01_b - jj01_a);
+                let jj01_zeta = (jj01_b - jj01_a) / (2.0 * jj01_g);
+                let jj01_tt = (if jj01_small { jj01_g / (jj01_b - jj01_a) } else { (if jj01_zeta >= 0.0 { 1.0 } else { -1.0 }) / (f64::abs(jj01_zeta) + f64::sqrt(1.0 + jj01_zeta * jj01_zeta)) });
+                let jj01_cs = (if jj01_small { 1.0 } else { 1.0 / f64::sqrt(1.0 + jj01_tt * jj01_tt) });
+                let jj01_sn = (if jj01_small { jj01_tt } else { jj01_cs * jj01_tt });
+                jmaxtt = (if f64::abs(jj01_tt) > jmaxtt { f64::abs(jj01_tt) } else { jmaxtt });
+                let jj01_ojA0 = jA0;
+                jA0 = jj01_cs * jj01_ojA0 - jj01_sn * jA1;
+                jA1 = jj01_sn * jj01_ojA0 + jj01_cs * jA1;
+                let jj01_ojA3 = jA3;
+                jA3 = jj01_cs * jj01_ojA3 - jj01_sn * jA4;
+                jA4 = jj01_sn * jj01_ojA3 + jj01_cs * jA4;
+                let jj01_ojA6 = jA6;
+                jA6 = jj01_cs * jj01_ojA6 - jj01_sn * jA7;
+                jA7 = jj01_sn * jj01_ojA6 + jj01_cs * jA7;
+                let jj01_ojV0 = jV0;
+                jV0 = jj01_cs * jj01_ojV0 - jj01_sn * jV1;
+                jV1 = jj01_sn * jj01_ojV0 + jj01_cs * jV1;
+                let jj01_ojV3 = jV3;
+                jV3 = jj01_cs * jj01_ojV3 - jj01_sn * jV4;
+                jV4 = jj01_sn * jj01_ojV3 + jj01_cs * jV4;
+                let jj01_ojV6 = jV6;
+                jV6 = jj01_cs * jj01_ojV6 - jj01_sn * jV7;
+                jV7 = jj01_sn * jj01_ojV6 + jj01_cs * jV7;
+            }
+            let jj02_a = jA0 * jA0 + jA3 * jA3 + jA6 * jA6;
+            let jj02_b = jA2 * jA2 + jA5 * jA5 + jA8 * jA8;
+            let jj02_g = jA0 * jA2 + jA3 * jA5 + jA6 * jA8;
+            let jj02_rot = !(jj02_g * jj02_g <= 1.6e-31 * jj02_a * jj02_b);
+            if jj02_rot {
+                let jj02_small = f64::abs(jj02_g) < 1e-09 * f64::abs(jj02_b - jj02_a);
+                let jj02_zeta = (jj02_b - jj02_a) / (2.0 * jj02_g);
+                let jj02_tt = (if jj02_small { jj02_g / (jj02_b - jj02_a) } else { (if jj02_zeta >= 0.0 { 1.0 } else { -1.0 }) / (f64::abs(jj02_zeta) + f64::sqrt(1.0 + jj02_zeta * jj02_zeta)) });
+                let jj02_cs = (if jj02_small { 1.0 } else { 1.0 / f64::sqrt(1.0 + jj02_tt * jj02_tt) });
+                let jj02_sn = (if jj02_small { jj02_tt } else { jj02_cs * jj02_tt });
+                jmaxtt = (if f64::abs(jj02_tt) > jmaxtt { f64::abs(jj02_tt) } else { jmaxtt });
+                let jj02_ojA0 = jA0;
+                jA0 = jj02_cs * jj02_ojA0 - jj02_sn * jA2;
+                jA2 = jj02_sn * jj02_ojA0 + jj02_cs * jA2;
+                let jj02_ojA3 = jA3;
+                jA3 = jj02_cs * jj02_ojA3 - jj02_sn * jA5;
+                jA5 = jj02_sn * jj02_ojA3 + jj02_cs * jA5;
+                let jj02_ojA6 = jA6;
+                jA6 = jj02_cs * jj02_ojA6 - jj02_sn * jA8;
+                jA8 = jj02_sn * jj02_ojA6 + jj02_cs * jA8;
+                let jj02_ojV0 = jV0;
+                jV0 = jj02_cs * jj02_ojV0 - jj02_sn * jV2;
+                jV2 = jj02_sn * jj02_ojV0 + jj02_cs * jV2;
+                let jj02_ojV3 = jV3;
+                jV3 = jj02_cs * jj02_ojV3 - jj02_sn * jV5;
+                jV5 = jj02_sn * jj02_ojV3 + jj02_cs * jV5;
+                let jj02_ojV6 = jV6;
+                jV6 = jj02_cs * jj02_ojV6 - jj02_sn * jV8;
+                jV8 = jj02_sn * jj02_ojV6 + jj02_cs * jV8;
+            }
+            let jj12_a = jA1 * jA1 + jA4 * jA4 + jA7 * jA7;
+            let jj12_b = jA2 * jA2 + jA5 * jA5 + jA8 * jA8;
+            let jj12_g = jA1 * jA2 + jA4 * jA5 + jA7 * jA8;
+            let jj12_rot = !(jj12_g * jj12_g <= 1.6e-31 * jj12_a * jj12_b);
+            if jj12_rot {
+                let jj12_small = f64::abs(jj12_g) < 1e-09 * f64::abs(jj12_b - jj12_a);
+                let jj12_zeta = (jj12_b - jj12_a) / (2.0 * jj12_g);
+                let jj12_tt = (if jj12_small { jj12_g / (jj12_b - jj12_a) } else { (if jj12_zeta >= 0.0 { 1.0 } else { -1.0 }) / (f64::abs(jj12_zeta) + f64::sqrt(1.0 + jj12_zeta * jj12_zeta)) });
+                let jj12_cs = (if jj12_small { 1.0 } else { 1.0 / f64::sqrt(1.0 + jj12_tt * jj12_tt) });
+                let jj12_sn = (if jj12_small { jj12_tt } else { jj12_cs * jj12_tt });
+                jmaxtt = (if f64::abs(jj12_tt) > jmaxtt { f64::abs(jj12_tt) } else { jmaxtt });
+                let jj12_ojA1 = jA1;
+                jA1 = jj12_cs * jj12_ojA1 - jj12_sn * jA2;
+                jA2 = jj12_sn * jj12_ojA1 + jj12_cs * jA2;
+                let jj12_ojA4 = jA4;
+                jA4 = jj12_cs * jj12_ojA4 - jj12_sn * jA5;
+                jA5 = jj12_sn * jj12_ojA4 + jj12_cs * jA5;
+                let jj12_ojA7 = jA7;
+                jA7 = jj12_cs * jj12_ojA7 - jj12_sn * jA8;
+                jA8 = jj12_sn * jj12_ojA7 + jj12_cs * jA8;
+                let jj12_ojV1 = jV1;
+                jV1 = jj12_cs * jj12_ojV1 - jj12_sn * jV2;
+                jV2 = jj12_sn * jj12_ojV1 + jj12_cs * jV2;
+                let jj12_ojV4 = jV4;
+                jV4 = jj12_cs * jj12_ojV4 - jj12_sn * jV5;
+                jV5 = jj12_sn * jj12_ojV4 + jj12_cs * jV5;
+                let jj12_ojV7 = jV7;
+                jV7 = jj12_cs * jj12_ojV7 - jj12_sn * jV8;
+                jV8 = jj12_sn * jj12_ojV7 + jj12_cs * jV8;
+            }
+            if jmaxtt < 1e-08 { break; }
+        }
+        s2_0 = f64::sqrt(jA0 * jA0 + jA3 * jA3 + jA6 * jA6);
+        s2_1 = f64::sqrt(jA1 * jA1 + jA4 * jA4 + jA7 * jA7);
+        s2_2 = f64::sqrt(jA2 * jA2 + jA5 * jA5 + jA8 * jA8);
+        W2_0 = jV0;
+        W2_1 = jV1;
+        W2_2 = jV2;
+        W2_3 = jV3;
+        W2_4 = jV4;
+        W2_5 = jV5;
+        W2_6 = jV6;
+        W2_7 = jV7;
+        W2_8 = jV8;
+    }
+    let su0 = (if tiny { s1_0 } else { s2_0 });
+    let su1 = (if tiny { s1_1 } else { s2_1 });
+    let su2 = (if tiny { s1_2 } else { s2_2 });
+    let Wu0 = (if tiny { W1_0 } else { W2_0 });
+    let Wu1 = (if tiny { W1_1 } else { W2_1 });
+    let Wu2 = (if tiny { W1_2 } else { W2_2 });
+    let Wu3 = (if tiny { W1_3 } else { W2_3 });
+    let Wu4 = (if tiny { W1_4 } else { W2_4 });
+    let Wu5 = (if tiny { W1_5 } else { W2_5 });
+    let Wu6 = (if tiny { W1_6 } else { W2_6 });
+    let Wu7 = (if tiny { W1_7 } else { W2_7 });
+    let Wu8 = (if tiny { W1_8 } else { W2_8 });
+    // sort3: compare-swap (0, 1), (1, 2), (0, 1), V's columns moved along
+    let st0_sw = su1 < su0;
+    let st0_s0 = (if st0_sw { su1 } else { su0 });
+    let st0_s1 = (if st0_sw { su0 } else { su1 });
+    let st0_v0_0 = (if st0_sw { Wu1 } else { Wu0 });
+    let st0_v0_1 = (if st0_sw { Wu0 } else { Wu1 });
+    let st0_v1_0 = (if st0_sw { Wu4 } else { Wu3 });
+    let st0_v1_1 = (if st0_sw { Wu3 } else { Wu4 });
+    let st0_v2_0 = (if st0_sw { Wu7 } else { Wu6 });
+    let st0_v2_1 = (if st0_sw { Wu6 } else { Wu7 });
+    let st1_sw = su2 < st0_s1;
+    let st1_s1 = (if st1_sw { su2 } else { st0_s1 });
+    let st1_s2 = (if st1_sw { st0_s1 } else { su2 });
+    let st1_v0_1 = (if st1_sw { Wu2 } else { st0_v0_1 });
+    let st1_v0_2 = (if st1_sw { st0_v0_1 } else { Wu2 });
+    let st1_v1_1 = (if st1_sw { Wu5 } else { st0_v1_1 });
+    let st1_v1_2 = (if st1_sw { st0_v1_1 } else { Wu5 });
+    let st1_v2_1 = (if st1_sw { Wu8 } else { st0_v2_1 });
+    let st1_v2_2 = (if st1_sw { st0_v2_1 } else { Wu8 });
+    let st2_sw = st1_s1 < st0_s0;
+    let st2_s0 = (if st2_sw { st1_s1 } else { st0_s0 });
+    let st2_s1 = (if st2_sw { st0_s0 } else { st1_s1 });
+    let st2_v0_0 = (if st2_sw { st1_v0_1 } else { st0_v0_0 });
+    let st2_v1_0 = (if st2_sw { st1_v1_1 } else { st0_v1_0 });
+    let st2_v2_0 = (if st2_sw { st1_v2_1 } else { st0_v2_0 });
+    let sg0 = st2_s0;
+    let sg1 = st2_s1;
+    let sg2 = st1_s2;
+    let W0 = st2_v0_0;
+    let W3 = st2_v1_0;
+    let W6 = st2_v2_0;
+    let W2 = st1_v0_2;
+    let W5 = st1_v1_2;
+    let W8 = st1_v2_2;
+    // decide: (16) pure rotation, (48) case III; for n = 3 (19) holds by itself
+    let sigma0 = sg0 * scale;
+    let sigma1 = sg1 * scale;
+    let sigma2 = sg2 * scale;
+    let L_0 = L0_0 * scale;
+    let L_1 = L0_1 * scale;
+    let L_2 = L0_2 * scale;
+    let L_3 = L0_3 * scale;
+    let L_4 = L0_4 * scale;
+    let L_5 = L0_5 * scale;
+    let L_6 = L0_6 * scale;
+    let L_7 = L0_7 * scale;
+    let L_8 = L0_8 * scale;
+    out.L[0] = L_0;
+    out.L[1] = L_1;
+    out.L[2] = L_2;
+    out.L[3] = L_3;
+    out.L[4] = L_4;
+    out.L[5] = L_5;
+    out.L[6] = L_6;
+    out.L[7] = L_7;
+    out.L[8] = L_8;
+    out.sigma[0] = sigma0;
+    out.sigma[1] = sigma1;
+    out.sigma[2] = sigma2;
+    let fam = sigma2 - sigma0 <= tol_eq * sigma2;
+    // (21), (31), (33), (49): lambda, lambda^n eps, kappa_1, kappa_2, w_1^2, w_2^2, g_1, g_2
+    let cs_x0 = sigma1 * sigma1;
+    let cs_x1 = sigma2 * sigma2;
+    let cs_x2 = 1.0 / cs_x1;
+    let cs_x3 = cs_x0 * cs_x2;
+    let cs_x4 = sigma0 * sigma0;
+    let cs_x5 = 1.0 / cs_x4;
+    let cs_x6 = cs_x0 * cs_x5;
+    let cs_x7 = 1.0 / (cs_x0 * (cs_x2 - cs_x5));
+    let cs_x8 = sigma1 * ev;
+    let sc0 = 1.0 / sigma1;
+    let sc1 = ev / (sigma1 * sigma1 * sigma1);
+    let sc2 = cs_x3;
+    let sc3 = cs_x6;
+    let sc4 = -cs_x7 * (cs_x6 - 1.0);
+    let sc5 = cs_x7 * (cs_x3 - 1.0);
+    let sc6 = cs_x4 * cs_x8 - 1.0;
+    let sc7 = cs_x1 * cs_x8 - 1.0;
+    let tol_res = (if 100.0 * tol_eq > SNM_TOL_RES { 100.0 * tol_eq } else { SNM_TOL_RES });
+    // kappa = 1: case I (38), case II; else case VI (49), (50)
+    let c1 = f64::abs(sc2 - 1.0) <= tol_kappa;
+    let c2 = !c1 && (f64::abs(sc3 - 1.0) <= tol_kappa);
+    let c6 = !c1 && !c2;
+    let w1 = f64::sqrt((if sc4 > 0.0 { sc4 } else { 0.0 }));
+    let w2 = f64::sqrt((if sc5 > 0.0 { sc5 } else { 0.0 }));
+    // pair 0: (1, 0) / (-1, 0) in case I, (0, 1) / (0, -1) in case II, (w1, w2) / (-w1, -w2) in VI; pair 1 (VI): (w1, -w2) / (-w1, w2); the sign of p^T x_0 keeps one of each
+    let a0p = (if c1 { 1.0 } else { (if c2 { 0.0 } else { w1 }) });
+    let b0p = (if c1 { 0.0 } else { (if c2 { 1.0 } else { w2 }) });
+    let a0n = (if c1 { -1.0 } else { (if c2 { 0.0 } else { -w1 }) });
+    let b0n = (if c1 { 0.0 } else { (if c2 { -1.0 } else { -w2 }) });
+    let nw2 = -w2;
+    let pa0 = sc6 * a0p;
+    let pb0 = sc7 * b0p;
+    let kv0 = (W0 * pa0 + W2 * pb0) * X0 + (W3 * pa0 + W5 * pb0) * X4 + (W6 * pa0 + W8 * pb0) * X8;
+    let pa1 = sc6 * w1;
+    let pb1 = sc7 * nw2;
+    let kv1 = (W0 * pa1 + W2 * pb1) * X0 + (W3 * pa1 + W5 * pb1) * X4 + (W6 * pa1 + W8 * pb1) * X8;
+    let m0 = kv0 > 0.0;
+    let m1 = kv1 > 0.0;
+    let vA = kv0 != 0.0;
+    let vB = c6 && (kv1 != 0.0);
+    let Aa = (if m0 { a0p } else { a0n });
+    let Ab = (if m0 { b0p } else { b0n });
+    let Ba = (if m1 { w1 } else { -w1 });
+    let Bb = (if m1 { nw2 } else { w2 });
+    // the kept candidates in the order of their numbers (0 = pair 0's first, 1, 2 pair 1's, 3 = pair 0's second)
+    let first = vA && (m0 || !vB);
+    let ua0 = (if first { Aa } else { Ba });
+    let ub0 = (if first { Ab } else { Bb });
+    let ua1 = (if first { Ba } else { Aa });
+    let ub1 = (if first { Bb } else { Ab });
+    let cv0 = (vA || vB) && !fam;
+    let cv1 = vA && vB && !fam;
+    let qa0 = sc6 * ua0;
+    let qb0 = sc7 * ub0;
+    let u0_0 = W0 * ua0 + W2 * ub0;
+    let p0_0 = W0 * qa0 + W2 * qb0;
+    let u0_1 = W3 * ua0 + W5 * ub0;
+    let p0_1 = W3 * qa0 + W5 * qb0;
+    let u0_2 = W6 * ua0 + W8 * ub0;
+    let p0_2 = W6 * qa0 + W8 * qb0;
+    let qa1 = sc6 * ua1;
+    let qb1 = sc7 * ub1;
+    let u1_0 = W0 * ua1 + W2 * ub1;
+    let p1_0 = W0 * qa1 + W2 * qb1;
+    let u1_1 = W3 * ua1 + W5 * ub1;
+    let p1_1 = W3 * qa1 + W5 * qb1;
+    let u1_2 = W6 * ua1 + W8 * ub1;
+    let p1_2 = W6 * qa1 + W8 * qb1;
+    // (37): the motion of candidate 0
+    let mo0_x0 = 1.0 / sc1;
+    let mo0_x1 = mo0_x0 * (L_0 * u0_0 + L_1 * u0_1 + L_2 * u0_2);
+    let mo0_x2 = -mo0_x1 * p0_0 + L_0;
+    let mo0_x3 = -mo0_x1 * p0_1 + L_1;
+    let mo0_x4 = -mo0_x1 * p0_2 + L_2;
+    let mo0_x5 = mo0_x0 * (L_3 * u0_0 + L_4 * u0_1 + L_5 * u0_2);
+    let mo0_x6 = -mo0_x5 * p0_0 + L_3;
+    let mo0_x7 = -mo0_x5 * p0_1 + L_4;
+    let mo0_x8 = -mo0_x5 * p0_2 + L_5;
+    let mo0_x9 = mo0_x0 * (L_6 * u0_0 + L_7 * u0_1 + L_8 * u0_2);
+    let mo0_x10 = -mo0_x9 * p0_0 + L_6;
+    let mo0_x11 = -mo0_x9 * p0_1 + L_7;
+    let mo0_x12 = -mo0_x9 * p0_2 + L_8;
+    let U0_0 = sc0 * mo0_x2;
+    let U0_1 = sc0 * mo0_x3;
+    let U0_2 = sc0 * mo0_x4;
+    let U0_3 = sc0 * mo0_x6;
+    let U0_4 = sc0 * mo0_x7;
+    let U0_5 = sc0 * mo0_x8;
+    let U0_6 = sc0 * mo0_x10;
+    let U0_7 = sc0 * mo0_x11;
+    let U0_8 = sc0 * mo0_x12;
+    let t0_0 = sc0 * (u0_0 * mo0_x2 + u0_1 * mo0_x3 + u0_2 * mo0_x4);
+    let t0_1 = sc0 * (u0_0 * mo0_x6 + u0_1 * mo0_x7 + u0_2 * mo0_x8);
+    let t0_2 = sc0 * (u0_0 * mo0_x10 + u0_1 * mo0_x11 + u0_2 * mo0_x12);
+    // (37): the motion of candidate 1
+    let mo1_x0 = 1.0 / sc1;
+    let mo1_x1 = mo1_x0 * (L_0 * u1_0 + L_1 * u1_1 + L_2 * u1_2);
+    let mo1_x2 = -mo1_x1 * p1_0 + L_0;
+    let mo1_x3 = -mo1_x1 * p1_1 + L_1;
+    let mo1_x4 = -mo1_x1 * p1_2 + L_2;
+    let mo1_x5 = mo1_x0 * (L_3 * u1_0 + L_4 * u1_1 + L_5 * u1_2);
+    let mo1_x6 = -mo1_x5 * p1_0 + L_3;
+    let mo1_x7 = -mo1_x5 * p1_1 + L_4;
+    let mo1_x8 = -mo1_x5 * p1_2 + L_5;
+    let mo1_x9 = mo1_x0 * (L_6 * u1_0 + L_7 * u1_1 + L_8 * u1_2);
+    let mo1_x10 = -mo1_x9 * p1_0 + L_6;
+    let mo1_x11 = -mo1_x9 * p1_1 + L_7;
+    let mo1_x12 = -mo1_x9 * p1_2 + L_8;
+    let U1_0 = sc0 * mo1_x2;
+    let U1_1 = sc0 * mo1_x3;
+    let U1_2 = sc0 * mo1_x4;
+    let U1_3 = sc0 * mo1_x6;
+    let U1_4 = sc0 * mo1_x7;
+    let U1_5 = sc0 * mo1_x8;
+    let U1_6 = sc0 * mo1_x10;
+    let U1_7 = sc0 * mo1_x11;
+    let U1_8 = sc0 * mo1_x12;
+    let t1_0 = sc0 * (u1_0 * mo1_x2 + u1_1 * mo1_x3 + u1_2 * mo1_x4);
+    let t1_1 = sc0 * (u1_0 * mo1_x6 + u1_1 * mo1_x7 + u1_2 * mo1_x8);
+    let t1_2 = sc0 * (u1_0 * mo1_x10 + u1_1 * mo1_x11 + u1_2 * mo1_x12);
+    let w1c = (if c1 { 1.0 } else { (if c2 { 0.0 } else { w1 }) });
+    let w2c = (if c1 { 0.0 } else { (if c2 { 1.0 } else { w2 }) });
+    // the error estimate (codegen/condition.py): rho through (15), (49), (51), the depths
+    let er_rho = cond * f64::EPSILON;
+    let er_a = sigma2 / sigma1;
+    let er_b = sigma2 / sigma0;
+    let er_k1 = 1.0 / (er_a * er_a);
+    let er_k2 = er_b * er_b * er_k1;
+    let er_iq = 1.0 / (er_k2 - er_k1);
+    let er_D = 2.0 * er_rho * (er_k1 * (er_a + 1.0) * (er_k2 - 1.0) + er_k2 * (er_b + er_a) * (1.0 - er_k1)) * er_iq * er_iq;
+    let er_dw1 = er_D / (w1c + f64::sqrt(w1c * w1c + er_D));
+    let er_dw2 = er_D / (w2c + f64::sqrt(w2c * w2c + er_D));
+    // v_1, v_n move by rho sigma_n / gap, where w_1, w_2 is not 0 (cases I, II: a gap may be 0)
+    let er_v1 = (if w1c > 0.0 { er_rho * sigma2 * w1c / (sigma1 - sigma0) } else { 0.0 });
+    let er_vn = (if w2c > 0.0 { er_rho * sigma2 * w2c / (sigma2 - sigma1) } else { 0.0 });
+    let er_Eu = f64::sqrt(er_rho * er_rho + er_dw1 * er_dw1 + er_dw2 * er_dw2 + er_v1 * er_v1 + er_vn * er_vn);
+    let er_Ep = f64::sqrt(er_rho * er_rho + (sc6 * sc6 * (er_dw1 * er_dw1 + er_v1 * er_v1) + sc7 * sc7 * (er_dw2 * er_dw2 + er_vn * er_vn)) / (sc6 * sc6 * w1c * w1c + sc7 * sc7 * w2c * w2c));
+    let er_E = (if er_Eu > er_Ep { er_Eu } else { er_Ep });
+    let eb = (if fam { er_rho } else { er_E });
+    out.kase = (if fam { (if ev > 0.0 { SNM_CASE_PURE_ROTATION } else { SNM_CASE_III }) } else { (if c1 { SNM_CASE_I } else { (if c2 { SNM_CASE_II } else { SNM_CASE_VI }) }) });
+    out.family = (if fam { 1 } else { 0 });
+    *cd = MapCands {
+        fam,
+        cv: [cv0, cv1],
+        tol_res,
+        eb,
+        u: [[U0_0, U0_1, U0_2, U0_3, U0_4, U0_5, U0_6, U0_7, U0_8], [U1_0, U1_1, U1_2, U1_3, U1_4, U1_5, U1_6, U1_7, U1_8]],
+        t: [[t0_0, t0_1, t0_2], [t1_0, t1_1, t1_2]],
+        p: [[p0_0, p0_1, p0_2], [p1_0, p1_1, p1_2]],
+    };
+    0
+}
+
+fn decompose(l: &[f64; NN], x: &[f64], y: Option<&[f64]>, out: &mut ResultN3) -> i32 {
+    if x.len() % N != 0 || y.map_or(false, |y| y.len() != x.len()) || x.len() < N {
+        return fail(out, SNM_BAD_COUNT);
+    }
+    let m = x.len() / N;
+    if !l.iter().chain(x).chain(y.unwrap_or(&[])).all(|v| v.is_finite()) {
+        return fail(out, SNM_NONFINITE_INPUT);
+    }
+    // L0 = L 2^-e exactly, its largest entry in [1/2, 1) (a zero L stays zero)
+    let mut mx = 0.0f64;
+    for v in l {
+        mx = if v.abs() > mx { v.abs() } else { mx };
+    }
+    let mut l0 = [0.0; NN];
+    if mx >= 2.2250738585072014e-308 && mx < 4.49423283715579e+307 {
+        let f = pow2_scale(mx);
+        for k in 0..NN {
+            l0[k] = l[k] * f;
+        }
+    } else {
+        let e = if mx > 0.0 { frexp_exponent(mx) } else { 0 };
+        for k in 0..NN {
+            l0[k] = ldexp(l[k], -e);
+        }
+    }
+    if singular(&l0) {
+        return fail(out, SNM_SINGULAR_MAP);
+    }
+    // every x_i (and y_i) non-zero; the sign of L from the y_i
+    let mut careful = false;
+    let mut s = 0.0f64;
+    for i in 0..m {
+        let mut xi = [0.0; N];
+        careful |= load_point(x, m, i, &mut xi) != 0;
+        let mut w = [0.0; N];
+        for r in 0..N {
+            w[r] = row(&l0, r, &xi);
+        }
+        let (nx, nl) = (dot(&xi, &xi), dot(&w, &w));
+        if !(nx > 0.0) {
+            return fail(out, SNM_NOT_GENERAL_POSITION);
+        }
+        if let Some(y) = y {
+            let mut yi = [0.0; N];
+            careful |= load_point(y, m, i, &mut yi) != 0;
+            let (ny, v) = (dot(&yi, &yi), dot(&yi, &w));
+            if !(ny > 0.0) {
+                return fail(out, SNM_NOT_GENERAL_POSITION);
+            }
+            let tl = SNM_TOL_DEPTH * (nl * ny).sqrt();
+            let e = if v > tl { 1.0 } else if v < -tl { -1.0 } else { 0.0 };
+            if e == 0.0 || (i > 0 && e != s) {
+                return fail(out, SNM_INCONSISTENT_SIGNS);
+            }
+            s = e;
+        }
+    }
+    if y.is_none() {
+        s = 1.0;
+    }
+    let mut a = [0.0; NN];
+    for k in 0..NN {
+        a[k] = l0[k] * s;
+    }
+    let mut x0 = [0.0; N];
+    load_point(x, m, 0, &mut x0);
+    let mut cd = MapCands { fam: false, cv: [false; 2], tol_res: 0.0, eb: 0.0, u: [[0.0; NN]; 2], t: [[0.0; N]; 2],
+                            p: [[0.0; N]; 2] };
+    let rv = map_core(&a, &x0, out, &mut cd);
+    if rv != 0 {
+        return rv;
+    }
+    if cd.fam {
+        // (16), (48): one member, through a point q of the cone (-q for eps = -1)
+        let mut q = [0.0; N];
+        let k = cone_point(x, m, &mut q);
+        if k != 1 {
+            return fail(out, if k == 0 { SNM_NO_POSITIVE_DEPTHS } else { SNM_FAMILY_MEMBER_NOT_FOUND });
+        }
+        if out.eps == -1 {
+            for r in 0..N {
+                q[r] = -q[r];
+            }
+        }
+        let mut sol = SolutionN3::default();
+        if member(out, x, y, m, &q, cd.tol_res, cd.eb, &mut sol) != 1 {
+            return fail(out, SNM_NO_POSITIVE_DEPTHS);
+        }
+        out.sol = [SolutionN3::default(); 2];
+        out.sol[0] = sol;
+        out.nsol = 1;
+        out.status = 1;
+        return 1;
+    }
+    // the candidates: (40) first (p alone), then (1), on all m points, into the next free slot
+    let mut df = [0.0f64; 2];
+    let mut k = 0usize;
+    for j in 0..2 {
+        if !cd.cv[j] || k == 2 {
+            continue;
+        }
+        let f = depths_ok(x, m, &cd.p[j], careful);
+        if !(f > 0.0) {
+            continue;
+        }
+        let mut sol = SolutionN3::default();
+        if accept(x, y, m, &out.L, &cd.u[j], &cd.t[j], &cd.p[j], cd.tol_res, careful, &mut sol) {
+            out.sol[k] = sol;
+            df[k] = f;
+            k += 1;
+        }
+    }
+    if k == 0 {
+        return fail(out, SNM_NO_POSITIVE_DEPTHS);
+    }
+    for j in 0..k {
+        out.sol[j].error = capped(cd.eb * df[j].sqrt());
+    }
+    out.nsol = k as i32;
+    out.status = k as i32;
+    out.status
+}
+
+/// The map entry point for n = 3, as the C's snm_decompose_n3: the map L
+/// (row-major n x n, any non-zero finite scale, either sign), the directions
+/// x_i as the m >= 1 columns of x (n x m row-major: x[r * m + i], so m =
+/// x.len() / n) and optionally their matches y_i (the same layout; None: y_i
+/// is taken as L x_i).  The sign of L is fixed by the y_i (every y_i^T L x_i
+/// of one sign, else SNM_INCONSISTENT_SIGNS), L is scaled to |det L| = 1
+/// (the result's L, eps = sgn det), and (15)-(51) run as for points, with
+/// (40) and b_i > 0 checked on all m points (y_i only has to be on the
+/// positive side of L x_i: no residual against it).  alpha, beta hold the
+/// depths of the first min(m, n+1) points, zeros beyond.  A length of x
+/// that is not a positive multiple of n, or a y of another length than x:
+/// SNM_BAD_COUNT.  Nothing is allocated; any input gets a status, and a
+/// returned solution holds finite U, t, p, alpha, beta.
+pub fn decompose_n3(l: &[f64; 9], x: &[f64], y: Option<&[f64]>) -> ResultN3 {
+    let mut out = ResultN3::default();
+    out.from_map = 1;
+    decompose(l, x, y, &mut out);
+    out
 }

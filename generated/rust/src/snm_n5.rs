@@ -3302,8 +3302,9 @@ fn core(x: &[f64; 30], y: &[f64; 30], out: &mut ResultN5) -> i32 {
     let er_D = 2.0 * er_rho * (er_k1 * (er_a + 1.0) * (er_k2 - 1.0) + er_k2 * (er_b + er_a) * (1.0 - er_k1)) * er_iq * er_iq;
     let er_dw1 = er_D / (w1c + f64::sqrt(w1c * w1c + er_D));
     let er_dw2 = er_D / (w2c + f64::sqrt(w2c * w2c + er_D));
-    let er_v1 = er_rho * sigma4 * w1c / (delta - sigma0);
-    let er_vn = er_rho * sigma4 * w2c / (sigma4 - delta);
+    // v_1, v_n move by rho sigma_n / gap, where w_1, w_2 is not 0 (cases I, II: a gap may be 0)
+    let er_v1 = (if w1c > 0.0 { er_rho * sigma4 * w1c / (delta - sigma0) } else { 0.0 });
+    let er_vn = (if w2c > 0.0 { er_rho * sigma4 * w2c / (sigma4 - delta) } else { 0.0 });
     let er_Eu = f64::sqrt(er_rho * er_rho + er_dw1 * er_dw1 + er_dw2 * er_dw2 + er_v1 * er_v1 + er_vn * er_vn);
     let er_Ep = f64::sqrt(er_rho * er_rho + (sc6 * sc6 * (er_dw1 * er_dw1 + er_v1 * er_v1) + sc7 * sc7 * (er_dw2 * er_dw2 + er_vn * er_vn)) / (sc6 * sc6 * w1c * w1c + sc7 * sc7 * w2c * w2c));
     let er_E = (if er_Eu > er_Ep { er_Eu } else { er_Ep });
@@ -3500,4 +3501,1793 @@ pub fn solve_batch_n5(x: &[[f64; 30]], y: &[[f64; 30]], out: &mut [ResultN5]) {
     for ((a, b), r) in x.iter().zip(y).zip(out.iter_mut()) {
         *r = solve_n5(a, b);
     }
+}
+
+// The map entry point (decompose_n5): its loops over the m points in
+// the C's snm_decompose_n5 order, around the straight-line part of
+// codegen/map_entry.py (map_core).
+
+const N: usize = 5;
+const M: usize = 6;
+const NN: usize = 25;
+
+/// A squared length for which products of depths can neither overflow nor
+/// underflow (the C's SNM_MODERATE); outside, a point is scaled exactly.
+fn moderate(s: f64) -> bool {
+    s > 1e-75 && s < 1e75
+}
+
+/// a[0] b[0] + a[1] b[1] + ..., from the first term (the C's unrolled sums).
+fn dot(a: &[f64; N], b: &[f64; N]) -> f64 {
+    let mut s = a[0] * b[0];
+    for r in 1..N {
+        s += a[r] * b[r];
+    }
+    s
+}
+
+/// The same from 0.0 (the C's loops), which differs only in the sign of a zero.
+fn dot0(a: &[f64; N], b: &[f64; N]) -> f64 {
+    let mut s = 0.0;
+    for r in 0..N {
+        s += a[r] * b[r];
+    }
+    s
+}
+
+/// (a v)_r, from the first term.
+fn row(a: &[f64; NN], r: usize, v: &[f64; N]) -> f64 {
+    let mut s = a[r * N] * v[0];
+    for c in 1..N {
+        s += a[r * N + c] * v[c];
+    }
+    s
+}
+
+/// Point i of v (n x m row-major, v[r m + i]) as given.
+fn point(v: &[f64], m: usize, i: usize) -> [f64; N] {
+    let mut w = [0.0; N];
+    for r in 0..N {
+        w[r] = v[r * m + i];
+    }
+    w
+}
+
+/// w scaled exactly by 2^-e to a largest entry in [1/2, 1): e (0 for a zero
+/// vector, which stays zero).
+fn scale_point(w: &mut [f64; N]) -> i32 {
+    let mut mx = 0.0f64;
+    for r in 0..N {
+        mx = if w[r].abs() > mx { w[r].abs() } else { mx };
+    }
+    let b = mx.to_bits() >> 52;
+    if (1..=2044).contains(&b) {
+        let f = pow2_scale(mx);
+        for r in 0..N {
+            w[r] *= f;
+        }
+        b as i32 - 1022
+    } else if mx > 0.0 && mx < f64::INFINITY {
+        let e = frexp_exponent(mx);
+        for r in 0..N {
+            w[r] = ldexp(w[r], -e);
+        }
+        e
+    } else {
+        0
+    }
+}
+
+/// Point i of v, scaled exactly by 2^-e when |v_i|^2 is not moderate (then
+/// e, else 0): the tests are scale-free, a depth from w is 2^e that of v_i.
+fn load_point(v: &[f64], m: usize, i: usize, w: &mut [f64; N]) -> i32 {
+    *w = point(v, m, i);
+    if moderate(dot(w, w)) { 0 } else { scale_point(w) }
+}
+
+/// Solve a z = b (b overwritten by z) by Gaussian elimination with partial
+/// pivoting: whether a is non-singular (no zero pivot), and det a.
+fn lu_solve(a: &mut [f64; NN], b: &mut [f64; N]) -> (bool, f64) {
+    let mut dd = 1.0f64;
+    for k in 0..N {
+        let mut piv = k;
+        let mut best = a[k * N + k].abs();
+        for r in k + 1..N {
+            if a[r * N + k].abs() > best {
+                best = a[r * N + k].abs();
+                piv = r;
+            }
+        }
+        if best == 0.0 {
+            return (false, 0.0);
+        }
+        if piv != k {
+            dd = -dd;
+            for c in 0..N {
+                a.swap(k * N + c, piv * N + c);
+            }
+            b.swap(k, piv);
+        }
+        for r in k + 1..N {
+            let f = a[r * N + k] / a[k * N + k];
+            for c in k + 1..N {
+                a[r * N + c] -= f * a[k * N + c];
+            }
+            b[r] -= f * b[k];
+        }
+        dd *= a[k * N + k];
+    }
+    for k in (0..N).rev() {
+        let mut s = b[k];
+        for c in k + 1..N {
+            s -= a[k * N + c] * b[c];
+        }
+        b[k] = s / a[k * N + k];
+    }
+    (true, dd)
+}
+
+/// The singular_map tests of map_core's front (the same arithmetic, on L0:
+/// A = +-L0 has the same |det| and column lengths), made before the points'
+/// tests as the C makes them.
+fn singular(l0: &[f64; NN]) -> bool {
+    let mut prod = 0.0f64;
+    for c in 0..N {
+        let mut nc = l0[c] * l0[c];
+        for r in 1..N {
+            nc += l0[r * N + c] * l0[r * N + c];
+        }
+        prod = if c == 0 { nc.sqrt() } else { prod * nc.sqrt() };
+    }
+    if !(prod > 0.0) || !(prod < f64::INFINITY) {
+        return true;
+    }
+    let (mut a, mut z) = (*l0, [0.0; N]);
+    let (ok, det) = lu_solve(&mut a, &mut z);
+    if !ok {
+        return true;
+    }
+    let h = det.abs() / prod;
+    !(h > SNM_TOL_GP) || !(det.abs() < f64::INFINITY) || !(det.abs() >= 2.2250738585072014e-308)
+}
+
+/// (40) for every point: p^T x_i > SNM_TOL_DEPTH |p| |x_i| (squared): 0 if
+/// not, else the square of the depth factor max(1, max_i |p| |x_i| / p^T x_i).
+/// careful: a point whose squared length is not moderate is scaled first.
+fn depths_ok(x: &[f64], m: usize, p: &[f64; N], careful: bool) -> f64 {
+    let pp = dot(p, p);
+    let dt2 = SNM_TOL_DEPTH * SNM_TOL_DEPTH * pp;
+    let mut df = 1.0f64;
+    for i in 0..m {
+        let mut xi = point(x, m, i);
+        let mut nx = dot(&xi, &xi);
+        if careful && !moderate(nx) {
+            scale_point(&mut xi);
+            nx = dot(&xi, &xi);
+        }
+        let px = dot(p, &xi);
+        if !(px > 0.0 && px * px > dt2 * nx) {
+            return 0.0;
+        }
+        let f = pp * nx / (px * px);
+        if f > df {
+            df = f;
+        }
+    }
+    df
+}
+
+/// Every condition of (1) but (40) (depths_ok first) for a candidate from the
+/// map: U^T U = I within tol, b_i > 0 for every point (no residual against
+/// y_i, which may be noisy; y absent: y_i is lm x_i), every value finite;
+/// true with the depths of the first min(m, n+1) points (zeros beyond) and
+/// the residual in s.  careful: the points are loaded by load_point and
+/// their depths scaled back.
+fn accept(x: &[f64], y: Option<&[f64]>, m: usize, lm: &[f64; NN], u: &[f64; NN], t: &[f64; N], p: &[f64; N],
+          tol: f64, careful: bool, s: &mut SolutionN5) -> bool {
+    let mut fin = true;
+    for i in 0..m {
+        let mut xi = point(x, m, i);
+        let ex = if careful { load_point(x, m, i, &mut xi) } else { 0 };
+        let mut a = 1.0 / dot(p, &xi);
+        let mut q = [0.0; N];
+        for r in 0..N {
+            q[r] = t[r] + a * row(u, r, &xi);
+        }
+        let (yv, ey) = match y {
+            Some(y) => {
+                let mut yv = point(y, m, i);
+                let ey = if careful { load_point(y, m, i, &mut yv) } else { 0 };
+                (yv, ey)
+            }
+            None => {
+                let mut yv = [0.0; N];
+                for r in 0..N {
+                    yv[r] = row(lm, r, &xi);
+                }
+                (yv, ex)
+            }
+        };
+        let mut b = dot(&yv, &q) / dot(&yv, &yv);
+        if !(b > 0.0) {
+            return false;
+        }
+        if (ex | ey) != 0 {
+            a = ldexp(a, -ex);
+            b = ldexp(b, -ey);
+            if !(a > 0.0 && b > 0.0 && a < f64::INFINITY && b < f64::INFINITY) {
+                return false;
+            }
+        }
+        if i < M {
+            s.alpha[i] = a;
+            s.beta[i] = b;
+            fin = fin && a.is_finite() && b.is_finite();
+        }
+    }
+    for i in m..M {
+        s.alpha[i] = 0.0;
+        s.beta[i] = 0.0;
+    }
+    let mut worst = 0.0f64;
+    for c1 in 0..N {
+        for c2 in c1..N {
+            let mut g = u[c1] * u[c2];
+            for r in 1..N {
+                g += u[r * N + c1] * u[r * N + c2];
+            }
+            if c1 == c2 {
+                g -= 1.0;
+            }
+            if !(g.abs() <= worst) {
+                worst = g.abs();
+            }
+        }
+    }
+    if !(worst <= tol) {
+        return false;
+    }
+    if !(fin && u.iter().chain(t).chain(p).all(|v| v.is_finite())) {
+        return false;
+    }
+    s.residual = worst;
+    s.U = *u;
+    s.t = *t;
+    s.p = *p;
+    true
+}
+
+/// max_i |p| |x_i| / p^T x_i (at least 1): how much the depths amplify an error of p.
+fn depth_factor(p: &[f64; N], x: &[f64], m: usize) -> f64 {
+    let pn2 = dot(p, p);
+    let mut df = 1.0f64;
+    for i in 0..m {
+        let mut xi = [0.0; N];
+        load_point(x, m, i, &mut xi);
+        let (px, nx) = (dot0(p, &xi), dot0(&xi, &xi));
+        let f = pn2 * nx / (px * px);
+        if f > df {
+            df = f;
+        }
+    }
+    df.sqrt()
+}
+
+/// An error estimate capped as the C caps it (HUGE_VAL): never NaN.
+fn capped(e: f64) -> f64 {
+    if e < f64::INFINITY { e } else { f64::INFINITY }
+}
+
+/// Whether q^T x_i > SNM_TOL_DEPTH |q| |x_i| for every point.
+fn in_cone(x: &[f64], m: usize, q: &[f64; N]) -> bool {
+    let nq = dot0(q, q);
+    if !(nq > 0.0) || !nq.is_finite() {
+        return false;
+    }
+    for i in 0..m {
+        let mut w = [0.0; N];
+        load_point(x, m, i, &mut w);
+        let (v, nx) = (dot0(q, &w), dot0(&w, &w));
+        if !(v > 0.0 && v * v > SNM_TOL_DEPTH * SNM_TOL_DEPTH * nq * nx) {
+            return false;
+        }
+    }
+    true
+}
+
+/// A q with q^T x_i > 0 for every point (the cone of (16)): 1 with such a q
+/// (verified), 0 when the cone is proved empty (the first n+1 points
+/// positively span R^n), -1 when the bounded search found none (the first
+/// n+1 points' cone point, then at most 64 (m + n) perceptron steps from the
+/// sum of the unit x_i).
+fn cone_point(x: &[f64], m: usize, q: &mut [f64; N]) -> i32 {
+    if m >= M {
+        // the first n+1 points scaled exactly to a largest entry in [1/2, 1): the cone
+        // is the same, and q^T x_j = w_j below has a margin of the points' own scale
+        let mut pts = [[0.0; N]; M];
+        for j in 0..M {
+            pts[j] = point(x, m, j);
+            scale_point(&mut pts[j]);
+        }
+        let (mut xm, mut c) = ([0.0; NN], [0.0; N]);
+        for r in 0..N {
+            for j in 0..N {
+                xm[r * N + j] = pts[j][r];
+            }
+            c[r] = pts[N][r];
+        }
+        if lu_solve(&mut xm, &mut c).0 {
+            let mut k = 0;
+            for j in 1..N {
+                if c[j] > c[k] {
+                    k = j;
+                }
+            }
+            if !(c[k] > 0.0) {
+                return 0;
+            }
+            let mut s = 0.0;
+            for j in 0..N {
+                if j != k {
+                    s += c[j].abs();
+                }
+            }
+            for j in 0..N {
+                q[j] = if j == k { (1.0 + s) / c[k] } else { 1.0 };
+            }
+            for r in 0..N {
+                for j in 0..N {
+                    xm[j * N + r] = pts[j][r];
+                }
+            }
+            if lu_solve(&mut xm, q).0 && in_cone(x, m, q) {
+                return 1;
+            }
+            if m == M {
+                return -1; // rounding at the cone's edge
+            }
+        }
+    }
+    *q = [0.0; N];
+    for i in 0..m {
+        let mut w = [0.0; N];
+        load_point(x, m, i, &mut w);
+        let nx = dot0(&w, &w);
+        if !(nx > 0.0) {
+            return -1;
+        }
+        let nx = nx.sqrt();
+        for r in 0..N {
+            q[r] += w[r] / nx;
+        }
+    }
+    let steps = m.saturating_add(N).saturating_mul(64);
+    for _ in 0..steps {
+        let nq = dot0(q, q).sqrt();
+        let mut w = [0.0; N];
+        let mut bad = None;
+        for i in 0..m {
+            load_point(x, m, i, &mut w);
+            let (v, nx) = (dot0(q, &w), dot0(&w, &w));
+            if !(v > 0.0 && v * v > SNM_TOL_DEPTH * SNM_TOL_DEPTH * nq * nq * nx) {
+                bad = Some(i);
+                break;
+            }
+        }
+        let bad = match bad {
+            None => return if nq > 0.0 { 1 } else { -1 },
+            Some(i) => i,
+        };
+        load_point(x, m, bad, &mut w);
+        let nb = dot0(&w, &w).sqrt();
+        for r in 0..N {
+            q[r] = q[r] / (if nq > 0.0 { nq } else { 1.0 }) + w[r] / nb;
+        }
+    }
+    -1
+}
+
+/// The member (47) of a family through param (a pure rotation: p = param),
+/// checked on every point as a solution from the map; 1 with sol filled,
+/// else SNM_NO_POSITIVE_DEPTHS.
+fn member(res: &ResultN5, x: &[f64], y: Option<&[f64]>, m: usize, param: &[f64; N], tol: f64, eb: f64,
+          sol: &mut SolutionN5) -> i32 {
+    let (mut u, mut t, mut p) = ([0.0; NN], [0.0; N], [0.0; N]);
+    if res.kase == SNM_CASE_PURE_ROTATION {
+        u = res.L;
+        p = *param;
+    } else {
+        let nu = dot0(param, param).sqrt();
+        if !(nu > 0.0) || !nu.is_finite() {
+            return SNM_NO_POSITIVE_DEPTHS;
+        }
+        let mut v = [0.0; N];
+        for r in 0..N {
+            v[r] = param[r] / nu;
+        }
+        // U = L (I - 2 v v^T), t = U v = -L v, p = -2 v
+        for r in 0..N {
+            for c in 0..N {
+                let mut s = 0.0;
+                for k in 0..N {
+                    s += res.L[r * N + k] * ((if k == c { 1.0 } else { 0.0 }) - 2.0 * v[k] * v[c]);
+                }
+                u[r * N + c] = s;
+            }
+        }
+        for r in 0..N {
+            let mut s = 0.0;
+            for c in 0..N {
+                s += u[r * N + c] * v[c];
+            }
+            t[r] = s;
+            p[r] = -2.0 * v[r];
+        }
+    }
+    if !(depths_ok(x, m, &p, true) != 0.0 && accept(x, y, m, &res.L, &u, &t, &p, tol, true, sol)) {
+        return SNM_NO_POSITIVE_DEPTHS;
+    }
+    sol.error = capped(eb * depth_factor(&p, x, m));
+    1
+}
+
+/// What map_core hands to the runtime: a family, or the candidates j where
+/// cv[j] with their motions, and the tolerance and the error base of the checks.
+struct MapCands {
+    fam: bool,
+    cv: [bool; 2],
+    tol_res: f64,
+    eb: f64,
+    u: [[f64; NN]; 2],
+    t: [[f64; N]; 2],
+    p: [[f64; N]; 2],
+}
+
+/// The straight-line part of codegen/map_entry.py on A = s L0 and the loaded
+/// x_0: the fields L, sigma, eps, cond, tol_eq, tol_kappa, kase, family of
+/// out and the candidates in cd; 0, or a status (out failed).
+fn map_core(A: &[f64; NN], x0: &[f64; N], out: &mut ResultN5, cd: &mut MapCands) -> i32 {
+    let Am0 = A[0];
+    let Am1 = A[1];
+    let Am2 = A[2];
+    let Am3 = A[3];
+    let Am4 = A[4];
+    let Am5 = A[5];
+    let Am6 = A[6];
+    let Am7 = A[7];
+    let Am8 = A[8];
+    let Am9 = A[9];
+    let Am10 = A[10];
+    let Am11 = A[11];
+    let Am12 = A[12];
+    let Am13 = A[13];
+    let Am14 = A[14];
+    let Am15 = A[15];
+    let Am16 = A[16];
+    let Am17 = A[17];
+    let Am18 = A[18];
+    let Am19 = A[19];
+    let Am20 = A[20];
+    let Am21 = A[21];
+    let Am22 = A[22];
+    let Am23 = A[23];
+    let Am24 = A[24];
+    let xs0 = x0[0];
+    let xs6 = x0[1];
+    let xs12 = x0[2];
+    let xs18 = x0[3];
+    let xs24 = x0[4];
+    // the columns' lengths; the map non-singular by a scale-free margin (Hadamard ratio h)
+    let nc0 = Am0 * Am0 + Am5 * Am5 + Am10 * Am10 + Am15 * Am15 + Am20 * Am20;
+    let nc1 = Am1 * Am1 + Am6 * Am6 + Am11 * Am11 + Am16 * Am16 + Am21 * Am21;
+    let nc2 = Am2 * Am2 + Am7 * Am7 + Am12 * Am12 + Am17 * Am17 + Am22 * Am22;
+    let nc3 = Am3 * Am3 + Am8 * Am8 + Am13 * Am13 + Am18 * Am18 + Am23 * Am23;
+    let nc4 = Am4 * Am4 + Am9 * Am9 + Am14 * Am14 + Am19 * Am19 + Am24 * Am24;
+    let prod = f64::sqrt(nc0) * f64::sqrt(nc1) * f64::sqrt(nc2) * f64::sqrt(nc3) * f64::sqrt(nc4);
+    if !(prod > 0.0) || !(prod < f64::INFINITY) { return fail(out, SNM_SINGULAR_MAP); }
+    // det A by the LU of the template's lu_solve (partial pivoting)
+    let lmk0_f0 = f64::abs(Am0);
+    let lmk0_f1 = f64::abs(Am5);
+    let lmk0_f2 = f64::abs(Am10);
+    let lmk0_f3 = f64::abs(Am15);
+    let lmk0_f4 = f64::abs(Am20);
+    let mut lmk0_best: f64 = 0.0;
+    lmk0_best = lmk0_f0;
+    let lmk0_t1 = lmk0_f1 > lmk0_best;
+    lmk0_best = (if lmk0_t1 { lmk0_f1 } else { lmk0_best });
+    let lmk0_t2 = lmk0_f2 > lmk0_best;
+    lmk0_best = (if lmk0_t2 { lmk0_f2 } else { lmk0_best });
+    let lmk0_t3 = lmk0_f3 > lmk0_best;
+    lmk0_best = (if lmk0_t3 { lmk0_f3 } else { lmk0_best });
+    let lmk0_t4 = lmk0_f4 > lmk0_best;
+    lmk0_best = (if lmk0_t4 { lmk0_f4 } else { lmk0_best });
+    let lmk0_c0 = !lmk0_t1 && !lmk0_t2 && !lmk0_t3 && !lmk0_t4;
+    let lmk0_c1 = lmk0_t1 && !lmk0_t2 && !lmk0_t3 && !lmk0_t4;
+    let lmk0_c2 = lmk0_t2 && !lmk0_t3 && !lmk0_t4;
+    let lmk0_c3 = lmk0_t3 && !lmk0_t4;
+    let lmk0_c4 = lmk0_t4;
+    let lmk0_a0_0 = (if lmk0_c1 { Am5 } else { (if lmk0_c2 { Am10 } else { (if lmk0_c3 { Am15 } else { (if lmk0_c4 { Am20 } else { Am0 }) }) }) });
+    let lmk0_a1_0 = (if lmk0_c1 { Am0 } else { Am5 });
+    let lmk0_a2_0 = (if lmk0_c2 { Am0 } else { Am10 });
+    let lmk0_a3_0 = (if lmk0_c3 { Am0 } else { Am15 });
+    let lmk0_a4_0 = (if lmk0_c4 { Am0 } else { Am20 });
+    let lmk0_a0_1 = (if lmk0_c1 { Am6 } else { (if lmk0_c2 { Am11 } else { (if lmk0_c3 { Am16 } else { (if lmk0_c4 { Am21 } else { Am1 }) }) }) });
+    let lmk0_a1_1 = (if lmk0_c1 { Am1 } else { Am6 });
+    let lmk0_a2_1 = (if lmk0_c2 { Am1 } else { Am11 });
+    let lmk0_a3_1 = (if lmk0_c3 { Am1 } else { Am16 });
+    let lmk0_a4_1 = (if lmk0_c4 { Am1 } else { Am21 });
+    let lmk0_a0_2 = (if lmk0_c1 { Am7 } else { (if lmk0_c2 { Am12 } else { (if lmk0_c3 { Am17 } else { (if lmk0_c4 { Am22 } else { Am2 }) }) }) });
+    let lmk0_a1_2 = (if lmk0_c1 { Am2 } else { Am7 });
+    let lmk0_a2_2 = (if lmk0_c2 { Am2 } else { Am12 });
+    let lmk0_a3_2 = (if lmk0_c3 { Am2 } else { Am17 });
+    let lmk0_a4_2 = (if lmk0_c4 { Am2 } else { Am22 });
+    let lmk0_a0_3 = (if lmk0_c1 { Am8 } else { (if lmk0_c2 { Am13 } else { (if lmk0_c3 { Am18 } else { (if lmk0_c4 { Am23 } else { Am3 }) }) }) });
+    let lmk0_a1_3 = (if lmk0_c1 { Am3 } else { Am8 });
+    let lmk0_a2_3 = (if lmk0_c2 { Am3 } else { Am13 });
+    let lmk0_a3_3 = (if lmk0_c3 { Am3 } else { Am18 });
+    let lmk0_a4_3 = (if lmk0_c4 { Am3 } else { Am23 });
+    let lmk0_a0_4 = (if lmk0_c1 { Am9 } else { (if lmk0_c2 { Am14 } else { (if lmk0_c3 { Am19 } else { (if lmk0_c4 { Am24 } else { Am4 }) }) }) });
+    let lmk0_a1_4 = (if lmk0_c1 { Am4 } else { Am9 });
+    let lmk0_a2_4 = (if lmk0_c2 { Am4 } else { Am14 });
+    let lmk0_a3_4 = (if lmk0_c3 { Am4 } else { Am19 });
+    let lmk0_a4_4 = (if lmk0_c4 { Am4 } else { Am24 });
+    let lmk0_m1 = lmk0_a1_0 / lmk0_a0_0;
+    let lmk0_e1_1 = lmk0_a1_1 - lmk0_m1 * lmk0_a0_1;
+    let lmk0_e1_2 = lmk0_a1_2 - lmk0_m1 * lmk0_a0_2;
+    let lmk0_e1_3 = lmk0_a1_3 - lmk0_m1 * lmk0_a0_3;
+    let lmk0_e1_4 = lmk0_a1_4 - lmk0_m1 * lmk0_a0_4;
+    let lmk0_m2 = lmk0_a2_0 / lmk0_a0_0;
+    let lmk0_e2_1 = lmk0_a2_1 - lmk0_m2 * lmk0_a0_1;
+    let lmk0_e2_2 = lmk0_a2_2 - lmk0_m2 * lmk0_a0_2;
+    let lmk0_e2_3 = lmk0_a2_3 - lmk0_m2 * lmk0_a0_3;
+    let lmk0_e2_4 = lmk0_a2_4 - lmk0_m2 * lmk0_a0_4;
+    let lmk0_m3 = lmk0_a3_0 / lmk0_a0_0;
+    let lmk0_e3_1 = lmk0_a3_1 - lmk0_m3 * lmk0_a0_1;
+    let lmk0_e3_2 = lmk0_a3_2 - lmk0_m3 * lmk0_a0_2;
+    let lmk0_e3_3 = lmk0_a3_3 - lmk0_m3 * lmk0_a0_3;
+    let lmk0_e3_4 = lmk0_a3_4 - lmk0_m3 * lmk0_a0_4;
+    let lmk0_m4 = lmk0_a4_0 / lmk0_a0_0;
+    let lmk0_e4_1 = lmk0_a4_1 - lmk0_m4 * lmk0_a0_1;
+    let lmk0_e4_2 = lmk0_a4_2 - lmk0_m4 * lmk0_a0_2;
+    let lmk0_e4_3 = lmk0_a4_3 - lmk0_m4 * lmk0_a0_3;
+    let lmk0_e4_4 = lmk0_a4_4 - lmk0_m4 * lmk0_a0_4;
+    let lmdd0 = (if lmk0_c0 { 1.0 } else { -1.0 }) * lmk0_a0_0;
+    let lmk1_f1 = f64::abs(lmk0_e1_1);
+    let lmk1_f2 = f64::abs(lmk0_e2_1);
+    let lmk1_f3 = f64::abs(lmk0_e3_1);
+    let lmk1_f4 = f64::abs(lmk0_e4_1);
+    let mut lmk1_best: f64 = 0.0;
+    lmk1_best = lmk1_f1;
+    let lmk1_t1 = lmk1_f2 > lmk1_best;
+    lmk1_best = (if lmk1_t1 { lmk1_f2 } else { lmk1_best });
+    let lmk1_t2 = lmk1_f3 > lmk1_best;
+    lmk1_best = (if lmk1_t2 { lmk1_f3 } else { lmk1_best });
+    let lmk1_t3 = lmk1_f4 > lmk1_best;
+    lmk1_best = (if lmk1_t3 { lmk1_f4 } else { lmk1_best });
+    let lmk1_c0 = !lmk1_t1 && !lmk1_t2 && !lmk1_t3;
+    let lmk1_c1 = lmk1_t1 && !lmk1_t2 && !lmk1_t3;
+    let lmk1_c2 = lmk1_t2 && !lmk1_t3;
+    let lmk1_c3 = lmk1_t3;
+    let lmk1_a1_1 = (if lmk1_c1 { lmk0_e2_1 } else { (if lmk1_c2 { lmk0_e3_1 } else { (if lmk1_c3 { lmk0_e4_1 } else { lmk0_e1_1 }) }) });
+    let lmk1_a2_1 = (if lmk1_c1 { lmk0_e1_1 } else { lmk0_e2_1 });
+    let lmk1_a3_1 = (if lmk1_c2 { lmk0_e1_1 } else { lmk0_e3_1 });
+    let lmk1_a4_1 = (if lmk1_c3 { lmk0_e1_1 } else { lmk0_e4_1 });
+    let lmk1_a1_2 = (if lmk1_c1 { lmk0_e2_2 } else { (if lmk1_c2 { lmk0_e3_2 } else { (if lmk1_c3 { lmk0_e4_2 } else { lmk0_e1_2 }) }) });
+    let lmk1_a2_2 = (if lmk1_c1 { lmk0_e1_2 } else { lmk0_e2_2 });
+    let lmk1_a3_2 = (if lmk1_c2 { lmk0_e1_2 } else { lmk0_e3_2 });
+    let lmk1_a4_2 = (if lmk1_c3 { lmk0_e1_2 } else { lmk0_e4_2 });
+    let lmk1_a1_3 = (if lmk1_c1 { lmk0_e2_3 } else { (if lmk1_c2 { lmk0_e3_3 } else { (if lmk1_c3 { lmk0_e4_3 } else { lmk0_e1_3 }) }) });
+    let lmk1_a2_3 = (if lmk1_c1 { lmk0_e1_3 } else { lmk0_e2_3 });
+    let lmk1_a3_3 = (if lmk1_c2 { lmk0_e1_3 } else { lmk0_e3_3 });
+    let lmk1_a4_3 = (if lmk1_c3 { lmk0_e1_3 } else { lmk0_e4_3 });
+    let lmk1_a1_4 = (if lmk1_c1 { lmk0_e2_4 } else { (if lmk1_c2 { lmk0_e3_4 } else { (if lmk1_c3 { lmk0_e4_4 } else { lmk0_e1_4 }) }) });
+    let lmk1_a2_4 = (if lmk1_c1 { lmk0_e1_4 } else { lmk0_e2_4 });
+    let lmk1_a3_4 = (if lmk1_c2 { lmk0_e1_4 } else { lmk0_e3_4 });
+    let lmk1_a4_4 = (if lmk1_c3 { lmk0_e1_4 } else { lmk0_e4_4 });
+    let lmk1_m2 = lmk1_a2_1 / lmk1_a1_1;
+    let lmk1_e2_2 = lmk1_a2_2 - lmk1_m2 * lmk1_a1_2;
+    let lmk1_e2_3 = lmk1_a2_3 - lmk1_m2 * lmk1_a1_3;
+    let lmk1_e2_4 = lmk1_a2_4 - lmk1_m2 * lmk1_a1_4;
+    let lmk1_m3 = lmk1_a3_1 / lmk1_a1_1;
+    let lmk1_e3_2 = lmk1_a3_2 - lmk1_m3 * lmk1_a1_2;
+    let lmk1_e3_3 = lmk1_a3_3 - lmk1_m3 * lmk1_a1_3;
+    let lmk1_e3_4 = lmk1_a3_4 - lmk1_m3 * lmk1_a1_4;
+    let lmk1_m4 = lmk1_a4_1 / lmk1_a1_1;
+    let lmk1_e4_2 = lmk1_a4_2 - lmk1_m4 * lmk1_a1_2;
+    let lmk1_e4_3 = lmk1_a4_3 - lmk1_m4 * lmk1_a1_3;
+    let lmk1_e4_4 = lmk1_a4_4 - lmk1_m4 * lmk1_a1_4;
+    let lmdd1 = (if lmk1_c0 { lmdd0 } else { -lmdd0 }) * lmk1_a1_1;
+    let lmk2_f2 = f64::abs(lmk1_e2_2);
+    let lmk2_f3 = f64::abs(lmk1_e3_2);
+    let lmk2_f4 = f64::abs(lmk1_e4_2);
+    let mut lmk2_best: f64 = 0.0;
+    lmk2_best = lmk2_f2;
+    let lmk2_t1 = lmk2_f3 > lmk2_best;
+    lmk2_best = (if lmk2_t1 { lmk2_f3 } else { lmk2_best });
+    let lmk2_t2 = lmk2_f4 > lmk2_best;
+    lmk2_best = (if lmk2_t2 { lmk2_f4 } else { lmk2_best });
+    let lmk2_c0 = !lmk2_t1 && !lmk2_t2;
+    let lmk2_c1 = lmk2_t1 && !lmk2_t2;
+    let lmk2_c2 = lmk2_t2;
+    let lmk2_a2_2 = (if lmk2_c1 { lmk1_e3_2 } else { (if lmk2_c2 { lmk1_e4_2 } else { lmk1_e2_2 }) });
+    let lmk2_a3_2 = (if lmk2_c1 { lmk1_e2_2 } else { lmk1_e3_2 });
+    let lmk2_a4_2 = (if lmk2_c2 { lmk1_e2_2 } else { lmk1_e4_2 });
+    let lmk2_a2_3 = (if lmk2_c1 { lmk1_e3_3 } else { (if lmk2_c2 { lmk1_e4_3 } else { lmk1_e2_3 }) });
+    let lmk2_a3_3 = (if lmk2_c1 { lmk1_e2_3 } else { lmk1_e3_3 });
+    let lmk2_a4_3 = (if lmk2_c2 { lmk1_e2_3 } else { lmk1_e4_3 });
+    let lmk2_a2_4 = (if lmk2_c1 { lmk1_e3_4 } else { (if lmk2_c2 { lmk1_e4_4 } else { lmk1_e2_4 }) });
+    let lmk2_a3_4 = (if lmk2_c1 { lmk1_e2_4 } else { lmk1_e3_4 });
+    let lmk2_a4_4 = (if lmk2_c2 { lmk1_e2_4 } else { lmk1_e4_4 });
+    let lmk2_m3 = lmk2_a3_2 / lmk2_a2_2;
+    let lmk2_e3_3 = lmk2_a3_3 - lmk2_m3 * lmk2_a2_3;
+    let lmk2_e3_4 = lmk2_a3_4 - lmk2_m3 * lmk2_a2_4;
+    let lmk2_m4 = lmk2_a4_2 / lmk2_a2_2;
+    let lmk2_e4_3 = lmk2_a4_3 - lmk2_m4 * lmk2_a2_3;
+    let lmk2_e4_4 = lmk2_a4_4 - lmk2_m4 * lmk2_a2_4;
+    let lmdd2 = (if lmk2_c0 { lmdd1 } else { -lmdd1 }) * lmk2_a2_2;
+    let lmk3_f3 = f64::abs(lmk2_e3_3);
+    let lmk3_f4 = f64::abs(lmk2_e4_3);
+    let mut lmk3_best: f64 = 0.0;
+    lmk3_best = lmk3_f3;
+    let lmk3_t1 = lmk3_f4 > lmk3_best;
+    lmk3_best = (if lmk3_t1 { lmk3_f4 } else { lmk3_best });
+    let lmk3_c0 = !lmk3_t1;
+    let lmk3_c1 = lmk3_t1;
+    let lmk3_a3_3 = (if lmk3_c1 { lmk2_e4_3 } else { lmk2_e3_3 });
+    let lmk3_a4_3 = (if lmk3_c1 { lmk2_e3_3 } else { lmk2_e4_3 });
+    let lmk3_a3_4 = (if lmk3_c1 { lmk2_e4_4 } else { lmk2_e3_4 });
+    let lmk3_a4_4 = (if lmk3_c1 { lmk2_e3_4 } else { lmk2_e4_4 });
+    let lmk3_m4 = lmk3_a4_3 / lmk3_a3_3;
+    let lmk3_e4_4 = lmk3_a4_4 - lmk3_m4 * lmk3_a3_4;
+    let lmdd3 = (if lmk3_c0 { lmdd2 } else { -lmdd2 }) * lmk3_a3_3;
+    let lmk4_f4 = f64::abs(lmk3_e4_4);
+    let mut lmk4_best: f64 = 0.0;
+    lmk4_best = lmk4_f4;
+    let lmk4_a4_4 = lmk3_e4_4;
+    let lmdd4 = lmdd3 * lmk4_a4_4;
+    if (lmk0_best == 0.0) || (lmk1_best == 0.0) || (lmk2_best == 0.0) || (lmk3_best == 0.0) || (lmk4_best == 0.0) { return fail(out, SNM_SINGULAR_MAP); }
+    let det = lmdd4;
+    let h = f64::abs(det) / prod;
+    if !(h > SNM_TOL_GP) || !(f64::abs(det) < f64::INFINITY) { return fail(out, SNM_SINGULAR_MAP); }
+    // |det A| subnormal: refused (the C goes on with pow)
+    if !(f64::abs(det) >= 2.2250738585072014e-308) { return fail(out, SNM_SINGULAR_MAP); }
+    // L as given: its rounding, amplified at most 1 / h by its columns' angles, with a margin of 8 for this path (the tolerances as 64 DBL_EPSILON / h)
+    let cond = 8.0 / h;
+    let te = 64.0 * f64::EPSILON / h;
+    let tol_eq = (if te > SNM_TOL_EQ { te } else { SNM_TOL_EQ });
+    let tol_kappa = SNM_TOL_KAPPA * f64::EPSILON * cond;
+    out.cond = cond;
+    out.tol_eq = tol_eq;
+    out.tol_kappa = tol_kappa;
+    // eps = sgn det(s L) (the sign rule is in A)
+    let ev = (if det > 0.0 { 1.0 } else { -1.0 });
+    out.eps = (if det > 0.0 { 1 } else { -1 });
+    // L0 = A 2^-k exactly with |det L0| in [1, 2^n); scale = |det L0|^(-1/n) 2^-k
+    let zf = det_shift_n5(det);
+    let scale = det_scale_n5(det);
+    let L0_0 = Am0 * zf;
+    let L0_1 = Am1 * zf;
+    let L0_2 = Am2 * zf;
+    let L0_3 = Am3 * zf;
+    let L0_4 = Am4 * zf;
+    let L0_5 = Am5 * zf;
+    let L0_6 = Am6 * zf;
+    let L0_7 = Am7 * zf;
+    let L0_8 = Am8 * zf;
+    let L0_9 = Am9 * zf;
+    let L0_10 = Am10 * zf;
+    let L0_11 = Am11 * zf;
+    let L0_12 = Am12 * zf;
+    let L0_13 = Am13 * zf;
+    let L0_14 = Am14 * zf;
+    let L0_15 = Am15 * zf;
+    let L0_16 = Am16 * zf;
+    let L0_17 = Am17 * zf;
+    let L0_18 = Am18 * zf;
+    let L0_19 = Am19 * zf;
+    let L0_20 = Am20 * zf;
+    let L0_21 = Am21 * zf;
+    let L0_22 = Am22 * zf;
+    let L0_23 = Am23 * zf;
+    let L0_24 = Am24 * zf;
+    let mut A0: f64 = 0.0;
+    let mut A1: f64 = 0.0;
+    let mut A2: f64 = 0.0;
+    let mut A3: f64 = 0.0;
+    let mut A4: f64 = 0.0;
+    let mut A5: f64 = 0.0;
+    let mut A6: f64 = 0.0;
+    let mut A7: f64 = 0.0;
+    let mut A8: f64 = 0.0;
+    let mut A9: f64 = 0.0;
+    let mut A10: f64 = 0.0;
+    let mut A11: f64 = 0.0;
+    let mut A12: f64 = 0.0;
+    let mut A13: f64 = 0.0;
+    let mut A14: f64 = 0.0;
+    let mut A15: f64 = 0.0;
+    let mut A16: f64 = 0.0;
+    let mut A17: f64 = 0.0;
+    let mut A18: f64 = 0.0;
+    let mut A19: f64 = 0.0;
+    let mut A20: f64 = 0.0;
+    let mut A21: f64 = 0.0;
+    let mut A22: f64 = 0.0;
+    let mut A23: f64 = 0.0;
+    let mut A24: f64 = 0.0;
+    let mut V0: f64 = 0.0;
+    let mut V1: f64 = 0.0;
+    let mut V2: f64 = 0.0;
+    let mut V3: f64 = 0.0;
+    let mut V4: f64 = 0.0;
+    let mut V5: f64 = 0.0;
+    let mut V6: f64 = 0.0;
+    let mut V7: f64 = 0.0;
+    let mut V8: f64 = 0.0;
+    let mut V9: f64 = 0.0;
+    let mut V10: f64 = 0.0;
+    let mut V11: f64 = 0.0;
+    let mut V12: f64 = 0.0;
+    let mut V13: f64 = 0.0;
+    let mut V14: f64 = 0.0;
+    let mut V15: f64 = 0.0;
+    let mut V16: f64 = 0.0;
+    let mut V17: f64 = 0.0;
+    let mut V18: f64 = 0.0;
+    let mut V19: f64 = 0.0;
+    let mut V20: f64 = 0.0;
+    let mut V21: f64 = 0.0;
+    let mut V22: f64 = 0.0;
+    let mut V23: f64 = 0.0;
+    let mut V24: f64 = 0.0;
+    A0 = L0_0;
+    V0 = 1.0;
+    A1 = L0_1;
+    V1 = 0.0;
+    A2 = L0_2;
+    V2 = 0.0;
+    A3 = L0_3;
+    V3 = 0.0;
+    A4 = L0_4;
+    V4 = 0.0;
+    A5 = L0_5;
+    V5 = 0.0;
+    A6 = L0_6;
+    V6 = 1.0;
+    A7 = L0_7;
+    V7 = 0.0;
+    A8 = L0_8;
+    V8 = 0.0;
+    A9 = L0_9;
+    V9 = 0.0;
+    A10 = L0_10;
+    V10 = 0.0;
+    A11 = L0_11;
+    V11 = 0.0;
+    A12 = L0_12;
+    V12 = 1.0;
+    A13 = L0_13;
+    V13 = 0.0;
+    A14 = L0_14;
+    V14 = 0.0;
+    A15 = L0_15;
+    V15 = 0.0;
+    A16 = L0_16;
+    V16 = 0.0;
+    A17 = L0_17;
+    V17 = 0.0;
+    A18 = L0_18;
+    V18 = 1.0;
+    A19 = L0_19;
+    V19 = 0.0;
+    A20 = L0_20;
+    V20 = 0.0;
+    A21 = L0_21;
+    V21 = 0.0;
+    A22 = L0_22;
+    V22 = 0.0;
+    A23 = L0_23;
+    V23 = 0.0;
+    A24 = L0_24;
+    V24 = 1.0;
+    // the sweeps; the iteration ends after a sweep whose rotations all had |tan| < 1e-8 (or that had none)
+    for _ in 0..60 {
+        let mut maxtt: f64 = 0.0;
+        maxtt = 0.0;
+        let j01_a = A0 * A0 + A5 * A5 + A10 * A10 + A15 * A15 + A20 * A20;
+        let j01_b = A1 * A1 + A6 * A6 + A11 * A11 + A16 * A16 + A21 * A21;
+        let j01_g = A0 * A1 + A5 * A6 + A10 * A11 + A15 * A16 + A20 * A21;
+        let j01_rot = !(j01_g * j01_g <= 1.6e-31 * j01_a * j01_b);
+        if j01_rot {
+            let j01_small = f64::abs(j01_g) < 1e-09 * f64::abs(j01_b - j01_a);
+            let j01_zeta = (j01_b - j01_a) / (2.0 * j01_g);
+            let j01_tt = (if j01_small { j01_g / (j01_b - j01_a) } else { (if j01_zeta >= 0.0 { 1.0 } else { -1.0 }) / (f64::abs(j01_zeta) + f64::sqrt(1.0 + j01_zeta * j01_zeta)) });
+            let j01_cs = (if j01_small { 1.0 } else { 1.0 / f64::sqrt(1.0 + j01_tt * j01_tt) });
+            let j01_sn = (if j01_small { j01_tt } else { j01_cs * j01_tt });
+            maxtt = (if f64::abs(j01_tt) > maxtt { f64::abs(j01_tt) } else { maxtt });
+            let j01_oA0 = A0;
+            A0 = j01_cs * j01_oA0 - j01_sn * A1;
+            A1 = j01_sn * j01_oA0 + j01_cs * A1;
+            let j01_oA5 = A5;
+            A5 = j01_cs * j01_oA5 - j01_sn * A6;
+            A6 = j01_sn * j01_oA5 + j01_cs * A6;
+            let j01_oA10 = A10;
+            A10 = j01_cs * j01_oA10 - j01_sn * A11;
+            A11 = j01_sn * j01_oA10 + j01_cs * A11;
+            let j01_oA15 = A15;
+            A15 = j01_cs * j01_oA15 - j01_sn * A16;
+            A16 = j01_sn * j01_oA15 + j01_cs * A16;
+            let j01_oA20 = A20;
+            A20 = j01_cs * j01_oA20 - j01_sn * A21;
+            A21 = j01_sn * j01_oA20 + j01_cs * A21;
+            let j01_oV0 = V0;
+            V0 = j01_cs * j01_oV0 - j01_sn * V1;
+            V1 = j01_sn * j01_oV0 + j01_cs * V1;
+            let j01_oV5 = V5;
+            V5 = j01_cs * j01_oV5 - j01_sn * V6;
+            V6 = j01_sn * j01_oV5 + j01_cs * V6;
+            let j01_oV10 = V10;
+            V10 = j01_cs * j01_oV10 - j01_sn * V11;
+            V11 = j01_sn * j01_oV10 + j01_cs * V11;
+            let j01_oV15 = V15;
+            V15 = j01_cs * j01_oV15 - j01_sn * V16;
+            V16 = j01_sn * j01_oV15 + j01_cs * V16;
+            let j01_oV20 = V20;
+            V20 = j01_cs * j01_oV20 - j01_sn * V21;
+            V21 = j01_sn * j01_oV20 + j01_cs * V21;
+        }
+        let j02_a = A0 * A0 + A5 * A5 + A10 * A10 + A15 * A15 + A20 * A20;
+        let j02_b = A2 * A2 + A7 * A7 + A12 * A12 + A17 * A17 + A22 * A22;
+        let j02_g = A0 * A2 + A5 * A7 + A10 * A12 + A15 * A17 + A20 * A22;
+        let j02_rot = !(j02_g * j02_g <= 1.6e-31 * j02_a * j02_b);
+        if j02_rot {
+            let j02_small = f64::abs(j02_g) < 1e-09 * f64::abs(j02_b - j02_a);
+            let j02_zeta = (j02_b - j02_a) / (2.0 * j02_g);
+            let j02_tt = (if j02_small { j02_g / (j02_b - j02_a) } else { (if j02_zeta >= 0.0 { 1.0 } else { -1.0 }) / (f64::abs(j02_zeta) + f64::sqrt(1.0 + j02_zeta * j02_zeta)) });
+            let j02_cs = (if j02_small { 1.0 } else { 1.0 / f64::sqrt(1.0 + j02_tt * j02_tt) });
+            let j02_sn = (if j02_small { j02_tt } else { j02_cs * j02_tt });
+            maxtt = (if f64::abs(j02_tt) > maxtt { f64::abs(j02_tt) } else { maxtt });
+            let j02_oA0 = A0;
+            A0 = j02_cs * j02_oA0 - j02_sn * A2;
+            A2 = j02_sn * j02_oA0 + j02_cs * A2;
+            let j02_oA5 = A5;
+            A5 = j02_cs * j02_oA5 - j02_sn * A7;
+            A7 = j02_sn * j02_oA5 + j02_cs * A7;
+            let j02_oA10 = A10;
+            A10 = j02_cs * j02_oA10 - j02_sn * A12;
+            A12 = j02_sn * j02_oA10 + j02_cs * A12;
+            let j02_oA15 = A15;
+            A15 = j02_cs * j02_oA15 - j02_sn * A17;
+            A17 = j02_sn * j02_oA15 + j02_cs * A17;
+            let j02_oA20 = A20;
+            A20 = j02_cs * j02_oA20 - j02_sn * A22;
+            A22 = j02_sn * j02_oA20 + j02_cs * A22;
+            let j02_oV0 = V0;
+            V0 = j02_cs * j02_oV0 - j02_sn * V2;
+            V2 = j02_sn * j02_oV0 + j02_cs * V2;
+            let j02_oV5 = V5;
+            V5 = j02_cs * j02_oV5 - j02_sn * V7;
+            V7 = j02_sn * j02_oV5 + j02_cs * V7;
+            let j02_oV10 = V10;
+            V10 = j02_cs * j02_oV10 - j02_sn * V12;
+            V12 = j02_sn * j02_oV10 + j02_cs * V12;
+            let j02_oV15 = V15;
+            V15 = j02_cs * j02_oV15 - j02_sn * V17;
+            V17 = j02_sn * j02_oV15 + j02_cs * V17;
+            let j02_oV20 = V20;
+            V20 = j02_cs * j02_oV20 - j02_sn * V22;
+            V22 = j02_sn * j02_oV20 + j02_cs * V22;
+        }
+        let j03_a = A0 * A0 + A5 * A5 + A10 * A10 + A15 * A15 + A20 * A20;
+        let j03_b = A3 * A3 + A8 * A8 + A13 * A13 + A18 * A18 + A23 * A23;
+        let j03_g = A0 * A3 + A5 * A8 + A10 * A13 + A15 * A18 + A20 * A23;
+        let j03_rot = !(j03_g * j03_g <= 1.6e-31 * j03_a * j03_b);
+        if j03_rot {
+            let j03_small = f64::abs(j03_g) < 1e-09 * f64::abs(j03_b - j03_a);
+            let j03_zeta = (j03_b - j03_a) / (2.0 * j03_g);
+            let j03_tt = (if j03_small { j03_g / (j03_b - j03_a) } else { (if j03_zeta >= 0.0 { 1.0 } else { -1.0 }) / (f64::abs(j03_zeta) + f64::sqrt(1.0 + j03_zeta * j03_zeta)) });
+            let j03_cs = (if j03_small { 1.0 } else { 1.0 / f64::sqrt(1.0 + j03_tt * j03_tt) });
+            let j03_sn = (if j03_small { j03_tt } else { j03_cs * j03_tt });
+            maxtt = (if f64::abs(j03_tt) > maxtt { f64::abs(j03_tt) } else { maxtt });
+            let j03_oA0 = A0;
+            A0 = j03_cs * j03_oA0 - j03_sn * A3;
+            A3 = j03_sn * j03_oA0 + j03_cs * A3;
+            let j03_oA5 = A5;
+            A5 = j03_cs * j03_oA5 - j03_sn * A8;
+            A8 = j03_sn * j03_oA5 + j03_cs * A8;
+            let j03_oA10 = A10;
+            A10 = j03_cs * j03_oA10 - j03_sn * A13;
+            A13 = j03_sn * j03_oA10 + j03_cs * A13;
+            let j03_oA15 = A15;
+            A15 = j03_cs * j03_oA15 - j03_sn * A18;
+            A18 = j03_sn * j03_oA15 + j03_cs * A18;
+            let j03_oA20 = A20;
+            A20 = j03_cs * j03_oA20 - j03_sn * A23;
+            A23 = j03_sn * j03_oA20 + j03_cs * A23;
+            let j03_oV0 = V0;
+            V0 = j03_cs * j03_oV0 - j03_sn * V3;
+            V3 = j03_sn * j03_oV0 + j03_cs * V3;
+            let j03_oV5 = V5;
+            V5 = j03_cs * j03_oV5 - j03_sn * V8;
+            V8 = j03_sn * j03_oV5 + j03_cs * V8;
+            let j03_oV10 = V10;
+            V10 = j03_cs * j03_oV10 - j03_sn * V13;
+            V13 = j03_sn * j03_oV10 + j03_cs * V13;
+            let j03_oV15 = V15;
+            V15 = j03_cs * j03_oV15 - j03_sn * V18;
+            V18 = j03_sn * j03_oV15 + j03_cs * V18;
+            let j03_oV20 = V20;
+            V20 = j03_cs * j03_oV20 - j03_sn * V23;
+            V23 = j03_sn * j03_oV20 + j03_cs * V23;
+        }
+        let j04_a = A0 * A0 + A5 * A5 + A10 * A10 + A15 * A15 + A20 * A20;
+        let j04_b = A4 * A4 + A9 * A9 + A14 * A14 + A19 * A19 + A24 * A24;
+        let j04_g = A0 * A4 + A5 * A9 + A10 * A14 + A15 * A19 + A20 * A24;
+        let j04_rot = !(j04_g * j04_g <= 1.6e-31 * j04_a * j04_b);
+        if j04_rot {
+            let j04_small = f64::abs(j04_g) < 1e-09 * f64::abs(j04_b - j04_a);
+            let j04_zeta = (j04_b - j04_a) / (2.0 * j04_g);
+            let j04_tt = (if j04_small { j04_g / (j04_b - j04_a) } else { (if j04_zeta >= 0.0 { 1.0 } else { -1.0 }) / (f64::abs(j04_zeta) + f64::sqrt(1.0 + j04_zeta * j04_zeta)) });
+            let j04_cs = (if j04_small { 1.0 } else { 1.0 / f64::sqrt(1.0 + j04_tt * j04_tt) });
+            let j04_sn = (if j04_small { j04_tt } else { j04_cs * j04_tt });
+            maxtt = (if f64::abs(j04_tt) > maxtt { f64::abs(j04_tt) } else { maxtt });
+            let j04_oA0 = A0;
+            A0 = j04_cs * j04_oA0 - j04_sn * A4;
+            A4 = j04_sn * j04_oA0 + j04_cs * A4;
+            let j04_oA5 = A5;
+            A5 = j04_cs * j04_oA5 - j04_sn * A9;
+            A9 = j04_sn * j04_oA5 + j04_cs * A9;
+            let j04_oA10 = A10;
+            A10 = j04_cs * j04_oA10 - j04_sn * A14;
+            A14 = j04_sn * j04_oA10 + j04_cs * A14;
+            let j04_oA15 = A15;
+            A15 = j04_cs * j04_oA15 - j04_sn * A19;
+            A19 = j04_sn * j04_oA15 + j04_cs * A19;
+            let j04_oA20 = A20;
+            A20 = j04_cs * j04_oA20 - j04_sn * A24;
+            A24 = j04_sn * j04_oA20 + j04_cs * A24;
+            let j04_oV0 = V0;
+            V0 = j04_cs * j04_oV0 - j04_sn * V4;
+            V4 = j04_sn * j04_oV0 + j04_cs * V4;
+            let j04_oV5 = V5;
+            V5 = j04_cs * j04_oV5 - j04_sn * V9;
+            V9 = j04_sn * j04_oV5 + j04_cs * V9;
+            let j04_oV10 = V10;
+            V10 = j04_cs * j04_oV10 - j04_sn * V14;
+            V14 = j04_sn * j04_oV10 + j04_cs * V14;
+            let j04_oV15 = V15;
+            V15 = j04_cs * j04_oV15 - j04_sn * V19;
+            V19 = j04_sn * j04_oV15 + j04_cs * V19;
+            let j04_oV20 = V20;
+            V20 = j04_cs * j04_oV20 - j04_sn * V24;
+            V24 = j04_sn * j04_oV20 + j04_cs * V24;
+        }
+        let j12_a = A1 * A1 + A6 * A6 + A11 * A11 + A16 * A16 + A21 * A21;
+        let j12_b = A2 * A2 + A7 * A7 + A12 * A12 + A17 * A17 + A22 * A22;
+        let j12_g = A1 * A2 + A6 * A7 + A11 * A12 + A16 * A17 + A21 * A22;
+        let j12_rot = !(j12_g * j12_g <= 1.6e-31 * j12_a * j12_b);
+        if j12_rot {
+            let j12_small = f64::abs(j12_g) < 1e-09 * f64::abs(j12_b - j12_a);
+            let j12_zeta = (j12_b - j12_a) / (2.0 * j12_g);
+            let j12_tt = (if j12_small { j12_g / (j12_b - j12_a) } else { (if j12_zeta >= 0.0 { 1.0 } else { -1.0 }) / (f64::abs(j12_zeta) + f64::sqrt(1.0 + j12_zeta * j12_zeta)) });
+            let j12_cs = (if j12_small { 1.0 } else { 1.0 / f64::sqrt(1.0 + j12_tt * j12_tt) });
+            let j12_sn = (if j12_small { j12_tt } else { j12_cs * j12_tt });
+            maxtt = (if f64::abs(j12_tt) > maxtt { f64::abs(j12_tt) } else { maxtt });
+            let j12_oA1 = A1;
+            A1 = j12_cs * j12_oA1 - j12_sn * A2;
+            A2 = j12_sn * j12_oA1 + j12_cs * A2;
+            let j12_oA6 = A6;
+            A6 = j12_cs * j12_oA6 - j12_sn * A7;
+            A7 = j12_sn * j12_oA6 + j12_cs * A7;
+            let j12_oA11 = A11;
+            A11 = j12_cs * j12_oA11 - j12_sn * A12;
+            A12 = j12_sn * j12_oA11 + j12_cs * A12;
+            let j12_oA16 = A16;
+            A16 = j12_cs * j12_oA16 - j12_sn * A17;
+            A17 = j12_sn * j12_oA16 + j12_cs * A17;
+            let j12_oA21 = A21;
+            A21 = j12_cs * j12_oA21 - j12_sn * A22;
+            A22 = j12_sn * j12_oA21 + j12_cs * A22;
+            let j12_oV1 = V1;
+            V1 = j12_cs * j12_oV1 - j12_sn * V2;
+            V2 = j12_sn * j12_oV1 + j12_cs * V2;
+            let j12_oV6 = V6;
+            V6 = j12_cs * j12_oV6 - j12_sn * V7;
+            V7 = j12_sn * j12_oV6 + j12_cs * V7;
+            let j12_oV11 = V11;
+            V11 = j12_cs * j12_oV11 - j12_sn * V12;
+            V12 = j12_sn * j12_oV11 + j12_cs * V12;
+            let j12_oV16 = V16;
+            V16 = j12_cs * j12_oV16 - j12_sn * V17;
+            V17 = j12_sn * j12_oV16 + j12_cs * V17;
+            let j12_oV21 = V21;
+            V21 = j12_cs * j12_oV21 - j12_sn * V22;
+            V22 = j12_sn * j12_oV21 + j12_cs * V22;
+        }
+        let j13_a = A1 * A1 + A6 * A6 + A11 * A11 + A16 * A16 + A21 * A21;
+        let j13_b = A3 * A3 + A8 * A8 + A13 * A13 + A18 * A18 + A23 * A23;
+        let j13_g = A1 * A3 + A6 * A8 + A11 * A13 + A16 * A18 + A21 * A23;
+        let j13_rot = !(j13_g * j13_g <= 1.6e-31 * j13_a * j13_b);
+        if j13_rot {
+            let j13_small = f64::abs(j13_g) < 1e-09 * f64::abs(j13_b - j13_a);
+            let j13_zeta = (j13_b - j13_a) / (2.0 * j13_g);
+            let j13_tt = (if j13_small { j13_g / (j13_b - j13_a) } else { (if j13_zeta >= 0.0 { 1.0 } else { -1.0 }) / (f64::abs(j13_zeta) + f64::sqrt(1.0 + j13_zeta * j13_zeta)) });
+            let j13_cs = (if j13_small { 1.0 } else { 1.0 / f64::sqrt(1.0 + j13_tt * j13_tt) });
+            let j13_sn = (if j13_small { j13_tt } else { j13_cs * j13_tt });
+            maxtt = (if f64::abs(j13_tt) > maxtt { f64::abs(j13_tt) } else { maxtt });
+            let j13_oA1 = A1;
+            A1 = j13_cs * j13_oA1 - j13_sn * A3;
+            A3 = j13_sn * j13_oA1 + j13_cs * A3;
+            let j13_oA6 = A6;
+            A6 = j13_cs * j13_oA6 - j13_sn * A8;
+            A8 = j13_sn * j13_oA6 + j13_cs * A8;
+            let j13_oA11 = A11;
+            A11 = j13_cs * j13_oA11 - j13_sn * A13;
+            A13 = j13_sn * j13_oA11 + j13_cs * A13;
+            let j13_oA16 = A16;
+            A16 = j13_cs * j13_oA16 - j13_sn * A18;
+            A18 = j13_sn * j13_oA16 + j13_cs * A18;
+            let j13_oA21 = A21;
+            A21 = j13_cs * j13_oA21 - j13_sn * A23;
+            A23 = j13_sn * j13_oA21 + j13_cs * A23;
+            let j13_oV1 = V1;
+            V1 = j13_cs * j13_oV1 - j13_sn * V3;
+            V3 = j13_sn * j13_oV1 + j13_cs * V3;
+            let j13_oV6 = V6;
+            V6 = j13_cs * j13_oV6 - j13_sn * V8;
+            V8 = j13_sn * j13_oV6 + j13_cs * V8;
+            let j13_oV11 = V11;
+            V11 = j13_cs * j13_oV11 - j13_sn * V13;
+            V13 = j13_sn * j13_oV11 + j13_cs * V13;
+            let j13_oV16 = V16;
+            V16 = j13_cs * j13_oV16 - j13_sn * V18;
+            V18 = j13_sn * j13_oV16 + j13_cs * V18;
+            let j13_oV21 = V21;
+            V21 = j13_cs * j13_oV21 - j13_sn * V23;
+            V23 = j13_sn * j13_oV21 + j13_cs * V23;
+        }
+        let j14_a = A1 * A1 + A6 * A6 + A11 * A11 + A16 * A16 + A21 * A21;
+        let j14_b = A4 * A4 + A9 * A9 + A14 * A14 + A19 * A19 + A24 * A24;
+        let j14_g = A1 * A4 + A6 * A9 + A11 * A14 + A16 * A19 + A21 * A24;
+        let j14_rot = !(j14_g * j14_g <= 1.6e-31 * j14_a * j14_b);
+        if j14_rot {
+            let j14_small = f64::abs(j14_g) < 1e-09 * f64::abs(j14_b - j14_a);
+            let j14_zeta = (j14_b - j14_a) / (2.0 * j14_g);
+            let j14_tt = (if j14_small { j14_g / (j14_b - j14_a) } else { (if j14_zeta >= 0.0 { 1.0 } else { -1.0 }) / (f64::abs(j14_zeta) + f64::sqrt(1.0 + j14_zeta * j14_zeta)) });
+            let j14_cs = (if j14_small { 1.0 } else { 1.0 / f64::sqrt(1.0 + j14_tt * j14_tt) });
+            let j14_sn = (if j14_small { j14_tt } else { j14_cs * j14_tt });
+            maxtt = (if f64::abs(j14_tt) > maxtt { f64::abs(j14_tt) } else { maxtt });
+            let j14_oA1 = A1;
+            A1 = j14_cs * j14_oA1 - j14_sn * A4;
+            A4 = j14_sn * j14_oA1 + j14_cs * A4;
+            let j14_oA6 = A6;
+            A6 = j14_cs * j14_oA6 - j14_sn * A9;
+            A9 = j14_sn * j14_oA6 + j14_cs * A9;
+            let j14_oA11 = A11;
+            A11 = j14_cs * j14_oA11 - j14_sn * A14;
+            A14 = j14_sn * j14_oA11 + j14_cs * A14;
+            let j14_oA16 = A16;
+            A16 = j14_cs * j14_oA16 - j14_sn * A19;
+            A19 = j14_sn * j14_oA16 + j14_cs * A19;
+            let j14_oA21 = A21;
+            A21 = j14_cs * j14_oA21 - j14_sn * A24;
+            A24 = j14_sn * j14_oA21 + j14_cs * A24;
+            let j14_oV1 = V1;
+            V1 = j14_cs * j14_oV1 - j14_sn * V4;
+            V4 = j14_sn * j14_oV1 + j14_cs * V4;
+            let j14_oV6 = V6;
+            V6 = j14_cs * j14_oV6 - j14_sn * V9;
+            V9 = j14_sn * j14_oV6 + j14_cs * V9;
+            let j14_oV11 = V11;
+            V11 = j14_cs * j14_oV11 - j14_sn * V14;
+            V14 = j14_sn * j14_oV11 + j14_cs * V14;
+            let j14_oV16 = V16;
+            V16 = j14_cs * j14_oV16 - j14_sn * V19;
+            V19 = j14_sn * j14_oV16 + j14_cs * V19;
+            let j14_oV21 = V21;
+            V21 = j14_cs * j14_oV21 - j14_sn * V24;
+            V24 = j14_sn * j14_oV21 + j14_cs * V24;
+        }
+        let j23_a = A2 * A2 + A7 * A7 + A12 * A12 + A17 * A17 + A22 * A22;
+        let j23_b = A3 * A3 + A8 * A8 + A13 * A13 + A18 * A18 + A23 * A23;
+        let j23_g = A2 * A3 + A7 * A8 + A12 * A13 + A17 * A18 + A22 * A23;
+        let j23_rot = !(j23_g * j23_g <= 1.6e-31 * j23_a * j23_b);
+        if j23_rot {
+            let j23_small = f64::abs(j23_g) < 1e-09 * f64::abs(j23_b - j23_a);
+            let j23_zeta = (j23_b - j23_a) / (2.0 * j23_g);
+            let j23_tt = (if j23_small { j23_g / (j23_b - j23_a) } else { (if j23_zeta >= 0.0 { 1.0 } else { -1.0 }) / (f64::abs(j23_zeta) + f64::sqrt(1.0 + j23_zeta * j23_zeta)) });
+            let j23_cs = (if j23_small { 1.0 } else { 1.0 / f64::sqrt(1.0 + j23_tt * j23_tt) });
+            let j23_sn = (if j23_small { j23_tt } else { j23_cs * j23_tt });
+            maxtt = (if f64::abs(j23_tt) > maxtt { f64::abs(j23_tt) } else { maxtt });
+            let j23_oA2 = A2;
+            A2 = j23_cs * j23_oA2 - j23_sn * A3;
+            A3 = j23_sn * j23_oA2 + j23_cs * A3;
+            let j23_oA7 = A7;
+            A7 = j23_cs * j23_oA7 - j23_sn * A8;
+            A8 = j23_sn * j23_oA7 + j23_cs * A8;
+            let j23_oA12 = A12;
+            A12 = j23_cs * j23_oA12 - j23_sn * A13;
+            A13 = j23_sn * j23_oA12 + j23_cs * A13;
+            let j23_oA17 = A17;
+            A17 = j23_cs * j23_oA17 - j23_sn * A18;
+            A18 = j23_sn * j23_oA17 + j23_cs * A18;
+            let j23_oA22 = A22;
+            A22 = j23_cs * j23_oA22 - j23_sn * A23;
+            A23 = j23_sn * j23_oA22 + j23_cs * A23;
+            let j23_oV2 = V2;
+            V2 = j23_cs * j23_oV2 - j23_sn * V3;
+            V3 = j23_sn * j23_oV2 + j23_cs * V3;
+            let j23_oV7 = V7;
+            V7 = j23_cs * j23_oV7 - j23_sn * V8;
+            V8 = j23_sn * j23_oV7 + j23_cs * V8;
+            let j23_oV12 = V12;
+            V12 = j23_cs * j23_oV12 - j23_sn * V13;
+            V13 = j23_sn * j23_oV12 + j23_cs * V13;
+            let j23_oV17 = V17;
+            V17 = j23_cs * j23_oV17 - j23_sn * V18;
+            V18 = j23_sn * j23_oV17 + j23_cs * V18;
+            let j23_oV22 = V22;
+            V22 = j23_cs * j23_oV22 - j23_sn * V23;
+            V23 = j23_sn * j23_oV22 + j23_cs * V23;
+        }
+        let j24_a = A2 * A2 + A7 * A7 + A12 * A12 + A17 * A17 + A22 * A22;
+        let j24_b = A4 * A4 + A9 * A9 + A14 * A14 + A19 * A19 + A24 * A24;
+        let j24_g = A2 * A4 + A7 * A9 + A12 * A14 + A17 * A19 + A22 * A24;
+        let j24_rot = !(j24_g * j24_g <= 1.6e-31 * j24_a * j24_b);
+        if j24_rot {
+            let j24_small = f64::abs(j24_g) < 1e-09 * f64::abs(j24_b - j24_a);
+            let j24_zeta = (j24_b - j24_a) / (2.0 * j24_g);
+            let j24_tt = (if j24_small { j24_g / (j24_b - j24_a) } else { (if j24_zeta >= 0.0 { 1.0 } else { -1.0 }) / (f64::abs(j24_zeta) + f64::sqrt(1.0 + j24_zeta * j24_zeta)) });
+            let j24_cs = (if j24_small { 1.0 } else { 1.0 / f64::sqrt(1.0 + j24_tt * j24_tt) });
+            let j24_sn = (if j24_small { j24_tt } else { j24_cs * j24_tt });
+            maxtt = (if f64::abs(j24_tt) > maxtt { f64::abs(j24_tt) } else { maxtt });
+            let j24_oA2 = A2;
+            A2 = j24_cs * j24_oA2 - j24_sn * A4;
+            A4 = j24_sn * j24_oA2 + j24_cs * A4;
+            let j24_oA7 = A7;
+            A7 = j24_cs * j24_oA7 - j24_sn * A9;
+            A9 = j24_sn * j24_oA7 + j24_cs * A9;
+            let j24_oA12 = A12;
+            A12 = j24_cs * j24_oA12 - j24_sn * A14;
+            A14 = j24_sn * j24_oA12 + j24_cs * A14;
+            let j24_oA17 = A17;
+            A17 = j24_cs * j24_oA17 - j24_sn * A19;
+            A19 = j24_sn * j24_oA17 + j24_cs * A19;
+            let j24_oA22 = A22;
+            A22 = j24_cs * j24_oA22 - j24_sn * A24;
+            A24 = j24_sn * j24_oA22 + j24_cs * A24;
+            let j24_oV2 = V2;
+            V2 = j24_cs * j24_oV2 - j24_sn * V4;
+            V4 = j24_sn * j24_oV2 + j24_cs * V4;
+            let j24_oV7 = V7;
+            V7 = j24_cs * j24_oV7 - j24_sn * V9;
+            V9 = j24_sn * j24_oV7 + j24_cs * V9;
+            let j24_oV12 = V12;
+            V12 = j24_cs * j24_oV12 - j24_sn * V14;
+            V14 = j24_sn * j24_oV12 + j24_cs * V14;
+            let j24_oV17 = V17;
+            V17 = j24_cs * j24_oV17 - j24_sn * V19;
+            V19 = j24_sn * j24_oV17 + j24_cs * V19;
+            let j24_oV22 = V22;
+            V22 = j24_cs * j24_oV22 - j24_sn * V24;
+            V24 = j24_sn * j24_oV22 + j24_cs * V24;
+        }
+        let j34_a = A3 * A3 + A8 * A8 + A13 * A13 + A18 * A18 + A23 * A23;
+        let j34_b = A4 * A4 + A9 * A9 + A14 * A14 + A19 * A19 + A24 * A24;
+        let j34_g = A3 * A4 + A8 * A9 + A13 * A14 + A18 * A19 + A23 * A24;
+        let j34_rot = !(j34_g * j34_g <= 1.6e-31 * j34_a * j34_b);
+        if j34_rot {
+            let j34_small = f64::abs(j34_g) < 1e-09 * f64::abs(j34_b - j34_a);
+            let j34_zeta = (j34_b - j34_a) / (2.0 * j34_g);
+            let j34_tt = (if j34_small { j34_g / (j34_b - j34_a) } else { (if j34_zeta >= 0.0 { 1.0 } else { -1.0 }) / (f64::abs(j34_zeta) + f64::sqrt(1.0 + j34_zeta * j34_zeta)) });
+            let j34_cs = (if j34_small { 1.0 } else { 1.0 / f64::sqrt(1.0 + j34_tt * j34_tt) });
+            let j34_sn = (if j34_small { j34_tt } else { j34_cs * j34_tt });
+            maxtt = (if f64::abs(j34_tt) > maxtt { f64::abs(j34_tt) } else { maxtt });
+            let j34_oA3 = A3;
+            A3 = j34_cs * j34_oA3 - j34_sn * A4;
+            A4 = j34_sn * j34_oA3 + j34_cs * A4;
+            let j34_oA8 = A8;
+            A8 = j34_cs * j34_oA8 - j34_sn * A9;
+            A9 = j34_sn * j34_oA8 + j34_cs * A9;
+            let j34_oA13 = A13;
+            A13 = j34_cs * j34_oA13 - j34_sn * A14;
+            A14 = j34_sn * j34_oA13 + j34_cs * A14;
+            let j34_oA18 = A18;
+            A18 = j34_cs * j34_oA18 - j34_sn * A19;
+            A19 = j34_sn * j34_oA18 + j34_cs * A19;
+            let j34_oA23 = A23;
+            A23 = j34_cs * j34_oA23 - j34_sn * A24;
+            A24 = j34_sn * j34_oA23 + j34_cs * A24;
+            let j34_oV3 = V3;
+            V3 = j34_cs * j34_oV3 - j34_sn * V4;
+            V4 = j34_sn * j34_oV3 + j34_cs * V4;
+            let j34_oV8 = V8;
+            V8 = j34_cs * j34_oV8 - j34_sn * V9;
+            V9 = j34_sn * j34_oV8 + j34_cs * V9;
+            let j34_oV13 = V13;
+            V13 = j34_cs * j34_oV13 - j34_sn * V14;
+            V14 = j34_sn * j34_oV13 + j34_cs * V14;
+            let j34_oV18 = V18;
+            V18 = j34_cs * j34_oV18 - j34_sn * V19;
+            V19 = j34_sn * j34_oV18 + j34_cs * V19;
+            let j34_oV23 = V23;
+            V23 = j34_cs * j34_oV23 - j34_sn * V24;
+            V24 = j34_sn * j34_oV23 + j34_cs * V24;
+        }
+        if maxtt < 1e-08 { break; }
+    }
+    let sv0 = f64::sqrt(A0 * A0 + A5 * A5 + A10 * A10 + A15 * A15 + A20 * A20);
+    let sv1 = f64::sqrt(A1 * A1 + A6 * A6 + A11 * A11 + A16 * A16 + A21 * A21);
+    let sv2 = f64::sqrt(A2 * A2 + A7 * A7 + A12 * A12 + A17 * A17 + A22 * A22);
+    let sv3 = f64::sqrt(A3 * A3 + A8 * A8 + A13 * A13 + A18 * A18 + A23 * A23);
+    let sv4 = f64::sqrt(A4 * A4 + A9 * A9 + A14 * A14 + A19 * A19 + A24 * A24);
+    // selection sort by sigma, ascending (the first least one), V's columns moved along
+    let mut so0_best: f64 = 0.0;
+    so0_best = sv0;
+    let so0_t1 = sv1 < so0_best;
+    so0_best = (if so0_t1 { sv1 } else { so0_best });
+    let so0_t2 = sv2 < so0_best;
+    so0_best = (if so0_t2 { sv2 } else { so0_best });
+    let so0_t3 = sv3 < so0_best;
+    so0_best = (if so0_t3 { sv3 } else { so0_best });
+    let so0_t4 = sv4 < so0_best;
+    so0_best = (if so0_t4 { sv4 } else { so0_best });
+    let so0_c1 = so0_t1 && !so0_t2 && !so0_t3 && !so0_t4;
+    let so0_c2 = so0_t2 && !so0_t3 && !so0_t4;
+    let so0_c3 = so0_t3 && !so0_t4;
+    let so0_c4 = so0_t4;
+    let so0_s0 = (if so0_c1 { sv1 } else { (if so0_c2 { sv2 } else { (if so0_c3 { sv3 } else { (if so0_c4 { sv4 } else { sv0 }) }) }) });
+    let so0_s1 = (if so0_c1 { sv0 } else { sv1 });
+    let so0_s2 = (if so0_c2 { sv0 } else { sv2 });
+    let so0_s3 = (if so0_c3 { sv0 } else { sv3 });
+    let so0_s4 = (if so0_c4 { sv0 } else { sv4 });
+    let so0_v0_0 = (if so0_c1 { V1 } else { (if so0_c2 { V2 } else { (if so0_c3 { V3 } else { (if so0_c4 { V4 } else { V0 }) }) }) });
+    let so0_v0_1 = (if so0_c1 { V0 } else { V1 });
+    let so0_v0_2 = (if so0_c2 { V0 } else { V2 });
+    let so0_v0_3 = (if so0_c3 { V0 } else { V3 });
+    let so0_v0_4 = (if so0_c4 { V0 } else { V4 });
+    let so0_v1_0 = (if so0_c1 { V6 } else { (if so0_c2 { V7 } else { (if so0_c3 { V8 } else { (if so0_c4 { V9 } else { V5 }) }) }) });
+    let so0_v1_1 = (if so0_c1 { V5 } else { V6 });
+    let so0_v1_2 = (if so0_c2 { V5 } else { V7 });
+    let so0_v1_3 = (if so0_c3 { V5 } else { V8 });
+    let so0_v1_4 = (if so0_c4 { V5 } else { V9 });
+    let so0_v2_0 = (if so0_c1 { V11 } else { (if so0_c2 { V12 } else { (if so0_c3 { V13 } else { (if so0_c4 { V14 } else { V10 }) }) }) });
+    let so0_v2_1 = (if so0_c1 { V10 } else { V11 });
+    let so0_v2_2 = (if so0_c2 { V10 } else { V12 });
+    let so0_v2_3 = (if so0_c3 { V10 } else { V13 });
+    let so0_v2_4 = (if so0_c4 { V10 } else { V14 });
+    let so0_v3_0 = (if so0_c1 { V16 } else { (if so0_c2 { V17 } else { (if so0_c3 { V18 } else { (if so0_c4 { V19 } else { V15 }) }) }) });
+    let so0_v3_1 = (if so0_c1 { V15 } else { V16 });
+    let so0_v3_2 = (if so0_c2 { V15 } else { V17 });
+    let so0_v3_3 = (if so0_c3 { V15 } else { V18 });
+    let so0_v3_4 = (if so0_c4 { V15 } else { V19 });
+    let so0_v4_0 = (if so0_c1 { V21 } else { (if so0_c2 { V22 } else { (if so0_c3 { V23 } else { (if so0_c4 { V24 } else { V20 }) }) }) });
+    let so0_v4_1 = (if so0_c1 { V20 } else { V21 });
+    let so0_v4_2 = (if so0_c2 { V20 } else { V22 });
+    let so0_v4_3 = (if so0_c3 { V20 } else { V23 });
+    let so0_v4_4 = (if so0_c4 { V20 } else { V24 });
+    let mut so1_best: f64 = 0.0;
+    so1_best = so0_s1;
+    let so1_t1 = so0_s2 < so1_best;
+    so1_best = (if so1_t1 { so0_s2 } else { so1_best });
+    let so1_t2 = so0_s3 < so1_best;
+    so1_best = (if so1_t2 { so0_s3 } else { so1_best });
+    let so1_t3 = so0_s4 < so1_best;
+    so1_best = (if so1_t3 { so0_s4 } else { so1_best });
+    let so1_c1 = so1_t1 && !so1_t2 && !so1_t3;
+    let so1_c2 = so1_t2 && !so1_t3;
+    let so1_c3 = so1_t3;
+    let so1_s1 = (if so1_c1 { so0_s2 } else { (if so1_c2 { so0_s3 } else { (if so1_c3 { so0_s4 } else { so0_s1 }) }) });
+    let so1_s2 = (if so1_c1 { so0_s1 } else { so0_s2 });
+    let so1_s3 = (if so1_c2 { so0_s1 } else { so0_s3 });
+    let so1_s4 = (if so1_c3 { so0_s1 } else { so0_s4 });
+    let so1_v0_2 = (if so1_c1 { so0_v0_1 } else { so0_v0_2 });
+    let so1_v0_3 = (if so1_c2 { so0_v0_1 } else { so0_v0_3 });
+    let so1_v0_4 = (if so1_c3 { so0_v0_1 } else { so0_v0_4 });
+    let so1_v1_2 = (if so1_c1 { so0_v1_1 } else { so0_v1_2 });
+    let so1_v1_3 = (if so1_c2 { so0_v1_1 } else { so0_v1_3 });
+    let so1_v1_4 = (if so1_c3 { so0_v1_1 } else { so0_v1_4 });
+    let so1_v2_2 = (if so1_c1 { so0_v2_1 } else { so0_v2_2 });
+    let so1_v2_3 = (if so1_c2 { so0_v2_1 } else { so0_v2_3 });
+    let so1_v2_4 = (if so1_c3 { so0_v2_1 } else { so0_v2_4 });
+    let so1_v3_2 = (if so1_c1 { so0_v3_1 } else { so0_v3_2 });
+    let so1_v3_3 = (if so1_c2 { so0_v3_1 } else { so0_v3_3 });
+    let so1_v3_4 = (if so1_c3 { so0_v3_1 } else { so0_v3_4 });
+    let so1_v4_2 = (if so1_c1 { so0_v4_1 } else { so0_v4_2 });
+    let so1_v4_3 = (if so1_c2 { so0_v4_1 } else { so0_v4_3 });
+    let so1_v4_4 = (if so1_c3 { so0_v4_1 } else { so0_v4_4 });
+    let mut so2_best: f64 = 0.0;
+    so2_best = so1_s2;
+    let so2_t1 = so1_s3 < so2_best;
+    so2_best = (if so2_t1 { so1_s3 } else { so2_best });
+    let so2_t2 = so1_s4 < so2_best;
+    so2_best = (if so2_t2 { so1_s4 } else { so2_best });
+    let so2_c1 = so2_t1 && !so2_t2;
+    let so2_c2 = so2_t2;
+    let so2_s2 = (if so2_c1 { so1_s3 } else { (if so2_c2 { so1_s4 } else { so1_s2 }) });
+    let so2_s3 = (if so2_c1 { so1_s2 } else { so1_s3 });
+    let so2_s4 = (if so2_c2 { so1_s2 } else { so1_s4 });
+    let so2_v0_3 = (if so2_c1 { so1_v0_2 } else { so1_v0_3 });
+    let so2_v0_4 = (if so2_c2 { so1_v0_2 } else { so1_v0_4 });
+    let so2_v1_3 = (if so2_c1 { so1_v1_2 } else { so1_v1_3 });
+    let so2_v1_4 = (if so2_c2 { so1_v1_2 } else { so1_v1_4 });
+    let so2_v2_3 = (if so2_c1 { so1_v2_2 } else { so1_v2_3 });
+    let so2_v2_4 = (if so2_c2 { so1_v2_2 } else { so1_v2_4 });
+    let so2_v3_3 = (if so2_c1 { so1_v3_2 } else { so1_v3_3 });
+    let so2_v3_4 = (if so2_c2 { so1_v3_2 } else { so1_v3_4 });
+    let so2_v4_3 = (if so2_c1 { so1_v4_2 } else { so1_v4_3 });
+    let so2_v4_4 = (if so2_c2 { so1_v4_2 } else { so1_v4_4 });
+    let mut so3_best: f64 = 0.0;
+    so3_best = so2_s3;
+    let so3_t1 = so2_s4 < so3_best;
+    so3_best = (if so3_t1 { so2_s4 } else { so3_best });
+    let so3_c1 = so3_t1;
+    let so3_s3 = (if so3_c1 { so2_s4 } else { so2_s3 });
+    let so3_s4 = (if so3_c1 { so2_s3 } else { so2_s4 });
+    let so3_v0_4 = (if so3_c1 { so2_v0_3 } else { so2_v0_4 });
+    let so3_v1_4 = (if so3_c1 { so2_v1_3 } else { so2_v1_4 });
+    let so3_v2_4 = (if so3_c1 { so2_v2_3 } else { so2_v2_4 });
+    let so3_v3_4 = (if so3_c1 { so2_v3_3 } else { so2_v3_4 });
+    let so3_v4_4 = (if so3_c1 { so2_v4_3 } else { so2_v4_4 });
+    let sg0 = so0_s0;
+    let sg1 = so1_s1;
+    let sg2 = so2_s2;
+    let sg3 = so3_s3;
+    let sg4 = so3_s4;
+    let W0 = so0_v0_0;
+    let W5 = so0_v1_0;
+    let W10 = so0_v2_0;
+    let W15 = so0_v3_0;
+    let W20 = so0_v4_0;
+    let W4 = so3_v0_4;
+    let W9 = so3_v1_4;
+    let W14 = so3_v2_4;
+    let W19 = so3_v3_4;
+    let W24 = so3_v4_4;
+    // decide: (16) pure rotation, (48) case III
+    let sigma0 = sg0 * scale;
+    let sigma1 = sg1 * scale;
+    let sigma2 = sg2 * scale;
+    let sigma3 = sg3 * scale;
+    let sigma4 = sg4 * scale;
+    let L_0 = L0_0 * scale;
+    let L_1 = L0_1 * scale;
+    let L_2 = L0_2 * scale;
+    let L_3 = L0_3 * scale;
+    let L_4 = L0_4 * scale;
+    let L_5 = L0_5 * scale;
+    let L_6 = L0_6 * scale;
+    let L_7 = L0_7 * scale;
+    let L_8 = L0_8 * scale;
+    let L_9 = L0_9 * scale;
+    let L_10 = L0_10 * scale;
+    let L_11 = L0_11 * scale;
+    let L_12 = L0_12 * scale;
+    let L_13 = L0_13 * scale;
+    let L_14 = L0_14 * scale;
+    let L_15 = L0_15 * scale;
+    let L_16 = L0_16 * scale;
+    let L_17 = L0_17 * scale;
+    let L_18 = L0_18 * scale;
+    let L_19 = L0_19 * scale;
+    let L_20 = L0_20 * scale;
+    let L_21 = L0_21 * scale;
+    let L_22 = L0_22 * scale;
+    let L_23 = L0_23 * scale;
+    let L_24 = L0_24 * scale;
+    out.L[0] = L_0;
+    out.L[1] = L_1;
+    out.L[2] = L_2;
+    out.L[3] = L_3;
+    out.L[4] = L_4;
+    out.L[5] = L_5;
+    out.L[6] = L_6;
+    out.L[7] = L_7;
+    out.L[8] = L_8;
+    out.L[9] = L_9;
+    out.L[10] = L_10;
+    out.L[11] = L_11;
+    out.L[12] = L_12;
+    out.L[13] = L_13;
+    out.L[14] = L_14;
+    out.L[15] = L_15;
+    out.L[16] = L_16;
+    out.L[17] = L_17;
+    out.L[18] = L_18;
+    out.L[19] = L_19;
+    out.L[20] = L_20;
+    out.L[21] = L_21;
+    out.L[22] = L_22;
+    out.L[23] = L_23;
+    out.L[24] = L_24;
+    out.sigma[0] = sigma0;
+    out.sigma[1] = sigma1;
+    out.sigma[2] = sigma2;
+    out.sigma[3] = sigma3;
+    out.sigma[4] = sigma4;
+    let fam = sigma4 - sigma0 <= tol_eq * sigma4;
+    // (19): the n-2 middle singular values equal (erratum_19_which_delta)
+    let mult = sigma3 - sigma1 > tol_eq * sigma3;
+    let nri = (sigma2 - sigma0 <= tol_eq * sigma2) || (sigma4 - sigma2 <= tol_eq * sigma4);
+    if !fam && mult && nri { return fail(out, SNM_NO_REAL_INTERSECTION); }
+    if !fam && mult { return fail(out, SNM_MULTIPLICITY_FAILS); }
+    // (21): delta, the geometric mean of the middle singular values
+    let lg = f64::ln(sigma1) + f64::ln(sigma2) + f64::ln(sigma3);
+    let lgm = lg / 3.0;
+    let delta = f64::exp(lgm);
+    // (21), (31), (33), (49): lambda, lambda^n eps, kappa_1, kappa_2, w_1^2, w_2^2, g_1, g_2
+    let cs_x0 = delta * delta;
+    let cs_x1 = sigma4 * sigma4;
+    let cs_x2 = 1.0 / cs_x1;
+    let cs_x3 = cs_x0 * cs_x2;
+    let cs_x4 = sigma0 * sigma0;
+    let cs_x5 = 1.0 / cs_x4;
+    let cs_x6 = cs_x0 * cs_x5;
+    let cs_x7 = 1.0 / (cs_x0 * (cs_x2 - cs_x5));
+    let cs_x8 = delta * delta * delta * ev;
+    let sc0 = 1.0 / delta;
+    let sc1 = ev / (delta * delta * delta * delta * delta);
+    let sc2 = cs_x3;
+    let sc3 = cs_x6;
+    let sc4 = -cs_x7 * (cs_x6 - 1.0);
+    let sc5 = cs_x7 * (cs_x3 - 1.0);
+    let sc6 = cs_x4 * cs_x8 - 1.0;
+    let sc7 = cs_x1 * cs_x8 - 1.0;
+    let tol_res = (if 100.0 * tol_eq > SNM_TOL_RES { 100.0 * tol_eq } else { SNM_TOL_RES });
+    // kappa = 1: case I (38), case II; else case VI (49), (50)
+    let c1 = f64::abs(sc2 - 1.0) <= tol_kappa;
+    let c2 = !c1 && (f64::abs(sc3 - 1.0) <= tol_kappa);
+    let c6 = !c1 && !c2;
+    let w1 = f64::sqrt((if sc4 > 0.0 { sc4 } else { 0.0 }));
+    let w2 = f64::sqrt((if sc5 > 0.0 { sc5 } else { 0.0 }));
+    // pair 0: (1, 0) / (-1, 0) in case I, (0, 1) / (0, -1) in case II, (w1, w2) / (-w1, -w2) in VI; pair 1 (VI): (w1, -w2) / (-w1, w2); the sign of p^T x_0 keeps one of each
+    let a0p = (if c1 { 1.0 } else { (if c2 { 0.0 } else { w1 }) });
+    let b0p = (if c1 { 0.0 } else { (if c2 { 1.0 } else { w2 }) });
+    let a0n = (if c1 { -1.0 } else { (if c2 { 0.0 } else { -w1 }) });
+    let b0n = (if c1 { 0.0 } else { (if c2 { -1.0 } else { -w2 }) });
+    let nw2 = -w2;
+    let pa0 = sc6 * a0p;
+    let pb0 = sc7 * b0p;
+    let kv0 = (W0 * pa0 + W4 * pb0) * xs0 + (W5 * pa0 + W9 * pb0) * xs6 + (W10 * pa0 + W14 * pb0) * xs12 + (W15 * pa0 + W19 * pb0) * xs18 + (W20 * pa0 + W24 * pb0) * xs24;
+    let pa1 = sc6 * w1;
+    let pb1 = sc7 * nw2;
+    let kv1 = (W0 * pa1 + W4 * pb1) * xs0 + (W5 * pa1 + W9 * pb1) * xs6 + (W10 * pa1 + W14 * pb1) * xs12 + (W15 * pa1 + W19 * pb1) * xs18 + (W20 * pa1 + W24 * pb1) * xs24;
+    let m0 = kv0 > 0.0;
+    let m1 = kv1 > 0.0;
+    let vA = kv0 != 0.0;
+    let vB = c6 && (kv1 != 0.0);
+    let Aa = (if m0 { a0p } else { a0n });
+    let Ab = (if m0 { b0p } else { b0n });
+    let Ba = (if m1 { w1 } else { -w1 });
+    let Bb = (if m1 { nw2 } else { w2 });
+    // the kept candidates in the order of their numbers (0 = pair 0's first, 1, 2 pair 1's, 3 = pair 0's second)
+    let first = vA && (m0 || !vB);
+    let ua0 = (if first { Aa } else { Ba });
+    let ub0 = (if first { Ab } else { Bb });
+    let ua1 = (if first { Ba } else { Aa });
+    let ub1 = (if first { Bb } else { Ab });
+    let cv0 = (vA || vB) && !fam;
+    let cv1 = vA && vB && !fam;
+    let qa0 = sc6 * ua0;
+    let qb0 = sc7 * ub0;
+    let u0_0 = W0 * ua0 + W4 * ub0;
+    let p0_0 = W0 * qa0 + W4 * qb0;
+    let u0_1 = W5 * ua0 + W9 * ub0;
+    let p0_1 = W5 * qa0 + W9 * qb0;
+    let u0_2 = W10 * ua0 + W14 * ub0;
+    let p0_2 = W10 * qa0 + W14 * qb0;
+    let u0_3 = W15 * ua0 + W19 * ub0;
+    let p0_3 = W15 * qa0 + W19 * qb0;
+    let u0_4 = W20 * ua0 + W24 * ub0;
+    let p0_4 = W20 * qa0 + W24 * qb0;
+    let qa1 = sc6 * ua1;
+    let qb1 = sc7 * ub1;
+    let u1_0 = W0 * ua1 + W4 * ub1;
+    let p1_0 = W0 * qa1 + W4 * qb1;
+    let u1_1 = W5 * ua1 + W9 * ub1;
+    let p1_1 = W5 * qa1 + W9 * qb1;
+    let u1_2 = W10 * ua1 + W14 * ub1;
+    let p1_2 = W10 * qa1 + W14 * qb1;
+    let u1_3 = W15 * ua1 + W19 * ub1;
+    let p1_3 = W15 * qa1 + W19 * qb1;
+    let u1_4 = W20 * ua1 + W24 * ub1;
+    let p1_4 = W20 * qa1 + W24 * qb1;
+    // (37): the motion of candidate 0
+    let mo0_x0 = 1.0 / sc1;
+    let mo0_x1 = mo0_x0 * (L_0 * u0_0 + L_1 * u0_1 + L_2 * u0_2 + L_3 * u0_3 + L_4 * u0_4);
+    let mo0_x2 = -mo0_x1 * p0_0 + L_0;
+    let mo0_x3 = -mo0_x1 * p0_1 + L_1;
+    let mo0_x4 = -mo0_x1 * p0_2 + L_2;
+    let mo0_x5 = -mo0_x1 * p0_3 + L_3;
+    let mo0_x6 = -mo0_x1 * p0_4 + L_4;
+    let mo0_x7 = mo0_x0 * (L_5 * u0_0 + L_6 * u0_1 + L_7 * u0_2 + L_8 * u0_3 + L_9 * u0_4);
+    let mo0_x8 = -mo0_x7 * p0_0 + L_5;
+    let mo0_x9 = -mo0_x7 * p0_1 + L_6;
+    let mo0_x10 = -mo0_x7 * p0_2 + L_7;
+    let mo0_x11 = -mo0_x7 * p0_3 + L_8;
+    let mo0_x12 = -mo0_x7 * p0_4 + L_9;
+    let mo0_x13 = mo0_x0 * (L_10 * u0_0 + L_11 * u0_1 + L_12 * u0_2 + L_13 * u0_3 + L_14 * u0_4);
+    let mo0_x14 = -mo0_x13 * p0_0 + L_10;
+    let mo0_x15 = -mo0_x13 * p0_1 + L_11;
+    let mo0_x16 = -mo0_x13 * p0_2 + L_12;
+    let mo0_x17 = -mo0_x13 * p0_3 + L_13;
+    let mo0_x18 = -mo0_x13 * p0_4 + L_14;
+    let mo0_x19 = mo0_x0 * (L_15 * u0_0 + L_16 * u0_1 + L_17 * u0_2 + L_18 * u0_3 + L_19 * u0_4);
+    let mo0_x20 = -mo0_x19 * p0_0 + L_15;
+    let mo0_x21 = -mo0_x19 * p0_1 + L_16;
+    let mo0_x22 = -mo0_x19 * p0_2 + L_17;
+    let mo0_x23 = -mo0_x19 * p0_3 + L_18;
+    let mo0_x24 = -mo0_x19 * p0_4 + L_19;
+    let mo0_x25 = mo0_x0 * (L_20 * u0_0 + L_21 * u0_1 + L_22 * u0_2 + L_23 * u0_3 + L_24 * u0_4);
+    let mo0_x26 = -mo0_x25 * p0_0 + L_20;
+    let mo0_x27 = -mo0_x25 * p0_1 + L_21;
+    let mo0_x28 = -mo0_x25 * p0_2 + L_22;
+    let mo0_x29 = -mo0_x25 * p0_3 + L_23;
+    let mo0_x30 = -mo0_x25 * p0_4 + L_24;
+    let U0_0 = sc0 * mo0_x2;
+    let U0_1 = sc0 * mo0_x3;
+    let U0_2 = sc0 * mo0_x4;
+    let U0_3 = sc0 * mo0_x5;
+    let U0_4 = sc0 * mo0_x6;
+    let U0_5 = sc0 * mo0_x8;
+    let U0_6 = sc0 * mo0_x9;
+    let U0_7 = sc0 * mo0_x10;
+    let U0_8 = sc0 * mo0_x11;
+    let U0_9 = sc0 * mo0_x12;
+    let U0_10 = sc0 * mo0_x14;
+    let U0_11 = sc0 * mo0_x15;
+    let U0_12 = sc0 * mo0_x16;
+    let U0_13 = sc0 * mo0_x17;
+    let U0_14 = sc0 * mo0_x18;
+    let U0_15 = sc0 * mo0_x20;
+    let U0_16 = sc0 * mo0_x21;
+    let U0_17 = sc0 * mo0_x22;
+    let U0_18 = sc0 * mo0_x23;
+    let U0_19 = sc0 * mo0_x24;
+    let U0_20 = sc0 * mo0_x26;
+    let U0_21 = sc0 * mo0_x27;
+    let U0_22 = sc0 * mo0_x28;
+    let U0_23 = sc0 * mo0_x29;
+    let U0_24 = sc0 * mo0_x30;
+    let t0_0 = sc0 * (u0_0 * mo0_x2 + u0_1 * mo0_x3 + u0_2 * mo0_x4 + u0_3 * mo0_x5 + u0_4 * mo0_x6);
+    let t0_1 = sc0 * (u0_0 * mo0_x8 + u0_1 * mo0_x9 + u0_2 * mo0_x10 + u0_3 * mo0_x11 + u0_4 * mo0_x12);
+    let t0_2 = sc0 * (u0_0 * mo0_x14 + u0_1 * mo0_x15 + u0_2 * mo0_x16 + u0_3 * mo0_x17 + u0_4 * mo0_x18);
+    let t0_3 = sc0 * (u0_0 * mo0_x20 + u0_1 * mo0_x21 + u0_2 * mo0_x22 + u0_3 * mo0_x23 + u0_4 * mo0_x24);
+    let t0_4 = sc0 * (u0_0 * mo0_x26 + u0_1 * mo0_x27 + u0_2 * mo0_x28 + u0_3 * mo0_x29 + u0_4 * mo0_x30);
+    // (37): the motion of candidate 1
+    let mo1_x0 = 1.0 / sc1;
+    let mo1_x1 = mo1_x0 * (L_0 * u1_0 + L_1 * u1_1 + L_2 * u1_2 + L_3 * u1_3 + L_4 * u1_4);
+    let mo1_x2 = -mo1_x1 * p1_0 + L_0;
+    let mo1_x3 = -mo1_x1 * p1_1 + L_1;
+    let mo1_x4 = -mo1_x1 * p1_2 + L_2;
+    let mo1_x5 = -mo1_x1 * p1_3 + L_3;
+    let mo1_x6 = -mo1_x1 * p1_4 + L_4;
+    let mo1_x7 = mo1_x0 * (L_5 * u1_0 + L_6 * u1_1 + L_7 * u1_2 + L_8 * u1_3 + L_9 * u1_4);
+    let mo1_x8 = -mo1_x7 * p1_0 + L_5;
+    let mo1_x9 = -mo1_x7 * p1_1 + L_6;
+    let mo1_x10 = -mo1_x7 * p1_2 + L_7;
+    let mo1_x11 = -mo1_x7 * p1_3 + L_8;
+    let mo1_x12 = -mo1_x7 * p1_4 + L_9;
+    let mo1_x13 = mo1_x0 * (L_10 * u1_0 + L_11 * u1_1 + L_12 * u1_2 + L_13 * u1_3 + L_14 * u1_4);
+    let mo1_x14 = -mo1_x13 * p1_0 + L_10;
+    let mo1_x15 = -mo1_x13 * p1_1 + L_11;
+    let mo1_x16 = -mo1_x13 * p1_2 + L_12;
+    let mo1_x17 = -mo1_x13 * p1_3 + L_13;
+    let mo1_x18 = -mo1_x13 * p1_4 + L_14;
+    let mo1_x19 = mo1_x0 * (L_15 * u1_0 + L_16 * u1_1 + L_17 * u1_2 + L_18 * u1_3 + L_19 * u1_4);
+    let mo1_x20 = -mo1_x19 * p1_0 + L_15;
+    let mo1_x21 = -mo1_x19 * p1_1 + L_16;
+    let mo1_x22 = -mo1_x19 * p1_2 + L_17;
+    let mo1_x23 = -mo1_x19 * p1_3 + L_18;
+    let mo1_x24 = -mo1_x19 * p1_4 + L_19;
+    let mo1_x25 = mo1_x0 * (L_20 * u1_0 + L_21 * u1_1 + L_22 * u1_2 + L_23 * u1_3 + L_24 * u1_4);
+    let mo1_x26 = -mo1_x25 * p1_0 + L_20;
+    let mo1_x27 = -mo1_x25 * p1_1 + L_21;
+    let mo1_x28 = -mo1_x25 * p1_2 + L_22;
+    let mo1_x29 = -mo1_x25 * p1_3 + L_23;
+    let mo1_x30 = -mo1_x25 * p1_4 + L_24;
+    let U1_0 = sc0 * mo1_x2;
+    let U1_1 = sc0 * mo1_x3;
+    let U1_2 = sc0 * mo1_x4;
+    let U1_3 = sc0 * mo1_x5;
+    let U1_4 = sc0 * mo1_x6;
+    let U1_5 = sc0 * mo1_x8;
+    let U1_6 = sc0 * mo1_x9;
+    let U1_7 = sc0 * mo1_x10;
+    let U1_8 = sc0 * mo1_x11;
+    let U1_9 = sc0 * mo1_x12;
+    let U1_10 = sc0 * mo1_x14;
+    let U1_11 = sc0 * mo1_x15;
+    let U1_12 = sc0 * mo1_x16;
+    let U1_13 = sc0 * mo1_x17;
+    let U1_14 = sc0 * mo1_x18;
+    let U1_15 = sc0 * mo1_x20;
+    let U1_16 = sc0 * mo1_x21;
+    let U1_17 = sc0 * mo1_x22;
+    let U1_18 = sc0 * mo1_x23;
+    let U1_19 = sc0 * mo1_x24;
+    let U1_20 = sc0 * mo1_x26;
+    let U1_21 = sc0 * mo1_x27;
+    let U1_22 = sc0 * mo1_x28;
+    let U1_23 = sc0 * mo1_x29;
+    let U1_24 = sc0 * mo1_x30;
+    let t1_0 = sc0 * (u1_0 * mo1_x2 + u1_1 * mo1_x3 + u1_2 * mo1_x4 + u1_3 * mo1_x5 + u1_4 * mo1_x6);
+    let t1_1 = sc0 * (u1_0 * mo1_x8 + u1_1 * mo1_x9 + u1_2 * mo1_x10 + u1_3 * mo1_x11 + u1_4 * mo1_x12);
+    let t1_2 = sc0 * (u1_0 * mo1_x14 + u1_1 * mo1_x15 + u1_2 * mo1_x16 + u1_3 * mo1_x17 + u1_4 * mo1_x18);
+    let t1_3 = sc0 * (u1_0 * mo1_x20 + u1_1 * mo1_x21 + u1_2 * mo1_x22 + u1_3 * mo1_x23 + u1_4 * mo1_x24);
+    let t1_4 = sc0 * (u1_0 * mo1_x26 + u1_1 * mo1_x27 + u1_2 * mo1_x28 + u1_3 * mo1_x29 + u1_4 * mo1_x30);
+    let w1c = (if c1 { 1.0 } else { (if c2 { 0.0 } else { w1 }) });
+    let w2c = (if c1 { 0.0 } else { (if c2 { 1.0 } else { w2 }) });
+    // the error estimate (codegen/condition.py): rho through (15), (49), (51), the depths
+    let er_rho = cond * f64::EPSILON;
+    let er_a = sigma4 / delta;
+    let er_b = sigma4 / sigma0;
+    let er_k1 = 1.0 / (er_a * er_a);
+    let er_k2 = er_b * er_b * er_k1;
+    let er_iq = 1.0 / (er_k2 - er_k1);
+    let er_D = 2.0 * er_rho * (er_k1 * (er_a + 1.0) * (er_k2 - 1.0) + er_k2 * (er_b + er_a) * (1.0 - er_k1)) * er_iq * er_iq;
+    let er_dw1 = er_D / (w1c + f64::sqrt(w1c * w1c + er_D));
+    let er_dw2 = er_D / (w2c + f64::sqrt(w2c * w2c + er_D));
+    // v_1, v_n move by rho sigma_n / gap, where w_1, w_2 is not 0 (cases I, II: a gap may be 0)
+    let er_v1 = (if w1c > 0.0 { er_rho * sigma4 * w1c / (delta - sigma0) } else { 0.0 });
+    let er_vn = (if w2c > 0.0 { er_rho * sigma4 * w2c / (sigma4 - delta) } else { 0.0 });
+    let er_Eu = f64::sqrt(er_rho * er_rho + er_dw1 * er_dw1 + er_dw2 * er_dw2 + er_v1 * er_v1 + er_vn * er_vn);
+    let er_Ep = f64::sqrt(er_rho * er_rho + (sc6 * sc6 * (er_dw1 * er_dw1 + er_v1 * er_v1) + sc7 * sc7 * (er_dw2 * er_dw2 + er_vn * er_vn)) / (sc6 * sc6 * w1c * w1c + sc7 * sc7 * w2c * w2c));
+    let er_E = (if er_Eu > er_Ep { er_Eu } else { er_Ep });
+    let eb = (if fam { er_rho } else { er_E });
+    out.kase = (if fam { (if ev > 0.0 { SNM_CASE_PURE_ROTATION } else { SNM_CASE_III }) } else { (if c1 { SNM_CASE_I } else { (if c2 { SNM_CASE_II } else { SNM_CASE_VI }) }) });
+    out.family = (if fam { 1 } else { 0 });
+    *cd = MapCands {
+        fam,
+        cv: [cv0, cv1],
+        tol_res,
+        eb,
+        u: [[U0_0, U0_1, U0_2, U0_3, U0_4, U0_5, U0_6, U0_7, U0_8, U0_9, U0_10, U0_11, U0_12, U0_13, U0_14, U0_15, U0_16, U0_17, U0_18, U0_19, U0_20, U0_21, U0_22, U0_23, U0_24], [U1_0, U1_1, U1_2, U1_3, U1_4, U1_5, U1_6, U1_7, U1_8, U1_9, U1_10, U1_11, U1_12, U1_13, U1_14, U1_15, U1_16, U1_17, U1_18, U1_19, U1_20, U1_21, U1_22, U1_23, U1_24]],
+        t: [[t0_0, t0_1, t0_2, t0_3, t0_4], [t1_0, t1_1, t1_2, t1_3, t1_4]],
+        p: [[p0_0, p0_1, p0_2, p0_3, p0_4], [p1_0, p1_1, p1_2, p1_3, p1_4]],
+    };
+    0
+}
+
+fn decompose(l: &[f64; NN], x: &[f64], y: Option<&[f64]>, out: &mut ResultN5) -> i32 {
+    if x.len() % N != 0 || y.map_or(false, |y| y.len() != x.len()) || x.len() < N {
+        return fail(out, SNM_BAD_COUNT);
+    }
+    let m = x.len() / N;
+    if !l.iter().chain(x).chain(y.unwrap_or(&[])).all(|v| v.is_finite()) {
+        return fail(out, SNM_NONFINITE_INPUT);
+    }
+    // L0 = L 2^-e exactly, its largest entry in [1/2, 1) (a zero L stays zero)
+    let mut mx = 0.0f64;
+    for v in l {
+        mx = if v.abs() > mx { v.abs() } else { mx };
+    }
+    let mut l0 = [0.0; NN];
+    if mx >= 2.2250738585072014e-308 && mx < 4.49423283715579e+307 {
+        let f = pow2_scale(mx);
+        for k in 0..NN {
+            l0[k] = l[k] * f;
+        }
+    } else {
+        let e = if mx > 0.0 { frexp_exponent(mx) } else { 0 };
+        for k in 0..NN {
+            l0[k] = ldexp(l[k], -e);
+        }
+    }
+    if singular(&l0) {
+        return fail(out, SNM_SINGULAR_MAP);
+    }
+    // every x_i (and y_i) non-zero; the sign of L from the y_i
+    let mut careful = false;
+    let mut s = 0.0f64;
+    for i in 0..m {
+        let mut xi = [0.0; N];
+        careful |= load_point(x, m, i, &mut xi) != 0;
+        let mut w = [0.0; N];
+        for r in 0..N {
+            w[r] = row(&l0, r, &xi);
+        }
+        let (nx, nl) = (dot(&xi, &xi), dot(&w, &w));
+        if !(nx > 0.0) {
+            return fail(out, SNM_NOT_GENERAL_POSITION);
+        }
+        if let Some(y) = y {
+            let mut yi = [0.0; N];
+            careful |= load_point(y, m, i, &mut yi) != 0;
+            let (ny, v) = (dot(&yi, &yi), dot(&yi, &w));
+            if !(ny > 0.0) {
+                return fail(out, SNM_NOT_GENERAL_POSITION);
+            }
+            let tl = SNM_TOL_DEPTH * (nl * ny).sqrt();
+            let e = if v > tl { 1.0 } else if v < -tl { -1.0 } else { 0.0 };
+            if e == 0.0 || (i > 0 && e != s) {
+                return fail(out, SNM_INCONSISTENT_SIGNS);
+            }
+            s = e;
+        }
+    }
+    if y.is_none() {
+        s = 1.0;
+    }
+    let mut a = [0.0; NN];
+    for k in 0..NN {
+        a[k] = l0[k] * s;
+    }
+    let mut x0 = [0.0; N];
+    load_point(x, m, 0, &mut x0);
+    let mut cd = MapCands { fam: false, cv: [false; 2], tol_res: 0.0, eb: 0.0, u: [[0.0; NN]; 2], t: [[0.0; N]; 2],
+                            p: [[0.0; N]; 2] };
+    let rv = map_core(&a, &x0, out, &mut cd);
+    if rv != 0 {
+        return rv;
+    }
+    if cd.fam {
+        // (16), (48): one member, through a point q of the cone (-q for eps = -1)
+        let mut q = [0.0; N];
+        let k = cone_point(x, m, &mut q);
+        if k != 1 {
+            return fail(out, if k == 0 { SNM_NO_POSITIVE_DEPTHS } else { SNM_FAMILY_MEMBER_NOT_FOUND });
+        }
+        if out.eps == -1 {
+            for r in 0..N {
+                q[r] = -q[r];
+            }
+        }
+        let mut sol = SolutionN5::default();
+        if member(out, x, y, m, &q, cd.tol_res, cd.eb, &mut sol) != 1 {
+            return fail(out, SNM_NO_POSITIVE_DEPTHS);
+        }
+        out.sol = [SolutionN5::default(); 2];
+        out.sol[0] = sol;
+        out.nsol = 1;
+        out.status = 1;
+        return 1;
+    }
+    // the candidates: (40) first (p alone), then (1), on all m points, into the next free slot
+    let mut df = [0.0f64; 2];
+    let mut k = 0usize;
+    for j in 0..2 {
+        if !cd.cv[j] || k == 2 {
+            continue;
+        }
+        let f = depths_ok(x, m, &cd.p[j], careful);
+        if !(f > 0.0) {
+            continue;
+        }
+        let mut sol = SolutionN5::default();
+        if accept(x, y, m, &out.L, &cd.u[j], &cd.t[j], &cd.p[j], cd.tol_res, careful, &mut sol) {
+            out.sol[k] = sol;
+            df[k] = f;
+            k += 1;
+        }
+    }
+    if k == 0 {
+        return fail(out, SNM_NO_POSITIVE_DEPTHS);
+    }
+    for j in 0..k {
+        out.sol[j].error = capped(cd.eb * df[j].sqrt());
+    }
+    out.nsol = k as i32;
+    out.status = k as i32;
+    out.status
+}
+
+/// The map entry point for n = 5, as the C's snm_decompose_n5: the map L
+/// (row-major n x n, any non-zero finite scale, either sign), the directions
+/// x_i as the m >= 1 columns of x (n x m row-major: x[r * m + i], so m =
+/// x.len() / n) and optionally their matches y_i (the same layout; None: y_i
+/// is taken as L x_i).  The sign of L is fixed by the y_i (every y_i^T L x_i
+/// of one sign, else SNM_INCONSISTENT_SIGNS), L is scaled to |det L| = 1
+/// (the result's L, eps = sgn det), and (15)-(51) run as for points, with
+/// (40) and b_i > 0 checked on all m points (y_i only has to be on the
+/// positive side of L x_i: no residual against it).  alpha, beta hold the
+/// depths of the first min(m, n+1) points, zeros beyond.  A length of x
+/// that is not a positive multiple of n, or a y of another length than x:
+/// SNM_BAD_COUNT.  Nothing is allocated; any input gets a status, and a
+/// returned solution holds finite U, t, p, alpha, beta.
+pub fn decompose_n5(l: &[f64; 25], x: &[f64], y: Option<&[f64]>) -> ResultN5 {
+    let mut out = ResultN5::default();
+    out.from_map = 1;
+    decompose(l, x, y, &mut out);
+    out
 }

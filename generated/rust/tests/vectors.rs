@@ -513,6 +513,471 @@ fn batch_n6() {
     assert!(wrong.is_err(), "lengths that differ accepted");
 }
 
+// The map entry point (decompose_n<n>).
+
+/// A solution of decompose_n<n>, for the tests common to every n.
+#[derive(Clone, Debug, PartialEq)]
+struct Sol {
+    u: Vec<f64>,
+    t: Vec<f64>,
+    p: Vec<f64>,
+    alpha: Vec<f64>,
+    beta: Vec<f64>,
+    residual: f64,
+    error: f64,
+}
+
+/// A result of decompose_n<n>, for the tests common to every n.
+#[derive(Clone, Debug, PartialEq)]
+struct Ans {
+    status: i32,
+    kase: i32,
+    family: i32,
+    nsol: i32,
+    from_map: i32,
+    sols: Vec<Sol>,
+}
+
+impl Sol {
+    fn got(&self) -> Got<'_> {
+        Got { u: &self.u, t: &self.t, p: &self.p, alpha: &self.alpha, beta: &self.beta }
+    }
+    fn finite(&self) -> bool {
+        self.u.iter().chain(&self.t).chain(&self.p).chain(&self.alpha).chain(&self.beta).all(|a| a.is_finite())
+            && self.residual.is_finite()
+            && !self.error.is_nan()
+    }
+}
+
+type Decompose = fn(&[f64], &[f64], Option<&[f64]>) -> Ans;
+
+/// decompose_n3 on slices (l of length 9).
+fn dec_n3(l: &[f64], x: &[f64], y: Option<&[f64]>) -> Ans {
+    let mut la = [0.0f64; 9];
+    la.copy_from_slice(l);
+    let r = decompose_n3(&la, x, y);
+    let sols = r.sol[..r.nsol.clamp(0, 2) as usize]
+        .iter()
+        .map(|s| Sol { u: s.U.to_vec(), t: s.t.to_vec(), p: s.p.to_vec(), alpha: s.alpha.to_vec(),
+                       beta: s.beta.to_vec(), residual: s.residual, error: s.error })
+        .collect();
+    Ans { status: r.status, kase: r.kase, family: r.family, nsol: r.nsol, from_map: r.from_map, sols }
+}
+
+/// decompose_n4 on slices (l of length 16).
+fn dec_n4(l: &[f64], x: &[f64], y: Option<&[f64]>) -> Ans {
+    let mut la = [0.0f64; 16];
+    la.copy_from_slice(l);
+    let r = decompose_n4(&la, x, y);
+    let sols = r.sol[..r.nsol.clamp(0, 2) as usize]
+        .iter()
+        .map(|s| Sol { u: s.U.to_vec(), t: s.t.to_vec(), p: s.p.to_vec(), alpha: s.alpha.to_vec(),
+                       beta: s.beta.to_vec(), residual: s.residual, error: s.error })
+        .collect();
+    Ans { status: r.status, kase: r.kase, family: r.family, nsol: r.nsol, from_map: r.from_map, sols }
+}
+
+/// decompose_n5 on slices (l of length 25).
+fn dec_n5(l: &[f64], x: &[f64], y: Option<&[f64]>) -> Ans {
+    let mut la = [0.0f64; 25];
+    la.copy_from_slice(l);
+    let r = decompose_n5(&la, x, y);
+    let sols = r.sol[..r.nsol.clamp(0, 2) as usize]
+        .iter()
+        .map(|s| Sol { u: s.U.to_vec(), t: s.t.to_vec(), p: s.p.to_vec(), alpha: s.alpha.to_vec(),
+                       beta: s.beta.to_vec(), residual: s.residual, error: s.error })
+        .collect();
+    Ans { status: r.status, kase: r.kase, family: r.family, nsol: r.nsol, from_map: r.from_map, sols }
+}
+
+/// decompose_n6 on slices (l of length 36).
+fn dec_n6(l: &[f64], x: &[f64], y: Option<&[f64]>) -> Ans {
+    let mut la = [0.0f64; 36];
+    la.copy_from_slice(l);
+    let r = decompose_n6(&la, x, y);
+    let sols = r.sol[..r.nsol.clamp(0, 2) as usize]
+        .iter()
+        .map(|s| Sol { u: s.U.to_vec(), t: s.t.to_vec(), p: s.p.to_vec(), alpha: s.alpha.to_vec(),
+                       beta: s.beta.to_vec(), residual: s.residual, error: s.error })
+        .collect();
+    Ans { status: r.status, kase: r.kase, family: r.family, nsol: r.nsol, from_map: r.from_map, sols }
+}
+
+/// The vectors with a "map" entry: (the vector, L rounded to double, x, y).
+fn map_vectors(n: usize) -> Vec<(Json, Vec<f64>, Vec<f64>, Vec<f64>)> {
+    load(n)
+        .into_iter()
+        .filter(|v| matches!(v.get("map"), Json::Obj(_)))
+        .map(|v| {
+            let (l, x, y) = (v.get("map").get("L").flat(), v.get("x").flat(), v.get("y").flat());
+            (v, l, x, y)
+        })
+        .collect()
+}
+
+/// Every vector with a map entry through decompose with its x, y: the
+/// vector's expected answer, as the solve's check.
+fn map_vectors_pass(n: usize, dec: Decompose) {
+    let vs = map_vectors(n);
+    assert!(!vs.is_empty());
+    let mut fails = Vec::new();
+    for (v, l, x, y) in &vs {
+        let a = dec(l, x, Some(y));
+        if a.sols.iter().any(|s| !s.finite()) {
+            fails.push(format!("{:?}: a value not finite", v.get("id").str()));
+        }
+        let got: Vec<Got> = a.sols.iter().map(|s| s.got()).collect();
+        check(v, n, a.status, a.kase, a.family, &got, &mut fails);
+    }
+    assert!(fails.is_empty(), "{}", fails.join("\n"));
+    println!("n = {}: {} map vectors pass through decompose", n, vs.len());
+}
+
+/// Without y (y_i taken as L x_i): for the maps of positive scale (the sign
+/// of L the same), the same answer as with y, to the bit but for beta.
+fn map_without_y(n: usize, dec: Decompose) {
+    let mut fails = Vec::new();
+    let mut count = 0;
+    for (v, l, x, y) in map_vectors(n) {
+        if v.get("map").get("scale").str() != Some("3e2") {
+            continue;
+        }
+        count += 1;
+        let (a, b) = (dec(&l, &x, Some(&y)), dec(&l, &x, None));
+        let same = (a.status, a.kase, a.family, a.nsol) == (b.status, b.kase, b.family, b.nsol)
+            && a.sols.iter().zip(&b.sols).all(|(s, r)| {
+                let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+                bits(&s.u) == bits(&r.u) && bits(&s.t) == bits(&r.t) && bits(&s.p) == bits(&r.p)
+                    && bits(&s.alpha) == bits(&r.alpha)
+            });
+        if !same {
+            fails.push(format!("{:?}: without y {:?}, with y {:?}", v.get("id").str(), b, a));
+        }
+    }
+    assert!(count > 0 && fails.is_empty(), "{}", fails.join("\n"));
+}
+
+/// Bad input: its status, no solutions, from_map set.
+fn map_bad_input(n: usize, dec: Decompose) {
+    let (v, l, x, y) = map_vectors(n)
+        .into_iter()
+        .find(|(v, ..)| v.get("id").str().map_or(false, |s| s.starts_with("generic/")))
+        .expect("a generic vector with a map");
+    let m = n + 1;
+    assert!(dec(&l, &x, Some(&y)).status > 0, "{:?}", v.get("id"));
+    let mut fails = Vec::new();
+    let mut expect = |what: &str, a: Ans, status: i32| {
+        if (a.status, a.nsol, a.from_map) != (status, 0, 1) || !a.sols.is_empty() {
+            fails.push(format!("n = {}, {}: status {}, nsol {}, expected {}", n, what, a.status, a.nsol, status));
+        }
+    };
+    for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+        let (mut l2, mut x2, mut y2) = (l.clone(), x.clone(), y.clone());
+        l2[n + 1] = bad;
+        x2[2 * m + 1] = bad;
+        y2[m - 1] = bad;
+        expect(&format!("{} in L", bad), dec(&l2, &x, Some(&y)), SNM_NONFINITE_INPUT);
+        expect(&format!("{} in L, no y", bad), dec(&l2, &x, None), SNM_NONFINITE_INPUT);
+        expect(&format!("{} in x", bad), dec(&l, &x2, Some(&y)), SNM_NONFINITE_INPUT);
+        expect(&format!("{} in y", bad), dec(&l, &x, Some(&y2)), SNM_NONFINITE_INPUT);
+    }
+    let zero = vec![0.0; n * n];
+    expect("a zero L", dec(&zero, &x, Some(&y)), SNM_SINGULAR_MAP);
+    expect("a zero L, no y", dec(&zero, &x, None), SNM_SINGULAR_MAP);
+    let mut rank = l.clone();
+    for r in 0..n {
+        rank[r * n + n - 1] = 3.0 * l[r * n]; // the last column a multiple of the first
+    }
+    expect("a rank-deficient L", dec(&rank, &x, Some(&y)), SNM_SINGULAR_MAP);
+    expect("a rank-deficient L, no y", dec(&rank, &x, None), SNM_SINGULAR_MAP);
+    let mut tiny = l.clone();
+    for r in 0..n {
+        tiny[r * n + 1] = l[r * n] + 1e-13 * l[r * n + 1]; // two columns at an angle of about 1e-13
+    }
+    expect("a nearly singular L", dec(&tiny, &x, Some(&y)), SNM_SINGULAR_MAP);
+    expect("no points", dec(&l, &[], Some(&[])), SNM_BAD_COUNT);
+    expect("no points, no y", dec(&l, &[], None), SNM_BAD_COUNT);
+    let (mut xz, mut yz) = (x.clone(), y.clone());
+    for r in 0..n {
+        xz[r * m + 1] = 0.0;
+        yz[r * m + 2] = 0.0;
+    }
+    expect("a zero x_1", dec(&l, &xz, Some(&y)), SNM_NOT_GENERAL_POSITION);
+    expect("a zero x_1, no y", dec(&l, &xz, None), SNM_NOT_GENERAL_POSITION);
+    expect("a zero y_2", dec(&l, &x, Some(&yz)), SNM_NOT_GENERAL_POSITION);
+    for i in [0, 2] {
+        let mut yn = y.clone();
+        for r in 0..n {
+            yn[r * m + i] = -y[r * m + i];
+        }
+        expect(&format!("y_{} negated", i), dec(&l, &x, Some(&yn)), SNM_INCONSISTENT_SIGNS);
+    }
+    let mut x1 = x.clone();
+    x1.push(1.0);
+    expect("x of n m + 1 values", dec(&l, &x1, None), SNM_BAD_COUNT);
+    expect("y longer than x", dec(&l, &x, Some(&x1)), SNM_BAD_COUNT);
+    expect("y shorter than x", dec(&l, &x, Some(&y[..n * m - n])), SNM_BAD_COUNT);
+    expect("x of n - 1 values", dec(&l, &x[..n - 1], None), SNM_BAD_COUNT);
+    // a NaN and a zero point: the finiteness first; a zero L and a zero point: the map first (the C's order)
+    let mut xn = xz.clone();
+    xn[0] = f64::NAN;
+    expect("a NaN and a zero point", dec(&l, &xn, Some(&y)), SNM_NONFINITE_INPUT);
+    expect("a zero L and a zero point", dec(&zero, &xz, Some(&y)), SNM_SINGULAR_MAP);
+    assert!(fails.is_empty(), "{}", fails.join("\n"));
+}
+
+/// Points scaled by exact powers of two (2^600, 2^-600 on some columns of x
+/// and of y): the answer of the points as given (the depths of a scaled
+/// point scaled back; a family by its kind, its member depends on the
+/// points' lengths).
+fn map_scaled_points(n: usize, dec: Decompose) {
+    let (big, small) = (2f64.powi(600), 2f64.powi(-600));
+    let m = n + 1;
+    let mut fails = Vec::new();
+    for (v, l, x, y) in map_vectors(n) {
+        let (mut xs, mut ys) = (x.clone(), y.clone());
+        let fx = |i: usize| if i == 1 { big } else if i == 2 { small } else { 1.0 };
+        let fy = |i: usize| if i == 0 { small } else if i == 2 { big } else { 1.0 };
+        for r in 0..n {
+            for i in 0..m {
+                xs[r * m + i] *= fx(i);
+                ys[r * m + i] *= fy(i);
+            }
+        }
+        let (a, b) = (dec(&l, &x, Some(&y)), dec(&l, &xs, Some(&ys)));
+        let id = v.get("id").str().unwrap_or("?").to_string();
+        if (a.status, a.kase, a.family, a.nsol) != (b.status, b.kase, b.family, b.nsol) {
+            fails.push(format!("{}: scaled {}/{}/{}, as given {}/{}/{}", id, b.status, b.kase, b.nsol, a.status,
+                               a.kase, a.nsol));
+            continue;
+        }
+        if b.sols.iter().any(|s| !s.finite()) {
+            fails.push(format!("{}: a value not finite", id));
+        }
+        if a.family == 1 {
+            continue;
+        }
+        for (s, r) in a.sols.iter().zip(&b.sols) {
+            let pn = s.p.iter().fold(0.0f64, |w, v| w.max(v.abs()));
+            let mut w = 0.0f64;
+            for k in 0..n * n {
+                w = w.max((s.u[k] - r.u[k]).abs());
+            }
+            for k in 0..n {
+                w = w.max((s.t[k] - r.t[k]).abs()).max((s.p[k] - r.p[k]).abs() / pn);
+            }
+            for i in 0..m {
+                w = w.max((s.alpha[i] - r.alpha[i] * fx(i)).abs() / s.alpha[i].abs());
+                w = w.max((s.beta[i] - r.beta[i] * fy(i)).abs() / s.beta[i].abs());
+            }
+            if !(w <= 1e-12) {
+                fails.push(format!("{}: scaled points off by {:.2e}", id, w));
+            }
+        }
+    }
+    assert!(fails.is_empty(), "{}", fails.join("\n"));
+}
+
+/// m = 2n + 2 points (the vector's and copies scaled by 2): the answer of
+/// the n + 1 points, to the bit (the depths of the first n + 1 points).
+fn map_more_points(n: usize, dec: Decompose) {
+    let m = n + 1;
+    let mut fails = Vec::new();
+    for (v, l, x, y) in map_vectors(n) {
+        let (mut x2, mut y2) = (vec![0.0; 2 * n * m], vec![0.0; 2 * n * m]);
+        for r in 0..n {
+            for i in 0..m {
+                x2[r * 2 * m + i] = x[r * m + i];
+                x2[r * 2 * m + m + i] = 2.0 * x[r * m + i];
+                y2[r * 2 * m + i] = y[r * m + i];
+                y2[r * 2 * m + m + i] = 2.0 * y[r * m + i];
+            }
+        }
+        let (a, b) = (dec(&l, &x, Some(&y)), dec(&l, &x2, Some(&y2)));
+        if a != b {
+            fails.push(format!("{:?}: {} points {:?}, {} points {:?}", v.get("id").str(), 2 * m, b, m, a));
+        }
+        let c = dec(&l, &x2, None); // the sign of L as given: the same for the positive scale
+        if v.get("map").get("scale").str() == Some("3e2") && (c.status, c.kase, c.nsol) != (a.status, a.kase, a.nsol) {
+            fails.push(format!("{:?}: {} points without y: status {}", v.get("id").str(), 2 * m, c.status));
+        }
+    }
+    assert!(fails.is_empty(), "{}", fails.join("\n"));
+}
+
+/// Garbage: random maps and points (random bits; normal values with special
+/// ones; y absent; y = L x with a little noise; a vector's map with such
+/// points), m from 1 to 2n + 3, now and then lengths that do not fit: a
+/// status, never a panic; a negative status has no solutions, a positive one
+/// its number of finite solutions.
+fn map_garbage(n: usize, dec: Decompose) {
+    let maps: Vec<Vec<f64>> = map_vectors(n).into_iter().map(|(_, l, _, _)| l).collect();
+    let mut rng = Rng((n as u64).wrapping_mul(0xd1b5_4a32_d192_ed03) | 1);
+    let specials = [f64::NAN, f64::INFINITY, f64::NEG_INFINITY, 1e308, -1e308, 5e-324, 0.0, -0.0, 1e-300, 1e300];
+    let mut fails = Vec::new();
+    let mut solved = 0;
+    for trial in 0..2000 {
+        let kind = trial % 5;
+        let m = 1 + (rng.uniform() * (2 * n + 3) as f64) as usize;
+        let value = |rng: &mut Rng| match kind {
+            0 => f64::from_bits(rng.next()),
+            1 if rng.uniform() < 0.25 => specials[(rng.uniform() * 10.0) as usize],
+            _ => rng.normal(),
+        };
+        let mut l: Vec<f64> = (0..n * n).map(|_| value(&mut rng)).collect();
+        if kind == 4 {
+            l = maps[(rng.uniform() * maps.len() as f64) as usize].clone();
+        }
+        let mut x: Vec<f64> = (0..n * m).map(|_| value(&mut rng)).collect();
+        let mut y: Vec<f64> = (0..n * m).map(|_| value(&mut rng)).collect();
+        if kind >= 3 {
+            for i in 0..m {
+                for r in 0..n {
+                    let lx: f64 = (0..n).map(|c| l[r * n + c] * x[c * m + i]).sum();
+                    y[r * m + i] = lx + 1e-3 * rng.normal();
+                }
+            }
+        }
+        let bad_len = rng.uniform() < 0.05;
+        if bad_len {
+            if rng.uniform() < 0.5 { x.push(1.0) } else { y.pop(); }
+        }
+        let no_y = kind == 2 || (kind == 4 && trial % 2 == 0);
+        let a = if no_y { dec(&l, &x, None) } else { dec(&l, &x, Some(&y)) };
+        if (a.status > 0 && a.status != a.nsol) || (a.status < 0 && a.nsol != 0) || a.status == 0
+            || !(0..=2).contains(&a.nsol) || a.from_map != 1 || (bad_len && a.status != SNM_BAD_COUNT && !no_y)
+        {
+            fails.push(format!("n = {}, garbage {}: status {} with {} solutions", n, trial, a.status, a.nsol));
+        }
+        if a.sols.iter().any(|s| !s.finite()) {
+            fails.push(format!("n = {}, garbage {}: a value not finite", n, trial));
+        }
+        solved += (a.status > 0) as usize;
+    }
+    assert!(fails.is_empty(), "{}", fails.join("\n"));
+    println!("n = {}: {} of 2000 garbage maps solved", n, solved);
+}
+
+#[test]
+fn map_vectors_n3() {
+    map_vectors_pass(3, dec_n3);
+}
+
+#[test]
+fn map_without_y_n3() {
+    map_without_y(3, dec_n3);
+}
+
+#[test]
+fn map_bad_input_n3() {
+    map_bad_input(3, dec_n3);
+}
+
+#[test]
+fn map_scaled_points_n3() {
+    map_scaled_points(3, dec_n3);
+}
+
+#[test]
+fn map_more_points_n3() {
+    map_more_points(3, dec_n3);
+}
+
+#[test]
+fn map_garbage_n3() {
+    map_garbage(3, dec_n3);
+}
+
+#[test]
+fn map_vectors_n4() {
+    map_vectors_pass(4, dec_n4);
+}
+
+#[test]
+fn map_without_y_n4() {
+    map_without_y(4, dec_n4);
+}
+
+#[test]
+fn map_bad_input_n4() {
+    map_bad_input(4, dec_n4);
+}
+
+#[test]
+fn map_scaled_points_n4() {
+    map_scaled_points(4, dec_n4);
+}
+
+#[test]
+fn map_more_points_n4() {
+    map_more_points(4, dec_n4);
+}
+
+#[test]
+fn map_garbage_n4() {
+    map_garbage(4, dec_n4);
+}
+
+#[test]
+fn map_vectors_n5() {
+    map_vectors_pass(5, dec_n5);
+}
+
+#[test]
+fn map_without_y_n5() {
+    map_without_y(5, dec_n5);
+}
+
+#[test]
+fn map_bad_input_n5() {
+    map_bad_input(5, dec_n5);
+}
+
+#[test]
+fn map_scaled_points_n5() {
+    map_scaled_points(5, dec_n5);
+}
+
+#[test]
+fn map_more_points_n5() {
+    map_more_points(5, dec_n5);
+}
+
+#[test]
+fn map_garbage_n5() {
+    map_garbage(5, dec_n5);
+}
+
+#[test]
+fn map_vectors_n6() {
+    map_vectors_pass(6, dec_n6);
+}
+
+#[test]
+fn map_without_y_n6() {
+    map_without_y(6, dec_n6);
+}
+
+#[test]
+fn map_bad_input_n6() {
+    map_bad_input(6, dec_n6);
+}
+
+#[test]
+fn map_scaled_points_n6() {
+    map_scaled_points(6, dec_n6);
+}
+
+#[test]
+fn map_more_points_n6() {
+    map_more_points(6, dec_n6);
+}
+
+#[test]
+fn map_garbage_n6() {
+    map_garbage(6, dec_n6);
+}
+
 /// cargo test --release -- --ignored --nocapture bench: ns per solve_n3 over
 /// the generic vectors (the median of 21 rounds of 20000 solves); a
 /// benchmark, not a test, so it is ignored by default.

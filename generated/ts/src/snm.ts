@@ -130,6 +130,48 @@ export function frexp(v: number): [number, number] {
   return [v / ldexp(1, ex + e) * 1, ex + e];
 }
 
+/** The biased exponent of a (0 for 0 and the subnormals, 2047 for the infinities and NaN). */
+export function biasedExponent(a: number): number {
+  return (hiWord(a) >>> 20) & 0x7ff;
+}
+
+/** 2^q for -1074 <= q <= 1023 (a subnormal below -1022). */
+function pow2any(q: number): number {
+  return q >= -1022 ? pow2i(q) : pow2i(q + 52) * pow2i(-52);
+}
+
+/** v 2^e rounded once where the result leaves the normal range, as the C's
+ * ldexp (ldexp above multiplies in steps of 2^1000): v = f 2^k exactly, f in
+ * [1/2, 1), then f times 2^(k+e). */
+export function ldexpRound(v: number, e: number): number {
+  if (v === 0 || !Number.isFinite(v)) return v;
+  const k = frexp(v)[1];
+  const f = biasedExponent(v) === 0 ? v * 18014398509481984.0 * pow2any(-k - 54) : v * pow2any(-k);
+  const q = k + e;
+  if (q > 1024) return f * Infinity;
+  if (q === 1024) return f * 2.0 * pow2i(1023);
+  if (q < -1074) return f * 0.0;
+  return f * pow2any(q);
+}
+
+/** w scaled exactly by 2^-e to a largest entry in [1/2, 1), in place (the
+ * C's scale_point); returns e (0 for a zero vector, which stays zero). */
+export function scaleExact(w: number[]): number {
+  let mx = 0.0;
+  for (let r = 0; r < w.length; r++) mx = Math.abs(w[r]) > mx ? Math.abs(w[r]) : mx;
+  const b = biasedExponent(mx);
+  let e = 0;
+  if (b >= 1 && b <= 2044) { // normal, 2^-e too: one multiplication
+    const f = pow2_scale(mx);
+    e = b - 1022;
+    for (let r = 0; r < w.length; r++) w[r] *= f;
+  } else if (mx > 0.0 && mx < Infinity) { // subnormal or near overflow
+    e = frexp(mx)[1];
+    for (let r = 0; r < w.length; r++) w[r] = ldexpRound(w[r], -e);
+  }
+  return e;
+}
+
 /** Scale column i of v (n x m row-major) exactly by 2^-e to a largest entry in [1/2, 1) into w. */
 export function scaleColumn(v: ArrayLike<number>, w: number[], n: number, m: number, i: number): [number, boolean] {
   let mx = 0;

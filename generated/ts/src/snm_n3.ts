@@ -3,9 +3,11 @@ import {
   SNM_CASE_NONE, SNM_CASE_PURE_ROTATION, SNM_CASE_I, SNM_CASE_II, SNM_CASE_III, SNM_CASE_VI,
   SNM_NULL_ARGUMENT, SNM_NONFINITE_INPUT, SNM_NOT_GENERAL_POSITION, SNM_INCONSISTENT_SIGNS, SNM_MULTIPLICITY_FAILS,
   SNM_NO_REAL_INTERSECTION, SNM_NO_POSITIVE_DEPTHS, SNM_FAMILY_MEMBER_NOT_FOUND, SNM_RESCALE,
+  SNM_SINGULAR_MAP, SNM_BAD_COUNT,
   SNM_TOL_GP, SNM_TOL_COND, SNM_TOL_EQ, SNM_TOL_KAPPA, SNM_TOL_DEPTH, SNM_TOL_RES,
   SNM_FAST_LO, SNM_FAST_HI, SNM_ORTH, SNM_H_REFINE,
   pow2i, pow2_scale, pow2_third, pow2_third_inv, rcbrt, det_k, ldexp, scaleColumn, allFinite, zeroColumn,
+  ldexpRound, scaleExact,
 } from "./snm.js";
 
 void [SNM_CASE_NONE, SNM_TOL_GP, SNM_TOL_COND, SNM_TOL_EQ, SNM_TOL_KAPPA, SNM_TOL_DEPTH, SNM_TOL_RES, SNM_FAST_LO,
@@ -1169,8 +1171,9 @@ function core(x: ArrayLike<number>, y: ArrayLike<number>, out: ResultN3): number
   const er_D = 2.0 * er_rho * (er_k1 * (er_a + 1.0) * (er_k2 - 1.0) + er_k2 * (er_b + er_a) * (1.0 - er_k1)) * er_iq * er_iq;
   const er_dw1 = er_D / (w1c + Math.sqrt(w1c * w1c + er_D));
   const er_dw2 = er_D / (w2c + Math.sqrt(w2c * w2c + er_D));
-  const er_v1 = er_rho * sigma2 * w1c / (sigma1 - sigma0);
-  const er_vn = er_rho * sigma2 * w2c / (sigma2 - sigma1);
+  // v_1, v_n move by rho sigma_n / gap, where w_1, w_2 is not 0 (cases I, II: a gap may be 0)
+  const er_v1 = (w1c > 0.0 ? er_rho * sigma2 * w1c / (sigma1 - sigma0) : 0.0);
+  const er_vn = (w2c > 0.0 ? er_rho * sigma2 * w2c / (sigma2 - sigma1) : 0.0);
   const er_Eu = Math.sqrt(er_rho * er_rho + er_dw1 * er_dw1 + er_dw2 * er_dw2 + er_v1 * er_v1 + er_vn * er_vn);
   const er_Ep = Math.sqrt(er_rho * er_rho + (sc6 * sc6 * (er_dw1 * er_dw1 + er_v1 * er_v1) + sc7 * sc7 * (er_dw2 * er_dw2 + er_vn * er_vn)) / (sc6 * sc6 * w1c * w1c + sc7 * sc7 * w2c * w2c));
   const er_E = (er_Eu > er_Ep ? er_Eu : er_Ep);
@@ -1288,6 +1291,946 @@ export function solveBatchN3(x: ArrayLike<number>, y: ArrayLike<number>): Result
   for (let k = 0; k < x.length / 12; k++) {
     const part = (v: ArrayLike<number>) => Array.from({ length: 12 }, (_, i) => v[k * 12 + i]);
     out.push(solveN3(part(x), part(y)));
+  }
+  return out;
+}
+/** |s|^2 neither overflows nor underflows in the products below; outside, a
+ * point is scaled exactly by a power of 2 first. */
+function moderate(s: number): boolean {
+  return s > 1e-75 && s < 1e75;
+}
+
+/** Point i of v (n x m row-major, stride m) into w, scaled exactly by 2^-e
+ * when |v_i|^2 is not moderate (returns e, else 0): the tests are scale-free,
+ * and a depth computed from w is 2^e times that of v_i. */
+function loadPoint(v: ArrayLike<number>, m: number, i: number, w: number[]): number {
+  w[0] = v[0 * m + i];
+  w[1] = v[1 * m + i];
+  w[2] = v[2 * m + i];
+  return moderate(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]) ? 0 : scaleExact(w);
+}
+
+/** (40): p^T x_i > SNM_TOL_DEPTH |p| |x_i| for every point (squared), each
+ * x_i loaded as loadPoint does: 0 if not, else the square of the depth factor
+ * max(1, max_i |p| |x_i| / p^T x_i). */
+function depthsOk(x: ArrayLike<number>, m: number, p: number[]): number {
+  const pp = p[0] * p[0] + p[1] * p[1] + p[2] * p[2], dt2 = SNM_TOL_DEPTH * SNM_TOL_DEPTH * pp;
+  const xi = new Array(3).fill(0);
+  let df = 1.0;
+  for (let i = 0; i < m; i++) {
+    loadPoint(x, m, i, xi);
+    const nx = xi[0] * xi[0] + xi[1] * xi[1] + xi[2] * xi[2];
+    const px = p[0] * xi[0] + p[1] * xi[1] + p[2] * xi[2];
+    if (!(px > 0.0 && px * px > dt2 * nx)) return 0.0;
+    const f = pp * nx / (px * px);
+    if (f > df) df = f;
+  }
+  return df;
+}
+
+/** Every condition of (1) but (40), which the caller has checked (depthsOk),
+ * for a candidate from a given map: y_i (Lm x_i without y) only has to see a
+ * positive depth b_i, U^T U = I to the tolerance; the solution, with the
+ * depths of the first min(m, 4) points (zeros beyond) and its residual,
+ * or null. */
+function accept(x: ArrayLike<number>, y: ArrayLike<number> | null, m: number, Lm: number[], U: number[], t: number[],
+                p: number[], tolEq: number): SolutionN3 | null {
+  const tol = 100.0 * tolEq > SNM_TOL_RES ? 100.0 * tolEq : SNM_TOL_RES;
+  const s = emptySolution();
+  const xi = new Array(3).fill(0), yv = new Array(3).fill(0), q = new Array(3).fill(0);
+  let fin = true;
+  for (let i = 0; i < m; i++) {
+    const ex = loadPoint(x, m, i, xi), ey = y ? loadPoint(y, m, i, yv) : ex;
+    const px = p[0] * xi[0] + p[1] * xi[1] + p[2] * xi[2];
+    let a = 1.0 / px;
+    q[0] = t[0] + a * (U[0] * xi[0] + U[1] * xi[1] + U[2] * xi[2]);
+    q[1] = t[1] + a * (U[3] * xi[0] + U[4] * xi[1] + U[5] * xi[2]);
+    q[2] = t[2] + a * (U[6] * xi[0] + U[7] * xi[1] + U[8] * xi[2]);
+    if (!y) {
+      yv[0] = Lm[0] * xi[0] + Lm[1] * xi[1] + Lm[2] * xi[2];
+      yv[1] = Lm[3] * xi[0] + Lm[4] * xi[1] + Lm[5] * xi[2];
+      yv[2] = Lm[6] * xi[0] + Lm[7] * xi[1] + Lm[8] * xi[2];
+    }
+    const yy = yv[0] * yv[0] + yv[1] * yv[1] + yv[2] * yv[2];
+    const yi = yv[0] * q[0] + yv[1] * q[1] + yv[2] * q[2];
+    let b = yi / yy;
+    if (!(b > 0.0)) return null;
+    if (ex !== 0 || ey !== 0) { // the depths of the scaled point back to the given one
+      a = ldexpRound(a, -ex);
+      b = ldexpRound(b, -ey);
+      if (!(a > 0.0 && b > 0.0 && a < Infinity && b < Infinity)) return null;
+    }
+    if (i < 4) {
+      s.alpha[i] = a;
+      s.beta[i] = b;
+      fin = fin && Number.isFinite(a) && Number.isFinite(b);
+    }
+  }
+  // U^T U = I
+  let worst = 0.0, g: number;
+  g = Math.abs(U[0] * U[0] + U[3] * U[3] + U[6] * U[6] - 1.0);
+  if (!(g <= worst)) worst = g;
+  g = Math.abs(U[0] * U[1] + U[3] * U[4] + U[6] * U[7]);
+  if (!(g <= worst)) worst = g;
+  g = Math.abs(U[0] * U[2] + U[3] * U[5] + U[6] * U[8]);
+  if (!(g <= worst)) worst = g;
+  g = Math.abs(U[1] * U[1] + U[4] * U[4] + U[7] * U[7] - 1.0);
+  if (!(g <= worst)) worst = g;
+  g = Math.abs(U[1] * U[2] + U[4] * U[5] + U[7] * U[8]);
+  if (!(g <= worst)) worst = g;
+  g = Math.abs(U[2] * U[2] + U[5] * U[5] + U[8] * U[8] - 1.0);
+  if (!(g <= worst)) worst = g;
+  if (!(worst <= tol)) return null; // also rejects NaN
+  if (!fin || !allFinite(U) || !allFinite(t) || !allFinite(p)) return null;
+  s.residual = worst;
+  s.U = U.slice();
+  s.t = t.slice();
+  s.p = p.slice();
+  return s;
+}
+
+/** max_i |p| |x_i| / p^T x_i: how much the depths 1 / p^T x_i amplify an error of p. */
+function depthFactor(p: number[], x: ArrayLike<number>, m: number): number {
+  const pn2 = p[0] * p[0] + p[1] * p[1] + p[2] * p[2];
+  const xi = new Array(3).fill(0);
+  let df = 1.0;
+  for (let i = 0; i < m; i++) {
+    let px = 0.0, nx = 0.0;
+    loadPoint(x, m, i, xi);
+    for (let r = 0; r < 3; r++) { px += p[r] * xi[r]; nx += xi[r] * xi[r]; }
+    const f = pn2 * nx / (px * px);
+    if (f > df) df = f;
+  }
+  return Math.sqrt(df);
+}
+
+/** Solve a z = b for nrhs right-hand sides (a 3 x 3, b 3 x nrhs, row-major,
+ * both overwritten, b by z) by partial pivoting; false for a zero pivot. */
+function luSolve(a: number[], b: number[], nrhs: number): boolean {
+  const N = 3;
+  for (let k = 0; k < N; k++) {
+    let piv = k;
+    let best = Math.abs(a[k * N + k]);
+    for (let r = k + 1; r < N; r++) if (Math.abs(a[r * N + k]) > best) { best = Math.abs(a[r * N + k]); piv = r; }
+    if (best === 0.0) return false;
+    if (piv !== k) {
+      for (let c = 0; c < N; c++) { const s = a[k * N + c]; a[k * N + c] = a[piv * N + c]; a[piv * N + c] = s; }
+      for (let j = 0; j < nrhs; j++) { const s = b[k * nrhs + j]; b[k * nrhs + j] = b[piv * nrhs + j]; b[piv * nrhs + j] = s; }
+    }
+    for (let r = k + 1; r < N; r++) {
+      const f = a[r * N + k] / a[k * N + k];
+      for (let c = k + 1; c < N; c++) a[r * N + c] -= f * a[k * N + c];
+      for (let j = 0; j < nrhs; j++) b[r * nrhs + j] -= f * b[k * nrhs + j];
+    }
+  }
+  for (let k = N - 1; k >= 0; k--) {
+    for (let j = 0; j < nrhs; j++) {
+      let s = b[k * nrhs + j];
+      for (let c = k + 1; c < N; c++) s -= a[k * N + c] * b[c * nrhs + j];
+      b[k * nrhs + j] = s / a[k * N + k];
+    }
+  }
+  return true;
+}
+
+/** Whether q^T x_i > SNM_TOL_DEPTH |q| |x_i| for every point. */
+function inCone(x: ArrayLike<number>, m: number, q: number[]): boolean {
+  let nq = 0.0;
+  for (let r = 0; r < 3; r++) nq += q[r] * q[r];
+  if (!(nq > 0.0) || !Number.isFinite(nq)) return false;
+  const w = new Array(3).fill(0);
+  for (let i = 0; i < m; i++) {
+    let v = 0.0, nx = 0.0;
+    loadPoint(x, m, i, w);
+    for (let r = 0; r < 3; r++) { v += q[r] * w[r]; nx += w[r] * w[r]; }
+    if (!(v > 0.0 && v * v > SNM_TOL_DEPTH * SNM_TOL_DEPTH * nq * nx)) return false;
+  }
+  return true;
+}
+
+/** A q with q^T x_i > 0 for every i (the cone of (16)) into q: 1 with such a
+ * q (verified), 0 when the cone is proved empty (the first n+1 points, in
+ * general position, already span R^n positively), -1 when the bounded search
+ * found none (the first n+1 points' cone point, then at most 64 (m + n)
+ * perceptron steps from the sum of the unit x_i). */
+function conePoint(x: ArrayLike<number>, m: number, q: number[]): number {
+  const N = 3;
+  if (m >= N + 1) {
+    // the first n+1 points scaled exactly to a largest entry in [1/2, 1): the cone is the
+    // same, and q^T x_j = w_j below has a margin of the points' own scale
+    const P: number[][] = [];
+    for (let j = 0; j <= N; j++) {
+      P.push(Array.from({ length: N }, (_, r) => x[r * m + j]));
+      scaleExact(P[j]);
+    }
+    const X = new Array(N * N).fill(0), c = new Array(N).fill(0), w = new Array(N).fill(0);
+    for (let r = 0; r < N; r++) for (let j = 0; j < N; j++) X[r * N + j] = P[j][r];
+    for (let r = 0; r < N; r++) c[r] = P[N][r];
+    if (luSolve(X, c, 1)) {
+      let k = 0, s = 0.0;
+      for (let j = 1; j < N; j++) if (c[j] > c[k]) k = j;
+      if (!(c[k] > 0.0)) return 0;
+      for (let j = 0; j < N; j++) if (j !== k) s += Math.abs(c[j]);
+      for (let j = 0; j < N; j++) w[j] = j === k ? (1.0 + s) / c[k] : 1.0;
+      for (let r = 0; r < N; r++) for (let j = 0; j < N; j++) X[j * N + r] = P[j][r];
+      for (let r = 0; r < N; r++) q[r] = w[r];
+      if (luSolve(X, q, 1) && inCone(x, m, q)) return 1;
+      if (m === N + 1) return -1; // rounding at the cone's edge
+    }
+  }
+  const w = new Array(N).fill(0);
+  for (let r = 0; r < N; r++) q[r] = 0.0;
+  for (let i = 0; i < m; i++) {
+    let nx = 0.0;
+    loadPoint(x, m, i, w);
+    for (let r = 0; r < N; r++) nx += w[r] * w[r];
+    if (!(nx > 0.0)) return -1;
+    nx = Math.sqrt(nx);
+    for (let r = 0; r < N; r++) q[r] += w[r] / nx;
+  }
+  for (let it = 0; it < 64 * (m + N); it++) {
+    let bad = -1, nq = 0.0, nb = 0.0;
+    for (let r = 0; r < N; r++) nq += q[r] * q[r];
+    nq = Math.sqrt(nq);
+    for (let i = 0; i < m && bad < 0; i++) {
+      let v = 0.0, nx = 0.0;
+      loadPoint(x, m, i, w);
+      for (let r = 0; r < N; r++) { v += q[r] * w[r]; nx += w[r] * w[r]; }
+      if (!(v > 0.0 && v * v > SNM_TOL_DEPTH * SNM_TOL_DEPTH * nq * nq * nx)) bad = i;
+    }
+    if (bad < 0) return nq > 0.0 ? 1 : -1;
+    loadPoint(x, m, bad, w);
+    for (let r = 0; r < N; r++) nb += w[r] * w[r];
+    nb = Math.sqrt(nb);
+    for (let r = 0; r < N; r++) q[r] = q[r] / (nq > 0.0 ? nq : 1.0) + w[r] / nb;
+  }
+  return -1;
+}
+
+/** The member of a family result (pure rotation or case III) through param:
+ * (47) U = L (I - 2 u u^T), t = U u, p = -2 u with u = param / |param| (a pure
+ * rotation: U = L, t = 0, p = param), checked on all m points; its error eb
+ * times the depth factor.  The solution, or null. */
+function member(out: ResultN3, x: ArrayLike<number>, y: ArrayLike<number> | null, m: number, param: number[],
+                eb: number): SolutionN3 | null {
+  const N = 3;
+  const U = new Array(N * N).fill(0), t = new Array(N).fill(0), p = new Array(N).fill(0), u = new Array(N).fill(0);
+  if (out.kase === SNM_CASE_PURE_ROTATION) {
+    for (let k = 0; k < N * N; k++) U[k] = out.L[k];
+    for (let r = 0; r < N; r++) p[r] = param[r];
+  } else {
+    let nu = 0.0;
+    for (let r = 0; r < N; r++) nu += param[r] * param[r];
+    nu = Math.sqrt(nu);
+    if (!(nu > 0.0) || !Number.isFinite(nu)) return null;
+    for (let r = 0; r < N; r++) u[r] = param[r] / nu;
+    for (let r = 0; r < N; r++) {
+      for (let c = 0; c < N; c++) {
+        let s = 0.0;
+        for (let k = 0; k < N; k++) s += out.L[r * N + k] * ((k === c ? 1.0 : 0.0) - 2.0 * u[k] * u[c]);
+        U[r * N + c] = s;
+      }
+    }
+    for (let r = 0; r < N; r++) {
+      let s = 0.0;
+      for (let c = 0; c < N; c++) s += U[r * N + c] * u[c];
+      t[r] = s;
+      p[r] = -2.0 * u[r];
+    }
+  }
+  if (!(depthsOk(x, m, p) > 0.0)) return null;
+  const sol = accept(x, y, m, out.L, U, t, p, out.tolEq);
+  if (sol === null) return null;
+  const e = eb * depthFactor(p, x, m);
+  sol.error = e < Infinity ? e : Infinity;
+  return sol;
+}
+
+/** The given points of a map problem, and the status of the first bad one (0: none). */
+interface MapPoints {
+  x: ArrayLike<number>;
+  y: ArrayLike<number> | null;
+  m: number;
+  bad: number;
+}
+
+/** After the straight-line part: a family's member through the cone point,
+ * or candidate j (where cv[j]) checked on all m points into the next slot;
+ * the final status. */
+function mapFinish(out: ResultN3, pts: MapPoints, fam: boolean, eb: number, cv: boolean[], U: number[][],
+                   t: number[][], p: number[][]): number {
+  const { x, y, m } = pts;
+  if (fam) {
+    const q = new Array(3).fill(0);
+    const k = conePoint(x, m, q);
+    if (k !== 1) return fail(out, k === 0 ? SNM_NO_POSITIVE_DEPTHS : SNM_FAMILY_MEMBER_NOT_FOUND);
+    if (out.eps === -1) for (let r = 0; r < 3; r++) q[r] = -q[r];
+    const sol = member(out, x, y, m, q, eb);
+    if (sol === null) return fail(out, SNM_NO_POSITIVE_DEPTHS);
+    out.sol = [sol, emptySolution()];
+    out.nsol = 1;
+    out.status = 1;
+    return 1;
+  }
+  const kept: SolutionN3[] = [];
+  for (let j = 0; j < 2 && kept.length < 2; j++) {
+    if (!cv[j]) continue;
+    const f = depthsOk(x, m, p[j]); // (40) first: p alone
+    if (!(f > 0.0)) continue;
+    const sol = accept(x, y, m, out.L, U[j], t[j], p[j], out.tolEq);
+    if (sol === null) continue;
+    const e = eb * Math.sqrt(f);
+    sol.error = e < Infinity ? e : Infinity;
+    kept.push(sol);
+  }
+  if (kept.length === 0) return fail(out, SNM_NO_POSITIVE_DEPTHS);
+  out.sol = [kept[0], kept[1] ?? emptySolution()];
+  out.nsol = kept.length;
+  out.status = kept.length;
+  return kept.length;
+}
+
+/** The map entry's straight-line part (codegen/map_entry.py) on A = s L 2^-e
+ * and the loaded x_0, then mapFinish (only its singular-map status when a
+ * point was bad). */
+function mapCore(A: number[], x0: number[], out: ResultN3, pts: MapPoints): number {
+  const Am0 = A[0];
+  const Am1 = A[1];
+  const Am2 = A[2];
+  const Am3 = A[3];
+  const Am4 = A[4];
+  const Am5 = A[5];
+  const Am6 = A[6];
+  const Am7 = A[7];
+  const Am8 = A[8];
+  const X0 = x0[0];
+  const X4 = x0[1];
+  const X8 = x0[2];
+  // the columns' lengths; the map non-singular by a scale-free margin (Hadamard ratio h)
+  const nc0 = Am0 * Am0 + Am3 * Am3 + Am6 * Am6;
+  const nc1 = Am1 * Am1 + Am4 * Am4 + Am7 * Am7;
+  const nc2 = Am2 * Am2 + Am5 * Am5 + Am8 * Am8;
+  const prod = Math.sqrt(nc0) * Math.sqrt(nc1) * Math.sqrt(nc2);
+  if (!(prod > 0.0) || !(prod < Infinity)) { return fail(out, SNM_SINGULAR_MAP); }
+  const cr0 = Am4 * Am8 - Am7 * Am5;
+  const cr1 = Am7 * Am2 - Am1 * Am8;
+  const cr2 = Am1 * Am5 - Am4 * Am2;
+  const det = Am0 * cr0 + Am3 * cr1 + Am6 * cr2;
+  const h = Math.abs(det) / prod;
+  if (!(h > SNM_TOL_GP) || !(Math.abs(det) < Infinity)) { return fail(out, SNM_SINGULAR_MAP); }
+  // |det A| subnormal: refused (the C goes on with pow)
+  if (!(Math.abs(det) >= 2.2250738585072014e-308)) { return fail(out, SNM_SINGULAR_MAP); }
+  // L as given: its rounding, amplified at most 1 / h by its columns' angles, with a margin of 8 for this path (the tolerances as 64 DBL_EPSILON / h)
+  const cond = 8.0 / h;
+  const te = 64.0 * Number.EPSILON / h;
+  const tol_eq = (te > SNM_TOL_EQ ? te : SNM_TOL_EQ);
+  const tol_kappa = SNM_TOL_KAPPA * Number.EPSILON * cond;
+  out.cond = cond;
+  out.tolEq = tol_eq;
+  out.tolKappa = tol_kappa;
+  // eps = sgn det(s L) (the sign rule is in A)
+  const ev = (det > 0.0 ? 1.0 : -1.0);
+  out.eps = (det > 0.0 ? 1 : -1);
+  // L0 = A 2^-k exactly with |det L0| in [1, 8); scale = |det A|^(-1/3) 2^k
+  const adet = Math.abs(det);
+  const pk = pow2_third(adet);
+  const ip = pow2_third_inv(adet);
+  const scale = rcbrt(adet) * ip;
+  const L0_0 = Am0 * pk;
+  const L0_1 = Am1 * pk;
+  const L0_2 = Am2 * pk;
+  const L0_3 = Am3 * pk;
+  const L0_4 = Am4 * pk;
+  const L0_5 = Am5 * pk;
+  const L0_6 = Am6 * pk;
+  const L0_7 = Am7 * pk;
+  const L0_8 = Am8 * pk;
+  // (15): the closed-form start, the identity where it fails
+  // start_cubic: S, its mean eigenvalue q, pp = sqrt(|S - q I|_F^2 / 6), r = det((S - q I) / pp) / 2
+  const s0 = L0_0 * L0_0 + L0_3 * L0_3 + L0_6 * L0_6;
+  const s1 = L0_0 * L0_1 + L0_3 * L0_4 + L0_6 * L0_7;
+  const s2 = L0_0 * L0_2 + L0_3 * L0_5 + L0_6 * L0_8;
+  const s3 = L0_1 * L0_1 + L0_4 * L0_4 + L0_7 * L0_7;
+  const s4 = L0_1 * L0_2 + L0_4 * L0_5 + L0_7 * L0_8;
+  const s5 = L0_2 * L0_2 + L0_5 * L0_5 + L0_8 * L0_8;
+  const q = (s0 + s3 + s5) * (1.0 / 3.0);
+  const b00 = s0 - q;
+  const b11 = s3 - q;
+  const b22 = s5 - q;
+  const p2 = b00 * b00 + b11 * b11 + b22 * b22 + 2.0 * (s1 * s1 + s2 * s2 + s4 * s4);
+  const sbad_0 = !((p2 > 0.0) && (p2 < Infinity));
+  const pp = Math.sqrt(p2 * (1.0 / 6.0));
+  const r0 = (b00 * (b11 * b22 - s4 * s4) - s1 * (s1 * b22 - s4 * s2) + s2 * (s1 * s4 - b11 * s2)) / (2.0 * pp * pp * pp);
+  const r = (r0 < -1.0 ? -1.0 : (r0 > 1.0 ? 1.0 : r0));
+  // start_trig: cos(phi), sin(phi) for phi = acos(r) / 3 (fits.trig_fits)
+  const z = Math.sqrt(0.5 + 0.5 * r);
+  const tz = 2.0 * z - 1.0;
+  const cf_t2 = tz * tz;
+  const cf_t4 = cf_t2 * cf_t2;
+  const cf_t8 = cf_t4 * cf_t4;
+  const cf_q0 = 0.766044443118978 + 0.24740906632284043 * tz + (-0.015509188436481955 + 0.002466352815691789 * tz) * cf_t2;
+  const cf_q1 = -0.0005041246913301313 + 0.00011642544451832467 * tz + (-2.891993360699116e-05 + 7.54113105182103e-06 * tz) * cf_t2;
+  const cf_q2 = -2.035886681257262e-06 + 5.639788836689093e-07 * tz + (-1.5948649112929443e-07 + 4.617777441564896e-08 * tz) * cf_t2;
+  const cf_q3 = -1.3456397963049525e-08 + 3.6028213343971334e-09 * tz + (-1.0683273724516248e-09 + 5.264174066673318e-10 * tz) * cf_t2;
+  const cf_hi = -1.5966098420242849e-10;
+  const cf_val = cf_q0 + cf_q1 * cf_t4 + (cf_q2 + cf_q3 * cf_t4) * cf_t8 + cf_hi * (cf_t8 * cf_t8);
+  const sf_t2 = tz * tz;
+  const sf_t4 = sf_t2 * sf_t2;
+  const sf_t8 = sf_t4 * sf_t4;
+  const sf_q0 = 0.7422271989685592 + -0.09305513061892179 * tz + (0.022197175335781697 + -0.0060494962933267775 * tz) * sf_t2;
+  const sf_q1 = 0.001746381794123395 + -0.0005205588586119194 * tz + (0.00015836265055383514 + -4.886083679061937e-05 * tz) * sf_t2;
+  const sf_q2 = 1.5232079891527746e-05 + -4.786428237421888e-06 * tz + (1.5133851621803578e-06 + -4.802902255826032e-07 * tz) * sf_t2;
+  const sf_q3 = 1.5326052401535489e-07 + -5.005482345030241e-08 * tz + (1.608035864949835e-08 + -4.284941598493146e-09 * tz) * sf_t2;
+  const sf_hi = 1.3808933875564768e-09 + -8.930064338876322e-10 * tz + 2.8970468437409686e-10 * sf_t2;
+  const sf_val = sf_q0 + sf_q1 * sf_t4 + (sf_q2 + sf_q3 * sf_t4) * sf_t8 + sf_hi * (sf_t8 * sf_t8);
+  const c = cf_val;
+  const sn = sf_val * Math.sqrt(0.5 - 0.5 * r);
+  // start_vecs: eigenvectors for q + 2 pp cos(phi) and q + 2 pp cos(phi + 2 pi / 3)
+  const lam3 = q + 2.0 * pp * c;
+  const lam1 = q - pp * (c + 1.7320508075688772 * sn);
+  const e3_a0 = s0 - lam3;
+  const e3_a1 = s1;
+  const e3_a2 = s2;
+  const e3_b1 = s3 - lam3;
+  const e3_b2 = s4;
+  const e3_c2 = s5 - lam3;
+  const e3_u0 = e3_a1 * e3_b2 - e3_a2 * e3_b1;
+  const e3_u1 = e3_a2 * e3_a1 - e3_a0 * e3_b2;
+  const e3_u2 = e3_a0 * e3_b1 - e3_a1 * e3_a1;
+  const e3_v0 = e3_a1 * e3_c2 - e3_a2 * e3_b2;
+  const e3_v1 = e3_a2 * e3_a2 - e3_a0 * e3_c2;
+  const e3_v2 = e3_a0 * e3_b2 - e3_a1 * e3_a2;
+  const e3_w0 = e3_b1 * e3_c2 - e3_b2 * e3_b2;
+  const e3_w1 = e3_b2 * e3_a2 - e3_a1 * e3_c2;
+  const e3_w2 = e3_a1 * e3_b2 - e3_b1 * e3_a2;
+  const e3_nu = e3_u0 * e3_u0 + e3_u1 * e3_u1 + e3_u2 * e3_u2;
+  const e3_nv = e3_v0 * e3_v0 + e3_v1 * e3_v1 + e3_v2 * e3_v2;
+  const e3_nw = e3_w0 * e3_w0 + e3_w1 * e3_w1 + e3_w2 * e3_w2;
+  const e3_bu = (e3_nu >= e3_nv) && (e3_nu >= e3_nw);
+  const e3_bv = !e3_bu && (e3_nv >= e3_nw);
+  const e3_f0 = (e3_bu ? e3_nu : (e3_bv ? e3_nv : e3_nw));
+  const e3_bad = !((e3_f0 > 0.0) && (e3_f0 < Infinity));
+  const e3_f = 1.0 / Math.sqrt(e3_f0);
+  const e3_e0 = e3_f * (e3_bu ? e3_u0 : (e3_bv ? e3_v0 : e3_w0));
+  const e3_e1 = e3_f * (e3_bu ? e3_u1 : (e3_bv ? e3_v1 : e3_w1));
+  const e3_e2 = e3_f * (e3_bu ? e3_u2 : (e3_bv ? e3_v2 : e3_w2));
+  const e1_a0 = s0 - lam1;
+  const e1_a1 = s1;
+  const e1_a2 = s2;
+  const e1_b1 = s3 - lam1;
+  const e1_b2 = s4;
+  const e1_c2 = s5 - lam1;
+  const e1_u0 = e1_a1 * e1_b2 - e1_a2 * e1_b1;
+  const e1_u1 = e1_a2 * e1_a1 - e1_a0 * e1_b2;
+  const e1_u2 = e1_a0 * e1_b1 - e1_a1 * e1_a1;
+  const e1_v0 = e1_a1 * e1_c2 - e1_a2 * e1_b2;
+  const e1_v1 = e1_a2 * e1_a2 - e1_a0 * e1_c2;
+  const e1_v2 = e1_a0 * e1_b2 - e1_a1 * e1_a2;
+  const e1_w0 = e1_b1 * e1_c2 - e1_b2 * e1_b2;
+  const e1_w1 = e1_b2 * e1_a2 - e1_a1 * e1_c2;
+  const e1_w2 = e1_a1 * e1_b2 - e1_b1 * e1_a2;
+  const e1_nu = e1_u0 * e1_u0 + e1_u1 * e1_u1 + e1_u2 * e1_u2;
+  const e1_nv = e1_v0 * e1_v0 + e1_v1 * e1_v1 + e1_v2 * e1_v2;
+  const e1_nw = e1_w0 * e1_w0 + e1_w1 * e1_w1 + e1_w2 * e1_w2;
+  const e1_bu = (e1_nu >= e1_nv) && (e1_nu >= e1_nw);
+  const e1_bv = !e1_bu && (e1_nv >= e1_nw);
+  const e1_f0 = (e1_bu ? e1_nu : (e1_bv ? e1_nv : e1_nw));
+  const e1_bad = !((e1_f0 > 0.0) && (e1_f0 < Infinity));
+  const e1_f = 1.0 / Math.sqrt(e1_f0);
+  const e1_e0 = e1_f * (e1_bu ? e1_u0 : (e1_bv ? e1_v0 : e1_w0));
+  const e1_e1 = e1_f * (e1_bu ? e1_u1 : (e1_bv ? e1_v1 : e1_w1));
+  const e1_e2 = e1_f * (e1_bu ? e1_u2 : (e1_bv ? e1_v2 : e1_w2));
+  const sbad_1 = e3_bad || e1_bad;
+  // start_orth: v1 orthogonalised against v3, V = (v1, v3 x v1, v3)
+  const d0 = e1_e0 * e3_e0 + e1_e1 * e3_e1 + e1_e2 * e3_e2;
+  const o0 = e1_e0 - d0 * e3_e0;
+  const o1 = e1_e1 - d0 * e3_e1;
+  const o2 = e1_e2 - d0 * e3_e2;
+  const small = Math.abs(d0) < 1e-05;
+  const n1 = o0 * o0 + o1 * o1 + o2 * o2;
+  const sbad_2 = !small && !(n1 > 0.25);
+  // |v1 - d v3|^2 = 1 - d^2 for unit v1, v3: 1 / sqrt(1 - d^2) = 1 + d^2 / 2 + O(d^4)
+  const dd = (small ? 1.0 + 0.5 * d0 * d0 : 1.0 / Math.sqrt(n1));
+  const V0 = o0 * dd;
+  const V3 = o1 * dd;
+  const V6 = o2 * dd;
+  const V2 = e3_e0;
+  const V5 = e3_e1;
+  const V8 = e3_e2;
+  const V1 = V5 * V6 - V8 * V3;
+  const V4 = V8 * V0 - V2 * V6;
+  const V7 = V2 * V3 - V5 * V0;
+  const sbad = sbad_0 || sbad_1 || sbad_2;
+  const orth = Math.abs(V0 * V2 + V3 * V5 + V6 * V8) + Math.abs(V0 * V0 + V3 * V3 + V6 * V6 - 1.0) + Math.abs(V2 * V2 + V5 * V5 + V8 * V8 - 1.0);
+  const ident = sbad || !(orth < SNM_ORTH);
+  const Vo0 = (ident ? 1.0 : V0);
+  const Vo1 = (ident ? 0.0 : V1);
+  const Vo2 = (ident ? 0.0 : V2);
+  const Vo3 = (ident ? 0.0 : V3);
+  const Vo4 = (ident ? 1.0 : V4);
+  const Vo5 = (ident ? 0.0 : V5);
+  const Vo6 = (ident ? 0.0 : V6);
+  const Vo7 = (ident ? 0.0 : V7);
+  const Vo8 = (ident ? 1.0 : V8);
+  const A0 = L0_0 * Vo0 + L0_1 * Vo3 + L0_2 * Vo6;
+  const A1 = L0_0 * Vo1 + L0_1 * Vo4 + L0_2 * Vo7;
+  const A2 = L0_0 * Vo2 + L0_1 * Vo5 + L0_2 * Vo8;
+  const A3 = L0_3 * Vo0 + L0_4 * Vo3 + L0_5 * Vo6;
+  const A4 = L0_3 * Vo1 + L0_4 * Vo4 + L0_5 * Vo7;
+  const A5 = L0_3 * Vo2 + L0_4 * Vo5 + L0_5 * Vo8;
+  const A6 = L0_6 * Vo0 + L0_7 * Vo3 + L0_8 * Vo6;
+  const A7 = L0_6 * Vo1 + L0_7 * Vo4 + L0_8 * Vo7;
+  const A8 = L0_6 * Vo2 + L0_7 * Vo5 + L0_8 * Vo8;
+  const g01 = A0 * A1 + A3 * A4 + A6 * A7;
+  const g02 = A0 * A2 + A3 * A5 + A6 * A8;
+  const g12 = A1 * A2 + A4 * A5 + A7 * A8;
+  const a0 = A0 * A0 + A3 * A3 + A6 * A6;
+  const a1 = A1 * A1 + A4 * A4 + A7 * A7;
+  const a2 = A2 * A2 + A5 * A5 + A8 * A8;
+  // every rotation of the sweep tiny (|tan| < 1e-9): applied at once to first order, V (I + T)
+  const tiny = (Math.abs(g01) < 1e-09 * Math.abs(a1 - a0)) && (Math.abs(g02) < 1e-09 * Math.abs(a2 - a0)) && (Math.abs(g12) < 1e-09 * Math.abs(a2 - a1));
+  const t01 = g01 / (a1 - a0);
+  const t02 = g02 / (a2 - a0);
+  const t12 = g12 / (a2 - a1);
+  const W1_0 = Vo0 - t01 * Vo1 - t02 * Vo2;
+  const W1_1 = Vo1 + t01 * Vo0 - t12 * Vo2;
+  const W1_2 = Vo2 + t02 * Vo0 + t12 * Vo1;
+  const W1_3 = Vo3 - t01 * Vo4 - t02 * Vo5;
+  const W1_4 = Vo4 + t01 * Vo3 - t12 * Vo5;
+  const W1_5 = Vo5 + t02 * Vo3 + t12 * Vo4;
+  const W1_6 = Vo6 - t01 * Vo7 - t02 * Vo8;
+  const W1_7 = Vo7 + t01 * Vo6 - t12 * Vo8;
+  const W1_8 = Vo8 + t02 * Vo6 + t12 * Vo7;
+  // sigma^2 = |column of A (I + T)|^2: the rotation of columns i < j by tan = g / (b - a) moves g tan from column i to column j
+  const s1_0 = Math.sqrt(a0 - t01 * g01 - t02 * g02);
+  const s1_1 = Math.sqrt(a1 + t01 * g01 - t12 * g12);
+  const s1_2 = Math.sqrt(a2 + t02 * g02 + t12 * g12);
+  // else the Jacobi sweeps
+  let s2_0: number = 0, s2_1: number = 0, s2_2: number = 0, W2_0: number = 0, W2_1: number = 0, W2_2: number = 0, W2_3: number = 0, W2_4: number = 0, W2_5: number = 0, W2_6: number = 0, W2_7: number = 0, W2_8: number = 0;
+  if (!tiny) {
+    let jA0: number = 0, jA1: number = 0, jA2: number = 0, jA3: number = 0, jA4: number = 0, jA5: number = 0, jA6: number = 0, jA7: number = 0, jA8: number = 0, jV0: number = 0, jV1: number = 0, jV2: number = 0, jV3: number = 0, jV4: number = 0, jV5: number = 0, jV6: number = 0, jV7: number = 0, jV8: number = 0;
+    jA0 = A0;
+    jV0 = Vo0;
+    jA1 = A1;
+    jV1 = Vo1;
+    jA2 = A2;
+    jV2 = Vo2;
+    jA3 = A3;
+    jV3 = Vo3;
+    jA4 = A4;
+    jV4 = Vo4;
+    jA5 = A5;
+    jV5 = Vo5;
+    jA6 = A6;
+    jV6 = Vo6;
+    jA7 = A7;
+    jV7 = Vo7;
+    jA8 = A8;
+    jV8 = Vo8;
+    // the sweeps; the iteration ends after a sweep whose rotations all had |tan| < 1e-8 (or that had none)
+    for (let it1 = 0; it1 < 60; it1++) {
+      let jmaxtt: number = 0;
+      jmaxtt = 0.0;
+      const jj01_a = jA0 * jA0 + jA3 * jA3 + jA6 * jA6;
+      const jj01_b = jA1 * jA1 + jA4 * jA4 + jA7 * jA7;
+      const jj01_g = jA0 * jA1 + jA3 * jA4 + jA6 * jA7;
+      const jj01_rot = !(jj01_g * jj01_g <= 1.6e-31 * jj01_a * jj01_b);
+      if (jj01_rot) {
+        const jj01_small = Math.abs(jj01_g) < 1e-09 * Math.abs(jj01_b - jj01_a);
+        const jj01_zeta = (jj01_b - jj01_a) / (2.0 * jj01_g);
+        const jj01_tt = (jj01_small ? jj01_g / (jj01_b - jj01_a) : (jj01_zeta >= 0.0 ? 1.0 : -1.0) / (Math.abs(jj01_zeta) + Math.sqrt(1.0 + jj01_zeta * jj01_zeta)));
+        const jj01_cs = (jj01_small ? 1.0 : 1.0 / Math.sqrt(1.0 + jj01_tt * jj01_tt));
+        const jj01_sn = (jj01_small ? jj01_tt : jj01_cs * jj01_tt);
+        jmaxtt = (Math.abs(jj01_tt) > jmaxtt ? Math.abs(jj01_tt) : jmaxtt);
+        const jj01_ojA0 = jA0;
+        jA0 = jj01_cs * jj01_ojA0 - jj01_sn * jA1;
+        jA1 = jj01_sn * jj01_ojA0 + jj01_cs * jA1;
+        const jj01_ojA3 = jA3;
+        jA3 = jj01_cs * jj01_ojA3 - jj01_sn * jA4;
+        jA4 = jj01_sn * jj01_ojA3 + jj01_cs * jA4;
+        const jj01_ojA6 = jA6;
+        jA6 = jj01_cs * jj01_ojA6 - jj01_sn * jA7;
+        jA7 = jj01_sn * jj01_ojA6 + jj01_cs * jA7;
+        const jj01_ojV0 = jV0;
+        jV0 = jj01_cs * jj01_ojV0 - jj01_sn * jV1;
+        jV1 = jj01_sn * jj01_ojV0 + jj01_cs * jV1;
+        const jj01_ojV3 = jV3;
+        jV3 = jj01_cs * jj01_ojV3 - jj01_sn * jV4;
+        jV4 = jj01_sn * jj01_ojV3 + jj01_cs * jV4;
+        const jj01_ojV6 = jV6;
+        jV6 = jj01_cs * jj01_ojV6 - jj01_sn * jV7;
+        jV7 = jj01_sn * jj01_ojV6 + jj01_cs * jV7;
+      }
+      const jj02_a = jA0 * jA0 + jA3 * jA3 + jA6 * jA6;
+      const jj02_b = jA2 * jA2 + jA5 * jA5 + jA8 * jA8;
+      const jj02_g = jA0 * jA2 + jA3 * jA5 + jA6 * jA8;
+      const jj02_rot = !(jj02_g * jj02_g <= 1.6e-31 * jj02_a * jj02_b);
+      if (jj02_rot) {
+        const jj02_small = Math.abs(jj02_g) < 1e-09 * Math.abs(jj02_b - jj02_a);
+        const jj02_zeta = (jj02_b - jj02_a) / (2.0 * jj02_g);
+        const jj02_tt = (jj02_small ? jj02_g / (jj02_b - jj02_a) : (jj02_zeta >= 0.0 ? 1.0 : -1.0) / (Math.abs(jj02_zeta) + Math.sqrt(1.0 + jj02_zeta * jj02_zeta)));
+        const jj02_cs = (jj02_small ? 1.0 : 1.0 / Math.sqrt(1.0 + jj02_tt * jj02_tt));
+        const jj02_sn = (jj02_small ? jj02_tt : jj02_cs * jj02_tt);
+        jmaxtt = (Math.abs(jj02_tt) > jmaxtt ? Math.abs(jj02_tt) : jmaxtt);
+        const jj02_ojA0 = jA0;
+        jA0 = jj02_cs * jj02_ojA0 - jj02_sn * jA2;
+        jA2 = jj02_sn * jj02_ojA0 + jj02_cs * jA2;
+        const jj02_ojA3 = jA3;
+        jA3 = jj02_cs * jj02_ojA3 - jj02_sn * jA5;
+        jA5 = jj02_sn * jj02_ojA3 + jj02_cs * jA5;
+        const jj02_ojA6 = jA6;
+        jA6 = jj02_cs * jj02_ojA6 - jj02_sn * jA8;
+        jA8 = jj02_sn * jj02_ojA6 + jj02_cs * jA8;
+        const jj02_ojV0 = jV0;
+        jV0 = jj02_cs * jj02_ojV0 - jj02_sn * jV2;
+        jV2 = jj02_sn * jj02_ojV0 + jj02_cs * jV2;
+        const jj02_ojV3 = jV3;
+        jV3 = jj02_cs * jj02_ojV3 - jj02_sn * jV5;
+        jV5 = jj02_sn * jj02_ojV3 + jj02_cs * jV5;
+        const jj02_ojV6 = jV6;
+        jV6 = jj02_cs * jj02_ojV6 - jj02_sn * jV8;
+        jV8 = jj02_sn * jj02_ojV6 + jj02_cs * jV8;
+      }
+      const jj12_a = jA1 * jA1 + jA4 * jA4 + jA7 * jA7;
+      const jj12_b = jA2 * jA2 + jA5 * jA5 + jA8 * jA8;
+      const jj12_g = jA1 * jA2 + jA4 * jA5 + jA7 * jA8;
+      const jj12_rot = !(jj12_g * jj12_g <= 1.6e-31 * jj12_a * jj12_b);
+      if (jj12_rot) {
+        const jj12_small = Math.abs(jj12_g) < 1e-09 * Math.abs(jj12_b - jj12_a);
+        const jj12_zeta = (jj12_b - jj12_a) / (2.0 * jj12_g);
+        const jj12_tt = (jj12_small ? jj12_g / (jj12_b - jj12_a) : (jj12_zeta >= 0.0 ? 1.0 : -1.0) / (Math.abs(jj12_zeta) + Math.sqrt(1.0 + jj12_zeta * jj12_zeta)));
+        const jj12_cs = (jj12_small ? 1.0 : 1.0 / Math.sqrt(1.0 + jj12_tt * jj12_tt));
+        const jj12_sn = (jj12_small ? jj12_tt : jj12_cs * jj12_tt);
+        jmaxtt = (Math.abs(jj12_tt) > jmaxtt ? Math.abs(jj12_tt) : jmaxtt);
+        const jj12_ojA1 = jA1;
+        jA1 = jj12_cs * jj12_ojA1 - jj12_sn * jA2;
+        jA2 = jj12_sn * jj12_ojA1 + jj12_cs * jA2;
+        const jj12_ojA4 = jA4;
+        jA4 = jj12_cs * jj12_ojA4 - jj12_sn * jA5;
+        jA5 = jj12_sn * jj12_ojA4 + jj12_cs * jA5;
+        const jj12_ojA7 = jA7;
+        jA7 = jj12_cs * jj12_ojA7 - jj12_sn * jA8;
+        jA8 = jj12_sn * jj12_ojA7 + jj12_cs * jA8;
+        const jj12_ojV1 = jV1;
+        jV1 = jj12_cs * jj12_ojV1 - jj12_sn * jV2;
+        jV2 = jj12_sn * jj12_ojV1 + jj12_cs * jV2;
+        const jj12_ojV4 = jV4;
+        jV4 = jj12_cs * jj12_ojV4 - jj12_sn * jV5;
+        jV5 = jj12_sn * jj12_ojV4 + jj12_cs * jV5;
+        const jj12_ojV7 = jV7;
+        jV7 = jj12_cs * jj12_ojV7 - jj12_sn * jV8;
+        jV8 = jj12_sn * jj12_ojV7 + jj12_cs * jV8;
+      }
+      if (jmaxtt < 1e-08) { break; }
+    }
+    s2_0 = Math.sqrt(jA0 * jA0 + jA3 * jA3 + jA6 * jA6);
+    s2_1 = Math.sqrt(jA1 * jA1 + jA4 * jA4 + jA7 * jA7);
+    s2_2 = Math.sqrt(jA2 * jA2 + jA5 * jA5 + jA8 * jA8);
+    W2_0 = jV0;
+    W2_1 = jV1;
+    W2_2 = jV2;
+    W2_3 = jV3;
+    W2_4 = jV4;
+    W2_5 = jV5;
+    W2_6 = jV6;
+    W2_7 = jV7;
+    W2_8 = jV8;
+  }
+  const su0 = (tiny ? s1_0 : s2_0);
+  const su1 = (tiny ? s1_1 : s2_1);
+  const su2 = (tiny ? s1_2 : s2_2);
+  const Wu0 = (tiny ? W1_0 : W2_0);
+  const Wu1 = (tiny ? W1_1 : W2_1);
+  const Wu2 = (tiny ? W1_2 : W2_2);
+  const Wu3 = (tiny ? W1_3 : W2_3);
+  const Wu4 = (tiny ? W1_4 : W2_4);
+  const Wu5 = (tiny ? W1_5 : W2_5);
+  const Wu6 = (tiny ? W1_6 : W2_6);
+  const Wu7 = (tiny ? W1_7 : W2_7);
+  const Wu8 = (tiny ? W1_8 : W2_8);
+  // sort3: compare-swap (0, 1), (1, 2), (0, 1), V's columns moved along
+  const st0_sw = su1 < su0;
+  const st0_s0 = (st0_sw ? su1 : su0);
+  const st0_s1 = (st0_sw ? su0 : su1);
+  const st0_v0_0 = (st0_sw ? Wu1 : Wu0);
+  const st0_v0_1 = (st0_sw ? Wu0 : Wu1);
+  const st0_v1_0 = (st0_sw ? Wu4 : Wu3);
+  const st0_v1_1 = (st0_sw ? Wu3 : Wu4);
+  const st0_v2_0 = (st0_sw ? Wu7 : Wu6);
+  const st0_v2_1 = (st0_sw ? Wu6 : Wu7);
+  const st1_sw = su2 < st0_s1;
+  const st1_s1 = (st1_sw ? su2 : st0_s1);
+  const st1_s2 = (st1_sw ? st0_s1 : su2);
+  const st1_v0_1 = (st1_sw ? Wu2 : st0_v0_1);
+  const st1_v0_2 = (st1_sw ? st0_v0_1 : Wu2);
+  const st1_v1_1 = (st1_sw ? Wu5 : st0_v1_1);
+  const st1_v1_2 = (st1_sw ? st0_v1_1 : Wu5);
+  const st1_v2_1 = (st1_sw ? Wu8 : st0_v2_1);
+  const st1_v2_2 = (st1_sw ? st0_v2_1 : Wu8);
+  const st2_sw = st1_s1 < st0_s0;
+  const st2_s0 = (st2_sw ? st1_s1 : st0_s0);
+  const st2_s1 = (st2_sw ? st0_s0 : st1_s1);
+  const st2_v0_0 = (st2_sw ? st1_v0_1 : st0_v0_0);
+  const st2_v1_0 = (st2_sw ? st1_v1_1 : st0_v1_0);
+  const st2_v2_0 = (st2_sw ? st1_v2_1 : st0_v2_0);
+  const sg0 = st2_s0;
+  const sg1 = st2_s1;
+  const sg2 = st1_s2;
+  const W0 = st2_v0_0;
+  const W3 = st2_v1_0;
+  const W6 = st2_v2_0;
+  const W2 = st1_v0_2;
+  const W5 = st1_v1_2;
+  const W8 = st1_v2_2;
+  // decide: (16) pure rotation, (48) case III; for n = 3 (19) holds by itself
+  const sigma0 = sg0 * scale;
+  const sigma1 = sg1 * scale;
+  const sigma2 = sg2 * scale;
+  const L_0 = L0_0 * scale;
+  const L_1 = L0_1 * scale;
+  const L_2 = L0_2 * scale;
+  const L_3 = L0_3 * scale;
+  const L_4 = L0_4 * scale;
+  const L_5 = L0_5 * scale;
+  const L_6 = L0_6 * scale;
+  const L_7 = L0_7 * scale;
+  const L_8 = L0_8 * scale;
+  out.L[0] = L_0;
+  out.L[1] = L_1;
+  out.L[2] = L_2;
+  out.L[3] = L_3;
+  out.L[4] = L_4;
+  out.L[5] = L_5;
+  out.L[6] = L_6;
+  out.L[7] = L_7;
+  out.L[8] = L_8;
+  out.sigma[0] = sigma0;
+  out.sigma[1] = sigma1;
+  out.sigma[2] = sigma2;
+  const fam = sigma2 - sigma0 <= tol_eq * sigma2;
+  // (21), (31), (33), (49): lambda, lambda^n eps, kappa_1, kappa_2, w_1^2, w_2^2, g_1, g_2
+  const cs_x0 = sigma1 * sigma1;
+  const cs_x1 = sigma2 * sigma2;
+  const cs_x2 = 1.0 / cs_x1;
+  const cs_x3 = cs_x0 * cs_x2;
+  const cs_x4 = sigma0 * sigma0;
+  const cs_x5 = 1.0 / cs_x4;
+  const cs_x6 = cs_x0 * cs_x5;
+  const cs_x7 = 1 / (cs_x0 * (cs_x2 - cs_x5));
+  const cs_x8 = sigma1 * ev;
+  const sc0 = 1.0 / sigma1;
+  const sc1 = ev / (sigma1 * sigma1 * sigma1);
+  const sc2 = cs_x3;
+  const sc3 = cs_x6;
+  const sc4 = -cs_x7 * (cs_x6 - 1);
+  const sc5 = cs_x7 * (cs_x3 - 1);
+  const sc6 = cs_x4 * cs_x8 - 1;
+  const sc7 = cs_x1 * cs_x8 - 1;
+  const tol_res = (100.0 * tol_eq > SNM_TOL_RES ? 100.0 * tol_eq : SNM_TOL_RES);
+  // kappa = 1: case I (38), case II; else case VI (49), (50)
+  const c1 = Math.abs(sc2 - 1.0) <= tol_kappa;
+  const c2 = !c1 && (Math.abs(sc3 - 1.0) <= tol_kappa);
+  const c6 = !c1 && !c2;
+  const w1 = Math.sqrt((sc4 > 0.0 ? sc4 : 0.0));
+  const w2 = Math.sqrt((sc5 > 0.0 ? sc5 : 0.0));
+  // pair 0: (1, 0) / (-1, 0) in case I, (0, 1) / (0, -1) in case II, (w1, w2) / (-w1, -w2) in VI; pair 1 (VI): (w1, -w2) / (-w1, w2); the sign of p^T x_0 keeps one of each
+  const a0p = (c1 ? 1.0 : (c2 ? 0.0 : w1));
+  const b0p = (c1 ? 0.0 : (c2 ? 1.0 : w2));
+  const a0n = (c1 ? -1.0 : (c2 ? 0.0 : -w1));
+  const b0n = (c1 ? 0.0 : (c2 ? -1.0 : -w2));
+  const nw2 = -w2;
+  const pa0 = sc6 * a0p;
+  const pb0 = sc7 * b0p;
+  const kv0 = (W0 * pa0 + W2 * pb0) * X0 + (W3 * pa0 + W5 * pb0) * X4 + (W6 * pa0 + W8 * pb0) * X8;
+  const pa1 = sc6 * w1;
+  const pb1 = sc7 * nw2;
+  const kv1 = (W0 * pa1 + W2 * pb1) * X0 + (W3 * pa1 + W5 * pb1) * X4 + (W6 * pa1 + W8 * pb1) * X8;
+  const m0 = kv0 > 0.0;
+  const m1 = kv1 > 0.0;
+  const vA = kv0 !== 0.0;
+  const vB = c6 && (kv1 !== 0.0);
+  const Aa = (m0 ? a0p : a0n);
+  const Ab = (m0 ? b0p : b0n);
+  const Ba = (m1 ? w1 : -w1);
+  const Bb = (m1 ? nw2 : w2);
+  // the kept candidates in the order of their numbers (0 = pair 0's first, 1, 2 pair 1's, 3 = pair 0's second)
+  const first = vA && (m0 || !vB);
+  const ua0 = (first ? Aa : Ba);
+  const ub0 = (first ? Ab : Bb);
+  const ua1 = (first ? Ba : Aa);
+  const ub1 = (first ? Bb : Ab);
+  const cv0 = (vA || vB) && !fam;
+  const cv1 = vA && vB && !fam;
+  const qa0 = sc6 * ua0;
+  const qb0 = sc7 * ub0;
+  const u0_0 = W0 * ua0 + W2 * ub0;
+  const p0_0 = W0 * qa0 + W2 * qb0;
+  const u0_1 = W3 * ua0 + W5 * ub0;
+  const p0_1 = W3 * qa0 + W5 * qb0;
+  const u0_2 = W6 * ua0 + W8 * ub0;
+  const p0_2 = W6 * qa0 + W8 * qb0;
+  const qa1 = sc6 * ua1;
+  const qb1 = sc7 * ub1;
+  const u1_0 = W0 * ua1 + W2 * ub1;
+  const p1_0 = W0 * qa1 + W2 * qb1;
+  const u1_1 = W3 * ua1 + W5 * ub1;
+  const p1_1 = W3 * qa1 + W5 * qb1;
+  const u1_2 = W6 * ua1 + W8 * ub1;
+  const p1_2 = W6 * qa1 + W8 * qb1;
+  // (37): the motion of candidate 0
+  const mo0_x0 = 1.0 / sc1;
+  const mo0_x1 = mo0_x0 * (L_0 * u0_0 + L_1 * u0_1 + L_2 * u0_2);
+  const mo0_x2 = -mo0_x1 * p0_0 + L_0;
+  const mo0_x3 = -mo0_x1 * p0_1 + L_1;
+  const mo0_x4 = -mo0_x1 * p0_2 + L_2;
+  const mo0_x5 = mo0_x0 * (L_3 * u0_0 + L_4 * u0_1 + L_5 * u0_2);
+  const mo0_x6 = -mo0_x5 * p0_0 + L_3;
+  const mo0_x7 = -mo0_x5 * p0_1 + L_4;
+  const mo0_x8 = -mo0_x5 * p0_2 + L_5;
+  const mo0_x9 = mo0_x0 * (L_6 * u0_0 + L_7 * u0_1 + L_8 * u0_2);
+  const mo0_x10 = -mo0_x9 * p0_0 + L_6;
+  const mo0_x11 = -mo0_x9 * p0_1 + L_7;
+  const mo0_x12 = -mo0_x9 * p0_2 + L_8;
+  const U0_0 = sc0 * mo0_x2;
+  const U0_1 = sc0 * mo0_x3;
+  const U0_2 = sc0 * mo0_x4;
+  const U0_3 = sc0 * mo0_x6;
+  const U0_4 = sc0 * mo0_x7;
+  const U0_5 = sc0 * mo0_x8;
+  const U0_6 = sc0 * mo0_x10;
+  const U0_7 = sc0 * mo0_x11;
+  const U0_8 = sc0 * mo0_x12;
+  const t0_0 = sc0 * (u0_0 * mo0_x2 + u0_1 * mo0_x3 + u0_2 * mo0_x4);
+  const t0_1 = sc0 * (u0_0 * mo0_x6 + u0_1 * mo0_x7 + u0_2 * mo0_x8);
+  const t0_2 = sc0 * (u0_0 * mo0_x10 + u0_1 * mo0_x11 + u0_2 * mo0_x12);
+  // (37): the motion of candidate 1
+  const mo1_x0 = 1.0 / sc1;
+  const mo1_x1 = mo1_x0 * (L_0 * u1_0 + L_1 * u1_1 + L_2 * u1_2);
+  const mo1_x2 = -mo1_x1 * p1_0 + L_0;
+  const mo1_x3 = -mo1_x1 * p1_1 + L_1;
+  const mo1_x4 = -mo1_x1 * p1_2 + L_2;
+  const mo1_x5 = mo1_x0 * (L_3 * u1_0 + L_4 * u1_1 + L_5 * u1_2);
+  const mo1_x6 = -mo1_x5 * p1_0 + L_3;
+  const mo1_x7 = -mo1_x5 * p1_1 + L_4;
+  const mo1_x8 = -mo1_x5 * p1_2 + L_5;
+  const mo1_x9 = mo1_x0 * (L_6 * u1_0 + L_7 * u1_1 + L_8 * u1_2);
+  const mo1_x10 = -mo1_x9 * p1_0 + L_6;
+  const mo1_x11 = -mo1_x9 * p1_1 + L_7;
+  const mo1_x12 = -mo1_x9 * p1_2 + L_8;
+  const U1_0 = sc0 * mo1_x2;
+  const U1_1 = sc0 * mo1_x3;
+  const U1_2 = sc0 * mo1_x4;
+  const U1_3 = sc0 * mo1_x6;
+  const U1_4 = sc0 * mo1_x7;
+  const U1_5 = sc0 * mo1_x8;
+  const U1_6 = sc0 * mo1_x10;
+  const U1_7 = sc0 * mo1_x11;
+  const U1_8 = sc0 * mo1_x12;
+  const t1_0 = sc0 * (u1_0 * mo1_x2 + u1_1 * mo1_x3 + u1_2 * mo1_x4);
+  const t1_1 = sc0 * (u1_0 * mo1_x6 + u1_1 * mo1_x7 + u1_2 * mo1_x8);
+  const t1_2 = sc0 * (u1_0 * mo1_x10 + u1_1 * mo1_x11 + u1_2 * mo1_x12);
+  const w1c = (c1 ? 1.0 : (c2 ? 0.0 : w1));
+  const w2c = (c1 ? 0.0 : (c2 ? 1.0 : w2));
+  // the error estimate (codegen/condition.py): rho through (15), (49), (51), the depths
+  const er_rho = cond * Number.EPSILON;
+  const er_a = sigma2 / sigma1;
+  const er_b = sigma2 / sigma0;
+  const er_k1 = 1.0 / (er_a * er_a);
+  const er_k2 = er_b * er_b * er_k1;
+  const er_iq = 1.0 / (er_k2 - er_k1);
+  const er_D = 2.0 * er_rho * (er_k1 * (er_a + 1.0) * (er_k2 - 1.0) + er_k2 * (er_b + er_a) * (1.0 - er_k1)) * er_iq * er_iq;
+  const er_dw1 = er_D / (w1c + Math.sqrt(w1c * w1c + er_D));
+  const er_dw2 = er_D / (w2c + Math.sqrt(w2c * w2c + er_D));
+  // v_1, v_n move by rho sigma_n / gap, where w_1, w_2 is not 0 (cases I, II: a gap may be 0)
+  const er_v1 = (w1c > 0.0 ? er_rho * sigma2 * w1c / (sigma1 - sigma0) : 0.0);
+  const er_vn = (w2c > 0.0 ? er_rho * sigma2 * w2c / (sigma2 - sigma1) : 0.0);
+  const er_Eu = Math.sqrt(er_rho * er_rho + er_dw1 * er_dw1 + er_dw2 * er_dw2 + er_v1 * er_v1 + er_vn * er_vn);
+  const er_Ep = Math.sqrt(er_rho * er_rho + (sc6 * sc6 * (er_dw1 * er_dw1 + er_v1 * er_v1) + sc7 * sc7 * (er_dw2 * er_dw2 + er_vn * er_vn)) / (sc6 * sc6 * w1c * w1c + sc7 * sc7 * w2c * w2c));
+  const er_E = (er_Eu > er_Ep ? er_Eu : er_Ep);
+  const eb = (fam ? er_rho : er_E);
+  out.kase = (fam ? (ev > 0.0 ? SNM_CASE_PURE_ROTATION : SNM_CASE_III) : (c1 ? SNM_CASE_I : (c2 ? SNM_CASE_II : SNM_CASE_VI)));
+  out.family = (fam ? 1 : 0);
+  if (pts.bad !== 0) return 0;
+  return mapFinish(out, pts, fam, eb, [cv0, cv1],
+    [[U0_0, U0_1, U0_2, U0_3, U0_4, U0_5, U0_6, U0_7, U0_8], [U1_0, U1_1, U1_2, U1_3, U1_4, U1_5, U1_6, U1_7, U1_8]],
+    [[t0_0, t0_1, t0_2], [t1_0, t1_1, t1_2]],
+    [[p0_0, p0_1, p0_2], [p1_0, p1_1, p1_2]]);
+}
+
+/** The map entry point for n = 3 (the C's snm_decompose_n3):
+ * decompose a given map L (3 x 3 row-major, 9 numbers, any
+ * non-zero finite scale, either sign) into the motions of problem (1) for
+ * the directions x_i (the m columns of an n x m row-major array, m >= 1:
+ * x[r * m + i]) and their matches y_i (the same layout; null: y_i is L x_i).
+ * The sign of L is fixed by y (every y_i^T L x_i of one sign), L is scaled
+ * to |det L| = 1 (the result's L), eps = sgn det of it, and (15)-(51) run
+ * as for the solve, with the depth checks of (40) and b_i > 0 on all m
+ * points: y_i need not be parallel to L x_i (a noisy match), only on its
+ * positive side.  The result's alpha, beta hold the depths of the first
+ * min(m, 4) points (zeros beyond); fromMap is 1.  Statuses:
+ * SNM_BAD_COUNT (m = 0), SNM_NONFINITE_INPUT, SNM_SINGULAR_MAP (L not
+ * invertible by a scale-free margin: Hadamard ratio at most SNM_TOL_GP, or
+ * |det| of L scaled to its largest entry subnormal), SNM_NOT_GENERAL_POSITION
+ * (a zero x_i or y_i), SNM_INCONSISTENT_SIGNS, and the solve's; any finite
+ * lengths of the points (exact powers of 2 scale those out of range).
+ * SNM_NULL_ARGUMENT for a null L or x; a TypeError for L not of 9
+ * numbers, x not a multiple of 3, y not of x's length. */
+export function decomposeN3(L: ArrayLike<number>, x: ArrayLike<number>, y?: ArrayLike<number> | null): ResultN3 {
+  const N = 3;
+  const out = emptyResult();
+  if (L == null || x == null) {
+    out.status = SNM_NULL_ARGUMENT;
+    return out;
+  }
+  const yv = y ?? null;
+  if (L.length !== N * N || x.length % N !== 0 || (yv !== null && yv.length !== x.length)) {
+    throw new TypeError(`decomposeN3: L must hold 9 numbers and x, y the same multiple of 3 (n x m, row-major), got ${L.length}, ${x.length} and ${yv?.length ?? "no y"}`);
+  }
+  const m = x.length / N;
+  out.fromMap = 1;
+  if (m < 1) {
+    fail(out, SNM_BAD_COUNT);
+    return out;
+  }
+  if (!allFinite(L) || !allFinite(x) || (yv !== null && !allFinite(yv))) {
+    fail(out, SNM_NONFINITE_INPUT);
+    return out;
+  }
+  // L0 = L 2^-e exactly, its largest entry in [1/2, 1): nothing below depends on L's scale
+  const L0 = Array.from(L);
+  scaleExact(L0);
+  // every x_i (and y_i) non-zero; the sign of L from y; the first bad point's status
+  const xi = new Array(N).fill(0), yi = new Array(N).fill(0);
+  let s = 0.0, bad = 0;
+  for (let i = 0; i < m && bad === 0; i++) {
+    loadPoint(x, m, i, xi);
+    const w0 = L0[0] * xi[0] + L0[1] * xi[1] + L0[2] * xi[2];
+    const w1 = L0[3] * xi[0] + L0[4] * xi[1] + L0[5] * xi[2];
+    const w2 = L0[6] * xi[0] + L0[7] * xi[1] + L0[8] * xi[2];
+    const nx = xi[0] * xi[0] + xi[1] * xi[1] + xi[2] * xi[2], nl = w0 * w0 + w1 * w1 + w2 * w2;
+    if (!(nx > 0.0)) {
+      bad = SNM_NOT_GENERAL_POSITION;
+    } else if (yv !== null) {
+      loadPoint(yv, m, i, yi);
+      const ny = yi[0] * yi[0] + yi[1] * yi[1] + yi[2] * yi[2];
+      const v = yi[0] * w0 + yi[1] * w1 + yi[2] * w2;
+      const tol = SNM_TOL_DEPTH * Math.sqrt(nl * ny);
+      const e = v > tol ? 1.0 : (v < -tol ? -1.0 : 0.0);
+      if (!(ny > 0.0)) bad = SNM_NOT_GENERAL_POSITION;
+      else if (e === 0.0 || (i > 0 && e !== s)) bad = SNM_INCONSISTENT_SIGNS;
+      s = e;
+    }
+  }
+  if (yv === null || bad !== 0) s = 1.0;
+  const A = L0.map((a) => a * s);
+  const x0 = new Array(N).fill(0);
+  loadPoint(x, m, 0, x0);
+  const rv = mapCore(A, x0, out, { x, y: yv, m, bad });
+  if (bad !== 0 && rv !== SNM_SINGULAR_MAP) { // as the C, whose test of L comes before the points'
+    const res = emptyResult();
+    res.fromMap = 1;
+    fail(res, bad);
+    return res;
   }
   return out;
 }

@@ -3,9 +3,11 @@ import {
   SNM_CASE_NONE, SNM_CASE_PURE_ROTATION, SNM_CASE_I, SNM_CASE_II, SNM_CASE_III, SNM_CASE_VI,
   SNM_NULL_ARGUMENT, SNM_NONFINITE_INPUT, SNM_NOT_GENERAL_POSITION, SNM_INCONSISTENT_SIGNS, SNM_MULTIPLICITY_FAILS,
   SNM_NO_REAL_INTERSECTION, SNM_NO_POSITIVE_DEPTHS, SNM_FAMILY_MEMBER_NOT_FOUND, SNM_RESCALE,
+  SNM_SINGULAR_MAP, SNM_BAD_COUNT,
   SNM_TOL_GP, SNM_TOL_COND, SNM_TOL_EQ, SNM_TOL_KAPPA, SNM_TOL_DEPTH, SNM_TOL_RES,
   SNM_FAST_LO, SNM_FAST_HI, SNM_ORTH, SNM_H_REFINE,
   pow2i, pow2_scale, pow2_third, pow2_third_inv, rcbrt, det_k, ldexp, scaleColumn, allFinite, zeroColumn,
+  ldexpRound, scaleExact,
 } from "./snm.js";
 
 void [SNM_CASE_NONE, SNM_TOL_GP, SNM_TOL_COND, SNM_TOL_EQ, SNM_TOL_KAPPA, SNM_TOL_DEPTH, SNM_TOL_RES, SNM_FAST_LO,
@@ -2026,8 +2028,9 @@ function core(x: ArrayLike<number>, y: ArrayLike<number>, out: ResultN4): number
   const er_D = 2.0 * er_rho * (er_k1 * (er_a + 1.0) * (er_k2 - 1.0) + er_k2 * (er_b + er_a) * (1.0 - er_k1)) * er_iq * er_iq;
   const er_dw1 = er_D / (w1c + Math.sqrt(w1c * w1c + er_D));
   const er_dw2 = er_D / (w2c + Math.sqrt(w2c * w2c + er_D));
-  const er_v1 = er_rho * sigma3 * w1c / (delta - sigma0);
-  const er_vn = er_rho * sigma3 * w2c / (sigma3 - delta);
+  // v_1, v_n move by rho sigma_n / gap, where w_1, w_2 is not 0 (cases I, II: a gap may be 0)
+  const er_v1 = (w1c > 0.0 ? er_rho * sigma3 * w1c / (delta - sigma0) : 0.0);
+  const er_vn = (w2c > 0.0 ? er_rho * sigma3 * w2c / (sigma3 - delta) : 0.0);
   const er_Eu = Math.sqrt(er_rho * er_rho + er_dw1 * er_dw1 + er_dw2 * er_dw2 + er_v1 * er_v1 + er_vn * er_vn);
   const er_Ep = Math.sqrt(er_rho * er_rho + (sc6 * sc6 * (er_dw1 * er_dw1 + er_v1 * er_v1) + sc7 * sc7 * (er_dw2 * er_dw2 + er_vn * er_vn)) / (sc6 * sc6 * w1c * w1c + sc7 * sc7 * w2c * w2c));
   const er_E = (er_Eu > er_Ep ? er_Eu : er_Ep);
@@ -2183,6 +2186,1121 @@ export function solveBatchN4(x: ArrayLike<number>, y: ArrayLike<number>): Result
   for (let k = 0; k < x.length / 20; k++) {
     const part = (v: ArrayLike<number>) => Array.from({ length: 20 }, (_, i) => v[k * 20 + i]);
     out.push(solveN4(part(x), part(y)));
+  }
+  return out;
+}
+/** |s|^2 neither overflows nor underflows in the products below; outside, a
+ * point is scaled exactly by a power of 2 first. */
+function moderate(s: number): boolean {
+  return s > 1e-75 && s < 1e75;
+}
+
+/** Point i of v (n x m row-major, stride m) into w, scaled exactly by 2^-e
+ * when |v_i|^2 is not moderate (returns e, else 0): the tests are scale-free,
+ * and a depth computed from w is 2^e times that of v_i. */
+function loadPoint(v: ArrayLike<number>, m: number, i: number, w: number[]): number {
+  w[0] = v[0 * m + i];
+  w[1] = v[1 * m + i];
+  w[2] = v[2 * m + i];
+  w[3] = v[3 * m + i];
+  return moderate(w[0] * w[0] + w[1] * w[1] + w[2] * w[2] + w[3] * w[3]) ? 0 : scaleExact(w);
+}
+
+/** (40): p^T x_i > SNM_TOL_DEPTH |p| |x_i| for every point (squared), each
+ * x_i loaded as loadPoint does: 0 if not, else the square of the depth factor
+ * max(1, max_i |p| |x_i| / p^T x_i). */
+function depthsOk(x: ArrayLike<number>, m: number, p: number[]): number {
+  const pp = p[0] * p[0] + p[1] * p[1] + p[2] * p[2] + p[3] * p[3], dt2 = SNM_TOL_DEPTH * SNM_TOL_DEPTH * pp;
+  const xi = new Array(4).fill(0);
+  let df = 1.0;
+  for (let i = 0; i < m; i++) {
+    loadPoint(x, m, i, xi);
+    const nx = xi[0] * xi[0] + xi[1] * xi[1] + xi[2] * xi[2] + xi[3] * xi[3];
+    const px = p[0] * xi[0] + p[1] * xi[1] + p[2] * xi[2] + p[3] * xi[3];
+    if (!(px > 0.0 && px * px > dt2 * nx)) return 0.0;
+    const f = pp * nx / (px * px);
+    if (f > df) df = f;
+  }
+  return df;
+}
+
+/** Every condition of (1) but (40), which the caller has checked (depthsOk),
+ * for a candidate from a given map: y_i (Lm x_i without y) only has to see a
+ * positive depth b_i, U^T U = I to the tolerance; the solution, with the
+ * depths of the first min(m, 5) points (zeros beyond) and its residual,
+ * or null. */
+function accept(x: ArrayLike<number>, y: ArrayLike<number> | null, m: number, Lm: number[], U: number[], t: number[],
+                p: number[], tolEq: number): SolutionN4 | null {
+  const tol = 100.0 * tolEq > SNM_TOL_RES ? 100.0 * tolEq : SNM_TOL_RES;
+  const s = emptySolution();
+  const xi = new Array(4).fill(0), yv = new Array(4).fill(0), q = new Array(4).fill(0);
+  let fin = true;
+  for (let i = 0; i < m; i++) {
+    const ex = loadPoint(x, m, i, xi), ey = y ? loadPoint(y, m, i, yv) : ex;
+    const px = p[0] * xi[0] + p[1] * xi[1] + p[2] * xi[2] + p[3] * xi[3];
+    let a = 1.0 / px;
+    q[0] = t[0] + a * (U[0] * xi[0] + U[1] * xi[1] + U[2] * xi[2] + U[3] * xi[3]);
+    q[1] = t[1] + a * (U[4] * xi[0] + U[5] * xi[1] + U[6] * xi[2] + U[7] * xi[3]);
+    q[2] = t[2] + a * (U[8] * xi[0] + U[9] * xi[1] + U[10] * xi[2] + U[11] * xi[3]);
+    q[3] = t[3] + a * (U[12] * xi[0] + U[13] * xi[1] + U[14] * xi[2] + U[15] * xi[3]);
+    if (!y) {
+      yv[0] = Lm[0] * xi[0] + Lm[1] * xi[1] + Lm[2] * xi[2] + Lm[3] * xi[3];
+      yv[1] = Lm[4] * xi[0] + Lm[5] * xi[1] + Lm[6] * xi[2] + Lm[7] * xi[3];
+      yv[2] = Lm[8] * xi[0] + Lm[9] * xi[1] + Lm[10] * xi[2] + Lm[11] * xi[3];
+      yv[3] = Lm[12] * xi[0] + Lm[13] * xi[1] + Lm[14] * xi[2] + Lm[15] * xi[3];
+    }
+    const yy = yv[0] * yv[0] + yv[1] * yv[1] + yv[2] * yv[2] + yv[3] * yv[3];
+    const yi = yv[0] * q[0] + yv[1] * q[1] + yv[2] * q[2] + yv[3] * q[3];
+    let b = yi / yy;
+    if (!(b > 0.0)) return null;
+    if (ex !== 0 || ey !== 0) { // the depths of the scaled point back to the given one
+      a = ldexpRound(a, -ex);
+      b = ldexpRound(b, -ey);
+      if (!(a > 0.0 && b > 0.0 && a < Infinity && b < Infinity)) return null;
+    }
+    if (i < 5) {
+      s.alpha[i] = a;
+      s.beta[i] = b;
+      fin = fin && Number.isFinite(a) && Number.isFinite(b);
+    }
+  }
+  // U^T U = I
+  let worst = 0.0, g: number;
+  g = Math.abs(U[0] * U[0] + U[4] * U[4] + U[8] * U[8] + U[12] * U[12] - 1.0);
+  if (!(g <= worst)) worst = g;
+  g = Math.abs(U[0] * U[1] + U[4] * U[5] + U[8] * U[9] + U[12] * U[13]);
+  if (!(g <= worst)) worst = g;
+  g = Math.abs(U[0] * U[2] + U[4] * U[6] + U[8] * U[10] + U[12] * U[14]);
+  if (!(g <= worst)) worst = g;
+  g = Math.abs(U[0] * U[3] + U[4] * U[7] + U[8] * U[11] + U[12] * U[15]);
+  if (!(g <= worst)) worst = g;
+  g = Math.abs(U[1] * U[1] + U[5] * U[5] + U[9] * U[9] + U[13] * U[13] - 1.0);
+  if (!(g <= worst)) worst = g;
+  g = Math.abs(U[1] * U[2] + U[5] * U[6] + U[9] * U[10] + U[13] * U[14]);
+  if (!(g <= worst)) worst = g;
+  g = Math.abs(U[1] * U[3] + U[5] * U[7] + U[9] * U[11] + U[13] * U[15]);
+  if (!(g <= worst)) worst = g;
+  g = Math.abs(U[2] * U[2] + U[6] * U[6] + U[10] * U[10] + U[14] * U[14] - 1.0);
+  if (!(g <= worst)) worst = g;
+  g = Math.abs(U[2] * U[3] + U[6] * U[7] + U[10] * U[11] + U[14] * U[15]);
+  if (!(g <= worst)) worst = g;
+  g = Math.abs(U[3] * U[3] + U[7] * U[7] + U[11] * U[11] + U[15] * U[15] - 1.0);
+  if (!(g <= worst)) worst = g;
+  if (!(worst <= tol)) return null; // also rejects NaN
+  if (!fin || !allFinite(U) || !allFinite(t) || !allFinite(p)) return null;
+  s.residual = worst;
+  s.U = U.slice();
+  s.t = t.slice();
+  s.p = p.slice();
+  return s;
+}
+
+/** max_i |p| |x_i| / p^T x_i: how much the depths 1 / p^T x_i amplify an error of p. */
+function depthFactor(p: number[], x: ArrayLike<number>, m: number): number {
+  const pn2 = p[0] * p[0] + p[1] * p[1] + p[2] * p[2] + p[3] * p[3];
+  const xi = new Array(4).fill(0);
+  let df = 1.0;
+  for (let i = 0; i < m; i++) {
+    let px = 0.0, nx = 0.0;
+    loadPoint(x, m, i, xi);
+    for (let r = 0; r < 4; r++) { px += p[r] * xi[r]; nx += xi[r] * xi[r]; }
+    const f = pn2 * nx / (px * px);
+    if (f > df) df = f;
+  }
+  return Math.sqrt(df);
+}
+
+/** Solve a z = b for nrhs right-hand sides (a 4 x 4, b 4 x nrhs, row-major,
+ * both overwritten, b by z) by partial pivoting; false for a zero pivot. */
+function luSolve(a: number[], b: number[], nrhs: number): boolean {
+  const N = 4;
+  for (let k = 0; k < N; k++) {
+    let piv = k;
+    let best = Math.abs(a[k * N + k]);
+    for (let r = k + 1; r < N; r++) if (Math.abs(a[r * N + k]) > best) { best = Math.abs(a[r * N + k]); piv = r; }
+    if (best === 0.0) return false;
+    if (piv !== k) {
+      for (let c = 0; c < N; c++) { const s = a[k * N + c]; a[k * N + c] = a[piv * N + c]; a[piv * N + c] = s; }
+      for (let j = 0; j < nrhs; j++) { const s = b[k * nrhs + j]; b[k * nrhs + j] = b[piv * nrhs + j]; b[piv * nrhs + j] = s; }
+    }
+    for (let r = k + 1; r < N; r++) {
+      const f = a[r * N + k] / a[k * N + k];
+      for (let c = k + 1; c < N; c++) a[r * N + c] -= f * a[k * N + c];
+      for (let j = 0; j < nrhs; j++) b[r * nrhs + j] -= f * b[k * nrhs + j];
+    }
+  }
+  for (let k = N - 1; k >= 0; k--) {
+    for (let j = 0; j < nrhs; j++) {
+      let s = b[k * nrhs + j];
+      for (let c = k + 1; c < N; c++) s -= a[k * N + c] * b[c * nrhs + j];
+      b[k * nrhs + j] = s / a[k * N + k];
+    }
+  }
+  return true;
+}
+
+/** Whether q^T x_i > SNM_TOL_DEPTH |q| |x_i| for every point. */
+function inCone(x: ArrayLike<number>, m: number, q: number[]): boolean {
+  let nq = 0.0;
+  for (let r = 0; r < 4; r++) nq += q[r] * q[r];
+  if (!(nq > 0.0) || !Number.isFinite(nq)) return false;
+  const w = new Array(4).fill(0);
+  for (let i = 0; i < m; i++) {
+    let v = 0.0, nx = 0.0;
+    loadPoint(x, m, i, w);
+    for (let r = 0; r < 4; r++) { v += q[r] * w[r]; nx += w[r] * w[r]; }
+    if (!(v > 0.0 && v * v > SNM_TOL_DEPTH * SNM_TOL_DEPTH * nq * nx)) return false;
+  }
+  return true;
+}
+
+/** A q with q^T x_i > 0 for every i (the cone of (16)) into q: 1 with such a
+ * q (verified), 0 when the cone is proved empty (the first n+1 points, in
+ * general position, already span R^n positively), -1 when the bounded search
+ * found none (the first n+1 points' cone point, then at most 64 (m + n)
+ * perceptron steps from the sum of the unit x_i). */
+function conePoint(x: ArrayLike<number>, m: number, q: number[]): number {
+  const N = 4;
+  if (m >= N + 1) {
+    // the first n+1 points scaled exactly to a largest entry in [1/2, 1): the cone is the
+    // same, and q^T x_j = w_j below has a margin of the points' own scale
+    const P: number[][] = [];
+    for (let j = 0; j <= N; j++) {
+      P.push(Array.from({ length: N }, (_, r) => x[r * m + j]));
+      scaleExact(P[j]);
+    }
+    const X = new Array(N * N).fill(0), c = new Array(N).fill(0), w = new Array(N).fill(0);
+    for (let r = 0; r < N; r++) for (let j = 0; j < N; j++) X[r * N + j] = P[j][r];
+    for (let r = 0; r < N; r++) c[r] = P[N][r];
+    if (luSolve(X, c, 1)) {
+      let k = 0, s = 0.0;
+      for (let j = 1; j < N; j++) if (c[j] > c[k]) k = j;
+      if (!(c[k] > 0.0)) return 0;
+      for (let j = 0; j < N; j++) if (j !== k) s += Math.abs(c[j]);
+      for (let j = 0; j < N; j++) w[j] = j === k ? (1.0 + s) / c[k] : 1.0;
+      for (let r = 0; r < N; r++) for (let j = 0; j < N; j++) X[j * N + r] = P[j][r];
+      for (let r = 0; r < N; r++) q[r] = w[r];
+      if (luSolve(X, q, 1) && inCone(x, m, q)) return 1;
+      if (m === N + 1) return -1; // rounding at the cone's edge
+    }
+  }
+  const w = new Array(N).fill(0);
+  for (let r = 0; r < N; r++) q[r] = 0.0;
+  for (let i = 0; i < m; i++) {
+    let nx = 0.0;
+    loadPoint(x, m, i, w);
+    for (let r = 0; r < N; r++) nx += w[r] * w[r];
+    if (!(nx > 0.0)) return -1;
+    nx = Math.sqrt(nx);
+    for (let r = 0; r < N; r++) q[r] += w[r] / nx;
+  }
+  for (let it = 0; it < 64 * (m + N); it++) {
+    let bad = -1, nq = 0.0, nb = 0.0;
+    for (let r = 0; r < N; r++) nq += q[r] * q[r];
+    nq = Math.sqrt(nq);
+    for (let i = 0; i < m && bad < 0; i++) {
+      let v = 0.0, nx = 0.0;
+      loadPoint(x, m, i, w);
+      for (let r = 0; r < N; r++) { v += q[r] * w[r]; nx += w[r] * w[r]; }
+      if (!(v > 0.0 && v * v > SNM_TOL_DEPTH * SNM_TOL_DEPTH * nq * nq * nx)) bad = i;
+    }
+    if (bad < 0) return nq > 0.0 ? 1 : -1;
+    loadPoint(x, m, bad, w);
+    for (let r = 0; r < N; r++) nb += w[r] * w[r];
+    nb = Math.sqrt(nb);
+    for (let r = 0; r < N; r++) q[r] = q[r] / (nq > 0.0 ? nq : 1.0) + w[r] / nb;
+  }
+  return -1;
+}
+
+/** The member of a family result (pure rotation or case III) through param:
+ * (47) U = L (I - 2 u u^T), t = U u, p = -2 u with u = param / |param| (a pure
+ * rotation: U = L, t = 0, p = param), checked on all m points; its error eb
+ * times the depth factor.  The solution, or null. */
+function member(out: ResultN4, x: ArrayLike<number>, y: ArrayLike<number> | null, m: number, param: number[],
+                eb: number): SolutionN4 | null {
+  const N = 4;
+  const U = new Array(N * N).fill(0), t = new Array(N).fill(0), p = new Array(N).fill(0), u = new Array(N).fill(0);
+  if (out.kase === SNM_CASE_PURE_ROTATION) {
+    for (let k = 0; k < N * N; k++) U[k] = out.L[k];
+    for (let r = 0; r < N; r++) p[r] = param[r];
+  } else {
+    let nu = 0.0;
+    for (let r = 0; r < N; r++) nu += param[r] * param[r];
+    nu = Math.sqrt(nu);
+    if (!(nu > 0.0) || !Number.isFinite(nu)) return null;
+    for (let r = 0; r < N; r++) u[r] = param[r] / nu;
+    for (let r = 0; r < N; r++) {
+      for (let c = 0; c < N; c++) {
+        let s = 0.0;
+        for (let k = 0; k < N; k++) s += out.L[r * N + k] * ((k === c ? 1.0 : 0.0) - 2.0 * u[k] * u[c]);
+        U[r * N + c] = s;
+      }
+    }
+    for (let r = 0; r < N; r++) {
+      let s = 0.0;
+      for (let c = 0; c < N; c++) s += U[r * N + c] * u[c];
+      t[r] = s;
+      p[r] = -2.0 * u[r];
+    }
+  }
+  if (!(depthsOk(x, m, p) > 0.0)) return null;
+  const sol = accept(x, y, m, out.L, U, t, p, out.tolEq);
+  if (sol === null) return null;
+  const e = eb * depthFactor(p, x, m);
+  sol.error = e < Infinity ? e : Infinity;
+  return sol;
+}
+
+/** The given points of a map problem, and the status of the first bad one (0: none). */
+interface MapPoints {
+  x: ArrayLike<number>;
+  y: ArrayLike<number> | null;
+  m: number;
+  bad: number;
+}
+
+/** After the straight-line part: a family's member through the cone point,
+ * or candidate j (where cv[j]) checked on all m points into the next slot;
+ * the final status. */
+function mapFinish(out: ResultN4, pts: MapPoints, fam: boolean, eb: number, cv: boolean[], U: number[][],
+                   t: number[][], p: number[][]): number {
+  const { x, y, m } = pts;
+  if (fam) {
+    const q = new Array(4).fill(0);
+    const k = conePoint(x, m, q);
+    if (k !== 1) return fail(out, k === 0 ? SNM_NO_POSITIVE_DEPTHS : SNM_FAMILY_MEMBER_NOT_FOUND);
+    if (out.eps === -1) for (let r = 0; r < 4; r++) q[r] = -q[r];
+    const sol = member(out, x, y, m, q, eb);
+    if (sol === null) return fail(out, SNM_NO_POSITIVE_DEPTHS);
+    out.sol = [sol, emptySolution()];
+    out.nsol = 1;
+    out.status = 1;
+    return 1;
+  }
+  const kept: SolutionN4[] = [];
+  for (let j = 0; j < 2 && kept.length < 2; j++) {
+    if (!cv[j]) continue;
+    const f = depthsOk(x, m, p[j]); // (40) first: p alone
+    if (!(f > 0.0)) continue;
+    const sol = accept(x, y, m, out.L, U[j], t[j], p[j], out.tolEq);
+    if (sol === null) continue;
+    const e = eb * Math.sqrt(f);
+    sol.error = e < Infinity ? e : Infinity;
+    kept.push(sol);
+  }
+  if (kept.length === 0) return fail(out, SNM_NO_POSITIVE_DEPTHS);
+  out.sol = [kept[0], kept[1] ?? emptySolution()];
+  out.nsol = kept.length;
+  out.status = kept.length;
+  return kept.length;
+}
+
+/** The map entry's straight-line part (codegen/map_entry.py) on A = s L 2^-e
+ * and the loaded x_0, then mapFinish (only its singular-map status when a
+ * point was bad). */
+function mapCore(A: number[], x0: number[], out: ResultN4, pts: MapPoints): number {
+  const Am0 = A[0];
+  const Am1 = A[1];
+  const Am2 = A[2];
+  const Am3 = A[3];
+  const Am4 = A[4];
+  const Am5 = A[5];
+  const Am6 = A[6];
+  const Am7 = A[7];
+  const Am8 = A[8];
+  const Am9 = A[9];
+  const Am10 = A[10];
+  const Am11 = A[11];
+  const Am12 = A[12];
+  const Am13 = A[13];
+  const Am14 = A[14];
+  const Am15 = A[15];
+  const xs0 = x0[0];
+  const xs5 = x0[1];
+  const xs10 = x0[2];
+  const xs15 = x0[3];
+  // the columns' lengths; the map non-singular by a scale-free margin (Hadamard ratio h)
+  const nc0 = Am0 * Am0 + Am4 * Am4 + Am8 * Am8 + Am12 * Am12;
+  const nc1 = Am1 * Am1 + Am5 * Am5 + Am9 * Am9 + Am13 * Am13;
+  const nc2 = Am2 * Am2 + Am6 * Am6 + Am10 * Am10 + Am14 * Am14;
+  const nc3 = Am3 * Am3 + Am7 * Am7 + Am11 * Am11 + Am15 * Am15;
+  const prod = Math.sqrt(nc0) * Math.sqrt(nc1) * Math.sqrt(nc2) * Math.sqrt(nc3);
+  if (!(prod > 0.0) || !(prod < Infinity)) { return fail(out, SNM_SINGULAR_MAP); }
+  // det A by the LU of the template's lu_solve (partial pivoting)
+  const lmk0_f0 = Math.abs(Am0);
+  const lmk0_f1 = Math.abs(Am4);
+  const lmk0_f2 = Math.abs(Am8);
+  const lmk0_f3 = Math.abs(Am12);
+  let lmk0_best: number = 0;
+  lmk0_best = lmk0_f0;
+  const lmk0_t1 = lmk0_f1 > lmk0_best;
+  lmk0_best = (lmk0_t1 ? lmk0_f1 : lmk0_best);
+  const lmk0_t2 = lmk0_f2 > lmk0_best;
+  lmk0_best = (lmk0_t2 ? lmk0_f2 : lmk0_best);
+  const lmk0_t3 = lmk0_f3 > lmk0_best;
+  lmk0_best = (lmk0_t3 ? lmk0_f3 : lmk0_best);
+  const lmk0_c0 = !lmk0_t1 && !lmk0_t2 && !lmk0_t3;
+  const lmk0_c1 = lmk0_t1 && !lmk0_t2 && !lmk0_t3;
+  const lmk0_c2 = lmk0_t2 && !lmk0_t3;
+  const lmk0_c3 = lmk0_t3;
+  const lmk0_a0_0 = (lmk0_c1 ? Am4 : (lmk0_c2 ? Am8 : (lmk0_c3 ? Am12 : Am0)));
+  const lmk0_a1_0 = (lmk0_c1 ? Am0 : Am4);
+  const lmk0_a2_0 = (lmk0_c2 ? Am0 : Am8);
+  const lmk0_a3_0 = (lmk0_c3 ? Am0 : Am12);
+  const lmk0_a0_1 = (lmk0_c1 ? Am5 : (lmk0_c2 ? Am9 : (lmk0_c3 ? Am13 : Am1)));
+  const lmk0_a1_1 = (lmk0_c1 ? Am1 : Am5);
+  const lmk0_a2_1 = (lmk0_c2 ? Am1 : Am9);
+  const lmk0_a3_1 = (lmk0_c3 ? Am1 : Am13);
+  const lmk0_a0_2 = (lmk0_c1 ? Am6 : (lmk0_c2 ? Am10 : (lmk0_c3 ? Am14 : Am2)));
+  const lmk0_a1_2 = (lmk0_c1 ? Am2 : Am6);
+  const lmk0_a2_2 = (lmk0_c2 ? Am2 : Am10);
+  const lmk0_a3_2 = (lmk0_c3 ? Am2 : Am14);
+  const lmk0_a0_3 = (lmk0_c1 ? Am7 : (lmk0_c2 ? Am11 : (lmk0_c3 ? Am15 : Am3)));
+  const lmk0_a1_3 = (lmk0_c1 ? Am3 : Am7);
+  const lmk0_a2_3 = (lmk0_c2 ? Am3 : Am11);
+  const lmk0_a3_3 = (lmk0_c3 ? Am3 : Am15);
+  const lmk0_m1 = lmk0_a1_0 / lmk0_a0_0;
+  const lmk0_e1_1 = lmk0_a1_1 - lmk0_m1 * lmk0_a0_1;
+  const lmk0_e1_2 = lmk0_a1_2 - lmk0_m1 * lmk0_a0_2;
+  const lmk0_e1_3 = lmk0_a1_3 - lmk0_m1 * lmk0_a0_3;
+  const lmk0_m2 = lmk0_a2_0 / lmk0_a0_0;
+  const lmk0_e2_1 = lmk0_a2_1 - lmk0_m2 * lmk0_a0_1;
+  const lmk0_e2_2 = lmk0_a2_2 - lmk0_m2 * lmk0_a0_2;
+  const lmk0_e2_3 = lmk0_a2_3 - lmk0_m2 * lmk0_a0_3;
+  const lmk0_m3 = lmk0_a3_0 / lmk0_a0_0;
+  const lmk0_e3_1 = lmk0_a3_1 - lmk0_m3 * lmk0_a0_1;
+  const lmk0_e3_2 = lmk0_a3_2 - lmk0_m3 * lmk0_a0_2;
+  const lmk0_e3_3 = lmk0_a3_3 - lmk0_m3 * lmk0_a0_3;
+  const lmdd0 = (lmk0_c0 ? 1.0 : -1.0) * lmk0_a0_0;
+  const lmk1_f1 = Math.abs(lmk0_e1_1);
+  const lmk1_f2 = Math.abs(lmk0_e2_1);
+  const lmk1_f3 = Math.abs(lmk0_e3_1);
+  let lmk1_best: number = 0;
+  lmk1_best = lmk1_f1;
+  const lmk1_t1 = lmk1_f2 > lmk1_best;
+  lmk1_best = (lmk1_t1 ? lmk1_f2 : lmk1_best);
+  const lmk1_t2 = lmk1_f3 > lmk1_best;
+  lmk1_best = (lmk1_t2 ? lmk1_f3 : lmk1_best);
+  const lmk1_c0 = !lmk1_t1 && !lmk1_t2;
+  const lmk1_c1 = lmk1_t1 && !lmk1_t2;
+  const lmk1_c2 = lmk1_t2;
+  const lmk1_a1_1 = (lmk1_c1 ? lmk0_e2_1 : (lmk1_c2 ? lmk0_e3_1 : lmk0_e1_1));
+  const lmk1_a2_1 = (lmk1_c1 ? lmk0_e1_1 : lmk0_e2_1);
+  const lmk1_a3_1 = (lmk1_c2 ? lmk0_e1_1 : lmk0_e3_1);
+  const lmk1_a1_2 = (lmk1_c1 ? lmk0_e2_2 : (lmk1_c2 ? lmk0_e3_2 : lmk0_e1_2));
+  const lmk1_a2_2 = (lmk1_c1 ? lmk0_e1_2 : lmk0_e2_2);
+  const lmk1_a3_2 = (lmk1_c2 ? lmk0_e1_2 : lmk0_e3_2);
+  const lmk1_a1_3 = (lmk1_c1 ? lmk0_e2_3 : (lmk1_c2 ? lmk0_e3_3 : lmk0_e1_3));
+  const lmk1_a2_3 = (lmk1_c1 ? lmk0_e1_3 : lmk0_e2_3);
+  const lmk1_a3_3 = (lmk1_c2 ? lmk0_e1_3 : lmk0_e3_3);
+  const lmk1_m2 = lmk1_a2_1 / lmk1_a1_1;
+  const lmk1_e2_2 = lmk1_a2_2 - lmk1_m2 * lmk1_a1_2;
+  const lmk1_e2_3 = lmk1_a2_3 - lmk1_m2 * lmk1_a1_3;
+  const lmk1_m3 = lmk1_a3_1 / lmk1_a1_1;
+  const lmk1_e3_2 = lmk1_a3_2 - lmk1_m3 * lmk1_a1_2;
+  const lmk1_e3_3 = lmk1_a3_3 - lmk1_m3 * lmk1_a1_3;
+  const lmdd1 = (lmk1_c0 ? lmdd0 : -lmdd0) * lmk1_a1_1;
+  const lmk2_f2 = Math.abs(lmk1_e2_2);
+  const lmk2_f3 = Math.abs(lmk1_e3_2);
+  let lmk2_best: number = 0;
+  lmk2_best = lmk2_f2;
+  const lmk2_t1 = lmk2_f3 > lmk2_best;
+  lmk2_best = (lmk2_t1 ? lmk2_f3 : lmk2_best);
+  const lmk2_c0 = !lmk2_t1;
+  const lmk2_c1 = lmk2_t1;
+  const lmk2_a2_2 = (lmk2_c1 ? lmk1_e3_2 : lmk1_e2_2);
+  const lmk2_a3_2 = (lmk2_c1 ? lmk1_e2_2 : lmk1_e3_2);
+  const lmk2_a2_3 = (lmk2_c1 ? lmk1_e3_3 : lmk1_e2_3);
+  const lmk2_a3_3 = (lmk2_c1 ? lmk1_e2_3 : lmk1_e3_3);
+  const lmk2_m3 = lmk2_a3_2 / lmk2_a2_2;
+  const lmk2_e3_3 = lmk2_a3_3 - lmk2_m3 * lmk2_a2_3;
+  const lmdd2 = (lmk2_c0 ? lmdd1 : -lmdd1) * lmk2_a2_2;
+  const lmk3_f3 = Math.abs(lmk2_e3_3);
+  let lmk3_best: number = 0;
+  lmk3_best = lmk3_f3;
+  const lmk3_a3_3 = lmk2_e3_3;
+  const lmdd3 = lmdd2 * lmk3_a3_3;
+  if ((lmk0_best === 0.0) || (lmk1_best === 0.0) || (lmk2_best === 0.0) || (lmk3_best === 0.0)) { return fail(out, SNM_SINGULAR_MAP); }
+  const det = lmdd3;
+  const h = Math.abs(det) / prod;
+  if (!(h > SNM_TOL_GP) || !(Math.abs(det) < Infinity)) { return fail(out, SNM_SINGULAR_MAP); }
+  // |det A| subnormal: refused (the C goes on with pow)
+  if (!(Math.abs(det) >= 2.2250738585072014e-308)) { return fail(out, SNM_SINGULAR_MAP); }
+  // L as given: its rounding, amplified at most 1 / h by its columns' angles, with a margin of 8 for this path (the tolerances as 64 DBL_EPSILON / h)
+  const cond = 8.0 / h;
+  const te = 64.0 * Number.EPSILON / h;
+  const tol_eq = (te > SNM_TOL_EQ ? te : SNM_TOL_EQ);
+  const tol_kappa = SNM_TOL_KAPPA * Number.EPSILON * cond;
+  out.cond = cond;
+  out.tolEq = tol_eq;
+  out.tolKappa = tol_kappa;
+  // eps = sgn det(s L) (the sign rule is in A)
+  const ev = (det > 0.0 ? 1.0 : -1.0);
+  out.eps = (det > 0.0 ? 1 : -1);
+  // L0 = A 2^-k exactly with |det L0| in [1, 2^n); scale = |det L0|^(-1/n) 2^-k
+  const zf = det_shift_n4(det);
+  const scale = det_scale_n4(det);
+  const L0_0 = Am0 * zf;
+  const L0_1 = Am1 * zf;
+  const L0_2 = Am2 * zf;
+  const L0_3 = Am3 * zf;
+  const L0_4 = Am4 * zf;
+  const L0_5 = Am5 * zf;
+  const L0_6 = Am6 * zf;
+  const L0_7 = Am7 * zf;
+  const L0_8 = Am8 * zf;
+  const L0_9 = Am9 * zf;
+  const L0_10 = Am10 * zf;
+  const L0_11 = Am11 * zf;
+  const L0_12 = Am12 * zf;
+  const L0_13 = Am13 * zf;
+  const L0_14 = Am14 * zf;
+  const L0_15 = Am15 * zf;
+  let A0: number = 0, A1: number = 0, A2: number = 0, A3: number = 0, A4: number = 0, A5: number = 0, A6: number = 0, A7: number = 0, A8: number = 0, A9: number = 0, A10: number = 0, A11: number = 0, A12: number = 0, A13: number = 0, A14: number = 0, A15: number = 0, V0: number = 0, V1: number = 0, V2: number = 0, V3: number = 0, V4: number = 0, V5: number = 0, V6: number = 0, V7: number = 0, V8: number = 0, V9: number = 0, V10: number = 0, V11: number = 0, V12: number = 0, V13: number = 0, V14: number = 0, V15: number = 0;
+  A0 = L0_0;
+  V0 = 1.0;
+  A1 = L0_1;
+  V1 = 0.0;
+  A2 = L0_2;
+  V2 = 0.0;
+  A3 = L0_3;
+  V3 = 0.0;
+  A4 = L0_4;
+  V4 = 0.0;
+  A5 = L0_5;
+  V5 = 1.0;
+  A6 = L0_6;
+  V6 = 0.0;
+  A7 = L0_7;
+  V7 = 0.0;
+  A8 = L0_8;
+  V8 = 0.0;
+  A9 = L0_9;
+  V9 = 0.0;
+  A10 = L0_10;
+  V10 = 1.0;
+  A11 = L0_11;
+  V11 = 0.0;
+  A12 = L0_12;
+  V12 = 0.0;
+  A13 = L0_13;
+  V13 = 0.0;
+  A14 = L0_14;
+  V14 = 0.0;
+  A15 = L0_15;
+  V15 = 1.0;
+  // the sweeps; the iteration ends after a sweep whose rotations all had |tan| < 1e-8 (or that had none)
+  for (let it1 = 0; it1 < 60; it1++) {
+    let maxtt: number = 0;
+    maxtt = 0.0;
+    const j01_a = A0 * A0 + A4 * A4 + A8 * A8 + A12 * A12;
+    const j01_b = A1 * A1 + A5 * A5 + A9 * A9 + A13 * A13;
+    const j01_g = A0 * A1 + A4 * A5 + A8 * A9 + A12 * A13;
+    const j01_rot = !(j01_g * j01_g <= 1.6e-31 * j01_a * j01_b);
+    if (j01_rot) {
+      const j01_small = Math.abs(j01_g) < 1e-09 * Math.abs(j01_b - j01_a);
+      const j01_zeta = (j01_b - j01_a) / (2.0 * j01_g);
+      const j01_tt = (j01_small ? j01_g / (j01_b - j01_a) : (j01_zeta >= 0.0 ? 1.0 : -1.0) / (Math.abs(j01_zeta) + Math.sqrt(1.0 + j01_zeta * j01_zeta)));
+      const j01_cs = (j01_small ? 1.0 : 1.0 / Math.sqrt(1.0 + j01_tt * j01_tt));
+      const j01_sn = (j01_small ? j01_tt : j01_cs * j01_tt);
+      maxtt = (Math.abs(j01_tt) > maxtt ? Math.abs(j01_tt) : maxtt);
+      const j01_oA0 = A0;
+      A0 = j01_cs * j01_oA0 - j01_sn * A1;
+      A1 = j01_sn * j01_oA0 + j01_cs * A1;
+      const j01_oA4 = A4;
+      A4 = j01_cs * j01_oA4 - j01_sn * A5;
+      A5 = j01_sn * j01_oA4 + j01_cs * A5;
+      const j01_oA8 = A8;
+      A8 = j01_cs * j01_oA8 - j01_sn * A9;
+      A9 = j01_sn * j01_oA8 + j01_cs * A9;
+      const j01_oA12 = A12;
+      A12 = j01_cs * j01_oA12 - j01_sn * A13;
+      A13 = j01_sn * j01_oA12 + j01_cs * A13;
+      const j01_oV0 = V0;
+      V0 = j01_cs * j01_oV0 - j01_sn * V1;
+      V1 = j01_sn * j01_oV0 + j01_cs * V1;
+      const j01_oV4 = V4;
+      V4 = j01_cs * j01_oV4 - j01_sn * V5;
+      V5 = j01_sn * j01_oV4 + j01_cs * V5;
+      const j01_oV8 = V8;
+      V8 = j01_cs * j01_oV8 - j01_sn * V9;
+      V9 = j01_sn * j01_oV8 + j01_cs * V9;
+      const j01_oV12 = V12;
+      V12 = j01_cs * j01_oV12 - j01_sn * V13;
+      V13 = j01_sn * j01_oV12 + j01_cs * V13;
+    }
+    const j02_a = A0 * A0 + A4 * A4 + A8 * A8 + A12 * A12;
+    const j02_b = A2 * A2 + A6 * A6 + A10 * A10 + A14 * A14;
+    const j02_g = A0 * A2 + A4 * A6 + A8 * A10 + A12 * A14;
+    const j02_rot = !(j02_g * j02_g <= 1.6e-31 * j02_a * j02_b);
+    if (j02_rot) {
+      const j02_small = Math.abs(j02_g) < 1e-09 * Math.abs(j02_b - j02_a);
+      const j02_zeta = (j02_b - j02_a) / (2.0 * j02_g);
+      const j02_tt = (j02_small ? j02_g / (j02_b - j02_a) : (j02_zeta >= 0.0 ? 1.0 : -1.0) / (Math.abs(j02_zeta) + Math.sqrt(1.0 + j02_zeta * j02_zeta)));
+      const j02_cs = (j02_small ? 1.0 : 1.0 / Math.sqrt(1.0 + j02_tt * j02_tt));
+      const j02_sn = (j02_small ? j02_tt : j02_cs * j02_tt);
+      maxtt = (Math.abs(j02_tt) > maxtt ? Math.abs(j02_tt) : maxtt);
+      const j02_oA0 = A0;
+      A0 = j02_cs * j02_oA0 - j02_sn * A2;
+      A2 = j02_sn * j02_oA0 + j02_cs * A2;
+      const j02_oA4 = A4;
+      A4 = j02_cs * j02_oA4 - j02_sn * A6;
+      A6 = j02_sn * j02_oA4 + j02_cs * A6;
+      const j02_oA8 = A8;
+      A8 = j02_cs * j02_oA8 - j02_sn * A10;
+      A10 = j02_sn * j02_oA8 + j02_cs * A10;
+      const j02_oA12 = A12;
+      A12 = j02_cs * j02_oA12 - j02_sn * A14;
+      A14 = j02_sn * j02_oA12 + j02_cs * A14;
+      const j02_oV0 = V0;
+      V0 = j02_cs * j02_oV0 - j02_sn * V2;
+      V2 = j02_sn * j02_oV0 + j02_cs * V2;
+      const j02_oV4 = V4;
+      V4 = j02_cs * j02_oV4 - j02_sn * V6;
+      V6 = j02_sn * j02_oV4 + j02_cs * V6;
+      const j02_oV8 = V8;
+      V8 = j02_cs * j02_oV8 - j02_sn * V10;
+      V10 = j02_sn * j02_oV8 + j02_cs * V10;
+      const j02_oV12 = V12;
+      V12 = j02_cs * j02_oV12 - j02_sn * V14;
+      V14 = j02_sn * j02_oV12 + j02_cs * V14;
+    }
+    const j03_a = A0 * A0 + A4 * A4 + A8 * A8 + A12 * A12;
+    const j03_b = A3 * A3 + A7 * A7 + A11 * A11 + A15 * A15;
+    const j03_g = A0 * A3 + A4 * A7 + A8 * A11 + A12 * A15;
+    const j03_rot = !(j03_g * j03_g <= 1.6e-31 * j03_a * j03_b);
+    if (j03_rot) {
+      const j03_small = Math.abs(j03_g) < 1e-09 * Math.abs(j03_b - j03_a);
+      const j03_zeta = (j03_b - j03_a) / (2.0 * j03_g);
+      const j03_tt = (j03_small ? j03_g / (j03_b - j03_a) : (j03_zeta >= 0.0 ? 1.0 : -1.0) / (Math.abs(j03_zeta) + Math.sqrt(1.0 + j03_zeta * j03_zeta)));
+      const j03_cs = (j03_small ? 1.0 : 1.0 / Math.sqrt(1.0 + j03_tt * j03_tt));
+      const j03_sn = (j03_small ? j03_tt : j03_cs * j03_tt);
+      maxtt = (Math.abs(j03_tt) > maxtt ? Math.abs(j03_tt) : maxtt);
+      const j03_oA0 = A0;
+      A0 = j03_cs * j03_oA0 - j03_sn * A3;
+      A3 = j03_sn * j03_oA0 + j03_cs * A3;
+      const j03_oA4 = A4;
+      A4 = j03_cs * j03_oA4 - j03_sn * A7;
+      A7 = j03_sn * j03_oA4 + j03_cs * A7;
+      const j03_oA8 = A8;
+      A8 = j03_cs * j03_oA8 - j03_sn * A11;
+      A11 = j03_sn * j03_oA8 + j03_cs * A11;
+      const j03_oA12 = A12;
+      A12 = j03_cs * j03_oA12 - j03_sn * A15;
+      A15 = j03_sn * j03_oA12 + j03_cs * A15;
+      const j03_oV0 = V0;
+      V0 = j03_cs * j03_oV0 - j03_sn * V3;
+      V3 = j03_sn * j03_oV0 + j03_cs * V3;
+      const j03_oV4 = V4;
+      V4 = j03_cs * j03_oV4 - j03_sn * V7;
+      V7 = j03_sn * j03_oV4 + j03_cs * V7;
+      const j03_oV8 = V8;
+      V8 = j03_cs * j03_oV8 - j03_sn * V11;
+      V11 = j03_sn * j03_oV8 + j03_cs * V11;
+      const j03_oV12 = V12;
+      V12 = j03_cs * j03_oV12 - j03_sn * V15;
+      V15 = j03_sn * j03_oV12 + j03_cs * V15;
+    }
+    const j12_a = A1 * A1 + A5 * A5 + A9 * A9 + A13 * A13;
+    const j12_b = A2 * A2 + A6 * A6 + A10 * A10 + A14 * A14;
+    const j12_g = A1 * A2 + A5 * A6 + A9 * A10 + A13 * A14;
+    const j12_rot = !(j12_g * j12_g <= 1.6e-31 * j12_a * j12_b);
+    if (j12_rot) {
+      const j12_small = Math.abs(j12_g) < 1e-09 * Math.abs(j12_b - j12_a);
+      const j12_zeta = (j12_b - j12_a) / (2.0 * j12_g);
+      const j12_tt = (j12_small ? j12_g / (j12_b - j12_a) : (j12_zeta >= 0.0 ? 1.0 : -1.0) / (Math.abs(j12_zeta) + Math.sqrt(1.0 + j12_zeta * j12_zeta)));
+      const j12_cs = (j12_small ? 1.0 : 1.0 / Math.sqrt(1.0 + j12_tt * j12_tt));
+      const j12_sn = (j12_small ? j12_tt : j12_cs * j12_tt);
+      maxtt = (Math.abs(j12_tt) > maxtt ? Math.abs(j12_tt) : maxtt);
+      const j12_oA1 = A1;
+      A1 = j12_cs * j12_oA1 - j12_sn * A2;
+      A2 = j12_sn * j12_oA1 + j12_cs * A2;
+      const j12_oA5 = A5;
+      A5 = j12_cs * j12_oA5 - j12_sn * A6;
+      A6 = j12_sn * j12_oA5 + j12_cs * A6;
+      const j12_oA9 = A9;
+      A9 = j12_cs * j12_oA9 - j12_sn * A10;
+      A10 = j12_sn * j12_oA9 + j12_cs * A10;
+      const j12_oA13 = A13;
+      A13 = j12_cs * j12_oA13 - j12_sn * A14;
+      A14 = j12_sn * j12_oA13 + j12_cs * A14;
+      const j12_oV1 = V1;
+      V1 = j12_cs * j12_oV1 - j12_sn * V2;
+      V2 = j12_sn * j12_oV1 + j12_cs * V2;
+      const j12_oV5 = V5;
+      V5 = j12_cs * j12_oV5 - j12_sn * V6;
+      V6 = j12_sn * j12_oV5 + j12_cs * V6;
+      const j12_oV9 = V9;
+      V9 = j12_cs * j12_oV9 - j12_sn * V10;
+      V10 = j12_sn * j12_oV9 + j12_cs * V10;
+      const j12_oV13 = V13;
+      V13 = j12_cs * j12_oV13 - j12_sn * V14;
+      V14 = j12_sn * j12_oV13 + j12_cs * V14;
+    }
+    const j13_a = A1 * A1 + A5 * A5 + A9 * A9 + A13 * A13;
+    const j13_b = A3 * A3 + A7 * A7 + A11 * A11 + A15 * A15;
+    const j13_g = A1 * A3 + A5 * A7 + A9 * A11 + A13 * A15;
+    const j13_rot = !(j13_g * j13_g <= 1.6e-31 * j13_a * j13_b);
+    if (j13_rot) {
+      const j13_small = Math.abs(j13_g) < 1e-09 * Math.abs(j13_b - j13_a);
+      const j13_zeta = (j13_b - j13_a) / (2.0 * j13_g);
+      const j13_tt = (j13_small ? j13_g / (j13_b - j13_a) : (j13_zeta >= 0.0 ? 1.0 : -1.0) / (Math.abs(j13_zeta) + Math.sqrt(1.0 + j13_zeta * j13_zeta)));
+      const j13_cs = (j13_small ? 1.0 : 1.0 / Math.sqrt(1.0 + j13_tt * j13_tt));
+      const j13_sn = (j13_small ? j13_tt : j13_cs * j13_tt);
+      maxtt = (Math.abs(j13_tt) > maxtt ? Math.abs(j13_tt) : maxtt);
+      const j13_oA1 = A1;
+      A1 = j13_cs * j13_oA1 - j13_sn * A3;
+      A3 = j13_sn * j13_oA1 + j13_cs * A3;
+      const j13_oA5 = A5;
+      A5 = j13_cs * j13_oA5 - j13_sn * A7;
+      A7 = j13_sn * j13_oA5 + j13_cs * A7;
+      const j13_oA9 = A9;
+      A9 = j13_cs * j13_oA9 - j13_sn * A11;
+      A11 = j13_sn * j13_oA9 + j13_cs * A11;
+      const j13_oA13 = A13;
+      A13 = j13_cs * j13_oA13 - j13_sn * A15;
+      A15 = j13_sn * j13_oA13 + j13_cs * A15;
+      const j13_oV1 = V1;
+      V1 = j13_cs * j13_oV1 - j13_sn * V3;
+      V3 = j13_sn * j13_oV1 + j13_cs * V3;
+      const j13_oV5 = V5;
+      V5 = j13_cs * j13_oV5 - j13_sn * V7;
+      V7 = j13_sn * j13_oV5 + j13_cs * V7;
+      const j13_oV9 = V9;
+      V9 = j13_cs * j13_oV9 - j13_sn * V11;
+      V11 = j13_sn * j13_oV9 + j13_cs * V11;
+      const j13_oV13 = V13;
+      V13 = j13_cs * j13_oV13 - j13_sn * V15;
+      V15 = j13_sn * j13_oV13 + j13_cs * V15;
+    }
+    const j23_a = A2 * A2 + A6 * A6 + A10 * A10 + A14 * A14;
+    const j23_b = A3 * A3 + A7 * A7 + A11 * A11 + A15 * A15;
+    const j23_g = A2 * A3 + A6 * A7 + A10 * A11 + A14 * A15;
+    const j23_rot = !(j23_g * j23_g <= 1.6e-31 * j23_a * j23_b);
+    if (j23_rot) {
+      const j23_small = Math.abs(j23_g) < 1e-09 * Math.abs(j23_b - j23_a);
+      const j23_zeta = (j23_b - j23_a) / (2.0 * j23_g);
+      const j23_tt = (j23_small ? j23_g / (j23_b - j23_a) : (j23_zeta >= 0.0 ? 1.0 : -1.0) / (Math.abs(j23_zeta) + Math.sqrt(1.0 + j23_zeta * j23_zeta)));
+      const j23_cs = (j23_small ? 1.0 : 1.0 / Math.sqrt(1.0 + j23_tt * j23_tt));
+      const j23_sn = (j23_small ? j23_tt : j23_cs * j23_tt);
+      maxtt = (Math.abs(j23_tt) > maxtt ? Math.abs(j23_tt) : maxtt);
+      const j23_oA2 = A2;
+      A2 = j23_cs * j23_oA2 - j23_sn * A3;
+      A3 = j23_sn * j23_oA2 + j23_cs * A3;
+      const j23_oA6 = A6;
+      A6 = j23_cs * j23_oA6 - j23_sn * A7;
+      A7 = j23_sn * j23_oA6 + j23_cs * A7;
+      const j23_oA10 = A10;
+      A10 = j23_cs * j23_oA10 - j23_sn * A11;
+      A11 = j23_sn * j23_oA10 + j23_cs * A11;
+      const j23_oA14 = A14;
+      A14 = j23_cs * j23_oA14 - j23_sn * A15;
+      A15 = j23_sn * j23_oA14 + j23_cs * A15;
+      const j23_oV2 = V2;
+      V2 = j23_cs * j23_oV2 - j23_sn * V3;
+      V3 = j23_sn * j23_oV2 + j23_cs * V3;
+      const j23_oV6 = V6;
+      V6 = j23_cs * j23_oV6 - j23_sn * V7;
+      V7 = j23_sn * j23_oV6 + j23_cs * V7;
+      const j23_oV10 = V10;
+      V10 = j23_cs * j23_oV10 - j23_sn * V11;
+      V11 = j23_sn * j23_oV10 + j23_cs * V11;
+      const j23_oV14 = V14;
+      V14 = j23_cs * j23_oV14 - j23_sn * V15;
+      V15 = j23_sn * j23_oV14 + j23_cs * V15;
+    }
+    if (maxtt < 1e-08) { break; }
+  }
+  const sv0 = Math.sqrt(A0 * A0 + A4 * A4 + A8 * A8 + A12 * A12);
+  const sv1 = Math.sqrt(A1 * A1 + A5 * A5 + A9 * A9 + A13 * A13);
+  const sv2 = Math.sqrt(A2 * A2 + A6 * A6 + A10 * A10 + A14 * A14);
+  const sv3 = Math.sqrt(A3 * A3 + A7 * A7 + A11 * A11 + A15 * A15);
+  // selection sort by sigma, ascending (the first least one), V's columns moved along
+  let so0_best: number = 0;
+  so0_best = sv0;
+  const so0_t1 = sv1 < so0_best;
+  so0_best = (so0_t1 ? sv1 : so0_best);
+  const so0_t2 = sv2 < so0_best;
+  so0_best = (so0_t2 ? sv2 : so0_best);
+  const so0_t3 = sv3 < so0_best;
+  so0_best = (so0_t3 ? sv3 : so0_best);
+  const so0_c1 = so0_t1 && !so0_t2 && !so0_t3;
+  const so0_c2 = so0_t2 && !so0_t3;
+  const so0_c3 = so0_t3;
+  const so0_s0 = (so0_c1 ? sv1 : (so0_c2 ? sv2 : (so0_c3 ? sv3 : sv0)));
+  const so0_s1 = (so0_c1 ? sv0 : sv1);
+  const so0_s2 = (so0_c2 ? sv0 : sv2);
+  const so0_s3 = (so0_c3 ? sv0 : sv3);
+  const so0_v0_0 = (so0_c1 ? V1 : (so0_c2 ? V2 : (so0_c3 ? V3 : V0)));
+  const so0_v0_1 = (so0_c1 ? V0 : V1);
+  const so0_v0_2 = (so0_c2 ? V0 : V2);
+  const so0_v0_3 = (so0_c3 ? V0 : V3);
+  const so0_v1_0 = (so0_c1 ? V5 : (so0_c2 ? V6 : (so0_c3 ? V7 : V4)));
+  const so0_v1_1 = (so0_c1 ? V4 : V5);
+  const so0_v1_2 = (so0_c2 ? V4 : V6);
+  const so0_v1_3 = (so0_c3 ? V4 : V7);
+  const so0_v2_0 = (so0_c1 ? V9 : (so0_c2 ? V10 : (so0_c3 ? V11 : V8)));
+  const so0_v2_1 = (so0_c1 ? V8 : V9);
+  const so0_v2_2 = (so0_c2 ? V8 : V10);
+  const so0_v2_3 = (so0_c3 ? V8 : V11);
+  const so0_v3_0 = (so0_c1 ? V13 : (so0_c2 ? V14 : (so0_c3 ? V15 : V12)));
+  const so0_v3_1 = (so0_c1 ? V12 : V13);
+  const so0_v3_2 = (so0_c2 ? V12 : V14);
+  const so0_v3_3 = (so0_c3 ? V12 : V15);
+  let so1_best: number = 0;
+  so1_best = so0_s1;
+  const so1_t1 = so0_s2 < so1_best;
+  so1_best = (so1_t1 ? so0_s2 : so1_best);
+  const so1_t2 = so0_s3 < so1_best;
+  so1_best = (so1_t2 ? so0_s3 : so1_best);
+  const so1_c1 = so1_t1 && !so1_t2;
+  const so1_c2 = so1_t2;
+  const so1_s1 = (so1_c1 ? so0_s2 : (so1_c2 ? so0_s3 : so0_s1));
+  const so1_s2 = (so1_c1 ? so0_s1 : so0_s2);
+  const so1_s3 = (so1_c2 ? so0_s1 : so0_s3);
+  const so1_v0_2 = (so1_c1 ? so0_v0_1 : so0_v0_2);
+  const so1_v0_3 = (so1_c2 ? so0_v0_1 : so0_v0_3);
+  const so1_v1_2 = (so1_c1 ? so0_v1_1 : so0_v1_2);
+  const so1_v1_3 = (so1_c2 ? so0_v1_1 : so0_v1_3);
+  const so1_v2_2 = (so1_c1 ? so0_v2_1 : so0_v2_2);
+  const so1_v2_3 = (so1_c2 ? so0_v2_1 : so0_v2_3);
+  const so1_v3_2 = (so1_c1 ? so0_v3_1 : so0_v3_2);
+  const so1_v3_3 = (so1_c2 ? so0_v3_1 : so0_v3_3);
+  let so2_best: number = 0;
+  so2_best = so1_s2;
+  const so2_t1 = so1_s3 < so2_best;
+  so2_best = (so2_t1 ? so1_s3 : so2_best);
+  const so2_c1 = so2_t1;
+  const so2_s2 = (so2_c1 ? so1_s3 : so1_s2);
+  const so2_s3 = (so2_c1 ? so1_s2 : so1_s3);
+  const so2_v0_3 = (so2_c1 ? so1_v0_2 : so1_v0_3);
+  const so2_v1_3 = (so2_c1 ? so1_v1_2 : so1_v1_3);
+  const so2_v2_3 = (so2_c1 ? so1_v2_2 : so1_v2_3);
+  const so2_v3_3 = (so2_c1 ? so1_v3_2 : so1_v3_3);
+  const sg0 = so0_s0;
+  const sg1 = so1_s1;
+  const sg2 = so2_s2;
+  const sg3 = so2_s3;
+  const W0 = so0_v0_0;
+  const W4 = so0_v1_0;
+  const W8 = so0_v2_0;
+  const W12 = so0_v3_0;
+  const W3 = so2_v0_3;
+  const W7 = so2_v1_3;
+  const W11 = so2_v2_3;
+  const W15 = so2_v3_3;
+  // decide: (16) pure rotation, (48) case III
+  const sigma0 = sg0 * scale;
+  const sigma1 = sg1 * scale;
+  const sigma2 = sg2 * scale;
+  const sigma3 = sg3 * scale;
+  const L_0 = L0_0 * scale;
+  const L_1 = L0_1 * scale;
+  const L_2 = L0_2 * scale;
+  const L_3 = L0_3 * scale;
+  const L_4 = L0_4 * scale;
+  const L_5 = L0_5 * scale;
+  const L_6 = L0_6 * scale;
+  const L_7 = L0_7 * scale;
+  const L_8 = L0_8 * scale;
+  const L_9 = L0_9 * scale;
+  const L_10 = L0_10 * scale;
+  const L_11 = L0_11 * scale;
+  const L_12 = L0_12 * scale;
+  const L_13 = L0_13 * scale;
+  const L_14 = L0_14 * scale;
+  const L_15 = L0_15 * scale;
+  out.L[0] = L_0;
+  out.L[1] = L_1;
+  out.L[2] = L_2;
+  out.L[3] = L_3;
+  out.L[4] = L_4;
+  out.L[5] = L_5;
+  out.L[6] = L_6;
+  out.L[7] = L_7;
+  out.L[8] = L_8;
+  out.L[9] = L_9;
+  out.L[10] = L_10;
+  out.L[11] = L_11;
+  out.L[12] = L_12;
+  out.L[13] = L_13;
+  out.L[14] = L_14;
+  out.L[15] = L_15;
+  out.sigma[0] = sigma0;
+  out.sigma[1] = sigma1;
+  out.sigma[2] = sigma2;
+  out.sigma[3] = sigma3;
+  const fam = sigma3 - sigma0 <= tol_eq * sigma3;
+  // (19): the n-2 middle singular values equal (erratum_19_which_delta)
+  const mult = sigma2 - sigma1 > tol_eq * sigma2;
+  const nri = (sigma1 - sigma0 <= tol_eq * sigma1) || (sigma3 - sigma2 <= tol_eq * sigma3);
+  if (!fam && mult && nri) { return fail(out, SNM_NO_REAL_INTERSECTION); }
+  if (!fam && mult) { return fail(out, SNM_MULTIPLICITY_FAILS); }
+  // (21): delta, the geometric mean of the middle singular values
+  const lg = Math.log(sigma1) + Math.log(sigma2);
+  const lgm = lg / 2.0;
+  const delta = Math.exp(lgm);
+  // (21), (31), (33), (49): lambda, lambda^n eps, kappa_1, kappa_2, w_1^2, w_2^2, g_1, g_2
+  const cs_x0 = delta * delta;
+  const cs_x1 = sigma3 * sigma3;
+  const cs_x2 = 1.0 / cs_x1;
+  const cs_x3 = cs_x0 * cs_x2;
+  const cs_x4 = sigma0 * sigma0;
+  const cs_x5 = 1.0 / cs_x4;
+  const cs_x6 = cs_x0 * cs_x5;
+  const cs_x7 = 1 / (cs_x0 * (cs_x2 - cs_x5));
+  const cs_x8 = ev * cs_x0;
+  const sc0 = 1.0 / delta;
+  const sc1 = ev / (delta * delta * delta * delta);
+  const sc2 = cs_x3;
+  const sc3 = cs_x6;
+  const sc4 = -cs_x7 * (cs_x6 - 1);
+  const sc5 = cs_x7 * (cs_x3 - 1);
+  const sc6 = cs_x4 * cs_x8 - 1;
+  const sc7 = cs_x1 * cs_x8 - 1;
+  const tol_res = (100.0 * tol_eq > SNM_TOL_RES ? 100.0 * tol_eq : SNM_TOL_RES);
+  // kappa = 1: case I (38), case II; else case VI (49), (50)
+  const c1 = Math.abs(sc2 - 1.0) <= tol_kappa;
+  const c2 = !c1 && (Math.abs(sc3 - 1.0) <= tol_kappa);
+  const c6 = !c1 && !c2;
+  const w1 = Math.sqrt((sc4 > 0.0 ? sc4 : 0.0));
+  const w2 = Math.sqrt((sc5 > 0.0 ? sc5 : 0.0));
+  // pair 0: (1, 0) / (-1, 0) in case I, (0, 1) / (0, -1) in case II, (w1, w2) / (-w1, -w2) in VI; pair 1 (VI): (w1, -w2) / (-w1, w2); the sign of p^T x_0 keeps one of each
+  const a0p = (c1 ? 1.0 : (c2 ? 0.0 : w1));
+  const b0p = (c1 ? 0.0 : (c2 ? 1.0 : w2));
+  const a0n = (c1 ? -1.0 : (c2 ? 0.0 : -w1));
+  const b0n = (c1 ? 0.0 : (c2 ? -1.0 : -w2));
+  const nw2 = -w2;
+  const pa0 = sc6 * a0p;
+  const pb0 = sc7 * b0p;
+  const kv0 = (W0 * pa0 + W3 * pb0) * xs0 + (W4 * pa0 + W7 * pb0) * xs5 + (W8 * pa0 + W11 * pb0) * xs10 + (W12 * pa0 + W15 * pb0) * xs15;
+  const pa1 = sc6 * w1;
+  const pb1 = sc7 * nw2;
+  const kv1 = (W0 * pa1 + W3 * pb1) * xs0 + (W4 * pa1 + W7 * pb1) * xs5 + (W8 * pa1 + W11 * pb1) * xs10 + (W12 * pa1 + W15 * pb1) * xs15;
+  const m0 = kv0 > 0.0;
+  const m1 = kv1 > 0.0;
+  const vA = kv0 !== 0.0;
+  const vB = c6 && (kv1 !== 0.0);
+  const Aa = (m0 ? a0p : a0n);
+  const Ab = (m0 ? b0p : b0n);
+  const Ba = (m1 ? w1 : -w1);
+  const Bb = (m1 ? nw2 : w2);
+  // the kept candidates in the order of their numbers (0 = pair 0's first, 1, 2 pair 1's, 3 = pair 0's second)
+  const first = vA && (m0 || !vB);
+  const ua0 = (first ? Aa : Ba);
+  const ub0 = (first ? Ab : Bb);
+  const ua1 = (first ? Ba : Aa);
+  const ub1 = (first ? Bb : Ab);
+  const cv0 = (vA || vB) && !fam;
+  const cv1 = vA && vB && !fam;
+  const qa0 = sc6 * ua0;
+  const qb0 = sc7 * ub0;
+  const u0_0 = W0 * ua0 + W3 * ub0;
+  const p0_0 = W0 * qa0 + W3 * qb0;
+  const u0_1 = W4 * ua0 + W7 * ub0;
+  const p0_1 = W4 * qa0 + W7 * qb0;
+  const u0_2 = W8 * ua0 + W11 * ub0;
+  const p0_2 = W8 * qa0 + W11 * qb0;
+  const u0_3 = W12 * ua0 + W15 * ub0;
+  const p0_3 = W12 * qa0 + W15 * qb0;
+  const qa1 = sc6 * ua1;
+  const qb1 = sc7 * ub1;
+  const u1_0 = W0 * ua1 + W3 * ub1;
+  const p1_0 = W0 * qa1 + W3 * qb1;
+  const u1_1 = W4 * ua1 + W7 * ub1;
+  const p1_1 = W4 * qa1 + W7 * qb1;
+  const u1_2 = W8 * ua1 + W11 * ub1;
+  const p1_2 = W8 * qa1 + W11 * qb1;
+  const u1_3 = W12 * ua1 + W15 * ub1;
+  const p1_3 = W12 * qa1 + W15 * qb1;
+  // (37): the motion of candidate 0
+  const mo0_x0 = 1.0 / sc1;
+  const mo0_x1 = mo0_x0 * (L_0 * u0_0 + L_1 * u0_1 + L_2 * u0_2 + L_3 * u0_3);
+  const mo0_x2 = -mo0_x1 * p0_0 + L_0;
+  const mo0_x3 = -mo0_x1 * p0_1 + L_1;
+  const mo0_x4 = -mo0_x1 * p0_2 + L_2;
+  const mo0_x5 = -mo0_x1 * p0_3 + L_3;
+  const mo0_x6 = mo0_x0 * (L_4 * u0_0 + L_5 * u0_1 + L_6 * u0_2 + L_7 * u0_3);
+  const mo0_x7 = -mo0_x6 * p0_0 + L_4;
+  const mo0_x8 = -mo0_x6 * p0_1 + L_5;
+  const mo0_x9 = -mo0_x6 * p0_2 + L_6;
+  const mo0_x10 = -mo0_x6 * p0_3 + L_7;
+  const mo0_x11 = mo0_x0 * (L_8 * u0_0 + L_9 * u0_1 + L_10 * u0_2 + L_11 * u0_3);
+  const mo0_x12 = -mo0_x11 * p0_0 + L_8;
+  const mo0_x13 = -mo0_x11 * p0_1 + L_9;
+  const mo0_x14 = -mo0_x11 * p0_2 + L_10;
+  const mo0_x15 = -mo0_x11 * p0_3 + L_11;
+  const mo0_x16 = mo0_x0 * (L_12 * u0_0 + L_13 * u0_1 + L_14 * u0_2 + L_15 * u0_3);
+  const mo0_x17 = -mo0_x16 * p0_0 + L_12;
+  const mo0_x18 = -mo0_x16 * p0_1 + L_13;
+  const mo0_x19 = -mo0_x16 * p0_2 + L_14;
+  const mo0_x20 = -mo0_x16 * p0_3 + L_15;
+  const U0_0 = sc0 * mo0_x2;
+  const U0_1 = sc0 * mo0_x3;
+  const U0_2 = sc0 * mo0_x4;
+  const U0_3 = sc0 * mo0_x5;
+  const U0_4 = sc0 * mo0_x7;
+  const U0_5 = sc0 * mo0_x8;
+  const U0_6 = sc0 * mo0_x9;
+  const U0_7 = sc0 * mo0_x10;
+  const U0_8 = sc0 * mo0_x12;
+  const U0_9 = sc0 * mo0_x13;
+  const U0_10 = sc0 * mo0_x14;
+  const U0_11 = sc0 * mo0_x15;
+  const U0_12 = sc0 * mo0_x17;
+  const U0_13 = sc0 * mo0_x18;
+  const U0_14 = sc0 * mo0_x19;
+  const U0_15 = sc0 * mo0_x20;
+  const t0_0 = sc0 * (u0_0 * mo0_x2 + u0_1 * mo0_x3 + u0_2 * mo0_x4 + u0_3 * mo0_x5);
+  const t0_1 = sc0 * (u0_0 * mo0_x7 + u0_1 * mo0_x8 + u0_2 * mo0_x9 + u0_3 * mo0_x10);
+  const t0_2 = sc0 * (u0_0 * mo0_x12 + u0_1 * mo0_x13 + u0_2 * mo0_x14 + u0_3 * mo0_x15);
+  const t0_3 = sc0 * (u0_0 * mo0_x17 + u0_1 * mo0_x18 + u0_2 * mo0_x19 + u0_3 * mo0_x20);
+  // (37): the motion of candidate 1
+  const mo1_x0 = 1.0 / sc1;
+  const mo1_x1 = mo1_x0 * (L_0 * u1_0 + L_1 * u1_1 + L_2 * u1_2 + L_3 * u1_3);
+  const mo1_x2 = -mo1_x1 * p1_0 + L_0;
+  const mo1_x3 = -mo1_x1 * p1_1 + L_1;
+  const mo1_x4 = -mo1_x1 * p1_2 + L_2;
+  const mo1_x5 = -mo1_x1 * p1_3 + L_3;
+  const mo1_x6 = mo1_x0 * (L_4 * u1_0 + L_5 * u1_1 + L_6 * u1_2 + L_7 * u1_3);
+  const mo1_x7 = -mo1_x6 * p1_0 + L_4;
+  const mo1_x8 = -mo1_x6 * p1_1 + L_5;
+  const mo1_x9 = -mo1_x6 * p1_2 + L_6;
+  const mo1_x10 = -mo1_x6 * p1_3 + L_7;
+  const mo1_x11 = mo1_x0 * (L_8 * u1_0 + L_9 * u1_1 + L_10 * u1_2 + L_11 * u1_3);
+  const mo1_x12 = -mo1_x11 * p1_0 + L_8;
+  const mo1_x13 = -mo1_x11 * p1_1 + L_9;
+  const mo1_x14 = -mo1_x11 * p1_2 + L_10;
+  const mo1_x15 = -mo1_x11 * p1_3 + L_11;
+  const mo1_x16 = mo1_x0 * (L_12 * u1_0 + L_13 * u1_1 + L_14 * u1_2 + L_15 * u1_3);
+  const mo1_x17 = -mo1_x16 * p1_0 + L_12;
+  const mo1_x18 = -mo1_x16 * p1_1 + L_13;
+  const mo1_x19 = -mo1_x16 * p1_2 + L_14;
+  const mo1_x20 = -mo1_x16 * p1_3 + L_15;
+  const U1_0 = sc0 * mo1_x2;
+  const U1_1 = sc0 * mo1_x3;
+  const U1_2 = sc0 * mo1_x4;
+  const U1_3 = sc0 * mo1_x5;
+  const U1_4 = sc0 * mo1_x7;
+  const U1_5 = sc0 * mo1_x8;
+  const U1_6 = sc0 * mo1_x9;
+  const U1_7 = sc0 * mo1_x10;
+  const U1_8 = sc0 * mo1_x12;
+  const U1_9 = sc0 * mo1_x13;
+  const U1_10 = sc0 * mo1_x14;
+  const U1_11 = sc0 * mo1_x15;
+  const U1_12 = sc0 * mo1_x17;
+  const U1_13 = sc0 * mo1_x18;
+  const U1_14 = sc0 * mo1_x19;
+  const U1_15 = sc0 * mo1_x20;
+  const t1_0 = sc0 * (u1_0 * mo1_x2 + u1_1 * mo1_x3 + u1_2 * mo1_x4 + u1_3 * mo1_x5);
+  const t1_1 = sc0 * (u1_0 * mo1_x7 + u1_1 * mo1_x8 + u1_2 * mo1_x9 + u1_3 * mo1_x10);
+  const t1_2 = sc0 * (u1_0 * mo1_x12 + u1_1 * mo1_x13 + u1_2 * mo1_x14 + u1_3 * mo1_x15);
+  const t1_3 = sc0 * (u1_0 * mo1_x17 + u1_1 * mo1_x18 + u1_2 * mo1_x19 + u1_3 * mo1_x20);
+  const w1c = (c1 ? 1.0 : (c2 ? 0.0 : w1));
+  const w2c = (c1 ? 0.0 : (c2 ? 1.0 : w2));
+  // the error estimate (codegen/condition.py): rho through (15), (49), (51), the depths
+  const er_rho = cond * Number.EPSILON;
+  const er_a = sigma3 / delta;
+  const er_b = sigma3 / sigma0;
+  const er_k1 = 1.0 / (er_a * er_a);
+  const er_k2 = er_b * er_b * er_k1;
+  const er_iq = 1.0 / (er_k2 - er_k1);
+  const er_D = 2.0 * er_rho * (er_k1 * (er_a + 1.0) * (er_k2 - 1.0) + er_k2 * (er_b + er_a) * (1.0 - er_k1)) * er_iq * er_iq;
+  const er_dw1 = er_D / (w1c + Math.sqrt(w1c * w1c + er_D));
+  const er_dw2 = er_D / (w2c + Math.sqrt(w2c * w2c + er_D));
+  // v_1, v_n move by rho sigma_n / gap, where w_1, w_2 is not 0 (cases I, II: a gap may be 0)
+  const er_v1 = (w1c > 0.0 ? er_rho * sigma3 * w1c / (delta - sigma0) : 0.0);
+  const er_vn = (w2c > 0.0 ? er_rho * sigma3 * w2c / (sigma3 - delta) : 0.0);
+  const er_Eu = Math.sqrt(er_rho * er_rho + er_dw1 * er_dw1 + er_dw2 * er_dw2 + er_v1 * er_v1 + er_vn * er_vn);
+  const er_Ep = Math.sqrt(er_rho * er_rho + (sc6 * sc6 * (er_dw1 * er_dw1 + er_v1 * er_v1) + sc7 * sc7 * (er_dw2 * er_dw2 + er_vn * er_vn)) / (sc6 * sc6 * w1c * w1c + sc7 * sc7 * w2c * w2c));
+  const er_E = (er_Eu > er_Ep ? er_Eu : er_Ep);
+  const eb = (fam ? er_rho : er_E);
+  out.kase = (fam ? (ev > 0.0 ? SNM_CASE_PURE_ROTATION : SNM_CASE_III) : (c1 ? SNM_CASE_I : (c2 ? SNM_CASE_II : SNM_CASE_VI)));
+  out.family = (fam ? 1 : 0);
+  if (pts.bad !== 0) return 0;
+  return mapFinish(out, pts, fam, eb, [cv0, cv1],
+    [[U0_0, U0_1, U0_2, U0_3, U0_4, U0_5, U0_6, U0_7, U0_8, U0_9, U0_10, U0_11, U0_12, U0_13, U0_14, U0_15], [U1_0, U1_1, U1_2, U1_3, U1_4, U1_5, U1_6, U1_7, U1_8, U1_9, U1_10, U1_11, U1_12, U1_13, U1_14, U1_15]],
+    [[t0_0, t0_1, t0_2, t0_3], [t1_0, t1_1, t1_2, t1_3]],
+    [[p0_0, p0_1, p0_2, p0_3], [p1_0, p1_1, p1_2, p1_3]]);
+}
+
+/** The map entry point for n = 4 (the C's snm_decompose_n4):
+ * decompose a given map L (4 x 4 row-major, 16 numbers, any
+ * non-zero finite scale, either sign) into the motions of problem (1) for
+ * the directions x_i (the m columns of an n x m row-major array, m >= 1:
+ * x[r * m + i]) and their matches y_i (the same layout; null: y_i is L x_i).
+ * The sign of L is fixed by y (every y_i^T L x_i of one sign), L is scaled
+ * to |det L| = 1 (the result's L), eps = sgn det of it, and (15)-(51) run
+ * as for the solve, with the depth checks of (40) and b_i > 0 on all m
+ * points: y_i need not be parallel to L x_i (a noisy match), only on its
+ * positive side.  The result's alpha, beta hold the depths of the first
+ * min(m, 5) points (zeros beyond); fromMap is 1.  Statuses:
+ * SNM_BAD_COUNT (m = 0), SNM_NONFINITE_INPUT, SNM_SINGULAR_MAP (L not
+ * invertible by a scale-free margin: Hadamard ratio at most SNM_TOL_GP, or
+ * |det| of L scaled to its largest entry subnormal), SNM_NOT_GENERAL_POSITION
+ * (a zero x_i or y_i), SNM_INCONSISTENT_SIGNS, and the solve's; any finite
+ * lengths of the points (exact powers of 2 scale those out of range).
+ * SNM_NULL_ARGUMENT for a null L or x; a TypeError for L not of 16
+ * numbers, x not a multiple of 4, y not of x's length. */
+export function decomposeN4(L: ArrayLike<number>, x: ArrayLike<number>, y?: ArrayLike<number> | null): ResultN4 {
+  const N = 4;
+  const out = emptyResult();
+  if (L == null || x == null) {
+    out.status = SNM_NULL_ARGUMENT;
+    return out;
+  }
+  const yv = y ?? null;
+  if (L.length !== N * N || x.length % N !== 0 || (yv !== null && yv.length !== x.length)) {
+    throw new TypeError(`decomposeN4: L must hold 16 numbers and x, y the same multiple of 4 (n x m, row-major), got ${L.length}, ${x.length} and ${yv?.length ?? "no y"}`);
+  }
+  const m = x.length / N;
+  out.fromMap = 1;
+  if (m < 1) {
+    fail(out, SNM_BAD_COUNT);
+    return out;
+  }
+  if (!allFinite(L) || !allFinite(x) || (yv !== null && !allFinite(yv))) {
+    fail(out, SNM_NONFINITE_INPUT);
+    return out;
+  }
+  // L0 = L 2^-e exactly, its largest entry in [1/2, 1): nothing below depends on L's scale
+  const L0 = Array.from(L);
+  scaleExact(L0);
+  // every x_i (and y_i) non-zero; the sign of L from y; the first bad point's status
+  const xi = new Array(N).fill(0), yi = new Array(N).fill(0);
+  let s = 0.0, bad = 0;
+  for (let i = 0; i < m && bad === 0; i++) {
+    loadPoint(x, m, i, xi);
+    const w0 = L0[0] * xi[0] + L0[1] * xi[1] + L0[2] * xi[2] + L0[3] * xi[3];
+    const w1 = L0[4] * xi[0] + L0[5] * xi[1] + L0[6] * xi[2] + L0[7] * xi[3];
+    const w2 = L0[8] * xi[0] + L0[9] * xi[1] + L0[10] * xi[2] + L0[11] * xi[3];
+    const w3 = L0[12] * xi[0] + L0[13] * xi[1] + L0[14] * xi[2] + L0[15] * xi[3];
+    const nx = xi[0] * xi[0] + xi[1] * xi[1] + xi[2] * xi[2] + xi[3] * xi[3], nl = w0 * w0 + w1 * w1 + w2 * w2 + w3 * w3;
+    if (!(nx > 0.0)) {
+      bad = SNM_NOT_GENERAL_POSITION;
+    } else if (yv !== null) {
+      loadPoint(yv, m, i, yi);
+      const ny = yi[0] * yi[0] + yi[1] * yi[1] + yi[2] * yi[2] + yi[3] * yi[3];
+      const v = yi[0] * w0 + yi[1] * w1 + yi[2] * w2 + yi[3] * w3;
+      const tol = SNM_TOL_DEPTH * Math.sqrt(nl * ny);
+      const e = v > tol ? 1.0 : (v < -tol ? -1.0 : 0.0);
+      if (!(ny > 0.0)) bad = SNM_NOT_GENERAL_POSITION;
+      else if (e === 0.0 || (i > 0 && e !== s)) bad = SNM_INCONSISTENT_SIGNS;
+      s = e;
+    }
+  }
+  if (yv === null || bad !== 0) s = 1.0;
+  const A = L0.map((a) => a * s);
+  const x0 = new Array(N).fill(0);
+  loadPoint(x, m, 0, x0);
+  const rv = mapCore(A, x0, out, { x, y: yv, m, bad });
+  if (bad !== 0 && rv !== SNM_SINGULAR_MAP) { // as the C, whose test of L comes before the points'
+    const res = emptyResult();
+    res.fromMap = 1;
+    fail(res, bad);
+    return res;
   }
   return out;
 }

@@ -3,7 +3,10 @@
 // node dist/src/snmcheck.js: the port's program for `snmotion check-port`:
 // problems as JSON lines on standard input, {"x": [[...]], "y": [[...]]} (n
 // rows, n+1 columns), one result per line on standard output in the layout
-// of `snmotion solve` (status, case, reason, solutions, family).
+// of `snmotion solve` (status, case, reason, solutions, family).  A line
+// with "L" is a problem of the map entry point, {"L": [[...]], "x": [[...]],
+// "y": [[...]] or null} (L n x n, x and y n rows and m columns), answered by
+// decomposeN<n> in the same layout.
 import { createInterface } from "node:readline";
 import * as snm from "./index.js";
 
@@ -13,6 +16,12 @@ const solvers: Record<number, (x: number[], y: number[]) => Result> = {
   4: snm.solveN4,
   5: snm.solveN5,
   6: snm.solveN6,
+};
+const decomposers: Record<number, (L: number[], x: number[], y: number[] | null) => Result> = {
+  3: snm.decomposeN3,
+  4: snm.decomposeN4,
+  5: snm.decomposeN5,
+  6: snm.decomposeN6,
 };
 
 function rows(v: number[], n: number): number[][] {
@@ -29,12 +38,15 @@ lines.on("line", (line) => {
     process.stderr.write(`error: problem ${k}: n = ${n}: the port solves n = 3..6\n`);
     process.exit(2);
   }
-  const r = solvers[n](p.x.flat(), p.y.flat());
+  const map = "L" in p;
+  const r = map ? decomposers[n](p.L.flat(), p.x.flat(), p.y == null ? null : p.y.flat()) : solvers[n](p.x.flat(), p.y.flat());
+  // a map problem's depths: its first min(m, n+1) points'
+  const depths = map ? Math.min(p.x[0].length, n + 1) : n + 1;
   const solved = r.status > 0;
   const family = solved && r.family === 1;
   const out = {
     n, status: r.status, case: solved ? snm.caseLabel(r.kase) : "none", reason: solved ? null : snm.reason(r.status),
-    solutions: solved && !family ? r.sol.slice(0, r.nsol).map((s) => ({ U: rows(s.U, n), t: s.t, p: s.p, alpha: s.alpha, beta: s.beta })) : [],
+    solutions: solved && !family ? r.sol.slice(0, r.nsol).map((s) => ({ U: rows(s.U, n), t: s.t, p: s.p, alpha: s.alpha.slice(0, depths), beta: s.beta.slice(0, depths) })) : [],
     family: family ? { kind: snm.caseLabel(r.kase) } : null,
   };
   process.stdout.write(JSON.stringify(out) + "\n");

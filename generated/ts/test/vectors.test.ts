@@ -3,7 +3,9 @@
 // The shared test vectors (generated/vectors, or the folder in SNM_VECTORS):
 // the case (and for "none" the reason) and the number of solutions exactly,
 // each expected solution by one returned within the vector's value_tol (U,
-// t absolute, p relative to |p|, alpha, beta relative), a family by its kind.
+// t absolute, p relative to |p|, alpha, beta relative), a family by its kind;
+// the same for the vectors' map entries through the map entry point
+// (decomposeN<n>), and that entry point's own properties.
 import { test } from "node:test";
 import assert from "node:assert/strict";
 import { readFileSync } from "node:fs";
@@ -13,7 +15,7 @@ import * as snm from "../src/index.js";
 
 interface VecSolution { U: string[][]; t: string[]; p: string[]; alpha: string[]; beta: string[] }
 interface Vector {
-  id: string; x: string[][]; y: string[][]; value_tol: number;
+  id: string; x: string[][]; y: string[][]; value_tol: number; map?: { L: string[][]; scale: string };
   expected: { case: string; reason: string | null; solutions: VecSolution[]; family: { kind: string } | null };
 }
 
@@ -42,12 +44,48 @@ function solErr(e: VecSolution, g: snm.SolutionN3 | snm.SolutionN4 | snm.Solutio
   return Number.isNaN(w) ? Infinity : w;
 }
 
-const solvers: Record<number, (x: number[], y: number[]) => snm.ResultN3 | snm.ResultN4 | snm.ResultN5 | snm.ResultN6> = {
+type Result = snm.ResultN3 | snm.ResultN4 | snm.ResultN5 | snm.ResultN6;
+
+const solvers: Record<number, (x: number[], y: number[]) => Result> = {
   3: snm.solveN3,
   4: snm.solveN4,
   5: snm.solveN5,
   6: snm.solveN6,
 };
+
+const decomposers: Record<number, (L: number[], x: number[], y: number[] | null) => Result> = {
+  3: snm.decomposeN3,
+  4: snm.decomposeN4,
+  5: snm.decomposeN5,
+  6: snm.decomposeN6,
+};
+
+/** How result r of vector v's problem disagrees with its expected answer (none: []). */
+function answerFails(v: Vector, r: Result, n: number): string[] {
+  const fails: string[] = [];
+  const gotCase = r.status > 0 ? snm.caseLabel(r.kase) : "none";
+  const why = r.status > 0 ? "" : snm.reason(r.status);
+  const exp = v.expected;
+  if (gotCase !== exp.case || (exp.case === "none" && why !== exp.reason)) {
+    return [`${v.id}: case ${gotCase}/${why}, expected ${exp.case}/${exp.reason}`];
+  }
+  if (exp.family) {
+    return r.family !== 1 || snm.caseLabel(r.kase) !== exp.family.kind ? [`${v.id}: expected a ${exp.family.kind} family`] : [];
+  }
+  const sols = r.sol.slice(0, r.nsol);
+  for (const s of sols) {
+    for (const a of [...s.U, ...s.t, ...s.p, ...s.alpha, ...s.beta]) if (!Number.isFinite(a)) fails.push(`${v.id}: a value not finite`);
+  }
+  if (sols.length !== exp.solutions.length) {
+    fails.push(`${v.id}: ${sols.length} solutions, expected ${exp.solutions.length}`);
+    return fails;
+  }
+  for (const es of exp.solutions) {
+    const best = Math.min(...sols.map((g) => solErr(es, g, n)));
+    if (!(best <= v.value_tol)) fails.push(`${v.id}: solution off by ${best.toExponential(2)} > ${v.value_tol}`);
+  }
+  return fails;
+}
 
 for (const n of [3, 4, 5, 6]) {
   test(`the vectors for n = ${n}`, () => {
@@ -75,30 +113,7 @@ for (const n of [3, 4, 5, 6]) {
           fails.push(`${v.id} with a zero column and a NaN: status ${z.status}`);
         }
       }
-      const r = solvers[n](x, y);
-      const gotCase = r.status > 0 ? snm.caseLabel(r.kase) : "none";
-      const why = r.status > 0 ? "" : snm.reason(r.status);
-      const exp = v.expected;
-      if (gotCase !== exp.case || (exp.case === "none" && why !== exp.reason)) {
-        fails.push(`${v.id}: case ${gotCase}/${why}, expected ${exp.case}/${exp.reason}`);
-        continue;
-      }
-      if (exp.family) {
-        if (r.family !== 1 || snm.caseLabel(r.kase) !== exp.family.kind) fails.push(`${v.id}: expected a ${exp.family.kind} family`);
-        continue;
-      }
-      const sols = r.sol.slice(0, r.nsol);
-      for (const s of sols) {
-        for (const a of [...s.U, ...s.t, ...s.p, ...s.alpha, ...s.beta]) if (!Number.isFinite(a)) fails.push(`${v.id}: a value not finite`);
-      }
-      if (sols.length !== exp.solutions.length) {
-        fails.push(`${v.id}: ${sols.length} solutions, expected ${exp.solutions.length}`);
-        continue;
-      }
-      for (const es of exp.solutions) {
-        const best = Math.min(...sols.map((g) => solErr(es, g, n)));
-        if (!(best <= v.value_tol)) fails.push(`${v.id}: solution off by ${best.toExponential(2)} > ${v.value_tol}`);
-      }
+      fails.push(...answerFails(v, solvers[n](x, y), n));
     }
     assert.deepEqual(fails, []);
   });
@@ -200,5 +215,216 @@ for (const n of [3, 4, 5, 6]) {
     });
     assert.throws(() => batches[n](x.slice(1), y.slice(1)), TypeError);
     assert.deepEqual(batches[n]([], []), []);
+  });
+}
+
+/** the vectors of n with a map entry: L rounded to double, x, y */
+function mapVectors(n: number): { v: Vector; L: number[]; x: number[]; y: number[] }[] {
+  return load(n).filter((v) => v.map).map((v) => ({
+    v, L: v.map!.L.flat().map(Number), x: v.x.flat().map(Number), y: v.y.flat().map(Number),
+  }));
+}
+
+/** the greatest difference of two results' solutions in U, t (absolute) and p (relative to |p|) */
+function motionDiff(a: Result, b: Result, n: number): number {
+  let w = 0;
+  for (let k = 0; k < Math.min(a.nsol, b.nsol); k++) {
+    const s = a.sol[k], g = b.sol[k];
+    const pn = Math.max(...s.p.map(Math.abs));
+    for (let i = 0; i < n * n; i++) w = Math.max(w, Math.abs(s.U[i] - g.U[i]));
+    for (let r = 0; r < n; r++) w = Math.max(w, Math.abs(s.t[r] - g.t[r]), Math.abs(s.p[r] - g.p[r]) / pn);
+  }
+  return Number.isNaN(w) ? Infinity : w;
+}
+
+function sameAnswer(a: Result, b: Result): boolean {
+  return a.status === b.status && a.kase === b.kase && a.nsol === b.nsol && a.family === b.family;
+}
+
+for (const n of [3, 4, 5, 6]) {
+  test(`the vectors' map entries for n = ${n} through decomposeN${n}: the vectors' answers`, (t) => {
+    const fails: string[] = [];
+    const vs = mapVectors(n);
+    assert.ok(vs.length > 0, `no vector of n = ${n} has a map entry`);
+    for (const { v, L, x, y } of vs) {
+      const r = decomposers[n](L, x, y);
+      if (r.fromMap !== 1) fails.push(`${v.id}: fromMap ${r.fromMap}`);
+      fails.push(...answerFails(v, r, n).map((f) => `map ${f}`));
+    }
+    t.diagnostic(`${vs.length} map entries passed through decomposeN${n}`);
+    assert.deepEqual(fails, []);
+  });
+
+  test(`decomposeN${n} without y: the answer with y for a positive L, U, t, p, alpha to the bit`, () => {
+    const fails: string[] = [];
+    const vs = mapVectors(n).filter(({ v }) => v.map!.scale === "3e2");
+    assert.ok(vs.length > 0);
+    for (const { v, L, x, y } of vs) {
+      const a = decomposers[n](L, x, y), b = decomposers[n](L, x, null);
+      if (!sameAnswer(a, b)) {
+        fails.push(`${v.id}: status ${b.status} case ${b.kase} (${b.nsol}) without y, ${a.status} case ${a.kase} (${a.nsol}) with`);
+        continue;
+      }
+      for (let k = 0; k < a.nsol; k++) {
+        const sa = a.sol[k], sb = b.sol[k];
+        if (!sameBits([sa.U, sa.t, sa.p, sa.alpha], [sb.U, sb.t, sb.p, sb.alpha])) fails.push(`${v.id}: solution ${k} differs without y`);
+      }
+    }
+    assert.deepEqual(fails, []);
+  });
+
+  test(`decomposeN${n}: bad input gets its status or a TypeError`, () => {
+    const { L, x, y } = mapVectors(n).find(({ v }) => v.id.startsWith("generic/"))!;
+    const m = n + 1;
+    const expect = (r: Result, status: number, what: string) => {
+      assert.equal(r.status, status, what);
+      assert.equal(r.nsol, 0, what);
+      assert.equal(r.fromMap, 1, what);
+    };
+    assert.ok(decomposers[n](L, x, y).status > 0);
+    for (const bad of [NaN, Infinity, -Infinity]) {
+      const L2 = L.slice(), x2 = x.slice(), y2 = y.slice();
+      L2[1] = bad;
+      x2[m + 2] = bad;
+      y2[n] = bad;
+      expect(decomposers[n](L2, x, y), snm.SNM_NONFINITE_INPUT, `${bad} in L`);
+      expect(decomposers[n](L2, x, null), snm.SNM_NONFINITE_INPUT, `${bad} in L, no y`);
+      expect(decomposers[n](L, x2, y), snm.SNM_NONFINITE_INPUT, `${bad} in x`);
+      expect(decomposers[n](L, x, y2), snm.SNM_NONFINITE_INPUT, `${bad} in y`);
+    }
+    expect(decomposers[n](new Array(n * n).fill(0), x, y), snm.SNM_SINGULAR_MAP, "a zero L");
+    const rank = L.slice(), col = L.slice();
+    for (let c = 0; c < n; c++) rank[n + c] = L[c]; // two rows equal
+    for (let r = 0; r < n; r++) col[r * n + 2] = 3 * L[r * n]; // a column a multiple of another
+    expect(decomposers[n](rank, x, y), snm.SNM_SINGULAR_MAP, "a rank-deficient L");
+    expect(decomposers[n](col, x, null), snm.SNM_SINGULAR_MAP, "a rank-deficient L, no y");
+    expect(decomposers[n](L, [], []), snm.SNM_BAD_COUNT, "no points");
+    expect(decomposers[n](L, [], null), snm.SNM_BAD_COUNT, "no points, no y");
+    const zx = x.slice(), zy = y.slice(), neg = y.slice();
+    for (let r = 0; r < n; r++) {
+      zx[r * m + 2] = 0;
+      zy[r * m + 1] = 0;
+      neg[r * m + 3] = -y[r * m + 3];
+    }
+    expect(decomposers[n](L, zx, y), snm.SNM_NOT_GENERAL_POSITION, "a zero x_i");
+    expect(decomposers[n](L, zx, null), snm.SNM_NOT_GENERAL_POSITION, "a zero x_i, no y");
+    expect(decomposers[n](L, x, zy), snm.SNM_NOT_GENERAL_POSITION, "a zero y_i");
+    expect(decomposers[n](L, x, neg), snm.SNM_INCONSISTENT_SIGNS, "one y_i negated");
+    expect(decomposers[n](new Array(n * n).fill(0), zx, neg), snm.SNM_SINGULAR_MAP, "the map's test first, as the C");
+    assert.equal(decomposers[n](null as unknown as number[], x, y).status, snm.SNM_NULL_ARGUMENT);
+    assert.equal(decomposers[n](L, null as unknown as number[], y).status, snm.SNM_NULL_ARGUMENT);
+    assert.throws(() => decomposers[n](L.slice(1), x, y), TypeError);
+    assert.throws(() => decomposers[n](L, x.slice(1), null), TypeError);
+    assert.throws(() => decomposers[n](L, x, y.slice(n)), TypeError);
+  });
+
+  test(`decomposeN${n}: points scaled by 2^600 and 2^-600 (and L by 2^-900) give the same answer`, () => {
+    const fails: string[] = [];
+    const m = n + 1;
+    for (const { v, L, x, y } of mapVectors(n)) {
+      const xs = x.slice(), ys = y.slice(), sx = new Array(m).fill(1), sy = new Array(m).fill(1);
+      sx[1] = 2 ** 600;
+      sx[2] = 2 ** -600;
+      sy[0] = 2 ** -600;
+      sy[2] = 2 ** 600;
+      for (let r = 0; r < n; r++) {
+        for (let i = 0; i < m; i++) {
+          xs[r * m + i] *= sx[i];
+          ys[r * m + i] *= sy[i];
+        }
+      }
+      const a = decomposers[n](L, x, y);
+      for (const [b, how] of [[decomposers[n](L, xs, ys), "scaled"], [decomposers[n](L, xs, null), "scaled, no y"]] as const) {
+        const ref = how === "scaled" ? a : decomposers[n](L, x, null);
+        if (!sameAnswer(ref, b)) {
+          fails.push(`${v.id} ${how}: status ${b.status} case ${b.kase}, unscaled ${ref.status} case ${ref.kase}`);
+          continue;
+        }
+        const d = motionDiff(ref, b, n);
+        if (!(d <= 1e-12)) fails.push(`${v.id} ${how}: U, t, p off by ${d}`);
+        for (let k = 0; k < b.nsol; k++) {
+          for (let i = 0; i < m; i++) {
+            const da = Math.abs(b.sol[k].alpha[i] * sx[i] / ref.sol[k].alpha[i] - 1);
+            const db = how === "scaled" ? Math.abs(b.sol[k].beta[i] * sy[i] / ref.sol[k].beta[i] - 1) : 0;
+            if (!(da <= 1e-12 && db <= 1e-12)) fails.push(`${v.id} ${how}: the depths of point ${i} off by ${Math.max(da, db)}`);
+          }
+        }
+      }
+      // L's scale is divided out exactly: the same result to the bit
+      if (!sameBits(decomposers[n](L.map((c) => c * 2 ** -900), x, y), a)) fails.push(`${v.id}: L 2^-900 not the same to the bit`);
+    }
+    assert.deepEqual(fails, []);
+  });
+
+  test(`decomposeN${n}: ${2 * n + 2} points (the vector's and their copies times 2) give the answer of its ${n + 1}`, () => {
+    const fails: string[] = [];
+    const m = n + 1;
+    for (const { v, L, x, y } of mapVectors(n)) {
+      const x2: number[] = [], y2: number[] = [];
+      for (let r = 0; r < n; r++) {
+        for (let i = 0; i < 2 * m; i++) {
+          x2.push(x[r * m + (i % m)] * (i < m ? 1 : 2));
+          y2.push(y[r * m + (i % m)] * (i < m ? 1 : 2));
+        }
+      }
+      for (const [a, b, how] of [[decomposers[n](L, x, y), decomposers[n](L, x2, y2), "with y"],
+                                 [decomposers[n](L, x, null), decomposers[n](L, x2, null), "without y"]] as const) {
+        if (!sameAnswer(a, b)) {
+          fails.push(`${v.id} ${how}: status ${b.status} case ${b.kase} for ${2 * m} points, ${a.status} case ${a.kase} for ${m}`);
+          continue;
+        }
+        for (let k = 0; k < a.nsol; k++) {
+          const sa = a.sol[k], sb = b.sol[k];
+          if (!sameBits([sa.U, sa.t, sa.p, sa.alpha, sa.beta], [sb.U, sb.t, sb.p, sb.alpha, sb.beta])) {
+            fails.push(`${v.id} ${how}: solution ${k} differs for ${2 * m} points (U, t, p off by ${motionDiff(a, b, n)})`);
+          }
+        }
+      }
+    }
+    assert.deepEqual(fails, []);
+  });
+
+  test(`decomposeN${n} on garbage: a status with no solutions, or solutions of finite values and positive depths`, () => {
+    const rng = generator(100 + n);
+    const specials = [NaN, Infinity, -Infinity, 1e308, -1e308, 5e-324, 0, -0, 1e-300, 1e300, 2.2250738585072014e-308];
+    const fails: string[] = [];
+    const seen = new Set<number>();
+    for (let trial = 0; trial < 2000; trial++) {
+      const kind = trial % 5, m = 1 + Math.floor(rng.uniform() * (2 * n + 3));
+      const val = () => kind === 0 ? rng.bits()
+        : kind === 1 ? (rng.uniform() < 0.25 ? specials[Math.floor(rng.uniform() * specials.length)] : rng.normal())
+        : rng.normal() * (kind === 4 ? 2 ** Math.round(300 * rng.normal()) : 1);
+      const L = Array.from({ length: n * n }, val), x = Array.from({ length: n * m }, val);
+      if (kind === 3) { // a signed permutation, perhaps perturbed: the families
+        L.fill(0);
+        for (let r = 0; r < n; r++) L[r * n + ((r + trial) % n)] = (rng.uniform() < 0.5 ? -1 : 1) * (1 + (rng.uniform() < 0.5 ? 0 : 1e-12 * rng.normal()));
+      }
+      const y: number[] = [];
+      for (let r = 0; r < n; r++) {
+        for (let i = 0; i < m; i++) {
+          let s = 0;
+          for (let c = 0; c < n; c++) s += L[r * n + c] * x[c * m + i];
+          y.push(kind >= 2 ? s * (1 + 0.01 * rng.normal()) : val());
+        }
+      }
+      const r = decomposers[n](L, x, rng.uniform() < 0.3 ? null : y);
+      seen.add(r.status);
+      if ((r.status > 0 && r.status !== r.nsol) || (r.status < 0 && r.nsol !== 0) || r.status === 0 || r.nsol < 0 ||
+          r.nsol > r.sol.length || r.fromMap !== 1) {
+        fails.push(`garbage ${trial}: status ${r.status} with ${r.nsol} solutions`);
+      }
+      for (const s of r.sol.slice(0, r.nsol)) {
+        for (const a of [...s.U, ...s.t, ...s.p, ...s.alpha, ...s.beta, s.residual]) {
+          if (!Number.isFinite(a)) fails.push(`garbage ${trial}: a value not finite`);
+        }
+        if (Number.isNaN(s.error)) fails.push(`garbage ${trial}: an error NaN`);
+        for (let i = 0; i <= n; i++) {
+          const pos = i < m ? s.alpha[i] > 0 && s.beta[i] > 0 : s.alpha[i] === 0 && s.beta[i] === 0;
+          if (!pos) fails.push(`garbage ${trial}: the depths of point ${i}: ${s.alpha[i]}, ${s.beta[i]}`);
+        }
+      }
+    }
+    assert.deepEqual(fails, []);
+    assert.ok(seen.has(1) && seen.has(snm.SNM_NONFINITE_INPUT), `statuses seen: ${[...seen]}`);
   });
 }

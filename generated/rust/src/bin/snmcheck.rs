@@ -3,7 +3,9 @@
 //! check-port`: problems as JSON lines on standard input, {"x": [[...]],
 //! "y": [[...]]} (n rows, n+1 columns), one result per line on standard
 //! output in the layout of `snmotion solve` (status, case, reason,
-//! solutions, family).
+//! solutions, family).  A line with "L" is a problem of the map entry point,
+//! {"L": [[...]], "x": [[...]], "y": [[...]] or null} (L n x n, x and y n
+//! rows and m columns), answered by decompose_n<n> in the same layout.
 use snmotion::*;
 use std::io::{BufRead, Write};
 
@@ -44,6 +46,67 @@ fn main() {
             continue;
         }
         let p = json::parse(&line);
+        if let json::Json::Arr(rows_l) = p.get("L") {
+            let n = rows_l.len();
+            let (l, x) = (p.get("L").flat(), p.get("x").flat());
+            let y = match p.get("y") {
+                json::Json::Null => None,
+                v => Some(v.flat()),
+            };
+            let rows_ok = |v: &json::Json| matches!(v, json::Json::Null) || v.arr().len() == n;
+            if !rows_ok(p.get("x")) || matches!(p.get("x"), json::Json::Null) || !rows_ok(p.get("y")) {
+                eprintln!("error: problem {}: x and y must have the n rows of L", k);
+                std::process::exit(2);
+            }
+            let text = match n {
+                3 if l.len() == 9 => {
+                    let mut la = [0.0; 9];
+                    la.copy_from_slice(&l);
+                    let r = decompose_n3(&la, &x, y.as_deref());
+                    let sols = r.sol[..r.nsol.max(0) as usize]
+                        .iter()
+                        .map(|s| solution(&s.U, &s.t, &s.p, &s.alpha, &s.beta, 3))
+                        .collect();
+                    answer(3, r.status, r.kase, r.family, sols)
+                }
+                4 if l.len() == 16 => {
+                    let mut la = [0.0; 16];
+                    la.copy_from_slice(&l);
+                    let r = decompose_n4(&la, &x, y.as_deref());
+                    let sols = r.sol[..r.nsol.max(0) as usize]
+                        .iter()
+                        .map(|s| solution(&s.U, &s.t, &s.p, &s.alpha, &s.beta, 4))
+                        .collect();
+                    answer(4, r.status, r.kase, r.family, sols)
+                }
+                5 if l.len() == 25 => {
+                    let mut la = [0.0; 25];
+                    la.copy_from_slice(&l);
+                    let r = decompose_n5(&la, &x, y.as_deref());
+                    let sols = r.sol[..r.nsol.max(0) as usize]
+                        .iter()
+                        .map(|s| solution(&s.U, &s.t, &s.p, &s.alpha, &s.beta, 5))
+                        .collect();
+                    answer(5, r.status, r.kase, r.family, sols)
+                }
+                6 if l.len() == 36 => {
+                    let mut la = [0.0; 36];
+                    la.copy_from_slice(&l);
+                    let r = decompose_n6(&la, &x, y.as_deref());
+                    let sols = r.sol[..r.nsol.max(0) as usize]
+                        .iter()
+                        .map(|s| solution(&s.U, &s.t, &s.p, &s.alpha, &s.beta, 6))
+                        .collect();
+                    answer(6, r.status, r.kase, r.family, sols)
+                }
+                _ => {
+                    eprintln!("error: problem {}: L must be n x n, n = 3..6", k);
+                    std::process::exit(2);
+                }
+            };
+            writeln!(out, "{}", text).expect("standard output");
+            continue;
+        }
         let (x, y) = (p.get("x").flat(), p.get("y").flat());
         let n = p.get("x").arr().len();
         let text = match n {
