@@ -340,11 +340,15 @@ def generate_java() -> dict[str, str]:
     for n in PORT_NS:
         ctx = _port_solver(n, printers.JavaPrinter, "return nonfinite(x, y, out)",
                            "return fail(out, {})", field=_ts_name)
-        ctx.update(_port_map(n, printers.JavaPrinter, "return fail(out, {})", field=_ts_name))
-        pr = ctx["printer"]
+        # the map entry's program in the same class: its own methods' names and parameters, its fields prefixed
+        ctx.update(_port_map(n, printers.JavaPrinter, "return fail(out, {})", field=_ts_name, part="mapPart",
+                             params=("final double[] A, final double[] x0, final Result out", "A, x0, out"),
+                             prefix="map_"))
+        pr, mp = ctx["printer"], ctx["map_printer"]
         out[f"src/main/java/snmotion/SolverN{n}.java"] = render(
             "java/SolverN.java.j2", java_name=_ts_name, fields=pr.field_lines(), methods=pr.methods(),
-            params=pr.PARAMS[0], **ctx)
+            params=pr.PARAMS[0], map_fields=mp.field_lines(), map_methods=mp.methods(), map_params=mp.PARAMS[0],
+            map_name=mp.name, **ctx)
     return out
 
 

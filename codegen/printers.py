@@ -654,7 +654,9 @@ class JavaPrinter(_TypedNumbers):
     too large for one is split inside.  A value that more than one method
     sees is a field of the solver object (so a solver is one per thread),
     the others are locals; each method loads the inputs it reads from x and
-    y.  A method that can end the problem returns its code, or GO_ON."""
+    y.  A method that can end the problem returns its code, or GO_ON.
+    params: the methods' parameters (as PARAMS), part: their names' stem,
+    prefix: the fields' (a second program printed into the same class)."""
     BIN = TsPrinter.BIN
     CMP = {**TsPrinter.CMP, ast.Eq: ("==", 8), ast.NotEq: ("!=", 8)}
     UNARY = 14
@@ -662,15 +664,21 @@ class JavaPrinter(_TypedNumbers):
     CALLS = {"sqrt": "Math.sqrt", "fabs": "Math.abs", "exp": "Math.exp", "log": "Math.log"}
     BUDGET = 2400
     #: the framing's own names (the parameters, a part's code, the loops' it<k>) and Java's keywords that could
-    #: be names; FRAMED: the core's and the solver's names, which a field or a value the core reads must not be
+    #: be names; FRAMED: the core's and the solver's names (the map entry's runtime's too), which a field or a value
+    #: the core reads must not be
     RESERVED = frozenset({"x", "y", "out", "code", "GO_ON", "int", "double", "boolean", "final", "new", "case",
                           "default", "char", "byte", "short", "long", "float", "this", "if", "for", "do", "goto"})
-    FRAMED = frozenset({"s", "q", "xs", "ys", "ex", "ey", "N", "M"})
+    FRAMED = frozenset({"s", "q", "xs", "ys", "ex", "ey", "N", "M", "accQ", "accX", "accY", "candDf", "candOk", "candP",
+                        "candT", "candU", "decA", "decC", "decCw", "decEb", "decFam", "decL0", "decLx", "decP",
+                        "decQ", "decTolRes", "decV", "decW", "decX", "decX0", "memN", "memP", "memT", "memU"})
     #: a method's parameters, as declared and as passed
     PARAMS = ("final double[] x, final double[] y, final Result out", "x, y, out")
 
-    def __init__(self, *args, **kw):
+    def __init__(self, *args, params=None, part="part", prefix="", **kw):
         super().__init__(*args, **kw)
+        if params is not None:
+            self.PARAMS = params
+        self.part, self.prefix = part, prefix
         self.inputs: dict = {}               # input name -> its load
         self.parts: list = []                # the methods' bodies (statements, _Calls among them)
         self.printed: dict = {}              # method number -> its text
@@ -682,6 +690,9 @@ class JavaPrinter(_TypedNumbers):
 
     def cond(self, expr):
         return f"({self.expr(expr)})"
+
+    def name(self, n):
+        return self.prefix + n if n in self.shared else super().name(n)
 
     def _type(self, name, mask):
         ty = "boolean" if mask else ("int" if name in self.int_names else "double")
@@ -695,12 +706,13 @@ class JavaPrinter(_TypedNumbers):
         for v in names:
             self._type(v, mask)
         own = [v for v in names if v not in self.shared]
-        return [f"{v} = {zero};" for v in names if v in self.shared] + \
+        return [f"{self.name(v)} = {zero};" for v in names if v in self.shared] + \
             ([f"{'boolean' if mask else 'double'} {', '.join(f'{v} = {zero}' for v in own)};"] if own else [])
 
     def let(self, name, expr):
         ty = self._type(name, name in self.masks)
-        return f"{name} = {self.expr(expr)};" if name in self.shared else f"final {ty} {name} = {self.expr(expr)};"
+        return f"{self.name(name)} = {self.expr(expr)};" if name in self.shared else \
+            f"final {ty} {name} = {self.expr(expr)};"
 
     def loop(self, count):
         it = f"it{self.loops}"
@@ -788,7 +800,8 @@ class JavaPrinter(_TypedNumbers):
                                      "int, and divide it as one)")
                 self.int_names.add(st.name)
         seen = self._seen(body)
-        clash = {nm for nm in seen if nm in self.RESERVED or (nm.startswith("it") and nm[2:].isdigit())}
+        reserved = self.RESERVED | set(self.PARAMS[1].split(", "))
+        clash = {nm for nm in seen if nm in reserved or (nm.startswith("it") and nm[2:].isdigit())}
         if clash:
             raise ValueError(f"names the Java framing uses: {sorted(clash)}")
         top = self._split(body)
@@ -809,18 +822,20 @@ class JavaPrinter(_TypedNumbers):
         return [f"{ind}final double {nm} = {ld};" for nm, ld in self.inputs.items() if nm in seen]
 
     def stmt(self, s, ind) -> list[str]:
+        if isinstance(s, ir.Set):
+            return [f"{ind}{self.name(s.name)} = {self.expr(s.expr)};"]
         if not isinstance(s, _Call):
             return super().stmt(s, ind)
         k, body = s.method, self.parts[s.method]
         if k not in self.printed:
             exits = self._exits(body)
             lines = self._loads(self._seen(body)) + self.block(body)
-            head = f"private {'int' if exits else 'void'} part{k}({self.PARAMS[0]}) {{"
+            head = f"private {'int' if exits else 'void'} {self.part}{k}({self.PARAMS[0]}) {{"
             self.printed[k] = "\n".join([head] + lines + ([f"{self.INDENT}return GO_ON;"] if exits else []) + ["}"])
         if self._exits(body):
-            return [f"{ind}{{", f"{ind}{self.INDENT}final int code = part{k}({self.PARAMS[1]});",
+            return [f"{ind}{{", f"{ind}{self.INDENT}final int code = {self.part}{k}({self.PARAMS[1]});",
                     f"{ind}{self.INDENT}if (code != GO_ON) return code;", f"{ind}}}"]
-        return [f"{ind}part{k}({self.PARAMS[1]});"]
+        return [f"{ind}{self.part}{k}({self.PARAMS[1]});"]
 
     def methods(self) -> list[str]:
         return [self.printed[k] for k in sorted(self.printed)]
@@ -829,5 +844,5 @@ class JavaPrinter(_TypedNumbers):
         by_type: dict = {}
         for nm, ty in self.fields.items():
             by_type.setdefault(ty, []).append(nm)
-        return [f"private {ty} {', '.join(names[i:i + 12])};" for ty, names in by_type.items()
+        return [f"private {ty} {', '.join(self.prefix + v for v in names[i:i + 12])};" for ty, names in by_type.items()
                 for i in range(0, len(names), 12)]

@@ -419,15 +419,19 @@ func luSolve(a, b []float64, n int) bool {
 // points' cone point, then perceptron steps from the sum of the unit x_i, at
 // most 64 (m + n) of them (the C's cone_point).
 func conePoint(x []float64, n, m int, q []float64) int {
-	if m >= n+1 {
-		// the first n+1 points scaled exactly to a largest entry in [1/2, 1): the cone is the
-		// same, and q^T x_j = w_j below has a margin of the points' own scale
+	// the first n+1 points as given, then (where that cone point fails its check) scaled exactly
+	// to a largest entry in [1/2, 1): the cone is the same, and q^T x_j = w_j has a margin of
+	// each point's own scale
+	tried := false
+	for pass := 0; pass < 2 && m >= n+1; pass++ {
 		P := make([]float64, (n+1)*n)
 		for j := 0; j <= n; j++ {
 			for r := 0; r < n; r++ {
 				P[j*n+r] = x[r*m+j]
 			}
-			scalePoint(P[j*n : (j+1)*n])
+			if pass == 1 {
+				scalePoint(P[j*n : (j+1)*n])
+			}
 		}
 		X, c := make([]float64, n*n), make([]float64, n)
 		for r := 0; r < n; r++ {
@@ -436,38 +440,40 @@ func conePoint(x []float64, n, m int, q []float64) int {
 			}
 			c[r] = P[n*n+r]
 		}
-		if luSolve(X, c, n) {
-			k := 0
-			for j := 1; j < n; j++ {
-				if c[j] > c[k] {
-					k = j
-				}
-			}
-			if !(c[k] > 0) {
-				return 0
-			}
-			s := 0.0
-			for j := 0; j < n; j++ {
-				if j != k {
-					s += math.Abs(c[j])
-				}
-			}
-			for j := 0; j < n; j++ {
-				q[j] = 1
-			}
-			q[k] = (1 + s) / c[k]
-			for r := 0; r < n; r++ {
-				for j := 0; j < n; j++ {
-					X[j*n+r] = P[j*n+r]
-				}
-			}
-			if luSolve(X, q, n) && inCone(x, n, m, q) {
-				return 1
-			}
-			if m == n+1 {
-				return -1 // rounding at the cone's edge
+		if !luSolve(X, c, n) {
+			break
+		}
+		k := 0
+		for j := 1; j < n; j++ {
+			if c[j] > c[k] {
+				k = j
 			}
 		}
+		if !(c[k] > 0) {
+			return 0
+		}
+		s := 0.0
+		for j := 0; j < n; j++ {
+			if j != k {
+				s += math.Abs(c[j])
+			}
+		}
+		for j := 0; j < n; j++ {
+			q[j] = 1
+		}
+		q[k] = (1 + s) / c[k]
+		for r := 0; r < n; r++ {
+			for j := 0; j < n; j++ {
+				X[j*n+r] = P[j*n+r]
+			}
+		}
+		if luSolve(X, q, n) && inCone(x, n, m, q) {
+			return 1
+		}
+		tried = true
+	}
+	if tried && m == n+1 {
+		return -1 // rounding at the cone's edge
 	}
 	w := make([]float64, n)
 	for r := range q[:n] {

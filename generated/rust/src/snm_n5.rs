@@ -3801,13 +3801,20 @@ fn in_cone(x: &[f64], m: usize, q: &[f64; N]) -> bool {
 /// n+1 points' cone point, then at most 64 (m + n) perceptron steps from the
 /// sum of the unit x_i).
 fn cone_point(x: &[f64], m: usize, q: &mut [f64; N]) -> i32 {
-    if m >= M {
-        // the first n+1 points scaled exactly to a largest entry in [1/2, 1): the cone
-        // is the same, and q^T x_j = w_j below has a margin of the points' own scale
+    // the first n+1 points as given, then (where that cone point fails its check) scaled
+    // exactly to a largest entry in [1/2, 1): the cone is the same, and q^T x_j = w_j has a
+    // margin of each point's own scale (the C's cone_point)
+    let mut tried = false;
+    for pass in 0..2 {
+        if m < M {
+            break;
+        }
         let mut pts = [[0.0; N]; M];
         for j in 0..M {
             pts[j] = point(x, m, j);
-            scale_point(&mut pts[j]);
+            if pass == 1 {
+                scale_point(&mut pts[j]);
+            }
         }
         let (mut xm, mut c) = ([0.0; NN], [0.0; N]);
         for r in 0..N {
@@ -3816,37 +3823,39 @@ fn cone_point(x: &[f64], m: usize, q: &mut [f64; N]) -> i32 {
             }
             c[r] = pts[N][r];
         }
-        if lu_solve(&mut xm, &mut c).0 {
-            let mut k = 0;
-            for j in 1..N {
-                if c[j] > c[k] {
-                    k = j;
-                }
-            }
-            if !(c[k] > 0.0) {
-                return 0;
-            }
-            let mut s = 0.0;
-            for j in 0..N {
-                if j != k {
-                    s += c[j].abs();
-                }
-            }
-            for j in 0..N {
-                q[j] = if j == k { (1.0 + s) / c[k] } else { 1.0 };
-            }
-            for r in 0..N {
-                for j in 0..N {
-                    xm[j * N + r] = pts[j][r];
-                }
-            }
-            if lu_solve(&mut xm, q).0 && in_cone(x, m, q) {
-                return 1;
-            }
-            if m == M {
-                return -1; // rounding at the cone's edge
+        if !lu_solve(&mut xm, &mut c).0 {
+            break;
+        }
+        let mut k = 0;
+        for j in 1..N {
+            if c[j] > c[k] {
+                k = j;
             }
         }
+        if !(c[k] > 0.0) {
+            return 0;
+        }
+        let mut s = 0.0;
+        for j in 0..N {
+            if j != k {
+                s += c[j].abs();
+            }
+        }
+        for j in 0..N {
+            q[j] = if j == k { (1.0 + s) / c[k] } else { 1.0 };
+        }
+        for r in 0..N {
+            for j in 0..N {
+                xm[j * N + r] = pts[j][r];
+            }
+        }
+        if lu_solve(&mut xm, q).0 && in_cone(x, m, q) {
+            return 1;
+        }
+        tried = true;
+    }
+    if tried && m == M {
+        return -1; // rounding at the cone's edge
     }
     *q = [0.0; N];
     for i in 0..m {

@@ -1455,29 +1455,31 @@ function inCone(x: ArrayLike<number>, m: number, q: number[]): boolean {
  * perceptron steps from the sum of the unit x_i). */
 function conePoint(x: ArrayLike<number>, m: number, q: number[]): number {
   const N = 3;
-  if (m >= N + 1) {
-    // the first n+1 points scaled exactly to a largest entry in [1/2, 1): the cone is the
-    // same, and q^T x_j = w_j below has a margin of the points' own scale
+  // the first n+1 points as given, then (where that cone point fails its check) scaled exactly to
+  // a largest entry in [1/2, 1): the cone is the same, and q^T x_j = w_j has a margin of each
+  // point's own scale (the C's cone_point)
+  let tried = false;
+  for (let pass = 0; pass < 2 && m >= N + 1; pass++) {
     const P: number[][] = [];
     for (let j = 0; j <= N; j++) {
       P.push(Array.from({ length: N }, (_, r) => x[r * m + j]));
-      scaleExact(P[j]);
+      if (pass) scaleExact(P[j]);
     }
     const X = new Array(N * N).fill(0), c = new Array(N).fill(0), w = new Array(N).fill(0);
     for (let r = 0; r < N; r++) for (let j = 0; j < N; j++) X[r * N + j] = P[j][r];
     for (let r = 0; r < N; r++) c[r] = P[N][r];
-    if (luSolve(X, c, 1)) {
-      let k = 0, s = 0.0;
-      for (let j = 1; j < N; j++) if (c[j] > c[k]) k = j;
-      if (!(c[k] > 0.0)) return 0;
-      for (let j = 0; j < N; j++) if (j !== k) s += Math.abs(c[j]);
-      for (let j = 0; j < N; j++) w[j] = j === k ? (1.0 + s) / c[k] : 1.0;
-      for (let r = 0; r < N; r++) for (let j = 0; j < N; j++) X[j * N + r] = P[j][r];
-      for (let r = 0; r < N; r++) q[r] = w[r];
-      if (luSolve(X, q, 1) && inCone(x, m, q)) return 1;
-      if (m === N + 1) return -1; // rounding at the cone's edge
-    }
+    if (!luSolve(X, c, 1)) break;
+    let k = 0, s = 0.0;
+    for (let j = 1; j < N; j++) if (c[j] > c[k]) k = j;
+    if (!(c[k] > 0.0)) return 0;
+    for (let j = 0; j < N; j++) if (j !== k) s += Math.abs(c[j]);
+    for (let j = 0; j < N; j++) w[j] = j === k ? (1.0 + s) / c[k] : 1.0;
+    for (let r = 0; r < N; r++) for (let j = 0; j < N; j++) X[j * N + r] = P[j][r];
+    for (let r = 0; r < N; r++) q[r] = w[r];
+    if (luSolve(X, q, 1) && inCone(x, m, q)) return 1;
+    tried = true;
   }
+  if (tried && m === N + 1) return -1; // rounding at the cone's edge
   const w = new Array(N).fill(0);
   for (let r = 0; r < N; r++) q[r] = 0.0;
   for (let i = 0; i < m; i++) {

@@ -340,6 +340,7 @@ for (const n of [3, 4, 5, 6]) {
           fails.push(`${v.id} ${how}: status ${b.status} case ${b.kase}, unscaled ${ref.status} case ${ref.kase}`);
           continue;
         }
+        if (b.family === 1) continue;   // a member of the family: the one through another cone point
         const d = motionDiff(ref, b, n);
         if (!(d <= 1e-12)) fails.push(`${v.id} ${how}: U, t, p off by ${d}`);
         for (let k = 0; k < b.nsol; k++) {

@@ -99,6 +99,11 @@ public final class Snm {
         return SOLVER_N3.get().solveBatch(x, y);
     }
 
+    /** {@link SolverN3#decompose(double[], double[], double[])} with this thread's solver. */
+    public static SolverN3.Result decomposeN3(double[] L, double[] x, double[] y) {
+        return SOLVER_N3.get().decompose(L, x, y);
+    }
+
     private static final ThreadLocal<SolverN4> SOLVER_N4 = ThreadLocal.withInitial(SolverN4::new);
 
     /** {@link SolverN4#solve} with this thread's solver. */
@@ -109,6 +114,11 @@ public final class Snm {
     /** {@link SolverN4#solveBatch} with this thread's solver. */
     public static SolverN4.Result[] solveBatchN4(double[] x, double[] y) {
         return SOLVER_N4.get().solveBatch(x, y);
+    }
+
+    /** {@link SolverN4#decompose(double[], double[], double[])} with this thread's solver. */
+    public static SolverN4.Result decomposeN4(double[] L, double[] x, double[] y) {
+        return SOLVER_N4.get().decompose(L, x, y);
     }
 
     private static final ThreadLocal<SolverN5> SOLVER_N5 = ThreadLocal.withInitial(SolverN5::new);
@@ -123,6 +133,11 @@ public final class Snm {
         return SOLVER_N5.get().solveBatch(x, y);
     }
 
+    /** {@link SolverN5#decompose(double[], double[], double[])} with this thread's solver. */
+    public static SolverN5.Result decomposeN5(double[] L, double[] x, double[] y) {
+        return SOLVER_N5.get().decompose(L, x, y);
+    }
+
     private static final ThreadLocal<SolverN6> SOLVER_N6 = ThreadLocal.withInitial(SolverN6::new);
 
     /** {@link SolverN6#solve} with this thread's solver. */
@@ -133,6 +148,11 @@ public final class Snm {
     /** {@link SolverN6#solveBatch} with this thread's solver. */
     public static SolverN6.Result[] solveBatchN6(double[] x, double[] y) {
         return SOLVER_N6.get().solveBatch(x, y);
+    }
+
+    /** {@link SolverN6#decompose(double[], double[], double[])} with this thread's solver. */
+    public static SolverN6.Result decomposeN6(double[] L, double[] x, double[] y) {
+        return SOLVER_N6.get().decompose(L, x, y);
     }
 
     /** 2^e for -1022 &lt;= e &lt;= 1023. */
@@ -197,7 +217,7 @@ public final class Snm {
     }
 
     /** The exponent e of v = f 2^e, f in [1/2, 1) (frexp), for finite v != 0. */
-    private static int frexpExponent(double v) {
+    static int frexpExponent(double v) {
         final double a = Math.abs(v);
         return a < Double.MIN_NORMAL ? frexpExponent(a * 0x1p54) - 54 : Math.getExponent(a) + 1;
     }
@@ -232,6 +252,106 @@ public final class Snm {
             }
         }
         return false;
+    }
+
+    /**
+     * A squared length for which products of minors and depths can neither
+     * overflow nor underflow; outside, a point is scaled exactly first.
+     */
+    static boolean moderate(double s) {
+        return s > 1e-75 && s < 1e75;
+    }
+
+    /**
+     * w (n numbers) scaled exactly by 2^-e to a largest entry in [1/2, 1);
+     * returns e (0 for a zero vector, which stays zero).
+     */
+    static int scalePoint(double[] w, int n) {
+        double mx = 0.0;
+        for (int r = 0; r < n; r++) {
+            mx = Math.abs(w[r]) > mx ? Math.abs(w[r]) : mx;
+        }
+        final long b = Double.doubleToRawLongBits(mx) >>> 52;
+        int e = 0;
+        if (b >= 1 && b <= 2044) {              // normal, 2^-e too: one multiplication
+            final double f = pow2_scale(mx);
+            e = (int) b - 1022;
+            for (int r = 0; r < n; r++) {
+                w[r] *= f;
+            }
+        } else if (mx > 0.0 && mx < Double.POSITIVE_INFINITY) {    // subnormal or near overflow
+            e = frexpExponent(mx);
+            for (int r = 0; r < n; r++) {
+                w[r] = Math.scalb(w[r], -e);
+            }
+        }
+        return e;
+    }
+
+    /**
+     * Point i of v (n x m row-major, stride m) into w, scaled exactly by 2^-e
+     * when its squared length is not moderate (returns e, else 0): a depth
+     * computed from w is 2^e times that of the point.
+     */
+    static int loadPoint(double[] v, int n, int m, int i, double[] w) {
+        double s = 0.0;
+        for (int r = 0; r < n; r++) {
+            w[r] = v[r * m + i];
+            s += w[r] * w[r];
+        }
+        return moderate(s) ? 0 : scalePoint(w, n);
+    }
+
+    /**
+     * Solve a z = b (a n x n, b n x nrhs, row-major) by the LU of partial
+     * pivoting, b overwritten by z and a by its factors; false for a zero
+     * pivot.
+     */
+    static boolean luSolve(double[] a, double[] b, int n, int nrhs) {
+        for (int k = 0; k < n; k++) {
+            int piv = k;
+            double best = Math.abs(a[k * n + k]);
+            for (int r = k + 1; r < n; r++) {
+                if (Math.abs(a[r * n + k]) > best) {
+                    best = Math.abs(a[r * n + k]);
+                    piv = r;
+                }
+            }
+            if (best == 0.0) {
+                return false;
+            }
+            if (piv != k) {
+                for (int c = 0; c < n; c++) {
+                    final double s = a[k * n + c];
+                    a[k * n + c] = a[piv * n + c];
+                    a[piv * n + c] = s;
+                }
+                for (int j = 0; j < nrhs; j++) {
+                    final double s = b[k * nrhs + j];
+                    b[k * nrhs + j] = b[piv * nrhs + j];
+                    b[piv * nrhs + j] = s;
+                }
+            }
+            for (int r = k + 1; r < n; r++) {
+                final double f = a[r * n + k] / a[k * n + k];
+                for (int c = k + 1; c < n; c++) {
+                    a[r * n + c] -= f * a[k * n + c];
+                }
+                for (int j = 0; j < nrhs; j++) {
+                    b[r * nrhs + j] -= f * b[k * nrhs + j];
+                }
+            }
+        }
+        for (int k = n - 1; k >= 0; k--) {
+            for (int j = 0; j < nrhs; j++) {
+                double s = b[k * nrhs + j];
+                for (int c = k + 1; c < n; c++) {
+                    s -= a[k * n + c] * b[c * nrhs + j];
+                }
+                b[k * nrhs + j] = s / a[k * n + k];
+            }
+        }
+        return true;
     }
 
     static boolean allFinite(double[] v) {

@@ -4,9 +4,10 @@ package snmotion;
 import static snmotion.Snm.*;
 
 /**
- * The solver of problem (1) for n = 3.  One object per thread: the
- * values the parts of its core share are its fields ({@link Snm#solveN3}
- * keeps one per thread).
+ * The solver of problem (1) for n = 3, and its map entry point
+ * ({@link #decompose(double[], double[], double[])}: a given map L).  One
+ * object per thread: the values the parts of its core share are its fields
+ * ({@link Snm#solveN3} keeps one per thread).
  */
 public final class SolverN3 {
     /** n, and n + 1 points. */
@@ -101,6 +102,16 @@ public final class SolverN3 {
     private boolean allpos, allneg, sbad_0, tiny, fam, c1, c2, cv1, ok0, ok1, fok, fz;
     private boolean fcone, fpure, fnuok, fc0_dok, fc1_dok, fc2_dok, fam_ok, ok0c, ok1c;
     private int fcode;
+    // the map entry's program (mapCore)
+    private double map_cond, map_tol_eq, map_tol_kappa, map_ev, map_scale, map_L0_0, map_L0_1, map_L0_2, map_L0_3, map_L0_4, map_L0_5, map_L0_6;
+    private double map_L0_7, map_L0_8, map_V3, map_V6, map_V5, map_V8, map_V4, map_V7, map_Vo0, map_Vo1, map_Vo2, map_W1_0;
+    private double map_W1_1, map_W1_2, map_W1_3, map_W1_4, map_W1_5, map_W1_6, map_W1_7, map_W1_8, map_s1_1, map_s1_2, map_s2_1, map_s2_2;
+    private double map_W2_0, map_W2_1, map_W2_2, map_W2_3, map_W2_4, map_W2_5, map_W2_6, map_W2_7, map_W2_8, map_su0, map_sigma0, map_sigma1;
+    private double map_sigma2, map_sc6, map_sc7, map_tol_res, map_p0_0, map_p0_1, map_p0_2, map_p1_0, map_p1_1, map_p1_2, map_U0_0, map_U0_1;
+    private double map_U0_2, map_U0_3, map_U0_4, map_U0_5, map_U0_6, map_U0_7, map_U0_8, map_t0_0, map_t0_1, map_t0_2, map_U1_0, map_U1_1;
+    private double map_U1_2, map_U1_3, map_U1_4, map_U1_5, map_U1_6, map_U1_7, map_U1_8, map_t1_0, map_t1_1, map_t1_2, map_w1c, map_w2c;
+    private double map_er_rho, map_er_dw1, map_er_dw2, map_eb;
+    private boolean map_ident, map_tiny, map_fam, map_c1, map_c2, map_cv0, map_cv1;
 
     private static int fail(Result out, int status) {
         out.status = status;
@@ -1517,8 +1528,9 @@ public final class SolverN3 {
         final double er_D = 2.0 * er_rho * (er_k1 * (er_a + 1.0) * (er_k2 - 1.0) + er_k2 * (er_b + er_a) * (1.0 - er_k1)) * er_iq * er_iq;
         final double er_dw1 = er_D / (w1c + Math.sqrt(w1c * w1c + er_D));
         final double er_dw2 = er_D / (w2c + Math.sqrt(w2c * w2c + er_D));
-        final double er_v1 = er_rho * sigma2 * w1c / (sigma1 - sigma0);
-        final double er_vn = er_rho * sigma2 * w2c / (sigma2 - sigma1);
+        // v_1, v_n move by rho sigma_n / gap, where w_1, w_2 is not 0 (cases I, II: a gap may be 0)
+        final double er_v1 = (w1c > 0.0 ? er_rho * sigma2 * w1c / (sigma1 - sigma0) : 0.0);
+        final double er_vn = (w2c > 0.0 ? er_rho * sigma2 * w2c / (sigma2 - sigma1) : 0.0);
         final double er_Eu = Math.sqrt(er_rho * er_rho + er_dw1 * er_dw1 + er_dw2 * er_dw2 + er_v1 * er_v1 + er_vn * er_vn);
         final double er_Ep = Math.sqrt(er_rho * er_rho + (sc6 * sc6 * (er_dw1 * er_dw1 + er_v1 * er_v1) + sc7 * sc7 * (er_dw2 * er_dw2 + er_vn * er_vn)) / (sc6 * sc6 * w1c * w1c + sc7 * sc7 * w2c * w2c));
         final double er_E = (er_Eu > er_Ep ? er_Eu : er_Ep);
@@ -1662,5 +1674,1170 @@ public final class SolverN3 {
         }
         out.status = kept;
         return kept;
+    }
+
+    // The map entry point: snm_decompose_n3 of the C, the straight-line part between its loops over the
+    // points printed from codegen/map_entry.py (mapCore).
+
+    /** the map entry's scratch: L scaled exactly, the map of the sign rule, points, the cone point's system */
+    private final double[] decL0 = new double[9], decA = new double[9], decX = new double[9];
+    private final double[] decX0 = new double[N], decW = new double[N], decV = new double[N], decLx = new double[N];
+    private final double[] decQ = new double[N], decC = new double[N], decCw = new double[N];
+    private final double[][] decP = new double[M][N];
+    /** the accept's and the member's scratch */
+    private final double[] accQ = new double[N], accX = new double[N], accY = new double[N];
+    private final double[] memU = new double[9], memT = new double[N], memP = new double[N], memN = new double[N];
+    /** what mapCore leaves: a family, the candidates (cv), their motions, the tolerance of (1), the error base */
+    private final double[][] candU = new double[2][9], candT = new double[2][N], candP = new double[2][N];
+    private final boolean[] candOk = new boolean[2];
+    private final double[] candDf = new double[2];
+    private boolean decFam;
+    private double decTolRes, decEb;
+
+    /**
+     * The map entry's straight-line part from A = s L 2^-e (row-major) and
+     * point 0 scaled as loaded (x0): the result's L, sigma, eps, cond,
+     * tolerances, kase and family, the candidates into candU, candT, candP; returns
+     * the status of a map it refuses, else GO_ON.
+     */
+    private int mapCore(final double[] A, final double[] x0, final Result out) {
+        {
+            final int code = mapPart0(A, x0, out);
+            if (code != GO_ON) return code;
+        }
+        mapPart1(A, x0, out);
+        mapPart2(A, x0, out);
+        mapPart3(A, x0, out);
+        decFam = map_fam;
+        candOk[0] = map_cv0;
+        candOk[1] = map_cv1;
+        decTolRes = map_tol_res;
+        decEb = map_eb;
+        candU[0][0] = map_U0_0;
+        candU[0][1] = map_U0_1;
+        candU[0][2] = map_U0_2;
+        candU[0][3] = map_U0_3;
+        candU[0][4] = map_U0_4;
+        candU[0][5] = map_U0_5;
+        candU[0][6] = map_U0_6;
+        candU[0][7] = map_U0_7;
+        candU[0][8] = map_U0_8;
+        candT[0][0] = map_t0_0;
+        candP[0][0] = map_p0_0;
+        candT[0][1] = map_t0_1;
+        candP[0][1] = map_p0_1;
+        candT[0][2] = map_t0_2;
+        candP[0][2] = map_p0_2;
+        candU[1][0] = map_U1_0;
+        candU[1][1] = map_U1_1;
+        candU[1][2] = map_U1_2;
+        candU[1][3] = map_U1_3;
+        candU[1][4] = map_U1_4;
+        candU[1][5] = map_U1_5;
+        candU[1][6] = map_U1_6;
+        candU[1][7] = map_U1_7;
+        candU[1][8] = map_U1_8;
+        candT[1][0] = map_t1_0;
+        candP[1][0] = map_p1_0;
+        candT[1][1] = map_t1_1;
+        candP[1][1] = map_p1_1;
+        candT[1][2] = map_t1_2;
+        candP[1][2] = map_p1_2;
+        return GO_ON;
+    }
+
+    private int mapPart0(final double[] A, final double[] x0, final Result out) {
+        final double Am0 = A[0];
+        final double Am1 = A[1];
+        final double Am2 = A[2];
+        final double Am3 = A[3];
+        final double Am4 = A[4];
+        final double Am5 = A[5];
+        final double Am6 = A[6];
+        final double Am7 = A[7];
+        final double Am8 = A[8];
+        // the columns' lengths; the map non-singular by a scale-free margin (Hadamard ratio h)
+        final double nc0 = Am0 * Am0 + Am3 * Am3 + Am6 * Am6;
+        final double nc1 = Am1 * Am1 + Am4 * Am4 + Am7 * Am7;
+        final double nc2 = Am2 * Am2 + Am5 * Am5 + Am8 * Am8;
+        final double prod = Math.sqrt(nc0) * Math.sqrt(nc1) * Math.sqrt(nc2);
+        if (!(prod > 0.0) || !(prod < Double.POSITIVE_INFINITY)) { return fail(out, SNM_SINGULAR_MAP); }
+        final double cr0 = Am4 * Am8 - Am7 * Am5;
+        final double cr1 = Am7 * Am2 - Am1 * Am8;
+        final double cr2 = Am1 * Am5 - Am4 * Am2;
+        final double det = Am0 * cr0 + Am3 * cr1 + Am6 * cr2;
+        final double h = Math.abs(det) / prod;
+        if (!(h > SNM_TOL_GP) || !(Math.abs(det) < Double.POSITIVE_INFINITY)) { return fail(out, SNM_SINGULAR_MAP); }
+        // |det A| subnormal: refused (the C goes on with pow)
+        if (!(Math.abs(det) >= 2.2250738585072014e-308)) { return fail(out, SNM_SINGULAR_MAP); }
+        // L as given: its rounding, amplified at most 1 / h by its columns' angles, with a margin of 8 for this path (the tolerances as 64 DBL_EPSILON / h)
+        map_cond = 8.0 / h;
+        final double te = 64.0 * DBL_EPSILON / h;
+        map_tol_eq = (te > SNM_TOL_EQ ? te : SNM_TOL_EQ);
+        map_tol_kappa = SNM_TOL_KAPPA * DBL_EPSILON * map_cond;
+        out.cond = map_cond;
+        out.tolEq = map_tol_eq;
+        out.tolKappa = map_tol_kappa;
+        // eps = sgn det(s L) (the sign rule is in A)
+        map_ev = (det > 0.0 ? 1.0 : -1.0);
+        out.eps = (det > 0.0 ? 1 : -1);
+        // L0 = A 2^-k exactly with |det L0| in [1, 8); scale = |det A|^(-1/3) 2^k
+        final double adet = Math.abs(det);
+        final double pk = pow2_third(adet);
+        final double ip = pow2_third_inv(adet);
+        map_scale = rcbrt(adet) * ip;
+        map_L0_0 = Am0 * pk;
+        map_L0_1 = Am1 * pk;
+        map_L0_2 = Am2 * pk;
+        map_L0_3 = Am3 * pk;
+        map_L0_4 = Am4 * pk;
+        map_L0_5 = Am5 * pk;
+        map_L0_6 = Am6 * pk;
+        map_L0_7 = Am7 * pk;
+        map_L0_8 = Am8 * pk;
+        // (15): the closed-form start, the identity where it fails
+        // start_cubic: S, its mean eigenvalue q, pp = sqrt(|S - q I|_F^2 / 6), r = det((S - q I) / pp) / 2
+        final double s0 = map_L0_0 * map_L0_0 + map_L0_3 * map_L0_3 + map_L0_6 * map_L0_6;
+        final double s1 = map_L0_0 * map_L0_1 + map_L0_3 * map_L0_4 + map_L0_6 * map_L0_7;
+        final double s2 = map_L0_0 * map_L0_2 + map_L0_3 * map_L0_5 + map_L0_6 * map_L0_8;
+        final double s3 = map_L0_1 * map_L0_1 + map_L0_4 * map_L0_4 + map_L0_7 * map_L0_7;
+        final double s4 = map_L0_1 * map_L0_2 + map_L0_4 * map_L0_5 + map_L0_7 * map_L0_8;
+        final double s5 = map_L0_2 * map_L0_2 + map_L0_5 * map_L0_5 + map_L0_8 * map_L0_8;
+        final double q = (s0 + s3 + s5) * (1.0 / 3.0);
+        final double b00 = s0 - q;
+        final double b11 = s3 - q;
+        final double b22 = s5 - q;
+        final double p2 = b00 * b00 + b11 * b11 + b22 * b22 + 2.0 * (s1 * s1 + s2 * s2 + s4 * s4);
+        final boolean sbad_0 = !((p2 > 0.0) && (p2 < Double.POSITIVE_INFINITY));
+        final double pp = Math.sqrt(p2 * (1.0 / 6.0));
+        final double r0 = (b00 * (b11 * b22 - s4 * s4) - s1 * (s1 * b22 - s4 * s2) + s2 * (s1 * s4 - b11 * s2)) / (2.0 * pp * pp * pp);
+        final double r = (r0 < -1.0 ? -1.0 : (r0 > 1.0 ? 1.0 : r0));
+        // start_trig: cos(phi), sin(phi) for phi = acos(r) / 3 (fits.trig_fits)
+        final double z = Math.sqrt(0.5 + 0.5 * r);
+        final double tz = 2.0 * z - 1.0;
+        final double cf_t2 = tz * tz;
+        final double cf_t4 = cf_t2 * cf_t2;
+        final double cf_t8 = cf_t4 * cf_t4;
+        final double cf_q0 = 0.766044443118978 + 0.24740906632284043 * tz + (-0.015509188436481955 + 0.002466352815691789 * tz) * cf_t2;
+        final double cf_q1 = -0.0005041246913301313 + 0.00011642544451832467 * tz + (-2.891993360699116e-05 + 7.54113105182103e-06 * tz) * cf_t2;
+        final double cf_q2 = -2.035886681257262e-06 + 5.639788836689093e-07 * tz + (-1.5948649112929443e-07 + 4.617777441564896e-08 * tz) * cf_t2;
+        final double cf_q3 = -1.3456397963049525e-08 + 3.6028213343971334e-09 * tz + (-1.0683273724516248e-09 + 5.264174066673318e-10 * tz) * cf_t2;
+        final double cf_hi = -1.5966098420242849e-10;
+        final double cf_val = cf_q0 + cf_q1 * cf_t4 + (cf_q2 + cf_q3 * cf_t4) * cf_t8 + cf_hi * (cf_t8 * cf_t8);
+        final double sf_t2 = tz * tz;
+        final double sf_t4 = sf_t2 * sf_t2;
+        final double sf_t8 = sf_t4 * sf_t4;
+        final double sf_q0 = 0.7422271989685592 + -0.09305513061892179 * tz + (0.022197175335781697 + -0.0060494962933267775 * tz) * sf_t2;
+        final double sf_q1 = 0.001746381794123395 + -0.0005205588586119194 * tz + (0.00015836265055383514 + -4.886083679061937e-05 * tz) * sf_t2;
+        final double sf_q2 = 1.5232079891527746e-05 + -4.786428237421888e-06 * tz + (1.5133851621803578e-06 + -4.802902255826032e-07 * tz) * sf_t2;
+        final double sf_q3 = 1.5326052401535489e-07 + -5.005482345030241e-08 * tz + (1.608035864949835e-08 + -4.284941598493146e-09 * tz) * sf_t2;
+        final double sf_hi = 1.3808933875564768e-09 + -8.930064338876322e-10 * tz + 2.8970468437409686e-10 * sf_t2;
+        final double sf_val = sf_q0 + sf_q1 * sf_t4 + (sf_q2 + sf_q3 * sf_t4) * sf_t8 + sf_hi * (sf_t8 * sf_t8);
+        final double c = cf_val;
+        final double sn = sf_val * Math.sqrt(0.5 - 0.5 * r);
+        // start_vecs: eigenvectors for q + 2 pp cos(phi) and q + 2 pp cos(phi + 2 pi / 3)
+        final double lam3 = q + 2.0 * pp * c;
+        final double lam1 = q - pp * (c + 1.7320508075688772 * sn);
+        final double e3_a0 = s0 - lam3;
+        final double e3_a1 = s1;
+        final double e3_a2 = s2;
+        final double e3_b1 = s3 - lam3;
+        final double e3_b2 = s4;
+        final double e3_c2 = s5 - lam3;
+        final double e3_u0 = e3_a1 * e3_b2 - e3_a2 * e3_b1;
+        final double e3_u1 = e3_a2 * e3_a1 - e3_a0 * e3_b2;
+        final double e3_u2 = e3_a0 * e3_b1 - e3_a1 * e3_a1;
+        final double e3_v0 = e3_a1 * e3_c2 - e3_a2 * e3_b2;
+        final double e3_v1 = e3_a2 * e3_a2 - e3_a0 * e3_c2;
+        final double e3_v2 = e3_a0 * e3_b2 - e3_a1 * e3_a2;
+        final double e3_w0 = e3_b1 * e3_c2 - e3_b2 * e3_b2;
+        final double e3_w1 = e3_b2 * e3_a2 - e3_a1 * e3_c2;
+        final double e3_w2 = e3_a1 * e3_b2 - e3_b1 * e3_a2;
+        final double e3_nu = e3_u0 * e3_u0 + e3_u1 * e3_u1 + e3_u2 * e3_u2;
+        final double e3_nv = e3_v0 * e3_v0 + e3_v1 * e3_v1 + e3_v2 * e3_v2;
+        final double e3_nw = e3_w0 * e3_w0 + e3_w1 * e3_w1 + e3_w2 * e3_w2;
+        final boolean e3_bu = (e3_nu >= e3_nv) && (e3_nu >= e3_nw);
+        final boolean e3_bv = !e3_bu && (e3_nv >= e3_nw);
+        final double e3_f0 = (e3_bu ? e3_nu : (e3_bv ? e3_nv : e3_nw));
+        final boolean e3_bad = !((e3_f0 > 0.0) && (e3_f0 < Double.POSITIVE_INFINITY));
+        final double e3_f = 1.0 / Math.sqrt(e3_f0);
+        final double e3_e0 = e3_f * (e3_bu ? e3_u0 : (e3_bv ? e3_v0 : e3_w0));
+        final double e3_e1 = e3_f * (e3_bu ? e3_u1 : (e3_bv ? e3_v1 : e3_w1));
+        final double e3_e2 = e3_f * (e3_bu ? e3_u2 : (e3_bv ? e3_v2 : e3_w2));
+        final double e1_a0 = s0 - lam1;
+        final double e1_a1 = s1;
+        final double e1_a2 = s2;
+        final double e1_b1 = s3 - lam1;
+        final double e1_b2 = s4;
+        final double e1_c2 = s5 - lam1;
+        final double e1_u0 = e1_a1 * e1_b2 - e1_a2 * e1_b1;
+        final double e1_u1 = e1_a2 * e1_a1 - e1_a0 * e1_b2;
+        final double e1_u2 = e1_a0 * e1_b1 - e1_a1 * e1_a1;
+        final double e1_v0 = e1_a1 * e1_c2 - e1_a2 * e1_b2;
+        final double e1_v1 = e1_a2 * e1_a2 - e1_a0 * e1_c2;
+        final double e1_v2 = e1_a0 * e1_b2 - e1_a1 * e1_a2;
+        final double e1_w0 = e1_b1 * e1_c2 - e1_b2 * e1_b2;
+        final double e1_w1 = e1_b2 * e1_a2 - e1_a1 * e1_c2;
+        final double e1_w2 = e1_a1 * e1_b2 - e1_b1 * e1_a2;
+        final double e1_nu = e1_u0 * e1_u0 + e1_u1 * e1_u1 + e1_u2 * e1_u2;
+        final double e1_nv = e1_v0 * e1_v0 + e1_v1 * e1_v1 + e1_v2 * e1_v2;
+        final double e1_nw = e1_w0 * e1_w0 + e1_w1 * e1_w1 + e1_w2 * e1_w2;
+        final boolean e1_bu = (e1_nu >= e1_nv) && (e1_nu >= e1_nw);
+        final boolean e1_bv = !e1_bu && (e1_nv >= e1_nw);
+        final double e1_f0 = (e1_bu ? e1_nu : (e1_bv ? e1_nv : e1_nw));
+        final boolean e1_bad = !((e1_f0 > 0.0) && (e1_f0 < Double.POSITIVE_INFINITY));
+        final double e1_f = 1.0 / Math.sqrt(e1_f0);
+        final double e1_e0 = e1_f * (e1_bu ? e1_u0 : (e1_bv ? e1_v0 : e1_w0));
+        final double e1_e1 = e1_f * (e1_bu ? e1_u1 : (e1_bv ? e1_v1 : e1_w1));
+        final double e1_e2 = e1_f * (e1_bu ? e1_u2 : (e1_bv ? e1_v2 : e1_w2));
+        final boolean sbad_1 = e3_bad || e1_bad;
+        // start_orth: v1 orthogonalised against v3, V = (v1, v3 x v1, v3)
+        final double d0 = e1_e0 * e3_e0 + e1_e1 * e3_e1 + e1_e2 * e3_e2;
+        final double o0 = e1_e0 - d0 * e3_e0;
+        final double o1 = e1_e1 - d0 * e3_e1;
+        final double o2 = e1_e2 - d0 * e3_e2;
+        final boolean small = Math.abs(d0) < 1e-05;
+        final double n1 = o0 * o0 + o1 * o1 + o2 * o2;
+        final boolean sbad_2 = !small && !(n1 > 0.25);
+        // |v1 - d v3|^2 = 1 - d^2 for unit v1, v3: 1 / sqrt(1 - d^2) = 1 + d^2 / 2 + O(d^4)
+        final double dd = (small ? 1.0 + 0.5 * d0 * d0 : 1.0 / Math.sqrt(n1));
+        final double V0 = o0 * dd;
+        map_V3 = o1 * dd;
+        map_V6 = o2 * dd;
+        final double V2 = e3_e0;
+        map_V5 = e3_e1;
+        map_V8 = e3_e2;
+        final double V1 = map_V5 * map_V6 - map_V8 * map_V3;
+        map_V4 = map_V8 * V0 - V2 * map_V6;
+        map_V7 = V2 * map_V3 - map_V5 * V0;
+        final boolean sbad = sbad_0 || sbad_1 || sbad_2;
+        final double orth = Math.abs(V0 * V2 + map_V3 * map_V5 + map_V6 * map_V8) + Math.abs(V0 * V0 + map_V3 * map_V3 + map_V6 * map_V6 - 1.0) + Math.abs(V2 * V2 + map_V5 * map_V5 + map_V8 * map_V8 - 1.0);
+        map_ident = sbad || !(orth < SNM_ORTH);
+        map_Vo0 = (map_ident ? 1.0 : V0);
+        map_Vo1 = (map_ident ? 0.0 : V1);
+        map_Vo2 = (map_ident ? 0.0 : V2);
+        return GO_ON;
+    }
+
+    private void mapPart1(final double[] A, final double[] x0, final Result out) {
+        final double Vo3 = (map_ident ? 0.0 : map_V3);
+        final double Vo4 = (map_ident ? 1.0 : map_V4);
+        final double Vo5 = (map_ident ? 0.0 : map_V5);
+        final double Vo6 = (map_ident ? 0.0 : map_V6);
+        final double Vo7 = (map_ident ? 0.0 : map_V7);
+        final double Vo8 = (map_ident ? 1.0 : map_V8);
+        final double A0 = map_L0_0 * map_Vo0 + map_L0_1 * Vo3 + map_L0_2 * Vo6;
+        final double A1 = map_L0_0 * map_Vo1 + map_L0_1 * Vo4 + map_L0_2 * Vo7;
+        final double A2 = map_L0_0 * map_Vo2 + map_L0_1 * Vo5 + map_L0_2 * Vo8;
+        final double A3 = map_L0_3 * map_Vo0 + map_L0_4 * Vo3 + map_L0_5 * Vo6;
+        final double A4 = map_L0_3 * map_Vo1 + map_L0_4 * Vo4 + map_L0_5 * Vo7;
+        final double A5 = map_L0_3 * map_Vo2 + map_L0_4 * Vo5 + map_L0_5 * Vo8;
+        final double A6 = map_L0_6 * map_Vo0 + map_L0_7 * Vo3 + map_L0_8 * Vo6;
+        final double A7 = map_L0_6 * map_Vo1 + map_L0_7 * Vo4 + map_L0_8 * Vo7;
+        final double A8 = map_L0_6 * map_Vo2 + map_L0_7 * Vo5 + map_L0_8 * Vo8;
+        final double g01 = A0 * A1 + A3 * A4 + A6 * A7;
+        final double g02 = A0 * A2 + A3 * A5 + A6 * A8;
+        final double g12 = A1 * A2 + A4 * A5 + A7 * A8;
+        final double a0 = A0 * A0 + A3 * A3 + A6 * A6;
+        final double a1 = A1 * A1 + A4 * A4 + A7 * A7;
+        final double a2 = A2 * A2 + A5 * A5 + A8 * A8;
+        // every rotation of the sweep tiny (|tan| < 1e-9): applied at once to first order, V (I + T)
+        map_tiny = (Math.abs(g01) < 1e-09 * Math.abs(a1 - a0)) && (Math.abs(g02) < 1e-09 * Math.abs(a2 - a0)) && (Math.abs(g12) < 1e-09 * Math.abs(a2 - a1));
+        final double t01 = g01 / (a1 - a0);
+        final double t02 = g02 / (a2 - a0);
+        final double t12 = g12 / (a2 - a1);
+        map_W1_0 = map_Vo0 - t01 * map_Vo1 - t02 * map_Vo2;
+        map_W1_1 = map_Vo1 + t01 * map_Vo0 - t12 * map_Vo2;
+        map_W1_2 = map_Vo2 + t02 * map_Vo0 + t12 * map_Vo1;
+        map_W1_3 = Vo3 - t01 * Vo4 - t02 * Vo5;
+        map_W1_4 = Vo4 + t01 * Vo3 - t12 * Vo5;
+        map_W1_5 = Vo5 + t02 * Vo3 + t12 * Vo4;
+        map_W1_6 = Vo6 - t01 * Vo7 - t02 * Vo8;
+        map_W1_7 = Vo7 + t01 * Vo6 - t12 * Vo8;
+        map_W1_8 = Vo8 + t02 * Vo6 + t12 * Vo7;
+        // sigma^2 = |column of A (I + T)|^2: the rotation of columns i < j by tan = g / (b - a) moves g tan from column i to column j
+        final double s1_0 = Math.sqrt(a0 - t01 * g01 - t02 * g02);
+        map_s1_1 = Math.sqrt(a1 + t01 * g01 - t12 * g12);
+        map_s1_2 = Math.sqrt(a2 + t02 * g02 + t12 * g12);
+        // else the Jacobi sweeps
+        map_s2_1 = 0.0;
+        map_s2_2 = 0.0;
+        map_W2_0 = 0.0;
+        map_W2_1 = 0.0;
+        map_W2_2 = 0.0;
+        map_W2_3 = 0.0;
+        map_W2_4 = 0.0;
+        map_W2_5 = 0.0;
+        map_W2_6 = 0.0;
+        map_W2_7 = 0.0;
+        map_W2_8 = 0.0;
+        double s2_0 = 0.0;
+        if (!map_tiny) {
+            double jA0 = 0.0, jA1 = 0.0, jA2 = 0.0, jA3 = 0.0, jA4 = 0.0, jA5 = 0.0, jA6 = 0.0, jA7 = 0.0, jA8 = 0.0, jV0 = 0.0, jV1 = 0.0, jV2 = 0.0, jV3 = 0.0, jV4 = 0.0, jV5 = 0.0, jV6 = 0.0, jV7 = 0.0, jV8 = 0.0;
+            jA0 = A0;
+            jV0 = map_Vo0;
+            jA1 = A1;
+            jV1 = map_Vo1;
+            jA2 = A2;
+            jV2 = map_Vo2;
+            jA3 = A3;
+            jV3 = Vo3;
+            jA4 = A4;
+            jV4 = Vo4;
+            jA5 = A5;
+            jV5 = Vo5;
+            jA6 = A6;
+            jV6 = Vo6;
+            jA7 = A7;
+            jV7 = Vo7;
+            jA8 = A8;
+            jV8 = Vo8;
+            // the sweeps; the iteration ends after a sweep whose rotations all had |tan| < 1e-8 (or that had none)
+            for (int it1 = 0; it1 < 60; it1++) {
+                double jmaxtt = 0.0;
+                jmaxtt = 0.0;
+                final double jj01_a = jA0 * jA0 + jA3 * jA3 + jA6 * jA6;
+                final double jj01_b = jA1 * jA1 + jA4 * jA4 + jA7 * jA7;
+                final double jj01_g = jA0 * jA1 + jA3 * jA4 + jA6 * jA7;
+                final boolean jj01_rot = !(jj01_g * jj01_g <= 1.6e-31 * jj01_a * jj01_b);
+                if (jj01_rot) {
+                    final boolean jj01_small = Math.abs(jj01_g) < 1e-09 * Math.abs(jj01_b - jj01_a);
+                    final double jj01_zeta = (jj01_b - jj01_a) / (2.0 * jj01_g);
+                    final double jj01_tt = (jj01_small ? jj01_g / (jj01_b - jj01_a) : (jj01_zeta >= 0.0 ? 1.0 : -1.0) / (Math.abs(jj01_zeta) + Math.sqrt(1.0 + jj01_zeta * jj01_zeta)));
+                    final double jj01_cs = (jj01_small ? 1.0 : 1.0 / Math.sqrt(1.0 + jj01_tt * jj01_tt));
+                    final double jj01_sn = (jj01_small ? jj01_tt : jj01_cs * jj01_tt);
+                    jmaxtt = (Math.abs(jj01_tt) > jmaxtt ? Math.abs(jj01_tt) : jmaxtt);
+                    final double jj01_ojA0 = jA0;
+                    jA0 = jj01_cs * jj01_ojA0 - jj01_sn * jA1;
+                    jA1 = jj01_sn * jj01_ojA0 + jj01_cs * jA1;
+                    final double jj01_ojA3 = jA3;
+                    jA3 = jj01_cs * jj01_ojA3 - jj01_sn * jA4;
+                    jA4 = jj01_sn * jj01_ojA3 + jj01_cs * jA4;
+                    final double jj01_ojA6 = jA6;
+                    jA6 = jj01_cs * jj01_ojA6 - jj01_sn * jA7;
+                    jA7 = jj01_sn * jj01_ojA6 + jj01_cs * jA7;
+                    final double jj01_ojV0 = jV0;
+                    jV0 = jj01_cs * jj01_ojV0 - jj01_sn * jV1;
+                    jV1 = jj01_sn * jj01_ojV0 + jj01_cs * jV1;
+                    final double jj01_ojV3 = jV3;
+                    jV3 = jj01_cs * jj01_ojV3 - jj01_sn * jV4;
+                    jV4 = jj01_sn * jj01_ojV3 + jj01_cs * jV4;
+                    final double jj01_ojV6 = jV6;
+                    jV6 = jj01_cs * jj01_ojV6 - jj01_sn * jV7;
+                    jV7 = jj01_sn * jj01_ojV6 + jj01_cs * jV7;
+                }
+                final double jj02_a = jA0 * jA0 + jA3 * jA3 + jA6 * jA6;
+                final double jj02_b = jA2 * jA2 + jA5 * jA5 + jA8 * jA8;
+                final double jj02_g = jA0 * jA2 + jA3 * jA5 + jA6 * jA8;
+                final boolean jj02_rot = !(jj02_g * jj02_g <= 1.6e-31 * jj02_a * jj02_b);
+                if (jj02_rot) {
+                    final boolean jj02_small = Math.abs(jj02_g) < 1e-09 * Math.abs(jj02_b - jj02_a);
+                    final double jj02_zeta = (jj02_b - jj02_a) / (2.0 * jj02_g);
+                    final double jj02_tt = (jj02_small ? jj02_g / (jj02_b - jj02_a) : (jj02_zeta >= 0.0 ? 1.0 : -1.0) / (Math.abs(jj02_zeta) + Math.sqrt(1.0 + jj02_zeta * jj02_zeta)));
+                    final double jj02_cs = (jj02_small ? 1.0 : 1.0 / Math.sqrt(1.0 + jj02_tt * jj02_tt));
+                    final double jj02_sn = (jj02_small ? jj02_tt : jj02_cs * jj02_tt);
+                    jmaxtt = (Math.abs(jj02_tt) > jmaxtt ? Math.abs(jj02_tt) : jmaxtt);
+                    final double jj02_ojA0 = jA0;
+                    jA0 = jj02_cs * jj02_ojA0 - jj02_sn * jA2;
+                    jA2 = jj02_sn * jj02_ojA0 + jj02_cs * jA2;
+                    final double jj02_ojA3 = jA3;
+                    jA3 = jj02_cs * jj02_ojA3 - jj02_sn * jA5;
+                    jA5 = jj02_sn * jj02_ojA3 + jj02_cs * jA5;
+                    final double jj02_ojA6 = jA6;
+                    jA6 = jj02_cs * jj02_ojA6 - jj02_sn * jA8;
+                    jA8 = jj02_sn * jj02_ojA6 + jj02_cs * jA8;
+                    final double jj02_ojV0 = jV0;
+                    jV0 = jj02_cs * jj02_ojV0 - jj02_sn * jV2;
+                    jV2 = jj02_sn * jj02_ojV0 + jj02_cs * jV2;
+                    final double jj02_ojV3 = jV3;
+                    jV3 = jj02_cs * jj02_ojV3 - jj02_sn * jV5;
+                    jV5 = jj02_sn * jj02_ojV3 + jj02_cs * jV5;
+                    final double jj02_ojV6 = jV6;
+                    jV6 = jj02_cs * jj02_ojV6 - jj02_sn * jV8;
+                    jV8 = jj02_sn * jj02_ojV6 + jj02_cs * jV8;
+                }
+                final double jj12_a = jA1 * jA1 + jA4 * jA4 + jA7 * jA7;
+                final double jj12_b = jA2 * jA2 + jA5 * jA5 + jA8 * jA8;
+                final double jj12_g = jA1 * jA2 + jA4 * jA5 + jA7 * jA8;
+                final boolean jj12_rot = !(jj12_g * jj12_g <= 1.6e-31 * jj12_a * jj12_b);
+                if (jj12_rot) {
+                    final boolean jj12_small = Math.abs(jj12_g) < 1e-09 * Math.abs(jj12_b - jj12_a);
+                    final double jj12_zeta = (jj12_b - jj12_a) / (2.0 * jj12_g);
+                    final double jj12_tt = (jj12_small ? jj12_g / (jj12_b - jj12_a) : (jj12_zeta >= 0.0 ? 1.0 : -1.0) / (Math.abs(jj12_zeta) + Math.sqrt(1.0 + jj12_zeta * jj12_zeta)));
+                    final double jj12_cs = (jj12_small ? 1.0 : 1.0 / Math.sqrt(1.0 + jj12_tt * jj12_tt));
+                    final double jj12_sn = (jj12_small ? jj12_tt : jj12_cs * jj12_tt);
+                    jmaxtt = (Math.abs(jj12_tt) > jmaxtt ? Math.abs(jj12_tt) : jmaxtt);
+                    final double jj12_ojA1 = jA1;
+                    jA1 = jj12_cs * jj12_ojA1 - jj12_sn * jA2;
+                    jA2 = jj12_sn * jj12_ojA1 + jj12_cs * jA2;
+                    final double jj12_ojA4 = jA4;
+                    jA4 = jj12_cs * jj12_ojA4 - jj12_sn * jA5;
+                    jA5 = jj12_sn * jj12_ojA4 + jj12_cs * jA5;
+                    final double jj12_ojA7 = jA7;
+                    jA7 = jj12_cs * jj12_ojA7 - jj12_sn * jA8;
+                    jA8 = jj12_sn * jj12_ojA7 + jj12_cs * jA8;
+                    final double jj12_ojV1 = jV1;
+                    jV1 = jj12_cs * jj12_ojV1 - jj12_sn * jV2;
+                    jV2 = jj12_sn * jj12_ojV1 + jj12_cs * jV2;
+                    final double jj12_ojV4 = jV4;
+                    jV4 = jj12_cs * jj12_ojV4 - jj12_sn * jV5;
+                    jV5 = jj12_sn * jj12_ojV4 + jj12_cs * jV5;
+                    final double jj12_ojV7 = jV7;
+                    jV7 = jj12_cs * jj12_ojV7 - jj12_sn * jV8;
+                    jV8 = jj12_sn * jj12_ojV7 + jj12_cs * jV8;
+                }
+                if (jmaxtt < 1e-08) { break; }
+            }
+            s2_0 = Math.sqrt(jA0 * jA0 + jA3 * jA3 + jA6 * jA6);
+            map_s2_1 = Math.sqrt(jA1 * jA1 + jA4 * jA4 + jA7 * jA7);
+            map_s2_2 = Math.sqrt(jA2 * jA2 + jA5 * jA5 + jA8 * jA8);
+            map_W2_0 = jV0;
+            map_W2_1 = jV1;
+            map_W2_2 = jV2;
+            map_W2_3 = jV3;
+            map_W2_4 = jV4;
+            map_W2_5 = jV5;
+            map_W2_6 = jV6;
+            map_W2_7 = jV7;
+            map_W2_8 = jV8;
+        }
+        map_su0 = (map_tiny ? s1_0 : s2_0);
+    }
+
+    private void mapPart2(final double[] A, final double[] x0, final Result out) {
+        final double X0 = x0[0];
+        final double X4 = x0[1];
+        final double X8 = x0[2];
+        final double su1 = (map_tiny ? map_s1_1 : map_s2_1);
+        final double su2 = (map_tiny ? map_s1_2 : map_s2_2);
+        final double Wu0 = (map_tiny ? map_W1_0 : map_W2_0);
+        final double Wu1 = (map_tiny ? map_W1_1 : map_W2_1);
+        final double Wu2 = (map_tiny ? map_W1_2 : map_W2_2);
+        final double Wu3 = (map_tiny ? map_W1_3 : map_W2_3);
+        final double Wu4 = (map_tiny ? map_W1_4 : map_W2_4);
+        final double Wu5 = (map_tiny ? map_W1_5 : map_W2_5);
+        final double Wu6 = (map_tiny ? map_W1_6 : map_W2_6);
+        final double Wu7 = (map_tiny ? map_W1_7 : map_W2_7);
+        final double Wu8 = (map_tiny ? map_W1_8 : map_W2_8);
+        // sort3: compare-swap (0, 1), (1, 2), (0, 1), V's columns moved along
+        final boolean st0_sw = su1 < map_su0;
+        final double st0_s0 = (st0_sw ? su1 : map_su0);
+        final double st0_s1 = (st0_sw ? map_su0 : su1);
+        final double st0_v0_0 = (st0_sw ? Wu1 : Wu0);
+        final double st0_v0_1 = (st0_sw ? Wu0 : Wu1);
+        final double st0_v1_0 = (st0_sw ? Wu4 : Wu3);
+        final double st0_v1_1 = (st0_sw ? Wu3 : Wu4);
+        final double st0_v2_0 = (st0_sw ? Wu7 : Wu6);
+        final double st0_v2_1 = (st0_sw ? Wu6 : Wu7);
+        final boolean st1_sw = su2 < st0_s1;
+        final double st1_s1 = (st1_sw ? su2 : st0_s1);
+        final double st1_s2 = (st1_sw ? st0_s1 : su2);
+        final double st1_v0_1 = (st1_sw ? Wu2 : st0_v0_1);
+        final double st1_v0_2 = (st1_sw ? st0_v0_1 : Wu2);
+        final double st1_v1_1 = (st1_sw ? Wu5 : st0_v1_1);
+        final double st1_v1_2 = (st1_sw ? st0_v1_1 : Wu5);
+        final double st1_v2_1 = (st1_sw ? Wu8 : st0_v2_1);
+        final double st1_v2_2 = (st1_sw ? st0_v2_1 : Wu8);
+        final boolean st2_sw = st1_s1 < st0_s0;
+        final double st2_s0 = (st2_sw ? st1_s1 : st0_s0);
+        final double st2_s1 = (st2_sw ? st0_s0 : st1_s1);
+        final double st2_v0_0 = (st2_sw ? st1_v0_1 : st0_v0_0);
+        final double st2_v1_0 = (st2_sw ? st1_v1_1 : st0_v1_0);
+        final double st2_v2_0 = (st2_sw ? st1_v2_1 : st0_v2_0);
+        final double sg0 = st2_s0;
+        final double sg1 = st2_s1;
+        final double sg2 = st1_s2;
+        final double W0 = st2_v0_0;
+        final double W3 = st2_v1_0;
+        final double W6 = st2_v2_0;
+        final double W2 = st1_v0_2;
+        final double W5 = st1_v1_2;
+        final double W8 = st1_v2_2;
+        // decide: (16) pure rotation, (48) case III; for n = 3 (19) holds by itself
+        map_sigma0 = sg0 * map_scale;
+        map_sigma1 = sg1 * map_scale;
+        map_sigma2 = sg2 * map_scale;
+        final double L_0 = map_L0_0 * map_scale;
+        final double L_1 = map_L0_1 * map_scale;
+        final double L_2 = map_L0_2 * map_scale;
+        final double L_3 = map_L0_3 * map_scale;
+        final double L_4 = map_L0_4 * map_scale;
+        final double L_5 = map_L0_5 * map_scale;
+        final double L_6 = map_L0_6 * map_scale;
+        final double L_7 = map_L0_7 * map_scale;
+        final double L_8 = map_L0_8 * map_scale;
+        out.L[0] = L_0;
+        out.L[1] = L_1;
+        out.L[2] = L_2;
+        out.L[3] = L_3;
+        out.L[4] = L_4;
+        out.L[5] = L_5;
+        out.L[6] = L_6;
+        out.L[7] = L_7;
+        out.L[8] = L_8;
+        out.sigma[0] = map_sigma0;
+        out.sigma[1] = map_sigma1;
+        out.sigma[2] = map_sigma2;
+        map_fam = map_sigma2 - map_sigma0 <= map_tol_eq * map_sigma2;
+        // (21), (31), (33), (49): lambda, lambda^n eps, kappa_1, kappa_2, w_1^2, w_2^2, g_1, g_2
+        final double cs_x0 = map_sigma1 * map_sigma1;
+        final double cs_x1 = map_sigma2 * map_sigma2;
+        final double cs_x2 = 1.0 / cs_x1;
+        final double cs_x3 = cs_x0 * cs_x2;
+        final double cs_x4 = map_sigma0 * map_sigma0;
+        final double cs_x5 = 1.0 / cs_x4;
+        final double cs_x6 = cs_x0 * cs_x5;
+        final double cs_x7 = 1.0 / (cs_x0 * (cs_x2 - cs_x5));
+        final double cs_x8 = map_sigma1 * map_ev;
+        final double sc0 = 1.0 / map_sigma1;
+        final double sc1 = map_ev / (map_sigma1 * map_sigma1 * map_sigma1);
+        final double sc2 = cs_x3;
+        final double sc3 = cs_x6;
+        final double sc4 = -cs_x7 * (cs_x6 - 1.0);
+        final double sc5 = cs_x7 * (cs_x3 - 1.0);
+        map_sc6 = cs_x4 * cs_x8 - 1.0;
+        map_sc7 = cs_x1 * cs_x8 - 1.0;
+        map_tol_res = (100.0 * map_tol_eq > SNM_TOL_RES ? 100.0 * map_tol_eq : SNM_TOL_RES);
+        // kappa = 1: case I (38), case II; else case VI (49), (50)
+        map_c1 = Math.abs(sc2 - 1.0) <= map_tol_kappa;
+        map_c2 = !map_c1 && (Math.abs(sc3 - 1.0) <= map_tol_kappa);
+        final boolean c6 = !map_c1 && !map_c2;
+        final double w1 = Math.sqrt((sc4 > 0.0 ? sc4 : 0.0));
+        final double w2 = Math.sqrt((sc5 > 0.0 ? sc5 : 0.0));
+        // pair 0: (1, 0) / (-1, 0) in case I, (0, 1) / (0, -1) in case II, (w1, w2) / (-w1, -w2) in VI; pair 1 (VI): (w1, -w2) / (-w1, w2); the sign of p^T x_0 keeps one of each
+        final double a0p = (map_c1 ? 1.0 : (map_c2 ? 0.0 : w1));
+        final double b0p = (map_c1 ? 0.0 : (map_c2 ? 1.0 : w2));
+        final double a0n = (map_c1 ? -1.0 : (map_c2 ? 0.0 : -w1));
+        final double b0n = (map_c1 ? 0.0 : (map_c2 ? -1.0 : -w2));
+        final double nw2 = -w2;
+        final double pa0 = map_sc6 * a0p;
+        final double pb0 = map_sc7 * b0p;
+        final double kv0 = (W0 * pa0 + W2 * pb0) * X0 + (W3 * pa0 + W5 * pb0) * X4 + (W6 * pa0 + W8 * pb0) * X8;
+        final double pa1 = map_sc6 * w1;
+        final double pb1 = map_sc7 * nw2;
+        final double kv1 = (W0 * pa1 + W2 * pb1) * X0 + (W3 * pa1 + W5 * pb1) * X4 + (W6 * pa1 + W8 * pb1) * X8;
+        final boolean m0 = kv0 > 0.0;
+        final boolean m1 = kv1 > 0.0;
+        final boolean vA = kv0 != 0.0;
+        final boolean vB = c6 && (kv1 != 0.0);
+        final double Aa = (m0 ? a0p : a0n);
+        final double Ab = (m0 ? b0p : b0n);
+        final double Ba = (m1 ? w1 : -w1);
+        final double Bb = (m1 ? nw2 : w2);
+        // the kept candidates in the order of their numbers (0 = pair 0's first, 1, 2 pair 1's, 3 = pair 0's second)
+        final boolean first = vA && (m0 || !vB);
+        final double ua0 = (first ? Aa : Ba);
+        final double ub0 = (first ? Ab : Bb);
+        final double ua1 = (first ? Ba : Aa);
+        final double ub1 = (first ? Bb : Ab);
+        map_cv0 = (vA || vB) && !map_fam;
+        map_cv1 = vA && vB && !map_fam;
+        final double qa0 = map_sc6 * ua0;
+        final double qb0 = map_sc7 * ub0;
+        final double u0_0 = W0 * ua0 + W2 * ub0;
+        map_p0_0 = W0 * qa0 + W2 * qb0;
+        final double u0_1 = W3 * ua0 + W5 * ub0;
+        map_p0_1 = W3 * qa0 + W5 * qb0;
+        final double u0_2 = W6 * ua0 + W8 * ub0;
+        map_p0_2 = W6 * qa0 + W8 * qb0;
+        final double qa1 = map_sc6 * ua1;
+        final double qb1 = map_sc7 * ub1;
+        final double u1_0 = W0 * ua1 + W2 * ub1;
+        map_p1_0 = W0 * qa1 + W2 * qb1;
+        final double u1_1 = W3 * ua1 + W5 * ub1;
+        map_p1_1 = W3 * qa1 + W5 * qb1;
+        final double u1_2 = W6 * ua1 + W8 * ub1;
+        map_p1_2 = W6 * qa1 + W8 * qb1;
+        // (37): the motion of candidate 0
+        final double mo0_x0 = 1.0 / sc1;
+        final double mo0_x1 = mo0_x0 * (L_0 * u0_0 + L_1 * u0_1 + L_2 * u0_2);
+        final double mo0_x2 = -mo0_x1 * map_p0_0 + L_0;
+        final double mo0_x3 = -mo0_x1 * map_p0_1 + L_1;
+        final double mo0_x4 = -mo0_x1 * map_p0_2 + L_2;
+        final double mo0_x5 = mo0_x0 * (L_3 * u0_0 + L_4 * u0_1 + L_5 * u0_2);
+        final double mo0_x6 = -mo0_x5 * map_p0_0 + L_3;
+        final double mo0_x7 = -mo0_x5 * map_p0_1 + L_4;
+        final double mo0_x8 = -mo0_x5 * map_p0_2 + L_5;
+        final double mo0_x9 = mo0_x0 * (L_6 * u0_0 + L_7 * u0_1 + L_8 * u0_2);
+        final double mo0_x10 = -mo0_x9 * map_p0_0 + L_6;
+        final double mo0_x11 = -mo0_x9 * map_p0_1 + L_7;
+        final double mo0_x12 = -mo0_x9 * map_p0_2 + L_8;
+        map_U0_0 = sc0 * mo0_x2;
+        map_U0_1 = sc0 * mo0_x3;
+        map_U0_2 = sc0 * mo0_x4;
+        map_U0_3 = sc0 * mo0_x6;
+        map_U0_4 = sc0 * mo0_x7;
+        map_U0_5 = sc0 * mo0_x8;
+        map_U0_6 = sc0 * mo0_x10;
+        map_U0_7 = sc0 * mo0_x11;
+        map_U0_8 = sc0 * mo0_x12;
+        map_t0_0 = sc0 * (u0_0 * mo0_x2 + u0_1 * mo0_x3 + u0_2 * mo0_x4);
+        map_t0_1 = sc0 * (u0_0 * mo0_x6 + u0_1 * mo0_x7 + u0_2 * mo0_x8);
+        map_t0_2 = sc0 * (u0_0 * mo0_x10 + u0_1 * mo0_x11 + u0_2 * mo0_x12);
+        // (37): the motion of candidate 1
+        final double mo1_x0 = 1.0 / sc1;
+        final double mo1_x1 = mo1_x0 * (L_0 * u1_0 + L_1 * u1_1 + L_2 * u1_2);
+        final double mo1_x2 = -mo1_x1 * map_p1_0 + L_0;
+        final double mo1_x3 = -mo1_x1 * map_p1_1 + L_1;
+        final double mo1_x4 = -mo1_x1 * map_p1_2 + L_2;
+        final double mo1_x5 = mo1_x0 * (L_3 * u1_0 + L_4 * u1_1 + L_5 * u1_2);
+        final double mo1_x6 = -mo1_x5 * map_p1_0 + L_3;
+        final double mo1_x7 = -mo1_x5 * map_p1_1 + L_4;
+        final double mo1_x8 = -mo1_x5 * map_p1_2 + L_5;
+        final double mo1_x9 = mo1_x0 * (L_6 * u1_0 + L_7 * u1_1 + L_8 * u1_2);
+        final double mo1_x10 = -mo1_x9 * map_p1_0 + L_6;
+        final double mo1_x11 = -mo1_x9 * map_p1_1 + L_7;
+        final double mo1_x12 = -mo1_x9 * map_p1_2 + L_8;
+        map_U1_0 = sc0 * mo1_x2;
+        map_U1_1 = sc0 * mo1_x3;
+        map_U1_2 = sc0 * mo1_x4;
+        map_U1_3 = sc0 * mo1_x6;
+        map_U1_4 = sc0 * mo1_x7;
+        map_U1_5 = sc0 * mo1_x8;
+        map_U1_6 = sc0 * mo1_x10;
+        map_U1_7 = sc0 * mo1_x11;
+        map_U1_8 = sc0 * mo1_x12;
+        map_t1_0 = sc0 * (u1_0 * mo1_x2 + u1_1 * mo1_x3 + u1_2 * mo1_x4);
+        map_t1_1 = sc0 * (u1_0 * mo1_x6 + u1_1 * mo1_x7 + u1_2 * mo1_x8);
+        map_t1_2 = sc0 * (u1_0 * mo1_x10 + u1_1 * mo1_x11 + u1_2 * mo1_x12);
+        map_w1c = (map_c1 ? 1.0 : (map_c2 ? 0.0 : w1));
+        map_w2c = (map_c1 ? 0.0 : (map_c2 ? 1.0 : w2));
+        // the error estimate (codegen/condition.py): rho through (15), (49), (51), the depths
+        map_er_rho = map_cond * DBL_EPSILON;
+        final double er_a = map_sigma2 / map_sigma1;
+        final double er_b = map_sigma2 / map_sigma0;
+        final double er_k1 = 1.0 / (er_a * er_a);
+        final double er_k2 = er_b * er_b * er_k1;
+        final double er_iq = 1.0 / (er_k2 - er_k1);
+        final double er_D = 2.0 * map_er_rho * (er_k1 * (er_a + 1.0) * (er_k2 - 1.0) + er_k2 * (er_b + er_a) * (1.0 - er_k1)) * er_iq * er_iq;
+        map_er_dw1 = er_D / (map_w1c + Math.sqrt(map_w1c * map_w1c + er_D));
+        map_er_dw2 = er_D / (map_w2c + Math.sqrt(map_w2c * map_w2c + er_D));
+        // v_1, v_n move by rho sigma_n / gap, where w_1, w_2 is not 0 (cases I, II: a gap may be 0)
+    }
+
+    private void mapPart3(final double[] A, final double[] x0, final Result out) {
+        final double er_v1 = (map_w1c > 0.0 ? map_er_rho * map_sigma2 * map_w1c / (map_sigma1 - map_sigma0) : 0.0);
+        final double er_vn = (map_w2c > 0.0 ? map_er_rho * map_sigma2 * map_w2c / (map_sigma2 - map_sigma1) : 0.0);
+        final double er_Eu = Math.sqrt(map_er_rho * map_er_rho + map_er_dw1 * map_er_dw1 + map_er_dw2 * map_er_dw2 + er_v1 * er_v1 + er_vn * er_vn);
+        final double er_Ep = Math.sqrt(map_er_rho * map_er_rho + (map_sc6 * map_sc6 * (map_er_dw1 * map_er_dw1 + er_v1 * er_v1) + map_sc7 * map_sc7 * (map_er_dw2 * map_er_dw2 + er_vn * er_vn)) / (map_sc6 * map_sc6 * map_w1c * map_w1c + map_sc7 * map_sc7 * map_w2c * map_w2c));
+        final double er_E = (er_Eu > er_Ep ? er_Eu : er_Ep);
+        map_eb = (map_fam ? map_er_rho : er_E);
+        out.kase = (map_fam ? (map_ev > 0.0 ? SNM_CASE_PURE_ROTATION : SNM_CASE_III) : (map_c1 ? SNM_CASE_I : (map_c2 ? SNM_CASE_II : SNM_CASE_VI)));
+        out.family = (map_fam ? 1 : 0);
+    }
+
+    /**
+     * (40) on every point of any length (a point whose squared length is not
+     * moderate scaled exactly first): 0 if some p^T x_i &lt;= tol |p| |x_i|,
+     * else the square of the depth factor max(1, max_i |p| |x_i| / p^T x_i).
+     */
+    private double depthsOk(double[] x, int m, double[] p) {
+        double pp = 0.0;
+        for (int r = 0; r < N; r++) {
+            pp += p[r] * p[r];
+        }
+        final double dt2 = SNM_TOL_DEPTH * SNM_TOL_DEPTH * pp;
+        double df = 1.0;
+        for (int i = 0; i < m; i++) {
+            double nx = 0.0, px = 0.0;
+            for (int r = 0; r < N; r++) {
+                accX[r] = x[r * m + i];
+                nx += accX[r] * accX[r];
+            }
+            if (!moderate(nx)) {
+                scalePoint(accX, N);
+                nx = 0.0;
+                for (int r = 0; r < N; r++) {
+                    nx += accX[r] * accX[r];
+                }
+            }
+            for (int r = 0; r < N; r++) {
+                px += p[r] * accX[r];
+            }
+            if (!(px > 0.0 && px * px > dt2 * nx)) {
+                return 0.0;
+            }
+            final double f = pp * nx / (px * px);
+            if (f > df) {
+                df = f;
+            }
+        }
+        return df;
+    }
+
+    /**
+     * Every condition of (1) but (40), which the caller has checked, for a
+     * candidate of a given map: b_i = y_i^T (U a_i x_i + t) / |y_i|^2 &gt; 0
+     * for every point (y null: y_i is Lm x_i), U orthogonal within tol; the
+     * points of any length (scaled exactly, their depths back).  True with
+     * the solution in s (the depths of the first min(m, n+1) points, zeros
+     * beyond), false where a value is not finite or a depth leaves double.
+     */
+    private boolean accept(double[] x, double[] y, int m, double[] Lm, double[] U, double[] t, double[] p,
+                           double tol, Solution s) {
+        double worst = 0.0, fin = 0.0;
+        for (int i = 0; i < m; i++) {
+            final int ex = loadPoint(x, N, m, i, accX), ey = y != null ? loadPoint(y, N, m, i, accY) : ex;
+            double px = 0.0;
+            for (int r = 0; r < N; r++) {
+                px += p[r] * accX[r];
+            }
+            double a = 1.0 / px;
+            for (int r = 0; r < N; r++) {
+                double ux = 0.0;
+                for (int c = 0; c < N; c++) {
+                    ux += U[r * N + c] * accX[c];
+                }
+                accQ[r] = t[r] + a * ux;
+            }
+            if (y == null) {
+                for (int r = 0; r < N; r++) {
+                    double lx = 0.0;
+                    for (int c = 0; c < N; c++) {
+                        lx += Lm[r * N + c] * accX[c];
+                    }
+                    accY[r] = lx;
+                }
+            }
+            double yy = 0.0, yi = 0.0;
+            for (int r = 0; r < N; r++) {
+                yy += accY[r] * accY[r];
+                yi += accY[r] * accQ[r];
+            }
+            double b = yi / yy;
+            if (!(b > 0.0)) {
+                return false;
+            }
+            if ((ex | ey) != 0) {       // the depths of the scaled point back to the given one
+                a = Math.scalb(a, -ex);
+                b = Math.scalb(b, -ey);
+                if (!(a > 0.0 && b > 0.0 && a < Double.POSITIVE_INFINITY && b < Double.POSITIVE_INFINITY)) {
+                    return false;
+                }
+            }
+            if (i < M) {
+                s.alpha[i] = a;
+                s.beta[i] = b;
+                fin += a * 0.0 + b * 0.0;
+            }
+        }
+        for (int i = m; i < M; i++) {
+            s.alpha[i] = 0.0;
+            s.beta[i] = 0.0;
+        }
+        // U^T U = I
+        for (int c = 0; c < N; c++) {
+            for (int d = c; d < N; d++) {
+                double uu = 0.0;
+                for (int r = 0; r < N; r++) {
+                    uu += U[r * N + c] * U[r * N + d];
+                }
+                final double g = Math.abs(c == d ? uu - 1.0 : uu);
+                if (!(g <= worst)) {
+                    worst = g;
+                }
+            }
+        }
+        if (!(worst <= tol)) {          // also rejects NaN
+            return false;
+        }
+        for (int k = 0; k < 9; k++) {
+            fin += U[k] * 0.0;
+        }
+        for (int r = 0; r < N; r++) {
+            fin += t[r] * 0.0 + p[r] * 0.0;
+        }
+        if (fin != 0.0) {               // NaN iff a value is not finite
+            return false;
+        }
+        s.residual = worst;
+        System.arraycopy(U, 0, s.U, 0, 9);
+        System.arraycopy(t, 0, s.t, 0, N);
+        System.arraycopy(p, 0, s.p, 0, N);
+        return true;
+    }
+
+    /** q^T x_i &gt; tol |q| |x_i| for every point (q finite, not zero). */
+    private boolean inCone(double[] x, int m, double[] q) {
+        double nq = 0.0;
+        for (int r = 0; r < N; r++) {
+            nq += q[r] * q[r];
+        }
+        if (!(nq > 0.0) || !Double.isFinite(nq)) {
+            return false;
+        }
+        for (int i = 0; i < m; i++) {
+            double v = 0.0, nx = 0.0;
+            loadPoint(x, N, m, i, decW);
+            for (int r = 0; r < N; r++) {
+                v += q[r] * decW[r];
+                nx += decW[r] * decW[r];
+            }
+            if (!(v > 0.0 && v * v > SNM_TOL_DEPTH * SNM_TOL_DEPTH * nq * nx)) {
+                return false;
+            }
+        }
+        return true;
+    }
+
+    /**
+     * A q with q^T x_i &gt; 0 for every point (the cone of (16)) into q: 1
+     * with such a q (verified), 0 when the cone is proved empty (the first
+     * n+1 points already span R^n positively), -1 when the bounded search
+     * found none (the first n+1 points' cone point, as given and scaled, then
+     * at most 64 (m + n) perceptron steps from the sum of the unit x_i).
+     */
+    private int conePoint(double[] x, int m, double[] q) {
+        boolean tried = false;
+        // the first n+1 points as given, then (where that cone point fails its check) scaled exactly to a
+        // largest entry in [1/2, 1): the cone is the same, and q^T x_j = w_j has a margin of each point's own
+        // scale (a point at 2^600 beside points of length 1 has none as given)
+        for (int pass = 0; pass < 2 && m >= M; pass++) {
+            for (int j = 0; j < M; j++) {
+                for (int r = 0; r < N; r++) {
+                    decP[j][r] = x[r * m + j];
+                }
+                if (pass > 0) {
+                    scalePoint(decP[j], N);
+                }
+            }
+            for (int r = 0; r < N; r++) {
+                for (int j = 0; j < N; j++) {
+                    decX[r * N + j] = decP[j][r];
+                }
+                decC[r] = decP[N][r];
+            }
+            if (!luSolve(decX, decC, N, 1)) {
+                break;
+            }
+            int k = 0;
+            double s = 0.0;
+            for (int j = 1; j < N; j++) {
+                if (decC[j] > decC[k]) {
+                    k = j;
+                }
+            }
+            if (!(decC[k] > 0.0)) {
+                return 0;
+            }
+            for (int j = 0; j < N; j++) {
+                if (j != k) {
+                    s += Math.abs(decC[j]);
+                }
+            }
+            for (int j = 0; j < N; j++) {
+                decCw[j] = j == k ? (1.0 + s) / decC[k] : 1.0;
+            }
+            for (int r = 0; r < N; r++) {
+                for (int j = 0; j < N; j++) {
+                    decX[j * N + r] = decP[j][r];
+                }
+            }
+            System.arraycopy(decCw, 0, q, 0, N);
+            if (luSolve(decX, q, N, 1) && inCone(x, m, q)) {
+                return 1;
+            }
+            tried = true;
+        }
+        if (tried && m == M) {
+            return -1;                  // rounding at the cone's edge
+        }
+        java.util.Arrays.fill(q, 0.0);
+        for (int i = 0; i < m; i++) {
+            double nx = 0.0;
+            loadPoint(x, N, m, i, decW);
+            for (int r = 0; r < N; r++) {
+                nx += decW[r] * decW[r];
+            }
+            if (!(nx > 0.0)) {
+                return -1;
+            }
+            nx = Math.sqrt(nx);
+            for (int r = 0; r < N; r++) {
+                q[r] += decW[r] / nx;
+            }
+        }
+        for (int it = 0; it < 64 * (m + N); it++) {
+            int bad = -1;
+            double nq = 0.0, nb = 0.0;
+            for (int r = 0; r < N; r++) {
+                nq += q[r] * q[r];
+            }
+            nq = Math.sqrt(nq);
+            for (int i = 0; i < m && bad < 0; i++) {
+                double v = 0.0, nx = 0.0;
+                loadPoint(x, N, m, i, decW);
+                for (int r = 0; r < N; r++) {
+                    v += q[r] * decW[r];
+                    nx += decW[r] * decW[r];
+                }
+                if (!(v > 0.0 && v * v > SNM_TOL_DEPTH * SNM_TOL_DEPTH * nq * nq * nx)) {
+                    bad = i;
+                }
+            }
+            if (bad < 0) {
+                return nq > 0.0 ? 1 : -1;
+            }
+            loadPoint(x, N, m, bad, decW);
+            for (int r = 0; r < N; r++) {
+                nb += decW[r] * decW[r];
+            }
+            nb = Math.sqrt(nb);
+            for (int r = 0; r < N; r++) {
+                q[r] = q[r] / (nq > 0.0 ? nq : 1.0) + decW[r] / nb;
+            }
+        }
+        return -1;
+    }
+
+    /**
+     * max_i |p| |x_i| / p^T x_i (at least 1): how much the depths 1 / p^T x_i
+     * amplify an error of p.
+     */
+    private double depthFactor(double[] p, double[] x, int m) {
+        double pn2 = 0.0, df = 1.0;
+        for (int r = 0; r < N; r++) {
+            pn2 += p[r] * p[r];
+        }
+        for (int i = 0; i < m; i++) {
+            double px = 0.0, nx = 0.0;
+            loadPoint(x, N, m, i, decW);
+            for (int r = 0; r < N; r++) {
+                px += p[r] * decW[r];
+                nx += decW[r] * decW[r];
+            }
+            final double f = pn2 * nx / (px * px);
+            if (f > df) {
+                df = f;
+            }
+        }
+        return Math.sqrt(df);
+    }
+
+    /**
+     * The member (47) of the family of out through param into sol, checked
+     * on every point (depths and (1)); 1, or SNM_NO_POSITIVE_DEPTHS.
+     */
+    private int member(Result out, double[] x, double[] y, int m, double[] param, Solution sol) {
+        if (out.kase == SNM_CASE_PURE_ROTATION) {
+            System.arraycopy(out.L, 0, memU, 0, 9);
+            for (int r = 0; r < N; r++) {
+                memT[r] = 0.0;
+                memP[r] = param[r];
+            }
+        } else {
+            double nu = 0.0;
+            for (int r = 0; r < N; r++) {
+                nu += param[r] * param[r];
+            }
+            nu = Math.sqrt(nu);
+            if (!(nu > 0.0) || !Double.isFinite(nu)) {
+                return SNM_NO_POSITIVE_DEPTHS;
+            }
+            for (int r = 0; r < N; r++) {
+                memN[r] = param[r] / nu;
+            }
+            for (int r = 0; r < N; r++) {        // (47): U = L (I - 2 u u^T), t = U u = -L u, p = -2u
+                for (int c = 0; c < N; c++) {
+                    double s = 0.0;
+                    for (int k = 0; k < N; k++) {
+                        s += out.L[r * N + k] * ((k == c ? 1.0 : 0.0) - 2.0 * memN[k] * memN[c]);
+                    }
+                    memU[r * N + c] = s;
+                }
+            }
+            for (int r = 0; r < N; r++) {
+                double s = 0.0;
+                for (int c = 0; c < N; c++) {
+                    s += memU[r * N + c] * memN[c];
+                }
+                memT[r] = s;
+                memP[r] = -2.0 * memN[r];
+            }
+        }
+        if (!(depthsOk(x, m, memP) > 0.0 && accept(x, y, m, out.L, memU, memT, memP, decTolRes, sol))) {
+            return SNM_NO_POSITIVE_DEPTHS;
+        }
+        final double e = decEb * depthFactor(memP, x, m);
+        sol.error = e < Double.POSITIVE_INFINITY ? e : Double.POSITIVE_INFINITY;
+        return 1;
+    }
+
+    /**
+     * Decompose the map L (n x n row-major, 9 numbers, any non-zero
+     * finite scale, either sign) for the directions x_i, the columns of x (n
+     * x m row-major, m = x.length / n &gt;= 1, entry (r, i) at x[r * m + i])
+     * and, where y is not null, their matches y_i (the same layout): the
+     * sign of L is fixed by the y_i (every y_i^T L x_i of one sign), L is
+     * scaled to |det L| = 1 with eps = sgn det, and (15)-(51) run as for
+     * points, with the depth checks of (40) and b_i &gt; 0 on all m points;
+     * y_i need not be parallel to L x_i (a noisy match), only on its
+     * positive side.  Without y, y_i is L x_i (the sign of L as given, and
+     * beta_i the depth along L x_i).  The solutions hold the depths of the
+     * first min(m, n+1) points, zeros beyond; points of any finite length
+     * (scaled exactly by powers of 2 where needed, their depths back).  The
+     * result's fromMap is 1.  Statuses: SNM_BAD_COUNT (m = 0),
+     * SNM_NONFINITE_INPUT, SNM_SINGULAR_MAP, SNM_NOT_GENERAL_POSITION (a zero
+     * x_i or y_i), SNM_INCONSISTENT_SIGNS, and those of the solve.
+     *
+     * @throws NullPointerException where L or x is null
+     * @throws IllegalArgumentException where L does not hold 9 numbers, x not a multiple of 3, or y
+     *     not as many as x
+     */
+    public Result decompose(double[] L, double[] x, double[] y) {
+        final Result out = new Result();
+        decompose(L, x, y, out);
+        return out;
+    }
+
+    /**
+     * {@link #decompose(double[], double[], double[])} into out, every field
+     * of which it writes (nothing is allocated); returns out.status.
+     *
+     * @throws NullPointerException where L, x or out is null
+     * @throws IllegalArgumentException where L does not hold 9 numbers, x not a multiple of 3, or y
+     *     not as many as x
+     */
+    public int decompose(double[] L, double[] x, double[] y, Result out) {
+        if (L == null || x == null || out == null) {
+            throw new NullPointerException(L == null ? "L is null" : x == null ? "x is null" : "out is null");
+        }
+        if (L.length != 9) {
+            throw new IllegalArgumentException("L must hold 9 numbers (n x n, row-major), got " + L.length);
+        }
+        if (x.length % N != 0 || (y != null && y.length != x.length)) {
+            throw new IllegalArgumentException("x must hold n x m numbers (row-major) and y as many, got "
+                + x.length + " and " + (y == null ? "null" : y.length + ""));
+        }
+        final int m = x.length / N;
+        out.clear();
+        out.fromMap = 1;
+        if (m < 1) {
+            return fail(out, SNM_BAD_COUNT);
+        }
+        double fin = 0.0, mx = 0.0;             // v * 0 is 0 for a finite v, NaN for infinities and NaN
+        for (double v : L) {
+            fin += v * 0.0;
+            mx = Math.abs(v) > mx ? Math.abs(v) : mx;
+        }
+        for (double v : x) {
+            fin += v * 0.0;
+        }
+        if (y != null) {
+            for (double v : y) {
+                fin += v * 0.0;
+            }
+        }
+        if (fin != 0.0) {
+            return fail(out, SNM_NONFINITE_INPUT);
+        }
+        // L0 = L 2^-e exactly, its largest entry in [1/2, 1): nothing below depends on L's scale
+        if (mx >= Double.MIN_NORMAL && mx < 0x1p1022) {      // normal, 2^-e too
+            final double f = pow2_scale(mx);
+            for (int k = 0; k < 9; k++) {
+                decL0[k] = L[k] * f;
+            }
+        } else {
+            final int e = mx > 0.0 ? frexpExponent(mx) : 0;
+            for (int k = 0; k < 9; k++) {
+                decL0[k] = Math.scalb(L[k], -e);
+            }
+        }
+        // every x_i (and y_i) not zero; the sign of L from the y_i.  The checks below scale a point of extreme
+        // length exactly (the C's careful checks, which are its plain ones where every point is of moderate length)
+        double s = 0.0;
+        int bad = 0;
+        for (int i = 0; i < m && bad == 0; i++) {
+            loadPoint(x, N, m, i, decW);      // the tests are scale-free
+            if (i == 0) {
+                System.arraycopy(decW, 0, decX0, 0, N);
+            }
+            double nx = 0.0, nl = 0.0;
+            for (int r = 0; r < N; r++) {
+                double w = 0.0;
+                for (int c = 0; c < N; c++) {
+                    w += decL0[r * N + c] * decW[c];
+                }
+                decLx[r] = w;
+                nx += decW[r] * decW[r];
+                nl += w * w;
+            }
+            if (!(nx > 0.0)) {
+                bad = SNM_NOT_GENERAL_POSITION;
+            } else if (y != null) {
+                loadPoint(y, N, m, i, decV);
+                double ny = 0.0, v = 0.0;
+                for (int r = 0; r < N; r++) {
+                    ny += decV[r] * decV[r];
+                    v += decV[r] * decLx[r];
+                }
+                final double tol = SNM_TOL_DEPTH * Math.sqrt(nl * ny);
+                final double e = v > tol ? 1.0 : (v < -tol ? -1.0 : 0.0);
+                if (!(ny > 0.0)) {
+                    bad = SNM_NOT_GENERAL_POSITION;
+                } else if (e == 0.0 || (i > 0 && e != s)) {
+                    bad = SNM_INCONSISTENT_SIGNS;
+                }
+                s = e;
+            }
+        }
+        if (bad != 0) {
+            // L is tested first (as the C's decompose): a singular L is singular_map whatever its points
+            final boolean singular = mapCore(decL0, decX0, out) == SNM_SINGULAR_MAP;
+            out.clear();
+            out.fromMap = 1;
+            return fail(out, singular ? SNM_SINGULAR_MAP : bad);
+        }
+        if (y == null) {
+            s = 1.0;
+        }
+        for (int k = 0; k < 9; k++) {
+            decA[k] = decL0[k] * s;
+        }
+        final int code = mapCore(decA, decX0, out);
+        if (code != GO_ON) {
+            return code;
+        }
+        if (decFam) {                     // (16), (48): the cone point and the member (47)
+            final int k = conePoint(x, m, decQ);
+            if (k != 1) {
+                return fail(out, k == 0 ? SNM_NO_POSITIVE_DEPTHS : SNM_FAMILY_MEMBER_NOT_FOUND);
+            }
+            if (out.eps == -1) {
+                for (int r = 0; r < N; r++) {
+                    decQ[r] = -decQ[r];
+                }
+            }
+            if (member(out, x, y, m, decQ, out.sol[0]) != 1) {
+                return fail(out, SNM_NO_POSITIVE_DEPTHS);
+            }
+            out.nsol = 1;
+            out.status = 1;
+            return 1;
+        }
+        // the candidates on all m points, each into the next free slot: (40) first, p alone, then (1)
+        int ns = 0;
+        for (int j = 0; j < 2; j++) {
+            if (!candOk[j]) {
+                continue;
+            }
+            final double f = depthsOk(x, m, candP[j]);
+            if (f > 0.0 && accept(x, y, m, out.L, candU[j], candT[j], candP[j], decTolRes, out.sol[ns])) {
+                candDf[ns++] = f;
+            }
+        }
+        if (ns == 0) {
+            return fail(out, SNM_NO_POSITIVE_DEPTHS);
+        }
+        for (int k = 0; k < ns; k++) {  // the error base times the depth factor of depthsOk
+            final double e = decEb * Math.sqrt(candDf[k]);
+            out.sol[k].error = e < Double.POSITIVE_INFINITY ? e : Double.POSITIVE_INFINITY;
+        }
+        for (int k = ns; k < out.sol.length; k++) {
+            out.sol[k].clear();         // a candidate refused there may have left depths
+        }
+        out.nsol = ns;
+        out.status = ns;
+        return ns;
     }
 }

@@ -4,9 +4,10 @@ package snmotion;
 import static snmotion.Snm.*;
 
 /**
- * The solver of problem (1) for n = 5.  One object per thread: the
- * values the parts of its core share are its fields ({@link Snm#solveN5}
- * keeps one per thread).
+ * The solver of problem (1) for n = 5, and its map entry point
+ * ({@link #decompose(double[], double[], double[])}: a given map L).  One
+ * object per thread: the values the parts of its core share are its fields
+ * ({@link Snm#solveN5} keeps one per thread).
  */
 public final class SolverN5 {
     /** n, and n + 1 points. */
@@ -148,6 +149,29 @@ public final class SolverN5 {
     private double D0_a3, D0_a4, D0_a5, D0_b0, D0_b1, D0_b2, D0_b3, D0_b4, D0_b5, D1_a0, D1_a1, D1_a2;
     private double D1_a3, D1_a4, D1_a5, D1_b0, D1_b1, D1_b2, D1_b3, D1_b4, D1_b5;
     private int fcode;
+    // the map entry's program (mapCore)
+    private double map_cond, map_tol_eq, map_tol_kappa, map_ev, map_zf, map_scale, map_L0_0, map_L0_1, map_L0_2, map_L0_3, map_L0_4, map_L0_5;
+    private double map_L0_6, map_L0_7, map_L0_8, map_L0_9, map_L0_10, map_L0_11, map_L0_12, map_L0_13, map_L0_14, map_L0_15, map_L0_16, map_L0_17;
+    private double map_L0_18, map_L0_19, map_L0_20, map_L0_21, map_L0_22, map_L0_23, map_L0_24, map_A0, map_A1, map_A2, map_A3, map_A4;
+    private double map_A5, map_A6, map_A7, map_A8, map_A9, map_A10, map_A11, map_A12, map_A13, map_A14, map_A15, map_A16;
+    private double map_A17, map_A18, map_A19, map_A20, map_A21, map_A22, map_A23, map_A24, map_V0, map_V1, map_V2, map_V3;
+    private double map_V4, map_V5, map_V6, map_V7, map_V8, map_V9, map_V10, map_V11, map_V12, map_V13, map_V14, map_V15;
+    private double map_V16, map_V17, map_V18, map_V19, map_V20, map_V21, map_V22, map_V23, map_V24, map_maxtt, map_j04_a, map_j04_b;
+    private double map_j04_g, map_j14_a, map_j14_b, map_j14_g, map_j34_a, map_j34_b, map_j34_g, map_W0, map_W5, map_W10, map_W15, map_W20;
+    private double map_W4, map_W9, map_W14, map_W19, map_W24, map_sigma0, map_sigma4, map_L_0, map_L_1, map_L_2, map_L_3, map_L_4;
+    private double map_L_5, map_L_6, map_L_7, map_L_8, map_L_9, map_L_10, map_L_11, map_L_12, map_L_13, map_L_14, map_L_15, map_L_16;
+    private double map_L_17, map_L_18, map_L_19, map_L_20, map_L_21, map_L_22, map_L_23, map_L_24, map_delta, map_sc0, map_sc1, map_sc6;
+    private double map_sc7, map_tol_res, map_w1, map_w2, map_a0p, map_b0p, map_a0n, map_b0n, map_nw2, map_pa0, map_pb0, map_p0_0;
+    private double map_p0_1, map_p0_2, map_p0_3, map_p0_4, map_u1_0, map_p1_0, map_u1_1, map_p1_1, map_u1_2, map_p1_2, map_u1_3, map_p1_3;
+    private double map_u1_4, map_p1_4, map_U0_0, map_U0_1, map_U0_2, map_U0_3, map_U0_4, map_U0_5, map_U0_6, map_U0_7, map_U0_8, map_U0_9;
+    private double map_U0_10, map_U0_11, map_U0_12, map_U0_13, map_U0_14, map_U0_15, map_U0_16, map_U0_17, map_U0_18, map_U0_19, map_U0_20, map_U0_21;
+    private double map_U0_22, map_U0_23, map_U0_24, map_t0_0, map_t0_1, map_t0_2, map_t0_3, map_t0_4, map_mo1_x2, map_mo1_x3, map_mo1_x4, map_mo1_x5;
+    private double map_mo1_x6, map_mo1_x8, map_mo1_x9, map_mo1_x10, map_mo1_x11, map_mo1_x12, map_mo1_x14, map_mo1_x15, map_mo1_x16, map_mo1_x17, map_mo1_x18, map_mo1_x20;
+    private double map_mo1_x21, map_mo1_x22, map_mo1_x23, map_mo1_x24, map_mo1_x26, map_mo1_x27, map_mo1_x28, map_mo1_x29, map_mo1_x30, map_U1_0, map_U1_1, map_U1_2;
+    private double map_U1_3, map_U1_4, map_U1_5, map_U1_6, map_U1_7, map_U1_8, map_U1_9, map_U1_10, map_U1_11, map_U1_12, map_U1_13, map_U1_14;
+    private double map_U1_15, map_U1_16, map_U1_17, map_U1_18, map_U1_19, map_U1_20, map_U1_21, map_U1_22, map_U1_23, map_U1_24, map_t1_0, map_t1_1;
+    private double map_t1_2, map_t1_3, map_t1_4, map_eb;
+    private boolean map_j04_rot, map_j14_rot, map_j34_rot, map_fam, map_c1, map_c2, map_c6, map_cv0, map_cv1;
 
     private static int fail(Result out, int status) {
         out.status = status;
@@ -3692,8 +3716,9 @@ public final class SolverN5 {
         final double er_D = 2.0 * er_rho * (er_k1 * (er_a + 1.0) * (er_k2 - 1.0) + er_k2 * (er_b + er_a) * (1.0 - er_k1)) * er_iq * er_iq;
         final double er_dw1 = er_D / (w1c + Math.sqrt(w1c * w1c + er_D));
         final double er_dw2 = er_D / (w2c + Math.sqrt(w2c * w2c + er_D));
-        final double er_v1 = er_rho * sigma4 * w1c / (delta - sigma0);
-        final double er_vn = er_rho * sigma4 * w2c / (sigma4 - delta);
+        // v_1, v_n move by rho sigma_n / gap, where w_1, w_2 is not 0 (cases I, II: a gap may be 0)
+        final double er_v1 = (w1c > 0.0 ? er_rho * sigma4 * w1c / (delta - sigma0) : 0.0);
+        final double er_vn = (w2c > 0.0 ? er_rho * sigma4 * w2c / (sigma4 - delta) : 0.0);
         final double er_Eu = Math.sqrt(er_rho * er_rho + er_dw1 * er_dw1 + er_dw2 * er_dw2 + er_v1 * er_v1 + er_vn * er_vn);
         final double er_Ep = Math.sqrt(er_rho * er_rho + (sc6 * sc6 * (er_dw1 * er_dw1 + er_v1 * er_v1) + sc7 * sc7 * (er_dw2 * er_dw2 + er_vn * er_vn)) / (sc6 * sc6 * w1c * w1c + sc7 * sc7 * w2c * w2c));
         final double er_E = (er_Eu > er_Ep ? er_Eu : er_Ep);
@@ -3885,5 +3910,1860 @@ public final class SolverN5 {
         }
         out.status = kept;
         return kept;
+    }
+
+    // The map entry point: snm_decompose_n5 of the C, the straight-line part between its loops over the
+    // points printed from codegen/map_entry.py (mapCore).
+
+    /** the map entry's scratch: L scaled exactly, the map of the sign rule, points, the cone point's system */
+    private final double[] decL0 = new double[25], decA = new double[25], decX = new double[25];
+    private final double[] decX0 = new double[N], decW = new double[N], decV = new double[N], decLx = new double[N];
+    private final double[] decQ = new double[N], decC = new double[N], decCw = new double[N];
+    private final double[][] decP = new double[M][N];
+    /** the accept's and the member's scratch */
+    private final double[] accQ = new double[N], accX = new double[N], accY = new double[N];
+    private final double[] memU = new double[25], memT = new double[N], memP = new double[N], memN = new double[N];
+    /** what mapCore leaves: a family, the candidates (cv), their motions, the tolerance of (1), the error base */
+    private final double[][] candU = new double[2][25], candT = new double[2][N], candP = new double[2][N];
+    private final boolean[] candOk = new boolean[2];
+    private final double[] candDf = new double[2];
+    private boolean decFam;
+    private double decTolRes, decEb;
+
+    /**
+     * The map entry's straight-line part from A = s L 2^-e (row-major) and
+     * point 0 scaled as loaded (x0): the result's L, sigma, eps, cond,
+     * tolerances, kase and family, the candidates into candU, candT, candP; returns
+     * the status of a map it refuses, else GO_ON.
+     */
+    private int mapCore(final double[] A, final double[] x0, final Result out) {
+        {
+            final int code = mapPart0(A, x0, out);
+            if (code != GO_ON) return code;
+        }
+        mapPart1(A, x0, out);
+        for (int it1 = 0; it1 < 60; it1++) {
+            mapPart2(A, x0, out);
+            mapPart3(A, x0, out);
+            mapPart4(A, x0, out);
+            mapPart5(A, x0, out);
+            if (map_maxtt < 1e-08) { break; }
+        }
+        {
+            final int code = mapPart6(A, x0, out);
+            if (code != GO_ON) return code;
+        }
+        mapPart7(A, x0, out);
+        mapPart8(A, x0, out);
+        decFam = map_fam;
+        candOk[0] = map_cv0;
+        candOk[1] = map_cv1;
+        decTolRes = map_tol_res;
+        decEb = map_eb;
+        candU[0][0] = map_U0_0;
+        candU[0][1] = map_U0_1;
+        candU[0][2] = map_U0_2;
+        candU[0][3] = map_U0_3;
+        candU[0][4] = map_U0_4;
+        candU[0][5] = map_U0_5;
+        candU[0][6] = map_U0_6;
+        candU[0][7] = map_U0_7;
+        candU[0][8] = map_U0_8;
+        candU[0][9] = map_U0_9;
+        candU[0][10] = map_U0_10;
+        candU[0][11] = map_U0_11;
+        candU[0][12] = map_U0_12;
+        candU[0][13] = map_U0_13;
+        candU[0][14] = map_U0_14;
+        candU[0][15] = map_U0_15;
+        candU[0][16] = map_U0_16;
+        candU[0][17] = map_U0_17;
+        candU[0][18] = map_U0_18;
+        candU[0][19] = map_U0_19;
+        candU[0][20] = map_U0_20;
+        candU[0][21] = map_U0_21;
+        candU[0][22] = map_U0_22;
+        candU[0][23] = map_U0_23;
+        candU[0][24] = map_U0_24;
+        candT[0][0] = map_t0_0;
+        candP[0][0] = map_p0_0;
+        candT[0][1] = map_t0_1;
+        candP[0][1] = map_p0_1;
+        candT[0][2] = map_t0_2;
+        candP[0][2] = map_p0_2;
+        candT[0][3] = map_t0_3;
+        candP[0][3] = map_p0_3;
+        candT[0][4] = map_t0_4;
+        candP[0][4] = map_p0_4;
+        candU[1][0] = map_U1_0;
+        candU[1][1] = map_U1_1;
+        candU[1][2] = map_U1_2;
+        candU[1][3] = map_U1_3;
+        candU[1][4] = map_U1_4;
+        candU[1][5] = map_U1_5;
+        candU[1][6] = map_U1_6;
+        candU[1][7] = map_U1_7;
+        candU[1][8] = map_U1_8;
+        candU[1][9] = map_U1_9;
+        candU[1][10] = map_U1_10;
+        candU[1][11] = map_U1_11;
+        candU[1][12] = map_U1_12;
+        candU[1][13] = map_U1_13;
+        candU[1][14] = map_U1_14;
+        candU[1][15] = map_U1_15;
+        candU[1][16] = map_U1_16;
+        candU[1][17] = map_U1_17;
+        candU[1][18] = map_U1_18;
+        candU[1][19] = map_U1_19;
+        candU[1][20] = map_U1_20;
+        candU[1][21] = map_U1_21;
+        candU[1][22] = map_U1_22;
+        candU[1][23] = map_U1_23;
+        candU[1][24] = map_U1_24;
+        candT[1][0] = map_t1_0;
+        candP[1][0] = map_p1_0;
+        candT[1][1] = map_t1_1;
+        candP[1][1] = map_p1_1;
+        candT[1][2] = map_t1_2;
+        candP[1][2] = map_p1_2;
+        candT[1][3] = map_t1_3;
+        candP[1][3] = map_p1_3;
+        candT[1][4] = map_t1_4;
+        candP[1][4] = map_p1_4;
+        return GO_ON;
+    }
+
+    private int mapPart0(final double[] A, final double[] x0, final Result out) {
+        final double Am0 = A[0];
+        final double Am1 = A[1];
+        final double Am2 = A[2];
+        final double Am3 = A[3];
+        final double Am4 = A[4];
+        final double Am5 = A[5];
+        final double Am6 = A[6];
+        final double Am7 = A[7];
+        final double Am8 = A[8];
+        final double Am9 = A[9];
+        final double Am10 = A[10];
+        final double Am11 = A[11];
+        final double Am12 = A[12];
+        final double Am13 = A[13];
+        final double Am14 = A[14];
+        final double Am15 = A[15];
+        final double Am16 = A[16];
+        final double Am17 = A[17];
+        final double Am18 = A[18];
+        final double Am19 = A[19];
+        final double Am20 = A[20];
+        final double Am21 = A[21];
+        final double Am22 = A[22];
+        final double Am23 = A[23];
+        final double Am24 = A[24];
+        // the columns' lengths; the map non-singular by a scale-free margin (Hadamard ratio h)
+        final double nc0 = Am0 * Am0 + Am5 * Am5 + Am10 * Am10 + Am15 * Am15 + Am20 * Am20;
+        final double nc1 = Am1 * Am1 + Am6 * Am6 + Am11 * Am11 + Am16 * Am16 + Am21 * Am21;
+        final double nc2 = Am2 * Am2 + Am7 * Am7 + Am12 * Am12 + Am17 * Am17 + Am22 * Am22;
+        final double nc3 = Am3 * Am3 + Am8 * Am8 + Am13 * Am13 + Am18 * Am18 + Am23 * Am23;
+        final double nc4 = Am4 * Am4 + Am9 * Am9 + Am14 * Am14 + Am19 * Am19 + Am24 * Am24;
+        final double prod = Math.sqrt(nc0) * Math.sqrt(nc1) * Math.sqrt(nc2) * Math.sqrt(nc3) * Math.sqrt(nc4);
+        if (!(prod > 0.0) || !(prod < Double.POSITIVE_INFINITY)) { return fail(out, SNM_SINGULAR_MAP); }
+        // det A by the LU of the template's lu_solve (partial pivoting)
+        final double lmk0_f0 = Math.abs(Am0);
+        final double lmk0_f1 = Math.abs(Am5);
+        final double lmk0_f2 = Math.abs(Am10);
+        final double lmk0_f3 = Math.abs(Am15);
+        final double lmk0_f4 = Math.abs(Am20);
+        double lmk0_best = 0.0;
+        lmk0_best = lmk0_f0;
+        final boolean lmk0_t1 = lmk0_f1 > lmk0_best;
+        lmk0_best = (lmk0_t1 ? lmk0_f1 : lmk0_best);
+        final boolean lmk0_t2 = lmk0_f2 > lmk0_best;
+        lmk0_best = (lmk0_t2 ? lmk0_f2 : lmk0_best);
+        final boolean lmk0_t3 = lmk0_f3 > lmk0_best;
+        lmk0_best = (lmk0_t3 ? lmk0_f3 : lmk0_best);
+        final boolean lmk0_t4 = lmk0_f4 > lmk0_best;
+        lmk0_best = (lmk0_t4 ? lmk0_f4 : lmk0_best);
+        final boolean lmk0_c0 = !lmk0_t1 && !lmk0_t2 && !lmk0_t3 && !lmk0_t4;
+        final boolean lmk0_c1 = lmk0_t1 && !lmk0_t2 && !lmk0_t3 && !lmk0_t4;
+        final boolean lmk0_c2 = lmk0_t2 && !lmk0_t3 && !lmk0_t4;
+        final boolean lmk0_c3 = lmk0_t3 && !lmk0_t4;
+        final boolean lmk0_c4 = lmk0_t4;
+        final double lmk0_a0_0 = (lmk0_c1 ? Am5 : (lmk0_c2 ? Am10 : (lmk0_c3 ? Am15 : (lmk0_c4 ? Am20 : Am0))));
+        final double lmk0_a1_0 = (lmk0_c1 ? Am0 : Am5);
+        final double lmk0_a2_0 = (lmk0_c2 ? Am0 : Am10);
+        final double lmk0_a3_0 = (lmk0_c3 ? Am0 : Am15);
+        final double lmk0_a4_0 = (lmk0_c4 ? Am0 : Am20);
+        final double lmk0_a0_1 = (lmk0_c1 ? Am6 : (lmk0_c2 ? Am11 : (lmk0_c3 ? Am16 : (lmk0_c4 ? Am21 : Am1))));
+        final double lmk0_a1_1 = (lmk0_c1 ? Am1 : Am6);
+        final double lmk0_a2_1 = (lmk0_c2 ? Am1 : Am11);
+        final double lmk0_a3_1 = (lmk0_c3 ? Am1 : Am16);
+        final double lmk0_a4_1 = (lmk0_c4 ? Am1 : Am21);
+        final double lmk0_a0_2 = (lmk0_c1 ? Am7 : (lmk0_c2 ? Am12 : (lmk0_c3 ? Am17 : (lmk0_c4 ? Am22 : Am2))));
+        final double lmk0_a1_2 = (lmk0_c1 ? Am2 : Am7);
+        final double lmk0_a2_2 = (lmk0_c2 ? Am2 : Am12);
+        final double lmk0_a3_2 = (lmk0_c3 ? Am2 : Am17);
+        final double lmk0_a4_2 = (lmk0_c4 ? Am2 : Am22);
+        final double lmk0_a0_3 = (lmk0_c1 ? Am8 : (lmk0_c2 ? Am13 : (lmk0_c3 ? Am18 : (lmk0_c4 ? Am23 : Am3))));
+        final double lmk0_a1_3 = (lmk0_c1 ? Am3 : Am8);
+        final double lmk0_a2_3 = (lmk0_c2 ? Am3 : Am13);
+        final double lmk0_a3_3 = (lmk0_c3 ? Am3 : Am18);
+        final double lmk0_a4_3 = (lmk0_c4 ? Am3 : Am23);
+        final double lmk0_a0_4 = (lmk0_c1 ? Am9 : (lmk0_c2 ? Am14 : (lmk0_c3 ? Am19 : (lmk0_c4 ? Am24 : Am4))));
+        final double lmk0_a1_4 = (lmk0_c1 ? Am4 : Am9);
+        final double lmk0_a2_4 = (lmk0_c2 ? Am4 : Am14);
+        final double lmk0_a3_4 = (lmk0_c3 ? Am4 : Am19);
+        final double lmk0_a4_4 = (lmk0_c4 ? Am4 : Am24);
+        final double lmk0_m1 = lmk0_a1_0 / lmk0_a0_0;
+        final double lmk0_e1_1 = lmk0_a1_1 - lmk0_m1 * lmk0_a0_1;
+        final double lmk0_e1_2 = lmk0_a1_2 - lmk0_m1 * lmk0_a0_2;
+        final double lmk0_e1_3 = lmk0_a1_3 - lmk0_m1 * lmk0_a0_3;
+        final double lmk0_e1_4 = lmk0_a1_4 - lmk0_m1 * lmk0_a0_4;
+        final double lmk0_m2 = lmk0_a2_0 / lmk0_a0_0;
+        final double lmk0_e2_1 = lmk0_a2_1 - lmk0_m2 * lmk0_a0_1;
+        final double lmk0_e2_2 = lmk0_a2_2 - lmk0_m2 * lmk0_a0_2;
+        final double lmk0_e2_3 = lmk0_a2_3 - lmk0_m2 * lmk0_a0_3;
+        final double lmk0_e2_4 = lmk0_a2_4 - lmk0_m2 * lmk0_a0_4;
+        final double lmk0_m3 = lmk0_a3_0 / lmk0_a0_0;
+        final double lmk0_e3_1 = lmk0_a3_1 - lmk0_m3 * lmk0_a0_1;
+        final double lmk0_e3_2 = lmk0_a3_2 - lmk0_m3 * lmk0_a0_2;
+        final double lmk0_e3_3 = lmk0_a3_3 - lmk0_m3 * lmk0_a0_3;
+        final double lmk0_e3_4 = lmk0_a3_4 - lmk0_m3 * lmk0_a0_4;
+        final double lmk0_m4 = lmk0_a4_0 / lmk0_a0_0;
+        final double lmk0_e4_1 = lmk0_a4_1 - lmk0_m4 * lmk0_a0_1;
+        final double lmk0_e4_2 = lmk0_a4_2 - lmk0_m4 * lmk0_a0_2;
+        final double lmk0_e4_3 = lmk0_a4_3 - lmk0_m4 * lmk0_a0_3;
+        final double lmk0_e4_4 = lmk0_a4_4 - lmk0_m4 * lmk0_a0_4;
+        final double lmdd0 = (lmk0_c0 ? 1.0 : -1.0) * lmk0_a0_0;
+        final double lmk1_f1 = Math.abs(lmk0_e1_1);
+        final double lmk1_f2 = Math.abs(lmk0_e2_1);
+        final double lmk1_f3 = Math.abs(lmk0_e3_1);
+        final double lmk1_f4 = Math.abs(lmk0_e4_1);
+        double lmk1_best = 0.0;
+        lmk1_best = lmk1_f1;
+        final boolean lmk1_t1 = lmk1_f2 > lmk1_best;
+        lmk1_best = (lmk1_t1 ? lmk1_f2 : lmk1_best);
+        final boolean lmk1_t2 = lmk1_f3 > lmk1_best;
+        lmk1_best = (lmk1_t2 ? lmk1_f3 : lmk1_best);
+        final boolean lmk1_t3 = lmk1_f4 > lmk1_best;
+        lmk1_best = (lmk1_t3 ? lmk1_f4 : lmk1_best);
+        final boolean lmk1_c0 = !lmk1_t1 && !lmk1_t2 && !lmk1_t3;
+        final boolean lmk1_c1 = lmk1_t1 && !lmk1_t2 && !lmk1_t3;
+        final boolean lmk1_c2 = lmk1_t2 && !lmk1_t3;
+        final boolean lmk1_c3 = lmk1_t3;
+        final double lmk1_a1_1 = (lmk1_c1 ? lmk0_e2_1 : (lmk1_c2 ? lmk0_e3_1 : (lmk1_c3 ? lmk0_e4_1 : lmk0_e1_1)));
+        final double lmk1_a2_1 = (lmk1_c1 ? lmk0_e1_1 : lmk0_e2_1);
+        final double lmk1_a3_1 = (lmk1_c2 ? lmk0_e1_1 : lmk0_e3_1);
+        final double lmk1_a4_1 = (lmk1_c3 ? lmk0_e1_1 : lmk0_e4_1);
+        final double lmk1_a1_2 = (lmk1_c1 ? lmk0_e2_2 : (lmk1_c2 ? lmk0_e3_2 : (lmk1_c3 ? lmk0_e4_2 : lmk0_e1_2)));
+        final double lmk1_a2_2 = (lmk1_c1 ? lmk0_e1_2 : lmk0_e2_2);
+        final double lmk1_a3_2 = (lmk1_c2 ? lmk0_e1_2 : lmk0_e3_2);
+        final double lmk1_a4_2 = (lmk1_c3 ? lmk0_e1_2 : lmk0_e4_2);
+        final double lmk1_a1_3 = (lmk1_c1 ? lmk0_e2_3 : (lmk1_c2 ? lmk0_e3_3 : (lmk1_c3 ? lmk0_e4_3 : lmk0_e1_3)));
+        final double lmk1_a2_3 = (lmk1_c1 ? lmk0_e1_3 : lmk0_e2_3);
+        final double lmk1_a3_3 = (lmk1_c2 ? lmk0_e1_3 : lmk0_e3_3);
+        final double lmk1_a4_3 = (lmk1_c3 ? lmk0_e1_3 : lmk0_e4_3);
+        final double lmk1_a1_4 = (lmk1_c1 ? lmk0_e2_4 : (lmk1_c2 ? lmk0_e3_4 : (lmk1_c3 ? lmk0_e4_4 : lmk0_e1_4)));
+        final double lmk1_a2_4 = (lmk1_c1 ? lmk0_e1_4 : lmk0_e2_4);
+        final double lmk1_a3_4 = (lmk1_c2 ? lmk0_e1_4 : lmk0_e3_4);
+        final double lmk1_a4_4 = (lmk1_c3 ? lmk0_e1_4 : lmk0_e4_4);
+        final double lmk1_m2 = lmk1_a2_1 / lmk1_a1_1;
+        final double lmk1_e2_2 = lmk1_a2_2 - lmk1_m2 * lmk1_a1_2;
+        final double lmk1_e2_3 = lmk1_a2_3 - lmk1_m2 * lmk1_a1_3;
+        final double lmk1_e2_4 = lmk1_a2_4 - lmk1_m2 * lmk1_a1_4;
+        final double lmk1_m3 = lmk1_a3_1 / lmk1_a1_1;
+        final double lmk1_e3_2 = lmk1_a3_2 - lmk1_m3 * lmk1_a1_2;
+        final double lmk1_e3_3 = lmk1_a3_3 - lmk1_m3 * lmk1_a1_3;
+        final double lmk1_e3_4 = lmk1_a3_4 - lmk1_m3 * lmk1_a1_4;
+        final double lmk1_m4 = lmk1_a4_1 / lmk1_a1_1;
+        final double lmk1_e4_2 = lmk1_a4_2 - lmk1_m4 * lmk1_a1_2;
+        final double lmk1_e4_3 = lmk1_a4_3 - lmk1_m4 * lmk1_a1_3;
+        final double lmk1_e4_4 = lmk1_a4_4 - lmk1_m4 * lmk1_a1_4;
+        final double lmdd1 = (lmk1_c0 ? lmdd0 : -lmdd0) * lmk1_a1_1;
+        final double lmk2_f2 = Math.abs(lmk1_e2_2);
+        final double lmk2_f3 = Math.abs(lmk1_e3_2);
+        final double lmk2_f4 = Math.abs(lmk1_e4_2);
+        double lmk2_best = 0.0;
+        lmk2_best = lmk2_f2;
+        final boolean lmk2_t1 = lmk2_f3 > lmk2_best;
+        lmk2_best = (lmk2_t1 ? lmk2_f3 : lmk2_best);
+        final boolean lmk2_t2 = lmk2_f4 > lmk2_best;
+        lmk2_best = (lmk2_t2 ? lmk2_f4 : lmk2_best);
+        final boolean lmk2_c0 = !lmk2_t1 && !lmk2_t2;
+        final boolean lmk2_c1 = lmk2_t1 && !lmk2_t2;
+        final boolean lmk2_c2 = lmk2_t2;
+        final double lmk2_a2_2 = (lmk2_c1 ? lmk1_e3_2 : (lmk2_c2 ? lmk1_e4_2 : lmk1_e2_2));
+        final double lmk2_a3_2 = (lmk2_c1 ? lmk1_e2_2 : lmk1_e3_2);
+        final double lmk2_a4_2 = (lmk2_c2 ? lmk1_e2_2 : lmk1_e4_2);
+        final double lmk2_a2_3 = (lmk2_c1 ? lmk1_e3_3 : (lmk2_c2 ? lmk1_e4_3 : lmk1_e2_3));
+        final double lmk2_a3_3 = (lmk2_c1 ? lmk1_e2_3 : lmk1_e3_3);
+        final double lmk2_a4_3 = (lmk2_c2 ? lmk1_e2_3 : lmk1_e4_3);
+        final double lmk2_a2_4 = (lmk2_c1 ? lmk1_e3_4 : (lmk2_c2 ? lmk1_e4_4 : lmk1_e2_4));
+        final double lmk2_a3_4 = (lmk2_c1 ? lmk1_e2_4 : lmk1_e3_4);
+        final double lmk2_a4_4 = (lmk2_c2 ? lmk1_e2_4 : lmk1_e4_4);
+        final double lmk2_m3 = lmk2_a3_2 / lmk2_a2_2;
+        final double lmk2_e3_3 = lmk2_a3_3 - lmk2_m3 * lmk2_a2_3;
+        final double lmk2_e3_4 = lmk2_a3_4 - lmk2_m3 * lmk2_a2_4;
+        final double lmk2_m4 = lmk2_a4_2 / lmk2_a2_2;
+        final double lmk2_e4_3 = lmk2_a4_3 - lmk2_m4 * lmk2_a2_3;
+        final double lmk2_e4_4 = lmk2_a4_4 - lmk2_m4 * lmk2_a2_4;
+        final double lmdd2 = (lmk2_c0 ? lmdd1 : -lmdd1) * lmk2_a2_2;
+        final double lmk3_f3 = Math.abs(lmk2_e3_3);
+        final double lmk3_f4 = Math.abs(lmk2_e4_3);
+        double lmk3_best = 0.0;
+        lmk3_best = lmk3_f3;
+        final boolean lmk3_t1 = lmk3_f4 > lmk3_best;
+        lmk3_best = (lmk3_t1 ? lmk3_f4 : lmk3_best);
+        final boolean lmk3_c0 = !lmk3_t1;
+        final boolean lmk3_c1 = lmk3_t1;
+        final double lmk3_a3_3 = (lmk3_c1 ? lmk2_e4_3 : lmk2_e3_3);
+        final double lmk3_a4_3 = (lmk3_c1 ? lmk2_e3_3 : lmk2_e4_3);
+        final double lmk3_a3_4 = (lmk3_c1 ? lmk2_e4_4 : lmk2_e3_4);
+        final double lmk3_a4_4 = (lmk3_c1 ? lmk2_e3_4 : lmk2_e4_4);
+        final double lmk3_m4 = lmk3_a4_3 / lmk3_a3_3;
+        final double lmk3_e4_4 = lmk3_a4_4 - lmk3_m4 * lmk3_a3_4;
+        final double lmdd3 = (lmk3_c0 ? lmdd2 : -lmdd2) * lmk3_a3_3;
+        final double lmk4_f4 = Math.abs(lmk3_e4_4);
+        double lmk4_best = 0.0;
+        lmk4_best = lmk4_f4;
+        final double lmk4_a4_4 = lmk3_e4_4;
+        final double lmdd4 = lmdd3 * lmk4_a4_4;
+        if ((lmk0_best == 0.0) || (lmk1_best == 0.0) || (lmk2_best == 0.0) || (lmk3_best == 0.0) || (lmk4_best == 0.0)) { return fail(out, SNM_SINGULAR_MAP); }
+        final double det = lmdd4;
+        final double h = Math.abs(det) / prod;
+        if (!(h > SNM_TOL_GP) || !(Math.abs(det) < Double.POSITIVE_INFINITY)) { return fail(out, SNM_SINGULAR_MAP); }
+        // |det A| subnormal: refused (the C goes on with pow)
+        if (!(Math.abs(det) >= 2.2250738585072014e-308)) { return fail(out, SNM_SINGULAR_MAP); }
+        // L as given: its rounding, amplified at most 1 / h by its columns' angles, with a margin of 8 for this path (the tolerances as 64 DBL_EPSILON / h)
+        map_cond = 8.0 / h;
+        final double te = 64.0 * DBL_EPSILON / h;
+        map_tol_eq = (te > SNM_TOL_EQ ? te : SNM_TOL_EQ);
+        map_tol_kappa = SNM_TOL_KAPPA * DBL_EPSILON * map_cond;
+        out.cond = map_cond;
+        out.tolEq = map_tol_eq;
+        out.tolKappa = map_tol_kappa;
+        // eps = sgn det(s L) (the sign rule is in A)
+        map_ev = (det > 0.0 ? 1.0 : -1.0);
+        out.eps = (det > 0.0 ? 1 : -1);
+        // L0 = A 2^-k exactly with |det L0| in [1, 2^n); scale = |det L0|^(-1/n) 2^-k
+        map_zf = det_shift_n5(det);
+        map_scale = det_scale_n5(det);
+        map_L0_0 = Am0 * map_zf;
+        map_L0_1 = Am1 * map_zf;
+        map_L0_2 = Am2 * map_zf;
+        map_L0_3 = Am3 * map_zf;
+        map_L0_4 = Am4 * map_zf;
+        map_L0_5 = Am5 * map_zf;
+        map_L0_6 = Am6 * map_zf;
+        map_L0_7 = Am7 * map_zf;
+        map_L0_8 = Am8 * map_zf;
+        map_L0_9 = Am9 * map_zf;
+        map_L0_10 = Am10 * map_zf;
+        map_L0_11 = Am11 * map_zf;
+        map_L0_12 = Am12 * map_zf;
+        map_L0_13 = Am13 * map_zf;
+        map_L0_14 = Am14 * map_zf;
+        map_L0_15 = Am15 * map_zf;
+        map_L0_16 = Am16 * map_zf;
+        map_L0_17 = Am17 * map_zf;
+        map_L0_18 = Am18 * map_zf;
+        map_L0_19 = Am19 * map_zf;
+        map_L0_20 = Am20 * map_zf;
+        map_L0_21 = Am21 * map_zf;
+        return GO_ON;
+    }
+
+    private void mapPart1(final double[] A, final double[] x0, final Result out) {
+        final double Am22 = A[22];
+        final double Am23 = A[23];
+        final double Am24 = A[24];
+        map_L0_22 = Am22 * map_zf;
+        map_L0_23 = Am23 * map_zf;
+        map_L0_24 = Am24 * map_zf;
+        map_A0 = 0.0;
+        map_A1 = 0.0;
+        map_A2 = 0.0;
+        map_A3 = 0.0;
+        map_A4 = 0.0;
+        map_A5 = 0.0;
+        map_A6 = 0.0;
+        map_A7 = 0.0;
+        map_A8 = 0.0;
+        map_A9 = 0.0;
+        map_A10 = 0.0;
+        map_A11 = 0.0;
+        map_A12 = 0.0;
+        map_A13 = 0.0;
+        map_A14 = 0.0;
+        map_A15 = 0.0;
+        map_A16 = 0.0;
+        map_A17 = 0.0;
+        map_A18 = 0.0;
+        map_A19 = 0.0;
+        map_A20 = 0.0;
+        map_A21 = 0.0;
+        map_A22 = 0.0;
+        map_A23 = 0.0;
+        map_A24 = 0.0;
+        map_V0 = 0.0;
+        map_V1 = 0.0;
+        map_V2 = 0.0;
+        map_V3 = 0.0;
+        map_V4 = 0.0;
+        map_V5 = 0.0;
+        map_V6 = 0.0;
+        map_V7 = 0.0;
+        map_V8 = 0.0;
+        map_V9 = 0.0;
+        map_V10 = 0.0;
+        map_V11 = 0.0;
+        map_V12 = 0.0;
+        map_V13 = 0.0;
+        map_V14 = 0.0;
+        map_V15 = 0.0;
+        map_V16 = 0.0;
+        map_V17 = 0.0;
+        map_V18 = 0.0;
+        map_V19 = 0.0;
+        map_V20 = 0.0;
+        map_V21 = 0.0;
+        map_V22 = 0.0;
+        map_V23 = 0.0;
+        map_V24 = 0.0;
+        map_A0 = map_L0_0;
+        map_V0 = 1.0;
+        map_A1 = map_L0_1;
+        map_V1 = 0.0;
+        map_A2 = map_L0_2;
+        map_V2 = 0.0;
+        map_A3 = map_L0_3;
+        map_V3 = 0.0;
+        map_A4 = map_L0_4;
+        map_V4 = 0.0;
+        map_A5 = map_L0_5;
+        map_V5 = 0.0;
+        map_A6 = map_L0_6;
+        map_V6 = 1.0;
+        map_A7 = map_L0_7;
+        map_V7 = 0.0;
+        map_A8 = map_L0_8;
+        map_V8 = 0.0;
+        map_A9 = map_L0_9;
+        map_V9 = 0.0;
+        map_A10 = map_L0_10;
+        map_V10 = 0.0;
+        map_A11 = map_L0_11;
+        map_V11 = 0.0;
+        map_A12 = map_L0_12;
+        map_V12 = 1.0;
+        map_A13 = map_L0_13;
+        map_V13 = 0.0;
+        map_A14 = map_L0_14;
+        map_V14 = 0.0;
+        map_A15 = map_L0_15;
+        map_V15 = 0.0;
+        map_A16 = map_L0_16;
+        map_V16 = 0.0;
+        map_A17 = map_L0_17;
+        map_V17 = 0.0;
+        map_A18 = map_L0_18;
+        map_V18 = 1.0;
+        map_A19 = map_L0_19;
+        map_V19 = 0.0;
+        map_A20 = map_L0_20;
+        map_V20 = 0.0;
+        map_A21 = map_L0_21;
+        map_V21 = 0.0;
+        map_A22 = map_L0_22;
+        map_V22 = 0.0;
+        map_A23 = map_L0_23;
+        map_V23 = 0.0;
+        map_A24 = map_L0_24;
+        map_V24 = 1.0;
+        // the sweeps; the iteration ends after a sweep whose rotations all had |tan| < 1e-8 (or that had none)
+    }
+
+    private void mapPart2(final double[] A, final double[] x0, final Result out) {
+        map_maxtt = 0.0;
+        map_maxtt = 0.0;
+        final double j01_a = map_A0 * map_A0 + map_A5 * map_A5 + map_A10 * map_A10 + map_A15 * map_A15 + map_A20 * map_A20;
+        final double j01_b = map_A1 * map_A1 + map_A6 * map_A6 + map_A11 * map_A11 + map_A16 * map_A16 + map_A21 * map_A21;
+        final double j01_g = map_A0 * map_A1 + map_A5 * map_A6 + map_A10 * map_A11 + map_A15 * map_A16 + map_A20 * map_A21;
+        final boolean j01_rot = !(j01_g * j01_g <= 1.6e-31 * j01_a * j01_b);
+        if (j01_rot) {
+            final boolean j01_small = Math.abs(j01_g) < 1e-09 * Math.abs(j01_b - j01_a);
+            final double j01_zeta = (j01_b - j01_a) / (2.0 * j01_g);
+            final double j01_tt = (j01_small ? j01_g / (j01_b - j01_a) : (j01_zeta >= 0.0 ? 1.0 : -1.0) / (Math.abs(j01_zeta) + Math.sqrt(1.0 + j01_zeta * j01_zeta)));
+            final double j01_cs = (j01_small ? 1.0 : 1.0 / Math.sqrt(1.0 + j01_tt * j01_tt));
+            final double j01_sn = (j01_small ? j01_tt : j01_cs * j01_tt);
+            map_maxtt = (Math.abs(j01_tt) > map_maxtt ? Math.abs(j01_tt) : map_maxtt);
+            final double j01_oA0 = map_A0;
+            map_A0 = j01_cs * j01_oA0 - j01_sn * map_A1;
+            map_A1 = j01_sn * j01_oA0 + j01_cs * map_A1;
+            final double j01_oA5 = map_A5;
+            map_A5 = j01_cs * j01_oA5 - j01_sn * map_A6;
+            map_A6 = j01_sn * j01_oA5 + j01_cs * map_A6;
+            final double j01_oA10 = map_A10;
+            map_A10 = j01_cs * j01_oA10 - j01_sn * map_A11;
+            map_A11 = j01_sn * j01_oA10 + j01_cs * map_A11;
+            final double j01_oA15 = map_A15;
+            map_A15 = j01_cs * j01_oA15 - j01_sn * map_A16;
+            map_A16 = j01_sn * j01_oA15 + j01_cs * map_A16;
+            final double j01_oA20 = map_A20;
+            map_A20 = j01_cs * j01_oA20 - j01_sn * map_A21;
+            map_A21 = j01_sn * j01_oA20 + j01_cs * map_A21;
+            final double j01_oV0 = map_V0;
+            map_V0 = j01_cs * j01_oV0 - j01_sn * map_V1;
+            map_V1 = j01_sn * j01_oV0 + j01_cs * map_V1;
+            final double j01_oV5 = map_V5;
+            map_V5 = j01_cs * j01_oV5 - j01_sn * map_V6;
+            map_V6 = j01_sn * j01_oV5 + j01_cs * map_V6;
+            final double j01_oV10 = map_V10;
+            map_V10 = j01_cs * j01_oV10 - j01_sn * map_V11;
+            map_V11 = j01_sn * j01_oV10 + j01_cs * map_V11;
+            final double j01_oV15 = map_V15;
+            map_V15 = j01_cs * j01_oV15 - j01_sn * map_V16;
+            map_V16 = j01_sn * j01_oV15 + j01_cs * map_V16;
+            final double j01_oV20 = map_V20;
+            map_V20 = j01_cs * j01_oV20 - j01_sn * map_V21;
+            map_V21 = j01_sn * j01_oV20 + j01_cs * map_V21;
+        }
+        final double j02_a = map_A0 * map_A0 + map_A5 * map_A5 + map_A10 * map_A10 + map_A15 * map_A15 + map_A20 * map_A20;
+        final double j02_b = map_A2 * map_A2 + map_A7 * map_A7 + map_A12 * map_A12 + map_A17 * map_A17 + map_A22 * map_A22;
+        final double j02_g = map_A0 * map_A2 + map_A5 * map_A7 + map_A10 * map_A12 + map_A15 * map_A17 + map_A20 * map_A22;
+        final boolean j02_rot = !(j02_g * j02_g <= 1.6e-31 * j02_a * j02_b);
+        if (j02_rot) {
+            final boolean j02_small = Math.abs(j02_g) < 1e-09 * Math.abs(j02_b - j02_a);
+            final double j02_zeta = (j02_b - j02_a) / (2.0 * j02_g);
+            final double j02_tt = (j02_small ? j02_g / (j02_b - j02_a) : (j02_zeta >= 0.0 ? 1.0 : -1.0) / (Math.abs(j02_zeta) + Math.sqrt(1.0 + j02_zeta * j02_zeta)));
+            final double j02_cs = (j02_small ? 1.0 : 1.0 / Math.sqrt(1.0 + j02_tt * j02_tt));
+            final double j02_sn = (j02_small ? j02_tt : j02_cs * j02_tt);
+            map_maxtt = (Math.abs(j02_tt) > map_maxtt ? Math.abs(j02_tt) : map_maxtt);
+            final double j02_oA0 = map_A0;
+            map_A0 = j02_cs * j02_oA0 - j02_sn * map_A2;
+            map_A2 = j02_sn * j02_oA0 + j02_cs * map_A2;
+            final double j02_oA5 = map_A5;
+            map_A5 = j02_cs * j02_oA5 - j02_sn * map_A7;
+            map_A7 = j02_sn * j02_oA5 + j02_cs * map_A7;
+            final double j02_oA10 = map_A10;
+            map_A10 = j02_cs * j02_oA10 - j02_sn * map_A12;
+            map_A12 = j02_sn * j02_oA10 + j02_cs * map_A12;
+            final double j02_oA15 = map_A15;
+            map_A15 = j02_cs * j02_oA15 - j02_sn * map_A17;
+            map_A17 = j02_sn * j02_oA15 + j02_cs * map_A17;
+            final double j02_oA20 = map_A20;
+            map_A20 = j02_cs * j02_oA20 - j02_sn * map_A22;
+            map_A22 = j02_sn * j02_oA20 + j02_cs * map_A22;
+            final double j02_oV0 = map_V0;
+            map_V0 = j02_cs * j02_oV0 - j02_sn * map_V2;
+            map_V2 = j02_sn * j02_oV0 + j02_cs * map_V2;
+            final double j02_oV5 = map_V5;
+            map_V5 = j02_cs * j02_oV5 - j02_sn * map_V7;
+            map_V7 = j02_sn * j02_oV5 + j02_cs * map_V7;
+            final double j02_oV10 = map_V10;
+            map_V10 = j02_cs * j02_oV10 - j02_sn * map_V12;
+            map_V12 = j02_sn * j02_oV10 + j02_cs * map_V12;
+            final double j02_oV15 = map_V15;
+            map_V15 = j02_cs * j02_oV15 - j02_sn * map_V17;
+            map_V17 = j02_sn * j02_oV15 + j02_cs * map_V17;
+            final double j02_oV20 = map_V20;
+            map_V20 = j02_cs * j02_oV20 - j02_sn * map_V22;
+            map_V22 = j02_sn * j02_oV20 + j02_cs * map_V22;
+        }
+        final double j03_a = map_A0 * map_A0 + map_A5 * map_A5 + map_A10 * map_A10 + map_A15 * map_A15 + map_A20 * map_A20;
+        final double j03_b = map_A3 * map_A3 + map_A8 * map_A8 + map_A13 * map_A13 + map_A18 * map_A18 + map_A23 * map_A23;
+        final double j03_g = map_A0 * map_A3 + map_A5 * map_A8 + map_A10 * map_A13 + map_A15 * map_A18 + map_A20 * map_A23;
+        final boolean j03_rot = !(j03_g * j03_g <= 1.6e-31 * j03_a * j03_b);
+        if (j03_rot) {
+            final boolean j03_small = Math.abs(j03_g) < 1e-09 * Math.abs(j03_b - j03_a);
+            final double j03_zeta = (j03_b - j03_a) / (2.0 * j03_g);
+            final double j03_tt = (j03_small ? j03_g / (j03_b - j03_a) : (j03_zeta >= 0.0 ? 1.0 : -1.0) / (Math.abs(j03_zeta) + Math.sqrt(1.0 + j03_zeta * j03_zeta)));
+            final double j03_cs = (j03_small ? 1.0 : 1.0 / Math.sqrt(1.0 + j03_tt * j03_tt));
+            final double j03_sn = (j03_small ? j03_tt : j03_cs * j03_tt);
+            map_maxtt = (Math.abs(j03_tt) > map_maxtt ? Math.abs(j03_tt) : map_maxtt);
+            final double j03_oA0 = map_A0;
+            map_A0 = j03_cs * j03_oA0 - j03_sn * map_A3;
+            map_A3 = j03_sn * j03_oA0 + j03_cs * map_A3;
+            final double j03_oA5 = map_A5;
+            map_A5 = j03_cs * j03_oA5 - j03_sn * map_A8;
+            map_A8 = j03_sn * j03_oA5 + j03_cs * map_A8;
+            final double j03_oA10 = map_A10;
+            map_A10 = j03_cs * j03_oA10 - j03_sn * map_A13;
+            map_A13 = j03_sn * j03_oA10 + j03_cs * map_A13;
+            final double j03_oA15 = map_A15;
+            map_A15 = j03_cs * j03_oA15 - j03_sn * map_A18;
+            map_A18 = j03_sn * j03_oA15 + j03_cs * map_A18;
+            final double j03_oA20 = map_A20;
+            map_A20 = j03_cs * j03_oA20 - j03_sn * map_A23;
+            map_A23 = j03_sn * j03_oA20 + j03_cs * map_A23;
+            final double j03_oV0 = map_V0;
+            map_V0 = j03_cs * j03_oV0 - j03_sn * map_V3;
+            map_V3 = j03_sn * j03_oV0 + j03_cs * map_V3;
+            final double j03_oV5 = map_V5;
+            map_V5 = j03_cs * j03_oV5 - j03_sn * map_V8;
+            map_V8 = j03_sn * j03_oV5 + j03_cs * map_V8;
+            final double j03_oV10 = map_V10;
+            map_V10 = j03_cs * j03_oV10 - j03_sn * map_V13;
+            map_V13 = j03_sn * j03_oV10 + j03_cs * map_V13;
+            final double j03_oV15 = map_V15;
+            map_V15 = j03_cs * j03_oV15 - j03_sn * map_V18;
+            map_V18 = j03_sn * j03_oV15 + j03_cs * map_V18;
+            final double j03_oV20 = map_V20;
+            map_V20 = j03_cs * j03_oV20 - j03_sn * map_V23;
+            map_V23 = j03_sn * j03_oV20 + j03_cs * map_V23;
+        }
+        map_j04_a = map_A0 * map_A0 + map_A5 * map_A5 + map_A10 * map_A10 + map_A15 * map_A15 + map_A20 * map_A20;
+        map_j04_b = map_A4 * map_A4 + map_A9 * map_A9 + map_A14 * map_A14 + map_A19 * map_A19 + map_A24 * map_A24;
+        map_j04_g = map_A0 * map_A4 + map_A5 * map_A9 + map_A10 * map_A14 + map_A15 * map_A19 + map_A20 * map_A24;
+        map_j04_rot = !(map_j04_g * map_j04_g <= 1.6e-31 * map_j04_a * map_j04_b);
+    }
+
+    private void mapPart3(final double[] A, final double[] x0, final Result out) {
+        if (map_j04_rot) {
+            final boolean j04_small = Math.abs(map_j04_g) < 1e-09 * Math.abs(map_j04_b - map_j04_a);
+            final double j04_zeta = (map_j04_b - map_j04_a) / (2.0 * map_j04_g);
+            final double j04_tt = (j04_small ? map_j04_g / (map_j04_b - map_j04_a) : (j04_zeta >= 0.0 ? 1.0 : -1.0) / (Math.abs(j04_zeta) + Math.sqrt(1.0 + j04_zeta * j04_zeta)));
+            final double j04_cs = (j04_small ? 1.0 : 1.0 / Math.sqrt(1.0 + j04_tt * j04_tt));
+            final double j04_sn = (j04_small ? j04_tt : j04_cs * j04_tt);
+            map_maxtt = (Math.abs(j04_tt) > map_maxtt ? Math.abs(j04_tt) : map_maxtt);
+            final double j04_oA0 = map_A0;
+            map_A0 = j04_cs * j04_oA0 - j04_sn * map_A4;
+            map_A4 = j04_sn * j04_oA0 + j04_cs * map_A4;
+            final double j04_oA5 = map_A5;
+            map_A5 = j04_cs * j04_oA5 - j04_sn * map_A9;
+            map_A9 = j04_sn * j04_oA5 + j04_cs * map_A9;
+            final double j04_oA10 = map_A10;
+            map_A10 = j04_cs * j04_oA10 - j04_sn * map_A14;
+            map_A14 = j04_sn * j04_oA10 + j04_cs * map_A14;
+            final double j04_oA15 = map_A15;
+            map_A15 = j04_cs * j04_oA15 - j04_sn * map_A19;
+            map_A19 = j04_sn * j04_oA15 + j04_cs * map_A19;
+            final double j04_oA20 = map_A20;
+            map_A20 = j04_cs * j04_oA20 - j04_sn * map_A24;
+            map_A24 = j04_sn * j04_oA20 + j04_cs * map_A24;
+            final double j04_oV0 = map_V0;
+            map_V0 = j04_cs * j04_oV0 - j04_sn * map_V4;
+            map_V4 = j04_sn * j04_oV0 + j04_cs * map_V4;
+            final double j04_oV5 = map_V5;
+            map_V5 = j04_cs * j04_oV5 - j04_sn * map_V9;
+            map_V9 = j04_sn * j04_oV5 + j04_cs * map_V9;
+            final double j04_oV10 = map_V10;
+            map_V10 = j04_cs * j04_oV10 - j04_sn * map_V14;
+            map_V14 = j04_sn * j04_oV10 + j04_cs * map_V14;
+            final double j04_oV15 = map_V15;
+            map_V15 = j04_cs * j04_oV15 - j04_sn * map_V19;
+            map_V19 = j04_sn * j04_oV15 + j04_cs * map_V19;
+            final double j04_oV20 = map_V20;
+            map_V20 = j04_cs * j04_oV20 - j04_sn * map_V24;
+            map_V24 = j04_sn * j04_oV20 + j04_cs * map_V24;
+        }
+        final double j12_a = map_A1 * map_A1 + map_A6 * map_A6 + map_A11 * map_A11 + map_A16 * map_A16 + map_A21 * map_A21;
+        final double j12_b = map_A2 * map_A2 + map_A7 * map_A7 + map_A12 * map_A12 + map_A17 * map_A17 + map_A22 * map_A22;
+        final double j12_g = map_A1 * map_A2 + map_A6 * map_A7 + map_A11 * map_A12 + map_A16 * map_A17 + map_A21 * map_A22;
+        final boolean j12_rot = !(j12_g * j12_g <= 1.6e-31 * j12_a * j12_b);
+        if (j12_rot) {
+            final boolean j12_small = Math.abs(j12_g) < 1e-09 * Math.abs(j12_b - j12_a);
+            final double j12_zeta = (j12_b - j12_a) / (2.0 * j12_g);
+            final double j12_tt = (j12_small ? j12_g / (j12_b - j12_a) : (j12_zeta >= 0.0 ? 1.0 : -1.0) / (Math.abs(j12_zeta) + Math.sqrt(1.0 + j12_zeta * j12_zeta)));
+            final double j12_cs = (j12_small ? 1.0 : 1.0 / Math.sqrt(1.0 + j12_tt * j12_tt));
+            final double j12_sn = (j12_small ? j12_tt : j12_cs * j12_tt);
+            map_maxtt = (Math.abs(j12_tt) > map_maxtt ? Math.abs(j12_tt) : map_maxtt);
+            final double j12_oA1 = map_A1;
+            map_A1 = j12_cs * j12_oA1 - j12_sn * map_A2;
+            map_A2 = j12_sn * j12_oA1 + j12_cs * map_A2;
+            final double j12_oA6 = map_A6;
+            map_A6 = j12_cs * j12_oA6 - j12_sn * map_A7;
+            map_A7 = j12_sn * j12_oA6 + j12_cs * map_A7;
+            final double j12_oA11 = map_A11;
+            map_A11 = j12_cs * j12_oA11 - j12_sn * map_A12;
+            map_A12 = j12_sn * j12_oA11 + j12_cs * map_A12;
+            final double j12_oA16 = map_A16;
+            map_A16 = j12_cs * j12_oA16 - j12_sn * map_A17;
+            map_A17 = j12_sn * j12_oA16 + j12_cs * map_A17;
+            final double j12_oA21 = map_A21;
+            map_A21 = j12_cs * j12_oA21 - j12_sn * map_A22;
+            map_A22 = j12_sn * j12_oA21 + j12_cs * map_A22;
+            final double j12_oV1 = map_V1;
+            map_V1 = j12_cs * j12_oV1 - j12_sn * map_V2;
+            map_V2 = j12_sn * j12_oV1 + j12_cs * map_V2;
+            final double j12_oV6 = map_V6;
+            map_V6 = j12_cs * j12_oV6 - j12_sn * map_V7;
+            map_V7 = j12_sn * j12_oV6 + j12_cs * map_V7;
+            final double j12_oV11 = map_V11;
+            map_V11 = j12_cs * j12_oV11 - j12_sn * map_V12;
+            map_V12 = j12_sn * j12_oV11 + j12_cs * map_V12;
+            final double j12_oV16 = map_V16;
+            map_V16 = j12_cs * j12_oV16 - j12_sn * map_V17;
+            map_V17 = j12_sn * j12_oV16 + j12_cs * map_V17;
+            final double j12_oV21 = map_V21;
+            map_V21 = j12_cs * j12_oV21 - j12_sn * map_V22;
+            map_V22 = j12_sn * j12_oV21 + j12_cs * map_V22;
+        }
+        final double j13_a = map_A1 * map_A1 + map_A6 * map_A6 + map_A11 * map_A11 + map_A16 * map_A16 + map_A21 * map_A21;
+        final double j13_b = map_A3 * map_A3 + map_A8 * map_A8 + map_A13 * map_A13 + map_A18 * map_A18 + map_A23 * map_A23;
+        final double j13_g = map_A1 * map_A3 + map_A6 * map_A8 + map_A11 * map_A13 + map_A16 * map_A18 + map_A21 * map_A23;
+        final boolean j13_rot = !(j13_g * j13_g <= 1.6e-31 * j13_a * j13_b);
+        if (j13_rot) {
+            final boolean j13_small = Math.abs(j13_g) < 1e-09 * Math.abs(j13_b - j13_a);
+            final double j13_zeta = (j13_b - j13_a) / (2.0 * j13_g);
+            final double j13_tt = (j13_small ? j13_g / (j13_b - j13_a) : (j13_zeta >= 0.0 ? 1.0 : -1.0) / (Math.abs(j13_zeta) + Math.sqrt(1.0 + j13_zeta * j13_zeta)));
+            final double j13_cs = (j13_small ? 1.0 : 1.0 / Math.sqrt(1.0 + j13_tt * j13_tt));
+            final double j13_sn = (j13_small ? j13_tt : j13_cs * j13_tt);
+            map_maxtt = (Math.abs(j13_tt) > map_maxtt ? Math.abs(j13_tt) : map_maxtt);
+            final double j13_oA1 = map_A1;
+            map_A1 = j13_cs * j13_oA1 - j13_sn * map_A3;
+            map_A3 = j13_sn * j13_oA1 + j13_cs * map_A3;
+            final double j13_oA6 = map_A6;
+            map_A6 = j13_cs * j13_oA6 - j13_sn * map_A8;
+            map_A8 = j13_sn * j13_oA6 + j13_cs * map_A8;
+            final double j13_oA11 = map_A11;
+            map_A11 = j13_cs * j13_oA11 - j13_sn * map_A13;
+            map_A13 = j13_sn * j13_oA11 + j13_cs * map_A13;
+            final double j13_oA16 = map_A16;
+            map_A16 = j13_cs * j13_oA16 - j13_sn * map_A18;
+            map_A18 = j13_sn * j13_oA16 + j13_cs * map_A18;
+            final double j13_oA21 = map_A21;
+            map_A21 = j13_cs * j13_oA21 - j13_sn * map_A23;
+            map_A23 = j13_sn * j13_oA21 + j13_cs * map_A23;
+            final double j13_oV1 = map_V1;
+            map_V1 = j13_cs * j13_oV1 - j13_sn * map_V3;
+            map_V3 = j13_sn * j13_oV1 + j13_cs * map_V3;
+            final double j13_oV6 = map_V6;
+            map_V6 = j13_cs * j13_oV6 - j13_sn * map_V8;
+            map_V8 = j13_sn * j13_oV6 + j13_cs * map_V8;
+            final double j13_oV11 = map_V11;
+            map_V11 = j13_cs * j13_oV11 - j13_sn * map_V13;
+            map_V13 = j13_sn * j13_oV11 + j13_cs * map_V13;
+            final double j13_oV16 = map_V16;
+            map_V16 = j13_cs * j13_oV16 - j13_sn * map_V18;
+            map_V18 = j13_sn * j13_oV16 + j13_cs * map_V18;
+            final double j13_oV21 = map_V21;
+            map_V21 = j13_cs * j13_oV21 - j13_sn * map_V23;
+            map_V23 = j13_sn * j13_oV21 + j13_cs * map_V23;
+        }
+        map_j14_a = map_A1 * map_A1 + map_A6 * map_A6 + map_A11 * map_A11 + map_A16 * map_A16 + map_A21 * map_A21;
+        map_j14_b = map_A4 * map_A4 + map_A9 * map_A9 + map_A14 * map_A14 + map_A19 * map_A19 + map_A24 * map_A24;
+        map_j14_g = map_A1 * map_A4 + map_A6 * map_A9 + map_A11 * map_A14 + map_A16 * map_A19 + map_A21 * map_A24;
+        map_j14_rot = !(map_j14_g * map_j14_g <= 1.6e-31 * map_j14_a * map_j14_b);
+    }
+
+    private void mapPart4(final double[] A, final double[] x0, final Result out) {
+        if (map_j14_rot) {
+            final boolean j14_small = Math.abs(map_j14_g) < 1e-09 * Math.abs(map_j14_b - map_j14_a);
+            final double j14_zeta = (map_j14_b - map_j14_a) / (2.0 * map_j14_g);
+            final double j14_tt = (j14_small ? map_j14_g / (map_j14_b - map_j14_a) : (j14_zeta >= 0.0 ? 1.0 : -1.0) / (Math.abs(j14_zeta) + Math.sqrt(1.0 + j14_zeta * j14_zeta)));
+            final double j14_cs = (j14_small ? 1.0 : 1.0 / Math.sqrt(1.0 + j14_tt * j14_tt));
+            final double j14_sn = (j14_small ? j14_tt : j14_cs * j14_tt);
+            map_maxtt = (Math.abs(j14_tt) > map_maxtt ? Math.abs(j14_tt) : map_maxtt);
+            final double j14_oA1 = map_A1;
+            map_A1 = j14_cs * j14_oA1 - j14_sn * map_A4;
+            map_A4 = j14_sn * j14_oA1 + j14_cs * map_A4;
+            final double j14_oA6 = map_A6;
+            map_A6 = j14_cs * j14_oA6 - j14_sn * map_A9;
+            map_A9 = j14_sn * j14_oA6 + j14_cs * map_A9;
+            final double j14_oA11 = map_A11;
+            map_A11 = j14_cs * j14_oA11 - j14_sn * map_A14;
+            map_A14 = j14_sn * j14_oA11 + j14_cs * map_A14;
+            final double j14_oA16 = map_A16;
+            map_A16 = j14_cs * j14_oA16 - j14_sn * map_A19;
+            map_A19 = j14_sn * j14_oA16 + j14_cs * map_A19;
+            final double j14_oA21 = map_A21;
+            map_A21 = j14_cs * j14_oA21 - j14_sn * map_A24;
+            map_A24 = j14_sn * j14_oA21 + j14_cs * map_A24;
+            final double j14_oV1 = map_V1;
+            map_V1 = j14_cs * j14_oV1 - j14_sn * map_V4;
+            map_V4 = j14_sn * j14_oV1 + j14_cs * map_V4;
+            final double j14_oV6 = map_V6;
+            map_V6 = j14_cs * j14_oV6 - j14_sn * map_V9;
+            map_V9 = j14_sn * j14_oV6 + j14_cs * map_V9;
+            final double j14_oV11 = map_V11;
+            map_V11 = j14_cs * j14_oV11 - j14_sn * map_V14;
+            map_V14 = j14_sn * j14_oV11 + j14_cs * map_V14;
+            final double j14_oV16 = map_V16;
+            map_V16 = j14_cs * j14_oV16 - j14_sn * map_V19;
+            map_V19 = j14_sn * j14_oV16 + j14_cs * map_V19;
+            final double j14_oV21 = map_V21;
+            map_V21 = j14_cs * j14_oV21 - j14_sn * map_V24;
+            map_V24 = j14_sn * j14_oV21 + j14_cs * map_V24;
+        }
+        final double j23_a = map_A2 * map_A2 + map_A7 * map_A7 + map_A12 * map_A12 + map_A17 * map_A17 + map_A22 * map_A22;
+        final double j23_b = map_A3 * map_A3 + map_A8 * map_A8 + map_A13 * map_A13 + map_A18 * map_A18 + map_A23 * map_A23;
+        final double j23_g = map_A2 * map_A3 + map_A7 * map_A8 + map_A12 * map_A13 + map_A17 * map_A18 + map_A22 * map_A23;
+        final boolean j23_rot = !(j23_g * j23_g <= 1.6e-31 * j23_a * j23_b);
+        if (j23_rot) {
+            final boolean j23_small = Math.abs(j23_g) < 1e-09 * Math.abs(j23_b - j23_a);
+            final double j23_zeta = (j23_b - j23_a) / (2.0 * j23_g);
+            final double j23_tt = (j23_small ? j23_g / (j23_b - j23_a) : (j23_zeta >= 0.0 ? 1.0 : -1.0) / (Math.abs(j23_zeta) + Math.sqrt(1.0 + j23_zeta * j23_zeta)));
+            final double j23_cs = (j23_small ? 1.0 : 1.0 / Math.sqrt(1.0 + j23_tt * j23_tt));
+            final double j23_sn = (j23_small ? j23_tt : j23_cs * j23_tt);
+            map_maxtt = (Math.abs(j23_tt) > map_maxtt ? Math.abs(j23_tt) : map_maxtt);
+            final double j23_oA2 = map_A2;
+            map_A2 = j23_cs * j23_oA2 - j23_sn * map_A3;
+            map_A3 = j23_sn * j23_oA2 + j23_cs * map_A3;
+            final double j23_oA7 = map_A7;
+            map_A7 = j23_cs * j23_oA7 - j23_sn * map_A8;
+            map_A8 = j23_sn * j23_oA7 + j23_cs * map_A8;
+            final double j23_oA12 = map_A12;
+            map_A12 = j23_cs * j23_oA12 - j23_sn * map_A13;
+            map_A13 = j23_sn * j23_oA12 + j23_cs * map_A13;
+            final double j23_oA17 = map_A17;
+            map_A17 = j23_cs * j23_oA17 - j23_sn * map_A18;
+            map_A18 = j23_sn * j23_oA17 + j23_cs * map_A18;
+            final double j23_oA22 = map_A22;
+            map_A22 = j23_cs * j23_oA22 - j23_sn * map_A23;
+            map_A23 = j23_sn * j23_oA22 + j23_cs * map_A23;
+            final double j23_oV2 = map_V2;
+            map_V2 = j23_cs * j23_oV2 - j23_sn * map_V3;
+            map_V3 = j23_sn * j23_oV2 + j23_cs * map_V3;
+            final double j23_oV7 = map_V7;
+            map_V7 = j23_cs * j23_oV7 - j23_sn * map_V8;
+            map_V8 = j23_sn * j23_oV7 + j23_cs * map_V8;
+            final double j23_oV12 = map_V12;
+            map_V12 = j23_cs * j23_oV12 - j23_sn * map_V13;
+            map_V13 = j23_sn * j23_oV12 + j23_cs * map_V13;
+            final double j23_oV17 = map_V17;
+            map_V17 = j23_cs * j23_oV17 - j23_sn * map_V18;
+            map_V18 = j23_sn * j23_oV17 + j23_cs * map_V18;
+            final double j23_oV22 = map_V22;
+            map_V22 = j23_cs * j23_oV22 - j23_sn * map_V23;
+            map_V23 = j23_sn * j23_oV22 + j23_cs * map_V23;
+        }
+        final double j24_a = map_A2 * map_A2 + map_A7 * map_A7 + map_A12 * map_A12 + map_A17 * map_A17 + map_A22 * map_A22;
+        final double j24_b = map_A4 * map_A4 + map_A9 * map_A9 + map_A14 * map_A14 + map_A19 * map_A19 + map_A24 * map_A24;
+        final double j24_g = map_A2 * map_A4 + map_A7 * map_A9 + map_A12 * map_A14 + map_A17 * map_A19 + map_A22 * map_A24;
+        final boolean j24_rot = !(j24_g * j24_g <= 1.6e-31 * j24_a * j24_b);
+        if (j24_rot) {
+            final boolean j24_small = Math.abs(j24_g) < 1e-09 * Math.abs(j24_b - j24_a);
+            final double j24_zeta = (j24_b - j24_a) / (2.0 * j24_g);
+            final double j24_tt = (j24_small ? j24_g / (j24_b - j24_a) : (j24_zeta >= 0.0 ? 1.0 : -1.0) / (Math.abs(j24_zeta) + Math.sqrt(1.0 + j24_zeta * j24_zeta)));
+            final double j24_cs = (j24_small ? 1.0 : 1.0 / Math.sqrt(1.0 + j24_tt * j24_tt));
+            final double j24_sn = (j24_small ? j24_tt : j24_cs * j24_tt);
+            map_maxtt = (Math.abs(j24_tt) > map_maxtt ? Math.abs(j24_tt) : map_maxtt);
+            final double j24_oA2 = map_A2;
+            map_A2 = j24_cs * j24_oA2 - j24_sn * map_A4;
+            map_A4 = j24_sn * j24_oA2 + j24_cs * map_A4;
+            final double j24_oA7 = map_A7;
+            map_A7 = j24_cs * j24_oA7 - j24_sn * map_A9;
+            map_A9 = j24_sn * j24_oA7 + j24_cs * map_A9;
+            final double j24_oA12 = map_A12;
+            map_A12 = j24_cs * j24_oA12 - j24_sn * map_A14;
+            map_A14 = j24_sn * j24_oA12 + j24_cs * map_A14;
+            final double j24_oA17 = map_A17;
+            map_A17 = j24_cs * j24_oA17 - j24_sn * map_A19;
+            map_A19 = j24_sn * j24_oA17 + j24_cs * map_A19;
+            final double j24_oA22 = map_A22;
+            map_A22 = j24_cs * j24_oA22 - j24_sn * map_A24;
+            map_A24 = j24_sn * j24_oA22 + j24_cs * map_A24;
+            final double j24_oV2 = map_V2;
+            map_V2 = j24_cs * j24_oV2 - j24_sn * map_V4;
+            map_V4 = j24_sn * j24_oV2 + j24_cs * map_V4;
+            final double j24_oV7 = map_V7;
+            map_V7 = j24_cs * j24_oV7 - j24_sn * map_V9;
+            map_V9 = j24_sn * j24_oV7 + j24_cs * map_V9;
+            final double j24_oV12 = map_V12;
+            map_V12 = j24_cs * j24_oV12 - j24_sn * map_V14;
+            map_V14 = j24_sn * j24_oV12 + j24_cs * map_V14;
+            final double j24_oV17 = map_V17;
+            map_V17 = j24_cs * j24_oV17 - j24_sn * map_V19;
+            map_V19 = j24_sn * j24_oV17 + j24_cs * map_V19;
+            final double j24_oV22 = map_V22;
+            map_V22 = j24_cs * j24_oV22 - j24_sn * map_V24;
+            map_V24 = j24_sn * j24_oV22 + j24_cs * map_V24;
+        }
+        map_j34_a = map_A3 * map_A3 + map_A8 * map_A8 + map_A13 * map_A13 + map_A18 * map_A18 + map_A23 * map_A23;
+        map_j34_b = map_A4 * map_A4 + map_A9 * map_A9 + map_A14 * map_A14 + map_A19 * map_A19 + map_A24 * map_A24;
+        map_j34_g = map_A3 * map_A4 + map_A8 * map_A9 + map_A13 * map_A14 + map_A18 * map_A19 + map_A23 * map_A24;
+        map_j34_rot = !(map_j34_g * map_j34_g <= 1.6e-31 * map_j34_a * map_j34_b);
+    }
+
+    private void mapPart5(final double[] A, final double[] x0, final Result out) {
+        if (map_j34_rot) {
+            final boolean j34_small = Math.abs(map_j34_g) < 1e-09 * Math.abs(map_j34_b - map_j34_a);
+            final double j34_zeta = (map_j34_b - map_j34_a) / (2.0 * map_j34_g);
+            final double j34_tt = (j34_small ? map_j34_g / (map_j34_b - map_j34_a) : (j34_zeta >= 0.0 ? 1.0 : -1.0) / (Math.abs(j34_zeta) + Math.sqrt(1.0 + j34_zeta * j34_zeta)));
+            final double j34_cs = (j34_small ? 1.0 : 1.0 / Math.sqrt(1.0 + j34_tt * j34_tt));
+            final double j34_sn = (j34_small ? j34_tt : j34_cs * j34_tt);
+            map_maxtt = (Math.abs(j34_tt) > map_maxtt ? Math.abs(j34_tt) : map_maxtt);
+            final double j34_oA3 = map_A3;
+            map_A3 = j34_cs * j34_oA3 - j34_sn * map_A4;
+            map_A4 = j34_sn * j34_oA3 + j34_cs * map_A4;
+            final double j34_oA8 = map_A8;
+            map_A8 = j34_cs * j34_oA8 - j34_sn * map_A9;
+            map_A9 = j34_sn * j34_oA8 + j34_cs * map_A9;
+            final double j34_oA13 = map_A13;
+            map_A13 = j34_cs * j34_oA13 - j34_sn * map_A14;
+            map_A14 = j34_sn * j34_oA13 + j34_cs * map_A14;
+            final double j34_oA18 = map_A18;
+            map_A18 = j34_cs * j34_oA18 - j34_sn * map_A19;
+            map_A19 = j34_sn * j34_oA18 + j34_cs * map_A19;
+            final double j34_oA23 = map_A23;
+            map_A23 = j34_cs * j34_oA23 - j34_sn * map_A24;
+            map_A24 = j34_sn * j34_oA23 + j34_cs * map_A24;
+            final double j34_oV3 = map_V3;
+            map_V3 = j34_cs * j34_oV3 - j34_sn * map_V4;
+            map_V4 = j34_sn * j34_oV3 + j34_cs * map_V4;
+            final double j34_oV8 = map_V8;
+            map_V8 = j34_cs * j34_oV8 - j34_sn * map_V9;
+            map_V9 = j34_sn * j34_oV8 + j34_cs * map_V9;
+            final double j34_oV13 = map_V13;
+            map_V13 = j34_cs * j34_oV13 - j34_sn * map_V14;
+            map_V14 = j34_sn * j34_oV13 + j34_cs * map_V14;
+            final double j34_oV18 = map_V18;
+            map_V18 = j34_cs * j34_oV18 - j34_sn * map_V19;
+            map_V19 = j34_sn * j34_oV18 + j34_cs * map_V19;
+            final double j34_oV23 = map_V23;
+            map_V23 = j34_cs * j34_oV23 - j34_sn * map_V24;
+            map_V24 = j34_sn * j34_oV23 + j34_cs * map_V24;
+        }
+    }
+
+    private int mapPart6(final double[] A, final double[] x0, final Result out) {
+        final double sv0 = Math.sqrt(map_A0 * map_A0 + map_A5 * map_A5 + map_A10 * map_A10 + map_A15 * map_A15 + map_A20 * map_A20);
+        final double sv1 = Math.sqrt(map_A1 * map_A1 + map_A6 * map_A6 + map_A11 * map_A11 + map_A16 * map_A16 + map_A21 * map_A21);
+        final double sv2 = Math.sqrt(map_A2 * map_A2 + map_A7 * map_A7 + map_A12 * map_A12 + map_A17 * map_A17 + map_A22 * map_A22);
+        final double sv3 = Math.sqrt(map_A3 * map_A3 + map_A8 * map_A8 + map_A13 * map_A13 + map_A18 * map_A18 + map_A23 * map_A23);
+        final double sv4 = Math.sqrt(map_A4 * map_A4 + map_A9 * map_A9 + map_A14 * map_A14 + map_A19 * map_A19 + map_A24 * map_A24);
+        // selection sort by sigma, ascending (the first least one), V's columns moved along
+        double so0_best = 0.0;
+        so0_best = sv0;
+        final boolean so0_t1 = sv1 < so0_best;
+        so0_best = (so0_t1 ? sv1 : so0_best);
+        final boolean so0_t2 = sv2 < so0_best;
+        so0_best = (so0_t2 ? sv2 : so0_best);
+        final boolean so0_t3 = sv3 < so0_best;
+        so0_best = (so0_t3 ? sv3 : so0_best);
+        final boolean so0_t4 = sv4 < so0_best;
+        so0_best = (so0_t4 ? sv4 : so0_best);
+        final boolean so0_c1 = so0_t1 && !so0_t2 && !so0_t3 && !so0_t4;
+        final boolean so0_c2 = so0_t2 && !so0_t3 && !so0_t4;
+        final boolean so0_c3 = so0_t3 && !so0_t4;
+        final boolean so0_c4 = so0_t4;
+        final double so0_s0 = (so0_c1 ? sv1 : (so0_c2 ? sv2 : (so0_c3 ? sv3 : (so0_c4 ? sv4 : sv0))));
+        final double so0_s1 = (so0_c1 ? sv0 : sv1);
+        final double so0_s2 = (so0_c2 ? sv0 : sv2);
+        final double so0_s3 = (so0_c3 ? sv0 : sv3);
+        final double so0_s4 = (so0_c4 ? sv0 : sv4);
+        final double so0_v0_0 = (so0_c1 ? map_V1 : (so0_c2 ? map_V2 : (so0_c3 ? map_V3 : (so0_c4 ? map_V4 : map_V0))));
+        final double so0_v0_1 = (so0_c1 ? map_V0 : map_V1);
+        final double so0_v0_2 = (so0_c2 ? map_V0 : map_V2);
+        final double so0_v0_3 = (so0_c3 ? map_V0 : map_V3);
+        final double so0_v0_4 = (so0_c4 ? map_V0 : map_V4);
+        final double so0_v1_0 = (so0_c1 ? map_V6 : (so0_c2 ? map_V7 : (so0_c3 ? map_V8 : (so0_c4 ? map_V9 : map_V5))));
+        final double so0_v1_1 = (so0_c1 ? map_V5 : map_V6);
+        final double so0_v1_2 = (so0_c2 ? map_V5 : map_V7);
+        final double so0_v1_3 = (so0_c3 ? map_V5 : map_V8);
+        final double so0_v1_4 = (so0_c4 ? map_V5 : map_V9);
+        final double so0_v2_0 = (so0_c1 ? map_V11 : (so0_c2 ? map_V12 : (so0_c3 ? map_V13 : (so0_c4 ? map_V14 : map_V10))));
+        final double so0_v2_1 = (so0_c1 ? map_V10 : map_V11);
+        final double so0_v2_2 = (so0_c2 ? map_V10 : map_V12);
+        final double so0_v2_3 = (so0_c3 ? map_V10 : map_V13);
+        final double so0_v2_4 = (so0_c4 ? map_V10 : map_V14);
+        final double so0_v3_0 = (so0_c1 ? map_V16 : (so0_c2 ? map_V17 : (so0_c3 ? map_V18 : (so0_c4 ? map_V19 : map_V15))));
+        final double so0_v3_1 = (so0_c1 ? map_V15 : map_V16);
+        final double so0_v3_2 = (so0_c2 ? map_V15 : map_V17);
+        final double so0_v3_3 = (so0_c3 ? map_V15 : map_V18);
+        final double so0_v3_4 = (so0_c4 ? map_V15 : map_V19);
+        final double so0_v4_0 = (so0_c1 ? map_V21 : (so0_c2 ? map_V22 : (so0_c3 ? map_V23 : (so0_c4 ? map_V24 : map_V20))));
+        final double so0_v4_1 = (so0_c1 ? map_V20 : map_V21);
+        final double so0_v4_2 = (so0_c2 ? map_V20 : map_V22);
+        final double so0_v4_3 = (so0_c3 ? map_V20 : map_V23);
+        final double so0_v4_4 = (so0_c4 ? map_V20 : map_V24);
+        double so1_best = 0.0;
+        so1_best = so0_s1;
+        final boolean so1_t1 = so0_s2 < so1_best;
+        so1_best = (so1_t1 ? so0_s2 : so1_best);
+        final boolean so1_t2 = so0_s3 < so1_best;
+        so1_best = (so1_t2 ? so0_s3 : so1_best);
+        final boolean so1_t3 = so0_s4 < so1_best;
+        so1_best = (so1_t3 ? so0_s4 : so1_best);
+        final boolean so1_c1 = so1_t1 && !so1_t2 && !so1_t3;
+        final boolean so1_c2 = so1_t2 && !so1_t3;
+        final boolean so1_c3 = so1_t3;
+        final double so1_s1 = (so1_c1 ? so0_s2 : (so1_c2 ? so0_s3 : (so1_c3 ? so0_s4 : so0_s1)));
+        final double so1_s2 = (so1_c1 ? so0_s1 : so0_s2);
+        final double so1_s3 = (so1_c2 ? so0_s1 : so0_s3);
+        final double so1_s4 = (so1_c3 ? so0_s1 : so0_s4);
+        final double so1_v0_2 = (so1_c1 ? so0_v0_1 : so0_v0_2);
+        final double so1_v0_3 = (so1_c2 ? so0_v0_1 : so0_v0_3);
+        final double so1_v0_4 = (so1_c3 ? so0_v0_1 : so0_v0_4);
+        final double so1_v1_2 = (so1_c1 ? so0_v1_1 : so0_v1_2);
+        final double so1_v1_3 = (so1_c2 ? so0_v1_1 : so0_v1_3);
+        final double so1_v1_4 = (so1_c3 ? so0_v1_1 : so0_v1_4);
+        final double so1_v2_2 = (so1_c1 ? so0_v2_1 : so0_v2_2);
+        final double so1_v2_3 = (so1_c2 ? so0_v2_1 : so0_v2_3);
+        final double so1_v2_4 = (so1_c3 ? so0_v2_1 : so0_v2_4);
+        final double so1_v3_2 = (so1_c1 ? so0_v3_1 : so0_v3_2);
+        final double so1_v3_3 = (so1_c2 ? so0_v3_1 : so0_v3_3);
+        final double so1_v3_4 = (so1_c3 ? so0_v3_1 : so0_v3_4);
+        final double so1_v4_2 = (so1_c1 ? so0_v4_1 : so0_v4_2);
+        final double so1_v4_3 = (so1_c2 ? so0_v4_1 : so0_v4_3);
+        final double so1_v4_4 = (so1_c3 ? so0_v4_1 : so0_v4_4);
+        double so2_best = 0.0;
+        so2_best = so1_s2;
+        final boolean so2_t1 = so1_s3 < so2_best;
+        so2_best = (so2_t1 ? so1_s3 : so2_best);
+        final boolean so2_t2 = so1_s4 < so2_best;
+        so2_best = (so2_t2 ? so1_s4 : so2_best);
+        final boolean so2_c1 = so2_t1 && !so2_t2;
+        final boolean so2_c2 = so2_t2;
+        final double so2_s2 = (so2_c1 ? so1_s3 : (so2_c2 ? so1_s4 : so1_s2));
+        final double so2_s3 = (so2_c1 ? so1_s2 : so1_s3);
+        final double so2_s4 = (so2_c2 ? so1_s2 : so1_s4);
+        final double so2_v0_3 = (so2_c1 ? so1_v0_2 : so1_v0_3);
+        final double so2_v0_4 = (so2_c2 ? so1_v0_2 : so1_v0_4);
+        final double so2_v1_3 = (so2_c1 ? so1_v1_2 : so1_v1_3);
+        final double so2_v1_4 = (so2_c2 ? so1_v1_2 : so1_v1_4);
+        final double so2_v2_3 = (so2_c1 ? so1_v2_2 : so1_v2_3);
+        final double so2_v2_4 = (so2_c2 ? so1_v2_2 : so1_v2_4);
+        final double so2_v3_3 = (so2_c1 ? so1_v3_2 : so1_v3_3);
+        final double so2_v3_4 = (so2_c2 ? so1_v3_2 : so1_v3_4);
+        final double so2_v4_3 = (so2_c1 ? so1_v4_2 : so1_v4_3);
+        final double so2_v4_4 = (so2_c2 ? so1_v4_2 : so1_v4_4);
+        double so3_best = 0.0;
+        so3_best = so2_s3;
+        final boolean so3_t1 = so2_s4 < so3_best;
+        so3_best = (so3_t1 ? so2_s4 : so3_best);
+        final boolean so3_c1 = so3_t1;
+        final double so3_s3 = (so3_c1 ? so2_s4 : so2_s3);
+        final double so3_s4 = (so3_c1 ? so2_s3 : so2_s4);
+        final double so3_v0_4 = (so3_c1 ? so2_v0_3 : so2_v0_4);
+        final double so3_v1_4 = (so3_c1 ? so2_v1_3 : so2_v1_4);
+        final double so3_v2_4 = (so3_c1 ? so2_v2_3 : so2_v2_4);
+        final double so3_v3_4 = (so3_c1 ? so2_v3_3 : so2_v3_4);
+        final double so3_v4_4 = (so3_c1 ? so2_v4_3 : so2_v4_4);
+        final double sg0 = so0_s0;
+        final double sg1 = so1_s1;
+        final double sg2 = so2_s2;
+        final double sg3 = so3_s3;
+        final double sg4 = so3_s4;
+        map_W0 = so0_v0_0;
+        map_W5 = so0_v1_0;
+        map_W10 = so0_v2_0;
+        map_W15 = so0_v3_0;
+        map_W20 = so0_v4_0;
+        map_W4 = so3_v0_4;
+        map_W9 = so3_v1_4;
+        map_W14 = so3_v2_4;
+        map_W19 = so3_v3_4;
+        map_W24 = so3_v4_4;
+        // decide: (16) pure rotation, (48) case III
+        map_sigma0 = sg0 * map_scale;
+        final double sigma1 = sg1 * map_scale;
+        final double sigma2 = sg2 * map_scale;
+        final double sigma3 = sg3 * map_scale;
+        map_sigma4 = sg4 * map_scale;
+        map_L_0 = map_L0_0 * map_scale;
+        map_L_1 = map_L0_1 * map_scale;
+        map_L_2 = map_L0_2 * map_scale;
+        map_L_3 = map_L0_3 * map_scale;
+        map_L_4 = map_L0_4 * map_scale;
+        map_L_5 = map_L0_5 * map_scale;
+        map_L_6 = map_L0_6 * map_scale;
+        map_L_7 = map_L0_7 * map_scale;
+        map_L_8 = map_L0_8 * map_scale;
+        map_L_9 = map_L0_9 * map_scale;
+        map_L_10 = map_L0_10 * map_scale;
+        map_L_11 = map_L0_11 * map_scale;
+        map_L_12 = map_L0_12 * map_scale;
+        map_L_13 = map_L0_13 * map_scale;
+        map_L_14 = map_L0_14 * map_scale;
+        map_L_15 = map_L0_15 * map_scale;
+        map_L_16 = map_L0_16 * map_scale;
+        map_L_17 = map_L0_17 * map_scale;
+        map_L_18 = map_L0_18 * map_scale;
+        map_L_19 = map_L0_19 * map_scale;
+        map_L_20 = map_L0_20 * map_scale;
+        map_L_21 = map_L0_21 * map_scale;
+        map_L_22 = map_L0_22 * map_scale;
+        map_L_23 = map_L0_23 * map_scale;
+        map_L_24 = map_L0_24 * map_scale;
+        out.L[0] = map_L_0;
+        out.L[1] = map_L_1;
+        out.L[2] = map_L_2;
+        out.L[3] = map_L_3;
+        out.L[4] = map_L_4;
+        out.L[5] = map_L_5;
+        out.L[6] = map_L_6;
+        out.L[7] = map_L_7;
+        out.L[8] = map_L_8;
+        out.L[9] = map_L_9;
+        out.L[10] = map_L_10;
+        out.L[11] = map_L_11;
+        out.L[12] = map_L_12;
+        out.L[13] = map_L_13;
+        out.L[14] = map_L_14;
+        out.L[15] = map_L_15;
+        out.L[16] = map_L_16;
+        out.L[17] = map_L_17;
+        out.L[18] = map_L_18;
+        out.L[19] = map_L_19;
+        out.L[20] = map_L_20;
+        out.L[21] = map_L_21;
+        out.L[22] = map_L_22;
+        out.L[23] = map_L_23;
+        out.L[24] = map_L_24;
+        out.sigma[0] = map_sigma0;
+        out.sigma[1] = sigma1;
+        out.sigma[2] = sigma2;
+        out.sigma[3] = sigma3;
+        out.sigma[4] = map_sigma4;
+        map_fam = map_sigma4 - map_sigma0 <= map_tol_eq * map_sigma4;
+        // (19): the n-2 middle singular values equal (erratum_19_which_delta)
+        final boolean mult = sigma3 - sigma1 > map_tol_eq * sigma3;
+        final boolean nri = (sigma2 - map_sigma0 <= map_tol_eq * sigma2) || (map_sigma4 - sigma2 <= map_tol_eq * map_sigma4);
+        if (!map_fam && mult && nri) { return fail(out, SNM_NO_REAL_INTERSECTION); }
+        if (!map_fam && mult) { return fail(out, SNM_MULTIPLICITY_FAILS); }
+        // (21): delta, the geometric mean of the middle singular values
+        final double lg = Math.log(sigma1) + Math.log(sigma2) + Math.log(sigma3);
+        final double lgm = lg / 3.0;
+        map_delta = Math.exp(lgm);
+        // (21), (31), (33), (49): lambda, lambda^n eps, kappa_1, kappa_2, w_1^2, w_2^2, g_1, g_2
+        final double cs_x0 = map_delta * map_delta;
+        final double cs_x1 = map_sigma4 * map_sigma4;
+        final double cs_x2 = 1.0 / cs_x1;
+        final double cs_x3 = cs_x0 * cs_x2;
+        final double cs_x4 = map_sigma0 * map_sigma0;
+        final double cs_x5 = 1.0 / cs_x4;
+        final double cs_x6 = cs_x0 * cs_x5;
+        final double cs_x7 = 1.0 / (cs_x0 * (cs_x2 - cs_x5));
+        final double cs_x8 = map_delta * map_delta * map_delta * map_ev;
+        map_sc0 = 1.0 / map_delta;
+        map_sc1 = map_ev / (map_delta * map_delta * map_delta * map_delta * map_delta);
+        final double sc2 = cs_x3;
+        final double sc3 = cs_x6;
+        final double sc4 = -cs_x7 * (cs_x6 - 1.0);
+        final double sc5 = cs_x7 * (cs_x3 - 1.0);
+        map_sc6 = cs_x4 * cs_x8 - 1.0;
+        map_sc7 = cs_x1 * cs_x8 - 1.0;
+        map_tol_res = (100.0 * map_tol_eq > SNM_TOL_RES ? 100.0 * map_tol_eq : SNM_TOL_RES);
+        // kappa = 1: case I (38), case II; else case VI (49), (50)
+        map_c1 = Math.abs(sc2 - 1.0) <= map_tol_kappa;
+        map_c2 = !map_c1 && (Math.abs(sc3 - 1.0) <= map_tol_kappa);
+        map_c6 = !map_c1 && !map_c2;
+        map_w1 = Math.sqrt((sc4 > 0.0 ? sc4 : 0.0));
+        map_w2 = Math.sqrt((sc5 > 0.0 ? sc5 : 0.0));
+        // pair 0: (1, 0) / (-1, 0) in case I, (0, 1) / (0, -1) in case II, (w1, w2) / (-w1, -w2) in VI; pair 1 (VI): (w1, -w2) / (-w1, w2); the sign of p^T x_0 keeps one of each
+        map_a0p = (map_c1 ? 1.0 : (map_c2 ? 0.0 : map_w1));
+        map_b0p = (map_c1 ? 0.0 : (map_c2 ? 1.0 : map_w2));
+        map_a0n = (map_c1 ? -1.0 : (map_c2 ? 0.0 : -map_w1));
+        map_b0n = (map_c1 ? 0.0 : (map_c2 ? -1.0 : -map_w2));
+        map_nw2 = -map_w2;
+        map_pa0 = map_sc6 * map_a0p;
+        map_pb0 = map_sc7 * map_b0p;
+        return GO_ON;
+    }
+
+    private void mapPart7(final double[] A, final double[] x0, final Result out) {
+        final double xs0 = x0[0];
+        final double xs6 = x0[1];
+        final double xs12 = x0[2];
+        final double xs18 = x0[3];
+        final double xs24 = x0[4];
+        final double kv0 = (map_W0 * map_pa0 + map_W4 * map_pb0) * xs0 + (map_W5 * map_pa0 + map_W9 * map_pb0) * xs6 + (map_W10 * map_pa0 + map_W14 * map_pb0) * xs12 + (map_W15 * map_pa0 + map_W19 * map_pb0) * xs18 + (map_W20 * map_pa0 + map_W24 * map_pb0) * xs24;
+        final double pa1 = map_sc6 * map_w1;
+        final double pb1 = map_sc7 * map_nw2;
+        final double kv1 = (map_W0 * pa1 + map_W4 * pb1) * xs0 + (map_W5 * pa1 + map_W9 * pb1) * xs6 + (map_W10 * pa1 + map_W14 * pb1) * xs12 + (map_W15 * pa1 + map_W19 * pb1) * xs18 + (map_W20 * pa1 + map_W24 * pb1) * xs24;
+        final boolean m0 = kv0 > 0.0;
+        final boolean m1 = kv1 > 0.0;
+        final boolean vA = kv0 != 0.0;
+        final boolean vB = map_c6 && (kv1 != 0.0);
+        final double Aa = (m0 ? map_a0p : map_a0n);
+        final double Ab = (m0 ? map_b0p : map_b0n);
+        final double Ba = (m1 ? map_w1 : -map_w1);
+        final double Bb = (m1 ? map_nw2 : map_w2);
+        // the kept candidates in the order of their numbers (0 = pair 0's first, 1, 2 pair 1's, 3 = pair 0's second)
+        final boolean first = vA && (m0 || !vB);
+        final double ua0 = (first ? Aa : Ba);
+        final double ub0 = (first ? Ab : Bb);
+        final double ua1 = (first ? Ba : Aa);
+        final double ub1 = (first ? Bb : Ab);
+        map_cv0 = (vA || vB) && !map_fam;
+        map_cv1 = vA && vB && !map_fam;
+        final double qa0 = map_sc6 * ua0;
+        final double qb0 = map_sc7 * ub0;
+        final double u0_0 = map_W0 * ua0 + map_W4 * ub0;
+        map_p0_0 = map_W0 * qa0 + map_W4 * qb0;
+        final double u0_1 = map_W5 * ua0 + map_W9 * ub0;
+        map_p0_1 = map_W5 * qa0 + map_W9 * qb0;
+        final double u0_2 = map_W10 * ua0 + map_W14 * ub0;
+        map_p0_2 = map_W10 * qa0 + map_W14 * qb0;
+        final double u0_3 = map_W15 * ua0 + map_W19 * ub0;
+        map_p0_3 = map_W15 * qa0 + map_W19 * qb0;
+        final double u0_4 = map_W20 * ua0 + map_W24 * ub0;
+        map_p0_4 = map_W20 * qa0 + map_W24 * qb0;
+        final double qa1 = map_sc6 * ua1;
+        final double qb1 = map_sc7 * ub1;
+        map_u1_0 = map_W0 * ua1 + map_W4 * ub1;
+        map_p1_0 = map_W0 * qa1 + map_W4 * qb1;
+        map_u1_1 = map_W5 * ua1 + map_W9 * ub1;
+        map_p1_1 = map_W5 * qa1 + map_W9 * qb1;
+        map_u1_2 = map_W10 * ua1 + map_W14 * ub1;
+        map_p1_2 = map_W10 * qa1 + map_W14 * qb1;
+        map_u1_3 = map_W15 * ua1 + map_W19 * ub1;
+        map_p1_3 = map_W15 * qa1 + map_W19 * qb1;
+        map_u1_4 = map_W20 * ua1 + map_W24 * ub1;
+        map_p1_4 = map_W20 * qa1 + map_W24 * qb1;
+        // (37): the motion of candidate 0
+        final double mo0_x0 = 1.0 / map_sc1;
+        final double mo0_x1 = mo0_x0 * (map_L_0 * u0_0 + map_L_1 * u0_1 + map_L_2 * u0_2 + map_L_3 * u0_3 + map_L_4 * u0_4);
+        final double mo0_x2 = -mo0_x1 * map_p0_0 + map_L_0;
+        final double mo0_x3 = -mo0_x1 * map_p0_1 + map_L_1;
+        final double mo0_x4 = -mo0_x1 * map_p0_2 + map_L_2;
+        final double mo0_x5 = -mo0_x1 * map_p0_3 + map_L_3;
+        final double mo0_x6 = -mo0_x1 * map_p0_4 + map_L_4;
+        final double mo0_x7 = mo0_x0 * (map_L_5 * u0_0 + map_L_6 * u0_1 + map_L_7 * u0_2 + map_L_8 * u0_3 + map_L_9 * u0_4);
+        final double mo0_x8 = -mo0_x7 * map_p0_0 + map_L_5;
+        final double mo0_x9 = -mo0_x7 * map_p0_1 + map_L_6;
+        final double mo0_x10 = -mo0_x7 * map_p0_2 + map_L_7;
+        final double mo0_x11 = -mo0_x7 * map_p0_3 + map_L_8;
+        final double mo0_x12 = -mo0_x7 * map_p0_4 + map_L_9;
+        final double mo0_x13 = mo0_x0 * (map_L_10 * u0_0 + map_L_11 * u0_1 + map_L_12 * u0_2 + map_L_13 * u0_3 + map_L_14 * u0_4);
+        final double mo0_x14 = -mo0_x13 * map_p0_0 + map_L_10;
+        final double mo0_x15 = -mo0_x13 * map_p0_1 + map_L_11;
+        final double mo0_x16 = -mo0_x13 * map_p0_2 + map_L_12;
+        final double mo0_x17 = -mo0_x13 * map_p0_3 + map_L_13;
+        final double mo0_x18 = -mo0_x13 * map_p0_4 + map_L_14;
+        final double mo0_x19 = mo0_x0 * (map_L_15 * u0_0 + map_L_16 * u0_1 + map_L_17 * u0_2 + map_L_18 * u0_3 + map_L_19 * u0_4);
+        final double mo0_x20 = -mo0_x19 * map_p0_0 + map_L_15;
+        final double mo0_x21 = -mo0_x19 * map_p0_1 + map_L_16;
+        final double mo0_x22 = -mo0_x19 * map_p0_2 + map_L_17;
+        final double mo0_x23 = -mo0_x19 * map_p0_3 + map_L_18;
+        final double mo0_x24 = -mo0_x19 * map_p0_4 + map_L_19;
+        final double mo0_x25 = mo0_x0 * (map_L_20 * u0_0 + map_L_21 * u0_1 + map_L_22 * u0_2 + map_L_23 * u0_3 + map_L_24 * u0_4);
+        final double mo0_x26 = -mo0_x25 * map_p0_0 + map_L_20;
+        final double mo0_x27 = -mo0_x25 * map_p0_1 + map_L_21;
+        final double mo0_x28 = -mo0_x25 * map_p0_2 + map_L_22;
+        final double mo0_x29 = -mo0_x25 * map_p0_3 + map_L_23;
+        final double mo0_x30 = -mo0_x25 * map_p0_4 + map_L_24;
+        map_U0_0 = map_sc0 * mo0_x2;
+        map_U0_1 = map_sc0 * mo0_x3;
+        map_U0_2 = map_sc0 * mo0_x4;
+        map_U0_3 = map_sc0 * mo0_x5;
+        map_U0_4 = map_sc0 * mo0_x6;
+        map_U0_5 = map_sc0 * mo0_x8;
+        map_U0_6 = map_sc0 * mo0_x9;
+        map_U0_7 = map_sc0 * mo0_x10;
+        map_U0_8 = map_sc0 * mo0_x11;
+        map_U0_9 = map_sc0 * mo0_x12;
+        map_U0_10 = map_sc0 * mo0_x14;
+        map_U0_11 = map_sc0 * mo0_x15;
+        map_U0_12 = map_sc0 * mo0_x16;
+        map_U0_13 = map_sc0 * mo0_x17;
+        map_U0_14 = map_sc0 * mo0_x18;
+        map_U0_15 = map_sc0 * mo0_x20;
+        map_U0_16 = map_sc0 * mo0_x21;
+        map_U0_17 = map_sc0 * mo0_x22;
+        map_U0_18 = map_sc0 * mo0_x23;
+        map_U0_19 = map_sc0 * mo0_x24;
+        map_U0_20 = map_sc0 * mo0_x26;
+        map_U0_21 = map_sc0 * mo0_x27;
+        map_U0_22 = map_sc0 * mo0_x28;
+        map_U0_23 = map_sc0 * mo0_x29;
+        map_U0_24 = map_sc0 * mo0_x30;
+        map_t0_0 = map_sc0 * (u0_0 * mo0_x2 + u0_1 * mo0_x3 + u0_2 * mo0_x4 + u0_3 * mo0_x5 + u0_4 * mo0_x6);
+        map_t0_1 = map_sc0 * (u0_0 * mo0_x8 + u0_1 * mo0_x9 + u0_2 * mo0_x10 + u0_3 * mo0_x11 + u0_4 * mo0_x12);
+        map_t0_2 = map_sc0 * (u0_0 * mo0_x14 + u0_1 * mo0_x15 + u0_2 * mo0_x16 + u0_3 * mo0_x17 + u0_4 * mo0_x18);
+        map_t0_3 = map_sc0 * (u0_0 * mo0_x20 + u0_1 * mo0_x21 + u0_2 * mo0_x22 + u0_3 * mo0_x23 + u0_4 * mo0_x24);
+        map_t0_4 = map_sc0 * (u0_0 * mo0_x26 + u0_1 * mo0_x27 + u0_2 * mo0_x28 + u0_3 * mo0_x29 + u0_4 * mo0_x30);
+        // (37): the motion of candidate 1
+        final double mo1_x0 = 1.0 / map_sc1;
+        final double mo1_x1 = mo1_x0 * (map_L_0 * map_u1_0 + map_L_1 * map_u1_1 + map_L_2 * map_u1_2 + map_L_3 * map_u1_3 + map_L_4 * map_u1_4);
+        map_mo1_x2 = -mo1_x1 * map_p1_0 + map_L_0;
+        map_mo1_x3 = -mo1_x1 * map_p1_1 + map_L_1;
+        map_mo1_x4 = -mo1_x1 * map_p1_2 + map_L_2;
+        map_mo1_x5 = -mo1_x1 * map_p1_3 + map_L_3;
+        map_mo1_x6 = -mo1_x1 * map_p1_4 + map_L_4;
+        final double mo1_x7 = mo1_x0 * (map_L_5 * map_u1_0 + map_L_6 * map_u1_1 + map_L_7 * map_u1_2 + map_L_8 * map_u1_3 + map_L_9 * map_u1_4);
+        map_mo1_x8 = -mo1_x7 * map_p1_0 + map_L_5;
+        map_mo1_x9 = -mo1_x7 * map_p1_1 + map_L_6;
+        map_mo1_x10 = -mo1_x7 * map_p1_2 + map_L_7;
+        map_mo1_x11 = -mo1_x7 * map_p1_3 + map_L_8;
+        map_mo1_x12 = -mo1_x7 * map_p1_4 + map_L_9;
+        final double mo1_x13 = mo1_x0 * (map_L_10 * map_u1_0 + map_L_11 * map_u1_1 + map_L_12 * map_u1_2 + map_L_13 * map_u1_3 + map_L_14 * map_u1_4);
+        map_mo1_x14 = -mo1_x13 * map_p1_0 + map_L_10;
+        map_mo1_x15 = -mo1_x13 * map_p1_1 + map_L_11;
+        map_mo1_x16 = -mo1_x13 * map_p1_2 + map_L_12;
+        map_mo1_x17 = -mo1_x13 * map_p1_3 + map_L_13;
+        map_mo1_x18 = -mo1_x13 * map_p1_4 + map_L_14;
+        final double mo1_x19 = mo1_x0 * (map_L_15 * map_u1_0 + map_L_16 * map_u1_1 + map_L_17 * map_u1_2 + map_L_18 * map_u1_3 + map_L_19 * map_u1_4);
+        map_mo1_x20 = -mo1_x19 * map_p1_0 + map_L_15;
+        map_mo1_x21 = -mo1_x19 * map_p1_1 + map_L_16;
+        map_mo1_x22 = -mo1_x19 * map_p1_2 + map_L_17;
+        map_mo1_x23 = -mo1_x19 * map_p1_3 + map_L_18;
+        map_mo1_x24 = -mo1_x19 * map_p1_4 + map_L_19;
+        final double mo1_x25 = mo1_x0 * (map_L_20 * map_u1_0 + map_L_21 * map_u1_1 + map_L_22 * map_u1_2 + map_L_23 * map_u1_3 + map_L_24 * map_u1_4);
+        map_mo1_x26 = -mo1_x25 * map_p1_0 + map_L_20;
+        map_mo1_x27 = -mo1_x25 * map_p1_1 + map_L_21;
+        map_mo1_x28 = -mo1_x25 * map_p1_2 + map_L_22;
+        map_mo1_x29 = -mo1_x25 * map_p1_3 + map_L_23;
+        map_mo1_x30 = -mo1_x25 * map_p1_4 + map_L_24;
+        map_U1_0 = map_sc0 * map_mo1_x2;
+        map_U1_1 = map_sc0 * map_mo1_x3;
+        map_U1_2 = map_sc0 * map_mo1_x4;
+        map_U1_3 = map_sc0 * map_mo1_x5;
+        map_U1_4 = map_sc0 * map_mo1_x6;
+        map_U1_5 = map_sc0 * map_mo1_x8;
+        map_U1_6 = map_sc0 * map_mo1_x9;
+        map_U1_7 = map_sc0 * map_mo1_x10;
+        map_U1_8 = map_sc0 * map_mo1_x11;
+        map_U1_9 = map_sc0 * map_mo1_x12;
+        map_U1_10 = map_sc0 * map_mo1_x14;
+    }
+
+    private void mapPart8(final double[] A, final double[] x0, final Result out) {
+        map_U1_11 = map_sc0 * map_mo1_x15;
+        map_U1_12 = map_sc0 * map_mo1_x16;
+        map_U1_13 = map_sc0 * map_mo1_x17;
+        map_U1_14 = map_sc0 * map_mo1_x18;
+        map_U1_15 = map_sc0 * map_mo1_x20;
+        map_U1_16 = map_sc0 * map_mo1_x21;
+        map_U1_17 = map_sc0 * map_mo1_x22;
+        map_U1_18 = map_sc0 * map_mo1_x23;
+        map_U1_19 = map_sc0 * map_mo1_x24;
+        map_U1_20 = map_sc0 * map_mo1_x26;
+        map_U1_21 = map_sc0 * map_mo1_x27;
+        map_U1_22 = map_sc0 * map_mo1_x28;
+        map_U1_23 = map_sc0 * map_mo1_x29;
+        map_U1_24 = map_sc0 * map_mo1_x30;
+        map_t1_0 = map_sc0 * (map_u1_0 * map_mo1_x2 + map_u1_1 * map_mo1_x3 + map_u1_2 * map_mo1_x4 + map_u1_3 * map_mo1_x5 + map_u1_4 * map_mo1_x6);
+        map_t1_1 = map_sc0 * (map_u1_0 * map_mo1_x8 + map_u1_1 * map_mo1_x9 + map_u1_2 * map_mo1_x10 + map_u1_3 * map_mo1_x11 + map_u1_4 * map_mo1_x12);
+        map_t1_2 = map_sc0 * (map_u1_0 * map_mo1_x14 + map_u1_1 * map_mo1_x15 + map_u1_2 * map_mo1_x16 + map_u1_3 * map_mo1_x17 + map_u1_4 * map_mo1_x18);
+        map_t1_3 = map_sc0 * (map_u1_0 * map_mo1_x20 + map_u1_1 * map_mo1_x21 + map_u1_2 * map_mo1_x22 + map_u1_3 * map_mo1_x23 + map_u1_4 * map_mo1_x24);
+        map_t1_4 = map_sc0 * (map_u1_0 * map_mo1_x26 + map_u1_1 * map_mo1_x27 + map_u1_2 * map_mo1_x28 + map_u1_3 * map_mo1_x29 + map_u1_4 * map_mo1_x30);
+        final double w1c = (map_c1 ? 1.0 : (map_c2 ? 0.0 : map_w1));
+        final double w2c = (map_c1 ? 0.0 : (map_c2 ? 1.0 : map_w2));
+        // the error estimate (codegen/condition.py): rho through (15), (49), (51), the depths
+        final double er_rho = map_cond * DBL_EPSILON;
+        final double er_a = map_sigma4 / map_delta;
+        final double er_b = map_sigma4 / map_sigma0;
+        final double er_k1 = 1.0 / (er_a * er_a);
+        final double er_k2 = er_b * er_b * er_k1;
+        final double er_iq = 1.0 / (er_k2 - er_k1);
+        final double er_D = 2.0 * er_rho * (er_k1 * (er_a + 1.0) * (er_k2 - 1.0) + er_k2 * (er_b + er_a) * (1.0 - er_k1)) * er_iq * er_iq;
+        final double er_dw1 = er_D / (w1c + Math.sqrt(w1c * w1c + er_D));
+        final double er_dw2 = er_D / (w2c + Math.sqrt(w2c * w2c + er_D));
+        // v_1, v_n move by rho sigma_n / gap, where w_1, w_2 is not 0 (cases I, II: a gap may be 0)
+        final double er_v1 = (w1c > 0.0 ? er_rho * map_sigma4 * w1c / (map_delta - map_sigma0) : 0.0);
+        final double er_vn = (w2c > 0.0 ? er_rho * map_sigma4 * w2c / (map_sigma4 - map_delta) : 0.0);
+        final double er_Eu = Math.sqrt(er_rho * er_rho + er_dw1 * er_dw1 + er_dw2 * er_dw2 + er_v1 * er_v1 + er_vn * er_vn);
+        final double er_Ep = Math.sqrt(er_rho * er_rho + (map_sc6 * map_sc6 * (er_dw1 * er_dw1 + er_v1 * er_v1) + map_sc7 * map_sc7 * (er_dw2 * er_dw2 + er_vn * er_vn)) / (map_sc6 * map_sc6 * w1c * w1c + map_sc7 * map_sc7 * w2c * w2c));
+        final double er_E = (er_Eu > er_Ep ? er_Eu : er_Ep);
+        map_eb = (map_fam ? er_rho : er_E);
+        out.kase = (map_fam ? (map_ev > 0.0 ? SNM_CASE_PURE_ROTATION : SNM_CASE_III) : (map_c1 ? SNM_CASE_I : (map_c2 ? SNM_CASE_II : SNM_CASE_VI)));
+        out.family = (map_fam ? 1 : 0);
+    }
+
+    /**
+     * (40) on every point of any length (a point whose squared length is not
+     * moderate scaled exactly first): 0 if some p^T x_i &lt;= tol |p| |x_i|,
+     * else the square of the depth factor max(1, max_i |p| |x_i| / p^T x_i).
+     */
+    private double depthsOk(double[] x, int m, double[] p) {
+        double pp = 0.0;
+        for (int r = 0; r < N; r++) {
+            pp += p[r] * p[r];
+        }
+        final double dt2 = SNM_TOL_DEPTH * SNM_TOL_DEPTH * pp;
+        double df = 1.0;
+        for (int i = 0; i < m; i++) {
+            double nx = 0.0, px = 0.0;
+            for (int r = 0; r < N; r++) {
+                accX[r] = x[r * m + i];
+                nx += accX[r] * accX[r];
+            }
+            if (!moderate(nx)) {
+                scalePoint(accX, N);
+                nx = 0.0;
+                for (int r = 0; r < N; r++) {
+                    nx += accX[r] * accX[r];
+                }
+            }
+            for (int r = 0; r < N; r++) {
+                px += p[r] * accX[r];
+            }
+            if (!(px > 0.0 && px * px > dt2 * nx)) {
+                return 0.0;
+            }
+            final double f = pp * nx / (px * px);
+            if (f > df) {
+                df = f;
+            }
+        }
+        return df;
+    }
+
+    /**
+     * Every condition of (1) but (40), which the caller has checked, for a
+     * candidate of a given map: b_i = y_i^T (U a_i x_i + t) / |y_i|^2 &gt; 0
+     * for every point (y null: y_i is Lm x_i), U orthogonal within tol; the
+     * points of any length (scaled exactly, their depths back).  True with
+     * the solution in s (the depths of the first min(m, n+1) points, zeros
+     * beyond), false where a value is not finite or a depth leaves double.
+     */
+    private boolean accept(double[] x, double[] y, int m, double[] Lm, double[] U, double[] t, double[] p,
+                           double tol, Solution s) {
+        double worst = 0.0, fin = 0.0;
+        for (int i = 0; i < m; i++) {
+            final int ex = loadPoint(x, N, m, i, accX), ey = y != null ? loadPoint(y, N, m, i, accY) : ex;
+            double px = 0.0;
+            for (int r = 0; r < N; r++) {
+                px += p[r] * accX[r];
+            }
+            double a = 1.0 / px;
+            for (int r = 0; r < N; r++) {
+                double ux = 0.0;
+                for (int c = 0; c < N; c++) {
+                    ux += U[r * N + c] * accX[c];
+                }
+                accQ[r] = t[r] + a * ux;
+            }
+            if (y == null) {
+                for (int r = 0; r < N; r++) {
+                    double lx = 0.0;
+                    for (int c = 0; c < N; c++) {
+                        lx += Lm[r * N + c] * accX[c];
+                    }
+                    accY[r] = lx;
+                }
+            }
+            double yy = 0.0, yi = 0.0;
+            for (int r = 0; r < N; r++) {
+                yy += accY[r] * accY[r];
+                yi += accY[r] * accQ[r];
+            }
+            double b = yi / yy;
+            if (!(b > 0.0)) {
+                return false;
+            }
+            if ((ex | ey) != 0) {       // the depths of the scaled point back to the given one
+                a = Math.scalb(a, -ex);
+                b = Math.scalb(b, -ey);
+                if (!(a > 0.0 && b > 0.0 && a < Double.POSITIVE_INFINITY && b < Double.POSITIVE_INFINITY)) {
+                    return false;
+                }
+            }
+            if (i < M) {
+                s.alpha[i] = a;
+                s.beta[i] = b;
+                fin += a * 0.0 + b * 0.0;
+            }
+        }
+        for (int i = m; i < M; i++) {
+            s.alpha[i] = 0.0;
+            s.beta[i] = 0.0;
+        }
+        // U^T U = I
+        for (int c = 0; c < N; c++) {
+            for (int d = c; d < N; d++) {
+                double uu = 0.0;
+                for (int r = 0; r < N; r++) {
+                    uu += U[r * N + c] * U[r * N + d];
+                }
+                final double g = Math.abs(c == d ? uu - 1.0 : uu);
+                if (!(g <= worst)) {
+                    worst = g;
+                }
+            }
+        }
+        if (!(worst <= tol)) {          // also rejects NaN
+            return false;
+        }
+        for (int k = 0; k < 25; k++) {
+            fin += U[k] * 0.0;
+        }
+        for (int r = 0; r < N; r++) {
+            fin += t[r] * 0.0 + p[r] * 0.0;
+        }
+        if (fin != 0.0) {               // NaN iff a value is not finite
+            return false;
+        }
+        s.residual = worst;
+        System.arraycopy(U, 0, s.U, 0, 25);
+        System.arraycopy(t, 0, s.t, 0, N);
+        System.arraycopy(p, 0, s.p, 0, N);
+        return true;
+    }
+
+    /** q^T x_i &gt; tol |q| |x_i| for every point (q finite, not zero). */
+    private boolean inCone(double[] x, int m, double[] q) {
+        double nq = 0.0;
+        for (int r = 0; r < N; r++) {
+            nq += q[r] * q[r];
+        }
+        if (!(nq > 0.0) || !Double.isFinite(nq)) {
+            return false;
+        }
+        for (int i = 0; i < m; i++) {
+            double v = 0.0, nx = 0.0;
+            loadPoint(x, N, m, i, decW);
+            for (int r = 0; r < N; r++) {
+                v += q[r] * decW[r];
+                nx += decW[r] * decW[r];
+            }
+            if (!(v > 0.0 && v * v > SNM_TOL_DEPTH * SNM_TOL_DEPTH * nq * nx)) {
+                return false;
+            }
+        }
+        return true;
+    }
+
+    /**
+     * A q with q^T x_i &gt; 0 for every point (the cone of (16)) into q: 1
+     * with such a q (verified), 0 when the cone is proved empty (the first
+     * n+1 points already span R^n positively), -1 when the bounded search
+     * found none (the first n+1 points' cone point, as given and scaled, then
+     * at most 64 (m + n) perceptron steps from the sum of the unit x_i).
+     */
+    private int conePoint(double[] x, int m, double[] q) {
+        boolean tried = false;
+        // the first n+1 points as given, then (where that cone point fails its check) scaled exactly to a
+        // largest entry in [1/2, 1): the cone is the same, and q^T x_j = w_j has a margin of each point's own
+        // scale (a point at 2^600 beside points of length 1 has none as given)
+        for (int pass = 0; pass < 2 && m >= M; pass++) {
+            for (int j = 0; j < M; j++) {
+                for (int r = 0; r < N; r++) {
+                    decP[j][r] = x[r * m + j];
+                }
+                if (pass > 0) {
+                    scalePoint(decP[j], N);
+                }
+            }
+            for (int r = 0; r < N; r++) {
+                for (int j = 0; j < N; j++) {
+                    decX[r * N + j] = decP[j][r];
+                }
+                decC[r] = decP[N][r];
+            }
+            if (!luSolve(decX, decC, N, 1)) {
+                break;
+            }
+            int k = 0;
+            double s = 0.0;
+            for (int j = 1; j < N; j++) {
+                if (decC[j] > decC[k]) {
+                    k = j;
+                }
+            }
+            if (!(decC[k] > 0.0)) {
+                return 0;
+            }
+            for (int j = 0; j < N; j++) {
+                if (j != k) {
+                    s += Math.abs(decC[j]);
+                }
+            }
+            for (int j = 0; j < N; j++) {
+                decCw[j] = j == k ? (1.0 + s) / decC[k] : 1.0;
+            }
+            for (int r = 0; r < N; r++) {
+                for (int j = 0; j < N; j++) {
+                    decX[j * N + r] = decP[j][r];
+                }
+            }
+            System.arraycopy(decCw, 0, q, 0, N);
+            if (luSolve(decX, q, N, 1) && inCone(x, m, q)) {
+                return 1;
+            }
+            tried = true;
+        }
+        if (tried && m == M) {
+            return -1;                  // rounding at the cone's edge
+        }
+        java.util.Arrays.fill(q, 0.0);
+        for (int i = 0; i < m; i++) {
+            double nx = 0.0;
+            loadPoint(x, N, m, i, decW);
+            for (int r = 0; r < N; r++) {
+                nx += decW[r] * decW[r];
+            }
+            if (!(nx > 0.0)) {
+                return -1;
+            }
+            nx = Math.sqrt(nx);
+            for (int r = 0; r < N; r++) {
+                q[r] += decW[r] / nx;
+            }
+        }
+        for (int it = 0; it < 64 * (m + N); it++) {
+            int bad = -1;
+            double nq = 0.0, nb = 0.0;
+            for (int r = 0; r < N; r++) {
+                nq += q[r] * q[r];
+            }
+            nq = Math.sqrt(nq);
+            for (int i = 0; i < m && bad < 0; i++) {
+                double v = 0.0, nx = 0.0;
+                loadPoint(x, N, m, i, decW);
+                for (int r = 0; r < N; r++) {
+                    v += q[r] * decW[r];
+                    nx += decW[r] * decW[r];
+                }
+                if (!(v > 0.0 && v * v > SNM_TOL_DEPTH * SNM_TOL_DEPTH * nq * nq * nx)) {
+                    bad = i;
+                }
+            }
+            if (bad < 0) {
+                return nq > 0.0 ? 1 : -1;
+            }
+            loadPoint(x, N, m, bad, decW);
+            for (int r = 0; r < N; r++) {
+                nb += decW[r] * decW[r];
+            }
+            nb = Math.sqrt(nb);
+            for (int r = 0; r < N; r++) {
+                q[r] = q[r] / (nq > 0.0 ? nq : 1.0) + decW[r] / nb;
+            }
+        }
+        return -1;
+    }
+
+    /**
+     * max_i |p| |x_i| / p^T x_i (at least 1): how much the depths 1 / p^T x_i
+     * amplify an error of p.
+     */
+    private double depthFactor(double[] p, double[] x, int m) {
+        double pn2 = 0.0, df = 1.0;
+        for (int r = 0; r < N; r++) {
+            pn2 += p[r] * p[r];
+        }
+        for (int i = 0; i < m; i++) {
+            double px = 0.0, nx = 0.0;
+            loadPoint(x, N, m, i, decW);
+            for (int r = 0; r < N; r++) {
+                px += p[r] * decW[r];
+                nx += decW[r] * decW[r];
+            }
+            final double f = pn2 * nx / (px * px);
+            if (f > df) {
+                df = f;
+            }
+        }
+        return Math.sqrt(df);
+    }
+
+    /**
+     * The member (47) of the family of out through param into sol, checked
+     * on every point (depths and (1)); 1, or SNM_NO_POSITIVE_DEPTHS.
+     */
+    private int member(Result out, double[] x, double[] y, int m, double[] param, Solution sol) {
+        if (out.kase == SNM_CASE_PURE_ROTATION) {
+            System.arraycopy(out.L, 0, memU, 0, 25);
+            for (int r = 0; r < N; r++) {
+                memT[r] = 0.0;
+                memP[r] = param[r];
+            }
+        } else {
+            double nu = 0.0;
+            for (int r = 0; r < N; r++) {
+                nu += param[r] * param[r];
+            }
+            nu = Math.sqrt(nu);
+            if (!(nu > 0.0) || !Double.isFinite(nu)) {
+                return SNM_NO_POSITIVE_DEPTHS;
+            }
+            for (int r = 0; r < N; r++) {
+                memN[r] = param[r] / nu;
+            }
+            for (int r = 0; r < N; r++) {        // (47): U = L (I - 2 u u^T), t = U u = -L u, p = -2u
+                for (int c = 0; c < N; c++) {
+                    double s = 0.0;
+                    for (int k = 0; k < N; k++) {
+                        s += out.L[r * N + k] * ((k == c ? 1.0 : 0.0) - 2.0 * memN[k] * memN[c]);
+                    }
+                    memU[r * N + c] = s;
+                }
+            }
+            for (int r = 0; r < N; r++) {
+                double s = 0.0;
+                for (int c = 0; c < N; c++) {
+                    s += memU[r * N + c] * memN[c];
+                }
+                memT[r] = s;
+                memP[r] = -2.0 * memN[r];
+            }
+        }
+        if (!(depthsOk(x, m, memP) > 0.0 && accept(x, y, m, out.L, memU, memT, memP, decTolRes, sol))) {
+            return SNM_NO_POSITIVE_DEPTHS;
+        }
+        final double e = decEb * depthFactor(memP, x, m);
+        sol.error = e < Double.POSITIVE_INFINITY ? e : Double.POSITIVE_INFINITY;
+        return 1;
+    }
+
+    /**
+     * Decompose the map L (n x n row-major, 25 numbers, any non-zero
+     * finite scale, either sign) for the directions x_i, the columns of x (n
+     * x m row-major, m = x.length / n &gt;= 1, entry (r, i) at x[r * m + i])
+     * and, where y is not null, their matches y_i (the same layout): the
+     * sign of L is fixed by the y_i (every y_i^T L x_i of one sign), L is
+     * scaled to |det L| = 1 with eps = sgn det, and (15)-(51) run as for
+     * points, with the depth checks of (40) and b_i &gt; 0 on all m points;
+     * y_i need not be parallel to L x_i (a noisy match), only on its
+     * positive side.  Without y, y_i is L x_i (the sign of L as given, and
+     * beta_i the depth along L x_i).  The solutions hold the depths of the
+     * first min(m, n+1) points, zeros beyond; points of any finite length
+     * (scaled exactly by powers of 2 where needed, their depths back).  The
+     * result's fromMap is 1.  Statuses: SNM_BAD_COUNT (m = 0),
+     * SNM_NONFINITE_INPUT, SNM_SINGULAR_MAP, SNM_NOT_GENERAL_POSITION (a zero
+     * x_i or y_i), SNM_INCONSISTENT_SIGNS, and those of the solve.
+     *
+     * @throws NullPointerException where L or x is null
+     * @throws IllegalArgumentException where L does not hold 25 numbers, x not a multiple of 5, or y
+     *     not as many as x
+     */
+    public Result decompose(double[] L, double[] x, double[] y) {
+        final Result out = new Result();
+        decompose(L, x, y, out);
+        return out;
+    }
+
+    /**
+     * {@link #decompose(double[], double[], double[])} into out, every field
+     * of which it writes (nothing is allocated); returns out.status.
+     *
+     * @throws NullPointerException where L, x or out is null
+     * @throws IllegalArgumentException where L does not hold 25 numbers, x not a multiple of 5, or y
+     *     not as many as x
+     */
+    public int decompose(double[] L, double[] x, double[] y, Result out) {
+        if (L == null || x == null || out == null) {
+            throw new NullPointerException(L == null ? "L is null" : x == null ? "x is null" : "out is null");
+        }
+        if (L.length != 25) {
+            throw new IllegalArgumentException("L must hold 25 numbers (n x n, row-major), got " + L.length);
+        }
+        if (x.length % N != 0 || (y != null && y.length != x.length)) {
+            throw new IllegalArgumentException("x must hold n x m numbers (row-major) and y as many, got "
+                + x.length + " and " + (y == null ? "null" : y.length + ""));
+        }
+        final int m = x.length / N;
+        out.clear();
+        out.fromMap = 1;
+        if (m < 1) {
+            return fail(out, SNM_BAD_COUNT);
+        }
+        double fin = 0.0, mx = 0.0;             // v * 0 is 0 for a finite v, NaN for infinities and NaN
+        for (double v : L) {
+            fin += v * 0.0;
+            mx = Math.abs(v) > mx ? Math.abs(v) : mx;
+        }
+        for (double v : x) {
+            fin += v * 0.0;
+        }
+        if (y != null) {
+            for (double v : y) {
+                fin += v * 0.0;
+            }
+        }
+        if (fin != 0.0) {
+            return fail(out, SNM_NONFINITE_INPUT);
+        }
+        // L0 = L 2^-e exactly, its largest entry in [1/2, 1): nothing below depends on L's scale
+        if (mx >= Double.MIN_NORMAL && mx < 0x1p1022) {      // normal, 2^-e too
+            final double f = pow2_scale(mx);
+            for (int k = 0; k < 25; k++) {
+                decL0[k] = L[k] * f;
+            }
+        } else {
+            final int e = mx > 0.0 ? frexpExponent(mx) : 0;
+            for (int k = 0; k < 25; k++) {
+                decL0[k] = Math.scalb(L[k], -e);
+            }
+        }
+        // every x_i (and y_i) not zero; the sign of L from the y_i.  The checks below scale a point of extreme
+        // length exactly (the C's careful checks, which are its plain ones where every point is of moderate length)
+        double s = 0.0;
+        int bad = 0;
+        for (int i = 0; i < m && bad == 0; i++) {
+            loadPoint(x, N, m, i, decW);      // the tests are scale-free
+            if (i == 0) {
+                System.arraycopy(decW, 0, decX0, 0, N);
+            }
+            double nx = 0.0, nl = 0.0;
+            for (int r = 0; r < N; r++) {
+                double w = 0.0;
+                for (int c = 0; c < N; c++) {
+                    w += decL0[r * N + c] * decW[c];
+                }
+                decLx[r] = w;
+                nx += decW[r] * decW[r];
+                nl += w * w;
+            }
+            if (!(nx > 0.0)) {
+                bad = SNM_NOT_GENERAL_POSITION;
+            } else if (y != null) {
+                loadPoint(y, N, m, i, decV);
+                double ny = 0.0, v = 0.0;
+                for (int r = 0; r < N; r++) {
+                    ny += decV[r] * decV[r];
+                    v += decV[r] * decLx[r];
+                }
+                final double tol = SNM_TOL_DEPTH * Math.sqrt(nl * ny);
+                final double e = v > tol ? 1.0 : (v < -tol ? -1.0 : 0.0);
+                if (!(ny > 0.0)) {
+                    bad = SNM_NOT_GENERAL_POSITION;
+                } else if (e == 0.0 || (i > 0 && e != s)) {
+                    bad = SNM_INCONSISTENT_SIGNS;
+                }
+                s = e;
+            }
+        }
+        if (bad != 0) {
+            // L is tested first (as the C's decompose): a singular L is singular_map whatever its points
+            final boolean singular = mapCore(decL0, decX0, out) == SNM_SINGULAR_MAP;
+            out.clear();
+            out.fromMap = 1;
+            return fail(out, singular ? SNM_SINGULAR_MAP : bad);
+        }
+        if (y == null) {
+            s = 1.0;
+        }
+        for (int k = 0; k < 25; k++) {
+            decA[k] = decL0[k] * s;
+        }
+        final int code = mapCore(decA, decX0, out);
+        if (code != GO_ON) {
+            return code;
+        }
+        if (decFam) {                     // (16), (48): the cone point and the member (47)
+            final int k = conePoint(x, m, decQ);
+            if (k != 1) {
+                return fail(out, k == 0 ? SNM_NO_POSITIVE_DEPTHS : SNM_FAMILY_MEMBER_NOT_FOUND);
+            }
+            if (out.eps == -1) {
+                for (int r = 0; r < N; r++) {
+                    decQ[r] = -decQ[r];
+                }
+            }
+            if (member(out, x, y, m, decQ, out.sol[0]) != 1) {
+                return fail(out, SNM_NO_POSITIVE_DEPTHS);
+            }
+            out.nsol = 1;
+            out.status = 1;
+            return 1;
+        }
+        // the candidates on all m points, each into the next free slot: (40) first, p alone, then (1)
+        int ns = 0;
+        for (int j = 0; j < 2; j++) {
+            if (!candOk[j]) {
+                continue;
+            }
+            final double f = depthsOk(x, m, candP[j]);
+            if (f > 0.0 && accept(x, y, m, out.L, candU[j], candT[j], candP[j], decTolRes, out.sol[ns])) {
+                candDf[ns++] = f;
+            }
+        }
+        if (ns == 0) {
+            return fail(out, SNM_NO_POSITIVE_DEPTHS);
+        }
+        for (int k = 0; k < ns; k++) {  // the error base times the depth factor of depthsOk
+            final double e = decEb * Math.sqrt(candDf[k]);
+            out.sol[k].error = e < Double.POSITIVE_INFINITY ? e : Double.POSITIVE_INFINITY;
+        }
+        for (int k = ns; k < out.sol.length; k++) {
+            out.sol[k].clear();         // a candidate refused there may have left depths
+        }
+        out.nsol = ns;
+        out.status = ns;
+        return ns;
     }
 }

@@ -4,7 +4,7 @@ package snmotion;
 /** A result of any n as the tests and snmcheck read it. */
 final class Answer {
     final int n, status, kase, family, nsol;
-    /** per solution: U, t, p, alpha, beta */
+    /** per solution: U, t, p, alpha, beta, {residual, error} */
     final double[][][] sol;
 
     private Answer(int n, int status, int kase, int family, int nsol, double[][][] sol) {
@@ -38,48 +38,28 @@ final class Answer {
                 if (reuse) {
                     SOLVER_N3.solve(x, y, r);
                 }
-                final double[][][] sol = new double[r.sol.length][][];
-                for (int k = 0; k < r.sol.length; k++) {
-                    final SolverN3.Solution s = r.sol[k];
-                    sol[k] = new double[][] {s.U.clone(), s.t.clone(), s.p.clone(), s.alpha.clone(), s.beta.clone()};
-                }
-                return new Answer(n, r.status, r.kase, r.family, r.nsol, sol);
+                return of(n, r);
             }
             case 4: {
                 final SolverN4.Result r = reuse ? REUSED_N4 : new SolverN4().solve(x, y);
                 if (reuse) {
                     SOLVER_N4.solve(x, y, r);
                 }
-                final double[][][] sol = new double[r.sol.length][][];
-                for (int k = 0; k < r.sol.length; k++) {
-                    final SolverN4.Solution s = r.sol[k];
-                    sol[k] = new double[][] {s.U.clone(), s.t.clone(), s.p.clone(), s.alpha.clone(), s.beta.clone()};
-                }
-                return new Answer(n, r.status, r.kase, r.family, r.nsol, sol);
+                return of(n, r);
             }
             case 5: {
                 final SolverN5.Result r = reuse ? REUSED_N5 : new SolverN5().solve(x, y);
                 if (reuse) {
                     SOLVER_N5.solve(x, y, r);
                 }
-                final double[][][] sol = new double[r.sol.length][][];
-                for (int k = 0; k < r.sol.length; k++) {
-                    final SolverN5.Solution s = r.sol[k];
-                    sol[k] = new double[][] {s.U.clone(), s.t.clone(), s.p.clone(), s.alpha.clone(), s.beta.clone()};
-                }
-                return new Answer(n, r.status, r.kase, r.family, r.nsol, sol);
+                return of(n, r);
             }
             case 6: {
                 final SolverN6.Result r = reuse ? REUSED_N6 : new SolverN6().solve(x, y);
                 if (reuse) {
                     SOLVER_N6.solve(x, y, r);
                 }
-                final double[][][] sol = new double[r.sol.length][][];
-                for (int k = 0; k < r.sol.length; k++) {
-                    final SolverN6.Solution s = r.sol[k];
-                    sol[k] = new double[][] {s.U.clone(), s.t.clone(), s.p.clone(), s.alpha.clone(), s.beta.clone()};
-                }
-                return new Answer(n, r.status, r.kase, r.family, r.nsol, sol);
+                return of(n, r);
             }
             default:
                 throw new IllegalArgumentException("n = " + n + ": the port solves n = 3..6");
@@ -88,6 +68,95 @@ final class Answer {
 
     static Answer solve(int n, double[] x, double[] y) {
         return solve(n, x, y, false);
+    }
+
+    /**
+     * A new solver's decompose(L, x, y), or with reuse one long-lived
+     * solver's decompose(L, x, y, out) into the same Result every time (its
+     * values copied); IllegalArgumentException for an n the port does not
+     * solve.
+     */
+    static Answer decompose(int n, double[] L, double[] x, double[] y, boolean reuse) {
+        switch (n) {
+            case 3: {
+                final SolverN3.Result r = reuse ? REUSED_N3 : new SolverN3().decompose(L, x, y);
+                if (reuse) {
+                    SOLVER_N3.decompose(L, x, y, r);
+                }
+                return of(n, r);
+            }
+            case 4: {
+                final SolverN4.Result r = reuse ? REUSED_N4 : new SolverN4().decompose(L, x, y);
+                if (reuse) {
+                    SOLVER_N4.decompose(L, x, y, r);
+                }
+                return of(n, r);
+            }
+            case 5: {
+                final SolverN5.Result r = reuse ? REUSED_N5 : new SolverN5().decompose(L, x, y);
+                if (reuse) {
+                    SOLVER_N5.decompose(L, x, y, r);
+                }
+                return of(n, r);
+            }
+            case 6: {
+                final SolverN6.Result r = reuse ? REUSED_N6 : new SolverN6().decompose(L, x, y);
+                if (reuse) {
+                    SOLVER_N6.decompose(L, x, y, r);
+                }
+                return of(n, r);
+            }
+            default:
+                throw new IllegalArgumentException("n = " + n + ": the port solves n = 3..6");
+        }
+    }
+
+    static Answer decompose(int n, double[] L, double[] x, double[] y) {
+        return decompose(n, L, x, y, false);
+    }
+
+    /** r's values copied */
+    private static Answer of(int n, SolverN3.Result r) {
+        final double[][][] sol = new double[r.sol.length][][];
+        for (int k = 0; k < r.sol.length; k++) {
+            final SolverN3.Solution s = r.sol[k];
+            sol[k] = new double[][] {s.U.clone(), s.t.clone(), s.p.clone(), s.alpha.clone(), s.beta.clone(),
+                                     {s.residual, s.error}};
+        }
+        return new Answer(n, r.status, r.kase, r.family, r.nsol, sol);
+    }
+
+    /** r's values copied */
+    private static Answer of(int n, SolverN4.Result r) {
+        final double[][][] sol = new double[r.sol.length][][];
+        for (int k = 0; k < r.sol.length; k++) {
+            final SolverN4.Solution s = r.sol[k];
+            sol[k] = new double[][] {s.U.clone(), s.t.clone(), s.p.clone(), s.alpha.clone(), s.beta.clone(),
+                                     {s.residual, s.error}};
+        }
+        return new Answer(n, r.status, r.kase, r.family, r.nsol, sol);
+    }
+
+    /** r's values copied */
+    private static Answer of(int n, SolverN5.Result r) {
+        final double[][][] sol = new double[r.sol.length][][];
+        for (int k = 0; k < r.sol.length; k++) {
+            final SolverN5.Solution s = r.sol[k];
+            sol[k] = new double[][] {s.U.clone(), s.t.clone(), s.p.clone(), s.alpha.clone(), s.beta.clone(),
+                                     {s.residual, s.error}};
+        }
+        return new Answer(n, r.status, r.kase, r.family, r.nsol, sol);
+    }
+
+    /** r's values copied */
+    private static Answer of(int n, SolverN6.Result r) {
+        final double[][][] sol = new double[r.sol.length][][];
+        for (int k = 0; k < r.sol.length; k++) {
+            final SolverN6.Solution s = r.sol[k];
+            sol[k] = new double[][] {s.U.clone(), s.t.clone(), s.p.clone(), s.alpha.clone(), s.beta.clone(),
+                                     {s.residual, s.error}};
+        }
+        return new Answer(n, r.status, r.kase, r.family, r.nsol, sol);
     }
 
     private static Answer of(int n, int status, int kase, int family, int nsol, double[][][] sol) {
@@ -105,7 +174,7 @@ final class Answer {
                     final double[][][] sol = new double[r.sol.length][][];
                     for (int k = 0; k < r.sol.length; k++) {
                         final SolverN3.Solution s = r.sol[k];
-                        sol[k] = new double[][] {s.U, s.t, s.p, s.alpha, s.beta};
+                        sol[k] = new double[][] {s.U, s.t, s.p, s.alpha, s.beta, {s.residual, s.error}};
                     }
                     out[j] = of(n, r.status, r.kase, r.family, r.nsol, sol);
                 }
@@ -119,7 +188,7 @@ final class Answer {
                     final double[][][] sol = new double[r.sol.length][][];
                     for (int k = 0; k < r.sol.length; k++) {
                         final SolverN4.Solution s = r.sol[k];
-                        sol[k] = new double[][] {s.U, s.t, s.p, s.alpha, s.beta};
+                        sol[k] = new double[][] {s.U, s.t, s.p, s.alpha, s.beta, {s.residual, s.error}};
                     }
                     out[j] = of(n, r.status, r.kase, r.family, r.nsol, sol);
                 }
@@ -133,7 +202,7 @@ final class Answer {
                     final double[][][] sol = new double[r.sol.length][][];
                     for (int k = 0; k < r.sol.length; k++) {
                         final SolverN5.Solution s = r.sol[k];
-                        sol[k] = new double[][] {s.U, s.t, s.p, s.alpha, s.beta};
+                        sol[k] = new double[][] {s.U, s.t, s.p, s.alpha, s.beta, {s.residual, s.error}};
                     }
                     out[j] = of(n, r.status, r.kase, r.family, r.nsol, sol);
                 }
@@ -147,7 +216,7 @@ final class Answer {
                     final double[][][] sol = new double[r.sol.length][][];
                     for (int k = 0; k < r.sol.length; k++) {
                         final SolverN6.Solution s = r.sol[k];
-                        sol[k] = new double[][] {s.U, s.t, s.p, s.alpha, s.beta};
+                        sol[k] = new double[][] {s.U, s.t, s.p, s.alpha, s.beta, {s.residual, s.error}};
                     }
                     out[j] = of(n, r.status, r.kase, r.family, r.nsol, sol);
                 }

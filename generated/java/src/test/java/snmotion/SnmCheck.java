@@ -12,30 +12,50 @@ import java.util.Map;
 
 /**
  * The port's program for `snmotion check-port`: problems as JSON lines on
- * standard input, {"x": [[...]], "y": [[...]]} (n rows, n+1 columns), one
- * result per line on standard output in the layout of `snmotion solve`
- * (status, case, reason, solutions, family).
+ * standard input, {"x": [[...]], "y": [[...]]} (n rows, n+1 columns), or
+ * for the map entry point {"L": [[...]], "x": [[...]], "y": [[...]] or
+ * null} (L n x n, x and y n rows of m columns: decompose), one result per
+ * line on standard output in the layout of `snmotion solve` (status, case,
+ * reason, solutions, family).
  */
 public final class SnmCheck {
     private SnmCheck() {
     }
 
-    private static double[] flat(Object rows, int n) {
+    /** n rows of m numbers flattened (row-major) */
+    private static double[] flat(Object rows, int n, int m, String what) {
         final List<?> r = (List<?>) rows;
         if (r.size() != n) {
-            throw new IllegalArgumentException("x and y must be n x (n+1)");
+            throw new IllegalArgumentException(what + " must have " + n + " rows");
         }
-        final double[] out = new double[n * (n + 1)];
+        final double[] out = new double[n * m];
         for (int i = 0; i < n; i++) {
             final List<?> row = (List<?>) r.get(i);
-            if (row.size() != n + 1) {
-                throw new IllegalArgumentException("x and y must be n x (n+1)");
+            if (row.size() != m) {
+                throw new IllegalArgumentException(what + " must have " + m + " columns");
             }
-            for (int j = 0; j <= n; j++) {
-                out[i * (n + 1) + j] = ((Number) row.get(j)).doubleValue();
+            for (int j = 0; j < m; j++) {
+                out[i * m + j] = ((Number) row.get(j)).doubleValue();
             }
         }
         return out;
+    }
+
+    /** the answer of a problem line: solve's, or decompose's for a line with "L" */
+    private static Answer answer(Map<?, ?> p, int[] nm) {
+        if (!p.containsKey("L")) {
+            final int n = ((List<?>) p.get("x")).size();
+            nm[0] = n;
+            nm[1] = n + 1;
+            return Answer.solve(n, flat(p.get("x"), n, n + 1, "x"), flat(p.get("y"), n, n + 1, "y"));
+        }
+        final int n = ((List<?>) p.get("L")).size();
+        final List<?> x = (List<?>) p.get("x");
+        final int m = x.isEmpty() ? 0 : ((List<?>) x.get(0)).size();
+        nm[0] = n;
+        nm[1] = m;
+        final double[] y = p.get("y") == null ? null : flat(p.get("y"), n, m, "y");
+        return Answer.decompose(n, flat(p.get("L"), n, n, "L"), flat(x, n, m, "x"), y);
     }
 
     private static List<double[]> rows(double[] v, int n) {
@@ -55,17 +75,16 @@ public final class SnmCheck {
                 continue;
             }
             final Answer r;
-            final int n;
+            final int[] nm = new int[2];
             try {
-                final Map<?, ?> p = (Map<?, ?>) Json.parse(line);
-                n = ((List<?>) p.get("x")).size();
-                r = Answer.solve(n, flat(p.get("x"), n), flat(p.get("y"), n));
+                r = answer((Map<?, ?>) Json.parse(line), nm);
             } catch (RuntimeException e) {
                 out.flush();
                 System.err.println("error: problem " + k + ": " + e.getMessage());
                 System.exit(2);
                 return;
             }
+            final int n = nm[0], depths = Math.min(nm[1], n + 1);     // the depths of the first min(m, n+1) points
             final boolean solved = r.status > 0, family = solved && r.family == 1;
             final List<Object> sols = new ArrayList<>();
             if (solved && !family) {
@@ -74,8 +93,8 @@ public final class SnmCheck {
                     s.put("U", rows(r.sol[j][0], n));
                     s.put("t", r.sol[j][1]);
                     s.put("p", r.sol[j][2]);
-                    s.put("alpha", r.sol[j][3]);
-                    s.put("beta", r.sol[j][4]);
+                    s.put("alpha", java.util.Arrays.copyOf(r.sol[j][3], depths));
+                    s.put("beta", java.util.Arrays.copyOf(r.sol[j][4], depths));
                     sols.add(s);
                 }
             }

@@ -20,7 +20,13 @@ import java.util.Random;
  * columns, extreme scales and random bit patterns get a status and never a
  * value that is not finite; null and a wrong length the usual exceptions.
  * A solver's solve into one reused result gives to the bit what a new
- * result gets, problem after problem.
+ * result gets, problem after problem.  The map entry point (decompose):
+ * every vector's map (rounded to double) with the vector's points against
+ * its expected answer as above; without y the same motions and alpha to the
+ * bit; points scaled by 2^600 and 2^-600 and twice as many points the same
+ * answer; bad input (NaN, infinities, a singular L, no points, a zero
+ * point, a y_i on the other side) its status; garbage maps and points a
+ * status and never a value that is not finite.
  */
 public final class VectorsTest {
     private static final List<String> FAILS = new ArrayList<>();
@@ -85,64 +91,86 @@ public final class VectorsTest {
         return Double.isNaN(w) ? Double.POSITIVE_INFINITY : w;
     }
 
-    private static void vectors(Path folder, int n) throws java.io.IOException {
+    /** the vectors file of n in folder, or null (a failure) where it is not one */
+    private static Map<?, ?> load(Path folder, int n) throws java.io.IOException {
         final Map<?, ?> data = obj(Json.parse(new String(Files.readAllBytes(folder.resolve("snm_n" + n + ".json")),
                                                          StandardCharsets.UTF_8)));
         if (!"snmotion-vectors-1".equals(data.get("format")) || num(data.get("n")) != n
                 || list(data.get("vectors")).isEmpty()) {
             FAILS.add("n = " + n + ": not a vectors file of n = " + n);
+            return null;
+        }
+        return data;
+    }
+
+    /**
+     * whether r is a vector's expected answer: the case (for "none" the
+     * reason), a family by its kind, else the number of solutions and each
+     * expected one within value_tol of a returned one (failures noted)
+     */
+    private static boolean agrees(String id, Answer r, Map<?, ?> exp, double valueTol, int n) {
+        final String gotCase = r.status > 0 ? Snm.caseLabel(r.kase) : "none";
+        final String why = r.status > 0 ? "" : Snm.reason(r.status);
+        if (!gotCase.equals(exp.get("case")) || (gotCase.equals("none") && !why.equals(exp.get("reason")))) {
+            FAILS.add(id + ": case " + gotCase + "/" + why + ", expected " + exp.get("case") + "/" + exp.get("reason"));
+            return false;
+        }
+        if (exp.get("family") != null) {
+            if (r.family != 1 || !Snm.caseLabel(r.kase).equals(obj(exp.get("family")).get("kind"))) {
+                FAILS.add(id + ": expected a " + obj(exp.get("family")).get("kind") + " family");
+                return false;
+            }
+            return true;
+        }
+        boolean ok = finite(id, r);
+        final List<?> sols = list(exp.get("solutions"));
+        if (r.nsol != sols.size()) {
+            FAILS.add(id + ": " + r.nsol + " solutions, expected " + sols.size());
+            return false;
+        }
+        for (Object es : sols) {
+            double best = Double.POSITIVE_INFINITY;
+            for (int k = 0; k < r.nsol; k++) {
+                best = Math.min(best, solErr(obj(es), r.sol[k], n));
+            }
+            if (!(best <= valueTol)) {
+                FAILS.add(String.format("%s: solution off by %.2e > %s", id, best, valueTol));
+                ok = false;
+            }
+        }
+        return ok;
+    }
+
+    /** whether every value of r's solutions is finite (a failure noted where not) */
+    private static boolean finite(String id, Answer r) {
+        final String[] parts = {"U", "t", "p", "alpha", "beta", "residual or error"};
+        for (int k = 0; k < r.nsol; k++) {
+            for (int j = 0; j < r.sol[k].length; j++) {
+                for (double a : r.sol[k][j]) {
+                    if (!Double.isFinite(a)) {
+                        FAILS.add(id + ": a value not finite in solution " + k + "'s " + parts[j]);
+                        return false;
+                    }
+                }
+            }
+        }
+        return true;
+    }
+
+    private static void vectors(Path folder, int n) throws java.io.IOException {
+        final Map<?, ?> data = load(folder, n);
+        if (data == null) {
             return;
         }
         int passed = 0;
         for (Object o : list(data.get("vectors"))) {
             final Map<?, ?> v = obj(o);
-            final Map<?, ?> exp = obj(v.get("expected"));
             final String id = (String) v.get("id");
             final Answer r = Answer.solve(n, flat(v.get("x")), flat(v.get("y")));
             if (!Answer.solve(n, flat(v.get("x")), flat(v.get("y")), true).same(r)) {
                 FAILS.add(id + ": solve into a reused result differs from a new one's");
             }
-            final String gotCase = r.status > 0 ? Snm.caseLabel(r.kase) : "none";
-            final String why = r.status > 0 ? "" : Snm.reason(r.status);
-            if (!gotCase.equals(exp.get("case")) || (gotCase.equals("none") && !why.equals(exp.get("reason")))) {
-                FAILS.add(id + ": case " + gotCase + "/" + why + ", expected " + exp.get("case") + "/" + exp.get("reason"));
-                continue;
-            }
-            if (exp.get("family") != null) {
-                if (r.family != 1 || !Snm.caseLabel(r.kase).equals(obj(exp.get("family")).get("kind"))) {
-                    FAILS.add(id + ": expected a " + obj(exp.get("family")).get("kind") + " family");
-                } else {
-                    passed++;
-                }
-                continue;
-            }
-            boolean ok = true;
-            for (int k = 0; k < r.nsol; k++) {
-                for (double[] part : r.sol[k]) {
-                    for (double a : part) {
-                        if (!Double.isFinite(a)) {
-                            FAILS.add(id + ": a value not finite");
-                            ok = false;
-                        }
-                    }
-                }
-            }
-            final List<?> sols = list(exp.get("solutions"));
-            if (r.nsol != sols.size()) {
-                FAILS.add(id + ": " + r.nsol + " solutions, expected " + sols.size());
-                continue;
-            }
-            for (Object es : sols) {
-                double best = Double.POSITIVE_INFINITY;
-                for (int k = 0; k < r.nsol; k++) {
-                    best = Math.min(best, solErr(obj(es), r.sol[k], n));
-                }
-                if (!(best <= num(v.get("value_tol")))) {
-                    FAILS.add(String.format("%s: solution off by %.2e > %s", id, best, v.get("value_tol")));
-                    ok = false;
-                }
-            }
-            passed += ok ? 1 : 0;
+            passed += agrees(id, r, obj(v.get("expected")), num(v.get("value_tol")), n) ? 1 : 0;
         }
         System.out.println("n = " + n + ": " + passed + " of " + list(data.get("vectors")).size() + " vectors pass");
     }
@@ -253,21 +281,309 @@ public final class VectorsTest {
         }
     }
 
+    /** v (n x m row-major) with column i times f */
+    private static double[] scaleColumn(double[] v, int n, int m, int i, double f) {
+        final double[] out = v.clone();
+        for (int r = 0; r < n; r++) {
+            out[r * m + i] *= f;
+        }
+        return out;
+    }
+
+    /** the columns of v (n x m row-major) and after them copies of them times f: n x 2m */
+    private static double[] withCopies(double[] v, int n, int m, double f) {
+        final double[] out = new double[2 * v.length];
+        for (int r = 0; r < n; r++) {
+            for (int i = 0; i < m; i++) {
+                out[r * 2 * m + i] = v[r * m + i];
+                out[r * 2 * m + m + i] = v[r * m + i] * f;
+            }
+        }
+        return out;
+    }
+
+    /**
+     * Each vector's map (its 40 digits rounded to double) through decompose
+     * with the vector's x and y against the vector's expected answer; and
+     * for each: decompose into a reused result the same to the bit; without
+     * y (a map of positive scale, so the sign rule keeps L as given) the
+     * same status, case, count and, to the bit, U, t, p and alpha; points
+     * scaled by 2^600 and 2^-600 the same status, case and count and (but
+     * for a family, whose member is any one of it) U, t, p within 1e-12
+     * (depths scaled back: the same within 1e-12); the points with copies
+     * of them twice as long (m = 2n+2) the same answer.
+     */
+    private static void mapVectors(Path folder, int n) throws java.io.IOException {
+        final Map<?, ?> data = load(folder, n);
+        if (data == null) {
+            return;
+        }
+        final int m = n + 1;
+        int passed = 0, count = 0, noY = 0;
+        for (Object o : list(data.get("vectors"))) {
+            final Map<?, ?> v = obj(o);
+            if (v.get("map") == null) {
+                continue;
+            }
+            count++;
+            final String id = v.get("id") + " (decompose)";
+            final Map<?, ?> map = obj(v.get("map"));
+            final double[] L = flat(map.get("L")), x = flat(v.get("x")), y = flat(v.get("y"));
+            final Answer r = Answer.decompose(n, L, x, y);
+            if (!Answer.decompose(n, L, x, y, true).same(r)) {
+                FAILS.add(id + ": decompose into a reused result differs from a new one's");
+            }
+            passed += agrees(id, r, obj(v.get("expected")), num(v.get("value_tol")), n) ? 1 : 0;
+            if ("3e2".equals(map.get("scale"))) {
+                noY++;
+                final Answer a = Answer.decompose(n, L, x, null);
+                if (a.status != r.status || a.kase != r.kase || a.nsol != r.nsol) {
+                    FAILS.add(id + ": without y status " + a.status + ", case " + a.kase + ", " + a.nsol
+                              + " solutions; with y " + r.status + ", " + r.kase + ", " + r.nsol);
+                } else {
+                    for (int k = 0; k < r.nsol; k++) {
+                        for (int part = 0; part < 4; part++) {
+                            if (!java.util.Arrays.equals(a.sol[k][part], r.sol[k][part])) {
+                                FAILS.add(id + ": without y solution " + k + " differs in "
+                                          + new String[] {"U", "t", "p", "alpha"}[part]);
+                            }
+                        }
+                    }
+                }
+            }
+            // x_1, y_0 times 2^600, x_2, y_3 times 2^-600: their squared lengths leave double's range
+            final double big = 0x1p600, small = 0x1p-600;
+            final double[] xs = scaleColumn(scaleColumn(x, n, m, 1, big), n, m, 2, small);
+            final double[] ys = scaleColumn(scaleColumn(y, n, m, 0, big), n, m, 3, small);
+            final double[] ex = {1.0, big, small, 1.0}, ey = {big, 1.0, 1.0, small};
+            final Answer b = Answer.decompose(n, L, xs, ys);
+            if (b.status != r.status || b.kase != r.kase || b.nsol != r.nsol || b.family != r.family) {
+                FAILS.add(id + ": points scaled by 2^600, 2^-600: status " + b.status + ", case " + b.kase + ", "
+                          + b.nsol + " solutions; unscaled " + r.status + ", " + r.kase + ", " + r.nsol);
+            } else if (r.family == 0) {    // a family's member is any one of it: found from other points, another
+                for (int k = 0; k < r.nsol; k++) {
+                    double w = 0.0, pn = 0.0;
+                    for (double a : r.sol[k][2]) {
+                        pn = Math.max(pn, Math.abs(a));
+                    }
+                    for (int part = 0; part < 3; part++) {
+                        for (int j = 0; j < r.sol[k][part].length; j++) {
+                            w = Math.max(w, Math.abs(b.sol[k][part][j] - r.sol[k][part][j]) / (part == 2 ? pn : 1.0));
+                        }
+                    }
+                    for (int i = 0; i < m; i++) {
+                        final double fa = i < ex.length ? ex[i] : 1.0, fb = i < ey.length ? ey[i] : 1.0;
+                        w = Math.max(w, Math.abs(b.sol[k][3][i] * fa - r.sol[k][3][i]) / r.sol[k][3][i]);
+                        w = Math.max(w, Math.abs(b.sol[k][4][i] * fb - r.sol[k][4][i]) / r.sol[k][4][i]);
+                    }
+                    if (!(w <= 1e-12)) {
+                        FAILS.add(String.format("%s: points scaled by 2^600, 2^-600: solution %d off by %.2e", id, k, w));
+                    }
+                }
+            }
+            final Answer c = Answer.decompose(n, L, withCopies(x, n, m, 2.0), withCopies(y, n, m, 2.0));
+            if (!c.same(r)) {
+                FAILS.add(id + ": with copies of the points twice as long (m = " + 2 * m + ") status " + c.status
+                          + ", " + c.nsol + " solutions: not the answer of the " + m + " points");
+            }
+        }
+        if (count == 0 || noY == 0) {
+            FAILS.add("n = " + n + ": " + count + " vectors with a map, " + noY + " of scale 3e2");
+        }
+        System.out.println("n = " + n + ": " + passed + " of " + count + " vectors' maps pass through decompose ("
+                           + noY + " without y too)");
+    }
+
+    private static void expectMapError(String what, int n, double[] L, double[] x, double[] y) {
+        try {
+            Answer.decompose(n, L, x, y);
+            FAILS.add("n = " + n + ": decompose of " + what + " accepted");
+        } catch (NullPointerException | IllegalArgumentException e) {
+            if (e.getMessage() == null || e.getMessage().isEmpty()) {
+                FAILS.add("n = " + n + ": decompose of " + what + ": an exception without a message");
+            }
+        }
+    }
+
+    /** decompose's statuses and exceptions for bad input, on the first vector with a map */
+    private static void mapBadInput(Path folder, int n) throws java.io.IOException {
+        final Map<?, ?> data = load(folder, n);
+        if (data == null) {
+            return;
+        }
+        Map<?, ?> v = null;
+        for (Object o : list(data.get("vectors"))) {
+            if (obj(o).get("map") != null && obj(obj(o).get("expected")).get("status") instanceof Number
+                    && num(obj(obj(o).get("expected")).get("status")) > 0) {
+                v = obj(o);
+                break;
+            }
+        }
+        if (v == null) {
+            FAILS.add("n = " + n + ": no solved vector with a map");
+            return;
+        }
+        final int m = n + 1, nn = n * n;
+        final double[] L = flat(obj(v.get("map")).get("L")), x = flat(v.get("x")), y = flat(v.get("y"));
+        final String at = "n = " + n + ", decompose: ";
+        if (Answer.decompose(n, L, x, y).status <= 0) {
+            FAILS.add(at + "the vector's map is not solved");
+        }
+        for (double bad : new double[] {Double.NaN, Double.POSITIVE_INFINITY, Double.NEGATIVE_INFINITY}) {
+            final double[] L2 = L.clone(), x2 = x.clone(), y2 = y.clone();
+            L2[nn - 2] = bad;
+            x2[5] = bad;
+            y2[m + 1] = bad;
+            expectStatus(at + bad + " in L", Answer.decompose(n, L2, x, y), Snm.SNM_NONFINITE_INPUT);
+            expectStatus(at + bad + " in x", Answer.decompose(n, L, x2, y), Snm.SNM_NONFINITE_INPUT);
+            expectStatus(at + bad + " in y", Answer.decompose(n, L, x, y2), Snm.SNM_NONFINITE_INPUT);
+            expectStatus(at + bad + " in x, no y", Answer.decompose(n, L, x2, null), Snm.SNM_NONFINITE_INPUT);
+        }
+        final double[] rank = L.clone();     // column 1 = column 0: rank n - 1
+        for (int r = 0; r < n; r++) {
+            rank[r * n + 1] = rank[r * n];
+        }
+        for (double[] w : new double[][] {y, null}) {
+            final String with = w == null ? " (no y)" : "";
+            expectStatus(at + "a zero L" + with, Answer.decompose(n, new double[nn], x, w), Snm.SNM_SINGULAR_MAP);
+            expectStatus(at + "a rank-deficient L" + with, Answer.decompose(n, rank, x, w), Snm.SNM_SINGULAR_MAP);
+            expectStatus(at + "no points" + with, Answer.decompose(n, L, new double[0], w == null ? null : new double[0]),
+                         Snm.SNM_BAD_COUNT);
+            expectStatus(at + "a zero x_2" + with, Answer.decompose(n, L, scaleColumn(x, n, m, 2, 0.0), w),
+                         Snm.SNM_NOT_GENERAL_POSITION);
+        }
+        expectStatus(at + "a zero y_1", Answer.decompose(n, L, x, scaleColumn(y, n, m, 1, 0.0)),
+                     Snm.SNM_NOT_GENERAL_POSITION);
+        expectStatus(at + "y_2 negated", Answer.decompose(n, L, x, scaleColumn(y, n, m, 2, -1.0)),
+                     Snm.SNM_INCONSISTENT_SIGNS);
+        expectStatus(at + "y_0 negated", Answer.decompose(n, L, x, scaleColumn(y, n, m, 0, -1.0)),
+                     Snm.SNM_INCONSISTENT_SIGNS);
+        // the C's order: L before the points (a singular L with a zero point is singular_map)
+        expectStatus(at + "a zero L and a zero x_2", Answer.decompose(n, new double[nn], scaleColumn(x, n, m, 2, 0.0), y),
+                     Snm.SNM_SINGULAR_MAP);
+        // L and its negation: the same map for the sign rule
+        final double[] neg = L.clone();
+        for (int k = 0; k < nn; k++) {
+            neg[k] = -neg[k];
+        }
+        if (!Answer.decompose(n, neg, x, y).same(Answer.decompose(n, L, x, y))) {
+            FAILS.add(at + "-L is not L's answer");
+        }
+        expectMapError("a null L", n, null, x, y);
+        expectMapError("a null x", n, L, null, y);
+        expectMapError("L of " + (nn - 1) + " numbers", n, java.util.Arrays.copyOf(L, nn - 1), x, y);
+        expectMapError("L of " + (nn + 1) + " numbers", n, java.util.Arrays.copyOf(L, nn + 1), x, y);
+        expectMapError("x of " + (n * m + 1) + " numbers", n, L, java.util.Arrays.copyOf(x, n * m + 1), null);
+        expectMapError("y of " + (n * m - n) + " numbers", n, L, x, java.util.Arrays.copyOf(y, n * m - n));
+    }
+
+    /**
+     * 2000 seeded garbage problems for decompose: maps and points of random
+     * bits, of special values among normal ones, random maps with points near
+     * their matches, and the vectors' maps perturbed with some of their
+     * points picked and scaled at random (so that some are solved), m = 1 ..
+     * 2n+2, with y or without: a status, which is the count where positive,
+     * no solution where negative, never a value that is not finite; into a
+     * reused result the same to the bit.
+     */
+    private static void mapGarbage(Path folder, int n) throws java.io.IOException {
+        final Map<?, ?> data = load(folder, n);
+        if (data == null) {
+            return;
+        }
+        final List<Map<?, ?>> maps = new ArrayList<>();
+        for (Object o : list(data.get("vectors"))) {
+            if (obj(o).get("map") != null) {
+                maps.add(obj(o));
+            }
+        }
+        final Random rng = new Random(1000 + n);
+        final double[] specials = {Double.NaN, Double.POSITIVE_INFINITY, Double.NEGATIVE_INFINITY, 1e308, -1e308,
+                                   Double.MIN_VALUE, 0.0, -0.0, 1e-300, 1e300};
+        int solved = 0;
+        for (int trial = 0; trial < 2000; trial++) {
+            final int m = 1 + rng.nextInt(2 * n + 2), kind = maps.isEmpty() ? trial % 3 : trial % 4;
+            final double[] L = new double[n * n], x = new double[n * m], y = new double[n * m];
+            if (kind == 3) {
+                final Map<?, ?> v = maps.get(rng.nextInt(maps.size()));
+                final double[] L0 = flat(obj(v.get("map")).get("L")), x0 = flat(v.get("x")), y0 = flat(v.get("y"));
+                for (int k = 0; k < L.length; k++) {
+                    L[k] = L0[k] * (1.0 + 1e-13 * rng.nextGaussian());
+                }
+                for (int i = 0; i < m; i++) {
+                    final int j = rng.nextInt(n + 1);
+                    final double fx = Math.scalb(1.0, rng.nextInt(2001) - 1000), fy = Math.scalb(1.0, rng.nextInt(41) - 20);
+                    for (int r = 0; r < n; r++) {
+                        x[r * m + i] = x0[r * (n + 1) + j] * fx;
+                        y[r * m + i] = y0[r * (n + 1) + j] * fy;
+                    }
+                }
+            }
+            for (int k = 0; k < L.length && kind < 3; k++) {
+                L[k] = kind == 0 ? Double.longBitsToDouble(rng.nextLong())
+                    : kind == 1 && rng.nextInt(4) == 0 ? specials[rng.nextInt(specials.length)] : rng.nextGaussian();
+            }
+            for (int k = 0; k < x.length && kind < 3; k++) {
+                x[k] = kind == 0 ? Double.longBitsToDouble(rng.nextLong())
+                    : kind == 1 && rng.nextInt(4) == 0 ? specials[rng.nextInt(specials.length)] : rng.nextGaussian();
+            }
+            for (int r = 0; r < n && kind < 3; r++) {
+                for (int i = 0; i < m; i++) {
+                    double lx = 0.0;
+                    for (int c = 0; c < n; c++) {
+                        lx += L[r * n + c] * x[c * m + i];
+                    }
+                    y[r * m + i] = kind == 0 ? Double.longBitsToDouble(rng.nextLong())
+                        : kind == 1 && rng.nextInt(4) == 0 ? specials[rng.nextInt(specials.length)]
+                        : lx * (1.0 + 1e-3 * rng.nextGaussian());
+                }
+            }
+            final double[] yy = rng.nextInt(4) == 0 ? null : y;
+            final String id = "n = " + n + ", decompose garbage " + trial;
+            final Answer r = Answer.decompose(n, L, x, yy);
+            if (!Answer.decompose(n, L, x, yy, true).same(r)) {
+                FAILS.add(id + ": decompose into a reused result differs from a new one's");
+            }
+            if (r.status > 0 && r.status != r.nsol || r.status < 0 && r.nsol != 0 || r.status == 0 || r.nsol < 0
+                    || r.nsol > r.sol.length || r.family != 0 && r.nsol != 1 && r.status > 0) {
+                FAILS.add(id + ": status " + r.status + " with " + r.nsol + " solutions");
+            }
+            solved += r.status > 0 ? 1 : 0;
+            finite(id, r);
+        }
+        if (solved == 0) {
+            FAILS.add("n = " + n + ": no garbage problem of decompose solved");
+        }
+        System.out.println("n = " + n + ": 2000 garbage problems through decompose (" + solved + " solved)");
+    }
+
     public static void main(String[] args) throws java.io.IOException {
         final String env = System.getenv("SNM_VECTORS");
         final Path folder = Paths.get(env != null ? env : "../vectors");
         vectors(folder, 3);
         badInput(3);
         batch(folder, 3);
+        mapVectors(folder, 3);
+        mapBadInput(folder, 3);
+        mapGarbage(folder, 3);
         vectors(folder, 4);
         badInput(4);
         batch(folder, 4);
+        mapVectors(folder, 4);
+        mapBadInput(folder, 4);
+        mapGarbage(folder, 4);
         vectors(folder, 5);
         badInput(5);
         batch(folder, 5);
+        mapVectors(folder, 5);
+        mapBadInput(folder, 5);
+        mapGarbage(folder, 5);
         vectors(folder, 6);
         badInput(6);
         batch(folder, 6);
+        mapVectors(folder, 6);
+        mapBadInput(folder, 6);
+        mapGarbage(folder, 6);
         for (String f : FAILS) {
             System.out.println("FAIL " + f);
         }
