@@ -25,7 +25,9 @@ each n:
 
 The C's snm_decompose_n<n> goes on where |det A| is subnormal (possible only
 for maps whose singular values differ by some 300 orders of magnitude); the
-ports refuse such a map as singular_map.  Results read by the runtime:
+ports refuse such a map as singular_map.  The side of x_0 is read from x_0
+scaled exactly (the C reads x_0 as given: the same sign but where its
+products overflow or underflow).  Results read by the runtime:
 ``RESULTS`` (and the result fields L, sigma, eps, kase, family, cond,
 tol_eq, tol_kappa, written as Outs).
 """
@@ -92,7 +94,7 @@ def _front(n):
               Let("ip", "pow2_third_inv(adet)"), Let("scale", "rcbrt(adet) * ip")]
         b += [Let(f"L0_{k}", f"Am{k} * pk") for k in range(n * n)]
     else:
-        b += [Comment("L0 = A 2^-k exactly with |det L0| in [1, 2^n); scale = |det L0|^(-1/n) 2^-k"),
+        b += [Comment("L0 = A 2^-k exactly with |det L0| in [1, 2^n); scale = |det L0|^(-1/n)"),
               Let("zf", "det_shift(det)"), Let("scale", "det_scale(det)")]
         b += [Let(f"L0_{k}", f"Am{k} * zf") for k in range(n * n)]
     return b

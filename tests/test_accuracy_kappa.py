@@ -29,7 +29,7 @@ def test_outside_the_band_both_solutions_to_rounding(n):
         what = f"n={n} {o.backend} seed {p.seed} ({p.label})"
         assert len(ref.sols) == 2 and not ref.ambiguous, what
         assert o.status == 2, f"{what}: status {o.status}"
-        assert o.multiple <= 20, f"{what}: {o.multiple:.1f} x rounding {o.rounding:.2e}"
+        assert o.rounding is not None and o.multiple <= 20, f"{what}: {o.multiple} x rounding {o.rounding}"
 
 
 def test_inside_the_band_one_solution_near_both():
@@ -55,7 +55,7 @@ def test_every_angle_within_100x_and_one_solution_only_where_two_are_not_told_ap
         if not ref.sols:
             continue
         assert o.status > 0, f"{what}: status {o.status}"
-        assert o.multiple <= 100, f"{what}: {o.multiple:.1f} x rounding {o.rounding:.2e}"
+        assert o.rounding is not None and o.multiple <= 100, f"{what}: {o.multiple} x rounding {o.rounding}"
         if o.estimate is not None:
             assert o.estimate >= o.error, (what, o.estimate, o.error)
         if o.status < len(ref.sols) and not ref.ambiguous:

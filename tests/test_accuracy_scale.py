@@ -27,19 +27,21 @@ def _judge(outs, worst, median=None, pessimism=3e4):
     made and at most pessimism x the rounding error"""
     assert outs
     mult = []
-    unmeasured = sum(o.ref_count > 0 and o.rounding is None for o in outs)
-    assert unmeasured <= len(outs) // 4, f"{unmeasured} of {len(outs)} instances' rounding not measured"
-    for o in outs:
-        if not o.ref_count:          # the reference has no representable solution
-            continue
+    solvable = [o for o in outs if o.ref_count]
+    unmeasured = sum(o.rounding is None for o in solvable)
+    # (measured: clustered n = 5, 2 of 16 instances; every other family and n none)
+    assert unmeasured <= len(solvable) // 8, f"{unmeasured} of {len(solvable)} instances' rounding not measured"
+    for o in solvable:
         what = f"{o.family} n={o.n} {o.backend} seed {o.seed} ({o.label})"
         assert o.status > 0, f"{what}: refused with status {o.status}, the reference solves it"
         assert o.ambiguous or o.status >= o.ref_count, f"{what}: {o.status} of {o.ref_count} solutions"
-        if o.rounding is None:       # no one-ulp copy solved by the reference: the error is not judged
+        if o.estimate is not None:
+            assert o.error <= o.estimate, (what, o.error, o.estimate)
+        if o.rounding is None:       # no one-ulp copy solved by the reference: the error is not judged by it
             continue
         assert o.multiple <= worst, f"{what}: error {o.error:.2e} = {o.multiple:.1f} x rounding {o.rounding:.2e}"
         if o.estimate is not None:
-            assert o.error <= o.estimate <= pessimism * o.rounding, (what, o.error, o.estimate, o.rounding)
+            assert o.estimate <= pessimism * o.rounding, (what, o.error, o.estimate, o.rounding)
         mult.append(o.multiple)
     if median is not None:
         assert float(np.median(mult)) <= median, f"median multiple {np.median(mult):.2f}"
@@ -59,8 +61,9 @@ def test_scaled_views_and_columns_are_solved_to_rounding(family, n):
 def test_map_entry_at_any_scale(n):
     """decompose(c L, x, y) and decompose(c L, x) for |c| from 1e-300 to 1e300,
     either sign."""
-    # the map entry's estimate rests on cond = 8 / h (h: L's Hadamard ratio), which bounds the rounding's
-    # amplification but exceeds it where L's columns are far from orthogonal (measured: up to 4.4e4 x)
+    # the map entry's estimate includes the depth factor max_i |p| |x_i| / p^T x_i (the error of alpha), but
+    # its measured error and R are of U, t, p alone (the harness compares no depths for a map): where the depth
+    # factor is large the estimate is far above R (measured: 4.4e4 x, n = 6, a depth factor of 456)
     _judge(acc.run_family("map_scale", n, COUNT["map_scale"]), WORST["map_scale"], median=10.0, pessimism=1e5)
 
 

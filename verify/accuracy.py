@@ -36,7 +36,10 @@ Families (``FAMILIES``), all from random generic scenes (seeded):
                   towards the plane (case I side) and away (case II side)
 
 For n >= 4 float data is consistent only to rounding, so the reference runs
-with a looser tol on it (1e-14, else 1e-12, else 1e-9; see _ref_answer).
+with a looser tol on it (1e-14, else 1e-12, else 1e-9; see _ref_answer).  An
+instance none of whose one-ulp copies the reference solves so (clustered
+points of n = 5: at 1e-9 it finds them not in general position) has no
+measured rounding error R and is not judged by it.
 """
 from __future__ import annotations
 
@@ -247,11 +250,8 @@ def _pow2_columns(a):
     return a
 
 
-#: the reference's tolerances for n >= 4 on float data, tightest first: up to
-#: the float backends' own widest (tol_eq = 64 DBL_EPSILON cond with cond
-#: DBL_EPSILON up to SNM_TOL_COND = 1e-6), so that the perturbed copies of an
-#: ill-conditioned instance are solved as the backends solve them
-TOL_LADDER = (1e-14, 1e-12, 1e-9, 1e-7, 1e-5)
+#: the reference's tolerances for n >= 4 on float data, tightest first
+TOL_LADDER = (1e-14, 1e-12, 1e-9)
 
 
 def _ref_answer(prob, x, y, L=None):
@@ -340,8 +340,8 @@ def reference_for(prob) -> Reference:
         if sols and s2:
             measured = True
             R = max(R, answer_distance(sols, s2), answer_distance(s2, sols) if len(s2) == len(sols) else 0.0)
-    # no perturbed copy solved (its n-2 middle singular values apart beyond every tol of the ladder that
-    # still finds its points in general position): the rounding error is not measured
+    # no perturbed copy solved (at the tolerances of the ladder that see its n-2 middle singular values
+    # equal, the reference finds its points not in general position): the rounding error is not measured
     return Reference(case, sols, max(R, EPS) if measured else None, amb)
 
 

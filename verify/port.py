@@ -68,10 +68,11 @@ def map_problems(insts, refs, dps=30):
     lengths (x_0 times 2^600, y_1 times 2^-600, exactly: the instance so
     scaled, and its reference's depths alpha_0, beta_1 with it); the first generic one also with a
     singular L (two rows equal, exactly: the reference's decompose says so)."""
-    out, singular = [], False
-    for k, (inst, ref) in enumerate(zip(insts, refs)):
+    out, singular, k = [], False, -1
+    for inst, ref in zip(insts, refs):
         if ref.L is None:
             continue
+        k += 1
         with mp.workdps(dps + 10):
             L = _floats(ref.L * mp.mpf(MAP_SCALES[len(out) % 2]))
         x, y = _floats(inst.x), _floats(inst.y)

@@ -2358,7 +2358,7 @@ func mapN4(A *[16]float64, x0 *[4]float64, out *ResultN4, cd *candsN4) int {
 	// eps = sgn det(s L) (the sign rule is in A)
 	ev := sel(det > 0.0, 1.0, -1.0)
 	out.Eps = seli(det > 0.0, 1, -1)
-	// L0 = A 2^-k exactly with |det L0| in [1, 2^n); scale = |det L0|^(-1/n) 2^-k
+	// L0 = A 2^-k exactly with |det L0| in [1, 2^n); scale = |det L0|^(-1/n)
 	zf := det_shift_n4(det)
 	scale := det_scale_n4(det)
 	L0_0 := Am0 * zf

@@ -3516,7 +3516,7 @@ func mapN5(A *[25]float64, x0 *[5]float64, out *ResultN5, cd *candsN5) int {
 	// eps = sgn det(s L) (the sign rule is in A)
 	ev := sel(det > 0.0, 1.0, -1.0)
 	out.Eps = seli(det > 0.0, 1, -1)
-	// L0 = A 2^-k exactly with |det L0| in [1, 2^n); scale = |det L0|^(-1/n) 2^-k
+	// L0 = A 2^-k exactly with |det L0| in [1, 2^n); scale = |det L0|^(-1/n)
 	zf := det_shift_n5(det)
 	scale := det_scale_n5(det)
 	L0_0 := Am0 * zf

@@ -5084,7 +5084,7 @@ func mapN6(A *[36]float64, x0 *[6]float64, out *ResultN6, cd *candsN6) int {
 	// eps = sgn det(s L) (the sign rule is in A)
 	ev := sel(det > 0.0, 1.0, -1.0)
 	out.Eps = seli(det > 0.0, 1, -1)
-	// L0 = A 2^-k exactly with |det L0| in [1, 2^n); scale = |det L0|^(-1/n) 2^-k
+	// L0 = A 2^-k exactly with |det L0| in [1, 2^n); scale = |det L0|^(-1/n)
 	zf := det_shift_n6(det)
 	scale := det_scale_n6(det)
 	L0_0 := Am0 * zf

@@ -677,6 +677,14 @@ func TestDecomposeVectorsN3(t *testing.T) {
 			ys[r*4+1] = math.Ldexp(ys[r*4+1], -600)
 		}
 		r3, _ := DecomposeN3(&L, xs, ys)
+		for j := 0; res.Family == 0 && j < r3.Nsol && j < res.Nsol; j++ { // their depths scaled back
+			a, b := res.Sol[j], r3.Sol[j]
+			da := math.Abs(math.Ldexp(b.Alpha[0], 600)/a.Alpha[0] - 1)
+			db := math.Abs(math.Ldexp(b.Beta[1], -600)/a.Beta[1] - 1)
+			if !(da <= 1e-12 && db <= 1e-12) {
+				t.Errorf("%s: scaled points: the depths off by %g, %g", v.ID, da, db)
+			}
+		}
 		r4, _ := DecomposeN3(&L, twice(x, 3), twice(y, 3))
 		for k, r := range []ResultN3{r3, r4} {
 			same := r.Status == res.Status && r.Kase == res.Kase && r.Nsol == res.Nsol
@@ -753,6 +761,9 @@ func TestDecomposeBadInputN3(t *testing.T) {
 	}
 	if s := status(L, x0, y); s != SNM_NOT_GENERAL_POSITION {
 		t.Errorf("a zero point: status %d", s)
+	}
+	if s := status(zero, x0, y); s != SNM_SINGULAR_MAP { // the C's order: L is tested before the points
+		t.Errorf("a zero L and a zero point: status %d", s)
 	}
 	yn := append([]float64(nil), y...)
 	for r := 0; r < 3; r++ {
@@ -846,6 +857,14 @@ func TestDecomposeVectorsN4(t *testing.T) {
 			ys[r*5+1] = math.Ldexp(ys[r*5+1], -600)
 		}
 		r3, _ := DecomposeN4(&L, xs, ys)
+		for j := 0; res.Family == 0 && j < r3.Nsol && j < res.Nsol; j++ { // their depths scaled back
+			a, b := res.Sol[j], r3.Sol[j]
+			da := math.Abs(math.Ldexp(b.Alpha[0], 600)/a.Alpha[0] - 1)
+			db := math.Abs(math.Ldexp(b.Beta[1], -600)/a.Beta[1] - 1)
+			if !(da <= 1e-12 && db <= 1e-12) {
+				t.Errorf("%s: scaled points: the depths off by %g, %g", v.ID, da, db)
+			}
+		}
 		r4, _ := DecomposeN4(&L, twice(x, 4), twice(y, 4))
 		for k, r := range []ResultN4{r3, r4} {
 			same := r.Status == res.Status && r.Kase == res.Kase && r.Nsol == res.Nsol
@@ -922,6 +941,9 @@ func TestDecomposeBadInputN4(t *testing.T) {
 	}
 	if s := status(L, x0, y); s != SNM_NOT_GENERAL_POSITION {
 		t.Errorf("a zero point: status %d", s)
+	}
+	if s := status(zero, x0, y); s != SNM_SINGULAR_MAP { // the C's order: L is tested before the points
+		t.Errorf("a zero L and a zero point: status %d", s)
 	}
 	yn := append([]float64(nil), y...)
 	for r := 0; r < 4; r++ {
@@ -1015,6 +1037,14 @@ func TestDecomposeVectorsN5(t *testing.T) {
 			ys[r*6+1] = math.Ldexp(ys[r*6+1], -600)
 		}
 		r3, _ := DecomposeN5(&L, xs, ys)
+		for j := 0; res.Family == 0 && j < r3.Nsol && j < res.Nsol; j++ { // their depths scaled back
+			a, b := res.Sol[j], r3.Sol[j]
+			da := math.Abs(math.Ldexp(b.Alpha[0], 600)/a.Alpha[0] - 1)
+			db := math.Abs(math.Ldexp(b.Beta[1], -600)/a.Beta[1] - 1)
+			if !(da <= 1e-12 && db <= 1e-12) {
+				t.Errorf("%s: scaled points: the depths off by %g, %g", v.ID, da, db)
+			}
+		}
 		r4, _ := DecomposeN5(&L, twice(x, 5), twice(y, 5))
 		for k, r := range []ResultN5{r3, r4} {
 			same := r.Status == res.Status && r.Kase == res.Kase && r.Nsol == res.Nsol
@@ -1091,6 +1121,9 @@ func TestDecomposeBadInputN5(t *testing.T) {
 	}
 	if s := status(L, x0, y); s != SNM_NOT_GENERAL_POSITION {
 		t.Errorf("a zero point: status %d", s)
+	}
+	if s := status(zero, x0, y); s != SNM_SINGULAR_MAP { // the C's order: L is tested before the points
+		t.Errorf("a zero L and a zero point: status %d", s)
 	}
 	yn := append([]float64(nil), y...)
 	for r := 0; r < 5; r++ {
@@ -1184,6 +1217,14 @@ func TestDecomposeVectorsN6(t *testing.T) {
 			ys[r*7+1] = math.Ldexp(ys[r*7+1], -600)
 		}
 		r3, _ := DecomposeN6(&L, xs, ys)
+		for j := 0; res.Family == 0 && j < r3.Nsol && j < res.Nsol; j++ { // their depths scaled back
+			a, b := res.Sol[j], r3.Sol[j]
+			da := math.Abs(math.Ldexp(b.Alpha[0], 600)/a.Alpha[0] - 1)
+			db := math.Abs(math.Ldexp(b.Beta[1], -600)/a.Beta[1] - 1)
+			if !(da <= 1e-12 && db <= 1e-12) {
+				t.Errorf("%s: scaled points: the depths off by %g, %g", v.ID, da, db)
+			}
+		}
 		r4, _ := DecomposeN6(&L, twice(x, 6), twice(y, 6))
 		for k, r := range []ResultN6{r3, r4} {
 			same := r.Status == res.Status && r.Kase == res.Kase && r.Nsol == res.Nsol
@@ -1260,6 +1301,9 @@ func TestDecomposeBadInputN6(t *testing.T) {
 	}
 	if s := status(L, x0, y); s != SNM_NOT_GENERAL_POSITION {
 		t.Errorf("a zero point: status %d", s)
+	}
+	if s := status(zero, x0, y); s != SNM_SINGULAR_MAP { // the C's order: L is tested before the points
+		t.Errorf("a zero L and a zero point: status %d", s)
 	}
 	yn := append([]float64(nil), y...)
 	for r := 0; r < 6; r++ {

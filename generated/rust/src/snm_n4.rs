@@ -2932,7 +2932,7 @@ fn map_core(A: &[f64; NN], x0: &[f64; N], out: &mut ResultN4, cd: &mut MapCands)
     // eps = sgn det(s L) (the sign rule is in A)
     let ev = (if det > 0.0 { 1.0 } else { -1.0 });
     out.eps = (if det > 0.0 { 1 } else { -1 });
-    // L0 = A 2^-k exactly with |det L0| in [1, 2^n); scale = |det L0|^(-1/n) 2^-k
+    // L0 = A 2^-k exactly with |det L0| in [1, 2^n); scale = |det L0|^(-1/n)
     let zf = det_shift_n4(det);
     let scale = det_scale_n4(det);
     let L0_0 = Am0 * zf;

@@ -5450,7 +5450,7 @@ function mapCore(A: number[], x0: number[], out: ResultN6, pts: MapPoints): numb
   // eps = sgn det(s L) (the sign rule is in A)
   const ev = (det > 0.0 ? 1.0 : -1.0);
   out.eps = (det > 0.0 ? 1 : -1);
-  // L0 = A 2^-k exactly with |det L0| in [1, 2^n); scale = |det L0|^(-1/n) 2^-k
+  // L0 = A 2^-k exactly with |det L0| in [1, 2^n); scale = |det L0|^(-1/n)
   const zf = det_shift_n6(det);
   const scale = det_scale_n6(det);
   const L0_0 = Am0 * zf;

@@ -2872,7 +2872,7 @@ public final class SolverN4 {
         // eps = sgn det(s L) (the sign rule is in A)
         map_ev = (det > 0.0 ? 1.0 : -1.0);
         out.eps = (det > 0.0 ? 1 : -1);
-        // L0 = A 2^-k exactly with |det L0| in [1, 2^n); scale = |det L0|^(-1/n) 2^-k
+        // L0 = A 2^-k exactly with |det L0| in [1, 2^n); scale = |det L0|^(-1/n)
         final double zf = det_shift_n4(det);
         map_scale = det_scale_n4(det);
         map_L0_0 = Am0 * zf;
