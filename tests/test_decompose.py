@@ -196,3 +196,27 @@ def test_float_backends_decompose_directions_of_any_finite_length(n):
                             + np.abs(got_p["alpha"][0, jj] * ex / want_p["alpha"][0, j] - 1).max()
                             + np.abs(got_p["beta"][0, jj] * fy / want_p["beta"][0, j] - 1).max() for jj in range(k)]
                     assert min(errs) < 1e-11, (scale, with_y, errs)
+
+
+@pytest.mark.parametrize("n", [3, 4, 5, 6])
+def test_a_family_from_points_of_very_different_lengths(n):
+    """Pure rotation and case III with x_0 times 2^600 and y_1 times 2^-600
+    (exactly): the same family, its member satisfying every depth condition,
+    in C and numpy (before: the C's cone point of the points as given had no
+    margin at x_0 and the C said family_member_not_found)."""
+    for kind in ("pure_rotation", "case_III"):
+        inst = instances.make(n, kind, 0, digits=25)
+        x, y = np.array(to_floats(inst.x)), np.array(to_floats(inst.y))
+        L = np.array(to_floats(solve(inst.x, inst.y, dps=30).L))
+        xs, ys = x.copy(), y.copy()
+        xs[:, 0], ys[:, 1] = np.ldexp(x[:, 0], 600), np.ldexp(y[:, 1], -600)
+        for xx, yy in ((x, y), (xs, ys)):
+            c = cbackend.decompose_json(L.tolist(), xx.tolist(), yy.tolist())
+            assert c["status"] == 1 and c["family"] and c["family"]["kind"] == kind.replace("case_", ""), c
+            mem = c["family"]["member"]
+            unit = xx / np.abs(xx).max(axis=0)          # the points' directions, exactly scaled
+            assert (np.array(mem["p"], float) @ unit > 0).all()
+            depths = np.array(mem["alpha"] + mem["beta"], float)
+            assert (depths > 0).all() and np.isfinite(depths).all(), depths
+            p = pybackend.module(n).decompose(L[None], xx[None], yy[None])
+            assert p["status"][0] == 1 and p["family"][0] == 1, p["status"]
