@@ -89,6 +89,12 @@ def map_problems(insts, refs, dps=30):
                                             beta=[b * (mp.mpf(2) ** 600 if i == 1 else 1) for i, b in
                                                   enumerate(so.beta)]) for so in ref.solutions]
             out.append((sc, {"L": L, "x": xs, "y": ys}, dataclasses.replace(ref, solutions=sols)))
+        if inst.kind == "generic":
+            # without y and with one more direction, x_0 + x_1 (L maps it as any other): the
+            # reference's decompose of exactly that problem (beta_i along L x_i, as the ports')
+            xe = [row + [row[0] + row[1]] for row in x]
+            ge = dataclasses.replace(inst, kind=inst.kind + "/no_y_m+1")
+            out.append((ge, {"L": L, "x": xe, "y": None}, reference_decompose(L, xe, None, dps=dps)))
         if not singular and inst.kind == "generic":
             singular = True
             Ls = [r[:] for r in L]
