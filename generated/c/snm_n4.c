@@ -825,11 +825,29 @@ int snm_map_family_member_n4(const snm_result_n4 *res, const double *x, const do
     return member(res, x, y, m, param, sol);
 }
 
-/* the candidates of (49)-(51) left for the checks: at most two, (u, p) each */
+/* the candidates of (49)-(51) left for the checks: at most two, (u, p) each; with
+ * motion = 1 also their (U, t) of (37) (the map entry's program computes them) */
 typedef struct {
-    int n;
-    double u[2][N], p[2][N], lam, lamn_eps, tol_res;
+    int n, motion;
+    double u[2][N], p[2][N], lam, lamn_eps, tol_res, U[2][N * N], t[2][N];
 } snm_cands_n4;
+
+/* (16), (48): the family's member through a point of the cone of (16) (-q for
+ * eps = -1) into sol[0]; the final return value */
+static int family_result(const double *x, const double *y, int m, snm_result_n4 *out)
+{
+    double q[N];
+    int k, r;
+    out->family = 1;
+    k = cone_point(x, m, q);
+    if (k != 1) return fail(out, k == 0 ? SNM_NO_POSITIVE_DEPTHS : SNM_FAMILY_MEMBER_NOT_FOUND);
+    if (out->eps == -1) for (r = 0; r < N; ++r) q[r] = -q[r];
+    if (member(out, x, y, m, q, &out->sol[0]) != 1) return fail(out, SNM_NO_POSITIVE_DEPTHS);
+    out->nsol = 1;
+    out->status = 1;
+    clear_from(out, 1);
+    return 1;
+}
 
 /* From the SVD of L0 = L / scale (sigma in out->sigma, V) to the candidates:
  * (16)-(51) but the candidates' checks.  0 with *cd filled, or the final
@@ -837,8 +855,8 @@ typedef struct {
 static int decide(const double *x, const double *y, int m, snm_result_n4 *out,
                   const double L0[N * N], double scale, const double V[N * N], snm_cands_n4 *cd)
 {
-    double sc[8], delta, d1, d2, q[N], wv[4][2];
-    int k, r, ncand = 0, eps = out->eps;
+    double sc[8], delta, d1, d2, wv[4][2];
+    int k, ncand = 0, eps = out->eps;
     double tol_eq = out->tol_eq, tol_kappa = out->tol_kappa;
     for (k = 0; k < N; ++k) out->sigma[k] *= scale;
     out->L[0] = L0[0] * scale;
@@ -860,15 +878,7 @@ static int decide(const double *x, const double *y, int m, snm_result_n4 *out,
     /* (16), (48): all singular values equal */
     if (out->sigma[N - 1] - out->sigma[0] <= tol_eq * out->sigma[N - 1]) {
         out->kase = eps == 1 ? SNM_CASE_PURE_ROTATION : SNM_CASE_III;
-        out->family = 1;
-        k = cone_point(x, m, q);
-        if (k != 1) return fail(out, k == 0 ? SNM_NO_POSITIVE_DEPTHS : SNM_FAMILY_MEMBER_NOT_FOUND);
-        if (eps == -1) for (r = 0; r < N; ++r) q[r] = -q[r];
-        if (member(out, x, y, m, q, &out->sol[0]) != 1) return fail(out, SNM_NO_POSITIVE_DEPTHS);
-        out->nsol = 1;
-        out->status = 1;
-        clear_from(out, 1);
-        return 1;
+        return family_result(x, y, m, out);
     }
     /* (19): the n-2 middle singular values equal (erratum_19_which_delta) */
     if (out->sigma[N - 2] - out->sigma[1] > tol_eq * out->sigma[N - 2]) {
@@ -885,6 +895,7 @@ static int decide(const double *x, const double *y, int m, snm_result_n4 *out,
     d1 = out->sigma[0];
     d2 = out->sigma[N - 1];
     closed_form_scalars(delta, d1, d2, (double)eps, sc);
+    cd->motion = 0;
     cd->lam = sc[0];
     cd->lamn_eps = sc[1];
     cd->tol_res = 100.0 * tol_eq > SNM_TOL_RES ? 100.0 * tol_eq : SNM_TOL_RES;
@@ -945,7 +956,11 @@ static int finish(const double *x, const double *y, int m, snm_result_n4 *out, i
             /* (40) first: p alone, before U and t */
             const double f = careful ? depths_ok_careful(x, m, cd->p[j]) : depths_ok(x, m, cd->p[j]);
             if (!(f > 0.0)) continue;
-            motion(out->L, cd->lam, cd->lamn_eps, cd->u[j], cd->p[j], U, t);
+            if (cd->motion) {
+                memcpy(U, cd->U[j], sizeof U);
+                memcpy(t, cd->t[j], sizeof t);
+            } else
+                motion(out->L, cd->lam, cd->lamn_eps, cd->u[j], cd->p[j], U, t);
             if ((careful ? accept_careful : accept)(x, y, m, out->L, out->from_map, U, t, cd->p[j], out->tol_eq,
                                                     &out->sol[out->nsol]))
                 df[out->nsol++] = f;
@@ -1117,6 +1132,777 @@ static int solve_core(const double x[20], const double y[20], snm_result_n4 *out
     for (r = 0; r < N; ++r) for (k = 0; k < N; ++k) L[r * N + k] = Z[k * N + r];
     return from_L(x, y, M, out, L, scale, 0, pts);
 }
+/* snm_decompose_n4 from A = s L 2^-e (the sign s from the y_i) and x_0 (as
+ * load_point reads it) to the candidates: codegen/map_entry.py's statements
+ * (the test of A, eps, the scale, the SVD of (15), (16)-(51), the motion (37)),
+ * printed here.  Returns 0 with the candidates in *cd, 1 for a family (the
+ * member is family_result's), a status (fail's), or SNM_MAP_GENERAL where
+ * |det A| is subnormal (the general code goes on). */
+#define SNM_MAP_GENERAL (-100)
+static int map_entry(const double A[N * N], const double x0[N], snm_result_n4 *out, snm_cands_n4 *cd)
+{
+    const double Am0 = A[0], Am1 = A[1], Am2 = A[2];
+    const double Am3 = A[3], Am4 = A[4], Am5 = A[5];
+    const double Am6 = A[6], Am7 = A[7], Am8 = A[8];
+    const double Am9 = A[9], Am10 = A[10], Am11 = A[11];
+    const double Am12 = A[12], Am13 = A[13], Am14 = A[14];
+    const double Am15 = A[15], xs0 = x0[0], xs5 = x0[1];
+    const double xs10 = x0[2], xs15 = x0[3];
+    /* the columns' lengths; the map non-singular by a scale-free margin (Hadamard ratio h) */
+    const double nc0 = Am0 * Am0 + Am4 * Am4 + Am8 * Am8 + Am12 * Am12;
+    const double nc1 = Am1 * Am1 + Am5 * Am5 + Am9 * Am9 + Am13 * Am13;
+    const double nc2 = Am2 * Am2 + Am6 * Am6 + Am10 * Am10 + Am14 * Am14;
+    const double nc3 = Am3 * Am3 + Am7 * Am7 + Am11 * Am11 + Am15 * Am15;
+    const double prod = sqrt(nc0) * sqrt(nc1) * sqrt(nc2) * sqrt(nc3);
+    if ((!(prod > 0.0)) | !(prod < HUGE_VAL)) return fail(out, SNM_SINGULAR_MAP);
+    /* det A by the LU of the template's lu_solve (partial pivoting) */
+    const double lmk0_f0 = fabs(Am0);
+    const double lmk0_f1 = fabs(Am4);
+    const double lmk0_f2 = fabs(Am8);
+    const double lmk0_f3 = fabs(Am12);
+    double lmk0_best;
+    lmk0_best = lmk0_f0;
+    const int lmk0_t1 = lmk0_f1 > lmk0_best;
+    lmk0_best = (lmk0_t1 ? lmk0_f1 : lmk0_best);
+    const int lmk0_t2 = lmk0_f2 > lmk0_best;
+    lmk0_best = (lmk0_t2 ? lmk0_f2 : lmk0_best);
+    const int lmk0_t3 = lmk0_f3 > lmk0_best;
+    lmk0_best = (lmk0_t3 ? lmk0_f3 : lmk0_best);
+    const int lmk0_c0 = (!lmk0_t1) & !lmk0_t2 & !lmk0_t3;
+    const int lmk0_c1 = lmk0_t1 & !lmk0_t2 & !lmk0_t3;
+    const int lmk0_c2 = lmk0_t2 & !lmk0_t3;
+    const int lmk0_c3 = lmk0_t3;
+    const double lmk0_a0_0 = (lmk0_c1 ? Am4 : (lmk0_c2 ? Am8 : (lmk0_c3 ? Am12 : Am0)));
+    const double lmk0_a1_0 = (lmk0_c1 ? Am0 : Am4);
+    const double lmk0_a2_0 = (lmk0_c2 ? Am0 : Am8);
+    const double lmk0_a3_0 = (lmk0_c3 ? Am0 : Am12);
+    const double lmk0_a0_1 = (lmk0_c1 ? Am5 : (lmk0_c2 ? Am9 : (lmk0_c3 ? Am13 : Am1)));
+    const double lmk0_a1_1 = (lmk0_c1 ? Am1 : Am5);
+    const double lmk0_a2_1 = (lmk0_c2 ? Am1 : Am9);
+    const double lmk0_a3_1 = (lmk0_c3 ? Am1 : Am13);
+    const double lmk0_a0_2 = (lmk0_c1 ? Am6 : (lmk0_c2 ? Am10 : (lmk0_c3 ? Am14 : Am2)));
+    const double lmk0_a1_2 = (lmk0_c1 ? Am2 : Am6);
+    const double lmk0_a2_2 = (lmk0_c2 ? Am2 : Am10);
+    const double lmk0_a3_2 = (lmk0_c3 ? Am2 : Am14);
+    const double lmk0_a0_3 = (lmk0_c1 ? Am7 : (lmk0_c2 ? Am11 : (lmk0_c3 ? Am15 : Am3)));
+    const double lmk0_a1_3 = (lmk0_c1 ? Am3 : Am7);
+    const double lmk0_a2_3 = (lmk0_c2 ? Am3 : Am11);
+    const double lmk0_a3_3 = (lmk0_c3 ? Am3 : Am15);
+    const double lmk0_m1 = lmk0_a1_0 / lmk0_a0_0;
+    const double lmk0_e1_1 = lmk0_a1_1 - lmk0_m1 * lmk0_a0_1;
+    const double lmk0_e1_2 = lmk0_a1_2 - lmk0_m1 * lmk0_a0_2;
+    const double lmk0_e1_3 = lmk0_a1_3 - lmk0_m1 * lmk0_a0_3;
+    const double lmk0_m2 = lmk0_a2_0 / lmk0_a0_0;
+    const double lmk0_e2_1 = lmk0_a2_1 - lmk0_m2 * lmk0_a0_1;
+    const double lmk0_e2_2 = lmk0_a2_2 - lmk0_m2 * lmk0_a0_2;
+    const double lmk0_e2_3 = lmk0_a2_3 - lmk0_m2 * lmk0_a0_3;
+    const double lmk0_m3 = lmk0_a3_0 / lmk0_a0_0;
+    const double lmk0_e3_1 = lmk0_a3_1 - lmk0_m3 * lmk0_a0_1;
+    const double lmk0_e3_2 = lmk0_a3_2 - lmk0_m3 * lmk0_a0_2;
+    const double lmk0_e3_3 = lmk0_a3_3 - lmk0_m3 * lmk0_a0_3;
+    const double lmdd0 = (lmk0_c0 ? 1.0 : -1.0) * lmk0_a0_0;
+    const double lmk1_f1 = fabs(lmk0_e1_1);
+    const double lmk1_f2 = fabs(lmk0_e2_1);
+    const double lmk1_f3 = fabs(lmk0_e3_1);
+    double lmk1_best;
+    lmk1_best = lmk1_f1;
+    const int lmk1_t1 = lmk1_f2 > lmk1_best;
+    lmk1_best = (lmk1_t1 ? lmk1_f2 : lmk1_best);
+    const int lmk1_t2 = lmk1_f3 > lmk1_best;
+    lmk1_best = (lmk1_t2 ? lmk1_f3 : lmk1_best);
+    const int lmk1_c0 = (!lmk1_t1) & !lmk1_t2;
+    const int lmk1_c1 = lmk1_t1 & !lmk1_t2;
+    const int lmk1_c2 = lmk1_t2;
+    const double lmk1_a1_1 = (lmk1_c1 ? lmk0_e2_1 : (lmk1_c2 ? lmk0_e3_1 : lmk0_e1_1));
+    const double lmk1_a2_1 = (lmk1_c1 ? lmk0_e1_1 : lmk0_e2_1);
+    const double lmk1_a3_1 = (lmk1_c2 ? lmk0_e1_1 : lmk0_e3_1);
+    const double lmk1_a1_2 = (lmk1_c1 ? lmk0_e2_2 : (lmk1_c2 ? lmk0_e3_2 : lmk0_e1_2));
+    const double lmk1_a2_2 = (lmk1_c1 ? lmk0_e1_2 : lmk0_e2_2);
+    const double lmk1_a3_2 = (lmk1_c2 ? lmk0_e1_2 : lmk0_e3_2);
+    const double lmk1_a1_3 = (lmk1_c1 ? lmk0_e2_3 : (lmk1_c2 ? lmk0_e3_3 : lmk0_e1_3));
+    const double lmk1_a2_3 = (lmk1_c1 ? lmk0_e1_3 : lmk0_e2_3);
+    const double lmk1_a3_3 = (lmk1_c2 ? lmk0_e1_3 : lmk0_e3_3);
+    const double lmk1_m2 = lmk1_a2_1 / lmk1_a1_1;
+    const double lmk1_e2_2 = lmk1_a2_2 - lmk1_m2 * lmk1_a1_2;
+    const double lmk1_e2_3 = lmk1_a2_3 - lmk1_m2 * lmk1_a1_3;
+    const double lmk1_m3 = lmk1_a3_1 / lmk1_a1_1;
+    const double lmk1_e3_2 = lmk1_a3_2 - lmk1_m3 * lmk1_a1_2;
+    const double lmk1_e3_3 = lmk1_a3_3 - lmk1_m3 * lmk1_a1_3;
+    const double lmdd1 = (lmk1_c0 ? lmdd0 : -lmdd0) * lmk1_a1_1;
+    const double lmk2_f2 = fabs(lmk1_e2_2);
+    const double lmk2_f3 = fabs(lmk1_e3_2);
+    double lmk2_best;
+    lmk2_best = lmk2_f2;
+    const int lmk2_t1 = lmk2_f3 > lmk2_best;
+    lmk2_best = (lmk2_t1 ? lmk2_f3 : lmk2_best);
+    const int lmk2_c0 = !lmk2_t1;
+    const int lmk2_c1 = lmk2_t1;
+    const double lmk2_a2_2 = (lmk2_c1 ? lmk1_e3_2 : lmk1_e2_2);
+    const double lmk2_a3_2 = (lmk2_c1 ? lmk1_e2_2 : lmk1_e3_2);
+    const double lmk2_a2_3 = (lmk2_c1 ? lmk1_e3_3 : lmk1_e2_3);
+    const double lmk2_a3_3 = (lmk2_c1 ? lmk1_e2_3 : lmk1_e3_3);
+    const double lmk2_m3 = lmk2_a3_2 / lmk2_a2_2;
+    const double lmk2_e3_3 = lmk2_a3_3 - lmk2_m3 * lmk2_a2_3;
+    const double lmdd2 = (lmk2_c0 ? lmdd1 : -lmdd1) * lmk2_a2_2;
+    const double lmk3_f3 = fabs(lmk2_e3_3);
+    double lmk3_best;
+    lmk3_best = lmk3_f3;
+    const double lmk3_a3_3 = lmk2_e3_3;
+    const double lmdd3 = lmdd2 * lmk3_a3_3;
+    if ((lmk0_best == 0.0) | (lmk1_best == 0.0) | (lmk2_best == 0.0) | (lmk3_best == 0.0)) return fail(out, SNM_SINGULAR_MAP);
+    const double det = lmdd3;
+    const double h = fabs(det) / prod;
+    if ((!(h > SNM_TOL_GP)) | !(fabs(det) < HUGE_VAL)) return fail(out, SNM_SINGULAR_MAP);
+    /* |det A| subnormal: the ports refuse it, the C goes on with pow */
+    if (!(fabs(det) >= 2.2250738585072014e-308)) return SNM_MAP_GENERAL;
+    /* L as given: its rounding, amplified at most 1 / h by its columns' angles, with a margin of 8 for this path (the tolerances as 64 DBL_EPSILON / h) */
+    const double cond = 8.0 / h;
+    const double te = 64.0 * DBL_EPSILON / h;
+    const double tol_eq = ((te > SNM_TOL_EQ) ? te : SNM_TOL_EQ);
+    const double tol_kappa = SNM_TOL_KAPPA * DBL_EPSILON * cond;
+    out->cond = cond;
+    out->tol_eq = tol_eq;
+    out->tol_kappa = tol_kappa;
+    /* eps = sgn det(s L) (the sign rule is in A) */
+    const double ev = ((det > 0.0) ? 1.0 : -1.0);
+    out->eps = ((det > 0.0) ? 1 : -1);
+    /* L0 = A 2^-k exactly with |det L0| in [1, 2^n); scale = |det L0|^(-1/n) */
+    const double zf = det_shift(det);
+    const double scale = det_scale(det);
+    const double L0_0 = Am0 * zf;
+    const double L0_1 = Am1 * zf;
+    const double L0_2 = Am2 * zf;
+    const double L0_3 = Am3 * zf;
+    const double L0_4 = Am4 * zf;
+    const double L0_5 = Am5 * zf;
+    const double L0_6 = Am6 * zf;
+    const double L0_7 = Am7 * zf;
+    const double L0_8 = Am8 * zf;
+    const double L0_9 = Am9 * zf;
+    const double L0_10 = Am10 * zf;
+    const double L0_11 = Am11 * zf;
+    const double L0_12 = Am12 * zf;
+    const double L0_13 = Am13 * zf;
+    const double L0_14 = Am14 * zf;
+    const double L0_15 = Am15 * zf;
+    double A0, A1, A2, A3, A4, A5, A6, A7, A8, A9, A10, A11, A12, A13, A14, A15, V0, V1, V2, V3, V4, V5, V6, V7, V8, V9, V10, V11, V12, V13, V14, V15;
+    A0 = L0_0;
+    V0 = 1.0;
+    A1 = L0_1;
+    V1 = 0.0;
+    A2 = L0_2;
+    V2 = 0.0;
+    A3 = L0_3;
+    V3 = 0.0;
+    A4 = L0_4;
+    V4 = 0.0;
+    A5 = L0_5;
+    V5 = 1.0;
+    A6 = L0_6;
+    V6 = 0.0;
+    A7 = L0_7;
+    V7 = 0.0;
+    A8 = L0_8;
+    V8 = 0.0;
+    A9 = L0_9;
+    V9 = 0.0;
+    A10 = L0_10;
+    V10 = 1.0;
+    A11 = L0_11;
+    V11 = 0.0;
+    A12 = L0_12;
+    V12 = 0.0;
+    A13 = L0_13;
+    V13 = 0.0;
+    A14 = L0_14;
+    V14 = 0.0;
+    A15 = L0_15;
+    V15 = 1.0;
+    /* the sweeps; the iteration ends after a sweep whose rotations all had |tan| < 1e-8 (or that had none) */
+    for (int it1 = 0; it1 < 60; ++it1) {
+        double maxtt;
+        maxtt = 0.0;
+        const double j01_a = A0 * A0 + A4 * A4 + A8 * A8 + A12 * A12;
+        const double j01_b = A1 * A1 + A5 * A5 + A9 * A9 + A13 * A13;
+        const double j01_g = A0 * A1 + A4 * A5 + A8 * A9 + A12 * A13;
+        const int j01_rot = !(j01_g * j01_g <= 1.6e-31 * j01_a * j01_b);
+        if (j01_rot) {
+            const int j01_small = fabs(j01_g) < 1e-09 * fabs(j01_b - j01_a);
+            const double j01_zeta = (j01_b - j01_a) / (2.0 * j01_g);
+            const double j01_tt = (j01_small ? j01_g / (j01_b - j01_a) : ((j01_zeta >= 0.0) ? 1.0 : -1.0) / (fabs(j01_zeta) + sqrt(1.0 + j01_zeta * j01_zeta)));
+            const double j01_cs = (j01_small ? 1.0 : 1.0 / sqrt(1.0 + j01_tt * j01_tt));
+            const double j01_sn = (j01_small ? j01_tt : j01_cs * j01_tt);
+            maxtt = ((fabs(j01_tt) > maxtt) ? fabs(j01_tt) : maxtt);
+            const double j01_oA0 = A0;
+            A0 = j01_cs * j01_oA0 - j01_sn * A1;
+            A1 = j01_sn * j01_oA0 + j01_cs * A1;
+            const double j01_oA4 = A4;
+            A4 = j01_cs * j01_oA4 - j01_sn * A5;
+            A5 = j01_sn * j01_oA4 + j01_cs * A5;
+            const double j01_oA8 = A8;
+            A8 = j01_cs * j01_oA8 - j01_sn * A9;
+            A9 = j01_sn * j01_oA8 + j01_cs * A9;
+            const double j01_oA12 = A12;
+            A12 = j01_cs * j01_oA12 - j01_sn * A13;
+            A13 = j01_sn * j01_oA12 + j01_cs * A13;
+            const double j01_oV0 = V0;
+            V0 = j01_cs * j01_oV0 - j01_sn * V1;
+            V1 = j01_sn * j01_oV0 + j01_cs * V1;
+            const double j01_oV4 = V4;
+            V4 = j01_cs * j01_oV4 - j01_sn * V5;
+            V5 = j01_sn * j01_oV4 + j01_cs * V5;
+            const double j01_oV8 = V8;
+            V8 = j01_cs * j01_oV8 - j01_sn * V9;
+            V9 = j01_sn * j01_oV8 + j01_cs * V9;
+            const double j01_oV12 = V12;
+            V12 = j01_cs * j01_oV12 - j01_sn * V13;
+            V13 = j01_sn * j01_oV12 + j01_cs * V13;
+        }
+        const double j02_a = A0 * A0 + A4 * A4 + A8 * A8 + A12 * A12;
+        const double j02_b = A2 * A2 + A6 * A6 + A10 * A10 + A14 * A14;
+        const double j02_g = A0 * A2 + A4 * A6 + A8 * A10 + A12 * A14;
+        const int j02_rot = !(j02_g * j02_g <= 1.6e-31 * j02_a * j02_b);
+        if (j02_rot) {
+            const int j02_small = fabs(j02_g) < 1e-09 * fabs(j02_b - j02_a);
+            const double j02_zeta = (j02_b - j02_a) / (2.0 * j02_g);
+            const double j02_tt = (j02_small ? j02_g / (j02_b - j02_a) : ((j02_zeta >= 0.0) ? 1.0 : -1.0) / (fabs(j02_zeta) + sqrt(1.0 + j02_zeta * j02_zeta)));
+            const double j02_cs = (j02_small ? 1.0 : 1.0 / sqrt(1.0 + j02_tt * j02_tt));
+            const double j02_sn = (j02_small ? j02_tt : j02_cs * j02_tt);
+            maxtt = ((fabs(j02_tt) > maxtt) ? fabs(j02_tt) : maxtt);
+            const double j02_oA0 = A0;
+            A0 = j02_cs * j02_oA0 - j02_sn * A2;
+            A2 = j02_sn * j02_oA0 + j02_cs * A2;
+            const double j02_oA4 = A4;
+            A4 = j02_cs * j02_oA4 - j02_sn * A6;
+            A6 = j02_sn * j02_oA4 + j02_cs * A6;
+            const double j02_oA8 = A8;
+            A8 = j02_cs * j02_oA8 - j02_sn * A10;
+            A10 = j02_sn * j02_oA8 + j02_cs * A10;
+            const double j02_oA12 = A12;
+            A12 = j02_cs * j02_oA12 - j02_sn * A14;
+            A14 = j02_sn * j02_oA12 + j02_cs * A14;
+            const double j02_oV0 = V0;
+            V0 = j02_cs * j02_oV0 - j02_sn * V2;
+            V2 = j02_sn * j02_oV0 + j02_cs * V2;
+            const double j02_oV4 = V4;
+            V4 = j02_cs * j02_oV4 - j02_sn * V6;
+            V6 = j02_sn * j02_oV4 + j02_cs * V6;
+            const double j02_oV8 = V8;
+            V8 = j02_cs * j02_oV8 - j02_sn * V10;
+            V10 = j02_sn * j02_oV8 + j02_cs * V10;
+            const double j02_oV12 = V12;
+            V12 = j02_cs * j02_oV12 - j02_sn * V14;
+            V14 = j02_sn * j02_oV12 + j02_cs * V14;
+        }
+        const double j03_a = A0 * A0 + A4 * A4 + A8 * A8 + A12 * A12;
+        const double j03_b = A3 * A3 + A7 * A7 + A11 * A11 + A15 * A15;
+        const double j03_g = A0 * A3 + A4 * A7 + A8 * A11 + A12 * A15;
+        const int j03_rot = !(j03_g * j03_g <= 1.6e-31 * j03_a * j03_b);
+        if (j03_rot) {
+            const int j03_small = fabs(j03_g) < 1e-09 * fabs(j03_b - j03_a);
+            const double j03_zeta = (j03_b - j03_a) / (2.0 * j03_g);
+            const double j03_tt = (j03_small ? j03_g / (j03_b - j03_a) : ((j03_zeta >= 0.0) ? 1.0 : -1.0) / (fabs(j03_zeta) + sqrt(1.0 + j03_zeta * j03_zeta)));
+            const double j03_cs = (j03_small ? 1.0 : 1.0 / sqrt(1.0 + j03_tt * j03_tt));
+            const double j03_sn = (j03_small ? j03_tt : j03_cs * j03_tt);
+            maxtt = ((fabs(j03_tt) > maxtt) ? fabs(j03_tt) : maxtt);
+            const double j03_oA0 = A0;
+            A0 = j03_cs * j03_oA0 - j03_sn * A3;
+            A3 = j03_sn * j03_oA0 + j03_cs * A3;
+            const double j03_oA4 = A4;
+            A4 = j03_cs * j03_oA4 - j03_sn * A7;
+            A7 = j03_sn * j03_oA4 + j03_cs * A7;
+            const double j03_oA8 = A8;
+            A8 = j03_cs * j03_oA8 - j03_sn * A11;
+            A11 = j03_sn * j03_oA8 + j03_cs * A11;
+            const double j03_oA12 = A12;
+            A12 = j03_cs * j03_oA12 - j03_sn * A15;
+            A15 = j03_sn * j03_oA12 + j03_cs * A15;
+            const double j03_oV0 = V0;
+            V0 = j03_cs * j03_oV0 - j03_sn * V3;
+            V3 = j03_sn * j03_oV0 + j03_cs * V3;
+            const double j03_oV4 = V4;
+            V4 = j03_cs * j03_oV4 - j03_sn * V7;
+            V7 = j03_sn * j03_oV4 + j03_cs * V7;
+            const double j03_oV8 = V8;
+            V8 = j03_cs * j03_oV8 - j03_sn * V11;
+            V11 = j03_sn * j03_oV8 + j03_cs * V11;
+            const double j03_oV12 = V12;
+            V12 = j03_cs * j03_oV12 - j03_sn * V15;
+            V15 = j03_sn * j03_oV12 + j03_cs * V15;
+        }
+        const double j12_a = A1 * A1 + A5 * A5 + A9 * A9 + A13 * A13;
+        const double j12_b = A2 * A2 + A6 * A6 + A10 * A10 + A14 * A14;
+        const double j12_g = A1 * A2 + A5 * A6 + A9 * A10 + A13 * A14;
+        const int j12_rot = !(j12_g * j12_g <= 1.6e-31 * j12_a * j12_b);
+        if (j12_rot) {
+            const int j12_small = fabs(j12_g) < 1e-09 * fabs(j12_b - j12_a);
+            const double j12_zeta = (j12_b - j12_a) / (2.0 * j12_g);
+            const double j12_tt = (j12_small ? j12_g / (j12_b - j12_a) : ((j12_zeta >= 0.0) ? 1.0 : -1.0) / (fabs(j12_zeta) + sqrt(1.0 + j12_zeta * j12_zeta)));
+            const double j12_cs = (j12_small ? 1.0 : 1.0 / sqrt(1.0 + j12_tt * j12_tt));
+            const double j12_sn = (j12_small ? j12_tt : j12_cs * j12_tt);
+            maxtt = ((fabs(j12_tt) > maxtt) ? fabs(j12_tt) : maxtt);
+            const double j12_oA1 = A1;
+            A1 = j12_cs * j12_oA1 - j12_sn * A2;
+            A2 = j12_sn * j12_oA1 + j12_cs * A2;
+            const double j12_oA5 = A5;
+            A5 = j12_cs * j12_oA5 - j12_sn * A6;
+            A6 = j12_sn * j12_oA5 + j12_cs * A6;
+            const double j12_oA9 = A9;
+            A9 = j12_cs * j12_oA9 - j12_sn * A10;
+            A10 = j12_sn * j12_oA9 + j12_cs * A10;
+            const double j12_oA13 = A13;
+            A13 = j12_cs * j12_oA13 - j12_sn * A14;
+            A14 = j12_sn * j12_oA13 + j12_cs * A14;
+            const double j12_oV1 = V1;
+            V1 = j12_cs * j12_oV1 - j12_sn * V2;
+            V2 = j12_sn * j12_oV1 + j12_cs * V2;
+            const double j12_oV5 = V5;
+            V5 = j12_cs * j12_oV5 - j12_sn * V6;
+            V6 = j12_sn * j12_oV5 + j12_cs * V6;
+            const double j12_oV9 = V9;
+            V9 = j12_cs * j12_oV9 - j12_sn * V10;
+            V10 = j12_sn * j12_oV9 + j12_cs * V10;
+            const double j12_oV13 = V13;
+            V13 = j12_cs * j12_oV13 - j12_sn * V14;
+            V14 = j12_sn * j12_oV13 + j12_cs * V14;
+        }
+        const double j13_a = A1 * A1 + A5 * A5 + A9 * A9 + A13 * A13;
+        const double j13_b = A3 * A3 + A7 * A7 + A11 * A11 + A15 * A15;
+        const double j13_g = A1 * A3 + A5 * A7 + A9 * A11 + A13 * A15;
+        const int j13_rot = !(j13_g * j13_g <= 1.6e-31 * j13_a * j13_b);
+        if (j13_rot) {
+            const int j13_small = fabs(j13_g) < 1e-09 * fabs(j13_b - j13_a);
+            const double j13_zeta = (j13_b - j13_a) / (2.0 * j13_g);
+            const double j13_tt = (j13_small ? j13_g / (j13_b - j13_a) : ((j13_zeta >= 0.0) ? 1.0 : -1.0) / (fabs(j13_zeta) + sqrt(1.0 + j13_zeta * j13_zeta)));
+            const double j13_cs = (j13_small ? 1.0 : 1.0 / sqrt(1.0 + j13_tt * j13_tt));
+            const double j13_sn = (j13_small ? j13_tt : j13_cs * j13_tt);
+            maxtt = ((fabs(j13_tt) > maxtt) ? fabs(j13_tt) : maxtt);
+            const double j13_oA1 = A1;
+            A1 = j13_cs * j13_oA1 - j13_sn * A3;
+            A3 = j13_sn * j13_oA1 + j13_cs * A3;
+            const double j13_oA5 = A5;
+            A5 = j13_cs * j13_oA5 - j13_sn * A7;
+            A7 = j13_sn * j13_oA5 + j13_cs * A7;
+            const double j13_oA9 = A9;
+            A9 = j13_cs * j13_oA9 - j13_sn * A11;
+            A11 = j13_sn * j13_oA9 + j13_cs * A11;
+            const double j13_oA13 = A13;
+            A13 = j13_cs * j13_oA13 - j13_sn * A15;
+            A15 = j13_sn * j13_oA13 + j13_cs * A15;
+            const double j13_oV1 = V1;
+            V1 = j13_cs * j13_oV1 - j13_sn * V3;
+            V3 = j13_sn * j13_oV1 + j13_cs * V3;
+            const double j13_oV5 = V5;
+            V5 = j13_cs * j13_oV5 - j13_sn * V7;
+            V7 = j13_sn * j13_oV5 + j13_cs * V7;
+            const double j13_oV9 = V9;
+            V9 = j13_cs * j13_oV9 - j13_sn * V11;
+            V11 = j13_sn * j13_oV9 + j13_cs * V11;
+            const double j13_oV13 = V13;
+            V13 = j13_cs * j13_oV13 - j13_sn * V15;
+            V15 = j13_sn * j13_oV13 + j13_cs * V15;
+        }
+        const double j23_a = A2 * A2 + A6 * A6 + A10 * A10 + A14 * A14;
+        const double j23_b = A3 * A3 + A7 * A7 + A11 * A11 + A15 * A15;
+        const double j23_g = A2 * A3 + A6 * A7 + A10 * A11 + A14 * A15;
+        const int j23_rot = !(j23_g * j23_g <= 1.6e-31 * j23_a * j23_b);
+        if (j23_rot) {
+            const int j23_small = fabs(j23_g) < 1e-09 * fabs(j23_b - j23_a);
+            const double j23_zeta = (j23_b - j23_a) / (2.0 * j23_g);
+            const double j23_tt = (j23_small ? j23_g / (j23_b - j23_a) : ((j23_zeta >= 0.0) ? 1.0 : -1.0) / (fabs(j23_zeta) + sqrt(1.0 + j23_zeta * j23_zeta)));
+            const double j23_cs = (j23_small ? 1.0 : 1.0 / sqrt(1.0 + j23_tt * j23_tt));
+            const double j23_sn = (j23_small ? j23_tt : j23_cs * j23_tt);
+            maxtt = ((fabs(j23_tt) > maxtt) ? fabs(j23_tt) : maxtt);
+            const double j23_oA2 = A2;
+            A2 = j23_cs * j23_oA2 - j23_sn * A3;
+            A3 = j23_sn * j23_oA2 + j23_cs * A3;
+            const double j23_oA6 = A6;
+            A6 = j23_cs * j23_oA6 - j23_sn * A7;
+            A7 = j23_sn * j23_oA6 + j23_cs * A7;
+            const double j23_oA10 = A10;
+            A10 = j23_cs * j23_oA10 - j23_sn * A11;
+            A11 = j23_sn * j23_oA10 + j23_cs * A11;
+            const double j23_oA14 = A14;
+            A14 = j23_cs * j23_oA14 - j23_sn * A15;
+            A15 = j23_sn * j23_oA14 + j23_cs * A15;
+            const double j23_oV2 = V2;
+            V2 = j23_cs * j23_oV2 - j23_sn * V3;
+            V3 = j23_sn * j23_oV2 + j23_cs * V3;
+            const double j23_oV6 = V6;
+            V6 = j23_cs * j23_oV6 - j23_sn * V7;
+            V7 = j23_sn * j23_oV6 + j23_cs * V7;
+            const double j23_oV10 = V10;
+            V10 = j23_cs * j23_oV10 - j23_sn * V11;
+            V11 = j23_sn * j23_oV10 + j23_cs * V11;
+            const double j23_oV14 = V14;
+            V14 = j23_cs * j23_oV14 - j23_sn * V15;
+            V15 = j23_sn * j23_oV14 + j23_cs * V15;
+        }
+        if (maxtt < 1e-08) break;
+    }
+    const double sv0 = sqrt(A0 * A0 + A4 * A4 + A8 * A8 + A12 * A12);
+    const double sv1 = sqrt(A1 * A1 + A5 * A5 + A9 * A9 + A13 * A13);
+    const double sv2 = sqrt(A2 * A2 + A6 * A6 + A10 * A10 + A14 * A14);
+    const double sv3 = sqrt(A3 * A3 + A7 * A7 + A11 * A11 + A15 * A15);
+    /* selection sort by sigma, ascending (the first least one), V's columns moved along */
+    double so0_best;
+    so0_best = sv0;
+    const int so0_t1 = sv1 < so0_best;
+    so0_best = (so0_t1 ? sv1 : so0_best);
+    const int so0_t2 = sv2 < so0_best;
+    so0_best = (so0_t2 ? sv2 : so0_best);
+    const int so0_t3 = sv3 < so0_best;
+    so0_best = (so0_t3 ? sv3 : so0_best);
+    const int so0_c1 = so0_t1 & !so0_t2 & !so0_t3;
+    const int so0_c2 = so0_t2 & !so0_t3;
+    const int so0_c3 = so0_t3;
+    const double so0_s0 = (so0_c1 ? sv1 : (so0_c2 ? sv2 : (so0_c3 ? sv3 : sv0)));
+    const double so0_s1 = (so0_c1 ? sv0 : sv1);
+    const double so0_s2 = (so0_c2 ? sv0 : sv2);
+    const double so0_s3 = (so0_c3 ? sv0 : sv3);
+    const double so0_v0_0 = (so0_c1 ? V1 : (so0_c2 ? V2 : (so0_c3 ? V3 : V0)));
+    const double so0_v0_1 = (so0_c1 ? V0 : V1);
+    const double so0_v0_2 = (so0_c2 ? V0 : V2);
+    const double so0_v0_3 = (so0_c3 ? V0 : V3);
+    const double so0_v1_0 = (so0_c1 ? V5 : (so0_c2 ? V6 : (so0_c3 ? V7 : V4)));
+    const double so0_v1_1 = (so0_c1 ? V4 : V5);
+    const double so0_v1_2 = (so0_c2 ? V4 : V6);
+    const double so0_v1_3 = (so0_c3 ? V4 : V7);
+    const double so0_v2_0 = (so0_c1 ? V9 : (so0_c2 ? V10 : (so0_c3 ? V11 : V8)));
+    const double so0_v2_1 = (so0_c1 ? V8 : V9);
+    const double so0_v2_2 = (so0_c2 ? V8 : V10);
+    const double so0_v2_3 = (so0_c3 ? V8 : V11);
+    const double so0_v3_0 = (so0_c1 ? V13 : (so0_c2 ? V14 : (so0_c3 ? V15 : V12)));
+    const double so0_v3_1 = (so0_c1 ? V12 : V13);
+    const double so0_v3_2 = (so0_c2 ? V12 : V14);
+    const double so0_v3_3 = (so0_c3 ? V12 : V15);
+    double so1_best;
+    so1_best = so0_s1;
+    const int so1_t1 = so0_s2 < so1_best;
+    so1_best = (so1_t1 ? so0_s2 : so1_best);
+    const int so1_t2 = so0_s3 < so1_best;
+    so1_best = (so1_t2 ? so0_s3 : so1_best);
+    const int so1_c1 = so1_t1 & !so1_t2;
+    const int so1_c2 = so1_t2;
+    const double so1_s1 = (so1_c1 ? so0_s2 : (so1_c2 ? so0_s3 : so0_s1));
+    const double so1_s2 = (so1_c1 ? so0_s1 : so0_s2);
+    const double so1_s3 = (so1_c2 ? so0_s1 : so0_s3);
+    const double so1_v0_2 = (so1_c1 ? so0_v0_1 : so0_v0_2);
+    const double so1_v0_3 = (so1_c2 ? so0_v0_1 : so0_v0_3);
+    const double so1_v1_2 = (so1_c1 ? so0_v1_1 : so0_v1_2);
+    const double so1_v1_3 = (so1_c2 ? so0_v1_1 : so0_v1_3);
+    const double so1_v2_2 = (so1_c1 ? so0_v2_1 : so0_v2_2);
+    const double so1_v2_3 = (so1_c2 ? so0_v2_1 : so0_v2_3);
+    const double so1_v3_2 = (so1_c1 ? so0_v3_1 : so0_v3_2);
+    const double so1_v3_3 = (so1_c2 ? so0_v3_1 : so0_v3_3);
+    double so2_best;
+    so2_best = so1_s2;
+    const int so2_t1 = so1_s3 < so2_best;
+    so2_best = (so2_t1 ? so1_s3 : so2_best);
+    const int so2_c1 = so2_t1;
+    const double so2_s2 = (so2_c1 ? so1_s3 : so1_s2);
+    const double so2_s3 = (so2_c1 ? so1_s2 : so1_s3);
+    const double so2_v0_3 = (so2_c1 ? so1_v0_2 : so1_v0_3);
+    const double so2_v1_3 = (so2_c1 ? so1_v1_2 : so1_v1_3);
+    const double so2_v2_3 = (so2_c1 ? so1_v2_2 : so1_v2_3);
+    const double so2_v3_3 = (so2_c1 ? so1_v3_2 : so1_v3_3);
+    const double sg0 = so0_s0;
+    const double sg1 = so1_s1;
+    const double sg2 = so2_s2;
+    const double sg3 = so2_s3;
+    const double W0 = so0_v0_0;
+    const double W4 = so0_v1_0;
+    const double W8 = so0_v2_0;
+    const double W12 = so0_v3_0;
+    const double W3 = so2_v0_3;
+    const double W7 = so2_v1_3;
+    const double W11 = so2_v2_3;
+    const double W15 = so2_v3_3;
+    /* decide: (16) pure rotation, (48) case III */
+    const double sigma0 = sg0 * scale;
+    const double sigma1 = sg1 * scale;
+    const double sigma2 = sg2 * scale;
+    const double sigma3 = sg3 * scale;
+    const double L_0 = L0_0 * scale;
+    const double L_1 = L0_1 * scale;
+    const double L_2 = L0_2 * scale;
+    const double L_3 = L0_3 * scale;
+    const double L_4 = L0_4 * scale;
+    const double L_5 = L0_5 * scale;
+    const double L_6 = L0_6 * scale;
+    const double L_7 = L0_7 * scale;
+    const double L_8 = L0_8 * scale;
+    const double L_9 = L0_9 * scale;
+    const double L_10 = L0_10 * scale;
+    const double L_11 = L0_11 * scale;
+    const double L_12 = L0_12 * scale;
+    const double L_13 = L0_13 * scale;
+    const double L_14 = L0_14 * scale;
+    const double L_15 = L0_15 * scale;
+    out->L[0] = L_0;
+    out->L[1] = L_1;
+    out->L[2] = L_2;
+    out->L[3] = L_3;
+    out->L[4] = L_4;
+    out->L[5] = L_5;
+    out->L[6] = L_6;
+    out->L[7] = L_7;
+    out->L[8] = L_8;
+    out->L[9] = L_9;
+    out->L[10] = L_10;
+    out->L[11] = L_11;
+    out->L[12] = L_12;
+    out->L[13] = L_13;
+    out->L[14] = L_14;
+    out->L[15] = L_15;
+    out->sigma[0] = sigma0;
+    out->sigma[1] = sigma1;
+    out->sigma[2] = sigma2;
+    out->sigma[3] = sigma3;
+    const int fam = sigma3 - sigma0 <= tol_eq * sigma3;
+    /* (19): the n-2 middle singular values equal (erratum_19_which_delta) */
+    const int mult = sigma2 - sigma1 > tol_eq * sigma2;
+    const int nri = (sigma1 - sigma0 <= tol_eq * sigma1) | (sigma3 - sigma2 <= tol_eq * sigma3);
+    if ((!fam) & mult & nri) return fail(out, SNM_NO_REAL_INTERSECTION);
+    if ((!fam) & mult) return fail(out, SNM_MULTIPLICITY_FAILS);
+    /* (21): delta, the geometric mean of the middle singular values */
+    const double lg = log(sigma1) + log(sigma2);
+    const double lgm = lg / 2.0;
+    const double delta = exp(lgm);
+    /* (21), (31), (33), (49): lambda, lambda^n eps, kappa_1, kappa_2, w_1^2, w_2^2, g_1, g_2 */
+    const double cs_x0 = delta * delta;
+    const double cs_x1 = sigma3 * sigma3;
+    const double cs_x2 = 1.0 / cs_x1;
+    const double cs_x3 = cs_x0 * cs_x2;
+    const double cs_x4 = sigma0 * sigma0;
+    const double cs_x5 = 1.0 / cs_x4;
+    const double cs_x6 = cs_x0 * cs_x5;
+    const double cs_x7 = 1 / (cs_x0 * (cs_x2 - cs_x5));
+    const double cs_x8 = ev * cs_x0;
+    const double sc0 = 1.0 / delta;
+    const double sc1 = ev / (delta * delta * delta * delta);
+    const double sc2 = cs_x3;
+    const double sc3 = cs_x6;
+    const double sc4 = -cs_x7 * (cs_x6 - 1);
+    const double sc5 = cs_x7 * (cs_x3 - 1);
+    const double sc6 = cs_x4 * cs_x8 - 1;
+    const double sc7 = cs_x1 * cs_x8 - 1;
+    const double tol_res = ((100.0 * tol_eq > SNM_TOL_RES) ? 100.0 * tol_eq : SNM_TOL_RES);
+    /* kappa = 1: case I (38), case II; else case VI (49), (50) */
+    const int c1 = fabs(sc2 - 1.0) <= tol_kappa;
+    const int c2 = (!c1) & (fabs(sc3 - 1.0) <= tol_kappa);
+    const int c6 = (!c1) & !c2;
+    const double w1 = sqrt(((sc4 > 0.0) ? sc4 : 0.0));
+    const double w2 = sqrt(((sc5 > 0.0) ? sc5 : 0.0));
+    /* pair 0: (1, 0) / (-1, 0) in case I, (0, 1) / (0, -1) in case II, (w1, w2) / (-w1, -w2) in VI; pair 1 (VI): (w1, -w2) / (-w1, w2); the sign of p^T x_0 keeps one of each */
+    const double a0p = (c1 ? 1.0 : (c2 ? 0.0 : w1));
+    const double b0p = (c1 ? 0.0 : (c2 ? 1.0 : w2));
+    const double a0n = (c1 ? -1.0 : (c2 ? 0.0 : -w1));
+    const double b0n = (c1 ? 0.0 : (c2 ? -1.0 : -w2));
+    const double nw2 = -w2;
+    const double pa0 = sc6 * a0p;
+    const double pb0 = sc7 * b0p;
+    const double kv0 = (W0 * pa0 + W3 * pb0) * xs0 + (W4 * pa0 + W7 * pb0) * xs5 + (W8 * pa0 + W11 * pb0) * xs10 + (W12 * pa0 + W15 * pb0) * xs15;
+    const double pa1 = sc6 * w1;
+    const double pb1 = sc7 * nw2;
+    const double kv1 = (W0 * pa1 + W3 * pb1) * xs0 + (W4 * pa1 + W7 * pb1) * xs5 + (W8 * pa1 + W11 * pb1) * xs10 + (W12 * pa1 + W15 * pb1) * xs15;
+    const int m0 = kv0 > 0.0;
+    const int m1 = kv1 > 0.0;
+    const int vA = kv0 != 0.0;
+    const int vB = c6 & (kv1 != 0.0);
+    const double Aa = (m0 ? a0p : a0n);
+    const double Ab = (m0 ? b0p : b0n);
+    const double Ba = (m1 ? w1 : -w1);
+    const double Bb = (m1 ? nw2 : w2);
+    /* the kept candidates in the order of their numbers (0 = pair 0's first, 1, 2 pair 1's, 3 = pair 0's second) */
+    const int first = vA & (m0 | !vB);
+    const double ua0 = (first ? Aa : Ba);
+    const double ub0 = (first ? Ab : Bb);
+    const double ua1 = (first ? Ba : Aa);
+    const double ub1 = (first ? Bb : Ab);
+    const int cv0 = (vA | vB) & !fam;
+    const int cv1 = vA & vB & !fam;
+    const double qa0 = sc6 * ua0;
+    const double qb0 = sc7 * ub0;
+    const double u0_0 = W0 * ua0 + W3 * ub0;
+    const double p0_0 = W0 * qa0 + W3 * qb0;
+    const double u0_1 = W4 * ua0 + W7 * ub0;
+    const double p0_1 = W4 * qa0 + W7 * qb0;
+    const double u0_2 = W8 * ua0 + W11 * ub0;
+    const double p0_2 = W8 * qa0 + W11 * qb0;
+    const double u0_3 = W12 * ua0 + W15 * ub0;
+    const double p0_3 = W12 * qa0 + W15 * qb0;
+    const double qa1 = sc6 * ua1;
+    const double qb1 = sc7 * ub1;
+    const double u1_0 = W0 * ua1 + W3 * ub1;
+    const double p1_0 = W0 * qa1 + W3 * qb1;
+    const double u1_1 = W4 * ua1 + W7 * ub1;
+    const double p1_1 = W4 * qa1 + W7 * qb1;
+    const double u1_2 = W8 * ua1 + W11 * ub1;
+    const double p1_2 = W8 * qa1 + W11 * qb1;
+    const double u1_3 = W12 * ua1 + W15 * ub1;
+    const double p1_3 = W12 * qa1 + W15 * qb1;
+    /* (37): the motion of candidate 0 */
+    const double mo0_x0 = 1.0 / sc1;
+    const double mo0_x1 = mo0_x0 * (L_0 * u0_0 + L_1 * u0_1 + L_2 * u0_2 + L_3 * u0_3);
+    const double mo0_x2 = -mo0_x1 * p0_0 + L_0;
+    const double mo0_x3 = -mo0_x1 * p0_1 + L_1;
+    const double mo0_x4 = -mo0_x1 * p0_2 + L_2;
+    const double mo0_x5 = -mo0_x1 * p0_3 + L_3;
+    const double mo0_x6 = mo0_x0 * (L_4 * u0_0 + L_5 * u0_1 + L_6 * u0_2 + L_7 * u0_3);
+    const double mo0_x7 = -mo0_x6 * p0_0 + L_4;
+    const double mo0_x8 = -mo0_x6 * p0_1 + L_5;
+    const double mo0_x9 = -mo0_x6 * p0_2 + L_6;
+    const double mo0_x10 = -mo0_x6 * p0_3 + L_7;
+    const double mo0_x11 = mo0_x0 * (L_8 * u0_0 + L_9 * u0_1 + L_10 * u0_2 + L_11 * u0_3);
+    const double mo0_x12 = -mo0_x11 * p0_0 + L_8;
+    const double mo0_x13 = -mo0_x11 * p0_1 + L_9;
+    const double mo0_x14 = -mo0_x11 * p0_2 + L_10;
+    const double mo0_x15 = -mo0_x11 * p0_3 + L_11;
+    const double mo0_x16 = mo0_x0 * (L_12 * u0_0 + L_13 * u0_1 + L_14 * u0_2 + L_15 * u0_3);
+    const double mo0_x17 = -mo0_x16 * p0_0 + L_12;
+    const double mo0_x18 = -mo0_x16 * p0_1 + L_13;
+    const double mo0_x19 = -mo0_x16 * p0_2 + L_14;
+    const double mo0_x20 = -mo0_x16 * p0_3 + L_15;
+    const double U0_0 = sc0 * mo0_x2;
+    const double U0_1 = sc0 * mo0_x3;
+    const double U0_2 = sc0 * mo0_x4;
+    const double U0_3 = sc0 * mo0_x5;
+    const double U0_4 = sc0 * mo0_x7;
+    const double U0_5 = sc0 * mo0_x8;
+    const double U0_6 = sc0 * mo0_x9;
+    const double U0_7 = sc0 * mo0_x10;
+    const double U0_8 = sc0 * mo0_x12;
+    const double U0_9 = sc0 * mo0_x13;
+    const double U0_10 = sc0 * mo0_x14;
+    const double U0_11 = sc0 * mo0_x15;
+    const double U0_12 = sc0 * mo0_x17;
+    const double U0_13 = sc0 * mo0_x18;
+    const double U0_14 = sc0 * mo0_x19;
+    const double U0_15 = sc0 * mo0_x20;
+    const double t0_0 = sc0 * (u0_0 * mo0_x2 + u0_1 * mo0_x3 + u0_2 * mo0_x4 + u0_3 * mo0_x5);
+    const double t0_1 = sc0 * (u0_0 * mo0_x7 + u0_1 * mo0_x8 + u0_2 * mo0_x9 + u0_3 * mo0_x10);
+    const double t0_2 = sc0 * (u0_0 * mo0_x12 + u0_1 * mo0_x13 + u0_2 * mo0_x14 + u0_3 * mo0_x15);
+    const double t0_3 = sc0 * (u0_0 * mo0_x17 + u0_1 * mo0_x18 + u0_2 * mo0_x19 + u0_3 * mo0_x20);
+    /* (37): the motion of candidate 1 */
+    const double mo1_x0 = 1.0 / sc1;
+    const double mo1_x1 = mo1_x0 * (L_0 * u1_0 + L_1 * u1_1 + L_2 * u1_2 + L_3 * u1_3);
+    const double mo1_x2 = -mo1_x1 * p1_0 + L_0;
+    const double mo1_x3 = -mo1_x1 * p1_1 + L_1;
+    const double mo1_x4 = -mo1_x1 * p1_2 + L_2;
+    const double mo1_x5 = -mo1_x1 * p1_3 + L_3;
+    const double mo1_x6 = mo1_x0 * (L_4 * u1_0 + L_5 * u1_1 + L_6 * u1_2 + L_7 * u1_3);
+    const double mo1_x7 = -mo1_x6 * p1_0 + L_4;
+    const double mo1_x8 = -mo1_x6 * p1_1 + L_5;
+    const double mo1_x9 = -mo1_x6 * p1_2 + L_6;
+    const double mo1_x10 = -mo1_x6 * p1_3 + L_7;
+    const double mo1_x11 = mo1_x0 * (L_8 * u1_0 + L_9 * u1_1 + L_10 * u1_2 + L_11 * u1_3);
+    const double mo1_x12 = -mo1_x11 * p1_0 + L_8;
+    const double mo1_x13 = -mo1_x11 * p1_1 + L_9;
+    const double mo1_x14 = -mo1_x11 * p1_2 + L_10;
+    const double mo1_x15 = -mo1_x11 * p1_3 + L_11;
+    const double mo1_x16 = mo1_x0 * (L_12 * u1_0 + L_13 * u1_1 + L_14 * u1_2 + L_15 * u1_3);
+    const double mo1_x17 = -mo1_x16 * p1_0 + L_12;
+    const double mo1_x18 = -mo1_x16 * p1_1 + L_13;
+    const double mo1_x19 = -mo1_x16 * p1_2 + L_14;
+    const double mo1_x20 = -mo1_x16 * p1_3 + L_15;
+    const double U1_0 = sc0 * mo1_x2;
+    const double U1_1 = sc0 * mo1_x3;
+    const double U1_2 = sc0 * mo1_x4;
+    const double U1_3 = sc0 * mo1_x5;
+    const double U1_4 = sc0 * mo1_x7;
+    const double U1_5 = sc0 * mo1_x8;
+    const double U1_6 = sc0 * mo1_x9;
+    const double U1_7 = sc0 * mo1_x10;
+    const double U1_8 = sc0 * mo1_x12;
+    const double U1_9 = sc0 * mo1_x13;
+    const double U1_10 = sc0 * mo1_x14;
+    const double U1_11 = sc0 * mo1_x15;
+    const double U1_12 = sc0 * mo1_x17;
+    const double U1_13 = sc0 * mo1_x18;
+    const double U1_14 = sc0 * mo1_x19;
+    const double U1_15 = sc0 * mo1_x20;
+    const double t1_0 = sc0 * (u1_0 * mo1_x2 + u1_1 * mo1_x3 + u1_2 * mo1_x4 + u1_3 * mo1_x5);
+    const double t1_1 = sc0 * (u1_0 * mo1_x7 + u1_1 * mo1_x8 + u1_2 * mo1_x9 + u1_3 * mo1_x10);
+    const double t1_2 = sc0 * (u1_0 * mo1_x12 + u1_1 * mo1_x13 + u1_2 * mo1_x14 + u1_3 * mo1_x15);
+    const double t1_3 = sc0 * (u1_0 * mo1_x17 + u1_1 * mo1_x18 + u1_2 * mo1_x19 + u1_3 * mo1_x20);
+    const double w1c = (c1 ? 1.0 : (c2 ? 0.0 : w1));
+    const double w2c = (c1 ? 0.0 : (c2 ? 1.0 : w2));
+    /* the error estimate (codegen/condition.py): rho through (15), (49), (51), the depths */
+    const double er_rho = cond * DBL_EPSILON;
+    const double er_a = sigma3 / delta;
+    const double er_b = sigma3 / sigma0;
+    const double er_k1 = 1.0 / (er_a * er_a);
+    const double er_k2 = er_b * er_b * er_k1;
+    const double er_iq = 1.0 / (er_k2 - er_k1);
+    const double er_D = 2.0 * er_rho * (er_k1 * (er_a + 1.0) * (er_k2 - 1.0) + er_k2 * (er_b + er_a) * (1.0 - er_k1)) * er_iq * er_iq;
+    const double er_dw1 = er_D / (w1c + sqrt(w1c * w1c + er_D));
+    const double er_dw2 = er_D / (w2c + sqrt(w2c * w2c + er_D));
+    /* v_1, v_n move by rho sigma_n / gap, where w_1, w_2 is not 0 (cases I, II: a gap may be 0) */
+    const double er_v1 = ((w1c > 0.0) ? er_rho * sigma3 * w1c / (delta - sigma0) : 0.0);
+    const double er_vn = ((w2c > 0.0) ? er_rho * sigma3 * w2c / (sigma3 - delta) : 0.0);
+    const double er_Eu = sqrt(er_rho * er_rho + er_dw1 * er_dw1 + er_dw2 * er_dw2 + er_v1 * er_v1 + er_vn * er_vn);
+    const double er_Ep = sqrt(er_rho * er_rho + (sc6 * sc6 * (er_dw1 * er_dw1 + er_v1 * er_v1) + sc7 * sc7 * (er_dw2 * er_dw2 + er_vn * er_vn)) / (sc6 * sc6 * w1c * w1c + sc7 * sc7 * w2c * w2c));
+    const double er_E = ((er_Eu > er_Ep) ? er_Eu : er_Ep);
+    const double eb = (fam ? er_rho : er_E);
+    out->kase = (fam ? ((ev > 0.0) ? SNM_CASE_PURE_ROTATION : SNM_CASE_III) : (c1 ? SNM_CASE_I : (c2 ? SNM_CASE_II : SNM_CASE_VI)));
+    out->family = (fam ? 1 : 0);
+    if (fam) return 1;
+    cd->n = cv0 + cv1;      /* cv1 only beside cv0 */
+    cd->motion = 1;
+    cd->tol_res = tol_res;
+    cd->p[0][0] = p0_0;
+    cd->t[0][0] = t0_0;
+    cd->p[0][1] = p0_1;
+    cd->t[0][1] = t0_1;
+    cd->p[0][2] = p0_2;
+    cd->t[0][2] = t0_2;
+    cd->p[0][3] = p0_3;
+    cd->t[0][3] = t0_3;
+    cd->U[0][0] = U0_0;
+    cd->U[0][1] = U0_1;
+    cd->U[0][2] = U0_2;
+    cd->U[0][3] = U0_3;
+    cd->U[0][4] = U0_4;
+    cd->U[0][5] = U0_5;
+    cd->U[0][6] = U0_6;
+    cd->U[0][7] = U0_7;
+    cd->U[0][8] = U0_8;
+    cd->U[0][9] = U0_9;
+    cd->U[0][10] = U0_10;
+    cd->U[0][11] = U0_11;
+    cd->U[0][12] = U0_12;
+    cd->U[0][13] = U0_13;
+    cd->U[0][14] = U0_14;
+    cd->U[0][15] = U0_15;
+    cd->p[1][0] = p1_0;
+    cd->t[1][0] = t1_0;
+    cd->p[1][1] = p1_1;
+    cd->t[1][1] = t1_1;
+    cd->p[1][2] = p1_2;
+    cd->t[1][2] = t1_2;
+    cd->p[1][3] = p1_3;
+    cd->t[1][3] = t1_3;
+    cd->U[1][0] = U1_0;
+    cd->U[1][1] = U1_1;
+    cd->U[1][2] = U1_2;
+    cd->U[1][3] = U1_3;
+    cd->U[1][4] = U1_4;
+    cd->U[1][5] = U1_5;
+    cd->U[1][6] = U1_6;
+    cd->U[1][7] = U1_7;
+    cd->U[1][8] = U1_8;
+    cd->U[1][9] = U1_9;
+    cd->U[1][10] = U1_10;
+    cd->U[1][11] = U1_11;
+    cd->U[1][12] = U1_12;
+    cd->U[1][13] = U1_13;
+    cd->U[1][14] = U1_14;
+    cd->U[1][15] = U1_15;
+    (void)eb;
+    return 0;
+}
+
 /* Scale each column of v (N x M) by a power of 2 (exact: directions and all
  * digits are kept) to a largest entry in [1/2, 1): vs = v 2^-e_i.  0 if a
  * column is zero. */
@@ -7286,6 +8072,17 @@ int snm_decompose_n4(const double Lin[N * N], const double *x, const double *y, 
     for (i = 0; i < N * N; ++i) A[i] = L0[i] * s;
     /* det(s L / |det L|^(1/n)) = s^n sgn det L */
     out->eps = ((N % 2 == 1 && s < 0) != (det < 0)) ? -1 : 1;
+    {   /* the map entry's program (codegen/map_entry.py) from A and x_0 to the candidates */
+        snm_cands_n4 cd;
+        double x0[N];
+        const int acc[2] = {0, 0};
+        (void)load_point(x, m, 0, x0);
+        i = map_entry(A, x0, out, &cd);
+        if (i == 1) return family_result(x, y, m, out);
+        if (i == 0) return finish(x, y, m, out, careful, &cd, acc, NULL);
+        if (i != SNM_MAP_GENERAL) return i;
+    }
+    /* |det A| subnormal: the general code, scale = |det A|^(-1/n) by pow */
     scale = pow(fabs(det), -1.0 / N);
     /* L as given: its rounding, amplified at most 1 / h by its columns' angles, with a
      * margin of 8 for the rounding of this path (the tolerances as 64 DBL_EPSILON / h) */
