@@ -195,10 +195,6 @@ PORT_NS = (3, 4, 5, 6)
 _CODES = frozenset({f"SNM_{s.name}" for s in spec.STATUSES} | {f"SNM_CASE_{c.name}" for c in spec.CASES})
 
 
-#: the ports' status for each label of codegen.map_entry that is not a status's name
-MAP_STATUS = {"subnormal_det": "singular_map"}
-
-
 @functools.lru_cache(maxsize=None)
 def map_program(n: int) -> ir.Program:
     """codegen.map_entry's straight-line part of the map entry for n, pruned and checked."""
@@ -213,7 +209,7 @@ def _port_map(n: int, printer, fail: str, **kw) -> dict:
     and the names the port's runtime reads after it (map_entry.results).
     fail: as for _port_solver (each status is a fail with its code)."""
     prog = map_program(n)
-    labels = {k: fail.format(f"SNM_{MAP_STATUS.get(k, k).upper()}") for k in prog.labels}
+    labels = {k: fail.format(f"SNM_{k.upper()}") for k in prog.labels}
     pr = printer(labels, ints=_CODES, rename={"det_shift": f"det_shift_n{n}", "det_scale": f"det_scale_n{n}"}, **kw)
     loads = [(name, f"{arr}[{k}]") for name, (arr, k) in prog.inputs.items()]
     body = pr.program(prog.body, prog.read_after(), dict(loads)) if hasattr(pr, "program") else \
@@ -368,12 +364,7 @@ def common_general_context(n: int) -> dict:
     whose arithmetic these statements repeat operation by operation)."""
     prog = ir.prune(solve_general.program(n))
     ir.check(prog)
-    mp = map_program(n)
-    labels = {k: f"return fail(out, SNM_{k.upper()});" for k in mp.labels}
-    labels["subnormal_det"] = "return SNM_MAP_GENERAL;"
-    return dict(_printed(prog, n), common_c=f"snm_solve_n{n}", common_ir="solve_general.py",
-                map_entry={"loads": [f"{name} = {arr}[{k}]" for name, (arr, k) in mp.inputs.items()],
-                           "body": "\n".join(printers.CPrinter(labels).block(mp.body))})
+    return dict(_printed(prog, n), common_c=f"snm_solve_n{n}", common_ir="solve_general.py")
 
 
 def makefile() -> str:

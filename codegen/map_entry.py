@@ -43,9 +43,8 @@ def _sum(terms):
     return " + ".join(terms)
 
 
-#: the statuses the program ends in (the label is the status's name), and subnormal_det: |det A| is
-#: subnormal (the ports: singular_map; the C goes on in its general code)
-LABELS = {"singular_map": "leave", "subnormal_det": "leave"}
+#: the statuses the program ends in (the label is the status's name)
+LABELS = {"singular_map": "leave"}
 LABELS_GENERAL = dict(LABELS, no_real_intersection="leave", multiplicity_fails="leave")
 
 
@@ -78,8 +77,8 @@ def _front(n):
         b += [Exit(zero, "singular_map"), Let("det", det)]
     b += [Let("h", "fabs(det) / prod"),
           Exit("~(h > SNM_TOL_GP) | ~(fabs(det) < HUGE_VAL)", "singular_map"),
-          Comment("|det A| subnormal: the ports refuse it, the C goes on with pow"),
-          Exit(f"~(fabs(det) >= {sg.NORMAL_LO})", "subnormal_det"),
+          Comment("|det A| subnormal: refused (the C goes on with pow)"),
+          Exit(f"~(fabs(det) >= {sg.NORMAL_LO})", "singular_map"),
           Comment("L as given: its rounding, amplified at most 1 / h by its columns' angles, with a margin of 8 "
                   "for this path (the tolerances as 64 DBL_EPSILON / h)"),
           Let("cond", "8.0 / h"),

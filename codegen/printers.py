@@ -102,13 +102,6 @@ class CPrinter(_Expr):
     def invert(self, operand):
         return f"!{self._wrap(operand, self.UNARY)}", self.UNARY
 
-    def _logic_child(self, node, op, left=True):
-        # !a as the left operand of & or | too (GCC's -Wparentheses asks for it)
-        if left and isinstance(node, ast.UnaryOp) and isinstance(node.op, ast.Invert) and \
-                type(self).invert is CPrinter.invert:
-            return f"({self._p(node)[0]})"
-        return super()._logic_child(node, op, left)
-
     def call(self, fn, args):
         if fn == "sel":
             (m, pm), a, b = self._p(args[0]), self._p(args[1])[0], self._p(args[2])[0]

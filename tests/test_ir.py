@@ -38,7 +38,7 @@ def test_small_program_scalar_c():
         const double w = sqrt(fabs(v));
         v = v / (a * w);
     }
-    if ((!(v < SNM_TOL_GP)) | m) return -1;
+    if (!(v < SNM_TOL_GP) | m) return -1;
     out->f[0] = v;
     double k = 0.0;
     if (m) {

@@ -173,7 +173,7 @@ static void start_n3(const double L[9], double V[9])
     const double e3_nv = e3_v0 * e3_v0 + e3_v1 * e3_v1 + e3_v2 * e3_v2;
     const double e3_nw = e3_w0 * e3_w0 + e3_w1 * e3_w1 + e3_w2 * e3_w2;
     const int e3_bu = (e3_nu >= e3_nv) & (e3_nu >= e3_nw);
-    const int e3_bv = (!e3_bu) & (e3_nv >= e3_nw);
+    const int e3_bv = !e3_bu & (e3_nv >= e3_nw);
     const double e3_f0 = (e3_bu ? e3_nu : (e3_bv ? e3_nv : e3_nw));
     const int e3_bad = !((e3_f0 > 0.0) & (e3_f0 < HUGE_VAL));
     const double e3_f = 1.0 / sqrt(e3_f0);
@@ -199,7 +199,7 @@ static void start_n3(const double L[9], double V[9])
     const double e1_nv = e1_v0 * e1_v0 + e1_v1 * e1_v1 + e1_v2 * e1_v2;
     const double e1_nw = e1_w0 * e1_w0 + e1_w1 * e1_w1 + e1_w2 * e1_w2;
     const int e1_bu = (e1_nu >= e1_nv) & (e1_nu >= e1_nw);
-    const int e1_bv = (!e1_bu) & (e1_nv >= e1_nw);
+    const int e1_bv = !e1_bu & (e1_nv >= e1_nw);
     const double e1_f0 = (e1_bu ? e1_nu : (e1_bv ? e1_nv : e1_nw));
     const int e1_bad = !((e1_f0 > 0.0) & (e1_f0 < HUGE_VAL));
     const double e1_f = 1.0 / sqrt(e1_f0);
@@ -214,7 +214,7 @@ static void start_n3(const double L[9], double V[9])
     const double o2 = e1_e2 - d0 * e3_e2;
     const int small = fabs(d0) < 1e-05;
     const double n1 = o0 * o0 + o1 * o1 + o2 * o2;
-    if ((!small) & !(n1 > 0.25)) goto identity;
+    if (!small & !(n1 > 0.25)) goto identity;
     /* |v1 - d v3|^2 = 1 - d^2 for unit v1, v3: 1 / sqrt(1 - d^2) = 1 + d^2 / 2 + O(d^4) */
     const double dd = (small ? 1.0 + 0.5 * d0 * d0 : 1.0 / sqrt(n1));
     const double V0 = o0 * dd;
@@ -981,29 +981,11 @@ int snm_map_family_member_n3(const snm_result_n3 *res, const double *x, const do
     return member(res, x, y, m, param, sol);
 }
 
-/* the candidates of (49)-(51) left for the checks: at most two, (u, p) each; with
- * motion = 1 also their (U, t) of (37) (the map entry's program computes them) */
+/* the candidates of (49)-(51) left for the checks: at most two, (u, p) each */
 typedef struct {
-    int n, motion;
-    double u[2][N], p[2][N], lam, lamn_eps, tol_res, U[2][N * N], t[2][N];
+    int n;
+    double u[2][N], p[2][N], lam, lamn_eps, tol_res;
 } snm_cands_n3;
-
-/* (16), (48): the family's member through a point of the cone of (16) (-q for
- * eps = -1) into sol[0]; the final return value */
-static int family_result(const double *x, const double *y, int m, snm_result_n3 *out)
-{
-    double q[N];
-    int k, r;
-    out->family = 1;
-    k = cone_point(x, m, q);
-    if (k != 1) return fail(out, k == 0 ? SNM_NO_POSITIVE_DEPTHS : SNM_FAMILY_MEMBER_NOT_FOUND);
-    if (out->eps == -1) for (r = 0; r < N; ++r) q[r] = -q[r];
-    if (member(out, x, y, m, q, &out->sol[0]) != 1) return fail(out, SNM_NO_POSITIVE_DEPTHS);
-    out->nsol = 1;
-    out->status = 1;
-    clear_from(out, 1);
-    return 1;
-}
 
 /* From the SVD of L0 = L / scale (sigma in out->sigma, V) to the candidates:
  * (16)-(51) but the candidates' checks.  0 with *cd filled, or the final
@@ -1011,8 +993,8 @@ static int family_result(const double *x, const double *y, int m, snm_result_n3 
 static int decide(const double *x, const double *y, int m, snm_result_n3 *out,
                   const double L0[N * N], double scale, const double V[N * N], snm_cands_n3 *cd)
 {
-    double sc[8], delta, d1, d2, wv[4][2];
-    int k, ncand = 0, eps = out->eps;
+    double sc[8], delta, d1, d2, q[N], wv[4][2];
+    int k, r, ncand = 0, eps = out->eps;
     double tol_eq = out->tol_eq, tol_kappa = out->tol_kappa;
     for (k = 0; k < N; ++k) out->sigma[k] *= scale;
     out->L[0] = L0[0] * scale;
@@ -1027,7 +1009,15 @@ static int decide(const double *x, const double *y, int m, snm_result_n3 *out,
     /* (16), (48): all singular values equal */
     if (out->sigma[N - 1] - out->sigma[0] <= tol_eq * out->sigma[N - 1]) {
         out->kase = eps == 1 ? SNM_CASE_PURE_ROTATION : SNM_CASE_III;
-        return family_result(x, y, m, out);
+        out->family = 1;
+        k = cone_point(x, m, q);
+        if (k != 1) return fail(out, k == 0 ? SNM_NO_POSITIVE_DEPTHS : SNM_FAMILY_MEMBER_NOT_FOUND);
+        if (eps == -1) for (r = 0; r < N; ++r) q[r] = -q[r];
+        if (member(out, x, y, m, q, &out->sol[0]) != 1) return fail(out, SNM_NO_POSITIVE_DEPTHS);
+        out->nsol = 1;
+        out->status = 1;
+        clear_from(out, 1);
+        return 1;
     }
     /* (19): the n-2 middle singular values equal (erratum_19_which_delta) */
     if (out->sigma[N - 2] - out->sigma[1] > tol_eq * out->sigma[N - 2]) {
@@ -1040,7 +1030,6 @@ static int decide(const double *x, const double *y, int m, snm_result_n3 *out,
     d1 = out->sigma[0];
     d2 = out->sigma[N - 1];
     closed_form_scalars(delta, d1, d2, (double)eps, sc);
-    cd->motion = 0;
     cd->lam = sc[0];
     cd->lamn_eps = sc[1];
     cd->tol_res = 100.0 * tol_eq > SNM_TOL_RES ? 100.0 * tol_eq : SNM_TOL_RES;
@@ -1100,11 +1089,7 @@ static int finish(const double *x, const double *y, int m, snm_result_n3 *out, i
             /* (40) first: p alone, before U and t */
             const double f = careful ? depths_ok_careful(x, m, cd->p[j]) : depths_ok(x, m, cd->p[j]);
             if (!(f > 0.0)) continue;
-            if (cd->motion) {
-                memcpy(U, cd->U[j], sizeof U);
-                memcpy(t, cd->t[j], sizeof t);
-            } else
-                motion(out->L, cd->lam, cd->lamn_eps, cd->u[j], cd->p[j], U, t);
+            motion(out->L, cd->lam, cd->lamn_eps, cd->u[j], cd->p[j], U, t);
             if ((careful ? accept_careful : accept)(x, y, m, out->L, out->from_map, U, t, cd->p[j], out->tol_eq,
                                                     &out->sol[out->nsol]))
                 df[out->nsol++] = f;
@@ -1301,7 +1286,7 @@ static int solve_core(const double x[12], const double y[12], snm_result_n3 *out
     h2 = ((hx3 < h2) ? hx3 : h2);
     h2 = ((hy3 < h2) ? hy3 : h2);
     const int allpos = pos0 & pos1 & pos2 & pos3;
-    const int allneg = (!pos0) & !pos1 & !pos2 & !pos3;
+    const int allneg = !pos0 & !pos1 & !pos2 & !pos3;
     if (!(h2 > SNM_TOL_GP * SNM_TOL_GP)) return fail(out, SNM_NOT_GENERAL_POSITION);
     /* (5): every minor pair of one sign (tested after the condition estimate) */
     const double ev = (allpos ? 1.0 : -1.0);
@@ -1336,7 +1321,7 @@ static int solve_core(const double x[12], const double y[12], snm_result_n3 *out
     kk1 = dy1 / dx1;
     kk2 = dy2 / dx2;
     const double det = dy3 * dx3 * dx3 * kk0 * kk1 * kk2;
-    if ((!(det != 0.0)) | !(fabs(det) < HUGE_VAL)) return fail(out, SNM_NOT_GENERAL_POSITION);
+    if (!(det != 0.0) | !(fabs(det) < HUGE_VAL)) return fail(out, SNM_NOT_GENERAL_POSITION);
     const double adet = fabs(det);
     const double pk = pow2_third(adet);
     const double sg = ((dy3 < 0.0) ? -pk : pk);
@@ -1515,7 +1500,7 @@ static int solve_core(const double x[12], const double y[12], snm_result_n3 *out
     const double e3_nv = e3_v0 * e3_v0 + e3_v1 * e3_v1 + e3_v2 * e3_v2;
     const double e3_nw = e3_w0 * e3_w0 + e3_w1 * e3_w1 + e3_w2 * e3_w2;
     const int e3_bu = (e3_nu >= e3_nv) & (e3_nu >= e3_nw);
-    const int e3_bv = (!e3_bu) & (e3_nv >= e3_nw);
+    const int e3_bv = !e3_bu & (e3_nv >= e3_nw);
     const double e3_f0 = (e3_bu ? e3_nu : (e3_bv ? e3_nv : e3_nw));
     const int e3_bad = !((e3_f0 > 0.0) & (e3_f0 < HUGE_VAL));
     const double e3_f = 1.0 / sqrt(e3_f0);
@@ -1541,7 +1526,7 @@ static int solve_core(const double x[12], const double y[12], snm_result_n3 *out
     const double e1_nv = e1_v0 * e1_v0 + e1_v1 * e1_v1 + e1_v2 * e1_v2;
     const double e1_nw = e1_w0 * e1_w0 + e1_w1 * e1_w1 + e1_w2 * e1_w2;
     const int e1_bu = (e1_nu >= e1_nv) & (e1_nu >= e1_nw);
-    const int e1_bv = (!e1_bu) & (e1_nv >= e1_nw);
+    const int e1_bv = !e1_bu & (e1_nv >= e1_nw);
     const double e1_f0 = (e1_bu ? e1_nu : (e1_bv ? e1_nv : e1_nw));
     const int e1_bad = !((e1_f0 > 0.0) & (e1_f0 < HUGE_VAL));
     const double e1_f = 1.0 / sqrt(e1_f0);
@@ -1556,7 +1541,7 @@ static int solve_core(const double x[12], const double y[12], snm_result_n3 *out
     const double o2 = e1_e2 - d0 * e3_e2;
     const int small = fabs(d0) < 1e-05;
     const double n1 = o0 * o0 + o1 * o1 + o2 * o2;
-    if ((!small) & !(n1 > 0.25)) goto resume;
+    if (!small & !(n1 > 0.25)) goto resume;
     /* |v1 - d v3|^2 = 1 - d^2 for unit v1, v3: 1 / sqrt(1 - d^2) = 1 + d^2 / 2 + O(d^4) */
     const double dd = (small ? 1.0 + 0.5 * d0 * d0 : 1.0 / sqrt(n1));
     const double V0 = o0 * dd;
@@ -2011,13 +1996,13 @@ static int map_front(const double A[N * N], double fr[4])
     const double nc1 = Am1 * Am1 + Am4 * Am4 + Am7 * Am7;
     const double nc2 = Am2 * Am2 + Am5 * Am5 + Am8 * Am8;
     const double prod = sqrt(nc0) * sqrt(nc1) * sqrt(nc2);
-    if ((!(prod > 0.0)) | !(prod < HUGE_VAL)) return 0;
+    if (!(prod > 0.0) | !(prod < HUGE_VAL)) return 0;
     const double cr0 = Am4 * Am8 - Am7 * Am5;
     const double cr1 = Am7 * Am2 - Am1 * Am8;
     const double cr2 = Am1 * Am5 - Am4 * Am2;
     const double det = Am0 * cr0 + Am3 * cr1 + Am6 * cr2;
     const double h = fabs(det) / prod;
-    if ((!(h > SNM_TOL_GP)) | !(fabs(det) < HUGE_VAL)) return 0;
+    if (!(h > SNM_TOL_GP) | !(fabs(det) < HUGE_VAL)) return 0;
     const double cond = 8.0 / h;
     const double te = 64.0 * DBL_EPSILON / h;
     const double tol_eq = ((te > SNM_TOL_EQ) ? te : SNM_TOL_EQ);
@@ -2114,7 +2099,7 @@ static int map_core(const double A[N * N], const double *x, const double *y, int
     const double e3_nv = e3_v0 * e3_v0 + e3_v1 * e3_v1 + e3_v2 * e3_v2;
     const double e3_nw = e3_w0 * e3_w0 + e3_w1 * e3_w1 + e3_w2 * e3_w2;
     const int e3_bu = (e3_nu >= e3_nv) & (e3_nu >= e3_nw);
-    const int e3_bv = (!e3_bu) & (e3_nv >= e3_nw);
+    const int e3_bv = !e3_bu & (e3_nv >= e3_nw);
     const double e3_f0 = (e3_bu ? e3_nu : (e3_bv ? e3_nv : e3_nw));
     const int e3_bad = !((e3_f0 > 0.0) & (e3_f0 < HUGE_VAL));
     const double e3_f = 1.0 / sqrt(e3_f0);
@@ -2140,7 +2125,7 @@ static int map_core(const double A[N * N], const double *x, const double *y, int
     const double e1_nv = e1_v0 * e1_v0 + e1_v1 * e1_v1 + e1_v2 * e1_v2;
     const double e1_nw = e1_w0 * e1_w0 + e1_w1 * e1_w1 + e1_w2 * e1_w2;
     const int e1_bu = (e1_nu >= e1_nv) & (e1_nu >= e1_nw);
-    const int e1_bv = (!e1_bu) & (e1_nv >= e1_nw);
+    const int e1_bv = !e1_bu & (e1_nv >= e1_nw);
     const double e1_f0 = (e1_bu ? e1_nu : (e1_bv ? e1_nv : e1_nw));
     const int e1_bad = !((e1_f0 > 0.0) & (e1_f0 < HUGE_VAL));
     const double e1_f = 1.0 / sqrt(e1_f0);
@@ -2155,7 +2140,7 @@ static int map_core(const double A[N * N], const double *x, const double *y, int
     const double o2 = e1_e2 - d0 * e3_e2;
     const int small = fabs(d0) < 1e-05;
     const double n1 = o0 * o0 + o1 * o1 + o2 * o2;
-    if ((!small) & !(n1 > 0.25)) goto resume;
+    if (!small & !(n1 > 0.25)) goto resume;
     /* |v1 - d v3|^2 = 1 - d^2 for unit v1, v3: 1 / sqrt(1 - d^2) = 1 + d^2 / 2 + O(d^4) */
     const double dd = (small ? 1.0 + 0.5 * d0 * d0 : 1.0 / sqrt(n1));
     const double V0 = o0 * dd;
@@ -2289,7 +2274,6 @@ static int map_core(const double A[N * N], const double *x, const double *y, int
         snm_cands_n3 cd;
         const int acc[2] = {0, 0};
         cd.n = 2;
-        cd.motion = 0;
         cd.lam = sc0;
         cd.lamn_eps = sc1;
         cd.tol_res = tol_res;

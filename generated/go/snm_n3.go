@@ -1357,7 +1357,7 @@ func mapN3(A *[9]float64, x0 *[3]float64, out *ResultN3, cd *candsN3) int {
 	if !(h > SNM_TOL_GP) || !(math.Abs(det) < hugeVal) {
 		return failN3(out, SNM_SINGULAR_MAP)
 	}
-	// |det A| subnormal: the ports refuse it, the C goes on with pow
+	// |det A| subnormal: refused (the C goes on with pow)
 	if !(math.Abs(det) >= 2.2250738585072014e-308) {
 		return failN3(out, SNM_SINGULAR_MAP)
 	}

@@ -2343,7 +2343,7 @@ func mapN4(A *[16]float64, x0 *[4]float64, out *ResultN4, cd *candsN4) int {
 	if !(h > SNM_TOL_GP) || !(math.Abs(det) < hugeVal) {
 		return failN4(out, SNM_SINGULAR_MAP)
 	}
-	// |det A| subnormal: the ports refuse it, the C goes on with pow
+	// |det A| subnormal: refused (the C goes on with pow)
 	if !(math.Abs(det) >= 2.2250738585072014e-308) {
 		return failN4(out, SNM_SINGULAR_MAP)
 	}

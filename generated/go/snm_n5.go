@@ -3501,7 +3501,7 @@ func mapN5(A *[25]float64, x0 *[5]float64, out *ResultN5, cd *candsN5) int {
 	if !(h > SNM_TOL_GP) || !(math.Abs(det) < hugeVal) {
 		return failN5(out, SNM_SINGULAR_MAP)
 	}
-	// |det A| subnormal: the ports refuse it, the C goes on with pow
+	// |det A| subnormal: refused (the C goes on with pow)
 	if !(math.Abs(det) >= 2.2250738585072014e-308) {
 		return failN5(out, SNM_SINGULAR_MAP)
 	}

@@ -5069,7 +5069,7 @@ func mapN6(A *[36]float64, x0 *[6]float64, out *ResultN6, cd *candsN6) int {
 	if !(h > SNM_TOL_GP) || !(math.Abs(det) < hugeVal) {
 		return failN6(out, SNM_SINGULAR_MAP)
 	}
-	// |det A| subnormal: the ports refuse it, the C goes on with pow
+	// |det A| subnormal: refused (the C goes on with pow)
 	if !(math.Abs(det) >= 2.2250738585072014e-308) {
 		return failN6(out, SNM_SINGULAR_MAP)
 	}

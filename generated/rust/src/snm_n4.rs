@@ -2919,7 +2919,7 @@ fn map_core(A: &[f64; NN], x0: &[f64; N], out: &mut ResultN4, cd: &mut MapCands)
     let det = lmdd3;
     let h = f64::abs(det) / prod;
     if !(h > SNM_TOL_GP) || !(f64::abs(det) < f64::INFINITY) { return fail(out, SNM_SINGULAR_MAP); }
-    // |det A| subnormal: the ports refuse it, the C goes on with pow
+    // |det A| subnormal: refused (the C goes on with pow)
     if !(f64::abs(det) >= 2.2250738585072014e-308) { return fail(out, SNM_SINGULAR_MAP); }
     // L as given: its rounding, amplified at most 1 / h by its columns' angles, with a margin of 8 for this path (the tolerances as 64 DBL_EPSILON / h)
     let cond = 8.0 / h;

@@ -6128,7 +6128,7 @@ public final class SolverN6 {
         final double det = lmdd5;
         final double h = Math.abs(det) / map_prod;
         if (!(h > SNM_TOL_GP) || !(Math.abs(det) < Double.POSITIVE_INFINITY)) { return fail(out, SNM_SINGULAR_MAP); }
-        // |det A| subnormal: the ports refuse it, the C goes on with pow
+        // |det A| subnormal: refused (the C goes on with pow)
         if (!(Math.abs(det) >= 2.2250738585072014e-308)) { return fail(out, SNM_SINGULAR_MAP); }
         // L as given: its rounding, amplified at most 1 / h by its columns' angles, with a margin of 8 for this path (the tolerances as 64 DBL_EPSILON / h)
         map_cond = 8.0 / h;
