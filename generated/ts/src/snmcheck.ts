@@ -40,8 +40,8 @@ lines.on("line", (line) => {
   }
   const map = "L" in p;
   const r = map ? decomposers[n](p.L.flat(), p.x.flat(), p.y == null ? null : p.y.flat()) : solvers[n](p.x.flat(), p.y.flat());
-  // a map problem's depths: its first min(m, n+1) points'
-  const depths = map ? Math.min(p.x[0].length, n + 1) : n + 1;
+  // the depths of the first n+1 points (a map problem of m < n+1 points: zeros beyond m, as the C's JSON)
+  const depths = n + 1;
   const solved = r.status > 0;
   const family = solved && r.family === 1;
   const out = {
