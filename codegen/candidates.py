@@ -36,6 +36,18 @@ def keep(n, W, x, label):
     return b
 
 
+def motion(j, n):
+    """(37) for candidate j: U{j}_k, t{j}_r from L_k, u{j}_r, p{j}_r and
+    lambda, lambda^n eps (sc0, sc1), the SymPy block of sympy_blocks."""
+    names = {f"L[{k}]": f"L_{k}" for k in range(n * n)}
+    names.update({f"u[{r}]": f"u{j}_{r}" for r in range(n)})
+    names.update({f"p[{r}]": f"p{j}_{r}" for r in range(n)})
+    names.update({"lam": "sc0", "lamn_eps": "sc1"})
+    names.update({f"U[{k}]": f"U{j}_{k}" for k in range(n * n)})
+    names.update({f"t[{r}]": f"t{j}_{r}" for r in range(n)})
+    return statements(motion_pairs(n), names, f"mo{j}_")
+
+
 def candidate(j, n, X, valid=None):
     """solve_candidate j: (40), (37) and every condition of (1); ok{j} its
     mask.  n: the dimension (the n >= 4 common path, codegen.solve_general,
@@ -54,13 +66,7 @@ def candidate(j, n, X, valid=None):
                                    [f"(px{j}_{i} * fabs(px{j}_{i}) > dt2_{j} * na{i})" for i in range(M)])),
           Decl((f"ww{j}",))]
     head, b = b, []
-    names = {f"L[{k}]": f"L_{k}" for k in range(N * N)}
-    names.update({f"u[{r}]": f"u{j}_{r}" for r in range(N)})
-    names.update({f"p[{r}]": p(r) for r in range(N)})
-    names.update({"lam": "sc0", "lamn_eps": "sc1"})
-    names.update({f"U[{k}]": f"U{j}_{k}" for k in range(N * N)})
-    names.update({f"t[{r}]": f"t{j}_{r}" for r in range(N)})
-    b += statements(motion_pairs(N), names, f"mo{j}_")
+    b += motion(j, N)
     U = lambda r, c: f"U{j}_{r * N + c}"
     t = lambda r: f"t{j}_{r}"
     b += [Decl((f"res2_{j}",)), Set(f"res2_{j}", "0.0")]

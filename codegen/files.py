@@ -210,11 +210,19 @@ def _port_map(n: int, printer, fail: str, **kw) -> dict:
     fail: as for _port_solver (each status is a fail with its code)."""
     prog = map_program(n)
     labels = {k: fail.format(f"SNM_{k.upper()}") for k in prog.labels}
+    pr, loads, body = _port_print(prog, n, printer, labels, **kw)
+    return {"map_body": body, "map_loads": loads, "map_printer": pr, "map_results": prog.resume}
+
+
+def _port_print(prog: ir.Program, n: int, printer, labels: dict, **kw):
+    """prog printed by a port's printer (labels: label -> its statement):
+    (the printer, the inputs' loads, the body's text)."""
     pr = printer(labels, ints=_CODES, rename={"det_shift": f"det_shift_n{n}", "det_scale": f"det_scale_n{n}"}, **kw)
     loads = [(name, f"{arr}[{k}]") for name, (arr, k) in prog.inputs.items()]
+    # a printer that splits the body into methods (Java) loads the inputs where they are read
     body = pr.program(prog.body, prog.read_after(), dict(loads)) if hasattr(pr, "program") else \
         pr.block(prog.body, read_after=prog.read_after())
-    return {"map_body": "\n".join(body), "map_loads": loads, "map_printer": pr, "map_results": prog.resume}
+    return pr, loads, "\n".join(body)
 
 
 def _port_solver(n: int, printer, nonfinite: str, fail: str, **kw) -> dict:
@@ -227,12 +235,8 @@ def _port_solver(n: int, printer, nonfinite: str, fail: str, **kw) -> dict:
     # a column out of range (rescale) may hold an infinity: the finiteness test decides, as in the C's solve_core
     labels = {"nonfinite": nonfinite, "rescale": nonfinite}
     labels.update({k: fail.format(f"SNM_{k.upper()}") for k in prog.labels if k not in labels})
-    pr = printer(labels, ints=_CODES, rename={"det_shift": f"det_shift_n{n}", "det_scale": f"det_scale_n{n}"}, **kw)
-    loads = [(name, f"{arr}[{k}]") for name, (arr, k) in prog.inputs.items()]
-    # a printer that splits the body into methods (Java) loads the inputs where they are read
-    body = pr.program(prog.body, prog.read_after(), dict(loads)) if hasattr(pr, "program") else \
-        pr.block(prog.body, read_after=prog.read_after())
-    return {"n": n, "m": n + 1, "nm": n * (n + 1), "maxsol": spec.MAXSOL, "spec": spec, "body": "\n".join(body),
+    pr, loads, body = _port_print(prog, n, printer, labels, **kw)
+    return {"n": n, "m": n + 1, "nm": n * (n + 1), "maxsol": spec.MAXSOL, "spec": spec, "body": body,
             "loads": loads, "printer": pr, "solutions": prog.solutions, "sol_fields": SOLUTION_FIELDS,
             "extent": lambda f: spec.extent(f, n)}
 

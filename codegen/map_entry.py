@@ -28,15 +28,15 @@ for maps whose singular values differ by some 300 orders of magnitude); the
 ports refuse such a map as singular_map.  The side of x_0 is read from x_0
 scaled exactly (the C reads x_0 as given: the same sign but where its
 products overflow or underflow).  Results read by the runtime:
-``RESULTS`` (and the result fields L, sigma, eps, kase, family, cond,
+``results(n)`` (and the result fields L, sigma, eps, kase, family, cond,
 tol_eq, tol_kappa, written as Outs).
 """
 from __future__ import annotations
 
 from . import complete, solve_general as sg, solve_n3 as s3
+from .candidates import motion
 from .condition import error_statements
 from .ir import Comment, Exit, Let, Out, Program
-from .sympy_blocks import motion_pairs, statements
 
 
 def _sum(terms):
@@ -60,31 +60,25 @@ def results(n: int) -> list:
 
 
 def _front(n):
-    """h, det, cond and the tolerances; L0 = A 2^-k and scale."""
-    A = lambda r, c: f"Am{r * n + c}"
-    b = [Comment("the columns' lengths; the map non-singular by a scale-free margin (Hadamard ratio h)")]
-    b += [Let(f"nc{c}", _sum(f"{A(r, c)} * {A(r, c)}" for r in range(n))) for c in range(n)]
-    b += [Let("prod", " * ".join(f"sqrt(nc{c})" for c in range(n))),
-          Exit("~(prod > 0.0) | ~(prod < HUGE_VAL)", "singular_map")]
+    """h, det, cond and the tolerances; L0 = A 2^-k and scale.  The test of
+    A and its tolerances are solve_n3.map_front's (the C's n = 3 map entry):
+    for n = 3 all of it, for n >= 4 what follows its det, with det from the
+    LU of the template's lu_solve."""
+    front = [Exit(st.cond, "singular_map") if isinstance(st, Exit) else st for st in s3.map_front().body]
+    after_det = next(k for k, st in enumerate(front) if isinstance(st, Let) and st.name == "det") + 1
     if n == 3:
-        b += [Let("cr0", f"{A(1, 1)} * {A(2, 2)} - {A(2, 1)} * {A(1, 2)}"),
-              Let("cr1", f"{A(2, 1)} * {A(0, 2)} - {A(0, 1)} * {A(2, 2)}"),
-              Let("cr2", f"{A(0, 1)} * {A(1, 2)} - {A(1, 1)} * {A(0, 2)}"),
-              Let("det", f"{A(0, 0)} * cr0 + {A(1, 0)} * cr1 + {A(2, 0)} * cr2")]
+        b = front
     else:
-        b.append(Comment("det A by the LU of the template's lu_solve (partial pivoting)"))
+        A = lambda r, c: f"Am{r * n + c}"
+        b = [Comment("the columns' lengths; the map non-singular by a scale-free margin (Hadamard ratio h)")]
+        b += [Let(f"nc{c}", _sum(f"{A(r, c)} * {A(r, c)}" for r in range(n))) for c in range(n)]
+        b += [Let("prod", " * ".join(f"sqrt(nc{c})" for c in range(n))),
+              Exit("~(prod > 0.0) | ~(prod < HUGE_VAL)", "singular_map"),
+              Comment("det A by the LU of the template's lu_solve (partial pivoting)")]
         _, det, zero = sg._lu("lm", n, [[A(r, c) for c in range(n)] for r in range(n)], [[] for _ in range(n)], b)
-        b += [Exit(zero, "singular_map"), Let("det", det)]
-    b += [Let("h", "fabs(det) / prod"),
-          Exit("~(h > SNM_TOL_GP) | ~(fabs(det) < HUGE_VAL)", "singular_map"),
-          Comment("|det A| subnormal: refused (the C goes on with pow)"),
+        b += [Exit(zero, "singular_map"), Let("det", det)] + front[after_det:]
+    b += [Comment("|det A| subnormal: refused (the C goes on with pow)"),
           Exit(f"~(fabs(det) >= {sg.NORMAL_LO})", "singular_map"),
-          Comment("L as given: its rounding, amplified at most 1 / h by its columns' angles, with a margin of 8 "
-                  "for this path (the tolerances as 64 DBL_EPSILON / h)"),
-          Let("cond", "8.0 / h"),
-          Let("te", "64.0 * DBL_EPSILON / h"),
-          Let("tol_eq", "sel(te > SNM_TOL_EQ, te, SNM_TOL_EQ)"),
-          Let("tol_kappa", "SNM_TOL_KAPPA * DBL_EPSILON * cond"),
           Out("cond", "cond"), Out("tol_eq", "tol_eq"), Out("tol_kappa", "tol_kappa"),
           Comment("eps = sgn det(s L) (the sign rule is in A)"),
           Let("ev", "sel(det > 0.0, 1.0, -1.0)"), Out("eps", "sel(det > 0.0, 1, -1)")]
@@ -102,20 +96,13 @@ def _front(n):
 
 def program(n: int) -> Program:
     """The map entry's straight-line part for n (see the module's docstring)."""
-    m = n + 1
     x0 = (lambda r: s3.X(0, r)) if n == 3 else (lambda r: complete._xs(n)(0, r))
     inputs = {f"Am{k}": ("A", k) for k in range(n * n)}
     inputs.update({x0(r): ("x0", r) for r in range(n)})
     body = _front(n) + (complete.svd() if n == 3 else sg.svd(n)) + complete.decide(n)
     for j in range(2):
-        names = {f"L[{k}]": f"L_{k}" for k in range(n * n)}
-        names.update({f"u[{r}]": f"u{j}_{r}" for r in range(n)})
-        names.update({f"p[{r}]": f"p{j}_{r}" for r in range(n)})
-        names.update({"lam": "sc0", "lamn_eps": "sc1"})
-        names.update({f"U[{k}]": f"U{j}_{k}" for k in range(n * n)})
-        names.update({f"t[{r}]": f"t{j}_{r}" for r in range(n)})
         body.append(Comment(f"(37): the motion of candidate {j}"))
-        body += statements(motion_pairs(n), names, f"mo{j}_")
+        body += motion(j, n)
     body += [Let("w1c", "sel(c1, 1.0, sel(c2, 0.0, w1))"), Let("w2c", "sel(c1, 0.0, sel(c2, 1.0, w2))")]
     err, _ = error_statements(n, [f"sigma{k}" for k in range(n)], "w1c", "w2c", "sc6", "sc7",
                               "sigma1" if n == 3 else "delta", [])
@@ -124,5 +111,4 @@ def program(n: int) -> Program:
              Out("kase", "sel(fam, sel(ev > 0.0, SNM_CASE_PURE_ROTATION, SNM_CASE_III), "
                          "sel(c1, SNM_CASE_I, sel(c2, SNM_CASE_II, SNM_CASE_VI)))"),
              Out("family", "sel(fam, 1, 0)")]
-    del m
     return Program(f"map_n{n}", inputs, body, LABELS if n == 3 else LABELS_GENERAL, resume=results(n))

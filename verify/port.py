@@ -32,12 +32,11 @@ error against 1e-12, as the check's gate.  Returns whether all agree.
 """
 from __future__ import annotations
 
+import dataclasses
 import json
+import math
 import subprocess
 import sys
-
-import dataclasses
-import math
 
 from mpmath import mp
 
@@ -74,7 +73,7 @@ def map_problems(insts, refs, dps=30):
             continue
         k += 1
         with mp.workdps(dps + 10):
-            L = _floats(ref.L * mp.mpf(MAP_SCALES[len(out) % 2]))
+            L = _floats(ref.L * mp.mpf(MAP_SCALES[k % 2]))
         x, y = _floats(inst.x), _floats(inst.y)
         out.append((inst, {"L": L, "x": x, "y": y}, ref))
         if k % 4 == 0:
@@ -89,13 +88,14 @@ def map_problems(insts, refs, dps=30):
                                             beta=[b * (mp.mpf(2) ** 600 if i == 1 else 1) for i, b in
                                                   enumerate(so.beta)]) for so in ref.solutions]
             out.append((sc, {"L": L, "x": xs, "y": ys}, dataclasses.replace(ref, solutions=sols)))
-        if inst.kind == "generic":
-            # without y and with one more direction, x_0 + x_1 (L maps it as any other): the
-            # reference's decompose of exactly that problem (beta_i along L x_i, as the ports')
-            xe = [row + [row[0] + row[1]] for row in x]
-            ge = dataclasses.replace(inst, kind=inst.kind + "/no_y_m+1")
-            out.append((ge, {"L": L, "x": xe, "y": None}, reference_decompose(L, xe, None, dps=dps)))
-        if not singular and inst.kind == "generic":
+        if inst.kind != "generic":
+            continue
+        # without y and with one more direction, x_0 + x_1 (L maps it as any other): the
+        # reference's decompose of exactly that problem (beta_i along L x_i, as the ports')
+        xe = [row + [row[0] + row[1]] for row in x]
+        ge = dataclasses.replace(inst, kind=inst.kind + "/no_y_m+1")
+        out.append((ge, {"L": L, "x": xe, "y": None}, reference_decompose(L, xe, None, dps=dps)))
+        if not singular:
             singular = True
             Ls = [r[:] for r in L]
             Ls[1] = Ls[0][:]

@@ -1341,7 +1341,7 @@ type candsN3 struct {
 func mapN3(A *[9]float64, x0 *[3]float64, out *ResultN3, cd *candsN3) int {
 	Am0, Am1, Am2, Am3, Am4, Am5 := A[0], A[1], A[2], A[3], A[4], A[5]
 	Am6, Am7, Am8, X0, X4, X8 := A[6], A[7], A[8], x0[0], x0[1], x0[2]
-	// the columns' lengths; the map non-singular by a scale-free margin (Hadamard ratio h)
+	// the columns' lengths and det A = a_0 . (a_1 x a_2)
 	nc0 := Am0 * Am0 + Am3 * Am3 + Am6 * Am6
 	nc1 := Am1 * Am1 + Am4 * Am4 + Am7 * Am7
 	nc2 := Am2 * Am2 + Am5 * Am5 + Am8 * Am8
@@ -1357,15 +1357,14 @@ func mapN3(A *[9]float64, x0 *[3]float64, out *ResultN3, cd *candsN3) int {
 	if !(h > SNM_TOL_GP) || !(math.Abs(det) < hugeVal) {
 		return failN3(out, SNM_SINGULAR_MAP)
 	}
-	// |det A| subnormal: refused (the C goes on with pow)
-	if !(math.Abs(det) >= 2.2250738585072014e-308) {
-		return failN3(out, SNM_SINGULAR_MAP)
-	}
-	// L as given: its rounding, amplified at most 1 / h by its columns' angles, with a margin of 8 for this path (the tolerances as 64 DBL_EPSILON / h)
 	cond := 8.0 / h
 	te := 64.0 * dblEpsilon / h
 	tol_eq := sel(te > SNM_TOL_EQ, te, SNM_TOL_EQ)
 	tol_kappa := SNM_TOL_KAPPA * dblEpsilon * cond
+	// |det A| subnormal: refused (the C goes on with pow)
+	if !(math.Abs(det) >= 2.2250738585072014e-308) {
+		return failN3(out, SNM_SINGULAR_MAP)
+	}
 	out.Cond = cond
 	out.TolEq = tol_eq
 	out.TolKappa = tol_kappa

@@ -2343,15 +2343,14 @@ func mapN4(A *[16]float64, x0 *[4]float64, out *ResultN4, cd *candsN4) int {
 	if !(h > SNM_TOL_GP) || !(math.Abs(det) < hugeVal) {
 		return failN4(out, SNM_SINGULAR_MAP)
 	}
-	// |det A| subnormal: refused (the C goes on with pow)
-	if !(math.Abs(det) >= 2.2250738585072014e-308) {
-		return failN4(out, SNM_SINGULAR_MAP)
-	}
-	// L as given: its rounding, amplified at most 1 / h by its columns' angles, with a margin of 8 for this path (the tolerances as 64 DBL_EPSILON / h)
 	cond := 8.0 / h
 	te := 64.0 * dblEpsilon / h
 	tol_eq := sel(te > SNM_TOL_EQ, te, SNM_TOL_EQ)
 	tol_kappa := SNM_TOL_KAPPA * dblEpsilon * cond
+	// |det A| subnormal: refused (the C goes on with pow)
+	if !(math.Abs(det) >= 2.2250738585072014e-308) {
+		return failN4(out, SNM_SINGULAR_MAP)
+	}
 	out.Cond = cond
 	out.TolEq = tol_eq
 	out.TolKappa = tol_kappa

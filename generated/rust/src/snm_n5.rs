@@ -4158,13 +4158,12 @@ fn map_core(A: &[f64; NN], x0: &[f64; N], out: &mut ResultN5, cd: &mut MapCands)
     let det = lmdd4;
     let h = f64::abs(det) / prod;
     if !(h > SNM_TOL_GP) || !(f64::abs(det) < f64::INFINITY) { return fail(out, SNM_SINGULAR_MAP); }
-    // |det A| subnormal: refused (the C goes on with pow)
-    if !(f64::abs(det) >= 2.2250738585072014e-308) { return fail(out, SNM_SINGULAR_MAP); }
-    // L as given: its rounding, amplified at most 1 / h by its columns' angles, with a margin of 8 for this path (the tolerances as 64 DBL_EPSILON / h)
     let cond = 8.0 / h;
     let te = 64.0 * f64::EPSILON / h;
     let tol_eq = (if te > SNM_TOL_EQ { te } else { SNM_TOL_EQ });
     let tol_kappa = SNM_TOL_KAPPA * f64::EPSILON * cond;
+    // |det A| subnormal: refused (the C goes on with pow)
+    if !(f64::abs(det) >= 2.2250738585072014e-308) { return fail(out, SNM_SINGULAR_MAP); }
     out.cond = cond;
     out.tol_eq = tol_eq;
     out.tol_kappa = tol_kappa;

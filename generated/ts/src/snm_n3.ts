@@ -1608,7 +1608,7 @@ function mapCore(A: number[], x0: number[], out: ResultN3, pts: MapPoints): numb
   const X0 = x0[0];
   const X4 = x0[1];
   const X8 = x0[2];
-  // the columns' lengths; the map non-singular by a scale-free margin (Hadamard ratio h)
+  // the columns' lengths and det A = a_0 . (a_1 x a_2)
   const nc0 = Am0 * Am0 + Am3 * Am3 + Am6 * Am6;
   const nc1 = Am1 * Am1 + Am4 * Am4 + Am7 * Am7;
   const nc2 = Am2 * Am2 + Am5 * Am5 + Am8 * Am8;
@@ -1620,13 +1620,12 @@ function mapCore(A: number[], x0: number[], out: ResultN3, pts: MapPoints): numb
   const det = Am0 * cr0 + Am3 * cr1 + Am6 * cr2;
   const h = Math.abs(det) / prod;
   if (!(h > SNM_TOL_GP) || !(Math.abs(det) < Infinity)) { return fail(out, SNM_SINGULAR_MAP); }
-  // |det A| subnormal: refused (the C goes on with pow)
-  if (!(Math.abs(det) >= 2.2250738585072014e-308)) { return fail(out, SNM_SINGULAR_MAP); }
-  // L as given: its rounding, amplified at most 1 / h by its columns' angles, with a margin of 8 for this path (the tolerances as 64 DBL_EPSILON / h)
   const cond = 8.0 / h;
   const te = 64.0 * Number.EPSILON / h;
   const tol_eq = (te > SNM_TOL_EQ ? te : SNM_TOL_EQ);
   const tol_kappa = SNM_TOL_KAPPA * Number.EPSILON * cond;
+  // |det A| subnormal: refused (the C goes on with pow)
+  if (!(Math.abs(det) >= 2.2250738585072014e-308)) { return fail(out, SNM_SINGULAR_MAP); }
   out.cond = cond;
   out.tolEq = tol_eq;
   out.tolKappa = tol_kappa;

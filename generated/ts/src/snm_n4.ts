@@ -2627,13 +2627,12 @@ function mapCore(A: number[], x0: number[], out: ResultN4, pts: MapPoints): numb
   const det = lmdd3;
   const h = Math.abs(det) / prod;
   if (!(h > SNM_TOL_GP) || !(Math.abs(det) < Infinity)) { return fail(out, SNM_SINGULAR_MAP); }
-  // |det A| subnormal: refused (the C goes on with pow)
-  if (!(Math.abs(det) >= 2.2250738585072014e-308)) { return fail(out, SNM_SINGULAR_MAP); }
-  // L as given: its rounding, amplified at most 1 / h by its columns' angles, with a margin of 8 for this path (the tolerances as 64 DBL_EPSILON / h)
   const cond = 8.0 / h;
   const te = 64.0 * Number.EPSILON / h;
   const tol_eq = (te > SNM_TOL_EQ ? te : SNM_TOL_EQ);
   const tol_kappa = SNM_TOL_KAPPA * Number.EPSILON * cond;
+  // |det A| subnormal: refused (the C goes on with pow)
+  if (!(Math.abs(det) >= 2.2250738585072014e-308)) { return fail(out, SNM_SINGULAR_MAP); }
   out.cond = cond;
   out.tolEq = tol_eq;
   out.tolKappa = tol_kappa;

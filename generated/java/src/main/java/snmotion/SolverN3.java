@@ -1756,7 +1756,7 @@ public final class SolverN3 {
         final double Am6 = A[6];
         final double Am7 = A[7];
         final double Am8 = A[8];
-        // the columns' lengths; the map non-singular by a scale-free margin (Hadamard ratio h)
+        // the columns' lengths and det A = a_0 . (a_1 x a_2)
         final double nc0 = Am0 * Am0 + Am3 * Am3 + Am6 * Am6;
         final double nc1 = Am1 * Am1 + Am4 * Am4 + Am7 * Am7;
         final double nc2 = Am2 * Am2 + Am5 * Am5 + Am8 * Am8;
@@ -1768,13 +1768,12 @@ public final class SolverN3 {
         final double det = Am0 * cr0 + Am3 * cr1 + Am6 * cr2;
         final double h = Math.abs(det) / prod;
         if (!(h > SNM_TOL_GP) || !(Math.abs(det) < Double.POSITIVE_INFINITY)) { return fail(out, SNM_SINGULAR_MAP); }
-        // |det A| subnormal: refused (the C goes on with pow)
-        if (!(Math.abs(det) >= 2.2250738585072014e-308)) { return fail(out, SNM_SINGULAR_MAP); }
-        // L as given: its rounding, amplified at most 1 / h by its columns' angles, with a margin of 8 for this path (the tolerances as 64 DBL_EPSILON / h)
         map_cond = 8.0 / h;
         final double te = 64.0 * DBL_EPSILON / h;
         map_tol_eq = (te > SNM_TOL_EQ ? te : SNM_TOL_EQ);
         map_tol_kappa = SNM_TOL_KAPPA * DBL_EPSILON * map_cond;
+        // |det A| subnormal: refused (the C goes on with pow)
+        if (!(Math.abs(det) >= 2.2250738585072014e-308)) { return fail(out, SNM_SINGULAR_MAP); }
         out.cond = map_cond;
         out.tolEq = map_tol_eq;
         out.tolKappa = map_tol_kappa;

@@ -4231,13 +4231,12 @@ public final class SolverN5 {
         final double det = lmdd4;
         final double h = Math.abs(det) / prod;
         if (!(h > SNM_TOL_GP) || !(Math.abs(det) < Double.POSITIVE_INFINITY)) { return fail(out, SNM_SINGULAR_MAP); }
-        // |det A| subnormal: refused (the C goes on with pow)
-        if (!(Math.abs(det) >= 2.2250738585072014e-308)) { return fail(out, SNM_SINGULAR_MAP); }
-        // L as given: its rounding, amplified at most 1 / h by its columns' angles, with a margin of 8 for this path (the tolerances as 64 DBL_EPSILON / h)
         map_cond = 8.0 / h;
         final double te = 64.0 * DBL_EPSILON / h;
         map_tol_eq = (te > SNM_TOL_EQ ? te : SNM_TOL_EQ);
         map_tol_kappa = SNM_TOL_KAPPA * DBL_EPSILON * map_cond;
+        // |det A| subnormal: refused (the C goes on with pow)
+        if (!(Math.abs(det) >= 2.2250738585072014e-308)) { return fail(out, SNM_SINGULAR_MAP); }
         out.cond = map_cond;
         out.tolEq = map_tol_eq;
         out.tolKappa = map_tol_kappa;
