@@ -2424,9 +2424,8 @@ fn load_point(v: &[f64], m: usize, i: usize, w: &mut [f64; N]) -> i32 {
 }
 
 /// Solve a z = b (b overwritten by z) by Gaussian elimination with partial
-/// pivoting: whether a is non-singular (no zero pivot), and det a.
-fn lu_solve(a: &mut [f64; NN], b: &mut [f64; N]) -> (bool, f64) {
-    let mut dd = 1.0f64;
+/// pivoting: whether a is non-singular (no zero pivot).
+fn lu_solve(a: &mut [f64; NN], b: &mut [f64; N]) -> bool {
     for k in 0..N {
         let mut piv = k;
         let mut best = a[k * N + k].abs();
@@ -2437,10 +2436,9 @@ fn lu_solve(a: &mut [f64; NN], b: &mut [f64; N]) -> (bool, f64) {
             }
         }
         if best == 0.0 {
-            return (false, 0.0);
+            return false;
         }
         if piv != k {
-            dd = -dd;
             for c in 0..N {
                 a.swap(k * N + c, piv * N + c);
             }
@@ -2453,7 +2451,6 @@ fn lu_solve(a: &mut [f64; NN], b: &mut [f64; N]) -> (bool, f64) {
             }
             b[r] -= f * b[k];
         }
-        dd *= a[k * N + k];
     }
     for k in (0..N).rev() {
         let mut s = b[k];
@@ -2462,31 +2459,7 @@ fn lu_solve(a: &mut [f64; NN], b: &mut [f64; N]) -> (bool, f64) {
         }
         b[k] = s / a[k * N + k];
     }
-    (true, dd)
-}
-
-/// The singular_map tests of map_core's front (the same arithmetic, on L0:
-/// A = +-L0 has the same |det| and column lengths), made before the points'
-/// tests as the C makes them.
-fn singular(l0: &[f64; NN]) -> bool {
-    let mut prod = 0.0f64;
-    for c in 0..N {
-        let mut nc = l0[c] * l0[c];
-        for r in 1..N {
-            nc += l0[r * N + c] * l0[r * N + c];
-        }
-        prod = if c == 0 { nc.sqrt() } else { prod * nc.sqrt() };
-    }
-    if !(prod > 0.0) || !(prod < f64::INFINITY) {
-        return true;
-    }
-    let (mut a, mut z) = (*l0, [0.0; N]);
-    let (ok, det) = lu_solve(&mut a, &mut z);
-    if !ok {
-        return true;
-    }
-    let h = det.abs() / prod;
-    !(h > SNM_TOL_GP) || !(det.abs() < f64::INFINITY) || !(det.abs() >= 2.2250738585072014e-308)
+    true
 }
 
 /// (40) for every point: p^T x_i > SNM_TOL_DEPTH |p| |x_i| (squared): 0 if
@@ -2661,7 +2634,7 @@ fn cone_point(x: &[f64], m: usize, q: &mut [f64; N]) -> i32 {
             }
             c[r] = pts[N][r];
         }
-        if !lu_solve(&mut xm, &mut c).0 {
+        if !lu_solve(&mut xm, &mut c) {
             break;
         }
         let mut k = 0;
@@ -2687,7 +2660,7 @@ fn cone_point(x: &[f64], m: usize, q: &mut [f64; N]) -> i32 {
                 xm[j * N + r] = pts[j][r];
             }
         }
-        if lu_solve(&mut xm, q).0 && in_cone(x, m, q) {
+        if lu_solve(&mut xm, q) && in_cone(x, m, q) {
             return 1;
         }
         tried = true;
@@ -3580,12 +3553,11 @@ fn decompose(l: &[f64; NN], x: &[f64], y: Option<&[f64]>, out: &mut ResultN4) ->
             l0[k] = ldexp(l[k], -e);
         }
     }
-    if singular(&l0) {
-        return fail(out, SNM_SINGULAR_MAP);
-    }
-    // every x_i (and y_i) non-zero; the sign of L from the y_i
+    // every x_i (and y_i) non-zero; the sign of L from the y_i.  A status found here is
+    // reported after map_core's first test, that L is not singular (the C's order)
     let mut careful = false;
     let mut s = 0.0f64;
+    let mut found = 0;
     for i in 0..m {
         let mut xi = [0.0; N];
         careful |= load_point(x, m, i, &mut xi) != 0;
@@ -3595,24 +3567,27 @@ fn decompose(l: &[f64; NN], x: &[f64], y: Option<&[f64]>, out: &mut ResultN4) ->
         }
         let (nx, nl) = (dot(&xi, &xi), dot(&w, &w));
         if !(nx > 0.0) {
-            return fail(out, SNM_NOT_GENERAL_POSITION);
+            found = SNM_NOT_GENERAL_POSITION;
+            break;
         }
         if let Some(y) = y {
             let mut yi = [0.0; N];
             careful |= load_point(y, m, i, &mut yi) != 0;
             let (ny, v) = (dot(&yi, &yi), dot(&yi, &w));
             if !(ny > 0.0) {
-                return fail(out, SNM_NOT_GENERAL_POSITION);
+                found = SNM_NOT_GENERAL_POSITION;
+                break;
             }
             let tl = SNM_TOL_DEPTH * (nl * ny).sqrt();
             let e = if v > tl { 1.0 } else if v < -tl { -1.0 } else { 0.0 };
             if e == 0.0 || (i > 0 && e != s) {
-                return fail(out, SNM_INCONSISTENT_SIGNS);
+                found = SNM_INCONSISTENT_SIGNS;
+                break;
             }
             s = e;
         }
     }
-    if y.is_none() {
+    if y.is_none() || found != 0 {
         s = 1.0;
     }
     let mut a = [0.0; NN];
@@ -3624,8 +3599,13 @@ fn decompose(l: &[f64; NN], x: &[f64], y: Option<&[f64]>, out: &mut ResultN4) ->
     let mut cd = MapCands { fam: false, cv: [false; 2], tol_res: 0.0, eb: 0.0, u: [[0.0; NN]; 2], t: [[0.0; N]; 2],
                             p: [[0.0; N]; 2] };
     let rv = map_core(&a, &x0, out, &mut cd);
-    if rv != 0 {
+    if rv == SNM_SINGULAR_MAP || (rv != 0 && found == 0) {
         return rv;
+    }
+    if found != 0 {
+        *out = ResultN4::default();
+        out.from_map = 1;
+        return fail(out, found);
     }
     if cd.fam {
         // (16), (48): one member, through a point q of the cone (-q for eps = -1)
